@@ -1,0 +1,14 @@
+# The kef command. Its code is a small static library so that tests (and fuzzers) can call runKef().
+add_library(kef_cli STATIC
+    src/ArgParser.cpp
+    src/EnergyCommand.cpp
+    src/Json.cpp
+    src/Kef.cpp
+)
+target_include_directories(kef_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(kef_cli PUBLIC ompl_kef)
+target_compile_options(kef_cli PRIVATE ${OMPL_KEF_WARNINGS})
+
+add_executable(kef src/main.cpp)
+target_link_libraries(kef PRIVATE kef_cli)
+install(TARGETS kef RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,171 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include "ArgParser.h"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+namespace kef
+{
+    ParsedArgs::ParsedArgs(const std::vector<std::string> &args, const std::vector<OptionSpec> &specs)
+      : specs_(specs)
+    {
+        for (std::size_t i = 0; i < args.size(); ++i)
+        {
+            const std::string &token = args[i];
+            if (token == "--help" || token == "-h")
+            {
+                help_ = true;
+                continue;
+            }
+            if (token.size() < 3 || token.compare(0, 2, "--") != 0)
+            {
+                throw UsageError("unexpected argument '" + token + "'; options start with --");
+            }
+            const auto eq = token.find('=');
+            const std::string name = token.substr(2, eq == std::string::npos ? std::string::npos : eq - 2);
+            const OptionSpec &s = spec(name);
+            if (values_.count(name))
+            {
+                throw UsageError("option --" + name + " given twice");
+            }
+            if (s.valueName.empty())
+            {
+                if (eq != std::string::npos)
+                {
+                    throw UsageError("option --" + name + " is a flag and takes no value");
+                }
+                values_[name] = "";
+                continue;
+            }
+            if (eq != std::string::npos)
+            {
+                values_[name] = token.substr(eq + 1);
+            }
+            else if (i + 1 < args.size())
+            {
+                values_[name] = args[++i];
+            }
+            else
+            {
+                throw UsageError("option --" + name + " needs a value (" + s.valueName + ")");
+            }
+        }
+        if (!help_)
+        {
+            for (const OptionSpec &s : specs_)
+            {
+                if (s.required && !values_.count(s.name))
+                {
+                    throw UsageError("missing required option --" + s.name + " " + s.valueName);
+                }
+            }
+        }
+    }
+
+    const OptionSpec &ParsedArgs::spec(const std::string &name) const
+    {
+        for (const OptionSpec &s : specs_)
+        {
+            if (s.name == name)
+            {
+                return s;
+            }
+        }
+        throw UsageError("unknown option --" + name + " (see --help)");
+    }
+
+    bool ParsedArgs::has(const std::string &name) const
+    {
+        spec(name);
+        return values_.count(name) != 0;
+    }
+
+    std::string ParsedArgs::value(const std::string &name) const
+    {
+        const OptionSpec &s = spec(name);
+        const auto it = values_.find(name);
+        return it == values_.end() ? s.defaultValue : it->second;
+    }
+
+    double ParsedArgs::number(const std::string &name) const
+    {
+        return parseNumber(value(name), "--" + name);
+    }
+
+    Eigen::VectorXd ParsedArgs::vector(const std::string &name) const
+    {
+        return parseVector(value(name), "--" + name);
+    }
+
+    double parseNumber(const std::string &text, const std::string &what)
+    {
+        const char *begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+        const char *end = text.data() + text.size();
+        double value = 0.0;
+        const auto r = std::from_chars(begin, end, value);
+        if (text.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(value))
+        {
+            throw UsageError(what + ": '" + text + "' is not a finite number");
+        }
+        return value;
+    }
+
+    Eigen::VectorXd parseVector(const std::string &text, const std::string &what)
+    {
+        std::vector<double> values;
+        std::size_t start = 0;
+        while (true)
+        {
+            const auto comma = text.find(',', start);
+            const std::string entry =
+                text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+            values.push_back(parseNumber(entry, what + " entry " + std::to_string(values.size() + 1)));
+            if (comma == std::string::npos)
+            {
+                break;
+            }
+            start = comma + 1;
+        }
+        return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+    }
+
+    std::string formatHelp(const std::string &command, const std::string &summary,
+                           const std::vector<OptionSpec> &specs)
+    {
+        std::ostringstream out;
+        out << "usage: kef " << command;
+        for (const OptionSpec &s : specs)
+        {
+            const std::string item = "--" + s.name + (s.valueName.empty() ? "" : " " + s.valueName);
+            out << " " << (s.required ? item : "[" + item + "]");
+        }
+        out << "\n\n" << summary << "\n\noptions:\n";
+        for (const OptionSpec &s : specs)
+        {
+            std::string left = "  --" + s.name + (s.valueName.empty() ? "" : " " + s.valueName);
+            if (left.size() < 28)
+            {
+                left.resize(28, ' ');
+            }
+            else
+            {
+                left += "  ";
+            }
+            out << left << s.help;
+            if (!s.defaultValue.empty())
+            {
+                out << " (default: " << s.defaultValue << ")";
+            }
+            if (s.required)
+            {
+                out << " (required)";
+            }
+            out << "\n";
+        }
+        out << "  --help                    show this help and exit\n"
+            << "Options take '--name value' or '--name=value'; vectors are comma-separated (--start=-0.5,-0.8).\n";
+        return out.str();
+    }
+}  // namespace kef

@@ -1,0 +1,82 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_KEF_ARG_PARSER_H
+#define OMPL_KEF_KEF_ARG_PARSER_H
+
+#include <Eigen/Core>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace kef
+{
+    /** \brief A command-line mistake: printed as one line, exit status 2. */
+    class UsageError : public std::runtime_error
+    {
+    public:
+        using std::runtime_error::runtime_error;
+    };
+
+    /** \brief One option of a subcommand. */
+    struct OptionSpec
+    {
+        /** \brief Name without the leading dashes ("robot" for --robot). */
+        std::string name;
+        /** \brief Placeholder of the value in the help ("NAME", "FILE"); empty for a flag. */
+        std::string valueName;
+        /** \brief One-line description. */
+        std::string help;
+        /** \brief Whether the subcommand needs it. */
+        bool required{false};
+        /** \brief Default value shown in the help and returned by value() when the option is absent. */
+        std::string defaultValue{};
+    };
+
+    /** \brief Parsed options of one subcommand. Accepts `--name value` and `--name=value`; the token after an
+        option that takes a value is always its value, even when it starts with '-' (`--start -0.5,-0.8`). */
+    class ParsedArgs
+    {
+    public:
+        /** \brief Parses \p args (the tokens after the subcommand name) against \p specs.
+            \throws UsageError on an unknown option, a missing value, a repeated option, a stray positional
+            argument, or a missing required option (unless --help is given). */
+        ParsedArgs(const std::vector<std::string> &args, const std::vector<OptionSpec> &specs);
+
+        /** \brief Whether the flag or option was given. */
+        bool has(const std::string &name) const;
+
+        /** \brief The option's value, or its default when absent. */
+        std::string value(const std::string &name) const;
+
+        /** \brief The option's value as a double. \throws UsageError naming the option. */
+        double number(const std::string &name) const;
+
+        /** \brief The option's value as a comma-separated vector of finite doubles.
+            \throws UsageError naming the option and the bad entry. */
+        Eigen::VectorXd vector(const std::string &name) const;
+
+        /** \brief Whether --help (or -h) was given. */
+        bool helpRequested() const { return help_; }
+
+    private:
+        const OptionSpec &spec(const std::string &name) const;
+
+        std::vector<OptionSpec> specs_;
+        std::map<std::string, std::string> values_;
+        bool help_{false};
+    };
+
+    /** \brief Parses a finite double; \throws UsageError "what: 'text' is not a finite number". */
+    double parseNumber(const std::string &text, const std::string &what);
+
+    /** \brief Parses comma-separated finite doubles; \throws UsageError naming \p what and the entry. */
+    Eigen::VectorXd parseVector(const std::string &text, const std::string &what);
+
+    /** \brief The help text of a subcommand: usage line, summary and option table. */
+    std::string formatHelp(const std::string &command, const std::string &summary,
+                           const std::vector<OptionSpec> &specs);
+}  // namespace kef
+
+#endif

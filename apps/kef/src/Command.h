@@ -1,0 +1,43 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_KEF_COMMAND_H
+#define OMPL_KEF_KEF_COMMAND_H
+
+#include "ArgParser.h"
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace kef
+{
+    /** \brief Exit status of a command that succeeded. */
+    constexpr int EXIT_OK = 0;
+    /** \brief Exit status for bad input: a usage mistake, an unreadable or malformed file, a value out of range. */
+    constexpr int EXIT_BAD_INPUT = 2;
+
+    /** \brief One `kef` subcommand: its options and what it does. */
+    struct Command
+    {
+        std::string name;
+        std::string summary;
+        std::vector<OptionSpec> options;
+        /** \brief Runs the command; writes results to \p out. Throws UsageError or ompl_kef::Exception on bad
+            input (reported by runKef() as one line with exit status 2). Returns the exit status. */
+        std::function<int(const ParsedArgs &args, std::ostream &out)> run;
+    };
+
+    /** \brief `kef energy`: metric and Euclidean length of a joint-space path. */
+    Command makeEnergyCommand();
+
+    /** \brief Every subcommand, in the order `kef --help` lists them. */
+    std::vector<Command> allCommands();
+
+    /** \brief The whole `kef` program on explicit streams (main() calls it; tests and fuzzers too).
+        \param[in] args the arguments after the program name
+        \return the exit status: 0 on success, 2 on bad input, 1 on an internal error. */
+    int runKef(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
+}  // namespace kef
+
+#endif

@@ -1,0 +1,82 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include "Command.h"
+
+#include <ompl_kef/Exception.h>
+
+#include <ostream>
+
+namespace kef
+{
+    std::vector<Command> allCommands()
+    {
+        return {makeEnergyCommand()};
+    }
+
+    namespace
+    {
+        std::string programHelp(const std::vector<Command> &commands)
+        {
+            std::string text =
+                "usage: kef COMMAND [OPTIONS]\n\n"
+                "Minimal-kinetic-energy motion planning with OMPL (ompl_kef).\n\ncommands:\n";
+            for (const Command &c : commands)
+            {
+                std::string left = "  " + c.name;
+                left.resize(14, ' ');
+                text += left + c.summary + "\n";
+            }
+            text += "\n'kef COMMAND --help' describes a command's options. Exit status: 0 success, 2 bad input.\n";
+            return text;
+        }
+    }  // namespace
+
+    int runKef(const std::vector<std::string> &args, std::ostream &out, std::ostream &err)
+    {
+        const std::vector<Command> commands = allCommands();
+        if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help")
+        {
+            (args.empty() ? err : out) << programHelp(commands);
+            return args.empty() ? EXIT_BAD_INPUT : EXIT_OK;
+        }
+        const Command *command = nullptr;
+        for (const Command &c : commands)
+        {
+            if (c.name == args[0])
+            {
+                command = &c;
+            }
+        }
+        if (command == nullptr)
+        {
+            err << "kef: error: unknown command '" << args[0] << "'; see 'kef --help'\n";
+            return EXIT_BAD_INPUT;
+        }
+        const std::string prefix = "kef " + command->name + ": error: ";
+        try
+        {
+            const ParsedArgs parsed(std::vector<std::string>(args.begin() + 1, args.end()), command->options);
+            if (parsed.helpRequested())
+            {
+                out << formatHelp(command->name, command->summary, command->options);
+                return EXIT_OK;
+            }
+            return command->run(parsed, out);
+        }
+        catch (const UsageError &e)
+        {
+            err << prefix << e.what() << "\n";
+            return EXIT_BAD_INPUT;
+        }
+        catch (const ompl_kef::Exception &e)
+        {
+            err << prefix << e.what() << "\n";
+            return EXIT_BAD_INPUT;
+        }
+        catch (const std::exception &e)
+        {
+            err << "kef " << command->name << ": internal error: " << e.what() << "\n";
+            return 1;
+        }
+    }
+}  // namespace kef

@@ -1,0 +1,17 @@
+# ompl_kef::core -- OMPL-facing pieces (state space, objective, heuristics, samplers, field solvers) and I/O.
+add_library(ompl_kef_core
+    src/PathCsv.cpp
+)
+add_library(ompl_kef::core ALIAS ompl_kef_core)
+set_target_properties(ompl_kef_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ompl_kef_core)
+target_include_directories(ompl_kef_core PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(ompl_kef_core PUBLIC ompl_kef_robots ompl::ompl)
+target_compile_options(ompl_kef_core PRIVATE ${OMPL_KEF_WARNINGS})
+
+install(TARGETS ompl_kef_core EXPORT ompl_kefTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

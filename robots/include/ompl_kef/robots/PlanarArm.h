@@ -1,0 +1,74 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_ROBOTS_PLANAR_ARM_H
+#define OMPL_KEF_ROBOTS_PLANAR_ARM_H
+
+#include <ompl_kef/robots/RobotModel.h>
+
+namespace ompl_kef
+{
+    namespace robots
+    {
+        /** \brief One link of a planar serial arm: a rigid body turning about the z axis at its joint. */
+        struct PlanarLink
+        {
+            /** \brief Distance from this link's joint to the next joint (m), > 0. */
+            double length{1.0};
+            /** \brief Mass of the link (kg), >= 0. */
+            double mass{0.0};
+            /** \brief Distance of the centre of mass from this link's joint, along the link (m). A point mass
+                at the link's end, as in the KEF paper's arm, has com = length. */
+            double com{1.0};
+            /** \brief Rotational inertia about the centre of mass, around z (kg m^2), >= 0. */
+            double inertia{0.0};
+        };
+
+        /** \brief A planar N-link revolute arm with joint angles measured relative to the previous link.
+
+            Link i's centre of mass sits at p_i = sum_{j<i} l_j u(theta_j) + c_i u(theta_i), with
+            theta_j = q_0 + ... + q_j and u(t) = (cos t, sin t); the mass matrix is
+            M = sum_i m_i J_i^T J_i + I_i a_i a_i^T with J_i = dp_i/dq and a_i the 0/1 vector of joints before
+            and at link i. M and dM/dq_k are computed in closed form in O(n^3). */
+        class PlanarArm : public RobotModel
+        {
+        public:
+            /** \brief An arm from its links and joint bounds (one per link; lower < upper). Throws
+                ompl_kef::Exception naming the link and the field on a non-positive length, a negative mass
+                or inertia, a non-finite value, or bounds of the wrong size. */
+            PlanarArm(std::string name, std::vector<PlanarLink> links, const Eigen::VectorXd &lower,
+                      const Eigen::VectorXd &upper);
+
+            /** \brief The KEF paper's 2-link arm ("planar2"): l1 = l2 = 2 m, point masses m1 = m2 = 1 kg at
+                the link ends, joints in [-pi, pi], so M(q) = [[12 + 8 cos q2, 4 + 4 cos q2], [4 + 4 cos q2, 4]]. */
+            static std::shared_ptr<const PlanarArm> paper2Link();
+
+            /** \brief The links, base first. */
+            const std::vector<PlanarLink> &links() const { return links_; }
+
+            std::unique_ptr<RobotData> createData() const override;
+
+            /** \brief M(q) for any scalar type (for automatic differentiation, e.g. Eigen::AutoDiffScalar).
+                Allocates; the double hot path is computeMassMatrix(). Defined in PlanarArm.hxx. */
+            template <typename Scalar>
+            Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> massMatrixT(
+                const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> &q) const;
+
+            /** \brief The closed-form kernel shared by every scalar type: fills \p M (n x n) from \p q, using
+                \p U and \p P (2 x n) as scratch (U: link directions, P: vectors from joint c to the centre of
+                mass of the current link). Defined in PlanarArm.hxx. */
+            template <typename Scalar, typename QVector>
+            void massMatrixKernel(const QVector &q, Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &U,
+                                  Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &P,
+                                  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &M) const;
+
+        protected:
+            void massMatrix(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
+            void massMatrixDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
+
+        private:
+            std::vector<PlanarLink> links_;
+        };
+    }  // namespace robots
+}  // namespace ompl_kef
+
+#endif

@@ -1,0 +1,133 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_ROBOTS_ROBOT_MODEL_H
+#define OMPL_KEF_ROBOTS_ROBOT_MODEL_H
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl_kef
+{
+    namespace robots
+    {
+        class RobotModel;
+
+        /** \brief Workspace of one thread for the algorithms on a RobotModel (Pinocchio's Model/Data split).
+            Built by RobotModel::createData(); never shared between threads. Models that need scratch space
+            derive from it. */
+        class RobotData
+        {
+        public:
+            virtual ~RobotData() = default;
+
+            /** \brief The mass matrix M(q) of the last computeMassMatrix() call (n x n, symmetric). */
+            Eigen::MatrixXd M;
+
+            /** \brief dM/dq_k for k = 0..n-1, from the last computeMassMatrixDerivatives() call. */
+            std::vector<Eigen::MatrixXd> dM;
+
+            /** \brief Scratch for the metric-length quadrature (a point on a segment), n entries. */
+            Eigen::VectorXd segmentPoint;
+
+            /** \brief Scratch for the metric-length quadrature (a segment's direction), n entries. */
+            Eigen::VectorXd segmentDirection;
+
+        protected:
+            /** \brief Allocates M and dM for a model of dimension \p n. */
+            RobotData(const RobotModel &model, unsigned int n);
+
+        private:
+            friend class RobotModel;
+            const RobotModel *owner_;
+        };
+
+        /** \brief The metric core that every part of ompl_kef uses: a robot's joint space (dimension, bounds,
+            which joints are continuous) and its mass-inertia matrix M(q), the kinetic-energy metric, with its
+            partial derivatives dM/dq_k.
+
+            A RobotModel holds constants only and may be shared between threads; each thread owns a RobotData
+            made by createData(). Evaluate through the free functions computeMassMatrix() and
+            computeMassMatrixDerivatives(). */
+        class RobotModel
+        {
+        public:
+            virtual ~RobotModel() = default;
+
+            /** \brief The robot's name, as given to loadRobot() or read from its description. */
+            const std::string &name() const { return name_; }
+
+            /** \brief Number of planned joints n. */
+            unsigned int dimension() const { return static_cast<unsigned int>(lower_.size()); }
+
+            /** \brief Lower joint bounds (n). For a continuous joint, the start of its one-turn range. */
+            const Eigen::VectorXd &lowerBounds() const { return lower_; }
+
+            /** \brief Upper joint bounds (n). For a continuous joint, lower + 2 pi. */
+            const Eigen::VectorXd &upperBounds() const { return upper_; }
+
+            /** \brief Names of the planned joints, in the order of q. */
+            const std::vector<std::string> &jointNames() const { return jointNames_; }
+
+            /** \brief Whether joint \p i is continuous (unbounded, its angle wraps at 2 pi). */
+            bool isContinuous(unsigned int i) const { return continuous_[i]; }
+
+            /** \brief True when q has the model's dimension, is finite and lies within the bounds of every
+                bounded joint (continuous joints accept any finite value). */
+            bool isWithinBounds(const Eigen::Ref<const Eigen::VectorXd> &q) const;
+
+            /** \brief A new workspace for this model, for one thread. */
+            virtual std::unique_ptr<RobotData> createData() const = 0;
+
+            /** \brief Throws ompl_kef::Exception unless \p data was made by this model's createData(). */
+            void checkData(const RobotData &data) const;
+
+        protected:
+            /** \brief Sets the joint space. Throws ompl_kef::Exception on inconsistent sizes or bounds. */
+            RobotModel(std::string name, std::vector<std::string> jointNames, Eigen::VectorXd lower,
+                       Eigen::VectorXd upper, std::vector<bool> continuous);
+
+            /** \brief Stamps \p data as belonging to this model (call from createData()). */
+            void adopt(RobotData &data) const { data.owner_ = this; }
+
+            /** \brief Fills data.M with M(q). q has the model's dimension. */
+            virtual void massMatrix(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const = 0;
+
+            /** \brief Fills data.M with M(q) and data.dM[k] with dM/dq_k. */
+            virtual void massMatrixDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const = 0;
+
+        private:
+            friend const Eigen::MatrixXd &computeMassMatrix(const RobotModel &, RobotData &,
+                                                            const Eigen::Ref<const Eigen::VectorXd> &);
+            friend const std::vector<Eigen::MatrixXd> &computeMassMatrixDerivatives(
+                const RobotModel &, RobotData &, const Eigen::Ref<const Eigen::VectorXd> &);
+
+            std::string name_;
+            std::vector<std::string> jointNames_;
+            Eigen::VectorXd lower_;
+            Eigen::VectorXd upper_;
+            std::vector<bool> continuous_;
+        };
+
+        /** \brief Shared pointer to an immutable robot model (models are shared between threads). */
+        using RobotModelConstPtr = std::shared_ptr<const RobotModel>;
+
+        /** \brief Computes the mass matrix M(q) (Eq. (2) of the KEF paper: kinetic energy 1/2 qdot^T M qdot).
+            \param[in] model the robot
+            \param[in,out] data a workspace made by model.createData()
+            \param[in] q joint configuration (model.dimension() entries)
+            \return data.M
+            Allocation-free. Throws ompl_kef::Exception only on a programming error: a workspace of another
+            model or a q of the wrong size. */
+        const Eigen::MatrixXd &computeMassMatrix(const RobotModel &model, RobotData &data,
+                                                 const Eigen::Ref<const Eigen::VectorXd> &q);
+
+        /** \brief Computes M(q) into data.M and its partial derivatives dM/dq_k into data.dM[k].
+            \return data.dM. Allocation-free; same preconditions as computeMassMatrix(). */
+        const std::vector<Eigen::MatrixXd> &computeMassMatrixDerivatives(const RobotModel &model, RobotData &data,
+                                                                         const Eigen::Ref<const Eigen::VectorXd> &q);
+    }  // namespace robots
+}  // namespace ompl_kef
+
+#endif

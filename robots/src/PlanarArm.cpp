@@ -1,0 +1,149 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/robots/PlanarArm.hxx>
+
+#include <boost/math/constants/constants.hpp>
+#include <sstream>
+
+namespace ompl_kef
+{
+    namespace robots
+    {
+        namespace
+        {
+            /** \brief Workspace of a PlanarArm: link directions and centre-of-mass lever arms. */
+            struct PlanarArmData : RobotData
+            {
+                PlanarArmData(const RobotModel &model, unsigned int n) : RobotData(model, n), U(2, n), P(2, n)
+                {
+                    U.setZero();
+                    P.setZero();
+                }
+                Eigen::Matrix2Xd U;
+                Eigen::Matrix2Xd P;
+            };
+
+            /** \brief z component of the planar cross product x ^ y. */
+            inline double cross(const Eigen::Ref<const Eigen::Vector2d> &x, const Eigen::Ref<const Eigen::Vector2d> &y)
+            {
+                return x[0] * y[1] - x[1] * y[0];
+            }
+
+            std::vector<std::string> defaultJointNames(std::size_t n)
+            {
+                std::vector<std::string> names;
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    names.push_back("joint" + std::to_string(i + 1));
+                }
+                return names;
+            }
+
+            const std::vector<PlanarLink> &checkedLinks(const std::string &name, const std::vector<PlanarLink> &links)
+            {
+                for (std::size_t i = 0; i < links.size(); ++i)
+                {
+                    const PlanarLink &l = links[i];
+                    const std::string where = "robot '" + name + "', link " + std::to_string(i + 1);
+                    auto fail = [&](const std::string &field, double value, const std::string &expected) {
+                        std::ostringstream msg;
+                        msg << field << " = " << value << "; expected " << expected;
+                        throw Exception(where, msg.str());
+                    };
+                    if (!std::isfinite(l.length) || l.length <= 0.0)
+                    {
+                        fail("length", l.length, "a finite value > 0");
+                    }
+                    if (!std::isfinite(l.mass) || l.mass < 0.0)
+                    {
+                        fail("mass", l.mass, "a finite value >= 0");
+                    }
+                    if (!std::isfinite(l.com))
+                    {
+                        fail("com", l.com, "a finite value");
+                    }
+                    if (!std::isfinite(l.inertia) || l.inertia < 0.0)
+                    {
+                        fail("inertia", l.inertia, "a finite value >= 0");
+                    }
+                }
+                return links;
+            }
+        }  // namespace
+
+        PlanarArm::PlanarArm(std::string name, std::vector<PlanarLink> links, const Eigen::VectorXd &lower,
+                             const Eigen::VectorXd &upper)
+          : RobotModel(name, defaultJointNames(links.size()), lower, upper, std::vector<bool>(links.size(), false))
+          , links_(checkedLinks(name, links))
+        {
+        }
+
+        std::shared_ptr<const PlanarArm> PlanarArm::paper2Link()
+        {
+            const double pi = boost::math::constants::pi<double>();
+            PlanarLink link;
+            link.length = 2.0;
+            link.mass = 1.0;
+            link.com = 2.0;
+            link.inertia = 0.0;
+            return std::make_shared<PlanarArm>("planar2", std::vector<PlanarLink>{link, link},
+                                               Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi));
+        }
+
+        std::unique_ptr<RobotData> PlanarArm::createData() const
+        {
+            return std::make_unique<PlanarArmData>(*this, dimension());
+        }
+
+        void PlanarArm::massMatrix(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const
+        {
+            auto &d = static_cast<PlanarArmData &>(data);
+            massMatrixKernel<double>(q, d.U, d.P, d.M);
+        }
+
+        void PlanarArm::massMatrixDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const
+        {
+            auto &d = static_cast<PlanarArmData &>(data);
+            massMatrixKernel<double>(q, d.U, d.P, d.M);
+            const Eigen::Index n = static_cast<Eigen::Index>(links_.size());
+            for (auto &dMk : d.dM)
+            {
+                dMk.setZero();
+            }
+            // d/dq_k (P_a . P_b) = cross(P_max(a,k), P_b) + cross(P_max(b,k), P_a), since dP_c/dq_k is
+            // P_max(c,k) turned by 90 degrees; link inertias are constant.
+            for (Eigen::Index i = 0; i < n; ++i)
+            {
+                const PlanarLink &link = links_[static_cast<std::size_t>(i)];
+                d.P.col(i) = d.U.col(i) * link.com;
+                for (Eigen::Index c = i - 1; c >= 0; --c)
+                {
+                    d.P.col(c) = d.P.col(c + 1) + d.U.col(c) * links_[static_cast<std::size_t>(c)].length;
+                }
+                if (link.mass == 0.0)
+                {
+                    continue;
+                }
+                for (Eigen::Index k = 0; k <= i; ++k)
+                {
+                    Eigen::MatrixXd &dMk = d.dM[static_cast<std::size_t>(k)];
+                    for (Eigen::Index a = 0; a <= i; ++a)
+                    {
+                        for (Eigen::Index b = 0; b <= a; ++b)
+                        {
+                            dMk(a, b) += link.mass * (cross(d.P.col(std::max(a, k)), d.P.col(b)) +
+                                                      cross(d.P.col(std::max(b, k)), d.P.col(a)));
+                        }
+                    }
+                }
+            }
+            for (auto &dMk : d.dM)
+            {
+                dMk.triangularView<Eigen::StrictlyUpper>() = dMk.transpose();
+            }
+        }
+
+        template Eigen::MatrixXd PlanarArm::massMatrixT<double>(const Eigen::VectorXd &q) const;
+    }  // namespace robots
+}  // namespace ompl_kef

@@ -1,0 +1,115 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/robots/RobotModel.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace ompl_kef
+{
+    namespace robots
+    {
+        RobotData::RobotData(const RobotModel &model, unsigned int n)
+          : M(Eigen::MatrixXd::Zero(n, n))
+          , dM(n, Eigen::MatrixXd::Zero(n, n))
+          , segmentPoint(Eigen::VectorXd::Zero(n))
+          , segmentDirection(Eigen::VectorXd::Zero(n))
+          , owner_(&model)
+        {
+        }
+
+        RobotModel::RobotModel(std::string name, std::vector<std::string> jointNames, Eigen::VectorXd lower,
+                               Eigen::VectorXd upper, std::vector<bool> continuous)
+          : name_(std::move(name))
+          , jointNames_(std::move(jointNames))
+          , lower_(std::move(lower))
+          , upper_(std::move(upper))
+          , continuous_(std::move(continuous))
+        {
+            const auto n = static_cast<std::size_t>(lower_.size());
+            if (n == 0)
+            {
+                throw Exception("robot '" + name_ + "'", "has no planned joints; expected at least one");
+            }
+            if (static_cast<std::size_t>(upper_.size()) != n || jointNames_.size() != n || continuous_.size() != n)
+            {
+                std::ostringstream msg;
+                msg << "inconsistent joint space: " << n << " lower bounds, " << upper_.size() << " upper bounds, "
+                    << jointNames_.size() << " joint names, " << continuous_.size() << " continuity flags";
+                throw Exception("robot '" + name_ + "'", msg.str());
+            }
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const auto k = static_cast<Eigen::Index>(i);
+                if (!std::isfinite(lower_[k]) || !std::isfinite(upper_[k]) || !(lower_[k] < upper_[k]))
+                {
+                    std::ostringstream msg;
+                    msg << "joint '" << jointNames_[i] << "' has bounds [" << lower_[k] << ", " << upper_[k]
+                        << "]; expected finite lower < upper";
+                    throw Exception("robot '" + name_ + "'", msg.str());
+                }
+            }
+        }
+
+        bool RobotModel::isWithinBounds(const Eigen::Ref<const Eigen::VectorXd> &q) const
+        {
+            if (q.size() != lower_.size())
+            {
+                return false;
+            }
+            for (Eigen::Index i = 0; i < q.size(); ++i)
+            {
+                if (!std::isfinite(q[i]))
+                {
+                    return false;
+                }
+                if (!continuous_[static_cast<std::size_t>(i)] && (q[i] < lower_[i] || q[i] > upper_[i]))
+                {
+                    return false;
+                }
+            }
+            return true;
+        }
+
+        void RobotModel::checkData(const RobotData &data) const
+        {
+            if (data.owner_ != this)
+            {
+                throw Exception("robot '" + name_ + "'",
+                                "RobotData was made by another model; use this model's createData()");
+            }
+        }
+
+        namespace
+        {
+            void checkArguments(const RobotModel &model, const RobotData &data,
+                                const Eigen::Ref<const Eigen::VectorXd> &q)
+            {
+                model.checkData(data);
+                if (q.size() != static_cast<Eigen::Index>(model.dimension()))
+                {
+                    std::ostringstream msg;
+                    msg << "configuration has " << q.size() << " entries; expected " << model.dimension();
+                    throw Exception("robot '" + model.name() + "'", msg.str());
+                }
+            }
+        }  // namespace
+
+        const Eigen::MatrixXd &computeMassMatrix(const RobotModel &model, RobotData &data,
+                                                 const Eigen::Ref<const Eigen::VectorXd> &q)
+        {
+            checkArguments(model, data, q);
+            model.massMatrix(data, q);
+            return data.M;
+        }
+
+        const std::vector<Eigen::MatrixXd> &computeMassMatrixDerivatives(const RobotModel &model, RobotData &data,
+                                                                         const Eigen::Ref<const Eigen::VectorXd> &q)
+        {
+            checkArguments(model, data, q);
+            model.massMatrixDerivatives(data, q);
+            return data.dM;
+        }
+    }  // namespace robots
+}  // namespace ompl_kef

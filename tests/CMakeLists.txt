@@ -1,0 +1,35 @@
+# GoogleTest suite: one executable per component, discovered test by test (gtest_discover_tests).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Reference data of ../shared (not part of the product); tests that use it skip cleanly when it is absent.
+get_filename_component(OMPL_KEF_SHARED_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference" ABSOLUTE)
+
+# ompl_kef_add_test(NAME SOURCES... [LIBS libs...])
+function(ompl_kef_add_test name)
+    cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+    add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+    target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${ARG_LIBS})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE
+        OMPL_KEF_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+        OMPL_KEF_SHARED_REFERENCE_DIR="${OMPL_KEF_SHARED_REFERENCE_DIR}"
+        OMPL_KEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        OMPL_KEF_KEF_EXECUTABLE="$<TARGET_FILE:kef>")
+    target_compile_options(${name} PRIVATE ${OMPL_KEF_WARNINGS})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_length.cpp LIBS ompl_kef::robots)
+ompl_kef_add_test(test_io io/test_path_csv.cpp LIBS ompl_kef::core)
+ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp LIBS kef_cli)
+add_dependencies(test_kef_cli kef)
+
+# A consumer project built against the installed tree, as OMPL's tests/cmake_export does.
+add_test(NAME cmake_export_consumer
+         COMMAND ${CMAKE_COMMAND} -DOMPL_KEF_BINARY_DIR=${PROJECT_BINARY_DIR}
+                 -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+                 -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(cmake_export_consumer PROPERTIES TIMEOUT 900 LABELS "install")

@@ -1,0 +1,17 @@
+# Installs the build tree into a private prefix, then configures, builds and runs tests/consumer against it.
+# Variables: OMPL_KEF_BINARY_DIR, CONSUMER_SOURCE_DIR, WORK_DIR, CMAKE_GENERATOR.
+set(prefix ${WORK_DIR}/prefix)
+file(REMOVE_RECURSE ${WORK_DIR})
+function(run_step what)
+    execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+    if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "${what} failed (${rc}):\n${out}")
+    endif()
+    message(STATUS "${what}: ok")
+endfunction()
+run_step("install ompl_kef" ${CMAKE_COMMAND} --install ${OMPL_KEF_BINARY_DIR} --prefix ${prefix})
+run_step("configure consumer" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${WORK_DIR}/build -G ${CMAKE_GENERATOR}
+         -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run_step("build consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+run_step("run consumer" ${WORK_DIR}/build/consumer)
+run_step("run installed kef" ${prefix}/bin/kef --help)

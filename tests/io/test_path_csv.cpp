@@ -1,0 +1,127 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/robots/PlanarArm.h>
+
+#include <limits>
+#include <sstream>
+
+using namespace ompl_kef::io;
+
+namespace
+{
+    PathFile parse(const std::string &text, std::size_t columns = 0)
+    {
+        std::istringstream in(text);
+        return parsePathCsv(in, "p.csv", columns);
+    }
+
+    /** Expects parsing \p text to fail with a message that contains every one of \p needles. */
+    void expectParseError(const std::string &text, const std::vector<std::string> &needles, std::size_t columns = 0)
+    {
+        try
+        {
+            parse(text, columns);
+            FAIL() << "no error for: " << text;
+        }
+        catch (const ompl_kef::Exception &e)
+        {
+            const std::string what = e.what();
+            EXPECT_EQ(what.find('\n'), std::string::npos) << "error must be one line: " << what;
+            for (const std::string &needle : needles)
+            {
+                EXPECT_NE(what.find(needle), std::string::npos) << "'" << needle << "' not in: " << what;
+            }
+        }
+    }
+}  // namespace
+
+TEST(PathCsv, ParsesCommentsBlankLinesAndCrlf)
+{
+    const PathFile p = parse("# a path\n\n-0.5, -0.8\r\n  2.5,2.0  # goal\n+1e-3,3\n");
+    ASSERT_EQ(p.points.size(), 3u);
+    EXPECT_EQ(p.points[0], Eigen::Vector2d(-0.5, -0.8));
+    EXPECT_EQ(p.points[1], Eigen::Vector2d(2.5, 2.0));
+    EXPECT_EQ(p.points[2], Eigen::Vector2d(1e-3, 3.0));
+    EXPECT_EQ(p.lines, (std::vector<std::size_t>{3, 4, 5}));
+}
+
+TEST(PathCsv, MalformedNumberNamesFileLineAndField)
+{
+    expectParseError("1,2\n1,abc\n", {"p.csv:2", "field 2", "'abc'", "expected a finite decimal number"});
+    expectParseError("1,2\n1,\n", {"p.csv:2", "field 2"});
+    expectParseError("1,2\n1 2,3\n", {"p.csv:2", "field 1"});
+    expectParseError("1,0x10\n", {"p.csv:1"});
+}
+
+TEST(PathCsv, WrongColumnCount)
+{
+    expectParseError("1,2\n1,2,3\n", {"p.csv:2", "expected 2", "got 3"});
+    expectParseError("1,2,3\n", {"p.csv:1", "expected 2", "got 3"}, 2);
+}
+
+TEST(PathCsv, NonFiniteValues)
+{
+    expectParseError("1,2\nnan,2\n", {"p.csv:2", "field 1", "not finite"});
+    expectParseError("inf,2\n", {"p.csv:1", "not finite"});
+    expectParseError("1,-inf\n", {"p.csv:1", "not finite"});
+    expectParseError("1,1e400\n", {"p.csv:1", "not finite"});
+}
+
+TEST(PathCsv, MissingFile)
+{
+    try
+    {
+        readPathCsv("/nonexistent/dir/path.csv");
+        FAIL();
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/path.csv"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+    }
+}
+
+TEST(PathCsv, CheckAgainstRobot)
+{
+    const auto robot = ompl_kef::robots::PlanarArm::paper2Link();
+    EXPECT_NO_THROW(checkPathForRobot(parse("0,0\n1,1\n"), *robot));
+    try
+    {
+        checkPathForRobot(parse("0,0\n\n1,3.5\n"), *robot);
+        FAIL();
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("p.csv:3"), std::string::npos) << what;
+        EXPECT_NE(what.find("joint2"), std::string::npos) << what;
+        EXPECT_NE(what.find("outside its bounds"), std::string::npos) << what;
+    }
+    EXPECT_THROW(checkPathForRobot(parse("0,0\n"), *robot), ompl_kef::Exception);
+    EXPECT_THROW(checkPathForRobot(parse(""), *robot), ompl_kef::Exception);
+    EXPECT_THROW(checkPathForRobot(parse("0,0,0\n1,1,1\n"), *robot), ompl_kef::Exception);
+}
+
+TEST(PathCsv, WriteReadRoundTripIsExact)
+{
+    const ompl_kef::robots::JointPath path = {Eigen::Vector2d(0.1, -1.0 / 3.0), Eigen::Vector2d(M_PI, 1e-300)};
+    std::ostringstream out;
+    writePathCsv(out, path, "round trip");
+    const PathFile back = parse(out.str());
+    ASSERT_EQ(back.points.size(), 2u);
+    EXPECT_EQ(back.points[0], path[0]);
+    EXPECT_EQ(back.points[1], path[1]);
+}
+
+TEST(PathCsv, FormatDoubleIsShortestRoundTrip)
+{
+    EXPECT_EQ(formatDouble(0.1), "0.1");
+    EXPECT_EQ(formatDouble(16.84971880946091), "16.84971880946091");
+    EXPECT_EQ(formatDouble(std::numeric_limits<double>::quiet_NaN()), "nan");
+    const double x = 1.0 / 3.0;
+    EXPECT_EQ(std::stod(formatDouble(x)), x);
+}

@@ -1,0 +1,72 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+
+#include "ArgParser.h"
+
+using kef::OptionSpec;
+using kef::ParsedArgs;
+using kef::UsageError;
+
+namespace
+{
+    const std::vector<OptionSpec> SPECS = {
+        {"robot", "NAME", "robot", true},
+        {"start", "Q", "start configuration"},
+        {"time", "SECONDS", "time", false, "1.5"},
+        {"json", "", "json output"},
+    };
+}
+
+TEST(ArgParser, BothOptionFormsAndNegativeVectors)
+{
+    const ParsedArgs a({"--robot", "planar2", "--start=-0.5,-0.8", "--json"}, SPECS);
+    EXPECT_EQ(a.value("robot"), "planar2");
+    EXPECT_EQ(a.vector("start"), Eigen::Vector2d(-0.5, -0.8));
+    EXPECT_TRUE(a.has("json"));
+    EXPECT_DOUBLE_EQ(a.number("time"), 1.5);
+
+    const ParsedArgs b({"--robot=planar2", "--start", "-0.5,-0.8", "--time", "2"}, SPECS);
+    EXPECT_EQ(b.vector("start"), Eigen::Vector2d(-0.5, -0.8));
+    EXPECT_DOUBLE_EQ(b.number("time"), 2.0);
+    EXPECT_FALSE(b.has("json"));
+}
+
+TEST(ArgParser, Mistakes)
+{
+    EXPECT_THROW(ParsedArgs({"--robot", "planar2", "--bogus"}, SPECS), UsageError);
+    EXPECT_THROW(ParsedArgs({"--robot"}, SPECS), UsageError);
+    EXPECT_THROW(ParsedArgs({"--start=1,2"}, SPECS), UsageError);  // --robot is required
+    EXPECT_THROW(ParsedArgs({"--robot", "a", "--robot", "b"}, SPECS), UsageError);
+    EXPECT_THROW(ParsedArgs({"--robot", "a", "--json=yes"}, SPECS), UsageError);
+    EXPECT_THROW(ParsedArgs({"--robot", "a", "stray"}, SPECS), UsageError);
+    EXPECT_NO_THROW(ParsedArgs({"--help"}, SPECS));  // help needs no required option
+}
+
+TEST(ArgParser, BadNumbersAndVectors)
+{
+    const ParsedArgs a({"--robot", "x", "--start", "1,,2", "--time", "nan"}, SPECS);
+    EXPECT_THROW(a.vector("start"), UsageError);
+    EXPECT_THROW(a.number("time"), UsageError);
+    try
+    {
+        a.vector("start");
+    }
+    catch (const UsageError &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("--start entry 2"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(kef::parseVector("1,2,inf", "--q"), UsageError);
+    EXPECT_THROW(kef::parseNumber("1.5x", "--q"), UsageError);
+    EXPECT_DOUBLE_EQ(kef::parseNumber("+2.5", "--q"), 2.5);
+}
+
+TEST(ArgParser, HelpListsEveryOption)
+{
+    const std::string help = kef::formatHelp("demo", "A demo.", SPECS);
+    for (const OptionSpec &s : SPECS)
+    {
+        EXPECT_NE(help.find("--" + s.name), std::string::npos) << s.name;
+    }
+    EXPECT_NE(help.find("(default: 1.5)"), std::string::npos);
+}

@@ -1,0 +1,120 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+
+#include "Command.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace
+{
+    struct KefRun
+    {
+        int status;
+        std::string out;
+        std::string err;
+    };
+
+    KefRun kefRun(const std::vector<std::string> &args)
+    {
+        std::ostringstream out, err;
+        const int status = kef::runKef(args, out, err);
+        return {status, out.str(), err.str()};
+    }
+
+    /** Writes \p text to a file in the test's temporary directory and returns its path. */
+    std::string writeFile(const std::string &name, const std::string &text)
+    {
+        const std::string path = testing::TempDir() + "kef_energy_" + name;
+        std::ofstream(path) << text;
+        return path;
+    }
+
+    /** Expects `kef energy` on \p text to fail with status 2 and a one-line error naming the file and
+        containing \p needle. */
+    void expectBadInput(const std::string &name, const std::string &text, const std::string &needle)
+    {
+        const std::string file = writeFile(name, text);
+        const KefRun r = kefRun({"energy", "--robot", "planar2", "--path", file});
+        EXPECT_EQ(r.status, 2) << name;
+        EXPECT_TRUE(r.out.empty()) << name;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << name << ": " << r.err;
+        EXPECT_NE(r.err.find(file), std::string::npos) << name << ": " << r.err;
+        EXPECT_NE(r.err.find(needle), std::string::npos) << name << ": " << r.err;
+    }
+}  // namespace
+
+TEST(KefEnergy, JsonIsOneObjectWithStableKeys)
+{
+    const std::string file = writeFile("line.csv", "# straight line\n-0.5,-0.8\n2.5,2.0\n");
+    const KefRun r = kefRun({"energy", "--robot=planar2", "--path=" + file, "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::regex shape(
+        R"(^\{"robot": "planar2", "points": 2, "metric_length": ([-0-9.e]+), "euclidean_length": ([-0-9.e]+)\}\n$)");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(r.out, m, shape)) << r.out;
+    EXPECT_NEAR(std::stod(m[1]), 16.8497, 1e-3);
+    EXPECT_NEAR(std::stod(m[2]), std::hypot(3.0, 2.8), 1e-12);
+    // Full precision: the text reads back as the computed double, with more than 6 significant digits.
+    EXPECT_GT(m[1].str().size(), 10u);
+}
+
+TEST(KefEnergy, TableOutput)
+{
+    const std::string file = writeFile("line2.csv", "-0.5,-0.8\n2.5,2.0\n");
+    const KefRun r = kefRun({"energy", "--robot", "planar2", "--path", file});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("metric length"), std::string::npos);
+    EXPECT_NE(r.out.find("16.849"), std::string::npos) << r.out;
+}
+
+TEST(KefEnergy, BadInputs)
+{
+    expectBadInput("malformed.csv", "0,0\n0,zero\n", ":2: field 2 'zero' is not a number");
+    expectBadInput("columns.csv", "0,0\n0,0,0\n", ":2: expected 2 comma-separated numbers");
+    expectBadInput("nan.csv", "0,0\nnan,0\n", ":2: field 1 'nan' is not finite");
+    expectBadInput("inf.csv", "0,0\n0,inf\n", ":2: field 2 'inf' is not finite");
+    expectBadInput("bounds.csv", "0,0\n0,4\n", ":2: joint 'joint2' = 4 is outside its bounds");
+    expectBadInput("one.csv", "# only one\n0,0\n", "1 point; expected at least 2");
+    expectBadInput("empty.csv", "", "0 points; expected at least 2");
+    const KefRun missing = kefRun({"energy", "--robot", "planar2", "--path", "/nonexistent/p.csv"});
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_NE(missing.err.find("/nonexistent/p.csv: cannot open path file"), std::string::npos) << missing.err;
+}
+
+TEST(KefEnergy, UsageErrors)
+{
+    EXPECT_EQ(kefRun({"energy", "--path", "x.csv"}).status, 2);                       // no --robot
+    EXPECT_EQ(kefRun({"energy", "--robot", "planar2", "--path", "x", "--x"}).status, 2);  // unknown option
+    const KefRun robot = kefRun({"energy", "--robot", "puma", "--path", "x.csv"});
+    EXPECT_EQ(robot.status, 2);
+    EXPECT_NE(robot.err.find("'puma'"), std::string::npos) << robot.err;
+    EXPECT_EQ(kefRun({"nosuchcommand"}).status, 2);
+    EXPECT_EQ(kefRun({}).status, 2);
+}
+
+TEST(KefEnergy, HelpForProgramAndSubcommand)
+{
+    const KefRun top = kefRun({"--help"});
+    EXPECT_EQ(top.status, 0);
+    EXPECT_NE(top.out.find("energy"), std::string::npos);
+    const KefRun sub = kefRun({"energy", "--help"});
+    EXPECT_EQ(sub.status, 0);
+    EXPECT_NE(sub.out.find("--path FILE"), std::string::npos);
+    EXPECT_NE(sub.out.find("--json"), std::string::npos);
+}
+
+TEST(KefEnergy, InstalledExecutableExitStatus)
+{
+    // The real binary, as a user runs it: bad input gives status 2, good input status 0.
+    const std::string good = writeFile("exe.csv", "-0.5,-0.8\n2.5,2.0\n");
+    const std::string exe = OMPL_KEF_KEF_EXECUTABLE;
+    EXPECT_EQ(std::system((exe + " energy --robot planar2 --path " + good + " --json > /dev/null").c_str()), 0);
+    const int status = std::system((exe + " energy --robot planar2 --path /nonexistent.csv 2> /dev/null").c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2);
+}
