@@ -1,8 +1,20 @@
-# ompl_kef::collision -- FCL collision checking with assimp meshes, OMPL validity and motion checkers.
-# Until the collision issue lands this target carries only its dependencies (an INTERFACE library), so that
-# consumers can already link ompl_kef::collision and ompl_kef::ompl_kef.
-add_library(ompl_kef_collision INTERFACE)
+# ompl_kef::collision -- scenes (YAML scene files, C-space obstacles) and, with the collision issue, FCL
+# collision checking with assimp meshes and OMPL validity/motion checkers. FCL, assimp and yaml-cpp types stay
+# out of the public headers.
+add_library(ompl_kef_collision
+    src/CSpaceObstacles.cpp
+    src/SceneFile.cpp
+)
 add_library(ompl_kef::collision ALIAS ompl_kef_collision)
-set_target_properties(ompl_kef_collision PROPERTIES EXPORT_NAME collision)
-target_link_libraries(ompl_kef_collision INTERFACE ompl_kef_robots ompl::ompl fcl assimp::assimp)
-install(TARGETS ompl_kef_collision EXPORT ompl_kefTargets)
+set_target_properties(ompl_kef_collision PROPERTIES EXPORT_NAME collision OUTPUT_NAME ompl_kef_collision)
+target_include_directories(ompl_kef_collision PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(ompl_kef_collision PUBLIC ompl_kef_robots ompl::ompl PRIVATE yaml-cpp fcl assimp::assimp)
+target_compile_options(ompl_kef_collision PRIVATE ${OMPL_KEF_WARNINGS})
+
+install(TARGETS ompl_kef_collision EXPORT ompl_kefTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,321 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/SceneFile.h>
+#include <ompl_kef/robots/RobotModel.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace ompl_kef
+{
+    namespace collision
+    {
+        namespace
+        {
+            /** \brief Reads one obstacle entry, with error messages "FILE:LINE: obstacles[i].key: ...". */
+            class EntryReader
+            {
+            public:
+                EntryReader(const YAML::Node &node, std::string source, std::string name)
+                  : node_(node), source_(std::move(source)), name_(std::move(name))
+                {
+                    if (!node_.IsMap())
+                    {
+                        fail(node_, name_, "expected a mapping such as {type: ..., ...}");
+                    }
+                }
+
+                [[noreturn]] void fail(const YAML::Node &at, const std::string &what, const std::string &message) const
+                {
+                    const YAML::Mark mark = at.Mark();
+                    const std::string where =
+                        mark.is_null() ? source_ : source_ + ":" + std::to_string(mark.line + 1);
+                    throw Exception(where, what + ": " + message);
+                }
+
+                /** \brief Rejects keys outside \p allowed, naming the first unknown one. */
+                void allowOnly(const std::set<std::string> &allowed) const
+                {
+                    for (auto it = node_.begin(); it != node_.end(); ++it)
+                    {
+                        const std::string key = it->first.Scalar();
+                        if (!allowed.count(key))
+                        {
+                            std::string list;
+                            for (const std::string &k : allowed)
+                            {
+                                list += (list.empty() ? "" : ", ") + k;
+                            }
+                            fail(it->first, name_ + "." + key, "unknown key; expected one of: " + list);
+                        }
+                    }
+                }
+
+                bool has(const std::string &key) const { return static_cast<bool>(node_[key]); }
+
+                std::string string(const std::string &key) const
+                {
+                    const YAML::Node v = required(key);
+                    if (!v.IsScalar())
+                    {
+                        fail(v, name_ + "." + key, "expected a string");
+                    }
+                    return v.Scalar();
+                }
+
+                double number(const std::string &key, bool positive) const
+                {
+                    const YAML::Node v = required(key);
+                    const double x = toNumber(v, name_ + "." + key);
+                    if (positive && !(x > 0.0))
+                    {
+                        fail(v, name_ + "." + key, "expected a number > 0, got " + v.Scalar());
+                    }
+                    return x;
+                }
+
+                /** \brief A list of numbers; \p size 0 accepts any non-empty length. */
+                Eigen::VectorXd vector(const std::string &key, std::size_t size, bool positive = false) const
+                {
+                    const YAML::Node v = required(key);
+                    const std::string what = name_ + "." + key;
+                    if (!v.IsSequence() || v.size() == 0 || (size != 0 && v.size() != size))
+                    {
+                        fail(v, what, size ? "expected a list of " + std::to_string(size) + " numbers" +
+                                                 (v.IsSequence() ? ", got " + std::to_string(v.size()) : "")
+                                           : "expected a non-empty list of numbers");
+                    }
+                    Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
+                    for (std::size_t i = 0; i < v.size(); ++i)
+                    {
+                        out[static_cast<Eigen::Index>(i)] = toNumber(v[i], what + "[" + std::to_string(i) + "]");
+                        if (positive && !(out[static_cast<Eigen::Index>(i)] > 0.0))
+                        {
+                            fail(v[i], what + "[" + std::to_string(i) + "]", "expected a number > 0");
+                        }
+                    }
+                    return out;
+                }
+
+                Eigen::Vector3d optionalVector3(const std::string &key, const Eigen::Vector3d &fallback,
+                                                bool positive = false) const
+                {
+                    return has(key) ? Eigen::Vector3d(vector(key, 3, positive)) : fallback;
+                }
+
+                const YAML::Node &node() const { return node_; }
+                const std::string &name() const { return name_; }
+
+            private:
+                YAML::Node required(const std::string &key) const
+                {
+                    const YAML::Node v = node_[key];
+                    if (!v)
+                    {
+                        fail(node_, name_, "missing key '" + key + "'");
+                    }
+                    return v;
+                }
+
+                double toNumber(const YAML::Node &v, const std::string &what) const
+                {
+                    double x = 0.0;
+                    if (!v.IsScalar() || !YAML::convert<double>::decode(v, x) || !std::isfinite(x))
+                    {
+                        fail(v, what, "expected a finite number" + (v.IsScalar() ? ", got '" + v.Scalar() + "'" : ""));
+                    }
+                    return x;
+                }
+
+                YAML::Node node_;
+                std::string source_;
+                std::string name_;
+            };
+
+            Eigen::Isometry3d poseOf(const EntryReader &e)
+            {
+                const Eigen::Vector3d position = e.optionalVector3("position", Eigen::Vector3d::Zero());
+                const Eigen::Vector3d rpy = e.optionalVector3("rpy", Eigen::Vector3d::Zero());
+                Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+                pose.translation() = position;
+                // URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll).
+                pose.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+                                    .toRotationMatrix();
+                return pose;
+            }
+
+            WorkspaceObstacle readObstacle(const EntryReader &e, const std::string &baseDirectory)
+            {
+                WorkspaceObstacle o;
+                const std::string type = e.string("type");
+                if (type == "box")
+                {
+                    e.allowOnly({"type", "size", "position", "rpy"});
+                    o.type = WorkspaceObstacle::Type::BOX;
+                    o.size = e.vector("size", 3, true);
+                }
+                else if (type == "sphere")
+                {
+                    e.allowOnly({"type", "radius", "position"});
+                    o.type = WorkspaceObstacle::Type::SPHERE;
+                    o.radius = e.number("radius", true);
+                }
+                else if (type == "cylinder")
+                {
+                    e.allowOnly({"type", "radius", "length", "position", "rpy"});
+                    o.type = WorkspaceObstacle::Type::CYLINDER;
+                    o.radius = e.number("radius", true);
+                    o.length = e.number("length", true);
+                }
+                else if (type == "mesh")
+                {
+                    e.allowOnly({"type", "file", "scale", "position", "rpy"});
+                    o.type = WorkspaceObstacle::Type::MESH;
+                    const std::string file = e.string("file");
+                    o.meshFile = (!file.empty() && file[0] == '/') || baseDirectory.empty()
+                                     ? file
+                                     : baseDirectory + "/" + file;
+                    o.scale = e.optionalVector3("scale", Eigen::Vector3d::Ones(), true);
+                    if (!std::ifstream(o.meshFile))
+                    {
+                        e.fail(e.node()["file"], e.name() + ".file",
+                               "cannot read mesh '" + o.meshFile + "' (" + std::strerror(errno) + ")");
+                    }
+                }
+                else
+                {
+                    e.fail(e.node()["type"], e.name() + ".type",
+                           "unknown obstacle type '" + type + "'; expected box, sphere, cylinder or mesh");
+                }
+                o.pose = poseOf(e);
+                return o;
+            }
+
+            void readCSpaceObstacle(const EntryReader &e, CSpaceObstacles &out)
+            {
+                const std::string type = e.string("type");
+                try
+                {
+                    if (type == "ball")
+                    {
+                        e.allowOnly({"type", "center", "radius"});
+                        out.addBall(e.vector("center", 0), e.number("radius", true));
+                    }
+                    else if (type == "box")
+                    {
+                        e.allowOnly({"type", "lower", "upper"});
+                        out.addBox(e.vector("lower", 0), e.vector("upper", 0));
+                    }
+                    else
+                    {
+                        e.fail(e.node()["type"], e.name() + ".type",
+                               "unknown C-space obstacle type '" + type + "'; expected ball or box");
+                    }
+                }
+                catch (const Exception &ex)
+                {
+                    // Re-throw errors of CSpaceObstacles (dimension, lower < upper) with the file and index.
+                    const std::string what = ex.what();
+                    if (what.rfind("C-space", 0) == 0)
+                    {
+                        e.fail(e.node(), e.name(), what);
+                    }
+                    throw;
+                }
+            }
+
+            YAML::Node sequenceOrEmpty(const YAML::Node &root, const std::string &key, const std::string &source)
+            {
+                const YAML::Node list = root[key];
+                if (list && !list.IsNull() && !list.IsSequence())
+                {
+                    const YAML::Mark m = list.Mark();
+                    throw Exception(source + ":" + std::to_string(m.line + 1), key + ": expected a list");
+                }
+                return list;
+            }
+        }  // namespace
+
+        Scene parseScene(const std::string &text, const std::string &source, const std::string &baseDirectory)
+        {
+            YAML::Node root;
+            try
+            {
+                root = YAML::Load(text);
+            }
+            catch (const YAML::Exception &e)
+            {
+                const std::string where = e.mark.is_null() ? source : source + ":" + std::to_string(e.mark.line + 1);
+                throw Exception(where, "invalid YAML (" + e.msg + "); expected a scene mapping");
+            }
+            Scene scene;
+            scene.source = source;
+            if (root.IsNull())
+            {
+                return scene;  // an empty file is an empty scene
+            }
+            if (!root.IsMap())
+            {
+                throw Exception(source, "expected a mapping with keys 'obstacles' and/or 'cspace_obstacles'");
+            }
+            for (auto it = root.begin(); it != root.end(); ++it)
+            {
+                const std::string key = it->first.Scalar();
+                if (key != "obstacles" && key != "cspace_obstacles")
+                {
+                    throw Exception(source + ":" + std::to_string(it->first.Mark().line + 1),
+                                    key + ": unknown key; expected 'obstacles' or 'cspace_obstacles'");
+                }
+            }
+            const YAML::Node obstacles = sequenceOrEmpty(root, "obstacles", source);
+            for (std::size_t i = 0; obstacles && i < obstacles.size(); ++i)
+            {
+                const EntryReader e(obstacles[i], source, "obstacles[" + std::to_string(i) + "]");
+                scene.obstacles.push_back(readObstacle(e, baseDirectory));
+            }
+            const YAML::Node cspace = sequenceOrEmpty(root, "cspace_obstacles", source);
+            for (std::size_t i = 0; cspace && i < cspace.size(); ++i)
+            {
+                const EntryReader e(cspace[i], source, "cspace_obstacles[" + std::to_string(i) + "]");
+                readCSpaceObstacle(e, scene.cspaceObstacles);
+            }
+            return scene;
+        }
+
+        Scene loadScene(const std::string &filename)
+        {
+            std::ifstream in(filename);
+            if (!in)
+            {
+                throw Exception(filename, std::string("cannot open scene file (") + std::strerror(errno) +
+                                              "); expected a readable YAML scene");
+            }
+            std::ostringstream text;
+            text << in.rdbuf();
+            const auto slash = filename.find_last_of('/');
+            const std::string base = slash == std::string::npos ? "." : filename.substr(0, slash);
+            return parseScene(text.str(), filename, slash == 0 ? "/" : base);
+        }
+
+        void checkSceneForRobot(const Scene &scene, const robots::RobotModel &robot)
+        {
+            const CSpaceObstacles &c = scene.cspaceObstacles;
+            if (!c.empty() && c.dimension() != robot.dimension())
+            {
+                throw Exception(scene.source.empty() ? "scene" : scene.source,
+                                "cspace_obstacles have " + std::to_string(c.dimension()) +
+                                    " joint coordinates; expected " + std::to_string(robot.dimension()) +
+                                    " for robot '" + robot.name() + "'");
+            }
+        }
+    }  // namespace collision
+}  // namespace ompl_kef
