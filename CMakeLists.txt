@@ -40,6 +40,8 @@ target_link_libraries(ompl_kef INTERFACE ompl_kef_robots ompl_kef_core ompl_kef_
 # ---- The kef command ----------------------------------------------------------------------------------
 add_subdirectory(apps/kef)
 
+add_subdirectory(tools)
+
 # ---- Tests and benchmarks -----------------------------------------------------------------------------
 if(OMPL_KEF_BUILD_TESTS)
     enable_testing()

@@ -3,6 +3,7 @@
 # out of the public headers.
 add_library(ompl_kef_collision
     src/CSpaceObstacles.cpp
+    src/TriangleMesh.cpp
     src/SceneFile.cpp
 )
 add_library(ompl_kef::collision ALIAS ompl_kef_collision)

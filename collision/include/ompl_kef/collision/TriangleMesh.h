@@ -1,0 +1,34 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_COLLISION_TRIANGLE_MESH_H
+#define OMPL_KEF_COLLISION_TRIANGLE_MESH_H
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl_kef
+{
+    namespace collision
+    {
+        /** \brief A triangle mesh in its file's frame (metres), as loaded from STL, OBJ, DAE or any format assimp
+            reads. Plain data; the collision checker builds FCL geometry from it. */
+        struct TriangleMesh
+        {
+            /** \brief Vertex positions. */
+            std::vector<Eigen::Vector3d> vertices;
+            /** \brief Vertex indices of each triangle. */
+            std::vector<Eigen::Vector3i> triangles;
+        };
+
+        /** \brief Loads every mesh of a file with assimp (triangulated, node transforms and the file's unit
+            applied) and scales it per axis.
+            \throws ompl_kef::Exception naming the file when it is missing, unreadable, in an unknown format, or
+            holds no triangles. */
+        std::shared_ptr<const TriangleMesh> loadTriangleMesh(const std::string &filename,
+                                                             const Eigen::Vector3d &scale = Eigen::Vector3d::Ones());
+    }  // namespace collision
+}  // namespace ompl_kef
+
+#endif

@@ -1,0 +1,91 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/TriangleMesh.h>
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
+namespace ompl_kef
+{
+    namespace collision
+    {
+        namespace
+        {
+            void collect(const aiScene *scene, const aiNode *node, const aiMatrix4x4 &parent, const Eigen::Vector3d &scale,
+                         TriangleMesh &out)
+            {
+                const aiMatrix4x4 transform = parent * node->mTransformation;
+                for (unsigned int m = 0; m < node->mNumMeshes; ++m)
+                {
+                    const aiMesh *mesh = scene->mMeshes[node->mMeshes[m]];
+                    const int offset = static_cast<int>(out.vertices.size());
+                    for (unsigned int v = 0; v < mesh->mNumVertices; ++v)
+                    {
+                        const aiVector3D p = transform * mesh->mVertices[v];
+                        out.vertices.emplace_back(scale.x() * p.x, scale.y() * p.y, scale.z() * p.z);
+                    }
+                    for (unsigned int f = 0; f < mesh->mNumFaces; ++f)
+                    {
+                        const aiFace &face = mesh->mFaces[f];
+                        if (face.mNumIndices == 3)  // points and lines of a mixed file carry no volume
+                        {
+                            out.triangles.emplace_back(offset + static_cast<int>(face.mIndices[0]),
+                                                       offset + static_cast<int>(face.mIndices[1]),
+                                                       offset + static_cast<int>(face.mIndices[2]));
+                        }
+                    }
+                }
+                for (unsigned int c = 0; c < node->mNumChildren; ++c)
+                {
+                    collect(scene, node->mChildren[c], transform, scale, out);
+                }
+            }
+        }  // namespace
+
+        std::shared_ptr<const TriangleMesh> loadTriangleMesh(const std::string &filename, const Eigen::Vector3d &scale)
+        {
+            if (!std::ifstream(filename))
+            {
+                throw Exception(filename, std::string("cannot read mesh file (") + std::strerror(errno) +
+                                              "); expected an STL, OBJ or DAE file");
+            }
+            if (!scale.allFinite() || (scale.array() == 0.0).any())
+            {
+                throw Exception(filename, "mesh scale must be finite and non-zero on every axis");
+            }
+            Assimp::Importer importer;
+            // URDF meshes are in the link frame as written: keep a COLLADA file's axes (assimp would otherwise
+            // turn a Z_UP file into Y-up); its <unit> scale still applies.
+            importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+            const aiScene *scene =
+                importer.ReadFile(filename, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                aiProcess_SortByPType);
+            if (scene == nullptr || scene->mRootNode == nullptr)
+            {
+                throw Exception(filename, std::string("cannot load mesh (assimp: ") + importer.GetErrorString() +
+                                              "); expected an STL, OBJ or DAE file");
+            }
+            auto mesh = std::make_shared<TriangleMesh>();
+            collect(scene, scene->mRootNode, aiMatrix4x4(), scale, *mesh);
+            if (mesh->triangles.empty())
+            {
+                throw Exception(filename, "mesh has no triangles; expected a surface mesh");
+            }
+            for (const Eigen::Vector3d &v : mesh->vertices)
+            {
+                if (!v.allFinite())
+                {
+                    throw Exception(filename, "mesh has a non-finite vertex");
+                }
+            }
+            return mesh;
+        }
+    }  // namespace collision
+}  // namespace ompl_kef
