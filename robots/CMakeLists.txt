@@ -2,6 +2,7 @@
 # The one OMPL header used is ompl/util/Exception.h (header-only), the base of ompl_kef::Exception.
 add_library(ompl_kef_robots
     src/MetricLength.cpp
+    src/PerThread.cpp
     src/PlanarArm.cpp
     src/RobotLibrary.cpp
     src/RobotModel.cpp

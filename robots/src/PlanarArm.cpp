@@ -77,6 +77,14 @@ namespace ompl_kef
           : RobotModel(name, defaultJointNames(links.size()), lower, upper, std::vector<bool>(links.size(), false))
           , links_(checkedLinks(name, links))
         {
+            std::vector<std::string> names;
+            std::vector<int> parents;
+            for (std::size_t i = 0; i < links_.size(); ++i)
+            {
+                names.push_back("link" + std::to_string(i + 1));
+                parents.push_back(static_cast<int>(i) - 1);
+            }
+            setLinks(std::move(names), std::move(parents));
         }
 
         std::shared_ptr<const PlanarArm> PlanarArm::paper2Link()
@@ -141,6 +149,20 @@ namespace ompl_kef
             for (auto &dMk : d.dM)
             {
                 dMk.triangularView<Eigen::StrictlyUpper>() = dMk.transpose();
+            }
+        }
+
+        void PlanarArm::linkFrames(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const
+        {
+            double theta = 0.0;
+            Eigen::Vector3d joint = Eigen::Vector3d::Zero();
+            for (std::size_t i = 0; i < links_.size(); ++i)
+            {
+                theta += q[static_cast<Eigen::Index>(i)];
+                Eigen::Isometry3d &frame = data.linkFrames[i];
+                frame.linear() = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+                frame.translation() = joint;
+                joint += links_[i].length * Eigen::Vector3d(std::cos(theta), std::sin(theta), 0.0);
             }
         }
 

@@ -15,6 +15,7 @@ namespace ompl_kef
           , dM(n, Eigen::MatrixXd::Zero(n, n))
           , segmentPoint(Eigen::VectorXd::Zero(n))
           , segmentDirection(Eigen::VectorXd::Zero(n))
+          , linkFrames(model.linkNames().size(), Eigen::Isometry3d::Identity())
           , owner_(&model)
         {
         }
@@ -50,6 +51,51 @@ namespace ompl_kef
                     throw Exception("robot '" + name_ + "'", msg.str());
                 }
             }
+        }
+
+        void RobotModel::setLinks(std::vector<std::string> names, std::vector<int> parents)
+        {
+            if (names.size() != parents.size())
+            {
+                throw Exception("robot '" + name_ + "'", std::to_string(names.size()) + " link names and " +
+                                                             std::to_string(parents.size()) +
+                                                             " link parents; expected one parent per link");
+            }
+            for (std::size_t i = 0; i < names.size(); ++i)
+            {
+                if (parents[i] < -1 || parents[i] >= static_cast<int>(i))
+                {
+                    throw Exception("robot '" + name_ + "'", "link '" + names[i] + "' has parent index " +
+                                                                 std::to_string(parents[i]) +
+                                                                 "; expected -1 or the index of an earlier link");
+                }
+                for (std::size_t j = 0; j < i; ++j)
+                {
+                    if (names[j] == names[i])
+                    {
+                        throw Exception("robot '" + name_ + "'", "link name '" + names[i] + "' appears twice");
+                    }
+                }
+            }
+            linkNames_ = std::move(names);
+            linkParents_ = std::move(parents);
+        }
+
+        int RobotModel::findLink(const std::string &name) const
+        {
+            for (std::size_t i = 0; i < linkNames_.size(); ++i)
+            {
+                if (linkNames_[i] == name)
+                {
+                    return static_cast<int>(i);
+                }
+            }
+            return -1;
+        }
+
+        void RobotModel::linkFrames(RobotData &, const Eigen::Ref<const Eigen::VectorXd> &) const
+        {
+            throw Exception("robot '" + name_ + "'", "has no link frames; expected a model with links");
         }
 
         bool RobotModel::isWithinBounds(const Eigen::Ref<const Eigen::VectorXd> &q) const
@@ -110,6 +156,14 @@ namespace ompl_kef
             checkArguments(model, data, q);
             model.massMatrixDerivatives(data, q);
             return data.dM;
+        }
+
+        const std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> &computeLinkFrames(
+            const RobotModel &model, RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q)
+        {
+            checkArguments(model, data, q);
+            model.linkFrames(data, q);
+            return data.linkFrames;
         }
     }  // namespace robots
 }  // namespace ompl_kef

@@ -228,3 +228,22 @@ TEST(RobotModel, WithinBounds)
     EXPECT_FALSE(robot->isWithinBounds(Eigen::Vector2d(std::nan(""), 0.0)));
     EXPECT_FALSE(robot->isWithinBounds(Eigen::Vector3d(0.0, 0.0, 0.0)));
 }
+
+TEST(PlanarArm, LinkFramesFollowTheArm)
+{
+    const auto robot = PlanarArm::paper2Link();
+    ASSERT_EQ(robot->linkNames(), (std::vector<std::string>{"link1", "link2"}));
+    EXPECT_EQ(robot->linkParents(), (std::vector<int>{-1, 0}));
+    EXPECT_EQ(robot->findLink("link2"), 1);
+    EXPECT_EQ(robot->findLink("nope"), -1);
+    auto data = robot->createData();
+    const Eigen::Vector2d q(0.4, -1.1);
+    const auto &frames = ompl_kef::robots::computeLinkFrames(*robot, *data, q);
+    ASSERT_EQ(frames.size(), 2u);
+    EXPECT_TRUE(frames[0].translation().isZero());
+    const Eigen::Vector3d elbow(2.0 * std::cos(0.4), 2.0 * std::sin(0.4), 0.0);
+    EXPECT_TRUE(frames[1].translation().isApprox(elbow));
+    // The tip is 2 m along link2's x axis.
+    const Eigen::Vector3d tip = elbow + 2.0 * Eigen::Vector3d(std::cos(-0.7), std::sin(-0.7), 0.0);
+    EXPECT_TRUE((frames[1] * Eigen::Vector3d(2.0, 0.0, 0.0)).isApprox(tip));
+}

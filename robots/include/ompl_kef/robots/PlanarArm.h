@@ -64,6 +64,9 @@ namespace ompl_kef
         protected:
             void massMatrix(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
             void massMatrixDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
+            /** \brief Link i's frame: origin at joint i, x along the link, z the joint axis (the arm lies in
+                the world x-y plane, base at the origin). Links are named "link1" ... "linkN". */
+            void linkFrames(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
 
         private:
             std::vector<PlanarLink> links_;

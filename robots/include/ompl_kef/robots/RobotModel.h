@@ -4,6 +4,7 @@
 #define OMPL_KEF_ROBOTS_ROBOT_MODEL_H
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ namespace ompl_kef
 
             /** \brief Scratch for the metric-length quadrature (a segment's direction), n entries. */
             Eigen::VectorXd segmentDirection;
+
+            /** \brief World frame of each link of RobotModel::linkNames(), from the last computeLinkFrames(). */
+            std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> linkFrames;
 
         protected:
             /** \brief Allocates M and dM for a model of dimension \p n. */
@@ -83,10 +87,28 @@ namespace ompl_kef
             /** \brief Throws ompl_kef::Exception unless \p data was made by this model's createData(). */
             void checkData(const RobotData &data) const;
 
+            /** \brief Names of the rigid links whose world frames computeLinkFrames() gives, in that order
+                (geometry is attached to them by the collision checker). */
+            const std::vector<std::string> &linkNames() const { return linkNames_; }
+
+            /** \brief Index in linkNames() of each link's parent link (the link on the other side of the joint
+                that moves it), -1 for a link fixed to the world. Adjacent links are never collision-checked. */
+            const std::vector<int> &linkParents() const { return linkParents_; }
+
+            /** \brief Index of the link named \p name in linkNames(), or -1. */
+            int findLink(const std::string &name) const;
+
         protected:
             /** \brief Sets the joint space. Throws ompl_kef::Exception on inconsistent sizes or bounds. */
             RobotModel(std::string name, std::vector<std::string> jointNames, Eigen::VectorXd lower,
                        Eigen::VectorXd upper, std::vector<bool> continuous);
+
+            /** \brief Declares the model's links (call from the derived constructor). \throws ompl_kef::Exception
+                on sizes that differ, a repeated name, or a parent index out of range or not before its child. */
+            void setLinks(std::vector<std::string> names, std::vector<int> parents);
+
+            /** \brief Fills data.linkFrames (one per link) at q. The default throws: a model without links. */
+            virtual void linkFrames(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const;
 
             /** \brief Stamps \p data as belonging to this model (call from createData()). */
             void adopt(RobotData &data) const { data.owner_ = this; }
@@ -102,12 +124,16 @@ namespace ompl_kef
                                                             const Eigen::Ref<const Eigen::VectorXd> &);
             friend const std::vector<Eigen::MatrixXd> &computeMassMatrixDerivatives(
                 const RobotModel &, RobotData &, const Eigen::Ref<const Eigen::VectorXd> &);
+            friend const std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> &
+            computeLinkFrames(const RobotModel &, RobotData &, const Eigen::Ref<const Eigen::VectorXd> &);
 
             std::string name_;
             std::vector<std::string> jointNames_;
             Eigen::VectorXd lower_;
             Eigen::VectorXd upper_;
             std::vector<bool> continuous_;
+            std::vector<std::string> linkNames_;
+            std::vector<int> linkParents_;
         };
 
         /** \brief Shared pointer to an immutable robot model (models are shared between threads). */
@@ -127,6 +153,12 @@ namespace ompl_kef
             \return data.dM. Allocation-free; same preconditions as computeMassMatrix(). */
         const std::vector<Eigen::MatrixXd> &computeMassMatrixDerivatives(const RobotModel &model, RobotData &data,
                                                                          const Eigen::Ref<const Eigen::VectorXd> &q);
+
+        /** \brief World frames of the model's links (RobotModel::linkNames()) at q, into data.linkFrames.
+            Allocation-free; same preconditions as computeMassMatrix(). \throws ompl_kef::Exception for a model
+            without links. */
+        const std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> &computeLinkFrames(
+            const RobotModel &model, RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q);
     }  // namespace robots
 }  // namespace ompl_kef
 
