@@ -2,8 +2,12 @@
 # collision checking with assimp meshes and OMPL validity/motion checkers. FCL, assimp and yaml-cpp types stay
 # out of the public headers.
 add_library(ompl_kef_collision
+    src/AllowedCollisionMatrix.cpp
+    src/CollisionChecker.cpp
+    src/CollisionValidityChecker.cpp
     src/CSpaceObstacles.cpp
     src/TriangleMesh.cpp
+    src/RobotGeometry.cpp
     src/SceneFile.cpp
 )
 add_library(ompl_kef::collision ALIAS ompl_kef_collision)
@@ -11,7 +15,7 @@ set_target_properties(ompl_kef_collision PROPERTIES EXPORT_NAME collision OUTPUT
 target_include_directories(ompl_kef_collision PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ompl_kef_collision PUBLIC ompl_kef_robots ompl::ompl PRIVATE yaml-cpp fcl assimp::assimp)
+target_link_libraries(ompl_kef_collision PUBLIC ompl_kef_robots ompl::ompl PRIVATE yaml-cpp fcl assimp::assimp urdfdom::urdfdom_model)
 target_compile_options(ompl_kef_collision PRIVATE ${OMPL_KEF_WARNINGS})
 
 install(TARGETS ompl_kef_collision EXPORT ompl_kefTargets

@@ -78,13 +78,14 @@ namespace ompl_kef
           , links_(checkedLinks(name, links))
         {
             std::vector<std::string> names;
-            std::vector<int> parents;
+            std::vector<int> parents, jointLinks;
             for (std::size_t i = 0; i < links_.size(); ++i)
             {
                 names.push_back("link" + std::to_string(i + 1));
                 parents.push_back(static_cast<int>(i) - 1);
+                jointLinks.push_back(static_cast<int>(i));
             }
-            setLinks(std::move(names), std::move(parents));
+            setLinks(std::move(names), std::move(parents), std::move(jointLinks));
         }
 
         std::shared_ptr<const PlanarArm> PlanarArm::paper2Link()

@@ -53,8 +53,22 @@ namespace ompl_kef
             }
         }
 
-        void RobotModel::setLinks(std::vector<std::string> names, std::vector<int> parents)
+        void RobotModel::setLinks(std::vector<std::string> names, std::vector<int> parents, std::vector<int> jointLinks)
         {
+            if (jointLinks.size() != dimension())
+            {
+                throw Exception("robot '" + name_ + "'", std::to_string(jointLinks.size()) +
+                                                             " joint links; expected one per planned joint (" +
+                                                             std::to_string(dimension()) + ")");
+            }
+            for (const int link : jointLinks)
+            {
+                if (link < 0 || link >= static_cast<int>(names.size()))
+                {
+                    throw Exception("robot '" + name_ + "'", "joint link index " + std::to_string(link) +
+                                                                 " out of range; expected a link index");
+                }
+            }
             if (names.size() != parents.size())
             {
                 throw Exception("robot '" + name_ + "'", std::to_string(names.size()) + " link names and " +
@@ -79,6 +93,7 @@ namespace ompl_kef
             }
             linkNames_ = std::move(names);
             linkParents_ = std::move(parents);
+            jointLinks_ = std::move(jointLinks);
         }
 
         int RobotModel::findLink(const std::string &name) const

@@ -235,6 +235,7 @@ TEST(PlanarArm, LinkFramesFollowTheArm)
     ASSERT_EQ(robot->linkNames(), (std::vector<std::string>{"link1", "link2"}));
     EXPECT_EQ(robot->linkParents(), (std::vector<int>{-1, 0}));
     EXPECT_EQ(robot->findLink("link2"), 1);
+    EXPECT_EQ(robot->jointLinks(), (std::vector<int>{0, 1}));
     EXPECT_EQ(robot->findLink("nope"), -1);
     auto data = robot->createData();
     const Eigen::Vector2d q(0.4, -1.1);

@@ -95,6 +95,10 @@ namespace ompl_kef
                 that moves it), -1 for a link fixed to the world. Adjacent links are never collision-checked. */
             const std::vector<int> &linkParents() const { return linkParents_; }
 
+            /** \brief Index in linkNames() of the link that each planned joint moves (its child link), one per
+                joint; empty for a model without links. */
+            const std::vector<int> &jointLinks() const { return jointLinks_; }
+
             /** \brief Index of the link named \p name in linkNames(), or -1. */
             int findLink(const std::string &name) const;
 
@@ -104,8 +108,9 @@ namespace ompl_kef
                        Eigen::VectorXd upper, std::vector<bool> continuous);
 
             /** \brief Declares the model's links (call from the derived constructor). \throws ompl_kef::Exception
-                on sizes that differ, a repeated name, or a parent index out of range or not before its child. */
-            void setLinks(std::vector<std::string> names, std::vector<int> parents);
+                on sizes that differ, a repeated name, a parent index out of range or not before its child, or a
+                joint link out of range. \p jointLinks: the child link of each planned joint. */
+            void setLinks(std::vector<std::string> names, std::vector<int> parents, std::vector<int> jointLinks);
 
             /** \brief Fills data.linkFrames (one per link) at q. The default throws: a model without links. */
             virtual void linkFrames(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const;
@@ -134,6 +139,7 @@ namespace ompl_kef
             std::vector<bool> continuous_;
             std::vector<std::string> linkNames_;
             std::vector<int> linkParents_;
+            std::vector<int> jointLinks_;
         };
 
         /** \brief Shared pointer to an immutable robot model (models are shared between threads). */

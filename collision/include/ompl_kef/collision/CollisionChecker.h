@@ -1,0 +1,106 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_COLLISION_COLLISION_CHECKER_H
+#define OMPL_KEF_COLLISION_COLLISION_CHECKER_H
+
+#include <ompl_kef/collision/AllowedCollisionMatrix.h>
+#include <ompl_kef/collision/RobotGeometry.h>
+#include <ompl_kef/collision/Scene.h>
+#include <ompl_kef/robots/RobotModel.h>
+
+#include <memory>
+#include <string>
+
+namespace ompl_kef
+{
+    namespace collision
+    {
+        /** \brief What a collision check found first. */
+        struct CollisionReport
+        {
+            /** \brief Kind of contact. */
+            enum class Kind
+            {
+                NONE,     ///< collision-free
+                CSPACE,   ///< inside a configuration-space obstacle of the scene
+                SCENE,    ///< a link touches a workspace obstacle
+                SELF,     ///< two links touch
+                INVALID   ///< the configuration is not finite or has the wrong size
+            };
+            Kind kind{Kind::NONE};
+            /** \brief The link (SCENE, SELF), index in RobotModel::linkNames(). */
+            int linkA{-1};
+            /** \brief The other link (SELF). */
+            int linkB{-1};
+            /** \brief The obstacle index in the scene's list (SCENE: obstacles, CSPACE: -1, balls and boxes
+                are not told apart). */
+            int obstacle{-1};
+        };
+
+        class CollisionChecker;
+
+        /** \brief Workspace of a CollisionChecker for one thread (link frames, world shapes, FCL results). */
+        class CollisionData
+        {
+        public:
+            ~CollisionData();
+
+        private:
+            friend class CollisionChecker;
+            struct Impl;
+            explicit CollisionData(std::unique_ptr<Impl> impl);
+            std::unique_ptr<Impl> impl_;
+        };
+
+        /** \brief Collision checking of a robot against itself and a scene, with FCL: link geometry (meshes as
+            OBBRSS bounding-volume hierarchies, primitives as FCL shapes) is built once and shared; each thread
+            uses its own CollisionData. A per-shape world AABB prefilter skips the narrow phase for pairs whose
+            boxes do not overlap.
+
+            Self-collision is checked for every pair of links that the AllowedCollisionMatrix does not disable. */
+        class CollisionChecker
+        {
+        public:
+            /** \brief Builds the checker. \p acm defaults to "adjacent links disabled".
+                \throws ompl_kef::Exception when the scene's C-space obstacles have another dimension than the
+                robot, a mesh of the scene cannot be loaded, or a shape names a link the robot does not have. */
+            CollisionChecker(robots::RobotModelConstPtr robot, RobotGeometry geometry, const Scene &scene,
+                             std::shared_ptr<const AllowedCollisionMatrix> acm = nullptr);
+            ~CollisionChecker();
+
+            /** \brief A new workspace for one thread. */
+            std::unique_ptr<CollisionData> createData() const;
+
+            /** \brief Whether \p q collides (C-space obstacles, then scene, then self-collision); the first
+                contact found goes into \p report when given. Never throws; a non-finite or wrong-size q collides
+                (Kind::INVALID). Joint limits are not this checker's business. */
+            bool isColliding(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                             CollisionReport *report = nullptr) const;
+
+            /** \brief Whether \p a and \p b touch at \p q, whatever the allowed-collision matrix says (used to
+                compute it). */
+            bool linksCollide(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q, int a, int b) const;
+
+            /** \brief A sentence for a report: "link 'panda_link3' touches obstacle 2 (box) of scene.yaml". */
+            std::string describe(const CollisionReport &report) const;
+
+            /** \brief The robot. */
+            const robots::RobotModelConstPtr &robot() const;
+
+            /** \brief The allowed-collision matrix in use. */
+            const AllowedCollisionMatrix &allowedCollisions() const;
+
+            /** \brief For each planned joint k, an upper bound on the distance from joint k's axis of any point
+                of the geometry that joint k moves: a joint step dq moves no point of the robot further than
+                sum_k |dq_k| * reach[k] (revolute joints; prismatic joints are bounded by 1 per metre).
+                Used by the motion validator to choose its resolution. */
+            const Eigen::VectorXd &jointReach() const;
+
+        private:
+            struct Impl;
+            std::unique_ptr<Impl> impl_;
+        };
+    }  // namespace collision
+}  // namespace ompl_kef
+
+#endif

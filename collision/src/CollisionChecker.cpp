@@ -1,0 +1,462 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/CollisionChecker.h>
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+
+#include <map>
+
+namespace ompl_kef
+{
+    namespace collision
+    {
+        namespace
+        {
+            using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
+
+            /** \brief An FCL geometry with its pose in its frame and its local bounding box. */
+            struct PlacedGeometry
+            {
+                Geometry geometry;
+                Eigen::Isometry3d origin;
+                Eigen::Vector3d localCentre;
+                Eigen::Vector3d localHalf;
+                int link{-1};
+                double boundingRadius{0.0};  // of the geometry about its frame's origin
+            };
+
+            /** \brief Builds FCL geometry for shapes; each mesh's BVH is built once per checker. */
+            class GeometryBuilder
+            {
+            public:
+                PlacedGeometry place(const Shape &shape, int link)
+                {
+                    PlacedGeometry p;
+                    p.geometry = build(shape);
+                    p.geometry->computeLocalAABB();
+                    const fcl::AABBd &box = p.geometry->aabb_local;
+                    p.localCentre = 0.5 * (box.min_ + box.max_);
+                    p.localHalf = 0.5 * (box.max_ - box.min_);
+                    p.origin = shape.origin;
+                    p.link = link;
+                    p.boundingRadius = (shape.origin * p.localCentre).norm() + p.localHalf.norm();
+                    return p;
+                }
+
+            private:
+                Geometry build(const Shape &shape)
+                {
+                    switch (shape.type)
+                    {
+                        case Shape::Type::BOX:
+                            return std::make_shared<fcl::Boxd>(shape.size);
+                        case Shape::Type::SPHERE:
+                            return std::make_shared<fcl::Sphered>(shape.radius);
+                        case Shape::Type::CYLINDER:
+                            return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+                        case Shape::Type::CAPSULE:
+                            return std::make_shared<fcl::Capsuled>(shape.radius, shape.length);
+                        case Shape::Type::MESH:
+                            break;
+                    }
+                    if (!shape.mesh)
+                    {
+                        throw Exception(shape.meshFile.empty() ? "mesh shape" : shape.meshFile,
+                                        "mesh shape without triangles; expected a loaded mesh");
+                    }
+                    auto it = bvhs_.find(shape.mesh.get());
+                    if (it != bvhs_.end())
+                    {
+                        return it->second;
+                    }
+                    auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+                    std::vector<fcl::Vector3d> points(shape.mesh->vertices.begin(), shape.mesh->vertices.end());
+                    std::vector<fcl::Triangle> triangles;
+                    triangles.reserve(shape.mesh->triangles.size());
+                    for (const Eigen::Vector3i &t : shape.mesh->triangles)
+                    {
+                        triangles.emplace_back(t[0], t[1], t[2]);
+                    }
+                    bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
+                    bvh->addSubModel(points, triangles);
+                    bvh->endModel();
+                    bvhs_.emplace(shape.mesh.get(), bvh);
+                    return bvh;
+                }
+
+                std::map<const TriangleMesh *, Geometry> bvhs_;
+            };
+
+            Shape shapeOf(const WorkspaceObstacle &o)
+            {
+                Shape s;
+                s.origin = o.pose;
+                switch (o.type)
+                {
+                    case WorkspaceObstacle::Type::BOX:
+                        s.type = Shape::Type::BOX;
+                        s.size = o.size;
+                        break;
+                    case WorkspaceObstacle::Type::SPHERE:
+                        s.type = Shape::Type::SPHERE;
+                        s.radius = o.radius;
+                        break;
+                    case WorkspaceObstacle::Type::CYLINDER:
+                        s.type = Shape::Type::CYLINDER;
+                        s.radius = o.radius;
+                        s.length = o.length;
+                        break;
+                    case WorkspaceObstacle::Type::MESH:
+                        s.type = Shape::Type::MESH;
+                        s.meshFile = o.meshFile;
+                        s.mesh = loadTriangleMesh(o.meshFile, o.scale);
+                        break;
+                }
+                return s;
+            }
+
+            const char *typeName(WorkspaceObstacle::Type t)
+            {
+                switch (t)
+                {
+                    case WorkspaceObstacle::Type::BOX:
+                        return "box";
+                    case WorkspaceObstacle::Type::SPHERE:
+                        return "sphere";
+                    case WorkspaceObstacle::Type::CYLINDER:
+                        return "cylinder";
+                    case WorkspaceObstacle::Type::MESH:
+                        break;
+                }
+                return "mesh";
+            }
+
+            /** \brief World-aligned box of a local box (centre, half extents) moved by \p pose. */
+            inline void worldBox(const Eigen::Isometry3d &pose, const Eigen::Vector3d &centre,
+                                 const Eigen::Vector3d &half, Eigen::Vector3d &lo, Eigen::Vector3d &hi)
+            {
+                const Eigen::Vector3d c = pose * centre;
+                const Eigen::Vector3d h = pose.linear().cwiseAbs() * half;
+                lo = c - h;
+                hi = c + h;
+            }
+
+            inline bool overlap(const Eigen::Vector3d &loA, const Eigen::Vector3d &hiA, const Eigen::Vector3d &loB,
+                                const Eigen::Vector3d &hiB)
+            {
+                return (loA.array() <= hiB.array()).all() && (loB.array() <= hiA.array()).all();
+            }
+        }  // namespace
+
+        struct CollisionChecker::Impl
+        {
+            robots::RobotModelConstPtr robot;
+            std::vector<PlacedGeometry> linkShapes;
+            std::vector<PlacedGeometry> obstacles;
+            std::vector<Eigen::Vector3d> obstacleLo, obstacleHi;
+            std::vector<std::string> obstacleTypes;
+            std::string sceneSource;
+            CSpaceObstacles cspace;
+            std::shared_ptr<const AllowedCollisionMatrix> acm;
+            std::vector<std::pair<int, int>> selfPairs;  // shape indices
+            Eigen::VectorXd reach;
+        };
+
+        struct CollisionData::Impl
+        {
+            std::unique_ptr<robots::RobotData> robotData;
+            std::vector<fcl::Transform3d, Eigen::aligned_allocator<fcl::Transform3d>> pose;
+            std::vector<Eigen::Vector3d> lo, hi;
+            fcl::CollisionRequestd request;
+            fcl::CollisionResultd result;
+        };
+
+        CollisionData::CollisionData(std::unique_ptr<Impl> impl) : impl_(std::move(impl))
+        {
+        }
+        CollisionData::~CollisionData() = default;
+
+        CollisionChecker::CollisionChecker(robots::RobotModelConstPtr robot, RobotGeometry geometry,
+                                           const Scene &scene, std::shared_ptr<const AllowedCollisionMatrix> acm)
+          : impl_(std::make_unique<Impl>())
+        {
+            if (!robot)
+            {
+                throw Exception("CollisionChecker", "null robot model");
+            }
+            Impl &m = *impl_;
+            m.robot = std::move(robot);
+            const robots::RobotModel &model = *m.robot;
+            const int links = static_cast<int>(model.linkNames().size());
+            if (!scene.cspaceObstacles.empty() && scene.cspaceObstacles.dimension() != model.dimension())
+            {
+                throw Exception(scene.source.empty() ? "scene" : scene.source,
+                                "cspace_obstacles have " + std::to_string(scene.cspaceObstacles.dimension()) +
+                                    " joint coordinates; expected " + std::to_string(model.dimension()) +
+                                    " for robot '" + model.name() + "'");
+            }
+            GeometryBuilder builder;
+            for (const RobotGeometry::LinkShape &s : geometry.shapes)
+            {
+                if (s.link < 0 || s.link >= links)
+                {
+                    throw Exception("robot '" + model.name() + "'", "collision shape on link index " +
+                                                                        std::to_string(s.link) +
+                                                                        "; expected an index of linkNames()");
+                }
+                m.linkShapes.push_back(builder.place(s.shape, s.link));
+            }
+            for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
+            {
+                Shape shape;
+                try
+                {
+                    shape = shapeOf(scene.obstacles[i]);
+                }
+                catch (const Exception &e)
+                {
+                    throw Exception(scene.source + ": obstacles[" + std::to_string(i) + "]", e.what());
+                }
+                m.obstacles.push_back(builder.place(shape, -1));
+                Eigen::Vector3d lo, hi;
+                worldBox(shape.origin, m.obstacles.back().localCentre, m.obstacles.back().localHalf, lo, hi);
+                m.obstacleLo.push_back(lo);
+                m.obstacleHi.push_back(hi);
+                m.obstacleTypes.push_back(typeName(scene.obstacles[i].type));
+            }
+            m.sceneSource = scene.source;
+            m.cspace = scene.cspaceObstacles;
+            m.acm = acm ? std::move(acm) : std::make_shared<AllowedCollisionMatrix>(model);
+            if (m.acm->size() != model.linkNames().size())
+            {
+                throw Exception("robot '" + model.name() + "'", "allowed-collision matrix has " +
+                                                                    std::to_string(m.acm->size()) +
+                                                                    " links; expected " + std::to_string(links));
+            }
+            for (std::size_t a = 0; a < m.linkShapes.size(); ++a)
+            {
+                for (std::size_t b = a + 1; b < m.linkShapes.size(); ++b)
+                {
+                    if (m.acm->isChecked(m.linkShapes[a].link, m.linkShapes[b].link))
+                    {
+                        m.selfPairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
+                    }
+                }
+            }
+
+            // Reach of each joint: link frame origins lie on the axis of the joint that moves them, and the
+            // distance between a link's origin and its parent's does not depend on the other joints, so the sum
+            // of those distances along the chain, plus the geometry's radius about the last frame, bounds the
+            // distance of any moved point from the axis. Evaluated at both bound vectors (prismatic extremes).
+            std::vector<double> radius(static_cast<std::size_t>(links), 0.0);
+            for (const PlacedGeometry &g : m.linkShapes)
+            {
+                radius[static_cast<std::size_t>(g.link)] =
+                    std::max(radius[static_cast<std::size_t>(g.link)], g.boundingRadius);
+            }
+            std::vector<double> hop(static_cast<std::size_t>(links), 0.0);  // |o_link - o_parent|
+            if (links > 0)
+            {
+                auto data = model.createData();
+                for (const Eigen::VectorXd &q : {model.lowerBounds(), model.upperBounds()})
+                {
+                    const auto &frames = robots::computeLinkFrames(model, *data, q);
+                    for (int l = 0; l < links; ++l)
+                    {
+                        const int p = model.linkParents()[static_cast<std::size_t>(l)];
+                        if (p >= 0)
+                        {
+                            hop[static_cast<std::size_t>(l)] = std::max(
+                                hop[static_cast<std::size_t>(l)],
+                                (frames[static_cast<std::size_t>(l)].translation() -
+                                 frames[static_cast<std::size_t>(p)].translation())
+                                    .norm());
+                        }
+                    }
+                }
+            }
+            m.reach = Eigen::VectorXd::Zero(model.dimension());
+            for (unsigned int k = 0; k < model.dimension() && !model.jointLinks().empty(); ++k)
+            {
+                const int moved = model.jointLinks()[k];
+                for (int l = 0; l < links; ++l)
+                {
+                    double path = 0.0;
+                    int at = l;
+                    while (at >= 0 && at != moved)
+                    {
+                        path += hop[static_cast<std::size_t>(at)];
+                        at = model.linkParents()[static_cast<std::size_t>(at)];
+                    }
+                    if (at == moved)
+                    {
+                        m.reach[k] = std::max(m.reach[k], path + radius[static_cast<std::size_t>(l)]);
+                    }
+                }
+            }
+        }
+
+        CollisionChecker::~CollisionChecker() = default;
+
+        std::unique_ptr<CollisionData> CollisionChecker::createData() const
+        {
+            auto d = std::make_unique<CollisionData::Impl>();
+            d->robotData = impl_->robot->createData();
+            d->pose.resize(impl_->linkShapes.size(), fcl::Transform3d::Identity());
+            d->lo.resize(impl_->linkShapes.size());
+            d->hi.resize(impl_->linkShapes.size());
+            d->request = fcl::CollisionRequestd(1, false);
+            return std::unique_ptr<CollisionData>(new CollisionData(std::move(d)));
+        }
+
+        namespace
+        {
+            bool narrowPhase(const fcl::CollisionRequestd &request, fcl::CollisionResultd &result,
+                             const fcl::CollisionGeometryd *a, const fcl::Transform3d &ta,
+                             const fcl::CollisionGeometryd *b, const fcl::Transform3d &tb)
+            {
+                result.clear();
+                return fcl::collide(a, ta, b, tb, request, result) > 0;
+            }
+        }  // namespace
+
+        bool CollisionChecker::isColliding(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                           CollisionReport *report) const
+        {
+            const Impl &m = *impl_;
+            CollisionData::Impl &d = *data.impl_;
+            CollisionReport found;
+            auto hit = [&](CollisionReport r) {
+                if (report != nullptr)
+                {
+                    *report = r;
+                }
+                return true;
+            };
+            if (q.size() != static_cast<Eigen::Index>(m.robot->dimension()) || !q.allFinite())
+            {
+                found.kind = CollisionReport::Kind::INVALID;
+                return hit(found);
+            }
+            if (m.cspace.contains(q))
+            {
+                found.kind = CollisionReport::Kind::CSPACE;
+                return hit(found);
+            }
+            if (report != nullptr)
+            {
+                *report = CollisionReport{};
+            }
+            if (m.linkShapes.empty())
+            {
+                return false;
+            }
+            const auto &frames = robots::computeLinkFrames(*m.robot, *d.robotData, q);
+            for (std::size_t s = 0; s < m.linkShapes.size(); ++s)
+            {
+                const PlacedGeometry &g = m.linkShapes[s];
+                const Eigen::Isometry3d world = frames[static_cast<std::size_t>(g.link)] * g.origin;
+                d.pose[s] = world;
+                worldBox(world, g.localCentre, g.localHalf, d.lo[s], d.hi[s]);
+            }
+            for (std::size_t s = 0; s < m.linkShapes.size(); ++s)
+            {
+                for (std::size_t o = 0; o < m.obstacles.size(); ++o)
+                {
+                    if (overlap(d.lo[s], d.hi[s], m.obstacleLo[o], m.obstacleHi[o]) &&
+                        narrowPhase(d.request, d.result, m.linkShapes[s].geometry.get(), d.pose[s], m.obstacles[o].geometry.get(),
+                                    m.obstacles[o].origin))
+                    {
+                        found.kind = CollisionReport::Kind::SCENE;
+                        found.linkA = m.linkShapes[s].link;
+                        found.obstacle = static_cast<int>(o);
+                        return hit(found);
+                    }
+                }
+            }
+            for (const auto &[a, b] : m.selfPairs)
+            {
+                const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+                if (overlap(d.lo[ua], d.hi[ua], d.lo[ub], d.hi[ub]) &&
+                    narrowPhase(d.request, d.result, m.linkShapes[ua].geometry.get(), d.pose[ua], m.linkShapes[ub].geometry.get(),
+                                d.pose[ub]))
+                {
+                    found.kind = CollisionReport::Kind::SELF;
+                    found.linkA = m.linkShapes[ua].link;
+                    found.linkB = m.linkShapes[ub].link;
+                    return hit(found);
+                }
+            }
+            return false;
+        }
+
+        bool CollisionChecker::linksCollide(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q, int a,
+                                            int b) const
+        {
+            const Impl &m = *impl_;
+            CollisionData::Impl &d = *data.impl_;
+            const auto &frames = robots::computeLinkFrames(*m.robot, *d.robotData, q);
+            for (const PlacedGeometry &ga : m.linkShapes)
+            {
+                if (ga.link != a)
+                {
+                    continue;
+                }
+                for (const PlacedGeometry &gb : m.linkShapes)
+                {
+                    if (gb.link == b &&
+                        narrowPhase(d.request, d.result, ga.geometry.get(), frames[static_cast<std::size_t>(a)] * ga.origin,
+                                    gb.geometry.get(), frames[static_cast<std::size_t>(b)] * gb.origin))
+                    {
+                        return true;
+                    }
+                }
+            }
+            return false;
+        }
+
+        std::string CollisionChecker::describe(const CollisionReport &r) const
+        {
+            const auto &names = impl_->robot->linkNames();
+            auto link = [&](int i) { return "link '" + names[static_cast<std::size_t>(i)] + "'"; };
+            const std::string scene = impl_->sceneSource.empty() ? "the scene" : impl_->sceneSource;
+            switch (r.kind)
+            {
+                case CollisionReport::Kind::NONE:
+                    return "collision-free";
+                case CollisionReport::Kind::INVALID:
+                    return "not a valid configuration (not finite or wrong size)";
+                case CollisionReport::Kind::CSPACE:
+                    return "inside a C-space obstacle of " + scene;
+                case CollisionReport::Kind::SCENE:
+                    return link(r.linkA) + " touches obstacle " + std::to_string(r.obstacle) + " (" +
+                           impl_->obstacleTypes[static_cast<std::size_t>(r.obstacle)] + ") of " + scene;
+                case CollisionReport::Kind::SELF:
+                    break;
+            }
+            return link(r.linkA) + " touches " + link(r.linkB) + " (self-collision)";
+        }
+
+        const robots::RobotModelConstPtr &CollisionChecker::robot() const
+        {
+            return impl_->robot;
+        }
+
+        const AllowedCollisionMatrix &CollisionChecker::allowedCollisions() const
+        {
+            return *impl_->acm;
+        }
+
+        const Eigen::VectorXd &CollisionChecker::jointReach() const
+        {
+            return impl_->reach;
+        }
+    }  // namespace collision
+}  // namespace ompl_kef

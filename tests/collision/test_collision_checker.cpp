@@ -1,0 +1,163 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/CollisionValidityChecker.h>
+#include <ompl_kef/collision/SceneFile.h>
+#include <ompl_kef/robots/PlanarArm.h>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <fstream>
+
+using namespace ompl_kef::collision;
+using ompl_kef::robots::PlanarArm;
+using ompl_kef::robots::PlanarLink;
+
+namespace
+{
+    std::shared_ptr<CollisionChecker> planar2Checker(const std::string &sceneYaml)
+    {
+        const auto arm = PlanarArm::paper2Link();
+        return std::make_shared<CollisionChecker>(arm, planarArmGeometry(*arm), parseScene(sceneYaml, "test.yaml", ""));
+    }
+
+    ompl::base::SpaceInformationPtr planar2Space()
+    {
+        auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+        space->setBounds(-M_PI, M_PI);
+        return std::make_shared<ompl::base::SpaceInformation>(space);
+    }
+}  // namespace
+
+TEST(CollisionChecker, Planar2AgainstAWorkspaceBox)
+{
+    const auto checker = planar2Checker("obstacles:\n  - {type: box, size: [0.2, 0.2, 1], position: [3, 0, 0]}\n");
+    auto data = checker->createData();
+    CollisionReport report;
+    EXPECT_TRUE(checker->isColliding(*data, Eigen::Vector2d(0.0, 0.0), &report));
+    EXPECT_EQ(report.kind, CollisionReport::Kind::SCENE);
+    EXPECT_EQ(report.linkA, 1);
+    EXPECT_EQ(report.obstacle, 0);
+    EXPECT_EQ(checker->describe(report), "link 'link2' touches obstacle 0 (box) of test.yaml");
+    EXPECT_FALSE(checker->isColliding(*data, Eigen::Vector2d(M_PI / 2, 0.0), &report));
+    EXPECT_EQ(report.kind, CollisionReport::Kind::NONE);
+    // The capsule radius is 0.05: the arm along x at height y = 0.16 clears a box whose edge is at y = 0.1...
+    const auto near = planar2Checker("obstacles:\n  - {type: box, size: [0.2, 0.2, 1], position: [3, 0.16, 0]}\n");
+    auto nearData = near->createData();
+    EXPECT_FALSE(near->isColliding(*nearData, Eigen::Vector2d(0.0, 0.0)));
+    // ... and touches it at y = 0.14.
+    const auto touch = planar2Checker("obstacles:\n  - {type: box, size: [0.2, 0.2, 1], position: [3, 0.14, 0]}\n");
+    auto touchData = touch->createData();
+    EXPECT_TRUE(touch->isColliding(*touchData, Eigen::Vector2d(0.0, 0.0)));
+}
+
+TEST(CollisionChecker, CSpaceObstaclesAndInvalidInput)
+{
+    const auto checker = planar2Checker("cspace_obstacles:\n  - {type: ball, center: [1.0, 0.5], radius: 0.6}\n");
+    auto data = checker->createData();
+    CollisionReport report;
+    EXPECT_TRUE(checker->isColliding(*data, Eigen::Vector2d(1.2, 0.6), &report));
+    EXPECT_EQ(report.kind, CollisionReport::Kind::CSPACE);
+    EXPECT_FALSE(checker->isColliding(*data, Eigen::Vector2d(-1.0, 0.0)));
+    EXPECT_TRUE(checker->isColliding(*data, Eigen::Vector2d(std::nan(""), 0.0), &report));
+    EXPECT_EQ(report.kind, CollisionReport::Kind::INVALID);
+    EXPECT_TRUE(checker->isColliding(*data, Eigen::Vector3d(0.0, 0.0, 0.0)));
+    const auto arm = PlanarArm::paper2Link();
+    EXPECT_THROW(CollisionChecker(arm, planarArmGeometry(*arm),
+                                  parseScene("cspace_obstacles:\n  - {type: ball, center: [0, 0, 0], radius: 1}\n",
+                                             "three.yaml", "")),
+                 ompl_kef::Exception);
+}
+
+TEST(CollisionChecker, SelfCollisionOfNonAdjacentLinksOnly)
+{
+    const auto arm = std::make_shared<PlanarArm>(
+        "planar3", std::vector<PlanarLink>(3, PlanarLink{1.0, 1.0, 1.0, 0.0}), Eigen::VectorXd::Constant(3, -M_PI),
+        Eigen::VectorXd::Constant(3, M_PI));
+    const CollisionChecker checker(arm, planarArmGeometry(*arm), Scene{});
+    auto data = checker.createData();
+    EXPECT_FALSE(checker.isColliding(*data, Eigen::Vector3d(0.0, 0.0, 0.0)));
+    // Adjacent links always touch at their shared joint; that is never reported.
+    EXPECT_TRUE(checker.linksCollide(*data, Eigen::Vector3d(0.0, 0.0, 0.0), 0, 1));
+    EXPECT_FALSE(checker.allowedCollisions().isChecked(0, 1));
+    // Folded so that link 3 crosses link 1.
+    CollisionReport report;
+    EXPECT_TRUE(checker.isColliding(*data, Eigen::Vector3d(0.0, 2.8, 2.8), &report));
+    EXPECT_EQ(report.kind, CollisionReport::Kind::SELF);
+    EXPECT_EQ(checker.describe(report), "link 'link1' touches link 'link3' (self-collision)");
+}
+
+TEST(CollisionChecker, JointReachBoundsTheArm)
+{
+    const auto checker = planar2Checker("");
+    // Joint 1 moves everything up to 4 m + capsule radius away; joint 2 moves link 2 (2 m + radius).
+    EXPECT_GE(checker->jointReach()[0], 4.05 - 1e-12);
+    EXPECT_LE(checker->jointReach()[0], 4.2);
+    EXPECT_GE(checker->jointReach()[1], 2.05 - 1e-12);
+    EXPECT_LE(checker->jointReach()[1], 2.2);
+}
+
+TEST(CollisionValidity, OmplAdaptersFindAThinObstacleBetweenValidEnds)
+{
+    const auto si = planar2Space();
+    const auto checker =
+        planar2Checker("obstacles:\n  - {type: box, size: [0.02, 0.02, 1], position: [3.9, 0, 0]}\n");
+    auto validity = std::make_shared<CollisionValidityChecker>(si, checker);
+    si->setStateValidityChecker(validity);
+    auto motion = std::make_shared<CollisionMotionValidator>(si, validity, 0.01);
+    si->setMotionValidator(motion);
+    si->setup();
+
+    ompl::base::ScopedState<> a(si), b(si);
+    a[0] = -0.5;
+    a[1] = 0.0;
+    b[0] = 0.5;
+    b[1] = 0.0;
+    ASSERT_TRUE(si->isValid(a.get()));
+    ASSERT_TRUE(si->isValid(b.get()));
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));
+    std::pair<ompl::base::State *, double> last(si->allocState(), 0.0);
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get(), last));
+    // The tip (4.05 m out) meets the box (half width 0.01 + 0.05 capsule radius) near q1 = -0.06/3.9.
+    EXPECT_NEAR(last.second, 0.5 - 0.06 / 3.9, 0.02);
+    EXPECT_TRUE(validity->isValid(Eigen::Map<const Eigen::Vector2d>(last.first->as<ompl::base::RealVectorStateSpace::StateType>()->values)));
+    si->freeState(last.first);
+    // The resolution: 1 rad of joint 1 moves the tip about 4.05 m, so about 405 checks.
+    EXPECT_GE(motion->steps(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0)), 405u);
+    // Out of bounds and NaN states are invalid, never a crash.
+    a[0] = 4.0;
+    EXPECT_FALSE(si->isValid(a.get()));
+    a[0] = std::nan("");
+    EXPECT_FALSE(si->isValid(a.get()));
+    EXPECT_EQ(validity->report(Eigen::Vector2d(4.0, 0.0)).kind, CollisionReport::Kind::INVALID);
+}
+
+TEST(AllowedCollisionMatrix, SaveLoadRoundTripAndErrors)
+{
+    const auto arm = std::make_shared<PlanarArm>(
+        "planar3", std::vector<PlanarLink>(3, PlanarLink{1.0, 1.0, 1.0, 0.0}), Eigen::VectorXd::Constant(3, -M_PI),
+        Eigen::VectorXd::Constant(3, M_PI));
+    AllowedCollisionMatrix acm(*arm);
+    acm.set(0, 2, AllowedCollisionMatrix::Reason::NEVER);
+    const std::string file = testing::TempDir() + "acm.yaml";
+    acm.save(file);
+    AllowedCollisionMatrix back(*arm);
+    back.load(file);
+    EXPECT_EQ(back.reason(0, 2), AllowedCollisionMatrix::Reason::NEVER);
+    EXPECT_EQ(back.reason(2, 0), AllowedCollisionMatrix::Reason::NEVER);
+    EXPECT_EQ(back.reason(1, 2), AllowedCollisionMatrix::Reason::ADJACENT);
+    std::ofstream(testing::TempDir() + "acm_bad.yaml") << "disabled_collisions:\n  - [link1, link9, never]\n";
+    try
+    {
+        back.load(testing::TempDir() + "acm_bad.yaml");
+        FAIL();
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("unknown link 'link9'"), std::string::npos) << e.what();
+    }
+}
