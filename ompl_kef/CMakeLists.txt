@@ -1,6 +1,11 @@
 # ompl_kef::core -- OMPL-facing pieces (state space, objective, heuristics, samplers, field solvers) and I/O.
 add_library(ompl_kef_core
     src/PathCsv.cpp
+    src/field/FastMarching.cpp
+    src/field/FastMarchingOptions.cpp
+    src/field/Grid.cpp
+    src/field/GridField.cpp
+    src/field/Stencil.cpp
 )
 add_library(ompl_kef::core ALIAS ompl_kef_core)
 set_target_properties(ompl_kef_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ompl_kef_core)

@@ -1,0 +1,343 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+// Internal: the local update of Mirebeau's Eulerian scheme at one node, shared by the marching loop
+// (FastMarching.cpp) and the solved field's gradient queries (GridField.cpp). Not installed.
+
+#ifndef OMPL_KEF_FIELD_LOCAL_SCHEME_H
+#define OMPL_KEF_FIELD_LOCAL_SCHEME_H
+
+#include <ompl_kef/field/FastMarchingOptions.h>
+#include <ompl_kef/field/Grid.h>
+#include <ompl_kef/field/GridField.h>
+#include <ompl_kef/field/Stencil.h>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <cmath>
+#include <limits>
+
+namespace ompl_kef
+{
+    namespace field
+    {
+        namespace detail
+        {
+            /** \brief Node states of the marching loop (also kept in the solved field). */
+            enum NodeState : std::uint8_t
+            {
+                FAR = 0,
+                TRIAL = 1,
+                ACCEPTED = 2,
+                FORBIDDEN = 3,
+                FIXED = 4  // initialised from a seed, in the heap, not updated by the scheme
+            };
+
+            /** \brief One active-candidate term of the local scheme: weight w = rho c^2, value v, so that the
+                term reads w (u - v)_+^2; c = 1 (first order) or 3/2 (second order); sign and offset give the
+                direction x + sign * e of the upwind neighbour. */
+            template <int Dim>
+            struct Term
+            {
+                double w, v, rhoC;
+                int sign;
+                Eigen::Matrix<double, Dim, 1> e;
+            };
+
+            /** \brief Mirebeau's scheme at one node with optional second order and factorisation. */
+            template <int Dim>
+            class LocalScheme
+            {
+            public:
+                static constexpr int K = Dim * (Dim + 1) / 2;
+                using Vec = Eigen::Matrix<double, Dim, 1>;
+
+                LocalScheme(const Grid &grid, const Stencil &stencil, const double *u, const std::uint8_t *state,
+                            const std::vector<GridField::Seed> &seeds, const FastMarchingOptions &options)
+                    : grid_(grid), stencil_(stencil), u_(u), state_(state), seeds_(seeds), options_(options)
+                {
+                    for (int k = 0; k < Dim; ++k)
+                    {
+                        n_[k] = static_cast<int>(grid.count(static_cast<unsigned int>(k)));
+                        stride_[k] = grid.stride(static_cast<unsigned int>(k));
+                        periodic_[k] = grid.periodic(static_cast<unsigned int>(k));
+                        h_[k] = grid.spacing(static_cast<unsigned int>(k));
+                    }
+                }
+
+                /** \brief Node index of m + f * o, false when it leaves a bounded axis. */
+                bool shift(const int *m, const Stencil::Offset &o, int f, int *out, std::size_t &index) const
+                {
+                    index = 0;
+                    for (int k = 0; k < Dim; ++k)
+                    {
+                        int c = m[k] + f * o[k];
+                        if (c < 0 || c >= n_[k])
+                        {
+                            if (!periodic_[k])
+                            {
+                                return false;
+                            }
+                            c %= n_[k];
+                            if (c < 0)
+                            {
+                                c += n_[k];
+                            }
+                        }
+                        out[k] = c;
+                        index += static_cast<std::size_t>(c) * stride_[k];
+                    }
+                    return true;
+                }
+
+                /** \brief Constant-metric distance of seed s to the point x: t_s + |x - q_s|_{M(q_s)}, and its
+                    gradient (zero at the seed). */
+                double seedDistance(const GridField::Seed &s, const double *x, Vec *gradient) const
+                {
+                    Vec d, Md;
+                    for (int k = 0; k < Dim; ++k)
+                    {
+                        d[k] =
+                            grid_.wrapDifference(static_cast<unsigned int>(k), x[k] - s.q[static_cast<std::size_t>(k)]);
+                    }
+                    for (int i = 0; i < Dim; ++i)
+                    {
+                        double acc = 0.0;
+                        for (int j = 0; j < Dim; ++j)
+                        {
+                            acc += s.metric[static_cast<std::size_t>(i * Dim + j)] * d[j];
+                        }
+                        Md[i] = acc;
+                    }
+                    const double r = std::sqrt(std::max(0.0, d.dot(Md)));
+                    if (gradient != nullptr)
+                    {
+                        *gradient = r > 0.0 ? (Md / r).eval() : Vec::Zero();
+                    }
+                    return s.value + r;
+                }
+
+                /** \brief The seed whose constant-metric distance to x is least (-1 when there is none). */
+                int nearestSeed(const double *x, double &distance) const
+                {
+                    int best = -1;
+                    distance = std::numeric_limits<double>::infinity();
+                    for (std::size_t s = 0; s < seeds_.size(); ++s)
+                    {
+                        const double d = seedDistance(seeds_[s], x, nullptr);
+                        if (d < distance)
+                        {
+                            distance = d;
+                            best = static_cast<int>(s);
+                        }
+                    }
+                    return best;
+                }
+
+                void nodePoint(const int *m, double *x) const
+                {
+                    for (int k = 0; k < Dim; ++k)
+                    {
+                        x[k] = grid_.coordinate(static_cast<unsigned int>(k), m[k]);
+                    }
+                }
+
+                /** \brief The candidate terms at node \p node (per-axis indices \p m): for each stencil offset
+                    the upwind accepted neighbour, with the second-order and factorisation corrections.
+                    Returns the number of terms written to \p terms. */
+                int collect(std::size_t node, const int *m, Term<Dim> *terms) const
+                {
+                    const float *rho = stencil_.weights(node);
+                    const std::uint8_t *ids = stencil_.offsetIds(node);
+                    const auto &table = stencil_.offsets();
+                    // Factorisation at this node: seed, U0(x), grad U0(x).
+                    bool factor = false;
+                    const GridField::Seed *seed = nullptr;
+                    double x[Dim], F0 = 0.0;
+                    Vec G0 = Vec::Zero();
+                    if (options_.factorisation != Factorisation::NONE && !seeds_.empty())
+                    {
+                        nodePoint(m, x);
+                        double dist;
+                        const int s = nearestSeed(x, dist);
+                        seed = &seeds_[static_cast<std::size_t>(s)];
+                        F0 = seedDistance(*seed, x, &G0);
+                        factor = options_.factorisation == Factorisation::FULL ||
+                                 F0 - seed->value <= options_.factorisationRadius;
+                    }
+                    int count = 0;
+                    int m1[Dim], m2[Dim];
+                    for (int t = 0; t < K; ++t)
+                    {
+                        if (!(rho[t] > 0.0f))
+                        {
+                            continue;
+                        }
+                        const Stencil::Offset &o = table[ids[t]];
+                        double best = std::numeric_limits<double>::infinity();
+                        int bestSign = 0;
+                        std::size_t bestIndex = 0;
+                        double bestF1 = 0.0, he = 0.0;
+                        if (factor)
+                        {
+                            for (int k = 0; k < Dim; ++k)
+                            {
+                                he += G0[k] * h_[k] * o[k];
+                            }
+                        }
+                        for (int sign = 1; sign >= -1; sign -= 2)
+                        {
+                            std::size_t i1;
+                            if (!shift(m, o, sign, m1, i1) || state_[i1] != ACCEPTED)
+                            {
+                                continue;
+                            }
+                            double v = u_[i1], F1 = 0.0;
+                            if (factor)
+                            {
+                                double x1[Dim];
+                                nodePoint(m1, x1);
+                                F1 = seedDistance(*seed, x1, nullptr);
+                                v += F0 - F1 + sign * he;
+                            }
+                            if (v < best)
+                            {
+                                best = v;
+                                bestSign = sign;
+                                bestIndex = i1;
+                                bestF1 = F1;
+                            }
+                        }
+                        if (bestSign == 0)
+                        {
+                            continue;
+                        }
+                        double c = 1.0, v = best;
+                        if (options_.order >= 2)
+                        {
+                            std::size_t i2;
+                            if (shift(m, o, 2 * bestSign, m2, i2) && state_[i2] == ACCEPTED && u_[i2] <= u_[bestIndex])
+                            {
+                                v = (4.0 * u_[bestIndex] - u_[i2]) / 3.0;
+                                if (factor)
+                                {
+                                    double x2[Dim];
+                                    nodePoint(m2, x2);
+                                    const double F2 = seedDistance(*seed, x2, nullptr);
+                                    v += (3.0 * F0 - 4.0 * bestF1 + F2) / 3.0 + (2.0 / 3.0) * bestSign * he;
+                                }
+                                c = 1.5;
+                            }
+                        }
+                        Term<Dim> &term = terms[count++];
+                        term.w = static_cast<double>(rho[t]) * c * c;
+                        term.rhoC = static_cast<double>(rho[t]) * c;
+                        term.v = v;
+                        term.sign = bestSign;
+                        for (int k = 0; k < Dim; ++k)
+                        {
+                            term.e[k] = o[k];
+                        }
+                    }
+                    return count;
+                }
+
+                /** \brief Solves sum_j w_j (u - v_j)_+^2 = 1 in closed form over the active terms (sorted by v).
+                    Reorders \p terms. +infinity when there is no term. */
+                static double solve(Term<Dim> *terms, int count)
+                {
+                    for (int i = 1; i < count; ++i)
+                    {
+                        for (int j = i; j > 0 && terms[j].v < terms[j - 1].v; --j)
+                        {
+                            std::swap(terms[j], terms[j - 1]);
+                        }
+                    }
+                    double a = 0.0, b = 0.0, c = 0.0, u = std::numeric_limits<double>::infinity();
+                    for (int j = 0; j < count; ++j)
+                    {
+                        if (j > 0 && u <= terms[j].v)
+                        {
+                            break;
+                        }
+                        a += terms[j].w;
+                        b += terms[j].w * terms[j].v;
+                        c += terms[j].w * terms[j].v * terms[j].v;
+                        const double disc = b * b - a * (c - 1.0);
+                        u = (b + std::sqrt(std::max(0.0, disc))) / a;
+                    }
+                    return u;
+                }
+
+                /** \brief The scheme's value at a node from its accepted neighbours. */
+                double update(std::size_t node, const int *m) const
+                {
+                    Term<Dim> terms[K];
+                    const int count = collect(node, m, terms);
+                    return solve(terms, count);
+                }
+
+                /** \brief The scheme's upwind gradient at a solved node of value \p u: with the active terms
+                    (v_j < u), W = D' g' = -sum_j rho_j c_j (u - v_j) sign_j e_j in grid units, so that
+                    g' = D'^-1 W and grad U = H^-1 g' (Eq. (4) of the KEF paper: the flow M^-1 grad U = H W).
+                    Returns false when no term is active. */
+                bool gradient(std::size_t node, const int *m, double u, Vec &gradient) const
+                {
+                    Term<Dim> terms[K];
+                    const int count = collect(node, m, terms);
+                    Vec W = Vec::Zero();
+                    bool any = false;
+                    for (int j = 0; j < count; ++j)
+                    {
+                        if (terms[j].v < u)
+                        {
+                            W -= terms[j].rhoC * (u - terms[j].v) * terms[j].sign * terms[j].e;
+                            any = true;
+                        }
+                    }
+                    if (!any)
+                    {
+                        return false;
+                    }
+                    Eigen::Matrix<double, Dim, Dim> Dp = Eigen::Matrix<double, Dim, Dim>::Zero();
+                    const float *rho = stencil_.weights(node);
+                    const std::uint8_t *ids = stencil_.offsetIds(node);
+                    for (int t = 0; t < K; ++t)
+                    {
+                        if (!(rho[t] > 0.0f))
+                        {
+                            continue;
+                        }
+                        Vec e;
+                        for (int k = 0; k < Dim; ++k)
+                        {
+                            e[k] = stencil_.offsets()[ids[t]][k];
+                        }
+                        Dp += static_cast<double>(rho[t]) * e * e.transpose();
+                    }
+                    const Vec gp = Dp.inverse() * W;
+                    for (int k = 0; k < Dim; ++k)
+                    {
+                        gradient[k] = gp[k] / h_[k];
+                    }
+                    return gradient.allFinite();
+                }
+
+                const Grid &grid() const { return grid_; }
+
+            private:
+                const Grid &grid_;
+                const Stencil &stencil_;
+                const double *u_;
+                const std::uint8_t *state_;
+                const std::vector<GridField::Seed> &seeds_;
+                const FastMarchingOptions &options_;
+                int n_[Dim];
+                std::size_t stride_[Dim];
+                bool periodic_[Dim];
+                double h_[Dim];
+            };
+        }  // namespace detail
+    }      // namespace field
+}  // namespace ompl_kef
+
+#endif

@@ -1,0 +1,285 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/field/Stencil.h>
+#include <ompl_kef/robots/RobotModel.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <cmath>
+#include <sstream>
+
+namespace ompl_kef
+{
+    namespace field
+    {
+        namespace
+        {
+            template <int Dim>
+            bool isPositiveDefinite(const Eigen::Matrix<double, Dim, Dim> &D)
+            {
+                if (!D.allFinite())
+                {
+                    return false;
+                }
+                for (int i = 0; i < Dim; ++i)
+                {
+                    for (int j = 0; j < i; ++j)
+                    {
+                        const double scale = std::abs(D(i, i)) + std::abs(D(j, j));
+                        if (std::abs(D(i, j) - D(j, i)) > 1e-10 * scale)
+                        {
+                            return false;
+                        }
+                    }
+                }
+                // Sylvester's criterion on the leading minors.
+                if (!(D(0, 0) > 0.0))
+                {
+                    return false;
+                }
+                if (Dim >= 2 && !(D.template topLeftCorner<2, 2>().determinant() > 0.0))
+                {
+                    return false;
+                }
+                return Dim < 3 || D.determinant() > 0.0;
+            }
+        }  // namespace
+
+        bool sellingDecomposition(const Eigen::Matrix2d &D, SellingDecomposition<2> &out, int maxIterations)
+        {
+            if (!isPositiveDefinite<2>(D))
+            {
+                return false;
+            }
+            Eigen::Vector2i b[3] = {Eigen::Vector2i(1, 0), Eigen::Vector2i(0, 1), Eigen::Vector2i(-1, -1)};
+            auto dot = [&D](const Eigen::Vector2i &x, const Eigen::Vector2i &y)
+            { return x.cast<double>().dot(D * y.cast<double>()); };
+            int it = 0;
+            for (;;)
+            {
+                bool flipped = false;
+                for (int i = 0; i < 3 && !flipped; ++i)
+                {
+                    const int j = (i + 1) % 3, k = (i + 2) % 3;
+                    if (dot(b[i], b[j]) > 0.0)
+                    {
+                        const Eigen::Vector2i bi = b[i], bj = b[j];
+                        b[i] = -bi;
+                        b[j] = bj;
+                        b[k] = bi - bj;
+                        flipped = true;
+                    }
+                }
+                if (!flipped)
+                {
+                    break;
+                }
+                if (++it > maxIterations)
+                {
+                    return false;
+                }
+            }
+            for (int k = 0; k < 3; ++k)
+            {
+                const int i = (k + 1) % 3, j = (k + 2) % 3;
+                out.weights[k] = std::max(0.0, -dot(b[i], b[j]));
+                out.offsets[k] = Eigen::Vector2i(-b[k][1], b[k][0]);
+            }
+            out.iterations = it;
+            return true;
+        }
+
+        bool sellingDecomposition(const Eigen::Matrix3d &D, SellingDecomposition<3> &out, int maxIterations)
+        {
+            if (!isPositiveDefinite<3>(D))
+            {
+                return false;
+            }
+            Eigen::Vector3i b[4] = {Eigen::Vector3i(1, 0, 0), Eigen::Vector3i(0, 1, 0), Eigen::Vector3i(0, 0, 1),
+                                    Eigen::Vector3i(-1, -1, -1)};
+            auto dot = [&D](const Eigen::Vector3i &x, const Eigen::Vector3i &y)
+            { return x.cast<double>().dot(D * y.cast<double>()); };
+            static constexpr int PAIRS[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
+                                                {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+            int it = 0;
+            for (;;)
+            {
+                bool flipped = false;
+                for (const auto &p : PAIRS)
+                {
+                    if (dot(b[p[0]], b[p[1]]) > 0.0)
+                    {
+                        b[p[2]] += b[p[0]];
+                        b[p[3]] += b[p[0]];
+                        b[p[0]] = -b[p[0]];
+                        flipped = true;
+                        break;
+                    }
+                }
+                if (!flipped)
+                {
+                    break;
+                }
+                if (++it > maxIterations)
+                {
+                    return false;
+                }
+            }
+            for (int t = 0; t < 6; ++t)
+            {
+                const auto &p = PAIRS[t];
+                out.weights[t] = std::max(0.0, -dot(b[p[0]], b[p[1]]));
+                out.offsets[t] = b[p[2]].cross(b[p[3]]);
+            }
+            out.iterations = it;
+            return true;
+        }
+
+        std::size_t Stencil::bytesPerNode(unsigned int dim)
+        {
+            const std::size_t terms = dim * (dim + 1) / 2;
+            return terms * (sizeof(float) + sizeof(std::uint8_t));
+        }
+
+        namespace
+        {
+            template <int Dim>
+            void buildStencils(const Grid &grid, const robots::RobotModel &model,
+                               const std::vector<std::uint8_t> &forbidden, std::vector<float> &weights,
+                               std::vector<std::uint8_t> &ids, std::vector<Stencil::Offset> &offsets,
+                               int &maxIterations)
+            {
+                constexpr int K = SellingDecomposition<Dim>::SIZE;
+                auto data = model.createData();
+                Eigen::VectorXd q(Dim);
+                Eigen::Matrix<double, Dim, Dim> M, Dp;
+                Eigen::Matrix<double, Dim, 1> hinv;
+                for (int k = 0; k < Dim; ++k)
+                {
+                    hinv[k] = 1.0 / grid.spacing(static_cast<unsigned int>(k));
+                }
+                SellingDecomposition<Dim> dec;
+                std::array<Stencil::Offset, K> previous{};
+                std::array<std::uint8_t, K> previousIds{};
+                bool havePrevious = false;
+                std::array<int, Grid::MAX_DIMENSION> m{};
+                for (std::size_t node = 0; node < grid.size(); ++node)
+                {
+                    float *w = &weights[node * K];
+                    std::uint8_t *id = &ids[node * K];
+                    if (!forbidden.empty() && forbidden[node] != 0)
+                    {
+                        for (int t = 0; t < K; ++t)
+                        {
+                            w[t] = 0.0f;
+                            id[t] = Stencil::NO_OFFSET;
+                        }
+                        continue;
+                    }
+                    grid.multiIndex(node, m.data());
+                    for (int k = 0; k < Dim; ++k)
+                    {
+                        q[k] = grid.coordinate(static_cast<unsigned int>(k), m[k]);
+                    }
+                    M = robots::computeMassMatrix(model, *data, q);
+                    Dp = M.inverse();
+                    Dp = (hinv.asDiagonal() * Dp * hinv.asDiagonal()).eval();
+                    Dp = (0.5 * (Dp + Dp.transpose())).eval();
+                    if (!sellingDecomposition(Dp, dec))
+                    {
+                        std::ostringstream msg;
+                        msg << "M(q) at q = (" << q.transpose() << ") is not symmetric positive definite "
+                            << "(or Selling's reduction did not converge); expected an SPD mass matrix";
+                        throw Exception("fast-marching stencil", msg.str());
+                    }
+                    maxIterations = std::max(maxIterations, dec.iterations);
+                    for (int t = 0; t < K; ++t)
+                    {
+                        Stencil::Offset o{};
+                        int sign = 0;
+                        for (int k = 0; k < Dim; ++k)
+                        {
+                            const int c = dec.offsets[t][k];
+                            if (sign == 0 && c != 0)
+                            {
+                                sign = c > 0 ? 1 : -1;
+                            }
+                        }
+                        for (int k = 0; k < Dim; ++k)
+                        {
+                            const int c = sign * dec.offsets[t][k];
+                            if (c > 127 || c < -127)
+                            {
+                                throw Exception("fast-marching stencil",
+                                                "a Selling offset exceeds 127 cells (the metric is too anisotropic "
+                                                "for this grid); expected a coarser grid or a milder metric");
+                            }
+                            o[k] = static_cast<std::int8_t>(c);
+                        }
+                        w[t] = static_cast<float>(dec.weights[t]);
+                        if (havePrevious && o == previous[t])
+                        {
+                            id[t] = previousIds[t];
+                            continue;
+                        }
+                        std::size_t found = offsets.size();
+                        for (std::size_t s = 0; s < offsets.size(); ++s)
+                        {
+                            if (offsets[s] == o)
+                            {
+                                found = s;
+                                break;
+                            }
+                        }
+                        if (found == offsets.size())
+                        {
+                            if (offsets.size() >= Stencil::NO_OFFSET)
+                            {
+                                throw Exception("fast-marching stencil",
+                                                "more than 254 distinct Selling offsets; expected a milder metric");
+                            }
+                            offsets.push_back(o);
+                        }
+                        id[t] = static_cast<std::uint8_t>(found);
+                        previous[t] = o;
+                        previousIds[t] = id[t];
+                    }
+                    havePrevious = true;
+                }
+            }
+        }  // namespace
+
+        Stencil::Stencil(const Grid &grid, const robots::RobotModel &model, const std::vector<std::uint8_t> &forbidden)
+        {
+            const unsigned int dim = grid.dimension();
+            if (dim != 2 && dim != 3)
+            {
+                throw Exception("fast-marching stencil", "grid dimension " + std::to_string(dim) + "; expected 2 or 3");
+            }
+            if (model.dimension() != dim)
+            {
+                throw Exception("fast-marching stencil",
+                                "robot '" + model.name() + "' has " + std::to_string(model.dimension()) +
+                                    " joints; expected the grid's dimension " + std::to_string(dim));
+            }
+            if (!forbidden.empty() && forbidden.size() != grid.size())
+            {
+                throw Exception("fast-marching stencil", "obstacle mask has " + std::to_string(forbidden.size()) +
+                                                             " entries; expected one per node (" +
+                                                             std::to_string(grid.size()) + ")");
+            }
+            terms_ = dim * (dim + 1) / 2;
+            weights_.resize(grid.size() * terms_);
+            ids_.resize(grid.size() * terms_);
+            if (dim == 2)
+            {
+                buildStencils<2>(grid, model, forbidden, weights_, ids_, offsets_, maxIterations_);
+            }
+            else
+            {
+                buildStencils<3>(grid, model, forbidden, weights_, ids_, offsets_, maxIterations_);
+            }
+        }
+    }  // namespace field
+}  // namespace ompl_kef
