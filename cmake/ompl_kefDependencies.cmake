@@ -12,6 +12,7 @@ if(NOT COMMAND ompl_kef_find)
     endmacro()
 endif()
 
+ompl_kef_find(Threads)                                # the C library's threads
 ompl_kef_find(Eigen3 3.3 NO_MODULE)                   # libeigen3-dev
 ompl_kef_find(Boost 1.71)                             # libboost-dev (headers: math constants)
 ompl_kef_find(ompl 1.5)                               # libompl-dev

@@ -5,6 +5,7 @@ add_library(ompl_kef_core
     src/field/FastMarchingOptions.cpp
     src/field/Grid.cpp
     src/field/GridField.cpp
+    src/field/ObstacleMask.cpp
     src/field/Stencil.cpp
 )
 add_library(ompl_kef::core ALIAS ompl_kef_core)
@@ -12,7 +13,7 @@ set_target_properties(ompl_kef_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ompl
 target_include_directories(ompl_kef_core PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ompl_kef_core PUBLIC ompl_kef_robots ompl::ompl)
+target_link_libraries(ompl_kef_core PUBLIC ompl_kef_robots ompl::ompl Threads::Threads)
 target_compile_options(ompl_kef_core PRIVATE ${OMPL_KEF_WARNINGS})
 
 install(TARGETS ompl_kef_core EXPORT ompl_kefTargets

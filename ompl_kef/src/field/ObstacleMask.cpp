@@ -1,0 +1,180 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/field/ObstacleMask.h>
+#include <ompl_kef/io/PathCsv.h>
+
+#include <ompl/util/Console.h>
+
+#include <atomic>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace ompl_kef
+{
+    namespace field
+    {
+        namespace
+        {
+            /** \brief Runs one predicate per worker thread (made by \p makeWorker on that thread) over strided
+                nodes; the calling thread reports progress. */
+            template <typename MakeWorker>
+            std::vector<std::uint8_t> fillMask(const Grid &grid, unsigned int threads,
+                                               const ObstacleMask::Progress &progress, const MakeWorker &makeWorker)
+            {
+                std::vector<std::uint8_t> mask(grid.size(), 0);
+                const unsigned int workers = std::max(1u, threads);
+                std::atomic<std::size_t> done{0};
+                auto work = [&](unsigned int w) {
+                    auto isValid = makeWorker();
+                    int multi[Grid::MAX_DIMENSION];
+                    Eigen::VectorXd q(grid.dimension());
+                    for (std::size_t i = w; i < grid.size(); i += workers)
+                    {
+                        grid.multiIndex(i, multi);
+                        for (unsigned int k = 0; k < grid.dimension(); ++k)
+                        {
+                            q[k] = grid.coordinate(k, multi[k]);
+                        }
+                        mask[i] = isValid(q) ? 0 : 1;
+                        done.fetch_add(1, std::memory_order_relaxed);
+                    }
+                };
+                std::vector<std::thread> pool;
+                for (unsigned int w = 0; w < workers; ++w)
+                {
+                    pool.emplace_back(work, w);
+                }
+                while (progress && done.load() < grid.size())
+                {
+                    progress(done.load(), grid.size());
+                    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+                }
+                for (std::thread &t : pool)
+                {
+                    t.join();
+                }
+                if (progress)
+                {
+                    progress(grid.size(), grid.size());
+                }
+                return mask;
+            }
+        }  // namespace
+
+        std::vector<std::uint8_t> ObstacleMask::compute(const Grid &grid,
+                                                        const std::function<bool(const Eigen::VectorXd &)> &isValid,
+                                                        unsigned int threads, const Progress &progress)
+        {
+            return fillMask(grid, threads, progress, [&] { return std::cref(isValid); });
+        }
+
+        std::vector<std::uint8_t> ObstacleMask::compute(const Grid &grid, const ompl::base::StateSpacePtr &space,
+                                                        const ompl::base::StateValidityChecker &checker,
+                                                        unsigned int threads, const Progress &progress)
+        {
+            if (space->getDimension() != grid.dimension())
+            {
+                throw Exception("ObstacleMask", "state space dimension " + std::to_string(space->getDimension()) +
+                                                    " differs from the grid's " + std::to_string(grid.dimension()));
+            }
+            if (space->getValueLocations().size() != grid.dimension())
+            {
+                throw Exception("ObstacleMask", "state space '" + space->getName() +
+                                                    "' is not set up; call SpaceInformation::setup() first");
+            }
+            return fillMask(grid, threads, progress, [&] {
+                // One state per worker thread, freed when the worker ends.
+                std::shared_ptr<ompl::base::State> state(space->allocState(),
+                                                         [&space](ompl::base::State *s) { space->freeState(s); });
+                std::vector<double> reals(grid.dimension());
+                return [state, reals, &space, &checker](const Eigen::VectorXd &q) mutable {
+                    std::copy(q.data(), q.data() + q.size(), reals.begin());
+                    space->copyFromReals(state.get(), reals);
+                    return checker.isValid(state.get());
+                };
+            });
+        }
+
+        std::string ObstacleMask::describe(const Grid &grid)
+        {
+            std::ostringstream out;
+            out << "grid";
+            for (unsigned int k = 0; k < grid.dimension(); ++k)
+            {
+                out << " [" << io::formatDouble(grid.lower(k)) << "," << io::formatDouble(grid.upper(k)) << "]x"
+                    << grid.count(k) << (grid.periodic(k) ? "p" : "");
+            }
+            return out.str();
+        }
+
+        namespace
+        {
+            /** \brief 64-bit FNV-1a. */
+            std::uint64_t fnv1a(const void *bytes, std::size_t size, std::uint64_t h = 1469598103934665603ULL)
+            {
+                const auto *p = static_cast<const unsigned char *>(bytes);
+                for (std::size_t i = 0; i < size; ++i)
+                {
+                    h = (h ^ p[i]) * 1099511628211ULL;
+                }
+                return h;
+            }
+
+            const char *MAGIC = "ompl_kef obstacle mask v1";
+        }  // namespace
+
+        std::vector<std::uint8_t> ObstacleMask::computeCached(const Grid &grid, const ompl::base::StateSpacePtr &space,
+                                                              const ompl::base::StateValidityChecker &checker,
+                                                              const std::string &key, const std::string &cacheDirectory,
+                                                              unsigned int threads, const Progress &progress)
+        {
+            const std::string identity = key + "\n" + describe(grid);
+            std::ostringstream name;
+            name << cacheDirectory << "/mask-" << std::hex << fnv1a(identity.data(), identity.size()) << ".bin";
+            const std::string file = name.str();
+            {
+                std::ifstream in(file, std::ios::binary);
+                std::string magic, stored;
+                std::uint64_t size = 0, checksum = 0;
+                if (in && std::getline(in, magic) && magic == MAGIC)
+                {
+                    std::uint64_t identityLength = 0;
+                    in.read(reinterpret_cast<char *>(&identityLength), sizeof(identityLength));
+                    if (in && identityLength == identity.size())
+                    {
+                        stored.resize(identityLength);
+                        in.read(&stored[0], static_cast<std::streamsize>(identityLength));
+                        in.read(reinterpret_cast<char *>(&size), sizeof(size));
+                        in.read(reinterpret_cast<char *>(&checksum), sizeof(checksum));
+                        if (in && stored == identity && size == grid.size())
+                        {
+                            std::vector<std::uint8_t> mask(grid.size());
+                            in.read(reinterpret_cast<char *>(mask.data()), static_cast<std::streamsize>(mask.size()));
+                            if (in && fnv1a(mask.data(), mask.size()) == checksum)
+                            {
+                                return mask;
+                            }
+                        }
+                    }
+                }
+            }
+            std::vector<std::uint8_t> mask = compute(grid, space, checker, threads, progress);
+            std::ofstream out(file, std::ios::binary | std::ios::trunc);
+            const std::uint64_t identityLength = identity.size(), size = mask.size();
+            const std::uint64_t checksum = fnv1a(mask.data(), mask.size());
+            out << MAGIC << "\n";
+            out.write(reinterpret_cast<const char *>(&identityLength), sizeof(identityLength));
+            out.write(identity.data(), static_cast<std::streamsize>(identity.size()));
+            out.write(reinterpret_cast<const char *>(&size), sizeof(size));
+            out.write(reinterpret_cast<const char *>(&checksum), sizeof(checksum));
+            out.write(reinterpret_cast<const char *>(mask.data()), static_cast<std::streamsize>(mask.size()));
+            if (!out)
+            {
+                OMPL_WARN("ObstacleMask: cannot write the cache file %s; the mask is not cached", file.c_str());
+            }
+            return mask;
+        }
+    }  // namespace field
+}  // namespace ompl_kef
