@@ -1,10 +1,14 @@
 # ompl_kef::robots -- robot models and the kinetic-energy metric (Eigen only; no OMPL, FCL or fields).
 # The one OMPL header used is ompl/util/Exception.h (header-only), the base of ompl_kef::Exception.
 add_library(ompl_kef_robots
+    src/DataFiles.cpp
+    src/KinematicTree.cpp
+    src/KinematicTreeAlgorithms.cpp
     src/MetricLength.cpp
     src/PlanarArm.cpp
     src/RobotLibrary.cpp
     src/RobotModel.cpp
+    src/UrdfParser.cpp
 )
 add_library(ompl_kef::robots ALIAS ompl_kef_robots)
 set_target_properties(ompl_kef_robots PROPERTIES EXPORT_NAME robots OUTPUT_NAME ompl_kef_robots)
@@ -13,6 +17,16 @@ target_include_directories(ompl_kef_robots PUBLIC
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(ompl_kef_robots SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(ompl_kef_robots PUBLIC Eigen3::Eigen Boost::headers)
+# urdfdom (and console_bridge, through which it reports errors) stay private: no urdfdom type is in a public header.
+target_link_libraries(ompl_kef_robots PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge ${CMAKE_DL_LIBS})
+
+# Data files (robot descriptions) are found at run time: $OMPL_KEF_DATA_DIR, then the installed share folder
+# relative to the library, then this source tree (build-tree fallback). See DataFiles.h.
+set(OMPL_KEF_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/ompl_kef)
+file(RELATIVE_PATH OMPL_KEF_DATA_DIR_FROM_LIBRARY ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}
+     ${CMAKE_INSTALL_PREFIX}/${OMPL_KEF_DATA_INSTALL_DIR})
+set_source_files_properties(src/DataFiles.cpp PROPERTIES COMPILE_DEFINITIONS
+    "OMPL_KEF_DATA_DIR_FROM_LIBRARY=\"${OMPL_KEF_DATA_DIR_FROM_LIBRARY}\";OMPL_KEF_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_compile_options(ompl_kef_robots PRIVATE ${OMPL_KEF_WARNINGS})
 
 install(TARGETS ompl_kef_robots EXPORT ompl_kefTargets
@@ -20,3 +34,4 @@ install(TARGETS ompl_kef_robots EXPORT ompl_kefTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES franka_panda/franka_panda.urdf DESTINATION ${OMPL_KEF_DATA_INSTALL_DIR}/robots/franka_panda)

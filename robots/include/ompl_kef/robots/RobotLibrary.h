@@ -5,6 +5,7 @@
 
 #include <ompl_kef/robots/RobotModel.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -12,12 +13,34 @@ namespace ompl_kef
 {
     namespace robots
     {
-        /** \brief The robots shipped with ompl_kef, by the names that `kef --robot` accepts. */
+        /** \brief How to turn a robot description into a planning model (see KinematicTreeOptions). */
+        struct RobotLoadOptions
+        {
+            /** \brief Planned joints by name, in the order of q (empty: the robot's default). */
+            std::vector<std::string> joints;
+            /** \brief Plan the chain from the root to this link (used when joints is empty). */
+            std::string tip;
+            /** \brief Armature (reflected rotor inertia) on the diagonal of M: none, one value for all planned
+                joints, or one per planned joint. */
+            std::vector<double> armature;
+            /** \brief Values of locked joints by name (others sit at 0, or at the limit nearest 0). */
+            std::map<std::string, double> locked;
+        };
+
+        /** \brief The robots shipped with ompl_kef, by the names that `kef --robot` accepts:
+            "planar2" (the KEF paper's 2-link arm), "franka" (Franka Emika Panda arm, joints panda_joint1..7,
+            with the Franka Hand attached and its fingers locked at 0 m) and "franka_nohand" (the arm alone,
+            ending at the flange panda_link8). */
         std::vector<std::string> builtinRobotNames();
 
-        /** \brief Loads a robot by name (one of builtinRobotNames()).
-            \throws ompl_kef::Exception naming \p spec and the accepted names when it is unknown. */
-        RobotModelConstPtr loadRobot(const std::string &spec);
+        /** \brief Loads a robot: a name of builtinRobotNames(), or the path of any .urdf file (a spec ending in
+            ".urdf" or containing '/').
+            For a URDF, the planned joints are \p options.joints, else the chain to \p options.tip, else every
+            movable non-mimic joint; for "franka"/"franka_nohand" the default is panda_joint1..7.
+            \throws ompl_kef::Exception naming \p spec and the accepted names when it is unknown, or naming the
+            file and element when a URDF is bad; options that do not apply (joints or armature for planar2)
+            are rejected too. */
+        RobotModelConstPtr loadRobot(const std::string &spec, const RobotLoadOptions &options = {});
     }  // namespace robots
 }  // namespace ompl_kef
 

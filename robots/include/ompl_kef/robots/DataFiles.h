@@ -1,0 +1,27 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_ROBOTS_DATA_FILES_H
+#define OMPL_KEF_ROBOTS_DATA_FILES_H
+
+#include <string>
+#include <vector>
+
+namespace ompl_kef
+{
+    namespace robots
+    {
+        /** \brief The folders searched for ompl_kef's data files (robot descriptions, meshes), in order:
+            1. $OMPL_KEF_DATA_DIR, when set;
+            2. the installed data folder, found relative to the ompl_kef_robots library at run time
+               (LIBDIR/../share/ompl_kef for the default layout);
+            3. the source tree the library was built from (a build-tree fallback).
+            Each holds the shipped files under the same relative paths, e.g. robots/franka_panda/franka_panda.urdf. */
+        std::vector<std::string> dataSearchPath();
+
+        /** \brief The first existing file \p relative (e.g. "robots/franka_panda/franka_panda.urdf") under
+            dataSearchPath(). \throws ompl_kef::Exception naming the file and every folder searched. */
+        std::string findDataFile(const std::string &relative);
+    }  // namespace robots
+}  // namespace ompl_kef
+
+#endif

@@ -1,0 +1,43 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_ROBOTS_KINEMATIC_TREE_ALGORITHMS_H
+#define OMPL_KEF_ROBOTS_KINEMATIC_TREE_ALGORITHMS_H
+
+#include <ompl_kef/robots/KinematicTree.h>
+
+namespace ompl_kef
+{
+    namespace robots
+    {
+        /** \brief Forward kinematics of every body and link frame: fills data.bodyRotation/bodyTranslation,
+            data.motion and data.linkRotation/linkTranslation. Allocation-free; q is not checked (the caller
+            passes model.dimension() finite entries). */
+        void computeForwardKinematics(const KinematicTree &model, KinematicTreeData &data,
+                                      const Eigen::Ref<const Eigen::VectorXd> &q);
+
+        /** \brief Geometric Jacobian of link \p link at the configuration of the last computeForwardKinematics()
+            call: rows 0-2 the linear velocity of the link frame's origin, rows 3-5 its angular velocity, both in
+            world coordinates, per unit joint velocity of each planned joint (mimic joints add into their source
+            column).
+            \param[out] J a 6 x model.dimension() matrix, overwritten. Allocation-free. */
+        void computeLinkJacobian(const KinematicTree &model, const KinematicTreeData &data, int link,
+                                 Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J);
+
+        /** \brief M(q) by the composite rigid body algorithm (Featherstone), in world coordinates: the kinetic
+            energy metric of Eq. (2) of the KEF paper. Runs computeForwardKinematics(), fills data.H over the
+            bodies, projects it onto the planned joints (mimic joints) and adds the armature.
+            \return data.M. Allocation-free. */
+        const Eigen::MatrixXd &computeCompositeRigidBodyMassMatrix(const KinematicTree &model, KinematicTreeData &data,
+                                                                   const Eigen::Ref<const Eigen::VectorXd> &q);
+
+        /** \brief M(q) and its partial derivatives dM/dq_k (data.dM[k]), analytically: with M_ij = S_j . Ic_i S_i
+            (j an ancestor of i or i itself), the derivative by joint k is S_j . (S_k x* Ic_i S_i) when j < k <= i
+            in the tree, S_j . (S_k x* Ic_k - Ic_k S_k x) S_i when k lies strictly below i, and 0 otherwise
+            (x and x* are the spatial motion and force cross products).
+            \return data.dM. Allocation-free. */
+        const std::vector<Eigen::MatrixXd> &computeCompositeRigidBodyMassMatrixDerivatives(
+            const KinematicTree &model, KinematicTreeData &data, const Eigen::Ref<const Eigen::VectorXd> &q);
+    }  // namespace robots
+}  // namespace ompl_kef
+
+#endif

@@ -1,0 +1,70 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/robots/DataFiles.h>
+
+#include <cstdlib>
+#include <dlfcn.h>
+#include <fstream>
+
+namespace ompl_kef
+{
+    namespace robots
+    {
+        namespace
+        {
+            /** \brief Folder of the shared object (or executable) that holds this function. */
+            std::string libraryDirectory()
+            {
+                Dl_info info;
+                if (dladdr(reinterpret_cast<void *>(&libraryDirectory), &info) == 0 || info.dli_fname == nullptr)
+                {
+                    return "";
+                }
+                const std::string file = info.dli_fname;
+                const auto slash = file.find_last_of('/');
+                return slash == std::string::npos ? std::string(".") : file.substr(0, slash);
+            }
+
+            bool isReadableFile(const std::string &path)
+            {
+                return static_cast<bool>(std::ifstream(path));
+            }
+        }  // namespace
+
+        std::vector<std::string> dataSearchPath()
+        {
+            std::vector<std::string> dirs;
+            if (const char *env = std::getenv("OMPL_KEF_DATA_DIR"))
+            {
+                if (*env != '\0')
+                {
+                    dirs.emplace_back(env);
+                }
+            }
+            const std::string lib = libraryDirectory();
+            if (!lib.empty())
+            {
+                dirs.push_back(lib + "/" + OMPL_KEF_DATA_DIR_FROM_LIBRARY);
+            }
+            dirs.emplace_back(OMPL_KEF_SOURCE_DATA_DIR);
+            return dirs;
+        }
+
+        std::string findDataFile(const std::string &relative)
+        {
+            std::string searched;
+            for (const std::string &dir : dataSearchPath())
+            {
+                const std::string path = dir + "/" + relative;
+                if (isReadableFile(path))
+                {
+                    return path;
+                }
+                searched += (searched.empty() ? "" : ", ") + dir;
+            }
+            throw Exception("data file '" + relative + "'",
+                            "not found; searched " + searched + " (set OMPL_KEF_DATA_DIR to the folder that holds it)");
+        }
+    }  // namespace robots
+}  // namespace ompl_kef

@@ -1,0 +1,320 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/robots/KinematicTreeAlgorithms.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace ompl_kef
+{
+    namespace robots
+    {
+        namespace
+        {
+            using Vector6d = KinematicTreeData::Vector6d;
+
+            /** \brief Rotation by \p angle about the unit axis \p a: c I + s [a]x + (1 - c) a a^T (Rodrigues). */
+            inline Eigen::Matrix3d axisRotation(const Eigen::Vector3d &a, double angle)
+            {
+                const double c = std::cos(angle);
+                const double s = std::sin(angle);
+                const double t = 1.0 - c;
+                Eigen::Matrix3d R;
+                R(0, 0) = c + t * a.x() * a.x();
+                R(1, 1) = c + t * a.y() * a.y();
+                R(2, 2) = c + t * a.z() * a.z();
+                const double xy = t * a.x() * a.y();
+                const double xz = t * a.x() * a.z();
+                const double yz = t * a.y() * a.z();
+                R(0, 1) = xy - s * a.z();
+                R(1, 0) = xy + s * a.z();
+                R(0, 2) = xz + s * a.y();
+                R(2, 0) = xz - s * a.y();
+                R(1, 2) = yz - s * a.x();
+                R(2, 1) = yz + s * a.x();
+                return R;
+            }
+
+            /** \brief Spatial force F = I S of a rigid-body inertia about the world origin (mass m, first moment
+                h = m c, rotational inertia I about the origin) moving with twist S = (w, v): moment h x v + I w,
+                force m v + w x h. */
+            inline Vector6d applyInertia(double m, const Eigen::Vector3d &h, const Eigen::Matrix3d &I,
+                                         const Vector6d &S)
+            {
+                const Eigen::Vector3d w = S.head<3>();
+                const Eigen::Vector3d v = S.tail<3>();
+                Vector6d F;
+                F.head<3>() = h.cross(v) + I * w;
+                F.tail<3>() = m * v + w.cross(h);
+                return F;
+            }
+
+            /** \brief Spatial force cross product S x* F = (w x n + v x f, w x f). */
+            inline Vector6d crossForce(const Vector6d &S, const Vector6d &F)
+            {
+                const Eigen::Vector3d w = S.head<3>();
+                const Eigen::Vector3d v = S.tail<3>();
+                const Eigen::Vector3d n = F.head<3>();
+                const Eigen::Vector3d f = F.tail<3>();
+                Vector6d out;
+                out.head<3>() = w.cross(n) + v.cross(f);
+                out.tail<3>() = w.cross(f);
+                return out;
+            }
+
+            /** \brief Spatial motion cross product S x T = (w x w2, w x v2 + v x w2). */
+            inline Vector6d crossMotion(const Vector6d &S, const Vector6d &T)
+            {
+                const Eigen::Vector3d w = S.head<3>();
+                const Eigen::Vector3d v = S.tail<3>();
+                const Eigen::Vector3d w2 = T.head<3>();
+                const Eigen::Vector3d v2 = T.tail<3>();
+                Vector6d out;
+                out.head<3>() = w.cross(w2);
+                out.tail<3>() = w.cross(v2) + v.cross(w2);
+                return out;
+            }
+
+            /** \brief out = G^T X G: the matrix over bodies \p X seen in planned coordinates (a body's joint
+                velocity is multiplier * qdot[coordinate]). */
+            inline void projectToCoordinates(const std::vector<TreeBody> &bodies, const Eigen::MatrixXd &X,
+                                             Eigen::MatrixXd &out)
+            {
+                out.setZero();
+                const auto nb = static_cast<Eigen::Index>(bodies.size());
+                for (Eigen::Index a = 0; a < nb; ++a)
+                {
+                    const TreeBody &A = bodies[static_cast<std::size_t>(a)];
+                    for (Eigen::Index b = 0; b < nb; ++b)
+                    {
+                        const TreeBody &B = bodies[static_cast<std::size_t>(b)];
+                        out(A.coordinate, B.coordinate) += A.multiplier * B.multiplier * X(a, b);
+                    }
+                }
+            }
+
+            /** \brief Composite inertias, F_i = Ic_i S_i and H over the bodies (after forward kinematics). */
+            void compositeRigidBody(const KinematicTree &model, KinematicTreeData &data)
+            {
+                const std::vector<TreeBody> &bodies = model.bodies();
+                const int nb = static_cast<int>(bodies.size());
+                for (int b = 0; b < nb; ++b)
+                {
+                    const TreeBody &B = bodies[static_cast<std::size_t>(b)];
+                    const Eigen::Matrix3d &R = data.bodyRotation[static_cast<std::size_t>(b)];
+                    const Eigen::Vector3d c = data.bodyTranslation[static_cast<std::size_t>(b)] + R * B.com;
+                    data.compositeMass[static_cast<std::size_t>(b)] = B.mass;
+                    data.compositeMoment[static_cast<std::size_t>(b)] = B.mass * c;
+                    Eigen::Matrix3d I = R * B.inertia * R.transpose();
+                    I.diagonal().array() += B.mass * c.squaredNorm();
+                    I.noalias() -= B.mass * c * c.transpose();
+                    data.compositeInertia[static_cast<std::size_t>(b)] = I;
+                }
+                for (int b = nb - 1; b >= 0; --b)
+                {
+                    const int p = bodies[static_cast<std::size_t>(b)].parent;
+                    if (p >= 0)
+                    {
+                        data.compositeMass[static_cast<std::size_t>(p)] += data.compositeMass[static_cast<std::size_t>(b)];
+                        data.compositeMoment[static_cast<std::size_t>(p)] +=
+                            data.compositeMoment[static_cast<std::size_t>(b)];
+                        data.compositeInertia[static_cast<std::size_t>(p)] +=
+                            data.compositeInertia[static_cast<std::size_t>(b)];
+                    }
+                }
+                data.H.setZero();
+                for (int i = 0; i < nb; ++i)
+                {
+                    const auto is = static_cast<std::size_t>(i);
+                    const Vector6d F = applyInertia(data.compositeMass[is], data.compositeMoment[is],
+                                                    data.compositeInertia[is], data.motion[is]);
+                    data.force[is] = F;
+                    data.H(i, i) = data.motion[is].dot(F);
+                    for (int j = bodies[is].parent; j >= 0; j = bodies[static_cast<std::size_t>(j)].parent)
+                    {
+                        const double v = data.motion[static_cast<std::size_t>(j)].dot(F);
+                        data.H(i, j) = v;
+                        data.H(j, i) = v;
+                    }
+                }
+            }
+
+            void finishMassMatrix(const KinematicTree &model, KinematicTreeData &data)
+            {
+                projectToCoordinates(model.bodies(), data.H, data.M);
+                data.M.diagonal() += model.armature();
+            }
+        }  // namespace
+
+        void computeForwardKinematics(const KinematicTree &model, KinematicTreeData &data,
+                                      const Eigen::Ref<const Eigen::VectorXd> &q)
+        {
+            const std::vector<TreeBody> &bodies = model.bodies();
+            for (std::size_t b = 0; b < bodies.size(); ++b)
+            {
+                const TreeBody &B = bodies[b];
+                const double theta = B.multiplier * q[B.coordinate] + B.offset;
+                Eigen::Matrix3d Rj;
+                Eigen::Vector3d pj;
+                if (B.parent < 0)
+                {
+                    Rj = B.rotation;
+                    pj = B.translation;
+                }
+                else
+                {
+                    const auto p = static_cast<std::size_t>(B.parent);
+                    Rj.noalias() = data.bodyRotation[p] * B.rotation;
+                    pj = data.bodyTranslation[p];
+                    pj.noalias() += data.bodyRotation[p] * B.translation;
+                }
+                const Eigen::Vector3d w = Rj * B.axis;
+                Vector6d &S = data.motion[b];
+                if (B.prismatic)
+                {
+                    data.bodyRotation[b] = Rj;
+                    data.bodyTranslation[b] = pj + theta * w;
+                    S.head<3>().setZero();
+                    S.tail<3>() = w;
+                }
+                else
+                {
+                    data.bodyRotation[b].noalias() = Rj * axisRotation(B.axis, theta);
+                    data.bodyTranslation[b] = pj;
+                    S.head<3>() = w;
+                    S.tail<3>() = pj.cross(w);  // velocity of the point at the world origin
+                }
+            }
+            const std::vector<TreeLink> &links = model.links();
+            for (std::size_t l = 0; l < links.size(); ++l)
+            {
+                const TreeLink &L = links[l];
+                if (L.body < 0)
+                {
+                    data.linkRotation[l] = L.rotation;
+                    data.linkTranslation[l] = L.translation;
+                }
+                else
+                {
+                    const auto b = static_cast<std::size_t>(L.body);
+                    data.linkRotation[l].noalias() = data.bodyRotation[b] * L.rotation;
+                    data.linkTranslation[l] = data.bodyTranslation[b];
+                    data.linkTranslation[l].noalias() += data.bodyRotation[b] * L.translation;
+                }
+            }
+        }
+
+        void computeLinkJacobian(const KinematicTree &model, const KinematicTreeData &data, int link,
+                                 Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J)
+        {
+            J.setZero();
+            const Eigen::Vector3d &p = data.linkTranslation[static_cast<std::size_t>(link)];
+            const std::vector<TreeBody> &bodies = model.bodies();
+            for (int a = model.links()[static_cast<std::size_t>(link)].body; a >= 0;
+                 a = bodies[static_cast<std::size_t>(a)].parent)
+            {
+                const TreeBody &A = bodies[static_cast<std::size_t>(a)];
+                const Vector6d &S = data.motion[static_cast<std::size_t>(a)];
+                if (A.prismatic)
+                {
+                    J.col(A.coordinate).head<3>() += A.multiplier * S.tail<3>();
+                }
+                else
+                {
+                    const Eigen::Vector3d w = S.head<3>();
+                    J.col(A.coordinate).head<3>() +=
+                        A.multiplier * w.cross(p - data.bodyTranslation[static_cast<std::size_t>(a)]);
+                    J.col(A.coordinate).tail<3>() += A.multiplier * w;
+                }
+            }
+        }
+
+        const Eigen::MatrixXd &computeCompositeRigidBodyMassMatrix(const KinematicTree &model, KinematicTreeData &data,
+                                                                   const Eigen::Ref<const Eigen::VectorXd> &q)
+        {
+            computeForwardKinematics(model, data, q);
+            compositeRigidBody(model, data);
+            finishMassMatrix(model, data);
+            return data.M;
+        }
+
+        const std::vector<Eigen::MatrixXd> &computeCompositeRigidBodyMassMatrixDerivatives(
+            const KinematicTree &model, KinematicTreeData &data, const Eigen::Ref<const Eigen::VectorXd> &q)
+        {
+            computeCompositeRigidBodyMassMatrix(model, data, q);
+            const std::vector<TreeBody> &bodies = model.bodies();
+            const int nb = static_cast<int>(bodies.size());
+            auto parentOf = [&](int b) { return bodies[static_cast<std::size_t>(b)].parent; };
+            for (Eigen::MatrixXd &d : data.dH)
+            {
+                d.setZero();
+            }
+            for (int i = 0; i < nb; ++i)
+            {
+                const Vector6d &Fi = data.force[static_cast<std::size_t>(i)];
+                // Joint k on the path from i up (k <= i) turns S_i and Ic_i rigidly: d(Ic_i S_i) = S_k x* F_i;
+                // S_j for j above k is unchanged.
+                for (int k = i; k >= 0; k = parentOf(k))
+                {
+                    const int jTop = parentOf(k);
+                    if (jTop < 0)
+                    {
+                        continue;
+                    }
+                    const Vector6d Z = crossForce(data.motion[static_cast<std::size_t>(k)], Fi);
+                    Eigen::MatrixXd &dHk = data.dH[static_cast<std::size_t>(k)];
+                    for (int j = jTop; j >= 0; j = parentOf(j))
+                    {
+                        const double v = data.motion[static_cast<std::size_t>(j)].dot(Z);
+                        dHk(i, j) += v;
+                        dHk(j, i) += v;
+                    }
+                }
+            }
+            for (int k = 0; k < nb; ++k)
+            {
+                const auto ks = static_cast<std::size_t>(k);
+                const Vector6d &Sk = data.motion[ks];
+                Eigen::MatrixXd &dHk = data.dH[ks];
+                // Joint k strictly below i turns only its own subtree: dIc_i = S_k x* Ic_k - Ic_k S_k x.
+                for (int i = parentOf(k); i >= 0; i = parentOf(i))
+                {
+                    const Vector6d &Si = data.motion[static_cast<std::size_t>(i)];
+                    const Vector6d Y = crossForce(Sk, applyInertia(data.compositeMass[ks], data.compositeMoment[ks],
+                                                                   data.compositeInertia[ks], Si)) -
+                                       applyInertia(data.compositeMass[ks], data.compositeMoment[ks],
+                                                    data.compositeInertia[ks], crossMotion(Sk, Si));
+                    dHk(i, i) += Si.dot(Y);
+                    for (int j = parentOf(i); j >= 0; j = parentOf(j))
+                    {
+                        const double v = data.motion[static_cast<std::size_t>(j)].dot(Y);
+                        dHk(i, j) += v;
+                        dHk(j, i) += v;
+                    }
+                }
+            }
+            for (Eigen::MatrixXd &d : data.dM)
+            {
+                d.setZero();
+            }
+            // Chain rule through theta_b = multiplier_b q[coordinate_b] + offset_b (mimic joints).
+            const auto nbi = static_cast<Eigen::Index>(nb);
+            for (int b = 0; b < nb; ++b)
+            {
+                const TreeBody &B = bodies[static_cast<std::size_t>(b)];
+                Eigen::MatrixXd &out = data.dM[static_cast<std::size_t>(B.coordinate)];
+                const Eigen::MatrixXd &dHb = data.dH[static_cast<std::size_t>(b)];
+                for (Eigen::Index x = 0; x < nbi; ++x)
+                {
+                    const TreeBody &X = bodies[static_cast<std::size_t>(x)];
+                    for (Eigen::Index y = 0; y < nbi; ++y)
+                    {
+                        const TreeBody &Y = bodies[static_cast<std::size_t>(y)];
+                        out(X.coordinate, Y.coordinate) += B.multiplier * X.multiplier * Y.multiplier * dHb(x, y);
+                    }
+                }
+            }
+            return data.dM;
+        }
+    }  // namespace robots
+}  // namespace ompl_kef

@@ -1,0 +1,130 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/robots/KinematicTree.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/robots/UrdfParser.h>
+
+using namespace ompl_kef::robots;
+
+namespace
+{
+    std::string dataFile(const std::string &name)
+    {
+        return std::string(OMPL_KEF_TEST_DATA_DIR) + "/urdf/" + name;
+    }
+
+    /** Expects loading \p file (with \p options) to throw an ompl_kef::Exception whose message contains the
+        file name and every string of \p needles. */
+    void expectBadUrdf(const std::string &file, const std::vector<std::string> &needles,
+                       const RobotLoadOptions &options = {})
+    {
+        try
+        {
+            loadRobot(file, options);
+            ADD_FAILURE() << file << ": no exception";
+        }
+        catch (const ompl_kef::Exception &e)
+        {
+            const std::string msg = e.what();
+            EXPECT_NE(msg.find(file), std::string::npos) << msg;
+            for (const std::string &needle : needles)
+            {
+                EXPECT_NE(msg.find(needle), std::string::npos) << "'" << needle << "' not in: " << msg;
+            }
+            EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line expected: " << msg;
+        }
+    }
+}  // namespace
+
+TEST(UrdfParser, ReadsLinksJointsAndInertials)
+{
+    const RobotDescription d = parseUrdfFile(dataFile("tree.urdf"));
+    EXPECT_EQ(d.name, "test_tree");
+    EXPECT_EQ(d.links.size(), 9u);
+    EXPECT_EQ(d.joints.size(), 8u);
+    EXPECT_EQ(d.links[static_cast<std::size_t>(d.root)].name, "base");
+    for (const LinkDescription &l : d.links)
+    {
+        if (l.name == "a")
+        {
+            EXPECT_DOUBLE_EQ(l.mass, 2.5);
+            EXPECT_TRUE(l.com.isApprox(Eigen::Vector3d(0.1, 0.05, 0.3)));
+            // The inertial origin's rotation is applied: trace and eigenvalues are preserved.
+            EXPECT_NEAR(l.inertia.trace(), 0.05 + 0.04 + 0.03, 1e-15);
+            EXPECT_GT(std::abs(l.inertia(0, 0) - 0.05), 1e-4);
+        }
+        if (l.name == "d")
+        {
+            EXPECT_EQ(l.mass, 0.0);
+            EXPECT_TRUE(l.inertia.isZero(0.0));
+        }
+    }
+    for (const JointDescription &j : d.joints)
+    {
+        if (j.name == "j_b")
+        {
+            EXPECT_EQ(j.type, JointType::CONTINUOUS);
+            EXPECT_NEAR(j.axis.norm(), 1.0, 1e-15);
+        }
+        if (j.name == "j_e")
+        {
+            EXPECT_EQ(j.mimicJoint, "j_d");
+            EXPECT_DOUBLE_EQ(j.mimicMultiplier, -0.7);
+        }
+    }
+}
+
+TEST(UrdfParser, RemoveSubtreeDropsLinksAndJointsBelow)
+{
+    const RobotDescription d = parseUrdfFile(dataFile("tree.urdf"));
+    const RobotDescription cut = removeSubtree(d, "c");
+    EXPECT_EQ(cut.links.size(), 6u);   // c, d, e removed
+    EXPECT_EQ(cut.joints.size(), 5u);  // j_c, j_d, j_e removed
+    EXPECT_THROW(removeSubtree(d, "base"), ompl_kef::Exception);
+    EXPECT_THROW(removeSubtree(d, "nope"), ompl_kef::Exception);
+}
+
+TEST(UrdfParser, UnreadableFile)
+{
+    expectBadUrdf(dataFile("does_not_exist.urdf"), {"cannot open"});
+}
+
+TEST(UrdfParser, NotWellFormedXml)
+{
+    expectBadUrdf(dataFile("bad_xml.urdf"), {"URDF rejected"});
+}
+
+TEST(UrdfParser, MissingParentLink)
+{
+    expectBadUrdf(dataFile("bad_missing_parent.urdf"), {"ghost_link", "elbow"});
+}
+
+TEST(UrdfParser, JointWithoutLimits)
+{
+    expectBadUrdf(dataFile("bad_no_limits.urdf"), {"shoulder", "limit"});
+}
+
+TEST(UrdfParser, PlannedJointWithEmptyLimits)
+{
+    expectBadUrdf(dataFile("bad_equal_limits.urdf"), {"pitch", "lower < upper"});
+}
+
+TEST(UrdfParser, NegativeMass)
+{
+    expectBadUrdf(dataFile("bad_negative_mass.urdf"), {"forearm", "mass", ">= 0"});
+}
+
+TEST(UrdfParser, NonPositiveDefiniteInertia)
+{
+    expectBadUrdf(dataFile("bad_inertia.urdf"), {"wrist", "<inertia>", "positive semi-definite"});
+}
+
+TEST(UrdfParser, PlannedJointThatDoesNotExist)
+{
+    RobotLoadOptions options;
+    options.joints = {"joint1", "joint9"};
+    expectBadUrdf(dataFile("planar2.urdf"), {"joint9", "not found", "joint1, joint2"}, options);
+}
