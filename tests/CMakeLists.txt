@@ -24,7 +24,8 @@ ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_leng
 ompl_kef_add_test(test_robots_urdf robots/test_urdf_parser.cpp robots/test_kinematic_tree.cpp robots/test_franka.cpp
                   LIBS ompl_kef::robots)
 ompl_kef_add_test(test_io io/test_path_csv.cpp LIBS ompl_kef::core)
-ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp LIBS kef_cli)
+ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp
+                  kef/test_kef_robot_options.cpp LIBS kef_cli)
 add_dependencies(test_kef_cli kef)
 
 # A consumer project built against the installed tree, as OMPL's tests/cmake_export does.

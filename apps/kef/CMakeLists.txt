@@ -4,6 +4,7 @@ add_library(kef_cli STATIC
     src/EnergyCommand.cpp
     src/Json.cpp
     src/Kef.cpp
+    src/RobotOptions.cpp
 )
 target_include_directories(kef_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(kef_cli PUBLIC ompl_kef)

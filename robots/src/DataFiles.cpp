@@ -1,10 +1,10 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <dlfcn.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/DataFiles.h>
 
 #include <cstdlib>
-#include <dlfcn.h>
 #include <fstream>
 
 namespace ompl_kef

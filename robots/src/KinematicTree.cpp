@@ -5,8 +5,8 @@
 #include <ompl_kef/robots/KinematicTreeAlgorithms.h>
 
 #include <Eigen/Geometry>
-#include <boost/math/constants/constants.hpp>
 #include <algorithm>
+#include <boost/math/constants/constants.hpp>
 #include <cmath>
 #include <functional>
 #include <set>
@@ -92,12 +92,15 @@ namespace ompl_kef
             for (auto &children : childJoints)
             {
                 std::sort(children.begin(), children.end(),
-                          [&](int a, int b) { return d.joints[static_cast<std::size_t>(a)].name <
-                                                     d.joints[static_cast<std::size_t>(b)].name; });
+                          [&](int a, int b) {
+                              return d.joints[static_cast<std::size_t>(a)].name <
+                                     d.joints[static_cast<std::size_t>(b)].name;
+                          });
             }
             std::vector<int> depthFirstJoints;
             std::vector<bool> reached(nLinks, false);
-            std::function<void(int)> visit = [&](int link) {
+            std::function<void(int)> visit = [&](int link)
+            {
                 reached[static_cast<std::size_t>(link)] = true;
                 for (int j : childJoints[static_cast<std::size_t>(link)])
                 {
@@ -117,7 +120,8 @@ namespace ompl_kef
 
             // ---- Planned joints ----
             std::vector<int> planned;
-            auto movableNames = [&]() {
+            auto movableNames = [&]()
+            {
                 std::string names;
                 for (int j : depthFirstJoints)
                 {
@@ -136,12 +140,14 @@ namespace ompl_kef
                     auto it = jointByName.find(name);
                     if (it == jointByName.end())
                     {
-                        throw Exception(src, "planned joint '" + name + "' not found; expected one of: " + movableNames());
+                        throw Exception(src,
+                                        "planned joint '" + name + "' not found; expected one of: " + movableNames());
                     }
                     const JointDescription &jd = d.joints[static_cast<std::size_t>(it->second)];
                     if (!movable(jd))
                     {
-                        throw Exception(src, "planned joint '" + name + "' is fixed; expected one of: " + movableNames());
+                        throw Exception(src,
+                                        "planned joint '" + name + "' is fixed; expected one of: " + movableNames());
                     }
                     if (!jd.mimicJoint.empty())
                     {
@@ -199,8 +205,9 @@ namespace ompl_kef
             }
             if (planned.empty())
             {
-                throw Exception(src, "has no movable joint to plan; expected at least one revolute, continuous or "
-                                     "prismatic joint");
+                throw Exception(src,
+                                "has no movable joint to plan; expected at least one revolute, continuous or "
+                                "prismatic joint");
             }
 
             // ---- Joint space of the planned joints ----
@@ -236,20 +243,21 @@ namespace ompl_kef
                 if (!movable(jd) || !jd.mimicJoint.empty() ||
                     std::find(planned.begin(), planned.end(), it->second) != planned.end())
                 {
-                    throw Exception(src, "joint '" + entry.first +
-                                             "' cannot be locked: it is fixed, a mimic joint or planned");
+                    throw Exception(
+                        src, "joint '" + entry.first + "' cannot be locked: it is fixed, a mimic joint or planned");
                 }
                 const bool limited = jd.type == JointType::REVOLUTE || jd.type == JointType::PRISMATIC;
                 if (!std::isfinite(entry.second) || (limited && (entry.second < jd.lower || entry.second > jd.upper)))
                 {
                     throw Exception(src, "locked value " + number(entry.second) + " of joint '" + entry.first +
-                                             "' is outside its limits [" + number(jd.lower) + ", " +
-                                             number(jd.upper) + "]");
+                                             "' is outside its limits [" + number(jd.lower) + ", " + number(jd.upper) +
+                                             "]");
                 }
             }
             std::vector<JointValue> value(d.joints.size());
             std::vector<int> state(d.joints.size(), 0);  // 0 unresolved, 1 in progress, 2 done
-            std::function<JointValue(int)> resolve = [&](int j) -> JointValue {
+            std::function<JointValue(int)> resolve = [&](int j) -> JointValue
+            {
                 const auto js = static_cast<std::size_t>(j);
                 if (state[js] == 2)
                 {
@@ -312,68 +320,69 @@ namespace ompl_kef
 
             // ---- Bodies and links, depth first; fixed and locked joints lump links into one body ----
             out.links.resize(nLinks);
-            std::vector<Eigen::Vector3d> moment;   // per body: sum m c (body frame)
+            std::vector<Eigen::Vector3d> moment;           // per body: sum m c (body frame)
             std::vector<Eigen::Matrix3d> inertiaAtOrigin;  // per body: inertia about the body origin
             std::function<void(int, int, const Eigen::Matrix3d &, const Eigen::Vector3d &)> place =
-                [&](int link, int body, const Eigen::Matrix3d &R, const Eigen::Vector3d &p) {
-                    const LinkDescription &ld = d.links[static_cast<std::size_t>(link)];
-                    TreeLink &tl = out.links[static_cast<std::size_t>(link)];
-                    tl.name = ld.name;
-                    tl.body = body;
-                    tl.rotation = R;
-                    tl.translation = p;
-                    tl.mass = ld.mass;
-                    tl.com = ld.com;
-                    tl.inertia = ld.inertia;
-                    if (body >= 0)
+                [&](int link, int body, const Eigen::Matrix3d &R, const Eigen::Vector3d &p)
+            {
+                const LinkDescription &ld = d.links[static_cast<std::size_t>(link)];
+                TreeLink &tl = out.links[static_cast<std::size_t>(link)];
+                tl.name = ld.name;
+                tl.body = body;
+                tl.rotation = R;
+                tl.translation = p;
+                tl.mass = ld.mass;
+                tl.com = ld.com;
+                tl.inertia = ld.inertia;
+                if (body >= 0)
+                {
+                    const auto b = static_cast<std::size_t>(body);
+                    const Eigen::Vector3d c = p + R * ld.com;
+                    out.bodies[b].mass += ld.mass;
+                    moment[b] += ld.mass * c;
+                    inertiaAtOrigin[b] += R * ld.inertia * R.transpose() +
+                                          ld.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+                }
+                for (int j : childJoints[static_cast<std::size_t>(link)])
+                {
+                    const JointDescription &jd = d.joints[static_cast<std::size_t>(j)];
+                    const JointValue &v = value[static_cast<std::size_t>(j)];
+                    const Eigen::Matrix3d Rj = R * jd.rotation;
+                    const Eigen::Vector3d pj = p + R * jd.translation;
+                    if (v.coordinate < 0)
                     {
-                        const auto b = static_cast<std::size_t>(body);
-                        const Eigen::Vector3d c = p + R * ld.com;
-                        out.bodies[b].mass += ld.mass;
-                        moment[b] += ld.mass * c;
-                        inertiaAtOrigin[b] += R * ld.inertia * R.transpose() +
-                                              ld.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
-                    }
-                    for (int j : childJoints[static_cast<std::size_t>(link)])
-                    {
-                        const JointDescription &jd = d.joints[static_cast<std::size_t>(j)];
-                        const JointValue &v = value[static_cast<std::size_t>(j)];
-                        const Eigen::Matrix3d Rj = R * jd.rotation;
-                        const Eigen::Vector3d pj = p + R * jd.translation;
-                        if (v.coordinate < 0)
+                        // Rigid: fixed, locked, or a mimic of a locked joint.
+                        if (jd.type == JointType::PRISMATIC)
                         {
-                            // Rigid: fixed, locked, or a mimic of a locked joint.
-                            if (jd.type == JointType::PRISMATIC)
-                            {
-                                place(jd.child, body, Rj, pj + Rj * jd.axis * v.offset);
-                            }
-                            else if (movable(jd))
-                            {
-                                place(jd.child, body, Rj * axisRotation(jd.axis, v.offset), pj);
-                            }
-                            else
-                            {
-                                place(jd.child, body, Rj, pj);
-                            }
-                            continue;
+                            place(jd.child, body, Rj, pj + Rj * jd.axis * v.offset);
                         }
-                        TreeBody tb;
-                        tb.joint = jd.name;
-                        tb.parent = body;
-                        tb.prismatic = jd.type == JointType::PRISMATIC;
-                        tb.rotation = Rj;
-                        tb.translation = pj;
-                        tb.axis = jd.axis;
-                        tb.coordinate = v.coordinate;
-                        tb.multiplier = v.multiplier;
-                        tb.offset = v.offset;
-                        out.bodies.push_back(tb);
-                        moment.emplace_back(Eigen::Vector3d::Zero());
-                        inertiaAtOrigin.emplace_back(Eigen::Matrix3d::Zero());
-                        place(jd.child, static_cast<int>(out.bodies.size()) - 1, Eigen::Matrix3d::Identity(),
-                              Eigen::Vector3d::Zero());
+                        else if (movable(jd))
+                        {
+                            place(jd.child, body, Rj * axisRotation(jd.axis, v.offset), pj);
+                        }
+                        else
+                        {
+                            place(jd.child, body, Rj, pj);
+                        }
+                        continue;
                     }
-                };
+                    TreeBody tb;
+                    tb.joint = jd.name;
+                    tb.parent = body;
+                    tb.prismatic = jd.type == JointType::PRISMATIC;
+                    tb.rotation = Rj;
+                    tb.translation = pj;
+                    tb.axis = jd.axis;
+                    tb.coordinate = v.coordinate;
+                    tb.multiplier = v.multiplier;
+                    tb.offset = v.offset;
+                    out.bodies.push_back(tb);
+                    moment.emplace_back(Eigen::Vector3d::Zero());
+                    inertiaAtOrigin.emplace_back(Eigen::Matrix3d::Zero());
+                    place(jd.child, static_cast<int>(out.bodies.size()) - 1, Eigen::Matrix3d::Identity(),
+                          Eigen::Vector3d::Zero());
+                }
+            };
             place(d.root, -1, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
             for (std::size_t b = 0; b < out.bodies.size(); ++b)
             {
@@ -405,8 +414,8 @@ namespace ompl_kef
             {
                 if (!std::isfinite(out.armature[c]) || out.armature[c] < 0.0)
                 {
-                    throw Exception(src, "armature of joint '" + out.jointNames[static_cast<std::size_t>(c)] +
-                                             "' is " + number(out.armature[c]) + "; expected a finite value >= 0");
+                    throw Exception(src, "armature of joint '" + out.jointNames[static_cast<std::size_t>(c)] + "' is " +
+                                             number(out.armature[c]) + "; expected a finite value >= 0");
                 }
             }
             return out;
@@ -414,16 +423,16 @@ namespace ompl_kef
 
         KinematicTree::KinematicTree(const RobotDescription &description, const KinematicTreeOptions &options,
                                      const std::string &name)
-          : KinematicTree(build(description, options), name.empty() ? description.name : name)
+            : KinematicTree(build(description, options), name.empty() ? description.name : name)
         {
         }
 
         KinematicTree::KinematicTree(Built built, const std::string &name)
-          : RobotModel(name, std::move(built.jointNames), std::move(built.lower), std::move(built.upper),
-                       std::move(built.continuous))
-          , bodies_(std::move(built.bodies))
-          , links_(std::move(built.links))
-          , armature_(std::move(built.armature))
+            : RobotModel(name, std::move(built.jointNames), std::move(built.lower), std::move(built.upper),
+                         std::move(built.continuous)),
+              bodies_(std::move(built.bodies)),
+              links_(std::move(built.links)),
+              armature_(std::move(built.armature))
         {
         }
 
@@ -440,19 +449,19 @@ namespace ompl_kef
         }
 
         KinematicTreeData::KinematicTreeData(const KinematicTree &model)
-          : RobotData(model, model.dimension())
-          , bodyRotation(model.bodies().size(), Eigen::Matrix3d::Identity())
-          , bodyTranslation(model.bodies().size(), Eigen::Vector3d::Zero())
-          , motion(model.bodies().size(), Vector6d::Zero())
-          , linkRotation(model.links().size(), Eigen::Matrix3d::Identity())
-          , linkTranslation(model.links().size(), Eigen::Vector3d::Zero())
-          , compositeMass(model.bodies().size(), 0.0)
-          , compositeMoment(model.bodies().size(), Eigen::Vector3d::Zero())
-          , compositeInertia(model.bodies().size(), Eigen::Matrix3d::Zero())
-          , force(model.bodies().size(), Vector6d::Zero())
-          , H(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(model.bodies().size()),
-                                    static_cast<Eigen::Index>(model.bodies().size())))
-          , dH(model.bodies().size(), H)
+            : RobotData(model, model.dimension()),
+              bodyRotation(model.bodies().size(), Eigen::Matrix3d::Identity()),
+              bodyTranslation(model.bodies().size(), Eigen::Vector3d::Zero()),
+              motion(model.bodies().size(), Vector6d::Zero()),
+              linkRotation(model.links().size(), Eigen::Matrix3d::Identity()),
+              linkTranslation(model.links().size(), Eigen::Vector3d::Zero()),
+              compositeMass(model.bodies().size(), 0.0),
+              compositeMoment(model.bodies().size(), Eigen::Vector3d::Zero()),
+              compositeInertia(model.bodies().size(), Eigen::Matrix3d::Zero()),
+              force(model.bodies().size(), Vector6d::Zero()),
+              H(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(model.bodies().size()),
+                                      static_cast<Eigen::Index>(model.bodies().size()))),
+              dH(model.bodies().size(), H)
         {
         }
 

@@ -115,7 +115,8 @@ namespace ompl_kef
                     const int p = bodies[static_cast<std::size_t>(b)].parent;
                     if (p >= 0)
                     {
-                        data.compositeMass[static_cast<std::size_t>(p)] += data.compositeMass[static_cast<std::size_t>(b)];
+                        data.compositeMass[static_cast<std::size_t>(p)] +=
+                            data.compositeMass[static_cast<std::size_t>(b)];
                         data.compositeMoment[static_cast<std::size_t>(p)] +=
                             data.compositeMoment[static_cast<std::size_t>(b)];
                         data.compositeInertia[static_cast<std::size_t>(p)] +=

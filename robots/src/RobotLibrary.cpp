@@ -77,7 +77,8 @@ namespace ompl_kef
             {
                 accepted += (accepted.empty() ? "" : ", ") + name;
             }
-            throw Exception("robot '" + spec + "'", "unknown; expected one of: " + accepted + ", or a path to a .urdf file");
+            throw Exception("robot '" + spec + "'",
+                            "unknown; expected one of: " + accepted + ", or a path to a .urdf file");
         }
     }  // namespace robots
 }  // namespace ompl_kef

@@ -1,13 +1,12 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <console_bridge/console.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/UrdfParser.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
-
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -72,7 +71,8 @@ namespace ompl_kef
                 const std::string where = source + ": <link name=\"" + link.name + "\"> <inertial>";
                 if (!std::isfinite(in.mass) || in.mass < 0.0)
                 {
-                    throw Exception(where, "<mass value=\"" + formatNumber(in.mass) + "\">; expected a finite mass >= 0");
+                    throw Exception(where,
+                                    "<mass value=\"" + formatNumber(in.mass) + "\">; expected a finite mass >= 0");
                 }
                 Eigen::Matrix3d inertia;
                 inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
@@ -118,8 +118,9 @@ namespace ompl_kef
                         out.type = JointType::PRISMATIC;
                         break;
                     default:
-                        throw Exception(where, "unsupported joint type; expected fixed, revolute, continuous or "
-                                               "prismatic");
+                        throw Exception(where,
+                                        "unsupported joint type; expected fixed, revolute, continuous or "
+                                        "prismatic");
                 }
                 auto parent = linkIndex.find(joint.parent_link_name);
                 if (parent == linkIndex.end())
@@ -154,8 +155,9 @@ namespace ompl_kef
                 {
                     if (!joint.limits)
                     {
-                        throw Exception(where, "has no <limit>; expected lower and upper limits for a revolute or "
-                                               "prismatic joint");
+                        throw Exception(where,
+                                        "has no <limit>; expected lower and upper limits for a revolute or "
+                                        "prismatic joint");
                     }
                     out.lower = joint.limits->lower;
                     out.upper = joint.limits->upper;

@@ -1,20 +1,19 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/KinematicTree.h>
 #include <ompl_kef/robots/KinematicTreeAlgorithms.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 #include <ompl_kef/robots/UrdfParser.h>
+#include <sys/stat.h>
 
 #include <Eigen/Eigenvalues>
 #include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
-#include <sys/stat.h>
 
 using namespace ompl_kef::robots;
 
@@ -126,7 +125,8 @@ TEST(Franka, ArmatureShiftsEveryEigenvalue)
     auto d0 = bare->createData();
     auto d1 = shifted->createData();
     const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0.1, -0.5, 0.3, -2.0, 0.4, 1.5, -0.6).finished();
-    const Eigen::VectorXd e0 = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(computeMassMatrix(*bare, *d0, q)).eigenvalues();
+    const Eigen::VectorXd e0 =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(computeMassMatrix(*bare, *d0, q)).eigenvalues();
     const Eigen::VectorXd e1 =
         Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(computeMassMatrix(*shifted, *d1, q)).eigenvalues();
     EXPECT_LT((e1 - e0 - Eigen::VectorXd::Constant(7, 0.1)).cwiseAbs().maxCoeff(), 1e-12);

@@ -1,7 +1,6 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/KinematicTree.h>
 #include <ompl_kef/robots/KinematicTreeAlgorithms.h>
@@ -237,7 +236,8 @@ TEST(KinematicTree, TipSelectsTheChainAndDefaultsPlanEveryMovableJoint)
 TEST(KinematicTree, BadOptionsNameTheJoint)
 {
     const RobotDescription d = parseUrdfFile(dataFile("tree.urdf"));
-    auto expectThrow = [&](const KinematicTreeOptions &o, const std::string &needle) {
+    auto expectThrow = [&](const KinematicTreeOptions &o, const std::string &needle)
+    {
         try
         {
             KinematicTree tree(d, o);

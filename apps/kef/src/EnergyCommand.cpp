@@ -1,14 +1,15 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include "Command.h"
-#include "Json.h"
-
 #include <ompl_kef/io/PathCsv.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
 #include <iomanip>
 #include <ostream>
+
+#include "Command.h"
+#include "Json.h"
+#include "RobotOptions.h"
 
 namespace kef
 {
@@ -19,13 +20,16 @@ namespace kef
         c.summary =
             "Score a joint-space path: its metric length on the kinetic-energy manifold (the integral of "
             "sqrt(dq^T M(q) dq), Eq. (1) of the KEF paper) and its Euclidean joint-space length.";
-        c.options = {
-            {"robot", "NAME", "robot model: planar2", true},
-            {"path", "FILE", "CSV path, one configuration per line (# comments, blank lines allowed)", true},
-            {"json", "", "print one JSON object {robot, points, metric_length, euclidean_length}"},
-        };
-        c.run = [](const ParsedArgs &args, std::ostream &out) {
-            const auto robot = ompl_kef::robots::loadRobot(args.value("robot"));
+        c.options = robotOptionSpecs();
+        c.options.insert(
+            c.options.end(),
+            {
+                {"path", "FILE", "CSV path, one configuration per line (# comments, blank lines allowed)", true},
+                {"json", "", "print one JSON object {robot, points, metric_length, euclidean_length}"},
+            });
+        c.run = [](const ParsedArgs &args, std::ostream &out)
+        {
+            const auto robot = loadRobotFromArgs(args);
             const ompl_kef::io::PathFile path = ompl_kef::io::readPathCsv(args.value("path"), robot->dimension());
             ompl_kef::io::checkPathForRobot(path, *robot);
             auto data = robot->createData();

@@ -14,10 +14,10 @@ namespace ompl_kef
         /** \brief Kind of a joint of a robot description (the URDF joint types that a fixed-base arm uses). */
         enum class JointType
         {
-            FIXED,      ///< rigid connection
-            REVOLUTE,   ///< rotation about the axis, within limits
-            CONTINUOUS, ///< rotation about the axis, unbounded
-            PRISMATIC   ///< translation along the axis, within limits
+            FIXED,       ///< rigid connection
+            REVOLUTE,    ///< rotation about the axis, within limits
+            CONTINUOUS,  ///< rotation about the axis, unbounded
+            PRISMATIC    ///< translation along the axis, within limits
         };
 
         /** \brief One link: its name and inertial (all in the link frame). A link without an inertial has

@@ -1,0 +1,93 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include "RobotOptions.h"
+
+namespace kef
+{
+    namespace
+    {
+        /** \brief Splits "a,b,c" into its entries; \throws UsageError when one is empty. */
+        std::vector<std::string> splitList(const std::string &text, const std::string &what)
+        {
+            std::vector<std::string> out;
+            std::size_t start = 0;
+            while (true)
+            {
+                const std::size_t comma = text.find(',', start);
+                const std::string item =
+                    text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+                if (item.empty())
+                {
+                    throw UsageError(what + ": empty entry in '" + text + "'; expected comma-separated names");
+                }
+                out.push_back(item);
+                if (comma == std::string::npos)
+                {
+                    return out;
+                }
+                start = comma + 1;
+            }
+        }
+    }  // namespace
+
+    std::vector<OptionSpec> robotOptionSpecs()
+    {
+        return {
+            {"robot", "NAME|FILE",
+             "robot: planar2, franka (Panda arm + Franka Hand, fingers locked at 0 m), franka_nohand (arm only), "
+             "or the path of a .urdf file",
+             true},
+            {"joints", "A,B,...", "planned joints of a URDF robot, in this order (default: the robot's own)"},
+            {"tip", "LINK", "plan the joints on the chain from the root to LINK (when --joints is not given)"},
+            {"armature", "A[,A2,...]",
+             "armature (reflected rotor inertia) added to the diagonal of M: one value for every planned joint "
+             "or one per joint (default 0)"},
+            {"lock", "J=V[,K=W]", "values of locked (non-planned) joints (default 0, or the limit nearest 0)"},
+        };
+    }
+
+    ompl_kef::robots::RobotLoadOptions robotLoadOptions(const ParsedArgs &args)
+    {
+        ompl_kef::robots::RobotLoadOptions options;
+        if (args.has("joints"))
+        {
+            options.joints = splitList(args.value("joints"), "--joints");
+        }
+        if (args.has("tip"))
+        {
+            options.tip = args.value("tip");
+            if (options.tip.empty())
+            {
+                throw UsageError("--tip: expected a link name");
+            }
+        }
+        if (args.has("armature"))
+        {
+            const Eigen::VectorXd a = args.vector("armature");
+            options.armature.assign(a.data(), a.data() + a.size());
+        }
+        if (args.has("lock"))
+        {
+            for (const std::string &item : splitList(args.value("lock"), "--lock"))
+            {
+                const std::size_t eq = item.find('=');
+                if (eq == std::string::npos || eq == 0)
+                {
+                    throw UsageError("--lock: '" + item + "' is not JOINT=VALUE");
+                }
+                const std::string joint = item.substr(0, eq);
+                if (options.locked.count(joint) != 0)
+                {
+                    throw UsageError("--lock: joint '" + joint + "' is given twice");
+                }
+                options.locked[joint] = parseNumber(item.substr(eq + 1), "--lock " + joint);
+            }
+        }
+        return options;
+    }
+
+    ompl_kef::robots::RobotModelConstPtr loadRobotFromArgs(const ParsedArgs &args)
+    {
+        return ompl_kef::robots::loadRobot(args.value("robot"), robotLoadOptions(args));
+    }
+}  // namespace kef

@@ -1,0 +1,28 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_KEF_ROBOT_OPTIONS_H
+#define OMPL_KEF_KEF_ROBOT_OPTIONS_H
+
+#include <ompl_kef/robots/RobotLibrary.h>
+
+#include <vector>
+
+#include "ArgParser.h"
+
+namespace kef
+{
+    /** \brief The options that choose a robot, shared by every subcommand that takes one:
+        --robot NAME|FILE.urdf (required), --joints a,b,c, --tip LINK, --armature A[,A2,...], --lock j=v[,k=w].
+        Add them to a Command's options and build the robot with loadRobotFromArgs(). */
+    std::vector<OptionSpec> robotOptionSpecs();
+
+    /** \brief The RobotLoadOptions given by the robot options in \p args.
+        \throws UsageError naming the option on malformed text (empty joint names, a non-number). */
+    ompl_kef::robots::RobotLoadOptions robotLoadOptions(const ParsedArgs &args);
+
+    /** \brief Loads the robot chosen by the robot options in \p args.
+        \throws UsageError on malformed options, ompl_kef::Exception on a bad robot or URDF. */
+    ompl_kef::robots::RobotModelConstPtr loadRobotFromArgs(const ParsedArgs &args);
+}  // namespace kef
+
+#endif

@@ -1,0 +1,100 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+// The Franka Panda's kinetic-energy metric (targets on one core: M(q) <= 1.5 us; M(q) and all dM/dq_k <= 15 us),
+// forward kinematics of every link and one link Jacobian. Configurations cycle through 64 random samples within
+// the joint limits so that no branch or cache pattern is tied to one q.
+
+#include <benchmark/benchmark.h>
+#include <ompl_kef/robots/KinematicTreeAlgorithms.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
+#include <random>
+
+namespace
+{
+    using ompl_kef::robots::KinematicTree;
+    using ompl_kef::robots::KinematicTreeData;
+
+    std::vector<Eigen::VectorXd> samples(const ompl_kef::robots::RobotModel &model)
+    {
+        std::mt19937 rng(1);
+        std::vector<Eigen::VectorXd> out;
+        for (int s = 0; s < 64; ++s)
+        {
+            Eigen::VectorXd q(model.dimension());
+            for (unsigned int i = 0; i < model.dimension(); ++i)
+            {
+                q[i] = std::uniform_real_distribution<double>(model.lowerBounds()[i], model.upperBounds()[i])(rng);
+            }
+            out.push_back(q);
+        }
+        return out;
+    }
+
+    void BM_FrankaMassMatrix(benchmark::State &state)
+    {
+        const auto robot = ompl_kef::robots::loadRobot("franka");
+        auto data = robot->createData();
+        const auto qs = samples(*robot);
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            benchmark::DoNotOptimize(ompl_kef::robots::computeMassMatrix(*robot, *data, qs[i++ & 63]).data());
+            benchmark::ClobberMemory();
+        }
+    }
+    BENCHMARK(BM_FrankaMassMatrix);
+
+    void BM_FrankaMassMatrixAndDerivatives(benchmark::State &state)
+    {
+        const auto robot = ompl_kef::robots::loadRobot("franka");
+        auto data = robot->createData();
+        const auto qs = samples(*robot);
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            benchmark::DoNotOptimize(
+                ompl_kef::robots::computeMassMatrixDerivatives(*robot, *data, qs[i++ & 63]).data());
+            benchmark::ClobberMemory();
+        }
+    }
+    BENCHMARK(BM_FrankaMassMatrixAndDerivatives);
+
+    void BM_FrankaForwardKinematics(benchmark::State &state)
+    {
+        const auto robot = ompl_kef::robots::loadRobot("franka");
+        const auto &tree = static_cast<const KinematicTree &>(*robot);
+        auto data = robot->createData();
+        auto &treeData = static_cast<KinematicTreeData &>(*data);
+        const auto qs = samples(*robot);
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            ompl_kef::robots::computeForwardKinematics(tree, treeData, qs[i++ & 63]);
+            benchmark::DoNotOptimize(treeData.linkTranslation.back().data());
+            benchmark::ClobberMemory();
+        }
+        state.counters["links"] = static_cast<double>(tree.links().size());
+    }
+    BENCHMARK(BM_FrankaForwardKinematics);
+
+    void BM_FrankaHandJacobian(benchmark::State &state)
+    {
+        const auto robot = ompl_kef::robots::loadRobot("franka");
+        const auto &tree = static_cast<const KinematicTree &>(*robot);
+        auto data = robot->createData();
+        auto &treeData = static_cast<KinematicTreeData &>(*data);
+        ompl_kef::robots::computeForwardKinematics(tree, treeData, samples(*robot)[0]);
+        const int tcp = tree.linkIndex("panda_hand_tcp");
+        Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, 7);
+        for (auto _ : state)
+        {
+            ompl_kef::robots::computeLinkJacobian(tree, treeData, tcp, J);
+            benchmark::DoNotOptimize(J.data());
+            benchmark::ClobberMemory();
+        }
+    }
+    BENCHMARK(BM_FrankaHandJacobian);
+}  // namespace
+
+BENCHMARK_MAIN();
