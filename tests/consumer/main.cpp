@@ -1,4 +1,6 @@
-// Uses the installed ompl_kef: loads planar2 and scores the straight line (expected 16.8497).
+// Uses the installed ompl_kef: loads planar2 and scores the straight line (expected 16.8497), then loads the
+// shipped Franka Panda, whose URDF must be found in the installed share folder next to the library.
+#include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
@@ -12,5 +14,12 @@ int main()
     const ompl_kef::robots::JointPath line = {Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0)};
     const double length = ompl_kef::robots::pathMetricLength(*robot, *data, line);
     std::printf("metric length %.6f\n", length);
-    return std::abs(length - 16.8497) < 1e-3 ? 0 : 1;
+    if (std::abs(length - 16.8497) >= 1e-3)
+    {
+        return 1;
+    }
+    const std::string urdf = ompl_kef::robots::findDataFile("robots/franka_panda/franka_panda.urdf");
+    std::printf("franka description %s\n", urdf.c_str());
+    const auto franka = ompl_kef::robots::loadRobot("franka");
+    return urdf.find("/share/ompl_kef/") != std::string::npos && franka->dimension() == 7 ? 0 : 1;
 }
