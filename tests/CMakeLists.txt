@@ -22,7 +22,7 @@ endfunction()
 
 ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_length.cpp LIBS ompl_kef::robots)
 ompl_kef_add_test(test_robots_urdf robots/test_urdf_parser.cpp robots/test_kinematic_tree.cpp robots/test_franka.cpp
-                  LIBS ompl_kef::robots)
+                  robots/test_allocation_free.cpp LIBS ompl_kef::robots)
 ompl_kef_add_test(test_io io/test_path_csv.cpp LIBS ompl_kef::core)
 ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp
                   kef/test_kef_robot_options.cpp LIBS kef_cli)

@@ -1,5 +1,6 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/KinematicTreeAlgorithms.h>
 
 #include <Eigen/Geometry>
@@ -140,6 +141,18 @@ namespace ompl_kef
                 }
             }
 
+            /** \brief Programming-error checks of the public entry points (a pointer and a size comparison). */
+            void checkArguments(const KinematicTree &model, const KinematicTreeData &data, Eigen::Index qSize)
+            {
+                model.checkData(data);
+                if (qSize != static_cast<Eigen::Index>(model.dimension()))
+                {
+                    throw Exception("robot '" + model.name() + "'", "configuration has " + std::to_string(qSize) +
+                                                                        " entries; expected " +
+                                                                        std::to_string(model.dimension()));
+                }
+            }
+
             void finishMassMatrix(const KinematicTree &model, KinematicTreeData &data)
             {
                 projectToCoordinates(model.bodies(), data.H, data.M);
@@ -150,6 +163,7 @@ namespace ompl_kef
         void computeForwardKinematics(const KinematicTree &model, KinematicTreeData &data,
                                       const Eigen::Ref<const Eigen::VectorXd> &q)
         {
+            checkArguments(model, data, q.size());
             const std::vector<TreeBody> &bodies = model.bodies();
             for (std::size_t b = 0; b < bodies.size(); ++b)
             {
@@ -208,6 +222,13 @@ namespace ompl_kef
         void computeLinkJacobian(const KinematicTree &model, const KinematicTreeData &data, int link,
                                  Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J)
         {
+            checkArguments(model, data, J.cols());
+            if (link < 0 || static_cast<std::size_t>(link) >= model.links().size())
+            {
+                throw Exception("robot '" + model.name() + "'", "link index " + std::to_string(link) +
+                                                                    " out of range; expected 0 to " +
+                                                                    std::to_string(model.links().size() - 1));
+            }
             J.setZero();
             const Eigen::Vector3d &p = data.linkTranslation[static_cast<std::size_t>(link)];
             const std::vector<TreeBody> &bodies = model.bodies();

@@ -10,8 +10,8 @@ namespace ompl_kef
     namespace robots
     {
         /** \brief Forward kinematics of every body and link frame: fills data.bodyRotation/bodyTranslation,
-            data.motion and data.linkRotation/linkTranslation. Allocation-free; q is not checked (the caller
-            passes model.dimension() finite entries). */
+            data.motion and data.linkRotation/linkTranslation. Allocation-free. Throws ompl_kef::Exception only on a
+            programming error: \p data made by another model, or q without model.dimension() entries. */
         void computeForwardKinematics(const KinematicTree &model, KinematicTreeData &data,
                                       const Eigen::Ref<const Eigen::VectorXd> &q);
 
@@ -19,7 +19,8 @@ namespace ompl_kef
             call: rows 0-2 the linear velocity of the link frame's origin, rows 3-5 its angular velocity, both in
             world coordinates, per unit joint velocity of each planned joint (mimic joints add into their source
             column).
-            \param[out] J a 6 x model.dimension() matrix, overwritten. Allocation-free. */
+            \param[out] J a 6 x model.dimension() matrix, overwritten. Allocation-free; throws only on a
+            programming error (data of another model, a link index out of range, J of the wrong width). */
         void computeLinkJacobian(const KinematicTree &model, const KinematicTreeData &data, int link,
                                  Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J);
 
