@@ -10,3 +10,6 @@ endfunction()
 
 ompl_kef_add_benchmark(bench_metric_length bench_metric_length.cpp LIBS ompl_kef::robots)
 ompl_kef_add_benchmark(bench_robots bench_robots.cpp LIBS ompl_kef::robots)
+
+ompl_kef_add_benchmark(bench_collision bench_collision.cpp LIBS ompl_kef::collision ompl_kef::core)
+target_compile_definitions(bench_collision PRIVATE OMPL_KEF_BENCHMARK_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")

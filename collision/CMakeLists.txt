@@ -4,6 +4,7 @@
 add_library(ompl_kef_collision
     src/AllowedCollisionMatrix.cpp
     src/CollisionChecker.cpp
+    src/CollisionLibrary.cpp
     src/CollisionValidityChecker.cpp
     src/CSpaceObstacles.cpp
     src/TriangleMesh.cpp

@@ -65,7 +65,7 @@ namespace ompl_kef
             }
         }
 
-        void AllowedCollisionMatrix::load(const std::string &filename)
+        void AllowedCollisionMatrix::load(const std::string &filename, bool skipUnknownLinks)
         {
             YAML::Node root;
             try
@@ -93,6 +93,10 @@ namespace ompl_kef
                         return static_cast<int>(i);
                     }
                 }
+                if (skipUnknownLinks && n.IsScalar())
+                {
+                    return -1;
+                }
                 throw Exception(filename + ":" + std::to_string(n.Mark().line + 1),
                                 where + ": unknown link '" + (n.IsScalar() ? n.Scalar() : "?") + "'");
             };
@@ -106,6 +110,10 @@ namespace ompl_kef
                                     where + ": expected [link_a, link_b, reason]");
                 }
                 const int a = linkIndex(e[0], where), b = linkIndex(e[1], where);
+                if (a < 0 || b < 0)
+                {
+                    continue;
+                }
                 const std::string name = e[2].IsScalar() ? e[2].Scalar() : "";
                 Reason r;
                 if (name == "adjacent")

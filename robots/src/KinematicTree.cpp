@@ -25,6 +25,8 @@ namespace ompl_kef
             std::vector<TreeBody> bodies;
             std::vector<TreeLink> links;
             Eigen::VectorXd armature;
+            std::vector<int> linkParents;  // per link: the link on the other side of its joint, -1 for the root
+            std::vector<int> jointLinks;   // per planned joint: its child link
         };
 
         namespace
@@ -392,6 +394,33 @@ namespace ompl_kef
                                                              tb.com * tb.com.transpose());
             }
 
+            // ---- Link adjacency and the link each planned joint moves ----
+            out.linkParents.assign(nLinks, -1);
+            for (const JointDescription &jd : d.joints)
+            {
+                out.linkParents[static_cast<std::size_t>(jd.child)] = jd.parent;
+            }
+            out.jointLinks.assign(static_cast<std::size_t>(n), -1);
+            for (std::size_t b = 0; b < out.bodies.size(); ++b)
+            {
+                for (Eigen::Index c = 0; c < n; ++c)
+                {
+                    if (out.bodies[b].joint != out.jointNames[static_cast<std::size_t>(c)])
+                    {
+                        continue;
+                    }
+                    for (std::size_t l = 0; l < nLinks; ++l)
+                    {
+                        // The joint's child link is the one whose frame is the body frame.
+                        const TreeLink &tl = out.links[l];
+                        if (tl.body == static_cast<int>(b) && tl.translation.isZero() && tl.rotation.isIdentity())
+                        {
+                            out.jointLinks[static_cast<std::size_t>(c)] = static_cast<int>(l);
+                        }
+                    }
+                }
+            }
+
             // ---- Armature ----
             out.armature = Eigen::VectorXd::Zero(n);
             if (options.armature.size() == 1)
@@ -434,6 +463,12 @@ namespace ompl_kef
               links_(std::move(built.links)),
               armature_(std::move(built.armature))
         {
+            std::vector<std::string> names;
+            for (const TreeLink &l : links_)
+            {
+                names.push_back(l.name);
+            }
+            setLinks(std::move(names), std::move(built.linkParents), std::move(built.jointLinks));
         }
 
         int KinematicTree::linkIndex(const std::string &name) const
@@ -478,6 +513,17 @@ namespace ompl_kef
         void KinematicTree::massMatrixDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const
         {
             computeCompositeRigidBodyMassMatrixDerivatives(*this, static_cast<KinematicTreeData &>(data), q);
+        }
+
+        void KinematicTree::linkFrames(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const
+        {
+            auto &d = static_cast<KinematicTreeData &>(data);
+            computeForwardKinematics(*this, d, q);
+            for (std::size_t l = 0; l < links_.size(); ++l)
+            {
+                d.linkFrames[l].linear() = d.linkRotation[l];
+                d.linkFrames[l].translation() = d.linkTranslation[l];
+            }
         }
     }  // namespace robots
 }  // namespace ompl_kef

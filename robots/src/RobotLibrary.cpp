@@ -80,5 +80,23 @@ namespace ompl_kef
             throw Exception("robot '" + spec + "'",
                             "unknown; expected one of: " + accepted + ", or a path to a .urdf file");
         }
+
+        std::string robotDescriptionFile(const std::string &spec)
+        {
+            if (spec == "planar2")
+            {
+                return "";
+            }
+            if (spec == "franka" || spec == "franka_nohand")
+            {
+                return findDataFile(FRANKA_URDF);
+            }
+            if (isUrdfPath(spec))
+            {
+                return spec;
+            }
+            loadRobot(spec);  // throws the unknown-robot error
+            return "";
+        }
     }  // namespace robots
 }  // namespace ompl_kef

@@ -77,11 +77,20 @@ namespace ompl_kef
             }
             for (std::size_t i = 0; i < names.size(); ++i)
             {
-                if (parents[i] < -1 || parents[i] >= static_cast<int>(i))
+                if (parents[i] < -1 || parents[i] >= static_cast<int>(names.size()))
                 {
                     throw Exception("robot '" + name_ + "'", "link '" + names[i] + "' has parent index " +
                                                                  std::to_string(parents[i]) +
-                                                                 "; expected -1 or the index of an earlier link");
+                                                                 "; expected -1 or the index of a link");
+                }
+                std::size_t steps = 0;
+                for (int at = parents[i]; at >= 0; at = parents[static_cast<std::size_t>(at)])
+                {
+                    if (++steps > names.size())
+                    {
+                        throw Exception("robot '" + name_ + "'", "link '" + names[i] +
+                                                                     "' is its own ancestor; expected a tree");
+                    }
                 }
                 for (std::size_t j = 0; j < i; ++j)
                 {

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Fits, once and by hand, the *coverage capsules* of ompl_kef's Franka collision model.
 
 Franka's published self-collision capsules (franka_ros franka_arm.xacro / franka_hand.xacro, listed in
@@ -6,9 +6,10 @@ Franka's published self-collision capsules (franka_ros franka_arm.xacro / franka
 neighbour's body. Taken link by link they leave vertices of Franka's own collision meshes far outside (up to
 0.14 m for link2, 0.11 m even with the 3 cm safety distance). So that each link's geometry is conservative on its
 own, the collision model adds to each link one capsule per joint housing: around the link's own joint axis and
-around its child joint's axis. This script fits those capsules (segment on the axis, smallest-volume capsule that
-contains the link mesh's vertices nearest that axis) and prints them for make_franka_collision.cpp's table, rounded
-outward to the millimetre. It reads the reference meshes, which stay outside the repository; only the fitted
+around its child joint's axis (link7: the flange's diagonal and its axis). This script fits those capsules -- each
+vertex goes to the nearest axis; per axis, the axis line may shift by up to 4 cm sideways, and the smallest-volume
+capsule on it that contains the vertices is kept -- and prints them for make_franka_collision.cpp's table, rounded
+outward to the millimetre. Needs python3-numpy (Debian). It reads the reference meshes, which stay outside the repository; only the fitted
 numbers are kept.
 
 usage: fit_coverage_capsules.py ../shared/reference/franka/meshes/collision
@@ -16,6 +17,8 @@ usage: fit_coverage_capsules.py ../shared/reference/franka/meshes/collision
 import math
 import struct
 import sys
+
+import numpy as np
 
 # Axes of each link's joint housings in its own frame (point, unit direction), from the Panda kinematics:
 # the link's own joint axis is z through the origin; the child joint's axis is the child frame's z.
@@ -27,7 +30,7 @@ AXES = {
     "link4": [((0, 0, 0), (0, 0, 1)), ((-0.0825, 0.384, 0), (0, 1, 0))],
     "link5": [((0, 0, 0), (0, 0, 1)), ((0, 0, 0), (0, 1, 0))],
     "link6": [((0, 0, 0), (0, 0, 1)), ((0.088, 0, 0), (0, 1, 0))],
-    "link7": [((0, 0, 0), (0, 0, 1))],
+    "link7": [((0, 0, 0.08), (math.sqrt(0.5), math.sqrt(0.5), 0)), ((0, 0, 0), (0, 0, 1))],
     "hand": [((0, 0, 0), (0, 0, 1)), ((0, 0, 0.04), (0, 1, 0))],
 }
 
@@ -42,53 +45,59 @@ def read_stl_vertices(path):
     return sorted(vertices)
 
 
-def project(v, axis):
-    p, d = axis
-    w = [v[i] - p[i] for i in range(3)]
-    t = sum(w[i] * d[i] for i in range(3))
-    return t, math.sqrt(max(0.0, sum(x * x for x in w) - t * t))
+# link5 (forearm and wrist): the wrist housing around joint 6's axis (link5's y) takes every vertex above
+# z = -0.055; grouping by nearest axis would stretch the forearm capsule into the wrist, where the hand passes.
+SPLIT_Z = {"link5": -0.055}
 
 
-def outside_distance(v, a, b, r):
-    ab = [b[i] - a[i] for i in range(3)]
-    length2 = sum(x * x for x in ab)
-    t = 0.0 if length2 == 0 else max(0.0, min(1.0, sum((v[i] - a[i]) * ab[i] for i in range(3)) / length2))
-    return math.dist(v, [a[i] + t * ab[i] for i in range(3)]) - r
+def distance_to_axis(points, axis):
+    p, d = np.array(axis[0], float), np.array(axis[1], float)
+    w = points - p
+    t = w @ d
+    return np.sqrt(np.maximum(0.0, (w * w).sum(1) - t * t))
 
 
-def fit(vertices, axis):
-    p, d = axis
-    ts = [project(v, axis)[0] for v in vertices]
-    tmin, tmax = min(ts), max(ts)
+def fit(points, axis):
+    """Smallest-volume capsule with its axis parallel to `axis`, shifted sideways by up to 4 cm."""
+    p, d = np.array(axis[0], float), np.array(axis[1], float)
+    u = np.cross(d, [1.0, 0.0, 0.0])
+    if np.linalg.norm(u) < 1e-6:
+        u = np.cross(d, [0.0, 1.0, 0.0])
+    u /= np.linalg.norm(u)
+    v = np.cross(d, u)
     best = None
-    for k in range(80):
-        inset = 0.0025 * k
-        t0, t1 = tmin + inset, tmax - inset
-        if t0 > t1:
-            t0 = t1 = 0.5 * (tmin + tmax)
-        a = [p[i] + t0 * d[i] for i in range(3)]
-        b = [p[i] + t1 * d[i] for i in range(3)]
-        r = max(outside_distance(v, a, b, 0.0) for v in vertices)
-        volume = math.pi * r * r * (t1 - t0) + 4.0 / 3.0 * math.pi * r ** 3
-        if best is None or volume < best[0]:
-            best = (volume, t0, t1, r)
-    _, t0, t1, r = best
-    centre = [p[i] + 0.5 * (t0 + t1) * d[i] for i in range(3)]
-    # Round outward: the length and radius up to the next millimetre.
-    return centre, d, math.ceil(r * 1000 + 0.5) / 1000, math.ceil((t1 - t0) * 1000) / 1000
+    for du in np.linspace(-0.04, 0.04, 17):
+        for dv in np.linspace(-0.04, 0.04, 17):
+            origin = p + du * u + dv * v
+            t = (points - origin) @ d
+            tmin, tmax = t.min(), t.max()
+            for k in range(40):
+                inset = 0.5 * (tmax - tmin) * k / 39
+                a, b = tmin + inset, tmax - inset
+                nearest = origin + np.outer(np.clip(t, a, b), d)
+                r = np.sqrt(((points - nearest) ** 2).sum(1)).max()
+                volume = math.pi * r * r * (b - a) + 4.0 / 3.0 * math.pi * r ** 3
+                if best is None or volume < best[0]:
+                    best = (volume, origin + 0.5 * (a + b) * d, r, b - a)
+    _, centre, r, length = best
+    # Round outward: the radius up by at least half a millimetre, the length up to the millimetre.
+    return centre, d, math.ceil(r * 1000 + 0.5) / 1000, math.ceil(length * 1000) / 1000
 
 
 def main():
     folder = sys.argv[1]
     for link, axes in AXES.items():
-        vertices = read_stl_vertices(f"{folder}/{link}.stl")
-        groups = [[] for _ in axes]
-        for v in vertices:
-            groups[min(range(len(axes)), key=lambda j: project(v, axes[j])[1])].append(v)
-        for axis, group in zip(axes, groups):
-            if group:
+        points = np.array(read_stl_vertices(f"{folder}/{link}.stl"))
+        if link in SPLIT_Z:
+            nearest = (points[:, 2] >= SPLIT_Z[link]).astype(int)
+        else:
+            nearest = np.argmin(np.stack([distance_to_axis(points, a) for a in axes], 1), 1)
+        for j, axis in enumerate(axes):
+            group = points[nearest == j]
+            if len(group):
                 c, d, r, length = fit(group, axis)
-                print(f"{link}: centre ({c[0]:.4f}, {c[1]:.4f}, {c[2]:.4f}) dir {d} r {r:.3f} L {length:.3f}")
+                print(f'add("{link}", {{{{{c[0]:.4f}, {c[1]:.4f}, {c[2]:.4f}}}, '
+                      f'{{{d[0]:.4f}, {d[1]:.4f}, {d[2]:.4f}}}, {r:.3f}, {length:.3f}}});')
 
 
 if __name__ == "__main__":

@@ -1,21 +1,35 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-// make_franka_collision: writes the Franka Panda collision meshes shipped in meshes/franka_panda/.
-// Run by hand (never at build time) after changing the capsule table below:
+// make_franka_collision: writes the Franka Panda collision data shipped with ompl_kef. Run by hand (never at
+// build time) after changing the capsule table below, from the source tree:
 //     build/bin/make_franka_collision meshes meshes/franka_panda
+//     build/bin/make_franka_collision acm robots/franka_panda/franka_panda_acm.yaml [SAMPLES] [SEED]
 //
-// Each link's geometry is the union of capsules, tessellated into one binary STL per link (closed convex shells,
-// one per capsule), loaded through assimp like any user's mesh:
-//  - Franka's published self-collision capsules (franka_ros franka_arm.xacro / franka_hand.xacro; the numbers are
-//    in ../shared/reference/franka/SOURCES.md), with their raw radii: the 3 cm `safety_distance` that
-//    franka_robot.xacro adds for its controller is NOT included (a planner that wants clearance asks for it);
-//  - coverage capsules, one per joint housing, fitted once by tools/franka_collision/fit_coverage_capsules.py
-//    so that each link's geometry contains Franka's own collision mesh of that link (the published capsules are
-//    meant to be used together and leave up to 0.14 m of a link's mesh outside when taken link by link).
+// `acm` computes the allowed-collision matrix as MoveIt's setup assistant does: over SAMPLES (default 20,000)
+// uniformly random configurations within the joint limits (fingers at 0), a pair of non-adjacent links that is
+// never in collision, or always in collision, is disabled; adjacent links are never checked.
+//
+// Each link's geometry is a union of capsules, tessellated into one binary STL per link (closed convex shells, one
+// per capsule), loaded through assimp like any user's mesh. The capsules are *coverage capsules*, one per joint
+// housing, fitted once by tools/franka_collision/fit_coverage_capsules.py so that each link's geometry contains
+// Franka's own collision mesh of that link.
+//
+// Franka's published self-collision capsules (franka_ros franka_arm.xacro / franka_hand.xacro; numbers in
+// ../shared/reference/franka/SOURCES.md) are in publishedCapsules() below, with their raw radii -- the 3 cm
+// `safety_distance` that franka_robot.xacro adds for its controller is NOT included. They are not shipped by default
+// (`meshes DIR --with-published` adds them): taken link by link they leave up to 0.14 m of a link's mesh outside (they
+// are meant to cover each other's links), and added to the coverage capsules they reach across the joints into the
+// next-but-one link, so that link1-link3, link3-link5 and link5-link7 would collide in every configuration (measured
+// with the `acm` command over 20,000 samples; the reference meshes collide 0, 0 and 6.8% of the time).
 // The tessellation is circumscribed: every face lies outside its capsule (checked below), so the mesh is
 // conservative with respect to the capsules.
 
+#include <ompl_kef/collision/CollisionLibrary.h>
+#include <ompl_kef/collision/Scene.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
 #include <Eigen/Geometry>
+#include <random>
 
 #include <cmath>
 #include <cstdint>
@@ -44,7 +58,34 @@ namespace
     {
         const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(), Z = Eigen::Vector3d::UnitZ();
         std::map<std::string, std::vector<Capsule>> t;
-        // Published self-collision capsules (raw radii).
+        // Coverage capsules (fit_coverage_capsules.py, rounded outward to the millimetre).
+        auto add = [&](const std::string &link, const Capsule &c) { t[link].push_back(c); };
+        add("link0", {{0, 0, 0.0700}, Z, 0.104, 0.062});
+        add("link0", {{-0.0413, 0, 0.0300}, X, 0.087, 0.099});
+        add("link1", {{0, 0, -0.0685}, Z, 0.057, 0.228});
+        add("link1", {{0, -0.0948, 0.0050}, Y, 0.062, 0.015});
+        add("link2", {{0, 0, 0.0948}, Z, 0.063, 0.015});
+        add("link2", {{0, -0.0694, 0}, Y, 0.057, 0.231});
+        add("link3", {{0, 0, -0.0378}, Z, 0.058, 0.141});
+        add("link3", {{0.0925, 0.0559, 0.0100}, Y, 0.058, 0.077});
+        add("link4", {{0.0050, -0.0050, 0.0558}, Z, 0.058, 0.074});
+        add("link4", {{-0.0825, 0.0394, 0}, Y, 0.058, 0.144});
+        add("link5", {{0, 0.0200, -0.2188}, Z, 0.084, 0.017});
+        add("link5", {{0, 0.0728, 0.0050}, Y, 0.052, 0.077});
+        add("link6", {{0, 0, 0.0207}, Z, 0.054, 0.030});
+        add("link6", {{0.0880, 0.0151, 0}, Y, 0.050, 0.110});
+        add("link7", {{0.0120, 0.0120, 0.0800}, {S, S, 0}, 0.045, 0.077});
+        add("link7", {{0, 0, 0.0794}, Z, 0.050, 0.010});
+        add("hand", {{0, 0, -0.0099}, Z, 0.052, 0.0});
+        add("hand", {{0, -0.0018, 0.0200}, Y, 0.050, 0.168});
+        return t;
+    }
+
+    /** Franka's published self-collision capsules (raw radii), for `meshes --published`. */
+    std::map<std::string, std::vector<Capsule>> publishedCapsules()
+    {
+        const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(), Z = Eigen::Vector3d::UnitZ();
+        std::map<std::string, std::vector<Capsule>> t;
         t["link0"] = {{{-0.075, 0, 0.06}, X, 0.06, 0.03}};
         t["link1"] = {{{0, 0, -0.1915}, Z, 0.06, 0.283}};
         t["link2"] = {{{0, 0, 0}, Z, 0.06, 0.12}};
@@ -55,25 +96,6 @@ namespace
         // link7's capsules are given in a frame turned by +pi/4 about z; here in panda_link7.
         t["link7"] = {{{0, 0, 0.01}, Z, 0.04, 0.14}, {{0.06 * S, 0.06 * S, 0.082}, {S, S, 0}, 0.03, 0.01}};
         t["hand"] = {{{0, 0, 0.04}, Y, 0.04, 0.1}, {{0, 0, 0.10}, Y, 0.02, 0.1}};
-        // Coverage capsules (fit_coverage_capsules.py, rounded outward to the millimetre).
-        auto add = [&](const std::string &link, const Capsule &c) { t[link].push_back(c); };
-        add("link0", {{0, 0, 0.0700}, Z, 0.104, 0.061});
-        add("link0", {{-0.0413, 0, 0.0600}, X, 0.097, 0.121});
-        add("link1", {{0, 0, -0.0685}, Z, 0.057, 0.227});
-        add("link1", {{0, -0.0948, 0}, Y, 0.063, 0.015});
-        add("link2", {{0, 0, 0.0948}, Z, 0.063, 0.015});
-        add("link2", {{0, -0.0694, 0}, Y, 0.057, 0.230});
-        add("link3", {{0, 0, -0.0378}, Z, 0.058, 0.142});
-        add("link3", {{0.0825, 0.0559, 0}, Y, 0.059, 0.076});
-        add("link4", {{0, 0, 0.0558}, Z, 0.059, 0.076});
-        add("link4", {{-0.0825, 0.0394, 0}, Y, 0.058, 0.145});
-        add("link5", {{0, 0, -0.1083}, Z, 0.094, 0.158});
-        add("link5", {{0, 0.0729, 0}, Y, 0.054, 0.070});
-        add("link6", {{0, 0, 0.0207}, Z, 0.053, 0.032});
-        add("link6", {{0.0880, 0.0151, 0}, Y, 0.050, 0.109});
-        add("link7", {{0, 0, 0.0794}, Z, 0.092, 0.0});
-        add("hand", {{0, 0, -0.0099}, Z, 0.052, 0.0});
-        add("hand", {{0, -0.0018, 0.0400}, Y, 0.068, 0.140});
         return t;
     }
 
@@ -187,9 +209,17 @@ namespace
         }
     }
 
-    int writeMeshes(const std::string &folder)
+    int writeMeshes(const std::string &folder, bool withPublished)
     {
-        for (const auto &[link, capsules] : capsuleTable())
+        auto table = capsuleTable();
+        if (withPublished)
+        {
+            for (const auto &[link, capsules] : publishedCapsules())
+            {
+                table[link].insert(table[link].end(), capsules.begin(), capsules.end());
+            }
+        }
+        for (const auto &[link, capsules] : table)
         {
             std::vector<Triangle> all;
             for (const Capsule &c : capsules)
@@ -212,22 +242,92 @@ namespace
         }
         return 0;
     }
+
+    int writeAllowedCollisions(const std::string &file, unsigned long samples, unsigned long seed)
+    {
+        using ompl_kef::collision::AllowedCollisionMatrix;
+        const auto robot = ompl_kef::robots::loadRobot("franka");
+        // Start from adjacency only: the shipped matrix is what this computes.
+        ompl_kef::collision::CollisionChecker checker(robot, ompl_kef::collision::loadRobotGeometry("franka", *robot),
+                                                      ompl_kef::collision::Scene{});
+        auto data = checker.createData();
+        const auto links = static_cast<int>(robot->linkNames().size());
+        std::vector<unsigned long> hits(static_cast<std::size_t>(links * links), 0);
+        std::mt19937_64 rng(seed);
+        Eigen::VectorXd q(robot->dimension());
+        for (unsigned long s = 0; s < samples; ++s)
+        {
+            for (unsigned int k = 0; k < robot->dimension(); ++k)
+            {
+                q[k] = std::uniform_real_distribution<double>(robot->lowerBounds()[k], robot->upperBounds()[k])(rng);
+            }
+            for (int a = 0; a < links; ++a)
+            {
+                for (int b = a + 1; b < links; ++b)
+                {
+                    if (checker.allowedCollisions().isChecked(a, b) && checker.linksCollide(*data, q, a, b))
+                    {
+                        ++hits[static_cast<std::size_t>(a * links + b)];
+                    }
+                }
+            }
+        }
+        AllowedCollisionMatrix acm(*robot);
+        for (int a = 0; a < links; ++a)
+        {
+            for (int b = a + 1; b < links; ++b)
+            {
+                if (!acm.isChecked(a, b))
+                {
+                    continue;
+                }
+                const unsigned long h = hits[static_cast<std::size_t>(a * links + b)];
+                std::cout << robot->linkNames()[a] << " - " << robot->linkNames()[b] << ": " << h << " / " << samples;
+                if (h == 0)
+                {
+                    acm.set(a, b, AllowedCollisionMatrix::Reason::NEVER);
+                    std::cout << "  never: disabled";
+                }
+                else if (h == samples)
+                {
+                    acm.set(a, b, AllowedCollisionMatrix::Reason::ALWAYS);
+                    std::cout << "  always: disabled";
+                }
+                std::cout << "\n";
+            }
+        }
+        acm.save(file);
+        std::cout << "wrote " << file << "\n";
+        return 0;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    if (argc == 3 && std::strcmp(argv[1], "meshes") == 0)
+    try
     {
-        try
+        if ((argc == 3 || argc == 4) && std::strcmp(argv[1], "meshes") == 0)
         {
-            return writeMeshes(argv[2]);
+            const bool published = argc == 4 && std::strcmp(argv[3], "--with-published") == 0;
+            if (argc == 4 && !published)
+            {
+                std::cerr << "make_franka_collision: unknown option " << argv[3] << "\n";
+                return 2;
+            }
+            return writeMeshes(argv[2], published);
         }
-        catch (const std::exception &e)
+        if (argc >= 3 && argc <= 5 && std::strcmp(argv[1], "acm") == 0)
         {
-            std::cerr << "make_franka_collision: " << e.what() << "\n";
-            return 1;
+            return writeAllowedCollisions(argv[2], argc > 3 ? std::stoul(argv[3]) : 20000ul,
+                                          argc > 4 ? std::stoul(argv[4]) : 1ul);
         }
     }
-    std::cerr << "usage: make_franka_collision meshes OUTPUT_FOLDER\n";
+    catch (const std::exception &e)
+    {
+        std::cerr << "make_franka_collision: " << e.what() << "\n";
+        return 1;
+    }
+    std::cerr << "usage: make_franka_collision meshes OUTPUT_FOLDER [--with-published]\n"
+                 "       make_franka_collision acm OUTPUT.yaml [SAMPLES] [SEED]\n";
     return 2;
 }

@@ -49,9 +49,11 @@ namespace ompl_kef
             void save(const std::string &filename) const;
 
             /** \brief Reads the disabled pairs that save() wrote (adjacent pairs stay disabled whatever the file
-                says). \throws ompl_kef::Exception naming the file, the entry and what was expected: unknown
-                link names, unknown reasons, malformed YAML. */
-            void load(const std::string &filename);
+                says). With \p skipUnknownLinks, entries naming links this robot lacks are ignored (a file made
+                for the arm with its hand, read for the arm alone).
+                \throws ompl_kef::Exception naming the file, the entry and what was expected: unknown link names,
+                unknown reasons, malformed YAML. */
+            void load(const std::string &filename, bool skipUnknownLinks = false);
 
             /** \brief The text of a reason in files ("adjacent", "never", "always", "user", "checked"). */
             static std::string reasonName(Reason reason);

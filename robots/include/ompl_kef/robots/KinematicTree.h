@@ -147,6 +147,8 @@ namespace ompl_kef
         protected:
             void massMatrix(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
             void massMatrixDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
+            /** \brief Every link's world frame, by computeForwardKinematics(). */
+            void linkFrames(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
 
         private:
             struct Built;

@@ -41,6 +41,11 @@ namespace ompl_kef
             file and element when a URDF is bad; options that do not apply (joints or armature for planar2)
             are rejected too. */
         RobotModelConstPtr loadRobot(const std::string &spec, const RobotLoadOptions &options = {});
+
+        /** \brief The URDF file that a loadRobot() \p spec reads ("" for robots built in code, such as planar2),
+            for the pieces that read more of it (collision geometry).
+            \throws ompl_kef::Exception as loadRobot() for an unknown spec or a missing data file. */
+        std::string robotDescriptionFile(const std::string &spec);
     }  // namespace robots
 }  // namespace ompl_kef
 

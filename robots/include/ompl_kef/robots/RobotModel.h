@@ -108,8 +108,8 @@ namespace ompl_kef
                        Eigen::VectorXd upper, std::vector<bool> continuous);
 
             /** \brief Declares the model's links (call from the derived constructor). \throws ompl_kef::Exception
-                on sizes that differ, a repeated name, a parent index out of range or not before its child, or a
-                joint link out of range. \p jointLinks: the child link of each planned joint. */
+                on sizes that differ, a repeated name, a parent index out of range, a cycle, or a joint link out
+                of range. \p jointLinks: the child link of each planned joint. */
             void setLinks(std::vector<std::string> names, std::vector<int> parents, std::vector<int> jointLinks);
 
             /** \brief Fills data.linkFrames (one per link) at q. The default throws: a model without links. */
