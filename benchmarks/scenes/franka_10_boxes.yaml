@@ -9,5 +9,5 @@ obstacles:
   - {type: box, size: [0.1, 0.1, 0.1], position: [0.5, 0.0, 0.05]}          # clutter on the table
   - {type: box, size: [0.15, 0.1, 0.2], position: [0.35, 0.35, 0.1]}
   - {type: box, size: [0.1, 0.2, 0.15], position: [0.35, -0.3, 0.075], rpy: [0, 0, 0.5]}
-  - {type: box, size: [0.6, 0.02, 0.5], position: [-0.45, 0.0, 0.5]}        # wall behind the robot
+  - {type: box, size: [0.02, 1.0, 0.8], position: [-0.5, 0.0, 0.4]}         # wall behind the robot
   - {type: box, size: [0.2, 0.2, 0.2], position: [0.0, 0.6, 0.9]}           # box overhead, to the left
