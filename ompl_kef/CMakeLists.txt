@@ -5,6 +5,8 @@ add_library(ompl_kef_core
     src/field/FastMarchingOptions.cpp
     src/field/Grid.cpp
     src/field/GridField.cpp
+    src/field/ObstacleMask.cpp
+    src/field/Geodesic.cpp
     src/field/Stencil.cpp
 )
 add_library(ompl_kef::core ALIAS ompl_kef_core)

@@ -33,4 +33,4 @@ add_test(NAME cmake_export_consumer
                  -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(cmake_export_consumer PROPERTIES TIMEOUT 900 LABELS "install")
-ompl_kef_add_test(test_field field/test_fast_marching.cpp LIBS ompl_kef::core)
+ompl_kef_add_test(test_field field/test_fast_marching.cpp field/test_geodesic.cpp LIBS ompl_kef::core)

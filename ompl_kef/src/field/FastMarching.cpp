@@ -16,73 +16,68 @@ namespace ompl_kef
     {
         namespace
         {
-            /** \brief Binary min-heap of node indices keyed by their current values, with decrease-key. */
+            /** \brief Binary min-heap of nodes keyed by their current values, with decrease-key. Keys are kept
+                in the heap's slots (not looked up in the value array), so that sifting stays in cache. */
             class IndexedHeap
             {
             public:
                 static constexpr std::uint32_t NONE = 0xffffffffu;
 
-                IndexedHeap(const double *keys, std::size_t n) : keys_(keys), position_(n, NONE) {}
+                explicit IndexedHeap(std::size_t n) : position_(n, NONE) {}
 
                 bool empty() const { return heap_.empty(); }
 
-                void push(std::uint32_t node)
+                /** \brief Inserts \p node with \p key, or lowers its key to \p key when it is in the heap. */
+                void decreased(std::uint32_t node, double key)
                 {
-                    position_[node] = static_cast<std::uint32_t>(heap_.size());
-                    heap_.push_back(node);
-                    up(heap_.size() - 1);
-                }
-
-                /** \brief Restores the order after the key of \p node went down (pushes it when absent). */
-                void decreased(std::uint32_t node)
-                {
-                    if (position_[node] == NONE)
+                    std::size_t i = position_[node];
+                    if (i == NONE)
                     {
-                        push(node);
-                        return;
+                        i = heap_.size();
+                        heap_.push_back({key, node});
                     }
-                    up(position_[node]);
+                    up(i, {key, node});
                 }
 
                 std::uint32_t pop()
                 {
-                    const std::uint32_t top = heap_.front();
+                    const std::uint32_t top = heap_.front().node;
                     position_[top] = NONE;
-                    const std::uint32_t last = heap_.back();
+                    const Slot last = heap_.back();
                     heap_.pop_back();
                     if (!heap_.empty())
                     {
-                        heap_[0] = last;
-                        position_[last] = 0;
-                        down(0);
+                        down(0, last);
                     }
                     return top;
                 }
 
             private:
-                void up(std::size_t i)
+                struct Slot
                 {
-                    const std::uint32_t node = heap_[i];
-                    const double key = keys_[node];
+                    double key;
+                    std::uint32_t node;
+                };
+
+                void up(std::size_t i, Slot slot)
+                {
                     while (i > 0)
                     {
                         const std::size_t parent = (i - 1) / 2;
-                        if (!(key < keys_[heap_[parent]]))
+                        if (!(slot.key < heap_[parent].key))
                         {
                             break;
                         }
                         heap_[i] = heap_[parent];
-                        position_[heap_[i]] = static_cast<std::uint32_t>(i);
+                        position_[heap_[i].node] = static_cast<std::uint32_t>(i);
                         i = parent;
                     }
-                    heap_[i] = node;
-                    position_[node] = static_cast<std::uint32_t>(i);
+                    heap_[i] = slot;
+                    position_[slot.node] = static_cast<std::uint32_t>(i);
                 }
 
-                void down(std::size_t i)
+                void down(std::size_t i, Slot slot)
                 {
-                    const std::uint32_t node = heap_[i];
-                    const double key = keys_[node];
                     const std::size_t n = heap_.size();
                     for (;;)
                     {
@@ -91,24 +86,23 @@ namespace ompl_kef
                         {
                             break;
                         }
-                        if (child + 1 < n && keys_[heap_[child + 1]] < keys_[heap_[child]])
+                        if (child + 1 < n && heap_[child + 1].key < heap_[child].key)
                         {
                             ++child;
                         }
-                        if (!(keys_[heap_[child]] < key))
+                        if (!(heap_[child].key < slot.key))
                         {
                             break;
                         }
                         heap_[i] = heap_[child];
-                        position_[heap_[i]] = static_cast<std::uint32_t>(i);
+                        position_[heap_[i].node] = static_cast<std::uint32_t>(i);
                         i = child;
                     }
-                    heap_[i] = node;
-                    position_[node] = static_cast<std::uint32_t>(i);
+                    heap_[i] = slot;
+                    position_[slot.node] = static_cast<std::uint32_t>(i);
                 }
 
-                const double *keys_;
-                std::vector<std::uint32_t> heap_;
+                std::vector<Slot> heap_;
                 std::vector<std::uint32_t> position_;
             };
 
@@ -131,7 +125,7 @@ namespace ompl_kef
                 using detail::TRIAL;
                 constexpr int K = Dim * (Dim + 1) / 2;
                 const detail::LocalScheme<Dim> scheme(grid, stencil, u.data(), state.data(), seeds, options);
-                IndexedHeap heap(u.data(), grid.size());
+                IndexedHeap heap(grid.size());
 
                 auto data = model.createData();
                 Eigen::VectorXd mid(Dim);
@@ -199,7 +193,7 @@ namespace ompl_kef
                         {
                             u[node] = value;
                             state[node] = FIXED;
-                            heap.decreased(static_cast<std::uint32_t>(node));
+                            heap.decreased(static_cast<std::uint32_t>(node), value);
                         }
                     }
                     if (initialised == 0)
@@ -254,7 +248,7 @@ namespace ompl_kef
                             {
                                 u[y] = v;
                                 state[y] = TRIAL;
-                                heap.decreased(static_cast<std::uint32_t>(y));
+                                heap.decreased(static_cast<std::uint32_t>(y), v);
                             }
                         }
                     }
@@ -265,8 +259,8 @@ namespace ompl_kef
 
         std::size_t FastMarching::bytesPerNode(unsigned int dim)
         {
-            // value, state, stencil, heap position, heap slot (worst case)
-            return sizeof(double) + sizeof(std::uint8_t) + Stencil::bytesPerNode(dim) + 2 * sizeof(std::uint32_t);
+            // value, state, stencil, heap position, heap slot (key and node, padded; worst case every node)
+            return sizeof(double) + sizeof(std::uint8_t) + Stencil::bytesPerNode(dim) + sizeof(std::uint32_t) + 16;
         }
 
         std::size_t FastMarching::availableMemory()

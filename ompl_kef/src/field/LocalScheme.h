@@ -158,14 +158,13 @@ namespace ompl_kef
                     {
                         nodePoint(m, x);
                         double dist;
-                        const int s = nearestSeed(x, dist);
-                        seed = &seeds_[static_cast<std::size_t>(s)];
+                        seed = &seeds_[seeds_.size() == 1 ? 0 : static_cast<std::size_t>(nearestSeed(x, dist))];
                         F0 = seedDistance(*seed, x, &G0);
                         factor = options_.factorisation == Factorisation::FULL ||
                                  F0 - seed->value <= options_.factorisationRadius;
                     }
                     int count = 0;
-                    int m1[Dim], m2[Dim];
+                    int m1[Dim], m2[Dim], mb[Dim] = {};
                     for (int t = 0; t < K; ++t)
                     {
                         if (!(rho[t] > 0.0f))
@@ -184,6 +183,8 @@ namespace ompl_kef
                                 he += G0[k] * h_[k] * o[k];
                             }
                         }
+                        // The upwind side: the accepted neighbour of least value (the factorisation's
+                        // correction is then applied to that side only).
                         for (int sign = 1; sign >= -1; sign -= 2)
                         {
                             std::size_t i1;
@@ -191,21 +192,23 @@ namespace ompl_kef
                             {
                                 continue;
                             }
-                            double v = u_[i1], F1 = 0.0;
-                            if (factor)
+                            if (u_[i1] < best)
                             {
-                                double x1[Dim];
-                                nodePoint(m1, x1);
-                                F1 = seedDistance(*seed, x1, nullptr);
-                                v += F0 - F1 + sign * he;
-                            }
-                            if (v < best)
-                            {
-                                best = v;
+                                best = u_[i1];
                                 bestSign = sign;
                                 bestIndex = i1;
-                                bestF1 = F1;
+                                for (int k = 0; k < Dim; ++k)
+                                {
+                                    mb[k] = m1[k];
+                                }
                             }
+                        }
+                        if (bestSign != 0 && factor)
+                        {
+                            double x1[Dim];
+                            nodePoint(mb, x1);
+                            bestF1 = seedDistance(*seed, x1, nullptr);
+                            best += F0 - bestF1 + bestSign * he;
                         }
                         if (bestSign == 0)
                         {

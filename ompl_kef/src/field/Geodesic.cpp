@@ -1,0 +1,229 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/field/Geodesic.h>
+#include <ompl_kef/field/GridField.h>
+#include <ompl_kef/robots/RobotModel.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <sstream>
+
+namespace ompl_kef
+{
+    namespace field
+    {
+        namespace
+        {
+            std::vector<Eigen::VectorXd> seedPoints(const GridField &field)
+            {
+                std::vector<Eigen::VectorXd> points;
+                for (const GridField::Seed &s : field.seeds())
+                {
+                    Eigen::VectorXd q(field.dimension());
+                    for (unsigned int k = 0; k < field.dimension(); ++k)
+                    {
+                        q[k] = s.q[k];
+                    }
+                    points.push_back(q);
+                }
+                return points;
+            }
+
+            /** \brief The flow field -M(q)^-1 grad U(q). */
+            class Flow
+            {
+            public:
+                Flow(const KineticEnergyField &field, const robots::RobotModel &model)
+                    : field_(field), model_(model), data_(model.createData()), gradient_(field.dimension())
+                {
+                }
+
+                bool operator()(const Eigen::VectorXd &q, Eigen::VectorXd &dq)
+                {
+                    if (!field_.gradient(q, gradient_))
+                    {
+                        return false;
+                    }
+                    const Eigen::MatrixXd &M = robots::computeMassMatrix(model_, *data_, q);
+                    dq = -M.ldlt().solve(gradient_);
+                    return dq.allFinite();
+                }
+
+                robots::RobotData &data() { return *data_; }
+
+            private:
+                const KineticEnergyField &field_;
+                const robots::RobotModel &model_;
+                std::unique_ptr<robots::RobotData> data_;
+                Eigen::VectorXd gradient_;
+            };
+        }  // namespace
+
+        Geodesic::Geodesic(const KineticEnergyField &field, const robots::RobotModel &model,
+                           std::vector<Eigen::VectorXd> seeds)
+            : field_(field), model_(model), seeds_(std::move(seeds))
+        {
+            if (field.dimension() != model.dimension())
+            {
+                throw Exception("geodesic", "field and robot dimensions differ");
+            }
+            for (const Eigen::VectorXd &s : seeds_)
+            {
+                if (s.size() != static_cast<Eigen::Index>(field.dimension()))
+                {
+                    throw Exception("geodesic", "a seed has the wrong dimension");
+                }
+            }
+        }
+
+        Geodesic::Geodesic(const GridField &field, const robots::RobotModel &model)
+            : Geodesic(static_cast<const KineticEnergyField &>(field), model, seedPoints(field))
+        {
+        }
+
+        double Geodesic::gridStopRadius(const GridField &field)
+        {
+            double r = 0.0;
+            const unsigned int d = field.dimension();
+            for (unsigned int k = 0; k < d; ++k)
+            {
+                r = std::max(r, field.grid().spacing(k) * std::sqrt(field.seeds().front().metric[k * d + k]));
+            }
+            return 3.0 * r;
+        }
+
+        GeodesicResult Geodesic::backtrack(const Eigen::Ref<const Eigen::VectorXd> &goal,
+                                           const GeodesicOptions &options) const
+        {
+            const auto n = static_cast<Eigen::Index>(field_.dimension());
+            if (goal.size() != n)
+            {
+                throw Exception("geodesic",
+                                "goal has " + std::to_string(goal.size()) + " entries; expected " + std::to_string(n));
+            }
+            if (!(options.stopRadius > 0.0) || !(options.relativeTolerance > 0.0) ||
+                !(options.absoluteTolerance > 0.0) || options.maxStep < 0.0 || seeds_.empty())
+            {
+                throw Exception("geodesic", "expected stopRadius, tolerances > 0, maxStep >= 0 and a seed");
+            }
+            GeodesicResult result;
+            result.goalValue = field_.value(goal);
+            if (!std::isfinite(result.goalValue))
+            {
+                std::ostringstream msg;
+                msg << "U(" << goal.transpose() << ") is infinite (outside the field's box, in an obstacle or "
+                    << "unreachable); expected a reachable goal";
+                throw Exception("geodesic", msg.str());
+            }
+            Flow flow(field_, model_);
+            std::vector<Eigen::MatrixXd> seedMetric;
+            for (const Eigen::VectorXd &s : seeds_)
+            {
+                seedMetric.push_back(robots::computeMassMatrix(model_, flow.data(), s));
+            }
+            auto nearSeed = [&](const Eigen::VectorXd &q) -> int
+            {
+                for (std::size_t s = 0; s < seeds_.size(); ++s)
+                {
+                    const Eigen::VectorXd d = q - seeds_[s];
+                    if (std::sqrt(d.dot(seedMetric[s] * d)) <= options.stopRadius)
+                    {
+                        return static_cast<int>(s);
+                    }
+                }
+                return -1;
+            };
+
+            // Dormand-Prince 5(4) tableau.
+            static const double a21 = 1.0 / 5;
+            static const double a31 = 3.0 / 40, a32 = 9.0 / 40;
+            static const double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+            static const double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
+            static const double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                                a65 = -5103.0 / 18656;
+            static const double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784,
+                                b6 = 11.0 / 84;
+            static const double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                                e6 = 22.0 / 525, e7 = -1.0 / 40;
+
+            const double hmax = options.maxStep > 0.0 ? options.maxStep : result.goalValue / 400.0;
+            const double hmin = 1e-12 * std::max(1.0, result.goalValue);
+            double h = std::min(hmax, 0.01 * std::max(result.goalValue, 1e-3));
+            Eigen::VectorXd q = goal, k1(n), k2(n), k3(n), k4(n), k5(n), k6(n), k7(n), y(n), q5(n), err(n);
+            result.path.push_back(q);
+            int reached = nearSeed(q);
+            bool haveK1 = false;
+            double travelled = 0.0;
+            while (reached < 0 && result.acceptedSteps + result.rejectedSteps < options.maxSteps &&
+                   travelled < 3.0 * result.goalValue + 10.0 * hmax)
+            {
+                if (!haveK1)
+                {
+                    if (!flow(q, k1))
+                    {
+                        break;
+                    }
+                    haveK1 = true;
+                }
+                bool ok = true;
+                y = q + h * a21 * k1;
+                ok = ok && flow(y, k2);
+                y = q + h * (a31 * k1 + a32 * k2);
+                ok = ok && flow(y, k3);
+                y = q + h * (a41 * k1 + a42 * k2 + a43 * k3);
+                ok = ok && flow(y, k4);
+                y = q + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4);
+                ok = ok && flow(y, k5);
+                y = q + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5);
+                ok = ok && flow(y, k6);
+                double ratio = std::numeric_limits<double>::infinity();
+                if (ok)
+                {
+                    q5 = q + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
+                    ok = flow(q5, k7);
+                    if (ok)
+                    {
+                        err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
+                        ratio = 0.0;
+                        for (Eigen::Index i = 0; i < n; ++i)
+                        {
+                            ratio = std::max(ratio, std::abs(err[i]) / (options.absoluteTolerance +
+                                                                        options.relativeTolerance * std::abs(q[i])));
+                        }
+                    }
+                }
+                if (ok && ratio <= 1.0)
+                {
+                    ++result.acceptedSteps;
+                    travelled += h;
+                    q = q5;
+                    k1 = k7;  // first same as last
+                    result.path.push_back(q);
+                    reached = nearSeed(q);
+                    const double grow = ratio > 0.0 ? 0.9 * std::pow(ratio, -0.2) : 5.0;
+                    h = std::min(hmax, h * std::min(5.0, std::max(0.2, grow)));
+                }
+                else
+                {
+                    ++result.rejectedSteps;
+                    const double shrink = std::isfinite(ratio) ? 0.9 * std::pow(ratio, -0.25) : 0.25;
+                    h *= std::max(0.1, std::min(0.5, shrink));
+                    if (h < hmin)
+                    {
+                        break;
+                    }
+                }
+            }
+            if (reached >= 0)
+            {
+                result.reachedSeed = true;
+                if ((result.path.back() - seeds_[static_cast<std::size_t>(reached)]).norm() > 0.0)
+                {
+                    result.path.push_back(seeds_[static_cast<std::size_t>(reached)]);
+                }
+            }
+            return result;
+        }
+    }  // namespace field
+}  // namespace ompl_kef

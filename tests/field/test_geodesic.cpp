@@ -1,0 +1,138 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/field/FastMarching.h>
+#include <ompl_kef/field/Geodesic.h>
+#include <ompl_kef/field/ObstacleMask.h>
+#include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
+#include <cmath>
+
+#include "field/TestMetrics.h"
+
+using namespace ompl_kef;
+using ompl_kef_test::ConstantMetric;
+using ompl_kef_test::HalfPlaneMetric;
+
+namespace
+{
+    field::GeodesicResult backtrack(const field::GridField &f, const robots::RobotModel &model,
+                                    const Eigen::VectorXd &goal)
+    {
+        field::GeodesicOptions options;
+        options.stopRadius = field::Geodesic::gridStopRadius(f);
+        return field::Geodesic(f, model).backtrack(goal, options);
+    }
+}  // namespace
+
+TEST(Geodesic, ConstantMetricGivesTheStraightLine)
+{
+    Eigen::Matrix2d M;
+    M << 3.0, 1.7, 1.7, 1.2;
+    const ConstantMetric metric(M, Eigen::Vector2d(-1.0, -1.0), Eigen::Vector2d(1.0, 1.0));
+    const field::Grid grid(metric.lowerBounds(), metric.upperBounds(), {101, 101});
+    field::FastMarching fm(metric, grid);
+    const Eigen::Vector2d seed(0.1234, -0.0567), goal(-0.4, 0.5);
+    fm.addSeed(seed);
+    const auto f = fm.solve();
+    const auto r = backtrack(*f, metric, goal);
+    ASSERT_TRUE(r.reachedSeed);
+    EXPECT_EQ(r.path.front(), Eigen::VectorXd(goal));
+    EXPECT_EQ(r.path.back(), Eigen::VectorXd(seed));
+    EXPECT_GT(r.path.size(), 50u);  // followed the flow, not one jump
+    const Eigen::Vector2d dir = (goal - seed).normalized();
+    double offLine = 0.0;
+    for (const Eigen::VectorXd &q : r.path)
+    {
+        const Eigen::Vector2d d = q - seed;
+        offLine = std::max(offLine, std::abs(d[0] * dir[1] - d[1] * dir[0]));
+    }
+    EXPECT_LT(offLine, 2e-3);
+    auto data = metric.createData();
+    EXPECT_NEAR(robots::pathMetricLength(metric, *data, r.path), metric.distance(seed, goal), 1e-4);
+}
+
+TEST(Geodesic, HalfPlaneGeodesicIsACircularArc)
+{
+    const HalfPlaneMetric metric;
+    const field::Grid grid(metric.lowerBounds(), metric.upperBounds(), {201, 201});
+    field::FastMarching fm(metric, grid);
+    const Eigen::Vector2d seed(0.0, 1.0), goal(0.8, 0.5);
+    fm.addSeed(seed);
+    const auto f = fm.solve();
+    const auto r = backtrack(*f, metric, goal);
+    ASSERT_TRUE(r.reachedSeed);
+    // Geodesics of the half-plane are half-circles centred on the x axis: (x - c)^2 + y^2 = R^2.
+    const double c = (goal.squaredNorm() - seed.squaredNorm()) / (2.0 * (goal[0] - seed[0]));
+    const double R = std::hypot(seed[0] - c, seed[1]);
+    double worst = 0.0;
+    for (const Eigen::VectorXd &q : r.path)
+    {
+        worst = std::max(worst, std::abs(std::hypot(q[0] - c, q[1]) - R));
+    }
+    EXPECT_LT(worst, 2e-3);
+    auto data = metric.createData();
+    const double exact = HalfPlaneMetric::distance(seed, goal);
+    EXPECT_NEAR(robots::pathMetricLength(metric, *data, r.path) / exact, 1.0, 1e-3);
+    EXPECT_NEAR(r.goalValue / exact, 1.0, 1e-3);
+}
+
+TEST(Geodesic, Planar2LengthMatchesTheField)
+{
+    const auto robot = robots::loadRobot("planar2");
+    const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {201, 201});
+    field::FastMarching fm(*robot, grid);
+    fm.addSeed(Eigen::Vector2d(-0.5, -0.8));
+    const auto f = fm.solve();
+    auto data = robot->createData();
+    for (const Eigen::Vector2d &goal : {Eigen::Vector2d(2.5, 2.0), Eigen::Vector2d(1.5, -2.0)})
+    {
+        const auto r = backtrack(*f, *robot, goal);
+        ASSERT_TRUE(r.reachedSeed);
+        const double length = robots::pathMetricLength(*robot, *data, r.path);
+        EXPECT_NEAR(length / r.goalValue, 1.0, 1e-3) << goal.transpose();
+        // Shorter than the straight joint-space line (16.8497 and 6.0403 in the issue).
+        EXPECT_LT(length, robots::segmentMetricLength(*robot, *data, Eigen::Vector2d(-0.5, -0.8), goal));
+    }
+    EXPECT_NEAR(robots::segmentMetricLength(*robot, *data, Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0)),
+                16.8497, 1e-4);
+}
+
+TEST(Geodesic, GoesAroundAWall)
+{
+    const ConstantMetric metric(Eigen::Matrix2d::Identity(), Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1));
+    const field::Grid grid(metric.lowerBounds(), metric.upperBounds(), {201, 201});
+    auto inWall = [](const Eigen::Ref<const Eigen::VectorXd> &q)
+    { return std::abs(q[0] - 0.5) <= 0.02 + 1e-12 && q[1] <= 0.6 + 1e-12; };
+    field::FastMarching fm(metric, grid);
+    fm.setObstacleMask(field::makeObstacleMask(grid, inWall));
+    fm.addSeed(Eigen::Vector2d(0.25, 0.3));
+    const auto f = fm.solve();
+    const auto r = backtrack(*f, metric, Eigen::Vector2d(0.75, 0.3));
+    ASSERT_TRUE(r.reachedSeed);
+    for (const Eigen::VectorXd &q : r.path)
+    {
+        EXPECT_FALSE(inWall(q)) << q.transpose();
+    }
+    auto data = metric.createData();
+    EXPECT_NEAR(robots::pathMetricLength(metric, *data, r.path) / r.goalValue, 1.0, 1e-2);
+    EXPECT_THROW(backtrack(*f, metric, Eigen::Vector2d(0.5, 0.3)), Exception);  // inside the wall
+    EXPECT_THROW(backtrack(*f, metric, Eigen::Vector2d(1.5, 0.3)), Exception);  // outside the box
+    EXPECT_THROW(backtrack(*f, metric, Eigen::Vector3d(0.5, 0.3, 0.0)), Exception);
+}
+
+TEST(ObstacleMask, MarksPredicateNodes)
+{
+    const field::Grid grid(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), {11, 11});
+    const auto mask =
+        field::makeObstacleMask(grid, [](const Eigen::Ref<const Eigen::VectorXd> &q) { return q[0] > 0.55; });
+    std::size_t forbidden = 0;
+    for (auto m : mask)
+    {
+        forbidden += m;
+    }
+    EXPECT_EQ(forbidden, 5u * 11u);  // x = 0.6, 0.7, 0.8, 0.9, 1.0
+    EXPECT_THROW(field::makeObstacleMask(grid, nullptr), Exception);
+}
