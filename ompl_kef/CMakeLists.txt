@@ -3,6 +3,7 @@ add_library(ompl_kef_core
     src/PathCsv.cpp
     src/field/FastMarching.cpp
     src/field/FastMarchingOptions.cpp
+    src/field/FieldCsv.cpp
     src/field/Grid.cpp
     src/field/GridField.cpp
     src/field/ObstacleMask.cpp

@@ -24,7 +24,7 @@ endfunction()
 ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_length.cpp robots/test_per_thread.cpp LIBS ompl_kef::robots)
 ompl_kef_add_test(test_io io/test_path_csv.cpp LIBS ompl_kef::core)
 ompl_kef_add_test(test_collision collision/test_scene_file.cpp collision/test_triangle_mesh.cpp collision/test_franka_meshes.cpp collision/test_collision_checker.cpp LIBS ompl_kef::collision)
-ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp LIBS kef_cli)
+ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp kef/test_kef_field.cpp LIBS kef_cli)
 add_dependencies(test_kef_cli kef)
 
 # A consumer project built against the installed tree, as OMPL's tests/cmake_export does.

@@ -2,6 +2,7 @@
 add_library(kef_cli STATIC
     src/ArgParser.cpp
     src/EnergyCommand.cpp
+    src/FieldCommand.cpp
     src/Json.cpp
     src/Kef.cpp
 )

@@ -31,6 +31,9 @@ namespace kef
     /** \brief `kef energy`: metric and Euclidean length of a joint-space path. */
     Command makeEnergyCommand();
 
+    /** \brief `kef field`: the kinetic energy field by Riemannian fast marching, queries and geodesics. */
+    Command makeFieldCommand();
+
     /** \brief Every subcommand, in the order `kef --help` lists them. */
     std::vector<Command> allCommands();
 

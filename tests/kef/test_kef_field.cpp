@@ -1,0 +1,170 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+#include <ompl_kef/io/PathCsv.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "Command.h"
+
+namespace
+{
+    struct KefRun
+    {
+        int status;
+        std::string out;
+        std::string err;
+    };
+
+    KefRun kefRun(const std::vector<std::string> &args)
+    {
+        std::ostringstream out, err;
+        const int status = kef::runKef(args, out, err);
+        return {status, out.str(), err.str()};
+    }
+
+    std::string writeFile(const std::string &name, const std::string &text)
+    {
+        const std::string path = testing::TempDir() + "kef_field_" + name;
+        std::ofstream(path) << text;
+        return path;
+    }
+
+    /** The number after "key": in a one-line JSON object. */
+    double jsonNumber(const std::string &json, const std::string &key)
+    {
+        const std::regex re("\"" + key + "\": ([-0-9.e+]+)");
+        std::smatch m;
+        if (!std::regex_search(json, m, re))
+        {
+            ADD_FAILURE() << key << " not in " << json;
+            return 0.0;
+        }
+        return std::stod(m[1]);
+    }
+
+    void expectBadInput(const std::vector<std::string> &args, const std::string &needle)
+    {
+        const KefRun r = kefRun(args);
+        EXPECT_EQ(r.status, 2) << needle;
+        EXPECT_TRUE(r.out.empty()) << r.out;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    }
+}  // namespace
+
+TEST(KefField, JsonHasTheIssueKeysAndTheReferenceValues)
+{
+    const std::string queries = writeFile("queries.csv", "# two goals\n2.5,2.0\n1.5,-2.0\n");
+    const KefRun r = kefRun({"field", "--robot", "planar2", "--source", "-0.5,-0.8", "--grid", "201", "--query",
+                             queries, "--geodesic", "2.5,2.0", "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+    EXPECT_EQ(r.out.front(), '{');
+    for (const char *key : {"\"grid\": [201, 201]", "\"nodes\": 40401", "\"solve_time_s\": ",
+                            "\"queries\": [{\"q\": "
+                            "[2.5, 2], \"U\": ",
+                            "\"geodesic\": {\"goal\": [2.5, 2], \"U\": ", "\"metric_length\": ",
+                            "\"straight_metric_length\": ", "\"points\": "})
+    {
+        EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+    }
+    const double U = jsonNumber(r.out, "U");
+    EXPECT_NEAR(U / 12.8803, 1.0, 5e-4);
+    EXPECT_NEAR(jsonNumber(r.out, "metric_length") / U, 1.0, 1e-3);
+    EXPECT_NEAR(jsonNumber(r.out, "straight_metric_length"), 16.8497, 1e-4);
+    const std::regex second(R"(\{"q": \[1.5, -2\], "U": ([-0-9.e+]+)\})");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m, second)) << r.out;
+    EXPECT_NEAR(std::stod(m[1]) / 5.6250, 1.0, 5e-4);
+}
+
+TEST(KefField, WritesTheFieldAndThePath)
+{
+    const std::string field = testing::TempDir() + "kef_field_out.csv";
+    const std::string path = testing::TempDir() + "kef_field_path.csv";
+    const KefRun r = kefRun({"field", "--robot", "planar2", "--source=-0.5,-0.8", "--grid", "41,31", "--order", "1",
+                             "--factor", "none", "--geodesic", "1.5,-2.0", "--out", field, "--path-out", path});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("geodesic metric length"), std::string::npos) << r.out;
+    std::ifstream in(field);
+    std::string line;
+    std::size_t rows = 0, comments = 0;
+    bool sawHeader = false;
+    while (std::getline(in, line))
+    {
+        if (line.rfind("#", 0) == 0)
+        {
+            ++comments;
+        }
+        else if (!sawHeader)
+        {
+            EXPECT_EQ(line, "q0,q1,U,v0,v1,forbidden");
+            sawHeader = true;
+        }
+        else
+        {
+            ++rows;
+            EXPECT_EQ(std::count(line.begin(), line.end(), ','), 5) << line;
+        }
+    }
+    EXPECT_EQ(rows, 41u * 31u);
+    EXPECT_GE(comments, 5u);
+    const auto p = ompl_kef::io::readPathCsv(path, 2);
+    ASSERT_GE(p.points.size(), 10u);
+    EXPECT_EQ(p.points.front(), Eigen::Vector2d(1.5, -2.0));
+    EXPECT_EQ(p.points.back(), Eigen::Vector2d(-0.5, -0.8));
+}
+
+TEST(KefField, SceneObstaclesRaiseTheValueBehindThem)
+{
+    const std::string scene = writeFile("scene.yaml",
+                                        "cspace_obstacles:\n"
+                                        "  - {type: box, lower: [0.5, -3.2], upper: [0.9, 1.5]}\n");
+    const std::vector<std::string> base = {"field",      "--robot",  "planar2", "--source=-0.5,-0.8", "--grid", "101",
+                                           "--geodesic", "2.5,-1.0", "--json"};
+    const KefRun free = kefRun(base);
+    std::vector<std::string> withScene = base;
+    withScene.insert(withScene.end(), {"--scene", scene});
+    const KefRun blocked = kefRun(withScene);
+    ASSERT_EQ(free.status, 0) << free.err;
+    ASSERT_EQ(blocked.status, 0) << blocked.err;
+    EXPECT_EQ(jsonNumber(free.out, "forbidden_nodes"), 0.0);
+    EXPECT_GT(jsonNumber(blocked.out, "forbidden_nodes"), 100.0);
+    EXPECT_GT(jsonNumber(blocked.out, "U"), jsonNumber(free.out, "U") + 0.1);
+    EXPECT_NEAR(jsonNumber(blocked.out, "metric_length") / jsonNumber(blocked.out, "U"), 1.0, 1e-2);
+}
+
+TEST(KefField, BadInputIsOneLineAndStatus2)
+{
+    const std::string scene =
+        writeFile("ball.yaml", "cspace_obstacles:\n  - {type: ball, center: [1, 0.5], radius: 0.6}\n");
+    const std::vector<std::string> base = {"field", "--robot", "planar2"};
+    auto with = [&](std::vector<std::string> extra)
+    {
+        std::vector<std::string> a = base;
+        a.insert(a.end(), extra.begin(), extra.end());
+        return a;
+    };
+    expectBadInput(with({"--source", "5,0"}), "outside the joint box");
+    expectBadInput(with({"--source", "0"}), "expected 2");
+    expectBadInput(with({"--source", "0,0", "--grid", "1"}), "--grid");
+    expectBadInput(with({"--source", "0,0", "--grid", "10,x"}), "--grid");
+    expectBadInput(with({"--source", "0,0", "--grid", "10,10,10"}), "--grid");
+    expectBadInput(with({"--source", "0,0", "--order", "3"}), "--order");
+    expectBadInput(with({"--source", "0,0", "--factor", "some"}), "--factor");
+    expectBadInput(with({"--source", "0,0", "--grid", "40000"}), "MiB");  // refused before allocating
+    expectBadInput(with({"--source", "1,0.5", "--scene", scene}), "lies in an obstacle");
+    expectBadInput(with({"--source", "0,0", "--scene", scene, "--geodesic", "1.1,0.5"}), "lies in an obstacle");
+    expectBadInput(with({"--source", "0,0", "--geodesic", "9,0"}), "outside the joint box");
+    expectBadInput(with({"--source", "0,0", "--grid", "21", "--path-out", testing::TempDir() + "p.csv"}),
+                   "--path-out needs --geodesic");
+    expectBadInput(with({"--source", "0,0", "--scene", testing::TempDir() + "missing.yaml"}), "missing.yaml");
+    expectBadInput(with({"--source", "0,0", "--query", testing::TempDir() + "missing.csv"}), "missing.csv");
+    expectBadInput({"field", "--robot", "planar7", "--source", "0,0"}, "planar7");
+    const KefRun help = kefRun({"field", "--help"});
+    EXPECT_EQ(help.status, 0);
+    EXPECT_NE(help.out.find("--source"), std::string::npos);
+}
