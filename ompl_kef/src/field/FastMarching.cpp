@@ -16,12 +16,13 @@ namespace ompl_kef
     {
         namespace
         {
-            /** \brief Binary min-heap of nodes keyed by their current values, with decrease-key. Keys are kept
+            /** \brief 4-ary min-heap of nodes keyed by their current values, with decrease-key. Keys are kept
                 in the heap's slots (not looked up in the value array), so that sifting stays in cache. */
             class IndexedHeap
             {
             public:
                 static constexpr std::uint32_t NONE = 0xffffffffu;
+                static constexpr std::size_t ARITY = 4;
 
                 explicit IndexedHeap(std::size_t n) : position_(n, NONE) {}
 
@@ -63,7 +64,7 @@ namespace ompl_kef
                 {
                     while (i > 0)
                     {
-                        const std::size_t parent = (i - 1) / 2;
+                        const std::size_t parent = (i - 1) / ARITY;
                         if (!(slot.key < heap_[parent].key))
                         {
                             break;
@@ -81,14 +82,19 @@ namespace ompl_kef
                     const std::size_t n = heap_.size();
                     for (;;)
                     {
-                        std::size_t child = 2 * i + 1;
-                        if (child >= n)
+                        const std::size_t first = ARITY * i + 1;
+                        if (first >= n)
                         {
                             break;
                         }
-                        if (child + 1 < n && heap_[child + 1].key < heap_[child].key)
+                        const std::size_t last = std::min(first + ARITY, n);
+                        std::size_t child = first;
+                        for (std::size_t c = first + 1; c < last; ++c)
                         {
-                            ++child;
+                            if (heap_[c].key < heap_[child].key)
+                            {
+                                child = c;
+                            }
                         }
                         if (!(heap_[child].key < slot.key))
                         {
@@ -219,12 +225,23 @@ namespace ompl_kef
                     state[x] = ACCEPTED;
                     ++accepted;
                     grid.multiIndex(x, mx);
+                    const bool fast = scheme.interior(mx, stencil.reach());
                     for (std::size_t id = 0; id < offsets; ++id)
                     {
                         for (int sign = 1; sign >= -1; sign -= 2)
                         {
                             std::size_t y;
-                            if (!scheme.shift(mx, table[id], -sign, my, y))
+                            if (fast)
+                            {
+                                y = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(x) -
+                                                             sign *
+                                                                 stencil.linearOffset(static_cast<std::uint8_t>(id)));
+                                for (int k = 0; k < Dim; ++k)
+                                {
+                                    my[k] = mx[k] - sign * table[id][static_cast<std::size_t>(k)];
+                                }
+                            }
+                            else if (!scheme.shift(mx, table[id], -sign, my, y))
                             {
                                 continue;
                             }

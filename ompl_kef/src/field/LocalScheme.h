@@ -40,7 +40,7 @@ namespace ompl_kef
             {
                 double w, v, rhoC;
                 int sign;
-                Eigen::Matrix<double, Dim, 1> e;
+                std::uint8_t offset;  // id into Stencil::offsets()
             };
 
             /** \brief Mirebeau's scheme at one node with optional second order and factorisation. */
@@ -87,6 +87,34 @@ namespace ompl_kef
                         index += static_cast<std::size_t>(c) * stride_[k];
                     }
                     return true;
+                }
+
+                /** \brief Whether every node within \p cells cells of m (per axis) is inside the grid without
+                    wrapping, so that neighbours are found by adding Stencil::linearOffset(). */
+                bool interior(const int *m, int cells) const
+                {
+                    for (int k = 0; k < Dim; ++k)
+                    {
+                        if (m[k] < cells || m[k] >= n_[k] - cells)
+                        {
+                            return false;
+                        }
+                    }
+                    return true;
+                }
+
+                /** \brief Node index of node + f * offset id (see shift()); \p fast from interior(). */
+                bool neighbour(std::size_t node, const int *m, bool fast, std::uint8_t id, int f,
+                               std::size_t &index) const
+                {
+                    if (fast)
+                    {
+                        index =
+                            static_cast<std::size_t>(static_cast<std::ptrdiff_t>(node) + f * stencil_.linearOffset(id));
+                        return true;
+                    }
+                    int tmp[Dim];
+                    return shift(m, stencil_.offsets()[id], f, tmp, index);
                 }
 
                 /** \brief Constant-metric distance of seed s to the point x: t_s + |x - q_s|_{M(q_s)}, and its
@@ -152,7 +180,7 @@ namespace ompl_kef
                     // Factorisation at this node: seed, U0(x), grad U0(x).
                     bool factor = false;
                     const GridField::Seed *seed = nullptr;
-                    double x[Dim], F0 = 0.0;
+                    double x[Dim] = {}, F0 = 0.0;
                     Vec G0 = Vec::Zero();
                     if (options_.factorisation != Factorisation::NONE && !seeds_.empty())
                     {
@@ -164,31 +192,25 @@ namespace ompl_kef
                                  F0 - seed->value <= options_.factorisationRadius;
                     }
                     int count = 0;
-                    int m1[Dim], m2[Dim], mb[Dim] = {};
+                    const bool fast = interior(m, (options_.order >= 2 ? 2 : 1) * stencil_.reach());
                     for (int t = 0; t < K; ++t)
                     {
                         if (!(rho[t] > 0.0f))
                         {
                             continue;
                         }
-                        const Stencil::Offset &o = table[ids[t]];
+                        const std::uint8_t id = ids[t];
+                        const Stencil::Offset &o = table[id];
                         double best = std::numeric_limits<double>::infinity();
                         int bestSign = 0;
                         std::size_t bestIndex = 0;
                         double bestF1 = 0.0, he = 0.0;
-                        if (factor)
-                        {
-                            for (int k = 0; k < Dim; ++k)
-                            {
-                                he += G0[k] * h_[k] * o[k];
-                            }
-                        }
                         // The upwind side: the accepted neighbour of least value (the factorisation's
                         // correction is then applied to that side only).
                         for (int sign = 1; sign >= -1; sign -= 2)
                         {
                             std::size_t i1;
-                            if (!shift(m, o, sign, m1, i1) || state_[i1] != ACCEPTED)
+                            if (!neighbour(node, m, fast, id, sign, i1) || state_[i1] != ACCEPTED)
                             {
                                 continue;
                             }
@@ -197,34 +219,39 @@ namespace ompl_kef
                                 best = u_[i1];
                                 bestSign = sign;
                                 bestIndex = i1;
-                                for (int k = 0; k < Dim; ++k)
-                                {
-                                    mb[k] = m1[k];
-                                }
                             }
-                        }
-                        if (bestSign != 0 && factor)
-                        {
-                            double x1[Dim];
-                            nodePoint(mb, x1);
-                            bestF1 = seedDistance(*seed, x1, nullptr);
-                            best += F0 - bestF1 + bestSign * he;
                         }
                         if (bestSign == 0)
                         {
                             continue;
                         }
+                        double x1[Dim];
+                        if (factor)
+                        {
+                            // Neighbour coordinates from x directly: seedDistance() wraps periodic differences.
+                            for (int k = 0; k < Dim; ++k)
+                            {
+                                he += G0[k] * h_[k] * o[k];
+                                x1[k] = x[k] + bestSign * h_[k] * o[k];
+                            }
+                            bestF1 = seedDistance(*seed, x1, nullptr);
+                            best += F0 - bestF1 + bestSign * he;
+                        }
                         double c = 1.0, v = best;
                         if (options_.order >= 2)
                         {
                             std::size_t i2;
-                            if (shift(m, o, 2 * bestSign, m2, i2) && state_[i2] == ACCEPTED && u_[i2] <= u_[bestIndex])
+                            if (neighbour(node, m, fast, id, 2 * bestSign, i2) && state_[i2] == ACCEPTED &&
+                                u_[i2] <= u_[bestIndex])
                             {
                                 v = (4.0 * u_[bestIndex] - u_[i2]) / 3.0;
                                 if (factor)
                                 {
                                     double x2[Dim];
-                                    nodePoint(m2, x2);
+                                    for (int k = 0; k < Dim; ++k)
+                                    {
+                                        x2[k] = x[k] + 2 * bestSign * h_[k] * o[k];
+                                    }
                                     const double F2 = seedDistance(*seed, x2, nullptr);
                                     v += (3.0 * F0 - 4.0 * bestF1 + F2) / 3.0 + (2.0 / 3.0) * bestSign * he;
                                 }
@@ -236,35 +263,37 @@ namespace ompl_kef
                         term.rhoC = static_cast<double>(rho[t]) * c;
                         term.v = v;
                         term.sign = bestSign;
-                        for (int k = 0; k < Dim; ++k)
-                        {
-                            term.e[k] = o[k];
-                        }
+                        term.offset = ids[t];
                     }
                     return count;
                 }
 
-                /** \brief Solves sum_j w_j (u - v_j)_+^2 = 1 in closed form over the active terms (sorted by v).
-                    Reorders \p terms. +infinity when there is no term. */
-                static double solve(Term<Dim> *terms, int count)
+                /** \brief Solves sum_j w_j (u - v_j)_+^2 = 1 in closed form over the active terms (taken in
+                    increasing v). +infinity when there is no term. */
+                static double solve(const Term<Dim> *terms, int count)
                 {
-                    for (int i = 1; i < count; ++i)
+                    double v[K], w[K];
+                    for (int i = 0; i < count; ++i)
                     {
-                        for (int j = i; j > 0 && terms[j].v < terms[j - 1].v; --j)
+                        int j = i;
+                        for (; j > 0 && terms[i].v < v[j - 1]; --j)
                         {
-                            std::swap(terms[j], terms[j - 1]);
+                            v[j] = v[j - 1];
+                            w[j] = w[j - 1];
                         }
+                        v[j] = terms[i].v;
+                        w[j] = terms[i].w;
                     }
                     double a = 0.0, b = 0.0, c = 0.0, u = std::numeric_limits<double>::infinity();
                     for (int j = 0; j < count; ++j)
                     {
-                        if (j > 0 && u <= terms[j].v)
+                        if (j > 0 && u <= v[j])
                         {
                             break;
                         }
-                        a += terms[j].w;
-                        b += terms[j].w * terms[j].v;
-                        c += terms[j].w * terms[j].v * terms[j].v;
+                        a += w[j];
+                        b += w[j] * v[j];
+                        c += w[j] * v[j] * v[j];
                         const double disc = b * b - a * (c - 1.0);
                         u = (b + std::sqrt(std::max(0.0, disc))) / a;
                     }
@@ -293,7 +322,11 @@ namespace ompl_kef
                     {
                         if (terms[j].v < u)
                         {
-                            W -= terms[j].rhoC * (u - terms[j].v) * terms[j].sign * terms[j].e;
+                            const Stencil::Offset &o = stencil_.offsets()[terms[j].offset];
+                            for (int k = 0; k < Dim; ++k)
+                            {
+                                W[k] -= terms[j].rhoC * (u - terms[j].v) * terms[j].sign * o[k];
+                            }
                             any = true;
                         }
                     }

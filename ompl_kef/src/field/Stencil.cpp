@@ -280,6 +280,16 @@ namespace ompl_kef
             {
                 buildStencils<3>(grid, model, forbidden, weights_, ids_, offsets_, maxIterations_);
             }
+            for (const Offset &o : offsets_)
+            {
+                std::ptrdiff_t lin = 0;
+                for (unsigned int k = 0; k < dim; ++k)
+                {
+                    lin += static_cast<std::ptrdiff_t>(o[k]) * static_cast<std::ptrdiff_t>(grid.stride(k));
+                    reach_ = std::max(reach_, std::abs(static_cast<int>(o[k])));
+                }
+                linearOffsets_.push_back(lin);
+            }
         }
     }  // namespace field
 }  // namespace ompl_kef

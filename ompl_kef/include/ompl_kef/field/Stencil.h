@@ -83,6 +83,12 @@ namespace ompl_kef
             /** \brief The table of distinct offsets that ids refer to. */
             const std::vector<Offset> &offsets() const { return offsets_; }
 
+            /** \brief Index step of offset \p id (sum_k e_k stride_k), valid away from the box's edges. */
+            std::ptrdiff_t linearOffset(std::uint8_t id) const { return linearOffsets_[id]; }
+
+            /** \brief The largest |e_k| over all offsets and axes (the stencil's reach in cells). */
+            int reach() const { return reach_; }
+
             /** \brief The largest number of Selling flips used at a node. */
             int maxIterations() const { return maxIterations_; }
 
@@ -94,6 +100,8 @@ namespace ompl_kef
             std::vector<float> weights_;
             std::vector<std::uint8_t> ids_;
             std::vector<Offset> offsets_;
+            std::vector<std::ptrdiff_t> linearOffsets_;
+            int reach_{0};
             int maxIterations_{0};
         };
     }  // namespace field
