@@ -35,4 +35,5 @@ add_test(NAME cmake_export_consumer
                  -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(cmake_export_consumer PROPERTIES TIMEOUT 900 LABELS "install")
-ompl_kef_add_test(test_field field/test_fast_marching.cpp field/test_geodesic.cpp LIBS ompl_kef::core)
+ompl_kef_add_test(test_field field/test_fast_marching.cpp field/test_geodesic.cpp
+                  field/test_field_queries.cpp LIBS ompl_kef::core)
