@@ -216,6 +216,21 @@ TEST(FastMarching, HalfPlaneConvergenceOrders)
     }
 }
 
+TEST(FastMarching, FactorisationNearTheSeedRemovesTheSourceError)
+{
+    const Errors none = halfPlaneErrors(201, 2, field::Factorisation::NONE);
+    const Errors near = halfPlaneErrors(201, 2, field::Factorisation::NEAR_SEED);  // radius 1
+    const Errors full = halfPlaneErrors(201, 2, field::Factorisation::FULL);
+    // The source singularity is the dominant error: correcting within metric radius 1 of the seed removes most of
+    // it, about as well as correcting everywhere.
+    EXPECT_LT(near.max, 0.5 * none.max);
+    EXPECT_LT(near.mean, 0.2 * none.mean);
+    EXPECT_NEAR(near.max / full.max, 1.0, 0.1);
+    EXPECT_NEAR(near.mean / full.mean, 1.0, 0.1);
+    std::cout << "half-plane 201^2 second order, max / mean: none " << none.max << " / " << none.mean << ", near "
+              << near.max << " / " << near.mean << ", full " << full.max << " / " << full.mean << "\n";
+}
+
 TEST(FastMarching, Planar2ReferenceValues)
 {
     const auto robot = robots::loadRobot("planar2");
