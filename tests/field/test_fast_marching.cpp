@@ -147,14 +147,17 @@ TEST(FastMarching, ConstantMetricMatchesExactDistance)
         field::FastMarching fm(metric, grid, options);
         fm.addSeed(seed);
         const auto f = fm.solve();
-        // Interior nodes: next to the box's edge a wide stencil loses its upwind neighbour (outflow boundary).
-        double interior = 0.0;
+        // Interior nodes, and every node (next to the box's edge a wide stencil's upwind neighbour can fall
+        // outside; the scheme then uses a ghost value from the nearest node inside).
+        double interior = 0.0, everywhere = 0.0;
         for (std::size_t i = 0; i < grid.size(); ++i)
         {
             const Eigen::VectorXd q = grid.point(i);
+            const double err = std::abs(f->nodeValues()[i] - metric.distance(seed, q));
+            everywhere = std::max(everywhere, err);
             if (q.cwiseAbs().maxCoeff() < 0.7)
             {
-                interior = std::max(interior, std::abs(f->nodeValues()[i] - metric.distance(seed, q)));
+                interior = std::max(interior, err);
             }
         }
         EXPECT_DOUBLE_EQ(f->value(seed), 0.0);
@@ -162,12 +165,14 @@ TEST(FastMarching, ConstantMetricMatchesExactDistance)
         {
             plainInterior = interior;
             EXPECT_LT(interior, 0.05);
+            EXPECT_LT(everywhere, 0.06);
         }
         else
         {
             // The factored scheme reproduces the constant-metric distance up to the non-causal nodes next to
             // the seed: far below the plain scheme's error.
             EXPECT_LT(interior, 1e-3);
+            EXPECT_LT(everywhere, 3e-3);
             EXPECT_LT(interior, 0.05 * plainInterior);
             // Off-node queries: exact cone plus interpolated residual.
             EXPECT_NEAR(f->value(Eigen::Vector2d(0.5, 0.4)), metric.distance(seed, Eigen::Vector2d(0.5, 0.4)), 1e-3);

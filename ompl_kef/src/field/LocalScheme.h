@@ -117,6 +117,40 @@ namespace ompl_kef
                     return shift(m, stencil_.offsets()[id], f, tmp, index);
                 }
 
+                /** \brief A ghost value for the neighbour m + sign * o outside the box (a wide stencil's upwind
+                    neighbour can fall outside next to the box's edge, where dropping the term would make the
+                    scheme inconsistent): u at the nearest node p inside the box plus the constant-metric
+                    increment U0(m + sign o) - U0(p) of the seed nearest m. Exact for a constant metric; monotone
+                    in u(p). Only an accepted p counts; \p index receives p. */
+                bool ghost(const int *m, const Stencil::Offset &o, int sign, std::size_t &index, double &value) const
+                {
+                    if (seeds_.empty())
+                    {
+                        return false;
+                    }
+                    int mp[Dim];
+                    double xg[Dim], xp[Dim], x[Dim];
+                    index = 0;
+                    for (int k = 0; k < Dim; ++k)
+                    {
+                        const int c = m[k] + sign * o[static_cast<std::size_t>(k)];
+                        mp[k] = std::min(std::max(c, 0), n_[k] - 1);  // periodic axes never leave the box
+                        xg[k] = grid_.coordinate(static_cast<unsigned int>(k), c);
+                        xp[k] = grid_.coordinate(static_cast<unsigned int>(k), mp[k]);
+                        x[k] = grid_.coordinate(static_cast<unsigned int>(k), m[k]);
+                        index += static_cast<std::size_t>(mp[k]) * stride_[k];
+                    }
+                    if (state_[index] != ACCEPTED)
+                    {
+                        return false;
+                    }
+                    double d;
+                    const GridField::Seed &s =
+                        seeds_[seeds_.size() == 1 ? 0 : static_cast<std::size_t>(nearestSeed(x, d))];
+                    value = u_[index] + seedDistance(s, xg, nullptr) - seedDistance(s, xp, nullptr);
+                    return true;
+                }
+
                 /** \brief Constant-metric distance of seed s to the point x: t_s + |x - q_s|_{M(q_s)}, and its
                     gradient (zero at the seed). */
                 double seedDistance(const GridField::Seed &s, const double *x, Vec *gradient) const
@@ -210,13 +244,22 @@ namespace ompl_kef
                         for (int sign = 1; sign >= -1; sign -= 2)
                         {
                             std::size_t i1;
-                            if (!neighbour(node, m, fast, id, sign, i1) || state_[i1] != ACCEPTED)
+                            double v1;
+                            if (neighbour(node, m, fast, id, sign, i1))
+                            {
+                                if (state_[i1] != ACCEPTED)
+                                {
+                                    continue;
+                                }
+                                v1 = u_[i1];
+                            }
+                            else if (!ghost(m, o, sign, i1, v1))
                             {
                                 continue;
                             }
-                            if (u_[i1] < best)
+                            if (v1 < best)
                             {
-                                best = u_[i1];
+                                best = v1;
                                 bestSign = sign;
                                 bestIndex = i1;
                             }
