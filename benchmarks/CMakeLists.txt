@@ -10,3 +10,4 @@ endfunction()
 
 ompl_kef_add_benchmark(bench_metric_length bench_metric_length.cpp LIBS ompl_kef::robots)
 ompl_kef_add_benchmark(bench_fast_marching bench_fast_marching.cpp LIBS ompl_kef::core)
+ompl_kef_add_benchmark(bench_robots bench_robots.cpp LIBS ompl_kef::robots)

@@ -107,7 +107,8 @@ TEST(Geodesic, GoesAroundAWall)
     auto inWall = [](const Eigen::Ref<const Eigen::VectorXd> &q)
     { return std::abs(q[0] - 0.5) <= 0.02 + 1e-12 && q[1] <= 0.6 + 1e-12; };
     field::FastMarching fm(metric, grid);
-    fm.setObstacleMask(field::makeObstacleMask(grid, inWall));
+    fm.setObstacleMask(field::ObstacleMask::compute(
+        grid, [&inWall](const Eigen::VectorXd &q) { return !inWall(q); }, 1));
     fm.addSeed(Eigen::Vector2d(0.25, 0.3));
     const auto f = fm.solve();
     const auto r = backtrack(*f, metric, Eigen::Vector2d(0.75, 0.3));
@@ -121,18 +122,4 @@ TEST(Geodesic, GoesAroundAWall)
     EXPECT_THROW(backtrack(*f, metric, Eigen::Vector2d(0.5, 0.3)), Exception);  // inside the wall
     EXPECT_THROW(backtrack(*f, metric, Eigen::Vector2d(1.5, 0.3)), Exception);  // outside the box
     EXPECT_THROW(backtrack(*f, metric, Eigen::Vector3d(0.5, 0.3, 0.0)), Exception);
-}
-
-TEST(ObstacleMask, MarksPredicateNodes)
-{
-    const field::Grid grid(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), {11, 11});
-    const auto mask =
-        field::makeObstacleMask(grid, [](const Eigen::Ref<const Eigen::VectorXd> &q) { return q[0] > 0.55; });
-    std::size_t forbidden = 0;
-    for (auto m : mask)
-    {
-        forbidden += m;
-    }
-    EXPECT_EQ(forbidden, 5u * 11u);  // x = 0.6, 0.7, 0.8, 0.9, 1.0
-    EXPECT_THROW(field::makeObstacleMask(grid, nullptr), Exception);
 }

@@ -15,12 +15,14 @@
 
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
 
 #include "Command.h"
 #include "Json.h"
+#include "RobotOptions.h"
 
 namespace kef
 {
@@ -98,27 +100,34 @@ namespace kef
         c.summary =
             "Solve the kinetic energy field U (||grad U||_{M^-1} = 1, U(source) = 0; Sec. III-A of the KEF paper) by "
             "Riemannian fast marching on a grid over the joint box; query U and backtrack geodesics.";
-        c.options = {
-            {"robot", "NAME", "robot model: planar2", true},
-            {"source", "Q", "the field's seed q_s, comma-separated joint values (any point of the box)", true},
-            {"grid", "N|N1,N2", "nodes per axis (both ends included; continuous joints wrap)", false, "201"},
-            {"order", "1|2", "finite differences: 1 first order, 2 second order", false, "2"},
-            {"factor", "none|near|full", "source factorisation: none, near the source (radius 1), whole grid", false,
-             "full"},
-            {"scene", "FILE",
-             "YAML scene: its obstacles (cspace_obstacles; workspace obstacles for planar arms) "
-             "become forbidden nodes"},
-            {"query", "FILE", "CSV of configurations at which to report U"},
-            {"geodesic", "Q", "backtrack the geodesic from this goal to the source"},
-            {"out", "FILE", "write the field: CSV q...,U,v...,forbidden per node, v = M^-1 grad U"},
-            {"path-out", "FILE", "write the geodesic as a path CSV (goal first, source last)"},
-            {"json", "", "print one JSON object {grid, nodes, solve_time_s, queries, geodesic, ...}"},
-        };
+        c.options = robotOptionSpecs();
+        c.options.insert(
+            c.options.end(),
+            {
+                {"source", "Q", "the field's seed q_s, comma-separated joint values (any point of the box)", true},
+                {"grid", "N|N1,N2", "nodes per axis (both ends included; continuous joints wrap)", false, "201"},
+                {"order", "1|2", "finite differences: 1 first order, 2 second order", false, "2"},
+                {"factor", "none|near|full", "source factorisation: none, near the source (radius 1), whole grid",
+                 false, "full"},
+                {"scene", "FILE",
+                 "YAML scene: its obstacles (cspace_obstacles; workspace obstacles for planar arms) "
+                 "become forbidden nodes"},
+                {"query", "FILE", "CSV of configurations at which to report U"},
+                {"geodesic", "Q", "backtrack the geodesic from this goal to the source"},
+                {"out", "FILE", "write the field: CSV q...,U,v...,forbidden per node, v = M^-1 grad U"},
+                {"path-out", "FILE", "write the geodesic as a path CSV (goal first, source last)"},
+                {"json", "", "print one JSON object {grid, nodes, solve_time_s, queries, geodesic, ...}"},
+            });
         c.run = [](const ParsedArgs &args, std::ostream &out)
         {
             using namespace ompl_kef;
-            const auto robot = robots::loadRobot(args.value("robot"));
+            const auto robot = loadRobotFromArgs(args);
             const unsigned int dim = robot->dimension();
+            if (dim != 2 && dim != 3)
+            {
+                throw UsageError("robot '" + robot->name() + "' has " + std::to_string(dim) +
+                                 " planned joints; kef field solves 2 or 3 (choose them with --joints or --lock)");
+            }
             const Eigen::VectorXd source = jointVector(args, "source", *robot);
             const std::vector<unsigned int> counts = parseGrid(args.value("grid"), dim);
             field::FastMarchingOptions options;
@@ -160,7 +169,7 @@ namespace kef
             {
                 const collision::Scene scene = collision::loadScene(args.value("scene"));
                 collision::checkSceneForRobot(scene, *robot);
-                field::ForbiddenPredicate forbidden;
+                std::function<bool(const Eigen::Ref<const Eigen::VectorXd> &)> forbidden;
                 std::shared_ptr<collision::CollisionChecker> checker;
                 std::shared_ptr<collision::CollisionData> cdata;
                 if (scene.obstacles.empty())
@@ -197,7 +206,9 @@ namespace kef
                                                                                   "'; expected a free "
                                                                                   "configuration");
                 }
-                std::vector<std::uint8_t> mask = field::makeObstacleMask(grid, forbidden);
+                // One thread: the collision workspace above is not shared between threads.
+                std::vector<std::uint8_t> mask = field::ObstacleMask::compute(
+                    grid, [&forbidden](const Eigen::VectorXd &q) { return !forbidden(q); }, 1);
                 for (auto m : mask)
                 {
                     forbiddenNodes += m;
