@@ -168,3 +168,17 @@ TEST(KefField, BadInputIsOneLineAndStatus2)
     EXPECT_EQ(help.status, 0);
     EXPECT_NE(help.out.find("--source"), std::string::npos);
 }
+
+TEST(KefField, ThreeJointsOfAUrdfRobot)
+{
+    const KefRun r = kefRun({"field", "--robot", "franka", "--joints", "panda_joint2,panda_joint4,panda_joint6",
+                             "--source=0.3,-1.5,1.5", "--grid", "31", "--geodesic", "1.0,-0.5,2.5", "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\"grid\": [31, 31, 31]"), std::string::npos) << r.out;
+    EXPECT_EQ(jsonNumber(r.out, "nodes"), 29791.0);
+    EXPECT_LE(jsonNumber(r.out, "bytes_per_node"), 64.0);
+    const double U = jsonNumber(r.out, "U"), length = jsonNumber(r.out, "metric_length");
+    EXPECT_NEAR(length / U, 1.0, 3e-2);
+    EXPECT_LE(U, jsonNumber(r.out, "straight_metric_length"));  // the field is the shortest, up to the grid
+    expectBadInput({"field", "--robot", "franka", "--source", "0,0,0,0,0,0,0"}, "2 or 3");
+}
