@@ -33,7 +33,8 @@ namespace ompl_kef
         class FastMarching
         {
         public:
-            /** \brief A solver of the metric of \p model over \p grid.
+            /** \brief A solver of the metric of \p model over \p grid (\p model must outlive the solver; the
+                field it returns does not refer to it).
                 \throws ompl_kef::Exception when the dimensions differ, the grid is not 2-D or 3-D, or the
                 solver's arrays (bytesPerNode() per node) would not fit in options.memoryLimit or the
                 available memory; nothing is allocated before this check. */

@@ -63,7 +63,8 @@ namespace ompl_kef
         class Geodesic
         {
         public:
-            /** \brief Backtracks on \p field (of \p model's metric) to the nearest of \p seeds. */
+            /** \brief Backtracks on \p field (of \p model's metric) to the nearest of \p seeds. \p field and
+                \p model must outlive this object. */
             Geodesic(const KineticEnergyField &field, const robots::RobotModel &model,
                      std::vector<Eigen::VectorXd> seeds);
 
