@@ -3,9 +3,11 @@ add_library(ompl_kef_core
     src/PathCsv.cpp
     src/field/FastMarching.cpp
     src/field/FastMarchingOptions.cpp
+    src/field/FieldCsv.cpp
     src/field/Grid.cpp
     src/field/GridField.cpp
     src/field/ObstacleMask.cpp
+    src/field/Geodesic.cpp
     src/field/Stencil.cpp
 )
 add_library(ompl_kef::core ALIAS ompl_kef_core)

@@ -30,7 +30,7 @@ ompl_kef_add_test(test_collision collision/test_scene_file.cpp collision/test_tr
                   collision/test_franka_meshes.cpp collision/test_collision_checker.cpp collision/test_obstacle_mask.cpp
                   LIBS ompl_kef::collision ompl_kef::core)
 ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp
-                  kef/test_kef_robot_options.cpp LIBS kef_cli)
+                  kef/test_kef_robot_options.cpp kef/test_kef_field.cpp LIBS kef_cli)
 add_dependencies(test_kef_cli kef)
 
 # A consumer project built against the installed tree, as OMPL's tests/cmake_export does.
@@ -41,4 +41,5 @@ add_test(NAME cmake_export_consumer
                  -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(cmake_export_consumer PROPERTIES TIMEOUT 900 LABELS "install")
-ompl_kef_add_test(test_field field/test_fast_marching.cpp LIBS ompl_kef::core)
+ompl_kef_add_test(test_field field/test_fast_marching.cpp field/test_geodesic.cpp
+                  field/test_field_queries.cpp LIBS ompl_kef::core)
