@@ -6,11 +6,14 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 
+#include <algorithm>
+#include <functional>
 #include <map>
 
 namespace ompl_kef
@@ -33,36 +36,139 @@ namespace ompl_kef
             };
 
             /** \brief Builds FCL geometry for shapes; each mesh's BVH is built once per checker. */
+            /** \brief The connected pieces of a mesh (triangles sharing vertices), as local vertex and triangle
+                lists, each with whether it is convex (every vertex on the inner side of every face plane). */
+            struct MeshPiece
+            {
+                std::vector<fcl::Vector3d> vertices;
+                std::vector<Eigen::Vector3i> triangles;
+                bool convex{false};
+            };
+
+            std::vector<MeshPiece> splitMesh(const TriangleMesh &mesh)
+            {
+                std::vector<int> parent(mesh.vertices.size());
+                for (std::size_t i = 0; i < parent.size(); ++i)
+                {
+                    parent[i] = static_cast<int>(i);
+                }
+                std::function<int(int)> root = [&](int v) { return parent[v] == v ? v : parent[v] = root(parent[v]); };
+                for (const Eigen::Vector3i &t : mesh.triangles)
+                {
+                    parent[root(t[1])] = root(t[0]);
+                    parent[root(t[2])] = root(t[0]);
+                }
+                std::map<int, std::size_t> pieceOf;
+                std::vector<MeshPiece> pieces;
+                std::vector<std::map<int, int>> local;
+                for (const Eigen::Vector3i &t : mesh.triangles)
+                {
+                    const int r = root(t[0]);
+                    auto it = pieceOf.find(r);
+                    if (it == pieceOf.end())
+                    {
+                        it = pieceOf.emplace(r, pieces.size()).first;
+                        pieces.emplace_back();
+                        local.emplace_back();
+                    }
+                    MeshPiece &piece = pieces[it->second];
+                    std::map<int, int> &index = local[it->second];
+                    Eigen::Vector3i lt;
+                    for (int k = 0; k < 3; ++k)
+                    {
+                        auto found = index.find(t[k]);
+                        if (found == index.end())
+                        {
+                            found = index.emplace(t[k], static_cast<int>(piece.vertices.size())).first;
+                            piece.vertices.push_back(mesh.vertices[static_cast<std::size_t>(t[k])]);
+                        }
+                        lt[k] = found->second;
+                    }
+                    piece.triangles.push_back(lt);
+                }
+                for (MeshPiece &piece : pieces)
+                {
+                    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+                    for (const auto &v : piece.vertices)
+                    {
+                        centroid += v;
+                    }
+                    centroid /= static_cast<double>(piece.vertices.size());
+                    double extent = 0.0;
+                    for (const auto &v : piece.vertices)
+                    {
+                        extent = std::max(extent, (v - centroid).norm());
+                    }
+                    piece.convex = piece.triangles.size() >= 4 && extent > 0.0;
+                    for (Eigen::Vector3i &t : piece.triangles)
+                    {
+                        const Eigen::Vector3d &a = piece.vertices[t[0]], &b = piece.vertices[t[1]], &c = piece.vertices[t[2]];
+                        Eigen::Vector3d n = (b - a).cross(c - a);
+                        if (n.norm() < 1e-14)
+                        {
+                            continue;  // a degenerate triangle bounds nothing
+                        }
+                        n.normalize();
+                        if (n.dot(a - centroid) < 0.0)
+                        {
+                            std::swap(t[1], t[2]);  // orient outward
+                            n = -n;
+                        }
+                        for (const auto &v : piece.vertices)
+                        {
+                            if (n.dot(v - a) > 1e-6 * extent)  // float vertices of planar quads
+                            {
+                                piece.convex = false;
+                                break;
+                            }
+                        }
+                        if (!piece.convex)
+                        {
+                            break;
+                        }
+                    }
+                }
+                return pieces;
+            }
+
+            /** \brief Builds FCL geometry for shapes. A mesh whose connected pieces are all convex (such as the
+                shipped Franka capsules) becomes one fcl::Convex per piece, tested by GJK with its own bounding
+                box; any other mesh one OBBRSS hierarchy. Each mesh is converted once per checker. */
             class GeometryBuilder
             {
             public:
-                PlacedGeometry place(const Shape &shape, int link)
+                std::vector<PlacedGeometry> place(const Shape &shape, int link)
                 {
-                    PlacedGeometry p;
-                    p.geometry = build(shape);
-                    p.geometry->computeLocalAABB();
-                    const fcl::AABBd &box = p.geometry->aabb_local;
-                    p.localCentre = 0.5 * (box.min_ + box.max_);
-                    p.localHalf = 0.5 * (box.max_ - box.min_);
-                    p.origin = shape.origin;
-                    p.link = link;
-                    p.boundingRadius = (shape.origin * p.localCentre).norm() + p.localHalf.norm();
-                    return p;
+                    std::vector<PlacedGeometry> placed;
+                    for (const Geometry &g : build(shape))
+                    {
+                        PlacedGeometry p;
+                        p.geometry = g;
+                        p.geometry->computeLocalAABB();
+                        const fcl::AABBd &box = p.geometry->aabb_local;
+                        p.localCentre = 0.5 * (box.min_ + box.max_);
+                        p.localHalf = 0.5 * (box.max_ - box.min_);
+                        p.origin = shape.origin;
+                        p.link = link;
+                        p.boundingRadius = (shape.origin * p.localCentre).norm() + p.localHalf.norm();
+                        placed.push_back(p);
+                    }
+                    return placed;
                 }
 
             private:
-                Geometry build(const Shape &shape)
+                std::vector<Geometry> build(const Shape &shape)
                 {
                     switch (shape.type)
                     {
                         case Shape::Type::BOX:
-                            return std::make_shared<fcl::Boxd>(shape.size);
+                            return {std::make_shared<fcl::Boxd>(shape.size)};
                         case Shape::Type::SPHERE:
-                            return std::make_shared<fcl::Sphered>(shape.radius);
+                            return {std::make_shared<fcl::Sphered>(shape.radius)};
                         case Shape::Type::CYLINDER:
-                            return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+                            return {std::make_shared<fcl::Cylinderd>(shape.radius, shape.length)};
                         case Shape::Type::CAPSULE:
-                            return std::make_shared<fcl::Capsuled>(shape.radius, shape.length);
+                            return {std::make_shared<fcl::Capsuled>(shape.radius, shape.length)};
                         case Shape::Type::MESH:
                             break;
                     }
@@ -71,27 +177,47 @@ namespace ompl_kef
                         throw Exception(shape.meshFile.empty() ? "mesh shape" : shape.meshFile,
                                         "mesh shape without triangles; expected a loaded mesh");
                     }
-                    auto it = bvhs_.find(shape.mesh.get());
-                    if (it != bvhs_.end())
+                    auto it = meshes_.find(shape.mesh.get());
+                    if (it != meshes_.end())
                     {
                         return it->second;
                     }
-                    auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-                    std::vector<fcl::Vector3d> points(shape.mesh->vertices.begin(), shape.mesh->vertices.end());
-                    std::vector<fcl::Triangle> triangles;
-                    triangles.reserve(shape.mesh->triangles.size());
-                    for (const Eigen::Vector3i &t : shape.mesh->triangles)
+                    const std::vector<MeshPiece> pieces = splitMesh(*shape.mesh);
+                    std::vector<Geometry> out;
+                    if (std::all_of(pieces.begin(), pieces.end(), [](const MeshPiece &p) { return p.convex; }))
                     {
-                        triangles.emplace_back(t[0], t[1], t[2]);
+                        for (const MeshPiece &piece : pieces)
+                        {
+                            auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(piece.vertices);
+                            auto faces = std::make_shared<std::vector<int>>();
+                            for (const Eigen::Vector3i &t : piece.triangles)
+                            {
+                                faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+                            }
+                            out.push_back(std::make_shared<fcl::Convexd>(
+                                vertices, static_cast<int>(piece.triangles.size()), faces, false));
+                        }
                     }
-                    bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
-                    bvh->addSubModel(points, triangles);
-                    bvh->endModel();
-                    bvhs_.emplace(shape.mesh.get(), bvh);
-                    return bvh;
+                    else
+                    {
+                        auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+                        std::vector<fcl::Vector3d> points(shape.mesh->vertices.begin(), shape.mesh->vertices.end());
+                        std::vector<fcl::Triangle> triangles;
+                        triangles.reserve(shape.mesh->triangles.size());
+                        for (const Eigen::Vector3i &t : shape.mesh->triangles)
+                        {
+                            triangles.emplace_back(t[0], t[1], t[2]);
+                        }
+                        bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
+                        bvh->addSubModel(points, triangles);
+                        bvh->endModel();
+                        out.push_back(bvh);
+                    }
+                    meshes_.emplace(shape.mesh.get(), out);
+                    return out;
                 }
 
-                std::map<const TriangleMesh *, Geometry> bvhs_;
+                std::map<const TriangleMesh *, std::vector<Geometry>> meshes_;
             };
 
             Shape shapeOf(const WorkspaceObstacle &o)
@@ -161,7 +287,8 @@ namespace ompl_kef
             std::vector<PlacedGeometry> linkShapes;
             std::vector<PlacedGeometry> obstacles;
             std::vector<Eigen::Vector3d> obstacleLo, obstacleHi;
-            std::vector<std::string> obstacleTypes;
+            std::vector<std::string> obstacleTypes;  // per scene obstacle
+            std::vector<int> obstacleIndex;          // per FCL obstacle piece: its scene obstacle
             std::string sceneSource;
             CSpaceObstacles cspace;
             std::shared_ptr<const AllowedCollisionMatrix> acm;
@@ -211,7 +338,10 @@ namespace ompl_kef
                                                                         std::to_string(s.link) +
                                                                         "; expected an index of linkNames()");
                 }
-                m.linkShapes.push_back(builder.place(s.shape, s.link));
+                for (const PlacedGeometry &p : builder.place(s.shape, s.link))
+                {
+                    m.linkShapes.push_back(p);
+                }
             }
             for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
             {
@@ -224,11 +354,15 @@ namespace ompl_kef
                 {
                     throw Exception(scene.source + ": obstacles[" + std::to_string(i) + "]", e.what());
                 }
-                m.obstacles.push_back(builder.place(shape, -1));
-                Eigen::Vector3d lo, hi;
-                worldBox(shape.origin, m.obstacles.back().localCentre, m.obstacles.back().localHalf, lo, hi);
-                m.obstacleLo.push_back(lo);
-                m.obstacleHi.push_back(hi);
+                for (const PlacedGeometry &p : builder.place(shape, -1))
+                {
+                    m.obstacles.push_back(p);
+                    Eigen::Vector3d lo, hi;
+                    worldBox(shape.origin, p.localCentre, p.localHalf, lo, hi);
+                    m.obstacleLo.push_back(lo);
+                    m.obstacleHi.push_back(hi);
+                    m.obstacleIndex.push_back(static_cast<int>(i));
+                }
                 m.obstacleTypes.push_back(typeName(scene.obstacles[i].type));
             }
             m.sceneSource = scene.source;
@@ -376,7 +510,7 @@ namespace ompl_kef
                     {
                         found.kind = CollisionReport::Kind::SCENE;
                         found.linkA = m.linkShapes[s].link;
-                        found.obstacle = static_cast<int>(o);
+                        found.obstacle = m.obstacleIndex[o];
                         return hit(found);
                     }
                 }

@@ -8,7 +8,9 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <array>
 #include <cerrno>
+#include <map>
 #include <cstring>
 #include <fstream>
 
@@ -72,8 +74,33 @@ namespace ompl_kef
                 throw Exception(filename, std::string("cannot load mesh (assimp: ") + importer.GetErrorString() +
                                               "); expected an STL, OBJ or DAE file");
             }
+            TriangleMesh raw;
+            collect(scene, scene->mRootNode, aiMatrix4x4(), scale, raw);
+            // Weld vertices at the same position: assimp keeps STL's per-face normals apart, so its own joining
+            // leaves every triangle on its own, and connectivity (convex pieces) would be lost.
             auto mesh = std::make_shared<TriangleMesh>();
-            collect(scene, scene->mRootNode, aiMatrix4x4(), scale, *mesh);
+            std::map<std::array<double, 3>, int> welded;
+            std::vector<int> remap(raw.vertices.size());
+            for (std::size_t v = 0; v < raw.vertices.size(); ++v)
+            {
+                const Eigen::Vector3d &p = raw.vertices[v];
+                const auto it = welded.emplace(std::array<double, 3>{p.x(), p.y(), p.z()},
+                                               static_cast<int>(mesh->vertices.size()));
+                if (it.second)
+                {
+                    mesh->vertices.push_back(p);
+                }
+                remap[v] = it.first->second;
+            }
+            for (const Eigen::Vector3i &t : raw.triangles)
+            {
+                const Eigen::Vector3i w(remap[static_cast<std::size_t>(t[0])], remap[static_cast<std::size_t>(t[1])],
+                                        remap[static_cast<std::size_t>(t[2])]);
+                if (w[0] != w[1] && w[1] != w[2] && w[0] != w[2])
+                {
+                    mesh->triangles.push_back(w);
+                }
+            }
             if (mesh->triangles.empty())
             {
                 throw Exception(filename, "mesh has no triangles; expected a surface mesh");

@@ -12,6 +12,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <fstream>
+#include <random>
 
 using namespace ompl_kef::collision;
 using ompl_kef::robots::PlanarArm;
@@ -160,4 +161,46 @@ TEST(AllowedCollisionMatrix, SaveLoadRoundTripAndErrors)
     {
         EXPECT_NE(std::string(e.what()).find("unknown link 'link9'"), std::string::npos) << e.what();
     }
+}
+
+TEST(CollisionChecker, ConvexAndNonConvexMeshesAgreeWithPrimitives)
+{
+    // A cube as a mesh (one convex piece: checked by GJK) and a cube made of two touching half-cubes glued into one
+    // non-convex-looking soup are both checked like the box primitive they describe.
+    const std::string dir = testing::TempDir();
+    std::ofstream(dir + "cube.obj") << "v -0.3 -0.3 -0.5\nv 0.3 -0.3 -0.5\nv 0.3 0.3 -0.5\nv -0.3 0.3 -0.5\n"
+                                       "v -0.3 -0.3 0.5\nv 0.3 -0.3 0.5\nv 0.3 0.3 0.5\nv -0.3 0.3 0.5\n"
+                                       "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+                                       "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+    // An L-shaped (non-convex) prism: the BVH path.
+    std::ofstream(dir + "ell.obj") << "v 0 0 -0.5\nv 0.6 0 -0.5\nv 0.6 0.2 -0.5\nv 0.2 0.2 -0.5\nv 0.2 0.6 -0.5\nv 0 0.6 -0.5\n"
+                                      "v 0 0 0.5\nv 0.6 0 0.5\nv 0.6 0.2 0.5\nv 0.2 0.2 0.5\nv 0.2 0.6 0.5\nv 0 0.6 0.5\n"
+                                      "f 1 4 2\nf 2 4 3\nf 1 6 4\nf 4 6 5\nf 7 8 10\nf 8 9 10\nf 7 10 12\nf 10 11 12\n"
+                                      "f 1 2 8\nf 1 8 7\nf 2 3 9\nf 2 9 8\nf 3 4 10\nf 3 10 9\nf 4 5 11\nf 4 11 10\n"
+                                      "f 5 6 12\nf 5 12 11\nf 6 1 7\nf 6 7 12\n";
+    const auto arm = PlanarArm::paper2Link();
+    auto checkerFor = [&](const std::string &yaml) {
+        return std::make_shared<CollisionChecker>(arm, planarArmGeometry(*arm), parseScene(yaml, "s.yaml", dir));
+    };
+    const auto meshCube = checkerFor("obstacles:\n  - {type: mesh, file: cube.obj, position: [2.5, 1.0, 0]}\n");
+    const auto boxCube = checkerFor("obstacles:\n  - {type: box, size: [0.6, 0.6, 1.0], position: [2.5, 1.0, 0]}\n");
+    const auto meshEll = checkerFor("obstacles:\n  - {type: mesh, file: ell.obj, position: [-2.5, 1.0, 0]}\n");
+    const auto boxEll = checkerFor("obstacles:\n  - {type: box, size: [0.6, 0.2, 1], position: [-2.2, 1.1, 0]}\n"
+                                   "  - {type: box, size: [0.2, 0.6, 1], position: [-2.4, 1.3, 0]}\n");
+    auto d1 = meshCube->createData(), d2 = boxCube->createData(), d3 = meshEll->createData(), d4 = boxEll->createData();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-M_PI, M_PI);
+    int hitsCube = 0, hitsEll = 0;
+    for (int i = 0; i < 3000; ++i)
+    {
+        const Eigen::Vector2d q(u(rng), u(rng));
+        const bool a = meshCube->isColliding(*d1, q), b = boxCube->isColliding(*d2, q);
+        const bool c = meshEll->isColliding(*d3, q), d = boxEll->isColliding(*d4, q);
+        EXPECT_EQ(a, b) << q.transpose();
+        EXPECT_EQ(c, d) << q.transpose();
+        hitsCube += a;
+        hitsEll += c;
+    }
+    EXPECT_GT(hitsCube, 30);
+    EXPECT_GT(hitsEll, 30);
 }
