@@ -195,6 +195,23 @@
   <!-- Fingers: prismatic along +y / -y of the hand; finger 2 mimics finger 1. ompl_kef's "franka" locks them at
        0 m (closed). Their collision geometry is left to the collision model. -->
   <link name="panda_leftfinger">
+    <!-- Collision boxes of franka_hand.xacro (franka_ros), as published. -->
+    <collision>  <!-- screw mount -->
+      <origin xyz="0 0.0185 0.011" rpy="0 0 0"/>
+      <geometry><box size="0.022 0.015 0.020"/></geometry>
+    </collision>
+    <collision>  <!-- carriage sledge -->
+      <origin xyz="0 0.0068 0.0022" rpy="0 0 0"/>
+      <geometry><box size="0.022 0.0088 0.0038"/></geometry>
+    </collision>
+    <collision>  <!-- diagonal finger -->
+      <origin xyz="0 0.0159 0.02835" rpy="0.5235987755982988 0 0"/>
+      <geometry><box size="0.0175 0.007 0.0235"/></geometry>
+    </collision>
+    <collision>  <!-- rubber tip -->
+      <origin xyz="0 0.00758 0.04525" rpy="0 0 0"/>
+      <geometry><box size="0.0175 0.0152 0.0185"/></geometry>
+    </collision>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.015"/>
@@ -202,6 +219,22 @@
     </inertial>
   </link>
   <link name="panda_rightfinger">
+    <collision>  <!-- screw mount -->
+      <origin xyz="0 -0.0185 0.011" rpy="0 0 0"/>
+      <geometry><box size="0.022 0.015 0.020"/></geometry>
+    </collision>
+    <collision>  <!-- carriage sledge -->
+      <origin xyz="0 -0.0068 0.0022" rpy="0 0 0"/>
+      <geometry><box size="0.022 0.0088 0.0038"/></geometry>
+    </collision>
+    <collision>  <!-- diagonal finger -->
+      <origin xyz="0 -0.0159 0.02835" rpy="-0.5235987755982988 0 0"/>
+      <geometry><box size="0.0175 0.007 0.0235"/></geometry>
+    </collision>
+    <collision>  <!-- rubber tip -->
+      <origin xyz="0 -0.00758 0.04525" rpy="0 0 0"/>
+      <geometry><box size="0.0175 0.0152 0.0185"/></geometry>
+    </collision>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.015"/>
