@@ -9,3 +9,4 @@ function(ompl_kef_add_benchmark name)
 endfunction()
 
 ompl_kef_add_benchmark(bench_metric_length bench_metric_length.cpp LIBS ompl_kef::robots)
+ompl_kef_add_benchmark(bench_planar2_planners bench_planar2_planners.cpp LIBS ompl_kef::planners)

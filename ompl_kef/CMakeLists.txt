@@ -1,6 +1,13 @@
 # ompl_kef::core -- OMPL-facing pieces (state space, objective, heuristics, samplers, field solvers) and I/O.
 add_library(ompl_kef_core
     src/PathCsv.cpp
+    src/base/FieldHeuristic.cpp
+    src/base/JointPathLengthObjective.cpp
+    src/base/KineticEnergyInformedSampler.cpp
+    src/base/KineticEnergyObjective.cpp
+    src/base/MetricBounds.cpp
+    src/base/RiemannianStateSpace.cpp
+    src/base/RobotDataPool.cpp
 )
 add_library(ompl_kef::core ALIAS ompl_kef_core)
 set_target_properties(ompl_kef_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ompl_kef_core)

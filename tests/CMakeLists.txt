@@ -33,3 +33,8 @@ add_test(NAME cmake_export_consumer
                  -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(cmake_export_consumer PROPERTIES TIMEOUT 900 LABELS "install")
+
+ompl_kef_add_test(test_base base/test_state_space.cpp base/test_objective.cpp base/test_informed_sampler.cpp
+                  LIBS ompl_kef::core)
+ompl_kef_add_test(test_planners planners/test_bitstar_regression.cpp planners/test_planners.cpp
+                  LIBS ompl_kef::planners)

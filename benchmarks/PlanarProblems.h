@@ -1,0 +1,96 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_BENCHMARKS_PLANAR_PROBLEMS_H
+#define OMPL_KEF_BENCHMARKS_PLANAR_PROBLEMS_H
+
+// The planar2 problems of issue 4, shared by the planner benchmarks (the KinematicChain.h pattern).
+
+#include <ompl/util/RandomNumbers.h>
+#include <ompl_kef/geometric/KefSetup.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace kef_bench
+{
+    /** The converged geodesic length of the paper's query (the fast-marching issue's reference). */
+    constexpr double GEODESIC_LENGTH = 12.8803;
+
+    /** The issue's C-space discs: centres (1.0, 0.5), (-1.5, 1.5), radii 0.6, 0.5. */
+    inline bool outsideDiscs(const double *q)
+    {
+        return std::hypot(q[0] - 1.0, q[1] - 0.5) > 0.6 && std::hypot(q[0] + 1.5, q[1] - 1.5) > 0.5;
+    }
+
+    /** One planning run's figures. */
+    struct RunResult
+    {
+        bool unavailable{false};
+        bool solved{false};
+        bool valid{false};
+        double metricLength{std::numeric_limits<double>::infinity()};
+        double firstLength{std::numeric_limits<double>::infinity()};
+    };
+
+    /** Why a heuristic cannot run here. */
+    inline std::string unavailableReason(const std::string &heuristic)
+    {
+        return "heuristic '" + heuristic + "' needs a fast-marching field (not on this branch)";
+    }
+
+    /** Plans planar2 (-0.5, -0.8) -> (2.5, 2.0) for \p seconds with \p planner, the energy objective and
+        \p heuristic, seeded with \p seed. */
+    inline RunResult runPlanar2(const std::string &planner, const std::string &heuristic, double seconds,
+                                unsigned int seed, bool discs)
+    {
+        RunResult r;
+        const auto mode = ompl_kef::base::parseHeuristicMode(heuristic);
+        if (mode == ompl_kef::base::HeuristicMode::FIELD)
+        {
+            r.unavailable = true;
+            return r;
+        }
+        ompl::RNG::setSeed(seed);
+        ompl_kef::geometric::KefSetup ks(ompl_kef::robots::loadRobot("planar2"));
+        if (discs)
+        {
+            ks.setStateValidityChecker(
+                [](const ompl::base::State *s)
+                { return outsideDiscs(s->as<ompl::base::RealVectorStateSpace::StateType>()->values); });
+            ks.getSpaceInformation()->setStateValidityCheckingResolution(0.002);
+        }
+        else
+        {
+            ks.setStateValidityChecker([](const ompl::base::State *) { return true; });
+        }
+        ks.setStartAndGoal(Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0));
+        ks.setObjectiveName("energy");
+        ks.setHeuristic(mode);
+        ks.setPlannerName(planner);
+        ks.setup();
+        ks.getProblemDefinition()->setIntermediateSolutionCallback(
+            [&r](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &, const ompl::base::Cost c)
+            {
+                if (!std::isfinite(r.firstLength))
+                {
+                    r.firstLength = c.value();
+                }
+            });
+        const auto status = ks.solve(seconds);
+        r.solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+        if (r.solved)
+        {
+            r.metricLength = ks.solutionMetricLength();
+            r.valid = ks.getSolutionPath().check();
+            if (!std::isfinite(r.firstLength))
+            {
+                r.firstLength = r.metricLength;
+            }
+        }
+        return r;
+    }
+}  // namespace kef_bench
+
+#endif

@@ -1,0 +1,132 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+// Planner targets of issue 4 on planar2, start (-0.5, -0.8), goal (2.5, 2.0): median metric length over seeds
+// per planner, heuristic and time budget, and its gap to the converged geodesic g = 12.8803. Run by hand:
+//   build/bin/bench_planar2_planners [--planners A,B] [--heuristics admissible,field] [--times 0.1,1,5]
+//                                    [--seeds 10] [--discs]
+// --discs adds the issue's two C-space discs (centres (1.0, 0.5), (-1.5, 1.5), radii 0.6, 0.5); the gap is
+// then to --reference (the obstacle-aware geodesic), if given. `field` needs a fast-marching field and is
+// reported as unavailable until one is wired in (see PlanarProblems.h).
+
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "PlanarProblems.h"
+
+namespace
+{
+    std::vector<std::string> split(const std::string &s)
+    {
+        std::vector<std::string> out;
+        std::stringstream ss(s);
+        std::string item;
+        while (std::getline(ss, item, ','))
+        {
+            out.push_back(item);
+        }
+        return out;
+    }
+
+    double median(std::vector<double> v)
+    {
+        std::sort(v.begin(), v.end());
+        const std::size_t n = v.size();
+        return n == 0 ? 0.0 : (n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    std::string planners = "BITstar,ABITstar,AITstar,RRTstar,InformedRRTstar";
+    std::string heuristics = "admissible";
+    std::string times = "0.1,1,5";
+    int seeds = 10;
+    bool discs = false;
+    double reference = kef_bench::GEODESIC_LENGTH;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string a = argv[i];
+        const bool hasValue = i + 1 < argc;
+        if (a == "--planners" && hasValue)
+        {
+            planners = argv[++i];
+        }
+        else if (a == "--heuristics" && hasValue)
+        {
+            heuristics = argv[++i];
+        }
+        else if (a == "--times" && hasValue)
+        {
+            times = argv[++i];
+        }
+        else if (a == "--seeds" && hasValue)
+        {
+            seeds = std::max(1, std::atoi(argv[++i]));
+        }
+        else if (a == "--reference" && hasValue)
+        {
+            reference = std::atof(argv[++i]);
+        }
+        else if (a == "--discs")
+        {
+            discs = true;
+        }
+        else
+        {
+            std::fprintf(stderr,
+                         "usage: %s [--planners A,B] [--heuristics H,..] [--times T,..] [--seeds N] "
+                         "[--discs] [--reference G]\n",
+                         argv[0]);
+            return 2;
+        }
+    }
+    // LOG_NONE: OMPL reports every reseeding after the first run as an error; the reseeding still works.
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    std::printf("# planar2 (-0.5,-0.8) -> (2.5,2.0)%s, %d seeds, reference %.6g\n", discs ? " with two discs" : "",
+                seeds, reference);
+    std::printf("%-16s %-11s %7s %12s %9s %12s %7s\n", "planner", "heuristic", "time_s", "median_len", "gap_%",
+                "median_first", "valid");
+    for (const std::string &heuristic : split(heuristics))
+    {
+        for (const std::string &planner : split(planners))
+        {
+            for (const std::string &t : split(times))
+            {
+                const double seconds = std::atof(t.c_str());
+                std::vector<double> lengths, firsts;
+                int valid = 0;
+                bool unavailable = false;
+                for (int seed = 1; seed <= seeds; ++seed)
+                {
+                    const kef_bench::RunResult r =
+                        kef_bench::runPlanar2(planner, heuristic, seconds, static_cast<unsigned>(seed), discs);
+                    if (r.unavailable)
+                    {
+                        unavailable = true;
+                        break;
+                    }
+                    lengths.push_back(r.metricLength);
+                    firsts.push_back(r.firstLength);
+                    valid += r.valid ? 1 : 0;
+                }
+                if (unavailable)
+                {
+                    std::printf("%-16s %-11s %7s unavailable: %s\n", planner.c_str(), heuristic.c_str(), t.c_str(),
+                                kef_bench::unavailableReason(heuristic).c_str());
+                    break;
+                }
+                const double m = median(lengths);
+                std::printf("%-16s %-11s %7s %12.5f %9.3f %12.5f %4d/%d\n", planner.c_str(), heuristic.c_str(),
+                            t.c_str(), m, 100.0 * (m / reference - 1.0), median(firsts), valid, seeds);
+                std::fflush(stdout);
+            }
+        }
+    }
+    return 0;
+}

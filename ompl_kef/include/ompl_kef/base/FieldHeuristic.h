@@ -1,0 +1,66 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_BASE_FIELD_HEURISTIC_H
+#define OMPL_KEF_BASE_FIELD_HEURISTIC_H
+
+#include <ompl/util/ClassForward.h>
+#include <ompl_kef/field/KineticEnergyField.h>
+
+namespace ompl_kef
+{
+    namespace base
+    {
+        OMPL_CLASS_FORWARD(FieldHeuristic);
+
+        /** \brief An estimate of the metric distance d(a, b) between any two configurations, read from a
+            kinetic energy field; the kinetic-energy objective uses it as motionCostHeuristic() and cost-to-go.
+
+            Both field kinds give a pairwise estimate, so that every planner sees the field whatever pair of
+            states it asks about:
+            - a field U seeded at the goal (fast marching): est(a, b) = scale |U(a) - U(b)|. U is the geodesic
+              distance to the goal, hence 1-Lipschitz in the geodesic distance, so |U(a) - U(b)| <= d(a, b) for
+              an exact U (the "differential heuristic" of landmark-based search). With b the goal (U = 0) this
+              is scale U(a): the field's cost-to-go, near-exact and obstacle-aware. Costs-to-come from the start
+              become scale (U(start) - U(x)), which keeps the informed-set estimate g^ + h^ consistent.
+            - a pairwise field U(q1, q2) (the neural solver, Eq. (6) of the KEF paper): est(a, b) = scale U(a, b).
+
+            \p scale <= 1 absorbs the field's discretisation (or training) error; with scale 1 and an exact
+            field the estimate is a lower bound. Where the field is not finite (outside its domain, inside an
+            obstacle, NaN input) the estimate is 0, which leaves the objective's lambda_min bound in charge.
+            Queries are const, thread-safe and allocation-free. */
+        class FieldHeuristic
+        {
+        public:
+            /** \brief Default field scale: see the kef plan measurements in the report (issue 4). */
+            static constexpr double DEFAULT_SCALE = 1.0;
+
+            /** \brief From a field seeded at the goal.
+                \throws ompl_kef::Exception on a null field or a scale outside (0, 1]. */
+            FieldHeuristic(field::KineticEnergyFieldConstPtr goalField, double scale = DEFAULT_SCALE);
+
+            /** \brief From a pairwise field.
+                \throws ompl_kef::Exception on a null field or a scale outside (0, 1]. */
+            FieldHeuristic(field::PairwiseEnergyFieldConstPtr pairwiseField, double scale = DEFAULT_SCALE);
+
+            /** \brief The estimate of d(a, b) described in the class; 0 where the field is not finite. */
+            double estimate(const Eigen::Ref<const Eigen::VectorXd> &a,
+                            const Eigen::Ref<const Eigen::VectorXd> &b) const;
+
+            /** \brief The scale factor. */
+            double scale() const { return scale_; }
+
+            /** \brief The joint dimension of the field. */
+            unsigned int dimension() const;
+
+            /** \brief Whether this heuristic reads a pairwise field. */
+            bool isPairwise() const { return static_cast<bool>(pairwise_); }
+
+        private:
+            field::KineticEnergyFieldConstPtr goal_;
+            field::PairwiseEnergyFieldConstPtr pairwise_;
+            double scale_;
+        };
+    }  // namespace base
+}  // namespace ompl_kef
+
+#endif

@@ -1,0 +1,152 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/base/MetricBounds.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace ompl_kef
+{
+    namespace base
+    {
+        namespace
+        {
+            struct Extremes
+            {
+                double lo;
+                double hi;
+            };
+
+            Extremes eigenExtremes(const robots::RobotModel &model, robots::RobotData &data,
+                                   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> &solver, const Eigen::VectorXd &q)
+            {
+                const Eigen::MatrixXd &M = robots::computeMassMatrix(model, data, q);
+                solver.compute(M, Eigen::EigenvaluesOnly);
+                const Eigen::VectorXd &ev = solver.eigenvalues();
+                return {ev.minCoeff(), ev.maxCoeff()};
+            }
+
+            /** Clamps a point to the box (bounded joints only). */
+            void clampToBox(const robots::RobotModel &model, Eigen::VectorXd &q)
+            {
+                for (unsigned int i = 0; i < model.dimension(); ++i)
+                {
+                    if (!model.isContinuous(i))
+                    {
+                        q[i] = std::clamp(q[i], model.lowerBounds()[i], model.upperBounds()[i]);
+                    }
+                }
+            }
+
+            /** Local grid search around \p centre with half-width \p half per joint; 5 points per joint,
+                shrinking the box by 4 per level. \p better(a, b) says whether value a beats b. */
+            template <typename Better>
+            double refine(const robots::RobotModel &model, robots::RobotData &data,
+                          Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> &solver, Eigen::VectorXd centre,
+                          Eigen::VectorXd half, double best, unsigned int levels, bool minimum, Better better)
+            {
+                const unsigned int n = model.dimension();
+                const unsigned int perAxis = 5;
+                unsigned long total = 1;
+                for (unsigned int i = 0; i < n && total < 100000; ++i)
+                {
+                    total *= perAxis;
+                }
+                Eigen::VectorXd q(n);
+                std::vector<unsigned int> idx(n);
+                for (unsigned int level = 0; level < levels; ++level)
+                {
+                    Eigen::VectorXd bestQ = centre;
+                    for (unsigned long k = 0; k < total; ++k)
+                    {
+                        unsigned long rest = k;
+                        for (unsigned int i = 0; i < n; ++i)
+                        {
+                            const double u = static_cast<double>(rest % perAxis) / (perAxis - 1) * 2.0 - 1.0;
+                            rest /= perAxis;
+                            q[i] = centre[i] + u * half[i];
+                        }
+                        clampToBox(model, q);
+                        const Extremes e = eigenExtremes(model, data, solver, q);
+                        const double v = minimum ? e.lo : e.hi;
+                        if (better(v, best))
+                        {
+                            best = v;
+                            bestQ = q;
+                        }
+                    }
+                    centre = bestQ;
+                    half /= 4.0;
+                }
+                return best;
+            }
+        }  // namespace
+
+        MetricBounds computeMetricBounds(const robots::RobotModel &model, const MetricBoundsOptions &options)
+        {
+            if (!(options.margin >= 0.0 && options.margin < 1.0))
+            {
+                throw Exception("metric bounds", "margin " + std::to_string(options.margin) + "; expected [0, 1)");
+            }
+            const unsigned int n = model.dimension();
+            unsigned int perAxis = std::max(
+                3u,
+                static_cast<unsigned int>(std::floor(std::pow(static_cast<double>(options.coarsePoints), 1.0 / n))));
+            unsigned long total = 1;
+            for (unsigned int i = 0; i < n; ++i)
+            {
+                total *= perAxis;
+            }
+            auto data = model.createData();
+            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(n);
+            Eigen::VectorXd q(n), spacing(n);
+            for (unsigned int i = 0; i < n; ++i)
+            {
+                const double width = model.upperBounds()[i] - model.lowerBounds()[i];
+                spacing[i] = model.isContinuous(i) ? width / perAxis : width / (perAxis - 1);
+            }
+            double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+            Eigen::VectorXd loQ(n), hiQ(n);
+            for (unsigned long k = 0; k < total; ++k)
+            {
+                unsigned long rest = k;
+                for (unsigned int i = 0; i < n; ++i)
+                {
+                    q[i] = model.lowerBounds()[i] + static_cast<double>(rest % perAxis) * spacing[i];
+                    rest /= perAxis;
+                }
+                const Extremes e = eigenExtremes(model, *data, solver, q);
+                if (!(e.lo > 0.0) || !std::isfinite(e.hi))
+                {
+                    throw Exception("robot '" + model.name() + "'",
+                                    "mass matrix is not positive definite at a grid point (smallest eigenvalue " +
+                                        std::to_string(e.lo) + "); expected a positive definite metric");
+                }
+                if (e.lo < lo)
+                {
+                    lo = e.lo;
+                    loQ = q;
+                }
+                if (e.hi > hi)
+                {
+                    hi = e.hi;
+                    hiQ = q;
+                }
+            }
+            lo = refine(model, *data, solver, loQ, spacing, lo, options.refineLevels, true,
+                        [](double a, double b) { return a < b; });
+            hi = refine(model, *data, solver, hiQ, spacing, hi, options.refineLevels, false,
+                        [](double a, double b) { return a > b; });
+            MetricBounds b;
+            b.lambdaMinFound = lo;
+            b.lambdaMaxFound = hi;
+            b.lambdaMin = (1.0 - options.margin) * lo;
+            b.lambdaMax = (1.0 + options.margin) * hi;
+            return b;
+        }
+    }  // namespace base
+}  // namespace ompl_kef

@@ -1,0 +1,170 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl/base/goals/GoalState.h>
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/geometric/KefSetup.h>
+#include <ompl_kef/geometric/PlannerFactory.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace ompl_kef
+{
+    namespace geometric
+    {
+        namespace
+        {
+            base::RiemannianStateSpacePtr makeSpace(const robots::RobotModelConstPtr &robot,
+                                                    const robots::QuadratureOptions &q)
+            {
+                if (!robot)
+                {
+                    throw Exception("KefSetup", "null robot model; expected a robot");
+                }
+                return std::make_shared<base::RiemannianStateSpace>(robot, q);
+            }
+
+            void checkConfiguration(const robots::RobotModel &robot, const Eigen::VectorXd &q, const std::string &what)
+            {
+                if (q.size() != static_cast<Eigen::Index>(robot.dimension()))
+                {
+                    throw Exception(what, "has " + std::to_string(q.size()) + " entries; expected " +
+                                              std::to_string(robot.dimension()) + " (robot '" + robot.name() + "')");
+                }
+                for (unsigned int i = 0; i < robot.dimension(); ++i)
+                {
+                    if (!std::isfinite(q[i]))
+                    {
+                        throw Exception(what, "joint '" + robot.jointNames()[i] + "' is not finite");
+                    }
+                    if (!robot.isContinuous(i) && (q[i] < robot.lowerBounds()[i] || q[i] > robot.upperBounds()[i]))
+                    {
+                        std::ostringstream msg;
+                        msg << "joint '" << robot.jointNames()[i] << "' = " << q[i] << " is outside its bounds ["
+                            << robot.lowerBounds()[i] << ", " << robot.upperBounds()[i] << "]";
+                        throw Exception(what, msg.str());
+                    }
+                }
+            }
+        }  // namespace
+
+        KefSetup::KefSetup(robots::RobotModelConstPtr robot, const robots::QuadratureOptions &quadrature)
+            : ompl::geometric::SimpleSetup(makeSpace(robot, quadrature)), robot_(std::move(robot))
+        {
+            space_ = std::static_pointer_cast<base::RiemannianStateSpace>(getStateSpace());
+        }
+
+        void KefSetup::setStartAndGoal(const Eigen::VectorXd &start, const Eigen::VectorXd &goal)
+        {
+            checkConfiguration(*robot_, start, "start");
+            checkConfiguration(*robot_, goal, "goal");
+            ompl::base::ScopedState<> s(space_), g(space_);
+            for (unsigned int i = 0; i < robot_->dimension(); ++i)
+            {
+                s[i] = start[i];
+                g[i] = goal[i];
+            }
+            space_->enforceBounds(s.get());
+            space_->enforceBounds(g.get());
+            SimpleSetup::setStartAndGoalStates(s, g);
+        }
+
+        void KefSetup::checkStartAndGoalValid() const
+        {
+            const auto &pd = getProblemDefinition();
+            for (unsigned int i = 0; i < pd->getStartStateCount(); ++i)
+            {
+                if (!si_->isValid(pd->getStartState(i)))
+                {
+                    throw Exception("start", "is in collision (rejected by the state validity checker)");
+                }
+            }
+            const auto *gs = dynamic_cast<const ompl::base::GoalState *>(pd->getGoal().get());
+            if (gs != nullptr && !si_->isValid(gs->getState()))
+            {
+                throw Exception("goal", "is in collision (rejected by the state validity checker)");
+            }
+        }
+
+        void KefSetup::setObjectiveName(const std::string &name)
+        {
+            const auto names = objectiveNames();
+            if (std::find(names.begin(), names.end(), name) == names.end())
+            {
+                allocateObjective(name, si_);  // throws the factory's message
+            }
+            objectiveName_ = name;
+            configured_ = false;
+        }
+
+        void KefSetup::setHeuristic(base::HeuristicMode mode, base::FieldHeuristicPtr field)
+        {
+            if (mode == base::HeuristicMode::FIELD && !field)
+            {
+                throw Exception("KefSetup", "heuristic 'field' needs a field heuristic");
+            }
+            mode_ = mode;
+            field_ = std::move(field);
+            configured_ = false;
+        }
+
+        void KefSetup::setPlannerName(const std::string &name)
+        {
+            const auto names = plannerNames();
+            if (std::find(names.begin(), names.end(), name) == names.end())
+            {
+                allocatePlanner(name, si_);  // throws the factory's message
+            }
+            plannerName_ = name;
+            planner_.reset();
+            configured_ = false;
+        }
+
+        void KefSetup::setup()
+        {
+            if (!configured_)
+            {
+                setOptimizationObjective(allocateObjective(objectiveName_, si_, mode_, field_));
+                if (!planner_)
+                {
+                    setPlanner(allocatePlanner(plannerName_, si_));
+                }
+            }
+            SimpleSetup::setup();
+        }
+
+        robots::JointPath KefSetup::solutionJointPath() const
+        {
+            robots::JointPath path;
+            if (!haveSolutionPath())
+            {
+                return path;
+            }
+            const ompl::geometric::PathGeometric &p = getSolutionPath();
+            const unsigned int n = robot_->dimension();
+            for (std::size_t i = 0; i < p.getStateCount(); ++i)
+            {
+                const double *v = p.getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                path.emplace_back(Eigen::Map<const Eigen::VectorXd>(v, n));
+            }
+            return path;
+        }
+
+        double KefSetup::metricLength(const robots::JointPath &path) const
+        {
+            auto data = robot_->createData();
+            return robots::pathMetricLength(*robot_, *data, path);
+        }
+
+        double KefSetup::solutionMetricLength() const
+        {
+            if (!haveSolutionPath())
+            {
+                return std::numeric_limits<double>::infinity();
+            }
+            return metricLength(solutionJointPath());
+        }
+    }  // namespace geometric
+}  // namespace ompl_kef

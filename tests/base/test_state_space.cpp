@@ -1,0 +1,263 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/datastructures/NearestNeighborsGNAT.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/base/RiemannianStateSpace.h>
+#include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/robots/PlanarArm.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <thread>
+
+#include "TestRobots.h"
+
+using ompl_kef::base::RiemannianStateSpace;
+namespace ob = ompl::base;
+
+namespace
+{
+    std::shared_ptr<RiemannianStateSpace> planarSpace()
+    {
+        auto s = std::make_shared<RiemannianStateSpace>(ompl_kef::robots::PlanarArm::paper2Link());
+        s->setup();
+        return s;
+    }
+
+    Eigen::VectorXd vec(const ob::ScopedState<> &s)
+    {
+        return Eigen::Map<const Eigen::VectorXd>(s->as<ob::RealVectorStateSpace::StateType>()->values,
+                                                 s.getSpace()->getDimension());
+    }
+}  // namespace
+
+TEST(RiemannianStateSpace, OmplSanityChecksWithoutTriangleInequality)
+{
+    auto space = planarSpace();
+    EXPECT_NO_THROW(space->sanityChecks());
+    EXPECT_TRUE(space->isMetricSpace());  // fast mode: GNAT (see the class description)
+    space->setExactNearestNeighbors(true);
+    EXPECT_FALSE(space->isMetricSpace());  // exact mode: OMPL picks a linear scan
+    EXPECT_TRUE(space->hasSymmetricDistance());
+}
+
+TEST(RiemannianStateSpace, GnatRecallAgainstTheExactScan)
+{
+    // Fast mode's price: GNAT prunes with the triangle inequality, which the metric length bends. Measure how
+    // many of the true 10 nearest neighbours (linear scan) GNAT returns on planar2.
+    auto space = planarSpace();
+    ompl::RNG::setSeed(3);
+    auto sampler = space->allocDefaultStateSampler();
+    std::vector<ob::State *> states(2000);
+    ompl::NearestNeighborsGNAT<ob::State *> gnat;
+    ompl::NearestNeighborsLinear<ob::State *> linear;
+    auto dist = [&](ob::State *const &a, ob::State *const &b) { return space->distance(a, b); };
+    gnat.setDistanceFunction(dist);
+    linear.setDistanceFunction(dist);
+    for (auto &s : states)
+    {
+        s = space->allocState();
+        sampler->sampleUniform(s);
+        gnat.add(s);
+        linear.add(s);
+    }
+    std::size_t found = 0, total = 0;
+    ob::State *q = space->allocState();
+    for (int i = 0; i < 100; ++i)
+    {
+        sampler->sampleUniform(q);
+        std::vector<ob::State *> a, b;
+        gnat.nearestK(q, 10, a);
+        linear.nearestK(q, 10, b);
+        for (ob::State *s : b)
+        {
+            found += std::count(a.begin(), a.end(), s);
+        }
+        total += b.size();
+    }
+    const double recall = static_cast<double>(found) / total;
+    RecordProperty("gnat_recall", std::to_string(recall));
+    std::printf("GNAT 10-nearest recall on planar2: %.4f\n", recall);
+    EXPECT_GE(recall, 0.95);
+    space->freeState(q);
+    for (auto *s : states)
+    {
+        space->freeState(s);
+    }
+}
+
+TEST(RiemannianStateSpace, DistanceIsTheSegmentMetricLength)
+{
+    auto space = planarSpace();
+    auto data = space->robot().createData();
+    ob::ScopedState<> a(space), b(space);
+    a[0] = -0.5;
+    a[1] = -0.8;
+    b[0] = 2.5;
+    b[1] = 2.0;
+    EXPECT_NEAR(space->distance(a.get(), b.get()), 16.8497, 2e-3);
+    auto sampler = space->allocDefaultStateSampler();
+    for (int i = 0; i < 200; ++i)
+    {
+        sampler->sampleUniform(a.get());
+        sampler->sampleUniform(b.get());
+        const double tight = ompl_kef::robots::segmentMetricLength(space->robot(), *data, vec(a), vec(b));
+        const double d = space->distance(a.get(), b.get());
+        EXPECT_NEAR(d, tight, 1e-4 * tight);
+        EXPECT_NEAR(space->distance(b.get(), a.get()), d, 1e-12 * (1.0 + d));
+        EXPECT_EQ(space->distance(a.get(), a.get()), 0.0);
+        EXPECT_LE(d, space->getMaximumExtent());
+    }
+}
+
+TEST(RiemannianStateSpace, InterpolationIsConsistentWithDistance)
+{
+    // The metric length of a straight segment is additive along it: d(a, m) + d(m, b) = d(a, b).
+    auto space = planarSpace();
+    ob::ScopedState<> a(space), b(space), m(space);
+    auto sampler = space->allocDefaultStateSampler();
+    for (int i = 0; i < 100; ++i)
+    {
+        sampler->sampleUniform(a.get());
+        sampler->sampleUniform(b.get());
+        const double t = (i + 0.5) / 100.0;
+        space->interpolate(a.get(), b.get(), t, m.get());
+        const double dab = space->distance(a.get(), b.get());
+        // Each of the three lengths carries the 1e-4 quadrature tolerance.
+        EXPECT_NEAR(space->distance(a.get(), m.get()) + space->distance(m.get(), b.get()), dab, 3e-4 * dab);
+    }
+}
+
+TEST(RiemannianStateSpace, TriangleInequalityFailsSoGnatIsAvoided)
+{
+    // The documented reason for isMetricSpace() == false: straight-segment length is not a metric.
+    auto space = planarSpace();
+    ob::ScopedState<> a(space), b(space), c(space);
+    a[0] = -0.5;
+    a[1] = -0.8;
+    c[0] = 2.5;
+    c[1] = 2.0;
+    bool violated = false;
+    auto sampler = space->allocDefaultStateSampler();
+    for (int i = 0; i < 2000 && !violated; ++i)
+    {
+        sampler->sampleUniform(b.get());
+        // By far more than the quadrature tolerance: a genuine violation, not rounding.
+        violated = space->distance(a.get(), c.get()) >
+                   1.05 * (space->distance(a.get(), b.get()) + space->distance(b.get(), c.get()));
+    }
+    EXPECT_TRUE(violated);
+}
+
+TEST(RiemannianStateSpace, ConstantMetricMatchesTheExactDistance)
+{
+    auto robot = kef_test::constantRobot();
+    auto space = std::make_shared<RiemannianStateSpace>(robot);
+    space->setup();
+    // Eigenvalues of [[4, 1], [1, 2]] are 3 -+ sqrt(2); the bounds bracket them within the 2% margin.
+    EXPECT_NEAR(space->metricBounds().lambdaMinFound, 3.0 - std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(space->metricBounds().lambdaMaxFound, 3.0 + std::sqrt(2.0), 1e-12);
+    EXPECT_LE(space->metricBounds().lambdaMin, 3.0 - std::sqrt(2.0));
+    ob::ScopedState<> a(space), b(space);
+    auto sampler = space->allocDefaultStateSampler();
+    for (int i = 0; i < 100; ++i)
+    {
+        sampler->sampleUniform(a.get());
+        sampler->sampleUniform(b.get());
+        const double exact = robot->exactDistance(vec(a), vec(b));
+        EXPECT_NEAR(space->distance(a.get(), b.get()), exact, 1e-10 * exact);
+    }
+}
+
+TEST(RiemannianStateSpace, ContinuousJointsWrap)
+{
+    auto robot = kef_test::constantRobot(true);
+    auto space = std::make_shared<RiemannianStateSpace>(robot);
+    space->setup();
+    ob::ScopedState<> a(space), b(space), m(space);
+    a[0] = 3.0;
+    a[1] = 0.0;
+    b[0] = -3.0;
+    b[1] = 0.5;
+    // The short way round: dq0 = 2 pi - 6.
+    const double exact = robot->exactDistance(vec(a), vec(b));
+    EXPECT_NEAR(exact,
+                std::sqrt(Eigen::Vector2d(2 * M_PI - 6.0, 0.5).dot(robot->A() * Eigen::Vector2d(2 * M_PI - 6.0, 0.5))),
+                1e-12);
+    EXPECT_NEAR(space->distance(a.get(), b.get()), exact, 1e-10);
+    EXPECT_NEAR(space->euclideanDistance(a.get(), b.get()), std::hypot(2 * M_PI - 6.0, 0.5), 1e-12);
+    space->interpolate(a.get(), b.get(), 0.5, m.get());
+    EXPECT_NEAR(std::abs(m[0]), M_PI, 1e-12);  // the midpoint is at the seam
+    EXPECT_TRUE(space->satisfiesBounds(m.get()));
+    EXPECT_NEAR(space->distance(a.get(), m.get()), 0.5 * exact, 1e-9);
+    a[0] = 4.0;
+    space->enforceBounds(a.get());
+    EXPECT_NEAR(a[0], 4.0 - 2 * M_PI, 1e-12);
+    EXPECT_TRUE(space->satisfiesBounds(a.get()));
+    EXPECT_NO_THROW(space->sanityChecks());
+}
+
+TEST(RiemannianStateSpace, NonFiniteStatesAreAnsweredNotThrown)
+{
+    auto space = planarSpace();
+    ob::ScopedState<> a(space), b(space);
+    a[0] = std::numeric_limits<double>::quiet_NaN();
+    a[1] = 0.0;
+    b[0] = 0.0;
+    b[1] = 0.0;
+    EXPECT_FALSE(space->satisfiesBounds(a.get()));
+    EXPECT_TRUE(std::isinf(space->distance(a.get(), b.get())));
+    EXPECT_THROW(RiemannianStateSpace(nullptr), ompl_kef::Exception);
+}
+
+TEST(RiemannianStateSpace, DistancesFromManyThreadsAgree)
+{
+    auto space = planarSpace();
+    std::vector<ob::State *> states(64);
+    auto sampler = space->allocDefaultStateSampler();
+    for (auto &s : states)
+    {
+        s = space->allocState();
+        sampler->sampleUniform(s);
+    }
+    std::vector<double> reference(states.size());
+    for (std::size_t i = 0; i < states.size(); ++i)
+    {
+        reference[i] = space->distance(states[i], states[(i + 1) % states.size()]);
+    }
+    std::vector<int> mismatches(4, 0);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t)
+    {
+        threads.emplace_back(
+            [&, t]
+            {
+                for (int r = 0; r < 50; ++r)
+                {
+                    for (std::size_t i = 0; i < states.size(); ++i)
+                    {
+                        if (space->distance(states[i], states[(i + 1) % states.size()]) != reference[i])
+                        {
+                            ++mismatches[t];
+                        }
+                    }
+                }
+            });
+    }
+    for (auto &th : threads)
+    {
+        th.join();
+    }
+    for (int m : mismatches)
+    {
+        EXPECT_EQ(m, 0);
+    }
+    for (auto *s : states)
+    {
+        space->freeState(s);
+    }
+}

@@ -1,0 +1,43 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_TESTS_PLANAR_PROBLEM_H
+#define OMPL_KEF_TESTS_PLANAR_PROBLEM_H
+
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl_kef/geometric/KefSetup.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
+#include <Eigen/Core>
+
+namespace kef_test
+{
+    /** The planar2 query: start (-0.5, -0.8), goal (2.5, 2.0). */
+    inline Eigen::VectorXd paperStart()
+    {
+        return Eigen::Vector2d(-0.5, -0.8);
+    }
+    inline Eigen::VectorXd paperGoal()
+    {
+        return Eigen::Vector2d(2.5, 2.0);
+    }
+    /** The converged geodesic length of that query (the fast-marching issue's reference). */
+    constexpr double GEODESIC_LENGTH = 12.8803;
+    /** Its straight-line metric length. */
+    constexpr double STRAIGHT_LINE_LENGTH = 16.8497;
+
+    /** A KefSetup for the paper's query, no obstacles. */
+    inline std::shared_ptr<ompl_kef::geometric::KefSetup> paperSetup(const std::string &planner,
+                                                                     const std::string &objective = "energy")
+    {
+        auto ks = std::make_shared<ompl_kef::geometric::KefSetup>(ompl_kef::robots::loadRobot("planar2"));
+        ks->setStateValidityChecker([](const ompl::base::State *) { return true; });
+        ks->setStartAndGoal(paperStart(), paperGoal());
+        ks->setObjectiveName(objective);
+        ks->setPlannerName(planner);
+        return ks;
+    }
+}  // namespace kef_test
+
+#endif

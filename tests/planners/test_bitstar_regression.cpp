@@ -1,0 +1,122 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+// Regression test for issue 4, item 5: stock OMPL 1.5.2 BIT* with a metric-length objective whose
+// motionCostHeuristic is sqrt(lambda_min)|dq| stalls near metric length 15 on the paper's query, because BIT*
+// samples the cost shell [minCost_, c) with minCost_ from motionCostHeuristic(start, goal) while OMPL's
+// heuristicSolnCost() adds costToGo() = 0: the whole ball |x - start| < |goal - start| is rejected (see
+// ompl_kef/base/KineticEnergyInformedSampler.h). KineticEnergyObjective sets a consistent cost-to-go and its own
+// informed sampler, and BIT* converges.
+
+#include <gtest/gtest.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl_kef/base/KineticEnergyObjective.h>
+#include <ompl_kef/base/MetricBounds.h>
+#include <ompl_kef/robots/MetricLength.h>
+
+#include <cmath>
+
+#include "PlanarProblem.h"
+
+namespace
+{
+    /** The objective as a user would first write it with OMPL's defaults, on a plain RealVectorStateSpace (the
+        issue's setup): metric-length motion cost, the lambda_min heuristic, OMPL's default (rejection) informed
+        sampler, and optionally a cost-to-go consistent with the heuristic (the fix, isolated). Single-threaded
+        (one RobotData), as this test is. */
+    class StockStyleObjective : public ompl::base::OptimizationObjective
+    {
+    public:
+        StockStyleObjective(const ompl::base::SpaceInformationPtr &si, double sqrtLambdaMin)
+            : ompl::base::OptimizationObjective(si),
+              robot_(ompl_kef::robots::loadRobot("planar2")),
+              data_(robot_->createData()),
+              sqrtLambdaMin_(sqrtLambdaMin)
+        {
+            quadrature_.relativeTolerance = 1e-4;
+        }
+        ompl::base::Cost stateCost(const ompl::base::State *) const override { return identityCost(); }
+        ompl::base::Cost motionCost(const ompl::base::State *a, const ompl::base::State *b) const override
+        {
+            return ompl::base::Cost(
+                ompl_kef::robots::segmentMetricLength(*robot_, *data_, vec(a), vec(b), quadrature_));
+        }
+        ompl::base::Cost motionCostHeuristic(const ompl::base::State *a, const ompl::base::State *b) const override
+        {
+            return ompl::base::Cost(sqrtLambdaMin_ * (vec(b) - vec(a)).norm());
+        }
+
+    private:
+        static Eigen::Vector2d vec(const ompl::base::State *s)
+        {
+            const double *v = s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+            return {v[0], v[1]};
+        }
+        ompl_kef::robots::RobotModelConstPtr robot_;
+        std::unique_ptr<ompl_kef::robots::RobotData> data_;
+        ompl_kef::robots::QuadratureOptions quadrature_;
+        double sqrtLambdaMin_;
+    };
+
+    /** Stock BIT* on the issue's setup; with \p consistentCostToGo the objective's cost-to-go is set to
+        motionCostHeuristic(x, goal). Returns the solution's metric length. */
+    double runStockBitstar(bool consistentCostToGo, double seconds)
+    {
+        namespace ob = ompl::base;
+        auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+        space->setBounds(-M_PI, M_PI);
+        ompl::geometric::SimpleSetup ss(space);
+        ss.setStateValidityChecker([](const ob::State *) { return true; });
+        ob::ScopedState<> s(space), g(space);
+        s[0] = -0.5;
+        s[1] = -0.8;
+        g[0] = 2.5;
+        g[1] = 2.0;
+        ss.setStartAndGoalStates(s, g);
+        const double sqrtLambda =
+            std::sqrt(ompl_kef::base::computeMetricBounds(*ompl_kef::robots::loadRobot("planar2")).lambdaMin);
+        auto obj = std::make_shared<StockStyleObjective>(ss.getSpaceInformation(), sqrtLambda);
+        if (consistentCostToGo)
+        {
+            const ob::State *goal = ss.getGoal()->as<ob::GoalState>()->getState();
+            obj->setCostToGoHeuristic([obj = obj.get(), goal](const ob::State *x, const ob::Goal *)
+                                      { return obj->motionCostHeuristic(x, goal); });
+        }
+        ss.setOptimizationObjective(obj);
+        ss.setPlanner(std::make_shared<ompl::geometric::BITstar>(ss.getSpaceInformation()));
+        EXPECT_EQ(ss.solve(seconds), ob::PlannerStatus::EXACT_SOLUTION);
+        double length = 0.0;
+        const auto &states = ss.getSolutionPath().getStates();
+        for (std::size_t i = 1; i < states.size(); ++i)
+        {
+            length += obj->motionCost(states[i - 1], states[i]).value();
+        }
+        return length;
+    }
+}  // namespace
+
+TEST(BitstarRegression, StockDefaultsStall)
+{
+    // OMPL 1.5.2's behaviour that the fix works around (if this starts failing, OMPL has changed): without a
+    // cost-to-go, BIT* never samples the ball |x - start| < |goal - start| and stays near 15.
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    EXPECT_GT(runStockBitstar(false, 1.0), 14.5);
+}
+
+TEST(BitstarRegression, ConsistentCostToGoUnstallsStockBitstar)
+{
+    // The fix in isolation, same planner and objective: only the cost-to-go is added.
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    EXPECT_LT(runStockBitstar(true, 1.0), 13.3);
+}
+
+TEST(BitstarRegression, KineticEnergyObjectiveConverges)
+{
+    // The shipped objective (consistent cost-to-go, direct informed sampler) on the Riemannian state space.
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    auto ks = kef_test::paperSetup("BITstar");
+    ASSERT_EQ(ks->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_LT(ks->solutionMetricLength(), 1.03 * kef_test::GEODESIC_LENGTH);
+    EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH);
+}

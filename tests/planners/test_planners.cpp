@@ -1,0 +1,95 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/geometric/PlannerFactory.h>
+#include <ompl_kef/robots/MetricLength.h>
+
+#include <cmath>
+
+#include "PlanarProblem.h"
+
+namespace
+{
+    bool outsideDiscs(const double *q)
+    {
+        return std::hypot(q[0] - 1.0, q[1] - 0.5) > 0.6 && std::hypot(q[0] + 1.5, q[1] - 1.5) > 0.5;
+    }
+}  // namespace
+
+TEST(Planners, EnergyOptimalVersusLengthOptimal)
+{
+    // The energy-optimal path is shorter on the manifold; the length-optimal one is shorter in joint space.
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    auto energy = kef_test::paperSetup("RRTstar", "energy");
+    auto length = kef_test::paperSetup("RRTstar", "length");
+    ASSERT_EQ(energy->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(length->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const auto pe = energy->solutionJointPath(), pl = length->solutionJointPath();
+    EXPECT_LT(energy->metricLength(pe), energy->metricLength(pl));
+    EXPECT_LT(ompl_kef::robots::pathEuclideanLength(pl), ompl_kef::robots::pathEuclideanLength(pe));
+    // The length-optimal path is nearly the straight line (Euclidean 4.1, metric 16.85).
+    EXPECT_LT(ompl_kef::robots::pathEuclideanLength(pl),
+              1.01 * (kef_test::paperGoal() - kef_test::paperStart()).norm());
+    EXPECT_LT(energy->metricLength(pe), 1.03 * kef_test::GEODESIC_LENGTH);
+}
+
+TEST(Planners, EveryPlannerByNameBeatsTheStraightLine)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    for (const std::string &name : ompl_kef::geometric::plannerNames())
+    {
+        auto ks = kef_test::paperSetup(name);
+        ASSERT_EQ(ks->solve(0.5), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
+        EXPECT_TRUE(ks->getSolutionPath().check()) << name;
+        EXPECT_LT(ks->solutionMetricLength(), 0.97 * kef_test::STRAIGHT_LINE_LENGTH) << name;
+        EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH) << name;
+    }
+}
+
+TEST(Planners, PathsAroundTwoDiscsAreValid)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    for (const std::string name : {"BITstar", "InformedRRTstar"})
+    {
+        auto ks = kef_test::paperSetup(name);
+        ks->setStateValidityChecker(
+            [](const ompl::base::State *s)
+            { return outsideDiscs(s->as<ompl::base::RealVectorStateSpace::StateType>()->values); });
+        ks->getSpaceInformation()->setStateValidityCheckingResolution(0.002);
+        ASSERT_EQ(ks->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
+        auto path = ks->getSolutionPath();
+        path.interpolate();
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            EXPECT_TRUE(outsideDiscs(path.getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values))
+                << name;
+        }
+        EXPECT_TRUE(path.check()) << name;
+    }
+}
+
+TEST(Planners, FactoriesAndSetupRejectBadInput)
+{
+    auto ks = kef_test::paperSetup("BITstar");
+    EXPECT_THROW(ks->setPlannerName("RRTsharp"), ompl_kef::Exception);
+    EXPECT_THROW(ks->setObjectiveName("time"), ompl_kef::Exception);
+    EXPECT_THROW(ks->setHeuristic(ompl_kef::base::HeuristicMode::FIELD), ompl_kef::Exception);
+    EXPECT_THROW(ks->setStartAndGoal(Eigen::Vector3d(0, 0, 0), kef_test::paperGoal()), ompl_kef::Exception);
+    EXPECT_THROW(ks->setStartAndGoal(Eigen::Vector2d(std::nan(""), 0), kef_test::paperGoal()), ompl_kef::Exception);
+    EXPECT_THROW(ks->setStartAndGoal(kef_test::paperStart(), Eigen::Vector2d(4.0, 0)), ompl_kef::Exception);
+    try
+    {
+        ompl_kef::geometric::allocatePlanner("RRTsharp", ks->getSpaceInformation());
+        FAIL();
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("RRTsharp"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("BITstar"), std::string::npos);
+    }
+    ks->setStateValidityChecker([](const ompl::base::State *s)
+                                { return s->as<ompl::base::RealVectorStateSpace::StateType>()->values[0] > 0.0; });
+    ks->setup();
+    EXPECT_THROW(ks->checkStartAndGoalValid(), ompl_kef::Exception);
+}
