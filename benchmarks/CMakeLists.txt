@@ -10,3 +10,4 @@ endfunction()
 
 ompl_kef_add_benchmark(bench_metric_length bench_metric_length.cpp LIBS ompl_kef::robots)
 ompl_kef_add_benchmark(bench_planar2_planners bench_planar2_planners.cpp LIBS ompl_kef::planners)
+ompl_kef_add_benchmark(bench_robots bench_robots.cpp LIBS ompl_kef::robots)

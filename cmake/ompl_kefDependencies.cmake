@@ -12,12 +12,14 @@ if(NOT COMMAND ompl_kef_find)
     endmacro()
 endif()
 
+ompl_kef_find(Threads)                                # the C library's threads
 ompl_kef_find(Eigen3 3.3 NO_MODULE)                   # libeigen3-dev
 ompl_kef_find(Boost 1.71)                             # libboost-dev (headers: math constants)
 ompl_kef_find(ompl 1.5)                               # libompl-dev
 ompl_kef_find(fcl 0.6)                                # libfcl-dev
 ompl_kef_find(assimp)                                 # libassimp-dev
 ompl_kef_find(urdfdom)                                # liburdfdom-dev
+ompl_kef_find(yaml-cpp)                               # libyaml-cpp-dev: scene files
 
 # OMPL 1.5 exports variables, not a target: wrap them in one (OMPL >= 1.6 defines ompl::ompl itself).
 if(NOT TARGET ompl::ompl)

@@ -9,6 +9,7 @@ get_filename_component(OMPL_KEF_SHARED_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../s
 function(ompl_kef_add_test name)
     cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
     add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${ARG_LIBS})
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE
@@ -20,9 +21,16 @@ function(ompl_kef_add_test name)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_length.cpp LIBS ompl_kef::robots)
+ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_length.cpp robots/test_per_thread.cpp
+                  LIBS ompl_kef::robots)
+ompl_kef_add_test(test_robots_urdf robots/test_urdf_parser.cpp robots/test_kinematic_tree.cpp robots/test_franka.cpp
+                  robots/test_allocation_free.cpp LIBS ompl_kef::robots)
 ompl_kef_add_test(test_io io/test_path_csv.cpp LIBS ompl_kef::core)
-ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp LIBS kef_cli)
+ompl_kef_add_test(test_collision collision/test_scene_file.cpp collision/test_triangle_mesh.cpp
+                  collision/test_franka_meshes.cpp collision/test_collision_checker.cpp collision/test_obstacle_mask.cpp
+                  LIBS ompl_kef::collision ompl_kef::core)
+ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp
+                  kef/test_kef_robot_options.cpp LIBS kef_cli)
 add_dependencies(test_kef_cli kef)
 
 # A consumer project built against the installed tree, as OMPL's tests/cmake_export does.
@@ -38,3 +46,4 @@ ompl_kef_add_test(test_base base/test_state_space.cpp base/test_objective.cpp ba
                   LIBS ompl_kef::core)
 ompl_kef_add_test(test_planners planners/test_bitstar_regression.cpp planners/test_planners.cpp
                   LIBS ompl_kef::planners)
+ompl_kef_add_test(test_field field/test_fast_marching.cpp LIBS ompl_kef::core)
