@@ -6,6 +6,7 @@
 // The planar2 problems of issue 4, shared by the planner benchmarks (the KinematicChain.h pattern).
 
 #include <ompl/util/RandomNumbers.h>
+#include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/geometric/KefSetup.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
@@ -34,24 +35,31 @@ namespace kef_bench
         double firstLength{std::numeric_limits<double>::infinity()};
     };
 
-    /** Why a heuristic cannot run here. */
-    inline std::string unavailableReason(const std::string &heuristic)
+    /** The field heuristic of one problem (goal- and start-seeded fast marching, the planner's obstacle mask),
+        built once and shared by every run: fields are immutable and thread-safe. */
+    inline ompl_kef::base::FieldHeuristicPtr planar2Field(bool discs, double scale, bool seedStart)
     {
-        return "heuristic '" + heuristic + "' needs a fast-marching field (not on this branch)";
+        ompl_kef::geometric::KefSetup ks(ompl_kef::robots::loadRobot("planar2"));
+        ks.setStateValidityChecker([discs](const ompl::base::State *s) {
+            return !discs || outsideDiscs(s->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+        });
+        ks.getSpaceInformation()->setup();
+        ompl_kef::geometric::FastMarchingHeuristicOptions o;
+        o.scale = scale;
+        o.seedStart = seedStart;
+        o.obstacleMask = discs;
+        return ompl_kef::geometric::buildFastMarchingHeuristic(ks.getSpaceInformation(), *ks.robot(),
+                                                               Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0), o);
     }
 
     /** Plans planar2 (-0.5, -0.8) -> (2.5, 2.0) for \p seconds with \p planner, the energy objective and
         \p heuristic, seeded with \p seed. */
     inline RunResult runPlanar2(const std::string &planner, const std::string &heuristic, double seconds,
-                                unsigned int seed, bool discs)
+                                unsigned int seed, bool discs, const ompl_kef::base::FieldHeuristicPtr &field,
+                                const std::vector<std::pair<std::string, std::string>> &params = {})
     {
         RunResult r;
         const auto mode = ompl_kef::base::parseHeuristicMode(heuristic);
-        if (mode == ompl_kef::base::HeuristicMode::FIELD)
-        {
-            r.unavailable = true;
-            return r;
-        }
         ompl::RNG::setSeed(seed);
         ompl_kef::geometric::KefSetup ks(ompl_kef::robots::loadRobot("planar2"));
         if (discs)
@@ -67,9 +75,17 @@ namespace kef_bench
         }
         ks.setStartAndGoal(Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0));
         ks.setObjectiveName("energy");
-        ks.setHeuristic(mode);
+        ks.setHeuristic(mode, mode == ompl_kef::base::HeuristicMode::FIELD ? field : nullptr);
         ks.setPlannerName(planner);
         ks.setup();
+        for (const auto &p : params)
+        {
+            if (!ks.getPlanner()->params().setParam(p.first, p.second))
+            {
+                r.unavailable = true;
+                return r;
+            }
+        }
         ks.getProblemDefinition()->setIntermediateSolutionCallback(
             [&r](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &, const ompl::base::Cost c)
             {

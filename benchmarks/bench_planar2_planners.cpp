@@ -6,7 +6,7 @@
 //                                    [--seeds 10] [--discs]
 // --discs adds the two C-space discs (centres (1.0, 0.5), (-1.5, 1.5), radii 0.6, 0.5); the gap is
 // then to --reference (the obstacle-aware geodesic), if given. `field` needs a fast-marching field and is
-// reported as unavailable until one is wired in (see PlanarProblems.h).
+// built once per problem (goal and start seeds; --goal-field-only for the goal alone; --scale S).
 
 #include <ompl/util/Console.h>
 
@@ -49,6 +49,9 @@ int main(int argc, char **argv)
     int seeds = 10;
     bool discs = false;
     double reference = kef_bench::GEODESIC_LENGTH;
+    double scale = ompl_kef::base::FieldHeuristic::DEFAULT_SCALE;
+    bool seedStart = true;
+    std::vector<std::pair<std::string, std::string>> params;
     for (int i = 1; i < argc; ++i)
     {
         const std::string a = argv[i];
@@ -73,6 +76,20 @@ int main(int argc, char **argv)
         {
             reference = std::atof(argv[++i]);
         }
+        else if (a == "--scale" && hasValue)
+        {
+            scale = std::atof(argv[++i]);
+        }
+        else if (a == "--goal-field-only")
+        {
+            seedStart = false;
+        }
+        else if (a == "--param" && hasValue)
+        {
+            const std::string p = argv[++i];
+            const auto eq = p.find('=');
+            params.emplace_back(p.substr(0, eq), eq == std::string::npos ? "" : p.substr(eq + 1));
+        }
         else if (a == "--discs")
         {
             discs = true;
@@ -81,13 +98,18 @@ int main(int argc, char **argv)
         {
             std::fprintf(stderr,
                          "usage: %s [--planners A,B] [--heuristics H,..] [--times T,..] [--seeds N] "
-                         "[--discs] [--reference G]\n",
+                         "[--discs] [--reference G] [--scale S] [--goal-field-only] [--param NAME=VALUE]\n",
                          argv[0]);
             return 2;
         }
     }
     // LOG_NONE: OMPL reports every reseeding after the first run as an error; the reseeding still works.
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl_kef::base::FieldHeuristicPtr field;
+    if (heuristics.find("field") != std::string::npos)
+    {
+        field = kef_bench::planar2Field(discs, scale, seedStart);
+    }
     std::printf("# planar2 (-0.5,-0.8) -> (2.5,2.0)%s, %d seeds, reference %.6g\n", discs ? " with two discs" : "",
                 seeds, reference);
     std::printf("%-16s %-11s %7s %12s %9s %12s %7s\n", "planner", "heuristic", "time_s", "median_len", "gap_%",
@@ -105,7 +127,7 @@ int main(int argc, char **argv)
                 for (int seed = 1; seed <= seeds; ++seed)
                 {
                     const kef_bench::RunResult r =
-                        kef_bench::runPlanar2(planner, heuristic, seconds, static_cast<unsigned>(seed), discs);
+                        kef_bench::runPlanar2(planner, heuristic, seconds, static_cast<unsigned>(seed), discs, field, params);
                     if (r.unavailable)
                     {
                         unavailable = true;
@@ -117,8 +139,8 @@ int main(int argc, char **argv)
                 }
                 if (unavailable)
                 {
-                    std::printf("%-16s %-11s %7s unavailable: %s\n", planner.c_str(), heuristic.c_str(), t.c_str(),
-                                kef_bench::unavailableReason(heuristic).c_str());
+                    std::printf("%-16s %-11s %7s unknown planner parameter\n", planner.c_str(), heuristic.c_str(),
+                                t.c_str());
                     break;
                 }
                 const double m = median(lengths);

@@ -4,6 +4,7 @@ add_library(kef_cli STATIC
     src/EnergyCommand.cpp
     src/Json.cpp
     src/Kef.cpp
+    src/PlanCommand.cpp
     src/RobotOptions.cpp
 )
 target_include_directories(kef_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

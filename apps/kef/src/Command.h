@@ -31,6 +31,9 @@ namespace kef
     /** \brief `kef energy`: metric and Euclidean length of a joint-space path. */
     Command makeEnergyCommand();
 
+    /** \brief `kef plan`: plan a minimal-kinetic-energy path with an OMPL planner. */
+    Command makePlanCommand();
+
     /** \brief Every subcommand, in the order `kef --help` lists them. */
     std::vector<Command> allCommands();
 

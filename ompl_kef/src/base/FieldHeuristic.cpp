@@ -23,11 +23,29 @@ namespace ompl_kef
         }  // namespace
 
         FieldHeuristic::FieldHeuristic(field::KineticEnergyFieldConstPtr goalField, double scale)
-            : goal_(std::move(goalField)), scale_(checkedScale(scale))
+          : FieldHeuristic(std::vector<field::KineticEnergyFieldConstPtr>{std::move(goalField)}, scale)
         {
-            if (!goal_)
+        }
+
+        FieldHeuristic::FieldHeuristic(std::vector<field::KineticEnergyFieldConstPtr> landmarkFields, double scale)
+          : landmarks_(std::move(landmarkFields)), scale_(checkedScale(scale))
+        {
+            if (landmarks_.empty())
             {
-                throw Exception("field heuristic", "null field; expected a kinetic energy field seeded at the goal");
+                throw Exception("field heuristic", "no field; expected at least one kinetic energy field");
+            }
+            for (std::size_t i = 0; i < landmarks_.size(); ++i)
+            {
+                if (!landmarks_[i])
+                {
+                    throw Exception("field heuristic", "null field " + std::to_string(i) + "; expected a field");
+                }
+                if (landmarks_[i]->dimension() != landmarks_[0]->dimension())
+                {
+                    throw Exception("field heuristic", "field " + std::to_string(i) + " has dimension " +
+                                                           std::to_string(landmarks_[i]->dimension()) + "; expected " +
+                                                           std::to_string(landmarks_[0]->dimension()));
+                }
             }
         }
 
@@ -42,22 +60,27 @@ namespace ompl_kef
 
         unsigned int FieldHeuristic::dimension() const
         {
-            return pairwise_ ? pairwise_->dimension() : goal_->dimension();
+            return pairwise_ ? pairwise_->dimension() : landmarks_[0]->dimension();
         }
 
         double FieldHeuristic::estimate(const Eigen::Ref<const Eigen::VectorXd> &a,
                                         const Eigen::Ref<const Eigen::VectorXd> &b) const
         {
-            double e;
             if (pairwise_)
             {
-                e = pairwise_->value(a, b);
+                const double e = pairwise_->value(a, b);
+                return std::isfinite(e) ? scale_ * e : 0.0;
             }
-            else
+            double best = 0.0;
+            for (const auto &f : landmarks_)
             {
-                e = std::abs(goal_->value(a) - goal_->value(b));
+                const double e = std::abs(f->value(a) - f->value(b));
+                if (std::isfinite(e) && e > best)
+                {
+                    best = e;
+                }
             }
-            return std::isfinite(e) ? scale_ * e : 0.0;
+            return scale_ * best;
         }
     }  // namespace base
 }  // namespace ompl_kef

@@ -4,6 +4,8 @@
 #define OMPL_KEF_BASE_FIELD_HEURISTIC_H
 
 #include <ompl/util/ClassForward.h>
+
+#include <vector>
 #include <ompl_kef/field/KineticEnergyField.h>
 
 namespace ompl_kef
@@ -38,6 +40,14 @@ namespace ompl_kef
                 \throws ompl_kef::Exception on a null field or a scale outside (0, 1]. */
             FieldHeuristic(field::KineticEnergyFieldConstPtr goalField, double scale = DEFAULT_SCALE);
 
+            /** \brief From several single-seed fields ("landmarks"), the first normally seeded at the goal and
+                another at the start: est(a, b) = scale max_i |U_i(a) - U_i(b)|, a lower bound for exact fields by
+                the same Lipschitz argument. A start-seeded field makes the cost-to-come from the start exact as
+                well, so the informed set g^ + h^ < c shrinks to a tube around the optimal path.
+                \throws ompl_kef::Exception on an empty list, a null field, fields of different dimensions or a
+                scale outside (0, 1]. */
+            FieldHeuristic(std::vector<field::KineticEnergyFieldConstPtr> landmarkFields, double scale = DEFAULT_SCALE);
+
             /** \brief From a pairwise field.
                 \throws ompl_kef::Exception on a null field or a scale outside (0, 1]. */
             FieldHeuristic(field::PairwiseEnergyFieldConstPtr pairwiseField, double scale = DEFAULT_SCALE);
@@ -56,7 +66,7 @@ namespace ompl_kef
             bool isPairwise() const { return static_cast<bool>(pairwise_); }
 
         private:
-            field::KineticEnergyFieldConstPtr goal_;
+            std::vector<field::KineticEnergyFieldConstPtr> landmarks_;
             field::PairwiseEnergyFieldConstPtr pairwise_;
             double scale_;
         };

@@ -1,0 +1,297 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include "Command.h"
+#include "Json.h"
+#include "RobotOptions.h"
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/CollisionChecker.h>
+#include <ompl_kef/collision/CollisionValidityChecker.h>
+#include <ompl_kef/collision/RobotGeometry.h>
+#include <ompl_kef/collision/SceneFile.h>
+#include <ompl_kef/geometric/FastMarchingHeuristic.h>
+#include <ompl_kef/geometric/KefSetup.h>
+#include <ompl_kef/geometric/PlannerFactory.h>
+#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/robots/PlanarArm.h>
+
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <ostream>
+
+namespace kef
+{
+    namespace
+    {
+        namespace ob = ompl::base;
+        using Clock = std::chrono::steady_clock;
+
+        std::string joined(const std::vector<std::string> &names)
+        {
+            std::string s;
+            for (const std::string &n : names)
+            {
+                s += (s.empty() ? "" : ", ") + n;
+            }
+            return s;
+        }
+
+        bool endsWith(const std::string &s, const std::string &suffix)
+        {
+            return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+        }
+
+        /** The validity checker of --scene: FCL scene and C-space obstacles through ompl_kef::collision. */
+        ob::StateValidityCheckerPtr sceneChecker(const ParsedArgs &args, const ompl_kef::robots::RobotModelConstPtr &robot,
+                                                 const ob::SpaceInformationPtr &si)
+        {
+            const ompl_kef::collision::Scene scene = ompl_kef::collision::loadScene(args.value("scene"));
+            ompl_kef::collision::checkSceneForRobot(scene, *robot);
+            ompl_kef::collision::RobotGeometry geometry;
+            if (const auto *arm = dynamic_cast<const ompl_kef::robots::PlanarArm *>(robot.get()))
+            {
+                geometry = ompl_kef::collision::planarArmGeometry(*arm);
+            }
+            else if (endsWith(args.value("robot"), ".urdf"))
+            {
+                geometry = ompl_kef::collision::loadUrdfGeometry(args.value("robot"), *robot);
+            }
+            else if (!scene.obstacles.empty())
+            {
+                throw ompl_kef::Exception("scene '" + args.value("scene") + "'",
+                                          "has workspace obstacles but robot '" + robot->name() +
+                                              "' has no collision geometry; expected a planar arm or a URDF file");
+            }
+            auto checker = std::make_shared<ompl_kef::collision::CollisionChecker>(robot, geometry, scene);
+            return std::make_shared<ompl_kef::collision::CollisionValidityChecker>(si, checker);
+        }
+
+        double positiveNumber(const ParsedArgs &args, const std::string &name)
+        {
+            const double v = args.number(name);
+            if (!(v > 0.0))
+            {
+                throw UsageError("--" + name + " " + args.value(name) + ": expected a positive number");
+            }
+            return v;
+        }
+
+        unsigned int unsignedNumber(const ParsedArgs &args, const std::string &name, unsigned int lo, unsigned int hi)
+        {
+            const double v = args.number(name);
+            if (!(v >= lo && v <= hi) || v != std::floor(v))
+            {
+                throw UsageError("--" + name + " " + args.value(name) + ": expected an integer in [" +
+                                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
+            }
+            return static_cast<unsigned int>(v);
+        }
+    }  // namespace
+
+    Command makePlanCommand()
+    {
+        Command c;
+        c.name = "plan";
+        c.summary =
+            "Plan a minimal-kinetic-energy (or minimal joint-length) path with an OMPL planner: the cost is the "
+            "metric length on the mass-matrix manifold (Eq. (1) of the KEF paper).";
+        c.options = robotOptionSpecs();
+        const std::vector<OptionSpec> own = {
+            {"start", "Q", "start configuration, comma-separated", true},
+            {"goal", "Q", "goal configuration, comma-separated", true},
+            {"scene", "FILE", "YAML scene (obstacles, cspace_obstacles); default: no obstacles"},
+            {"planner", "NAME", "one of: " + joined(ompl_kef::geometric::plannerNames()), false, "BITstar"},
+            {"objective", "NAME", "energy (metric length) or length (joint-space length)", false, "energy"},
+            {"heuristic", "MODE", "none, admissible (sqrt(lambda_min)|dq|) or field (fast-marching field at the goal)",
+             false, "admissible"},
+            {"field-scale", "S", "scale (0, 1] of the field heuristic", false, "1"},
+            {"field-grid", "N", "fast-marching nodes per joint for --heuristic field", false, "201"},
+            {"field-seeds", "LIST", "fields for --heuristic field: goal (cost-to-go) or goal,start (also cost-to-come)",
+             false, "goal,start"},
+            {"resolution", "F", "state validity checking resolution, fraction of the space's extent", false, "0.002"},
+            {"time", "SECONDS", "planning time", false, "1"},
+            {"seed", "N", "random seed (0: nondeterministic)", false, "1"},
+            {"out", "FILE", "write the path as CSV, interpolated at the motion validator's resolution"},
+            {"json", "", "print one JSON object (solved, exact, planner, objective, heuristic, metric_length, ..., trace)"},
+        };
+        c.options.insert(c.options.end(), own.begin(), own.end());
+        c.run = [](const ParsedArgs &args, std::ostream &out) {
+            const std::string plannerName = args.value("planner");
+            const std::string objectiveName = args.value("objective");
+            const ompl_kef::base::HeuristicMode mode = ompl_kef::base::parseHeuristicMode(args.value("heuristic"));
+            const double seconds = positiveNumber(args, "time");
+            const double resolution = positiveNumber(args, "resolution");
+            const double fieldScale = positiveNumber(args, "field-scale");
+            const unsigned int seed = unsignedNumber(args, "seed", 0, 4294967295u);
+            const unsigned int fieldGrid = unsignedNumber(args, "field-grid", 3, 100000);
+            if (resolution >= 1.0)
+            {
+                throw UsageError("--resolution " + args.value("resolution") + ": expected a fraction in (0, 1)");
+            }
+            if (seed != 0)
+            {
+                ompl::RNG::setSeed(seed);
+            }
+            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+
+            const auto robot = loadRobotFromArgs(args);
+            const Eigen::VectorXd start = args.vector("start");
+            const Eigen::VectorXd goal = args.vector("goal");
+            ompl_kef::geometric::KefSetup ks(robot);
+            ks.setPlannerName(plannerName);
+            ks.setObjectiveName(objectiveName);
+            ks.setStartAndGoal(start, goal);
+            const auto si = ks.getSpaceInformation();
+            if (args.has("scene"))
+            {
+                ks.setStateValidityChecker(sceneChecker(args, robot, si));
+            }
+            else
+            {
+                ks.setStateValidityChecker([](const ob::State *) { return true; });
+            }
+            si->setStateValidityCheckingResolution(resolution);
+            ks.checkStartAndGoalValid();
+
+            double fieldTime = 0.0;
+            if (mode == ompl_kef::base::HeuristicMode::FIELD)
+            {
+                if (objectiveName != "energy")
+                {
+                    throw UsageError("--heuristic field needs --objective energy (the field measures metric length)");
+                }
+                const auto t0 = Clock::now();
+                ompl_kef::geometric::FastMarchingHeuristicOptions fo;
+                fo.nodesPerJoint = fieldGrid;
+                fo.scale = fieldScale;
+                fo.seedStart = args.value("field-seeds") == "goal,start";
+                if (!fo.seedStart && args.value("field-seeds") != "goal")
+                {
+                    throw UsageError("--field-seeds " + args.value("field-seeds") + ": expected goal or goal,start");
+                }
+                // The same obstacle mask as the planner: its own validity checker at every node.
+                fo.obstacleMask = args.has("scene");
+                si->setup();
+                ks.setHeuristic(mode, ompl_kef::geometric::buildFastMarchingHeuristic(si, *robot, start, goal, fo));
+                fieldTime = std::chrono::duration<double>(Clock::now() - t0).count();
+            }
+            else
+            {
+                ks.setHeuristic(mode);
+            }
+            ks.setup();
+
+            // Cost-over-time trace from the planners' intermediate solutions, scored as metric length.
+            std::vector<std::vector<double>> trace;
+            auto traceData = robot->createData();
+            Clock::time_point solveStart;
+            const unsigned int n = robot->dimension();
+            auto toJointPath = [n](const std::vector<const ob::State *> &states) {
+                ompl_kef::robots::JointPath p;
+                for (const ob::State *s : states)
+                {
+                    p.emplace_back(Eigen::Map<const Eigen::VectorXd>(
+                        s->as<ob::RealVectorStateSpace::StateType>()->values, n));
+                }
+                return p;
+            };
+            ks.getProblemDefinition()->setIntermediateSolutionCallback(
+                [&](const ob::Planner *, const std::vector<const ob::State *> &states, const ob::Cost &) {
+                    const double t = std::chrono::duration<double>(Clock::now() - solveStart).count();
+                    // OMPL reports the path goal first; the metric length does not depend on the direction.
+                    trace.push_back({t, ompl_kef::robots::pathMetricLength(*robot, *traceData, toJointPath(states))});
+                });
+            solveStart = Clock::now();
+            const ob::PlannerStatus status = ks.solve(seconds);
+            const double elapsed = std::chrono::duration<double>(Clock::now() - solveStart).count();
+            const bool solved = status == ob::PlannerStatus::EXACT_SOLUTION ||
+                                status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+            const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+
+            ompl_kef::robots::JointPath path;
+            bool valid = false;
+            if (solved)
+            {
+                ompl::geometric::PathGeometric p = ks.getSolutionPath();
+                p.interpolate();  // the states the discrete motion validator checks
+                valid = true;
+                for (std::size_t i = 0; i < p.getStateCount(); ++i)
+                {
+                    valid = valid && si->isValid(p.getState(i));
+                    const double *v = p.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
+                    path.emplace_back(Eigen::Map<const Eigen::VectorXd>(v, n));
+                }
+                valid = valid && p.check();
+            }
+            const double metric = solved ? ks.metricLength(path) : std::numeric_limits<double>::infinity();
+            const double euclidean = solved ? ompl_kef::robots::pathEuclideanLength(path)
+                                            : std::numeric_limits<double>::infinity();
+            if (solved && (trace.empty() || std::abs(trace.back()[1] - metric) > 1e-9 * metric))
+            {
+                trace.push_back({elapsed, metric});
+            }
+            const double firstTime = trace.empty() ? std::nan("") : trace.front()[0];
+            const double firstLength = trace.empty() ? std::nan("") : trace.front()[1];
+
+            if (args.has("out") && solved)
+            {
+                std::ofstream file(args.value("out"));
+                if (!file)
+                {
+                    throw ompl_kef::Exception("--out '" + args.value("out") + "'", "cannot be written");
+                }
+                ompl_kef::io::writePathCsv(file, path,
+                                           "kef plan: " + robot->name() + " " + plannerName + " " + objectiveName +
+                                               " " + ompl_kef::base::toString(mode));
+            }
+            if (args.has("json"))
+            {
+                JsonObject json;
+                json.add("solved", solved)
+                    .add("exact", exact)
+                    .add("planner", plannerName)
+                    .add("objective", objectiveName)
+                    .add("heuristic", ompl_kef::base::toString(mode))
+                    .add("metric_length", metric)
+                    .add("euclidean_length", euclidean)
+                    .add("time_s", elapsed)
+                    .add("first_solution_time_s", firstTime)
+                    .add("first_solution_metric_length", firstLength)
+                    .add("valid", valid)
+                    .add("states", static_cast<unsigned long>(path.size()))
+                    .add("field_time_s", fieldTime)
+                    .add("trace", trace);
+                out << json.str() << "\n";
+            }
+            else
+            {
+                out << std::left << std::setprecision(10);
+                const auto row = [&out](const std::string &k) -> std::ostream & {
+                    return out << std::setw(24) << k;
+                };
+                row("planner") << plannerName << "\n";
+                row("objective") << objectiveName << "\n";
+                row("heuristic") << ompl_kef::base::toString(mode) << "\n";
+                row("solved") << (solved ? (exact ? "exact" : "approximate") : "no") << "\n";
+                row("metric length") << metric << "\n";
+                row("euclidean length") << euclidean << "\n";
+                row("time (s)") << elapsed << "\n";
+                row("first solution (s)") << firstTime << "\n";
+                row("first metric length") << firstLength << "\n";
+                row("valid") << (valid ? "yes" : "no") << "\n";
+                row("states") << path.size() << "\n";
+                if (mode == ompl_kef::base::HeuristicMode::FIELD)
+                {
+                    row("field time (s)") << fieldTime << "\n";
+                }
+            }
+            return EXIT_OK;
+        };
+        return c;
+    }
+}  // namespace kef

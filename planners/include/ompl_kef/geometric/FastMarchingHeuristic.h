@@ -1,0 +1,41 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_GEOMETRIC_FAST_MARCHING_HEURISTIC_H
+#define OMPL_KEF_GEOMETRIC_FAST_MARCHING_HEURISTIC_H
+
+#include <ompl_kef/base/FieldHeuristic.h>
+#include <ompl_kef/robots/RobotModel.h>
+
+#include <ompl/base/SpaceInformation.h>
+
+namespace ompl_kef
+{
+    namespace geometric
+    {
+        /** \brief Options of buildFastMarchingHeuristic(). */
+        struct FastMarchingHeuristicOptions
+        {
+            /** \brief Grid nodes per joint. */
+            unsigned int nodesPerJoint{201};
+            /** \brief FieldHeuristic scale, (0, 1]. */
+            double scale{base::FieldHeuristic::DEFAULT_SCALE};
+            /** \brief Also seed a field at the start (exact cost-to-come; doubles the solve time). */
+            bool seedStart{true};
+            /** \brief Fill the obstacle mask from the space information's validity checker. */
+            bool obstacleMask{true};
+        };
+
+        /** \brief The field heuristic of `--heuristic field`: Riemannian fast marching over the robot's joint box
+            (continuous joints periodic) seeded at \p goal, and at \p start when options.seedStart, with the
+            obstacle mask filled by the planner's own validity checker (\p si's), so that field and planner see
+            the same obstacles.
+            \throws ompl_kef::Exception from the solver (dimension not 2 or 3, grid too large for memory, a seed
+            in an obstacle) or when \p si has no validity checker and a mask is requested. */
+        base::FieldHeuristicPtr buildFastMarchingHeuristic(const ompl::base::SpaceInformationPtr &si,
+                                                           const robots::RobotModel &robot,
+                                                           const Eigen::VectorXd &start, const Eigen::VectorXd &goal,
+                                                           const FastMarchingHeuristicOptions &options = {});
+    }  // namespace geometric
+}  // namespace ompl_kef
+
+#endif
