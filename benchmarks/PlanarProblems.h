@@ -40,16 +40,16 @@ namespace kef_bench
     inline ompl_kef::base::FieldHeuristicPtr planar2Field(bool discs, double scale, bool seedStart)
     {
         ompl_kef::geometric::KefSetup ks(ompl_kef::robots::loadRobot("planar2"));
-        ks.setStateValidityChecker([discs](const ompl::base::State *s) {
-            return !discs || outsideDiscs(s->as<ompl::base::RealVectorStateSpace::StateType>()->values);
-        });
+        ks.setStateValidityChecker(
+            [discs](const ompl::base::State *s)
+            { return !discs || outsideDiscs(s->as<ompl::base::RealVectorStateSpace::StateType>()->values); });
         ks.getSpaceInformation()->setup();
         ompl_kef::geometric::FastMarchingHeuristicOptions o;
         o.scale = scale;
         o.seedStart = seedStart;
         o.obstacleMask = discs;
-        return ompl_kef::geometric::buildFastMarchingHeuristic(ks.getSpaceInformation(), *ks.robot(),
-                                                               Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0), o);
+        return ompl_kef::geometric::buildFastMarchingHeuristic(
+            ks.getSpaceInformation(), *ks.robot(), Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0), o);
     }
 
     /** Plans planar2 (-0.5, -0.8) -> (2.5, 2.0) for \p seconds with \p planner, the energy objective and

@@ -126,8 +126,8 @@ int main(int argc, char **argv)
                 bool unavailable = false;
                 for (int seed = 1; seed <= seeds; ++seed)
                 {
-                    const kef_bench::RunResult r =
-                        kef_bench::runPlanar2(planner, heuristic, seconds, static_cast<unsigned>(seed), discs, field, params);
+                    const kef_bench::RunResult r = kef_bench::runPlanar2(
+                        planner, heuristic, seconds, static_cast<unsigned>(seed), discs, field, params);
                     if (r.unavailable)
                     {
                         unavailable = true;

@@ -29,7 +29,7 @@ ompl_kef_add_test(test_io io/test_path_csv.cpp LIBS ompl_kef::core)
 ompl_kef_add_test(test_collision collision/test_scene_file.cpp collision/test_triangle_mesh.cpp
                   collision/test_franka_meshes.cpp collision/test_collision_checker.cpp collision/test_obstacle_mask.cpp
                   LIBS ompl_kef::collision ompl_kef::core)
-ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp
+ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp kef/test_kef_plan.cpp
                   kef/test_kef_robot_options.cpp LIBS kef_cli)
 add_dependencies(test_kef_cli kef)
 

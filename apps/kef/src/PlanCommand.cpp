@@ -1,9 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include "Command.h"
-#include "Json.h"
-#include "RobotOptions.h"
-
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/CollisionChecker.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
@@ -15,14 +13,16 @@
 #include <ompl_kef/io/PathCsv.h>
 #include <ompl_kef/robots/PlanarArm.h>
 
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
-
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <ostream>
+
+#include "Command.h"
+#include "Json.h"
+#include "RobotOptions.h"
 
 namespace kef
 {
@@ -47,7 +47,8 @@ namespace kef
         }
 
         /** The validity checker of --scene: FCL scene and C-space obstacles through ompl_kef::collision. */
-        ob::StateValidityCheckerPtr sceneChecker(const ParsedArgs &args, const ompl_kef::robots::RobotModelConstPtr &robot,
+        ob::StateValidityCheckerPtr sceneChecker(const ParsedArgs &args,
+                                                 const ompl_kef::robots::RobotModelConstPtr &robot,
                                                  const ob::SpaceInformationPtr &si)
         {
             const ompl_kef::collision::Scene scene = ompl_kef::collision::loadScene(args.value("scene"));
@@ -117,10 +118,12 @@ namespace kef
             {"time", "SECONDS", "planning time", false, "1"},
             {"seed", "N", "random seed (0: nondeterministic)", false, "1"},
             {"out", "FILE", "write the path as CSV, interpolated at the motion validator's resolution"},
-            {"json", "", "print one JSON object (solved, exact, planner, objective, heuristic, metric_length, ..., trace)"},
+            {"json", "",
+             "print one JSON object (solved, exact, planner, objective, heuristic, metric_length, ..., trace)"},
         };
         c.options.insert(c.options.end(), own.begin(), own.end());
-        c.run = [](const ParsedArgs &args, std::ostream &out) {
+        c.run = [](const ParsedArgs &args, std::ostream &out)
+        {
             const std::string plannerName = args.value("planner");
             const std::string objectiveName = args.value("objective");
             const ompl_kef::base::HeuristicMode mode = ompl_kef::base::parseHeuristicMode(args.value("heuristic"));
@@ -191,26 +194,41 @@ namespace kef
             auto traceData = robot->createData();
             Clock::time_point solveStart;
             const unsigned int n = robot->dimension();
-            auto toJointPath = [n](const std::vector<const ob::State *> &states) {
+            // Planners differ in what an intermediate solution holds: RRT* leaves out both end points, others
+            // report goal first. Orient the path start -> goal and add missing end points before scoring it.
+            auto toJointPath = [n, &start, &goal](const std::vector<const ob::State *> &states)
+            {
                 ompl_kef::robots::JointPath p;
                 for (const ob::State *s : states)
                 {
-                    p.emplace_back(Eigen::Map<const Eigen::VectorXd>(
-                        s->as<ob::RealVectorStateSpace::StateType>()->values, n));
+                    p.emplace_back(
+                        Eigen::Map<const Eigen::VectorXd>(s->as<ob::RealVectorStateSpace::StateType>()->values, n));
+                }
+                if (!p.empty() && (p.front() - goal).norm() < (p.front() - start).norm())
+                {
+                    std::reverse(p.begin(), p.end());
+                }
+                if (p.empty() || (p.front() - start).norm() > 1e-12)
+                {
+                    p.insert(p.begin(), start);
+                }
+                if ((p.back() - goal).norm() > 1e-12)
+                {
+                    p.push_back(goal);
                 }
                 return p;
             };
             ks.getProblemDefinition()->setIntermediateSolutionCallback(
-                [&](const ob::Planner *, const std::vector<const ob::State *> &states, const ob::Cost &) {
+                [&](const ob::Planner *, const std::vector<const ob::State *> &states, const ob::Cost &)
+                {
                     const double t = std::chrono::duration<double>(Clock::now() - solveStart).count();
-                    // OMPL reports the path goal first; the metric length does not depend on the direction.
                     trace.push_back({t, ompl_kef::robots::pathMetricLength(*robot, *traceData, toJointPath(states))});
                 });
             solveStart = Clock::now();
             const ob::PlannerStatus status = ks.solve(seconds);
             const double elapsed = std::chrono::duration<double>(Clock::now() - solveStart).count();
-            const bool solved = status == ob::PlannerStatus::EXACT_SOLUTION ||
-                                status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+            const bool solved =
+                status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
             const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
 
             ompl_kef::robots::JointPath path;
@@ -229,8 +247,8 @@ namespace kef
                 valid = valid && p.check();
             }
             const double metric = solved ? ks.metricLength(path) : std::numeric_limits<double>::infinity();
-            const double euclidean = solved ? ompl_kef::robots::pathEuclideanLength(path)
-                                            : std::numeric_limits<double>::infinity();
+            const double euclidean =
+                solved ? ompl_kef::robots::pathEuclideanLength(path) : std::numeric_limits<double>::infinity();
             if (solved && (trace.empty() || std::abs(trace.back()[1] - metric) > 1e-9 * metric))
             {
                 trace.push_back({elapsed, metric});
@@ -271,9 +289,7 @@ namespace kef
             else
             {
                 out << std::left << std::setprecision(10);
-                const auto row = [&out](const std::string &k) -> std::ostream & {
-                    return out << std::setw(24) << k;
-                };
+                const auto row = [&out](const std::string &k) -> std::ostream & { return out << std::setw(24) << k; };
                 row("planner") << plannerName << "\n";
                 row("objective") << objectiveName << "\n";
                 row("heuristic") << ompl_kef::base::toString(mode) << "\n";

@@ -3,7 +3,11 @@
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/base/FieldHeuristic.h>
 
+#include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace ompl_kef
@@ -20,15 +24,16 @@ namespace ompl_kef
                 }
                 return scale;
             }
+            std::atomic<std::uint64_t> nextHeuristicId{1};
         }  // namespace
 
         FieldHeuristic::FieldHeuristic(field::KineticEnergyFieldConstPtr goalField, double scale)
-          : FieldHeuristic(std::vector<field::KineticEnergyFieldConstPtr>{std::move(goalField)}, scale)
+            : FieldHeuristic(std::vector<field::KineticEnergyFieldConstPtr>{std::move(goalField)}, scale)
         {
         }
 
         FieldHeuristic::FieldHeuristic(std::vector<field::KineticEnergyFieldConstPtr> landmarkFields, double scale)
-          : landmarks_(std::move(landmarkFields)), scale_(checkedScale(scale))
+            : landmarks_(std::move(landmarkFields)), scale_(checkedScale(scale)), id_(nextHeuristicId++)
         {
             if (landmarks_.empty())
             {
@@ -63,6 +68,44 @@ namespace ompl_kef
             return pairwise_ ? pairwise_->dimension() : landmarks_[0]->dimension();
         }
 
+        double FieldHeuristic::landmarkValue(std::size_t i, const Eigen::Ref<const Eigen::VectorXd> &q) const
+        {
+            // Planners ask about the start and the goal over and over (g^ from the start, h^ to the goal): a
+            // small per-thread memo of recent points saves most field queries. Exact: keys are compared in full.
+            constexpr std::size_t SLOTS = 4, MAX_DIM = 8;
+            struct Entry
+            {
+                const FieldHeuristic *owner{nullptr};
+                std::uint64_t id{0};
+                std::size_t landmark{0};
+                std::array<double, MAX_DIM> q{};
+                double value{0.0};
+            };
+            thread_local std::array<Entry, SLOTS> memo;
+            thread_local std::size_t next = 0;
+            const auto n = static_cast<std::size_t>(q.size());
+            if (n > MAX_DIM)
+            {
+                return landmarks_[i]->value(q);
+            }
+            for (const Entry &e : memo)
+            {
+                if (e.owner == this && e.id == id_ && e.landmark == i &&
+                    std::equal(q.data(), q.data() + n, e.q.begin()))
+                {
+                    return e.value;
+                }
+            }
+            Entry &e = memo[next];
+            next = (next + 1) % SLOTS;
+            e.owner = this;
+            e.id = id_;
+            e.landmark = i;
+            std::copy(q.data(), q.data() + n, e.q.begin());
+            e.value = landmarks_[i]->value(q);
+            return e.value;
+        }
+
         double FieldHeuristic::estimate(const Eigen::Ref<const Eigen::VectorXd> &a,
                                         const Eigen::Ref<const Eigen::VectorXd> &b) const
         {
@@ -72,9 +115,9 @@ namespace ompl_kef
                 return std::isfinite(e) ? scale_ * e : 0.0;
             }
             double best = 0.0;
-            for (const auto &f : landmarks_)
+            for (std::size_t i = 0; i < landmarks_.size(); ++i)
             {
-                const double e = std::abs(f->value(a) - f->value(b));
+                const double e = std::abs(landmarkValue(i, a) - landmarkValue(i, b));
                 if (std::isfinite(e) && e > best)
                 {
                     best = e;

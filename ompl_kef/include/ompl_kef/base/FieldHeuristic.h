@@ -4,9 +4,10 @@
 #define OMPL_KEF_BASE_FIELD_HEURISTIC_H
 
 #include <ompl/util/ClassForward.h>
-
-#include <vector>
 #include <ompl_kef/field/KineticEnergyField.h>
+
+#include <cstdint>
+#include <vector>
 
 namespace ompl_kef
 {
@@ -66,9 +67,13 @@ namespace ompl_kef
             bool isPairwise() const { return static_cast<bool>(pairwise_); }
 
         private:
+            /** \brief U_i(q) through a small per-thread memo of recent points. */
+            double landmarkValue(std::size_t i, const Eigen::Ref<const Eigen::VectorXd> &q) const;
+
             std::vector<field::KineticEnergyFieldConstPtr> landmarks_;
             field::PairwiseEnergyFieldConstPtr pairwise_;
             double scale_;
+            std::uint64_t id_{0};
         };
     }  // namespace base
 }  // namespace ompl_kef

@@ -3,10 +3,9 @@
 #ifndef OMPL_KEF_GEOMETRIC_FAST_MARCHING_HEURISTIC_H
 #define OMPL_KEF_GEOMETRIC_FAST_MARCHING_HEURISTIC_H
 
+#include <ompl/base/SpaceInformation.h>
 #include <ompl_kef/base/FieldHeuristic.h>
 #include <ompl_kef/robots/RobotModel.h>
-
-#include <ompl/base/SpaceInformation.h>
 
 namespace ompl_kef
 {

@@ -34,6 +34,9 @@ namespace ompl_kef
         class KefSetup : public ompl::geometric::SimpleSetup
         {
         public:
+            /** \brief BIT*'s and ABIT*'s samples per batch under the field heuristic (OMPL's default is 100). */
+            static constexpr unsigned int FIELD_SAMPLES_PER_BATCH = 20;
+
             /** \brief A setup for \p robot; distances and energy costs use \p quadrature.
                 \throws ompl_kef::Exception on a null robot. */
             explicit KefSetup(robots::RobotModelConstPtr robot, const robots::QuadratureOptions &quadrature =
@@ -56,7 +59,8 @@ namespace ompl_kef
             /** \brief The planner by name (default BITstar). \throws ompl_kef::Exception on an unknown name. */
             void setPlannerName(const std::string &name);
 
-            /** \brief Builds objective and planner from the names, then SimpleSetup::setup(). */
+            /** \brief Builds objective and planner from the names (under the field heuristic BIT* and ABIT* get
+                FIELD_SAMPLES_PER_BATCH), then SimpleSetup::setup(). */
             void setup() override;
 
             /** \brief The Riemannian state space. */

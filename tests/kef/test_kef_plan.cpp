@@ -1,0 +1,116 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "Command.h"
+
+namespace
+{
+    struct KefRun
+    {
+        int status;
+        std::string out;
+        std::string err;
+    };
+
+    KefRun kefRun(const std::vector<std::string> &args)
+    {
+        std::ostringstream out, err;
+        const int status = kef::runKef(args, out, err);
+        return {status, out.str(), err.str()};
+    }
+
+    std::vector<std::string> planArgs(std::vector<std::string> extra)
+    {
+        std::vector<std::string> a = {"plan", "--robot", "planar2", "--start=-0.5,-0.8", "--goal", "2.5,2.0"};
+        a.insert(a.end(), extra.begin(), extra.end());
+        return a;
+    }
+
+    void expectBadInput(const std::vector<std::string> &extra, const std::string &needle)
+    {
+        const KefRun r = kefRun(planArgs(extra));
+        EXPECT_EQ(r.status, 2) << needle;
+        EXPECT_TRUE(r.out.empty()) << needle;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    }
+}  // namespace
+
+TEST(KefPlan, JsonHasTheIssueKeysAndAValidSavedPath)
+{
+    const std::string file = testing::TempDir() + "kef_plan_path.csv";
+    const KefRun r =
+        kefRun(planArgs({"--planner", "RRTstar", "--time", "0.3", "--seed", "5", "--out", file, "--json"}));
+    ASSERT_EQ(r.status, 0) << r.err;
+    ASSERT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+    const std::regex shape(
+        R"(^\{"solved": true, "exact": true, "planner": "RRTstar", "objective": "energy", "heuristic": "admissible", )"
+        R"("metric_length": ([0-9.e+-]+), "euclidean_length": ([0-9.e+-]+), "time_s": [0-9.e+-]+, )"
+        R"("first_solution_time_s": [0-9.e+-]+, "first_solution_metric_length": ([0-9.e+-]+), "valid": true, )"
+        R"("states": ([0-9]+), "field_time_s": 0, "trace": \[\[.*\]\]\}\n$)");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(r.out, m, shape)) << r.out;
+    const double metric = std::stod(m[1]);
+    EXPECT_LT(metric, 16.8497);
+    EXPECT_GE(std::stod(m[3]), metric - 1e-9);  // the first solution is never better than the last
+    // The saved path: the same metric length, and dense (interpolated at the validity-checking resolution).
+    const auto robot = ompl_kef::robots::loadRobot("planar2");
+    const auto path = ompl_kef::io::readPathCsv(file, 2);
+    EXPECT_EQ(path.points.size(), std::stoul(m[4]));
+    EXPECT_GT(path.points.size(), 20u);
+    auto data = robot->createData();
+    EXPECT_NEAR(ompl_kef::robots::pathMetricLength(*robot, *data, path.points), metric, 1e-9 * metric);
+    EXPECT_NEAR((path.points.front() - Eigen::Vector2d(-0.5, -0.8)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((path.points.back() - Eigen::Vector2d(2.5, 2.0)).norm(), 0.0, 1e-12);
+}
+
+TEST(KefPlan, FieldHeuristicAroundCSpaceDiscs)
+{
+    const std::string scene = testing::TempDir() + "kef_plan_discs.yaml";
+    std::ofstream(scene) << "cspace_obstacles:\n"
+                            "  - {type: ball, center: [1.0, 0.5], radius: 0.6}\n"
+                            "  - {type: ball, center: [-1.5, 1.5], radius: 0.5}\n";
+    const KefRun r = kefRun(planArgs({"--scene", scene, "--heuristic", "field", "--field-grid", "101", "--planner",
+                                      "InformedRRTstar", "--time", "0.3", "--json"}));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\"heuristic\": \"field\""), std::string::npos);
+    EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"exact\": true"), std::string::npos) << r.out;
+}
+
+TEST(KefPlan, BadInputIsOneLineAndStatusTwo)
+{
+    expectBadInput({"--planner", "RRTsharp"}, "RRTsharp");
+    expectBadInput({"--objective", "time"}, "time");
+    expectBadInput({"--heuristic", "fast"}, "fast");
+    expectBadInput({"--time", "-1"}, "--time");
+    expectBadInput({"--time", "nan"}, "time");
+    expectBadInput({"--field-scale", "0"}, "field-scale");
+    expectBadInput({"--heuristic", "field", "--field-scale", "1.5"}, "scale");
+    expectBadInput({"--scene", "/nonexistent/scene.yaml"}, "/nonexistent/scene.yaml");
+    const KefRun dim = kefRun({"plan", "--robot", "planar2", "--start", "0,0,0", "--goal", "1,1"});
+    EXPECT_EQ(dim.status, 2);
+    EXPECT_NE(dim.err.find("start"), std::string::npos) << dim.err;
+    const KefRun out = kefRun({"plan", "--robot", "planar2", "--start", "0,0", "--goal", "4,1"});
+    EXPECT_EQ(out.status, 2);
+    EXPECT_NE(out.err.find("outside its bounds"), std::string::npos) << out.err;
+    const KefRun nan = kefRun({"plan", "--robot", "planar2", "--start", "nan,0", "--goal", "1,1"});
+    EXPECT_EQ(nan.status, 2);
+    const std::string scene = testing::TempDir() + "kef_plan_blocked.yaml";
+    std::ofstream(scene) << "cspace_obstacles:\n  - {type: ball, center: [-0.5, -0.8], radius: 0.2}\n";
+    const KefRun blocked = kefRun(planArgs({"--scene", scene}));
+    EXPECT_EQ(blocked.status, 2);
+    EXPECT_NE(blocked.err.find("start"), std::string::npos) << blocked.err;
+    EXPECT_NE(blocked.err.find("collision"), std::string::npos) << blocked.err;
+    const KefRun help = kefRun({"plan", "--help"});
+    EXPECT_EQ(help.status, 0);
+    EXPECT_NE(help.out.find("--heuristic"), std::string::npos);
+}
