@@ -52,6 +52,24 @@ namespace kef_bench
             ks.getSpaceInformation(), *ks.robot(), Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0), o);
     }
 
+    /** The obstacle-aware geodesic length of the query: U(start) of a goal-seeded field on \p nodes per joint. */
+    inline double planar2Reference(bool discs, unsigned int nodes)
+    {
+        ompl_kef::geometric::KefSetup ks(ompl_kef::robots::loadRobot("planar2"));
+        ks.setStateValidityChecker(
+            [discs](const ompl::base::State *s)
+            { return !discs || outsideDiscs(s->as<ompl::base::RealVectorStateSpace::StateType>()->values); });
+        ks.getSpaceInformation()->setup();
+        ompl_kef::geometric::FastMarchingHeuristicOptions o;
+        o.nodesPerJoint = nodes;
+        o.scale = 1.0;  // the field itself, not the planning heuristic
+        o.seedStart = false;
+        o.obstacleMask = discs;
+        const Eigen::Vector2d start(-0.5, -0.8);
+        return buildFastMarchingHeuristic(ks.getSpaceInformation(), *ks.robot(), start, Eigen::Vector2d(2.5, 2.0), o)
+            ->estimate(start, Eigen::Vector2d(2.5, 2.0));
+    }
+
     /** Plans planar2 (-0.5, -0.8) -> (2.5, 2.0) for \p seconds with \p planner, the energy objective and
         \p heuristic, seeded with \p seed. */
     inline RunResult runPlanar2(const std::string &planner, const std::string &heuristic, double seconds,

@@ -48,7 +48,7 @@ int main(int argc, char **argv)
     std::string times = "0.1,1,5";
     int seeds = 10;
     bool discs = false;
-    double reference = kef_bench::GEODESIC_LENGTH;
+    double reference = 0.0;
     double scale = ompl_kef::base::FieldHeuristic::DEFAULT_SCALE;
     bool seedStart = true;
     std::vector<std::pair<std::string, std::string>> params;
@@ -105,6 +105,12 @@ int main(int argc, char **argv)
     }
     // LOG_NONE: OMPL reports every reseeding after the first run as an error; the reseeding still works.
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    if (reference == 0.0)
+    {
+        // No obstacles: the fast-marching issue's reference. Discs: the obstacle-aware geodesic from a fine
+        // (801 x 801) fast-marching field of the same obstacle mask, U(start).
+        reference = discs ? kef_bench::planar2Reference(true, 801) : kef_bench::GEODESIC_LENGTH;
+    }
     ompl_kef::base::FieldHeuristicPtr field;
     if (heuristics.find("field") != std::string::npos)
     {

@@ -1,6 +1,7 @@
 # ompl_kef::planners -- planner and objective factories and the KefSetup class (OMPL's planners, wired for
 # minimal-kinetic-energy planning).
 add_library(ompl_kef_planners
+    src/BenchmarkProperties.cpp
     src/FastMarchingHeuristic.cpp
     src/KefSetup.cpp
     src/PlannerFactory.cpp

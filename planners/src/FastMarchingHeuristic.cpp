@@ -5,10 +5,92 @@
 #include <ompl_kef/field/ObstacleMask.h>
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 
+#include <array>
+#include <cmath>
+#include <limits>
+
 namespace ompl_kef
 {
     namespace geometric
     {
+        namespace
+        {
+            /** A grid field that answers +infinity (so FieldHeuristic falls back to the lambda_min bound) in the
+                cells that touch a forbidden node or its neighbours. There the node mask and the planner's
+                continuous obstacle disagree by up to a cell and U can overestimate the true cost-to-go; an
+                overestimate makes BIT* prune vertices of its own best path (an OMPL 1.5.2 crash in
+                bestPathFromGoalToStart() seen with discs). */
+            class ObstacleMarginField : public field::KineticEnergyField
+            {
+            public:
+                ObstacleMarginField(field::GridFieldPtr field, field::Grid grid, const std::vector<std::uint8_t> &mask)
+                    : field_(std::move(field)), grid_(std::move(grid)), near_(mask.size(), 0)
+                {
+                    const unsigned int d = grid_.dimension();
+                    std::vector<int> multi(d), other(d);
+                    for (std::size_t i = 0; i < mask.size(); ++i)
+                    {
+                        if (mask[i] == 0)
+                        {
+                            continue;
+                        }
+                        grid_.multiIndex(i, multi.data());
+                        // Mark the 3^d block around the forbidden node.
+                        const std::size_t block = static_cast<std::size_t>(std::pow(3.0, d));
+                        for (std::size_t b = 0; b < block; ++b)
+                        {
+                            std::size_t rest = b;
+                            bool inside = true;
+                            for (unsigned int k = 0; k < d; ++k)
+                            {
+                                int v = multi[k] + static_cast<int>(rest % 3) - 1;
+                                rest /= 3;
+                                const int n = static_cast<int>(grid_.count(k));
+                                if (grid_.periodic(k))
+                                {
+                                    v = (v + n) % n;
+                                }
+                                inside = inside && v >= 0 && v < n;
+                                other[k] = v;
+                            }
+                            if (inside)
+                            {
+                                near_[grid_.index(other.data())] = 1;
+                            }
+                        }
+                    }
+                }
+
+                unsigned int dimension() const override { return field_->dimension(); }
+
+                double value(const Eigen::Ref<const Eigen::VectorXd> &q) const override
+                {
+                    std::array<int, field::Grid::MAX_DIMENSION> cell{};
+                    std::array<double, field::Grid::MAX_DIMENSION> frac{};
+                    if (static_cast<unsigned int>(q.size()) != grid_.dimension() ||
+                        !grid_.locate(q.data(), cell.data(), frac.data()))
+                    {
+                        return std::numeric_limits<double>::infinity();
+                    }
+                    if (near_[grid_.index(cell.data())] != 0)
+                    {
+                        return std::numeric_limits<double>::infinity();
+                    }
+                    return field_->value(q);
+                }
+
+                bool gradient(const Eigen::Ref<const Eigen::VectorXd> &q, Eigen::Ref<Eigen::VectorXd> g) const override
+                {
+                    return std::isfinite(value(q)) && field_->gradient(q, g);
+                }
+
+            private:
+                field::GridFieldPtr field_;
+                field::Grid grid_;
+                std::vector<std::uint8_t> near_;
+            };
+        }  // namespace
+
         base::FieldHeuristicPtr buildFastMarchingHeuristic(const ompl::base::SpaceInformationPtr &si,
                                                            const robots::RobotModel &robot,
                                                            const Eigen::VectorXd &start, const Eigen::VectorXd &goal,
@@ -43,7 +125,15 @@ namespace ompl_kef
                     fm.setObstacleMask(mask);
                 }
                 fm.addSeed(*seed);
-                fields.push_back(fm.solve());
+                field::GridFieldPtr solved = fm.solve();
+                if (!mask.empty())
+                {
+                    fields.push_back(std::make_shared<ObstacleMarginField>(solved, grid, mask));
+                }
+                else
+                {
+                    fields.push_back(solved);
+                }
             }
             return std::make_shared<base::FieldHeuristic>(fields, options.scale);
         }

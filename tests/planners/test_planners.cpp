@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/geometric/BenchmarkProperties.h>
+#include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/geometric/PlannerFactory.h>
 #include <ompl_kef/robots/MetricLength.h>
 
@@ -92,4 +94,45 @@ TEST(Planners, FactoriesAndSetupRejectBadInput)
                                 { return s->as<ompl::base::RealVectorStateSpace::StateType>()->values[0] > 0.0; });
     ks->setup();
     EXPECT_THROW(ks->checkStartAndGoalValid(), ompl_kef::Exception);
+}
+
+TEST(Planners, BitstarWithTheFieldHeuristicKeepsItsPath)
+{
+    // With an overestimating field BIT* pruned vertices of its own best path and crashed (see
+    // FieldHeuristic::DEFAULT_SCALE); the default scale keeps g^ + h^ below the path's cost.
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    auto probe = kef_test::paperSetup("BITstar");
+    probe->setup();
+    ompl_kef::geometric::FastMarchingHeuristicOptions o;
+    o.obstacleMask = false;
+    const auto field = ompl_kef::geometric::buildFastMarchingHeuristic(
+        probe->getSpaceInformation(), *probe->robot(), kef_test::paperStart(), kef_test::paperGoal(), o);
+    for (int run = 0; run < 4; ++run)
+    {
+        auto ks = kef_test::paperSetup("BITstar");
+        ks->setHeuristic(ompl_kef::base::HeuristicMode::FIELD, field);
+        ASSERT_EQ(ks->solve(0.3), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_LT(ks->solutionMetricLength(), 1.02 * kef_test::GEODESIC_LENGTH);
+        EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH);
+    }
+}
+
+TEST(Planners, BenchmarkLogsTheMetricLength)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    auto ks = kef_test::paperSetup("RRTstar");
+    ks->setup();
+    ompl::tools::Benchmark b(*ks, "planar2");
+    b.addPlanner(ompl_kef::geometric::allocatePlanner("RRTstar", ks->getSpaceInformation()));
+    ompl_kef::geometric::addMetricLengthProperties(b, ks->robot());
+    ompl::tools::Benchmark::Request req(0.2, 1000.0, 1, 0.05, false, false, false);
+    b.benchmark(req);
+    const auto &run = b.getRecordedExperimentData().planners.at(0).runs.at(0);
+    ASSERT_EQ(run.count("metric length REAL"), 1u);
+    const double metric = std::stod(run.at("metric length REAL"));
+    EXPECT_LT(metric, kef_test::STRAIGHT_LINE_LENGTH);
+    EXPECT_GT(metric, 0.999 * kef_test::GEODESIC_LENGTH);
+    // OMPL's own "solution length" sums the state space's distance, the same metric length at 1e-4.
+    EXPECT_NEAR(std::stod(run.at("solution length REAL")), metric, 1e-3 * metric);
+    EXPECT_GT(std::stod(run.at("joint length REAL")), (kef_test::paperGoal() - kef_test::paperStart()).norm());
 }

@@ -110,7 +110,7 @@ namespace kef
             {"objective", "NAME", "energy (metric length) or length (joint-space length)", false, "energy"},
             {"heuristic", "MODE", "none, admissible (sqrt(lambda_min)|dq|) or field (fast-marching field at the goal)",
              false, "admissible"},
-            {"field-scale", "S", "scale (0, 1] of the field heuristic", false, "1"},
+            {"field-scale", "S", "scale (0, 1] of the field heuristic", false, "0.99"},
             {"field-grid", "N", "fast-marching nodes per joint for --heuristic field", false, "201"},
             {"field-seeds", "LIST", "fields for --heuristic field: goal (cost-to-go) or goal,start (also cost-to-come)",
              false, "goal,start"},

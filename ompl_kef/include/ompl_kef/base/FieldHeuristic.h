@@ -34,8 +34,12 @@ namespace ompl_kef
         class FieldHeuristic
         {
         public:
-            /** \brief Default field scale: see the kef plan measurements in the report (issue 4). */
-            static constexpr double DEFAULT_SCALE = 1.0;
+            /** \brief Default field scale. A fast-marching field overestimates the true distance by up to its
+                discretisation error, and with the start and goal fields g^ + h^ then exceeds the cost of
+                BIT*'s own near-optimal path: BIT* prunes vertices of that path and OMPL 1.5.2 crashes in
+                BITstar::bestPathFromGoalToStart() (planar2, 201^2 grid, scale 1: 7 of 10 three-seed 0.1 s runs;
+                scale 0.99: none of 24). */
+            static constexpr double DEFAULT_SCALE = 0.99;
 
             /** \brief From a field seeded at the goal.
                 \throws ompl_kef::Exception on a null field or a scale outside (0, 1]. */

@@ -1,0 +1,46 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/geometric/BenchmarkProperties.h>
+#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/robots/MetricLength.h>
+
+namespace ompl_kef
+{
+    namespace geometric
+    {
+        void addMetricLengthProperties(ompl::tools::Benchmark &benchmark, robots::RobotModelConstPtr robot)
+        {
+            if (!robot)
+            {
+                throw Exception("addMetricLengthProperties", "null robot model; expected a robot");
+            }
+            benchmark.setPostRunEvent(
+                [robot](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
+                {
+                    const auto &pdef = planner->getProblemDefinition();
+                    if (!pdef || !pdef->hasSolution())
+                    {
+                        return;
+                    }
+                    const auto path =
+                        std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
+                    if (!path)
+                    {
+                        return;
+                    }
+                    robots::JointPath joints;
+                    for (std::size_t i = 0; i < path->getStateCount(); ++i)
+                    {
+                        const double *v = path->getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                        joints.emplace_back(Eigen::Map<const Eigen::VectorXd>(v, robot->dimension()));
+                    }
+                    auto data = robot->createData();  // one per run: post-run events may come from several threads
+                    run["metric length REAL"] = io::formatDouble(robots::pathMetricLength(*robot, *data, joints));
+                    run["joint length REAL"] = io::formatDouble(robots::pathEuclideanLength(joints));
+                });
+        }
+    }  // namespace geometric
+}  // namespace ompl_kef
