@@ -30,7 +30,7 @@ ompl_kef_add_test(test_collision collision/test_scene_file.cpp collision/test_tr
                   collision/test_franka_meshes.cpp collision/test_collision_checker.cpp collision/test_obstacle_mask.cpp
                   LIBS ompl_kef::collision ompl_kef::core)
 ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp
-                  kef/test_kef_robot_options.cpp kef/test_kef_field.cpp LIBS kef_cli)
+                  kef/test_kef_robot_options.cpp kef/test_kef_field.cpp kef/test_kef_plan.cpp LIBS kef_cli)
 add_dependencies(test_kef_cli kef)
 
 # A consumer project built against the installed tree, as OMPL's tests/cmake_export does.
@@ -43,3 +43,7 @@ add_test(NAME cmake_export_consumer
 set_tests_properties(cmake_export_consumer PROPERTIES TIMEOUT 900 LABELS "install")
 ompl_kef_add_test(test_field field/test_fast_marching.cpp field/test_geodesic.cpp
                   field/test_field_queries.cpp LIBS ompl_kef::core)
+ompl_kef_add_test(test_base base/test_state_space.cpp base/test_objective.cpp base/test_informed_sampler.cpp
+                  LIBS ompl_kef::core)
+ompl_kef_add_test(test_planners planners/test_bitstar_regression.cpp planners/test_planners.cpp
+                  LIBS ompl_kef::planners)

@@ -34,6 +34,9 @@ namespace kef
     /** \brief `kef field`: the kinetic energy field by Riemannian fast marching, queries and geodesics. */
     Command makeFieldCommand();
 
+    /** \brief `kef plan`: plan a minimal-kinetic-energy path with an OMPL planner. */
+    Command makePlanCommand();
+
     /** \brief Every subcommand, in the order `kef --help` lists them. */
     std::vector<Command> allCommands();
 

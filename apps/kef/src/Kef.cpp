@@ -10,7 +10,7 @@ namespace kef
 {
     std::vector<Command> allCommands()
     {
-        return {makeEnergyCommand(), makeFieldCommand()};
+        return {makeEnergyCommand(), makeFieldCommand(), makePlanCommand()};
     }
 
     namespace
