@@ -7,6 +7,7 @@ add_library(kef_cli STATIC
     src/Kef.cpp
     src/PlanCommand.cpp
     src/RobotOptions.cpp
+    src/SceneOptions.cpp
 )
 target_include_directories(kef_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(kef_cli PUBLIC ompl_kef)

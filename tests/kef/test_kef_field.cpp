@@ -156,8 +156,8 @@ TEST(KefField, BadInputIsOneLineAndStatus2)
     expectBadInput(with({"--source", "0,0", "--order", "3"}), "--order");
     expectBadInput(with({"--source", "0,0", "--factor", "some"}), "--factor");
     expectBadInput(with({"--source", "0,0", "--grid", "40000"}), "MiB");  // refused before allocating
-    expectBadInput(with({"--source", "1,0.5", "--scene", scene}), "lies in an obstacle");
-    expectBadInput(with({"--source", "0,0", "--scene", scene, "--geodesic", "1.1,0.5"}), "lies in an obstacle");
+    expectBadInput(with({"--source", "1,0.5", "--scene", scene}), "is in collision: inside a C-space obstacle");
+    expectBadInput(with({"--source", "0,0", "--scene", scene, "--geodesic", "1.1,0.5"}), "is in collision: inside a C-space obstacle");
     expectBadInput(with({"--source", "0,0", "--geodesic", "9,0"}), "outside the joint box");
     expectBadInput(with({"--source", "0,0", "--grid", "21", "--path-out", testing::TempDir() + "p.csv"}),
                    "--path-out needs --geodesic");

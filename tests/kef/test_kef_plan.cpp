@@ -110,6 +110,15 @@ TEST(KefPlan, BadInputIsOneLineAndStatusTwo)
     EXPECT_EQ(blocked.status, 2);
     EXPECT_NE(blocked.err.find("start"), std::string::npos) << blocked.err;
     EXPECT_NE(blocked.err.find("collision"), std::string::npos) << blocked.err;
+    // A goal in collision with a workspace obstacle names the link and the obstacle.
+    const std::string sphere = testing::TempDir() + "kef_plan_sphere.yaml";
+    std::ofstream(sphere) << "obstacles:\n  - {type: sphere, radius: 0.3, position: [0, 4, 0]}\n";
+    const KefRun touching = kefRun({"plan", "--robot", "planar2", "--start=-0.5,-0.8", "--goal", "1.5707963,0",
+                                    "--scene", sphere});
+    EXPECT_EQ(touching.status, 2);
+    EXPECT_NE(touching.err.find("--goal (1.5707963,0): is in collision: link 'link2' touches obstacle 0 (sphere)"),
+              std::string::npos)
+        << touching.err;
     const KefRun help = kefRun({"plan", "--help"});
     EXPECT_EQ(help.status, 0);
     EXPECT_NE(help.out.find("--heuristic"), std::string::npos);

@@ -1,9 +1,6 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <ompl_kef/Exception.h>
-#include <ompl_kef/collision/CollisionChecker.h>
-#include <ompl_kef/collision/RobotGeometry.h>
-#include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/FieldCsv.h>
 #include <ompl_kef/field/Geodesic.h>
@@ -21,6 +18,7 @@
 #include <sstream>
 
 #include "Command.h"
+#include "SceneOptions.h"
 #include "Json.h"
 #include "RobotOptions.h"
 
@@ -110,8 +108,8 @@ namespace kef
                 {"factor", "none|near|full", "source factorisation: none, near the source (radius 1), whole grid",
                  false, "full"},
                 {"scene", "FILE",
-                 "YAML scene: its obstacles (cspace_obstacles; workspace obstacles for planar arms) "
-                 "become forbidden nodes"},
+                 "YAML scene: nodes where the robot collides with its obstacles or itself (the planner's own "
+                 "validity check) become forbidden"},
                 {"query", "FILE", "CSV of configurations at which to report U"},
                 {"geodesic", "Q", "backtrack the geodesic from this goal to the source"},
                 {"out", "FILE", "write the field: CSV q...,U,v...,forbidden per node, v = M^-1 grad U"},
@@ -167,48 +165,14 @@ namespace kef
             std::size_t forbiddenNodes = 0;
             if (args.has("scene"))
             {
-                const collision::Scene scene = collision::loadScene(args.value("scene"));
-                collision::checkSceneForRobot(scene, *robot);
-                std::function<bool(const Eigen::Ref<const Eigen::VectorXd> &)> forbidden;
-                std::shared_ptr<collision::CollisionChecker> checker;
-                std::shared_ptr<collision::CollisionData> cdata;
-                if (scene.obstacles.empty())
+                // The same collision model as kef plan's validity checker: robot geometry, allowed collisions, scene.
+                const auto collision = loadCollisionFromArgs(args, robot);
+                requireValid(*collision, source, "--source");
+                if (goal)
                 {
-                    forbidden = [&scene](const Eigen::Ref<const Eigen::VectorXd> &q)
-                    { return scene.cspaceObstacles.contains(q); };
+                    requireValid(*collision, *goal, "--geodesic");
                 }
-                else
-                {
-                    const auto arm = std::dynamic_pointer_cast<const robots::PlanarArm>(robot);
-                    if (!arm)
-                    {
-                        throw Exception("scene '" + args.value("scene") + "'",
-                                        "workspace obstacles need the robot's collision geometry, which kef field "
-                                        "builds only for planar arms; expected cspace_obstacles only");
-                    }
-                    checker =
-                        std::make_shared<collision::CollisionChecker>(robot, collision::planarArmGeometry(*arm), scene);
-                    cdata = checker->createData();
-                    forbidden = [&checker, &cdata](const Eigen::Ref<const Eigen::VectorXd> &q)
-                    { return checker->isColliding(*cdata, q); };
-                }
-                if (forbidden(source))
-                {
-                    throw Exception("--source (" + vectorText(source) + ")", "lies in an obstacle of scene '" +
-                                                                                 args.value("scene") +
-                                                                                 "'; expected a free "
-                                                                                 "configuration");
-                }
-                if (goal && forbidden(*goal))
-                {
-                    throw Exception("--geodesic (" + vectorText(*goal) + ")", "lies in an obstacle of scene '" +
-                                                                                  args.value("scene") +
-                                                                                  "'; expected a free "
-                                                                                  "configuration");
-                }
-                // One thread: the collision workspace above is not shared between threads.
-                std::vector<std::uint8_t> mask = field::ObstacleMask::compute(
-                    grid, [&forbidden](const Eigen::VectorXd &q) { return !forbidden(q); }, 1);
+                std::vector<std::uint8_t> mask = field::ObstacleMask::compute(grid, validityPredicate(collision), 2);
                 for (auto m : mask)
                 {
                     forbiddenNodes += m;

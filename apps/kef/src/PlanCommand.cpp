@@ -3,15 +3,11 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl_kef/Exception.h>
-#include <ompl_kef/collision/CollisionChecker.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
-#include <ompl_kef/collision/RobotGeometry.h>
-#include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/geometric/KefSetup.h>
 #include <ompl_kef/geometric/PlannerFactory.h>
 #include <ompl_kef/io/PathCsv.h>
-#include <ompl_kef/robots/PlanarArm.h>
 
 #include <algorithm>
 #include <chrono>
@@ -21,6 +17,7 @@
 #include <ostream>
 
 #include "Command.h"
+#include "SceneOptions.h"
 #include "Json.h"
 #include "RobotOptions.h"
 
@@ -39,37 +36,6 @@ namespace kef
                 s += (s.empty() ? "" : ", ") + n;
             }
             return s;
-        }
-
-        bool endsWith(const std::string &s, const std::string &suffix)
-        {
-            return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-        }
-
-        /** The validity checker of --scene: FCL scene and C-space obstacles through ompl_kef::collision. */
-        ob::StateValidityCheckerPtr sceneChecker(const ParsedArgs &args,
-                                                 const ompl_kef::robots::RobotModelConstPtr &robot,
-                                                 const ob::SpaceInformationPtr &si)
-        {
-            const ompl_kef::collision::Scene scene = ompl_kef::collision::loadScene(args.value("scene"));
-            ompl_kef::collision::checkSceneForRobot(scene, *robot);
-            ompl_kef::collision::RobotGeometry geometry;
-            if (const auto *arm = dynamic_cast<const ompl_kef::robots::PlanarArm *>(robot.get()))
-            {
-                geometry = ompl_kef::collision::planarArmGeometry(*arm);
-            }
-            else if (endsWith(args.value("robot"), ".urdf"))
-            {
-                geometry = ompl_kef::collision::loadUrdfGeometry(args.value("robot"), *robot);
-            }
-            else if (!scene.obstacles.empty())
-            {
-                throw ompl_kef::Exception("scene '" + args.value("scene") + "'",
-                                          "has workspace obstacles but robot '" + robot->name() +
-                                              "' has no collision geometry; expected a planar arm or a URDF file");
-            }
-            auto checker = std::make_shared<ompl_kef::collision::CollisionChecker>(robot, geometry, scene);
-            return std::make_shared<ompl_kef::collision::CollisionValidityChecker>(si, checker);
         }
 
         double positiveNumber(const ParsedArgs &args, const std::string &name)
@@ -105,7 +71,7 @@ namespace kef
         const std::vector<OptionSpec> own = {
             {"start", "Q", "start configuration, comma-separated", true},
             {"goal", "Q", "goal configuration, comma-separated", true},
-            {"scene", "FILE", "YAML scene (obstacles, cspace_obstacles); default: no obstacles"},
+            sceneOptionSpec(),
             {"planner", "NAME", "one of: " + joined(ompl_kef::geometric::plannerNames()), false, "BITstar"},
             {"objective", "NAME", "energy (metric length) or length (joint-space length)", false, "energy"},
             {"heuristic", "MODE", "none, admissible (sqrt(lambda_min)|dq|) or field (fast-marching field at the goal)",
@@ -150,14 +116,11 @@ namespace kef
             ks.setObjectiveName(objectiveName);
             ks.setStartAndGoal(start, goal);
             const auto si = ks.getSpaceInformation();
-            if (args.has("scene"))
-            {
-                ks.setStateValidityChecker(sceneChecker(args, robot, si));
-            }
-            else
-            {
-                ks.setStateValidityChecker([](const ob::State *) { return true; });
-            }
+            // One collision model (robot geometry, allowed collisions, scene) for the planner and the field mask.
+            const auto collision = loadCollisionFromArgs(args, robot);
+            requireValid(*collision, start, "--start");
+            requireValid(*collision, goal, "--goal");
+            ks.setStateValidityChecker(std::make_shared<ompl_kef::collision::CollisionValidityChecker>(si, collision));
             si->setStateValidityCheckingResolution(resolution);
             ks.checkStartAndGoalValid();
 
@@ -178,7 +141,7 @@ namespace kef
                     throw UsageError("--field-seeds " + args.value("field-seeds") + ": expected goal or goal,start");
                 }
                 // The same obstacle mask as the planner: its own validity checker at every node.
-                fo.obstacleMask = args.has("scene");
+                fo.obstacleMask = true;
                 si->setup();
                 ks.setHeuristic(mode, ompl_kef::geometric::buildFastMarchingHeuristic(si, *robot, start, goal, fo));
                 fieldTime = std::chrono::duration<double>(Clock::now() - t0).count();
