@@ -5,10 +5,11 @@
 // the joint limits so that no branch or cache pattern is tied to one q.
 
 #include <benchmark/benchmark.h>
-#include <ompl_kef/robots/KinematicTreeAlgorithms.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
+#include <ompl_kef/robots/KinematicTreeAlgorithms.hxx>
 #include <random>
+#include <unsupported/Eigen/AutoDiff>
 
 namespace
 {
@@ -59,6 +60,33 @@ namespace
         }
     }
     BENCHMARK(BM_FrankaMassMatrixAndDerivatives);
+
+    /** The alternative to the analytic dM/dq: the same CRBA kernels on a forward-mode dual number
+        (Eigen::AutoDiffScalar with a fixed-capacity derivative vector, so nothing is allocated per call). */
+    void BM_FrankaMassMatrixAndDerivativesAutoDiff(benchmark::State &state)
+    {
+        using Derivatives = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 16, 1>;
+        using AD = Eigen::AutoDiffScalar<Derivatives>;
+        const auto robot = ompl_kef::robots::loadRobot("franka");
+        const auto &tree = static_cast<const KinematicTree &>(*robot);
+        const auto qs = samples(*robot);
+        ompl_kef::robots::KinematicTreeWorkspace<AD> w(tree);
+        Eigen::Matrix<AD, Eigen::Dynamic, 1> q(7);
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            const Eigen::VectorXd &qd = qs[i++ & 63];
+            for (int k = 0; k < 7; ++k)
+            {
+                q[k] = AD(qd[k], Derivatives::Unit(7, k));
+            }
+            ompl_kef::robots::detail::bodyKinematics<AD>(tree, q, w);
+            ompl_kef::robots::detail::compositeRigidBody<AD>(tree, w);
+            benchmark::DoNotOptimize(w.M(6, 6).derivatives().data());
+            benchmark::ClobberMemory();
+        }
+    }
+    BENCHMARK(BM_FrankaMassMatrixAndDerivativesAutoDiff);
 
     void BM_FrankaForwardKinematics(benchmark::State &state)
     {

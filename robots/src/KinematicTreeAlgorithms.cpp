@@ -1,10 +1,10 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <ompl_kef/Exception.h>
-#include <ompl_kef/robots/KinematicTreeAlgorithms.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <ompl_kef/robots/KinematicTreeAlgorithms.hxx>
 
 namespace ompl_kef
 {
@@ -14,40 +14,10 @@ namespace ompl_kef
         {
             using Vector6d = KinematicTreeData::Vector6d;
 
-            /** \brief Rotation by \p angle about the unit axis \p a: c I + s [a]x + (1 - c) a a^T (Rodrigues). */
-            inline Eigen::Matrix3d axisRotation(const Eigen::Vector3d &a, double angle)
-            {
-                const double c = std::cos(angle);
-                const double s = std::sin(angle);
-                const double t = 1.0 - c;
-                Eigen::Matrix3d R;
-                R(0, 0) = c + t * a.x() * a.x();
-                R(1, 1) = c + t * a.y() * a.y();
-                R(2, 2) = c + t * a.z() * a.z();
-                const double xy = t * a.x() * a.y();
-                const double xz = t * a.x() * a.z();
-                const double yz = t * a.y() * a.z();
-                R(0, 1) = xy - s * a.z();
-                R(1, 0) = xy + s * a.z();
-                R(0, 2) = xz + s * a.y();
-                R(2, 0) = xz - s * a.y();
-                R(1, 2) = yz - s * a.x();
-                R(2, 1) = yz + s * a.x();
-                return R;
-            }
-
-            /** \brief Spatial force F = I S of a rigid-body inertia about the world origin (mass m, first moment
-                h = m c, rotational inertia I about the origin) moving with twist S = (w, v): moment h x v + I w,
-                force m v + w x h. */
             inline Vector6d applyInertia(double m, const Eigen::Vector3d &h, const Eigen::Matrix3d &I,
                                          const Vector6d &S)
             {
-                const Eigen::Vector3d w = S.head<3>();
-                const Eigen::Vector3d v = S.tail<3>();
-                Vector6d F;
-                F.head<3>() = h.cross(v) + I * w;
-                F.tail<3>() = m * v + w.cross(h);
-                return F;
+                return detail::applyInertia<double>(m, h, I, S);
             }
 
             /** \brief Spatial force cross product S x* F = (w x n + v x f, w x f). */
@@ -76,71 +46,6 @@ namespace ompl_kef
                 return out;
             }
 
-            /** \brief out = G^T X G: the matrix over bodies \p X seen in planned coordinates (a body's joint
-                velocity is multiplier * qdot[coordinate]). */
-            inline void projectToCoordinates(const std::vector<TreeBody> &bodies, const Eigen::MatrixXd &X,
-                                             Eigen::MatrixXd &out)
-            {
-                out.setZero();
-                const auto nb = static_cast<Eigen::Index>(bodies.size());
-                for (Eigen::Index a = 0; a < nb; ++a)
-                {
-                    const TreeBody &A = bodies[static_cast<std::size_t>(a)];
-                    for (Eigen::Index b = 0; b < nb; ++b)
-                    {
-                        const TreeBody &B = bodies[static_cast<std::size_t>(b)];
-                        out(A.coordinate, B.coordinate) += A.multiplier * B.multiplier * X(a, b);
-                    }
-                }
-            }
-
-            /** \brief Composite inertias, F_i = Ic_i S_i and H over the bodies (after forward kinematics). */
-            void compositeRigidBody(const KinematicTree &model, KinematicTreeData &data)
-            {
-                const std::vector<TreeBody> &bodies = model.bodies();
-                const int nb = static_cast<int>(bodies.size());
-                for (int b = 0; b < nb; ++b)
-                {
-                    const TreeBody &B = bodies[static_cast<std::size_t>(b)];
-                    const Eigen::Matrix3d &R = data.bodyRotation[static_cast<std::size_t>(b)];
-                    const Eigen::Vector3d c = data.bodyTranslation[static_cast<std::size_t>(b)] + R * B.com;
-                    data.compositeMass[static_cast<std::size_t>(b)] = B.mass;
-                    data.compositeMoment[static_cast<std::size_t>(b)] = B.mass * c;
-                    Eigen::Matrix3d I = R * B.inertia * R.transpose();
-                    I.diagonal().array() += B.mass * c.squaredNorm();
-                    I.noalias() -= B.mass * c * c.transpose();
-                    data.compositeInertia[static_cast<std::size_t>(b)] = I;
-                }
-                for (int b = nb - 1; b >= 0; --b)
-                {
-                    const int p = bodies[static_cast<std::size_t>(b)].parent;
-                    if (p >= 0)
-                    {
-                        data.compositeMass[static_cast<std::size_t>(p)] +=
-                            data.compositeMass[static_cast<std::size_t>(b)];
-                        data.compositeMoment[static_cast<std::size_t>(p)] +=
-                            data.compositeMoment[static_cast<std::size_t>(b)];
-                        data.compositeInertia[static_cast<std::size_t>(p)] +=
-                            data.compositeInertia[static_cast<std::size_t>(b)];
-                    }
-                }
-                data.H.setZero();
-                for (int i = 0; i < nb; ++i)
-                {
-                    const auto is = static_cast<std::size_t>(i);
-                    const Vector6d F = applyInertia(data.compositeMass[is], data.compositeMoment[is],
-                                                    data.compositeInertia[is], data.motion[is]);
-                    data.force[is] = F;
-                    data.H(i, i) = data.motion[is].dot(F);
-                    for (int j = bodies[is].parent; j >= 0; j = bodies[static_cast<std::size_t>(j)].parent)
-                    {
-                        const double v = data.motion[static_cast<std::size_t>(j)].dot(F);
-                        data.H(i, j) = v;
-                        data.H(j, i) = v;
-                    }
-                }
-            }
-
             /** \brief Programming-error checks of the public entry points (a pointer and a size comparison). */
             void checkArguments(const KinematicTree &model, const KinematicTreeData &data, Eigen::Index qSize)
             {
@@ -153,53 +58,13 @@ namespace ompl_kef
                 }
             }
 
-            void finishMassMatrix(const KinematicTree &model, KinematicTreeData &data)
-            {
-                projectToCoordinates(model.bodies(), data.H, data.M);
-                data.M.diagonal() += model.armature();
-            }
         }  // namespace
 
         void computeForwardKinematics(const KinematicTree &model, KinematicTreeData &data,
                                       const Eigen::Ref<const Eigen::VectorXd> &q)
         {
             checkArguments(model, data, q.size());
-            const std::vector<TreeBody> &bodies = model.bodies();
-            for (std::size_t b = 0; b < bodies.size(); ++b)
-            {
-                const TreeBody &B = bodies[b];
-                const double theta = B.multiplier * q[B.coordinate] + B.offset;
-                Eigen::Matrix3d Rj;
-                Eigen::Vector3d pj;
-                if (B.parent < 0)
-                {
-                    Rj = B.rotation;
-                    pj = B.translation;
-                }
-                else
-                {
-                    const auto p = static_cast<std::size_t>(B.parent);
-                    Rj.noalias() = data.bodyRotation[p] * B.rotation;
-                    pj = data.bodyTranslation[p];
-                    pj.noalias() += data.bodyRotation[p] * B.translation;
-                }
-                const Eigen::Vector3d w = Rj * B.axis;
-                Vector6d &S = data.motion[b];
-                if (B.prismatic)
-                {
-                    data.bodyRotation[b] = Rj;
-                    data.bodyTranslation[b] = pj + theta * w;
-                    S.head<3>().setZero();
-                    S.tail<3>() = w;
-                }
-                else
-                {
-                    data.bodyRotation[b].noalias() = Rj * axisRotation(B.axis, theta);
-                    data.bodyTranslation[b] = pj;
-                    S.head<3>() = w;
-                    S.tail<3>() = pj.cross(w);  // velocity of the point at the world origin
-                }
-            }
+            detail::bodyKinematics<double>(model, q, data);
             const std::vector<TreeLink> &links = model.links();
             for (std::size_t l = 0; l < links.size(); ++l)
             {
@@ -255,8 +120,7 @@ namespace ompl_kef
                                                                    const Eigen::Ref<const Eigen::VectorXd> &q)
         {
             computeForwardKinematics(model, data, q);
-            compositeRigidBody(model, data);
-            finishMassMatrix(model, data);
+            detail::compositeRigidBody<double>(model, data);
             return data.M;
         }
 

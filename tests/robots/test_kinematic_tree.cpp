@@ -3,13 +3,14 @@
 #include <gtest/gtest.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/KinematicTree.h>
-#include <ompl_kef/robots/KinematicTreeAlgorithms.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/robots/UrdfParser.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <ompl_kef/robots/KinematicTreeAlgorithms.hxx>
 #include <random>
+#include <unsupported/Eigen/AutoDiff>
 
 using namespace ompl_kef::robots;
 
@@ -271,4 +272,39 @@ TEST(KinematicTree, BadOptionsNameTheJoint)
     expectThrow(o, "armature has 2 values");
     o.armature = {-0.1};
     expectThrow(o, "expected a finite value >= 0");
+}
+
+TEST(KinematicTree, AnalyticDerivativesMatchAutomaticDifferentiation)
+{
+    // The same CRBA kernels run on Eigen's AutoDiffScalar: its derivatives are exact up to rounding, so the
+    // analytic dM/dq_k must agree to about machine precision.
+    using AD = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+    const auto model = testTree({0.02});
+    auto data = model->createData();
+    const unsigned int n = model->dimension();
+    std::mt19937 rng(23);
+    for (int s = 0; s < 20; ++s)
+    {
+        const Eigen::VectorXd q = randomConfiguration(*model, rng);
+        Eigen::Matrix<AD, Eigen::Dynamic, 1> qa(n);
+        for (unsigned int i = 0; i < n; ++i)
+        {
+            qa[i] = AD(q[i], Eigen::VectorXd::Unit(n, i));
+        }
+        const auto Ma = compositeRigidBodyMassMatrixT<AD>(*model, qa);
+        const std::vector<Eigen::MatrixXd> dM = computeMassMatrixDerivatives(*model, *data, q);
+        for (unsigned int a = 0; a < n; ++a)
+        {
+            for (unsigned int b = 0; b < n; ++b)
+            {
+                EXPECT_NEAR(Ma(a, b).value(), data->M(a, b), 1e-14);
+                for (unsigned int k = 0; k < n; ++k)
+                {
+                    // A constant entry (no path to any joint) carries an empty derivative vector.
+                    const Eigen::VectorXd &d = Ma(a, b).derivatives();
+                    EXPECT_NEAR(d.size() == 0 ? 0.0 : d[k], dM[k](a, b), 1e-13) << a << b << k;
+                }
+            }
+        }
+    }
 }
