@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <random>
 #include <sstream>
 
@@ -114,6 +115,7 @@ TEST(Franka, MassMatrixMatchesReferenceSamples)
         EXPECT_LT(rel, 1e-9) << "q = " << r.q.transpose();
     }
     RecordProperty("worst_relative_error", std::to_string(worst));
+    std::cout << "Franka M against 100 reference samples: worst relative error (Frobenius) " << worst << "\n";
 }
 
 TEST(Franka, ArmatureShiftsEveryEigenvalue)
@@ -230,6 +232,18 @@ TEST(Franka, AgreesWithTheReferenceUrdf)
         const Eigen::VectorXd q = randomConfiguration(*ours, rng);
         const Eigen::MatrixXd &Mr = computeMassMatrix(ref, *dr, q);
         const Eigen::MatrixXd &M = computeMassMatrix(*ours, *d, q);
+        EXPECT_LT((M - Mr).norm() / Mr.norm(), 1e-12);
+    }
+    // The arm alone: the reference description without its hand subtree.
+    const KinematicTree refBare(removeSubtree(parseUrdfFile(reference), "panda_hand"), options);
+    const auto bare = loadRobot("franka_nohand");
+    auto drb = refBare.createData();
+    auto db = bare->createData();
+    for (int s = 0; s < 50; ++s)
+    {
+        const Eigen::VectorXd q = randomConfiguration(*bare, rng);
+        const Eigen::MatrixXd &Mr = computeMassMatrix(refBare, *drb, q);
+        const Eigen::MatrixXd &M = computeMassMatrix(*bare, *db, q);
         EXPECT_LT((M - Mr).norm() / Mr.norm(), 1e-12);
     }
 }

@@ -12,6 +12,8 @@ namespace ompl_kef
 {
     namespace robots
     {
+        class KinematicTree;
+
         /** \brief Which joints of a description are planned, where the others are locked, and the armature. */
         struct KinematicTreeOptions
         {
@@ -84,7 +86,7 @@ namespace ompl_kef
         {
         public:
             /** \brief Sizes every buffer for \p model. */
-            explicit KinematicTreeData(const class KinematicTree &model);
+            explicit KinematicTreeData(const KinematicTree &model);
 
             /** \brief 6-vector: a motion (angular, linear at the world origin) or a force (moment, force). */
             using Vector6d = Eigen::Matrix<double, 6, 1>;
