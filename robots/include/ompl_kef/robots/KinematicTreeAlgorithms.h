@@ -31,7 +31,8 @@ namespace ompl_kef
         const Eigen::MatrixXd &computeCompositeRigidBodyMassMatrix(const KinematicTree &model, KinematicTreeData &data,
                                                                    const Eigen::Ref<const Eigen::VectorXd> &q);
 
-        /** \brief M(q) and its partial derivatives dM/dq_k (data.dM[k]), analytically: with M_ij = S_j . Ic_i S_i
+        /** \brief M(q) and its partial derivatives dM/dq_k (data.dM[k]; the Christoffel symbols of Eq. (3) of the KEF
+            paper are built from them), analytically: with M_ij = S_j . Ic_i S_i
             (j an ancestor of i or i itself), the derivative by joint k is S_j . (S_k x* Ic_i S_i) when j < k <= i
             in the tree, S_j . (S_k x* Ic_k - Ic_k S_k x) S_i when k lies strictly below i, and 0 otherwise
             (x and x* are the spatial motion and force cross products).
