@@ -434,6 +434,12 @@ namespace ompl_kef
               links_(std::move(built.links)),
               armature_(std::move(built.armature))
         {
+            identityProjection_ = bodies_.size() == dimension();
+            for (std::size_t b = 0; b < bodies_.size() && identityProjection_; ++b)
+            {
+                identityProjection_ = bodies_[b].coordinate == static_cast<int>(b) && bodies_[b].multiplier == 1.0 &&
+                                      bodies_[b].offset == 0.0;
+            }
         }
 
         int KinematicTree::linkIndex(const std::string &name) const

@@ -119,7 +119,8 @@ namespace ompl_kef
         const Eigen::MatrixXd &computeCompositeRigidBodyMassMatrix(const KinematicTree &model, KinematicTreeData &data,
                                                                    const Eigen::Ref<const Eigen::VectorXd> &q)
         {
-            computeForwardKinematics(model, data, q);
+            checkArguments(model, data, q.size());
+            detail::bodyKinematics<double>(model, q, data);  // M needs the bodies only, not every link frame
             detail::compositeRigidBody<double>(model, data);
             return data.M;
         }

@@ -308,3 +308,22 @@ TEST(KinematicTree, AnalyticDerivativesMatchAutomaticDifferentiation)
         }
     }
 }
+
+TEST(KinematicTree, IdentityProjectionOnlyWithoutMimicOrReordering)
+{
+    KinematicTreeOptions chain;
+    chain.tipLink = "tip";
+    EXPECT_TRUE(KinematicTree(parseUrdfFile(dataFile("planar2.urdf")), chain).identityProjection());
+    EXPECT_FALSE(testTree()->identityProjection());  // a mimic joint and planned joints out of tree order
+    // Reordered planned joints still give the same metric, permuted.
+    const RobotDescription d = parseUrdfFile(dataFile("planar2.urdf"));
+    KinematicTreeOptions swapped;
+    swapped.plannedJoints = {"joint2", "joint1"};
+    const KinematicTree a(d), b(d, swapped);
+    EXPECT_FALSE(b.identityProjection());
+    auto da = a.createData();
+    auto db = b.createData();
+    const Eigen::MatrixXd Ma = computeMassMatrix(a, *da, Eigen::Vector2d(0.3, -1.1));
+    const Eigen::MatrixXd Mb = computeMassMatrix(b, *db, Eigen::Vector2d(-1.1, 0.3));
+    EXPECT_LT((Ma - Mb.reverse()).cwiseAbs().maxCoeff(), 1e-14);
+}

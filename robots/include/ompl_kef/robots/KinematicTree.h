@@ -141,6 +141,10 @@ namespace ompl_kef
             /** \brief Index of the link named \p name. \throws ompl_kef::Exception when there is none. */
             int linkIndex(const std::string &name) const;
 
+            /** \brief True when body i is driven by coordinate i with multiplier 1 (no mimic joint, planned joints in
+                tree order): then M is the body-space matrix H itself. */
+            bool identityProjection() const { return identityProjection_; }
+
             /** \brief Armature added to M(i, i), per planned joint. */
             const Eigen::VectorXd &armature() const { return armature_; }
 
@@ -158,6 +162,7 @@ namespace ompl_kef
             std::vector<TreeBody> bodies_;
             std::vector<TreeLink> links_;
             Eigen::VectorXd armature_;
+            bool identityProjection_{false};
         };
     }  // namespace robots
 }  // namespace ompl_kef

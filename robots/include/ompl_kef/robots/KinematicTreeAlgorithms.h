@@ -25,8 +25,9 @@ namespace ompl_kef
                                  Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J);
 
         /** \brief M(q) by the composite rigid body algorithm (Featherstone), in world coordinates: the kinetic
-            energy metric of Eq. (2) of the KEF paper. Runs computeForwardKinematics(), fills data.H over the
-            bodies, projects it onto the planned joints (mimic joints) and adds the armature.
+            energy metric of Eq. (2) of the KEF paper. Updates the body frames and motion axes (not the link
+            frames: call computeForwardKinematics() for those), fills data.H over the bodies, projects it onto the
+            planned joints (mimic joints) and adds the armature.
             \return data.M. Allocation-free. */
         const Eigen::MatrixXd &computeCompositeRigidBodyMassMatrix(const KinematicTree &model, KinematicTreeData &data,
                                                                    const Eigen::Ref<const Eigen::VectorXd> &q);

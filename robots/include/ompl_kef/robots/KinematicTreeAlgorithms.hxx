@@ -133,6 +133,20 @@ namespace ompl_kef
                         S.template head<3>().setZero();
                         S.template tail<3>() = axis;
                     }
+                    else if (B.axis.x() == 0.0 && B.axis.y() == 0.0 && B.axis.z() == 1.0)
+                    {
+                        // The common z axis (modified-DH frames): Rj Rz(theta) mixes two columns.
+                        using std::cos;
+                        using std::sin;
+                        const Scalar c = cos(theta);
+                        const Scalar s = sin(theta);
+                        w.bodyRotation[b].col(0) = Rj.col(0) * c + Rj.col(1) * s;
+                        w.bodyRotation[b].col(1) = Rj.col(1) * c - Rj.col(0) * s;
+                        w.bodyRotation[b].col(2) = Rj.col(2);
+                        w.bodyTranslation[b] = pj;
+                        S.template head<3>() = axis;
+                        S.template tail<3>() = pj.cross(axis);
+                    }
                     else
                     {
                         w.bodyRotation[b].noalias() = Rj * axisRotation<Scalar>(B.axis, theta);
@@ -192,7 +206,13 @@ namespace ompl_kef
                         w.H(j, i) = v;
                     }
                 }
-                // M = G^T H G: a body's joint velocity is multiplier * qdot[coordinate].
+                // M = G^T H G: a body's joint velocity is multiplier * qdot[coordinate] (G = I without mimic joints).
+                if (model.identityProjection())
+                {
+                    w.M = w.H;
+                    w.M.diagonal() += model.armature().template cast<Scalar>();
+                    return;
+                }
                 w.M.setZero();
                 for (int a = 0; a < nb; ++a)
                 {
