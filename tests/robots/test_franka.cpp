@@ -260,3 +260,26 @@ TEST(Franka, DataDirectoryOverrideIsSearchedFirst)
     EXPECT_NE(findDataFile("robots/franka_panda/franka_panda.urdf"), dir + "/robots/franka_panda/franka_panda.urdf");
     EXPECT_THROW(findDataFile("robots/none/none.urdf"), ompl_kef::Exception);
 }
+
+TEST(Franka, LockedFingersAndTheirMimicMoveApart)
+{
+    // panda_finger_joint1 locked at 0.03 m; finger 2 mimics it along -y: the finger frames are 0.06 m apart,
+    // and the kinetic energy from link velocities still matches 1/2 qdot^T M qdot.
+    RobotLoadOptions options;
+    options.locked = {{"panda_finger_joint1", 0.03}};
+    const auto open = loadRobot("franka", options);
+    const auto &tree = static_cast<const KinematicTree &>(*open);
+    auto data = open->createData();
+    auto &td = static_cast<KinematicTreeData &>(*data);
+    const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0.2, 0.3, -0.1, -1.8, 0.5, 2.0, 0.7).finished();
+    computeForwardKinematics(tree, td, q);
+    const auto left = static_cast<std::size_t>(tree.linkIndex("panda_leftfinger"));
+    const auto right = static_cast<std::size_t>(tree.linkIndex("panda_rightfinger"));
+    EXPECT_NEAR((td.linkTranslation[left] - td.linkTranslation[right]).norm(), 0.06, 1e-12);
+    const auto closed = loadRobot("franka");
+    auto dc = closed->createData();
+    const Eigen::MatrixXd Mo = computeMassMatrix(*open, *data, q);
+    const Eigen::MatrixXd Mc = computeMassMatrix(*closed, *dc, q);
+    EXPECT_GT((Mo - Mc).cwiseAbs().maxCoeff(), 1e-7);  // the fingers' masses moved
+    EXPECT_LT((Mo - Mc).cwiseAbs().maxCoeff(), 1e-3);  // by a few centimetres only
+}

@@ -127,3 +127,30 @@ TEST(UrdfParser, PlannedJointThatDoesNotExist)
     options.joints = {"joint1", "joint9"};
     expectBadUrdf(dataFile("planar2.urdf"), {"joint9", "not found", "joint1, joint2"}, options);
 }
+
+TEST(UrdfParser, UnsupportedJointTypeAndSecondRoot)
+{
+    const std::string floating = R"(<robot name="r"><link name="a"/><link name="b"/>
+        <joint name="free" type="floating"><parent link="a"/><child link="b"/></joint></robot>)";
+    try
+    {
+        parseUrdfString(floating, "floating.urdf");
+        ADD_FAILURE() << "no exception";
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("<joint name=\"free\">"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("unsupported joint type"), std::string::npos) << e.what();
+    }
+    const std::string twoRoots = R"(<robot name="r"><link name="a"/><link name="b"/></robot>)";
+    try
+    {
+        parseUrdfString(twoRoots, "two_roots.urdf");
+        ADD_FAILURE() << "no exception";
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("two_roots.urdf"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("root"), std::string::npos) << e.what();
+    }
+}
