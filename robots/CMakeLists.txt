@@ -1,4 +1,4 @@
-# ompl_kef::robots -- robot models and the kinetic-energy metric (Eigen only; no OMPL, FCL or fields).
+# ompl_kef::robots -- robot models and the kinetic-energy metric (Eigen; urdfdom privately; no OMPL, FCL or fields).
 # The one OMPL header used is ompl/util/Exception.h (header-only), the base of ompl_kef::Exception.
 add_library(ompl_kef_robots
     src/DataFiles.cpp
