@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <random>
 #include <sstream>
 
@@ -114,6 +115,7 @@ TEST(Franka, MassMatrixMatchesReferenceSamples)
         EXPECT_LT(rel, 1e-9) << "q = " << r.q.transpose();
     }
     RecordProperty("worst_relative_error", std::to_string(worst));
+    std::cout << "Franka M against 100 reference samples: worst relative error (Frobenius) " << worst << "\n";
 }
 
 TEST(Franka, ArmatureShiftsEveryEigenvalue)
@@ -232,6 +234,18 @@ TEST(Franka, AgreesWithTheReferenceUrdf)
         const Eigen::MatrixXd &M = computeMassMatrix(*ours, *d, q);
         EXPECT_LT((M - Mr).norm() / Mr.norm(), 1e-12);
     }
+    // The arm alone: the reference description without its hand subtree.
+    const KinematicTree refBare(removeSubtree(parseUrdfFile(reference), "panda_hand"), options);
+    const auto bare = loadRobot("franka_nohand");
+    auto drb = refBare.createData();
+    auto db = bare->createData();
+    for (int s = 0; s < 50; ++s)
+    {
+        const Eigen::VectorXd q = randomConfiguration(*bare, rng);
+        const Eigen::MatrixXd &Mr = computeMassMatrix(refBare, *drb, q);
+        const Eigen::MatrixXd &M = computeMassMatrix(*bare, *db, q);
+        EXPECT_LT((M - Mr).norm() / Mr.norm(), 1e-12);
+    }
 }
 
 TEST(Franka, DataDirectoryOverrideIsSearchedFirst)
@@ -245,4 +259,27 @@ TEST(Franka, DataDirectoryOverrideIsSearchedFirst)
     unsetenv("OMPL_KEF_DATA_DIR");
     EXPECT_NE(findDataFile("robots/franka_panda/franka_panda.urdf"), dir + "/robots/franka_panda/franka_panda.urdf");
     EXPECT_THROW(findDataFile("robots/none/none.urdf"), ompl_kef::Exception);
+}
+
+TEST(Franka, LockedFingersAndTheirMimicMoveApart)
+{
+    // panda_finger_joint1 locked at 0.03 m; finger 2 mimics it along -y: the finger frames are 0.06 m apart,
+    // and the kinetic energy from link velocities still matches 1/2 qdot^T M qdot.
+    RobotLoadOptions options;
+    options.locked = {{"panda_finger_joint1", 0.03}};
+    const auto open = loadRobot("franka", options);
+    const auto &tree = static_cast<const KinematicTree &>(*open);
+    auto data = open->createData();
+    auto &td = static_cast<KinematicTreeData &>(*data);
+    const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0.2, 0.3, -0.1, -1.8, 0.5, 2.0, 0.7).finished();
+    computeForwardKinematics(tree, td, q);
+    const auto left = static_cast<std::size_t>(tree.linkIndex("panda_leftfinger"));
+    const auto right = static_cast<std::size_t>(tree.linkIndex("panda_rightfinger"));
+    EXPECT_NEAR((td.linkTranslation[left] - td.linkTranslation[right]).norm(), 0.06, 1e-12);
+    const auto closed = loadRobot("franka");
+    auto dc = closed->createData();
+    const Eigen::MatrixXd Mo = computeMassMatrix(*open, *data, q);
+    const Eigen::MatrixXd Mc = computeMassMatrix(*closed, *dc, q);
+    EXPECT_GT((Mo - Mc).cwiseAbs().maxCoeff(), 1e-7);  // the fingers' masses moved
+    EXPECT_LT((Mo - Mc).cwiseAbs().maxCoeff(), 1e-3);  // by a few centimetres only
 }

@@ -12,6 +12,8 @@ namespace ompl_kef
 {
     namespace robots
     {
+        class KinematicTree;
+
         /** \brief Which joints of a description are planned, where the others are locked, and the armature. */
         struct KinematicTreeOptions
         {
@@ -84,7 +86,7 @@ namespace ompl_kef
         {
         public:
             /** \brief Sizes every buffer for \p model. */
-            explicit KinematicTreeData(const class KinematicTree &model);
+            explicit KinematicTreeData(const KinematicTree &model);
 
             /** \brief 6-vector: a motion (angular, linear at the world origin) or a force (moment, force). */
             using Vector6d = Eigen::Matrix<double, 6, 1>;
@@ -139,6 +141,10 @@ namespace ompl_kef
             /** \brief Index of the link named \p name. \throws ompl_kef::Exception when there is none. */
             int linkIndex(const std::string &name) const;
 
+            /** \brief True when body i is driven by coordinate i with multiplier 1 (no mimic joint, planned joints in
+                tree order): then M is the body-space matrix H itself. */
+            bool identityProjection() const { return identityProjection_; }
+
             /** \brief Armature added to M(i, i), per planned joint. */
             const Eigen::VectorXd &armature() const { return armature_; }
 
@@ -158,6 +164,7 @@ namespace ompl_kef
             std::vector<TreeBody> bodies_;
             std::vector<TreeLink> links_;
             Eigen::VectorXd armature_;
+            bool identityProjection_{false};
         };
     }  // namespace robots
 }  // namespace ompl_kef

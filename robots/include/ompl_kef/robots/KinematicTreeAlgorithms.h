@@ -25,13 +25,15 @@ namespace ompl_kef
                                  Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J);
 
         /** \brief M(q) by the composite rigid body algorithm (Featherstone), in world coordinates: the kinetic
-            energy metric of Eq. (2) of the KEF paper. Runs computeForwardKinematics(), fills data.H over the
-            bodies, projects it onto the planned joints (mimic joints) and adds the armature.
+            energy metric of Eq. (2) of the KEF paper. Updates the body frames and motion axes (not the link
+            frames: call computeForwardKinematics() for those), fills data.H over the bodies, projects it onto the
+            planned joints (mimic joints) and adds the armature.
             \return data.M. Allocation-free. */
         const Eigen::MatrixXd &computeCompositeRigidBodyMassMatrix(const KinematicTree &model, KinematicTreeData &data,
                                                                    const Eigen::Ref<const Eigen::VectorXd> &q);
 
-        /** \brief M(q) and its partial derivatives dM/dq_k (data.dM[k]), analytically: with M_ij = S_j . Ic_i S_i
+        /** \brief M(q) and its partial derivatives dM/dq_k (data.dM[k]; the Christoffel symbols of Eq. (3) of the KEF
+            paper are built from them), analytically: with M_ij = S_j . Ic_i S_i
             (j an ancestor of i or i itself), the derivative by joint k is S_j . (S_k x* Ic_i S_i) when j < k <= i
             in the tree, S_j . (S_k x* Ic_k - Ic_k S_k x) S_i when k lies strictly below i, and 0 otherwise
             (x and x* are the spatial motion and force cross products).
