@@ -1,5 +1,6 @@
 // Uses the installed ompl_kef: loads planar2 and scores the straight line (expected 16.8497), then loads the
 // shipped Franka Panda, whose URDF must be found in the installed share folder next to the library.
+#include <ompl_kef/collision/CollisionLibrary.h>
 #include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/RobotLibrary.h>
@@ -21,5 +22,12 @@ int main()
     const std::string urdf = ompl_kef::robots::findDataFile("robots/franka_panda/franka_panda.urdf");
     std::printf("franka description %s\n", urdf.c_str());
     const auto franka = ompl_kef::robots::loadRobot("franka");
-    return urdf.find("/share/ompl_kef/") != std::string::npos && franka->dimension() == 7 ? 0 : 1;
+    // The installed collision meshes and allowed-collision matrix load, and the ready pose is free.
+    const auto checker = ompl_kef::collision::makeCollisionChecker("franka", franka, ompl_kef::collision::Scene{});
+    auto cdata = checker->createData();
+    Eigen::VectorXd ready(7);
+    ready << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
+    const bool readyFree = !checker->isColliding(*cdata, ready);
+    std::printf("franka ready pose collision-free: %d\n", readyFree);
+    return urdf.find("/share/ompl_kef/") != std::string::npos && franka->dimension() == 7 && readyFree ? 0 : 1;
 }
