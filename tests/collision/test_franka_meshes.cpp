@@ -6,11 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <ompl_kef/collision/CollisionLibrary.h>
 #include <ompl_kef/collision/TriangleMesh.h>
+#include <ompl_kef/robots/RobotLibrary.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
+#include <iostream>
+#include <random>
 
 using ompl_kef::collision::loadTriangleMesh;
 using ompl_kef::collision::TriangleMesh;
@@ -114,4 +118,45 @@ TEST(FrankaMeshes, OwnMeshesAreClosedShells)
     const auto link1 = loadTriangleMesh(std::string(OMPL_KEF_SOURCE_DIR) + "/meshes/franka_panda/link1.stl");
     EXPECT_NEAR(windingNumber(*link1, Eigen::Vector3d(0, 0, 2.0)), 0.0, 1e-9);
     EXPECT_GE(windingNumber(*link1, Eigen::Vector3d(0, 0, -0.0685)), 0.99);
+}
+
+TEST(FrankaCollision, ConservativeInConfigurationSpace)
+{
+    // Our link geometry contains the vertices of Franka's own collision meshes, so where those collide (the pairs
+    // we check), ours should collide too. It is vertex-conservative, not surface-conservative: a long triangle
+    // between two capsules can stick out (link5's middle section), so a few reference collisions are missed; the
+    // test bounds them at 1% of the configurations and prints the figure. Needs ../shared/reference/franka.
+    const std::string urdf = std::string(OMPL_KEF_SHARED_REFERENCE_DIR) + "/franka/panda.urdf";
+    if (!std::ifstream(urdf))
+    {
+        GTEST_SKIP() << "no reference URDF at " << urdf;
+    }
+    const auto robot = ompl_kef::robots::loadRobot("franka");
+    const auto ours = ompl_kef::collision::makeCollisionChecker("franka", robot, ompl_kef::collision::Scene{});
+    const ompl_kef::collision::CollisionChecker reference(robot, ompl_kef::collision::loadUrdfGeometry(urdf, *robot),
+                                                          ompl_kef::collision::Scene{},
+                                                          ompl_kef::collision::loadAllowedCollisions("franka", *robot));
+    auto a = ours->createData();
+    auto b = reference.createData();
+    std::mt19937_64 rng(3);
+    int referenceHits = 0, oursHits = 0, missed = 0;
+    Eigen::VectorXd q(robot->dimension());
+    for (int i = 0; i < 2000; ++i)
+    {
+        for (unsigned int k = 0; k < robot->dimension(); ++k)
+        {
+            q[k] = std::uniform_real_distribution<double>(robot->lowerBounds()[k], robot->upperBounds()[k])(rng);
+        }
+        const bool r = reference.isColliding(*b, q), o = ours->isColliding(*a, q);
+        missed += (r && !o) ? 1 : 0;
+        referenceHits += r;
+        oursHits += o;
+    }
+    std::cout << "[ franka collision ] self-collision over 2000 random configurations: reference meshes " << referenceHits
+              << ", shipped geometry " << oursHits << "; reference collisions missed: " << missed << "\n";
+    EXPECT_LE(missed, 20);
+    EXPECT_GT(referenceHits, 20);  // the check is not vacuous
+    Eigen::VectorXd ready(7);
+    ready << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
+    EXPECT_FALSE(ours->isColliding(*a, ready));
 }
