@@ -18,6 +18,7 @@ ompl_kef_find(ompl 1.5)                               # libompl-dev
 ompl_kef_find(fcl 0.6)                                # libfcl-dev
 ompl_kef_find(assimp)                                 # libassimp-dev
 ompl_kef_find(urdfdom)                                # liburdfdom-dev
+ompl_kef_find(OpenMP COMPONENTS CXX)                  # libgomp (gcc): threads of the neural eikonal training
 
 # OMPL 1.5 exports variables, not a target: wrap them in one (OMPL >= 1.6 defines ompl::ompl itself).
 if(NOT TARGET ompl::ompl)

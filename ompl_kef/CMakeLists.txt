@@ -1,6 +1,12 @@
 # ompl_kef::core -- OMPL-facing pieces (state space, objective, heuristics, samplers, field solvers) and I/O.
 add_library(ompl_kef_core
     src/PathCsv.cpp
+    src/neural/EikonalNetwork.cpp
+    src/neural/EikonalTrainer.cpp
+    src/neural/GradientFlowGeodesic.cpp
+    src/neural/NeuralEnergyField.cpp
+    src/neural/NeuralModelFile.cpp
+    src/neural/RiemannianMala.cpp
 )
 add_library(ompl_kef::core ALIAS ompl_kef_core)
 set_target_properties(ompl_kef_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ompl_kef_core)
@@ -9,6 +15,8 @@ target_include_directories(ompl_kef_core PUBLIC
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_kef_core PUBLIC ompl_kef_robots ompl::ompl)
 target_compile_options(ompl_kef_core PRIVATE ${OMPL_KEF_WARNINGS})
+# The eikonal training (src/neural/EikonalTrainer.cpp) spreads a batch over the cores with OpenMP.
+target_link_libraries(ompl_kef_core PRIVATE OpenMP::OpenMP_CXX)
 
 install(TARGETS ompl_kef_core EXPORT ompl_kefTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

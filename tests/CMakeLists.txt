@@ -22,6 +22,8 @@ endfunction()
 
 ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_length.cpp LIBS ompl_kef::robots)
 ompl_kef_add_test(test_io io/test_path_csv.cpp LIBS ompl_kef::core)
+ompl_kef_add_test(test_neural neural/test_eikonal_network.cpp neural/test_riemannian_mala.cpp
+                  neural/test_neural_model_file.cpp neural/test_gradient_flow.cpp LIBS ompl_kef::core)
 ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp LIBS kef_cli)
 add_dependencies(test_kef_cli kef)
 

@@ -1,0 +1,91 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_FIELD_NEURAL_EIKONAL_TRAINER_H
+#define OMPL_KEF_FIELD_NEURAL_EIKONAL_TRAINER_H
+
+#include <ompl_kef/field/neural/NeuralEnergyField.h>
+#include <ompl_kef/robots/RobotModel.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+namespace ompl_kef
+{
+    namespace field
+    {
+        /** \brief Settings of the eikonal training (Sec. III-B and III-C of the KEF paper). */
+        struct TrainingOptions
+        {
+            /** \brief Adam steps. */
+            unsigned int steps{2000};
+            /** \brief Pairs per step; each pair gives two residuals (at q1 and, by symmetry, at q2). */
+            unsigned int batchSize{256};
+            /** \brief Peak learning rate (after a linear warm-up of warmupSteps). */
+            double learningRate{3e-3};
+            /** \brief Learning rate at the last step (cosine decay from the peak). */
+            double finalLearningRate{5e-5};
+            /** \brief Steps of linear warm-up. */
+            unsigned int warmupSteps{100};
+            /** \brief Fraction of the pairs whose two ends come from the Riemannian MALA chains; the others are
+                uniform in the joint box. */
+            double malaFraction{0.5};
+            /** \brief MALA step size eps of Eq. (12). */
+            double malaStepSize{0.5};
+            /** \brief Number of MALA chains (each advances one step per training step). */
+            unsigned int malaChains{128};
+            /** \brief Seed of everything random (initial weights, pairs, chains). */
+            std::uint64_t seed{1};
+            /** \brief Worker threads (0: all hardware threads). The result does not depend on it. */
+            unsigned int threads{0};
+        };
+
+        /** \brief Progress of a training run, reported every step. */
+        struct TrainingProgress
+        {
+            /** \brief Steps done and total. */
+            unsigned int step{0}, steps{0};
+            /** \brief Loss of the last batch: the root-mean-square eikonal residual (Eq. (7) / sqrt(2 n)). */
+            double loss{0.0};
+            /** \brief Learning rate of the last step. */
+            double learningRate{0.0};
+            /** \brief Pairs per second so far. */
+            double pairsPerSecond{0.0};
+            /** \brief Seconds elapsed and estimated to go. */
+            double elapsed{0.0}, eta{0.0};
+            /** \brief Acceptance rate of the MALA chains so far. */
+            double malaAcceptance{0.0};
+        };
+
+        /** \brief The eikonal loss of Eq. (7) on a batch: for every column k of \p q1, \p q2 the residuals
+            ||grad_{q1} U(q1, q2)||_{M^-1(q1)} - 1 and ||grad_{q2} U(q1, q2)||_{M^-1(q2)} - 1, and
+            L = sqrt(mean of the squared residuals) (Eq. (7) divided by the constant sqrt(2 n), which leaves
+            Adam's steps unchanged). Pairs closer than 1e-9 are skipped.
+            \param[in] gradient when not null, receives dL/dtheta (the second-order back-propagation of
+                EikonalNetwork::backwardFromTape()).
+            \param[in] threads worker threads; the result is bit-identical for every thread count.
+            \return L. */
+        double eikonalLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
+                           const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                           Eigen::VectorXd *gradient, unsigned int threads = 1);
+
+        /** \brief The residuals |(||grad_{q1} U(q1, q2)||_{M^-1(q1)}) - 1| of each column (no training). */
+        Eigen::VectorXd eikonalResiduals(const NeuralEnergyField &field, const robots::RobotModel &robot,
+                                         const Eigen::Ref<const Eigen::MatrixXd> &q1,
+                                         const Eigen::Ref<const Eigen::MatrixXd> &q2);
+
+        /** \brief A typical metric speed of \p robot, the output scale c of U: the mean over a fixed set of
+            configurations of sqrt(trace(M(q)) / n). */
+        double typicalMetricSpeed(const robots::RobotModel &robot);
+
+        /** \brief Trains a NeuralEnergyField for \p robot with Adam on the loss of Eq. (7), mixing uniform
+            and Riemannian MALA pairs (Sec. III-C). Deterministic for options.seed, whatever the thread count.
+            \param[in] progress called after every step (may be empty).
+            \throws ompl_kef::Exception on bad options. */
+        std::shared_ptr<NeuralEnergyField> trainEikonalField(
+            const robots::RobotModelConstPtr &robot, const NetworkArchitecture &architecture,
+            const TrainingOptions &options, const std::function<void(const TrainingProgress &)> &progress = {});
+    }  // namespace field
+}  // namespace ompl_kef
+
+#endif

@@ -1,0 +1,70 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_FIELD_NEURAL_GRADIENT_FLOW_GEODESIC_H
+#define OMPL_KEF_FIELD_NEURAL_GRADIENT_FLOW_GEODESIC_H
+
+#include <ompl_kef/field/KineticEnergyField.h>
+#include <ompl_kef/robots/MetricLength.h>
+
+namespace ompl_kef
+{
+    namespace field
+    {
+        /** \brief Step control of gradientFlowGeodesic(). */
+        struct GradientFlowOptions
+        {
+            /** \brief Largest step, in metric length. */
+            double maxStep{0.02};
+            /** \brief Smallest step before the flow gives up. */
+            double minStep{1e-7};
+            /** \brief Stop when U(q, goal) or the joint-space distance to the goal falls below this. */
+            double tolerance{1e-3};
+            /** \brief Most steps. */
+            unsigned int maxSteps{20000};
+        };
+
+        /** \brief A geodesic from gradient flow, and how it ended. */
+        struct GradientFlowResult
+        {
+            /** \brief start, the flow's points, and goal when reached. */
+            robots::JointPath path;
+            /** \brief Whether the flow came within the tolerance of the goal. */
+            bool reached{false};
+            /** \brief Accepted steps. */
+            unsigned int steps{0};
+        };
+
+        /** \brief The geodesic by gradient flow (Sec. III-A/B of the KEF paper, Fig. 3 and 4): from \p start
+            follow V = -M^-1(q) grad_q U(q, goal), normalised to unit metric speed (Eq. (4)), with a step h
+            (metric length) that is halved until U decreases by at least h/4 and doubled (up to maxStep, and
+            never beyond U) after a success; stops within the tolerance of \p goal and appends it.
+            Steps are clamped into the robot's bounds. Never throws on numerical failure: a flow that
+            stalls returns reached = false with the path so far. */
+        GradientFlowResult gradientFlowGeodesic(const PairwiseEnergyField &field, const robots::RobotModel &robot,
+                                                robots::RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &start,
+                                                const Eigen::Ref<const Eigen::VectorXd> &goal,
+                                                const GradientFlowOptions &options = {});
+
+        /** \brief Settings of relaxDiscreteGeodesic(). */
+        struct DiscreteGeodesicOptions
+        {
+            /** \brief Segments of the discrete path. */
+            unsigned int segments{32};
+            /** \brief Most descent iterations. */
+            unsigned int maxIterations{20000};
+            /** \brief Stop when the relative energy decrease of an iteration falls below this. */
+            double relativeTolerance{1e-12};
+        };
+
+        /** \brief The locally optimal discrete geodesic between the end points of \p initial: minimises the
+            discrete path energy N * sum_k d_k^T M(m_k) d_k (d_k = x_{k+1} - x_k, m_k the segment's midpoint)
+            over the interior points, by gradient descent with the analytic gradient (dM/dq) and
+            backtracking. \p initial is resampled to options.segments equal pieces first. The result is a
+            reference to score a path against with robots::pathMetricLength(). */
+        robots::JointPath relaxDiscreteGeodesic(const robots::RobotModel &robot, robots::RobotData &data,
+                                                const robots::JointPath &initial,
+                                                const DiscreteGeodesicOptions &options = {});
+    }  // namespace field
+}  // namespace ompl_kef
+
+#endif

@@ -1,0 +1,389 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/field/neural/EikonalNetwork.h>
+#include <ompl_kef/field/neural/NeuralRandom.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ompl_kef
+{
+    namespace field
+    {
+        namespace
+        {
+            using RowMajorMap = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
+            using RowMajorMutMap = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
+            using VecMap = Eigen::Map<Eigen::VectorXd>;
+            using ConstVecMap = Eigen::Map<const Eigen::VectorXd>;
+
+            inline double sigmoid(double z)
+            {
+                if (z >= 0.0)
+                {
+                    return 1.0 / (1.0 + std::exp(-z));
+                }
+                const double e = std::exp(z);
+                return e / (1.0 + e);
+            }
+
+            /** phi(z), phi'(z), phi''(z) of a hidden activation. */
+            inline void activate(Activation a, double z, double &f, double &d1, double &d2)
+            {
+                switch (a)
+                {
+                    case Activation::TANH:
+                    {
+                        f = std::tanh(z);
+                        d1 = 1.0 - f * f;
+                        d2 = -2.0 * f * d1;
+                        return;
+                    }
+                    case Activation::SOFTPLUS:
+                    {
+                        f = z > 0.0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z));
+                        d1 = sigmoid(z);
+                        d2 = d1 * (1.0 - d1);
+                        return;
+                    }
+                    case Activation::SILU:
+                    {
+                        const double s = sigmoid(z);
+                        f = z * s;
+                        d1 = s + z * s * (1.0 - s);
+                        d2 = s * (1.0 - s) * (2.0 + z * (1.0 - 2.0 * s));
+                        return;
+                    }
+                }
+                f = d1 = d2 = 0.0;
+            }
+        }  // namespace
+
+        std::string toString(Activation a)
+        {
+            switch (a)
+            {
+                case Activation::TANH:
+                    return "tanh";
+                case Activation::SOFTPLUS:
+                    return "softplus";
+                case Activation::SILU:
+                    return "silu";
+            }
+            return "?";
+        }
+
+        std::string toString(InputFeatures f)
+        {
+            return f == InputFeatures::JOINTS ? "joints" : "joints-sin-cos";
+        }
+
+        Activation parseActivation(const std::string &text)
+        {
+            for (Activation a : {Activation::TANH, Activation::SOFTPLUS, Activation::SILU})
+            {
+                if (toString(a) == text)
+                {
+                    return a;
+                }
+            }
+            throw Exception("activation '" + text + "'", "unknown; expected tanh, softplus or silu");
+        }
+
+        InputFeatures parseInputFeatures(const std::string &text)
+        {
+            for (InputFeatures f : {InputFeatures::JOINTS, InputFeatures::JOINTS_SIN_COS})
+            {
+                if (toString(f) == text)
+                {
+                    return f;
+                }
+            }
+            throw Exception("input features '" + text + "'", "unknown; expected joints or joints-sin-cos");
+        }
+
+        unsigned int NetworkArchitecture::featuresPerConfiguration() const
+        {
+            return features == InputFeatures::JOINTS ? joints : 3 * joints;
+        }
+
+        std::size_t NetworkArchitecture::parameterCount() const
+        {
+            std::size_t count = 0;
+            std::size_t in = inputSize();
+            for (unsigned int w : hidden)
+            {
+                count += (in + 1) * w;
+                in = w;
+            }
+            return count + in + 1;
+        }
+
+        void NetworkArchitecture::check() const
+        {
+            if (joints == 0 || inputSize() > MAX_NETWORK_WIDTH)
+            {
+                throw Exception("network architecture", "joints " + std::to_string(joints) +
+                                                            " out of range; expected 1.." +
+                                                            std::to_string(MAX_NETWORK_WIDTH / 6));
+            }
+            if (hidden.empty())
+            {
+                throw Exception("network architecture", "no hidden layer; expected at least one");
+            }
+            for (unsigned int w : hidden)
+            {
+                if (w == 0 || w > MAX_NETWORK_WIDTH)
+                {
+                    throw Exception("network architecture", "hidden width " + std::to_string(w) +
+                                                                " out of range; expected 1.." +
+                                                                std::to_string(MAX_NETWORK_WIDTH));
+                }
+            }
+        }
+
+        EikonalNetwork::EikonalNetwork(const NetworkArchitecture &architecture) : arch_(architecture)
+        {
+            arch_.check();
+            widths_.push_back(arch_.inputSize());
+            for (unsigned int w : arch_.hidden)
+            {
+                widths_.push_back(w);
+            }
+            widths_.push_back(1);
+            std::size_t offset = 0;
+            std::size_t tape = 0;
+            tapeOffset_.push_back(0);
+            tape += 2 * widths_[0];
+            weightOffset_.push_back(0);
+            biasOffset_.push_back(0);
+            for (std::size_t l = 1; l < widths_.size(); ++l)
+            {
+                weightOffset_.push_back(offset);
+                offset += static_cast<std::size_t>(widths_[l]) * widths_[l - 1];
+                biasOffset_.push_back(offset);
+                offset += widths_[l];
+                tapeOffset_.push_back(tape);
+                tape += 4 * widths_[l];
+            }
+            tapeOffset_.push_back(tape);
+            if (querySize() > MAX_QUERY_SCRATCH)
+            {
+                throw Exception("network architecture", "needs " + std::to_string(querySize()) +
+                                                            " doubles of query workspace; expected at most " +
+                                                            std::to_string(MAX_QUERY_SCRATCH) +
+                                                            " (use fewer or narrower layers)");
+            }
+            theta_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(offset));
+        }
+
+        void EikonalNetwork::setParameters(const Eigen::VectorXd &theta)
+        {
+            if (theta.size() != theta_.size())
+            {
+                throw Exception("network parameters", std::to_string(theta.size()) + " values; expected " +
+                                                          std::to_string(theta_.size()));
+            }
+            if (!theta.allFinite())
+            {
+                throw Exception("network parameters", "a value is not finite");
+            }
+            theta_ = theta;
+        }
+
+        void EikonalNetwork::initialise(std::uint64_t seed)
+        {
+            SplitMix64 rng(seed);
+            theta_.setZero();
+            for (std::size_t l = 1; l < widths_.size(); ++l)
+            {
+                const double limit = std::sqrt(6.0 / static_cast<double>(widths_[l] + widths_[l - 1]));
+                const std::size_t n = static_cast<std::size_t>(widths_[l]) * widths_[l - 1];
+                for (std::size_t k = 0; k < n; ++k)
+                {
+                    theta_[static_cast<Eigen::Index>(weightOffset_[l] + k)] = limit * (2.0 * rng.uniform() - 1.0);
+                }
+            }
+        }
+
+        std::size_t EikonalNetwork::scratchSize() const
+        {
+            return 4 * static_cast<std::size_t>(*std::max_element(widths_.begin(), widths_.end()));
+        }
+
+        std::size_t EikonalNetwork::tapeSize() const
+        {
+            return tapeOffset_.back();
+        }
+
+        double EikonalNetwork::forward(const double *x, double *scratch) const
+        {
+            const std::size_t maxW = scratchSize() / 4;
+            double *cur = scratch;
+            double *next = scratch + maxW;
+            std::copy(x, x + widths_[0], cur);
+            const std::size_t last = widths_.size() - 1;
+            for (std::size_t l = 1; l <= last; ++l)
+            {
+                const RowMajorMap W(theta_.data() + weightOffset_[l], widths_[l], widths_[l - 1]);
+                const ConstVecMap b(theta_.data() + biasOffset_[l], widths_[l]);
+                VecMap z(next, widths_[l]);
+                z.noalias() = W * ConstVecMap(cur, widths_[l - 1]);
+                z += b;
+                if (l < last)
+                {
+                    double f, d1, d2;
+                    for (unsigned int i = 0; i < widths_[l]; ++i)
+                    {
+                        activate(arch_.activation, z[i], f, d1, d2);
+                        z[i] = f;
+                    }
+                }
+                std::swap(cur, next);
+            }
+            return cur[0];
+        }
+
+        double EikonalNetwork::forwardTape(const double *x, double *tape) const
+        {
+            std::copy(x, x + widths_[0], tape);
+            const std::size_t last = widths_.size() - 1;
+            for (std::size_t l = 1; l <= last; ++l)
+            {
+                const unsigned int w = widths_[l];
+                const double *hPrev = l == 1 ? tape : tape + tapeOffset_[l - 1] + widths_[l - 1];
+                double *z = tape + tapeOffset_[l];
+                double *h = z + w;
+                const RowMajorMap W(theta_.data() + weightOffset_[l], w, widths_[l - 1]);
+                VecMap zm(z, w);
+                zm.noalias() = W * ConstVecMap(hPrev, widths_[l - 1]);
+                zm += ConstVecMap(theta_.data() + biasOffset_[l], w);
+                if (l < last)
+                {
+                    double d1, d2;
+                    for (unsigned int i = 0; i < w; ++i)
+                    {
+                        activate(arch_.activation, z[i], h[i], d1, d2);
+                    }
+                }
+                else
+                {
+                    h[0] = z[0];
+                }
+            }
+            return tape[tapeOffset_[last] + 1];
+        }
+
+        void EikonalNetwork::inputGradientFromTape(const double *tape, double *gradX, double *work) const
+        {
+            const std::size_t maxW = scratchSize() / 4;
+            double *bar = work;       // dU/dh_l
+            double *barPrev = work + maxW;
+            const std::size_t last = widths_.size() - 1;
+            bar[0] = 1.0;
+            for (std::size_t l = last; l >= 1; --l)
+            {
+                const unsigned int w = widths_[l];
+                const double *z = tape + tapeOffset_[l];
+                if (l < last)
+                {
+                    double f, d1, d2;
+                    for (unsigned int i = 0; i < w; ++i)
+                    {
+                        activate(arch_.activation, z[i], f, d1, d2);
+                        bar[i] *= d1;
+                    }
+                }
+                const RowMajorMap W(theta_.data() + weightOffset_[l], w, widths_[l - 1]);
+                double *out = l == 1 ? gradX : barPrev;
+                VecMap(out, widths_[l - 1]).noalias() = W.transpose() * ConstVecMap(bar, w);
+                std::swap(bar, barPrev);
+            }
+        }
+
+        double EikonalNetwork::inputGradient(const double *x, double *gradX, double *scratch) const
+        {
+            double *tape = scratch + scratchSize();
+            const double u = forwardTape(x, tape);
+            inputGradientFromTape(tape, gradX, scratch);
+            return u;
+        }
+
+        double EikonalNetwork::tangentFromTape(const double *v, double *tape) const
+        {
+            std::copy(v, v + widths_[0], tape + widths_[0]);
+            const std::size_t last = widths_.size() - 1;
+            for (std::size_t l = 1; l <= last; ++l)
+            {
+                const unsigned int w = widths_[l];
+                const double *hdPrev =
+                    l == 1 ? tape + widths_[0] : tape + tapeOffset_[l - 1] + 3 * widths_[l - 1];
+                const double *z = tape + tapeOffset_[l];
+                double *zd = tape + tapeOffset_[l] + 2 * w;
+                double *hd = zd + w;
+                const RowMajorMap W(theta_.data() + weightOffset_[l], w, widths_[l - 1]);
+                VecMap(zd, w).noalias() = W * ConstVecMap(hdPrev, widths_[l - 1]);
+                if (l < last)
+                {
+                    double f, d1, d2;
+                    for (unsigned int i = 0; i < w; ++i)
+                    {
+                        activate(arch_.activation, z[i], f, d1, d2);
+                        hd[i] = d1 * zd[i];
+                    }
+                }
+                else
+                {
+                    hd[0] = zd[0];
+                }
+            }
+            return tape[tapeOffset_[last] + 3];
+        }
+
+        void EikonalNetwork::backwardFromTape(double alpha, double beta, const double *tape, double *gradTheta,
+                                              double *work) const
+        {
+            const std::size_t maxW = scratchSize() / 4;
+            double *hBar = work;
+            double *hdBar = work + maxW;
+            double *hBarPrev = work + 2 * maxW;
+            double *hdBarPrev = work + 3 * maxW;
+            const std::size_t last = widths_.size() - 1;
+            hBar[0] = alpha;
+            hdBar[0] = beta;
+            for (std::size_t l = last; l >= 1; --l)
+            {
+                const unsigned int w = widths_[l];
+                const unsigned int wPrev = widths_[l - 1];
+                const double *z = tape + tapeOffset_[l];
+                const double *zd = z + 2 * w;
+                // hBar becomes zBar and hdBar becomes zdBar in place.
+                if (l < last)
+                {
+                    double f, d1, d2;
+                    for (unsigned int i = 0; i < w; ++i)
+                    {
+                        activate(arch_.activation, z[i], f, d1, d2);
+                        hBar[i] = hBar[i] * d1 + hdBar[i] * d2 * zd[i];
+                        hdBar[i] *= d1;
+                    }
+                }
+                const double *hPrev = l == 1 ? tape : tape + tapeOffset_[l - 1] + wPrev;
+                const double *hdPrev = l == 1 ? tape + wPrev : tape + tapeOffset_[l - 1] + 3 * wPrev;
+                RowMajorMutMap gW(gradTheta + weightOffset_[l], w, wPrev);
+                gW.noalias() += ConstVecMap(hBar, w) * ConstVecMap(hPrev, wPrev).transpose();
+                gW.noalias() += ConstVecMap(hdBar, w) * ConstVecMap(hdPrev, wPrev).transpose();
+                VecMap(gradTheta + biasOffset_[l], w) += ConstVecMap(hBar, w);
+                if (l > 1)
+                {
+                    const RowMajorMap W(theta_.data() + weightOffset_[l], w, wPrev);
+                    VecMap(hBarPrev, wPrev).noalias() = W.transpose() * ConstVecMap(hBar, w);
+                    VecMap(hdBarPrev, wPrev).noalias() = W.transpose() * ConstVecMap(hdBar, w);
+                    std::swap(hBar, hBarPrev);
+                    std::swap(hdBar, hdBarPrev);
+                }
+            }
+        }
+    }  // namespace field
+}  // namespace ompl_kef

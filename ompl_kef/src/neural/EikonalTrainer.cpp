@@ -1,0 +1,386 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/field/neural/EikonalTrainer.h>
+#include <ompl_kef/field/neural/NeuralRandom.h>
+#include <ompl_kef/field/neural/RiemannianMala.h>
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace ompl_kef
+{
+    namespace field
+    {
+        namespace
+        {
+            /** Fixed number of loss chunks: each is summed on its own and the chunks are added in order, so
+                that the loss and its gradient do not depend on the thread count. */
+            constexpr unsigned int LOSS_CHUNKS = 16;
+
+            struct EndWork
+            {
+                std::vector<double> tape1, tape2, work, x1, x2, g1, g2, v, fBar, qBar, fDot;
+                Eigen::VectorXd G, a, b;
+
+                EndWork(const NeuralEnergyField &field)
+                {
+                    const EikonalNetwork &net = field.network();
+                    const std::size_t in = net.architecture().inputSize();
+                    const std::size_t n = field.dimension();
+                    tape1.resize(net.tapeSize());
+                    tape2.resize(net.tapeSize());
+                    work.resize(net.scratchSize());
+                    x1.resize(in);
+                    x2.resize(in);
+                    g1.resize(in);
+                    g2.resize(in);
+                    v.resize(in);
+                    fBar.resize(in);
+                    fDot.resize(in);
+                    qBar.resize(n);
+                    G.resize(static_cast<Eigen::Index>(n));
+                }
+            };
+
+            inline double logisticDerivative(double s)
+            {
+                return s * (1.0 - s);
+            }
+
+            /** Residual ||grad_a U(a, b)||_{M^-1(a)} - 1 at one end; when \p gradient is not null, adds
+                residual * d(residual)/dtheta into it. Returns NaN when skipped (a == b or M not SPD). */
+            double endResidual(const NeuralEnergyField &field, const robots::RobotModel &robot,
+                               robots::RobotData &data, const double *a, const double *b, EndWork &w,
+                               double *gradient)
+            {
+                const EikonalNetwork &net = field.network();
+                const unsigned int F = net.architecture().featuresPerConfiguration();
+                const Eigen::Index n = field.dimension();
+                double r2 = 0.0;
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    r2 += (a[i] - b[i]) * (a[i] - b[i]);
+                }
+                const double r = std::sqrt(r2);
+                if (!(r > 1e-9))
+                {
+                    return std::nan("");
+                }
+                field.features(a, w.x1.data());
+                field.features(b, w.x1.data() + F);
+                std::copy(w.x1.begin() + F, w.x1.begin() + 2 * F, w.x2.begin());
+                std::copy(w.x1.begin(), w.x1.begin() + F, w.x2.begin() + F);
+                const double u1 = net.forwardTape(w.x1.data(), w.tape1.data());
+                const double u2 = net.forwardTape(w.x2.data(), w.tape2.data());
+                net.inputGradientFromTape(w.tape1.data(), w.g1.data(), w.work.data());
+                net.inputGradientFromTape(w.tape2.data(), w.g2.data(), w.work.data());
+                const double c = field.outputScale();
+                const double s1 = softplusDerivative(u1), s2 = softplusDerivative(u2);
+                const double S = 0.5 * c * (softplus(u1) + softplus(u2));
+                const double k1 = 0.5 * r * c * s1, k2 = 0.5 * r * c * s2;
+                // G = grad_a U = e S + J(a)^T (k1 g1[0:F] + k2 g2[F:2F]), e = (a - b) / r (Eq. (6)).
+                for (unsigned int k = 0; k < F; ++k)
+                {
+                    w.fBar[k] = k1 * w.g1[k] + k2 * w.g2[F + k];
+                }
+                field.featureJacobianTransposeTimes(a, w.fBar.data(), w.qBar.data());
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    w.a[i] = a[i];
+                    w.G[i] = w.qBar[static_cast<std::size_t>(i)] + S * (a[i] - b[i]) / r;
+                }
+                const Eigen::MatrixXd &M = robots::computeMassMatrix(robot, data, w.a);
+                Eigen::LLT<Eigen::MatrixXd> llt(M);
+                if (llt.info() != Eigen::Success)
+                {
+                    return std::nan("");
+                }
+                const Eigen::VectorXd MinvG = llt.solve(w.G);
+                const double norm = std::sqrt(std::max(w.G.dot(MinvG), 1e-300));
+                const double residual = norm - 1.0;
+                if (gradient == nullptr)
+                {
+                    return residual;
+                }
+                // d residual / d theta = wv^T dG/dtheta with wv = M^-1 G / norm held fixed.
+                const Eigen::VectorXd wv = MinvG / norm;
+                double we = 0.0;
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    we += wv[i] * (a[i] - b[i]) / r;
+                }
+                field.featureJacobianTimes(a, wv.data(), w.fDot.data());
+                std::fill(w.v.begin(), w.v.end(), 0.0);
+                std::copy(w.fDot.begin(), w.fDot.begin() + F, w.v.begin());
+                const double t1 = net.tangentFromTape(w.v.data(), w.tape1.data());
+                std::fill(w.v.begin(), w.v.end(), 0.0);
+                std::copy(w.fDot.begin(), w.fDot.begin() + F, w.v.begin() + F);
+                const double t2 = net.tangentFromTape(w.v.data(), w.tape2.data());
+                // wv^T G = we S + k1 t1 + k2 t2; differentiate through u1, t1, u2, t2.
+                const double alpha1 = we * 0.5 * c * s1 + 0.5 * r * c * logisticDerivative(s1) * t1;
+                const double alpha2 = we * 0.5 * c * s2 + 0.5 * r * c * logisticDerivative(s2) * t2;
+                net.backwardFromTape(residual * alpha1, residual * k1, w.tape1.data(), gradient, w.work.data());
+                net.backwardFromTape(residual * alpha2, residual * k2, w.tape2.data(), gradient, w.work.data());
+                return residual;
+            }
+
+            unsigned int resolveThreads(unsigned int threads)
+            {
+                if (threads == 0)
+                {
+                    threads = std::max(1u, std::thread::hardware_concurrency());
+                }
+                return threads;
+            }
+        }  // namespace
+
+        double eikonalLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
+                           const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                           Eigen::VectorXd *gradient, unsigned int threads)
+        {
+            const Eigen::Index n = field.dimension();
+            if (q1.rows() != n || q2.rows() != n || q1.cols() != q2.cols() || robot.dimension() != n)
+            {
+                throw Exception("eikonal loss batch", "expected two " + std::to_string(n) +
+                                                          "-row matrices of equal width and a robot of that "
+                                                          "dimension");
+            }
+            const std::size_t P = field.network().parameters().size();
+            const long ends = 2 * q1.cols();
+            std::vector<Eigen::VectorXd> chunkGrad(LOSS_CHUNKS);
+            std::vector<double> chunkSum(LOSS_CHUNKS, 0.0);
+            std::vector<long> chunkCount(LOSS_CHUNKS, 0);
+            threads = resolveThreads(threads);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+            for (int k = 0; k < static_cast<int>(LOSS_CHUNKS); ++k)
+            {
+                EndWork w(field);
+                w.a.resize(n);
+                auto data = robot.createData();
+                if (gradient != nullptr)
+                {
+                    chunkGrad[k] = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(P));
+                }
+                const long begin = ends * k / LOSS_CHUNKS, end = ends * (k + 1) / LOSS_CHUNKS;
+                for (long e = begin; e < end; ++e)
+                {
+                    const Eigen::Index col = e / 2;
+                    const bool atFirst = (e % 2) == 0;
+                    const Eigen::VectorXd a = atFirst ? q1.col(col) : q2.col(col);
+                    const Eigen::VectorXd b = atFirst ? q2.col(col) : q1.col(col);
+                    const double res = endResidual(field, robot, *data, a.data(), b.data(), w,
+                                                   gradient != nullptr ? chunkGrad[k].data() : nullptr);
+                    if (std::isfinite(res))
+                    {
+                        chunkSum[k] += res * res;
+                        ++chunkCount[k];
+                    }
+                }
+            }
+            double sum = 0.0;
+            long count = 0;
+            for (unsigned int k = 0; k < LOSS_CHUNKS; ++k)
+            {
+                sum += chunkSum[k];
+                count += chunkCount[k];
+            }
+            if (count == 0)
+            {
+                if (gradient != nullptr)
+                {
+                    *gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(P));
+                }
+                return 0.0;
+            }
+            const double loss = std::sqrt(sum / static_cast<double>(count));
+            if (gradient != nullptr)
+            {
+                *gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(P));
+                for (unsigned int k = 0; k < LOSS_CHUNKS; ++k)
+                {
+                    *gradient += chunkGrad[k];
+                }
+                *gradient *= loss > 0.0 ? 1.0 / (static_cast<double>(count) * loss) : 0.0;
+            }
+            return loss;
+        }
+
+        Eigen::VectorXd eikonalResiduals(const NeuralEnergyField &field, const robots::RobotModel &robot,
+                                         const Eigen::Ref<const Eigen::MatrixXd> &q1,
+                                         const Eigen::Ref<const Eigen::MatrixXd> &q2)
+        {
+            EndWork w(field);
+            w.a.resize(field.dimension());
+            auto data = robot.createData();
+            Eigen::VectorXd out(q1.cols());
+            for (Eigen::Index k = 0; k < q1.cols(); ++k)
+            {
+                const Eigen::VectorXd a = q1.col(k), b = q2.col(k);
+                out[k] = std::abs(endResidual(field, robot, *data, a.data(), b.data(), w, nullptr));
+            }
+            return out;
+        }
+
+        double typicalMetricSpeed(const robots::RobotModel &robot)
+        {
+            SplitMix64 rng(0x6b6566ULL);
+            auto data = robot.createData();
+            const unsigned int n = robot.dimension();
+            Eigen::VectorXd q(n);
+            double sum = 0.0;
+            constexpr int SAMPLES = 256;
+            for (int s = 0; s < SAMPLES; ++s)
+            {
+                for (unsigned int i = 0; i < n; ++i)
+                {
+                    q[i] = robot.lowerBounds()[i] + rng.uniform() * (robot.upperBounds()[i] - robot.lowerBounds()[i]);
+                }
+                sum += std::sqrt(robots::computeMassMatrix(robot, *data, q).trace() / n);
+            }
+            return sum / SAMPLES;
+        }
+
+        std::shared_ptr<NeuralEnergyField> trainEikonalField(
+            const robots::RobotModelConstPtr &robot, const NetworkArchitecture &architecture,
+            const TrainingOptions &options, const std::function<void(const TrainingProgress &)> &progress)
+        {
+            if (!robot)
+            {
+                throw Exception("training", "no robot model");
+            }
+            if (architecture.joints != robot->dimension())
+            {
+                throw Exception("training architecture", std::to_string(architecture.joints) +
+                                                             " joints; robot '" + robot->name() + "' has " +
+                                                             std::to_string(robot->dimension()));
+            }
+            if (options.batchSize == 0 || !(options.malaFraction >= 0.0 && options.malaFraction <= 1.0) ||
+                !(options.learningRate > 0.0) || !(options.finalLearningRate > 0.0) ||
+                (options.malaFraction > 0.0 && options.malaChains == 0))
+            {
+                throw Exception("training options", "expected batch size >= 1, MALA fraction in [0, 1], positive "
+                                                    "learning rates and at least one MALA chain");
+            }
+            const unsigned int n = robot->dimension();
+            const Eigen::VectorXd &lower = robot->lowerBounds(), &upper = robot->upperBounds();
+            for (unsigned int i = 0; i < n; ++i)
+            {
+                if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]))
+                {
+                    throw Exception("training", "joint " + std::to_string(i) + " of robot '" + robot->name() +
+                                                    "' has no finite bounds");
+                }
+            }
+            SplitMix64 rng(options.seed);
+            EikonalNetwork network(architecture);
+            network.initialise(rng.next());
+            Eigen::VectorXd theta = network.parameters();
+            theta[theta.size() - 1] = std::log(std::exp(1.0) - 1.0);  // softplus(u) = 1 at the start
+            network.setParameters(theta);
+            auto field = std::make_shared<NeuralEnergyField>(robot->name(), lower, upper, network,
+                                                             typicalMetricSpeed(*robot));
+            auto uniform = [&](Eigen::Ref<Eigen::VectorXd> q) {
+                for (unsigned int i = 0; i < n; ++i)
+                {
+                    q[i] = lower[i] + rng.uniform() * (upper[i] - lower[i]);
+                }
+            };
+
+            // Riemannian MALA chains (Sec. III-C), started uniformly and burnt in.
+            RiemannianMala mala(robot, options.malaStepSize);
+            std::vector<RiemannianMala::Chain> chains;
+            const unsigned int chainCount = options.malaFraction > 0.0 ? options.malaChains : 0;
+            Eigen::VectorXd q(n);
+            for (unsigned int c = 0; c < chainCount; ++c)
+            {
+                uniform(q);
+                chains.push_back(mala.start(q));
+                for (int s = 0; s < 50; ++s)
+                {
+                    mala.step(chains.back(), rng);
+                }
+            }
+
+            const unsigned int B = options.batchSize;
+            const unsigned int malaPairs =
+                static_cast<unsigned int>(std::lround(options.malaFraction * static_cast<double>(B)));
+            Eigen::MatrixXd q1(n, B), q2(n, B);
+            Eigen::VectorXd grad, m1 = Eigen::VectorXd::Zero(theta.size()), m2 = Eigen::VectorXd::Zero(theta.size());
+            constexpr double BETA1 = 0.9, BETA2 = 0.999, ADAM_EPS = 1e-8;
+            const unsigned int threads = resolveThreads(options.threads);
+            const auto t0 = std::chrono::steady_clock::now();
+            TrainingProgress p;
+            p.steps = options.steps;
+            for (unsigned int step = 1; step <= options.steps; ++step)
+            {
+                for (unsigned int k = 0; k < B; ++k)
+                {
+                    if (k < malaPairs)
+                    {
+                        q1.col(k) = chains[rng.below(chains.size())].q;
+                        q2.col(k) = chains[rng.below(chains.size())].q;
+                    }
+                    else
+                    {
+                        uniform(q1.col(k));
+                        uniform(q2.col(k));
+                    }
+                }
+                for (auto &chain : chains)
+                {
+                    mala.step(chain, rng);
+                }
+                const double loss = eikonalLoss(*field, *robot, q1, q2, &grad, threads);
+                // Learning-rate schedule: linear warm-up, then cosine decay to finalLearningRate.
+                double lr;
+                if (step <= options.warmupSteps)
+                {
+                    lr = options.learningRate * step / std::max(1u, options.warmupSteps);
+                }
+                else
+                {
+                    const double span = std::max(1u, options.steps - options.warmupSteps);
+                    const double x = std::min(1.0, (step - options.warmupSteps) / span);
+                    lr = options.finalLearningRate +
+                         0.5 * (options.learningRate - options.finalLearningRate) * (1.0 + std::cos(M_PI * x));
+                }
+                if (grad.allFinite())
+                {
+                    m1 = BETA1 * m1 + (1.0 - BETA1) * grad;
+                    m2 = BETA2 * m2 + (1.0 - BETA2) * grad.cwiseAbs2();
+                    const double c1 = 1.0 - std::pow(BETA1, step), c2 = 1.0 - std::pow(BETA2, step);
+                    theta.array() -= lr * (m1.array() / c1) / ((m2.array() / c2).sqrt() + ADAM_EPS);
+                    field->setParameters(theta);
+                }
+                if (progress)
+                {
+                    const double elapsed =
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                    unsigned long acc = 0, prop = 0;
+                    for (const auto &chain : chains)
+                    {
+                        acc += chain.accepted;
+                        prop += chain.proposed;
+                    }
+                    p.step = step;
+                    p.loss = loss;
+                    p.learningRate = lr;
+                    p.elapsed = elapsed;
+                    p.pairsPerSecond = elapsed > 0.0 ? step * static_cast<double>(B) / elapsed : 0.0;
+                    p.eta = elapsed / step * (options.steps - step);
+                    p.malaAcceptance = prop > 0 ? static_cast<double>(acc) / prop : 0.0;
+                    progress(p);
+                }
+            }
+            return field;
+        }
+    }  // namespace field
+}  // namespace ompl_kef

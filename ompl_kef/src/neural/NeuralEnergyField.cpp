@@ -1,0 +1,284 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/field/neural/NeuralEnergyField.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace ompl_kef
+{
+    namespace field
+    {
+        double softplus(double u)
+        {
+            return u > 0.0 ? u + std::log1p(std::exp(-u)) : std::log1p(std::exp(u));
+        }
+
+        double softplusDerivative(double u)
+        {
+            if (u >= 0.0)
+            {
+                return 1.0 / (1.0 + std::exp(-u));
+            }
+            const double e = std::exp(u);
+            return e / (1.0 + e);
+        }
+
+        NeuralEnergyField::NeuralEnergyField(std::string robotName, Eigen::VectorXd lower, Eigen::VectorXd upper,
+                                             EikonalNetwork network, double outputScale)
+          : robotName_(std::move(robotName))
+          , lower_(std::move(lower))
+          , upper_(std::move(upper))
+          , network_(std::move(network))
+          , outputScale_(outputScale)
+        {
+            const unsigned int n = network_.architecture().joints;
+            if (lower_.size() != n || upper_.size() != n)
+            {
+                throw Exception("neural field bounds", std::to_string(lower_.size()) + " and " +
+                                                           std::to_string(upper_.size()) +
+                                                           " entries; expected " + std::to_string(n));
+            }
+            for (unsigned int i = 0; i < n; ++i)
+            {
+                if (!std::isfinite(lower_[i]) || !std::isfinite(upper_[i]) || !(lower_[i] < upper_[i]))
+                {
+                    throw Exception("neural field bounds", "joint " + std::to_string(i) +
+                                                               ": expected finite lower < upper");
+                }
+            }
+            if (!std::isfinite(outputScale_) || !(outputScale_ > 0.0))
+            {
+                throw Exception("neural field output scale", "expected a finite positive number");
+            }
+            centre_ = 0.5 * (lower_ + upper_);
+            halfRange_ = 0.5 * (upper_ - lower_);
+        }
+
+        bool NeuralEnergyField::inDomain(const Eigen::Ref<const Eigen::VectorXd> &q) const
+        {
+            if (q.size() != lower_.size())
+            {
+                return false;
+            }
+            for (Eigen::Index i = 0; i < q.size(); ++i)
+            {
+                const double margin = 1e-9 * (upper_[i] - lower_[i]);
+                if (!(q[i] >= lower_[i] - margin && q[i] <= upper_[i] + margin))
+                {
+                    return false;  // also false for NaN
+                }
+            }
+            return true;
+        }
+
+        void NeuralEnergyField::features(const double *q, double *f) const
+        {
+            const Eigen::Index n = lower_.size();
+            for (Eigen::Index i = 0; i < n; ++i)
+            {
+                f[i] = (q[i] - centre_[i]) / halfRange_[i];
+            }
+            if (network_.architecture().features == InputFeatures::JOINTS_SIN_COS)
+            {
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    f[n + i] = std::sin(q[i]);
+                    f[2 * n + i] = std::cos(q[i]);
+                }
+            }
+        }
+
+        void NeuralEnergyField::featureJacobianTimes(const double *q, const double *w, double *fDot) const
+        {
+            const Eigen::Index n = lower_.size();
+            for (Eigen::Index i = 0; i < n; ++i)
+            {
+                fDot[i] = w[i] / halfRange_[i];
+            }
+            if (network_.architecture().features == InputFeatures::JOINTS_SIN_COS)
+            {
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    fDot[n + i] = std::cos(q[i]) * w[i];
+                    fDot[2 * n + i] = -std::sin(q[i]) * w[i];
+                }
+            }
+        }
+
+        void NeuralEnergyField::featureJacobianTransposeTimes(const double *q, const double *fBar, double *qBar) const
+        {
+            const Eigen::Index n = lower_.size();
+            for (Eigen::Index i = 0; i < n; ++i)
+            {
+                qBar[i] = fBar[i] / halfRange_[i];
+            }
+            if (network_.architecture().features == InputFeatures::JOINTS_SIN_COS)
+            {
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    qBar[i] += std::cos(q[i]) * fBar[n + i] - std::sin(q[i]) * fBar[2 * n + i];
+                }
+            }
+        }
+
+        double NeuralEnergyField::evaluateRaw(const double *a, const double *b, double *gradA, double *gradB) const
+        {
+            const Eigen::Index n = lower_.size();
+            const unsigned int F = network_.architecture().featuresPerConfiguration();
+            std::array<double, MAX_NETWORK_WIDTH> xab, xba, g1, g2;
+            std::array<double, MAX_QUERY_SCRATCH> scratch;
+            features(a, xab.data());
+            features(b, xab.data() + F);
+            std::copy(xab.data() + F, xab.data() + 2 * F, xba.data());
+            std::copy(xab.data(), xab.data() + F, xba.data() + F);
+            double r2 = 0.0;
+            for (Eigen::Index i = 0; i < n; ++i)
+            {
+                r2 += (a[i] - b[i]) * (a[i] - b[i]);
+            }
+            const double r = std::sqrt(r2);
+            const double c = outputScale_;
+            if (gradA == nullptr && gradB == nullptr)
+            {
+                const double u1 = network_.forward(xab.data(), scratch.data());
+                const double u2 = network_.forward(xba.data(), scratch.data());
+                return r * c * 0.5 * (softplus(u1) + softplus(u2));
+            }
+            const double u1 = network_.inputGradient(xab.data(), g1.data(), scratch.data());
+            const double u2 = network_.inputGradient(xba.data(), g2.data(), scratch.data());
+            const double S = c * 0.5 * (softplus(u1) + softplus(u2));
+            const double k1 = r * c * 0.5 * softplusDerivative(u1);
+            const double k2 = r * c * 0.5 * softplusDerivative(u2);
+            // d u(a, b)/d a = J(a)^T g1[0:F], d u(b, a)/d a = J(a)^T g2[F:2F]; likewise for b.
+            std::array<double, MAX_NETWORK_WIDTH> fBar;
+            std::array<double, MAX_NETWORK_WIDTH> qBar;
+            if (gradA != nullptr)
+            {
+                for (unsigned int k = 0; k < F; ++k)
+                {
+                    fBar[k] = k1 * g1[k] + k2 * g2[F + k];
+                }
+                featureJacobianTransposeTimes(a, fBar.data(), qBar.data());
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    gradA[i] = qBar[static_cast<std::size_t>(i)] + (r > 0.0 ? S * (a[i] - b[i]) / r : 0.0);
+                }
+            }
+            if (gradB != nullptr)
+            {
+                for (unsigned int k = 0; k < F; ++k)
+                {
+                    fBar[k] = k1 * g1[F + k] + k2 * g2[k];
+                }
+                featureJacobianTransposeTimes(b, fBar.data(), qBar.data());
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    gradB[i] = qBar[static_cast<std::size_t>(i)] + (r > 0.0 ? S * (b[i] - a[i]) / r : 0.0);
+                }
+            }
+            return r * S;
+        }
+
+        double NeuralEnergyField::value(const Eigen::Ref<const Eigen::VectorXd> &q1,
+                                        const Eigen::Ref<const Eigen::VectorXd> &q2) const
+        {
+            if (!inDomain(q1) || !inDomain(q2))
+            {
+                return std::numeric_limits<double>::infinity();
+            }
+            std::array<double, MAX_NETWORK_WIDTH> a, b;
+            for (Eigen::Index i = 0; i < q1.size(); ++i)
+            {
+                a[static_cast<std::size_t>(i)] = q1[i];
+                b[static_cast<std::size_t>(i)] = q2[i];
+            }
+            return evaluateRaw(a.data(), b.data(), nullptr, nullptr);
+        }
+
+        bool NeuralEnergyField::gradient(const Eigen::Ref<const Eigen::VectorXd> &q1,
+                                         const Eigen::Ref<const Eigen::VectorXd> &q2,
+                                         Eigen::Ref<Eigen::VectorXd> gradient) const
+        {
+            if (!inDomain(q1) || !inDomain(q2) || gradient.size() != q1.size())
+            {
+                return false;
+            }
+            std::array<double, MAX_NETWORK_WIDTH> a, b, g;
+            for (Eigen::Index i = 0; i < q1.size(); ++i)
+            {
+                a[static_cast<std::size_t>(i)] = q1[i];
+                b[static_cast<std::size_t>(i)] = q2[i];
+            }
+            evaluateRaw(a.data(), b.data(), g.data(), nullptr);
+            for (Eigen::Index i = 0; i < q1.size(); ++i)
+            {
+                gradient[i] = g[static_cast<std::size_t>(i)];
+            }
+            return true;
+        }
+
+        double NeuralEnergyField::evaluate(const Eigen::Ref<const Eigen::VectorXd> &q1,
+                                           const Eigen::Ref<const Eigen::VectorXd> &q2,
+                                           Eigen::Ref<Eigen::VectorXd> grad1, Eigen::Ref<Eigen::VectorXd> grad2) const
+        {
+            if (!inDomain(q1) || !inDomain(q2) || grad1.size() != q1.size() || grad2.size() != q1.size())
+            {
+                return std::numeric_limits<double>::infinity();
+            }
+            std::array<double, MAX_NETWORK_WIDTH> a, b, g1, g2;
+            for (Eigen::Index i = 0; i < q1.size(); ++i)
+            {
+                a[static_cast<std::size_t>(i)] = q1[i];
+                b[static_cast<std::size_t>(i)] = q2[i];
+            }
+            const double u = evaluateRaw(a.data(), b.data(), g1.data(), g2.data());
+            for (Eigen::Index i = 0; i < q1.size(); ++i)
+            {
+                grad1[i] = g1[static_cast<std::size_t>(i)];
+                grad2[i] = g2[static_cast<std::size_t>(i)];
+            }
+            return u;
+        }
+
+        void NeuralEnergyField::valueBatch(const Eigen::Ref<const Eigen::MatrixXd> &q1,
+                                           const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                                           Eigen::Ref<Eigen::VectorXd> values) const
+        {
+            const Eigen::Index m = std::min({q1.cols(), q2.cols(), values.size()});
+            for (Eigen::Index k = 0; k < m; ++k)
+            {
+                values[k] = value(q1.col(k), q2.col(k));
+            }
+        }
+
+        void NeuralEnergyField::gradientBatch(const Eigen::Ref<const Eigen::MatrixXd> &q1,
+                                              const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                                              Eigen::Ref<Eigen::VectorXd> values,
+                                              Eigen::Ref<Eigen::MatrixXd> grad1) const
+        {
+            const Eigen::Index m = std::min({q1.cols(), q2.cols(), values.size(), grad1.cols()});
+            for (Eigen::Index k = 0; k < m; ++k)
+            {
+                if (!inDomain(q1.col(k)) || !inDomain(q2.col(k)) || grad1.rows() != q1.rows())
+                {
+                    values[k] = std::numeric_limits<double>::infinity();
+                    continue;
+                }
+                std::array<double, MAX_NETWORK_WIDTH> a, b, g;
+                for (Eigen::Index i = 0; i < q1.rows(); ++i)
+                {
+                    a[static_cast<std::size_t>(i)] = q1(i, k);
+                    b[static_cast<std::size_t>(i)] = q2(i, k);
+                }
+                values[k] = evaluateRaw(a.data(), b.data(), g.data(), nullptr);
+                for (Eigen::Index i = 0; i < q1.rows(); ++i)
+                {
+                    grad1(i, k) = g[static_cast<std::size_t>(i)];
+                }
+            }
+        }
+    }  // namespace field
+}  // namespace ompl_kef

@@ -1,0 +1,321 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/field/neural/NeuralModelFile.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace ompl_kef
+{
+    namespace field
+    {
+        namespace
+        {
+            constexpr const char *MAGIC = "kef-neural-model";
+
+            std::string number(double v)
+            {
+                char buffer[64];
+                const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+                return std::string(buffer, result.ptr);
+            }
+
+            std::string hex64(std::uint64_t v)
+            {
+                char buffer[17];
+                std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
+                return buffer;
+            }
+
+            /** Reads the lines of a model file with their line numbers, for messages. */
+            class Reader
+            {
+            public:
+                Reader(std::string path, const std::string &body) : path_(std::move(path))
+                {
+                    std::istringstream in(body);
+                    std::string line;
+                    while (std::getline(in, line))
+                    {
+                        lines_.push_back(line);
+                    }
+                }
+
+                [[noreturn]] void fail(const std::string &what) const
+                {
+                    throw Exception("model file '" + path_ + "' line " + std::to_string(next_ + 1), what);
+                }
+
+                /** The words of the next line, whose first word must be \p key. */
+                std::vector<std::string> expect(const std::string &key)
+                {
+                    if (next_ >= lines_.size())
+                    {
+                        fail("missing '" + key + "' (the file is truncated)");
+                    }
+                    std::istringstream words(lines_[next_]);
+                    std::vector<std::string> out;
+                    std::string w;
+                    while (words >> w)
+                    {
+                        out.push_back(w);
+                    }
+                    if (out.empty() || out[0] != key)
+                    {
+                        fail("expected '" + key + "'");
+                    }
+                    ++next_;
+                    return out;
+                }
+
+                bool peek(const std::string &key) const
+                {
+                    return next_ < lines_.size() && lines_[next_].rfind(key + " ", 0) == 0;
+                }
+
+                std::string rawLine()
+                {
+                    if (next_ >= lines_.size())
+                    {
+                        fail("missing a parameter value (the file is truncated)");
+                    }
+                    return lines_[next_++];
+                }
+
+                double toNumber(const std::string &text, const std::string &what) const
+                {
+                    double v = 0.0;
+                    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+                    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v))
+                    {
+                        fail(what + ": '" + text + "' is not a finite number");
+                    }
+                    return v;
+                }
+
+                unsigned long toCount(const std::string &text, const std::string &what) const
+                {
+                    unsigned long v = 0;
+                    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+                    if (r.ec != std::errc() || r.ptr != text.data() + text.size())
+                    {
+                        fail(what + ": '" + text + "' is not a non-negative integer");
+                    }
+                    return v;
+                }
+
+                std::size_t line() const { return next_; }
+
+            private:
+                std::string path_;
+                std::vector<std::string> lines_;
+                std::size_t next_{0};
+            };
+        }  // namespace
+
+        std::uint64_t fnv1a64(const std::string &bytes)
+        {
+            std::uint64_t h = 0xcbf29ce484222325ULL;
+            for (unsigned char c : bytes)
+            {
+                h ^= c;
+                h *= 0x100000001b3ULL;
+            }
+            return h;
+        }
+
+        void saveNeuralModel(const NeuralEnergyField &field, const std::string &path,
+                             const std::map<std::string, std::string> &meta)
+        {
+            const NetworkArchitecture &arch = field.network().architecture();
+            std::string body = std::string(MAGIC) + " " + std::to_string(NEURAL_MODEL_FORMAT_VERSION) + "\n";
+            body += "robot " + field.robotName() + "\n";
+            body += "joints " + std::to_string(arch.joints) + "\n";
+            body += "activation " + toString(arch.activation) + "\n";
+            body += "features " + toString(arch.features) + "\n";
+            body += "hidden";
+            for (unsigned int w : arch.hidden)
+            {
+                body += " " + std::to_string(w);
+            }
+            body += "\nlower";
+            for (Eigen::Index i = 0; i < field.lowerBounds().size(); ++i)
+            {
+                body += " " + number(field.lowerBounds()[i]);
+            }
+            body += "\nupper";
+            for (Eigen::Index i = 0; i < field.upperBounds().size(); ++i)
+            {
+                body += " " + number(field.upperBounds()[i]);
+            }
+            body += "\noutput_scale " + number(field.outputScale()) + "\n";
+            for (const auto &[key, value] : meta)
+            {
+                if (key.find_first_of(" \t\n") != std::string::npos || value.find('\n') != std::string::npos)
+                {
+                    throw Exception("model meta '" + key + "'", "keys may not hold blanks, values no newline");
+                }
+                body += "meta " + key + " " + value + "\n";
+            }
+            const Eigen::VectorXd &theta = field.network().parameters();
+            body += "parameters " + std::to_string(theta.size()) + "\n";
+            for (Eigen::Index i = 0; i < theta.size(); ++i)
+            {
+                body += number(theta[i]) + "\n";
+            }
+            body += "checksum " + hex64(fnv1a64(body)) + "\n";
+            std::ofstream out(path, std::ios::binary);
+            out << body;
+            out.close();
+            if (!out)
+            {
+                throw Exception("model file '" + path + "'", "cannot be written");
+            }
+        }
+
+        NeuralModel loadNeuralModel(const std::string &path, const std::string &expectedRobot)
+        {
+            std::ifstream in(path, std::ios::binary);
+            if (!in)
+            {
+                throw Exception("model file '" + path + "'", "cannot be opened");
+            }
+            std::ostringstream all;
+            all << in.rdbuf();
+            const std::string text = all.str();
+            Reader reader(path, text);
+            const std::string where = "model file '" + path + "'";
+            {
+                if (text.rfind(MAGIC, 0) != 0)
+                {
+                    throw Exception(where, "not a kef neural model (expected first line '" + std::string(MAGIC) +
+                                               " <version>')");
+                }
+                const auto head = reader.expect(MAGIC);
+                const unsigned long version = head.size() == 2 ? reader.toCount(head[1], "version") : 0;
+                if (version == 0)
+                {
+                    throw Exception(where, "malformed version line");
+                }
+                if (version > NEURAL_MODEL_FORMAT_VERSION)
+                {
+                    throw Exception(where, "format version " + std::to_string(version) +
+                                               " is newer than this build reads (" +
+                                               std::to_string(NEURAL_MODEL_FORMAT_VERSION) + "); update ompl_kef");
+                }
+            }
+            // The checksum covers every byte before its line; check it first so that a corrupt file is
+            // reported as such, not as whatever field the corruption happened to hit.
+            const std::size_t at = text.rfind("\nchecksum ");
+            if (at == std::string::npos)
+            {
+                throw Exception(where, "no checksum line (the file is truncated)");
+            }
+            const std::string stored = text.substr(at + 10, text.find('\n', at + 1) - (at + 10));
+            const std::string computed = hex64(fnv1a64(text.substr(0, at + 1)));
+            if (stored != computed)
+            {
+                throw Exception(where, "checksum mismatch (stored " + stored + ", computed " + computed +
+                                           "): the file is corrupt or was edited");
+            }
+            Reader body(path, text.substr(0, at + 1));
+            body.expect(MAGIC);
+            NetworkArchitecture arch;
+            const auto robot = body.expect("robot");
+            if (robot.size() != 2)
+            {
+                body.fail("expected 'robot <name>'");
+            }
+            if (!expectedRobot.empty() && robot[1] != expectedRobot)
+            {
+                throw Exception(where, "is a model of robot '" + robot[1] + "', expected robot '" + expectedRobot +
+                                           "'");
+            }
+            const auto joints = body.expect("joints");
+            arch.joints = joints.size() == 2 ? static_cast<unsigned int>(body.toCount(joints[1], "joints")) : 0;
+            const auto activation = body.expect("activation");
+            const auto features = body.expect("features");
+            if (activation.size() != 2 || features.size() != 2)
+            {
+                body.fail("expected 'activation <name>' and 'features <name>'");
+            }
+            arch.activation = parseActivation(activation[1]);
+            arch.features = parseInputFeatures(features[1]);
+            const auto hidden = body.expect("hidden");
+            arch.hidden.clear();
+            for (std::size_t i = 1; i < hidden.size(); ++i)
+            {
+                arch.hidden.push_back(static_cast<unsigned int>(body.toCount(hidden[i], "hidden width")));
+            }
+            auto readVector = [&](const std::string &key) {
+                const auto words = body.expect(key);
+                if (words.size() != arch.joints + 1)
+                {
+                    body.fail("'" + key + "' has " + std::to_string(words.size() - 1) + " values; expected " +
+                              std::to_string(arch.joints));
+                }
+                Eigen::VectorXd v(arch.joints);
+                for (unsigned int i = 0; i < arch.joints; ++i)
+                {
+                    v[i] = body.toNumber(words[i + 1], key);
+                }
+                return v;
+            };
+            Eigen::VectorXd lower = readVector("lower"), upper = readVector("upper");
+            const auto scale = body.expect("output_scale");
+            if (scale.size() != 2)
+            {
+                body.fail("expected 'output_scale <number>'");
+            }
+            const double outputScale = body.toNumber(scale[1], "output_scale");
+            NeuralModel model;
+            while (body.peek("meta"))
+            {
+                const std::string line = body.rawLine();
+                const std::size_t keyEnd = line.find(' ', 5);
+                model.meta[line.substr(5, keyEnd == std::string::npos ? std::string::npos : keyEnd - 5)] =
+                    keyEnd == std::string::npos ? "" : line.substr(keyEnd + 1);
+            }
+            EikonalNetwork network(arch);
+            const auto count = body.expect("parameters");
+            const unsigned long expected = network.parameters().size();
+            if (count.size() != 2 || body.toCount(count[1], "parameters") != expected)
+            {
+                body.fail("parameter count does not match the architecture (expected " + std::to_string(expected) +
+                          ")");
+            }
+            Eigen::VectorXd theta(static_cast<Eigen::Index>(expected));
+            for (unsigned long i = 0; i < expected; ++i)
+            {
+                theta[static_cast<Eigen::Index>(i)] = body.toNumber(body.rawLine(), "parameter");
+            }
+            network.setParameters(theta);
+            model.field = std::make_shared<NeuralEnergyField>(robot[1], lower, upper, std::move(network), outputScale);
+            return model;
+        }
+
+        std::string resolveNeuralModelPath(const std::string &spec, const std::vector<std::string> &searchDirs)
+        {
+            if (std::ifstream(spec).good())
+            {
+                return spec;
+            }
+            std::string tried = "'" + spec + "'";
+            for (const std::string &dir : searchDirs)
+            {
+                const std::string candidate = dir + "/" + spec + ".kefnn";
+                if (std::ifstream(candidate).good())
+                {
+                    return candidate;
+                }
+                tried += ", '" + candidate + "'";
+            }
+            throw Exception("model '" + spec + "'", "not found; looked for " + tried);
+        }
+    }  // namespace field
+}  // namespace ompl_kef

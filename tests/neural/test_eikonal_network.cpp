@@ -1,0 +1,247 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+
+#include <ompl_kef/field/neural/EikonalNetwork.h>
+#include <ompl_kef/field/neural/EikonalTrainer.h>
+#include <ompl_kef/field/neural/NeuralEnergyField.h>
+#include <ompl_kef/field/neural/NeuralRandom.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
+#include <cmath>
+
+using namespace ompl_kef;
+using namespace ompl_kef::field;
+
+namespace
+{
+    NetworkArchitecture smallArchitecture(Activation a, InputFeatures f)
+    {
+        NetworkArchitecture arch;
+        arch.joints = 2;
+        arch.hidden = {7, 5};
+        arch.activation = a;
+        arch.features = f;
+        return arch;
+    }
+
+    Eigen::VectorXd randomVector(SplitMix64 &rng, Eigen::Index n, double scale = 1.0)
+    {
+        Eigen::VectorXd v(n);
+        for (Eigen::Index i = 0; i < n; ++i)
+        {
+            v[i] = scale * (2.0 * rng.uniform() - 1.0);
+        }
+        return v;
+    }
+
+    /** A network with random (not Glorot-zero-bias) parameters, so that every term is exercised. */
+    EikonalNetwork randomNetwork(const NetworkArchitecture &arch, std::uint64_t seed)
+    {
+        EikonalNetwork net(arch);
+        SplitMix64 rng(seed);
+        net.setParameters(randomVector(rng, net.parameters().size(), 0.8));
+        return net;
+    }
+
+    NeuralEnergyField planarField(const EikonalNetwork &net)
+    {
+        const double pi = M_PI;
+        return NeuralEnergyField("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net, 2.5);
+    }
+
+    class NetworkDerivatives : public ::testing::TestWithParam<Activation>
+    {
+    };
+}  // namespace
+
+TEST_P(NetworkDerivatives, InputGradientTangentAndSecondOrderParameterGradientMatchFiniteDifferences)
+{
+    const NetworkArchitecture arch = smallArchitecture(GetParam(), InputFeatures::JOINTS_SIN_COS);
+    EikonalNetwork net = randomNetwork(arch, 11);
+    SplitMix64 rng(5);
+    const Eigen::Index in = arch.inputSize();
+    const Eigen::VectorXd x = randomVector(rng, in), v = randomVector(rng, in);
+    std::vector<double> scratch(net.querySize()), tape(net.tapeSize()), work(net.scratchSize());
+    Eigen::VectorXd gx(in);
+    const double u = net.inputGradient(x.data(), gx.data(), scratch.data());
+    EXPECT_NEAR(u, net.forward(x.data(), scratch.data()), 1e-14);
+    const double h = 1e-6;
+    for (Eigen::Index i = 0; i < in; ++i)
+    {
+        Eigen::VectorXd xp = x, xm = x;
+        xp[i] += h;
+        xm[i] -= h;
+        const double fd = (net.forward(xp.data(), scratch.data()) - net.forward(xm.data(), scratch.data())) / (2 * h);
+        EXPECT_NEAR(gx[i], fd, 1e-8) << "input " << i;
+    }
+    // Tangent t = grad u . v.
+    EXPECT_NEAR(net.forwardTape(x.data(), tape.data()), u, 1e-14);
+    const double t = net.tangentFromTape(v.data(), tape.data());
+    EXPECT_NEAR(t, gx.dot(v), 1e-12);
+    // d(alpha u + beta t)/dtheta against central differences of u and t in theta.
+    const double alpha = 0.7, beta = -1.3;
+    Eigen::VectorXd grad = Eigen::VectorXd::Zero(net.parameters().size());
+    net.backwardFromTape(alpha, beta, tape.data(), grad.data(), work.data());
+    const Eigen::VectorXd theta = net.parameters();
+    auto objective = [&](const Eigen::VectorXd &th) {
+        EikonalNetwork copy = net;
+        copy.setParameters(th);
+        std::vector<double> tp(copy.tapeSize());
+        const double uu = copy.forwardTape(x.data(), tp.data());
+        const double tt = copy.tangentFromTape(v.data(), tp.data());
+        return alpha * uu + beta * tt;
+    };
+    double maxError = 0.0;
+    for (Eigen::Index k = 0; k < theta.size(); ++k)
+    {
+        Eigen::VectorXd tp = theta, tm = theta;
+        tp[k] += h;
+        tm[k] -= h;
+        const double fd = (objective(tp) - objective(tm)) / (2 * h);
+        maxError = std::max(maxError, std::abs(fd - grad[k]));
+    }
+    EXPECT_LT(maxError, 1e-7);
+}
+
+INSTANTIATE_TEST_SUITE_P(Activations, NetworkDerivatives,
+                         ::testing::Values(Activation::TANH, Activation::SOFTPLUS, Activation::SILU));
+
+TEST(NeuralEnergyField, SymmetricZeroOnDiagonalAndGradientsMatchFiniteDifferences)
+{
+    for (InputFeatures f : {InputFeatures::JOINTS, InputFeatures::JOINTS_SIN_COS})
+    {
+        const NeuralEnergyField field = planarField(randomNetwork(smallArchitecture(Activation::TANH, f), 3));
+        SplitMix64 rng(7);
+        for (int trial = 0; trial < 20; ++trial)
+        {
+            const Eigen::VectorXd a = randomVector(rng, 2, 3.0), b = randomVector(rng, 2, 3.0);
+            const double U = field.value(a, b);
+            EXPECT_GT(U, 0.0);
+            EXPECT_DOUBLE_EQ(U, field.value(b, a));
+            EXPECT_EQ(field.value(a, a), 0.0);
+            Eigen::VectorXd g1(2), g2(2), g(2);
+            EXPECT_NEAR(field.evaluate(a, b, g1, g2), U, 1e-14 * U);
+            ASSERT_TRUE(field.gradient(a, b, g));
+            EXPECT_NEAR((g - g1).norm(), 0.0, 1e-14);
+            const double h = 1e-6;
+            for (int i = 0; i < 2; ++i)
+            {
+                Eigen::VectorXd ap = a, am = a, bp = b, bm = b;
+                ap[i] += h;
+                am[i] -= h;
+                bp[i] += h;
+                bm[i] -= h;
+                EXPECT_NEAR(g1[i], (field.value(ap, b) - field.value(am, b)) / (2 * h), 1e-7);
+                EXPECT_NEAR(g2[i], (field.value(a, bp) - field.value(a, bm)) / (2 * h), 1e-7);
+            }
+            // Symmetry of the gradients: grad_{q1} U(a, b) = grad_{q2} U(b, a).
+            Eigen::VectorXd s1(2), s2(2);
+            field.evaluate(b, a, s1, s2);
+            EXPECT_NEAR((s2 - g1).norm(), 0.0, 1e-12);
+        }
+    }
+}
+
+TEST(NeuralEnergyField, OutsideDomainIsInfiniteAndBatchesMatchSingleQueries)
+{
+    const NeuralEnergyField field =
+        planarField(randomNetwork(smallArchitecture(Activation::SILU, InputFeatures::JOINTS_SIN_COS), 4));
+    Eigen::VectorXd g(2);
+    EXPECT_TRUE(std::isinf(field.value(Eigen::Vector2d(4.0, 0.0), Eigen::Vector2d(0.0, 0.0))));
+    EXPECT_TRUE(std::isinf(field.value(Eigen::Vector2d(NAN, 0.0), Eigen::Vector2d(0.0, 0.0))));
+    EXPECT_TRUE(std::isinf(field.value(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 0.0))));
+    EXPECT_FALSE(field.gradient(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.0, -4.0), g));
+    SplitMix64 rng(9);
+    Eigen::MatrixXd q1(2, 17), q2(2, 17), g1(2, 17);
+    for (int k = 0; k < 17; ++k)
+    {
+        q1.col(k) = randomVector(rng, 2, 3.0);
+        q2.col(k) = randomVector(rng, 2, 3.0);
+    }
+    Eigen::VectorXd values(17), values2(17);
+    field.valueBatch(q1, q2, values);
+    field.gradientBatch(q1, q2, values2, g1);
+    for (int k = 0; k < 17; ++k)
+    {
+        EXPECT_EQ(values[k], field.value(q1.col(k), q2.col(k)));
+        EXPECT_NEAR(values2[k], values[k], 1e-14 * values[k]);
+        ASSERT_TRUE(field.gradient(q1.col(k), q2.col(k), g));
+        EXPECT_EQ((g - g1.col(k)).norm(), 0.0);
+    }
+}
+
+TEST(EikonalLoss, GradientMatchesFiniteDifferencesAndDoesNotDependOnThreads)
+{
+    const auto robot = robots::loadRobot("planar2");
+    NeuralEnergyField field =
+        planarField(randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS_SIN_COS), 21));
+    SplitMix64 rng(13);
+    Eigen::MatrixXd q1(2, 24), q2(2, 24);
+    for (int k = 0; k < 24; ++k)
+    {
+        q1.col(k) = randomVector(rng, 2, 3.0);
+        q2.col(k) = randomVector(rng, 2, 3.0);
+    }
+    Eigen::VectorXd grad, grad2;
+    const double loss = eikonalLoss(field, *robot, q1, q2, &grad, 1);
+    const double loss2 = eikonalLoss(field, *robot, q1, q2, &grad2, 2);
+    EXPECT_GT(loss, 0.0);
+    EXPECT_EQ(loss, loss2);
+    EXPECT_EQ((grad - grad2).norm(), 0.0);
+    EXPECT_EQ(loss, eikonalLoss(field, *robot, q1, q2, nullptr, 1));
+    const Eigen::VectorXd theta = field.network().parameters();
+    const double h = 1e-6;
+    double maxError = 0.0, maxGrad = 0.0;
+    for (Eigen::Index k = 0; k < theta.size(); ++k)
+    {
+        Eigen::VectorXd tp = theta, tm = theta;
+        tp[k] += h;
+        tm[k] -= h;
+        field.setParameters(tp);
+        const double lp = eikonalLoss(field, *robot, q1, q2, nullptr, 1);
+        field.setParameters(tm);
+        const double lm = eikonalLoss(field, *robot, q1, q2, nullptr, 1);
+        maxError = std::max(maxError, std::abs((lp - lm) / (2 * h) - grad[k]));
+        maxGrad = std::max(maxGrad, std::abs(grad[k]));
+    }
+    EXPECT_GT(maxGrad, 1e-3);
+    EXPECT_LT(maxError, 1e-7 * std::max(1.0, maxGrad));
+    // The residuals agree with the loss: L = sqrt(mean of the squares at both ends).
+    field.setParameters(theta);
+    const Eigen::VectorXd s1 = eikonalResiduals(field, *robot, q1, q2);
+    const Eigen::VectorXd s2 = eikonalResiduals(field, *robot, q2, q1);
+    EXPECT_NEAR(std::sqrt((s1.squaredNorm() + s2.squaredNorm()) / 48.0), loss, 1e-12);
+}
+
+TEST(EikonalTraining, DeterministicForASeedAndReducesTheLoss)
+{
+    const auto robot = robots::loadRobot("planar2");
+    NetworkArchitecture arch;
+    arch.joints = 2;
+    arch.hidden = {16, 16};
+    TrainingOptions options;
+    options.steps = 150;
+    options.batchSize = 64;
+    options.warmupSteps = 10;
+    options.learningRate = 1e-2;
+    options.malaChains = 16;
+    options.seed = 42;
+    std::vector<double> losses;
+    options.threads = 1;
+    const auto a = trainEikonalField(robot, arch, options, [&](const TrainingProgress &p) { losses.push_back(p.loss); });
+    options.threads = 2;
+    const auto b = trainEikonalField(robot, arch, options);
+    EXPECT_EQ((a->network().parameters() - b->network().parameters()).norm(), 0.0);
+    ASSERT_EQ(losses.size(), 150u);
+    double first = 0.0, last = 0.0;
+    for (int i = 0; i < 10; ++i)
+    {
+        first += losses[i] / 10;
+        last += losses[losses.size() - 1 - i] / 10;
+    }
+    EXPECT_LT(last, 0.5 * first) << "first " << first << " last " << last;
+    options.seed = 43;
+    const auto c = trainEikonalField(robot, arch, options);
+    EXPECT_GT((a->network().parameters() - c->network().parameters()).norm(), 0.0);
+}

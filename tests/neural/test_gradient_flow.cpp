@@ -1,0 +1,97 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+
+#include <ompl_kef/field/neural/GradientFlowGeodesic.h>
+#include <ompl_kef/field/neural/NeuralModelFile.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
+#include <cmath>
+
+using namespace ompl_kef;
+using namespace ompl_kef::field;
+
+namespace
+{
+    /** U(a, b) = sqrt((a - b)^T A (a - b)) for a fixed SPD A: a field whose flow must reach the goal. */
+    class QuadraticField : public PairwiseEnergyField
+    {
+    public:
+        explicit QuadraticField(Eigen::Matrix2d A) : A_(std::move(A)) {}
+        unsigned int dimension() const override { return 2; }
+        double value(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b) const override
+        {
+            const Eigen::Vector2d d = a - b;
+            return std::sqrt(d.dot(A_ * d));
+        }
+        bool gradient(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
+                      Eigen::Ref<Eigen::VectorXd> g) const override
+        {
+            const double U = value(a, b);
+            g = U > 0.0 ? Eigen::Vector2d(A_ * (a - b) / U) : Eigen::Vector2d::Zero();
+            return true;
+        }
+
+    private:
+        Eigen::Matrix2d A_;
+    };
+}  // namespace
+
+TEST(DiscreteGeodesic, RelaxesABentPathOntoTheKnownGeodesicAtTheElbowStretchedOut)
+{
+    // At q2 = pi the arm folds back: M11 = 12 + 8 cos q2 = 4 is its minimum over q2, dM/dq2 = 0 there, so the
+    // line q2 = pi is a locally minimal geodesic of metric length sqrt(4) |dq1| = 2 |dq1|.
+    const auto robot = robots::loadRobot("planar2");
+    auto data = robot->createData();
+    const double pi = M_PI;
+    robots::JointPath bent = {Eigen::Vector2d(-1.0, pi), Eigen::Vector2d(0.0, pi - 0.4), Eigen::Vector2d(1.0, pi)};
+    const double before = robots::pathMetricLength(*robot, *data, bent);
+    DiscreteGeodesicOptions options;
+    options.segments = 32;
+    const robots::JointPath relaxed = relaxDiscreteGeodesic(*robot, *data, bent, options);
+    ASSERT_EQ(relaxed.size(), 33u);
+    EXPECT_EQ(relaxed.front(), bent.front());
+    EXPECT_EQ(relaxed.back(), bent.back());
+    const double after = robots::pathMetricLength(*robot, *data, relaxed);
+    EXPECT_GT(before, 4.1);
+    EXPECT_NEAR(after, 4.0, 1e-4);
+}
+
+TEST(GradientFlowGeodesic, ReachesTheGoalOfADescentFieldWithinTolerance)
+{
+    const auto robot = robots::loadRobot("planar2");
+    auto data = robot->createData();
+    Eigen::Matrix2d A;
+    A << 3.0, 1.0, 1.0, 2.0;
+    const QuadraticField field(A);
+    const Eigen::Vector2d start(-0.5, -0.8), goal(2.5, 2.0);
+    GradientFlowOptions options;
+    const GradientFlowResult r = gradientFlowGeodesic(field, *robot, *data, start, goal, options);
+    ASSERT_TRUE(r.reached);
+    EXPECT_GT(r.steps, 10u);
+    EXPECT_EQ(r.path.front(), Eigen::VectorXd(start));
+    EXPECT_EQ(r.path.back(), Eigen::VectorXd(goal));
+    for (std::size_t i = 1; i < r.path.size(); ++i)
+    {
+        EXPECT_LE(field.value(r.path[i], goal), field.value(r.path[i - 1], goal) + 1e-12);
+        EXPECT_TRUE(robot->isWithinBounds(r.path[i]));
+    }
+}
+
+TEST(GradientFlowGeodesic, ShippedPlanar2ModelGivesAPathNearTheLocallyOptimalGeodesic)
+{
+    const std::string path = std::string(OMPL_KEF_SOURCE_DIR) + "/models/planar2.kefnn";
+    const NeuralModel model = loadNeuralModel(path, "planar2");
+    const auto robot = robots::loadRobot("planar2");
+    auto data = robot->createData();
+    const Eigen::Vector2d start(-0.5, -0.8), goal(2.5, 2.0);
+    const GradientFlowResult r = gradientFlowGeodesic(*model.field, *robot, *data, start, goal);
+    ASSERT_TRUE(r.reached);
+    const double flow = robots::pathMetricLength(*robot, *data, r.path);
+    const double straight = robots::pathMetricLength(*robot, *data, {start, goal});
+    const robots::JointPath reference = relaxDiscreteGeodesic(*robot, *data, r.path);
+    const double optimal = robots::pathMetricLength(*robot, *data, reference);
+    EXPECT_LT(flow, straight);
+    EXPECT_LT(flow, 1.03 * optimal);
+    EXPECT_NEAR(model.field->value(start, goal), optimal, 0.03 * optimal);
+}

@@ -1,0 +1,136 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/field/neural/NeuralModelFile.h>
+#include <ompl_kef/field/neural/NeuralRandom.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+using namespace ompl_kef;
+using namespace ompl_kef::field;
+
+namespace
+{
+    std::shared_ptr<NeuralEnergyField> sampleField()
+    {
+        NetworkArchitecture arch;
+        arch.joints = 3;
+        arch.hidden = {6, 4, 5};
+        arch.activation = Activation::SILU;
+        EikonalNetwork net(arch);
+        net.initialise(77);
+        Eigen::VectorXd theta = net.parameters();
+        theta[theta.size() - 1] = 0.123456789012345678;
+        net.setParameters(theta);
+        return std::make_shared<NeuralEnergyField>("robot3", Eigen::Vector3d(-1, -2, -3), Eigen::Vector3d(1, 2, 0.5),
+                                                   net, 1.0 / 3.0);
+    }
+
+    std::string tempPath(const std::string &name)
+    {
+        return testing::TempDir() + "neural_model_" + name;
+    }
+
+    std::string readAll(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+
+    void writeAll(const std::string &path, const std::string &text)
+    {
+        std::ofstream(path, std::ios::binary) << text;
+    }
+
+    /** Expects loading \p path to throw an ompl_kef::Exception whose message names the file and holds
+        \p needle. */
+    void expectLoadError(const std::string &path, const std::string &needle, const std::string &robot = "")
+    {
+        try
+        {
+            loadNeuralModel(path, robot);
+            ADD_FAILURE() << "no error for " << path;
+        }
+        catch (const Exception &e)
+        {
+            const std::string what = e.what();
+            EXPECT_NE(what.find(path), std::string::npos) << what;
+            EXPECT_NE(what.find(needle), std::string::npos) << what;
+        }
+    }
+}  // namespace
+
+TEST(NeuralModelFile, RoundTripIsExact)
+{
+    const auto field = sampleField();
+    const std::string path = tempPath("roundtrip.kefnn");
+    saveNeuralModel(*field, path, {{"command", "kef train --robot robot3 --steps 5"}, {"seed", "7"}});
+    const NeuralModel model = loadNeuralModel(path, "robot3");
+    EXPECT_EQ(model.field->robotName(), "robot3");
+    EXPECT_EQ(model.field->dimension(), 3u);
+    EXPECT_EQ(model.field->network().architecture().hidden, (std::vector<unsigned int>{6, 4, 5}));
+    EXPECT_EQ(model.field->network().architecture().activation, Activation::SILU);
+    EXPECT_EQ((model.field->network().parameters() - field->network().parameters()).norm(), 0.0);
+    EXPECT_EQ(model.field->outputScale(), field->outputScale());
+    EXPECT_EQ(model.field->lowerBounds(), field->lowerBounds());
+    EXPECT_EQ(model.meta.at("command"), "kef train --robot robot3 --steps 5");
+    EXPECT_EQ(model.meta.at("seed"), "7");
+    const Eigen::Vector3d a(0.1, -0.5, 0.2), b(-0.7, 1.5, -2.0);
+    EXPECT_EQ(model.field->value(a, b), field->value(a, b));
+}
+
+TEST(NeuralModelFile, ClearErrorsForOtherRobotTruncatedCorruptFutureAndForeignFiles)
+{
+    const auto field = sampleField();
+    const std::string good = tempPath("good.kefnn");
+    saveNeuralModel(*field, good);
+    const std::string text = readAll(good);
+
+    expectLoadError(good, "robot 'robot3', expected robot 'franka'", "franka");
+
+    const std::string truncated = tempPath("truncated.kefnn");
+    writeAll(truncated, text.substr(0, text.size() / 2));
+    expectLoadError(truncated, "truncated");
+
+    const std::string corrupt = tempPath("corrupt.kefnn");
+    std::string flipped = text;
+    const std::size_t at = flipped.find("parameters");
+    flipped[flipped.find('\n', at) + 3] ^= 0x01;  // one bit of a weight
+    writeAll(corrupt, flipped);
+    expectLoadError(corrupt, "checksum mismatch");
+
+    const std::string future = tempPath("future.kefnn");
+    std::string newer = text;
+    newer.replace(0, newer.find('\n'), "kef-neural-model 2");
+    writeAll(future, newer);
+    expectLoadError(future, "format version 2 is newer than this build reads (1)");
+
+    const std::string foreign = tempPath("foreign.kefnn");
+    writeAll(foreign, "q1,q2\n0,0\n");
+    expectLoadError(foreign, "not a kef neural model");
+
+    expectLoadError(tempPath("missing.kefnn"), "cannot be opened");
+    // A structurally wrong file with a valid checksum (hand-edited, then re-stamped).
+    std::string body = text.substr(0, text.rfind("checksum "));
+    body.replace(body.find("hidden 6 4 5"), 12, "hidden 6 4 7");
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(body)));
+    const std::string restamped = tempPath("restamped.kefnn");
+    writeAll(restamped, body + "checksum " + hex + "\n");
+    expectLoadError(restamped, "parameter count does not match the architecture");
+}
+
+TEST(NeuralModelFile, ResolvesNamesInSearchDirectories)
+{
+    const auto field = sampleField();
+    saveNeuralModel(*field, testing::TempDir() + "named_model.kefnn");
+    EXPECT_EQ(resolveNeuralModelPath("named_model", {"/nonexistent", testing::TempDir()}),
+              testing::TempDir() + "/named_model.kefnn");
+    EXPECT_THROW(resolveNeuralModelPath("no_such_model", {testing::TempDir()}), Exception);
+}

@@ -1,0 +1,135 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/field/neural/RiemannianMala.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
+#include <Eigen/LU>
+
+#include <cmath>
+
+using namespace ompl_kef;
+using namespace ompl_kef::field;
+
+namespace
+{
+    constexpr int BINS = 20;
+    /** chi-square with 19 degrees of freedom: P(X > 43.82) = 0.001. */
+    constexpr double CHI2_CRITICAL_19 = 43.82;
+
+    /** Expected fraction of samples per bin of joint \p joint under rho ~ sqrt(det M(q)), integrated on a
+        fine grid of the whole box (midpoint rule, 400 x 400) from the robot's own mass matrix. */
+    std::vector<double> gridMarginal(const robots::RobotModel &robot, int joint)
+    {
+        auto data = robot.createData();
+        const int G = 400;
+        std::vector<double> mass(BINS, 0.0);
+        double total = 0.0;
+        Eigen::Vector2d q;
+        const Eigen::VectorXd &lo = robot.lowerBounds(), &hi = robot.upperBounds();
+        for (int i = 0; i < G; ++i)
+        {
+            for (int j = 0; j < G; ++j)
+            {
+                q[0] = lo[0] + (i + 0.5) * (hi[0] - lo[0]) / G;
+                q[1] = lo[1] + (j + 0.5) * (hi[1] - lo[1]) / G;
+                const double w = std::sqrt(robots::computeMassMatrix(robot, *data, q).determinant());
+                const int k = (joint == 0 ? i : j) * BINS / G;
+                mass[k] += w;
+                total += w;
+            }
+        }
+        for (double &m : mass)
+        {
+            m /= total;
+        }
+        return mass;
+    }
+
+    double chiSquare(const std::vector<Eigen::VectorXd> &samples, int joint, const robots::RobotModel &robot,
+                     const std::vector<double> &expected)
+    {
+        std::vector<double> counts(BINS, 0.0);
+        const double lo = robot.lowerBounds()[joint], hi = robot.upperBounds()[joint];
+        for (const auto &q : samples)
+        {
+            const int k = std::min(BINS - 1, static_cast<int>((q[joint] - lo) / (hi - lo) * BINS));
+            counts[k] += 1.0;
+        }
+        double chi2 = 0.0;
+        for (int k = 0; k < BINS; ++k)
+        {
+            const double e = expected[k] * samples.size();
+            chi2 += (counts[k] - e) * (counts[k] - e) / e;
+        }
+        return chi2;
+    }
+}  // namespace
+
+TEST(RiemannianMala, SamplesFollowSqrtDetMOnPlanar2AndAUniformSamplerFailsTheSameTest)
+{
+    const auto robot = robots::loadRobot("planar2");
+    RiemannianMala mala(robot, 0.5);
+    SplitMix64 rng(2024);
+    std::vector<Eigen::VectorXd> samples, uniformSamples;
+    unsigned long accepted = 0, proposed = 0;
+    const Eigen::VectorXd &lo = robot->lowerBounds(), &hi = robot->upperBounds();
+    for (int c = 0; c < 400; ++c)
+    {
+        Eigen::Vector2d q(lo[0] + rng.uniform() * (hi[0] - lo[0]), lo[1] + rng.uniform() * (hi[1] - lo[1]));
+        RiemannianMala::Chain chain = mala.start(q);
+        for (int s = 0; s < 100; ++s)  // burn-in from the (wrong) uniform start
+        {
+            mala.step(chain, rng);
+        }
+        for (int s = 0; s < 500; ++s)
+        {
+            mala.step(chain, rng);
+            if (s % 10 == 9)
+            {
+                samples.push_back(chain.q);
+            }
+            ASSERT_TRUE(robot->isWithinBounds(chain.q));
+        }
+        accepted += chain.accepted;
+        proposed += chain.proposed;
+        uniformSamples.push_back(
+            Eigen::Vector2d(lo[0] + rng.uniform() * (hi[0] - lo[0]), lo[1] + rng.uniform() * (hi[1] - lo[1])));
+    }
+    for (int k = 0; uniformSamples.size() < samples.size(); ++k)
+    {
+        uniformSamples.push_back(
+            Eigen::Vector2d(lo[0] + rng.uniform() * (hi[0] - lo[0]), lo[1] + rng.uniform() * (hi[1] - lo[1])));
+    }
+    const double acceptance = static_cast<double>(accepted) / proposed;
+    EXPECT_GT(acceptance, 0.3);
+    EXPECT_LT(acceptance, 1.0);
+    for (int joint = 0; joint < 2; ++joint)
+    {
+        const std::vector<double> expected = gridMarginal(*robot, joint);
+        const double chi2 = chiSquare(samples, joint, *robot, expected);
+        EXPECT_LT(chi2, CHI2_CRITICAL_19) << "joint " << joint;
+        RecordProperty("chi2_joint" + std::to_string(joint), std::to_string(chi2));
+        if (joint == 1)
+        {
+            // rho varies by a factor sqrt(2) along q2: the same test rejects uniform samples.
+            EXPECT_GT(chiSquare(uniformSamples, joint, *robot, expected), 5.0 * CHI2_CRITICAL_19);
+        }
+    }
+}
+
+TEST(RiemannianMala, RejectsBadInput)
+{
+    const auto robot = robots::loadRobot("planar2");
+    EXPECT_THROW(RiemannianMala(robot, 0.0), Exception);
+    EXPECT_THROW(RiemannianMala(robot, NAN), Exception);
+    EXPECT_THROW(RiemannianMala(nullptr, 0.1), Exception);
+    RiemannianMala mala(robot, 0.1);
+    EXPECT_THROW(mala.start(Eigen::Vector2d(5.0, 0.0)), Exception);
+    EXPECT_TRUE(std::isinf(mala.logDensity(Eigen::Vector2d(5.0, 0.0))));
+    // log rho = 0.5 log det M = 0.5 log(16 (2 - cos^2 q2)) for the paper's arm.
+    EXPECT_NEAR(mala.logDensity(Eigen::Vector2d(0.3, 0.7)), 0.5 * std::log(16.0 * (2.0 - std::pow(std::cos(0.7), 2))),
+                1e-8);
+}
