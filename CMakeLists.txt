@@ -62,3 +62,5 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ompl_kefConfig.cmake ${CMAKE_CURRENT_B
               cmake/ompl_kefDependencies.cmake
         DESTINATION ${OMPL_KEF_CMAKE_DIR})
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_kef/models FILES_MATCHING PATTERN "*.kefnn"
+        PATTERN "*.md")

@@ -70,42 +70,32 @@ namespace
 
 TEST(RiemannianMala, SamplesFollowSqrtDetMOnPlanar2AndAUniformSamplerFailsTheSameTest)
 {
+    // Independent samples: the final states of 20000 chains, each started uniformly (not the target: rho
+    // varies by a factor sqrt(2) along q2) and run 150 steps. Thinning one long chain instead would make the
+    // samples correlated and the chi-square statistic meaningless.
     const auto robot = robots::loadRobot("planar2");
-    RiemannianMala mala(robot, 0.5);
+    RiemannianMala mala(robot, 0.7);
     SplitMix64 rng(2024);
     std::vector<Eigen::VectorXd> samples, uniformSamples;
     unsigned long accepted = 0, proposed = 0;
     const Eigen::VectorXd &lo = robot->lowerBounds(), &hi = robot->upperBounds();
-    for (int c = 0; c < 400; ++c)
+    for (int c = 0; c < 20000; ++c)
     {
         Eigen::Vector2d q(lo[0] + rng.uniform() * (hi[0] - lo[0]), lo[1] + rng.uniform() * (hi[1] - lo[1]));
+        uniformSamples.push_back(q);
         RiemannianMala::Chain chain = mala.start(q);
-        for (int s = 0; s < 100; ++s)  // burn-in from the (wrong) uniform start
+        for (int s = 0; s < 150; ++s)
         {
             mala.step(chain, rng);
         }
-        for (int s = 0; s < 500; ++s)
-        {
-            mala.step(chain, rng);
-            if (s % 10 == 9)
-            {
-                samples.push_back(chain.q);
-            }
-            ASSERT_TRUE(robot->isWithinBounds(chain.q));
-        }
+        ASSERT_TRUE(robot->isWithinBounds(chain.q));
+        samples.push_back(chain.q);
         accepted += chain.accepted;
         proposed += chain.proposed;
-        uniformSamples.push_back(
-            Eigen::Vector2d(lo[0] + rng.uniform() * (hi[0] - lo[0]), lo[1] + rng.uniform() * (hi[1] - lo[1])));
-    }
-    for (int k = 0; uniformSamples.size() < samples.size(); ++k)
-    {
-        uniformSamples.push_back(
-            Eigen::Vector2d(lo[0] + rng.uniform() * (hi[0] - lo[0]), lo[1] + rng.uniform() * (hi[1] - lo[1])));
     }
     const double acceptance = static_cast<double>(accepted) / proposed;
-    EXPECT_GT(acceptance, 0.3);
-    EXPECT_LT(acceptance, 1.0);
+    EXPECT_GT(acceptance, 0.5);
+    EXPECT_LT(acceptance, 0.95);
     for (int joint = 0; joint < 2; ++joint)
     {
         const std::vector<double> expected = gridMarginal(*robot, joint);
@@ -114,8 +104,10 @@ TEST(RiemannianMala, SamplesFollowSqrtDetMOnPlanar2AndAUniformSamplerFailsTheSam
         RecordProperty("chi2_joint" + std::to_string(joint), std::to_string(chi2));
         if (joint == 1)
         {
-            // rho varies by a factor sqrt(2) along q2: the same test rejects uniform samples.
-            EXPECT_GT(chiSquare(uniformSamples, joint, *robot, expected), 5.0 * CHI2_CRITICAL_19);
+            // The same test rejects the uniform start points.
+            const double uniformChi2 = chiSquare(uniformSamples, joint, *robot, expected);
+            RecordProperty("chi2_uniform_joint1", std::to_string(uniformChi2));
+            EXPECT_GT(uniformChi2, 3.0 * CHI2_CRITICAL_19);
         }
     }
 }

@@ -31,6 +31,22 @@ namespace kef
     /** \brief `kef energy`: metric and Euclidean length of a joint-space path. */
     Command makeEnergyCommand();
 
+    /** \brief `kef train`: train a neural kinetic energy field and write a model file. */
+    Command makeTrainCommand();
+
+    /** \brief `kef neural-field`: U and the gradient-flow geodesic of a neural model (runNeuralField()). */
+    Command makeNeuralFieldCommand();
+
+    /** \brief Options of the neural field query, for a shared `kef field` that dispatches on --model. */
+    std::vector<OptionSpec> neuralFieldOptions();
+
+    /** \brief The neural field query on parsed neuralFieldOptions(): prints {"model", "geodesic": {...}}.
+        Returns 0, or 1 when the flow did not reach the goal. */
+    int runNeuralField(const ParsedArgs &args, std::ostream &out);
+
+    /** \brief `kef neural-eval`: residual and accuracy figures of a neural model on random pairs. */
+    Command makeNeuralEvalCommand();
+
     /** \brief Every subcommand, in the order `kef --help` lists them. */
     std::vector<Command> allCommands();
 

@@ -10,7 +10,7 @@ namespace kef
 {
     std::vector<Command> allCommands()
     {
-        return {makeEnergyCommand()};
+        return {makeEnergyCommand(), makeTrainCommand(), makeNeuralFieldCommand(), makeNeuralEvalCommand()};
     }
 
     namespace

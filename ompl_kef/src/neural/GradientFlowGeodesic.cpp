@@ -166,23 +166,59 @@ namespace ompl_kef
                 }
                 return E * N;
             };
-            Eigen::MatrixXd grad(n, N + 1), trial(n, N + 1);
+            // Preconditioned descent: the energy's Hessian is close to 2 N M (x) tridiag(-1, 2, -1) over the
+            // interior points, so each coordinate's gradient is smoothed by the inverse of that discrete
+            // Laplacian (Thomas algorithm); this removes the N^2 stiffness of plain gradient descent.
+            auto precondition = [N, n](const Eigen::MatrixXd &g, Eigen::MatrixXd &p) {
+                p.setZero(n, N + 1);
+                if (N < 2)
+                {
+                    return;
+                }
+                const unsigned int m = N - 1;  // interior points 1..N-1
+                std::vector<double> c(m), d(m);
+                for (unsigned int j = 0; j < n; ++j)
+                {
+                    // Solve tridiag(-1, 2, -1) y = g(j, 1..N-1).
+                    c[0] = -0.5;
+                    d[0] = g(j, 1) / 2.0;
+                    for (unsigned int i = 1; i < m; ++i)
+                    {
+                        const double denom = 2.0 + c[i - 1];
+                        c[i] = -1.0 / denom;
+                        d[i] = (g(j, i + 1) + d[i - 1]) / denom;
+                    }
+                    p(j, m) = d[m - 1];
+                    for (int i = static_cast<int>(m) - 2; i >= 0; --i)
+                    {
+                        p(j, i + 1) = d[i] - c[i] * p(j, i + 2);
+                    }
+                }
+            };
+            Eigen::MatrixXd grad(n, N + 1), trial(n, N + 1), dir(n, N + 1);
             double E = energy(x, &grad);
-            double step = 1e-3;
+            double step = -1.0;
             for (unsigned int it = 0; it < options.maxIterations; ++it)
             {
-                const double g2 = grad.squaredNorm();
-                if (!(g2 > 0.0))
+                precondition(grad, dir);
+                const double slope = (grad.array() * dir.array()).sum();
+                if (!(slope > 0.0))
                 {
                     break;
+                }
+                if (step < 0.0)
+                {
+                    // First step 1 / (2 N m), m ~ E / |x_N - x_0|^2 the metric along the path.
+                    const double m = E / std::max(1e-300, (x.col(N) - x.col(0)).squaredNorm());
+                    step = 1.0 / (2.0 * N * std::max(1e-12, m));
                 }
                 double Enew = 0.0;
                 bool ok = false;
                 for (int tries = 0; tries < 60; ++tries)
                 {
-                    trial = x - step * grad;
+                    trial = x - step * dir;
                     Enew = energy(trial, nullptr);
-                    if (Enew <= E - 0.5 * step * g2)
+                    if (Enew <= E - 0.25 * step * slope)
                     {
                         ok = true;
                         break;

@@ -1,0 +1,164 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include "Command.h"
+#include "Json.h"
+#include "NeuralModels.h"
+
+#include <ompl_kef/field/neural/EikonalTrainer.h>
+#include <ompl_kef/field/neural/GradientFlowGeodesic.h>
+#include <ompl_kef/field/neural/NeuralRandom.h>
+#include <ompl_kef/robots/MetricLength.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+
+namespace kef
+{
+    namespace
+    {
+        double quantile(std::vector<double> v, double p)
+        {
+            if (v.empty())
+            {
+                return std::nan("");
+            }
+            std::sort(v.begin(), v.end());
+            const double x = p * (v.size() - 1);
+            const std::size_t i = static_cast<std::size_t>(x);
+            return i + 1 < v.size() ? v[i] + (x - i) * (v[i + 1] - v[i]) : v.back();
+        }
+
+        double mean(const std::vector<double> &v)
+        {
+            double s = 0.0;
+            for (double x : v)
+            {
+                s += x;
+            }
+            return v.empty() ? std::nan("") : s / v.size();
+        }
+    }  // namespace
+
+    Command makeNeuralEvalCommand()
+    {
+        Command c;
+        c.name = "neural-eval";
+        c.summary =
+            "Score a neural model on random pairs: eikonal residual, U against the locally optimal discrete "
+            "geodesic (discrete path energy minimised from the straight line and from the gradient-flow path, "
+            "scored by the metric length), and the gradient-flow geodesic against both.";
+        c.options = {
+            {"model", "FILE|NAME", "neural model file, or the name of a shipped model", true},
+            {"pairs", "N", "random start-goal pairs for U and the geodesics", false, "300"},
+            {"residual-pairs", "N", "random pairs for the eikonal residual", false, "10000"},
+            {"seed", "S", "seed of the pairs", false, "12345"},
+            {"margin", "RAD", "draw pairs this far inside each joint limit", false, "0"},
+            {"segments", "N", "segments of the discrete reference geodesic", false, "48"},
+            {"json", "", "print one JSON object of the figures"},
+        };
+        c.run = [](const ParsedArgs &args, std::ostream &out) {
+            const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("model"));
+            const auto &field = *loaded.model.field;
+            const auto &robot = *loaded.robot;
+            const double pairsArg = args.number("pairs"), residualArg = args.number("residual-pairs");
+            const double segmentsArg = args.number("segments"), margin = args.number("margin");
+            if (!(pairsArg >= 1 && pairsArg <= 1e6) || !(residualArg >= 1 && residualArg <= 1e8) ||
+                !(segmentsArg >= 2 && segmentsArg <= 4096) || !(margin >= 0.0))
+            {
+                throw UsageError("--pairs, --residual-pairs, --segments: expected positive counts; --margin >= 0");
+            }
+            const unsigned int n = robot.dimension();
+            ompl_kef::field::SplitMix64 rng(static_cast<std::uint64_t>(args.number("seed")));
+            auto draw = [&]() {
+                Eigen::VectorXd q(n);
+                for (unsigned int i = 0; i < n; ++i)
+                {
+                    const double lo = robot.lowerBounds()[i] + margin, hi = robot.upperBounds()[i] - margin;
+                    if (!(lo < hi))
+                    {
+                        throw UsageError("--margin: larger than half the range of joint " + std::to_string(i));
+                    }
+                    q[i] = lo + rng.uniform() * (hi - lo);
+                }
+                return q;
+            };
+            const auto t0 = std::chrono::steady_clock::now();
+            // Eikonal residual at q1 on held-out pairs.
+            const Eigen::Index R = static_cast<Eigen::Index>(residualArg);
+            Eigen::MatrixXd r1(n, R), r2(n, R);
+            for (Eigen::Index k = 0; k < R; ++k)
+            {
+                r1.col(k) = draw();
+                r2.col(k) = draw();
+            }
+            const Eigen::VectorXd res = ompl_kef::field::eikonalResiduals(field, robot, r1, r2);
+            std::vector<double> residuals(res.data(), res.data() + res.size());
+
+            auto data = robot.createData();
+            ompl_kef::field::DiscreteGeodesicOptions dopt;
+            dopt.segments = static_cast<unsigned int>(segmentsArg);
+            std::vector<double> relError, flowRatio, flowVsStraight;
+            unsigned int reached = 0, shorter = 0;
+            const unsigned int P = static_cast<unsigned int>(pairsArg);
+            for (unsigned int k = 0; k < P; ++k)
+            {
+                const Eigen::VectorXd a = draw(), b = draw();
+                const double U = field.value(a, b);
+                const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, a, b);
+                const double straight = ompl_kef::robots::pathMetricLength(robot, *data, {a, b});
+                double reference = ompl_kef::robots::pathMetricLength(
+                    robot, *data, ompl_kef::field::relaxDiscreteGeodesic(robot, *data, {a, b}, dopt));
+                if (flow.reached)
+                {
+                    ++reached;
+                    const double flowLength = ompl_kef::robots::pathMetricLength(robot, *data, flow.path);
+                    reference = std::min(reference, ompl_kef::robots::pathMetricLength(
+                                                        robot, *data,
+                                                        ompl_kef::field::relaxDiscreteGeodesic(robot, *data, flow.path,
+                                                                                               dopt)));
+                    flowRatio.push_back(flowLength / reference);
+                    flowVsStraight.push_back(flowLength / straight);
+                    shorter += flowLength < straight ? 1 : 0;
+                }
+                relError.push_back(std::abs(U - reference) / reference);
+            }
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            JsonObject json;
+            json.add("model", loaded.path)
+                .add("robot", robot.name())
+                .add("pairs", P)
+                .add("residual_pairs", static_cast<unsigned long>(R))
+                .add("residual_median", quantile(residuals, 0.5))
+                .add("residual_p95", quantile(residuals, 0.95))
+                .add("u_rel_error_mean", mean(relError))
+                .add("u_rel_error_median", quantile(relError, 0.5))
+                .add("u_rel_error_p95", quantile(relError, 0.95))
+                .add("flow_reached", reached)
+                .add("flow_over_reference_median", quantile(flowRatio, 0.5))
+                .add("flow_over_reference_p95", quantile(flowRatio, 0.95))
+                .add("flow_over_straight_median", quantile(flowVsStraight, 0.5))
+                .add("flow_shorter_than_straight", shorter)
+                .add("seconds", seconds);
+            if (args.has("json"))
+            {
+                out << json.str() << "\n";
+            }
+            else
+            {
+                out << std::setprecision(6) << "model " << loaded.path << "\n"
+                    << "eikonal residual (" << R << " pairs): median " << quantile(residuals, 0.5) << ", p95 "
+                    << quantile(residuals, 0.95) << "\n"
+                    << "U relative error vs discrete geodesic (" << P << " pairs): mean " << mean(relError)
+                    << ", median " << quantile(relError, 0.5) << ", p95 " << quantile(relError, 0.95) << "\n"
+                    << "gradient flow: reached " << reached << "/" << P << ", length / reference median "
+                    << quantile(flowRatio, 0.5) << ", p95 " << quantile(flowRatio, 0.95)
+                    << "; shorter than the straight line " << shorter << "/" << reached << "\n";
+            }
+            return EXIT_OK;
+        };
+        return c;
+    }
+}  // namespace kef

@@ -1,0 +1,109 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include "Command.h"
+#include "Json.h"
+#include "NeuralModels.h"
+
+#include <ompl_kef/field/neural/GradientFlowGeodesic.h>
+#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/robots/MetricLength.h>
+
+#include <fstream>
+#include <iomanip>
+#include <ostream>
+
+namespace kef
+{
+    std::vector<OptionSpec> neuralFieldOptions()
+    {
+        return {
+            {"model", "FILE|NAME", "neural model file, or the name of a shipped model (planar2)", true},
+            {"start", "q", "start configuration, comma-separated", true},
+            {"goal", "q", "goal configuration, comma-separated", true},
+            {"max-step", "H", "largest gradient-flow step, in metric length", false, "0.02"},
+            {"tolerance", "TOL", "stop the flow this close to the goal", false, "0.001"},
+            {"path-out", "FILE", "write the geodesic as CSV (one configuration per line)"},
+            {"json", "", "print one JSON object {\"model\", \"geodesic\": {start, goal, U, metric_length, "
+                         "straight_metric_length, points, reached}}"},
+        };
+    }
+
+    int runNeuralField(const ParsedArgs &args, std::ostream &out)
+    {
+        const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("model"));
+        const auto &field = *loaded.model.field;
+        const auto &robot = *loaded.robot;
+        const Eigen::VectorXd start = args.vector("start"), goal = args.vector("goal");
+        for (const auto &[name, q] : {std::pair<std::string, Eigen::VectorXd>{"start", start}, {"goal", goal}})
+        {
+            if (q.size() != robot.dimension())
+            {
+                throw UsageError("--" + name + ": " + std::to_string(q.size()) + " values; robot '" + robot.name() +
+                                 "' has " + std::to_string(robot.dimension()) + " joints");
+            }
+            if (!field.inDomain(q))
+            {
+                throw UsageError("--" + name + ": outside the joint bounds of robot '" + robot.name() + "'");
+            }
+        }
+        ompl_kef::field::GradientFlowOptions options;
+        options.maxStep = args.number("max-step");
+        options.tolerance = args.number("tolerance");
+        if (!(options.maxStep > 0.0) || !(options.tolerance > 0.0))
+        {
+            throw UsageError("--max-step and --tolerance: expected positive numbers");
+        }
+        auto data = robot.createData();
+        const double U = field.value(start, goal);
+        const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, start, goal, options);
+        const double metric = ompl_kef::robots::pathMetricLength(robot, *data, flow.path);
+        const double straight = ompl_kef::robots::pathMetricLength(robot, *data, {start, goal});
+        if (args.has("path-out"))
+        {
+            std::ofstream file(args.value("path-out"));
+            ompl_kef::io::writePathCsv(file, flow.path,
+                                       "gradient-flow geodesic of " + loaded.path + " (" + robot.name() + ")");
+            file.close();
+            if (!file)
+            {
+                throw UsageError("--path-out: cannot write '" + args.value("path-out") + "'");
+            }
+        }
+        if (args.has("json"))
+        {
+            JsonObject geodesic;
+            geodesic.add("start", start)
+                .add("goal", goal)
+                .add("U", U)
+                .add("metric_length", metric)
+                .add("straight_metric_length", straight)
+                .add("points", static_cast<unsigned long>(flow.path.size()))
+                .add("reached", flow.reached);
+            JsonObject json;
+            json.add("model", loaded.path).add("geodesic", geodesic);
+            out << json.str() << "\n";
+        }
+        else
+        {
+            out << std::left << std::setprecision(10) << std::setw(24) << "model" << loaded.path << "\n"
+                << std::setw(24) << "U(start, goal)" << U << "\n"
+                << std::setw(24) << "geodesic metric length" << metric << (flow.reached ? "" : " (goal not reached)")
+                << "\n"
+                << std::setw(24) << "straight metric length" << straight << "\n"
+                << std::setw(24) << "points" << flow.path.size() << "\n";
+        }
+        return flow.reached ? EXIT_OK : 1;
+    }
+
+    Command makeNeuralFieldCommand()
+    {
+        Command c;
+        c.name = "neural-field";
+        c.summary =
+            "Query a trained neural kinetic energy field: U(start, goal) and the geodesic by gradient flow "
+            "(will become 'kef field --model').";
+        c.options = neuralFieldOptions();
+        c.run = runNeuralField;
+        return c;
+    }
+}  // namespace kef

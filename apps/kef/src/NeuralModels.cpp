@@ -1,0 +1,25 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include "NeuralModels.h"
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
+namespace kef
+{
+    LoadedNeuralModel loadNeuralModelForKef(const std::string &spec)
+    {
+        const std::vector<std::string> dirs = {KEF_SOURCE_MODEL_DIR, KEF_INSTALLED_MODEL_DIR};
+        LoadedNeuralModel out;
+        out.path = ompl_kef::field::resolveNeuralModelPath(spec, dirs);
+        out.model = ompl_kef::field::loadNeuralModel(out.path);
+        out.robot = ompl_kef::robots::loadRobot(out.model.field->robotName());
+        if (out.robot->dimension() != out.model.field->dimension())
+        {
+            throw ompl_kef::Exception("model file '" + out.path + "'",
+                                      "has " + std::to_string(out.model.field->dimension()) + " joints; robot '" +
+                                          out.robot->name() + "' has " + std::to_string(out.robot->dimension()));
+        }
+        return out;
+    }
+}  // namespace kef

@@ -1,0 +1,27 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_KEF_NEURAL_MODELS_H
+#define OMPL_KEF_KEF_NEURAL_MODELS_H
+
+#include <ompl_kef/field/neural/NeuralModelFile.h>
+#include <ompl_kef/robots/RobotModel.h>
+
+#include <string>
+
+namespace kef
+{
+    /** \brief A neural model loaded for `kef`: \p spec is a file, or the name of a shipped model (`planar2`
+        finds models/planar2.kefnn in the source tree or share/ompl_kef/models when installed), with the
+        robot it belongs to. \throws ompl_kef::Exception naming the model and the robot. */
+    struct LoadedNeuralModel
+    {
+        std::string path;
+        ompl_kef::field::NeuralModel model;
+        ompl_kef::robots::RobotModelConstPtr robot;
+    };
+
+    /** \brief Loads a model by file or name, and its robot (loadRobot of the name stored in the file). */
+    LoadedNeuralModel loadNeuralModelForKef(const std::string &spec);
+}  // namespace kef
+
+#endif
