@@ -9,3 +9,4 @@ function(ompl_kef_add_benchmark name)
 endfunction()
 
 ompl_kef_add_benchmark(bench_metric_length bench_metric_length.cpp LIBS ompl_kef::robots)
+ompl_kef_add_benchmark(bench_neural_field bench_neural_field.cpp LIBS ompl_kef::core)

@@ -24,7 +24,8 @@ ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_leng
 ompl_kef_add_test(test_io io/test_path_csv.cpp LIBS ompl_kef::core)
 ompl_kef_add_test(test_neural neural/test_eikonal_network.cpp neural/test_riemannian_mala.cpp
                   neural/test_neural_model_file.cpp neural/test_gradient_flow.cpp LIBS ompl_kef::core)
-ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp LIBS kef_cli)
+ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp kef/test_kef_neural.cpp
+                  LIBS kef_cli)
 add_dependencies(test_kef_cli kef)
 
 # A consumer project built against the installed tree, as OMPL's tests/cmake_export does.

@@ -1,7 +1,6 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-
 #include <ompl_kef/field/neural/EikonalNetwork.h>
 #include <ompl_kef/field/neural/EikonalTrainer.h>
 #include <ompl_kef/field/neural/NeuralEnergyField.h>
@@ -84,7 +83,8 @@ TEST_P(NetworkDerivatives, InputGradientTangentAndSecondOrderParameterGradientMa
     Eigen::VectorXd grad = Eigen::VectorXd::Zero(net.parameters().size());
     net.backwardFromTape(alpha, beta, tape.data(), grad.data(), work.data());
     const Eigen::VectorXd theta = net.parameters();
-    auto objective = [&](const Eigen::VectorXd &th) {
+    auto objective = [&](const Eigen::VectorXd &th)
+    {
         EikonalNetwork copy = net;
         copy.setParameters(th);
         std::vector<double> tp(copy.tapeSize());
@@ -229,7 +229,8 @@ TEST(EikonalTraining, DeterministicForASeedAndReducesTheLoss)
     options.seed = 42;
     std::vector<double> losses;
     options.threads = 1;
-    const auto a = trainEikonalField(robot, arch, options, [&](const TrainingProgress &p) { losses.push_back(p.loss); });
+    const auto a =
+        trainEikonalField(robot, arch, options, [&](const TrainingProgress &p) { losses.push_back(p.loss); });
     options.threads = 2;
     const auto b = trainEikonalField(robot, arch, options);
     EXPECT_EQ((a->network().parameters() - b->network().parameters()).norm(), 0.0);

@@ -1,7 +1,6 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-
 #include <ompl_kef/field/neural/GradientFlowGeodesic.h>
 #include <ompl_kef/field/neural/NeuralModelFile.h>
 #include <ompl_kef/robots/RobotLibrary.h>
@@ -19,7 +18,8 @@ namespace
     public:
         explicit QuadraticField(Eigen::Matrix2d A) : A_(std::move(A)) {}
         unsigned int dimension() const override { return 2; }
-        double value(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b) const override
+        double value(const Eigen::Ref<const Eigen::VectorXd> &a,
+                     const Eigen::Ref<const Eigen::VectorXd> &b) const override
         {
             const Eigen::Vector2d d = a - b;
             return std::sqrt(d.dot(A_ * d));

@@ -1,7 +1,6 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/field/neural/NeuralModelFile.h>
 #include <ompl_kef/field/neural/NeuralRandom.h>

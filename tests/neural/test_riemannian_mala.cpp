@@ -1,13 +1,11 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/field/neural/RiemannianMala.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
 #include <Eigen/LU>
-
 #include <cmath>
 
 using namespace ompl_kef;

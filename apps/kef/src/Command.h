@@ -41,7 +41,7 @@ namespace kef
     std::vector<OptionSpec> neuralFieldOptions();
 
     /** \brief The neural field query on parsed neuralFieldOptions(): prints {"model", "geodesic": {...}}.
-        Returns 0, or 1 when the flow did not reach the goal. */
+        Returns 0; a flow that stalls before the goal is reported as "reached": false. */
     int runNeuralField(const ParsedArgs &args, std::ostream &out);
 
     /** \brief `kef neural-eval`: residual and accuracy figures of a neural model on random pairs. */

@@ -1,9 +1,5 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include "Command.h"
-#include "Json.h"
-#include "NeuralModels.h"
-
 #include <ompl_kef/field/neural/EikonalTrainer.h>
 #include <ompl_kef/field/neural/GradientFlowGeodesic.h>
 #include <ompl_kef/field/neural/NeuralRandom.h>
@@ -14,6 +10,10 @@
 #include <cmath>
 #include <iomanip>
 #include <ostream>
+
+#include "Command.h"
+#include "Json.h"
+#include "NeuralModels.h"
 
 namespace kef
 {
@@ -59,7 +59,8 @@ namespace kef
             {"segments", "N", "segments of the discrete reference geodesic", false, "48"},
             {"json", "", "print one JSON object of the figures"},
         };
-        c.run = [](const ParsedArgs &args, std::ostream &out) {
+        c.run = [](const ParsedArgs &args, std::ostream &out)
+        {
             const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("model"));
             const auto &field = *loaded.model.field;
             const auto &robot = *loaded.robot;
@@ -72,7 +73,8 @@ namespace kef
             }
             const unsigned int n = robot.dimension();
             ompl_kef::field::SplitMix64 rng(static_cast<std::uint64_t>(args.number("seed")));
-            auto draw = [&]() {
+            auto draw = [&]()
+            {
                 Eigen::VectorXd q(n);
                 for (unsigned int i = 0; i < n; ++i)
                 {
@@ -115,10 +117,10 @@ namespace kef
                 {
                     ++reached;
                     const double flowLength = ompl_kef::robots::pathMetricLength(robot, *data, flow.path);
-                    reference = std::min(reference, ompl_kef::robots::pathMetricLength(
-                                                        robot, *data,
-                                                        ompl_kef::field::relaxDiscreteGeodesic(robot, *data, flow.path,
-                                                                                               dopt)));
+                    reference = std::min(
+                        reference,
+                        ompl_kef::robots::pathMetricLength(
+                            robot, *data, ompl_kef::field::relaxDiscreteGeodesic(robot, *data, flow.path, dopt)));
                     flowRatio.push_back(flowLength / reference);
                     flowVsStraight.push_back(flowLength / straight);
                     shorter += flowLength < straight ? 1 : 0;

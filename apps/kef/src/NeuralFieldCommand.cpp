@@ -1,9 +1,5 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include "Command.h"
-#include "Json.h"
-#include "NeuralModels.h"
-
 #include <ompl_kef/field/neural/GradientFlowGeodesic.h>
 #include <ompl_kef/io/PathCsv.h>
 #include <ompl_kef/robots/MetricLength.h>
@@ -11,6 +7,10 @@
 #include <fstream>
 #include <iomanip>
 #include <ostream>
+
+#include "Command.h"
+#include "Json.h"
+#include "NeuralModels.h"
 
 namespace kef
 {
@@ -23,8 +23,9 @@ namespace kef
             {"max-step", "H", "largest gradient-flow step, in metric length", false, "0.02"},
             {"tolerance", "TOL", "stop the flow this close to the goal", false, "0.001"},
             {"path-out", "FILE", "write the geodesic as CSV (one configuration per line)"},
-            {"json", "", "print one JSON object {\"model\", \"geodesic\": {start, goal, U, metric_length, "
-                         "straight_metric_length, points, reached}}"},
+            {"json", "",
+             "print one JSON object {\"model\", \"geodesic\": {start, goal, U, metric_length, "
+             "straight_metric_length, points, reached}}"},
         };
     }
 
@@ -92,7 +93,7 @@ namespace kef
                 << std::setw(24) << "straight metric length" << straight << "\n"
                 << std::setw(24) << "points" << flow.path.size() << "\n";
         }
-        return flow.reached ? EXIT_OK : 1;
+        return EXIT_OK;
     }
 
     Command makeNeuralFieldCommand()

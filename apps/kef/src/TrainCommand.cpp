@@ -1,12 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include "Command.h"
-#include "Json.h"
-
 #include <ompl_kef/field/neural/EikonalTrainer.h>
 #include <ompl_kef/field/neural/NeuralModelFile.h>
 #include <ompl_kef/robots/RobotLibrary.h>
-
 #include <unistd.h>
 
 #include <cmath>
@@ -14,6 +10,9 @@
 #include <iostream>
 #include <ostream>
 #include <sstream>
+
+#include "Command.h"
+#include "Json.h"
 
 namespace kef
 {
@@ -63,7 +62,8 @@ namespace kef
             {"quiet", "", "no progress output"},
             {"json", "", "print one JSON object {robot, out, steps, seed, loss, seconds, ...}"},
         };
-        c.run = [](const ParsedArgs &args, std::ostream &out) {
+        c.run = [](const ParsedArgs &args, std::ostream &out)
+        {
             const auto robot = ompl_kef::robots::loadRobot(args.value("robot"));
             ompl_kef::field::NetworkArchitecture arch;
             arch.joints = robot->dimension();
@@ -107,8 +107,8 @@ namespace kef
             }
             if (!(options.malaFraction >= 0.0 && options.malaFraction <= 1.0))
             {
-                throw UsageError("--mala-fraction: expected a number in [0, 1], got '" +
-                                 args.value("mala-fraction") + "'");
+                throw UsageError("--mala-fraction: expected a number in [0, 1], got '" + args.value("mala-fraction") +
+                                 "'");
             }
             if (!(options.malaStepSize > 0.0))
             {
@@ -130,7 +130,8 @@ namespace kef
             const bool tty = isatty(STDERR_FILENO) != 0;
             const unsigned int every = std::max(1u, options.steps / 20);
             ompl_kef::field::TrainingProgress last;
-            auto progress = [&](const ompl_kef::field::TrainingProgress &p) {
+            auto progress = [&](const ompl_kef::field::TrainingProgress &p)
+            {
                 last = p;
                 if (quiet)
                 {
@@ -147,9 +148,9 @@ namespace kef
                     const int filled = static_cast<int>(width * static_cast<double>(p.step) / p.steps);
                     std::string bar(static_cast<std::size_t>(filled), '#');
                     bar.resize(width, '.');
-                    std::snprintf(line, sizeof line,
-                                  "\r[%s] %u/%u  loss %.4g  lr %.2e  %.0f pairs/s  ETA %s ", bar.c_str(), p.step,
-                                  p.steps, p.loss, p.learningRate, p.pairsPerSecond, formatDuration(p.eta).c_str());
+                    std::snprintf(line, sizeof line, "\r[%s] %u/%u  loss %.4g  lr %.2e  %.0f pairs/s  ETA %s ",
+                                  bar.c_str(), p.step, p.steps, p.loss, p.learningRate, p.pairsPerSecond,
+                                  formatDuration(p.eta).c_str());
                     std::cerr << line << (p.step == p.steps ? "\n" : "") << std::flush;
                 }
                 else if (p.step % every == 0 || p.step == p.steps || p.step == 1)
@@ -157,8 +158,7 @@ namespace kef
                     std::snprintf(line, sizeof line,
                                   "step %u/%u loss %.6g lr %.3e pairs/s %.0f elapsed %s eta %s mala_acceptance %.3f",
                                   p.step, p.steps, p.loss, p.learningRate, p.pairsPerSecond,
-                                  formatDuration(p.elapsed).c_str(), formatDuration(p.eta).c_str(),
-                                  p.malaAcceptance);
+                                  formatDuration(p.elapsed).c_str(), formatDuration(p.eta).c_str(), p.malaAcceptance);
                     std::cerr << line << "\n" << std::flush;
                 }
             };
@@ -168,9 +168,9 @@ namespace kef
             command << "kef train --robot " << robot->name() << " --steps " << options.steps << " --seed "
                     << options.seed << " --batch " << options.batchSize << " --hidden " << args.value("hidden")
                     << " --activation " << args.value("activation") << " --features " << args.value("features")
-                    << " --lr " << args.value("lr") << " --final-lr " << args.value("final-lr")
-                    << " --mala-fraction " << args.value("mala-fraction") << " --mala-step "
-                    << args.value("mala-step") << " --out " << outFile;
+                    << " --lr " << args.value("lr") << " --final-lr " << args.value("final-lr") << " --mala-fraction "
+                    << args.value("mala-fraction") << " --mala-step " << args.value("mala-step") << " --out "
+                    << outFile;
             std::map<std::string, std::string> meta = {
                 {"command", command.str()},
                 {"final_loss", jsonNumber(last.loss)},
@@ -196,8 +196,7 @@ namespace kef
             }
             else
             {
-                out << "wrote " << outFile << " (loss " << last.loss << ", " << formatDuration(last.elapsed)
-                    << ")\n";
+                out << "wrote " << outFile << " (loss " << last.loss << ", " << formatDuration(last.elapsed) << ")\n";
             }
             return EXIT_OK;
         };

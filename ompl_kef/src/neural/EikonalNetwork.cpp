@@ -13,7 +13,8 @@ namespace ompl_kef
     {
         namespace
         {
-            using RowMajorMap = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
+            using RowMajorMap =
+                Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
             using RowMajorMutMap = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
             using VecMap = Eigen::Map<Eigen::VectorXd>;
             using ConstVecMap = Eigen::Map<const Eigen::VectorXd>;
@@ -182,8 +183,8 @@ namespace ompl_kef
         {
             if (theta.size() != theta_.size())
             {
-                throw Exception("network parameters", std::to_string(theta.size()) + " values; expected " +
-                                                          std::to_string(theta_.size()));
+                throw Exception("network parameters",
+                                std::to_string(theta.size()) + " values; expected " + std::to_string(theta_.size()));
             }
             if (!theta.allFinite())
             {
@@ -278,7 +279,7 @@ namespace ompl_kef
         void EikonalNetwork::inputGradientFromTape(const double *tape, double *gradX, double *work) const
         {
             const std::size_t maxW = scratchSize() / 4;
-            double *bar = work;       // dU/dh_l
+            double *bar = work;  // dU/dh_l
             double *barPrev = work + maxW;
             const std::size_t last = widths_.size() - 1;
             bar[0] = 1.0;
@@ -317,8 +318,7 @@ namespace ompl_kef
             for (std::size_t l = 1; l <= last; ++l)
             {
                 const unsigned int w = widths_[l];
-                const double *hdPrev =
-                    l == 1 ? tape + widths_[0] : tape + tapeOffset_[l - 1] + 3 * widths_[l - 1];
+                const double *hdPrev = l == 1 ? tape + widths_[0] : tape + tapeOffset_[l - 1] + 3 * widths_[l - 1];
                 const double *z = tape + tapeOffset_[l];
                 double *zd = tape + tapeOffset_[l] + 2 * w;
                 double *hd = zd + w;

@@ -57,9 +57,8 @@ namespace ompl_kef
 
             /** Residual ||grad_a U(a, b)||_{M^-1(a)} - 1 at one end; when \p gradient is not null, adds
                 residual * d(residual)/dtheta into it. Returns NaN when skipped (a == b or M not SPD). */
-            double endResidual(const NeuralEnergyField &field, const robots::RobotModel &robot,
-                               robots::RobotData &data, const double *a, const double *b, EndWork &w,
-                               double *gradient)
+            double endResidual(const NeuralEnergyField &field, const robots::RobotModel &robot, robots::RobotData &data,
+                               const double *a, const double *b, EndWork &w, double *gradient)
             {
                 const EikonalNetwork &net = field.network();
                 const unsigned int F = net.architecture().featuresPerConfiguration();
@@ -258,16 +257,17 @@ namespace ompl_kef
             }
             if (architecture.joints != robot->dimension())
             {
-                throw Exception("training architecture", std::to_string(architecture.joints) +
-                                                             " joints; robot '" + robot->name() + "' has " +
+                throw Exception("training architecture", std::to_string(architecture.joints) + " joints; robot '" +
+                                                             robot->name() + "' has " +
                                                              std::to_string(robot->dimension()));
             }
             if (options.batchSize == 0 || !(options.malaFraction >= 0.0 && options.malaFraction <= 1.0) ||
                 !(options.learningRate > 0.0) || !(options.finalLearningRate > 0.0) ||
                 (options.malaFraction > 0.0 && options.malaChains == 0))
             {
-                throw Exception("training options", "expected batch size >= 1, MALA fraction in [0, 1], positive "
-                                                    "learning rates and at least one MALA chain");
+                throw Exception("training options",
+                                "expected batch size >= 1, MALA fraction in [0, 1], positive "
+                                "learning rates and at least one MALA chain");
             }
             const unsigned int n = robot->dimension();
             const Eigen::VectorXd &lower = robot->lowerBounds(), &upper = robot->upperBounds();
@@ -285,9 +285,10 @@ namespace ompl_kef
             Eigen::VectorXd theta = network.parameters();
             theta[theta.size() - 1] = std::log(std::exp(1.0) - 1.0);  // softplus(u) = 1 at the start
             network.setParameters(theta);
-            auto field = std::make_shared<NeuralEnergyField>(robot->name(), lower, upper, network,
-                                                             typicalMetricSpeed(*robot));
-            auto uniform = [&](Eigen::Ref<Eigen::VectorXd> q) {
+            auto field =
+                std::make_shared<NeuralEnergyField>(robot->name(), lower, upper, network, typicalMetricSpeed(*robot));
+            auto uniform = [&](Eigen::Ref<Eigen::VectorXd> q)
+            {
                 for (unsigned int i = 0; i < n; ++i)
                 {
                     q[i] = lower[i] + rng.uniform() * (upper[i] - lower[i]);
@@ -362,8 +363,7 @@ namespace ompl_kef
                 }
                 if (progress)
                 {
-                    const double elapsed =
-                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                     unsigned long acc = 0, prop = 0;
                     for (const auto &chain : chains)
                     {

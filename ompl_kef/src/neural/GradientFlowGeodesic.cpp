@@ -33,8 +33,8 @@ namespace ompl_kef
             const unsigned int n = robot.dimension();
             if (field.dimension() != n || start.size() != n || goal.size() != n)
             {
-                throw Exception("gradient-flow geodesic", "start, goal, field and robot must have dimension " +
-                                                              std::to_string(n));
+                throw Exception("gradient-flow geodesic",
+                                "start, goal, field and robot must have dimension " + std::to_string(n));
             }
             GradientFlowResult result;
             Eigen::VectorXd q = start, g(n), v(n), next(n);
@@ -131,7 +131,8 @@ namespace ompl_kef
             x.col(N) = initial.back();
 
             Eigen::VectorXd mid(n), d(n);
-            auto energy = [&](const Eigen::MatrixXd &p, Eigen::MatrixXd *grad) {
+            auto energy = [&](const Eigen::MatrixXd &p, Eigen::MatrixXd *grad)
+            {
                 double E = 0.0;
                 if (grad != nullptr)
                 {
@@ -169,7 +170,8 @@ namespace ompl_kef
             // Preconditioned descent: the energy's Hessian is close to 2 N M (x) tridiag(-1, 2, -1) over the
             // interior points, so each coordinate's gradient is smoothed by the inverse of that discrete
             // Laplacian (Thomas algorithm); this removes the N^2 stiffness of plain gradient descent.
-            auto precondition = [N, n](const Eigen::MatrixXd &g, Eigen::MatrixXd &p) {
+            auto precondition = [N, n](const Eigen::MatrixXd &g, Eigen::MatrixXd &p)
+            {
                 p.setZero(n, N + 1);
                 if (N < 2)
                 {

@@ -28,25 +28,25 @@ namespace ompl_kef
 
         NeuralEnergyField::NeuralEnergyField(std::string robotName, Eigen::VectorXd lower, Eigen::VectorXd upper,
                                              EikonalNetwork network, double outputScale)
-          : robotName_(std::move(robotName))
-          , lower_(std::move(lower))
-          , upper_(std::move(upper))
-          , network_(std::move(network))
-          , outputScale_(outputScale)
+            : robotName_(std::move(robotName)),
+              lower_(std::move(lower)),
+              upper_(std::move(upper)),
+              network_(std::move(network)),
+              outputScale_(outputScale)
         {
             const unsigned int n = network_.architecture().joints;
             if (lower_.size() != n || upper_.size() != n)
             {
                 throw Exception("neural field bounds", std::to_string(lower_.size()) + " and " +
-                                                           std::to_string(upper_.size()) +
-                                                           " entries; expected " + std::to_string(n));
+                                                           std::to_string(upper_.size()) + " entries; expected " +
+                                                           std::to_string(n));
             }
             for (unsigned int i = 0; i < n; ++i)
             {
                 if (!std::isfinite(lower_[i]) || !std::isfinite(upper_[i]) || !(lower_[i] < upper_[i]))
                 {
-                    throw Exception("neural field bounds", "joint " + std::to_string(i) +
-                                                               ": expected finite lower < upper");
+                    throw Exception("neural field bounds",
+                                    "joint " + std::to_string(i) + ": expected finite lower < upper");
                 }
             }
             if (!std::isfinite(outputScale_) || !(outputScale_ > 0.0))

@@ -193,8 +193,8 @@ namespace ompl_kef
             {
                 if (text.rfind(MAGIC, 0) != 0)
                 {
-                    throw Exception(where, "not a kef neural model (expected first line '" + std::string(MAGIC) +
-                                               " <version>')");
+                    throw Exception(
+                        where, "not a kef neural model (expected first line '" + std::string(MAGIC) + " <version>')");
                 }
                 const auto head = reader.expect(MAGIC);
                 const unsigned long version = head.size() == 2 ? reader.toCount(head[1], "version") : 0;
@@ -233,8 +233,8 @@ namespace ompl_kef
             }
             if (!expectedRobot.empty() && robot[1] != expectedRobot)
             {
-                throw Exception(where, "is a model of robot '" + robot[1] + "', expected robot '" + expectedRobot +
-                                           "'");
+                throw Exception(where,
+                                "is a model of robot '" + robot[1] + "', expected robot '" + expectedRobot + "'");
             }
             const auto joints = body.expect("joints");
             arch.joints = joints.size() == 2 ? static_cast<unsigned int>(body.toCount(joints[1], "joints")) : 0;
@@ -252,7 +252,8 @@ namespace ompl_kef
             {
                 arch.hidden.push_back(static_cast<unsigned int>(body.toCount(hidden[i], "hidden width")));
             }
-            auto readVector = [&](const std::string &key) {
+            auto readVector = [&](const std::string &key)
+            {
                 const auto words = body.expect(key);
                 if (words.size() != arch.joints + 1)
                 {

@@ -12,7 +12,7 @@ namespace ompl_kef
     namespace field
     {
         RiemannianMala::RiemannianMala(robots::RobotModelConstPtr robot, double stepSize)
-          : robot_(std::move(robot)), eps_(stepSize)
+            : robot_(std::move(robot)), eps_(stepSize)
         {
             if (!robot_)
             {
@@ -58,8 +58,8 @@ namespace ompl_kef
         {
             if (!robot_->isWithinBounds(q))
             {
-                throw Exception("Riemannian MALA start", "configuration outside the bounds of robot '" +
-                                                             robot_->name() + "'");
+                throw Exception("Riemannian MALA start",
+                                "configuration outside the bounds of robot '" + robot_->name() + "'");
             }
             Chain c;
             c.q = q;

@@ -92,7 +92,7 @@ namespace ompl_kef
             /** \brief Glorot-uniform weights and zero biases from a 64-bit seed (deterministic). */
             void initialise(std::uint64_t seed);
 
-            /** \brief Doubles of scratch that forward() and inputGradient() need (a caller's buffer). */
+            /** \brief Doubles of scratch that forward() and the *FromTape() passes need (a caller's buffer). */
             std::size_t scratchSize() const;
 
             /** \brief u(x). \p scratch holds scratchSize() doubles. Allocation-free. */
@@ -122,13 +122,10 @@ namespace ompl_kef
                 (parameterCount() doubles), with t the tangent of tangentFromTape() on \p tape. The
                 dt/dtheta part differentiates the input gradient with respect to the weights (the term the
                 eikonal loss of Eq. (7) needs). \p work holds scratchSize() doubles. */
-            void backwardFromTape(double alpha, double beta, const double *tape, double *gradTheta,
-                                  double *work) const;
+            void backwardFromTape(double alpha, double beta, const double *tape, double *gradTheta, double *work) const;
 
         private:
             NetworkArchitecture arch_;
-            std::size_t tapeOffset(std::size_t layer) const { return tapeOffset_[layer]; }
-
             std::vector<unsigned int> widths_;       // input, hidden..., 1
             std::vector<std::size_t> tapeOffset_;    // start of layer l on the tape
             std::vector<std::size_t> weightOffset_;  // start of W_l in theta_

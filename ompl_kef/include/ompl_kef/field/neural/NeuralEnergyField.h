@@ -63,9 +63,8 @@ namespace ompl_kef
                             Eigen::Ref<Eigen::VectorXd> values) const;
 
             /** \brief Batched U and grad_{q1} U (column k of \p grad1). Allocation-free. */
-            void gradientBatch(const Eigen::Ref<const Eigen::MatrixXd> &q1,
-                               const Eigen::Ref<const Eigen::MatrixXd> &q2, Eigen::Ref<Eigen::VectorXd> values,
-                               Eigen::Ref<Eigen::MatrixXd> grad1) const;
+            void gradientBatch(const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                               Eigen::Ref<Eigen::VectorXd> values, Eigen::Ref<Eigen::MatrixXd> grad1) const;
 
             /** \brief Whether q has dimension() finite entries inside the domain. */
             bool inDomain(const Eigen::Ref<const Eigen::VectorXd> &q) const;

@@ -1,0 +1,99 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+// Query speed of the neural field (issue target for franka: U + grad_{q1} U under 5 us per pair single,
+// under 2 us batched). Networks of the shipped planar2 shape and of a 7-joint shape with random weights
+// (the speed does not depend on the values of the weights, only on the shapes).
+
+#include <benchmark/benchmark.h>
+#include <ompl_kef/field/neural/NeuralEnergyField.h>
+#include <ompl_kef/field/neural/NeuralRandom.h>
+
+#include <cmath>
+
+namespace
+{
+    ompl_kef::field::NeuralEnergyField makeField(unsigned int joints, std::vector<unsigned int> hidden)
+    {
+        ompl_kef::field::NetworkArchitecture arch;
+        arch.joints = joints;
+        arch.hidden = std::move(hidden);
+        ompl_kef::field::EikonalNetwork net(arch);
+        net.initialise(1);
+        return ompl_kef::field::NeuralEnergyField("bench", Eigen::VectorXd::Constant(joints, -M_PI),
+                                                  Eigen::VectorXd::Constant(joints, M_PI), net, 1.0);
+    }
+
+    Eigen::MatrixXd randomConfigurations(unsigned int joints, int count, std::uint64_t seed)
+    {
+        ompl_kef::field::SplitMix64 rng(seed);
+        Eigen::MatrixXd q(joints, count);
+        for (int k = 0; k < count; ++k)
+        {
+            for (unsigned int i = 0; i < joints; ++i)
+            {
+                q(i, k) = M_PI * (2.0 * rng.uniform() - 1.0);
+            }
+        }
+        return q;
+    }
+
+    void configure(benchmark::internal::Benchmark *b)
+    {
+        b->Args({2, 64, 2})->Args({7, 128, 3})->Args({7, 256, 3})->ArgNames({"joints", "width", "layers"});
+    }
+
+    std::vector<unsigned int> hidden(const benchmark::State &state)
+    {
+        return std::vector<unsigned int>(static_cast<std::size_t>(state.range(2)),
+                                         static_cast<unsigned int>(state.range(1)));
+    }
+
+    void BM_NeuralValueSingle(benchmark::State &state)
+    {
+        const unsigned int n = static_cast<unsigned int>(state.range(0));
+        const auto field = makeField(n, hidden(state));
+        const Eigen::MatrixXd q1 = randomConfigurations(n, 256, 1), q2 = randomConfigurations(n, 256, 2);
+        int k = 0;
+        for (auto _ : state)
+        {
+            benchmark::DoNotOptimize(field.value(q1.col(k), q2.col(k)));
+            k = (k + 1) & 255;
+        }
+    }
+    BENCHMARK(BM_NeuralValueSingle)->Apply(configure);
+
+    void BM_NeuralValueAndGradientSingle(benchmark::State &state)
+    {
+        const unsigned int n = static_cast<unsigned int>(state.range(0));
+        const auto field = makeField(n, hidden(state));
+        const Eigen::MatrixXd q1 = randomConfigurations(n, 256, 1), q2 = randomConfigurations(n, 256, 2);
+        Eigen::VectorXd g(n);
+        int k = 0;
+        for (auto _ : state)
+        {
+            benchmark::DoNotOptimize(field.value(q1.col(k), q2.col(k)));
+            field.gradient(q1.col(k), q2.col(k), g);
+            benchmark::DoNotOptimize(g.data());
+            k = (k + 1) & 255;
+        }
+    }
+    BENCHMARK(BM_NeuralValueAndGradientSingle)->Apply(configure);
+
+    void BM_NeuralGradientBatch256(benchmark::State &state)
+    {
+        const unsigned int n = static_cast<unsigned int>(state.range(0));
+        const auto field = makeField(n, hidden(state));
+        const Eigen::MatrixXd q1 = randomConfigurations(n, 256, 1), q2 = randomConfigurations(n, 256, 2);
+        Eigen::VectorXd values(256);
+        Eigen::MatrixXd g(n, 256);
+        for (auto _ : state)
+        {
+            field.gradientBatch(q1, q2, values, g);
+            benchmark::DoNotOptimize(g.data());
+        }
+        state.counters["pairs_per_s"] = benchmark::Counter(256.0, benchmark::Counter::kIsIterationInvariantRate);
+    }
+    BENCHMARK(BM_NeuralGradientBatch256)->Apply(configure);
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,133 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+#include <ompl_kef/field/neural/NeuralModelFile.h>
+#include <ompl_kef/io/PathCsv.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "Command.h"
+
+namespace
+{
+    struct KefRun
+    {
+        int status;
+        std::string out;
+        std::string err;
+    };
+
+    KefRun kefRun(const std::vector<std::string> &args)
+    {
+        std::ostringstream out, err;
+        const int status = kef::runKef(args, out, err);
+        return {status, out.str(), err.str()};
+    }
+
+    std::string temp(const std::string &name)
+    {
+        return testing::TempDir() + "kef_neural_" + name;
+    }
+
+    /** Expects status 2 and a one-line error holding \p needle. */
+    void expectBadInput(const std::vector<std::string> &args, const std::string &needle)
+    {
+        const KefRun r = kefRun(args);
+        EXPECT_EQ(r.status, 2) << args[0] << " " << needle;
+        EXPECT_TRUE(r.out.empty());
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    }
+
+    const std::string SHIPPED_PLANAR2 = std::string(OMPL_KEF_SOURCE_DIR) + "/models/planar2.kefnn";
+}  // namespace
+
+TEST(KefTrain, TrainsAndWritesALoadableModelWithItsCommand)
+{
+    const std::string out = temp("tiny.kefnn");
+    const KefRun r = kefRun({"train", "--robot", "planar2", "--steps", "20", "--batch", "16", "--hidden", "8", "--seed",
+                             "3", "--threads", "1", "--quiet", "--out", out, "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    const std::regex shape(
+        R"(^\{"robot": "planar2", "out": "[^"]+", "steps": 20, "seed": 3, "batch": 16, "parameters": 113, "loss": [-0-9.e]+, "seconds": [-0-9.e]+, "pairs_per_second": [-0-9.e]+, "mala_fraction": 0.5, "mala_acceptance": [-0-9.e]+\}\n$)");
+    EXPECT_TRUE(std::regex_match(r.out, shape)) << r.out;
+    const auto model = ompl_kef::field::loadNeuralModel(out, "planar2");
+    EXPECT_EQ(model.field->network().architecture().hidden, std::vector<unsigned int>{8});
+    EXPECT_NE(model.meta.at("command").find("kef train --robot planar2 --steps 20 --seed 3 --batch 16"),
+              std::string::npos);
+    // Plain progress lines (stderr is not a terminal here) when not quiet.
+    std::ostringstream sout, serr;
+    testing::internal::CaptureStderr();
+    const int status = kef::runKef(
+        {"train", "--robot", "planar2", "--steps", "4", "--batch", "8", "--hidden", "4", "--out", temp("tiny2.kefnn")},
+        sout, serr);
+    const std::string progress = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(status, 0);
+    EXPECT_NE(progress.find("step 4/4 loss "), std::string::npos) << progress;
+    EXPECT_NE(progress.find("pairs/s"), std::string::npos) << progress;
+}
+
+TEST(KefTrain, BadInputs)
+{
+    const std::string out = temp("bad.kefnn");
+    expectBadInput({"train", "--robot", "nope", "--steps", "5", "--out", out}, "'nope'");
+    expectBadInput({"train", "--robot", "planar2", "--steps", "0", "--out", out}, "--steps");
+    expectBadInput({"train", "--robot", "planar2", "--steps", "2.5", "--out", out}, "--steps");
+    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--hidden", "0", "--out", out}, "--hidden");
+    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--activation", "relu", "--out", out}, "relu");
+    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--mala-fraction", "2", "--out", out},
+                   "--mala-fraction");
+    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--out", "/nonexistent/dir/m.kefnn"},
+                   "cannot write");
+    expectBadInput({"train", "--robot", "planar2", "--steps", "5"}, "--out");
+}
+
+TEST(KefNeuralField, ShippedModelByNameGivesTheGeodesicJson)
+{
+    const std::string path = temp("geodesic.csv");
+    const KefRun r = kefRun({"neural-field", "--model", "planar2", "--start", "-0.5,-0.8", "--goal", "2.5,2.0",
+                             "--json", "--path-out", path});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::regex shape(
+        R"(^\{"model": "[^"]*planar2.kefnn", "geodesic": \{"start": \[-0.5, -0.8\], "goal": \[2.5, 2\], "U": ([-0-9.e]+), "metric_length": ([-0-9.e]+), "straight_metric_length": ([-0-9.e]+), "points": ([0-9]+), "reached": true\}\}\n$)");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(r.out, m, shape)) << r.out;
+    const double U = std::stod(m[1]), metric = std::stod(m[2]), straight = std::stod(m[3]);
+    EXPECT_NEAR(straight, 16.8497, 1e-3);
+    EXPECT_LT(metric, straight);
+    EXPECT_GT(U, 0.0);
+    const auto file = ompl_kef::io::readPathCsv(path, 2);
+    EXPECT_EQ(file.points.size(), std::stoul(m[4]));
+    EXPECT_NEAR(file.points.front()[0], -0.5, 1e-15);
+    EXPECT_NEAR(file.points.back()[1], 2.0, 1e-15);
+}
+
+TEST(KefNeuralField, BadInputs)
+{
+    expectBadInput({"neural-field", "--model", "/nonexistent/m.kefnn", "--start", "0,0", "--goal", "1,1"}, "not found");
+    expectBadInput({"neural-field", "--model", SHIPPED_PLANAR2, "--start", "0,0,0", "--goal", "1,1"},
+                   "--start: 3 values");
+    expectBadInput({"neural-field", "--model", SHIPPED_PLANAR2, "--start", "0,0", "--goal", "1,4"},
+                   "--goal: outside the joint bounds");
+    expectBadInput({"neural-field", "--model", SHIPPED_PLANAR2, "--start", "0,0", "--goal", "1,x"}, "--goal");
+    const std::string foreign = temp("foreign.kefnn");
+    std::ofstream(foreign) << "hello\n";
+    expectBadInput({"neural-field", "--model", foreign, "--start", "0,0", "--goal", "1,1"}, "not a kef neural model");
+}
+
+TEST(KefNeuralEval, PrintsOneJsonObjectOfFigures)
+{
+    const KefRun r = kefRun(
+        {"neural-eval", "--model", "planar2", "--pairs", "3", "--residual-pairs", "50", "--segments", "16", "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+    for (const char *key : {"\"residual_median\": ", "\"u_rel_error_mean\": ", "\"flow_over_reference_median\": ",
+                            "\"flow_shorter_than_straight\": "})
+    {
+        EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+    }
+    expectBadInput({"neural-eval", "--model", "planar2", "--pairs", "0"}, "--pairs");
+}
