@@ -94,6 +94,39 @@ namespace
         state.counters["pairs_per_s"] = benchmark::Counter(256.0, benchmark::Counter::kIsIterationInvariantRate);
     }
     BENCHMARK(BM_NeuralGradientBatch256)->Apply(configure);
+
+    void BM_NeuralGradientBatch256MatrixProducts(benchmark::State &state)
+    {
+        const unsigned int n = static_cast<unsigned int>(state.range(0));
+        const auto field = makeField(n, hidden(state));
+        const Eigen::MatrixXd q1 = randomConfigurations(n, 256, 1), q2 = randomConfigurations(n, 256, 2);
+        Eigen::VectorXd values(256);
+        Eigen::MatrixXd g(n, 256);
+        auto ws = field.createBatchWorkspace(64);
+        for (auto _ : state)
+        {
+            field.gradientBatch(q1, q2, values, g, ws);
+            benchmark::DoNotOptimize(g.data());
+        }
+        state.counters["pairs_per_s"] = benchmark::Counter(256.0, benchmark::Counter::kIsIterationInvariantRate);
+    }
+    BENCHMARK(BM_NeuralGradientBatch256MatrixProducts)->Apply(configure);
+
+    void BM_NeuralValueBatch256MatrixProducts(benchmark::State &state)
+    {
+        const unsigned int n = static_cast<unsigned int>(state.range(0));
+        const auto field = makeField(n, hidden(state));
+        const Eigen::MatrixXd q1 = randomConfigurations(n, 256, 1), q2 = randomConfigurations(n, 256, 2);
+        Eigen::VectorXd values(256);
+        auto ws = field.createBatchWorkspace(64);
+        for (auto _ : state)
+        {
+            field.valueBatch(q1, q2, values, ws);
+            benchmark::DoNotOptimize(values.data());
+        }
+        state.counters["pairs_per_s"] = benchmark::Counter(256.0, benchmark::Counter::kIsIterationInvariantRate);
+    }
+    BENCHMARK(BM_NeuralValueBatch256MatrixProducts)->Apply(configure);
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -17,6 +17,8 @@ target_link_libraries(ompl_kef_core PUBLIC ompl_kef_robots ompl::ompl)
 target_compile_options(ompl_kef_core PRIVATE ${OMPL_KEF_WARNINGS})
 # The eikonal training (src/neural/EikonalTrainer.cpp) spreads a batch over the cores with OpenMP.
 target_link_libraries(ompl_kef_core PRIVATE OpenMP::OpenMP_CXX)
+# Threads are ours (one training batch chunk per thread); Eigen must not start its own inside matrix products.
+target_compile_definitions(ompl_kef_core PRIVATE EIGEN_DONT_PARALLELIZE)
 
 install(TARGETS ompl_kef_core EXPORT ompl_kefTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -171,6 +171,43 @@ TEST(NeuralEnergyField, OutsideDomainIsInfiniteAndBatchesMatchSingleQueries)
     }
 }
 
+TEST(NeuralEnergyField, MatrixProductBatchesMatchSingleQueriesForEveryActivation)
+{
+    for (Activation act : {Activation::TANH, Activation::SOFTPLUS, Activation::SILU})
+    {
+        NetworkArchitecture arch = smallArchitecture(act, InputFeatures::JOINTS_SIN_COS);
+        arch.hidden = {9, 6, 5};
+        const NeuralEnergyField field = planarField(randomNetwork(arch, 17));
+        SplitMix64 rng(23);
+        const int m = 37;  // more than one chunk of the 8-pair workspace, and a partial last chunk
+        Eigen::MatrixXd q1(2, m), q2(2, m), g1(2, m);
+        for (int k = 0; k < m; ++k)
+        {
+            q1.col(k) = randomVector(rng, 2, 3.0);
+            q2.col(k) = randomVector(rng, 2, 3.0);
+        }
+        q1(0, 5) = 7.0;  // outside the domain
+        NeuralEnergyField::BatchWorkspace ws = field.createBatchWorkspace(8);
+        Eigen::VectorXd values(m), values2(m);
+        field.valueBatch(q1, q2, values, ws);
+        field.gradientBatch(q1, q2, values2, g1, ws);
+        Eigen::VectorXd g(2);
+        for (int k = 0; k < m; ++k)
+        {
+            const double U = field.value(q1.col(k), q2.col(k));
+            if (k == 5)
+            {
+                EXPECT_TRUE(std::isinf(values[k]) && std::isinf(values2[k]));
+                continue;
+            }
+            EXPECT_NEAR(values[k], U, 1e-12 * U) << toString(act) << " " << k;
+            EXPECT_NEAR(values2[k], U, 1e-12 * U);
+            ASSERT_TRUE(field.gradient(q1.col(k), q2.col(k), g));
+            EXPECT_NEAR((g - g1.col(k)).norm(), 0.0, 1e-12 * (1.0 + g.norm())) << toString(act) << " " << k;
+        }
+    }
+}
+
 TEST(EikonalLoss, GradientMatchesFiniteDifferencesAndDoesNotDependOnThreads)
 {
     const auto robot = robots::loadRobot("planar2");

@@ -385,5 +385,91 @@ namespace ompl_kef
                 }
             }
         }
+        EikonalNetwork::BatchWorkspace EikonalNetwork::createWorkspace(Eigen::Index capacity) const
+        {
+            BatchWorkspace ws;
+            ws.x.resize(widths_[0], capacity);
+            ws.gradX.resize(widths_[0], capacity);
+            ws.u.resize(capacity);
+            const unsigned int maxW = *std::max_element(widths_.begin(), widths_.end());
+            for (std::size_t l = 1; l + 1 < widths_.size(); ++l)
+            {
+                ws.h.emplace_back(widths_[l], capacity);
+                ws.d.emplace_back(widths_[l], capacity);
+            }
+            ws.bar.resize(maxW, capacity);
+            ws.barNext.resize(maxW, capacity);
+            return ws;
+        }
+
+        void EikonalNetwork::batch(BatchWorkspace &ws, Eigen::Index columns, bool gradient) const
+        {
+            const std::size_t last = widths_.size() - 1;
+            for (std::size_t l = 1; l < last; ++l)
+            {
+                const RowMajorMap W(theta_.data() + weightOffset_[l], widths_[l], widths_[l - 1]);
+                const ConstVecMap b(theta_.data() + biasOffset_[l], widths_[l]);
+                auto z = ws.h[l - 1].leftCols(columns);
+                if (l == 1)
+                {
+                    z.noalias() = W * ws.x.leftCols(columns);
+                }
+                else
+                {
+                    z.noalias() = W * ws.h[l - 2].leftCols(columns);
+                }
+                z.colwise() += b;
+                auto d = ws.d[l - 1].leftCols(columns);
+                switch (arch_.activation)
+                {
+                    case Activation::TANH:
+                    {
+                        // tanh z = 1 - 2 / (exp(2 z) + 1), with Eigen's vectorised exp.
+                        z.array() = 1.0 - 2.0 / ((2.0 * z.array()).exp() + 1.0);
+                        d.array() = 1.0 - z.array().square();
+                        break;
+                    }
+                    case Activation::SOFTPLUS:
+                    {
+                        d.array() = 1.0 / (1.0 + (-z.array()).exp());
+                        z.array() = z.array().cwiseMax(0.0) + (-z.array().abs()).exp().log1p();
+                        break;
+                    }
+                    case Activation::SILU:
+                    {
+                        ws.bar.topLeftCorner(widths_[l], columns).array() = 1.0 / (1.0 + (-z.array()).exp());
+                        const auto s = ws.bar.topLeftCorner(widths_[l], columns).array();
+                        d.array() = s + z.array() * s * (1.0 - s);
+                        z.array() = z.array() * s;
+                        break;
+                    }
+                }
+            }
+            const ConstVecMap wOut(theta_.data() + weightOffset_[last], widths_[last - 1]);
+            const double bOut = theta_[static_cast<Eigen::Index>(biasOffset_[last])];
+            ws.u.leftCols(columns).noalias() = wOut.transpose() * ws.h[last - 2].leftCols(columns);
+            ws.u.leftCols(columns).array() += bOut;
+            if (!gradient)
+            {
+                return;
+            }
+            // Reverse pass: bar = dU/dz of each hidden layer, from the output down to the input.
+            auto bar = ws.bar.topLeftCorner(widths_[last - 1], columns);
+            bar = wOut.replicate(1, columns);
+            bar.array() *= ws.d[last - 2].leftCols(columns).array();
+            for (std::size_t l = last - 1; l >= 1; --l)
+            {
+                const RowMajorMap W(theta_.data() + weightOffset_[l], widths_[l], widths_[l - 1]);
+                if (l == 1)
+                {
+                    ws.gradX.leftCols(columns).noalias() = W.transpose() * ws.bar.topLeftCorner(widths_[l], columns);
+                    break;
+                }
+                auto next = ws.barNext.topLeftCorner(widths_[l - 1], columns);
+                next.noalias() = W.transpose() * ws.bar.topLeftCorner(widths_[l], columns);
+                next.array() *= ws.d[l - 2].leftCols(columns).array();
+                ws.bar.topLeftCorner(widths_[l - 1], columns) = next;
+            }
+        }
     }  // namespace field
 }  // namespace ompl_kef

@@ -126,7 +126,6 @@ namespace ompl_kef
 
         double NeuralEnergyField::evaluateRaw(const double *a, const double *b, double *gradA, double *gradB) const
         {
-            const Eigen::Index n = lower_.size();
             const unsigned int F = network_.architecture().featuresPerConfiguration();
             std::array<double, MAX_NETWORK_WIDTH> xab, xba, g1, g2;
             std::array<double, MAX_QUERY_SCRATCH> scratch;
@@ -134,6 +133,22 @@ namespace ompl_kef
             features(b, xab.data() + F);
             std::copy(xab.data() + F, xab.data() + 2 * F, xba.data());
             std::copy(xab.data(), xab.data() + F, xba.data() + F);
+            if (gradA == nullptr && gradB == nullptr)
+            {
+                const double u1 = network_.forward(xab.data(), scratch.data());
+                const double u2 = network_.forward(xba.data(), scratch.data());
+                return combine(a, b, u1, u2, nullptr, nullptr, nullptr, nullptr);
+            }
+            const double u1 = network_.inputGradient(xab.data(), g1.data(), scratch.data());
+            const double u2 = network_.inputGradient(xba.data(), g2.data(), scratch.data());
+            return combine(a, b, u1, u2, g1.data(), g2.data(), gradA, gradB);
+        }
+
+        double NeuralEnergyField::combine(const double *a, const double *b, double u1, double u2, const double *g1,
+                                          const double *g2, double *gradA, double *gradB) const
+        {
+            const Eigen::Index n = lower_.size();
+            const unsigned int F = network_.architecture().featuresPerConfiguration();
             double r2 = 0.0;
             for (Eigen::Index i = 0; i < n; ++i)
             {
@@ -141,15 +156,11 @@ namespace ompl_kef
             }
             const double r = std::sqrt(r2);
             const double c = outputScale_;
+            const double S = c * 0.5 * (softplus(u1) + softplus(u2));
             if (gradA == nullptr && gradB == nullptr)
             {
-                const double u1 = network_.forward(xab.data(), scratch.data());
-                const double u2 = network_.forward(xba.data(), scratch.data());
-                return r * c * 0.5 * (softplus(u1) + softplus(u2));
+                return r * S;
             }
-            const double u1 = network_.inputGradient(xab.data(), g1.data(), scratch.data());
-            const double u2 = network_.inputGradient(xba.data(), g2.data(), scratch.data());
-            const double S = c * 0.5 * (softplus(u1) + softplus(u2));
             const double k1 = r * c * 0.5 * softplusDerivative(u1);
             const double k2 = r * c * 0.5 * softplusDerivative(u2);
             // d u(a, b)/d a = J(a)^T g1[0:F], d u(b, a)/d a = J(a)^T g2[F:2F]; likewise for b.
@@ -279,6 +290,82 @@ namespace ompl_kef
                     grad1(i, k) = g[static_cast<std::size_t>(i)];
                 }
             }
+        }
+        NeuralEnergyField::BatchWorkspace NeuralEnergyField::createBatchWorkspace(Eigen::Index pairs) const
+        {
+            return network_.createWorkspace(2 * std::max<Eigen::Index>(1, pairs));
+        }
+
+        void NeuralEnergyField::batch(const Eigen::Ref<const Eigen::MatrixXd> &q1,
+                                      const Eigen::Ref<const Eigen::MatrixXd> &q2, Eigen::Ref<Eigen::VectorXd> values,
+                                      Eigen::Ref<Eigen::MatrixXd> *grad1, BatchWorkspace &ws) const
+        {
+            const unsigned int F = network_.architecture().featuresPerConfiguration();
+            const Eigen::Index n = lower_.size();
+            const Eigen::Index m = std::min({q1.cols(), q2.cols(), values.size()});
+            const Eigen::Index capacity = ws.x.cols() / 2;
+            const bool wantGradient = grad1 != nullptr && grad1->rows() == n && grad1->cols() >= m;
+            if (q1.rows() != n || q2.rows() != n || capacity < 1 || ws.x.rows() != 2 * F)
+            {
+                values.head(m).setConstant(std::numeric_limits<double>::infinity());
+                return;
+            }
+            std::array<double, MAX_NETWORK_WIDTH> a, b, ga;
+            for (Eigen::Index start = 0; start < m; start += capacity)
+            {
+                const Eigen::Index c = std::min(capacity, m - start);
+                for (Eigen::Index k = 0; k < c; ++k)
+                {
+                    for (Eigen::Index i = 0; i < n; ++i)
+                    {
+                        a[static_cast<std::size_t>(i)] = q1(i, start + k);
+                        b[static_cast<std::size_t>(i)] = q2(i, start + k);
+                    }
+                    features(a.data(), ws.x.col(k).data());
+                    features(b.data(), ws.x.col(k).data() + F);
+                    features(b.data(), ws.x.col(c + k).data());
+                    features(a.data(), ws.x.col(c + k).data() + F);
+                }
+                network_.batch(ws, 2 * c, wantGradient);
+                for (Eigen::Index k = 0; k < c; ++k)
+                {
+                    if (!inDomain(q1.col(start + k)) || !inDomain(q2.col(start + k)))
+                    {
+                        values[start + k] = std::numeric_limits<double>::infinity();
+                        continue;
+                    }
+                    for (Eigen::Index i = 0; i < n; ++i)
+                    {
+                        a[static_cast<std::size_t>(i)] = q1(i, start + k);
+                        b[static_cast<std::size_t>(i)] = q2(i, start + k);
+                    }
+                    values[start + k] =
+                        combine(a.data(), b.data(), ws.u[k], ws.u[c + k], ws.gradX.col(k).data(),
+                                ws.gradX.col(c + k).data(), wantGradient ? ga.data() : nullptr, nullptr);
+                    if (wantGradient)
+                    {
+                        for (Eigen::Index i = 0; i < n; ++i)
+                        {
+                            (*grad1)(i, start + k) = ga[static_cast<std::size_t>(i)];
+                        }
+                    }
+                }
+            }
+        }
+
+        void NeuralEnergyField::valueBatch(const Eigen::Ref<const Eigen::MatrixXd> &q1,
+                                           const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                                           Eigen::Ref<Eigen::VectorXd> values, BatchWorkspace &workspace) const
+        {
+            batch(q1, q2, values, nullptr, workspace);
+        }
+
+        void NeuralEnergyField::gradientBatch(const Eigen::Ref<const Eigen::MatrixXd> &q1,
+                                              const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                                              Eigen::Ref<Eigen::VectorXd> values, Eigen::Ref<Eigen::MatrixXd> grad1,
+                                              BatchWorkspace &workspace) const
+        {
+            batch(q1, q2, values, &grad1, workspace);
         }
     }  // namespace field
 }  // namespace ompl_kef

@@ -124,6 +124,29 @@ namespace ompl_kef
                 eikonal loss of Eq. (7) needs). \p work holds scratchSize() doubles. */
             void backwardFromTape(double alpha, double beta, const double *tape, double *gradTheta, double *work) const;
 
+            /** \brief Workspace of the batched passes: one matrix per layer, columns are inputs. */
+            struct BatchWorkspace
+            {
+                /** \brief Inputs (inputSize() x capacity); fill the first columns before batch(). */
+                Eigen::MatrixXd x;
+                /** \brief Input gradients of batch(..., true), one column per input. */
+                Eigen::MatrixXd gradX;
+                /** \brief Outputs u, one per column. */
+                Eigen::RowVectorXd u;
+                /** \brief Activations and activation derivatives per hidden layer. */
+                std::vector<Eigen::MatrixXd> h, d;
+                /** \brief Back-propagated adjoints. */
+                Eigen::MatrixXd bar, barNext;
+            };
+
+            /** \brief A workspace for up to \p capacity inputs per batch() call. */
+            BatchWorkspace createWorkspace(Eigen::Index capacity) const;
+
+            /** \brief u (and grad_x u when \p gradient) for the first \p columns columns of ws.x, layer by layer
+                with matrix products and vectorised activations. Allocates nothing of its own (Eigen's matrix
+                product may use its blocking buffer for wide layers). */
+            void batch(BatchWorkspace &ws, Eigen::Index columns, bool gradient) const;
+
         private:
             NetworkArchitecture arch_;
             std::vector<unsigned int> widths_;       // input, hidden..., 1

@@ -66,6 +66,22 @@ namespace ompl_kef
             void gradientBatch(const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
                                Eigen::Ref<Eigen::VectorXd> values, Eigen::Ref<Eigen::MatrixXd> grad1) const;
 
+            /** \brief Workspace of the matrix-product batched queries below; one per thread. */
+            using BatchWorkspace = EikonalNetwork::BatchWorkspace;
+
+            /** \brief A workspace for batches processed \p pairs at a time. */
+            BatchWorkspace createBatchWorkspace(Eigen::Index pairs = 64) const;
+
+            /** \brief Batched U through matrix products (much faster than single queries on wide networks):
+                column k of \p q1, \p q2 gives \p values[k]; +infinity outside the domain. */
+            void valueBatch(const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                            Eigen::Ref<Eigen::VectorXd> values, BatchWorkspace &workspace) const;
+
+            /** \brief Batched U and grad_{q1} U through matrix products. */
+            void gradientBatch(const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                               Eigen::Ref<Eigen::VectorXd> values, Eigen::Ref<Eigen::MatrixXd> grad1,
+                               BatchWorkspace &workspace) const;
+
             /** \brief Whether q has dimension() finite entries inside the domain. */
             bool inDomain(const Eigen::Ref<const Eigen::VectorXd> &q) const;
 
@@ -82,6 +98,15 @@ namespace ompl_kef
         private:
             /** \brief U and optionally the gradients (null pointers skip them); assumes inDomain(a), inDomain(b). */
             double evaluateRaw(const double *a, const double *b, double *gradA, double *gradB) const;
+
+            /** \brief U and the gradients from u(a, b) = u1, u(b, a) = u2 and their input gradients g1, g2. */
+            double combine(const double *a, const double *b, double u1, double u2, const double *g1, const double *g2,
+                           double *gradA, double *gradB) const;
+
+            /** \brief The shared batched pass. */
+            void batch(const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                       Eigen::Ref<Eigen::VectorXd> values, Eigen::Ref<Eigen::MatrixXd> *grad1,
+                       BatchWorkspace &ws) const;
 
             std::string robotName_;
             Eigen::VectorXd lower_;
