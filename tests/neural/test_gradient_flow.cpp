@@ -57,6 +57,25 @@ TEST(DiscreteGeodesic, RelaxesABentPathOntoTheKnownGeodesicAtTheElbowStretchedOu
     EXPECT_NEAR(after, 4.0, 1e-4);
 }
 
+TEST(DiscreteGeodesic, ReproducesTheIssueReferenceLengthsFromTheSeedPoint)
+{
+    // The issue's fast-marching references from (-0.5, -0.8): U(2.5, 2.0) = 12.8803, U(1.5, -2.0) = 5.6250.
+    const auto robot = robots::loadRobot("planar2");
+    auto data = robot->createData();
+    DiscreteGeodesicOptions options;
+    options.segments = 128;
+    options.maxIterations = 20000;
+    const Eigen::Vector2d seed(-0.5, -0.8);
+    const std::vector<std::pair<Eigen::Vector2d, double>> references = {{Eigen::Vector2d(2.5, 2.0), 12.8803},
+                                                                        {Eigen::Vector2d(1.5, -2.0), 5.6250}};
+    for (const auto &[goal, expected] : references)
+    {
+        const double length =
+            robots::pathMetricLength(*robot, *data, relaxDiscreteGeodesic(*robot, *data, {seed, goal}, options));
+        EXPECT_NEAR(length, expected, 2e-4 * expected) << goal.transpose();
+    }
+}
+
 TEST(GradientFlowGeodesic, ReachesTheGoalOfADescentFieldWithinTolerance)
 {
     const auto robot = robots::loadRobot("planar2");
