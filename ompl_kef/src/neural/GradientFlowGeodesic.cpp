@@ -59,6 +59,9 @@ namespace ompl_kef
                     break;
                 }
                 v = -llt.solve(g);
+                // Along the unit-speed flow U falls at the rate |grad U|_{M^-1} = sqrt(-g . v) (= 1 for an
+                // exact field, Eq. (4)).
+                const double rate = std::sqrt(std::max(-g.dot(v), 0.0));
                 const double speed = std::sqrt(std::max(v.dot(M * v), 0.0));
                 if (!(speed > 0.0) || !std::isfinite(speed))
                 {
@@ -72,7 +75,7 @@ namespace ompl_kef
                     next = q + h * v;
                     clampInto(robot, next);
                     const double Unext = field.value(next, goal);
-                    if (Unext <= U - 0.25 * h)
+                    if (Unext <= U - 0.25 * h * rate)
                     {
                         q = next;
                         U = Unext;

@@ -36,7 +36,8 @@ namespace ompl_kef
 
         /** \brief The geodesic by gradient flow (Sec. III-A/B of the KEF paper, Fig. 3 and 4): from \p start
             follow V = -M^-1(q) grad_q U(q, goal), normalised to unit metric speed (Eq. (4)), with a step h
-            (metric length) that is halved until U decreases by at least h/4 and doubled (up to maxStep, and
+            (metric length) that is halved until U decreases by at least a quarter of its first-order decrease
+            h |grad U|_{M^-1} (Armijo), and doubled (up to maxStep, and
             never beyond U) after a success; stops within the tolerance of \p goal and appends it.
             Steps are clamped into the robot's bounds. Never throws on numerical failure: a flow that
             stalls returns reached = false with the path so far. */
