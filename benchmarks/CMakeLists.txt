@@ -15,3 +15,4 @@ ompl_kef_add_benchmark(bench_robots bench_robots.cpp LIBS ompl_kef::robots)
 
 ompl_kef_add_benchmark(bench_collision bench_collision.cpp LIBS ompl_kef::collision ompl_kef::core)
 target_compile_definitions(bench_collision PRIVATE OMPL_KEF_BENCHMARK_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+ompl_kef_add_benchmark(bench_neural_field bench_neural_field.cpp LIBS ompl_kef::core)

@@ -37,6 +37,22 @@ namespace kef
     /** \brief `kef plan`: plan a minimal-kinetic-energy path with an OMPL planner. */
     Command makePlanCommand();
 
+    /** \brief `kef train`: train a neural kinetic energy field and write a model file. */
+    Command makeTrainCommand();
+
+    /** \brief `kef neural-field`: U and the gradient-flow geodesic of a neural model (runNeuralField()). */
+    Command makeNeuralFieldCommand();
+
+    /** \brief Options of the neural field query, for a shared `kef field` that dispatches on --model. */
+    std::vector<OptionSpec> neuralFieldOptions();
+
+    /** \brief The neural field query on parsed neuralFieldOptions(): prints {"model", "geodesic": {...}}.
+        Returns 0; a flow that stalls before the goal is reported as "reached": false. */
+    int runNeuralField(const ParsedArgs &args, std::ostream &out);
+
+    /** \brief `kef neural-eval`: residual and accuracy figures of a neural model on random pairs. */
+    Command makeNeuralEvalCommand();
+
     /** \brief Every subcommand, in the order `kef --help` lists them. */
     std::vector<Command> allCommands();
 

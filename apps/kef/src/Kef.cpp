@@ -4,13 +4,15 @@
 
 #include <ompl_kef/Exception.h>
 
+#include <algorithm>
 #include <ostream>
 
 namespace kef
 {
     std::vector<Command> allCommands()
     {
-        return {makeEnergyCommand(), makeFieldCommand(), makePlanCommand()};
+        return {makeEnergyCommand(),      makeFieldCommand(),       makePlanCommand(),
+                makeTrainCommand(),       makeNeuralFieldCommand(), makeNeuralEvalCommand()};
     }
 
     namespace
@@ -23,7 +25,7 @@ namespace kef
             for (const Command &c : commands)
             {
                 std::string left = "  " + c.name;
-                left.resize(14, ' ');
+                left.resize(std::max<std::size_t>(left.size() + 2, 16), ' ');
                 text += left + c.summary + "\n";
             }
             text += "\n'kef COMMAND --help' describes a command's options. Exit status: 0 success, 2 bad input.\n";
@@ -39,10 +41,22 @@ namespace kef
             (args.empty() ? err : out) << programHelp(commands);
             return args.empty() ? EXIT_BAD_INPUT : EXIT_OK;
         }
+        // `kef field --model M ...` is the neural field (any pair of states); without --model, fast marching.
+        std::string name = args[0];
+        if (name == "field")
+        {
+            for (const std::string &a : args)
+            {
+                if (a == "--model" || a.rfind("--model=", 0) == 0)
+                {
+                    name = "neural-field";
+                }
+            }
+        }
         const Command *command = nullptr;
         for (const Command &c : commands)
         {
-            if (c.name == args[0])
+            if (c.name == name)
             {
                 command = &c;
             }

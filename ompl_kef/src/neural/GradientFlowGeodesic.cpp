@@ -1,0 +1,254 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/field/neural/GradientFlowGeodesic.h>
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+namespace ompl_kef
+{
+    namespace field
+    {
+        namespace
+        {
+            void clampInto(const robots::RobotModel &robot, Eigen::VectorXd &q)
+            {
+                for (unsigned int i = 0; i < robot.dimension(); ++i)
+                {
+                    if (!robot.isContinuous(i))
+                    {
+                        q[i] = std::clamp(q[i], robot.lowerBounds()[i], robot.upperBounds()[i]);
+                    }
+                }
+            }
+        }  // namespace
+
+        GradientFlowResult gradientFlowGeodesic(const PairwiseEnergyField &field, const robots::RobotModel &robot,
+                                                robots::RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &start,
+                                                const Eigen::Ref<const Eigen::VectorXd> &goal,
+                                                const GradientFlowOptions &options)
+        {
+            const unsigned int n = robot.dimension();
+            if (field.dimension() != n || start.size() != n || goal.size() != n)
+            {
+                throw Exception("gradient-flow geodesic",
+                                "start, goal, field and robot must have dimension " + std::to_string(n));
+            }
+            GradientFlowResult result;
+            Eigen::VectorXd q = start, g(n), v(n), next(n);
+            result.path.push_back(q);
+            double U = field.value(q, goal);
+            double h = options.maxStep;
+            while (std::isfinite(U) && result.steps < options.maxSteps)
+            {
+                if (U < options.tolerance || (q - goal).norm() < options.tolerance)
+                {
+                    result.reached = true;
+                    break;
+                }
+                if (!field.gradient(q, goal, g))
+                {
+                    break;
+                }
+                const Eigen::MatrixXd &M = robots::computeMassMatrix(robot, data, q);
+                Eigen::LLT<Eigen::MatrixXd> llt(M);
+                if (llt.info() != Eigen::Success)
+                {
+                    break;
+                }
+                v = -llt.solve(g);
+                // Along the unit-speed flow U falls at the rate |grad U|_{M^-1} = sqrt(-g . v) (= 1 for an
+                // exact field, Eq. (4)).
+                const double rate = std::sqrt(std::max(-g.dot(v), 0.0));
+                const double speed = std::sqrt(std::max(v.dot(M * v), 0.0));
+                if (!(speed > 0.0) || !std::isfinite(speed))
+                {
+                    break;
+                }
+                v /= speed;
+                h = std::min(h, U);
+                bool accepted = false;
+                while (h >= options.minStep)
+                {
+                    next = q + h * v;
+                    clampInto(robot, next);
+                    const double Unext = field.value(next, goal);
+                    if (Unext <= U - 0.25 * h * rate)
+                    {
+                        q = next;
+                        U = Unext;
+                        accepted = true;
+                        break;
+                    }
+                    h *= 0.5;
+                }
+                if (!accepted)
+                {
+                    // The field no longer decreases along its flow: take the rest straight if it is short.
+                    result.reached = (q - goal).norm() < 10.0 * options.tolerance;
+                    break;
+                }
+                result.path.push_back(q);
+                ++result.steps;
+                h = std::min(2.0 * h, options.maxStep);
+            }
+            if (result.reached && (result.path.back() - goal).norm() > 0.0)
+            {
+                result.path.push_back(goal);
+            }
+            return result;
+        }
+
+        robots::JointPath relaxDiscreteGeodesic(const robots::RobotModel &robot, robots::RobotData &data,
+                                                const robots::JointPath &initial,
+                                                const DiscreteGeodesicOptions &options)
+        {
+            const unsigned int n = robot.dimension();
+            if (initial.size() < 2 || options.segments < 1)
+            {
+                throw Exception("discrete geodesic", "expected a path of at least two points and one segment");
+            }
+            // Resample the initial path to N equal Euclidean pieces.
+            const unsigned int N = options.segments;
+            std::vector<double> cumulative(initial.size(), 0.0);
+            for (std::size_t i = 1; i < initial.size(); ++i)
+            {
+                cumulative[i] = cumulative[i - 1] + (initial[i] - initial[i - 1]).norm();
+            }
+            Eigen::MatrixXd x(n, N + 1);
+            std::size_t seg = 0;
+            for (unsigned int k = 0; k <= N; ++k)
+            {
+                const double s = cumulative.back() * k / N;
+                while (seg + 2 < initial.size() && cumulative[seg + 1] < s)
+                {
+                    ++seg;
+                }
+                const double len = cumulative[seg + 1] - cumulative[seg];
+                const double t = len > 0.0 ? std::clamp((s - cumulative[seg]) / len, 0.0, 1.0) : 0.0;
+                x.col(k) = initial[seg] + t * (initial[seg + 1] - initial[seg]);
+            }
+            x.col(0) = initial.front();
+            x.col(N) = initial.back();
+
+            Eigen::VectorXd mid(n), d(n);
+            auto energy = [&](const Eigen::MatrixXd &p, Eigen::MatrixXd *grad)
+            {
+                double E = 0.0;
+                if (grad != nullptr)
+                {
+                    grad->setZero(n, N + 1);
+                }
+                for (unsigned int k = 0; k < N; ++k)
+                {
+                    mid = 0.5 * (p.col(k) + p.col(k + 1));
+                    d = p.col(k + 1) - p.col(k);
+                    if (grad == nullptr)
+                    {
+                        E += d.dot(robots::computeMassMatrix(robot, data, mid) * d);
+                        continue;
+                    }
+                    const auto &dM = robots::computeMassMatrixDerivatives(robot, data, mid);
+                    const Eigen::VectorXd Md = data.M * d;
+                    E += d.dot(Md);
+                    for (unsigned int j = 0; j < n; ++j)
+                    {
+                        const double c = 0.5 * d.dot(dM[j] * d);  // d/dx of d^T M(mid) d through mid
+                        (*grad)(j, k) += c;
+                        (*grad)(j, k + 1) += c;
+                    }
+                    grad->col(k) -= 2.0 * Md;
+                    grad->col(k + 1) += 2.0 * Md;
+                }
+                if (grad != nullptr)
+                {
+                    grad->col(0).setZero();
+                    grad->col(N).setZero();
+                    *grad *= N;
+                }
+                return E * N;
+            };
+            // Preconditioned descent: the energy's Hessian is close to 2 N M (x) tridiag(-1, 2, -1) over the
+            // interior points, so each coordinate's gradient is smoothed by the inverse of that discrete
+            // Laplacian (Thomas algorithm); this removes the N^2 stiffness of plain gradient descent.
+            auto precondition = [N, n](const Eigen::MatrixXd &g, Eigen::MatrixXd &p)
+            {
+                p.setZero(n, N + 1);
+                if (N < 2)
+                {
+                    return;
+                }
+                const unsigned int m = N - 1;  // interior points 1..N-1
+                std::vector<double> c(m), d(m);
+                for (unsigned int j = 0; j < n; ++j)
+                {
+                    // Solve tridiag(-1, 2, -1) y = g(j, 1..N-1).
+                    c[0] = -0.5;
+                    d[0] = g(j, 1) / 2.0;
+                    for (unsigned int i = 1; i < m; ++i)
+                    {
+                        const double denom = 2.0 + c[i - 1];
+                        c[i] = -1.0 / denom;
+                        d[i] = (g(j, i + 1) + d[i - 1]) / denom;
+                    }
+                    p(j, m) = d[m - 1];
+                    for (int i = static_cast<int>(m) - 2; i >= 0; --i)
+                    {
+                        p(j, i + 1) = d[i] - c[i] * p(j, i + 2);
+                    }
+                }
+            };
+            Eigen::MatrixXd grad(n, N + 1), trial(n, N + 1), dir(n, N + 1);
+            double E = energy(x, &grad);
+            double step = -1.0;
+            for (unsigned int it = 0; it < options.maxIterations; ++it)
+            {
+                precondition(grad, dir);
+                const double slope = (grad.array() * dir.array()).sum();
+                if (!(slope > 0.0))
+                {
+                    break;
+                }
+                if (step < 0.0)
+                {
+                    // First step 1 / (2 N m), m ~ E / |x_N - x_0|^2 the metric along the path.
+                    const double m = E / std::max(1e-300, (x.col(N) - x.col(0)).squaredNorm());
+                    step = 1.0 / (2.0 * N * std::max(1e-12, m));
+                }
+                double Enew = 0.0;
+                bool ok = false;
+                for (int tries = 0; tries < 60; ++tries)
+                {
+                    trial = x - step * dir;
+                    Enew = energy(trial, nullptr);
+                    if (Enew <= E - 0.25 * step * slope)
+                    {
+                        ok = true;
+                        break;
+                    }
+                    step *= 0.5;
+                }
+                if (!ok)
+                {
+                    break;
+                }
+                x = trial;
+                const double decrease = E - Enew;
+                E = energy(x, &grad);
+                step *= 1.5;
+                if (decrease < options.relativeTolerance * E)
+                {
+                    break;
+                }
+            }
+            robots::JointPath out;
+            for (unsigned int k = 0; k <= N; ++k)
+            {
+                out.push_back(x.col(k));
+            }
+            return out;
+        }
+    }  // namespace field
+}  // namespace ompl_kef
