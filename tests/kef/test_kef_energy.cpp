@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "Command.h"
+#include "KefRunner.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -12,26 +12,12 @@
 
 namespace
 {
-    struct KefRun
-    {
-        int status;
-        std::string out;
-        std::string err;
-    };
+    using kef_test::KefRun;
+    using kef_test::kefRun;
 
-    KefRun kefRun(const std::vector<std::string> &args)
-    {
-        std::ostringstream out, err;
-        const int status = kef::runKef(args, out, err);
-        return {status, out.str(), err.str()};
-    }
-
-    /** Writes \p text to a file in the test's temporary directory and returns its path. */
     std::string writeFile(const std::string &name, const std::string &text)
     {
-        const std::string path = testing::TempDir() + "kef_energy_" + name;
-        std::ofstream(path) << text;
-        return path;
+        return kef_test::writeTempFile("kef_energy_" + name, text);
     }
 
     /** Expects `kef energy` on \p text to fail with status 2 and a one-line error naming the file and

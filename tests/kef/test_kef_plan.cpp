@@ -9,23 +9,12 @@
 #include <regex>
 #include <sstream>
 
-#include "Command.h"
+#include "KefRunner.h"
 
 namespace
 {
-    struct KefRun
-    {
-        int status;
-        std::string out;
-        std::string err;
-    };
-
-    KefRun kefRun(const std::vector<std::string> &args)
-    {
-        std::ostringstream out, err;
-        const int status = kef::runKef(args, out, err);
-        return {status, out.str(), err.str()};
-    }
+    using kef_test::KefRun;
+    using kef_test::kefRun;
 
     std::vector<std::string> planArgs(std::vector<std::string> extra)
     {

@@ -8,29 +8,16 @@
 #include <regex>
 #include <sstream>
 
-#include "Command.h"
+#include "KefRunner.h"
 
 namespace
 {
-    struct KefRun
-    {
-        int status;
-        std::string out;
-        std::string err;
-    };
-
-    KefRun kefRun(const std::vector<std::string> &args)
-    {
-        std::ostringstream out, err;
-        const int status = kef::runKef(args, out, err);
-        return {status, out.str(), err.str()};
-    }
+    using kef_test::KefRun;
+    using kef_test::kefRun;
 
     std::string writeFile(const std::string &name, const std::string &text)
     {
-        const std::string path = testing::TempDir() + "kef_robot_options_" + name;
-        std::ofstream(path) << text;
-        return path;
+        return kef_test::writeTempFile("kef_robot_options_" + name, text);
     }
 
     double metricLengthFromJson(const std::string &json)
