@@ -3,26 +3,23 @@
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/base/RobotDataPool.h>
 
-#include <atomic>
 #include <limits>
-#include <unordered_map>
 
 namespace ompl_kef
 {
     namespace base
     {
-        namespace
-        {
-            std::atomic<std::uint64_t> nextPoolId{1};
-
-            struct LastUsed
-            {
-                std::uint64_t id{0};
-                RobotWorkspace *workspace{nullptr};
-            };
-        }  // namespace
-
-        RobotDataPool::RobotDataPool(robots::RobotModelConstPtr model) : model_(std::move(model)), id_(nextPoolId++)
+        RobotDataPool::RobotDataPool(robots::RobotModelConstPtr model)
+          : model_(std::move(model))
+          , workspaces_([m = model_.get()] {
+              auto w = std::make_unique<RobotWorkspace>();
+              w->data = m->createData();
+              w->a = Eigen::VectorXd::Zero(m->dimension());
+              w->b = Eigen::VectorXd::Zero(m->dimension());
+              w->memoKeys.assign(MEMO_SLOTS * 2 * m->dimension(), std::numeric_limits<double>::quiet_NaN());
+              w->memoValues.assign(MEMO_SLOTS, 0.0);
+              return w;
+          })
         {
             if (!model_)
             {
@@ -32,25 +29,7 @@ namespace ompl_kef
 
         RobotWorkspace &RobotDataPool::local() const
         {
-            thread_local std::unordered_map<std::uint64_t, RobotWorkspace> workspaces;
-            thread_local LastUsed last;
-            if (last.id == id_)
-            {
-                return *last.workspace;
-            }
-            auto it = workspaces.find(id_);
-            if (it == workspaces.end())
-            {
-                RobotWorkspace w;
-                w.data = model_->createData();
-                w.a = Eigen::VectorXd::Zero(model_->dimension());
-                w.b = Eigen::VectorXd::Zero(model_->dimension());
-                w.memoKeys.assign(MEMO_SLOTS * 2 * model_->dimension(), std::numeric_limits<double>::quiet_NaN());
-                w.memoValues.assign(MEMO_SLOTS, 0.0);
-                it = workspaces.emplace(id_, std::move(w)).first;
-            }
-            last = {id_, &it->second};
-            return it->second;
+            return workspaces_.local();
         }
     }  // namespace base
 }  // namespace ompl_kef

@@ -4,6 +4,7 @@
 #define OMPL_KEF_BASE_ROBOT_DATA_POOL_H
 
 #include <ompl_kef/robots/RobotModel.h>
+#include <ompl_kef/util/PerThread.h>
 
 #include <cstdint>
 #include <memory>
@@ -34,9 +35,9 @@ namespace ompl_kef
             OMPL calls state-space distances and objective costs from several threads at once (Benchmark,
             ParallelPlan, CForest), while a RobotData is a mutable workspace that must never be shared. A pool
             hands each calling thread its own workspace, created on the thread's first call and reused after
-            that (no allocation on later calls). Workspaces live in thread-local storage keyed by the pool's
-            unique id, so a pool may be copied freely between objects; a thread's workspaces are freed when
-            the thread ends. */
+            that (no allocation on later calls). Workspaces live in thread-local storage (util::PerThread), so a
+            pool may be copied freely between objects (copies share the workspaces); a thread's workspaces are
+            freed when the thread ends, and those of pools that no longer exist when the thread next makes one. */
         class RobotDataPool
         {
         public:
@@ -57,7 +58,7 @@ namespace ompl_kef
 
         private:
             robots::RobotModelConstPtr model_;
-            std::uint64_t id_;
+            util::PerThread<RobotWorkspace> workspaces_;
         };
     }  // namespace base
 }  // namespace ompl_kef
