@@ -1,6 +1,7 @@
 # The kef command. Its code is a small static library so that tests (and fuzzers) can call runKef().
 add_library(kef_cli STATIC
     src/ArgParser.cpp
+    src/BenchCommand.cpp
     src/EnergyCommand.cpp
     src/FieldCommand.cpp
     src/Json.cpp

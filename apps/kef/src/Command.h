@@ -53,6 +53,12 @@ namespace kef
     /** \brief `kef neural-eval`: residual and accuracy figures of a neural model on random pairs. */
     Command makeNeuralEvalCommand();
 
+    /** \brief `kef bench SUITE`: benchmark suites (collision). */
+    Command makeBenchCommand();
+
+    /** \brief The suites of `kef bench`. */
+    std::vector<std::string> benchSuites();
+
     /** \brief Every subcommand, in the order `kef --help` lists them. */
     std::vector<Command> allCommands();
 

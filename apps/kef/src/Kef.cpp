@@ -12,7 +12,8 @@ namespace kef
     std::vector<Command> allCommands()
     {
         return {makeEnergyCommand(),      makeFieldCommand(),       makePlanCommand(),
-                makeTrainCommand(),       makeNeuralFieldCommand(), makeNeuralEvalCommand()};
+                makeTrainCommand(),       makeNeuralFieldCommand(), makeNeuralEvalCommand(),
+                makeBenchCommand()};
     }
 
     namespace
@@ -67,9 +68,14 @@ namespace kef
             return EXIT_BAD_INPUT;
         }
         const std::string prefix = "kef " + command->name + ": error: ";
+        std::vector<std::string> rest(args.begin() + 1, args.end());
+        if (command->name == "bench" && !rest.empty() && rest[0].rfind("-", 0) != 0)
+        {
+            rest[0] = "--suite=" + rest[0];  // kef bench SUITE ...
+        }
         try
         {
-            const ParsedArgs parsed(std::vector<std::string>(args.begin() + 1, args.end()), command->options);
+            const ParsedArgs parsed(rest, command->options);
             if (parsed.helpRequested())
             {
                 out << formatHelp(command->name, command->summary, command->options);
