@@ -11,9 +11,11 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <map>
 
 namespace ompl_kef
@@ -303,6 +305,8 @@ namespace ompl_kef
             std::vector<Eigen::Vector3d> lo, hi;
             fcl::CollisionRequestd request;
             fcl::CollisionResultd result;
+            fcl::DistanceRequestd distanceRequest;
+            fcl::DistanceResultd distanceResult;
         };
 
         CollisionData::CollisionData(std::unique_ptr<Impl> impl) : impl_(std::move(impl))
@@ -529,6 +533,36 @@ namespace ompl_kef
                 }
             }
             return false;
+        }
+
+        double CollisionChecker::clearance(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const
+        {
+            if (isColliding(data, q))
+            {
+                return 0.0;  // isColliding also placed every shape at q
+            }
+            const Impl &m = *impl_;
+            CollisionData::Impl &d = *data.impl_;
+            double best = std::numeric_limits<double>::infinity();
+            auto measure = [&](const fcl::CollisionGeometryd *a, const fcl::Transform3d &ta,
+                               const fcl::CollisionGeometryd *b, const fcl::Transform3d &tb) {
+                d.distanceResult.clear();
+                best = std::min(best, fcl::distance(a, ta, b, tb, d.distanceRequest, d.distanceResult));
+            };
+            for (std::size_t s = 0; s < m.linkShapes.size(); ++s)
+            {
+                for (std::size_t o = 0; o < m.obstacles.size(); ++o)
+                {
+                    measure(m.linkShapes[s].geometry.get(), d.pose[s], m.obstacles[o].geometry.get(),
+                            m.obstacles[o].origin);
+                }
+            }
+            for (const auto &[a, b] : m.selfPairs)
+            {
+                const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+                measure(m.linkShapes[ua].geometry.get(), d.pose[ua], m.linkShapes[ub].geometry.get(), d.pose[ub]);
+            }
+            return std::max(0.0, best);
         }
 
         bool CollisionChecker::linksCollide(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q, int a,

@@ -37,11 +37,24 @@ namespace ompl_kef
                                     "; expected " + std::to_string(checker_->robot()->dimension()) + " for robot '" +
                                     checker_->robot()->name() + "'");
             }
+            specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
         }
 
         bool CollisionValidityChecker::isValid(const ompl::base::State *state) const
         {
             return isValid(vectorOf(state, checker_->robot()->dimension()));
+        }
+
+        bool CollisionValidityChecker::isValid(const ompl::base::State *state, double &dist) const
+        {
+            dist = clearance(state);
+            return isValid(state);
+        }
+
+        double CollisionValidityChecker::clearance(const ompl::base::State *state) const
+        {
+            const auto q = vectorOf(state, checker_->robot()->dimension());
+            return checker_->robot()->isWithinBounds(q) ? checker_->clearance(data_.local(), q) : 0.0;
         }
 
         bool CollisionValidityChecker::isValid(const Eigen::Ref<const Eigen::VectorXd> &q) const

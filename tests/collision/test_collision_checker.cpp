@@ -204,3 +204,23 @@ TEST(CollisionChecker, ConvexAndNonConvexMeshesAgreeWithPrimitives)
     EXPECT_GT(hitsCube, 30);
     EXPECT_GT(hitsEll, 30);
 }
+
+TEST(CollisionChecker, ClearanceIsTheWorkspaceDistance)
+{
+    // planar2 stretched along x (capsules of radius 0.05 on y = 0); a box whose lower face is at y = 0.9.
+    const auto checker = planar2Checker("obstacles:\n  - {type: box, size: [0.2, 0.2, 1], position: [2, 1.0, 0]}\n");
+    auto data = checker->createData();
+    EXPECT_NEAR(checker->clearance(*data, Eigen::Vector2d(0.0, 0.0)), 0.85, 1e-3);
+    // Touching: clearance 0.
+    EXPECT_EQ(checker->clearance(*data, Eigen::Vector2d(std::atan2(1.0, 2.0), 0.0)), 0.0);
+    // Through the OMPL adapter.
+    const auto si = planar2Space();
+    auto validity = std::make_shared<CollisionValidityChecker>(si, checker);
+    ompl::base::ScopedState<> s(si);
+    s[0] = 0.0;
+    s[1] = 0.0;
+    double dist = -1.0;
+    EXPECT_TRUE(validity->isValid(s.get(), dist));
+    EXPECT_NEAR(dist, 0.85, 1e-3);
+    EXPECT_TRUE(validity->getSpecs().clearanceComputationType == ompl::base::StateValidityCheckerSpecs::EXACT);
+}

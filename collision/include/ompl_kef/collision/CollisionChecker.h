@@ -77,6 +77,12 @@ namespace ompl_kef
             bool isColliding(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
                              CollisionReport *report = nullptr) const;
 
+            /** \brief Clearance at \p q: the smallest workspace distance (m) between a link and a scene obstacle or
+                between two links whose pair is checked; 0 when \p q collides (or is not finite), +infinity with
+                nothing to measure. C-space obstacles count only as collisions (their distance is in joint units).
+                Slower than isColliding(): every pair's distance is computed. */
+            double clearance(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const;
+
             /** \brief Whether \p a and \p b touch at \p q, whatever the allowed-collision matrix says (used to
                 compute it). */
             bool linksCollide(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q, int a, int b) const;

@@ -29,6 +29,12 @@ namespace ompl_kef
 
             bool isValid(const ompl::base::State *state) const override;
 
+            /** \brief Validity and, in \p dist, the clearance (CollisionChecker::clearance(), metres). */
+            bool isValid(const ompl::base::State *state, double &dist) const override;
+
+            /** \brief The workspace clearance of \p state (CollisionChecker::clearance(), metres). */
+            double clearance(const ompl::base::State *state) const override;
+
             /** \brief Whether the joint vector \p q is valid (bounds, finite, collision-free). */
             bool isValid(const Eigen::Ref<const Eigen::VectorXd> &q) const;
 
