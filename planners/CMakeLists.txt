@@ -3,6 +3,7 @@
 add_library(ompl_kef_planners
     src/BenchmarkProperties.cpp
     src/FastMarchingHeuristic.cpp
+    src/KEF.cpp
     src/KefSetup.cpp
     src/PlannerFactory.cpp
 )

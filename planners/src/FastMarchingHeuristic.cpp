@@ -91,26 +91,36 @@ namespace ompl_kef
             };
         }  // namespace
 
-        base::FieldHeuristicPtr buildFastMarchingHeuristic(const ompl::base::SpaceInformationPtr &si,
-                                                           const robots::RobotModel &robot,
-                                                           const Eigen::VectorXd &start, const Eigen::VectorXd &goal,
-                                                           const FastMarchingHeuristicOptions &options)
+        field::Grid jointGrid(const robots::RobotModel &robot, unsigned int nodesPerJoint)
         {
-            std::vector<unsigned int> counts(robot.dimension(), options.nodesPerJoint);
+            std::vector<unsigned int> counts(robot.dimension(), nodesPerJoint);
             std::vector<bool> periodic;
             for (unsigned int i = 0; i < robot.dimension(); ++i)
             {
                 periodic.push_back(robot.isContinuous(i));
             }
-            const field::Grid grid(robot.lowerBounds(), robot.upperBounds(), counts, periodic);
+            return field::Grid(robot.lowerBounds(), robot.upperBounds(), counts, periodic);
+        }
+
+        std::vector<std::uint8_t> validityMask(const ompl::base::SpaceInformationPtr &si, const field::Grid &grid)
+        {
+            if (!si->getStateValidityChecker())
+            {
+                throw Exception("field obstacle mask", "needs the planner's state validity checker; none is set");
+            }
+            return field::ObstacleMask::compute(grid, si->getStateSpace(), *si->getStateValidityChecker());
+        }
+
+        base::FieldHeuristicPtr buildFastMarchingHeuristic(const ompl::base::SpaceInformationPtr &si,
+                                                           const robots::RobotModel &robot,
+                                                           const Eigen::VectorXd &start, const Eigen::VectorXd &goal,
+                                                           const FastMarchingHeuristicOptions &options)
+        {
+            const field::Grid grid = jointGrid(robot, options.nodesPerJoint);
             std::vector<std::uint8_t> mask;
             if (options.obstacleMask)
             {
-                if (!si->getStateValidityChecker())
-                {
-                    throw Exception("field heuristic", "the obstacle mask needs the planner's state validity checker");
-                }
-                mask = field::ObstacleMask::compute(grid, si->getStateSpace(), *si->getStateValidityChecker());
+                mask = validityMask(si, grid);
             }
             std::vector<field::KineticEnergyFieldConstPtr> fields;
             for (const Eigen::VectorXd *seed : {&goal, &start})

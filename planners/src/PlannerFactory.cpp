@@ -10,6 +10,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/base/JointPathLengthObjective.h>
+#include <ompl_kef/geometric/KEF.h>
 #include <ompl_kef/geometric/PlannerFactory.h>
 
 namespace ompl_kef
@@ -32,7 +33,7 @@ namespace ompl_kef
         std::vector<std::string> plannerNames()
         {
             return {"RRTstar", "InformedRRTstar", "BITstar",     "ABITstar",
-                    "AITstar", "PRMstar",         "LazyPRMstar", "FMTstar"};
+                    "AITstar", "PRMstar",         "LazyPRMstar", "FMTstar", "KEF"};
         }
 
         ompl::base::PlannerPtr allocatePlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si)
@@ -71,6 +72,10 @@ namespace ompl_kef
                 auto fmt = std::make_shared<og::FMT>(si);
                 fmt->setHeuristics(true);
                 return fmt;
+            }
+            if (name == "KEF")
+            {
+                return std::make_shared<KEF>(si);
             }
             throw Exception("planner '" + name + "'", "unknown; expected one of: " + joined(plannerNames()));
         }

@@ -5,6 +5,7 @@
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl_kef/base/FieldHeuristic.h>
+#include <ompl_kef/field/Grid.h>
 #include <ompl_kef/robots/RobotModel.h>
 
 namespace ompl_kef
@@ -23,6 +24,14 @@ namespace ompl_kef
             /** \brief Fill the obstacle mask from the space information's validity checker. */
             bool obstacleMask{true};
         };
+
+        /** \brief The fast-marching grid over \p robot's joint box, \p nodesPerJoint nodes per joint, continuous
+            joints periodic. */
+        field::Grid jointGrid(const robots::RobotModel &robot, unsigned int nodesPerJoint);
+
+        /** \brief The obstacle mask of \p grid from \p si's own state validity checker (2 threads).
+            \throws ompl_kef::Exception when \p si has no validity checker. */
+        std::vector<std::uint8_t> validityMask(const ompl::base::SpaceInformationPtr &si, const field::Grid &grid);
 
         /** \brief The field heuristic of `--heuristic field`: Riemannian fast marching over the robot's joint box
             (continuous joints periodic) seeded at \p goal, and at \p start when options.seedStart, with the

@@ -15,7 +15,7 @@ namespace ompl_kef
 {
     namespace geometric
     {
-        /** \brief The planners allocatePlanner() knows: RRTstar, InformedRRTstar, BITstar, ABITstar, AITstar,
+        /** \brief The planners allocatePlanner() knows: RRTstar, InformedRRTstar, BITstar, ABITstar, AITstar, KEF (ours),
             PRMstar, LazyPRMstar, FMTstar (OMPL's asymptotically optimal geometric planners). */
         std::vector<std::string> plannerNames();
 

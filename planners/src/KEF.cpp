@@ -1,0 +1,158 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/base/RiemannianStateSpace.h>
+#include <ompl_kef/field/FastMarching.h>
+#include <ompl_kef/field/Geodesic.h>
+#include <ompl_kef/geometric/FastMarchingHeuristic.h>
+#include <ompl_kef/geometric/KEF.h>
+#include <ompl_kef/geometric/PlannerFactory.h>
+
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+
+namespace ompl_kef
+{
+    namespace geometric
+    {
+        namespace ob = ompl::base;
+
+        namespace
+        {
+            Eigen::VectorXd vectorOf(const ob::State *s, unsigned int n)
+            {
+                return Eigen::Map<const Eigen::VectorXd>(s->as<ob::RealVectorStateSpace::StateType>()->values, n);
+            }
+        }  // namespace
+
+        KEF::KEF(const ob::SpaceInformationPtr &si) : ob::Planner(si, "KEF")
+        {
+            specs_.approximateSolutions = true;
+            declareParam<unsigned int>("grid", this, &KEF::setGridNodes, &KEF::getGridNodes, "3:1:2001");
+            declareParam<std::string>("fallback", this, &KEF::setFallback, &KEF::getFallback);
+        }
+
+        KEF::~KEF() = default;
+
+        void KEF::clear()
+        {
+            Planner::clear();
+            if (!userField_)
+            {
+                field_.reset();
+            }
+        }
+
+        void KEF::setField(field::GridFieldPtr field)
+        {
+            field_ = std::move(field);
+            userField_ = field_ != nullptr;
+        }
+
+        void KEF::setGridNodes(unsigned int nodes)
+        {
+            gridNodes_ = nodes;
+            if (!userField_)
+            {
+                field_.reset();
+            }
+        }
+
+        void KEF::setFallback(const std::string &planner)
+        {
+            if (planner == "KEF")
+            {
+                throw Exception("KEF fallback", "cannot be KEF itself; expected another planner name");
+            }
+            if (!planner.empty())
+            {
+                allocatePlanner(planner, si_);  // throws the factory's message for an unknown name
+            }
+            fallback_ = planner;
+        }
+
+        ob::PlannerStatus KEF::solve(const ob::PlannerTerminationCondition &ptc)
+        {
+            checkValidity();
+            const auto *space = dynamic_cast<const base::RiemannianStateSpace *>(si_->getStateSpace().get());
+            const auto *goal = dynamic_cast<const ob::GoalState *>(pdef_->getGoal().get());
+            if (space == nullptr || goal == nullptr)
+            {
+                OMPL_ERROR("%s: needs a RiemannianStateSpace and a single goal state", getName().c_str());
+                return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+            }
+            const unsigned int n = si_->getStateDimension();
+            const ob::State *startState = pis_.nextStart();
+            if (startState == nullptr)
+            {
+                return ob::PlannerStatus::INVALID_START;
+            }
+            const Eigen::VectorXd start = vectorOf(startState, n);
+            const Eigen::VectorXd target = vectorOf(goal->getState(), n);
+            const robots::RobotModel &robot = space->robot();
+
+            field::GeodesicResult geodesic;
+            try
+            {
+                if (!field_ || (!userField_ && (fieldGoal_ - target).norm() > 0.0))
+                {
+                    const field::Grid grid = jointGrid(robot, gridNodes_);
+                    field::FastMarching fm(robot, grid);
+                    fm.setObstacleMask(validityMask(si_, grid));
+                    fm.addSeed(target);
+                    field_ = fm.solve();
+                    fieldGoal_ = target;
+                }
+                const field::Geodesic backtracking(*field_, robot);
+                field::GeodesicOptions options;
+                options.stopRadius = field::Geodesic::gridStopRadius(*field_);
+                geodesic = backtracking.backtrack(start, options);
+            }
+            catch (const Exception &e)
+            {
+                OMPL_WARN("%s: no geodesic (%s)", getName().c_str(), e.what());
+            }
+
+            // Keep the geodesic while its segments are valid.
+            auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+            path->append(startState);
+            ob::State *previous = si_->cloneState(startState);
+            ob::State *next = si_->allocState();
+            bool complete = geodesic.reachedSeed;
+            for (std::size_t i = 1; i < geodesic.path.size(); ++i)
+            {
+                const Eigen::VectorXd &q = geodesic.path[i];
+                si_->getStateSpace()->copyFromReals(next, std::vector<double>(q.data(), q.data() + q.size()));
+                if (!si_->checkMotion(previous, next))
+                {
+                    complete = false;
+                    break;
+                }
+                path->append(next);
+                si_->copyState(previous, next);
+            }
+            si_->freeState(previous);
+            si_->freeState(next);
+            const bool exact = complete && goal->isSatisfied(path->getState(path->getStateCount() - 1));
+            if (exact)
+            {
+                pdef_->addSolutionPath(path, false, 0.0, getName());
+                return ob::PlannerStatus::EXACT_SOLUTION;
+            }
+            if (!fallback_.empty() && !ptc)
+            {
+                OMPL_INFORM("%s: the geodesic is blocked; handing the problem to %s", getName().c_str(),
+                            fallback_.c_str());
+                ob::PlannerPtr planner = allocatePlanner(fallback_, si_);
+                planner->setProblemDefinition(pdef_);
+                planner->setup();
+                return planner->solve(ptc);
+            }
+            double distance = 0.0;
+            goal->isSatisfied(path->getState(path->getStateCount() - 1), &distance);
+            pdef_->addSolutionPath(path, true, distance, getName());
+            return ob::PlannerStatus::APPROXIMATE_SOLUTION;
+        }
+    }  // namespace geometric
+}  // namespace ompl_kef

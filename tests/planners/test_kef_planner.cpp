@@ -1,0 +1,89 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+// The KEF planner follows the fast-marching field's geodesic flow from the start to the goal.
+
+#include <gtest/gtest.h>
+
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/CollisionLibrary.h>
+#include <ompl_kef/collision/CollisionValidityChecker.h>
+#include <ompl_kef/collision/SceneFile.h>
+#include <ompl_kef/field/FastMarching.h>
+#include <ompl_kef/geometric/FastMarchingHeuristic.h>
+#include <ompl_kef/geometric/KEF.h>
+#include <ompl_kef/geometric/KefSetup.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
+using namespace ompl_kef;
+
+namespace
+{
+    struct Problem
+    {
+        explicit Problem(const std::string &sceneYaml) : robot(robots::loadRobot("planar2")), ks(robot)
+        {
+            ks.setStartAndGoal(Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0));
+            ks.setObjectiveName("energy");
+            ks.setPlannerName("KEF");
+            const auto checker = collision::makeCollisionChecker(
+                "planar2", robot, collision::parseScene(sceneYaml, "kef.yaml", ""));
+            ks.setStateValidityChecker(
+                std::make_shared<collision::CollisionValidityChecker>(ks.getSpaceInformation(), checker));
+            ks.getSpaceInformation()->setStateValidityCheckingResolution(0.002);
+            ks.setHeuristic(base::HeuristicMode::ADMISSIBLE);
+        }
+        robots::RobotModelConstPtr robot;
+        geometric::KefSetup ks;
+    };
+}  // namespace
+
+TEST(KefPlanner, FollowsTheGeodesicToTheGoal)
+{
+    Problem p("");
+    p.ks.setup();
+    ASSERT_EQ(p.ks.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    // The converged geodesic length of the fast-marching issue: 12.8803.
+    EXPECT_NEAR(p.ks.solutionMetricLength(), 12.8803, 0.001 * 12.8803);
+    EXPECT_TRUE(p.ks.getSolutionPath().check());
+}
+
+TEST(KefPlanner, GoesAroundObstaclesTheValidityCheckerKnows)
+{
+    // A disc on the obstacle-free geodesic (which passes (-1.0, 1.2) and (-0.99, 1.85)).
+    Problem p("cspace_obstacles:\n  - {type: ball, center: [-0.95, 1.6], radius: 0.35}\n");
+    p.ks.setup();
+    ASSERT_EQ(p.ks.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(p.ks.getSolutionPath().check());
+    EXPECT_GT(p.ks.solutionMetricLength(), 12.8803 * 1.001);  // a detour
+}
+
+TEST(KefPlanner, BlockedGeodesicIsApproximateOrHandedToTheFallback)
+{
+    // The planner is given a field that knows no obstacle, while the validity checker has a disc on the way.
+    // The obstacle-free geodesic passes (-1.0, 1.2) and (-0.99, 1.85).
+    const std::string disc = "cspace_obstacles:\n  - {type: ball, center: [-0.95, 1.6], radius: 0.35}\n";
+    const auto robot = robots::loadRobot("planar2");
+    field::FastMarching fm(*robot, geometric::jointGrid(*robot, 101));
+    fm.addSeed(Eigen::Vector2d(2.5, 2.0));
+    const field::GridFieldPtr blind = fm.solve();
+
+    Problem approximate(disc);
+    auto kef = std::make_shared<geometric::KEF>(approximate.ks.getSpaceInformation());
+    kef->setField(blind);
+    approximate.ks.setPlanner(kef);
+    approximate.ks.setup();
+    EXPECT_EQ(approximate.ks.solve(1.0), ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_TRUE(approximate.ks.getSolutionPath().check());  // the valid prefix
+
+    Problem fallback(disc);
+    auto kef2 = std::make_shared<geometric::KEF>(fallback.ks.getSpaceInformation());
+    kef2->setField(blind);
+    kef2->params().setParam("fallback", "RRTstar");
+    EXPECT_EQ(kef2->getFallback(), "RRTstar");
+    fallback.ks.setPlanner(kef2);
+    fallback.ks.setup();
+    EXPECT_EQ(fallback.ks.solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(fallback.ks.getSolutionPath().check());
+    EXPECT_THROW(kef2->setFallback("KEF"), ompl_kef::Exception);
+    EXPECT_THROW(kef2->setFallback("NoSuchPlanner"), ompl_kef::Exception);
+}
