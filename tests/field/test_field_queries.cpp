@@ -18,12 +18,17 @@ namespace
 
 // Counts every malloc of the process (glibc): interposing malloc in the executable catches the allocations of
 // the shared libraries too (operator new and Eigen both allocate through malloc).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define OMPL_KEF_SANITIZED 1  // the sanitizers own malloc: no interposition, allocation counts are skipped
+#endif
+#ifndef OMPL_KEF_SANITIZED
 extern "C" void *__libc_malloc(std::size_t size);
 extern "C" void *malloc(std::size_t size)
 {
     allocations.fetch_add(1, std::memory_order_relaxed);
     return __libc_malloc(size);
 }
+#endif
 
 namespace
 {
@@ -51,6 +56,9 @@ namespace
 
 TEST(GridFieldQueries, AreAllocationFree)
 {
+#ifdef OMPL_KEF_SANITIZED
+    GTEST_SKIP() << "allocation counting is off under sanitizers";
+#endif
     const auto field = planar2Field();
     const auto q = samples(2000);
     Eigen::VectorXd g(2);

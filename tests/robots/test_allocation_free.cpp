@@ -12,6 +12,11 @@
 #include <atomic>
 #include <cstddef>
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define OMPL_KEF_SANITIZED 1  // the sanitizers own malloc: no interposition, allocation counts are skipped
+#endif
+
+#ifndef OMPL_KEF_SANITIZED
 extern "C"
 {
     void *__libc_malloc(std::size_t);
@@ -19,6 +24,7 @@ extern "C"
     void *__libc_realloc(void *, std::size_t);
     void *__libc_memalign(std::size_t, std::size_t);
 }
+#endif
 
 namespace
 {
@@ -45,6 +51,7 @@ namespace
     }
 }  // namespace
 
+#ifndef OMPL_KEF_SANITIZED
 extern "C"
 {
     void *malloc(std::size_t n)
@@ -74,9 +81,13 @@ extern "C"
         return *p == nullptr ? 12 /* ENOMEM */ : 0;
     }
 }
+#endif
 
 TEST(AllocationFree, CounterSeesAllocations)
 {
+#ifdef OMPL_KEF_SANITIZED
+    GTEST_SKIP() << "allocation counting is off under sanitizers";
+#endif
     // The oracle can fail: a dynamic Eigen vector and a std::vector are counted.
     EXPECT_GE(allocationsIn(
                   []
@@ -94,6 +105,9 @@ TEST(AllocationFree, CounterSeesAllocations)
 
 TEST(AllocationFree, FrankaMetricKernels)
 {
+#ifdef OMPL_KEF_SANITIZED
+    GTEST_SKIP() << "allocation counting is off under sanitizers";
+#endif
     using namespace ompl_kef::robots;
     const auto robot = loadRobot("franka");
     const auto &tree = static_cast<const KinematicTree &>(*robot);
