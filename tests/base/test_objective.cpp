@@ -50,8 +50,8 @@ TEST(KineticEnergyObjective, MotionCostIsTheMetricLengthAndTheHeuristicIsBelowIt
 {
     auto si = planarSi();
     KineticEnergyObjective obj(si);
-    auto data = ompl_kef::robots::PlanarArm::paper2Link()->createData();
     const auto robot = ompl_kef::robots::PlanarArm::paper2Link();
+    auto data = robot->createData();  // a workspace of this model (not of a temporary one)
     ob::ScopedState<> a(si), b(si);
     auto sampler = si->allocStateSampler();
     for (int i = 0; i < 300; ++i)
