@@ -92,42 +92,53 @@ namespace ompl_kef
             }
             data.segmentDirection = b - a;
 
-            // Depth-first bisection with an explicit stack: at most one pending right half per level.
+            // Equal first pieces no longer than maxInitialStep in any joint, then depth-first bisection of each
+            // with an explicit stack: at most one pending right half per level.
+            const double longest = data.segmentDirection.cwiseAbs().maxCoeff();
+            const double step = options.maxInitialStep > 0.0 ? options.maxInitialStep : longest;
+            const auto firstPieces =
+                static_cast<unsigned int>(std::min(1024.0, std::max(1.0, std::ceil(longest / step))));
             constexpr unsigned int MAX_STACK = 64;
             const unsigned int maxDepth = std::min(options.maxDepth, MAX_STACK - 1);
             std::array<std::pair<double, unsigned int>, MAX_STACK> pendingEnds{};  // (t1, depth)
-            unsigned int pending = 0;
-            double t0 = 0.0, t1 = 1.0;
-            unsigned int depth = 0, pieces = 0;
+            unsigned int pieces = 0;
             double total = 0.0;
-            while (true)
+            for (unsigned int first = 0; first < firstPieces; ++first)
             {
-                const RuleResult r = applyRule(model, data, a, t0, t1);
-                if (!std::isfinite(r.kronrod))
+                unsigned int pending = 0;
+                double t0 = static_cast<double>(first) / firstPieces;
+                double t1 = first + 1 == firstPieces ? 1.0 : static_cast<double>(first + 1) / firstPieces;
+                unsigned int depth = 0;
+                while (true)
                 {
-                    return std::numeric_limits<double>::infinity();
-                }
-                const double tolerance = std::max(options.absoluteTolerance, options.relativeTolerance * r.kronrod);
-                const bool lastPieces = pieces + pending + 1 >= options.maxPieces;
-                if (r.error <= tolerance || depth >= maxDepth || lastPieces)
-                {
-                    total += r.kronrod;
-                    ++pieces;
-                    if (pending == 0)
+                    const RuleResult r = applyRule(model, data, a, t0, t1);
+                    if (!std::isfinite(r.kronrod))
                     {
-                        break;
+                        return std::numeric_limits<double>::infinity();
                     }
-                    --pending;
-                    t0 = t1;
-                    t1 = pendingEnds[pending].first;
-                    depth = pendingEnds[pending].second;
-                }
-                else
-                {
-                    const double mid = 0.5 * (t0 + t1);
-                    ++depth;
-                    pendingEnds[pending++] = {t1, depth};
-                    t1 = mid;
+                    const double tolerance =
+                        std::max(options.absoluteTolerance, options.relativeTolerance * r.kronrod);
+                    const bool lastPieces = pieces + pending + (firstPieces - first) >= options.maxPieces;
+                    if (r.error <= tolerance || depth >= maxDepth || lastPieces)
+                    {
+                        total += r.kronrod;
+                        ++pieces;
+                        if (pending == 0)
+                        {
+                            break;
+                        }
+                        --pending;
+                        t0 = t1;
+                        t1 = pendingEnds[pending].first;
+                        depth = pendingEnds[pending].second;
+                    }
+                    else
+                    {
+                        const double mid = 0.5 * (t0 + t1);
+                        ++depth;
+                        pendingEnds[pending++] = {t1, depth};
+                        t1 = mid;
+                    }
                 }
             }
             return total;

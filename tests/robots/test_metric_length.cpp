@@ -133,3 +133,33 @@ TEST(MetricLength, EuclideanLength)
     const JointPath path = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(3.0, 4.0), Eigen::Vector2d(3.0, 5.0)};
     EXPECT_DOUBLE_EQ(pathEuclideanLength(path), 6.0);
 }
+
+TEST(MetricLength, LooseToleranceStaysAccurateOnLongSegments)
+{
+    // Regression: on a segment spanning several radians the 3- and 7-point rules agreed to 1e-4 while both were
+    // 3.2e-4 off; segments are now cut into pieces of at most maxInitialStep (0.5 rad) first.
+    const auto robot = PlanarArm::paper2Link();
+    auto data = robot->createData();
+    QuadratureOptions loose;
+    loose.relativeTolerance = 1e-4;
+    QuadratureOptions tight;
+    tight.relativeTolerance = 1e-13;
+    tight.absoluteTolerance = 0.0;
+    const Eigen::Vector2d a(1.85355, -1.77192), b(-0.437822, 3.12714);
+    const double reference = segmentMetricLength(*robot, *data, a, b, tight);
+    EXPECT_NEAR(segmentMetricLength(*robot, *data, a, b, loose), reference, 1e-4 * reference);
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<double> u(-M_PI, M_PI);
+    double worst = 0.0;
+    for (int i = 0; i < 20000; ++i)
+    {
+        const Eigen::Vector2d p(u(rng), u(rng)), q(u(rng), u(rng));
+        const double t = segmentMetricLength(*robot, *data, p, q, tight);
+        worst = std::max(worst, std::abs(segmentMetricLength(*robot, *data, p, q, loose) - t) / t);
+    }
+    EXPECT_LT(worst, 1e-4);
+    // Without the cut the old behaviour comes back: the test can tell.
+    QuadratureOptions uncut = loose;
+    uncut.maxInitialStep = 0.0;
+    EXPECT_GT(std::abs(segmentMetricLength(*robot, *data, a, b, uncut) - reference) / reference, 1e-4);
+}

@@ -24,6 +24,11 @@ namespace ompl_kef
             unsigned int maxDepth{24};
             /** \brief Most accepted pieces per segment, so that no input can make the quadrature run long. */
             unsigned int maxPieces{4096};
+            /** \brief Longest first piece, as the largest joint change max_k |dq_k| (rad or m): a longer segment is
+                cut into equal pieces before the adaptive rule runs. M(q) varies like cos q, and on a piece spanning
+                radians the 3- and 7-point rules can agree by chance while both are off (measured on planar2:
+                3.2e-4 relative error at relativeTolerance 1e-4 without this cut). */
+            double maxInitialStep{0.5};
         };
 
         /** \brief A piecewise-linear joint-space path, one configuration per entry. */
