@@ -35,15 +35,23 @@ namespace kef_bench
         double firstLength{std::numeric_limits<double>::infinity()};
     };
 
+    /** planar2's space information, set up, with the two discs as its validity checker when \p discs. */
+    inline std::shared_ptr<ompl_kef::geometric::KefSetup> planar2SpaceSetup(bool discs)
+    {
+        auto ks = std::make_shared<ompl_kef::geometric::KefSetup>(ompl_kef::robots::loadRobot("planar2"));
+        ks->setStateValidityChecker(
+            [discs](const ompl::base::State *s)
+            { return !discs || outsideDiscs(s->as<ompl::base::RealVectorStateSpace::StateType>()->values); });
+        ks->getSpaceInformation()->setup();
+        return ks;
+    }
+
     /** The field heuristic of one problem (goal- and start-seeded fast marching, the planner's obstacle mask),
         built once and shared by every run: fields are immutable and thread-safe. */
     inline ompl_kef::base::FieldHeuristicPtr planar2Field(bool discs, double scale, bool seedStart)
     {
-        ompl_kef::geometric::KefSetup ks(ompl_kef::robots::loadRobot("planar2"));
-        ks.setStateValidityChecker(
-            [discs](const ompl::base::State *s)
-            { return !discs || outsideDiscs(s->as<ompl::base::RealVectorStateSpace::StateType>()->values); });
-        ks.getSpaceInformation()->setup();
+        const auto ksPtr = planar2SpaceSetup(discs);
+        const ompl_kef::geometric::KefSetup &ks = *ksPtr;
         ompl_kef::geometric::FastMarchingHeuristicOptions o;
         o.scale = scale;
         o.seedStart = seedStart;
@@ -55,11 +63,8 @@ namespace kef_bench
     /** The obstacle-aware geodesic length of the query: U(start) of a goal-seeded field on \p nodes per joint. */
     inline double planar2Reference(bool discs, unsigned int nodes)
     {
-        ompl_kef::geometric::KefSetup ks(ompl_kef::robots::loadRobot("planar2"));
-        ks.setStateValidityChecker(
-            [discs](const ompl::base::State *s)
-            { return !discs || outsideDiscs(s->as<ompl::base::RealVectorStateSpace::StateType>()->values); });
-        ks.getSpaceInformation()->setup();
+        const auto ksPtr = planar2SpaceSetup(discs);
+        const ompl_kef::geometric::KefSetup &ks = *ksPtr;
         ompl_kef::geometric::FastMarchingHeuristicOptions o;
         o.nodesPerJoint = nodes;
         o.scale = 1.0;  // the field itself, not the planning heuristic

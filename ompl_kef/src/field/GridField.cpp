@@ -30,6 +30,36 @@ namespace ompl_kef
             return node < states_.size() && states_[node] == detail::FORBIDDEN;
         }
 
+        namespace
+        {
+            /** \brief Calls f(m, weight) for each corner m of the cell of a multilinear interpolation (per-axis lower
+                corner \p cell, fractions \p frac) whose weight is positive; periodic axes wrap (a bounded axis never
+                steps past its last node). Shared by value and gradient queries; allocation-free. */
+            template <int Dim, typename F>
+            inline void forEachCorner(const Grid &grid, const int *cell, const double *frac, F &&f)
+            {
+                for (int c = 0; c < (1 << Dim); ++c)
+                {
+                    int m[Dim];
+                    double weight = 1.0;
+                    for (int k = 0; k < Dim; ++k)
+                    {
+                        const int bit = (c >> k) & 1;
+                        m[k] = cell[k] + bit;
+                        if (m[k] >= static_cast<int>(grid.count(static_cast<unsigned int>(k))))
+                        {
+                            m[k] = 0;
+                        }
+                        weight *= bit ? frac[k] : 1.0 - frac[k];
+                    }
+                    if (weight > 0.0)
+                    {
+                        f(static_cast<const int *>(m), weight);
+                    }
+                }
+            }
+        }  // namespace
+
         template <int Dim>
         double GridField::valueT(const double *q) const
         {
@@ -47,35 +77,18 @@ namespace ompl_kef
                 base = 0.0;
             }
             double acc = 0.0, wsum = 0.0;
-            for (int c = 0; c < (1 << Dim); ++c)
-            {
-                int m[Dim];
-                double weight = 1.0;
-                for (int k = 0; k < Dim; ++k)
-                {
-                    const int bit = (c >> k) & 1;
-                    m[k] = cell[k] + bit;
-                    if (m[k] >= static_cast<int>(grid_.count(static_cast<unsigned int>(k))))
-                    {
-                        m[k] = 0;  // periodic wrap (a bounded axis never steps past its last node)
-                    }
-                    weight *= bit ? frac[k] : 1.0 - frac[k];
-                }
-                if (weight <= 0.0)
-                {
-                    continue;
-                }
+            forEachCorner<Dim>(grid_, cell, frac, [&](const int *m, double weight) {
                 const double u = values_[grid_.index(m)];
                 if (!std::isfinite(u))
                 {
-                    continue;
+                    return;
                 }
                 double x[Dim];
                 scheme.nodePoint(m, x);
                 const double r = s >= 0 ? u - scheme.seedDistance(seeds_[static_cast<std::size_t>(s)], x, nullptr) : u;
                 acc += weight * r;
                 wsum += weight;
-            }
+            });
             if (!(wsum > 0.0))
             {
                 return std::numeric_limits<double>::infinity();
@@ -103,30 +116,13 @@ namespace ompl_kef
             }
             Vec acc = Vec::Zero();
             double wsum = 0.0;
-            for (int c = 0; c < (1 << Dim); ++c)
-            {
-                int m[Dim];
-                double weight = 1.0;
-                for (int k = 0; k < Dim; ++k)
-                {
-                    const int bit = (c >> k) & 1;
-                    m[k] = cell[k] + bit;
-                    if (m[k] >= static_cast<int>(grid_.count(static_cast<unsigned int>(k))))
-                    {
-                        m[k] = 0;
-                    }
-                    weight *= bit ? frac[k] : 1.0 - frac[k];
-                }
-                if (weight <= 0.0)
-                {
-                    continue;
-                }
+            forEachCorner<Dim>(grid_, cell, frac, [&](const int *m, double weight) {
                 const std::size_t node = grid_.index(m);
                 const double u = values_[node];
                 Vec gc;
                 if (!std::isfinite(u) || !scheme.gradient(node, m, u, gc))
                 {
-                    continue;
+                    return;
                 }
                 if (s >= 0)
                 {
@@ -138,7 +134,7 @@ namespace ompl_kef
                 }
                 acc += weight * gc;
                 wsum += weight;
-            }
+            });
             if (!(wsum > 0.0))
             {
                 return false;
