@@ -2,6 +2,7 @@
 # The one OMPL header used is ompl/util/Exception.h (header-only), the base of ompl_kef::Exception.
 add_library(ompl_kef_robots
     src/DataFiles.cpp
+    src/DiscreteGeodesic.cpp
     src/KinematicTree.cpp
     src/KinematicTreeAlgorithms.cpp
     src/MetricLength.cpp

@@ -25,6 +25,7 @@ ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_leng
                   LIBS ompl_kef::robots)
 ompl_kef_add_test(test_robots_urdf robots/test_urdf_parser.cpp robots/test_kinematic_tree.cpp robots/test_franka.cpp
                   robots/test_allocation_free.cpp LIBS ompl_kef::robots)
+ompl_kef_add_test(test_discrete_geodesic robots/test_discrete_geodesic.cpp LIBS ompl_kef::core)
 ompl_kef_add_test(test_io io/test_path_csv.cpp LIBS ompl_kef::core)
 ompl_kef_add_test(test_collision collision/test_scene_file.cpp collision/test_triangle_mesh.cpp
                   collision/test_franka_meshes.cpp collision/test_collision_checker.cpp collision/test_obstacle_mask.cpp
