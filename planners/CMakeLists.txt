@@ -4,6 +4,7 @@ add_library(ompl_kef_planners
     src/BenchmarkProperties.cpp
     src/FastMarchingHeuristic.cpp
     src/KEF.cpp
+    src/MetricPathRefiner.cpp
     src/KefSetup.cpp
     src/PlannerFactory.cpp
 )

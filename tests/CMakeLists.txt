@@ -52,3 +52,4 @@ ompl_kef_add_test(test_base base/test_state_space.cpp base/test_objective.cpp ba
                   LIBS ompl_kef::core)
 ompl_kef_add_test(test_planners planners/test_bitstar_regression.cpp planners/test_planners.cpp
                   planners/test_scene_planning.cpp planners/test_kef_planner.cpp LIBS ompl_kef::planners)
+ompl_kef_add_test(test_refiner planners/test_metric_path_refiner.cpp LIBS ompl_kef::planners)
