@@ -3,6 +3,8 @@
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/DiscreteGeodesic.h>
 
+#include <Eigen/Cholesky>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -23,6 +25,10 @@ namespace ompl_kef
             constexpr unsigned int MAX_BACKTRACKS = 40;
             /** Halvings of a rejected point's step before it stays where it is for that iteration. */
             constexpr unsigned int MAX_POINT_HALVINGS = 6;
+            /** Accepted steps over which the energy decrease is measured for the convergence test. */
+            constexpr std::size_t ENERGY_WINDOW = 5;
+            /** Iterations after which points held by a constraint are released. */
+            constexpr unsigned int RELEASE_PERIOD = 10;
 
             void checkPoints(const RobotModel &model, const JointPath &path, const std::string &what)
             {
@@ -65,8 +71,9 @@ namespace ompl_kef
             /** Scratch of the energy evaluation. */
             struct EnergyWork
             {
-                Eigen::MatrixXd dq;  // n x N segment differences
-                Eigen::MatrixXd md;  // n x N: Mbar_i dq_i
+                Eigen::MatrixXd dq;                // n x N segment differences
+                Eigen::MatrixXd md;                // n x N: Mbar_i dq_i
+                std::vector<Eigen::MatrixXd> bar;  // N blocks Mbar_i (with a gradient only)
                 Eigen::VectorXd q;
                 Eigen::VectorXd v;
             };
@@ -101,6 +108,11 @@ namespace ompl_kef
                 if (G != nullptr)
                 {
                     G->setZero(n, N + 1);
+                    w.bar.resize(static_cast<std::size_t>(N));
+                    for (auto &b : w.bar)
+                    {
+                        b.setZero(n, n);
+                    }
                 }
                 double energy = 0.0;
                 // Nodes: M(q_j) enters the segments on both sides with Simpson weight 1/6.
@@ -127,6 +139,7 @@ namespace ompl_kef
                         energy += scale * SIMPSON_END * d.dot(w.v);
                         if (G != nullptr)
                         {
+                            w.bar[static_cast<std::size_t>(i)] += SIMPSON_END * data.M;
                             addMetricDerivative(data.dM, d, scale * SIMPSON_END, G->col(j), w.v);
                         }
                     }
@@ -149,6 +162,7 @@ namespace ompl_kef
                     energy += scale * SIMPSON_MID * d.dot(w.v);
                     if (G != nullptr)
                     {
+                        w.bar[static_cast<std::size_t>(i)] += SIMPSON_MID * data.M;
                         addMetricDerivative(data.dM, d, 0.5 * scale * SIMPSON_MID, G->col(i), w.v);
                         addMetricDerivative(data.dM, d, 0.5 * scale * SIMPSON_MID, G->col(i + 1), w.v);
                     }
@@ -165,24 +179,86 @@ namespace ompl_kef
                 return energy;
             }
 
-            /** Two-loop recursion: D = -H G with the stored pairs (oldest first). */
-            void lbfgsDirection(const std::deque<Eigen::MatrixXd> &S, const std::deque<Eigen::MatrixXd> &Y,
-                                const std::deque<double> &rho, const Eigen::MatrixXd &G, Eigen::MatrixXd &D)
+            /** The block-tridiagonal part of the energy's Hessian over the interior points, without the dM
+                terms: diagonal blocks 2N (Mbar_{j-1} + Mbar_j), off-diagonal -2N Mbar_j (a Laplacian weighted by
+                the metric; SPD). Its inverse is the L-BFGS initial matrix, so that the metric's conditioning
+                (lambda_max / lambda_min about 700 for the Franka) does not slow the iteration. */
+            class Preconditioner
             {
-                D = -G;
+            public:
+                /** Factors the matrix of the blocks \p bar (block Thomas algorithm). */
+                void factor(const std::vector<Eigen::MatrixXd> &bar, const std::vector<char> &held)
+                {
+                    const std::size_t N = bar.size();
+                    const double scale = 2.0 * static_cast<double>(N);
+                    pivots_.resize(N);
+                    upper_.resize(N);
+                    for (std::size_t j = 1; j < N; ++j)
+                    {
+                        // A held point is a fixed end: identity block, no coupling.
+                        Eigen::MatrixXd B = held[j] ? Eigen::MatrixXd::Identity(bar[j].rows(), bar[j].cols())
+                                                    : Eigen::MatrixXd(scale * (bar[j - 1] + bar[j]));
+                        // Coupling of j with j + 1 (and, symmetric, of j + 1 with j).
+                        upper_[j] = held[j] || held[j + 1] ? Eigen::MatrixXd::Zero(bar[j].rows(), bar[j].cols())
+                                                           : Eigen::MatrixXd(-scale * bar[j]);
+                        if (j > 1)
+                        {
+                            // B_j - A_j B'_{j-1}^{-1} C_{j-1}, A_j = C_{j-1} = upper_[j-1].
+                            B -= upper_[j - 1] * pivots_[j - 1].solve(upper_[j - 1]);
+                        }
+                        pivots_[j].compute(B);
+                    }
+                }
+
+                /** z = P^{-1} r on the interior columns (end columns of z are zero). */
+                void apply(const Eigen::MatrixXd &r, Eigen::MatrixXd &z) const
+                {
+                    const auto N = static_cast<Eigen::Index>(pivots_.size());
+                    z.setZero(r.rows(), r.cols());
+                    for (Eigen::Index j = 1; j < N; ++j)
+                    {
+                        z.col(j) = r.col(j);
+                        if (j > 1)
+                        {
+                            const auto u = static_cast<std::size_t>(j - 1);
+                            z.col(j) -= upper_[u] * pivots_[u].solve(z.col(j - 1));
+                        }
+                    }
+                    for (Eigen::Index j = N - 1; j >= 1; --j)
+                    {
+                        Eigen::VectorXd rhs = z.col(j);
+                        if (j + 1 < N)
+                        {
+                            rhs -= upper_[static_cast<std::size_t>(j)] * z.col(j + 1);
+                        }
+                        z.col(j) = pivots_[static_cast<std::size_t>(j)].solve(rhs);
+                    }
+                }
+
+            private:
+                std::vector<Eigen::LLT<Eigen::MatrixXd>> pivots_;
+                std::vector<Eigen::MatrixXd> upper_;
+            };
+
+            /** Two-loop recursion: D = -H G with the stored pairs (oldest first) and H0 = P^{-1}. */
+            void lbfgsDirection(const std::deque<Eigen::MatrixXd> &S, const std::deque<Eigen::MatrixXd> &Y,
+                                const std::deque<double> &rho, const Eigen::MatrixXd &G,
+                                const Preconditioner &preconditioner, Eigen::MatrixXd &D)
+            {
+                Eigen::MatrixXd q = G;
                 std::vector<double> alpha(S.size());
                 for (std::size_t k = S.size(); k-- > 0;)
                 {
-                    alpha[k] = rho[k] * S[k].cwiseProduct(D).sum();
-                    D -= alpha[k] * Y[k];
+                    alpha[k] = rho[k] * S[k].cwiseProduct(q).sum();
+                    q -= alpha[k] * Y[k];
                 }
-                const double gamma = S.back().cwiseProduct(Y.back()).sum() / Y.back().squaredNorm();
-                D *= gamma;
+                preconditioner.apply(q, D);
                 for (std::size_t k = 0; k < S.size(); ++k)
                 {
                     const double beta = rho[k] * Y[k].cwiseProduct(D).sum();
                     D += (alpha[k] - beta) * S[k];
                 }
+                D = -D;
             }
 
             class Optimizer
@@ -194,7 +270,10 @@ namespace ompl_kef
                 {
                 }
 
-                /** Runs L-BFGS on the interior columns of X. Returns whether a convergence test was met. */
+                /** Runs L-BFGS on the interior columns of X. Returns whether a convergence test was met.
+                    Points that a constraint held back in an accepted step are held fixed (like end points) while
+                    the rest relaxes; they are released when the rest has converged, every RELEASE_PERIOD
+                    iterations, or when no step is found, so that they can slide along what blocked them. */
                 bool run(Eigen::MatrixXd &X, unsigned int &iterations)
                 {
                     const Eigen::Index N = X.cols() - 1;
@@ -207,36 +286,65 @@ namespace ompl_kef
                     {
                         length += (X.col(i + 1) - X.col(i)).norm();
                     }
-                    Eigen::MatrixXd G, GT, D, T;
-                    double f = evaluate(X, G);
+                    Eigen::MatrixXd G, GT, D, T, Gp;
+                    double f = evaluate(X, G, work_);
                     std::deque<Eigen::MatrixXd> S, Y;
                     std::deque<double> rho;
+                    std::deque<double> history{f};
+                    held_.assign(static_cast<std::size_t>(N + 1), 0);
+                    bool anyHeld = false;
+                    unsigned int sinceRelease = 0;
+                    double releasedAt = std::numeric_limits<double>::infinity();
+                    auto restart = [&]()
+                    {
+                        S.clear();
+                        Y.clear();
+                        rho.clear();
+                        history.assign(1, f);
+                    };
+                    auto release = [&]()
+                    {
+                        std::fill(held_.begin(), held_.end(), 0);
+                        anyHeld = false;
+                        sinceRelease = 0;
+                        releasedAt = f;
+                        restart();
+                    };
                     for (unsigned int it = 0; it < options_.maxIterations; ++it)
                     {
                         if (outOfTime())
                         {
                             return false;
                         }
-                        const double gmax = G.cwiseAbs().maxCoeff();
+                        if (anyHeld && ++sinceRelease >= RELEASE_PERIOD)
+                        {
+                            release();
+                        }
+                        // Projected gradient: a joint at its bound whose descent leads out of the box is held,
+                        // and so are the points a constraint holds.
+                        Gp = G;
+                        holdActive(X, G, Gp);
+                        const double gmax = Gp.cwiseAbs().maxCoeff();
                         if (gmax * length <= options_.gradientTolerance * f || gmax == 0.0)
                         {
-                            return true;
-                        }
-                        if (S.empty())
-                        {
-                            // First step: move the point with the largest gradient by a tenth of a segment.
-                            D = -G * (0.1 * length / static_cast<double>(N) / gmax);
-                        }
-                        else
-                        {
-                            lbfgsDirection(S, Y, rho, G, D);
-                            if (D.cwiseProduct(G).sum() >= 0.0)
+                            if (!anyHeld)
                             {
-                                S.clear();
-                                Y.clear();
-                                rho.clear();
-                                continue;
+                                return true;
                             }
+                            release();
+                            continue;
+                        }
+                        preconditioner_.factor(work_.bar, held_);
+                        lbfgsDirection(S, Y, rho, Gp, preconditioner_, D);
+                        holdActive(X, G, D);
+                        if (D.cwiseProduct(Gp).sum() >= 0.0)
+                        {
+                            if (S.empty() && !anyHeld)
+                            {
+                                return true;  // not a descent direction even with the preconditioner alone
+                            }
+                            release();
+                            continue;
                         }
                         double t = 1.0;
                         bool accepted = false;
@@ -248,25 +356,43 @@ namespace ompl_kef
                             const double slope = G.cwiseProduct(T - X).sum();
                             if ((T - X).cwiseAbs().maxCoeff() == 0.0)
                             {
-                                break;
+                                continue;  // every moved point was held back: a shorter step may pass
                             }
-                            fT = evaluate(T, GT);
+                            fT = evaluate(T, GT, trial_);
                             accepted = std::isfinite(fT) && fT <= f + ARMIJO * std::min(slope, 0.0) && fT < f;
                         }
                         ++iterations;
                         if (!accepted)
                         {
-                            if (S.empty())
+                            if (S.empty() && !anyHeld)
                             {
                                 return true;  // no descent possible within the constraints: a stationary point
                             }
-                            S.clear();
-                            Y.clear();
-                            rho.clear();
+                            release();
                             continue;
+                        }
+                        const bool blocked = std::find(blocked_.begin(), blocked_.end(), 1) != blocked_.end();
+                        if (blocked)
+                        {
+                            // A constraint bent the step: hold the points it held back, and the curvature pairs
+                            // and decrease history restart (they described another problem).
+                            for (std::size_t k = 0; k < blocked_.size(); ++k)
+                            {
+                                held_[k] = held_[k] || blocked_[k];
+                            }
+                            anyHeld = true;
                         }
                         Eigen::MatrixXd s = T - X;
                         Eigen::MatrixXd y = GT - G;
+                        X.swap(T);
+                        G.swap(GT);
+                        std::swap(work_, trial_);
+                        f = fT;
+                        if (blocked)
+                        {
+                            restart();
+                            continue;
+                        }
                         const double sy = s.cwiseProduct(y).sum();
                         if (sy > 1e-12 * s.norm() * y.norm())
                         {
@@ -280,27 +406,66 @@ namespace ompl_kef
                                 rho.pop_front();
                             }
                         }
-                        const double decrease = f - fT;
-                        X.swap(T);
-                        G.swap(GT);
-                        f = fT;
-                        if (decrease <= options_.energyTolerance * f)
+                        history.push_back(f);
+                        if (history.size() > ENERGY_WINDOW)
                         {
-                            return true;
+                            history.pop_front();
+                            if (history.front() - f <= options_.energyTolerance * f)
+                            {
+                                // Converged with the held points fixed: release them, unless the last release
+                                // gained nothing.
+                                if (!anyHeld || releasedAt - f <= options_.energyTolerance * f)
+                                {
+                                    return true;
+                                }
+                                release();
+                            }
                         }
                     }
                     return false;
                 }
 
-                double evaluate(const Eigen::MatrixXd &X, Eigen::MatrixXd &G)
+                double evaluate(const Eigen::MatrixXd &X, Eigen::MatrixXd &G, EnergyWork &work)
                 {
-                    const double f = energyOf(model_, data_, X, &G, work_);
+                    const double f = energyOf(model_, data_, X, &G, work);
                     G.col(0).setZero();
                     G.col(G.cols() - 1).setZero();
                     return f;
                 }
 
             private:
+                /** Zeroes the entries of \p Z where X is at a bound of a bounded joint and -G points out. */
+                void holdActive(const Eigen::MatrixXd &X, const Eigen::MatrixXd &G, Eigen::MatrixXd &Z) const
+                {
+                    for (std::size_t j = 0; j < held_.size(); ++j)
+                    {
+                        if (held_[j])
+                        {
+                            Z.col(static_cast<Eigen::Index>(j)).setZero();
+                        }
+                    }
+                    if (!options_.respectBounds)
+                    {
+                        return;
+                    }
+                    for (Eigen::Index k = 0; k < X.rows(); ++k)
+                    {
+                        if (model_.isContinuous(static_cast<unsigned int>(k)))
+                        {
+                            continue;
+                        }
+                        const double lo = model_.lowerBounds()[k];
+                        const double hi = model_.upperBounds()[k];
+                        for (Eigen::Index j = 1; j + 1 < X.cols(); ++j)
+                        {
+                            if ((X(k, j) <= lo && G(k, j) > 0.0) || (X(k, j) >= hi && G(k, j) < 0.0))
+                            {
+                                Z(k, j) = 0.0;
+                            }
+                        }
+                    }
+                }
+
                 bool outOfTime() const
                 {
                     if (options_.timeLimit <= 0.0)
@@ -315,6 +480,7 @@ namespace ompl_kef
                 void project(const Eigen::MatrixXd &X, Eigen::MatrixXd &T)
                 {
                     const Eigen::Index N = T.cols() - 1;
+                    blocked_.assign(static_cast<std::size_t>(N + 1), 0);
                     T.col(0) = X.col(0);
                     T.col(N) = X.col(N);
                     if (options_.respectBounds)
@@ -395,6 +561,7 @@ namespace ompl_kef
                             {
                                 continue;
                             }
+                            blocked_[j] = 1;
                             const auto c = static_cast<Eigen::Index>(j);
                             if (++halvings[j] > MAX_POINT_HALVINGS)
                             {
@@ -414,7 +581,11 @@ namespace ompl_kef
                 const DiscreteGeodesicOptions &options_;
                 const DiscreteGeodesicConstraints &constraints_;
                 std::chrono::steady_clock::time_point start_;
-                EnergyWork work_;
+                EnergyWork work_;            // of the current iterate
+                EnergyWork trial_;           // of the line search's trial
+                std::vector<char> held_;     // points held fixed after a constraint held them back
+                std::vector<char> blocked_;  // points project() held back in the last trial
+                Preconditioner preconditioner_;
             };
 
             /** Inserts the midpoint of every segment (with constraints: only where the halves are accepted). */

@@ -53,6 +53,9 @@ namespace kef
     /** \brief `kef neural-eval`: residual and accuracy figures of a neural model on random pairs. */
     Command makeNeuralEvalCommand();
 
+    /** \brief `kef refine`: metric-aware path refinement and the discrete-geodesic ground truth. */
+    Command makeRefineCommand();
+
     /** \brief `kef bench SUITE`: benchmark suites (collision). */
     Command makeBenchCommand();
 

@@ -13,7 +13,7 @@ namespace kef
     {
         return {makeEnergyCommand(),      makeFieldCommand(),       makePlanCommand(),
                 makeTrainCommand(),       makeNeuralFieldCommand(), makeNeuralEvalCommand(),
-                makeBenchCommand()};
+                makeRefineCommand(),      makeBenchCommand()};
     }
 
     namespace

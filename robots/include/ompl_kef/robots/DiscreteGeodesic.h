@@ -35,8 +35,9 @@ namespace ompl_kef
             unsigned int subdivisions{1};
             /** \brief Most L-BFGS iterations per level. */
             unsigned int maxIterations{1000};
-            /** \brief Converged when an accepted step lowers the discrete energy by at most this fraction of it. */
-            double energyTolerance{1e-10};
+            /** \brief Converged when the last five accepted steps together lowered the discrete energy by at most
+                this fraction of it. */
+            double energyTolerance{1e-7};
             /** \brief Converged when the gradient's largest entry times the path's Euclidean length is at most
                 this fraction of the energy (a scale-free stationarity test). */
             double gradientTolerance{1e-7};
