@@ -34,7 +34,7 @@ ompl_kef_add_test(test_neural neural/test_eikonal_network.cpp neural/test_rieman
                   neural/test_neural_model_file.cpp neural/test_gradient_flow.cpp LIBS ompl_kef::core)
 ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp
                   kef/test_kef_robot_options.cpp kef/test_kef_field.cpp kef/test_kef_plan.cpp kef/test_kef_neural.cpp
-                  kef/test_kef_bench.cpp
+                  kef/test_kef_bench.cpp kef/test_kef_refine.cpp
                   LIBS kef_cli)
 add_dependencies(test_kef_cli kef)
 

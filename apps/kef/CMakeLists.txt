@@ -10,6 +10,7 @@ add_library(kef_cli STATIC
     src/NeuralFieldCommand.cpp
     src/NeuralModels.cpp
     src/PlanCommand.cpp
+    src/PlanRefinement.cpp
     src/RefineCommand.cpp
     src/RobotOptions.cpp
     src/SceneOptions.cpp

@@ -19,6 +19,7 @@
 #include "Command.h"
 #include "SceneOptions.h"
 #include "Json.h"
+#include "PlanRefinement.h"
 #include "RobotOptions.h"
 
 namespace kef
@@ -88,6 +89,8 @@ namespace kef
              "print one JSON object (solved, exact, planner, objective, heuristic, metric_length, ..., trace)"},
         };
         c.options.insert(c.options.end(), own.begin(), own.end());
+        const std::vector<OptionSpec> refine = planRefineOptionSpecs();
+        c.options.insert(c.options.end(), refine.begin(), refine.end());
         c.run = [](const ParsedArgs &args, std::ostream &out)
         {
             const std::string plannerName = args.value("planner");
@@ -196,9 +199,11 @@ namespace kef
 
             ompl_kef::robots::JointPath path;
             bool valid = false;
+            PlanRefinement refinement;
             if (solved)
             {
                 ompl::geometric::PathGeometric p = ks.getSolutionPath();
+                refinement = refinePlannedPath(args, si, robot, p);
                 p.interpolate();  // the states the discrete motion validator checks
                 valid = true;
                 for (std::size_t i = 0; i < p.getStateCount(); ++i)
@@ -212,9 +217,11 @@ namespace kef
             const double metric = solved ? ks.metricLength(path) : std::numeric_limits<double>::infinity();
             const double euclidean =
                 solved ? ompl_kef::robots::pathEuclideanLength(path) : std::numeric_limits<double>::infinity();
-            if (solved && (trace.empty() || std::abs(trace.back()[1] - metric) > 1e-9 * metric))
+            // The trace is the planner's: before --refine.
+            const double plannerMetric = refinement.applied ? refinement.report.initialMetricLength : metric;
+            if (solved && (trace.empty() || std::abs(trace.back()[1] - plannerMetric) > 1e-9 * plannerMetric))
             {
-                trace.push_back({elapsed, metric});
+                trace.push_back({elapsed, plannerMetric});
             }
             const double firstTime = trace.empty() ? std::nan("") : trace.front()[0];
             const double firstLength = trace.empty() ? std::nan("") : trace.front()[1];
@@ -247,6 +254,7 @@ namespace kef
                     .add("states", static_cast<unsigned long>(path.size()))
                     .add("field_time_s", fieldTime)
                     .add("trace", trace);
+                addRefinementJson(refinement, json);
                 out << json.str() << "\n";
             }
             else
@@ -264,6 +272,11 @@ namespace kef
                 row("first metric length") << firstLength << "\n";
                 row("valid") << (valid ? "yes" : "no") << "\n";
                 row("states") << path.size() << "\n";
+                if (refinement.requested)
+                {
+                    row("refined") << (refinement.applied ? "yes" : "no: " + refinement.error) << "\n";
+                    row("planner metric length") << refinement.report.initialMetricLength << "\n";
+                }
                 if (mode == ompl_kef::base::HeuristicMode::FIELD)
                 {
                     row("field time (s)") << fieldTime << "\n";
