@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "base/TestRobots.h"
 #include "planners/PlanarProblem.h"
 
 using ompl_kef::geometric::MetricPathRefiner;
@@ -174,4 +175,30 @@ TEST(MetricPathRefiner, InvalidInputIsReported)
     EXPECT_THROW(MetricPathRefiner(nullptr, ks->robot()), ompl_kef::Exception);
     EXPECT_THROW(MetricPathRefiner(ks->getSpaceInformation(), ompl_kef::robots::loadRobot("franka_nohand")),
                  ompl_kef::Exception);
+}
+
+TEST(MetricPathRefiner, ContinuousJointWrapsTheShortWay)
+{
+    // Joint 0 is continuous on [-pi, pi): from 3.0 to -3.0 the short way crosses the wrap (0.283 rad).
+    auto robot = kef_test::constantRobot(true);
+    ompl_kef::geometric::KefSetup ks(robot);
+    ks.setStateValidityChecker([](const ompl::base::State *) { return true; });
+    ks.setStartAndGoal(Eigen::Vector2d(3.0, 0.2), Eigen::Vector2d(-3.0, -0.2));
+    ks.setup();
+    MetricPathRefiner refiner(ks.getSpaceInformation(), robot);
+    // A detour in joint 1, stored in wrapped coordinates.
+    JointPath path = {Eigen::Vector2d(3.0, 0.2), Eigen::Vector2d(3.1, 0.8), Eigen::Vector2d(-3.1, 0.8),
+                      Eigen::Vector2d(-3.0, -0.2)};
+    const MetricPathRefinerReport r = refiner.refine(path);
+    const double exact = robot->exactDistance(Eigen::Vector2d(3.0, 0.2), Eigen::Vector2d(-3.0, -0.2));
+    EXPECT_TRUE(r.valid);
+    EXPECT_NEAR(r.metricLength, exact, 1e-6 * exact);
+    for (const auto &q : path)
+    {
+        EXPECT_TRUE(robot->isWithinBounds(q));
+        EXPECT_GE(q[0], -M_PI);
+        EXPECT_LT(q[0], M_PI);
+    }
+    EXPECT_TRUE(path.front().isApprox(Eigen::Vector2d(3.0, 0.2)));
+    EXPECT_TRUE(path.back().isApprox(Eigen::Vector2d(-3.0, -0.2)));
 }
