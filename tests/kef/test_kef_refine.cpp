@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "KefRunner.h"
@@ -101,7 +102,36 @@ TEST(KefRefine, BadPathsAreOneLineAndStatusTwo)
     expectBadInput({"refine", "--robot", "planar2", "--random-pairs", "0"}, "--random-pairs");
     expectBadInput({"refine", "--robot", "planar2", "--random-pairs", "2", "--margin", "4"}, "--margin");
     expectBadInput({"refine", "--robot", "planar2", "--random-pairs", "2", "--path", through}, "--random-pairs");
+    expectBadInput({"refine", "--robot", "planar2", "--path", through, "--metric-only", "--scene", scene},
+                   "--metric-only");
     EXPECT_EQ(kefRun({"refine", "--help"}).status, 0);
+}
+
+TEST(KefRefine, MetricOnlyMatchesRandomPairs)
+{
+    // --metric-only on a file holding one pair's straight line gives that pair's --random-pairs geodesic.
+    const KefRun pairs = kefRun({"refine", "--robot", "planar2", "--random-pairs", "1", "--seed", "3", "--pairs-out",
+                                 testing::TempDir() + "kef_refine_pairs.csv", "--json"});
+    ASSERT_EQ(pairs.status, 0) << pairs.err;
+    std::ifstream in(testing::TempDir() + "kef_refine_pairs.csv");
+    std::string line;
+    while (std::getline(in, line) && line[0] == '#')
+    {
+    }
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');)
+    {
+        f.push_back(x);
+    }
+    ASSERT_EQ(f.size(), 7u);
+    const std::string file =
+        kef_test::writeTempFile("kef_refine_pair.csv", f[1] + "," + f[2] + "\n" + f[3] + "," + f[4] + "\n");
+    const KefRun r = kefRun({"refine", "--robot", "planar2", "--path", file, "--metric-only", "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\"collision_checked\": false"), std::string::npos) << r.out;
+    EXPECT_NEAR(jsonNumber(r.out, "metric_length"), std::stod(f[6]), 1e-9 * std::stod(f[6]));
+    EXPECT_NEAR(jsonNumber(r.out, "input_metric_length"), std::stod(f[5]), 1e-9 * std::stod(f[5]));
 }
 
 TEST(KefRefine, RandomPairsGroundTruth)

@@ -84,9 +84,10 @@ namespace kef
         /** `--random-pairs N`: straight line against the discrete geodesic from it, collisions ignored. */
         int runRandomPairs(const ParsedArgs &args, std::ostream &out)
         {
-            if (args.has("path") || args.has("scene") || args.has("out"))
+            if (args.has("path") || args.has("scene") || args.has("out") || args.has("metric-only"))
             {
-                throw UsageError("--random-pairs takes no --path, --scene or --out (it measures the metric only)");
+                throw UsageError(
+                    "--random-pairs takes no --path, --scene, --out or --metric-only (it measures the metric only)");
             }
             const unsigned int pairs = integer(args, "random-pairs", 1, 100000);
             const unsigned int seed = integer(args, "seed", 0, 4294967295u);
@@ -221,15 +222,28 @@ namespace kef
             const auto robot = loadRobotFromArgs(args);
             const ompl_kef::io::PathFile file = ompl_kef::io::readPathCsv(args.value("path"), robot->dimension());
             ompl_kef::io::checkPathForRobot(file, *robot);
-            const auto collision = loadCollisionFromArgs(args, robot);
-            for (std::size_t i = 0; i < file.points.size(); ++i)
+            const bool metricOnly = args.has("metric-only");
+            if (metricOnly && args.has("scene"))
             {
-                requireValid(*collision, file.points[i],
-                             file.source + ":" + std::to_string(file.lines[i]) + ": point " + std::to_string(i));
+                throw UsageError("--metric-only takes no --scene (it checks joint bounds only)");
             }
             ompl_kef::geometric::KefSetup ks(robot);
             const auto si = ks.getSpaceInformation();
-            ks.setStateValidityChecker(std::make_shared<ompl_kef::collision::CollisionValidityChecker>(si, collision));
+            if (metricOnly)
+            {
+                ks.setStateValidityChecker([](const ompl::base::State *) { return true; });
+            }
+            else
+            {
+                const auto collision = loadCollisionFromArgs(args, robot);
+                for (std::size_t i = 0; i < file.points.size(); ++i)
+                {
+                    requireValid(*collision, file.points[i],
+                                 file.source + ":" + std::to_string(file.lines[i]) + ": point " + std::to_string(i));
+                }
+                ks.setStateValidityChecker(
+                    std::make_shared<ompl_kef::collision::CollisionValidityChecker>(si, collision));
+            }
             si->setStateValidityCheckingResolution(resolution);
             si->setup();
             ompl_kef::geometric::MetricPathRefinerOptions options;
@@ -267,7 +281,8 @@ namespace kef
                     .add("shortcuts", r.shortcuts)
                     .add("iterations", r.iterations)
                     .add("converged", r.converged)
-                    .add("time_s", r.time);
+                    .add("time_s", r.time)
+                    .add("collision_checked", !metricOnly);
                 out << json.str() << "\n";
             }
             else
@@ -301,6 +316,7 @@ namespace kef
             {"path", "FILE", "CSV path to refine, one configuration per line"},
             sceneOptionSpec(),
             {"out", "FILE", "write the refined path as CSV"},
+            {"metric-only", "", "no collision checks (joint bounds only): the discrete geodesic from --path"},
             {"time", "SECONDS", "refinement time budget", false, "1"},
             {"resolution", "F", "state validity checking resolution, fraction of the space's extent", false, "0.002"},
             {"segments", "N", "discrete geodesic: segments of the subdivided path before optimising", false, "32"},
