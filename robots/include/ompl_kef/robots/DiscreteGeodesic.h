@@ -92,18 +92,18 @@ namespace ompl_kef
             discretePathEnergy() over the interior points by L-BFGS with a backtracking (Armijo) line search,
             coarse to fine (DiscreteGeodesicOptions::segments, subdivisions). The L-BFGS initial matrix is the
             inverse of the energy Hessian's metric part (block tridiagonal: 2N (Mbar_{j-1} + Mbar_j) on the
-            diagonal, -2N Mbar_j beside it), so the metric's conditioning does not slow it down (measured on
-            20 Franka pairs: about 100 iterations instead of about 1,500 with a scaled identity). The energy rather than
-           the sum of segment lengths is minimised because the length is invariant under sliding points along the path
-            (a singular Hessian) and not differentiable at a zero-length segment, while the energy is smooth and
-            fixes the spacing (constant speed); at its minimum the discrete length is minimal too.
-            With \p constraints, a trial step keeps each point and the segments beside it only when accepted
-            (a rejected point's step is halved, then the point stays for that iteration, and it is held fixed
-            while the rest relaxes, then released so that it can slide along what blocked it), so the result
-            stays feasible. Bounded joints stay in their bounds when respectBounds (a projected step; joints at a
-            bound whose descent leads out are held). The result is never longer in metric length than \p initial.
-            \throws ompl_kef::Exception on an input of fewer than two points, points of the wrong size or not
-            finite, or (with constraints) an input that violates them. */
+            diagonal, -2N Mbar_j beside it), so the metric's conditioning does not slow it down (on three Franka pairs:
+           980 to 1,940 iterations with a scaled identity and a tighter stopping test, 14 to 98 with this one). The
+           energy rather than the sum of segment lengths is minimised because the length is invariant under sliding
+           points along the path (a singular Hessian) and not differentiable at a zero-length segment, while the energy
+           is smooth and fixes the spacing (constant speed); at its minimum the discrete length is minimal too. With \p
+           constraints, a trial step keeps each point and the segments beside it only when accepted (a rejected point's
+           step is halved, then the point stays for that iteration, and it is held fixed while the rest relaxes, then
+           released so that it can slide along what blocked it), so the result stays feasible. Bounded joints stay in
+           their bounds when respectBounds (a projected step; joints at a bound whose descent leads out are held). The
+           result is never longer in metric length than \p initial. \throws ompl_kef::Exception on an input of fewer
+           than two points, points of the wrong size or not finite, or (with constraints) an input that violates them.
+         */
         DiscreteGeodesicResult minimizeDiscreteGeodesic(const RobotModel &model, const JointPath &initial,
                                                         const DiscreteGeodesicOptions &options = {},
                                                         const DiscreteGeodesicConstraints &constraints = {});
