@@ -2,6 +2,7 @@
 # minimal-kinetic-energy planning).
 add_library(ompl_kef_planners
     src/BenchmarkProperties.cpp
+    src/BenchmarkSuites.cpp
     src/FastMarchingHeuristic.cpp
     src/KEF.cpp
     src/KefSetup.cpp

@@ -50,4 +50,5 @@ ompl_kef_add_test(test_field field/test_fast_marching.cpp field/test_geodesic.cp
 ompl_kef_add_test(test_base base/test_state_space.cpp base/test_objective.cpp base/test_informed_sampler.cpp
                   LIBS ompl_kef::core)
 ompl_kef_add_test(test_planners planners/test_bitstar_regression.cpp planners/test_planners.cpp
-                  planners/test_scene_planning.cpp planners/test_kef_planner.cpp LIBS ompl_kef::planners)
+                  planners/test_scene_planning.cpp planners/test_kef_planner.cpp planners/test_benchmark_suites.cpp
+                  LIBS ompl_kef::planners)

@@ -11,6 +11,30 @@ namespace ompl_kef
 {
     namespace geometric
     {
+        void recordMetricLengthProperties(const ompl::base::PlannerPtr &planner,
+                                          ompl::tools::Benchmark::RunProperties &run, const robots::RobotModel &robot)
+        {
+            const auto &pdef = planner->getProblemDefinition();
+            if (!pdef || !pdef->hasSolution())
+            {
+                return;
+            }
+            const auto path = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
+            if (!path)
+            {
+                return;
+            }
+            robots::JointPath joints;
+            for (std::size_t i = 0; i < path->getStateCount(); ++i)
+            {
+                const double *v = path->getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                joints.emplace_back(Eigen::Map<const Eigen::VectorXd>(v, robot.dimension()));
+            }
+            auto data = robot.createData();  // one per run: post-run events may come from several threads
+            run["metric length REAL"] = io::formatDouble(robots::pathMetricLength(robot, *data, joints));
+            run["joint length REAL"] = io::formatDouble(robots::pathEuclideanLength(joints));
+        }
+
         void addMetricLengthProperties(ompl::tools::Benchmark &benchmark, robots::RobotModelConstPtr robot)
         {
             if (!robot)
@@ -19,28 +43,7 @@ namespace ompl_kef
             }
             benchmark.setPostRunEvent(
                 [robot](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
-                {
-                    const auto &pdef = planner->getProblemDefinition();
-                    if (!pdef || !pdef->hasSolution())
-                    {
-                        return;
-                    }
-                    const auto path =
-                        std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
-                    if (!path)
-                    {
-                        return;
-                    }
-                    robots::JointPath joints;
-                    for (std::size_t i = 0; i < path->getStateCount(); ++i)
-                    {
-                        const double *v = path->getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-                        joints.emplace_back(Eigen::Map<const Eigen::VectorXd>(v, robot->dimension()));
-                    }
-                    auto data = robot->createData();  // one per run: post-run events may come from several threads
-                    run["metric length REAL"] = io::formatDouble(robots::pathMetricLength(*robot, *data, joints));
-                    run["joint length REAL"] = io::formatDouble(robots::pathEuclideanLength(joints));
-                });
+                { recordMetricLengthProperties(planner, run, *robot); });
         }
     }  // namespace geometric
 }  // namespace ompl_kef

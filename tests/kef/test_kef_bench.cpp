@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include "KefRunner.h"
-
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
 #include <regex>
+#include <set>
+
+#include "KefRunner.h"
 
 using kef_test::KefRun;
 using kef_test::kefRun;
@@ -13,7 +17,8 @@ TEST(KefBench, CollisionSuiteJson)
 {
     const std::string scene = kef_test::writeTempFile(
         "kef_bench_scene.yaml", "obstacles:\n  - {type: sphere, radius: 1.0, position: [0, 3, 0]}\n");
-    const KefRun r = kefRun({"bench", "collision", "--robot", "planar2", "--scene", scene, "--samples", "2000", "--json"});
+    const KefRun r =
+        kefRun({"bench", "collision", "--robot", "planar2", "--scene", scene, "--samples", "2000", "--json"});
     ASSERT_EQ(r.status, 0) << r.err;
     const std::regex shape(
         R"(^\{"suite": "collision", "robot": "planar2", "scene": "[^"]+", "samples": 2000, "seconds": [-0-9.e]+, )"
@@ -30,11 +35,125 @@ TEST(KefBench, ListAndBadInput)
 {
     const KefRun list = kefRun({"bench", "--list"});
     EXPECT_EQ(list.status, 0);
-    EXPECT_EQ(list.out, "collision\n");
+    EXPECT_EQ(list.out,
+              "collision\nplanar2_free\nplanar2_obstacles\nplanar2_narrow\nfranka_free\nfranka_table\nfranka_shelf\n");
     const KefRun unknown = kefRun({"bench", "nope"});
     EXPECT_EQ(unknown.status, 2);
     EXPECT_NE(unknown.err.find("unknown suite 'nope'"), std::string::npos) << unknown.err;
     EXPECT_EQ(kefRun({"bench", "collision"}).status, 2);  // no --robot
     EXPECT_EQ(kefRun({"bench", "collision", "--robot", "planar2", "--samples", "0"}).status, 2);
     EXPECT_EQ(kefRun({"bench", "--help"}).status, 0);
+}
+
+namespace
+{
+    /** Output of the sqlite3 command line tool on \p db for \p sql (one row a line, columns '|'-separated). */
+    std::string sqlite(const std::string &db, const std::string &sql)
+    {
+        const std::string cmd = "sqlite3 '" + db + "' \"" + sql + "\" 2>&1";
+        std::string out;
+        if (FILE *p = popen(cmd.c_str(), "r"))
+        {
+            char buf[4096];
+            while (std::fgets(buf, sizeof buf, p) != nullptr)
+            {
+                out += buf;
+            }
+            pclose(p);
+        }
+        return out;
+    }
+}  // namespace
+
+TEST(KefBench, PlanarSuiteWritesAPlannerArenaDatabase)
+{
+    if (std::system("sqlite3 -version > /dev/null 2>&1") != 0 ||
+        !std::filesystem::exists("/usr/bin/ompl_benchmark_statistics"))
+    {
+        GTEST_SKIP() << "needs the sqlite3 CLI and ompl_benchmark_statistics (Debian: sqlite3, ompl-demos)";
+    }
+    const std::string dir = testing::TempDir() + "kef_bench_suite";
+    std::filesystem::remove_all(dir);
+    // Progress goes to std::cerr (as kef train's does): capture it.
+    std::ostringstream progressLines;
+    std::streambuf *cerrBuffer = std::cerr.rdbuf(progressLines.rdbuf());
+    const KefRun r =
+        kefRun({"bench", "planar2_free", "--runs", "1", "--time", "0.3", "--planners", "KEF,RRTstar", "--objectives",
+                "energy", "--heuristics", "field", "--reference-grid", "401", "--out", dir, "--json"});
+    std::cerr.rdbuf(cerrBuffer);
+    ASSERT_EQ(r.status, 0) << r.err;
+    // Progress on stderr, one JSON object on stdout.
+    EXPECT_NE(progressLines.str().find("run 1 of 2 (KEF_energy_field, query 1 of 1), elapsed"), std::string::npos)
+        << progressLines.str();
+    EXPECT_NE(progressLines.str().find("run 2 of 2"), std::string::npos) << progressLines.str();
+    const std::regex shape(
+        R"(^\{"suite": "planar2_free", "robot": "planar2", "queries": 1, "runs": 1, "time_s": 0.3, "log": "[^"]+", )"
+        R"("db": "[^"]+", "elapsed_s": [0-9.e+-]+, "skipped": \[\], "configurations": \[\{"name": )"
+        R"("KEF_energy_field", .*\}\]\}\n$)");
+    EXPECT_TRUE(std::regex_match(r.out, shape)) << r.out;
+    const std::string db = dir + "/planar2_free.db";
+    ASSERT_TRUE(std::filesystem::exists(dir + "/planar2_free.log"));
+    ASSERT_TRUE(std::filesystem::exists(db));
+
+    // Planner Arena's tables.
+    std::set<std::string> tables;
+    std::istringstream names(sqlite(db, "SELECT name FROM sqlite_master WHERE type='table'"));
+    for (std::string line; std::getline(names, line);)
+    {
+        tables.insert(line);
+    }
+    for (const char *t : {"experiments", "plannerConfigs", "runs", "progress"})
+    {
+        EXPECT_EQ(tables.count(t), 1u) << t << " missing; tables: " << sqlite(db, ".tables");
+    }
+    EXPECT_EQ(sqlite(db, "SELECT name, runcount FROM experiments"), "planar2_free|1\n");
+
+    // The KEF run: valid, and its metric length is the geodesic's (g = 12.8803 converged) within 0.2%.
+    const std::string kef = sqlite(db,
+                                   "SELECT r.metric_length, r.valid, r.query, r.reference_metric_length FROM runs r "
+                                   "JOIN plannerConfigs p ON r.plannerid = p.id WHERE p.name LIKE '%KEF_energy_field'");
+    double metric = 0, reference = 0;
+    int valid = 0, query = -1;
+    ASSERT_EQ(std::sscanf(kef.c_str(), "%lf|%d|%d|%lf", &metric, &valid, &query, &reference), 4) << kef;
+    EXPECT_EQ(valid, 1);
+    EXPECT_EQ(query, 0);
+    EXPECT_NEAR(metric, 12.8803, 0.002 * 12.8803);
+    EXPECT_NEAR(reference, 12.8803, 0.001 * 12.8803);
+
+    // RRT*'s progress rows carry the metric length of its best path, never below the geodesic and never rising.
+    const std::string progress =
+        sqlite(db,
+               "SELECT g.best_metric_length FROM progress g JOIN runs r ON g.runid = r.id JOIN plannerConfigs p "
+               "ON r.plannerid = p.id WHERE p.name LIKE '%RRTstar%' AND g.best_metric_length IS NOT NULL "
+               "ORDER BY g.time");
+    std::istringstream rows(progress);
+    std::vector<double> best;
+    for (std::string line; std::getline(rows, line);)
+    {
+        best.push_back(std::stod(line));
+    }
+    ASSERT_FALSE(best.empty()) << progress;
+    for (std::size_t i = 0; i < best.size(); ++i)
+    {
+        EXPECT_GT(best[i], 12.8803 * 0.999);
+        if (i > 0)
+        {
+            EXPECT_LE(best[i], best[i - 1] + 1e-9);
+        }
+    }
+}
+
+TEST(KefBench, SuiteBadInput)
+{
+    const std::string dir = testing::TempDir() + "kef_bench_bad";
+    const KefRun planner = kefRun({"bench", "planar2_free", "--planners", "Nope", "--out", dir});
+    EXPECT_EQ(planner.status, 2);
+    EXPECT_NE(planner.err.find("planner 'Nope'"), std::string::npos) << planner.err;
+    EXPECT_EQ(planner.err.find('\n'), planner.err.size() - 1) << planner.err;  // one line
+    EXPECT_EQ(kefRun({"bench", "planar2_free", "--time", "0", "--out", dir}).status, 2);
+    EXPECT_EQ(kefRun({"bench", "planar2_free", "--runs", "0", "--out", dir}).status, 2);
+    EXPECT_EQ(kefRun({"bench", "planar2_free", "--heuristics", "exact", "--out", dir}).status, 2);
+    EXPECT_EQ(kefRun({"bench", "franka_free", "--model", "/nonexistent.kefnn", "--out", dir}).status, 2);
+    const std::string file = kef_test::writeTempFile("kef_bench_not_a_dir", "x");
+    EXPECT_EQ(kefRun({"bench", "planar2_free", "--out", file, "--time", "0.01"}).status, 2);
 }

@@ -1,17 +1,26 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/geometric/BenchmarkSuites.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <ostream>
+#include <random>
+#include <sstream>
+
 #include "Command.h"
 #include "Json.h"
 #include "RobotOptions.h"
 #include "SceneOptions.h"
-
-#include <ompl_kef/Exception.h>
-
-#include <chrono>
-#include <cmath>
-#include <iomanip>
-#include <ostream>
-#include <random>
 
 namespace kef
 {
@@ -39,7 +48,8 @@ namespace kef
             {
                 for (unsigned int k = 0; k < robot->dimension(); ++k)
                 {
-                    q[k] = std::uniform_real_distribution<double>(robot->lowerBounds()[k], robot->upperBounds()[k])(rng);
+                    q[k] =
+                        std::uniform_real_distribution<double>(robot->lowerBounds()[k], robot->upperBounds()[k])(rng);
                 }
             }
             auto data = checker->createData();
@@ -75,11 +85,248 @@ namespace kef
             }
             return EXIT_OK;
         }
+
+        std::vector<std::string> splitList(const std::string &text)
+        {
+            std::vector<std::string> out;
+            std::stringstream ss(text);
+            std::string item;
+            while (std::getline(ss, item, ','))
+            {
+                if (!item.empty())
+                {
+                    out.push_back(item);
+                }
+            }
+            return out;
+        }
+
+        unsigned int integerOption(const ParsedArgs &args, const std::string &name, unsigned int lo, unsigned int hi)
+        {
+            const double v = args.number(name);
+            if (!(v >= lo && v <= hi) || v != std::floor(v))
+            {
+                throw UsageError("--" + name + " " + args.value(name) + ": expected an integer in [" +
+                                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
+            }
+            return static_cast<unsigned int>(v);
+        }
+
+        double median(std::vector<double> v)
+        {
+            v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
+            if (v.empty())
+            {
+                return std::nan("");
+            }
+            std::sort(v.begin(), v.end());
+            const std::size_t n = v.size();
+            return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+        }
+
+        double runValue(const ompl::tools::Benchmark::RunProperties &run, const std::string &key)
+        {
+            const auto it = run.find(key);
+            if (it == run.end() || it->second.empty())
+            {
+                return std::nan("");
+            }
+            return std::strtod(it->second.c_str(), nullptr);
+        }
+
+        /** Quotes \p s for /bin/sh. */
+        std::string shellQuoted(const std::string &s)
+        {
+            std::string q = "'";
+            for (char c : s)
+            {
+                q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+            }
+            return q + "'";
+        }
+
+        /** The ompl_benchmark_statistics script (Debian's ompl-demos): $OMPL_BENCHMARK_STATISTICS, else
+            /usr/bin/ompl_benchmark_statistics, else the one on PATH. Empty when none is found. */
+        std::string statisticsScript()
+        {
+            if (const char *env = std::getenv("OMPL_BENCHMARK_STATISTICS"))
+            {
+                return env;
+            }
+            if (std::filesystem::exists("/usr/bin/ompl_benchmark_statistics"))
+            {
+                return "/usr/bin/ompl_benchmark_statistics";
+            }
+            if (const char *path = std::getenv("PATH"))
+            {
+                std::stringstream ss(path);
+                std::string dir;
+                while (std::getline(ss, dir, ':'))
+                {
+                    const std::filesystem::path candidate = std::filesystem::path(dir) / "ompl_benchmark_statistics";
+                    if (!dir.empty() && std::filesystem::exists(candidate))
+                    {
+                        return candidate.string();
+                    }
+                }
+            }
+            return "";
+        }
+
+        /** `kef bench SUITE`: an OMPL benchmark suite, its log and SQLite database. */
+        int benchSuite(const std::string &name, const ParsedArgs &args, std::ostream &out)
+        {
+            namespace kg = ompl_kef::geometric;
+            kg::BenchmarkSuiteOptions options;
+            options.runs = integerOption(args, "runs", 1, 100000);
+            options.time = args.number("time");
+            if (!(options.time > 0.0) || !std::isfinite(options.time))
+            {
+                throw UsageError("--time " + args.value("time") + ": expected a positive number of seconds");
+            }
+            options.planners = splitList(args.value("planners"));
+            options.objectives = splitList(args.value("objectives"));
+            options.heuristics = splitList(args.value("heuristics"));
+            if (options.planners.empty() || options.objectives.empty() || options.heuristics.empty())
+            {
+                throw UsageError("--planners, --objectives and --heuristics: expected comma-separated names");
+            }
+            options.maxQueries = integerOption(args, "queries", 0, 100000);
+            options.fieldGrid = integerOption(args, "field-grid", 3, 2001);
+            const unsigned int referenceGrid = integerOption(args, "reference-grid", 0, 4001);
+            if (referenceGrid > 0 && referenceGrid < 3)
+            {
+                throw UsageError("--reference-grid " + args.value("reference-grid") + ": expected 0 or at least 3");
+            }
+            options.referenceGrid = referenceGrid;
+            if (args.has("model"))
+            {
+                options.neuralModel = args.value("model");
+                if (!std::filesystem::exists(options.neuralModel))
+                {
+                    throw UsageError("--model " + options.neuralModel + ": no such file");
+                }
+            }
+            const unsigned int seed = integerOption(args, "seed", 1, 4294967295u);
+            const std::filesystem::path dir(args.value("out"));
+            std::error_code ec;
+            std::filesystem::create_directories(dir, ec);
+            if (ec || !std::filesystem::is_directory(dir))
+            {
+                throw ompl_kef::Exception("--out '" + dir.string() + "'", "cannot be created as a directory");
+            }
+            const std::string logFile = (dir / (name + ".log")).string();
+            const std::string dbFile = (dir / (name + ".db")).string();
+
+            ompl::RNG::setSeed(seed);
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+            const kg::BenchmarkSuite suite = kg::benchmarkSuite(name);
+            const auto t0 = std::chrono::steady_clock::now();
+            options.progress = [](const std::string &line) { std::cerr << line << std::endl; };
+            const kg::BenchmarkSuiteResult result = kg::runBenchmarkSuite(suite, options);
+            kg::writeBenchmarkLog(result, logFile);
+
+            const std::string script = statisticsScript();
+            if (script.empty())
+            {
+                throw ompl_kef::Exception(
+                    "ompl_benchmark_statistics",
+                    "not found (Debian package ompl-demos); the log " + logFile + " is written, the database is not");
+            }
+            std::filesystem::remove(dbFile, ec);
+            const std::string command =
+                shellQuoted(script) + " " + shellQuoted(logFile) + " -d " + shellQuoted(dbFile) + " 1>&2";
+            if (std::system(command.c_str()) != 0 || !std::filesystem::exists(dbFile))
+            {
+                throw ompl_kef::Exception(script, "failed to turn " + logFile + " into " + dbFile);
+            }
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+            std::vector<JsonObject> configs;
+            if (!args.has("json"))
+            {
+                out << suite.name << ": " << suite.description << "; " << result.experiment.runCount / options.runs
+                    << " of " << suite.queries.size() << " queries\n";
+                for (const std::string &s : result.skipped)
+                {
+                    out << "skipped: " << s << "\n";
+                }
+                out << std::left << std::setw(34) << "configuration" << std::right << std::setw(6) << "runs"
+                    << std::setw(7) << "valid" << std::setw(13) << "metric_len" << std::setw(13) << "joint_len"
+                    << std::setw(12) << "first_s" << std::setw(10) << "gap_%" << std::setw(11) << "/straight"
+                    << "   (medians)\n";
+            }
+            for (const auto &planner : result.experiment.planners)
+            {
+                std::vector<double> metric, joint, first, gap, overStraight;
+                unsigned long valid = 0;
+                for (const auto &run : planner.runs)
+                {
+                    const double m = runValue(run, "metric length REAL");
+                    metric.push_back(std::isnan(m) ? INFINITY : m);
+                    joint.push_back(runValue(run, "joint length REAL"));
+                    first.push_back(runValue(run, "first solution time REAL"));
+                    gap.push_back(100.0 * (m / runValue(run, "reference metric length REAL") - 1.0));
+                    overStraight.push_back(m / runValue(run, "straight metric length REAL"));
+                    valid += runValue(run, "valid BOOLEAN") == 1.0 ? 1 : 0;
+                }
+                const std::string configName = planner.name.substr(planner.name.find('_') + 1);
+                JsonObject c;
+                c.add("name", configName)
+                    .add("runs", static_cast<unsigned long>(planner.runs.size()))
+                    .add("valid", valid)
+                    .add("median_metric_length", median(metric))
+                    .add("median_joint_length", median(joint))
+                    .add("median_first_solution_time_s", median(first))
+                    .add("median_reference_gap_percent", median(gap))
+                    .add("median_over_straight", median(overStraight));
+                configs.push_back(c);
+                if (!args.has("json"))
+                {
+                    out << std::left << std::setw(34) << configName << std::right << std::setw(6) << planner.runs.size()
+                        << std::setw(7) << valid << std::setprecision(6) << std::setw(13) << median(metric)
+                        << std::setw(13) << median(joint) << std::setw(12) << std::setprecision(4) << median(first)
+                        << std::setw(10) << std::setprecision(3) << median(gap) << std::setw(11) << std::setprecision(4)
+                        << median(overStraight) << "\n";
+                }
+            }
+            if (args.has("json"))
+            {
+                std::vector<JsonObject> skipped;
+                for (const std::string &s : result.skipped)
+                {
+                    skipped.push_back(JsonObject().add("reason", s));
+                }
+                JsonObject json;
+                json.add("suite", suite.name)
+                    .add("robot", suite.robotName)
+                    .add("queries", static_cast<unsigned long>(result.experiment.runCount / options.runs))
+                    .add("runs", options.runs)
+                    .add("time_s", options.time)
+                    .add("log", logFile)
+                    .add("db", dbFile)
+                    .add("elapsed_s", elapsed)
+                    .add("skipped", skipped)
+                    .add("configurations", configs);
+                out << json.str() << "\n";
+            }
+            else
+            {
+                out << "log " << logFile << ", database " << dbFile << " (" << std::setprecision(4) << elapsed
+                    << " s)\n";
+            }
+            return EXIT_OK;
+        }
     }  // namespace
 
     std::vector<std::string> benchSuites()
     {
-        return {"collision"};
+        std::vector<std::string> names{"collision"};
+        for (const std::string &s : ompl_kef::geometric::benchmarkSuiteNames())
+        {
+            names.push_back(s);
+        }
+        return names;
     }
 
     Command makeBenchCommand()
@@ -87,8 +334,12 @@ namespace kef
         Command c;
         c.name = "bench";
         c.summary =
-            "Run a benchmark suite: 'kef bench SUITE [options]'. Suites: collision (validity checks per second of "
-            "--robot in --scene over uniformly random configurations, one thread). 'kef bench --list' lists them.";
+            "Run a benchmark suite: 'kef bench SUITE [options]'. collision: validity checks per second of --robot in "
+            "--scene over uniformly random configurations, one thread. planar2_free, planar2_obstacles, "
+            "planar2_narrow, "
+            "franka_free, franka_table, franka_shelf: OMPL planner benchmarks (ompl::tools::Benchmark) over the "
+            "suite's fixed queries, written to DIR/SUITE.log and, by ompl_benchmark_statistics, DIR/SUITE.db (Planner "
+            "Arena's SQLite schema); progress on stderr. 'kef bench --list' lists the suites.";
         c.options = {{"suite", "NAME", "the suite (also the first word after 'bench')"},
                      {"list", "", "list the suites and exit"}};
         const std::vector<OptionSpec> robot = robotOptionSpecs();
@@ -98,11 +349,33 @@ namespace kef
             c.options.push_back(s);
         }
         c.options.push_back(sceneOptionSpec());
-        c.options.push_back({"samples", "N", "random configurations", false, "10000"});
+        c.options.push_back({"samples", "N", "collision: random configurations", false, "10000"});
         c.options.push_back({"seed", "N", "random seed", false, "1"});
-        c.options.push_back({"json", "", "print one JSON object {suite, robot, scene, samples, seconds, checks_per_s, "
-                                         "us_per_check, colliding_fraction}"});
-        c.run = [](const ParsedArgs &args, std::ostream &out) {
+        c.options.push_back({"runs", "N", "planner suites: runs per query and configuration", false, "1"});
+        c.options.push_back({"time", "SECONDS", "planner suites: planning time per run", false, "1"});
+        c.options.push_back({"out", "DIR", "planner suites: folder of SUITE.log and SUITE.db", false, "results"});
+        c.options.push_back({"planners", "LIST", "planner suites: planners", false,
+                             "RRTstar,InformedRRTstar,BITstar,ABITstar,AITstar,KEF"});
+        c.options.push_back({"objectives", "LIST", "planner suites: energy, length", false, "energy,length"});
+        c.options.push_back({"heuristics", "LIST",
+                             "planner suites: heuristics of the energy objective, admissible and field (fast "
+                             "marching in 2-D, a neural model in 7-D)",
+                             false, "admissible,field"});
+        c.options.push_back({"queries", "N", "planner suites: use the first N queries only (0: all)", false, "0"});
+        c.options.push_back({"field-grid", "N", "planner suites: fast-marching nodes per joint (2-D)", false, "201"});
+        c.options.push_back({"reference-grid", "N",
+                             "planner suites: nodes per joint of the 2-D reference geodesic (0: none)", false, "801"});
+        c.options.push_back({"model", "FILE",
+                             "planner suites: neural model of the 7-D field heuristic (default: "
+                             "models/ROBOT.kefnn when shipped)"});
+        c.options.push_back({"json", "",
+                             "print one JSON object; collision: {suite, robot, scene, samples, seconds, checks_per_s, "
+                             "us_per_check, colliding_fraction}; planner suites: {suite, robot, queries, runs, time_s, "
+                             "log, db, elapsed_s, skipped: [{reason}], configurations: [{name, runs, valid, "
+                             "median_metric_length, median_joint_length, median_first_solution_time_s, "
+                             "median_reference_gap_percent, median_over_straight}]}"});
+        c.run = [](const ParsedArgs &args, std::ostream &out)
+        {
             if (args.has("list"))
             {
                 for (const std::string &s : benchSuites())
@@ -119,6 +392,11 @@ namespace kef
                     throw UsageError("missing required option --robot NAME|FILE");
                 }
                 return benchCollision(args, out);
+            }
+            const auto suites = ompl_kef::geometric::benchmarkSuiteNames();
+            if (std::find(suites.begin(), suites.end(), suite) != suites.end())
+            {
+                return benchSuite(suite, args, out);
             }
             std::string names;
             for (const std::string &s : benchSuites())

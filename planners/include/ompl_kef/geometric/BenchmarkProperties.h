@@ -14,6 +14,11 @@ namespace ompl_kef
             path length, by the foundation's quadrature at its default tolerance) and "joint length REAL" (the
             Euclidean joint-space length), whatever objective the run optimised. Replaces any post-run event. */
         void addMetricLengthProperties(ompl::tools::Benchmark &benchmark, robots::RobotModelConstPtr robot);
+
+        /** \brief Adds to \p run the "metric length REAL" and "joint length REAL" of \p planner's solution (as
+            addMetricLengthProperties() does), nothing without a solution; for post-run events of one's own. */
+        void recordMetricLengthProperties(const ompl::base::PlannerPtr &planner,
+                                          ompl::tools::Benchmark::RunProperties &run, const robots::RobotModel &robot);
     }  // namespace geometric
 }  // namespace ompl_kef
 

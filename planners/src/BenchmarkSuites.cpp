@@ -1,0 +1,682 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/CollisionLibrary.h>
+#include <ompl_kef/collision/CollisionValidityChecker.h>
+#include <ompl_kef/collision/SceneFile.h>
+#include <ompl_kef/field/FastMarching.h>
+#include <ompl_kef/field/neural/NeuralModelFile.h>
+#include <ompl_kef/geometric/BenchmarkProperties.h>
+#include <ompl_kef/geometric/BenchmarkSuites.h>
+#include <ompl_kef/geometric/FastMarchingHeuristic.h>
+#include <ompl_kef/geometric/KEF.h>
+#include <ompl_kef/geometric/KefSetup.h>
+#include <ompl_kef/geometric/PlannerFactory.h>
+#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/robots/DataFiles.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <random>
+#include <sstream>
+
+namespace ompl_kef
+{
+    namespace geometric
+    {
+        namespace
+        {
+            using Clock = std::chrono::steady_clock;
+
+            std::string joined(const std::vector<std::string> &names)
+            {
+                std::string s;
+                for (const std::string &n : names)
+                {
+                    s += (s.empty() ? "" : ", ") + n;
+                }
+                return s;
+            }
+
+            bool contains(const std::vector<std::string> &v, const std::string &x)
+            {
+                return std::find(v.begin(), v.end(), x) != v.end();
+            }
+
+            /** The suite's robot, scene and collision checker. */
+            BenchmarkSuite loadSuiteProblem(const std::string &name, const std::string &robot, const std::string &scene,
+                                            const std::string &description)
+            {
+                BenchmarkSuite s;
+                s.name = name;
+                s.description = description;
+                s.robotName = robot;
+                s.robot = robots::loadRobot(robot);
+                collision::Scene sc;
+                if (!scene.empty())
+                {
+                    s.sceneFile = robots::findDataFile("benchmarks/scenes/" + scene);
+                    sc = collision::loadScene(s.sceneFile);
+                    collision::checkSceneForRobot(sc, *s.robot);
+                }
+                s.collision = collision::makeCollisionChecker(robot, s.robot, sc);
+                return s;
+            }
+
+            void requireCollisionFree(const BenchmarkSuite &s)
+            {
+                auto data = s.collision->createData();
+                for (std::size_t i = 0; i < s.queries.size(); ++i)
+                {
+                    for (const Eigen::VectorXd *q : {&s.queries[i].start, &s.queries[i].goal})
+                    {
+                        collision::CollisionReport report;
+                        if (s.collision->isColliding(*data, *q, &report))
+                        {
+                            throw Exception("benchmark suite '" + s.name + "'",
+                                            "query " + std::to_string(i) +
+                                                (q == &s.queries[i].start ? " start" : " goal") +
+                                                " is in collision; expected collision-free queries");
+                        }
+                    }
+                }
+            }
+
+            /** FRANKA_QUERY_COUNT collision-free pairs, uniform FRANKA_QUERY_MARGIN inside the joint limits.
+                mt19937_64's output is fixed by the C++ standard; the uniform map is ours (53 bits), so the pairs
+                are the same with every standard library. */
+            void addRandomQueries(BenchmarkSuite &s)
+            {
+                std::mt19937_64 rng(FRANKA_QUERY_SEED);
+                auto data = s.collision->createData();
+                const unsigned int n = s.robot->dimension();
+                auto sample = [&]()
+                {
+                    for (int attempt = 0; attempt < 100000; ++attempt)
+                    {
+                        Eigen::VectorXd q(n);
+                        for (unsigned int k = 0; k < n; ++k)
+                        {
+                            const double lo = s.robot->lowerBounds()[k] + FRANKA_QUERY_MARGIN;
+                            const double hi = s.robot->upperBounds()[k] - FRANKA_QUERY_MARGIN;
+                            const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+                            q[k] = lo + u * (hi - lo);
+                        }
+                        if (!s.collision->isColliding(*data, q))
+                        {
+                            return q;
+                        }
+                    }
+                    throw Exception("benchmark suite '" + s.name + "'",
+                                    "no collision-free configuration in 100000 samples");
+                };
+                for (unsigned int i = 0; i < FRANKA_QUERY_COUNT; ++i)
+                {
+                    BenchmarkQuery query;
+                    query.start = sample();
+                    query.goal = sample();
+                    s.queries.push_back(query);
+                }
+            }
+
+            /** The state space's configuration of a state. */
+            Eigen::VectorXd vectorOf(const ompl::base::State *s, unsigned int n)
+            {
+                return Eigen::Map<const Eigen::VectorXd>(s->as<ompl::base::RealVectorStateSpace::StateType>()->values,
+                                                         n);
+            }
+
+            /** The fields of one query: heuristic, the KEF planner's goal field, and their solve time. */
+            struct QueryFields
+            {
+                base::FieldHeuristicPtr heuristic;
+                field::GridFieldPtr kefField;
+                double seconds{0.0};
+                double reference{std::numeric_limits<double>::quiet_NaN()};
+            };
+
+            /** One run's cost-over-time trace, filled by the intermediate-solution callback. */
+            struct RunTrace
+            {
+                Clock::time_point start;
+                std::vector<std::pair<double, double>> points;  // (seconds, metric length)
+            };
+
+            /** Benchmark with access to its experiment, to merge the per-query experiments into one log. */
+            class SuiteBenchmark : public ompl::tools::Benchmark
+            {
+            public:
+                SuiteBenchmark(ompl::geometric::SimpleSetup &setup, const CompleteExperiment &experiment)
+                    : Benchmark(setup, experiment.name)
+                {
+                    exp_ = experiment;
+                }
+            };
+
+            /** Progress rows of one run with "best metric length REAL" added from its trace; a planner without
+                progress properties (KEF) gets rows at the trace's points and at the end. */
+            ompl::tools::Benchmark::RunProgressData withMetricProgress(ompl::tools::Benchmark::RunProgressData rows,
+                                                                       const RunTrace &trace, double runTime)
+            {
+                const auto bestAt = [&trace](double t)
+                {
+                    // The metric length of the planner's best path by then: its latest reported solution (under
+                    // the length objective a better path can have a larger metric length).
+                    double latest = std::numeric_limits<double>::infinity();
+                    for (const auto &p : trace.points)
+                    {
+                        if (p.first <= t)
+                        {
+                            latest = p.second;
+                        }
+                    }
+                    return latest;
+                };
+                if (rows.empty())
+                {
+                    std::vector<double> times{0.0};
+                    for (const auto &p : trace.points)
+                    {
+                        times.push_back(p.first);
+                    }
+                    times.push_back(std::max(runTime, times.back()));
+                    times.erase(std::unique(times.begin(), times.end()), times.end());
+                    for (double t : times)
+                    {
+                        rows.push_back({{"time REAL", io::formatDouble(t)}});
+                    }
+                }
+                for (auto &row : rows)
+                {
+                    const auto it = row.find("time REAL");
+                    const double t = it == row.end() ? 0.0 : std::atof(it->second.c_str());
+                    row["best metric length REAL"] = io::formatDouble(bestAt(t));
+                }
+                return rows;
+            }
+            /** The neural model file of \p suite's field heuristic, empty when there is none. */
+            std::string neuralModelPath(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options)
+            {
+                if (!options.neuralModel.empty())
+                {
+                    return std::filesystem::exists(options.neuralModel) ? options.neuralModel : std::string();
+                }
+                try
+                {
+                    return robots::findDataFile("models/" + suite.robotName + ".kefnn");
+                }
+                catch (const Exception &)
+                {
+                    return "";
+                }
+            }
+        }  // namespace
+
+        std::vector<std::string> benchmarkSuiteNames()
+        {
+            return {"planar2_free", "planar2_obstacles", "planar2_narrow",
+                    "franka_free",  "franka_table",      "franka_shelf"};
+        }
+
+        BenchmarkSuite benchmarkSuite(const std::string &name)
+        {
+            BenchmarkSuite s;
+            const BenchmarkQuery paperQuery{Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0)};
+            if (name == "planar2_free")
+            {
+                s = loadSuiteProblem(name, "planar2", "", "planar2, self-collision only, the KEF paper's query");
+                s.queries = {paperQuery};
+            }
+            else if (name == "planar2_obstacles")
+            {
+                s = loadSuiteProblem(name, "planar2", "planar2_obstacles.yaml",
+                                     "planar2 among workspace obstacles across the free geodesic");
+                s.queries = {paperQuery};
+            }
+            else if (name == "planar2_narrow")
+            {
+                s = loadSuiteProblem(name, "planar2", "planar2_narrow.yaml",
+                                     "planar2 through a narrow C-space passage");
+                s.queries = {paperQuery};
+            }
+            else if (name == "franka_free" || name == "franka_table" || name == "franka_shelf")
+            {
+                const std::string scene = name == "franka_free" ? "" : name + ".yaml";
+                s = loadSuiteProblem(name, "franka", scene,
+                                     name == "franka_free"    ? "Franka Panda, self-collision only, random queries"
+                                     : name == "franka_table" ? "Franka Panda over a table with a box to reach over"
+                                                              : "Franka Panda at a shelf with two levels");
+                addRandomQueries(s);
+            }
+            else
+            {
+                throw Exception("benchmark suite '" + name + "'",
+                                "is unknown; expected one of: " + joined(benchmarkSuiteNames()));
+            }
+            requireCollisionFree(s);
+            return s;
+        }
+
+        std::vector<BenchmarkConfiguration> benchmarkConfigurations(const BenchmarkSuite &suite,
+                                                                    const BenchmarkSuiteOptions &options,
+                                                                    std::vector<std::string> &skipped)
+        {
+            const std::vector<std::string> known = plannerNames();
+            for (const std::string &p : options.planners)
+            {
+                if (!contains(known, p))
+                {
+                    throw Exception("planner '" + p + "'", "is unknown; expected one of: " + joined(known));
+                }
+            }
+            for (const std::string &o : options.objectives)
+            {
+                if (!contains(objectiveNames(), o))
+                {
+                    throw Exception("objective '" + o + "'", "is unknown; expected energy or length");
+                }
+            }
+            for (const std::string &h : options.heuristics)
+            {
+                if (h != "admissible" && h != "field")
+                {
+                    throw Exception("heuristic '" + h + "'", "is unknown; expected admissible or field");
+                }
+            }
+            const bool gridField = suite.robot->dimension() <= 3;
+            bool neural = gridField;
+            if (!gridField)
+            {
+                neural = !neuralModelPath(suite, options).empty();
+            }
+            std::vector<BenchmarkConfiguration> configs;
+            for (const std::string &p : options.planners)
+            {
+                if (p == "KEF")
+                {
+                    if (!contains(options.objectives, "energy"))
+                    {
+                        skipped.push_back("KEF: runs on the energy objective only, which is not selected");
+                    }
+                    else if (!gridField)
+                    {
+                        skipped.push_back("KEF: needs a fast-marching field (2 or 3 joints); " + suite.robotName +
+                                          " has " + std::to_string(suite.robot->dimension()));
+                    }
+                    else
+                    {
+                        configs.push_back({p, "energy", "field"});
+                    }
+                    continue;
+                }
+                for (const std::string &o : options.objectives)
+                {
+                    if (o == "length")
+                    {
+                        configs.push_back({p, o, "admissible"});
+                        continue;
+                    }
+                    for (const std::string &h : options.heuristics)
+                    {
+                        if (h == "field" && !neural)
+                        {
+                            const std::string note =
+                                "heuristic field on " + suite.robotName + ": no neural model (" +
+                                (options.neuralModel.empty() ? "models/" + suite.robotName + ".kefnn"
+                                                             : options.neuralModel) +
+                                " not found)";
+                            if (!contains(skipped, note))
+                            {
+                                skipped.push_back(note);
+                            }
+                            continue;
+                        }
+                        configs.push_back({p, o, h});
+                    }
+                }
+            }
+            return configs;
+        }
+
+        robots::JointPath intermediateJointPath(const std::vector<const ompl::base::State *> &states,
+                                                const Eigen::VectorXd &start, const Eigen::VectorXd &goal)
+        {
+            const auto n = static_cast<unsigned int>(start.size());
+            robots::JointPath p;
+            for (const ompl::base::State *s : states)
+            {
+                p.push_back(vectorOf(s, n));
+            }
+            if (!p.empty() && (p.front() - goal).norm() < (p.front() - start).norm())
+            {
+                std::reverse(p.begin(), p.end());
+            }
+            if (p.empty() || (p.front() - start).norm() > 1e-12)
+            {
+                p.insert(p.begin(), start);
+            }
+            if ((p.back() - goal).norm() > 1e-12)
+            {
+                p.push_back(goal);
+            }
+            return p;
+        }
+
+        BenchmarkSuiteResult runBenchmarkSuite(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options)
+        {
+            if (!(options.time > 0.0) || !std::isfinite(options.time))
+            {
+                throw Exception("benchmark time", "must be a positive number of seconds");
+            }
+            if (options.runs == 0)
+            {
+                throw Exception("benchmark runs", "must be at least 1");
+            }
+            BenchmarkSuiteResult result;
+            result.configurations = benchmarkConfigurations(suite, options, result.skipped);
+            if (result.configurations.empty())
+            {
+                throw Exception("benchmark suite '" + suite.name + "'",
+                                "has no configuration left to run (" + joined(result.skipped) + ")");
+            }
+            const auto progress = [&options](const std::string &line)
+            {
+                if (options.progress)
+                {
+                    options.progress(line);
+                }
+            };
+            for (const std::string &note : result.skipped)
+            {
+                progress("skipped: " + note);
+            }
+
+            const robots::RobotModelConstPtr robot = suite.robot;
+            const unsigned int n = robot->dimension();
+            std::size_t queryCount = suite.queries.size();
+            if (options.maxQueries > 0)
+            {
+                queryCount = std::min<std::size_t>(queryCount, options.maxQueries);
+            }
+
+            // Objective/heuristic groups: one KefSetup (one ProblemDefinition, one objective) each.
+            std::vector<std::pair<std::string, std::string>> groups;
+            for (const BenchmarkConfiguration &c : result.configurations)
+            {
+                const std::pair<std::string, std::string> g(c.objective, c.heuristic);
+                if (std::find(groups.begin(), groups.end(), g) == groups.end())
+                {
+                    groups.push_back(g);
+                }
+            }
+
+            field::PairwiseEnergyFieldConstPtr neuralField;
+            if (n > 3)
+            {
+                for (const auto &g : groups)
+                {
+                    if (g.second == "field" && !neuralField)
+                    {
+                        const std::string path = neuralModelPath(suite, options);
+                        neuralField = field::loadNeuralModel(path, robot->name()).field;
+                    }
+                }
+            }
+
+            auto &experiment = result.experiment;
+            experiment.name = suite.name;
+            experiment.maxTime = options.time;
+            experiment.runCount = static_cast<unsigned int>(options.runs * queryCount);
+            experiment.startTime = ompl::time::now();
+            experiment.seed = ompl::RNG::getSeed();
+            experiment.parameters["queries INTEGER"] = std::to_string(queryCount);
+            experiment.parameters["runs per query INTEGER"] = std::to_string(options.runs);
+            experiment.parameters["field grid INTEGER"] = std::to_string(options.fieldGrid);
+            std::map<std::string, std::size_t> plannerIndex;
+            for (const BenchmarkConfiguration &c : result.configurations)
+            {
+                plannerIndex[c.name()] = experiment.planners.size();
+                experiment.planners.emplace_back();
+                experiment.planners.back().name = "geometric_" + c.name();
+            }
+
+            const std::size_t totalRuns = queryCount * result.configurations.size() * options.runs;
+            std::size_t runIndex = 0;
+            const auto suiteStart = Clock::now();
+            auto data = robot->createData();
+
+            // One setup (one state space: its metric bounds over the joint box take seconds in 7-D) for every
+            // query and group; each (query, group) gets its own Benchmark and fresh planners.
+            KefSetup ks(robot);
+            const auto si = ks.getSpaceInformation();
+            ks.setStateValidityChecker(std::make_shared<collision::CollisionValidityChecker>(si, suite.collision));
+            si->setStateValidityCheckingResolution(options.resolution);
+            si->setup();
+            for (std::size_t qi = 0; qi < queryCount; ++qi)
+            {
+                const BenchmarkQuery &query = suite.queries[qi];
+                const double straight = robots::pathMetricLength(*robot, *data, {query.start, query.goal});
+                ks.setStartAndGoal(query.start, query.goal);
+                ks.checkStartAndGoalValid();
+                QueryFields fields;
+                for (const auto &group : groups)
+                {
+                    ks.setObjectiveName(group.first);
+                    const bool fieldGroup = group.second == "field";
+                    if (n <= 3 && (fieldGroup || options.referenceGrid > 0) && !fields.heuristic)
+                    {
+                        // The 2-D fields of this query, built once: heuristic (goal and start seeds), the KEF
+                        // planner's goal field, and the reference geodesic, all with the planner's obstacle mask.
+                        const auto t0 = Clock::now();
+                        FastMarchingHeuristicOptions fo;
+                        fo.nodesPerJoint = options.fieldGrid;
+                        fields.heuristic = buildFastMarchingHeuristic(si, *robot, query.start, query.goal, fo);
+                        const field::Grid grid = jointGrid(*robot, options.fieldGrid);
+                        field::FastMarching fm(*robot, grid);
+                        fm.setObstacleMask(validityMask(si, grid));
+                        fm.addSeed(query.goal);
+                        fields.kefField = fm.solve();
+                        fields.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+                        if (options.referenceGrid > 0)
+                        {
+                            FastMarchingHeuristicOptions ro;
+                            ro.nodesPerJoint = options.referenceGrid;
+                            ro.scale = 1.0;  // the field itself, not the planning heuristic
+                            ro.seedStart = false;
+                            fields.reference = buildFastMarchingHeuristic(si, *robot, query.start, query.goal, ro)
+                                                   ->estimate(query.start, query.goal);
+                        }
+                    }
+                    if (fieldGroup && n > 3)
+                    {
+                        fields.heuristic = std::make_shared<base::FieldHeuristic>(neuralField);
+                    }
+                    ks.setHeuristic(base::parseHeuristicMode(group.second), fieldGroup ? fields.heuristic : nullptr);
+                    ks.setup();
+
+                    ompl::tools::Benchmark benchmark(ks, suite.name);
+                    std::vector<BenchmarkConfiguration> groupConfigs;
+                    for (const BenchmarkConfiguration &c : result.configurations)
+                    {
+                        if (c.objective != group.first || c.heuristic != group.second)
+                        {
+                            continue;
+                        }
+                        ompl::base::PlannerPtr planner = allocatePlanner(c.planner, si);
+                        planner->setName(c.name());
+                        if (fieldGroup && (c.planner == "BITstar" || c.planner == "ABITstar"))
+                        {
+                            planner->params().setParam("samples_per_batch",
+                                                       std::to_string(KefSetup::FIELD_SAMPLES_PER_BATCH));
+                        }
+                        if (c.planner == "KEF")
+                        {
+                            auto kef = std::static_pointer_cast<KEF>(planner);
+                            kef->setGridNodes(options.fieldGrid);
+                            kef->setField(fields.kefField);
+                        }
+                        benchmark.addPlanner(planner);
+                        groupConfigs.push_back(c);
+                    }
+
+                    RunTrace trace;
+                    std::vector<RunTrace> traces;
+                    auto traceData = robot->createData();
+                    ks.getProblemDefinition()->setIntermediateSolutionCallback(
+                        [&](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &states,
+                            const ompl::base::Cost &)
+                        {
+                            const double t = std::chrono::duration<double>(Clock::now() - trace.start).count();
+                            trace.points.emplace_back(
+                                t, robots::pathMetricLength(*robot, *traceData,
+                                                            intermediateJointPath(states, query.start, query.goal)));
+                        });
+                    std::size_t groupRun = 0;
+                    benchmark.setPreRunEvent(
+                        [&](const ompl::base::PlannerPtr &planner)
+                        {
+                            ++runIndex;
+                            const double elapsed = std::chrono::duration<double>(Clock::now() - suiteStart).count();
+                            std::ostringstream line;
+                            line << suite.name << ": run " << runIndex << " of " << totalRuns << " ("
+                                 << planner->getName() << ", query " << qi + 1 << " of " << queryCount << "), elapsed "
+                                 << std::fixed << std::setprecision(1) << elapsed << " s";
+                            progress(line.str());
+                            ++groupRun;
+                            trace.points.clear();
+                            trace.start = Clock::now();
+                        });
+                    benchmark.setPostRunEvent(
+                        [&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
+                        {
+                            recordMetricLengthProperties(planner, run, *robot);
+                            const auto &pdef = planner->getProblemDefinition();
+                            bool valid = false;
+                            double metric = std::numeric_limits<double>::infinity();
+                            if (pdef->hasSolution())
+                            {
+                                const auto path =
+                                    std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
+                                valid = path && path->check();
+                                const auto it = run.find("metric length REAL");
+                                metric = it == run.end() ? metric : std::atof(it->second.c_str());
+                            }
+                            if (trace.points.empty() && std::isfinite(metric))
+                            {
+                                // A planner that reports no intermediate solution (KEF): its one solution.
+                                trace.points.emplace_back(
+                                    std::chrono::duration<double>(Clock::now() - trace.start).count(), metric);
+                            }
+                            run["valid BOOLEAN"] = valid ? "1" : "0";
+                            run["query INTEGER"] = std::to_string(qi);
+                            run["straight metric length REAL"] = io::formatDouble(straight);
+                            run["straight joint length REAL"] = io::formatDouble((query.goal - query.start).norm());
+                            run["field time REAL"] = io::formatDouble(fieldGroup ? fields.seconds : 0.0);
+                            if (n <= 3 && options.referenceGrid > 0)
+                            {
+                                run["reference metric length REAL"] = io::formatDouble(fields.reference);
+                            }
+                            run["first solution time REAL"] =
+                                io::formatDouble(trace.points.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                                                      : trace.points.front().first);
+                            run["first solution metric length REAL"] =
+                                io::formatDouble(trace.points.empty() ? std::numeric_limits<double>::infinity()
+                                                                      : trace.points.front().second);
+                            traces.push_back(trace);
+                        });
+
+                    ompl::tools::Benchmark::Request request(options.time, 4096.0, options.runs, 0.05, false, false,
+                                                            false);
+                    benchmark.benchmark(request);
+                    const auto &sub = benchmark.getRecordedExperimentData();
+                    if (experiment.setupInfo.empty())
+                    {
+                        experiment.setupInfo = sub.setupInfo;
+                        experiment.host = sub.host;
+                        experiment.cpuInfo = sub.cpuInfo;
+                        experiment.maxMem = sub.maxMem;
+                        experiment.startTime = sub.startTime;
+                    }
+                    const bool tracesMatch = traces.size() == groupConfigs.size() * options.runs;
+                    for (std::size_t i = 0; i < sub.planners.size() && i < groupConfigs.size(); ++i)
+                    {
+                        auto &merged = experiment.planners[plannerIndex[groupConfigs[i].name()]];
+                        const auto &pe = sub.planners[i];
+                        if (merged.common.empty())
+                        {
+                            merged.common = pe.common;
+                        }
+                        merged.runs.insert(merged.runs.end(), pe.runs.begin(), pe.runs.end());
+                        for (std::size_t j = 0; j < pe.runs.size(); ++j)
+                        {
+                            const auto timeIt = pe.runs[j].find("time REAL");
+                            const double runTime =
+                                timeIt == pe.runs[j].end() ? options.time : std::atof(timeIt->second.c_str());
+                            merged.runsProgressData.push_back(withMetricProgress(
+                                j < pe.runsProgressData.size() ? pe.runsProgressData[j]
+                                                               : ompl::tools::Benchmark::RunProgressData{},
+                                tracesMatch ? traces[i * options.runs + j] : RunTrace{}, runTime));
+                        }
+                    }
+                }
+            }
+            experiment.totalDuration = std::chrono::duration<double>(Clock::now() - suiteStart).count();
+            for (auto &pe : experiment.planners)
+            {
+                // The log names the progress properties once per planner: every row gets every key (a run too
+                // short for the progress collector has only the rows made from its trace), missing values empty.
+                std::map<std::string, bool> keys;
+                for (const auto &rows : pe.runsProgressData)
+                {
+                    for (const auto &row : rows)
+                    {
+                        for (const auto &kv : row)
+                        {
+                            keys[kv.first] = true;
+                        }
+                    }
+                }
+                pe.progressPropertyNames.clear();
+                for (const auto &k : keys)
+                {
+                    pe.progressPropertyNames.push_back(k.first);
+                }
+                for (auto &rows : pe.runsProgressData)
+                {
+                    for (auto &row : rows)
+                    {
+                        for (const auto &k : keys)
+                        {
+                            row.emplace(k.first, "");
+                        }
+                    }
+                }
+            }
+            return result;
+        }
+
+        void writeBenchmarkLog(const BenchmarkSuiteResult &result, const std::string &filename)
+        {
+            std::ofstream out(filename);
+            if (!out)
+            {
+                throw Exception("benchmark log '" + filename + "'", "cannot be written");
+            }
+            ompl::geometric::SimpleSetup setup(std::make_shared<ompl::base::RealVectorStateSpace>(1));
+            const SuiteBenchmark writer(setup, result.experiment);
+            if (!writer.saveResultsToStream(out) || !out)
+            {
+                throw Exception("benchmark log '" + filename + "'", "cannot be written (no runs, or a write error)");
+            }
+        }
+    }  // namespace geometric
+}  // namespace ompl_kef

@@ -1,0 +1,195 @@
+#!/usr/bin/env python3
+"""Figures and a summary of `kef bench SUITE` databases (the SQLite files ompl_benchmark_statistics writes, Planner
+Arena's schema), with Debian's /usr/bin/python3 and python3-matplotlib:
+
+- SUITE_progress.png per database: the median best metric length over time of every planner configuration
+  (planner, objective, heuristic), with the interquartile band; divided by the run's reference geodesic length
+  (2-D suites) or by the straight line's metric length (7-D suites), so that queries of different scale pool.
+- energy_vs_length.png over all databases: per suite, the median metric and Euclidean (joint) lengths of the
+  energy-optimal and the length-optimal paths, each divided by the straight line's.
+- a summary table on stdout: per suite and configuration, medians of metric length, joint length, first-solution
+  time, and the median over queries of the energy-optimal / length-optimal metric length ratio.
+
+usage: plot_benchmarks.py --db results/SUITE.db [--db ...] [--out-dir results] [--planner BITstar]
+"""
+
+import argparse
+import os
+import sqlite3
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def columns(cur, table):
+    cur.execute(f"PRAGMA table_info({table})")
+    return {row[1] for row in cur.fetchall()}
+
+
+def finite(x):
+    return np.inf if x is None else float(x)
+
+
+def load(db):
+    """Experiment name, time limit, and per configuration: its runs (dicts) and progress rows per run."""
+    con = sqlite3.connect(db)
+    cur = con.cursor()
+    for table in ("experiments", "plannerConfigs", "runs", "progress"):
+        cur.execute("SELECT name FROM sqlite_master WHERE type='table' AND name=?", (table,))
+        if cur.fetchone() is None:
+            sys.exit(f"plot_benchmarks.py: {db}: no table '{table}'; expected a database of ompl_benchmark_statistics")
+    cur.execute("SELECT name, timelimit FROM experiments ORDER BY id DESC LIMIT 1")
+    name, timelimit = cur.fetchone()
+    runcols = columns(cur, "runs")
+    wanted = [c for c in ("id", "plannerid", "metric_length", "joint_length", "first_solution_time", "valid",
+                          "query", "straight_metric_length", "straight_joint_length", "reference_metric_length",
+                          "time") if c in runcols]
+    cur.execute("SELECT id, name FROM plannerConfigs")
+    planners = {pid: pname.replace("geometric_", "") for pid, pname in cur.fetchall()}
+    configs = {}
+    cur.execute(f"SELECT {','.join(wanted)} FROM runs")
+    for row in cur.fetchall():
+        run = dict(zip(wanted, row))
+        configs.setdefault(planners[run["plannerid"]], {"runs": [], "progress": []})["runs"].append(run)
+    progcols = columns(cur, "progress")
+    for cfg in configs.values():
+        for run in cfg["runs"]:
+            rows = []
+            if "best_metric_length" in progcols:
+                cur.execute("SELECT time, best_metric_length FROM progress WHERE runid=? ORDER BY time", (run["id"],))
+                rows = [(float(t), finite(v)) for t, v in cur.fetchall()]
+            cfg["progress"].append(rows)
+    con.close()
+    return name, float(timelimit), configs
+
+
+def scale_of(run):
+    ref = run.get("reference_metric_length")
+    if ref:
+        return float(ref), "reference geodesic"
+    return float(run.get("straight_metric_length") or 1.0), "straight line"
+
+
+def plot_progress(name, timelimit, configs, out):
+    times = np.linspace(0.0, timelimit, 200)
+    fig, ax = plt.subplots(figsize=(8, 5), constrained_layout=True)
+    label_scale = "straight line"
+    for cname in sorted(configs):
+        cfg = configs[cname]
+        curves = []
+        for run, rows in zip(cfg["runs"], cfg["progress"]):
+            scale, label_scale = scale_of(run)
+            best = np.full(times.shape, np.inf)
+            for t, v in rows:
+                best[times >= t] = np.minimum(best[times >= t], v)
+            curves.append(best / scale)
+        if not curves:
+            continue
+        curves = np.array(curves)
+        with np.errstate(invalid="ignore"):
+            q1, med, q3 = (np.percentile(curves, p, axis=0) for p in (25, 50, 75))
+        line, = ax.plot(times, np.where(np.isfinite(med), med, np.nan), label=cname, linewidth=1.4)
+        ok = np.isfinite(q1) & np.isfinite(q3)
+        ax.fill_between(times, np.where(ok, q1, np.nan), np.where(ok, q3, np.nan), color=line.get_color(),
+                        alpha=0.15, linewidth=0)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(f"best metric length / {label_scale}")
+    ax.set_title(f"{name}: median best metric length over time (band: quartiles over runs)")
+    ax.legend(fontsize=7, ncol=2)
+    ax.grid(alpha=0.3)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    print(f"wrote {out}")
+
+
+def median(values):
+    v = [x for x in values if x is not None and not np.isnan(x)]
+    return float(np.median(v)) if v else float("nan")
+
+
+def pick(configs, planner, objective):
+    """The configuration of \p planner for \p objective: energy with the field heuristic when there is one."""
+    order = ["field", "admissible"] if objective == "energy" else ["admissible"]
+    for h in order:
+        cname = f"{planner}_{objective}_{h}"
+        if cname in configs:
+            return cname
+    return None
+
+
+def per_query(cfg, key):
+    by = {}
+    for run in cfg["runs"]:
+        by.setdefault(run.get("query", 0), []).append(finite(run.get(key)))
+    return {q: float(np.median(v)) for q, v in by.items()}
+
+
+def summary(name, configs, planner):
+    print(f"\n{name}")
+    print(f"{'configuration':34s} {'runs':>5s} {'valid':>6s} {'metric':>10s} {'joint':>10s} {'first_s':>9s}")
+    for cname in sorted(configs):
+        runs = configs[cname]["runs"]
+        print(f"{cname:34s} {len(runs):5d} {sum(1 for r in runs if r.get('valid') == 1):6d} "
+              f"{median([finite(r.get('metric_length')) for r in runs]):10.5g} "
+              f"{median([finite(r.get('joint_length')) for r in runs]):10.5g} "
+              f"{median([finite(r.get('first_solution_time')) for r in runs]):9.4g}")
+    e, l = pick(configs, planner, "energy"), pick(configs, planner, "length")
+    if e and l:
+        em, lm = per_query(configs[e], "metric_length"), per_query(configs[l], "metric_length")
+        ratios = [em[q] / lm[q] for q in em if q in lm and np.isfinite(em[q]) and np.isfinite(lm[q])]
+        if ratios:
+            print(f"{e} / {l}: metric length ratio, median over {len(ratios)} queries {np.median(ratios):.4f} "
+                  f"({100 * (1 - np.median(ratios)):.1f}% lower)")
+    return e, l
+
+
+def plot_energy_vs_length(entries, out):
+    if not entries:
+        return
+    fig, axes = plt.subplots(1, 2, figsize=(4 + 1.6 * len(entries), 4.5), constrained_layout=True)
+    x = np.arange(len(entries))
+    for ax, key, skey, title in ((axes[0], "metric_length", "straight_metric_length", "metric length"),
+                                 (axes[1], "joint_length", "straight_joint_length", "Euclidean joint length")):
+        for k, (label, color) in enumerate((("energy-optimal", "tab:green"), ("length-optimal", "tab:blue"))):
+            vals = []
+            for _, e, l, configs in entries:
+                cfg = configs[e if k == 0 else l]
+                vals.append(median([finite(r.get(key)) / finite(r.get(skey) or 1.0) for r in cfg["runs"]]))
+            ax.bar(x + (k - 0.5) * 0.38, vals, width=0.38, label=label, color=color)
+        ax.axhline(1.0, color="grey", linewidth=0.8, linestyle="--")
+        ax.set_xticks(x)
+        ax.set_xticklabels([n for n, _, _, _ in entries], rotation=20, fontsize=8)
+        ax.set_ylabel(f"median {title} / straight line's")
+        ax.set_title(title)
+        ax.legend(fontsize=8)
+    fig.suptitle("energy-optimal vs length-optimal paths")
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    print(f"wrote {out}")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--db", action="append", required=True, help="database written by kef bench (repeatable)")
+    parser.add_argument("--out-dir", default="results", help="folder of the PNG files")
+    parser.add_argument("--planner", default="BITstar", help="planner of the energy vs length comparison")
+    args = parser.parse_args()
+    os.makedirs(args.out_dir, exist_ok=True)
+    entries = []
+    for db in args.db:
+        if not os.path.exists(db):
+            sys.exit(f"plot_benchmarks.py: {db}: no such file")
+        name, timelimit, configs = load(db)
+        plot_progress(name, timelimit, configs, os.path.join(args.out_dir, f"{name}_progress.png"))
+        e, l = summary(name, configs, args.planner)
+        if e and l:
+            entries.append((name, e, l, configs))
+    plot_energy_vs_length(entries, os.path.join(args.out_dir, "energy_vs_length.png"))
+
+
+if __name__ == "__main__":
+    main()

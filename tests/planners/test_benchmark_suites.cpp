@@ -1,0 +1,139 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+// The benchmark suites' problems: fixed, collision-free queries; the Franka ones random but reproducible and
+// FRANKA_QUERY_MARGIN inside the joint limits; suites that block the free geodesic really do.
+
+#include <gtest/gtest.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/CollisionValidityChecker.h>
+#include <ompl_kef/geometric/BenchmarkSuites.h>
+#include <ompl_kef/geometric/FastMarchingHeuristic.h>
+#include <ompl_kef/geometric/KefSetup.h>
+
+using namespace ompl_kef;
+
+TEST(BenchmarkSuites, QueriesAreCollisionFreeAndInsideTheLimits)
+{
+    for (const std::string &name : geometric::benchmarkSuiteNames())
+    {
+        const geometric::BenchmarkSuite suite = geometric::benchmarkSuite(name);
+        EXPECT_EQ(suite.name, name);
+        ASSERT_TRUE(suite.robot && suite.collision) << name;
+        const bool franka = name.rfind("franka", 0) == 0;
+        EXPECT_EQ(suite.queries.size(), franka ? geometric::FRANKA_QUERY_COUNT : 1u) << name;
+        EXPECT_EQ(suite.sceneFile.empty(), name == "planar2_free" || name == "franka_free") << name;
+        // An independent check through the OMPL validity checker the planners use (on a plain vector space:
+        // a RiemannianStateSpace would compute 7-D metric bounds for nothing).
+        auto space = std::make_shared<ompl::base::RealVectorStateSpace>(suite.robot->dimension());
+        ompl::base::RealVectorBounds bounds(suite.robot->dimension());
+        for (unsigned int k = 0; k < suite.robot->dimension(); ++k)
+        {
+            bounds.setLow(k, suite.robot->lowerBounds()[k]);
+            bounds.setHigh(k, suite.robot->upperBounds()[k]);
+        }
+        space->setBounds(bounds);
+        const collision::CollisionValidityChecker checker(std::make_shared<ompl::base::SpaceInformation>(space),
+                                                          suite.collision);
+        for (const auto &q : suite.queries)
+        {
+            for (const Eigen::VectorXd *c : {&q.start, &q.goal})
+            {
+                EXPECT_TRUE(checker.isValid(*c)) << name << ": " << c->transpose();
+                if (franka)
+                {
+                    const Eigen::VectorXd lo =
+                        suite.robot->lowerBounds().array() + geometric::FRANKA_QUERY_MARGIN - 1e-12;
+                    const Eigen::VectorXd hi =
+                        suite.robot->upperBounds().array() - geometric::FRANKA_QUERY_MARGIN + 1e-12;
+                    EXPECT_TRUE((c->array() >= lo.array()).all() && (c->array() <= hi.array()).all()) << name;
+                }
+            }
+            EXPECT_GT((q.goal - q.start).norm(), 0.1) << name;
+        }
+    }
+}
+
+TEST(BenchmarkSuites, FrankaQueriesAreReproducibleAndDifferPerScene)
+{
+    const auto a = geometric::benchmarkSuite("franka_table");
+    const auto b = geometric::benchmarkSuite("franka_table");
+    const auto free = geometric::benchmarkSuite("franka_free");
+    ASSERT_EQ(a.queries.size(), b.queries.size());
+    for (std::size_t i = 0; i < a.queries.size(); ++i)
+    {
+        EXPECT_EQ(a.queries[i].start, b.queries[i].start);
+        EXPECT_EQ(a.queries[i].goal, b.queries[i].goal);
+    }
+    // The scene rejects configurations the free suite keeps, so the pairs differ somewhere.
+    bool differ = false;
+    for (std::size_t i = 0; i < a.queries.size(); ++i)
+    {
+        differ = differ || a.queries[i].start != free.queries[i].start;
+    }
+    EXPECT_TRUE(differ);
+}
+
+TEST(BenchmarkSuites, ObstacleSuitesLengthenTheGeodesic)
+{
+    // Obstacle-aware fast marching on each planar2 suite: the scenes cross the free geodesic (12.8803), so its
+    // length with the mask must grow, and stay finite (the goal is reachable).
+    const auto geodesic = [](const std::string &name)
+    {
+        const auto suite = geometric::benchmarkSuite(name);
+        geometric::KefSetup ks(suite.robot);
+        ks.setStateValidityChecker(
+            std::make_shared<collision::CollisionValidityChecker>(ks.getSpaceInformation(), suite.collision));
+        ks.getSpaceInformation()->setup();
+        geometric::FastMarchingHeuristicOptions o;
+        o.scale = 1.0;
+        o.seedStart = false;
+        const auto &q = suite.queries.front();
+        return geometric::buildFastMarchingHeuristic(ks.getSpaceInformation(), *suite.robot, q.start, q.goal, o)
+            ->estimate(q.start, q.goal);
+    };
+    const double free = geodesic("planar2_free");
+    EXPECT_NEAR(free, 12.8803, 0.02 * 12.8803);
+    for (const std::string name : {"planar2_obstacles", "planar2_narrow"})
+    {
+        const double g = geodesic(name);
+        EXPECT_TRUE(std::isfinite(g)) << name;
+        EXPECT_GT(g, free * 1.005) << name;
+    }
+}
+
+TEST(BenchmarkSuites, BadInput)
+{
+    EXPECT_THROW(geometric::benchmarkSuite("nope"), Exception);
+    const auto suite = geometric::benchmarkSuite("planar2_free");
+    std::vector<std::string> skipped;
+    geometric::BenchmarkSuiteOptions o;
+    o.planners = {"NoSuchPlanner"};
+    EXPECT_THROW(geometric::benchmarkConfigurations(suite, o, skipped), Exception);
+    o = {};
+    o.heuristics = {"exact"};
+    EXPECT_THROW(geometric::benchmarkConfigurations(suite, o, skipped), Exception);
+    o = {};
+    o.time = 0.0;
+    EXPECT_THROW(geometric::runBenchmarkSuite(suite, o), Exception);
+    o = {};
+    o.runs = 0;
+    EXPECT_THROW(geometric::runBenchmarkSuite(suite, o), Exception);
+}
+
+TEST(BenchmarkSuites, ConfigurationsAndSkips)
+{
+    std::vector<std::string> skipped;
+    geometric::BenchmarkSuiteOptions o;
+    const auto planar = geometric::benchmarkConfigurations(geometric::benchmarkSuite("planar2_free"), o, skipped);
+    // Five OMPL planners x (energy/admissible, energy/field, length/admissible) + KEF on its field.
+    EXPECT_EQ(planar.size(), 16u);
+    EXPECT_TRUE(skipped.empty());
+    skipped.clear();
+    o.neuralModel = "/nonexistent/model.kefnn";
+    const auto franka = geometric::benchmarkConfigurations(geometric::benchmarkSuite("franka_free"), o, skipped);
+    // Without a neural model: no field heuristic and no KEF in 7-D, each said once.
+    EXPECT_EQ(franka.size(), 10u);
+    EXPECT_EQ(skipped.size(), 2u);
+}
