@@ -5,6 +5,7 @@ add_library(ompl_kef_planners
     src/BenchmarkSuites.cpp
     src/FastMarchingHeuristic.cpp
     src/KEF.cpp
+    src/MetricPathRefiner.cpp
     src/KefSetup.cpp
     src/PlannerFactory.cpp
 )

@@ -25,6 +25,7 @@ ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_leng
                   LIBS ompl_kef::robots)
 ompl_kef_add_test(test_robots_urdf robots/test_urdf_parser.cpp robots/test_kinematic_tree.cpp robots/test_franka.cpp
                   robots/test_allocation_free.cpp LIBS ompl_kef::robots)
+ompl_kef_add_test(test_discrete_geodesic robots/test_discrete_geodesic.cpp LIBS ompl_kef::core)
 ompl_kef_add_test(test_io io/test_path_csv.cpp LIBS ompl_kef::core)
 ompl_kef_add_test(test_collision collision/test_scene_file.cpp collision/test_triangle_mesh.cpp
                   collision/test_franka_meshes.cpp collision/test_collision_checker.cpp collision/test_obstacle_mask.cpp
@@ -52,3 +53,4 @@ ompl_kef_add_test(test_base base/test_state_space.cpp base/test_objective.cpp ba
 ompl_kef_add_test(test_planners planners/test_bitstar_regression.cpp planners/test_planners.cpp
                   planners/test_scene_planning.cpp planners/test_kef_planner.cpp planners/test_benchmark_suites.cpp
                   LIBS ompl_kef::planners)
+ompl_kef_add_test(test_refiner planners/test_metric_path_refiner.cpp LIBS ompl_kef::planners)
