@@ -6,7 +6,8 @@ Arena's schema), with Debian's /usr/bin/python3 and python3-matplotlib:
   (planner, objective, heuristic), with the interquartile band; divided by the run's reference geodesic length
   (2-D suites) or by the straight line's metric length (7-D suites), so that queries of different scale pool.
 - energy_vs_length.png over all databases: per suite, the median metric and Euclidean (joint) lengths of the
-  energy-optimal and the length-optimal paths, each divided by the straight line's.
+  energy-optimal (after refinement, when the runs were refined) and the length-optimal paths, each divided by the
+  straight line's.
 - a summary table on stdout: per suite and configuration, medians of metric length, joint length, first-solution
   time, and the median over queries of the energy-optimal / length-optimal metric length ratio.
 
@@ -47,7 +48,7 @@ def load(db):
     runcols = columns(cur, "runs")
     wanted = [c for c in ("id", "plannerid", "metric_length", "joint_length", "first_solution_time", "valid",
                           "query", "straight_metric_length", "straight_joint_length", "reference_metric_length",
-                          "time") if c in runcols]
+                          "time", "refined_metric_length", "refined_joint_length") if c in runcols]
     cur.execute("SELECT id, name FROM plannerConfigs")
     planners = {pid: pname.replace("geometric_", "") for pid, pname in cur.fetchall()}
     configs = {}
@@ -130,20 +131,28 @@ def per_query(cfg, key):
 
 def summary(name, configs, planner):
     print(f"\n{name}")
-    print(f"{'configuration':34s} {'runs':>5s} {'valid':>6s} {'metric':>10s} {'joint':>10s} {'first_s':>9s}")
+    print(f"{'configuration':34s} {'runs':>5s} {'valid':>6s} {'metric':>10s} {'joint':>10s} {'first_s':>9s} "
+          f"{'refined':>10s} {'ref_joint':>10s}")
     for cname in sorted(configs):
         runs = configs[cname]["runs"]
         print(f"{cname:34s} {len(runs):5d} {sum(1 for r in runs if r.get('valid') == 1):6d} "
               f"{median([finite(r.get('metric_length')) for r in runs]):10.5g} "
               f"{median([finite(r.get('joint_length')) for r in runs]):10.5g} "
-              f"{median([finite(r.get('first_solution_time')) for r in runs]):9.4g}")
+              f"{median([finite(r.get('first_solution_time')) for r in runs]):9.4g} "
+              f"{median([finite(r.get('refined_metric_length')) for r in runs]):10.5g} "
+              f"{median([finite(r.get('refined_joint_length')) for r in runs]):10.5g}")
     e, l = pick(configs, planner, "energy"), pick(configs, planner, "length")
     if e and l:
-        em, lm = per_query(configs[e], "metric_length"), per_query(configs[l], "metric_length")
-        ratios = [em[q] / lm[q] for q in em if q in lm and np.isfinite(em[q]) and np.isfinite(lm[q])]
-        if ratios:
-            print(f"{e} / {l}: metric length ratio, median over {len(ratios)} queries {np.median(ratios):.4f} "
-                  f"({100 * (1 - np.median(ratios)):.1f}% lower)")
+        lm = per_query(configs[l], "metric_length")
+        keys = ["metric_length"] + (["refined_metric_length"] if any(r.get("refined_metric_length") is not None
+                                                                       for r in configs[e]["runs"]) else [])
+        for key in keys:
+            em = per_query(configs[e], key)
+            ratios = [em[q] / lm[q] for q in em if q in lm and np.isfinite(em[q]) and np.isfinite(lm[q])]
+            if ratios:
+                what = "refined " if key.startswith("refined") else ""
+                print(f"{what}{e} / {l}: metric length ratio, median over {len(ratios)} queries "
+                      f"{np.median(ratios):.4f} ({100 * (1 - np.median(ratios)):.1f}% lower)")
     return e, l
 
 
@@ -158,7 +167,9 @@ def plot_energy_vs_length(entries, out):
             vals = []
             for _, e, l, configs in entries:
                 cfg = configs[e if k == 0 else l]
-                vals.append(median([finite(r.get(key)) / finite(r.get(skey) or 1.0) for r in cfg["runs"]]))
+                rkey = "refined_" + key
+                use = rkey if k == 0 and any(r.get(rkey) is not None for r in cfg["runs"]) else key
+                vals.append(median([finite(r.get(use)) / finite(r.get(skey) or 1.0) for r in cfg["runs"]]))
             ax.bar(x + (k - 0.5) * 0.38, vals, width=0.38, label=label, color=color)
         ax.axhline(1.0, color="grey", linewidth=0.8, linestyle="--")
         ax.set_xticks(x)

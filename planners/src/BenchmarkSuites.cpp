@@ -13,6 +13,7 @@
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/geometric/KEF.h>
 #include <ompl_kef/geometric/KefSetup.h>
+#include <ompl_kef/geometric/MetricPathRefiner.h>
 #include <ompl_kef/geometric/PlannerFactory.h>
 #include <ompl_kef/io/PathCsv.h>
 #include <ompl_kef/robots/DataFiles.h>
@@ -441,6 +442,7 @@ namespace ompl_kef
             experiment.parameters["queries INTEGER"] = std::to_string(queryCount);
             experiment.parameters["runs per query INTEGER"] = std::to_string(options.runs);
             experiment.parameters["field grid INTEGER"] = std::to_string(options.fieldGrid);
+            experiment.parameters["refine time limit REAL"] = io::formatDouble(options.refine);
             std::map<std::string, std::size_t> plannerIndex;
             for (const BenchmarkConfiguration &c : result.configurations)
             {
@@ -569,6 +571,26 @@ namespace ompl_kef
                                 valid = path && path->check();
                                 const auto it = run.find("metric length REAL");
                                 metric = it == run.end() ? metric : std::atof(it->second.c_str());
+                            }
+                            if (options.refine > 0.0 && valid)
+                            {
+                                // Refinement as an optional step after the run, on a copy of its solution.
+                                ompl::geometric::PathGeometric refined(
+                                    *std::static_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath()));
+                                MetricPathRefinerOptions ro;
+                                ro.timeLimit = options.refine;
+                                try
+                                {
+                                    MetricPathRefiner refiner(si, robot, ro);
+                                    const MetricPathRefinerReport report = refiner.refine(refined);
+                                    run["refined metric length REAL"] = io::formatDouble(report.metricLength);
+                                    run["refined joint length REAL"] = io::formatDouble(report.euclideanLength);
+                                    run["refine time REAL"] = io::formatDouble(report.time);
+                                }
+                                catch (const Exception &e)
+                                {
+                                    progress(std::string("refinement skipped: ") + e.what());
+                                }
                             }
                             if (trace.points.empty() && std::isfinite(metric))
                             {

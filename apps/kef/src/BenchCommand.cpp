@@ -207,6 +207,11 @@ namespace kef
                     throw UsageError("--model " + options.neuralModel + ": no such file");
                 }
             }
+            options.refine = args.number("refine");
+            if (!(options.refine >= 0.0) || !std::isfinite(options.refine))
+            {
+                throw UsageError("--refine " + args.value("refine") + ": expected seconds >= 0");
+            }
             const unsigned int seed = integerOption(args, "seed", 1, 4294967295u);
             const std::filesystem::path dir(args.value("out"));
             std::error_code ec;
@@ -254,17 +259,19 @@ namespace kef
                 out << std::left << std::setw(34) << "configuration" << std::right << std::setw(6) << "runs"
                     << std::setw(7) << "valid" << std::setw(13) << "metric_len" << std::setw(13) << "joint_len"
                     << std::setw(12) << "first_s" << std::setw(10) << "gap_%" << std::setw(11) << "/straight"
+                    << std::setw(12) << "refined"
                     << "   (medians)\n";
             }
             for (const auto &planner : result.experiment.planners)
             {
-                std::vector<double> metric, joint, first, gap, overStraight;
+                std::vector<double> metric, joint, first, gap, overStraight, refined;
                 unsigned long valid = 0;
                 for (const auto &run : planner.runs)
                 {
                     const double m = runValue(run, "metric length REAL");
                     metric.push_back(std::isnan(m) ? INFINITY : m);
                     joint.push_back(runValue(run, "joint length REAL"));
+                    refined.push_back(runValue(run, "refined metric length REAL"));
                     first.push_back(runValue(run, "first solution time REAL"));
                     gap.push_back(100.0 * (m / runValue(run, "reference metric length REAL") - 1.0));
                     overStraight.push_back(m / runValue(run, "straight metric length REAL"));
@@ -279,7 +286,8 @@ namespace kef
                     .add("median_joint_length", median(joint))
                     .add("median_first_solution_time_s", median(first))
                     .add("median_reference_gap_percent", median(gap))
-                    .add("median_over_straight", median(overStraight));
+                    .add("median_over_straight", median(overStraight))
+                    .add("median_refined_metric_length", median(refined));
                 configs.push_back(c);
                 if (!args.has("json"))
                 {
@@ -287,7 +295,7 @@ namespace kef
                         << std::setw(7) << valid << std::setprecision(6) << std::setw(13) << median(metric)
                         << std::setw(13) << median(joint) << std::setw(12) << std::setprecision(4) << median(first)
                         << std::setw(10) << std::setprecision(3) << median(gap) << std::setw(11) << std::setprecision(4)
-                        << median(overStraight) << "\n";
+                        << median(overStraight) << std::setw(12) << std::setprecision(6) << median(refined) << "\n";
                 }
             }
             if (args.has("json"))
@@ -365,6 +373,10 @@ namespace kef
         c.options.push_back({"field-grid", "N", "planner suites: fast-marching nodes per joint (2-D)", false, "201"});
         c.options.push_back({"reference-grid", "N",
                              "planner suites: nodes per joint of the 2-D reference geodesic (0: none)", false, "801"});
+        c.options.push_back({"refine", "SECONDS",
+                             "planner suites: refine every valid solution with MetricPathRefiner for SECONDS after its "
+                             "run (0: no refinement)",
+                             false, "0"});
         c.options.push_back({"model", "FILE",
                              "planner suites: neural model of the 7-D field heuristic (default: "
                              "models/ROBOT.kefnn when shipped)"});
@@ -373,7 +385,7 @@ namespace kef
                              "us_per_check, colliding_fraction}; planner suites: {suite, robot, queries, runs, time_s, "
                              "log, db, elapsed_s, skipped: [{reason}], configurations: [{name, runs, valid, "
                              "median_metric_length, median_joint_length, median_first_solution_time_s, "
-                             "median_reference_gap_percent, median_over_straight}]}"});
+                             "median_reference_gap_percent, median_over_straight, median_refined_metric_length}]}"});
         c.run = [](const ParsedArgs &args, std::ostream &out)
         {
             if (args.has("list"))

@@ -105,6 +105,10 @@ namespace ompl_kef
             /** \brief Neural model file of the field heuristic of robots of more than 3 joints; empty: look for
                 models/<robot>.kefnn (robots::findDataFile()). Without one those configurations are skipped. */
             std::string neuralModel;
+            /** \brief Seconds of MetricPathRefiner refinement of every valid solution after its run (0: none);
+                logged as "refined metric length REAL", "refined joint length REAL", "refine time REAL" beside the
+                planner's own figures, outside the run's time. */
+            double refine{0.0};
             /** \brief State validity checking resolution (fraction of the space's extent). */
             double resolution{0.002};
             /** \brief Called with one progress line (run i of n, elapsed) before every run, and with notes on
