@@ -77,9 +77,9 @@ TEST(KefBench, PlanarSuiteWritesAPlannerArenaDatabase)
     // Progress goes to std::cerr (as kef train's does): capture it.
     std::ostringstream progressLines;
     std::streambuf *cerrBuffer = std::cerr.rdbuf(progressLines.rdbuf());
-    const KefRun r =
-        kefRun({"bench", "planar2_free", "--runs", "1", "--time", "0.3", "--planners", "KEF,RRTstar", "--objectives",
-                "energy", "--heuristics", "field", "--reference-grid", "401", "--out", dir, "--json"});
+    const KefRun r = kefRun({"bench", "planar2_free", "--runs", "1", "--time", "0.3", "--planners", "KEF,RRTstar",
+                             "--objectives", "energy", "--heuristics", "field", "--reference-grid", "401", "--refine",
+                             "0.2", "--out", dir, "--json"});
     std::cerr.rdbuf(cerrBuffer);
     ASSERT_EQ(r.status, 0) << r.err;
     // Progress on stderr, one JSON object on stdout.
@@ -119,6 +119,24 @@ TEST(KefBench, PlanarSuiteWritesAPlannerArenaDatabase)
     EXPECT_EQ(query, 0);
     EXPECT_NEAR(metric, 12.8803, 0.002 * 12.8803);
     EXPECT_NEAR(reference, 12.8803, 0.001 * 12.8803);
+
+    // Refinement (an optional step after each run) never lengthens a path, and shortens RRT*'s.
+    std::istringstream refinedRows(sqlite(db,
+                                          "SELECT p.name, r.metric_length, r.refined_metric_length FROM runs r JOIN "
+                                          "plannerConfigs p ON r.plannerid = p.id"));
+    int refinedRuns = 0;
+    for (std::string line; std::getline(refinedRows, line);)
+    {
+        const auto a = line.find('|'), b = line.rfind('|');
+        const double before = std::stod(line.substr(a + 1, b - a - 1)), after = std::stod(line.substr(b + 1));
+        EXPECT_LE(after, before * (1 + 1e-9)) << line;
+        if (line.find("RRTstar") != std::string::npos)
+        {
+            EXPECT_LT(after, before) << line;
+        }
+        ++refinedRuns;
+    }
+    EXPECT_EQ(refinedRuns, 2);
 
     // RRT*'s progress rows carry the metric length of its best path, never below the geodesic and never rising.
     const std::string progress =
