@@ -22,3 +22,6 @@ install(TARGETS ompl_kef_planners EXPORT ompl_kefTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The benchmark suites' scenes, found by robots::findDataFile() under share/ompl_kef when installed.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/benchmarks/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_kef/benchmarks/scenes
+        FILES_MATCHING PATTERN "*.yaml")

@@ -112,6 +112,13 @@ def median(values):
     return float(np.median(v)) if v else float("nan")
 
 
+def opt(runs, key):
+    """The median of an optional column ('-' when no run has it), 10 characters wide."""
+    if all(r.get(key) is None for r in runs):
+        return f"{'-':>10s}"
+    return f"{median([finite(r.get(key)) for r in runs]):10.5g}"
+
+
 def pick(configs, planner, objective):
     """The configuration of \p planner for \p objective: energy with the field heuristic when there is one."""
     order = ["field", "admissible"] if objective == "energy" else ["admissible"]
@@ -139,8 +146,7 @@ def summary(name, configs, planner):
               f"{median([finite(r.get('metric_length')) for r in runs]):10.5g} "
               f"{median([finite(r.get('joint_length')) for r in runs]):10.5g} "
               f"{median([finite(r.get('first_solution_time')) for r in runs]):9.4g} "
-              f"{median([finite(r.get('refined_metric_length')) for r in runs]):10.5g} "
-              f"{median([finite(r.get('refined_joint_length')) for r in runs]):10.5g}")
+              f"{opt(runs, 'refined_metric_length')} {opt(runs, 'refined_joint_length')}")
     e, l = pick(configs, planner, "energy"), pick(configs, planner, "length")
     if e and l:
         lm = per_query(configs[l], "metric_length")

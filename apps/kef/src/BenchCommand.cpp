@@ -223,8 +223,8 @@ namespace kef
             const std::string logFile = (dir / (name + ".log")).string();
             const std::string dbFile = (dir / (name + ".db")).string();
 
-            ompl::RNG::setSeed(seed);
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+            ompl::RNG::setSeed(seed);
             const kg::BenchmarkSuite suite = kg::benchmarkSuite(name);
             const auto t0 = std::chrono::steady_clock::now();
             options.progress = [](const std::string &line) { std::cerr << line << std::endl; };
