@@ -409,7 +409,8 @@ namespace ompl_kef
                 queryCount = std::min<std::size_t>(queryCount, options.maxQueries);
             }
 
-            // Objective/heuristic groups: one KefSetup (one ProblemDefinition, one objective) each.
+            // Objective/heuristic groups: the ProblemDefinition holds one objective, so each group gets its own
+            // Benchmark (with the objective set up for it) per query.
             std::vector<std::pair<std::string, std::string>> groups;
             for (const BenchmarkConfiguration &c : result.configurations)
             {
