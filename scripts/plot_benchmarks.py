@@ -48,13 +48,17 @@ def load(db):
     runcols = columns(cur, "runs")
     wanted = [c for c in ("id", "plannerid", "metric_length", "joint_length", "first_solution_time", "valid",
                           "query", "straight_metric_length", "straight_joint_length", "reference_metric_length",
-                          "time", "refined_metric_length", "refined_joint_length") if c in runcols]
+                          "time", "refined_metric_length", "refined_joint_length", "exact_solution") if c in runcols]
     cur.execute("SELECT id, name FROM plannerConfigs")
     planners = {pid: pname.replace("geometric_", "") for pid, pname in cur.fetchall()}
     configs = {}
     cur.execute(f"SELECT {','.join(wanted)} FROM runs")
     for row in cur.fetchall():
         run = dict(zip(wanted, row))
+        if "exact_solution" in run and run["exact_solution"] != 1:
+            # An approximate solution (a path towards the goal) is no solution of the query.
+            for key in ("metric_length", "joint_length", "refined_metric_length", "refined_joint_length"):
+                run[key] = None
         configs.setdefault(planners[run["plannerid"]], {"runs": [], "progress": []})["runs"].append(run)
     progcols = columns(cur, "progress")
     for cfg in configs.values():

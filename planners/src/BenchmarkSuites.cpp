@@ -573,7 +573,11 @@ namespace ompl_kef
                                 const auto it = run.find("metric length REAL");
                                 metric = it == run.end() ? metric : std::atof(it->second.c_str());
                             }
-                            if (options.refine > 0.0 && valid)
+                            // An approximate solution (RRT*'s path towards the goal) is logged, but is no first
+                            // solution and is not refined: figures of the query's solutions use exact ones only.
+                            const bool exact = pdef->hasExactSolution();
+                            run["exact solution BOOLEAN"] = exact ? "1" : "0";
+                            if (options.refine > 0.0 && valid && exact)
                             {
                                 // Refinement as an optional step after the run, on a copy of its solution.
                                 ompl::geometric::PathGeometric refined(
@@ -593,7 +597,7 @@ namespace ompl_kef
                                     progress(std::string("refinement skipped: ") + e.what());
                                 }
                             }
-                            if (trace.points.empty() && std::isfinite(metric))
+                            if (trace.points.empty() && exact && std::isfinite(metric))
                             {
                                 // A planner that reports no intermediate solution (KEF): its one solution.
                                 trace.points.emplace_back(

@@ -268,14 +268,17 @@ namespace kef
                 unsigned long valid = 0;
                 for (const auto &run : planner.runs)
                 {
-                    const double m = runValue(run, "metric length REAL");
+                    // Figures of exact solutions only: an approximate one (a path towards the goal) is no
+                    // solution of the query.
+                    const bool exact = runValue(run, "exact solution BOOLEAN") == 1.0;
+                    const double m = exact ? runValue(run, "metric length REAL") : std::nan("");
                     metric.push_back(std::isnan(m) ? INFINITY : m);
-                    joint.push_back(runValue(run, "joint length REAL"));
+                    joint.push_back(exact ? runValue(run, "joint length REAL") : std::nan(""));
                     refined.push_back(runValue(run, "refined metric length REAL"));
                     first.push_back(runValue(run, "first solution time REAL"));
                     gap.push_back(100.0 * (m / runValue(run, "reference metric length REAL") - 1.0));
                     overStraight.push_back(m / runValue(run, "straight metric length REAL"));
-                    valid += runValue(run, "valid BOOLEAN") == 1.0 ? 1 : 0;
+                    valid += exact && runValue(run, "valid BOOLEAN") == 1.0 ? 1 : 0;
                 }
                 const std::string configName = planner.name.substr(planner.name.find('_') + 1);
                 JsonObject c;
@@ -380,12 +383,13 @@ namespace kef
         c.options.push_back({"model", "FILE",
                              "planner suites: neural model of the 7-D field heuristic (default: "
                              "models/ROBOT.kefnn when shipped)"});
-        c.options.push_back({"json", "",
-                             "print one JSON object; collision: {suite, robot, scene, samples, seconds, checks_per_s, "
-                             "us_per_check, colliding_fraction}; planner suites: {suite, robot, queries, runs, time_s, "
-                             "log, db, elapsed_s, skipped: [{reason}], configurations: [{name, runs, valid, "
-                             "median_metric_length, median_joint_length, median_first_solution_time_s, "
-                             "median_reference_gap_percent, median_over_straight, median_refined_metric_length}]}"});
+        c.options.push_back(
+            {"json", "",
+             "print one JSON object; collision: {suite, robot, scene, samples, seconds, checks_per_s, "
+             "us_per_check, colliding_fraction}; planner suites: {suite, robot, queries, runs, time_s, "
+             "log, db, elapsed_s, skipped: [{reason}], configurations: [{name, runs, valid (exact and valid), "
+             "median_metric_length, median_joint_length, median_first_solution_time_s, "
+             "median_reference_gap_percent, median_over_straight, median_refined_metric_length}]}"});
         c.run = [](const ParsedArgs &args, std::ostream &out)
         {
             if (args.has("list"))

@@ -137,11 +137,12 @@ namespace ompl_kef
             KefSetup (the suite's collision checker, field built once per query, field time excluded from the
             runs), \p options.runs runs of each planner, merged into one experiment named after the suite. Every
             run logs, besides OMPL's own properties: "metric length REAL", "joint length REAL" (Euclidean),
-            "first solution time REAL", "first solution metric length REAL", "valid BOOLEAN", "query INTEGER",
-            "straight metric length REAL", "straight joint length REAL", "field time REAL", and for 2-D suites
-           "reference metric length REAL"; its progress rows carry "best metric length REAL" (the metric length of the
-           best path found by then) next to the planner's "best cost REAL". \throws ompl_kef::Exception on unknown
-           planners, objectives or heuristics, a non-positive time, no runs, or no configuration left. */
+            "first solution time REAL", "first solution metric length REAL", "valid BOOLEAN" (the solution path passes
+           the validity checks), "exact solution BOOLEAN", "query INTEGER", "straight metric length REAL", "straight
+           joint length REAL", "field time REAL", and for 2-D suites "reference metric length REAL"; its progress rows
+           carry "best metric length REAL" (the metric length of the best path found by then) next to the planner's
+           "best cost REAL". \throws ompl_kef::Exception on unknown planners, objectives or heuristics, a non-positive
+           time, no runs, or no configuration left. */
         BenchmarkSuiteResult runBenchmarkSuite(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options);
 
         /** \brief Writes \p result as an OMPL benchmark log (the format ompl_benchmark_statistics reads).
