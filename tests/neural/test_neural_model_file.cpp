@@ -106,9 +106,9 @@ TEST(NeuralModelFile, ClearErrorsForOtherRobotTruncatedCorruptFutureAndForeignFi
 
     const std::string future = tempPath("future.kefnn");
     std::string newer = text;
-    newer.replace(0, newer.find('\n'), "kef-neural-model 2");
+    newer.replace(0, newer.find('\n'), "kef-neural-model 3");
     writeAll(future, newer);
-    expectLoadError(future, "format version 2 is newer than this build reads (1)");
+    expectLoadError(future, "format version 3 is newer than this build reads (2)");
 
     const std::string foreign = tempPath("foreign.kefnn");
     writeAll(foreign, "q1,q2\n0,0\n");

@@ -46,7 +46,7 @@ namespace kef
             "Train a neural kinetic energy field U(q1, q2) (Eq. (6) of the KEF paper) on the eikonal loss of "
             "Eq. (7) with Adam, mixing uniform and Riemannian-MALA pairs (Sec. III-C); writes a model file.";
         c.options = {
-            {"robot", "NAME", "robot model: planar2", true},
+            {"robot", "NAME", "robot model: planar2, franka, franka_nohand or FILE.urdf", true},
             {"steps", "N", "Adam steps", true},
             {"out", "FILE", "model file to write", true},
             {"seed", "S", "seed of weights, pairs and chains (the result is identical for a seed)", false, "1"},
@@ -59,6 +59,9 @@ namespace kef
             {"final-lr", "RATE", "learning rate at the last step", false, "0.00005"},
             {"mala-fraction", "F", "fraction of pairs drawn from the Riemannian MALA chains", false, "0.5"},
             {"mala-step", "EPS", "MALA step size of Eq. (12)", false, "0.5"},
+            {"norm", "NAME",
+             "pair distance of Eq. (6): euclidean (the paper's) or mean-metric (|q1-q2| in the mean mass matrix)",
+             false, "euclidean"},
             {"quiet", "", "no progress output"},
             {"json", "", "print one JSON object {robot, out, steps, seed, loss, seconds, ...}"},
         };
@@ -114,6 +117,12 @@ namespace kef
             {
                 throw UsageError("--mala-step: expected a positive number, got '" + args.value("mala-step") + "'");
             }
+            const std::string norm = args.value("norm");
+            if (norm != "euclidean" && norm != "mean-metric")
+            {
+                throw UsageError("--norm: expected euclidean or mean-metric, got '" + norm + "'");
+            }
+            options.meanMetricNorm = norm == "mean-metric";
             arch.check();
             const std::string outFile = args.value("out");
             {
@@ -169,8 +178,8 @@ namespace kef
                     << options.seed << " --batch " << options.batchSize << " --hidden " << args.value("hidden")
                     << " --activation " << args.value("activation") << " --features " << args.value("features")
                     << " --lr " << args.value("lr") << " --final-lr " << args.value("final-lr") << " --mala-fraction "
-                    << args.value("mala-fraction") << " --mala-step " << args.value("mala-step") << " --out "
-                    << outFile;
+                    << args.value("mala-fraction") << " --mala-step " << args.value("mala-step") << " --norm " << norm
+                    << " --out " << outFile;
             std::map<std::string, std::string> meta = {
                 {"command", command.str()},
                 {"final_loss", jsonNumber(last.loss)},

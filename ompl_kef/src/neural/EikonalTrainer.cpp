@@ -27,7 +27,7 @@ namespace ompl_kef
 
             struct EndWork
             {
-                std::vector<double> tape1, tape2, work, x1, x2, g1, g2, v, fBar, qBar, fDot;
+                std::vector<double> tape1, tape2, work, x1, x2, g1, g2, v, fBar, qBar, fDot, dir;
                 Eigen::VectorXd G, a, b;
 
                 EndWork(const NeuralEnergyField &field)
@@ -46,6 +46,7 @@ namespace ompl_kef
                     fBar.resize(in);
                     fDot.resize(in);
                     qBar.resize(n);
+                    dir.resize(n);
                     G.resize(static_cast<Eigen::Index>(n));
                 }
             };
@@ -63,12 +64,8 @@ namespace ompl_kef
                 const EikonalNetwork &net = field.network();
                 const unsigned int F = net.architecture().featuresPerConfiguration();
                 const Eigen::Index n = field.dimension();
-                double r2 = 0.0;
-                for (Eigen::Index i = 0; i < n; ++i)
-                {
-                    r2 += (a[i] - b[i]) * (a[i] - b[i]);
-                }
-                const double r = std::sqrt(r2);
+                // r = |a - b|_A and dir = dr/da = A (a - b) / r (the identity A: the paper's Euclidean norm).
+                const double r = field.pairDistance(a, b, w.dir.data());
                 if (!(r > 1e-9))
                 {
                     return std::nan("");
@@ -85,7 +82,7 @@ namespace ompl_kef
                 const double s1 = softplusDerivative(u1), s2 = softplusDerivative(u2);
                 const double S = 0.5 * c * (softplus(u1) + softplus(u2));
                 const double k1 = 0.5 * r * c * s1, k2 = 0.5 * r * c * s2;
-                // G = grad_a U = e S + J(a)^T (k1 g1[0:F] + k2 g2[F:2F]), e = (a - b) / r (Eq. (6)).
+                // G = grad_a U = dir S + J(a)^T (k1 g1[0:F] + k2 g2[F:2F]) (Eq. (6)).
                 for (unsigned int k = 0; k < F; ++k)
                 {
                     w.fBar[k] = k1 * w.g1[k] + k2 * w.g2[F + k];
@@ -94,7 +91,7 @@ namespace ompl_kef
                 for (Eigen::Index i = 0; i < n; ++i)
                 {
                     w.a[i] = a[i];
-                    w.G[i] = w.qBar[static_cast<std::size_t>(i)] + S * (a[i] - b[i]) / r;
+                    w.G[i] = w.qBar[static_cast<std::size_t>(i)] + S * w.dir[static_cast<std::size_t>(i)];
                 }
                 const Eigen::MatrixXd &M = robots::computeMassMatrix(robot, data, w.a);
                 Eigen::LLT<Eigen::MatrixXd> llt(M);
@@ -114,7 +111,7 @@ namespace ompl_kef
                 double we = 0.0;
                 for (Eigen::Index i = 0; i < n; ++i)
                 {
-                    we += wv[i] * (a[i] - b[i]) / r;
+                    we += wv[i] * w.dir[static_cast<std::size_t>(i)];
                 }
                 field.featureJacobianTimes(a, wv.data(), w.fDot.data());
                 std::fill(w.v.begin(), w.v.end(), 0.0);
@@ -247,6 +244,26 @@ namespace ompl_kef
             return sum / SAMPLES;
         }
 
+        Eigen::MatrixXd meanMassMatrix(const robots::RobotModel &robot)
+        {
+            SplitMix64 rng(0x6b6566ULL);
+            auto data = robot.createData();
+            const unsigned int n = robot.dimension();
+            Eigen::VectorXd q(n);
+            Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(n, n);
+            constexpr int SAMPLES = 256;
+            for (int s = 0; s < SAMPLES; ++s)
+            {
+                for (unsigned int i = 0; i < n; ++i)
+                {
+                    q[i] = robot.lowerBounds()[i] + rng.uniform() * (robot.upperBounds()[i] - robot.lowerBounds()[i]);
+                }
+                sum += robots::computeMassMatrix(robot, *data, q);
+            }
+            sum /= SAMPLES;
+            return 0.5 * (sum + sum.transpose());
+        }
+
         std::shared_ptr<NeuralEnergyField> trainEikonalField(
             const robots::RobotModelConstPtr &robot, const NetworkArchitecture &architecture,
             const TrainingOptions &options, const std::function<void(const TrainingProgress &)> &progress)
@@ -285,8 +302,10 @@ namespace ompl_kef
             Eigen::VectorXd theta = network.parameters();
             theta[theta.size() - 1] = std::log(std::exp(1.0) - 1.0);  // softplus(u) = 1 at the start
             network.setParameters(theta);
-            auto field =
-                std::make_shared<NeuralEnergyField>(robot->name(), lower, upper, network, typicalMetricSpeed(*robot));
+            auto field = options.meanMetricNorm ? std::make_shared<NeuralEnergyField>(
+                                                      robot->name(), lower, upper, network, 1.0, meanMassMatrix(*robot))
+                                                : std::make_shared<NeuralEnergyField>(
+                                                      robot->name(), lower, upper, network, typicalMetricSpeed(*robot));
             auto uniform = [&](Eigen::Ref<Eigen::VectorXd> q)
             {
                 for (unsigned int i = 0; i < n; ++i)

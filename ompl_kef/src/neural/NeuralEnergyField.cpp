@@ -3,6 +3,8 @@
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/field/neural/NeuralEnergyField.h>
 
+#include <Eigen/Cholesky>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -27,12 +29,13 @@ namespace ompl_kef
         }
 
         NeuralEnergyField::NeuralEnergyField(std::string robotName, Eigen::VectorXd lower, Eigen::VectorXd upper,
-                                             EikonalNetwork network, double outputScale)
+                                             EikonalNetwork network, double outputScale, Eigen::MatrixXd normMetric)
             : robotName_(std::move(robotName)),
               lower_(std::move(lower)),
               upper_(std::move(upper)),
               network_(std::move(network)),
-              outputScale_(outputScale)
+              outputScale_(outputScale),
+              normMetric_(std::move(normMetric))
         {
             const unsigned int n = network_.architecture().joints;
             if (lower_.size() != n || upper_.size() != n)
@@ -53,8 +56,71 @@ namespace ompl_kef
             {
                 throw Exception("neural field output scale", "expected a finite positive number");
             }
+            if (normMetric_.size() == 0)
+            {
+                normMetric_ = Eigen::MatrixXd::Identity(n, n);
+            }
+            if (normMetric_.rows() != n || normMetric_.cols() != n || !normMetric_.allFinite() ||
+                (normMetric_ - normMetric_.transpose()).cwiseAbs().maxCoeff() >
+                    1e-12 * normMetric_.cwiseAbs().maxCoeff())
+            {
+                throw Exception("neural field norm metric", "expected a finite symmetric " + std::to_string(n) + " x " +
+                                                                std::to_string(n) + " matrix");
+            }
+            if (Eigen::LLT<Eigen::MatrixXd>(normMetric_).info() != Eigen::Success)
+            {
+                throw Exception("neural field norm metric", "not positive definite");
+            }
+            euclidean_ = normMetric_.isIdentity(0.0);
             centre_ = 0.5 * (lower_ + upper_);
             halfRange_ = 0.5 * (upper_ - lower_);
+        }
+
+        double NeuralEnergyField::pairDistance(const double *a, const double *b, double *dir) const
+        {
+            const Eigen::Index n = lower_.size();
+            if (euclidean_)
+            {
+                double r2 = 0.0;
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    r2 += (a[i] - b[i]) * (a[i] - b[i]);
+                }
+                const double r = std::sqrt(r2);
+                if (dir != nullptr)
+                {
+                    for (Eigen::Index i = 0; i < n; ++i)
+                    {
+                        dir[i] = r > 0.0 ? (a[i] - b[i]) / r : 0.0;
+                    }
+                }
+                return r;
+            }
+            std::array<double, MAX_NETWORK_WIDTH> d, Ad;
+            for (Eigen::Index i = 0; i < n; ++i)
+            {
+                d[static_cast<std::size_t>(i)] = a[i] - b[i];
+            }
+            double r2 = 0.0;
+            for (Eigen::Index i = 0; i < n; ++i)
+            {
+                double s = 0.0;
+                for (Eigen::Index j = 0; j < n; ++j)
+                {
+                    s += normMetric_(i, j) * d[static_cast<std::size_t>(j)];
+                }
+                Ad[static_cast<std::size_t>(i)] = s;
+                r2 += s * d[static_cast<std::size_t>(i)];
+            }
+            const double r = std::sqrt(std::max(r2, 0.0));
+            if (dir != nullptr)
+            {
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    dir[i] = r > 0.0 ? Ad[static_cast<std::size_t>(i)] / r : 0.0;
+                }
+            }
+            return r;
         }
 
         bool NeuralEnergyField::inDomain(const Eigen::Ref<const Eigen::VectorXd> &q) const
@@ -149,12 +215,8 @@ namespace ompl_kef
         {
             const Eigen::Index n = lower_.size();
             const unsigned int F = network_.architecture().featuresPerConfiguration();
-            double r2 = 0.0;
-            for (Eigen::Index i = 0; i < n; ++i)
-            {
-                r2 += (a[i] - b[i]) * (a[i] - b[i]);
-            }
-            const double r = std::sqrt(r2);
+            std::array<double, MAX_NETWORK_WIDTH> dir;
+            const double r = pairDistance(a, b, (gradA != nullptr || gradB != nullptr) ? dir.data() : nullptr);
             const double c = outputScale_;
             const double S = c * 0.5 * (softplus(u1) + softplus(u2));
             if (gradA == nullptr && gradB == nullptr)
@@ -175,7 +237,7 @@ namespace ompl_kef
                 featureJacobianTransposeTimes(a, fBar.data(), qBar.data());
                 for (Eigen::Index i = 0; i < n; ++i)
                 {
-                    gradA[i] = qBar[static_cast<std::size_t>(i)] + (r > 0.0 ? S * (a[i] - b[i]) / r : 0.0);
+                    gradA[i] = qBar[static_cast<std::size_t>(i)] + S * dir[static_cast<std::size_t>(i)];
                 }
             }
             if (gradB != nullptr)
@@ -187,7 +249,7 @@ namespace ompl_kef
                 featureJacobianTransposeTimes(b, fBar.data(), qBar.data());
                 for (Eigen::Index i = 0; i < n; ++i)
                 {
-                    gradB[i] = qBar[static_cast<std::size_t>(i)] + (r > 0.0 ? S * (b[i] - a[i]) / r : 0.0);
+                    gradB[i] = qBar[static_cast<std::size_t>(i)] - S * dir[static_cast<std::size_t>(i)];
                 }
             }
             return r * S;

@@ -133,7 +133,10 @@ namespace ompl_kef
                              const std::map<std::string, std::string> &meta)
         {
             const NetworkArchitecture &arch = field.network().architecture();
-            std::string body = std::string(MAGIC) + " " + std::to_string(NEURAL_MODEL_FORMAT_VERSION) + "\n";
+            // Version 1 files have no norm_metric line: a Euclidean model is written as version 1, readable by older
+            // builds.
+            const unsigned int version = field.euclideanNorm() ? 1u : NEURAL_MODEL_FORMAT_VERSION;
+            std::string body = std::string(MAGIC) + " " + std::to_string(version) + "\n";
             body += "robot " + field.robotName() + "\n";
             body += "joints " + std::to_string(arch.joints) + "\n";
             body += "activation " + toString(arch.activation) + "\n";
@@ -154,6 +157,20 @@ namespace ompl_kef
                 body += " " + number(field.upperBounds()[i]);
             }
             body += "\noutput_scale " + number(field.outputScale()) + "\n";
+            if (!field.euclideanNorm())
+            {
+                // Version 2: the matrix A of the pair distance |q1 - q2|_A, row by row (absent: the identity).
+                body += "norm_metric";
+                const Eigen::MatrixXd &A = field.normMetric();
+                for (Eigen::Index i = 0; i < A.rows(); ++i)
+                {
+                    for (Eigen::Index j = 0; j < A.cols(); ++j)
+                    {
+                        body += " " + number(A(i, j));
+                    }
+                }
+                body += "\n";
+            }
             for (const auto &[key, value] : meta)
             {
                 if (key.find_first_of(" \t\n") != std::string::npos || value.find('\n') != std::string::npos)
@@ -274,6 +291,23 @@ namespace ompl_kef
                 body.fail("expected 'output_scale <number>'");
             }
             const double outputScale = body.toNumber(scale[1], "output_scale");
+            Eigen::MatrixXd normMetric;
+            if (body.peek("norm_metric"))
+            {
+                const auto words = body.expect("norm_metric");
+                const std::size_t n = arch.joints;
+                if (words.size() != n * n + 1)
+                {
+                    body.fail("'norm_metric' has " + std::to_string(words.size() - 1) + " values; expected " +
+                              std::to_string(n * n));
+                }
+                normMetric.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+                for (std::size_t k = 0; k < n * n; ++k)
+                {
+                    normMetric(static_cast<Eigen::Index>(k / n), static_cast<Eigen::Index>(k % n)) =
+                        body.toNumber(words[k + 1], "norm_metric");
+                }
+            }
             NeuralModel model;
             while (body.peek("meta"))
             {
@@ -296,7 +330,8 @@ namespace ompl_kef
                 theta[static_cast<Eigen::Index>(i)] = body.toNumber(body.rawLine(), "parameter");
             }
             network.setParameters(theta);
-            model.field = std::make_shared<NeuralEnergyField>(robot[1], lower, upper, std::move(network), outputScale);
+            model.field = std::make_shared<NeuralEnergyField>(robot[1], lower, upper, std::move(network), outputScale,
+                                                              std::move(normMetric));
             return model;
         }
 

@@ -38,6 +38,10 @@ namespace ompl_kef
             std::uint64_t seed{1};
             /** \brief Worker threads (0: all hardware threads). The result does not depend on it. */
             unsigned int threads{0};
+            /** \brief Pair distance of Eq. (6): false, the paper's Euclidean |q1 - q2| with the output scale
+                typicalMetricSpeed(); true, |q1 - q2|_A with A = meanMassMatrix() and output scale 1, so that
+                the network's output is nearly constant even where the metric is strongly anisotropic. */
+            bool meanMetricNorm{false};
         };
 
         /** \brief Progress of a training run, reported every step. */
@@ -77,6 +81,10 @@ namespace ompl_kef
         /** \brief A typical metric speed of \p robot, the output scale c of U: the mean over a fixed set of
             configurations of sqrt(trace(M(q)) / n). */
         double typicalMetricSpeed(const robots::RobotModel &robot);
+
+        /** \brief The mean of M(q) over the same fixed configurations as typicalMetricSpeed() (symmetric
+            positive definite): the matrix A of the pair distance when TrainingOptions::meanMetricNorm. */
+        Eigen::MatrixXd meanMassMatrix(const robots::RobotModel &robot);
 
         /** \brief Trains a NeuralEnergyField for \p robot with Adam on the loss of Eq. (7), mixing uniform
             and Riemannian MALA pairs (Sec. III-C). Deterministic for options.seed, whatever the thread count.

@@ -13,7 +13,7 @@ namespace ompl_kef
     namespace field
     {
         /** \brief The neural Riemannian eikonal solution of Eq. (6) of the KEF paper:
-            U(q1, q2) = |q1 - q2| * c * (sigma(u(q1, q2)) + sigma(u(q2, q1))) / 2,
+            U(q1, q2) = |q1 - q2|_A * c * (sigma(u(q1, q2)) + sigma(u(q2, q1))) / 2,
             with u an EikonalNetwork on the features of both configurations, sigma the softplus and c a fixed
             output scale (the robot's typical metric speed, so that the network's output is of order one).
             Symmetric by construction and U(q, q) = 0.
@@ -25,10 +25,15 @@ namespace ompl_kef
         {
         public:
             /** \brief A field of \p network for robot \p robotName on the box [lower, upper].
+                \param[in] normMetric the constant SPD matrix A of the pair distance |q1 - q2|_A =
+                    sqrt((q1 - q2)^T A (q1 - q2)) that multiplies the network's output in Eq. (6); empty (the
+                    default) is the identity, the paper's Euclidean |q1 - q2|. A mean mass matrix makes the
+                    network's output nearly constant on an anisotropic robot.
                 \throws ompl_kef::Exception when sizes disagree with the network, a bound is not finite or
-                lower >= upper, or \p outputScale is not finite and positive. */
+                lower >= upper, \p outputScale is not finite and positive, or \p normMetric is not a
+                symmetric positive definite n x n matrix. */
             NeuralEnergyField(std::string robotName, Eigen::VectorXd lower, Eigen::VectorXd upper,
-                              EikonalNetwork network, double outputScale);
+                              EikonalNetwork network, double outputScale, Eigen::MatrixXd normMetric = {});
 
             /** \brief Name of the robot the field belongs to (stored in model files). */
             const std::string &robotName() const { return robotName_; }
@@ -38,6 +43,13 @@ namespace ompl_kef
             const Eigen::VectorXd &upperBounds() const { return upper_; }
             /** \brief The output scale c of U. */
             double outputScale() const { return outputScale_; }
+            /** \brief The matrix A of the pair distance |q1 - q2|_A (the identity unless set). */
+            const Eigen::MatrixXd &normMetric() const { return normMetric_; }
+            /** \brief Whether A is the identity (the paper's Euclidean pair distance). */
+            bool euclideanNorm() const { return euclidean_; }
+            /** \brief |a - b|_A and, when \p dir is not null, A (a - b) / |a - b|_A (zero at a == b): the
+                derivative of the distance with respect to a. */
+            double pairDistance(const double *a, const double *b, double *dir) const;
             /** \brief The network u_theta. */
             const EikonalNetwork &network() const { return network_; }
             /** \brief Replaces the network's parameters (training). Not thread-safe against queries. */
@@ -115,6 +127,8 @@ namespace ompl_kef
             Eigen::VectorXd halfRange_;
             EikonalNetwork network_;
             double outputScale_;
+            Eigen::MatrixXd normMetric_;
+            bool euclidean_{true};
         };
 
         /** \brief Softplus sigma(u) = log(1 + exp(u)) of Eq. (6) (beta = 1), computed without overflow. */

@@ -13,8 +13,9 @@ namespace ompl_kef
 {
     namespace field
     {
-        /** \brief Version of the model file format that this build writes and the newest it reads. */
-        constexpr unsigned int NEURAL_MODEL_FORMAT_VERSION = 1;
+        /** \brief Newest version of the model file format that this build reads and writes (it writes version 1,
+            readable by older builds, for a field with the Euclidean pair distance). */
+        constexpr unsigned int NEURAL_MODEL_FORMAT_VERSION = 2;
 
         /** \brief Writes \p field to \p path in the versioned text format:
 
@@ -27,6 +28,7 @@ namespace ompl_kef
                 lower <n numbers>
                 upper <n numbers>
                 output_scale <c>
+                norm_metric <n x n numbers, row by row>   (version 2, only when the pair distance is not Euclidean)
                 meta <key> <value>        (any number of lines: how the model was trained)
                 parameters <count>
                 <count numbers, one per line, shortest round-trip text>
