@@ -3,12 +3,14 @@
 #include <ompl_kef/field/neural/EikonalTrainer.h>
 #include <ompl_kef/field/neural/GradientFlowGeodesic.h>
 #include <ompl_kef/field/neural/NeuralRandom.h>
+#include <ompl_kef/robots/DiscreteGeodesic.h>
 #include <ompl_kef/robots/MetricLength.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <iostream>
 #include <ostream>
 
 #include "Command.h"
@@ -29,6 +31,34 @@ namespace kef
             const double x = p * (v.size() - 1);
             const std::size_t i = static_cast<std::size_t>(x);
             return i + 1 < v.size() ? v[i] + (x - i) * (v[i + 1] - v[i]) : v.back();
+        }
+
+        /** The polyline \p path resampled to \p segments pieces of equal Euclidean length (ends kept). */
+        ompl_kef::robots::JointPath resample(const ompl_kef::robots::JointPath &path, unsigned int segments)
+        {
+            const double total = ompl_kef::robots::pathEuclideanLength(path);
+            if (path.size() < 2 || !(total > 0.0))
+            {
+                return path;
+            }
+            ompl_kef::robots::JointPath out{path.front()};
+            std::size_t i = 0;
+            double before = 0.0;  // arc length at path[i]
+            for (unsigned int k = 1; k < segments; ++k)
+            {
+                const double s = total * k / segments;
+                double piece = (path[i + 1] - path[i]).norm();
+                while (i + 2 < path.size() && before + piece < s)
+                {
+                    before += piece;
+                    ++i;
+                    piece = (path[i + 1] - path[i]).norm();
+                }
+                const double t = piece > 0.0 ? std::min(1.0, std::max(0.0, (s - before) / piece)) : 0.0;
+                out.push_back(path[i] + t * (path[i + 1] - path[i]));
+            }
+            out.push_back(path.back());
+            return out;
         }
 
         double mean(const std::vector<double> &v)
@@ -57,6 +87,13 @@ namespace kef
             {"seed", "S", "seed of the pairs", false, "12345"},
             {"margin", "RAD", "draw pairs this far inside each joint limit", false, "0"},
             {"segments", "N", "segments of the discrete reference geodesic", false, "48"},
+            {"geodesic-pairs", "N",
+             "also score the gradient-flow geodesic on N pairs drawn --geodesic-margin inside every limit against "
+             "the straight line and the locally optimal discrete geodesic (robots::minimizeDiscreteGeodesic from "
+             "the straight line and from the flow path, the shorter one)",
+             false, "0"},
+            {"geodesic-margin", "RAD", "margin of the --geodesic-pairs pairs inside each joint limit", false, "0.2"},
+            {"quiet", "", "no progress output"},
             {"json", "", "print one JSON object of the figures"},
         };
         c.run = [](const ParsedArgs &args, std::ostream &out)
@@ -66,10 +103,12 @@ namespace kef
             const auto &robot = *loaded.robot;
             const double pairsArg = args.number("pairs"), residualArg = args.number("residual-pairs");
             const double segmentsArg = args.number("segments"), margin = args.number("margin");
-            if (!(pairsArg >= 1 && pairsArg <= 1e6) || !(residualArg >= 1 && residualArg <= 1e8) ||
+            if (!(pairsArg >= 0 && pairsArg <= 1e6) || !(residualArg >= 1 && residualArg <= 1e8) ||
                 !(segmentsArg >= 2 && segmentsArg <= 4096) || !(margin >= 0.0))
             {
-                throw UsageError("--pairs, --residual-pairs, --segments: expected positive counts; --margin >= 0");
+                throw UsageError(
+                    "--pairs: expected a count in 0..1e6; --residual-pairs, --segments: positive counts; --margin >= "
+                    "0");
             }
             const unsigned int n = robot.dimension();
             ompl_kef::field::SplitMix64 rng(static_cast<std::uint64_t>(args.number("seed")));
@@ -127,6 +166,60 @@ namespace kef
                 }
                 relError.push_back(std::abs(U - reference) / reference);
             }
+            // Gradient flow against the straight line and the locally optimal discrete geodesic.
+            const double geodesicArg = args.number("geodesic-pairs"), geodesicMargin = args.number("geodesic-margin");
+            if (!(geodesicArg >= 0 && geodesicArg <= 1e5 && std::floor(geodesicArg) == geodesicArg) ||
+                !(geodesicMargin >= 0.0))
+            {
+                throw UsageError("--geodesic-pairs: expected a count in 0..100000; --geodesic-margin: >= 0");
+            }
+            const unsigned int G = static_cast<unsigned int>(geodesicArg);
+            for (unsigned int i = 0; i < n && G > 0; ++i)
+            {
+                if (!(robot.lowerBounds()[i] + geodesicMargin < robot.upperBounds()[i] - geodesicMargin))
+                {
+                    throw UsageError("--geodesic-margin: larger than half the range of joint " + std::to_string(i));
+                }
+            }
+            std::vector<double> gFlowOverRef, gFlowOverStraight, gRefOverStraight;
+            unsigned int gReached = 0, gShorter = 0;
+            ompl_kef::robots::DiscreteGeodesicOptions mopt;
+            mopt.segments = 32;
+            mopt.subdivisions = 1;
+            for (unsigned int k = 0; k < G; ++k)
+            {
+                Eigen::VectorXd a(n), b(n);
+                for (unsigned int i = 0; i < n; ++i)
+                {
+                    const double lo = robot.lowerBounds()[i] + geodesicMargin;
+                    const double hi = robot.upperBounds()[i] - geodesicMargin;
+                    a[i] = lo + rng.uniform() * (hi - lo);
+                    b[i] = lo + rng.uniform() * (hi - lo);
+                }
+                const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, a, b);
+                const double straight = ompl_kef::robots::pathMetricLength(robot, *data, {a, b});
+                double reference = ompl_kef::robots::minimizeDiscreteGeodesic(robot, {a, b}, mopt).metricLength;
+                if (flow.reached)
+                {
+                    ++gReached;
+                    const double flowLength = ompl_kef::robots::pathMetricLength(robot, *data, flow.path);
+                    reference = std::min(
+                        reference,
+                        ompl_kef::robots::minimizeDiscreteGeodesic(robot, resample(flow.path, 32), mopt).metricLength);
+                    gFlowOverRef.push_back(flowLength / reference);
+                    gFlowOverStraight.push_back(flowLength / straight);
+                    gShorter += flowLength < straight ? 1 : 0;
+                }
+                gRefOverStraight.push_back(reference / straight);
+                if (!args.has("quiet"))
+                {
+                    std::cerr << "\rgeodesic pairs " << (k + 1) << "/" << G << std::flush;
+                }
+            }
+            if (G > 0 && !args.has("quiet"))
+            {
+                std::cerr << "\n";
+            }
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             JsonObject json;
             json.add("model", loaded.path)
@@ -143,6 +236,18 @@ namespace kef
                 .add("flow_over_reference_p95", quantile(flowRatio, 0.95))
                 .add("flow_over_straight_median", quantile(flowVsStraight, 0.5))
                 .add("flow_shorter_than_straight", shorter)
+                .add("geodesic_pairs", G)
+                .add("geodesic_margin", geodesicMargin)
+                .add("geodesic_flow_reached", gReached)
+                .add("geodesic_flow_shorter_than_straight", gShorter)
+                .add("geodesic_flow_over_straight_median", quantile(gFlowOverStraight, 0.5))
+                .add("geodesic_flow_over_straight_p95", quantile(gFlowOverStraight, 0.95))
+                .add("geodesic_flow_over_straight_min", quantile(gFlowOverStraight, 0.0))
+                .add("geodesic_flow_over_straight_max", quantile(gFlowOverStraight, 1.0))
+                .add("geodesic_flow_over_reference_median", quantile(gFlowOverRef, 0.5))
+                .add("geodesic_flow_over_reference_p95", quantile(gFlowOverRef, 0.95))
+                .add("geodesic_flow_over_reference_max", quantile(gFlowOverRef, 1.0))
+                .add("geodesic_reference_over_straight_median", quantile(gRefOverStraight, 0.5))
                 .add("seconds", seconds);
             if (args.has("json"))
             {
@@ -158,6 +263,14 @@ namespace kef
                     << "gradient flow: reached " << reached << "/" << P << ", length / reference median "
                     << quantile(flowRatio, 0.5) << ", p95 " << quantile(flowRatio, 0.95)
                     << "; shorter than the straight line " << shorter << "/" << reached << "\n";
+                if (G > 0)
+                {
+                    out << "geodesic pairs (" << G << ", " << geodesicMargin << " rad inside the limits): flow reached "
+                        << gReached << ", shorter than the straight line " << gShorter << "; flow / straight median "
+                        << quantile(gFlowOverStraight, 0.5) << " (paper's Franka pair: 0.878); flow / discrete "
+                        << "geodesic median " << quantile(gFlowOverRef, 0.5) << ", p95 " << quantile(gFlowOverRef, 0.95)
+                        << "\n";
+                }
             }
             return EXIT_OK;
         };
