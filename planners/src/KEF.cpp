@@ -1,16 +1,16 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/base/RiemannianStateSpace.h>
 #include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/Geodesic.h>
+#include <ompl_kef/field/neural/GradientFlowGeodesic.h>
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/geometric/KEF.h>
 #include <ompl_kef/geometric/PlannerFactory.h>
-
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/PathGeometric.h>
 
 namespace ompl_kef
 {
@@ -31,6 +31,21 @@ namespace ompl_kef
             specs_.approximateSolutions = true;
             declareParam<unsigned int>("grid", this, &KEF::setGridNodes, &KEF::getGridNodes, "3:1:2001");
             declareParam<std::string>("fallback", this, &KEF::setFallback, &KEF::getFallback);
+        }
+
+        void KEF::setPairwiseField(field::PairwiseEnergyFieldConstPtr field)
+        {
+            if (field && field->dimension() != si_->getStateDimension())
+            {
+                throw Exception("KEF pairwise field", std::to_string(field->dimension()) + " joints; expected " +
+                                                          std::to_string(si_->getStateDimension()));
+            }
+            pairwiseField_ = std::move(field);
+        }
+
+        std::string KEF::getFieldKind() const
+        {
+            return pairwiseField_ ? "pairwise" : "fast-marching";
         }
 
         KEF::~KEF() = default;
@@ -93,25 +108,41 @@ namespace ompl_kef
             const robots::RobotModel &robot = space->robot();
 
             field::GeodesicResult geodesic;
-            try
+            if (pairwiseField_)
             {
-                if (!field_ || (!userField_ && (fieldGoal_ - target).norm() > 0.0))
+                // Gradient flow of U(q, goal) (Sec. III-B): no grid, any dimension.
+                auto data = robot.createData();
+                const field::GradientFlowResult flow =
+                    field::gradientFlowGeodesic(*pairwiseField_, robot, *data, start, target);
+                geodesic.path = flow.path;
+                geodesic.reachedSeed = flow.reached;
+                if (!flow.reached)
                 {
-                    const field::Grid grid = jointGrid(robot, gridNodes_);
-                    field::FastMarching fm(robot, grid);
-                    fm.setObstacleMask(validityMask(si_, grid));
-                    fm.addSeed(target);
-                    field_ = fm.solve();
-                    fieldGoal_ = target;
+                    OMPL_WARN("%s: the gradient flow stalled after %u steps", getName().c_str(), flow.steps);
                 }
-                const field::Geodesic backtracking(*field_, robot);
-                field::GeodesicOptions options;
-                options.stopRadius = field::Geodesic::gridStopRadius(*field_);
-                geodesic = backtracking.backtrack(start, options);
             }
-            catch (const Exception &e)
+            else
             {
-                OMPL_WARN("%s: no geodesic (%s)", getName().c_str(), e.what());
+                try
+                {
+                    if (!field_ || (!userField_ && (fieldGoal_ - target).norm() > 0.0))
+                    {
+                        const field::Grid grid = jointGrid(robot, gridNodes_);
+                        field::FastMarching fm(robot, grid);
+                        fm.setObstacleMask(validityMask(si_, grid));
+                        fm.addSeed(target);
+                        field_ = fm.solve();
+                        fieldGoal_ = target;
+                    }
+                    const field::Geodesic backtracking(*field_, robot);
+                    field::GeodesicOptions options;
+                    options.stopRadius = field::Geodesic::gridStopRadius(*field_);
+                    geodesic = backtracking.backtrack(start, options);
+                }
+                catch (const Exception &e)
+                {
+                    OMPL_WARN("%s: no geodesic (%s)", getName().c_str(), e.what());
+                }
             }
 
             // Keep the geodesic while its segments are valid.

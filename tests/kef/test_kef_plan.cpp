@@ -102,8 +102,8 @@ TEST(KefPlan, BadInputIsOneLineAndStatusTwo)
     // A goal in collision with a workspace obstacle names the link and the obstacle.
     const std::string sphere = testing::TempDir() + "kef_plan_sphere.yaml";
     std::ofstream(sphere) << "obstacles:\n  - {type: sphere, radius: 0.3, position: [0, 4, 0]}\n";
-    const KefRun touching = kefRun({"plan", "--robot", "planar2", "--start=-0.5,-0.8", "--goal", "1.5707963,0",
-                                    "--scene", sphere});
+    const KefRun touching =
+        kefRun({"plan", "--robot", "planar2", "--start=-0.5,-0.8", "--goal", "1.5707963,0", "--scene", sphere});
     EXPECT_EQ(touching.status, 2);
     EXPECT_NE(touching.err.find("--goal (1.5707963,0): is in collision: link 'link2' touches obstacle 0 (sphere)"),
               std::string::npos)
@@ -111,4 +111,36 @@ TEST(KefPlan, BadInputIsOneLineAndStatusTwo)
     const KefRun help = kefRun({"plan", "--help"});
     EXPECT_EQ(help.status, 0);
     EXPECT_NE(help.out.find("--heuristic"), std::string::npos);
+}
+
+TEST(KefPlan, NeuralHeuristicAndKefOnTheShippedModel)
+{
+    const KefRun bit =
+        kefRun(planArgs({"--heuristic", "neural", "--model", "planar2", "--time", "0.3", "--seed", "5", "--json"}));
+    ASSERT_EQ(bit.status, 0) << bit.err;
+    std::smatch m;
+    ASSERT_TRUE(
+        std::regex_search(bit.out, m,
+                          std::regex(R"(^\{"solved": true, "exact": true, "planner": "BITstar", )"
+                                     R"("objective": "energy", "heuristic": "neural", "metric_length": ([0-9.e+-]+))")))
+        << bit.out;
+    EXPECT_GT(std::stod(m[1]), 12.8803 * 0.999);  // never below the geodesic
+    EXPECT_LT(std::stod(m[1]), 16.8497);          // better than the straight line
+
+    const KefRun kef = kefRun(planArgs({"--planner", "KEF", "--model", "planar2", "--json"}));
+    ASSERT_EQ(kef.status, 0) << kef.err;
+    ASSERT_TRUE(std::regex_search(
+        kef.out, m,
+        std::regex(R"(^\{"solved": true, "exact": true, "planner": "KEF", .*"metric_length": ([0-9.e+-]+))")))
+        << kef.out;
+    EXPECT_NEAR(std::stod(m[1]), 12.8803, 0.01 * 12.8803);  // the gradient flow, within 1% of the geodesic
+}
+
+TEST(KefPlan, NeuralHeuristicBadInput)
+{
+    expectBadInput({"--heuristic", "neural"}, "--heuristic neural needs --model");
+    expectBadInput({"--heuristic", "neural", "--model", "no_such_model"}, "model 'no_such_model'");
+    expectBadInput({"--model", "planar2"}, "--model: used by --heuristic neural or --planner KEF only");
+    expectBadInput({"--heuristic", "neural", "--model", "planar2", "--objective", "length"},
+                   "--heuristic neural needs --objective energy");
 }

@@ -1,14 +1,16 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-// The KEF planner follows the fast-marching field's geodesic flow from the start to the goal.
+// The KEF planner follows the fast-marching field's geodesic flow, or a neural field's gradient flow, from the start
+// to the goal.
 
 #include <gtest/gtest.h>
-
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/CollisionLibrary.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/field/FastMarching.h>
+#include <ompl_kef/field/neural/NeuralModelFile.h>
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/geometric/KEF.h>
 #include <ompl_kef/geometric/KefSetup.h>
@@ -25,8 +27,8 @@ namespace
             ks.setStartAndGoal(Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0));
             ks.setObjectiveName("energy");
             ks.setPlannerName("KEF");
-            const auto checker = collision::makeCollisionChecker(
-                "planar2", robot, collision::parseScene(sceneYaml, "kef.yaml", ""));
+            const auto checker =
+                collision::makeCollisionChecker("planar2", robot, collision::parseScene(sceneYaml, "kef.yaml", ""));
             ks.setStateValidityChecker(
                 std::make_shared<collision::CollisionValidityChecker>(ks.getSpaceInformation(), checker));
             ks.getSpaceInformation()->setStateValidityCheckingResolution(0.002);
@@ -86,4 +88,79 @@ TEST(KefPlanner, BlockedGeodesicIsApproximateOrHandedToTheFallback)
     EXPECT_TRUE(fallback.ks.getSolutionPath().check());
     EXPECT_THROW(kef2->setFallback("KEF"), ompl_kef::Exception);
     EXPECT_THROW(kef2->setFallback("NoSuchPlanner"), ompl_kef::Exception);
+}
+
+namespace
+{
+    field::PairwiseEnergyFieldConstPtr shippedPlanar2Field()
+    {
+        return field::loadNeuralModel(std::string(OMPL_KEF_SOURCE_DIR) + "/models/planar2.kefnn", "planar2").field;
+    }
+}  // namespace
+
+TEST(KefPlanner, FollowsTheNeuralGradientFlowToTheGoal)
+{
+    Problem p("");
+    auto kef = std::make_shared<geometric::KEF>(p.ks.getSpaceInformation());
+    EXPECT_EQ(kef->getFieldKind(), "fast-marching");
+    kef->setPairwiseField(shippedPlanar2Field());
+    EXPECT_EQ(kef->getFieldKind(), "pairwise");
+    p.ks.setPlanner(kef);
+    p.ks.setup();
+    ASSERT_EQ(p.ks.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(p.ks.getSolutionPath().check());
+    // Oracle: the converged fast-marching geodesic length 12.8803; the shipped model's flow is within 1%
+    // (the target) and, being a path between the same ends, not shorter than the geodesic.
+    EXPECT_LT(p.ks.solutionMetricLength(), 12.8803 * 1.01);
+    EXPECT_GT(p.ks.solutionMetricLength(), 12.8803 * 0.999);
+    const auto &states = p.ks.getSolutionPath().getStates();
+    const auto *last = states.back()->as<ompl::base::RealVectorStateSpace::StateType>();
+    EXPECT_NEAR(last->values[0], 2.5, 1e-12);
+    EXPECT_NEAR(last->values[1], 2.0, 1e-12);
+}
+
+TEST(KefPlanner, BlockedNeuralFlowIsApproximateOrHandedToTheFallback)
+{
+    // The neural field knows no obstacle; the disc lies on the obstacle-free geodesic.
+    const std::string disc = "cspace_obstacles:\n  - {type: ball, center: [-0.95, 1.6], radius: 0.35}\n";
+    Problem approximate(disc);
+    auto kef = std::make_shared<geometric::KEF>(approximate.ks.getSpaceInformation());
+    kef->setPairwiseField(shippedPlanar2Field());
+    approximate.ks.setPlanner(kef);
+    approximate.ks.setup();
+    EXPECT_EQ(approximate.ks.solve(1.0), ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_TRUE(approximate.ks.getSolutionPath().check());
+
+    Problem fallback(disc);
+    auto kef2 = std::make_shared<geometric::KEF>(fallback.ks.getSpaceInformation());
+    kef2->setPairwiseField(shippedPlanar2Field());
+    kef2->setFallback("RRTstar");
+    fallback.ks.setPlanner(kef2);
+    fallback.ks.setup();
+    EXPECT_EQ(fallback.ks.solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(fallback.ks.getSolutionPath().check());
+}
+
+TEST(KefPlanner, PairwiseFieldOfAnotherDimensionIsRejected)
+{
+    Problem p("");
+    auto kef = std::make_shared<geometric::KEF>(p.ks.getSpaceInformation());
+    field::NetworkArchitecture arch;
+    arch.joints = 3;
+    arch.hidden = {4};
+    const auto three =
+        std::make_shared<field::NeuralEnergyField>("three", Eigen::VectorXd::Constant(3, -1.0),
+                                                   Eigen::VectorXd::Constant(3, 1.0), field::EikonalNetwork(arch), 1.0);
+    try
+    {
+        kef->setPairwiseField(three);
+        FAIL() << "expected an exception";
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("3 joints; expected 2"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(kef->getFieldKind(), "fast-marching");
+    kef->setPairwiseField(nullptr);
+    EXPECT_EQ(kef->getFieldKind(), "fast-marching");
 }

@@ -3,8 +3,10 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/base/FieldHeuristic.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
+#include <ompl_kef/geometric/KEF.h>
 #include <ompl_kef/geometric/KefSetup.h>
 #include <ompl_kef/geometric/PlannerFactory.h>
 #include <ompl_kef/io/PathCsv.h>
@@ -17,9 +19,10 @@
 #include <ostream>
 
 #include "Command.h"
-#include "SceneOptions.h"
 #include "Json.h"
+#include "NeuralModels.h"
 #include "RobotOptions.h"
+#include "SceneOptions.h"
 
 namespace kef
 {
@@ -74,8 +77,13 @@ namespace kef
             sceneOptionSpec(),
             {"planner", "NAME", "one of: " + joined(ompl_kef::geometric::plannerNames()), false, "BITstar"},
             {"objective", "NAME", "energy (metric length) or length (joint-space length)", false, "energy"},
-            {"heuristic", "MODE", "none, admissible (sqrt(lambda_min)|dq|) or field (fast-marching field at the goal)",
+            {"heuristic", "MODE",
+             "none, admissible (sqrt(lambda_min)|dq|), field (fast-marching field at the goal) or neural (the "
+             "--model field U(q, goal))",
              false, "admissible"},
+            {"model", "FILE|NAME",
+             "neural model (a file, or planar2 / franka) for --heuristic neural, and the field the KEF planner "
+             "follows by gradient flow"},
             {"field-scale", "S", "scale (0, 1] of the field heuristic", false, "0.99"},
             {"field-grid", "N", "fast-marching nodes per joint for --heuristic field", false, "201"},
             {"field-seeds", "LIST", "fields for --heuristic field: goal (cost-to-go) or goal,start (also cost-to-come)",
@@ -92,7 +100,15 @@ namespace kef
         {
             const std::string plannerName = args.value("planner");
             const std::string objectiveName = args.value("objective");
-            const ompl_kef::base::HeuristicMode mode = ompl_kef::base::parseHeuristicMode(args.value("heuristic"));
+            const std::string heuristicName = args.value("heuristic");
+            const bool neuralHeuristic = heuristicName == "neural";
+            const ompl_kef::base::HeuristicMode mode = neuralHeuristic
+                                                           ? ompl_kef::base::HeuristicMode::FIELD
+                                                           : ompl_kef::base::parseHeuristicMode(heuristicName);
+            if (neuralHeuristic && !args.has("model"))
+            {
+                throw UsageError("--heuristic neural needs --model FILE|NAME");
+            }
             const double seconds = positiveNumber(args, "time");
             const double resolution = positiveNumber(args, "resolution");
             const double fieldScale = positiveNumber(args, "field-scale");
@@ -125,7 +141,35 @@ namespace kef
             ks.checkStartAndGoalValid();
 
             double fieldTime = 0.0;
-            if (mode == ompl_kef::base::HeuristicMode::FIELD)
+            ompl_kef::field::PairwiseEnergyFieldConstPtr neuralField;
+            if (args.has("model"))
+            {
+                const auto t0 = Clock::now();
+                const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("model"));
+                if (loaded.model.field->robotName() != robot->name() ||
+                    loaded.model.field->dimension() != robot->dimension())
+                {
+                    throw UsageError("--model " + args.value("model") + ": a model of robot '" +
+                                     loaded.model.field->robotName() + "' (" +
+                                     std::to_string(loaded.model.field->dimension()) + " joints); expected robot '" +
+                                     robot->name() + "'");
+                }
+                if (!neuralHeuristic && plannerName != "KEF")
+                {
+                    throw UsageError("--model: used by --heuristic neural or --planner KEF only");
+                }
+                neuralField = loaded.model.field;
+                fieldTime = std::chrono::duration<double>(Clock::now() - t0).count();
+            }
+            if (neuralHeuristic)
+            {
+                if (objectiveName != "energy")
+                {
+                    throw UsageError("--heuristic neural needs --objective energy (the field measures metric length)");
+                }
+                ks.setHeuristic(mode, std::make_shared<ompl_kef::base::FieldHeuristic>(neuralField, fieldScale));
+            }
+            else if (mode == ompl_kef::base::HeuristicMode::FIELD)
             {
                 if (objectiveName != "energy")
                 {
@@ -151,6 +195,13 @@ namespace kef
                 ks.setHeuristic(mode);
             }
             ks.setup();
+            if (neuralField && plannerName == "KEF")
+            {
+                if (auto *kefPlanner = dynamic_cast<ompl_kef::geometric::KEF *>(ks.getPlanner().get()))
+                {
+                    kefPlanner->setPairwiseField(neuralField);
+                }
+            }
 
             // Cost-over-time trace from the planners' intermediate solutions, scored as metric length.
             std::vector<std::vector<double>> trace;
@@ -237,7 +288,7 @@ namespace kef
                     .add("exact", exact)
                     .add("planner", plannerName)
                     .add("objective", objectiveName)
-                    .add("heuristic", ompl_kef::base::toString(mode))
+                    .add("heuristic", neuralHeuristic ? std::string("neural") : ompl_kef::base::toString(mode))
                     .add("metric_length", metric)
                     .add("euclidean_length", euclidean)
                     .add("time_s", elapsed)
@@ -255,7 +306,7 @@ namespace kef
                 const auto row = [&out](const std::string &k) -> std::ostream & { return out << std::setw(24) << k; };
                 row("planner") << plannerName << "\n";
                 row("objective") << objectiveName << "\n";
-                row("heuristic") << ompl_kef::base::toString(mode) << "\n";
+                row("heuristic") << (neuralHeuristic ? std::string("neural") : ompl_kef::base::toString(mode)) << "\n";
                 row("solved") << (solved ? (exact ? "exact" : "approximate") : "no") << "\n";
                 row("metric length") << metric << "\n";
                 row("euclidean length") << euclidean << "\n";

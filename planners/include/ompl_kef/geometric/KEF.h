@@ -3,9 +3,9 @@
 #ifndef OMPL_KEF_GEOMETRIC_KEF_H
 #define OMPL_KEF_GEOMETRIC_KEF_H
 
-#include <ompl_kef/field/GridField.h>
-
 #include <ompl/base/Planner.h>
+#include <ompl_kef/field/GridField.h>
+#include <ompl_kef/field/KineticEnergyField.h>
 
 #include <string>
 
@@ -25,8 +25,14 @@ namespace ompl_kef
             (allocatePlanner()), that planner gets the problem. Needs a RiemannianStateSpace (for M(q)), 2 or 3
             planned joints, and a single goal state.
 
+            With setPairwiseField() the planner follows instead the gradient-flow geodesic of a pairwise field
+            U(q, goal) (field::gradientFlowGeodesic(), e.g. a field::NeuralEnergyField trained for the robot,
+            Sec. III-B of the paper): no grid, any number of joints, and the same exact / approximate prefix /
+            fallback behaviour. The flow knows nothing of obstacles, so a blocked flow goes to the fallback.
+
             Parameters (declareParam, so that ompl::tools::Benchmark logs them): `grid` (nodes per joint, default
-            201), `fallback` (planner name, default none). */
+            201), `fallback` (planner name, default none);
+            the pairwise mode is chosen with setPairwiseField() (its kind: getFieldKind()). */
         class KEF : public ompl::base::Planner
         {
         public:
@@ -39,6 +45,17 @@ namespace ompl_kef
             /** \brief Uses \p field (seeded at the goal, on the same robot) instead of solving one. */
             void setField(field::GridFieldPtr field);
 
+            /** \brief Follows the gradient-flow geodesic of \p field (a pairwise field of the same robot, such as a
+                field::NeuralEnergyField) instead of a fast-marching field; null goes back to fast marching.
+                \throws ompl_kef::Exception when the field's dimension is not the state dimension. */
+            void setPairwiseField(field::PairwiseEnergyFieldConstPtr field);
+
+            /** \brief The pairwise field of setPairwiseField() (null: fast marching). */
+            const field::PairwiseEnergyFieldConstPtr &getPairwiseField() const { return pairwiseField_; }
+
+            /** \brief "pairwise" with a pairwise field, else "fast-marching". */
+            std::string getFieldKind() const;
+
             void setGridNodes(unsigned int nodes);
             unsigned int getGridNodes() const { return gridNodes_; }
             void setFallback(const std::string &planner);
@@ -48,6 +65,7 @@ namespace ompl_kef
             unsigned int gridNodes_{201};
             std::string fallback_;
             field::GridFieldPtr field_;
+            field::PairwiseEnergyFieldConstPtr pairwiseField_;
             Eigen::VectorXd fieldGoal_;
             bool userField_{false};
         };
