@@ -1,7 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 // Query speed of the neural field (issue target for franka: U + grad_{q1} U under 5 us per pair single,
-// under 2 us batched). Networks of the shipped planar2 shape and of a 7-joint shape with random weights
+// under 2 us batched). Networks of the shipped shapes (planar2 and franka: 3 x 64) and wider 7-joint ones with
+// random weights
 // (the speed does not depend on the values of the weights, only on the shapes).
 
 #include <benchmark/benchmark.h>
@@ -39,7 +40,11 @@ namespace
 
     void configure(benchmark::internal::Benchmark *b)
     {
-        b->Args({2, 64, 2})->Args({7, 128, 3})->Args({7, 256, 3})->ArgNames({"joints", "width", "layers"});
+        b->Args({2, 64, 3})
+            ->Args({7, 64, 3})
+            ->Args({7, 128, 3})
+            ->Args({7, 256, 3})
+            ->ArgNames({"joints", "width", "layers"});
     }
 
     std::vector<unsigned int> hidden(const benchmark::State &state)
@@ -71,8 +76,7 @@ namespace
         int k = 0;
         for (auto _ : state)
         {
-            benchmark::DoNotOptimize(field.value(q1.col(k), q2.col(k)));
-            field.gradient(q1.col(k), q2.col(k), g);
+            benchmark::DoNotOptimize(field.valueAndGradient(q1.col(k), q2.col(k), g));
             benchmark::DoNotOptimize(g.data());
             k = (k + 1) & 255;
         }

@@ -1,6 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
+#include <ompl_kef/Exception.h>
 #include <ompl_kef/field/neural/EikonalNetwork.h>
 #include <ompl_kef/field/neural/EikonalTrainer.h>
 #include <ompl_kef/field/neural/NeuralEnergyField.h>
@@ -282,4 +283,91 @@ TEST(EikonalTraining, DeterministicForASeedAndReducesTheLoss)
     options.seed = 43;
     const auto c = trainEikonalField(robot, arch, options);
     EXPECT_GT((a->network().parameters() - c->network().parameters()).norm(), 0.0);
+}
+
+TEST(NeuralEnergyField, MetricPairDistanceGradientsAndLossGradientMatchFiniteDifferences)
+{
+    const auto robot = robots::loadRobot("planar2");
+    const EikonalNetwork net = randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS_SIN_COS), 31);
+    Eigen::Matrix2d A;
+    A << 2.0, 0.6, 0.6, 0.5;
+    const double pi = M_PI;
+    NeuralEnergyField field("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net, 1.7, A);
+    const NeuralEnergyField euclidean = planarField(net);
+    EXPECT_FALSE(field.euclideanNorm());
+    SplitMix64 rng(17);
+    for (int trial = 0; trial < 20; ++trial)
+    {
+        const Eigen::VectorXd a = randomVector(rng, 2, 3.0), b = randomVector(rng, 2, 3.0);
+        const double U = field.value(a, b);
+        EXPECT_DOUBLE_EQ(U, field.value(b, a));
+        EXPECT_EQ(field.value(a, a), 0.0);
+        // Only the distance factor of Eq. (6) changes: U / |a - b|_A (scale 1.7) = U_euclid / |a - b| (scale 2.5).
+        const double rA = std::sqrt((a - b).dot(A * (a - b)));
+        EXPECT_NEAR(U / rA / 1.7, euclidean.value(a, b) / (a - b).norm() / 2.5, 1e-13);
+        Eigen::VectorXd g1(2), g2(2);
+        field.evaluate(a, b, g1, g2);
+        const double h = 1e-6;
+        for (int i = 0; i < 2; ++i)
+        {
+            Eigen::VectorXd ap = a, am = a, bp = b, bm = b;
+            ap[i] += h;
+            am[i] -= h;
+            bp[i] += h;
+            bm[i] -= h;
+            EXPECT_NEAR(g1[i], (field.value(ap, b) - field.value(am, b)) / (2 * h), 1e-7);
+            EXPECT_NEAR(g2[i], (field.value(a, bp) - field.value(a, bm)) / (2 * h), 1e-7);
+        }
+    }
+    // The loss gradient with respect to the weights, through the metric distance.
+    Eigen::MatrixXd q1(2, 12), q2(2, 12);
+    for (int k = 0; k < 12; ++k)
+    {
+        q1.col(k) = randomVector(rng, 2, 3.0);
+        q2.col(k) = randomVector(rng, 2, 3.0);
+    }
+    Eigen::VectorXd grad;
+    eikonalLoss(field, *robot, q1, q2, &grad, 1);
+    const Eigen::VectorXd theta = field.network().parameters();
+    double maxError = 0.0, maxGrad = 0.0;
+    for (Eigen::Index k = 0; k < theta.size(); ++k)
+    {
+        Eigen::VectorXd tp = theta, tm = theta;
+        tp[k] += 1e-6;
+        tm[k] -= 1e-6;
+        field.setParameters(tp);
+        const double lp = eikonalLoss(field, *robot, q1, q2, nullptr, 1);
+        field.setParameters(tm);
+        const double lm = eikonalLoss(field, *robot, q1, q2, nullptr, 1);
+        maxError = std::max(maxError, std::abs((lp - lm) / 2e-6 - grad[k]));
+        maxGrad = std::max(maxGrad, std::abs(grad[k]));
+    }
+    EXPECT_GT(maxGrad, 1e-3);
+    EXPECT_LT(maxError, 1e-7 * std::max(1.0, maxGrad));
+}
+
+TEST(NeuralEnergyField, BadNormMetricIsRejected)
+{
+    const EikonalNetwork net = randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS), 3);
+    const Eigen::Vector2d lo(-1, -1), hi(1, 1);
+    Eigen::Matrix2d indefinite, asymmetric;
+    indefinite << 1.0, 2.0, 2.0, 1.0;
+    asymmetric << 1.0, 0.1, 0.0, 1.0;
+    EXPECT_THROW(NeuralEnergyField("r", lo, hi, net, 1.0, Eigen::Matrix3d::Identity()), Exception);
+    EXPECT_THROW(NeuralEnergyField("r", lo, hi, net, 1.0, indefinite), Exception);
+    EXPECT_THROW(NeuralEnergyField("r", lo, hi, net, 1.0, asymmetric), Exception);
+    EXPECT_TRUE(NeuralEnergyField("r", lo, hi, net, 1.0, Eigen::Matrix2d::Identity()).euclideanNorm());
+}
+
+TEST(EikonalTrainer, MeanMassMatrixIsTheMeanOfTheMetric)
+{
+    // Oracle: planar2's M(q) depends on q2 only through cos q2 (M11 = a + 2 b cos q2, M12 = c + b cos q2,
+    // M22 = d), so the mean over uniform q2 in [-pi, pi] has entries close to M at cos q2 = 0.
+    const auto robot = robots::loadRobot("planar2");
+    const Eigen::MatrixXd mean = meanMassMatrix(*robot);
+    auto data = robot->createData();
+    const Eigen::MatrixXd atZeroCos = robots::computeMassMatrix(*robot, *data, Eigen::Vector2d(0.3, M_PI / 2));
+    EXPECT_NEAR((mean - mean.transpose()).norm(), 0.0, 1e-15);
+    EXPECT_NEAR(mean(1, 1), atZeroCos(1, 1), 1e-12);
+    EXPECT_NEAR(mean(0, 0), atZeroCos(0, 0), 0.15 * atZeroCos(0, 0));  // 256 samples of cos q2
 }

@@ -6,6 +6,7 @@
 #include <ompl_kef/field/neural/NeuralRandom.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -132,4 +133,39 @@ TEST(NeuralModelFile, ResolvesNamesInSearchDirectories)
     EXPECT_EQ(resolveNeuralModelPath("named_model", {"/nonexistent", testing::TempDir()}),
               testing::TempDir() + "/named_model.kefnn");
     EXPECT_THROW(resolveNeuralModelPath("no_such_model", {testing::TempDir()}), Exception);
+}
+
+TEST(NeuralModelFile, NormMetricRoundTripsInVersion2AndEuclideanModelsStayVersion1)
+{
+    const auto euclidean = sampleField();
+    Eigen::Matrix3d A;
+    A << 2.0, 0.3, -0.1, 0.3, 0.7, 0.05, -0.1, 0.05, 0.0123456789012345;
+    const auto metric = std::make_shared<NeuralEnergyField>("robot3", euclidean->lowerBounds(),
+                                                            euclidean->upperBounds(), euclidean->network(), 1.0, A);
+    EXPECT_FALSE(metric->euclideanNorm());
+    EXPECT_TRUE(euclidean->euclideanNorm());
+    const std::string p1 = tempPath("euclidean.kefnn"), p2 = tempPath("metric.kefnn");
+    saveNeuralModel(*euclidean, p1, {});
+    saveNeuralModel(*metric, p2, {});
+    EXPECT_EQ(readAll(p1).rfind("kef-neural-model 1\n", 0), 0u);
+    EXPECT_EQ(readAll(p1).find("norm_metric"), std::string::npos);
+    EXPECT_EQ(readAll(p2).rfind("kef-neural-model 2\n", 0), 0u);
+    const NeuralModel model = loadNeuralModel(p2, "robot3");
+    EXPECT_FALSE(model.field->euclideanNorm());
+    EXPECT_EQ((model.field->normMetric() - A).norm(), 0.0);
+    const Eigen::Vector3d a(0.1, -0.5, 0.2), b(-0.7, 1.5, -2.0);
+    EXPECT_EQ(model.field->value(a, b), metric->value(a, b));
+    EXPECT_NE(metric->value(a, b), euclidean->value(a, b));
+
+    // A norm_metric line of the wrong size is named.
+    std::string text = readAll(p2);
+    const std::size_t at = text.find("norm_metric");
+    text.replace(at, text.find('\n', at) - at, "norm_metric 1 0 0 1");
+    const std::size_t sum = text.rfind("\nchecksum ");
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(text.substr(0, sum + 1))));
+    text = text.substr(0, sum + 1) + "checksum " + hex + "\n";
+    const std::string bad = tempPath("badmetric.kefnn");
+    writeAll(bad, text);
+    expectLoadError(bad, "'norm_metric' has 4 values; expected 9");
 }

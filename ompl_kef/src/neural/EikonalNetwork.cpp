@@ -7,6 +7,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 namespace ompl_kef
 {
     namespace field
@@ -58,6 +62,153 @@ namespace ompl_kef
                     }
                 }
                 f = d1 = d2 = 0.0;
+            }
+            // Matrix-vector kernels of the single-input passes. On x86-64 CPUs with AVX2 and FMA (checked once at
+            // run time, so the library still runs on any x86-64) hand-written 256-bit kernels; elsewhere Eigen's.
+#if defined(__GNUC__) && defined(__x86_64__)
+            __attribute__((target("avx2,fma"))) inline double horizontalSum(__m256d v)
+            {
+                const __m128d lo = _mm256_castpd256_pd128(v), hi = _mm256_extractf128_pd(v, 1);
+                const __m128d s = _mm_add_pd(lo, hi);
+                return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
+            }
+
+            /** y = W x, W row-major rows x cols: four rows at a time share each load of x. */
+            __attribute__((target("avx2,fma"))) void matVecAvx2(const double *W, const double *x, double *y,
+                                                                unsigned int rows, unsigned int cols)
+            {
+                unsigned int i = 0;
+                for (; i + 4 <= rows; i += 4)
+                {
+                    const double *w0 = W + static_cast<std::size_t>(i) * cols;
+                    const double *w1 = w0 + cols, *w2 = w1 + cols, *w3 = w2 + cols;
+                    __m256d a0 = _mm256_setzero_pd(), a1 = a0, a2 = a0, a3 = a0;
+                    unsigned int j = 0;
+                    for (; j + 4 <= cols; j += 4)
+                    {
+                        const __m256d xv = _mm256_loadu_pd(x + j);
+                        a0 = _mm256_fmadd_pd(_mm256_loadu_pd(w0 + j), xv, a0);
+                        a1 = _mm256_fmadd_pd(_mm256_loadu_pd(w1 + j), xv, a1);
+                        a2 = _mm256_fmadd_pd(_mm256_loadu_pd(w2 + j), xv, a2);
+                        a3 = _mm256_fmadd_pd(_mm256_loadu_pd(w3 + j), xv, a3);
+                    }
+                    double s0 = horizontalSum(a0), s1 = horizontalSum(a1), s2 = horizontalSum(a2),
+                           s3 = horizontalSum(a3);
+                    for (; j < cols; ++j)
+                    {
+                        s0 += w0[j] * x[j];
+                        s1 += w1[j] * x[j];
+                        s2 += w2[j] * x[j];
+                        s3 += w3[j] * x[j];
+                    }
+                    y[i] = s0;
+                    y[i + 1] = s1;
+                    y[i + 2] = s2;
+                    y[i + 3] = s3;
+                }
+                for (; i < rows; ++i)
+                {
+                    const double *w0 = W + static_cast<std::size_t>(i) * cols;
+                    __m256d a0 = _mm256_setzero_pd();
+                    unsigned int j = 0;
+                    for (; j + 4 <= cols; j += 4)
+                    {
+                        a0 = _mm256_fmadd_pd(_mm256_loadu_pd(w0 + j), _mm256_loadu_pd(x + j), a0);
+                    }
+                    double s0 = horizontalSum(a0);
+                    for (; j < cols; ++j)
+                    {
+                        s0 += w0[j] * x[j];
+                    }
+                    y[i] = s0;
+                }
+            }
+
+            /** y = W^T v, W row-major rows x cols: one axpy per row of W. */
+            __attribute__((target("avx2,fma"))) void matTransposeVecAvx2(const double *W, const double *v, double *y,
+                                                                         unsigned int rows, unsigned int cols)
+            {
+                std::fill(y, y + cols, 0.0);
+                for (unsigned int i = 0; i < rows; ++i)
+                {
+                    const double *w = W + static_cast<std::size_t>(i) * cols;
+                    const __m256d vi = _mm256_set1_pd(v[i]);
+                    unsigned int j = 0;
+                    for (; j + 4 <= cols; j += 4)
+                    {
+                        _mm256_storeu_pd(y + j, _mm256_fmadd_pd(_mm256_loadu_pd(w + j), vi, _mm256_loadu_pd(y + j)));
+                    }
+                    for (; j < cols; ++j)
+                    {
+                        y[j] += w[j] * v[i];
+                    }
+                }
+            }
+
+            bool haveAvx2Fma()
+            {
+                static const bool have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+                return have;
+            }
+#endif
+
+            /** y = W x (W row-major rows x cols). */
+            inline void matVec(const double *W, const double *x, double *y, unsigned int rows, unsigned int cols)
+            {
+#if defined(__GNUC__) && defined(__x86_64__)
+                if (haveAvx2Fma())
+                {
+                    matVecAvx2(W, x, y, rows, cols);
+                    return;
+                }
+#endif
+                VecMap(y, rows).noalias() = RowMajorMap(W, rows, cols) * ConstVecMap(x, cols);
+            }
+
+            /** y = W^T v (W row-major rows x cols). */
+            inline void matTransposeVec(const double *W, const double *v, double *y, unsigned int rows,
+                                        unsigned int cols)
+            {
+#if defined(__GNUC__) && defined(__x86_64__)
+                if (haveAvx2Fma())
+                {
+                    matTransposeVecAvx2(W, v, y, rows, cols);
+                    return;
+                }
+#endif
+                VecMap(y, cols).noalias() = RowMajorMap(W, rows, cols).transpose() * ConstVecMap(v, rows);
+            }
+
+            /** phi'(z), phi''(z) from z and h = phi(z) (recorded on a tape): tanh needs no transcendental. */
+            inline void derivatives(Activation a, double z, double h, double &d1, double &d2)
+            {
+                if (a == Activation::TANH)
+                {
+                    d1 = 1.0 - h * h;
+                    d2 = -2.0 * h * d1;
+                    return;
+                }
+                double f;
+                activate(a, z, f, d1, d2);
+            }
+
+            /** h = phi(z) in place over \p w entries with Eigen's vectorised exp (tanh z = 1 - 2 / (exp(2 z) + 1),
+                the formula of the batched pass, so that single and batched queries agree). */
+            inline void activateInPlace(Activation a, double *z, unsigned int w)
+            {
+                Eigen::Map<Eigen::ArrayXd> x(z, w);
+                switch (a)
+                {
+                    case Activation::TANH:
+                        x = 1.0 - 2.0 / ((2.0 * x).exp() + 1.0);
+                        return;
+                    case Activation::SOFTPLUS:
+                        x = x.cwiseMax(0.0) + (-x.abs()).exp().log1p();
+                        return;
+                    case Activation::SILU:
+                        x = x / (1.0 + (-x).exp());
+                        return;
+                }
             }
         }  // namespace
 
@@ -227,19 +378,13 @@ namespace ompl_kef
             const std::size_t last = widths_.size() - 1;
             for (std::size_t l = 1; l <= last; ++l)
             {
-                const RowMajorMap W(theta_.data() + weightOffset_[l], widths_[l], widths_[l - 1]);
                 const ConstVecMap b(theta_.data() + biasOffset_[l], widths_[l]);
                 VecMap z(next, widths_[l]);
-                z.noalias() = W * ConstVecMap(cur, widths_[l - 1]);
+                matVec(theta_.data() + weightOffset_[l], cur, next, widths_[l], widths_[l - 1]);
                 z += b;
                 if (l < last)
                 {
-                    double f, d1, d2;
-                    for (unsigned int i = 0; i < widths_[l]; ++i)
-                    {
-                        activate(arch_.activation, z[i], f, d1, d2);
-                        z[i] = f;
-                    }
+                    activateInPlace(arch_.activation, next, widths_[l]);
                 }
                 std::swap(cur, next);
             }
@@ -256,17 +401,13 @@ namespace ompl_kef
                 const double *hPrev = l == 1 ? tape : tape + tapeOffset_[l - 1] + widths_[l - 1];
                 double *z = tape + tapeOffset_[l];
                 double *h = z + w;
-                const RowMajorMap W(theta_.data() + weightOffset_[l], w, widths_[l - 1]);
                 VecMap zm(z, w);
-                zm.noalias() = W * ConstVecMap(hPrev, widths_[l - 1]);
+                matVec(theta_.data() + weightOffset_[l], hPrev, z, w, widths_[l - 1]);
                 zm += ConstVecMap(theta_.data() + biasOffset_[l], w);
                 if (l < last)
                 {
-                    double d1, d2;
-                    for (unsigned int i = 0; i < w; ++i)
-                    {
-                        activate(arch_.activation, z[i], h[i], d1, d2);
-                    }
+                    std::copy(z, z + w, h);
+                    activateInPlace(arch_.activation, h, w);
                 }
                 else
                 {
@@ -289,16 +430,16 @@ namespace ompl_kef
                 const double *z = tape + tapeOffset_[l];
                 if (l < last)
                 {
-                    double f, d1, d2;
+                    const double *h = z + w;
+                    double d1, d2;
                     for (unsigned int i = 0; i < w; ++i)
                     {
-                        activate(arch_.activation, z[i], f, d1, d2);
+                        derivatives(arch_.activation, z[i], h[i], d1, d2);
                         bar[i] *= d1;
                     }
                 }
-                const RowMajorMap W(theta_.data() + weightOffset_[l], w, widths_[l - 1]);
                 double *out = l == 1 ? gradX : barPrev;
-                VecMap(out, widths_[l - 1]).noalias() = W.transpose() * ConstVecMap(bar, w);
+                matTransposeVec(theta_.data() + weightOffset_[l], bar, out, w, widths_[l - 1]);
                 std::swap(bar, barPrev);
             }
         }
@@ -322,14 +463,14 @@ namespace ompl_kef
                 const double *z = tape + tapeOffset_[l];
                 double *zd = tape + tapeOffset_[l] + 2 * w;
                 double *hd = zd + w;
-                const RowMajorMap W(theta_.data() + weightOffset_[l], w, widths_[l - 1]);
-                VecMap(zd, w).noalias() = W * ConstVecMap(hdPrev, widths_[l - 1]);
+                matVec(theta_.data() + weightOffset_[l], hdPrev, zd, w, widths_[l - 1]);
                 if (l < last)
                 {
-                    double f, d1, d2;
+                    const double *h = z + w;
+                    double d1, d2;
                     for (unsigned int i = 0; i < w; ++i)
                     {
-                        activate(arch_.activation, z[i], f, d1, d2);
+                        derivatives(arch_.activation, z[i], h[i], d1, d2);
                         hd[i] = d1 * zd[i];
                     }
                 }
@@ -361,10 +502,11 @@ namespace ompl_kef
                 // hBar becomes zBar and hdBar becomes zdBar in place.
                 if (l < last)
                 {
-                    double f, d1, d2;
+                    const double *h = z + w;
+                    double d1, d2;
                     for (unsigned int i = 0; i < w; ++i)
                     {
-                        activate(arch_.activation, z[i], f, d1, d2);
+                        derivatives(arch_.activation, z[i], h[i], d1, d2);
                         hBar[i] = hBar[i] * d1 + hdBar[i] * d2 * zd[i];
                         hdBar[i] *= d1;
                     }
@@ -377,9 +519,8 @@ namespace ompl_kef
                 VecMap(gradTheta + biasOffset_[l], w) += ConstVecMap(hBar, w);
                 if (l > 1)
                 {
-                    const RowMajorMap W(theta_.data() + weightOffset_[l], w, wPrev);
-                    VecMap(hBarPrev, wPrev).noalias() = W.transpose() * ConstVecMap(hBar, w);
-                    VecMap(hdBarPrev, wPrev).noalias() = W.transpose() * ConstVecMap(hdBar, w);
+                    matTransposeVec(theta_.data() + weightOffset_[l], hBar, hBarPrev, w, wPrev);
+                    matTransposeVec(theta_.data() + weightOffset_[l], hdBar, hdBarPrev, w, wPrev);
                     std::swap(hBar, hBarPrev);
                     std::swap(hdBar, hdBarPrev);
                 }

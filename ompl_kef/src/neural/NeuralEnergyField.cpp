@@ -293,6 +293,28 @@ namespace ompl_kef
             return true;
         }
 
+        double NeuralEnergyField::valueAndGradient(const Eigen::Ref<const Eigen::VectorXd> &q1,
+                                                   const Eigen::Ref<const Eigen::VectorXd> &q2,
+                                                   Eigen::Ref<Eigen::VectorXd> grad1) const
+        {
+            if (!inDomain(q1) || !inDomain(q2) || grad1.size() != q1.size())
+            {
+                return std::numeric_limits<double>::infinity();
+            }
+            std::array<double, MAX_NETWORK_WIDTH> a, b, g;
+            for (Eigen::Index i = 0; i < q1.size(); ++i)
+            {
+                a[static_cast<std::size_t>(i)] = q1[i];
+                b[static_cast<std::size_t>(i)] = q2[i];
+            }
+            const double u = evaluateRaw(a.data(), b.data(), g.data(), nullptr);
+            for (Eigen::Index i = 0; i < q1.size(); ++i)
+            {
+                grad1[i] = g[static_cast<std::size_t>(i)];
+            }
+            return u;
+        }
+
         double NeuralEnergyField::evaluate(const Eigen::Ref<const Eigen::VectorXd> &q1,
                                            const Eigen::Ref<const Eigen::VectorXd> &q2,
                                            Eigen::Ref<Eigen::VectorXd> grad1, Eigen::Ref<Eigen::VectorXd> grad2) const

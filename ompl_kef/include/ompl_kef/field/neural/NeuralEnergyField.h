@@ -65,6 +65,12 @@ namespace ompl_kef
             bool gradient(const Eigen::Ref<const Eigen::VectorXd> &q1, const Eigen::Ref<const Eigen::VectorXd> &q2,
                           Eigen::Ref<Eigen::VectorXd> gradient) const override;
 
+            /** \brief U(q1, q2) and grad_{q1} U into \p grad1 in one pass (the planners' and the gradient flow's
+                query). \return U, +infinity (gradient unspecified) outside the domain. Allocation-free. */
+            double valueAndGradient(const Eigen::Ref<const Eigen::VectorXd> &q1,
+                                    const Eigen::Ref<const Eigen::VectorXd> &q2,
+                                    Eigen::Ref<Eigen::VectorXd> grad1) const;
+
             /** \brief U(q1, q2) with grad_{q1} U into \p grad1 and grad_{q2} U into \p grad2.
                 \return U, +infinity (gradients unspecified) outside the domain. */
             double evaluate(const Eigen::Ref<const Eigen::VectorXd> &q1, const Eigen::Ref<const Eigen::VectorXd> &q2,
