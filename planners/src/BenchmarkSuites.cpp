@@ -204,6 +204,12 @@ namespace ompl_kef
                 }
                 return rows;
             }
+            /** Whether \p suite's field is a neural model: one is given, or the robot has more than 3 joints. */
+            bool usesNeuralField(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options)
+            {
+                return !options.neuralModel.empty() || suite.robot->dimension() > 3;
+            }
+
             /** The neural model file of \p suite's field heuristic, empty when there is none. */
             std::string neuralModelPath(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options)
             {
@@ -293,12 +299,9 @@ namespace ompl_kef
                     throw Exception("heuristic '" + h + "'", "is unknown; expected admissible or field");
                 }
             }
-            const bool gridField = suite.robot->dimension() <= 3;
-            bool neural = gridField;
-            if (!gridField)
-            {
-                neural = !neuralModelPath(suite, options).empty();
-            }
+            // The field: a neural model when one is given or the robot has more than 3 joints, else fast marching.
+            const bool useNeural = usesNeuralField(suite, options);
+            const bool neural = !useNeural || !neuralModelPath(suite, options).empty();
             std::vector<BenchmarkConfiguration> configs;
             for (const std::string &p : options.planners)
             {
@@ -308,10 +311,13 @@ namespace ompl_kef
                     {
                         skipped.push_back("KEF: runs on the energy objective only, which is not selected");
                     }
-                    else if (!gridField)
+                    else if (!neural)
                     {
-                        skipped.push_back("KEF: needs a fast-marching field (2 or 3 joints); " + suite.robotName +
-                                          " has " + std::to_string(suite.robot->dimension()));
+                        skipped.push_back("KEF on " + suite.robotName + ": no neural model (" +
+                                          (options.neuralModel.empty() ? "models/" + suite.robotName + ".kefnn"
+                                                                       : options.neuralModel) +
+                                          " not found) and no fast marching in " +
+                                          std::to_string(suite.robot->dimension()) + "-D");
                     }
                     else
                     {
@@ -422,7 +428,8 @@ namespace ompl_kef
             }
 
             field::PairwiseEnergyFieldConstPtr neuralField;
-            if (n > 3)
+            const bool useNeural = usesNeuralField(suite, options);
+            if (useNeural)
             {
                 for (const auto &g : groups)
                 {
@@ -475,7 +482,7 @@ namespace ompl_kef
                 {
                     ks.setObjectiveName(group.first);
                     const bool fieldGroup = group.second == "field";
-                    if (n <= 3 && (fieldGroup || options.referenceGrid > 0) && !fields.heuristic)
+                    if (!useNeural && fieldGroup && !fields.heuristic)
                     {
                         // The 2-D fields of this query, built once: heuristic (goal and start seeds), the KEF
                         // planner's goal field, and the reference geodesic, all with the planner's obstacle mask.
@@ -489,19 +496,20 @@ namespace ompl_kef
                         fm.addSeed(query.goal);
                         fields.kefField = fm.solve();
                         fields.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-                        if (options.referenceGrid > 0)
-                        {
-                            FastMarchingHeuristicOptions ro;
-                            ro.nodesPerJoint = options.referenceGrid;
-                            ro.scale = 1.0;  // the field itself, not the planning heuristic
-                            ro.seedStart = false;
-                            fields.reference = buildFastMarchingHeuristic(si, *robot, query.start, query.goal, ro)
-                                                   ->estimate(query.start, query.goal);
-                        }
                     }
-                    if (fieldGroup && n > 3)
+                    if (useNeural && fieldGroup && !fields.heuristic)
                     {
                         fields.heuristic = std::make_shared<base::FieldHeuristic>(neuralField);
+                    }
+                    if (n <= 3 && options.referenceGrid > 0 && std::isnan(fields.reference))
+                    {
+                        // The reference geodesic of the query: fast marching on a fine grid, the same mask.
+                        FastMarchingHeuristicOptions ro;
+                        ro.nodesPerJoint = options.referenceGrid;
+                        ro.scale = 1.0;  // the field itself, not the planning heuristic
+                        ro.seedStart = false;
+                        fields.reference = buildFastMarchingHeuristic(si, *robot, query.start, query.goal, ro)
+                                               ->estimate(query.start, query.goal);
                     }
                     ks.setHeuristic(base::parseHeuristicMode(group.second), fieldGroup ? fields.heuristic : nullptr);
                     ks.setup();
@@ -525,7 +533,14 @@ namespace ompl_kef
                         {
                             auto kef = std::static_pointer_cast<KEF>(planner);
                             kef->setGridNodes(options.fieldGrid);
-                            kef->setField(fields.kefField);
+                            if (useNeural)
+                            {
+                                kef->setPairwiseField(neuralField);
+                            }
+                            else
+                            {
+                                kef->setField(fields.kefField);
+                            }
                         }
                         benchmark.addPlanner(planner);
                         groupConfigs.push_back(c);

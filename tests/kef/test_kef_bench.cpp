@@ -175,3 +175,31 @@ TEST(KefBench, SuiteBadInput)
     const std::string file = kef_test::writeTempFile("kef_bench_not_a_dir", "x");
     EXPECT_EQ(kefRun({"bench", "planar2_free", "--out", file, "--time", "0.01"}).status, 2);
 }
+
+TEST(KefBench, SuiteWithANeuralField)
+{
+    if (!std::filesystem::exists("/usr/bin/ompl_benchmark_statistics"))
+    {
+        GTEST_SKIP() << "needs ompl_benchmark_statistics (Debian: ompl-demos)";
+    }
+    // --model makes the field neural whatever the dimension: the KEF planner follows the shipped planar2 model's
+    // gradient flow (README: +0.48% over the geodesic 12.8803) and BIT* reads it as its heuristic.
+    const std::string dir = testing::TempDir() + "kef_bench_neural";
+    std::ostringstream progressLines;
+    std::streambuf *cerrBuffer = std::cerr.rdbuf(progressLines.rdbuf());
+    const KefRun r = kefRun({"bench", "planar2_free", "--model", OMPL_KEF_SOURCE_DIR "/models/planar2.kefnn",
+                             "--planners", "KEF,BITstar", "--objectives", "energy", "--heuristics", "field", "--runs",
+                             "1", "--time", "0.2", "--reference-grid", "0", "--out", dir, "--json"});
+    std::cerr.rdbuf(cerrBuffer);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::regex kef(
+        R"re("name": "KEF_energy_field", "runs": 1, "valid": 1, "median_metric_length": ([0-9.e+-]+))re");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m, kef)) << r.out;
+    EXPECT_NEAR(std::stod(m[1]), 12.8803, 0.02 * 12.8803);
+    const std::regex bit(
+        R"re("name": "BITstar_energy_field", "runs": 1, "valid": 1, "median_metric_length": ([0-9.e+-]+))re");
+    ASSERT_TRUE(std::regex_search(r.out, m, bit)) << r.out;
+    EXPECT_GT(std::stod(m[1]), 12.8803 * 0.999);
+    EXPECT_LT(std::stod(m[1]), 12.8803 * 1.1);
+}

@@ -102,8 +102,10 @@ namespace ompl_kef
             /** \brief Nodes per joint of the 2-D reference geodesic (fast marching, obstacle mask, logged per run as
                 "reference metric length REAL"; 0: none). */
             unsigned int referenceGrid{801};
-            /** \brief Neural model file of the field heuristic of robots of more than 3 joints; empty: look for
-                models/<robot>.kefnn (robots::findDataFile()). Without one those configurations are skipped. */
+            /** \brief Neural model file of the field (the field heuristic and the KEF planner's gradient flow),
+                used whatever the dimension when given; empty: fast marching up to 3 joints, above that
+                models/<robot>.kefnn (robots::findDataFile()). Without a model the 7-D field configurations are
+                skipped. */
             std::string neuralModel;
             /** \brief Seconds of MetricPathRefiner refinement of every valid solution after its run (0: none);
                 logged as "refined metric length REAL", "refined joint length REAL", "refine time REAL" beside the
@@ -128,7 +130,8 @@ namespace ompl_kef
         };
 
         /** \brief The configurations \p options asks for on \p suite, and in \p skipped why the others are left
-            out (the field heuristic and KEF on a robot of more than 3 joints without a neural model). */
+            out (the field heuristic and KEF on a robot of more than 3 joints without a neural model).
+            \throws ompl_kef::Exception on an unknown planner, objective or heuristic. */
         std::vector<BenchmarkConfiguration> benchmarkConfigurations(const BenchmarkSuite &suite,
                                                                     const BenchmarkSuiteOptions &options,
                                                                     std::vector<std::string> &skipped);
