@@ -57,7 +57,8 @@ def load(db):
         run = dict(zip(wanted, row))
         if "exact_solution" in run and run["exact_solution"] != 1:
             # An approximate solution (a path towards the goal) is no solution of the query.
-            for key in ("metric_length", "joint_length", "refined_metric_length", "refined_joint_length"):
+            for key in ("metric_length", "joint_length", "refined_metric_length", "refined_joint_length",
+                        "first_solution_time"):
                 run[key] = None
         configs.setdefault(planners[run["plannerid"]], {"runs": [], "progress": []})["runs"].append(run)
     progcols = columns(cur, "progress")

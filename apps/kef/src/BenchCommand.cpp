@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <ostream>
 #include <random>
@@ -269,13 +270,15 @@ namespace kef
                 for (const auto &run : planner.runs)
                 {
                     // Figures of exact solutions only: an approximate one (a path towards the goal) is no
-                    // solution of the query.
+                    // solution of the query, and a run without one counts as infinitely long (and late).
                     const bool exact = runValue(run, "exact solution BOOLEAN") == 1.0;
-                    const double m = exact ? runValue(run, "metric length REAL") : std::nan("");
-                    metric.push_back(std::isnan(m) ? INFINITY : m);
-                    joint.push_back(exact ? runValue(run, "joint length REAL") : std::nan(""));
-                    refined.push_back(runValue(run, "refined metric length REAL"));
-                    first.push_back(runValue(run, "first solution time REAL"));
+                    const double inf = std::numeric_limits<double>::infinity();
+                    const double m = exact ? runValue(run, "metric length REAL") : inf;
+                    metric.push_back(m);
+                    joint.push_back(exact ? runValue(run, "joint length REAL") : inf);
+                    refined.push_back(exact ? runValue(run, "refined metric length REAL")
+                                            : (options.refine > 0.0 ? inf : std::nan("")));
+                    first.push_back(exact ? runValue(run, "first solution time REAL") : inf);
                     gap.push_back(100.0 * (m / runValue(run, "reference metric length REAL") - 1.0));
                     overStraight.push_back(m / runValue(run, "straight metric length REAL"));
                     valid += exact && runValue(run, "valid BOOLEAN") == 1.0 ? 1 : 0;
