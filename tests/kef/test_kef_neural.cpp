@@ -96,7 +96,8 @@ TEST(KefNeuralField, ShippedModelByNameGivesTheGeodesicJson)
 
 TEST(KefNeuralField, FieldWithModelIsTheNeuralField)
 {
-    const KefRun neural = kefRun({"neural-field", "--model", "planar2", "--start=-0.5,-0.8", "--goal=1.5,-2.0", "--json"});
+    const KefRun neural =
+        kefRun({"neural-field", "--model", "planar2", "--start=-0.5,-0.8", "--goal=1.5,-2.0", "--json"});
     const KefRun field = kefRun({"field", "--model=planar2", "--start=-0.5,-0.8", "--goal=1.5,-2.0", "--json"});
     ASSERT_EQ(field.status, 0) << field.err;
     EXPECT_EQ(field.out, neural.out);
@@ -126,5 +127,33 @@ TEST(KefNeuralEval, PrintsOneJsonObjectOfFigures)
     {
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
     }
-    expectBadInput({"neural-eval", "--model", "planar2", "--pairs", "0"}, "--pairs");
+    expectBadInput({"neural-eval", "--model", "planar2", "--pairs", "-1"}, "--pairs");
+    expectBadInput({"neural-eval", "--model", "planar2", "--geodesic-pairs", "1.5"}, "--geodesic-pairs");
+    expectBadInput({"neural-eval", "--model", "planar2", "--geodesic-pairs", "1", "--geodesic-margin", "4"},
+                   "--geodesic-margin: larger than half the range of joint 0");
+}
+
+TEST(KefNeuralEval, GeodesicPairsScoreTheFlowAgainstTheStraightLineAndTheDiscreteGeodesic)
+{
+    const KefRun r = kefRun({"neural-eval", "--model", "planar2", "--pairs", "0", "--residual-pairs", "10",
+                             "--geodesic-pairs", "4", "--quiet", "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m,
+                                  std::regex(R"("geodesic_pairs": 4, "geodesic_margin": 0.2, "geodesic_flow_reached": )"
+                                             R"(([0-9]+), "geodesic_flow_shorter_than_straight": ([0-9]+), )"
+                                             R"("geodesic_flow_over_straight_median": ([0-9.e+-]+), .*)"
+                                             R"("geodesic_flow_over_reference_median": ([0-9.e+-]+), .*)"
+                                             R"("geodesic_reference_over_straight_median": ([0-9.e+-]+), )")))
+        << r.out;
+    EXPECT_EQ(std::stoi(m[1]), 4);
+    EXPECT_LE(std::stoi(m[2]), 4);
+    // Invariants: the reference is the shorter of two minimisations that never lengthen their start paths, one of
+    // them the straight line; the flow can be no shorter than a locally optimal geodesic by more than the
+    // discretisation error.
+    EXPECT_LE(std::stod(m[5]), 1.0 + 1e-12);
+    EXPECT_GT(std::stod(m[4]), 0.999);
+    EXPECT_LT(std::stod(m[4]), 1.05);  // the shipped planar2 model's flow is near the geodesic
+    EXPECT_LT(std::stod(m[3]), 1.0);
 }

@@ -111,6 +111,20 @@ namespace kef
                     "0");
             }
             const unsigned int n = robot.dimension();
+            const double geodesicArg = args.number("geodesic-pairs"), geodesicMargin = args.number("geodesic-margin");
+            if (!(geodesicArg >= 0 && geodesicArg <= 1e5 && std::floor(geodesicArg) == geodesicArg) ||
+                !(geodesicMargin >= 0.0))
+            {
+                throw UsageError("--geodesic-pairs: expected a count in 0..100000; --geodesic-margin: >= 0");
+            }
+            const unsigned int G = static_cast<unsigned int>(geodesicArg);
+            for (unsigned int i = 0; i < n && G > 0; ++i)
+            {
+                if (!(robot.lowerBounds()[i] + geodesicMargin < robot.upperBounds()[i] - geodesicMargin))
+                {
+                    throw UsageError("--geodesic-margin: larger than half the range of joint " + std::to_string(i));
+                }
+            }
             ompl_kef::field::SplitMix64 rng(static_cast<std::uint64_t>(args.number("seed")));
             auto draw = [&]()
             {
@@ -167,20 +181,6 @@ namespace kef
                 relError.push_back(std::abs(U - reference) / reference);
             }
             // Gradient flow against the straight line and the locally optimal discrete geodesic.
-            const double geodesicArg = args.number("geodesic-pairs"), geodesicMargin = args.number("geodesic-margin");
-            if (!(geodesicArg >= 0 && geodesicArg <= 1e5 && std::floor(geodesicArg) == geodesicArg) ||
-                !(geodesicMargin >= 0.0))
-            {
-                throw UsageError("--geodesic-pairs: expected a count in 0..100000; --geodesic-margin: >= 0");
-            }
-            const unsigned int G = static_cast<unsigned int>(geodesicArg);
-            for (unsigned int i = 0; i < n && G > 0; ++i)
-            {
-                if (!(robot.lowerBounds()[i] + geodesicMargin < robot.upperBounds()[i] - geodesicMargin))
-                {
-                    throw UsageError("--geodesic-margin: larger than half the range of joint " + std::to_string(i));
-                }
-            }
             std::vector<double> gFlowOverRef, gFlowOverStraight, gRefOverStraight;
             unsigned int gReached = 0, gShorter = 0;
             ompl_kef::robots::DiscreteGeodesicOptions mopt;

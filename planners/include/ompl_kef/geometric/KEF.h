@@ -22,8 +22,8 @@ namespace ompl_kef
             obstacle mask is filled by the planner's own validity checker (or set with setField()). The geodesic
             is checked segment by segment with the motion validator: when valid it is an exact solution; otherwise
             the valid prefix is an approximate one, or, with the `fallback` parameter set to a planner name
-            (allocatePlanner()), that planner gets the problem. Needs a RiemannianStateSpace (for M(q)), 2 or 3
-            planned joints, and a single goal state.
+            (allocatePlanner()), that planner gets the problem. Needs a RiemannianStateSpace (for M(q)), a single
+            goal state and, for the fast-marching field, 2 or 3 planned joints.
 
             With setPairwiseField() the planner follows instead the gradient-flow geodesic of a pairwise field
             U(q, goal) (field::gradientFlowGeodesic(), e.g. a field::NeuralEnergyField trained for the robot,
