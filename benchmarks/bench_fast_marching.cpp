@@ -96,6 +96,7 @@ namespace
         state.counters["stencil_s"] = field->statistics().stencilSeconds;
         state.counters["march_s"] = field->statistics().marchSeconds;
         state.counters["bytes_per_node"] = static_cast<double>(field->statistics().bytesPerNode);
+        state.counters["distinct_offsets"] = static_cast<double>(field->statistics().distinctOffsets);
     }
     BENCHMARK(BM_Planar2)
         ->ArgNames({"n", "order", "factor"})

@@ -217,12 +217,20 @@ namespace ompl_kef
 
                 const auto &table = stencil.offsets();
                 const std::size_t offsets = table.size();
+                std::vector<std::ptrdiff_t> linear(offsets);
+                for (std::size_t id = 0; id < offsets; ++id)
+                {
+                    linear[id] = stencil.linearOffset(static_cast<std::uint8_t>(id));
+                }
+                const std::uint8_t *allIds = stencil.offsetIds(0);
+                std::uint8_t *st = state.data();
+                double *uu = u.data();
                 std::size_t accepted = 0;
                 int mx[Dim], my[Dim];
                 while (!heap.empty())
                 {
                     const std::uint32_t x = heap.pop();
-                    state[x] = ACCEPTED;
+                    st[x] = ACCEPTED;
                     ++accepted;
                     grid.multiIndex(x, mx);
                     const bool fast = scheme.interior(mx, stencil.reach());
@@ -233,24 +241,19 @@ namespace ompl_kef
                             std::size_t y;
                             if (fast)
                             {
-                                y = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(x) -
-                                                             sign *
-                                                                 stencil.linearOffset(static_cast<std::uint8_t>(id)));
-                                for (int k = 0; k < Dim; ++k)
-                                {
-                                    my[k] = mx[k] - sign * table[id][static_cast<std::size_t>(k)];
-                                }
+                                y = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(x) - sign * linear[id]);
                             }
                             else if (!scheme.shift(mx, table[id], -sign, my, y))
                             {
                                 continue;
                             }
-                            const std::uint8_t s = state[y];
+                            const std::uint8_t s = st[y];
                             if (s != FAR && s != TRIAL)
                             {
                                 continue;
                             }
-                            const std::uint8_t *ids = stencil.offsetIds(y);
+                            // Only the nodes whose stencil has x as a neighbour.
+                            const std::uint8_t *ids = allIds + y * K;
                             bool neighbour = false;
                             for (int t = 0; t < K; ++t)
                             {
@@ -260,11 +263,18 @@ namespace ompl_kef
                             {
                                 continue;
                             }
-                            const double v = scheme.update(y, my);
-                            if (v < u[y])
+                            if (fast)
                             {
-                                u[y] = v;
-                                state[y] = TRIAL;
+                                for (int k = 0; k < Dim; ++k)
+                                {
+                                    my[k] = mx[k] - sign * table[id][static_cast<std::size_t>(k)];
+                                }
+                            }
+                            const double v = scheme.update(y, my);
+                            if (v < uu[y])
+                            {
+                                uu[y] = v;
+                                st[y] = TRIAL;
                                 heap.decreased(static_cast<std::uint32_t>(y), v);
                             }
                         }

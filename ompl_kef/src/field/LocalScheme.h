@@ -53,8 +53,23 @@ namespace ompl_kef
 
                 LocalScheme(const Grid &grid, const Stencil &stencil, const double *u, const std::uint8_t *state,
                             const std::vector<GridField::Seed> &seeds, const FastMarchingOptions &options)
-                    : grid_(grid), stencil_(stencil), u_(u), state_(state), seeds_(seeds), options_(options)
+                    : grid_(grid),
+                      stencil_(stencil),
+                      u_(u),
+                      state_(state),
+                      seeds_(seeds),
+                      options_(options),
+                      rho_(stencil.weights(0)),
+                      ids_(stencil.offsetIds(0)),
+                      table_(stencil.offsets().data()),
+                      second_(options.order >= 2),
+                      factorised_(options.factorisation != Factorisation::NONE && !seeds.empty()),
+                      fastCells_((options.order >= 2 ? 2 : 1) * stencil.reach())
                 {
+                    for (std::size_t id = 0; id < stencil.offsets().size(); ++id)
+                    {
+                        lin_[id] = stencil.linearOffset(static_cast<std::uint8_t>(id));
+                    }
                     for (int k = 0; k < Dim; ++k)
                     {
                         n_[k] = static_cast<int>(grid.count(static_cast<unsigned int>(k)));
@@ -109,8 +124,7 @@ namespace ompl_kef
                 {
                     if (fast)
                     {
-                        index =
-                            static_cast<std::size_t>(static_cast<std::ptrdiff_t>(node) + f * stencil_.linearOffset(id));
+                        index = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(node) + f * lin_[id]);
                         return true;
                     }
                     int tmp[Dim];
@@ -208,15 +222,14 @@ namespace ompl_kef
                     Returns the number of terms written to \p terms. */
                 int collect(std::size_t node, const int *m, Term<Dim> *terms) const
                 {
-                    const float *rho = stencil_.weights(node);
-                    const std::uint8_t *ids = stencil_.offsetIds(node);
-                    const auto &table = stencil_.offsets();
+                    const float *rho = rho_ + node * K;
+                    const std::uint8_t *ids = ids_ + node * K;
                     // Factorisation at this node: seed, U0(x), grad U0(x).
                     bool factor = false;
                     const GridField::Seed *seed = nullptr;
                     double x[Dim] = {}, F0 = 0.0;
                     Vec G0 = Vec::Zero();
-                    if (options_.factorisation != Factorisation::NONE && !seeds_.empty())
+                    if (factorised_)
                     {
                         nodePoint(m, x);
                         double dist;
@@ -225,53 +238,84 @@ namespace ompl_kef
                         factor = options_.factorisation == Factorisation::FULL ||
                                  F0 - seed->value <= options_.factorisationRadius;
                     }
+                    constexpr double INF = std::numeric_limits<double>::infinity();
                     int count = 0;
-                    const bool fast = interior(m, (options_.order >= 2 ? 2 : 1) * stencil_.reach());
+                    const bool fast = interior(m, fastCells_);
                     for (int t = 0; t < K; ++t)
                     {
-                        if (!(rho[t] > 0.0f))
+                        const float r = rho[t];
+                        if (!(r > 0.0f))
                         {
                             continue;
                         }
                         const std::uint8_t id = ids[t];
-                        const Stencil::Offset &o = table[id];
-                        double best = std::numeric_limits<double>::infinity();
+                        double best = INF;
                         int bestSign = 0;
                         std::size_t bestIndex = 0;
-                        double bestF1 = 0.0, he = 0.0;
                         // The upwind side: the accepted neighbour of least value (the factorisation's
-                        // correction is then applied to that side only).
-                        for (int sign = 1; sign >= -1; sign -= 2)
+                        // correction is then applied to that side only); ties go to +e.
+                        if (fast)
                         {
-                            std::size_t i1;
-                            double v1;
-                            if (neighbour(node, m, fast, id, sign, i1))
+                            const std::ptrdiff_t lo = lin_[id];
+                            const std::size_t ip = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(node) + lo);
+                            const std::size_t im = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(node) - lo);
+                            const double up = state_[ip] == ACCEPTED ? u_[ip] : INF;
+                            const double um = state_[im] == ACCEPTED ? u_[im] : INF;
+                            if (up <= um)
                             {
-                                if (state_[i1] != ACCEPTED)
+                                if (!(up < INF))
                                 {
                                     continue;
                                 }
-                                v1 = u_[i1];
+                                best = up;
+                                bestSign = 1;
+                                bestIndex = ip;
                             }
-                            else if (!ghost(m, o, sign, i1, v1))
+                            else
+                            {
+                                best = um;
+                                bestSign = -1;
+                                bestIndex = im;
+                            }
+                        }
+                        else
+                        {
+                            const Stencil::Offset &o = table_[id];
+                            for (int sign = 1; sign >= -1; sign -= 2)
+                            {
+                                std::size_t i1;
+                                double v1;
+                                int tmp[Dim];
+                                if (shift(m, o, sign, tmp, i1))
+                                {
+                                    if (state_[i1] != ACCEPTED)
+                                    {
+                                        continue;
+                                    }
+                                    v1 = u_[i1];
+                                }
+                                else if (!ghost(m, o, sign, i1, v1))
+                                {
+                                    continue;
+                                }
+                                if (v1 < best)
+                                {
+                                    best = v1;
+                                    bestSign = sign;
+                                    bestIndex = i1;
+                                }
+                            }
+                            if (bestSign == 0)
                             {
                                 continue;
                             }
-                            if (v1 < best)
-                            {
-                                best = v1;
-                                bestSign = sign;
-                                bestIndex = i1;
-                            }
                         }
-                        if (bestSign == 0)
-                        {
-                            continue;
-                        }
-                        double x1[Dim];
+                        const Stencil::Offset &o = table_[id];
+                        double bestF1 = 0.0, he = 0.0;
                         if (factor)
                         {
                             // Neighbour coordinates from x directly: seedDistance() wraps periodic differences.
+                            double x1[Dim];
                             for (int k = 0; k < Dim; ++k)
                             {
                                 he += G0[k] * h_[k] * o[k];
@@ -281,7 +325,7 @@ namespace ompl_kef
                             best += F0 - bestF1 + bestSign * he;
                         }
                         double c = 1.0, v = best;
-                        if (options_.order >= 2)
+                        if (second_)
                         {
                             std::size_t i2;
                             if (neighbour(node, m, fast, id, 2 * bestSign, i2) && state_[i2] == ACCEPTED &&
@@ -302,11 +346,11 @@ namespace ompl_kef
                             }
                         }
                         Term<Dim> &term = terms[count++];
-                        term.w = static_cast<double>(rho[t]) * c * c;
-                        term.rhoC = static_cast<double>(rho[t]) * c;
+                        term.w = static_cast<double>(r) * c * c;
+                        term.rhoC = static_cast<double>(r) * c;
                         term.v = v;
                         term.sign = bestSign;
-                        term.offset = ids[t];
+                        term.offset = id;
                     }
                     return count;
                 }
@@ -414,6 +458,14 @@ namespace ompl_kef
                 std::size_t stride_[Dim];
                 bool periodic_[Dim];
                 double h_[Dim];
+                // Hot-path copies (raw pointers into the stencil, flags of the options).
+                const float *rho_;
+                const std::uint8_t *ids_;
+                const Stencil::Offset *table_;
+                bool second_;
+                bool factorised_;
+                int fastCells_;
+                std::ptrdiff_t lin_[Stencil::NO_OFFSET];  // first offsets().size() entries set
             };
         }  // namespace detail
     }      // namespace field

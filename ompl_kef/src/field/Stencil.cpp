@@ -46,13 +46,22 @@ namespace ompl_kef
             }
         }  // namespace
 
-        bool sellingDecomposition(const Eigen::Matrix2d &D, SellingDecomposition<2> &out, int maxIterations)
+        bool sellingDecomposition(const Eigen::Matrix2d &D, SellingDecomposition<2> &out, int maxIterations,
+                                  bool warmStart)
         {
             if (!isPositiveDefinite<2>(D))
             {
                 return false;
             }
             Eigen::Vector2i b[3] = {Eigen::Vector2i(1, 0), Eigen::Vector2i(0, 1), Eigen::Vector2i(-1, -1)};
+            if (warmStart && (out.superbase[0] + out.superbase[1] + out.superbase[2]).isZero() &&
+                std::abs(out.superbase[0][0] * out.superbase[1][1] - out.superbase[0][1] * out.superbase[1][0]) == 1)
+            {
+                for (int i = 0; i < 3; ++i)
+                {
+                    b[i] = out.superbase[static_cast<std::size_t>(i)];
+                }
+            }
             auto dot = [&D](const Eigen::Vector2i &x, const Eigen::Vector2i &y)
             { return x.cast<double>().dot(D * y.cast<double>()); };
             int it = 0;
@@ -85,12 +94,14 @@ namespace ompl_kef
                 const int i = (k + 1) % 3, j = (k + 2) % 3;
                 out.weights[k] = std::max(0.0, -dot(b[i], b[j]));
                 out.offsets[k] = Eigen::Vector2i(-b[k][1], b[k][0]);
+                out.superbase[static_cast<std::size_t>(k)] = b[k];
             }
             out.iterations = it;
             return true;
         }
 
-        bool sellingDecomposition(const Eigen::Matrix3d &D, SellingDecomposition<3> &out, int maxIterations)
+        bool sellingDecomposition(const Eigen::Matrix3d &D, SellingDecomposition<3> &out, int maxIterations,
+                                  bool warmStart)
         {
             if (!isPositiveDefinite<3>(D))
             {
@@ -98,6 +109,19 @@ namespace ompl_kef
             }
             Eigen::Vector3i b[4] = {Eigen::Vector3i(1, 0, 0), Eigen::Vector3i(0, 1, 0), Eigen::Vector3i(0, 0, 1),
                                     Eigen::Vector3i(-1, -1, -1)};
+            if (warmStart)
+            {
+                const auto &w = out.superbase;
+                Eigen::Matrix3i B;
+                B << w[0], w[1], w[2];
+                if ((w[0] + w[1] + w[2] + w[3]).isZero() && std::abs(B.determinant()) == 1)
+                {
+                    for (int i = 0; i < 4; ++i)
+                    {
+                        b[i] = w[static_cast<std::size_t>(i)];
+                    }
+                }
+            }
             auto dot = [&D](const Eigen::Vector3i &x, const Eigen::Vector3i &y)
             { return x.cast<double>().dot(D * y.cast<double>()); };
             static constexpr int PAIRS[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
@@ -131,6 +155,10 @@ namespace ompl_kef
                 const auto &p = PAIRS[t];
                 out.weights[t] = std::max(0.0, -dot(b[p[0]], b[p[1]]));
                 out.offsets[t] = b[p[2]].cross(b[p[3]]);
+            }
+            for (int i = 0; i < 4; ++i)
+            {
+                out.superbase[static_cast<std::size_t>(i)] = b[i];
             }
             out.iterations = it;
             return true;
@@ -186,7 +214,7 @@ namespace ompl_kef
                     Dp = M.inverse();
                     Dp = (hinv.asDiagonal() * Dp * hinv.asDiagonal()).eval();
                     Dp = (0.5 * (Dp + Dp.transpose())).eval();
-                    if (!sellingDecomposition(Dp, dec))
+                    if (!sellingDecomposition(Dp, dec, 200, havePrevious))
                     {
                         std::ostringstream msg;
                         msg << "M(q) at q = (" << q.transpose() << ") is not symmetric positive definite "

@@ -33,18 +33,26 @@ namespace ompl_kef
             std::array<Eigen::Matrix<int, Dim, 1>, SIZE> offsets{};
             /** \brief Selling iterations used (superbase flips). */
             int iterations{0};
+            /** \brief The obtuse superbase found (b_0 + ... + b_Dim = 0, b_i^T D b_j <= 0); a warm start of the
+                next decomposition (see sellingDecomposition()). */
+            std::array<Eigen::Matrix<int, Dim, 1>, Dim + 1> superbase{};
         };
 
         /** \brief Selling's algorithm in 2-D: starting from the superbase (e1, e2, -e1-e2), flips
             (b0, b1, b2) -> (-b0, b1, b0 - b1) while some b_i^T D b_j > 0; then D = sum_k -b_i^T D b_j
             e_k e_k^T with e_k orthogonal to b_k. Returns false when \p D is not (numerically) symmetric positive
-            definite or Selling does not converge in \p maxIterations flips. Allocation-free. */
-        bool sellingDecomposition(const Eigen::Matrix2d &D, SellingDecomposition<2> &out, int maxIterations = 200);
+            definite or Selling does not converge in \p maxIterations flips. Allocation-free.
+            With \p warmStart, the flips start from out.superbase (a superbase from an earlier call) instead: for a
+            slowly varying metric the previous node's obtuse superbase is usually obtuse already (no flip), and
+            the decomposition is the same up to the order of its terms. */
+        bool sellingDecomposition(const Eigen::Matrix2d &D, SellingDecomposition<2> &out, int maxIterations = 200,
+                                  bool warmStart = false);
 
         /** \brief Selling's algorithm in 3-D: superbase (e1, e2, e3, -e1-e2-e3), flips
             b_k += b_i, b_l += b_i, b_i = -b_i while b_i^T D b_j > 0; then D = sum_{i<j} -b_i^T D b_j
-            e_ij e_ij^T with e_ij = b_k x b_l. Same contract as the 2-D version. */
-        bool sellingDecomposition(const Eigen::Matrix3d &D, SellingDecomposition<3> &out, int maxIterations = 200);
+            e_ij e_ij^T with e_ij = b_k x b_l. Same contract (and warm start) as the 2-D version. */
+        bool sellingDecomposition(const Eigen::Matrix3d &D, SellingDecomposition<3> &out, int maxIterations = 200,
+                                  bool warmStart = false);
 
         /** \brief The discretisation of the Riemannian eikonal equation ||grad U||_{D} = 1, D = M^-1 (Sec. III-A
             of the KEF paper): at every free node, Selling's decomposition of the dual metric in grid units,
