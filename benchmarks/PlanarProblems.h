@@ -11,6 +11,7 @@
 #include <ompl_kef/robots/RobotLibrary.h>
 
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <string>
 
@@ -35,6 +36,14 @@ namespace kef_bench
         double firstLength{std::numeric_limits<double>::infinity()};
     };
 
+    /** CPU seconds of the calling thread. */
+    inline double threadCpuSeconds()
+    {
+        timespec t{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+        return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+    }
+
     /** planar2's space information, set up, with the two discs as its validity checker when \p discs. */
     inline std::shared_ptr<ompl_kef::geometric::KefSetup> planar2SpaceSetup(bool discs)
     {
@@ -47,12 +56,24 @@ namespace kef_bench
     }
 
     /** The field heuristic of one problem (goal- and start-seeded fast marching, the planner's obstacle mask),
-        built once and shared by every run: fields are immutable and thread-safe. */
-    inline ompl_kef::base::FieldHeuristicPtr planar2Field(bool discs, double scale, bool seedStart)
+        built once and shared by every run: fields are immutable and thread-safe. A negative \p guideFraction or
+        \p guideRadiusCells keeps the default of FastMarchingHeuristicOptions. */
+    inline ompl_kef::base::FieldHeuristicPtr planar2Field(bool discs, double scale, bool seedStart,
+                                                          unsigned int nodes = 201, double guideFraction = -1.0,
+                                                          double guideRadiusCells = -1.0)
     {
         const auto ksPtr = planar2SpaceSetup(discs);
         const ompl_kef::geometric::KefSetup &ks = *ksPtr;
         ompl_kef::geometric::FastMarchingHeuristicOptions o;
+        o.nodesPerJoint = nodes;
+        if (guideFraction >= 0.0)
+        {
+            o.guideFraction = guideFraction;
+        }
+        if (guideRadiusCells >= 0.0)
+        {
+            o.guideRadiusCells = guideRadiusCells;
+        }
         o.scale = scale;
         o.seedStart = seedStart;
         o.obstacleMask = discs;
@@ -76,10 +97,12 @@ namespace kef_bench
     }
 
     /** Plans planar2 (-0.5, -0.8) -> (2.5, 2.0) for \p seconds with \p planner, the energy objective and
-        \p heuristic, seeded with \p seed. */
+        \p heuristic, seeded with \p seed. With \p cpuTime the budget is the planning thread's CPU time
+        (CLOCK_THREAD_CPUTIME_ID), so that a loaded machine gives the figures of a quiet one. */
     inline RunResult runPlanar2(const std::string &planner, const std::string &heuristic, double seconds,
                                 unsigned int seed, bool discs, const ompl_kef::base::FieldHeuristicPtr &field,
-                                const std::vector<std::pair<std::string, std::string>> &params = {})
+                                const std::vector<std::pair<std::string, std::string>> &params = {},
+                                bool cpuTime = false)
     {
         RunResult r;
         const auto mode = ompl_kef::base::parseHeuristicMode(heuristic);
@@ -117,7 +140,10 @@ namespace kef_bench
                     r.firstLength = c.value();
                 }
             });
-        const auto status = ks.solve(seconds);
+        const auto status =
+            cpuTime ? ks.solve(ompl::base::PlannerTerminationCondition(
+                          [seconds, begin = threadCpuSeconds()] { return threadCpuSeconds() - begin >= seconds; }))
+                    : ks.solve(seconds);
         r.solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
         if (r.solved)
         {

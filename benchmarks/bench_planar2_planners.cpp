@@ -6,7 +6,10 @@
 //                                    [--seeds 10] [--discs]
 // --discs adds the two C-space discs (centres (1.0, 0.5), (-1.5, 1.5), radii 0.6, 0.5); the gap is
 // then to --reference (the obstacle-aware geodesic), if given. `field` needs a fast-marching field and is
-// built once per problem (goal and start seeds; --goal-field-only for the goal alone; --scale S).
+// built once per problem (goal and start seeds; --goal-field-only for the goal alone; --scale S; --grid N nodes
+// per joint, default 201). --cpu: the time budget is the planning thread's CPU time (figures that do not depend
+// on the machine's load). --guide F, --tube R: the share of informed samples drawn around the field's geodesic
+// and the tube's radius in cells (FastMarchingHeuristicOptions; --guide 0 turns the guide off).
 
 #include <ompl/util/Console.h>
 
@@ -51,6 +54,9 @@ int main(int argc, char **argv)
     double reference = 0.0;
     double scale = ompl_kef::base::FieldHeuristic::DEFAULT_SCALE;
     bool seedStart = true;
+    bool cpuTime = false;
+    unsigned int grid = 201;
+    double guideFraction = -1.0, guideRadius = -1.0;
     std::vector<std::pair<std::string, std::string>> params;
     for (int i = 1; i < argc; ++i)
     {
@@ -90,6 +96,22 @@ int main(int argc, char **argv)
             const auto eq = p.find('=');
             params.emplace_back(p.substr(0, eq), eq == std::string::npos ? "" : p.substr(eq + 1));
         }
+        else if (a == "--cpu")
+        {
+            cpuTime = true;
+        }
+        else if (a == "--grid" && hasValue)
+        {
+            grid = static_cast<unsigned int>(std::max(3, std::atoi(argv[++i])));
+        }
+        else if (a == "--guide" && hasValue)
+        {
+            guideFraction = std::atof(argv[++i]);
+        }
+        else if (a == "--tube" && hasValue)
+        {
+            guideRadius = std::atof(argv[++i]);
+        }
         else if (a == "--discs")
         {
             discs = true;
@@ -98,7 +120,8 @@ int main(int argc, char **argv)
         {
             std::fprintf(stderr,
                          "usage: %s [--planners A,B] [--heuristics H,..] [--times T,..] [--seeds N] "
-                         "[--discs] [--reference G] [--scale S] [--goal-field-only] [--param NAME=VALUE]\n",
+                         "[--discs] [--reference G] [--scale S] [--goal-field-only] [--param NAME=VALUE] [--cpu] "
+                         "[--grid N] [--guide FRACTION] [--tube CELLS]\n",
                          argv[0]);
             return 2;
         }
@@ -114,7 +137,7 @@ int main(int argc, char **argv)
     ompl_kef::base::FieldHeuristicPtr field;
     if (heuristics.find("field") != std::string::npos)
     {
-        field = kef_bench::planar2Field(discs, scale, seedStart);
+        field = kef_bench::planar2Field(discs, scale, seedStart, grid, guideFraction, guideRadius);
     }
     std::printf("# planar2 (-0.5,-0.8) -> (2.5,2.0)%s, %d seeds, reference %.6g\n", discs ? " with two discs" : "",
                 seeds, reference);
@@ -133,7 +156,7 @@ int main(int argc, char **argv)
                 for (int seed = 1; seed <= seeds; ++seed)
                 {
                     const kef_bench::RunResult r = kef_bench::runPlanar2(
-                        planner, heuristic, seconds, static_cast<unsigned>(seed), discs, field, params);
+                        planner, heuristic, seconds, static_cast<unsigned>(seed), discs, field, params, cpuTime);
                     if (r.unavailable)
                     {
                         unavailable = true;

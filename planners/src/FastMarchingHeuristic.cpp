@@ -2,9 +2,11 @@
 
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/field/FastMarching.h>
+#include <ompl_kef/field/Geodesic.h>
 #include <ompl_kef/field/ObstacleMask.h>
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -123,6 +125,7 @@ namespace ompl_kef
                 mask = validityMask(si, grid);
             }
             std::vector<field::KineticEnergyFieldConstPtr> fields;
+            std::vector<Eigen::VectorXd> guide;
             for (const Eigen::VectorXd *seed : {&goal, &start})
             {
                 if (seed == &start && !options.seedStart)
@@ -136,6 +139,21 @@ namespace ompl_kef
                 }
                 fm.addSeed(*seed);
                 field::GridFieldPtr solved = fm.solve();
+                if (seed == &goal && options.guideFraction > 0.0)
+                {
+                    // The field's geodesic from the start: the guide of the informed sampler. A start the
+                    // front does not reach, or a stalled backtrack, leaves the sampler unguided.
+                    if (std::isfinite(solved->value(start)))
+                    {
+                        field::GeodesicOptions go;
+                        go.stopRadius = field::Geodesic::gridStopRadius(*solved);
+                        field::GeodesicResult r = field::Geodesic(*solved, robot).backtrack(start, go);
+                        if (r.reachedSeed && r.path.size() >= 2)
+                        {
+                            guide.assign(r.path.begin(), r.path.end());
+                        }
+                    }
+                }
                 if (!mask.empty())
                 {
                     fields.push_back(std::make_shared<ObstacleMarginField>(solved, grid, mask));
@@ -145,7 +163,17 @@ namespace ompl_kef
                     fields.push_back(solved);
                 }
             }
-            return std::make_shared<base::FieldHeuristic>(fields, options.scale);
+            auto heuristic = std::make_shared<base::FieldHeuristic>(fields, options.scale);
+            if (!guide.empty())
+            {
+                double h = 0.0;
+                for (unsigned int k = 0; k < grid.dimension(); ++k)
+                {
+                    h = std::max(h, grid.spacing(k));
+                }
+                heuristic->setGuide(std::move(guide), options.guideRadiusCells * h, options.guideFraction);
+            }
+            return heuristic;
         }
     }  // namespace geometric
 }  // namespace ompl_kef

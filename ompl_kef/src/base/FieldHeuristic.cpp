@@ -125,5 +125,61 @@ namespace ompl_kef
             }
             return scale_ * best;
         }
+        void FieldHeuristic::setGuide(std::vector<Eigen::VectorXd> path, double radius, double fraction)
+        {
+            if (path.size() < 2)
+            {
+                throw Exception("field heuristic guide",
+                                std::to_string(path.size()) + " points; expected a path of at least two");
+            }
+            for (std::size_t i = 0; i < path.size(); ++i)
+            {
+                if (static_cast<unsigned int>(path[i].size()) != dimension() || !path[i].allFinite())
+                {
+                    throw Exception("field heuristic guide", "point " + std::to_string(i) + " has " +
+                                                                 std::to_string(path[i].size()) +
+                                                                 " entries or is not finite; expected " +
+                                                                 std::to_string(dimension()) + " finite joints");
+                }
+            }
+            if (!(radius >= 0.0 && std::isfinite(radius)))
+            {
+                throw Exception("field heuristic guide",
+                                "tube radius " + std::to_string(radius) + "; expected a finite value >= 0");
+            }
+            if (!(fraction >= 0.0 && fraction < 1.0))
+            {
+                throw Exception("field heuristic guide", "fraction " + std::to_string(fraction) + "; expected [0, 1)");
+            }
+            guideArc_.assign(path.size(), 0.0);
+            for (std::size_t i = 1; i < path.size(); ++i)
+            {
+                guideArc_[i] = guideArc_[i - 1] + (path[i] - path[i - 1]).norm();
+            }
+            guide_ = std::move(path);
+            guideRadius_ = radius;
+            guideFraction_ = fraction;
+        }
+
+        void FieldHeuristic::guidePoint(double t, double *out) const
+        {
+            if (guide_.size() < 2)
+            {
+                return;
+            }
+            const double total = guideArc_.back();
+            const double s = std::min(std::max(t, 0.0), 1.0) * total;
+            // The segment [i - 1, i] holding arc length s.
+            std::size_t i =
+                static_cast<std::size_t>(std::upper_bound(guideArc_.begin(), guideArc_.end(), s) - guideArc_.begin());
+            i = std::min(std::max<std::size_t>(i, 1), guide_.size() - 1);
+            const double len = guideArc_[i] - guideArc_[i - 1];
+            const double f = len > 0.0 ? (s - guideArc_[i - 1]) / len : 0.0;
+            const Eigen::VectorXd &a = guide_[i - 1], &b = guide_[i];
+            for (Eigen::Index k = 0; k < a.size(); ++k)
+            {
+                out[k] = a[k] + f * (b[k] - a[k]);
+            }
+        }
     }  // namespace base
 }  // namespace ompl_kef

@@ -103,8 +103,28 @@ namespace ompl_kef
             {
                 return false;  // no state can lie on a path cheaper than maxCost
             }
+            const FieldHeuristic *guide = objective_->fieldHeuristic() && objective_->fieldHeuristic()->hasGuide() &&
+                                                  objective_->heuristicMode() == HeuristicMode::FIELD
+                                              ? objective_->fieldHeuristic().get()
+                                              : nullptr;
             for (unsigned int iter = 0; iter < numIters_; ++iter)
             {
+                if (guide != nullptr && rng_.uniform01() < guide->guideFraction())
+                {
+                    // A candidate from the guide's tube (FieldHeuristic::setGuide()), under the same rejection.
+                    double *x = statePtr->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                    guide->guidePoint(rng_.uniform01(), x);
+                    for (unsigned int i = 0; i < n_; ++i)
+                    {
+                        x[i] += guide->guideRadius() * rng_.gaussian01();
+                    }
+                    if (space.satisfiesBounds(statePtr) &&
+                        (!finite || objective_->isCostBetterThan(heuristicSolnCost(statePtr), maxCost)))
+                    {
+                        return true;
+                    }
+                    continue;
+                }
                 if (useBox)
                 {
                     baseSampler_->sampleUniform(statePtr);

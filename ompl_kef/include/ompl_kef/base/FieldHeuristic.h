@@ -70,6 +70,32 @@ namespace ompl_kef
             /** \brief Whether this heuristic reads a pairwise field. */
             bool isPairwise() const { return static_cast<bool>(pairwise_); }
 
+            /** \brief Sets a guide for informed sampling: \p path (joint configurations, at least two, all of
+                this field's dimension), normally the field's own backtracked geodesic from the start to the goal
+                (field::Geodesic), with a tube of Gaussian radius \p radius (joint units, >= 0) around it; the
+                kinetic-energy informed sampler draws the fraction \p fraction (in [0, 1)) of its candidates from
+                that tube and the rest from its usual informed set, and applies its cost-shell rejection to both.
+                The uniform share keeps the samples dense in the informed set (asymptotic optimality); the tube
+                puts BIT*'s batches where the near-optimal path is, so that its straight edges can follow the
+                curved geodesic early (planar2, 0.1 s: see FastMarchingHeuristicOptions::guideFraction). Set
+                before planning (not thread-safe against concurrent queries).
+                \throws ompl_kef::Exception on fewer than two points, a wrong dimension, a non-finite point, a
+                negative radius or a fraction outside [0, 1). */
+            void setGuide(std::vector<Eigen::VectorXd> path, double radius, double fraction);
+
+            /** \brief Whether a guide is set (setGuide()) with a positive fraction. */
+            bool hasGuide() const { return guideFraction_ > 0.0 && guide_.size() >= 2; }
+
+            /** \brief The guide's tube radius. */
+            double guideRadius() const { return guideRadius_; }
+
+            /** \brief The share of the informed sampler's candidates drawn from the guide's tube. */
+            double guideFraction() const { return guideFraction_; }
+
+            /** \brief The guide's point at the fraction \p t in [0, 1] of its joint-space arc length, into \p out
+                (dimension() entries). Allocation-free; nothing is written when there is no guide. */
+            void guidePoint(double t, double *out) const;
+
         private:
             /** \brief U_i(q) through a small per-thread memo of recent points. */
             double landmarkValue(std::size_t i, const Eigen::Ref<const Eigen::VectorXd> &q) const;
@@ -78,6 +104,10 @@ namespace ompl_kef
             field::PairwiseEnergyFieldConstPtr pairwise_;
             double scale_;
             std::uint64_t id_{0};
+            std::vector<Eigen::VectorXd> guide_;
+            std::vector<double> guideArc_;  // cumulative joint-space arc length, guideArc_[0] = 0
+            double guideRadius_{0.0};
+            double guideFraction_{0.0};
         };
     }  // namespace base
 }  // namespace ompl_kef

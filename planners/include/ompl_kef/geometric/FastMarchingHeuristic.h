@@ -23,6 +23,11 @@ namespace ompl_kef
             bool seedStart{true};
             /** \brief Fill the obstacle mask from the space information's validity checker. */
             bool obstacleMask{true};
+            /** \brief Share of the informed sampler's candidates drawn around the goal field's backtracked
+                geodesic from the start (base::FieldHeuristic::setGuide()); 0 turns the guide off. */
+            double guideFraction{0.5};
+            /** \brief Gaussian radius of the guide's tube, in grid cells (of the widest axis). */
+            double guideRadiusCells{1.0};
         };
 
         /** \brief The fast-marching grid over \p robot's joint box, \p nodesPerJoint nodes per joint, continuous
