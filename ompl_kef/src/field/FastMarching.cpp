@@ -234,6 +234,8 @@ namespace ompl_kef
                     ++accepted;
                     grid.multiIndex(x, mx);
                     const bool fast = scheme.interior(mx, stencil.reach());
+                    // Every y = x -/+ e then lies fastCells() or more cells inside the box as well.
+                    const bool yInterior = scheme.interior(mx, stencil.reach() + scheme.fastCells());
                     for (std::size_t id = 0; id < offsets; ++id)
                     {
                         for (int sign = 1; sign >= -1; sign -= 2)
@@ -270,7 +272,7 @@ namespace ompl_kef
                                     my[k] = mx[k] - sign * table[id][static_cast<std::size_t>(k)];
                                 }
                             }
-                            const double v = scheme.update(y, my);
+                            const double v = scheme.update(y, my, yInterior);
                             if (v < uu[y])
                             {
                                 uu[y] = v;

@@ -77,18 +77,22 @@ namespace ompl_kef
                 base = 0.0;
             }
             double acc = 0.0, wsum = 0.0;
-            forEachCorner<Dim>(grid_, cell, frac, [&](const int *m, double weight) {
-                const double u = values_[grid_.index(m)];
-                if (!std::isfinite(u))
-                {
-                    return;
-                }
-                double x[Dim];
-                scheme.nodePoint(m, x);
-                const double r = s >= 0 ? u - scheme.seedDistance(seeds_[static_cast<std::size_t>(s)], x, nullptr) : u;
-                acc += weight * r;
-                wsum += weight;
-            });
+            forEachCorner<Dim>(grid_, cell, frac,
+                               [&](const int *m, double weight)
+                               {
+                                   const double u = values_[grid_.index(m)];
+                                   if (!std::isfinite(u))
+                                   {
+                                       return;
+                                   }
+                                   double x[Dim];
+                                   scheme.nodePoint(m, x);
+                                   const double r =
+                                       s >= 0 ? u - scheme.seedDistance(seeds_[static_cast<std::size_t>(s)], x, nullptr)
+                                              : u;
+                                   acc += weight * r;
+                                   wsum += weight;
+                               });
             if (!(wsum > 0.0))
             {
                 return std::numeric_limits<double>::infinity();
@@ -116,25 +120,27 @@ namespace ompl_kef
             }
             Vec acc = Vec::Zero();
             double wsum = 0.0;
-            forEachCorner<Dim>(grid_, cell, frac, [&](const int *m, double weight) {
-                const std::size_t node = grid_.index(m);
-                const double u = values_[node];
-                Vec gc;
-                if (!std::isfinite(u) || !scheme.gradient(node, m, u, gc))
-                {
-                    return;
-                }
-                if (s >= 0)
-                {
-                    double x[Dim];
-                    Vec gs;
-                    scheme.nodePoint(m, x);
-                    scheme.seedDistance(seeds_[static_cast<std::size_t>(s)], x, &gs);
-                    gc -= gs;
-                }
-                acc += weight * gc;
-                wsum += weight;
-            });
+            forEachCorner<Dim>(grid_, cell, frac,
+                               [&](const int *m, double weight)
+                               {
+                                   const std::size_t node = grid_.index(m);
+                                   const double u = values_[node];
+                                   Vec gc;
+                                   if (!std::isfinite(u) || !scheme.gradient(node, m, u, gc))
+                                   {
+                                       return;
+                                   }
+                                   if (s >= 0)
+                                   {
+                                       double x[Dim];
+                                       Vec gs;
+                                       scheme.nodePoint(m, x);
+                                       scheme.seedDistance(seeds_[static_cast<std::size_t>(s)], x, &gs);
+                                       gc -= gs;
+                                   }
+                                   acc += weight * gc;
+                                   wsum += weight;
+                               });
             if (!(wsum > 0.0))
             {
                 return false;

@@ -219,8 +219,8 @@ namespace ompl_kef
 
                 /** \brief The candidate terms at node \p node (per-axis indices \p m): for each stencil offset
                     the upwind accepted neighbour, with the second-order and factorisation corrections.
-                    Returns the number of terms written to \p terms. */
-                int collect(std::size_t node, const int *m, Term<Dim> *terms) const
+                    Returns the number of terms written to \p terms. \p knownInterior: see update(). */
+                int collect(std::size_t node, const int *m, Term<Dim> *terms, bool knownInterior = false) const
                 {
                     const float *rho = rho_ + node * K;
                     const std::uint8_t *ids = ids_ + node * K;
@@ -240,7 +240,7 @@ namespace ompl_kef
                     }
                     constexpr double INF = std::numeric_limits<double>::infinity();
                     int count = 0;
-                    const bool fast = interior(m, fastCells_);
+                    const bool fast = knownInterior || interior(m, fastCells_);
                     for (int t = 0; t < K; ++t)
                     {
                         const float r = rho[t];
@@ -387,11 +387,12 @@ namespace ompl_kef
                     return u;
                 }
 
-                /** \brief The scheme's value at a node from its accepted neighbours. */
-                double update(std::size_t node, const int *m) const
+                /** \brief The scheme's value at a node from its accepted neighbours; \p knownInterior: the
+                    caller knows interior(m, fastCells()) holds. */
+                double update(std::size_t node, const int *m, bool knownInterior = false) const
                 {
                     Term<Dim> terms[K];
-                    const int count = collect(node, m, terms);
+                    const int count = collect(node, m, terms, knownInterior);
                     return solve(terms, count);
                 }
 
@@ -446,6 +447,10 @@ namespace ompl_kef
                 }
 
                 const Grid &grid() const { return grid_; }
+
+                /** \brief The margin, in cells, of interior() that lets collect() find every neighbour (up to
+                    x +/- 2 e at second order) by a linear offset. */
+                int fastCells() const { return fastCells_; }
 
             private:
                 const Grid &grid_;

@@ -1,10 +1,9 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <ompl/util/Console.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/field/ObstacleMask.h>
 #include <ompl_kef/io/PathCsv.h>
-
-#include <ompl/util/Console.h>
 
 #include <atomic>
 #include <fstream>
@@ -26,7 +25,8 @@ namespace ompl_kef
                 std::vector<std::uint8_t> mask(grid.size(), 0);
                 const unsigned int workers = std::max(1u, threads);
                 std::atomic<std::size_t> done{0};
-                auto work = [&](unsigned int w) {
+                auto work = [&](unsigned int w)
+                {
                     auto isValid = makeWorker();
                     int multi[Grid::MAX_DIMENSION];
                     Eigen::VectorXd q(grid.dimension());
@@ -84,17 +84,20 @@ namespace ompl_kef
                 throw Exception("ObstacleMask", "state space '" + space->getName() +
                                                     "' is not set up; call SpaceInformation::setup() first");
             }
-            return fillMask(grid, threads, progress, [&] {
-                // One state per worker thread, freed when the worker ends.
-                std::shared_ptr<ompl::base::State> state(space->allocState(),
-                                                         [&space](ompl::base::State *s) { space->freeState(s); });
-                std::vector<double> reals(grid.dimension());
-                return [state, reals, &space, &checker](const Eigen::VectorXd &q) mutable {
-                    std::copy(q.data(), q.data() + q.size(), reals.begin());
-                    space->copyFromReals(state.get(), reals);
-                    return checker.isValid(state.get());
-                };
-            });
+            return fillMask(grid, threads, progress,
+                            [&]
+                            {
+                                // One state per worker thread, freed when the worker ends.
+                                std::shared_ptr<ompl::base::State> state(
+                                    space->allocState(), [&space](ompl::base::State *s) { space->freeState(s); });
+                                std::vector<double> reals(grid.dimension());
+                                return [state, reals, &space, &checker](const Eigen::VectorXd &q) mutable
+                                {
+                                    std::copy(q.data(), q.data() + q.size(), reals.begin());
+                                    space->copyFromReals(state.get(), reals);
+                                    return checker.isValid(state.get());
+                                };
+                            });
         }
 
         std::string ObstacleMask::describe(const Grid &grid)

@@ -53,17 +53,24 @@ namespace ompl_kef
             {
                 return false;
             }
-            Eigen::Vector2i b[3] = {Eigen::Vector2i(1, 0), Eigen::Vector2i(0, 1), Eigen::Vector2i(-1, -1)};
-            if (warmStart && (out.superbase[0] + out.superbase[1] + out.superbase[2]).isZero() &&
-                std::abs(out.superbase[0][0] * out.superbase[1][1] - out.superbase[0][1] * out.superbase[1][0]) == 1)
+            // The superbase as scalars: b_i = (x[i], y[i]); x^T D y written out (called a few times per node of
+            // the grid, so no Eigen temporaries).
+            int x[3] = {1, 0, -1}, y[3] = {0, 1, -1};
+            const auto &w = out.superbase;
+            if (warmStart && (w[0] + w[1] + w[2]).isZero() && std::abs(w[0][0] * w[1][1] - w[0][1] * w[1][0]) == 1)
             {
                 for (int i = 0; i < 3; ++i)
                 {
-                    b[i] = out.superbase[static_cast<std::size_t>(i)];
+                    x[i] = w[static_cast<std::size_t>(i)][0];
+                    y[i] = w[static_cast<std::size_t>(i)][1];
                 }
             }
-            auto dot = [&D](const Eigen::Vector2i &x, const Eigen::Vector2i &y)
-            { return x.cast<double>().dot(D * y.cast<double>()); };
+            const double d00 = D(0, 0), d01 = D(0, 1), d10 = D(1, 0), d11 = D(1, 1);
+            auto dot = [&](int i, int j)
+            {
+                const double xj = x[j], yj = y[j];
+                return x[i] * (d00 * xj + d01 * yj) + y[i] * (d10 * xj + d11 * yj);
+            };
             int it = 0;
             for (;;)
             {
@@ -71,12 +78,14 @@ namespace ompl_kef
                 for (int i = 0; i < 3 && !flipped; ++i)
                 {
                     const int j = (i + 1) % 3, k = (i + 2) % 3;
-                    if (dot(b[i], b[j]) > 0.0)
+                    if (dot(i, j) > 0.0)
                     {
-                        const Eigen::Vector2i bi = b[i], bj = b[j];
-                        b[i] = -bi;
-                        b[j] = bj;
-                        b[k] = bi - bj;
+                        // (b_i, b_j, b_k) -> (-b_i, b_j, b_i - b_j)
+                        const int xi = x[i], yi = y[i];
+                        x[i] = -xi;
+                        y[i] = -yi;
+                        x[k] = xi - x[j];
+                        y[k] = yi - y[j];
                         flipped = true;
                     }
                 }
@@ -92,9 +101,9 @@ namespace ompl_kef
             for (int k = 0; k < 3; ++k)
             {
                 const int i = (k + 1) % 3, j = (k + 2) % 3;
-                out.weights[k] = std::max(0.0, -dot(b[i], b[j]));
-                out.offsets[k] = Eigen::Vector2i(-b[k][1], b[k][0]);
-                out.superbase[static_cast<std::size_t>(k)] = b[k];
+                out.weights[static_cast<std::size_t>(k)] = std::max(0.0, -dot(i, j));
+                out.offsets[static_cast<std::size_t>(k)] = Eigen::Vector2i(-y[k], x[k]);
+                out.superbase[static_cast<std::size_t>(k)] = Eigen::Vector2i(x[k], y[k]);
             }
             out.iterations = it;
             return true;
