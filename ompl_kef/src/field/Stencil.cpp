@@ -200,9 +200,21 @@ namespace ompl_kef
                 std::array<Stencil::Offset, K> previous{};
                 std::array<std::uint8_t, K> previousIds{};
                 bool havePrevious = false;
+                // m: the per-axis indices of node, advanced with the node (axis 0 fastest) instead of divided out.
                 std::array<int, Grid::MAX_DIMENSION> m{};
                 for (std::size_t node = 0; node < grid.size(); ++node)
                 {
+                    if (node > 0)
+                    {
+                        for (int k = 0; k < Dim; ++k)
+                        {
+                            if (++m[k] < static_cast<int>(grid.count(static_cast<unsigned int>(k))))
+                            {
+                                break;
+                            }
+                            m[k] = 0;
+                        }
+                    }
                     float *w = &weights[node * K];
                     std::uint8_t *id = &ids[node * K];
                     if (!forbidden.empty() && forbidden[node] != 0)
@@ -214,7 +226,6 @@ namespace ompl_kef
                         }
                         continue;
                     }
-                    grid.multiIndex(node, m.data());
                     for (int k = 0; k < Dim; ++k)
                     {
                         q[k] = grid.coordinate(static_cast<unsigned int>(k), m[k]);
