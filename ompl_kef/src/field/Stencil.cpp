@@ -46,15 +46,31 @@ namespace ompl_kef
             }
         }  // namespace
 
-        bool sellingDecomposition(const Eigen::Matrix2d &D, SellingDecomposition<2> &out, int maxIterations)
+        bool sellingDecomposition(const Eigen::Matrix2d &D, SellingDecomposition<2> &out, int maxIterations,
+                                  bool warmStart)
         {
             if (!isPositiveDefinite<2>(D))
             {
                 return false;
             }
-            Eigen::Vector2i b[3] = {Eigen::Vector2i(1, 0), Eigen::Vector2i(0, 1), Eigen::Vector2i(-1, -1)};
-            auto dot = [&D](const Eigen::Vector2i &x, const Eigen::Vector2i &y)
-            { return x.cast<double>().dot(D * y.cast<double>()); };
+            // The superbase as scalars: b_i = (x[i], y[i]); x^T D y written out (called a few times per node of
+            // the grid, so no Eigen temporaries).
+            int x[3] = {1, 0, -1}, y[3] = {0, 1, -1};
+            const auto &w = out.superbase;
+            if (warmStart && (w[0] + w[1] + w[2]).isZero() && std::abs(w[0][0] * w[1][1] - w[0][1] * w[1][0]) == 1)
+            {
+                for (int i = 0; i < 3; ++i)
+                {
+                    x[i] = w[static_cast<std::size_t>(i)][0];
+                    y[i] = w[static_cast<std::size_t>(i)][1];
+                }
+            }
+            const double d00 = D(0, 0), d01 = D(0, 1), d10 = D(1, 0), d11 = D(1, 1);
+            auto dot = [&](int i, int j)
+            {
+                const double xj = x[j], yj = y[j];
+                return x[i] * (d00 * xj + d01 * yj) + y[i] * (d10 * xj + d11 * yj);
+            };
             int it = 0;
             for (;;)
             {
@@ -62,12 +78,14 @@ namespace ompl_kef
                 for (int i = 0; i < 3 && !flipped; ++i)
                 {
                     const int j = (i + 1) % 3, k = (i + 2) % 3;
-                    if (dot(b[i], b[j]) > 0.0)
+                    if (dot(i, j) > 0.0)
                     {
-                        const Eigen::Vector2i bi = b[i], bj = b[j];
-                        b[i] = -bi;
-                        b[j] = bj;
-                        b[k] = bi - bj;
+                        // (b_i, b_j, b_k) -> (-b_i, b_j, b_i - b_j)
+                        const int xi = x[i], yi = y[i];
+                        x[i] = -xi;
+                        y[i] = -yi;
+                        x[k] = xi - x[j];
+                        y[k] = yi - y[j];
                         flipped = true;
                     }
                 }
@@ -83,14 +101,16 @@ namespace ompl_kef
             for (int k = 0; k < 3; ++k)
             {
                 const int i = (k + 1) % 3, j = (k + 2) % 3;
-                out.weights[k] = std::max(0.0, -dot(b[i], b[j]));
-                out.offsets[k] = Eigen::Vector2i(-b[k][1], b[k][0]);
+                out.weights[static_cast<std::size_t>(k)] = std::max(0.0, -dot(i, j));
+                out.offsets[static_cast<std::size_t>(k)] = Eigen::Vector2i(-y[k], x[k]);
+                out.superbase[static_cast<std::size_t>(k)] = Eigen::Vector2i(x[k], y[k]);
             }
             out.iterations = it;
             return true;
         }
 
-        bool sellingDecomposition(const Eigen::Matrix3d &D, SellingDecomposition<3> &out, int maxIterations)
+        bool sellingDecomposition(const Eigen::Matrix3d &D, SellingDecomposition<3> &out, int maxIterations,
+                                  bool warmStart)
         {
             if (!isPositiveDefinite<3>(D))
             {
@@ -98,6 +118,19 @@ namespace ompl_kef
             }
             Eigen::Vector3i b[4] = {Eigen::Vector3i(1, 0, 0), Eigen::Vector3i(0, 1, 0), Eigen::Vector3i(0, 0, 1),
                                     Eigen::Vector3i(-1, -1, -1)};
+            if (warmStart)
+            {
+                const auto &w = out.superbase;
+                Eigen::Matrix3i B;
+                B << w[0], w[1], w[2];
+                if ((w[0] + w[1] + w[2] + w[3]).isZero() && std::abs(B.determinant()) == 1)
+                {
+                    for (int i = 0; i < 4; ++i)
+                    {
+                        b[i] = w[static_cast<std::size_t>(i)];
+                    }
+                }
+            }
             auto dot = [&D](const Eigen::Vector3i &x, const Eigen::Vector3i &y)
             { return x.cast<double>().dot(D * y.cast<double>()); };
             static constexpr int PAIRS[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
@@ -132,6 +165,10 @@ namespace ompl_kef
                 out.weights[t] = std::max(0.0, -dot(b[p[0]], b[p[1]]));
                 out.offsets[t] = b[p[2]].cross(b[p[3]]);
             }
+            for (int i = 0; i < 4; ++i)
+            {
+                out.superbase[static_cast<std::size_t>(i)] = b[i];
+            }
             out.iterations = it;
             return true;
         }
@@ -163,9 +200,21 @@ namespace ompl_kef
                 std::array<Stencil::Offset, K> previous{};
                 std::array<std::uint8_t, K> previousIds{};
                 bool havePrevious = false;
+                // m: the per-axis indices of node, advanced with the node (axis 0 fastest) instead of divided out.
                 std::array<int, Grid::MAX_DIMENSION> m{};
                 for (std::size_t node = 0; node < grid.size(); ++node)
                 {
+                    if (node > 0)
+                    {
+                        for (int k = 0; k < Dim; ++k)
+                        {
+                            if (++m[k] < static_cast<int>(grid.count(static_cast<unsigned int>(k))))
+                            {
+                                break;
+                            }
+                            m[k] = 0;
+                        }
+                    }
                     float *w = &weights[node * K];
                     std::uint8_t *id = &ids[node * K];
                     if (!forbidden.empty() && forbidden[node] != 0)
@@ -177,7 +226,6 @@ namespace ompl_kef
                         }
                         continue;
                     }
-                    grid.multiIndex(node, m.data());
                     for (int k = 0; k < Dim; ++k)
                     {
                         q[k] = grid.coordinate(static_cast<unsigned int>(k), m[k]);
@@ -186,7 +234,7 @@ namespace ompl_kef
                     Dp = M.inverse();
                     Dp = (hinv.asDiagonal() * Dp * hinv.asDiagonal()).eval();
                     Dp = (0.5 * (Dp + Dp.transpose())).eval();
-                    if (!sellingDecomposition(Dp, dec))
+                    if (!sellingDecomposition(Dp, dec, 200, havePrevious))
                     {
                         std::ostringstream msg;
                         msg << "M(q) at q = (" << q.transpose() << ") is not symmetric positive definite "
