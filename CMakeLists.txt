@@ -12,6 +12,7 @@ endif()
 option(BUILD_SHARED_LIBS "Build the ompl_kef libraries as shared libraries" ON)
 option(OMPL_KEF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OMPL_KEF_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(OMPL_KEF_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only; scripts/test-fuzzers)" OFF)
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -49,6 +50,9 @@ if(OMPL_KEF_BUILD_TESTS)
 endif()
 if(OMPL_KEF_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)
+endif()
+if(OMPL_KEF_BUILD_FUZZERS)
+    add_subdirectory(tests/fuzz)
 endif()
 
 # ---- Install and package config, so that find_package(ompl_kef) works ---------------------------------

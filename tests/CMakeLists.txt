@@ -43,6 +43,7 @@ add_test(NAME cmake_export_consumer
                  -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
                  -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+                 "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(cmake_export_consumer PROPERTIES TIMEOUT 900 LABELS "install")
 ompl_kef_add_test(test_field field/test_fast_marching.cpp field/test_geodesic.cpp
@@ -51,3 +52,7 @@ ompl_kef_add_test(test_base base/test_state_space.cpp base/test_objective.cpp ba
                   LIBS ompl_kef::core)
 ompl_kef_add_test(test_planners planners/test_bitstar_regression.cpp planners/test_planners.cpp
                   planners/test_scene_planning.cpp planners/test_kef_planner.cpp LIBS ompl_kef::planners)
+# Two threads planning with one shared robot, scene and field; scripts/test-tsan runs it under ThreadSanitizer.
+ompl_kef_add_test(test_threads planners/test_thread_safety.cpp LIBS ompl_kef::planners ompl_kef::collision)
+ompl_kef_add_test(test_determinism planners/test_determinism.cpp LIBS ompl_kef::planners ompl_kef::collision)
+ompl_kef_add_test(test_limits limits/test_limits.cpp LIBS ompl_kef::planners ompl_kef::collision)

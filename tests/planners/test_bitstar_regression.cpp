@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "PlanarProblem.h"
+#include "TestTimeScale.h"
 
 namespace
 {
@@ -116,7 +117,7 @@ TEST(BitstarRegression, KineticEnergyObjectiveConverges)
     // The shipped objective (consistent cost-to-go, direct informed sampler) on the Riemannian state space.
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     auto ks = kef_test::paperSetup("BITstar");
-    ASSERT_EQ(ks->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(ks->solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_LT(ks->solutionMetricLength(), 1.03 * kef_test::GEODESIC_LENGTH);
     EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH);
 }

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "PlanarProblem.h"
+#include "TestTimeScale.h"
 
 namespace
 {
@@ -25,8 +26,8 @@ TEST(Planners, EnergyOptimalVersusLengthOptimal)
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     auto energy = kef_test::paperSetup("RRTstar", "energy");
     auto length = kef_test::paperSetup("RRTstar", "length");
-    ASSERT_EQ(energy->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
-    ASSERT_EQ(length->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(energy->solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(length->solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     const auto pe = energy->solutionJointPath(), pl = length->solutionJointPath();
     EXPECT_LT(energy->metricLength(pe), energy->metricLength(pl));
     EXPECT_LT(ompl_kef::robots::pathEuclideanLength(pl), ompl_kef::robots::pathEuclideanLength(pe));
@@ -42,7 +43,7 @@ TEST(Planners, EveryPlannerByNameBeatsTheStraightLine)
     for (const std::string &name : ompl_kef::geometric::plannerNames())
     {
         auto ks = kef_test::paperSetup(name);
-        ASSERT_EQ(ks->solve(0.5), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
+        ASSERT_EQ(ks->solve(kef_test::planTime(0.5)), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
         EXPECT_TRUE(ks->getSolutionPath().check()) << name;
         EXPECT_LT(ks->solutionMetricLength(), 0.97 * kef_test::STRAIGHT_LINE_LENGTH) << name;
         EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH) << name;
@@ -59,7 +60,7 @@ TEST(Planners, PathsAroundTwoDiscsAreValid)
             [](const ompl::base::State *s)
             { return outsideDiscs(s->as<ompl::base::RealVectorStateSpace::StateType>()->values); });
         ks->getSpaceInformation()->setStateValidityCheckingResolution(0.002);
-        ASSERT_EQ(ks->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
+        ASSERT_EQ(ks->solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
         auto path = ks->getSolutionPath();
         path.interpolate();
         for (std::size_t i = 0; i < path.getStateCount(); ++i)
@@ -111,7 +112,7 @@ TEST(Planners, BitstarWithTheFieldHeuristicKeepsItsPath)
     {
         auto ks = kef_test::paperSetup("BITstar");
         ks->setHeuristic(ompl_kef::base::HeuristicMode::FIELD, field);
-        ASSERT_EQ(ks->solve(0.3), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_EQ(ks->solve(kef_test::planTime(0.3)), ompl::base::PlannerStatus::EXACT_SOLUTION);
         EXPECT_LT(ks->solutionMetricLength(), 1.02 * kef_test::GEODESIC_LENGTH);
         EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH);
     }
@@ -125,7 +126,7 @@ TEST(Planners, BenchmarkLogsTheMetricLength)
     ompl::tools::Benchmark b(*ks, "planar2");
     b.addPlanner(ompl_kef::geometric::allocatePlanner("RRTstar", ks->getSpaceInformation()));
     ompl_kef::geometric::addMetricLengthProperties(b, ks->robot());
-    ompl::tools::Benchmark::Request req(0.2, 1000.0, 1, 0.05, false, false, false);
+    ompl::tools::Benchmark::Request req(kef_test::planTime(0.2), 1000.0, 1, 0.05, false, false, false);
     b.benchmark(req);
     const auto &run = b.getRecordedExperimentData().planners.at(0).runs.at(0);
     ASSERT_EQ(run.count("metric length REAL"), 1u);

@@ -5,7 +5,8 @@
 // filled by the planner's own validity checker) both avoid it, and they agree in metric length.
 
 #include <gtest/gtest.h>
-
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/RandomNumbers.h>
 #include <ompl_kef/collision/CollisionLibrary.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/SceneFile.h>
@@ -17,8 +18,7 @@
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/util/RandomNumbers.h>
+#include "TestTimeScale.h"
 
 using namespace ompl_kef;
 
@@ -68,7 +68,7 @@ TEST(ScenePlanning, PlannerAndFieldAvoidTheSameWorkspaceObstacle)
 
     // The planner: an exact, valid, energy-optimal path around the same obstacle.
     ompl::RNG::setSeed(3);
-    ASSERT_EQ(ks.solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     ompl::geometric::PathGeometric path = ks.getSolutionPath();
     path.interpolate();
     robots::JointPath planned;

@@ -1,6 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/neural/EikonalTrainer.h>
 #include <ompl_kef/field/neural/NeuralRandom.h>
 #include <ompl_kef/field/neural/RiemannianMala.h>
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <thread>
 
 #ifdef _OPENMP
@@ -270,6 +272,19 @@ namespace ompl_kef
                                 "learning rates and at least one MALA chain");
             }
             const unsigned int n = robot->dimension();
+            // The batch's pair coordinates (two n x B matrices) are allocated at once: refuse a batch that cannot
+            // fit in the available memory before allocating it (a huge batch would otherwise end in bad_alloc, or
+            // in the kernel's out-of-memory killer).
+            const double batchBytes = 2.0 * n * static_cast<double>(options.batchSize) * sizeof(double);
+            const std::size_t available = FastMarching::availableMemory();
+            if (available != 0 && batchBytes > 0.5 * static_cast<double>(available))
+            {
+                std::ostringstream what;
+                what << "a batch of " << options.batchSize << " pairs needs " << batchBytes
+                     << " bytes of pair coordinates; expected at most half of the " << available
+                     << " bytes of available memory";
+                throw Exception("training options", what.str());
+            }
             const Eigen::VectorXd &lower = robot->lowerBounds(), &upper = robot->upperBounds();
             for (unsigned int i = 0; i < n; ++i)
             {

@@ -81,7 +81,8 @@ namespace ompl_kef
         /** \brief Trains a NeuralEnergyField for \p robot with Adam on the loss of Eq. (7), mixing uniform
             and Riemannian MALA pairs (Sec. III-C). Deterministic for options.seed, whatever the thread count.
             \param[in] progress called after every step (may be empty).
-            \throws ompl_kef::Exception on bad options. */
+            \throws ompl_kef::Exception on bad options, or when the batch (16 n bytes per pair) would need more than
+                half of the available memory (refused before allocating). */
         std::shared_ptr<NeuralEnergyField> trainEikonalField(
             const robots::RobotModelConstPtr &robot, const NetworkArchitecture &architecture,
             const TrainingOptions &options, const std::function<void(const TrainingProgress &)> &progress = {});

@@ -1,0 +1,193 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+// Limits: inputs far larger than the usual ones either work (with an oracle for the result) or are refused with an
+// ompl_kef::Exception naming the thing and the limit, before anything large is allocated. None may crash or hang.
+
+#include <gtest/gtest.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/CollisionLibrary.h>
+#include <ompl_kef/collision/SceneFile.h>
+#include <ompl_kef/field/FastMarching.h>
+#include <ompl_kef/field/Grid.h>
+#include <ompl_kef/field/neural/EikonalTrainer.h>
+#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
+#include <Eigen/Eigenvalues>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "TestTimeScale.h"
+
+using namespace ompl_kef;
+
+namespace
+{
+    /** Whether \p f throws an ompl_kef::Exception whose message holds every one of \p words. */
+    template <typename F>
+    ::testing::AssertionResult throwsNaming(F f, std::initializer_list<const char *> words)
+    {
+        try
+        {
+            f();
+        }
+        catch (const Exception &e)
+        {
+            const std::string what = e.what();
+            for (const char *w : words)
+            {
+                if (what.find(w) == std::string::npos)
+                {
+                    return ::testing::AssertionFailure() << "message lacks '" << w << "': " << what;
+                }
+            }
+            return ::testing::AssertionSuccess();
+        }
+        return ::testing::AssertionFailure() << "no ompl_kef::Exception";
+    }
+}  // namespace
+
+TEST(Limits, GridBeyondMemoryIsRefusedBeforeAllocation)
+{
+    const auto planar2 = robots::loadRobot("planar2");
+    // 60,000 x 60,000 nodes (within the 2^32 node indices): 158 GB of solver arrays.
+    const field::Grid huge(planar2->lowerBounds(), planar2->upperBounds(), {60000, 60000});
+    EXPECT_TRUE(throwsNaming([&] { field::FastMarching(*planar2, huge).solve(); }, {"grid", "bytes"}));
+    // 10^6 x 10^6 nodes: more than the 32-bit node indices address, refused whatever the memory.
+    const field::Grid tooMany(planar2->lowerBounds(), planar2->upperBounds(), {1000000, 1000000});
+    EXPECT_TRUE(throwsNaming([&] { field::FastMarching(*planar2, tooMany).solve(); }, {"grid", "2^32"}));
+    // A small grid against a small explicit limit: refused the same way.
+    field::FastMarchingOptions tight;
+    tight.memoryLimit = 1 << 20;
+    const field::Grid medium(planar2->lowerBounds(), planar2->upperBounds(), {401, 401});
+    EXPECT_TRUE(throwsNaming([&] { field::FastMarching(*planar2, medium, tight).solve(); }, {"grid", "bytes"}));
+    // Node counts whose product overflows std::size_t are refused by the grid itself.
+    const Eigen::Vector3d lo(0, 0, 0), hi(1, 1, 1);
+    EXPECT_TRUE(throwsNaming([&] { field::Grid(lo, hi, {4000000000u, 4000000000u, 4000000000u}); }, {"grid"}));
+}
+
+TEST(Limits, TrainingBatchBeyondMemoryIsRefusedBeforeAllocation)
+{
+    const auto planar2 = robots::loadRobot("planar2");
+    field::NetworkArchitecture arch;
+    arch.hidden = {4};
+    field::TrainingOptions options;
+    options.steps = 1;
+    options.batchSize = 4000000000u;  // 128 GB of pair coordinates alone
+    options.malaChains = 2;
+    EXPECT_TRUE(throwsNaming([&] { field::trainEikonalField(planar2, arch, options); }, {"batch", "bytes"}));
+}
+
+TEST(Limits, PathOfTenMillionPoints)
+{
+    // Points evenly spaced on one straight segment: the path's metric length equals the segment's. Under the
+    // sanitizers (OMPL_KEF_TEST_TIME_SCALE > 1) the path has 10^6 points, to keep the run short.
+    const std::size_t count = kef_test::timeScale() > 1.0 ? 1000000 : 10000000;
+    const Eigen::Vector2d a(-0.5, -0.8), b(2.5, 2.0);
+    std::string text = "# a straight path\n";
+    text.resize(text.size() + count * 52);
+    char *out = text.data() + 18;
+    const Eigen::Vector2d step = (b - a) / static_cast<double>(count - 1);
+    for (std::size_t i = 0; i < count; ++i)
+    {
+        const Eigen::Vector2d q = i + 1 == count ? b : Eigen::Vector2d(a + step * static_cast<double>(i));
+        out = std::to_chars(out, out + 25, q[0]).ptr;
+        *out++ = ',';
+        out = std::to_chars(out, out + 25, q[1]).ptr;
+        *out++ = '\n';
+    }
+    text.resize(static_cast<std::size_t>(out - text.data()));
+    std::istringstream in(std::move(text));
+    const io::PathFile path = io::parsePathCsv(in, "long.csv", 2);
+    ASSERT_EQ(path.points.size(), count);
+    EXPECT_EQ(path.lines.back(), count + 1);
+    const auto robot = robots::loadRobot("planar2");
+    io::checkPathForRobot(path, *robot);
+    const auto data = robot->createData();
+    const double whole = robots::segmentMetricLength(*robot, *data, a, b);
+    const double summed = robots::pathMetricLength(*robot, *data, path.points);
+    EXPECT_NEAR(summed, whole, 1e-6 * whole);
+}
+
+TEST(Limits, SceneOfTenThousandObstacles)
+{
+    // 9,999 spheres out of the arm's reach (|p| > 4.5) and one in it: every configuration gets the same answer
+    // as with the one reachable sphere alone.
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> angle(-M_PI, M_PI), radius(5.0, 50.0);
+    std::ostringstream many;
+    many << "obstacles:\n  - {type: sphere, radius: 0.3, position: [1.02, 3.68, 0]}\n";
+    for (int i = 1; i < 10000; ++i)
+    {
+        const double t = angle(gen), r = radius(gen);
+        many << "  - {type: sphere, radius: 0.2, position: [" << r * std::cos(t) << ", " << r * std::sin(t)
+             << ", 0]}\n";
+    }
+    const collision::Scene big = collision::parseScene(many.str(), "many.yaml", "");
+    const collision::Scene one = collision::parseScene(
+        "obstacles:\n  - {type: sphere, radius: 0.3, position: [1.02, 3.68, 0]}\n", "one.yaml", "");
+    const auto robot = robots::loadRobot("planar2");
+    const auto bigChecker = collision::makeCollisionChecker("planar2", robot, big);
+    const auto oneChecker = collision::makeCollisionChecker("planar2", robot, one);
+    auto bigData = bigChecker->createData();
+    auto oneData = oneChecker->createData();
+    int colliding = 0;
+    for (int i = 0; i < 300; ++i)
+    {
+        const Eigen::Vector2d q(angle(gen), angle(gen));
+        const bool hit = oneChecker->isColliding(*oneData, q);
+        ASSERT_EQ(bigChecker->isColliding(*bigData, q), hit) << q.transpose();
+        colliding += hit ? 1 : 0;
+    }
+    EXPECT_GT(colliding, 0);  // the reachable sphere is hit by some configurations
+}
+
+TEST(Limits, UrdfOfOneHundredLinks)
+{
+    // A chain of 100 revolute joints (one unit point mass per link, 0.1 m apart): loads, M(q) is symmetric
+    // positive definite, and dM/dq_k matches central differences of M.
+    std::ostringstream urdf;
+    urdf << "<robot name=\"chain100\">\n  <link name=\"base\"/>\n";
+    for (int i = 0; i < 100; ++i)
+    {
+        urdf << "  <link name=\"l" << i << "\"><inertial><origin xyz=\"0.1 0 0\"/><mass value=\"1\"/>"
+             << "<inertia ixx=\"1e-4\" ixy=\"0\" ixz=\"0\" iyy=\"1e-4\" iyz=\"0\" izz=\"1e-4\"/></inertial></link>\n"
+             << "  <joint name=\"j" << i << "\" type=\"revolute\"><parent link=\"" << (i == 0 ? "base" : "l")
+             << (i == 0 ? "" : std::to_string(i - 1)) << "\"/><child link=\"l" << i << "\"/>"
+             << "<origin xyz=\"" << (i == 0 ? 0.0 : 0.1) << " 0 0\"/><axis xyz=\"0 " << (i % 2) << " " << (1 - i % 2)
+             << "\"/><limit lower=\"-3\" upper=\"3\" effort=\"1\" velocity=\"1\"/></joint>\n";
+    }
+    urdf << "</robot>\n";
+    const std::string file = ::testing::TempDir() + "chain100.urdf";
+    std::ofstream(file) << urdf.str();
+    const auto robot = robots::loadRobot(file);
+    ASSERT_EQ(robot->dimension(), 100u);
+    EXPECT_EQ(robot->linkNames().size(), 101u);
+    const auto data = robot->createData();
+    Eigen::VectorXd q(100);
+    for (int i = 0; i < 100; ++i)
+    {
+        q[i] = 0.3 * std::sin(1.7 * i);
+    }
+    const Eigen::MatrixXd M = robots::computeMassMatrix(*robot, *data, q);
+    EXPECT_LT((M - M.transpose()).norm(), 1e-12 * M.norm());
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff(), 0.0);
+    const std::vector<Eigen::MatrixXd> dM = robots::computeMassMatrixDerivatives(*robot, *data, q);
+    const double h = 1e-6;
+    for (int k : {0, 49, 99})
+    {
+        Eigen::VectorXd qp = q, qm = q;
+        qp[k] += h;
+        qm[k] -= h;
+        const Eigen::MatrixXd Mp = robots::computeMassMatrix(*robot, *data, qp);
+        const Eigen::MatrixXd Mm = robots::computeMassMatrix(*robot, *data, qm);
+        // Central differences: rounding error about 1e-16 |M| / h per entry, truncation h^2 |d3M/dq3|.
+        EXPECT_LT(((Mp - Mm) / (2 * h) - dM[k]).norm(), 1e-7 * M.norm())
+            << "joint " << k << ", |dM| = " << dM[k].norm() << ", |M| = " << M.norm();
+    }
+}
