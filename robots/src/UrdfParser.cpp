@@ -204,11 +204,35 @@ namespace ompl_kef
                 out.root = linkIndex.at(root->name);
                 return out;
             }
+
+            /** \brief Releases a urdfdom model's links when it goes out of scope. urdfdom accepts a joint whose
+                parent and child are the same link, and links then hold themselves alive through child_links
+                (a shared_ptr cycle, found by fuzzing); clearing every link's tree pointers breaks any cycle. */
+            struct LinkCycleBreaker
+            {
+                const urdf::ModelInterfaceSharedPtr &model;
+                ~LinkCycleBreaker()
+                {
+                    if (model)
+                    {
+                        for (auto &entry : model->links_)
+                        {
+                            if (entry.second)
+                            {
+                                entry.second->child_links.clear();
+                                entry.second->child_joints.clear();
+                                entry.second->parent_joint.reset();
+                            }
+                        }
+                    }
+                }
+            };
         }  // namespace
 
         RobotDescription parseUrdfString(const std::string &xml, const std::string &source)
         {
             urdf::ModelInterfaceSharedPtr model;
+            const LinkCycleBreaker releaseLinks{model};
             MessageCollector collector;
             {
                 std::lock_guard<std::mutex> lock(parserMutex());

@@ -101,6 +101,13 @@ TEST(UrdfParser, MissingParentLink)
     expectBadUrdf(dataFile("bad_missing_parent.urdf"), {"ghost_link", "elbow"});
 }
 
+TEST(UrdfParser, JointWhoseParentIsItsChildIsRejectedWithoutLeaking)
+{
+    // Found by fuzz_urdf (tests/fuzz): urdfdom accepts it and its links held themselves alive (a shared_ptr cycle,
+    // reported by LeakSanitizer in scripts/test-sanitizers); now the links are released and the error names the link.
+    expectBadUrdf(dataFile("bad_self_parent.urdf"), {"link1", "not connected to the root link 'base'"});
+}
+
 TEST(UrdfParser, JointWithoutLimits)
 {
     expectBadUrdf(dataFile("bad_no_limits.urdf"), {"shoulder", "limit"});
