@@ -18,6 +18,11 @@ namespace
 
 // Counts every malloc of the process (glibc): interposing malloc in the executable catches the allocations of
 // the shared libraries too (operator new and Eigen both allocate through malloc).
+#if defined(__has_feature)  // clang spells the sanitizer macros this way
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define OMPL_KEF_SANITIZED 1
+#endif
+#endif
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define OMPL_KEF_SANITIZED 1  // the sanitizers own malloc: no interposition, allocation counts are skipped
 #endif

@@ -137,9 +137,16 @@ TEST(Limits, SceneOfTenThousandObstacles)
     auto bigData = bigChecker->createData();
     auto oneData = oneChecker->createData();
     int colliding = 0;
-    for (int i = 0; i < 300; ++i)
+    for (int i = 0; i < 350; ++i)
     {
-        const Eigen::Vector2d q(angle(gen), angle(gen));
+        // 50 points of the straight line from (-0.5, -0.8) to (2.5, 2.0), whose middle hits the sphere, then
+        // random configurations.
+        Eigen::Vector2d q = Eigen::Vector2d(-0.5, -0.8) + (i / 49.0) * Eigen::Vector2d(3.0, 2.8);
+        if (i >= 50)
+        {
+            q[0] = angle(gen);
+            q[1] = angle(gen);
+        }
         const bool hit = oneChecker->isColliding(*oneData, q);
         ASSERT_EQ(bigChecker->isColliding(*bigData, q), hit) << q.transpose();
         colliding += hit ? 1 : 0;

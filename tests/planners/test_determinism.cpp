@@ -21,6 +21,8 @@
 
 #include <cstring>
 
+#include "TestTimeScale.h"
+
 using namespace ompl_kef;
 
 namespace
@@ -76,8 +78,10 @@ namespace
         ks.setStateValidityChecker(std::make_shared<collision::CollisionValidityChecker>(
             ks.getSpaceInformation(), collision::makeCollisionChecker("planar2", planar2(), tipScene())));
         ks.setHeuristic(base::HeuristicMode::ADMISSIBLE);
+        // Fewer iterations under the sanitizers (OMPL_KEF_TEST_TIME_SCALE > 1), where each is 10-20 times slower.
+        const unsigned int iterations = kef_test::timeScale() > 1.0 ? 300 : 1500;
         unsigned int calls = 0;
-        const ompl::base::PlannerTerminationCondition ptc([&calls] { return ++calls > 1500; });
+        const ompl::base::PlannerTerminationCondition ptc([&calls, iterations] { return ++calls > iterations; });
         EXPECT_TRUE(ks.solve(ptc)) << planner;
         return ks.solutionJointPath();
     }
@@ -86,7 +90,12 @@ namespace
 TEST(Determinism, SameSeedGivesTheSamePlannedPathBitForBit)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    for (const std::string planner : {"RRTstar", "BITstar"})
+    // Under the sanitizers only RRT* runs (BIT* needs about 1,500 termination checks for a first solution here,
+    // some 200 s under ASan); the normal suite runs both.
+    const std::vector<std::string> planners = kef_test::timeScale() > 1.0
+                                                  ? std::vector<std::string>{"RRTstar"}
+                                                  : std::vector<std::string>{"RRTstar", "BITstar"};
+    for (const std::string &planner : planners)
     {
         const robots::JointPath first = plan(planner, 11);
         const robots::JointPath second = plan(planner, 11);
