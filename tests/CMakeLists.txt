@@ -43,7 +43,7 @@ add_test(NAME cmake_export_consumer
                  -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
                  -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
-                 "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                 "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}" -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(cmake_export_consumer PROPERTIES TIMEOUT 900 LABELS "install")
 ompl_kef_add_test(test_field field/test_fast_marching.cpp field/test_geodesic.cpp

@@ -1,6 +1,7 @@
 # Installs the build tree into a private prefix, then configures, builds and runs tests/consumer against it.
-# Variables: OMPL_KEF_BINARY_DIR, CONSUMER_SOURCE_DIR, WORK_DIR, CMAKE_GENERATOR, CONSUMER_CXX_FLAGS (the tree's own
-# CMAKE_CXX_FLAGS, so that a consumer of a sanitizer build is instrumented and links the sanitizer runtimes too).
+# Variables: OMPL_KEF_BINARY_DIR, CONSUMER_SOURCE_DIR, WORK_DIR, CMAKE_GENERATOR, CONSUMER_CXX_FLAGS and
+# CONSUMER_CXX_COMPILER (the tree's own CMAKE_CXX_FLAGS and compiler, so that the consumer of a sanitizer build is
+# instrumented and links the sanitizer runtimes too).
 set(prefix ${WORK_DIR}/prefix)
 file(REMOVE_RECURSE ${WORK_DIR})
 function(run_step what)
@@ -12,7 +13,8 @@ function(run_step what)
 endfunction()
 run_step("install ompl_kef" ${CMAKE_COMMAND} --install ${OMPL_KEF_BINARY_DIR} --prefix ${prefix})
 run_step("configure consumer" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${WORK_DIR}/build -G ${CMAKE_GENERATOR}
-         -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS=${CONSUMER_CXX_FLAGS}")
+         -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS=${CONSUMER_CXX_FLAGS}"
+         -DCMAKE_CXX_COMPILER=${CONSUMER_CXX_COMPILER})
 run_step("build consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run_step("run consumer" ${WORK_DIR}/build/consumer)
 run_step("run installed kef" ${prefix}/bin/kef --help)

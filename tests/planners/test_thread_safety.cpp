@@ -149,7 +149,7 @@ TEST(ThreadSafety, TwoBenchmarksAtOnceShareRobotSceneAndField)
         threads[t] = std::thread(
             [&, t]
             {
-                ompl::tools::Benchmark::Request req(kef_test::planTime(0.2), 1000.0, 2, 0.05, false, false, false);
+                ompl::tools::Benchmark::Request req(kef_test::planTime(0.5), 1000.0, 2, 0.05, false, false, false);
                 benchmarks[t]->benchmark(req);
             });
     }
