@@ -43,7 +43,10 @@ TEST(Planners, EveryPlannerByNameBeatsTheStraightLine)
     for (const std::string &name : ompl_kef::geometric::plannerNames())
     {
         auto ks = kef_test::paperSetup(name);
-        ASSERT_EQ(ks->solve(kef_test::planTime(0.5)), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
+        // FMT* is not anytime: it stops when its batch of samples is done (well under 0.5 s in Release), so a
+        // longer limit costs nothing there and lets it finish under the sanitizers.
+        const double limit = name == "FMTstar" ? 2.0 : 0.5;
+        ASSERT_EQ(ks->solve(kef_test::planTime(limit)), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
         EXPECT_TRUE(ks->getSolutionPath().check()) << name;
         EXPECT_LT(ks->solutionMetricLength(), 0.97 * kef_test::STRAIGHT_LINE_LENGTH) << name;
         EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH) << name;
