@@ -129,7 +129,7 @@ TEST(KineticEnergyObjective, FieldHeuristicOnAConstantMetricIsTheExactCostToGo)
     EXPECT_EQ(half.estimate(Eigen::Vector2d(std::nan(""), 0.0), goalQ), 0.0);
     EXPECT_THROW(FieldHeuristic(field, 1.5), ompl_kef::Exception);
     EXPECT_THROW(FieldHeuristic(field, 0.0), ompl_kef::Exception);
-    EXPECT_THROW(FieldHeuristic(ompl_kef::field::KineticEnergyFieldConstPtr()), ompl_kef::Exception);
+    EXPECT_THROW(FieldHeuristic{ompl_kef::field::KineticEnergyFieldConstPtr()}, ompl_kef::Exception);
     EXPECT_EQ(parseHeuristicMode("field"), HeuristicMode::FIELD);
     EXPECT_THROW(parseHeuristicMode("fast"), ompl_kef::Exception);
 }
