@@ -106,6 +106,9 @@ TEST(KefNeuralField, FieldWithModelIsTheNeuralField)
 TEST(KefNeuralField, BadInputs)
 {
     expectBadInput({"neural-field", "--model", "/nonexistent/m.kefnn", "--start", "0,0", "--goal", "1,1"}, "not found");
+    // A path is one file: the error names it, not search-path guesses such as models//nonexistent/m.kefnn.kefnn.
+    expectBadInput({"neural-field", "--model", "/nonexistent/m.kefnn", "--start", "0,0", "--goal", "1,1"},
+                   "no readable file at that path");
     expectBadInput({"neural-field", "--model", SHIPPED_PLANAR2, "--start", "0,0,0", "--goal", "1,1"},
                    "--start: 3 values");
     expectBadInput({"neural-field", "--model", SHIPPED_PLANAR2, "--start", "0,0", "--goal", "1,4"},

@@ -342,6 +342,13 @@ namespace ompl_kef
                 return spec;
             }
             std::string tried = "'" + spec + "'";
+            // A path (a '/' or the .kefnn extension) names one file; only a bare name is looked up in searchDirs.
+            const bool isPath = spec.find('/') != std::string::npos ||
+                                (spec.size() > 6 && spec.compare(spec.size() - 6, 6, ".kefnn") == 0);
+            if (isPath)
+            {
+                throw Exception("model '" + spec + "'", "not found: no readable file at that path");
+            }
             for (const std::string &dir : searchDirs)
             {
                 const std::string candidate = dir + "/" + spec + ".kefnn";
