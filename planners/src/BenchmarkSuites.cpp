@@ -143,6 +143,8 @@ namespace ompl_kef
                 field::GridFieldPtr kefField;
                 double seconds{0.0};
                 double reference{std::numeric_limits<double>::quiet_NaN()};
+                /** Whether the 7-D reference was attempted (it stays NaN when the straight line is invalid). */
+                bool referenceTried{false};
             };
 
             /** One run's cost-over-time trace, filled by the intermediate-solution callback. */
@@ -511,6 +513,27 @@ namespace ompl_kef
                         fields.reference = buildFastMarchingHeuristic(si, *robot, query.start, query.goal, ro)
                                                ->estimate(query.start, query.goal);
                     }
+                    if (n > 3 && options.referenceGrid > 0 && std::isnan(fields.reference) && !fields.referenceTried)
+                    {
+                        // The reference of a query above 3 joints: the locally optimal discrete geodesic from the
+                        // straight line under the suite's own validity checker and motion validator
+                        // (MetricPathRefiner's relaxation, 5 s budget); none when the straight line is invalid.
+                        fields.referenceTried = true;
+                        robots::JointPath line{query.start, query.goal};
+                        MetricPathRefinerOptions ro;
+                        ro.timeLimit = 5.0;
+                        ro.shortcutAttempts = 0;
+                        try
+                        {
+                            MetricPathRefiner refiner(si, robot, ro);
+                            fields.reference = refiner.refine(line).metricLength;
+                        }
+                        catch (const Exception &e)
+                        {
+                            progress(std::string("query ") + std::to_string(qi) + ": no discrete-geodesic reference (" +
+                                     e.what() + ")");
+                        }
+                    }
                     ks.setHeuristic(base::parseHeuristicMode(group.second), fieldGroup ? fields.heuristic : nullptr);
                     ks.setup();
 
@@ -623,7 +646,7 @@ namespace ompl_kef
                             run["straight metric length REAL"] = io::formatDouble(straight);
                             run["straight joint length REAL"] = io::formatDouble((query.goal - query.start).norm());
                             run["field time REAL"] = io::formatDouble(fieldGroup ? fields.seconds : 0.0);
-                            if (n <= 3 && options.referenceGrid > 0)
+                            if (options.referenceGrid > 0)
                             {
                                 run["reference metric length REAL"] = io::formatDouble(fields.reference);
                             }

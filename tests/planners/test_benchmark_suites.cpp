@@ -137,3 +137,24 @@ TEST(BenchmarkSuites, ConfigurationsAndSkips)
     EXPECT_EQ(franka.size(), 10u);
     EXPECT_EQ(skipped.size(), 2u);
 }
+
+TEST(BenchmarkSuites, FrankaRunsLogTheDiscreteGeodesicReference)
+{
+    // Above 3 joints the reference is the locally optimal discrete geodesic from the straight line under the
+    // suite's checker: a valid straight line is at least as long, and a 7-D geodesic is far from degenerate.
+    geometric::BenchmarkSuiteOptions o;
+    o.planners = {"BITstar"};
+    o.objectives = {"energy"};
+    o.heuristics = {"admissible"};
+    o.maxQueries = 1;
+    o.time = 0.05;
+    const auto result = geometric::runBenchmarkSuite(geometric::benchmarkSuite("franka_free"), o);
+    ASSERT_EQ(result.experiment.planners.size(), 1u);
+    ASSERT_EQ(result.experiment.planners[0].runs.size(), 1u);
+    const auto &run = result.experiment.planners[0].runs[0];
+    ASSERT_TRUE(run.count("reference metric length REAL"));
+    const double reference = std::stod(run.at("reference metric length REAL"));
+    const double straight = std::stod(run.at("straight metric length REAL"));
+    EXPECT_LE(reference, straight * (1.0 + 1e-9));
+    EXPECT_GT(reference, 0.3 * straight);
+}

@@ -260,12 +260,12 @@ namespace kef
                 out << std::left << std::setw(34) << "configuration" << std::right << std::setw(6) << "runs"
                     << std::setw(7) << "valid" << std::setw(13) << "metric_len" << std::setw(13) << "joint_len"
                     << std::setw(12) << "first_s" << std::setw(10) << "gap_%" << std::setw(11) << "/straight"
-                    << std::setw(12) << "refined"
-                    << "   (medians)\n";
+                    << std::setw(12) << "refined" << std::setw(10) << "rgap_%"
+                    << "   (medians; gap_%: to the reference geodesic, rgap_%: refined path to it)\n";
             }
             for (const auto &planner : result.experiment.planners)
             {
-                std::vector<double> metric, joint, first, gap, overStraight, refined;
+                std::vector<double> metric, joint, first, gap, overStraight, refined, refinedGap;
                 unsigned long valid = 0;
                 for (const auto &run : planner.runs)
                 {
@@ -280,6 +280,8 @@ namespace kef
                                             : (options.refine > 0.0 ? inf : std::nan("")));
                     first.push_back(exact ? runValue(run, "first solution time REAL") : inf);
                     gap.push_back(100.0 * (m / runValue(run, "reference metric length REAL") - 1.0));
+                    refinedGap.push_back(100.0 *
+                                         (refined.back() / runValue(run, "reference metric length REAL") - 1.0));
                     overStraight.push_back(m / runValue(run, "straight metric length REAL"));
                     valid += exact && runValue(run, "valid BOOLEAN") == 1.0 ? 1 : 0;
                 }
@@ -293,7 +295,8 @@ namespace kef
                     .add("median_first_solution_time_s", median(first))
                     .add("median_reference_gap_percent", median(gap))
                     .add("median_over_straight", median(overStraight))
-                    .add("median_refined_metric_length", median(refined));
+                    .add("median_refined_metric_length", median(refined))
+                    .add("median_refined_reference_gap_percent", median(refinedGap));
                 configs.push_back(c);
                 if (!args.has("json"))
                 {
@@ -301,7 +304,8 @@ namespace kef
                         << std::setw(7) << valid << std::setprecision(6) << std::setw(13) << median(metric)
                         << std::setw(13) << median(joint) << std::setw(12) << std::setprecision(4) << median(first)
                         << std::setw(10) << std::setprecision(3) << median(gap) << std::setw(11) << std::setprecision(4)
-                        << median(overStraight) << std::setw(12) << std::setprecision(6) << median(refined) << "\n";
+                        << median(overStraight) << std::setw(12) << std::setprecision(6) << median(refined)
+                        << std::setw(10) << std::setprecision(3) << median(refinedGap) << "\n";
                 }
             }
             if (args.has("json"))
@@ -392,7 +396,8 @@ namespace kef
              "us_per_check, colliding_fraction}; planner suites: {suite, robot, queries, runs, time_s, "
              "log, db, elapsed_s, skipped: [{reason}], configurations: [{name, runs, valid (exact and valid), "
              "median_metric_length, median_joint_length, median_first_solution_time_s, "
-             "median_reference_gap_percent, median_over_straight, median_refined_metric_length}]}"});
+             "median_reference_gap_percent, median_over_straight, median_refined_metric_length, "
+             "median_refined_reference_gap_percent}]}"});
         c.run = [](const ParsedArgs &args, std::ostream &out)
         {
             if (args.has("list"))

@@ -5,6 +5,7 @@
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/base/FieldHeuristic.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
+#include <ompl_kef/geometric/BenchmarkSuites.h>
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/geometric/KEF.h>
 #include <ompl_kef/geometric/KefSetup.h>
@@ -20,8 +21,8 @@
 
 #include "Command.h"
 #include "Json.h"
-#include "PlanRefinement.h"
 #include "NeuralModels.h"
+#include "PlanRefinement.h"
 #include "RobotOptions.h"
 #include "SceneOptions.h"
 
@@ -213,28 +214,8 @@ namespace kef
             const unsigned int n = robot->dimension();
             // Planners differ in what an intermediate solution holds: RRT* leaves out both end points, others
             // report goal first. Orient the path start -> goal and add missing end points before scoring it.
-            auto toJointPath = [n, &start, &goal](const std::vector<const ob::State *> &states)
-            {
-                ompl_kef::robots::JointPath p;
-                for (const ob::State *s : states)
-                {
-                    p.emplace_back(
-                        Eigen::Map<const Eigen::VectorXd>(s->as<ob::RealVectorStateSpace::StateType>()->values, n));
-                }
-                if (!p.empty() && (p.front() - goal).norm() < (p.front() - start).norm())
-                {
-                    std::reverse(p.begin(), p.end());
-                }
-                if (p.empty() || (p.front() - start).norm() > 1e-12)
-                {
-                    p.insert(p.begin(), start);
-                }
-                if ((p.back() - goal).norm() > 1e-12)
-                {
-                    p.push_back(goal);
-                }
-                return p;
-            };
+            auto toJointPath = [&start, &goal](const std::vector<const ob::State *> &states)
+            { return ompl_kef::geometric::intermediateJointPath(states, start, goal); };
             ks.getProblemDefinition()->setIntermediateSolutionCallback(
                 [&](const ob::Planner *, const std::vector<const ob::State *> &states, const ob::Cost &)
                 {

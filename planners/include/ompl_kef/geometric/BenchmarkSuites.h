@@ -100,7 +100,9 @@ namespace ompl_kef
             /** \brief Fast-marching nodes per joint of 2-D field heuristics and of the KEF planner's field. */
             unsigned int fieldGrid{201};
             /** \brief Nodes per joint of the 2-D reference geodesic (fast marching, obstacle mask, logged per run as
-                "reference metric length REAL"; 0: none). */
+                "reference metric length REAL"; 0: none). Above 3 joints any value > 0 logs instead the locally
+                optimal discrete geodesic from the straight line under the suite's validity checker (NaN when the
+                straight line is invalid). */
             unsigned int referenceGrid{801};
             /** \brief Neural model file of the field (the field heuristic and the KEF planner's gradient flow),
                 used whatever the dimension when given; empty: fast marching up to 3 joints, above that
@@ -142,7 +144,8 @@ namespace ompl_kef
             run logs, besides OMPL's own properties: "metric length REAL", "joint length REAL" (Euclidean),
             "first solution time REAL", "first solution metric length REAL", "valid BOOLEAN" (the solution path passes
            the validity checks), "exact solution BOOLEAN", "query INTEGER", "straight metric length REAL", "straight
-           joint length REAL", "field time REAL", and for 2-D suites "reference metric length REAL"; its progress rows
+           joint length REAL", "field time REAL", "reference metric length REAL" (2-D: fast marching with the same mask;
+           above 3 joints: the discrete geodesic from the straight line under the same checker); its progress rows
            carry "best metric length REAL" (the metric length of the best path found by then) next to the planner's
            "best cost REAL". \throws ompl_kef::Exception on unknown planners, objectives or heuristics, a non-positive
            time, no runs, or no configuration left. */
