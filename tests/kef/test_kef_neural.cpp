@@ -160,3 +160,22 @@ TEST(KefNeuralEval, GeodesicPairsScoreTheFlowAgainstTheStraightLineAndTheDiscret
     EXPECT_LT(std::stod(m[4]), 1.05);  // the shipped planar2 model's flow is near the geodesic
     EXPECT_LT(std::stod(m[3]), 1.0);
 }
+
+TEST(KefNeuralEval, FastMarchingSourcesScoreUAgainstTheGridField)
+{
+    // Two sources x 20 targets on a coarse grid: the shipped planar2 model is within a few per cent of fast
+    // marching on average (the grid's own error at 101^2 is about 0.1%); a 7-joint robot is refused.
+    const KefRun r = kefRun({"neural-eval", "--model", "planar2", "--pairs", "0", "--residual-pairs", "10",
+                             "--fm-sources", "2", "--fm-targets", "20", "--fm-grid", "101", "--quiet", "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::smatch m;
+    ASSERT_TRUE(
+        std::regex_search(r.out, m, std::regex(R"("fm_pairs": ([0-9]+), "u_fm_rel_error_mean": ([0-9.e+-]+), )")))
+        << r.out;
+    EXPECT_EQ(std::stoi(m[1]), 40);
+    EXPECT_GT(std::stod(m[2]), 0.0);
+    EXPECT_LT(std::stod(m[2]), 0.05);
+    expectBadInput({"neural-eval", "--model", "planar2", "--fm-sources", "1", "--fm-grid", "5"}, "--fm-grid");
+    expectBadInput({"neural-eval", "--model", "franka", "--pairs", "0", "--fm-sources", "1"},
+                   "fast marching needs 2 or 3 joints");
+}

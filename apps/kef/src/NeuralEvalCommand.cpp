@@ -1,8 +1,10 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/neural/EikonalTrainer.h>
 #include <ompl_kef/field/neural/GradientFlowGeodesic.h>
 #include <ompl_kef/field/neural/NeuralRandom.h>
+#include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/robots/DiscreteGeodesic.h>
 #include <ompl_kef/robots/MetricLength.h>
 
@@ -93,6 +95,12 @@ namespace kef
              "the straight line and from the flow path, the shorter one)",
              false, "0"},
             {"geodesic-margin", "RAD", "margin of the --geodesic-pairs pairs inside each joint limit", false, "0.2"},
+            {"fm-sources", "N",
+             "robots of 2 or 3 joints: also compare U with fast marching (second order, full factorisation) on N "
+             "random sources x --fm-targets random targets",
+             false, "0"},
+            {"fm-targets", "N", "targets per --fm-sources source", false, "100"},
+            {"fm-grid", "N", "fast-marching nodes per joint of --fm-sources", false, "401"},
             {"quiet", "", "no progress output"},
             {"json", "", "print one JSON object of the figures"},
         };
@@ -180,6 +188,53 @@ namespace kef
                 }
                 relError.push_back(std::abs(U - reference) / reference);
             }
+            // U against fast marching: one solve per source answers every target (2 or 3 joints).
+            const double fmSourcesArg = args.number("fm-sources"), fmTargetsArg = args.number("fm-targets");
+            const double fmGridArg = args.number("fm-grid");
+            if (!(fmSourcesArg >= 0 && fmSourcesArg <= 1e4 && std::floor(fmSourcesArg) == fmSourcesArg) ||
+                !(fmTargetsArg >= 1 && fmTargetsArg <= 1e6 && std::floor(fmTargetsArg) == fmTargetsArg) ||
+                !(fmGridArg >= 11 && fmGridArg <= 4001 && std::floor(fmGridArg) == fmGridArg))
+            {
+                throw UsageError(
+                    "--fm-sources: expected a count in 0..10000; --fm-targets: 1..1e6; --fm-grid: 11..4001");
+            }
+            const unsigned int fmSources = static_cast<unsigned int>(fmSourcesArg);
+            if (fmSources > 0 && n > 3)
+            {
+                throw UsageError("--fm-sources: fast marching needs 2 or 3 joints; robot '" + robot.name() + "' has " +
+                                 std::to_string(n));
+            }
+            std::vector<double> fmRelError;
+            if (fmSources > 0)
+            {
+                const ompl_kef::field::Grid grid =
+                    ompl_kef::geometric::jointGrid(robot, static_cast<unsigned int>(fmGridArg));
+                ompl_kef::field::FastMarchingOptions fmOptions;  // second order, full factorisation
+                for (unsigned int k = 0; k < fmSources; ++k)
+                {
+                    const Eigen::VectorXd a = draw();
+                    ompl_kef::field::FastMarching fm(robot, grid, fmOptions);
+                    fm.addSeed(a);
+                    const auto fmField = fm.solve();
+                    for (unsigned int t = 0; t < static_cast<unsigned int>(fmTargetsArg); ++t)
+                    {
+                        const Eigen::VectorXd b = draw();
+                        const double exact = fmField->value(b);
+                        if (std::isfinite(exact) && exact > 1e-9)
+                        {
+                            fmRelError.push_back(std::abs(field.value(a, b) - exact) / exact);
+                        }
+                    }
+                    if (!args.has("quiet"))
+                    {
+                        std::cerr << "\rfast-marching sources " << (k + 1) << "/" << fmSources << std::flush;
+                    }
+                }
+                if (!args.has("quiet"))
+                {
+                    std::cerr << "\n";
+                }
+            }
             // Gradient flow against the straight line and the locally optimal discrete geodesic.
             std::vector<double> gFlowOverRef, gFlowOverStraight, gRefOverStraight;
             unsigned int gReached = 0, gShorter = 0;
@@ -236,6 +291,10 @@ namespace kef
                 .add("flow_over_reference_p95", quantile(flowRatio, 0.95))
                 .add("flow_over_straight_median", quantile(flowVsStraight, 0.5))
                 .add("flow_shorter_than_straight", shorter)
+                .add("fm_pairs", static_cast<unsigned long>(fmRelError.size()))
+                .add("u_fm_rel_error_mean", mean(fmRelError))
+                .add("u_fm_rel_error_median", quantile(fmRelError, 0.5))
+                .add("u_fm_rel_error_p95", quantile(fmRelError, 0.95))
                 .add("geodesic_pairs", G)
                 .add("geodesic_margin", geodesicMargin)
                 .add("geodesic_flow_reached", gReached)
@@ -263,6 +322,12 @@ namespace kef
                     << "gradient flow: reached " << reached << "/" << P << ", length / reference median "
                     << quantile(flowRatio, 0.5) << ", p95 " << quantile(flowRatio, 0.95)
                     << "; shorter than the straight line " << shorter << "/" << reached << "\n";
+                if (!fmRelError.empty())
+                {
+                    out << "U relative error vs fast marching (" << fmRelError.size() << " pairs): mean "
+                        << mean(fmRelError) << ", median " << quantile(fmRelError, 0.5) << ", p95 "
+                        << quantile(fmRelError, 0.95) << "\n";
+                }
                 if (G > 0)
                 {
                     out << "geodesic pairs (" << G << ", " << geodesicMargin << " rad inside the limits): flow reached "
