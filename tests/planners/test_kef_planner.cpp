@@ -16,6 +16,8 @@
 #include <ompl_kef/geometric/KefSetup.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
+#include "TestTimeScale.h"
+
 using namespace ompl_kef;
 
 namespace
@@ -43,7 +45,7 @@ TEST(KefPlanner, FollowsTheGeodesicToTheGoal)
 {
     Problem p("");
     p.ks.setup();
-    ASSERT_EQ(p.ks.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(p.ks.solve(kef_test::planTime(5.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     // The converged geodesic length of the fast-marching issue: 12.8803.
     EXPECT_NEAR(p.ks.solutionMetricLength(), 12.8803, 0.001 * 12.8803);
     EXPECT_TRUE(p.ks.getSolutionPath().check());
@@ -54,7 +56,7 @@ TEST(KefPlanner, GoesAroundObstaclesTheValidityCheckerKnows)
     // A disc on the obstacle-free geodesic (which passes (-1.0, 1.2) and (-0.99, 1.85)).
     Problem p("cspace_obstacles:\n  - {type: ball, center: [-0.95, 1.6], radius: 0.35}\n");
     p.ks.setup();
-    ASSERT_EQ(p.ks.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(p.ks.solve(kef_test::planTime(5.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(p.ks.getSolutionPath().check());
     EXPECT_GT(p.ks.solutionMetricLength(), 12.8803 * 1.001);  // a detour
 }
@@ -74,7 +76,7 @@ TEST(KefPlanner, BlockedGeodesicIsApproximateOrHandedToTheFallback)
     kef->setField(blind);
     approximate.ks.setPlanner(kef);
     approximate.ks.setup();
-    EXPECT_EQ(approximate.ks.solve(1.0), ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_EQ(approximate.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
     EXPECT_TRUE(approximate.ks.getSolutionPath().check());  // the valid prefix
 
     Problem fallback(disc);
@@ -84,7 +86,7 @@ TEST(KefPlanner, BlockedGeodesicIsApproximateOrHandedToTheFallback)
     EXPECT_EQ(kef2->getFallback(), "RRTstar");
     fallback.ks.setPlanner(kef2);
     fallback.ks.setup();
-    EXPECT_EQ(fallback.ks.solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(fallback.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(fallback.ks.getSolutionPath().check());
     EXPECT_THROW(kef2->setFallback("KEF"), ompl_kef::Exception);
     EXPECT_THROW(kef2->setFallback("NoSuchPlanner"), ompl_kef::Exception);
@@ -107,7 +109,7 @@ TEST(KefPlanner, FollowsTheNeuralGradientFlowToTheGoal)
     EXPECT_EQ(kef->getFieldKind(), "pairwise");
     p.ks.setPlanner(kef);
     p.ks.setup();
-    ASSERT_EQ(p.ks.solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(p.ks.solve(kef_test::planTime(5.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(p.ks.getSolutionPath().check());
     // Oracle: the converged fast-marching geodesic length 12.8803; the shipped model's flow is within 1%
     // (the issue's target) and, being a path between the same ends, not shorter than the geodesic.
@@ -128,7 +130,7 @@ TEST(KefPlanner, BlockedNeuralFlowIsApproximateOrHandedToTheFallback)
     kef->setPairwiseField(shippedPlanar2Field());
     approximate.ks.setPlanner(kef);
     approximate.ks.setup();
-    EXPECT_EQ(approximate.ks.solve(1.0), ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_EQ(approximate.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
     EXPECT_TRUE(approximate.ks.getSolutionPath().check());
 
     Problem fallback(disc);
@@ -137,7 +139,7 @@ TEST(KefPlanner, BlockedNeuralFlowIsApproximateOrHandedToTheFallback)
     kef2->setFallback("RRTstar");
     fallback.ks.setPlanner(kef2);
     fallback.ks.setup();
-    EXPECT_EQ(fallback.ks.solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(fallback.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(fallback.ks.getSolutionPath().check());
 }
 
