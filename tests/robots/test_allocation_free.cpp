@@ -12,14 +12,7 @@
 #include <atomic>
 #include <cstddef>
 
-#if defined(__has_feature)  // clang spells the sanitizer macros this way
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define OMPL_KEF_SANITIZED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define OMPL_KEF_SANITIZED 1  // the sanitizers own malloc: no interposition, allocation counts are skipped
-#endif
+#include "SanitizedBuild.h"  // OMPL_KEF_SANITIZED: no malloc interposition, counts skipped
 
 #ifndef OMPL_KEF_SANITIZED
 extern "C"
