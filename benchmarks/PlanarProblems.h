@@ -6,6 +6,7 @@
 // The planar2 problems of issue 4, shared by the planner benchmarks (the KinematicChain.h pattern).
 
 #include <ompl/util/RandomNumbers.h>
+#include <ompl_kef/Exception.h>
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/geometric/KefSetup.h>
 #include <ompl_kef/robots/RobotLibrary.h>
@@ -30,6 +31,7 @@ namespace kef_bench
     struct RunResult
     {
         bool unavailable{false};
+        std::string refused;  // the setup's message when it refuses the combination (AIT* with a field)
         bool solved{false};
         bool valid{false};
         double metricLength{std::numeric_limits<double>::infinity()};
@@ -123,7 +125,15 @@ namespace kef_bench
         ks.setObjectiveName("energy");
         ks.setHeuristic(mode, mode == ompl_kef::base::HeuristicMode::FIELD ? field : nullptr);
         ks.setPlannerName(planner);
-        ks.setup();
+        try
+        {
+            ks.setup();
+        }
+        catch (const ompl_kef::Exception &e)
+        {
+            r.refused = e.what();
+            return r;
+        }
         for (const auto &p : params)
         {
             if (!ks.getPlanner()->params().setParam(p.first, p.second))

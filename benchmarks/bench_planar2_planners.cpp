@@ -153,6 +153,7 @@ int main(int argc, char **argv)
                 std::vector<double> lengths, firsts;
                 int valid = 0;
                 bool unavailable = false;
+                std::string refused;
                 for (int seed = 1; seed <= seeds; ++seed)
                 {
                     const kef_bench::RunResult r = kef_bench::runPlanar2(
@@ -162,9 +163,20 @@ int main(int argc, char **argv)
                         unavailable = true;
                         break;
                     }
+                    if (!r.refused.empty())
+                    {
+                        refused = r.refused;
+                        break;
+                    }
                     lengths.push_back(r.metricLength);
                     firsts.push_back(r.firstLength);
                     valid += r.valid ? 1 : 0;
+                }
+                if (!refused.empty())
+                {
+                    std::printf("%-16s %-11s %7s refused: %s\n", planner.c_str(), heuristic.c_str(), t.c_str(),
+                                refused.c_str());
+                    break;
                 }
                 if (unavailable)
                 {

@@ -349,6 +349,13 @@ namespace ompl_kef
                             }
                             continue;
                         }
+                        if (h == "field" && p == "AITstar")
+                        {
+                            skipped.push_back("AITstar with the field heuristic: not supported (AIT* needs an edge "
+                                              "heuristic that never exceeds the edge's cost; OMPL 1.5.2 aborts "
+                                              "otherwise)");
+                            continue;
+                        }
                         configs.push_back({p, o, h});
                     }
                 }
@@ -547,10 +554,9 @@ namespace ompl_kef
                         }
                         ompl::base::PlannerPtr planner = allocatePlanner(c.planner, si);
                         planner->setName(c.name());
-                        if (fieldGroup && (c.planner == "BITstar" || c.planner == "ABITstar"))
+                        if (fieldGroup)
                         {
-                            planner->params().setParam("samples_per_batch",
-                                                       std::to_string(KefSetup::FIELD_SAMPLES_PER_BATCH));
+                            configureForFieldHeuristic(*planner);
                         }
                         if (c.planner == "KEF")
                         {

@@ -176,9 +176,25 @@ namespace ompl_kef
                 OMPL_INFORM("%s: the geodesic is blocked; handing the problem to %s", getName().c_str(),
                             fallback_.c_str());
                 ob::PlannerPtr planner = allocatePlanner(fallback_, si_);
-                planner->setProblemDefinition(pdef_);
-                planner->setup();
-                return planner->solve(ptc);
+                bool usable = true;
+                if (pdef_->hasOptimizationObjective() && hasFieldHeuristic(*pdef_->getOptimizationObjective()))
+                {
+                    try
+                    {
+                        configureForFieldHeuristic(*planner);
+                    }
+                    catch (const Exception &e)
+                    {
+                        OMPL_ERROR("%s: fallback not run: %s", getName().c_str(), e.what());
+                        usable = false;
+                    }
+                }
+                if (usable)
+                {
+                    planner->setProblemDefinition(pdef_);
+                    planner->setup();
+                    return planner->solve(ptc);
+                }
             }
             double distance = 0.0;
             goal->isSatisfied(path->getState(path->getStateCount() - 1), &distance);

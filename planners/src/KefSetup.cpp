@@ -129,15 +129,14 @@ namespace ompl_kef
                 setOptimizationObjective(allocateObjective(objectiveName_, si_, mode_, field_));
                 if (!planner_)
                 {
-                    setPlanner(allocatePlanner(plannerName_, si_));
-                    if (mode_ == base::HeuristicMode::FIELD &&
-                        (plannerName_ == "BITstar" || plannerName_ == "ABITstar"))
+                    ompl::base::PlannerPtr planner = allocatePlanner(plannerName_, si_);
+                    if (mode_ == base::HeuristicMode::FIELD)
                     {
-                        // A near-exact heuristic leaves a thin informed tube; smaller batches refine it sooner.
-                        // Measured on planar2 (bench_planar2_planners --heuristics field --times 0.1): median gap
-                        // to the geodesic 1.2% with BIT*'s default 100 samples per batch, 0.6% with 20.
-                        planner_->params().setParam("samples_per_batch", std::to_string(FIELD_SAMPLES_PER_BATCH));
+                        // Batch size measured on planar2 (bench_planar2_planners --heuristics field --times 0.1):
+                        // median gap to the geodesic 1.2% with BIT*'s default 100 samples per batch, 0.6% with 20.
+                        configureForFieldHeuristic(*planner);  // throws for AIT*
                     }
+                    setPlanner(planner);
                 }
             }
             SimpleSetup::setup();

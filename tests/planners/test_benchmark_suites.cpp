@@ -127,9 +127,15 @@ TEST(BenchmarkSuites, ConfigurationsAndSkips)
     std::vector<std::string> skipped;
     geometric::BenchmarkSuiteOptions o;
     const auto planar = geometric::benchmarkConfigurations(geometric::benchmarkSuite("planar2_free"), o, skipped);
-    // Five OMPL planners x (energy/admissible, energy/field, length/admissible) + KEF on its field.
-    EXPECT_EQ(planar.size(), 16u);
-    EXPECT_TRUE(skipped.empty());
+    // Five OMPL planners x (energy/admissible, energy/field, length/admissible) + KEF on its field, less AIT* with
+    // the field (refused: OMPL 1.5.2's AIT* aborts on a heuristic above an edge's cost).
+    EXPECT_EQ(planar.size(), 15u);
+    ASSERT_EQ(skipped.size(), 1u);
+    EXPECT_NE(skipped[0].find("AITstar with the field heuristic"), std::string::npos) << skipped[0];
+    for (const auto &c : planar)
+    {
+        EXPECT_FALSE(c.planner == "AITstar" && c.heuristic == "field");
+    }
     skipped.clear();
     o.neuralModel = "/nonexistent/model.kefnn";
     const auto franka = geometric::benchmarkConfigurations(geometric::benchmarkSuite("franka_free"), o, skipped);

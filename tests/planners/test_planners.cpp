@@ -1,6 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/geometric/BenchmarkProperties.h>
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
@@ -119,6 +120,76 @@ TEST(Planners, BitstarWithTheFieldHeuristicKeepsItsPath)
         EXPECT_LT(ks->solutionMetricLength(), 1.02 * kef_test::GEODESIC_LENGTH);
         EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH);
     }
+}
+
+namespace
+{
+    /** U(a, b) = c |a - b|, c = 3.6: on the paper's query U(start, goal) = 14.8, 15% above the geodesic (12.88),
+        so every near-optimal path has g^ + h^ above its own cost: the worst case of an inaccurate field. */
+    class OverestimatingField : public ompl_kef::field::PairwiseEnergyField
+    {
+    public:
+        unsigned int dimension() const override { return 2; }
+        double value(const Eigen::Ref<const Eigen::VectorXd> &a,
+                     const Eigen::Ref<const Eigen::VectorXd> &b) const override
+        {
+            return 3.6 * (a - b).norm();
+        }
+        bool gradient(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
+                      Eigen::Ref<Eigen::VectorXd> g) const override
+        {
+            const double n = (a - b).norm();
+            g = n > 0.0 ? Eigen::VectorXd(3.6 * (a - b) / n) : Eigen::VectorXd::Zero(2);
+            return true;
+        }
+    };
+}  // namespace
+
+TEST(Planners, InformedTreesSurviveAnOverestimatingField)
+{
+    // OMPL 1.5.2's BIT* pruned the vertices of its own best path when g^ + h^ exceeded the path's cost and then
+    // crashed in bestPathFromGoalToStart(); KefSetup's FIELD mode turns BIT*'s and ABIT*'s pruning off
+    // (configureForFieldHeuristic()). Several seeds, as the crash depended on the samples.
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const auto field = std::make_shared<ompl_kef::base::FieldHeuristic>(std::make_shared<OverestimatingField>(), 1.0);
+    for (const std::string name : {"BITstar", "ABITstar"})
+    {
+        for (int run = 0; run < 3; ++run)
+        {
+            auto ks = kef_test::paperSetup(name);
+            ks->setHeuristic(ompl_kef::base::HeuristicMode::FIELD, field);
+            ASSERT_EQ(ks->solve(kef_test::planTime(0.2)), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
+            EXPECT_TRUE(ks->getSolutionPath().check()) << name;
+            EXPECT_LT(ks->solutionMetricLength(), kef_test::STRAIGHT_LINE_LENGTH) << name;
+            EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH) << name;
+        }
+    }
+    // What the setup changed, and that the admissible mode is left alone.
+    auto bit = kef_test::paperSetup("BITstar");
+    bit->setHeuristic(ompl_kef::base::HeuristicMode::FIELD, field);
+    bit->setup();
+    const auto *b = bit->getPlanner()->as<ompl::geometric::BITstar>();
+    EXPECT_FALSE(b->getPruning());
+    EXPECT_EQ(b->getSamplesPerBatch(), ompl_kef::geometric::FIELD_HEURISTIC_SAMPLES_PER_BATCH);
+    auto admissible = kef_test::paperSetup("BITstar");
+    admissible->setup();
+    EXPECT_TRUE(admissible->getPlanner()->as<ompl::geometric::BITstar>()->getPruning());
+    EXPECT_TRUE(ompl_kef::geometric::hasFieldHeuristic(*bit->getOptimizationObjective()));
+    EXPECT_FALSE(ompl_kef::geometric::hasFieldHeuristic(*admissible->getOptimizationObjective()));
+    // AIT* asserts (aborts the process) on such a field, pruning or not: refused with a message naming it.
+    auto ait = kef_test::paperSetup("AITstar");
+    ait->setHeuristic(ompl_kef::base::HeuristicMode::FIELD, field);
+    try
+    {
+        ait->setup();
+        FAIL() << "AIT* with a field heuristic was accepted";
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("AIT*"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("admissible"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(ait->getPlanner());
 }
 
 TEST(Planners, BenchmarkLogsTheMetricLength)

@@ -38,7 +38,9 @@ namespace ompl_kef
                 discretisation error, and with the start and goal fields g^ + h^ then exceeds the cost of
                 BIT*'s own near-optimal path: BIT* prunes vertices of that path and OMPL 1.5.2 crashes in
                 BITstar::bestPathFromGoalToStart() (planar2, 201^2 grid, scale 1: 7 of 10 three-seed 0.1 s runs;
-                scale 0.99: none of 24). */
+                scale 0.99: none of 24). No scale makes a field a bound (the neural planar2 model still crashed
+                BIT* at 0.99), so planners for a field objective also need
+                ompl_kef::geometric::configureForFieldHeuristic() (pruning off; AIT* refused). */
             static constexpr double DEFAULT_SCALE = 0.99;
 
             /** \brief From a field seeded at the goal.

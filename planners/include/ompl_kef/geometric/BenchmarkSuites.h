@@ -132,7 +132,8 @@ namespace ompl_kef
         };
 
         /** \brief The configurations \p options asks for on \p suite, and in \p skipped why the others are left
-            out (the field heuristic and KEF on a robot of more than 3 joints without a neural model).
+            out (the field heuristic and KEF on a robot of more than 3 joints without a neural model; AIT* with the
+            field heuristic, see configureForFieldHeuristic()).
             \throws ompl_kef::Exception on an unknown planner, objective or heuristic. */
         std::vector<BenchmarkConfiguration> benchmarkConfigurations(const BenchmarkSuite &suite,
                                                                     const BenchmarkSuiteOptions &options,

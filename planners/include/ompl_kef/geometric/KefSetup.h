@@ -7,6 +7,7 @@
 #include <ompl_kef/base/FieldHeuristic.h>
 #include <ompl_kef/base/KineticEnergyObjective.h>
 #include <ompl_kef/base/RiemannianStateSpace.h>
+#include <ompl_kef/geometric/PlannerFactory.h>
 #include <ompl_kef/robots/MetricLength.h>
 
 #include <string>
@@ -35,7 +36,7 @@ namespace ompl_kef
         {
         public:
             /** \brief BIT*'s and ABIT*'s samples per batch under the field heuristic (OMPL's default is 100). */
-            static constexpr unsigned int FIELD_SAMPLES_PER_BATCH = 20;
+            static constexpr unsigned int FIELD_SAMPLES_PER_BATCH = FIELD_HEURISTIC_SAMPLES_PER_BATCH;
 
             /** \brief A setup for \p robot; distances and energy costs use \p quadrature.
                 \throws ompl_kef::Exception on a null robot. */
@@ -59,8 +60,10 @@ namespace ompl_kef
             /** \brief The planner by name (default BITstar). \throws ompl_kef::Exception on an unknown name. */
             void setPlannerName(const std::string &name);
 
-            /** \brief Builds objective and planner from the names (under the field heuristic BIT* and ABIT* get
-                FIELD_SAMPLES_PER_BATCH), then SimpleSetup::setup(). */
+            /** \brief Builds objective and planner from the names (under the field heuristic the planner gets
+                configureForFieldHeuristic(): smaller batches and no graph pruning for BIT* and ABIT*), then
+                SimpleSetup::setup(). A planner given by setPlanner() is used as it is.
+                \throws ompl_kef::Exception for AIT* under the field heuristic (see configureForFieldHeuristic()). */
             void setup() override;
 
             /** \brief The Riemannian state space. */
