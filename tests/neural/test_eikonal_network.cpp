@@ -6,6 +6,7 @@
 #include <ompl_kef/field/neural/EikonalTrainer.h>
 #include <ompl_kef/field/neural/NeuralEnergyField.h>
 #include <ompl_kef/field/neural/NeuralRandom.h>
+#include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
 #include <cmath>
@@ -370,4 +371,126 @@ TEST(EikonalTrainer, MeanMassMatrixIsTheMeanOfTheMetric)
     EXPECT_NEAR((mean - mean.transpose()).norm(), 0.0, 1e-15);
     EXPECT_NEAR(mean(1, 1), atZeroCos(1, 1), 1e-12);
     EXPECT_NEAR(mean(0, 0), atZeroCos(0, 0), 0.15 * atZeroCos(0, 0));  // 256 samples of cos q2
+}
+
+TEST(AnchorLoss, GradientMatchesFiniteDifferencesAndTheValueIsTheRelativeError)
+{
+    // Both pair distances (Euclidean and a mean-metric A) and a skipped column (d = 0).
+    const EikonalNetwork net = randomNetwork(smallArchitecture(Activation::SILU, InputFeatures::JOINTS_SIN_COS), 41);
+    Eigen::Matrix2d A;
+    A << 2.0, 0.6, 0.6, 0.5;
+    const double pi = M_PI;
+    NeuralEnergyField metric("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net, 1.3, A);
+    for (NeuralEnergyField field : {planarField(net), metric})
+    {
+        SplitMix64 rng(19);
+        Eigen::MatrixXd q1(2, 12), q2(2, 12);
+        Eigen::VectorXd d(12);
+        for (int k = 0; k < 12; ++k)
+        {
+            q1.col(k) = randomVector(rng, 2, 3.0);
+            q2.col(k) = randomVector(rng, 2, 3.0);
+            d[k] = 1.0 + 6.0 * rng.uniform();
+        }
+        d[5] = 0.0;
+        double expected = 0.0;
+        for (int k = 0; k < 12; ++k)
+        {
+            if (k != 5)
+            {
+                const double e = field.value(q1.col(k), q2.col(k)) / d[k] - 1.0;
+                expected += e * e / 11.0;
+            }
+        }
+        Eigen::VectorXd grad;
+        const double loss = anchorLoss(field, q1, q2, d, &grad);
+        EXPECT_NEAR(loss, std::sqrt(expected), 1e-12);
+        EXPECT_EQ(loss, anchorLoss(field, q1, q2, d, nullptr));
+        const Eigen::VectorXd theta = field.network().parameters();
+        const double h = 1e-6;
+        double maxError = 0.0, maxGrad = 0.0;
+        for (Eigen::Index k = 0; k < theta.size(); ++k)
+        {
+            Eigen::VectorXd tp = theta, tm = theta;
+            tp[k] += h;
+            tm[k] -= h;
+            field.setParameters(tp);
+            const double lp = anchorLoss(field, q1, q2, d, nullptr);
+            field.setParameters(tm);
+            const double lm = anchorLoss(field, q1, q2, d, nullptr);
+            maxError = std::max(maxError, std::abs((lp - lm) / (2 * h) - grad[k]));
+            maxGrad = std::max(maxGrad, std::abs(grad[k]));
+        }
+        EXPECT_GT(maxGrad, 1e-3);
+        EXPECT_LT(maxError, 1e-7 * std::max(1.0, maxGrad));
+    }
+    EXPECT_THROW(anchorLoss(planarField(net), Eigen::MatrixXd(2, 3), Eigen::MatrixXd(2, 3), Eigen::VectorXd(2), nullptr),
+                 Exception);
+}
+
+TEST(GeodesicAnchors, AreSubPathsOfDiscreteGeodesicsBetweenTheBoundsAndTheStraightLine)
+{
+    // planar2: every anchor distance lies between the admissible bound sqrt(lambda_min)|dq| (below any path) and
+    // the straight segment's metric length (the geodesic is no longer); the end pair of the paper's query is
+    // known: 12.8803 (the fast-marching reference), here from a random pair, so only the bounds are checked.
+    const auto robot = robots::loadRobot("planar2");
+    const DistanceAnchors a = geodesicAnchors(*robot, 6, 0.2, 5, 2);
+    const DistanceAnchors b = geodesicAnchors(*robot, 6, 0.2, 5, 1);
+    ASSERT_EQ(a.distance.size(), 6 * 15);  // 64-segment paths: the end pair and 7 + 7 sub-paths each
+    EXPECT_EQ((a.q1 - b.q1).norm(), 0.0);  // independent of the thread count
+    EXPECT_EQ((a.distance - b.distance).norm(), 0.0);
+    auto data = robot->createData();
+    robots::QuadratureOptions quadrature;
+    for (Eigen::Index k = 0; k < a.distance.size(); ++k)
+    {
+        const Eigen::VectorXd q1 = a.q1.col(k), q2 = a.q2.col(k);
+        const double straight = robots::segmentMetricLength(*robot, *data, q1, q2, quadrature);
+        EXPECT_LE(a.distance[k], straight * (1.0 + 1e-6)) << k;
+        EXPECT_GT(a.distance[k], 0.3 * straight) << k;
+        for (int i = 0; i < 2; ++i)
+        {
+            EXPECT_GE(q1[i], robot->lowerBounds()[i]);
+            EXPECT_LE(q1[i], robot->upperBounds()[i]);
+        }
+    }
+    // Sub-paths: the start-to-point and point-to-goal distances of each interior point add up to the end pair's.
+    for (int g = 0; g < 6; ++g)
+    {
+        const Eigen::Index base = g * 15;
+        for (int j = 0; j < 7; ++j)
+        {
+            EXPECT_NEAR(a.distance[base + 1 + 2 * j] + a.distance[base + 2 + 2 * j], a.distance[base], 1e-9);
+        }
+    }
+    EXPECT_THROW(geodesicAnchors(*robot, 2, 4.0, 1), Exception);  // a margin wider than the joint range
+}
+
+TEST(EikonalTraining, AnchorsPullUTowardsTheirDistances)
+{
+    // Same seed and steps with and without anchors: the anchored field is nearer its anchors' distances.
+    const auto robot = robots::loadRobot("planar2");
+    NetworkArchitecture arch;
+    arch.joints = 2;
+    arch.hidden = {16, 16};
+    TrainingOptions options;
+    options.steps = 150;
+    options.batchSize = 64;
+    options.warmupSteps = 10;
+    options.learningRate = 1e-2;
+    options.malaChains = 16;
+    options.seed = 42;
+    options.threads = 2;
+    const auto plain = trainEikonalField(robot, arch, options);
+    options.anchorGeodesics = 8;
+    options.anchorWeight = 2.0;
+    std::vector<double> anchorLosses;
+    const auto anchored = trainEikonalField(robot, arch, options,
+                                            [&](const TrainingProgress &p) { anchorLosses.push_back(p.anchorLoss); });
+    const DistanceAnchors check =
+        geodesicAnchors(*robot, 8, options.anchorMargin, options.seed ^ ANCHOR_SEED_SALT);  // the training anchors
+    const double before = anchorLoss(*plain, check.q1, check.q2, check.distance, nullptr);
+    const double after = anchorLoss(*anchored, check.q1, check.q2, check.distance, nullptr);
+    EXPECT_LT(after, 0.7 * before) << "plain " << before << " anchored " << after;
+    ASSERT_EQ(anchorLosses.size(), 150u);
+    EXPECT_GT(anchorLosses.front(), 0.0);
 }

@@ -62,6 +62,11 @@ namespace kef
             {"norm", "NAME",
              "pair distance of Eq. (6): euclidean (the paper's) or mean-metric (|q1-q2| in the mean mass matrix)",
              false, "euclidean"},
+            {"anchors", "N",
+             "discrete geodesics computed before training as distance anchors (0: the paper's eikonal loss alone)",
+             false, "0"},
+            {"anchor-weight", "W", "weight of the anchors' RMS relative error of U in the loss", false, "1"},
+            {"anchor-batch", "B", "anchors per step", false, "64"},
             {"quiet", "", "no progress output"},
             {"json", "", "print one JSON object {robot, out, steps, seed, loss, seconds, ...}"},
         };
@@ -123,6 +128,19 @@ namespace kef
                 throw UsageError("--norm: expected euclidean or mean-metric, got '" + norm + "'");
             }
             options.meanMetricNorm = norm == "mean-metric";
+            const double anchorGeodesics = args.number("anchors");
+            if (!(anchorGeodesics >= 0.0 && anchorGeodesics <= 1e6 && std::floor(anchorGeodesics) == anchorGeodesics))
+            {
+                throw UsageError("--anchors: expected an integer in 0..1000000, got '" + args.value("anchors") + "'");
+            }
+            options.anchorGeodesics = static_cast<unsigned int>(anchorGeodesics);
+            options.anchorWeight = args.number("anchor-weight");
+            if (!(options.anchorWeight >= 0.0 && std::isfinite(options.anchorWeight)))
+            {
+                throw UsageError("--anchor-weight: expected a non-negative number, got '" +
+                                 args.value("anchor-weight") + "'");
+            }
+            options.anchorBatch = positiveInteger(args, "anchor-batch", 1000000);
             arch.check();
             const std::string outFile = args.value("out");
             {
@@ -157,20 +175,27 @@ namespace kef
                     const int filled = static_cast<int>(width * static_cast<double>(p.step) / p.steps);
                     std::string bar(static_cast<std::size_t>(filled), '#');
                     bar.resize(width, '.');
-                    std::snprintf(line, sizeof line, "\r[%s] %u/%u  loss %.4g  lr %.2e  %.0f pairs/s  ETA %s ",
-                                  bar.c_str(), p.step, p.steps, p.loss, p.learningRate, p.pairsPerSecond,
-                                  formatDuration(p.eta).c_str());
+                    std::snprintf(line, sizeof line, "\r[%s] %u/%u  loss %.4g  anchors %.3g  lr %.2e  %.0f pairs/s  ETA %s ",
+                                  bar.c_str(), p.step, p.steps, p.loss, p.anchorLoss, p.learningRate,
+                                  p.pairsPerSecond, formatDuration(p.eta).c_str());
                     std::cerr << line << (p.step == p.steps ? "\n" : "") << std::flush;
                 }
                 else if (p.step % every == 0 || p.step == p.steps || p.step == 1)
                 {
                     std::snprintf(line, sizeof line,
-                                  "step %u/%u loss %.6g lr %.3e pairs/s %.0f elapsed %s eta %s mala_acceptance %.3f",
-                                  p.step, p.steps, p.loss, p.learningRate, p.pairsPerSecond,
+                                  "step %u/%u loss %.6g anchor_loss %.4g lr %.3e pairs/s %.0f elapsed %s eta %s "
+                                  "mala_acceptance %.3f",
+                                  p.step, p.steps, p.loss, p.anchorLoss, p.learningRate, p.pairsPerSecond,
                                   formatDuration(p.elapsed).c_str(), formatDuration(p.eta).c_str(), p.malaAcceptance);
                     std::cerr << line << "\n" << std::flush;
                 }
             };
+            if (!quiet && options.anchorGeodesics > 0)
+            {
+                std::cerr << "computing " << options.anchorGeodesics
+                          << " discrete geodesics as distance anchors before the first step\n"
+                          << std::flush;
+            }
             const auto field = ompl_kef::field::trainEikonalField(robot, arch, options, progress);
 
             std::ostringstream command;
@@ -178,14 +203,23 @@ namespace kef
                     << options.seed << " --batch " << options.batchSize << " --hidden " << args.value("hidden")
                     << " --activation " << args.value("activation") << " --features " << args.value("features")
                     << " --lr " << args.value("lr") << " --final-lr " << args.value("final-lr") << " --mala-fraction "
-                    << args.value("mala-fraction") << " --mala-step " << args.value("mala-step") << " --norm " << norm
-                    << " --out " << outFile;
+                    << args.value("mala-fraction") << " --mala-step " << args.value("mala-step") << " --norm " << norm;
+            if (options.anchorGeodesics > 0)
+            {
+                command << " --anchors " << options.anchorGeodesics << " --anchor-weight "
+                        << args.value("anchor-weight") << " --anchor-batch " << options.anchorBatch;
+            }
+            command << " --out " << outFile;
             std::map<std::string, std::string> meta = {
                 {"command", command.str()},
                 {"final_loss", jsonNumber(last.loss)},
                 {"training_seconds", jsonNumber(last.elapsed)},
                 {"mala_acceptance", jsonNumber(last.malaAcceptance)},
             };
+            if (options.anchorGeodesics > 0)
+            {
+                meta["final_anchor_loss"] = jsonNumber(last.anchorLoss);
+            }
             ompl_kef::field::saveNeuralModel(*field, outFile, meta);
             if (args.has("json"))
             {
@@ -200,7 +234,9 @@ namespace kef
                     .add("seconds", last.elapsed)
                     .add("pairs_per_second", last.pairsPerSecond)
                     .add("mala_fraction", options.malaFraction)
-                    .add("mala_acceptance", last.malaAcceptance);
+                    .add("mala_acceptance", last.malaAcceptance)
+                    .add("anchor_geodesics", options.anchorGeodesics)
+                    .add("anchor_loss", last.anchorLoss);
                 out << json.str() << "\n";
             }
             else

@@ -5,6 +5,8 @@
 #include <ompl_kef/field/neural/EikonalTrainer.h>
 #include <ompl_kef/field/neural/NeuralRandom.h>
 #include <ompl_kef/field/neural/RiemannianMala.h>
+#include <ompl_kef/robots/DiscreteGeodesic.h>
+#include <ompl_kef/robots/MetricLength.h>
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -227,6 +229,166 @@ namespace ompl_kef
             return out;
         }
 
+        DistanceAnchors geodesicAnchors(const robots::RobotModel &robot, unsigned int geodesics, double margin,
+                                        std::uint64_t seed, unsigned int threads)
+        {
+            const unsigned int n = robot.dimension();
+            const Eigen::VectorXd &lower = robot.lowerBounds(), &upper = robot.upperBounds();
+            for (unsigned int i = 0; i < n; ++i)
+            {
+                if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]) || !(upper[i] - lower[i] > 2.0 * margin))
+                {
+                    throw Exception("distance anchors", "joint " + std::to_string(i) + " of robot '" + robot.name() +
+                                                            "': expected finite bounds more than twice the margin " +
+                                                            std::to_string(margin) + " apart");
+                }
+            }
+            if (!(margin >= 0.0))
+            {
+                throw Exception("distance anchors", "expected a non-negative margin");
+            }
+            // End points first, from one generator in order, so that the parallel part below is deterministic.
+            SplitMix64 rng(seed);
+            std::vector<Eigen::VectorXd> from(geodesics, Eigen::VectorXd(n)), to(geodesics, Eigen::VectorXd(n));
+            for (unsigned int g = 0; g < geodesics; ++g)
+            {
+                for (unsigned int i = 0; i < n; ++i)
+                {
+                    from[g][i] = lower[i] + margin + rng.uniform() * (upper[i] - lower[i] - 2.0 * margin);
+                    to[g][i] = lower[i] + margin + rng.uniform() * (upper[i] - lower[i] - 2.0 * margin);
+                }
+            }
+            constexpr unsigned int STRIDE = 8;
+            constexpr unsigned int PER_GEODESIC = 1 + 2 * (64 / STRIDE - 1);  // end pair, then both families
+            DistanceAnchors anchors;
+            anchors.q1.resize(n, static_cast<Eigen::Index>(geodesics) * PER_GEODESIC);
+            anchors.q2.resizeLike(anchors.q1);
+            anchors.distance = Eigen::VectorXd::Constant(anchors.q1.cols(), -1.0);
+            threads = resolveThreads(threads);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+            for (int g = 0; g < static_cast<int>(geodesics); ++g)
+            {
+                robots::DiscreteGeodesicOptions o;
+                const robots::DiscreteGeodesicResult r = robots::minimizeDiscreteGeodesic(robot, {from[g], to[g]}, o);
+                auto data = robot.createData();
+                const robots::JointPath &path = r.path;
+                std::vector<double> arc(path.size(), 0.0);
+                for (std::size_t k = 1; k < path.size(); ++k)
+                {
+                    arc[k] = arc[k - 1] + robots::segmentMetricLength(robot, *data, path[k - 1], path[k], o.quadrature);
+                }
+                const double total = arc.back();
+                Eigen::Index col = static_cast<Eigen::Index>(g) * PER_GEODESIC;
+                auto add = [&](std::size_t i, std::size_t j)
+                {
+                    if (col < static_cast<Eigen::Index>(g + 1) * PER_GEODESIC && i < j)
+                    {
+                        anchors.q1.col(col) = path[i];
+                        anchors.q2.col(col) = path[j];
+                        anchors.distance[col] = arc[j] - arc[i];
+                        ++col;
+                    }
+                };
+                add(0, path.size() - 1);
+                if (std::isfinite(total))
+                {
+                    for (std::size_t k = STRIDE; k + 1 < path.size(); k += STRIDE)
+                    {
+                        add(0, k);
+                        add(k, path.size() - 1);
+                    }
+                }
+            }
+            // Keep the filled columns, in order.
+            Eigen::Index kept = 0;
+            for (Eigen::Index c = 0; c < anchors.distance.size(); ++c)
+            {
+                if (anchors.distance[c] > 0.0 && std::isfinite(anchors.distance[c]))
+                {
+                    anchors.q1.col(kept) = anchors.q1.col(c);
+                    anchors.q2.col(kept) = anchors.q2.col(c);
+                    anchors.distance[kept] = anchors.distance[c];
+                    ++kept;
+                }
+            }
+            anchors.q1.conservativeResize(Eigen::NoChange, kept);
+            anchors.q2.conservativeResize(Eigen::NoChange, kept);
+            anchors.distance.conservativeResize(kept);
+            return anchors;
+        }
+
+        double anchorLoss(const NeuralEnergyField &field, const Eigen::Ref<const Eigen::MatrixXd> &q1,
+                          const Eigen::Ref<const Eigen::MatrixXd> &q2, const Eigen::Ref<const Eigen::VectorXd> &distance,
+                          Eigen::VectorXd *gradient)
+        {
+            const Eigen::Index n = field.dimension();
+            if (q1.rows() != n || q2.rows() != n || q1.cols() != q2.cols() || distance.size() != q1.cols())
+            {
+                throw Exception("anchor loss batch", "expected two " + std::to_string(n) +
+                                                         "-row matrices and a distance vector of equal width");
+            }
+            const EikonalNetwork &net = field.network();
+            const unsigned int F = net.architecture().featuresPerConfiguration();
+            const std::size_t P = net.parameters().size();
+            EndWork w(field);
+            const double c = field.outputScale();
+            std::vector<double> zero(net.architecture().inputSize(), 0.0);
+            // First pass: the relative errors; second pass (with a gradient): their weighted parameter gradients.
+            Eigen::VectorXd err = Eigen::VectorXd::Zero(q1.cols());
+            std::vector<char> used(static_cast<std::size_t>(q1.cols()), 0);
+            double sum = 0.0;
+            long count = 0;
+            if (gradient != nullptr)
+            {
+                *gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(P));
+            }
+            for (int pass = 0; pass < (gradient != nullptr ? 2 : 1); ++pass)
+            {
+                const double loss = count > 0 ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
+                for (Eigen::Index k = 0; k < q1.cols(); ++k)
+                {
+                    if (pass == 1 && (used[static_cast<std::size_t>(k)] == 0 || !(loss > 0.0)))
+                    {
+                        continue;
+                    }
+                    const double d = distance[k];
+                    const Eigen::VectorXd a = q1.col(k), b = q2.col(k);
+                    const double r = field.pairDistance(a.data(), b.data(), w.dir.data());
+                    if (!(d > 0.0) || !std::isfinite(d) || !(r > 1e-12))
+                    {
+                        continue;
+                    }
+                    field.features(a.data(), w.x1.data());
+                    field.features(b.data(), w.x1.data() + F);
+                    std::copy(w.x1.begin() + F, w.x1.begin() + 2 * F, w.x2.begin());
+                    std::copy(w.x1.begin(), w.x1.begin() + F, w.x2.begin() + F);
+                    const double u1 = net.forwardTape(w.x1.data(), w.tape1.data());
+                    const double u2 = net.forwardTape(w.x2.data(), w.tape2.data());
+                    if (pass == 0)
+                    {
+                        const double U = 0.5 * r * c * (softplus(u1) + softplus(u2));
+                        err[k] = U / d - 1.0;
+                        if (std::isfinite(err[k]))
+                        {
+                            used[static_cast<std::size_t>(k)] = 1;
+                            sum += err[k] * err[k];
+                            ++count;
+                        }
+                        continue;
+                    }
+                    // dA/dtheta = sum_k e_k / (m A d_k) dU_k/dtheta, dU/dtheta = r c / 2 (s1 du1 + s2 du2).
+                    net.tangentFromTape(zero.data(), w.tape1.data());  // the backward pass reads the tangent
+                    net.tangentFromTape(zero.data(), w.tape2.data());
+                    const double weight = err[k] / (static_cast<double>(count) * loss * d) * 0.5 * r * c;
+                    net.backwardFromTape(weight * softplusDerivative(u1), 0.0, w.tape1.data(), gradient->data(),
+                                         w.work.data());
+                    net.backwardFromTape(weight * softplusDerivative(u2), 0.0, w.tape2.data(), gradient->data(),
+                                         w.work.data());
+                }
+            }
+            return count > 0 ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
+        }
+
         double typicalMetricSpeed(const robots::RobotModel &robot)
         {
             SplitMix64 rng(0x6b6566ULL);
@@ -282,11 +444,13 @@ namespace ompl_kef
             }
             if (options.batchSize == 0 || !(options.malaFraction >= 0.0 && options.malaFraction <= 1.0) ||
                 !(options.learningRate > 0.0) || !(options.finalLearningRate > 0.0) ||
-                (options.malaFraction > 0.0 && options.malaChains == 0))
+                (options.malaFraction > 0.0 && options.malaChains == 0) ||
+                (options.anchorGeodesics > 0 && (!(options.anchorWeight >= 0.0) || options.anchorBatch == 0)))
             {
                 throw Exception("training options",
                                 "expected batch size >= 1, MALA fraction in [0, 1], positive "
-                                "learning rates and at least one MALA chain");
+                                "learning rates, at least one MALA chain, and with anchors a non-negative "
+                                "anchor weight and an anchor batch >= 1");
             }
             const unsigned int n = robot->dimension();
             // The batch's pair coordinates (two n x B matrices) are allocated at once: refuse a batch that cannot
@@ -344,13 +508,23 @@ namespace ompl_kef
                 }
             }
 
+            const unsigned int threads = resolveThreads(options.threads);
+            // Distance anchors, from a generator of their own so that the training pairs do not depend on them.
+            const DistanceAnchors anchors =
+                options.anchorGeodesics > 0
+                    ? geodesicAnchors(*robot, options.anchorGeodesics, options.anchorMargin,
+                                      options.seed ^ ANCHOR_SEED_SALT, threads)
+                    : DistanceAnchors{};
+            const Eigen::Index anchorCount = anchors.distance.size();
+            Eigen::MatrixXd a1(n, options.anchorBatch), a2(n, options.anchorBatch);
+            Eigen::VectorXd ad(options.anchorBatch), anchorGrad;
+
             const unsigned int B = options.batchSize;
             const unsigned int malaPairs =
                 static_cast<unsigned int>(std::lround(options.malaFraction * static_cast<double>(B)));
             Eigen::MatrixXd q1(n, B), q2(n, B);
             Eigen::VectorXd grad, m1 = Eigen::VectorXd::Zero(theta.size()), m2 = Eigen::VectorXd::Zero(theta.size());
             constexpr double BETA1 = 0.9, BETA2 = 0.999, ADAM_EPS = 1e-8;
-            const unsigned int threads = resolveThreads(options.threads);
             const auto t0 = std::chrono::steady_clock::now();
             TrainingProgress p;
             p.steps = options.steps;
@@ -374,6 +548,19 @@ namespace ompl_kef
                     mala.step(chain, rng);
                 }
                 const double loss = eikonalLoss(*field, *robot, q1, q2, &grad, threads);
+                double anchorValue = 0.0;
+                if (anchorCount > 0)
+                {
+                    for (unsigned int k = 0; k < options.anchorBatch; ++k)
+                    {
+                        const auto col = static_cast<Eigen::Index>(rng.below(static_cast<std::uint64_t>(anchorCount)));
+                        a1.col(k) = anchors.q1.col(col);
+                        a2.col(k) = anchors.q2.col(col);
+                        ad[k] = anchors.distance[col];
+                    }
+                    anchorValue = anchorLoss(*field, a1, a2, ad, &anchorGrad);
+                    grad += options.anchorWeight * anchorGrad;
+                }
                 // Learning-rate schedule: linear warm-up, then cosine decay to finalLearningRate.
                 double lr;
                 if (step <= options.warmupSteps)
@@ -411,6 +598,7 @@ namespace ompl_kef
                     p.pairsPerSecond = elapsed > 0.0 ? step * static_cast<double>(B) / elapsed : 0.0;
                     p.eta = elapsed / step * (options.steps - step);
                     p.malaAcceptance = prop > 0 ? static_cast<double>(acc) / prop : 0.0;
+                    p.anchorLoss = anchorValue;
                     progress(p);
                 }
             }

@@ -42,7 +42,47 @@ namespace ompl_kef
                 typicalMetricSpeed(); true, |q1 - q2|_A with A = meanMassMatrix() and output scale 1, so that
                 the network's output is nearly constant even where the metric is strongly anisotropic. */
             bool meanMetricNorm{false};
+            /** \brief Distance anchors (geodesicAnchors()): discrete geodesics computed before training, 0 for
+                none (the paper's purely physics-informed loss). The eikonal residual alone also vanishes for
+                fields that are not the distance: on the Franka a field trained on it alone reached a median
+                residual of 0.015 while its U stayed far below the geodesic distance (its flow 2.25x the discrete
+                geodesic). Anchors pin U to measured distances; the eikonal term still shapes it between them. */
+            unsigned int anchorGeodesics{0};
+            /** \brief Weight w of the anchor term: the loss is the eikonal RMS residual + w times the RMS relative
+                error of U on the step's anchors (anchorLoss()). */
+            double anchorWeight{1.0};
+            /** \brief Anchors drawn (with replacement) per step. */
+            unsigned int anchorBatch{64};
+            /** \brief The anchor geodesics' end points are uniform this far (joint units) inside each limit. */
+            double anchorMargin{0.1};
         };
+
+        /** \brief trainEikonalField() draws its anchors from geodesicAnchors(robot, anchorGeodesics, anchorMargin,
+            seed ^ ANCHOR_SEED_SALT, threads): a generator of their own, so that the training pairs do not depend
+            on them. */
+        constexpr std::uint64_t ANCHOR_SEED_SALT = 0x616e63686f72ULL;
+
+        /** \brief Pairs with known metric distances: column k of q1 and q2 is a pair at distance distance[k]. */
+        struct DistanceAnchors
+        {
+            Eigen::MatrixXd q1, q2;
+            Eigen::VectorXd distance;
+        };
+
+        /** \brief Distance anchors from \p geodesics discrete geodesics (robots::minimizeDiscreteGeodesic() from the
+            straight line, 32 segments then 64) between end points uniform \p margin inside the joint limits:
+            a sub-path of a geodesic is a geodesic, so each gives its end pair and the pairs from its start to
+            every 8th point and from every 8th point to its goal, with their metric lengths along the path (15
+            anchors a geodesic). Deterministic for \p seed whatever \p threads (0: all cores).
+            \throws ompl_kef::Exception on a joint without finite bounds or a margin that leaves no room. */
+        DistanceAnchors geodesicAnchors(const robots::RobotModel &robot, unsigned int geodesics, double margin,
+                                        std::uint64_t seed, unsigned int threads = 0);
+
+        /** \brief The anchor loss: A = sqrt(mean over the columns of (U(q1, q2) / d - 1)^2); columns with d <= 0
+            are skipped. \param[in] gradient when not null, receives dA/dtheta. */
+        double anchorLoss(const NeuralEnergyField &field, const Eigen::Ref<const Eigen::MatrixXd> &q1,
+                          const Eigen::Ref<const Eigen::MatrixXd> &q2, const Eigen::Ref<const Eigen::VectorXd> &distance,
+                          Eigen::VectorXd *gradient);
 
         /** \brief Progress of a training run, reported every step. */
         struct TrainingProgress
@@ -59,6 +99,8 @@ namespace ompl_kef
             double elapsed{0.0}, eta{0.0};
             /** \brief Acceptance rate of the MALA chains so far. */
             double malaAcceptance{0.0};
+            /** \brief Anchor loss of the last batch (anchorLoss()), 0 without anchors. */
+            double anchorLoss{0.0};
         };
 
         /** \brief The eikonal loss of Eq. (7) on a batch: for every column k of \p q1, \p q2 the residuals
@@ -87,7 +129,8 @@ namespace ompl_kef
         Eigen::MatrixXd meanMassMatrix(const robots::RobotModel &robot);
 
         /** \brief Trains a NeuralEnergyField for \p robot with Adam on the loss of Eq. (7), mixing uniform
-            and Riemannian MALA pairs (Sec. III-C). Deterministic for options.seed, whatever the thread count.
+            and Riemannian MALA pairs (Sec. III-C), plus the anchor term when options.anchorGeodesics > 0.
+            Deterministic for options.seed, whatever the thread count.
             \param[in] progress called after every step (may be empty).
             \throws ompl_kef::Exception on bad options, or when the batch (16 n bytes per pair) would need more than
                 half of the available memory (refused before allocating). */
