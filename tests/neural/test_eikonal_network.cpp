@@ -494,3 +494,50 @@ TEST(EikonalTraining, AnchorsPullUTowardsTheirDistances)
     ASSERT_EQ(anchorLosses.size(), 150u);
     EXPECT_GT(anchorLosses.front(), 0.0);
 }
+
+TEST(AnchorGradientLoss, GradientMatchesFiniteDifferencesAndTargetsAreUnitGradients)
+{
+    const auto robot = robots::loadRobot("planar2");
+    NeuralEnergyField field =
+        planarField(randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS_SIN_COS), 43));
+    SplitMix64 rng(23);
+    Eigen::MatrixXd q1(2, 10), q2(2, 10), g(2, 10);
+    for (int k = 0; k < 10; ++k)
+    {
+        q1.col(k) = randomVector(rng, 2, 3.0);
+        q2.col(k) = randomVector(rng, 2, 3.0);
+        g.col(k) = randomVector(rng, 2, 2.0);
+    }
+    g(0, 3) = std::nan("");  // skipped
+    Eigen::VectorXd grad;
+    const double loss = anchorGradientLoss(field, *robot, q1, q2, g, &grad);
+    EXPECT_GT(loss, 0.0);
+    EXPECT_EQ(loss, anchorGradientLoss(field, *robot, q1, q2, g, nullptr));
+    const Eigen::VectorXd theta = field.network().parameters();
+    const double h = 1e-6;
+    double maxError = 0.0, maxGrad = 0.0;
+    for (Eigen::Index k = 0; k < theta.size(); ++k)
+    {
+        Eigen::VectorXd tp = theta, tm = theta;
+        tp[k] += h;
+        tm[k] -= h;
+        field.setParameters(tp);
+        const double lp = anchorGradientLoss(field, *robot, q1, q2, g, nullptr);
+        field.setParameters(tm);
+        const double lm = anchorGradientLoss(field, *robot, q1, q2, g, nullptr);
+        maxError = std::max(maxError, std::abs((lp - lm) / (2 * h) - grad[k]));
+        maxGrad = std::max(maxGrad, std::abs(grad[k]));
+    }
+    EXPECT_GT(maxGrad, 1e-3);
+    EXPECT_LT(maxError, 1e-7 * std::max(1.0, maxGrad));
+    // The geodesic anchors' targets have unit M^-1 norm and point away from q2 (U grows away from the goal).
+    const DistanceAnchors a = geodesicAnchors(*robot, 3, 0.2, 9, 1);
+    auto data = robot->createData();
+    for (Eigen::Index k = 0; k < a.distance.size(); ++k)
+    {
+        const Eigen::VectorXd q = a.q1.col(k), t = a.gradient1.col(k);
+        const Eigen::MatrixXd M = robots::computeMassMatrix(*robot, *data, q);
+        EXPECT_NEAR(std::sqrt(t.dot(M.llt().solve(t))), 1.0, 1e-9) << k;
+        EXPECT_LT(t.dot(a.q2.col(k) - q), 0.0) << k;
+    }
+}

@@ -66,6 +66,9 @@ namespace kef
              "discrete geodesics computed before training as distance anchors (0: the paper's eikonal loss alone)",
              false, "0"},
             {"anchor-weight", "W", "weight of the anchors' RMS relative error of U in the loss", false, "1"},
+            {"anchor-gradient-weight", "W",
+             "weight of the anchors' gradient error (grad_q1 U against the geodesic's direction, M^-1 norm)", false,
+             "0"},
             {"anchor-batch", "B", "anchors per step", false, "64"},
             {"quiet", "", "no progress output"},
             {"json", "", "print one JSON object {robot, out, steps, seed, loss, seconds, ...}"},
@@ -140,6 +143,12 @@ namespace kef
                 throw UsageError("--anchor-weight: expected a non-negative number, got '" +
                                  args.value("anchor-weight") + "'");
             }
+            options.anchorGradientWeight = args.number("anchor-gradient-weight");
+            if (!(options.anchorGradientWeight >= 0.0 && std::isfinite(options.anchorGradientWeight)))
+            {
+                throw UsageError("--anchor-gradient-weight: expected a non-negative number, got '" +
+                                 args.value("anchor-gradient-weight") + "'");
+            }
             options.anchorBatch = positiveInteger(args, "anchor-batch", 1000000);
             arch.check();
             const std::string outFile = args.value("out");
@@ -183,9 +192,10 @@ namespace kef
                 else if (p.step % every == 0 || p.step == p.steps || p.step == 1)
                 {
                     std::snprintf(line, sizeof line,
-                                  "step %u/%u loss %.6g anchor_loss %.4g lr %.3e pairs/s %.0f elapsed %s eta %s "
-                                  "mala_acceptance %.3f",
-                                  p.step, p.steps, p.loss, p.anchorLoss, p.learningRate, p.pairsPerSecond,
+                                  "step %u/%u loss %.6g anchor_loss %.4g anchor_gradient_loss %.4g lr %.3e pairs/s %.0f "
+                                  "elapsed %s eta %s mala_acceptance %.3f",
+                                  p.step, p.steps, p.loss, p.anchorLoss, p.anchorGradientLoss, p.learningRate,
+                                  p.pairsPerSecond,
                                   formatDuration(p.elapsed).c_str(), formatDuration(p.eta).c_str(), p.malaAcceptance);
                     std::cerr << line << "\n" << std::flush;
                 }
@@ -207,7 +217,8 @@ namespace kef
             if (options.anchorGeodesics > 0)
             {
                 command << " --anchors " << options.anchorGeodesics << " --anchor-weight "
-                        << args.value("anchor-weight") << " --anchor-batch " << options.anchorBatch;
+                        << args.value("anchor-weight") << " --anchor-gradient-weight "
+                        << args.value("anchor-gradient-weight") << " --anchor-batch " << options.anchorBatch;
             }
             command << " --out " << outFile;
             std::map<std::string, std::string> meta = {
@@ -219,6 +230,7 @@ namespace kef
             if (options.anchorGeodesics > 0)
             {
                 meta["final_anchor_loss"] = jsonNumber(last.anchorLoss);
+                meta["final_anchor_gradient_loss"] = jsonNumber(last.anchorGradientLoss);
             }
             ompl_kef::field::saveNeuralModel(*field, outFile, meta);
             if (args.has("json"))

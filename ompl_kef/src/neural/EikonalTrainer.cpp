@@ -60,19 +60,25 @@ namespace ompl_kef
                 return s * (1.0 - s);
             }
 
-            /** Residual ||grad_a U(a, b)||_{M^-1(a)} - 1 at one end; when \p gradient is not null, adds
-                residual * d(residual)/dtheta into it. Returns NaN when skipped (a == b or M not SPD). */
-            double endResidual(const NeuralEnergyField &field, const robots::RobotModel &robot, robots::RobotData &data,
-                               const double *a, const double *b, EndWork &w, double *gradient)
+            /** What endGradient() leaves for backpropEndGradient(). */
+            struct EndTerms
+            {
+                double r, S, k1, k2, s1, s2;
+            };
+
+            /** G = grad_a U(a, b) into w.G (the tapes of both network evaluations in w); false when skipped
+                (a == b). */
+            bool endGradient(const NeuralEnergyField &field, const double *a, const double *b, EndWork &w,
+                             EndTerms &t)
             {
                 const EikonalNetwork &net = field.network();
                 const unsigned int F = net.architecture().featuresPerConfiguration();
                 const Eigen::Index n = field.dimension();
                 // r = |a - b|_A and dir = dr/da = A (a - b) / r (the identity A: the paper's Euclidean norm).
-                const double r = field.pairDistance(a, b, w.dir.data());
-                if (!(r > 1e-9))
+                t.r = field.pairDistance(a, b, w.dir.data());
+                if (!(t.r > 1e-9))
                 {
-                    return std::nan("");
+                    return false;
                 }
                 field.features(a, w.x1.data());
                 field.features(b, w.x1.data() + F);
@@ -83,19 +89,62 @@ namespace ompl_kef
                 net.inputGradientFromTape(w.tape1.data(), w.g1.data(), w.work.data());
                 net.inputGradientFromTape(w.tape2.data(), w.g2.data(), w.work.data());
                 const double c = field.outputScale();
-                const double s1 = softplusDerivative(u1), s2 = softplusDerivative(u2);
-                const double S = 0.5 * c * (softplus(u1) + softplus(u2));
-                const double k1 = 0.5 * r * c * s1, k2 = 0.5 * r * c * s2;
+                t.s1 = softplusDerivative(u1);
+                t.s2 = softplusDerivative(u2);
+                t.S = 0.5 * c * (softplus(u1) + softplus(u2));
+                t.k1 = 0.5 * t.r * c * t.s1;
+                t.k2 = 0.5 * t.r * c * t.s2;
                 // G = grad_a U = dir S + J(a)^T (k1 g1[0:F] + k2 g2[F:2F]) (Eq. (6)).
                 for (unsigned int k = 0; k < F; ++k)
                 {
-                    w.fBar[k] = k1 * w.g1[k] + k2 * w.g2[F + k];
+                    w.fBar[k] = t.k1 * w.g1[k] + t.k2 * w.g2[F + k];
                 }
                 field.featureJacobianTransposeTimes(a, w.fBar.data(), w.qBar.data());
                 for (Eigen::Index i = 0; i < n; ++i)
                 {
                     w.a[i] = a[i];
-                    w.G[i] = w.qBar[static_cast<std::size_t>(i)] + S * w.dir[static_cast<std::size_t>(i)];
+                    w.G[i] = w.qBar[static_cast<std::size_t>(i)] + t.S * w.dir[static_cast<std::size_t>(i)];
+                }
+                return true;
+            }
+
+            /** Adds coef * v^T dG/dtheta into \p gradient, G of the last endGradient() on \p w and v held fixed:
+                the second-order back-propagation through the network's input gradient. */
+            void backpropEndGradient(const NeuralEnergyField &field, const double *a, EndWork &w, const EndTerms &t,
+                                     const Eigen::VectorXd &v, double coef, double *gradient)
+            {
+                const EikonalNetwork &net = field.network();
+                const unsigned int F = net.architecture().featuresPerConfiguration();
+                const Eigen::Index n = field.dimension();
+                const double c = field.outputScale();
+                double we = 0.0;
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    we += v[i] * w.dir[static_cast<std::size_t>(i)];
+                }
+                field.featureJacobianTimes(a, v.data(), w.fDot.data());
+                std::fill(w.v.begin(), w.v.end(), 0.0);
+                std::copy(w.fDot.begin(), w.fDot.begin() + F, w.v.begin());
+                const double t1 = net.tangentFromTape(w.v.data(), w.tape1.data());
+                std::fill(w.v.begin(), w.v.end(), 0.0);
+                std::copy(w.fDot.begin(), w.fDot.begin() + F, w.v.begin() + F);
+                const double t2 = net.tangentFromTape(w.v.data(), w.tape2.data());
+                // v^T G = we S + k1 t1 + k2 t2; differentiate through u1, t1, u2, t2.
+                const double alpha1 = we * 0.5 * c * t.s1 + 0.5 * t.r * c * logisticDerivative(t.s1) * t1;
+                const double alpha2 = we * 0.5 * c * t.s2 + 0.5 * t.r * c * logisticDerivative(t.s2) * t2;
+                net.backwardFromTape(coef * alpha1, coef * t.k1, w.tape1.data(), gradient, w.work.data());
+                net.backwardFromTape(coef * alpha2, coef * t.k2, w.tape2.data(), gradient, w.work.data());
+            }
+
+            /** Residual ||grad_a U(a, b)||_{M^-1(a)} - 1 at one end; when \p gradient is not null, adds
+                residual * d(residual)/dtheta into it. Returns NaN when skipped (a == b or M not SPD). */
+            double endResidual(const NeuralEnergyField &field, const robots::RobotModel &robot, robots::RobotData &data,
+                               const double *a, const double *b, EndWork &w, double *gradient)
+            {
+                EndTerms t{};
+                if (!endGradient(field, a, b, w, t))
+                {
+                    return std::nan("");
                 }
                 const Eigen::MatrixXd &M = robots::computeMassMatrix(robot, data, w.a);
                 Eigen::LLT<Eigen::MatrixXd> llt(M);
@@ -106,29 +155,11 @@ namespace ompl_kef
                 const Eigen::VectorXd MinvG = llt.solve(w.G);
                 const double norm = std::sqrt(std::max(w.G.dot(MinvG), 1e-300));
                 const double residual = norm - 1.0;
-                if (gradient == nullptr)
+                if (gradient != nullptr)
                 {
-                    return residual;
+                    // d residual / d theta = wv^T dG/dtheta with wv = M^-1 G / norm held fixed.
+                    backpropEndGradient(field, a, w, t, MinvG / norm, residual, gradient);
                 }
-                // d residual / d theta = wv^T dG/dtheta with wv = M^-1 G / norm held fixed.
-                const Eigen::VectorXd wv = MinvG / norm;
-                double we = 0.0;
-                for (Eigen::Index i = 0; i < n; ++i)
-                {
-                    we += wv[i] * w.dir[static_cast<std::size_t>(i)];
-                }
-                field.featureJacobianTimes(a, wv.data(), w.fDot.data());
-                std::fill(w.v.begin(), w.v.end(), 0.0);
-                std::copy(w.fDot.begin(), w.fDot.begin() + F, w.v.begin());
-                const double t1 = net.tangentFromTape(w.v.data(), w.tape1.data());
-                std::fill(w.v.begin(), w.v.end(), 0.0);
-                std::copy(w.fDot.begin(), w.fDot.begin() + F, w.v.begin() + F);
-                const double t2 = net.tangentFromTape(w.v.data(), w.tape2.data());
-                // wv^T G = we S + k1 t1 + k2 t2; differentiate through u1, t1, u2, t2.
-                const double alpha1 = we * 0.5 * c * s1 + 0.5 * r * c * logisticDerivative(s1) * t1;
-                const double alpha2 = we * 0.5 * c * s2 + 0.5 * r * c * logisticDerivative(s2) * t2;
-                net.backwardFromTape(residual * alpha1, residual * k1, w.tape1.data(), gradient, w.work.data());
-                net.backwardFromTape(residual * alpha2, residual * k2, w.tape2.data(), gradient, w.work.data());
                 return residual;
             }
 
@@ -264,6 +295,7 @@ namespace ompl_kef
             anchors.q1.resize(n, static_cast<Eigen::Index>(geodesics) * PER_GEODESIC);
             anchors.q2.resizeLike(anchors.q1);
             anchors.distance = Eigen::VectorXd::Constant(anchors.q1.cols(), -1.0);
+            anchors.gradient1 = Eigen::MatrixXd::Constant(n, anchors.q1.cols(), std::nan(""));
             threads = resolveThreads(threads);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
             for (int g = 0; g < static_cast<int>(geodesics); ++g)
@@ -286,6 +318,15 @@ namespace ompl_kef
                         anchors.q1.col(col) = path[i];
                         anchors.q2.col(col) = path[j];
                         anchors.distance[col] = arc[j] - arc[i];
+                        // The direction at path[i] towards path[j]: central difference inside, forward at the start.
+                        const Eigen::VectorXd t = path[i + 1] - path[i > 0 ? i - 1 : i];
+                        const Eigen::MatrixXd &M = robots::computeMassMatrix(robot, *data, path[i]);
+                        const Eigen::VectorXd Mt = M * t;
+                        const double speed = std::sqrt(t.dot(Mt));
+                        if (speed > 0.0)
+                        {
+                            anchors.gradient1.col(col) = -Mt / speed;
+                        }
                         ++col;
                     }
                 };
@@ -308,13 +349,87 @@ namespace ompl_kef
                     anchors.q1.col(kept) = anchors.q1.col(c);
                     anchors.q2.col(kept) = anchors.q2.col(c);
                     anchors.distance[kept] = anchors.distance[c];
+                    anchors.gradient1.col(kept) = anchors.gradient1.col(c);
                     ++kept;
                 }
             }
             anchors.q1.conservativeResize(Eigen::NoChange, kept);
             anchors.q2.conservativeResize(Eigen::NoChange, kept);
             anchors.distance.conservativeResize(kept);
+            anchors.gradient1.conservativeResize(Eigen::NoChange, kept);
             return anchors;
+        }
+
+        double anchorGradientLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
+                                  const Eigen::Ref<const Eigen::MatrixXd> &q1,
+                                  const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                                  const Eigen::Ref<const Eigen::MatrixXd> &target, Eigen::VectorXd *gradient)
+        {
+            const Eigen::Index n = field.dimension();
+            if (q1.rows() != n || q2.rows() != n || target.rows() != n || q1.cols() != q2.cols() ||
+                target.cols() != q1.cols() || robot.dimension() != n)
+            {
+                throw Exception("anchor gradient loss batch",
+                                "expected three " + std::to_string(n) +
+                                    "-row matrices of equal width and a robot of that dimension");
+            }
+            EndWork w(field);
+            w.a.resize(n);
+            auto data = robot.createData();
+            const std::size_t P = field.network().parameters().size();
+            // Errors first (the loss normalises the parameter gradient), then the weighted back-propagation.
+            std::vector<Eigen::VectorXd> weighted(static_cast<std::size_t>(q1.cols()));
+            double sum = 0.0;
+            long count = 0;
+            for (Eigen::Index k = 0; k < q1.cols(); ++k)
+            {
+                const Eigen::VectorXd a = q1.col(k), b = q2.col(k), g = target.col(k);
+                EndTerms t{};
+                if (!g.allFinite() || !endGradient(field, a.data(), b.data(), w, t))
+                {
+                    continue;
+                }
+                Eigen::LLT<Eigen::MatrixXd> llt(robots::computeMassMatrix(robot, *data, a));
+                if (llt.info() != Eigen::Success)
+                {
+                    continue;
+                }
+                const Eigen::VectorXd e = w.G - g;
+                weighted[static_cast<std::size_t>(k)] = llt.solve(e);
+                const double sq = e.dot(weighted[static_cast<std::size_t>(k)]);
+                if (!std::isfinite(sq))
+                {
+                    weighted[static_cast<std::size_t>(k)].resize(0);
+                    continue;
+                }
+                sum += sq;
+                ++count;
+            }
+            const double loss = count > 0 ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
+            if (gradient == nullptr)
+            {
+                return loss;
+            }
+            *gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(P));
+            if (!(loss > 0.0))
+            {
+                return loss;
+            }
+            for (Eigen::Index k = 0; k < q1.cols(); ++k)
+            {
+                const Eigen::VectorXd &v = weighted[static_cast<std::size_t>(k)];
+                if (v.size() == 0)
+                {
+                    continue;
+                }
+                const Eigen::VectorXd a = q1.col(k), b = q2.col(k);
+                EndTerms t{};
+                endGradient(field, a.data(), b.data(), w, t);
+                // d/dtheta sqrt(mean e^T M^-1 e) = (1 / (m L)) sum_k (M^-1 e_k)^T dG_k/dtheta.
+                backpropEndGradient(field, a.data(), w, t, v, 1.0 / (static_cast<double>(count) * loss),
+                                    gradient->data());
+            }
+            return loss;
         }
 
         double anchorLoss(const NeuralEnergyField &field, const Eigen::Ref<const Eigen::MatrixXd> &q1,
@@ -445,12 +560,13 @@ namespace ompl_kef
             if (options.batchSize == 0 || !(options.malaFraction >= 0.0 && options.malaFraction <= 1.0) ||
                 !(options.learningRate > 0.0) || !(options.finalLearningRate > 0.0) ||
                 (options.malaFraction > 0.0 && options.malaChains == 0) ||
-                (options.anchorGeodesics > 0 && (!(options.anchorWeight >= 0.0) || options.anchorBatch == 0)))
+                (options.anchorGeodesics > 0 && (!(options.anchorWeight >= 0.0) ||
+                                                 !(options.anchorGradientWeight >= 0.0) || options.anchorBatch == 0)))
             {
                 throw Exception("training options",
                                 "expected batch size >= 1, MALA fraction in [0, 1], positive "
-                                "learning rates, at least one MALA chain, and with anchors a non-negative "
-                                "anchor weight and an anchor batch >= 1");
+                                "learning rates, at least one MALA chain, and with anchors non-negative "
+                                "anchor weights and an anchor batch >= 1");
             }
             const unsigned int n = robot->dimension();
             // The batch's pair coordinates (two n x B matrices) are allocated at once: refuse a batch that cannot
@@ -517,6 +633,7 @@ namespace ompl_kef
                     : DistanceAnchors{};
             const Eigen::Index anchorCount = anchors.distance.size();
             Eigen::MatrixXd a1(n, options.anchorBatch), a2(n, options.anchorBatch);
+            Eigen::MatrixXd ag(n, options.anchorBatch);
             Eigen::VectorXd ad(options.anchorBatch), anchorGrad;
 
             const unsigned int B = options.batchSize;
@@ -548,7 +665,7 @@ namespace ompl_kef
                     mala.step(chain, rng);
                 }
                 const double loss = eikonalLoss(*field, *robot, q1, q2, &grad, threads);
-                double anchorValue = 0.0;
+                double anchorValue = 0.0, anchorGradientValue = 0.0;
                 if (anchorCount > 0)
                 {
                     for (unsigned int k = 0; k < options.anchorBatch; ++k)
@@ -557,9 +674,15 @@ namespace ompl_kef
                         a1.col(k) = anchors.q1.col(col);
                         a2.col(k) = anchors.q2.col(col);
                         ad[k] = anchors.distance[col];
+                        ag.col(k) = anchors.gradient1.col(col);
                     }
                     anchorValue = anchorLoss(*field, a1, a2, ad, &anchorGrad);
                     grad += options.anchorWeight * anchorGrad;
+                    if (options.anchorGradientWeight > 0.0)
+                    {
+                        anchorGradientValue = anchorGradientLoss(*field, *robot, a1, a2, ag, &anchorGrad);
+                        grad += options.anchorGradientWeight * anchorGrad;
+                    }
                 }
                 // Learning-rate schedule: linear warm-up, then cosine decay to finalLearningRate.
                 double lr;
@@ -599,6 +722,7 @@ namespace ompl_kef
                     p.eta = elapsed / step * (options.steps - step);
                     p.malaAcceptance = prop > 0 ? static_cast<double>(acc) / prop : 0.0;
                     p.anchorLoss = anchorValue;
+                    p.anchorGradientLoss = anchorGradientValue;
                     progress(p);
                 }
             }

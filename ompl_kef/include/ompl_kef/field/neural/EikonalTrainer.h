@@ -51,6 +51,9 @@ namespace ompl_kef
             /** \brief Weight w of the anchor term: the loss is the eikonal RMS residual + w times the RMS relative
                 error of U on the step's anchors (anchorLoss()). */
             double anchorWeight{1.0};
+            /** \brief Weight of the anchors' gradient term (anchorGradientLoss()): the geodesic's direction at
+                q1 fixes grad_{q1} U there, which is what the gradient flow follows. */
+            double anchorGradientWeight{0.0};
             /** \brief Anchors drawn (with replacement) per step. */
             unsigned int anchorBatch{64};
             /** \brief The anchor geodesics' end points are uniform this far (joint units) inside each limit. */
@@ -67,6 +70,9 @@ namespace ompl_kef
         {
             Eigen::MatrixXd q1, q2;
             Eigen::VectorXd distance;
+            /** \brief grad_{q1} U of each pair, -M(q1) t / |t|_M(q1) with t the geodesic's direction at q1
+                towards q2 (unit M^-1-norm, so consistent with the eikonal equation). */
+            Eigen::MatrixXd gradient1;
         };
 
         /** \brief Distance anchors from \p geodesics discrete geodesics (robots::minimizeDiscreteGeodesic() from the
@@ -77,6 +83,14 @@ namespace ompl_kef
             \throws ompl_kef::Exception on a joint without finite bounds or a margin that leaves no room. */
         DistanceAnchors geodesicAnchors(const robots::RobotModel &robot, unsigned int geodesics, double margin,
                                         std::uint64_t seed, unsigned int threads = 0);
+
+        /** \brief The anchors' gradient loss: sqrt(mean over the columns of |grad_{q1} U(q1, q2) - g|^2 in the
+            M^-1(q1) norm), g the column of \p target; columns with a non-finite target are skipped.
+            \param[in] gradient when not null, receives its parameter gradient (second-order back-propagation). */
+        double anchorGradientLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
+                                  const Eigen::Ref<const Eigen::MatrixXd> &q1,
+                                  const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                                  const Eigen::Ref<const Eigen::MatrixXd> &target, Eigen::VectorXd *gradient);
 
         /** \brief The anchor loss: A = sqrt(mean over the columns of (U(q1, q2) / d - 1)^2); columns with d <= 0
             are skipped. \param[in] gradient when not null, receives dA/dtheta. */
@@ -101,6 +115,8 @@ namespace ompl_kef
             double malaAcceptance{0.0};
             /** \brief Anchor loss of the last batch (anchorLoss()), 0 without anchors. */
             double anchorLoss{0.0};
+            /** \brief Anchor gradient loss of the last batch (anchorGradientLoss()), 0 without that term. */
+            double anchorGradientLoss{0.0};
         };
 
         /** \brief The eikonal loss of Eq. (7) on a batch: for every column k of \p q1, \p q2 the residuals
