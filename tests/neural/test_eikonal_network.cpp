@@ -10,6 +10,7 @@
 #include <ompl_kef/robots/RobotLibrary.h>
 
 #include <cmath>
+#include <functional>
 
 using namespace ompl_kef;
 using namespace ompl_kef::field;
@@ -49,6 +50,53 @@ namespace
     {
         const double pi = M_PI;
         return NeuralEnergyField("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net, 2.5);
+    }
+
+    /** The short planar2 training run of the training tests: 150 steps of 64 pairs, 16 MALA chains, seed 42. */
+    TrainingOptions shortTraining()
+    {
+        TrainingOptions options;
+        options.steps = 150;
+        options.batchSize = 64;
+        options.warmupSteps = 10;
+        options.learningRate = 1e-2;
+        options.malaChains = 16;
+        options.seed = 42;
+        return options;
+    }
+
+    NetworkArchitecture trainingArchitecture()
+    {
+        NetworkArchitecture arch;
+        arch.joints = 2;
+        arch.hidden = {16, 16};
+        return arch;
+    }
+
+    /** Checks \p grad, the analytic parameter gradient of \p loss at the field's parameters, against central
+        differences (step 1e-6) entry by entry; restores the parameters. */
+    void expectGradientMatchesFiniteDifferences(NeuralEnergyField &field, const Eigen::VectorXd &grad,
+                                                const std::function<double()> &loss)
+    {
+        const Eigen::VectorXd theta = field.network().parameters();
+        ASSERT_EQ(grad.size(), theta.size());
+        const double h = 1e-6;
+        double maxError = 0.0, maxGrad = 0.0;
+        for (Eigen::Index k = 0; k < theta.size(); ++k)
+        {
+            Eigen::VectorXd tp = theta, tm = theta;
+            tp[k] += h;
+            tm[k] -= h;
+            field.setParameters(tp);
+            const double lp = loss();
+            field.setParameters(tm);
+            const double lm = loss();
+            maxError = std::max(maxError, std::abs((lp - lm) / (2 * h) - grad[k]));
+            maxGrad = std::max(maxGrad, std::abs(grad[k]));
+        }
+        field.setParameters(theta);
+        EXPECT_GT(maxGrad, 1e-3);
+        EXPECT_LT(maxError, 1e-7 * std::max(1.0, maxGrad));
     }
 
     class NetworkDerivatives : public ::testing::TestWithParam<Activation>
@@ -229,25 +277,8 @@ TEST(EikonalLoss, GradientMatchesFiniteDifferencesAndDoesNotDependOnThreads)
     EXPECT_EQ(loss, loss2);
     EXPECT_EQ((grad - grad2).norm(), 0.0);
     EXPECT_EQ(loss, eikonalLoss(field, *robot, q1, q2, nullptr, 1));
-    const Eigen::VectorXd theta = field.network().parameters();
-    const double h = 1e-6;
-    double maxError = 0.0, maxGrad = 0.0;
-    for (Eigen::Index k = 0; k < theta.size(); ++k)
-    {
-        Eigen::VectorXd tp = theta, tm = theta;
-        tp[k] += h;
-        tm[k] -= h;
-        field.setParameters(tp);
-        const double lp = eikonalLoss(field, *robot, q1, q2, nullptr, 1);
-        field.setParameters(tm);
-        const double lm = eikonalLoss(field, *robot, q1, q2, nullptr, 1);
-        maxError = std::max(maxError, std::abs((lp - lm) / (2 * h) - grad[k]));
-        maxGrad = std::max(maxGrad, std::abs(grad[k]));
-    }
-    EXPECT_GT(maxGrad, 1e-3);
-    EXPECT_LT(maxError, 1e-7 * std::max(1.0, maxGrad));
+    expectGradientMatchesFiniteDifferences(field, grad, [&] { return eikonalLoss(field, *robot, q1, q2, nullptr, 1); });
     // The residuals agree with the loss: L = sqrt(mean of the squares at both ends).
-    field.setParameters(theta);
     const Eigen::VectorXd s1 = eikonalResiduals(field, *robot, q1, q2);
     const Eigen::VectorXd s2 = eikonalResiduals(field, *robot, q2, q1);
     EXPECT_NEAR(std::sqrt((s1.squaredNorm() + s2.squaredNorm()) / 48.0), loss, 1e-12);
@@ -256,16 +287,8 @@ TEST(EikonalLoss, GradientMatchesFiniteDifferencesAndDoesNotDependOnThreads)
 TEST(EikonalTraining, DeterministicForASeedAndReducesTheLoss)
 {
     const auto robot = robots::loadRobot("planar2");
-    NetworkArchitecture arch;
-    arch.joints = 2;
-    arch.hidden = {16, 16};
-    TrainingOptions options;
-    options.steps = 150;
-    options.batchSize = 64;
-    options.warmupSteps = 10;
-    options.learningRate = 1e-2;
-    options.malaChains = 16;
-    options.seed = 42;
+    const NetworkArchitecture arch = trainingArchitecture();
+    TrainingOptions options = shortTraining();
     std::vector<double> losses;
     options.threads = 1;
     const auto a =
@@ -406,23 +429,7 @@ TEST(AnchorLoss, GradientMatchesFiniteDifferencesAndTheValueIsTheRelativeError)
         const double loss = anchorLoss(field, q1, q2, d, &grad);
         EXPECT_NEAR(loss, std::sqrt(expected), 1e-12);
         EXPECT_EQ(loss, anchorLoss(field, q1, q2, d, nullptr));
-        const Eigen::VectorXd theta = field.network().parameters();
-        const double h = 1e-6;
-        double maxError = 0.0, maxGrad = 0.0;
-        for (Eigen::Index k = 0; k < theta.size(); ++k)
-        {
-            Eigen::VectorXd tp = theta, tm = theta;
-            tp[k] += h;
-            tm[k] -= h;
-            field.setParameters(tp);
-            const double lp = anchorLoss(field, q1, q2, d, nullptr);
-            field.setParameters(tm);
-            const double lm = anchorLoss(field, q1, q2, d, nullptr);
-            maxError = std::max(maxError, std::abs((lp - lm) / (2 * h) - grad[k]));
-            maxGrad = std::max(maxGrad, std::abs(grad[k]));
-        }
-        EXPECT_GT(maxGrad, 1e-3);
-        EXPECT_LT(maxError, 1e-7 * std::max(1.0, maxGrad));
+        expectGradientMatchesFiniteDifferences(field, grad, [&] { return anchorLoss(field, q1, q2, d, nullptr); });
     }
     EXPECT_THROW(anchorLoss(planarField(net), Eigen::MatrixXd(2, 3), Eigen::MatrixXd(2, 3), Eigen::VectorXd(2), nullptr),
                  Exception);
@@ -469,16 +476,8 @@ TEST(EikonalTraining, AnchorsPullUTowardsTheirDistances)
 {
     // Same seed and steps with and without anchors: the anchored field is nearer its anchors' distances.
     const auto robot = robots::loadRobot("planar2");
-    NetworkArchitecture arch;
-    arch.joints = 2;
-    arch.hidden = {16, 16};
-    TrainingOptions options;
-    options.steps = 150;
-    options.batchSize = 64;
-    options.warmupSteps = 10;
-    options.learningRate = 1e-2;
-    options.malaChains = 16;
-    options.seed = 42;
+    const NetworkArchitecture arch = trainingArchitecture();
+    TrainingOptions options = shortTraining();
     options.threads = 2;
     const auto plain = trainEikonalField(robot, arch, options);
     options.anchorGeodesics = 8;
@@ -513,23 +512,7 @@ TEST(AnchorGradientLoss, GradientMatchesFiniteDifferencesAndTargetsAreUnitGradie
     const double loss = anchorGradientLoss(field, *robot, q1, q2, g, &grad);
     EXPECT_GT(loss, 0.0);
     EXPECT_EQ(loss, anchorGradientLoss(field, *robot, q1, q2, g, nullptr));
-    const Eigen::VectorXd theta = field.network().parameters();
-    const double h = 1e-6;
-    double maxError = 0.0, maxGrad = 0.0;
-    for (Eigen::Index k = 0; k < theta.size(); ++k)
-    {
-        Eigen::VectorXd tp = theta, tm = theta;
-        tp[k] += h;
-        tm[k] -= h;
-        field.setParameters(tp);
-        const double lp = anchorGradientLoss(field, *robot, q1, q2, g, nullptr);
-        field.setParameters(tm);
-        const double lm = anchorGradientLoss(field, *robot, q1, q2, g, nullptr);
-        maxError = std::max(maxError, std::abs((lp - lm) / (2 * h) - grad[k]));
-        maxGrad = std::max(maxGrad, std::abs(grad[k]));
-    }
-    EXPECT_GT(maxGrad, 1e-3);
-    EXPECT_LT(maxError, 1e-7 * std::max(1.0, maxGrad));
+    expectGradientMatchesFiniteDifferences(field, grad, [&] { return anchorGradientLoss(field, *robot, q1, q2, g, nullptr); });
     // The geodesic anchors' targets have unit M^-1 norm and point away from q2 (U grows away from the goal).
     const DistanceAnchors a = geodesicAnchors(*robot, 3, 0.2, 9, 1);
     auto data = robot->createData();
