@@ -38,16 +38,6 @@ namespace ompl_kef
         {
             using Clock = std::chrono::steady_clock;
 
-            std::string joined(const std::vector<std::string> &names)
-            {
-                std::string s;
-                for (const std::string &n : names)
-                {
-                    s += (s.empty() ? "" : ", ") + n;
-                }
-                return s;
-            }
-
             bool contains(const std::vector<std::string> &v, const std::string &x)
             {
                 return std::find(v.begin(), v.end(), x) != v.end();
@@ -269,7 +259,7 @@ namespace ompl_kef
             else
             {
                 throw Exception("benchmark suite '" + name + "'",
-                                "is unknown; expected one of: " + joined(benchmarkSuiteNames()));
+                                "is unknown; expected one of: " + joinedNames(benchmarkSuiteNames()));
             }
             requireCollisionFree(s);
             return s;
@@ -284,7 +274,7 @@ namespace ompl_kef
             {
                 if (!contains(known, p))
                 {
-                    throw Exception("planner '" + p + "'", "is unknown; expected one of: " + joined(known));
+                    throw Exception("planner '" + p + "'", "is unknown; expected one of: " + joinedNames(known));
                 }
             }
             for (const std::string &o : options.objectives)
@@ -351,9 +341,10 @@ namespace ompl_kef
                         }
                         if (h == "field" && p == "AITstar")
                         {
-                            skipped.push_back("AITstar with the field heuristic: not supported (AIT* needs an edge "
-                                              "heuristic that never exceeds the edge's cost; OMPL 1.5.2 aborts "
-                                              "otherwise)");
+                            skipped.push_back(
+                                "AITstar with the field heuristic: not supported (AIT* needs an edge "
+                                "heuristic that never exceeds the edge's cost; OMPL 1.5.2 aborts "
+                                "otherwise)");
                             continue;
                         }
                         configs.push_back({p, o, h});
@@ -402,7 +393,7 @@ namespace ompl_kef
             if (result.configurations.empty())
             {
                 throw Exception("benchmark suite '" + suite.name + "'",
-                                "has no configuration left to run (" + joined(result.skipped) + ")");
+                                "has no configuration left to run (" + joinedNames(result.skipped) + ")");
             }
             const auto progress = [&options](const std::string &line)
             {

@@ -17,23 +17,20 @@ namespace ompl_kef
 {
     namespace geometric
     {
-        namespace
+        std::string joinedNames(const std::vector<std::string> &names)
         {
-            std::string joined(const std::vector<std::string> &names)
+            std::string s;
+            for (const std::string &n : names)
             {
-                std::string s;
-                for (const std::string &n : names)
-                {
-                    s += (s.empty() ? "" : ", ") + n;
-                }
-                return s;
+                s += (s.empty() ? "" : ", ") + n;
             }
-        }  // namespace
+            return s;
+        }
 
         std::vector<std::string> plannerNames()
         {
-            return {"RRTstar", "InformedRRTstar", "BITstar",     "ABITstar",
-                    "AITstar", "PRMstar",         "LazyPRMstar", "FMTstar", "KEF"};
+            return {"RRTstar", "InformedRRTstar", "BITstar", "ABITstar", "AITstar",
+                    "PRMstar", "LazyPRMstar",     "FMTstar", "KEF"};
         }
 
         ompl::base::PlannerPtr allocatePlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si)
@@ -77,7 +74,7 @@ namespace ompl_kef
             {
                 return std::make_shared<KEF>(si);
             }
-            throw Exception("planner '" + name + "'", "unknown; expected one of: " + joined(plannerNames()));
+            throw Exception("planner '" + name + "'", "unknown; expected one of: " + joinedNames(plannerNames()));
         }
 
         void configureForFieldHeuristic(ompl::base::Planner &planner)
@@ -130,7 +127,7 @@ namespace ompl_kef
             {
                 return std::make_shared<base::JointPathLengthObjective>(si, mode != base::HeuristicMode::NONE);
             }
-            throw Exception("objective '" + name + "'", "unknown; expected one of: " + joined(objectiveNames()));
+            throw Exception("objective '" + name + "'", "unknown; expected one of: " + joinedNames(objectiveNames()));
         }
     }  // namespace geometric
 }  // namespace ompl_kef

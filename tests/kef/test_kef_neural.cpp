@@ -41,11 +41,26 @@ TEST(KefTrain, TrainsAndWritesALoadableModelWithItsCommand)
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
     const std::regex shape(
-        R"(^\{"robot": "planar2", "out": "[^"]+", "steps": 20, "seed": 3, "batch": 16, "parameters": 113, "loss": [-0-9.e]+, "seconds": [-0-9.e]+, "pairs_per_second": [-0-9.e]+, "mala_fraction": 0.5, "mala_acceptance": [-0-9.e]+\}\n$)");
+        R"(^\{"robot": "planar2", "out": "[^"]+", "steps": 20, "seed": 3, "batch": 16, "parameters": 113, "loss": [-0-9.e]+, "seconds": [-0-9.e]+, "pairs_per_second": [-0-9.e]+, "mala_fraction": 0.5, "mala_acceptance": [-0-9.e]+, "anchor_geodesics": 0, "anchor_loss": 0, "anchor_gradient_loss": 0\}\n$)");
     EXPECT_TRUE(std::regex_match(r.out, shape)) << r.out;
     const auto model = ompl_kef::field::loadNeuralModel(out, "planar2");
     EXPECT_EQ(model.field->network().architecture().hidden, std::vector<unsigned int>{8});
     EXPECT_NE(model.meta.at("command").find("kef train --robot planar2 --steps 20 --seed 3 --batch 16"),
+              std::string::npos);
+    // Distance anchors: their losses are reported and the command that reproduces the file names them.
+    const KefRun anchored =
+        kefRun({"train", "--robot", "planar2", "--steps", "5", "--batch", "16", "--hidden", "8", "--anchors", "2",
+                "--anchor-gradient-weight", "0.5", "--quiet", "--out", temp("tiny_anchored.kefnn"), "--json"});
+    ASSERT_EQ(anchored.status, 0) << anchored.err;
+    const std::regex anchorShape(
+        R"re("anchor_geodesics": 2, "anchor_loss": ([0-9.e+-]+), "anchor_gradient_loss": ([0-9.e+-]+)\}\n$)re");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(anchored.out, m, anchorShape)) << anchored.out;
+    EXPECT_GT(std::stod(m[1]), 0.0);
+    EXPECT_GT(std::stod(m[2]), 0.0);
+    EXPECT_NE(ompl_kef::field::loadNeuralModel(temp("tiny_anchored.kefnn"), "planar2")
+                  .meta.at("command")
+                  .find("--anchors 2 --anchor-weight 1 --anchor-gradient-weight 0.5 --anchor-batch 64"),
               std::string::npos);
     // Plain progress lines (stderr is not a terminal here) when not quiet.
     std::ostringstream sout, serr;
@@ -64,6 +79,13 @@ TEST(KefTrain, BadInputs)
     const std::string out = temp("bad.kefnn");
     expectBadInput({"train", "--robot", "nope", "--steps", "5", "--out", out}, "'nope'");
     expectBadInput({"train", "--robot", "planar2", "--steps", "0", "--out", out}, "--steps");
+    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--anchors", "-1", "--out", out}, "--anchors");
+    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--anchor-weight", "nan", "--out", out},
+                   "--anchor-weight");
+    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--anchor-gradient-weight", "-2", "--out", out},
+                   "--anchor-gradient-weight");
+    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--anchor-batch", "0", "--out", out},
+                   "--anchor-batch");
     expectBadInput({"train", "--robot", "planar2", "--steps", "2.5", "--out", out}, "--steps");
     expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--hidden", "0", "--out", out}, "--hidden");
     expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--activation", "relu", "--out", out}, "relu");

@@ -431,8 +431,9 @@ TEST(AnchorLoss, GradientMatchesFiniteDifferencesAndTheValueIsTheRelativeError)
         EXPECT_EQ(loss, anchorLoss(field, q1, q2, d, nullptr));
         expectGradientMatchesFiniteDifferences(field, grad, [&] { return anchorLoss(field, q1, q2, d, nullptr); });
     }
-    EXPECT_THROW(anchorLoss(planarField(net), Eigen::MatrixXd(2, 3), Eigen::MatrixXd(2, 3), Eigen::VectorXd(2), nullptr),
-                 Exception);
+    EXPECT_THROW(
+        anchorLoss(planarField(net), Eigen::MatrixXd(2, 3), Eigen::MatrixXd(2, 3), Eigen::VectorXd(2), nullptr),
+        Exception);
 }
 
 TEST(GeodesicAnchors, AreSubPathsOfDiscreteGeodesicsBetweenTheBoundsAndTheStraightLine)
@@ -512,7 +513,8 @@ TEST(AnchorGradientLoss, GradientMatchesFiniteDifferencesAndTargetsAreUnitGradie
     const double loss = anchorGradientLoss(field, *robot, q1, q2, g, &grad);
     EXPECT_GT(loss, 0.0);
     EXPECT_EQ(loss, anchorGradientLoss(field, *robot, q1, q2, g, nullptr));
-    expectGradientMatchesFiniteDifferences(field, grad, [&] { return anchorGradientLoss(field, *robot, q1, q2, g, nullptr); });
+    expectGradientMatchesFiniteDifferences(field, grad,
+                                           [&] { return anchorGradientLoss(field, *robot, q1, q2, g, nullptr); });
     // The geodesic anchors' targets have unit M^-1 norm and point away from q2 (U grows away from the goal).
     const DistanceAnchors a = geodesicAnchors(*robot, 3, 0.2, 9, 1);
     auto data = robot->createData();

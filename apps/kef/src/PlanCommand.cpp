@@ -33,16 +33,6 @@ namespace kef
         namespace ob = ompl::base;
         using Clock = std::chrono::steady_clock;
 
-        std::string joined(const std::vector<std::string> &names)
-        {
-            std::string s;
-            for (const std::string &n : names)
-            {
-                s += (s.empty() ? "" : ", ") + n;
-            }
-            return s;
-        }
-
         double positiveNumber(const ParsedArgs &args, const std::string &name)
         {
             const double v = args.number(name);
@@ -77,7 +67,8 @@ namespace kef
             {"start", "Q", "start configuration, comma-separated", true},
             {"goal", "Q", "goal configuration, comma-separated", true},
             sceneOptionSpec(),
-            {"planner", "NAME", "one of: " + joined(ompl_kef::geometric::plannerNames()), false, "BITstar"},
+            {"planner", "NAME", "one of: " + ompl_kef::geometric::joinedNames(ompl_kef::geometric::plannerNames()),
+             false, "BITstar"},
             {"objective", "NAME", "energy (metric length) or length (joint-space length)", false, "energy"},
             {"heuristic", "MODE",
              "none, admissible (sqrt(lambda_min)|dq|), field (fast-marching field at the goal) or neural (the "

@@ -71,7 +71,9 @@ namespace kef
              "0"},
             {"anchor-batch", "B", "anchors per step", false, "64"},
             {"quiet", "", "no progress output"},
-            {"json", "", "print one JSON object {robot, out, steps, seed, loss, seconds, ...}"},
+            {"json", "",
+             "print one JSON object {robot, out, steps, seed, batch, parameters, loss, seconds, pairs_per_second, "
+             "mala_fraction, mala_acceptance, anchor_geodesics, anchor_loss, anchor_gradient_loss}"},
         };
         c.run = [](const ParsedArgs &args, std::ostream &out)
         {
@@ -184,19 +186,20 @@ namespace kef
                     const int filled = static_cast<int>(width * static_cast<double>(p.step) / p.steps);
                     std::string bar(static_cast<std::size_t>(filled), '#');
                     bar.resize(width, '.');
-                    std::snprintf(line, sizeof line, "\r[%s] %u/%u  loss %.4g  anchors %.3g  lr %.2e  %.0f pairs/s  ETA %s ",
-                                  bar.c_str(), p.step, p.steps, p.loss, p.anchorLoss, p.learningRate,
-                                  p.pairsPerSecond, formatDuration(p.eta).c_str());
+                    std::snprintf(line, sizeof line,
+                                  "\r[%s] %u/%u  loss %.4g  anchors %.3g  lr %.2e  %.0f pairs/s  ETA %s ", bar.c_str(),
+                                  p.step, p.steps, p.loss, p.anchorLoss, p.learningRate, p.pairsPerSecond,
+                                  formatDuration(p.eta).c_str());
                     std::cerr << line << (p.step == p.steps ? "\n" : "") << std::flush;
                 }
                 else if (p.step % every == 0 || p.step == p.steps || p.step == 1)
                 {
-                    std::snprintf(line, sizeof line,
-                                  "step %u/%u loss %.6g anchor_loss %.4g anchor_gradient_loss %.4g lr %.3e pairs/s %.0f "
-                                  "elapsed %s eta %s mala_acceptance %.3f",
-                                  p.step, p.steps, p.loss, p.anchorLoss, p.anchorGradientLoss, p.learningRate,
-                                  p.pairsPerSecond,
-                                  formatDuration(p.elapsed).c_str(), formatDuration(p.eta).c_str(), p.malaAcceptance);
+                    std::snprintf(
+                        line, sizeof line,
+                        "step %u/%u loss %.6g anchor_loss %.4g anchor_gradient_loss %.4g lr %.3e pairs/s %.0f "
+                        "elapsed %s eta %s mala_acceptance %.3f",
+                        p.step, p.steps, p.loss, p.anchorLoss, p.anchorGradientLoss, p.learningRate, p.pairsPerSecond,
+                        formatDuration(p.elapsed).c_str(), formatDuration(p.eta).c_str(), p.malaAcceptance);
                     std::cerr << line << "\n" << std::flush;
                 }
             };
@@ -248,7 +251,8 @@ namespace kef
                     .add("mala_fraction", options.malaFraction)
                     .add("mala_acceptance", last.malaAcceptance)
                     .add("anchor_geodesics", options.anchorGeodesics)
-                    .add("anchor_loss", last.anchorLoss);
+                    .add("anchor_loss", last.anchorLoss)
+                    .add("anchor_gradient_loss", last.anchorGradientLoss);
                 out << json.str() << "\n";
             }
             else

@@ -68,8 +68,7 @@ namespace ompl_kef
 
             /** G = grad_a U(a, b) into w.G (the tapes of both network evaluations in w); false when skipped
                 (a == b). */
-            bool endGradient(const NeuralEnergyField &field, const double *a, const double *b, EndWork &w,
-                             EndTerms &t)
+            bool endGradient(const NeuralEnergyField &field, const double *a, const double *b, EndWork &w, EndTerms &t)
             {
                 const EikonalNetwork &net = field.network();
                 const unsigned int F = net.architecture().featuresPerConfiguration();
@@ -433,8 +432,8 @@ namespace ompl_kef
         }
 
         double anchorLoss(const NeuralEnergyField &field, const Eigen::Ref<const Eigen::MatrixXd> &q1,
-                          const Eigen::Ref<const Eigen::MatrixXd> &q2, const Eigen::Ref<const Eigen::VectorXd> &distance,
-                          Eigen::VectorXd *gradient)
+                          const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                          const Eigen::Ref<const Eigen::VectorXd> &distance, Eigen::VectorXd *gradient)
         {
             const Eigen::Index n = field.dimension();
             if (q1.rows() != n || q2.rows() != n || q1.cols() != q2.cols() || distance.size() != q1.cols())
@@ -626,11 +625,10 @@ namespace ompl_kef
 
             const unsigned int threads = resolveThreads(options.threads);
             // Distance anchors, from a generator of their own so that the training pairs do not depend on them.
-            const DistanceAnchors anchors =
-                options.anchorGeodesics > 0
-                    ? geodesicAnchors(*robot, options.anchorGeodesics, options.anchorMargin,
-                                      options.seed ^ ANCHOR_SEED_SALT, threads)
-                    : DistanceAnchors{};
+            const DistanceAnchors anchors = options.anchorGeodesics > 0
+                                                ? geodesicAnchors(*robot, options.anchorGeodesics, options.anchorMargin,
+                                                                  options.seed ^ ANCHOR_SEED_SALT, threads)
+                                                : DistanceAnchors{};
             const Eigen::Index anchorCount = anchors.distance.size();
             Eigen::MatrixXd a1(n, options.anchorBatch), a2(n, options.anchorBatch);
             Eigen::MatrixXd ag(n, options.anchorBatch);

@@ -15,8 +15,11 @@ namespace ompl_kef
 {
     namespace geometric
     {
-        /** \brief The planners allocatePlanner() knows: RRTstar, InformedRRTstar, BITstar, ABITstar, AITstar, KEF (ours),
-            PRMstar, LazyPRMstar, FMTstar (OMPL's asymptotically optimal geometric planners). */
+        /** \brief \p names separated by ", " (the accepted names in error messages and help texts). */
+        std::string joinedNames(const std::vector<std::string> &names);
+
+        /** \brief The planners allocatePlanner() knows: RRTstar, InformedRRTstar, BITstar, ABITstar, AITstar, KEF
+           (ours), PRMstar, LazyPRMstar, FMTstar (OMPL's asymptotically optimal geometric planners). */
         std::vector<std::string> plannerNames();
 
         /** \brief A new planner by name (see plannerNames()), on \p si. FMT* gets its heuristics switched on.

@@ -95,8 +95,8 @@ namespace ompl_kef
         /** \brief The anchor loss: A = sqrt(mean over the columns of (U(q1, q2) / d - 1)^2); columns with d <= 0
             are skipped. \param[in] gradient when not null, receives dA/dtheta. */
         double anchorLoss(const NeuralEnergyField &field, const Eigen::Ref<const Eigen::MatrixXd> &q1,
-                          const Eigen::Ref<const Eigen::MatrixXd> &q2, const Eigen::Ref<const Eigen::VectorXd> &distance,
-                          Eigen::VectorXd *gradient);
+                          const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                          const Eigen::Ref<const Eigen::VectorXd> &distance, Eigen::VectorXd *gradient);
 
         /** \brief Progress of a training run, reported every step. */
         struct TrainingProgress
