@@ -10,6 +10,12 @@
 #include <ompl_kef/base/MetricBounds.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/PlanarArm.h>
+#include <ompl_kef/robots/RobotLibrary.h>
+
+#include <Eigen/Eigenvalues>
+#include <iostream>
+#include <limits>
+#include <random>
 
 #include "TestRobots.h"
 
@@ -44,6 +50,34 @@ TEST(MetricBounds, Planar2SmallestEigenvalueMatchesTheClosedForm)
     MetricBoundsOptions bad;
     bad.margin = 1.5;
     EXPECT_THROW(computeMetricBounds(*ompl_kef::robots::PlanarArm::paper2Link(), bad), ompl_kef::Exception);
+}
+
+TEST(MetricBounds, FrankaBoundsContainTheSampledEigenvalues)
+{
+    // 7 joints take the coarser, cheaper refinement: its bounds must still contain every sampled eigenvalue, and
+    // the search must find values at least as extreme as 20,000 random samples (not a vacuous margin).
+    const auto franka = ompl_kef::robots::loadRobot("franka");
+    const MetricBounds b = computeMetricBounds(*franka);
+    auto data = franka->createData();
+    std::mt19937 rng(11);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
+    double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+    Eigen::VectorXd q(7);
+    for (int s = 0; s < 20000; ++s)
+    {
+        for (unsigned int i = 0; i < 7; ++i)
+        {
+            q[i] = std::uniform_real_distribution<double>(franka->lowerBounds()[i], franka->upperBounds()[i])(rng);
+        }
+        eig.compute(ompl_kef::robots::computeMassMatrix(*franka, *data, q), Eigen::EigenvaluesOnly);
+        lo = std::min(lo, eig.eigenvalues()[0]);
+        hi = std::max(hi, eig.eigenvalues()[6]);
+    }
+    std::cout << "Franka bounds found [" << b.lambdaMinFound << ", " << b.lambdaMaxFound << "], sampled [" << lo << ", "
+              << hi << "]\n";
+    EXPECT_LE(b.lambdaMinFound, lo);
+    EXPECT_GE(b.lambdaMaxFound, hi);
+    EXPECT_GT(b.lambdaMinFound, 0.0);
 }
 
 TEST(KineticEnergyObjective, MotionCostIsTheMetricLengthAndTheHeuristicIsBelowIt)

@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,18 @@ namespace ompl_kef
                 }
             }
 
+            /** The smallest (\p minimum) or largest eigenvalue of M at \p q, clamped to the box first. */
+            double extremeAt(const robots::RobotModel &model, robots::RobotData &data,
+                             Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> &solver, Eigen::VectorXd &q, bool minimum)
+            {
+                clampToBox(model, q);
+                const Extremes e = eigenExtremes(model, data, solver, q);
+                return minimum ? e.lo : e.hi;
+            }
+
             /** Local grid search around \p centre with half-width \p half per joint; 5 points per joint,
-                shrinking the box by 4 per level. \p better(a, b) says whether value a beats b. */
+                shrinking the box by 4 per level (used up to 5 joints: 5^n points a level). \p better(a, b) says
+                whether value a beats b. */
             template <typename Better>
             double refine(const robots::RobotModel &model, robots::RobotData &data,
                           Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> &solver, Eigen::VectorXd centre,
@@ -57,7 +68,6 @@ namespace ompl_kef
                     total *= perAxis;
                 }
                 Eigen::VectorXd q(n);
-                std::vector<unsigned int> idx(n);
                 for (unsigned int level = 0; level < levels; ++level)
                 {
                     Eigen::VectorXd bestQ = centre;
@@ -70,9 +80,7 @@ namespace ompl_kef
                             rest /= perAxis;
                             q[i] = centre[i] + u * half[i];
                         }
-                        clampToBox(model, q);
-                        const Extremes e = eigenExtremes(model, data, solver, q);
-                        const double v = minimum ? e.lo : e.hi;
+                        const double v = extremeAt(model, data, solver, q, minimum);
                         if (better(v, best))
                         {
                             best = v;
@@ -81,6 +89,46 @@ namespace ompl_kef
                     }
                     centre = bestQ;
                     half /= 4.0;
+                }
+                return best;
+            }
+
+            /** Compass (coordinate pattern) search from \p centre: steps of \p half along each joint, kept while
+                they improve, halved when none does, 4 levels for each of \p levels; for more than 5 joints,
+                where a full local grid costs 5^n points a level. */
+            template <typename Better>
+            double compassSearch(const robots::RobotModel &model, robots::RobotData &data,
+                                 Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> &solver, Eigen::VectorXd centre,
+                                 Eigen::VectorXd half, double best, unsigned int levels, bool minimum, Better better)
+            {
+                const unsigned int n = model.dimension();
+                Eigen::VectorXd q(n);
+                for (unsigned int level = 0; level < 4 * levels; ++level)
+                {
+                    for (int sweep = 0; sweep < 64; ++sweep)
+                    {
+                        bool improved = false;
+                        for (unsigned int i = 0; i < n; ++i)
+                        {
+                            for (const double sign : {-1.0, 1.0})
+                            {
+                                q = centre;
+                                q[i] += sign * half[i];
+                                const double v = extremeAt(model, data, solver, q, minimum);
+                                if (better(v, best))
+                                {
+                                    best = v;
+                                    centre = q;
+                                    improved = true;
+                                }
+                            }
+                        }
+                        if (!improved)
+                        {
+                            break;
+                        }
+                    }
+                    half /= 2.0;
                 }
                 return best;
             }
@@ -137,10 +185,69 @@ namespace ompl_kef
                     hiQ = q;
                 }
             }
-            lo = refine(model, *data, solver, loQ, spacing, lo, options.refineLevels, true,
-                        [](double a, double b) { return a < b; });
-            hi = refine(model, *data, solver, hiQ, spacing, hi, options.refineLevels, false,
-                        [](double a, double b) { return a > b; });
+            const auto lower = [](double a, double b) { return a < b; };
+            const auto higher = [](double a, double b) { return a > b; };
+            if (n <= 5)
+            {
+                lo = refine(model, *data, solver, loQ, spacing, lo, options.refineLevels, true, lower);
+                hi = refine(model, *data, solver, hiQ, spacing, hi, options.refineLevels, false, higher);
+            }
+            else
+            {
+                // Above 5 joints the coarse grid has 3 points a joint and its best point can lie far from the
+                // extreme (Franka: the single search from it found lambda_min 0.00475, 8% above 20,000 random
+                // samples' 0.00440). Multi-start instead: the best of the grid and of 4,096 fixed random
+                // configurations, 8 starts for each extreme, each refined by a compass search.
+                std::mt19937_64 rng(0x6d6574726963ULL);
+                std::vector<std::pair<double, Eigen::VectorXd>> lows{{lo, loQ}}, highs{{hi, hiQ}};
+                constexpr std::size_t STARTS = 8;
+                auto keep = [&](std::vector<std::pair<double, Eigen::VectorXd>> &best, double v,
+                                const Eigen::VectorXd &at, bool minimum)
+                {
+                    best.emplace_back(v, at);
+                    std::sort(best.begin(), best.end(),
+                              [minimum](const auto &a, const auto &b)
+                              { return minimum ? a.first < b.first : a.first > b.first; });
+                    if (best.size() > STARTS)
+                    {
+                        best.pop_back();
+                    }
+                };
+                for (int s = 0; s < 4096; ++s)
+                {
+                    for (unsigned int i = 0; i < n; ++i)
+                    {
+                        q[i] =
+                            std::uniform_real_distribution<double>(model.lowerBounds()[i], model.upperBounds()[i])(rng);
+                    }
+                    const Extremes e = eigenExtremes(model, *data, solver, q);
+                    if (!(e.lo > 0.0) || !std::isfinite(e.hi))
+                    {
+                        throw Exception("robot '" + model.name() + "'",
+                                        "mass matrix is not positive definite at a sampled configuration (smallest "
+                                        "eigenvalue " +
+                                            std::to_string(e.lo) + "); expected a positive definite metric");
+                    }
+                    if (e.lo < lows.back().first || lows.size() < STARTS)
+                    {
+                        keep(lows, e.lo, q, true);
+                    }
+                    if (e.hi > highs.back().first || highs.size() < STARTS)
+                    {
+                        keep(highs, e.hi, q, false);
+                    }
+                }
+                for (const auto &start : lows)
+                {
+                    lo = std::min(lo, compassSearch(model, *data, solver, start.second, spacing, start.first,
+                                                    options.refineLevels, true, lower));
+                }
+                for (const auto &start : highs)
+                {
+                    hi = std::max(hi, compassSearch(model, *data, solver, start.second, spacing, start.first,
+                                                    options.refineLevels, false, higher));
+                }
+            }
             MetricBounds b;
             b.lambdaMinFound = lo;
             b.lambdaMaxFound = hi;

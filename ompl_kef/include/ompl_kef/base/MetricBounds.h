@@ -28,7 +28,9 @@ namespace ompl_kef
         {
             /** \brief Total points of the coarse grid over the box (at least 3 per joint). */
             unsigned int coarsePoints{4096};
-            /** \brief Refinement levels around the best coarse points (each shrinks the cell by 4). */
+            /** \brief Refinement levels around the best coarse points (each shrinks the cell by 4). Above 5 joints:
+                8 starts for each extreme (the best of the grid and of 4,096 fixed random configurations), each
+                refined by a compass search over 4 x refineLevels step halvings. */
             unsigned int refineLevels{8};
             /** \brief Relative margin: lambdaMin = (1 - margin) lambdaMinFound, lambdaMax = (1 + margin)
                 lambdaMaxFound. Covers what the sampled search may miss between grid points. */
