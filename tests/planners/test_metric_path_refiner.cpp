@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "base/TestRobots.h"
+#include "TestTimeScale.h"
 #include "planners/PlanarProblem.h"
 
 using ompl_kef::geometric::MetricPathRefiner;
@@ -86,7 +87,7 @@ TEST(MetricPathRefiner, FreeRrtStarPathReachesGeodesic)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     auto ks = kef_test::paperSetup("RRTstar");
-    ASSERT_EQ(ks->solve(0.3), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(ks->solve(kef_test::planTime(0.3)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     ompl::geometric::PathGeometric path = ks->getSolutionPath();
     const double before = ks->solutionMetricLength();
     MetricPathRefiner refiner(ks->getSpaceInformation(), ks->robot());
@@ -123,7 +124,7 @@ TEST(MetricPathRefiner, DiscsPlannerPathStaysValid)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     auto ks = discSetup("RRTstar");
-    ASSERT_EQ(ks->solve(0.3), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(ks->solve(kef_test::planTime(0.3)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     ompl::geometric::PathGeometric path = ks->getSolutionPath();
     MetricPathRefiner refiner(ks->getSpaceInformation(), ks->robot());
     const MetricPathRefinerReport r = refiner.refine(path);
