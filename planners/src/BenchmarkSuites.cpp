@@ -339,7 +339,7 @@ namespace ompl_kef
                             }
                             continue;
                         }
-                        if (h == "field" && p == "AITstar")
+                        if (h == "field" && !acceptsFieldHeuristic(p))
                         {
                             skipped.push_back(
                                 "AITstar with the field heuristic: not supported (AIT* needs an edge "

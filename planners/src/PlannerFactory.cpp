@@ -93,6 +93,11 @@ namespace ompl_kef
             }
         }
 
+        bool acceptsFieldHeuristic(const std::string &name)
+        {
+            return name != "AITstar";
+        }
+
         bool hasFieldHeuristic(const ompl::base::OptimizationObjective &objective)
         {
             const auto *energy = dynamic_cast<const base::KineticEnergyObjective *>(&objective);

@@ -262,6 +262,10 @@ namespace ompl_kef
         DistanceAnchors geodesicAnchors(const robots::RobotModel &robot, unsigned int geodesics, double margin,
                                         std::uint64_t seed, unsigned int threads)
         {
+            if (!(margin >= 0.0))
+            {
+                throw Exception("distance anchors", "expected a non-negative margin");
+            }
             const unsigned int n = robot.dimension();
             const Eigen::VectorXd &lower = robot.lowerBounds(), &upper = robot.upperBounds();
             for (unsigned int i = 0; i < n; ++i)
@@ -272,10 +276,6 @@ namespace ompl_kef
                                                             "': expected finite bounds more than twice the margin " +
                                                             std::to_string(margin) + " apart");
                 }
-            }
-            if (!(margin >= 0.0))
-            {
-                throw Exception("distance anchors", "expected a non-negative margin");
             }
             // End points first, from one generator in order, so that the parallel part below is deterministic.
             SplitMix64 rng(seed);
@@ -375,9 +375,12 @@ namespace ompl_kef
             EndWork w(field);
             w.a.resize(n);
             auto data = robot.createData();
-            const std::size_t P = field.network().parameters().size();
-            // Errors first (the loss normalises the parameter gradient), then the weighted back-propagation.
-            std::vector<Eigen::VectorXd> weighted(static_cast<std::size_t>(q1.cols()));
+            if (gradient != nullptr)
+            {
+                *gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(field.network().parameters().size()));
+            }
+            // One pass: sum_k (M^-1 e_k)^T dG_k/dtheta is accumulated, then scaled by the common 1 / (m L) of
+            // d/dtheta sqrt(mean e^T M^-1 e) (as eikonalLoss() does).
             double sum = 0.0;
             long count = 0;
             for (Eigen::Index k = 0; k < q1.cols(); ++k)
@@ -394,39 +397,23 @@ namespace ompl_kef
                     continue;
                 }
                 const Eigen::VectorXd e = w.G - g;
-                weighted[static_cast<std::size_t>(k)] = llt.solve(e);
-                const double sq = e.dot(weighted[static_cast<std::size_t>(k)]);
+                const Eigen::VectorXd Minve = llt.solve(e);
+                const double sq = e.dot(Minve);
                 if (!std::isfinite(sq))
                 {
-                    weighted[static_cast<std::size_t>(k)].resize(0);
                     continue;
                 }
                 sum += sq;
                 ++count;
+                if (gradient != nullptr)
+                {
+                    backpropEndGradient(field, a.data(), w, t, Minve, 1.0, gradient->data());
+                }
             }
             const double loss = count > 0 ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
-            if (gradient == nullptr)
+            if (gradient != nullptr)
             {
-                return loss;
-            }
-            *gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(P));
-            if (!(loss > 0.0))
-            {
-                return loss;
-            }
-            for (Eigen::Index k = 0; k < q1.cols(); ++k)
-            {
-                const Eigen::VectorXd &v = weighted[static_cast<std::size_t>(k)];
-                if (v.size() == 0)
-                {
-                    continue;
-                }
-                const Eigen::VectorXd a = q1.col(k), b = q2.col(k);
-                EndTerms t{};
-                endGradient(field, a.data(), b.data(), w, t);
-                // d/dtheta sqrt(mean e^T M^-1 e) = (1 / (m L)) sum_k (M^-1 e_k)^T dG_k/dtheta.
-                backpropEndGradient(field, a.data(), w, t, v, 1.0 / (static_cast<double>(count) * loss),
-                                    gradient->data());
+                *gradient *= loss > 0.0 ? 1.0 / (static_cast<double>(count) * loss) : 0.0;
             }
             return loss;
         }
@@ -443,64 +430,56 @@ namespace ompl_kef
             }
             const EikonalNetwork &net = field.network();
             const unsigned int F = net.architecture().featuresPerConfiguration();
-            const std::size_t P = net.parameters().size();
             EndWork w(field);
             const double c = field.outputScale();
-            std::vector<double> zero(net.architecture().inputSize(), 0.0);
-            // First pass: the relative errors; second pass (with a gradient): their weighted parameter gradients.
-            Eigen::VectorXd err = Eigen::VectorXd::Zero(q1.cols());
-            std::vector<char> used(static_cast<std::size_t>(q1.cols()), 0);
-            double sum = 0.0;
-            long count = 0;
+            const std::vector<double> zero(net.architecture().inputSize(), 0.0);
             if (gradient != nullptr)
             {
-                *gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(P));
+                *gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(net.parameters().size()));
             }
-            for (int pass = 0; pass < (gradient != nullptr ? 2 : 1); ++pass)
+            // One pass: sum_k e_k / d_k dU_k/dtheta is accumulated, then scaled by the common 1 / (m A).
+            double sum = 0.0;
+            long count = 0;
+            for (Eigen::Index k = 0; k < q1.cols(); ++k)
             {
-                const double loss = count > 0 ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
-                for (Eigen::Index k = 0; k < q1.cols(); ++k)
+                const double d = distance[k];
+                const Eigen::VectorXd a = q1.col(k), b = q2.col(k);
+                const double r = field.pairDistance(a.data(), b.data(), w.dir.data());
+                if (!(d > 0.0) || !std::isfinite(d) || !(r > 1e-12))
                 {
-                    if (pass == 1 && (used[static_cast<std::size_t>(k)] == 0 || !(loss > 0.0)))
-                    {
-                        continue;
-                    }
-                    const double d = distance[k];
-                    const Eigen::VectorXd a = q1.col(k), b = q2.col(k);
-                    const double r = field.pairDistance(a.data(), b.data(), w.dir.data());
-                    if (!(d > 0.0) || !std::isfinite(d) || !(r > 1e-12))
-                    {
-                        continue;
-                    }
-                    field.features(a.data(), w.x1.data());
-                    field.features(b.data(), w.x1.data() + F);
-                    std::copy(w.x1.begin() + F, w.x1.begin() + 2 * F, w.x2.begin());
-                    std::copy(w.x1.begin(), w.x1.begin() + F, w.x2.begin() + F);
-                    const double u1 = net.forwardTape(w.x1.data(), w.tape1.data());
-                    const double u2 = net.forwardTape(w.x2.data(), w.tape2.data());
-                    if (pass == 0)
-                    {
-                        const double U = 0.5 * r * c * (softplus(u1) + softplus(u2));
-                        err[k] = U / d - 1.0;
-                        if (std::isfinite(err[k]))
-                        {
-                            used[static_cast<std::size_t>(k)] = 1;
-                            sum += err[k] * err[k];
-                            ++count;
-                        }
-                        continue;
-                    }
-                    // dA/dtheta = sum_k e_k / (m A d_k) dU_k/dtheta, dU/dtheta = r c / 2 (s1 du1 + s2 du2).
-                    net.tangentFromTape(zero.data(), w.tape1.data());  // the backward pass reads the tangent
+                    continue;
+                }
+                field.features(a.data(), w.x1.data());
+                field.features(b.data(), w.x1.data() + F);
+                std::copy(w.x1.begin() + F, w.x1.begin() + 2 * F, w.x2.begin());
+                std::copy(w.x1.begin(), w.x1.begin() + F, w.x2.begin() + F);
+                const double u1 = net.forwardTape(w.x1.data(), w.tape1.data());
+                const double u2 = net.forwardTape(w.x2.data(), w.tape2.data());
+                const double err = 0.5 * r * c * (softplus(u1) + softplus(u2)) / d - 1.0;
+                if (!std::isfinite(err))
+                {
+                    continue;
+                }
+                sum += err * err;
+                ++count;
+                if (gradient != nullptr)
+                {
+                    // dU/dtheta = r c / 2 (s1 du1 + s2 du2); the backward pass reads the tangent, set to zero.
+                    net.tangentFromTape(zero.data(), w.tape1.data());
                     net.tangentFromTape(zero.data(), w.tape2.data());
-                    const double weight = err[k] / (static_cast<double>(count) * loss * d) * 0.5 * r * c;
+                    const double weight = err / d * 0.5 * r * c;
                     net.backwardFromTape(weight * softplusDerivative(u1), 0.0, w.tape1.data(), gradient->data(),
                                          w.work.data());
                     net.backwardFromTape(weight * softplusDerivative(u2), 0.0, w.tape2.data(), gradient->data(),
                                          w.work.data());
                 }
             }
-            return count > 0 ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
+            const double loss = count > 0 ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
+            if (gradient != nullptr)
+            {
+                *gradient *= loss > 0.0 ? 1.0 / (static_cast<double>(count) * loss) : 0.0;
+            }
+            return loss;
         }
 
         double typicalMetricSpeed(const robots::RobotModel &robot)

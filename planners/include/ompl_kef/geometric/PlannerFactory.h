@@ -46,6 +46,10 @@ namespace ompl_kef
             \throws ompl_kef::Exception naming the planner for AIT*. */
         void configureForFieldHeuristic(ompl::base::Planner &planner);
 
+        /** \brief Whether the planner named \p name (plannerNames()) accepts a field heuristic: all but AIT*
+            (see configureForFieldHeuristic()). */
+        bool acceptsFieldHeuristic(const std::string &name);
+
         /** \brief Whether \p objective reads its heuristic from a field: a KineticEnergyObjective with a field
             heuristic set (then configureForFieldHeuristic() applies). */
         bool hasFieldHeuristic(const ompl::base::OptimizationObjective &objective);
