@@ -341,10 +341,10 @@ namespace ompl_kef
                         }
                         if (h == "field" && !acceptsFieldHeuristic(p))
                         {
-                            skipped.push_back(
-                                "AITstar with the field heuristic: not supported (AIT* needs an edge "
-                                "heuristic that never exceeds the edge's cost; OMPL 1.5.2 aborts "
-                                "otherwise)");
+                            skipped.push_back(p +
+                                              " with the field heuristic: not supported (AIT* needs an edge "
+                                              "heuristic that never exceeds the edge's cost; OMPL 1.5.2 aborts "
+                                              "otherwise)");
                             continue;
                         }
                         configs.push_back({p, o, h});
