@@ -133,4 +133,16 @@ namespace
     BENCHMARK(BM_NeuralValueBatch256MatrixProducts)->Apply(configure);
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char **argv)
+{
+    // Which query kernels ran (AVX-512, AVX2 + FMA or portable; OMPL_KEF_KERNELS forces one).
+    benchmark::AddCustomContext("ompl_kef query kernels", ompl_kef::field::queryKernels());
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+    {
+        return 1;
+    }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

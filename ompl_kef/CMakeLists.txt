@@ -16,6 +16,7 @@ add_library(ompl_kef_core
     src/field/ObstacleMask.cpp
     src/field/Geodesic.cpp
     src/field/Stencil.cpp
+    src/neural/DenseKernels.cpp
     src/neural/EikonalNetwork.cpp
     src/neural/EikonalTrainer.cpp
     src/neural/GradientFlowGeodesic.cpp
@@ -34,6 +35,10 @@ target_compile_options(ompl_kef_core PRIVATE ${OMPL_KEF_WARNINGS})
 target_link_libraries(ompl_kef_core PRIVATE OpenMP::OpenMP_CXX)
 # Threads are ours (one training batch chunk per thread); Eigen must not start its own inside matrix products.
 target_compile_definitions(ompl_kef_core PRIVATE EIGEN_DONT_PARALLELIZE)
+# The query kernels: one source, compiled per instruction set inside (target attributes, chosen at run time).
+# Fused multiply-adds wherever the target has them, in the vector lanes and the scalar rows alike (their results
+# must agree); -Wno-psabi: the 64-byte packs never cross a non-inlined call, so no ABI note applies.
+set_source_files_properties(src/neural/DenseKernels.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-Wno-psabi")
 
 install(TARGETS ompl_kef_core EXPORT ompl_kefTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

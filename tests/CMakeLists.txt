@@ -32,6 +32,14 @@ ompl_kef_add_test(test_collision collision/test_scene_file.cpp collision/test_tr
                   LIBS ompl_kef::collision ompl_kef::core)
 ompl_kef_add_test(test_neural neural/test_eikonal_network.cpp neural/test_riemannian_mala.cpp
                   neural/test_neural_model_file.cpp neural/test_gradient_flow.cpp LIBS ompl_kef::core)
+# The neural field's query kernels: with the best set the CPU has, then forced to AVX2 and to portable code
+# (OMPL_KEF_KERNELS); a set the CPU lacks skips.
+ompl_kef_add_test(test_query_kernels neural/test_query_kernels.cpp LIBS ompl_kef::core)
+target_include_directories(test_query_kernels PRIVATE ${PROJECT_SOURCE_DIR}/ompl_kef/src)
+foreach(kernels avx2 portable)
+    gtest_discover_tests(test_query_kernels TEST_PREFIX "${kernels}." TEST_LIST test_query_kernels_${kernels}
+                         DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMPL_KEF_KERNELS=${kernels}")
+endforeach()
 ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp
                   kef/test_kef_robot_options.cpp kef/test_kef_field.cpp kef/test_kef_plan.cpp kef/test_kef_neural.cpp
                   kef/test_kef_bench.cpp kef/test_kef_refine.cpp

@@ -4,6 +4,8 @@
 #include <ompl_kef/field/neural/EikonalNetwork.h>
 #include <ompl_kef/field/neural/NeuralRandom.h>
 
+#include "DenseKernels.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -212,6 +214,11 @@ namespace ompl_kef
             }
         }  // namespace
 
+        const char *queryKernels()
+        {
+            return kernels::implementation();
+        }
+
         std::string toString(Activation a)
         {
             switch (a)
@@ -320,14 +327,15 @@ namespace ompl_kef
                 tape += 4 * widths_[l];
             }
             tapeOffset_.push_back(tape);
-            if (querySize() > MAX_QUERY_SCRATCH)
+            if (std::max(querySize(), columnScratchSize(2)) > MAX_QUERY_SCRATCH)
             {
-                throw Exception("network architecture", "needs " + std::to_string(querySize()) +
+                throw Exception("network architecture", "needs " + std::to_string(std::max(querySize(), columnScratchSize(2))) +
                                                             " doubles of query workspace; expected at most " +
                                                             std::to_string(MAX_QUERY_SCRATCH) +
                                                             " (use fewer or narrower layers)");
             }
             theta_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(offset));
+            refreshColumnWeights();
         }
 
         void EikonalNetwork::setParameters(const Eigen::VectorXd &theta)
@@ -342,6 +350,7 @@ namespace ompl_kef
                 throw Exception("network parameters", "a value is not finite");
             }
             theta_ = theta;
+            refreshColumnWeights();
         }
 
         void EikonalNetwork::initialise(std::uint64_t seed)
@@ -357,6 +366,7 @@ namespace ompl_kef
                     theta_[static_cast<Eigen::Index>(weightOffset_[l] + k)] = limit * (2.0 * rng.uniform() - 1.0);
                 }
             }
+            refreshColumnWeights();
         }
 
         std::size_t EikonalNetwork::scratchSize() const
@@ -526,91 +536,130 @@ namespace ompl_kef
                 }
             }
         }
+        std::size_t EikonalNetwork::columnScratchSize(std::size_t columns) const
+        {
+            std::size_t hidden = 0;
+            for (unsigned int w : arch_.hidden)
+            {
+                hidden += w;
+            }
+            const std::size_t maxW = *std::max_element(widths_.begin(), widths_.end());
+            return columns * (2 * hidden + 2 * maxW);
+        }
+
+        void EikonalNetwork::refreshColumnWeights()
+        {
+            columnWeights_.assign(static_cast<std::size_t>(theta_.size()), 0.0);
+            for (std::size_t l = 1; l < widths_.size(); ++l)
+            {
+                const unsigned int rows = widths_[l], cols = widths_[l - 1];
+                const double *W = theta_.data() + weightOffset_[l];
+                double *Wc = columnWeights_.data() + weightOffset_[l];
+                for (unsigned int i = 0; i < rows; ++i)
+                {
+                    for (unsigned int k = 0; k < cols; ++k)
+                    {
+                        Wc[static_cast<std::size_t>(k) * rows + i] = W[static_cast<std::size_t>(i) * cols + k];
+                    }
+                }
+            }
+        }
+
+        void EikonalNetwork::evaluateColumns(const double *X, std::size_t columns, double *u, double *gradX,
+                                             double *scratch) const
+        {
+            const int C = static_cast<int>(columns);
+            const std::size_t last = widths_.size() - 1;
+            const std::size_t maxW = *std::max_element(widths_.begin(), widths_.end());
+            // scratch: H_l, D_l (w_l x C each) for every hidden layer, then two adjoint buffers of maxW x C.
+            double *layer = scratch;
+            const double *in = X;
+            for (std::size_t l = 1; l < last; ++l)
+            {
+                const int w = static_cast<int>(widths_[l]);
+                double *H = layer;
+                double *D = H + static_cast<std::size_t>(w) * columns;
+                // Z = W_l H_{l-1} + b_l, with W_l column-major so that each k reads one contiguous column.
+                kernels::multiply(columnWeights_.data() + weightOffset_[l], w, in, widths_[l - 1], H, w, w,
+                                  static_cast<int>(widths_[l - 1]), C, theta_.data() + biasOffset_[l]);
+                if (arch_.activation == Activation::TANH)
+                {
+                    kernels::tanhInPlace(H, gradX != nullptr ? D : nullptr, w, w, C);
+                }
+                else
+                {
+                    for (std::size_t k = 0; k < static_cast<std::size_t>(w) * columns; ++k)
+                    {
+                        double f, d1, d2;
+                        activate(arch_.activation, H[k], f, d1, d2);
+                        H[k] = f;
+                        D[k] = d1;
+                    }
+                }
+                in = H;
+                layer = D + static_cast<std::size_t>(w) * columns;
+            }
+            const int wLast = static_cast<int>(widths_[last - 1]);
+            const double *wOut = theta_.data() + weightOffset_[last];
+            kernels::multiply(wOut, 1, in, wLast, u, 1, 1, wLast, C, theta_.data() + biasOffset_[last]);
+            if (gradX == nullptr)
+            {
+                return;
+            }
+            // Reverse pass: bar = du/dz of each hidden layer (D_l holds phi'(z_l)), down to the input.
+            double *bar = layer;
+            double *barNext = layer + maxW * columns;
+            const double *D = in + static_cast<std::size_t>(wLast) * columns;
+            for (int c = 0; c < C; ++c)
+            {
+                for (int k = 0; k < wLast; ++k)
+                {
+                    bar[k + c * wLast] = wOut[k] * D[k + c * wLast];
+                }
+            }
+            const double *Dl = D;
+            for (std::size_t l = last - 1; l >= 1; --l)
+            {
+                const int w = static_cast<int>(widths_[l]);
+                const int wPrev = static_cast<int>(widths_[l - 1]);
+                // W_l row-major is W_l^T column-major: bar_{l-1} = W_l^T bar_l.
+                double *out = l == 1 ? gradX : barNext;
+                kernels::multiply(theta_.data() + weightOffset_[l], wPrev, bar, w, out, wPrev, wPrev, w, C, nullptr);
+                if (l == 1)
+                {
+                    break;
+                }
+                // The layout is H_{l-1}, D_{l-1}, H_l, D_l: step back from D_l to D_{l-1}.
+                Dl = Dl - static_cast<std::size_t>(w) * columns - static_cast<std::size_t>(wPrev) * columns;
+                for (std::size_t k = 0; k < static_cast<std::size_t>(wPrev) * columns; ++k)
+                {
+                    barNext[k] *= Dl[k];
+                }
+                std::swap(bar, barNext);
+            }
+        }
+
         EikonalNetwork::BatchWorkspace EikonalNetwork::createWorkspace(Eigen::Index capacity) const
         {
             BatchWorkspace ws;
             ws.x.resize(widths_[0], capacity);
             ws.gradX.resize(widths_[0], capacity);
             ws.u.resize(capacity);
-            const unsigned int maxW = *std::max_element(widths_.begin(), widths_.end());
-            for (std::size_t l = 1; l + 1 < widths_.size(); ++l)
-            {
-                ws.h.emplace_back(widths_[l], capacity);
-                ws.d.emplace_back(widths_[l], capacity);
-            }
-            ws.bar.resize(maxW, capacity);
-            ws.barNext.resize(maxW, capacity);
+            ws.scratch.resize(static_cast<Eigen::Index>(columnScratchSize(static_cast<std::size_t>(capacity))));
             return ws;
         }
 
         void EikonalNetwork::batch(BatchWorkspace &ws, Eigen::Index columns, bool gradient) const
         {
-            const std::size_t last = widths_.size() - 1;
-            for (std::size_t l = 1; l < last; ++l)
+            if (columns < 1 || columns > ws.x.cols() || ws.x.rows() != widths_[0] ||
+                ws.scratch.size() < static_cast<Eigen::Index>(columnScratchSize(static_cast<std::size_t>(columns))))
             {
-                const RowMajorMap W(theta_.data() + weightOffset_[l], widths_[l], widths_[l - 1]);
-                const ConstVecMap b(theta_.data() + biasOffset_[l], widths_[l]);
-                auto z = ws.h[l - 1].leftCols(columns);
-                if (l == 1)
-                {
-                    z.noalias() = W * ws.x.leftCols(columns);
-                }
-                else
-                {
-                    z.noalias() = W * ws.h[l - 2].leftCols(columns);
-                }
-                z.colwise() += b;
-                auto d = ws.d[l - 1].leftCols(columns);
-                switch (arch_.activation)
-                {
-                    case Activation::TANH:
-                    {
-                        // tanh z = 1 - 2 / (exp(2 z) + 1), with Eigen's vectorised exp.
-                        z.array() = 1.0 - 2.0 / ((2.0 * z.array()).exp() + 1.0);
-                        d.array() = 1.0 - z.array().square();
-                        break;
-                    }
-                    case Activation::SOFTPLUS:
-                    {
-                        d.array() = 1.0 / (1.0 + (-z.array()).exp());
-                        z.array() = z.array().cwiseMax(0.0) + (-z.array().abs()).exp().log1p();
-                        break;
-                    }
-                    case Activation::SILU:
-                    {
-                        ws.bar.topLeftCorner(widths_[l], columns).array() = 1.0 / (1.0 + (-z.array()).exp());
-                        const auto s = ws.bar.topLeftCorner(widths_[l], columns).array();
-                        d.array() = s + z.array() * s * (1.0 - s);
-                        z.array() = z.array() * s;
-                        break;
-                    }
-                }
+                throw Exception("neural batch workspace", "does not fit " + std::to_string(columns) +
+                                                              " inputs of this network; expected one from "
+                                                              "createWorkspace() with enough capacity");
             }
-            const ConstVecMap wOut(theta_.data() + weightOffset_[last], widths_[last - 1]);
-            const double bOut = theta_[static_cast<Eigen::Index>(biasOffset_[last])];
-            ws.u.leftCols(columns).noalias() = wOut.transpose() * ws.h[last - 2].leftCols(columns);
-            ws.u.leftCols(columns).array() += bOut;
-            if (!gradient)
-            {
-                return;
-            }
-            // Reverse pass: bar = dU/dz of each hidden layer, from the output down to the input.
-            auto bar = ws.bar.topLeftCorner(widths_[last - 1], columns);
-            bar = wOut.replicate(1, columns);
-            bar.array() *= ws.d[last - 2].leftCols(columns).array();
-            for (std::size_t l = last - 1; l >= 1; --l)
-            {
-                const RowMajorMap W(theta_.data() + weightOffset_[l], widths_[l], widths_[l - 1]);
-                if (l == 1)
-                {
-                    ws.gradX.leftCols(columns).noalias() = W.transpose() * ws.bar.topLeftCorner(widths_[l], columns);
-                    break;
-                }
-                auto next = ws.barNext.topLeftCorner(widths_[l - 1], columns);
-                next.noalias() = W.transpose() * ws.bar.topLeftCorner(widths_[l], columns);
-                next.array() *= ws.d[l - 2].leftCols(columns).array();
-                ws.bar.topLeftCorner(widths_[l - 1], columns) = next;
-            }
+            evaluateColumns(ws.x.data(), static_cast<std::size_t>(columns), ws.u.data(),
+                            gradient ? ws.gradX.data() : nullptr, ws.scratch.data());
         }
     }  // namespace field
 }  // namespace ompl_kef

@@ -151,8 +151,8 @@ namespace ompl_kef
             {
                 for (Eigen::Index i = 0; i < n; ++i)
                 {
-                    f[n + i] = std::sin(q[i]);
-                    f[2 * n + i] = std::cos(q[i]);
+                    // glibc's sincos: the same values as std::sin and std::cos (one argument reduction).
+                    ::sincos(q[i], &f[n + i], &f[2 * n + i]);
                 }
             }
         }
@@ -176,6 +176,34 @@ namespace ompl_kef
 
         void NeuralEnergyField::featureJacobianTransposeTimes(const double *q, const double *fBar, double *qBar) const
         {
+            std::array<double, MAX_NETWORK_WIDTH> f;
+            features(q, f.data());
+            pullBackFeatures(f.data(), fBar, qBar);
+        }
+
+        double NeuralEnergyField::evaluateRaw(const double *a, const double *b, double *gradA, double *gradB) const
+        {
+            // u(a, b) and u(b, a) as the two columns of one pass: each weight is read once for both.
+            const unsigned int F = network_.architecture().featuresPerConfiguration();
+            std::array<double, 2 * MAX_NETWORK_WIDTH> x, g;
+            std::array<double, MAX_QUERY_SCRATCH> scratch;
+            features(a, x.data());
+            features(b, x.data() + F);
+            std::copy(x.data() + F, x.data() + 2 * F, x.data() + 2 * F);
+            std::copy(x.data(), x.data() + F, x.data() + 3 * F);
+            double u[2];
+            const bool wantGradient = gradA != nullptr || gradB != nullptr;
+            network_.evaluateColumns(x.data(), 2, u, wantGradient ? g.data() : nullptr, scratch.data());
+            if (!wantGradient)
+            {
+                return combine(a, b, x.data(), x.data() + F, u[0], u[1], nullptr, nullptr, nullptr, nullptr);
+            }
+            return combine(a, b, x.data(), x.data() + F, u[0], u[1], g.data(), g.data() + 2 * F, gradA, gradB);
+        }
+
+        void NeuralEnergyField::pullBackFeatures(const double *f, const double *fBar, double *qBar) const
+        {
+            // d features / d q from the features themselves: 1 / half-range, and cos q, -sin q (entries n.., 2n..).
             const Eigen::Index n = lower_.size();
             for (Eigen::Index i = 0; i < n; ++i)
             {
@@ -185,33 +213,14 @@ namespace ompl_kef
             {
                 for (Eigen::Index i = 0; i < n; ++i)
                 {
-                    qBar[i] += std::cos(q[i]) * fBar[n + i] - std::sin(q[i]) * fBar[2 * n + i];
+                    qBar[i] += f[2 * n + i] * fBar[n + i] - f[n + i] * fBar[2 * n + i];
                 }
             }
         }
 
-        double NeuralEnergyField::evaluateRaw(const double *a, const double *b, double *gradA, double *gradB) const
-        {
-            const unsigned int F = network_.architecture().featuresPerConfiguration();
-            std::array<double, MAX_NETWORK_WIDTH> xab, xba, g1, g2;
-            std::array<double, MAX_QUERY_SCRATCH> scratch;
-            features(a, xab.data());
-            features(b, xab.data() + F);
-            std::copy(xab.data() + F, xab.data() + 2 * F, xba.data());
-            std::copy(xab.data(), xab.data() + F, xba.data() + F);
-            if (gradA == nullptr && gradB == nullptr)
-            {
-                const double u1 = network_.forward(xab.data(), scratch.data());
-                const double u2 = network_.forward(xba.data(), scratch.data());
-                return combine(a, b, u1, u2, nullptr, nullptr, nullptr, nullptr);
-            }
-            const double u1 = network_.inputGradient(xab.data(), g1.data(), scratch.data());
-            const double u2 = network_.inputGradient(xba.data(), g2.data(), scratch.data());
-            return combine(a, b, u1, u2, g1.data(), g2.data(), gradA, gradB);
-        }
-
-        double NeuralEnergyField::combine(const double *a, const double *b, double u1, double u2, const double *g1,
-                                          const double *g2, double *gradA, double *gradB) const
+        double NeuralEnergyField::combine(const double *a, const double *b, const double *fa, const double *fb,
+                                          double u1, double u2, const double *g1, const double *g2, double *gradA,
+                                          double *gradB) const
         {
             const Eigen::Index n = lower_.size();
             const unsigned int F = network_.architecture().featuresPerConfiguration();
@@ -234,7 +243,7 @@ namespace ompl_kef
                 {
                     fBar[k] = k1 * g1[k] + k2 * g2[F + k];
                 }
-                featureJacobianTransposeTimes(a, fBar.data(), qBar.data());
+                pullBackFeatures(fa, fBar.data(), qBar.data());
                 for (Eigen::Index i = 0; i < n; ++i)
                 {
                     gradA[i] = qBar[static_cast<std::size_t>(i)] + S * dir[static_cast<std::size_t>(i)];
@@ -246,7 +255,7 @@ namespace ompl_kef
                 {
                     fBar[k] = k1 * g1[F + k] + k2 * g2[k];
                 }
-                featureJacobianTransposeTimes(b, fBar.data(), qBar.data());
+                pullBackFeatures(fb, fBar.data(), qBar.data());
                 for (Eigen::Index i = 0; i < n; ++i)
                 {
                     gradB[i] = qBar[static_cast<std::size_t>(i)] - S * dir[static_cast<std::size_t>(i)];
@@ -405,10 +414,11 @@ namespace ompl_kef
                         a[static_cast<std::size_t>(i)] = q1(i, start + k);
                         b[static_cast<std::size_t>(i)] = q2(i, start + k);
                     }
-                    features(a.data(), ws.x.col(k).data());
-                    features(b.data(), ws.x.col(k).data() + F);
-                    features(b.data(), ws.x.col(c + k).data());
-                    features(a.data(), ws.x.col(c + k).data() + F);
+                    double *xab = ws.x.col(k).data(), *xba = ws.x.col(c + k).data();
+                    features(a.data(), xab);
+                    features(b.data(), xab + F);
+                    std::copy(xab + F, xab + 2 * F, xba);
+                    std::copy(xab, xab + F, xba + F);
                 }
                 network_.batch(ws, 2 * c, wantGradient);
                 for (Eigen::Index k = 0; k < c; ++k)
@@ -424,7 +434,8 @@ namespace ompl_kef
                         b[static_cast<std::size_t>(i)] = q2(i, start + k);
                     }
                     values[start + k] =
-                        combine(a.data(), b.data(), ws.u[k], ws.u[c + k], ws.gradX.col(k).data(),
+                        combine(a.data(), b.data(), ws.x.col(k).data(), ws.x.col(k).data() + F, ws.u[k], ws.u[c + k],
+                                ws.gradX.col(k).data(),
                                 ws.gradX.col(c + k).data(), wantGradient ? ga.data() : nullptr, nullptr);
                     if (wantGradient)
                     {

@@ -68,6 +68,11 @@ namespace ompl_kef
             on the stack. */
         constexpr std::size_t MAX_QUERY_SCRATCH = 8192;
 
+        /** \brief Instruction set of the query kernels in use: "avx512", "avx2" (with FMA) or "portable"; the best
+            the CPU has unless the environment variable OMPL_KEF_KERNELS names one of them (read once, at the first
+            query). \throws ompl_kef::Exception naming OMPL_KEF_KERNELS when it is unknown or the CPU lacks it. */
+        const char *queryKernels();
+
         /** \brief The scalar MLP u_theta(x) with smooth activations, its input gradient, its forward tangent
             (directional derivative along an input direction) and the parameter gradient of
             alpha * u + beta * (grad_x u . v): the second-order term the eikonal loss of Eq. (7) needs.
@@ -124,7 +129,21 @@ namespace ompl_kef
                 eikonal loss of Eq. (7) needs). \p work holds scratchSize() doubles. */
             void backwardFromTape(double alpha, double beta, const double *tape, double *gradTheta, double *work) const;
 
-            /** \brief Workspace of the batched passes: one matrix per layer, columns are inputs. */
+            /** \brief Doubles of scratch that evaluateColumns() needs for \p columns inputs: the activations and
+                activation derivatives of every hidden layer and two adjoint buffers, per column. */
+            std::size_t columnScratchSize(std::size_t columns) const;
+
+            /** \brief u and, when \p gradX is not null, grad_x u of \p columns inputs at once: column k of \p X
+                (inputSize() x columns, column-major, contiguous) gives u[k] and column k of \p gradX (same
+                shape). The query path of NeuralEnergyField: matrix kernels for AVX-512, AVX2 + FMA or portable
+                code, chosen once at run time, whose entries do not depend on the number of columns, so that a
+                pair gives the same bits alone or in a batch. tanh comes from the kernels' own exp (within about
+                1e-16 of the training passes' Eigen formula, not bit-identical). \p scratch holds
+                columnScratchSize(columns) doubles. Allocation-free. */
+            void evaluateColumns(const double *X, std::size_t columns, double *u, double *gradX,
+                                 double *scratch) const;
+
+            /** \brief Workspace of the batched passes; columns are inputs. */
             struct BatchWorkspace
             {
                 /** \brief Inputs (inputSize() x capacity); fill the first columns before batch(). */
@@ -133,27 +152,28 @@ namespace ompl_kef
                 Eigen::MatrixXd gradX;
                 /** \brief Outputs u, one per column. */
                 Eigen::RowVectorXd u;
-                /** \brief Activations and activation derivatives per hidden layer. */
-                std::vector<Eigen::MatrixXd> h, d;
-                /** \brief Back-propagated adjoints. */
-                Eigen::MatrixXd bar, barNext;
+                /** \brief Activations, their derivatives and adjoints: columnScratchSize(capacity) doubles. */
+                Eigen::VectorXd scratch;
             };
 
             /** \brief A workspace for up to \p capacity inputs per batch() call. */
             BatchWorkspace createWorkspace(Eigen::Index capacity) const;
 
-            /** \brief u (and grad_x u when \p gradient) for the first \p columns columns of ws.x, layer by layer
-                with matrix products and vectorised activations. Allocates nothing of its own (Eigen's matrix
-                product may use its blocking buffer for wide layers). */
+            /** \brief u (and grad_x u when \p gradient) for the first \p columns columns of ws.x: evaluateColumns()
+                on the workspace. Allocation-free. */
             void batch(BatchWorkspace &ws, Eigen::Index columns, bool gradient) const;
 
         private:
+            /** \brief Copies each W_l in column-major order into columnWeights_ (after theta_ changes). */
+            void refreshColumnWeights();
+
             NetworkArchitecture arch_;
             std::vector<unsigned int> widths_;       // input, hidden..., 1
             std::vector<std::size_t> tapeOffset_;    // start of layer l on the tape
             std::vector<std::size_t> weightOffset_;  // start of W_l in theta_
             std::vector<std::size_t> biasOffset_;    // start of b_l in theta_
             Eigen::VectorXd theta_;
+            std::vector<double> columnWeights_;  // W_l column-major at weightOffset_[l] (the queries' forward pass)
         };
     }  // namespace field
 }  // namespace ompl_kef

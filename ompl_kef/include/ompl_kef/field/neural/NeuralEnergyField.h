@@ -117,9 +117,13 @@ namespace ompl_kef
             /** \brief U and optionally the gradients (null pointers skip them); assumes inDomain(a), inDomain(b). */
             double evaluateRaw(const double *a, const double *b, double *gradA, double *gradB) const;
 
-            /** \brief U and the gradients from u(a, b) = u1, u(b, a) = u2 and their input gradients g1, g2. */
-            double combine(const double *a, const double *b, double u1, double u2, const double *g1, const double *g2,
-                           double *gradA, double *gradB) const;
+            /** \brief U and the gradients from u(a, b) = u1, u(b, a) = u2 and their input gradients g1, g2; \p fa,
+                \p fb are the features of a and b. */
+            double combine(const double *a, const double *b, const double *fa, const double *fb, double u1, double u2,
+                           const double *g1, const double *g2, double *gradA, double *gradB) const;
+
+            /** \brief featureJacobianTransposeTimes() at the configuration whose features are \p f (no sin, cos). */
+            void pullBackFeatures(const double *f, const double *fBar, double *qBar) const;
 
             /** \brief The shared batched pass. */
             void batch(const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,

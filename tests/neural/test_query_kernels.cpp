@@ -1,0 +1,250 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+// The neural field's query kernels (src/neural/DenseKernels). CTest runs this executable once per instruction set
+// (OMPL_KEF_KERNELS=avx512, avx2, portable); a set the CPU lacks is skipped.
+
+#include <gtest/gtest.h>
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/field/neural/EikonalNetwork.h>
+#include <ompl_kef/field/neural/NeuralEnergyField.h>
+#include <ompl_kef/field/neural/NeuralRandom.h>
+
+#include "neural/DenseKernels.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+using namespace ompl_kef;
+using namespace ompl_kef::field;
+
+namespace
+{
+    /** Skips the test when OMPL_KEF_KERNELS asks for a set this CPU does not have. */
+    bool requestedKernelsUnavailable()
+    {
+        const char *requested = std::getenv("OMPL_KEF_KERNELS");
+        if (requested == nullptr || *requested == '\0' || std::strcmp(requested, "portable") == 0)
+        {
+            return false;
+        }
+#if defined(__GNUC__) && defined(__x86_64__)
+        if (std::strcmp(requested, "avx2") == 0)
+        {
+            return !(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
+        }
+        if (std::strcmp(requested, "avx512") == 0)
+        {
+            return !(__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                     __builtin_cpu_supports("avx512vl"));
+        }
+#endif
+        return true;
+    }
+
+#define SKIP_UNLESS_KERNELS_AVAILABLE()                                                                     \
+    if (requestedKernelsUnavailable())                                                                      \
+    {                                                                                                       \
+        GTEST_SKIP() << "this CPU lacks OMPL_KEF_KERNELS=" << std::getenv("OMPL_KEF_KERNELS");               \
+    }
+
+    std::vector<double> randomValues(SplitMix64 &rng, std::size_t n, double scale)
+    {
+        std::vector<double> v(n);
+        for (double &x : v)
+        {
+            x = scale * (2.0 * rng.uniform() - 1.0);
+        }
+        return v;
+    }
+
+    EikonalNetwork randomNetwork(const NetworkArchitecture &arch, std::uint64_t seed)
+    {
+        EikonalNetwork net(arch);
+        SplitMix64 rng(seed);
+        Eigen::VectorXd theta(static_cast<Eigen::Index>(arch.parameterCount()));
+        for (Eigen::Index i = 0; i < theta.size(); ++i)
+        {
+            theta[i] = 0.6 * (2.0 * rng.uniform() - 1.0);
+        }
+        net.setParameters(theta);
+        return net;
+    }
+}  // namespace
+
+TEST(QueryKernels, ReportTheRequestedInstructionSet)
+{
+    SKIP_UNLESS_KERNELS_AVAILABLE();
+    const char *requested = std::getenv("OMPL_KEF_KERNELS");
+    const std::string used = queryKernels();
+    if (requested != nullptr && *requested != '\0')
+    {
+        EXPECT_EQ(used, requested);
+    }
+    else
+    {
+        EXPECT_TRUE(used == "avx512" || used == "avx2" || used == "portable") << used;
+    }
+}
+
+TEST(QueryKernels, MultiplyMatchesTheNaiveProductForEveryShape)
+{
+    SKIP_UNLESS_KERNELS_AVAILABLE();
+    SplitMix64 rng(5);
+    // Row counts around the pack (8) and block (16, 32) sizes, column counts around the block of 4.
+    for (int m : {1, 3, 8, 12, 17, 42, 64, 70})
+    {
+        for (int K : {1, 5, 64})
+        {
+            for (int C : {1, 2, 3, 4, 5, 9})
+            {
+                for (bool withBias : {false, true})
+                {
+                    const int lda = m + 3, ldb = K + 1, ldy = m + 2;
+                    const auto A = randomValues(rng, static_cast<std::size_t>(lda * K), 1.0);
+                    const auto B = randomValues(rng, static_cast<std::size_t>(ldb * C), 1.0);
+                    const auto bias = randomValues(rng, static_cast<std::size_t>(m), 1.0);
+                    std::vector<double> Y(static_cast<std::size_t>(ldy * C), 7.0);
+                    kernels::multiply(A.data(), lda, B.data(), ldb, Y.data(), ldy, m, K, C,
+                                      withBias ? bias.data() : nullptr);
+                    for (int j = 0; j < C; ++j)
+                    {
+                        for (int i = 0; i < ldy; ++i)
+                        {
+                            const double y = Y[static_cast<std::size_t>(i + j * ldy)];
+                            if (i >= m)
+                            {
+                                EXPECT_EQ(y, 7.0) << "wrote past row " << m;  // padding untouched
+                                continue;
+                            }
+                            double s = withBias ? bias[static_cast<std::size_t>(i)] : 0.0;
+                            for (int k = 0; k < K; ++k)
+                            {
+                                s += A[static_cast<std::size_t>(i + k * lda)] * B[static_cast<std::size_t>(k + j * ldb)];
+                            }
+                            EXPECT_NEAR(y, s, 1e-13 * (1.0 + K)) << m << " x " << K << " x " << C << " (" << i << ", "
+                                                                 << j << ")";
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+TEST(QueryKernels, TanhIsAccurateSaturatesAndPropagatesNaN)
+{
+    SKIP_UNLESS_KERNELS_AVAILABLE();
+    const int m = 21, C = 3, ld = 24;  // a partial last pack, padding between columns
+    std::vector<double> Z(static_cast<std::size_t>(ld * C)), D(Z.size()), z0(Z.size());
+    double worst = 0.0;
+    for (int trial = 0; trial < 2000; ++trial)
+    {
+        for (std::size_t k = 0; k < Z.size(); ++k)
+        {
+            Z[k] = z0[k] = -30.0 + 60.0 * static_cast<double>((trial * 97 + static_cast<int>(k) * 13) % 4001) / 4000.0 +
+                           1e-3 * trial;
+        }
+        kernels::tanhInPlace(Z.data(), D.data(), ld, m, C);
+        for (int j = 0; j < C; ++j)
+        {
+            for (int i = 0; i < ld; ++i)
+            {
+                const std::size_t k = static_cast<std::size_t>(i + j * ld);
+                if (i >= m)
+                {
+                    ASSERT_EQ(Z[k], z0[k]);  // padding untouched
+                    continue;
+                }
+                const double t = std::tanh(z0[k]);
+                worst = std::max(worst, std::abs(Z[k] - t));
+                ASSERT_NEAR(D[k], 1.0 - Z[k] * Z[k], 1e-15);
+            }
+        }
+    }
+    EXPECT_LT(worst, 4e-16);  // absolute: 1 - 2 / (exp(2 z) + 1) has a few ulps of 1
+    double z[3] = {1e6, -1e6, std::numeric_limits<double>::quiet_NaN()};
+    kernels::tanhInPlace(z, nullptr, 3, 3, 1);
+    EXPECT_EQ(z[0], 1.0);
+    EXPECT_EQ(z[1], -1.0);
+    EXPECT_TRUE(std::isnan(z[2]));
+}
+
+TEST(QueryKernels, ColumnsMatchTheTrainingPassesAndDoNotDependOnTheBatch)
+{
+    SKIP_UNLESS_KERNELS_AVAILABLE();
+    for (Activation act : {Activation::TANH, Activation::SOFTPLUS, Activation::SILU})
+    {
+        for (const std::vector<unsigned int> &hidden :
+             {std::vector<unsigned int>{13}, std::vector<unsigned int>{9, 6, 5}, std::vector<unsigned int>{64, 64, 64}})
+        {
+            NetworkArchitecture arch;
+            arch.joints = 7;
+            arch.hidden = hidden;
+            arch.activation = act;
+            arch.features = InputFeatures::JOINTS_SIN_COS;
+            const EikonalNetwork net = randomNetwork(arch, 11);
+            const std::size_t in = arch.inputSize();
+            SplitMix64 rng(3);
+            const std::size_t C = 11;
+            const auto X = randomValues(rng, in * C, 1.5);
+            std::vector<double> u(C), g(in * C), scratch(net.columnScratchSize(C));
+            net.evaluateColumns(X.data(), C, u.data(), g.data(), scratch.data());
+            std::vector<double> uValue(C);
+            net.evaluateColumns(X.data(), C, uValue.data(), nullptr, scratch.data());
+            std::vector<double> tapeScratch(net.querySize()), gx(in), u1(1), g1(in), scratch1(net.columnScratchSize(1));
+            for (std::size_t c = 0; c < C; ++c)
+            {
+                const double *x = X.data() + c * in;
+                // Against the training passes (tapes, Eigen's tanh): equal to rounding.
+                const double uTape = net.inputGradient(x, gx.data(), tapeScratch.data());
+                EXPECT_NEAR(u[c], uTape, 1e-13 * (1.0 + std::abs(uTape))) << toString(act);
+                EXPECT_EQ(uValue[c], u[c]);
+                for (std::size_t i = 0; i < in; ++i)
+                {
+                    EXPECT_NEAR(g[c * in + i], gx[i], 1e-13 * (1.0 + std::abs(gx[i]))) << toString(act) << " " << i;
+                }
+                // Alone, the same column gives the same bits as in the batch of 11.
+                net.evaluateColumns(x, 1, u1.data(), g1.data(), scratch1.data());
+                EXPECT_EQ(u1[0], u[c]);
+                for (std::size_t i = 0; i < in; ++i)
+                {
+                    EXPECT_EQ(g1[i], g[c * in + i]);
+                }
+            }
+        }
+    }
+}
+
+TEST(QueryKernels, SingleAndBatchedFieldQueriesGiveTheSameBits)
+{
+    SKIP_UNLESS_KERNELS_AVAILABLE();
+    NetworkArchitecture arch;
+    arch.joints = 7;
+    arch.hidden = {64, 64, 64};
+    const NeuralEnergyField field("bench", Eigen::VectorXd::Constant(7, -3.0), Eigen::VectorXd::Constant(7, 3.0),
+                                  randomNetwork(arch, 2), 1.3);
+    SplitMix64 rng(9);
+    const int m = 45;
+    Eigen::MatrixXd q1(7, m), q2(7, m), g(7, m);
+    for (int k = 0; k < m; ++k)
+    {
+        for (int i = 0; i < 7; ++i)
+        {
+            q1(i, k) = 3.0 * (2.0 * rng.uniform() - 1.0);
+            q2(i, k) = 3.0 * (2.0 * rng.uniform() - 1.0);
+        }
+    }
+    auto ws = field.createBatchWorkspace(16);
+    Eigen::VectorXd values(m);
+    field.gradientBatch(q1, q2, values, g, ws);
+    Eigen::VectorXd g1(7);
+    for (int k = 0; k < m; ++k)
+    {
+        EXPECT_EQ(field.valueAndGradient(q1.col(k), q2.col(k), g1), values[k]);
+        EXPECT_EQ((g1 - g.col(k)).cwiseAbs().maxCoeff(), 0.0);
+    }
+}
