@@ -133,6 +133,22 @@ namespace kef
                     throw UsageError("--geodesic-margin: larger than half the range of joint " + std::to_string(i));
                 }
             }
+            // Every option is checked before the first pair is scored.
+            const double fmSourcesArg = args.number("fm-sources"), fmTargetsArg = args.number("fm-targets");
+            const double fmGridArg = args.number("fm-grid");
+            if (!(fmSourcesArg >= 0 && fmSourcesArg <= 1e4 && std::floor(fmSourcesArg) == fmSourcesArg) ||
+                !(fmTargetsArg >= 1 && fmTargetsArg <= 1e6 && std::floor(fmTargetsArg) == fmTargetsArg) ||
+                !(fmGridArg >= 11 && fmGridArg <= 4001 && std::floor(fmGridArg) == fmGridArg))
+            {
+                throw UsageError(
+                    "--fm-sources: expected a count in 0..10000; --fm-targets: 1..1e6; --fm-grid: 11..4001");
+            }
+            const unsigned int fmSources = static_cast<unsigned int>(fmSourcesArg);
+            if (fmSources > 0 && n > 3)
+            {
+                throw UsageError("--fm-sources: fast marching needs 2 or 3 joints; robot '" + robot.name() + "' has " +
+                                 std::to_string(n));
+            }
             ompl_kef::field::SplitMix64 rng(static_cast<std::uint64_t>(args.number("seed")));
             auto draw = [&]()
             {
@@ -189,21 +205,6 @@ namespace kef
                 relError.push_back(std::abs(U - reference) / reference);
             }
             // U against fast marching: one solve per source answers every target (2 or 3 joints).
-            const double fmSourcesArg = args.number("fm-sources"), fmTargetsArg = args.number("fm-targets");
-            const double fmGridArg = args.number("fm-grid");
-            if (!(fmSourcesArg >= 0 && fmSourcesArg <= 1e4 && std::floor(fmSourcesArg) == fmSourcesArg) ||
-                !(fmTargetsArg >= 1 && fmTargetsArg <= 1e6 && std::floor(fmTargetsArg) == fmTargetsArg) ||
-                !(fmGridArg >= 11 && fmGridArg <= 4001 && std::floor(fmGridArg) == fmGridArg))
-            {
-                throw UsageError(
-                    "--fm-sources: expected a count in 0..10000; --fm-targets: 1..1e6; --fm-grid: 11..4001");
-            }
-            const unsigned int fmSources = static_cast<unsigned int>(fmSourcesArg);
-            if (fmSources > 0 && n > 3)
-            {
-                throw UsageError("--fm-sources: fast marching needs 2 or 3 joints; robot '" + robot.name() + "' has " +
-                                 std::to_string(n));
-            }
             std::vector<double> fmRelError;
             if (fmSources > 0)
             {
