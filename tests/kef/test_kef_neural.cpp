@@ -183,6 +183,29 @@ TEST(KefNeuralEval, GeodesicPairsScoreTheFlowAgainstTheStraightLineAndTheDiscret
     EXPECT_LT(std::stod(m[3]), 1.0);
 }
 
+TEST(KefNeuralEval, ResidualStepsScoreTheResidualByPairDistance)
+{
+    const KefRun r = kefRun({"neural-eval", "--model", "planar2", "--pairs", "0", "--residual-pairs", "400",
+                             "--residual-steps", "0.05,1,2", "--quiet", "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::smatch m;
+    const std::string number = "([0-9.e+-]+)";
+    ASSERT_TRUE(std::regex_search(r.out, m,
+                                  std::regex(R"("residual_steps": \[0.05, 1, 2\], "residual_by_step_median": \[)" +
+                                             number + ", " + number + ", " + number + R"(\], "residual_by_step_p95": \[)" +
+                                             number + ", " + number + ", " + number + R"(\])")))
+        << r.out;
+    for (int k = 1; k <= 6; ++k)
+    {
+        EXPECT_GE(std::stod(m[k]), 0.0) << k;
+        EXPECT_LE(std::stod(m[k]), std::stod(m[k <= 3 ? k + 3 : k])) << "median above p95 at " << k;
+    }
+    EXPECT_LT(std::stod(m[2]), 0.02);  // the shipped planar2 model, pairs 1 rad apart
+    expectBadInput({"neural-eval", "--model", "planar2", "--residual-steps", "0.1,-1"}, "--residual-steps");
+    expectBadInput({"neural-eval", "--model", "planar2", "--residual-pairs", "5", "--residual-steps", "100"},
+                   "--residual-steps: no pair 100");
+}
+
 TEST(KefNeuralEval, FastMarchingSourcesScoreUAgainstTheGridField)
 {
     // Two sources x 20 targets on a coarse grid: the shipped planar2 model is within a few per cent of fast

@@ -101,6 +101,10 @@ namespace kef
              false, "0"},
             {"fm-targets", "N", "targets per --fm-sources source", false, "100"},
             {"fm-grid", "N", "fast-marching nodes per joint of --fm-sources", false, "401"},
+            {"residual-steps", "D1,D2,...",
+             "also the eikonal residual on --residual-pairs pairs q2 = q1 + D u (u a random unit direction) for each "
+             "distance D: where along the pair distance the field misses",
+             false, ""},
             {"quiet", "", "no progress output"},
             {"json", "", "print one JSON object of the figures"},
         };
@@ -149,6 +153,15 @@ namespace kef
                 throw UsageError("--fm-sources: fast marching needs 2 or 3 joints; robot '" + robot.name() + "' has " +
                                  std::to_string(n));
             }
+            Eigen::VectorXd residualSteps;
+            if (!args.value("residual-steps").empty())
+            {
+                residualSteps = args.vector("residual-steps");
+                if (residualSteps.size() > 100 || !(residualSteps.array() > 0.0).all() || !residualSteps.allFinite())
+                {
+                    throw UsageError("--residual-steps: expected up to 100 positive distances (rad)");
+                }
+            }
             ompl_kef::field::SplitMix64 rng(static_cast<std::uint64_t>(args.number("seed")));
             auto draw = [&]()
             {
@@ -175,6 +188,54 @@ namespace kef
             }
             const Eigen::VectorXd res = ompl_kef::field::eikonalResiduals(field, robot, r1, r2);
             std::vector<double> residuals(res.data(), res.data() + res.size());
+
+            // The residual by pair distance: pairs a fixed joint-space distance apart (on a copy of the random
+            // stream, so that the figures below do not depend on this option).
+            std::vector<double> stepMedian, stepP95;
+            const ompl_kef::field::SplitMix64 rngBeforeSteps = rng;
+            for (Eigen::Index s = 0; s < residualSteps.size(); ++s)
+            {
+                const double d = residualSteps[s];
+                for (Eigen::Index k = 0; k < R; ++k)
+                {
+                    for (int attempt = 0;; ++attempt)
+                    {
+                        if (attempt == 1000)
+                        {
+                            throw UsageError("--residual-steps: no pair " + std::to_string(d) +
+                                             " rad apart fits inside the joint limits; expected smaller distances");
+                        }
+                        const Eigen::VectorXd a = draw();
+                        Eigen::VectorXd u(n);
+                        for (unsigned int i = 0; i < n; ++i)
+                        {
+                            u[i] = 2.0 * rng.uniform() - 1.0;
+                        }
+                        if (!(u.norm() > 1e-3))
+                        {
+                            continue;
+                        }
+                        const Eigen::VectorXd b = a + d * u.normalized();
+                        bool inside = true;
+                        for (unsigned int i = 0; i < n; ++i)
+                        {
+                            inside = inside && b[i] >= robot.lowerBounds()[i] + margin &&
+                                     b[i] <= robot.upperBounds()[i] - margin;
+                        }
+                        if (inside)
+                        {
+                            r1.col(k) = a;
+                            r2.col(k) = b;
+                            break;
+                        }
+                    }
+                }
+                const Eigen::VectorXd stepRes = ompl_kef::field::eikonalResiduals(field, robot, r1, r2);
+                std::vector<double> values(stepRes.data(), stepRes.data() + stepRes.size());
+                stepMedian.push_back(quantile(values, 0.5));
+                stepP95.push_back(quantile(values, 0.95));
+            }
+            rng = rngBeforeSteps;
 
             auto data = robot.createData();
             ompl_kef::field::DiscreteGeodesicOptions dopt;
@@ -284,6 +345,9 @@ namespace kef
                 .add("residual_pairs", static_cast<unsigned long>(R))
                 .add("residual_median", quantile(residuals, 0.5))
                 .add("residual_p95", quantile(residuals, 0.95))
+                .add("residual_steps", std::vector<double>(residualSteps.data(), residualSteps.data() + residualSteps.size()))
+                .add("residual_by_step_median", stepMedian)
+                .add("residual_by_step_p95", stepP95)
                 .add("u_rel_error_mean", mean(relError))
                 .add("u_rel_error_median", quantile(relError, 0.5))
                 .add("u_rel_error_p95", quantile(relError, 0.95))
@@ -317,7 +381,13 @@ namespace kef
             {
                 out << std::setprecision(6) << "model " << loaded.path << "\n"
                     << "eikonal residual (" << R << " pairs): median " << quantile(residuals, 0.5) << ", p95 "
-                    << quantile(residuals, 0.95) << "\n"
+                    << quantile(residuals, 0.95) << "\n";
+                for (std::size_t s = 0; s < stepMedian.size(); ++s)
+                {
+                    out << "eikonal residual, pairs " << residualSteps[static_cast<Eigen::Index>(s)]
+                        << " rad apart: median " << stepMedian[s] << ", p95 " << stepP95[s] << "\n";
+                }
+                out
                     << "U relative error vs discrete geodesic (" << P << " pairs): mean " << mean(relError)
                     << ", median " << quantile(relError, 0.5) << ", p95 " << quantile(relError, 0.95) << "\n"
                     << "gradient flow: reached " << reached << "/" << P << ", length / reference median "
