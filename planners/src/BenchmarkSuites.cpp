@@ -436,7 +436,7 @@ namespace ompl_kef
                     if (g.second == "field" && !neuralField)
                     {
                         const std::string path = neuralModelPath(suite, options);
-                        neuralField = field::loadNeuralModel(path, robot->name()).field;
+                        neuralField = field::loadNeuralModel(path, robot->name(), robot).field;
                     }
                 }
             }

@@ -13,7 +13,9 @@ namespace kef
         LoadedNeuralModel out;
         out.path = ompl_kef::field::resolveNeuralModelPath(spec, dirs);
         out.model = ompl_kef::field::loadNeuralModel(out.path);
-        out.robot = ompl_kef::robots::loadRobot(out.model.field->robotName());
+        // A midpoint-metric model already holds its robot (it evaluates the robot's mass matrix).
+        out.robot = out.model.field->midpointMetric() ? out.model.field->metricRobot()
+                                                      : ompl_kef::robots::loadRobot(out.model.field->robotName());
         if (out.robot->dimension() != out.model.field->dimension())
         {
             throw ompl_kef::Exception("model file '" + out.path + "'",

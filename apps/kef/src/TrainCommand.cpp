@@ -60,7 +60,8 @@ namespace kef
             {"mala-fraction", "F", "fraction of pairs drawn from the Riemannian MALA chains", false, "0.5"},
             {"mala-step", "EPS", "MALA step size of Eq. (12)", false, "0.5"},
             {"norm", "NAME",
-             "pair distance of Eq. (6): euclidean (the paper's) or mean-metric (|q1-q2| in the mean mass matrix)",
+             "pair distance of Eq. (6): euclidean (the paper's), mean-metric (|q1-q2| in the mean mass matrix) or "
+             "midpoint-metric (in the mass matrix at (q1+q2)/2)",
              false, "euclidean"},
             {"anchors", "N",
              "discrete geodesics computed before training as distance anchors (0: the paper's eikonal loss alone)",
@@ -128,11 +129,11 @@ namespace kef
                 throw UsageError("--mala-step: expected a positive number, got '" + args.value("mala-step") + "'");
             }
             const std::string norm = args.value("norm");
-            if (norm != "euclidean" && norm != "mean-metric")
+            if (norm != "euclidean" && norm != "mean-metric" && norm != "midpoint-metric")
             {
-                throw UsageError("--norm: expected euclidean or mean-metric, got '" + norm + "'");
+                throw UsageError("--norm: expected euclidean, mean-metric or midpoint-metric, got '" + norm + "'");
             }
-            options.meanMetricNorm = norm == "mean-metric";
+            options.pairDistance = ompl_kef::field::parsePairDistance(norm);
             const double anchorGeodesics = args.number("anchors");
             if (!(anchorGeodesics >= 0.0 && anchorGeodesics <= 1e6 && std::floor(anchorGeodesics) == anchorGeodesics))
             {

@@ -172,6 +172,33 @@ namespace ompl_kef
             }
         }  // namespace
 
+        std::string toString(PairDistance d)
+        {
+            switch (d)
+            {
+                case PairDistance::EUCLIDEAN:
+                    return "euclidean";
+                case PairDistance::MEAN_MASS_MATRIX:
+                    return "mean-metric";
+                case PairDistance::MIDPOINT_MASS_MATRIX:
+                    return "midpoint-metric";
+            }
+            return "?";
+        }
+
+        PairDistance parsePairDistance(const std::string &text)
+        {
+            for (PairDistance d :
+                 {PairDistance::EUCLIDEAN, PairDistance::MEAN_MASS_MATRIX, PairDistance::MIDPOINT_MASS_MATRIX})
+            {
+                if (toString(d) == text)
+                {
+                    return d;
+                }
+            }
+            throw Exception("pair distance '" + text + "'", "unknown; expected euclidean, mean-metric or midpoint-metric");
+        }
+
         double eikonalLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
                            const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
                            Eigen::VectorXd *gradient, unsigned int threads)
@@ -575,10 +602,21 @@ namespace ompl_kef
             Eigen::VectorXd theta = network.parameters();
             theta[theta.size() - 1] = std::log(std::exp(1.0) - 1.0);  // softplus(u) = 1 at the start
             network.setParameters(theta);
-            auto field = options.meanMetricNorm ? std::make_shared<NeuralEnergyField>(
-                                                      robot->name(), lower, upper, network, 1.0, meanMassMatrix(*robot))
-                                                : std::make_shared<NeuralEnergyField>(
-                                                      robot->name(), lower, upper, network, typicalMetricSpeed(*robot));
+            std::shared_ptr<NeuralEnergyField> field;
+            switch (options.pairDistance)
+            {
+                case PairDistance::EUCLIDEAN:
+                    field = std::make_shared<NeuralEnergyField>(robot->name(), lower, upper, network,
+                                                                typicalMetricSpeed(*robot));
+                    break;
+                case PairDistance::MEAN_MASS_MATRIX:
+                    field = std::make_shared<NeuralEnergyField>(robot->name(), lower, upper, network, 1.0,
+                                                                meanMassMatrix(*robot));
+                    break;
+                case PairDistance::MIDPOINT_MASS_MATRIX:
+                    field = std::make_shared<NeuralEnergyField>(robot->name(), lower, upper, network, 1.0, robot);
+                    break;
+            }
             auto uniform = [&](Eigen::Ref<Eigen::VectorXd> q)
             {
                 for (unsigned int i = 0; i < n; ++i)

@@ -76,9 +76,92 @@ namespace ompl_kef
             halfRange_ = 0.5 * (upper_ - lower_);
         }
 
-        double NeuralEnergyField::pairDistance(const double *a, const double *b, double *dir) const
+        NeuralEnergyField::NeuralEnergyField(std::string robotName, Eigen::VectorXd lower, Eigen::VectorXd upper,
+                                             EikonalNetwork network, double outputScale,
+                                             robots::RobotModelConstPtr metricRobot)
+            : NeuralEnergyField(std::move(robotName), std::move(lower), std::move(upper), std::move(network),
+                                outputScale, Eigen::MatrixXd())
+        {
+            if (metricRobot == nullptr)
+            {
+                throw Exception("neural field midpoint metric", "no robot; expected the robot the field belongs to");
+            }
+            if (metricRobot->dimension() != dimension())
+            {
+                throw Exception("neural field midpoint metric",
+                                "robot '" + metricRobot->name() + "' has " + std::to_string(metricRobot->dimension()) +
+                                    " joints; expected " + std::to_string(dimension()));
+            }
+            metricRobot_ = std::move(metricRobot);
+            const robots::RobotModelConstPtr robot = metricRobot_;
+            robotData_ = std::make_shared<util::PerThread<robots::RobotData>>([robot]() { return robot->createData(); });
+        }
+
+        double NeuralEnergyField::pairDistance(const double *a, const double *b, double *dirA, double *dirB) const
         {
             const Eigen::Index n = lower_.size();
+            if (metricRobot_ != nullptr)
+            {
+                // r = sqrt(d^T M(m) d), d = a - b, m = (a + b) / 2; dr/da = M d / r + g, dr/db = -M d / r + g with
+                // g_k = d^T dM/dq_k(m) d / (4 r) (m moves by half of either end's step).
+                std::array<double, MAX_NETWORK_WIDTH> d, mid, Md;
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    d[static_cast<std::size_t>(i)] = a[i] - b[i];
+                    mid[static_cast<std::size_t>(i)] = 0.5 * (a[i] + b[i]);
+                }
+                robots::RobotData &data = robotData_->local();
+                const Eigen::Map<const Eigen::VectorXd> m(mid.data(), n);
+                const bool wantGradient = dirA != nullptr || dirB != nullptr;
+                const Eigen::MatrixXd &M = wantGradient ? (robots::computeMassMatrixDerivatives(*metricRobot_, data, m),
+                                                           data.M)
+                                                        : robots::computeMassMatrix(*metricRobot_, data, m);
+                double r2 = 0.0;
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    double s = 0.0;
+                    for (Eigen::Index j = 0; j < n; ++j)
+                    {
+                        s += M(i, j) * d[static_cast<std::size_t>(j)];
+                    }
+                    Md[static_cast<std::size_t>(i)] = s;
+                    r2 += s * d[static_cast<std::size_t>(i)];
+                }
+                const double r = std::sqrt(std::max(r2, 0.0));
+                if (!wantGradient)
+                {
+                    return r;
+                }
+                for (Eigen::Index k = 0; k < n; ++k)
+                {
+                    double g = 0.0;
+                    if (r > 0.0)
+                    {
+                        const Eigen::MatrixXd &dM = data.dM[static_cast<std::size_t>(k)];
+                        double q = 0.0;
+                        for (Eigen::Index i = 0; i < n; ++i)
+                        {
+                            double s = 0.0;
+                            for (Eigen::Index j = 0; j < n; ++j)
+                            {
+                                s += dM(i, j) * d[static_cast<std::size_t>(j)];
+                            }
+                            q += s * d[static_cast<std::size_t>(i)];
+                        }
+                        g = q / (4.0 * r);
+                    }
+                    const double md = r > 0.0 ? Md[static_cast<std::size_t>(k)] / r : 0.0;
+                    if (dirA != nullptr)
+                    {
+                        dirA[k] = md + g;
+                    }
+                    if (dirB != nullptr)
+                    {
+                        dirB[k] = -md + g;
+                    }
+                }
+                return r;
+            }
             if (euclidean_)
             {
                 double r2 = 0.0;
@@ -87,11 +170,16 @@ namespace ompl_kef
                     r2 += (a[i] - b[i]) * (a[i] - b[i]);
                 }
                 const double r = std::sqrt(r2);
-                if (dir != nullptr)
+                for (Eigen::Index i = 0; i < n; ++i)
                 {
-                    for (Eigen::Index i = 0; i < n; ++i)
+                    const double g = r > 0.0 ? (a[i] - b[i]) / r : 0.0;
+                    if (dirA != nullptr)
                     {
-                        dir[i] = r > 0.0 ? (a[i] - b[i]) / r : 0.0;
+                        dirA[i] = g;
+                    }
+                    if (dirB != nullptr)
+                    {
+                        dirB[i] = -g;
                     }
                 }
                 return r;
@@ -113,11 +201,16 @@ namespace ompl_kef
                 r2 += s * d[static_cast<std::size_t>(i)];
             }
             const double r = std::sqrt(std::max(r2, 0.0));
-            if (dir != nullptr)
+            for (Eigen::Index i = 0; i < n; ++i)
             {
-                for (Eigen::Index i = 0; i < n; ++i)
+                const double g = r > 0.0 ? Ad[static_cast<std::size_t>(i)] / r : 0.0;
+                if (dirA != nullptr)
                 {
-                    dir[i] = r > 0.0 ? Ad[static_cast<std::size_t>(i)] / r : 0.0;
+                    dirA[i] = g;
+                }
+                if (dirB != nullptr)
+                {
+                    dirB[i] = -g;
                 }
             }
             return r;
@@ -224,8 +317,9 @@ namespace ompl_kef
         {
             const Eigen::Index n = lower_.size();
             const unsigned int F = network_.architecture().featuresPerConfiguration();
-            std::array<double, MAX_NETWORK_WIDTH> dir;
-            const double r = pairDistance(a, b, (gradA != nullptr || gradB != nullptr) ? dir.data() : nullptr);
+            std::array<double, MAX_NETWORK_WIDTH> dirA, dirB;
+            const double r = pairDistance(a, b, gradA != nullptr ? dirA.data() : nullptr,
+                                          gradB != nullptr ? dirB.data() : nullptr);
             const double c = outputScale_;
             const double S = c * 0.5 * (softplus(u1) + softplus(u2));
             if (gradA == nullptr && gradB == nullptr)
@@ -246,7 +340,7 @@ namespace ompl_kef
                 pullBackFeatures(fa, fBar.data(), qBar.data());
                 for (Eigen::Index i = 0; i < n; ++i)
                 {
-                    gradA[i] = qBar[static_cast<std::size_t>(i)] + S * dir[static_cast<std::size_t>(i)];
+                    gradA[i] = qBar[static_cast<std::size_t>(i)] + S * dirA[static_cast<std::size_t>(i)];
                 }
             }
             if (gradB != nullptr)
@@ -258,7 +352,7 @@ namespace ompl_kef
                 pullBackFeatures(fb, fBar.data(), qBar.data());
                 for (Eigen::Index i = 0; i < n; ++i)
                 {
-                    gradB[i] = qBar[static_cast<std::size_t>(i)] - S * dir[static_cast<std::size_t>(i)];
+                    gradB[i] = qBar[static_cast<std::size_t>(i)] + S * dirB[static_cast<std::size_t>(i)];
                 }
             }
             return r * S;

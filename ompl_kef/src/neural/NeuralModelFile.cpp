@@ -2,6 +2,7 @@
 
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/field/neural/NeuralModelFile.h>
+#include <ompl_kef/robots/RobotLibrary.h>
 
 #include <charconv>
 #include <cmath>
@@ -135,7 +136,7 @@ namespace ompl_kef
             const NetworkArchitecture &arch = field.network().architecture();
             // Version 1 files have no norm_metric line: a Euclidean model is written as version 1, readable by older
             // builds.
-            const unsigned int version = field.euclideanNorm() ? 1u : NEURAL_MODEL_FORMAT_VERSION;
+            const unsigned int version = field.midpointMetric() ? 3u : field.euclideanNorm() ? 1u : 2u;
             std::string body = std::string(MAGIC) + " " + std::to_string(version) + "\n";
             body += "robot " + field.robotName() + "\n";
             body += "joints " + std::to_string(arch.joints) + "\n";
@@ -157,7 +158,12 @@ namespace ompl_kef
                 body += " " + number(field.upperBounds()[i]);
             }
             body += "\noutput_scale " + number(field.outputScale()) + "\n";
-            if (!field.euclideanNorm())
+            if (field.midpointMetric())
+            {
+                // Version 3: the pair distance |q1 - q2|_{M((q1 + q2) / 2)} of the robot named above.
+                body += "pair_distance midpoint-metric\n";
+            }
+            else if (!field.euclideanNorm())
             {
                 // Version 2: the matrix A of the pair distance |q1 - q2|_A, row by row (absent: the identity).
                 body += "norm_metric";
@@ -195,7 +201,8 @@ namespace ompl_kef
             }
         }
 
-        NeuralModel loadNeuralModel(const std::string &path, const std::string &expectedRobot)
+        NeuralModel loadNeuralModel(const std::string &path, const std::string &expectedRobot,
+                                    robots::RobotModelConstPtr metricRobot)
         {
             std::ifstream in(path, std::ios::binary);
             if (!in)
@@ -308,6 +315,16 @@ namespace ompl_kef
                         body.toNumber(words[k + 1], "norm_metric");
                 }
             }
+            bool midpoint = false;
+            if (body.peek("pair_distance"))
+            {
+                const auto words = body.expect("pair_distance");
+                if (words.size() != 2 || words[1] != "midpoint-metric" || normMetric.size() != 0)
+                {
+                    body.fail("expected 'pair_distance midpoint-metric' (and no norm_metric line)");
+                }
+                midpoint = true;
+            }
             NeuralModel model;
             while (body.peek("meta"))
             {
@@ -330,8 +347,33 @@ namespace ompl_kef
                 theta[static_cast<Eigen::Index>(i)] = body.toNumber(body.rawLine(), "parameter");
             }
             network.setParameters(theta);
+            if (!midpoint)
+            {
+                model.field = std::make_shared<NeuralEnergyField>(robot[1], lower, upper, std::move(network),
+                                                                  outputScale, std::move(normMetric));
+                return model;
+            }
+            // The midpoint pair distance needs the robot's mass matrix: the one passed, else the robot library's.
+            if (metricRobot == nullptr)
+            {
+                try
+                {
+                    metricRobot = robots::loadRobot(robot[1]);
+                }
+                catch (const std::exception &e)
+                {
+                    throw Exception(where, "uses the mass matrix of robot '" + robot[1] +
+                                               "' (pair_distance midpoint-metric), which the robot library cannot "
+                                               "load (" + e.what() + "); expected that robot to be passed in");
+                }
+            }
+            else if (metricRobot->name() != robot[1])
+            {
+                throw Exception(where, "is a model of robot '" + robot[1] + "'; the robot passed for its metric is '" +
+                                           metricRobot->name() + "'");
+            }
             model.field = std::make_shared<NeuralEnergyField>(robot[1], lower, upper, std::move(network), outputScale,
-                                                              std::move(normMetric));
+                                                              std::move(metricRobot));
             return model;
         }
 

@@ -14,6 +14,19 @@ namespace ompl_kef
 {
     namespace field
     {
+        /** \brief The pair distance |q1 - q2| of Eq. (6) that training gives a field (TrainingOptions). */
+        enum class PairDistance
+        {
+            EUCLIDEAN,
+            MEAN_MASS_MATRIX,
+            MIDPOINT_MASS_MATRIX
+        };
+
+        /** \brief Name of a pair distance as `kef train --norm` spells it: euclidean, mean-metric, midpoint-metric. */
+        std::string toString(PairDistance d);
+        /** \brief Parses toString(PairDistance). \throws ompl_kef::Exception naming \p text. */
+        PairDistance parsePairDistance(const std::string &text);
+
         /** \brief Settings of the eikonal training (Sec. III-B and III-C of the KEF paper). */
         struct TrainingOptions
         {
@@ -38,10 +51,12 @@ namespace ompl_kef
             std::uint64_t seed{1};
             /** \brief Worker threads (0: all hardware threads). The result does not depend on it. */
             unsigned int threads{0};
-            /** \brief Pair distance of Eq. (6): false, the paper's Euclidean |q1 - q2| with the output scale
-                typicalMetricSpeed(); true, |q1 - q2|_A with A = meanMassMatrix() and output scale 1, so that
-                the network's output is nearly constant even where the metric is strongly anisotropic. */
-            bool meanMetricNorm{false};
+            /** \brief Pair distance of Eq. (6): EUCLIDEAN, the paper's |q1 - q2| with the output scale
+                typicalMetricSpeed(); MEAN_MASS_MATRIX, |q1 - q2|_A with A = meanMassMatrix() and output scale 1,
+                so that the network's output is nearly constant even where the metric is strongly anisotropic;
+                MIDPOINT_MASS_MATRIX, |q1 - q2|_{M((q1 + q2) / 2)} with output scale 1 (the robot's own metric at
+                the segment's midpoint: exact as q2 -> q1, see NeuralEnergyField). */
+            PairDistance pairDistance{PairDistance::EUCLIDEAN};
             /** \brief Distance anchors (geodesicAnchors()): discrete geodesics computed before training, 0 for
                 none (the paper's purely physics-informed loss). The eikonal residual alone also vanishes for
                 fields that are not the distance: on the Franka a field trained on it alone reached a median
@@ -141,7 +156,7 @@ namespace ompl_kef
         double typicalMetricSpeed(const robots::RobotModel &robot);
 
         /** \brief The mean of M(q) over the same fixed configurations as typicalMetricSpeed() (symmetric
-            positive definite): the matrix A of the pair distance when TrainingOptions::meanMetricNorm. */
+            positive definite): the matrix A of the pair distance PairDistance::MEAN_MASS_MATRIX. */
         Eigen::MatrixXd meanMassMatrix(const robots::RobotModel &robot);
 
         /** \brief Trains a NeuralEnergyField for \p robot with Adam on the loss of Eq. (7), mixing uniform

@@ -5,6 +5,8 @@
 
 #include <ompl_kef/field/KineticEnergyField.h>
 #include <ompl_kef/field/neural/EikonalNetwork.h>
+#include <ompl_kef/robots/RobotModel.h>
+#include <ompl_kef/util/PerThread.h>
 
 #include <string>
 
@@ -35,6 +37,18 @@ namespace ompl_kef
             NeuralEnergyField(std::string robotName, Eigen::VectorXd lower, Eigen::VectorXd upper,
                               EikonalNetwork network, double outputScale, Eigen::MatrixXd normMetric = {});
 
+            /** \brief A field whose pair distance is the straight segment's length at its midpoint,
+                |q1 - q2|_{M(m)} = sqrt((q1 - q2)^T M(m) (q1 - q2)) with m = (q1 + q2) / 2 and M the mass matrix of
+                \p metricRobot (not in the paper). As q2 -> q1 it tends to the local metric |dq|_{M(q1)}, which a
+                constant A cannot give on a robot whose metric is anisotropic and varies: with S = 1 this U
+                already solves the eikonal equation near the diagonal, and the network only corrects the long
+                pairs. Each query evaluates M(m) (and its derivatives dM/dq_k for gradients) on a per-thread
+                workspace of the robot. \p metricRobot is the robot the field was trained for.
+                \throws ompl_kef::Exception as the constructor above, or when \p metricRobot is null or its
+                dimension is not the network's. */
+            NeuralEnergyField(std::string robotName, Eigen::VectorXd lower, Eigen::VectorXd upper,
+                              EikonalNetwork network, double outputScale, robots::RobotModelConstPtr metricRobot);
+
             /** \brief Name of the robot the field belongs to (stored in model files). */
             const std::string &robotName() const { return robotName_; }
             /** \brief Lower corner of the domain. */
@@ -45,11 +59,17 @@ namespace ompl_kef
             double outputScale() const { return outputScale_; }
             /** \brief The matrix A of the pair distance |q1 - q2|_A (the identity unless set). */
             const Eigen::MatrixXd &normMetric() const { return normMetric_; }
-            /** \brief Whether A is the identity (the paper's Euclidean pair distance). */
-            bool euclideanNorm() const { return euclidean_; }
-            /** \brief |a - b|_A and, when \p dir is not null, A (a - b) / |a - b|_A (zero at a == b): the
-                derivative of the distance with respect to a. */
-            double pairDistance(const double *a, const double *b, double *dir) const;
+            /** \brief Whether A is the identity (the paper's Euclidean pair distance) and no robot metric is used. */
+            bool euclideanNorm() const { return euclidean_ && !midpointMetric(); }
+            /** \brief Whether the pair distance is |q1 - q2|_{M((q1 + q2) / 2)} (the robot constructor). */
+            bool midpointMetric() const { return metricRobot_ != nullptr; }
+            /** \brief The robot of the midpoint pair distance (null for a constant A). */
+            const robots::RobotModelConstPtr &metricRobot() const { return metricRobot_; }
+            /** \brief The pair distance r(a, b) (|a - b|_A or |a - b|_{M((a + b) / 2)}) and, when \p dirA (\p dirB)
+                is not null, its gradient with respect to a (b); zero at a == b. For a constant A the two
+                gradients are A (a - b) / r and its negative; the midpoint distance adds
+                (d^T dM/dq_k d) / (4 r) to both, d = a - b. Thread-safe. */
+            double pairDistance(const double *a, const double *b, double *dirA, double *dirB = nullptr) const;
             /** \brief The network u_theta. */
             const EikonalNetwork &network() const { return network_; }
             /** \brief Replaces the network's parameters (training). Not thread-safe against queries. */
@@ -139,6 +159,8 @@ namespace ompl_kef
             double outputScale_;
             Eigen::MatrixXd normMetric_;
             bool euclidean_{true};
+            robots::RobotModelConstPtr metricRobot_;
+            std::shared_ptr<util::PerThread<robots::RobotData>> robotData_;
         };
 
         /** \brief Softplus sigma(u) = log(1 + exp(u)) of Eq. (6) (beta = 1), computed without overflow. */

@@ -13,9 +13,10 @@ namespace ompl_kef
 {
     namespace field
     {
-        /** \brief Newest version of the model file format that this build reads and writes (it writes version 1,
-            readable by older builds, for a field with the Euclidean pair distance). */
-        constexpr unsigned int NEURAL_MODEL_FORMAT_VERSION = 2;
+        /** \brief Newest version of the model file format that this build reads and writes. A file is written in
+            the oldest version that holds its field, readable by older builds: 1 for the Euclidean pair distance,
+            2 with a norm_metric matrix, 3 for the midpoint mass-matrix pair distance. */
+        constexpr unsigned int NEURAL_MODEL_FORMAT_VERSION = 3;
 
         /** \brief Writes \p field to \p path in the versioned text format:
 
@@ -28,7 +29,8 @@ namespace ompl_kef
                 lower <n numbers>
                 upper <n numbers>
                 output_scale <c>
-                norm_metric <n x n numbers, row by row>   (version 2, only when the pair distance is not Euclidean)
+                norm_metric <n x n numbers, row by row>   (version 2, only when the pair distance is |q1 - q2|_A)
+                pair_distance midpoint-metric             (version 3: |q1 - q2|_{M((q1 + q2) / 2)} of the robot)
                 meta <key> <value>        (any number of lines: how the model was trained)
                 parameters <count>
                 <count numbers, one per line, shortest round-trip text>
@@ -49,10 +51,14 @@ namespace ompl_kef
 
         /** \brief Reads a model file.
             \param[in] expectedRobot when not empty, the robot the model must belong to.
+            \param[in] metricRobot the robot of a midpoint-metric model (version 3), which must have the file's
+                robot name; null: robots::loadRobot() of that name (the built-in planar2 and franka).
             \throws ompl_kef::Exception naming \p path and what is wrong: not a model file, a version newer
             than NEURAL_MODEL_FORMAT_VERSION, a missing or malformed field (a truncated file), a checksum
-            mismatch (a corrupt file), or a model of another robot. */
-        NeuralModel loadNeuralModel(const std::string &path, const std::string &expectedRobot = "");
+            mismatch (a corrupt file), a model of another robot, or a midpoint-metric model whose robot cannot be
+            loaded. */
+        NeuralModel loadNeuralModel(const std::string &path, const std::string &expectedRobot = "",
+                                    robots::RobotModelConstPtr metricRobot = nullptr);
 
         /** \brief Where a model named \p spec is: \p spec itself when it names an existing file, else
             `<dir>/<spec>.kefnn` for the first of \p searchDirs holding it.
