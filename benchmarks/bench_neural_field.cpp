@@ -1,12 +1,14 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 // Query speed of the neural field (issue target for franka: U + grad_{q1} U under 5 us per pair single,
-// under 2 us batched). Networks of the shipped shapes (planar2 and franka: 3 x 64) and wider 7-joint ones with
-// random weights
-// (the speed does not depend on the values of the weights, only on the shapes).
+// under 2 us batched). BM_Shipped*: the shipped models of models/ as they are (their pair distance included: a
+// midpoint-metric model evaluates the robot's mass matrix, and its derivatives for gradients, per pair). The
+// others: networks of the shipped shapes (3 x 64) and wider 7-joint ones with random weights and the Euclidean
+// pair distance (the speed does not depend on the values of the weights, only on the shapes).
 
 #include <benchmark/benchmark.h>
 #include <ompl_kef/field/neural/NeuralEnergyField.h>
+#include <ompl_kef/field/neural/NeuralModelFile.h>
 #include <ompl_kef/field/neural/NeuralRandom.h>
 
 #include <cmath>
@@ -131,6 +133,78 @@ namespace
         state.counters["pairs_per_s"] = benchmark::Counter(256.0, benchmark::Counter::kIsIterationInvariantRate);
     }
     BENCHMARK(BM_NeuralValueBatch256MatrixProducts)->Apply(configure);
+
+    const char *const SHIPPED[] = {"planar2", "franka"};
+
+    /** The shipped model state.range(0) indexes and 256 random pairs inside its joint box. */
+    struct ShippedCase
+    {
+        std::shared_ptr<ompl_kef::field::NeuralEnergyField> field;
+        Eigen::MatrixXd q1, q2;
+    };
+
+    ShippedCase shippedCase(benchmark::State &state)
+    {
+        const std::string name = SHIPPED[state.range(0)];
+        state.SetLabel(name);
+        ShippedCase c;
+        c.field = ompl_kef::field::loadNeuralModel(std::string(OMPL_KEF_MODEL_DIR) + "/" + name + ".kefnn", name).field;
+        const Eigen::Index n = c.field->dimension();
+        ompl_kef::field::SplitMix64 rng(4);
+        c.q1.resize(n, 256);
+        c.q2.resize(n, 256);
+        for (int k = 0; k < 256; ++k)
+        {
+            for (Eigen::Index i = 0; i < n; ++i)
+            {
+                const double lo = c.field->lowerBounds()[i], hi = c.field->upperBounds()[i];
+                c.q1(i, k) = lo + rng.uniform() * (hi - lo);
+                c.q2(i, k) = lo + rng.uniform() * (hi - lo);
+            }
+        }
+        return c;
+    }
+
+    void BM_ShippedValueSingle(benchmark::State &state)
+    {
+        const ShippedCase c = shippedCase(state);
+        int k = 0;
+        for (auto _ : state)
+        {
+            benchmark::DoNotOptimize(c.field->value(c.q1.col(k), c.q2.col(k)));
+            k = (k + 1) & 255;
+        }
+    }
+    BENCHMARK(BM_ShippedValueSingle)->DenseRange(0, 1);
+
+    void BM_ShippedValueAndGradientSingle(benchmark::State &state)
+    {
+        const ShippedCase c = shippedCase(state);
+        Eigen::VectorXd g(c.field->dimension());
+        int k = 0;
+        for (auto _ : state)
+        {
+            benchmark::DoNotOptimize(c.field->valueAndGradient(c.q1.col(k), c.q2.col(k), g));
+            benchmark::DoNotOptimize(g.data());
+            k = (k + 1) & 255;
+        }
+    }
+    BENCHMARK(BM_ShippedValueAndGradientSingle)->DenseRange(0, 1);
+
+    void BM_ShippedGradientBatch256(benchmark::State &state)
+    {
+        const ShippedCase c = shippedCase(state);
+        Eigen::VectorXd values(256);
+        Eigen::MatrixXd g(c.field->dimension(), 256);
+        auto ws = c.field->createBatchWorkspace(64);
+        for (auto _ : state)
+        {
+            c.field->gradientBatch(c.q1, c.q2, values, g, ws);
+            benchmark::DoNotOptimize(g.data());
+        }
+        state.counters["pairs_per_s"] = benchmark::Counter(256.0, benchmark::Counter::kIsIterationInvariantRate);
+    }
+    BENCHMARK(BM_ShippedGradientBatch256)->DenseRange(0, 1);
 }  // namespace
 
 int main(int argc, char **argv)

@@ -107,9 +107,11 @@ TEST(NeuralModelFile, ClearErrorsForOtherRobotTruncatedCorruptFutureAndForeignFi
 
     const std::string future = tempPath("future.kefnn");
     std::string newer = text;
-    newer.replace(0, newer.find('\n'), "kef-neural-model 3");
+    newer.replace(0, newer.find('\n'), "kef-neural-model " + std::to_string(NEURAL_MODEL_FORMAT_VERSION + 1));
     writeAll(future, newer);
-    expectLoadError(future, "format version 3 is newer than this build reads (2)");
+    expectLoadError(future, "format version " + std::to_string(NEURAL_MODEL_FORMAT_VERSION + 1) +
+                                " is newer than this build reads (" + std::to_string(NEURAL_MODEL_FORMAT_VERSION) +
+                                ")");
 
     const std::string foreign = tempPath("foreign.kefnn");
     writeAll(foreign, "q1,q2\n0,0\n");

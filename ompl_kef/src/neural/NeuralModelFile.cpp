@@ -4,6 +4,7 @@
 #include <ompl_kef/field/neural/NeuralModelFile.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -353,19 +354,18 @@ namespace ompl_kef
                                                                   outputScale, std::move(normMetric));
                 return model;
             }
-            // The midpoint pair distance needs the robot's mass matrix: the one passed, else the robot library's.
+            // The midpoint pair distance needs the robot's mass matrix: the one passed, else a robot shipped with
+            // ompl_kef of that name (never a path: a model file does not make the loader read other files).
             if (metricRobot == nullptr)
             {
-                try
-                {
-                    metricRobot = robots::loadRobot(robot[1]);
-                }
-                catch (const std::exception &e)
+                const std::vector<std::string> builtin = robots::builtinRobotNames();
+                if (std::find(builtin.begin(), builtin.end(), robot[1]) == builtin.end())
                 {
                     throw Exception(where, "uses the mass matrix of robot '" + robot[1] +
-                                               "' (pair_distance midpoint-metric), which the robot library cannot "
-                                               "load (" + e.what() + "); expected that robot to be passed in");
+                                               "' (pair_distance midpoint-metric), which is not a robot shipped with "
+                                               "ompl_kef; expected that robot to be passed in");
                 }
+                metricRobot = robots::loadRobot(robot[1]);
             }
             else if (metricRobot->name() != robot[1])
             {

@@ -20,9 +20,14 @@ namespace ompl_kef
             output scale (the robot's typical metric speed, so that the network's output is of order one).
             Symmetric by construction and U(q, q) = 0.
 
+            The pair distance |q1 - q2|_A is the paper's Euclidean one (A = I), a constant metric A (a mean mass
+            matrix), or the robot's own metric at the midpoint, |q1 - q2|_{M((q1 + q2) / 2)} (the robot
+            constructor): only that last one knows a robot.
+
             The domain is the joint box [lower, upper] of the robot it was trained for (a margin of 1e-9 of
             each range is accepted); U is +infinity outside it and for non-finite input. Queries are const,
-            allocation-free (stack workspace) and thread-safe. Dimension-generic: nothing here knows a robot. */
+            allocation-free (stack workspace; the midpoint metric's robot workspace is made once per thread) and
+            thread-safe. */
         class NeuralEnergyField : public PairwiseEnergyField
         {
         public:
