@@ -4,9 +4,11 @@
 #include <ompl_kef/field/neural/NeuralModelFile.h>
 #include <ompl_kef/io/PathCsv.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <sys/wait.h>
 
 #include "KefRunner.h"
 
@@ -223,4 +225,25 @@ TEST(KefNeuralEval, FastMarchingSourcesScoreUAgainstTheGridField)
     expectBadInput({"neural-eval", "--model", "planar2", "--fm-sources", "1", "--fm-grid", "5"}, "--fm-grid");
     expectBadInput({"neural-eval", "--model", "franka", "--pairs", "0", "--fm-sources", "1"},
                    "fast marching needs 2 or 3 joints");
+}
+
+TEST(KefNeuralField, UnknownQueryKernelsAreAOneLineError)
+{
+    // OMPL_KEF_KERNELS is read once per process: the real binary, with the variable set.
+    const std::string exe = OMPL_KEF_KEF_EXECUTABLE;
+    const std::string err = testing::TempDir() + "kernels_err.txt";
+    const int status = std::system(("OMPL_KEF_KERNELS=bogus " + exe +
+                                    " field --model planar2 --start=-0.5,-0.8 --goal 2.5,2.0 > /dev/null 2> " + err)
+                                       .c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2);
+    std::ifstream in(err);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_NE(line.find("OMPL_KEF_KERNELS 'bogus': unknown; expected avx512, avx2 or portable"), std::string::npos)
+        << line;
+    EXPECT_EQ(std::system(("OMPL_KEF_KERNELS=portable " + exe +
+                           " field --model planar2 --start=-0.5,-0.8 --goal 2.5,2.0 --json > /dev/null")
+                              .c_str()),
+              0);
 }
