@@ -91,6 +91,8 @@ TEST(KefTrain, BadInputs)
     expectBadInput({"train", "--robot", "planar2", "--steps", "2.5", "--out", out}, "--steps");
     expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--hidden", "0", "--out", out}, "--hidden");
     expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--activation", "relu", "--out", out}, "relu");
+    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--norm", "geodesic", "--out", out},
+                   "--norm: pair distance 'geodesic': unknown; expected euclidean, mean-metric or midpoint-metric");
     expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--mala-fraction", "2", "--out", out},
                    "--mala-fraction");
     expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--out", "/nonexistent/dir/m.kefnn"},

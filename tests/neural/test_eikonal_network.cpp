@@ -12,6 +12,8 @@
 #include <cmath>
 #include <functional>
 
+#include "ParameterGradientCheck.h"
+
 using namespace ompl_kef;
 using namespace ompl_kef::field;
 
@@ -78,25 +80,7 @@ namespace
     void expectGradientMatchesFiniteDifferences(NeuralEnergyField &field, const Eigen::VectorXd &grad,
                                                 const std::function<double()> &loss)
     {
-        const Eigen::VectorXd theta = field.network().parameters();
-        ASSERT_EQ(grad.size(), theta.size());
-        const double h = 1e-6;
-        double maxError = 0.0, maxGrad = 0.0;
-        for (Eigen::Index k = 0; k < theta.size(); ++k)
-        {
-            Eigen::VectorXd tp = theta, tm = theta;
-            tp[k] += h;
-            tm[k] -= h;
-            field.setParameters(tp);
-            const double lp = loss();
-            field.setParameters(tm);
-            const double lm = loss();
-            maxError = std::max(maxError, std::abs((lp - lm) / (2 * h) - grad[k]));
-            maxGrad = std::max(maxGrad, std::abs(grad[k]));
-        }
-        field.setParameters(theta);
-        EXPECT_GT(maxGrad, 1e-3);
-        EXPECT_LT(maxError, 1e-7 * std::max(1.0, maxGrad));
+        kef_test::expectParameterGradient(field, grad, loss);
     }
 
     class NetworkDerivatives : public ::testing::TestWithParam<Activation>
@@ -352,22 +336,7 @@ TEST(NeuralEnergyField, MetricPairDistanceGradientsAndLossGradientMatchFiniteDif
     }
     Eigen::VectorXd grad;
     eikonalLoss(field, *robot, q1, q2, &grad, 1);
-    const Eigen::VectorXd theta = field.network().parameters();
-    double maxError = 0.0, maxGrad = 0.0;
-    for (Eigen::Index k = 0; k < theta.size(); ++k)
-    {
-        Eigen::VectorXd tp = theta, tm = theta;
-        tp[k] += 1e-6;
-        tm[k] -= 1e-6;
-        field.setParameters(tp);
-        const double lp = eikonalLoss(field, *robot, q1, q2, nullptr, 1);
-        field.setParameters(tm);
-        const double lm = eikonalLoss(field, *robot, q1, q2, nullptr, 1);
-        maxError = std::max(maxError, std::abs((lp - lm) / 2e-6 - grad[k]));
-        maxGrad = std::max(maxGrad, std::abs(grad[k]));
-    }
-    EXPECT_GT(maxGrad, 1e-3);
-    EXPECT_LT(maxError, 1e-7 * std::max(1.0, maxGrad));
+    kef_test::expectParameterGradient(field, grad, [&] { return eikonalLoss(field, *robot, q1, q2, nullptr, 1); });
 }
 
 TEST(NeuralEnergyField, BadNormMetricIsRejected)

@@ -16,6 +16,8 @@
 #include <functional>
 #include <sstream>
 
+#include "ParameterGradientCheck.h"
+
 using namespace ompl_kef;
 using namespace ompl_kef::field;
 
@@ -54,29 +56,6 @@ namespace
             q[i] = lo + rng.uniform() * (hi - lo);
         }
         return q;
-    }
-
-    void expectParameterGradient(NeuralEnergyField &field, const Eigen::VectorXd &grad,
-                                 const std::function<double()> &loss)
-    {
-        const Eigen::VectorXd theta = field.network().parameters();
-        ASSERT_EQ(grad.size(), theta.size());
-        double maxError = 0.0, maxGrad = 0.0;
-        for (Eigen::Index k = 0; k < theta.size(); ++k)
-        {
-            Eigen::VectorXd tp = theta, tm = theta;
-            tp[k] += 1e-6;
-            tm[k] -= 1e-6;
-            field.setParameters(tp);
-            const double lp = loss();
-            field.setParameters(tm);
-            const double lm = loss();
-            maxError = std::max(maxError, std::abs((lp - lm) / 2e-6 - grad[k]));
-            maxGrad = std::max(maxGrad, std::abs(grad[k]));
-        }
-        field.setParameters(theta);
-        EXPECT_GT(maxGrad, 1e-3);
-        EXPECT_LT(maxError, 1e-7 * std::max(1.0, maxGrad));
     }
 }  // namespace
 
@@ -153,11 +132,11 @@ TEST(MidpointMetric, TrainingLossGradientsMatchFiniteDifferences)
     }
     Eigen::VectorXd grad;
     eikonalLoss(field, *robot, q1, q2, &grad, 1);
-    expectParameterGradient(field, grad, [&] { return eikonalLoss(field, *robot, q1, q2, nullptr, 1); });
+    kef_test::expectParameterGradient(field, grad, [&] { return eikonalLoss(field, *robot, q1, q2, nullptr, 1); });
     anchorLoss(field, q1, q2, d, &grad);
-    expectParameterGradient(field, grad, [&] { return anchorLoss(field, q1, q2, d, nullptr); });
+    kef_test::expectParameterGradient(field, grad, [&] { return anchorLoss(field, q1, q2, d, nullptr); });
     anchorGradientLoss(field, *robot, q1, q2, target, &grad);
-    expectParameterGradient(field, grad, [&] { return anchorGradientLoss(field, *robot, q1, q2, target, nullptr); });
+    kef_test::expectParameterGradient(field, grad, [&] { return anchorGradientLoss(field, *robot, q1, q2, target, nullptr); });
 }
 
 TEST(MidpointMetric, SolvesTheEikonalEquationOnTheDiagonalWhereAConstantMetricCannot)

@@ -1,5 +1,6 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <ompl_kef/Exception.h>
 #include <ompl_kef/field/neural/EikonalTrainer.h>
 #include <ompl_kef/field/neural/NeuralModelFile.h>
 #include <ompl_kef/robots/RobotLibrary.h>
@@ -129,11 +130,14 @@ namespace kef
                 throw UsageError("--mala-step: expected a positive number, got '" + args.value("mala-step") + "'");
             }
             const std::string norm = args.value("norm");
-            if (norm != "euclidean" && norm != "mean-metric" && norm != "midpoint-metric")
+            try
             {
-                throw UsageError("--norm: expected euclidean, mean-metric or midpoint-metric, got '" + norm + "'");
+                options.pairDistance = ompl_kef::field::parsePairDistance(norm);
             }
-            options.pairDistance = ompl_kef::field::parsePairDistance(norm);
+            catch (const ompl_kef::Exception &e)
+            {
+                throw UsageError(std::string("--norm: ") + e.what());
+            }
             const double anchorGeodesics = args.number("anchors");
             if (!(anchorGeodesics >= 0.0 && anchorGeodesics <= 1e6 && std::floor(anchorGeodesics) == anchorGeodesics))
             {

@@ -99,118 +99,82 @@ namespace ompl_kef
 
         double NeuralEnergyField::pairDistance(const double *a, const double *b, double *dirA, double *dirB) const
         {
+            // r = sqrt(d^T A d), d = a - b, with A = I, the constant A, or M(m) at the midpoint m = (a + b) / 2.
+            // dr/da = A d / r + g and dr/db = -A d / r + g, where g = 0 for a constant A and
+            // g_k = d^T dM/dq_k(m) d / (4 r) for the midpoint metric (m moves by half of either end's step).
             const Eigen::Index n = lower_.size();
-            if (metricRobot_ != nullptr)
-            {
-                // r = sqrt(d^T M(m) d), d = a - b, m = (a + b) / 2; dr/da = M d / r + g, dr/db = -M d / r + g with
-                // g_k = d^T dM/dq_k(m) d / (4 r) (m moves by half of either end's step).
-                std::array<double, MAX_NETWORK_WIDTH> d, mid, Md;
-                for (Eigen::Index i = 0; i < n; ++i)
-                {
-                    d[static_cast<std::size_t>(i)] = a[i] - b[i];
-                    mid[static_cast<std::size_t>(i)] = 0.5 * (a[i] + b[i]);
-                }
-                robots::RobotData &data = robotData_->local();
-                const Eigen::Map<const Eigen::VectorXd> m(mid.data(), n);
-                const bool wantGradient = dirA != nullptr || dirB != nullptr;
-                const Eigen::MatrixXd &M = wantGradient ? (robots::computeMassMatrixDerivatives(*metricRobot_, data, m),
-                                                           data.M)
-                                                        : robots::computeMassMatrix(*metricRobot_, data, m);
-                double r2 = 0.0;
-                for (Eigen::Index i = 0; i < n; ++i)
-                {
-                    double s = 0.0;
-                    for (Eigen::Index j = 0; j < n; ++j)
-                    {
-                        s += M(i, j) * d[static_cast<std::size_t>(j)];
-                    }
-                    Md[static_cast<std::size_t>(i)] = s;
-                    r2 += s * d[static_cast<std::size_t>(i)];
-                }
-                const double r = std::sqrt(std::max(r2, 0.0));
-                if (!wantGradient)
-                {
-                    return r;
-                }
-                for (Eigen::Index k = 0; k < n; ++k)
-                {
-                    double g = 0.0;
-                    if (r > 0.0)
-                    {
-                        const Eigen::MatrixXd &dM = data.dM[static_cast<std::size_t>(k)];
-                        double q = 0.0;
-                        for (Eigen::Index i = 0; i < n; ++i)
-                        {
-                            double s = 0.0;
-                            for (Eigen::Index j = 0; j < n; ++j)
-                            {
-                                s += dM(i, j) * d[static_cast<std::size_t>(j)];
-                            }
-                            q += s * d[static_cast<std::size_t>(i)];
-                        }
-                        g = q / (4.0 * r);
-                    }
-                    const double md = r > 0.0 ? Md[static_cast<std::size_t>(k)] / r : 0.0;
-                    if (dirA != nullptr)
-                    {
-                        dirA[k] = md + g;
-                    }
-                    if (dirB != nullptr)
-                    {
-                        dirB[k] = -md + g;
-                    }
-                }
-                return r;
-            }
-            if (euclidean_)
-            {
-                double r2 = 0.0;
-                for (Eigen::Index i = 0; i < n; ++i)
-                {
-                    r2 += (a[i] - b[i]) * (a[i] - b[i]);
-                }
-                const double r = std::sqrt(r2);
-                for (Eigen::Index i = 0; i < n; ++i)
-                {
-                    const double g = r > 0.0 ? (a[i] - b[i]) / r : 0.0;
-                    if (dirA != nullptr)
-                    {
-                        dirA[i] = g;
-                    }
-                    if (dirB != nullptr)
-                    {
-                        dirB[i] = -g;
-                    }
-                }
-                return r;
-            }
+            const bool wantGradient = dirA != nullptr || dirB != nullptr;
             std::array<double, MAX_NETWORK_WIDTH> d, Ad;
             for (Eigen::Index i = 0; i < n; ++i)
             {
                 d[static_cast<std::size_t>(i)] = a[i] - b[i];
             }
+            robots::RobotData *data = nullptr;
+            const Eigen::MatrixXd *A = euclidean_ ? nullptr : &normMetric_;
+            if (metricRobot_ != nullptr)
+            {
+                std::array<double, MAX_NETWORK_WIDTH> mid;
+                for (Eigen::Index i = 0; i < n; ++i)
+                {
+                    mid[static_cast<std::size_t>(i)] = 0.5 * (a[i] + b[i]);
+                }
+                data = &robotData_->local();
+                const Eigen::Map<const Eigen::VectorXd> m(mid.data(), n);
+                if (wantGradient)
+                {
+                    robots::computeMassMatrixDerivatives(*metricRobot_, *data, m);
+                }
+                else
+                {
+                    robots::computeMassMatrix(*metricRobot_, *data, m);
+                }
+                A = &data->M;
+            }
             double r2 = 0.0;
             for (Eigen::Index i = 0; i < n; ++i)
             {
-                double s = 0.0;
-                for (Eigen::Index j = 0; j < n; ++j)
+                double s = d[static_cast<std::size_t>(i)];
+                if (A != nullptr)
                 {
-                    s += normMetric_(i, j) * d[static_cast<std::size_t>(j)];
+                    s = 0.0;
+                    for (Eigen::Index j = 0; j < n; ++j)
+                    {
+                        s += (*A)(i, j) * d[static_cast<std::size_t>(j)];
+                    }
                 }
                 Ad[static_cast<std::size_t>(i)] = s;
                 r2 += s * d[static_cast<std::size_t>(i)];
             }
             const double r = std::sqrt(std::max(r2, 0.0));
-            for (Eigen::Index i = 0; i < n; ++i)
+            if (!wantGradient)
             {
-                const double g = r > 0.0 ? Ad[static_cast<std::size_t>(i)] / r : 0.0;
+                return r;
+            }
+            for (Eigen::Index k = 0; k < n; ++k)
+            {
+                double g = 0.0;
+                if (data != nullptr && r > 0.0)
+                {
+                    const Eigen::MatrixXd &dM = data->dM[static_cast<std::size_t>(k)];
+                    for (Eigen::Index i = 0; i < n; ++i)
+                    {
+                        double s = 0.0;
+                        for (Eigen::Index j = 0; j < n; ++j)
+                        {
+                            s += dM(i, j) * d[static_cast<std::size_t>(j)];
+                        }
+                        g += s * d[static_cast<std::size_t>(i)];
+                    }
+                    g /= 4.0 * r;
+                }
+                const double along = r > 0.0 ? Ad[static_cast<std::size_t>(k)] / r : 0.0;
                 if (dirA != nullptr)
                 {
-                    dirA[i] = g;
+                    dirA[k] = along + g;
                 }
                 if (dirB != nullptr)
                 {
-                    dirB[i] = -g;
+                    dirB[k] = -along + g;
                 }
             }
             return r;
