@@ -36,9 +36,12 @@ target_link_libraries(ompl_kef_core PRIVATE OpenMP::OpenMP_CXX)
 # Threads are ours (one training batch chunk per thread); Eigen must not start its own inside matrix products.
 target_compile_definitions(ompl_kef_core PRIVATE EIGEN_DONT_PARALLELIZE)
 # The query kernels: one source, compiled per instruction set inside (target attributes, chosen at run time).
-# Fused multiply-adds wherever the target has them, in the vector lanes and the scalar rows alike (their results
-# must agree); -Wno-psabi: the 64-byte packs never cross a non-inlined call, so no ABI note applies.
-set_source_files_properties(src/neural/DenseKernels.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-Wno-psabi")
+# Every a * b + c of that file is one fused multiply-add wherever the target has FMA, in the vector lanes and the
+# scalar rows alike, so that a result does not depend on the blocking: GCC fuses them with -ffp-contract=fast (it
+# implements no "on"); clang's "fast" leaves fusion to the back end, which at -O1 fuses some and not others, while
+# "on" fuses each such expression in the front end. -Wno-psabi: the 64-byte packs never cross a non-inlined call.
+set_source_files_properties(src/neural/DenseKernels.cpp PROPERTIES COMPILE_OPTIONS
+    "$<IF:$<CXX_COMPILER_ID:Clang>,-ffp-contract=on,-ffp-contract=fast>;-Wno-psabi")
 
 install(TARGETS ompl_kef_core EXPORT ompl_kefTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

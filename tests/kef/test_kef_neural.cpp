@@ -3,12 +3,12 @@
 #include <gtest/gtest.h>
 #include <ompl_kef/field/neural/NeuralModelFile.h>
 #include <ompl_kef/io/PathCsv.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "KefRunner.h"
 
@@ -194,10 +194,11 @@ TEST(KefNeuralEval, ResidualStepsScoreTheResidualByPairDistance)
     ASSERT_EQ(r.status, 0) << r.err;
     std::smatch m;
     const std::string number = "([0-9.e+-]+)";
-    ASSERT_TRUE(std::regex_search(r.out, m,
-                                  std::regex(R"("residual_steps": \[0.05, 1, 2\], "residual_by_step_median": \[)" +
-                                             number + ", " + number + ", " + number + R"(\], "residual_by_step_p95": \[)" +
-                                             number + ", " + number + ", " + number + R"(\])")))
+    ASSERT_TRUE(
+        std::regex_search(r.out, m,
+                          std::regex(R"("residual_steps": \[0.05, 1, 2\], "residual_by_step_median": \[)" + number +
+                                     ", " + number + ", " + number + R"(\], "residual_by_step_p95": \[)" + number +
+                                     ", " + number + ", " + number + R"(\])")))
         << r.out;
     for (int k = 1; k <= 6; ++k)
     {

@@ -72,7 +72,8 @@ TEST(MidpointMetric, ValueIsSymmetricAndGradientsMatchFiniteDifferences)
         SplitMix64 rng(3);
         for (int trial = 0; trial < 8; ++trial)
         {
-            const Eigen::VectorXd a = randomConfiguration(*robot, rng, 0.01), b = randomConfiguration(*robot, rng, 0.01);
+            const Eigen::VectorXd a = randomConfiguration(*robot, rng, 0.01),
+                                  b = randomConfiguration(*robot, rng, 0.01);
             const double U = field.value(a, b);
             EXPECT_DOUBLE_EQ(U, field.value(b, a)) << name;
             EXPECT_EQ(field.value(a, a), 0.0);
@@ -136,7 +137,8 @@ TEST(MidpointMetric, TrainingLossGradientsMatchFiniteDifferences)
     anchorLoss(field, q1, q2, d, &grad);
     kef_test::expectParameterGradient(field, grad, [&] { return anchorLoss(field, q1, q2, d, nullptr); });
     anchorGradientLoss(field, *robot, q1, q2, target, &grad);
-    kef_test::expectParameterGradient(field, grad, [&] { return anchorGradientLoss(field, *robot, q1, q2, target, nullptr); });
+    kef_test::expectParameterGradient(field, grad,
+                                      [&] { return anchorGradientLoss(field, *robot, q1, q2, target, nullptr); });
 }
 
 TEST(MidpointMetric, SolvesTheEikonalEquationOnTheDiagonalWhereAConstantMetricCannot)
@@ -219,11 +221,10 @@ TEST(MidpointMetric, ModelFilesRoundTripAndNeedTheirRobot)
     }
     catch (const Exception &e)
     {
-        EXPECT_NE(std::string(e.what()).find("uses the mass matrix of robot 'nowhere'"), std::string::npos)
-            << e.what();
+        EXPECT_NE(std::string(e.what()).find("uses the mass matrix of robot 'nowhere'"), std::string::npos) << e.what();
     }
-    EXPECT_THROW(NeuralEnergyField("planar2", robot->lowerBounds(), robot->upperBounds(), randomNetwork(2, {6}, 2),
-                                   1.0, robots::RobotModelConstPtr()),
+    EXPECT_THROW(NeuralEnergyField("planar2", robot->lowerBounds(), robot->upperBounds(), randomNetwork(2, {6}, 2), 1.0,
+                                   robots::RobotModelConstPtr()),
                  Exception);
     EXPECT_THROW(midpointField(robots::loadRobot("franka"), randomNetwork(2, {6}, 2)), Exception);
 }

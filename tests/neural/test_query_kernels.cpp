@@ -9,14 +9,14 @@
 #include <ompl_kef/field/neural/NeuralEnergyField.h>
 #include <ompl_kef/field/neural/NeuralRandom.h>
 
-#include "neural/DenseKernels.h"
-
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include "neural/DenseKernels.h"
 
 using namespace ompl_kef;
 using namespace ompl_kef::field;
@@ -45,10 +45,10 @@ namespace
         return true;
     }
 
-#define SKIP_UNLESS_KERNELS_AVAILABLE()                                                                     \
-    if (requestedKernelsUnavailable())                                                                      \
-    {                                                                                                       \
-        GTEST_SKIP() << "this CPU lacks OMPL_KEF_KERNELS=" << std::getenv("OMPL_KEF_KERNELS");               \
+#define SKIP_UNLESS_KERNELS_AVAILABLE()                                                        \
+    if (requestedKernelsUnavailable())                                                         \
+    {                                                                                          \
+        GTEST_SKIP() << "this CPU lacks OMPL_KEF_KERNELS=" << std::getenv("OMPL_KEF_KERNELS"); \
     }
 
     std::vector<double> randomValues(SplitMix64 &rng, std::size_t n, double scale)
@@ -123,10 +123,11 @@ TEST(QueryKernels, MultiplyMatchesTheNaiveProductForEveryShape)
                             double s = withBias ? bias[static_cast<std::size_t>(i)] : 0.0;
                             for (int k = 0; k < K; ++k)
                             {
-                                s += A[static_cast<std::size_t>(i + k * lda)] * B[static_cast<std::size_t>(k + j * ldb)];
+                                s +=
+                                    A[static_cast<std::size_t>(i + k * lda)] * B[static_cast<std::size_t>(k + j * ldb)];
                             }
-                            EXPECT_NEAR(y, s, 1e-13 * (1.0 + K)) << m << " x " << K << " x " << C << " (" << i << ", "
-                                                                 << j << ")";
+                            EXPECT_NEAR(y, s, 1e-13 * (1.0 + K))
+                                << m << " x " << K << " x " << C << " (" << i << ", " << j << ")";
                         }
                     }
                 }

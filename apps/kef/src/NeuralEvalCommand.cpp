@@ -345,7 +345,8 @@ namespace kef
                 .add("residual_pairs", static_cast<unsigned long>(R))
                 .add("residual_median", quantile(residuals, 0.5))
                 .add("residual_p95", quantile(residuals, 0.95))
-                .add("residual_steps", std::vector<double>(residualSteps.data(), residualSteps.data() + residualSteps.size()))
+                .add("residual_steps",
+                     std::vector<double>(residualSteps.data(), residualSteps.data() + residualSteps.size()))
                 .add("residual_by_step_median", stepMedian)
                 .add("residual_by_step_p95", stepP95)
                 .add("u_rel_error_mean", mean(relError))
@@ -387,8 +388,7 @@ namespace kef
                     out << "eikonal residual, pairs " << residualSteps[static_cast<Eigen::Index>(s)]
                         << " rad apart: median " << stepMedian[s] << ", p95 " << stepP95[s] << "\n";
                 }
-                out
-                    << "U relative error vs discrete geodesic (" << P << " pairs): mean " << mean(relError)
+                out << "U relative error vs discrete geodesic (" << P << " pairs): mean " << mean(relError)
                     << ", median " << quantile(relError, 0.5) << ", p95 " << quantile(relError, 0.95) << "\n"
                     << "gradient flow: reached " << reached << "/" << P << ", length / reference median "
                     << quantile(flowRatio, 0.5) << ", p95 " << quantile(flowRatio, 0.95)

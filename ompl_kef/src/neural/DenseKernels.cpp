@@ -11,8 +11,8 @@
 // The kernels are written once on GCC vector types of eight doubles; each target below compiles them to its
 // instruction set (one zmm register, two ymm or four xmm registers per pack). Every output entry is a sum over k
 // in increasing order, acc = a * b + acc, the same in the vector lanes and in the scalar remainder rows (the
-// file is built with -ffp-contract=fast, so both are fused where the target has FMA): blocking never changes a
-// result.
+// file is built so that each of those expressions is one fused multiply-add where the target has FMA, see
+// ompl_kef/CMakeLists.txt): blocking never changes a result.
 
 #define OMPL_KEF_INLINE inline __attribute__((always_inline))
 
@@ -307,7 +307,8 @@ namespace ompl_kef
                     kernels out when chasing a numerical difference). */
                 const Implementation &chosen()
                 {
-                    static const Implementation implementation = []() -> Implementation {
+                    static const Implementation implementation = []() -> Implementation
+                    {
                         const char *requested = std::getenv("OMPL_KEF_KERNELS");
                         if (requested != nullptr && *requested != '\0')
                         {
@@ -353,5 +354,5 @@ namespace ompl_kef
                 return chosen().name;
             }
         }  // namespace kernels
-    }  // namespace field
+    }      // namespace field
 }  // namespace ompl_kef

@@ -30,7 +30,7 @@ namespace ompl_kef
                 OMPL_KEF_KERNELS names an unknown implementation or one the CPU lacks (so does every kernel). */
             const char *implementation();
         }  // namespace kernels
-    }  // namespace field
+    }      // namespace field
 }  // namespace ompl_kef
 
 #endif

@@ -4,10 +4,10 @@
 #include <ompl_kef/field/neural/EikonalNetwork.h>
 #include <ompl_kef/field/neural/NeuralRandom.h>
 
-#include "DenseKernels.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "DenseKernels.h"
 
 #if defined(__GNUC__) && defined(__x86_64__)
 #include <immintrin.h>
@@ -329,10 +329,10 @@ namespace ompl_kef
             tapeOffset_.push_back(tape);
             if (std::max(querySize(), columnScratchSize(2)) > MAX_QUERY_SCRATCH)
             {
-                throw Exception("network architecture", "needs " + std::to_string(std::max(querySize(), columnScratchSize(2))) +
-                                                            " doubles of query workspace; expected at most " +
-                                                            std::to_string(MAX_QUERY_SCRATCH) +
-                                                            " (use fewer or narrower layers)");
+                throw Exception("network architecture",
+                                "needs " + std::to_string(std::max(querySize(), columnScratchSize(2))) +
+                                    " doubles of query workspace; expected at most " +
+                                    std::to_string(MAX_QUERY_SCRATCH) + " (use fewer or narrower layers)");
             }
             theta_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(offset));
             refreshColumnWeights();

@@ -196,7 +196,8 @@ namespace ompl_kef
                     return d;
                 }
             }
-            throw Exception("pair distance '" + text + "'", "unknown; expected euclidean, mean-metric or midpoint-metric");
+            throw Exception("pair distance '" + text + "'",
+                            "unknown; expected euclidean, mean-metric or midpoint-metric");
         }
 
         double eikonalLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,

@@ -88,13 +88,14 @@ namespace ompl_kef
             }
             if (metricRobot->dimension() != dimension())
             {
-                throw Exception("neural field midpoint metric",
-                                "robot '" + metricRobot->name() + "' has " + std::to_string(metricRobot->dimension()) +
-                                    " joints; expected " + std::to_string(dimension()));
+                throw Exception("neural field midpoint metric", "robot '" + metricRobot->name() + "' has " +
+                                                                    std::to_string(metricRobot->dimension()) +
+                                                                    " joints; expected " + std::to_string(dimension()));
             }
             metricRobot_ = std::move(metricRobot);
             const robots::RobotModelConstPtr robot = metricRobot_;
-            robotData_ = std::make_shared<util::PerThread<robots::RobotData>>([robot]() { return robot->createData(); });
+            robotData_ =
+                std::make_shared<util::PerThread<robots::RobotData>>([robot]() { return robot->createData(); });
         }
 
         double NeuralEnergyField::pairDistance(const double *a, const double *b, double *dirA, double *dirB) const
@@ -282,8 +283,8 @@ namespace ompl_kef
             const Eigen::Index n = lower_.size();
             const unsigned int F = network_.architecture().featuresPerConfiguration();
             std::array<double, MAX_NETWORK_WIDTH> dirA, dirB;
-            const double r = pairDistance(a, b, gradA != nullptr ? dirA.data() : nullptr,
-                                          gradB != nullptr ? dirB.data() : nullptr);
+            const double r =
+                pairDistance(a, b, gradA != nullptr ? dirA.data() : nullptr, gradB != nullptr ? dirB.data() : nullptr);
             const double c = outputScale_;
             const double S = c * 0.5 * (softplus(u1) + softplus(u2));
             if (gradA == nullptr && gradB == nullptr)
@@ -491,10 +492,9 @@ namespace ompl_kef
                         a[static_cast<std::size_t>(i)] = q1(i, start + k);
                         b[static_cast<std::size_t>(i)] = q2(i, start + k);
                     }
-                    values[start + k] =
-                        combine(a.data(), b.data(), ws.x.col(k).data(), ws.x.col(k).data() + F, ws.u[k], ws.u[c + k],
-                                ws.gradX.col(k).data(),
-                                ws.gradX.col(c + k).data(), wantGradient ? ga.data() : nullptr, nullptr);
+                    values[start + k] = combine(a.data(), b.data(), ws.x.col(k).data(), ws.x.col(k).data() + F, ws.u[k],
+                                                ws.u[c + k], ws.gradX.col(k).data(), ws.gradX.col(c + k).data(),
+                                                wantGradient ? ga.data() : nullptr, nullptr);
                     if (wantGradient)
                     {
                         for (Eigen::Index i = 0; i < n; ++i)

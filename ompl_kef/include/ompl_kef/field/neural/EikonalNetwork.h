@@ -140,8 +140,7 @@ namespace ompl_kef
                 pair gives the same bits alone or in a batch. tanh comes from the kernels' own exp (within about
                 1e-16 of the training passes' Eigen formula, not bit-identical). \p scratch holds
                 columnScratchSize(columns) doubles. Allocation-free. */
-            void evaluateColumns(const double *X, std::size_t columns, double *u, double *gradX,
-                                 double *scratch) const;
+            void evaluateColumns(const double *X, std::size_t columns, double *u, double *gradX, double *scratch) const;
 
             /** \brief Workspace of the batched passes; columns are inputs. */
             struct BatchWorkspace
