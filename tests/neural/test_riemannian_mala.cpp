@@ -8,6 +8,8 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "TestTimeScale.h"
+
 using namespace ompl_kef;
 using namespace ompl_kef::field;
 
@@ -70,14 +72,17 @@ TEST(RiemannianMala, SamplesFollowSqrtDetMOnPlanar2AndAUniformSamplerFailsTheSam
 {
     // Independent samples: the final states of 20000 chains, each started uniformly (not the target: rho
     // varies by a factor sqrt(2) along q2) and run 150 steps. Thinning one long chain instead would make the
-    // samples correlated and the chi-square statistic meaningless.
+    // samples correlated and the chi-square statistic meaningless. Under the sanitizers (OMPL_KEF_TEST_TIME_SCALE
+    // > 1), whose run checks memory rather than statistics, 10000 chains: the uniform start points still fail
+    // the test by a wide margin (chi-square 183 against 43.8; 334 with 20000).
     const auto robot = robots::loadRobot("planar2");
     RiemannianMala mala(robot, 0.7);
     SplitMix64 rng(2024);
     std::vector<Eigen::VectorXd> samples, uniformSamples;
     unsigned long accepted = 0, proposed = 0;
     const Eigen::VectorXd &lo = robot->lowerBounds(), &hi = robot->upperBounds();
-    for (int c = 0; c < 20000; ++c)
+    const int chains = kef_test::timeScale() > 1.0 ? 10000 : 20000;
+    for (int c = 0; c < chains; ++c)
     {
         Eigen::Vector2d q(lo[0] + rng.uniform() * (hi[0] - lo[0]), lo[1] + rng.uniform() * (hi[1] - lo[1]));
         uniformSamples.push_back(q);
