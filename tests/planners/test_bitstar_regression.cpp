@@ -61,8 +61,9 @@ namespace
     };
 
     /** Stock BIT* on the issue's setup; with \p consistentCostToGo the objective's cost-to-go is set to
-        motionCostHeuristic(x, goal). Returns the solution's metric length. */
-    double runStockBitstar(bool consistentCostToGo, double seconds)
+        motionCostHeuristic(x, goal). It plans for \p seconds, or until its best cost is below \p stopBelow.
+        Returns the solution's metric length. */
+    double runStockBitstar(bool consistentCostToGo, double seconds, double stopBelow = 0.0)
     {
         namespace ob = ompl::base;
         auto space = std::make_shared<ob::RealVectorStateSpace>(2);
@@ -85,8 +86,11 @@ namespace
                                       { return obj->motionCostHeuristic(x, goal); });
         }
         ss.setOptimizationObjective(obj);
-        ss.setPlanner(std::make_shared<ompl::geometric::BITstar>(ss.getSpaceInformation()));
-        EXPECT_EQ(ss.solve(seconds), ob::PlannerStatus::EXACT_SOLUTION);
+        const auto bitstar = std::make_shared<ompl::geometric::BITstar>(ss.getSpaceInformation());
+        ss.setPlanner(bitstar);
+        const ob::PlannerTerminationCondition below([&] { return bitstar->bestCost().value() < stopBelow; });
+        EXPECT_EQ(ss.solve(ob::plannerOrTerminationCondition(below, ob::timedPlannerTerminationCondition(seconds))),
+                  ob::PlannerStatus::EXACT_SOLUTION);
         double length = 0.0;
         const auto &states = ss.getSolutionPath().getStates();
         for (std::size_t i = 1; i < states.size(); ++i)
@@ -107,17 +111,27 @@ TEST(BitstarRegression, StockDefaultsStall)
 
 TEST(BitstarRegression, ConsistentCostToGoUnstallsStockBitstar)
 {
-    // The fix in isolation, same planner and objective: only the cost-to-go is added.
+    // The fix in isolation, same planner and objective: only the cost-to-go is added. It plans until below 13.3
+    // or for 5 s (scaled): a fixed 1 s fell short once under the sanitizers.
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    EXPECT_LT(runStockBitstar(true, 1.0), 13.3);
+    EXPECT_LT(runStockBitstar(true, kef_test::planTime(5.0), 13.3), 13.3);
 }
 
 TEST(BitstarRegression, KineticEnergyObjectiveConverges)
 {
     // The shipped objective (consistent cost-to-go, direct informed sampler) on the Riemannian state space.
+    // BIT* plans until its path is within 3% of the geodesic, or for at most 5 s (scaled): what is tested is that
+    // it converges, not how fast this machine is (a fixed 1 s, 8 s under the sanitizers, came out 3.2% above
+    // once there while another heavy test shared the cores). The path cost is its metric length.
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     auto ks = kef_test::paperSetup("BITstar");
-    ASSERT_EQ(ks->solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
-    EXPECT_LT(ks->solutionMetricLength(), 1.03 * kef_test::GEODESIC_LENGTH);
+    const double target = 1.03 * kef_test::GEODESIC_LENGTH;
+    ks->setup();
+    const auto bitstar = ks->getPlanner()->as<ompl::geometric::BITstar>();
+    const ompl::base::PlannerTerminationCondition converged([&] { return bitstar->bestCost().value() < target; });
+    ASSERT_EQ(ks->solve(ompl::base::plannerOrTerminationCondition(
+                  converged, ompl::base::timedPlannerTerminationCondition(kef_test::planTime(5.0)))),
+              ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_LT(ks->solutionMetricLength(), target);
     EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH);
 }
