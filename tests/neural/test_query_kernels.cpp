@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -23,26 +22,19 @@ using namespace ompl_kef::field;
 
 namespace
 {
-    /** Skips the test when OMPL_KEF_KERNELS asks for a set this CPU does not have. */
+    /** Whether OMPL_KEF_KERNELS asks for a set this CPU does not have: the kernels' own check, which then refuses
+        every query with ompl_kef::Exception. */
     bool requestedKernelsUnavailable()
     {
-        const char *requested = std::getenv("OMPL_KEF_KERNELS");
-        if (requested == nullptr || *requested == '\0' || std::strcmp(requested, "portable") == 0)
+        try
         {
+            queryKernels();
             return false;
         }
-#if defined(__GNUC__) && defined(__x86_64__)
-        if (std::strcmp(requested, "avx2") == 0)
+        catch (const Exception &)
         {
-            return !(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
+            return true;
         }
-        if (std::strcmp(requested, "avx512") == 0)
-        {
-            return !(__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-                     __builtin_cpu_supports("avx512vl"));
-        }
-#endif
-        return true;
     }
 
 #define SKIP_UNLESS_KERNELS_AVAILABLE()                                                        \
