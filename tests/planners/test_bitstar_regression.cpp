@@ -126,11 +126,7 @@ TEST(BitstarRegression, KineticEnergyObjectiveConverges)
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     auto ks = kef_test::paperSetup("BITstar");
     const double target = 1.03 * kef_test::GEODESIC_LENGTH;
-    ks->setup();
-    const auto bitstar = ks->getPlanner()->as<ompl::geometric::BITstar>();
-    const ompl::base::PlannerTerminationCondition converged([&] { return bitstar->bestCost().value() < target; });
-    ASSERT_EQ(ks->solve(ompl::base::plannerOrTerminationCondition(
-                  converged, ompl::base::timedPlannerTerminationCondition(kef_test::planTime(5.0)))),
+    ASSERT_EQ(kef_test::solveUntilBitstarCostBelow(*ks, target, kef_test::planTime(5.0)),
               ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_LT(ks->solutionMetricLength(), target);
     EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH);

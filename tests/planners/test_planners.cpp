@@ -112,12 +112,16 @@ TEST(Planners, BitstarWithTheFieldHeuristicKeepsItsPath)
     o.obstacleMask = false;
     const auto field = ompl_kef::geometric::buildFastMarchingHeuristic(
         probe->getSpaceInformation(), *probe->robot(), kef_test::paperStart(), kef_test::paperGoal(), o);
+    // Each run plans until its path is within 2% of the geodesic or for a scaled 5 s: what is tested is that BIT*
+    // keeps and improves its path, not how fast this machine is.
+    const double target = 1.02 * kef_test::GEODESIC_LENGTH;
     for (int run = 0; run < 4; ++run)
     {
         auto ks = kef_test::paperSetup("BITstar");
         ks->setHeuristic(ompl_kef::base::HeuristicMode::FIELD, field);
-        ASSERT_EQ(ks->solve(kef_test::planTime(0.3)), ompl::base::PlannerStatus::EXACT_SOLUTION);
-        EXPECT_LT(ks->solutionMetricLength(), 1.02 * kef_test::GEODESIC_LENGTH);
+        ASSERT_EQ(kef_test::solveUntilBitstarCostBelow(*ks, target, kef_test::planTime(5.0)),
+                  ompl::base::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_LT(ks->solutionMetricLength(), target);
         EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH);
     }
 }
@@ -149,7 +153,9 @@ TEST(Planners, InformedTreesSurviveAnOverestimatingField)
 {
     // OMPL 1.5.2's BIT* pruned the vertices of its own best path when g^ + h^ exceeded the path's cost and then
     // crashed in bestPathFromGoalToStart(); KefSetup's FIELD mode turns BIT*'s and ABIT*'s pruning off
-    // (configureForFieldHeuristic()). Several seeds, as the crash depended on the samples.
+    // (configureForFieldHeuristic()). Several seeds, as the crash depended on the samples. Each run plans until
+    // its path is 1% shorter than the straight line or for a scaled 5 s (a fixed 0.2 s, 1.6 s under the
+    // sanitizers, once left ABIT* on its first, straight-line solution while other tests shared the cores).
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     const auto field = std::make_shared<ompl_kef::base::FieldHeuristic>(std::make_shared<OverestimatingField>(), 1.0);
     for (const std::string name : {"BITstar", "ABITstar"})
@@ -158,7 +164,9 @@ TEST(Planners, InformedTreesSurviveAnOverestimatingField)
         {
             auto ks = kef_test::paperSetup(name);
             ks->setHeuristic(ompl_kef::base::HeuristicMode::FIELD, field);
-            ASSERT_EQ(ks->solve(kef_test::planTime(0.2)), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
+            ASSERT_EQ(kef_test::solveUntilBitstarCostBelow(*ks, 0.99 * kef_test::STRAIGHT_LINE_LENGTH, kef_test::planTime(5.0)),
+                      ompl::base::PlannerStatus::EXACT_SOLUTION)
+                << name;
             EXPECT_TRUE(ks->getSolutionPath().check()) << name;
             EXPECT_LT(ks->solutionMetricLength(), kef_test::STRAIGHT_LINE_LENGTH) << name;
             EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH) << name;
