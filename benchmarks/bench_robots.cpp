@@ -1,6 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-// The Franka Panda's kinetic-energy metric (targets on one core: M(q) <= 1.5 us; M(q) and all dM/dq_k <= 15 us),
+// The Franka Panda's kinetic-energy metric (targets on one core: M(q) <= 1.5 us; M(q) and all dM/dq_k <= 15 us;
+// no target for the O(n) kinetic-energy derivatives),
 // forward kinematics of every link and one link Jacobian. Configurations cycle through 64 random samples within
 // the joint limits so that no branch or cache pattern is tied to one q.
 
@@ -60,6 +61,25 @@ namespace
         }
     }
     BENCHMARK(BM_FrankaMassMatrixAndDerivatives);
+
+    /** T = 1/2 v^T M v, M v and dT/dq by the O(n) recursion: what the neural field's midpoint metric needs per
+        pair (v = the pair's difference), against M and all dM/dq_k above. */
+    void BM_FrankaKineticEnergyDerivatives(benchmark::State &state)
+    {
+        const auto robot = ompl_kef::robots::loadRobot("franka");
+        auto data = robot->createData();
+        const auto qs = samples(*robot);
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            const Eigen::VectorXd &q = qs[i & 63];
+            const Eigen::VectorXd &v = qs[(i + 17) & 63];
+            ++i;
+            benchmark::DoNotOptimize(ompl_kef::robots::computeKineticEnergyDerivatives(*robot, *data, q, v));
+            benchmark::ClobberMemory();
+        }
+    }
+    BENCHMARK(BM_FrankaKineticEnergyDerivatives);
 
     /** The alternative to the analytic dM/dq: the same CRBA kernels on a forward-mode dual number
         (Eigen::AutoDiffScalar with a fixed-capacity derivative vector, so nothing is allocated per call). */

@@ -78,15 +78,14 @@ namespace ompl_kef
                 Eigen::VectorXd v;
             };
 
-            /** Adds dq^T dM_k dq * w to g(k) for every k. */
-            void addMetricDerivative(const std::vector<Eigen::MatrixXd> &dM, const Eigen::VectorXd &dq, double w,
-                                     Eigen::Ref<Eigen::VectorXd> g, Eigen::VectorXd &scratch)
+            /** dq^T (dM/dq_k)(q) dq for every k, halved: dT/dq_k at velocity dq, from the robot's O(n)
+                kinetic-energy pass (no dM matrices). Returns data.kineticEnergyGradient; leaves data.M undefined. */
+            const Eigen::VectorXd &halfMetricDerivative(const RobotModel &model, RobotData &data,
+                                                        const Eigen::VectorXd &q,
+                                                        const Eigen::Ref<const Eigen::VectorXd> &dq)
             {
-                for (std::size_t k = 0; k < dM.size(); ++k)
-                {
-                    scratch.noalias() = dM[k] * dq;
-                    g[static_cast<Eigen::Index>(k)] += w * dq.dot(scratch);
-                }
+                computeKineticEnergyDerivatives(model, data, q, dq);
+                return data.kineticEnergyGradient;
             }
 
             double energyOf(const RobotModel &model, RobotData &data, const Eigen::MatrixXd &X, Eigen::MatrixXd *G,
@@ -119,14 +118,7 @@ namespace ompl_kef
                 for (Eigen::Index j = 0; j <= N; ++j)
                 {
                     w.q = X.col(j);
-                    if (G != nullptr)
-                    {
-                        computeMassMatrixDerivatives(model, data, w.q);
-                    }
-                    else
-                    {
-                        computeMassMatrix(model, data, w.q);
-                    }
+                    computeMassMatrix(model, data, w.q);
                     for (Eigen::Index i : {j - 1, j})
                     {
                         if (i < 0 || i >= N)
@@ -140,7 +132,18 @@ namespace ompl_kef
                         if (G != nullptr)
                         {
                             w.bar[static_cast<std::size_t>(i)] += SIMPSON_END * data.M;
-                            addMetricDerivative(data.dM, d, scale * SIMPSON_END, G->col(j), w.v);
+                        }
+                    }
+                    if (G != nullptr)
+                    {
+                        // After M's uses: the kinetic-energy pass leaves data.M undefined.
+                        for (Eigen::Index i : {j - 1, j})
+                        {
+                            if (i >= 0 && i < N)
+                            {
+                                G->col(j) += (2.0 * scale * SIMPSON_END) *
+                                             halfMetricDerivative(model, data, w.q, w.dq.col(i));
+                            }
                         }
                     }
                 }
@@ -148,14 +151,7 @@ namespace ompl_kef
                 for (Eigen::Index i = 0; i < N; ++i)
                 {
                     w.q = 0.5 * (X.col(i) + X.col(i + 1));
-                    if (G != nullptr)
-                    {
-                        computeMassMatrixDerivatives(model, data, w.q);
-                    }
-                    else
-                    {
-                        computeMassMatrix(model, data, w.q);
-                    }
+                    computeMassMatrix(model, data, w.q);
                     const Eigen::VectorXd d = w.dq.col(i);
                     w.v.noalias() = data.M * d;
                     w.md.col(i) += SIMPSON_MID * w.v;
@@ -163,8 +159,10 @@ namespace ompl_kef
                     if (G != nullptr)
                     {
                         w.bar[static_cast<std::size_t>(i)] += SIMPSON_MID * data.M;
-                        addMetricDerivative(data.dM, d, 0.5 * scale * SIMPSON_MID, G->col(i), w.v);
-                        addMetricDerivative(data.dM, d, 0.5 * scale * SIMPSON_MID, G->col(i + 1), w.v);
+                        // Both ends move the midpoint by half: 1/2 of d^T dM_k d to each.
+                        const Eigen::VectorXd &half = halfMetricDerivative(model, data, w.q, d);
+                        G->col(i) += (scale * SIMPSON_MID) * half;
+                        G->col(i + 1) += (scale * SIMPSON_MID) * half;
                     }
                 }
                 if (G != nullptr)

@@ -500,6 +500,8 @@ namespace ompl_kef
               compositeMoment(model.bodies().size(), Eigen::Vector3d::Zero()),
               compositeInertia(model.bodies().size(), Eigen::Matrix3d::Zero()),
               force(model.bodies().size(), Vector6d::Zero()),
+              velocity(model.bodies().size(), Vector6d::Zero()),
+              subtreeMomentum(model.bodies().size(), Vector6d::Zero()),
               H(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(model.bodies().size()),
                                       static_cast<Eigen::Index>(model.bodies().size()))),
               dH(model.bodies().size(), H)
@@ -519,6 +521,12 @@ namespace ompl_kef
         void KinematicTree::massMatrixDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const
         {
             computeCompositeRigidBodyMassMatrixDerivatives(*this, static_cast<KinematicTreeData &>(data), q);
+        }
+
+        double KinematicTree::kineticEnergyDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                       const Eigen::Ref<const Eigen::VectorXd> &v) const
+        {
+            return computeKineticEnergyRecursive(*this, static_cast<KinematicTreeData &>(data), q, v);
         }
 
         void KinematicTree::linkFrames(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const

@@ -203,5 +203,57 @@ namespace ompl_kef
             }
             return data.dM;
         }
+
+        double computeKineticEnergyRecursive(const KinematicTree &model, KinematicTreeData &data,
+                                             const Eigen::Ref<const Eigen::VectorXd> &q,
+                                             const Eigen::Ref<const Eigen::VectorXd> &v)
+        {
+            checkArguments(model, data, q.size());
+            checkArguments(model, data, v.size());
+            detail::bodyKinematics<double>(model, q, data);
+            const std::vector<TreeBody> &bodies = model.bodies();
+            const int nb = static_cast<int>(bodies.size());
+            // Down: twists, and each body's own momentum about the world origin from its centre of mass c:
+            // linear m (v + w x c), angular R I R^T w + c x (linear).
+            for (int b = 0; b < nb; ++b)
+            {
+                const auto bs = static_cast<std::size_t>(b);
+                const TreeBody &B = bodies[bs];
+                Vector6d &V = data.velocity[bs];
+                V = data.motion[bs] * (B.multiplier * v[B.coordinate]);
+                if (B.parent >= 0)
+                {
+                    V += data.velocity[static_cast<std::size_t>(B.parent)];
+                }
+                const Eigen::Matrix3d &R = data.bodyRotation[bs];
+                const Eigen::Vector3d w = V.head<3>();
+                const Eigen::Vector3d c = data.bodyTranslation[bs] + R * B.com;
+                const Eigen::Vector3d linear = B.mass * (V.tail<3>() + w.cross(c));
+                Vector6d &h = data.subtreeMomentum[bs];
+                h.head<3>() = R * (B.inertia * (R.transpose() * w)) + c.cross(linear);
+                h.tail<3>() = linear;
+            }
+            // Up: subtree momenta.
+            for (int b = nb - 1; b >= 0; --b)
+            {
+                const int p = bodies[static_cast<std::size_t>(b)].parent;
+                if (p >= 0)
+                {
+                    data.subtreeMomentum[static_cast<std::size_t>(p)] += data.subtreeMomentum[static_cast<std::size_t>(b)];
+                }
+            }
+            data.momentum = model.armature().cwiseProduct(v);
+            data.kineticEnergyGradient.setZero();
+            for (int b = 0; b < nb; ++b)
+            {
+                const auto bs = static_cast<std::size_t>(b);
+                const TreeBody &B = bodies[bs];
+                const Vector6d &S = data.motion[bs];
+                const Vector6d &h = data.subtreeMomentum[bs];
+                data.momentum[B.coordinate] += B.multiplier * S.dot(h);
+                data.kineticEnergyGradient[B.coordinate] -= B.multiplier * h.dot(crossMotion(S, data.velocity[bs]));
+            }
+            return 0.5 * v.dot(data.momentum);
+        }
     }  // namespace robots
 }  // namespace ompl_kef

@@ -15,6 +15,8 @@ namespace ompl_kef
           , dM(n, Eigen::MatrixXd::Zero(n, n))
           , segmentPoint(Eigen::VectorXd::Zero(n))
           , segmentDirection(Eigen::VectorXd::Zero(n))
+          , momentum(Eigen::VectorXd::Zero(n))
+          , kineticEnergyGradient(Eigen::VectorXd::Zero(n))
           , linkFrames(model.linkNames().size(), Eigen::Isometry3d::Identity())
           , owner_(&model)
         {
@@ -180,6 +182,38 @@ namespace ompl_kef
             checkArguments(model, data, q);
             model.massMatrixDerivatives(data, q);
             return data.dM;
+        }
+
+        double RobotModel::kineticEnergyDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                    const Eigen::Ref<const Eigen::VectorXd> &v) const
+        {
+            massMatrixDerivatives(data, q);
+            data.momentum.noalias() = data.M * v;
+            for (std::size_t k = 0; k < data.dM.size(); ++k)
+            {
+                // 1/2 v^T dM_k v without a temporary: dM_k is symmetric.
+                double s = 0.0;
+                for (Eigen::Index j = 0; j < v.size(); ++j)
+                {
+                    s += v[j] * data.dM[k].col(j).dot(v);
+                }
+                data.kineticEnergyGradient[static_cast<Eigen::Index>(k)] = 0.5 * s;
+            }
+            return 0.5 * v.dot(data.momentum);
+        }
+
+        double computeKineticEnergyDerivatives(const RobotModel &model, RobotData &data,
+                                               const Eigen::Ref<const Eigen::VectorXd> &q,
+                                               const Eigen::Ref<const Eigen::VectorXd> &v)
+        {
+            checkArguments(model, data, q);
+            if (v.size() != q.size())
+            {
+                std::ostringstream msg;
+                msg << "joint velocity has " << v.size() << " entries; expected " << model.dimension();
+                throw Exception("robot '" + model.name() + "'", msg.str());
+            }
+            return model.kineticEnergyDerivatives(data, q, v);
         }
 
         const std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> &computeLinkFrames(

@@ -130,5 +130,6 @@ TEST(AllocationFree, FrankaMetricKernels)
                   }),
               0);
     EXPECT_EQ(allocationsIn([&] { sink += segmentMetricLength(*robot, *data, a, b); }), 0);
+    EXPECT_EQ(allocationsIn([&] { sink += computeKineticEnergyDerivatives(*robot, *data, a, b); }), 0);
     EXPECT_TRUE(std::isfinite(sink));
 }

@@ -4,6 +4,7 @@
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/KinematicTree.h>
 #include <ompl_kef/robots/PlanarArm.h>
+#include <ompl_kef/robots/RobotLibrary.h>
 #include <ompl_kef/robots/UrdfParser.h>
 
 #include <Eigen/Geometry>
@@ -180,6 +181,72 @@ TEST(KinematicTree, MassMatrixDerivativesMatchCentralDifferences)
             const Eigen::MatrixXd central = (Mp - Mm) / (2 * h);
             EXPECT_LT((dM[k] - central).cwiseAbs().maxCoeff(), 1e-7) << "k = " << k << ", q = " << q.transpose();
         }
+    }
+}
+
+TEST(KinematicTree, KineticEnergyRecursionMatchesTheMassMatrixAndItsDerivatives)
+{
+    // The O(n) pass against M v and 1/2 v^T dM/dq_k v from the composite-rigid-body matrices, on the branched
+    // tree (two prismatic joints, a mimic joint, a locked joint, planned joints out of tree order, armature) and
+    // on the Franka; its dT/dq against central differences of T too.
+    const auto tree = testTree({0.05, 0.1, 0.0, 0.2, 0.3});
+    const auto franka = std::dynamic_pointer_cast<const KinematicTree>(loadRobot("franka"));
+    ASSERT_NE(franka, nullptr);
+    std::mt19937 rng(11);
+    for (const std::shared_ptr<const KinematicTree> &model : {std::shared_ptr<const KinematicTree>(tree), franka})
+    {
+        auto data = model->createData();
+        auto reference = model->createData();
+        const unsigned int n = model->dimension();
+        for (int s = 0; s < 40; ++s)
+        {
+            const Eigen::VectorXd q = randomConfiguration(*model, rng);
+            Eigen::VectorXd v(n);
+            std::normal_distribution<double> normal;
+            for (unsigned int i = 0; i < n; ++i)
+            {
+                v[i] = normal(rng);
+            }
+            const double T = computeKineticEnergyDerivatives(*model, *data, q, v);
+            const Eigen::MatrixXd &M = computeMassMatrix(*model, *reference, q);
+            const Eigen::VectorXd Mv = M * v;
+            const double scale = std::max(1.0, Mv.cwiseAbs().maxCoeff());
+            EXPECT_NEAR(T, 0.5 * v.dot(Mv), 1e-12 * std::max(1.0, T)) << model->name() << " " << q.transpose();
+            EXPECT_LT((data->momentum - Mv).cwiseAbs().maxCoeff(), 1e-12 * scale) << model->name();
+            const std::vector<Eigen::MatrixXd> &dM = computeMassMatrixDerivatives(*model, *reference, q);
+            const double h = 1e-6;
+            auto fd = model->createData();
+            for (unsigned int k = 0; k < n; ++k)
+            {
+                const double fromMatrices = 0.5 * v.dot(dM[k] * v);
+                EXPECT_NEAR(data->kineticEnergyGradient[k], fromMatrices, 1e-11 * scale)
+                    << model->name() << " k = " << k << " q = " << q.transpose();
+                Eigen::VectorXd qp = q, qm = q;
+                qp[k] += h;
+                qm[k] -= h;
+                const double central = (computeKineticEnergyDerivatives(*model, *fd, qp, v) -
+                                        computeKineticEnergyDerivatives(*model, *fd, qm, v)) /
+                                       (2 * h);
+                EXPECT_NEAR(data->kineticEnergyGradient[k], central, 1e-6 * scale) << model->name() << " k = " << k;
+            }
+        }
+    }
+}
+
+TEST(KinematicTree, KineticEnergyRejectsAVelocityOfTheWrongSize)
+{
+    const auto model = testTree();
+    auto data = model->createData();
+    const Eigen::VectorXd q = Eigen::VectorXd::Zero(model->dimension());
+    try
+    {
+        computeKineticEnergyDerivatives(*model, *data, q, Eigen::VectorXd::Zero(3));
+        FAIL() << "expected an exception";
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("joint velocity has 3 entries; expected 5"), std::string::npos)
+            << e.what();
     }
 }
 

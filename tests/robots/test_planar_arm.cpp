@@ -173,6 +173,26 @@ TEST(PlanarArm, KineticEnergyMatchesPointMassVelocities)
     }
 }
 
+TEST(PlanarArm, KineticEnergyDerivativesComeFromTheMassMatrix)
+{
+    // A model without its own recursion: RobotModel's default, through M and dM/dq.
+    using namespace ompl_kef::robots;
+    const auto arm = loadRobot("planar2");
+    ASSERT_NE(dynamic_cast<const PlanarArm *>(arm.get()), nullptr);
+    auto data = arm->createData();
+    auto reference = arm->createData();
+    const Eigen::Vector2d q(0.4, -1.1), v(0.7, -0.3);
+    const double T = computeKineticEnergyDerivatives(*arm, *data, q, v);
+    const Eigen::MatrixXd &M = computeMassMatrix(*arm, *reference, q);
+    EXPECT_NEAR(T, 0.5 * v.dot(M * v), 1e-14);
+    EXPECT_LT((data->momentum - M * v).cwiseAbs().maxCoeff(), 1e-14);
+    const std::vector<Eigen::MatrixXd> &dM = computeMassMatrixDerivatives(*arm, *reference, q);
+    for (unsigned int k = 0; k < 2; ++k)
+    {
+        EXPECT_NEAR(data->kineticEnergyGradient[k], 0.5 * v.dot(dM[k] * v), 1e-14) << k;
+    }
+}
+
 TEST(PlanarArm, RejectsBadParameters)
 {
     const Eigen::VectorXd lo = Eigen::VectorXd::Constant(1, -1.0), hi = Eigen::VectorXd::Constant(1, 1.0);

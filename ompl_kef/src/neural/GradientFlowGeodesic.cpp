@@ -145,22 +145,22 @@ namespace ompl_kef
                 {
                     mid = 0.5 * (p.col(k) + p.col(k + 1));
                     d = p.col(k + 1) - p.col(k);
+                    // d^T M(mid) d = 2 T, with M d and dT/dq from the robot's O(n) pass (both energies, so that
+                    // the line search compares like with like).
+                    E += 2.0 * robots::computeKineticEnergyDerivatives(robot, data, mid, d);
                     if (grad == nullptr)
                     {
-                        E += d.dot(robots::computeMassMatrix(robot, data, mid) * d);
                         continue;
                     }
-                    const auto &dM = robots::computeMassMatrixDerivatives(robot, data, mid);
-                    const Eigen::VectorXd Md = data.M * d;
-                    E += d.dot(Md);
                     for (unsigned int j = 0; j < n; ++j)
                     {
-                        const double c = 0.5 * d.dot(dM[j] * d);  // d/dx of d^T M(mid) d through mid
+                        // d/dx of d^T M(mid) d through mid: 1/2 d^T dM_j d = dT/dq_j.
+                        const double c = data.kineticEnergyGradient[j];
                         (*grad)(j, k) += c;
                         (*grad)(j, k + 1) += c;
                     }
-                    grad->col(k) -= 2.0 * Md;
-                    grad->col(k + 1) += 2.0 * Md;
+                    grad->col(k) -= 2.0 * data.momentum;
+                    grad->col(k + 1) += 2.0 * data.momentum;
                 }
                 if (grad != nullptr)
                 {

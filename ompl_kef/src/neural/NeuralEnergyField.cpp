@@ -103,15 +103,16 @@ namespace ompl_kef
             // r = sqrt(d^T A d), d = a - b, with A = I, the constant A, or M(m) at the midpoint m = (a + b) / 2.
             // dr/da = A d / r + g and dr/db = -A d / r + g, where g = 0 for a constant A and
             // g_k = d^T dM/dq_k(m) d / (4 r) for the midpoint metric (m moves by half of either end's step).
+            // The midpoint metric takes d^T M d = 2 T, M d and dT/dq = 1/2 d^T dM/dq_k d from the robot's O(n)
+            // kinetic-energy pass (value queries too, so that U is the same with or without its gradient).
             const Eigen::Index n = lower_.size();
             const bool wantGradient = dirA != nullptr || dirB != nullptr;
-            std::array<double, MAX_NETWORK_WIDTH> d, Ad;
+            std::array<double, MAX_NETWORK_WIDTH> d, Ad, g;  // g: midpoint metric only
             for (Eigen::Index i = 0; i < n; ++i)
             {
                 d[static_cast<std::size_t>(i)] = a[i] - b[i];
             }
-            robots::RobotData *data = nullptr;
-            const Eigen::MatrixXd *A = euclidean_ ? nullptr : &normMetric_;
+            double r2 = 0.0;
             if (metricRobot_ != nullptr)
             {
                 std::array<double, MAX_NETWORK_WIDTH> mid;
@@ -119,32 +120,32 @@ namespace ompl_kef
                 {
                     mid[static_cast<std::size_t>(i)] = 0.5 * (a[i] + b[i]);
                 }
-                data = &robotData_->local();
-                const Eigen::Map<const Eigen::VectorXd> m(mid.data(), n);
-                if (wantGradient)
+                robots::RobotData &data = robotData_->local();
+                r2 = 2.0 * robots::computeKineticEnergyDerivatives(*metricRobot_, data,
+                                                                   Eigen::Map<const Eigen::VectorXd>(mid.data(), n),
+                                                                   Eigen::Map<const Eigen::VectorXd>(d.data(), n));
+                for (Eigen::Index i = 0; i < n; ++i)
                 {
-                    robots::computeMassMatrixDerivatives(*metricRobot_, *data, m);
+                    Ad[static_cast<std::size_t>(i)] = data.momentum[i];
+                    g[static_cast<std::size_t>(i)] = data.kineticEnergyGradient[i];  // 1/2 d^T dM/dq_i d
                 }
-                else
-                {
-                    robots::computeMassMatrix(*metricRobot_, *data, m);
-                }
-                A = &data->M;
             }
-            double r2 = 0.0;
-            for (Eigen::Index i = 0; i < n; ++i)
+            else
             {
-                double s = d[static_cast<std::size_t>(i)];
-                if (A != nullptr)
+                for (Eigen::Index i = 0; i < n; ++i)
                 {
-                    s = 0.0;
-                    for (Eigen::Index j = 0; j < n; ++j)
+                    double s = d[static_cast<std::size_t>(i)];
+                    if (!euclidean_)
                     {
-                        s += (*A)(i, j) * d[static_cast<std::size_t>(j)];
+                        s = 0.0;
+                        for (Eigen::Index j = 0; j < n; ++j)
+                        {
+                            s += normMetric_(i, j) * d[static_cast<std::size_t>(j)];
+                        }
                     }
+                    Ad[static_cast<std::size_t>(i)] = s;
+                    r2 += s * d[static_cast<std::size_t>(i)];
                 }
-                Ad[static_cast<std::size_t>(i)] = s;
-                r2 += s * d[static_cast<std::size_t>(i)];
             }
             const double r = std::sqrt(std::max(r2, 0.0));
             if (!wantGradient)
@@ -153,29 +154,16 @@ namespace ompl_kef
             }
             for (Eigen::Index k = 0; k < n; ++k)
             {
-                double g = 0.0;
-                if (data != nullptr && r > 0.0)
-                {
-                    const Eigen::MatrixXd &dM = data->dM[static_cast<std::size_t>(k)];
-                    for (Eigen::Index i = 0; i < n; ++i)
-                    {
-                        double s = 0.0;
-                        for (Eigen::Index j = 0; j < n; ++j)
-                        {
-                            s += dM(i, j) * d[static_cast<std::size_t>(j)];
-                        }
-                        g += s * d[static_cast<std::size_t>(i)];
-                    }
-                    g /= 4.0 * r;
-                }
-                const double along = r > 0.0 ? Ad[static_cast<std::size_t>(k)] / r : 0.0;
+                const auto ks = static_cast<std::size_t>(k);
+                const double along = r > 0.0 ? Ad[ks] / r : 0.0;
+                const double bend = metricRobot_ != nullptr && r > 0.0 ? g[ks] / (2.0 * r) : 0.0;  // 2 g / (4 r)
                 if (dirA != nullptr)
                 {
-                    dirA[k] = along + g;
+                    dirA[k] = along + bend;
                 }
                 if (dirB != nullptr)
                 {
-                    dirB[k] = -along + g;
+                    dirB[k] = -along + bend;
                 }
             }
             return r;

@@ -109,6 +109,12 @@ namespace ompl_kef
             std::vector<Eigen::Matrix3d> compositeInertia;
             /** \brief Composite inertia times motion subspace, per body. */
             std::vector<Vector6d> force;
+            /** \brief Twist of each body (angular, linear at the world origin) at the joint velocity of the last
+                computeKineticEnergyRecursive() call. */
+            std::vector<Vector6d> velocity;
+            /** \brief Spatial momentum (moment about the world origin, linear momentum) of each body's subtree,
+                from the last computeKineticEnergyRecursive() call. */
+            std::vector<Vector6d> subtreeMomentum;
             /** \brief Joint-space mass matrix over bodies (before mimic projection and armature). */
             Eigen::MatrixXd H;
             /** \brief dH/dtheta_b, per body. */
@@ -153,6 +159,9 @@ namespace ompl_kef
         protected:
             void massMatrix(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
             void massMatrixDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
+            /** \brief By computeKineticEnergyRecursive(): O(n). */
+            double kineticEnergyDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                            const Eigen::Ref<const Eigen::VectorXd> &v) const override;
             /** \brief Every link's world frame, by computeForwardKinematics(). */
             void linkFrames(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
 

@@ -40,6 +40,18 @@ namespace ompl_kef
             \return data.dM. Allocation-free. */
         const std::vector<Eigen::MatrixXd> &computeCompositeRigidBodyMassMatrixDerivatives(
             const KinematicTree &model, KinematicTreeData &data, const Eigen::Ref<const Eigen::VectorXd> &q);
+
+        /** \brief The kinetic energy T = 1/2 v^T M(q) v with dT/dv = M v (data.momentum) and
+            dT/dq_k = 1/2 v^T (dM/dq_k) v (data.kineticEnergyGradient) in one O(n) pass, without M or dM/dq.
+            Body twists V_b = V_parent + S_b thetadot_b go down the tree, spatial momenta h_b of the subtrees come
+            back up; then (M v)_b = S_b . h_b and, since turning joint k moves its subtree rigidly about S_k while V_k
+            stays, dT/dtheta_k = -h_k . (S_k x V_k) (x the spatial motion cross product). Mimic joints and the
+            armature enter as in computeCompositeRigidBodyMassMatrix(). Also updates the body frames and motion
+            axes. \return T. Allocation-free; throws ompl_kef::Exception only on a programming error (data of
+            another model, q or v without model.dimension() entries). */
+        double computeKineticEnergyRecursive(const KinematicTree &model, KinematicTreeData &data,
+                                             const Eigen::Ref<const Eigen::VectorXd> &q,
+                                             const Eigen::Ref<const Eigen::VectorXd> &v);
     }  // namespace robots
 }  // namespace ompl_kef
 

@@ -57,14 +57,29 @@ namespace ompl_kef
 
         namespace detail
         {
+            /** \brief sin and cos of \p angle (any scalar type). */
+            template <typename Scalar>
+            inline void sinCos(const Scalar &angle, Scalar &s, Scalar &c)
+            {
+                using std::cos;
+                using std::sin;
+                s = sin(angle);
+                c = cos(angle);
+            }
+
+            /** \brief sin and cos of a double by glibc's sincos: one argument reduction, the same values as
+                std::sin and std::cos. */
+            inline void sinCos(const double &angle, double &s, double &c)
+            {
+                ::sincos(angle, &s, &c);
+            }
+
             /** \brief Rotation by \p angle about the unit axis \p a: c I + s [a]x + (1 - c) a a^T (Rodrigues). */
             template <typename Scalar>
             inline Eigen::Matrix<Scalar, 3, 3> axisRotation(const Eigen::Vector3d &a, const Scalar &angle)
             {
-                using std::cos;
-                using std::sin;
-                const Scalar c = cos(angle);
-                const Scalar s = sin(angle);
+                Scalar s, c;
+                sinCos(angle, s, c);
                 const Scalar t = Scalar(1.0) - c;
                 Eigen::Matrix<Scalar, 3, 3> R;
                 R(0, 0) = c + t * (a.x() * a.x());
@@ -136,10 +151,8 @@ namespace ompl_kef
                     else if (B.axis.x() == 0.0 && B.axis.y() == 0.0 && B.axis.z() == 1.0)
                     {
                         // The common z axis (modified-DH frames): Rj Rz(theta) mixes two columns.
-                        using std::cos;
-                        using std::sin;
-                        const Scalar c = cos(theta);
-                        const Scalar s = sin(theta);
+                        Scalar s, c;
+                        sinCos(theta, s, c);
                         w.bodyRotation[b].col(0) = Rj.col(0) * c + Rj.col(1) * s;
                         w.bodyRotation[b].col(1) = Rj.col(1) * c - Rj.col(0) * s;
                         w.bodyRotation[b].col(2) = Rj.col(2);

@@ -35,6 +35,14 @@ namespace ompl_kef
             /** \brief Scratch for the metric-length quadrature (a segment's direction), n entries. */
             Eigen::VectorXd segmentDirection;
 
+            /** \brief dT/dv = M(q) v, the generalized momentum, from the last computeKineticEnergyDerivatives() call
+                (n entries). */
+            Eigen::VectorXd momentum;
+
+            /** \brief dT/dq = 1/2 v^T (dM/dq_k) v for k = 0..n-1, from the last computeKineticEnergyDerivatives()
+                call (n entries). */
+            Eigen::VectorXd kineticEnergyGradient;
+
             /** \brief World frame of each link of RobotModel::linkNames(), from the last computeLinkFrames(). */
             std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> linkFrames;
 
@@ -124,11 +132,20 @@ namespace ompl_kef
             /** \brief Fills data.M with M(q) and data.dM[k] with dM/dq_k. */
             virtual void massMatrixDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const = 0;
 
+            /** \brief Returns T = 1/2 v^T M(q) v and fills data.momentum (M v) and data.kineticEnergyGradient
+                (dT/dq). The default goes through massMatrixDerivatives() (O(n^3)); a model with a faster
+                recursion overrides it. q and v have the model's dimension. */
+            virtual double kineticEnergyDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                    const Eigen::Ref<const Eigen::VectorXd> &v) const;
+
         private:
             friend const Eigen::MatrixXd &computeMassMatrix(const RobotModel &, RobotData &,
                                                             const Eigen::Ref<const Eigen::VectorXd> &);
             friend const std::vector<Eigen::MatrixXd> &computeMassMatrixDerivatives(
                 const RobotModel &, RobotData &, const Eigen::Ref<const Eigen::VectorXd> &);
+            friend double computeKineticEnergyDerivatives(const RobotModel &, RobotData &,
+                                                          const Eigen::Ref<const Eigen::VectorXd> &,
+                                                          const Eigen::Ref<const Eigen::VectorXd> &);
             friend const std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> &
             computeLinkFrames(const RobotModel &, RobotData &, const Eigen::Ref<const Eigen::VectorXd> &);
 
@@ -159,6 +176,18 @@ namespace ompl_kef
             \return data.dM. Allocation-free; same preconditions as computeMassMatrix(). */
         const std::vector<Eigen::MatrixXd> &computeMassMatrixDerivatives(const RobotModel &model, RobotData &data,
                                                                          const Eigen::Ref<const Eigen::VectorXd> &q);
+
+        /** \brief The kinetic energy T = 1/2 v^T M(q) v at joint velocity (or direction) \p v, with its partial
+            derivatives dT/dv = M(q) v into data.momentum and dT/dq_k = 1/2 v^T (dM/dq_k) v into
+            data.kineticEnergyGradient: what a metric length |v|_{M(q)} and its derivative in q need, without the n
+            matrices dM/dq_k. For a KinematicTree this is one O(n) pass (spatial momenta of the subtrees,
+            computeKineticEnergyRecursive()); other models fall back on computeMassMatrixDerivatives().
+            data.M and data.dM are not defined after the call.
+            \return T. Allocation-free; same preconditions as computeMassMatrix(), and v has model.dimension()
+            entries. */
+        double computeKineticEnergyDerivatives(const RobotModel &model, RobotData &data,
+                                               const Eigen::Ref<const Eigen::VectorXd> &q,
+                                               const Eigen::Ref<const Eigen::VectorXd> &v);
 
         /** \brief World frames of the model's links (RobotModel::linkNames()) at q, into data.linkFrames.
             Allocation-free; same preconditions as computeMassMatrix(). \throws ompl_kef::Exception for a model
