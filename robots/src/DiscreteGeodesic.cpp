@@ -141,8 +141,8 @@ namespace ompl_kef
                         {
                             if (i >= 0 && i < N)
                             {
-                                G->col(j) += (2.0 * scale * SIMPSON_END) *
-                                             halfMetricDerivative(model, data, w.q, w.dq.col(i));
+                                G->col(j) +=
+                                    (2.0 * scale * SIMPSON_END) * halfMetricDerivative(model, data, w.q, w.dq.col(i));
                             }
                         }
                     }

@@ -239,7 +239,8 @@ namespace ompl_kef
                 const int p = bodies[static_cast<std::size_t>(b)].parent;
                 if (p >= 0)
                 {
-                    data.subtreeMomentum[static_cast<std::size_t>(p)] += data.subtreeMomentum[static_cast<std::size_t>(b)];
+                    data.subtreeMomentum[static_cast<std::size_t>(p)] +=
+                        data.subtreeMomentum[static_cast<std::size_t>(b)];
                 }
             }
             data.momentum = model.armature().cwiseProduct(v);

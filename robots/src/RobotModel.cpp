@@ -11,14 +11,14 @@ namespace ompl_kef
     namespace robots
     {
         RobotData::RobotData(const RobotModel &model, unsigned int n)
-          : M(Eigen::MatrixXd::Zero(n, n))
-          , dM(n, Eigen::MatrixXd::Zero(n, n))
-          , segmentPoint(Eigen::VectorXd::Zero(n))
-          , segmentDirection(Eigen::VectorXd::Zero(n))
-          , momentum(Eigen::VectorXd::Zero(n))
-          , kineticEnergyGradient(Eigen::VectorXd::Zero(n))
-          , linkFrames(model.linkNames().size(), Eigen::Isometry3d::Identity())
-          , owner_(&model)
+            : M(Eigen::MatrixXd::Zero(n, n)),
+              dM(n, Eigen::MatrixXd::Zero(n, n)),
+              segmentPoint(Eigen::VectorXd::Zero(n)),
+              segmentDirection(Eigen::VectorXd::Zero(n)),
+              momentum(Eigen::VectorXd::Zero(n)),
+              kineticEnergyGradient(Eigen::VectorXd::Zero(n)),
+              linkFrames(model.linkNames().size(), Eigen::Isometry3d::Identity()),
+              owner_(&model)
         {
         }
 

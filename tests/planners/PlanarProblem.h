@@ -44,14 +44,14 @@ namespace kef_test
     /** Solves \p ks, whose planner is BIT* or ABIT*, until the planner's best cost is below \p target or for
         \p seconds: a test of convergence that does not depend on how fast the machine is at that moment. */
     inline ompl::base::PlannerStatus solveUntilBitstarCostBelow(ompl_kef::geometric::KefSetup &ks, double target,
-                                                               double seconds)
+                                                                double seconds)
     {
         ks.setup();
         const auto *bitstar = ks.getPlanner()->as<ompl::geometric::BITstar>();
         const ompl::base::PlannerTerminationCondition below([bitstar, target]
                                                             { return bitstar->bestCost().value() < target; });
-        return ks.solve(ompl::base::plannerOrTerminationCondition(
-            below, ompl::base::timedPlannerTerminationCondition(seconds)));
+        return ks.solve(
+            ompl::base::plannerOrTerminationCondition(below, ompl::base::timedPlannerTerminationCondition(seconds)));
     }
 }  // namespace kef_test
 

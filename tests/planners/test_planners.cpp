@@ -164,7 +164,8 @@ TEST(Planners, InformedTreesSurviveAnOverestimatingField)
         {
             auto ks = kef_test::paperSetup(name);
             ks->setHeuristic(ompl_kef::base::HeuristicMode::FIELD, field);
-            ASSERT_EQ(kef_test::solveUntilBitstarCostBelow(*ks, 0.99 * kef_test::STRAIGHT_LINE_LENGTH, kef_test::planTime(5.0)),
+            ASSERT_EQ(kef_test::solveUntilBitstarCostBelow(*ks, 0.99 * kef_test::STRAIGHT_LINE_LENGTH,
+                                                           kef_test::planTime(5.0)),
                       ompl::base::PlannerStatus::EXACT_SOLUTION)
                 << name;
             EXPECT_TRUE(ks->getSolutionPath().check()) << name;
