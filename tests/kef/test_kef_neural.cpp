@@ -74,6 +74,16 @@ TEST(KefTrain, TrainsAndWritesALoadableModelWithItsCommand)
     EXPECT_EQ(status, 0);
     EXPECT_NE(progress.find("step 4/4 loss "), std::string::npos) << progress;
     EXPECT_NE(progress.find("pairs/s"), std::string::npos) << progress;
+    // The anchor geodesics, computed before the first step, report their own progress.
+    testing::internal::CaptureStderr();
+    const int anchoredStatus = kef::runKef({"train", "--robot", "planar2", "--steps", "2", "--batch", "8", "--hidden",
+                                            "4", "--anchors", "3", "--out", temp("tiny3.kefnn")},
+                                           sout, serr);
+    const std::string anchorProgress = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(anchoredStatus, 0);
+    EXPECT_NE(anchorProgress.find("computing 3 discrete geodesics"), std::string::npos) << anchorProgress;
+    EXPECT_NE(anchorProgress.find("anchor geodesics 3/3 elapsed "), std::string::npos) << anchorProgress;
+    EXPECT_LT(anchorProgress.find("anchor geodesics 3/3"), anchorProgress.find("step 1/2 loss ")) << anchorProgress;
 }
 
 TEST(KefTrain, BadInputs)

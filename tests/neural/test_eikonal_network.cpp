@@ -9,10 +9,12 @@
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
 #include "ParameterGradientCheck.h"
+#include "RandomNetwork.h"
 
 using namespace ompl_kef;
 using namespace ompl_kef::field;
@@ -27,25 +29,6 @@ namespace
         arch.activation = a;
         arch.features = f;
         return arch;
-    }
-
-    Eigen::VectorXd randomVector(SplitMix64 &rng, Eigen::Index n, double scale = 1.0)
-    {
-        Eigen::VectorXd v(n);
-        for (Eigen::Index i = 0; i < n; ++i)
-        {
-            v[i] = scale * (2.0 * rng.uniform() - 1.0);
-        }
-        return v;
-    }
-
-    /** A network with random (not Glorot-zero-bias) parameters, so that every term is exercised. */
-    EikonalNetwork randomNetwork(const NetworkArchitecture &arch, std::uint64_t seed)
-    {
-        EikonalNetwork net(arch);
-        SplitMix64 rng(seed);
-        net.setParameters(randomVector(rng, net.parameters().size(), 0.8));
-        return net;
     }
 
     NeuralEnergyField planarField(const EikonalNetwork &net)
@@ -91,10 +74,10 @@ namespace
 TEST_P(NetworkDerivatives, InputGradientTangentAndSecondOrderParameterGradientMatchFiniteDifferences)
 {
     const NetworkArchitecture arch = smallArchitecture(GetParam(), InputFeatures::JOINTS_SIN_COS);
-    EikonalNetwork net = randomNetwork(arch, 11);
+    EikonalNetwork net = kef_test::randomNetwork(arch, 11, 0.8);
     SplitMix64 rng(5);
     const Eigen::Index in = arch.inputSize();
-    const Eigen::VectorXd x = randomVector(rng, in), v = randomVector(rng, in);
+    const Eigen::VectorXd x = kef_test::randomVector(rng, in), v = kef_test::randomVector(rng, in);
     std::vector<double> scratch(net.querySize()), tape(net.tapeSize()), work(net.scratchSize());
     Eigen::VectorXd gx(in);
     const double u = net.inputGradient(x.data(), gx.data(), scratch.data());
@@ -145,11 +128,12 @@ TEST(NeuralEnergyField, SymmetricZeroOnDiagonalAndGradientsMatchFiniteDifference
 {
     for (InputFeatures f : {InputFeatures::JOINTS, InputFeatures::JOINTS_SIN_COS})
     {
-        const NeuralEnergyField field = planarField(randomNetwork(smallArchitecture(Activation::TANH, f), 3));
+        const NeuralEnergyField field =
+            planarField(kef_test::randomNetwork(smallArchitecture(Activation::TANH, f), 3, 0.8));
         SplitMix64 rng(7);
         for (int trial = 0; trial < 20; ++trial)
         {
-            const Eigen::VectorXd a = randomVector(rng, 2, 3.0), b = randomVector(rng, 2, 3.0);
+            const Eigen::VectorXd a = kef_test::randomVector(rng, 2, 3.0), b = kef_test::randomVector(rng, 2, 3.0);
             const double U = field.value(a, b);
             EXPECT_GT(U, 0.0);
             EXPECT_DOUBLE_EQ(U, field.value(b, a));
@@ -179,8 +163,8 @@ TEST(NeuralEnergyField, SymmetricZeroOnDiagonalAndGradientsMatchFiniteDifference
 
 TEST(NeuralEnergyField, OutsideDomainIsInfiniteAndBatchesMatchSingleQueries)
 {
-    const NeuralEnergyField field =
-        planarField(randomNetwork(smallArchitecture(Activation::SILU, InputFeatures::JOINTS_SIN_COS), 4));
+    const NeuralEnergyField field = planarField(
+        kef_test::randomNetwork(smallArchitecture(Activation::SILU, InputFeatures::JOINTS_SIN_COS), 4, 0.8));
     Eigen::VectorXd g(2);
     EXPECT_TRUE(std::isinf(field.value(Eigen::Vector2d(4.0, 0.0), Eigen::Vector2d(0.0, 0.0))));
     EXPECT_TRUE(std::isinf(field.value(Eigen::Vector2d(NAN, 0.0), Eigen::Vector2d(0.0, 0.0))));
@@ -190,8 +174,8 @@ TEST(NeuralEnergyField, OutsideDomainIsInfiniteAndBatchesMatchSingleQueries)
     Eigen::MatrixXd q1(2, 17), q2(2, 17), g1(2, 17);
     for (int k = 0; k < 17; ++k)
     {
-        q1.col(k) = randomVector(rng, 2, 3.0);
-        q2.col(k) = randomVector(rng, 2, 3.0);
+        q1.col(k) = kef_test::randomVector(rng, 2, 3.0);
+        q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
     }
     Eigen::VectorXd values(17), values2(17);
     field.valueBatch(q1, q2, values);
@@ -211,14 +195,14 @@ TEST(NeuralEnergyField, MatrixProductBatchesMatchSingleQueriesForEveryActivation
     {
         NetworkArchitecture arch = smallArchitecture(act, InputFeatures::JOINTS_SIN_COS);
         arch.hidden = {9, 6, 5};
-        const NeuralEnergyField field = planarField(randomNetwork(arch, 17));
+        const NeuralEnergyField field = planarField(kef_test::randomNetwork(arch, 17, 0.8));
         SplitMix64 rng(23);
         const int m = 37;  // more than one chunk of the 8-pair workspace, and a partial last chunk
         Eigen::MatrixXd q1(2, m), q2(2, m), g1(2, m);
         for (int k = 0; k < m; ++k)
         {
-            q1.col(k) = randomVector(rng, 2, 3.0);
-            q2.col(k) = randomVector(rng, 2, 3.0);
+            q1.col(k) = kef_test::randomVector(rng, 2, 3.0);
+            q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
         }
         q1(0, 5) = 7.0;  // outside the domain
         NeuralEnergyField::BatchWorkspace ws = field.createBatchWorkspace(8);
@@ -245,14 +229,14 @@ TEST(NeuralEnergyField, MatrixProductBatchesMatchSingleQueriesForEveryActivation
 TEST(EikonalLoss, GradientMatchesFiniteDifferencesAndDoesNotDependOnThreads)
 {
     const auto robot = robots::loadRobot("planar2");
-    NeuralEnergyField field =
-        planarField(randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS_SIN_COS), 21));
+    NeuralEnergyField field = planarField(
+        kef_test::randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS_SIN_COS), 21, 0.8));
     SplitMix64 rng(13);
     Eigen::MatrixXd q1(2, 24), q2(2, 24);
     for (int k = 0; k < 24; ++k)
     {
-        q1.col(k) = randomVector(rng, 2, 3.0);
-        q2.col(k) = randomVector(rng, 2, 3.0);
+        q1.col(k) = kef_test::randomVector(rng, 2, 3.0);
+        q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
     }
     Eigen::VectorXd grad, grad2;
     const double loss = eikonalLoss(field, *robot, q1, q2, &grad, 1);
@@ -296,7 +280,8 @@ TEST(EikonalTraining, DeterministicForASeedAndReducesTheLoss)
 TEST(NeuralEnergyField, MetricPairDistanceGradientsAndLossGradientMatchFiniteDifferences)
 {
     const auto robot = robots::loadRobot("planar2");
-    const EikonalNetwork net = randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS_SIN_COS), 31);
+    const EikonalNetwork net =
+        kef_test::randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS_SIN_COS), 31, 0.8);
     Eigen::Matrix2d A;
     A << 2.0, 0.6, 0.6, 0.5;
     const double pi = M_PI;
@@ -306,7 +291,7 @@ TEST(NeuralEnergyField, MetricPairDistanceGradientsAndLossGradientMatchFiniteDif
     SplitMix64 rng(17);
     for (int trial = 0; trial < 20; ++trial)
     {
-        const Eigen::VectorXd a = randomVector(rng, 2, 3.0), b = randomVector(rng, 2, 3.0);
+        const Eigen::VectorXd a = kef_test::randomVector(rng, 2, 3.0), b = kef_test::randomVector(rng, 2, 3.0);
         const double U = field.value(a, b);
         EXPECT_DOUBLE_EQ(U, field.value(b, a));
         EXPECT_EQ(field.value(a, a), 0.0);
@@ -331,8 +316,8 @@ TEST(NeuralEnergyField, MetricPairDistanceGradientsAndLossGradientMatchFiniteDif
     Eigen::MatrixXd q1(2, 12), q2(2, 12);
     for (int k = 0; k < 12; ++k)
     {
-        q1.col(k) = randomVector(rng, 2, 3.0);
-        q2.col(k) = randomVector(rng, 2, 3.0);
+        q1.col(k) = kef_test::randomVector(rng, 2, 3.0);
+        q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
     }
     Eigen::VectorXd grad;
     eikonalLoss(field, *robot, q1, q2, &grad, 1);
@@ -341,7 +326,8 @@ TEST(NeuralEnergyField, MetricPairDistanceGradientsAndLossGradientMatchFiniteDif
 
 TEST(NeuralEnergyField, BadNormMetricIsRejected)
 {
-    const EikonalNetwork net = randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS), 3);
+    const EikonalNetwork net =
+        kef_test::randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS), 3, 0.8);
     const Eigen::Vector2d lo(-1, -1), hi(1, 1);
     Eigen::Matrix2d indefinite, asymmetric;
     indefinite << 1.0, 2.0, 2.0, 1.0;
@@ -368,7 +354,8 @@ TEST(EikonalTrainer, MeanMassMatrixIsTheMeanOfTheMetric)
 TEST(AnchorLoss, GradientMatchesFiniteDifferencesAndTheValueIsTheRelativeError)
 {
     // Both pair distances (Euclidean and a mean-metric A) and a skipped column (d = 0).
-    const EikonalNetwork net = randomNetwork(smallArchitecture(Activation::SILU, InputFeatures::JOINTS_SIN_COS), 41);
+    const EikonalNetwork net =
+        kef_test::randomNetwork(smallArchitecture(Activation::SILU, InputFeatures::JOINTS_SIN_COS), 41, 0.8);
     Eigen::Matrix2d A;
     A << 2.0, 0.6, 0.6, 0.5;
     const double pi = M_PI;
@@ -380,8 +367,8 @@ TEST(AnchorLoss, GradientMatchesFiniteDifferencesAndTheValueIsTheRelativeError)
         Eigen::VectorXd d(12);
         for (int k = 0; k < 12; ++k)
         {
-            q1.col(k) = randomVector(rng, 2, 3.0);
-            q2.col(k) = randomVector(rng, 2, 3.0);
+            q1.col(k) = kef_test::randomVector(rng, 2, 3.0);
+            q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
             d[k] = 1.0 + 6.0 * rng.uniform();
         }
         d[5] = 0.0;
@@ -453,8 +440,21 @@ TEST(EikonalTraining, AnchorsPullUTowardsTheirDistances)
     options.anchorGeodesics = 8;
     options.anchorWeight = 2.0;
     std::vector<double> anchorLosses;
+    std::vector<unsigned int> anchorsDone;  // reports of the anchor phase, before the first step
     const auto anchored = trainEikonalField(robot, arch, options,
-                                            [&](const TrainingProgress &p) { anchorLosses.push_back(p.anchorLoss); });
+                                            [&](const TrainingProgress &p)
+                                            {
+                                                if (p.step == 0)
+                                                {
+                                                    EXPECT_TRUE(anchorLosses.empty());
+                                                    EXPECT_EQ(p.anchorsTotal, 8u);
+                                                    anchorsDone.push_back(p.anchorsDone);
+                                                }
+                                                else
+                                                {
+                                                    anchorLosses.push_back(p.anchorLoss);
+                                                }
+                                            });
     const DistanceAnchors check =
         geodesicAnchors(*robot, 8, options.anchorMargin, options.seed ^ ANCHOR_SEED_SALT);  // the training anchors
     const double before = anchorLoss(*plain, check.q1, check.q2, check.distance, nullptr);
@@ -462,20 +462,23 @@ TEST(EikonalTraining, AnchorsPullUTowardsTheirDistances)
     EXPECT_LT(after, 0.7 * before) << "plain " << before << " anchored " << after;
     ASSERT_EQ(anchorLosses.size(), 150u);
     EXPECT_GT(anchorLosses.front(), 0.0);
+    ASSERT_FALSE(anchorsDone.empty());
+    EXPECT_TRUE(std::is_sorted(anchorsDone.begin(), anchorsDone.end()));
+    EXPECT_EQ(anchorsDone.back(), 8u);
 }
 
 TEST(AnchorGradientLoss, GradientMatchesFiniteDifferencesAndTargetsAreUnitGradients)
 {
     const auto robot = robots::loadRobot("planar2");
-    NeuralEnergyField field =
-        planarField(randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS_SIN_COS), 43));
+    NeuralEnergyField field = planarField(
+        kef_test::randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS_SIN_COS), 43, 0.8));
     SplitMix64 rng(23);
     Eigen::MatrixXd q1(2, 10), q2(2, 10), g(2, 10);
     for (int k = 0; k < 10; ++k)
     {
-        q1.col(k) = randomVector(rng, 2, 3.0);
-        q2.col(k) = randomVector(rng, 2, 3.0);
-        g.col(k) = randomVector(rng, 2, 2.0);
+        q1.col(k) = kef_test::randomVector(rng, 2, 3.0);
+        q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
+        g.col(k) = kef_test::randomVector(rng, 2, 2.0);
     }
     g(0, 3) = std::nan("");  // skipped
     Eigen::VectorXd grad;

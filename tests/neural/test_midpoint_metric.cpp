@@ -17,29 +17,13 @@
 #include <sstream>
 
 #include "ParameterGradientCheck.h"
+#include "RandomNetwork.h"
 
 using namespace ompl_kef;
 using namespace ompl_kef::field;
 
 namespace
 {
-    EikonalNetwork randomNetwork(unsigned int joints, std::vector<unsigned int> hidden, std::uint64_t seed,
-                                 double scale = 0.5)
-    {
-        NetworkArchitecture arch;
-        arch.joints = joints;
-        arch.hidden = std::move(hidden);
-        EikonalNetwork net(arch);
-        SplitMix64 rng(seed);
-        Eigen::VectorXd theta(static_cast<Eigen::Index>(arch.parameterCount()));
-        for (Eigen::Index i = 0; i < theta.size(); ++i)
-        {
-            theta[i] = scale * (2.0 * rng.uniform() - 1.0);
-        }
-        net.setParameters(theta);
-        return net;
-    }
-
     /** A field of \p robot with the midpoint pair distance (the robot's own bounds). */
     NeuralEnergyField midpointField(const robots::RobotModelConstPtr &robot, EikonalNetwork net, double scale = 1.0)
     {
@@ -65,7 +49,7 @@ TEST(MidpointMetric, ValueIsSymmetricAndGradientsMatchFiniteDifferences)
     {
         const auto robot = robots::loadRobot(name);
         const unsigned int n = robot->dimension();
-        const NeuralEnergyField field = midpointField(robot, randomNetwork(n, {9, 7}, 5), 1.2);
+        const NeuralEnergyField field = midpointField(robot, kef_test::randomNetwork(n, {9, 7}, 5, 0.5), 1.2);
         EXPECT_TRUE(field.midpointMetric());
         EXPECT_FALSE(field.euclideanNorm());
         auto data = robot->createData();
@@ -120,7 +104,7 @@ TEST(MidpointMetric, ValueIsSymmetricAndGradientsMatchFiniteDifferences)
 TEST(MidpointMetric, TrainingLossGradientsMatchFiniteDifferences)
 {
     const auto robot = robots::loadRobot("planar2");
-    NeuralEnergyField field = midpointField(robot, randomNetwork(2, {7, 5}, 11));
+    NeuralEnergyField field = midpointField(robot, kef_test::randomNetwork(2, {7, 5}, 11, 0.5));
     SplitMix64 rng(13);
     Eigen::MatrixXd q1(2, 10), q2(2, 10), target(2, 10);
     Eigen::VectorXd d(10);
@@ -178,7 +162,7 @@ TEST(MidpointMetric, SolvesTheEikonalEquationOnTheDiagonalWhereAConstantMetricCa
 TEST(MidpointMetric, ModelFilesRoundTripAndNeedTheirRobot)
 {
     const auto robot = robots::loadRobot("planar2");
-    const NeuralEnergyField field = midpointField(robot, randomNetwork(2, {6}, 2), 1.1);
+    const NeuralEnergyField field = midpointField(robot, kef_test::randomNetwork(2, {6}, 2, 0.5), 1.1);
     const std::string path = testing::TempDir() + "midpoint_model.kefnn";
     saveNeuralModel(field, path, {{"seed", "1"}});
     std::ifstream in(path);
@@ -223,8 +207,8 @@ TEST(MidpointMetric, ModelFilesRoundTripAndNeedTheirRobot)
     {
         EXPECT_NE(std::string(e.what()).find("uses the mass matrix of robot 'nowhere'"), std::string::npos) << e.what();
     }
-    EXPECT_THROW(NeuralEnergyField("planar2", robot->lowerBounds(), robot->upperBounds(), randomNetwork(2, {6}, 2), 1.0,
-                                   robots::RobotModelConstPtr()),
+    EXPECT_THROW(NeuralEnergyField("planar2", robot->lowerBounds(), robot->upperBounds(),
+                                   kef_test::randomNetwork(2, {6}, 2, 0.5), 1.0, robots::RobotModelConstPtr()),
                  Exception);
-    EXPECT_THROW(midpointField(robots::loadRobot("franka"), randomNetwork(2, {6}, 2)), Exception);
+    EXPECT_THROW(midpointField(robots::loadRobot("franka"), kef_test::randomNetwork(2, {6}, 2, 0.5)), Exception);
 }

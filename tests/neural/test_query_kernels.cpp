@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "RandomNetwork.h"
 #include "neural/DenseKernels.h"
 
 using namespace ompl_kef;
@@ -53,18 +54,6 @@ namespace
         return v;
     }
 
-    EikonalNetwork randomNetwork(const NetworkArchitecture &arch, std::uint64_t seed)
-    {
-        EikonalNetwork net(arch);
-        SplitMix64 rng(seed);
-        Eigen::VectorXd theta(static_cast<Eigen::Index>(arch.parameterCount()));
-        for (Eigen::Index i = 0; i < theta.size(); ++i)
-        {
-            theta[i] = 0.6 * (2.0 * rng.uniform() - 1.0);
-        }
-        net.setParameters(theta);
-        return net;
-    }
 }  // namespace
 
 TEST(QueryKernels, ReportTheRequestedInstructionSet)
@@ -179,7 +168,7 @@ TEST(QueryKernels, ColumnsMatchTheTrainingPassesAndDoNotDependOnTheBatch)
             arch.hidden = hidden;
             arch.activation = act;
             arch.features = InputFeatures::JOINTS_SIN_COS;
-            const EikonalNetwork net = randomNetwork(arch, 11);
+            const EikonalNetwork net = kef_test::randomNetwork(arch, 11, 0.6);
             const std::size_t in = arch.inputSize();
             SplitMix64 rng(3);
             const std::size_t C = 11;
@@ -219,7 +208,7 @@ TEST(QueryKernels, SingleAndBatchedFieldQueriesGiveTheSameBits)
     arch.joints = 7;
     arch.hidden = {64, 64, 64};
     const NeuralEnergyField field("bench", Eigen::VectorXd::Constant(7, -3.0), Eigen::VectorXd::Constant(7, 3.0),
-                                  randomNetwork(arch, 2), 1.3);
+                                  kef_test::randomNetwork(arch, 2, 0.6), 1.3);
     SplitMix64 rng(9);
     const int m = 45;
     Eigen::MatrixXd q1(7, m), q2(7, m), g(7, m);

@@ -173,6 +173,7 @@ namespace kef
             const bool tty = isatty(STDERR_FILENO) != 0;
             const unsigned int every = std::max(1u, options.steps / 20);
             ompl_kef::field::TrainingProgress last;
+            unsigned int anchorsReported = 0;
             auto progress = [&](const ompl_kef::field::TrainingProgress &p)
             {
                 last = p;
@@ -181,6 +182,31 @@ namespace kef
                     return;
                 }
                 char line[256];
+                if (p.step == 0)
+                {
+                    // The anchor phase: a tenth at a time on plain output, every geodesic on a terminal.
+                    const unsigned int tenth = std::max(1u, p.anchorsTotal / 10);
+                    const bool last = p.anchorsDone == p.anchorsTotal;
+                    if (tty)
+                    {
+                        const int width = 30;
+                        const int filled =
+                            static_cast<int>(width * static_cast<double>(p.anchorsDone) / std::max(1u, p.anchorsTotal));
+                        std::string bar(static_cast<std::size_t>(filled), '#');
+                        bar.resize(width, '.');
+                        std::snprintf(line, sizeof line, "\r[%s] anchor geodesics %u/%u  ETA %s ", bar.c_str(),
+                                      p.anchorsDone, p.anchorsTotal, formatDuration(p.eta).c_str());
+                        std::cerr << line << (last ? "\n" : "") << std::flush;
+                    }
+                    else if (last || p.anchorsDone / tenth > anchorsReported / tenth)
+                    {
+                        std::snprintf(line, sizeof line, "anchor geodesics %u/%u elapsed %s eta %s", p.anchorsDone,
+                                      p.anchorsTotal, formatDuration(p.elapsed).c_str(), formatDuration(p.eta).c_str());
+                        std::cerr << line << "\n" << std::flush;
+                    }
+                    anchorsReported = p.anchorsDone;
+                    return;
+                }
                 if (tty)
                 {
                     if (p.step % 10 != 0 && p.step != p.steps)

@@ -10,6 +10,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -287,8 +288,22 @@ namespace ompl_kef
             return out;
         }
 
+        namespace
+        {
+            /** True on the thread that entered the parallel region (OpenMP's thread 0), or without OpenMP. */
+            bool isCallingThread()
+            {
+#ifdef _OPENMP
+                return omp_get_thread_num() == 0;
+#else
+                return true;
+#endif
+            }
+        }  // namespace
+
         DistanceAnchors geodesicAnchors(const robots::RobotModel &robot, unsigned int geodesics, double margin,
-                                        std::uint64_t seed, unsigned int threads)
+                                        std::uint64_t seed, unsigned int threads,
+                                        const std::function<void(unsigned int)> &progress)
         {
             if (!(margin >= 0.0))
             {
@@ -324,9 +339,14 @@ namespace ompl_kef
             anchors.distance = Eigen::VectorXd::Constant(anchors.q1.cols(), -1.0);
             anchors.gradient1 = Eigen::MatrixXd::Constant(n, anchors.q1.cols(), std::nan(""));
             threads = resolveThreads(threads);
+            std::atomic<unsigned int> done{0};
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
             for (int g = 0; g < static_cast<int>(geodesics); ++g)
             {
+                if (progress && isCallingThread())
+                {
+                    progress(done.load());  // the calling thread only: the callback need not be thread-safe
+                }
                 robots::DiscreteGeodesicOptions o;
                 const robots::DiscreteGeodesicResult r = robots::minimizeDiscreteGeodesic(robot, {from[g], to[g]}, o);
                 auto data = robot.createData();
@@ -366,6 +386,11 @@ namespace ompl_kef
                         add(k, path.size() - 1);
                     }
                 }
+                ++done;
+            }
+            if (progress)
+            {
+                progress(geodesics);
             }
             // Keep the filled columns, in order.
             Eigen::Index kept = 0;
@@ -643,10 +668,24 @@ namespace ompl_kef
 
             const unsigned int threads = resolveThreads(options.threads);
             // Distance anchors, from a generator of their own so that the training pairs do not depend on them.
-            const DistanceAnchors anchors = options.anchorGeodesics > 0
-                                                ? geodesicAnchors(*robot, options.anchorGeodesics, options.anchorMargin,
-                                                                  options.seed ^ ANCHOR_SEED_SALT, threads)
-                                                : DistanceAnchors{};
+            TrainingProgress p;
+            p.steps = options.steps;
+            p.anchorsTotal = options.anchorGeodesics;
+            const auto anchorStart = std::chrono::steady_clock::now();
+            auto anchorProgress = [&](unsigned int done)
+            {
+                if (progress)
+                {
+                    p.anchorsDone = done;
+                    p.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - anchorStart).count();
+                    p.eta = done > 0 ? p.elapsed / done * (options.anchorGeodesics - done) : 0.0;
+                    progress(p);
+                }
+            };
+            const DistanceAnchors anchors =
+                options.anchorGeodesics > 0 ? geodesicAnchors(*robot, options.anchorGeodesics, options.anchorMargin,
+                                                              options.seed ^ ANCHOR_SEED_SALT, threads, anchorProgress)
+                                            : DistanceAnchors{};
             const Eigen::Index anchorCount = anchors.distance.size();
             Eigen::MatrixXd a1(n, options.anchorBatch), a2(n, options.anchorBatch);
             Eigen::MatrixXd ag(n, options.anchorBatch);
@@ -659,8 +698,6 @@ namespace ompl_kef
             Eigen::VectorXd grad, m1 = Eigen::VectorXd::Zero(theta.size()), m2 = Eigen::VectorXd::Zero(theta.size());
             constexpr double BETA1 = 0.9, BETA2 = 0.999, ADAM_EPS = 1e-8;
             const auto t0 = std::chrono::steady_clock::now();
-            TrainingProgress p;
-            p.steps = options.steps;
             for (unsigned int step = 1; step <= options.steps; ++step)
             {
                 for (unsigned int k = 0; k < B; ++k)

@@ -95,9 +95,13 @@ namespace ompl_kef
             a sub-path of a geodesic is a geodesic, so each gives its end pair and the pairs from its start to
             every 8th point and from every 8th point to its goal, with their metric lengths along the path (15
             anchors a geodesic). Deterministic for \p seed whatever \p threads (0: all cores).
+            \param[in] progress when not empty, called with the number of geodesics done, from one thread at a time
+                (the calling thread), at least once at the end with \p geodesics; it must not throw and does not change
+                the result.
             \throws ompl_kef::Exception on a joint without finite bounds or a margin that leaves no room. */
         DistanceAnchors geodesicAnchors(const robots::RobotModel &robot, unsigned int geodesics, double margin,
-                                        std::uint64_t seed, unsigned int threads = 0);
+                                        std::uint64_t seed, unsigned int threads = 0,
+                                        const std::function<void(unsigned int)> &progress = {});
 
         /** \brief The anchors' gradient loss: sqrt(mean over the columns of |grad_{q1} U(q1, q2) - g|^2 in the
             M^-1(q1) norm), g the column of \p target; columns with a non-finite target are skipped.
@@ -113,11 +117,14 @@ namespace ompl_kef
                           const Eigen::Ref<const Eigen::MatrixXd> &q2,
                           const Eigen::Ref<const Eigen::VectorXd> &distance, Eigen::VectorXd *gradient);
 
-        /** \brief Progress of a training run, reported every step. */
+        /** \brief Progress of a training run, reported every step, and before the first step while the distance
+            anchors are computed (then step is 0). */
         struct TrainingProgress
         {
             /** \brief Steps done and total. */
             unsigned int step{0}, steps{0};
+            /** \brief Anchor geodesics computed so far and in all (0 and 0 without anchors). */
+            unsigned int anchorsDone{0}, anchorsTotal{0};
             /** \brief Loss of the last batch: the root-mean-square eikonal residual (Eq. (7) / sqrt(2 n)). */
             double loss{0.0};
             /** \brief Learning rate of the last step. */
@@ -162,7 +169,8 @@ namespace ompl_kef
         /** \brief Trains a NeuralEnergyField for \p robot with Adam on the loss of Eq. (7), mixing uniform
             and Riemannian MALA pairs (Sec. III-C), plus the anchor term when options.anchorGeodesics > 0.
             Deterministic for options.seed, whatever the thread count.
-            \param[in] progress called after every step (may be empty).
+            \param[in] progress called after every step, and while the anchors are computed with step 0 (may be
+                empty).
             \throws ompl_kef::Exception on bad options, or when the batch (16 n bytes per pair) would need more than
                 half of the available memory (refused before allocating). */
         std::shared_ptr<NeuralEnergyField> trainEikonalField(
