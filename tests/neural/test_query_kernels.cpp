@@ -155,6 +155,46 @@ TEST(QueryKernels, TanhIsAccurateSaturatesAndPropagatesNaN)
     EXPECT_TRUE(std::isnan(z[2]));
 }
 
+TEST(QueryKernels, PairHalvesGiveTheSameBitsInTheRowsTheyFill)
+{
+    // PAIR_HALVES (the field's queries without grad_q2) computes only a run of whole packs over each column's
+    // half of the input rows: those rows must carry the bits of a full evaluation, for input halves that are
+    // and are not a multiple of the pack (7 joints with sin/cos: 21 rows a half; 2 joints: 6; 12 joints: 12).
+    SKIP_UNLESS_KERNELS_AVAILABLE();
+    for (unsigned int joints : {7u, 2u, 12u})
+    {
+        for (InputFeatures features : {InputFeatures::JOINTS_SIN_COS, InputFeatures::JOINTS})
+        {
+            NetworkArchitecture arch;
+            arch.joints = joints;
+            arch.hidden = {64, 64, 64};
+            arch.features = features;
+            const EikonalNetwork net = kef_test::randomNetwork(arch, 5, 0.6);
+            const std::size_t in = arch.inputSize(), F = in / 2;
+            SplitMix64 rng(9);
+            for (std::size_t C : {std::size_t(2), std::size_t(10), std::size_t(128)})
+            {
+                const auto X = randomValues(rng, in * C, 1.5);
+                std::vector<double> u(C), g(in * C), uHalf(C), gHalf(in * C, std::nan("")),
+                    scratch(net.columnScratchSize(C));
+                net.evaluateColumns(X.data(), C, u.data(), g.data(), scratch.data());
+                net.evaluateColumns(X.data(), C, uHalf.data(), gHalf.data(), scratch.data(),
+                                    EikonalNetwork::InputGradientRows::PAIR_HALVES);
+                for (std::size_t c = 0; c < C; ++c)
+                {
+                    EXPECT_EQ(uHalf[c], u[c]);
+                    const std::size_t first = c < C / 2 ? 0 : F;
+                    for (std::size_t i = first; i < first + F; ++i)
+                    {
+                        ASSERT_EQ(gHalf[c * in + i], g[c * in + i])
+                            << joints << " joints, " << in << " inputs, C = " << C << ", column " << c << ", row " << i;
+                    }
+                }
+            }
+        }
+    }
+}
+
 TEST(QueryKernels, ColumnsMatchTheTrainingPassesAndDoNotDependOnTheBatch)
 {
     SKIP_UNLESS_KERNELS_AVAILABLE();

@@ -11,8 +11,9 @@
 // The kernels are written once on GCC vector types of eight doubles; each target below compiles them to its
 // instruction set (one zmm register, two ymm or four xmm registers per pack). Every output entry is a sum over k
 // in increasing order, acc = a * b + acc, the same in the vector lanes and in the scalar remainder rows (the
-// file is built so that each of those expressions is one fused multiply-add where the target has FMA, see
-// ompl_kef/CMakeLists.txt): blocking never changes a result.
+// file is built so that each lane expression is one fused multiply-add where the target has FMA, see
+// ompl_kef/CMakeLists.txt, and the remainder rows fuse explicitly there): blocking never changes a result, so a
+// caller may compute any run of rows (QueryKernels.PairHalvesGiveTheSameBitsInTheRowsTheyFill checks it).
 
 #define OMPL_KEF_INLINE inline __attribute__((always_inline))
 
@@ -93,7 +94,11 @@ namespace ompl_kef
                     }
                 }
 
-                /** Rows not filling a pack, one scalar sum each, in the order of the vector lanes. */
+                /** Rows not filling a pack, one scalar sum each, in the order of the vector lanes and with their
+                    arithmetic: with FUSED (the FMA targets, whose lanes fuse a * b + acc) an explicit fused
+                    multiply-add, since GCC's vectoriser otherwise splits the scalar loop into vector products and
+                    in-order additions (two roundings where the lanes have one); without, a * b + s as the lanes. */
+                template <bool FUSED>
                 OMPL_KEF_INLINE void remainderRows(const double *A, std::ptrdiff_t lda, const double *B,
                                                    std::ptrdiff_t ldb, double *Y, std::ptrdiff_t ldy, int rows, int K,
                                                    int C, const double *bias)
@@ -105,7 +110,8 @@ namespace ompl_kef
                             double s = bias != nullptr ? bias[r] : 0.0;
                             for (int k = 0; k < K; ++k)
                             {
-                                s = A[r + k * lda] * B[k + j * ldb] + s;
+                                s = FUSED ? __builtin_fma(A[r + k * lda], B[k + j * ldb], s)
+                                          : A[r + k * lda] * B[k + j * ldb] + s;
                             }
                             Y[r + j * ldy] = s;
                         }
@@ -113,7 +119,7 @@ namespace ompl_kef
                 }
 
                 /** NC columns of Y: row blocks of MP packs, then single packs, then scalar rows. */
-                template <int MP, int NC>
+                template <int MP, int NC, bool FUSED>
                 OMPL_KEF_INLINE void columns(const double *A, std::ptrdiff_t lda, const double *B, std::ptrdiff_t ldb,
                                              double *Y, std::ptrdiff_t ldy, int m, int K, const double *bias)
                 {
@@ -128,14 +134,14 @@ namespace ompl_kef
                     }
                     if (i < m)
                     {
-                        remainderRows(A + i, lda, B, ldb, Y + i, ldy, m - i, K, NC,
-                                      bias != nullptr ? bias + i : nullptr);
+                        remainderRows<FUSED>(A + i, lda, B, ldb, Y + i, ldy, m - i, K, NC,
+                                             bias != nullptr ? bias + i : nullptr);
                     }
                 }
 
                 /** Column blocks of NC with MP packs of rows; the last one to three columns with MPN packs (a single
                     query has two columns: more rows per block keep enough independent sums in flight). */
-                template <int MP, int NC, int MPN>
+                template <int MP, int NC, int MPN, bool FUSED>
                 OMPL_KEF_INLINE void multiplyBlocked(const double *A, std::ptrdiff_t lda, const double *B,
                                                      std::ptrdiff_t ldb, double *Y, std::ptrdiff_t ldy, int m, int K,
                                                      int C, const double *bias)
@@ -143,15 +149,15 @@ namespace ompl_kef
                     int j = 0;
                     for (; j + NC <= C; j += NC)
                     {
-                        columns<MP, NC>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, m, K, bias);
+                        columns<MP, NC, FUSED>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, m, K, bias);
                     }
                     for (; j + 2 <= C; j += 2)
                     {
-                        columns<MPN, 2>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, m, K, bias);
+                        columns<MPN, 2, FUSED>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, m, K, bias);
                     }
                     for (; j < C; ++j)
                     {
-                        columns<MPN, 1>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, m, K, bias);
+                        columns<MPN, 1, FUSED>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, m, K, bias);
                     }
                 }
 
@@ -227,7 +233,7 @@ namespace ompl_kef
                 void multiplyPortable(const double *A, std::ptrdiff_t lda, const double *B, std::ptrdiff_t ldb,
                                       double *Y, std::ptrdiff_t ldy, int m, int K, int C, const double *bias)
                 {
-                    multiplyBlocked<1, 2, 1>(A, lda, B, ldb, Y, ldy, m, K, C, bias);
+                    multiplyBlocked<1, 2, 1, false>(A, lda, B, ldb, Y, ldy, m, K, C, bias);
                 }
 
                 void tanhPortable(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
@@ -250,7 +256,7 @@ namespace ompl_kef
                                                 std::ptrdiff_t ldb, double *Y, std::ptrdiff_t ldy, int m, int K, int C,
                                                 const double *bias)
                 {
-                    multiplyBlocked<1, 4, 2>(A, lda, B, ldb, Y, ldy, m, K, C, bias);
+                    multiplyBlocked<1, 4, 2, true>(A, lda, B, ldb, Y, ldy, m, K, C, bias);
                 }
 
                 OMPL_KEF_AVX2 void tanhAvx2(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
@@ -263,7 +269,7 @@ namespace ompl_kef
                                                     std::ptrdiff_t ldb, double *Y, std::ptrdiff_t ldy, int m, int K,
                                                     int C, const double *bias)
                 {
-                    multiplyBlocked<2, 4, 4>(A, lda, B, ldb, Y, ldy, m, K, C, bias);
+                    multiplyBlocked<2, 4, 4, true>(A, lda, B, ldb, Y, ldy, m, K, C, bias);
                 }
 
                 OMPL_KEF_AVX512 void tanhAvx512(double *Z, double *D, std::ptrdiff_t ld, int m, int C)

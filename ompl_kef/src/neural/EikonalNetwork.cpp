@@ -566,7 +566,7 @@ namespace ompl_kef
         }
 
         void EikonalNetwork::evaluateColumns(const double *X, std::size_t columns, double *u, double *gradX,
-                                             double *scratch) const
+                                             double *scratch, InputGradientRows rows) const
         {
             const int C = static_cast<int>(columns);
             const std::size_t last = widths_.size() - 1;
@@ -623,12 +623,28 @@ namespace ompl_kef
                 const int w = static_cast<int>(widths_[l]);
                 const int wPrev = static_cast<int>(widths_[l - 1]);
                 // W_l row-major is W_l^T column-major: bar_{l-1} = W_l^T bar_l.
-                double *out = l == 1 ? gradX : barNext;
-                kernels::multiply(theta_.data() + weightOffset_[l], wPrev, bar, w, out, wPrev, wPrev, w, C, nullptr);
+                const double *WT = theta_.data() + weightOffset_[l];
                 if (l == 1)
                 {
+                    // The input rows: all, or for the pair layout a run of whole packs that covers each column's
+                    // half (rows [0, m) and [wPrev - m, wPrev), m the half rounded up to 8 rows; the kernels give
+                    // an entry the same bits whatever rows are computed with it).
+                    const int m = std::min(wPrev, (wPrev / 2 + 7) / 8 * 8);
+                    if (rows == InputGradientRows::PAIR_HALVES && C % 2 == 0 && m < wPrev)
+                    {
+                        const int half = C / 2;
+                        kernels::multiply(WT, wPrev, bar, w, gradX, wPrev, m, w, half, nullptr);
+                        kernels::multiply(WT + (wPrev - m), wPrev, bar + static_cast<std::size_t>(half) * w, w,
+                                          gradX + static_cast<std::size_t>(half) * wPrev + (wPrev - m), wPrev, m, w,
+                                          half, nullptr);
+                    }
+                    else
+                    {
+                        kernels::multiply(WT, wPrev, bar, w, gradX, wPrev, wPrev, w, C, nullptr);
+                    }
                     break;
                 }
+                kernels::multiply(WT, wPrev, bar, w, barNext, wPrev, wPrev, w, C, nullptr);
                 // The layout is H_{l-1}, D_{l-1}, H_l, D_l: step back from D_l to D_{l-1}.
                 Dl = Dl - static_cast<std::size_t>(w) * columns - static_cast<std::size_t>(wPrev) * columns;
                 for (std::size_t k = 0; k < static_cast<std::size_t>(wPrev) * columns; ++k)
@@ -649,7 +665,8 @@ namespace ompl_kef
             return ws;
         }
 
-        void EikonalNetwork::batch(BatchWorkspace &ws, Eigen::Index columns, bool gradient) const
+        void EikonalNetwork::batch(BatchWorkspace &ws, Eigen::Index columns, bool gradient,
+                                   InputGradientRows rows) const
         {
             if (columns < 1 || columns > ws.x.cols() || ws.x.rows() != widths_[0] ||
                 ws.scratch.size() < static_cast<Eigen::Index>(columnScratchSize(static_cast<std::size_t>(columns))))
@@ -659,7 +676,7 @@ namespace ompl_kef
                                                               "createWorkspace() with enough capacity");
             }
             evaluateColumns(ws.x.data(), static_cast<std::size_t>(columns), ws.u.data(),
-                            gradient ? ws.gradX.data() : nullptr, ws.scratch.data());
+                            gradient ? ws.gradX.data() : nullptr, ws.scratch.data(), rows);
         }
     }  // namespace field
 }  // namespace ompl_kef

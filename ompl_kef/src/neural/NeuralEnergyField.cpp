@@ -239,7 +239,10 @@ namespace ompl_kef
             std::copy(x.data(), x.data() + F, x.data() + 3 * F);
             double u[2];
             const bool wantGradient = gradA != nullptr || gradB != nullptr;
-            network_.evaluateColumns(x.data(), 2, u, wantGradient ? g.data() : nullptr, scratch.data());
+            // Without grad_b only d/d features(a) is needed: the first half of column 0, the second of column 1.
+            network_.evaluateColumns(x.data(), 2, u, wantGradient ? g.data() : nullptr, scratch.data(),
+                                     gradB == nullptr ? EikonalNetwork::InputGradientRows::PAIR_HALVES
+                                                      : EikonalNetwork::InputGradientRows::ALL);
             if (!wantGradient)
             {
                 return combine(a, b, x.data(), x.data() + F, u[0], u[1], nullptr, nullptr, nullptr, nullptr);
@@ -467,7 +470,7 @@ namespace ompl_kef
                     std::copy(xab + F, xab + 2 * F, xba);
                     std::copy(xab, xab + F, xba + F);
                 }
-                network_.batch(ws, 2 * c, wantGradient);
+                network_.batch(ws, 2 * c, wantGradient, EikonalNetwork::InputGradientRows::PAIR_HALVES);
                 for (Eigen::Index k = 0; k < c; ++k)
                 {
                     if (!inDomain(q1.col(start + k)) || !inDomain(q2.col(start + k)))

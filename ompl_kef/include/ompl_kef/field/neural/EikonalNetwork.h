@@ -133,14 +133,28 @@ namespace ompl_kef
                 activation derivatives of every hidden layer and two adjoint buffers, per column. */
             std::size_t columnScratchSize(std::size_t columns) const;
 
+            /** \brief Which rows of grad_x u evaluateColumns() must fill. */
+            enum class InputGradientRows
+            {
+                /** \brief Every row of every column. */
+                ALL,
+                /** \brief The pair layout of NeuralEnergyField, where column k < C/2 is u(a, b) and column C/2 + k
+                    is u(b, a) with the inputs [features(a), features(b)] and [features(b), features(a)]: the first
+                    half of the rows of the first C/2 columns and the second half of the rest, d/d features(a) in
+                    both (C even). The other rows are left unspecified; the rows filled have the same bits as
+                    with ALL. */
+                PAIR_HALVES
+            };
+
             /** \brief u and, when \p gradX is not null, grad_x u of \p columns inputs at once: column k of \p X
                 (inputSize() x columns, column-major, contiguous) gives u[k] and column k of \p gradX (same
-                shape). The query path of NeuralEnergyField: matrix kernels for AVX-512, AVX2 + FMA or portable
-                code, chosen once at run time, whose entries do not depend on the number of columns, so that a
-                pair gives the same bits alone or in a batch. tanh comes from the kernels' own exp (within about
-                1e-16 of the training passes' Eigen formula, not bit-identical). \p scratch holds
-                columnScratchSize(columns) doubles. Allocation-free. */
-            void evaluateColumns(const double *X, std::size_t columns, double *u, double *gradX, double *scratch) const;
+                shape; the rows \p rows asks for). The query path of NeuralEnergyField: matrix kernels for
+                AVX-512, AVX2 + FMA or portable code, chosen once at run time, whose entries do not depend on the
+                number of columns, so that a pair gives the same bits alone or in a batch. tanh comes from the
+                kernels' own exp (within about 1e-16 of the training passes' Eigen formula, not bit-identical).
+                \p scratch holds columnScratchSize(columns) doubles. Allocation-free. */
+            void evaluateColumns(const double *X, std::size_t columns, double *u, double *gradX, double *scratch,
+                                 InputGradientRows rows = InputGradientRows::ALL) const;
 
             /** \brief Workspace of the batched passes; columns are inputs. */
             struct BatchWorkspace
@@ -158,9 +172,10 @@ namespace ompl_kef
             /** \brief A workspace for up to \p capacity inputs per batch() call. */
             BatchWorkspace createWorkspace(Eigen::Index capacity) const;
 
-            /** \brief u (and grad_x u when \p gradient) for the first \p columns columns of ws.x: evaluateColumns()
-                on the workspace. Allocation-free. */
-            void batch(BatchWorkspace &ws, Eigen::Index columns, bool gradient) const;
+            /** \brief u (and grad_x u when \p gradient, the rows \p rows asks for) for the first \p columns columns
+                of ws.x: evaluateColumns() on the workspace. Allocation-free. */
+            void batch(BatchWorkspace &ws, Eigen::Index columns, bool gradient,
+                       InputGradientRows rows = InputGradientRows::ALL) const;
 
         private:
             /** \brief Copies each W_l in column-major order into columnWeights_ (after theta_ changes). */
