@@ -209,7 +209,12 @@ namespace ompl_kef
                                              const Eigen::Ref<const Eigen::VectorXd> &v)
         {
             checkArguments(model, data, q.size());
-            checkArguments(model, data, v.size());
+            if (v.size() != q.size())
+            {
+                throw Exception("robot '" + model.name() + "'", "joint velocity has " + std::to_string(v.size()) +
+                                                                    " entries; expected " +
+                                                                    std::to_string(model.dimension()));
+            }
             detail::bodyKinematics<double>(model, q, data);
             const std::vector<TreeBody> &bodies = model.bodies();
             const int nb = static_cast<int>(bodies.size());

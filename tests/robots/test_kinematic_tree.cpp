@@ -248,6 +248,21 @@ TEST(KinematicTree, KineticEnergyRejectsAVelocityOfTheWrongSize)
         EXPECT_NE(std::string(e.what()).find("joint velocity has 3 entries; expected 5"), std::string::npos)
             << e.what();
     }
+    // The tree's own entry point says the same.
+    auto &treeData = static_cast<KinematicTreeData &>(*data);
+    EXPECT_THROW(
+        {
+            try
+            {
+                computeKineticEnergyRecursive(*model, treeData, q, Eigen::VectorXd::Zero(3));
+            }
+            catch (const ompl_kef::Exception &e)
+            {
+                EXPECT_NE(std::string(e.what()).find("joint velocity has 3 entries"), std::string::npos) << e.what();
+                throw;
+            }
+        },
+        ompl_kef::Exception);
 }
 
 TEST(KinematicTree, LinkJacobianMatchesFiniteDifferencesOfForwardKinematics)
