@@ -8,12 +8,13 @@
 #include <cstring>
 #include <string>
 
-// The kernels are written once on GCC vector types of eight doubles; each target below compiles them to its
-// instruction set (one zmm register, two ymm or four xmm registers per pack). Every output entry is a sum over k
-// in increasing order, acc = a * b + acc, the same in the vector lanes and in the scalar remainder rows (the
-// file is built so that each lane expression is one fused multiply-add where the target has FMA, see
-// ompl_kef/CMakeLists.txt, and the remainder rows fuse explicitly there): blocking never changes a result, so a
-// caller may compute any run of rows (QueryKernels.PairHalvesGiveTheSameBitsInTheRowsTheyFill checks it).
+// The kernels are written once on GCC vector types; each target below instantiates them with a pack of its
+// native width (eight doubles in a zmm register, four in a ymm, two in an xmm: GCC splits wider generic vectors
+// into pieces that go through the stack, 10-30 times slower). Every output entry is a sum over k in increasing
+// order, acc = a * b + acc, the same in the vector lanes and in the scalar remainder rows (the file is built so
+// that each lane expression is one fused multiply-add where the target has FMA, see ompl_kef/CMakeLists.txt, and
+// the remainder rows fuse explicitly there): neither blocking nor pack width changes a result, so a caller may
+// compute any run of rows (QueryKernels.PairHalvesGiveTheSameBitsInTheRowsTheyFill checks it).
 
 #define OMPL_KEF_INLINE inline __attribute__((always_inline))
 
@@ -25,18 +26,42 @@ namespace ompl_kef
         {
             namespace
             {
-                constexpr int PACK = 8;
-                typedef double Pack __attribute__((vector_size(PACK * sizeof(double))));
-                typedef long long IntPack __attribute__((vector_size(PACK * sizeof(long long))));
+                typedef double Pack8 __attribute__((vector_size(8 * sizeof(double))));
+                typedef double Pack4 __attribute__((vector_size(4 * sizeof(double))));
+                typedef double Pack2 __attribute__((vector_size(2 * sizeof(double))));
 
-                OMPL_KEF_INLINE Pack load(const double *p)
+                /** Lanes of a pack and the integer pack of the same shape. */
+                template <class V>
+                struct PackTraits;
+                template <>
+                struct PackTraits<Pack8>
                 {
-                    Pack v;
+                    static constexpr int LANES = 8;
+                    typedef long long Int __attribute__((vector_size(8 * sizeof(long long))));
+                };
+                template <>
+                struct PackTraits<Pack4>
+                {
+                    static constexpr int LANES = 4;
+                    typedef long long Int __attribute__((vector_size(4 * sizeof(long long))));
+                };
+                template <>
+                struct PackTraits<Pack2>
+                {
+                    static constexpr int LANES = 2;
+                    typedef long long Int __attribute__((vector_size(2 * sizeof(long long))));
+                };
+
+                template <class V>
+                OMPL_KEF_INLINE V load(const double *p)
+                {
+                    V v;
                     std::memcpy(&v, p, sizeof v);
                     return v;
                 }
 
-                OMPL_KEF_INLINE void store(double *p, const Pack &v)
+                template <class V>
+                OMPL_KEF_INLINE void store(double *p, const V &v)
                 {
                     std::memcpy(p, &v, sizeof v);
                 }
@@ -50,20 +75,22 @@ namespace ompl_kef
                     return to;
                 }
 
-                OMPL_KEF_INLINE Pack splat(double x)
+                template <class V>
+                OMPL_KEF_INLINE V splat(double x)
                 {
-                    return Pack{} + x;
+                    return V{} + x;
                 }
 
-                /** MP packs of rows (8 MP rows) x NC columns of Y = A B (+ bias). */
-                template <int MP, int NC>
+                /** MP packs of rows x NC columns of Y = A B (+ bias). */
+                template <class V, int MP, int NC>
                 OMPL_KEF_INLINE void block(const double *A, std::ptrdiff_t lda, const double *B, std::ptrdiff_t ldb,
                                            double *Y, std::ptrdiff_t ldy, int K, const double *bias)
                 {
-                    Pack acc[MP][NC];
+                    constexpr int L = PackTraits<V>::LANES;
+                    V acc[MP][NC];
                     for (int p = 0; p < MP; ++p)
                     {
-                        const Pack b0 = bias != nullptr ? load(bias + p * PACK) : Pack{};
+                        const V b0 = bias != nullptr ? load<V>(bias + p * L) : V{};
                         for (int j = 0; j < NC; ++j)
                         {
                             acc[p][j] = b0;
@@ -71,10 +98,10 @@ namespace ompl_kef
                     }
                     for (int k = 0; k < K; ++k)
                     {
-                        Pack a[MP];
+                        V a[MP];
                         for (int p = 0; p < MP; ++p)
                         {
-                            a[p] = load(A + k * lda + p * PACK);
+                            a[p] = load<V>(A + k * lda + p * L);
                         }
                         for (int j = 0; j < NC; ++j)
                         {
@@ -89,59 +116,100 @@ namespace ompl_kef
                     {
                         for (int p = 0; p < MP; ++p)
                         {
-                            store(Y + j * ldy + p * PACK, acc[p][j]);
+                            store(Y + j * ldy + p * L, acc[p][j]);
                         }
                     }
+                }
+
+                template <bool FUSED>
+                OMPL_KEF_INLINE double multiplyAdd(double a, double b, double s)
+                {
+                    return FUSED ? __builtin_fma(a, b, s) : a * b + s;
                 }
 
                 /** Rows not filling a pack, one scalar sum each, in the order of the vector lanes and with their
                     arithmetic: with FUSED (the FMA targets, whose lanes fuse a * b + acc) an explicit fused
                     multiply-add, since GCC's vectoriser otherwise splits the scalar loop into vector products and
-                    in-order additions (two roundings where the lanes have one); without, a * b + s as the lanes. */
+                    in-order additions (two roundings where the lanes have one); without, a * b + s as the lanes.
+                    Four columns at a time, so that four independent sums are in flight (the output layer is one
+                    row: its sums would otherwise wait on each other's latency; 64 x 128 sums took 7.4 us one
+                    column at a time, 2.2 us four at a time). */
                 template <bool FUSED>
                 OMPL_KEF_INLINE void remainderRows(const double *A, std::ptrdiff_t lda, const double *B,
                                                    std::ptrdiff_t ldb, double *Y, std::ptrdiff_t ldy, int rows, int K,
                                                    int C, const double *bias)
                 {
-                    for (int j = 0; j < C; ++j)
+                    int j = 0;
+                    for (; j + 4 <= C; j += 4)
+                    {
+                        for (int r = 0; r < rows; ++r)
+                        {
+                            const double s0 = bias != nullptr ? bias[r] : 0.0;
+                            double s[4] = {s0, s0, s0, s0};
+                            for (int k = 0; k < K; ++k)
+                            {
+                                const double a = A[r + k * lda];
+                                for (int c = 0; c < 4; ++c)
+                                {
+                                    s[c] = multiplyAdd<FUSED>(a, B[k + (j + c) * ldb], s[c]);
+                                }
+                            }
+                            for (int c = 0; c < 4; ++c)
+                            {
+                                Y[r + (j + c) * ldy] = s[c];
+                            }
+                        }
+                    }
+                    for (; j < C; ++j)
                     {
                         for (int r = 0; r < rows; ++r)
                         {
                             double s = bias != nullptr ? bias[r] : 0.0;
                             for (int k = 0; k < K; ++k)
                             {
-                                s = FUSED ? __builtin_fma(A[r + k * lda], B[k + j * ldb], s)
-                                          : A[r + k * lda] * B[k + j * ldb] + s;
+                                s = multiplyAdd<FUSED>(A[r + k * lda], B[k + j * ldb], s);
                             }
                             Y[r + j * ldy] = s;
                         }
                     }
                 }
 
-                /** NC columns of Y: row blocks of MP packs, then single packs, then scalar rows. */
-                template <int MP, int NC, bool FUSED>
-                OMPL_KEF_INLINE void columns(const double *A, std::ptrdiff_t lda, const double *B, std::ptrdiff_t ldb,
-                                             double *Y, std::ptrdiff_t ldy, int m, int K, const double *bias)
+                /** The rows of Y that fill packs, in NC columns: row blocks of MP packs, then one block of the
+                    packs left (so that they too share each load of B). */
+                template <class V, int MP, int NC>
+                OMPL_KEF_INLINE void packRows(const double *A, std::ptrdiff_t lda, const double *B, std::ptrdiff_t ldb,
+                                              double *Y, std::ptrdiff_t ldy, int m, int K, const double *bias)
                 {
+                    constexpr int L = PackTraits<V>::LANES;
                     int i = 0;
-                    for (; i + MP * PACK <= m; i += MP * PACK)
+                    for (; i + MP * L <= m; i += MP * L)
                     {
-                        block<MP, NC>(A + i, lda, B, ldb, Y + i, ldy, K, bias != nullptr ? bias + i : nullptr);
+                        block<V, MP, NC>(A + i, lda, B, ldb, Y + i, ldy, K, bias != nullptr ? bias + i : nullptr);
                     }
-                    for (; i + PACK <= m; i += PACK)
+                    const int packs = (m - i) / L;
+                    const double *b = bias != nullptr ? bias + i : nullptr;
+                    if (MP > 3 && packs == 3)
                     {
-                        block<1, NC>(A + i, lda, B, ldb, Y + i, ldy, K, bias != nullptr ? bias + i : nullptr);
+                        block<V, (MP > 3 ? 3 : 1), NC>(A + i, lda, B, ldb, Y + i, ldy, K, b);
                     }
-                    if (i < m)
+                    else if (MP > 2 && packs == 2)
                     {
-                        remainderRows<FUSED>(A + i, lda, B, ldb, Y + i, ldy, m - i, K, NC,
-                                             bias != nullptr ? bias + i : nullptr);
+                        block<V, (MP > 2 ? 2 : 1), NC>(A + i, lda, B, ldb, Y + i, ldy, K, b);
+                    }
+                    else
+                    {
+                        for (int p = 0; p < packs; ++p)
+                        {
+                            block<V, 1, NC>(A + i + p * L, lda, B, ldb, Y + i + p * L, ldy, K,
+                                            b != nullptr ? b + p * L : nullptr);
+                        }
                     }
                 }
 
                 /** Column blocks of NC with MP packs of rows; the last one to three columns with MPN packs (a single
-                    query has two columns: more rows per block keep enough independent sums in flight). */
-                template <int MP, int NC, int MPN, bool FUSED>
+                    query has two columns: more rows per block keep enough independent sums in flight); then the
+                    rows that do not fill a pack, over all columns. */
+                template <class V, int MP, int NC, int MPN, bool FUSED>
                 OMPL_KEF_INLINE void multiplyBlocked(const double *A, std::ptrdiff_t lda, const double *B,
                                                      std::ptrdiff_t ldb, double *Y, std::ptrdiff_t ldy, int m, int K,
                                                      int C, const double *bias)
@@ -149,32 +217,41 @@ namespace ompl_kef
                     int j = 0;
                     for (; j + NC <= C; j += NC)
                     {
-                        columns<MP, NC, FUSED>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, m, K, bias);
+                        packRows<V, MP, NC>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, m, K, bias);
                     }
                     for (; j + 2 <= C; j += 2)
                     {
-                        columns<MPN, 2, FUSED>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, m, K, bias);
+                        packRows<V, MPN, 2>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, m, K, bias);
                     }
                     for (; j < C; ++j)
                     {
-                        columns<MPN, 1, FUSED>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, m, K, bias);
+                        packRows<V, MPN, 1>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, m, K, bias);
+                    }
+                    constexpr int L = PackTraits<V>::LANES;
+                    const int filled = m / L * L;
+                    if (filled < m)
+                    {
+                        remainderRows<FUSED>(A + filled, lda, B, ldb, Y + filled, ldy, m - filled, K, C,
+                                             bias != nullptr ? bias + filled : nullptr);
                     }
                 }
 
                 /** tanh z = 1 - 2 / (exp(2 z) + 1), exp by 2^n times a degree-12 Taylor polynomial on
                     |r| <= ln(2) / 2 (truncation below 2e-16); 2 z is clamped to [-40, 40], where tanh is +-1 in
-                    double precision. */
-                OMPL_KEF_INLINE Pack tanhPack(Pack z)
+                    double precision. Lane by lane the same arithmetic whatever the pack's width. */
+                template <class V>
+                OMPL_KEF_INLINE V tanhPack(V z)
                 {
-                    Pack x = 2.0 * z;
-                    x = x > splat(40.0) ? splat(40.0) : x;
-                    x = x < splat(-40.0) ? splat(-40.0) : x;
-                    const Pack magic = splat(6755399441055744.0);  // 1.5 * 2^52: adding it rounds to an integer
-                    const Pack t = x * 1.4426950408889634 + magic;
-                    const Pack n = t - magic;
+                    typedef typename PackTraits<V>::Int I;
+                    V x = 2.0 * z;
+                    x = x > splat<V>(40.0) ? splat<V>(40.0) : x;
+                    x = x < splat<V>(-40.0) ? splat<V>(-40.0) : x;
+                    const V magic = splat<V>(6755399441055744.0);  // 1.5 * 2^52: adding it rounds to an integer
+                    const V t = x * 1.4426950408889634 + magic;
+                    const V n = t - magic;
                     // r = x - n ln 2 in two parts (Cody-Waite; n ln2_hi is exact for |n| <= 58).
-                    const Pack r = (x - n * 0.693145751953125) - n * 1.42860682030941723212e-6;
-                    Pack p = splat(1.0 / 479001600.0);
+                    const V r = (x - n * 0.693145751953125) - n * 1.42860682030941723212e-6;
+                    V p = splat<V>(1.0 / 479001600.0);
                     p = p * r + 1.0 / 39916800.0;
                     p = p * r + 1.0 / 3628800.0;
                     p = p * r + 1.0 / 362880.0;
@@ -188,21 +265,23 @@ namespace ompl_kef
                     p = p * r + 1.0;
                     p = p * r + 1.0;
                     // 2^n from the integer in t's low mantissa bits.
-                    const IntPack e = ((bitCast<IntPack>(t) - bitCast<IntPack>(magic)) + 1023) << 52;
-                    const Pack ex = p * bitCast<Pack>(e);
+                    const I e = ((bitCast<I>(t) - bitCast<I>(magic)) + 1023) << 52;
+                    const V ex = p * bitCast<V>(e);
                     return 1.0 - 2.0 / (ex + 1.0);
                 }
 
+                template <class V>
                 OMPL_KEF_INLINE void tanhColumns(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
                 {
+                    constexpr int L = PackTraits<V>::LANES;
                     for (int j = 0; j < C; ++j)
                     {
                         double *z = Z + j * ld;
                         double *d = D != nullptr ? D + j * ld : nullptr;
                         int i = 0;
-                        for (; i + PACK <= m; i += PACK)
+                        for (; i + L <= m; i += L)
                         {
-                            const Pack h = tanhPack(load(z + i));
+                            const V h = tanhPack(load<V>(z + i));
                             store(z + i, h);
                             if (d != nullptr)
                             {
@@ -212,9 +291,9 @@ namespace ompl_kef
                         if (i < m)
                         {
                             // The last entries go through the same pack (padded), so every entry has one formula.
-                            double buffer[PACK] = {};
+                            double buffer[L] = {};
                             std::memcpy(buffer, z + i, sizeof(double) * static_cast<std::size_t>(m - i));
-                            const Pack h = tanhPack(load(buffer));
+                            const V h = tanhPack(load<V>(buffer));
                             store(buffer, h);
                             std::memcpy(z + i, buffer, sizeof(double) * static_cast<std::size_t>(m - i));
                             if (d != nullptr)
@@ -230,15 +309,16 @@ namespace ompl_kef
                                             std::ptrdiff_t, int, int, int, const double *);
                 using TanhFn = void (*)(double *, double *, std::ptrdiff_t, int, int);
 
+                // Portable: a pack of two doubles (an SSE2 register on x86-64, NEON on AArch64); 4 x 4 blocks.
                 void multiplyPortable(const double *A, std::ptrdiff_t lda, const double *B, std::ptrdiff_t ldb,
                                       double *Y, std::ptrdiff_t ldy, int m, int K, int C, const double *bias)
                 {
-                    multiplyBlocked<1, 2, 1, false>(A, lda, B, ldb, Y, ldy, m, K, C, bias);
+                    multiplyBlocked<Pack2, 2, 4, 4, false>(A, lda, B, ldb, Y, ldy, m, K, C, bias);
                 }
 
                 void tanhPortable(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
                 {
-                    tanhColumns(Z, D, ld, m, C);
+                    tanhColumns<Pack2>(Z, D, ld, m, C);
                 }
 
                 struct Implementation
@@ -251,30 +331,34 @@ namespace ompl_kef
 #if defined(__GNUC__) && defined(__x86_64__)
 #define OMPL_KEF_AVX2 __attribute__((target("avx2,fma")))
 #define OMPL_KEF_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl,avx2,fma")))
-                // AVX2: a pack is two ymm registers; 8 x 4 blocks keep 8 sums in flight (16 registers in all).
+                // AVX2: a pack is one ymm register; 8 x 4 blocks keep 8 sums in flight (11 of the 16 registers). With
+                // packs of eight doubles (two ymm each, this file's first version) GCC moved every pack through the
+                // stack: 64 x 64 times 64 x 128 took 196 us, now 21.9 us.
                 OMPL_KEF_AVX2 void multiplyAvx2(const double *A, std::ptrdiff_t lda, const double *B,
                                                 std::ptrdiff_t ldb, double *Y, std::ptrdiff_t ldy, int m, int K, int C,
                                                 const double *bias)
                 {
-                    multiplyBlocked<1, 4, 2, true>(A, lda, B, ldb, Y, ldy, m, K, C, bias);
+                    multiplyBlocked<Pack4, 2, 4, 4, true>(A, lda, B, ldb, Y, ldy, m, K, C, bias);
                 }
 
                 OMPL_KEF_AVX2 void tanhAvx2(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
                 {
-                    tanhColumns(Z, D, ld, m, C);
+                    tanhColumns<Pack4>(Z, D, ld, m, C);
                 }
 
-                // AVX-512: a pack is one zmm register; 16 x 4 blocks keep 8 sums in flight, 32 x 2 blocks too.
+                // AVX-512: a pack is one zmm register; 32 x 6 blocks keep 24 sums in flight and load 10 registers per
+                // 24 multiply-adds (64 x 64 times 64 x 128: 11.3 us, against 13.9 us for the 16 x 4 blocks that
+                // loaded 6 per 8); 32 x 2 blocks for single queries, 8 sums.
                 OMPL_KEF_AVX512 void multiplyAvx512(const double *A, std::ptrdiff_t lda, const double *B,
                                                     std::ptrdiff_t ldb, double *Y, std::ptrdiff_t ldy, int m, int K,
                                                     int C, const double *bias)
                 {
-                    multiplyBlocked<2, 4, 4, true>(A, lda, B, ldb, Y, ldy, m, K, C, bias);
+                    multiplyBlocked<Pack8, 4, 6, 4, true>(A, lda, B, ldb, Y, ldy, m, K, C, bias);
                 }
 
                 OMPL_KEF_AVX512 void tanhAvx512(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
                 {
-                    tanhColumns(Z, D, ld, m, C);
+                    tanhColumns<Pack8>(Z, D, ld, m, C);
                 }
 #endif
 
