@@ -75,12 +75,13 @@ TEST(QueryKernels, MultiplyMatchesTheNaiveProductForEveryShape)
 {
     SKIP_UNLESS_KERNELS_AVAILABLE();
     SplitMix64 rng(5);
-    // Row counts around the pack (8) and block (16, 32) sizes, column counts around the block of 4.
-    for (int m : {1, 3, 8, 12, 17, 42, 64, 70})
+    // Row counts around the packs (2, 4, 8) and blocks (up to 4 packs), column counts around the blocks (4 and
+    // 6 columns, the last one or two, four remainder columns at a time).
+    for (int m : {1, 3, 8, 12, 16, 17, 24, 42, 64, 70})
     {
         for (int K : {1, 5, 64})
         {
-            for (int C : {1, 2, 3, 4, 5, 9})
+            for (int C : {1, 2, 3, 4, 5, 6, 7, 9, 13})
             {
                 for (bool withBias : {false, true})
                 {
@@ -93,6 +94,15 @@ TEST(QueryKernels, MultiplyMatchesTheNaiveProductForEveryShape)
                                       withBias ? bias.data() : nullptr);
                     for (int j = 0; j < C; ++j)
                     {
+                        // Each column alone gives the same bits: the blocking never changes a result.
+                        std::vector<double> y1(static_cast<std::size_t>(m));
+                        kernels::multiply(A.data(), lda, B.data() + j * ldb, ldb, y1.data(), m, m, K, 1,
+                                          withBias ? bias.data() : nullptr);
+                        for (int i = 0; i < m; ++i)
+                        {
+                            ASSERT_EQ(y1[static_cast<std::size_t>(i)], Y[static_cast<std::size_t>(i + j * ldy)])
+                                << m << " x " << K << " x " << C << " (" << i << ", " << j << ")";
+                        }
                         for (int i = 0; i < ldy; ++i)
                         {
                             const double y = Y[static_cast<std::size_t>(i + j * ldy)];
