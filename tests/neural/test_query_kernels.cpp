@@ -165,6 +165,85 @@ TEST(QueryKernels, TanhIsAccurateSaturatesAndPropagatesNaN)
     EXPECT_TRUE(std::isnan(z[2]));
 }
 
+namespace
+{
+    /** |a - b| in units of the last place of the larger magnitude (both finite). */
+    double ulpsBetween(double a, double b)
+    {
+        if (a == b)
+        {
+            return 0.0;
+        }
+        const double big = std::max(std::abs(a), std::abs(b));
+        return std::abs(a - b) / (big - std::nextafter(big, 0.0));
+    }
+}  // namespace
+
+TEST(QueryKernels, SinCosIsWithinAnUlpAndTheSameBitsWhereverAValueStands)
+{
+    SKIP_UNLESS_KERNELS_AVAILABLE();
+    SplitMix64 rng(9);
+    // Joint angles and beyond: uniform in [-20, 20], near multiples of pi / 4 (quadrant edges), tiny and huge.
+    std::vector<double> x = randomValues(rng, 20000, 20.0);
+    for (int k = -40; k <= 40; ++k)
+    {
+        const double edge = k * M_PI / 4.0;
+        for (double d : {0.0, 1e-12, -1e-12, 1e-6, -1e-6})
+        {
+            x.push_back(edge + d);
+        }
+    }
+    for (double v : {0.0, -0.0, 1e-300, -1e-17, 1e5, -1e5, 99999.9, 1e5 + 0.01, 3e7, -1e300})
+    {
+        x.push_back(v);
+    }
+    const int count = static_cast<int>(x.size());
+    std::vector<double> s(x.size()), c(x.size());
+    kernels::sinCos(x.data(), s.data(), c.data(), count);
+    double worstSin = 0.0, worstCos = 0.0;
+    for (int i = 0; i < count; ++i)
+    {
+        const auto k = static_cast<std::size_t>(i);
+        worstSin = std::max(worstSin, ulpsBetween(s[k], std::sin(x[k])));
+        worstCos = std::max(worstCos, ulpsBetween(c[k], std::cos(x[k])));
+        ASSERT_LE(std::abs(s[k]), 1.0);
+        ASSERT_LE(std::abs(c[k]), 1.0);
+    }
+    // Within an ulp of glibc's (itself within an ulp of the exact value): two ulps apart at most.
+    RecordProperty("worst_sin_ulps", std::to_string(worstSin));
+    RecordProperty("worst_cos_ulps", std::to_string(worstCos));
+    EXPECT_LE(worstSin, 2.0);
+    EXPECT_LE(worstCos, 2.0);
+    EXPECT_EQ(s[x.size() - 10], 0.0);  // sin 0 (the sign of sin(-0) is not kept)
+    EXPECT_EQ(c[x.size() - 10], 1.0);
+    // Every value alone, and at odd offsets (other lanes, the padded last pack), gives the same bits.
+    for (int i = 0; i < count; i += 37)
+    {
+        double s1, c1;
+        kernels::sinCos(&x[static_cast<std::size_t>(i)], &s1, &c1, 1);
+        ASSERT_EQ(s1, s[static_cast<std::size_t>(i)]) << x[static_cast<std::size_t>(i)];
+        ASSERT_EQ(c1, c[static_cast<std::size_t>(i)]) << x[static_cast<std::size_t>(i)];
+        if (i + 11 <= count)
+        {
+            double s11[11], c11[11];
+            kernels::sinCos(&x[static_cast<std::size_t>(i)], s11, c11, 11);
+            for (int j = 0; j < 11; ++j)
+            {
+                ASSERT_EQ(s11[j], s[static_cast<std::size_t>(i + j)]);
+                ASSERT_EQ(c11[j], c[static_cast<std::size_t>(i + j)]);
+            }
+        }
+    }
+    const double special[3] = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                               std::numeric_limits<double>::quiet_NaN()};
+    double ss[3], cs[3];
+    kernels::sinCos(special, ss, cs, 3);
+    for (int i = 0; i < 3; ++i)
+    {
+        EXPECT_TRUE(std::isnan(ss[i]) && std::isnan(cs[i])) << special[i];
+    }
+}
+
 TEST(QueryKernels, PairHalvesGiveTheSameBitsInTheRowsTheyFill)
 {
     // PAIR_HALVES (the field's queries without grad_q2) computes only a run of whole packs over each column's

@@ -4,6 +4,7 @@
 
 #include <ompl_kef/Exception.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -305,9 +306,84 @@ namespace ompl_kef
                     }
                 }
 
+                /** sin x and cos x for |x| <= SINCOS_FAST_LIMIT: x = n pi/2 + r, |r| <= pi/4, by Cody-Waite in three
+                    parts (fdlibm's pi/2 split, 33 + 33 + 53 bits: n pi/2_1 and n pi/2_2 exact for |n| < 2^20), then
+                    fdlibm's kernel polynomials for sin r and cos r (errors below one ulp) and the quadrant's swap and
+                    signs. Lane by lane the same arithmetic whatever the pack's width. */
+                constexpr double SINCOS_FAST_LIMIT = 1e5;
+
+                template <class V>
+                OMPL_KEF_INLINE void sinCosPack(V x, V &sinX, V &cosX)
+                {
+                    typedef typename PackTraits<V>::Int I;
+                    const V magic = splat<V>(6755399441055744.0);        // 1.5 * 2^52: adding it rounds to an integer
+                    const V t = x * 6.36619772367581382433e-01 + magic;  // x 2 / pi
+                    const V n = t - magic;
+                    const V r = ((x - n * 1.57079632673412561417e+00) - n * 6.07710050630396597660e-11) -
+                                n * 2.02226624879595063154e-21;
+                    const V z = r * r;
+                    const V ps = (((z * 1.58969099521155010221e-10 + -2.50507602534068634195e-08) * z +
+                                   2.75573137070700676789e-06) *
+                                      z +
+                                  -1.98412698298579493134e-04) *
+                                     z +
+                                 8.33333333332248946124e-03;
+                    const V sinR = r + (z * r) * (ps * z + -1.66666666666666324348e-01);
+                    const V z2 = z * z;
+                    const V pc = z * ((z * 2.48015872894767294178e-05 + -1.38888888888741095749e-03) * z +
+                                      4.16666666666666019037e-02) +
+                                 (z2 * z2) * ((z * -1.13596475577881948265e-11 + 2.08757232129817482790e-09) * z +
+                                              -2.75573143513906633035e-07);
+                    const V hz = 0.5 * z;
+                    const V w = 1.0 - hz;
+                    const V cosR = w + (((1.0 - w) - hz) + z * pc);
+                    // Quadrant q = n mod 4: sin x = sin r, cos r, -sin r, -cos r; cos x = cos r, -sin r, -cos r, sin r.
+                    const I q = bitCast<I>(t) - bitCast<I>(magic);
+                    const I swap = (q & 1) != 0;
+                    const V s = swap ? cosR : sinR;
+                    const V c = swap ? sinR : cosR;
+                    sinX = bitCast<V>(bitCast<I>(s) ^ ((q & 2) << 62));
+                    cosX = bitCast<V>(bitCast<I>(c) ^ (((q + 1) & 2) << 62));
+                }
+
+                template <class V>
+                OMPL_KEF_INLINE void sinCosEntries(const double *x, double *sinX, double *cosX, int count)
+                {
+                    constexpr int L = PackTraits<V>::LANES;
+                    int i = 0;
+                    for (; i + L <= count; i += L)
+                    {
+                        V s, c;
+                        sinCosPack(load<V>(x + i), s, c);
+                        store(sinX + i, s);
+                        store(cosX + i, c);
+                    }
+                    if (i < count)
+                    {
+                        double buffer[L] = {};
+                        const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(count - i);
+                        std::memcpy(buffer, x + i, bytes);
+                        V s, c;
+                        sinCosPack(load<V>(buffer), s, c);
+                        store(buffer, s);
+                        std::memcpy(sinX + i, buffer, bytes);
+                        store(buffer, c);
+                        std::memcpy(cosX + i, buffer, bytes);
+                    }
+                    for (i = 0; i < count; ++i)
+                    {
+                        if (!(std::abs(x[i]) <= SINCOS_FAST_LIMIT))  // large, infinite or NaN: the library's
+                        {
+                            sinX[i] = std::sin(x[i]);
+                            cosX[i] = std::cos(x[i]);
+                        }
+                    }
+                }
+
                 using MultiplyFn = void (*)(const double *, std::ptrdiff_t, const double *, std::ptrdiff_t, double *,
                                             std::ptrdiff_t, int, int, int, const double *);
                 using TanhFn = void (*)(double *, double *, std::ptrdiff_t, int, int);
+                using SinCosFn = void (*)(const double *, double *, double *, int);
 
                 // Portable: a pack of two doubles (an SSE2 register on x86-64, NEON on AArch64); 4 x 4 blocks.
                 void multiplyPortable(const double *A, std::ptrdiff_t lda, const double *B, std::ptrdiff_t ldb,
@@ -321,10 +397,16 @@ namespace ompl_kef
                     tanhColumns<Pack2>(Z, D, ld, m, C);
                 }
 
+                void sinCosPortable(const double *x, double *sinX, double *cosX, int count)
+                {
+                    sinCosEntries<Pack2>(x, sinX, cosX, count);
+                }
+
                 struct Implementation
                 {
                     MultiplyFn multiply;
                     TanhFn tanh;
+                    SinCosFn sinCos;
                     const char *name;
                 };
 
@@ -346,6 +428,11 @@ namespace ompl_kef
                     tanhColumns<Pack4>(Z, D, ld, m, C);
                 }
 
+                OMPL_KEF_AVX2 void sinCosAvx2(const double *x, double *sinX, double *cosX, int count)
+                {
+                    sinCosEntries<Pack4>(x, sinX, cosX, count);
+                }
+
                 // AVX-512: a pack is one zmm register; 32 x 6 blocks keep 24 sums in flight and load 10 registers per
                 // 24 multiply-adds (64 x 64 times 64 x 128: 11.3 us, against 13.9 us for the 16 x 4 blocks that
                 // loaded 6 per 8); 32 x 2 blocks for single queries, 8 sums.
@@ -359,6 +446,11 @@ namespace ompl_kef
                 OMPL_KEF_AVX512 void tanhAvx512(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
                 {
                     tanhColumns<Pack8>(Z, D, ld, m, C);
+                }
+
+                OMPL_KEF_AVX512 void sinCosAvx512(const double *x, double *sinX, double *cosX, int count)
+                {
+                    sinCosEntries<Pack8>(x, sinX, cosX, count);
                 }
 #endif
 
@@ -383,14 +475,14 @@ namespace ompl_kef
 #if defined(__GNUC__) && defined(__x86_64__)
                     if (std::strcmp(name, "avx512") == 0)
                     {
-                        return {multiplyAvx512, tanhAvx512, "avx512"};
+                        return {multiplyAvx512, tanhAvx512, sinCosAvx512, "avx512"};
                     }
                     if (std::strcmp(name, "avx2") == 0)
                     {
-                        return {multiplyAvx2, tanhAvx2, "avx2"};
+                        return {multiplyAvx2, tanhAvx2, sinCosAvx2, "avx2"};
                     }
 #endif
-                    return {multiplyPortable, tanhPortable, "portable"};
+                    return {multiplyPortable, tanhPortable, sinCosPortable, "portable"};
                 }
 
                 /** The best the CPU has, or the one OMPL_KEF_KERNELS names (tests run each; a way to rule the
@@ -437,6 +529,11 @@ namespace ompl_kef
             void tanhInPlace(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
             {
                 chosen().tanh(Z, D, ld, m, C);
+            }
+
+            void sinCos(const double *x, double *sinX, double *cosX, int count)
+            {
+                chosen().sinCos(x, sinX, cosX, count);
             }
 
             const char *implementation()

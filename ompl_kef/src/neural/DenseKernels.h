@@ -25,6 +25,11 @@ namespace ompl_kef
                 complement 1 - |tanh|, the formula 1 - 2 / (exp(2 z) + 1). */
             void tanhInPlace(double *Z, double *D, std::ptrdiff_t ld, int m, int C);
 
+            /** sin and cos of \p count values, within an ulp of the correctly rounded ones (fdlibm's polynomials
+                after a three-part reduction by pi/2; beyond |x| = 1e5, and for infinities and NaN, std::sin and
+                std::cos). An entry gets the same bits wherever it stands among the values. */
+            void sinCos(const double *x, double *sinX, double *cosX, int count);
+
             /** Name of the implementation in use: "avx512", "avx2" or "portable" (the best the CPU has, unless the
                 environment variable OMPL_KEF_KERNELS names one). \throws ompl_kef::Exception when
                 OMPL_KEF_KERNELS names an unknown implementation or one the CPU lacks (so does every kernel). */

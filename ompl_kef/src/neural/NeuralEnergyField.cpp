@@ -9,6 +9,8 @@
 #include <cmath>
 #include <limits>
 
+#include "DenseKernels.h"
+
 namespace ompl_kef
 {
     namespace field
@@ -203,6 +205,33 @@ namespace ompl_kef
             }
         }
 
+        void NeuralEnergyField::pairFeatures(const double *a, const double *b, double *x) const
+        {
+            const Eigen::Index n = lower_.size();
+            const unsigned int F = network_.architecture().featuresPerConfiguration();
+            std::array<double, 2 * MAX_NETWORK_WIDTH> ab, sinAb, cosAb;
+            for (Eigen::Index i = 0; i < n; ++i)
+            {
+                x[i] = (a[i] - centre_[i]) / halfRange_[i];
+                x[F + i] = (b[i] - centre_[i]) / halfRange_[i];
+                ab[static_cast<std::size_t>(i)] = a[i];
+                ab[static_cast<std::size_t>(n + i)] = b[i];
+            }
+            if (network_.architecture().features != InputFeatures::JOINTS_SIN_COS)
+            {
+                return;
+            }
+            kernels::sinCos(ab.data(), sinAb.data(), cosAb.data(), static_cast<int>(2 * n));
+            for (Eigen::Index i = 0; i < n; ++i)
+            {
+                const auto ia = static_cast<std::size_t>(i), ib = static_cast<std::size_t>(n + i);
+                x[n + i] = sinAb[ia];
+                x[2 * n + i] = cosAb[ia];
+                x[F + n + i] = sinAb[ib];
+                x[F + 2 * n + i] = cosAb[ib];
+            }
+        }
+
         void NeuralEnergyField::featureJacobianTimes(const double *q, const double *w, double *fDot) const
         {
             const Eigen::Index n = lower_.size();
@@ -233,8 +262,7 @@ namespace ompl_kef
             const unsigned int F = network_.architecture().featuresPerConfiguration();
             std::array<double, 2 * MAX_NETWORK_WIDTH> x, g;
             std::array<double, MAX_QUERY_SCRATCH> scratch;
-            features(a, x.data());
-            features(b, x.data() + F);
+            pairFeatures(a, b, x.data());
             std::copy(x.data() + F, x.data() + 2 * F, x.data() + 2 * F);
             std::copy(x.data(), x.data() + F, x.data() + 3 * F);
             double u[2];
@@ -465,8 +493,7 @@ namespace ompl_kef
                         b[static_cast<std::size_t>(i)] = q2(i, start + k);
                     }
                     double *xab = ws.x.col(k).data(), *xba = ws.x.col(c + k).data();
-                    features(a.data(), xab);
-                    features(b.data(), xab + F);
+                    pairFeatures(a.data(), b.data(), xab);
                     std::copy(xab + F, xab + 2 * F, xba);
                     std::copy(xab, xab + F, xba + F);
                 }

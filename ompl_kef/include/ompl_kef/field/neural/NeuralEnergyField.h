@@ -129,7 +129,9 @@ namespace ompl_kef
             bool inDomain(const Eigen::Ref<const Eigen::VectorXd> &q) const;
 
             /** \brief The input features of one configuration (architecture().featuresPerConfiguration()
-                entries): (q - centre) / half-range, and sin q, cos q when enabled. */
+                entries): (q - centre) / half-range, and sin q, cos q when enabled (by std::sin and std::cos: the
+                features the training sees; the queries compute sin and cos by their vectorised kernel, within an
+                ulp of these, which keeps a trained model's bits independent of the query code). */
             void features(const double *q, double *f) const;
 
             /** \brief Feature tangent: f_dot = (d features / d q) * \p w. */
@@ -146,6 +148,11 @@ namespace ompl_kef
                 \p fb are the features of a and b. */
             double combine(const double *a, const double *b, const double *fa, const double *fb, double u1, double u2,
                            const double *g1, const double *g2, double *gradA, double *gradB) const;
+
+            /** \brief The queries' features of a (at \p x) and b (at \p x + featuresPerConfiguration()): those of
+                features(), sin and cos of both configurations by one call of the vectorised kernel, so that a
+                pair gets the same bits alone or in a batch. */
+            void pairFeatures(const double *a, const double *b, double *x) const;
 
             /** \brief featureJacobianTransposeTimes() at the configuration whose features are \p f (no sin, cos). */
             void pullBackFeatures(const double *f, const double *fBar, double *qBar) const;
