@@ -7,6 +7,7 @@
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/robots/DiscreteGeodesic.h>
 #include <ompl_kef/robots/MetricLength.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -14,6 +15,7 @@
 #include <iomanip>
 #include <iostream>
 #include <ostream>
+#include <string>
 
 #include "Command.h"
 #include "Json.h"
@@ -72,6 +74,42 @@ namespace kef
             }
             return v.empty() ? std::nan("") : s / v.size();
         }
+        /** Progress of one phase on stderr: a line rewritten in place on a terminal, otherwise a plain line at
+            each tenth (logs and pipes get whole lines). */
+        class PhaseProgress
+        {
+        public:
+            PhaseProgress(std::string label, unsigned int total, bool quiet)
+                : label_(std::move(label)), total_(total), quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0)
+            {
+            }
+
+            void done(unsigned int count)
+            {
+                if (quiet_ || total_ == 0)
+                {
+                    return;
+                }
+                const unsigned int tenth = std::max(1u, total_ / 10);
+                if (tty_)
+                {
+                    std::cerr << "\r" << label_ << " " << count << "/" << total_ << (count == total_ ? "\n" : "")
+                              << std::flush;
+                }
+                else if (count == total_ || count / tenth > reported_ / tenth)
+                {
+                    std::cerr << label_ << " " << count << "/" << total_ << "\n" << std::flush;
+                }
+                reported_ = count;
+            }
+
+        private:
+            std::string label_;
+            unsigned int total_;
+            bool quiet_;
+            bool tty_;
+            unsigned int reported_{0};
+        };
     }  // namespace
 
     Command makeNeuralEvalCommand()
@@ -272,6 +310,7 @@ namespace kef
                 const ompl_kef::field::Grid grid =
                     ompl_kef::geometric::jointGrid(robot, static_cast<unsigned int>(fmGridArg));
                 ompl_kef::field::FastMarchingOptions fmOptions;  // second order, full factorisation
+                PhaseProgress progress("fast-marching sources", fmSources, args.has("quiet"));
                 for (unsigned int k = 0; k < fmSources; ++k)
                 {
                     const Eigen::VectorXd a = draw();
@@ -287,14 +326,7 @@ namespace kef
                             fmRelError.push_back(std::abs(field.value(a, b) - exact) / exact);
                         }
                     }
-                    if (!args.has("quiet"))
-                    {
-                        std::cerr << "\rfast-marching sources " << (k + 1) << "/" << fmSources << std::flush;
-                    }
-                }
-                if (!args.has("quiet"))
-                {
-                    std::cerr << "\n";
+                    progress.done(k + 1);
                 }
             }
             // Gradient flow against the straight line and the locally optimal discrete geodesic.
@@ -303,6 +335,7 @@ namespace kef
             ompl_kef::robots::DiscreteGeodesicOptions mopt;
             mopt.segments = 32;
             mopt.subdivisions = 1;
+            PhaseProgress geodesicProgress("geodesic pairs", G, args.has("quiet"));
             for (unsigned int k = 0; k < G; ++k)
             {
                 Eigen::VectorXd a(n), b(n);
@@ -328,14 +361,7 @@ namespace kef
                     gShorter += flowLength < straight ? 1 : 0;
                 }
                 gRefOverStraight.push_back(reference / straight);
-                if (!args.has("quiet"))
-                {
-                    std::cerr << "\rgeodesic pairs " << (k + 1) << "/" << G << std::flush;
-                }
-            }
-            if (G > 0 && !args.has("quiet"))
-            {
-                std::cerr << "\n";
+                geodesicProgress.done(k + 1);
             }
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             JsonObject json;
