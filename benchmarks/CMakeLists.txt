@@ -17,5 +17,7 @@ ompl_kef_add_benchmark(bench_collision bench_collision.cpp LIBS ompl_kef::collis
 target_compile_definitions(bench_collision PRIVATE OMPL_KEF_BENCHMARK_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 ompl_kef_add_benchmark(bench_neural_field bench_neural_field.cpp LIBS ompl_kef::core)
 target_compile_definitions(bench_neural_field PRIVATE OMPL_KEF_MODEL_DIR="${PROJECT_SOURCE_DIR}/models")
+# The query kernels' internal header (BM_Kernel*), as tests/ uses it.
+target_include_directories(bench_neural_field PRIVATE ${PROJECT_SOURCE_DIR}/ompl_kef/src)
 ompl_kef_add_benchmark(bench_discrete_geodesic bench_discrete_geodesic.cpp LIBS ompl_kef::robots)
 ompl_kef_add_benchmark(bench_suite bench_suite.cpp LIBS ompl_kef::planners)

@@ -4,7 +4,10 @@
 // under 2 us batched). BM_Shipped*: the shipped models of models/ as they are (their pair distance included: a
 // midpoint-metric model evaluates the robot's mass matrix, and its derivatives for gradients, per pair). The
 // others: networks of the shipped shapes (3 x 64) and wider 7-joint ones with random weights and the Euclidean
-// pair distance (the speed does not depend on the values of the weights, only on the shapes).
+// pair distance (the speed does not depend on the values of the weights, only on the shapes). BM_Kernel*: the
+// query kernels alone on the shapes of the shipped Franka model's batched pass (64 x 64 weights times 64 x 128
+// columns, tanh over 64 x 128, sin and cos of a pair's 14 angles); OMPL_KEF_KERNELS=avx512|avx2|portable picks
+// the implementation, as for the queries.
 
 #include <benchmark/benchmark.h>
 #include <ompl_kef/field/neural/NeuralEnergyField.h>
@@ -12,6 +15,9 @@
 #include <ompl_kef/field/neural/NeuralRandom.h>
 
 #include <cmath>
+#include <vector>
+
+#include "neural/DenseKernels.h"
 
 namespace
 {
@@ -205,6 +211,85 @@ namespace
         state.counters["pairs_per_s"] = benchmark::Counter(256.0, benchmark::Counter::kIsIterationInvariantRate);
     }
     BENCHMARK(BM_ShippedGradientBatch256)->DenseRange(0, 1);
+    std::vector<double> kernelValues(std::size_t count, double scale, std::uint64_t seed)
+    {
+        ompl_kef::field::SplitMix64 rng(seed);
+        std::vector<double> v(count);
+        for (double &x : v)
+        {
+            x = scale * (2.0 * rng.uniform() - 1.0);
+        }
+        return v;
+    }
+
+    void BM_KernelMultiply(benchmark::State &state)
+    {
+        const int m = static_cast<int>(state.range(0)), K = static_cast<int>(state.range(1)),
+                  C = static_cast<int>(state.range(2));
+        const auto A = kernelValues(static_cast<std::size_t>(m * K), 0.2, 1);
+        const auto B = kernelValues(static_cast<std::size_t>(K * C), 1.0, 2);
+        const auto bias = kernelValues(static_cast<std::size_t>(m), 0.1, 3);
+        std::vector<double> Y(static_cast<std::size_t>(m * C));
+        for (auto _ : state)
+        {
+            ompl_kef::field::kernels::multiply(A.data(), m, B.data(), K, Y.data(), m, m, K, C, bias.data());
+            benchmark::DoNotOptimize(Y.data());
+        }
+        state.counters["GFLOP_per_s"] =
+            benchmark::Counter(2.0 * m * K * C * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+    }
+    // Hidden layer (64 x 64), first layer (64 x 42), input gradient halves (24 x 64), output layer (1 x 64), single
+    // query (64 x 64 x 2).
+    BENCHMARK(BM_KernelMultiply)
+        ->Args({64, 64, 128})
+        ->Args({64, 42, 128})
+        ->Args({24, 64, 64})
+        ->Args({1, 64, 128})
+        ->Args({64, 64, 2})
+        ->ArgNames({"m", "K", "C"});
+
+    void BM_KernelTanh(benchmark::State &state)
+    {
+        // In place again and again: the formula has no branch, so its time does not depend on the values.
+        std::vector<double> Z = kernelValues(64 * 128, 3.0, 4), D(Z.size());
+        for (auto _ : state)
+        {
+            ompl_kef::field::kernels::tanhInPlace(Z.data(), D.data(), 64, 64, 128);
+            benchmark::DoNotOptimize(D.data());
+        }
+        state.counters["values_per_s"] =
+            benchmark::Counter(64.0 * 128.0, benchmark::Counter::kIsIterationInvariantRate);
+    }
+    BENCHMARK(BM_KernelTanh);
+
+    void BM_KernelSinCos(benchmark::State &state)
+    {
+        const auto x = kernelValues(14, 2.9, 5);
+        double s[14], c[14];
+        for (auto _ : state)
+        {
+            ompl_kef::field::kernels::sinCos(x.data(), s, c, 14);
+            benchmark::DoNotOptimize(s);
+            benchmark::DoNotOptimize(c);
+        }
+    }
+    BENCHMARK(BM_KernelSinCos);
+
+    void BM_GlibcSinCos(benchmark::State &state)
+    {
+        const auto x = kernelValues(14, 2.9, 5);
+        double s[14], c[14];
+        for (auto _ : state)
+        {
+            for (int i = 0; i < 14; ++i)
+            {
+                ::sincos(x[static_cast<std::size_t>(i)], &s[i], &c[i]);
+            }
+            benchmark::DoNotOptimize(s);
+            benchmark::DoNotOptimize(c);
+        }
+    }
+    BENCHMARK(BM_GlibcSinCos);
 }  // namespace
 
 int main(int argc, char **argv)
