@@ -178,12 +178,15 @@ TEST(KefNeuralEval, GeodesicPairsScoreTheFlowAgainstTheStraightLineAndTheDiscret
                              "--geodesic-pairs", "4", "--quiet", "--json"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
-    // Without --quiet, progress on stderr (not a terminal here): one plain line per pair (a tenth of 4), no '\r'.
+    // Without --quiet, progress on the process's stderr (not a terminal here): one plain line per pair (a tenth
+    // of 4), no '\r'; stdout unchanged up to the timing.
+    testing::internal::CaptureStderr();
     const KefRun loud = kefRun({"neural-eval", "--model", "planar2", "--pairs", "0", "--residual-pairs", "10",
                                 "--geodesic-pairs", "4", "--json"});
+    const std::string progress = testing::internal::GetCapturedStderr();
     ASSERT_EQ(loud.status, 0) << loud.err;
-    EXPECT_EQ(loud.err, "geodesic pairs 1/4\ngeodesic pairs 2/4\ngeodesic pairs 3/4\ngeodesic pairs 4/4\n");
-    EXPECT_EQ(loud.out, r.out.substr(0, r.out.find("\"seconds\"")) + loud.out.substr(loud.out.find("\"seconds\"")));
+    EXPECT_EQ(progress, "geodesic pairs 1/4\ngeodesic pairs 2/4\ngeodesic pairs 3/4\ngeodesic pairs 4/4\n");
+    EXPECT_EQ(loud.out.substr(0, loud.out.find("\"seconds\"")), r.out.substr(0, r.out.find("\"seconds\"")));
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.out, m,
                                   std::regex(R"("geodesic_pairs": 4, "geodesic_margin": 0.2, "geodesic_flow_reached": )"

@@ -415,7 +415,7 @@ namespace ompl_kef
 #define OMPL_KEF_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl,avx2,fma")))
                 // AVX2: a pack is one ymm register; 8 x 4 blocks keep 8 sums in flight (11 of the 16 registers). With
                 // packs of eight doubles (two ymm each, this file's first version) GCC moved every pack through the
-                // stack: 64 x 64 times 64 x 128 took 196 us, now 21.9 us.
+                // stack: the 64 x 64 x 128 product of BM_KernelMultiply took 196 us, now 21.5 us.
                 OMPL_KEF_AVX2 void multiplyAvx2(const double *A, std::ptrdiff_t lda, const double *B,
                                                 std::ptrdiff_t ldb, double *Y, std::ptrdiff_t ldy, int m, int K, int C,
                                                 const double *bias)
@@ -434,8 +434,8 @@ namespace ompl_kef
                 }
 
                 // AVX-512: a pack is one zmm register; 32 x 6 blocks keep 24 sums in flight and load 10 registers per
-                // 24 multiply-adds (64 x 64 times 64 x 128: 11.3 us, against 13.9 us for the 16 x 4 blocks that
-                // loaded 6 per 8); 32 x 2 blocks for single queries, 8 sums.
+                // 24 multiply-adds (bench_neural_field BM_KernelMultiply/m:64/K:64/C:128: 11.4 us, against 13.9 us
+                // for the 16 x 4 blocks that loaded 6 per 8); 32 x 2 blocks for single queries, 8 sums.
                 OMPL_KEF_AVX512 void multiplyAvx512(const double *A, std::ptrdiff_t lda, const double *B,
                                                     std::ptrdiff_t ldb, double *Y, std::ptrdiff_t ldy, int m, int K,
                                                     int C, const double *bias)
