@@ -122,56 +122,53 @@ namespace ompl_kef
                     }
                 }
 
-                template <bool FUSED>
-                OMPL_KEF_INLINE double multiplyAdd(double a, double b, double s)
-                {
-                    return FUSED ? __builtin_fma(a, b, s) : a * b + s;
-                }
-
                 /** Rows not filling a pack, one scalar sum each, in the order of the vector lanes and with their
                     arithmetic: with FUSED (the FMA targets, whose lanes fuse a * b + acc) an explicit fused
                     multiply-add, since GCC's vectoriser otherwise splits the scalar loop into vector products and
                     in-order additions (two roundings where the lanes have one); without, a * b + s as the lanes.
-                    Four columns at a time, so that four independent sums are in flight (the output layer is one
-                    row: its sums would otherwise wait on each other's latency; 64 x 128 sums took 7.4 us one
-                    column at a time, 2.2 us four at a time). */
+                    NCOL columns at a time, so that NCOL independent sums are in flight (the output layer is one
+                    row: its sums would otherwise wait on each other's latency; BM_KernelMultiply/m:1/K:64/C:128
+                    took 7.4 us one column at a time). */
+                template <bool FUSED, int NCOL>
+                OMPL_KEF_INLINE void remainderColumns(const double *A, std::ptrdiff_t lda, const double *B,
+                                                      std::ptrdiff_t ldb, double *Y, std::ptrdiff_t ldy, int rows,
+                                                      int K, const double *bias)
+                {
+                    for (int r = 0; r < rows; ++r)
+                    {
+                        double s[NCOL];
+                        for (int c = 0; c < NCOL; ++c)
+                        {
+                            s[c] = bias != nullptr ? bias[r] : 0.0;
+                        }
+                        for (int k = 0; k < K; ++k)
+                        {
+                            const double a = A[r + k * lda];
+                            for (int c = 0; c < NCOL; ++c)
+                            {
+                                s[c] = FUSED ? __builtin_fma(a, B[k + c * ldb], s[c]) : a * B[k + c * ldb] + s[c];
+                            }
+                        }
+                        for (int c = 0; c < NCOL; ++c)
+                        {
+                            Y[r + c * ldy] = s[c];
+                        }
+                    }
+                }
+
                 template <bool FUSED>
                 OMPL_KEF_INLINE void remainderRows(const double *A, std::ptrdiff_t lda, const double *B,
                                                    std::ptrdiff_t ldb, double *Y, std::ptrdiff_t ldy, int rows, int K,
                                                    int C, const double *bias)
                 {
                     int j = 0;
-                    for (; j + 4 <= C; j += 4)
+                    for (; j + 8 <= C; j += 8)
                     {
-                        for (int r = 0; r < rows; ++r)
-                        {
-                            const double s0 = bias != nullptr ? bias[r] : 0.0;
-                            double s[4] = {s0, s0, s0, s0};
-                            for (int k = 0; k < K; ++k)
-                            {
-                                const double a = A[r + k * lda];
-                                for (int c = 0; c < 4; ++c)
-                                {
-                                    s[c] = multiplyAdd<FUSED>(a, B[k + (j + c) * ldb], s[c]);
-                                }
-                            }
-                            for (int c = 0; c < 4; ++c)
-                            {
-                                Y[r + (j + c) * ldy] = s[c];
-                            }
-                        }
+                        remainderColumns<FUSED, 8>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, rows, K, bias);
                     }
                     for (; j < C; ++j)
                     {
-                        for (int r = 0; r < rows; ++r)
-                        {
-                            double s = bias != nullptr ? bias[r] : 0.0;
-                            for (int k = 0; k < K; ++k)
-                            {
-                                s = multiplyAdd<FUSED>(A[r + k * lda], B[k + j * ldb], s);
-                            }
-                            Y[r + j * ldy] = s;
-                        }
+                        remainderColumns<FUSED, 1>(A, lda, B + j * ldb, ldb, Y + j * ldy, ldy, rows, K, bias);
                     }
                 }
 
