@@ -153,6 +153,53 @@ namespace ompl_kef
             }
         }
 
+        double PlanarArm::kineticEnergyDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                   const Eigen::Ref<const Eigen::VectorXd> &v) const
+        {
+            // Link i: w_i = sum_{c <= i} P_c v_c is its centre of mass's velocity turned back by 90 degrees and
+            // omega_i = sum_{c <= i} v_c its angular velocity, so T = 1/2 sum_i (m_i |w_i|^2 + I_i omega_i^2),
+            // (M v)_a = sum_{i >= a} (m_i P_a . w_i + I_i omega_i) and, as dP_c/dq_k is P_max(c,k) turned by 90
+            // degrees, dT/dq_k = sum_{i >= k} m_i cross(z_ik, w_i) with z_ik = sum_{c <= i} v_c P_max(c,k)
+            // = (sum_{c < k} v_c) P_k + sum_{k <= c <= i} v_c P_c. O(n^2) (M and dM/dq: O(n^3)); data.M untouched.
+            auto &d = static_cast<PlanarArmData &>(data);
+            const Eigen::Index n = static_cast<Eigen::Index>(links_.size());
+            double theta = 0.0;
+            for (Eigen::Index j = 0; j < n; ++j)
+            {
+                theta += q[j];
+                d.U(0, j) = std::cos(theta);
+                d.U(1, j) = std::sin(theta);
+            }
+            d.momentum.setZero();
+            d.kineticEnergyGradient.setZero();
+            for (Eigen::Index i = 0; i < n; ++i)
+            {
+                const PlanarLink &link = links_[static_cast<std::size_t>(i)];
+                d.P.col(i) = d.U.col(i) * link.com;
+                for (Eigen::Index c = i - 1; c >= 0; --c)
+                {
+                    d.P.col(c) = d.P.col(c + 1) + d.U.col(c) * links_[static_cast<std::size_t>(c)].length;
+                }
+                Eigen::Vector2d w = Eigen::Vector2d::Zero();
+                double omega = 0.0;
+                for (Eigen::Index c = 0; c <= i; ++c)
+                {
+                    w += d.P.col(c) * v[c];
+                    omega += v[c];
+                }
+                Eigen::Vector2d tail = Eigen::Vector2d::Zero();  // sum_{k <= c <= i} v_c P_c, k from i down
+                double head = omega;                             // sum_{c < k} v_c
+                for (Eigen::Index k = i; k >= 0; --k)
+                {
+                    d.momentum[k] += link.mass * d.P.col(k).dot(w) + link.inertia * omega;
+                    tail += d.P.col(k) * v[k];
+                    head -= v[k];
+                    d.kineticEnergyGradient[k] += link.mass * cross(head * d.P.col(k) + tail, w);
+                }
+            }
+            return 0.5 * v.dot(d.momentum);
+        }
+
         void PlanarArm::linkFrames(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const
         {
             double theta = 0.0;

@@ -173,23 +173,46 @@ TEST(PlanarArm, KineticEnergyMatchesPointMassVelocities)
     }
 }
 
-TEST(PlanarArm, KineticEnergyDerivativesComeFromTheMassMatrix)
+TEST(PlanarArm, KineticEnergyDerivativesMatchTheMassMatrixAndItsDerivatives)
 {
-    // A model without its own recursion: RobotModel's default, through M and dM/dq.
+    // The arm's own O(n^2) pass against M v and 1/2 v^T dM/dq_k v (themselves checked against automatic
+    // differentiation above) and against central differences of T, on planar2 and a 4-link arm with offset
+    // centres of mass and inertias.
     using namespace ompl_kef::robots;
-    const auto arm = loadRobot("planar2");
-    ASSERT_NE(dynamic_cast<const PlanarArm *>(arm.get()), nullptr);
-    auto data = arm->createData();
-    auto reference = arm->createData();
-    const Eigen::Vector2d q(0.4, -1.1), v(0.7, -0.3);
-    const double T = computeKineticEnergyDerivatives(*arm, *data, q, v);
-    const Eigen::MatrixXd &M = computeMassMatrix(*arm, *reference, q);
-    EXPECT_NEAR(T, 0.5 * v.dot(M * v), 1e-14);
-    EXPECT_LT((data->momentum - M * v).cwiseAbs().maxCoeff(), 1e-14);
-    const std::vector<Eigen::MatrixXd> &dM = computeMassMatrixDerivatives(*arm, *reference, q);
-    for (unsigned int k = 0; k < 2; ++k)
+    const auto planar2 = loadRobot("planar2");
+    ASSERT_NE(dynamic_cast<const PlanarArm *>(planar2.get()), nullptr);
+    const std::shared_ptr<const RobotModel> general = makeGeneralArm();
+    std::mt19937 rng(11);
+    for (const auto &arm : {planar2, general})
     {
-        EXPECT_NEAR(data->kineticEnergyGradient[k], 0.5 * v.dot(dM[k] * v), 1e-14) << k;
+        auto data = arm->createData();
+        auto reference = arm->createData();
+        const Eigen::Index n = arm->dimension();
+        for (int trial = 0; trial < 40; ++trial)
+        {
+            const Eigen::VectorXd q = randomConfiguration(*arm, rng);
+            const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
+            const double T = computeKineticEnergyDerivatives(*arm, *data, q, v);
+            const Eigen::MatrixXd M = computeMassMatrix(*arm, *reference, q);
+            const double scale = std::max(1.0, M.cwiseAbs().maxCoeff());
+            EXPECT_NEAR(T, 0.5 * v.dot(M * v), 1e-12 * scale);
+            EXPECT_LT((data->momentum - M * v).cwiseAbs().maxCoeff(), 1e-12 * scale);
+            const std::vector<Eigen::MatrixXd> &dM = computeMassMatrixDerivatives(*arm, *reference, q);
+            for (Eigen::Index k = 0; k < n; ++k)
+            {
+                EXPECT_NEAR(data->kineticEnergyGradient[k], 0.5 * v.dot(dM[static_cast<std::size_t>(k)] * v),
+                            1e-12 * scale)
+                    << arm->name() << " joint " << k;
+                const double h = 1e-6;
+                Eigen::VectorXd qp = q, qm = q;
+                qp[k] += h;
+                qm[k] -= h;
+                const double Tp = 0.5 * v.dot(computeMassMatrix(*arm, *reference, qp) * v);
+                const double Tm = 0.5 * v.dot(computeMassMatrix(*arm, *reference, qm) * v);
+                EXPECT_NEAR(data->kineticEnergyGradient[k], (Tp - Tm) / (2.0 * h), 1e-6 * scale)
+                    << arm->name() << " joint " << k;
+            }
+        }
     }
 }
 

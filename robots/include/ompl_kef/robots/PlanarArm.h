@@ -64,6 +64,9 @@ namespace ompl_kef
         protected:
             void massMatrix(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
             void massMatrixDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
+            /** \brief T, M v and dT/dq from the links' velocities in O(n^2), without M or dM/dq. */
+            double kineticEnergyDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                            const Eigen::Ref<const Eigen::VectorXd> &v) const override;
             /** \brief Link i's frame: origin at joint i, x along the link, z the joint axis (the arm lies in
                 the world x-y plane, base at the origin). Links are named "link1" ... "linkN". */
             void linkFrames(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;

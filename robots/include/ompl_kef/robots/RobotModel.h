@@ -181,7 +181,8 @@ namespace ompl_kef
             derivatives dT/dv = M(q) v into data.momentum and dT/dq_k = 1/2 v^T (dM/dq_k) v into
             data.kineticEnergyGradient: what a metric length |v|_{M(q)} and its derivative in q need, without the n
             matrices dM/dq_k. For a KinematicTree this is one O(n) pass (spatial momenta of the subtrees,
-            computeKineticEnergyRecursive()); other models fall back on computeMassMatrixDerivatives().
+            computeKineticEnergyRecursive()), for a PlanarArm an O(n^2) pass over its links; other models fall back
+            on computeMassMatrixDerivatives().
             data.M and data.dM are not defined after the call.
             \return T. Allocation-free; same preconditions as computeMassMatrix(), and v has model.dimension()
             entries. */
