@@ -7,7 +7,7 @@
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/robots/DiscreteGeodesic.h>
 #include <ompl_kef/robots/MetricLength.h>
-#include <unistd.h>
+#include <unistd.h>  // isatty
 
 #include <algorithm>
 #include <chrono>
@@ -74,6 +74,7 @@ namespace kef
             }
             return v.empty() ? std::nan("") : s / v.size();
         }
+
         /** Progress of one phase on stderr: a line rewritten in place on a terminal, otherwise a plain line at
             each tenth (logs and pipes get whole lines). */
         class PhaseProgress
