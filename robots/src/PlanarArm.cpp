@@ -125,11 +125,7 @@ namespace ompl_kef
             for (Eigen::Index i = 0; i < n; ++i)
             {
                 const PlanarLink &link = links_[static_cast<std::size_t>(i)];
-                d.P.col(i) = d.U.col(i) * link.com;
-                for (Eigen::Index c = i - 1; c >= 0; --c)
-                {
-                    d.P.col(c) = d.P.col(c + 1) + d.U.col(c) * links_[static_cast<std::size_t>(c)].length;
-                }
+                comLeverArms<double>(i, d.U, d.P);
                 if (link.mass == 0.0)
                 {
                     continue;
@@ -163,23 +159,13 @@ namespace ompl_kef
             // = (sum_{c < k} v_c) P_k + sum_{k <= c <= i} v_c P_c. O(n^2) (M and dM/dq: O(n^3)); data.M untouched.
             auto &d = static_cast<PlanarArmData &>(data);
             const Eigen::Index n = static_cast<Eigen::Index>(links_.size());
-            double theta = 0.0;
-            for (Eigen::Index j = 0; j < n; ++j)
-            {
-                theta += q[j];
-                d.U(0, j) = std::cos(theta);
-                d.U(1, j) = std::sin(theta);
-            }
+            linkDirections<double>(q, d.U);
             d.momentum.setZero();
             d.kineticEnergyGradient.setZero();
             for (Eigen::Index i = 0; i < n; ++i)
             {
                 const PlanarLink &link = links_[static_cast<std::size_t>(i)];
-                d.P.col(i) = d.U.col(i) * link.com;
-                for (Eigen::Index c = i - 1; c >= 0; --c)
-                {
-                    d.P.col(c) = d.P.col(c + 1) + d.U.col(c) * links_[static_cast<std::size_t>(c)].length;
-                }
+                comLeverArms<double>(i, d.U, d.P);
                 Eigen::Vector2d w = Eigen::Vector2d::Zero();
                 double omega = 0.0;
                 for (Eigen::Index c = 0; c <= i; ++c)

@@ -72,6 +72,17 @@ namespace ompl_kef
             void linkFrames(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
 
         private:
+            /** \brief U(:, j) = (cos, sin) of the absolute angle q_0 + ... + q_j of link j. Defined in
+                PlanarArm.hxx. */
+            template <typename Scalar, typename QVector>
+            void linkDirections(const QVector &q, Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &U) const;
+
+            /** \brief P(:, c) for c <= i: the vector from joint c to the centre of mass of link i, from the link
+                directions \p U. Defined in PlanarArm.hxx. */
+            template <typename Scalar>
+            void comLeverArms(Eigen::Index i, const Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &U,
+                              Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &P) const;
+
             std::vector<PlanarLink> links_;
         };
     }  // namespace robots

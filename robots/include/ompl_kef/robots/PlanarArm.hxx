@@ -15,30 +15,42 @@ namespace ompl_kef
     namespace robots
     {
         template <typename Scalar, typename QVector>
-        void PlanarArm::massMatrixKernel(const QVector &q, Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &U,
-                                         Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &P,
-                                         Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &M) const
+        void PlanarArm::linkDirections(const QVector &q, Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &U) const
         {
             using std::cos;
             using std::sin;
-            const Eigen::Index n = static_cast<Eigen::Index>(links_.size());
             Scalar theta(0.0);
-            for (Eigen::Index j = 0; j < n; ++j)
+            for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(links_.size()); ++j)
             {
                 theta = theta + q[j];
                 U(0, j) = cos(theta);
                 U(1, j) = sin(theta);
             }
+        }
+
+        template <typename Scalar>
+        void PlanarArm::comLeverArms(Eigen::Index i, const Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &U,
+                                     Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &P) const
+        {
+            P.col(i) = U.col(i) * Scalar(links_[static_cast<std::size_t>(i)].com);
+            for (Eigen::Index c = i - 1; c >= 0; --c)
+            {
+                P.col(c) = P.col(c + 1) + U.col(c) * Scalar(links_[static_cast<std::size_t>(c)].length);
+            }
+        }
+
+        template <typename Scalar, typename QVector>
+        void PlanarArm::massMatrixKernel(const QVector &q, Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &U,
+                                         Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &P,
+                                         Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &M) const
+        {
+            const Eigen::Index n = static_cast<Eigen::Index>(links_.size());
+            linkDirections<Scalar>(q, U);
             M.setZero();
             for (Eigen::Index i = 0; i < n; ++i)
             {
                 const PlanarLink &link = links_[static_cast<std::size_t>(i)];
-                // P(:, c) = vector from joint c to the centre of mass of link i.
-                P.col(i) = U.col(i) * Scalar(link.com);
-                for (Eigen::Index c = i - 1; c >= 0; --c)
-                {
-                    P.col(c) = P.col(c + 1) + U.col(c) * Scalar(links_[static_cast<std::size_t>(c)].length);
-                }
+                comLeverArms<Scalar>(i, U, P);
                 // J_i(:, c) is P(:, c) turned by 90 degrees, so J_i(:, a) . J_i(:, b) = P(:, a) . P(:, b).
                 for (Eigen::Index a = 0; a <= i; ++a)
                 {
