@@ -97,6 +97,32 @@ TEST(GradientFlowGeodesic, ReachesTheGoalOfADescentFieldWithinTolerance)
     }
 }
 
+TEST(GradientFlowGeodesic, SlidesAlongAJointLimitThatItsDescentWouldLeave)
+{
+    // A pair of the shipped Franka model (from a sample of kef neural-eval's geodesic pairs) whose flow meets
+    // joint 5's lower limit with a descent direction -M^-1 grad U that points out of the box. A flow that only
+    // clamped its steps stalled there, 5 rad from the goal; held at the limit, it slides along it and reaches
+    // the goal.
+    const std::string path = std::string(OMPL_KEF_SOURCE_DIR) + "/models/franka.kefnn";
+    const NeuralModel model = loadNeuralModel(path, "franka");
+    const auto &robot = *model.field->metricRobot();
+    auto data = robot.createData();
+    Eigen::VectorXd start(7), goal(7);
+    start << -2.32, 1.363, -1.793, -0.275, -2.525, 2.205, -0.309;
+    goal << 1.982, -0.676, -1.25, -0.909, -2.256, 3.514, -2.025;
+    const GradientFlowResult r = gradientFlowGeodesic(*model.field, robot, *data, start, goal);
+    ASSERT_TRUE(r.reached) << "stalled at " << r.path.back().transpose();
+    EXPECT_EQ(r.path.back(), goal);
+    std::size_t atLimit = 0;
+    for (std::size_t i = 1; i < r.path.size(); ++i)
+    {
+        EXPECT_TRUE(robot.isWithinBounds(r.path[i]));
+        EXPECT_LE(model.field->value(r.path[i], goal), model.field->value(r.path[i - 1], goal));
+        atLimit += r.path[i][4] == robot.lowerBounds()[4] ? 1 : 0;
+    }
+    EXPECT_GT(atLimit, 5u) << "the flow never met joint 5's limit, so this checks nothing";
+}
+
 TEST(GradientFlowGeodesic, ShippedPlanar2ModelGivesAPathNearTheLocallyOptimalGeodesic)
 {
     const std::string path = std::string(OMPL_KEF_SOURCE_DIR) + "/models/planar2.kefnn";

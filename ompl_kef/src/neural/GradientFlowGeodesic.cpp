@@ -23,6 +23,67 @@ namespace ompl_kef
                     }
                 }
             }
+
+            /** At a joint bound that the flow \p v would leave, the flow slides along it instead: such joints are
+                held and v = -M_FF^-1 g_F over the free ones F (repeated while a newly free-standing joint would leave
+                its bound). This is the metric's projection of the descent direction onto the joint box, so a flow
+                that meets a limit goes on along it rather than stall there (the discrete reference geodesics respect
+                the bounds too). v is unchanged when no bound is met. Returns false when no free joint is left. */
+            bool holdAtBounds(const robots::RobotModel &robot, const Eigen::MatrixXd &M, const Eigen::VectorXd &g,
+                              const Eigen::VectorXd &q, Eigen::VectorXd &v)
+            {
+                const unsigned int n = robot.dimension();
+                std::vector<bool> held(n, false);
+                bool changed = true;
+                while (changed)
+                {
+                    changed = false;
+                    for (unsigned int i = 0; i < n; ++i)
+                    {
+                        if (!held[i] && !robot.isContinuous(i) &&
+                            ((q[i] <= robot.lowerBounds()[i] && v[i] < 0.0) ||
+                             (q[i] >= robot.upperBounds()[i] && v[i] > 0.0)))
+                        {
+                            held[i] = true;
+                            changed = true;
+                        }
+                    }
+                    if (!changed)
+                    {
+                        break;
+                    }
+                    std::vector<Eigen::Index> free;
+                    for (unsigned int i = 0; i < n; ++i)
+                    {
+                        if (!held[i])
+                        {
+                            free.push_back(static_cast<Eigen::Index>(i));
+                        }
+                    }
+                    if (free.empty())
+                    {
+                        return false;
+                    }
+                    const Eigen::Index m = static_cast<Eigen::Index>(free.size());
+                    Eigen::MatrixXd MF(m, m);
+                    Eigen::VectorXd gF(m);
+                    for (Eigen::Index r = 0; r < m; ++r)
+                    {
+                        gF[r] = g[free[static_cast<std::size_t>(r)]];
+                        for (Eigen::Index c = 0; c < m; ++c)
+                        {
+                            MF(r, c) = M(free[static_cast<std::size_t>(r)], free[static_cast<std::size_t>(c)]);
+                        }
+                    }
+                    const Eigen::VectorXd vF = -Eigen::LLT<Eigen::MatrixXd>(MF).solve(gF);
+                    v.setZero();
+                    for (Eigen::Index r = 0; r < m; ++r)
+                    {
+                        v[free[static_cast<std::size_t>(r)]] = vF[r];
+                    }
+                }
+                return true;
+            }
         }  // namespace
 
         GradientFlowResult gradientFlowGeodesic(const PairwiseEnergyField &field, const robots::RobotModel &robot,
@@ -59,6 +120,10 @@ namespace ompl_kef
                     break;
                 }
                 v = -llt.solve(g);
+                if (!holdAtBounds(robot, M, g, q, v))
+                {
+                    break;
+                }
                 // Along the unit-speed flow U falls at the rate |grad U|_{M^-1} = sqrt(-g . v) (= 1 for an
                 // exact field, Eq. (4)).
                 const double rate = std::sqrt(std::max(-g.dot(v), 0.0));

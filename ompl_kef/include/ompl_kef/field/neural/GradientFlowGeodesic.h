@@ -39,7 +39,9 @@ namespace ompl_kef
             (metric length) that is halved until U decreases by at least a quarter of its first-order decrease
             h |grad U|_{M^-1} (Armijo), and doubled (up to maxStep, and
             never beyond U) after a success; stops within the tolerance of \p goal and appends it.
-            Steps are clamped into the robot's bounds. Never throws on numerical failure: a flow that
+            At a joint limit that the flow would leave, that joint is held and the others follow -M_FF^-1 grad_F U
+            (the metric's projection onto the joint box), so the flow slides along the limit instead of stalling
+            there; steps are clamped into the robot's bounds. Never throws on numerical failure: a flow that
             stalls returns reached = false with the path so far. */
         GradientFlowResult gradientFlowGeodesic(const PairwiseEnergyField &field, const robots::RobotModel &robot,
                                                 robots::RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &start,
