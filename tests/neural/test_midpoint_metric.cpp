@@ -123,30 +123,6 @@ TEST(MidpointMetric, TrainingLossGradientsMatchFiniteDifferences)
     anchorGradientLoss(field, *robot, q1, q2, target, &grad);
     kef_test::expectParameterGradient(field, grad,
                                       [&] { return anchorGradientLoss(field, *robot, q1, q2, target, nullptr); });
-    // The joint-limit term: every q1 moved onto a limit of one joint (alternating joints and sides).
-    std::vector<unsigned int> joint(10);
-    std::vector<bool> upper(10);
-    Eigen::MatrixXd onLimit = q1;
-    for (int k = 0; k < 10; ++k)
-    {
-        joint[k] = static_cast<unsigned int>(k % 2);
-        upper[k] = (k / 2) % 2 == 0;
-        onLimit(joint[k], k) = upper[k] ? robot->upperBounds()[joint[k]] : robot->lowerBounds()[joint[k]];
-    }
-    const double limit = limitLoss(field, *robot, onLimit, q2, joint, upper, &grad);
-    ASSERT_GT(limit, 0.0) << "no column's flow leaves the box: the gradient check would check nothing";
-    EXPECT_EQ(limit, limitLoss(field, *robot, onLimit, q2, joint, upper, nullptr));
-    kef_test::expectParameterGradient(field, grad,
-                                      [&] { return limitLoss(field, *robot, onLimit, q2, joint, upper, nullptr); });
-    // Only the outward part counts: flipping every side keeps the columns whose flow was inward or zero.
-    std::vector<bool> flipped(10);
-    for (int k = 0; k < 10; ++k)
-    {
-        flipped[k] = !upper[k];
-    }
-    EXPECT_NE(limitLoss(field, *robot, onLimit, q2, joint, flipped, nullptr), limit);
-    EXPECT_THROW(limitLoss(field, *robot, onLimit, q2, std::vector<unsigned int>(10, 2), upper, nullptr),
-                 ompl_kef::Exception);
 }
 
 TEST(MidpointMetric, SolvesTheEikonalEquationOnTheDiagonalWhereAConstantMetricCannot)

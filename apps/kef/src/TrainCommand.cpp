@@ -72,14 +72,10 @@ namespace kef
              "weight of the anchors' gradient error (grad_q1 U against the geodesic's direction, M^-1 norm)", false,
              "0"},
             {"anchor-batch", "B", "anchors per step", false, "64"},
-            {"limit-weight", "W",
-             "weight of the joint-limit term: on a joint limit the flow towards q2 must not leave the joint box",
-             false, "0"},
-            {"limit-batch", "B", "joint-limit samples per step", false, "32"},
             {"quiet", "", "no progress output"},
             {"json", "",
              "print one JSON object {robot, out, steps, seed, batch, parameters, loss, seconds, pairs_per_second, "
-             "mala_fraction, mala_acceptance, anchor_geodesics, anchor_loss, anchor_gradient_loss, limit_loss}"},
+             "mala_fraction, mala_acceptance, anchor_geodesics, anchor_loss, anchor_gradient_loss}"},
         };
         c.run = [](const ParsedArgs &args, std::ostream &out)
         {
@@ -161,13 +157,6 @@ namespace kef
                                  args.value("anchor-gradient-weight") + "'");
             }
             options.anchorBatch = positiveInteger(args, "anchor-batch", 1000000);
-            options.limitWeight = args.number("limit-weight");
-            if (!(options.limitWeight >= 0.0 && std::isfinite(options.limitWeight)))
-            {
-                throw UsageError("--limit-weight: expected a non-negative number, got '" + args.value("limit-weight") +
-                                 "'");
-            }
-            options.limitBatch = positiveInteger(args, "limit-batch", 1000000);
             arch.check();
             const std::string outFile = args.value("out");
             {
@@ -242,13 +231,7 @@ namespace kef
                         "elapsed %s eta %s mala_acceptance %.3f",
                         p.step, p.steps, p.loss, p.anchorLoss, p.anchorGradientLoss, p.learningRate, p.pairsPerSecond,
                         formatDuration(p.elapsed).c_str(), formatDuration(p.eta).c_str(), p.malaAcceptance);
-                    std::cerr << line;
-                    if (options.limitWeight > 0.0)
-                    {
-                        std::snprintf(line, sizeof line, " limit_loss %.4g", p.limitLoss);
-                        std::cerr << line;
-                    }
-                    std::cerr << "\n" << std::flush;
+                    std::cerr << line << "\n" << std::flush;
                 }
             };
             if (!quiet && options.anchorGeodesics > 0)
@@ -271,11 +254,6 @@ namespace kef
                         << args.value("anchor-weight") << " --anchor-gradient-weight "
                         << args.value("anchor-gradient-weight") << " --anchor-batch " << options.anchorBatch;
             }
-            if (options.limitWeight > 0.0)
-            {
-                command << " --limit-weight " << args.value("limit-weight") << " --limit-batch "
-                        << options.limitBatch;
-            }
             command << " --out " << outFile;
             std::map<std::string, std::string> meta = {
                 {"command", command.str()},
@@ -287,10 +265,6 @@ namespace kef
             {
                 meta["final_anchor_loss"] = jsonNumber(last.anchorLoss);
                 meta["final_anchor_gradient_loss"] = jsonNumber(last.anchorGradientLoss);
-            }
-            if (options.limitWeight > 0.0)
-            {
-                meta["final_limit_loss"] = jsonNumber(last.limitLoss);
             }
             ompl_kef::field::saveNeuralModel(*field, outFile, meta);
             if (args.has("json"))
@@ -309,8 +283,7 @@ namespace kef
                     .add("mala_acceptance", last.malaAcceptance)
                     .add("anchor_geodesics", options.anchorGeodesics)
                     .add("anchor_loss", last.anchorLoss)
-                    .add("anchor_gradient_loss", last.anchorGradientLoss)
-                    .add("limit_loss", last.limitLoss);
+                    .add("anchor_gradient_loss", last.anchorGradientLoss);
                 out << json.str() << "\n";
             }
             else

@@ -471,77 +471,6 @@ namespace ompl_kef
             return loss;
         }
 
-        double limitLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
-                         const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
-                         const std::vector<unsigned int> &joint, const std::vector<bool> &upper,
-                         Eigen::VectorXd *gradient)
-        {
-            const Eigen::Index n = field.dimension();
-            const auto m = static_cast<std::size_t>(q1.cols());
-            if (q1.rows() != n || q2.rows() != n || q1.cols() != q2.cols() || joint.size() != m ||
-                upper.size() != m || robot.dimension() != n ||
-                std::any_of(joint.begin(), joint.end(), [n](unsigned int i) { return i >= n; }))
-            {
-                throw Exception("joint-limit loss batch",
-                                "expected two " + std::to_string(n) +
-                                    "-row matrices, a joint index below that and a side per column, and a robot of "
-                                    "that dimension");
-            }
-            EndWork w(field);
-            w.a.resize(n);
-            auto data = robot.createData();
-            if (gradient != nullptr)
-            {
-                *gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(field.network().parameters().size()));
-            }
-            // One pass: sum_k p_k dp_k/dtheta with p = max(0, s v_i), v = -M^-1 G, so dp/dtheta = -s (M^-1 e_i)^T
-            // dG/dtheta where p > 0; scaled by the common 1 / (m L) at the end (as anchorGradientLoss() does).
-            double sum = 0.0;
-            long count = 0;
-            Eigen::VectorXd unit = Eigen::VectorXd::Zero(n);
-            for (std::size_t k = 0; k < m; ++k)
-            {
-                const Eigen::VectorXd a = q1.col(static_cast<Eigen::Index>(k)),
-                                      b = q2.col(static_cast<Eigen::Index>(k));
-                EndTerms t{};
-                if (!endGradient(field, a.data(), b.data(), w, t))
-                {
-                    continue;
-                }
-                const Eigen::Index i = static_cast<Eigen::Index>(joint[k]);
-                const Eigen::MatrixXd &M = robots::computeMassMatrix(robot, *data, a);
-                // The joint's own metric scale: sqrt(M_ii) v_i is the flow's speed along joint i in the units of
-                // kinetic energy, so a light wrist and a heavy shoulder joint weigh alike.
-                const double s = (upper[k] ? 1.0 : -1.0) * std::sqrt(std::max(M(i, i), 0.0));
-                Eigen::LLT<Eigen::MatrixXd> llt(M);
-                if (llt.info() != Eigen::Success)
-                {
-                    continue;
-                }
-                const Eigen::VectorXd v = -llt.solve(w.G);
-                const double p = std::max(0.0, s * v[i]);
-                if (!std::isfinite(p))
-                {
-                    continue;
-                }
-                sum += p * p;
-                ++count;
-                if (gradient != nullptr && p > 0.0)
-                {
-                    unit.setZero();
-                    unit[i] = 1.0;
-                    const Eigen::VectorXd direction = llt.solve(unit);
-                    backpropEndGradient(field, a.data(), w, t, direction, -s * p, gradient->data());
-                }
-            }
-            const double loss = count > 0 ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
-            if (gradient != nullptr)
-            {
-                *gradient *= loss > 0.0 ? 1.0 / (static_cast<double>(count) * loss) : 0.0;
-            }
-            return loss;
-        }
-
         double anchorLoss(const NeuralEnergyField &field, const Eigen::Ref<const Eigen::MatrixXd> &q1,
                           const Eigen::Ref<const Eigen::MatrixXd> &q2,
                           const Eigen::Ref<const Eigen::VectorXd> &distance, Eigen::VectorXd *gradient)
@@ -663,15 +592,12 @@ namespace ompl_kef
                 !(options.learningRate > 0.0) || !(options.finalLearningRate > 0.0) ||
                 (options.malaFraction > 0.0 && options.malaChains == 0) ||
                 (options.anchorGeodesics > 0 && (!(options.anchorWeight >= 0.0) ||
-                                                 !(options.anchorGradientWeight >= 0.0) || options.anchorBatch == 0)) ||
-                !(options.limitWeight >= 0.0 && std::isfinite(options.limitWeight)) ||
-                (options.limitWeight > 0.0 && options.limitBatch == 0))
+                                                 !(options.anchorGradientWeight >= 0.0) || options.anchorBatch == 0)))
             {
                 throw Exception("training options",
                                 "expected batch size >= 1, MALA fraction in [0, 1], positive "
-                                "learning rates, at least one MALA chain, with anchors non-negative "
-                                "anchor weights and an anchor batch >= 1, and a finite non-negative limit weight "
-                                "with a limit batch >= 1");
+                                "learning rates, at least one MALA chain, and with anchors non-negative "
+                                "anchor weights and an anchor batch >= 1");
             }
             const unsigned int n = robot->dimension();
             // The batch's pair coordinates (two n x B matrices) are allocated at once: refuse a batch that cannot
@@ -764,10 +690,6 @@ namespace ompl_kef
             Eigen::MatrixXd a1(n, options.anchorBatch), a2(n, options.anchorBatch);
             Eigen::MatrixXd ag(n, options.anchorBatch);
             Eigen::VectorXd ad(options.anchorBatch), anchorGrad;
-            const unsigned int limitSamples = options.limitWeight > 0.0 ? options.limitBatch : 0;
-            Eigen::MatrixXd l1(n, limitSamples), l2(n, limitSamples);
-            std::vector<unsigned int> limitJoint(limitSamples);
-            std::vector<bool> limitUpper(limitSamples);
 
             const unsigned int B = options.batchSize;
             const unsigned int malaPairs =
@@ -815,21 +737,6 @@ namespace ompl_kef
                         grad += options.anchorGradientWeight * anchorGrad;
                     }
                 }
-                double limitValue = 0.0;
-                if (limitSamples > 0)
-                {
-                    // Drawn after everything else, so that a run without the term draws what it always drew.
-                    for (unsigned int k = 0; k < limitSamples; ++k)
-                    {
-                        uniform(l1.col(k));
-                        uniform(l2.col(k));
-                        limitJoint[k] = static_cast<unsigned int>(rng.below(n));
-                        limitUpper[k] = rng.below(2) == 1;
-                        l1(limitJoint[k], k) = limitUpper[k] ? upper[limitJoint[k]] : lower[limitJoint[k]];
-                    }
-                    limitValue = limitLoss(*field, *robot, l1, l2, limitJoint, limitUpper, &anchorGrad);
-                    grad += options.limitWeight * anchorGrad;
-                }
                 // Learning-rate schedule: linear warm-up, then cosine decay to finalLearningRate.
                 double lr;
                 if (step <= options.warmupSteps)
@@ -869,7 +776,6 @@ namespace ompl_kef
                     p.malaAcceptance = prop > 0 ? static_cast<double>(acc) / prop : 0.0;
                     p.anchorLoss = anchorValue;
                     p.anchorGradientLoss = anchorGradientValue;
-                    p.limitLoss = limitValue;
                     progress(p);
                 }
             }

@@ -73,13 +73,6 @@ namespace ompl_kef
             unsigned int anchorBatch{64};
             /** \brief The anchor geodesics' end points are uniform this far (joint units) inside each limit. */
             double anchorMargin{0.1};
-            /** \brief Weight of the joint-limit term (limitLoss()), 0 for none: at a configuration on a joint limit
-                the flow -M^-1 grad_{q1} U towards q2 must not leave the joint box (the limit-respecting geodesic
-                starts inside or along it), which the eikonal residual alone does not ask. */
-            double limitWeight{0.0};
-            /** \brief Limit samples per step: q1 uniform with one random joint moved to a random one of its limits,
-                q2 uniform. */
-            unsigned int limitBatch{32};
         };
 
         /** \brief trainEikonalField() draws its anchors from geodesicAnchors(robot, anchorGeodesics, anchorMargin,
@@ -118,17 +111,6 @@ namespace ompl_kef
                                   const Eigen::Ref<const Eigen::MatrixXd> &q2,
                                   const Eigen::Ref<const Eigen::MatrixXd> &target, Eigen::VectorXd *gradient);
 
-        /** \brief The joint-limit loss: column k of \p q1 lies on a limit of joint joint[k], the upper one when
-            upper[k], and the flow there, v = -M^-1(q1) grad_{q1} U(q1, q2), must not point out of the box:
-            L = sqrt(mean over the columns of max(0, +-sqrt(M_ii) v_i)^2), i = joint[k] (+ at an upper limit, - at a
-            lower one; sqrt(M_ii) v_i is the flow's speed along the joint in kinetic-energy units); columns
-            with q1 = q2 are skipped. \param[in] gradient when not null, receives dL/dtheta (second-order
-            back-propagation). \throws ompl_kef::Exception on mismatched sizes or a joint index out of range. */
-        double limitLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
-                         const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
-                         const std::vector<unsigned int> &joint, const std::vector<bool> &upper,
-                         Eigen::VectorXd *gradient);
-
         /** \brief The anchor loss: A = sqrt(mean over the columns of (U(q1, q2) / d - 1)^2); columns with d <= 0
             are skipped. \param[in] gradient when not null, receives dA/dtheta. */
         double anchorLoss(const NeuralEnergyField &field, const Eigen::Ref<const Eigen::MatrixXd> &q1,
@@ -157,8 +139,6 @@ namespace ompl_kef
             double anchorLoss{0.0};
             /** \brief Anchor gradient loss of the last batch (anchorGradientLoss()), 0 without that term. */
             double anchorGradientLoss{0.0};
-            /** \brief Joint-limit loss of the last batch (limitLoss()), 0 without that term. */
-            double limitLoss{0.0};
         };
 
         /** \brief The eikonal loss of Eq. (7) on a batch: for every column k of \p q1, \p q2 the residuals
