@@ -41,6 +41,15 @@ namespace kef_test
         return ks;
     }
 
+    /** Sets up \p ks and makes its objective satisfied by any cost below \p cost (OMPL's cost threshold): its
+        anytime planners then stop there instead of spending their whole time limit. For BIT* alone,
+        solveUntilBitstarCostBelow() below does the same through a termination condition. */
+    inline void stopWhenCostBelow(ompl_kef::geometric::KefSetup &ks, double cost)
+    {
+        ks.setup();
+        ks.getOptimizationObjective()->setCostThreshold(ompl::base::Cost(cost));
+    }
+
     /** Solves \p ks, whose planner is BIT* or ABIT*, until the planner's best cost is below \p target or for
         \p seconds: a test of convergence that does not depend on how fast the machine is at that moment. */
     inline ompl::base::PlannerStatus solveUntilBitstarCostBelow(ompl_kef::geometric::KefSetup &ks, double target,

@@ -30,11 +30,8 @@ TEST(Planners, EnergyOptimalVersusLengthOptimal)
     auto length = kef_test::paperSetup("RRTstar", "length");
     // Each objective is satisfied a little inside the bounds checked below, so RRT* stops there instead of
     // spending the whole limit (the metric length below is recomputed, not the planner's cost: hence the margin).
-    energy->setup();
-    energy->getOptimizationObjective()->setCostThreshold(ompl::base::Cost(1.02 * kef_test::GEODESIC_LENGTH));
-    length->setup();
-    length->getOptimizationObjective()->setCostThreshold(
-        ompl::base::Cost(1.005 * (kef_test::paperGoal() - kef_test::paperStart()).norm()));
+    kef_test::stopWhenCostBelow(*energy, 1.02 * kef_test::GEODESIC_LENGTH);
+    kef_test::stopWhenCostBelow(*length, 1.005 * (kef_test::paperGoal() - kef_test::paperStart()).norm());
     ASSERT_EQ(energy->solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     ASSERT_EQ(length->solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     const auto pe = energy->solutionJointPath(), pl = length->solutionJointPath();
@@ -57,10 +54,9 @@ TEST(Planners, EveryPlannerByNameBeatsTheStraightLine)
         // beat it. FMT* is not anytime: it stops when its batch of samples is done (well under 0.5 s in Release),
         // so a longer limit costs nothing there and lets it finish under the sanitizers; with the threshold set,
         // OMPL 1.5.2's FMT* ran out the limit instead (status Timeout), so it keeps the default.
-        ks->setup();
         if (name != "FMTstar")
         {
-            ks->getOptimizationObjective()->setCostThreshold(ompl::base::Cost(0.97 * kef_test::STRAIGHT_LINE_LENGTH));
+            kef_test::stopWhenCostBelow(*ks, 0.97 * kef_test::STRAIGHT_LINE_LENGTH);
         }
         const double limit = name == "FMTstar" ? 2.0 : 0.5;
         ASSERT_EQ(ks->solve(kef_test::planTime(limit)), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
@@ -81,8 +77,7 @@ TEST(Planners, PathsAroundTwoDiscsAreValid)
             { return outsideDiscs(s->as<ompl::base::RealVectorStateSpace::StateType>()->values); });
         ks->getSpaceInformation()->setStateValidityCheckingResolution(0.002);
         // Any path satisfies the objective: the planner stops at its first solution, which is what is checked.
-        ks->setup();
-        ks->getOptimizationObjective()->setCostThreshold(ompl::base::Cost(std::numeric_limits<double>::infinity()));
+        kef_test::stopWhenCostBelow(*ks, std::numeric_limits<double>::infinity());
         ASSERT_EQ(ks->solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
         auto path = ks->getSolutionPath();
         path.interpolate();

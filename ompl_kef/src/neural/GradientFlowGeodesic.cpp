@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ompl_kef
 {
@@ -32,55 +33,42 @@ namespace ompl_kef
             bool holdAtBounds(const robots::RobotModel &robot, const Eigen::MatrixXd &M, const Eigen::VectorXd &g,
                               const Eigen::VectorXd &q, Eigen::VectorXd &v)
             {
-                const unsigned int n = robot.dimension();
-                std::vector<bool> held(n, false);
-                bool changed = true;
-                while (changed)
+                auto leaves = [&](Eigen::Index i)
                 {
-                    changed = false;
-                    for (unsigned int i = 0; i < n; ++i)
+                    return !robot.isContinuous(static_cast<unsigned int>(i)) &&
+                           ((q[i] <= robot.lowerBounds()[i] && v[i] < 0.0) ||
+                            (q[i] >= robot.upperBounds()[i] && v[i] > 0.0));
+                };
+                const Eigen::Index n = v.size();
+                Eigen::Index i = 0;
+                while (i < n && !leaves(i))
+                {
+                    ++i;
+                }
+                if (i == n)
+                {
+                    return true;  // the interior flow, untouched (and nothing allocated)
+                }
+                std::vector<Eigen::Index> free;
+                for (i = 0; i < n; ++i)
+                {
+                    if (!leaves(i))
                     {
-                        if (!held[i] && !robot.isContinuous(i) &&
-                            ((q[i] <= robot.lowerBounds()[i] && v[i] < 0.0) ||
-                             (q[i] >= robot.upperBounds()[i] && v[i] > 0.0)))
-                        {
-                            held[i] = true;
-                            changed = true;
-                        }
+                        free.push_back(i);
                     }
-                    if (!changed)
-                    {
-                        break;
-                    }
-                    std::vector<Eigen::Index> free;
-                    for (unsigned int i = 0; i < n; ++i)
-                    {
-                        if (!held[i])
-                        {
-                            free.push_back(static_cast<Eigen::Index>(i));
-                        }
-                    }
+                }
+                for (std::size_t before = free.size() + 1; free.size() < before;)
+                {
                     if (free.empty())
                     {
                         return false;
                     }
-                    const Eigen::Index m = static_cast<Eigen::Index>(free.size());
-                    Eigen::MatrixXd MF(m, m);
-                    Eigen::VectorXd gF(m);
-                    for (Eigen::Index r = 0; r < m; ++r)
-                    {
-                        gF[r] = g[free[static_cast<std::size_t>(r)]];
-                        for (Eigen::Index c = 0; c < m; ++c)
-                        {
-                            MF(r, c) = M(free[static_cast<std::size_t>(r)], free[static_cast<std::size_t>(c)]);
-                        }
-                    }
-                    const Eigen::VectorXd vF = -Eigen::LLT<Eigen::MatrixXd>(MF).solve(gF);
+                    const Eigen::MatrixXd MF = M(free, free);
+                    const Eigen::VectorXd vF = -MF.llt().solve(g(free));
                     v.setZero();
-                    for (Eigen::Index r = 0; r < m; ++r)
-                    {
-                        v[free[static_cast<std::size_t>(r)]] = vF[r];
-                    }
+                    v(free) = vF;
+                    before = free.size();
+                    free.erase(std::remove_if(free.begin(), free.end(), leaves), free.end());
                 }
                 return true;
             }
