@@ -1,6 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/geometric/BenchmarkProperties.h>
@@ -16,6 +17,11 @@
 
 namespace
 {
+    /** FMT*'s batch in EveryPlannerByNameBeatsTheStraightLine: enough to beat the straight line by far (the
+        paper pair's FMT* path with this batch: 13.01-13.21 over 20 runs, 0.12-0.13 s each in Release, against
+        0.35-0.40 s with the default 1000; the straight line is 16.85). */
+    constexpr unsigned int FMT_TEST_SAMPLES = 300;
+
     bool outsideDiscs(const double *q)
     {
         return std::hypot(q[0] - 1.0, q[1] - 0.5) > 0.6 && std::hypot(q[0] + 1.5, q[1] - 1.5) > 0.5;
@@ -51,14 +57,20 @@ TEST(Planners, EveryPlannerByNameBeatsTheStraightLine)
         auto ks = kef_test::paperSetup(name);
         // The objective is satisfied 3% below the straight line: the anytime planners stop there instead of
         // spending the whole limit (OMPL's planners test opt_->isSatisfied()), so the limit bounds the time to
-        // beat it. FMT* is not anytime: it stops when its batch of samples is done (well under 0.5 s in Release),
-        // so a longer limit costs nothing there and lets it finish under the sanitizers; with the threshold set,
-        // OMPL 1.5.2's FMT* ran out the limit instead (status Timeout), so it keeps the default.
-        if (name != "FMTstar")
+        // beat it. FMT* is not anytime: it plans on one batch of samples and stops, so it gets no threshold. Its
+        // batch is smaller here than the default 1000, which took 10-16 s under the sanitizers and once ran past
+        // their 16 s limit (CI); its limit is generous since FMT* stops on its own when its batch is done.
+        ks->setup();  // allocates the planner
+        double limit = 0.5;
+        if (auto *fmt = dynamic_cast<ompl::geometric::FMT *>(ks->getPlanner().get()))
+        {
+            fmt->setNumSamples(FMT_TEST_SAMPLES);
+            limit = 10.0;
+        }
+        else
         {
             kef_test::stopWhenCostBelow(*ks, 0.97 * kef_test::STRAIGHT_LINE_LENGTH);
         }
-        const double limit = name == "FMTstar" ? 2.0 : 0.5;
         ASSERT_EQ(ks->solve(kef_test::planTime(limit)), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
         EXPECT_TRUE(ks->getSolutionPath().check()) << name;
         EXPECT_LT(ks->solutionMetricLength(), 0.97 * kef_test::STRAIGHT_LINE_LENGTH) << name;
