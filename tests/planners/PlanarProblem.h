@@ -3,9 +3,7 @@
 #ifndef OMPL_KEF_TESTS_PLANAR_PROBLEM_H
 #define OMPL_KEF_TESTS_PLANAR_PROBLEM_H
 
-#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/StateValidityChecker.h>
-#include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl_kef/geometric/KefSetup.h>
@@ -42,25 +40,12 @@ namespace kef_test
     }
 
     /** Sets up \p ks and makes its objective satisfied by any cost below \p cost (OMPL's cost threshold): its
-        anytime planners then stop there instead of spending their whole time limit. For BIT* alone,
-        solveUntilBitstarCostBelow() below does the same through a termination condition. */
+        anytime planners (BIT*, ABIT*, AIT*, RRT*, ...) then stop there instead of spending their whole time
+        limit: a test of convergence that does not depend on how fast the machine is at that moment. */
     inline void stopWhenCostBelow(ompl_kef::geometric::KefSetup &ks, double cost)
     {
         ks.setup();
         ks.getOptimizationObjective()->setCostThreshold(ompl::base::Cost(cost));
-    }
-
-    /** Solves \p ks, whose planner is BIT* or ABIT*, until the planner's best cost is below \p target or for
-        \p seconds: a test of convergence that does not depend on how fast the machine is at that moment. */
-    inline ompl::base::PlannerStatus solveUntilBitstarCostBelow(ompl_kef::geometric::KefSetup &ks, double target,
-                                                                double seconds)
-    {
-        ks.setup();
-        const auto *bitstar = ks.getPlanner()->as<ompl::geometric::BITstar>();
-        const ompl::base::PlannerTerminationCondition below([bitstar, target]
-                                                            { return bitstar->bestCost().value() < target; });
-        return ks.solve(
-            ompl::base::plannerOrTerminationCondition(below, ompl::base::timedPlannerTerminationCondition(seconds)));
     }
 }  // namespace kef_test
 

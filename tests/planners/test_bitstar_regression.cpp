@@ -126,8 +126,8 @@ TEST(BitstarRegression, KineticEnergyObjectiveConverges)
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     auto ks = kef_test::paperSetup("BITstar");
     const double target = 1.03 * kef_test::GEODESIC_LENGTH;
-    ASSERT_EQ(kef_test::solveUntilBitstarCostBelow(*ks, target, kef_test::planTime(5.0)),
-              ompl::base::PlannerStatus::EXACT_SOLUTION);
+    kef_test::stopWhenCostBelow(*ks, target);
+    ASSERT_EQ(ks->solve(kef_test::planTime(5.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_LT(ks->solutionMetricLength(), target);
     EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH);
 }

@@ -145,8 +145,8 @@ TEST(Planners, BitstarWithTheFieldHeuristicKeepsItsPath)
     {
         auto ks = kef_test::paperSetup("BITstar");
         ks->setHeuristic(ompl_kef::base::HeuristicMode::FIELD, field);
-        ASSERT_EQ(kef_test::solveUntilBitstarCostBelow(*ks, target, kef_test::planTime(5.0)),
-                  ompl::base::PlannerStatus::EXACT_SOLUTION);
+        kef_test::stopWhenCostBelow(*ks, target);
+        ASSERT_EQ(ks->solve(kef_test::planTime(5.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
         EXPECT_LT(ks->solutionMetricLength(), target);
         EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH);
     }
@@ -190,10 +190,8 @@ TEST(Planners, InformedTreesSurviveAnOverestimatingField)
         {
             auto ks = kef_test::paperSetup(name);
             ks->setHeuristic(ompl_kef::base::HeuristicMode::FIELD, field);
-            ASSERT_EQ(kef_test::solveUntilBitstarCostBelow(*ks, 0.99 * kef_test::STRAIGHT_LINE_LENGTH,
-                                                           kef_test::planTime(5.0)),
-                      ompl::base::PlannerStatus::EXACT_SOLUTION)
-                << name;
+            kef_test::stopWhenCostBelow(*ks, 0.99 * kef_test::STRAIGHT_LINE_LENGTH);
+            ASSERT_EQ(ks->solve(kef_test::planTime(5.0)), ompl::base::PlannerStatus::EXACT_SOLUTION) << name;
             EXPECT_TRUE(ks->getSolutionPath().check()) << name;
             EXPECT_LT(ks->solutionMetricLength(), kef_test::STRAIGHT_LINE_LENGTH) << name;
             EXPECT_GT(ks->solutionMetricLength(), 0.999 * kef_test::GEODESIC_LENGTH) << name;
