@@ -16,6 +16,8 @@
 #include <ompl_kef/geometric/KefSetup.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
+#include <limits>
+
 #include "TestTimeScale.h"
 
 using namespace ompl_kef;
@@ -86,6 +88,8 @@ TEST(KefPlanner, BlockedGeodesicIsApproximateOrHandedToTheFallback)
     EXPECT_EQ(kef2->getFallback(), "RRTstar");
     fallback.ks.setPlanner(kef2);
     fallback.ks.setup();
+    // Any path satisfies the objective: the fallback stops at its first valid path, which is what is checked.
+    fallback.ks.getOptimizationObjective()->setCostThreshold(ompl::base::Cost(std::numeric_limits<double>::infinity()));
     EXPECT_EQ(fallback.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(fallback.ks.getSolutionPath().check());
     EXPECT_THROW(kef2->setFallback("KEF"), ompl_kef::Exception);
@@ -139,6 +143,8 @@ TEST(KefPlanner, BlockedNeuralFlowIsApproximateOrHandedToTheFallback)
     kef2->setFallback("RRTstar");
     fallback.ks.setPlanner(kef2);
     fallback.ks.setup();
+    // Any path satisfies the objective: the fallback stops at its first valid path, which is what is checked.
+    fallback.ks.getOptimizationObjective()->setCostThreshold(ompl::base::Cost(std::numeric_limits<double>::infinity()));
     EXPECT_EQ(fallback.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(fallback.ks.getSolutionPath().check());
 }
