@@ -40,8 +40,9 @@ target_compile_definitions(ompl_kef_core PRIVATE EIGEN_DONT_PARALLELIZE)
 # scalar rows alike, so that a result does not depend on the blocking: GCC fuses them with -ffp-contract=fast (it
 # implements no "on"); clang's "fast" leaves fusion to the back end, which at -O1 fuses some and not others, while
 # "on" fuses each such expression in the front end. -Wno-psabi: the 64-byte packs never cross a non-inlined call.
+# It is never merged into a unity build's batch (CMAKE_UNITY_BUILD, used by scripts/test): its options are its own.
 set_source_files_properties(src/neural/DenseKernels.cpp PROPERTIES COMPILE_OPTIONS
-    "$<IF:$<CXX_COMPILER_ID:Clang>,-ffp-contract=on,-ffp-contract=fast>;-Wno-psabi")
+    "$<IF:$<CXX_COMPILER_ID:Clang>,-ffp-contract=on,-ffp-contract=fast>;-Wno-psabi" SKIP_UNITY_BUILD_INCLUSION ON)
 
 install(TARGETS ompl_kef_core EXPORT ompl_kefTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -3,6 +3,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/base/StateVector.h>
 #include <ompl_kef/collision/CollisionLibrary.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/SceneFile.h>
@@ -117,13 +118,6 @@ namespace ompl_kef
                     query.goal = sample();
                     s.queries.push_back(query);
                 }
-            }
-
-            /** The state space's configuration of a state. */
-            Eigen::VectorXd vectorOf(const ompl::base::State *s, unsigned int n)
-            {
-                return Eigen::Map<const Eigen::VectorXd>(s->as<ompl::base::RealVectorStateSpace::StateType>()->values,
-                                                         n);
             }
 
             /** The fields of one query: heuristic, the KEF planner's goal field, and their solve time. */
@@ -361,7 +355,7 @@ namespace ompl_kef
             robots::JointPath p;
             for (const ompl::base::State *s : states)
             {
-                p.push_back(vectorOf(s, n));
+                p.push_back(base::stateVector(s, n));
             }
             if (!p.empty() && (p.front() - goal).norm() < (p.front() - start).norm())
             {

@@ -5,6 +5,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/base/RiemannianStateSpace.h>
+#include <ompl_kef/base/StateVector.h>
 #include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/Geodesic.h>
 #include <ompl_kef/field/neural/GradientFlowGeodesic.h>
@@ -17,14 +18,6 @@ namespace ompl_kef
     namespace geometric
     {
         namespace ob = ompl::base;
-
-        namespace
-        {
-            Eigen::VectorXd vectorOf(const ob::State *s, unsigned int n)
-            {
-                return Eigen::Map<const Eigen::VectorXd>(s->as<ob::RealVectorStateSpace::StateType>()->values, n);
-            }
-        }  // namespace
 
         KEF::KEF(const ob::SpaceInformationPtr &si) : ob::Planner(si, "KEF")
         {
@@ -103,8 +96,8 @@ namespace ompl_kef
             {
                 return ob::PlannerStatus::INVALID_START;
             }
-            const Eigen::VectorXd start = vectorOf(startState, n);
-            const Eigen::VectorXd target = vectorOf(goal->getState(), n);
+            const Eigen::VectorXd start = base::stateVector(startState, n);
+            const Eigen::VectorXd target = base::stateVector(goal->getState(), n);
             const robots::RobotModel &robot = space->robot();
 
             field::GeodesicResult geodesic;

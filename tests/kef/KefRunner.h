@@ -7,12 +7,15 @@
 
 #include <gtest/gtest.h>
 
-#include "Command.h"
-
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "Command.h"
 
 namespace kef_test
 {
@@ -38,6 +41,34 @@ namespace kef_test
         const std::string path = testing::TempDir() + name;
         std::ofstream(path) << text;
         return path;
+    }
+
+    /** \brief Expects kef with \p args to fail as a usage error does: status 2, nothing on stdout, one error line
+        that contains \p needle. */
+    inline void expectUsageError(const std::vector<std::string> &args, const std::string &needle)
+    {
+        const KefRun r = kefRun(args);
+        std::string command = "kef";
+        for (const std::string &a : args)
+        {
+            command += " " + a;
+        }
+        EXPECT_EQ(r.status, 2) << command;
+        EXPECT_TRUE(r.out.empty()) << command << ": " << r.out;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << command << ": " << r.err;
+        EXPECT_NE(r.err.find(needle), std::string::npos) << command << ": '" << needle << "' not in " << r.err;
+    }
+
+    /** \brief The number after the first "key": in a JSON text; NaN, and a test failure, when there is none. */
+    inline double jsonNumber(const std::string &json, const std::string &key)
+    {
+        std::smatch m;
+        if (!std::regex_search(json, m, std::regex("\"" + key + "\": (-?[0-9][0-9.eE+-]*)")))
+        {
+            ADD_FAILURE() << "no number \"" << key << "\" in " << json;
+            return std::nan("");
+        }
+        return std::stod(m[1]);
     }
 }  // namespace kef_test
 

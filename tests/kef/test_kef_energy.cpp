@@ -15,16 +15,16 @@ namespace
     using kef_test::KefRun;
     using kef_test::kefRun;
 
-    std::string writeFile(const std::string &name, const std::string &text)
+    std::string writePathFile(const std::string &name, const std::string &text)
     {
         return kef_test::writeTempFile("kef_energy_" + name, text);
     }
 
     /** Expects `kef energy` on \p text to fail with status 2 and a one-line error naming the file and
         containing \p needle. */
-    void expectBadInput(const std::string &name, const std::string &text, const std::string &needle)
+    void expectBadPathFile(const std::string &name, const std::string &text, const std::string &needle)
     {
-        const std::string file = writeFile(name, text);
+        const std::string file = writePathFile(name, text);
         const KefRun r = kefRun({"energy", "--robot", "planar2", "--path", file});
         EXPECT_EQ(r.status, 2) << name;
         EXPECT_TRUE(r.out.empty()) << name;
@@ -36,7 +36,7 @@ namespace
 
 TEST(KefEnergy, JsonIsOneObjectWithStableKeys)
 {
-    const std::string file = writeFile("line.csv", "# straight line\n-0.5,-0.8\n2.5,2.0\n");
+    const std::string file = writePathFile("line.csv", "# straight line\n-0.5,-0.8\n2.5,2.0\n");
     const KefRun r = kefRun({"energy", "--robot=planar2", "--path=" + file, "--json"});
     ASSERT_EQ(r.status, 0) << r.err;
     const std::regex shape(
@@ -51,7 +51,7 @@ TEST(KefEnergy, JsonIsOneObjectWithStableKeys)
 
 TEST(KefEnergy, TableOutput)
 {
-    const std::string file = writeFile("line2.csv", "-0.5,-0.8\n2.5,2.0\n");
+    const std::string file = writePathFile("line2.csv", "-0.5,-0.8\n2.5,2.0\n");
     const KefRun r = kefRun({"energy", "--robot", "planar2", "--path", file});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("metric length"), std::string::npos);
@@ -60,13 +60,13 @@ TEST(KefEnergy, TableOutput)
 
 TEST(KefEnergy, BadInputs)
 {
-    expectBadInput("malformed.csv", "0,0\n0,zero\n", ":2: field 2 'zero' is not a number");
-    expectBadInput("columns.csv", "0,0\n0,0,0\n", ":2: expected 2 comma-separated numbers");
-    expectBadInput("nan.csv", "0,0\nnan,0\n", ":2: field 1 'nan' is not finite");
-    expectBadInput("inf.csv", "0,0\n0,inf\n", ":2: field 2 'inf' is not finite");
-    expectBadInput("bounds.csv", "0,0\n0,4\n", ":2: joint 'joint2' = 4 is outside its bounds");
-    expectBadInput("one.csv", "# only one\n0,0\n", "1 point; expected at least 2");
-    expectBadInput("empty.csv", "", "0 points; expected at least 2");
+    expectBadPathFile("malformed.csv", "0,0\n0,zero\n", ":2: field 2 'zero' is not a number");
+    expectBadPathFile("columns.csv", "0,0\n0,0,0\n", ":2: expected 2 comma-separated numbers");
+    expectBadPathFile("nan.csv", "0,0\nnan,0\n", ":2: field 1 'nan' is not finite");
+    expectBadPathFile("inf.csv", "0,0\n0,inf\n", ":2: field 2 'inf' is not finite");
+    expectBadPathFile("bounds.csv", "0,0\n0,4\n", ":2: joint 'joint2' = 4 is outside its bounds");
+    expectBadPathFile("one.csv", "# only one\n0,0\n", "1 point; expected at least 2");
+    expectBadPathFile("empty.csv", "", "0 points; expected at least 2");
     const KefRun missing = kefRun({"energy", "--robot", "planar2", "--path", "/nonexistent/p.csv"});
     EXPECT_EQ(missing.status, 2);
     EXPECT_NE(missing.err.find("/nonexistent/p.csv: cannot open path file"), std::string::npos) << missing.err;
@@ -97,7 +97,7 @@ TEST(KefEnergy, HelpForProgramAndSubcommand)
 TEST(KefEnergy, InstalledExecutableExitStatus)
 {
     // The real binary, as a user runs it: bad input gives status 2, good input status 0.
-    const std::string good = writeFile("exe.csv", "-0.5,-0.8\n2.5,2.0\n");
+    const std::string good = writePathFile("exe.csv", "-0.5,-0.8\n2.5,2.0\n");
     const std::string exe = OMPL_KEF_KEF_EXECUTABLE;
     EXPECT_EQ(std::system((exe + " energy --robot planar2 --path " + good + " --json > /dev/null").c_str()), 0);
     const int status = std::system((exe + " energy --robot planar2 --path /nonexistent.csv 2> /dev/null").c_str());

@@ -14,37 +14,16 @@ namespace
     using kef_test::KefRun;
     using kef_test::kefRun;
 
-    std::string writeFile(const std::string &name, const std::string &text)
+    std::string writeFieldTestFile(const std::string &name, const std::string &text)
     {
         return kef_test::writeTempFile("kef_field_" + name, text);
     }
 
-    /** The number after "key": in a one-line JSON object. */
-    double jsonNumber(const std::string &json, const std::string &key)
-    {
-        const std::regex re("\"" + key + "\": ([-0-9.e+]+)");
-        std::smatch m;
-        if (!std::regex_search(json, m, re))
-        {
-            ADD_FAILURE() << key << " not in " << json;
-            return 0.0;
-        }
-        return std::stod(m[1]);
-    }
-
-    void expectBadInput(const std::vector<std::string> &args, const std::string &needle)
-    {
-        const KefRun r = kefRun(args);
-        EXPECT_EQ(r.status, 2) << needle;
-        EXPECT_TRUE(r.out.empty()) << r.out;
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-        EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
-    }
 }  // namespace
 
 TEST(KefField, JsonHasTheIssueKeysAndTheReferenceValues)
 {
-    const std::string queries = writeFile("queries.csv", "# two goals\n2.5,2.0\n1.5,-2.0\n");
+    const std::string queries = writeFieldTestFile("queries.csv", "# two goals\n2.5,2.0\n1.5,-2.0\n");
     const KefRun r = kefRun({"field", "--robot", "planar2", "--source", "-0.5,-0.8", "--grid", "201", "--query",
                              queries, "--geodesic", "2.5,2.0", "--json"});
     ASSERT_EQ(r.status, 0) << r.err;
@@ -58,10 +37,10 @@ TEST(KefField, JsonHasTheIssueKeysAndTheReferenceValues)
     {
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
     }
-    const double U = jsonNumber(r.out, "U");
+    const double U = kef_test::jsonNumber(r.out, "U");
     EXPECT_NEAR(U / 12.8803, 1.0, 5e-4);
-    EXPECT_NEAR(jsonNumber(r.out, "metric_length") / U, 1.0, 1e-3);
-    EXPECT_NEAR(jsonNumber(r.out, "straight_metric_length"), 16.8497, 1e-4);
+    EXPECT_NEAR(kef_test::jsonNumber(r.out, "metric_length") / U, 1.0, 1e-3);
+    EXPECT_NEAR(kef_test::jsonNumber(r.out, "straight_metric_length"), 16.8497, 1e-4);
     const std::regex second(R"(\{"q": \[1.5, -2\], "U": ([-0-9.e+]+)\})");
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.out, m, second)) << r.out;
@@ -107,9 +86,9 @@ TEST(KefField, WritesTheFieldAndThePath)
 
 TEST(KefField, SceneObstaclesRaiseTheValueBehindThem)
 {
-    const std::string scene = writeFile("scene.yaml",
-                                        "cspace_obstacles:\n"
-                                        "  - {type: box, lower: [0.5, -3.2], upper: [0.9, 1.5]}\n");
+    const std::string scene = writeFieldTestFile("scene.yaml",
+                                                 "cspace_obstacles:\n"
+                                                 "  - {type: box, lower: [0.5, -3.2], upper: [0.9, 1.5]}\n");
     const std::vector<std::string> base = {"field",      "--robot",  "planar2", "--source=-0.5,-0.8", "--grid", "101",
                                            "--geodesic", "2.5,-1.0", "--json"};
     const KefRun free = kefRun(base);
@@ -118,16 +97,16 @@ TEST(KefField, SceneObstaclesRaiseTheValueBehindThem)
     const KefRun blocked = kefRun(withScene);
     ASSERT_EQ(free.status, 0) << free.err;
     ASSERT_EQ(blocked.status, 0) << blocked.err;
-    EXPECT_EQ(jsonNumber(free.out, "forbidden_nodes"), 0.0);
-    EXPECT_GT(jsonNumber(blocked.out, "forbidden_nodes"), 100.0);
-    EXPECT_GT(jsonNumber(blocked.out, "U"), jsonNumber(free.out, "U") + 0.1);
-    EXPECT_NEAR(jsonNumber(blocked.out, "metric_length") / jsonNumber(blocked.out, "U"), 1.0, 1e-2);
+    EXPECT_EQ(kef_test::jsonNumber(free.out, "forbidden_nodes"), 0.0);
+    EXPECT_GT(kef_test::jsonNumber(blocked.out, "forbidden_nodes"), 100.0);
+    EXPECT_GT(kef_test::jsonNumber(blocked.out, "U"), kef_test::jsonNumber(free.out, "U") + 0.1);
+    EXPECT_NEAR(kef_test::jsonNumber(blocked.out, "metric_length") / kef_test::jsonNumber(blocked.out, "U"), 1.0, 1e-2);
 }
 
 TEST(KefField, BadInputIsOneLineAndStatus2)
 {
     const std::string scene =
-        writeFile("ball.yaml", "cspace_obstacles:\n  - {type: ball, center: [1, 0.5], radius: 0.6}\n");
+        writeFieldTestFile("ball.yaml", "cspace_obstacles:\n  - {type: ball, center: [1, 0.5], radius: 0.6}\n");
     const std::vector<std::string> base = {"field", "--robot", "planar2"};
     auto with = [&](std::vector<std::string> extra)
     {
@@ -135,22 +114,25 @@ TEST(KefField, BadInputIsOneLineAndStatus2)
         a.insert(a.end(), extra.begin(), extra.end());
         return a;
     };
-    expectBadInput(with({"--source", "5,0"}), "outside the joint box");
-    expectBadInput(with({"--source", "0"}), "expected 2");
-    expectBadInput(with({"--source", "0,0", "--grid", "1"}), "--grid");
-    expectBadInput(with({"--source", "0,0", "--grid", "10,x"}), "--grid");
-    expectBadInput(with({"--source", "0,0", "--grid", "10,10,10"}), "--grid");
-    expectBadInput(with({"--source", "0,0", "--order", "3"}), "--order");
-    expectBadInput(with({"--source", "0,0", "--factor", "some"}), "--factor");
-    expectBadInput(with({"--source", "0,0", "--grid", "40000"}), "MiB");  // refused before allocating
-    expectBadInput(with({"--source", "1,0.5", "--scene", scene}), "is in collision: inside a C-space obstacle");
-    expectBadInput(with({"--source", "0,0", "--scene", scene, "--geodesic", "1.1,0.5"}), "is in collision: inside a C-space obstacle");
-    expectBadInput(with({"--source", "0,0", "--geodesic", "9,0"}), "outside the joint box");
-    expectBadInput(with({"--source", "0,0", "--grid", "21", "--path-out", testing::TempDir() + "p.csv"}),
-                   "--path-out needs --geodesic");
-    expectBadInput(with({"--source", "0,0", "--scene", testing::TempDir() + "missing.yaml"}), "missing.yaml");
-    expectBadInput(with({"--source", "0,0", "--query", testing::TempDir() + "missing.csv"}), "missing.csv");
-    expectBadInput({"field", "--robot", "planar7", "--source", "0,0"}, "planar7");
+    kef_test::expectUsageError(with({"--source", "5,0"}), "outside the joint box");
+    kef_test::expectUsageError(with({"--source", "0"}), "expected 2");
+    kef_test::expectUsageError(with({"--source", "0,0", "--grid", "1"}), "--grid");
+    kef_test::expectUsageError(with({"--source", "0,0", "--grid", "10,x"}), "--grid");
+    kef_test::expectUsageError(with({"--source", "0,0", "--grid", "10,10,10"}), "--grid");
+    kef_test::expectUsageError(with({"--source", "0,0", "--order", "3"}), "--order");
+    kef_test::expectUsageError(with({"--source", "0,0", "--factor", "some"}), "--factor");
+    kef_test::expectUsageError(with({"--source", "0,0", "--grid", "40000"}), "MiB");  // refused before allocating
+    kef_test::expectUsageError(with({"--source", "1,0.5", "--scene", scene}),
+                               "is in collision: inside a C-space obstacle");
+    kef_test::expectUsageError(with({"--source", "0,0", "--scene", scene, "--geodesic", "1.1,0.5"}),
+                               "is in collision: inside a C-space obstacle");
+    kef_test::expectUsageError(with({"--source", "0,0", "--geodesic", "9,0"}), "outside the joint box");
+    kef_test::expectUsageError(with({"--source", "0,0", "--grid", "21", "--path-out", testing::TempDir() + "p.csv"}),
+                               "--path-out needs --geodesic");
+    kef_test::expectUsageError(with({"--source", "0,0", "--scene", testing::TempDir() + "missing.yaml"}),
+                               "missing.yaml");
+    kef_test::expectUsageError(with({"--source", "0,0", "--query", testing::TempDir() + "missing.csv"}), "missing.csv");
+    kef_test::expectUsageError({"field", "--robot", "planar7", "--source", "0,0"}, "planar7");
     const KefRun help = kefRun({"field", "--help"});
     EXPECT_EQ(help.status, 0);
     EXPECT_NE(help.out.find("--source"), std::string::npos);
@@ -162,10 +144,10 @@ TEST(KefField, ThreeJointsOfAUrdfRobot)
                              "--source=0.3,-1.5,1.5", "--grid", "31", "--geodesic", "1.0,-0.5,2.5", "--json"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\"grid\": [31, 31, 31]"), std::string::npos) << r.out;
-    EXPECT_EQ(jsonNumber(r.out, "nodes"), 29791.0);
-    EXPECT_LE(jsonNumber(r.out, "bytes_per_node"), 64.0);
-    const double U = jsonNumber(r.out, "U"), length = jsonNumber(r.out, "metric_length");
+    EXPECT_EQ(kef_test::jsonNumber(r.out, "nodes"), 29791.0);
+    EXPECT_LE(kef_test::jsonNumber(r.out, "bytes_per_node"), 64.0);
+    const double U = kef_test::jsonNumber(r.out, "U"), length = kef_test::jsonNumber(r.out, "metric_length");
     EXPECT_NEAR(length / U, 1.0, 3e-2);
-    EXPECT_LE(U, jsonNumber(r.out, "straight_metric_length"));  // the field is the shortest, up to the grid
-    expectBadInput({"field", "--robot", "franka", "--source", "0,0,0,0,0,0,0"}, "2 or 3");
+    EXPECT_LE(U, kef_test::jsonNumber(r.out, "straight_metric_length"));  // the field is the shortest, up to the grid
+    kef_test::expectUsageError({"field", "--robot", "franka", "--source", "0,0,0,0,0,0,0"}, "2 or 3");
 }

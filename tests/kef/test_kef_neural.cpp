@@ -22,16 +22,6 @@ namespace
         return testing::TempDir() + "kef_neural_" + name;
     }
 
-    /** Expects status 2 and a one-line error holding \p needle. */
-    void expectBadInput(const std::vector<std::string> &args, const std::string &needle)
-    {
-        const KefRun r = kefRun(args);
-        EXPECT_EQ(r.status, 2) << args[0] << " " << needle;
-        EXPECT_TRUE(r.out.empty());
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-        EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
-    }
-
     const std::string SHIPPED_PLANAR2 = std::string(OMPL_KEF_SOURCE_DIR) + "/models/planar2.kefnn";
 }  // namespace
 
@@ -89,25 +79,30 @@ TEST(KefTrain, TrainsAndWritesALoadableModelWithItsCommand)
 TEST(KefTrain, BadInputs)
 {
     const std::string out = temp("bad.kefnn");
-    expectBadInput({"train", "--robot", "nope", "--steps", "5", "--out", out}, "'nope'");
-    expectBadInput({"train", "--robot", "planar2", "--steps", "0", "--out", out}, "--steps");
-    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--anchors", "-1", "--out", out}, "--anchors");
-    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--anchor-weight", "nan", "--out", out},
-                   "--anchor-weight");
-    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--anchor-gradient-weight", "-2", "--out", out},
-                   "--anchor-gradient-weight");
-    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--anchor-batch", "0", "--out", out},
-                   "--anchor-batch");
-    expectBadInput({"train", "--robot", "planar2", "--steps", "2.5", "--out", out}, "--steps");
-    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--hidden", "0", "--out", out}, "--hidden");
-    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--activation", "relu", "--out", out}, "relu");
-    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--norm", "geodesic", "--out", out},
-                   "--norm: pair distance 'geodesic': unknown; expected euclidean, mean-metric or midpoint-metric");
-    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--mala-fraction", "2", "--out", out},
-                   "--mala-fraction");
-    expectBadInput({"train", "--robot", "planar2", "--steps", "5", "--out", "/nonexistent/dir/m.kefnn"},
-                   "cannot write");
-    expectBadInput({"train", "--robot", "planar2", "--steps", "5"}, "--out");
+    kef_test::expectUsageError({"train", "--robot", "nope", "--steps", "5", "--out", out}, "'nope'");
+    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "0", "--out", out}, "--steps");
+    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--anchors", "-1", "--out", out},
+                               "--anchors");
+    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--anchor-weight", "nan", "--out", out},
+                               "--anchor-weight");
+    kef_test::expectUsageError(
+        {"train", "--robot", "planar2", "--steps", "5", "--anchor-gradient-weight", "-2", "--out", out},
+        "--anchor-gradient-weight");
+    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--anchor-batch", "0", "--out", out},
+                               "--anchor-batch");
+    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "2.5", "--out", out}, "--steps");
+    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--hidden", "0", "--out", out},
+                               "--hidden");
+    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--activation", "relu", "--out", out},
+                               "relu");
+    kef_test::expectUsageError(
+        {"train", "--robot", "planar2", "--steps", "5", "--norm", "geodesic", "--out", out},
+        "--norm: pair distance 'geodesic': unknown; expected euclidean, mean-metric or midpoint-metric");
+    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--mala-fraction", "2", "--out", out},
+                               "--mala-fraction");
+    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--out", "/nonexistent/dir/m.kefnn"},
+                               "cannot write");
+    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5"}, "--out");
 }
 
 TEST(KefNeuralField, ShippedModelByNameGivesTheGeodesicJson)
@@ -141,18 +136,21 @@ TEST(KefNeuralField, FieldWithModelIsTheNeuralField)
 
 TEST(KefNeuralField, BadInputs)
 {
-    expectBadInput({"neural-field", "--model", "/nonexistent/m.kefnn", "--start", "0,0", "--goal", "1,1"}, "not found");
+    kef_test::expectUsageError({"neural-field", "--model", "/nonexistent/m.kefnn", "--start", "0,0", "--goal", "1,1"},
+                               "not found");
     // A path is one file: the error names it, not search-path guesses such as models//nonexistent/m.kefnn.kefnn.
-    expectBadInput({"neural-field", "--model", "/nonexistent/m.kefnn", "--start", "0,0", "--goal", "1,1"},
-                   "no readable file at that path");
-    expectBadInput({"neural-field", "--model", SHIPPED_PLANAR2, "--start", "0,0,0", "--goal", "1,1"},
-                   "--start: 3 values");
-    expectBadInput({"neural-field", "--model", SHIPPED_PLANAR2, "--start", "0,0", "--goal", "1,4"},
-                   "--goal: outside the joint bounds");
-    expectBadInput({"neural-field", "--model", SHIPPED_PLANAR2, "--start", "0,0", "--goal", "1,x"}, "--goal");
+    kef_test::expectUsageError({"neural-field", "--model", "/nonexistent/m.kefnn", "--start", "0,0", "--goal", "1,1"},
+                               "no readable file at that path");
+    kef_test::expectUsageError({"neural-field", "--model", SHIPPED_PLANAR2, "--start", "0,0,0", "--goal", "1,1"},
+                               "--start: 3 values");
+    kef_test::expectUsageError({"neural-field", "--model", SHIPPED_PLANAR2, "--start", "0,0", "--goal", "1,4"},
+                               "--goal: outside the joint bounds");
+    kef_test::expectUsageError({"neural-field", "--model", SHIPPED_PLANAR2, "--start", "0,0", "--goal", "1,x"},
+                               "--goal");
     const std::string foreign = temp("foreign.kefnn");
     std::ofstream(foreign) << "hello\n";
-    expectBadInput({"neural-field", "--model", foreign, "--start", "0,0", "--goal", "1,1"}, "not a kef neural model");
+    kef_test::expectUsageError({"neural-field", "--model", foreign, "--start", "0,0", "--goal", "1,1"},
+                               "not a kef neural model");
 }
 
 TEST(KefNeuralEval, PrintsOneJsonObjectOfFigures)
@@ -166,10 +164,10 @@ TEST(KefNeuralEval, PrintsOneJsonObjectOfFigures)
     {
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
     }
-    expectBadInput({"neural-eval", "--model", "planar2", "--pairs", "-1"}, "--pairs");
-    expectBadInput({"neural-eval", "--model", "planar2", "--geodesic-pairs", "1.5"}, "--geodesic-pairs");
-    expectBadInput({"neural-eval", "--model", "planar2", "--geodesic-pairs", "1", "--geodesic-margin", "4"},
-                   "--geodesic-margin: larger than half the range of joint 0");
+    kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--pairs", "-1"}, "--pairs");
+    kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--geodesic-pairs", "1.5"}, "--geodesic-pairs");
+    kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--geodesic-pairs", "1", "--geodesic-margin", "4"},
+                               "--geodesic-margin: larger than half the range of joint 0");
 }
 
 TEST(KefNeuralEval, GeodesicPairsScoreTheFlowAgainstTheStraightLineAndTheDiscreteGeodesic)
@@ -225,9 +223,10 @@ TEST(KefNeuralEval, ResidualStepsScoreTheResidualByPairDistance)
         EXPECT_LE(std::stod(m[k]), std::stod(m[k <= 3 ? k + 3 : k])) << "median above p95 at " << k;
     }
     EXPECT_LT(std::stod(m[2]), 0.02);  // the shipped planar2 model, pairs 1 rad apart
-    expectBadInput({"neural-eval", "--model", "planar2", "--residual-steps", "0.1,-1"}, "--residual-steps");
-    expectBadInput({"neural-eval", "--model", "planar2", "--residual-pairs", "5", "--residual-steps", "100"},
-                   "--residual-steps: no pair 100");
+    kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--residual-steps", "0.1,-1"}, "--residual-steps");
+    kef_test::expectUsageError(
+        {"neural-eval", "--model", "planar2", "--residual-pairs", "5", "--residual-steps", "100"},
+        "--residual-steps: no pair 100");
 }
 
 TEST(KefNeuralEval, FastMarchingSourcesScoreUAgainstTheGridField)
@@ -244,9 +243,10 @@ TEST(KefNeuralEval, FastMarchingSourcesScoreUAgainstTheGridField)
     EXPECT_EQ(std::stoi(m[1]), 40);
     EXPECT_GT(std::stod(m[2]), 0.0);
     EXPECT_LT(std::stod(m[2]), 0.05);
-    expectBadInput({"neural-eval", "--model", "planar2", "--fm-sources", "1", "--fm-grid", "5"}, "--fm-grid");
-    expectBadInput({"neural-eval", "--model", "franka", "--pairs", "0", "--fm-sources", "1"},
-                   "fast marching needs 2 or 3 joints");
+    kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--fm-sources", "1", "--fm-grid", "5"},
+                               "--fm-grid");
+    kef_test::expectUsageError({"neural-eval", "--model", "franka", "--pairs", "0", "--fm-sources", "1"},
+                               "fast marching needs 2 or 3 joints");
 }
 
 TEST(KefNeuralField, UnknownQueryKernelsAreAOneLineError)

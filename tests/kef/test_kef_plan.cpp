@@ -23,13 +23,9 @@ namespace
         return a;
     }
 
-    void expectBadInput(const std::vector<std::string> &extra, const std::string &needle)
+    void expectBadPlan(const std::vector<std::string> &extra, const std::string &needle)
     {
-        const KefRun r = kefRun(planArgs(extra));
-        EXPECT_EQ(r.status, 2) << needle;
-        EXPECT_TRUE(r.out.empty()) << needle;
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-        EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+        kef_test::expectUsageError(planArgs(extra), needle);
     }
 }  // namespace
 
@@ -77,14 +73,14 @@ TEST(KefPlan, FieldHeuristicAroundCSpaceDiscs)
 
 TEST(KefPlan, BadInputIsOneLineAndStatusTwo)
 {
-    expectBadInput({"--planner", "RRTsharp"}, "RRTsharp");
-    expectBadInput({"--objective", "time"}, "time");
-    expectBadInput({"--heuristic", "fast"}, "fast");
-    expectBadInput({"--time", "-1"}, "--time");
-    expectBadInput({"--time", "nan"}, "time");
-    expectBadInput({"--field-scale", "0"}, "field-scale");
-    expectBadInput({"--heuristic", "field", "--field-scale", "1.5"}, "scale");
-    expectBadInput({"--scene", "/nonexistent/scene.yaml"}, "/nonexistent/scene.yaml");
+    expectBadPlan({"--planner", "RRTsharp"}, "RRTsharp");
+    expectBadPlan({"--objective", "time"}, "time");
+    expectBadPlan({"--heuristic", "fast"}, "fast");
+    expectBadPlan({"--time", "-1"}, "--time");
+    expectBadPlan({"--time", "nan"}, "time");
+    expectBadPlan({"--field-scale", "0"}, "field-scale");
+    expectBadPlan({"--heuristic", "field", "--field-scale", "1.5"}, "scale");
+    expectBadPlan({"--scene", "/nonexistent/scene.yaml"}, "/nonexistent/scene.yaml");
     const KefRun dim = kefRun({"plan", "--robot", "planar2", "--start", "0,0,0", "--goal", "1,1"});
     EXPECT_EQ(dim.status, 2);
     EXPECT_NE(dim.err.find("start"), std::string::npos) << dim.err;
@@ -138,9 +134,9 @@ TEST(KefPlan, NeuralHeuristicAndKefOnTheShippedModel)
 
 TEST(KefPlan, NeuralHeuristicBadInput)
 {
-    expectBadInput({"--heuristic", "neural"}, "--heuristic neural needs --model");
-    expectBadInput({"--heuristic", "neural", "--model", "no_such_model"}, "model 'no_such_model'");
-    expectBadInput({"--model", "planar2"}, "--model: used by --heuristic neural or --planner KEF only");
-    expectBadInput({"--heuristic", "neural", "--model", "planar2", "--objective", "length"},
-                   "--heuristic neural needs --objective energy");
+    expectBadPlan({"--heuristic", "neural"}, "--heuristic neural needs --model");
+    expectBadPlan({"--heuristic", "neural", "--model", "no_such_model"}, "model 'no_such_model'");
+    expectBadPlan({"--model", "planar2"}, "--model: used by --heuristic neural or --planner KEF only");
+    expectBadPlan({"--heuristic", "neural", "--model", "planar2", "--objective", "length"},
+                  "--heuristic neural needs --objective energy");
 }

@@ -16,19 +16,6 @@ namespace
     using kef_test::KefRun;
     using kef_test::kefRun;
 
-    /** The number after "key": in a JSON text (first occurrence). */
-    double jsonNumber(const std::string &json, const std::string &key)
-    {
-        const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+)");
-        std::smatch m;
-        if (!std::regex_search(json, m, re))
-        {
-            ADD_FAILURE() << "no number " << key << " in " << json;
-            return std::nan("");
-        }
-        return std::stod(m[1]);
-    }
-
     std::string discScene()
     {
         const std::string scene = testing::TempDir() + "kef_refine_discs.yaml";
@@ -38,14 +25,6 @@ namespace
         return scene;
     }
 
-    void expectBadInput(const std::vector<std::string> &args, const std::string &needle)
-    {
-        const KefRun r = kefRun(args);
-        EXPECT_EQ(r.status, 2) << needle;
-        EXPECT_TRUE(r.out.empty()) << needle;
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-        EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
-    }
 }  // namespace
 
 TEST(KefRefine, StraightLineToGeodesicJsonAndOut)
@@ -62,15 +41,15 @@ TEST(KefRefine, StraightLineToGeodesicJsonAndOut)
         EXPECT_NE(r.out.find(std::string("\"") + key + "\":"), std::string::npos) << key;
     }
     EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos);
-    EXPECT_NEAR(jsonNumber(r.out, "input_metric_length"), 16.8497, 1e-3);
-    const double refined = jsonNumber(r.out, "metric_length");
+    EXPECT_NEAR(kef_test::jsonNumber(r.out, "input_metric_length"), 16.8497, 1e-3);
+    const double refined = kef_test::jsonNumber(r.out, "metric_length");
     EXPECT_NEAR(refined / 12.8803, 1.0, 5e-3);
     // The written path scores the same through `kef energy`.
     const ompl_kef::io::PathFile written = ompl_kef::io::readPathCsv(outFile, 2);
-    EXPECT_EQ(static_cast<double>(written.points.size()), jsonNumber(r.out, "points"));
+    EXPECT_EQ(static_cast<double>(written.points.size()), kef_test::jsonNumber(r.out, "points"));
     const KefRun e = kefRun({"energy", "--robot", "planar2", "--path", outFile, "--json"});
     ASSERT_EQ(e.status, 0) << e.err;
-    EXPECT_NEAR(jsonNumber(e.out, "metric_length"), refined, 1e-9 * refined);
+    EXPECT_NEAR(kef_test::jsonNumber(e.out, "metric_length"), refined, 1e-9 * refined);
 }
 
 TEST(KefRefine, SceneKeepsPathValid)
@@ -79,31 +58,32 @@ TEST(KefRefine, SceneKeepsPathValid)
     const KefRun r = kefRun({"refine", "--robot", "planar2", "--path", in, "--scene", discScene(), "--json"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
-    EXPECT_LE(jsonNumber(r.out, "metric_length"), jsonNumber(r.out, "input_metric_length"));
+    EXPECT_LE(kef_test::jsonNumber(r.out, "metric_length"), kef_test::jsonNumber(r.out, "input_metric_length"));
 }
 
 TEST(KefRefine, BadPathsAreOneLineAndStatusTwo)
 {
     const std::string scene = discScene();
     const std::string joints = kef_test::writeTempFile("kef_refine_joints.csv", "0,0\n1,1,1\n");
-    expectBadInput({"refine", "--robot", "planar2", "--path", joints}, joints);
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", joints}, joints);
     const std::string nan = kef_test::writeTempFile("kef_refine_nan.csv", "0,0\nnan,1\n");
-    expectBadInput({"refine", "--robot", "planar2", "--path", nan}, "not finite");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", nan}, "not finite");
     const std::string bounds = kef_test::writeTempFile("kef_refine_bounds.csv", "0,0\n9,1\n");
-    expectBadInput({"refine", "--robot", "planar2", "--path", bounds}, "outside its bounds");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", bounds}, "outside its bounds");
     const std::string inside = kef_test::writeTempFile("kef_refine_inside.csv", "-0.5,-0.8\n1.0,0.5\n2.5,2.0\n");
-    expectBadInput({"refine", "--robot", "planar2", "--path", inside, "--scene", scene}, "collision");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", inside, "--scene", scene}, "collision");
     const std::string through = kef_test::writeTempFile("kef_refine_through.csv", "-0.5,-0.8\n2.5,2.0\n");
-    expectBadInput({"refine", "--robot", "planar2", "--path", through, "--scene", scene}, "motion 0-1");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", through, "--scene", scene}, "motion 0-1");
     const std::string single = kef_test::writeTempFile("kef_refine_single.csv", "0,0\n");
-    expectBadInput({"refine", "--robot", "planar2", "--path", single}, single);
-    expectBadInput({"refine", "--robot", "planar2"}, "--path");
-    expectBadInput({"refine", "--robot", "planar2", "--path", through, "--time", "0"}, "--time");
-    expectBadInput({"refine", "--robot", "planar2", "--random-pairs", "0"}, "--random-pairs");
-    expectBadInput({"refine", "--robot", "planar2", "--random-pairs", "2", "--margin", "4"}, "--margin");
-    expectBadInput({"refine", "--robot", "planar2", "--random-pairs", "2", "--path", through}, "--random-pairs");
-    expectBadInput({"refine", "--robot", "planar2", "--path", through, "--metric-only", "--scene", scene},
-                   "--metric-only");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", single}, single);
+    kef_test::expectUsageError({"refine", "--robot", "planar2"}, "--path");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", through, "--time", "0"}, "--time");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--random-pairs", "0"}, "--random-pairs");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--random-pairs", "2", "--margin", "4"}, "--margin");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--random-pairs", "2", "--path", through},
+                               "--random-pairs");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", through, "--metric-only", "--scene", scene},
+                               "--metric-only");
     EXPECT_EQ(kefRun({"refine", "--help"}).status, 0);
 }
 
@@ -130,8 +110,8 @@ TEST(KefRefine, MetricOnlyMatchesRandomPairs)
     const KefRun r = kefRun({"refine", "--robot", "planar2", "--path", file, "--metric-only", "--json"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\"collision_checked\": false"), std::string::npos) << r.out;
-    EXPECT_NEAR(jsonNumber(r.out, "metric_length"), std::stod(f[6]), 1e-9 * std::stod(f[6]));
-    EXPECT_NEAR(jsonNumber(r.out, "input_metric_length"), std::stod(f[5]), 1e-9 * std::stod(f[5]));
+    EXPECT_NEAR(kef_test::jsonNumber(r.out, "metric_length"), std::stod(f[6]), 1e-9 * std::stod(f[6]));
+    EXPECT_NEAR(kef_test::jsonNumber(r.out, "input_metric_length"), std::stod(f[5]), 1e-9 * std::stod(f[5]));
 }
 
 TEST(KefRefine, RandomPairsGroundTruth)
@@ -142,10 +122,10 @@ TEST(KefRefine, RandomPairsGroundTruth)
     const KefRun a = kefRun(args);
     ASSERT_EQ(a.status, 0) << a.err;
     EXPECT_EQ(std::count(a.out.begin(), a.out.end(), '\n'), 1);
-    EXPECT_LE(jsonNumber(a.out, "max"), 1.0);  // the first distribution is the ratio
-    EXPECT_EQ(jsonNumber(a.out, "converged"), 4.0);
+    EXPECT_LE(kef_test::jsonNumber(a.out, "max"), 1.0);  // the first distribution is the ratio
+    EXPECT_EQ(kef_test::jsonNumber(a.out, "converged"), 4.0);
     const KefRun b = kefRun(args);
-    EXPECT_EQ(jsonNumber(a.out, "median"), jsonNumber(b.out, "median"));
+    EXPECT_EQ(kef_test::jsonNumber(a.out, "median"), kef_test::jsonNumber(b.out, "median"));
 }
 
 TEST(KefPlan, RefineReportsBothLengths)
@@ -155,8 +135,8 @@ TEST(KefPlan, RefineReportsBothLengths)
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\"refined\": true"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
-    const double planned = jsonNumber(r.out, "planner_metric_length");
-    const double refined = jsonNumber(r.out, "metric_length");
+    const double planned = kef_test::jsonNumber(r.out, "planner_metric_length");
+    const double refined = kef_test::jsonNumber(r.out, "metric_length");
     EXPECT_LE(refined, planned);
     EXPECT_NEAR(refined / 12.8803, 1.0, 5e-3);
 }

@@ -15,26 +15,9 @@ namespace
     using kef_test::KefRun;
     using kef_test::kefRun;
 
-    std::string writeFile(const std::string &name, const std::string &text)
+    std::string writeRobotOptionsFile(const std::string &name, const std::string &text)
     {
         return kef_test::writeTempFile("kef_robot_options_" + name, text);
-    }
-
-    double metricLengthFromJson(const std::string &json)
-    {
-        std::smatch m;
-        EXPECT_TRUE(std::regex_search(json, m, std::regex(R"("metric_length": ([-0-9.e]+))"))) << json;
-        return m.size() > 1 ? std::stod(m[1]) : std::nan("");
-    }
-
-    /** Expects status 2 and one error line containing \p needle. */
-    void expectUsageError(const std::vector<std::string> &args, const std::string &needle)
-    {
-        const KefRun r = kefRun(args);
-        EXPECT_EQ(r.status, 2) << r.out;
-        EXPECT_TRUE(r.out.empty());
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-        EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
     }
 
     const std::string START = "0.1,-0.5,0.3,-2.0,0.4,1.5,-0.6";
@@ -45,7 +28,7 @@ TEST(KefRobotOptions, FrankaPathIsScoredAgainstTheClosedFormOfAWristTurn)
 {
     // Turning joint 7 alone leaves M77 constant (link 7 and the hand spin about their own axis), so the metric
     // length of the straight segment is sqrt(M77) * 2 rad.
-    const std::string file = writeFile("wrist.csv", START + "\n" + END + "\n");
+    const std::string file = writeRobotOptionsFile("wrist.csv", START + "\n" + END + "\n");
     for (const std::string robot : {"franka", "franka_nohand"})
     {
         const auto model = ompl_kef::robots::loadRobot(robot);
@@ -55,52 +38,56 @@ TEST(KefRobotOptions, FrankaPathIsScoredAgainstTheClosedFormOfAWristTurn)
         const double m77 = ompl_kef::robots::computeMassMatrix(*model, *data, q)(6, 6);
         const KefRun r = kefRun({"energy", "--robot", robot, "--path", file, "--json"});
         ASSERT_EQ(r.status, 0) << r.err;
-        EXPECT_NEAR(metricLengthFromJson(r.out), 2.0 * std::sqrt(m77), 1e-9) << robot;
+        EXPECT_NEAR(kef_test::jsonNumber(r.out, "metric_length"), 2.0 * std::sqrt(m77), 1e-9) << robot;
         const KefRun a = kefRun({"energy", "--robot", robot, "--path", file, "--json", "--armature", "0.1"});
         ASSERT_EQ(a.status, 0) << a.err;
-        EXPECT_NEAR(metricLengthFromJson(a.out), 2.0 * std::sqrt(m77 + 0.1), 1e-9) << robot;
+        EXPECT_NEAR(kef_test::jsonNumber(a.out, "metric_length"), 2.0 * std::sqrt(m77 + 0.1), 1e-9) << robot;
     }
 }
 
 TEST(KefRobotOptions, UrdfPathLoadsAnyArm)
 {
     const std::string urdf = std::string(OMPL_KEF_TEST_DATA_DIR) + "/urdf/planar2.urdf";
-    const std::string file = writeFile("planar.csv", "-0.5,-0.8\n2.5,2.0\n");
+    const std::string file = writeRobotOptionsFile("planar.csv", "-0.5,-0.8\n2.5,2.0\n");
     const KefRun builtin = kefRun({"energy", "--robot", "planar2", "--path", file, "--json"});
     const KefRun fromUrdf = kefRun({"energy", "--robot", urdf, "--path", file, "--json"});
     ASSERT_EQ(fromUrdf.status, 0) << fromUrdf.err;
-    EXPECT_NEAR(metricLengthFromJson(fromUrdf.out), metricLengthFromJson(builtin.out), 1e-9);
+    EXPECT_NEAR(kef_test::jsonNumber(fromUrdf.out, "metric_length"), kef_test::jsonNumber(builtin.out, "metric_length"),
+                1e-9);
     const KefRun tip = kefRun({"energy", "--robot", urdf, "--tip", "tip", "--joints", "joint1,joint2", "--path", file});
     EXPECT_EQ(tip.status, 0) << tip.err;
     // One planned joint: a one-column path.
-    const std::string one = writeFile("one.csv", "0\n1\n");
+    const std::string one = writeRobotOptionsFile("one.csv", "0\n1\n");
     const KefRun joint2 =
         kefRun({"energy", "--robot", urdf, "--joints", "joint2", "--lock", "joint1=0.5", "--path", one, "--json"});
     ASSERT_EQ(joint2.status, 0) << joint2.err;
-    EXPECT_NEAR(metricLengthFromJson(joint2.out), 2.0, 1e-9);  // M22 = 4: a point mass at 2 m
+    EXPECT_NEAR(kef_test::jsonNumber(joint2.out, "metric_length"), 2.0, 1e-9);  // M22 = 4: a point mass at 2 m
 }
 
 TEST(KefRobotOptions, BadRobotOptionsAreOneLineErrors)
 {
     const std::string urdf = std::string(OMPL_KEF_TEST_DATA_DIR) + "/urdf/planar2.urdf";
-    const std::string path7 = writeFile("seven.csv", START + "\n" + END + "\n");
-    expectUsageError({"energy", "--robot", "franka", "--joints", "panda_joint1,panda_joint99", "--path", path7},
-                     "planned joint 'panda_joint99' not found");
-    expectUsageError({"energy", "--robot", "franka", "--joints", "panda_joint1,,panda_joint2", "--path", path7},
-                     "--joints: empty entry");
-    expectUsageError({"energy", "--robot", "franka", "--tip", "panda_nowhere", "--path", path7},
-                     "tip link 'panda_nowhere' not found");
-    expectUsageError({"energy", "--robot", "franka", "--armature", "0.1,0.2", "--path", path7},
-                     "armature has 2 values");
-    expectUsageError({"energy", "--robot", "franka", "--armature", "-1", "--path", path7}, ">= 0");
-    expectUsageError({"energy", "--robot", "franka", "--armature", "x", "--path", path7}, "--armature");
-    expectUsageError({"energy", "--robot", "franka", "--lock", "panda_finger_joint1", "--path", path7},
-                     "not JOINT=VALUE");
-    expectUsageError({"energy", "--robot", "franka", "--lock", "panda_finger_joint1=0.5", "--path", path7},
-                     "outside its limits");
-    expectUsageError({"energy", "--robot", "planar2", "--joints", "joint1", "--path", path7}, "planar2");
-    expectUsageError({"energy", "--robot", "/nonexistent/arm.urdf", "--path", path7}, "/nonexistent/arm.urdf");
-    expectUsageError({"energy", "--robot", urdf, "--path", path7}, "expected 2 comma-separated numbers");
+    const std::string path7 = writeRobotOptionsFile("seven.csv", START + "\n" + END + "\n");
+    kef_test::expectUsageError(
+        {"energy", "--robot", "franka", "--joints", "panda_joint1,panda_joint99", "--path", path7},
+        "planned joint 'panda_joint99' not found");
+    kef_test::expectUsageError(
+        {"energy", "--robot", "franka", "--joints", "panda_joint1,,panda_joint2", "--path", path7},
+        "--joints: empty entry");
+    kef_test::expectUsageError({"energy", "--robot", "franka", "--tip", "panda_nowhere", "--path", path7},
+                               "tip link 'panda_nowhere' not found");
+    kef_test::expectUsageError({"energy", "--robot", "franka", "--armature", "0.1,0.2", "--path", path7},
+                               "armature has 2 values");
+    kef_test::expectUsageError({"energy", "--robot", "franka", "--armature", "-1", "--path", path7}, ">= 0");
+    kef_test::expectUsageError({"energy", "--robot", "franka", "--armature", "x", "--path", path7}, "--armature");
+    kef_test::expectUsageError({"energy", "--robot", "franka", "--lock", "panda_finger_joint1", "--path", path7},
+                               "not JOINT=VALUE");
+    kef_test::expectUsageError({"energy", "--robot", "franka", "--lock", "panda_finger_joint1=0.5", "--path", path7},
+                               "outside its limits");
+    kef_test::expectUsageError({"energy", "--robot", "planar2", "--joints", "joint1", "--path", path7}, "planar2");
+    kef_test::expectUsageError({"energy", "--robot", "/nonexistent/arm.urdf", "--path", path7},
+                               "/nonexistent/arm.urdf");
+    kef_test::expectUsageError({"energy", "--robot", urdf, "--path", path7}, "expected 2 comma-separated numbers");
 }
 
 TEST(KefRobotOptions, HelpListsTheRobotOptions)

@@ -16,6 +16,8 @@
 #include <random>
 #include <sstream>
 
+#include "RobotTestSupport.h"
+
 using namespace ompl_kef::robots;
 
 namespace
@@ -61,17 +63,6 @@ namespace
             samples.push_back(r);
         }
         return samples;
-    }
-
-    Eigen::VectorXd randomConfiguration(const RobotModel &model, std::mt19937 &rng)
-    {
-        Eigen::VectorXd q(model.dimension());
-        for (unsigned int i = 0; i < model.dimension(); ++i)
-        {
-            std::uniform_real_distribution<double> u(model.lowerBounds()[i], model.upperBounds()[i]);
-            q[i] = u(rng);
-        }
-        return q;
     }
 
     bool exists(const std::string &path)
@@ -145,7 +136,7 @@ TEST(Franka, EigenvalueRangeOver100000Samples)
     Eigen::VectorXd q(7);
     for (int s = 0; s < 100000; ++s)
     {
-        q = randomConfiguration(*franka, rng);
+        q = kef_test::randomConfiguration(*franka, rng);
         const Eigen::Matrix<double, 7, 7> M = computeMassMatrix(*franka, *data, q);
         eig.compute(M, Eigen::EigenvaluesOnly);
         lo = std::min(lo, eig.eigenvalues()[0]);
@@ -172,7 +163,7 @@ TEST(Franka, DerivativesMatchCentralDifferences)
         const double h = 1e-6;
         for (int s = 0; s < 10; ++s)
         {
-            const Eigen::VectorXd q = randomConfiguration(*franka, rng);
+            const Eigen::VectorXd q = kef_test::randomConfiguration(*franka, rng);
             const std::vector<Eigen::MatrixXd> dM = computeMassMatrixDerivatives(*franka, *data, q);
             for (unsigned int k = 0; k < 7; ++k)
             {
@@ -229,7 +220,7 @@ TEST(Franka, AgreesWithTheReferenceUrdf)
     std::mt19937 rng(99);
     for (int s = 0; s < 200; ++s)
     {
-        const Eigen::VectorXd q = randomConfiguration(*ours, rng);
+        const Eigen::VectorXd q = kef_test::randomConfiguration(*ours, rng);
         const Eigen::MatrixXd &Mr = computeMassMatrix(ref, *dr, q);
         const Eigen::MatrixXd &M = computeMassMatrix(*ours, *d, q);
         EXPECT_LT((M - Mr).norm() / Mr.norm(), 1e-12);
@@ -241,7 +232,7 @@ TEST(Franka, AgreesWithTheReferenceUrdf)
     auto db = bare->createData();
     for (int s = 0; s < 50; ++s)
     {
-        const Eigen::VectorXd q = randomConfiguration(*bare, rng);
+        const Eigen::VectorXd q = kef_test::randomConfiguration(*bare, rng);
         const Eigen::MatrixXd &Mr = computeMassMatrix(refBare, *drb, q);
         const Eigen::MatrixXd &M = computeMassMatrix(*bare, *db, q);
         EXPECT_LT((M - Mr).norm() / Mr.norm(), 1e-12);

@@ -13,27 +13,12 @@
 #include <random>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "RobotTestSupport.h"
+
 using namespace ompl_kef::robots;
 
 namespace
 {
-    std::string dataFile(const std::string &name)
-    {
-        return std::string(OMPL_KEF_TEST_DATA_DIR) + "/urdf/" + name;
-    }
-
-    /** Random configuration within the model's bounds. */
-    Eigen::VectorXd randomConfiguration(const RobotModel &model, std::mt19937 &rng)
-    {
-        Eigen::VectorXd q(model.dimension());
-        for (unsigned int i = 0; i < model.dimension(); ++i)
-        {
-            std::uniform_real_distribution<double> u(model.lowerBounds()[i], model.upperBounds()[i]);
-            q[i] = u(rng);
-        }
-        return q;
-    }
-
     /** The branched test tree, planned joints j_a, j_b, j_c, j_d, j_f; j_g locked at 0.4; j_e mimics j_d. */
     std::shared_ptr<KinematicTree> testTree(const std::vector<double> &armature = {})
     {
@@ -41,7 +26,7 @@ namespace
         options.plannedJoints = {"j_b", "j_a", "j_c", "j_d", "j_f"};  // not in tree order on purpose
         options.lockedValues = {{"j_g", 0.4}};
         options.armature = armature;
-        return std::make_shared<KinematicTree>(parseUrdfFile(dataFile("tree.urdf")), options);
+        return std::make_shared<KinematicTree>(parseUrdfFile(kef_test::urdfTestFile("tree.urdf")), options);
     }
 
     /** Kinetic energy from link velocities by central differences of forward kinematics (independent of
@@ -76,7 +61,7 @@ namespace
 
 TEST(KinematicTree, Planar2FromUrdfMatchesPaperClosedForm)
 {
-    const KinematicTree model(parseUrdfFile(dataFile("planar2.urdf")));
+    const KinematicTree model(parseUrdfFile(kef_test::urdfTestFile("planar2.urdf")));
     ASSERT_EQ(model.dimension(), 2u);
     EXPECT_EQ(model.jointNames(), (std::vector<std::string>{"joint1", "joint2"}));
     auto data = model.createData();
@@ -85,7 +70,7 @@ TEST(KinematicTree, Planar2FromUrdfMatchesPaperClosedForm)
     std::mt19937 rng(7);
     for (int s = 0; s < 200; ++s)
     {
-        const Eigen::VectorXd q = randomConfiguration(model, rng);
+        const Eigen::VectorXd q = kef_test::randomConfiguration(model, rng);
         const Eigen::MatrixXd M = computeMassMatrix(model, *data, q);
         const double c2 = std::cos(q[1]);
         Eigen::Matrix2d closed;
@@ -133,7 +118,7 @@ TEST(KinematicTree, KineticEnergyEqualsSumOverLinkVelocities)
     std::normal_distribution<double> normal;
     for (int s = 0; s < 50; ++s)
     {
-        const Eigen::VectorXd q = randomConfiguration(*model, rng);
+        const Eigen::VectorXd q = kef_test::randomConfiguration(*model, rng);
         Eigen::VectorXd qdot(model->dimension());
         for (Eigen::Index i = 0; i < qdot.size(); ++i)
         {
@@ -168,7 +153,7 @@ TEST(KinematicTree, MassMatrixDerivativesMatchCentralDifferences)
     const double h = 1e-6;
     for (int s = 0; s < 30; ++s)
     {
-        const Eigen::VectorXd q = randomConfiguration(*model, rng);
+        const Eigen::VectorXd q = kef_test::randomConfiguration(*model, rng);
         const std::vector<Eigen::MatrixXd> dM = computeMassMatrixDerivatives(*model, *data, q);
         EXPECT_LT((data->M - computeMassMatrix(*model, *fd, q)).cwiseAbs().maxCoeff(), 1e-15);
         for (unsigned int k = 0; k < model->dimension(); ++k)
@@ -200,7 +185,7 @@ TEST(KinematicTree, KineticEnergyRecursionMatchesTheMassMatrixAndItsDerivatives)
         const unsigned int n = model->dimension();
         for (int s = 0; s < 40; ++s)
         {
-            const Eigen::VectorXd q = randomConfiguration(*model, rng);
+            const Eigen::VectorXd q = kef_test::randomConfiguration(*model, rng);
             Eigen::VectorXd v(n);
             std::normal_distribution<double> normal;
             for (unsigned int i = 0; i < n; ++i)
@@ -276,7 +261,7 @@ TEST(KinematicTree, LinkJacobianMatchesFiniteDifferencesOfForwardKinematics)
     const double h = 1e-6;
     for (int s = 0; s < 10; ++s)
     {
-        const Eigen::VectorXd q = randomConfiguration(*model, rng);
+        const Eigen::VectorXd q = kef_test::randomConfiguration(*model, rng);
         for (const std::string name : {"c", "e", "g", "b_fixed", "base"})
         {
             const int link = model->linkIndex(name);
@@ -306,7 +291,7 @@ TEST(KinematicTree, LinkJacobianMatchesFiniteDifferencesOfForwardKinematics)
 
 TEST(KinematicTree, TipSelectsTheChainAndDefaultsPlanEveryMovableJoint)
 {
-    const RobotDescription d = parseUrdfFile(dataFile("tree.urdf"));
+    const RobotDescription d = parseUrdfFile(kef_test::urdfTestFile("tree.urdf"));
     KinematicTreeOptions tip;
     tip.tipLink = "e";
     const KinematicTree chain(d, tip);
@@ -318,7 +303,7 @@ TEST(KinematicTree, TipSelectsTheChainAndDefaultsPlanEveryMovableJoint)
 
 TEST(KinematicTree, BadOptionsNameTheJoint)
 {
-    const RobotDescription d = parseUrdfFile(dataFile("tree.urdf"));
+    const RobotDescription d = parseUrdfFile(kef_test::urdfTestFile("tree.urdf"));
     auto expectThrow = [&](const KinematicTreeOptions &o, const std::string &needle)
     {
         try
@@ -367,7 +352,7 @@ TEST(KinematicTree, AnalyticDerivativesMatchAutomaticDifferentiation)
     std::mt19937 rng(23);
     for (int s = 0; s < 20; ++s)
     {
-        const Eigen::VectorXd q = randomConfiguration(*model, rng);
+        const Eigen::VectorXd q = kef_test::randomConfiguration(*model, rng);
         Eigen::Matrix<AD, Eigen::Dynamic, 1> qa(n);
         for (unsigned int i = 0; i < n; ++i)
         {
@@ -395,10 +380,10 @@ TEST(KinematicTree, IdentityProjectionOnlyWithoutMimicOrReordering)
 {
     KinematicTreeOptions chain;
     chain.tipLink = "tip";
-    EXPECT_TRUE(KinematicTree(parseUrdfFile(dataFile("planar2.urdf")), chain).identityProjection());
+    EXPECT_TRUE(KinematicTree(parseUrdfFile(kef_test::urdfTestFile("planar2.urdf")), chain).identityProjection());
     EXPECT_FALSE(testTree()->identityProjection());  // a mimic joint and planned joints out of tree order
     // Reordered planned joints still give the same metric, permuted.
-    const RobotDescription d = parseUrdfFile(dataFile("planar2.urdf"));
+    const RobotDescription d = parseUrdfFile(kef_test::urdfTestFile("planar2.urdf"));
     KinematicTreeOptions swapped;
     swapped.plannedJoints = {"joint2", "joint1"};
     const KinematicTree a(d), b(d, swapped);

@@ -33,7 +33,7 @@ namespace
         return total;
     }
 
-    std::shared_ptr<PlanarArm> makeGeneralArm()
+    std::shared_ptr<PlanarArm> makeThreeLinkArm()
     {
         std::vector<PlanarLink> links = {{1.0, 2.0, 0.4, 0.1}, {0.8, 1.5, 0.5, 0.05}, {0.6, 0.7, 0.6, 0.0}};
         return std::make_shared<PlanarArm>("general3", links, Eigen::VectorXd::Constant(3, -3.0),
@@ -58,7 +58,7 @@ TEST(MetricLength, AgreesWithFineMidpointRuleOnRandomPaths)
 {
     std::mt19937 rng(7);
     for (const auto &robot : {std::shared_ptr<const RobotModel>(PlanarArm::paper2Link()),
-                              std::shared_ptr<const RobotModel>(makeGeneralArm())})
+                              std::shared_ptr<const RobotModel>(makeThreeLinkArm())})
     {
         auto data = robot->createData();
         for (int trial = 0; trial < 5; ++trial)

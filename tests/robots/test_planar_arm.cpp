@@ -1,33 +1,23 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-
 #include <ompl_kef/Exception.h>
-#include <ompl_kef/robots/PlanarArm.hxx>
 #include <ompl_kef/robots/RobotLibrary.h>
 
 #include <Eigen/Eigenvalues>
-#include <unsupported/Eigen/AutoDiff>
+#include <ompl_kef/robots/PlanarArm.hxx>
 #include <random>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "RobotTestSupport.h"
 
 using ompl_kef::robots::PlanarArm;
 using ompl_kef::robots::PlanarLink;
 
 namespace
 {
-    Eigen::VectorXd randomConfiguration(const ompl_kef::robots::RobotModel &robot, std::mt19937 &rng)
-    {
-        Eigen::VectorXd q(robot.dimension());
-        for (unsigned int i = 0; i < robot.dimension(); ++i)
-        {
-            std::uniform_real_distribution<double> u(robot.lowerBounds()[i], robot.upperBounds()[i]);
-            q[i] = u(rng);
-        }
-        return q;
-    }
-
     /** A 4-link arm with distributed masses and link inertias, to exercise every term of the model. */
-    std::shared_ptr<PlanarArm> makeGeneralArm()
+    std::shared_ptr<PlanarArm> makeFourLinkArm()
     {
         std::vector<PlanarLink> links = {{1.0, 2.0, 0.4, 0.1}, {0.8, 1.5, 0.5, 0.05}, {0.6, 0.7, 0.6, 0.0},
                                          {0.3, 0.4, 0.1, 0.02}};
@@ -47,7 +37,7 @@ TEST(PlanarArm, Planar2MatchesPaperClosedForm)
     std::mt19937 rng(1);
     for (int trial = 0; trial < 200; ++trial)
     {
-        const Eigen::VectorXd q = randomConfiguration(*robot, rng);
+        const Eigen::VectorXd q = kef_test::randomConfiguration(*robot, rng);
         const Eigen::MatrixXd &M = ompl_kef::robots::computeMassMatrix(*robot, *data, q);
         const double c = std::cos(q[1]);
         EXPECT_NEAR(M(0, 0), 12.0 + 8.0 * c, 1e-12);
@@ -60,13 +50,13 @@ TEST(PlanarArm, Planar2MatchesPaperClosedForm)
 TEST(PlanarArm, MassMatrixIsSymmetricPositiveDefinite)
 {
     for (const auto &robot : {std::shared_ptr<const ompl_kef::robots::RobotModel>(PlanarArm::paper2Link()),
-                              std::shared_ptr<const ompl_kef::robots::RobotModel>(makeGeneralArm())})
+                              std::shared_ptr<const ompl_kef::robots::RobotModel>(makeFourLinkArm())})
     {
         auto data = robot->createData();
         std::mt19937 rng(2);
         for (int trial = 0; trial < 500; ++trial)
         {
-            const Eigen::VectorXd q = randomConfiguration(*robot, rng);
+            const Eigen::VectorXd q = kef_test::randomConfiguration(*robot, rng);
             const Eigen::MatrixXd M = ompl_kef::robots::computeMassMatrix(*robot, *data, q);
             EXPECT_LT((M - M.transpose()).norm(), 1e-14) << robot->name();
             const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues();
@@ -78,7 +68,7 @@ TEST(PlanarArm, MassMatrixIsSymmetricPositiveDefinite)
 TEST(PlanarArm, DerivativesMatchCentralDifferences)
 {
     for (const auto &robot : {std::shared_ptr<const ompl_kef::robots::RobotModel>(PlanarArm::paper2Link()),
-                              std::shared_ptr<const ompl_kef::robots::RobotModel>(makeGeneralArm())})
+                              std::shared_ptr<const ompl_kef::robots::RobotModel>(makeFourLinkArm())})
     {
         auto data = robot->createData();
         auto probe = robot->createData();
@@ -86,7 +76,7 @@ TEST(PlanarArm, DerivativesMatchCentralDifferences)
         const double h = 1e-6;
         for (int trial = 0; trial < 100; ++trial)
         {
-            const Eigen::VectorXd q = randomConfiguration(*robot, rng);
+            const Eigen::VectorXd q = kef_test::randomConfiguration(*robot, rng);
             const std::vector<Eigen::MatrixXd> dM = ompl_kef::robots::computeMassMatrixDerivatives(*robot, *data, q);
             // computeMassMatrixDerivatives also fills M.
             EXPECT_LT((data->M - ompl_kef::robots::computeMassMatrix(*robot, *probe, q)).norm(), 1e-14);
@@ -107,13 +97,13 @@ TEST(PlanarArm, DerivativesMatchCentralDifferences)
 TEST(PlanarArm, DerivativesMatchAutomaticDifferentiation)
 {
     using AD = Eigen::AutoDiffScalar<Eigen::VectorXd>;
-    const auto robot = makeGeneralArm();
+    const auto robot = makeFourLinkArm();
     auto data = robot->createData();
     std::mt19937 rng(4);
     const auto n = static_cast<Eigen::Index>(robot->dimension());
     for (int trial = 0; trial < 20; ++trial)
     {
-        const Eigen::VectorXd q = randomConfiguration(*robot, rng);
+        const Eigen::VectorXd q = kef_test::randomConfiguration(*robot, rng);
         Eigen::Matrix<AD, Eigen::Dynamic, 1> qa(n);
         for (Eigen::Index i = 0; i < n; ++i)
         {
@@ -139,7 +129,7 @@ TEST(PlanarArm, KineticEnergyMatchesPointMassVelocities)
 {
     // Independent check: 1/2 qdot^T M qdot against 1/2 sum m |v|^2 + 1/2 I w^2 from finite differences of
     // the centre-of-mass positions.
-    const auto robot = makeGeneralArm();
+    const auto robot = makeFourLinkArm();
     auto data = robot->createData();
     std::mt19937 rng(5);
     auto comPositions = [&](const Eigen::VectorXd &q) {
@@ -157,7 +147,7 @@ TEST(PlanarArm, KineticEnergyMatchesPointMassVelocities)
     };
     for (int trial = 0; trial < 50; ++trial)
     {
-        const Eigen::VectorXd q = randomConfiguration(*robot, rng);
+        const Eigen::VectorXd q = kef_test::randomConfiguration(*robot, rng);
         Eigen::VectorXd qdot = Eigen::VectorXd::Random(4);
         const double h = 1e-6;
         const auto pp = comPositions(q + h * qdot), pm = comPositions(q - h * qdot);
@@ -181,7 +171,7 @@ TEST(PlanarArm, KineticEnergyDerivativesMatchTheMassMatrixAndItsDerivatives)
     using namespace ompl_kef::robots;
     const auto planar2 = loadRobot("planar2");
     ASSERT_NE(dynamic_cast<const PlanarArm *>(planar2.get()), nullptr);
-    const std::shared_ptr<const RobotModel> general = makeGeneralArm();
+    const std::shared_ptr<const RobotModel> general = makeFourLinkArm();
     std::mt19937 rng(11);
     for (const auto &arm : {planar2, general})
     {
@@ -190,7 +180,7 @@ TEST(PlanarArm, KineticEnergyDerivativesMatchTheMassMatrixAndItsDerivatives)
         const Eigen::Index n = arm->dimension();
         for (int trial = 0; trial < 40; ++trial)
         {
-            const Eigen::VectorXd q = randomConfiguration(*arm, rng);
+            const Eigen::VectorXd q = kef_test::randomConfiguration(*arm, rng);
             const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
             const double T = computeKineticEnergyDerivatives(*arm, *data, q, v);
             const Eigen::MatrixXd M = computeMassMatrix(*arm, *reference, q);

@@ -6,15 +6,12 @@
 #include <ompl_kef/robots/RobotLibrary.h>
 #include <ompl_kef/robots/UrdfParser.h>
 
+#include "RobotTestSupport.h"
+
 using namespace ompl_kef::robots;
 
 namespace
 {
-    std::string dataFile(const std::string &name)
-    {
-        return std::string(OMPL_KEF_TEST_DATA_DIR) + "/urdf/" + name;
-    }
-
     /** Expects loading \p file (with \p options) to throw an ompl_kef::Exception whose message contains the
         file name and every string of \p needles. */
     void expectBadUrdf(const std::string &file, const std::vector<std::string> &needles,
@@ -40,7 +37,7 @@ namespace
 
 TEST(UrdfParser, ReadsLinksJointsAndInertials)
 {
-    const RobotDescription d = parseUrdfFile(dataFile("tree.urdf"));
+    const RobotDescription d = parseUrdfFile(kef_test::urdfTestFile("tree.urdf"));
     EXPECT_EQ(d.name, "test_tree");
     EXPECT_EQ(d.links.size(), 9u);
     EXPECT_EQ(d.joints.size(), 8u);
@@ -78,7 +75,7 @@ TEST(UrdfParser, ReadsLinksJointsAndInertials)
 
 TEST(UrdfParser, RemoveSubtreeDropsLinksAndJointsBelow)
 {
-    const RobotDescription d = parseUrdfFile(dataFile("tree.urdf"));
+    const RobotDescription d = parseUrdfFile(kef_test::urdfTestFile("tree.urdf"));
     const RobotDescription cut = removeSubtree(d, "c");
     EXPECT_EQ(cut.links.size(), 6u);   // c, d, e removed
     EXPECT_EQ(cut.joints.size(), 5u);  // j_c, j_d, j_e removed
@@ -88,51 +85,51 @@ TEST(UrdfParser, RemoveSubtreeDropsLinksAndJointsBelow)
 
 TEST(UrdfParser, UnreadableFile)
 {
-    expectBadUrdf(dataFile("does_not_exist.urdf"), {"cannot open"});
+    expectBadUrdf(kef_test::urdfTestFile("does_not_exist.urdf"), {"cannot open"});
 }
 
 TEST(UrdfParser, NotWellFormedXml)
 {
-    expectBadUrdf(dataFile("bad_xml.urdf"), {"URDF rejected"});
+    expectBadUrdf(kef_test::urdfTestFile("bad_xml.urdf"), {"URDF rejected"});
 }
 
 TEST(UrdfParser, MissingParentLink)
 {
-    expectBadUrdf(dataFile("bad_missing_parent.urdf"), {"ghost_link", "elbow"});
+    expectBadUrdf(kef_test::urdfTestFile("bad_missing_parent.urdf"), {"ghost_link", "elbow"});
 }
 
 TEST(UrdfParser, JointWhoseParentIsItsChildIsRejectedWithoutLeaking)
 {
     // Found by fuzz_urdf (tests/fuzz): urdfdom accepts it and its links held themselves alive (a shared_ptr cycle,
     // reported by LeakSanitizer in scripts/test-sanitizers); now the links are released and the error names the link.
-    expectBadUrdf(dataFile("bad_self_parent.urdf"), {"link1", "not connected to the root link 'base'"});
+    expectBadUrdf(kef_test::urdfTestFile("bad_self_parent.urdf"), {"link1", "not connected to the root link 'base'"});
 }
 
 TEST(UrdfParser, JointWithoutLimits)
 {
-    expectBadUrdf(dataFile("bad_no_limits.urdf"), {"shoulder", "limit"});
+    expectBadUrdf(kef_test::urdfTestFile("bad_no_limits.urdf"), {"shoulder", "limit"});
 }
 
 TEST(UrdfParser, PlannedJointWithEmptyLimits)
 {
-    expectBadUrdf(dataFile("bad_equal_limits.urdf"), {"pitch", "lower < upper"});
+    expectBadUrdf(kef_test::urdfTestFile("bad_equal_limits.urdf"), {"pitch", "lower < upper"});
 }
 
 TEST(UrdfParser, NegativeMass)
 {
-    expectBadUrdf(dataFile("bad_negative_mass.urdf"), {"forearm", "mass", ">= 0"});
+    expectBadUrdf(kef_test::urdfTestFile("bad_negative_mass.urdf"), {"forearm", "mass", ">= 0"});
 }
 
 TEST(UrdfParser, NonPositiveDefiniteInertia)
 {
-    expectBadUrdf(dataFile("bad_inertia.urdf"), {"wrist", "<inertia>", "positive semi-definite"});
+    expectBadUrdf(kef_test::urdfTestFile("bad_inertia.urdf"), {"wrist", "<inertia>", "positive semi-definite"});
 }
 
 TEST(UrdfParser, PlannedJointThatDoesNotExist)
 {
     RobotLoadOptions options;
     options.joints = {"joint1", "joint9"};
-    expectBadUrdf(dataFile("planar2.urdf"), {"joint9", "not found", "joint1, joint2"}, options);
+    expectBadUrdf(kef_test::urdfTestFile("planar2.urdf"), {"joint9", "not found", "joint1, joint2"}, options);
 }
 
 TEST(UrdfParser, UnsupportedJointTypeAndSecondRoot)

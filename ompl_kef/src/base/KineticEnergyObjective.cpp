@@ -5,6 +5,7 @@
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/base/KineticEnergyInformedSampler.h>
 #include <ompl_kef/base/KineticEnergyObjective.h>
+#include <ompl_kef/base/StateVector.h>
 
 #include <algorithm>
 #include <cmath>
@@ -97,11 +98,8 @@ namespace ompl_kef
                 case HeuristicMode::FIELD:
                 {
                     const unsigned int n = space_->getDimension();
-                    const Eigen::Map<const Eigen::VectorXd> a(
-                        s1->as<ompl::base::RealVectorStateSpace::StateType>()->values, n);
-                    const Eigen::Map<const Eigen::VectorXd> b(
-                        s2->as<ompl::base::RealVectorStateSpace::StateType>()->values, n);
-                    return ompl::base::Cost(std::max(admissibleBound(s1, s2), field_->estimate(a, b)));
+                    return ompl::base::Cost(
+                        std::max(admissibleBound(s1, s2), field_->estimate(stateVector(s1, n), stateVector(s2, n))));
                 }
             }
             return identityCost();
