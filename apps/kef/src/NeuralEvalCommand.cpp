@@ -20,23 +20,12 @@
 #include "Command.h"
 #include "Json.h"
 #include "NeuralModels.h"
+#include "Statistics.h"
 
 namespace kef
 {
     namespace
     {
-        double quantile(std::vector<double> v, double p)
-        {
-            if (v.empty())
-            {
-                return std::nan("");
-            }
-            std::sort(v.begin(), v.end());
-            const double x = p * (v.size() - 1);
-            const std::size_t i = static_cast<std::size_t>(x);
-            return i + 1 < v.size() ? v[i] + (x - i) * (v[i + 1] - v[i]) : v.back();
-        }
-
         /** The polyline \p path resampled to \p segments pieces of equal Euclidean length (ends kept). */
         ompl_kef::robots::JointPath resample(const ompl_kef::robots::JointPath &path, unsigned int segments)
         {

@@ -22,6 +22,7 @@
 #include "Json.h"
 #include "RobotOptions.h"
 #include "SceneOptions.h"
+#include "Statistics.h"
 
 namespace kef
 {
@@ -46,20 +47,6 @@ namespace kef
                                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
             }
             return static_cast<unsigned int>(v);
-        }
-
-        /** The q-quantile of \p values (linear interpolation between order statistics). */
-        double quantile(std::vector<double> values, double q)
-        {
-            if (values.empty())
-            {
-                return std::nan("");
-            }
-            std::sort(values.begin(), values.end());
-            const double pos = q * static_cast<double>(values.size() - 1);
-            const auto i = static_cast<std::size_t>(std::floor(pos));
-            const std::size_t j = std::min(i + 1, values.size() - 1);
-            return values[i] + (pos - static_cast<double>(i)) * (values[j] - values[i]);
         }
 
         JsonObject distribution(const std::vector<double> &v)

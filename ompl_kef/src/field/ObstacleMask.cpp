@@ -125,7 +125,7 @@ namespace ompl_kef
                 return h;
             }
 
-            const char *MAGIC = "ompl_kef obstacle mask v1";
+            constexpr const char *MASK_CACHE_MAGIC = "ompl_kef obstacle mask v1";
         }  // namespace
 
         std::vector<std::uint8_t> ObstacleMask::computeCached(const Grid &grid, const ompl::base::StateSpacePtr &space,
@@ -141,7 +141,7 @@ namespace ompl_kef
                 std::ifstream in(file, std::ios::binary);
                 std::string magic, stored;
                 std::uint64_t size = 0, checksum = 0;
-                if (in && std::getline(in, magic) && magic == MAGIC)
+                if (in && std::getline(in, magic) && magic == MASK_CACHE_MAGIC)
                 {
                     std::uint64_t identityLength = 0;
                     in.read(reinterpret_cast<char *>(&identityLength), sizeof(identityLength));
@@ -167,7 +167,7 @@ namespace ompl_kef
             std::ofstream out(file, std::ios::binary | std::ios::trunc);
             const std::uint64_t identityLength = identity.size(), size = mask.size();
             const std::uint64_t checksum = fnv1a(mask.data(), mask.size());
-            out << MAGIC << "\n";
+            out << MASK_CACHE_MAGIC << "\n";
             out.write(reinterpret_cast<const char *>(&identityLength), sizeof(identityLength));
             out.write(identity.data(), static_cast<std::streamsize>(identity.size()));
             out.write(reinterpret_cast<const char *>(&size), sizeof(size));

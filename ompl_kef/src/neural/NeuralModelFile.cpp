@@ -18,7 +18,7 @@ namespace ompl_kef
     {
         namespace
         {
-            constexpr const char *MAGIC = "kef-neural-model";
+            constexpr const char *MODEL_FILE_MAGIC = "kef-neural-model";
 
             std::string number(double v)
             {
@@ -138,7 +138,7 @@ namespace ompl_kef
             // Version 1 files have no norm_metric line: a Euclidean model is written as version 1, readable by older
             // builds.
             const unsigned int version = field.midpointMetric() ? 3u : field.euclideanNorm() ? 1u : 2u;
-            std::string body = std::string(MAGIC) + " " + std::to_string(version) + "\n";
+            std::string body = std::string(MODEL_FILE_MAGIC) + " " + std::to_string(version) + "\n";
             body += "robot " + field.robotName() + "\n";
             body += "joints " + std::to_string(arch.joints) + "\n";
             body += "activation " + toString(arch.activation) + "\n";
@@ -216,12 +216,12 @@ namespace ompl_kef
             Reader reader(path, text);
             const std::string where = "model file '" + path + "'";
             {
-                if (text.rfind(MAGIC, 0) != 0)
+                if (text.rfind(MODEL_FILE_MAGIC, 0) != 0)
                 {
-                    throw Exception(
-                        where, "not a kef neural model (expected first line '" + std::string(MAGIC) + " <version>')");
+                    throw Exception(where, "not a kef neural model (expected first line '" +
+                                               std::string(MODEL_FILE_MAGIC) + " <version>')");
                 }
-                const auto head = reader.expect(MAGIC);
+                const auto head = reader.expect(MODEL_FILE_MAGIC);
                 const unsigned long version = head.size() == 2 ? reader.toCount(head[1], "version") : 0;
                 if (version == 0)
                 {
@@ -249,7 +249,7 @@ namespace ompl_kef
                                            "): the file is corrupt or was edited");
             }
             Reader body(path, text.substr(0, at + 1));
-            body.expect(MAGIC);
+            body.expect(MODEL_FILE_MAGIC);
             NetworkArchitecture arch;
             const auto robot = body.expect("robot");
             if (robot.size() != 2)
