@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "../base/TestRobots.h"
+
 using namespace ompl_kef;
 using namespace ompl_kef::field;
 
@@ -16,24 +18,31 @@ namespace
     class QuadraticField : public PairwiseEnergyField
     {
     public:
-        explicit QuadraticField(Eigen::Matrix2d A) : A_(std::move(A)) {}
-        unsigned int dimension() const override { return 2; }
+        explicit QuadraticField(Eigen::MatrixXd A) : A_(std::move(A)) {}
+        unsigned int dimension() const override { return static_cast<unsigned int>(A_.rows()); }
         double value(const Eigen::Ref<const Eigen::VectorXd> &a,
                      const Eigen::Ref<const Eigen::VectorXd> &b) const override
         {
-            const Eigen::Vector2d d = a - b;
+            const Eigen::VectorXd d = a - b;
             return std::sqrt(d.dot(A_ * d));
         }
         bool gradient(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
                       Eigen::Ref<Eigen::VectorXd> g) const override
         {
             const double U = value(a, b);
-            g = U > 0.0 ? Eigen::Vector2d(A_ * (a - b) / U) : Eigen::Vector2d::Zero();
+            if (U > 0.0)
+            {
+                g = A_ * (a - b) / U;
+            }
+            else
+            {
+                g.setZero();
+            }
             return true;
         }
 
     private:
-        Eigen::Matrix2d A_;
+        Eigen::MatrixXd A_;
     };
 }  // namespace
 
@@ -121,6 +130,35 @@ TEST(GradientFlowGeodesic, SlidesAlongAJointLimitThatItsDescentWouldLeave)
         atLimit += r.path[i][4] == robot.lowerBounds()[4] ? 1 : 0;
     }
     EXPECT_GT(atLimit, 5u) << "the flow never met joint 5's limit, so this checks nothing";
+}
+
+TEST(GradientFlowGeodesic, LetsGoOfALimitThatTheProjectedDescentLeavesInward)
+{
+    // A constant metric A and a field of another metric B (so that its descent -A^-1 grad U is not the straight
+    // line), from a corner of the box: joints 1 and 2 at their lower limits (-pi). The descent leaves the box on
+    // both, (-0.80, -0.36, 0.74); held on joint 1 alone, the descent over joints 2 and 3 takes joint 2 inward,
+    // (0, 0.17, 0.47), and joint 1's multiplier agrees: that is the descent projected onto the box (the
+    // minimiser of g.v + 1/2 v^T A v over the directions that stay in it). Holding both, as a flow that only
+    // adds held joints does, would keep joint 2 on its limit on the first step.
+    Eigen::Matrix3d A, B;
+    A << 1, -1, 0, -1, 2, 1, 0, 1, 2;
+    B << 4, -1, -1, -1, 1.25, -0.25, -1, -0.25, 4.5;
+    const kef_test::ConstantMetricRobot robot(A, {false, false, false});
+    auto data = robot.createData();
+    const QuadraticField field(B);
+    const Eigen::Vector3d start(-M_PI, -M_PI, 0.0), goal(-2.0, 2.0, 2.0);
+    const GradientFlowResult r = gradientFlowGeodesic(field, robot, *data, start, goal);
+    ASSERT_GE(r.path.size(), 2u);
+    EXPECT_EQ(r.path[1][0], -M_PI);  // held
+    EXPECT_GT(r.path[1][1], -M_PI);  // let go: it moves inward
+    const Eigen::Vector3d step = r.path[1] - r.path[0];
+    EXPECT_NEAR(step[2] / step[1], 0.4723464585929135 / 0.1693647249441802, 1e-9);  // along the projection
+    ASSERT_TRUE(r.reached) << "stalled at " << r.path.back().transpose();
+    for (std::size_t i = 1; i < r.path.size(); ++i)
+    {
+        EXPECT_TRUE(robot.isWithinBounds(r.path[i]));
+        EXPECT_LE(field.value(r.path[i], goal), field.value(r.path[i - 1], goal) + 1e-12);
+    }
 }
 
 TEST(GradientFlowGeodesic, ShippedPlanar2ModelGivesAPathNearTheLocallyOptimalGeodesic)

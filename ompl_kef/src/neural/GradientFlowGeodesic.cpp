@@ -25,52 +25,96 @@ namespace ompl_kef
                 }
             }
 
-            /** At a joint bound that the flow \p v would leave, the flow slides along it instead: such joints are
-                held and v = -M_FF^-1 g_F over the free ones F (repeated while a newly free-standing joint would leave
-                its bound). This is the metric's projection of the descent direction onto the joint box, so a flow
-                that meets a limit goes on along it rather than stall there (the discrete reference geodesics respect
-                the bounds too). v is unchanged when no bound is met. Returns false when no free joint is left. */
+            /** At a joint bound that the flow \p v would leave, the flow slides along it instead: v becomes the
+                minimiser of g.v + 1/2 v^T M v (whose free minimiser is the descent -M^-1 g) over the directions
+                that do not leave the box, i.e. the descent projected onto the box's tangent cone in the metric M.
+                Found by an active set: joints are held (v_i = 0) while their direction would leave their bound,
+                and let go again when the held joint's multiplier says that moving inward lowers the objective.
+                The discrete reference geodesics respect the bounds too. \p v is unchanged when no bound is met.
+                Returns false when every joint is held (a corner of the box that the descent leaves on all sides). */
             bool holdAtBounds(const robots::RobotModel &robot, const Eigen::MatrixXd &M, const Eigen::VectorXd &g,
                               const Eigen::VectorXd &q, Eigen::VectorXd &v)
             {
-                auto leaves = [&](Eigen::Index i)
+                // +1 at an upper bound, -1 at a lower bound, 0 inside (or a continuous joint).
+                auto side = [&](Eigen::Index i)
                 {
-                    return !robot.isContinuous(static_cast<unsigned int>(i)) &&
-                           ((q[i] <= robot.lowerBounds()[i] && v[i] < 0.0) ||
-                            (q[i] >= robot.upperBounds()[i] && v[i] > 0.0));
+                    const auto j = static_cast<unsigned int>(i);
+                    if (robot.isContinuous(j))
+                    {
+                        return 0;
+                    }
+                    return q[i] >= robot.upperBounds()[j] ? 1 : (q[i] <= robot.lowerBounds()[j] ? -1 : 0);
                 };
+                auto leaves = [&](Eigen::Index i) { return side(i) * v[i] > 0.0; };
                 const Eigen::Index n = v.size();
-                Eigen::Index i = 0;
-                while (i < n && !leaves(i))
+                Eigen::Index first = 0;
+                while (first < n && !leaves(first))
                 {
-                    ++i;
+                    ++first;
                 }
-                if (i == n)
+                if (first == n)
                 {
                     return true;  // the interior flow, untouched (and nothing allocated)
                 }
+                std::vector<bool> held(static_cast<std::size_t>(n));
+                for (Eigen::Index i = first; i < n; ++i)
+                {
+                    held[static_cast<std::size_t>(i)] = leaves(i);
+                }
                 std::vector<Eigen::Index> free;
-                for (i = 0; i < n; ++i)
+                // Each pass either holds a joint that would leave or lets go the held joint whose multiplier is
+                // most wrong; 4 n passes bound the (in practice two or three) changes of the active set.
+                for (Eigen::Index pass = 0; pass < 4 * n; ++pass)
                 {
-                    if (!leaves(i))
+                    free.clear();
+                    for (Eigen::Index i = 0; i < n; ++i)
                     {
-                        free.push_back(i);
+                        if (!held[static_cast<std::size_t>(i)])
+                        {
+                            free.push_back(i);
+                        }
                     }
-                }
-                for (std::size_t before = free.size() + 1; free.size() < before;)
-                {
-                    if (free.empty())
-                    {
-                        return false;
-                    }
-                    const Eigen::MatrixXd MF = M(free, free);
-                    const Eigen::VectorXd vF = -MF.llt().solve(g(free));
                     v.setZero();
-                    v(free) = vF;
-                    before = free.size();
-                    free.erase(std::remove_if(free.begin(), free.end(), leaves), free.end());
+                    if (!free.empty())
+                    {
+                        v(free) = -M(free, free).llt().solve(g(free));
+                    }
+                    bool changed = false;
+                    for (const Eigen::Index i : free)
+                    {
+                        if (leaves(i))
+                        {
+                            held[static_cast<std::size_t>(i)] = true;
+                            changed = true;
+                        }
+                    }
+                    if (changed)
+                    {
+                        continue;
+                    }
+                    // The objective's slope g + M v along a held joint: moving it inward (-side) lowers the
+                    // objective when side * slope > 0, then that joint is let go.
+                    Eigen::Index worst = -1;
+                    double worstSlope = 0.0;
+                    for (Eigen::Index i = 0; i < n; ++i)
+                    {
+                        if (held[static_cast<std::size_t>(i)])
+                        {
+                            const double slope = side(i) * (g[i] + M.row(i).dot(v));
+                            if (slope > worstSlope)
+                            {
+                                worstSlope = slope;
+                                worst = i;
+                            }
+                        }
+                    }
+                    if (worst < 0)
+                    {
+                        break;  // the multipliers agree: v is the projection
+                    }
+                    held[static_cast<std::size_t>(worst)] = false;
                 }
-                return true;
+                return !free.empty();
             }
         }  // namespace
 
@@ -110,6 +154,8 @@ namespace ompl_kef
                 v = -llt.solve(g);
                 if (!holdAtBounds(robot, M, g, q, v))
                 {
+                    // Stuck in a corner of the box: as when the field stops decreasing below.
+                    result.reached = (q - goal).norm() < 10.0 * options.tolerance;
                     break;
                 }
                 // Along the unit-speed flow U falls at the rate |grad U|_{M^-1} = sqrt(-g . v) (= 1 for an
