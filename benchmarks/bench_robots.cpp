@@ -6,6 +6,7 @@
 // the joint limits so that no branch or cache pattern is tied to one q.
 
 #include <benchmark/benchmark.h>
+#include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
 #include <ompl_kef/robots/KinematicTreeAlgorithms.hxx>
@@ -61,6 +62,35 @@ namespace
         }
     }
     BENCHMARK(BM_FrankaMassMatrixAndDerivatives);
+
+    /** The planar arms' M(q) and dM/dq (PlanarArm): planar2 (the paper's arm) and a 6-link arm of the same
+        kind (argument: links). */
+    void BM_PlanarArmMassMatrixAndDerivatives(benchmark::State &state)
+    {
+        const auto links = static_cast<std::size_t>(state.range(0));
+        std::shared_ptr<const ompl_kef::robots::RobotModel> robot;
+        if (links == 2)
+        {
+            robot = ompl_kef::robots::loadRobot("planar2");
+        }
+        else
+        {
+            const std::vector<ompl_kef::robots::PlanarLink> arm(links, {1.0, 1.0, 0.5, 0.1});
+            robot = std::make_shared<ompl_kef::robots::PlanarArm>(
+                "planar", arm, Eigen::VectorXd::Constant(static_cast<Eigen::Index>(links), -3.0),
+                Eigen::VectorXd::Constant(static_cast<Eigen::Index>(links), 3.0));
+        }
+        auto data = robot->createData();
+        const auto qs = samples(*robot);
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            benchmark::DoNotOptimize(
+                ompl_kef::robots::computeMassMatrixDerivatives(*robot, *data, qs[i++ & 63]).data());
+            benchmark::ClobberMemory();
+        }
+    }
+    BENCHMARK(BM_PlanarArmMassMatrixAndDerivatives)->Arg(2)->Arg(6);
 
     /** T = 1/2 v^T M v, M v and dT/dq by the O(n) recursion: what the neural field's midpoint metric needs per
         pair (v = the pair's difference), against M and all dM/dq_k above. */

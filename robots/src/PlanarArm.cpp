@@ -113,9 +113,11 @@ namespace ompl_kef
 
         void PlanarArm::massMatrixDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const
         {
+            // M and dM/dq in one pass over the links (M as massMatrixKernel() computes it, to the bit).
             auto &d = static_cast<PlanarArmData &>(data);
-            massMatrixKernel<double>(q, d.U, d.P, d.M);
             const Eigen::Index n = static_cast<Eigen::Index>(links_.size());
+            linkDirections<double>(q, d.U);
+            d.M.setZero();
             for (auto &dMk : d.dM)
             {
                 dMk.setZero();
@@ -126,6 +128,7 @@ namespace ompl_kef
             {
                 const PlanarLink &link = links_[static_cast<std::size_t>(i)];
                 comLeverArms<double>(i, d.U, d.P);
+                addLinkToMassMatrix<double>(i, d.P, d.M);
                 if (link.mass == 0.0)
                 {
                     continue;
@@ -143,6 +146,7 @@ namespace ompl_kef
                     }
                 }
             }
+            symmetrizeFromLower<double>(d.M);
             for (auto &dMk : d.dM)
             {
                 dMk.triangularView<Eigen::StrictlyUpper>() = dMk.transpose();

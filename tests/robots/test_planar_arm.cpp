@@ -78,8 +78,9 @@ TEST(PlanarArm, DerivativesMatchCentralDifferences)
         {
             const Eigen::VectorXd q = kef_test::randomConfiguration(*robot, rng);
             const std::vector<Eigen::MatrixXd> dM = ompl_kef::robots::computeMassMatrixDerivatives(*robot, *data, q);
-            // computeMassMatrixDerivatives also fills M.
-            EXPECT_LT((data->M - ompl_kef::robots::computeMassMatrix(*robot, *probe, q)).norm(), 1e-14);
+            // computeMassMatrixDerivatives also fills M, to the bit as computeMassMatrix does (the same sums in
+            // the same order, in one pass with the derivatives).
+            EXPECT_TRUE(data->M == ompl_kef::robots::computeMassMatrix(*robot, *probe, q)) << robot->name();
             for (unsigned int k = 0; k < robot->dimension(); ++k)
             {
                 Eigen::VectorXd qp = q, qm = q;

@@ -83,6 +83,16 @@ namespace ompl_kef
             void comLeverArms(Eigen::Index i, const Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &U,
                               Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &P) const;
 
+            /** \brief Adds link i's share m_i J_i^T J_i + I_i (lower triangle) to \p M, from its lever arms \p P
+                (comLeverArms()). Defined in PlanarArm.hxx. */
+            template <typename Scalar>
+            void addLinkToMassMatrix(Eigen::Index i, const Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &P,
+                                     Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &M) const;
+
+            /** \brief Copies the lower triangle of \p M into its upper one. Defined in PlanarArm.hxx. */
+            template <typename Scalar>
+            static void symmetrizeFromLower(Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &M);
+
             std::vector<PlanarLink> links_;
         };
     }  // namespace robots

@@ -49,18 +49,31 @@ namespace ompl_kef
             M.setZero();
             for (Eigen::Index i = 0; i < n; ++i)
             {
-                const PlanarLink &link = links_[static_cast<std::size_t>(i)];
                 comLeverArms<Scalar>(i, U, P);
-                // J_i(:, c) is P(:, c) turned by 90 degrees, so J_i(:, a) . J_i(:, b) = P(:, a) . P(:, b).
-                for (Eigen::Index a = 0; a <= i; ++a)
+                addLinkToMassMatrix<Scalar>(i, P, M);
+            }
+            symmetrizeFromLower<Scalar>(M);
+        }
+
+        template <typename Scalar>
+        void PlanarArm::addLinkToMassMatrix(Eigen::Index i, const Eigen::Matrix<Scalar, 2, Eigen::Dynamic> &P,
+                                            Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &M) const
+        {
+            const PlanarLink &link = links_[static_cast<std::size_t>(i)];
+            // J_i(:, c) is P(:, c) turned by 90 degrees, so J_i(:, a) . J_i(:, b) = P(:, a) . P(:, b).
+            for (Eigen::Index a = 0; a <= i; ++a)
+            {
+                for (Eigen::Index b = 0; b <= a; ++b)
                 {
-                    for (Eigen::Index b = 0; b <= a; ++b)
-                    {
-                        M(a, b) = M(a, b) + Scalar(link.mass) * P.col(a).dot(P.col(b)) + Scalar(link.inertia);
-                    }
+                    M(a, b) = M(a, b) + Scalar(link.mass) * P.col(a).dot(P.col(b)) + Scalar(link.inertia);
                 }
             }
-            for (Eigen::Index a = 0; a < n; ++a)
+        }
+
+        template <typename Scalar>
+        void PlanarArm::symmetrizeFromLower(Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &M)
+        {
+            for (Eigen::Index a = 0; a < M.rows(); ++a)
             {
                 for (Eigen::Index b = 0; b < a; ++b)
                 {
