@@ -48,18 +48,22 @@ namespace
     }
     BENCHMARK(BM_FrankaMassMatrix);
 
-    void BM_FrankaMassMatrixAndDerivatives(benchmark::State &state)
+    /** M(q) and every dM/dq_k of \p robot, cycling through its samples. */
+    void runMassMatrixDerivatives(benchmark::State &state, const ompl_kef::robots::RobotModel &robot)
     {
-        const auto robot = ompl_kef::robots::loadRobot("franka");
-        auto data = robot->createData();
-        const auto qs = samples(*robot);
+        auto data = robot.createData();
+        const auto qs = samples(robot);
         std::size_t i = 0;
         for (auto _ : state)
         {
-            benchmark::DoNotOptimize(
-                ompl_kef::robots::computeMassMatrixDerivatives(*robot, *data, qs[i++ & 63]).data());
+            benchmark::DoNotOptimize(ompl_kef::robots::computeMassMatrixDerivatives(robot, *data, qs[i++ & 63]).data());
             benchmark::ClobberMemory();
         }
+    }
+
+    void BM_FrankaMassMatrixAndDerivatives(benchmark::State &state)
+    {
+        runMassMatrixDerivatives(state, *ompl_kef::robots::loadRobot("franka"));
     }
     BENCHMARK(BM_FrankaMassMatrixAndDerivatives);
 
@@ -80,15 +84,7 @@ namespace
                 "planar", arm, Eigen::VectorXd::Constant(static_cast<Eigen::Index>(links), -3.0),
                 Eigen::VectorXd::Constant(static_cast<Eigen::Index>(links), 3.0));
         }
-        auto data = robot->createData();
-        const auto qs = samples(*robot);
-        std::size_t i = 0;
-        for (auto _ : state)
-        {
-            benchmark::DoNotOptimize(
-                ompl_kef::robots::computeMassMatrixDerivatives(*robot, *data, qs[i++ & 63]).data());
-            benchmark::ClobberMemory();
-        }
+        runMassMatrixDerivatives(state, *robot);
     }
     BENCHMARK(BM_PlanarArmMassMatrixAndDerivatives)->Arg(2)->Arg(6);
 

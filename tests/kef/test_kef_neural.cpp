@@ -5,6 +5,7 @@
 #include <ompl_kef/io/PathCsv.h>
 #include <sys/wait.h>
 
+#include <array>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
@@ -81,25 +82,24 @@ TEST(KefTrain, BadInputs)
     const std::string out = temp("bad.kefnn");
     kef_test::expectUsageError({"train", "--robot", "nope", "--steps", "5", "--out", out}, "'nope'");
     kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "0", "--out", out}, "--steps");
-    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--anchors", "-1", "--out", out},
-                               "--anchors");
-    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--anchor-weight", "nan", "--out", out},
-                               "--anchor-weight");
-    kef_test::expectUsageError(
-        {"train", "--robot", "planar2", "--steps", "5", "--anchor-gradient-weight", "-2", "--out", out},
-        "--anchor-gradient-weight");
-    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--anchor-batch", "0", "--out", out},
-                               "--anchor-batch");
+    // One bad option each, on an otherwise good command: {option, value, what the error must name}.
+    const std::vector<std::array<std::string, 3>> badOptions = {
+        {"--anchors", "-1", "--anchors"},
+        {"--anchor-weight", "nan", "--anchor-weight"},
+        {"--anchor-gradient-weight", "-2", "--anchor-gradient-weight"},
+        {"--anchor-batch", "0", "--anchor-batch"},
+        {"--hidden", "0", "--hidden"},
+        {"--activation", "relu", "relu"},
+        {"--norm", "geodesic",
+         "--norm: pair distance 'geodesic': unknown; expected euclidean, mean-metric or midpoint-metric"},
+        {"--mala-fraction", "2", "--mala-fraction"},
+    };
+    for (const auto &[option, value, needle] : badOptions)
+    {
+        kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", option, value, "--out", out},
+                                   needle);
+    }
     kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "2.5", "--out", out}, "--steps");
-    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--hidden", "0", "--out", out},
-                               "--hidden");
-    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--activation", "relu", "--out", out},
-                               "relu");
-    kef_test::expectUsageError(
-        {"train", "--robot", "planar2", "--steps", "5", "--norm", "geodesic", "--out", out},
-        "--norm: pair distance 'geodesic': unknown; expected euclidean, mean-metric or midpoint-metric");
-    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--mala-fraction", "2", "--out", out},
-                               "--mala-fraction");
     kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5", "--out", "/nonexistent/dir/m.kefnn"},
                                "cannot write");
     kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5"}, "--out");
