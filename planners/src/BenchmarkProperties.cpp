@@ -1,8 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/base/StateVector.h>
 #include <ompl_kef/geometric/BenchmarkProperties.h>
 #include <ompl_kef/io/PathCsv.h>
 #include <ompl_kef/robots/MetricLength.h>
@@ -24,12 +24,7 @@ namespace ompl_kef
             {
                 return;
             }
-            robots::JointPath joints;
-            for (std::size_t i = 0; i < path->getStateCount(); ++i)
-            {
-                const double *v = path->getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-                joints.emplace_back(Eigen::Map<const Eigen::VectorXd>(v, robot.dimension()));
-            }
+            const robots::JointPath joints = base::jointPath(*path, robot.dimension());
             auto data = robot.createData();  // one per run: post-run events may come from several threads
             run["metric length REAL"] = io::formatDouble(robots::pathMetricLength(robot, *data, joints));
             run["joint length REAL"] = io::formatDouble(robots::pathEuclideanLength(joints));

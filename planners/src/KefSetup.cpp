@@ -2,6 +2,7 @@
 
 #include <ompl/base/goals/GoalState.h>
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/base/StateVector.h>
 #include <ompl_kef/geometric/KefSetup.h>
 #include <ompl_kef/geometric/PlannerFactory.h>
 
@@ -144,19 +145,7 @@ namespace ompl_kef
 
         robots::JointPath KefSetup::solutionJointPath() const
         {
-            robots::JointPath path;
-            if (!haveSolutionPath())
-            {
-                return path;
-            }
-            const ompl::geometric::PathGeometric &p = getSolutionPath();
-            const unsigned int n = robot_->dimension();
-            for (std::size_t i = 0; i < p.getStateCount(); ++i)
-            {
-                const double *v = p.getState(i)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-                path.emplace_back(Eigen::Map<const Eigen::VectorXd>(v, n));
-            }
-            return path;
+            return haveSolutionPath() ? base::jointPath(getSolutionPath(), robot_->dimension()) : robots::JointPath();
         }
 
         double KefSetup::metricLength(const robots::JointPath &path) const

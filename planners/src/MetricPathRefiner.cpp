@@ -2,6 +2,7 @@
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/base/StateVector.h>
 #include <ompl_kef/geometric/MetricPathRefiner.h>
 
 #include <array>
@@ -142,8 +143,7 @@ namespace ompl_kef
             for (auto &q : path)
             {
                 toState(q, s[0]);
-                q = Eigen::Map<const Eigen::VectorXd>(s[0]->as<ompl::base::RealVectorStateSpace::StateType>()->values,
-                                                      robot_->dimension());
+                q = base::stateVector(s[0], robot_->dimension());
             }
         }
 

@@ -149,7 +149,7 @@ namespace ompl_kef
             symmetrizeFromLower<double>(d.M);
             for (auto &dMk : d.dM)
             {
-                dMk.triangularView<Eigen::StrictlyUpper>() = dMk.transpose();
+                symmetrizeFromLower<double>(dMk);
             }
         }
 

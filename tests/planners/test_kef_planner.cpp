@@ -18,6 +18,7 @@
 
 #include <limits>
 
+#include "PlanarProblem.h"
 #include "TestTimeScale.h"
 
 using namespace ompl_kef;
@@ -87,9 +88,8 @@ TEST(KefPlanner, BlockedGeodesicIsApproximateOrHandedToTheFallback)
     kef2->params().setParam("fallback", "RRTstar");
     EXPECT_EQ(kef2->getFallback(), "RRTstar");
     fallback.ks.setPlanner(kef2);
-    fallback.ks.setup();
     // Any path satisfies the objective: the fallback stops at its first valid path, which is what is checked.
-    fallback.ks.getOptimizationObjective()->setCostThreshold(ompl::base::Cost(std::numeric_limits<double>::infinity()));
+    kef_test::stopWhenCostBelow(fallback.ks, std::numeric_limits<double>::infinity());
     EXPECT_EQ(fallback.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(fallback.ks.getSolutionPath().check());
     EXPECT_THROW(kef2->setFallback("KEF"), ompl_kef::Exception);
@@ -142,9 +142,8 @@ TEST(KefPlanner, BlockedNeuralFlowIsApproximateOrHandedToTheFallback)
     kef2->setPairwiseField(shippedPlanar2Field());
     kef2->setFallback("RRTstar");
     fallback.ks.setPlanner(kef2);
-    fallback.ks.setup();
     // Any path satisfies the objective: the fallback stops at its first valid path, which is what is checked.
-    fallback.ks.getOptimizationObjective()->setCostThreshold(ompl::base::Cost(std::numeric_limits<double>::infinity()));
+    kef_test::stopWhenCostBelow(fallback.ks, std::numeric_limits<double>::infinity());
     EXPECT_EQ(fallback.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(fallback.ks.getSolutionPath().check());
 }

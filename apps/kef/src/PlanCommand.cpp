@@ -4,6 +4,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/base/FieldHeuristic.h>
+#include <ompl_kef/base/StateVector.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/geometric/BenchmarkSuites.h>
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
@@ -228,12 +229,11 @@ namespace kef
                 ompl::geometric::PathGeometric p = ks.getSolutionPath();
                 refinement = refinePlannedPath(args, si, robot, p);
                 p.interpolate();  // the states the discrete motion validator checks
+                path = ompl_kef::base::jointPath(p, n);
                 valid = true;
                 for (std::size_t i = 0; i < p.getStateCount(); ++i)
                 {
                     valid = valid && si->isValid(p.getState(i));
-                    const double *v = p.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
-                    path.emplace_back(Eigen::Map<const Eigen::VectorXd>(v, n));
                 }
                 valid = valid && p.check();
             }

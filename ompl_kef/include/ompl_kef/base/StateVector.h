@@ -4,6 +4,8 @@
 #define OMPL_KEF_BASE_STATE_VECTOR_H
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl_kef/robots/MetricLength.h>
 
 #include <Eigen/Core>
 
@@ -16,6 +18,18 @@ namespace ompl_kef
         inline Eigen::Map<const Eigen::VectorXd> stateVector(const ompl::base::State *state, unsigned int n)
         {
             return {state->as<ompl::base::RealVectorStateSpace::StateType>()->values, static_cast<Eigen::Index>(n)};
+        }
+
+        /** \brief The states of \p path (over such a space, \p n joints) as a joint path. */
+        inline robots::JointPath jointPath(const ompl::geometric::PathGeometric &path, unsigned int n)
+        {
+            robots::JointPath joints;
+            joints.reserve(path.getStateCount());
+            for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            {
+                joints.emplace_back(stateVector(path.getState(i), n));
+            }
+            return joints;
         }
     }  // namespace base
 }  // namespace ompl_kef
