@@ -12,6 +12,10 @@
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/geometric/KEF.h>
 #include <ompl_kef/geometric/PlannerFactory.h>
+#include <ompl_kef/robots/MetricLength.h>
+
+#include <algorithm>
+#include <vector>
 
 namespace ompl_kef
 {
@@ -24,6 +28,7 @@ namespace ompl_kef
             specs_.approximateSolutions = true;
             declareParam<unsigned int>("grid", this, &KEF::setGridNodes, &KEF::getGridNodes, "3:1:2001");
             declareParam<std::string>("fallback", this, &KEF::setFallback, &KEF::getFallback);
+            declareParam<bool>("two_way_flow", this, &KEF::setTwoWayFlow, &KEF::getTwoWayFlow, "0,1");
         }
 
         void KEF::setPairwiseField(field::PairwiseEnergyFieldConstPtr field)
@@ -100,18 +105,32 @@ namespace ompl_kef
             const Eigen::VectorXd target = base::stateVector(goal->getState(), n);
             const robots::RobotModel &robot = space->robot();
 
-            field::GeodesicResult geodesic;
+            // The candidate geodesics: the fast-marching backtracking, or the gradient flow of U(q, goal) and,
+            // with two_way_flow, the flow of U(q, start) from the goal, reversed.
+            std::vector<field::GeodesicResult> candidates(1);
             if (pairwiseField_)
             {
-                // Gradient flow of U(q, goal) (Sec. III-B): no grid, any dimension.
+                // Gradient flow (Sec. III-B): no grid, any dimension.
                 auto data = robot.createData();
                 const field::GradientFlowResult flow =
                     field::gradientFlowGeodesic(*pairwiseField_, robot, *data, start, target);
-                geodesic.path = flow.path;
-                geodesic.reachedSeed = flow.reached;
+                candidates[0].path = flow.path;
+                candidates[0].reachedSeed = flow.reached;
                 if (!flow.reached)
                 {
                     OMPL_WARN("%s: the gradient flow stalled after %u steps", getName().c_str(), flow.steps);
+                }
+                if (twoWayFlow_)
+                {
+                    field::GradientFlowResult back =
+                        field::gradientFlowGeodesic(*pairwiseField_, robot, *data, target, start);
+                    if (back.reached)
+                    {
+                        std::reverse(back.path.begin(), back.path.end());
+                        candidates.push_back({});
+                        candidates.back().path = std::move(back.path);
+                        candidates.back().reachedSeed = true;
+                    }
                 }
             }
             else
@@ -130,7 +149,7 @@ namespace ompl_kef
                     const field::Geodesic backtracking(*field_, robot);
                     field::GeodesicOptions options;
                     options.stopRadius = field::Geodesic::gridStopRadius(*field_);
-                    geodesic = backtracking.backtrack(start, options);
+                    candidates[0] = backtracking.backtrack(start, options);
                 }
                 catch (const Exception &e)
                 {
@@ -138,27 +157,48 @@ namespace ompl_kef
                 }
             }
 
-            // Keep the geodesic while its segments are valid.
-            auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-            path->append(startState);
-            ob::State *previous = si_->cloneState(startState);
-            ob::State *next = si_->allocState();
-            bool complete = geodesic.reachedSeed;
-            for (std::size_t i = 1; i < geodesic.path.size(); ++i)
+            // Keep a geodesic while its segments are valid; the shortest complete one wins, else the first's
+            // valid prefix.
+            auto validPrefix = [&](const field::GeodesicResult &geodesic, bool &complete)
             {
-                const Eigen::VectorXd &q = geodesic.path[i];
-                si_->getStateSpace()->copyFromReals(next, std::vector<double>(q.data(), q.data() + q.size()));
-                if (!si_->checkMotion(previous, next))
+                auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+                path->append(startState);
+                ob::State *previous = si_->cloneState(startState);
+                ob::State *next = si_->allocState();
+                complete = geodesic.reachedSeed;
+                for (std::size_t i = 1; i < geodesic.path.size(); ++i)
                 {
-                    complete = false;
-                    break;
+                    const Eigen::VectorXd &q = geodesic.path[i];
+                    si_->getStateSpace()->copyFromReals(next, std::vector<double>(q.data(), q.data() + q.size()));
+                    if (!si_->checkMotion(previous, next))
+                    {
+                        complete = false;
+                        break;
+                    }
+                    path->append(next);
+                    si_->copyState(previous, next);
                 }
-                path->append(next);
-                si_->copyState(previous, next);
+                si_->freeState(previous);
+                si_->freeState(next);
+                complete = complete && goal->isSatisfied(path->getState(path->getStateCount() - 1));
+                return path;
+            };
+            std::shared_ptr<ompl::geometric::PathGeometric> path;
+            bool exact = false;
+            double exactLength = 0.0;
+            auto data = robot.createData();
+            for (const field::GeodesicResult &candidate : candidates)
+            {
+                bool complete = false;
+                auto prefix = validPrefix(candidate, complete);
+                const double length = complete ? robots::pathMetricLength(robot, *data, candidate.path) : 0.0;
+                if (!path || (complete && (!exact || length < exactLength)))
+                {
+                    path = std::move(prefix);
+                    exact = complete;
+                    exactLength = length;
+                }
             }
-            si_->freeState(previous);
-            si_->freeState(next);
-            const bool exact = complete && goal->isSatisfied(path->getState(path->getStateCount() - 1));
             if (exact)
             {
                 pdef_->addSolutionPath(path, false, 0.0, getName());

@@ -5,6 +5,7 @@
 #include <ompl_kef/io/PathCsv.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <fstream>
@@ -112,7 +113,7 @@ TEST(KefNeuralField, ShippedModelByNameGivesTheGeodesicJson)
                              "--json", "--path-out", path});
     ASSERT_EQ(r.status, 0) << r.err;
     const std::regex shape(
-        R"(^\{"model": "[^"]*planar2.kefnn", "geodesic": \{"start": \[-0.5, -0.8\], "goal": \[2.5, 2\], "U": ([-0-9.e]+), "metric_length": ([-0-9.e]+), "straight_metric_length": ([-0-9.e]+), "points": ([0-9]+), "reached": true\}\}\n$)");
+        R"(^\{"model": "[^"]*planar2.kefnn", "geodesic": \{"start": \[-0.5, -0.8\], "goal": \[2.5, 2\], "U": ([-0-9.e]+), "metric_length": ([-0-9.e]+), "straight_metric_length": ([-0-9.e]+), "points": ([0-9]+), "reached": true, "flow": "two-way", "from_goal": (true|false)\}\}\n$)");
     std::smatch m;
     ASSERT_TRUE(std::regex_match(r.out, m, shape)) << r.out;
     const double U = std::stod(m[1]), metric = std::stod(m[2]), straight = std::stod(m[3]);
@@ -123,6 +124,30 @@ TEST(KefNeuralField, ShippedModelByNameGivesTheGeodesicJson)
     EXPECT_EQ(file.points.size(), std::stoul(m[4]));
     EXPECT_NEAR(file.points.front()[0], -0.5, 1e-15);
     EXPECT_NEAR(file.points.back()[1], 2.0, 1e-15);
+}
+
+TEST(KefNeuralField, TwoWayFlowIsTheShorterOfTheOneWayFlows)
+{
+    // U is symmetric: the one-way flow from the goal of (b, a) is the other candidate of the two-way flow of (a, b).
+    auto length = [](const std::vector<std::string> &args, const std::string &fromGoal)
+    {
+        const KefRun r = kefRun(args);
+        EXPECT_EQ(r.status, 0) << r.err;
+        EXPECT_NE(r.out.find("\"from_goal\": " + fromGoal), std::string::npos) << r.out;
+        return kef_test::jsonNumber(r.out, "metric_length");
+    };
+    const std::vector<std::string> common = {"neural-field", "--model", "planar2", "--json"};
+    auto with = [&](std::vector<std::string> extra)
+    {
+        std::vector<std::string> args = common;
+        args.insert(args.end(), extra.begin(), extra.end());
+        return args;
+    };
+    const double forward = length(with({"--start=-0.5,-0.8", "--goal=2.5,2.0", "--flow", "one-way"}), "false");
+    const double backward = length(with({"--start=2.5,2.0", "--goal=-0.5,-0.8", "--flow", "one-way"}), "false");
+    const double both = length(with({"--start=-0.5,-0.8", "--goal=2.5,2.0"}), backward < forward ? "true" : "false");
+    EXPECT_NE(forward, backward);
+    EXPECT_DOUBLE_EQ(both, std::min(forward, backward));
 }
 
 TEST(KefNeuralField, FieldWithModelIsTheNeuralField)
@@ -147,6 +172,9 @@ TEST(KefNeuralField, BadInputs)
                                "--goal: outside the joint bounds");
     kef_test::expectUsageError({"neural-field", "--model", SHIPPED_PLANAR2, "--start", "0,0", "--goal", "1,x"},
                                "--goal");
+    kef_test::expectUsageError(
+        {"neural-field", "--model", SHIPPED_PLANAR2, "--start", "0,0", "--goal", "1,1", "--flow", "sideways"},
+        "--flow: 'sideways'; expected one-way or two-way");
     const std::string foreign = temp("foreign.kefnn");
     std::ofstream(foreign) << "hello\n";
     kef_test::expectUsageError({"neural-field", "--model", foreign, "--start", "0,0", "--goal", "1,1"},
@@ -165,6 +193,7 @@ TEST(KefNeuralEval, PrintsOneJsonObjectOfFigures)
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
     }
     kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--pairs", "-1"}, "--pairs");
+    kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--flow", "both"}, "--flow: 'both'");
     kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--geodesic-pairs", "1.5"}, "--geodesic-pairs");
     kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--geodesic-pairs", "1", "--geodesic-margin", "4"},
                                "--geodesic-margin: larger than half the range of joint 0");

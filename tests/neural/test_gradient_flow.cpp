@@ -6,6 +6,7 @@
 #include <ompl_kef/robots/RobotLibrary.h>
 
 #include <cmath>
+#include <vector>
 
 #include "../base/TestRobots.h"
 
@@ -43,6 +44,31 @@ namespace
 
     private:
         Eigen::MatrixXd A_;
+    };
+
+    /** A QuadraticField whose gradient fails towards given points: the flow to one of them stalls at once. */
+    class StallsTowardsField : public QuadraticField
+    {
+    public:
+        StallsTowardsField(Eigen::MatrixXd A, std::vector<Eigen::VectorXd> blocked)
+            : QuadraticField(std::move(A)), blocked_(std::move(blocked))
+        {
+        }
+        bool gradient(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
+                      Eigen::Ref<Eigen::VectorXd> g) const override
+        {
+            for (const Eigen::VectorXd &q : blocked_)
+            {
+                if (b == q)
+                {
+                    return false;
+                }
+            }
+            return QuadraticField::gradient(a, b, g);
+        }
+
+    private:
+        std::vector<Eigen::VectorXd> blocked_;
     };
 }  // namespace
 
@@ -177,4 +203,68 @@ TEST(GradientFlowGeodesic, ShippedPlanar2ModelGivesAPathNearTheLocallyOptimalGeo
     EXPECT_LT(flow, straight);
     EXPECT_LT(flow, 1.03 * optimal);
     EXPECT_NEAR(model.field->value(start, goal), optimal, 0.03 * optimal);
+}
+
+TEST(GradientFlowGeodesic, FromBothEndsKeepsTheShorterFlowOrderedFromStartToGoal)
+{
+    // A field of another metric than planar2's, so that the flow from the start and the flow from the goal are
+    // different curves. Over a fixed set of pairs the two-way flow must be, exactly, the shorter of the two
+    // one-way flows (the goal's reversed), and each of the two must win somewhere.
+    const auto robot = robots::loadRobot("planar2");
+    auto data = robot->createData();
+    Eigen::Matrix2d A;
+    A << 3.0, 1.0, 1.0, 2.0;
+    const QuadraticField field(A);
+    GradientFlowOptions oneWay, twoWay;
+    twoWay.fromBothEnds = true;
+    unsigned int fromStart = 0, fromGoal = 0;
+    for (int k = 0; k < 12; ++k)
+    {
+        const Eigen::Vector2d start(-2.5 + 0.4 * k, 1.5 * std::sin(k)), goal(2.0 * std::cos(0.7 * k), -2.0 + 0.3 * k);
+        const GradientFlowResult forward = gradientFlowGeodesic(field, *robot, *data, start, goal, oneWay);
+        const GradientFlowResult backward = gradientFlowGeodesic(field, *robot, *data, goal, start, oneWay);
+        const GradientFlowResult both = gradientFlowGeodesic(field, *robot, *data, start, goal, twoWay);
+        ASSERT_TRUE(forward.reached && backward.reached && both.reached) << k;
+        EXPECT_FALSE(forward.fromGoal);
+        EXPECT_EQ(both.path.front(), Eigen::VectorXd(start)) << k;
+        EXPECT_EQ(both.path.back(), Eigen::VectorXd(goal)) << k;
+        const double lf = robots::pathMetricLength(*robot, *data, forward.path);
+        const double lb = robots::pathMetricLength(*robot, *data, backward.path);
+        ASSERT_NE(lf, lb) << k;
+        robots::JointPath expected = forward.path;
+        if (lb < lf)
+        {
+            expected.assign(backward.path.rbegin(), backward.path.rend());
+        }
+        EXPECT_EQ(both.fromGoal, lb < lf) << k;
+        EXPECT_EQ(both.steps, lb < lf ? backward.steps : forward.steps) << k;
+        EXPECT_EQ(both.path, expected) << k;
+        (both.fromGoal ? fromGoal : fromStart) += 1;
+    }
+    EXPECT_GT(fromStart, 0u);
+    EXPECT_GT(fromGoal, 0u);
+}
+
+TEST(GradientFlowGeodesic, FromBothEndsReachesTheGoalWhenOnlyTheFlowFromTheGoalArrives)
+{
+    const auto robot = robots::loadRobot("planar2");
+    auto data = robot->createData();
+    const Eigen::Vector2d start(-0.5, -0.8), goal(2.5, 2.0);
+    const StallsTowardsField field(Eigen::Matrix2d::Identity() * 2.0, {goal});
+    EXPECT_FALSE(gradientFlowGeodesic(field, *robot, *data, start, goal).reached);
+    GradientFlowOptions twoWay;
+    twoWay.fromBothEnds = true;
+    const GradientFlowResult r = gradientFlowGeodesic(field, *robot, *data, start, goal, twoWay);
+    ASSERT_TRUE(r.reached);
+    EXPECT_TRUE(r.fromGoal);
+    EXPECT_GT(r.steps, 10u);
+    EXPECT_EQ(r.path.front(), Eigen::VectorXd(start));
+    EXPECT_EQ(r.path.back(), Eigen::VectorXd(goal));
+    // Neither arrives: the flow from the start comes back (its one point), as without fromBothEnds.
+    const StallsTowardsField neither(Eigen::Matrix2d::Identity() * 2.0, {start, goal});
+    const GradientFlowResult none = gradientFlowGeodesic(neither, *robot, *data, start, goal, twoWay);
+    EXPECT_FALSE(none.reached);
+    EXPECT_FALSE(none.fromGoal);
+    ASSERT_EQ(none.path.size(), 1u);
+    EXPECT_EQ(none.path.front(), Eigen::VectorXd(start));
 }

@@ -10,12 +10,14 @@
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/field/FastMarching.h>
+#include <ompl_kef/field/neural/GradientFlowGeodesic.h>
 #include <ompl_kef/field/neural/NeuralModelFile.h>
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/geometric/KEF.h>
 #include <ompl_kef/geometric/KefSetup.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "PlanarProblem.h"
@@ -146,6 +148,98 @@ TEST(KefPlanner, BlockedNeuralFlowIsApproximateOrHandedToTheFallback)
     kef_test::stopWhenCostBelow(fallback.ks, std::numeric_limits<double>::infinity());
     EXPECT_EQ(fallback.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(fallback.ks.getSolutionPath().check());
+}
+
+namespace
+{
+    /** Invalid within \p radius of \p center (joint space), valid elsewhere. */
+    class BallValidity : public ompl::base::StateValidityChecker
+    {
+    public:
+        BallValidity(const ompl::base::SpaceInformationPtr &si, Eigen::Vector2d center, double radius)
+            : ompl::base::StateValidityChecker(si), center_(std::move(center)), radius_(radius)
+        {
+        }
+        bool isValid(const ompl::base::State *state) const override
+        {
+            const auto *s = state->as<ompl::base::RealVectorStateSpace::StateType>();
+            return (Eigen::Vector2d(s->values[0], s->values[1]) - center_).norm() > radius_;
+        }
+
+    private:
+        Eigen::Vector2d center_;
+        double radius_;
+    };
+
+    /** Joint-space distance from \p q to the polyline \p path. */
+    double distanceToPath(const Eigen::VectorXd &q, const robots::JointPath &path)
+    {
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 1; i < path.size(); ++i)
+        {
+            const Eigen::VectorXd d = path[i] - path[i - 1];
+            const double t =
+                d.squaredNorm() > 0.0 ? std::clamp((q - path[i - 1]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+            best = std::min(best, (path[i - 1] + t * d - q).norm());
+        }
+        return best;
+    }
+}  // namespace
+
+TEST(KefPlanner, TwoWayFlowGoesFromTheGoalWhenTheFlowFromTheStartIsBlocked)
+{
+    // A small ball on the flow from the start, where it is farthest from the flow from the goal (the field is
+    // the shipped planar2 model: the two flows are near the geodesic but not the same curve).
+    const auto robot = robots::loadRobot("planar2");
+    auto data = robot->createData();
+    const auto neural = shippedPlanar2Field();
+    const Eigen::Vector2d start(-0.5, -0.8), goal(2.5, 2.0);
+    const field::GradientFlowResult forward = field::gradientFlowGeodesic(*neural, *robot, *data, start, goal);
+    field::GradientFlowResult backward = field::gradientFlowGeodesic(*neural, *robot, *data, goal, start);
+    ASSERT_TRUE(forward.reached && backward.reached);
+    std::size_t farthest = 0;
+    double separation = 0.0;
+    for (std::size_t i = 1; i + 1 < forward.path.size(); ++i)
+    {
+        const double d = distanceToPath(forward.path[i], backward.path);
+        if (d > separation)
+        {
+            separation = d;
+            farthest = i;
+        }
+    }
+    RecordProperty("flow_separation", std::to_string(separation));
+    ASSERT_GT(separation, 1e-3) << "the two flows are the same curve: nothing to choose between";
+    const Eigen::Vector2d center = forward.path[farthest];
+
+    for (const bool twoWay : {true, false})
+    {
+        Problem p("");
+        p.ks.setStateValidityChecker(
+            std::make_shared<BallValidity>(p.ks.getSpaceInformation(), center, 0.5 * separation));
+        // Interpolated motion checks every 0.1 separation (joint space) at most.
+        p.ks.getSpaceInformation()->setStateValidityCheckingResolution(0.1 * separation /
+                                                                       p.ks.getStateSpace()->getMaximumExtent());
+        auto kef = std::make_shared<geometric::KEF>(p.ks.getSpaceInformation());
+        EXPECT_TRUE(kef->getTwoWayFlow());  // the default
+        kef->params().setParam("two_way_flow", twoWay ? "1" : "0");
+        EXPECT_EQ(kef->getTwoWayFlow(), twoWay);
+        kef->setPairwiseField(neural);
+        p.ks.setPlanner(kef);
+        p.ks.setup();
+        const auto status = p.ks.solve(kef_test::planTime(5.0));
+        EXPECT_TRUE(p.ks.getSolutionPath().check());
+        if (twoWay)
+        {
+            ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+            std::reverse(backward.path.begin(), backward.path.end());
+            EXPECT_NEAR(p.ks.solutionMetricLength(), robots::pathMetricLength(*robot, *data, backward.path), 1e-9);
+        }
+        else
+        {
+            EXPECT_EQ(status, ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
+        }
+    }
 }
 
 TEST(KefPlanner, PairwiseFieldOfAnotherDimensionIsRejected)

@@ -133,6 +133,7 @@ namespace kef
              "also the eikonal residual on --residual-pairs pairs q2 = q1 + D u (u a random unit direction) for each "
              "distance D: where along the pair distance the field misses",
              false, ""},
+            flowDirectionOption(),
             {"quiet", "", "no progress output"},
             {"json", "", "print one JSON object of the figures"},
         };
@@ -181,6 +182,8 @@ namespace kef
                 throw UsageError("--fm-sources: fast marching needs 2 or 3 joints; robot '" + robot.name() + "' has " +
                                  std::to_string(n));
             }
+            ompl_kef::field::GradientFlowOptions flowOptions;
+            flowOptions.fromBothEnds = twoWayFlow(args);
             Eigen::VectorXd residualSteps;
             if (!args.value("residual-steps").empty())
             {
@@ -275,7 +278,7 @@ namespace kef
             {
                 const Eigen::VectorXd a = draw(), b = draw();
                 const double U = field.value(a, b);
-                const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, a, b);
+                const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, a, b, flowOptions);
                 const double straight = ompl_kef::robots::pathMetricLength(robot, *data, {a, b});
                 double reference = ompl_kef::robots::pathMetricLength(
                     robot, *data, ompl_kef::field::relaxDiscreteGeodesic(robot, *data, {a, b}, dopt));
@@ -336,7 +339,7 @@ namespace kef
                     a[i] = lo + rng.uniform() * (hi - lo);
                     b[i] = lo + rng.uniform() * (hi - lo);
                 }
-                const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, a, b);
+                const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, a, b, flowOptions);
                 const double straight = ompl_kef::robots::pathMetricLength(robot, *data, {a, b});
                 double reference = ompl_kef::robots::minimizeDiscreteGeodesic(robot, {a, b}, mopt).metricLength;
                 if (flow.reached)
@@ -359,6 +362,7 @@ namespace kef
                 .add("robot", robot.name())
                 .add("pairs", P)
                 .add("residual_pairs", static_cast<unsigned long>(R))
+                .add("flow", args.value("flow"))
                 .add("residual_median", quantile(residuals, 0.5))
                 .add("residual_p95", quantile(residuals, 0.95))
                 .add("residual_steps",

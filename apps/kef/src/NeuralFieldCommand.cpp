@@ -22,10 +22,11 @@ namespace kef
             {"goal", "q", "goal configuration, comma-separated", true},
             {"max-step", "H", "largest gradient-flow step, in metric length", false, "0.02"},
             {"tolerance", "TOL", "stop the flow this close to the goal", false, "0.001"},
+            flowDirectionOption(),
             {"path-out", "FILE", "write the geodesic as CSV (one configuration per line)"},
             {"json", "",
              "print one JSON object {\"model\", \"geodesic\": {start, goal, U, metric_length, "
-             "straight_metric_length, points, reached}}"},
+             "straight_metric_length, points, reached, flow, from_goal}}"},
         };
     }
 
@@ -50,6 +51,7 @@ namespace kef
         ompl_kef::field::GradientFlowOptions options;
         options.maxStep = args.number("max-step");
         options.tolerance = args.number("tolerance");
+        options.fromBothEnds = twoWayFlow(args);
         if (!(options.maxStep > 0.0) || !(options.tolerance > 0.0))
         {
             throw UsageError("--max-step and --tolerance: expected positive numbers");
@@ -79,7 +81,9 @@ namespace kef
                 .add("metric_length", metric)
                 .add("straight_metric_length", straight)
                 .add("points", static_cast<unsigned long>(flow.path.size()))
-                .add("reached", flow.reached);
+                .add("reached", flow.reached)
+                .add("flow", args.value("flow"))
+                .add("from_goal", flow.fromGoal);
             JsonObject json;
             json.add("model", loaded.path).add("geodesic", geodesic);
             out << json.str() << "\n";
@@ -91,7 +95,8 @@ namespace kef
                 << std::setw(24) << "geodesic metric length" << metric << (flow.reached ? "" : " (goal not reached)")
                 << "\n"
                 << std::setw(24) << "straight metric length" << straight << "\n"
-                << std::setw(24) << "points" << flow.path.size() << "\n";
+                << std::setw(24) << "points" << flow.path.size() << "\n"
+                << std::setw(24) << "flow" << (flow.fromGoal ? "from the goal (shorter)" : "from the start") << "\n";
         }
         return EXIT_OK;
     }

@@ -24,4 +24,20 @@ namespace kef
         }
         return out;
     }
+
+    OptionSpec flowDirectionOption()
+    {
+        return {"flow", "one-way|two-way",
+                "gradient flow from the start only, or from both ends keeping the shorter path", false, "two-way"};
+    }
+
+    bool twoWayFlow(const ParsedArgs &args)
+    {
+        const std::string flow = args.value("flow");
+        if (flow != "one-way" && flow != "two-way")
+        {
+            throw UsageError("--flow: '" + flow + "'; expected one-way or two-way");
+        }
+        return flow == "two-way";
+    }
 }  // namespace kef

@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include "ArgParser.h"
+
 namespace kef
 {
     /** \brief A neural model loaded for `kef`: \p spec is a file, or the name of a shipped model (`planar2`
@@ -22,6 +24,14 @@ namespace kef
 
     /** \brief Loads a model by file or name, and its robot (loadRobot of the name stored in the file). */
     LoadedNeuralModel loadNeuralModelForKef(const std::string &spec);
+
+    /** \brief `--flow one-way|two-way` of the commands that follow a neural field's gradient flow: two-way (the
+        default) also follows it from the goal and keeps the shorter path (GradientFlowOptions::fromBothEnds). */
+    OptionSpec flowDirectionOption();
+
+    /** \brief Whether `--flow` asks for two-way flows. \throws UsageError for any other value than one-way and
+        two-way. */
+    bool twoWayFlow(const ParsedArgs &args);
 }  // namespace kef
 
 #endif

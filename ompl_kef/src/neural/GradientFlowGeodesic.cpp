@@ -116,6 +116,84 @@ namespace ompl_kef
                 }
                 return !free.empty();
             }
+
+            /** The flow of U(q, goal) from start (the dimensions checked by the caller). */
+            GradientFlowResult flowTowards(const PairwiseEnergyField &field, const robots::RobotModel &robot,
+                                           robots::RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &start,
+                                           const Eigen::Ref<const Eigen::VectorXd> &goal,
+                                           const GradientFlowOptions &options)
+            {
+                const unsigned int n = robot.dimension();
+                GradientFlowResult result;
+                Eigen::VectorXd q = start, g(n), v(n), next(n);
+                result.path.push_back(q);
+                double U = field.value(q, goal);
+                double h = options.maxStep;
+                while (std::isfinite(U) && result.steps < options.maxSteps)
+                {
+                    if (U < options.tolerance || (q - goal).norm() < options.tolerance)
+                    {
+                        result.reached = true;
+                        break;
+                    }
+                    if (!field.gradient(q, goal, g))
+                    {
+                        break;
+                    }
+                    const Eigen::MatrixXd &M = robots::computeMassMatrix(robot, data, q);
+                    Eigen::LLT<Eigen::MatrixXd> llt(M);
+                    if (llt.info() != Eigen::Success)
+                    {
+                        break;
+                    }
+                    v = -llt.solve(g);
+                    if (!holdAtBounds(robot, M, g, q, v))
+                    {
+                        // Stuck in a corner of the box: as when the field stops decreasing below.
+                        result.reached = (q - goal).norm() < 10.0 * options.tolerance;
+                        break;
+                    }
+                    // Along the unit-speed flow U falls at the rate |grad U|_{M^-1} = sqrt(-g . v) (= 1 for an
+                    // exact field, Eq. (4)).
+                    const double rate = std::sqrt(std::max(-g.dot(v), 0.0));
+                    const double speed = std::sqrt(std::max(v.dot(M * v), 0.0));
+                    if (!(speed > 0.0) || !std::isfinite(speed))
+                    {
+                        break;
+                    }
+                    v /= speed;
+                    h = std::min(h, U);
+                    bool accepted = false;
+                    while (h >= options.minStep)
+                    {
+                        next = q + h * v;
+                        clampInto(robot, next);
+                        const double Unext = field.value(next, goal);
+                        if (Unext <= U - 0.25 * h * rate)
+                        {
+                            q = next;
+                            U = Unext;
+                            accepted = true;
+                            break;
+                        }
+                        h *= 0.5;
+                    }
+                    if (!accepted)
+                    {
+                        // The field no longer decreases along its flow: take the rest straight if it is short.
+                        result.reached = (q - goal).norm() < 10.0 * options.tolerance;
+                        break;
+                    }
+                    result.path.push_back(q);
+                    ++result.steps;
+                    h = std::min(2.0 * h, options.maxStep);
+            }
+            if (result.reached && (result.path.back() - goal).norm() > 0.0)
+            {
+                result.path.push_back(goal);
+            }
+            return result;
+            }
         }  // namespace
 
         GradientFlowResult gradientFlowGeodesic(const PairwiseEnergyField &field, const robots::RobotModel &robot,
@@ -129,75 +207,20 @@ namespace ompl_kef
                 throw Exception("gradient-flow geodesic",
                                 "start, goal, field and robot must have dimension " + std::to_string(n));
             }
-            GradientFlowResult result;
-            Eigen::VectorXd q = start, g(n), v(n), next(n);
-            result.path.push_back(q);
-            double U = field.value(q, goal);
-            double h = options.maxStep;
-            while (std::isfinite(U) && result.steps < options.maxSteps)
+            GradientFlowResult forward = flowTowards(field, robot, data, start, goal, options);
+            if (!options.fromBothEnds)
             {
-                if (U < options.tolerance || (q - goal).norm() < options.tolerance)
-                {
-                    result.reached = true;
-                    break;
-                }
-                if (!field.gradient(q, goal, g))
-                {
-                    break;
-                }
-                const Eigen::MatrixXd &M = robots::computeMassMatrix(robot, data, q);
-                Eigen::LLT<Eigen::MatrixXd> llt(M);
-                if (llt.info() != Eigen::Success)
-                {
-                    break;
-                }
-                v = -llt.solve(g);
-                if (!holdAtBounds(robot, M, g, q, v))
-                {
-                    // Stuck in a corner of the box: as when the field stops decreasing below.
-                    result.reached = (q - goal).norm() < 10.0 * options.tolerance;
-                    break;
-                }
-                // Along the unit-speed flow U falls at the rate |grad U|_{M^-1} = sqrt(-g . v) (= 1 for an
-                // exact field, Eq. (4)).
-                const double rate = std::sqrt(std::max(-g.dot(v), 0.0));
-                const double speed = std::sqrt(std::max(v.dot(M * v), 0.0));
-                if (!(speed > 0.0) || !std::isfinite(speed))
-                {
-                    break;
-                }
-                v /= speed;
-                h = std::min(h, U);
-                bool accepted = false;
-                while (h >= options.minStep)
-                {
-                    next = q + h * v;
-                    clampInto(robot, next);
-                    const double Unext = field.value(next, goal);
-                    if (Unext <= U - 0.25 * h * rate)
-                    {
-                        q = next;
-                        U = Unext;
-                        accepted = true;
-                        break;
-                    }
-                    h *= 0.5;
-                }
-                if (!accepted)
-                {
-                    // The field no longer decreases along its flow: take the rest straight if it is short.
-                    result.reached = (q - goal).norm() < 10.0 * options.tolerance;
-                    break;
-                }
-                result.path.push_back(q);
-                ++result.steps;
-                h = std::min(2.0 * h, options.maxStep);
+                return forward;
             }
-            if (result.reached && (result.path.back() - goal).norm() > 0.0)
+            GradientFlowResult backward = flowTowards(field, robot, data, goal, start, options);
+            if (!backward.reached || (forward.reached && robots::pathMetricLength(robot, data, forward.path) <=
+                                                             robots::pathMetricLength(robot, data, backward.path)))
             {
-                result.path.push_back(goal);
+                return forward;
             }
-            return result;
+            std::reverse(backward.path.begin(), backward.path.end());
+            backward.fromGoal = true;
+            return backward;
         }
 
         robots::JointPath relaxDiscreteGeodesic(const robots::RobotModel &robot, robots::RobotData &data,

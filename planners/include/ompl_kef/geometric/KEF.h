@@ -28,10 +28,13 @@ namespace ompl_kef
             With setPairwiseField() the planner follows instead the gradient-flow geodesic of a pairwise field
             U(q, goal) (field::gradientFlowGeodesic(), e.g. a field::NeuralEnergyField trained for the robot,
             Sec. III-B of the paper): no grid, any number of joints, and the same exact / approximate prefix /
-            fallback behaviour. The flow knows nothing of obstacles, so a blocked flow goes to the fallback.
+            fallback behaviour. With `two_way_flow` (the default) it also follows the flow from the goal back to
+            the start (U is symmetric) and takes the shorter of the two flows that are valid and complete, so a
+            flow blocked in one direction may still give an exact solution from the other. The flows know
+            nothing of obstacles, so when both are blocked the problem goes to the fallback.
 
             Parameters (declareParam, so that ompl::tools::Benchmark logs them): `grid` (nodes per joint, default
-            201), `fallback` (planner name, default none);
+            201), `fallback` (planner name, default none), `two_way_flow` (pairwise mode, default 1);
             the pairwise mode is chosen with setPairwiseField() (its kind: getFieldKind()). */
         class KEF : public ompl::base::Planner
         {
@@ -60,10 +63,14 @@ namespace ompl_kef
             unsigned int getGridNodes() const { return gridNodes_; }
             void setFallback(const std::string &planner);
             const std::string &getFallback() const { return fallback_; }
+            /** \brief Whether the pairwise mode also follows the flow from the goal (default true). */
+            void setTwoWayFlow(bool twoWay) { twoWayFlow_ = twoWay; }
+            bool getTwoWayFlow() const { return twoWayFlow_; }
 
         private:
             unsigned int gridNodes_{201};
             std::string fallback_;
+            bool twoWayFlow_{true};
             field::GridFieldPtr field_;
             field::PairwiseEnergyFieldConstPtr pairwiseField_;
             Eigen::VectorXd fieldGoal_;

@@ -19,8 +19,13 @@ namespace ompl_kef
             double minStep{1e-7};
             /** \brief Stop when U(q, goal) or the joint-space distance to the goal falls below this. */
             double tolerance{1e-3};
-            /** \brief Most steps. */
+            /** \brief Most steps (of each flow when fromBothEnds). */
             unsigned int maxSteps{20000};
+            /** \brief Also follow the flow of U(q, start) from the goal back to the start, and return the shorter
+                of the two paths in metric length (reversed when it is the goal's). U is symmetric, so both are
+                backtrackings of the same field; where the field errs, the two err differently, and the shorter
+                one is nearer the geodesic. Costs a second flow and the two metric lengths. */
+            bool fromBothEnds{false};
         };
 
         /** \brief A geodesic from gradient flow, and how it ended. */
@@ -30,8 +35,10 @@ namespace ompl_kef
             robots::JointPath path;
             /** \brief Whether the flow came within the tolerance of the goal. */
             bool reached{false};
-            /** \brief Accepted steps. */
+            /** \brief Accepted steps (of the flow returned). */
             unsigned int steps{0};
+            /** \brief Whether the path is the flow from the goal, reversed (GradientFlowOptions::fromBothEnds). */
+            bool fromGoal{false};
         };
 
         /** \brief The geodesic by gradient flow (Sec. III-A/B of the KEF paper, Fig. 3 and 4): from \p start
@@ -42,7 +49,11 @@ namespace ompl_kef
             At a joint limit that the flow would leave, that joint is held and the others follow -M_FF^-1 grad_F U
             (the metric's projection onto the joint box), so the flow slides along the limit instead of stalling
             there; steps are clamped into the robot's bounds. Never throws on numerical failure: a flow that
-            stalls returns reached = false with the path so far. */
+            stalls returns reached = false with the path so far.
+            With options.fromBothEnds the flow from \p goal to \p start runs too and the result is the shorter
+            path (robots::pathMetricLength()) of those that reached their end, always ordered from \p start to
+            \p goal; when neither reached, the flow from \p start.
+            \throws ompl_kef::Exception when the dimensions of \p field, \p robot, \p start and \p goal differ. */
         GradientFlowResult gradientFlowGeodesic(const PairwiseEnergyField &field, const robots::RobotModel &robot,
                                                 robots::RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &start,
                                                 const Eigen::Ref<const Eigen::VectorXd> &goal,
