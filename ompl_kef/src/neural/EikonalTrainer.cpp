@@ -137,9 +137,11 @@ namespace ompl_kef
             }
 
             /** Residual ||grad_a U(a, b)||_{M^-1(a)} - 1 at one end; when \p gradient is not null, adds
-                residual * d(residual)/dtheta into it. Returns NaN when skipped (a == b or M not SPD). */
+                phi'(residual) * d(residual)/dtheta into it, phi'(r) = r for the squared residual (\p huberDelta
+                0) and (r / delta) / sqrt(1 + (r / delta)^2) for the pseudo-Huber loss. Returns NaN when skipped
+                (a == b or M not SPD). */
             double endResidual(const NeuralEnergyField &field, const robots::RobotModel &robot, robots::RobotData &data,
-                               const double *a, const double *b, EndWork &w, double *gradient)
+                               const double *a, const double *b, EndWork &w, double *gradient, double huberDelta = 0.0)
             {
                 EndTerms t{};
                 if (!endGradient(field, a, b, w, t))
@@ -158,7 +160,9 @@ namespace ompl_kef
                 if (gradient != nullptr)
                 {
                     // d residual / d theta = wv^T dG/dtheta with wv = M^-1 G / norm held fixed.
-                    backpropEndGradient(field, a, w, t, MinvG / norm, residual, gradient);
+                    const double x = huberDelta > 0.0 ? residual / huberDelta : 0.0;
+                    const double weight = huberDelta > 0.0 ? x / std::sqrt(1.0 + x * x) : residual;
+                    backpropEndGradient(field, a, w, t, MinvG / norm, weight, gradient);
                 }
                 return residual;
             }
@@ -203,9 +207,13 @@ namespace ompl_kef
 
         double eikonalLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
                            const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
-                           Eigen::VectorXd *gradient, unsigned int threads)
+                           Eigen::VectorXd *gradient, unsigned int threads, double huberDelta)
         {
             const Eigen::Index n = field.dimension();
+            if (!(huberDelta >= 0.0) || !std::isfinite(huberDelta))
+            {
+                throw Exception("eikonal loss Huber delta " + std::to_string(huberDelta), "expected a number >= 0");
+            }
             if (q1.rows() != n || q2.rows() != n || q1.cols() != q2.cols() || robot.dimension() != n)
             {
                 throw Exception("eikonal loss batch", "expected two " + std::to_string(n) +
@@ -236,10 +244,11 @@ namespace ompl_kef
                     const Eigen::VectorXd a = atFirst ? q1.col(col) : q2.col(col);
                     const Eigen::VectorXd b = atFirst ? q2.col(col) : q1.col(col);
                     const double res = endResidual(field, robot, *data, a.data(), b.data(), w,
-                                                   gradient != nullptr ? chunkGrad[k].data() : nullptr);
+                                                   gradient != nullptr ? chunkGrad[k].data() : nullptr, huberDelta);
                     if (std::isfinite(res))
                     {
-                        chunkSum[k] += res * res;
+                        const double x = huberDelta > 0.0 ? res / huberDelta : 0.0;
+                        chunkSum[k] += huberDelta > 0.0 ? huberDelta * (std::sqrt(1.0 + x * x) - 1.0) : res * res;
                         ++chunkCount[k];
                     }
                 }
@@ -259,7 +268,8 @@ namespace ompl_kef
                 }
                 return 0.0;
             }
-            const double loss = std::sqrt(sum / static_cast<double>(count));
+            const double mean = sum / static_cast<double>(count);
+            const double loss = huberDelta > 0.0 ? mean : std::sqrt(mean);
             if (gradient != nullptr)
             {
                 *gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(P));
@@ -267,7 +277,14 @@ namespace ompl_kef
                 {
                     *gradient += chunkGrad[k];
                 }
-                *gradient *= loss > 0.0 ? 1.0 / (static_cast<double>(count) * loss) : 0.0;
+                if (huberDelta > 0.0)
+                {
+                    *gradient /= static_cast<double>(count);
+                }
+                else
+                {
+                    *gradient *= loss > 0.0 ? 1.0 / (static_cast<double>(count) * loss) : 0.0;
+                }
             }
             return loss;
         }
@@ -591,12 +608,14 @@ namespace ompl_kef
             if (options.batchSize == 0 || !(options.malaFraction >= 0.0 && options.malaFraction <= 1.0) ||
                 !(options.learningRate > 0.0) || !(options.finalLearningRate > 0.0) ||
                 (options.malaFraction > 0.0 && options.malaChains == 0) ||
+                !(options.residualHuberDelta >= 0.0 && std::isfinite(options.residualHuberDelta)) ||
                 (options.anchorGeodesics > 0 && (!(options.anchorWeight >= 0.0) ||
                                                  !(options.anchorGradientWeight >= 0.0) || options.anchorBatch == 0)))
             {
                 throw Exception("training options",
                                 "expected batch size >= 1, MALA fraction in [0, 1], positive "
-                                "learning rates, at least one MALA chain, and with anchors non-negative "
+                                "learning rates, at least one MALA chain, a Huber delta >= 0, and with anchors "
+                                "non-negative "
                                 "anchor weights and an anchor batch >= 1");
             }
             const unsigned int n = robot->dimension();
@@ -717,7 +736,7 @@ namespace ompl_kef
                 {
                     mala.step(chain, rng);
                 }
-                const double loss = eikonalLoss(*field, *robot, q1, q2, &grad, threads);
+                const double loss = eikonalLoss(*field, *robot, q1, q2, &grad, threads, options.residualHuberDelta);
                 double anchorValue = 0.0, anchorGradientValue = 0.0;
                 if (anchorCount > 0)
                 {
