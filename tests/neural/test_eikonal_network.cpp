@@ -252,44 +252,6 @@ TEST(EikonalLoss, GradientMatchesFiniteDifferencesAndDoesNotDependOnThreads)
     EXPECT_NEAR(std::sqrt((s1.squaredNorm() + s2.squaredNorm()) / 48.0), loss, 1e-12);
 }
 
-TEST(EikonalLoss, PseudoHuberLossAndItsGradientMatchTheResiduals)
-{
-    const auto robot = robots::loadRobot("planar2");
-    NeuralEnergyField field = planarField(
-        kef_test::randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS_SIN_COS), 21, 0.8));
-    SplitMix64 rng(17);
-    Eigen::MatrixXd q1(2, 24), q2(2, 24);
-    for (int k = 0; k < 24; ++k)
-    {
-        q1.col(k) = kef_test::randomVector(rng, 2, 3.0);
-        q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
-    }
-    // delta below and above the typical residual of the random field: both branches of the loss are used.
-    const Eigen::VectorXd s1 = eikonalResiduals(field, *robot, q1, q2);
-    const Eigen::VectorXd s2 = eikonalResiduals(field, *robot, q2, q1);
-    for (const double delta : {0.05, 2.0})
-    {
-        double expected = 0.0;
-        for (const Eigen::VectorXd *s : {&s1, &s2})
-        {
-            for (Eigen::Index k = 0; k < s->size(); ++k)
-            {
-                expected += delta * (std::sqrt(1.0 + std::pow((*s)[k] / delta, 2)) - 1.0);
-            }
-        }
-        Eigen::VectorXd grad, grad2;
-        const double loss = eikonalLoss(field, *robot, q1, q2, &grad, 1, delta);
-        EXPECT_NEAR(loss, expected / 48.0, 1e-12) << delta;
-        EXPECT_EQ(loss, eikonalLoss(field, *robot, q1, q2, &grad2, 2, delta));
-        EXPECT_EQ((grad - grad2).norm(), 0.0);
-        expectGradientMatchesFiniteDifferences(field, grad,
-                                               [&] { return eikonalLoss(field, *robot, q1, q2, nullptr, 1, delta); });
-    }
-    EXPECT_GT(s1.maxCoeff(), 0.05);  // some residual lies beyond the small delta
-    EXPECT_THROW(eikonalLoss(field, *robot, q1, q2, nullptr, 1, -1.0), ompl_kef::Exception);
-    EXPECT_THROW(eikonalLoss(field, *robot, q1, q2, nullptr, 1, std::nan("")), ompl_kef::Exception);
-}
-
 TEST(EikonalTraining, DeterministicForASeedAndReducesTheLoss)
 {
     const auto robot = robots::loadRobot("planar2");

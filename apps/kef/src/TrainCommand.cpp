@@ -64,10 +64,6 @@ namespace kef
              "pair distance of Eq. (6): euclidean (the paper's), mean-metric (|q1-q2| in the mean mass matrix) or "
              "midpoint-metric (in the mass matrix at (q1+q2)/2)",
              false, "euclidean"},
-            {"huber-delta", "D",
-             "0: the eikonal term is the RMS residual (Eq. (7)); D > 0: the mean pseudo-Huber loss of the residuals, "
-             "|r| above D",
-             false, "0"},
             {"anchors", "N",
              "discrete geodesics computed before training as distance anchors (0: the paper's eikonal loss alone)",
              false, "0"},
@@ -141,12 +137,6 @@ namespace kef
             catch (const ompl_kef::Exception &e)
             {
                 throw UsageError(std::string("--norm: ") + e.what());
-            }
-            options.residualHuberDelta = args.number("huber-delta");
-            if (!(options.residualHuberDelta >= 0.0 && std::isfinite(options.residualHuberDelta)))
-            {
-                throw UsageError("--huber-delta: expected a non-negative number, got '" + args.value("huber-delta") +
-                                 "'");
             }
             const double anchorGeodesics = args.number("anchors");
             if (!(anchorGeodesics >= 0.0 && anchorGeodesics <= 1e6 && std::floor(anchorGeodesics) == anchorGeodesics))
@@ -258,10 +248,6 @@ namespace kef
                     << " --activation " << args.value("activation") << " --features " << args.value("features")
                     << " --lr " << args.value("lr") << " --final-lr " << args.value("final-lr") << " --mala-fraction "
                     << args.value("mala-fraction") << " --mala-step " << args.value("mala-step") << " --norm " << norm;
-            if (options.residualHuberDelta > 0.0)
-            {
-                command << " --huber-delta " << args.value("huber-delta");
-            }
             if (options.anchorGeodesics > 0)
             {
                 command << " --anchors " << options.anchorGeodesics << " --anchor-weight "

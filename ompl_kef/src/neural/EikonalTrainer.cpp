@@ -137,11 +137,9 @@ namespace ompl_kef
             }
 
             /** Residual ||grad_a U(a, b)||_{M^-1(a)} - 1 at one end; when \p gradient is not null, adds
-                phi'(residual) * d(residual)/dtheta into it, phi'(r) = r for the squared residual (\p huberDelta
-                0) and (r / delta) / sqrt(1 + (r / delta)^2) for the pseudo-Huber loss. Returns NaN when skipped
-                (a == b or M not SPD). */
+                residual * d(residual)/dtheta into it. Returns NaN when skipped (a == b or M not SPD). */
             double endResidual(const NeuralEnergyField &field, const robots::RobotModel &robot, robots::RobotData &data,
-                               const double *a, const double *b, EndWork &w, double *gradient, double huberDelta = 0.0)
+                               const double *a, const double *b, EndWork &w, double *gradient)
             {
                 EndTerms t{};
                 if (!endGradient(field, a, b, w, t))
@@ -160,9 +158,7 @@ namespace ompl_kef
                 if (gradient != nullptr)
                 {
                     // d residual / d theta = wv^T dG/dtheta with wv = M^-1 G / norm held fixed.
-                    const double x = huberDelta > 0.0 ? residual / huberDelta : 0.0;
-                    const double weight = huberDelta > 0.0 ? x / std::sqrt(1.0 + x * x) : residual;
-                    backpropEndGradient(field, a, w, t, MinvG / norm, weight, gradient);
+                    backpropEndGradient(field, a, w, t, MinvG / norm, residual, gradient);
                 }
                 return residual;
             }
@@ -207,13 +203,9 @@ namespace ompl_kef
 
         double eikonalLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
                            const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
-                           Eigen::VectorXd *gradient, unsigned int threads, double huberDelta)
+                           Eigen::VectorXd *gradient, unsigned int threads)
         {
             const Eigen::Index n = field.dimension();
-            if (!(huberDelta >= 0.0) || !std::isfinite(huberDelta))
-            {
-                throw Exception("eikonal loss Huber delta " + std::to_string(huberDelta), "expected a number >= 0");
-            }
             if (q1.rows() != n || q2.rows() != n || q1.cols() != q2.cols() || robot.dimension() != n)
             {
                 throw Exception("eikonal loss batch", "expected two " + std::to_string(n) +
@@ -244,11 +236,10 @@ namespace ompl_kef
                     const Eigen::VectorXd a = atFirst ? q1.col(col) : q2.col(col);
                     const Eigen::VectorXd b = atFirst ? q2.col(col) : q1.col(col);
                     const double res = endResidual(field, robot, *data, a.data(), b.data(), w,
-                                                   gradient != nullptr ? chunkGrad[k].data() : nullptr, huberDelta);
+                                                   gradient != nullptr ? chunkGrad[k].data() : nullptr);
                     if (std::isfinite(res))
                     {
-                        const double x = huberDelta > 0.0 ? res / huberDelta : 0.0;
-                        chunkSum[k] += huberDelta > 0.0 ? huberDelta * (std::sqrt(1.0 + x * x) - 1.0) : res * res;
+                        chunkSum[k] += res * res;
                         ++chunkCount[k];
                     }
                 }
@@ -268,8 +259,7 @@ namespace ompl_kef
                 }
                 return 0.0;
             }
-            const double mean = sum / static_cast<double>(count);
-            const double loss = huberDelta > 0.0 ? mean : std::sqrt(mean);
+            const double loss = std::sqrt(sum / static_cast<double>(count));
             if (gradient != nullptr)
             {
                 *gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(P));
@@ -277,14 +267,7 @@ namespace ompl_kef
                 {
                     *gradient += chunkGrad[k];
                 }
-                if (huberDelta > 0.0)
-                {
-                    *gradient /= static_cast<double>(count);
-                }
-                else
-                {
-                    *gradient *= loss > 0.0 ? 1.0 / (static_cast<double>(count) * loss) : 0.0;
-                }
+                *gradient *= loss > 0.0 ? 1.0 / (static_cast<double>(count) * loss) : 0.0;
             }
             return loss;
         }
@@ -608,14 +591,12 @@ namespace ompl_kef
             if (options.batchSize == 0 || !(options.malaFraction >= 0.0 && options.malaFraction <= 1.0) ||
                 !(options.learningRate > 0.0) || !(options.finalLearningRate > 0.0) ||
                 (options.malaFraction > 0.0 && options.malaChains == 0) ||
-                !(options.residualHuberDelta >= 0.0 && std::isfinite(options.residualHuberDelta)) ||
                 (options.anchorGeodesics > 0 && (!(options.anchorWeight >= 0.0) ||
                                                  !(options.anchorGradientWeight >= 0.0) || options.anchorBatch == 0)))
             {
                 throw Exception("training options",
                                 "expected batch size >= 1, MALA fraction in [0, 1], positive "
-                                "learning rates, at least one MALA chain, a Huber delta >= 0, and with anchors "
-                                "non-negative "
+                                "learning rates, at least one MALA chain, and with anchors non-negative "
                                 "anchor weights and an anchor batch >= 1");
             }
             const unsigned int n = robot->dimension();
@@ -736,7 +717,7 @@ namespace ompl_kef
                 {
                     mala.step(chain, rng);
                 }
-                const double loss = eikonalLoss(*field, *robot, q1, q2, &grad, threads, options.residualHuberDelta);
+                const double loss = eikonalLoss(*field, *robot, q1, q2, &grad, threads);
                 double anchorValue = 0.0, anchorGradientValue = 0.0;
                 if (anchorCount > 0)
                 {

@@ -57,9 +57,6 @@ namespace ompl_kef
                 MIDPOINT_MASS_MATRIX, |q1 - q2|_{M((q1 + q2) / 2)} with output scale 1 (the robot's own metric at
                 the segment's midpoint: exact as q2 -> q1, see NeuralEnergyField). */
             PairDistance pairDistance{PairDistance::EUCLIDEAN};
-            /** \brief 0: the eikonal term is the RMS residual (Eq. (7)); > 0: the mean pseudo-Huber loss of the
-                residuals with this delta (eikonalLoss()). */
-            double residualHuberDelta{0.0};
             /** \brief Distance anchors (geodesicAnchors()): discrete geodesics computed before training, 0 for
                 none (the paper's purely physics-informed loss). The eikonal residual alone also vanishes for
                 fields that are not the distance: on the Franka a field trained on it alone reached a median
@@ -147,17 +144,14 @@ namespace ompl_kef
         /** \brief The eikonal loss of Eq. (7) on a batch: for every column k of \p q1, \p q2 the residuals
             ||grad_{q1} U(q1, q2)||_{M^-1(q1)} - 1 and ||grad_{q2} U(q1, q2)||_{M^-1(q2)} - 1, and
             L = sqrt(mean of the squared residuals) (Eq. (7) divided by the constant sqrt(2 n), which leaves
-            Adam's steps unchanged); with \p huberDelta = delta > 0 instead the mean pseudo-Huber loss
-            L = mean of delta (sqrt(1 + (r / delta)^2) - 1): quadratic below delta, |r| above it, so the
-            gradient weighs every residual at most 1 and large residuals (near cut loci and joint limits) do not
-            outweigh the bulk. Pairs closer than 1e-9 are skipped.
+            Adam's steps unchanged). Pairs closer than 1e-9 are skipped.
             \param[in] gradient when not null, receives dL/dtheta (the second-order back-propagation of
                 EikonalNetwork::backwardFromTape()).
             \param[in] threads worker threads; the result is bit-identical for every thread count.
             \return L. */
         double eikonalLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
                            const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
-                           Eigen::VectorXd *gradient, unsigned int threads = 1, double huberDelta = 0.0);
+                           Eigen::VectorXd *gradient, unsigned int threads = 1);
 
         /** \brief The residuals |(||grad_{q1} U(q1, q2)||_{M^-1(q1)}) - 1| of each column (no training). */
         Eigen::VectorXd eikonalResiduals(const NeuralEnergyField &field, const robots::RobotModel &robot,
