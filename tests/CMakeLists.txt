@@ -18,7 +18,11 @@ function(ompl_kef_add_test name)
         OMPL_KEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         OMPL_KEF_KEF_EXECUTABLE="$<TARGET_FILE:kef>")
     target_compile_options(${name} PRIVATE ${OMPL_KEF_WARNINGS})
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    # testing::TempDir() is TEST_TMPDIR: a directory of this build tree and executable, so that two build trees
+    # running their suites at once (Release and sanitizers on one machine) never share a temporary file.
+    set(tmp "${CMAKE_CURRENT_BINARY_DIR}/tmp/${name}/")
+    file(MAKE_DIRECTORY "${tmp}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "TEST_TMPDIR=${tmp}")
 endfunction()
 
 ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_length.cpp robots/test_per_thread.cpp
@@ -37,7 +41,7 @@ ompl_kef_add_test(test_neural neural/test_eikonal_network.cpp neural/test_rieman
 # (OMPL_KEF_KERNELS); a set the CPU lacks skips.
 ompl_kef_add_test(test_query_kernels neural/test_query_kernels.cpp LIBS ompl_kef::core)
 target_include_directories(test_query_kernels PRIVATE ${PROJECT_SOURCE_DIR}/ompl_kef/src)
-foreach(kernels avx2 portable)
+foreach(kernels avx2 portable)  # (these tests write no file)
     gtest_discover_tests(test_query_kernels TEST_PREFIX "${kernels}." TEST_LIST test_query_kernels_${kernels}
                          DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMPL_KEF_KERNELS=${kernels}")
 endforeach()

@@ -85,33 +85,14 @@ namespace ompl_kef
             fallback_ = planner;
         }
 
-        ob::PlannerStatus KEF::solve(const ob::PlannerTerminationCondition &ptc)
+        std::vector<field::GeodesicResult> KEF::geodesics(const robots::RobotModel &robot, const Eigen::VectorXd &start,
+                                                          const Eigen::VectorXd &target)
         {
-            checkValidity();
-            const auto *space = dynamic_cast<const base::RiemannianStateSpace *>(si_->getStateSpace().get());
-            const auto *goal = dynamic_cast<const ob::GoalState *>(pdef_->getGoal().get());
-            if (space == nullptr || goal == nullptr)
-            {
-                OMPL_ERROR("%s: needs a RiemannianStateSpace and a single goal state", getName().c_str());
-                return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-            }
-            const unsigned int n = si_->getStateDimension();
-            const ob::State *startState = pis_.nextStart();
-            if (startState == nullptr)
-            {
-                return ob::PlannerStatus::INVALID_START;
-            }
-            const Eigen::VectorXd start = base::stateVector(startState, n);
-            const Eigen::VectorXd target = base::stateVector(goal->getState(), n);
-            const robots::RobotModel &robot = space->robot();
-
-            // The candidate geodesics: the fast-marching backtracking, or the gradient flow of U(q, goal) and,
-            // with two_way_flow, the flow of U(q, start) from the goal, reversed.
+            auto data = robot.createData();
             std::vector<field::GeodesicResult> candidates(1);
             if (pairwiseField_)
             {
                 // Gradient flow (Sec. III-B): no grid, any dimension.
-                auto data = robot.createData();
                 const field::GradientFlowResult flow =
                     field::gradientFlowGeodesic(*pairwiseField_, robot, *data, start, target);
                 candidates[0].path = flow.path;
@@ -156,6 +137,30 @@ namespace ompl_kef
                     OMPL_WARN("%s: no geodesic (%s)", getName().c_str(), e.what());
                 }
             }
+            return candidates;
+        }
+
+        ob::PlannerStatus KEF::solve(const ob::PlannerTerminationCondition &ptc)
+        {
+            checkValidity();
+            const auto *space = dynamic_cast<const base::RiemannianStateSpace *>(si_->getStateSpace().get());
+            const auto *goal = dynamic_cast<const ob::GoalState *>(pdef_->getGoal().get());
+            if (space == nullptr || goal == nullptr)
+            {
+                OMPL_ERROR("%s: needs a RiemannianStateSpace and a single goal state", getName().c_str());
+                return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+            }
+            const unsigned int n = si_->getStateDimension();
+            const ob::State *startState = pis_.nextStart();
+            if (startState == nullptr)
+            {
+                return ob::PlannerStatus::INVALID_START;
+            }
+            const Eigen::VectorXd start = base::stateVector(startState, n);
+            const Eigen::VectorXd target = base::stateVector(goal->getState(), n);
+            const robots::RobotModel &robot = space->robot();
+
+            const std::vector<field::GeodesicResult> candidates = geodesics(robot, start, target);
 
             // Keep a geodesic while its segments are valid; the shortest complete one wins, else the first's
             // valid prefix.

@@ -4,10 +4,12 @@
 #define OMPL_KEF_GEOMETRIC_KEF_H
 
 #include <ompl/base/Planner.h>
+#include <ompl_kef/field/Geodesic.h>
 #include <ompl_kef/field/GridField.h>
 #include <ompl_kef/field/KineticEnergyField.h>
 
 #include <string>
+#include <vector>
 
 namespace ompl_kef
 {
@@ -68,6 +70,12 @@ namespace ompl_kef
             bool getTwoWayFlow() const { return twoWayFlow_; }
 
         private:
+            /** \brief The geodesics to try, in order: the fast-marching backtracking from \p start (an empty one when
+               the field cannot be solved), or the gradient flow of the pairwise field from \p start and, with
+                two_way_flow, the flow from \p target when it reached \p start, reversed. */
+            std::vector<field::GeodesicResult> geodesics(const robots::RobotModel &robot, const Eigen::VectorXd &start,
+                                                         const Eigen::VectorXd &target);
+
             unsigned int gridNodes_{201};
             std::string fallback_;
             bool twoWayFlow_{true};
