@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <ompl_kef/field/neural/GradientFlowGeodesic.h>
 #include <ompl_kef/field/neural/NeuralModelFile.h>
+#include <ompl_kef/robots/DiscreteGeodesic.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
 #include <cmath>
@@ -71,45 +72,6 @@ namespace
         std::vector<Eigen::VectorXd> blocked_;
     };
 }  // namespace
-
-TEST(DiscreteGeodesic, RelaxesABentPathOntoTheKnownGeodesicAtTheElbowStretchedOut)
-{
-    // At q2 = pi the arm folds back: M11 = 12 + 8 cos q2 = 4 is its minimum over q2, dM/dq2 = 0 there, so the
-    // line q2 = pi is a locally minimal geodesic of metric length sqrt(4) |dq1| = 2 |dq1|.
-    const auto robot = robots::loadRobot("planar2");
-    auto data = robot->createData();
-    const double pi = M_PI;
-    robots::JointPath bent = {Eigen::Vector2d(-1.0, pi), Eigen::Vector2d(0.0, pi - 0.4), Eigen::Vector2d(1.0, pi)};
-    const double before = robots::pathMetricLength(*robot, *data, bent);
-    DiscreteGeodesicOptions options;
-    options.segments = 32;
-    const robots::JointPath relaxed = relaxDiscreteGeodesic(*robot, *data, bent, options);
-    ASSERT_EQ(relaxed.size(), 33u);
-    EXPECT_EQ(relaxed.front(), bent.front());
-    EXPECT_EQ(relaxed.back(), bent.back());
-    const double after = robots::pathMetricLength(*robot, *data, relaxed);
-    EXPECT_GT(before, 4.1);
-    EXPECT_NEAR(after, 4.0, 1e-4);
-}
-
-TEST(DiscreteGeodesic, ReproducesTheIssueReferenceLengthsFromTheSeedPoint)
-{
-    // The issue's fast-marching references from (-0.5, -0.8): U(2.5, 2.0) = 12.8803, U(1.5, -2.0) = 5.6250.
-    const auto robot = robots::loadRobot("planar2");
-    auto data = robot->createData();
-    DiscreteGeodesicOptions options;
-    options.segments = 128;
-    options.maxIterations = 20000;
-    const Eigen::Vector2d seed(-0.5, -0.8);
-    const std::vector<std::pair<Eigen::Vector2d, double>> references = {{Eigen::Vector2d(2.5, 2.0), 12.8803},
-                                                                        {Eigen::Vector2d(1.5, -2.0), 5.6250}};
-    for (const auto &[goal, expected] : references)
-    {
-        const double length =
-            robots::pathMetricLength(*robot, *data, relaxDiscreteGeodesic(*robot, *data, {seed, goal}, options));
-        EXPECT_NEAR(length, expected, 2e-4 * expected) << goal.transpose();
-    }
-}
 
 TEST(GradientFlowGeodesic, ReachesTheGoalOfADescentFieldWithinTolerance)
 {
@@ -198,8 +160,10 @@ TEST(GradientFlowGeodesic, ShippedPlanar2ModelGivesAPathNearTheLocallyOptimalGeo
     ASSERT_TRUE(r.reached);
     const double flow = robots::pathMetricLength(*robot, *data, r.path);
     const double straight = robots::pathMetricLength(*robot, *data, {start, goal});
-    const robots::JointPath reference = relaxDiscreteGeodesic(*robot, *data, r.path);
-    const double optimal = robots::pathMetricLength(*robot, *data, reference);
+    robots::DiscreteGeodesicOptions options;
+    options.segments = 48;
+    options.subdivisions = 0;
+    const double optimal = robots::minimizeDiscreteGeodesic(*robot, r.path, options).metricLength;
     EXPECT_LT(flow, straight);
     EXPECT_LT(flow, 1.03 * optimal);
     EXPECT_NEAR(model.field->value(start, goal), optimal, 0.03 * optimal);

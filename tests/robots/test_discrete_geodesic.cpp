@@ -8,6 +8,8 @@
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "base/TestRobots.h"
 
@@ -242,4 +244,40 @@ TEST(DiscreteGeodesic, BadInputThrows)
     const DiscreteGeodesicResult r =
         minimizeDiscreteGeodesic(*robot, {Eigen::Vector2d(0.3, 0.2), Eigen::Vector2d(0.3, 0.2)});
     EXPECT_EQ(r.metricLength, 0.0);
+}
+
+TEST(DiscreteGeodesic, RelaxesABentPathOntoTheKnownGeodesicAtTheElbowStretchedOut)
+{
+    // At q2 = pi the arm folds back: M11 = 12 + 8 cos q2 = 4 is its minimum over q2, dM/dq2 = 0 there, so the
+    // line q2 = pi is a locally minimal geodesic of metric length sqrt(4) |dq1| = 2 |dq1|.
+    const auto robot = loadRobot("planar2");
+    const double pi = M_PI;
+    const JointPath bent = {Eigen::Vector2d(-1.0, pi), Eigen::Vector2d(0.0, pi - 0.4), Eigen::Vector2d(1.0, pi)};
+    DiscreteGeodesicOptions options;
+    options.segments = 32;
+    options.subdivisions = 0;
+    const DiscreteGeodesicResult r = minimizeDiscreteGeodesic(*robot, bent, options);
+    EXPECT_EQ(r.path.front(), bent.front());
+    EXPECT_EQ(r.path.back(), bent.back());
+    EXPECT_GT(r.initialMetricLength, 4.1);
+    EXPECT_NEAR(r.metricLength, 4.0, 1e-4);
+}
+
+TEST(DiscreteGeodesic, ReproducesTheIssueReferenceLengthsFromTheSeedPoint)
+{
+    // The fast-marching issue's converged references from (-0.5, -0.8): U(2.5, 2.0) = 12.8803,
+    // U(1.5, -2.0) = 5.6250.
+    const auto robot = loadRobot("planar2");
+    DiscreteGeodesicOptions options;
+    options.segments = 64;
+    options.subdivisions = 1;  // 128 segments
+    const Eigen::Vector2d seed(-0.5, -0.8);
+    const std::vector<std::pair<Eigen::Vector2d, double>> references = {{Eigen::Vector2d(2.5, 2.0), 12.8803},
+                                                                        {Eigen::Vector2d(1.5, -2.0), 5.6250}};
+    for (const auto &[goal, expected] : references)
+    {
+        const DiscreteGeodesicResult r = minimizeDiscreteGeodesic(*robot, {seed, goal}, options);
+        EXPECT_TRUE(r.converged) << goal.transpose();
+        EXPECT_NEAR(r.metricLength, expected, 2e-4 * expected) << goal.transpose();
+    }
 }

@@ -269,8 +269,11 @@ namespace kef
             rng = rngBeforeSteps;
 
             auto data = robot.createData();
-            ompl_kef::field::DiscreteGeodesicOptions dopt;
+            // The reference of U: the locally optimal discrete geodesic (--segments pieces) from the straight line
+            // and, where the flow reached the goal, from the flow path; the shorter one.
+            ompl_kef::robots::DiscreteGeodesicOptions dopt;
             dopt.segments = static_cast<unsigned int>(segmentsArg);
+            dopt.subdivisions = 0;
             std::vector<double> relError, flowRatio, flowVsStraight;
             unsigned int reached = 0, shorter = 0;
             const unsigned int P = static_cast<unsigned int>(pairsArg);
@@ -280,16 +283,14 @@ namespace kef
                 const double U = field.value(a, b);
                 const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, a, b, flowOptions);
                 const double straight = ompl_kef::robots::pathMetricLength(robot, *data, {a, b});
-                double reference = ompl_kef::robots::pathMetricLength(
-                    robot, *data, ompl_kef::field::relaxDiscreteGeodesic(robot, *data, {a, b}, dopt));
+                double reference = ompl_kef::robots::minimizeDiscreteGeodesic(robot, {a, b}, dopt).metricLength;
                 if (flow.reached)
                 {
                     ++reached;
                     const double flowLength = ompl_kef::robots::pathMetricLength(robot, *data, flow.path);
-                    reference = std::min(
-                        reference,
-                        ompl_kef::robots::pathMetricLength(
-                            robot, *data, ompl_kef::field::relaxDiscreteGeodesic(robot, *data, flow.path, dopt)));
+                    reference = std::min(reference, ompl_kef::robots::minimizeDiscreteGeodesic(
+                                                        robot, resample(flow.path, dopt.segments), dopt)
+                                                        .metricLength);
                     flowRatio.push_back(flowLength / reference);
                     flowVsStraight.push_back(flowLength / straight);
                     shorter += flowLength < straight ? 1 : 0;

@@ -58,26 +58,6 @@ namespace ompl_kef
                                                 robots::RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &start,
                                                 const Eigen::Ref<const Eigen::VectorXd> &goal,
                                                 const GradientFlowOptions &options = {});
-
-        /** \brief Settings of relaxDiscreteGeodesic(). */
-        struct DiscreteGeodesicOptions
-        {
-            /** \brief Segments of the discrete path. */
-            unsigned int segments{32};
-            /** \brief Most descent iterations. */
-            unsigned int maxIterations{5000};
-            /** \brief Stop when the relative energy decrease of an iteration falls below this. */
-            double relativeTolerance{1e-12};
-        };
-
-        /** \brief The locally optimal discrete geodesic between the end points of \p initial: minimises the
-            discrete path energy N * sum_k d_k^T M(m_k) d_k (d_k = x_{k+1} - x_k, m_k the segment's midpoint)
-            over the interior points, by gradient descent with the analytic gradient (dM/dq), preconditioned
-            by the inverse discrete Laplacian, with backtracking. \p initial is resampled to options.segments equal
-           pieces first. The result is a reference to score a path against with robots::pathMetricLength(). */
-        robots::JointPath relaxDiscreteGeodesic(const robots::RobotModel &robot, robots::RobotData &data,
-                                                const robots::JointPath &initial,
-                                                const DiscreteGeodesicOptions &options = {});
     }  // namespace field
 }  // namespace ompl_kef
 
