@@ -51,6 +51,31 @@ ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/tes
                   LIBS kef_cli)
 add_dependencies(test_kef_cli kef)
 
+# Every public header compiles on its own, so that it includes what it uses (a unity build, which compiles
+# several sources as one, would not notice): one translation unit per header, file by file, built by this test
+# rather than by `all`.
+set(header_check_sources)
+foreach(component robots ompl_kef collision planners)
+    file(GLOB_RECURSE headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/${component}/include
+         ${PROJECT_SOURCE_DIR}/${component}/include/*.h)
+    foreach(header ${headers})
+        string(MAKE_C_IDENTIFIER ${header} id)
+        set(source ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
+        file(WRITE ${source}.in "#include <${header}>\n")
+        configure_file(${source}.in ${source} COPYONLY)  # rewritten only when it changes
+        list(APPEND header_check_sources ${source})
+    endforeach()
+endforeach()
+add_library(ompl_kef_header_check OBJECT EXCLUDE_FROM_ALL ${header_check_sources})
+set_target_properties(ompl_kef_header_check PROPERTIES UNITY_BUILD OFF)
+target_link_libraries(ompl_kef_header_check PRIVATE ompl_kef::planners ompl_kef::collision)
+target_compile_options(ompl_kef_header_check PRIVATE ${OMPL_KEF_WARNINGS})
+cmake_host_system_information(RESULT header_check_jobs QUERY NUMBER_OF_LOGICAL_CORES)
+add_test(NAME public_headers_compile_alone
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target ompl_kef_header_check
+                 --parallel ${header_check_jobs})
+set_tests_properties(public_headers_compile_alone PROPERTIES TIMEOUT 900 LABELS "headers")
+
 # A consumer project built against the installed tree, as OMPL's tests/cmake_export does.
 add_test(NAME cmake_export_consumer
          COMMAND ${CMAKE_COMMAND} -DOMPL_KEF_BINARY_DIR=${PROJECT_BINARY_DIR}
