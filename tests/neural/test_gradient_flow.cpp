@@ -71,15 +71,21 @@ namespace
     private:
         std::vector<Eigen::VectorXd> blocked_;
     };
+
+    /** A 2-D QuadraticField of a constant metric other than planar2's: its flows under planar2's M curve. */
+    QuadraticField skewedPlanarField()
+    {
+        Eigen::Matrix2d A;
+        A << 3.0, 1.0, 1.0, 2.0;
+        return QuadraticField(A);
+    }
 }  // namespace
 
 TEST(GradientFlowGeodesic, ReachesTheGoalOfADescentFieldWithinTolerance)
 {
     const auto robot = robots::loadRobot("planar2");
     auto data = robot->createData();
-    Eigen::Matrix2d A;
-    A << 3.0, 1.0, 1.0, 2.0;
-    const QuadraticField field(A);
+    const QuadraticField field = skewedPlanarField();
     const Eigen::Vector2d start(-0.5, -0.8), goal(2.5, 2.0);
     GradientFlowOptions options;
     const GradientFlowResult r = gradientFlowGeodesic(field, *robot, *data, start, goal, options);
@@ -176,9 +182,7 @@ TEST(GradientFlowGeodesic, FromBothEndsKeepsTheShorterFlowOrderedFromStartToGoal
     // one-way flows (the goal's reversed), and each of the two must win somewhere.
     const auto robot = robots::loadRobot("planar2");
     auto data = robot->createData();
-    Eigen::Matrix2d A;
-    A << 3.0, 1.0, 1.0, 2.0;
-    const QuadraticField field(A);
+    const QuadraticField field = skewedPlanarField();
     GradientFlowOptions oneWay, twoWay;
     twoWay.fromBothEnds = true;
     unsigned int fromStart = 0, fromGoal = 0;
