@@ -74,7 +74,8 @@ cmake_host_system_information(RESULT header_check_jobs QUERY NUMBER_OF_LOGICAL_C
 add_test(NAME public_headers_compile_alone
          COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target ompl_kef_header_check
                  --parallel ${header_check_jobs})
-set_tests_properties(public_headers_compile_alone PROPERTIES TIMEOUT 900 LABELS "headers")
+# COST: ctest -j starts it first, beside the others, rather than last and alone.
+set_tests_properties(public_headers_compile_alone PROPERTIES TIMEOUT 900 LABELS "headers" COST 1000)
 
 # A consumer project built against the installed tree, as OMPL's tests/cmake_export does.
 add_test(NAME cmake_export_consumer

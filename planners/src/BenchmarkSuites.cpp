@@ -606,6 +606,18 @@ namespace ompl_kef
                             // solution and is not refined: figures of the query's solutions use exact ones only.
                             const bool exact = pdef->hasExactSolution();
                             run["exact solution BOOLEAN"] = exact ? "1" : "0";
+                            if (trace.points.empty() && exact && std::isfinite(metric))
+                            {
+                                // A planner that reports no intermediate solution (KEF): its one solution, found
+                                // when its solve() returned (the benchmark's "time REAL"), not after the
+                                // refinement below.
+                                const auto time = run.find("time REAL");
+                                trace.points.emplace_back(
+                                    time != run.end()
+                                        ? std::atof(time->second.c_str())
+                                        : std::chrono::duration<double>(Clock::now() - trace.start).count(),
+                                    metric);
+                            }
                             if (options.refine > 0.0 && valid && exact)
                             {
                                 // Refinement as an optional step after the run, on a copy of its solution.
@@ -625,12 +637,6 @@ namespace ompl_kef
                                 {
                                     progress(std::string("refinement skipped: ") + e.what());
                                 }
-                            }
-                            if (trace.points.empty() && exact && std::isfinite(metric))
-                            {
-                                // A planner that reports no intermediate solution (KEF): its one solution.
-                                trace.points.emplace_back(
-                                    std::chrono::duration<double>(Clock::now() - trace.start).count(), metric);
                             }
                             run["valid BOOLEAN"] = valid ? "1" : "0";
                             run["query INTEGER"] = std::to_string(qi);

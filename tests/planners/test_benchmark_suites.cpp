@@ -164,3 +164,25 @@ TEST(BenchmarkSuites, FrankaRunsLogTheDiscreteGeodesicReference)
     EXPECT_LE(reference, straight * (1.0 + 1e-9));
     EXPECT_GT(reference, 0.3 * straight);
 }
+
+TEST(BenchmarkSuites, APlannerWithoutIntermediateSolutionsIsFirstSolvedWhenItReturns)
+{
+    // KEF reports no intermediate solution: its first solution is its one solution, logged at the end of its
+    // solve() ("time REAL"), not when the run's refinement is over.
+    geometric::BenchmarkSuiteOptions o;
+    o.planners = {"KEF"};
+    o.objectives = {"energy"};
+    o.heuristics = {"admissible"};
+    o.maxQueries = 1;
+    o.time = 5.0;
+    o.referenceGrid = 0;
+    o.refine = 0.2;
+    const auto result = geometric::runBenchmarkSuite(geometric::benchmarkSuite("planar2_free"), o);
+    ASSERT_EQ(result.experiment.planners.size(), 1u);
+    ASSERT_EQ(result.experiment.planners[0].runs.size(), 1u);
+    const auto &run = result.experiment.planners[0].runs[0];
+    ASSERT_EQ(run.at("exact solution BOOLEAN"), "1");
+    ASSERT_TRUE(run.count("refine time REAL"));
+    EXPECT_EQ(std::stod(run.at("first solution time REAL")), std::stod(run.at("time REAL")));
+    EXPECT_EQ(run.at("first solution metric length REAL"), run.at("metric length REAL"));
+}
