@@ -144,20 +144,40 @@ TEST(BenchmarkSuites, ConfigurationsAndSkips)
     EXPECT_EQ(skipped.size(), 2u);
 }
 
+namespace
+{
+    /** One run of \p planner on the energy objective with the admissible heuristic, first query only. */
+    geometric::BenchmarkSuiteOptions oneRunOptions(const std::string &planner, double time)
+    {
+        geometric::BenchmarkSuiteOptions o;
+        o.planners = {planner};
+        o.objectives = {"energy"};
+        o.heuristics = {"admissible"};
+        o.maxQueries = 1;
+        o.time = time;
+        return o;
+    }
+
+    /** The properties of the one run of \p options on \p suite (empty, and a test failure, when there is not
+        exactly one). */
+    ompl::tools::Benchmark::RunProperties oneRun(const std::string &suite,
+                                                 const geometric::BenchmarkSuiteOptions &options)
+    {
+        const auto result = geometric::runBenchmarkSuite(geometric::benchmarkSuite(suite), options);
+        if (result.experiment.planners.size() != 1u || result.experiment.planners[0].runs.size() != 1u)
+        {
+            ADD_FAILURE() << suite << ": expected one planner with one run";
+            return {};
+        }
+        return result.experiment.planners[0].runs[0];
+    }
+}  // namespace
+
 TEST(BenchmarkSuites, FrankaRunsLogTheDiscreteGeodesicReference)
 {
     // Above 3 joints the reference is the locally optimal discrete geodesic from the straight line under the
     // suite's checker: a valid straight line is at least as long, and a 7-D geodesic is far from degenerate.
-    geometric::BenchmarkSuiteOptions o;
-    o.planners = {"BITstar"};
-    o.objectives = {"energy"};
-    o.heuristics = {"admissible"};
-    o.maxQueries = 1;
-    o.time = 0.05;
-    const auto result = geometric::runBenchmarkSuite(geometric::benchmarkSuite("franka_free"), o);
-    ASSERT_EQ(result.experiment.planners.size(), 1u);
-    ASSERT_EQ(result.experiment.planners[0].runs.size(), 1u);
-    const auto &run = result.experiment.planners[0].runs[0];
+    const auto run = oneRun("franka_free", oneRunOptions("BITstar", 0.05));
     ASSERT_TRUE(run.count("reference metric length REAL"));
     const double reference = std::stod(run.at("reference metric length REAL"));
     const double straight = std::stod(run.at("straight metric length REAL"));
@@ -169,18 +189,10 @@ TEST(BenchmarkSuites, APlannerWithoutIntermediateSolutionsIsFirstSolvedWhenItRet
 {
     // KEF reports no intermediate solution: its first solution is its one solution, logged at the end of its
     // solve() ("time REAL"), not when the run's refinement is over.
-    geometric::BenchmarkSuiteOptions o;
-    o.planners = {"KEF"};
-    o.objectives = {"energy"};
-    o.heuristics = {"admissible"};
-    o.maxQueries = 1;
-    o.time = 5.0;
+    geometric::BenchmarkSuiteOptions o = oneRunOptions("KEF", 5.0);
     o.referenceGrid = 0;
     o.refine = 0.2;
-    const auto result = geometric::runBenchmarkSuite(geometric::benchmarkSuite("planar2_free"), o);
-    ASSERT_EQ(result.experiment.planners.size(), 1u);
-    ASSERT_EQ(result.experiment.planners[0].runs.size(), 1u);
-    const auto &run = result.experiment.planners[0].runs[0];
+    const auto run = oneRun("planar2_free", o);
     ASSERT_EQ(run.at("exact solution BOOLEAN"), "1");
     ASSERT_TRUE(run.count("refine time REAL"));
     EXPECT_EQ(std::stod(run.at("first solution time REAL")), std::stod(run.at("time REAL")));
