@@ -15,6 +15,7 @@
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/geometric/KEF.h>
 #include <ompl_kef/geometric/KefSetup.h>
+#include <ompl_kef/io/PathCsv.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
 #include <algorithm>
@@ -152,25 +153,6 @@ TEST(KefPlanner, BlockedNeuralFlowIsApproximateOrHandedToTheFallback)
 
 namespace
 {
-    /** Invalid within \p radius of \p center (joint space), valid elsewhere. */
-    class BallValidity : public ompl::base::StateValidityChecker
-    {
-    public:
-        BallValidity(const ompl::base::SpaceInformationPtr &si, Eigen::Vector2d center, double radius)
-            : ompl::base::StateValidityChecker(si), center_(std::move(center)), radius_(radius)
-        {
-        }
-        bool isValid(const ompl::base::State *state) const override
-        {
-            const auto *s = state->as<ompl::base::RealVectorStateSpace::StateType>();
-            return (Eigen::Vector2d(s->values[0], s->values[1]) - center_).norm() > radius_;
-        }
-
-    private:
-        Eigen::Vector2d center_;
-        double radius_;
-    };
-
     /** Joint-space distance from \p q to the polyline \p path. */
     double distanceToPath(const Eigen::VectorXd &q, const robots::JointPath &path)
     {
@@ -214,9 +196,8 @@ TEST(KefPlanner, TwoWayFlowGoesFromTheGoalWhenTheFlowFromTheStartIsBlocked)
 
     for (const bool twoWay : {true, false})
     {
-        Problem p("");
-        p.ks.setStateValidityChecker(
-            std::make_shared<BallValidity>(p.ks.getSpaceInformation(), center, 0.5 * separation));
+        Problem p("cspace_obstacles:\n  - {type: ball, center: [" + io::formatDouble(center[0]) + ", " +
+                  io::formatDouble(center[1]) + "], radius: " + io::formatDouble(0.5 * separation) + "}\n");
         // Interpolated motion checks every 0.1 separation (joint space) at most.
         p.ks.getSpaceInformation()->setStateValidityCheckingResolution(0.1 * separation /
                                                                        p.ks.getStateSpace()->getMaximumExtent());

@@ -269,8 +269,20 @@ namespace kef
             rng = rngBeforeSteps;
 
             auto data = robot.createData();
-            // The reference of U: the locally optimal discrete geodesic (--segments pieces) from the straight line
-            // and, where the flow reached the goal, from the flow path; the shorter one.
+            // The reference length of a pair: the locally optimal discrete geodesic from the straight line and,
+            // where the flow reached the goal, from the flow path (resampled to options.segments pieces); the
+            // shorter one.
+            auto referenceLength = [&](const Eigen::VectorXd &a, const Eigen::VectorXd &b,
+                                       const ompl_kef::field::GradientFlowResult &flow,
+                                       const ompl_kef::robots::DiscreteGeodesicOptions &options)
+            {
+                const double fromLine = ompl_kef::robots::minimizeDiscreteGeodesic(robot, {a, b}, options).metricLength;
+                return flow.reached ? std::min(fromLine, ompl_kef::robots::minimizeDiscreteGeodesic(
+                                                             robot, resample(flow.path, options.segments), options)
+                                                             .metricLength)
+                                    : fromLine;
+            };
+            // U's reference: --segments pieces, no subdivision.
             ompl_kef::robots::DiscreteGeodesicOptions dopt;
             dopt.segments = static_cast<unsigned int>(segmentsArg);
             dopt.subdivisions = 0;
@@ -283,14 +295,11 @@ namespace kef
                 const double U = field.value(a, b);
                 const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, a, b, flowOptions);
                 const double straight = ompl_kef::robots::pathMetricLength(robot, *data, {a, b});
-                double reference = ompl_kef::robots::minimizeDiscreteGeodesic(robot, {a, b}, dopt).metricLength;
+                const double reference = referenceLength(a, b, flow, dopt);
                 if (flow.reached)
                 {
                     ++reached;
                     const double flowLength = ompl_kef::robots::pathMetricLength(robot, *data, flow.path);
-                    reference = std::min(reference, ompl_kef::robots::minimizeDiscreteGeodesic(
-                                                        robot, resample(flow.path, dopt.segments), dopt)
-                                                        .metricLength);
                     flowRatio.push_back(flowLength / reference);
                     flowVsStraight.push_back(flowLength / straight);
                     shorter += flowLength < straight ? 1 : 0;
@@ -342,14 +351,11 @@ namespace kef
                 }
                 const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, a, b, flowOptions);
                 const double straight = ompl_kef::robots::pathMetricLength(robot, *data, {a, b});
-                double reference = ompl_kef::robots::minimizeDiscreteGeodesic(robot, {a, b}, mopt).metricLength;
+                const double reference = referenceLength(a, b, flow, mopt);
                 if (flow.reached)
                 {
                     ++gReached;
                     const double flowLength = ompl_kef::robots::pathMetricLength(robot, *data, flow.path);
-                    reference = std::min(
-                        reference,
-                        ompl_kef::robots::minimizeDiscreteGeodesic(robot, resample(flow.path, 32), mopt).metricLength);
                     gFlowOverRef.push_back(flowLength / reference);
                     gFlowOverStraight.push_back(flowLength / straight);
                     gShorter += flowLength < straight ? 1 : 0;
