@@ -351,48 +351,6 @@ TEST(EikonalTrainer, MeanMassMatrixIsTheMeanOfTheMetric)
     EXPECT_NEAR(mean(0, 0), atZeroCos(0, 0), 0.15 * atZeroCos(0, 0));  // 256 samples of cos q2
 }
 
-TEST(EikonalTrainer, MetricFeatureScalesAreTheRootsOfTheMeanInertiaRatios)
-{
-    const auto robot = robots::loadRobot("planar2");
-    const Eigen::MatrixXd mean = meanMassMatrix(*robot);
-    const Eigen::VectorXd w = metricFeatureScales(*robot);
-    ASSERT_EQ(w.size(), 2);
-    EXPECT_DOUBLE_EQ(w[0], 1.0);  // the shoulder carries both links
-    EXPECT_NEAR(w[1], std::sqrt(mean(1, 1) / mean(0, 0)), 1e-15);
-    EXPECT_LT(w[1], 1.0);
-    EXPECT_EQ(parseFeatureScaling("mean-metric"), FeatureScaling::MEAN_METRIC);
-    EXPECT_EQ(toString(parseFeatureScaling("uniform")), "uniform");
-    EXPECT_THROW(parseFeatureScaling("metric"), Exception);
-}
-
-TEST(EikonalTraining, MeanMetricFeatureScalingShrinksEachJointsFirstLayerWeightsAndSteps)
-{
-    // One Adam step moves every parameter by lr (the first step is lr * g / |g|): with feature scaling the
-    // first layer's weights of joint i start at w_i times the uniform run's and move by w_i * lr; the other
-    // parameters start equal. (Adam's epsilon, 1e-8, shortens a step by lr 1e-8 / |g|.)
-    const auto robot = robots::loadRobot("planar2");
-    const NetworkArchitecture arch = trainingArchitecture();
-    TrainingOptions options = shortTraining();
-    options.steps = 1;
-    options.warmupSteps = 1;
-    const auto uniform = trainEikonalField(robot, arch, options);
-    options.featureScaling = FeatureScaling::MEAN_METRIC;
-    const auto scaled = trainEikonalField(robot, arch, options);
-    const Eigen::VectorXd w = metricFeatureScales(*robot);
-    const Eigen::VectorXd &a = uniform->network().parameters(), &b = scaled->network().parameters();
-    const unsigned int in = arch.inputSize(), F = arch.featuresPerConfiguration(), n = arch.joints;
-    const double lr = options.learningRate;
-    for (Eigen::Index k = 0; k < a.size(); ++k)
-    {
-        const bool firstLayerWeight = k < static_cast<Eigen::Index>(arch.hidden.front() * in);
-        const double scale = firstLayerWeight ? w[(static_cast<unsigned int>(k) % in % F) % n] : 1.0;
-        // b / scale and a are the same initial value plus or minus lr: they differ by 0 or 2 lr.
-        const double gap = std::abs(b[k] / scale - a[k]);
-        EXPECT_TRUE(gap < 1e-3 * lr || std::abs(gap - 2.0 * lr) < 1e-3 * lr) << "parameter " << k << " gap " << gap;
-    }
-    EXPECT_GT((a - b).norm(), 0.0);
-}
-
 TEST(AnchorLoss, GradientMatchesFiniteDifferencesAndTheValueIsTheRelativeError)
 {
     // Both pair distances (Euclidean and a mean-metric A) and a skipped column (d = 0).

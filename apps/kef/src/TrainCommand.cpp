@@ -64,10 +64,6 @@ namespace kef
              "pair distance of Eq. (6): euclidean (the paper's), mean-metric (|q1-q2| in the mean mass matrix) or "
              "midpoint-metric (in the mass matrix at (q1+q2)/2)",
              false, "euclidean"},
-            {"feature-scale", "NAME",
-             "uniform, or mean-metric: train each joint's first-layer weights in units of its mean metric speed "
-             "(light joints' features scaled by sqrt(A_ii / max A_jj))",
-             false, "uniform"},
             {"anchors", "N",
              "discrete geodesics computed before training as distance anchors (0: the paper's eikonal loss alone)",
              false, "0"},
@@ -141,14 +137,6 @@ namespace kef
             catch (const ompl_kef::Exception &e)
             {
                 throw UsageError(std::string("--norm: ") + e.what());
-            }
-            try
-            {
-                options.featureScaling = ompl_kef::field::parseFeatureScaling(args.value("feature-scale"));
-            }
-            catch (const ompl_kef::Exception &e)
-            {
-                throw UsageError(std::string("--feature-scale: ") + e.what());
             }
             const double anchorGeodesics = args.number("anchors");
             if (!(anchorGeodesics >= 0.0 && anchorGeodesics <= 1e6 && std::floor(anchorGeodesics) == anchorGeodesics))
@@ -259,8 +247,7 @@ namespace kef
                     << options.seed << " --batch " << options.batchSize << " --hidden " << args.value("hidden")
                     << " --activation " << args.value("activation") << " --features " << args.value("features")
                     << " --lr " << args.value("lr") << " --final-lr " << args.value("final-lr") << " --mala-fraction "
-                    << args.value("mala-fraction") << " --mala-step " << args.value("mala-step") << " --norm " << norm
-                    << " --feature-scale " << ompl_kef::field::toString(options.featureScaling);
+                    << args.value("mala-fraction") << " --mala-step " << args.value("mala-step") << " --norm " << norm;
             if (options.anchorGeodesics > 0)
             {
                 command << " --anchors " << options.anchorGeodesics << " --anchor-weight "

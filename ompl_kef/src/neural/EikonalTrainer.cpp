@@ -201,23 +201,6 @@ namespace ompl_kef
                             "unknown; expected euclidean, mean-metric or midpoint-metric");
         }
 
-        std::string toString(FeatureScaling s)
-        {
-            return s == FeatureScaling::UNIFORM ? "uniform" : "mean-metric";
-        }
-
-        FeatureScaling parseFeatureScaling(const std::string &text)
-        {
-            for (FeatureScaling s : {FeatureScaling::UNIFORM, FeatureScaling::MEAN_METRIC})
-            {
-                if (toString(s) == text)
-                {
-                    return s;
-                }
-            }
-            throw Exception("feature scaling '" + text + "'", "unknown; expected uniform or mean-metric");
-        }
-
         double eikonalLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
                            const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
                            Eigen::VectorXd *gradient, unsigned int threads)
@@ -591,33 +574,6 @@ namespace ompl_kef
             return 0.5 * (sum + sum.transpose());
         }
 
-        Eigen::VectorXd metricFeatureScales(const robots::RobotModel &robot)
-        {
-            const Eigen::VectorXd diagonal = meanMassMatrix(robot).diagonal();
-            return (diagonal / diagonal.maxCoeff()).cwiseSqrt();
-        }
-
-        namespace
-        {
-            /** \brief Factors s of theta = s * theta' (entrywise) for FeatureScaling::MEAN_METRIC: the first layer's
-                weights of every feature of joint i (the normalised angle, sin, cos; of both configurations) get
-                w_i, all other parameters 1. */
-            Eigen::VectorXd parameterScales(const NetworkArchitecture &arch, const Eigen::VectorXd &w,
-                                            Eigen::Index parameters)
-            {
-                Eigen::VectorXd s = Eigen::VectorXd::Ones(parameters);
-                const unsigned int in = arch.inputSize(), F = arch.featuresPerConfiguration(), n = arch.joints;
-                for (unsigned int r = 0; r < arch.hidden.front(); ++r)
-                {
-                    for (unsigned int c = 0; c < in; ++c)
-                    {
-                        s[static_cast<Eigen::Index>(r) * in + c] = w[(c % F) % n];
-                    }
-                }
-                return s;
-            }
-        }  // namespace
-
         std::shared_ptr<NeuralEnergyField> trainEikonalField(
             const robots::RobotModelConstPtr &robot, const NetworkArchitecture &architecture,
             const TrainingOptions &options, const std::function<void(const TrainingProgress &)> &progress)
@@ -669,17 +625,8 @@ namespace ompl_kef
             SplitMix64 rng(options.seed);
             EikonalNetwork network(architecture);
             network.initialise(rng.next());
-            // Adam trains theta' with theta = scales * theta' (entrywise; theta' = theta without feature scaling).
             Eigen::VectorXd theta = network.parameters();
             theta[theta.size() - 1] = std::log(std::exp(1.0) - 1.0);  // softplus(u) = 1 at the start
-            const bool scaled = options.featureScaling == FeatureScaling::MEAN_METRIC;
-            const Eigen::VectorXd scales =
-                scaled ? parameterScales(architecture, metricFeatureScales(*robot), theta.size()) : Eigen::VectorXd();
-            Eigen::VectorXd thetaPrime = theta;
-            if (scaled)
-            {
-                theta = scales.cwiseProduct(thetaPrime);
-            }
             network.setParameters(theta);
             std::shared_ptr<NeuralEnergyField> field;
             switch (options.pairDistance)
@@ -805,15 +752,10 @@ namespace ompl_kef
                 }
                 if (grad.allFinite())
                 {
-                    if (scaled)
-                    {
-                        grad.array() *= scales.array();  // d loss / d theta' = scales * d loss / d theta
-                    }
                     m1 = BETA1 * m1 + (1.0 - BETA1) * grad;
                     m2 = BETA2 * m2 + (1.0 - BETA2) * grad.cwiseAbs2();
                     const double c1 = 1.0 - std::pow(BETA1, step), c2 = 1.0 - std::pow(BETA2, step);
-                    thetaPrime.array() -= lr * (m1.array() / c1) / ((m2.array() / c2).sqrt() + ADAM_EPS);
-                    theta = scaled ? Eigen::VectorXd(scales.cwiseProduct(thetaPrime)) : thetaPrime;
+                    theta.array() -= lr * (m1.array() / c1) / ((m2.array() / c2).sqrt() + ADAM_EPS);
                     field->setParameters(theta);
                 }
                 if (progress)

@@ -27,20 +27,6 @@ namespace ompl_kef
         /** \brief Parses toString(PairDistance). \throws ompl_kef::Exception naming \p text. */
         PairDistance parsePairDistance(const std::string &text);
 
-        /** \brief How training scales each joint's input features (TrainingOptions::featureScaling). */
-        enum class FeatureScaling
-        {
-            /** \brief Every joint's features as they are (the normalised angle, sin, cos). */
-            UNIFORM,
-            /** \brief Each joint's features in units of its mean metric speed: metricFeatureScales(). */
-            MEAN_METRIC
-        };
-
-        /** \brief Name of a feature scaling as `kef train --feature-scale` spells it: uniform, mean-metric. */
-        std::string toString(FeatureScaling s);
-        /** \brief Parses toString(FeatureScaling). \throws ompl_kef::Exception naming \p text. */
-        FeatureScaling parseFeatureScaling(const std::string &text);
-
         /** \brief Settings of the eikonal training (Sec. III-B and III-C of the KEF paper). */
         struct TrainingOptions
         {
@@ -87,14 +73,6 @@ namespace ompl_kef
             unsigned int anchorBatch{64};
             /** \brief The anchor geodesics' end points are uniform this far (joint units) inside each limit. */
             double anchorMargin{0.1};
-            /** \brief Scaling of each joint's features during training (not in the paper). MEAN_METRIC trains the
-                first layer's weights of joint i as w_i times parameters of their own (w = metricFeatureScales()):
-                their initial values and Adam's steps shrink by w_i, as if the network read joint i's features
-                multiplied by w_i. The eikonal residual measures grad U in the M^-1 norm, which magnifies an
-                error in the derivative along a light joint by 1 / sqrt(M_ii); this keeps the network as
-                insensitive to a light joint as the metric is. The saved network is the product, so a model
-                file and its queries do not change form. */
-            FeatureScaling featureScaling{FeatureScaling::UNIFORM};
         };
 
         /** \brief trainEikonalField() draws its anchors from geodesicAnchors(robot, anchorGeodesics, anchorMargin,
@@ -187,10 +165,6 @@ namespace ompl_kef
         /** \brief The mean of M(q) over the same fixed configurations as typicalMetricSpeed() (symmetric
             positive definite): the matrix A of the pair distance PairDistance::MEAN_MASS_MATRIX. */
         Eigen::MatrixXd meanMassMatrix(const robots::RobotModel &robot);
-
-        /** \brief Per-joint feature scales w_i = sqrt(A_ii / max_j A_jj), A = meanMassMatrix(): 1 for the joint
-            of largest mean inertia, less for lighter ones (FeatureScaling::MEAN_METRIC). */
-        Eigen::VectorXd metricFeatureScales(const robots::RobotModel &robot);
 
         /** \brief Trains a NeuralEnergyField for \p robot with Adam on the loss of Eq. (7), mixing uniform
             and Riemannian MALA pairs (Sec. III-C), plus the anchor term when options.anchorGeodesics > 0.
