@@ -165,6 +165,45 @@ TEST(QueryKernels, TanhIsAccurateSaturatesAndPropagatesNaN)
     EXPECT_TRUE(std::isnan(z[2]));
 }
 
+TEST(QueryKernels, SiluIsAccurateAndPropagatesNaN)
+{
+    SKIP_UNLESS_KERNELS_AVAILABLE();
+    const int m = 21, C = 3, ld = 24;  // a partial last pack, padding between columns
+    std::vector<double> Z(static_cast<std::size_t>(ld * C)), D(Z.size()), z0(Z.size());
+    double worstValue = 0.0, worstDerivative = 0.0;
+    for (int trial = 0; trial < 2000; ++trial)
+    {
+        for (std::size_t k = 0; k < Z.size(); ++k)
+        {
+            Z[k] = z0[k] = -30.0 + 60.0 * static_cast<double>((trial * 97 + static_cast<int>(k) * 13) % 4001) / 4000.0 +
+                           1e-3 * trial;
+        }
+        kernels::siluInPlace(Z.data(), D.data(), ld, m, C);
+        for (int j = 0; j < C; ++j)
+        {
+            for (int i = 0; i < ld; ++i)
+            {
+                const std::size_t k = static_cast<std::size_t>(i + j * ld);
+                if (i >= m)
+                {
+                    ASSERT_EQ(Z[k], z0[k]);  // padding untouched
+                    continue;
+                }
+                const double z = z0[k], s = 1.0 / (1.0 + std::exp(-z));
+                worstValue = std::max(worstValue, std::abs(Z[k] - z * s) / std::max(1.0, std::abs(z)));
+                worstDerivative = std::max(worstDerivative, std::abs(D[k] - (s + z * s * (1.0 - s))));
+            }
+        }
+    }
+    EXPECT_LT(worstValue, 1e-15);       // relative to max(1, |z|)
+    EXPECT_LT(worstDerivative, 2e-15);  // a few ulps of silu' <= 1.1
+    double z[3] = {1e6, -1e6, std::numeric_limits<double>::quiet_NaN()};
+    kernels::siluInPlace(z, nullptr, 3, 3, 1);
+    EXPECT_EQ(z[0], 1e6);
+    EXPECT_LE(std::abs(z[1]), 2e-16 * 1e6);  // z exp(z) is 0 in double precision; the clamped exp leaves 4e-18 z
+    EXPECT_TRUE(std::isnan(z[2]));
+}
+
 namespace
 {
     /** |a - b| in units of the last place of the larger magnitude (both finite). */

@@ -234,14 +234,12 @@ namespace ompl_kef
                     }
                 }
 
-                /** tanh z = 1 - 2 / (exp(2 z) + 1), exp by 2^n times a degree-12 Taylor polynomial on
-                    |r| <= ln(2) / 2 (truncation below 2e-16); 2 z is clamped to [-40, 40], where tanh is +-1 in
-                    double precision. Lane by lane the same arithmetic whatever the pack's width. */
+                /** exp x for x clamped to [-40, 40]: 2^n times a degree-12 Taylor polynomial on |r| <= ln(2) / 2
+                    (truncation below 2e-16). Lane by lane the same arithmetic whatever the pack's width. */
                 template <class V>
-                OMPL_KEF_INLINE V tanhPack(V z)
+                OMPL_KEF_INLINE V expClampedPack(V x)
                 {
                     typedef typename PackTraits<V>::Int I;
-                    V x = 2.0 * z;
                     x = x > splat<V>(40.0) ? splat<V>(40.0) : x;
                     x = x < splat<V>(-40.0) ? splat<V>(-40.0) : x;
                     const V magic = splat<V>(6755399441055744.0);  // 1.5 * 2^52: adding it rounds to an integer
@@ -264,12 +262,37 @@ namespace ompl_kef
                     p = p * r + 1.0;
                     // 2^n from the integer in t's low mantissa bits.
                     const I e = ((bitCast<I>(t) - bitCast<I>(magic)) + 1023) << 52;
-                    const V ex = p * bitCast<V>(e);
-                    return 1.0 - 2.0 / (ex + 1.0);
+                    return p * bitCast<V>(e);
                 }
 
-                template <class V>
-                OMPL_KEF_INLINE void tanhColumns(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
+                /** tanh z = 1 - 2 / (exp(2 z) + 1), with 2 z clamped to [-40, 40], where tanh is +-1 in double
+                    precision; derivative 1 - tanh^2. */
+                struct TanhOp
+                {
+                    template <class V>
+                    OMPL_KEF_INLINE static void apply(V z, V &h, V &d)
+                    {
+                        h = 1.0 - 2.0 / (expClampedPack(2.0 * z) + 1.0);
+                        d = 1.0 - h * h;
+                    }
+                };
+
+                /** SiLU z s(z) with the logistic s(z) = 1 / (1 + exp(-z)) (-z clamped to [-40, 40]: beyond it
+                    s is 1 to double precision, or z s(z) below 2e-16 |z|); derivative s + z s (1 - s). */
+                struct SiluOp
+                {
+                    template <class V>
+                    OMPL_KEF_INLINE static void apply(V z, V &h, V &d)
+                    {
+                        const V sig = 1.0 / (1.0 + expClampedPack(z * -1.0));
+                        h = z * sig;
+                        d = sig + h * (1.0 - sig);
+                    }
+                };
+
+                /** Z = phi(Z) in place and, when \p D is not null, D = phi'(Z), for Op's activation phi. */
+                template <class V, class Op>
+                OMPL_KEF_INLINE void activationColumns(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
                 {
                     constexpr int L = PackTraits<V>::LANES;
                     for (int j = 0; j < C; ++j)
@@ -277,13 +300,14 @@ namespace ompl_kef
                         double *z = Z + j * ld;
                         double *d = D != nullptr ? D + j * ld : nullptr;
                         int i = 0;
+                        V h, dh;
                         for (; i + L <= m; i += L)
                         {
-                            const V h = tanhPack(load<V>(z + i));
+                            Op::apply(load<V>(z + i), h, dh);
                             store(z + i, h);
                             if (d != nullptr)
                             {
-                                store(d + i, 1.0 - h * h);
+                                store(d + i, dh);
                             }
                         }
                         if (i < m)
@@ -291,12 +315,12 @@ namespace ompl_kef
                             // The last entries go through the same pack (padded), so every entry has one formula.
                             double buffer[L] = {};
                             std::memcpy(buffer, z + i, sizeof(double) * static_cast<std::size_t>(m - i));
-                            const V h = tanhPack(load<V>(buffer));
+                            Op::apply(load<V>(buffer), h, dh);
                             store(buffer, h);
                             std::memcpy(z + i, buffer, sizeof(double) * static_cast<std::size_t>(m - i));
                             if (d != nullptr)
                             {
-                                store(buffer, 1.0 - h * h);
+                                store(buffer, dh);
                                 std::memcpy(d + i, buffer, sizeof(double) * static_cast<std::size_t>(m - i));
                             }
                         }
@@ -379,7 +403,7 @@ namespace ompl_kef
 
                 using MultiplyFn = void (*)(const double *, std::ptrdiff_t, const double *, std::ptrdiff_t, double *,
                                             std::ptrdiff_t, int, int, int, const double *);
-                using TanhFn = void (*)(double *, double *, std::ptrdiff_t, int, int);
+                using ActivationFn = void (*)(double *, double *, std::ptrdiff_t, int, int);
                 using SinCosFn = void (*)(const double *, double *, double *, int);
 
                 // Portable: a pack of two doubles (an SSE2 register on x86-64, NEON on AArch64); 4 x 4 blocks.
@@ -391,7 +415,12 @@ namespace ompl_kef
 
                 void tanhPortable(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
                 {
-                    tanhColumns<Pack2>(Z, D, ld, m, C);
+                    activationColumns<Pack2, TanhOp>(Z, D, ld, m, C);
+                }
+
+                void siluPortable(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
+                {
+                    activationColumns<Pack2, SiluOp>(Z, D, ld, m, C);
                 }
 
                 void sinCosPortable(const double *x, double *sinX, double *cosX, int count)
@@ -402,7 +431,8 @@ namespace ompl_kef
                 struct Implementation
                 {
                     MultiplyFn multiply;
-                    TanhFn tanh;
+                    ActivationFn tanh;
+                    ActivationFn silu;
                     SinCosFn sinCos;
                     const char *name;
                 };
@@ -422,7 +452,12 @@ namespace ompl_kef
 
                 OMPL_KEF_AVX2 void tanhAvx2(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
                 {
-                    tanhColumns<Pack4>(Z, D, ld, m, C);
+                    activationColumns<Pack4, TanhOp>(Z, D, ld, m, C);
+                }
+
+                OMPL_KEF_AVX2 void siluAvx2(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
+                {
+                    activationColumns<Pack4, SiluOp>(Z, D, ld, m, C);
                 }
 
                 OMPL_KEF_AVX2 void sinCosAvx2(const double *x, double *sinX, double *cosX, int count)
@@ -442,7 +477,12 @@ namespace ompl_kef
 
                 OMPL_KEF_AVX512 void tanhAvx512(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
                 {
-                    tanhColumns<Pack8>(Z, D, ld, m, C);
+                    activationColumns<Pack8, TanhOp>(Z, D, ld, m, C);
+                }
+
+                OMPL_KEF_AVX512 void siluAvx512(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
+                {
+                    activationColumns<Pack8, SiluOp>(Z, D, ld, m, C);
                 }
 
                 OMPL_KEF_AVX512 void sinCosAvx512(const double *x, double *sinX, double *cosX, int count)
@@ -472,14 +512,14 @@ namespace ompl_kef
 #if defined(__GNUC__) && defined(__x86_64__)
                     if (std::strcmp(name, "avx512") == 0)
                     {
-                        return {multiplyAvx512, tanhAvx512, sinCosAvx512, "avx512"};
+                        return {multiplyAvx512, tanhAvx512, siluAvx512, sinCosAvx512, "avx512"};
                     }
                     if (std::strcmp(name, "avx2") == 0)
                     {
-                        return {multiplyAvx2, tanhAvx2, sinCosAvx2, "avx2"};
+                        return {multiplyAvx2, tanhAvx2, siluAvx2, sinCosAvx2, "avx2"};
                     }
 #endif
-                    return {multiplyPortable, tanhPortable, sinCosPortable, "portable"};
+                    return {multiplyPortable, tanhPortable, siluPortable, sinCosPortable, "portable"};
                 }
 
                 /** The best the CPU has, or the one OMPL_KEF_KERNELS names (tests run each; a way to rule the
@@ -526,6 +566,11 @@ namespace ompl_kef
             void tanhInPlace(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
             {
                 chosen().tanh(Z, D, ld, m, C);
+            }
+
+            void siluInPlace(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
+            {
+                chosen().silu(Z, D, ld, m, C);
             }
 
             void sinCos(const double *x, double *sinX, double *cosX, int count)

@@ -25,6 +25,11 @@ namespace ompl_kef
                 complement 1 - |tanh|, the formula 1 - 2 / (exp(2 z) + 1). */
             void tanhInPlace(double *Z, double *D, std::ptrdiff_t ld, int m, int C);
 
+            /** In place over the m x C block \p Z as tanhInPlace(): Z = silu(Z) = Z / (1 + exp(-Z)), and
+                D = silu'(Z) = s + Z s (1 - s), s = 1 / (1 + exp(-Z)), when \p D is not null. Within a few ulps of
+                the same formulas with std::exp. */
+            void siluInPlace(double *Z, double *D, std::ptrdiff_t ld, int m, int C);
+
             /** sin and cos of \p count values, within an ulp of the correctly rounded ones (fdlibm's polynomials
                 after a three-part reduction by pi/2; beyond |x| = 1e5, and for infinities and NaN, std::sin and
                 std::cos). An entry gets the same bits wherever it stands among the values. */

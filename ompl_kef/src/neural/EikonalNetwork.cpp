@@ -586,6 +586,10 @@ namespace ompl_kef
                 {
                     kernels::tanhInPlace(H, gradX != nullptr ? D : nullptr, w, w, C);
                 }
+                else if (arch_.activation == Activation::SILU)
+                {
+                    kernels::siluInPlace(H, gradX != nullptr ? D : nullptr, w, w, C);
+                }
                 else
                 {
                     for (std::size_t k = 0; k < static_cast<std::size_t>(w) * columns; ++k)
