@@ -92,26 +92,31 @@ namespace ompl_kef
             std::vector<field::GeodesicResult> candidates(1);
             if (pairwiseField_)
             {
-                // Gradient flow (Sec. III-B): no grid, any dimension.
-                const field::GradientFlowResult flow =
-                    field::gradientFlowGeodesic(*pairwiseField_, robot, *data, start, target);
-                candidates[0].path = flow.path;
-                candidates[0].reachedSeed = flow.reached;
-                if (!flow.reached)
-                {
-                    OMPL_WARN("%s: the gradient flow stalled after %u steps", getName().c_str(), flow.steps);
-                }
+                // Gradient flow (Sec. III-B): no grid, any dimension; two-way, both flows are candidates.
+                field::GradientFlowResult forward;
+                field::GradientFlowResult backward;
                 if (twoWayFlow_)
                 {
-                    field::GradientFlowResult back =
-                        field::gradientFlowGeodesic(*pairwiseField_, robot, *data, target, start);
-                    if (back.reached)
-                    {
-                        std::reverse(back.path.begin(), back.path.end());
-                        candidates.push_back({});
-                        candidates.back().path = std::move(back.path);
-                        candidates.back().reachedSeed = true;
-                    }
+                    field::TwoWayGradientFlow flows =
+                        field::twoWayGradientFlow(*pairwiseField_, robot, *data, start, target);
+                    forward = std::move(flows.fromStart);
+                    backward = std::move(flows.fromGoal);
+                }
+                else
+                {
+                    forward = field::gradientFlowGeodesic(*pairwiseField_, robot, *data, start, target);
+                }
+                candidates[0].path = std::move(forward.path);
+                candidates[0].reachedSeed = forward.reached;
+                if (!forward.reached)
+                {
+                    OMPL_WARN("%s: the gradient flow stalled after %u steps", getName().c_str(), forward.steps);
+                }
+                if (backward.reached)
+                {
+                    candidates.push_back({});
+                    candidates.back().path = std::move(backward.path);
+                    candidates.back().reachedSeed = true;
                 }
             }
             else
@@ -174,7 +179,7 @@ namespace ompl_kef
                 for (std::size_t i = 1; i < geodesic.path.size(); ++i)
                 {
                     const Eigen::VectorXd &q = geodesic.path[i];
-                    si_->getStateSpace()->copyFromReals(next, std::vector<double>(q.data(), q.data() + q.size()));
+                    base::stateVector(next, n) = q;
                     if (!si_->checkMotion(previous, next))
                     {
                         complete = false;

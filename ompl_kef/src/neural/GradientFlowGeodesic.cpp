@@ -187,40 +187,61 @@ namespace ompl_kef
                     result.path.push_back(q);
                     ++result.steps;
                     h = std::min(2.0 * h, options.maxStep);
-            }
-            if (result.reached && (result.path.back() - goal).norm() > 0.0)
-            {
-                result.path.push_back(goal);
-            }
-            return result;
+                }
+                if (result.reached && (result.path.back() - goal).norm() > 0.0)
+                {
+                    result.path.push_back(goal);
+                }
+                return result;
             }
         }  // namespace
+
+        namespace
+        {
+            void checkDimensions(const PairwiseEnergyField &field, const robots::RobotModel &robot,
+                                 const Eigen::Ref<const Eigen::VectorXd> &start,
+                                 const Eigen::Ref<const Eigen::VectorXd> &goal)
+            {
+                const unsigned int n = robot.dimension();
+                if (field.dimension() != n || start.size() != n || goal.size() != n)
+                {
+                    throw Exception("gradient-flow geodesic",
+                                    "start, goal, field and robot must have dimension " + std::to_string(n));
+                }
+            }
+        }  // namespace
+
+        TwoWayGradientFlow twoWayGradientFlow(const PairwiseEnergyField &field, const robots::RobotModel &robot,
+                                              robots::RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &start,
+                                              const Eigen::Ref<const Eigen::VectorXd> &goal,
+                                              const GradientFlowOptions &options)
+        {
+            checkDimensions(field, robot, start, goal);
+            TwoWayGradientFlow flows{flowTowards(field, robot, data, start, goal, options),
+                                     flowTowards(field, robot, data, goal, start, options)};
+            std::reverse(flows.fromGoal.path.begin(), flows.fromGoal.path.end());
+            flows.fromGoal.fromGoal = true;
+            return flows;
+        }
 
         GradientFlowResult gradientFlowGeodesic(const PairwiseEnergyField &field, const robots::RobotModel &robot,
                                                 robots::RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &start,
                                                 const Eigen::Ref<const Eigen::VectorXd> &goal,
                                                 const GradientFlowOptions &options)
         {
-            const unsigned int n = robot.dimension();
-            if (field.dimension() != n || start.size() != n || goal.size() != n)
-            {
-                throw Exception("gradient-flow geodesic",
-                                "start, goal, field and robot must have dimension " + std::to_string(n));
-            }
-            GradientFlowResult forward = flowTowards(field, robot, data, start, goal, options);
             if (!options.fromBothEnds)
             {
-                return forward;
+                checkDimensions(field, robot, start, goal);
+                return flowTowards(field, robot, data, start, goal, options);
             }
-            GradientFlowResult backward = flowTowards(field, robot, data, goal, start, options);
-            if (!backward.reached || (forward.reached && robots::pathMetricLength(robot, data, forward.path) <=
-                                                             robots::pathMetricLength(robot, data, backward.path)))
+            TwoWayGradientFlow flows = twoWayGradientFlow(field, robot, data, start, goal, options);
+            if (!flows.fromGoal.reached ||
+                (flows.fromStart.reached && robots::pathMetricLength(robot, data, flows.fromStart.path) <=
+                                                robots::pathMetricLength(robot, data, flows.fromGoal.path)))
             {
-                return forward;
+                return std::move(flows.fromStart);
             }
-            std::reverse(backward.path.begin(), backward.path.end());
-            backward.fromGoal = true;
-            return backward;
+            return std::move(flows.fromGoal);
         }
     }  // namespace field
 }  // namespace ompl_kef

@@ -20,6 +20,13 @@ namespace ompl_kef
             return {state->as<ompl::base::RealVectorStateSpace::StateType>()->values, static_cast<Eigen::Index>(n)};
         }
 
+        /** \brief The \p n joint values of \p state as a writable Eigen vector (no copy): assigning to it sets the
+            state. */
+        inline Eigen::Map<Eigen::VectorXd> stateVector(ompl::base::State *state, unsigned int n)
+        {
+            return {state->as<ompl::base::RealVectorStateSpace::StateType>()->values, static_cast<Eigen::Index>(n)};
+        }
+
         /** \brief The states of \p path (over such a space, \p n joints) as a joint path. */
         inline robots::JointPath jointPath(const ompl::geometric::PathGeometric &path, unsigned int n)
         {

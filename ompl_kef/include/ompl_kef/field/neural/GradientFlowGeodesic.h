@@ -58,6 +58,24 @@ namespace ompl_kef
                                                 robots::RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &start,
                                                 const Eigen::Ref<const Eigen::VectorXd> &goal,
                                                 const GradientFlowOptions &options = {});
+
+        /** \brief Both flows of a two-way gradient flow: the flow from the start and the flow from the goal. */
+        struct TwoWayGradientFlow
+        {
+            /** \brief The flow of U(q, goal) from the start. */
+            GradientFlowResult fromStart;
+            /** \brief The flow of U(q, start) from the goal, reversed (fromGoal is true): it ends at the goal, and
+                begins at the start when it reached it. */
+            GradientFlowResult fromGoal;
+        };
+
+        /** \brief The two flows that gradientFlowGeodesic() with GradientFlowOptions::fromBothEnds chooses from, for
+            callers that choose by something else too (the KEF planner keeps the shorter one whose motions are
+            valid). options.fromBothEnds is ignored. \throws as gradientFlowGeodesic(). */
+        TwoWayGradientFlow twoWayGradientFlow(const PairwiseEnergyField &field, const robots::RobotModel &robot,
+                                              robots::RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &start,
+                                              const Eigen::Ref<const Eigen::VectorXd> &goal,
+                                              const GradientFlowOptions &options = {});
     }  // namespace field
 }  // namespace ompl_kef
 
