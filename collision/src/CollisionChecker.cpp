@@ -1,8 +1,5 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/collision/CollisionChecker.h>
-
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -12,6 +9,8 @@
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/CollisionChecker.h>
 
 #include <algorithm>
 #include <functional>
@@ -22,7 +21,9 @@ namespace ompl_kef
 {
     namespace collision
     {
-        namespace
+        // A named namespace, not an anonymous one: CollisionChecker::Impl, a class with linkage, holds these
+        // (a unity build, which includes this file into another, would warn with -Wsubobject-linkage).
+        namespace checker_detail
         {
             using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
 
@@ -36,8 +37,13 @@ namespace ompl_kef
                 int link{-1};
                 double boundingRadius{0.0};  // of the geometry about its frame's origin
             };
+        }  // namespace checker_detail
 
-            /** \brief Builds FCL geometry for shapes; each mesh's BVH is built once per checker. */
+        namespace
+        {
+            using checker_detail::Geometry;
+            using checker_detail::PlacedGeometry;
+
             /** \brief The connected pieces of a mesh (triangles sharing vertices), as local vertex and triangle
                 lists, each with whether it is convex (every vertex on the inner side of every face plane). */
             struct MeshPiece
@@ -104,7 +110,8 @@ namespace ompl_kef
                     piece.convex = piece.triangles.size() >= 4 && extent > 0.0;
                     for (Eigen::Vector3i &t : piece.triangles)
                     {
-                        const Eigen::Vector3d &a = piece.vertices[t[0]], &b = piece.vertices[t[1]], &c = piece.vertices[t[2]];
+                        const Eigen::Vector3d &a = piece.vertices[t[0]], &b = piece.vertices[t[1]],
+                                              &c = piece.vertices[t[2]];
                         Eigen::Vector3d n = (b - a).cross(c - a);
                         if (n.norm() < 1e-14)
                         {
@@ -286,8 +293,8 @@ namespace ompl_kef
         struct CollisionChecker::Impl
         {
             robots::RobotModelConstPtr robot;
-            std::vector<PlacedGeometry> linkShapes;
-            std::vector<PlacedGeometry> obstacles;
+            std::vector<checker_detail::PlacedGeometry> linkShapes;
+            std::vector<checker_detail::PlacedGeometry> obstacles;
             std::vector<Eigen::Vector3d> obstacleLo, obstacleHi;
             std::vector<std::string> obstacleTypes;  // per scene obstacle
             std::vector<int> obstacleIndex;          // per FCL obstacle piece: its scene obstacle
@@ -309,14 +316,12 @@ namespace ompl_kef
             fcl::DistanceResultd distanceResult;
         };
 
-        CollisionData::CollisionData(std::unique_ptr<Impl> impl) : impl_(std::move(impl))
-        {
-        }
+        CollisionData::CollisionData(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
         CollisionData::~CollisionData() = default;
 
-        CollisionChecker::CollisionChecker(robots::RobotModelConstPtr robot, RobotGeometry geometry,
-                                           const Scene &scene, std::shared_ptr<const AllowedCollisionMatrix> acm)
-          : impl_(std::make_unique<Impl>())
+        CollisionChecker::CollisionChecker(robots::RobotModelConstPtr robot, RobotGeometry geometry, const Scene &scene,
+                                           std::shared_ptr<const AllowedCollisionMatrix> acm)
+            : impl_(std::make_unique<Impl>())
         {
             if (!robot)
             {
@@ -412,10 +417,9 @@ namespace ompl_kef
                         if (p >= 0)
                         {
                             hop[static_cast<std::size_t>(l)] = std::max(
-                                hop[static_cast<std::size_t>(l)],
-                                (frames[static_cast<std::size_t>(l)].translation() -
-                                 frames[static_cast<std::size_t>(p)].translation())
-                                    .norm());
+                                hop[static_cast<std::size_t>(l)], (frames[static_cast<std::size_t>(l)].translation() -
+                                                                   frames[static_cast<std::size_t>(p)].translation())
+                                                                      .norm());
                         }
                     }
                 }
@@ -471,7 +475,8 @@ namespace ompl_kef
             const Impl &m = *impl_;
             CollisionData::Impl &d = *data.impl_;
             CollisionReport found;
-            auto hit = [&](CollisionReport r) {
+            auto hit = [&](CollisionReport r)
+            {
                 if (report != nullptr)
                 {
                     *report = r;
@@ -509,8 +514,8 @@ namespace ompl_kef
                 for (std::size_t o = 0; o < m.obstacles.size(); ++o)
                 {
                     if (overlap(d.lo[s], d.hi[s], m.obstacleLo[o], m.obstacleHi[o]) &&
-                        narrowPhase(d.request, d.result, m.linkShapes[s].geometry.get(), d.pose[s], m.obstacles[o].geometry.get(),
-                                    m.obstacles[o].origin))
+                        narrowPhase(d.request, d.result, m.linkShapes[s].geometry.get(), d.pose[s],
+                                    m.obstacles[o].geometry.get(), m.obstacles[o].origin))
                     {
                         found.kind = CollisionReport::Kind::SCENE;
                         found.linkA = m.linkShapes[s].link;
@@ -523,8 +528,8 @@ namespace ompl_kef
             {
                 const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
                 if (overlap(d.lo[ua], d.hi[ua], d.lo[ub], d.hi[ub]) &&
-                    narrowPhase(d.request, d.result, m.linkShapes[ua].geometry.get(), d.pose[ua], m.linkShapes[ub].geometry.get(),
-                                d.pose[ub]))
+                    narrowPhase(d.request, d.result, m.linkShapes[ua].geometry.get(), d.pose[ua],
+                                m.linkShapes[ub].geometry.get(), d.pose[ub]))
                 {
                     found.kind = CollisionReport::Kind::SELF;
                     found.linkA = m.linkShapes[ua].link;
@@ -545,7 +550,8 @@ namespace ompl_kef
             CollisionData::Impl &d = *data.impl_;
             double best = std::numeric_limits<double>::infinity();
             auto measure = [&](const fcl::CollisionGeometryd *a, const fcl::Transform3d &ta,
-                               const fcl::CollisionGeometryd *b, const fcl::Transform3d &tb) {
+                               const fcl::CollisionGeometryd *b, const fcl::Transform3d &tb)
+            {
                 d.distanceResult.clear();
                 best = std::min(best, fcl::distance(a, ta, b, tb, d.distanceRequest, d.distanceResult));
             };
@@ -579,9 +585,9 @@ namespace ompl_kef
                 }
                 for (const PlacedGeometry &gb : m.linkShapes)
                 {
-                    if (gb.link == b &&
-                        narrowPhase(d.request, d.result, ga.geometry.get(), frames[static_cast<std::size_t>(a)] * ga.origin,
-                                    gb.geometry.get(), frames[static_cast<std::size_t>(b)] * gb.origin))
+                    if (gb.link == b && narrowPhase(d.request, d.result, ga.geometry.get(),
+                                                    frames[static_cast<std::size_t>(a)] * ga.origin, gb.geometry.get(),
+                                                    frames[static_cast<std::size_t>(b)] * gb.origin))
                     {
                         return true;
                     }
