@@ -1,6 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
+#include <ompl_kef/Exception.h>
 #include <ompl_kef/field/neural/GradientFlowGeodesic.h>
 #include <ompl_kef/field/neural/NeuralModelFile.h>
 #include <ompl_kef/robots/DiscreteGeodesic.h>
@@ -102,10 +103,10 @@ TEST(GradientFlowGeodesic, ReachesTheGoalOfADescentFieldWithinTolerance)
 
 TEST(GradientFlowGeodesic, SlidesAlongAJointLimitThatItsDescentWouldLeave)
 {
-    // A pair of the shipped Franka model (from a sample of kef neural-eval's geodesic pairs) whose flow meets
-    // joint 5's lower limit with a descent direction -M^-1 grad U that points out of the box. A flow that only
-    // clamped its steps stalled there, 5 rad from the goal; held at the limit, it slides along it and reaches
-    // the goal.
+    // A pair (from a sample of kef neural-eval's geodesic pairs) whose flow on the shipped Franka model meets
+    // joint 5's lower limit with a descent direction -M^-1 grad U that points out of the box. On the model it
+    // was found with (stop 16) a flow that only clamped its steps stalled there, 5 rad from the goal; held at
+    // the limit, the flow slides along it and reaches the goal, as it does on the model shipped now.
     const std::string path = std::string(OMPL_KEF_SOURCE_DIR) + "/models/franka.kefnn";
     const NeuralModel model = loadNeuralModel(path, "franka");
     const auto &robot = *model.field->metricRobot();
@@ -208,9 +209,17 @@ TEST(GradientFlowGeodesic, FromBothEndsKeepsTheShorterFlowOrderedFromStartToGoal
         EXPECT_EQ(both.steps, lb < lf ? backward.steps : forward.steps) << k;
         EXPECT_EQ(both.path, expected) << k;
         (both.fromGoal ? fromGoal : fromStart) += 1;
+        // The two candidates themselves, as the KEF planner takes them.
+        const TwoWayGradientFlow flows = twoWayGradientFlow(field, *robot, *data, start, goal, twoWay);
+        EXPECT_EQ(flows.fromStart.path, forward.path) << k;
+        EXPECT_FALSE(flows.fromStart.fromGoal);
+        EXPECT_TRUE(flows.fromGoal.fromGoal);
+        EXPECT_EQ(flows.fromGoal.steps, backward.steps) << k;
+        EXPECT_EQ(flows.fromGoal.path, robots::JointPath(backward.path.rbegin(), backward.path.rend())) << k;
     }
     EXPECT_GT(fromStart, 0u);
     EXPECT_GT(fromGoal, 0u);
+    EXPECT_THROW(twoWayGradientFlow(field, *robot, *data, Eigen::Vector3d::Zero(), Eigen::Vector2d::Zero()), Exception);
 }
 
 TEST(GradientFlowGeodesic, FromBothEndsReachesTheGoalWhenOnlyTheFlowFromTheGoalArrives)
