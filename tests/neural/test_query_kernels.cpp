@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -127,37 +128,55 @@ TEST(QueryKernels, MultiplyMatchesTheNaiveProductForEveryShape)
     }
 }
 
-TEST(QueryKernels, TanhIsAccurateSaturatesAndPropagatesNaN)
+namespace
 {
-    SKIP_UNLESS_KERNELS_AVAILABLE();
-    const int m = 21, C = 3, ld = 24;  // a partial last pack, padding between columns
-    std::vector<double> Z(static_cast<std::size_t>(ld * C)), D(Z.size()), z0(Z.size());
-    double worst = 0.0;
-    for (int trial = 0; trial < 2000; ++trial)
+    using ActivationKernel = void (*)(double *, double *, std::ptrdiff_t, int, int);
+
+    /** Runs \p kernel in place on 2,000 blocks of 21 x 3 values in [-30, 30] with a leading dimension of 24 (a
+        partial last pack, padding between columns), checks that the padding is untouched and calls
+        \p check(z, phi(z), phi'(z)) with the kernel's values of every other entry. */
+    void forEachActivatedEntry(ActivationKernel kernel, const std::function<void(double, double, double)> &check)
     {
-        for (std::size_t k = 0; k < Z.size(); ++k)
+        const int m = 21, C = 3, ld = 24;
+        std::vector<double> Z(static_cast<std::size_t>(ld * C)), D(Z.size()), z0(Z.size());
+        for (int trial = 0; trial < 2000; ++trial)
         {
-            Z[k] = z0[k] = -30.0 + 60.0 * static_cast<double>((trial * 97 + static_cast<int>(k) * 13) % 4001) / 4000.0 +
-                           1e-3 * trial;
-        }
-        kernels::tanhInPlace(Z.data(), D.data(), ld, m, C);
-        for (int j = 0; j < C; ++j)
-        {
-            for (int i = 0; i < ld; ++i)
+            for (std::size_t k = 0; k < Z.size(); ++k)
             {
-                const std::size_t k = static_cast<std::size_t>(i + j * ld);
-                if (i >= m)
+                Z[k] = z0[k] = -30.0 +
+                               60.0 * static_cast<double>((trial * 97 + static_cast<int>(k) * 13) % 4001) / 4000.0 +
+                               1e-3 * trial;
+            }
+            kernel(Z.data(), D.data(), ld, m, C);
+            for (int j = 0; j < C; ++j)
+            {
+                for (int i = 0; i < ld; ++i)
                 {
-                    ASSERT_EQ(Z[k], z0[k]);  // padding untouched
-                    continue;
+                    const std::size_t k = static_cast<std::size_t>(i + j * ld);
+                    if (i >= m)
+                    {
+                        ASSERT_EQ(Z[k], z0[k]);  // padding untouched
+                        continue;
+                    }
+                    check(z0[k], Z[k], D[k]);
                 }
-                const double t = std::tanh(z0[k]);
-                worst = std::max(worst, std::abs(Z[k] - t));
-                ASSERT_NEAR(D[k], 1.0 - Z[k] * Z[k], 1e-15);
             }
         }
     }
+}  // namespace
+
+TEST(QueryKernels, TanhIsAccurateSaturatesAndPropagatesNaN)
+{
+    SKIP_UNLESS_KERNELS_AVAILABLE();
+    double worst = 0.0, worstDerivative = 0.0;
+    forEachActivatedEntry(kernels::tanhInPlace,
+                          [&](double z, double h, double d)
+                          {
+                              worst = std::max(worst, std::abs(h - std::tanh(z)));
+                              worstDerivative = std::max(worstDerivative, std::abs(d - (1.0 - h * h)));
+                          });
     EXPECT_LT(worst, 4e-16);  // absolute: 1 - 2 / (exp(2 z) + 1) has a few ulps of 1
+    EXPECT_LE(worstDerivative, 1e-15);
     double z[3] = {1e6, -1e6, std::numeric_limits<double>::quiet_NaN()};
     kernels::tanhInPlace(z, nullptr, 3, 3, 1);
     EXPECT_EQ(z[0], 1.0);
@@ -168,33 +187,14 @@ TEST(QueryKernels, TanhIsAccurateSaturatesAndPropagatesNaN)
 TEST(QueryKernels, SiluIsAccurateAndPropagatesNaN)
 {
     SKIP_UNLESS_KERNELS_AVAILABLE();
-    const int m = 21, C = 3, ld = 24;  // a partial last pack, padding between columns
-    std::vector<double> Z(static_cast<std::size_t>(ld * C)), D(Z.size()), z0(Z.size());
     double worstValue = 0.0, worstDerivative = 0.0;
-    for (int trial = 0; trial < 2000; ++trial)
-    {
-        for (std::size_t k = 0; k < Z.size(); ++k)
-        {
-            Z[k] = z0[k] = -30.0 + 60.0 * static_cast<double>((trial * 97 + static_cast<int>(k) * 13) % 4001) / 4000.0 +
-                           1e-3 * trial;
-        }
-        kernels::siluInPlace(Z.data(), D.data(), ld, m, C);
-        for (int j = 0; j < C; ++j)
-        {
-            for (int i = 0; i < ld; ++i)
-            {
-                const std::size_t k = static_cast<std::size_t>(i + j * ld);
-                if (i >= m)
-                {
-                    ASSERT_EQ(Z[k], z0[k]);  // padding untouched
-                    continue;
-                }
-                const double z = z0[k], s = 1.0 / (1.0 + std::exp(-z));
-                worstValue = std::max(worstValue, std::abs(Z[k] - z * s) / std::max(1.0, std::abs(z)));
-                worstDerivative = std::max(worstDerivative, std::abs(D[k] - (s + z * s * (1.0 - s))));
-            }
-        }
-    }
+    forEachActivatedEntry(kernels::siluInPlace,
+                          [&](double z, double h, double d)
+                          {
+                              const double s = 1.0 / (1.0 + std::exp(-z));
+                              worstValue = std::max(worstValue, std::abs(h - z * s) / std::max(1.0, std::abs(z)));
+                              worstDerivative = std::max(worstDerivative, std::abs(d - (s + z * s * (1.0 - s))));
+                          });
     EXPECT_LT(worstValue, 1e-15);       // relative to max(1, |z|)
     EXPECT_LT(worstDerivative, 2e-15);  // a few ulps of silu' <= 1.1
     double z[3] = {1e6, -1e6, std::numeric_limits<double>::quiet_NaN()};
