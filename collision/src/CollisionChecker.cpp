@@ -1,5 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/CollisionChecker.h>
+
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -9,8 +12,6 @@
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/collision/CollisionChecker.h>
 
 #include <algorithm>
 #include <functional>

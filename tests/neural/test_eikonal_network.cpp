@@ -65,11 +65,13 @@ namespace
     {
         kef_test::expectParameterGradient(field, grad, loss);
     }
-
-    class NetworkDerivatives : public ::testing::TestWithParam<Activation>
-    {
-    };
 }  // namespace
+
+// Outside the anonymous namespace: TEST_P derives a class with linkage from it (-Wsubobject-linkage in unity
+// builds).
+class NetworkDerivatives : public ::testing::TestWithParam<Activation>
+{
+};
 
 TEST_P(NetworkDerivatives, InputGradientTangentAndSecondOrderParameterGradientMatchFiniteDifferences)
 {

@@ -27,6 +27,9 @@ namespace ompl_kef
             CollisionValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                      std::shared_ptr<const CollisionChecker> checker);
 
+            // OMPL's isValid(state, dist, validState, validStateAvailable) stays visible beside the overloads here.
+            using ompl::base::StateValidityChecker::isValid;
+
             bool isValid(const ompl::base::State *state) const override;
 
             /** \brief Validity and, in \p dist, the clearance (CollisionChecker::clearance(), metres). */
