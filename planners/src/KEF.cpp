@@ -14,7 +14,6 @@
 #include <ompl_kef/geometric/PlannerFactory.h>
 #include <ompl_kef/robots/MetricLength.h>
 
-#include <algorithm>
 #include <vector>
 
 namespace ompl_kef

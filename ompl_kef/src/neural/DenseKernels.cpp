@@ -270,10 +270,14 @@ namespace ompl_kef
                 struct TanhOp
                 {
                     template <class V>
-                    OMPL_KEF_INLINE static void apply(V z, V &h, V &d)
+                    OMPL_KEF_INLINE static V value(V z, V & /*aux*/)
                     {
-                        h = 1.0 - 2.0 / (expClampedPack(2.0 * z) + 1.0);
-                        d = 1.0 - h * h;
+                        return 1.0 - 2.0 / (expClampedPack(2.0 * z) + 1.0);
+                    }
+                    template <class V>
+                    OMPL_KEF_INLINE static V derivative(V /*z*/, V h, V /*aux*/)
+                    {
+                        return 1.0 - h * h;
                     }
                 };
 
@@ -282,15 +286,21 @@ namespace ompl_kef
                 struct SiluOp
                 {
                     template <class V>
-                    OMPL_KEF_INLINE static void apply(V z, V &h, V &d)
+                    OMPL_KEF_INLINE static V value(V z, V &sig)
                     {
-                        const V sig = 1.0 / (1.0 + expClampedPack(z * -1.0));
-                        h = z * sig;
-                        d = sig + h * (1.0 - sig);
+                        sig = 1.0 / (1.0 + expClampedPack(z * -1.0));
+                        return z * sig;
+                    }
+                    template <class V>
+                    OMPL_KEF_INLINE static V derivative(V /*z*/, V h, V sig)
+                    {
+                        return sig + h * (1.0 - sig);
                     }
                 };
 
-                /** Z = phi(Z) in place and, when \p D is not null, D = phi'(Z), for Op's activation phi. */
+                /** Z = phi(Z) in place and, when \p D is not null, D = phi'(Z), for Op's activation phi: Op::value(z,
+                    aux) and Op::derivative(z, h, aux), the latter only when D is wanted (value-only queries skip it).
+                 */
                 template <class V, class Op>
                 OMPL_KEF_INLINE void activationColumns(double *Z, double *D, std::ptrdiff_t ld, int m, int C)
                 {
@@ -300,14 +310,15 @@ namespace ompl_kef
                         double *z = Z + j * ld;
                         double *d = D != nullptr ? D + j * ld : nullptr;
                         int i = 0;
-                        V h, dh;
                         for (; i + L <= m; i += L)
                         {
-                            Op::apply(load<V>(z + i), h, dh);
+                            const V zi = load<V>(z + i);
+                            V aux;
+                            const V h = Op::value(zi, aux);
                             store(z + i, h);
                             if (d != nullptr)
                             {
-                                store(d + i, dh);
+                                store(d + i, Op::derivative(zi, h, aux));
                             }
                         }
                         if (i < m)
@@ -315,12 +326,14 @@ namespace ompl_kef
                             // The last entries go through the same pack (padded), so every entry has one formula.
                             double buffer[L] = {};
                             std::memcpy(buffer, z + i, sizeof(double) * static_cast<std::size_t>(m - i));
-                            Op::apply(load<V>(buffer), h, dh);
+                            const V zi = load<V>(buffer);
+                            V aux;
+                            const V h = Op::value(zi, aux);
                             store(buffer, h);
                             std::memcpy(z + i, buffer, sizeof(double) * static_cast<std::size_t>(m - i));
                             if (d != nullptr)
                             {
-                                store(buffer, dh);
+                                store(buffer, Op::derivative(zi, h, aux));
                                 std::memcpy(d + i, buffer, sizeof(double) * static_cast<std::size_t>(m - i));
                             }
                         }

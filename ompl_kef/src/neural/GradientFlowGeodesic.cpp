@@ -194,10 +194,7 @@ namespace ompl_kef
                 }
                 return result;
             }
-        }  // namespace
 
-        namespace
-        {
             void checkDimensions(const PairwiseEnergyField &field, const robots::RobotModel &robot,
                                  const Eigen::Ref<const Eigen::VectorXd> &start,
                                  const Eigen::Ref<const Eigen::VectorXd> &goal)
