@@ -14,6 +14,7 @@
 
 #include "Command.h"
 #include "Json.h"
+#include "NeuralModels.h"
 
 namespace kef
 {
@@ -72,6 +73,14 @@ namespace kef
              "weight of the anchors' gradient error (grad_q1 U against the geodesic's direction, M^-1 norm)", false,
              "0"},
             {"anchor-batch", "B", "anchors per step", false, "64"},
+            {"init", "FILE|NAME",
+             "start from this model's parameters (same robot, --hidden, --activation, --features and --norm) "
+             "instead of a random initialisation",
+             false, ""},
+            {"lbfgs-steps", "N",
+             "L-BFGS iterations after the Adam steps, on one fixed set of --lbfgs-pairs pairs and as many anchors",
+             false, "0"},
+            {"lbfgs-pairs", "N", "pairs (and anchors) of the L-BFGS phase's fixed set", false, "8192"},
             {"quiet", "", "no progress output"},
             {"json", "",
              "print one JSON object {robot, out, steps, seed, batch, parameters, loss, seconds, pairs_per_second, "
@@ -97,7 +106,23 @@ namespace kef
             arch.activation = ompl_kef::field::parseActivation(args.value("activation"));
             arch.features = ompl_kef::field::parseInputFeatures(args.value("features"));
             ompl_kef::field::TrainingOptions options;
-            options.steps = positiveInteger(args, "steps", 100000000);
+            const double lbfgsSteps = args.number("lbfgs-steps");
+            if (!(lbfgsSteps >= 0.0 && lbfgsSteps <= 1e7 && std::floor(lbfgsSteps) == lbfgsSteps))
+            {
+                throw UsageError("--lbfgs-steps: expected an integer in 0..10000000, got '" +
+                                 args.value("lbfgs-steps") + "'");
+            }
+            options.lbfgsSteps = static_cast<unsigned int>(lbfgsSteps);
+            options.lbfgsPairs = positiveInteger(args, "lbfgs-pairs", 10000000);
+            // With an L-BFGS phase the Adam steps may be none.
+            if (args.value("steps") == "0" && options.lbfgsSteps > 0)
+            {
+                options.steps = 0;
+            }
+            else
+            {
+                options.steps = positiveInteger(args, "steps", 100000000);
+            }
             options.batchSize = positiveInteger(args, "batch", 1000000);
             const double seed = args.number("seed");
             if (!(seed >= 0.0 && seed < 9.007199254740992e15 && std::floor(seed) == seed))
@@ -158,6 +183,36 @@ namespace kef
             }
             options.anchorBatch = positiveInteger(args, "anchor-batch", 1000000);
             arch.check();
+            if (!args.value("init").empty())
+            {
+                const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("init"));
+                const std::string &path = loaded.path;
+                const auto &init = loaded.model.field;
+                if (init->robotName() != robot->name())
+                {
+                    throw UsageError("--init: model '" + path + "' is for robot '" + init->robotName() +
+                                     "', expected '" + robot->name() + "'");
+                }
+                const auto &a = init->network().architecture();
+                const ompl_kef::field::PairDistance d =
+                    init->midpointMetric() ? ompl_kef::field::PairDistance::MIDPOINT_MASS_MATRIX
+                    : init->euclideanNorm() ? ompl_kef::field::PairDistance::EUCLIDEAN
+                                            : ompl_kef::field::PairDistance::MEAN_MASS_MATRIX;
+                if (a.hidden != arch.hidden || a.activation != arch.activation || a.features != arch.features ||
+                    d != options.pairDistance)
+                {
+                    std::string widths;
+                    for (unsigned int w : a.hidden)
+                    {
+                        widths += (widths.empty() ? "" : ",") + std::to_string(w);
+                    }
+                    throw UsageError("--init: model '" + path + "' has --hidden " + widths + " --activation " +
+                                     ompl_kef::field::toString(a.activation) + " --features " +
+                                     ompl_kef::field::toString(a.features) + " --norm " +
+                                     ompl_kef::field::toString(d) + "; expected the same options here");
+                }
+                options.initialParameters = init->network().parameters();
+            }
             const std::string outFile = args.value("out");
             {
                 // Fail before training, not after, when the output cannot be written.
@@ -253,6 +308,14 @@ namespace kef
                 command << " --anchors " << options.anchorGeodesics << " --anchor-weight "
                         << args.value("anchor-weight") << " --anchor-gradient-weight "
                         << args.value("anchor-gradient-weight") << " --anchor-batch " << options.anchorBatch;
+            }
+            if (!args.value("init").empty())
+            {
+                command << " --init " << args.value("init");
+            }
+            if (options.lbfgsSteps > 0)
+            {
+                command << " --lbfgs-steps " << options.lbfgsSteps << " --lbfgs-pairs " << options.lbfgsPairs;
             }
             command << " --out " << outFile;
             std::map<std::string, std::string> meta = {
