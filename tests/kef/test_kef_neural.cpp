@@ -106,6 +106,33 @@ TEST(KefTrain, BadInputs)
     kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "5"}, "--out");
 }
 
+TEST(KefTrain, InitStartsFromAModelOfTheSameRobotAndArchitecture)
+{
+    // The shipped planar2 model, one more step at a small learning rate: the parameters hardly move.
+    const std::string out = temp("from_shipped.kefnn");
+    const KefRun r = kefRun({"train", "--robot", "planar2", "--hidden", "64,64,64", "--norm", "mean-metric", "--batch",
+                             "8", "--steps", "1", "--lr", "1e-4", "--init", "planar2", "--quiet", "--out", out});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto shipped = ompl_kef::field::loadNeuralModel(SHIPPED_PLANAR2, "planar2");
+    const auto tuned = ompl_kef::field::loadNeuralModel(out, "planar2");
+    const Eigen::VectorXd delta = tuned.field->network().parameters() - shipped.field->network().parameters();
+    EXPECT_GT(delta.norm(), 0.0);
+    EXPECT_LT(delta.cwiseAbs().maxCoeff(), 1.01e-4);
+    EXPECT_NE(tuned.meta.at("command").find("--init planar2 --out"), std::string::npos) << tuned.meta.at("command");
+    // Another architecture, pair distance or robot: refused before training, naming what the model has.
+    kef_test::expectUsageError({"train", "--robot", "planar2", "--steps", "1", "--init", "planar2", "--out", out},
+                               "has --hidden 64,64,64 --activation tanh --features joints-sin-cos --norm mean-metric");
+    kef_test::expectUsageError(
+        {"train", "--robot", "planar2", "--hidden", "64,64,64", "--steps", "1", "--init", "planar2", "--out", out},
+        "--norm mean-metric; expected the same options here");
+    kef_test::expectUsageError({"train", "--robot", "franka", "--hidden", "64,64,64", "--norm", "mean-metric",
+                                "--steps", "1", "--init", "planar2", "--out", out},
+                               "expected robot 'franka'");
+    kef_test::expectUsageError(
+        {"train", "--robot", "planar2", "--steps", "1", "--init", temp("no_such_model"), "--out", out},
+        "no_such_model");
+}
+
 TEST(KefNeuralField, ShippedModelByNameGivesTheGeodesicJson)
 {
     const std::string path = temp("geodesic.csv");

@@ -279,6 +279,47 @@ TEST(EikonalTraining, DeterministicForASeedAndReducesTheLoss)
     EXPECT_GT((a->network().parameters() - c->network().parameters()).norm(), 0.0);
 }
 
+TEST(EikonalTraining, StartsFromInitialParametersThatFitTheArchitecture)
+{
+    const auto robot = robots::loadRobot("planar2");
+    const NetworkArchitecture arch = trainingArchitecture();
+    TrainingOptions options = shortTraining();
+    options.threads = 1;
+    const auto trained = trainEikonalField(robot, arch, options);
+    const Eigen::VectorXd theta = trained->network().parameters();
+    // No step: the field is the initial parameters, whatever the seed.
+    options.initialParameters = theta;
+    options.steps = 0;
+    options.seed = 5;
+    EXPECT_EQ((trainEikonalField(robot, arch, options)->network().parameters() - theta).norm(), 0.0);
+    // A few steps move every parameter, each by at most about the learning rate per step (Adam's bound).
+    options.steps = 3;
+    options.warmupSteps = 1;
+    options.learningRate = 1e-3;
+    const Eigen::VectorXd moved = trainEikonalField(robot, arch, options)->network().parameters();
+    EXPECT_GT((moved - theta).norm(), 0.0);
+    EXPECT_LT((moved - theta).cwiseAbs().maxCoeff(), 3 * 1.01e-3);
+    // Wrong size or not finite: refused, naming them.
+    for (Eigen::VectorXd bad : {Eigen::VectorXd(theta.head(theta.size() - 1)), Eigen::VectorXd(theta)})
+    {
+        if (bad.size() == theta.size())
+        {
+            bad[3] = std::nan("");
+        }
+        options.initialParameters = bad;
+        try
+        {
+            trainEikonalField(robot, arch, options);
+            ADD_FAILURE() << "expected an exception";
+        }
+        catch (const Exception &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("initial parameters"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(std::to_string(theta.size())), std::string::npos) << e.what();
+        }
+    }
+}
+
 TEST(NeuralEnergyField, MetricPairDistanceGradientsAndLossGradientMatchFiniteDifferences)
 {
     const auto robot = robots::loadRobot("planar2");

@@ -7,15 +7,17 @@
 
 namespace kef
 {
-    LoadedNeuralModel loadNeuralModelForKef(const std::string &spec)
+    LoadedNeuralModel loadNeuralModelForKef(const std::string &spec, const ompl_kef::robots::RobotModelConstPtr &robot)
     {
         const std::vector<std::string> dirs = {KEF_SOURCE_MODEL_DIR, KEF_INSTALLED_MODEL_DIR};
         LoadedNeuralModel out;
         out.path = ompl_kef::field::resolveNeuralModelPath(spec, dirs);
-        out.model = ompl_kef::field::loadNeuralModel(out.path);
+        out.model = robot ? ompl_kef::field::loadNeuralModel(out.path, robot->name(), robot)
+                          : ompl_kef::field::loadNeuralModel(out.path);
         // A midpoint-metric model already holds its robot (it evaluates the robot's mass matrix).
-        out.robot = out.model.field->midpointMetric() ? out.model.field->metricRobot()
-                                                      : ompl_kef::robots::loadRobot(out.model.field->robotName());
+        out.robot = robot                               ? robot
+                    : out.model.field->midpointMetric() ? out.model.field->metricRobot()
+                                                        : ompl_kef::robots::loadRobot(out.model.field->robotName());
         if (out.robot->dimension() != out.model.field->dimension())
         {
             throw ompl_kef::Exception("model file '" + out.path + "'",

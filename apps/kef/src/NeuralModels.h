@@ -22,8 +22,10 @@ namespace kef
         ompl_kef::robots::RobotModelConstPtr robot;
     };
 
-    /** \brief Loads a model by file or name, and its robot (loadRobot of the name stored in the file). */
-    LoadedNeuralModel loadNeuralModelForKef(const std::string &spec);
+    /** \brief Loads a model by file or name, and its robot: \p robot when not null (the model must be of that
+        robot: ompl_kef::field::loadNeuralModel() with it), else loadRobot() of the name stored in the file. */
+    LoadedNeuralModel loadNeuralModelForKef(const std::string &spec,
+                                            const ompl_kef::robots::RobotModelConstPtr &robot = nullptr);
 
     /** \brief `--flow one-way|two-way` of the commands that follow a neural field's gradient flow: two-way (the
         default) also follows it from the goal and keeps the shorter path (GradientFlowOptions::fromBothEnds). */

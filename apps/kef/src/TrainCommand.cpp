@@ -77,10 +77,6 @@ namespace kef
              "start from this model's parameters (same robot, --hidden, --activation, --features and --norm) "
              "instead of a random initialisation",
              false, ""},
-            {"lbfgs-steps", "N",
-             "L-BFGS iterations after the Adam steps, on one fixed set of --lbfgs-pairs pairs and as many anchors",
-             false, "0"},
-            {"lbfgs-pairs", "N", "pairs (and anchors) of the L-BFGS phase's fixed set", false, "8192"},
             {"quiet", "", "no progress output"},
             {"json", "",
              "print one JSON object {robot, out, steps, seed, batch, parameters, loss, seconds, pairs_per_second, "
@@ -106,23 +102,7 @@ namespace kef
             arch.activation = ompl_kef::field::parseActivation(args.value("activation"));
             arch.features = ompl_kef::field::parseInputFeatures(args.value("features"));
             ompl_kef::field::TrainingOptions options;
-            const double lbfgsSteps = args.number("lbfgs-steps");
-            if (!(lbfgsSteps >= 0.0 && lbfgsSteps <= 1e7 && std::floor(lbfgsSteps) == lbfgsSteps))
-            {
-                throw UsageError("--lbfgs-steps: expected an integer in 0..10000000, got '" +
-                                 args.value("lbfgs-steps") + "'");
-            }
-            options.lbfgsSteps = static_cast<unsigned int>(lbfgsSteps);
-            options.lbfgsPairs = positiveInteger(args, "lbfgs-pairs", 10000000);
-            // With an L-BFGS phase the Adam steps may be none.
-            if (args.value("steps") == "0" && options.lbfgsSteps > 0)
-            {
-                options.steps = 0;
-            }
-            else
-            {
-                options.steps = positiveInteger(args, "steps", 100000000);
-            }
+            options.steps = positiveInteger(args, "steps", 100000000);
             options.batchSize = positiveInteger(args, "batch", 1000000);
             const double seed = args.number("seed");
             if (!(seed >= 0.0 && seed < 9.007199254740992e15 && std::floor(seed) == seed))
@@ -185,14 +165,9 @@ namespace kef
             arch.check();
             if (!args.value("init").empty())
             {
-                const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("init"));
+                const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("init"), robot);
                 const std::string &path = loaded.path;
                 const auto &init = loaded.model.field;
-                if (init->robotName() != robot->name())
-                {
-                    throw UsageError("--init: model '" + path + "' is for robot '" + init->robotName() +
-                                     "', expected '" + robot->name() + "'");
-                }
                 const auto &a = init->network().architecture();
                 const ompl_kef::field::PairDistance d =
                     init->midpointMetric() ? ompl_kef::field::PairDistance::MIDPOINT_MASS_MATRIX
@@ -312,10 +287,6 @@ namespace kef
             if (!args.value("init").empty())
             {
                 command << " --init " << args.value("init");
-            }
-            if (options.lbfgsSteps > 0)
-            {
-                command << " --lbfgs-steps " << options.lbfgsSteps << " --lbfgs-pairs " << options.lbfgsPairs;
             }
             command << " --out " << outFile;
             std::map<std::string, std::string> meta = {

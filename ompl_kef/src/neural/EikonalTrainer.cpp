@@ -13,7 +13,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <sstream>
 #include <thread>
 
@@ -162,92 +161,6 @@ namespace ompl_kef
                     backpropEndGradient(field, a, w, t, MinvG / norm, residual, gradient);
                 }
                 return residual;
-            }
-
-            /** Minimises \p f (value; gradient into its second argument) from \p x by L-BFGS with \p memory
-                correction pairs and a backtracking (Armijo) line search, for at most \p iterations accepted steps;
-                stops early when no step along the direction lowers f. \p report gets each iteration and its step
-                length; \p x ends at the last accepted point. */
-            void minimiseLbfgs(const std::function<double(const Eigen::VectorXd &, Eigen::VectorXd &)> &f,
-                               Eigen::VectorXd &x, unsigned int iterations, unsigned int memory,
-                               const std::function<void(unsigned int, double)> &report)
-            {
-                constexpr double ARMIJO = 1e-4;
-                constexpr int MAX_HALVINGS = 30;
-                Eigen::VectorXd g(x.size()), gNew(x.size()), xNew(x.size()), d(x.size());
-                double fx = f(x, g);
-                if (!std::isfinite(fx) || !g.allFinite())
-                {
-                    throw Exception("L-BFGS phase", "the loss or its gradient is not finite at the start");
-                }
-                std::deque<Eigen::VectorXd> S, Y;
-                std::deque<double> rho;
-                std::vector<double> alpha;
-                for (unsigned int it = 1; it <= iterations; ++it)
-                {
-                    // Two-loop recursion: d = -H g, H0 = (s^T y / y^T y) I.
-                    d = -g;
-                    alpha.assign(S.size(), 0.0);
-                    for (std::size_t i = S.size(); i-- > 0;)
-                    {
-                        alpha[i] = rho[i] * S[i].dot(d);
-                        d -= alpha[i] * Y[i];
-                    }
-                    if (!S.empty())
-                    {
-                        d *= S.back().dot(Y.back()) / Y.back().squaredNorm();
-                    }
-                    for (std::size_t i = 0; i < S.size(); ++i)
-                    {
-                        d += (alpha[i] - rho[i] * Y[i].dot(d)) * S[i];
-                    }
-                    double slope = g.dot(d);
-                    if (!(slope < 0.0))
-                    {
-                        S.clear();
-                        Y.clear();
-                        rho.clear();
-                        d = -g;
-                        slope = -g.squaredNorm();
-                    }
-                    // The first step (no curvature yet) moves no parameter by more than 1e-3.
-                    double t = S.empty() ? std::min(1.0, 1e-3 / std::max(d.cwiseAbs().maxCoeff(), 1e-300)) : 1.0;
-                    double fNew = 0.0;
-                    bool accepted = false;
-                    for (int h = 0; h < MAX_HALVINGS && !accepted; ++h, t *= 0.5)
-                    {
-                        xNew = x + t * d;
-                        fNew = f(xNew, gNew);
-                        accepted = std::isfinite(fNew) && gNew.allFinite() && fNew <= fx + ARMIJO * t * slope;
-                        if (accepted)
-                        {
-                            break;
-                        }
-                    }
-                    if (!accepted)
-                    {
-                        f(x, g);  // leave the objective's side results at x
-                        break;
-                    }
-                    const Eigen::VectorXd s = xNew - x, y = gNew - g;
-                    const double sy = s.dot(y);
-                    if (sy > 1e-12 * s.norm() * y.norm())
-                    {
-                        S.push_back(s);
-                        Y.push_back(y);
-                        rho.push_back(1.0 / sy);
-                        if (S.size() > memory)
-                        {
-                            S.pop_front();
-                            Y.pop_front();
-                            rho.pop_front();
-                        }
-                    }
-                    x = xNew;
-                    g = gNew;
-                    fx = fNew;
-                    report(it, t);
-                }
             }
 
             unsigned int resolveThreads(unsigned int threads)
@@ -876,85 +789,6 @@ namespace ompl_kef
                     p.anchorGradientLoss = anchorGradientValue;
                     progress(p);
                 }
-            }
-            if (options.lbfgsSteps > 0)
-            {
-                // The fixed set: pairs drawn as the batches are (the chains go on a step per batch of B pairs) and
-                // anchors drawn with replacement.
-                const unsigned int P = options.lbfgsPairs;
-                Eigen::MatrixXd f1(n, P), f2(n, P);
-                for (unsigned int k = 0; k < P; ++k)
-                {
-                    if (k % B < malaPairs)
-                    {
-                        f1.col(k) = chains[rng.below(chains.size())].q;
-                        f2.col(k) = chains[rng.below(chains.size())].q;
-                    }
-                    else
-                    {
-                        uniform(f1.col(k));
-                        uniform(f2.col(k));
-                    }
-                    if (k % B == B - 1)
-                    {
-                        for (auto &chain : chains)
-                        {
-                            mala.step(chain, rng);
-                        }
-                    }
-                }
-                const Eigen::Index A = anchorCount > 0 ? P : 0;
-                Eigen::MatrixXd fa1(n, A), fa2(n, A), fag(n, A);
-                Eigen::VectorXd fad(A);
-                for (Eigen::Index k = 0; k < A; ++k)
-                {
-                    const auto col = static_cast<Eigen::Index>(rng.below(static_cast<std::uint64_t>(anchorCount)));
-                    fa1.col(k) = anchors.q1.col(col);
-                    fa2.col(k) = anchors.q2.col(col);
-                    fad[k] = anchors.distance[col];
-                    fag.col(k) = anchors.gradient1.col(col);
-                }
-                double eikonalValue = 0.0, anchorValue = 0.0, anchorGradientValue = 0.0;
-                auto objective = [&](const Eigen::VectorXd &x, Eigen::VectorXd &g)
-                {
-                    field->setParameters(x);
-                    eikonalValue = eikonalLoss(*field, *robot, f1, f2, &g, threads);
-                    double total = eikonalValue;
-                    if (A > 0)
-                    {
-                        anchorValue = anchorLoss(*field, fa1, fa2, fad, &anchorGrad);
-                        g += options.anchorWeight * anchorGrad;
-                        total += options.anchorWeight * anchorValue;
-                        if (options.anchorGradientWeight > 0.0)
-                        {
-                            anchorGradientValue = anchorGradientLoss(*field, *robot, fa1, fa2, fag, &anchorGrad);
-                            g += options.anchorGradientWeight * anchorGrad;
-                            total += options.anchorGradientWeight * anchorGradientValue;
-                        }
-                    }
-                    return total;
-                };
-                const auto tl = std::chrono::steady_clock::now();
-                p.steps = options.steps + options.lbfgsSteps;
-                auto report = [&](unsigned int iteration, double stepLength)
-                {
-                    if (progress)
-                    {
-                        const double elapsed =
-                            std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count();
-                        p.step = options.steps + iteration;
-                        p.loss = eikonalValue;
-                        p.learningRate = stepLength;
-                        p.elapsed = elapsed;
-                        p.pairsPerSecond = elapsed > 0.0 ? iteration * static_cast<double>(P) / elapsed : 0.0;
-                        p.eta = iteration > 0 ? elapsed / iteration * (options.lbfgsSteps - iteration) : 0.0;
-                        p.anchorLoss = anchorValue;
-                        p.anchorGradientLoss = anchorGradientValue;
-                        progress(p);
-                    }
-                };
-                minimiseLbfgs(objective, theta, options.lbfgsSteps, options.lbfgsMemory, report);
-                field->setParameters(theta);
             }
             return field;
         }

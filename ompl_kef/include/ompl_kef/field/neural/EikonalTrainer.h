@@ -73,17 +73,10 @@ namespace ompl_kef
             unsigned int anchorBatch{64};
             /** \brief The anchor geodesics' end points are uniform this far (joint units) inside each limit. */
             double anchorMargin{0.1};
-            /** \brief The network's parameters at the start (a trained model's, to go on training it); empty: a
-                seeded random initialisation. Its size must be the architecture's parameter count. */
+            /** \brief The network's parameters at the start (a trained model's, to train it on, for more steps or
+                for a robot that differs from its own in its inertials or limits); empty: a seeded random
+                initialisation. Its size must be the architecture's parameter count. */
             Eigen::VectorXd initialParameters;
-            /** \brief L-BFGS iterations after the Adam steps, on one fixed set of lbfgsPairs pairs (drawn as the
-                batches are) and as many anchors, with the same loss; 0: none. Adam's stochastic steps end at the
-                noise of their batches; a deterministic quasi-Newton phase on a large set does not. */
-            unsigned int lbfgsSteps{0};
-            /** \brief Pairs (and anchors, when there are any) of the L-BFGS phase's fixed set. */
-            unsigned int lbfgsPairs{8192};
-            /** \brief Correction pairs kept by L-BFGS. */
-            unsigned int lbfgsMemory{10};
         };
 
         /** \brief trainEikonalField() draws its anchors from geodesicAnchors(robot, anchorGeodesics, anchorMargin,
