@@ -214,8 +214,9 @@ TEST(KefNeuralEval, PrintsOneJsonObjectOfFigures)
         {"neural-eval", "--model", "planar2", "--pairs", "3", "--residual-pairs", "50", "--segments", "16", "--json"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
-    for (const char *key : {"\"residual_median\": ", "\"u_rel_error_mean\": ", "\"flow_over_reference_median\": ",
-                            "\"flow_shorter_than_straight\": "})
+    for (const char *key : {"\"residual_median\": ", "\"u_rel_error_mean\": ", "\"u_gradient_cosine_median\": ",
+                            "\"u_gradient_cosine_p5\": ", "\"u_gradient_error_median\": ", "\"u_gradient_error_p95\": ",
+                            "\"flow_over_reference_median\": ", "\"flow_shorter_than_straight\": "})
     {
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
     }
@@ -224,6 +225,30 @@ TEST(KefNeuralEval, PrintsOneJsonObjectOfFigures)
     kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--geodesic-pairs", "1.5"}, "--geodesic-pairs");
     kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--geodesic-pairs", "1", "--geodesic-margin", "4"},
                                "--geodesic-margin: larger than half the range of joint 0");
+}
+
+TEST(KefNeuralEval, ScoresTheGradientAgainstTheDiscreteGeodesicsDirection)
+{
+    // The shipped planar2 field points along its geodesics (300 pairs: cosine median 0.99988, error 0.017); a
+    // field trained for 20 steps does not.
+    auto figures = [](const std::string &model)
+    {
+        const KefRun r = kefRun({"neural-eval", "--model", model, "--pairs", "40", "--residual-pairs", "1", "--json"});
+        EXPECT_EQ(r.status, 0) << r.err;
+        return std::make_pair(kef_test::jsonNumber(r.out, "u_gradient_cosine_median"),
+                              kef_test::jsonNumber(r.out, "u_gradient_error_median"));
+    };
+    const auto [shippedCosine, shippedError] = figures("planar2");
+    EXPECT_GT(shippedCosine, 0.999);
+    EXPECT_LT(shippedError, 0.05);
+    const std::string rough = temp("rough.kefnn");
+    ASSERT_EQ(kefRun({"train", "--robot", "planar2", "--steps", "20", "--batch", "16", "--hidden", "8", "--seed", "3",
+                      "--threads", "1", "--quiet", "--out", rough})
+                  .status,
+              0);
+    const auto [roughCosine, roughError] = figures(rough);
+    EXPECT_LT(roughCosine, 0.99);
+    EXPECT_GT(roughError, 5 * shippedError);
 }
 
 TEST(KefNeuralEval, GeodesicPairsScoreTheFlowAgainstTheStraightLineAndTheDiscreteGeodesic)

@@ -9,6 +9,7 @@
 #include <ompl_kef/robots/MetricLength.h>
 #include <unistd.h>  // isatty
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -272,21 +273,32 @@ namespace kef
             // The reference length of a pair: the locally optimal discrete geodesic from the straight line and,
             // where the flow reached the goal, from the flow path (resampled to options.segments pieces); the
             // shorter one.
+            auto referenceGeodesic = [&](const Eigen::VectorXd &a, const Eigen::VectorXd &b,
+                                         const ompl_kef::field::GradientFlowResult &flow,
+                                         const ompl_kef::robots::DiscreteGeodesicOptions &options)
+            {
+                ompl_kef::robots::DiscreteGeodesicResult best =
+                    ompl_kef::robots::minimizeDiscreteGeodesic(robot, {a, b}, options);
+                if (flow.reached)
+                {
+                    ompl_kef::robots::DiscreteGeodesicResult fromFlow = ompl_kef::robots::minimizeDiscreteGeodesic(
+                        robot, resample(flow.path, options.segments), options);
+                    if (fromFlow.metricLength < best.metricLength)
+                    {
+                        best = std::move(fromFlow);
+                    }
+                }
+                return best;
+            };
             auto referenceLength = [&](const Eigen::VectorXd &a, const Eigen::VectorXd &b,
                                        const ompl_kef::field::GradientFlowResult &flow,
                                        const ompl_kef::robots::DiscreteGeodesicOptions &options)
-            {
-                const double fromLine = ompl_kef::robots::minimizeDiscreteGeodesic(robot, {a, b}, options).metricLength;
-                return flow.reached ? std::min(fromLine, ompl_kef::robots::minimizeDiscreteGeodesic(
-                                                             robot, resample(flow.path, options.segments), options)
-                                                             .metricLength)
-                                    : fromLine;
-            };
+            { return referenceGeodesic(a, b, flow, options).metricLength; };
             // U's reference: --segments pieces, no subdivision.
             ompl_kef::robots::DiscreteGeodesicOptions dopt;
             dopt.segments = static_cast<unsigned int>(segmentsArg);
             dopt.subdivisions = 0;
-            std::vector<double> relError, flowRatio, flowVsStraight;
+            std::vector<double> relError, flowRatio, flowVsStraight, gradientError, gradientCosine;
             unsigned int reached = 0, shorter = 0;
             const unsigned int P = static_cast<unsigned int>(pairsArg);
             for (unsigned int k = 0; k < P; ++k)
@@ -295,7 +307,25 @@ namespace kef
                 const double U = field.value(a, b);
                 const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, a, b, flowOptions);
                 const double straight = ompl_kef::robots::pathMetricLength(robot, *data, {a, b});
-                const double reference = referenceLength(a, b, flow, dopt);
+                const ompl_kef::robots::DiscreteGeodesicResult geodesic = referenceGeodesic(a, b, flow, dopt);
+                const double reference = geodesic.metricLength;
+                // grad_{q1} U against the geodesic's direction at a, -M t / |t|_M (t its first segment): the
+                // direction the flow follows, which the residual (a norm) does not see.
+                Eigen::VectorXd grad(n);
+                if (geodesic.path.size() >= 2 && std::isfinite(field.valueAndGradient(a, b, grad)))
+                {
+                    const Eigen::MatrixXd &M = ompl_kef::robots::computeMassMatrix(robot, *data, a);
+                    const Eigen::VectorXd t = geodesic.path[1] - geodesic.path[0], Mt = M * t;
+                    const double speed = std::sqrt(t.dot(Mt));
+                    const Eigen::LLT<Eigen::MatrixXd> llt(M);
+                    const double gradNorm = std::sqrt(grad.dot(llt.solve(grad)));
+                    if (speed > 0.0 && gradNorm > 0.0)
+                    {
+                        const Eigen::VectorXd error = grad + Mt / speed;
+                        gradientError.push_back(std::sqrt(error.dot(llt.solve(error))));
+                        gradientCosine.push_back(-grad.dot(t) / (speed * gradNorm));
+                    }
+                }
                 if (flow.reached)
                 {
                     ++reached;
@@ -379,6 +409,10 @@ namespace kef
                 .add("u_rel_error_mean", mean(relError))
                 .add("u_rel_error_median", quantile(relError, 0.5))
                 .add("u_rel_error_p95", quantile(relError, 0.95))
+                .add("u_gradient_cosine_median", quantile(gradientCosine, 0.5))
+                .add("u_gradient_cosine_p5", quantile(gradientCosine, 0.05))
+                .add("u_gradient_error_median", quantile(gradientError, 0.5))
+                .add("u_gradient_error_p95", quantile(gradientError, 0.95))
                 .add("flow_reached", reached)
                 .add("flow_over_reference_median", quantile(flowRatio, 0.5))
                 .add("flow_over_reference_p95", quantile(flowRatio, 0.95))
@@ -417,6 +451,9 @@ namespace kef
                 }
                 out << "U relative error vs discrete geodesic (" << P << " pairs): mean " << mean(relError)
                     << ", median " << quantile(relError, 0.5) << ", p95 " << quantile(relError, 0.95) << "\n"
+                    << "grad_q1 U vs the discrete geodesic's direction: cosine median " << quantile(gradientCosine, 0.5)
+                    << ", p5 " << quantile(gradientCosine, 0.05) << "; error (M^-1 norm) median "
+                    << quantile(gradientError, 0.5) << ", p95 " << quantile(gradientError, 0.95) << "\n"
                     << "gradient flow: reached " << reached << "/" << P << ", length / reference median "
                     << quantile(flowRatio, 0.5) << ", p95 " << quantile(flowRatio, 0.95)
                     << "; shorter than the straight line " << shorter << "/" << reached << "\n";
