@@ -270,7 +270,7 @@ namespace kef
             rng = rngBeforeSteps;
 
             auto data = robot.createData();
-            // The reference length of a pair: the locally optimal discrete geodesic from the straight line and,
+            // The reference geodesic of a pair: the locally optimal discrete geodesic from the straight line and,
             // where the flow reached the goal, from the flow path (resampled to options.segments pieces); the
             // shorter one.
             auto referenceGeodesic = [&](const Eigen::VectorXd &a, const Eigen::VectorXd &b,
@@ -290,10 +290,6 @@ namespace kef
                 }
                 return best;
             };
-            auto referenceLength = [&](const Eigen::VectorXd &a, const Eigen::VectorXd &b,
-                                       const ompl_kef::field::GradientFlowResult &flow,
-                                       const ompl_kef::robots::DiscreteGeodesicOptions &options)
-            { return referenceGeodesic(a, b, flow, options).metricLength; };
             // U's reference: --segments pieces, no subdivision.
             ompl_kef::robots::DiscreteGeodesicOptions dopt;
             dopt.segments = static_cast<unsigned int>(segmentsArg);
@@ -381,7 +377,7 @@ namespace kef
                 }
                 const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, a, b, flowOptions);
                 const double straight = ompl_kef::robots::pathMetricLength(robot, *data, {a, b});
-                const double reference = referenceLength(a, b, flow, mopt);
+                const double reference = referenceGeodesic(a, b, flow, mopt).metricLength;
                 if (flow.reached)
                 {
                     ++gReached;
