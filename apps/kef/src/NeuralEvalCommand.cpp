@@ -300,15 +300,15 @@ namespace kef
             for (unsigned int k = 0; k < P; ++k)
             {
                 const Eigen::VectorXd a = draw(), b = draw();
-                const double U = field.value(a, b);
+                Eigen::VectorXd grad(n);
+                const double U = field.valueAndGradient(a, b, grad);
                 const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, a, b, flowOptions);
                 const double straight = ompl_kef::robots::pathMetricLength(robot, *data, {a, b});
                 const ompl_kef::robots::DiscreteGeodesicResult geodesic = referenceGeodesic(a, b, flow, dopt);
                 const double reference = geodesic.metricLength;
                 // grad_{q1} U against the geodesic's direction at a, -M t / |t|_M (t its first segment): the
                 // direction the flow follows, which the residual (a norm) does not see.
-                Eigen::VectorXd grad(n);
-                if (geodesic.path.size() >= 2 && std::isfinite(field.valueAndGradient(a, b, grad)))
+                if (geodesic.path.size() >= 2 && std::isfinite(U))
                 {
                     const Eigen::MatrixXd &M = ompl_kef::robots::computeMassMatrix(robot, *data, a);
                     const Eigen::VectorXd t = geodesic.path[1] - geodesic.path[0], Mt = M * t;
