@@ -37,16 +37,17 @@ namespace ompl_kef
                             continue;
                         }
                         grid_.multiIndex(i, multi.data());
-                        // Mark the 3^d block around the forbidden node.
-                        const std::size_t block = static_cast<std::size_t>(std::pow(3.0, d));
+                        // Mark every cell (by its lower corner) with a corner within one node of the forbidden
+                        // node f: lower corners f - 2 .. f + 1 on each axis, a 4^d block.
+                        const std::size_t block = static_cast<std::size_t>(std::pow(4.0, d));
                         for (std::size_t b = 0; b < block; ++b)
                         {
                             std::size_t rest = b;
                             bool inside = true;
                             for (unsigned int k = 0; k < d; ++k)
                             {
-                                int v = multi[k] + static_cast<int>(rest % 3) - 1;
-                                rest /= 3;
+                                int v = multi[k] + static_cast<int>(rest % 4) - 2;
+                                rest /= 4;
                                 const int n = static_cast<int>(grid_.count(k));
                                 if (grid_.periodic(k))
                                 {
@@ -104,13 +105,14 @@ namespace ompl_kef
             return field::Grid(robot.lowerBounds(), robot.upperBounds(), counts, periodic);
         }
 
-        std::vector<std::uint8_t> validityMask(const ompl::base::SpaceInformationPtr &si, const field::Grid &grid)
+        std::vector<std::uint8_t> validityMask(const ompl::base::SpaceInformationPtr &si, const field::Grid &grid,
+                                               const field::ObstacleMask::Progress &progress)
         {
             if (!si->getStateValidityChecker())
             {
                 throw Exception("field obstacle mask", "needs the planner's state validity checker; none is set");
             }
-            return field::ObstacleMask::compute(grid, si->getStateSpace(), *si->getStateValidityChecker());
+            return field::ObstacleMask::compute(grid, si->getStateSpace(), *si->getStateValidityChecker(), 2, progress);
         }
 
         base::FieldHeuristicPtr buildFastMarchingHeuristic(const ompl::base::SpaceInformationPtr &si,
@@ -119,6 +121,9 @@ namespace ompl_kef
                                                            const FastMarchingHeuristicOptions &options)
         {
             const field::Grid grid = jointGrid(robot, options.nodesPerJoint);
+            // The solver's checks (dimension 2 or 3, node count, memory) before the mask's one validity check per
+            // node, which alone would run for hours on a grid that the solver then refuses.
+            const field::FastMarching solverChecks(robot, grid);
             std::vector<std::uint8_t> mask;
             if (options.obstacleMask)
             {

@@ -85,7 +85,8 @@ namespace ompl_kef
         }
 
         std::vector<field::GeodesicResult> KEF::geodesics(const robots::RobotModel &robot, const Eigen::VectorXd &start,
-                                                          const Eigen::VectorXd &target)
+                                                          const Eigen::VectorXd &target,
+                                                          const ob::PlannerTerminationCondition &ptc)
         {
             auto data = robot.createData();
             std::vector<field::GeodesicResult> candidates(1);
@@ -126,7 +127,30 @@ namespace ompl_kef
                     {
                         const field::Grid grid = jointGrid(robot, gridNodes_);
                         field::FastMarching fm(robot, grid);
-                        fm.setObstacleMask(validityMask(si_, grid));
+                        struct Terminated
+                        {
+                        };
+                        try
+                        {
+                            // One validity check per node (8 million on a 3-joint robot's default grid): the
+                            // planner's time limit is checked as the mask fills.
+                            fm.setObstacleMask(validityMask(si_, grid,
+                                                            [&ptc](std::size_t, std::size_t)
+                                                            {
+                                                                if (ptc)
+                                                                {
+                                                                    throw Terminated();
+                                                                }
+                                                            }));
+                        }
+                        catch (const Terminated &)
+                        {
+                            OMPL_WARN(
+                                "%s: the time limit ended the planning while the obstacle mask of its field "
+                                "was being filled",
+                                getName().c_str());
+                            return {};
+                        }
                         fm.addSeed(target);
                         field_ = fm.solve();
                         fieldGoal_ = target;
@@ -155,6 +179,9 @@ namespace ompl_kef
                 return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
             }
             const unsigned int n = si_->getStateDimension();
+            // KEF keeps no tree: every solve() plans from the first valid start again (nextStart() alone would
+            // hand each start out once, and a second solve() would find none).
+            pis_.restart();
             const ob::State *startState = pis_.nextStart();
             if (startState == nullptr)
             {
@@ -164,7 +191,11 @@ namespace ompl_kef
             const Eigen::VectorXd target = base::stateVector(goal->getState(), n);
             const robots::RobotModel &robot = space->robot();
 
-            const std::vector<field::GeodesicResult> candidates = geodesics(robot, start, target);
+            const std::vector<field::GeodesicResult> candidates = geodesics(robot, start, target, ptc);
+            if (candidates.empty())
+            {
+                return ob::PlannerStatus::TIMEOUT;
+            }
 
             // Keep a geodesic while its segments are valid; the shortest complete one wins, else the first's
             // valid prefix.

@@ -128,9 +128,18 @@ namespace ompl_kef
             if (!configured_)
             {
                 setOptimizationObjective(allocateObjective(objectiveName_, si_, mode_, field_));
+                if (planner_ && planner_ == allocatedPlanner_.lock())
+                {
+                    planner_.reset();  // made for the previous objective and heuristic: made again below
+                }
+                else if (planner_ && planner_->isSetup())
+                {
+                    planner_->clear();  // a user's planner: SimpleSetup::setup() sets it up again
+                }
                 if (!planner_)
                 {
                     ompl::base::PlannerPtr planner = allocatePlanner(plannerName_, si_);
+                    allocatedPlanner_ = planner;
                     if (mode_ == base::HeuristicMode::FIELD)
                     {
                         // Batch size measured on planar2 (bench_planar2_planners --heuristics field --times 0.1):

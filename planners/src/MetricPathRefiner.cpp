@@ -70,7 +70,7 @@ namespace ompl_kef
                 throw Exception("MetricPathRefiner", "needs a space information and a robot; got a null pointer");
             }
             if (si_->getStateDimension() != robot_->dimension() ||
-                si_->getStateSpace()->as<ompl::base::RealVectorStateSpace>() == nullptr)
+                dynamic_cast<const ompl::base::RealVectorStateSpace *>(si_->getStateSpace().get()) == nullptr)
             {
                 throw Exception("MetricPathRefiner",
                                 "the state space has dimension " + std::to_string(si_->getStateDimension()) +

@@ -57,6 +57,24 @@ TEST(KefPlanner, FollowsTheGeodesicToTheGoal)
     EXPECT_TRUE(p.ks.getSolutionPath().check());
 }
 
+TEST(KefPlanner, SolvesAgainWithoutClear)
+{
+    // KEF keeps no tree: a second solve() of the same problem (and one after a new goal) plans from the start
+    // again, where handing each start out once left it none (INVALID_START).
+    Problem p("");
+    p.ks.setup();
+    ASSERT_EQ(p.ks.solve(kef_test::planTime(5.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const double first = p.ks.solutionMetricLength();
+    ASSERT_EQ(p.ks.solve(kef_test::planTime(5.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_NEAR(p.ks.solutionMetricLength(), first, 1e-9 * first);
+    p.ks.getProblemDefinition()->clearSolutionPaths();
+    p.ks.setStartAndGoal(Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(1.0, 1.5));
+    ASSERT_EQ(p.ks.solve(kef_test::planTime(5.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const robots::JointPath path = p.ks.solutionJointPath();
+    EXPECT_EQ(path.front(), Eigen::VectorXd(Eigen::Vector2d(-0.5, -0.8)));
+    EXPECT_LT((path.back() - Eigen::Vector2d(1.0, 1.5)).norm(), 1e-9);
+}
+
 TEST(KefPlanner, GoesAroundObstaclesTheValidityCheckerKnows)
 {
     // A disc on the obstacle-free geodesic (which passes (-1.0, 1.2) and (-0.99, 1.85)).

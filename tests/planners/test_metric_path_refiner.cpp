@@ -2,14 +2,15 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/geometric/MetricPathRefiner.h>
 
 #include <cmath>
 #include <iostream>
 
-#include "base/TestRobots.h"
 #include "TestTimeScale.h"
+#include "base/TestRobots.h"
 #include "planners/PlanarProblem.h"
 
 using ompl_kef::geometric::MetricPathRefiner;
@@ -175,6 +176,13 @@ TEST(MetricPathRefiner, InvalidInputIsReported)
     EXPECT_NE(single.find("expected at least 2"), std::string::npos) << single;
     EXPECT_THROW(MetricPathRefiner(nullptr, ks->robot()), ompl_kef::Exception);
     EXPECT_THROW(MetricPathRefiner(ks->getSpaceInformation(), ompl_kef::robots::loadRobot("franka_nohand")),
+                 ompl_kef::Exception);
+    // Two joints but not a real-vector space (the refiner writes RealVectorStateSpace states).
+    auto compound = std::make_shared<ompl::base::CompoundStateSpace>();
+    compound->addSubspace(std::make_shared<ompl::base::SO2StateSpace>(), 1.0);
+    compound->addSubspace(std::make_shared<ompl::base::SO2StateSpace>(), 1.0);
+    ASSERT_EQ(compound->getDimension(), 2u);
+    EXPECT_THROW(MetricPathRefiner(std::make_shared<ompl::base::SpaceInformation>(compound), ks->robot()),
                  ompl_kef::Exception);
 }
 

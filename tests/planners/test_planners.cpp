@@ -127,6 +127,53 @@ TEST(Planners, FactoriesAndSetupRejectBadInput)
     EXPECT_THROW(ks->checkStartAndGoalValid(), ompl_kef::Exception);
 }
 
+TEST(Planners, AChangedObjectiveReachesThePlannerAtTheNextSolve)
+{
+    // BIT* reads the objective in its own setup(): after setObjectiveName() the next solve() must plan with the
+    // new one, not keep the objective of the first solve while the problem definition holds another.
+    auto ks = kef_test::paperSetup("BITstar", "energy");
+    ASSERT_TRUE(ks->solve(kef_test::planTime(0.2)));
+    ks->setObjectiveName("length");
+    ks->getProblemDefinition()->clearSolutionPaths();
+    ASSERT_TRUE(ks->solve(kef_test::planTime(0.2)));
+    const auto *bit = dynamic_cast<const ompl::geometric::BITstar *>(ks->getPlanner().get());
+    ASSERT_NE(bit, nullptr);
+    const auto objective = ks->getOptimizationObjective();
+    const double length = ks->getSolutionPath().cost(objective).value();
+    EXPECT_NEAR(bit->bestCost().value(), length, 1e-9 * length);
+    // The two costs of the path differ by far more than that (the metric length is about 3x the joint length).
+    EXPECT_GT(ks->metricLength(ks->solutionJointPath()), 1.5 * length);
+}
+
+TEST(Planners, FieldHeuristicRefusesAGridTooLargeBeforeFillingItsMask)
+{
+    // 100,000 nodes a joint: 10^10 nodes, over the solver's 32-bit node indices. The refusal comes before the
+    // obstacle mask (10^10 validity checks and bytes), not after it.
+    auto probe = kef_test::paperSetup("BITstar");
+    std::size_t checks = 0;
+    probe->setStateValidityChecker(
+        [&checks](const ompl::base::State *)
+        {
+            ++checks;
+            return true;
+        });
+    probe->setup();
+    checks = 0;
+    ompl_kef::geometric::FastMarchingHeuristicOptions o;
+    o.nodesPerJoint = 100000;
+    try
+    {
+        ompl_kef::geometric::buildFastMarchingHeuristic(probe->getSpaceInformation(), *probe->robot(),
+                                                        kef_test::paperStart(), kef_test::paperGoal(), o);
+        FAIL() << "expected a refusal";
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("100000x100000"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(checks, 0u);
+}
+
 TEST(Planners, BitstarWithTheFieldHeuristicKeepsItsPath)
 {
     // With an overestimating field BIT* pruned vertices of its own best path and crashed (see

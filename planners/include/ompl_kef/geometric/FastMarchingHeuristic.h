@@ -6,6 +6,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl_kef/base/FieldHeuristic.h>
 #include <ompl_kef/field/Grid.h>
+#include <ompl_kef/field/ObstacleMask.h>
 #include <ompl_kef/robots/RobotModel.h>
 
 namespace ompl_kef
@@ -34,9 +35,11 @@ namespace ompl_kef
             joints periodic. */
         field::Grid jointGrid(const robots::RobotModel &robot, unsigned int nodesPerJoint);
 
-        /** \brief The obstacle mask of \p grid from \p si's own state validity checker (2 threads).
+        /** \brief The obstacle mask of \p grid from \p si's own state validity checker (2 threads); \p progress
+            as in field::ObstacleMask::compute() (an exception it throws cancels).
             \throws ompl_kef::Exception when \p si has no validity checker. */
-        std::vector<std::uint8_t> validityMask(const ompl::base::SpaceInformationPtr &si, const field::Grid &grid);
+        std::vector<std::uint8_t> validityMask(const ompl::base::SpaceInformationPtr &si, const field::Grid &grid,
+                                               const field::ObstacleMask::Progress &progress = {});
 
         /** \brief The field heuristic of `--heuristic field`: Riemannian fast marching over the robot's joint box
             (continuous joints periodic) seeded at \p goal, and at \p start when options.seedStart, with the

@@ -72,9 +72,11 @@ namespace ompl_kef
         private:
             /** \brief The geodesics to try, in order: the fast-marching backtracking from \p start (an empty one when
                the field cannot be solved), or the gradient flow of the pairwise field from \p start and, with
-                two_way_flow, the flow from \p target when it reached \p start, reversed. */
+                two_way_flow, the flow from \p target when it reached \p start, reversed. None when \p ptc ends
+                the planning while the obstacle mask of a new field is being filled. */
             std::vector<field::GeodesicResult> geodesics(const robots::RobotModel &robot, const Eigen::VectorXd &start,
-                                                         const Eigen::VectorXd &target);
+                                                         const Eigen::VectorXd &target,
+                                                         const ompl::base::PlannerTerminationCondition &ptc);
 
             unsigned int gridNodes_{201};
             std::string fallback_;

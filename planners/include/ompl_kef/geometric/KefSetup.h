@@ -62,7 +62,10 @@ namespace ompl_kef
 
             /** \brief Builds objective and planner from the names (under the field heuristic the planner gets
                 configureForFieldHeuristic(): smaller batches and no graph pruning for BIT* and ABIT*), then
-                SimpleSetup::setup(). A planner given by setPlanner() is used as it is.
+                SimpleSetup::setup(). A planner given by setPlanner() is used as it is. After a change of objective,
+                heuristic or planner name the next setup() (and so solve()) rebuilds the planner it allocated, or
+                clears a planner given by setPlanner() so that it is set up again for the new objective (planners
+                such as BIT* read the objective only in their own setup()).
                 \throws ompl_kef::Exception for AIT* under the field heuristic (see configureForFieldHeuristic()). */
             void setup() override;
 
@@ -97,6 +100,7 @@ namespace ompl_kef
             std::string plannerName_{"BITstar"};
             base::HeuristicMode mode_{base::HeuristicMode::ADMISSIBLE};
             base::FieldHeuristicPtr field_;
+            std::weak_ptr<ompl::base::Planner> allocatedPlanner_;  // the planner setup() made, if still in use
         };
     }  // namespace geometric
 }  // namespace ompl_kef
