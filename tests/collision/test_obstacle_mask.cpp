@@ -3,16 +3,18 @@
 // The field's obstacle mask is filled by the planner's own validity checker.
 
 #include <gtest/gtest.h>
-
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/field/ObstacleMask.h>
 #include <ompl_kef/robots/PlanarArm.h>
 
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-
+#include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <stdexcept>
+#include <thread>
 
 using namespace ompl_kef;
 
@@ -99,4 +101,43 @@ TEST(ObstacleMask, CacheReturnsTheSameMaskAndSurvivesCorruption)
         }
     }
     EXPECT_EQ(field::ObstacleMask::computeCached(grid, p.space, *p.validity, "planar2 mask.yaml", dir), direct);
+}
+
+TEST(ObstacleMask, AnExceptionOfAPredicateOrOfTheProgressStopsTheWorkersAndPropagates)
+{
+    // Before, an exception escaped a worker std::thread and ended the process (std::terminate).
+    const field::Grid grid(Eigen::Vector2d(-1.0, -1.0), Eigen::Vector2d(1.0, 1.0), {301, 301});
+    std::atomic<std::size_t> calls{0};
+    const auto throwing = [&calls](const Eigen::VectorXd &q)
+    {
+        ++calls;
+        if (q[0] > 0.5 && q[1] > 0.5)
+        {
+            throw std::runtime_error("checker failed");
+        }
+        return true;
+    };
+    try
+    {
+        field::ObstacleMask::compute(grid, throwing, 2);
+        FAIL() << "expected the predicate's exception";
+    }
+    catch (const std::runtime_error &e)
+    {
+        EXPECT_EQ(std::string(e.what()), "checker failed");
+    }
+    // A progress callback that throws cancels: the workers stop early (a slow predicate, 90,601 nodes).
+    calls = 0;
+    const auto slow = [&calls](const Eigen::VectorXd &)
+    {
+        ++calls;
+        std::this_thread::sleep_for(std::chrono::microseconds(50));
+        return true;
+    };
+    struct Cancelled
+    {
+    };
+    EXPECT_THROW(field::ObstacleMask::compute(grid, slow, 2, [](std::size_t, std::size_t) { throw Cancelled(); }),
+                 Cancelled);
+    EXPECT_LT(calls.load(), grid.size());
 }

@@ -123,3 +123,27 @@ TEST(Geodesic, GoesAroundAWall)
     EXPECT_THROW(backtrack(*f, metric, Eigen::Vector2d(1.5, 0.3)), Exception);  // outside the box
     EXPECT_THROW(backtrack(*f, metric, Eigen::Vector3d(0.5, 0.3, 0.0)), Exception);
 }
+
+TEST(Geodesic, CrossesTheSeamOfAContinuousJoint)
+{
+    // Joint 0 is continuous on [-pi, pi): from -3.0 to the seed at 3.0 the geodesic crosses the seam, 0.283 rad.
+    Eigen::Matrix2d M;
+    M << 2.0, 0.3, 0.3, 1.0;
+    const ConstantMetric metric(M, Eigen::Vector2d(-M_PI, -1.0), Eigen::Vector2d(M_PI, 1.0), {true, false});
+    const field::Grid grid(metric.lowerBounds(), metric.upperBounds(), {200, 101}, {true, false});
+    field::FastMarching fm(metric, grid);
+    const Eigen::Vector2d seed(3.0, 0.1), goal(-3.0, -0.1);
+    fm.addSeed(seed);
+    const auto f = fm.solve();
+    const auto r = backtrack(*f, metric, goal);
+    ASSERT_TRUE(r.reachedSeed);
+    EXPECT_EQ(r.path.front(), Eigen::VectorXd(goal));
+    // The path ends at the seed's copy 2 pi below it, next to the goal, and runs through the seam.
+    EXPECT_NEAR(r.path.back()[0], seed[0] - 2.0 * M_PI, 1e-12);
+    EXPECT_EQ(r.path.back()[1], seed[1]);
+    Eigen::Vector2d copy = seed;
+    copy[0] -= 2.0 * M_PI;
+    auto data = metric.createData();
+    EXPECT_NEAR(robots::pathMetricLength(metric, *data, r.path), metric.distance(copy, goal), 2e-3);
+    EXPECT_LT(metric.distance(copy, goal), 0.5);
+}

@@ -15,6 +15,9 @@ namespace ompl_kef
     {
         namespace
         {
+            constexpr double PI = 3.14159265358979323846;
+            constexpr double TWO_PI = 2.0 * PI;
+
             std::vector<Eigen::VectorXd> seedPoints(const GridField &field)
             {
                 std::vector<Eigen::VectorXd> points;
@@ -122,13 +125,30 @@ namespace ompl_kef
             {
                 seedMetric.push_back(robots::computeMassMatrix(model_, flow.data(), s));
             }
+            // The flow is not wrapped: across a continuous joint's seam it runs on past the box, and a seed is
+            // reached at its copy a multiple of 2 pi away, which ends the path (so that the path stays continuous).
+            Eigen::VectorXd reachedCopy(n);
             auto nearSeed = [&](const Eigen::VectorXd &q) -> int
             {
                 for (std::size_t s = 0; s < seeds_.size(); ++s)
                 {
-                    const Eigen::VectorXd d = q - seeds_[s];
+                    Eigen::VectorXd d = q - seeds_[s];
+                    Eigen::VectorXd copy = seeds_[s];  // exactly the seed unless a seam lies between
+                    for (Eigen::Index k = 0; k < n; ++k)
+                    {
+                        if (model_.isContinuous(static_cast<unsigned int>(k)))
+                        {
+                            const double turns = std::floor((d[k] + PI) / TWO_PI);
+                            if (turns != 0.0)
+                            {
+                                d[k] -= TWO_PI * turns;
+                                copy[k] += TWO_PI * turns;
+                            }
+                        }
+                    }
                     if (std::sqrt(d.dot(seedMetric[s] * d)) <= options.stopRadius)
                     {
+                        reachedCopy = copy;
                         return static_cast<int>(s);
                     }
                 }
@@ -218,9 +238,9 @@ namespace ompl_kef
             if (reached >= 0)
             {
                 result.reachedSeed = true;
-                if ((result.path.back() - seeds_[static_cast<std::size_t>(reached)]).norm() > 0.0)
+                if ((result.path.back() - reachedCopy).norm() > 0.0)
                 {
-                    result.path.push_back(seeds_[static_cast<std::size_t>(reached)]);
+                    result.path.push_back(reachedCopy);
                 }
             }
             return result;

@@ -23,6 +23,10 @@ namespace ompl_kef
             {
                 throw Exception("grid field", "values and states must have one entry per node");
             }
+            if (seeds_.empty())
+            {
+                throw Exception("grid field", "no seed; expected the seeds the field was solved from");
+            }
         }
 
         bool GridField::isForbidden(std::size_t node) const

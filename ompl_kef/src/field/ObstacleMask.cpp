@@ -6,6 +6,7 @@
 #include <ompl_kef/io/PathCsv.h>
 
 #include <atomic>
+#include <exception>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -17,7 +18,8 @@ namespace ompl_kef
         namespace
         {
             /** \brief Runs one predicate per worker thread (made by \p makeWorker on that thread) over strided
-                nodes; the calling thread reports progress. */
+                nodes; the calling thread reports progress. An exception of a predicate, of a worker's set-up or of
+                \p progress stops every worker, and the first one propagates once all have been joined. */
             template <typename MakeWorker>
             std::vector<std::uint8_t> fillMask(const Grid &grid, unsigned int threads,
                                                const ObstacleMask::Progress &progress, const MakeWorker &makeWorker)
@@ -25,20 +27,30 @@ namespace ompl_kef
                 std::vector<std::uint8_t> mask(grid.size(), 0);
                 const unsigned int workers = std::max(1u, threads);
                 std::atomic<std::size_t> done{0};
+                std::atomic<bool> stop{false};
+                std::vector<std::exception_ptr> failures(workers);
                 auto work = [&](unsigned int w)
                 {
-                    auto isValid = makeWorker();
-                    int multi[Grid::MAX_DIMENSION];
-                    Eigen::VectorXd q(grid.dimension());
-                    for (std::size_t i = w; i < grid.size(); i += workers)
+                    try
                     {
-                        grid.multiIndex(i, multi);
-                        for (unsigned int k = 0; k < grid.dimension(); ++k)
+                        auto isValid = makeWorker();
+                        int multi[Grid::MAX_DIMENSION];
+                        Eigen::VectorXd q(grid.dimension());
+                        for (std::size_t i = w; i < grid.size() && !stop.load(std::memory_order_relaxed); i += workers)
                         {
-                            q[k] = grid.coordinate(k, multi[k]);
+                            grid.multiIndex(i, multi);
+                            for (unsigned int k = 0; k < grid.dimension(); ++k)
+                            {
+                                q[k] = grid.coordinate(k, multi[k]);
+                            }
+                            mask[i] = isValid(q) ? 0 : 1;
+                            done.fetch_add(1, std::memory_order_relaxed);
                         }
-                        mask[i] = isValid(q) ? 0 : 1;
-                        done.fetch_add(1, std::memory_order_relaxed);
+                    }
+                    catch (...)
+                    {
+                        failures[w] = std::current_exception();
+                        stop = true;
                     }
                 };
                 std::vector<std::thread> pool;
@@ -46,14 +58,34 @@ namespace ompl_kef
                 {
                     pool.emplace_back(work, w);
                 }
-                while (progress && done.load() < grid.size())
+                std::exception_ptr progressFailure;
+                try
                 {
-                    progress(done.load(), grid.size());
-                    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+                    while (progress && !stop.load() && done.load() < grid.size())
+                    {
+                        progress(done.load(), grid.size());
+                        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+                    }
+                }
+                catch (...)
+                {
+                    progressFailure = std::current_exception();
+                    stop = true;
                 }
                 for (std::thread &t : pool)
                 {
                     t.join();
+                }
+                if (progressFailure)
+                {
+                    std::rethrow_exception(progressFailure);
+                }
+                for (const std::exception_ptr &failure : failures)
+                {
+                    if (failure)
+                    {
+                        std::rethrow_exception(failure);
+                    }
                 }
                 if (progress)
                 {

@@ -43,7 +43,9 @@ namespace ompl_kef
         {
             /** \brief From the goal to the seed, both included. */
             robots::JointPath path;
-            /** \brief Whether the integration came within stopRadius of a seed (the path ends at that seed);
+            /** \brief Whether the integration came within stopRadius of a seed (the path ends at that seed; across
+                the seam of a continuous joint, at the seed's copy a multiple of 2 pi away, so that the path is
+                continuous);
                 false when it stalled (left the field's domain, hit an obstacle, ran out of steps). */
             bool reachedSeed{false};
             /** \brief U at the goal. */

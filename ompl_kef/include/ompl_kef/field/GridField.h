@@ -61,7 +61,7 @@ namespace ompl_kef
             };
 
             /** \brief Assembles a solved field (FastMarching::solve() builds it). \p values and \p states have
-                one entry per node. */
+                one entry per node, and \p seeds at least one entry. \throws ompl_kef::Exception otherwise. */
             GridField(Grid grid, Stencil stencil, std::vector<double> values, std::vector<std::uint8_t> states,
                       std::vector<Seed> seeds, FastMarchingOptions options, Statistics statistics);
 

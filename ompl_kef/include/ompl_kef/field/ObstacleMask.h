@@ -27,7 +27,9 @@ namespace ompl_kef
         class ObstacleMask
         {
         public:
-            /** \brief Progress callback: nodes done, nodes in all. Called from the calling thread. */
+            /** \brief Progress callback: nodes done, nodes in all. Called from the calling thread, about every
+                250 ms. An exception it throws stops the workers and propagates from compute() once they are
+                joined (how a caller cancels); so does an exception of a predicate or validity checker. */
             using Progress = std::function<void(std::size_t done, std::size_t total)>;
 
             /** \brief Evaluates \p isValid at every node of \p grid (a predicate on joint vectors). */
