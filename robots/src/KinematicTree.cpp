@@ -400,25 +400,13 @@ namespace ompl_kef
             {
                 out.linkParents[static_cast<std::size_t>(jd.child)] = jd.parent;
             }
+            // The link a planned joint moves is its own child link (not guessed from link frames: a link fixed
+            // to that child with an identity origin has the same frame).
             out.jointLinks.assign(static_cast<std::size_t>(n), -1);
-            for (std::size_t b = 0; b < out.bodies.size(); ++b)
+            for (Eigen::Index c = 0; c < n; ++c)
             {
-                for (Eigen::Index c = 0; c < n; ++c)
-                {
-                    if (out.bodies[b].joint != out.jointNames[static_cast<std::size_t>(c)])
-                    {
-                        continue;
-                    }
-                    for (std::size_t l = 0; l < nLinks; ++l)
-                    {
-                        // The joint's child link is the one whose frame is the body frame.
-                        const TreeLink &tl = out.links[l];
-                        if (tl.body == static_cast<int>(b) && tl.translation.isZero() && tl.rotation.isIdentity())
-                        {
-                            out.jointLinks[static_cast<std::size_t>(c)] = static_cast<int>(l);
-                        }
-                    }
-                }
+                out.jointLinks[static_cast<std::size_t>(c)] =
+                    d.joints[static_cast<std::size_t>(planned[static_cast<std::size_t>(c)])].child;
             }
 
             // ---- Armature ----

@@ -24,6 +24,8 @@ namespace ompl_kef
             constexpr double KRONROD_CENTRE_WEIGHT = 0.450916538658474142345110087045571;
             constexpr double GAUSS_WEIGHT = 5.0 / 9.0;
             constexpr double GAUSS_CENTRE_WEIGHT = 8.0 / 9.0;
+            constexpr double PI = 3.14159265358979323846;
+            constexpr double TWO_PI = 2.0 * PI;
 
             /** \brief The speed sqrt(dq^T M(q) dq) at q = a + t dq; dq is in data.segmentDirection. */
             double speedAt(const RobotModel &model, RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &a,
@@ -91,6 +93,15 @@ namespace ompl_kef
                 return std::numeric_limits<double>::infinity();
             }
             data.segmentDirection = b - a;
+            for (Eigen::Index i = 0; i < n; ++i)
+            {
+                if (model.isContinuous(static_cast<unsigned int>(i)))
+                {
+                    // The short way round, into [-pi, pi), as RiemannianStateSpace interpolates.
+                    double &d = data.segmentDirection[i];
+                    d -= TWO_PI * std::floor((d + PI) / TWO_PI);
+                }
+            }
 
             // Equal first pieces no longer than maxInitialStep in any joint, then depth-first bisection of each
             // with an explicit stack: at most one pending right half per level.

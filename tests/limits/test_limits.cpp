@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/base/MetricBounds.h>
 #include <ompl_kef/collision/CollisionLibrary.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/field/FastMarching.h>
@@ -152,6 +153,47 @@ TEST(Limits, SceneOfTenThousandObstacles)
         colliding += hit ? 1 : 0;
     }
     EXPECT_GT(colliding, 0);  // the reachable sphere is hit by some configurations
+}
+
+TEST(Limits, MetricBoundsOfTwentyJointsStayBoundedAndHold)
+{
+    // 3 grid points a joint would be 3^20 = 3.5e9 eigen-solves; the coarse search now draws coarsePoints of them.
+    // The bounds must still enclose M(q)'s eigenvalues at random configurations.
+    constexpr int n = 20;
+    std::ostringstream urdf;
+    urdf << "<robot name=\"chain20\">\n  <link name=\"base\"/>\n";
+    for (int i = 0; i < n; ++i)
+    {
+        urdf << "  <link name=\"l" << i << "\"><inertial><origin xyz=\"0.1 0 0\"/><mass value=\"1\"/>"
+             << "<inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/></inertial></link>\n"
+             << "  <joint name=\"j" << i << "\" type=\"revolute\"><parent link=\"" << (i == 0 ? "base" : "l")
+             << (i == 0 ? "" : std::to_string(i - 1)) << "\"/><child link=\"l" << i << "\"/>"
+             << "<origin xyz=\"" << (i == 0 ? 0.0 : 0.1) << " 0 0\"/><axis xyz=\"0 " << (i % 2) << " " << (1 - i % 2)
+             << "\"/><limit lower=\"-2\" upper=\"2\" effort=\"1\" velocity=\"1\"/></joint>\n";
+    }
+    urdf << "</robot>\n";
+    const std::string file = ::testing::TempDir() + "chain20.urdf";
+    std::ofstream(file) << urdf.str();
+    const auto robot = robots::loadRobot(file);
+    ASSERT_EQ(robot->dimension(), static_cast<unsigned int>(n));
+    const base::MetricBounds b = base::computeMetricBounds(*robot);
+    ASSERT_GT(b.lambdaMin, 0.0);
+    ASSERT_LT(b.lambdaMin, b.lambdaMax);
+    auto data = robot->createData();
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> joint(-2.0, 2.0);
+    Eigen::VectorXd q(n);
+    for (int s = 0; s < 200; ++s)
+    {
+        for (int i = 0; i < n; ++i)
+        {
+            q[i] = joint(rng);
+        }
+        const Eigen::VectorXd e =
+            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(robots::computeMassMatrix(*robot, *data, q)).eigenvalues();
+        EXPECT_GE(e[0], b.lambdaMin);
+        EXPECT_LE(e[n - 1], b.lambdaMax);
+    }
 }
 
 TEST(Limits, UrdfOfOneHundredLinks)

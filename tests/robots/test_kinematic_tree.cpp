@@ -394,3 +394,25 @@ TEST(KinematicTree, IdentityProjectionOnlyWithoutMimicOrReordering)
     const Eigen::MatrixXd Mb = computeMassMatrix(b, *db, Eigen::Vector2d(-1.1, 0.3));
     EXPECT_LT((Ma - Mb.reverse()).cwiseAbs().maxCoeff(), 1e-14);
 }
+
+TEST(KinematicTree, JointLinkIsTheJointsChildNotALinkFixedToIt)
+{
+    // tool0 is fixed to link_6 with an identity origin, so both have the frame of joint_6's body; the link
+    // joint_6 moves is still its URDF child, link_6 (tool0 comes later in urdfdom's name order).
+    const std::string urdf = R"(<robot name="wrist">
+        <link name="base_link"/>
+        <link name="link_6"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0"
+            izz="0.01"/></inertial></link>
+        <link name="tool0"/>
+        <joint name="joint_6" type="revolute"><parent link="base_link"/><child link="link_6"/>
+            <origin xyz="0 0 0.1" rpy="0 0 0"/><axis xyz="0 0 1"/>
+            <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+        <joint name="tool0_fixed" type="fixed"><parent link="link_6"/><child link="tool0"/>
+            <origin xyz="0 0 0" rpy="0 0 0"/></joint>
+    </robot>)";
+    const KinematicTree model(parseUrdfString(urdf, "wrist.urdf"));
+    ASSERT_EQ(model.dimension(), 1u);
+    ASSERT_EQ(model.jointLinks().size(), 1u);
+    EXPECT_EQ(model.jointLinks()[0], model.linkIndex("link_6"));
+    EXPECT_EQ(model.linkParents()[static_cast<std::size_t>(model.linkIndex("tool0"))], model.linkIndex("link_6"));
+}

@@ -1,13 +1,16 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/robots/KinematicTree.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/PlanarArm.h>
+#include <ompl_kef/robots/UrdfParser.h>
 
 #include <cmath>
 #include <random>
+
+#include "RobotTestSupport.h"
 
 using namespace ompl_kef::robots;
 
@@ -162,4 +165,23 @@ TEST(MetricLength, LooseToleranceStaysAccurateOnLongSegments)
     QuadratureOptions uncut = loose;
     uncut.maxInitialStep = 0.0;
     EXPECT_GT(std::abs(segmentMetricLength(*robot, *data, a, b, uncut) - reference) / reference, 1e-4);
+}
+
+TEST(MetricLength, ContinuousJointGoesTheShortWayRound)
+{
+    // tree.urdf's j_b is continuous: a segment from 3.0 to -3.0 crosses the seam (0.283 rad), as the state space
+    // interpolates, and measures what the segment from 3.0 to 2 pi - 3.0 measures.
+    KinematicTreeOptions options;
+    options.plannedJoints = {"j_b", "j_a"};
+    const KinematicTree tree(parseUrdfFile(kef_test::urdfTestFile("tree.urdf")), options);
+    ASSERT_TRUE(tree.isContinuous(0));
+    ASSERT_FALSE(tree.isContinuous(1));
+    auto data = tree.createData();
+    const Eigen::Vector2d a(3.0, 0.2), b(-3.0, 0.15), unwrapped(2.0 * M_PI - 3.0, 0.15);
+    const double across = segmentMetricLength(tree, *data, a, b);
+    EXPECT_NEAR(across, segmentMetricLength(tree, *data, a, unwrapped), 1e-12 * across);
+    EXPECT_NEAR(across, midpointReference(tree, {a, unwrapped}, 20000), 1e-6 * across);
+    // The long way (6 rad in j_b) is what the segment measured before: several times longer.
+    EXPECT_GT(midpointReference(tree, {a, b}, 20000), 5.0 * across);
+    EXPECT_NEAR(pathMetricLength(tree, *data, {a, b, a}), 2.0 * across, 1e-12 * across);
 }

@@ -144,11 +144,18 @@ namespace ompl_kef
             unsigned int perAxis = std::max(
                 3u,
                 static_cast<unsigned int>(std::floor(std::pow(static_cast<double>(options.coarsePoints), 1.0 / n))));
+            // perAxis^n points, or (above 7 joints at the default 4,096, where 3 a joint would already exceed
+            // coarsePoints and 3^n grows without bound: 3.5e9 eigen-solves at 20 joints) coarsePoints of them
+            // drawn at random, so that the work stays bounded whatever the robot.
+            const unsigned long budget = std::max(1u, options.coarsePoints);
             unsigned long total = 1;
-            for (unsigned int i = 0; i < n; ++i)
+            bool fullGrid = true;
+            for (unsigned int i = 0; i < n && fullGrid; ++i)
             {
-                total *= perAxis;
+                fullGrid = total <= budget / perAxis;
+                total = fullGrid ? total * perAxis : budget;
             }
+            std::mt19937_64 gridRng(0x67726964ULL);
             auto data = model.createData();
             Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(n);
             Eigen::VectorXd q(n), spacing(n);
@@ -164,7 +171,8 @@ namespace ompl_kef
                 unsigned long rest = k;
                 for (unsigned int i = 0; i < n; ++i)
                 {
-                    q[i] = model.lowerBounds()[i] + static_cast<double>(rest % perAxis) * spacing[i];
+                    const unsigned long digit = fullGrid ? rest % perAxis : gridRng() % perAxis;
+                    q[i] = model.lowerBounds()[i] + static_cast<double>(digit) * spacing[i];
                     rest /= perAxis;
                 }
                 const Extremes e = eigenExtremes(model, *data, solver, q);

@@ -26,7 +26,8 @@ namespace ompl_kef
         /** \brief Options of computeMetricBounds(). */
         struct MetricBoundsOptions
         {
-            /** \brief Total points of the coarse grid over the box (at least 3 per joint). */
+            /** \brief Total points of the coarse grid over the box (at least 3 per joint; where 3 per joint would
+                exceed it, above 7 joints at the default, this many points of that grid drawn at random). */
             unsigned int coarsePoints{4096};
             /** \brief Refinement levels around the best coarse points (each shrinks the cell by 4). Above 5 joints:
                 8 starts for each extreme (the best of the grid and of 4,096 fixed random configurations), each

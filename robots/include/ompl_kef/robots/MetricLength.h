@@ -36,11 +36,10 @@ namespace ompl_kef
 
         /** \brief Metric length of the straight joint-space segment from \p a to \p b: the integral over
             t in [0, 1] of sqrt(dq^T M(a + t dq) dq) with dq = b - a (the path length on the Riemannian manifold,
-            Eq. (1) of the KEF paper). Adaptive Gauss-Kronrod (G3/K7) quadrature with bisection.
-            \param[in] model the robot
-            \param[in,out] data a workspace of \p model (one per thread)
-            \param[in] a, b end points (model.dimension() entries)
-            \param[in] options accuracy controls
+            Eq. (1) of the KEF paper); on a continuous joint dq is wrapped into [-pi, pi), the short way round, as
+            RiemannianStateSpace interpolates (a segment from 3.0 to -3.0 crosses the seam). Adaptive Gauss-Kronrod
+           (G3/K7) quadrature with bisection. \param[in] model the robot \param[in,out] data a workspace of \p model
+           (one per thread) \param[in] a, b end points (model.dimension() entries) \param[in] options accuracy controls
             \return the length, or +infinity when an end point is not finite.
             Allocation-free; throws only on a programming error (data of another model, wrong sizes). */
         double segmentMetricLength(const RobotModel &model, RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &a,
