@@ -80,8 +80,15 @@ namespace ompl_kef
             {
                 throw Exception(filename + ":" + std::to_string(e.mark.line + 1), "invalid YAML (" + e.msg + ")");
             }
-            const YAML::Node list = root["disabled_collisions"];
-            if (!root.IsMap() || !list || !list.IsSequence())
+            // IsMap() before any operator[]: on a scalar, yaml-cpp (0.7, const or not) throws YAML::BadSubscript,
+            // and the non-const one turns a null or sequence node into a map.
+            const YAML::Node &document = root;
+            if (!document.IsMap())
+            {
+                throw Exception(filename, "expected a mapping with a list 'disabled_collisions'");
+            }
+            const YAML::Node list = document["disabled_collisions"];
+            if (!list || !list.IsSequence())
             {
                 throw Exception(filename, "expected a mapping with a list 'disabled_collisions'");
             }

@@ -1,8 +1,5 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/collision/CollisionChecker.h>
-
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -12,9 +9,12 @@
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/CollisionChecker.h>
+#include <ompl_kef/robots/KinematicTree.h>
 
 #include <algorithm>
-#include <functional>
+#include <cmath>
 #include <limits>
 #include <map>
 
@@ -56,16 +56,44 @@ namespace ompl_kef
 
             std::vector<MeshPiece> splitMesh(const TriangleMesh &mesh)
             {
+                // Union-find over the vertices, iterative (no recursion however long a chain) with union by size
+                // and path halving. Which vertex ends up a root does not matter: pieces are numbered below in the
+                // order of their first triangle.
                 std::vector<int> parent(mesh.vertices.size());
+                std::vector<int> size(mesh.vertices.size(), 1);
                 for (std::size_t i = 0; i < parent.size(); ++i)
                 {
                     parent[i] = static_cast<int>(i);
                 }
-                std::function<int(int)> root = [&](int v) { return parent[v] == v ? v : parent[v] = root(parent[v]); };
+                auto root = [&parent](int v)
+                {
+                    while (parent[static_cast<std::size_t>(v)] != v)
+                    {
+                        const auto u = static_cast<std::size_t>(v);
+                        parent[u] = parent[static_cast<std::size_t>(parent[u])];
+                        v = parent[u];
+                    }
+                    return v;
+                };
+                auto unite = [&](int a, int b)
+                {
+                    a = root(a);
+                    b = root(b);
+                    if (a == b)
+                    {
+                        return;
+                    }
+                    if (size[static_cast<std::size_t>(a)] < size[static_cast<std::size_t>(b)])
+                    {
+                        std::swap(a, b);
+                    }
+                    parent[static_cast<std::size_t>(b)] = a;
+                    size[static_cast<std::size_t>(a)] += size[static_cast<std::size_t>(b)];
+                };
                 for (const Eigen::Vector3i &t : mesh.triangles)
                 {
-                    parent[root(t[1])] = root(t[0]);
-                    parent[root(t[2])] = root(t[0]);
+                    unite(t[0], t[1]);
+                    unite(t[0], t[2]);
                 }
                 std::map<int, std::size_t> pieceOf;
                 std::vector<MeshPiece> pieces;
@@ -308,6 +336,7 @@ namespace ompl_kef
 
         struct CollisionData::Impl
         {
+            const void *owner{nullptr};  // the CollisionChecker::Impl whose createData() made it
             std::unique_ptr<robots::RobotData> robotData;
             std::vector<fcl::Transform3d, Eigen::aligned_allocator<fcl::Transform3d>> pose;
             std::vector<Eigen::Vector3d> lo, hi;
@@ -395,10 +424,12 @@ namespace ompl_kef
                 }
             }
 
-            // Reach of each joint: link frame origins lie on the axis of the joint that moves them, and the
-            // distance between a link's origin and its parent's does not depend on the other joints, so the sum
-            // of those distances along the chain, plus the geometry's radius about the last frame, bounds the
-            // distance of any moved point from the axis. Evaluated at both bound vectors (prismatic extremes).
+            // Reach of each coordinate. A revolute joint moves a point at most |dtheta| times its distance from
+            // the axis; the origin of the joint's child link lies on the axis, and the distance between a link's
+            // origin and its parent's does not depend on the other joints, so the sum of those distances along
+            // the chain, plus the geometry's radius about the last frame, bounds that distance (evaluated at both
+            // bound vectors: prismatic extremes). A prismatic joint moves every point it carries by exactly |dx|
+            // (1 m per m). A coordinate that also drives mimic joints adds each joint's bound times |multiplier|.
             std::vector<double> radius(static_cast<std::size_t>(links), 0.0);
             for (const PlacedGeometry &g : m.linkShapes)
             {
@@ -425,24 +456,69 @@ namespace ompl_kef
                     }
                 }
             }
-            m.reach = Eigen::VectorXd::Zero(model.dimension());
-            for (unsigned int k = 0; k < model.dimension() && !model.jointLinks().empty(); ++k)
+            // The joints that move links: a KinematicTree lists its moving bodies (planned and mimic joints, with
+            // their type and multiplier); any other model is taken as one revolute joint per coordinate, moving
+            // jointLinks()[k].
+            struct Driver
             {
-                const int moved = model.jointLinks()[k];
-                for (int l = 0; l < links; ++l)
+                unsigned int coordinate;
+                int link;     // the joint's child link
+                double gain;  // |multiplier|
+                bool prismatic;
+            };
+            std::vector<Driver> drivers;
+            if (const auto *tree = dynamic_cast<const robots::KinematicTree *>(&model))
+            {
+                const std::vector<robots::TreeLink> &treeLinks = tree->links();
+                for (std::size_t b = 0; b < tree->bodies().size(); ++b)
+                {
+                    const robots::TreeBody &body = tree->bodies()[b];
+                    if (body.coordinate < 0)
+                    {
+                        continue;
+                    }
+                    // The body's child link: the one of its links whose parent link is on another body.
+                    for (int l = 0; l < links; ++l)
+                    {
+                        const int p = model.linkParents()[static_cast<std::size_t>(l)];
+                        if (treeLinks[static_cast<std::size_t>(l)].body == static_cast<int>(b) &&
+                            (p < 0 || treeLinks[static_cast<std::size_t>(p)].body != static_cast<int>(b)))
+                        {
+                            drivers.push_back(Driver{static_cast<unsigned int>(body.coordinate), l,
+                                                     std::abs(body.multiplier), body.prismatic});
+                            break;
+                        }
+                    }
+                }
+            }
+            else if (!model.jointLinks().empty())
+            {
+                for (unsigned int k = 0; k < model.dimension(); ++k)
+                {
+                    drivers.push_back(Driver{k, model.jointLinks()[k], 1.0, false});
+                }
+            }
+            m.reach = Eigen::VectorXd::Zero(model.dimension());
+            Eigen::VectorXd along(model.dimension());  // per coordinate, the bound for one link
+            for (int l = 0; l < links; ++l)
+            {
+                along.setZero();
+                for (const Driver &j : drivers)
                 {
                     double path = 0.0;
                     int at = l;
-                    while (at >= 0 && at != moved)
+                    while (at >= 0 && at != j.link)
                     {
                         path += hop[static_cast<std::size_t>(at)];
                         at = model.linkParents()[static_cast<std::size_t>(at)];
                     }
-                    if (at == moved)
+                    if (at == j.link)
                     {
-                        m.reach[k] = std::max(m.reach[k], path + radius[static_cast<std::size_t>(l)]);
+                        const double bound = j.prismatic ? 1.0 : path + radius[static_cast<std::size_t>(l)];
+                        along[j.coordinate] += j.gain * bound;
                     }
                 }
+                m.reach = m.reach.cwiseMax(along);
             }
         }
 
@@ -451,12 +527,25 @@ namespace ompl_kef
         std::unique_ptr<CollisionData> CollisionChecker::createData() const
         {
             auto d = std::make_unique<CollisionData::Impl>();
+            d->owner = impl_.get();
             d->robotData = impl_->robot->createData();
             d->pose.resize(impl_->linkShapes.size(), fcl::Transform3d::Identity());
             d->lo.resize(impl_->linkShapes.size());
             d->hi.resize(impl_->linkShapes.size());
             d->request = fcl::CollisionRequestd(1, false);
             return std::unique_ptr<CollisionData>(new CollisionData(std::move(d)));
+        }
+
+        CollisionData::Impl &CollisionChecker::ownData(CollisionData &data) const
+        {
+            if (data.impl_->owner != impl_.get())
+            {
+                // Its buffers are sized for the other checker's shapes: using them would write past their end.
+                throw Exception("collision data",
+                                "made by another CollisionChecker; expected one from this "
+                                "checker's createData() (one per thread)");
+            }
+            return *data.impl_;
         }
 
         namespace
@@ -474,7 +563,7 @@ namespace ompl_kef
                                            CollisionReport *report) const
         {
             const Impl &m = *impl_;
-            CollisionData::Impl &d = *data.impl_;
+            CollisionData::Impl &d = ownData(data);
             CollisionReport found;
             auto hit = [&](CollisionReport r)
             {
@@ -548,7 +637,7 @@ namespace ompl_kef
                 return 0.0;  // isColliding also placed every shape at q
             }
             const Impl &m = *impl_;
-            CollisionData::Impl &d = *data.impl_;
+            CollisionData::Impl &d = ownData(data);
             double best = std::numeric_limits<double>::infinity();
             auto measure = [&](const fcl::CollisionGeometryd *a, const fcl::Transform3d &ta,
                                const fcl::CollisionGeometryd *b, const fcl::Transform3d &tb)
@@ -576,7 +665,7 @@ namespace ompl_kef
                                             int b) const
         {
             const Impl &m = *impl_;
-            CollisionData::Impl &d = *data.impl_;
+            CollisionData::Impl &d = ownData(data);
             const auto &frames = robots::computeLinkFrames(*m.robot, *d.robotData, q);
             for (const PlacedGeometry &ga : m.linkShapes)
             {

@@ -76,6 +76,14 @@ namespace ompl_kef
             }
             TriangleMesh raw;
             collect(scene, scene->mRootNode, aiMatrix4x4(), scale, raw);
+            // Before welding: a NaN key would break the ordering of the map below (and be merged into any vertex).
+            for (const Eigen::Vector3d &v : raw.vertices)
+            {
+                if (!v.allFinite())
+                {
+                    throw Exception(filename, "mesh has a non-finite vertex; expected finite coordinates");
+                }
+            }
             // Weld vertices at the same position: assimp keeps STL's per-face normals apart, so its own joining
             // leaves every triangle on its own, and connectivity (convex pieces) would be lost.
             auto mesh = std::make_shared<TriangleMesh>();
@@ -104,13 +112,6 @@ namespace ompl_kef
             if (mesh->triangles.empty())
             {
                 throw Exception(filename, "mesh has no triangles; expected a surface mesh");
-            }
-            for (const Eigen::Vector3d &v : mesh->vertices)
-            {
-                if (!v.allFinite())
-                {
-                    throw Exception(filename, "mesh has a non-finite vertex");
-                }
             }
             return mesh;
         }

@@ -1,16 +1,17 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/collision/CollisionValidityChecker.h>
-#include <ompl_kef/collision/SceneFile.h>
-#include <ompl_kef/robots/PlanarArm.h>
-
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/CollisionValidityChecker.h>
+#include <ompl_kef/collision/SceneFile.h>
+#include <ompl_kef/robots/KinematicTree.h>
+#include <ompl_kef/robots/PlanarArm.h>
+#include <ompl_kef/robots/UrdfParser.h>
 
+#include <cmath>
 #include <fstream>
 #include <random>
 
@@ -74,6 +75,34 @@ TEST(CollisionChecker, CSpaceObstaclesAndInvalidInput)
                  ompl_kef::Exception);
 }
 
+TEST(CollisionChecker, DataOfAnotherCheckerIsRefused)
+{
+    // The data's buffers are sized for its own checker's shapes: another checker refuses it instead of writing
+    // past their end (here the other checker's arm has three links).
+    const auto planar2 = planar2Checker("");
+    const auto arm3 = std::make_shared<PlanarArm>(
+        "arm3", std::vector<PlanarLink>{{1.0, 2.0, 0.4, 0.1}, {0.8, 1.5, 0.5, 0.05}, {0.6, 0.7, 0.6, 0.0}},
+        Eigen::VectorXd::Constant(3, -3.0), Eigen::VectorXd::Constant(3, 3.0));
+    const CollisionChecker three(arm3, planarArmGeometry(*arm3), parseScene("", "test.yaml", ""));
+    auto own = planar2->createData();
+    auto foreign = three.createData();
+    EXPECT_FALSE(planar2->isColliding(*own, Eigen::Vector2d(M_PI / 2, 0.0)));
+    try
+    {
+        planar2->isColliding(*foreign, Eigen::Vector2d(M_PI / 2, 0.0));
+        FAIL() << "expected a refusal";
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("another CollisionChecker"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(planar2->clearance(*foreign, Eigen::Vector2d(M_PI / 2, 0.0)), ompl_kef::Exception);
+    EXPECT_THROW(planar2->linksCollide(*foreign, Eigen::Vector2d(M_PI / 2, 0.0), 0, 1), ompl_kef::Exception);
+    // A second checker of the same robot and geometry has its own data too.
+    const auto twin = planar2Checker("");
+    EXPECT_THROW(twin->isColliding(*own, Eigen::Vector2d(M_PI / 2, 0.0)), ompl_kef::Exception);
+}
+
 TEST(CollisionChecker, SelfCollisionOfNonAdjacentLinksOnly)
 {
     const auto arm = std::make_shared<PlanarArm>(
@@ -100,6 +129,38 @@ TEST(CollisionChecker, JointReachBoundsTheArm)
     EXPECT_LE(checker->jointReach()[0], 4.2);
     EXPECT_GE(checker->jointReach()[1], 2.05 - 1e-12);
     EXPECT_LE(checker->jointReach()[1], 2.2);
+}
+
+TEST(CollisionChecker, JointReachOfPrismaticAndMimicJoints)
+{
+    // slide (prismatic) carries everything; turn (revolute) carries arm and, 1 m out, finger, which mimics turn
+    // with multiplier 2. A sphere of radius 0.1 on carriage and one on finger.
+    const std::string urdf = R"(<robot name="slider">
+        <link name="base"/><link name="carriage"/><link name="arm"/><link name="finger"/>
+        <joint name="slide" type="prismatic"><parent link="base"/><child link="carriage"/><axis xyz="1 0 0"/>
+            <limit lower="-0.5" upper="0.5" effort="1" velocity="1"/></joint>
+        <joint name="turn" type="revolute"><parent link="carriage"/><child link="arm"/><axis xyz="0 0 1"/>
+            <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+        <joint name="finger_joint" type="revolute"><parent link="arm"/><child link="finger"/>
+            <origin xyz="1 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/><mimic joint="turn" multiplier="2"/>
+            <limit lower="-6" upper="6" effort="1" velocity="1"/></joint>
+    </robot>)";
+    const auto robot =
+        std::make_shared<ompl_kef::robots::KinematicTree>(ompl_kef::robots::parseUrdfString(urdf, "slider.urdf"));
+    ASSERT_EQ(robot->jointNames(), (std::vector<std::string>{"slide", "turn"}));
+    Shape sphere;
+    sphere.type = Shape::Type::SPHERE;
+    sphere.radius = 0.1;
+    RobotGeometry geometry;
+    geometry.shapes.push_back({robot->linkIndex("carriage"), sphere});
+    geometry.shapes.push_back({robot->linkIndex("finger"), sphere});
+    const CollisionChecker checker(robot, geometry, Scene{});
+    // A prismatic joint moves every point by exactly |dx|.
+    EXPECT_DOUBLE_EQ(checker.jointReach()[0], 1.0);
+    // turn moves the finger sphere up to 1 m + 0.1 from its axis, and finger_joint (2 rad per rad of turn) moves
+    // it up to 0.1 from its own: 1.3 m per rad (the bounding radius of a sphere's box is up to sqrt(3) times 0.1).
+    EXPECT_GE(checker.jointReach()[1], 1.3 - 1e-12);
+    EXPECT_LE(checker.jointReach()[1], 1.0 + 3.0 * 0.1 * std::sqrt(3.0) + 1e-12);
 }
 
 TEST(CollisionValidity, OmplAdaptersFindAThinObstacleBetweenValidEnds)
@@ -160,6 +221,25 @@ TEST(AllowedCollisionMatrix, SaveLoadRoundTripAndErrors)
     catch (const ompl_kef::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("unknown link 'link9'"), std::string::npos) << e.what();
+    }
+}
+
+TEST(AllowedCollisionMatrix, ScalarFileIsRefusedNamingTheFile)
+{
+    // A document that is a scalar, not a mapping: an ompl_kef::Exception naming the file, not a YAML::BadSubscript.
+    const auto arm = PlanarArm::paper2Link();
+    AllowedCollisionMatrix acm(*arm);
+    const std::string file = testing::TempDir() + "acm_scalar.yaml";
+    std::ofstream(file) << "just_a_scalar\n";
+    try
+    {
+        acm.load(file);
+        FAIL() << "no exception for " << file;
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("disabled_collisions"), std::string::npos) << e.what();
     }
 }
 

@@ -88,3 +88,21 @@ TEST(TriangleMesh, BadFiles)
     EXPECT_THROW(loadTriangleMesh(writeFile("tet2.obj", TETRAHEDRON_OBJ), Eigen::Vector3d(1, 0, 1)),
                  ompl_kef::Exception);
 }
+
+TEST(TriangleMesh, NonFiniteVertexIsRefusedBeforeWelding)
+{
+    // A NaN vertex must not reach the welding map (NaN breaks its ordering and could be merged into another
+    // vertex): the mesh is refused, naming the file.
+    const std::string path =
+        writeFile("nan_tet.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv nan 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+    try
+    {
+        loadTriangleMesh(path);
+        FAIL() << "no exception for " << path;
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("non-finite vertex"), std::string::npos) << e.what();
+    }
+}

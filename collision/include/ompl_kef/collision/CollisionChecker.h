@@ -72,8 +72,9 @@ namespace ompl_kef
             std::unique_ptr<CollisionData> createData() const;
 
             /** \brief Whether \p q collides (C-space obstacles, then scene, then self-collision); the first
-                contact found goes into \p report when given. Never throws; a non-finite or wrong-size q collides
-                (Kind::INVALID). Joint limits are not this checker's business. */
+                contact found goes into \p report when given. Never throws for any q: a non-finite or wrong-size q
+                collides (Kind::INVALID); throws ompl_kef::Exception only for \p data made by another checker (a
+                programming error). Joint limits are not this checker's business. */
             bool isColliding(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
                              CollisionReport *report = nullptr) const;
 
@@ -96,13 +97,19 @@ namespace ompl_kef
             /** \brief The allowed-collision matrix in use. */
             const AllowedCollisionMatrix &allowedCollisions() const;
 
-            /** \brief For each planned joint k, an upper bound on the distance from joint k's axis of any point
-                of the geometry that joint k moves: a joint step dq moves no point of the robot further than
-                sum_k |dq_k| * reach[k] (revolute joints; prismatic joints are bounded by 1 per metre).
+            /** \brief For each planned joint k, an upper bound on how far a unit step of q[k] moves any point of
+                the robot, so that a joint step dq moves no point further than sum_k |dq_k| * reach[k]. A revolute
+                joint contributes a bound on the distance from its axis of the geometry it moves (m per rad), a
+                prismatic joint exactly 1 (m per m); when q[k] also drives mimic joints, their contributions add,
+                each times |multiplier|. Joint types and mimic joints are read from a robots::KinematicTree; any
+                other RobotModel is taken to have one revolute joint per coordinate, moving jointLinks()[k].
                 Used by the motion validator to choose its resolution. */
             const Eigen::VectorXd &jointReach() const;
 
         private:
+            /** \brief The state of \p data. \throws ompl_kef::Exception when another checker made it. */
+            CollisionData::Impl &ownData(CollisionData &data) const;
+
             struct Impl;
             std::unique_ptr<Impl> impl_;
         };
