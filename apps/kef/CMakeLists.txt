@@ -16,10 +16,7 @@ add_library(kef_cli STATIC
     src/SceneOptions.cpp
     src/TrainCommand.cpp
 )
-# Shipped neural models are found by name (`--model planar2`) in the source tree, then where installed.
-target_compile_definitions(kef_cli PRIVATE
-    KEF_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models"
-    KEF_INSTALLED_MODEL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ompl_kef/models")
+# Shipped neural models are found by name (`--model planar2`) under robots::dataSearchPath(), as the robots.
 target_include_directories(kef_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(kef_cli PUBLIC ompl_kef)
 target_compile_options(kef_cli PRIVATE ${OMPL_KEF_WARNINGS})

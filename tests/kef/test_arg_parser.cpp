@@ -59,6 +59,46 @@ TEST(ArgParser, BadNumbersAndVectors)
     EXPECT_THROW(kef::parseVector("1,2,inf", "--q"), UsageError);
     EXPECT_THROW(kef::parseNumber("1.5x", "--q"), UsageError);
     EXPECT_DOUBLE_EQ(kef::parseNumber("+2.5", "--q"), 2.5);
+    EXPECT_DOUBLE_EQ(kef::parseNumber("-2.5", "--q"), -2.5);
+    // One sign only: "+-1" is not -1.
+    for (const std::string text : {"+-1", "++1", "+", "-+1", "--1", " 1", "1 "})
+    {
+        EXPECT_THROW(kef::parseNumber(text, "--q"), UsageError) << text;
+    }
+    try
+    {
+        kef::parseNumber("+-1", "--time");
+        ADD_FAILURE() << "+-1 parsed";
+    }
+    catch (const UsageError &e)
+    {
+        EXPECT_EQ(std::string(e.what()), "--time: '+-1' is not a finite number");
+    }
+}
+
+TEST(ArgParser, TimeOptionsAreCappedAtAMillionSeconds)
+{
+    const auto time = [](const std::string &text, bool allowZero) {
+        return kef::timeOption(ParsedArgs({"--robot", "x", "--time", text}, SPECS), "time", allowZero);
+    };
+    EXPECT_DOUBLE_EQ(time("0.5", false), 0.5);
+    EXPECT_DOUBLE_EQ(time("1e6", false), kef::MAX_TIME_SECONDS);
+    EXPECT_DOUBLE_EQ(time("0", true), 0.0);
+    for (const std::string text : {"0", "-1", "1000000.5", "1e10", "9.3e9"})
+    {
+        EXPECT_THROW(time(text, false), UsageError) << text;
+    }
+    EXPECT_THROW(time("-1", true), UsageError);
+    EXPECT_THROW(time("2e6", true), UsageError);
+    try
+    {
+        time("1e10", false);
+        ADD_FAILURE() << "1e10 accepted";
+    }
+    catch (const UsageError &e)
+    {
+        EXPECT_EQ(std::string(e.what()), "--time 1e10: expected a positive number of seconds, at most 1000000");
+    }
 }
 
 TEST(ArgParser, HelpListsEveryOption)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <regex>
@@ -176,6 +177,79 @@ TEST(KefBench, SuiteBadInput)
     EXPECT_EQ(kefRun({"bench", "planar2_free", "--out", file, "--time", "0.01"}).status, 2);
 }
 
+TEST(KefBench, OptionsOfAnotherSuiteAreRefused)
+{
+    const std::string dir = testing::TempDir() + "kef_bench_other_suite";
+    std::filesystem::remove_all(dir);
+    // The planner suites fix their robot, scene and queries: the collision suite's options are refused by name.
+    const std::vector<std::vector<std::string>> collisionOnly = {
+        {"--robot", "franka"},  {"--joints", "joint1"}, {"--tip", "link2"}, {"--armature", "0.1"},
+        {"--lock", "joint1=0"}, {"--scene", "s.yaml"},  {"--samples", "10"}};
+    for (const auto &option : collisionOnly)
+    {
+        kef_test::expectUsageError(
+            {"bench", "planar2_free", option[0], option[1], "--out", dir},
+            option[0] + ": does not apply to suite 'planar2_free'; it is an option of 'kef bench collision'");
+    }
+    // The collision suite runs no planner.
+    const std::vector<std::vector<std::string>> plannerOnly = {
+        {"--runs", "2"},
+        {"--time", "5"},
+        {"--out", dir},
+        {"--planners", "RRTstar"},
+        {"--objectives", "length"},
+        {"--heuristics", "field"},
+        {"--queries", "1"},
+        {"--field-grid", "101"},
+        {"--reference-grid", "0"},
+        {"--refine", "1"},
+        {"--model", "planar2"},
+    };
+    for (const auto &option : plannerOnly)
+    {
+        kef_test::expectUsageError(
+            {"bench", "collision", "--robot", "planar2", option[0], option[1]},
+            option[0] + ": does not apply to suite 'collision'; it is an option of the planner suites");
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir));
+    // --seed and --json belong to both.
+    EXPECT_EQ(kefRun({"bench", "collision", "--robot", "planar2", "--samples", "10", "--seed", "3", "--json"}).status,
+              0);
+}
+
+TEST(KefBench, TimeBudgetsAreCapped)
+{
+    const std::string dir = testing::TempDir() + "kef_bench_time_cap";
+    std::filesystem::remove_all(dir);
+    kef_test::expectUsageError({"bench", "planar2_free", "--time", "1e10", "--out", dir},
+                               "--time 1e10: expected a positive number of seconds, at most 1000000");
+    kef_test::expectUsageError({"bench", "planar2_free", "--refine", "2e6", "--out", dir},
+                               "--refine 2e6: expected a number of seconds in [0, 1000000]");
+    EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+TEST(KefBench, MissingStatisticsScriptIsReportedBeforeTheRun)
+{
+    const std::string dir = testing::TempDir() + "kef_bench_no_statistics";
+    std::filesystem::remove_all(dir);
+    const char *previous = std::getenv("OMPL_BENCHMARK_STATISTICS");
+    const std::string saved = previous ? previous : "";
+    setenv("OMPL_BENCHMARK_STATISTICS", "/nonexistent/ompl_benchmark_statistics", 1);
+    // A short run if the check came after it; it must come before, so that nothing is run or written.
+    kef_test::expectUsageError({"bench", "planar2_free", "--planners", "RRTstar", "--objectives", "length", "--time",
+                                "0.05", "--reference-grid", "0", "--out", dir},
+                               "OMPL_BENCHMARK_STATISTICS '/nonexistent/ompl_benchmark_statistics': no such file");
+    if (previous)
+    {
+        setenv("OMPL_BENCHMARK_STATISTICS", saved.c_str(), 1);
+    }
+    else
+    {
+        unsetenv("OMPL_BENCHMARK_STATISTICS");
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
 TEST(KefBench, SuiteWithANeuralField)
 {
     if (!std::filesystem::exists("/usr/bin/ompl_benchmark_statistics"))
@@ -187,9 +261,10 @@ TEST(KefBench, SuiteWithANeuralField)
     const std::string dir = testing::TempDir() + "kef_bench_neural";
     std::ostringstream progressLines;
     std::streambuf *cerrBuffer = std::cerr.rdbuf(progressLines.rdbuf());
-    const KefRun r = kefRun({"bench", "planar2_free", "--model", OMPL_KEF_SOURCE_DIR "/models/planar2.kefnn",
-                             "--planners", "KEF,BITstar", "--objectives", "energy", "--heuristics", "field", "--runs",
-                             "1", "--time", "0.2", "--reference-grid", "0", "--out", dir, "--json"});
+    // The model by name, as `kef plan --model planar2` finds it (under the data folders).
+    const KefRun r = kefRun({"bench", "planar2_free", "--model", "planar2", "--planners", "KEF,BITstar", "--objectives",
+                             "energy", "--heuristics", "field", "--runs", "1", "--time", "0.2", "--reference-grid", "0",
+                             "--out", dir, "--json"});
     std::cerr.rdbuf(cerrBuffer);
     ASSERT_EQ(r.status, 0) << r.err;
     const std::regex kef(

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <ompl_kef/io/PathCsv.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -119,6 +120,17 @@ TEST(KefField, BadInputIsOneLineAndStatus2)
     kef_test::expectUsageError(with({"--source", "0,0", "--grid", "1"}), "--grid");
     kef_test::expectUsageError(with({"--source", "0,0", "--grid", "10,x"}), "--grid");
     kef_test::expectUsageError(with({"--source", "0,0", "--grid", "10,10,10"}), "--grid");
+    // Empty entries, spaces and signs are refused, not dropped or skipped.
+    for (const std::string grid : {"201,", "101,101,", ",101", "101,,101", ""})
+    {
+        kef_test::expectUsageError(with({"--source", "0,0", "--grid", grid}),
+                                   "--grid: empty entry in '" + grid + "'; expected node counts separated by commas");
+    }
+    for (const std::string grid : {" 101", "101 ", "+101", "-101", "1e2", "0x65"})
+    {
+        kef_test::expectUsageError(with({"--source", "0,0", "--grid", "21," + grid}),
+                                   "--grid: '" + grid + "' is not a node count; expected an integer in 2..100000000");
+    }
     kef_test::expectUsageError(with({"--source", "0,0", "--order", "3"}), "--order");
     kef_test::expectUsageError(with({"--source", "0,0", "--factor", "some"}), "--factor");
     kef_test::expectUsageError(with({"--source", "0,0", "--grid", "40000"}), "MiB");  // refused before allocating
@@ -129,6 +141,13 @@ TEST(KefField, BadInputIsOneLineAndStatus2)
     kef_test::expectUsageError(with({"--source", "0,0", "--geodesic", "9,0"}), "outside the joint box");
     kef_test::expectUsageError(with({"--source", "0,0", "--grid", "21", "--path-out", testing::TempDir() + "p.csv"}),
                                "--path-out needs --geodesic");
+    // Reported before the solve, and before --out is written.
+    const std::string fieldOut = testing::TempDir() + "kef_field_not_written.csv";
+    std::filesystem::remove(fieldOut);
+    kef_test::expectUsageError(
+        with({"--source", "0,0", "--grid", "401", "--out", fieldOut, "--path-out", testing::TempDir() + "p.csv"}),
+        "--path-out needs --geodesic");
+    EXPECT_FALSE(std::filesystem::exists(fieldOut));
     kef_test::expectUsageError(with({"--source", "0,0", "--scene", testing::TempDir() + "missing.yaml"}),
                                "missing.yaml");
     kef_test::expectUsageError(with({"--source", "0,0", "--query", testing::TempDir() + "missing.csv"}), "missing.csv");

@@ -186,6 +186,27 @@ TEST(KefNeuralField, FieldWithModelIsTheNeuralField)
     EXPECT_EQ(field.out, neural.out);
 }
 
+TEST(KefNeuralField, ModelNamesAreFoundUnderTheDataDirectoryOverride)
+{
+    // `--model NAME` looks in the same data folders as the robots: $OMPL_KEF_DATA_DIR first.
+    const std::string dir = testing::TempDir() + "kef_model_override";
+    ASSERT_EQ(std::system(("mkdir -p '" + dir + "/models'").c_str()), 0);
+    {
+        std::ifstream src(SHIPPED_PLANAR2, std::ios::binary);
+        std::ofstream(dir + "/models/planar2_copy.kefnn", std::ios::binary) << src.rdbuf();
+    }
+    const std::vector<std::string> args = {"neural-field", "--model", "planar2_copy", "--start=-0.5,-0.8",
+                                           "--goal",       "2.5,2.0", "--json"};
+    ASSERT_EQ(setenv("OMPL_KEF_DATA_DIR", dir.c_str(), 1), 0);
+    const KefRun found = kefRun(args);
+    unsetenv("OMPL_KEF_DATA_DIR");
+    EXPECT_EQ(found.status, 0) << found.err;
+    EXPECT_NE(found.out.find("\"metric_length\""), std::string::npos) << found.out;
+    const KefRun missing = kefRun(args);
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_NE(missing.err.find("planar2_copy"), std::string::npos) << missing.err;
+}
+
 TEST(KefNeuralField, BadInputs)
 {
     kef_test::expectUsageError({"neural-field", "--model", "/nonexistent/m.kefnn", "--start", "0,0", "--goal", "1,1"},
@@ -225,6 +246,39 @@ TEST(KefNeuralEval, PrintsOneJsonObjectOfFigures)
     kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--geodesic-pairs", "1.5"}, "--geodesic-pairs");
     kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--geodesic-pairs", "1", "--geodesic-margin", "4"},
                                "--geodesic-margin: larger than half the range of joint 0");
+}
+
+TEST(KefNeuralEval, CountsAndTheSeedAreIntegersEachNamedInItsOwnError)
+{
+    // Checked before the model is loaded: a model that does not exist is not reached.
+    const std::vector<std::array<std::string, 3>> bad = {
+        {"--seed", "-1", "--seed: expected an integer in 0..9007199254740991, got '-1'"},
+        {"--seed", "1e20", "--seed: expected an integer in 0..9007199254740991, got '1e20'"},
+        {"--seed", "1.5", "--seed: expected an integer in 0..9007199254740991, got '1.5'"},
+        {"--seed", "9007199254740992", "--seed: expected an integer in 0..9007199254740991"},
+        {"--pairs", "2.5", "--pairs: expected an integer in 0..1000000, got '2.5'"},
+        {"--pairs", "2000000", "--pairs: expected an integer in 0..1000000"},
+        {"--residual-pairs", "2.5", "--residual-pairs: expected an integer in 1..100000000, got '2.5'"},
+        {"--residual-pairs", "0", "--residual-pairs: expected an integer in 1..100000000"},
+        {"--segments", "2.5", "--segments: expected an integer in 2..4096, got '2.5'"},
+        {"--segments", "1", "--segments: expected an integer in 2..4096"},
+        {"--fm-sources", "0.5", "--fm-sources: expected an integer in 0..10000"},
+        {"--fm-targets", "1.5", "--fm-targets: expected an integer in 1..1000000"},
+        {"--fm-grid", "101.5", "--fm-grid: expected an integer in 11..4001"},
+        {"--margin", "-0.1", "--margin: expected a number >= 0 (rad), got '-0.1'"},
+        {"--geodesic-margin", "-1", "--geodesic-margin: expected a number >= 0 (rad)"},
+    };
+    for (const auto &[option, value, needle] : bad)
+    {
+        kef_test::expectUsageError({"neural-eval", "--model", temp("no_such_model.kefnn"), option, value}, needle);
+    }
+    // Each error names its own option only.
+    const KefRun segments = kefRun({"neural-eval", "--model", "planar2", "--segments", "2.5"});
+    EXPECT_EQ(segments.status, 2);
+    EXPECT_EQ(segments.err.find("--pairs"), std::string::npos) << segments.err;
+    EXPECT_EQ(segments.err.find("--margin"), std::string::npos) << segments.err;
+    kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--margin", "4"},
+                               "--margin: larger than half the range of joint 0");
 }
 
 TEST(KefNeuralEval, ScoresTheGradientAgainstTheDiscreteGeodesicsDirection)

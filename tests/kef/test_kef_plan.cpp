@@ -79,7 +79,7 @@ TEST(KefPlan, BadInputIsOneLineAndStatusTwo)
     expectBadPlan({"--time", "-1"}, "--time");
     expectBadPlan({"--time", "nan"}, "time");
     expectBadPlan({"--field-scale", "0"}, "field-scale");
-    expectBadPlan({"--heuristic", "field", "--field-scale", "1.5"}, "scale");
+    expectBadPlan({"--heuristic", "field", "--field-scale", "1.5"}, "--field-scale 1.5: expected a scale in (0, 1]");
     expectBadPlan({"--scene", "/nonexistent/scene.yaml"}, "/nonexistent/scene.yaml");
     const KefRun dim = kefRun({"plan", "--robot", "planar2", "--start", "0,0,0", "--goal", "1,1"});
     EXPECT_EQ(dim.status, 2);
@@ -107,6 +107,32 @@ TEST(KefPlan, BadInputIsOneLineAndStatusTwo)
     const KefRun help = kefRun({"plan", "--help"});
     EXPECT_EQ(help.status, 0);
     EXPECT_NE(help.out.find("--heuristic"), std::string::npos);
+}
+
+TEST(KefPlan, OptionsAreCheckedBeforePlanning)
+{
+    // kef plan's own heuristic list, neural included.
+    expectBadPlan({"--heuristic", "bogus"}, "--heuristic 'bogus': unknown; expected none, admissible, field or neural");
+    // Time budgets above 10^6 s (OMPL's nanosecond count overflows above about 9.2e9 s).
+    expectBadPlan({"--time", "1e10"}, "--time 1e10: expected a positive number of seconds, at most 1000000");
+    // Checked whatever the heuristic and whether or not --refine is given, and before the start and goal are (a
+    // goal outside the joint bounds would be reported first otherwise).
+    const auto outsideGoal = [](std::vector<std::string> extra)
+    {
+        std::vector<std::string> a = {"plan", "--robot", "planar2", "--start=-0.5,-0.8", "--goal", "4,1"};
+        a.insert(a.end(), extra.begin(), extra.end());
+        return a;
+    };
+    kef_test::expectUsageError(outsideGoal({"--time", "1000000"}), "outside its bounds");  // the cap is accepted
+    kef_test::expectUsageError(outsideGoal({"--refine-time", "0"}),
+                               "--refine-time 0: expected a positive number of seconds, at most 1000000");
+    kef_test::expectUsageError(outsideGoal({"--refine", "--refine-time", "2e6"}), "--refine-time 2e6");
+    kef_test::expectUsageError(outsideGoal({"--field-seeds", "start"}),
+                               "--field-seeds start: expected goal or goal,start");
+    kef_test::expectUsageError(outsideGoal({"--heuristic", "field", "--field-scale", "5"}),
+                               "--field-scale 5: expected a scale in (0, 1]");
+    kef_test::expectUsageError(outsideGoal({"--heuristic", "neural", "--model", "planar2", "--field-scale", "2"}),
+                               "--field-scale 2: expected a scale in (0, 1]");
 }
 
 TEST(KefPlan, NeuralHeuristicAndKefOnTheShippedModel)

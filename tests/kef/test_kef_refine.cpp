@@ -78,6 +78,8 @@ TEST(KefRefine, BadPathsAreOneLineAndStatusTwo)
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", single}, single);
     kef_test::expectUsageError({"refine", "--robot", "planar2"}, "--path");
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", through, "--time", "0"}, "--time");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", through, "--time", "1e10"},
+                               "--time 1e10: expected a positive number of seconds, at most 1000000");
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--random-pairs", "0"}, "--random-pairs");
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--random-pairs", "2", "--margin", "4"}, "--margin");
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--random-pairs", "2", "--path", through},

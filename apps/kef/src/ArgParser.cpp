@@ -101,15 +101,47 @@ namespace kef
 
     double parseNumber(const std::string &text, const std::string &what)
     {
-        const char *begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+        const bool plus = !text.empty() && text[0] == '+';
+        const char *begin = text.data() + (plus ? 1 : 0);
         const char *end = text.data() + text.size();
         double value = 0.0;
         const auto r = std::from_chars(begin, end, value);
-        if (text.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(value))
+        // from_chars takes a leading '-' but no '+': one '+' is skipped above, and a second sign after it
+        // ("+-1") is refused rather than read as -1.
+        const bool secondSign = plus && text.size() > 1 && (text[1] == '-' || text[1] == '+');
+        if (text.empty() || secondSign || r.ec != std::errc() || r.ptr != end || !std::isfinite(value))
         {
             throw UsageError(what + ": '" + text + "' is not a finite number");
         }
         return value;
+    }
+
+    std::uint64_t integerOption(const ParsedArgs &args, const std::string &name, std::uint64_t lo, std::uint64_t hi)
+    {
+        const double v = args.number(name);
+        if (!(v >= static_cast<double>(lo) && v <= static_cast<double>(hi) && std::floor(v) == v))
+        {
+            throw UsageError("--" + name + ": expected an integer in " + std::to_string(lo) + ".." +
+                             std::to_string(hi) + ", got '" + args.value(name) + "'");
+        }
+        return static_cast<std::uint64_t>(v);
+    }
+
+    unsigned int countOption(const ParsedArgs &args, const std::string &name, unsigned int lo, unsigned int hi)
+    {
+        return static_cast<unsigned int>(integerOption(args, name, lo, hi));
+    }
+
+    double timeOption(const ParsedArgs &args, const std::string &name, bool allowZero)
+    {
+        const double v = args.number(name);
+        if (!((allowZero ? v >= 0.0 : v > 0.0) && v <= MAX_TIME_SECONDS))
+        {
+            throw UsageError("--" + name + " " + args.value(name) + ": expected " +
+                             (allowZero ? "a number of seconds in [0, " : "a positive number of seconds, at most ") +
+                             std::to_string(static_cast<long>(MAX_TIME_SECONDS)) + (allowZero ? "]" : ""));
+        }
+        return v;
     }
 
     Eigen::VectorXd parseVector(const std::string &text, const std::string &what)

@@ -4,6 +4,7 @@
 #define OMPL_KEF_KEF_ARG_PARSER_H
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -70,6 +71,22 @@ namespace kef
 
     /** \brief Parses a finite double; \throws UsageError "what: 'text' is not a finite number". */
     double parseNumber(const std::string &text, const std::string &what);
+
+    /** \brief The option \p name as an integer in lo..hi (hi at most 2^53 - 1, so that every value is read
+        exactly). \throws UsageError "--name: expected an integer in lo..hi, got 'text'". */
+    std::uint64_t integerOption(const ParsedArgs &args, const std::string &name, std::uint64_t lo, std::uint64_t hi);
+
+    /** \brief integerOption() of a count below 2^32. */
+    unsigned int countOption(const ParsedArgs &args, const std::string &name, unsigned int lo, unsigned int hi);
+
+    /** \brief The largest time budget a `kef` option takes, in seconds (about 11.6 days). OMPL 1.5's
+        ompl::time::seconds() turns a duration into a 64-bit count of nanoseconds, which overflows above about
+        9.2e9 s; this cap keeps every --time well inside it. */
+    constexpr double MAX_TIME_SECONDS = 1e6;
+
+    /** \brief The option \p name as a time budget: seconds in (0, MAX_TIME_SECONDS], or [0, MAX_TIME_SECONDS]
+        with \p allowZero. \throws UsageError "--name text: expected a positive number of seconds, at most 1000000". */
+    double timeOption(const ParsedArgs &args, const std::string &name, bool allowZero = false);
 
     /** \brief Parses comma-separated finite doubles; \throws UsageError naming \p what and the entry. */
     Eigen::VectorXd parseVector(const std::string &text, const std::string &what);

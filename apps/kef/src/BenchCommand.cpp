@@ -20,6 +20,7 @@
 
 #include "Command.h"
 #include "Json.h"
+#include "NeuralModels.h"
 #include "RobotOptions.h"
 #include "SceneOptions.h"
 
@@ -102,17 +103,6 @@ namespace kef
             return out;
         }
 
-        unsigned int integerOption(const ParsedArgs &args, const std::string &name, unsigned int lo, unsigned int hi)
-        {
-            const double v = args.number(name);
-            if (!(v >= lo && v <= hi) || v != std::floor(v))
-            {
-                throw UsageError("--" + name + " " + args.value(name) + ": expected an integer in [" +
-                                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
-            }
-            return static_cast<unsigned int>(v);
-        }
-
         double median(std::vector<double> v)
         {
             v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
@@ -147,11 +137,18 @@ namespace kef
         }
 
         /** The ompl_benchmark_statistics script (Debian's ompl-demos): $OMPL_BENCHMARK_STATISTICS, else
-            /usr/bin/ompl_benchmark_statistics, else the one on PATH. Empty when none is found. */
+            /usr/bin/ompl_benchmark_statistics, else the one on PATH.
+            \throws ompl_kef::Exception when there is none (looked up before a suite runs, not after). */
         std::string statisticsScript()
         {
             if (const char *env = std::getenv("OMPL_BENCHMARK_STATISTICS"))
             {
+                if (!std::filesystem::exists(env))
+                {
+                    throw ompl_kef::Exception("OMPL_BENCHMARK_STATISTICS '" + std::string(env) + "'",
+                                              "no such file; expected the path of ompl_benchmark_statistics (Debian "
+                                              "package ompl-demos), or the variable unset");
+                }
                 return env;
             }
             if (std::filesystem::exists("/usr/bin/ompl_benchmark_statistics"))
@@ -171,7 +168,42 @@ namespace kef
                     }
                 }
             }
-            return "";
+            throw ompl_kef::Exception("ompl_benchmark_statistics",
+                                      "not found in /usr/bin or on PATH; expected it installed (Debian package "
+                                      "ompl-demos) or OMPL_BENCHMARK_STATISTICS set to its path, to turn "
+                                      "SUITE.log into SUITE.db");
+        }
+
+        /** The options of `kef bench collision` alone: the robot options, --scene and --samples. */
+        std::vector<std::string> collisionOnlyOptions()
+        {
+            std::vector<std::string> names;
+            for (const OptionSpec &s : robotOptionSpecs())
+            {
+                names.push_back(s.name);
+            }
+            names.push_back(sceneOptionSpec().name);
+            names.push_back("samples");
+            return names;
+        }
+
+        /** The options of the planner suites alone. */
+        const std::vector<std::string> PLANNER_SUITE_OPTIONS = {"runs",           "time",       "out",     "planners",
+                                                                "objectives",     "heuristics", "queries", "field-grid",
+                                                                "reference-grid", "refine",     "model"};
+
+        /** \throws UsageError naming the first of \p names given in \p args: it does not apply to \p suite. */
+        void rejectOptions(const ParsedArgs &args, const std::vector<std::string> &names, const std::string &suite,
+                           const std::string &whose)
+        {
+            for (const std::string &name : names)
+            {
+                if (args.has(name))
+                {
+                    throw UsageError("--" + name + ": does not apply to suite '" + suite + "'; it is an option of " +
+                                     whose);
+                }
+            }
         }
 
         /** `kef bench SUITE`: an OMPL benchmark suite, its log and SQLite database. */
@@ -179,12 +211,8 @@ namespace kef
         {
             namespace kg = ompl_kef::geometric;
             kg::BenchmarkSuiteOptions options;
-            options.runs = integerOption(args, "runs", 1, 100000);
-            options.time = args.number("time");
-            if (!(options.time > 0.0) || !std::isfinite(options.time))
-            {
-                throw UsageError("--time " + args.value("time") + ": expected a positive number of seconds");
-            }
+            options.runs = countOption(args, "runs", 1, 100000);
+            options.time = timeOption(args, "time");
             options.planners = splitList(args.value("planners"));
             options.objectives = splitList(args.value("objectives"));
             options.heuristics = splitList(args.value("heuristics"));
@@ -192,9 +220,9 @@ namespace kef
             {
                 throw UsageError("--planners, --objectives and --heuristics: expected comma-separated names");
             }
-            options.maxQueries = integerOption(args, "queries", 0, 100000);
-            options.fieldGrid = integerOption(args, "field-grid", 3, 2001);
-            const unsigned int referenceGrid = integerOption(args, "reference-grid", 0, 4001);
+            options.maxQueries = countOption(args, "queries", 0, 100000);
+            options.fieldGrid = countOption(args, "field-grid", 3, 2001);
+            const unsigned int referenceGrid = countOption(args, "reference-grid", 0, 4001);
             if (referenceGrid > 0 && referenceGrid < 3)
             {
                 throw UsageError("--reference-grid " + args.value("reference-grid") + ": expected 0 or at least 3");
@@ -202,18 +230,19 @@ namespace kef
             options.referenceGrid = referenceGrid;
             if (args.has("model"))
             {
-                options.neuralModel = args.value("model");
-                if (!std::filesystem::exists(options.neuralModel))
-                {
-                    throw UsageError("--model " + options.neuralModel + ": no such file");
-                }
+                options.neuralModel = neuralModelPath(args.value("model"));  // a file or a shipped model's name
             }
-            options.refine = args.number("refine");
-            if (!(options.refine >= 0.0) || !std::isfinite(options.refine))
+            options.refine = timeOption(args, "refine", true);
+            const unsigned int seed = countOption(args, "seed", 1, 4294967295u);
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+            ompl::RNG::setSeed(seed);
+            const kg::BenchmarkSuite suite = kg::benchmarkSuite(name);
             {
-                throw UsageError("--refine " + args.value("refine") + ": expected seconds >= 0");
+                std::vector<std::string> skipped;
+                kg::benchmarkConfigurations(suite, options, skipped);  // unknown planner, objective or heuristic
             }
-            const unsigned int seed = integerOption(args, "seed", 1, 4294967295u);
+            // Looked up now: a missing script is reported before the (possibly long) run, not after it.
+            const std::string script = statisticsScript();
             const std::filesystem::path dir(args.value("out"));
             std::error_code ec;
             std::filesystem::create_directories(dir, ec);
@@ -224,21 +253,11 @@ namespace kef
             const std::string logFile = (dir / (name + ".log")).string();
             const std::string dbFile = (dir / (name + ".db")).string();
 
-            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-            ompl::RNG::setSeed(seed);
-            const kg::BenchmarkSuite suite = kg::benchmarkSuite(name);
             const auto t0 = std::chrono::steady_clock::now();
             options.progress = [](const std::string &line) { std::cerr << line << std::endl; };
             const kg::BenchmarkSuiteResult result = kg::runBenchmarkSuite(suite, options);
             kg::writeBenchmarkLog(result, logFile);
 
-            const std::string script = statisticsScript();
-            if (script.empty())
-            {
-                throw ompl_kef::Exception(
-                    "ompl_benchmark_statistics",
-                    "not found (Debian package ompl-demos); the log " + logFile + " is written, the database is not");
-            }
             std::filesystem::remove(dbFile, ec);
             const std::string command =
                 shellQuoted(script) + " " + shellQuoted(logFile) + " -d " + shellQuoted(dbFile) + " 1>&2";
@@ -370,7 +389,7 @@ namespace kef
         c.options.push_back({"samples", "N", "collision: random configurations", false, "10000"});
         c.options.push_back({"seed", "N", "random seed", false, "1"});
         c.options.push_back({"runs", "N", "planner suites: runs per query and configuration", false, "1"});
-        c.options.push_back({"time", "SECONDS", "planner suites: planning time per run", false, "1"});
+        c.options.push_back({"time", "SECONDS", "planner suites: planning time per run (at most 1000000)", false, "1"});
         c.options.push_back({"out", "DIR", "planner suites: folder of SUITE.log and SUITE.db", false, "results"});
         c.options.push_back({"planners", "LIST", "planner suites: planners", false,
                              "RRTstar,InformedRRTstar,BITstar,ABITstar,AITstar,KEF"});
@@ -411,6 +430,7 @@ namespace kef
             const std::string suite = args.value("suite");
             if (suite == "collision")
             {
+                rejectOptions(args, PLANNER_SUITE_OPTIONS, suite, "the planner suites");
                 if (!args.has("robot"))
                 {
                     throw UsageError("missing required option --robot NAME|FILE");
@@ -420,6 +440,8 @@ namespace kef
             const auto suites = ompl_kef::geometric::benchmarkSuiteNames();
             if (std::find(suites.begin(), suites.end(), suite) != suites.end())
             {
+                // A planner suite fixes its robot, scene and queries.
+                rejectOptions(args, collisionOnlyOptions(), suite, "'kef bench collision'");
                 return benchSuite(suite, args, out);
             }
             std::string names;

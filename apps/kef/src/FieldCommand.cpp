@@ -10,45 +10,51 @@
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <fstream>
 #include <functional>
 #include <iomanip>
 #include <ostream>
-#include <sstream>
 
 #include "Command.h"
-#include "SceneOptions.h"
 #include "Json.h"
 #include "RobotOptions.h"
+#include "SceneOptions.h"
 
 namespace kef
 {
     namespace
     {
-        /** --grid N (every axis) or N1,N2[,N3]: integers >= 2. */
+        /** --grid N (every axis) or N1,N2[,N3]: integers in 2..10^8, digits only (no sign, space or empty entry). */
         std::vector<unsigned int> parseGrid(const std::string &text, unsigned int dimension)
         {
             std::vector<unsigned int> counts;
-            std::stringstream in(text);
-            std::string item;
-            while (std::getline(in, item, ','))
+            std::size_t start = 0;
+            while (true)
             {
-                std::size_t used = 0;
+                const std::size_t comma = text.find(',', start);
+                const std::string item =
+                    text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+                if (item.empty())
+                {
+                    throw UsageError("--grid: empty entry in '" + text + "'; expected node counts separated by commas");
+                }
+                const bool digits =
+                    std::all_of(item.begin(), item.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
                 unsigned long n = 0;
-                try
+                const auto r = std::from_chars(item.data(), item.data() + item.size(), n);
+                if (!digits || r.ec != std::errc() || r.ptr != item.data() + item.size() || n < 2 || n > 100000000ul)
                 {
-                    n = std::stoul(item, &used);
-                }
-                catch (const std::exception &)
-                {
-                    used = 0;
-                }
-                if (used == 0 || used != item.size() || n < 2 || n > 100000000ul || item[0] == '-' || item[0] == '+')
-                {
-                    throw UsageError("--grid: '" + item + "' is not a node count; expected an integer >= 2");
+                    throw UsageError("--grid: '" + item + "' is not a node count; expected an integer in 2..100000000");
                 }
                 counts.push_back(static_cast<unsigned int>(n));
+                if (comma == std::string::npos)
+                {
+                    break;
+                }
+                start = comma + 1;
             }
             if (counts.size() == 1)
             {
@@ -119,6 +125,10 @@ namespace kef
         c.run = [](const ParsedArgs &args, std::ostream &out)
         {
             using namespace ompl_kef;
+            if (args.has("path-out") && !args.has("geodesic"))
+            {
+                throw UsageError("--path-out needs --geodesic");  // before the solve and before --out is written
+            }
             const auto robot = loadRobotFromArgs(args);
             const unsigned int dim = robot->dimension();
             if (dim != 2 && dim != 3)
@@ -220,10 +230,6 @@ namespace kef
             }
             if (args.has("path-out"))
             {
-                if (!goal)
-                {
-                    throw UsageError("--path-out needs --geodesic");
-                }
                 std::ofstream pathFile(args.value("path-out"));
                 if (!pathFile)
                 {

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <iomanip>
 #include <iostream>
 #include <ostream>
@@ -54,6 +55,20 @@ namespace kef
             out.push_back(path.back());
             return out;
         }
+
+        /** The option \p name as a distance from the joint limits: a number >= 0 (radians). */
+        double marginOption(const ParsedArgs &args, const std::string &name)
+        {
+            const double v = args.number(name);
+            if (!(v >= 0.0))
+            {
+                throw UsageError("--" + name + ": expected a number >= 0 (rad), got '" + args.value(name) + "'");
+            }
+            return v;
+        }
+
+        /** Seeds up to 2^53 - 1: every one of them is read exactly from its decimal text. */
+        constexpr std::uint64_t MAX_SEED = (std::uint64_t{1} << 53) - 1;
 
         double mean(const std::vector<double> &v)
         {
@@ -140,49 +155,17 @@ namespace kef
         };
         c.run = [](const ParsedArgs &args, std::ostream &out)
         {
-            const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("model"));
-            const auto &field = *loaded.model.field;
-            const auto &robot = *loaded.robot;
-            const double pairsArg = args.number("pairs"), residualArg = args.number("residual-pairs");
-            const double segmentsArg = args.number("segments"), margin = args.number("margin");
-            if (!(pairsArg >= 0 && pairsArg <= 1e6) || !(residualArg >= 1 && residualArg <= 1e8) ||
-                !(segmentsArg >= 2 && segmentsArg <= 4096) || !(margin >= 0.0))
-            {
-                throw UsageError(
-                    "--pairs: expected a count in 0..1e6; --residual-pairs, --segments: positive counts; --margin >= "
-                    "0");
-            }
-            const unsigned int n = robot.dimension();
-            const double geodesicArg = args.number("geodesic-pairs"), geodesicMargin = args.number("geodesic-margin");
-            if (!(geodesicArg >= 0 && geodesicArg <= 1e5 && std::floor(geodesicArg) == geodesicArg) ||
-                !(geodesicMargin >= 0.0))
-            {
-                throw UsageError("--geodesic-pairs: expected a count in 0..100000; --geodesic-margin: >= 0");
-            }
-            const unsigned int G = static_cast<unsigned int>(geodesicArg);
-            for (unsigned int i = 0; i < n && G > 0; ++i)
-            {
-                if (!(robot.lowerBounds()[i] + geodesicMargin < robot.upperBounds()[i] - geodesicMargin))
-                {
-                    throw UsageError("--geodesic-margin: larger than half the range of joint " + std::to_string(i));
-                }
-            }
-            // Every option is checked before the first pair is scored.
-            const double fmSourcesArg = args.number("fm-sources"), fmTargetsArg = args.number("fm-targets");
-            const double fmGridArg = args.number("fm-grid");
-            if (!(fmSourcesArg >= 0 && fmSourcesArg <= 1e4 && std::floor(fmSourcesArg) == fmSourcesArg) ||
-                !(fmTargetsArg >= 1 && fmTargetsArg <= 1e6 && std::floor(fmTargetsArg) == fmTargetsArg) ||
-                !(fmGridArg >= 11 && fmGridArg <= 4001 && std::floor(fmGridArg) == fmGridArg))
-            {
-                throw UsageError(
-                    "--fm-sources: expected a count in 0..10000; --fm-targets: 1..1e6; --fm-grid: 11..4001");
-            }
-            const unsigned int fmSources = static_cast<unsigned int>(fmSourcesArg);
-            if (fmSources > 0 && n > 3)
-            {
-                throw UsageError("--fm-sources: fast marching needs 2 or 3 joints; robot '" + robot.name() + "' has " +
-                                 std::to_string(n));
-            }
+            // Every option is checked before the model is loaded and the first pair is scored.
+            const unsigned int P = countOption(args, "pairs", 0, 1000000);
+            const Eigen::Index R = static_cast<Eigen::Index>(countOption(args, "residual-pairs", 1, 100000000));
+            const unsigned int segments = countOption(args, "segments", 2, 4096);
+            const unsigned int G = countOption(args, "geodesic-pairs", 0, 100000);
+            const unsigned int fmSources = countOption(args, "fm-sources", 0, 10000);
+            const unsigned int fmTargets = countOption(args, "fm-targets", 1, 1000000);
+            const unsigned int fmGrid = countOption(args, "fm-grid", 11, 4001);
+            const std::uint64_t seed = integerOption(args, "seed", 0, MAX_SEED);
+            const double margin = marginOption(args, "margin");
+            const double geodesicMargin = marginOption(args, "geodesic-margin");
             ompl_kef::field::GradientFlowOptions flowOptions;
             flowOptions.fromBothEnds = twoWayFlow(args);
             Eigen::VectorXd residualSteps;
@@ -194,24 +177,40 @@ namespace kef
                     throw UsageError("--residual-steps: expected up to 100 positive distances (rad)");
                 }
             }
-            ompl_kef::field::SplitMix64 rng(static_cast<std::uint64_t>(args.number("seed")));
+
+            const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("model"));
+            const auto &field = *loaded.model.field;
+            const auto &robot = *loaded.robot;
+            const unsigned int n = robot.dimension();
+            for (unsigned int i = 0; i < n; ++i)
+            {
+                if (!(robot.lowerBounds()[i] + margin < robot.upperBounds()[i] - margin))
+                {
+                    throw UsageError("--margin: larger than half the range of joint " + std::to_string(i));
+                }
+                if (G > 0 && !(robot.lowerBounds()[i] + geodesicMargin < robot.upperBounds()[i] - geodesicMargin))
+                {
+                    throw UsageError("--geodesic-margin: larger than half the range of joint " + std::to_string(i));
+                }
+            }
+            if (fmSources > 0 && n > 3)
+            {
+                throw UsageError("--fm-sources: fast marching needs 2 or 3 joints; robot '" + robot.name() + "' has " +
+                                 std::to_string(n));
+            }
+            ompl_kef::field::SplitMix64 rng(seed);
             auto draw = [&]()
             {
                 Eigen::VectorXd q(n);
                 for (unsigned int i = 0; i < n; ++i)
                 {
                     const double lo = robot.lowerBounds()[i] + margin, hi = robot.upperBounds()[i] - margin;
-                    if (!(lo < hi))
-                    {
-                        throw UsageError("--margin: larger than half the range of joint " + std::to_string(i));
-                    }
                     q[i] = lo + rng.uniform() * (hi - lo);
                 }
                 return q;
             };
             const auto t0 = std::chrono::steady_clock::now();
             // Eikonal residual at q1 on held-out pairs.
-            const Eigen::Index R = static_cast<Eigen::Index>(residualArg);
             Eigen::MatrixXd r1(n, R), r2(n, R);
             for (Eigen::Index k = 0; k < R; ++k)
             {
@@ -292,11 +291,10 @@ namespace kef
             };
             // U's reference: --segments pieces, no subdivision.
             ompl_kef::robots::DiscreteGeodesicOptions dopt;
-            dopt.segments = static_cast<unsigned int>(segmentsArg);
+            dopt.segments = segments;
             dopt.subdivisions = 0;
             std::vector<double> relError, flowRatio, flowVsStraight, gradientError, gradientCosine;
             unsigned int reached = 0, shorter = 0;
-            const unsigned int P = static_cast<unsigned int>(pairsArg);
             for (unsigned int k = 0; k < P; ++k)
             {
                 const Eigen::VectorXd a = draw(), b = draw();
@@ -336,8 +334,7 @@ namespace kef
             std::vector<double> fmRelError;
             if (fmSources > 0)
             {
-                const ompl_kef::field::Grid grid =
-                    ompl_kef::geometric::jointGrid(robot, static_cast<unsigned int>(fmGridArg));
+                const ompl_kef::field::Grid grid = ompl_kef::geometric::jointGrid(robot, fmGrid);
                 ompl_kef::field::FastMarchingOptions fmOptions;  // second order, full factorisation
                 PhaseProgress progress("fast-marching sources", fmSources, args.has("quiet"));
                 for (unsigned int k = 0; k < fmSources; ++k)
@@ -346,7 +343,7 @@ namespace kef
                     ompl_kef::field::FastMarching fm(robot, grid, fmOptions);
                     fm.addSeed(a);
                     const auto fmField = fm.solve();
-                    for (unsigned int t = 0; t < static_cast<unsigned int>(fmTargetsArg); ++t)
+                    for (unsigned int t = 0; t < fmTargets; ++t)
                     {
                         const Eigen::VectorXd b = draw();
                         const double exact = fmField->value(b);

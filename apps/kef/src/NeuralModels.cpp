@@ -3,15 +3,26 @@
 #include "NeuralModels.h"
 
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
 namespace kef
 {
+    std::string neuralModelPath(const std::string &spec)
+    {
+        // The data folders of the robot descriptions and meshes, in their order, each with its models/.
+        std::vector<std::string> dirs;
+        for (const std::string &d : ompl_kef::robots::dataSearchPath())
+        {
+            dirs.push_back(d + "/models");
+        }
+        return ompl_kef::field::resolveNeuralModelPath(spec, dirs);
+    }
+
     LoadedNeuralModel loadNeuralModelForKef(const std::string &spec, const ompl_kef::robots::RobotModelConstPtr &robot)
     {
-        const std::vector<std::string> dirs = {KEF_SOURCE_MODEL_DIR, KEF_INSTALLED_MODEL_DIR};
         LoadedNeuralModel out;
-        out.path = ompl_kef::field::resolveNeuralModelPath(spec, dirs);
+        out.path = neuralModelPath(spec);
         out.model = robot ? ompl_kef::field::loadNeuralModel(out.path, robot->name(), robot)
                           : ompl_kef::field::loadNeuralModel(out.path);
         // A midpoint-metric model already holds its robot (it evaluates the robot's mass matrix).

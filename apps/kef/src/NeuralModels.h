@@ -13,8 +13,9 @@
 namespace kef
 {
     /** \brief A neural model loaded for `kef`: \p spec is a file, or the name of a shipped model (`planar2`
-        finds models/planar2.kefnn in the source tree or share/ompl_kef/models when installed), with the
-        robot it belongs to. \throws ompl_kef::Exception naming the model and the robot. */
+        finds models/planar2.kefnn under the data folders of robots::dataSearchPath(): $OMPL_KEF_DATA_DIR, the
+        installed share/ompl_kef, the source tree), with the robot it belongs to. \throws ompl_kef::Exception
+        naming the model and the robot. */
     struct LoadedNeuralModel
     {
         std::string path;
@@ -24,6 +25,10 @@ namespace kef
 
     /** \brief Loads a model by file or name, and its robot: \p robot when not null (the model must be of that
         robot: ompl_kef::field::loadNeuralModel() with it), else loadRobot() of the name stored in the file. */
+    /** \brief The file of \p spec: \p spec itself when it names a file, else models/SPEC.kefnn in the first data
+        folder holding it. \throws ompl_kef::Exception listing the places looked at. */
+    std::string neuralModelPath(const std::string &spec);
+
     LoadedNeuralModel loadNeuralModelForKef(const std::string &spec,
                                             const ompl_kef::robots::RobotModelConstPtr &robot = nullptr);
 

@@ -43,17 +43,6 @@ namespace kef
             }
             return v;
         }
-
-        unsigned int unsignedNumber(const ParsedArgs &args, const std::string &name, unsigned int lo, unsigned int hi)
-        {
-            const double v = args.number(name);
-            if (!(v >= lo && v <= hi) || v != std::floor(v))
-            {
-                throw UsageError("--" + name + " " + args.value(name) + ": expected an integer in [" +
-                                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
-            }
-            return static_cast<unsigned int>(v);
-        }
     }  // namespace
 
     Command makePlanCommand()
@@ -83,7 +72,7 @@ namespace kef
             {"field-seeds", "LIST", "fields for --heuristic field: goal (cost-to-go) or goal,start (also cost-to-come)",
              false, "goal,start"},
             {"resolution", "F", "state validity checking resolution, fraction of the space's extent", false, "0.002"},
-            {"time", "SECONDS", "planning time", false, "1"},
+            {"time", "SECONDS", "planning time (at most 1000000)", false, "1"},
             {"seed", "N", "random seed (0: nondeterministic)", false, "1"},
             {"out", "FILE", "write the path as CSV, interpolated at the motion validator's resolution"},
             {"json", "",
@@ -97,6 +86,13 @@ namespace kef
             const std::string plannerName = args.value("planner");
             const std::string objectiveName = args.value("objective");
             const std::string heuristicName = args.value("heuristic");
+            // kef plan's own list: the library's parser knows none, admissible and field, not neural.
+            if (heuristicName != "none" && heuristicName != "admissible" && heuristicName != "field" &&
+                heuristicName != "neural")
+            {
+                throw UsageError("--heuristic '" + heuristicName +
+                                 "': unknown; expected none, admissible, field or neural");
+            }
             const bool neuralHeuristic = heuristicName == "neural";
             const ompl_kef::base::HeuristicMode mode = neuralHeuristic
                                                            ? ompl_kef::base::HeuristicMode::FIELD
@@ -105,14 +101,25 @@ namespace kef
             {
                 throw UsageError("--heuristic neural needs --model FILE|NAME");
             }
-            const double seconds = positiveNumber(args, "time");
+            // Every option is checked here, before the (possibly long) field build and solve.
+            const double seconds = timeOption(args, "time");
+            planRefineTime(args);
             const double resolution = positiveNumber(args, "resolution");
             const double fieldScale = positiveNumber(args, "field-scale");
-            const unsigned int seed = unsignedNumber(args, "seed", 0, 4294967295u);
-            const unsigned int fieldGrid = unsignedNumber(args, "field-grid", 3, 100000);
+            if (fieldScale > 1.0)
+            {
+                throw UsageError("--field-scale " + args.value("field-scale") + ": expected a scale in (0, 1]");
+            }
+            const unsigned int seed = countOption(args, "seed", 0, 4294967295u);
+            const unsigned int fieldGrid = countOption(args, "field-grid", 3, 100000);
             if (resolution >= 1.0)
             {
                 throw UsageError("--resolution " + args.value("resolution") + ": expected a fraction in (0, 1)");
+            }
+            const std::string fieldSeeds = args.value("field-seeds");
+            if (fieldSeeds != "goal" && fieldSeeds != "goal,start")
+            {
+                throw UsageError("--field-seeds " + fieldSeeds + ": expected goal or goal,start");
             }
             if (seed != 0)
             {
@@ -175,11 +182,7 @@ namespace kef
                 ompl_kef::geometric::FastMarchingHeuristicOptions fo;
                 fo.nodesPerJoint = fieldGrid;
                 fo.scale = fieldScale;
-                fo.seedStart = args.value("field-seeds") == "goal,start";
-                if (!fo.seedStart && args.value("field-seeds") != "goal")
-                {
-                    throw UsageError("--field-seeds " + args.value("field-seeds") + ": expected goal or goal,start");
-                }
+                fo.seedStart = fieldSeeds == "goal,start";
                 // The same obstacle mask as the planner: its own validity checker at every node.
                 fo.obstacleMask = true;
                 si->setup();

@@ -12,8 +12,13 @@ namespace kef
     {
         return {
             {"refine", "", "refine the planner's path (kef refine: metric shortcuts, then the discrete geodesic)"},
-            {"refine-time", "SECONDS", "time budget of --refine", false, "1"},
+            {"refine-time", "SECONDS", "time budget of --refine (at most 1000000)", false, "1"},
         };
+    }
+
+    double planRefineTime(const ParsedArgs &args)
+    {
+        return timeOption(args, "refine-time");
     }
 
     PlanRefinement refinePlannedPath(const ParsedArgs &args, const ompl::base::SpaceInformationPtr &si,
@@ -21,11 +26,7 @@ namespace kef
                                      ompl::geometric::PathGeometric &path)
     {
         PlanRefinement r;
-        const double seconds = args.number("refine-time");
-        if (!(seconds > 0.0) || !std::isfinite(seconds))
-        {
-            throw UsageError("--refine-time " + args.value("refine-time") + ": expected a positive number");
-        }
+        const double seconds = planRefineTime(args);
         r.requested = args.has("refine");
         if (!r.requested)
         {

@@ -30,6 +30,11 @@ namespace kef
         std::string error;
     };
 
+    /** \brief The --refine-time budget in \p args: seconds in (0, MAX_TIME_SECONDS]. `kef plan` checks it before
+        planning, so that a bad value is reported at once, --refine or not.
+        \throws UsageError naming --refine-time. */
+    double planRefineTime(const ParsedArgs &args);
+
     /** \brief With --refine in \p args, refines \p path in place (MetricPathRefiner, --refine-time seconds).
         \throws UsageError on a bad --refine-time. */
     PlanRefinement refinePlannedPath(const ParsedArgs &args, const ompl::base::SpaceInformationPtr &si,

@@ -194,7 +194,7 @@ namespace kef
             {
                 throw UsageError("kef refine needs --path FILE (or --random-pairs N)");
             }
-            const double seconds = positive(args, "time");
+            const double seconds = timeOption(args, "time");
             const double resolution = positive(args, "resolution");
             if (resolution >= 1.0)
             {
@@ -304,7 +304,7 @@ namespace kef
             sceneOptionSpec(),
             {"out", "FILE", "write the refined path as CSV"},
             {"metric-only", "", "no collision checks (joint bounds only): the discrete geodesic from --path"},
-            {"time", "SECONDS", "refinement time budget", false, "1"},
+            {"time", "SECONDS", "refinement time budget (at most 1000000)", false, "1"},
             {"resolution", "F", "state validity checking resolution, fraction of the space's extent", false, "0.002"},
             {"segments", "N", "discrete geodesic: segments of the subdivided path before optimising", false, "32"},
             {"subdivisions", "N", "discrete geodesic: times every segment is halved after converging", false, "1"},

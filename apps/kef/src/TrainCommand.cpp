@@ -20,17 +20,6 @@ namespace kef
 {
     namespace
     {
-        unsigned int positiveInteger(const ParsedArgs &args, const std::string &name, unsigned int max)
-        {
-            const double v = args.number(name);
-            if (!(v >= 1.0 && v <= max && std::floor(v) == v))
-            {
-                throw UsageError("--" + name + ": expected an integer in 1.." + std::to_string(max) + ", got '" +
-                                 args.value(name) + "'");
-            }
-            return static_cast<unsigned int>(v);
-        }
-
         std::string formatDuration(double seconds)
         {
             const long s = std::lround(std::max(0.0, seconds));
@@ -102,8 +91,8 @@ namespace kef
             arch.activation = ompl_kef::field::parseActivation(args.value("activation"));
             arch.features = ompl_kef::field::parseInputFeatures(args.value("features"));
             ompl_kef::field::TrainingOptions options;
-            options.steps = positiveInteger(args, "steps", 100000000);
-            options.batchSize = positiveInteger(args, "batch", 1000000);
+            options.steps = countOption(args, "steps", 1, 100000000);
+            options.batchSize = countOption(args, "batch", 1, 1000000);
             const double seed = args.number("seed");
             if (!(seed >= 0.0 && seed < 9.007199254740992e15 && std::floor(seed) == seed))
             {
@@ -161,7 +150,7 @@ namespace kef
                 throw UsageError("--anchor-gradient-weight: expected a non-negative number, got '" +
                                  args.value("anchor-gradient-weight") + "'");
             }
-            options.anchorBatch = positiveInteger(args, "anchor-batch", 1000000);
+            options.anchorBatch = countOption(args, "anchor-batch", 1, 1000000);
             arch.check();
             if (!args.value("init").empty())
             {
