@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "BenchArguments.h"
 #include "PlanarProblems.h"
 
 namespace
@@ -76,15 +77,15 @@ int main(int argc, char **argv)
         }
         else if (a == "--seeds" && hasValue)
         {
-            seeds = std::max(1, std::atoi(argv[++i]));
+            seeds = static_cast<int>(kef_bench::numberArgument(argv[++i], "--seeds", 1, 100000, true));
         }
         else if (a == "--reference" && hasValue)
         {
-            reference = std::atof(argv[++i]);
+            reference = kef_bench::numberArgument(argv[++i], "--reference", 0.0, 1e6);
         }
         else if (a == "--scale" && hasValue)
         {
-            scale = std::atof(argv[++i]);
+            scale = kef_bench::numberArgument(argv[++i], "--scale", 1e-6, 1.0);
         }
         else if (a == "--goal-field-only")
         {
@@ -102,15 +103,15 @@ int main(int argc, char **argv)
         }
         else if (a == "--grid" && hasValue)
         {
-            grid = static_cast<unsigned int>(std::max(3, std::atoi(argv[++i])));
+            grid = static_cast<unsigned int>(kef_bench::numberArgument(argv[++i], "--grid", 3, 4001, true));
         }
         else if (a == "--guide" && hasValue)
         {
-            guideFraction = std::atof(argv[++i]);
+            guideFraction = kef_bench::numberArgument(argv[++i], "--guide", 0.0, 1.0);
         }
         else if (a == "--tube" && hasValue)
         {
-            guideRadius = std::atof(argv[++i]);
+            guideRadius = kef_bench::numberArgument(argv[++i], "--tube", 1e-6, 1e6);
         }
         else if (a == "--discs")
         {
@@ -149,7 +150,7 @@ int main(int argc, char **argv)
         {
             for (const std::string &t : split(times))
             {
-                const double seconds = std::atof(t.c_str());
+                const double seconds = kef_bench::numberArgument(t.c_str(), "--times entry", 1e-3, 1e6);
                 std::vector<double> lengths, firsts;
                 int valid = 0;
                 bool unavailable = false;

@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "BenchArguments.h"
+
 int main(int argc, char **argv)
 {
     if (argc < 2 || argc > 5)
@@ -23,8 +25,9 @@ int main(int argc, char **argv)
     {
         const auto suite = ompl_kef::geometric::benchmarkSuite(argv[1]);
         ompl_kef::geometric::BenchmarkSuiteOptions options;
-        options.runs = argc > 2 ? static_cast<unsigned int>(std::atoi(argv[2])) : 1;
-        options.time = argc > 3 ? std::atof(argv[3]) : 1.0;
+        options.runs =
+            argc > 2 ? static_cast<unsigned int>(kef_bench::numberArgument(argv[2], "RUNS", 1, 100000, true)) : 1;
+        options.time = argc > 3 ? kef_bench::numberArgument(argv[3], "SECONDS", 1e-3, 1e6) : 1.0;
         options.progress = [](const std::string &line) { std::fprintf(stderr, "%s\n", line.c_str()); };
         const std::string log = argc > 4 ? argv[4] : suite.name + ".log";
         ompl_kef::geometric::writeBenchmarkLog(ompl_kef::geometric::runBenchmarkSuite(suite, options), log);
