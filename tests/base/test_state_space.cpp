@@ -132,9 +132,10 @@ TEST(RiemannianStateSpace, InterpolationIsConsistentWithDistance)
     }
 }
 
-TEST(RiemannianStateSpace, TriangleInequalityFailsSoGnatIsAvoided)
+TEST(RiemannianStateSpace, TriangleInequalityFails)
 {
-    // The documented reason for isMetricSpace() == false: straight-segment length is not a metric.
+    // The straight-segment length is not a metric: the reason exact mode (setExactNearestNeighbors(true)) reports
+    // isMetricSpace() == false and gets a linear-scan structure instead of GNAT, whose pruning assumes it.
     auto space = planarSpace();
     ob::ScopedState<> a(space), b(space), c(space);
     a[0] = -0.5;

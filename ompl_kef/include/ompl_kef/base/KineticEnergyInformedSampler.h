@@ -41,7 +41,7 @@ namespace ompl_kef
             convergence. The fix, without patching OMPL: the kinetic-energy objective always sets its cost-to-go
             to motionCostHeuristic(x, goal), which makes heuristicSolnCost(x) >= minCost_ for every x (the
             heuristic is consistent: it obeys the triangle inequality), and this sampler applies the [min, max)
-            shell with that same consistent estimate. tests/base/test_bitstar_regression.cpp holds the case. */
+            shell with that same consistent estimate. tests/planners/test_bitstar_regression.cpp holds the case. */
         class KineticEnergyInformedSampler : public ompl::base::InformedSampler
         {
         public:
