@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 #include "DenseKernels.h"
 
@@ -236,25 +235,7 @@ namespace ompl_kef
 
         std::string toString(InputFeatures f)
         {
-            return f == InputFeatures::JOINTS ? "joints" : f == InputFeatures::FOURIER ? "fourier" : "joints-sin-cos";
-        }
-
-        unsigned int fourierFeatureCount()
-        {
-            static const unsigned int m = [] {
-                const char *e = std::getenv("OMPL_KEF_FOURIER_COUNT");
-                return e ? static_cast<unsigned int>(std::atoi(e)) : 16u;
-            }();
-            return m;
-        }
-
-        double fourierFeatureScale()
-        {
-            static const double s = [] {
-                const char *e = std::getenv("OMPL_KEF_FOURIER_SCALE");
-                return e ? std::atof(e) : 2.0;
-            }();
-            return s;
+            return f == InputFeatures::JOINTS ? "joints" : "joints-sin-cos";
         }
 
         Activation parseActivation(const std::string &text)
@@ -271,7 +252,7 @@ namespace ompl_kef
 
         InputFeatures parseInputFeatures(const std::string &text)
         {
-            for (InputFeatures f : {InputFeatures::JOINTS, InputFeatures::JOINTS_SIN_COS, InputFeatures::FOURIER})
+            for (InputFeatures f : {InputFeatures::JOINTS, InputFeatures::JOINTS_SIN_COS})
             {
                 if (toString(f) == text)
                 {
@@ -283,10 +264,6 @@ namespace ompl_kef
 
         unsigned int NetworkArchitecture::featuresPerConfiguration() const
         {
-            if (features == InputFeatures::FOURIER)
-            {
-                return joints + 2 * fourierFeatureCount();
-            }
             return features == InputFeatures::JOINTS ? joints : 3 * joints;
         }
 

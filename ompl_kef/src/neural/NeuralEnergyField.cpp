@@ -2,7 +2,6 @@
 
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/field/neural/NeuralEnergyField.h>
-#include <ompl_kef/field/neural/NeuralRandom.h>
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -77,15 +76,6 @@ namespace ompl_kef
             euclidean_ = normMetric_.isIdentity(0.0);
             centre_ = 0.5 * (lower_ + upper_);
             halfRange_ = 0.5 * (upper_ - lower_);
-            if (network_.architecture().features == InputFeatures::FOURIER)
-            {
-                const unsigned int m = fourierFeatureCount();
-                fourierB_.resize(m, n);
-                SplitMix64 rng(0x4f55524945ULL);
-                for (unsigned int k = 0; k < m; ++k)
-                    for (unsigned int i = 0; i < n; ++i)
-                        fourierB_(k, i) = fourierFeatureScale() * rng.normal();
-            }
         }
 
         NeuralEnergyField::NeuralEnergyField(std::string robotName, Eigen::VectorXd lower, Eigen::VectorXd upper,
@@ -213,17 +203,6 @@ namespace ompl_kef
                     ::sincos(q[i], &f[n + i], &f[2 * n + i]);
                 }
             }
-            if (network_.architecture().features == InputFeatures::FOURIER)
-            {
-                const Eigen::Index m = fourierB_.rows();
-                for (Eigen::Index k = 0; k < m; ++k)
-                {
-                    double z = 0.0;
-                    for (Eigen::Index i = 0; i < n; ++i)
-                        z += fourierB_(k, i) * f[i];
-                    ::sincos(z, &f[n + k], &f[n + m + k]);
-                }
-            }
         }
 
         void NeuralEnergyField::pairFeatures(const double *a, const double *b, double *x) const
@@ -237,31 +216,6 @@ namespace ompl_kef
                 x[F + i] = (b[i] - centre_[i]) / halfRange_[i];
                 ab[static_cast<std::size_t>(i)] = a[i];
                 ab[static_cast<std::size_t>(n + i)] = b[i];
-            }
-            if (network_.architecture().features == InputFeatures::FOURIER)
-            {
-                const Eigen::Index m = fourierB_.rows();
-                for (Eigen::Index k = 0; k < m; ++k)
-                {
-                    double za = 0.0, zb = 0.0;
-                    for (Eigen::Index i = 0; i < n; ++i)
-                    {
-                        za += fourierB_(k, i) * x[i];
-                        zb += fourierB_(k, i) * x[F + i];
-                    }
-                    ab[static_cast<std::size_t>(k)] = za;
-                    ab[static_cast<std::size_t>(m + k)] = zb;
-                }
-                kernels::sinCos(ab.data(), sinAb.data(), cosAb.data(), static_cast<int>(2 * m));
-                for (Eigen::Index k = 0; k < m; ++k)
-                {
-                    const auto ka = static_cast<std::size_t>(k), kb = static_cast<std::size_t>(m + k);
-                    x[n + k] = sinAb[ka];
-                    x[n + m + k] = cosAb[ka];
-                    x[F + n + k] = sinAb[kb];
-                    x[F + n + m + k] = cosAb[kb];
-                }
-                return;
             }
             if (network_.architecture().features != InputFeatures::JOINTS_SIN_COS)
             {
@@ -291,20 +245,6 @@ namespace ompl_kef
                 {
                     fDot[n + i] = std::cos(q[i]) * w[i];
                     fDot[2 * n + i] = -std::sin(q[i]) * w[i];
-                }
-            }
-            if (network_.architecture().features == InputFeatures::FOURIER)
-            {
-                std::array<double, MAX_NETWORK_WIDTH> f;
-                features(q, f.data());
-                const Eigen::Index m = fourierB_.rows();
-                for (Eigen::Index k = 0; k < m; ++k)
-                {
-                    double s = 0.0;
-                    for (Eigen::Index i = 0; i < n; ++i)
-                        s += fourierB_(k, i) * fDot[i];
-                    fDot[n + k] = f[n + m + k] * s;
-                    fDot[n + m + k] = -f[n + k] * s;
                 }
             }
         }
@@ -351,16 +291,6 @@ namespace ompl_kef
                 for (Eigen::Index i = 0; i < n; ++i)
                 {
                     qBar[i] += f[2 * n + i] * fBar[n + i] - f[n + i] * fBar[2 * n + i];
-                }
-            }
-            if (network_.architecture().features == InputFeatures::FOURIER)
-            {
-                const Eigen::Index m = fourierB_.rows();
-                for (Eigen::Index k = 0; k < m; ++k)
-                {
-                    const double t = f[n + m + k] * fBar[n + k] - f[n + k] * fBar[n + m + k];
-                    for (Eigen::Index i = 0; i < n; ++i)
-                        qBar[i] += fourierB_(k, i) * t / halfRange_[i];
                 }
             }
         }

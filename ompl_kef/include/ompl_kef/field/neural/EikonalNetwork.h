@@ -26,14 +26,8 @@ namespace ompl_kef
         enum class InputFeatures
         {
             JOINTS,
-            JOINTS_SIN_COS,
-            FOURIER
+            JOINTS_SIN_COS
         };
-
-        /** \brief EXPERIMENT: Fourier features per configuration (OMPL_KEF_FOURIER_COUNT, default 16). */
-        unsigned int fourierFeatureCount();
-        /** \brief EXPERIMENT: scale of B (OMPL_KEF_FOURIER_SCALE, default 2). */
-        double fourierFeatureScale();
 
         /** \brief Name of an activation as written in model files ("tanh", "softplus", "silu"). */
         std::string toString(Activation a);

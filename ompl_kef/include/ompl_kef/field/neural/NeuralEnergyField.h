@@ -167,7 +167,6 @@ namespace ompl_kef
             Eigen::VectorXd upper_;
             Eigen::VectorXd centre_;
             Eigen::VectorXd halfRange_;
-            Eigen::MatrixXd fourierB_;  // EXPERIMENT: m x n
             EikonalNetwork network_;
             double outputScale_;
             Eigen::MatrixXd normMetric_;
