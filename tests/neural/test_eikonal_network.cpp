@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "ParameterGradientCheck.h"
 #include "RandomNetwork.h"
@@ -225,6 +226,22 @@ TEST(NeuralEnergyField, MatrixProductBatchesMatchSingleQueriesForEveryActivation
             ASSERT_TRUE(field.gradient(q1.col(k), q2.col(k), g));
             EXPECT_NEAR((g - g1.col(k)).norm(), 0.0, 1e-12 * (1.0 + g.norm())) << toString(act) << " " << k;
         }
+        // A gradient matrix of the wrong shape: +infinity everywhere (the values alone were returned before,
+        // the gradients left unwritten), with the workspace and without it.
+        Eigen::MatrixXd narrow(2, m - 1), tall(3, m);
+        field.gradientBatch(q1, q2, values2, narrow, ws);
+        EXPECT_TRUE(values2.array().isInf().all());
+        field.gradientBatch(q1, q2, values2, tall);
+        EXPECT_TRUE(values2.array().isInf().all());
+        // A workspace whose members were resized by hand is refused, not written past.
+        NeuralEnergyField::BatchWorkspace bad = field.createBatchWorkspace(8);
+        bad.u.resize(3);
+        EXPECT_THROW(field.valueBatch(q1, q2, values, bad), Exception);
+        bad = field.createBatchWorkspace(8);
+        bad.gradX.resize(bad.gradX.rows(), 2);
+        EXPECT_THROW(field.gradientBatch(q1, q2, values2, g1, bad), Exception);
+        field.valueBatch(q1, q2, values, bad);  // no gradient: gradX is not used
+        EXPECT_NEAR(values[0], field.value(q1.col(0), q2.col(0)), 1e-12 * values[0]);
     }
 }
 
@@ -316,6 +333,34 @@ TEST(EikonalTraining, StartsFromInitialParametersThatFitTheArchitecture)
         {
             EXPECT_NE(std::string(e.what()).find("initial parameters"), std::string::npos) << e.what();
             EXPECT_NE(std::string(e.what()).find(std::to_string(theta.size())), std::string::npos) << e.what();
+        }
+    }
+}
+
+TEST(EikonalTraining, RefusesInfiniteRatesAndWeights)
+{
+    // An infinite weight made every step's gradient non-finite: Adam skipped them all and the untrained network
+    // came back without an error.
+    const auto robot = robots::loadRobot("planar2");
+    const NetworkArchitecture arch = trainingArchitecture();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (int which = 0; which < 4; ++which)
+    {
+        TrainingOptions options = shortTraining();
+        options.steps = 1;
+        options.anchorGeodesics = 4;
+        (which == 0   ? options.learningRate
+         : which == 1 ? options.finalLearningRate
+         : which == 2 ? options.anchorWeight
+                      : options.anchorGradientWeight) = inf;
+        try
+        {
+            trainEikonalField(robot, arch, options);
+            ADD_FAILURE() << "expected a refusal, option " << which;
+        }
+        catch (const Exception &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("finite"), std::string::npos) << e.what();
         }
     }
 }

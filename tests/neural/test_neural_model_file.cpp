@@ -128,6 +128,65 @@ TEST(NeuralModelFile, ClearErrorsForOtherRobotTruncatedCorruptFutureAndForeignFi
     expectLoadError(restamped, "parameter count does not match the architecture");
 }
 
+TEST(NeuralModelFile, HandEditedFilesWithAValidChecksumAreRefusedNamingTheFile)
+{
+    // Each body is edited, then stamped with its own (valid) checksum: what the loader refuses is the content.
+    const auto field = sampleField();
+    const std::string good = tempPath("edit_base.kefnn");
+    saveNeuralModel(*field, good);
+    const std::string text = readAll(good);
+    const std::string body = text.substr(0, text.rfind("checksum "));
+    auto stamped = [](const std::string &b)
+    {
+        char hex[17];
+        std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(b)));
+        return b + "checksum " + hex + "\n";
+    };
+    auto edited = [&](const std::string &name, const std::string &from, const std::string &to)
+    {
+        std::string b = body;
+        const std::size_t at = b.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        b.replace(at, from.size(), to);
+        const std::string path = tempPath(name);
+        writeAll(path, stamped(b));
+        return path;
+    };
+    // A count past 2^32 used to be cut down to a valid one (4294967299 -> 3 joints).
+    expectLoadError(edited("huge_joints.kefnn", "joints 3", "joints 4294967299"), "out of range");
+    expectLoadError(edited("huge_width.kefnn", "hidden 6 4 5", "hidden 6 4294967300 5"), "out of range");
+    // Errors of the architecture and field checks name the file too.
+    expectLoadError(edited("bad_activation.kefnn", "activation silu", "activation relu"), "activation 'relu'");
+    expectLoadError(edited("zero_width.kefnn", "hidden 6 4 5", "hidden 6 0 5"), "hidden width 0");
+    expectLoadError(edited("zero_scale.kefnn", "output_scale 0.3333333333333333", "output_scale 0"), "output scale");
+    // Lines after the parameters, content after the checksum line, a line of a later version.
+    {
+        const std::string path = tempPath("extra_line.kefnn");
+        writeAll(path, stamped(body + "0.5\n"));
+        expectLoadError(path, "unexpected line after the");
+    }
+    {
+        const std::string path = tempPath("after_checksum.kefnn");
+        writeAll(path, text + "trailing\n");
+        expectLoadError(path, "content after the checksum line");
+    }
+    expectLoadError(edited("v1_pair_distance.kefnn", "parameters ", "pair_distance midpoint-metric\nparameters "),
+                    "expected version 3 or later");
+    // The file as saved still loads.
+    EXPECT_NO_THROW(loadNeuralModel(good));
+}
+
+TEST(NeuralModelFile, SavingARobotNameThatCannotBeReadBackIsRefused)
+{
+    const auto field = sampleField();
+    const NeuralEnergyField spaced("my robot", field->lowerBounds(), field->upperBounds(), field->network(),
+                                   field->outputScale());
+    EXPECT_THROW(saveNeuralModel(spaced, tempPath("spaced.kefnn")), Exception);
+    const NeuralEnergyField empty("", field->lowerBounds(), field->upperBounds(), field->network(),
+                                  field->outputScale());
+    EXPECT_THROW(saveNeuralModel(empty, tempPath("empty.kefnn")), Exception);
+}
+
 TEST(NeuralModelFile, ResolvesNamesInSearchDirectories)
 {
     const auto field = sampleField();

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "TestTimeScale.h"
+#include "base/TestRobots.h"
 
 using namespace ompl_kef;
 using namespace ompl_kef::field;
@@ -127,4 +128,32 @@ TEST(RiemannianMala, RejectsBadInput)
     // log rho = 0.5 log det M = 0.5 log(16 (2 - cos^2 q2)) for the paper's arm.
     EXPECT_NEAR(mala.logDensity(Eigen::Vector2d(0.3, 0.7)), 0.5 * std::log(16.0 * (2.0 - std::pow(std::cos(0.7), 2))),
                 1e-8);
+}
+
+TEST(RiemannianMala, ChainsRunFreelyAlongAContinuousJointAndWrapIntoItsBox)
+{
+    // Joint 0 continuous on [-pi, pi), joint 1 bounded: the chain leaves the box along joint 0 (rho is periodic
+    // there; nothing rejects it) and wrapped() maps it back, as the trainer's batches take it.
+    const auto robot = kef_test::constantRobot(true);
+    RiemannianMala mala(robot, 1.0);
+    SplitMix64 rng(5);
+    RiemannianMala::Chain chain = mala.start(Eigen::Vector2d(3.0, 0.0));
+    bool left = false;
+    for (int s = 0; s < 2000; ++s)
+    {
+        mala.step(chain, rng);
+        left = left || chain.q[0] >= M_PI || chain.q[0] < -M_PI;
+        ASSERT_GE(chain.q[1], -M_PI);
+        ASSERT_LE(chain.q[1], M_PI);
+        const Eigen::VectorXd w = mala.wrapped(chain.q);
+        ASSERT_GE(w[0], -M_PI);
+        ASSERT_LT(w[0], M_PI);
+        ASSERT_NEAR(std::remainder(w[0] - chain.q[0], 2.0 * M_PI), 0.0, 1e-9);
+        ASSERT_EQ(w[1], chain.q[1]);
+    }
+    EXPECT_TRUE(left);
+    // Bounded joints only: wrapped() is the identity, bit for bit (the shipped models' batches are unchanged).
+    RiemannianMala bounded(robots::loadRobot("planar2"), 0.1);
+    const Eigen::Vector2d q(3.0999, -2.5);
+    EXPECT_EQ(bounded.wrapped(q), Eigen::VectorXd(q));
 }

@@ -281,11 +281,14 @@ namespace ompl_kef
 
         void NetworkArchitecture::check() const
         {
-            if (joints == 0 || inputSize() > MAX_NETWORK_WIDTH)
+            // joints first: inputSize() (2 or 6 times joints, in unsigned) could wrap around for a huge count.
+            const unsigned int perJoint = features == InputFeatures::JOINTS ? 2 : 6;
+            if (joints == 0 || joints > MAX_NETWORK_WIDTH / perJoint)
             {
                 throw Exception("network architecture", "joints " + std::to_string(joints) +
                                                             " out of range; expected 1.." +
-                                                            std::to_string(MAX_NETWORK_WIDTH / 6));
+                                                            std::to_string(MAX_NETWORK_WIDTH / perJoint) + " with " +
+                                                            toString(features) + " features");
             }
             if (hidden.empty())
             {
@@ -672,7 +675,9 @@ namespace ompl_kef
         void EikonalNetwork::batch(BatchWorkspace &ws, Eigen::Index columns, bool gradient,
                                    InputGradientRows rows) const
         {
-            if (columns < 1 || columns > ws.x.cols() || ws.x.rows() != widths_[0] ||
+            // Every member is public: each one must hold the columns asked for (u and gradX are written).
+            if (columns < 1 || columns > ws.x.cols() || ws.x.rows() != widths_[0] || ws.u.size() < columns ||
+                (gradient && (ws.gradX.rows() != widths_[0] || ws.gradX.cols() < columns)) ||
                 ws.scratch.size() < static_cast<Eigen::Index>(columnScratchSize(static_cast<std::size_t>(columns))))
             {
                 throw Exception("neural batch workspace", "does not fit " + std::to_string(columns) +

@@ -588,15 +588,21 @@ namespace ompl_kef
                                                              robot->name() + "' has " +
                                                              std::to_string(robot->dimension()));
             }
+            // Infinite rates or weights would make every step's gradient or update non-finite: Adam would skip
+            // them all and return the untrained network without a word.
+            const auto finite = [](double v) { return std::isfinite(v); };
             if (options.batchSize == 0 || !(options.malaFraction >= 0.0 && options.malaFraction <= 1.0) ||
-                !(options.learningRate > 0.0) || !(options.finalLearningRate > 0.0) ||
+                !(options.learningRate > 0.0 && finite(options.learningRate)) ||
+                !(options.finalLearningRate > 0.0 && finite(options.finalLearningRate)) ||
                 (options.malaFraction > 0.0 && options.malaChains == 0) ||
-                (options.anchorGeodesics > 0 && (!(options.anchorWeight >= 0.0) ||
-                                                 !(options.anchorGradientWeight >= 0.0) || options.anchorBatch == 0)))
+                (options.anchorGeodesics > 0 &&
+                 (!(options.anchorWeight >= 0.0 && finite(options.anchorWeight)) ||
+                  !(options.anchorGradientWeight >= 0.0 && finite(options.anchorGradientWeight)) ||
+                  options.anchorBatch == 0)))
             {
                 throw Exception("training options",
-                                "expected batch size >= 1, MALA fraction in [0, 1], positive "
-                                "learning rates, at least one MALA chain, and with anchors non-negative "
+                                "expected batch size >= 1, MALA fraction in [0, 1], finite positive "
+                                "learning rates, at least one MALA chain, and with anchors finite non-negative "
                                 "anchor weights and an anchor batch >= 1");
             }
             const unsigned int n = robot->dimension();
@@ -715,8 +721,10 @@ namespace ompl_kef
                 {
                     if (k < malaPairs)
                     {
-                        q1.col(k) = chains[rng.below(chains.size())].q;
-                        q2.col(k) = chains[rng.below(chains.size())].q;
+                        // Wrapped: on a continuous joint a chain runs on the real line, the field's domain is
+                        // the joint box (a no-op for bounded joints: the shipped models' bits are unchanged).
+                        q1.col(k) = mala.wrapped(chains[rng.below(chains.size())].q);
+                        q2.col(k) = mala.wrapped(chains[rng.below(chains.size())].q);
                     }
                     else
                     {

@@ -111,7 +111,19 @@ namespace ompl_kef
                     return v;
                 }
 
-                std::size_t line() const { return next_; }
+                /** \p text as a count in 0..\p max (a larger one would be cut down when narrowed). */
+                unsigned int toCount(const std::string &text, const std::string &what, unsigned int max) const
+                {
+                    const unsigned long v = toCount(text, what);
+                    if (v > max)
+                    {
+                        fail(what + ": " + text + " is out of range; expected at most " + std::to_string(max));
+                    }
+                    return static_cast<unsigned int>(v);
+                }
+
+                /** Whether every line has been read. */
+                bool atEnd() const { return next_ >= lines_.size(); }
 
             private:
                 std::string path_;
@@ -135,6 +147,13 @@ namespace ompl_kef
                              const std::map<std::string, std::string> &meta)
         {
             const NetworkArchitecture &arch = field.network().architecture();
+            const std::string &robotName = field.robotName();
+            if (robotName.empty() || robotName.find_first_of(" \t\r\n") != std::string::npos)
+            {
+                // The loader reads 'robot <name>' as two words: such a file could not be read back.
+                throw Exception("model file '" + path + "'",
+                                "robot name '" + robotName + "' is empty or holds blanks; expected one word");
+            }
             // Version 1 files have no norm_metric line: a Euclidean model is written as version 1, readable by older
             // builds.
             const unsigned int version = field.midpointMetric() ? 3u : field.euclideanNorm() ? 1u : 2u;
@@ -215,6 +234,7 @@ namespace ompl_kef
             const std::string text = all.str();
             Reader reader(path, text);
             const std::string where = "model file '" + path + "'";
+            unsigned long version = 0;
             {
                 if (text.rfind(MODEL_FILE_MAGIC, 0) != 0)
                 {
@@ -222,7 +242,7 @@ namespace ompl_kef
                                                std::string(MODEL_FILE_MAGIC) + " <version>')");
                 }
                 const auto head = reader.expect(MODEL_FILE_MAGIC);
-                const unsigned long version = head.size() == 2 ? reader.toCount(head[1], "version") : 0;
+                version = head.size() == 2 ? reader.toCount(head[1], "version") : 0;
                 if (version == 0)
                 {
                     throw Exception(where, "malformed version line");
@@ -241,140 +261,179 @@ namespace ompl_kef
             {
                 throw Exception(where, "no checksum line (the file is truncated)");
             }
-            const std::string stored = text.substr(at + 10, text.find('\n', at + 1) - (at + 10));
+            const std::size_t checksumEnd = text.find('\n', at + 1);
+            if (checksumEnd != std::string::npos && checksumEnd + 1 != text.size())
+            {
+                throw Exception(where, "content after the checksum line; expected the checksum line last");
+            }
+            const std::string stored = text.substr(at + 10, checksumEnd - (at + 10));
             const std::string computed = hex64(fnv1a64(text.substr(0, at + 1)));
             if (stored != computed)
             {
                 throw Exception(where, "checksum mismatch (stored " + stored + ", computed " + computed +
                                            "): the file is corrupt or was edited");
             }
-            Reader body(path, text.substr(0, at + 1));
-            body.expect(MODEL_FILE_MAGIC);
-            NetworkArchitecture arch;
-            const auto robot = body.expect("robot");
-            if (robot.size() != 2)
+            // Every error below names the file: those of the parser carry its line; those of the architecture,
+            // field and parameter checks (which know nothing of files) get the file's name put in front.
+            auto parse = [&]() -> NeuralModel
             {
-                body.fail("expected 'robot <name>'");
-            }
-            if (!expectedRobot.empty() && robot[1] != expectedRobot)
-            {
-                throw Exception(where,
-                                "is a model of robot '" + robot[1] + "', expected robot '" + expectedRobot + "'");
-            }
-            const auto joints = body.expect("joints");
-            arch.joints = joints.size() == 2 ? static_cast<unsigned int>(body.toCount(joints[1], "joints")) : 0;
-            const auto activation = body.expect("activation");
-            const auto features = body.expect("features");
-            if (activation.size() != 2 || features.size() != 2)
-            {
-                body.fail("expected 'activation <name>' and 'features <name>'");
-            }
-            arch.activation = parseActivation(activation[1]);
-            arch.features = parseInputFeatures(features[1]);
-            const auto hidden = body.expect("hidden");
-            arch.hidden.clear();
-            for (std::size_t i = 1; i < hidden.size(); ++i)
-            {
-                arch.hidden.push_back(static_cast<unsigned int>(body.toCount(hidden[i], "hidden width")));
-            }
-            auto readVector = [&](const std::string &key)
-            {
-                const auto words = body.expect(key);
-                if (words.size() != arch.joints + 1)
+                Reader body(path, text.substr(0, at + 1));
+                body.expect(MODEL_FILE_MAGIC);
+                NetworkArchitecture arch;
+                const auto robot = body.expect("robot");
+                if (robot.size() != 2)
                 {
-                    body.fail("'" + key + "' has " + std::to_string(words.size() - 1) + " values; expected " +
-                              std::to_string(arch.joints));
+                    body.fail("expected 'robot <name>'");
                 }
-                Eigen::VectorXd v(arch.joints);
-                for (unsigned int i = 0; i < arch.joints; ++i)
+                if (!expectedRobot.empty() && robot[1] != expectedRobot)
                 {
-                    v[i] = body.toNumber(words[i + 1], key);
+                    throw Exception(where,
+                                    "is a model of robot '" + robot[1] + "', expected robot '" + expectedRobot + "'");
                 }
-                return v;
-            };
-            Eigen::VectorXd lower = readVector("lower"), upper = readVector("upper");
-            const auto scale = body.expect("output_scale");
-            if (scale.size() != 2)
-            {
-                body.fail("expected 'output_scale <number>'");
-            }
-            const double outputScale = body.toNumber(scale[1], "output_scale");
-            Eigen::MatrixXd normMetric;
-            if (body.peek("norm_metric"))
-            {
-                const auto words = body.expect("norm_metric");
-                const std::size_t n = arch.joints;
-                if (words.size() != n * n + 1)
+                const auto joints = body.expect("joints");
+                arch.joints = joints.size() == 2 ? body.toCount(joints[1], "joints", MAX_NETWORK_WIDTH) : 0;
+                const auto activation = body.expect("activation");
+                const auto features = body.expect("features");
+                if (activation.size() != 2 || features.size() != 2)
                 {
-                    body.fail("'norm_metric' has " + std::to_string(words.size() - 1) + " values; expected " +
-                              std::to_string(n * n));
+                    body.fail("expected 'activation <name>' and 'features <name>'");
                 }
-                normMetric.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-                for (std::size_t k = 0; k < n * n; ++k)
+                arch.activation = parseActivation(activation[1]);
+                arch.features = parseInputFeatures(features[1]);
+                const auto hidden = body.expect("hidden");
+                arch.hidden.clear();
+                for (std::size_t i = 1; i < hidden.size(); ++i)
                 {
-                    normMetric(static_cast<Eigen::Index>(k / n), static_cast<Eigen::Index>(k % n)) =
-                        body.toNumber(words[k + 1], "norm_metric");
+                    arch.hidden.push_back(body.toCount(hidden[i], "hidden width", MAX_NETWORK_WIDTH));
                 }
-            }
-            bool midpoint = false;
-            if (body.peek("pair_distance"))
-            {
-                const auto words = body.expect("pair_distance");
-                if (words.size() != 2 || words[1] != "midpoint-metric" || normMetric.size() != 0)
+                auto readVector = [&](const std::string &key)
                 {
-                    body.fail("expected 'pair_distance midpoint-metric' (and no norm_metric line)");
+                    const auto words = body.expect(key);
+                    if (words.size() != arch.joints + 1)
+                    {
+                        body.fail("'" + key + "' has " + std::to_string(words.size() - 1) + " values; expected " +
+                                  std::to_string(arch.joints));
+                    }
+                    Eigen::VectorXd v(arch.joints);
+                    for (unsigned int i = 0; i < arch.joints; ++i)
+                    {
+                        v[i] = body.toNumber(words[i + 1], key);
+                    }
+                    return v;
+                };
+                Eigen::VectorXd lower = readVector("lower"), upper = readVector("upper");
+                const auto scale = body.expect("output_scale");
+                if (scale.size() != 2)
+                {
+                    body.fail("expected 'output_scale <number>'");
                 }
-                midpoint = true;
-            }
-            NeuralModel model;
-            while (body.peek("meta"))
-            {
-                const std::string line = body.rawLine();
-                const std::size_t keyEnd = line.find(' ', 5);
-                model.meta[line.substr(5, keyEnd == std::string::npos ? std::string::npos : keyEnd - 5)] =
-                    keyEnd == std::string::npos ? "" : line.substr(keyEnd + 1);
-            }
-            EikonalNetwork network(arch);
-            const auto count = body.expect("parameters");
-            const unsigned long expected = network.parameters().size();
-            if (count.size() != 2 || body.toCount(count[1], "parameters") != expected)
-            {
-                body.fail("parameter count does not match the architecture (expected " + std::to_string(expected) +
-                          ")");
-            }
-            Eigen::VectorXd theta(static_cast<Eigen::Index>(expected));
-            for (unsigned long i = 0; i < expected; ++i)
-            {
-                theta[static_cast<Eigen::Index>(i)] = body.toNumber(body.rawLine(), "parameter");
-            }
-            network.setParameters(theta);
-            if (!midpoint)
-            {
+                const double outputScale = body.toNumber(scale[1], "output_scale");
+                Eigen::MatrixXd normMetric;
+                if (body.peek("norm_metric"))
+                {
+                    if (version < 2)
+                    {
+                        body.fail("a norm_metric line in a version " + std::to_string(version) +
+                                  " file; expected version 2 or later");
+                    }
+                    const auto words = body.expect("norm_metric");
+                    const std::size_t n = arch.joints;
+                    if (words.size() != n * n + 1)
+                    {
+                        body.fail("'norm_metric' has " + std::to_string(words.size() - 1) + " values; expected " +
+                                  std::to_string(n * n));
+                    }
+                    normMetric.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+                    for (std::size_t k = 0; k < n * n; ++k)
+                    {
+                        normMetric(static_cast<Eigen::Index>(k / n), static_cast<Eigen::Index>(k % n)) =
+                            body.toNumber(words[k + 1], "norm_metric");
+                    }
+                }
+                bool midpoint = false;
+                if (body.peek("pair_distance"))
+                {
+                    if (version < 3)
+                    {
+                        body.fail("a pair_distance line in a version " + std::to_string(version) +
+                                  " file; expected version 3 or later");
+                    }
+                    const auto words = body.expect("pair_distance");
+                    if (words.size() != 2 || words[1] != "midpoint-metric" || normMetric.size() != 0)
+                    {
+                        body.fail("expected 'pair_distance midpoint-metric' (and no norm_metric line)");
+                    }
+                    midpoint = true;
+                }
+                NeuralModel model;
+                while (body.peek("meta"))
+                {
+                    const std::string line = body.rawLine();
+                    const std::size_t keyEnd = line.find(' ', 5);
+                    model.meta[line.substr(5, keyEnd == std::string::npos ? std::string::npos : keyEnd - 5)] =
+                        keyEnd == std::string::npos ? "" : line.substr(keyEnd + 1);
+                }
+                EikonalNetwork network(arch);
+                const auto count = body.expect("parameters");
+                const unsigned long expected = network.parameters().size();
+                if (count.size() != 2 || body.toCount(count[1], "parameters") != expected)
+                {
+                    body.fail("parameter count does not match the architecture (expected " + std::to_string(expected) +
+                              ")");
+                }
+                Eigen::VectorXd theta(static_cast<Eigen::Index>(expected));
+                for (unsigned long i = 0; i < expected; ++i)
+                {
+                    theta[static_cast<Eigen::Index>(i)] = body.toNumber(body.rawLine(), "parameter");
+                }
+                if (!body.atEnd())
+                {
+                    body.fail("unexpected line after the " + std::to_string(expected) +
+                              " parameters; expected the checksum line");
+                }
+                network.setParameters(theta);
+                if (!midpoint)
+                {
+                    model.field = std::make_shared<NeuralEnergyField>(robot[1], lower, upper, std::move(network),
+                                                                      outputScale, std::move(normMetric));
+                    return model;
+                }
+                // The midpoint pair distance needs the robot's mass matrix: the one passed, else a robot shipped with
+                // ompl_kef of that name (never a path: a model file does not make the loader read other files).
+                if (metricRobot == nullptr)
+                {
+                    const std::vector<std::string> builtin = robots::builtinRobotNames();
+                    if (std::find(builtin.begin(), builtin.end(), robot[1]) == builtin.end())
+                    {
+                        throw Exception(where,
+                                        "uses the mass matrix of robot '" + robot[1] +
+                                            "' (pair_distance midpoint-metric), which is not a robot shipped with "
+                                            "ompl_kef; expected that robot to be passed in");
+                    }
+                    metricRobot = robots::loadRobot(robot[1]);
+                }
+                else if (metricRobot->name() != robot[1])
+                {
+                    throw Exception(where, "is a model of robot '" + robot[1] +
+                                               "'; the robot passed for its metric is '" + metricRobot->name() + "'");
+                }
                 model.field = std::make_shared<NeuralEnergyField>(robot[1], lower, upper, std::move(network),
-                                                                  outputScale, std::move(normMetric));
+                                                                  outputScale, std::move(metricRobot));
                 return model;
-            }
-            // The midpoint pair distance needs the robot's mass matrix: the one passed, else a robot shipped with
-            // ompl_kef of that name (never a path: a model file does not make the loader read other files).
-            if (metricRobot == nullptr)
+            };
+            try
             {
-                const std::vector<std::string> builtin = robots::builtinRobotNames();
-                if (std::find(builtin.begin(), builtin.end(), robot[1]) == builtin.end())
+                return parse();
+            }
+            catch (const Exception &e)
+            {
+                const std::string what = e.what();
+                if (what.rfind(where, 0) == 0)
                 {
-                    throw Exception(where, "uses the mass matrix of robot '" + robot[1] +
-                                               "' (pair_distance midpoint-metric), which is not a robot shipped with "
-                                               "ompl_kef; expected that robot to be passed in");
+                    throw;
                 }
-                metricRobot = robots::loadRobot(robot[1]);
+                throw Exception(where, what);
             }
-            else if (metricRobot->name() != robot[1])
-            {
-                throw Exception(where, "is a model of robot '" + robot[1] + "'; the robot passed for its metric is '" +
-                                           metricRobot->name() + "'");
-            }
-            model.field = std::make_shared<NeuralEnergyField>(robot[1], lower, upper, std::move(network), outputScale,
-                                                              std::move(metricRobot));
-            return model;
         }
 
         std::string resolveNeuralModelPath(const std::string &spec, const std::vector<std::string> &searchDirs)

@@ -93,6 +93,25 @@ namespace ompl_kef
             }
         }  // namespace
 
+        Eigen::VectorXd RiemannianMala::wrapped(const Eigen::VectorXd &q) const
+        {
+            constexpr double TWO_PI = 6.283185307179586476925;
+            Eigen::VectorXd out = q;
+            for (unsigned int i = 0; i < robot_->dimension(); ++i)
+            {
+                if (robot_->isContinuous(i))
+                {
+                    const double lower = robot_->lowerBounds()[i];
+                    out[i] = lower + (q[i] - lower - TWO_PI * std::floor((q[i] - lower) / TWO_PI));
+                    if (!(out[i] < lower + TWO_PI))
+                    {
+                        out[i] = lower;  // rounding at the top of the period
+                    }
+                }
+            }
+            return out;
+        }
+
         bool RiemannianMala::step(Chain &chain, SplitMix64 &rng)
         {
             const unsigned int n = robot_->dimension();

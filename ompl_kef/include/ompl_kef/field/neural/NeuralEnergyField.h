@@ -47,10 +47,10 @@ namespace ompl_kef
                 \p metricRobot (not in the paper). As q2 -> q1 it tends to the local metric |dq|_{M(q1)}, which a
                 constant A cannot give on a robot whose metric is anisotropic and varies: with S = 1 this U
                 already solves the eikonal equation near the diagonal, and the network only corrects the long
-                pairs. Each query evaluates M(m) (and its derivatives dM/dq_k for gradients) on a per-thread
-                workspace of the robot. \p metricRobot is the robot the field was trained for.
-                \throws ompl_kef::Exception as the constructor above, or when \p metricRobot is null or its
-                dimension is not the network's. */
+                pairs. Each query runs one O(n) kinetic-energy pass of the robot at m (T = 1/2 d^T M(m) d, M(m) d
+                and dT/dq, robots::computeKineticEnergyDerivatives()) on a per-thread workspace of the robot. \p
+               metricRobot is the robot the field was trained for. \throws ompl_kef::Exception as the constructor above,
+               or when \p metricRobot is null or its dimension is not the network's. */
             NeuralEnergyField(std::string robotName, Eigen::VectorXd lower, Eigen::VectorXd upper,
                               EikonalNetwork network, double outputScale, robots::RobotModelConstPtr metricRobot);
 
@@ -120,7 +120,8 @@ namespace ompl_kef
             void valueBatch(const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
                             Eigen::Ref<Eigen::VectorXd> values, BatchWorkspace &workspace) const;
 
-            /** \brief Batched U and grad_{q1} U through matrix products. */
+            /** \brief Batched U and grad_{q1} U through matrix products; +infinity for every pair when \p grad1 is
+                not n x (at least m). */
             void gradientBatch(const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
                                Eigen::Ref<Eigen::VectorXd> values, Eigen::Ref<Eigen::MatrixXd> grad1,
                                BatchWorkspace &workspace) const;

@@ -18,7 +18,9 @@ namespace ompl_kef
             q' ~ N(mu(q, eps), eps^2 M^-1(q)) with the drift mu of Eq. (12) (natural gradient of
             L = log rho, Eq. (10), and the curvature terms of the Brownian motion, Eq. (11)), and accepts it
             with probability min{1, rho(q') N(q | mu(q'), eps^2 M^-1(q')) / (rho(q) N(q' | mu(q), eps^2 M^-1(q)))}
-            (Eq. (13)); proposals outside the box are rejected (rho = 0 there).
+            (Eq. (13)); proposals outside the box are rejected (rho = 0 there). A continuous joint has no bound:
+            the chain runs on the real line in it (rho is 2 pi-periodic there), and wrapped() maps its states
+            into the joint's [lower, lower + 2 pi), where they follow rho.
 
             One sampler per thread: it owns a RobotData. */
         class RiemannianMala
@@ -27,6 +29,10 @@ namespace ompl_kef
             /** \brief A sampler for \p robot with step size \p stepSize (eps).
                 \throws ompl_kef::Exception unless eps is finite and positive. */
             RiemannianMala(robots::RobotModelConstPtr robot, double stepSize);
+
+            /** \brief \p q with each continuous joint wrapped into [lower, lower + 2 pi) (a chain's state as a
+                point of the joint box). */
+            Eigen::VectorXd wrapped(const Eigen::VectorXd &q) const;
 
             /** \brief A chain's state with the quantities of q that the next step reuses. */
             struct Chain
