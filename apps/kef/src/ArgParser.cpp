@@ -144,6 +144,28 @@ namespace kef
         return v;
     }
 
+    std::vector<std::string> splitCommaList(const std::string &text, const std::string &what,
+                                            const std::string &expected)
+    {
+        std::vector<std::string> out;
+        std::size_t start = 0;
+        while (true)
+        {
+            const std::size_t comma = text.find(',', start);
+            std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+            if (item.empty())
+            {
+                throw UsageError(what + ": empty entry in '" + text + "'; expected " + expected);
+            }
+            out.push_back(std::move(item));
+            if (comma == std::string::npos)
+            {
+                return out;
+            }
+            start = comma + 1;
+        }
+    }
+
     Eigen::VectorXd parseVector(const std::string &text, const std::string &what)
     {
         std::vector<double> values;

@@ -88,6 +88,11 @@ namespace kef
         with \p allowZero. \throws UsageError "--name text: expected a positive number of seconds, at most 1000000". */
     double timeOption(const ParsedArgs &args, const std::string &name, bool allowZero = false);
 
+    /** \brief Splits "a,b,c" into its entries. \throws UsageError "what: empty entry in 'text'; expected
+        <expected>" when one is empty (a leading, trailing or doubled comma). */
+    std::vector<std::string> splitCommaList(const std::string &text, const std::string &what,
+                                            const std::string &expected);
+
     /** \brief Parses comma-separated finite doubles; \throws UsageError naming \p what and the entry. */
     Eigen::VectorXd parseVector(const std::string &text, const std::string &what);
 

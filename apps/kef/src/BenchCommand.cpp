@@ -88,21 +88,6 @@ namespace kef
             return EXIT_OK;
         }
 
-        std::vector<std::string> splitList(const std::string &text)
-        {
-            std::vector<std::string> out;
-            std::stringstream ss(text);
-            std::string item;
-            while (std::getline(ss, item, ','))
-            {
-                if (!item.empty())
-                {
-                    out.push_back(item);
-                }
-            }
-            return out;
-        }
-
         double median(std::vector<double> v)
         {
             v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
@@ -213,9 +198,9 @@ namespace kef
             kg::BenchmarkSuiteOptions options;
             options.runs = countOption(args, "runs", 1, 100000);
             options.time = timeOption(args, "time");
-            options.planners = splitList(args.value("planners"));
-            options.objectives = splitList(args.value("objectives"));
-            options.heuristics = splitList(args.value("heuristics"));
+            options.planners = splitCommaList(args.value("planners"), "--planners", "comma-separated names");
+            options.objectives = splitCommaList(args.value("objectives"), "--objectives", "comma-separated names");
+            options.heuristics = splitCommaList(args.value("heuristics"), "--heuristics", "comma-separated names");
             if (options.planners.empty() || options.objectives.empty() || options.heuristics.empty())
             {
                 throw UsageError("--planners, --objectives and --heuristics: expected comma-separated names");

@@ -31,16 +31,8 @@ namespace kef
         std::vector<unsigned int> parseGrid(const std::string &text, unsigned int dimension)
         {
             std::vector<unsigned int> counts;
-            std::size_t start = 0;
-            while (true)
+            for (const std::string &item : splitCommaList(text, "--grid", "node counts separated by commas"))
             {
-                const std::size_t comma = text.find(',', start);
-                const std::string item =
-                    text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-                if (item.empty())
-                {
-                    throw UsageError("--grid: empty entry in '" + text + "'; expected node counts separated by commas");
-                }
                 const bool digits =
                     std::all_of(item.begin(), item.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
                 unsigned long n = 0;
@@ -50,11 +42,6 @@ namespace kef
                     throw UsageError("--grid: '" + item + "' is not a node count; expected an integer in 2..100000000");
                 }
                 counts.push_back(static_cast<unsigned int>(n));
-                if (comma == std::string::npos)
-                {
-                    break;
-                }
-                start = comma + 1;
             }
             if (counts.size() == 1)
             {

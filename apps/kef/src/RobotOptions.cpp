@@ -4,32 +4,6 @@
 
 namespace kef
 {
-    namespace
-    {
-        /** \brief Splits "a,b,c" into its entries; \throws UsageError when one is empty. */
-        std::vector<std::string> splitList(const std::string &text, const std::string &what)
-        {
-            std::vector<std::string> out;
-            std::size_t start = 0;
-            while (true)
-            {
-                const std::size_t comma = text.find(',', start);
-                const std::string item =
-                    text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-                if (item.empty())
-                {
-                    throw UsageError(what + ": empty entry in '" + text + "'; expected comma-separated names");
-                }
-                out.push_back(item);
-                if (comma == std::string::npos)
-                {
-                    return out;
-                }
-                start = comma + 1;
-            }
-        }
-    }  // namespace
-
     std::vector<OptionSpec> robotOptionSpecs()
     {
         return {
@@ -51,7 +25,7 @@ namespace kef
         ompl_kef::robots::RobotLoadOptions options;
         if (args.has("joints"))
         {
-            options.joints = splitList(args.value("joints"), "--joints");
+            options.joints = splitCommaList(args.value("joints"), "--joints", "comma-separated names");
         }
         if (args.has("tip"))
         {
@@ -68,7 +42,7 @@ namespace kef
         }
         if (args.has("lock"))
         {
-            for (const std::string &item : splitList(args.value("lock"), "--lock"))
+            for (const std::string &item : splitCommaList(args.value("lock"), "--lock", "comma-separated names"))
             {
                 const std::size_t eq = item.find('=');
                 if (eq == std::string::npos || eq == 0)
