@@ -18,7 +18,8 @@ namespace ompl_kef
         {
             TANH,
             SOFTPLUS,
-            SILU
+            SILU,
+            SIN
         };
 
         /** \brief Per-joint input features of each configuration: the normalised angle only, or
