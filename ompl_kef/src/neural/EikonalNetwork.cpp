@@ -62,13 +62,6 @@ namespace ompl_kef
                         d2 = s * (1.0 - s) * (2.0 + z * (1.0 - 2.0 * s));
                         return;
                     }
-                    case Activation::SIN:
-                    {
-                        f = std::sin(z);
-                        d1 = std::cos(z);
-                        d2 = -f;
-                        return;
-                    }
                 }
                 f = d1 = d2 = 0.0;
             }
@@ -217,9 +210,6 @@ namespace ompl_kef
                     case Activation::SILU:
                         x = x / (1.0 + (-x).exp());
                         return;
-                    case Activation::SIN:
-                        x = x.sin();
-                        return;
                 }
             }
         }  // namespace
@@ -239,8 +229,6 @@ namespace ompl_kef
                     return "softplus";
                 case Activation::SILU:
                     return "silu";
-                case Activation::SIN:
-                    return "sin";
             }
             return "?";
         }
@@ -252,7 +240,7 @@ namespace ompl_kef
 
         Activation parseActivation(const std::string &text)
         {
-            for (Activation a : {Activation::TANH, Activation::SOFTPLUS, Activation::SILU, Activation::SIN})
+            for (Activation a : {Activation::TANH, Activation::SOFTPLUS, Activation::SILU})
             {
                 if (toString(a) == text)
                 {

@@ -18,8 +18,7 @@ namespace ompl_kef
         {
             TANH,
             SOFTPLUS,
-            SILU,
-            SIN
+            SILU
         };
 
         /** \brief Per-joint input features of each configuration: the normalised angle only, or
