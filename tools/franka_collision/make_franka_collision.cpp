@@ -12,7 +12,8 @@
 // Each link's geometry is a union of capsules, tessellated into one binary STL per link (closed convex shells, one
 // per capsule), loaded through assimp like any user's mesh. The capsules are *coverage capsules*, one per joint
 // housing, fitted once by tools/franka_collision/fit_coverage_capsules.py so that each link's geometry contains
-// Franka's own collision mesh of that link.
+// every vertex of Franka's own collision mesh of that link (vertices, not whole faces: a long triangle whose
+// corners lie in two capsules can bulge out of both; README, Collision).
 //
 // Franka's published self-collision capsules (franka_ros franka_arm.xacro / franka_hand.xacro; numbers in
 // ../shared/reference/franka/SOURCES.md) are in publishedCapsules() below, with their raw radii -- the 3 cm
@@ -29,8 +30,6 @@
 #include <ompl_kef/robots/RobotLibrary.h>
 
 #include <Eigen/Geometry>
-#include <random>
-
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -38,6 +37,8 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -81,7 +82,7 @@ namespace
         return t;
     }
 
-    /** Franka's published self-collision capsules (raw radii), for `meshes --published`. */
+    /** Franka's published self-collision capsules (raw radii), for `meshes DIR --with-published`. */
     std::map<std::string, std::vector<Capsule>> publishedCapsules()
     {
         const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(), Z = Eigen::Vector3d::UnitZ();
@@ -300,6 +301,19 @@ namespace
         std::cout << "wrote " << file << "\n";
         return 0;
     }
+    /** A whole decimal count in [lo, hi] (std::stoul took "-1" as 2^64 - 1 and "2e4" as 2). */
+    unsigned long countArgument(const char *text, const char *what, unsigned long lo, unsigned long hi)
+    {
+        const std::string s(text);
+        const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+        const unsigned long v = digits && s.size() < 19 ? std::stoul(s) : 0;
+        if (!digits || v < lo || v > hi)
+        {
+            throw std::invalid_argument(std::string(what) + " '" + s + "': expected an integer in " +
+                                        std::to_string(lo) + ".." + std::to_string(hi));
+        }
+        return v;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -318,8 +332,10 @@ int main(int argc, char **argv)
         }
         if (argc >= 3 && argc <= 5 && std::strcmp(argv[1], "acm") == 0)
         {
-            return writeAllowedCollisions(argv[2], argc > 3 ? std::stoul(argv[3]) : 20000ul,
-                                          argc > 4 ? std::stoul(argv[4]) : 1ul);
+            // At least 100 samples: with 0, every pair has 0 hits and would be written as never colliding.
+            return writeAllowedCollisions(argv[2],
+                                          argc > 3 ? countArgument(argv[3], "SAMPLES", 100, 100000000) : 20000ul,
+                                          argc > 4 ? countArgument(argv[4], "SEED", 0, 4294967295ul) : 1ul);
         }
     }
     catch (const std::exception &e)
