@@ -1,8 +1,11 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/base/RiemannianStateSpace.h>
 #include <ompl_kef/base/StateVector.h>
@@ -28,6 +31,17 @@ namespace ompl_kef
             declareParam<unsigned int>("grid", this, &KEF::setGridNodes, &KEF::getGridNodes, "3:1:2001");
             declareParam<std::string>("fallback", this, &KEF::setFallback, &KEF::getFallback);
             declareParam<bool>("two_way_flow", this, &KEF::setTwoWayFlow, &KEF::getTwoWayFlow, "0,1");
+            declareParam<bool>("repair", this, &KEF::setRepair, &KEF::getRepair, "0,1");
+            declareParam<double>("repair_time", this, &KEF::setRepairTime, &KEF::getRepairTime, "0.01:0.01:10.0");
+        }
+
+        void KEF::setRepairTime(double seconds)
+        {
+            if (!(seconds > 0.0 && seconds <= 1e6))
+            {
+                throw Exception("KEF repair_time", std::to_string(seconds) + "; expected seconds in (0, 1e6]");
+            }
+            repairTime_ = seconds;
         }
 
         void KEF::setPairwiseField(field::PairwiseEnergyFieldConstPtr field)
@@ -223,20 +237,114 @@ namespace ompl_kef
                 complete = complete && goal->isSatisfied(path->getState(path->getStateCount() - 1));
                 return path;
             };
+            // A short RRT-Connect run from one valid state to another, simplified; null when it finds no path.
+            auto bridge = [&](const ob::State *from,
+                              const ob::State *to) -> std::shared_ptr<ompl::geometric::PathGeometric>
+            {
+                auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
+                pdef->setStartAndGoalStates(from, to);
+                ompl::geometric::RRTConnect connect(si_);
+                connect.setProblemDefinition(pdef);
+                connect.setup();
+                const ob::PlannerStatus status = connect.solve(
+                    ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(repairTime_)));
+                if (status != ob::PlannerStatus::EXACT_SOLUTION)
+                {
+                    return nullptr;
+                }
+                auto found = std::static_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
+                // RRT-Connect's path wanders: simplify it (in the state space's metric) for at most as long again.
+                ompl::geometric::PathSimplifier(si_).simplify(
+                    *found, ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(repairTime_)));
+                return found;
+            };
+            // A candidate with each blocked stretch bridged: from the last valid state before it to the first valid
+            // state of the flow after it.
+            auto repaired = [&](const field::GeodesicResult &geodesic, bool &complete)
+            {
+                constexpr unsigned int MAX_BRIDGES = 8;
+                auto out = std::make_shared<ompl::geometric::PathGeometric>(si_);
+                out->append(startState);
+                ob::State *previous = si_->cloneState(startState);
+                ob::State *next = si_->allocState();
+                complete = geodesic.reachedSeed;
+                unsigned int bridges = 0;
+                std::size_t i = 1;
+                while (complete && i < geodesic.path.size())
+                {
+                    base::stateVector(next, n) = geodesic.path[i];
+                    if (si_->checkMotion(previous, next))
+                    {
+                        out->append(next);
+                        si_->copyState(previous, next);
+                        ++i;
+                        continue;
+                    }
+                    std::size_t j = i;
+                    while (j < geodesic.path.size())
+                    {
+                        base::stateVector(next, n) = geodesic.path[j];
+                        if (si_->isValid(next))
+                        {
+                            break;
+                        }
+                        ++j;
+                    }
+                    auto b =
+                        j < geodesic.path.size() && ++bridges <= MAX_BRIDGES && !ptc ? bridge(previous, next) : nullptr;
+                    if (!b)
+                    {
+                        complete = false;
+                        break;
+                    }
+                    for (std::size_t k = 1; k < b->getStateCount(); ++k)
+                    {
+                        out->append(b->getState(k));
+                    }
+                    si_->copyState(previous, next);
+                    i = j + 1;
+                }
+                si_->freeState(previous);
+                si_->freeState(next);
+                complete = complete && goal->isSatisfied(out->getState(out->getStateCount() - 1));
+                return out;
+            };
             std::shared_ptr<ompl::geometric::PathGeometric> path;
             bool exact = false;
             double exactLength = 0.0;
             auto data = robot.createData();
+            auto consider = [&](std::shared_ptr<ompl::geometric::PathGeometric> candidatePath, bool complete)
+            {
+                const double length =
+                    complete ? robots::pathMetricLength(robot, *data, base::jointPath(*candidatePath, n)) : 0.0;
+                if (!path || (complete && (!exact || length < exactLength)))
+                {
+                    path = std::move(candidatePath);
+                    exact = complete;
+                    exactLength = length;
+                }
+            };
             for (const field::GeodesicResult &candidate : candidates)
             {
                 bool complete = false;
                 auto prefix = validPrefix(candidate, complete);
-                const double length = complete ? robots::pathMetricLength(robot, *data, candidate.path) : 0.0;
-                if (!path || (complete && (!exact || length < exactLength)))
+                consider(std::move(prefix), complete);
+            }
+            if (!exact && repair_)
+            {
+                for (const field::GeodesicResult &candidate : candidates)
                 {
-                    path = std::move(prefix);
-                    exact = complete;
-                    exactLength = length;
+                    bool complete = false;
+                    auto bridged = repaired(candidate, complete);
+                    if (complete)
+                    {
+                        consider(std::move(bridged), true);
+                    }
+                }
+                if (exact)
+                {
+                    OMPL_INFORM("%s: the geodesic was blocked; its blocked stretches were bridged by RRT-Connect",
+                                getName().c_str());
                 }
             }
             if (exact)

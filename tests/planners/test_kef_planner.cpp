@@ -98,6 +98,7 @@ TEST(KefPlanner, BlockedGeodesicIsApproximateOrHandedToTheFallback)
     Problem approximate(disc);
     auto kef = std::make_shared<geometric::KEF>(approximate.ks.getSpaceInformation());
     kef->setField(blind);
+    kef->params().setParam("repair", "0");  // without the repair (below)
     approximate.ks.setPlanner(kef);
     approximate.ks.setup();
     EXPECT_EQ(approximate.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
@@ -106,6 +107,7 @@ TEST(KefPlanner, BlockedGeodesicIsApproximateOrHandedToTheFallback)
     Problem fallback(disc);
     auto kef2 = std::make_shared<geometric::KEF>(fallback.ks.getSpaceInformation());
     kef2->setField(blind);
+    kef2->setRepair(false);
     kef2->params().setParam("fallback", "RRTstar");
     EXPECT_EQ(kef2->getFallback(), "RRTstar");
     fallback.ks.setPlanner(kef2);
@@ -115,6 +117,24 @@ TEST(KefPlanner, BlockedGeodesicIsApproximateOrHandedToTheFallback)
     EXPECT_TRUE(fallback.ks.getSolutionPath().check());
     EXPECT_THROW(kef2->setFallback("KEF"), ompl_kef::Exception);
     EXPECT_THROW(kef2->setFallback("NoSuchPlanner"), ompl_kef::Exception);
+
+    // With the repair (the default) the blocked stretch is bridged by RRT-Connect: an exact, valid solution from
+    // the start to the goal that follows the blind geodesic outside the disc, longer than the free geodesic (a
+    // detour around the disc, 14.6 to 24.2 over 20 runs: not a geodesic, MetricPathRefiner's business).
+    Problem repaired(disc);
+    auto kef3 = std::make_shared<geometric::KEF>(repaired.ks.getSpaceInformation());
+    kef3->setField(blind);
+    EXPECT_TRUE(kef3->getRepair());
+    EXPECT_THROW(kef3->setRepairTime(0.0), ompl_kef::Exception);
+    repaired.ks.setPlanner(kef3);
+    repaired.ks.setup();
+    ASSERT_EQ(repaired.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(repaired.ks.getSolutionPath().check());
+    const robots::JointPath path = repaired.ks.solutionJointPath();
+    EXPECT_EQ(path.front(), Eigen::VectorXd(Eigen::Vector2d(-0.5, -0.8)));
+    EXPECT_LT((path.back() - Eigen::Vector2d(2.5, 2.0)).norm(), 1e-9);
+    EXPECT_GT(repaired.ks.solutionMetricLength(), 12.8803);
+    EXPECT_LT(repaired.ks.solutionMetricLength(), 2.5 * 12.8803);
 }
 
 namespace
@@ -153,6 +173,7 @@ TEST(KefPlanner, BlockedNeuralFlowIsApproximateOrHandedToTheFallback)
     Problem approximate(disc);
     auto kef = std::make_shared<geometric::KEF>(approximate.ks.getSpaceInformation());
     kef->setPairwiseField(shippedPlanar2Field());
+    kef->setRepair(false);  // the flows as they are; the repair is tested with the fast-marching field
     approximate.ks.setPlanner(kef);
     approximate.ks.setup();
     EXPECT_EQ(approximate.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
@@ -161,6 +182,7 @@ TEST(KefPlanner, BlockedNeuralFlowIsApproximateOrHandedToTheFallback)
     Problem fallback(disc);
     auto kef2 = std::make_shared<geometric::KEF>(fallback.ks.getSpaceInformation());
     kef2->setPairwiseField(shippedPlanar2Field());
+    kef2->setRepair(false);
     kef2->setFallback("RRTstar");
     fallback.ks.setPlanner(kef2);
     // Any path satisfies the objective: the fallback stops at its first valid path, which is what is checked.
@@ -223,6 +245,7 @@ TEST(KefPlanner, TwoWayFlowGoesFromTheGoalWhenTheFlowFromTheStartIsBlocked)
         EXPECT_TRUE(kef->getTwoWayFlow());  // the default
         kef->params().setParam("two_way_flow", twoWay ? "1" : "0");
         EXPECT_EQ(kef->getTwoWayFlow(), twoWay);
+        kef->setRepair(false);  // which flow gets through, not how a blocked one is bridged
         kef->setPairwiseField(neural);
         p.ks.setPlanner(kef);
         p.ks.setup();

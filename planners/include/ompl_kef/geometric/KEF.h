@@ -33,10 +33,16 @@ namespace ompl_kef
             fallback behaviour. With `two_way_flow` (the default) it also follows the flow from the goal back to
             the start (U is symmetric) and takes the shorter of the two flows that are valid and complete, so a
             flow blocked in one direction may still give an exact solution from the other. The flows know
-            nothing of obstacles, so when both are blocked the problem goes to the fallback.
+            nothing of obstacles. When every candidate is blocked and `repair` is on (the default), each blocked
+            stretch of a candidate is bridged by RRT-Connect from the last valid state before it to the first valid
+            state after it (at most `repair_time` seconds a bridge, then as long again to simplify it), and the
+            shortest repaired candidate that reaches the goal is an exact solution (not a geodesic: a bridge is
+            only a detour, which a MetricPathRefiner run shortens); only when that fails too does the problem go to
+            the fallback (or the valid prefix come back as an approximate solution).
 
             Parameters (declareParam, so that ompl::tools::Benchmark logs them): `grid` (nodes per joint, default
-            201), `fallback` (planner name, default none), `two_way_flow` (pairwise mode, default 1);
+            201), `fallback` (planner name, default none), `two_way_flow` (pairwise mode, default 1), `repair`
+            (default 1), `repair_time` (seconds per bridge, default 0.1);
             the pairwise mode is chosen with setPairwiseField() (its kind: getFieldKind()). */
         class KEF : public ompl::base::Planner
         {
@@ -68,6 +74,12 @@ namespace ompl_kef
             /** \brief Whether the pairwise mode also follows the flow from the goal (default true). */
             void setTwoWayFlow(bool twoWay) { twoWayFlow_ = twoWay; }
             bool getTwoWayFlow() const { return twoWayFlow_; }
+            /** \brief Whether blocked stretches of the flow are bridged by RRT-Connect (default true). */
+            void setRepair(bool repair) { repair_ = repair; }
+            bool getRepair() const { return repair_; }
+            /** \brief Seconds a bridge may take (> 0). \throws ompl_kef::Exception otherwise. */
+            void setRepairTime(double seconds);
+            double getRepairTime() const { return repairTime_; }
 
         private:
             /** \brief The geodesics to try, in order: the fast-marching backtracking from \p start (an empty one when
@@ -81,6 +93,8 @@ namespace ompl_kef
             unsigned int gridNodes_{201};
             std::string fallback_;
             bool twoWayFlow_{true};
+            bool repair_{true};
+            double repairTime_{0.1};
             field::GridFieldPtr field_;
             field::PairwiseEnergyFieldConstPtr pairwiseField_;
             Eigen::VectorXd fieldGoal_;
