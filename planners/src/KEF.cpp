@@ -17,6 +17,7 @@
 #include <ompl_kef/geometric/PlannerFactory.h>
 #include <ompl_kef/robots/MetricLength.h>
 
+#include <memory>
 #include <vector>
 
 namespace ompl_kef
@@ -24,6 +25,17 @@ namespace ompl_kef
     namespace geometric
     {
         namespace ob = ompl::base;
+
+        namespace
+        {
+            /** Frees a state of the space information it was allocated from. */
+            struct StateFree
+            {
+                const ob::SpaceInformation *si;
+                void operator()(ob::State *state) const { si->freeState(state); }
+            };
+            using OwnedState = std::unique_ptr<ob::State, StateFree>;
+        }  // namespace
 
         KEF::KEF(const ob::SpaceInformationPtr &si) : ob::Planner(si, "KEF")
         {
@@ -149,9 +161,11 @@ namespace ompl_kef
                             // One validity check per node (8 million on a 3-joint robot's default grid): the
                             // planner's time limit is checked as the mask fills.
                             fm.setObstacleMask(validityMask(si_, grid,
-                                                            [&ptc](std::size_t, std::size_t)
+                                                            [&ptc](std::size_t done, std::size_t total)
                                                             {
-                                                                if (ptc)
+                                                                // The last call (done == total) reports a finished
+                                                                // mask: keep it.
+                                                                if (done < total && ptc)
                                                                 {
                                                                     throw Terminated();
                                                                 }
@@ -217,8 +231,10 @@ namespace ompl_kef
             {
                 auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
                 path->append(startState);
-                ob::State *previous = si_->cloneState(startState);
-                ob::State *next = si_->allocState();
+                // Freed however the loop ends (a validity checker may throw).
+                const OwnedState previousOwner(si_->cloneState(startState), StateFree{si_.get()});
+                const OwnedState nextOwner(si_->allocState(), StateFree{si_.get()});
+                ob::State *previous = previousOwner.get(), *next = nextOwner.get();
                 complete = geodesic.reachedSeed;
                 for (std::size_t i = 1; i < geodesic.path.size(); ++i)
                 {
@@ -232,8 +248,6 @@ namespace ompl_kef
                     path->append(next);
                     si_->copyState(previous, next);
                 }
-                si_->freeState(previous);
-                si_->freeState(next);
                 complete = complete && goal->isSatisfied(path->getState(path->getStateCount() - 1));
                 return path;
             };
@@ -253,9 +267,15 @@ namespace ompl_kef
                     return nullptr;
                 }
                 auto found = std::static_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
-                // RRT-Connect's path wanders: simplify it (in the state space's metric) for at most as long again.
-                ompl::geometric::PathSimplifier(si_).simplify(
-                    *found, ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(repairTime_)));
+                // RRT-Connect's path wanders: simplify it (in the state space's metric) for at most as long again;
+                // a simplification that could not keep the path valid is dropped for RRT-Connect's own path.
+                const ompl::geometric::PathGeometric raw(*found);
+                if (!ompl::geometric::PathSimplifier(si_).simplify(
+                        *found,
+                        ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(repairTime_))))
+                {
+                    *found = raw;
+                }
                 return found;
             };
             // A candidate with each blocked stretch bridged: from the last valid state before it to the first valid
@@ -265,8 +285,9 @@ namespace ompl_kef
                 constexpr unsigned int MAX_BRIDGES = 8;
                 auto out = std::make_shared<ompl::geometric::PathGeometric>(si_);
                 out->append(startState);
-                ob::State *previous = si_->cloneState(startState);
-                ob::State *next = si_->allocState();
+                const OwnedState previousOwner(si_->cloneState(startState), StateFree{si_.get()});
+                const OwnedState nextOwner(si_->allocState(), StateFree{si_.get()});
+                ob::State *previous = previousOwner.get(), *next = nextOwner.get();
                 complete = geodesic.reachedSeed;
                 unsigned int bridges = 0;
                 std::size_t i = 1;
@@ -304,8 +325,6 @@ namespace ompl_kef
                     si_->copyState(previous, next);
                     i = j + 1;
                 }
-                si_->freeState(previous);
-                si_->freeState(next);
                 complete = complete && goal->isSatisfied(out->getState(out->getStateCount() - 1));
                 return out;
             };

@@ -134,7 +134,13 @@ namespace ompl_kef
                 }
                 else if (planner_ && planner_->isSetup())
                 {
-                    planner_->clear();  // a user's planner: SimpleSetup::setup() sets it up again
+                    // A user's planner: cleared and set up again, here, for the new objective (the clear() of
+                    // some planners, PRM* and FMT* among them, leaves them marked set up, so SimpleSetup::setup()
+                    // would not call their setup(), where they read the objective; OMPL then warns "Planner setup
+                    // called multiple times").
+                    planner_->clear();
+                    planner_->setProblemDefinition(getProblemDefinition());
+                    planner_->setup();
                 }
                 if (!planner_)
                 {

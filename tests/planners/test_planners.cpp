@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/geometric/BenchmarkProperties.h>
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
@@ -143,6 +144,18 @@ TEST(Planners, AChangedObjectiveReachesThePlannerAtTheNextSolve)
     EXPECT_NEAR(bit->bestCost().value(), length, 1e-9 * length);
     // The two costs of the path differ by far more than that (the metric length is about 3x the joint length).
     EXPECT_GT(ks->metricLength(ks->solutionJointPath()), 1.5 * length);
+
+    // A planner given by setPlanner() whose clear() leaves it marked set up (PRM*): it is set up again too, so the
+    // cost it reports for its solution is the new objective's.
+    auto user = kef_test::paperSetup("BITstar", "energy");
+    user->setPlanner(std::make_shared<ompl::geometric::PRMstar>(user->getSpaceInformation()));
+    ASSERT_TRUE(user->solve(kef_test::planTime(0.2)));
+    user->setObjectiveName("length");
+    user->getProblemDefinition()->clearSolutionPaths();
+    ASSERT_TRUE(user->solve(kef_test::planTime(0.2)));
+    const auto &solution = user->getProblemDefinition()->getSolutions().front();
+    const double userLength = user->getSolutionPath().cost(user->getOptimizationObjective()).value();
+    EXPECT_NEAR(solution.cost_.value(), userLength, 1e-9 * userLength);
 }
 
 TEST(Planners, FieldHeuristicRefusesAGridTooLargeBeforeFillingItsMask)

@@ -305,8 +305,8 @@ namespace
     unsigned long countArgument(const char *text, const char *what, unsigned long lo, unsigned long hi)
     {
         const std::string s(text);
-        const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
-        const unsigned long v = digits && s.size() < 19 ? std::stoul(s) : 0;
+        const bool digits = !s.empty() && s.size() < 19 && s.find_first_not_of("0123456789") == std::string::npos;
+        const unsigned long v = digits ? std::stoul(s) : 0;
         if (!digits || v < lo || v > hi)
         {
             throw std::invalid_argument(std::string(what) + " '" + s + "': expected an integer in " +

@@ -391,9 +391,9 @@ namespace kef
                              "planner suites: refine every valid solution with MetricPathRefiner for SECONDS after its "
                              "run (0: no refinement)",
                              false, "0"});
-        c.options.push_back({"model", "FILE",
-                             "planner suites: neural model of the 7-D field heuristic (default: "
-                             "models/ROBOT.kefnn when shipped)"});
+        c.options.push_back({"model", "FILE|NAME",
+                             "planner suites: neural model of the 7-D field heuristic, a file or a shipped model's "
+                             "name (default: models/ROBOT.kefnn when shipped)"});
         c.options.push_back(
             {"json", "",
              "print one JSON object; collision: {suite, robot, scene, samples, seconds, checks_per_s, "

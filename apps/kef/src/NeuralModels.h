@@ -23,12 +23,12 @@ namespace kef
         ompl_kef::robots::RobotModelConstPtr robot;
     };
 
-    /** \brief Loads a model by file or name, and its robot: \p robot when not null (the model must be of that
-        robot: ompl_kef::field::loadNeuralModel() with it), else loadRobot() of the name stored in the file. */
     /** \brief The file of \p spec: \p spec itself when it names a file, else models/SPEC.kefnn in the first data
         folder holding it. \throws ompl_kef::Exception listing the places looked at. */
     std::string neuralModelPath(const std::string &spec);
 
+    /** \brief Loads a model by file or name, and its robot: \p robot when not null (the model must be of that
+        robot: ompl_kef::field::loadNeuralModel() with it), else loadRobot() of the name stored in the file. */
     LoadedNeuralModel loadNeuralModelForKef(const std::string &spec,
                                             const ompl_kef::robots::RobotModelConstPtr &robot = nullptr);
 

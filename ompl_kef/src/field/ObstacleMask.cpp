@@ -6,8 +6,10 @@
 #include <ompl_kef/io/PathCsv.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <exception>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -29,6 +31,11 @@ namespace ompl_kef
                 std::atomic<std::size_t> done{0};
                 std::atomic<bool> stop{false};
                 std::vector<std::exception_ptr> failures(workers);
+                // The calling thread wakes when a worker ends (or every 250 ms to report progress), so that a
+                // finished mask is returned at once, not after a whole period.
+                std::mutex endMutex;
+                std::condition_variable ended;
+                unsigned int endedWorkers = 0;
                 auto work = [&](unsigned int w)
                 {
                     try
@@ -52,6 +59,11 @@ namespace ompl_kef
                         failures[w] = std::current_exception();
                         stop = true;
                     }
+                    {
+                        const std::lock_guard<std::mutex> lock(endMutex);
+                        ++endedWorkers;
+                    }
+                    ended.notify_all();
                 };
                 std::vector<std::thread> pool;
                 for (unsigned int w = 0; w < workers; ++w)
@@ -64,7 +76,9 @@ namespace ompl_kef
                     while (progress && !stop.load() && done.load() < grid.size())
                     {
                         progress(done.load(), grid.size());
-                        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+                        std::unique_lock<std::mutex> lock(endMutex);
+                        ended.wait_for(lock, std::chrono::milliseconds(250),
+                                       [&] { return endedWorkers == workers || stop.load(); });
                     }
                 }
                 catch (...)
