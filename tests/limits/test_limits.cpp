@@ -155,25 +155,38 @@ TEST(Limits, SceneOfTenThousandObstacles)
     EXPECT_GT(colliding, 0);  // the reachable sphere is hit by some configurations
 }
 
+namespace
+{
+    /** A URDF file of a chain of \p n revolute joints (axes alternating z and y, limits +-\p limit), one unit mass
+        per link 0.1 m along x with inertia \p inertia on the diagonal: chainN.urdf in the test folder. */
+    std::string chainUrdfFile(int n, const std::string &inertia, double limit)
+    {
+        std::ostringstream urdf;
+        urdf << "<robot name=\"chain" << n << "\">\n  <link name=\"base\"/>\n";
+        for (int i = 0; i < n; ++i)
+        {
+            urdf << "  <link name=\"l" << i << "\"><inertial><origin xyz=\"0.1 0 0\"/><mass value=\"1\"/>"
+                 << "<inertia ixx=\"" << inertia << "\" ixy=\"0\" ixz=\"0\" iyy=\"" << inertia << "\" iyz=\"0\" izz=\""
+                 << inertia << "\"/></inertial></link>\n"
+                 << "  <joint name=\"j" << i << "\" type=\"revolute\"><parent link=\"" << (i == 0 ? "base" : "l")
+                 << (i == 0 ? "" : std::to_string(i - 1)) << "\"/><child link=\"l" << i << "\"/>"
+                 << "<origin xyz=\"" << (i == 0 ? 0.0 : 0.1) << " 0 0\"/><axis xyz=\"0 " << (i % 2) << " "
+                 << (1 - i % 2) << "\"/><limit lower=\"" << -limit << "\" upper=\"" << limit
+                 << "\" effort=\"1\" velocity=\"1\"/></joint>\n";
+        }
+        urdf << "</robot>\n";
+        const std::string file = ::testing::TempDir() + "chain" + std::to_string(n) + ".urdf";
+        std::ofstream(file) << urdf.str();
+        return file;
+    }
+}  // namespace
+
 TEST(Limits, MetricBoundsOfTwentyJointsStayBoundedAndHold)
 {
     // 3 grid points a joint would be 3^20 = 3.5e9 eigen-solves; the coarse search now draws coarsePoints of them.
     // The bounds must still enclose M(q)'s eigenvalues at random configurations.
     constexpr int n = 20;
-    std::ostringstream urdf;
-    urdf << "<robot name=\"chain20\">\n  <link name=\"base\"/>\n";
-    for (int i = 0; i < n; ++i)
-    {
-        urdf << "  <link name=\"l" << i << "\"><inertial><origin xyz=\"0.1 0 0\"/><mass value=\"1\"/>"
-             << "<inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" izz=\"1e-3\"/></inertial></link>\n"
-             << "  <joint name=\"j" << i << "\" type=\"revolute\"><parent link=\"" << (i == 0 ? "base" : "l")
-             << (i == 0 ? "" : std::to_string(i - 1)) << "\"/><child link=\"l" << i << "\"/>"
-             << "<origin xyz=\"" << (i == 0 ? 0.0 : 0.1) << " 0 0\"/><axis xyz=\"0 " << (i % 2) << " " << (1 - i % 2)
-             << "\"/><limit lower=\"-2\" upper=\"2\" effort=\"1\" velocity=\"1\"/></joint>\n";
-    }
-    urdf << "</robot>\n";
-    const std::string file = ::testing::TempDir() + "chain20.urdf";
-    std::ofstream(file) << urdf.str();
+    const std::string file = chainUrdfFile(n, "1e-3", 2.0);
     const auto robot = robots::loadRobot(file);
     ASSERT_EQ(robot->dimension(), static_cast<unsigned int>(n));
     const base::MetricBounds b = base::computeMetricBounds(*robot);
@@ -200,20 +213,7 @@ TEST(Limits, UrdfOfOneHundredLinks)
 {
     // A chain of 100 revolute joints (one unit point mass per link, 0.1 m apart): loads, M(q) is symmetric
     // positive definite, and dM/dq_k matches central differences of M.
-    std::ostringstream urdf;
-    urdf << "<robot name=\"chain100\">\n  <link name=\"base\"/>\n";
-    for (int i = 0; i < 100; ++i)
-    {
-        urdf << "  <link name=\"l" << i << "\"><inertial><origin xyz=\"0.1 0 0\"/><mass value=\"1\"/>"
-             << "<inertia ixx=\"1e-4\" ixy=\"0\" ixz=\"0\" iyy=\"1e-4\" iyz=\"0\" izz=\"1e-4\"/></inertial></link>\n"
-             << "  <joint name=\"j" << i << "\" type=\"revolute\"><parent link=\"" << (i == 0 ? "base" : "l")
-             << (i == 0 ? "" : std::to_string(i - 1)) << "\"/><child link=\"l" << i << "\"/>"
-             << "<origin xyz=\"" << (i == 0 ? 0.0 : 0.1) << " 0 0\"/><axis xyz=\"0 " << (i % 2) << " " << (1 - i % 2)
-             << "\"/><limit lower=\"-3\" upper=\"3\" effort=\"1\" velocity=\"1\"/></joint>\n";
-    }
-    urdf << "</robot>\n";
-    const std::string file = ::testing::TempDir() + "chain100.urdf";
-    std::ofstream(file) << urdf.str();
+    const std::string file = chainUrdfFile(100, "1e-4", 3.0);
     const auto robot = robots::loadRobot(file);
     ASSERT_EQ(robot->dimension(), 100u);
     EXPECT_EQ(robot->linkNames().size(), 101u);
