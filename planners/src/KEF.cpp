@@ -225,32 +225,6 @@ namespace ompl_kef
                 return ob::PlannerStatus::TIMEOUT;
             }
 
-            // Keep a geodesic while its segments are valid; the shortest complete one wins, else the first's
-            // valid prefix.
-            auto validPrefix = [&](const field::GeodesicResult &geodesic, bool &complete)
-            {
-                auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-                path->append(startState);
-                // Freed however the loop ends (a validity checker may throw).
-                const OwnedState previousOwner(si_->cloneState(startState), StateFree{si_.get()});
-                const OwnedState nextOwner(si_->allocState(), StateFree{si_.get()});
-                ob::State *previous = previousOwner.get(), *next = nextOwner.get();
-                complete = geodesic.reachedSeed;
-                for (std::size_t i = 1; i < geodesic.path.size(); ++i)
-                {
-                    const Eigen::VectorXd &q = geodesic.path[i];
-                    base::stateVector(next, n) = q;
-                    if (!si_->checkMotion(previous, next))
-                    {
-                        complete = false;
-                        break;
-                    }
-                    path->append(next);
-                    si_->copyState(previous, next);
-                }
-                complete = complete && goal->isSatisfied(path->getState(path->getStateCount() - 1));
-                return path;
-            };
             // A short RRT-Connect run from one valid state to another, simplified; null when it finds no path.
             auto bridge = [&](const ob::State *from,
                               const ob::State *to) -> std::shared_ptr<ompl::geometric::PathGeometric>
@@ -278,56 +252,65 @@ namespace ompl_kef
                 }
                 return found;
             };
-            // A candidate with each blocked stretch bridged: from the last valid state before it to the first valid
-            // state of the flow after it.
-            auto repaired = [&](const field::GeodesicResult &geodesic, bool &complete)
+            // Follows a geodesic while its segments are valid. A blocked segment ends it (the valid prefix), or, with
+            // bridgeBlocked, the blocked stretch is bridged from the last valid state before it to the first valid
+            // state of the flow after it (a flow that does not reach the goal is not bridged).
+            auto follow = [&](const field::GeodesicResult &geodesic, bool bridgeBlocked, bool &complete)
             {
                 constexpr unsigned int MAX_BRIDGES = 8;
-                auto out = std::make_shared<ompl::geometric::PathGeometric>(si_);
-                out->append(startState);
+                auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+                path->append(startState);
+                // Freed however the loop ends (a validity checker may throw).
                 const OwnedState previousOwner(si_->cloneState(startState), StateFree{si_.get()});
                 const OwnedState nextOwner(si_->allocState(), StateFree{si_.get()});
                 ob::State *previous = previousOwner.get(), *next = nextOwner.get();
                 complete = geodesic.reachedSeed;
                 unsigned int bridges = 0;
                 std::size_t i = 1;
-                while (complete && i < geodesic.path.size())
+                while (i < geodesic.path.size())
                 {
                     base::stateVector(next, n) = geodesic.path[i];
                     if (si_->checkMotion(previous, next))
                     {
-                        out->append(next);
+                        path->append(next);
                         si_->copyState(previous, next);
                         ++i;
                         continue;
                     }
+                    std::shared_ptr<ompl::geometric::PathGeometric> detour;
                     std::size_t j = i;
-                    while (j < geodesic.path.size())
+                    if (bridgeBlocked && complete)
                     {
-                        base::stateVector(next, n) = geodesic.path[j];
-                        if (si_->isValid(next))
+                        while (j < geodesic.path.size())
                         {
-                            break;
+                            base::stateVector(next, n) = geodesic.path[j];
+                            if (si_->isValid(next))
+                            {
+                                break;
+                            }
+                            ++j;
                         }
-                        ++j;
+                        if (j < geodesic.path.size() && ++bridges <= MAX_BRIDGES && !ptc)
+                        {
+                            detour = bridge(previous, next);
+                        }
                     }
-                    auto b =
-                        j < geodesic.path.size() && ++bridges <= MAX_BRIDGES && !ptc ? bridge(previous, next) : nullptr;
-                    if (!b)
+                    if (!detour)
                     {
                         complete = false;
                         break;
                     }
-                    for (std::size_t k = 1; k < b->getStateCount(); ++k)
+                    for (std::size_t k = 1; k < detour->getStateCount(); ++k)
                     {
-                        out->append(b->getState(k));
+                        path->append(detour->getState(k));
                     }
                     si_->copyState(previous, next);
                     i = j + 1;
                 }
-                complete = complete && goal->isSatisfied(out->getState(out->getStateCount() - 1));
-                return out;
+                complete = complete && goal->isSatisfied(path->getState(path->getStateCount() - 1));
+                return path;
             };
+            // The shortest complete candidate wins, else the first's valid prefix.
             std::shared_ptr<ompl::geometric::PathGeometric> path;
             bool exact = false;
             double exactLength = 0.0;
@@ -346,7 +329,7 @@ namespace ompl_kef
             for (const field::GeodesicResult &candidate : candidates)
             {
                 bool complete = false;
-                auto prefix = validPrefix(candidate, complete);
+                auto prefix = follow(candidate, false, complete);
                 consider(std::move(prefix), complete);
             }
             if (!exact && repair_)
@@ -354,7 +337,7 @@ namespace ompl_kef
                 for (const field::GeodesicResult &candidate : candidates)
                 {
                     bool complete = false;
-                    auto bridged = repaired(candidate, complete);
+                    auto bridged = follow(candidate, true, complete);
                     if (complete)
                     {
                         consider(std::move(bridged), true);
