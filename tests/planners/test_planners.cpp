@@ -153,7 +153,8 @@ TEST(Planners, AChangedObjectiveReachesThePlannerAtTheNextSolve)
     user->setObjectiveName("length");
     user->getProblemDefinition()->clearSolutionPaths();
     ASSERT_TRUE(user->solve(kef_test::planTime(0.2)));
-    const auto &solution = user->getProblemDefinition()->getSolutions().front();
+    // getSolutions() returns a copy: keep the solution, not a reference into a temporary.
+    const ompl::base::PlannerSolution solution = user->getProblemDefinition()->getSolutions().front();
     const double userLength = user->getSolutionPath().cost(user->getOptimizationObjective()).value();
     EXPECT_NEAR(solution.cost_.value(), userLength, 1e-9 * userLength);
 }

@@ -513,9 +513,11 @@ namespace ompl_kef
                         a[static_cast<std::size_t>(i)] = q1(i, start + k);
                         b[static_cast<std::size_t>(i)] = q2(i, start + k);
                     }
+                    // gradX is only touched when asked for (a values-only workspace may have none).
+                    const double *g1 = wantGradient ? ws.gradX.col(k).data() : nullptr;
+                    const double *g2 = wantGradient ? ws.gradX.col(c + k).data() : nullptr;
                     values[start + k] = combine(a.data(), b.data(), ws.x.col(k).data(), ws.x.col(k).data() + F, ws.u[k],
-                                                ws.u[c + k], ws.gradX.col(k).data(), ws.gradX.col(c + k).data(),
-                                                wantGradient ? ga.data() : nullptr, nullptr);
+                                                ws.u[c + k], g1, g2, wantGradient ? ga.data() : nullptr, nullptr);
                     if (wantGradient)
                     {
                         for (Eigen::Index i = 0; i < n; ++i)
