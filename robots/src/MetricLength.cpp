@@ -1,6 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/robots/JointAngles.h>
 #include <ompl_kef/robots/MetricLength.h>
 
 #include <array>
@@ -24,8 +25,6 @@ namespace ompl_kef
             constexpr double KRONROD_CENTRE_WEIGHT = 0.450916538658474142345110087045571;
             constexpr double GAUSS_WEIGHT = 5.0 / 9.0;
             constexpr double GAUSS_CENTRE_WEIGHT = 8.0 / 9.0;
-            constexpr double PI = 3.14159265358979323846;
-            constexpr double TWO_PI = 2.0 * PI;
 
             /** \brief The speed sqrt(dq^T M(q) dq) at q = a + t dq; dq is in data.segmentDirection. */
             double speedAt(const RobotModel &model, RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &a,
@@ -97,9 +96,8 @@ namespace ompl_kef
             {
                 if (model.isContinuous(static_cast<unsigned int>(i)))
                 {
-                    // The short way round, into [-pi, pi), as RiemannianStateSpace interpolates.
-                    double &d = data.segmentDirection[i];
-                    d -= TWO_PI * std::floor((d + PI) / TWO_PI);
+                    // The short way round, as RiemannianStateSpace interpolates.
+                    data.segmentDirection[i] = wrapToPi(data.segmentDirection[i]);
                 }
             }
 

@@ -2,8 +2,8 @@
 
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/base/RiemannianStateSpace.h>
+#include <ompl_kef/robots/JointAngles.h>
 
-#include <boost/math/constants/constants.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -15,20 +15,6 @@ namespace ompl_kef
     {
         namespace
         {
-            constexpr double TWO_PI = 2.0 * boost::math::constants::pi<double>();
-            constexpr double PI = boost::math::constants::pi<double>();
-
-            /** x wrapped into [-pi, pi). */
-            double wrapAngle(double x)
-            {
-                x = std::fmod(x + PI, TWO_PI);
-                if (x < 0.0)
-                {
-                    x += TWO_PI;
-                }
-                return x - PI;
-            }
-
             const robots::RobotModelConstPtr &checked(const robots::RobotModelConstPtr &robot)
             {
                 if (!robot)
@@ -75,7 +61,7 @@ namespace ompl_kef
             const double *b = to->as<StateType>()->values;
             for (unsigned int i = 0; i < dimension_; ++i)
             {
-                out[i] = continuous_[i] ? wrapAngle(b[i] - a[i]) : b[i] - a[i];
+                out[i] = continuous_[i] ? robots::wrapToPi(b[i] - a[i]) : b[i] - a[i];
             }
         }
 
@@ -86,7 +72,7 @@ namespace ompl_kef
             double s = 0.0;
             for (unsigned int i = 0; i < dimension_; ++i)
             {
-                const double d = continuous_[i] ? wrapAngle(b[i] - a[i]) : b[i] - a[i];
+                const double d = continuous_[i] ? robots::wrapToPi(b[i] - a[i]) : b[i] - a[i];
                 s += d * d;
             }
             return std::sqrt(s);
@@ -172,10 +158,7 @@ namespace ompl_kef
             {
                 if (continuous_[i])
                 {
-                    double v = a[i] + t * wrapAngle(b[i] - a[i]);
-                    const double lo = bounds_.low[i];
-                    v = lo + std::fmod(v - lo, TWO_PI);
-                    out[i] = v < lo ? v + TWO_PI : v;
+                    out[i] = robots::wrapIntoPeriod(a[i] + t * robots::wrapToPi(b[i] - a[i]), bounds_.low[i]);
                 }
                 else
                 {
@@ -192,8 +175,7 @@ namespace ompl_kef
                 const double lo = bounds_.low[i];
                 if (continuous_[i])
                 {
-                    double x = lo + std::fmod(v[i] - lo, TWO_PI);
-                    v[i] = x < lo ? x + TWO_PI : x;
+                    v[i] = robots::wrapIntoPeriod(v[i], lo);
                 }
                 else if (v[i] < lo)
                 {

@@ -3,6 +3,7 @@
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/field/Geodesic.h>
 #include <ompl_kef/field/GridField.h>
+#include <ompl_kef/robots/JointAngles.h>
 #include <ompl_kef/robots/RobotModel.h>
 
 #include <Eigen/Cholesky>
@@ -15,9 +16,6 @@ namespace ompl_kef
     {
         namespace
         {
-            constexpr double PI = 3.14159265358979323846;
-            constexpr double TWO_PI = 2.0 * PI;
-
             std::vector<Eigen::VectorXd> seedPoints(const GridField &field)
             {
                 std::vector<Eigen::VectorXd> points;
@@ -138,11 +136,13 @@ namespace ompl_kef
                     {
                         if (model_.isContinuous(static_cast<unsigned int>(k)))
                         {
-                            const double turns = std::floor((d[k] + PI) / TWO_PI);
+                            // The whole turns between q and the seed (none: the seed itself, exactly).
+                            const double wrapped = robots::wrapToPi(d[k]);
+                            const double turns = std::round((d[k] - wrapped) / robots::TWO_PI);
                             if (turns != 0.0)
                             {
-                                d[k] -= TWO_PI * turns;
-                                copy[k] += TWO_PI * turns;
+                                copy[k] += robots::TWO_PI * turns;
+                                d[k] = wrapped;
                             }
                         }
                     }

@@ -2,6 +2,7 @@
 
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/field/neural/RiemannianMala.h>
+#include <ompl_kef/robots/JointAngles.h>
 
 #include <Eigen/Cholesky>
 #include <cmath>
@@ -95,18 +96,12 @@ namespace ompl_kef
 
         Eigen::VectorXd RiemannianMala::wrapped(const Eigen::VectorXd &q) const
         {
-            constexpr double TWO_PI = 6.283185307179586476925;
             Eigen::VectorXd out = q;
             for (unsigned int i = 0; i < robot_->dimension(); ++i)
             {
                 if (robot_->isContinuous(i))
                 {
-                    const double lower = robot_->lowerBounds()[i];
-                    out[i] = lower + (q[i] - lower - TWO_PI * std::floor((q[i] - lower) / TWO_PI));
-                    if (!(out[i] < lower + TWO_PI))
-                    {
-                        out[i] = lower;  // rounding at the top of the period
-                    }
+                    out[i] = robots::wrapIntoPeriod(q[i], robot_->lowerBounds()[i]);
                 }
             }
             return out;
