@@ -181,11 +181,12 @@ namespace
     }
 }  // namespace
 
-TEST(Limits, MetricBoundsOfTwentyJointsStayBoundedAndHold)
+TEST(Limits, MetricBoundsOfFourteenJointsStayBoundedAndHold)
 {
-    // 3 grid points a joint would be 3^20 = 3.5e9 eigen-solves; the coarse search now draws coarsePoints of them.
-    // The bounds must still enclose M(q)'s eigenvalues at random configurations.
-    constexpr int n = 20;
+    // 3 grid points a joint would be 3^14 = 4.8e6 eigen-solves (3.5e9 at 20 joints); the coarse search now draws
+    // coarsePoints of them. The bounds must still enclose M(q)'s eigenvalues at random configurations.
+    // (14 joints, not 20: the same code path at a fifth of the time under the sanitizers, 101 s at 20.)
+    constexpr int n = 14;
     const std::string file = chainUrdfFile(n, "1e-3", 2.0);
     const auto robot = robots::loadRobot(file);
     ASSERT_EQ(robot->dimension(), static_cast<unsigned int>(n));
