@@ -151,6 +151,10 @@ TEST(KefField, BadInputIsOneLineAndStatus2)
     kef_test::expectUsageError(with({"--source", "0,0", "--scene", testing::TempDir() + "missing.yaml"}),
                                "missing.yaml");
     kef_test::expectUsageError(with({"--source", "0,0", "--query", testing::TempDir() + "missing.csv"}), "missing.csv");
+    const std::string outside = writeFieldTestFile("outside.csv", "0.5,0.5\n# beyond joint 2's limit\n0.5,9\n");
+    kef_test::expectUsageError(
+        with({"--source", "0,0", "--grid", "21", "--query", outside}),
+        "--query: '" + outside + "' line 3: (0.5,9) is outside the joint box of robot 'planar2'");
     kef_test::expectUsageError({"field", "--robot", "planar7", "--source", "0,0"}, "planar7");
     const KefRun help = kefRun({"field", "--help"});
     EXPECT_EQ(help.status, 0);

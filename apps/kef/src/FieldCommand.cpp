@@ -157,6 +157,16 @@ namespace kef
             if (args.has("query"))
             {
                 queries = io::readPathCsv(args.value("query"), dim);
+                for (std::size_t i = 0; i < queries.points.size(); ++i)
+                {
+                    if (!robot->isWithinBounds(queries.points[i]))
+                    {
+                        throw UsageError("--query: '" + queries.source + "' line " + std::to_string(queries.lines[i]) +
+                                         ": (" + vectorText(queries.points[i]) +
+                                         ") is outside the joint box of robot '" + robot->name() +
+                                         "'; expected configurations the field covers");
+                    }
+                }
             }
 
             std::size_t forbiddenNodes = 0;
