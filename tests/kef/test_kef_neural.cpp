@@ -41,6 +41,16 @@ TEST(KefTrain, TrainsAndWritesALoadableModelWithItsCommand)
     EXPECT_EQ(model.field->network().architecture().hidden, std::vector<unsigned int>{8});
     EXPECT_NE(model.meta.at("command").find("kef train --robot planar2 --steps 20 --seed 3 --batch 16"),
               std::string::npos);
+    // A URDF robot is recorded by its file, which chooses it again (not by the robot's name).
+    const std::string urdf = std::string(OMPL_KEF_TEST_DATA_DIR) + "/urdf/planar2.urdf";
+    const std::string fromUrdf = temp("tiny_urdf.kefnn");
+    const KefRun u = kefRun(
+        {"train", "--robot", urdf, "--steps", "2", "--batch", "8", "--hidden", "4", "--quiet", "--out", fromUrdf});
+    ASSERT_EQ(u.status, 0) << u.err;
+    const auto urdfModel = ompl_kef::field::loadNeuralModel(fromUrdf);
+    EXPECT_EQ(
+        urdfModel.meta.at("command").rfind("kef train --robot " + kef::shellQuoted(urdf) + " --steps 2 --seed ", 0), 0u)
+        << urdfModel.meta.at("command");
     // Distance anchors: their losses are reported and the command that reproduces the file names them.
     const KefRun anchored =
         kefRun({"train", "--robot", "planar2", "--steps", "5", "--batch", "16", "--hidden", "8", "--anchors", "2",

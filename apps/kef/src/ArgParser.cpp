@@ -144,6 +144,23 @@ namespace kef
         return v;
     }
 
+    std::string shellQuoted(const std::string &value)
+    {
+        const bool plain = !value.empty() && value.find_first_not_of(
+                                                 "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                                 "0123456789_+-=.,/:@%") == std::string::npos;
+        if (plain)
+        {
+            return value;
+        }
+        std::string quoted = "'";
+        for (char ch : value)
+        {
+            quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+        }
+        return quoted + "'";
+    }
+
     std::vector<std::string> splitCommaList(const std::string &text, const std::string &what,
                                             const std::string &expected)
     {

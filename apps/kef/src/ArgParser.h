@@ -88,6 +88,11 @@ namespace kef
         with \p allowZero. \throws UsageError "--name text: expected a positive number of seconds, at most 1000000". */
     double timeOption(const ParsedArgs &args, const std::string &name, bool allowZero = false);
 
+    /** \brief \p value as one word of a POSIX shell command: unchanged when it has only letters, digits and
+        _+-=.,/:@%, else in single quotes (a quote inside written '\\''). For commands that record how to run them
+        again. */
+    std::string shellQuoted(const std::string &value);
+
     /** \brief Splits "a,b,c" into its entries. \throws UsageError "what: empty entry in 'text'; expected
         <expected>" when one is empty (a leading, trailing or doubled comma). */
     std::vector<std::string> splitCommaList(const std::string &text, const std::string &what,

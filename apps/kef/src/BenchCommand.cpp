@@ -110,17 +110,6 @@ namespace kef
             return std::strtod(it->second.c_str(), nullptr);
         }
 
-        /** Quotes \p s for /bin/sh. */
-        std::string shellQuoted(const std::string &s)
-        {
-            std::string q = "'";
-            for (char c : s)
-            {
-                q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-            }
-            return q + "'";
-        }
-
         /** The ompl_benchmark_statistics script (Debian's ompl-demos): $OMPL_BENCHMARK_STATISTICS, else
             /usr/bin/ompl_benchmark_statistics, else the one on PATH.
             \throws ompl_kef::Exception when there is none (looked up before a suite runs, not after). */

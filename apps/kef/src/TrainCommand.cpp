@@ -262,11 +262,12 @@ namespace kef
             const auto field = ompl_kef::field::trainEikonalField(robot, arch, options, progress);
 
             std::ostringstream command;
-            command << "kef train --robot " << robot->name() << " --steps " << options.steps << " --seed "
-                    << options.seed << " --batch " << options.batchSize << " --hidden " << args.value("hidden")
-                    << " --activation " << args.value("activation") << " --features " << args.value("features")
-                    << " --lr " << args.value("lr") << " --final-lr " << args.value("final-lr") << " --mala-fraction "
-                    << args.value("mala-fraction") << " --mala-step " << args.value("mala-step") << " --norm " << norm;
+            command << "kef train --robot " << shellQuoted(args.value("robot")) << " --steps " << options.steps
+                    << " --seed " << options.seed << " --batch " << options.batchSize << " --hidden "
+                    << args.value("hidden") << " --activation " << args.value("activation") << " --features "
+                    << args.value("features") << " --lr " << args.value("lr") << " --final-lr "
+                    << args.value("final-lr") << " --mala-fraction " << args.value("mala-fraction") << " --mala-step "
+                    << args.value("mala-step") << " --norm " << norm;
             if (options.anchorGeodesics > 0)
             {
                 command << " --anchors " << options.anchorGeodesics << " --anchor-weight "
@@ -275,9 +276,9 @@ namespace kef
             }
             if (!args.value("init").empty())
             {
-                command << " --init " << args.value("init");
+                command << " --init " << shellQuoted(args.value("init"));
             }
-            command << " --out " << outFile;
+            command << " --out " << shellQuoted(outFile);
             std::map<std::string, std::string> meta = {
                 {"command", command.str()},
                 {"final_loss", jsonNumber(last.loss)},
