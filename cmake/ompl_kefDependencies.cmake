@@ -19,6 +19,7 @@ ompl_kef_find(ompl 1.5)                               # libompl-dev
 ompl_kef_find(fcl 0.6)                                # libfcl-dev
 ompl_kef_find(assimp)                                 # libassimp-dev
 ompl_kef_find(urdfdom)                                # liburdfdom-dev
+ompl_kef_find(console_bridge)                         # libconsole-bridge-dev: urdfdom's error reports (captured)
 ompl_kef_find(yaml-cpp)                               # libyaml-cpp-dev: scene files
 ompl_kef_find(OpenMP COMPONENTS CXX)                  # libgomp (gcc): threads of the neural eikonal training
 

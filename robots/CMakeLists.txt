@@ -23,12 +23,13 @@ target_link_libraries(ompl_kef_robots PUBLIC Eigen3::Eigen Boost::headers)
 target_link_libraries(ompl_kef_robots PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge ${CMAKE_DL_LIBS})
 
 # Data files (robot descriptions) are found at run time: $OMPL_KEF_DATA_DIR, then the installed share folder
-# relative to the library, then this source tree (build-tree fallback). See DataFiles.h.
+# relative to the library, then the install prefix's share folder as configured (a static library is part of an
+# executable, which need not sit beside LIBDIR), then this source tree (build-tree fallback). See DataFiles.h.
 set(OMPL_KEF_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/ompl_kef)
 file(RELATIVE_PATH OMPL_KEF_DATA_DIR_FROM_LIBRARY ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}
      ${CMAKE_INSTALL_PREFIX}/${OMPL_KEF_DATA_INSTALL_DIR})
 set_source_files_properties(src/DataFiles.cpp PROPERTIES COMPILE_DEFINITIONS
-    "OMPL_KEF_DATA_DIR_FROM_LIBRARY=\"${OMPL_KEF_DATA_DIR_FROM_LIBRARY}\";OMPL_KEF_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}\"")
+    "OMPL_KEF_DATA_DIR_FROM_LIBRARY=\"${OMPL_KEF_DATA_DIR_FROM_LIBRARY}\";OMPL_KEF_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/ompl_kef\";OMPL_KEF_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_compile_options(ompl_kef_robots PRIVATE ${OMPL_KEF_WARNINGS})
 
 install(TARGETS ompl_kef_robots EXPORT ompl_kefTargets

@@ -16,6 +16,7 @@ function(ompl_kef_add_test name)
         OMPL_KEF_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
         OMPL_KEF_SHARED_REFERENCE_DIR="${OMPL_KEF_SHARED_REFERENCE_DIR}"
         OMPL_KEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        OMPL_KEF_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ompl_kef"
         OMPL_KEF_KEF_EXECUTABLE="$<TARGET_FILE:kef>")
     target_compile_options(${name} PRIVATE ${OMPL_KEF_WARNINGS})
     # testing::TempDir() is TEST_TMPDIR: a directory of this build tree and executable, so that two build trees

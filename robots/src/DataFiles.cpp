@@ -47,6 +47,7 @@ namespace ompl_kef
             {
                 dirs.push_back(lib + "/" + OMPL_KEF_DATA_DIR_FROM_LIBRARY);
             }
+            dirs.emplace_back(OMPL_KEF_INSTALL_DATA_DIR);
             dirs.emplace_back(OMPL_KEF_SOURCE_DATA_DIR);
             return dirs;
         }

@@ -250,6 +250,12 @@ TEST(Franka, DataDirectoryOverrideIsSearchedFirst)
     unsetenv("OMPL_KEF_DATA_DIR");
     EXPECT_NE(findDataFile("robots/franka_panda/franka_panda.urdf"), dir + "/robots/franka_panda/franka_panda.urdf");
     EXPECT_THROW(findDataFile("robots/none/none.urdf"), ompl_kef::Exception);
+    // Without the override: beside the library, the configured install folder (what a static build, whose
+    // library code lies in an executable anywhere, still finds), then the source tree.
+    const std::vector<std::string> path = ompl_kef::robots::dataSearchPath();
+    ASSERT_EQ(path.size(), 3u);
+    EXPECT_EQ(path[1], OMPL_KEF_INSTALL_DATA_DIR);
+    EXPECT_EQ(path[2], OMPL_KEF_SOURCE_DIR);
 }
 
 TEST(Franka, LockedFingersAndTheirMimicMoveApart)
