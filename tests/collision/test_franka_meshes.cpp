@@ -83,7 +83,7 @@ namespace
     }
 }  // namespace
 
-TEST(FrankaMeshes, ShippedGeometryContainsReferenceMeshesWithin1cm)
+TEST(FrankaMeshes, ShippedGeometryContainsEveryReferenceVertex)
 {
     const std::string reference = std::string(OMPL_KEF_SHARED_REFERENCE_DIR) + "/franka/meshes/collision/";
     if (!std::ifstream(reference + "link0.stl"))
@@ -108,7 +108,7 @@ TEST(FrankaMeshes, ShippedGeometryContainsReferenceMeshesWithin1cm)
         }
         std::cout << "[ franka mesh ] " << link << ": worst reference vertex " << worstVertex.transpose() << " is "
                   << worst * 1000.0 << " mm outside (" << theirs->vertices.size() << " vertices)\n";
-        EXPECT_LE(worst, 0.01) << link;
+        EXPECT_LE(worst, 1e-6) << link;  // inside, up to rounding (the README says every vertex is inside)
     }
 }
 

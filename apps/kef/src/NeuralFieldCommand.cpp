@@ -17,7 +17,7 @@ namespace kef
     std::vector<OptionSpec> neuralFieldOptions()
     {
         return {
-            {"model", "FILE|NAME", "neural model file, or the name of a shipped model (planar2)", true},
+            {"model", "FILE|NAME", "neural model file, or the name of a shipped model (planar2, franka)", true},
             {"start", "q", "start configuration, comma-separated", true},
             {"goal", "q", "goal configuration, comma-separated", true},
             {"max-step", "H", "largest gradient-flow step, in metric length", false, "0.02"},
