@@ -6,10 +6,12 @@ Arena's schema), with Debian's /usr/bin/python3 and python3-matplotlib:
   (planner, objective, heuristic), with the interquartile band; divided by the run's reference geodesic length
   (2-D suites) or by the straight line's metric length (7-D suites), so that queries of different scale pool.
 - energy_vs_length.png over all databases: per suite, the median metric and Euclidean (joint) lengths of the
-  energy-optimal (after refinement, when the runs were refined) and the length-optimal paths, each divided by the
-  straight line's.
+  energy-optimal and the length-optimal paths as planned and, when the runs were refined, of both after the same
+  refinement, each divided by the straight line's.
 - a summary table on stdout: per suite and configuration, medians of metric length, joint length, first-solution
-  time, and the median over queries of the energy-optimal / length-optimal metric length ratio.
+  time, and the median over queries of the energy-optimal / length-optimal metric length ratio: as planned, the
+  refined energy-optimal path against the length-optimal one as planned (the energy pipeline against plain
+  length-optimal planning), and both refined (what the objective adds when both paths are refined).
 
 usage: plot_benchmarks.py --db results/SUITE.db [--db ...] [--out-dir results] [--planner BITstar]
 """
@@ -154,15 +156,20 @@ def summary(name, configs, planner):
               f"{opt(runs, 'refined_metric_length')} {opt(runs, 'refined_joint_length')}")
     e, l = pick(configs, planner, "energy"), pick(configs, planner, "length")
     if e and l:
-        lm = per_query(configs[l], "metric_length")
-        keys = ["metric_length"] + (["refined_metric_length"] if any(r.get("refined_metric_length") is not None
-                                                                       for r in configs[e]["runs"]) else [])
-        for key in keys:
-            em = per_query(configs[e], key)
+        def refined(cname):
+            return any(r.get("refined_metric_length") is not None for r in configs[cname]["runs"])
+
+        pairs = [("", "metric_length", "metric_length")]
+        if refined(e):
+            pairs.append(("refined ", "refined_metric_length", "metric_length"))
+            if refined(l):
+                pairs.append(("both refined: ", "refined_metric_length", "refined_metric_length"))
+        for what, ekey, lkey in pairs:
+            em, lm = per_query(configs[e], ekey), per_query(configs[l], lkey)
             ratios = [em[q] / lm[q] for q in em if q in lm and np.isfinite(em[q]) and np.isfinite(lm[q])]
             if ratios:
-                what = "refined " if key.startswith("refined") else ""
-                print(f"{what}{e} / {l}: metric length ratio, median over {len(ratios)} queries "
+                name = f"refined {l}" if what.startswith("both") else l
+                print(f"{what}{e} / {name}: metric length ratio, median over {len(ratios)} queries "
                       f"{np.median(ratios):.4f} ({100 * (1 - np.median(ratios)):.1f}% lower)")
     return e, l
 
@@ -172,22 +179,30 @@ def plot_energy_vs_length(entries, out):
         return
     fig, axes = plt.subplots(1, 2, figsize=(4 + 1.6 * len(entries), 4.5), constrained_layout=True)
     x = np.arange(len(entries))
+    series = (("energy-optimal", "tab:green", False), ("length-optimal", "tab:blue", False),
+              ("energy-optimal, refined", "yellowgreen", True), ("length-optimal, refined", "lightskyblue", True))
+    width = 0.8 / len(series)
     for ax, key, skey, title in ((axes[0], "metric_length", "straight_metric_length", "metric length"),
                                  (axes[1], "joint_length", "straight_joint_length", "Euclidean joint length")):
-        for k, (label, color) in enumerate((("energy-optimal", "tab:green"), ("length-optimal", "tab:blue"))):
+        tallest = 1.0
+        for k, (label, color, after) in enumerate(series):
             vals = []
             for _, e, l, configs in entries:
-                cfg = configs[e if k == 0 else l]
-                rkey = "refined_" + key
-                use = rkey if k == 0 and any(r.get(rkey) is not None for r in cfg["runs"]) else key
-                vals.append(median([finite(r.get(use)) / finite(r.get(skey) or 1.0) for r in cfg["runs"]]))
-            ax.bar(x + (k - 0.5) * 0.38, vals, width=0.38, label=label, color=color)
+                runs = configs[e if label.startswith("energy") else l]["runs"]
+                use = "refined_" + key if after else key
+                # A suite whose runs were not refined has no refined bar (NaN draws nothing).
+                has = any(r.get(use) is not None for r in runs)
+                vals.append(median([finite(r.get(use)) / finite(r.get(skey) or 1.0) for r in runs]) if has
+                            else float("nan"))
+            ax.bar(x + (k - (len(series) - 1) / 2) * width, vals, width=width, label=label, color=color)
+            tallest = max([tallest] + [v for v in vals if np.isfinite(v)])
+        ax.set_ylim(0.0, 1.4 * tallest)  # room for the legend above the bars
         ax.axhline(1.0, color="grey", linewidth=0.8, linestyle="--")
         ax.set_xticks(x)
         ax.set_xticklabels([n for n, _, _, _ in entries], rotation=20, fontsize=8)
         ax.set_ylabel(f"median {title} / straight line's")
         ax.set_title(title)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=7, ncol=2, loc="upper left")
     fig.suptitle("energy-optimal vs length-optimal paths")
     fig.savefig(out, dpi=110)
     plt.close(fig)
