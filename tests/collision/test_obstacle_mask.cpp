@@ -77,10 +77,23 @@ TEST(ObstacleMask, CacheReturnsTheSameMaskAndSurvivesCorruption)
 {
     Planar2Problem p;
     const field::Grid grid(Eigen::Vector2d(-M_PI, -M_PI), Eigen::Vector2d(M_PI, M_PI), {41, 41});
-    const std::string dir = testing::TempDir();
+    // A folder of its own, emptied first: a file left by an earlier run would serve the first call.
+    const std::string dir = testing::TempDir() + "mask_cache";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const auto cacheFiles = [&]
+    {
+        int n = 0;
+        for (const auto &entry : std::filesystem::directory_iterator(dir))
+        {
+            n += entry.path().filename().string().rfind("mask-", 0) == 0 ? 1 : 0;
+        }
+        return n;
+    };
     const auto direct = field::ObstacleMask::compute(grid, p.space, *p.validity, 2);
     const auto first = field::ObstacleMask::computeCached(grid, p.space, *p.validity, "planar2 mask.yaml", dir);
     EXPECT_EQ(first, direct);
+    EXPECT_EQ(cacheFiles(), 1);  // the first call wrote its file
     // The same key and grid reuse the file: a checker that fails the test if it is ever called.
     struct Refuse : ompl::base::StateValidityChecker
     {

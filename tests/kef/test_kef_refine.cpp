@@ -16,9 +16,11 @@ namespace
     using kef_test::KefRun;
     using kef_test::kefRun;
 
-    std::string discScene()
+    /** The two-disc scene, written to a file of \p test's own: tests of one executable run at once under ctest -j
+        and share its temporary folder. */
+    std::string discScene(const std::string &test)
     {
-        const std::string scene = testing::TempDir() + "kef_refine_discs.yaml";
+        const std::string scene = testing::TempDir() + "kef_refine_discs_" + test + ".yaml";
         std::ofstream(scene) << "cspace_obstacles:\n"
                                 "  - {type: ball, center: [1.0, 0.5], radius: 0.6}\n"
                                 "  - {type: ball, center: [-1.5, 1.5], radius: 0.5}\n";
@@ -55,7 +57,8 @@ TEST(KefRefine, StraightLineToGeodesicJsonAndOut)
 TEST(KefRefine, SceneKeepsPathValid)
 {
     const std::string in = kef_test::writeTempFile("kef_refine_around.csv", "-0.5,-0.8\n1.0,-0.3\n2.0,0.5\n2.5,2.0\n");
-    const KefRun r = kefRun({"refine", "--robot", "planar2", "--path", in, "--scene", discScene(), "--json"});
+    const KefRun r =
+        kefRun({"refine", "--robot", "planar2", "--path", in, "--scene", discScene("keeps_valid"), "--json"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
     EXPECT_LE(kef_test::jsonNumber(r.out, "metric_length"), kef_test::jsonNumber(r.out, "input_metric_length"));
@@ -63,7 +66,7 @@ TEST(KefRefine, SceneKeepsPathValid)
 
 TEST(KefRefine, BadPathsAreOneLineAndStatusTwo)
 {
-    const std::string scene = discScene();
+    const std::string scene = discScene("bad_paths");
     const std::string joints = kef_test::writeTempFile("kef_refine_joints.csv", "0,0\n1,1,1\n");
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", joints}, joints);
     const std::string nan = kef_test::writeTempFile("kef_refine_nan.csv", "0,0\nnan,1\n");
@@ -124,7 +127,10 @@ TEST(KefRefine, RandomPairsGroundTruth)
     const KefRun a = kefRun(args);
     ASSERT_EQ(a.status, 0) << a.err;
     EXPECT_EQ(std::count(a.out.begin(), a.out.end(), '\n'), 1);
-    EXPECT_LE(kef_test::jsonNumber(a.out, "max"), 1.0);  // the first distribution is the ratio
+    // The first distribution is the ratio. These 4 pairs curve well away from the straight line (max 0.920,
+    // median 0.871 measured); returning the straight line (ratio 1) fails here.
+    EXPECT_LT(kef_test::jsonNumber(a.out, "max"), 0.95);
+    EXPECT_LT(kef_test::jsonNumber(a.out, "median"), 0.90);
     EXPECT_EQ(kef_test::jsonNumber(a.out, "converged"), 4.0);
     const KefRun b = kefRun(args);
     EXPECT_EQ(kef_test::jsonNumber(a.out, "median"), kef_test::jsonNumber(b.out, "median"));
