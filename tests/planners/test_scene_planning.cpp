@@ -24,6 +24,7 @@ using namespace ompl_kef;
 
 TEST(ScenePlanning, PlannerAndFieldAvoidTheSameWorkspaceObstacle)
 {
+    ompl::RNG::setSeed(3);  // before anything draws from OMPL's generators (later it is ignored, with a warning)
     const auto robot = robots::loadRobot("planar2");
     // The arm's tip passes (1.02, 3.68) halfway along the straight line from (-0.5,-0.8) to (2.5,2.0).
     const auto scene = collision::parseScene("obstacles:\n  - {type: sphere, radius: 0.3, position: [1.02, 3.68, 0]}\n",
@@ -66,9 +67,13 @@ TEST(ScenePlanning, PlannerAndFieldAvoidTheSameWorkspaceObstacle)
         EXPECT_TRUE(validity->isValid(q)) << "geodesic point in collision: " << q.transpose();
     }
 
-    // The planner: an exact, valid, energy-optimal path around the same obstacle.
-    ompl::RNG::setSeed(3);
-    ASSERT_EQ(ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    // The planner: an exact, valid, energy-optimal path around the same obstacle. RRT* stops once its path is
+    // within 2% of the field's geodesic (OMPL's cost threshold), not after a fixed time: the test then does not
+    // depend on how fast the machine is (10 s is only the limit; it stops in well under 1 s here).
+    auto data = robot->createData();
+    const double geodesicLength = robots::pathMetricLength(*robot, *data, g.path);
+    ks.getOptimizationObjective()->setCostThreshold(ompl::base::Cost(1.02 * geodesicLength));
+    ASSERT_EQ(ks.solve(kef_test::planTime(10.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     ompl::geometric::PathGeometric path = ks.getSolutionPath();
     path.interpolate();
     robots::JointPath planned;
@@ -78,10 +83,8 @@ TEST(ScenePlanning, PlannerAndFieldAvoidTheSameWorkspaceObstacle)
         planned.emplace_back(Eigen::Map<const Eigen::VectorXd>(v, 2));
         EXPECT_TRUE(validity->isValid(planned.back())) << planned.back().transpose();
     }
-    auto data = robot->createData();
     const double plannedLength = robots::pathMetricLength(*robot, *data, planned);
-    const double geodesicLength = robots::pathMetricLength(*robot, *data, g.path);
-    // Both detour around the obstacle and agree within 3% (RRT* after 1 s is not converged; the grid is coarse).
+    // Both detour around the obstacle and agree within 3% (RRT* stopped at 2%; the grid is coarse).
     EXPECT_NEAR(plannedLength, geodesicLength, 0.03 * geodesicLength)
         << "planned " << plannedLength << ", geodesic " << geodesicLength;
     EXPECT_GT(geodesicLength, 12.8803);  // longer than the obstacle-free geodesic
