@@ -78,6 +78,11 @@ TEST(MetricBounds, FrankaBoundsContainTheSampledEigenvalues)
     EXPECT_LE(b.lambdaMinFound, lo);
     EXPECT_GE(b.lambdaMaxFound, hi);
     EXPECT_GT(b.lambdaMinFound, 0.0);
+    // Nor too wide: found [0.00439, 4.659] against sampled [0.00440, 4.647]; the margin is the documented 2%.
+    EXPECT_GE(b.lambdaMinFound, 0.9 * lo);
+    EXPECT_LE(b.lambdaMaxFound, 1.1 * hi);
+    EXPECT_DOUBLE_EQ(b.lambdaMin, 0.98 * b.lambdaMinFound);
+    EXPECT_DOUBLE_EQ(b.lambdaMax, 1.02 * b.lambdaMaxFound);
 }
 
 TEST(KineticEnergyObjective, MotionCostIsTheMetricLengthAndTheHeuristicIsBelowIt)

@@ -94,9 +94,10 @@ TEST(KefEnergy, HelpForProgramAndSubcommand)
     EXPECT_NE(sub.out.find("--json"), std::string::npos);
 }
 
-TEST(KefEnergy, InstalledExecutableExitStatus)
+TEST(KefEnergy, ExecutableExitStatus)
 {
-    // The real binary, as a user runs it: bad input gives status 2, good input status 0.
+    // The real binary of the build tree (the others call runKef in-process), as a user runs it: bad input gives
+    // status 2, good input status 0. (cmake_export_consumer runs the installed one.)
     const std::string good = writePathFile("exe.csv", "-0.5,-0.8\n2.5,2.0\n");
     const std::string exe = OMPL_KEF_KEF_EXECUTABLE;
     EXPECT_EQ(std::system((exe + " energy --robot planar2 --path " + good + " --json > /dev/null").c_str()), 0);

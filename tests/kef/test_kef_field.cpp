@@ -163,14 +163,22 @@ TEST(KefField, BadInputIsOneLineAndStatus2)
 
 TEST(KefField, ThreeJointsOfAUrdfRobot)
 {
-    const KefRun r = kefRun({"field", "--robot", "franka", "--joints", "panda_joint2,panda_joint4,panda_joint6",
-                             "--source=0.3,-1.5,1.5", "--grid", "31", "--geodesic", "1.0,-0.5,2.5", "--json"});
+    const std::string joints = "panda_joint2,panda_joint4,panda_joint6";
+    const KefRun r = kefRun({"field", "--robot", "franka", "--joints", joints, "--source=0.3,-1.5,1.5", "--grid", "31",
+                             "--geodesic", "1.5,-2.5,0.5", "--json"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\"grid\": [31, 31, 31]"), std::string::npos) << r.out;
     EXPECT_EQ(kef_test::jsonNumber(r.out, "nodes"), 29791.0);
     EXPECT_LE(kef_test::jsonNumber(r.out, "bytes_per_node"), 64.0);
     const double U = kef_test::jsonNumber(r.out, "U"), length = kef_test::jsonNumber(r.out, "metric_length");
     EXPECT_NEAR(length / U, 1.0, 3e-2);
-    EXPECT_LE(U, kef_test::jsonNumber(r.out, "straight_metric_length"));  // the field is the shortest, up to the grid
+    // Against an independent method, the discrete geodesic of kef refine (2.1963; U 2.2024 on this grid), and
+    // well below the straight segment (2.3798).
+    const std::string pair = writeFieldTestFile("franka3_pair.csv", "0.3,-1.5,1.5\n1.5,-2.5,0.5\n");
+    const KefRun ref =
+        kefRun({"refine", "--robot", "franka", "--joints", joints, "--path", pair, "--metric-only", "--json"});
+    ASSERT_EQ(ref.status, 0) << ref.err;
+    EXPECT_NEAR(U / kef_test::jsonNumber(ref.out, "metric_length"), 1.0, 0.02);
+    EXPECT_LT(U, 0.95 * kef_test::jsonNumber(r.out, "straight_metric_length"));
     kef_test::expectUsageError({"field", "--robot", "franka", "--source", "0,0,0,0,0,0,0"}, "2 or 3");
 }

@@ -251,6 +251,19 @@ TEST(KefNeuralEval, PrintsOneJsonObjectOfFigures)
     {
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
     }
+    // The figures of the shipped planar2 model (measured: residual 0.0039, U error 0.85%, cosines 0.99976 and
+    // 0.99965, gradient errors 0.023 / 0.026, flow 1.001 of the reference; 3 of 3 reached and shorter).
+    const auto number = [&](const std::string &key) { return kef_test::jsonNumber(r.out, key); };
+    EXPECT_LT(number("residual_median"), 0.02);
+    EXPECT_GT(number("u_rel_error_mean"), 0.0);
+    EXPECT_LT(number("u_rel_error_mean"), 0.03);
+    EXPECT_GT(number("u_gradient_cosine_p5"), 0.999);
+    EXPECT_LE(number("u_gradient_cosine_median"), 1.0);
+    EXPECT_GT(number("u_gradient_error_median"), 0.0);
+    EXPECT_LT(number("u_gradient_error_p95"), 0.1);
+    EXPECT_NEAR(number("flow_over_reference_median"), 1.0, 0.02);
+    EXPECT_EQ(number("flow_reached"), 3.0);
+    EXPECT_EQ(number("flow_shorter_than_straight"), 3.0);
     kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--pairs", "-1"}, "--pairs");
     kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--flow", "both"}, "--flow: 'both'");
     kef_test::expectUsageError({"neural-eval", "--model", "planar2", "--geodesic-pairs", "1.5"}, "--geodesic-pairs");

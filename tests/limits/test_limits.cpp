@@ -20,6 +20,8 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <iostream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -197,6 +199,7 @@ TEST(Limits, MetricBoundsOfFourteenJointsStayBoundedAndHold)
     std::mt19937_64 rng(3);
     std::uniform_real_distribution<double> joint(-2.0, 2.0);
     Eigen::VectorXd q(n);
+    double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
     for (int s = 0; s < 200; ++s)
     {
         for (int i = 0; i < n; ++i)
@@ -207,7 +210,14 @@ TEST(Limits, MetricBoundsOfFourteenJointsStayBoundedAndHold)
             Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(robots::computeMassMatrix(*robot, *data, q)).eigenvalues();
         EXPECT_GE(e[0], b.lambdaMin);
         EXPECT_LE(e[n - 1], b.lambdaMax);
+        lo = std::min(lo, e[0]);
+        hi = std::max(hi, e[n - 1]);
     }
+    std::cout << "chain of " << n << ": bounds found [" << b.lambdaMinFound << ", " << b.lambdaMaxFound
+              << "], sampled [" << lo << ", " << hi << "]\n";
+    // Not vacuous: the search's extremes are eigenvalues it found, at most a few times beyond the samples'.
+    EXPECT_GE(b.lambdaMinFound, 0.25 * lo);
+    EXPECT_LE(b.lambdaMaxFound, 4.0 * hi);
 }
 
 TEST(Limits, UrdfOfOneHundredLinks)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/field/FastMarching.h>
+#include <ompl_kef/field/Grid.h>
 #include <ompl_kef/field/neural/EikonalNetwork.h>
 #include <ompl_kef/field/neural/EikonalTrainer.h>
 #include <ompl_kef/field/neural/NeuralEnergyField.h>
@@ -12,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <limits>
 
 #include "ParameterGradientCheck.h"
@@ -513,6 +516,22 @@ TEST(GeodesicAnchors, AreSubPathsOfDiscreteGeodesicsBetweenTheBoundsAndTheStraig
         {
             EXPECT_NEAR(a.distance[base + 1 + 2 * j] + a.distance[base + 2 + 2 * j], a.distance[base], 1e-9);
         }
+    }
+    // Geodesics, not straight segments: an end pair's distance equals the global distance of an independent
+    // method, fast marching from its q1 (201^2 nodes over the box), to 0.2% (measured: within 0.04%; their
+    // straight segments are 0.1% to 38% longer, so returning the straight line fails for 5 of the 6).
+    const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {201, 201});
+    for (int g = 0; g < 6; ++g)
+    {
+        const Eigen::Index k = g * 15;
+        const Eigen::VectorXd q1 = a.q1.col(k), q2 = a.q2.col(k);
+        field::FastMarching fm(*robot, grid);
+        fm.addSeed(q1);
+        const double global = fm.solve()->value(q2);
+        const double straight = robots::segmentMetricLength(*robot, *data, q1, q2, quadrature);
+        std::cout << "anchor geodesic " << g << ": " << a.distance[k] << ", fast marching " << global << ", straight "
+                  << straight << "\n";
+        EXPECT_NEAR(a.distance[k] / global, 1.0, 2e-3) << g;
     }
     EXPECT_THROW(geodesicAnchors(*robot, 2, 4.0, 1), Exception);  // a margin wider than the joint range
 }

@@ -1,7 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-// The neural field's query kernels (src/neural/DenseKernels). CTest runs this executable once per instruction set
-// (OMPL_KEF_KERNELS=avx512, avx2, portable); a set the CPU lacks is skipped.
+// The neural field's query kernels (src/neural/DenseKernels). CTest runs this executable with the best instruction
+// set the CPU has (avx512 where it has it), then forced to avx2 and to portable code (OMPL_KEF_KERNELS); a set the
+// CPU lacks is skipped.
 
 #include <gtest/gtest.h>
 #include <ompl_kef/Exception.h>

@@ -12,6 +12,8 @@
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/geometric/KefSetup.h>
 
+#include <iostream>
+
 using namespace ompl_kef;
 
 TEST(BenchmarkSuites, QueriesAreCollisionFreeAndInsideTheLimits)
@@ -181,8 +183,11 @@ TEST(BenchmarkSuites, FrankaRunsLogTheDiscreteGeodesicReference)
     ASSERT_TRUE(run.count("reference metric length REAL"));
     const double reference = std::stod(run.at("reference metric length REAL"));
     const double straight = std::stod(run.at("straight metric length REAL"));
+    std::cout << "franka_free query 0: reference " << reference << ", straight " << straight << "\n";
     EXPECT_LE(reference, straight * (1.0 + 1e-9));
     EXPECT_GT(reference, 0.3 * straight);
+    // Not the straight line logged again: this query's geodesic is 2.2696 against 3.0830 (0.736).
+    EXPECT_LT(reference, 0.8 * straight);
 }
 
 TEST(BenchmarkSuites, APlannerWithoutIntermediateSolutionsIsFirstSolvedWhenItReturns)

@@ -279,4 +279,9 @@ TEST(Franka, LockedFingersAndTheirMimicMoveApart)
     const Eigen::MatrixXd Mc = computeMassMatrix(*closed, *dc, q);
     EXPECT_GT((Mo - Mc).cwiseAbs().maxCoeff(), 1e-7);  // the fingers' masses moved
     EXPECT_LT((Mo - Mc).cwiseAbs().maxCoeff(), 1e-3);  // by a few centimetres only
+    // The link-velocity pass (body twists and momenta, with the fingers where they are now) gives the same
+    // kinetic energy as the mass matrix.
+    const Eigen::VectorXd v = (Eigen::VectorXd(7) << 0.4, -0.7, 1.1, 0.3, -0.9, 0.6, 1.3).finished();
+    const double T = computeKineticEnergyRecursive(tree, td, q, v);
+    EXPECT_NEAR(T, 0.5 * v.dot(Mo * v), 1e-12 * T);
 }
