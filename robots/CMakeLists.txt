@@ -23,8 +23,8 @@ target_link_libraries(ompl_kef_robots PUBLIC Eigen3::Eigen Boost::headers)
 target_link_libraries(ompl_kef_robots PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge ${CMAKE_DL_LIBS})
 
 # Data files (robot descriptions) are found at run time: $OMPL_KEF_DATA_DIR, then the installed share folder
-# relative to the library, then the install prefix's share folder as configured (a static library is part of an
-# executable, which need not sit beside LIBDIR), then this source tree (build-tree fallback). See DataFiles.h.
+# relative to the library, then this source tree (build-tree fallback), then the install prefix's share folder as
+# configured (a static library is part of an executable, which need not sit beside LIBDIR). See DataFiles.h.
 set(OMPL_KEF_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/ompl_kef)
 file(RELATIVE_PATH OMPL_KEF_DATA_DIR_FROM_LIBRARY ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}
      ${CMAKE_INSTALL_PREFIX}/${OMPL_KEF_DATA_INSTALL_DIR})

@@ -168,8 +168,8 @@ def summary(name, configs, planner):
             em, lm = per_query(configs[e], ekey), per_query(configs[l], lkey)
             ratios = [em[q] / lm[q] for q in em if q in lm and np.isfinite(em[q]) and np.isfinite(lm[q])]
             if ratios:
-                name = f"refined {l}" if what.startswith("both") else l
-                print(f"{what}{e} / {name}: metric length ratio, median over {len(ratios)} queries "
+                against = f"refined {l}" if what.startswith("both") else l
+                print(f"{what}{e} / {against}: metric length ratio, median over {len(ratios)} queries "
                       f"{np.median(ratios):.4f} ({100 * (1 - np.median(ratios)):.1f}% lower)")
     return e, l
 
@@ -179,8 +179,10 @@ def plot_energy_vs_length(entries, out):
         return
     fig, axes = plt.subplots(1, 2, figsize=(4 + 1.6 * len(entries), 4.5), constrained_layout=True)
     x = np.arange(len(entries))
-    series = (("energy-optimal", "tab:green", False), ("length-optimal", "tab:blue", False),
-              ("energy-optimal, refined", "yellowgreen", True), ("length-optimal, refined", "lightskyblue", True))
+    series = [("energy-optimal", "tab:green", False), ("length-optimal", "tab:blue", False)]
+    if any(r.get("refined_metric_length") is not None for _, e, l, configs in entries for c in (e, l)
+           for r in configs[c]["runs"]):
+        series += [("energy-optimal, refined", "yellowgreen", True), ("length-optimal, refined", "lightskyblue", True)]
     width = 0.8 / len(series)
     for ax, key, skey, title in ((axes[0], "metric_length", "straight_metric_length", "metric length"),
                                  (axes[1], "joint_length", "straight_joint_length", "Euclidean joint length")):

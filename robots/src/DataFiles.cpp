@@ -47,8 +47,9 @@ namespace ompl_kef
             {
                 dirs.push_back(lib + "/" + OMPL_KEF_DATA_DIR_FROM_LIBRARY);
             }
-            dirs.emplace_back(OMPL_KEF_INSTALL_DATA_DIR);
             dirs.emplace_back(OMPL_KEF_SOURCE_DATA_DIR);
+            // Last: an older install must not override the source tree of a build-tree binary.
+            dirs.emplace_back(OMPL_KEF_INSTALL_DATA_DIR);
             return dirs;
         }
 

@@ -1,7 +1,7 @@
 # libFuzzer targets for every parser of ompl_kef (OMPL_KEF_BUILD_FUZZERS, clang only): scripts/test-fuzzers builds
 # them in their own folder with -fsanitize=fuzzer-no-link,address,undefined on the whole tree and runs each one.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "OMPL_KEF_BUILD_FUZZERS needs clang (libFuzzer); configure with -DCMAKE_CXX_COMPILER=clang++-14")
+    message(FATAL_ERROR "OMPL_KEF_BUILD_FUZZERS needs clang (libFuzzer); configure with -DCMAKE_CXX_COMPILER=clang++-N, N from scripts/clang-version (14 on Debian 12)")
 endif()
 
 add_custom_target(fuzzers)

@@ -104,7 +104,8 @@ TEST(ArgParser, TimeOptionsAreCappedAtAMillionSeconds)
 TEST(ArgParser, ShellQuotedWordsReadBackAsGiven)
 {
     EXPECT_EQ(kef::shellQuoted("models/franka.kefnn"), "models/franka.kefnn");
-    EXPECT_EQ(kef::shellQuoted("joint1=0.5,joint2=-1"), "joint1=0.5,joint2=-1");
+    EXPECT_EQ(kef::shellQuoted("0.5,-1"), "0.5,-1");
+    EXPECT_EQ(kef::shellQuoted("x=y/ompl_benchmark_statistics"), "'x=y/ompl_benchmark_statistics'");
     EXPECT_EQ(kef::shellQuoted(""), "''");
     EXPECT_EQ(kef::shellQuoted("my robot.urdf"), "'my robot.urdf'");
     EXPECT_EQ(kef::shellQuoted("it's$HOME"), "'it'\\''s$HOME'");

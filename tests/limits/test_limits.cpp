@@ -215,7 +215,8 @@ TEST(Limits, MetricBoundsOfFourteenJointsStayBoundedAndHold)
     }
     std::cout << "chain of " << n << ": bounds found [" << b.lambdaMinFound << ", " << b.lambdaMaxFound
               << "], sampled [" << lo << ", " << hi << "]\n";
-    // Not vacuous: the search's extremes are eigenvalues it found, at most a few times beyond the samples'.
+    // Not vacuous: the search's extremes are eigenvalues it found, at most a few times beyond the samples' (found
+    // [0.00230, 23.15] against sampled [0.00274, 13.29]: the search reaches the stretched chain the samples miss).
     EXPECT_GE(b.lambdaMinFound, 0.25 * lo);
     EXPECT_LE(b.lambdaMaxFound, 4.0 * hi);
 }

@@ -250,12 +250,13 @@ TEST(Franka, DataDirectoryOverrideIsSearchedFirst)
     unsetenv("OMPL_KEF_DATA_DIR");
     EXPECT_NE(findDataFile("robots/franka_panda/franka_panda.urdf"), dir + "/robots/franka_panda/franka_panda.urdf");
     EXPECT_THROW(findDataFile("robots/none/none.urdf"), ompl_kef::Exception);
-    // Without the override: beside the library, the configured install folder (what a static build, whose
-    // library code lies in an executable anywhere, still finds), then the source tree.
+    // Without the override: beside the library, the source tree, then the configured install folder (what a
+    // static build, whose library code lies in an executable anywhere, still finds; last, so that an older
+    // install never overrides a build tree's data).
     const std::vector<std::string> path = ompl_kef::robots::dataSearchPath();
     ASSERT_EQ(path.size(), 3u);
-    EXPECT_EQ(path[1], OMPL_KEF_INSTALL_DATA_DIR);
-    EXPECT_EQ(path[2], OMPL_KEF_SOURCE_DIR);
+    EXPECT_EQ(path[1], OMPL_KEF_SOURCE_DIR);
+    EXPECT_EQ(path[2], OMPL_KEF_INSTALL_DATA_DIR);
 }
 
 TEST(Franka, LockedFingersAndTheirMimicMoveApart)

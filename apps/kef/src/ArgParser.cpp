@@ -148,7 +148,7 @@ namespace kef
     {
         const bool plain = !value.empty() && value.find_first_not_of(
                                                  "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-                                                 "0123456789_+-=.,/:@%") == std::string::npos;
+                                                 "0123456789_+-.,/:@%") == std::string::npos;
         if (plain)
         {
             return value;

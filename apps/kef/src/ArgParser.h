@@ -89,8 +89,8 @@ namespace kef
     double timeOption(const ParsedArgs &args, const std::string &name, bool allowZero = false);
 
     /** \brief \p value as one word of a POSIX shell command: unchanged when it has only letters, digits and
-        _+-=.,/:@%, else in single quotes (a quote inside written '\\''). For commands that record how to run them
-        again. */
+        _+-.,/:@%, else in single quotes (also '=': a first word with one is an assignment) (a quote inside written
+       '\\''). For commands that record how to run them again. */
     std::string shellQuoted(const std::string &value);
 
     /** \brief Splits "a,b,c" into its entries. \throws UsageError "what: empty entry in 'text'; expected

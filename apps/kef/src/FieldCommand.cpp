@@ -145,14 +145,6 @@ namespace kef
             {
                 periodic[k] = robot->isContinuous(k);
             }
-            const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), counts, periodic);
-            field::FastMarching fm(*robot, grid, options);  // refuses a grid that does not fit in memory
-
-            std::optional<Eigen::VectorXd> goal;
-            if (args.has("geodesic"))
-            {
-                goal = jointVector(args, "geodesic", *robot);
-            }
             io::PathFile queries;
             if (args.has("query"))
             {
@@ -169,6 +161,14 @@ namespace kef
                 }
             }
 
+            const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), counts, periodic);
+            field::FastMarching fm(*robot, grid, options);  // refuses a grid that does not fit in memory
+
+            std::optional<Eigen::VectorXd> goal;
+            if (args.has("geodesic"))
+            {
+                goal = jointVector(args, "geodesic", *robot);
+            }
             std::size_t forbiddenNodes = 0;
             if (args.has("scene"))
             {

@@ -14,9 +14,10 @@ namespace ompl_kef
             1. $OMPL_KEF_DATA_DIR, when set;
             2. the installed data folder, found relative to the ompl_kef_robots library at run time
                (LIBDIR/../share/ompl_kef for the default layout);
-            3. the installed data folder as configured (CMAKE_INSTALL_FULL_DATADIR/ompl_kef): for a static
-               library, whose code is found inside the executable, and 2 is then relative to the executable;
-            4. the source tree the library was built from (a build-tree fallback).
+            3. the source tree the library was built from (a build-tree fallback);
+            4. the installed data folder as configured (CMAKE_INSTALL_FULL_DATADIR/ompl_kef): for a static
+               library, whose code is found inside the executable (2 is then relative to the executable), once
+               its source tree is gone. After 3, so that an older install never overrides a build tree's data.
             Each holds the shipped files under the same relative paths, e.g. robots/franka_panda/franka_panda.urdf. */
         std::vector<std::string> dataSearchPath();
 
