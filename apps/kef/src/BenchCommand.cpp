@@ -161,10 +161,44 @@ namespace kef
             return names;
         }
 
-        /** The options of the planner suites alone. */
-        const std::vector<std::string> PLANNER_SUITE_OPTIONS = {"runs",           "time",       "out",     "planners",
-                                                                "objectives",     "heuristics", "queries", "field-grid",
-                                                                "reference-grid", "refine",     "model"};
+        /** The options of the planner suites alone (`kef bench collision` refuses them). */
+        std::vector<OptionSpec> plannerSuiteOptionSpecs()
+        {
+            return {
+                {"runs", "N", "planner suites: runs per query and configuration", false, "1"},
+                {"time", "SECONDS", "planner suites: planning time per run (at most 1000000)", false, "1"},
+                {"out", "DIR", "planner suites: folder of SUITE.log and SUITE.db", false, "results"},
+                {"planners", "LIST", "planner suites: planners", false,
+                 "RRTstar,InformedRRTstar,BITstar,ABITstar,AITstar,KEF"},
+                {"objectives", "LIST", "planner suites: energy, length", false, "energy,length"},
+                {"heuristics", "LIST",
+                 "planner suites: heuristics of the energy objective, admissible and field (fast "
+                 "marching in 2-D, a neural model in 7-D)",
+                 false, "admissible,field"},
+                {"queries", "N", "planner suites: use the first N queries only (0: all)", false, "0"},
+                {"field-grid", "N", "planner suites: fast-marching nodes per joint (2-D)", false, "201"},
+                {"reference-grid", "N", "planner suites: nodes per joint of the 2-D reference geodesic (0: none)",
+                 false, "801"},
+                {"refine", "SECONDS",
+                 "planner suites: refine every valid solution with MetricPathRefiner for SECONDS after its "
+                 "run (0: no refinement)",
+                 false, "0"},
+                {"model", "FILE|NAME",
+                 "planner suites: neural model of the 7-D field heuristic, a file or a shipped model's "
+                 "name (default: models/ROBOT.kefnn when shipped)"},
+            };
+        }
+
+        /** The names of plannerSuiteOptionSpecs(). */
+        std::vector<std::string> plannerSuiteOptions()
+        {
+            std::vector<std::string> names;
+            for (const OptionSpec &spec : plannerSuiteOptionSpecs())
+            {
+                names.push_back(spec.name);
+            }
+            return names;
+        }
 
         /** \throws UsageError naming the first of \p names given in \p args: it does not apply to \p suite. */
         void rejectOptions(const ParsedArgs &args, const std::vector<std::string> &names, const std::string &suite,
@@ -362,27 +396,10 @@ namespace kef
         c.options.push_back(sceneOptionSpec());
         c.options.push_back({"samples", "N", "collision: random configurations", false, "10000"});
         c.options.push_back({"seed", "N", "random seed", false, "1"});
-        c.options.push_back({"runs", "N", "planner suites: runs per query and configuration", false, "1"});
-        c.options.push_back({"time", "SECONDS", "planner suites: planning time per run (at most 1000000)", false, "1"});
-        c.options.push_back({"out", "DIR", "planner suites: folder of SUITE.log and SUITE.db", false, "results"});
-        c.options.push_back({"planners", "LIST", "planner suites: planners", false,
-                             "RRTstar,InformedRRTstar,BITstar,ABITstar,AITstar,KEF"});
-        c.options.push_back({"objectives", "LIST", "planner suites: energy, length", false, "energy,length"});
-        c.options.push_back({"heuristics", "LIST",
-                             "planner suites: heuristics of the energy objective, admissible and field (fast "
-                             "marching in 2-D, a neural model in 7-D)",
-                             false, "admissible,field"});
-        c.options.push_back({"queries", "N", "planner suites: use the first N queries only (0: all)", false, "0"});
-        c.options.push_back({"field-grid", "N", "planner suites: fast-marching nodes per joint (2-D)", false, "201"});
-        c.options.push_back({"reference-grid", "N",
-                             "planner suites: nodes per joint of the 2-D reference geodesic (0: none)", false, "801"});
-        c.options.push_back({"refine", "SECONDS",
-                             "planner suites: refine every valid solution with MetricPathRefiner for SECONDS after its "
-                             "run (0: no refinement)",
-                             false, "0"});
-        c.options.push_back({"model", "FILE|NAME",
-                             "planner suites: neural model of the 7-D field heuristic, a file or a shipped model's "
-                             "name (default: models/ROBOT.kefnn when shipped)"});
+        for (const OptionSpec &spec : plannerSuiteOptionSpecs())
+        {
+            c.options.push_back(spec);
+        }
         c.options.push_back(
             {"json", "",
              "print one JSON object; collision: {suite, robot, scene, samples, seconds, checks_per_s, "
@@ -404,7 +421,7 @@ namespace kef
             const std::string suite = args.value("suite");
             if (suite == "collision")
             {
-                rejectOptions(args, PLANNER_SUITE_OPTIONS, suite, "the planner suites");
+                rejectOptions(args, plannerSuiteOptions(), suite, "the planner suites");
                 if (!args.has("robot"))
                 {
                     throw UsageError("missing required option --robot NAME|FILE");
