@@ -20,6 +20,8 @@ add_library(kef_cli STATIC
 target_include_directories(kef_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(kef_cli PUBLIC ompl_kef)
 target_compile_options(kef_cli PRIVATE ${OMPL_KEF_WARNINGS})
+# `kef --version` prints it.
+set_source_files_properties(src/Kef.cpp PROPERTIES COMPILE_DEFINITIONS "OMPL_KEF_VERSION=\"${PROJECT_VERSION}\"")
 
 add_executable(kef src/main.cpp)
 target_link_libraries(kef PRIVATE kef_cli)

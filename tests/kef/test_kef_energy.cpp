@@ -92,6 +92,14 @@ TEST(KefEnergy, HelpForProgramAndSubcommand)
     EXPECT_EQ(sub.status, 0);
     EXPECT_NE(sub.out.find("--path FILE"), std::string::npos);
     EXPECT_NE(sub.out.find("--json"), std::string::npos);
+    // kef --version: the project's version and the libraries it was built against, one line on stdout.
+    const KefRun version = kefRun({"--version"});
+    EXPECT_EQ(version.status, 0);
+    EXPECT_TRUE(std::regex_match(
+        version.out,
+        std::regex(
+            R"(kef [0-9]+\.[0-9]+\.[0-9]+ \(ompl_kef; OMPL 1\.[0-9]+\.[0-9]+, FCL [0-9.]+, Eigen 3\.[0-9]+\.[0-9]+\)\n)")))
+        << version.out;
 }
 
 TEST(KefEnergy, ExecutableExitStatus)

@@ -1,11 +1,14 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include "Command.h"
-
+#include <fcl/config.h>
+#include <ompl/config.h>
 #include <ompl_kef/Exception.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <ostream>
+
+#include "Command.h"
 
 namespace kef
 {
@@ -29,8 +32,19 @@ namespace kef
                 left.resize(std::max<std::size_t>(left.size() + 2, 16), ' ');
                 text += left + c.summary + "\n";
             }
-            text += "\n'kef COMMAND --help' describes a command's options. Exit status: 0 success, 2 bad input.\n";
+            text +=
+                "\n'kef COMMAND --help' describes a command's options; 'kef --version' prints the versions. Exit "
+                "status: 0 success, 2 bad input.\n";
             return text;
+        }
+
+        /** `kef --version`: this build's version and the versions of the libraries it was compiled against. */
+        std::string versionText()
+        {
+            return std::string("kef ") + OMPL_KEF_VERSION + " (ompl_kef; OMPL " + std::to_string(OMPL_MAJOR_VERSION) +
+                   "." + std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) + ", FCL " +
+                   FCL_VERSION + ", Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
+                   std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION) + ")\n";
         }
     }  // namespace
 
@@ -41,6 +55,11 @@ namespace kef
         {
             (args.empty() ? err : out) << programHelp(commands);
             return args.empty() ? EXIT_BAD_INPUT : EXIT_OK;
+        }
+        if (args[0] == "--version")
+        {
+            out << versionText();
+            return EXIT_OK;
         }
         // `kef field --model M ...` is the neural field (any pair of states); without --model, fast marching.
         std::string name = args[0];
