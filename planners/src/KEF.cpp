@@ -252,34 +252,40 @@ namespace ompl_kef
                 }
                 return found;
             };
-            // Follows a geodesic while its segments are valid. A blocked segment ends it (the valid prefix), or, with
-            // bridgeBlocked, the blocked stretch is bridged from the last valid state before it to the first valid
-            // state of the flow after it (a flow that does not reach the goal is not bridged).
-            auto follow = [&](const field::GeodesicResult &geodesic, bool bridgeBlocked, bool &complete)
+            // A walk along one candidate geodesic: the path so far (from the start) and the index of the geodesic's
+            // next point.
+            struct Walk
+            {
+                std::shared_ptr<ompl::geometric::PathGeometric> path;
+                std::size_t next{1};
+            };
+            // Continues a walk while the geodesic's segments are valid, and returns whether it reached the goal. A
+            // blocked segment stops it there (the valid prefix), or, with bridgeBlocked, the blocked stretch is
+            // bridged from the last valid state before it to the first valid state of the flow after it (a flow that
+            // does not reach the goal is not bridged). A walk stopped without bridging can be continued with it.
+            auto advance = [&](const field::GeodesicResult &geodesic, Walk &walk, bool bridgeBlocked)
             {
                 constexpr unsigned int MAX_BRIDGES = 8;
-                auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-                path->append(startState);
+                ompl::geometric::PathGeometric &path = *walk.path;
                 // Freed however the loop ends (a validity checker may throw).
-                const OwnedState previousOwner(si_->cloneState(startState), StateFree{si_.get()});
+                const OwnedState previousOwner(si_->cloneState(path.getState(path.getStateCount() - 1)),
+                                               StateFree{si_.get()});
                 const OwnedState nextOwner(si_->allocState(), StateFree{si_.get()});
                 ob::State *previous = previousOwner.get(), *next = nextOwner.get();
-                complete = geodesic.reachedSeed;
                 unsigned int bridges = 0;
-                std::size_t i = 1;
-                while (i < geodesic.path.size())
+                while (walk.next < geodesic.path.size())
                 {
-                    base::stateVector(next, n) = geodesic.path[i];
+                    base::stateVector(next, n) = geodesic.path[walk.next];
                     if (si_->checkMotion(previous, next))
                     {
-                        path->append(next);
+                        path.append(next);
                         si_->copyState(previous, next);
-                        ++i;
+                        ++walk.next;
                         continue;
                     }
                     std::shared_ptr<ompl::geometric::PathGeometric> detour;
-                    std::size_t j = i;
-                    if (bridgeBlocked && complete)
+                    std::size_t j = walk.next;
+                    if (bridgeBlocked && geodesic.reachedSeed)
                     {
                         while (j < geodesic.path.size())
                         {
@@ -297,18 +303,16 @@ namespace ompl_kef
                     }
                     if (!detour)
                     {
-                        complete = false;
-                        break;
+                        return false;
                     }
                     for (std::size_t k = 1; k < detour->getStateCount(); ++k)
                     {
-                        path->append(detour->getState(k));
+                        path.append(detour->getState(k));
                     }
                     si_->copyState(previous, next);
-                    i = j + 1;
+                    walk.next = j + 1;
                 }
-                complete = complete && goal->isSatisfied(path->getState(path->getStateCount() - 1));
-                return path;
+                return geodesic.reachedSeed && goal->isSatisfied(path.getState(path.getStateCount() - 1));
             };
             // The shortest complete candidate wins, else the first's valid prefix.
             std::shared_ptr<ompl::geometric::PathGeometric> path;
@@ -326,21 +330,22 @@ namespace ompl_kef
                     exactLength = length;
                 }
             };
+            std::vector<Walk> walks;
             for (const field::GeodesicResult &candidate : candidates)
             {
-                bool complete = false;
-                auto prefix = follow(candidate, false, complete);
-                consider(std::move(prefix), complete);
+                Walk walk{std::make_shared<ompl::geometric::PathGeometric>(si_, startState)};
+                const bool complete = advance(candidate, walk, false);
+                // A copy: the repair below continues a blocked walk from where it stopped.
+                consider(std::make_shared<ompl::geometric::PathGeometric>(*walk.path), complete);
+                walks.push_back(std::move(walk));
             }
             if (!exact && repair_)
             {
-                for (const field::GeodesicResult &candidate : candidates)
+                for (std::size_t c = 0; c < candidates.size(); ++c)
                 {
-                    bool complete = false;
-                    auto bridged = follow(candidate, true, complete);
-                    if (complete)
+                    if (advance(candidates[c], walks[c], true))
                     {
-                        consider(std::move(bridged), true);
+                        consider(walks[c].path, true);
                     }
                 }
                 if (exact)

@@ -224,10 +224,6 @@ namespace kef
             options.planners = splitCommaList(args.value("planners"), "--planners", "comma-separated names");
             options.objectives = splitCommaList(args.value("objectives"), "--objectives", "comma-separated names");
             options.heuristics = splitCommaList(args.value("heuristics"), "--heuristics", "comma-separated names");
-            if (options.planners.empty() || options.objectives.empty() || options.heuristics.empty())
-            {
-                throw UsageError("--planners, --objectives and --heuristics: expected comma-separated names");
-            }
             options.maxQueries = countOption(args, "queries", 0, 100000);
             options.fieldGrid = countOption(args, "field-grid", 3, 2001);
             const unsigned int referenceGrid = countOption(args, "reference-grid", 0, 4001);
