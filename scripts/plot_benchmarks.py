@@ -119,9 +119,14 @@ def median(values):
     return float(np.median(v)) if v else float("nan")
 
 
+def has(runs, key):
+    """Whether any run has the optional column \p key (the refined lengths exist only for refined runs)."""
+    return any(r.get(key) is not None for r in runs)
+
+
 def opt(runs, key):
     """The median of an optional column ('-' when no run has it), 10 characters wide."""
-    if all(r.get(key) is None for r in runs):
+    if not has(runs, key):
         return f"{'-':>10s}"
     return f"{median([finite(r.get(key)) for r in runs]):10.5g}"
 
@@ -156,13 +161,10 @@ def summary(name, configs, planner):
               f"{opt(runs, 'refined_metric_length')} {opt(runs, 'refined_joint_length')}")
     e, l = pick(configs, planner, "energy"), pick(configs, planner, "length")
     if e and l:
-        def refined(cname):
-            return any(r.get("refined_metric_length") is not None for r in configs[cname]["runs"])
-
         pairs = [("", "metric_length", "metric_length")]
-        if refined(e):
+        if has(configs[e]["runs"], "refined_metric_length"):
             pairs.append(("refined ", "refined_metric_length", "metric_length"))
-            if refined(l):
+            if has(configs[l]["runs"], "refined_metric_length"):
                 pairs.append(("both refined: ", "refined_metric_length", "refined_metric_length"))
         for what, ekey, lkey in pairs:
             em, lm = per_query(configs[e], ekey), per_query(configs[l], lkey)
@@ -180,8 +182,7 @@ def plot_energy_vs_length(entries, out):
     fig, axes = plt.subplots(1, 2, figsize=(4 + 1.6 * len(entries), 4.5), constrained_layout=True)
     x = np.arange(len(entries))
     series = [("energy-optimal", "tab:green", False), ("length-optimal", "tab:blue", False)]
-    if any(r.get("refined_metric_length") is not None for _, e, l, configs in entries for c in (e, l)
-           for r in configs[c]["runs"]):
+    if any(has(configs[c]["runs"], "refined_metric_length") for _, e, l, configs in entries for c in (e, l)):
         series += [("energy-optimal, refined", "yellowgreen", True), ("length-optimal, refined", "lightskyblue", True)]
     width = 0.8 / len(series)
     for ax, key, skey, title in ((axes[0], "metric_length", "straight_metric_length", "metric length"),
@@ -193,9 +194,8 @@ def plot_energy_vs_length(entries, out):
                 runs = configs[e if label.startswith("energy") else l]["runs"]
                 use = "refined_" + key if after else key
                 # A suite whose runs were not refined has no refined bar (NaN draws nothing).
-                has = any(r.get(use) is not None for r in runs)
-                vals.append(median([finite(r.get(use)) / finite(r.get(skey) or 1.0) for r in runs]) if has
-                            else float("nan"))
+                vals.append(median([finite(r.get(use)) / finite(r.get(skey) or 1.0) for r in runs])
+                            if has(runs, use) else float("nan"))
             ax.bar(x + (k - (len(series) - 1) / 2) * width, vals, width=width, label=label, color=color)
             tallest = max([tallest] + [v for v in vals if np.isfinite(v)])
         ax.set_ylim(0.0, 1.4 * tallest)  # room for the legend above the bars
