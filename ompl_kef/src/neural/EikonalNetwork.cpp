@@ -147,6 +147,40 @@ namespace ompl_kef
                 }
             }
 
+            /** G += a x^T, then G += b y^T (G row-major rows x cols) in one pass over G: per entry
+                g = (g + a_i x_j) + b_i y_j, each product and each sum rounded on its own (AVX without FMA, which
+                must not fuse them), the arithmetic of Eigen's two outer-product updates, entry by entry. So the
+                training's results keep their bits (the shipped models are reproduced by their commands). */
+            __attribute__((target("avx2"))) void addTwoOuterProductsAvx2(double *G, const double *a, const double *x,
+                                                                         const double *b, const double *y,
+                                                                         unsigned int rows, unsigned int cols)
+            {
+                for (unsigned int i = 0; i < rows; ++i)
+                {
+                    double *g = G + static_cast<std::size_t>(i) * cols;
+                    const __m256d ai = _mm256_set1_pd(a[i]), bi = _mm256_set1_pd(b[i]);
+                    unsigned int j = 0;
+                    for (; j + 4 <= cols; j += 4)
+                    {
+                        __m256d gv = _mm256_loadu_pd(g + j);
+                        gv = _mm256_add_pd(gv, _mm256_mul_pd(ai, _mm256_loadu_pd(x + j)));
+                        gv = _mm256_add_pd(gv, _mm256_mul_pd(bi, _mm256_loadu_pd(y + j)));
+                        _mm256_storeu_pd(g + j, gv);
+                    }
+                    for (; j < cols; ++j)
+                    {
+                        const double t = g[j] + a[i] * x[j];
+                        g[j] = t + b[i] * y[j];
+                    }
+                }
+            }
+
+            bool haveAvx2()
+            {
+                static const bool have = __builtin_cpu_supports("avx2");
+                return have;
+            }
+
             bool haveAvx2Fma()
             {
                 static const bool have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
@@ -179,6 +213,22 @@ namespace ompl_kef
                 }
 #endif
                 VecMap(y, cols).noalias() = RowMajorMap(W, rows, cols).transpose() * ConstVecMap(v, rows);
+            }
+
+            /** G += a x^T, then G += b y^T (G row-major rows x cols). */
+            inline void addTwoOuterProducts(double *G, const double *a, const double *x, const double *b,
+                                            const double *y, unsigned int rows, unsigned int cols)
+            {
+#if defined(__GNUC__) && defined(__x86_64__)
+                if (haveAvx2())
+                {
+                    addTwoOuterProductsAvx2(G, a, x, b, y, rows, cols);
+                    return;
+                }
+#endif
+                RowMajorMutMap gW(G, rows, cols);
+                gW.noalias() += ConstVecMap(a, rows) * ConstVecMap(x, cols).transpose();
+                gW.noalias() += ConstVecMap(b, rows) * ConstVecMap(y, cols).transpose();
             }
 
             /** phi'(z), phi''(z) from z and h = phi(z) (recorded on a tape): tanh needs no transcendental. */
@@ -526,9 +576,7 @@ namespace ompl_kef
                 }
                 const double *hPrev = l == 1 ? tape : tape + tapeOffset_[l - 1] + wPrev;
                 const double *hdPrev = l == 1 ? tape + wPrev : tape + tapeOffset_[l - 1] + 3 * wPrev;
-                RowMajorMutMap gW(gradTheta + weightOffset_[l], w, wPrev);
-                gW.noalias() += ConstVecMap(hBar, w) * ConstVecMap(hPrev, wPrev).transpose();
-                gW.noalias() += ConstVecMap(hdBar, w) * ConstVecMap(hdPrev, wPrev).transpose();
+                addTwoOuterProducts(gradTheta + weightOffset_[l], hBar, hPrev, hdBar, hdPrev, w, wPrev);
                 VecMap(gradTheta + biasOffset_[l], w) += ConstVecMap(hBar, w);
                 if (l > 1)
                 {

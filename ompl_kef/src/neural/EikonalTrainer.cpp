@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <sstream>
 #include <thread>
 
@@ -201,75 +202,119 @@ namespace ompl_kef
                             "unknown; expected euclidean, mean-metric or midpoint-metric");
         }
 
+        namespace
+        {
+            /** The eikonal loss of one batch in LOSS_CHUNKS chunks: run() sums chunk k on its own (any thread, in
+                any order), finish() adds the chunks in order, so that the loss and its gradient do not depend on
+                the thread count or on what else the threads compute meanwhile (train() runs the anchors' terms
+                beside the chunks). */
+            class EikonalChunks
+            {
+            public:
+                EikonalChunks(const NeuralEnergyField &field, const robots::RobotModel &robot,
+                              const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
+                              bool wantGradient)
+                    : field_(field),
+                      robot_(robot),
+                      q1_(q1),
+                      q2_(q2),
+                      wantGradient_(wantGradient),
+                      chunkGrad_(LOSS_CHUNKS),
+                      chunkSum_(LOSS_CHUNKS, 0.0),
+                      chunkCount_(LOSS_CHUNKS, 0)
+                {
+                    const Eigen::Index n = field.dimension();
+                    if (q1.rows() != n || q2.rows() != n || q1.cols() != q2.cols() || robot.dimension() != n)
+                    {
+                        throw Exception("eikonal loss batch", "expected two " + std::to_string(n) +
+                                                                  "-row matrices of equal width and a robot of that "
+                                                                  "dimension");
+                    }
+                }
+
+                void run(unsigned int k)
+                {
+                    const Eigen::Index n = field_.dimension();
+                    const auto P = static_cast<Eigen::Index>(field_.network().parameters().size());
+                    const long ends = 2 * q1_.cols();
+                    EndWork w(field_);
+                    w.a.resize(n);
+                    auto data = robot_.createData();
+                    if (wantGradient_)
+                    {
+                        chunkGrad_[k] = Eigen::VectorXd::Zero(P);
+                    }
+                    const long begin = ends * k / LOSS_CHUNKS, end = ends * (k + 1) / LOSS_CHUNKS;
+                    for (long e = begin; e < end; ++e)
+                    {
+                        const Eigen::Index col = e / 2;
+                        const bool atFirst = (e % 2) == 0;
+                        const Eigen::VectorXd a = atFirst ? q1_.col(col) : q2_.col(col);
+                        const Eigen::VectorXd b = atFirst ? q2_.col(col) : q1_.col(col);
+                        const double res = endResidual(field_, robot_, *data, a.data(), b.data(), w,
+                                                       wantGradient_ ? chunkGrad_[k].data() : nullptr);
+                        if (std::isfinite(res))
+                        {
+                            chunkSum_[k] += res * res;
+                            ++chunkCount_[k];
+                        }
+                    }
+                }
+
+                double finish(Eigen::VectorXd *gradient) const
+                {
+                    const auto P = static_cast<Eigen::Index>(field_.network().parameters().size());
+                    double sum = 0.0;
+                    long count = 0;
+                    for (unsigned int k = 0; k < LOSS_CHUNKS; ++k)
+                    {
+                        sum += chunkSum_[k];
+                        count += chunkCount_[k];
+                    }
+                    if (count == 0)
+                    {
+                        if (gradient != nullptr)
+                        {
+                            *gradient = Eigen::VectorXd::Zero(P);
+                        }
+                        return 0.0;
+                    }
+                    const double loss = std::sqrt(sum / static_cast<double>(count));
+                    if (gradient != nullptr)
+                    {
+                        *gradient = Eigen::VectorXd::Zero(P);
+                        for (unsigned int k = 0; k < LOSS_CHUNKS; ++k)
+                        {
+                            *gradient += chunkGrad_[k];
+                        }
+                        *gradient *= loss > 0.0 ? 1.0 / (static_cast<double>(count) * loss) : 0.0;
+                    }
+                    return loss;
+                }
+
+            private:
+                const NeuralEnergyField &field_;
+                const robots::RobotModel &robot_;
+                const Eigen::Ref<const Eigen::MatrixXd> q1_, q2_;
+                const bool wantGradient_;
+                std::vector<Eigen::VectorXd> chunkGrad_;
+                std::vector<double> chunkSum_;
+                std::vector<long> chunkCount_;
+            };
+        }  // namespace
+
         double eikonalLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
                            const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
                            Eigen::VectorXd *gradient, unsigned int threads)
         {
-            const Eigen::Index n = field.dimension();
-            if (q1.rows() != n || q2.rows() != n || q1.cols() != q2.cols() || robot.dimension() != n)
-            {
-                throw Exception("eikonal loss batch", "expected two " + std::to_string(n) +
-                                                          "-row matrices of equal width and a robot of that "
-                                                          "dimension");
-            }
-            const std::size_t P = field.network().parameters().size();
-            const long ends = 2 * q1.cols();
-            std::vector<Eigen::VectorXd> chunkGrad(LOSS_CHUNKS);
-            std::vector<double> chunkSum(LOSS_CHUNKS, 0.0);
-            std::vector<long> chunkCount(LOSS_CHUNKS, 0);
+            EikonalChunks chunks(field, robot, q1, q2, gradient != nullptr);
             threads = resolveThreads(threads);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
             for (int k = 0; k < static_cast<int>(LOSS_CHUNKS); ++k)
             {
-                EndWork w(field);
-                w.a.resize(n);
-                auto data = robot.createData();
-                if (gradient != nullptr)
-                {
-                    chunkGrad[k] = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(P));
-                }
-                const long begin = ends * k / LOSS_CHUNKS, end = ends * (k + 1) / LOSS_CHUNKS;
-                for (long e = begin; e < end; ++e)
-                {
-                    const Eigen::Index col = e / 2;
-                    const bool atFirst = (e % 2) == 0;
-                    const Eigen::VectorXd a = atFirst ? q1.col(col) : q2.col(col);
-                    const Eigen::VectorXd b = atFirst ? q2.col(col) : q1.col(col);
-                    const double res = endResidual(field, robot, *data, a.data(), b.data(), w,
-                                                   gradient != nullptr ? chunkGrad[k].data() : nullptr);
-                    if (std::isfinite(res))
-                    {
-                        chunkSum[k] += res * res;
-                        ++chunkCount[k];
-                    }
-                }
+                chunks.run(static_cast<unsigned int>(k));
             }
-            double sum = 0.0;
-            long count = 0;
-            for (unsigned int k = 0; k < LOSS_CHUNKS; ++k)
-            {
-                sum += chunkSum[k];
-                count += chunkCount[k];
-            }
-            if (count == 0)
-            {
-                if (gradient != nullptr)
-                {
-                    *gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(P));
-                }
-                return 0.0;
-            }
-            const double loss = std::sqrt(sum / static_cast<double>(count));
-            if (gradient != nullptr)
-            {
-                *gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(P));
-                for (unsigned int k = 0; k < LOSS_CHUNKS; ++k)
-                {
-                    *gradient += chunkGrad[k];
-                }
-                *gradient *= loss > 0.0 ? 1.0 / (static_cast<double>(count) * loss) : 0.0;
-            }
-            return loss;
+            return chunks.finish(gradient);
         }
 
         Eigen::VectorXd eikonalResiduals(const NeuralEnergyField &field, const robots::RobotModel &robot,
@@ -706,7 +751,7 @@ namespace ompl_kef
             const Eigen::Index anchorCount = anchors.distance.size();
             Eigen::MatrixXd a1(n, options.anchorBatch), a2(n, options.anchorBatch);
             Eigen::MatrixXd ag(n, options.anchorBatch);
-            Eigen::VectorXd ad(options.anchorBatch), anchorGrad;
+            Eigen::VectorXd ad(options.anchorBatch), anchorGrad, anchorGradientGrad;
 
             const unsigned int B = options.batchSize;
             const unsigned int malaPairs =
@@ -736,8 +781,6 @@ namespace ompl_kef
                 {
                     mala.step(chain, rng);
                 }
-                const double loss = eikonalLoss(*field, *robot, q1, q2, &grad, threads);
-                double anchorValue = 0.0, anchorGradientValue = 0.0;
                 if (anchorCount > 0)
                 {
                     for (unsigned int k = 0; k < options.anchorBatch; ++k)
@@ -748,13 +791,62 @@ namespace ompl_kef
                         ad[k] = anchors.distance[col];
                         ag.col(k) = anchors.gradient1.col(col);
                     }
-                    anchorValue = anchorLoss(*field, a1, a2, ad, &anchorGrad);
-                    grad += options.anchorWeight * anchorGrad;
-                    if (options.anchorGradientWeight > 0.0)
+                }
+                // The anchors' two terms run beside the eikonal loss's chunks, each whole on one thread (items 0
+                // and 1, so that the longest starts first; they used to run after the chunks while the other
+                // threads waited). Every term is summed as before and added in the same order, so the step is
+                // bit-identical to the sequential one for every thread count.
+                const bool valueTerm = anchorCount > 0;
+                const bool gradientTerm = anchorCount > 0 && options.anchorGradientWeight > 0.0;
+                double anchorValue = 0.0, anchorGradientValue = 0.0;
+                EikonalChunks chunks(*field, *robot, q1, q2, true);
+                std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+                for (int item = 0; item < static_cast<int>(LOSS_CHUNKS) + 2; ++item)
+                {
+                    try
                     {
-                        anchorGradientValue = anchorGradientLoss(*field, *robot, a1, a2, ag, &anchorGrad);
-                        grad += options.anchorGradientWeight * anchorGrad;
+                        if (item == 0)
+                        {
+                            if (gradientTerm)
+                            {
+                                anchorGradientValue =
+                                    anchorGradientLoss(*field, *robot, a1, a2, ag, &anchorGradientGrad);
+                            }
+                        }
+                        else if (item == 1)
+                        {
+                            if (valueTerm)
+                            {
+                                anchorValue = anchorLoss(*field, a1, a2, ad, &anchorGrad);
+                            }
+                        }
+                        else
+                        {
+                            chunks.run(static_cast<unsigned int>(item - 2));
+                        }
                     }
+                    catch (...)
+                    {
+#pragma omp critical(ompl_kef_training_failure)
+                        if (!failure)
+                        {
+                            failure = std::current_exception();
+                        }
+                    }
+                }
+                if (failure)
+                {
+                    std::rethrow_exception(failure);
+                }
+                const double loss = chunks.finish(&grad);
+                if (valueTerm)
+                {
+                    grad += options.anchorWeight * anchorGrad;
+                }
+                if (gradientTerm)
+                {
+                    grad += options.anchorGradientWeight * anchorGradientGrad;
                 }
                 // Learning-rate schedule: linear warm-up, then cosine decay to finalLearningRate.
                 double lr;
