@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
 #include <ompl/datastructures/NearestNeighborsGNAT.h>
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/util/RandomNumbers.h>
@@ -11,6 +12,7 @@
 #include <ompl_kef/robots/PlanarArm.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <thread>
 
@@ -43,6 +45,39 @@ TEST(RiemannianStateSpace, OmplSanityChecksWithoutTriangleInequality)
     space->setExactNearestNeighbors(true);
     EXPECT_FALSE(space->isMetricSpace());  // exact mode: OMPL picks a linear scan
     EXPECT_TRUE(space->hasSymmetricDistance());
+}
+
+TEST(RiemannianStateSpace, MotionChecksAreSpacedInJointSpaceWhateverTheMetric)
+{
+    // OMPL's default counts a motion's checks by distance(), the metric length, against the metric extent:
+    // along the elbow, planar2's light joint, that spaced them several times wider in joint space than along
+    // the shoulder, and a motion of the elbow through a thin wall passed between two checks.
+    auto space = planarSpace();
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(
+        [](const ob::State *s)
+        { return std::abs(s->as<ob::RealVectorStateSpace::StateType>()->values[1] - 0.3) > 0.025; });
+    si->setStateValidityCheckingResolution(0.01);  // OMPL's default
+    si->setup();
+    ob::ScopedState<> a(space), b(space), c(space), d(space);
+    a = std::vector<double>{0.0, -1.0};
+    b = std::vector<double>{0.0, 1.0};  // the elbow through the wall
+    c = std::vector<double>{-1.0, 0.0};
+    d = std::vector<double>{1.0, 0.0};  // the shoulder, clear of it
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));
+    EXPECT_TRUE(si->checkMotion(c.get(), d.get()));
+    // Both 2-rad motions in the same number of segments, as a RealVectorStateSpace counts them.
+    const double extent = space->RealVectorStateSpace::getMaximumExtent();
+    const auto expected = static_cast<unsigned int>(std::ceil(2.0 / (0.01 * extent)));
+    EXPECT_EQ(space->validSegmentCount(a.get(), b.get()), expected);
+    EXPECT_EQ(space->validSegmentCount(c.get(), d.get()), expected);
+    const double metricCount = space->distance(a.get(), b.get()) / (0.01 * space->getMaximumExtent());
+    std::printf("elbow motion: %u segments (%.1f by the metric length)\n", expected, metricCount);
+    EXPECT_LT(metricCount, 0.5 * expected);  // the old count, which missed the wall
+    // A non-finite state: OMPL's factor alone (its end check refuses it), not an overflow of ceil(inf).
+    b[1] = std::nan("");
+    EXPECT_EQ(space->validSegmentCount(a.get(), b.get()), 1u);
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));
 }
 
 TEST(RiemannianStateSpace, GnatRecallAgainstTheExactScan)

@@ -4,6 +4,7 @@
 #include <ompl_kef/base/RiemannianStateSpace.h>
 #include <ompl_kef/robots/JointAngles.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -209,6 +210,20 @@ namespace ompl_kef
         double RiemannianStateSpace::getMaximumExtent() const
         {
             return std::sqrt(metricBounds_.lambdaMax) * RealVectorStateSpace::getMaximumExtent();
+        }
+
+        unsigned int RiemannianStateSpace::validSegmentCount(const ompl::base::State *state1,
+                                                             const ompl::base::State *state2) const
+        {
+            const double d = euclideanDistance(state1, state2);
+            const double segment = longestValidSegmentFraction_ * RealVectorStateSpace::getMaximumExtent();
+            if (!std::isfinite(d) || !(segment > 0.0))
+            {
+                return longestValidSegmentCountFactor_;  // a non-finite state: the check of its end refuses it
+            }
+            // At most 10^7 segments (a motion far outside the bounds, which the end check refuses too).
+            const double count = std::min(std::ceil(d / segment), 1e7);
+            return longestValidSegmentCountFactor_ * std::max(1u, static_cast<unsigned int>(count));
         }
 
         void RiemannianStateSpace::sanityChecks() const

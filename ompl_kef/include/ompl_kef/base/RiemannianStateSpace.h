@@ -69,6 +69,16 @@ namespace ompl_kef
             /** \brief sqrt(lambda_max) times the Euclidean extent: an upper bound of distance(). */
             double getMaximumExtent() const override;
 
+            /** \brief The number of segments a motion is checked in, counted in joint space as
+                RealVectorStateSpace counts them: OMPL's factor times ceil(|dq| / (the longest valid segment
+                fraction times the Euclidean extent)), continuous joints the short way round; the factor alone for
+                non-finite states. OMPL's default counts distance(), the metric length, against the metric
+                extent getMaximumExtent(): along the metric's light directions that spaced the checks up to
+                sqrt(lambda_max / lambda_min) times wider in joint space (on the Franka about 33 times: with
+                resolution 0.002, 0.7 rad of the wrist between two checks). */
+            unsigned int validSegmentCount(const ompl::base::State *state1,
+                                           const ompl::base::State *state2) const override;
+
             /** \brief False in exact mode, true in fast mode (see the class description). */
             bool isMetricSpace() const override { return !exactNearestNeighbors_; }
 
