@@ -114,8 +114,11 @@ namespace ompl_kef
 
         bool CollisionMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
         {
+            // valid_ / invalid_ count the answers, as OMPL's DiscreteMotionValidator does
+            // (getValidMotionFraction(), the "valid segment fraction" of ompl::tools::Benchmark).
             if (!si_->isValid(s2))
             {
+                ++invalid_;
                 return false;
             }
             const unsigned int n = si_->getStateDimension();
@@ -136,6 +139,7 @@ namespace ompl_kef
                 }
             }
             si_->freeState(tmp);
+            ++(valid ? valid_ : invalid_);
             return valid;
         }
 
@@ -156,10 +160,12 @@ namespace ompl_kef
                         si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
                     }
                     si_->freeState(tmp);
+                    ++invalid_;
                     return false;
                 }
             }
             si_->freeState(tmp);
+            ++valid_;
             return true;
         }
     }  // namespace collision

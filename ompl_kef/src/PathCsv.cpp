@@ -4,6 +4,7 @@
 #include <ompl_kef/io/PathCsv.h>
 #include <ompl_kef/robots/RobotModel.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -164,9 +165,27 @@ namespace ompl_kef
 
         void writePathCsv(std::ostream &out, const robots::JointPath &path, const std::string &header)
         {
-            if (!header.empty())
+            // Checked before anything is written: parsePathCsv() refuses non-finite entries, so such a file
+            // could not be read back.
+            for (std::size_t i = 0; i < path.size(); ++i)
             {
-                out << "# " << header << "\n";
+                for (Eigen::Index k = 0; k < path[i].size(); ++k)
+                {
+                    if (!std::isfinite(path[i][k]))
+                    {
+                        throw Exception("path CSV output", "point " + std::to_string(i) + ", entry " +
+                                                               std::to_string(k) + " is " + formatDouble(path[i][k]) +
+                                                               "; expected finite joint values");
+                    }
+                }
+            }
+            // Every line of the header is a comment line.
+            std::size_t begin = 0;
+            while (!header.empty() && begin <= header.size())
+            {
+                const std::size_t end = std::min(header.find('\n', begin), header.size());
+                out << "# " << header.substr(begin, end - begin) << "\n";
+                begin = end + 1;
             }
             for (const Eigen::VectorXd &q : path)
             {

@@ -5,7 +5,9 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/base/JointPathLengthObjective.h>
 #include <ompl_kef/base/KineticEnergyObjective.h>
 #include <ompl_kef/base/MetricBounds.h>
 #include <ompl_kef/robots/MetricLength.h>
@@ -127,6 +129,40 @@ TEST(KineticEnergyObjective, CostToGoIsTheHeuristicToTheGoal)
         sampler->sampleUniform(x.get());
         EXPECT_DOUBLE_EQ(obj->costToGo(x.get(), goal.get()).value(),
                          obj->motionCostHeuristic(x.get(), g.get()).value());
+    }
+}
+
+TEST(Objectives, NonFiniteStatesCostInfinityAndGoalStatesGiveTheNearestGoal)
+{
+    // Both objectives: a NaN state costs +infinity in motionCost and motionCostHeuristic (it used to give NaN,
+    // which compares false with everything), and the cost-to-go to a set of goal states is the smallest
+    // heuristic to one of them (the joint-length objective answered 0 to anything but a single GoalState).
+    auto si = planarSi();
+    const std::vector<ob::OptimizationObjectivePtr> objectives = {std::make_shared<KineticEnergyObjective>(si),
+                                                                  std::make_shared<JointPathLengthObjective>(si)};
+    ob::ScopedState<> nan(si), x(si), g1(si), g2(si);
+    nan[0] = std::numeric_limits<double>::quiet_NaN();
+    nan[1] = 0.0;
+    x[0] = 0.5;
+    x[1] = -0.5;
+    g1[0] = 2.5;
+    g1[1] = 2.0;
+    g2[0] = 0.7;
+    g2[1] = -0.2;
+    auto goals = std::make_shared<ob::GoalStates>(si);
+    goals->addState(g1);
+    goals->addState(g2);
+    for (const auto &obj : objectives)
+    {
+        SCOPED_TRACE(obj->getDescription());
+        EXPECT_TRUE(std::isinf(obj->motionCost(nan.get(), x.get()).value()));
+        EXPECT_TRUE(std::isinf(obj->motionCost(x.get(), nan.get()).value()));
+        EXPECT_TRUE(std::isinf(obj->motionCostHeuristic(nan.get(), x.get()).value()));
+        ASSERT_TRUE(obj->hasCostToGoHeuristic());
+        const double near = obj->motionCostHeuristic(x.get(), g2.get()).value();
+        EXPECT_GT(near, 0.0);
+        EXPECT_LT(near, obj->motionCostHeuristic(x.get(), g1.get()).value());
+        EXPECT_DOUBLE_EQ(obj->costToGo(x.get(), goals.get()).value(), near);
     }
 }
 

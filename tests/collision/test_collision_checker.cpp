@@ -188,6 +188,11 @@ TEST(CollisionValidity, OmplAdaptersFindAThinObstacleBetweenValidEnds)
     EXPECT_NEAR(last.second, 0.5 - 0.06 / 3.9, 0.02);
     EXPECT_TRUE(validity->isValid(Eigen::Map<const Eigen::Vector2d>(last.first->as<ompl::base::RealVectorStateSpace::StateType>()->values)));
     si->freeState(last.first);
+    // Both answers are counted, as OMPL's DiscreteMotionValidator counts them (the benchmark's valid fraction).
+    EXPECT_TRUE(si->checkMotion(a.get(), a.get()));
+    EXPECT_EQ(motion->getValidMotionCount(), 1u);
+    EXPECT_EQ(motion->getInvalidMotionCount(), 2u);
+    EXPECT_DOUBLE_EQ(motion->getValidMotionFraction(), 1.0 / 3.0);
     // The resolution: 1 rad of joint 1 moves the tip about 4.05 m, so about 405 checks.
     EXPECT_GE(motion->steps(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0)), 405u);
     // Out of bounds and NaN states are invalid, never a crash.

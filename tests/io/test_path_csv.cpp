@@ -117,6 +117,32 @@ TEST(PathCsv, WriteReadRoundTripIsExact)
     EXPECT_EQ(back.points[1], path[1]);
 }
 
+TEST(PathCsv, WrittenFilesReadBackOrAreRefusedBeforeWriting)
+{
+    // A header of several lines is a comment on each of them (only the first used to be).
+    const ompl_kef::robots::JointPath path = {Eigen::Vector2d(0.1, 0.2), Eigen::Vector2d(0.3, 0.4)};
+    std::ostringstream out;
+    writePathCsv(out, path, "planner: BITstar\nmetric length: 1.5");
+    EXPECT_EQ(out.str(), "# planner: BITstar\n# metric length: 1.5\n0.1,0.2\n0.3,0.4\n");
+    EXPECT_EQ(parse(out.str()).points.size(), 2u);
+    // A non-finite entry would not read back: refused, naming the point and entry, and nothing is written.
+    const ompl_kef::robots::JointPath bad = {Eigen::Vector2d(0.1, 0.2),
+                                             Eigen::Vector2d(0.3, std::numeric_limits<double>::quiet_NaN())};
+    std::ostringstream none;
+    try
+    {
+        writePathCsv(none, bad, "h");
+        ADD_FAILURE() << "a NaN entry was written";
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("point 1, entry 1 is nan; expected finite joint values"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_TRUE(none.str().empty());
+}
+
 TEST(PathCsv, FormatDoubleIsShortestRoundTrip)
 {
     EXPECT_EQ(formatDouble(0.1), "0.1");

@@ -76,7 +76,8 @@ namespace ompl_kef
                 const double d = continuous_[i] ? robots::wrapToPi(b[i] - a[i]) : b[i] - a[i];
                 s += d * d;
             }
-            return std::sqrt(s);
+            // +infinity for a non-finite state, as distance(): costs built on it stay comparable (not NaN).
+            return std::isfinite(s) ? std::sqrt(s) : std::numeric_limits<double>::infinity();
         }
 
         namespace

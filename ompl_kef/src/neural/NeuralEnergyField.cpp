@@ -73,6 +73,9 @@ namespace ompl_kef
             {
                 throw Exception("neural field norm metric", "not positive definite");
             }
+            // The query kernels are chosen now: an OMPL_KEF_KERNELS that names an unknown set or one the CPU
+            // lacks is an error where the field is made, not in a planner's first heuristic query.
+            kernels::implementation();
             euclidean_ = normMetric_.isIdentity(0.0);
             centre_ = 0.5 * (lower_ + upper_);
             halfRange_ = 0.5 * (upper_ - lower_);

@@ -16,7 +16,8 @@ namespace ompl_kef
             |dq| (continuous joints the short way round). This is what OMPL's PathLengthOptimizationObjective
             measures on a plain RealVectorStateSpace; on a RiemannianStateSpace that objective would measure
             si->distance(), the metric length, so ompl_kef supplies this one for `--objective length`.
-            motionCostHeuristic() is |dq| (exact for a segment) and the cost-to-go is |q - goal|, consistent
+            motionCostHeuristic() is |dq| (exact for a segment) and the cost-to-go is |q - goal| (the nearest goal of a
+            GoalStates; zero for other goals), consistent
             with each other (see KineticEnergyInformedSampler.h for why that matters to BIT*). */
         class JointPathLengthObjective : public ompl::base::OptimizationObjective
         {

@@ -74,8 +74,8 @@ namespace ompl_kef
                 fraction times the Euclidean extent)), continuous joints the short way round; the factor alone for
                 non-finite states. OMPL's default counts distance(), the metric length, against the metric
                 extent getMaximumExtent(): along the metric's light directions that spaced the checks up to
-                sqrt(lambda_max / lambda_min) times wider in joint space (on the Franka about 33 times: with
-                resolution 0.002, 0.7 rad of the wrist between two checks). */
+                sqrt(lambda_max / lambda_min) times wider in joint space (about 33 on the Franka: at resolution
+                0.002 a 2-rad move of joint 7 alone was checked in 3 segments, 0.67 rad apart; now 77). */
             unsigned int validSegmentCount(const ompl::base::State *state1,
                                            const ompl::base::State *state2) const override;
 
@@ -109,7 +109,7 @@ namespace ompl_kef
             /** \brief \p to - \p from into \p out (dimension entries), continuous joints wrapped into [-pi, pi). */
             void difference(const ompl::base::State *from, const ompl::base::State *to, double *out) const;
 
-            /** \brief The Euclidean norm of difference(from, to). */
+            /** \brief The Euclidean norm of difference(from, to); +infinity for non-finite states. */
             double euclideanDistance(const ompl::base::State *from, const ompl::base::State *to) const;
 
         private:

@@ -48,8 +48,10 @@ namespace ompl_kef
             \throws ompl_kef::Exception "SOURCE:LINE: joint 'NAME' = v is outside its bounds [lo, hi]". */
         void checkPathForRobot(const PathFile &path, const robots::RobotModel &robot, std::size_t minPoints = 2);
 
-        /** \brief Writes a path as CSV, one configuration per line, numbers in shortest round-trip form.
-            \param[in] header optional comment written first as "# header". */
+        /** \brief Writes a path as CSV, one configuration per line, numbers in shortest round-trip form, so that
+            readPathCsv() reads it back exactly.
+            \param[in] header optional comment written first, each of its lines as "# line".
+            \throws ompl_kef::Exception, before writing anything, when an entry is not finite. */
         void writePathCsv(std::ostream &out, const robots::JointPath &path, const std::string &header = "");
 
         /** \brief The shortest decimal text that reads back as exactly \p value (std::to_chars); "nan",

@@ -37,8 +37,9 @@ namespace ompl_kef
                     default) is the identity, the paper's Euclidean |q1 - q2|. A mean mass matrix makes the
                     network's output nearly constant on an anisotropic robot.
                 \throws ompl_kef::Exception when sizes disagree with the network, a bound is not finite or
-                lower >= upper, \p outputScale is not finite and positive, or \p normMetric is not a
-                symmetric positive definite n x n matrix. */
+                lower >= upper, \p outputScale is not finite and positive, \p normMetric is not a
+                symmetric positive definite n x n matrix, or the environment variable OMPL_KEF_KERNELS names
+                query kernels that are unknown or that the CPU lacks (queries themselves never throw). */
             NeuralEnergyField(std::string robotName, Eigen::VectorXd lower, Eigen::VectorXd upper,
                               EikonalNetwork network, double outputScale, Eigen::MatrixXd normMetric = {});
 
