@@ -17,6 +17,8 @@ target_include_directories(ompl_kef_collision PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_kef_collision PUBLIC ompl_kef_robots ompl::ompl PRIVATE yaml-cpp fcl assimp::assimp urdfdom::urdfdom_model)
+# The URDF geometry loader parses through the robot library's internal urdfdom reader (robots/src/UrdfDomParser.h).
+target_include_directories(ompl_kef_collision PRIVATE ${PROJECT_SOURCE_DIR}/robots/src)
 target_compile_options(ompl_kef_collision PRIVATE ${OMPL_KEF_WARNINGS})
 
 install(TARGETS ompl_kef_collision EXPORT ompl_kefTargets

@@ -3,13 +3,14 @@
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/RobotGeometry.h>
 #include <ompl_kef/robots/PlanarArm.h>
-
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
+
+#include "UrdfDomParser.h"
 
 namespace ompl_kef
 {
@@ -108,15 +109,15 @@ namespace ompl_kef
             }
             std::ostringstream xml;
             xml << in.rdbuf();
-            const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml.str());
-            if (!urdf)
-            {
-                throw Exception(urdfFile, "not a valid URDF (urdfdom could not parse it)");
-            }
+            // urdfdom's errors are refused, also those it goes on after (a collision geometry with a number it
+            // cannot read is dropped from the model, and the link would collide with nothing).
+            const std::unique_ptr<robots::detail::ParsedUrdf> parsed =
+                robots::detail::parseUrdfDom(xml.str(), urdfFile);
+            const urdf::ModelInterface &urdfModel = **parsed;
             RobotGeometry geometry;
             std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes;  // each file loaded once
             std::vector<urdf::LinkSharedPtr> links;
-            urdf->getLinks(links);
+            urdfModel.getLinks(links);
             for (const urdf::LinkSharedPtr &link : links)
             {
                 const int index = model.findLink(link->name);

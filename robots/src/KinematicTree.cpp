@@ -99,18 +99,33 @@ namespace ompl_kef
                                      d.joints[static_cast<std::size_t>(b)].name;
                           });
             }
+            // Depth first, each joint before its child's subtree, with a stack of its own (a recursion overflowed
+            // the call stack on a chain of 20,000 links): an entry >= 0 is a link to enter, -1 - j joint j.
             std::vector<int> depthFirstJoints;
             std::vector<bool> reached(nLinks, false);
-            std::function<void(int)> visit = [&](int link)
+            std::vector<int> pending{d.root};
+            while (!pending.empty())
             {
-                reached[static_cast<std::size_t>(link)] = true;
-                for (int j : childJoints[static_cast<std::size_t>(link)])
+                const int top = pending.back();
+                pending.pop_back();
+                if (top < 0)
                 {
+                    const int j = -1 - top;
                     depthFirstJoints.push_back(j);
-                    visit(d.joints[static_cast<std::size_t>(j)].child);
+                    pending.push_back(d.joints[static_cast<std::size_t>(j)].child);
+                    continue;
                 }
-            };
-            visit(d.root);
+                if (reached[static_cast<std::size_t>(top)])
+                {
+                    continue;
+                }
+                reached[static_cast<std::size_t>(top)] = true;
+                const std::vector<int> &children = childJoints[static_cast<std::size_t>(top)];
+                for (auto it = children.rbegin(); it != children.rend(); ++it)
+                {
+                    pending.push_back(-1 - *it);
+                }
+            }
             for (std::size_t l = 0; l < nLinks; ++l)
             {
                 if (!reached[l])
@@ -258,19 +273,11 @@ namespace ompl_kef
             }
             std::vector<JointValue> value(d.joints.size());
             std::vector<int> state(d.joints.size(), 0);  // 0 unresolved, 1 in progress, 2 done
-            std::function<JointValue(int)> resolve = [&](int j) -> JointValue
+            // Each joint's value; a mimic joint takes its leader's, resolved first along the mimic chain (a loop,
+            // not a recursion: a long chain must not overflow the call stack).
+            auto ownValue = [&](int j)
             {
-                const auto js = static_cast<std::size_t>(j);
-                if (state[js] == 2)
-                {
-                    return value[js];
-                }
-                const JointDescription &jd = d.joints[js];
-                if (state[js] == 1)
-                {
-                    throw Exception(src, "mimic joints form a cycle through '" + jd.name + "'; expected a chain");
-                }
-                state[js] = 1;
+                const JointDescription &jd = d.joints[static_cast<std::size_t>(j)];
                 JointValue v;
                 const auto p = std::find(planned.begin(), planned.end(), j);
                 if (!movable(jd))
@@ -281,19 +288,6 @@ namespace ompl_kef
                 {
                     v.coordinate = static_cast<int>(p - planned.begin());
                     v.multiplier = 1.0;
-                }
-                else if (!jd.mimicJoint.empty())
-                {
-                    auto it = jointByName.find(jd.mimicJoint);
-                    if (it == jointByName.end())
-                    {
-                        throw Exception(src, "joint '" + jd.name + "' mimics '" + jd.mimicJoint +
-                                                 "', which does not exist; expected an existing joint");
-                    }
-                    const JointValue s = resolve(it->second);
-                    v.coordinate = s.coordinate;
-                    v.multiplier = jd.mimicMultiplier * s.multiplier;
-                    v.offset = jd.mimicMultiplier * s.offset + jd.mimicOffset;
                 }
                 else
                 {
@@ -307,26 +301,124 @@ namespace ompl_kef
                         v.offset = std::min(std::max(0.0, jd.lower), jd.upper);
                     }
                 }
+                return v;
+            };
+            auto isMimic = [&](int j)
+            {
+                const JointDescription &jd = d.joints[static_cast<std::size_t>(j)];
+                return movable(jd) && std::find(planned.begin(), planned.end(), j) == planned.end() &&
+                       !jd.mimicJoint.empty();
+            };
+            auto finish = [&](int j, JointValue v)
+            {
                 if (v.coordinate >= 0 && v.multiplier == 0.0)
                 {
                     v.coordinate = -1;
                 }
-                value[js] = v;
-                state[js] = 2;
-                return v;
+                value[static_cast<std::size_t>(j)] = v;
+                state[static_cast<std::size_t>(j)] = 2;
             };
-            for (std::size_t j = 0; j < d.joints.size(); ++j)
+            for (std::size_t first = 0; first < d.joints.size(); ++first)
             {
-                resolve(static_cast<int>(j));
+                std::vector<int> chain;  // mimic joints waiting for their leader, the first one first
+                int j = static_cast<int>(first);
+                while (state[static_cast<std::size_t>(j)] != 2)
+                {
+                    const JointDescription &jd = d.joints[static_cast<std::size_t>(j)];
+                    if (state[static_cast<std::size_t>(j)] == 1)
+                    {
+                        throw Exception(src, "mimic joints form a cycle through '" + jd.name + "'; expected a chain");
+                    }
+                    state[static_cast<std::size_t>(j)] = 1;
+                    if (!isMimic(j))
+                    {
+                        finish(j, ownValue(j));
+                        break;
+                    }
+                    auto it = jointByName.find(jd.mimicJoint);
+                    if (it == jointByName.end())
+                    {
+                        throw Exception(src, "joint '" + jd.name + "' mimics '" + jd.mimicJoint +
+                                                 "', which does not exist; expected an existing joint");
+                    }
+                    chain.push_back(j);
+                    j = it->second;
+                }
+                for (auto c = chain.rbegin(); c != chain.rend(); ++c)
+                {
+                    const JointDescription &jd = d.joints[static_cast<std::size_t>(*c)];
+                    const JointValue &s = value[static_cast<std::size_t>(jointByName.at(jd.mimicJoint))];
+                    JointValue v;
+                    v.coordinate = s.coordinate;
+                    v.multiplier = jd.mimicMultiplier * s.multiplier;
+                    v.offset = jd.mimicMultiplier * s.offset + jd.mimicOffset;
+                    finish(*c, v);
+                }
             }
 
             // ---- Bodies and links, depth first; fixed and locked joints lump links into one body ----
             out.links.resize(nLinks);
             std::vector<Eigen::Vector3d> moment;           // per body: sum m c (body frame)
             std::vector<Eigen::Matrix3d> inertiaAtOrigin;  // per body: inertia about the body origin
-            std::function<void(int, int, const Eigen::Matrix3d &, const Eigen::Vector3d &)> place =
-                [&](int link, int body, const Eigen::Matrix3d &R, const Eigen::Vector3d &p)
+            // Depth first as above, each joint's body made before its child's subtree is placed, with a stack of
+            // its own (the order of the bodies and of every sum is that of the recursion it replaced).
+            struct Placement
             {
+                int link;  // a link to place, or -1 - j: joint j, from a link placed in body with R, p
+                int body;
+                Eigen::Matrix3d R;
+                Eigen::Vector3d p;
+            };
+            std::vector<Placement> toPlace{{d.root, -1, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()}};
+            while (!toPlace.empty())
+            {
+                const Placement top = toPlace.back();
+                toPlace.pop_back();
+                const Eigen::Matrix3d &R = top.R;
+                const Eigen::Vector3d &p = top.p;
+                const int body = top.body;
+                if (top.link < 0)
+                {
+                    const int j = -1 - top.link;
+                    const JointDescription &jd = d.joints[static_cast<std::size_t>(j)];
+                    const JointValue &v = value[static_cast<std::size_t>(j)];
+                    const Eigen::Matrix3d Rj = R * jd.rotation;
+                    const Eigen::Vector3d pj = p + R * jd.translation;
+                    if (v.coordinate < 0)
+                    {
+                        // Rigid: fixed, locked, or a mimic of a locked joint.
+                        if (jd.type == JointType::PRISMATIC)
+                        {
+                            toPlace.push_back({jd.child, body, Rj, pj + Rj * jd.axis * v.offset});
+                        }
+                        else if (movable(jd))
+                        {
+                            toPlace.push_back({jd.child, body, Rj * axisRotation(jd.axis, v.offset), pj});
+                        }
+                        else
+                        {
+                            toPlace.push_back({jd.child, body, Rj, pj});
+                        }
+                        continue;
+                    }
+                    TreeBody tb;
+                    tb.joint = jd.name;
+                    tb.parent = body;
+                    tb.prismatic = jd.type == JointType::PRISMATIC;
+                    tb.rotation = Rj;
+                    tb.translation = pj;
+                    tb.axis = jd.axis;
+                    tb.coordinate = v.coordinate;
+                    tb.multiplier = v.multiplier;
+                    tb.offset = v.offset;
+                    out.bodies.push_back(tb);
+                    moment.emplace_back(Eigen::Vector3d::Zero());
+                    inertiaAtOrigin.emplace_back(Eigen::Matrix3d::Zero());
+                    toPlace.push_back({jd.child, static_cast<int>(out.bodies.size()) - 1, Eigen::Matrix3d::Identity(),
+                                       Eigen::Vector3d::Zero()});
+                    continue;
+                }
+                const int link = top.link;
                 const LinkDescription &ld = d.links[static_cast<std::size_t>(link)];
                 TreeLink &tl = out.links[static_cast<std::size_t>(link)];
                 tl.name = ld.name;
@@ -345,47 +437,12 @@ namespace ompl_kef
                     inertiaAtOrigin[b] += R * ld.inertia * R.transpose() +
                                           ld.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
                 }
-                for (int j : childJoints[static_cast<std::size_t>(link)])
+                const std::vector<int> &children = childJoints[static_cast<std::size_t>(link)];
+                for (auto it = children.rbegin(); it != children.rend(); ++it)
                 {
-                    const JointDescription &jd = d.joints[static_cast<std::size_t>(j)];
-                    const JointValue &v = value[static_cast<std::size_t>(j)];
-                    const Eigen::Matrix3d Rj = R * jd.rotation;
-                    const Eigen::Vector3d pj = p + R * jd.translation;
-                    if (v.coordinate < 0)
-                    {
-                        // Rigid: fixed, locked, or a mimic of a locked joint.
-                        if (jd.type == JointType::PRISMATIC)
-                        {
-                            place(jd.child, body, Rj, pj + Rj * jd.axis * v.offset);
-                        }
-                        else if (movable(jd))
-                        {
-                            place(jd.child, body, Rj * axisRotation(jd.axis, v.offset), pj);
-                        }
-                        else
-                        {
-                            place(jd.child, body, Rj, pj);
-                        }
-                        continue;
-                    }
-                    TreeBody tb;
-                    tb.joint = jd.name;
-                    tb.parent = body;
-                    tb.prismatic = jd.type == JointType::PRISMATIC;
-                    tb.rotation = Rj;
-                    tb.translation = pj;
-                    tb.axis = jd.axis;
-                    tb.coordinate = v.coordinate;
-                    tb.multiplier = v.multiplier;
-                    tb.offset = v.offset;
-                    out.bodies.push_back(tb);
-                    moment.emplace_back(Eigen::Vector3d::Zero());
-                    inertiaAtOrigin.emplace_back(Eigen::Matrix3d::Zero());
-                    place(jd.child, static_cast<int>(out.bodies.size()) - 1, Eigen::Matrix3d::Identity(),
-                          Eigen::Vector3d::Zero());
+                    toPlace.push_back({-1 - *it, body, R, p});
                 }
-            };
-            place(d.root, -1, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+            }
             for (std::size_t b = 0; b < out.bodies.size(); ++b)
             {
                 TreeBody &tb = out.bodies[b];

@@ -13,6 +13,8 @@
 #include <mutex>
 #include <sstream>
 
+#include "UrdfDomParser.h"
+
 namespace ompl_kef
 {
     namespace robots
@@ -205,58 +207,62 @@ namespace ompl_kef
                 return out;
             }
 
-            /** \brief Releases a urdfdom model's links when it goes out of scope. urdfdom accepts a joint whose
-                parent and child are the same link, and links then hold themselves alive through child_links
-                (a shared_ptr cycle, found by fuzzing); clearing every link's tree pointers breaks any cycle. */
-            struct LinkCycleBreaker
+        }  // namespace
+
+        namespace detail
+        {
+            ParsedUrdf::~ParsedUrdf()
             {
-                const urdf::ModelInterfaceSharedPtr &model;
-                ~LinkCycleBreaker()
+                if (model_)
                 {
-                    if (model)
+                    for (auto &entry : model_->links_)
                     {
-                        for (auto &entry : model->links_)
+                        if (entry.second)
                         {
-                            if (entry.second)
-                            {
-                                entry.second->child_links.clear();
-                                entry.second->child_joints.clear();
-                                entry.second->parent_joint.reset();
-                            }
+                            entry.second->child_links.clear();
+                            entry.second->child_joints.clear();
+                            entry.second->parent_joint.reset();
                         }
                     }
                 }
-            };
-        }  // namespace
+            }
+
+            std::unique_ptr<ParsedUrdf> parseUrdfDom(const std::string &xml, const std::string &source)
+            {
+                urdf::ModelInterfaceSharedPtr model;
+                MessageCollector collector;
+                {
+                    std::lock_guard<std::mutex> lock(parserMutex());
+                    console_bridge::useOutputHandler(&collector);
+                    try
+                    {
+                        model = urdf::parseURDF(xml);
+                    }
+                    catch (const std::exception &e)
+                    {
+                        collector.errors.emplace_back(e.what());
+                    }
+                    console_bridge::restorePreviousOutputHandler();
+                }
+                auto parsed = std::make_unique<ParsedUrdf>(model);  // releases the links on every path
+                if (!model || !collector.errors.empty())
+                {
+                    std::string reason =
+                        collector.errors.empty() ? "not a valid URDF document" : collector.errors.front();
+                    for (std::size_t i = 1; i < collector.errors.size(); ++i)
+                    {
+                        reason += "; " + collector.errors[i];
+                    }
+                    throw Exception(source, "URDF rejected by urdfdom: " + reason);
+                }
+                return parsed;
+            }
+        }  // namespace detail
 
         RobotDescription parseUrdfString(const std::string &xml, const std::string &source)
         {
-            urdf::ModelInterfaceSharedPtr model;
-            const LinkCycleBreaker releaseLinks{model};
-            MessageCollector collector;
-            {
-                std::lock_guard<std::mutex> lock(parserMutex());
-                console_bridge::useOutputHandler(&collector);
-                try
-                {
-                    model = urdf::parseURDF(xml);
-                }
-                catch (const std::exception &e)
-                {
-                    collector.errors.emplace_back(e.what());
-                }
-                console_bridge::restorePreviousOutputHandler();
-            }
-            if (!model)
-            {
-                std::string reason = collector.errors.empty() ? "not a valid URDF document" : collector.errors.front();
-                for (std::size_t i = 1; i < collector.errors.size(); ++i)
-                {
-                    reason += "; " + collector.errors[i];
-                }
-                throw Exception(source, "URDF rejected by urdfdom: " + reason);
-            }
-            return convert(*model, source);
+            const std::unique_ptr<detail::ParsedUrdf> model = detail::parseUrdfDom(xml, source);
+            return convert(**model, source);
         }
 
         RobotDescription parseUrdfFile(const std::string &path)

@@ -221,6 +221,23 @@ TEST(Limits, MetricBoundsOfFourteenJointsStayBoundedAndHold)
     EXPECT_LE(b.lambdaMaxFound, 4.0 * hi);
 }
 
+TEST(Limits, UrdfChainOfTwentyThousandLinksLoadsWithoutRecursion)
+{
+    // The tree was built by recursions over the links (depth first, the mimic chains, the bodies): a chain of
+    // 20,000 links overflowed the call stack (SIGSEGV). Planning the first joint only, the others locked at 0 (a
+    // straight chain along x), M is the sum of the unit masses' m r^2, r = 0.1 (i + 1), and of their izz.
+    constexpr int n = 20000;
+    const std::string file = chainUrdfFile(n, "1e-4", 1.0);
+    robots::RobotLoadOptions options;
+    options.joints = {"j0"};
+    const auto robot = robots::loadRobot(file, options);
+    ASSERT_EQ(robot->dimension(), 1u);
+    EXPECT_EQ(robot->linkNames().size(), static_cast<std::size_t>(n) + 1);
+    const auto data = robot->createData();
+    const double expected = 0.01 * n * (n + 1.0) * (2.0 * n + 1.0) / 6.0 + n * 1e-4;
+    EXPECT_NEAR(robots::computeMassMatrix(*robot, *data, Eigen::VectorXd::Zero(1))(0, 0), expected, 1e-9 * expected);
+}
+
 TEST(Limits, UrdfOfOneHundredLinks)
 {
     // A chain of 100 revolute joints (one unit point mass per link, 0.1 m apart): loads, M(q) is symmetric

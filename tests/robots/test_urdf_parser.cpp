@@ -120,6 +120,16 @@ TEST(UrdfParser, NegativeMass)
     expectBadUrdf(kef_test::urdfTestFile("bad_negative_mass.urdf"), {"forearm", "mass", ">= 0"});
 }
 
+TEST(UrdfParser, NumbersUrdfdomCannotReadAreRefusedThoughItGoesOn)
+{
+    // urdfdom logs "mass [abc] is not a float" and returns a model without that inertial: the forearm loaded
+    // silently massless. A collision element with a length "abc" was dropped alike. Every error it logs is refused.
+    expectBadUrdf(kef_test::urdfTestFile("bad_unreadable_numbers.urdf"),
+                  {"URDF rejected by urdfdom", "mass [abc] is not a float", "forearm"});
+    expectBadUrdf(kef_test::urdfTestFile("bad_collision_length.urdf"),
+                  {"URDF rejected by urdfdom", "length [abc] is not a valid float", "forearm"});
+}
+
 TEST(UrdfParser, NonPositiveDefiniteInertia)
 {
     expectBadUrdf(kef_test::urdfTestFile("bad_inertia.urdf"), {"wrist", "<inertia>", "positive semi-definite"});
