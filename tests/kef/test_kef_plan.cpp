@@ -79,6 +79,11 @@ TEST(KefPlan, BadInputIsOneLineAndStatusTwo)
     expectBadPlan({"--time", "-1"}, "--time");
     expectBadPlan({"--time", "nan"}, "time");
     expectBadPlan({"--field-scale", "0"}, "field-scale");
+    // A resolution of 1e-8 ran for 30 s past --time 0.1 and grew to 3.9 GB; 1e-16 reached OMPL's own check.
+    expectBadPlan({"--resolution", "1e-8"},
+                  "--resolution 1e-8: expected a fraction of the joint-space extent in [1e-05, 1)");
+    expectBadPlan({"--resolution", "1e-16"}, "--resolution 1e-16: expected a fraction");
+    expectBadPlan({"--resolution", "1"}, "--resolution 1: expected a fraction");
     expectBadPlan({"--heuristic", "field", "--field-scale", "1.5"}, "--field-scale 1.5: expected a scale in (0, 1]");
     expectBadPlan({"--scene", "/nonexistent/scene.yaml"}, "/nonexistent/scene.yaml");
     const KefRun dim = kefRun({"plan", "--robot", "planar2", "--start", "0,0,0", "--goal", "1,1"});

@@ -81,6 +81,8 @@ TEST(KefRefine, BadPathsAreOneLineAndStatusTwo)
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", single}, single);
     kef_test::expectUsageError({"refine", "--robot", "planar2"}, "--path");
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", through, "--time", "0"}, "--time");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", through, "--resolution", "1e-7"},
+                               "--resolution 1e-7: expected a fraction of the joint-space extent in [1e-05, 1)");
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", through, "--time", "1e10"},
                                "--time 1e10: expected a positive number of seconds, at most 1000000");
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--random-pairs", "0"}, "--random-pairs");

@@ -144,6 +144,18 @@ namespace kef
         return v;
     }
 
+    double resolutionOption(const ParsedArgs &args, const std::string &name)
+    {
+        const double v = args.number(name);
+        if (!(v >= MIN_RESOLUTION && v < 1.0))
+        {
+            throw UsageError("--" + name + " " + args.value(name) +
+                             ": expected a fraction of the joint-space extent in [1e-05, 1) (finer checks would "
+                             "run past any --time)");
+        }
+        return v;
+    }
+
     std::string shellQuoted(const std::string &value)
     {
         const bool plain = !value.empty() && value.find_first_not_of(

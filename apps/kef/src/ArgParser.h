@@ -88,6 +88,15 @@ namespace kef
         with \p allowZero. \throws UsageError "--name text: expected a positive number of seconds, at most 1000000". */
     double timeOption(const ParsedArgs &args, const std::string &name, bool allowZero = false);
 
+    /** \brief The smallest --resolution: finer checks than 1e-5 of the joint-space extent (a check every 0.13 mrad
+        on the Franka) would make one motion check run for seconds, past any --time, and an interpolated --out path
+        grow to gigabytes. */
+    constexpr double MIN_RESOLUTION = 1e-5;
+
+    /** \brief The option \p name as a state validity checking resolution: a fraction of the joint-space extent in
+        [MIN_RESOLUTION, 1). \throws UsageError "--resolution 1e-8: expected a fraction in [1e-05, 1) ...". */
+    double resolutionOption(const ParsedArgs &args, const std::string &name = "resolution");
+
     /** \brief \p value as one word of a POSIX shell command: unchanged when it has only letters, digits and
         _+-.,/:@%, else in single quotes (also '=': a first word with one is an assignment) (a quote inside written
        '\\''). For commands that record how to run them again. */

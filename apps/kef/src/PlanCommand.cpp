@@ -71,7 +71,9 @@ namespace kef
             {"field-grid", "N", "fast-marching nodes per joint for --heuristic field", false, "201"},
             {"field-seeds", "LIST", "fields for --heuristic field: goal (cost-to-go) or goal,start (also cost-to-come)",
              false, "goal,start"},
-            {"resolution", "F", "state validity checking resolution, fraction of the space's extent", false, "0.002"},
+            {"resolution", "F",
+             "state validity checking resolution: motions are checked every F of the joint-space extent", false,
+             "0.002"},
             {"time", "SECONDS", "planning time (at most 1000000)", false, "1"},
             {"seed", "N", "random seed (0: nondeterministic)", false, "1"},
             {"out", "FILE", "write the path as CSV, interpolated at the motion validator's resolution"},
@@ -104,7 +106,7 @@ namespace kef
             // Every option is checked here, before the (possibly long) field build and solve.
             const double seconds = timeOption(args, "time");
             planRefineTime(args);
-            const double resolution = positiveNumber(args, "resolution");
+            const double resolution = resolutionOption(args);
             const double fieldScale = positiveNumber(args, "field-scale");
             if (fieldScale > 1.0)
             {
@@ -112,10 +114,6 @@ namespace kef
             }
             const unsigned int seed = countOption(args, "seed", 0, 4294967295u);
             const unsigned int fieldGrid = countOption(args, "field-grid", 3, 100000);
-            if (resolution >= 1.0)
-            {
-                throw UsageError("--resolution " + args.value("resolution") + ": expected a fraction in (0, 1)");
-            }
             const std::string fieldSeeds = args.value("field-seeds");
             if (fieldSeeds != "goal" && fieldSeeds != "goal,start")
             {

@@ -28,16 +28,6 @@ namespace kef
 {
     namespace
     {
-        double positive(const ParsedArgs &args, const std::string &name)
-        {
-            const double v = args.number(name);
-            if (!(v > 0.0))
-            {
-                throw UsageError("--" + name + " " + args.value(name) + ": expected a positive number");
-            }
-            return v;
-        }
-
         unsigned int integer(const ParsedArgs &args, const std::string &name, unsigned int lo, unsigned int hi)
         {
             const double v = args.number(name);
@@ -195,11 +185,7 @@ namespace kef
                 throw UsageError("kef refine needs --path FILE (or --random-pairs N)");
             }
             const double seconds = timeOption(args, "time");
-            const double resolution = positive(args, "resolution");
-            if (resolution >= 1.0)
-            {
-                throw UsageError("--resolution " + args.value("resolution") + ": expected a fraction in (0, 1)");
-            }
+            const double resolution = resolutionOption(args);
             const unsigned int seed = integer(args, "seed", 0, 4294967295u);
             if (seed != 0)
             {
@@ -305,7 +291,9 @@ namespace kef
             {"out", "FILE", "write the refined path as CSV"},
             {"metric-only", "", "no collision checks (joint bounds only): the discrete geodesic from --path"},
             {"time", "SECONDS", "refinement time budget (at most 1000000)", false, "1"},
-            {"resolution", "F", "state validity checking resolution, fraction of the space's extent", false, "0.002"},
+            {"resolution", "F",
+             "state validity checking resolution: motions are checked every F of the joint-space extent", false,
+             "0.002"},
             {"segments", "N", "discrete geodesic: segments of the subdivided path before optimising", false, "32"},
             {"subdivisions", "N", "discrete geodesic: times every segment is halved after converging", false, "1"},
             {"random-pairs", "N", "instead of --path: N random start-goal pairs, straight line vs discrete geodesic"},
