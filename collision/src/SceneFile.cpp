@@ -3,15 +3,16 @@
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/robots/RobotModel.h>
-
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <vector>
 
 namespace ompl_kef
 {
@@ -19,6 +20,24 @@ namespace ompl_kef
     {
         namespace
         {
+            constexpr double MAX_SCENE_NUMBER = 1e6;
+
+            /** \brief Refuses a mapping with a key twice (yaml-cpp keeps the first and drops the other silently). */
+            void refuseDuplicateKeys(const YAML::Node &map, const std::string &source, const std::string &prefix)
+            {
+                std::set<std::string> seen;
+                for (auto it = map.begin(); it != map.end(); ++it)
+                {
+                    const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
+                    if (!seen.insert(key).second)
+                    {
+                        const YAML::Mark m = it->first.Mark();
+                        throw Exception(m.is_null() ? source : source + ":" + std::to_string(m.line + 1),
+                                        prefix + key + ": duplicate key; expected each key once");
+                    }
+                }
+            }
+
             /** \brief Reads one obstacle entry, with error messages "FILE:LINE: obstacles[i].key: ...". */
             class EntryReader
             {
@@ -30,6 +49,7 @@ namespace ompl_kef
                     {
                         fail(node_, name_, "expected a mapping such as {type: ..., ...}");
                     }
+                    refuseDuplicateKeys(node_, source_, name_ + ".");
                 }
 
                 [[noreturn]] void fail(const YAML::Node &at, const std::string &what, const std::string &message) const
@@ -126,10 +146,14 @@ namespace ompl_kef
 
                 double toNumber(const YAML::Node &v, const std::string &what) const
                 {
+                    // At most 10^6 in magnitude (metres, radians, scale factors): FCL's bounding volumes overflow
+                    // on sizes near 1e300 and such an obstacle collided with nothing.
                     double x = 0.0;
-                    if (!v.IsScalar() || !YAML::convert<double>::decode(v, x) || !std::isfinite(x))
+                    if (!v.IsScalar() || !YAML::convert<double>::decode(v, x) || !(std::abs(x) <= MAX_SCENE_NUMBER))
                     {
-                        fail(v, what, "expected a finite number" + (v.IsScalar() ? ", got '" + v.Scalar() + "'" : ""));
+                        fail(v, what,
+                             "expected a finite number of magnitude at most 1e6" +
+                                 (v.IsScalar() ? ", got '" + v.Scalar() + "'" : ""));
                     }
                     return x;
                 }
@@ -250,7 +274,17 @@ namespace ompl_kef
             YAML::Node root;
             try
             {
-                root = YAML::Load(text);
+                // Every document: a second one (after ---) used to be dropped silently.
+                const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+                if (documents.size() > 1)
+                {
+                    throw Exception(source,
+                                    std::to_string(documents.size()) + " YAML documents; expected one scene mapping");
+                }
+                if (!documents.empty())
+                {
+                    root = documents.front();
+                }
             }
             catch (const YAML::Exception &e)
             {
@@ -259,7 +293,7 @@ namespace ompl_kef
             }
             Scene scene;
             scene.source = source;
-            if (root.IsNull())
+            if (!root || root.IsNull())
             {
                 return scene;  // an empty file is an empty scene
             }
@@ -267,6 +301,7 @@ namespace ompl_kef
             {
                 throw Exception(source, "expected a mapping with keys 'obstacles' and/or 'cspace_obstacles'");
             }
+            refuseDuplicateKeys(root, source, "");
             for (auto it = root.begin(); it != root.end(); ++it)
             {
                 const std::string key = it->first.Scalar();
@@ -293,6 +328,11 @@ namespace ompl_kef
 
         Scene loadScene(const std::string &filename)
         {
+            std::error_code ec;
+            if (std::filesystem::is_directory(filename, ec))
+            {
+                throw Exception(filename, "is a directory; expected a readable YAML scene file");
+            }
             std::ifstream in(filename);
             if (!in)
             {

@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -121,6 +122,11 @@ namespace ompl_kef
 
         PathFile readPathCsv(const std::string &filename, std::size_t expectedColumns)
         {
+            std::error_code ec;
+            if (std::filesystem::is_directory(filename, ec))
+            {
+                throw Exception(filename, "is a directory; expected a readable CSV of joint configurations");
+            }
             std::ifstream in(filename);
             if (!in)
             {

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -267,6 +268,11 @@ namespace ompl_kef
 
         RobotDescription parseUrdfFile(const std::string &path)
         {
+            std::error_code ec;
+            if (std::filesystem::is_directory(path, ec))
+            {
+                throw Exception(path, "is a directory; expected a readable .urdf file");
+            }
             std::ifstream in(path, std::ios::binary);
             if (!in)
             {

@@ -98,6 +98,32 @@ TEST(SceneFile, ErrorsNameFileIndexAndKey)
     expectError("obstacles: [\n", {"s.yaml", "invalid YAML"});
 }
 
+TEST(SceneFile, WhatYamlCppDropsSilentlyIsRefused)
+{
+    // A key twice (yaml-cpp kept the first radius, 0.1), a second document (ignored), and sizes that FCL's
+    // bounding volumes overflow on (a sphere of radius 1e300 around the start collided with nothing).
+    expectError("obstacles:\n  - {type: sphere, radius: 0.1, radius: 10}\n",
+                {"s.yaml:2", "obstacles[0].radius", "duplicate key"});
+    expectError("obstacles: []\nobstacles:\n  - {type: sphere, radius: 1}\n", {"s.yaml:2", "obstacles: duplicate key"});
+    expectError("obstacles: []\n---\nobstacles:\n  - {type: sphere, radius: 1}\n", {"s.yaml", "2 YAML documents"});
+    expectError("obstacles:\n  - {type: sphere, radius: 1e300}\n", {"obstacles[0].radius", "magnitude at most 1e6"});
+    expectError("obstacles:\n  - {type: box, size: [1, 1e80, 1]}\n", {"obstacles[0].size[1]", "1e6"});
+    expectError("obstacles:\n  - {type: box, size: [1, 1, 1], position: [0, 0, -1e7]}\n",
+                {"obstacles[0].position[2]", "1e6"});
+    EXPECT_EQ(parse("obstacles:\n  - {type: sphere, radius: 1e6}\n").obstacles.size(), 1u);  // the bound itself
+    // A directory opened as a file read as an empty scene.
+    try
+    {
+        loadScene(testing::TempDir());
+        FAIL() << "a directory was read as a scene";
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("is a directory; expected a readable YAML scene file"), std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(SceneFile, MissingFileAndRobotDimension)
 {
     EXPECT_THROW(loadScene("/nonexistent/scene.yaml"), ompl_kef::Exception);

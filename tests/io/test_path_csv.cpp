@@ -83,6 +83,20 @@ TEST(PathCsv, MissingFile)
         EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/path.csv"), std::string::npos);
         EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
     }
+    EXPECT_THROW(
+        {
+            try
+            {
+                readPathCsv(testing::TempDir());
+            }
+            catch (const ompl_kef::Exception &e)
+            {
+                EXPECT_NE(std::string(e.what()).find("is a directory; expected a readable CSV"), std::string::npos)
+                    << e.what();
+                throw;
+            }
+        },
+        ompl_kef::Exception);  // it read as "read error after line 0"
 }
 
 TEST(PathCsv, CheckAgainstRobot)

@@ -118,6 +118,7 @@ TEST(NeuralModelFile, ClearErrorsForOtherRobotTruncatedCorruptFutureAndForeignFi
     expectLoadError(foreign, "not a kef neural model");
 
     expectLoadError(tempPath("missing.kefnn"), "cannot be opened");
+    expectLoadError(testing::TempDir(), "is a directory; expected a kef neural model file");  // "not a kef model"
     // A structurally wrong file with a valid checksum (hand-edited, then re-stamped).
     std::string body = text.substr(0, text.rfind("checksum "));
     body.replace(body.find("hidden 6 4 5"), 12, "hidden 6 4 7");

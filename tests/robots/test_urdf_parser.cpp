@@ -86,6 +86,8 @@ TEST(UrdfParser, RemoveSubtreeDropsLinksAndJointsBelow)
 TEST(UrdfParser, UnreadableFile)
 {
     expectBadUrdf(kef_test::urdfTestFile("does_not_exist.urdf"), {"cannot open"});
+    // A directory read as an empty document ("URDF rejected by urdfdom: Error document empty").
+    expectBadUrdf(kef_test::urdfTestFile(""), {"is a directory; expected a readable .urdf file"});
 }
 
 TEST(UrdfParser, NotWellFormedXml)

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -224,6 +225,11 @@ namespace ompl_kef
         NeuralModel loadNeuralModel(const std::string &path, const std::string &expectedRobot,
                                     robots::RobotModelConstPtr metricRobot)
         {
+            std::error_code ec;
+            if (std::filesystem::is_directory(path, ec))
+            {
+                throw Exception("model file '" + path + "'", "is a directory; expected a kef neural model file");
+            }
             std::ifstream in(path, std::ios::binary);
             if (!in)
             {
