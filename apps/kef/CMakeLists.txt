@@ -9,6 +9,7 @@ add_library(kef_cli STATIC
     src/NeuralEvalCommand.cpp
     src/NeuralFieldCommand.cpp
     src/NeuralModels.cpp
+    src/OutputFile.cpp
     src/PlanCommand.cpp
     src/PlanRefinement.cpp
     src/RefineCommand.cpp

@@ -86,6 +86,13 @@ TEST(KefPlan, BadInputIsOneLineAndStatusTwo)
     expectBadPlan({"--resolution", "1"}, "--resolution 1: expected a fraction");
     expectBadPlan({"--heuristic", "field", "--field-scale", "1.5"}, "--field-scale 1.5: expected a scale in (0, 1]");
     expectBadPlan({"--scene", "/nonexistent/scene.yaml"}, "/nonexistent/scene.yaml");
+    // A write that fails is an error naming the file and the reason (it was status 0 with an empty file).
+    expectBadPlan({"--time", "0.1", "--out", testing::TempDir()}, "cannot be written (Is a directory)");
+    if (std::ifstream("/dev/full"))
+    {
+        expectBadPlan({"--time", "0.1", "--out", "/dev/full"},
+                      "--out '/dev/full': cannot be written (No space left on device)");
+    }
     const KefRun dim = kefRun({"plan", "--robot", "planar2", "--start", "0,0,0", "--goal", "1,1"});
     EXPECT_EQ(dim.status, 2);
     EXPECT_NE(dim.err.find("start"), std::string::npos) << dim.err;

@@ -20,6 +20,7 @@
 
 #include "Command.h"
 #include "Json.h"
+#include "OutputFile.h"
 #include "RobotOptions.h"
 #include "SceneOptions.h"
 
@@ -227,14 +228,13 @@ namespace kef
             }
             if (args.has("path-out"))
             {
-                std::ofstream pathFile(args.value("path-out"));
-                if (!pathFile)
-                {
-                    throw Exception("path CSV '" + args.value("path-out") + "'", "cannot be opened for writing");
-                }
-                io::writePathCsv(pathFile, geodesic.path,
-                                 "kef field geodesic, robot " + robot->name() + ", goal " + vectorText(*goal) +
-                                     " -> source " + vectorText(source));
+                writeOutputFile("path-out", args.value("path-out"),
+                                [&](std::ostream &file)
+                                {
+                                    io::writePathCsv(file, geodesic.path,
+                                                     "kef field geodesic, robot " + robot->name() + ", goal " +
+                                                         vectorText(*goal) + " -> source " + vectorText(source));
+                                });
             }
 
             const auto &stats = f->statistics();

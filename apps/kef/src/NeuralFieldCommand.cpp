@@ -11,6 +11,7 @@
 #include "Command.h"
 #include "Json.h"
 #include "NeuralModels.h"
+#include "OutputFile.h"
 
 namespace kef
 {
@@ -63,14 +64,13 @@ namespace kef
         const double straight = ompl_kef::robots::pathMetricLength(robot, *data, {start, goal});
         if (args.has("path-out"))
         {
-            std::ofstream file(args.value("path-out"));
-            ompl_kef::io::writePathCsv(file, flow.path,
-                                       "gradient-flow geodesic of " + loaded.path + " (" + robot.name() + ")");
-            file.close();
-            if (!file)
-            {
-                throw UsageError("--path-out: cannot write '" + args.value("path-out") + "'");
-            }
+            writeOutputFile("path-out", args.value("path-out"),
+                            [&](std::ostream &file)
+                            {
+                                ompl_kef::io::writePathCsv(
+                                    file, flow.path,
+                                    "gradient-flow geodesic of " + loaded.path + " (" + robot.name() + ")");
+                            });
         }
         if (args.has("json"))
         {

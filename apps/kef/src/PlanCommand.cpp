@@ -18,11 +18,13 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <ostream>
 
 #include "Command.h"
 #include "Json.h"
 #include "NeuralModels.h"
+#include "OutputFile.h"
 #include "PlanRefinement.h"
 #include "RobotOptions.h"
 #include "SceneOptions.h"
@@ -252,14 +254,19 @@ namespace kef
 
             if (args.has("out") && solved)
             {
-                std::ofstream file(args.value("out"));
-                if (!file)
-                {
-                    throw ompl_kef::Exception("--out '" + args.value("out") + "'", "cannot be written");
-                }
-                ompl_kef::io::writePathCsv(file, path,
-                                           "kef plan: " + robot->name() + " " + plannerName + " " + objectiveName +
-                                               " " + ompl_kef::base::toString(mode));
+                writeOutputFile("out", args.value("out"),
+                                [&](std::ostream &file)
+                                {
+                                    ompl_kef::io::writePathCsv(file, path,
+                                                               "kef plan: " + robot->name() + " " + plannerName + " " +
+                                                                   objectiveName + " " +
+                                                                   ompl_kef::base::toString(mode));
+                                });
+            }
+            else if (args.has("out"))
+            {
+                // Said, so that a file left from an earlier run is not taken for this one's path.
+                std::cerr << "kef plan: no solution; --out '" << args.value("out") << "' was not written\n";
             }
             if (args.has("json"))
             {

@@ -15,11 +15,13 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <ostream>
 #include <random>
 
 #include "Command.h"
 #include "Json.h"
+#include "OutputFile.h"
 #include "RobotOptions.h"
 #include "SceneOptions.h"
 #include "Statistics.h"
@@ -80,17 +82,14 @@ namespace kef
             ompl_kef::robots::DiscreteGeodesicOptions options = geodesicOptions(args);
             std::mt19937_64 rng(seed);
             std::uniform_real_distribution<double> unit(0.0, 1.0);
-            std::ofstream pairsFile;
+            std::unique_ptr<OutputFile> pairsFile;  // written pair by pair, closed (and checked) after the last
             if (args.has("pairs-out"))
             {
-                pairsFile.open(args.value("pairs-out"));
-                if (!pairsFile)
-                {
-                    throw ompl_kef::Exception("--pairs-out '" + args.value("pairs-out") + "'", "cannot be written");
-                }
-                pairsFile << "# kef refine --random-pairs " << pairs << " --seed " << seed << " --margin " << margin
-                          << " --robot " << robot->name()
-                          << "\n# pair, start (n), goal (n), straight_metric_length, geodesic_metric_length\n";
+                pairsFile = std::make_unique<OutputFile>("pairs-out", args.value("pairs-out"));
+                pairsFile->stream()
+                    << "# kef refine --random-pairs " << pairs << " --seed " << seed << " --margin " << margin
+                    << " --robot " << robot->name()
+                    << "\n# pair, start (n), goal (n), straight_metric_length, geodesic_metric_length\n";
             }
             std::vector<double> straight, geodesic, ratio, times, cpuTimes;
             std::vector<std::vector<double>> rows;
@@ -123,17 +122,22 @@ namespace kef
                           << std::flush;
                 if (pairsFile)
                 {
-                    pairsFile << p;
+                    std::ostream &row = pairsFile->stream();
+                    row << p;
                     for (const Eigen::VectorXd *q : {&a, &b})
                     {
                         for (Eigen::Index k = 0; k < q->size(); ++k)
                         {
-                            pairsFile << "," << ompl_kef::io::formatDouble((*q)[k]);
+                            row << "," << ompl_kef::io::formatDouble((*q)[k]);
                         }
                     }
-                    pairsFile << "," << ompl_kef::io::formatDouble(r.initialMetricLength) << ","
-                              << ompl_kef::io::formatDouble(r.metricLength) << "\n";
+                    row << "," << ompl_kef::io::formatDouble(r.initialMetricLength) << ","
+                        << ompl_kef::io::formatDouble(r.metricLength) << "\n";
                 }
+            }
+            if (pairsFile)
+            {
+                pairsFile->close();
             }
             double total = 0.0;
             for (double t : times)
@@ -232,12 +236,10 @@ namespace kef
             const ompl_kef::geometric::MetricPathRefinerReport r = refiner.refine(path);
             if (args.has("out"))
             {
-                std::ofstream f(args.value("out"));
-                if (!f)
-                {
-                    throw ompl_kef::Exception("--out '" + args.value("out") + "'", "cannot be written");
-                }
-                ompl_kef::io::writePathCsv(f, path, "kef refine: " + robot->name() + " from " + file.source);
+                writeOutputFile(
+                    "out", args.value("out"),
+                    [&](std::ostream &f)
+                    { ompl_kef::io::writePathCsv(f, path, "kef refine: " + robot->name() + " from " + file.source); });
             }
             if (args.has("json"))
             {
