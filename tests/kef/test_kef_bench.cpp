@@ -175,6 +175,13 @@ TEST(KefBench, SuiteBadInput)
     EXPECT_EQ(kefRun({"bench", "franka_free", "--model", "/nonexistent.kefnn", "--out", dir}).status, 2);
     const std::string file = kef_test::writeTempFile("kef_bench_not_a_dir", "x");
     EXPECT_EQ(kefRun({"bench", "planar2_free", "--out", file, "--time", "0.01"}).status, 2);
+    // A name twice gave a row of 0 runs and NaN figures beside the real one (status 0).
+    kef_test::expectUsageError({"bench", "planar2_free", "--planners", "RRTstar,RRTstar", "--out", dir},
+                               "--planners: 'RRTstar' is given twice in 'RRTstar,RRTstar'; expected each once");
+    kef_test::expectUsageError({"bench", "planar2_free", "--objectives", "length,energy,length", "--out", dir},
+                               "--objectives: 'length' is given twice");
+    kef_test::expectUsageError({"bench", "planar2_free", "--heuristics", "admissible,admissible", "--out", dir},
+                               "--heuristics: 'admissible' is given twice");
 }
 
 TEST(KefBench, OptionsOfAnotherSuiteAreRefused)

@@ -2,6 +2,7 @@
 
 #include "ArgParser.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -174,7 +175,7 @@ namespace kef
     }
 
     std::vector<std::string> splitCommaList(const std::string &text, const std::string &what,
-                                            const std::string &expected)
+                                            const std::string &expected, bool distinct)
     {
         std::vector<std::string> out;
         std::size_t start = 0;
@@ -185,6 +186,10 @@ namespace kef
             if (item.empty())
             {
                 throw UsageError(what + ": empty entry in '" + text + "'; expected " + expected);
+            }
+            if (distinct && std::find(out.begin(), out.end(), item) != out.end())
+            {
+                throw UsageError(what + ": '" + item + "' is given twice in '" + text + "'; expected each once");
             }
             out.push_back(std::move(item));
             if (comma == std::string::npos)

@@ -103,9 +103,10 @@ namespace kef
     std::string shellQuoted(const std::string &value);
 
     /** \brief Splits "a,b,c" into its entries. \throws UsageError "what: empty entry in 'text'; expected
-        <expected>" when one is empty (a leading, trailing or doubled comma). */
+        <expected>" when one is empty (a leading, trailing or doubled comma), and with \p distinct "what: 'a' is
+        given twice in 'a,b,a'; expected each once" when an entry repeats. */
     std::vector<std::string> splitCommaList(const std::string &text, const std::string &what,
-                                            const std::string &expected);
+                                            const std::string &expected, bool distinct = false);
 
     /** \brief Parses comma-separated finite doubles; \throws UsageError naming \p what and the entry. */
     Eigen::VectorXd parseVector(const std::string &text, const std::string &what);

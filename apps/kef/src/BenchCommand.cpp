@@ -221,9 +221,11 @@ namespace kef
             kg::BenchmarkSuiteOptions options;
             options.runs = countOption(args, "runs", 1, 100000);
             options.time = timeOption(args, "time");
-            options.planners = splitCommaList(args.value("planners"), "--planners", "comma-separated names");
-            options.objectives = splitCommaList(args.value("objectives"), "--objectives", "comma-separated names");
-            options.heuristics = splitCommaList(args.value("heuristics"), "--heuristics", "comma-separated names");
+            options.planners = splitCommaList(args.value("planners"), "--planners", "comma-separated names", true);
+            options.objectives =
+                splitCommaList(args.value("objectives"), "--objectives", "comma-separated names", true);
+            options.heuristics =
+                splitCommaList(args.value("heuristics"), "--heuristics", "comma-separated names", true);
             options.maxQueries = countOption(args, "queries", 0, 100000);
             options.fieldGrid = countOption(args, "field-grid", 3, 2001);
             const unsigned int referenceGrid = countOption(args, "reference-grid", 0, 4001);

@@ -25,7 +25,7 @@ namespace kef
         ompl_kef::robots::RobotLoadOptions options;
         if (args.has("joints"))
         {
-            options.joints = splitCommaList(args.value("joints"), "--joints", "comma-separated names");
+            options.joints = splitCommaList(args.value("joints"), "--joints", "comma-separated names", true);
         }
         if (args.has("tip"))
         {
