@@ -88,6 +88,22 @@ TEST(KefRobotOptions, BadRobotOptionsAreOneLineErrors)
     kef_test::expectUsageError({"energy", "--robot", "/nonexistent/arm.urdf", "--path", path7},
                                "/nonexistent/arm.urdf");
     kef_test::expectUsageError({"energy", "--robot", urdf, "--path", path7}, "expected 2 comma-separated numbers");
+    // A joint that moves no mass: M is singular, and kef energy printed a metric length of 0 (refine, NaN ratios).
+    const std::string massless =
+        writeRobotOptionsFile("massless.urdf",
+                              "<robot name=\"massless\"><link name=\"base\"/><link name=\"l1\"/><joint name=\"j1\" "
+                              "type=\"revolute\"><parent link=\"base\"/><child link=\"l1\"/><axis xyz=\"0 0 1\"/>"
+                              "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>\n");
+    const std::string path1 = writeRobotOptionsFile("one.csv", "0\n0.5\n");
+    for (const std::vector<std::string> &run : {std::vector<std::string>{"energy", "--path", path1},
+                                                std::vector<std::string>{"refine", "--random-pairs", "1"}})
+    {
+        std::vector<std::string> args = run;
+        args.insert(args.begin() + 1, {"--robot", massless});
+        kef_test::expectUsageError(args,
+                                   "robot 'massless': its mass matrix at the centre of the joint box has "
+                                   "eigenvalues 0 to 0; expected a positive definite metric");
+    }
 }
 
 TEST(KefRobotOptions, HelpListsTheRobotOptions)

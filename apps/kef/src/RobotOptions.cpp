@@ -2,6 +2,13 @@
 
 #include "RobotOptions.h"
 
+#include <ompl_kef/Exception.h>
+#include <ompl_kef/robots/RobotModel.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <sstream>
+
 namespace kef
 {
     std::vector<OptionSpec> robotOptionSpecs()
@@ -62,6 +69,23 @@ namespace kef
 
     ompl_kef::robots::RobotModelConstPtr loadRobotFromArgs(const ParsedArgs &args)
     {
-        return ompl_kef::robots::loadRobot(args.value("robot"), robotLoadOptions(args));
+        auto robot = ompl_kef::robots::loadRobot(args.value("robot"), robotLoadOptions(args));
+        // Every command needs a metric: a robot whose planned joints move no mass (a URDF without <inertial>
+        // elements) has a singular M, and kef energy printed a metric length of 0, kef refine ratios of NaN.
+        // Checked at the joint box's centre (the planners' metric bounds check the whole box).
+        const Eigen::VectorXd centre = 0.5 * (robot->lowerBounds() + robot->upperBounds());
+        auto data = robot->createData();
+        const Eigen::MatrixXd M = ompl_kef::robots::computeMassMatrix(*robot, *data, centre);
+        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(M, Eigen::EigenvaluesOnly);
+        const double lo = M.allFinite() ? eigen.eigenvalues().minCoeff() : std::nan("");
+        const double hi = M.allFinite() ? eigen.eigenvalues().maxCoeff() : std::nan("");
+        if (!(lo > 1e-12 * hi) || !std::isfinite(hi))
+        {
+            std::ostringstream what;
+            what << "its mass matrix at the centre of the joint box has eigenvalues " << lo << " to " << hi
+                 << "; expected a positive definite metric (every planned joint moving some mass or inertia)";
+            throw ompl_kef::Exception("robot '" + robot->name() + "'", what.str());
+        }
+        return robot;
     }
 }  // namespace kef
