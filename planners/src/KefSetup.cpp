@@ -97,6 +97,7 @@ namespace ompl_kef
                 allocateObjective(name, si_);  // throws the factory's message
             }
             objectiveName_ = name;
+            objectiveAtNames_ = getOptimizationObjective();
             configured_ = false;
         }
 
@@ -108,6 +109,7 @@ namespace ompl_kef
             }
             mode_ = mode;
             field_ = std::move(field);
+            objectiveAtNames_ = getOptimizationObjective();
             configured_ = false;
         }
 
@@ -125,9 +127,22 @@ namespace ompl_kef
 
         void KefSetup::setup()
         {
+            // An objective given by SimpleSetup::setOptimizationObjective() after the last setObjectiveName() or
+            // setHeuristic() is the user's: kept (it used to be replaced by the named one without a word), and a
+            // new one makes the planner set up again, as a new named objective does.
+            const ompl::base::OptimizationObjectivePtr current = getOptimizationObjective();
+            const bool usersObjective = current && current != allocatedObjective_ && current != objectiveAtNames_;
+            if (usersObjective && current != objectiveAtSetup_)
+            {
+                configured_ = false;
+            }
             if (!configured_)
             {
-                setOptimizationObjective(allocateObjective(objectiveName_, si_, mode_, field_));
+                if (!usersObjective)
+                {
+                    allocatedObjective_ = allocateObjective(objectiveName_, si_, mode_, field_);
+                    setOptimizationObjective(allocatedObjective_);
+                }
                 if (planner_ && planner_ == allocatedPlanner_.lock())
                 {
                     planner_.reset();  // made for the previous objective and heuristic: made again below
@@ -144,17 +159,31 @@ namespace ompl_kef
                 }
                 if (!planner_)
                 {
-                    ompl::base::PlannerPtr planner = allocatePlanner(plannerName_, si_);
-                    allocatedPlanner_ = planner;
-                    if (mode_ == base::HeuristicMode::FIELD)
+                    ompl::base::PlannerPtr planner;
+                    if (pa_)
                     {
-                        // Batch size measured on planar2 (bench_planar2_planners --heuristics field --times 0.1):
-                        // median gap to the geodesic 1.2% with BIT*'s default 100 samples per batch, 0.6% with 20.
-                        configureForFieldHeuristic(*planner);  // throws for AIT*
+                        planner = pa_(si_);  // SimpleSetup::setPlannerAllocator()'s, used as it is
                     }
+                    else
+                    {
+                        planner = allocatePlanner(plannerName_, si_);
+                        if (mode_ == base::HeuristicMode::FIELD && !usersObjective)
+                        {
+                            // Batch size measured on planar2 (bench_planar2_planners --heuristics field --times
+                            // 0.1): median gap to the geodesic 1.2% with BIT*'s default 100 samples per batch, 0.6%
+                            // with 20.
+                            configureForFieldHeuristic(*planner);  // throws for AIT*
+                        }
+                    }
+                    if (!planner)
+                    {
+                        throw Exception("KefSetup", "the planner allocator returned no planner");
+                    }
+                    allocatedPlanner_ = planner;
                     setPlanner(planner);
                 }
             }
+            objectiveAtSetup_ = getOptimizationObjective();
             SimpleSetup::setup();
         }
 

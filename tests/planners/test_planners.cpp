@@ -5,6 +5,8 @@
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/base/JointPathLengthObjective.h>
+#include <ompl_kef/base/KineticEnergyObjective.h>
 #include <ompl_kef/geometric/BenchmarkProperties.h>
 #include <ompl_kef/geometric/FastMarchingHeuristic.h>
 #include <ompl_kef/geometric/PlannerFactory.h>
@@ -157,6 +159,34 @@ TEST(Planners, AChangedObjectiveReachesThePlannerAtTheNextSolve)
     const ompl::base::PlannerSolution solution = user->getProblemDefinition()->getSolutions().front();
     const double userLength = user->getSolutionPath().cost(user->getOptimizationObjective()).value();
     EXPECT_NEAR(solution.cost_.value(), userLength, 1e-9 * userLength);
+}
+
+TEST(Planners, KefSetupKeepsAUsersObjectiveAndPlannerAllocator)
+{
+    // SimpleSetup's own calls: setup() used to replace the user's objective by the named one and to allocate the
+    // named planner instead of calling the user's allocator.
+    auto ks = kef_test::paperSetup("BITstar", "energy");
+    const auto si = ks->getSpaceInformation();
+    const auto users = std::make_shared<ompl_kef::base::JointPathLengthObjective>(si);
+    ks->setOptimizationObjective(users);
+    int allocations = 0;
+    ks->setPlannerAllocator(
+        [&allocations](const ompl::base::SpaceInformationPtr &s)
+        {
+            ++allocations;
+            return std::make_shared<ompl::geometric::PRMstar>(s);
+        });
+    ASSERT_TRUE(ks->solve(kef_test::planTime(0.2)));
+    EXPECT_EQ(ks->getOptimizationObjective(), users);
+    EXPECT_EQ(allocations, 1);
+    EXPECT_NE(dynamic_cast<const ompl::geometric::PRMstar *>(ks->getPlanner().get()), nullptr);
+    // A later setObjectiveName() takes over again; the allocator makes the planner for it.
+    ks->setObjectiveName("energy");
+    ks->getProblemDefinition()->clearSolutionPaths();
+    ASSERT_TRUE(ks->solve(kef_test::planTime(0.2)));
+    EXPECT_NE(dynamic_cast<const ompl_kef::base::KineticEnergyObjective *>(ks->getOptimizationObjective().get()),
+              nullptr);
+    EXPECT_EQ(allocations, 2);
 }
 
 TEST(Planners, FieldHeuristicRefusesAGridTooLargeBeforeFillingItsMask)

@@ -62,7 +62,10 @@ namespace ompl_kef
 
             /** \brief Builds objective and planner from the names (under the field heuristic the planner gets
                 configureForFieldHeuristic(): smaller batches and no graph pruning for BIT* and ABIT*), then
-                SimpleSetup::setup(). A planner given by setPlanner() is used as it is. After a change of objective,
+                SimpleSetup::setup(). A planner given by setPlanner() is used as it is, and so is one made by an
+                allocator given to setPlannerAllocator() (instead of the planner name), and an objective given to
+                setOptimizationObjective() after the last setObjectiveName() or setHeuristic() (then the names do
+                not apply; a later setObjectiveName() or setHeuristic() takes over again). After a change of objective,
                 heuristic or planner name the next setup() (and so solve()) rebuilds the planner it allocated, or
                 clears a planner given by setPlanner() so that it is set up again for the new objective (planners
                 such as BIT* read the objective only in their own setup()).
@@ -101,6 +104,9 @@ namespace ompl_kef
             base::HeuristicMode mode_{base::HeuristicMode::ADMISSIBLE};
             base::FieldHeuristicPtr field_;
             std::weak_ptr<ompl::base::Planner> allocatedPlanner_;  // the planner setup() made, if still in use
+            ompl::base::OptimizationObjectivePtr allocatedObjective_;  // the objective setup() made from the names
+            ompl::base::OptimizationObjectivePtr objectiveAtSetup_;    // the objective of the last setup()
+            ompl::base::OptimizationObjectivePtr objectiveAtNames_;    // the objective at the last name change
         };
     }  // namespace geometric
 }  // namespace ompl_kef
