@@ -51,6 +51,14 @@ TEST(KefTrain, TrainsAndWritesALoadableModelWithItsCommand)
     EXPECT_EQ(
         urdfModel.meta.at("command").rfind("kef train --robot " + kef::shellQuoted(urdf) + " --steps 2 --seed ", 0), 0u)
         << urdfModel.meta.at("command");
+    // Its robot is not shipped: kef plan takes it with that URDF (it passes its robot to the model), the
+    // commands without --robot say what to do (they answered "robot 'planar2_urdf': unknown").
+    const KefRun planned = kefRun({"plan", "--robot", urdf, "--start=-0.5,-0.8", "--goal", "2.5,2.0", "--heuristic",
+                                   "neural", "--model", fromUrdf, "--time", "0.1", "--json"});
+    EXPECT_EQ(planned.status, 0) << planned.err;
+    kef_test::expectUsageError({"neural-field", "--model", fromUrdf, "--start=-0.5,-0.8", "--goal", "2.5,2.0"},
+                               "was trained for robot 'planar2_urdf', which is not shipped with ompl_kef; expected "
+                               "a model of a shipped robot here, or kef plan --robot FILE.urdf --model");
     // Distance anchors: their losses are reported and the command that reproduces the file names them.
     const KefRun anchored =
         kefRun({"train", "--robot", "planar2", "--steps", "5", "--batch", "16", "--hidden", "8", "--anchors", "2",

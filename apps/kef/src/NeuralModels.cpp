@@ -6,6 +6,8 @@
 #include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
+#include <algorithm>
+
 namespace kef
 {
     std::string neuralModelPath(const std::string &spec)
@@ -26,6 +28,20 @@ namespace kef
         out.model = robot ? ompl_kef::field::loadNeuralModel(out.path, robot->name(), robot)
                           : ompl_kef::field::loadNeuralModel(out.path);
         // A midpoint-metric model already holds its robot (it evaluates the robot's mass matrix).
+        if (!robot && !out.model.field->midpointMetric())
+        {
+            // Without a robot given, the model's robot must be one ompl_kef ships (a model trained on a URDF
+            // robot answered "robot 'c': unknown", naming neither the model nor what to do).
+            const std::vector<std::string> builtin = ompl_kef::robots::builtinRobotNames();
+            const std::string &name = out.model.field->robotName();
+            if (std::find(builtin.begin(), builtin.end(), name) == builtin.end())
+            {
+                throw ompl_kef::Exception("model file '" + out.path + "'",
+                                          "was trained for robot '" + name +
+                                              "', which is not shipped with ompl_kef; expected a model of a shipped "
+                                              "robot here, or kef plan --robot FILE.urdf --model with that robot");
+            }
+        }
         out.robot = robot                               ? robot
                     : out.model.field->midpointMetric() ? out.model.field->metricRobot()
                                                         : ompl_kef::robots::loadRobot(out.model.field->robotName());

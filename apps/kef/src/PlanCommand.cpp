@@ -148,7 +148,8 @@ namespace kef
             if (args.has("model"))
             {
                 const auto t0 = Clock::now();
-                const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("model"));
+                // With the plan's robot: a model of a URDF robot reads its metric from it.
+                const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("model"), robot);
                 if (loaded.model.field->robotName() != robot->name() ||
                     loaded.model.field->dimension() != robot->dimension())
                 {
