@@ -167,7 +167,9 @@ namespace ompl_kef
                     else
                     {
                         planner = allocatePlanner(plannerName_, si_);
-                        if (mode_ == base::HeuristicMode::FIELD && !usersObjective)
+                        // Only where the objective reads the field (the length objective ignores it: BIT* kept
+                        // its pruning then, and AIT* is fine).
+                        if (mode_ == base::HeuristicMode::FIELD && hasFieldHeuristic(*getOptimizationObjective()))
                         {
                             // Batch size measured on planar2 (bench_planar2_planners --heuristics field --times
                             // 0.1): median gap to the geodesic 1.2% with BIT*'s default 100 samples per batch, 0.6%

@@ -314,6 +314,14 @@ TEST(Planners, InformedTreesSurviveAnOverestimatingField)
         EXPECT_NE(std::string(e.what()).find("admissible"), std::string::npos) << e.what();
     }
     EXPECT_FALSE(ait->getPlanner());
+    // The length objective does not read the field: BIT* keeps its pruning and AIT* is accepted under it.
+    auto lengthBit = kef_test::paperSetup("BITstar", "length");
+    lengthBit->setHeuristic(ompl_kef::base::HeuristicMode::FIELD, field);
+    lengthBit->setup();
+    EXPECT_TRUE(lengthBit->getPlanner()->as<ompl::geometric::BITstar>()->getPruning());
+    auto lengthAit = kef_test::paperSetup("AITstar", "length");
+    lengthAit->setHeuristic(ompl_kef::base::HeuristicMode::FIELD, field);
+    EXPECT_NO_THROW(lengthAit->setup());
 }
 
 TEST(Planners, BenchmarkLogsTheMetricLength)

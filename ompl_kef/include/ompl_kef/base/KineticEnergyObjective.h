@@ -20,7 +20,9 @@ namespace ompl_kef
         {
             /** \brief No heuristic: motionCostHeuristic() is 0 and no cost-to-go is set (OMPL's default). */
             NONE,
-            /** \brief sqrt(lambda_min) |dq|, a lower bound of the metric length: keeps optimality guarantees. */
+            /** \brief sqrt(lambda_min) |dq|, a lower bound of the metric length wherever the metric bounds'
+                estimate of lambda_min holds (MetricBounds: a sampled search with a 2% margin), and so keeps the
+                planners' optimality guarantees there. */
             ADMISSIBLE,
             /** \brief max(admissible bound, FieldHeuristic estimate): near-exact, obstacle-aware. */
             FIELD

@@ -9,13 +9,17 @@ namespace ompl_kef
 {
     namespace base
     {
-        /** \brief Bounds of the kinetic-energy metric over a robot's joint box. */
+        /** \brief Bounds of the kinetic-energy metric over a robot's joint box, as a search finds them: the
+            extremes of the eigenvalues of M(q) over a sampled grid refined by local search, widened by a relative
+            margin. They are estimates, not proven bounds: a sharper extreme between the searched points than the
+            margin covers would be missed (on the Franka the search finds 0.00439 against 0.00440 for the
+            smallest of 20,000 random samples, test MetricBounds.FrankaBoundsContainTheSampledEigenvalues). */
         struct MetricBounds
         {
-            /** \brief A lower bound of the smallest eigenvalue of M(q) over the box (margin included). Then
+            /** \brief The smallest eigenvalue of M(q) over the box as estimated (margin included). Where it holds,
                 sqrt(lambdaMin) |dq| <= the metric length of any path whose end points differ by dq. */
             double lambdaMin{0.0};
-            /** \brief An upper bound of the largest eigenvalue of M(q) over the box (margin included). */
+            /** \brief The largest eigenvalue of M(q) over the box as estimated (margin included). */
             double lambdaMax{0.0};
             /** \brief The smallest eigenvalue found before the margin was applied. */
             double lambdaMinFound{0.0};

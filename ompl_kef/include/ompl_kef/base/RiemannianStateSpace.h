@@ -66,7 +66,10 @@ namespace ompl_kef
             /** \brief Whether every bounded joint lies in its bounds and every value is finite. */
             bool satisfiesBounds(const ompl::base::State *state) const override;
 
-            /** \brief sqrt(lambda_max) times the Euclidean extent: an upper bound of distance(). */
+            /** \brief sqrt(lambda_max) times the Euclidean extent: an upper bound of distance() where the metric
+                bounds' estimate of lambda_max holds (MetricBounds). The bounds are those of the robot's joint box,
+                computed once: RealVectorStateSpace::setBounds() (not virtual in OMPL) changes the box but not
+                them, so a wider box can make the admissible heuristic overestimate. */
             double getMaximumExtent() const override;
 
             /** \brief The number of segments a motion is checked in, counted in joint space as
