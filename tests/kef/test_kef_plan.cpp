@@ -136,11 +136,18 @@ TEST(KefPlan, OptionsAreCheckedBeforePlanning)
         return a;
     };
     kef_test::expectUsageError(outsideGoal({"--time", "1000000"}), "outside its bounds");  // the cap is accepted
-    kef_test::expectUsageError(outsideGoal({"--refine-time", "0"}),
+    kef_test::expectUsageError(outsideGoal({"--refine", "--refine-time", "0"}),
                                "--refine-time 0: expected a positive number of seconds, at most 1000000");
     kef_test::expectUsageError(outsideGoal({"--refine", "--refine-time", "2e6"}), "--refine-time 2e6");
-    kef_test::expectUsageError(outsideGoal({"--field-seeds", "start"}),
+    kef_test::expectUsageError(outsideGoal({"--heuristic", "field", "--field-seeds", "start"}),
                                "--field-seeds start: expected goal or goal,start");
+    // Options that would do nothing (they were ignored).
+    kef_test::expectUsageError(outsideGoal({"--refine-time", "2"}), "--refine-time: applies with --refine");
+    kef_test::expectUsageError(outsideGoal({"--field-grid", "101"}),
+                               "--field-grid: applies with --heuristic field only");
+    kef_test::expectUsageError(outsideGoal({"--field-seeds", "goal"}), "--field-seeds: applies with --heuristic field");
+    kef_test::expectUsageError(outsideGoal({"--field-scale", "0.5"}),
+                               "--field-scale: applies with --heuristic field or neural only");
     kef_test::expectUsageError(outsideGoal({"--heuristic", "field", "--field-scale", "5"}),
                                "--field-scale 5: expected a scale in (0, 1]");
     kef_test::expectUsageError(outsideGoal({"--heuristic", "neural", "--model", "planar2", "--field-scale", "2"}),

@@ -81,6 +81,10 @@ TEST(KefRefine, BadPathsAreOneLineAndStatusTwo)
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", single}, single);
     kef_test::expectUsageError({"refine", "--robot", "planar2"}, "--path");
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", through, "--time", "0"}, "--time");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", through, "--pairs-out", "x.csv"},
+                               "--pairs-out: applies to --random-pairs only, not to --path");
+    kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", through, "--margin", "5"},
+                               "--margin: applies to --random-pairs only");
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", through, "--resolution", "1e-7"},
                                "--resolution 1e-7: expected a fraction of the joint-space extent in [1e-05, 1)");
     kef_test::expectUsageError({"refine", "--robot", "planar2", "--path", through, "--time", "1e10"},

@@ -54,8 +54,11 @@ TEST(KefRobotOptions, UrdfPathLoadsAnyArm)
     ASSERT_EQ(fromUrdf.status, 0) << fromUrdf.err;
     EXPECT_NEAR(kef_test::jsonNumber(fromUrdf.out, "metric_length"), kef_test::jsonNumber(builtin.out, "metric_length"),
                 1e-9);
-    const KefRun tip = kefRun({"energy", "--robot", urdf, "--tip", "tip", "--joints", "joint1,joint2", "--path", file});
+    const KefRun tip = kefRun({"energy", "--robot", urdf, "--tip", "tip", "--path", file});
     EXPECT_EQ(tip.status, 0) << tip.err;
+    // Both choose the planned joints (--tip was ignored beside --joints).
+    kef_test::expectUsageError({"energy", "--robot", urdf, "--tip", "tip", "--joints", "joint1,joint2", "--path", file},
+                               "--tip: chooses the planned joints as --joints does; expected one of the two");
     // One planned joint: a one-column path.
     const std::string one = writeRobotOptionsFile("one.csv", "0\n1\n");
     const KefRun joint2 =

@@ -105,7 +105,23 @@ namespace kef
             {
                 throw UsageError("--heuristic neural needs --model FILE|NAME");
             }
-            // Every option is checked here, before the (possibly long) field build and solve.
+            // Every option is checked here, before the (possibly long) field build and solve. Options that would
+            // do nothing are refused, as --model without a neural heuristic or KEF is (they were ignored).
+            if (args.has("refine-time") && !args.has("refine"))
+            {
+                throw UsageError("--refine-time: applies with --refine; expected --refine too");
+            }
+            for (const char *option : {"field-grid", "field-seeds"})
+            {
+                if (args.has(option) && args.value("heuristic") != "field")
+                {
+                    throw UsageError(std::string("--") + option + ": applies with --heuristic field only");
+                }
+            }
+            if (args.has("field-scale") && args.value("heuristic") != "field" && args.value("heuristic") != "neural")
+            {
+                throw UsageError("--field-scale: applies with --heuristic field or neural only");
+            }
             const double seconds = timeOption(args, "time");
             planRefineTime(args);
             const double resolution = resolutionOption(args);

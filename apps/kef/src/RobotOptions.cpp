@@ -36,6 +36,10 @@ namespace kef
         }
         if (args.has("tip"))
         {
+            if (args.has("joints"))
+            {
+                throw UsageError("--tip: chooses the planned joints as --joints does; expected one of the two");
+            }
             options.tip = args.value("tip");
             if (options.tip.empty())
             {
