@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -73,6 +74,10 @@ namespace ompl_kef
             while (std::getline(in, raw))
             {
                 ++lineNo;
+                if (lineNo == 1 && raw.compare(0, 3, "\xEF\xBB\xBF") == 0)
+                {
+                    raw.erase(0, 3);  // a UTF-8 byte order mark (editors on Windows write one): not part of the data
+                }
                 const auto hash = raw.find('#');
                 const std::string line = trim(hash == std::string::npos ? raw : raw.substr(0, hash));
                 if (line.empty())
@@ -104,7 +109,16 @@ namespace ompl_kef
                     {
                         throw Exception(where, field + " is not a number; expected a finite decimal number");
                     }
-                    if (parsed.ec == std::errc::result_out_of_range || !std::isfinite(value))
+                    if (parsed.ec == std::errc::result_out_of_range)
+                    {
+                        // Too large (1e400) or too small (1e-400) for a double: say which.
+                        const bool tiny = std::abs(std::strtod(f.c_str(), nullptr)) < 1.0;  // 0 (or subnormal)
+                        throw Exception(where, field +
+                                                   (tiny ? " is too small for a double (it would underflow to 0)"
+                                                         : " is not finite (beyond the range of a double)") +
+                                                   "; expected a finite decimal number");
+                    }
+                    if (!std::isfinite(value))
                     {
                         throw Exception(where, field + " is not finite; expected a finite decimal number");
                     }

@@ -47,6 +47,12 @@ TEST(PathCsv, ParsesCommentsBlankLinesAndCrlf)
     EXPECT_EQ(p.points[1], Eigen::Vector2d(2.5, 2.0));
     EXPECT_EQ(p.points[2], Eigen::Vector2d(1e-3, 3.0));
     EXPECT_EQ(p.lines, (std::vector<std::size_t>{3, 4, 5}));
+    // A UTF-8 byte order mark before the first line is not data (it read as field 1 '\xEF\xBB\xBF0').
+    const PathFile bom = parse(
+        "\xEF\xBB\xBF"
+        "0,1\n2,3\n");
+    ASSERT_EQ(bom.points.size(), 2u);
+    EXPECT_EQ(bom.points[0], Eigen::Vector2d(0.0, 1.0));
 }
 
 TEST(PathCsv, MalformedNumberNamesFileLineAndField)
@@ -69,6 +75,8 @@ TEST(PathCsv, NonFiniteValues)
     expectParseError("inf,2\n", {"p.csv:1", "not finite"});
     expectParseError("1,-inf\n", {"p.csv:1", "not finite"});
     expectParseError("1,1e400\n", {"p.csv:1", "not finite"});
+    // An underflow is not an infinity (it was reported as "not finite").
+    expectParseError("1,1e-400\n", {"p.csv:1", "field 2 '1e-400' is too small for a double (it would underflow to 0)"});
 }
 
 TEST(PathCsv, MissingFile)
