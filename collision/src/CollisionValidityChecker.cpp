@@ -112,13 +112,23 @@ namespace ompl_kef
             return n < 1.0 ? 1u : (n > 1e7 ? 10000000u : static_cast<unsigned int>(n));
         }
 
+        namespace
+        {
+            /** One more motion in OMPL's counter (a plain unsigned of MotionValidator), atomically: checkMotion()
+                may run on several threads at once (the validator is thread-safe). */
+            inline void countMotion(unsigned int &counter)
+            {
+                __atomic_fetch_add(&counter, 1u, __ATOMIC_RELAXED);
+            }
+        }  // namespace
+
         bool CollisionMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
         {
             // valid_ / invalid_ count the answers, as OMPL's DiscreteMotionValidator does
             // (getValidMotionFraction(), the "valid segment fraction" of ompl::tools::Benchmark).
             if (!si_->isValid(s2))
             {
-                ++invalid_;
+                countMotion(invalid_);
                 return false;
             }
             const unsigned int n = si_->getStateDimension();
@@ -139,7 +149,7 @@ namespace ompl_kef
                 }
             }
             si_->freeState(tmp);
-            ++(valid ? valid_ : invalid_);
+            countMotion(valid ? valid_ : invalid_);
             return valid;
         }
 
@@ -160,12 +170,12 @@ namespace ompl_kef
                         si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
                     }
                     si_->freeState(tmp);
-                    ++invalid_;
+                    countMotion(invalid_);
                     return false;
                 }
             }
             si_->freeState(tmp);
-            ++valid_;
+            countMotion(valid_);
             return true;
         }
     }  // namespace collision

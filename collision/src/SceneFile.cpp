@@ -5,6 +5,7 @@
 #include <ompl_kef/robots/RobotModel.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -36,6 +37,54 @@ namespace ompl_kef
                                         prefix + key + ": duplicate key; expected each key once");
                     }
                 }
+            }
+
+            /** \brief Whether a line holds YAML content: not blank, not a comment, not a directive (%). */
+            bool isContentLine(const std::string &line)
+            {
+                const std::size_t first = line.find_first_not_of(" \t\r");
+                return first != std::string::npos && line[first] != '#' && line[first] != '%';
+            }
+
+            /** \brief Refuses a YAML text with a document after the first: a line "---" or "..." (alone or followed
+                by a blank) once a line of content has been seen (a "---" before any content starts the first). */
+            void refuseSecondDocument(const std::string &text, const std::string &source)
+            {
+                bool content = false;
+                std::size_t lineNo = 0, begin = 0;
+                while (begin <= text.size())
+                {
+                    const std::size_t end = std::min(text.find('\n', begin), text.size());
+                    const std::string line = text.substr(begin, end - begin);
+                    ++lineNo;
+                    begin = end + 1;
+                    const bool marker = (line.compare(0, 3, "---") == 0 || line.compare(0, 3, "...") == 0) &&
+                                        (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+                    if (marker && content)
+                    {
+                        throw Exception(source + ":" + std::to_string(lineNo),
+                                        "a second YAML document; expected one scene mapping");
+                    }
+                    if (!marker && isContentLine(line))
+                    {
+                        content = true;
+                    }
+                }
+            }
+
+            /** \brief Whether \p text has a line of content (not blank, a comment, a directive or a marker). */
+            bool hasContent(const std::string &text)
+            {
+                std::istringstream lines(text);
+                std::string line;
+                while (std::getline(lines, line))
+                {
+                    if (isContentLine(line) && line.compare(0, 3, "---") != 0 && line.compare(0, 3, "...") != 0)
+                    {
+                        return true;
+                    }
+                }
+                return false;
             }
 
             /** \brief Reads one obstacle entry, with error messages "FILE:LINE: obstacles[i].key: ...". */
@@ -271,20 +320,14 @@ namespace ompl_kef
 
         Scene parseScene(const std::string &text, const std::string &source, const std::string &baseDirectory)
         {
+            // A second document (after a --- or ... line) used to be dropped silently: refused. Found by the
+            // lines, not by YAML::LoadAll, which ran out of time and memory on malformed input (fuzz_scene_yaml:
+            // ", scale: [1, 1,]]]]..." took over a minute and gigabytes).
+            refuseSecondDocument(text, source);
             YAML::Node root;
             try
             {
-                // Every document: a second one (after ---) used to be dropped silently.
-                const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-                if (documents.size() > 1)
-                {
-                    throw Exception(source,
-                                    std::to_string(documents.size()) + " YAML documents; expected one scene mapping");
-                }
-                if (!documents.empty())
-                {
-                    root = documents.front();
-                }
+                root = YAML::Load(text);
             }
             catch (const YAML::Exception &e)
             {
@@ -295,7 +338,15 @@ namespace ompl_kef
             scene.source = source;
             if (!root || root.IsNull())
             {
-                return scene;  // an empty file is an empty scene
+                // An empty file (blank and comment lines only) is an empty scene. Content that reads as null is
+                // not: yaml-cpp reads a text that starts with a ',' as an empty document and drops the rest.
+                if (hasContent(text))
+                {
+                    throw Exception(source,
+                                    "no scene could be read from its content (YAML reads it as null); "
+                                    "expected a mapping with keys 'obstacles' and/or 'cspace_obstacles'");
+                }
+                return scene;
             }
             if (!root.IsMap())
             {

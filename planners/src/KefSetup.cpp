@@ -122,6 +122,7 @@ namespace ompl_kef
             }
             plannerName_ = name;
             planner_.reset();
+            pa_ = ompl::base::PlannerAllocator();  // the name takes over from an allocator, as from a planner
             configured_ = false;
         }
 
@@ -142,6 +143,7 @@ namespace ompl_kef
                 {
                     allocatedObjective_ = allocateObjective(objectiveName_, si_, mode_, field_);
                     setOptimizationObjective(allocatedObjective_);
+                    objectiveAtNames_.reset();  // so that the user's objective set again later counts as theirs
                 }
                 if (planner_ && planner_ == allocatedPlanner_.lock())
                 {
@@ -179,6 +181,7 @@ namespace ompl_kef
                     }
                     if (!planner)
                     {
+                        // SimpleSetup would fall back to a default planner of its own choice; said instead.
                         throw Exception("KefSetup", "the planner allocator returned no planner");
                     }
                     allocatedPlanner_ = planner;

@@ -71,6 +71,7 @@ TEST(RiemannianStateSpace, MotionChecksAreSpacedInJointSpaceWhateverTheMetric)
     const auto expected = static_cast<unsigned int>(std::ceil(2.0 / (0.01 * extent)));
     EXPECT_EQ(space->validSegmentCount(a.get(), b.get()), expected);
     EXPECT_EQ(space->validSegmentCount(c.get(), d.get()), expected);
+    EXPECT_DOUBLE_EQ(space->getLongestValidSegmentLength(), 0.01 * extent);  // what OMPL prints and reads
     const double metricCount = space->distance(a.get(), b.get()) / (0.01 * space->getMaximumExtent());
     std::printf("elbow motion: %u segments (%.1f by the metric length)\n", expected, metricCount);
     EXPECT_LT(metricCount, 0.5 * expected);  // the old count, which missed the wall

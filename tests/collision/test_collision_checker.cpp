@@ -6,6 +6,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
+#include <ompl_kef/collision/RobotGeometry.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/robots/KinematicTree.h>
 #include <ompl_kef/robots/PlanarArm.h>
@@ -308,4 +309,23 @@ TEST(CollisionChecker, ClearanceIsTheWorkspaceDistance)
     EXPECT_TRUE(validity->isValid(s.get(), dist));
     EXPECT_NEAR(dist, 0.85, 1e-3);
     EXPECT_TRUE(validity->getSpecs().clearanceComputationType == ompl::base::StateValidityCheckerSpecs::EXACT);
+}
+
+TEST(CollisionValidity, GeometryLoaderRefusesWhatUrdfdomCannotRead)
+{
+    // The loader parsed the URDF again on its own and kept urdfdom's model without the collision element whose
+    // length is "abc": the link collided with nothing. It reads through the robot library's parser now.
+    const std::string file = std::string(OMPL_KEF_TEST_DATA_DIR) + "/urdf/bad_collision_length.urdf";
+    const auto robot = ompl_kef::robots::PlanarArm::paper2Link();
+    try
+    {
+        loadUrdfGeometry(file, *robot);
+        FAIL() << "a collision element urdfdom could not read was dropped";
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find(file + ": URDF rejected by urdfdom: length [abc] is not a valid float"),
+                  std::string::npos)
+            << e.what();
+    }
 }

@@ -105,7 +105,16 @@ TEST(SceneFile, WhatYamlCppDropsSilentlyIsRefused)
     expectError("obstacles:\n  - {type: sphere, radius: 0.1, radius: 10}\n",
                 {"s.yaml:2", "obstacles[0].radius", "duplicate key"});
     expectError("obstacles: []\nobstacles:\n  - {type: sphere, radius: 1}\n", {"s.yaml:2", "obstacles: duplicate key"});
-    expectError("obstacles: []\n---\nobstacles:\n  - {type: sphere, radius: 1}\n", {"s.yaml", "2 YAML documents"});
+    expectError("obstacles: []\n---\nobstacles:\n  - {type: sphere, radius: 1}\n",
+                {"s.yaml:2", "a second YAML document"});
+    expectError("obstacles: []\n...\n", {"s.yaml:2", "a second YAML document"});
+    EXPECT_TRUE(parse("# a scene\n---\nobstacles: []\n").obstacles.empty());  // --- before content starts the first
+    // fuzz_scene_yaml: YAML::LoadAll took over a minute and gigabytes on this; YAML::Load reads it as null (a text
+    // that starts with ',' is an empty document to yaml-cpp), and the C-space obstacles after it were dropped.
+    expectError(", scale: [1, 1,]" + std::string(120, ']') +
+                    " 1]}\ncspace_obstacles:\n  - {type: ball, center: [0.5, -0.5], radius: 0.2}\n",
+                {"s.yaml", "no scene could be read from its content"});
+    EXPECT_TRUE(parse("# only a comment\n\n").obstacles.empty());  // an empty file is still an empty scene
     expectError("obstacles:\n  - {type: sphere, radius: 1e300}\n", {"obstacles[0].radius", "magnitude at most 1e6"});
     expectError("obstacles:\n  - {type: box, size: [1, 1e80, 1]}\n", {"obstacles[0].size[1]", "1e6"});
     expectError("obstacles:\n  - {type: box, size: [1, 1, 1], position: [0, 0, -1e7]}\n",

@@ -239,8 +239,8 @@ TEST(KefPlanner, TwoWayFlowGoesFromTheGoalWhenTheFlowFromTheStartIsBlocked)
         Problem p("cspace_obstacles:\n  - {type: ball, center: [" + io::formatDouble(center[0]) + ", " +
                   io::formatDouble(center[1]) + "], radius: " + io::formatDouble(0.5 * separation) + "}\n");
         // Interpolated motion checks every 0.1 separation (joint space) at most.
-        p.ks.getSpaceInformation()->setStateValidityCheckingResolution(0.1 * separation /
-                                                                       p.ks.getStateSpace()->getMaximumExtent());
+        p.ks.getSpaceInformation()->setStateValidityCheckingResolution(
+            0.1 * separation / p.ks.riemannianSpace()->RealVectorStateSpace::getMaximumExtent());
         auto kef = std::make_shared<geometric::KEF>(p.ks.getSpaceInformation());
         EXPECT_TRUE(kef->getTwoWayFlow());  // the default
         kef->params().setParam("two_way_flow", twoWay ? "1" : "0");

@@ -187,6 +187,15 @@ TEST(Planners, KefSetupKeepsAUsersObjectiveAndPlannerAllocator)
     EXPECT_NE(dynamic_cast<const ompl_kef::base::KineticEnergyObjective *>(ks->getOptimizationObjective().get()),
               nullptr);
     EXPECT_EQ(allocations, 2);
+    // The user's objective set again counts as theirs (it used to be taken for the named one), and a planner name
+    // takes over from the allocator (which kept being called).
+    ks->setOptimizationObjective(users);
+    ks->setPlannerName("RRTstar");
+    ks->getProblemDefinition()->clearSolutionPaths();
+    ASSERT_TRUE(ks->solve(kef_test::planTime(0.2)));
+    EXPECT_EQ(ks->getOptimizationObjective(), users);
+    EXPECT_EQ(allocations, 2);
+    EXPECT_EQ(ks->getPlanner()->getName(), "RRTstar");
 }
 
 TEST(Planners, FieldHeuristicRefusesAGridTooLargeBeforeFillingItsMask)

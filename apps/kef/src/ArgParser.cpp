@@ -151,8 +151,8 @@ namespace kef
         if (!(v >= MIN_RESOLUTION && v < 1.0))
         {
             throw UsageError("--" + name + " " + args.value(name) +
-                             ": expected a fraction of the joint-space extent in [1e-05, 1) (finer checks would "
-                             "run past any --time)");
+                             ": expected a fraction of the joint-space extent in " + "[1e-05, 1)" +
+                             (v < MIN_RESOLUTION ? " (finer checks would run past any --time)" : ""));
         }
         return v;
     }

@@ -1,9 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/goals/GoalStates.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/base/JointPathLengthObjective.h>
+#include <ompl_kef/base/KineticEnergyObjective.h>
 
 namespace ompl_kef
 {
@@ -23,25 +22,9 @@ namespace ompl_kef
             if (useHeuristic_)
             {
                 // To a goal state, or the nearest of a set of goal states (as KineticEnergyObjective); zero for
-                // other goals (a region: nothing better is known).
-                setCostToGoHeuristic(
-                    [this](const ompl::base::State *state, const ompl::base::Goal *goal)
-                    {
-                        if (const auto *gs = dynamic_cast<const ompl::base::GoalState *>(goal))
-                        {
-                            return motionCostHeuristic(state, gs->getState());
-                        }
-                        if (const auto *gss = dynamic_cast<const ompl::base::GoalStates *>(goal))
-                        {
-                            ompl::base::Cost best = infiniteCost();
-                            for (std::size_t i = 0; i < gss->getStateCount(); ++i)
-                            {
-                                best = betterCost(best, motionCostHeuristic(state, gss->getState(i)));
-                            }
-                            return gss->getStateCount() > 0 ? best : identityCost();
-                        }
-                        return identityCost();
-                    });
+                // other goals.
+                setCostToGoHeuristic([this](const ompl::base::State *state, const ompl::base::Goal *goal)
+                                     { return costToNearestGoalState(*this, state, goal); });
             }
         }
 

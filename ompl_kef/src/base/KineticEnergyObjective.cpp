@@ -105,23 +105,23 @@ namespace ompl_kef
             return identityCost();
         }
 
-        ompl::base::Cost KineticEnergyObjective::goalHeuristic(const ompl::base::State *state,
-                                                               const ompl::base::Goal *goal) const
+        ompl::base::Cost costToNearestGoalState(const ompl::base::OptimizationObjective &objective,
+                                                const ompl::base::State *state, const ompl::base::Goal *goal)
         {
             if (const auto *gs = dynamic_cast<const ompl::base::GoalState *>(goal))
             {
-                return motionCostHeuristic(state, gs->getState());
+                return objective.motionCostHeuristic(state, gs->getState());
             }
             if (const auto *gss = dynamic_cast<const ompl::base::GoalStates *>(goal))
             {
-                ompl::base::Cost best = infiniteCost();
+                ompl::base::Cost best = objective.infiniteCost();
                 for (std::size_t i = 0; i < gss->getStateCount(); ++i)
                 {
-                    best = betterCost(best, motionCostHeuristic(state, gss->getState(i)));
+                    best = objective.betterCost(best, objective.motionCostHeuristic(state, gss->getState(i)));
                 }
-                return gss->getStateCount() > 0 ? best : identityCost();
+                return gss->getStateCount() > 0 ? best : objective.identityCost();
             }
-            return identityCost();
+            return objective.identityCost();
         }
 
         void KineticEnergyObjective::setHeuristicMode(HeuristicMode mode)
@@ -144,7 +144,7 @@ namespace ompl_kef
                 // ABIT*, AIT*, FMT*) see the same estimate. This is also what un-stalls BIT* (see
                 // KineticEnergyInformedSampler.h).
                 setCostToGoHeuristic([this](const ompl::base::State *state, const ompl::base::Goal *goal)
-                                     { return goalHeuristic(state, goal); });
+                                     { return costToNearestGoalState(*this, state, goal); });
             }
         }
 

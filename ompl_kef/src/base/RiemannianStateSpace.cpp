@@ -217,7 +217,7 @@ namespace ompl_kef
                                                              const ompl::base::State *state2) const
         {
             const double d = euclideanDistance(state1, state2);
-            const double segment = longestValidSegmentFraction_ * RealVectorStateSpace::getMaximumExtent();
+            const double segment = getLongestValidSegmentLength();
             if (!std::isfinite(d) || !(segment > 0.0))
             {
                 return longestValidSegmentCountFactor_;  // a non-finite state: the check of its end refuses it
@@ -225,6 +225,11 @@ namespace ompl_kef
             // At most 10^7 segments (a motion far outside the bounds, which the end check refuses too).
             const double count = std::min(std::ceil(d / segment), 1e7);
             return longestValidSegmentCountFactor_ * std::max(1u, static_cast<unsigned int>(count));
+        }
+
+        double RiemannianStateSpace::getLongestValidSegmentLength() const
+        {
+            return longestValidSegmentFraction_ * RealVectorStateSpace::getMaximumExtent();
         }
 
         void RiemannianStateSpace::sanityChecks() const

@@ -151,9 +151,14 @@ namespace ompl_kef
                 g = (g + a_i x_j) + b_i y_j, each product and each sum rounded on its own (AVX without FMA, which
                 must not fuse them), the arithmetic of Eigen's two outer-product updates, entry by entry. So the
                 training's results keep their bits (the shipped models are reproduced by their commands). */
-            __attribute__((target("avx2"))) void addTwoOuterProductsAvx2(double *G, const double *a, const double *x,
-                                                                         const double *b, const double *y,
-                                                                         unsigned int rows, unsigned int cols)
+#if defined(__clang__)
+#define OMPL_KEF_AVX2_NO_FMA __attribute__((target("avx2")))  // clang contracts only within an expression
+#else
+#define OMPL_KEF_AVX2_NO_FMA __attribute__((target("avx2,no-fma")))  // even if the build's flags enable FMA
+#endif
+            OMPL_KEF_AVX2_NO_FMA void addTwoOuterProductsAvx2(double *G, const double *a, const double *x,
+                                                              const double *b, const double *y, unsigned int rows,
+                                                              unsigned int cols)
             {
                 for (unsigned int i = 0; i < rows; ++i)
                 {
@@ -169,8 +174,11 @@ namespace ompl_kef
                     }
                     for (; j < cols; ++j)
                     {
-                        const double t = g[j] + a[i] * x[j];
-                        g[j] = t + b[i] * y[j];
+                        // Each product its own statement: clang contracts a * b + c written as one expression.
+                        const double ax = a[i] * x[j];
+                        const double t = g[j] + ax;
+                        const double by = b[i] * y[j];
+                        g[j] = t + by;
                     }
                 }
             }

@@ -164,6 +164,35 @@ namespace ompl_kef
                 return residual;
             }
 
+            /** work(i) for every i in [0, count) on \p threads OpenMP threads, one item at a time in order of
+                arrival; the first exception an item throws is rethrown once all have stopped (an exception must
+                not leave the parallel region: std::terminate). */
+            template <class Work>
+            void parallelItems(int count, unsigned int threads, const Work &work)
+            {
+                std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+                for (int i = 0; i < count; ++i)
+                {
+                    try
+                    {
+                        work(i);
+                    }
+                    catch (...)
+                    {
+#pragma omp critical(ompl_kef_training_failure)
+                        if (!failure)
+                        {
+                            failure = std::current_exception();
+                        }
+                    }
+                }
+                if (failure)
+                {
+                    std::rethrow_exception(failure);
+                }
+            }
+
             unsigned int resolveThreads(unsigned int threads)
             {
                 if (threads == 0)
@@ -309,11 +338,8 @@ namespace ompl_kef
         {
             EikonalChunks chunks(field, robot, q1, q2, gradient != nullptr);
             threads = resolveThreads(threads);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-            for (int k = 0; k < static_cast<int>(LOSS_CHUNKS); ++k)
-            {
-                chunks.run(static_cast<unsigned int>(k));
-            }
+            parallelItems(static_cast<int>(LOSS_CHUNKS), threads,
+                          [&chunks](int k) { chunks.run(static_cast<unsigned int>(k)); });
             return chunks.finish(gradient);
         }
 
@@ -800,45 +826,29 @@ namespace ompl_kef
                 const bool gradientTerm = anchorCount > 0 && options.anchorGradientWeight > 0.0;
                 double anchorValue = 0.0, anchorGradientValue = 0.0;
                 EikonalChunks chunks(*field, *robot, q1, q2, true);
-                std::exception_ptr failure;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-                for (int item = 0; item < static_cast<int>(LOSS_CHUNKS) + 2; ++item)
-                {
-                    try
-                    {
-                        if (item == 0)
-                        {
-                            if (gradientTerm)
-                            {
-                                anchorGradientValue =
-                                    anchorGradientLoss(*field, *robot, a1, a2, ag, &anchorGradientGrad);
-                            }
-                        }
-                        else if (item == 1)
-                        {
-                            if (valueTerm)
-                            {
-                                anchorValue = anchorLoss(*field, a1, a2, ad, &anchorGrad);
-                            }
-                        }
-                        else
-                        {
-                            chunks.run(static_cast<unsigned int>(item - 2));
-                        }
-                    }
-                    catch (...)
-                    {
-#pragma omp critical(ompl_kef_training_failure)
-                        if (!failure)
-                        {
-                            failure = std::current_exception();
-                        }
-                    }
-                }
-                if (failure)
-                {
-                    std::rethrow_exception(failure);
-                }
+                parallelItems(static_cast<int>(LOSS_CHUNKS) + 2, threads,
+                              [&](int item)
+                              {
+                                  if (item == 0)
+                                  {
+                                      if (gradientTerm)
+                                      {
+                                          anchorGradientValue =
+                                              anchorGradientLoss(*field, *robot, a1, a2, ag, &anchorGradientGrad);
+                                      }
+                                  }
+                                  else if (item == 1)
+                                  {
+                                      if (valueTerm)
+                                      {
+                                          anchorValue = anchorLoss(*field, a1, a2, ad, &anchorGrad);
+                                      }
+                                  }
+                                  else
+                                  {
+                                      chunks.run(static_cast<unsigned int>(item - 2));
+                                  }
+                              });
                 const double loss = chunks.finish(&grad);
                 if (valueTerm)
                 {

@@ -34,6 +34,12 @@ namespace ompl_kef
         /** \brief Parses "none", "admissible" or "field". \throws ompl_kef::Exception naming \p text. */
         HeuristicMode parseHeuristicMode(const std::string &text);
 
+        /** \brief The cost-to-go of \p state to \p goal that ompl_kef's objectives set: \p objective's
+            motionCostHeuristic(state, g) minimised over the goal's states (a GoalState's, a GoalStates' states);
+            identity for other goals (a region: nothing better is known). */
+        ompl::base::Cost costToNearestGoalState(const ompl::base::OptimizationObjective &objective,
+                                                const ompl::base::State *state, const ompl::base::Goal *goal);
+
         /** \brief The kinetic-energy objective: the cost of a path is its metric length on the manifold of the
             mass matrix M(q), the integral of sqrt(dq^T M(q) dq) (Eq. (1) of the KEF paper); its minimisers are the
             minimal-kinetic-energy paths (Eq. (2)). Modelled on OMPL's PathLengthOptimizationObjective.
@@ -97,10 +103,6 @@ namespace ompl_kef
             const RiemannianStateSpace &space() const { return *space_; }
 
         private:
-            /** \brief The cost-to-go to \p goal: motionCostHeuristic(state, g) minimised over the goal's states
-                (GoalState, GoalStates); identity for other goals. */
-            ompl::base::Cost goalHeuristic(const ompl::base::State *state, const ompl::base::Goal *goal) const;
-
             const RiemannianStateSpace *space_;
             double sqrtLambdaMin_;
             HeuristicMode mode_{HeuristicMode::ADMISSIBLE};

@@ -82,6 +82,11 @@ namespace ompl_kef
             unsigned int validSegmentCount(const ompl::base::State *state1,
                                            const ompl::base::State *state2) const override;
 
+            /** \brief The joint-space length of the segments validSegmentCount() counts: the longest valid segment
+                fraction times the Euclidean extent (what OMPL's settings print and its multilevel planners read;
+                OMPL's own is that fraction of the metric extent). */
+            double getLongestValidSegmentLength() const override;
+
             /** \brief False in exact mode, true in fast mode (see the class description). */
             bool isMetricSpace() const override { return !exactNearestNeighbors_; }
 

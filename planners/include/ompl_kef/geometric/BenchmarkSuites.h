@@ -113,7 +113,8 @@ namespace ompl_kef
                 logged as "refined metric length REAL", "refined joint length REAL", "refine time REAL" beside the
                 planner's own figures, outside the run's time. */
             double refine{0.0};
-            /** \brief State validity checking resolution (fraction of the space's extent). */
+            /** \brief State validity checking resolution: motions are checked every this fraction of the
+                joint-space (Euclidean) extent (RiemannianStateSpace::validSegmentCount()). */
             double resolution{0.002};
             /** \brief Called with one progress line (run i of n, elapsed) before every run, and with notes on
                 skipped configurations. */

@@ -60,16 +60,18 @@ namespace ompl_kef
             /** \brief The planner by name (default BITstar). \throws ompl_kef::Exception on an unknown name. */
             void setPlannerName(const std::string &name);
 
-            /** \brief Builds objective and planner from the names (under the field heuristic the planner gets
-                configureForFieldHeuristic(): smaller batches and no graph pruning for BIT* and ABIT*), then
-                SimpleSetup::setup(). A planner given by setPlanner() is used as it is, and so is one made by an
-                allocator given to setPlannerAllocator() (instead of the planner name), and an objective given to
+            /** \brief Builds objective and planner from the names, then SimpleSetup::setup(). Where the objective
+                reads a field heuristic (energy with HeuristicMode::FIELD) the planner it allocates gets
+                configureForFieldHeuristic(): smaller batches and no graph pruning for BIT* and ABIT*, AIT* refused.
+                A planner given by setPlanner() is used as it is, and so is one made by an allocator given to
+                setPlannerAllocator() (until setPlannerName() is called again), and an objective given to
                 setOptimizationObjective() after the last setObjectiveName() or setHeuristic() (then the names do
-                not apply; a later setObjectiveName() or setHeuristic() takes over again). After a change of objective,
-                heuristic or planner name the next setup() (and so solve()) rebuilds the planner it allocated, or
-                clears a planner given by setPlanner() so that it is set up again for the new objective (planners
-                such as BIT* read the objective only in their own setup()).
-                \throws ompl_kef::Exception for AIT* under the field heuristic (see configureForFieldHeuristic()). */
+                not apply; a later setObjectiveName() or setHeuristic() takes over again). After a change of
+                objective, heuristic or planner name the next setup() (and so solve()) rebuilds the planner it
+                allocated, or clears a planner given by setPlanner() so that it is set up again for the new
+                objective (planners such as BIT* read the objective only in their own setup()).
+                \throws ompl_kef::Exception for AIT* under the field heuristic (see configureForFieldHeuristic()),
+                or when a planner allocator returns no planner. */
             void setup() override;
 
             /** \brief The Riemannian state space. */
