@@ -148,6 +148,11 @@ TEST(KefField, BadInputIsOneLineAndStatus2)
         with({"--source", "0,0", "--grid", "401", "--out", fieldOut, "--path-out", testing::TempDir() + "p.csv"}),
         "--path-out needs --geodesic");
     EXPECT_FALSE(std::filesystem::exists(fieldOut));
+    // The same file for both: the path was written over the field.
+    kef_test::expectUsageError(
+        with({"--source", "0,0", "--grid", "21", "--geodesic", "1,1", "--out", fieldOut, "--path-out", fieldOut}),
+        "--path-out '" + fieldOut + "': the file of --out; expected another");
+    EXPECT_FALSE(std::filesystem::exists(fieldOut));
     kef_test::expectUsageError(with({"--source", "0,0", "--scene", testing::TempDir() + "missing.yaml"}),
                                "missing.yaml");
     kef_test::expectUsageError(with({"--source", "0,0", "--query", testing::TempDir() + "missing.csv"}), "missing.csv");

@@ -112,6 +112,9 @@ TEST(KefTrain, BadInputs)
         {"--norm", "geodesic",
          "--norm: pair distance 'geodesic': unknown; expected euclidean, mean-metric or midpoint-metric"},
         {"--mala-fraction", "2", "--mala-fraction"},
+        // Adam diverges above 1: --lr 1e10 wrote a model with U = 0 everywhere, and status 0.
+        {"--lr", "1e10", "--lr and --final-lr: expected learning rates in (0, 1], got '1e10'"},
+        {"--final-lr", "0", "--lr and --final-lr: expected learning rates in (0, 1]"},
     };
     for (const auto &[option, value, needle] : badOptions)
     {

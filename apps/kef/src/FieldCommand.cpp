@@ -117,6 +117,11 @@ namespace kef
             {
                 throw UsageError("--path-out needs --geodesic");  // before the solve and before --out is written
             }
+            if (args.has("path-out") && args.has("out") && args.value("path-out") == args.value("out"))
+            {
+                // The path was written over the field.
+                throw UsageError("--path-out '" + args.value("path-out") + "': the file of --out; expected another");
+            }
             const auto robot = loadRobotFromArgs(args);
             const unsigned int dim = robot->dimension();
             if (dim != 2 && dim != 3)

@@ -110,9 +110,13 @@ namespace kef
             options.malaFraction = args.number("mala-fraction");
             options.malaStepSize = args.number("mala-step");
             options.warmupSteps = std::min(100u, options.steps / 10);
-            if (!(options.learningRate > 0.0) || !(options.finalLearningRate > 0.0))
+            // Adam's steps are about the learning rate in size: above 1 (the weights are of order 1) the network
+            // diverges (--lr 1e10 wrote a model with U = 0 everywhere, and status 0).
+            if (!(options.learningRate > 0.0 && options.learningRate <= 1.0) ||
+                !(options.finalLearningRate > 0.0 && options.finalLearningRate <= 1.0))
             {
-                throw UsageError("--lr and --final-lr: expected positive numbers");
+                throw UsageError("--lr and --final-lr: expected learning rates in (0, 1], got '" + args.value("lr") +
+                                 "' and '" + args.value("final-lr") + "'");
             }
             if (!(options.malaFraction >= 0.0 && options.malaFraction <= 1.0))
             {
