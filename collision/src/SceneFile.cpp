@@ -2,6 +2,7 @@
 
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/SceneFile.h>
+#include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/RobotModel.h>
 #include <yaml-cpp/yaml.h>
 
@@ -9,7 +10,6 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -39,16 +39,11 @@ namespace ompl_kef
                 }
             }
 
-            /** \brief Whether a line holds YAML content: not blank, not a comment, not a directive (%). */
-            bool isContentLine(const std::string &line)
-            {
-                const std::size_t first = line.find_first_not_of(" \t\r");
-                return first != std::string::npos && line[first] != '#' && line[first] != '%';
-            }
-
-            /** \brief Refuses a YAML text with a document after the first: a line "---" or "..." (alone or followed
-                by a blank) once a line of content has been seen (a "---" before any content starts the first). */
-            void refuseSecondDocument(const std::string &text, const std::string &source)
+            /** \brief Scans a YAML text's lines: refuses a document after the first (a line "---" or "...", alone or
+                followed by a blank, once a line of content has been seen; a "---" before any content starts the
+                first), and returns whether there is content at all (a line that is not blank, a comment, a
+                directive (%) or such a marker). */
+            bool scanDocumentLines(const std::string &text, const std::string &source)
             {
                 bool content = false;
                 std::size_t lineNo = 0, begin = 0;
@@ -65,26 +60,11 @@ namespace ompl_kef
                         throw Exception(source + ":" + std::to_string(lineNo),
                                         "a second YAML document; expected one scene mapping");
                     }
-                    if (!marker && isContentLine(line))
-                    {
-                        content = true;
-                    }
+                    const std::size_t first = line.find_first_not_of(" \t\r");
+                    content =
+                        content || (!marker && first != std::string::npos && line[first] != '#' && line[first] != '%');
                 }
-            }
-
-            /** \brief Whether \p text has a line of content (not blank, a comment, a directive or a marker). */
-            bool hasContent(const std::string &text)
-            {
-                std::istringstream lines(text);
-                std::string line;
-                while (std::getline(lines, line))
-                {
-                    if (isContentLine(line) && line.compare(0, 3, "---") != 0 && line.compare(0, 3, "...") != 0)
-                    {
-                        return true;
-                    }
-                }
-                return false;
+                return content;
             }
 
             /** \brief Reads one obstacle entry, with error messages "FILE:LINE: obstacles[i].key: ...". */
@@ -323,7 +303,7 @@ namespace ompl_kef
             // A second document (after a --- or ... line) used to be dropped silently: refused. Found by the
             // lines, not by YAML::LoadAll, which ran out of time and memory on malformed input (fuzz_scene_yaml:
             // ", scale: [1, 1,]]]]..." took over a minute and gigabytes).
-            refuseSecondDocument(text, source);
+            const bool hasContent = scanDocumentLines(text, source);
             YAML::Node root;
             try
             {
@@ -340,7 +320,7 @@ namespace ompl_kef
             {
                 // An empty file (blank and comment lines only) is an empty scene. Content that reads as null is
                 // not: yaml-cpp reads a text that starts with a ',' as an empty document and drops the rest.
-                if (hasContent(text))
+                if (hasContent)
                 {
                     throw Exception(source,
                                     "no scene could be read from its content (YAML reads it as null); "
@@ -379,11 +359,7 @@ namespace ompl_kef
 
         Scene loadScene(const std::string &filename)
         {
-            std::error_code ec;
-            if (std::filesystem::is_directory(filename, ec))
-            {
-                throw Exception(filename, "is a directory; expected a readable YAML scene file");
-            }
+            robots::refuseDirectory(filename, filename, "a readable YAML scene file");
             std::ifstream in(filename);
             if (!in)
             {

@@ -2,6 +2,7 @@
 
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/RobotModel.h>
 
 #include <algorithm>
@@ -10,7 +11,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -136,11 +136,7 @@ namespace ompl_kef
 
         PathFile readPathCsv(const std::string &filename, std::size_t expectedColumns)
         {
-            std::error_code ec;
-            if (std::filesystem::is_directory(filename, ec))
-            {
-                throw Exception(filename, "is a directory; expected a readable CSV of joint configurations");
-            }
+            robots::refuseDirectory(filename, filename, "a readable CSV of joint configurations");
             std::ifstream in(filename);
             if (!in)
             {

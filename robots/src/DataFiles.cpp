@@ -5,6 +5,7 @@
 #include <ompl_kef/robots/DataFiles.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 namespace ompl_kef
@@ -67,6 +68,15 @@ namespace ompl_kef
             }
             throw Exception("data file '" + relative + "'",
                             "not found; searched " + searched + " (set OMPL_KEF_DATA_DIR to the folder that holds it)");
+        }
+
+        void refuseDirectory(const std::string &path, const std::string &where, const std::string &expected)
+        {
+            std::error_code ec;
+            if (std::filesystem::is_directory(path, ec))
+            {
+                throw Exception(where, "is a directory; expected " + expected);
+            }
         }
     }  // namespace robots
 }  // namespace ompl_kef

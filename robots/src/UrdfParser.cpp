@@ -2,13 +2,13 @@
 
 #include <console_bridge/console.h>
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/UrdfParser.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -268,11 +268,7 @@ namespace ompl_kef
 
         RobotDescription parseUrdfFile(const std::string &path)
         {
-            std::error_code ec;
-            if (std::filesystem::is_directory(path, ec))
-            {
-                throw Exception(path, "is a directory; expected a readable .urdf file");
-            }
+            refuseDirectory(path, path, "a readable .urdf file");
             std::ifstream in(path, std::ios::binary);
             if (!in)
             {

@@ -145,13 +145,25 @@ namespace kef
         return v;
     }
 
+    void refuseOptionsThatDoNotApply(const ParsedArgs &args, std::initializer_list<const char *> names, bool applies,
+                                     const std::string &where)
+    {
+        for (const char *name : names)
+        {
+            if (!applies && args.has(name))
+            {
+                throw UsageError(std::string("--") + name + ": " + where);
+            }
+        }
+    }
+
     double resolutionOption(const ParsedArgs &args, const std::string &name)
     {
         const double v = args.number(name);
         if (!(v >= MIN_RESOLUTION && v < 1.0))
         {
             throw UsageError("--" + name + " " + args.value(name) +
-                             ": expected a fraction of the joint-space extent in " + "[1e-05, 1)" +
+                             ": expected a fraction of the joint-space extent in [1e-05, 1)" +
                              (v < MIN_RESOLUTION ? " (finer checks would run past any --time)" : ""));
         }
         return v;

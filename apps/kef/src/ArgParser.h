@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -87,6 +88,11 @@ namespace kef
     /** \brief The option \p name as a time budget: seconds in (0, MAX_TIME_SECONDS], or [0, MAX_TIME_SECONDS]
         with \p allowZero. \throws UsageError "--name text: expected a positive number of seconds, at most 1000000". */
     double timeOption(const ParsedArgs &args, const std::string &name, bool allowZero = false);
+
+    /** \brief Refuses an option that would do nothing: \throws UsageError "--name: <where>" for the first of
+        \p names given in \p args when \p applies is false, e.g. "--refine-time: applies with --refine; ...". */
+    void refuseOptionsThatDoNotApply(const ParsedArgs &args, std::initializer_list<const char *> names, bool applies,
+                                     const std::string &where);
 
     /** \brief The smallest --resolution: finer checks than 1e-5 of the joint-space extent (a check every 0.13 mrad
         on the Franka) would make one motion check run for seconds, past any --time, and an interpolated --out path

@@ -107,21 +107,14 @@ namespace kef
             }
             // Every option is checked here, before the (possibly long) field build and solve. Options that would
             // do nothing are refused, as --model without a neural heuristic or KEF is (they were ignored).
-            if (args.has("refine-time") && !args.has("refine"))
-            {
-                throw UsageError("--refine-time: applies with --refine; expected --refine too");
-            }
-            for (const char *option : {"field-grid", "field-seeds"})
-            {
-                if (args.has(option) && args.value("heuristic") != "field")
-                {
-                    throw UsageError(std::string("--") + option + ": applies with --heuristic field only");
-                }
-            }
-            if (args.has("field-scale") && args.value("heuristic") != "field" && args.value("heuristic") != "neural")
-            {
-                throw UsageError("--field-scale: applies with --heuristic field or neural only");
-            }
+            refuseOptionsThatDoNotApply(args, {"refine-time"}, args.has("refine"),
+                                        "applies with --refine; expected --refine too");
+            refuseOptionsThatDoNotApply(args, {"field-grid", "field-seeds"}, heuristicName == "field",
+                                        "applies with --heuristic field only");
+            refuseOptionsThatDoNotApply(args, {"field-scale"}, heuristicName == "field" || neuralHeuristic,
+                                        "applies with --heuristic field or neural only");
+            refuseOptionsThatDoNotApply(args, {"model"}, neuralHeuristic || plannerName == "KEF",
+                                        "used by --heuristic neural or --planner KEF only");
             const double seconds = timeOption(args, "time");
             planRefineTime(args);
             const double resolution = resolutionOption(args);
@@ -173,10 +166,6 @@ namespace kef
                                      loaded.model.field->robotName() + "' (" +
                                      std::to_string(loaded.model.field->dimension()) + " joints); expected robot '" +
                                      robot->name() + "'");
-                }
-                if (!neuralHeuristic && plannerName != "KEF")
-                {
-                    throw UsageError("--model: used by --heuristic neural or --planner KEF only");
                 }
                 neuralField = loaded.model.field;
                 fieldTime = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -188,13 +188,8 @@ namespace kef
             {
                 throw UsageError("kef refine needs --path FILE (or --random-pairs N)");
             }
-            for (const char *option : {"margin", "pairs-out"})
-            {
-                if (args.has(option))
-                {
-                    throw UsageError(std::string("--") + option + ": applies to --random-pairs only, not to --path");
-                }
-            }
+            refuseOptionsThatDoNotApply(args, {"margin", "pairs-out"}, false,
+                                        "applies to --random-pairs only, not to --path");
             const double seconds = timeOption(args, "time");
             const double resolution = resolutionOption(args);
             const unsigned int seed = integer(args, "seed", 0, 4294967295u);

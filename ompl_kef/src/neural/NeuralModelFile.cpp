@@ -2,13 +2,13 @@
 
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/field/neural/NeuralModelFile.h>
+#include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -225,11 +225,7 @@ namespace ompl_kef
         NeuralModel loadNeuralModel(const std::string &path, const std::string &expectedRobot,
                                     robots::RobotModelConstPtr metricRobot)
         {
-            std::error_code ec;
-            if (std::filesystem::is_directory(path, ec))
-            {
-                throw Exception("model file '" + path + "'", "is a directory; expected a kef neural model file");
-            }
+            robots::refuseDirectory(path, "model file '" + path + "'", "a kef neural model file");
             std::ifstream in(path, std::ios::binary);
             if (!in)
             {

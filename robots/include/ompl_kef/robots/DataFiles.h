@@ -24,6 +24,11 @@ namespace ompl_kef
         /** \brief The first existing file \p relative (e.g. "robots/franka_panda/franka_panda.urdf") under
             dataSearchPath(). \throws ompl_kef::Exception naming the file and every folder searched. */
         std::string findDataFile(const std::string &relative);
+
+        /** \brief For the readers of input files (URDF, scene, path CSV, neural model): \throws
+            ompl_kef::Exception(where, "is a directory; expected " + expected) when \p path names a directory,
+            which std::ifstream opens without an error and reads as empty (each reader then blamed the content). */
+        void refuseDirectory(const std::string &path, const std::string &where, const std::string &expected);
     }  // namespace robots
 }  // namespace ompl_kef
 
