@@ -21,6 +21,7 @@ ompl_kef_find(assimp)                                 # libassimp-dev
 ompl_kef_find(urdfdom)                                # liburdfdom-dev
 ompl_kef_find(console_bridge)                         # libconsole-bridge-dev: urdfdom's error reports (captured)
 ompl_kef_find(yaml-cpp)                               # libyaml-cpp-dev: scene files
+ompl_kef_find(tinyxml2)                               # libtinyxml2-dev: SRDF allowed-collision matrices
 ompl_kef_find(OpenMP COMPONENTS CXX)                  # libgomp (gcc): threads of the neural eikonal training
 
 # OMPL 1.5 exports variables, not a target: wrap them in one (OMPL >= 1.6 defines ompl::ompl itself).

@@ -37,7 +37,7 @@ install(TARGETS ompl_kef_robots EXPORT ompl_kefTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES franka_panda/franka_panda.urdf franka_panda/franka_panda_acm.yaml
+install(FILES franka_panda/franka_panda.urdf franka_panda/franka_panda.srdf
         DESTINATION ${OMPL_KEF_DATA_INSTALL_DIR}/robots/franka_panda)
 # The collision meshes, beside the installed robot description (its URDF refers to ../../meshes/franka_panda/).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/meshes/ DESTINATION ${OMPL_KEF_DATA_INSTALL_DIR}/meshes)

@@ -1,5 +1,6 @@
 # The kef command. Its code is a small static library so that tests (and fuzzers) can call runKef().
 add_library(kef_cli STATIC
+    src/AcmCommand.cpp
     src/ArgParser.cpp
     src/BenchCommand.cpp
     src/EnergyCommand.cpp

@@ -2,11 +2,17 @@
 
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/AllowedCollisionMatrix.h>
+#include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/RobotModel.h>
 
-#include <yaml-cpp/yaml.h>
+#include <tinyxml2.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
+#include <sstream>
 
 namespace ompl_kef
 {
@@ -30,28 +36,54 @@ namespace ompl_kef
             switch (reason)
             {
                 case Reason::ADJACENT:
-                    return "adjacent";
+                    return "Adjacent";
                 case Reason::NEVER:
-                    return "never";
+                    return "Never";
                 case Reason::ALWAYS:
-                    return "always";
+                    return "Always";
                 case Reason::USER:
-                    return "user";
+                    return "User";
                 case Reason::CHECKED:
                     break;
             }
-            return "checked";
+            return "Checked";
         }
 
-        void AllowedCollisionMatrix::save(const std::string &filename) const
+        std::size_t AllowedCollisionMatrix::disabledPairCount() const
+        {
+            std::size_t n = 0;
+            for (std::size_t a = 0; a < names_.size(); ++a)
+            {
+                for (std::size_t b = a + 1; b < names_.size(); ++b)
+                {
+                    n += isChecked(static_cast<int>(a), static_cast<int>(b)) ? 0 : 1;
+                }
+            }
+            return n;
+        }
+
+        int AllowedCollisionMatrix::linkIndex(const std::string &name) const
+        {
+            const auto it = std::find(names_.begin(), names_.end(), name);
+            return it == names_.end() ? -1 : static_cast<int>(it - names_.begin());
+        }
+
+        void AllowedCollisionMatrix::saveSrdf(const std::string &filename, const std::string &robotName) const
         {
             std::ofstream out(filename);
-            if (!out)
+            writeSrdf(out, robotName);
+            if (!out.flush())
             {
-                throw Exception(filename, "cannot write the allowed-collision matrix");
+                throw Exception(filename, std::string("cannot be written (") + std::strerror(errno) +
+                                              "); expected a writable SRDF file");
             }
-            out << "# Link pairs that are not checked for self-collision, and why (ompl_kef).\n"
-                << "disabled_collisions:\n";
+        }
+
+        void AllowedCollisionMatrix::writeSrdf(std::ostream &out, const std::string &robotName) const
+        {
+            out << "<?xml version=\"1.0\"?>\n"
+                << "<!-- Link pairs that are not checked for self-collision, and why (MoveIt's SRDF format). -->\n"
+                << "<robot name=\"" << robotName << "\">\n";
             for (std::size_t a = 0; a < names_.size(); ++a)
             {
                 for (std::size_t b = a + 1; b < names_.size(); ++b)
@@ -59,95 +91,129 @@ namespace ompl_kef
                     const Reason r = reason(static_cast<int>(a), static_cast<int>(b));
                     if (r != Reason::CHECKED)
                     {
-                        out << "  - [" << names_[a] << ", " << names_[b] << ", " << reasonName(r) << "]\n";
+                        out << "  <disable_collisions link1=\"" << names_[a] << "\" link2=\"" << names_[b]
+                            << "\" reason=\"" << reasonName(r) << "\"/>\n";
                     }
                 }
             }
+            out << "</robot>\n";
         }
 
-        void AllowedCollisionMatrix::load(const std::string &filename, bool skipUnknownLinks)
+        void AllowedCollisionMatrix::loadSrdf(const std::string &filename, bool skipUnknownLinks)
         {
-            YAML::Node root;
-            try
+            robots::refuseDirectory(filename, filename, "a readable SRDF file");
+            std::ifstream in(filename);
+            if (!in)
             {
-                root = YAML::LoadFile(filename);
+                throw Exception(filename, std::string("cannot open SRDF file (") + std::strerror(errno) +
+                                              "); expected a readable SRDF file");
             }
-            catch (const YAML::BadFile &)
+            std::ostringstream text;
+            text << in.rdbuf();
+            parseSrdf(text.str(), filename, skipUnknownLinks);
+        }
+
+        namespace
+        {
+            std::string lowercase(std::string s)
             {
-                throw Exception(filename, "cannot read the allowed-collision matrix file");
+                std::transform(s.begin(), s.end(), s.begin(),
+                               [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+                return s;
             }
-            catch (const YAML::Exception &e)
+
+            std::string at(const std::string &source, const tinyxml2::XMLElement &e)
             {
-                throw Exception(filename + ":" + std::to_string(e.mark.line + 1), "invalid YAML (" + e.msg + ")");
+                return source + ":" + std::to_string(e.GetLineNum());
             }
-            // IsMap() before any operator[]: on a scalar, yaml-cpp (0.7, const or not) throws YAML::BadSubscript,
-            // and the non-const one turns a null or sequence node into a map.
-            const YAML::Node &document = root;
-            if (!document.IsMap())
+
+            /** \brief The value of attribute \p name of \p e. \throws ompl_kef::Exception when it is missing or
+                empty. */
+            std::string attribute(const tinyxml2::XMLElement &e, const char *name, const std::string &source)
             {
-                throw Exception(filename, "expected a mapping with a list 'disabled_collisions'");
-            }
-            const YAML::Node list = document["disabled_collisions"];
-            if (!list || !list.IsSequence())
-            {
-                throw Exception(filename, "expected a mapping with a list 'disabled_collisions'");
-            }
-            auto linkIndex = [&](const YAML::Node &n, const std::string &where) {
-                for (std::size_t i = 0; i < names_.size(); ++i)
+                const char *v = e.Attribute(name);
+                if (v == nullptr || *v == '\0')
                 {
-                    if (n.IsScalar() && names_[i] == n.Scalar())
+                    throw Exception(at(source, e), std::string("<") + e.Name() + ">: missing attribute '" + name +
+                                                       "'; expected a link name");
+                }
+                return v;
+            }
+        }  // namespace
+
+        void AllowedCollisionMatrix::parseSrdf(const std::string &text, const std::string &source,
+                                               bool skipUnknownLinks)
+        {
+            tinyxml2::XMLDocument doc;
+            if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
+            {
+                throw Exception(source + ":" + std::to_string(doc.ErrorLineNum()),
+                                std::string("malformed XML (") + doc.ErrorName() + "); expected an SRDF document");
+            }
+            const tinyxml2::XMLElement *root = doc.RootElement();
+            if (root == nullptr || std::strcmp(root->Name(), "robot") != 0)
+            {
+                throw Exception(root ? at(source, *root) : source,
+                                std::string("root element <") + (root ? root->Name() : "") +
+                                    ">; expected <robot> (an SRDF document)");
+            }
+            // A link by name: -1 for a name this robot lacks when those are skipped.
+            auto link = [&](const tinyxml2::XMLElement &e, const char *name)
+            {
+                const std::string value = attribute(e, name, source);
+                const int i = linkIndex(value);
+                if (i < 0 && !skipUnknownLinks)
+                {
+                    throw Exception(at(source, e), std::string("<") + e.Name() + " " + name + "='" + value +
+                                                       "'>: the robot has no link '" + value +
+                                                       "'; expected one of its " + std::to_string(names_.size()) +
+                                                       " links");
+                }
+                return i;
+            };
+            for (const auto *e = root->FirstChildElement("disable_default_collisions"); e;
+                 e = e->NextSiblingElement("disable_default_collisions"))
+            {
+                const int a = link(*e, "link");
+                for (std::size_t b = 0; a >= 0 && b < names_.size(); ++b)
+                {
+                    if (static_cast<int>(b) != a && reason(a, static_cast<int>(b)) == Reason::CHECKED)
                     {
-                        return static_cast<int>(i);
+                        set(a, static_cast<int>(b), Reason::USER);
                     }
                 }
-                if (skipUnknownLinks && n.IsScalar())
-                {
-                    return -1;
-                }
-                throw Exception(filename + ":" + std::to_string(n.Mark().line + 1),
-                                where + ": unknown link '" + (n.IsScalar() ? n.Scalar() : "?") + "'");
-            };
-            for (std::size_t i = 0; i < list.size(); ++i)
+            }
+            for (const auto *e = root->FirstChildElement(); e; e = e->NextSiblingElement())
             {
-                const YAML::Node e = list[i];
-                const std::string where = "disabled_collisions[" + std::to_string(i) + "]";
-                if (!e.IsSequence() || e.size() != 3)
+                const bool disable = std::strcmp(e->Name(), "disable_collisions") == 0;
+                if (!disable && std::strcmp(e->Name(), "enable_collisions") != 0)
                 {
-                    throw Exception(filename + ":" + std::to_string(e.Mark().line + 1),
-                                    where + ": expected [link_a, link_b, reason]");
+                    continue;
                 }
-                const int a = linkIndex(e[0], where), b = linkIndex(e[1], where);
+                const int a = link(*e, "link1"), b = link(*e, "link2");
                 if (a < 0 || b < 0)
                 {
                     continue;
                 }
-                const std::string name = e[2].IsScalar() ? e[2].Scalar() : "";
-                Reason r;
-                if (name == "adjacent")
+                if (a == b)
                 {
-                    r = Reason::ADJACENT;
+                    throw Exception(at(source, *e), std::string("<") + e->Name() + ">: link1 and link2 are both '" +
+                                                        names_[static_cast<std::size_t>(a)] +
+                                                        "'; expected two different links");
                 }
-                else if (name == "never")
+                if (!disable)
                 {
-                    r = Reason::NEVER;
+                    set(a, b, Reason::CHECKED);
+                    continue;
                 }
-                else if (name == "always")
-                {
-                    r = Reason::ALWAYS;
-                }
-                else if (name == "user")
-                {
-                    r = Reason::USER;
-                }
-                else
-                {
-                    throw Exception(filename + ":" + std::to_string(e.Mark().line + 1),
-                                    where + ": unknown reason '" + name +
-                                        "'; expected adjacent, never, always or user");
-                }
+                const char *text = e->Attribute("reason");
+                const std::string r = lowercase(text ? text : "");
                 if (reason(a, b) != Reason::ADJACENT)
                 {
-                    set(a, b, r);
+                    set(a, b, r == "adjacent" ? Reason::ADJACENT
+                            : r == "never"    ? Reason::NEVER
+                            : r == "always"   ? Reason::ALWAYS
+                                              : Reason::USER);
                 }
             }
         }

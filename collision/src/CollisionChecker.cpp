@@ -312,11 +312,6 @@ namespace ompl_kef
                 hi = c + h;
             }
 
-            inline bool overlap(const Eigen::Vector3d &loA, const Eigen::Vector3d &hiA, const Eigen::Vector3d &loB,
-                                const Eigen::Vector3d &hiB)
-            {
-                return (loA.array() <= hiB.array()).all() && (loB.array() <= hiA.array()).all();
-            }
         }  // namespace
 
         struct CollisionChecker::Impl
@@ -326,12 +321,21 @@ namespace ompl_kef
             std::vector<checker_detail::PlacedGeometry> obstacles;
             std::vector<Eigen::Vector3d> obstacleLo, obstacleHi;
             std::vector<std::string> obstacleTypes;  // per scene obstacle
+            std::vector<std::string> obstacleNames;  // per scene obstacle ("" for none)
+            std::vector<char> contactAllowed;        // per (link, scene obstacle): link * obstacles + obstacle
             std::vector<int> obstacleIndex;          // per FCL obstacle piece: its scene obstacle
             std::string sceneSource;
             CSpaceObstacles cspace;
             std::shared_ptr<const AllowedCollisionMatrix> acm;
             std::vector<std::pair<int, int>> selfPairs;  // shape indices
+            CollisionOptions options;
             Eigen::VectorXd reach;
+
+            bool contactIsAllowed(int link, int obstacle) const
+            {
+                return contactAllowed[static_cast<std::size_t>(link) * obstacleTypes.size() +
+                                      static_cast<std::size_t>(obstacle)] != 0;
+            }
         };
 
         struct CollisionData::Impl
@@ -349,15 +353,77 @@ namespace ompl_kef
         CollisionData::CollisionData(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
         CollisionData::~CollisionData() = default;
 
+        namespace
+        {
+            void checkPadding(double value, const char *name)
+            {
+                if (!std::isfinite(value) || value < 0.0)
+                {
+                    throw Exception(std::string("collision ") + name,
+                                    std::to_string(value) + " m; expected a finite distance >= 0");
+                }
+            }
+
+            /** \brief The (link, obstacle) table of the scene's allowed contacts, named by the robot's links and
+                the obstacles' names. \throws ompl_kef::Exception naming the entry for an unknown name. */
+            std::vector<char> allowedContactTable(const Scene &scene, const robots::RobotModel &model)
+            {
+                const std::vector<std::string> &links = model.linkNames();
+                const std::size_t count = scene.obstacles.size();
+                std::vector<char> table(links.size() * count, 0);
+                const std::string source = scene.source.empty() ? "scene" : scene.source;
+                auto linkIndex = [&](const std::string &name, const std::string &where)
+                {
+                    const auto it = std::find(links.begin(), links.end(), name);
+                    if (it == links.end())
+                    {
+                        throw Exception(where, "link '" + name + "': robot '" + model.name() +
+                                                   "' has no such link; expected one of its " +
+                                                   std::to_string(links.size()) + " links");
+                    }
+                    return static_cast<std::size_t>(it - links.begin());
+                };
+                for (std::size_t o = 0; o < count; ++o)
+                {
+                    for (const std::string &link : scene.obstacles[o].touchLinks)
+                    {
+                        table[linkIndex(link, source + ": obstacles[" + std::to_string(o) + "].touch_links") * count +
+                              o] = 1;
+                    }
+                }
+                for (const AllowedContact &c : scene.allowedContacts)
+                {
+                    const std::string where = c.where.empty() ? source + ": allowed_contacts" : c.where;
+                    std::size_t o = 0;
+                    while (o < count && (scene.obstacles[o].name.empty() || scene.obstacles[o].name != c.obstacle))
+                    {
+                        ++o;
+                    }
+                    if (o == count)
+                    {
+                        throw Exception(where, "obstacle '" + c.obstacle +
+                                                   "': the scene has no obstacle of that name; expected the name "
+                                                   "of one of its obstacles");
+                    }
+                    table[linkIndex(c.link, where) * count + o] = 1;
+                }
+                return table;
+            }
+        }  // namespace
+
         CollisionChecker::CollisionChecker(robots::RobotModelConstPtr robot, RobotGeometry geometry, const Scene &scene,
-                                           std::shared_ptr<const AllowedCollisionMatrix> acm)
+                                           std::shared_ptr<const AllowedCollisionMatrix> acm,
+                                           const CollisionOptions &options)
             : impl_(std::make_unique<Impl>())
         {
             if (!robot)
             {
                 throw Exception("CollisionChecker", "null robot model");
             }
+            checkPadding(options.padding, "padding");
+            checkPadding(options.selfPadding, "self-padding");
             Impl &m = *impl_;
+            m.options = options;
             m.robot = std::move(robot);
             const robots::RobotModel &model = *m.robot;
             const int links = static_cast<int>(model.linkNames().size());
@@ -403,7 +469,9 @@ namespace ompl_kef
                     m.obstacleIndex.push_back(static_cast<int>(i));
                 }
                 m.obstacleTypes.push_back(typeName(scene.obstacles[i].type));
+                m.obstacleNames.push_back(scene.obstacles[i].name);
             }
+            m.contactAllowed = allowedContactTable(scene, model);
             m.sceneSource = scene.source;
             m.cspace = scene.cspaceObstacles;
             m.acm = acm ? std::move(acm) : std::make_shared<AllowedCollisionMatrix>(model);
@@ -430,11 +498,13 @@ namespace ompl_kef
             // the chain, plus the geometry's radius about the last frame, bounds that distance (evaluated at both
             // bound vectors: prismatic extremes). A prismatic joint moves every point it carries by exactly |dx|
             // (1 m per m). A coordinate that also drives mimic joints adds each joint's bound times |multiplier|.
+            // A padded link reaches its padding further from the axis.
+            const double grown = std::max(options.padding, options.selfPadding);
             std::vector<double> radius(static_cast<std::size_t>(links), 0.0);
             for (const PlacedGeometry &g : m.linkShapes)
             {
                 radius[static_cast<std::size_t>(g.link)] =
-                    std::max(radius[static_cast<std::size_t>(g.link)], g.boundingRadius);
+                    std::max(radius[static_cast<std::size_t>(g.link)], g.boundingRadius + grown);
             }
             std::vector<double> hop(static_cast<std::size_t>(links), 0.0);  // |o_link - o_parent|
             if (links > 0)
@@ -557,6 +627,73 @@ namespace ompl_kef
                 result.clear();
                 return fcl::collide(a, ta, b, tb, request, result) > 0;
             }
+
+            /** \brief FCL's requests and results of one thread. */
+            struct Queries
+            {
+                const fcl::CollisionRequestd &request;
+                fcl::CollisionResultd &result;
+                const fcl::DistanceRequestd &distanceRequest;
+                fcl::DistanceResultd &distanceResult;
+            };
+
+            /** \brief Whether two geometries touch or come nearer than \p margin (m). */
+            bool touches(const Queries &f, const fcl::CollisionGeometryd *a, const fcl::Transform3d &ta,
+                         const fcl::CollisionGeometryd *b, const fcl::Transform3d &tb, double margin)
+            {
+                if (narrowPhase(f.request, f.result, a, ta, b, tb))
+                {
+                    return true;
+                }
+                if (margin <= 0.0)
+                {
+                    return false;
+                }
+                f.distanceResult.clear();
+                return fcl::distance(a, ta, b, tb, f.distanceRequest, f.distanceResult) < margin;
+            }
+
+            /** \brief Whether the oriented boxes of \p a and \p b (their local boxes) at their poses are
+                more than \p margin apart along one of their 15 separating axes (Gottschalk's test): a cheap
+                rejection before FCL's narrow phase, whose own first test is the same one on its root volumes. */
+            bool obbsSeparated(const Eigen::Isometry3d &poseA, const checker_detail::PlacedGeometry &a,
+                               const Eigen::Isometry3d &poseB, const checker_detail::PlacedGeometry &b, double margin)
+            {
+                const Eigen::Vector3d &ha = a.localHalf, &hb = b.localHalf;
+                const Eigen::Matrix3d R = poseA.linear().transpose() * poseB.linear();  // B's axes in A's frame
+                const Eigen::Vector3d t = poseA.linear().transpose() * (poseB * b.localCentre - poseA * a.localCentre);
+                const Eigen::Matrix3d A = R.cwiseAbs().array() + 1e-12;
+                for (int i = 0; i < 3; ++i)
+                {
+                    if (std::abs(t[i]) > ha[i] + A.row(i).dot(hb) + margin ||
+                        std::abs(R.col(i).dot(t)) > A.col(i).dot(ha) + hb[i] + margin)
+                    {
+                        return true;
+                    }
+                }
+                for (int i = 0; i < 3; ++i)
+                {
+                    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+                    for (int j = 0; j < 3; ++j)
+                    {
+                        const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+                        const double ra = ha[i1] * A(i2, j) + ha[i2] * A(i1, j);
+                        const double rb = hb[j1] * A(i, j2) + hb[j2] * A(i, j1);
+                        if (std::abs(t[i2] * R(i1, j) - t[i1] * R(i2, j)) > ra + rb + margin)
+                        {
+                            return true;
+                        }
+                    }
+                }
+                return false;
+            }
+
+            /** \brief Whether two world boxes come within \p margin of each other. */
+            inline bool overlapWithin(const Eigen::Vector3d &loA, const Eigen::Vector3d &hiA,
+                                      const Eigen::Vector3d &loB, const Eigen::Vector3d &hiB, double margin)
+            {
+                return (loA.array() <= hiB.array() + margin).all() && (loB.array() <= hiA.array() + margin).all();
+            }
         }  // namespace
 
         bool CollisionChecker::isColliding(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
@@ -599,13 +736,18 @@ namespace ompl_kef
                 d.pose[s] = world;
                 worldBox(world, g.localCentre, g.localHalf, d.lo[s], d.hi[s]);
             }
+            const double padding = m.options.padding, selfPadding = m.options.selfPadding;
+            const Queries queries{d.request, d.result, d.distanceRequest, d.distanceResult};
             for (std::size_t s = 0; s < m.linkShapes.size(); ++s)
             {
                 for (std::size_t o = 0; o < m.obstacles.size(); ++o)
                 {
-                    if (overlap(d.lo[s], d.hi[s], m.obstacleLo[o], m.obstacleHi[o]) &&
-                        narrowPhase(d.request, d.result, m.linkShapes[s].geometry.get(), d.pose[s],
-                                    m.obstacles[o].geometry.get(), m.obstacles[o].origin))
+                    const PlacedGeometry &g = m.linkShapes[s], &h = m.obstacles[o];
+                    if (overlapWithin(d.lo[s], d.hi[s], m.obstacleLo[o], m.obstacleHi[o], padding) &&
+                        !m.contactIsAllowed(g.link, m.obstacleIndex[o]) &&
+                        !obbsSeparated(d.pose[s], g, h.origin, h, padding) &&
+                        touches(queries, m.linkShapes[s].geometry.get(), d.pose[s], m.obstacles[o].geometry.get(),
+                                m.obstacles[o].origin, padding))
                     {
                         found.kind = CollisionReport::Kind::SCENE;
                         found.linkA = m.linkShapes[s].link;
@@ -617,9 +759,10 @@ namespace ompl_kef
             for (const auto &[a, b] : m.selfPairs)
             {
                 const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-                if (overlap(d.lo[ua], d.hi[ua], d.lo[ub], d.hi[ub]) &&
-                    narrowPhase(d.request, d.result, m.linkShapes[ua].geometry.get(), d.pose[ua],
-                                m.linkShapes[ub].geometry.get(), d.pose[ub]))
+                const PlacedGeometry &ga = m.linkShapes[ua], &gb = m.linkShapes[ub];
+                if (overlapWithin(d.lo[ua], d.hi[ua], d.lo[ub], d.hi[ub], selfPadding) &&
+                    !obbsSeparated(d.pose[ua], ga, d.pose[ub], gb, selfPadding) &&
+                    touches(queries, ga.geometry.get(), d.pose[ua], gb.geometry.get(), d.pose[ub], selfPadding))
                 {
                     found.kind = CollisionReport::Kind::SELF;
                     found.linkA = m.linkShapes[ua].link;
@@ -640,23 +783,27 @@ namespace ompl_kef
             CollisionData::Impl &d = ownData(data);
             double best = std::numeric_limits<double>::infinity();
             auto measure = [&](const fcl::CollisionGeometryd *a, const fcl::Transform3d &ta,
-                               const fcl::CollisionGeometryd *b, const fcl::Transform3d &tb)
+                               const fcl::CollisionGeometryd *b, const fcl::Transform3d &tb, double margin)
             {
                 d.distanceResult.clear();
-                best = std::min(best, fcl::distance(a, ta, b, tb, d.distanceRequest, d.distanceResult));
+                best = std::min(best, fcl::distance(a, ta, b, tb, d.distanceRequest, d.distanceResult) - margin);
             };
             for (std::size_t s = 0; s < m.linkShapes.size(); ++s)
             {
                 for (std::size_t o = 0; o < m.obstacles.size(); ++o)
                 {
-                    measure(m.linkShapes[s].geometry.get(), d.pose[s], m.obstacles[o].geometry.get(),
-                            m.obstacles[o].origin);
+                    if (!m.contactIsAllowed(m.linkShapes[s].link, m.obstacleIndex[o]))
+                    {
+                        measure(m.linkShapes[s].geometry.get(), d.pose[s], m.obstacles[o].geometry.get(),
+                                m.obstacles[o].origin, m.options.padding);
+                    }
                 }
             }
             for (const auto &[a, b] : m.selfPairs)
             {
                 const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-                measure(m.linkShapes[ua].geometry.get(), d.pose[ua], m.linkShapes[ub].geometry.get(), d.pose[ub]);
+                measure(m.linkShapes[ua].geometry.get(), d.pose[ua], m.linkShapes[ub].geometry.get(), d.pose[ub],
+                        m.options.selfPadding);
             }
             return std::max(0.0, best);
         }
@@ -686,6 +833,39 @@ namespace ompl_kef
             return false;
         }
 
+        void CollisionChecker::collidingLinkPairs(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                  std::vector<std::pair<int, int>> &pairs) const
+        {
+            const Impl &m = *impl_;
+            CollisionData::Impl &d = ownData(data);
+            pairs.clear();
+            if (q.size() != static_cast<Eigen::Index>(m.robot->dimension()) || !q.allFinite())
+            {
+                return;
+            }
+            const Queries queries{d.request, d.result, d.distanceRequest, d.distanceResult};
+            const auto &frames = robots::computeLinkFrames(*m.robot, *d.robotData, q);
+            for (std::size_t s = 0; s < m.linkShapes.size(); ++s)
+            {
+                const PlacedGeometry &g = m.linkShapes[s];
+                d.pose[s] = frames[static_cast<std::size_t>(g.link)] * g.origin;
+                worldBox(d.pose[s], g.localCentre, g.localHalf, d.lo[s], d.hi[s]);
+            }
+            for (const auto &[a, b] : m.selfPairs)
+            {
+                const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+                const std::pair<int, int> links(std::min(m.linkShapes[ua].link, m.linkShapes[ub].link),
+                                                std::max(m.linkShapes[ua].link, m.linkShapes[ub].link));
+                if (std::find(pairs.begin(), pairs.end(), links) == pairs.end() &&
+                    overlapWithin(d.lo[ua], d.hi[ua], d.lo[ub], d.hi[ub], m.options.selfPadding) &&
+                    touches(queries, m.linkShapes[ua].geometry.get(), d.pose[ua], m.linkShapes[ub].geometry.get(),
+                            d.pose[ub], m.options.selfPadding))
+                {
+                    pairs.push_back(links);
+                }
+            }
+        }
+
         std::string CollisionChecker::describe(const CollisionReport &r) const
         {
             const auto &names = impl_->robot->linkNames();
@@ -700,8 +880,12 @@ namespace ompl_kef
                 case CollisionReport::Kind::CSPACE:
                     return "inside a C-space obstacle of " + scene;
                 case CollisionReport::Kind::SCENE:
-                    return link(r.linkA) + " touches obstacle " + std::to_string(r.obstacle) + " (" +
+                {
+                    const std::string &name = impl_->obstacleNames[static_cast<std::size_t>(r.obstacle)];
+                    return link(r.linkA) + " touches obstacle " + std::to_string(r.obstacle) +
+                           (name.empty() ? "" : " '" + name + "'") + " (" +
                            impl_->obstacleTypes[static_cast<std::size_t>(r.obstacle)] + ") of " + scene;
+                }
                 case CollisionReport::Kind::SELF:
                     break;
             }
@@ -716,6 +900,11 @@ namespace ompl_kef
         const AllowedCollisionMatrix &CollisionChecker::allowedCollisions() const
         {
             return *impl_->acm;
+        }
+
+        const CollisionOptions &CollisionChecker::options() const
+        {
+            return impl_->options;
         }
 
         const Eigen::VectorXd &CollisionChecker::jointReach() const

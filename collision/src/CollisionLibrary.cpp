@@ -6,8 +6,6 @@
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
-#include <fstream>
-
 namespace ompl_kef
 {
     namespace collision
@@ -26,23 +24,38 @@ namespace ompl_kef
             return loadUrdfGeometry(urdf, model);
         }
 
-        std::shared_ptr<const AllowedCollisionMatrix> loadAllowedCollisions(const std::string &spec,
-                                                                            const robots::RobotModel &model)
+        std::string shippedSrdfFile(const std::string &spec)
         {
-            auto acm = std::make_shared<AllowedCollisionMatrix>(model);
             if (spec == "franka" || spec == "franka_nohand")
             {
-                acm->load(robots::findDataFile("robots/franka_panda/franka_panda_acm.yaml"), true);
+                return robots::findDataFile("robots/franka_panda/franka_panda.srdf");
+            }
+            return "";
+        }
+
+        std::shared_ptr<const AllowedCollisionMatrix> loadAllowedCollisions(const std::string &spec,
+                                                                            const robots::RobotModel &model,
+                                                                            const std::string &srdf)
+        {
+            auto acm = std::make_shared<AllowedCollisionMatrix>(model);
+            if (!srdf.empty())
+            {
+                acm->loadSrdf(srdf);
+            }
+            else if (const std::string shipped = shippedSrdfFile(spec); !shipped.empty())
+            {
+                acm->loadSrdf(shipped, true);
             }
             return acm;
         }
 
         std::shared_ptr<CollisionChecker> makeCollisionChecker(const std::string &spec,
                                                                const robots::RobotModelConstPtr &model,
-                                                               const Scene &scene)
+                                                               const Scene &scene, const CollisionSetup &setup)
         {
             return std::make_shared<CollisionChecker>(model, loadRobotGeometry(spec, *model), scene,
-                                                      loadAllowedCollisions(spec, *model));
+                                                      loadAllowedCollisions(spec, *model, setup.srdf),
+                                                      setup.margins);
         }
     }  // namespace collision
 }  // namespace ompl_kef

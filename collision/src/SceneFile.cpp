@@ -153,6 +153,27 @@ namespace ompl_kef
                     return out;
                 }
 
+                /** \brief A non-empty list of non-empty strings. */
+                std::vector<std::string> strings(const std::string &key) const
+                {
+                    const YAML::Node v = required(key);
+                    const std::string what = name_ + "." + key;
+                    if (!v.IsSequence() || v.size() == 0)
+                    {
+                        fail(v, what, "expected a non-empty list of link names");
+                    }
+                    std::vector<std::string> out;
+                    for (std::size_t i = 0; i < v.size(); ++i)
+                    {
+                        if (!v[i].IsScalar() || v[i].Scalar().empty())
+                        {
+                            fail(v[i], what + "[" + std::to_string(i) + "]", "expected a link name");
+                        }
+                        out.push_back(v[i].Scalar());
+                    }
+                    return out;
+                }
+
                 Eigen::Vector3d optionalVector3(const std::string &key, const Eigen::Vector3d &fallback,
                                                 bool positive = false) const
                 {
@@ -212,26 +233,26 @@ namespace ompl_kef
                 const std::string type = e.string("type");
                 if (type == "box")
                 {
-                    e.allowOnly({"type", "size", "position", "rpy"});
+                    e.allowOnly({"type", "size", "position", "rpy", "name", "touch_links"});
                     o.type = WorkspaceObstacle::Type::BOX;
                     o.size = e.vector("size", 3, true);
                 }
                 else if (type == "sphere")
                 {
-                    e.allowOnly({"type", "radius", "position"});
+                    e.allowOnly({"type", "radius", "position", "name", "touch_links"});
                     o.type = WorkspaceObstacle::Type::SPHERE;
                     o.radius = e.number("radius", true);
                 }
                 else if (type == "cylinder")
                 {
-                    e.allowOnly({"type", "radius", "length", "position", "rpy"});
+                    e.allowOnly({"type", "radius", "length", "position", "rpy", "name", "touch_links"});
                     o.type = WorkspaceObstacle::Type::CYLINDER;
                     o.radius = e.number("radius", true);
                     o.length = e.number("length", true);
                 }
                 else if (type == "mesh")
                 {
-                    e.allowOnly({"type", "file", "scale", "position", "rpy"});
+                    e.allowOnly({"type", "file", "scale", "position", "rpy", "name", "touch_links"});
                     o.type = WorkspaceObstacle::Type::MESH;
                     const std::string file = e.string("file");
                     o.meshFile = (!file.empty() && file[0] == '/') || baseDirectory.empty()
@@ -250,6 +271,18 @@ namespace ompl_kef
                            "unknown obstacle type '" + type + "'; expected box, sphere, cylinder or mesh");
                 }
                 o.pose = poseOf(e);
+                if (e.has("name"))
+                {
+                    o.name = e.string("name");
+                    if (o.name.empty())
+                    {
+                        e.fail(e.node()["name"], e.name() + ".name", "expected a non-empty name");
+                    }
+                }
+                if (e.has("touch_links"))
+                {
+                    o.touchLinks = e.strings("touch_links");
+                }
                 return o;
             }
 
@@ -283,6 +316,46 @@ namespace ompl_kef
                         e.fail(e.node(), e.name(), what);
                     }
                     throw;
+                }
+            }
+
+            std::string lineOf(const std::string &source, const YAML::Node &n)
+            {
+                return n.Mark().is_null() ? source : source + ":" + std::to_string(n.Mark().line + 1);
+            }
+
+            /** \brief `allowed_contacts: [[link, obstacle], ...]`. */
+            std::vector<AllowedContact> readAllowedContacts(const YAML::Node &list, const std::string &source)
+            {
+                std::vector<AllowedContact> out;
+                for (std::size_t i = 0; list && i < list.size(); ++i)
+                {
+                    const YAML::Node e = list[i];
+                    const std::string where = lineOf(source, e);
+                    if (!e.IsSequence() || e.size() != 2 || !e[0].IsScalar() || !e[1].IsScalar() ||
+                        e[0].Scalar().empty() || e[1].Scalar().empty())
+                    {
+                        throw Exception(where, "allowed_contacts[" + std::to_string(i) +
+                                                   "]: expected [link_name, obstacle_name]");
+                    }
+                    out.push_back(AllowedContact{e[0].Scalar(), e[1].Scalar(),
+                                                 where + ": allowed_contacts[" + std::to_string(i) + "]"});
+                }
+                return out;
+            }
+
+            void refuseDuplicateNames(const YAML::Node &obstacles, const Scene &scene)
+            {
+                std::set<std::string> names;
+                for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
+                {
+                    const std::string &name = scene.obstacles[i].name;
+                    if (!name.empty() && !names.insert(name).second)
+                    {
+                        throw Exception(lineOf(scene.source, obstacles[i]),
+                                        "obstacles[" + std::to_string(i) + "].name: '" + name +
+                                            "' is given to another obstacle too; expected unique names");
+                    }
                 }
             }
 
@@ -336,10 +409,11 @@ namespace ompl_kef
             for (auto it = root.begin(); it != root.end(); ++it)
             {
                 const std::string key = it->first.Scalar();
-                if (key != "obstacles" && key != "cspace_obstacles")
+                if (key != "obstacles" && key != "cspace_obstacles" && key != "allowed_contacts")
                 {
                     throw Exception(source + ":" + std::to_string(it->first.Mark().line + 1),
-                                    key + ": unknown key; expected 'obstacles' or 'cspace_obstacles'");
+                                    key + ": unknown key; expected 'obstacles', 'allowed_contacts' or "
+                                          "'cspace_obstacles'");
                 }
             }
             const YAML::Node obstacles = sequenceOrEmpty(root, "obstacles", source);
@@ -348,6 +422,8 @@ namespace ompl_kef
                 const EntryReader e(obstacles[i], source, "obstacles[" + std::to_string(i) + "]");
                 scene.obstacles.push_back(readObstacle(e, baseDirectory));
             }
+            refuseDuplicateNames(obstacles, scene);
+            scene.allowedContacts = readAllowedContacts(sequenceOrEmpty(root, "allowed_contacts", source), source);
             const YAML::Node cspace = sequenceOrEmpty(root, "cspace_obstacles", source);
             for (std::size_t i = 0; cspace && i < cspace.size(); ++i)
             {

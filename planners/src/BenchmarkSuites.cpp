@@ -214,10 +214,27 @@ namespace ompl_kef
             }
         }  // namespace
 
+        namespace
+        {
+            /** The franka_tabletop queries between four poses a user would use (hand TCP positions in the base
+                frame): ready (0.31, 0, 0.49), hand down; over the table on the left (0.45, 0.35, 0.15), hand down;
+                over the box on the right (0.40, -0.45, 0.32), hand down; into the shelf's lower compartment
+                (0.73, 0, 0.47), hand pointing forward 16 degrees down. */
+            std::vector<BenchmarkQuery> tabletopQueries()
+            {
+                using V = Eigen::Matrix<double, 7, 1>;
+                const V ready = (V() << 0, -0.785, 0, -2.356, 0, 1.571, 0.785).finished();
+                const V table = (V() << 0.661, 0.317, 0, -2.146, 0, 2.463, 0.785).finished();
+                const V box = (V() << -0.844, 0.168, 0, -1.872, 0, 2.041, 0.785).finished();
+                const V shelf = (V() << 0, 0.238, 0, -2.016, 0, 3.552, 0.785).finished();
+                return {{ready, shelf}, {ready, table}, {ready, box}, {table, shelf}, {box, shelf}, {table, box}};
+            }
+        }  // namespace
+
         std::vector<std::string> benchmarkSuiteNames()
         {
-            return {"planar2_free", "planar2_obstacles", "planar2_narrow",
-                    "franka_free",  "franka_table",      "franka_shelf"};
+            return {"planar2_free", "planar2_obstacles", "planar2_narrow", "franka_free",
+                    "franka_table", "franka_shelf",      "franka_tabletop"};
         }
 
         BenchmarkSuite benchmarkSuite(const std::string &name)
@@ -249,6 +266,13 @@ namespace ompl_kef
                                      : name == "franka_table" ? "Franka Panda over a table with a box to reach over"
                                                               : "Franka Panda at a shelf with two levels");
                 addRandomQueries(s);
+            }
+            else if (name == "franka_tabletop")
+            {
+                s = loadSuiteProblem(name, "franka", "franka_tabletop.yaml",
+                                     "Franka Panda standing on a table, with a shelf and a box: ready, over the "
+                                     "table, over the box, into the shelf");
+                s.queries = tabletopQueries();
             }
             else
             {

@@ -5,6 +5,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_kef/Exception.h>
+#include <ompl_kef/collision/AllowedCollisionSampling.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/RobotGeometry.h>
 #include <ompl_kef/collision/SceneFile.h>
@@ -204,49 +205,213 @@ TEST(CollisionValidity, OmplAdaptersFindAThinObstacleBetweenValidEnds)
     EXPECT_EQ(validity->report(Eigen::Vector2d(4.0, 0.0)).kind, CollisionReport::Kind::INVALID);
 }
 
-TEST(AllowedCollisionMatrix, SaveLoadRoundTripAndErrors)
+namespace
 {
-    const auto arm = std::make_shared<PlanarArm>(
-        "planar3", std::vector<PlanarLink>(3, PlanarLink{1.0, 1.0, 1.0, 0.0}), Eigen::VectorXd::Constant(3, -M_PI),
-        Eigen::VectorXd::Constant(3, M_PI));
+    std::shared_ptr<const PlanarArm> planar3()
+    {
+        return std::make_shared<PlanarArm>("planar3", std::vector<PlanarLink>(3, PlanarLink{1.0, 1.0, 1.0, 0.0}),
+                                           Eigen::VectorXd::Constant(3, -M_PI), Eigen::VectorXd::Constant(3, M_PI));
+    }
+
+    /** The message of the ompl_kef::Exception that parseSrdf() throws on \p text, or "" when it throws none. */
+    std::string srdfError(const std::string &text, bool skipUnknown = false)
+    {
+        AllowedCollisionMatrix acm(*planar3());
+        try
+        {
+            acm.parseSrdf(text, "r.srdf", skipUnknown);
+        }
+        catch (const ompl_kef::Exception &e)
+        {
+            return e.what();
+        }
+        return "";
+    }
+}  // namespace
+
+TEST(AllowedCollisionMatrix, SrdfRoundTripAndMoveItMeanings)
+{
+    const auto arm = planar3();
     AllowedCollisionMatrix acm(*arm);
     acm.set(0, 2, AllowedCollisionMatrix::Reason::NEVER);
-    const std::string file = testing::TempDir() + "acm.yaml";
-    acm.save(file);
+    const std::string file = testing::TempDir() + "acm.srdf";
+    acm.saveSrdf(file, "planar3");
     AllowedCollisionMatrix back(*arm);
-    back.load(file);
+    back.loadSrdf(file);
     EXPECT_EQ(back.reason(0, 2), AllowedCollisionMatrix::Reason::NEVER);
     EXPECT_EQ(back.reason(2, 0), AllowedCollisionMatrix::Reason::NEVER);
     EXPECT_EQ(back.reason(1, 2), AllowedCollisionMatrix::Reason::ADJACENT);
-    std::ofstream(testing::TempDir() + "acm_bad.yaml") << "disabled_collisions:\n  - [link1, link9, never]\n";
+    EXPECT_EQ(back.disabledPairCount(), 3u);
+    // MoveIt's elements: disable_default_collisions first, then disable / enable in order; other elements and
+    // unknown reasons are accepted (a reason MoveIt does not define reads as USER).
+    AllowedCollisionMatrix m(*arm);
+    m.parseSrdf("<robot name='planar3'><group name='arm'/>"
+                "<enable_collisions link1='link3' link2='link1'/>"
+                "<disable_default_collisions link='link1'/>"
+                "<disable_collisions link1='link3' link2='link2' reason='Default'/></robot>",
+                "r.srdf");
+    EXPECT_TRUE(m.isChecked(0, 2));  // enabled after link1's default disable
+    EXPECT_EQ(m.reason(0, 1), AllowedCollisionMatrix::Reason::ADJACENT);
+    EXPECT_EQ(m.reason(1, 2), AllowedCollisionMatrix::Reason::ADJACENT);  // adjacent stays adjacent
+    AllowedCollisionMatrix d(*arm);
+    d.parseSrdf("<robot><disable_default_collisions link='link1'/></robot>", "r.srdf");
+    EXPECT_EQ(d.reason(0, 2), AllowedCollisionMatrix::Reason::USER);
+    // Links the robot lacks are skipped only when asked.
+    EXPECT_EQ(srdfError("<robot><disable_collisions link1='link1' link2='hand' reason='Never'/></robot>", true), "");
+}
+
+TEST(AllowedCollisionMatrix, BadSrdfIsNamedWithFileLineAndItem)
+{
+    EXPECT_NE(srdfError("<robot>\n<disable_collisions link1='link1' link2='link9' reason='Never'/></robot>")
+                  .find("r.srdf:2: <disable_collisions link2='link9'>: the robot has no link 'link9'"),
+              std::string::npos);
+    EXPECT_NE(srdfError("<robot><disable_collisions link1='link1'/></robot>").find("missing attribute 'link2'"),
+              std::string::npos);
+    EXPECT_NE(srdfError("<robot>\n\n<disable_collisions").find("r.srdf:3: malformed XML"), std::string::npos)
+        << srdfError("<robot>\n\n<disable_collisions");
+    EXPECT_NE(srdfError("").find("malformed XML"), std::string::npos);
+    EXPECT_NE(srdfError("<urdf/>").find("expected <robot>"), std::string::npos);
+    EXPECT_NE(srdfError("<robot><disable_collisions link1='link2' link2='link2'/></robot>")
+                  .find("expected two different links"),
+              std::string::npos);
+    EXPECT_NE(srdfError("<robot><disable_default_collisions/></robot>").find("missing attribute 'link'"),
+              std::string::npos);
+    AllowedCollisionMatrix acm(*planar3());
+    const std::string missing = testing::TempDir() + "no_such.srdf";
     try
     {
-        back.load(testing::TempDir() + "acm_bad.yaml");
+        acm.loadSrdf(missing);
         FAIL();
     }
     catch (const ompl_kef::Exception &e)
     {
-        EXPECT_NE(std::string(e.what()).find("unknown link 'link9'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
     }
 }
 
-TEST(AllowedCollisionMatrix, ScalarFileIsRefusedNamingTheFile)
+TEST(CollisionChecker, PaddingGrowsTheLinksAgainstObstaclesAndBetweenLinks)
 {
-    // A document that is a scalar, not a mapping: an ompl_kef::Exception naming the file, not a YAML::BadSubscript.
+    // planar2's capsules (radius 0.05) along x at q = 0 reach y = 0.05; a sphere of radius 0.1 centred at
+    // y = 0.18 leaves a gap of 0.03 m.
     const auto arm = PlanarArm::paper2Link();
-    AllowedCollisionMatrix acm(*arm);
-    const std::string file = testing::TempDir() + "acm_scalar.yaml";
-    std::ofstream(file) << "just_a_scalar\n";
-    try
+    const Scene scene = parseScene("obstacles: [{type: sphere, radius: 0.1, position: [1.0, 0.18, 0]}]", "p.yaml", "");
+    const Eigen::Vector2d q(0.0, 0.0);
+    for (const auto &[padding, collides] : {std::pair<double, bool>{0.0, false}, {0.02, false}, {0.04, true}})
     {
-        acm.load(file);
-        FAIL() << "no exception for " << file;
+        CollisionOptions options;
+        options.padding = padding;
+        const CollisionChecker checker(arm, planarArmGeometry(*arm), scene, nullptr, options);
+        auto data = checker.createData();
+        EXPECT_EQ(checker.isColliding(*data, q), collides) << "padding " << padding;
+        EXPECT_NEAR(checker.clearance(*data, q), collides ? 0.0 : 0.03 - padding, 1e-6) << "padding " << padding;
+        // The motion validator's reach grows with the padding (a padded link sweeps further).
+        const CollisionChecker bare(arm, planarArmGeometry(*arm), scene);
+        EXPECT_NEAR(checker.jointReach()[0] - bare.jointReach()[0], padding, 1e-12);
     }
-    catch (const ompl_kef::Exception &e)
+    // Self-padding: planar3 (capsules of radius 0.03) folded back and forth so that link3 runs parallel to link1,
+    // sin(eps) = 0.1 m above it: a gap of 0.04 m between the capsules (the links between are adjacent pairs).
+    const auto arm3 = planar3();
+    const double fold = M_PI - std::asin(0.1);
+    const Eigen::Vector3d folded(0.0, fold, -fold);
+    for (const auto &[selfPadding, collides] :
+         {std::pair<double, bool>{0.0, false}, {0.03, false}, {0.05, true}})
     {
-        EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("disabled_collisions"), std::string::npos) << e.what();
+        CollisionOptions options;
+        options.selfPadding = selfPadding;
+        options.padding = 0.5;  // no obstacle: no effect on self-collision
+        const CollisionChecker checker(arm3, planarArmGeometry(*arm3, 0.03), Scene{}, nullptr, options);
+        auto data = checker.createData();
+        EXPECT_EQ(checker.isColliding(*data, folded), collides) << "self-padding " << selfPadding;
+        std::vector<std::pair<int, int>> pairs;
+        checker.collidingLinkPairs(*data, folded, pairs);
+        EXPECT_EQ(pairs.size(), collides ? 1u : 0u);
     }
+    CollisionOptions bad;
+    bad.padding = -0.01;
+    EXPECT_THROW(CollisionChecker(arm, planarArmGeometry(*arm), scene, nullptr, bad), ompl_kef::Exception);
+    bad.padding = std::nan("");
+    EXPECT_THROW(CollisionChecker(arm, planarArmGeometry(*arm), scene, nullptr, bad), ompl_kef::Exception);
+    bad.padding = 0.0;
+    bad.selfPadding = INFINITY;
+    EXPECT_THROW(CollisionChecker(arm, planarArmGeometry(*arm), scene, nullptr, bad), ompl_kef::Exception);
+}
+
+TEST(CollisionChecker, AllowedContactsSkipNamedPairsOnly)
+{
+    const auto arm = PlanarArm::paper2Link();
+    const std::string obstacles = "obstacles:\n"
+                                  "  - {name: fixture, type: sphere, radius: 0.2, position: [1.0, 0, 0]}\n"
+                                  "  - {name: post, type: sphere, radius: 0.2, position: [3.0, 0, 0]}\n";
+    auto check = [&](const std::string &extra)
+    {
+        const CollisionChecker checker(arm, planarArmGeometry(*arm), parseScene(obstacles + extra, "c.yaml", ""));
+        auto data = checker.createData();
+        CollisionReport report;
+        const bool hit = checker.isColliding(*data, Eigen::Vector2d(0, 0), &report);
+        return hit ? checker.describe(report) : std::string("free");
+    };
+    EXPECT_EQ(check(""), "link 'link1' touches obstacle 0 'fixture' (sphere) of c.yaml");
+    EXPECT_EQ(check("allowed_contacts: [[link1, fixture]]"), "link 'link2' touches obstacle 1 'post' (sphere) of c.yaml");
+    EXPECT_EQ(check("allowed_contacts: [[link1, fixture], [link2, post]]"), "free");
+    const std::string touch = "obstacles:\n"
+                              "  - {name: fixture, type: sphere, radius: 0.2, position: [1.0, 0, 0], touch_links: [link1]}\n";
+    const CollisionChecker touching(arm, planarArmGeometry(*arm), parseScene(touch, "t.yaml", ""));
+    auto data = touching.createData();
+    EXPECT_FALSE(touching.isColliding(*data, Eigen::Vector2d(0, 0)));
+    // Unknown names are errors naming the entry.
+    auto error = [&](const std::string &text)
+    {
+        try
+        {
+            CollisionChecker(arm, planarArmGeometry(*arm), parseScene(text, "e.yaml", ""));
+        }
+        catch (const ompl_kef::Exception &e)
+        {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_NE(error(obstacles + "allowed_contacts: [[link7, fixture]]").find("e.yaml:4: allowed_contacts[0]: link 'link7'"),
+              std::string::npos)
+        << error(obstacles + "allowed_contacts: [[link7, fixture]]");
+    EXPECT_NE(error(obstacles + "allowed_contacts: [[link1, table]]").find("obstacle 'table'"), std::string::npos);
+    EXPECT_NE(error("obstacles: [{type: sphere, radius: 0.2, touch_links: [hand]}]").find("obstacles[0].touch_links"),
+              std::string::npos);
+}
+
+TEST(AllowedCollisionSampling, DisablesNeverAndAlwaysPairsAndKeepsTheRest)
+{
+    // planar3 with capsules of radius 0.3 on links of 1 m: link1 and link3 touch only when folded back; a 4th
+    // constraint: links of radius 0.6 would always touch. Over 2,000 samples the pair (1, 3) collides sometimes.
+    const auto arm = planar3();
+    const CollisionChecker sometimes(arm, planarArmGeometry(*arm, 0.3), Scene{});
+    AllowedCollisionSampling options;
+    options.samples = 2000;
+    std::uint64_t calls = 0, last = 0;
+    options.progress = [&](std::uint64_t done, std::uint64_t total)
+    {
+        ++calls;
+        EXPECT_EQ(total, 2000u);
+        EXPECT_GT(done, last);
+        last = done;
+    };
+    const AllowedCollisionSamples found = sampleAllowedCollisions(sometimes, options);
+    ASSERT_EQ(found.counts.size(), 1u);  // the one non-adjacent pair
+    EXPECT_GT(found.counts[0].collisions, 0u);
+    EXPECT_LT(found.counts[0].collisions, 2000u);
+    EXPECT_TRUE(found.matrix.isChecked(0, 2));
+    EXPECT_EQ(last, 2000u);
+    EXPECT_EQ(calls, 100u);
+    // Thin links that can bend by 0.5 rad at most never meet; links as wide as they are long always do.
+    const auto stiff = std::make_shared<PlanarArm>("stiff3", std::vector<PlanarLink>(3, PlanarLink{1.0, 1.0, 1.0, 0.0}),
+                                                   Eigen::VectorXd::Constant(3, -0.5), Eigen::VectorXd::Constant(3, 0.5));
+    const CollisionChecker never(stiff, planarArmGeometry(*stiff, 0.01), Scene{});
+    EXPECT_EQ(sampleAllowedCollisions(never, {500, 1, nullptr}).matrix.reason(0, 2),
+              AllowedCollisionMatrix::Reason::NEVER);
+    const CollisionChecker always(arm, planarArmGeometry(*arm, 0.8), Scene{});
+    EXPECT_EQ(sampleAllowedCollisions(always, {500, 1, nullptr}).matrix.reason(0, 2),
+              AllowedCollisionMatrix::Reason::ALWAYS);
+    EXPECT_THROW(sampleAllowedCollisions(never, {0, 1, nullptr}), ompl_kef::Exception);
 }
 
 TEST(CollisionChecker, ConvexAndNonConvexMeshesAgreeWithPrimitives)

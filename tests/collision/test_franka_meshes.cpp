@@ -1,65 +1,59 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-// The shipped Franka collision meshes (meshes/franka_panda, made by tools/franka_collision) are conservative:
-// every vertex of Franka's own collision mesh of a link lies inside our geometry of that link or within 1 cm.
-// Needs ../shared/reference/franka; skips cleanly without it.
+// The shipped Franka collision geometry (meshes/franka_panda, made by tools/franka_collision from Franka's
+// published collision meshes) against those published meshes: every point of every published triangle lies on the
+// shipped surface (link0's mounting face within 0.1 mm), and in configuration space the shipped checker misses no collision that an independent
+// triangle-triangle test finds on the published meshes, with the shipped allowed-collision matrix. Needs
+// ../shared/reference/franka; skips cleanly without it.
 
 #include <gtest/gtest.h>
 
 #include <ompl_kef/collision/CollisionLibrary.h>
 #include <ompl_kef/collision/TriangleMesh.h>
 #include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/robots/RobotModel.h>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <random>
+
+#include "../SanitizedBuild.h"
 
 using ompl_kef::collision::loadTriangleMesh;
 using ompl_kef::collision::TriangleMesh;
 
 namespace
 {
-    /** Solid angle of triangle (a, b, c) seen from the origin (Van Oosterom and Strackee). */
-    double solidAngle(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &c)
+    const char *const LINKS[] = {"link0", "link1", "link2", "link3", "link4", "link5", "link6", "link7", "hand"};
+
+    std::string referenceDir()
     {
-        const double la = a.norm(), lb = b.norm(), lc = c.norm();
-        const double numerator = a.dot(b.cross(c));
-        const double denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-        return 2.0 * std::atan2(numerator, denominator);
+        return std::string(OMPL_KEF_SHARED_REFERENCE_DIR) + "/franka/";
     }
 
-    /** Generalised winding number of the closed shells of \p mesh around \p p: the number of shells that contain
-        p (about 0 outside all of them). */
-    double windingNumber(const TriangleMesh &mesh, const Eigen::Vector3d &p)
+    bool haveReference()
     {
-        double total = 0.0;
-        for (const Eigen::Vector3i &t : mesh.triangles)
-        {
-            total += solidAngle(mesh.vertices[t[0]] - p, mesh.vertices[t[1]] - p, mesh.vertices[t[2]] - p);
-        }
-        return total / (4.0 * M_PI);
+        return static_cast<bool>(std::ifstream(referenceDir() + "panda.urdf"));
     }
 
     double pointTriangleDistance(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
                                  const Eigen::Vector3d &c)
     {
-        // Minimise |a + s (b - a) + t (c - a) - p| over the triangle by checking the interior projection and
-        // the three edges.
         const Eigen::Vector3d n = (b - a).cross(c - a);
-        if (n.norm() > 1e-15)
+        if (n.squaredNorm() > 1e-30)
         {
-            const Eigen::Vector3d nn = n.normalized();
-            const Eigen::Vector3d q = p - nn.dot(p - a) * nn;
-            const bool inside = (b - a).cross(q - a).dot(n) >= 0 && (c - b).cross(q - b).dot(n) >= 0 &&
-                                (a - c).cross(q - c).dot(n) >= 0;
-            if (inside)
+            const Eigen::Vector3d q = p - n.dot(p - a) / n.squaredNorm() * n;
+            if ((b - a).cross(q - a).dot(n) >= 0 && (c - b).cross(q - b).dot(n) >= 0 &&
+                (a - c).cross(q - c).dot(n) >= 0)
             {
                 return (p - q).norm();
             }
         }
-        auto segment = [&](const Eigen::Vector3d &x, const Eigen::Vector3d &y) {
+        auto segment = [&p](const Eigen::Vector3d &x, const Eigen::Vector3d &y)
+        {
             const Eigen::Vector3d d = y - x;
             const double t = d.squaredNorm() > 0 ? std::clamp((p - x).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
             return (x + t * d - p).norm();
@@ -67,96 +61,293 @@ namespace
         return std::min({segment(a, b), segment(b, c), segment(c, a)});
     }
 
-    /** 0 inside our geometry, else the distance to its surface. */
-    double outsideDistance(const TriangleMesh &mesh, const Eigen::Vector3d &p)
+    using Triangle = std::array<Eigen::Vector3d, 3>;
+
+    /** Whether two closed triangles intersect: no separating axis among both normals, the nine edge-edge cross
+        products and the six in-plane edge normals (the coplanar case). */
+    bool trianglesIntersect(const Triangle &t, const Triangle &u)
     {
-        if (windingNumber(mesh, p) > 0.5)
+        const Eigen::Vector3d nt = (t[1] - t[0]).cross(t[2] - t[0]), nu = (u[1] - u[0]).cross(u[2] - u[0]);
+        std::array<Eigen::Vector3d, 17> axes;
+        std::size_t count = 0;
+        axes[count++] = nt;
+        axes[count++] = nu;
+        for (int i = 0; i < 3; ++i)
         {
-            return 0.0;
+            const Eigen::Vector3d et = t[(i + 1) % 3] - t[i], eu = u[(i + 1) % 3] - u[i];
+            for (int j = 0; j < 3; ++j)
+            {
+                axes[count++] = et.cross(u[(j + 1) % 3] - u[j]);
+            }
+            axes[count++] = nt.cross(et);
+            axes[count++] = nu.cross(eu);
         }
-        double best = INFINITY;
+        for (const Eigen::Vector3d &axis : axes)
+        {
+            if (axis.squaredNorm() < 1e-24)
+            {
+                continue;
+            }
+            const double t0 = axis.dot(t[0]), t1 = axis.dot(t[1]), t2 = axis.dot(t[2]);
+            const double u0 = axis.dot(u[0]), u1 = axis.dot(u[1]), u2 = axis.dot(u[2]);
+            if (std::max({t0, t1, t2}) < std::min({u0, u1, u2}) || std::max({u0, u1, u2}) < std::min({t0, t1, t2}))
+            {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** A link's published triangles in the world, with their boxes. */
+    struct WorldMesh
+    {
+        std::vector<Triangle> triangles;
+        std::vector<Eigen::AlignedBox3d> boxes;
+        Eigen::AlignedBox3d box;
+    };
+
+    WorldMesh place(const TriangleMesh &mesh, const Eigen::Isometry3d &pose)
+    {
+        WorldMesh w;
         for (const Eigen::Vector3i &t : mesh.triangles)
         {
-            best = std::min(best, pointTriangleDistance(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]));
+            const Triangle tri{pose * mesh.vertices[t[0]], pose * mesh.vertices[t[1]], pose * mesh.vertices[t[2]]};
+            Eigen::AlignedBox3d b(tri[0]);
+            b.extend(tri[1]).extend(tri[2]);
+            w.triangles.push_back(tri);
+            w.boxes.push_back(b);
+            w.box.extend(b);
         }
-        return best;
+        return w;
+    }
+
+    /** The independent test: whether any triangle of \p a meets one of \p b. */
+    bool meshesIntersect(const WorldMesh &a, const WorldMesh &b)
+    {
+        if (!a.box.intersects(b.box))
+        {
+            return false;
+        }
+        const Eigen::AlignedBox3d common = a.box.intersection(b.box);
+        std::vector<std::size_t> near;
+        for (std::size_t j = 0; j < b.triangles.size(); ++j)
+        {
+            if (b.boxes[j].intersects(common))
+            {
+                near.push_back(j);
+            }
+        }
+        for (std::size_t i = 0; i < a.triangles.size(); ++i)
+        {
+            if (!a.boxes[i].intersects(common))
+            {
+                continue;
+            }
+            for (const std::size_t j : near)
+            {
+                if (a.boxes[i].intersects(b.boxes[j]) && trianglesIntersect(a.triangles[i], b.triangles[j]))
+                {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    Eigen::VectorXd uniform(const ompl_kef::robots::RobotModel &robot, std::mt19937_64 &rng)
+    {
+        Eigen::VectorXd q(robot.dimension());
+        for (unsigned int k = 0; k < robot.dimension(); ++k)
+        {
+            const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+            q[k] = robot.lowerBounds()[k] + u * (robot.upperBounds()[k] - robot.lowerBounds()[k]);
+        }
+        return q;
     }
 }  // namespace
 
-TEST(FrankaMeshes, ShippedGeometryContainsEveryReferenceVertex)
+TEST(FrankaMeshes, EveryPointOfEveryPublishedTriangleLiesOnTheShippedSurface)
 {
-    const std::string reference = std::string(OMPL_KEF_SHARED_REFERENCE_DIR) + "/franka/meshes/collision/";
-    if (!std::ifstream(reference + "link0.stl"))
+    if (!haveReference())
     {
-        GTEST_SKIP() << "no reference meshes at " << reference;
+        GTEST_SKIP() << "no reference data at " << referenceDir();
     }
-    const std::string ours = std::string(OMPL_KEF_SOURCE_DIR) + "/meshes/franka_panda/";
-    for (const std::string link : {"link0", "link1", "link2", "link3", "link4", "link5", "link6", "link7", "hand"})
+    for (const std::string link : LINKS)
     {
-        const auto mine = loadTriangleMesh(ours + link + ".stl");
-        const auto theirs = loadTriangleMesh(reference + link + ".stl");
+        const auto shipped = loadTriangleMesh(std::string(OMPL_KEF_SOURCE_DIR) + "/meshes/franka_panda/" + link + ".stl");
+        const auto published = loadTriangleMesh(referenceDir() + "meshes/collision/" + link + ".stl");
+        constexpr int STEPS = 6;  // 28 samples a triangle, its corners and edges included
         double worst = 0.0;
-        Eigen::Vector3d worstVertex = Eigen::Vector3d::Zero();
-        for (const Eigen::Vector3d &v : theirs->vertices)
+        for (const Eigen::Vector3i &t : published->triangles)
         {
-            const double d = outsideDistance(*mine, v);
-            if (d > worst)
+            const Eigen::Vector3d &a = published->vertices[t[0]], &b = published->vertices[t[1]],
+                                  &c = published->vertices[t[2]];
+            for (int i = 0; i <= STEPS; ++i)
             {
-                worst = d;
-                worstVertex = v;
+                for (int j = 0; i + j <= STEPS; ++j)
+                {
+                    const Eigen::Vector3d p = a + (b - a) * i / STEPS + (c - a) * j / STEPS;
+                    double best = INFINITY;
+                    for (const Eigen::Vector3i &s : shipped->triangles)
+                    {
+                        best = std::min(best, pointTriangleDistance(p, shipped->vertices[s[0]],
+                                                                    shipped->vertices[s[1]], shipped->vertices[s[2]]));
+                    }
+                    worst = std::max(worst, best);
+                }
             }
         }
-        std::cout << "[ franka mesh ] " << link << ": worst reference vertex " << worstVertex.transpose() << " is "
-                  << worst * 1000.0 << " mm outside (" << theirs->vertices.size() << " vertices)\n";
-        EXPECT_LE(worst, 1e-6) << link;  // inside, up to rounding (the README says every vertex is inside)
+        std::cout << "[ franka mesh ] " << link << ": " << published->triangles.size()
+                  << " published triangles; largest distance of a sample from the shipped surface " << worst * 1000.0
+                  << " mm\n";
+        // Up to rounding; link0's mounting face is lifted from up to 0.033 mm below z = 0 to 0.05 mm above it
+        // (tools/franka_collision), so that a mount at z = 0 does not touch it.
+        EXPECT_LE(worst, link == "link0" ? 1e-4 : 1e-9) << link;
     }
 }
 
-TEST(FrankaMeshes, OwnMeshesAreClosedShells)
+TEST(FrankaMeshes, TrianglesIntersectTestSeparatesAndMeets)
 {
-    // Winding number 1 at each capsule's core, 0 far away: the tool wrote closed, outward-oriented shells.
-    const auto link1 = loadTriangleMesh(std::string(OMPL_KEF_SOURCE_DIR) + "/meshes/franka_panda/link1.stl");
-    EXPECT_NEAR(windingNumber(*link1, Eigen::Vector3d(0, 0, 2.0)), 0.0, 1e-9);
-    EXPECT_GE(windingNumber(*link1, Eigen::Vector3d(0, 0, -0.0685)), 0.99);
+    const Triangle t{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)};
+    // Piercing, touching at a corner, coplanar overlapping, parallel apart, crossing edge to edge.
+    EXPECT_TRUE(trianglesIntersect(t, {Eigen::Vector3d(0.2, 0.2, -1), Eigen::Vector3d(0.2, 0.2, 1),
+                                       Eigen::Vector3d(0.3, 0.25, 1)}));
+    EXPECT_TRUE(trianglesIntersect(t, {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(2, 0, 1), Eigen::Vector3d(2, 1, 0)}));
+    EXPECT_TRUE(trianglesIntersect(t, {Eigen::Vector3d(0.5, 0.5, 0), Eigen::Vector3d(-1, 0.2, 0),
+                                       Eigen::Vector3d(0.2, -1, 0)}));
+    EXPECT_FALSE(trianglesIntersect(t, {Eigen::Vector3d(0, 0, 0.01), Eigen::Vector3d(1, 0, 0.01),
+                                        Eigen::Vector3d(0, 1, 0.01)}));
+    EXPECT_FALSE(trianglesIntersect(t, {Eigen::Vector3d(0.6, 0.6, -1), Eigen::Vector3d(0.6, 0.6, 1),
+                                        Eigen::Vector3d(2, 2, 0)}));
+    EXPECT_TRUE(trianglesIntersect(t, {Eigen::Vector3d(0.4, 0.4, -1), Eigen::Vector3d(0.4, 0.4, 1),
+                                       Eigen::Vector3d(2, 2, 0)}));
 }
 
-TEST(FrankaCollision, ConservativeInConfigurationSpace)
+TEST(FrankaCollision, MissesNoCollisionOfThePublishedMeshes)
 {
-    // Our link geometry contains the vertices of Franka's own collision meshes, so where those collide (the pairs
-    // we check), ours should collide too. It is vertex-conservative, not surface-conservative: a long triangle
-    // between two capsules can stick out (link5's middle section), so a few reference collisions are missed; the
-    // test bounds them at 1% of the configurations and prints the figure. Needs ../shared/reference/franka.
-    const std::string urdf = std::string(OMPL_KEF_SHARED_REFERENCE_DIR) + "/franka/panda.urdf";
-    if (!std::ifstream(urdf))
+    // Over 20,000 uniform configurations (2,000 in a sanitized build), the shipped checker against an independent
+    // triangle-triangle test of the published meshes, with the shipped SRDF's matrix: no published collision
+    // reported free, and at most 1.15 times the published fraction reported colliding.
+    if (!haveReference())
     {
-        GTEST_SKIP() << "no reference URDF at " << urdf;
+        GTEST_SKIP() << "no reference data at " << referenceDir();
     }
+#ifdef OMPL_KEF_SANITIZED
+    constexpr int SAMPLES = 2000;
+#else
+    constexpr int SAMPLES = 20000;
+#endif
     const auto robot = ompl_kef::robots::loadRobot("franka");
-    const auto ours = ompl_kef::collision::makeCollisionChecker("franka", robot, ompl_kef::collision::Scene{});
-    const ompl_kef::collision::CollisionChecker reference(robot, ompl_kef::collision::loadUrdfGeometry(urdf, *robot),
-                                                          ompl_kef::collision::Scene{},
-                                                          ompl_kef::collision::loadAllowedCollisions("franka", *robot));
-    auto a = ours->createData();
-    auto b = reference.createData();
-    std::mt19937_64 rng(3);
-    int referenceHits = 0, oursHits = 0, missed = 0;
-    Eigen::VectorXd q(robot->dimension());
-    for (int i = 0; i < 2000; ++i)
+    const auto shipped = ompl_kef::collision::makeCollisionChecker("franka", robot, ompl_kef::collision::Scene{});
+    const auto &acm = shipped->allowedCollisions();
+    const auto &names = robot->linkNames();
+    std::vector<int> meshLink;
+    std::vector<std::shared_ptr<const TriangleMesh>> meshes;
+    for (const std::string link : LINKS)
     {
-        for (unsigned int k = 0; k < robot->dimension(); ++k)
-        {
-            q[k] = std::uniform_real_distribution<double>(robot->lowerBounds()[k], robot->upperBounds()[k])(rng);
-        }
-        const bool r = reference.isColliding(*b, q), o = ours->isColliding(*a, q);
-        missed += (r && !o) ? 1 : 0;
-        referenceHits += r;
-        oursHits += o;
+        const auto it = std::find(names.begin(), names.end(), "panda_" + link);
+        ASSERT_NE(it, names.end()) << link;
+        meshLink.push_back(static_cast<int>(it - names.begin()));
+        meshes.push_back(loadTriangleMesh(referenceDir() + "meshes/collision/" + link + ".stl"));
     }
-    std::cout << "[ franka collision ] self-collision over 2000 random configurations: reference meshes " << referenceHits
-              << ", shipped geometry " << oursHits << "; reference collisions missed: " << missed << "\n";
-    EXPECT_LE(missed, 20);
-    EXPECT_GT(referenceHits, 20);  // the check is not vacuous
+    auto data = shipped->createData();
+    auto robotData = robot->createData();
+    std::mt19937_64 rng(11);
+    int published = 0, reported = 0, missed = 0;
+    for (int s = 0; s < SAMPLES; ++s)
+    {
+        const Eigen::VectorXd q = uniform(*robot, rng);
+        const auto &frames = ompl_kef::robots::computeLinkFrames(*robot, *robotData, q);
+        std::vector<WorldMesh> world;
+        for (std::size_t m = 0; m < meshes.size(); ++m)
+        {
+            world.push_back(place(*meshes[m], frames[static_cast<std::size_t>(meshLink[m])]));
+        }
+        bool collides = false;
+        for (std::size_t a = 0; a < meshes.size() && !collides; ++a)
+        {
+            for (std::size_t b = a + 1; b < meshes.size() && !collides; ++b)
+            {
+                collides = acm.isChecked(meshLink[a], meshLink[b]) && meshesIntersect(world[a], world[b]);
+            }
+        }
+        const bool ours = shipped->isColliding(*data, q);
+        published += collides;
+        reported += ours;
+        missed += collides && !ours;
+    }
+    std::cout << "[ franka collision ] " << SAMPLES << " uniform configurations: published meshes (triangle test) "
+              << published << " colliding, shipped checker " << reported << ", published collisions missed " << missed
+              << "\n";
+    EXPECT_EQ(missed, 0);
+    EXPECT_GT(published, SAMPLES / 20);  // not vacuous: about 12.7% collide
+    EXPECT_LE(reported, 1.15 * published);
+}
+
+TEST(FrankaCollision, PublishedMeshUrdfWithTheShippedSrdfGivesTheShippedFraction)
+{
+    // The published-mesh URDF loaded as a user's robot: without an SRDF the hand and link7, and the two fingers,
+    // touch in every configuration; with the shipped SRDF it agrees with the shipped robot configuration by
+    // configuration (the same triangles, the same matrix).
+    if (!haveReference())
+    {
+        GTEST_SKIP() << "no reference data at " << referenceDir();
+    }
+    const std::string urdf = referenceDir() + "panda.urdf";
+    ompl_kef::robots::RobotLoadOptions arm;
+    for (int j = 1; j <= 7; ++j)
+    {
+        arm.joints.push_back("panda_joint" + std::to_string(j));
+    }
+    const auto user = ompl_kef::robots::loadRobot(urdf, arm);
+    const auto shippedRobot = ompl_kef::robots::loadRobot("franka");
+    ASSERT_EQ(user->dimension(), shippedRobot->dimension());
+    const auto adjacentOnly = ompl_kef::collision::makeCollisionChecker(urdf, user, ompl_kef::collision::Scene{});
+    ompl_kef::collision::CollisionSetup setup;
+    setup.srdf = ompl_kef::collision::shippedSrdfFile("franka");
+    const auto withSrdf = ompl_kef::collision::makeCollisionChecker(urdf, user, ompl_kef::collision::Scene{}, setup);
+    const auto shipped = ompl_kef::collision::makeCollisionChecker("franka", shippedRobot, ompl_kef::collision::Scene{});
+    auto a = adjacentOnly->createData(), b = withSrdf->createData(), c = shipped->createData();
+    std::mt19937_64 rng(5);
+    int always = 0, disagree = 0, colliding = 0;
+    constexpr int SAMPLES = 1000;
+    for (int s = 0; s < SAMPLES; ++s)
+    {
+        const Eigen::VectorXd q = uniform(*user, rng);
+        always += adjacentOnly->isColliding(*a, q);
+        const bool mine = withSrdf->isColliding(*b, q);
+        colliding += mine;
+        disagree += mine != shipped->isColliding(*c, q);
+    }
+    EXPECT_EQ(always, SAMPLES);
+    EXPECT_EQ(disagree, 0);
+    EXPECT_GT(colliding, SAMPLES / 20);
+    EXPECT_LT(colliding, SAMPLES / 4);
+}
+
+TEST(FrankaCollision, ReadyPoseStandsOnATable)
+{
+    // The Panda mounted on a table: table top at z = 0 under its base. The ready pose is valid; a table top 5 mm
+    // higher cuts into link0 and is reported.
     Eigen::VectorXd ready(7);
     ready << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
-    EXPECT_FALSE(ours->isColliding(*a, ready));
+    const auto robot = ompl_kef::robots::loadRobot("franka");
+    for (const double top : {0.0, 0.005})
+    {
+        ompl_kef::collision::Scene scene;
+        ompl_kef::collision::WorkspaceObstacle table;
+        table.size = Eigen::Vector3d(1.5, 1.5, 0.04);
+        table.pose.translation() = Eigen::Vector3d(0.3, 0.0, top - 0.02);
+        table.name = "table";
+        scene.obstacles.push_back(table);
+        const auto checker = ompl_kef::collision::makeCollisionChecker("franka", robot, scene);
+        auto data = checker->createData();
+        ompl_kef::collision::CollisionReport report;
+        const bool hit = checker->isColliding(*data, ready, &report);
+        EXPECT_EQ(hit, top > 0.0) << "table top at z = " << top << ": " << checker->describe(report);
+        if (hit)
+        {
+            EXPECT_EQ(checker->describe(report), "link 'panda_link0' touches obstacle 0 'table' (box) of the scene");
+        }
+    }
 }

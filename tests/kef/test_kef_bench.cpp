@@ -37,7 +37,8 @@ TEST(KefBench, ListAndBadInput)
     const KefRun list = kefRun({"bench", "--list"});
     EXPECT_EQ(list.status, 0);
     EXPECT_EQ(list.out,
-              "collision\nplanar2_free\nplanar2_obstacles\nplanar2_narrow\nfranka_free\nfranka_table\nfranka_shelf\n");
+              "collision\nplanar2_free\nplanar2_obstacles\nplanar2_narrow\nfranka_free\nfranka_table\nfranka_shelf\n"
+              "franka_tabletop\n");
     const KefRun unknown = kefRun({"bench", "nope"});
     EXPECT_EQ(unknown.status, 2);
     EXPECT_NE(unknown.err.find("unknown suite 'nope'"), std::string::npos) << unknown.err;

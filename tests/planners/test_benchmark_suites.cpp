@@ -24,7 +24,8 @@ TEST(BenchmarkSuites, QueriesAreCollisionFreeAndInsideTheLimits)
         EXPECT_EQ(suite.name, name);
         ASSERT_TRUE(suite.robot && suite.collision) << name;
         const bool franka = name.rfind("franka", 0) == 0;
-        EXPECT_EQ(suite.queries.size(), franka ? geometric::FRANKA_QUERY_COUNT : 1u) << name;
+        const bool tabletop = name == "franka_tabletop";  // fixed poses a user would use
+        EXPECT_EQ(suite.queries.size(), tabletop ? 6u : franka ? geometric::FRANKA_QUERY_COUNT : 1u) << name;
         EXPECT_EQ(suite.sceneFile.empty(), name == "planar2_free" || name == "franka_free") << name;
         // An independent check through the OMPL validity checker the planners use (on a plain vector space:
         // a RiemannianStateSpace would compute 7-D metric bounds for nothing).

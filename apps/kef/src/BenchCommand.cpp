@@ -157,6 +157,10 @@ namespace kef
                 names.push_back(s.name);
             }
             names.push_back(sceneOptionSpec().name);
+            for (const OptionSpec &s : collisionOptionSpecs())
+            {
+                names.push_back(s.name);
+            }
             names.push_back("samples");
             return names;
         }
@@ -392,6 +396,10 @@ namespace kef
             c.options.push_back(s);
         }
         c.options.push_back(sceneOptionSpec());
+        for (const OptionSpec &s : collisionOptionSpecs())
+        {
+            c.options.push_back(s);
+        }
         c.options.push_back({"samples", "N", "collision: random configurations", false, "10000"});
         c.options.push_back({"seed", "N", "random seed", false, "1"});
         for (const OptionSpec &spec : plannerSuiteOptionSpecs())

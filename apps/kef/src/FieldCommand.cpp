@@ -104,6 +104,9 @@ namespace kef
                 {"scene", "FILE",
                  "YAML scene: nodes where the robot collides with its obstacles or itself (the planner's own "
                  "validity check) become forbidden"},
+                {"srdf", "FILE", collisionOptionSpecs()[0].help + "; with --scene"},
+                {"padding", "METRES", collisionOptionSpecs()[1].help + "; with --scene", false, "0"},
+                {"self-padding", "METRES", collisionOptionSpecs()[2].help + "; with --scene", false, "0"},
                 {"query", "FILE", "CSV of configurations at which to report U"},
                 {"geodesic", "Q", "backtrack the geodesic from this goal to the source"},
                 {"out", "FILE", "write the field: CSV q...,U,v...,forbidden per node, v = M^-1 grad U"},
@@ -176,7 +179,11 @@ namespace kef
                 goal = jointVector(args, "geodesic", *robot);
             }
             std::size_t forbiddenNodes = 0;
-            if (args.has("scene"))
+            if (!args.has("scene"))
+            {
+                refuseCollisionOptions(args, "the field avoids collisions only with --scene");
+            }
+            else
             {
                 // The same collision model as kef plan's validity checker: robot geometry, allowed collisions, scene.
                 const auto collision = loadCollisionFromArgs(args, robot);

@@ -16,7 +16,7 @@ namespace kef
     {
         return {makeEnergyCommand(),      makeFieldCommand(),       makePlanCommand(),
                 makeTrainCommand(),       makeNeuralFieldCommand(), makeNeuralEvalCommand(),
-                makeRefineCommand(),      makeBenchCommand()};
+                makeRefineCommand(),      makeAcmCommand(),         makeBenchCommand()};
     }
 
     namespace

@@ -83,6 +83,8 @@ namespace kef
              "print one JSON object (solved, exact, planner, objective, heuristic, metric_length, ..., trace)"},
         };
         c.options.insert(c.options.end(), own.begin(), own.end());
+        const std::vector<OptionSpec> collisionSetup = collisionOptionSpecs();
+        c.options.insert(c.options.end(), collisionSetup.begin(), collisionSetup.end());
         const std::vector<OptionSpec> refine = planRefineOptionSpecs();
         c.options.insert(c.options.end(), refine.begin(), refine.end());
         c.run = [](const ParsedArgs &args, std::ostream &out)

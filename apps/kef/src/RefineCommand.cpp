@@ -210,6 +210,7 @@ namespace kef
             const auto si = ks.getSpaceInformation();
             if (metricOnly)
             {
+                refuseCollisionOptions(args, "--metric-only checks joint bounds only");
                 ks.setStateValidityChecker([](const ompl::base::State *) { return true; });
             }
             else
@@ -309,6 +310,8 @@ namespace kef
              "with --random-pairs: ratio, time_s distributions and per-pair results)"},
         };
         c.options.insert(c.options.end(), own.begin(), own.end());
+        const std::vector<OptionSpec> collisionSetup = collisionOptionSpecs();
+        c.options.insert(c.options.end(), collisionSetup.begin(), collisionSetup.end());
         c.run = [](const ParsedArgs &args, std::ostream &out)
         { return args.has("random-pairs") ? runRandomPairs(args, out) : runPathFile(args, out); };
         return c;

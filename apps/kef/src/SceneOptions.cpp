@@ -8,12 +8,58 @@
 #include <ompl_kef/io/PathCsv.h>
 #include <ompl_kef/util/PerThread.h>
 
+#include <cmath>
+#include <iostream>
+
 namespace kef
 {
     OptionSpec sceneOptionSpec()
     {
         return {"scene", "FILE", "YAML scene: workspace obstacles and cspace_obstacles (default: none; "
                                  "self-collision is always checked)"};
+    }
+
+    std::vector<OptionSpec> collisionOptionSpecs()
+    {
+        return {
+            {"srdf", "FILE",
+             "SRDF whose <disable_collisions> give the allowed-collision matrix (MoveIt's format; default: the "
+             "robot's shipped one, else adjacent links only)"},
+            {"padding", "METRES", "safety margin of every link against the scene's obstacles", false, "0"},
+            {"self-padding", "METRES", "safety margin between two links checked for self-collision", false, "0"},
+        };
+    }
+
+    ompl_kef::collision::CollisionSetup collisionSetupFromArgs(const ParsedArgs &args)
+    {
+        ompl_kef::collision::CollisionSetup setup;
+        if (args.has("srdf"))
+        {
+            setup.srdf = args.value("srdf");
+        }
+        for (const auto &[name, value] : {std::pair<const char *, double *>{"padding", &setup.margins.padding},
+                                          {"self-padding", &setup.margins.selfPadding}})
+        {
+            const double v = args.number(name);
+            if (!std::isfinite(v) || v < 0.0 || v > 1.0)
+            {
+                throw UsageError(std::string("--") + name + " " + args.value(name) +
+                                 ": expected a distance in metres in [0, 1]");
+            }
+            *value = v;
+        }
+        return setup;
+    }
+
+    void refuseCollisionOptions(const ParsedArgs &args, const std::string &why)
+    {
+        for (const OptionSpec &s : collisionOptionSpecs())
+        {
+            if (args.has(s.name))
+            {
+                throw UsageError("--" + s.name + ": no collision is checked in this run; " + why);
+            }
+        }
     }
 
     std::shared_ptr<const ompl_kef::collision::CollisionChecker> loadCollisionFromArgs(
@@ -25,7 +71,20 @@ namespace kef
             scene = ompl_kef::collision::loadScene(args.value("scene"));
             ompl_kef::collision::checkSceneForRobot(scene, *robot);
         }
-        return ompl_kef::collision::makeCollisionChecker(args.value("robot"), robot, scene);
+        else if (args.has("padding"))
+        {
+            throw UsageError("--padding: pads the links against the obstacles of --scene; expected --scene (or "
+                             "--self-padding for a margin between links)");
+        }
+        const ompl_kef::collision::CollisionSetup setup = collisionSetupFromArgs(args);
+        const std::string spec = args.value("robot");
+        if (setup.srdf.empty() && ompl_kef::collision::shippedSrdfFile(spec).empty() && spec != "planar2")
+        {
+            std::cerr << "kef: note: no SRDF given for robot '" << robot->name()
+                      << "': only adjacent links are excluded from self-collision checking (make one with 'kef "
+                         "acm')\n";
+        }
+        return ompl_kef::collision::makeCollisionChecker(spec, robot, scene, setup);
     }
 
     std::function<bool(const Eigen::VectorXd &)> validityPredicate(

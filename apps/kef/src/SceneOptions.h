@@ -5,19 +5,35 @@
 
 #include "ArgParser.h"
 
-#include <ompl_kef/collision/CollisionChecker.h>
+#include <ompl_kef/collision/CollisionLibrary.h>
 
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace kef
 {
     /** \brief The `--scene FILE` option that every subcommand shares. */
     OptionSpec sceneOptionSpec();
 
+    /** \brief The collision set-up options beside --scene: --srdf FILE, --padding M, --self-padding M. */
+    std::vector<OptionSpec> collisionOptionSpecs();
+
+    /** \brief The collision set-up of the options of collisionOptionSpecs() in \p args.
+        \throws UsageError for a padding that is not a finite number >= 0. */
+    ompl_kef::collision::CollisionSetup collisionSetupFromArgs(const ParsedArgs &args);
+
+    /** \brief Throws UsageError when an option of collisionOptionSpecs() is given to a run that checks no
+        collision (\p why says when it would). */
+    void refuseCollisionOptions(const ParsedArgs &args, const std::string &why);
+
     /** \brief The collision model of a `kef` run: the robot of `--robot` (its collision geometry and
         allowed-collision matrix: planar-arm capsules, the Franka's shipped meshes, a URDF's <collision>
-        elements) in the scene of `--scene` (none: self-collision only). One model for the planner's validity
-        checker and the field's obstacle mask. */
+        elements) in the scene of `--scene` (none: self-collision only), with the allowed-collision matrix of
+        `--srdf` (default: the robot's shipped one; a URDF robot without one has adjacent links disabled only,
+        which is said once on stderr) and the margins of `--padding` and `--self-padding`. One model for the
+        planner's validity checker and the field's obstacle mask.
+        \throws UsageError for --padding without --scene (it pads against obstacles only). */
     std::shared_ptr<const ompl_kef::collision::CollisionChecker> loadCollisionFromArgs(
         const ParsedArgs &args, const ompl_kef::robots::RobotModelConstPtr &robot);
 

@@ -3,6 +3,7 @@
 #ifndef OMPL_KEF_COLLISION_ALLOWED_COLLISION_MATRIX_H
 #define OMPL_KEF_COLLISION_ALLOWED_COLLISION_MATRIX_H
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -45,20 +46,43 @@ namespace ompl_kef
             /** \brief Disables (or, with Reason::CHECKED, enables) the pair (a, b). */
             void set(int a, int b, Reason reason) { reasons_[index(a, b)] = reasons_[index(b, a)] = reason; }
 
-            /** \brief Writes the disabled pairs as YAML: `disabled_collisions: [[link_a, link_b, reason], ...]`. */
-            void save(const std::string &filename) const;
+            /** \brief Writes the matrix as an SRDF (MoveIt's format): one `<disable_collisions link1= link2=
+                reason=/>` per disabled pair, with the reasons "Adjacent", "Never", "Always" and "User", under
+                `<robot name=ROBOT>`.
+                \throws ompl_kef::Exception naming the file when it cannot be written. */
+            void saveSrdf(const std::string &filename, const std::string &robotName) const;
 
-            /** \brief Reads the disabled pairs that save() wrote (adjacent pairs stay disabled whatever the file
-                says). With \p skipUnknownLinks, entries naming links this robot lacks are ignored (a file made
-                for the arm with its hand, read for the arm alone).
-                \throws ompl_kef::Exception naming the file, the entry and what was expected: unknown link names,
-                unknown reasons, malformed YAML. */
-            void load(const std::string &filename, bool skipUnknownLinks = false);
+            /** \brief Writes the SRDF of saveSrdf() to \p out. */
+            void writeSrdf(std::ostream &out, const std::string &robotName) const;
 
-            /** \brief The text of a reason in files ("adjacent", "never", "always", "user", "checked"). */
+            /** \brief Applies an SRDF file (see parseSrdf()). \throws ompl_kef::Exception as parseSrdf(), or when
+                the file cannot be read. */
+            void loadSrdf(const std::string &filename, bool skipUnknownLinks = false);
+
+            /** \brief Applies the collision entries of SRDF text, in MoveIt's meaning: first every
+                `<disable_default_collisions link=L/>` (L against every other link), then, in document order,
+                `<disable_collisions link1= link2= reason=/>` and `<enable_collisions link1= link2=/>`. Reasons
+                "Adjacent", "Never" and "Always" (any case) keep their meaning, any other or none reads as USER.
+                Other SRDF elements (groups, end effectors, ...) are ignored. Adjacent pairs stay disabled unless an
+                `<enable_collisions>` names them. With \p skipUnknownLinks, entries naming links this robot lacks
+                are ignored (the matrix of the arm with its hand, read for the arm alone).
+                \throws ompl_kef::Exception "SOURCE:LINE", naming the element and attribute and what was expected:
+                malformed XML, a root other than `<robot>`, a missing attribute, a link the robot does not have, a
+                pair of one link. */
+            void parseSrdf(const std::string &text, const std::string &source, bool skipUnknownLinks = false);
+
+            /** \brief The text of a reason in SRDF files ("Adjacent", "Never", "Always", "User", "Checked"). */
             static std::string reasonName(Reason reason);
 
+            /** \brief The link names, in RobotModel::linkNames() order. */
+            const std::vector<std::string> &linkNames() const { return names_; }
+
+            /** \brief The number of pairs of distinct links that are not checked. */
+            std::size_t disabledPairCount() const;
+
         private:
+            int linkIndex(const std::string &name) const;
+
             std::size_t index(int a, int b) const
             {
                 return static_cast<std::size_t>(a) * names_.size() + static_cast<std::size_t>(b);

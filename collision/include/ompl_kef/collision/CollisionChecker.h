@@ -10,6 +10,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace ompl_kef
 {
@@ -39,6 +41,17 @@ namespace ompl_kef
 
         class CollisionChecker;
 
+        /** \brief Safety margins of a CollisionChecker, as MoveIt's link padding: a link collides with what comes
+            nearer than the margin to its geometry. */
+        struct CollisionOptions
+        {
+            /** \brief Margin between every link and every workspace obstacle (m, finite, >= 0; default 0). */
+            double padding{0.0};
+            /** \brief Margin between two links whose pair is checked (m, finite, >= 0; default 0: self-collision
+                is checked on the geometry as it is). */
+            double selfPadding{0.0};
+        };
+
         /** \brief Workspace of a CollisionChecker for one thread (link frames, world shapes, FCL results). */
         class CollisionData
         {
@@ -61,11 +74,16 @@ namespace ompl_kef
         class CollisionChecker
         {
         public:
-            /** \brief Builds the checker. \p acm defaults to "adjacent links disabled".
+            /** \brief Builds the checker. \p acm defaults to "adjacent links disabled". The scene's allowed
+                contacts (Scene::allowedContacts, WorkspaceObstacle::touchLinks) are pairs of a link and an obstacle
+                that are not checked.
                 \throws ompl_kef::Exception when the scene's C-space obstacles have another dimension than the
-                robot, a mesh of the scene cannot be loaded, or a shape names a link the robot does not have. */
+                robot, a mesh of the scene cannot be loaded, a shape names a link the robot does not have, an
+                allowed contact names a link or obstacle that does not exist, or a padding is negative or not
+                finite. */
             CollisionChecker(robots::RobotModelConstPtr robot, RobotGeometry geometry, const Scene &scene,
-                             std::shared_ptr<const AllowedCollisionMatrix> acm = nullptr);
+                             std::shared_ptr<const AllowedCollisionMatrix> acm = nullptr,
+                             const CollisionOptions &options = CollisionOptions{});
             ~CollisionChecker();
 
             /** \brief A new workspace for one thread. */
@@ -84,9 +102,14 @@ namespace ompl_kef
                 Slower than isColliding(): every pair's distance is computed. */
             double clearance(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const;
 
-            /** \brief Whether \p a and \p b touch at \p q, whatever the allowed-collision matrix says (used to
-                compute it). */
+            /** \brief Whether \p a and \p b touch at \p q, whatever the allowed-collision matrix says. */
             bool linksCollide(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q, int a, int b) const;
+
+            /** \brief Every pair of links (a < b, indices of RobotModel::linkNames()) that the allowed-collision
+                matrix checks and that touch at \p q (self-padding applied), each once, into \p pairs (cleared
+                first). Used to compute a matrix. A non-finite or wrong-size q gives no pairs. */
+            void collidingLinkPairs(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                    std::vector<std::pair<int, int>> &pairs) const;
 
             /** \brief A sentence for a report: "link 'panda_link3' touches obstacle 2 (box) of scene.yaml". */
             std::string describe(const CollisionReport &report) const;
@@ -97,13 +120,17 @@ namespace ompl_kef
             /** \brief The allowed-collision matrix in use. */
             const AllowedCollisionMatrix &allowedCollisions() const;
 
+            /** \brief The safety margins in use. */
+            const CollisionOptions &options() const;
+
             /** \brief For each planned joint k, an upper bound on how far a unit step of q[k] moves any point of
                 the robot, so that a joint step dq moves no point further than sum_k |dq_k| * reach[k]. A revolute
                 joint contributes a bound on the distance from its axis of the geometry it moves (m per rad), a
                 prismatic joint exactly 1 (m per m); when q[k] also drives mimic joints, their contributions add,
                 each times |multiplier|. Joint types and mimic joints are read from a robots::KinematicTree; any
                 other RobotModel is taken to have one revolute joint per coordinate, moving jointLinks()[k].
-                Used by the motion validator to choose its resolution. */
+                The geometry's radius includes the larger padding. Used by the motion validator to choose its
+                resolution. */
             const Eigen::VectorXd &jointReach() const;
 
         private:

@@ -11,20 +11,38 @@ namespace ompl_kef
 {
     namespace collision
     {
+        /** \brief How a robot's collision checking is set up beyond its geometry. */
+        struct CollisionSetup
+        {
+            /** \brief An SRDF file whose `<disable_collisions>` give the allowed-collision matrix; "" for the
+                matrix shipped with the robot (franka, franka_nohand), else adjacent links only. */
+            std::string srdf;
+            /** \brief Link padding against obstacles and between links. */
+            CollisionOptions margins;
+        };
+
         /** \brief The collision geometry of a robot loaded by robots::loadRobot(\p spec): capsules of radius
             0.05 m for planar2, the URDF's `<collision>` elements otherwise (the Franka's shipped meshes). */
         RobotGeometry loadRobotGeometry(const std::string &spec, const robots::RobotModel &model);
 
-        /** \brief The allowed-collision matrix shipped beside a robot's description (franka:
-            robots/franka_panda/franka_panda_acm.yaml), else adjacent links only. */
-        std::shared_ptr<const AllowedCollisionMatrix> loadAllowedCollisions(const std::string &spec,
-                                                                            const robots::RobotModel &model);
+        /** \brief The SRDF shipped beside the description of robot \p spec (franka, franka_nohand:
+            robots/franka_panda/franka_panda.srdf), or "" when it has none. */
+        std::string shippedSrdfFile(const std::string &spec);
 
-        /** \brief A collision checker for robot \p spec (loaded as \p model) in \p scene, with its geometry and
-            allowed-collision matrix. */
+        /** \brief The allowed-collision matrix of robot \p spec: adjacent links, plus the pairs that \p srdf
+            disables (or, with \p srdf "", the shipped SRDF's; links of the shipped file that \p model lacks are
+            skipped, as franka_nohand lacks the hand). \throws ompl_kef::Exception from
+            AllowedCollisionMatrix::parseSrdf(). */
+        std::shared_ptr<const AllowedCollisionMatrix> loadAllowedCollisions(const std::string &spec,
+                                                                            const robots::RobotModel &model,
+                                                                            const std::string &srdf = "");
+
+        /** \brief A collision checker for robot \p spec (loaded as \p model) in \p scene, with its geometry, the
+            allowed-collision matrix of \p setup.srdf (see loadAllowedCollisions()) and its margins. */
         std::shared_ptr<CollisionChecker> makeCollisionChecker(const std::string &spec,
                                                                const robots::RobotModelConstPtr &model,
-                                                               const Scene &scene);
+                                                               const Scene &scene,
+                                                               const CollisionSetup &setup = CollisionSetup{});
     }  // namespace collision
 }  // namespace ompl_kef
 

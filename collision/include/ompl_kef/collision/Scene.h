@@ -27,6 +27,11 @@ namespace ompl_kef
             };
 
             Type type{Type::BOX};
+            /** \brief The obstacle's name (unique in its scene; "" for none), for messages and allowed contacts. */
+            std::string name;
+            /** \brief Links that may touch this obstacle (MoveIt's touch links): their contacts with it are not
+                checked. */
+            std::vector<std::string> touchLinks;
             /** \brief Box edge lengths (x, y, z), for BOX. */
             Eigen::Vector3d size{Eigen::Vector3d::Zero()};
             /** \brief Radius, for SPHERE and CYLINDER. */
@@ -41,6 +46,16 @@ namespace ompl_kef
             Eigen::Isometry3d pose{Eigen::Isometry3d::Identity()};
         };
 
+        /** \brief A link and a named obstacle that may touch (a fixture, a grasped part, a mounting plate): their
+            contact is not checked. */
+        struct AllowedContact
+        {
+            std::string link;
+            std::string obstacle;
+            /** \brief Where it was given, for messages ("scene.yaml:12"; "" for one made in code). */
+            std::string where;
+        };
+
         /** \brief What a scene file describes: workspace obstacles and configuration-space obstacles. */
         struct Scene
         {
@@ -48,6 +63,8 @@ namespace ompl_kef
             std::string source;
             /** \brief Workspace obstacles (the collision checker's business). */
             std::vector<WorkspaceObstacle> obstacles;
+            /** \brief Pairs of a link and an obstacle (by name) that may touch. */
+            std::vector<AllowedContact> allowedContacts;
             /** \brief Obstacles given directly in joint space. */
             CSpaceObstacles cspaceObstacles;
         };

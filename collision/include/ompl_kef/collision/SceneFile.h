@@ -19,16 +19,20 @@ namespace ompl_kef
         /** \brief Reads a YAML scene file (the `--scene` of every `kef` subcommand):
             \code
             obstacles:            # workspace obstacles in the robot base frame, metres and radians
-              - {type: box, size: [x, y, z], position: [x, y, z], rpy: [r, p, y]}
+              - {type: box, size: [x, y, z], position: [x, y, z], rpy: [r, p, y], name: table}
               - {type: sphere, radius: r, position: [x, y, z]}
               - {type: cylinder, radius: r, length: l, position: [x, y, z], rpy: [r, p, y]}
               - {type: mesh, file: relative/or/absolute.stl, scale: [sx, sy, sz], position: [...], rpy: [...]}
+            allowed_contacts:     # a link and a named obstacle that may touch (fixtures, grasped parts)
+              - [panda_link0, table]
             cspace_obstacles:     # configuration-space obstacles, in joint space
               - {type: ball, center: [q1, ..., qn], radius: r}
               - {type: box, lower: [...], upper: [...]}
             \endcode
             `position`, `rpy` and `scale` are optional (zero, zero, one); relative mesh paths are resolved
-            against the scene file's folder; both lists are optional.
+            against the scene file's folder; every list is optional. Any obstacle may also have a `name` (unique
+            in the file) and `touch_links: [link, ...]`, links that may touch it (MoveIt's touch links). Link and
+            obstacle names are checked against the robot by the CollisionChecker.
             \throws ompl_kef::Exception naming the file, the obstacle ("obstacles[2]") and the key, with what was
             expected: invalid YAML (with its line), unknown keys or types, wrong sizes, non-positive dimensions, a
             missing or unreadable mesh file. */

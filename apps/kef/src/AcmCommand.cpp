@@ -1,0 +1,108 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/collision/AllowedCollisionSampling.h>
+#include <ompl_kef/collision/CollisionLibrary.h>
+
+#include <iomanip>
+#include <iostream>
+#include <ostream>
+#include <unistd.h>
+
+#include "Command.h"
+#include "Json.h"
+#include "OutputFile.h"
+#include "RobotOptions.h"
+
+namespace kef
+{
+    namespace
+    {
+        const char *verdict(std::uint64_t hits, std::uint64_t samples)
+        {
+            return hits == 0 ? "never: disabled" : hits == samples ? "always: disabled" : "checked";
+        }
+
+        int runAcm(const ParsedArgs &args, std::ostream &out)
+        {
+            const auto robot = loadRobotFromArgs(args);
+            const std::string spec = args.value("robot");
+            namespace kc = ompl_kef::collision;
+            auto start = std::make_shared<kc::AllowedCollisionMatrix>(*robot);
+            if (args.has("srdf-in"))
+            {
+                start->loadSrdf(args.value("srdf-in"));
+            }
+            const kc::CollisionChecker checker(robot, kc::loadRobotGeometry(spec, *robot), kc::Scene{}, start);
+            kc::AllowedCollisionSampling sampling;
+            sampling.samples = integerOption(args, "samples", 100, 100000000);
+            sampling.seed = integerOption(args, "seed", 0, 4294967295ull);
+            // One line rewritten in place on a terminal; a line each 10% into a log.
+            const bool terminal = isatty(STDERR_FILENO) != 0;
+            sampling.progress = [terminal](std::uint64_t done, std::uint64_t total)
+            {
+                if (terminal)
+                {
+                    std::cerr << "\rkef acm: " << done << "/" << total << " configurations"
+                              << (done == total ? "\n" : "") << std::flush;
+                }
+                else if (done == total || (done * 10) / total != ((done - 1) * 10) / total)
+                {
+                    std::cerr << "kef acm: " << done << "/" << total << " configurations\n" << std::flush;
+                }
+            };
+            const kc::AllowedCollisionSamples found = kc::sampleAllowedCollisions(checker, sampling);
+            writeOutputFile("--out", args.value("out"),
+                            [&](std::ostream &o) { found.matrix.writeSrdf(o, robot->name()); });
+            const auto &names = robot->linkNames();
+            std::uint64_t rarest = found.samples;
+            for (const kc::LinkPairCount &c : found.counts)
+            {
+                rarest = c.collisions > 0 ? std::min(rarest, c.collisions) : rarest;
+            }
+            if (args.has("json"))
+            {
+                JsonObject json;
+                json.add("robot", robot->name())
+                    .add("samples", static_cast<unsigned long>(found.samples))
+                    .add("sampled_pairs", static_cast<unsigned long>(found.counts.size()))
+                    .add("disabled_pairs", static_cast<unsigned long>(found.matrix.disabledPairCount()))
+                    .add("rarest_checked_pair_collisions", static_cast<unsigned long>(rarest))
+                    .add("out", args.value("out"));
+                out << json.str() << "\n";
+                return EXIT_OK;
+            }
+            for (const kc::LinkPairCount &c : found.counts)
+            {
+                out << std::left << std::setw(40)
+                    << names[static_cast<std::size_t>(c.linkA)] + " - " + names[static_cast<std::size_t>(c.linkB)]
+                    << std::right << std::setw(10) << c.collisions << " / " << found.samples << "  "
+                    << verdict(c.collisions, found.samples) << "\n";
+            }
+            out << found.counts.size() << " pairs sampled over " << found.samples << " configurations; "
+                << found.matrix.disabledPairCount() << " pairs disabled in all; the rarest pair still checked "
+                << "collided in " << rarest << "\nwrote " << args.value("out") << "\n";
+            return EXIT_OK;
+        }
+    }  // namespace
+
+    Command makeAcmCommand()
+    {
+        Command c;
+        c.name = "acm";
+        c.summary =
+            "Compute a robot's allowed-collision matrix as MoveIt's Setup Assistant does and write it as an SRDF: "
+            "link pairs never or always in collision over uniformly random configurations are disabled, adjacent "
+            "links are never checked. Progress on stderr.";
+        c.options = robotOptionSpecs();
+        c.options.insert(c.options.end(),
+                         {
+                             {"srdf-in", "FILE", "start from this SRDF's pairs (kept as they are)"},
+                             {"samples", "N", "random configurations, 100..100000000", false, "100000"},
+                             {"seed", "N", "random seed", false, "1"},
+                             {"out", "FILE", "the SRDF to write", true},
+                             {"json", "", "print one JSON object instead of the table"},
+                         });
+        c.run = runAcm;
+        return c;
+    }
+}  // namespace kef
