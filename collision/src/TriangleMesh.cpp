@@ -8,8 +8,11 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cerrno>
+#include <limits>
 #include <map>
 #include <cstring>
 #include <fstream>
@@ -114,6 +117,52 @@ namespace ompl_kef
                 throw Exception(filename, "mesh has no triangles; expected a surface mesh");
             }
             return mesh;
+        }
+
+        double pointTriangleDistance(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
+                                     const Eigen::Vector3d &c)
+        {
+            const Eigen::Vector3d n = (b - a).cross(c - a);
+            if (n.squaredNorm() > 1e-30)
+            {
+                const Eigen::Vector3d q = p - n.dot(p - a) / n.squaredNorm() * n;
+                if ((b - a).cross(q - a).dot(n) >= 0 && (c - b).cross(q - b).dot(n) >= 0 &&
+                    (a - c).cross(q - c).dot(n) >= 0)
+                {
+                    return (p - q).norm();
+                }
+            }
+            auto segment = [&p](const Eigen::Vector3d &x, const Eigen::Vector3d &y)
+            {
+                const Eigen::Vector3d d = y - x;
+                const double t = d.squaredNorm() > 0 ? std::clamp((p - x).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+                return (x + t * d - p).norm();
+            };
+            return std::min({segment(a, b), segment(b, c), segment(c, a)});
+        }
+
+        double largestSurfaceDeviation(const TriangleMesh &from, const TriangleMesh &to, int steps)
+        {
+            double worst = 0.0;
+            for (const Eigen::Vector3i &t : from.triangles)
+            {
+                const Eigen::Vector3d &a = from.vertices[t[0]], &b = from.vertices[t[1]], &c = from.vertices[t[2]];
+                for (int i = 0; i <= steps; ++i)
+                {
+                    for (int j = 0; i + j <= steps; ++j)
+                    {
+                        const Eigen::Vector3d p = a + (b - a) * i / steps + (c - a) * j / steps;
+                        double best = std::numeric_limits<double>::infinity();
+                        for (const Eigen::Vector3i &s : to.triangles)
+                        {
+                            best = std::min(best, pointTriangleDistance(p, to.vertices[s[0]], to.vertices[s[1]],
+                                                                        to.vertices[s[2]]));
+                        }
+                        worst = std::max(worst, best);
+                    }
+                }
+            }
+            return worst;
         }
     }  // namespace collision
 }  // namespace ompl_kef

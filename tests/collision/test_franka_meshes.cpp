@@ -39,28 +39,6 @@ namespace
         return static_cast<bool>(std::ifstream(referenceDir() + "panda.urdf"));
     }
 
-    double pointTriangleDistance(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
-                                 const Eigen::Vector3d &c)
-    {
-        const Eigen::Vector3d n = (b - a).cross(c - a);
-        if (n.squaredNorm() > 1e-30)
-        {
-            const Eigen::Vector3d q = p - n.dot(p - a) / n.squaredNorm() * n;
-            if ((b - a).cross(q - a).dot(n) >= 0 && (c - b).cross(q - b).dot(n) >= 0 &&
-                (a - c).cross(q - c).dot(n) >= 0)
-            {
-                return (p - q).norm();
-            }
-        }
-        auto segment = [&p](const Eigen::Vector3d &x, const Eigen::Vector3d &y)
-        {
-            const Eigen::Vector3d d = y - x;
-            const double t = d.squaredNorm() > 0 ? std::clamp((p - x).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-            return (x + t * d - p).norm();
-        };
-        return std::min({segment(a, b), segment(b, c), segment(c, a)});
-    }
-
     using Triangle = std::array<Eigen::Vector3d, 3>;
 
     /** Whether two closed triangles intersect: no separating axis among both normals, the nine edge-edge cross
@@ -176,27 +154,8 @@ TEST(FrankaMeshes, EveryPointOfEveryPublishedTriangleLiesOnTheShippedSurface)
     {
         const auto shipped = loadTriangleMesh(std::string(OMPL_KEF_SOURCE_DIR) + "/meshes/franka_panda/" + link + ".stl");
         const auto published = loadTriangleMesh(referenceDir() + "meshes/collision/" + link + ".stl");
-        constexpr int STEPS = 6;  // 28 samples a triangle, its corners and edges included
-        double worst = 0.0;
-        for (const Eigen::Vector3i &t : published->triangles)
-        {
-            const Eigen::Vector3d &a = published->vertices[t[0]], &b = published->vertices[t[1]],
-                                  &c = published->vertices[t[2]];
-            for (int i = 0; i <= STEPS; ++i)
-            {
-                for (int j = 0; i + j <= STEPS; ++j)
-                {
-                    const Eigen::Vector3d p = a + (b - a) * i / STEPS + (c - a) * j / STEPS;
-                    double best = INFINITY;
-                    for (const Eigen::Vector3i &s : shipped->triangles)
-                    {
-                        best = std::min(best, pointTriangleDistance(p, shipped->vertices[s[0]],
-                                                                    shipped->vertices[s[1]], shipped->vertices[s[2]]));
-                    }
-                    worst = std::max(worst, best);
-                }
-            }
-        }
+        // 28 samples a triangle, its corners and edges included.
+        const double worst = ompl_kef::collision::largestSurfaceDeviation(*published, *shipped, 6);
         std::cout << "[ franka mesh ] " << link << ": " << published->triangles.size()
                   << " published triangles; largest distance of a sample from the shipped surface " << worst * 1000.0
                   << " mm\n";

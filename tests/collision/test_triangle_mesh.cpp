@@ -7,7 +7,10 @@
 
 #include <fstream>
 
+using ompl_kef::collision::largestSurfaceDeviation;
 using ompl_kef::collision::loadTriangleMesh;
+using ompl_kef::collision::pointTriangleDistance;
+using ompl_kef::collision::TriangleMesh;
 
 namespace
 {
@@ -105,4 +108,26 @@ TEST(TriangleMesh, NonFiniteVertexIsRefusedBeforeWelding)
         EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("non-finite vertex"), std::string::npos) << e.what();
     }
+}
+
+TEST(TriangleMesh, SurfaceDeviationMeasuresHowFarOneSurfaceStraysFromAnother)
+{
+    // A unit right triangle against itself, against a copy 1 cm above it, and against its own corner region.
+    TriangleMesh flat;
+    flat.vertices = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)};
+    flat.triangles = {Eigen::Vector3i(0, 1, 2)};
+    TriangleMesh lifted = flat;
+    for (Eigen::Vector3d &v : lifted.vertices)
+    {
+        v.z() += 0.01;
+    }
+    TriangleMesh corner = flat;
+    corner.vertices[1] = Eigen::Vector3d(0.5, 0, 0);
+    corner.vertices[2] = Eigen::Vector3d(0, 0.5, 0);
+    EXPECT_NEAR(largestSurfaceDeviation(flat, flat, 8), 0.0, 1e-15);
+    EXPECT_NEAR(largestSurfaceDeviation(flat, lifted, 8), 0.01, 1e-12);
+    EXPECT_NEAR(largestSurfaceDeviation(corner, flat, 8), 0.0, 1e-15);   // inside it
+    EXPECT_NEAR(largestSurfaceDeviation(flat, corner, 8), 0.5, 1e-12);  // (1, 0) is 0.5 from (0.5, 0)
+    EXPECT_NEAR(pointTriangleDistance(Eigen::Vector3d(2, 0, 0), flat.vertices[0], flat.vertices[1], flat.vertices[2]),
+                1.0, 1e-15);
 }

@@ -71,56 +71,6 @@ namespace
             throw std::runtime_error(path + ": write failed");
         }
     }
-
-    double pointTriangleDistance(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
-                                 const Eigen::Vector3d &c)
-    {
-        const Eigen::Vector3d n = (b - a).cross(c - a);
-        if (n.squaredNorm() > 1e-30)
-        {
-            const Eigen::Vector3d q = p - n.dot(p - a) / n.squaredNorm() * n;
-            if ((b - a).cross(q - a).dot(n) >= 0 && (c - b).cross(q - b).dot(n) >= 0 &&
-                (a - c).cross(q - c).dot(n) >= 0)
-            {
-                return (p - q).norm();
-            }
-        }
-        auto segment = [&p](const Eigen::Vector3d &x, const Eigen::Vector3d &y)
-        {
-            const Eigen::Vector3d d = y - x;
-            const double s = d.squaredNorm() > 0 ? std::clamp((p - x).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-            return (x + s * d - p).norm();
-        };
-        return std::min({segment(a, b), segment(b, c), segment(c, a)});
-    }
-
-    /** \brief The largest distance from a sample of a triangle of \p published (a barycentric grid of 12 steps a
-        side) to the surface of \p shipped. */
-    double largestSurfaceDeviation(const TriangleMesh &published, const TriangleMesh &shipped)
-    {
-        constexpr int STEPS = 12;
-        double worst = 0.0;
-        for (const Eigen::Vector3i &t : published.triangles)
-        {
-            const Eigen::Vector3d &a = published.vertices[t[0]], &b = published.vertices[t[1]],
-                                  &c = published.vertices[t[2]];
-            for (int i = 0; i <= STEPS; ++i)
-            {
-                for (int j = 0; i + j <= STEPS; ++j)
-                {
-                    const Eigen::Vector3d p = a + (b - a) * i / STEPS + (c - a) * j / STEPS;
-                    double best = INFINITY;
-                    for (const Eigen::Vector3i &s : shipped.triangles)
-                    {
-                        best = std::min(best, pointTriangleDistance(p, shipped.vertices[s[0]], shipped.vertices[s[1]],
-                                                                    shipped.vertices[s[2]]));
-                    }
-                    worst = std::max(worst, best);
-                }
-            }
-        }
-        return worst;
-    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -150,7 +100,7 @@ int main(int argc, char **argv)
             const auto shipped = ompl_kef::collision::loadTriangleMesh(out);
             std::cout << out << ": " << shipped->triangles.size() << " triangles, " << shipped->vertices.size()
                       << " vertices; largest distance of the published surface from the shipped one "
-                      << largestSurfaceDeviation(*published, *shipped) * 1000.0 << " mm\n";
+                      << ompl_kef::collision::largestSurfaceDeviation(*published, *shipped, 12) * 1000.0 << " mm\n";
         }
     }
     catch (const std::exception &e)

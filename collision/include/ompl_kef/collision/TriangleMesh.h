@@ -28,6 +28,15 @@ namespace ompl_kef
             holds no triangles. */
         std::shared_ptr<const TriangleMesh> loadTriangleMesh(const std::string &filename,
                                                              const Eigen::Vector3d &scale = Eigen::Vector3d::Ones());
+
+        /** \brief The distance from \p p to the nearest point of triangle (a, b, c). */
+        double pointTriangleDistance(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
+                                     const Eigen::Vector3d &c);
+
+        /** \brief The largest distance from a point of a triangle of \p from to the surface of \p to, over a
+            barycentric grid of \p steps steps a side on every triangle of \p from (its corners and edges
+            included): how far \p from's surface strays from \p to's. Brute force, O(samples x triangles). */
+        double largestSurfaceDeviation(const TriangleMesh &from, const TriangleMesh &to, int steps);
     }  // namespace collision
 }  // namespace ompl_kef
 
