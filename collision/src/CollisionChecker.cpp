@@ -32,6 +32,10 @@ namespace ompl_kef
             struct PlacedGeometry
             {
                 Geometry geometry;
+                // For a hierarchy (a non-convex mesh): the convex hull of its vertices, as an fcl::Convex without
+                // faces (GJK needs only the support points). Meshes whose hulls are apart are apart: a cheap
+                // rejection before the hierarchy's traversal. Else the geometry itself.
+                Geometry hull;
                 Eigen::Isometry3d origin;
                 Eigen::Vector3d localCentre;
                 Eigen::Vector3d localHalf;
@@ -182,6 +186,11 @@ namespace ompl_kef
                     {
                         PlacedGeometry p;
                         p.geometry = g;
+                        p.hull = g;
+                        if (const auto *bvh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd> *>(g.get()))
+                        {
+                            p.hull = hullOf(*bvh);
+                        }
                         p.geometry->computeLocalAABB();
                         const fcl::AABBd &box = p.geometry->aabb_local;
                         p.localCentre = 0.5 * (box.min_ + box.max_);
@@ -195,6 +204,17 @@ namespace ompl_kef
                 }
 
             private:
+                /** \brief The vertices of \p bvh as an fcl::Convex with no faces: FCL then finds support points by
+                    a linear search over the vertices (its edge walk needs a convex mesh's faces), which is the
+                    support of their convex hull. */
+                static Geometry hullOf(const fcl::BVHModel<fcl::OBBRSSd> &bvh)
+                {
+                    auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(bvh.vertices, bvh.vertices + bvh.num_vertices);
+                    auto hull = std::make_shared<fcl::Convexd>(vertices, 0, std::make_shared<std::vector<int>>(), false);
+                    hull->computeLocalAABB();
+                    return hull;
+                }
+
                 std::vector<Geometry> build(const Shape &shape)
                 {
                     switch (shape.type)
@@ -688,6 +708,18 @@ namespace ompl_kef
                 return false;
             }
 
+            /** \brief Whether the convex hulls of \p a and \p b touch or come within \p margin (true when neither
+                is a hierarchy: the full test follows anyway). */
+            bool hullsMeet(const Queries &f, const checker_detail::PlacedGeometry &a, const Eigen::Isometry3d &ta,
+                           const checker_detail::PlacedGeometry &b, const Eigen::Isometry3d &tb, double margin)
+            {
+                if (a.hull == a.geometry && b.hull == b.geometry)
+                {
+                    return true;
+                }
+                return touches(f, a.hull.get(), ta, b.hull.get(), tb, margin);
+            }
+
             /** \brief Whether two world boxes come within \p margin of each other. */
             inline bool overlapWithin(const Eigen::Vector3d &loA, const Eigen::Vector3d &hiA,
                                       const Eigen::Vector3d &loB, const Eigen::Vector3d &hiB, double margin)
@@ -746,6 +778,7 @@ namespace ompl_kef
                     if (overlapWithin(d.lo[s], d.hi[s], m.obstacleLo[o], m.obstacleHi[o], padding) &&
                         !m.contactIsAllowed(g.link, m.obstacleIndex[o]) &&
                         !obbsSeparated(d.pose[s], g, h.origin, h, padding) &&
+                        hullsMeet(queries, g, d.pose[s], h, h.origin, padding) &&
                         touches(queries, m.linkShapes[s].geometry.get(), d.pose[s], m.obstacles[o].geometry.get(),
                                 m.obstacles[o].origin, padding))
                     {
@@ -762,6 +795,7 @@ namespace ompl_kef
                 const PlacedGeometry &ga = m.linkShapes[ua], &gb = m.linkShapes[ub];
                 if (overlapWithin(d.lo[ua], d.hi[ua], d.lo[ub], d.hi[ub], selfPadding) &&
                     !obbsSeparated(d.pose[ua], ga, d.pose[ub], gb, selfPadding) &&
+                    hullsMeet(queries, ga, d.pose[ua], gb, d.pose[ub], selfPadding) &&
                     touches(queries, ga.geometry.get(), d.pose[ua], gb.geometry.get(), d.pose[ub], selfPadding))
                 {
                     found.kind = CollisionReport::Kind::SELF;
@@ -858,6 +892,8 @@ namespace ompl_kef
                                                 std::max(m.linkShapes[ua].link, m.linkShapes[ub].link));
                 if (std::find(pairs.begin(), pairs.end(), links) == pairs.end() &&
                     overlapWithin(d.lo[ua], d.hi[ua], d.lo[ub], d.hi[ub], m.options.selfPadding) &&
+                    hullsMeet(queries, m.linkShapes[ua], d.pose[ua], m.linkShapes[ub], d.pose[ub],
+                              m.options.selfPadding) &&
                     touches(queries, m.linkShapes[ua].geometry.get(), d.pose[ua], m.linkShapes[ub].geometry.get(),
                             d.pose[ub], m.options.selfPadding))
                 {

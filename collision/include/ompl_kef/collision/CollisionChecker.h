@@ -67,8 +67,9 @@ namespace ompl_kef
 
         /** \brief Collision checking of a robot against itself and a scene, with FCL: link geometry (meshes as
             OBBRSS bounding-volume hierarchies, primitives as FCL shapes) is built once and shared; each thread
-            uses its own CollisionData. A per-shape world AABB prefilter skips the narrow phase for pairs whose
-            boxes do not overlap.
+            uses its own CollisionData. Before the narrow phase a pair must pass three cheaper tests, each implied by
+            contact: the shapes' world AABBs overlap, their oriented local boxes overlap, and (for a mesh hierarchy)
+            the convex hulls of their vertices meet (GJK).
 
             Self-collision is checked for every pair of links that the AllowedCollisionMatrix does not disable. */
         class CollisionChecker
