@@ -104,9 +104,9 @@ TEST(GradientFlowGeodesic, ReachesTheGoalOfADescentFieldWithinTolerance)
 TEST(GradientFlowGeodesic, SlidesAlongAJointLimitThatItsDescentWouldLeave)
 {
     // A pair (from a sample of kef neural-eval's geodesic pairs) whose flow on the shipped Franka model meets
-    // joint 5's lower limit with a descent direction -M^-1 grad U that points out of the box. On the model it
-    // was found with (stop 16) a flow that only clamped its steps stalled there, 5 rad from the goal; held at
-    // the limit, the flow slides along it and reaches the goal, as it does on the model shipped now.
+    // joint 5's lower limit with a descent direction -M^-1 grad U that points out of the box. A flow that only
+    // clamps its steps stalls there, 5 rad from the goal; held at the limit, the flow slides along it and
+    // reaches the goal.
     const std::string path = std::string(OMPL_KEF_SOURCE_DIR) + "/models/franka.kefnn";
     const NeuralModel model = loadNeuralModel(path, "franka");
     const auto &robot = *model.field->metricRobot();
