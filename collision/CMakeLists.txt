@@ -5,6 +5,8 @@ add_library(ompl_kef_collision
     src/AllowedCollisionMatrix.cpp
     src/AllowedCollisionSampling.cpp
     src/CollisionChecker.cpp
+    src/FclGeometry.cpp
+    src/JointReach.cpp
     src/CollisionLibrary.cpp
     src/CollisionValidityChecker.cpp
     src/CSpaceObstacles.cpp
