@@ -79,11 +79,44 @@ namespace ompl_kef
             }
         }
 
+        namespace
+        {
+            /** \brief \p text as an XML attribute value (the five special characters escaped). */
+            std::string xmlAttribute(const std::string &text)
+            {
+                std::string out;
+                for (const char c : text)
+                {
+                    switch (c)
+                    {
+                        case '&':
+                            out += "&amp;";
+                            break;
+                        case '<':
+                            out += "&lt;";
+                            break;
+                        case '>':
+                            out += "&gt;";
+                            break;
+                        case '"':
+                            out += "&quot;";
+                            break;
+                        case '\'':
+                            out += "&apos;";
+                            break;
+                        default:
+                            out += c;
+                    }
+                }
+                return out;
+            }
+        }  // namespace
+
         void AllowedCollisionMatrix::writeSrdf(std::ostream &out, const std::string &robotName) const
         {
             out << "<?xml version=\"1.0\"?>\n"
                 << "<!-- Link pairs that are not checked for self-collision, and why (MoveIt's SRDF format). -->\n"
-                << "<robot name=\"" << robotName << "\">\n";
+                << "<robot name=\"" << xmlAttribute(robotName) << "\">\n";
             for (std::size_t a = 0; a < names_.size(); ++a)
             {
                 for (std::size_t b = a + 1; b < names_.size(); ++b)
@@ -91,7 +124,8 @@ namespace ompl_kef
                     const Reason r = reason(static_cast<int>(a), static_cast<int>(b));
                     if (r != Reason::CHECKED)
                     {
-                        out << "  <disable_collisions link1=\"" << names_[a] << "\" link2=\"" << names_[b]
+                        out << "  <disable_collisions link1=\"" << xmlAttribute(names_[a]) << "\" link2=\""
+                            << xmlAttribute(names_[b])
                             << "\" reason=\"" << reasonName(r) << "\"/>\n";
                     }
                 }
@@ -144,10 +178,25 @@ namespace ompl_kef
         void AllowedCollisionMatrix::parseSrdf(const std::string &text, const std::string &source,
                                                bool skipUnknownLinks)
         {
+            const std::vector<Reason> before = reasons_;
+            try
+            {
+                applySrdf(text, source, skipUnknownLinks);
+            }
+            catch (...)
+            {
+                reasons_ = before;  // a bad file changes nothing
+                throw;
+            }
+        }
+
+        void AllowedCollisionMatrix::applySrdf(const std::string &text, const std::string &source,
+                                               bool skipUnknownLinks)
+        {
             tinyxml2::XMLDocument doc;
             if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
             {
-                throw Exception(source + ":" + std::to_string(doc.ErrorLineNum()),
+                throw Exception(doc.ErrorLineNum() > 0 ? source + ":" + std::to_string(doc.ErrorLineNum()) : source,
                                 std::string("malformed XML (") + doc.ErrorName() + "); expected an SRDF document");
             }
             const tinyxml2::XMLElement *root = doc.RootElement();

@@ -223,6 +223,9 @@ namespace ompl_kef
             d->lo.resize(impl_->linkShapes.size());
             d->hi.resize(impl_->linkShapes.size());
             d->request = fcl::CollisionRequestd(1, false);
+            // libccd's GJK stops at FCL's default tolerance (1e-6) with a distance up to a millimetre too large
+            // against curved shapes; padding compares distances with the margin, so it needs them exact.
+            d->distanceRequest.distance_tolerance = 1e-10;
             return std::unique_ptr<CollisionData>(new CollisionData(std::move(d)));
         }
 
@@ -317,7 +320,8 @@ namespace ompl_kef
                 {
                     return true;
                 }
-                return touches(f, a.hull.get(), ta, b.hull.get(), tb, margin);
+                // A micrometre of slack on a margin: the hull's GJK distance need not be exact to the last digit.
+                return touches(f, a.hull.get(), ta, b.hull.get(), tb, margin > 0.0 ? margin + 1e-6 : 0.0);
             }
 
             /** \brief Whether two world boxes come within \p margin of each other. */

@@ -168,7 +168,9 @@ namespace ompl_kef
                     PlacedGeometry p;
                     p.geometry = g;
                     p.hull = g;
-                    if (const auto *bvh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd> *>(g.get()))
+                    // The hull's support is a linear search: worth it for link-sized meshes, not for a room's.
+                    const auto *bvh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd> *>(g.get());
+                    if (bvh != nullptr && bvh->num_vertices <= MAX_HULL_VERTICES)
                     {
                         p.hull = hullOf(*bvh);
                     }

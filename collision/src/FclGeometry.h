@@ -25,13 +25,17 @@ namespace ompl_kef
         {
             using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
 
+            /** \brief The largest mesh that gets a hull prefilter: GJK searches its vertices linearly. */
+            constexpr int MAX_HULL_VERTICES = 500;
+
             /** \brief An FCL geometry with its pose in its frame and its local bounding box. */
             struct PlacedGeometry
             {
                 Geometry geometry;
-                // For a hierarchy (a non-convex mesh): the convex hull of its vertices, as an fcl::Convex without
-                // faces (GJK needs only the support points). Meshes whose hulls are apart are apart: a cheap
-                // rejection before the hierarchy's traversal. Else the geometry itself.
+                // For a hierarchy (a non-convex mesh) of at most MAX_HULL_VERTICES vertices: the convex hull of
+                // its vertices, as an fcl::Convex without faces (GJK needs only the support points). Meshes whose
+                // hulls are apart are apart: a cheap rejection before the hierarchy's traversal. Else the geometry
+                // itself, and no such test.
                 Geometry hull;
                 Eigen::Isometry3d origin;
                 Eigen::Vector3d localCentre;

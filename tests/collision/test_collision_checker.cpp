@@ -16,6 +16,7 @@
 #include <cmath>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 using namespace ompl_kef::collision;
 using ompl_kef::robots::PlanarArm;
@@ -256,6 +257,19 @@ TEST(AllowedCollisionMatrix, SrdfRoundTripAndMoveItMeanings)
     AllowedCollisionMatrix d(*arm);
     d.parseSrdf("<robot><disable_default_collisions link='link1'/></robot>", "r.srdf");
     EXPECT_EQ(d.reason(0, 2), AllowedCollisionMatrix::Reason::USER);
+    // Names are escaped on writing: a robot name with XML's special characters reads back.
+    std::ostringstream written;
+    acm.writeSrdf(written, "r&d <\"arm\"> 'x'");
+    AllowedCollisionMatrix escaped(*arm);
+    escaped.parseSrdf(written.str(), "w.srdf");
+    EXPECT_EQ(escaped.reason(0, 2), AllowedCollisionMatrix::Reason::NEVER);
+    // A file that fails part-way changes nothing.
+    AllowedCollisionMatrix untouched(*arm);
+    EXPECT_THROW(untouched.parseSrdf("<robot><disable_collisions link1='link1' link2='link3'/>"
+                                     "<disable_collisions link1='link1' link2='link9'/></robot>",
+                                     "r.srdf"),
+                 ompl_kef::Exception);
+    EXPECT_TRUE(untouched.isChecked(0, 2));
     // Links the robot lacks are skipped only when asked.
     EXPECT_EQ(srdfError("<robot><disable_collisions link1='link1' link2='hand' reason='Never'/></robot>", true), "");
 }

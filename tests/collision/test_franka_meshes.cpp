@@ -310,3 +310,48 @@ TEST(FrankaCollision, ReadyPoseStandsOnATable)
         }
     }
 }
+
+TEST(FrankaCollision, PaddingAgreesWithObstaclesGrownByIt)
+{
+    // Franka's meshes (hierarchies with hull prefilters) against 12 spheres: a padding of 2 cm reports the
+    // configurations that the spheres grown by 2 cm collide with, without padding; none is missed.
+#ifdef OMPL_KEF_SANITIZED
+    constexpr int SAMPLES = 1000;
+#else
+    constexpr int SAMPLES = 10000;
+#endif
+    constexpr double PADDING = 0.02;
+    const auto robot = ompl_kef::robots::loadRobot("franka");
+    std::mt19937_64 rng(21);
+    auto u = [&rng](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    ompl_kef::collision::Scene padded, grown;
+    for (int i = 0; i < 12; ++i)
+    {
+        ompl_kef::collision::WorkspaceObstacle sphere;
+        sphere.type = ompl_kef::collision::WorkspaceObstacle::Type::SPHERE;
+        sphere.radius = u(0.03, 0.12);
+        sphere.pose.translation() = Eigen::Vector3d(u(-0.8, 0.8), u(-0.8, 0.8), u(0.0, 1.2));
+        padded.obstacles.push_back(sphere);
+        sphere.radius += PADDING;
+        grown.obstacles.push_back(sphere);
+    }
+    ompl_kef::collision::CollisionSetup setup;
+    setup.margins.padding = PADDING;
+    const auto withPadding = ompl_kef::collision::makeCollisionChecker("franka", robot, padded, setup);
+    const auto withGrown = ompl_kef::collision::makeCollisionChecker("franka", robot, grown);
+    auto a = withPadding->createData(), b = withGrown->createData();
+    int hits = 0, missed = 0, extra = 0;
+    for (int s = 0; s < SAMPLES; ++s)
+    {
+        const Eigen::VectorXd q = uniform(*robot, rng);
+        const bool p = withPadding->isColliding(*a, q), g = withGrown->isColliding(*b, q);
+        hits += g;
+        missed += g && !p;
+        extra += p && !g;
+    }
+    std::cout << "[ franka padding ] " << SAMPLES << " configurations: grown spheres " << hits
+              << " colliding; padding misses " << missed << ", reports " << extra << " more\n";
+    EXPECT_GT(hits, SAMPLES / 20);
+    EXPECT_EQ(missed, 0);
+    EXPECT_LE(extra, SAMPLES / 1000);
+}

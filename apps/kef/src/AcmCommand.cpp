@@ -12,6 +12,7 @@
 #include "Json.h"
 #include "OutputFile.h"
 #include "RobotOptions.h"
+#include "SceneOptions.h"
 
 namespace kef
 {
@@ -32,7 +33,10 @@ namespace kef
             {
                 start->loadSrdf(args.value("srdf-in"));
             }
-            const kc::CollisionChecker checker(robot, kc::loadRobotGeometry(spec, *robot), kc::Scene{}, start);
+            kc::CollisionOptions margins;
+            margins.selfPadding = paddingOption(args, "self-padding");
+            const kc::CollisionChecker checker(robot, kc::loadRobotGeometry(spec, *robot), kc::Scene{}, start,
+                                               margins);
             kc::AllowedCollisionSampling sampling;
             sampling.samples = integerOption(args, "samples", 100, 100000000);
             sampling.seed = integerOption(args, "seed", 0, 4294967295ull);
@@ -54,10 +58,14 @@ namespace kef
             writeOutputFile("--out", args.value("out"),
                             [&](std::ostream &o) { found.matrix.writeSrdf(o, robot->name()); });
             const auto &names = robot->linkNames();
-            std::uint64_t rarest = found.samples;
+            // The fewest collisions of a pair that stays checked (0 < hits < samples); 0 when none does.
+            std::uint64_t rarest = 0;
             for (const kc::LinkPairCount &c : found.counts)
             {
-                rarest = c.collisions > 0 ? std::min(rarest, c.collisions) : rarest;
+                if (c.collisions > 0 && c.collisions < found.samples && (rarest == 0 || c.collisions < rarest))
+                {
+                    rarest = c.collisions;
+                }
             }
             if (args.has("json"))
             {
@@ -79,8 +87,16 @@ namespace kef
                     << verdict(c.collisions, found.samples) << "\n";
             }
             out << found.counts.size() << " pairs sampled over " << found.samples << " configurations; "
-                << found.matrix.disabledPairCount() << " pairs disabled in all; the rarest pair still checked "
-                << "collided in " << rarest << "\nwrote " << args.value("out") << "\n";
+                << found.matrix.disabledPairCount() << " pairs disabled in all; ";
+            if (rarest > 0)
+            {
+                out << "the rarest pair still checked collided in " << rarest << "\n";
+            }
+            else
+            {
+                out << "no pair is left checked\n";
+            }
+            out << "wrote " << args.value("out") << "\n";
             return EXIT_OK;
         }
     }  // namespace
@@ -97,6 +113,7 @@ namespace kef
         c.options.insert(c.options.end(),
                          {
                              {"srdf-in", "FILE", "start from this SRDF's pairs (kept as they are)"},
+                             {"self-padding", "METRES", "sample the links grown by this margin", false, "0"},
                              {"samples", "N", "random configurations, 100..100000000", false, "100000"},
                              {"seed", "N", "random seed", false, "1"},
                              {"out", "FILE", "the SRDF to write", true},

@@ -23,11 +23,21 @@ namespace kef
     {
         return {
             {"srdf", "FILE",
-             "SRDF whose <disable_collisions> give the allowed-collision matrix (MoveIt's format; default: the "
-             "robot's shipped one, else adjacent links only)"},
+             "SRDF whose <disable_collisions> give the allowed-collision matrix (MoveIt's format; its links must be "
+             "the robot's; default: the robot's shipped one, else adjacent links only)"},
             {"padding", "METRES", "safety margin of every link against the scene's obstacles", false, "0"},
             {"self-padding", "METRES", "safety margin between two links checked for self-collision", false, "0"},
         };
+    }
+
+    double paddingOption(const ParsedArgs &args, const std::string &name)
+    {
+        const double v = args.number(name);
+        if (!std::isfinite(v) || v < 0.0 || v > 1.0)
+        {
+            throw UsageError("--" + name + " " + args.value(name) + ": expected a distance in metres in [0, 1]");
+        }
+        return v;
     }
 
     ompl_kef::collision::CollisionSetup collisionSetupFromArgs(const ParsedArgs &args)
@@ -37,17 +47,8 @@ namespace kef
         {
             setup.srdf = args.value("srdf");
         }
-        for (const auto &[name, value] : {std::pair<const char *, double *>{"padding", &setup.margins.padding},
-                                          {"self-padding", &setup.margins.selfPadding}})
-        {
-            const double v = args.number(name);
-            if (!std::isfinite(v) || v < 0.0 || v > 1.0)
-            {
-                throw UsageError(std::string("--") + name + " " + args.value(name) +
-                                 ": expected a distance in metres in [0, 1]");
-            }
-            *value = v;
-        }
+        setup.margins.padding = paddingOption(args, "padding");
+        setup.margins.selfPadding = paddingOption(args, "self-padding");
         return setup;
     }
 

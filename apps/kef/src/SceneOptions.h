@@ -19,6 +19,10 @@ namespace kef
     /** \brief The collision set-up options beside --scene: --srdf FILE, --padding M, --self-padding M. */
     std::vector<OptionSpec> collisionOptionSpecs();
 
+    /** \brief The padding option \p name ("padding", "self-padding") in metres.
+        \throws UsageError unless it is a finite number in [0, 1]. */
+    double paddingOption(const ParsedArgs &args, const std::string &name);
+
     /** \brief The collision set-up of the options of collisionOptionSpecs() in \p args.
         \throws UsageError for a padding that is not a finite number >= 0. */
     ompl_kef::collision::CollisionSetup collisionSetupFromArgs(const ParsedArgs &args);

@@ -68,7 +68,7 @@ namespace ompl_kef
                 are ignored (the matrix of the arm with its hand, read for the arm alone).
                 \throws ompl_kef::Exception "SOURCE:LINE", naming the element and attribute and what was expected:
                 malformed XML, a root other than `<robot>`, a missing attribute, a link the robot does not have, a
-                pair of one link. */
+                pair of one link; the matrix is then left as it was. */
             void parseSrdf(const std::string &text, const std::string &source, bool skipUnknownLinks = false);
 
             /** \brief The text of a reason in SRDF files ("Adjacent", "Never", "Always", "User", "Checked"). */
@@ -82,6 +82,7 @@ namespace ompl_kef
 
         private:
             int linkIndex(const std::string &name) const;
+            void applySrdf(const std::string &text, const std::string &source, bool skipUnknownLinks);
 
             std::size_t index(int a, int b) const
             {
