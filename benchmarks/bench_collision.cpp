@@ -12,6 +12,7 @@
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/field/ObstacleMask.h>
 #include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/util/Random.h>
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -32,10 +33,7 @@ namespace
         std::vector<Eigen::VectorXd> samples(10000, Eigen::VectorXd(robot->dimension()));
         for (auto &q : samples)
         {
-            for (unsigned int k = 0; k < robot->dimension(); ++k)
-            {
-                q[k] = std::uniform_real_distribution<double>(robot->lowerBounds()[k], robot->upperBounds()[k])(rng);
-            }
+            q = ompl_kef::util::uniformInBox(rng, robot->lowerBounds(), robot->upperBounds());
         }
         std::size_t i = 0, colliding = 0, checks = 0;
         for (auto _ : state)

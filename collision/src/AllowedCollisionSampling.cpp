@@ -2,6 +2,7 @@
 
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/AllowedCollisionSampling.h>
+#include <ompl_kef/util/Random.h>
 
 #include <algorithm>
 #include <random>
@@ -28,11 +29,7 @@ namespace ompl_kef
             const std::uint64_t step = std::max<std::uint64_t>(1, options.samples / 100);
             for (std::uint64_t s = 0; s < options.samples; ++s)
             {
-                for (unsigned int k = 0; k < robot.dimension(); ++k)
-                {
-                    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-                    q[k] = robot.lowerBounds()[k] + u * (robot.upperBounds()[k] - robot.lowerBounds()[k]);
-                }
+                q = util::uniformInBox(rng, robot.lowerBounds(), robot.upperBounds());
                 checker.collidingLinkPairs(*data, q, pairs);
                 for (const auto &[a, b] : pairs)
                 {

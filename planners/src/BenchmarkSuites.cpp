@@ -19,6 +19,7 @@
 #include <ompl_kef/io/PathCsv.h>
 #include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/util/Random.h>
 
 #include <algorithm>
 #include <chrono>
@@ -90,19 +91,13 @@ namespace ompl_kef
             {
                 std::mt19937_64 rng(FRANKA_QUERY_SEED);
                 auto data = s.collision->createData();
-                const unsigned int n = s.robot->dimension();
+                const Eigen::VectorXd lower = s.robot->lowerBounds().array() + FRANKA_QUERY_MARGIN;
+                const Eigen::VectorXd upper = s.robot->upperBounds().array() - FRANKA_QUERY_MARGIN;
                 auto sample = [&]()
                 {
                     for (int attempt = 0; attempt < 100000; ++attempt)
                     {
-                        Eigen::VectorXd q(n);
-                        for (unsigned int k = 0; k < n; ++k)
-                        {
-                            const double lo = s.robot->lowerBounds()[k] + FRANKA_QUERY_MARGIN;
-                            const double hi = s.robot->upperBounds()[k] - FRANKA_QUERY_MARGIN;
-                            const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-                            q[k] = lo + u * (hi - lo);
-                        }
+                        const Eigen::VectorXd q = util::uniformInBox(rng, lower, upper);
                         if (!s.collision->isColliding(*data, q))
                         {
                             return q;

@@ -12,6 +12,7 @@
 #include <ompl_kef/collision/TriangleMesh.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 #include <ompl_kef/robots/RobotModel.h>
+#include <ompl_kef/util/Random.h>
 
 #include <Eigen/Geometry>
 #include <array>
@@ -134,13 +135,7 @@ namespace
 
     Eigen::VectorXd uniform(const ompl_kef::robots::RobotModel &robot, std::mt19937_64 &rng)
     {
-        Eigen::VectorXd q(robot.dimension());
-        for (unsigned int k = 0; k < robot.dimension(); ++k)
-        {
-            const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-            q[k] = robot.lowerBounds()[k] + u * (robot.upperBounds()[k] - robot.lowerBounds()[k]);
-        }
-        return q;
+        return ompl_kef::util::uniformInBox(rng, robot.lowerBounds(), robot.upperBounds());
     }
 }  // namespace
 
@@ -323,7 +318,7 @@ TEST(FrankaCollision, PaddingAgreesWithObstaclesGrownByIt)
     constexpr double PADDING = 0.02;
     const auto robot = ompl_kef::robots::loadRobot("franka");
     std::mt19937_64 rng(21);
-    auto u = [&rng](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    auto u = [&rng](double lo, double hi) { return ompl_kef::util::uniform(rng, lo, hi); };
     ompl_kef::collision::Scene padded, grown;
     for (int i = 0; i < 12; ++i)
     {

@@ -24,6 +24,8 @@
 #include "RobotOptions.h"
 #include "SceneOptions.h"
 
+#include <ompl_kef/util/Random.h>
+
 namespace kef
 {
     namespace
@@ -45,14 +47,10 @@ namespace kef
                 throw UsageError("--seed " + args.value("seed") + ": expected an integer in [0, 4294967295]");
             }
             std::mt19937_64 rng(static_cast<std::uint64_t>(seedValue));
-            std::vector<Eigen::VectorXd> qs(samples, Eigen::VectorXd(robot->dimension()));
+            std::vector<Eigen::VectorXd> qs(samples);
             for (Eigen::VectorXd &q : qs)
             {
-                for (unsigned int k = 0; k < robot->dimension(); ++k)
-                {
-                    q[k] =
-                        std::uniform_real_distribution<double>(robot->lowerBounds()[k], robot->upperBounds()[k])(rng);
-                }
+                q = ompl_kef::util::uniformInBox(rng, robot->lowerBounds(), robot->upperBounds());
             }
             auto data = checker->createData();
             std::size_t colliding = 0;
