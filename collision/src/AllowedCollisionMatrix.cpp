@@ -11,6 +11,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -104,6 +105,15 @@ namespace ompl_kef
                         case '\'':
                             out += "&apos;";
                             break;
+                        case '\n':
+                            out += "&#10;";
+                            break;
+                        case '\r':
+                            out += "&#13;";
+                            break;
+                        case '\t':
+                            out += "&#9;";
+                            break;
                         default:
                             out += c;
                     }
@@ -136,6 +146,18 @@ namespace ompl_kef
         void AllowedCollisionMatrix::loadSrdf(const std::string &filename, bool skipUnknownLinks)
         {
             robots::refuseDirectory(filename, filename, "a readable SRDF file");
+            // A device (/dev/zero) would be read for ever: a regular file of a sane size only.
+            std::error_code error;
+            if (std::filesystem::exists(filename, error) && !std::filesystem::is_regular_file(filename, error))
+            {
+                throw Exception(filename, "is not a regular file; expected a readable SRDF file");
+            }
+            constexpr std::uintmax_t MAX_SRDF_BYTES = 256u << 20;
+            const std::uintmax_t bytes = std::filesystem::file_size(filename, error);
+            if (!error && bytes > MAX_SRDF_BYTES)
+            {
+                throw Exception(filename, std::to_string(bytes) + " bytes; expected an SRDF file of at most 256 MiB");
+            }
             std::ifstream in(filename);
             if (!in)
             {
@@ -220,6 +242,13 @@ namespace ompl_kef
                 }
                 return i;
             };
+            if (const tinyxml2::XMLElement *second = root->NextSiblingElement())
+            {
+                throw Exception(at(source, *second), std::string("a second root element <") + second->Name() +
+                                                         ">; expected one <robot>");
+            }
+            // MoveIt's order: links without default collisions, then the enabled pairs, then the disabled ones
+            // (a pair both enabled and disabled is disabled, wherever its entries stand).
             for (const auto *e = root->FirstChildElement("disable_default_collisions"); e;
                  e = e->NextSiblingElement("disable_default_collisions"))
             {
@@ -232,37 +261,36 @@ namespace ompl_kef
                     }
                 }
             }
-            for (const auto *e = root->FirstChildElement(); e; e = e->NextSiblingElement())
+            for (const char *element : {"enable_collisions", "disable_collisions"})
             {
-                const bool disable = std::strcmp(e->Name(), "disable_collisions") == 0;
-                if (!disable && std::strcmp(e->Name(), "enable_collisions") != 0)
+                const bool disable = std::strcmp(element, "disable_collisions") == 0;
+                for (const auto *e = root->FirstChildElement(element); e; e = e->NextSiblingElement(element))
                 {
-                    continue;
-                }
-                const int a = link(*e, "link1"), b = link(*e, "link2");
-                if (a < 0 || b < 0)
-                {
-                    continue;
-                }
-                if (a == b)
-                {
-                    throw Exception(at(source, *e), std::string("<") + e->Name() + ">: link1 and link2 are both '" +
-                                                        names_[static_cast<std::size_t>(a)] +
-                                                        "'; expected two different links");
-                }
-                if (!disable)
-                {
-                    set(a, b, Reason::CHECKED);
-                    continue;
-                }
-                const char *text = e->Attribute("reason");
-                const std::string r = lowercase(text ? text : "");
-                if (reason(a, b) != Reason::ADJACENT)
-                {
-                    set(a, b, r == "adjacent" ? Reason::ADJACENT
-                            : r == "never"    ? Reason::NEVER
-                            : r == "always"   ? Reason::ALWAYS
-                                              : Reason::USER);
+                    const int a = link(*e, "link1"), b = link(*e, "link2");
+                    if (a < 0 || b < 0)
+                    {
+                        continue;
+                    }
+                    if (a == b)
+                    {
+                        throw Exception(at(source, *e), std::string("<") + element + ">: link1 and link2 are both '" +
+                                                            names_[static_cast<std::size_t>(a)] +
+                                                            "'; expected two different links");
+                    }
+                    if (!disable)
+                    {
+                        set(a, b, Reason::CHECKED);
+                        continue;
+                    }
+                    const char *text = e->Attribute("reason");
+                    const std::string r = lowercase(text ? text : "");
+                    if (reason(a, b) != Reason::ADJACENT)
+                    {
+                        set(a, b, r == "adjacent" ? Reason::ADJACENT
+                                : r == "never"    ? Reason::NEVER
+                                : r == "always"   ? Reason::ALWAYS
+                                                  : Reason::USER);
+                    }
                 }
             }
         }

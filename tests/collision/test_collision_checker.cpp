@@ -263,6 +263,18 @@ TEST(AllowedCollisionMatrix, SrdfRoundTripAndMoveItMeanings)
     AllowedCollisionMatrix escaped(*arm);
     escaped.parseSrdf(written.str(), "w.srdf");
     EXPECT_EQ(escaped.reason(0, 2), AllowedCollisionMatrix::Reason::NEVER);
+    // MoveIt's order: a pair enabled and disabled is disabled, whichever entry comes first; one root only.
+    for (const std::string order : {"<enable_collisions link1='link1' link2='link3'/>"
+                                    "<disable_collisions link1='link3' link2='link1' reason='Never'/>",
+                                    "<disable_collisions link1='link3' link2='link1' reason='Never'/>"
+                                    "<enable_collisions link1='link1' link2='link3'/>"})
+    {
+        AllowedCollisionMatrix both(*arm);
+        both.parseSrdf("<robot>" + order + "</robot>", "o.srdf");
+        EXPECT_EQ(both.reason(0, 2), AllowedCollisionMatrix::Reason::NEVER) << order;
+    }
+    EXPECT_NE(srdfError("<robot/>\n<robot/>").find("r.srdf:2: a second root element <robot>"), std::string::npos)
+        << srdfError("<robot/>\n<robot/>");
     // A file that fails part-way changes nothing.
     AllowedCollisionMatrix untouched(*arm);
     EXPECT_THROW(untouched.parseSrdf("<robot><disable_collisions link1='link1' link2='link3'/>"

@@ -65,6 +65,10 @@ TEST(KefCollisionSetup, SrdfPaddingAndContactsAreCheckedAndNamed)
     }
     // --padding pads against obstacles: without a scene it would do nothing.
     expectUsageError({"plan", "--robot", "planar2", "--start", "0,0", "--goal", "1,1", "--padding", "0.1"}, "--scene");
+    expectUsageError({"bench", "collision", "--robot", "planar2", "--srdf", ""}, "--srdf: expected the path");
+    expectUsageError({"bench", "collision", "--robot", "planar2", "--srdf", "/dev/zero"}, "not a regular file");
+    expectUsageError({"refine", "--robot", "planar2", "--random-pairs", "2", "--padding", "0.1"}, "--padding");
+    expectUsageError({"acm", "--robot", "planar2", "--samples", "100", "--out", "/dev/full"}, "--out '/dev/full'");
     expectUsageError({"field", "--robot", "planar2", "--source", "0,0", "--srdf", bad}, "--srdf");
 }
 

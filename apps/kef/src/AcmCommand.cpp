@@ -4,6 +4,7 @@
 #include <ompl_kef/collision/CollisionLibrary.h>
 
 #include <iomanip>
+#include <limits>
 #include <iostream>
 #include <ostream>
 #include <unistd.h>
@@ -55,7 +56,7 @@ namespace kef
                 }
             };
             const kc::AllowedCollisionSamples found = kc::sampleAllowedCollisions(checker, sampling);
-            writeOutputFile("--out", args.value("out"),
+            writeOutputFile("out", args.value("out"),
                             [&](std::ostream &o) { found.matrix.writeSrdf(o, robot->name()); });
             const auto &names = robot->linkNames();
             // The fewest collisions of a pair that stays checked (0 < hits < samples); 0 when none does.
@@ -74,7 +75,8 @@ namespace kef
                     .add("samples", static_cast<unsigned long>(found.samples))
                     .add("sampled_pairs", static_cast<unsigned long>(found.counts.size()))
                     .add("disabled_pairs", static_cast<unsigned long>(found.matrix.disabledPairCount()))
-                    .add("rarest_checked_pair_collisions", static_cast<unsigned long>(rarest))
+                    .add("rarest_checked_pair_collisions",
+                         rarest > 0 ? static_cast<double>(rarest) : std::numeric_limits<double>::quiet_NaN())
                     .add("out", args.value("out"));
                 out << json.str() << "\n";
                 return EXIT_OK;
@@ -112,7 +114,8 @@ namespace kef
         c.options = robotOptionSpecs();
         c.options.insert(c.options.end(),
                          {
-                             {"srdf-in", "FILE", "start from this SRDF's pairs (kept as they are)"},
+                             {"srdf-in", "FILE",
+                              "start from this SRDF: the pairs it disables stay disabled, the others are sampled"},
                              {"self-padding", "METRES", "sample the links grown by this margin", false, "0"},
                              {"samples", "N", "random configurations, 100..100000000", false, "100000"},
                              {"seed", "N", "random seed", false, "1"},

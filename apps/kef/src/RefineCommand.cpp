@@ -68,6 +68,7 @@ namespace kef
                 throw UsageError(
                     "--random-pairs takes no --path, --scene, --out or --metric-only (it measures the metric only)");
             }
+            refuseCollisionOptions(args, "--random-pairs measures the metric only");
             const unsigned int pairs = integer(args, "random-pairs", 1, 100000);
             const unsigned int seed = integer(args, "seed", 0, 4294967295u);
             const double margin = args.number("margin");

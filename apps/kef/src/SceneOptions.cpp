@@ -46,6 +46,10 @@ namespace kef
         if (args.has("srdf"))
         {
             setup.srdf = args.value("srdf");
+            if (setup.srdf.empty())
+            {
+                throw UsageError("--srdf: expected the path of an SRDF file");
+            }
         }
         setup.margins.padding = paddingOption(args, "padding");
         setup.margins.selfPadding = paddingOption(args, "self-padding");

@@ -56,19 +56,21 @@ namespace ompl_kef
             void writeSrdf(std::ostream &out, const std::string &robotName) const;
 
             /** \brief Applies an SRDF file (see parseSrdf()). \throws ompl_kef::Exception as parseSrdf(), or when
-                the file cannot be read. */
+                the file cannot be read, is not a regular file, or is larger than 256 MiB. */
             void loadSrdf(const std::string &filename, bool skipUnknownLinks = false);
 
-            /** \brief Applies the collision entries of SRDF text, in MoveIt's meaning: first every
-                `<disable_default_collisions link=L/>` (L against every other link), then, in document order,
-                `<disable_collisions link1= link2= reason=/>` and `<enable_collisions link1= link2=/>`. Reasons
+            /** \brief Applies the collision entries of SRDF text, in MoveIt's order: first every
+                `<disable_default_collisions link=L/>` (L against every other link; MoveIt also lets L touch the
+                scene, which this matrix of link pairs does not cover), then every `<enable_collisions link1=
+                link2=/>`, then every `<disable_collisions link1= link2= reason=/>` (so a pair both enabled and
+                disabled is disabled, whatever the order of its entries). Reasons
                 "Adjacent", "Never" and "Always" (any case) keep their meaning, any other or none reads as USER.
                 Other SRDF elements (groups, end effectors, ...) are ignored. Adjacent pairs stay disabled unless an
                 `<enable_collisions>` names them. With \p skipUnknownLinks, entries naming links this robot lacks
                 are ignored (the matrix of the arm with its hand, read for the arm alone).
                 \throws ompl_kef::Exception "SOURCE:LINE", naming the element and attribute and what was expected:
-                malformed XML, a root other than `<robot>`, a missing attribute, a link the robot does not have, a
-                pair of one link; the matrix is then left as it was. */
+                malformed XML, a root other than `<robot>` or a second root, a missing attribute, a link the robot
+                does not have, a pair of one link; the matrix is then left as it was. */
             void parseSrdf(const std::string &text, const std::string &source, bool skipUnknownLinks = false);
 
             /** \brief The text of a reason in SRDF files ("Adjacent", "Never", "Always", "User", "Checked"). */
