@@ -11,7 +11,6 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -145,28 +144,8 @@ namespace ompl_kef
 
         void AllowedCollisionMatrix::loadSrdf(const std::string &filename, bool skipUnknownLinks)
         {
-            robots::refuseDirectory(filename, filename, "a readable SRDF file");
-            // A device (/dev/zero) would be read for ever: a regular file of a sane size only.
-            std::error_code error;
-            if (std::filesystem::exists(filename, error) && !std::filesystem::is_regular_file(filename, error))
-            {
-                throw Exception(filename, "is not a regular file; expected a readable SRDF file");
-            }
-            constexpr std::uintmax_t MAX_SRDF_BYTES = 256u << 20;
-            const std::uintmax_t bytes = std::filesystem::file_size(filename, error);
-            if (!error && bytes > MAX_SRDF_BYTES)
-            {
-                throw Exception(filename, std::to_string(bytes) + " bytes; expected an SRDF file of at most 256 MiB");
-            }
-            std::ifstream in(filename);
-            if (!in)
-            {
-                throw Exception(filename, std::string("cannot open SRDF file (") + std::strerror(errno) +
-                                              "); expected a readable SRDF file");
-            }
-            std::ostringstream text;
-            text << in.rdbuf();
-            parseSrdf(text.str(), filename, skipUnknownLinks);
+            constexpr std::size_t MAX_SRDF_BYTES = 256u << 20;
+            parseSrdf(robots::readTextFile(filename, "SRDF file", MAX_SRDF_BYTES), filename, skipUnknownLinks);
         }
 
         namespace

@@ -13,12 +13,12 @@
 #include <ompl_kef/collision/CollisionChecker.h>
 #include <ompl_kef/robots/KinematicTree.h>
 
-#include "FclGeometry.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+
+#include "FclGeometry.h"
 
 namespace ompl_kef
 {
@@ -330,7 +330,42 @@ namespace ompl_kef
             {
                 return (loA.array() <= hiB.array() + margin).all() && (loB.array() <= hiA.array() + margin).all();
             }
+
+            /** \brief A placed shape: its geometry, world pose and world box. */
+            struct Placed
+            {
+                const checker_detail::PlacedGeometry &geometry;
+                const Eigen::Isometry3d &pose;
+                const Eigen::Vector3d &lo, &hi;
+            };
+
+            /** \brief Whether the world boxes of two placed shapes come within \p margin: the first, cheapest test. */
+            inline bool boxesMeet(const Placed &a, const Placed &b, double margin)
+            {
+                return overlapWithin(a.lo, a.hi, b.lo, b.hi, margin);
+            }
+
+            /** \brief Whether two placed shapes whose boxes meet touch or come within \p margin: the cheaper tests
+                implied by contact first (oriented boxes, convex hulls), then FCL's. */
+            inline bool shapesTouch(const Queries &f, const Placed &a, const Placed &b, double margin)
+            {
+                return !obbsSeparated(a.pose, a.geometry, b.pose, b.geometry, margin) &&
+                       hullsMeet(f, a.geometry, a.pose, b.geometry, b.pose, margin) &&
+                       touches(f, a.geometry.geometry.get(), a.pose, b.geometry.geometry.get(), b.pose, margin);
+            }
         }  // namespace
+
+        void CollisionChecker::placeShapes(CollisionData::Impl &d, const Eigen::Ref<const Eigen::VectorXd> &q) const
+        {
+            const Impl &m = *impl_;
+            const auto &frames = robots::computeLinkFrames(*m.robot, *d.robotData, q);
+            for (std::size_t s = 0; s < m.linkShapes.size(); ++s)
+            {
+                const PlacedGeometry &g = m.linkShapes[s];
+                d.pose[s] = frames[static_cast<std::size_t>(g.link)] * g.origin;
+                worldBox(d.pose[s], g.localCentre, g.localHalf, d.lo[s], d.hi[s]);
+            }
+        }
 
         bool CollisionChecker::isColliding(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
                                            CollisionReport *report) const
@@ -364,27 +399,17 @@ namespace ompl_kef
             {
                 return false;
             }
-            const auto &frames = robots::computeLinkFrames(*m.robot, *d.robotData, q);
-            for (std::size_t s = 0; s < m.linkShapes.size(); ++s)
-            {
-                const PlacedGeometry &g = m.linkShapes[s];
-                const Eigen::Isometry3d world = frames[static_cast<std::size_t>(g.link)] * g.origin;
-                d.pose[s] = world;
-                worldBox(world, g.localCentre, g.localHalf, d.lo[s], d.hi[s]);
-            }
-            const double padding = m.options.padding, selfPadding = m.options.selfPadding;
+            placeShapes(d, q);
             const Queries queries{d.request, d.result, d.distanceRequest, d.distanceResult};
             for (std::size_t s = 0; s < m.linkShapes.size(); ++s)
             {
+                const Placed shape{m.linkShapes[s], d.pose[s], d.lo[s], d.hi[s]};
                 for (std::size_t o = 0; o < m.obstacles.size(); ++o)
                 {
-                    const PlacedGeometry &g = m.linkShapes[s], &h = m.obstacles[o];
-                    if (overlapWithin(d.lo[s], d.hi[s], m.obstacleLo[o], m.obstacleHi[o], padding) &&
-                        !m.contactIsAllowed(g.link, m.obstacleIndex[o]) &&
-                        !obbsSeparated(d.pose[s], g, h.origin, h, padding) &&
-                        hullsMeet(queries, g, d.pose[s], h, h.origin, padding) &&
-                        touches(queries, m.linkShapes[s].geometry.get(), d.pose[s], m.obstacles[o].geometry.get(),
-                                m.obstacles[o].origin, padding))
+                    const Placed obstacle{m.obstacles[o], m.obstacles[o].origin, m.obstacleLo[o], m.obstacleHi[o]};
+                    if (boxesMeet(shape, obstacle, m.options.padding) &&
+                        !m.contactIsAllowed(shape.geometry.link, m.obstacleIndex[o]) &&
+                        shapesTouch(queries, shape, obstacle, m.options.padding))
                     {
                         found.kind = CollisionReport::Kind::SCENE;
                         found.linkA = m.linkShapes[s].link;
@@ -396,11 +421,10 @@ namespace ompl_kef
             for (const auto &[a, b] : m.selfPairs)
             {
                 const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-                const PlacedGeometry &ga = m.linkShapes[ua], &gb = m.linkShapes[ub];
-                if (overlapWithin(d.lo[ua], d.hi[ua], d.lo[ub], d.hi[ub], selfPadding) &&
-                    !obbsSeparated(d.pose[ua], ga, d.pose[ub], gb, selfPadding) &&
-                    hullsMeet(queries, ga, d.pose[ua], gb, d.pose[ub], selfPadding) &&
-                    touches(queries, ga.geometry.get(), d.pose[ua], gb.geometry.get(), d.pose[ub], selfPadding))
+                const Placed first{m.linkShapes[ua], d.pose[ua], d.lo[ua], d.hi[ua]};
+                const Placed second{m.linkShapes[ub], d.pose[ub], d.lo[ub], d.hi[ub]};
+                if (boxesMeet(first, second, m.options.selfPadding) &&
+                    shapesTouch(queries, first, second, m.options.selfPadding))
                 {
                     found.kind = CollisionReport::Kind::SELF;
                     found.linkA = m.linkShapes[ua].link;
@@ -482,24 +506,17 @@ namespace ompl_kef
                 return;
             }
             const Queries queries{d.request, d.result, d.distanceRequest, d.distanceResult};
-            const auto &frames = robots::computeLinkFrames(*m.robot, *d.robotData, q);
-            for (std::size_t s = 0; s < m.linkShapes.size(); ++s)
-            {
-                const PlacedGeometry &g = m.linkShapes[s];
-                d.pose[s] = frames[static_cast<std::size_t>(g.link)] * g.origin;
-                worldBox(d.pose[s], g.localCentre, g.localHalf, d.lo[s], d.hi[s]);
-            }
+            placeShapes(d, q);
             for (const auto &[a, b] : m.selfPairs)
             {
                 const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
                 const std::pair<int, int> links(std::min(m.linkShapes[ua].link, m.linkShapes[ub].link),
                                                 std::max(m.linkShapes[ua].link, m.linkShapes[ub].link));
+                const Placed first{m.linkShapes[ua], d.pose[ua], d.lo[ua], d.hi[ua]};
+                const Placed second{m.linkShapes[ub], d.pose[ub], d.lo[ub], d.hi[ub]};
                 if (std::find(pairs.begin(), pairs.end(), links) == pairs.end() &&
-                    overlapWithin(d.lo[ua], d.hi[ua], d.lo[ub], d.hi[ub], m.options.selfPadding) &&
-                    hullsMeet(queries, m.linkShapes[ua], d.pose[ua], m.linkShapes[ub], d.pose[ub],
-                              m.options.selfPadding) &&
-                    touches(queries, m.linkShapes[ua].geometry.get(), d.pose[ua], m.linkShapes[ub].geometry.get(),
-                            d.pose[ub], m.options.selfPadding))
+                    boxesMeet(first, second, m.options.selfPadding) &&
+                    shapesTouch(queries, first, second, m.options.selfPadding))
                 {
                     pairs.push_back(links);
                 }

@@ -435,18 +435,11 @@ namespace ompl_kef
 
         Scene loadScene(const std::string &filename)
         {
-            robots::refuseDirectory(filename, filename, "a readable YAML scene file");
-            std::ifstream in(filename);
-            if (!in)
-            {
-                throw Exception(filename, std::string("cannot open scene file (") + std::strerror(errno) +
-                                              "); expected a readable YAML scene");
-            }
-            std::ostringstream text;
-            text << in.rdbuf();
+            constexpr std::size_t MAX_SCENE_BYTES = 256u << 20;
+            const std::string text = robots::readTextFile(filename, "YAML scene file", MAX_SCENE_BYTES);
             const auto slash = filename.find_last_of('/');
             const std::string base = slash == std::string::npos ? "." : filename.substr(0, slash);
-            return parseScene(text.str(), filename, slash == 0 ? "/" : base);
+            return parseScene(text, filename, slash == 0 ? "/" : base);
         }
 
         void checkSceneForRobot(const Scene &scene, const robots::RobotModel &robot)

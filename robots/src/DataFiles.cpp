@@ -3,8 +3,10 @@
 #include <dlfcn.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/DataFiles.h>
+#include <cerrno>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -77,6 +79,35 @@ namespace ompl_kef
             {
                 throw Exception(where, "is a directory; expected " + expected);
             }
+        }
+
+        std::string readTextFile(const std::string &path, const std::string &kind, std::size_t maxBytes)
+        {
+            refuseDirectory(path, path, "a readable " + kind);
+            std::error_code ec;
+            const auto type = std::filesystem::status(path, ec).type();
+            if (type == std::filesystem::file_type::character || type == std::filesystem::file_type::block)
+            {
+                throw Exception(path, "is not a regular file (a device); expected a readable " + kind);
+            }
+            std::ifstream in(path, std::ios::binary);
+            if (!in)
+            {
+                throw Exception(path, "cannot open " + kind + " (" + std::strerror(errno) + "); expected a readable " +
+                                          kind);
+            }
+            std::string text;
+            char buffer[65536];
+            while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0)
+            {
+                text.append(buffer, static_cast<std::size_t>(in.gcount()));
+                if (text.size() > maxBytes)
+                {
+                    throw Exception(path, "is longer than " + std::to_string(maxBytes) + " bytes; expected a " + kind +
+                                              " of at most that size");
+                }
+            }
+            return text;
         }
     }  // namespace robots
 }  // namespace ompl_kef

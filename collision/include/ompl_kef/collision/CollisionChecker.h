@@ -138,6 +138,9 @@ namespace ompl_kef
             /** \brief The state of \p data. \throws ompl_kef::Exception when another checker made it. */
             CollisionData::Impl &ownData(CollisionData &data) const;
 
+            /** \brief Places every link shape at \p q in \p data: world poses and world boxes. */
+            void placeShapes(CollisionData::Impl &data, const Eigen::Ref<const Eigen::VectorXd> &q) const;
+
             struct Impl;
             std::unique_ptr<Impl> impl_;
         };

@@ -3,6 +3,7 @@
 #ifndef OMPL_KEF_ROBOTS_DATA_FILES_H
 #define OMPL_KEF_ROBOTS_DATA_FILES_H
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,13 @@ namespace ompl_kef
             ompl_kef::Exception(where, "is a directory; expected " + expected) when \p path names a directory,
             which std::ifstream opens without an error and reads as empty (each reader then blamed the content). */
         void refuseDirectory(const std::string &path, const std::string &where, const std::string &expected);
+
+        /** \brief The whole text of the file \p path, for a reader of \p kind ("scene file", "SRDF file"). A pipe
+            (`<(command)`) is read like a file; a device (/dev/zero) is refused, and so is a text longer than
+            \p maxBytes (it would be read for ever or fill the memory).
+            \throws ompl_kef::Exception(path, ...) naming what is wrong: a directory, a device, a file that cannot
+            be opened (with the system's reason), a text longer than \p maxBytes. */
+        std::string readTextFile(const std::string &path, const std::string &kind, std::size_t maxBytes);
     }  // namespace robots
 }  // namespace ompl_kef
 
