@@ -104,15 +104,20 @@ namespace kef
                 {"scene", "FILE",
                  "YAML scene: nodes where the robot collides with its obstacles or itself (the planner's own "
                  "validity check) become forbidden"},
-                {"srdf", "FILE", collisionOptionSpecs()[0].help + "; with --scene"},
-                {"padding", "METRES", collisionOptionSpecs()[1].help + "; with --scene", false, "0"},
-                {"self-padding", "METRES", collisionOptionSpecs()[2].help + "; with --scene", false, "0"},
                 {"query", "FILE", "CSV of configurations at which to report U"},
                 {"geodesic", "Q", "backtrack the geodesic from this goal to the source"},
                 {"out", "FILE", "write the field: CSV q...,U,v...,forbidden per node, v = M^-1 grad U"},
                 {"path-out", "FILE", "write the geodesic as a path CSV (goal first, source last)"},
                 {"json", "", "print one JSON object {grid, nodes, solve_time_s, queries, geodesic, ...}"},
             });
+        // The collision set-up options go with --scene, right after it.
+        auto at =
+            std::find_if(c.options.begin(), c.options.end(), [](const OptionSpec &s) { return s.name == "scene"; });
+        for (OptionSpec s : collisionOptionSpecs())
+        {
+            s.help += "; with --scene";
+            at = c.options.insert(at + 1, s);
+        }
         c.run = [](const ParsedArgs &args, std::ostream &out)
         {
             using namespace ompl_kef;

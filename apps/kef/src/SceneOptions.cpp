@@ -6,6 +6,7 @@
 #include <ompl_kef/collision/CollisionLibrary.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/robots/RobotLibrary.h>
 #include <ompl_kef/util/PerThread.h>
 
 #include <cmath>
@@ -83,7 +84,8 @@ namespace kef
         }
         const ompl_kef::collision::CollisionSetup setup = collisionSetupFromArgs(args);
         const std::string spec = args.value("robot");
-        if (setup.srdf.empty() && ompl_kef::collision::shippedSrdfFile(spec).empty() && spec != "planar2")
+        const bool urdfRobot = !ompl_kef::robots::robotDescriptionFile(spec).empty();
+        if (setup.srdf.empty() && urdfRobot && ompl_kef::collision::shippedSrdfFile(spec).empty())
         {
             std::cerr << "kef: note: no SRDF given for robot '" << robot->name()
                       << "': only adjacent links are excluded from self-collision checking (make one with 'kef "
