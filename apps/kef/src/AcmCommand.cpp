@@ -2,12 +2,12 @@
 
 #include <ompl_kef/collision/AllowedCollisionSampling.h>
 #include <ompl_kef/collision/CollisionLibrary.h>
+#include <unistd.h>
 
 #include <iomanip>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <ostream>
-#include <unistd.h>
 
 #include "Command.h"
 #include "Json.h"
@@ -19,28 +19,32 @@ namespace kef
 {
     namespace
     {
-        const char *verdict(std::uint64_t hits, std::uint64_t samples)
+        /** What the sampled matrix made of a pair. */
+        const char *verdict(ompl_kef::collision::AllowedCollisionMatrix::Reason reason)
         {
-            return hits == 0 ? "never: disabled" : hits == samples ? "always: disabled" : "checked";
+            using Reason = ompl_kef::collision::AllowedCollisionMatrix::Reason;
+            return reason == Reason::NEVER    ? "never: disabled"
+                   : reason == Reason::ALWAYS ? "always: disabled"
+                                              : "checked";
         }
 
         int runAcm(const ParsedArgs &args, std::ostream &out)
         {
+            namespace kc = ompl_kef::collision;
+            // Every option is checked before the robot is loaded.
+            kc::AllowedCollisionSampling sampling;
+            sampling.samples = integerOption(args, "samples", 100, 100000000);
+            sampling.seed = integerOption(args, "seed", 0, 4294967295ull);
+            kc::CollisionOptions margins;
+            margins.selfPadding = paddingOption(args, "self-padding");
             const auto robot = loadRobotFromArgs(args);
             const std::string spec = args.value("robot");
-            namespace kc = ompl_kef::collision;
             auto start = std::make_shared<kc::AllowedCollisionMatrix>(*robot);
             if (args.has("srdf-in"))
             {
                 start->loadSrdf(args.value("srdf-in"));
             }
-            kc::CollisionOptions margins;
-            margins.selfPadding = paddingOption(args, "self-padding");
-            const kc::CollisionChecker checker(robot, kc::loadRobotGeometry(spec, *robot), kc::Scene{}, start,
-                                               margins);
-            kc::AllowedCollisionSampling sampling;
-            sampling.samples = integerOption(args, "samples", 100, 100000000);
-            sampling.seed = integerOption(args, "seed", 0, 4294967295ull);
+            const kc::CollisionChecker checker(robot, kc::loadRobotGeometry(spec, *robot), kc::Scene{}, start, margins);
             // One line rewritten in place on a terminal; a line each 10% into a log.
             const bool terminal = isatty(STDERR_FILENO) != 0;
             sampling.progress = [terminal](std::uint64_t done, std::uint64_t total)
@@ -86,7 +90,7 @@ namespace kef
                 out << std::left << std::setw(40)
                     << names[static_cast<std::size_t>(c.linkA)] + " - " + names[static_cast<std::size_t>(c.linkB)]
                     << std::right << std::setw(10) << c.collisions << " / " << found.samples << "  "
-                    << verdict(c.collisions, found.samples) << "\n";
+                    << verdict(found.matrix.reason(c.linkA, c.linkB)) << "\n";
             }
             out << found.counts.size() << " pairs sampled over " << found.samples << " configurations; "
                 << found.matrix.disabledPairCount() << " pairs disabled in all; ";
