@@ -23,6 +23,17 @@ namespace ompl_kef
         {
             constexpr double MAX_SCENE_NUMBER = 1e6;
 
+            /** \brief "SOURCE:LINE" of \p mark, or SOURCE where yaml-cpp knows no line. */
+            std::string lineOf(const std::string &source, const YAML::Mark &mark)
+            {
+                return mark.is_null() ? source : source + ":" + std::to_string(mark.line + 1);
+            }
+
+            std::string lineOf(const std::string &source, const YAML::Node &node)
+            {
+                return lineOf(source, node.Mark());
+            }
+
             /** \brief Refuses a mapping with a key twice (yaml-cpp keeps the first and drops the other silently). */
             void refuseDuplicateKeys(const YAML::Node &map, const std::string &source, const std::string &prefix)
             {
@@ -32,8 +43,7 @@ namespace ompl_kef
                     const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
                     if (!seen.insert(key).second)
                     {
-                        const YAML::Mark m = it->first.Mark();
-                        throw Exception(m.is_null() ? source : source + ":" + std::to_string(m.line + 1),
+                        throw Exception(lineOf(source, it->first),
                                         prefix + key + ": duplicate key; expected each key once");
                     }
                 }
@@ -72,7 +82,7 @@ namespace ompl_kef
             {
             public:
                 EntryReader(const YAML::Node &node, std::string source, std::string name)
-                  : node_(node), source_(std::move(source)), name_(std::move(name))
+                    : node_(node), source_(std::move(source)), name_(std::move(name))
                 {
                     if (!node_.IsMap())
                     {
@@ -83,10 +93,7 @@ namespace ompl_kef
 
                 [[noreturn]] void fail(const YAML::Node &at, const std::string &what, const std::string &message) const
                 {
-                    const YAML::Mark mark = at.Mark();
-                    const std::string where =
-                        mark.is_null() ? source_ : source_ + ":" + std::to_string(mark.line + 1);
-                    throw Exception(where, what + ": " + message);
+                    throw Exception(lineOf(source_, at), what + ": " + message);
                 }
 
                 /** \brief Rejects keys outside \p allowed, naming the first unknown one. */
@@ -137,9 +144,10 @@ namespace ompl_kef
                     const std::string what = name_ + "." + key;
                     if (!v.IsSequence() || v.size() == 0 || (size != 0 && v.size() != size))
                     {
-                        fail(v, what, size ? "expected a list of " + std::to_string(size) + " numbers" +
-                                                 (v.IsSequence() ? ", got " + std::to_string(v.size()) : "")
-                                           : "expected a non-empty list of numbers");
+                        fail(v, what,
+                             size ? "expected a list of " + std::to_string(size) + " numbers" +
+                                        (v.IsSequence() ? ", got " + std::to_string(v.size()) : "")
+                                  : "expected a non-empty list of numbers");
                     }
                     Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
                     for (std::size_t i = 0; i < v.size(); ++i)
@@ -255,9 +263,8 @@ namespace ompl_kef
                     e.allowOnly({"type", "file", "scale", "position", "rpy", "name", "touch_links"});
                     o.type = WorkspaceObstacle::Type::MESH;
                     const std::string file = e.string("file");
-                    o.meshFile = (!file.empty() && file[0] == '/') || baseDirectory.empty()
-                                     ? file
-                                     : baseDirectory + "/" + file;
+                    o.meshFile =
+                        (!file.empty() && file[0] == '/') || baseDirectory.empty() ? file : baseDirectory + "/" + file;
                     o.scale = e.optionalVector3("scale", Eigen::Vector3d::Ones(), true);
                     if (!std::ifstream(o.meshFile))
                     {
@@ -319,11 +326,6 @@ namespace ompl_kef
                 }
             }
 
-            std::string lineOf(const std::string &source, const YAML::Node &n)
-            {
-                return n.Mark().is_null() ? source : source + ":" + std::to_string(n.Mark().line + 1);
-            }
-
             /** \brief `allowed_contacts: [[link, obstacle], ...]`. */
             std::vector<AllowedContact> readAllowedContacts(const YAML::Node &list, const std::string &source)
             {
@@ -335,8 +337,8 @@ namespace ompl_kef
                     if (!e.IsSequence() || e.size() != 2 || !e[0].IsScalar() || !e[1].IsScalar() ||
                         e[0].Scalar().empty() || e[1].Scalar().empty())
                     {
-                        throw Exception(where, "allowed_contacts[" + std::to_string(i) +
-                                                   "]: expected [link_name, obstacle_name]");
+                        throw Exception(
+                            where, "allowed_contacts[" + std::to_string(i) + "]: expected [link_name, obstacle_name]");
                     }
                     out.push_back(AllowedContact{e[0].Scalar(), e[1].Scalar(),
                                                  where + ": allowed_contacts[" + std::to_string(i) + "]"});
@@ -365,7 +367,7 @@ namespace ompl_kef
                 if (list && !list.IsNull() && !list.IsSequence())
                 {
                     const YAML::Mark m = list.Mark();
-                    throw Exception(source + ":" + std::to_string(m.line + 1), key + ": expected a list");
+                    throw Exception(lineOf(source, m), key + ": expected a list");
                 }
                 return list;
             }
@@ -384,7 +386,7 @@ namespace ompl_kef
             }
             catch (const YAML::Exception &e)
             {
-                const std::string where = e.mark.is_null() ? source : source + ":" + std::to_string(e.mark.line + 1);
+                const std::string where = lineOf(source, e.mark);
                 throw Exception(where, "invalid YAML (" + e.msg + "); expected a scene mapping");
             }
             Scene scene;
@@ -411,9 +413,10 @@ namespace ompl_kef
                 const std::string key = it->first.Scalar();
                 if (key != "obstacles" && key != "cspace_obstacles" && key != "allowed_contacts")
                 {
-                    throw Exception(source + ":" + std::to_string(it->first.Mark().line + 1),
-                                    key + ": unknown key; expected 'obstacles', 'allowed_contacts' or "
-                                          "'cspace_obstacles'");
+                    throw Exception(lineOf(source, it->first),
+                                    key +
+                                        ": unknown key; expected 'obstacles', 'allowed_contacts' or "
+                                        "'cspace_obstacles'");
                 }
             }
             const YAML::Node obstacles = sequenceOrEmpty(root, "obstacles", source);
