@@ -17,12 +17,15 @@ add_library(ompl_kef_core
     src/field/Geodesic.cpp
     src/field/Stencil.cpp
     src/neural/DenseKernels.cpp
+    src/neural/DistanceAnchors.cpp
     src/neural/EikonalNetwork.cpp
+    src/neural/EikonalLosses.cpp
     src/neural/EikonalTrainer.cpp
     src/neural/GradientFlowGeodesic.cpp
     src/neural/NeuralEnergyField.cpp
     src/neural/NeuralModelFile.cpp
     src/neural/RiemannianMala.cpp
+    src/neural/TrainingOptimiser.cpp
 )
 add_library(ompl_kef::core ALIAS ompl_kef_core)
 set_target_properties(ompl_kef_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ompl_kef_core)
@@ -31,7 +34,7 @@ target_include_directories(ompl_kef_core PUBLIC
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_kef_core PUBLIC ompl_kef_robots ompl::ompl Threads::Threads)
 target_compile_options(ompl_kef_core PRIVATE ${OMPL_KEF_WARNINGS})
-# The eikonal training (src/neural/EikonalTrainer.cpp) spreads a batch over the cores with OpenMP.
+# The eikonal training (src/neural/EikonalTrainer.cpp, EikonalLosses.cpp, DistanceAnchors.cpp) spreads a batch over the cores with OpenMP.
 target_link_libraries(ompl_kef_core PRIVATE OpenMP::OpenMP_CXX)
 # Threads are ours (one training batch chunk per thread); Eigen must not start its own inside matrix products.
 target_compile_definitions(ompl_kef_core PRIVATE EIGEN_DONT_PARALLELIZE)
