@@ -19,9 +19,8 @@ set_target_properties(ompl_kef_collision PROPERTIES EXPORT_NAME collision OUTPUT
 target_include_directories(ompl_kef_collision PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ompl_kef_collision PUBLIC ompl_kef_robots ompl::ompl PRIVATE yaml-cpp tinyxml2::tinyxml2 fcl assimp::assimp urdfdom::urdfdom_model)
-# The URDF geometry loader parses through the robot library's internal urdfdom reader (robots/src/UrdfDomParser.h).
-target_include_directories(ompl_kef_collision PRIVATE ${PROJECT_SOURCE_DIR}/robots/src)
+target_link_libraries(ompl_kef_collision PUBLIC ompl_kef_robots ompl::ompl PRIVATE yaml-cpp tinyxml2::tinyxml2 fcl assimp::assimp)
+# The URDF geometry loader builds shapes from the robot library's public RobotDescription (its <collision> elements).
 target_compile_options(ompl_kef_collision PRIVATE ${OMPL_KEF_WARNINGS})
 
 install(TARGETS ompl_kef_collision EXPORT ompl_kefTargets

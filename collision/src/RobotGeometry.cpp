@@ -3,14 +3,13 @@
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/RobotGeometry.h>
 #include <ompl_kef/robots/PlanarArm.h>
-#include <urdf_parser/urdf_parser.h>
+#include <ompl_kef/robots/RobotDescription.h>
+#include <ompl_kef/robots/UrdfParser.h>
 
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
-
-#include "UrdfDomParser.h"
 
 namespace ompl_kef
 {
@@ -94,114 +93,114 @@ namespace ompl_kef
                 {
                     tried += (tried.empty() ? "" : ", ") + c;
                 }
-                throw Exception(where, "mesh '" + reference + "' not found (tried: " + tried +
-                                           "); expected a readable mesh file");
+                throw Exception(
+                    where, "mesh '" + reference + "' not found (tried: " + tried + "); expected a readable mesh file");
+            }
+
+            /** \brief Meshes already loaded, by file and scale: each is loaded once. */
+            using MeshCache = std::map<std::string, std::shared_ptr<const TriangleMesh>>;
+
+            /** \brief \p value when it is finite and > 0, else throws naming \p where and \p field. */
+            double positive(double value, const std::string &field, const std::string &where)
+            {
+                if (!std::isfinite(value) || value <= 0.0)
+                {
+                    std::ostringstream msg;
+                    msg << field << " = " << value << "; expected a finite value > 0";
+                    throw Exception(where, msg.str());
+                }
+                return value;
+            }
+
+            /** \brief The mesh of \p collision into \p shape: its file resolved, its triangles loaded (or taken from
+                \p meshes). */
+            void loadMeshShape(const robots::CollisionDescription &collision, const std::string &urdfFile,
+                               const std::vector<std::string> &packagePath, const std::string &where, MeshCache &meshes,
+                               Shape &shape)
+            {
+                shape.type = Shape::Type::MESH;
+                shape.meshFile = resolveMesh(collision.meshFilename, urdfFile, packagePath, where);
+                const Eigen::Vector3d &scale = collision.meshScale;
+                std::ostringstream key;
+                key << shape.meshFile << "|" << scale.transpose();
+                auto it = meshes.find(key.str());
+                if (it == meshes.end())
+                {
+                    try
+                    {
+                        it = meshes.emplace(key.str(), loadTriangleMesh(shape.meshFile, scale)).first;
+                    }
+                    catch (const Exception &e)
+                    {
+                        throw Exception(where, e.what());
+                    }
+                }
+                shape.mesh = it->second;
+            }
+
+            /** \brief The shape of one collision element of the description read from \p urdfFile. */
+            Shape makeShape(const robots::CollisionDescription &collision, const std::string &urdfFile,
+                            const std::vector<std::string> &packagePath, const std::string &where, MeshCache &meshes)
+            {
+                Shape shape;
+                shape.origin.linear() = collision.rotation;
+                shape.origin.translation() = collision.translation;
+                switch (collision.type)
+                {
+                    case robots::CollisionDescription::Type::BOX:
+                        shape.type = Shape::Type::BOX;
+                        shape.size = Eigen::Vector3d(positive(collision.size.x(), "box size x", where),
+                                                     positive(collision.size.y(), "box size y", where),
+                                                     positive(collision.size.z(), "box size z", where));
+                        break;
+                    case robots::CollisionDescription::Type::SPHERE:
+                        shape.type = Shape::Type::SPHERE;
+                        shape.radius = positive(collision.radius, "sphere radius", where);
+                        break;
+                    case robots::CollisionDescription::Type::CYLINDER:
+                        shape.type = Shape::Type::CYLINDER;
+                        shape.radius = positive(collision.radius, "cylinder radius", where);
+                        shape.length = positive(collision.length, "cylinder length", where);
+                        break;
+                    case robots::CollisionDescription::Type::MESH:
+                        loadMeshShape(collision, urdfFile, packagePath, where, meshes, shape);
+                        break;
+                }
+                return shape;
             }
         }  // namespace
 
-        RobotGeometry loadUrdfGeometry(const std::string &urdfFile, const robots::RobotModel &model,
+        RobotGeometry loadUrdfGeometry(const robots::RobotDescription &description, const robots::RobotModel &model,
                                        const std::vector<std::string> &packagePath)
         {
-            std::ifstream in(urdfFile);
-            if (!in)
-            {
-                throw Exception(urdfFile, "cannot read URDF file; expected a readable URDF");
-            }
-            std::ostringstream xml;
-            xml << in.rdbuf();
-            // urdfdom's errors are refused, also those it goes on after (a collision geometry with a number it
-            // cannot read is dropped from the model, and the link would collide with nothing).
-            const std::unique_ptr<robots::detail::ParsedUrdf> parsed =
-                robots::detail::parseUrdfDom(xml.str(), urdfFile);
-            const urdf::ModelInterface &urdfModel = **parsed;
             RobotGeometry geometry;
-            std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes;  // each file loaded once
-            std::vector<urdf::LinkSharedPtr> links;
-            urdfModel.getLinks(links);
-            for (const urdf::LinkSharedPtr &link : links)
+            MeshCache meshes;
+            for (const robots::LinkDescription &link : description.links)
             {
-                const int index = model.findLink(link->name);
+                const int index = model.findLink(link.name);
                 if (index < 0)
                 {
                     continue;
                 }
-                for (std::size_t c = 0; c < link->collision_array.size(); ++c)
+                for (std::size_t c = 0; c < link.collisions.size(); ++c)
                 {
-                    const urdf::CollisionSharedPtr &collision = link->collision_array[c];
                     const std::string where =
-                        urdfFile + ": link '" + link->name + "' <collision> " + std::to_string(c + 1);
-                    if (!collision || !collision->geometry)
-                    {
-                        throw Exception(where, "has no <geometry>; expected box, sphere, cylinder or mesh");
-                    }
-                    Shape shape;
-                    const urdf::Pose &pose = collision->origin;
-                    double qx, qy, qz, qw;
-                    pose.rotation.getQuaternion(qx, qy, qz, qw);
-                    shape.origin.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
-                    shape.origin.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-                    auto positive = [&](double value, const std::string &field) {
-                        if (!std::isfinite(value) || value <= 0.0)
-                        {
-                            std::ostringstream msg;
-                            msg << field << " = " << value << "; expected a finite value > 0";
-                            throw Exception(where, msg.str());
-                        }
-                        return value;
-                    };
-                    switch (collision->geometry->type)
-                    {
-                        case urdf::Geometry::BOX:
-                        {
-                            const auto &b = static_cast<const urdf::Box &>(*collision->geometry);
-                            shape.type = Shape::Type::BOX;
-                            shape.size = Eigen::Vector3d(positive(b.dim.x, "box size x"), positive(b.dim.y, "box size y"),
-                                                         positive(b.dim.z, "box size z"));
-                            break;
-                        }
-                        case urdf::Geometry::SPHERE:
-                        {
-                            shape.type = Shape::Type::SPHERE;
-                            shape.radius = positive(static_cast<const urdf::Sphere &>(*collision->geometry).radius,
-                                                    "sphere radius");
-                            break;
-                        }
-                        case urdf::Geometry::CYLINDER:
-                        {
-                            const auto &cy = static_cast<const urdf::Cylinder &>(*collision->geometry);
-                            shape.type = Shape::Type::CYLINDER;
-                            shape.radius = positive(cy.radius, "cylinder radius");
-                            shape.length = positive(cy.length, "cylinder length");
-                            break;
-                        }
-                        case urdf::Geometry::MESH:
-                        {
-                            const auto &m = static_cast<const urdf::Mesh &>(*collision->geometry);
-                            shape.type = Shape::Type::MESH;
-                            shape.meshFile = resolveMesh(m.filename, urdfFile, packagePath, where);
-                            const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
-                            std::ostringstream key;
-                            key << shape.meshFile << "|" << scale.transpose();
-                            auto it = meshes.find(key.str());
-                            if (it == meshes.end())
-                            {
-                                try
-                                {
-                                    it = meshes.emplace(key.str(), loadTriangleMesh(shape.meshFile, scale)).first;
-                                }
-                                catch (const Exception &e)
-                                {
-                                    throw Exception(where, e.what());
-                                }
-                            }
-                            shape.mesh = it->second;
-                            break;
-                        }
-                    }
-                    geometry.shapes.push_back({index, shape});
+                        description.source + ": link '" + link.name + "' <collision> " + std::to_string(c + 1);
+                    geometry.shapes.push_back(
+                        {index, makeShape(link.collisions[c], description.source, packagePath, where, meshes)});
                 }
             }
             return geometry;
+        }
+
+        RobotGeometry loadUrdfGeometry(const std::string &urdfFile, const robots::RobotModel &model,
+                                       const std::vector<std::string> &packagePath)
+        {
+            if (!readable(urdfFile))
+            {
+                throw Exception(urdfFile, "cannot read URDF file; expected a readable URDF");
+            }
+            return loadUrdfGeometry(robots::parseUrdfFile(urdfFile), model, packagePath);
         }
     }  // namespace collision
 }  // namespace ompl_kef

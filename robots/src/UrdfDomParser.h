@@ -15,8 +15,8 @@ namespace ompl_kef
         namespace detail
         {
             /** \brief A urdfdom model that releases its links' shared_ptr cycles when it dies (urdfdom accepts a
-                joint whose parent and child are the same link; found by fuzzing). Internal to ompl_kef: the
-                robot parser and the collision library's geometry loader read URDF through it. */
+                joint whose parent and child are the same link; found by fuzzing). Private to the robot
+                library's URDF parser. */
             class ParsedUrdf
             {
             public:

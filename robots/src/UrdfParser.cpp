@@ -62,14 +62,68 @@ namespace ompl_kef
                 return s.str();
             }
 
-            LinkDescription convertLink(const urdf::Link &link, const std::string &source)
+            /** \brief The geometry of one `<collision>` element; \p where names it in error messages. */
+            void convertGeometry(const urdf::Geometry &geometry, CollisionDescription &out, const std::string &where)
             {
-                LinkDescription out;
-                out.name = link.name;
-                if (!link.inertial)
+                switch (geometry.type)
                 {
-                    return out;  // no <inertial>: zero mass, zero inertia
+                    case urdf::Geometry::BOX:
+                    {
+                        const auto &b = static_cast<const urdf::Box &>(geometry);
+                        out.type = CollisionDescription::Type::BOX;
+                        out.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+                        return;
+                    }
+                    case urdf::Geometry::SPHERE:
+                        out.type = CollisionDescription::Type::SPHERE;
+                        out.radius = static_cast<const urdf::Sphere &>(geometry).radius;
+                        return;
+                    case urdf::Geometry::CYLINDER:
+                    {
+                        const auto &c = static_cast<const urdf::Cylinder &>(geometry);
+                        out.type = CollisionDescription::Type::CYLINDER;
+                        out.radius = c.radius;
+                        out.length = c.length;
+                        return;
+                    }
+                    case urdf::Geometry::MESH:
+                    {
+                        const auto &m = static_cast<const urdf::Mesh &>(geometry);
+                        out.type = CollisionDescription::Type::MESH;
+                        out.meshFilename = m.filename;
+                        out.meshScale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
+                        return;
+                    }
                 }
+                throw Exception(where, "has unsupported geometry; expected box, sphere, cylinder or mesh");
+            }
+
+            /** \brief The `<collision>` elements of \p link, in their order. */
+            std::vector<CollisionDescription> convertCollisions(const urdf::Link &link, const std::string &source)
+            {
+                std::vector<CollisionDescription> out;
+                for (std::size_t c = 0; c < link.collision_array.size(); ++c)
+                {
+                    const urdf::CollisionSharedPtr &collision = link.collision_array[c];
+                    const std::string where =
+                        source + ": link '" + link.name + "' <collision> " + std::to_string(c + 1);
+                    if (!collision || !collision->geometry)
+                    {
+                        throw Exception(where, "has no <geometry>; expected box, sphere, cylinder or mesh");
+                    }
+                    CollisionDescription element;
+                    element.name = collision->name;
+                    element.rotation = toEigen(collision->origin.rotation);
+                    element.translation = toEigen(collision->origin.position);
+                    convertGeometry(*collision->geometry, element, where);
+                    out.push_back(element);
+                }
+                return out;
+            }
+
+            /** \brief Mass, centre of mass and inertia of \p link into \p out (validated). */
+            void convertInertial(const urdf::Link &link, const std::string &source, LinkDescription &out)
+            {
                 const urdf::Inertial &in = *link.inertial;
                 const std::string where = source + ": <link name=\"" + link.name + "\"> <inertial>";
                 if (!std::isfinite(in.mass) || in.mass < 0.0)
@@ -97,48 +151,55 @@ namespace ompl_kef
                 out.mass = in.mass;
                 out.com = com;
                 out.inertia = rotation * inertia * rotation.transpose();
+            }
+
+            LinkDescription convertLink(const urdf::Link &link, const std::string &source)
+            {
+                LinkDescription out;
+                out.name = link.name;
+                if (link.inertial)
+                {
+                    convertInertial(link, source, out);  // no <inertial>: zero mass, zero inertia
+                }
+                out.collisions = convertCollisions(link, source);
                 return out;
             }
 
-            JointDescription convertJoint(const urdf::Joint &joint, const std::map<std::string, int> &linkIndex,
-                                          const std::string &source)
+            JointType convertJointType(const urdf::Joint &joint, const std::string &where)
             {
-                JointDescription out;
-                out.name = joint.name;
-                const std::string where = source + ": <joint name=\"" + joint.name + "\">";
                 switch (joint.type)
                 {
                     case urdf::Joint::FIXED:
-                        out.type = JointType::FIXED;
-                        break;
+                        return JointType::FIXED;
                     case urdf::Joint::REVOLUTE:
-                        out.type = JointType::REVOLUTE;
-                        break;
+                        return JointType::REVOLUTE;
                     case urdf::Joint::CONTINUOUS:
-                        out.type = JointType::CONTINUOUS;
-                        break;
+                        return JointType::CONTINUOUS;
                     case urdf::Joint::PRISMATIC:
-                        out.type = JointType::PRISMATIC;
-                        break;
+                        return JointType::PRISMATIC;
                     default:
                         throw Exception(where,
                                         "unsupported joint type; expected fixed, revolute, continuous or "
                                         "prismatic");
                 }
-                auto parent = linkIndex.find(joint.parent_link_name);
-                if (parent == linkIndex.end())
+            }
+
+            /** \brief Index of the link \p name that the joint's \p element (parent or child) names. */
+            int linkIndexOf(const std::string &name, const std::map<std::string, int> &linkIndex,
+                            const std::string &element, const std::string &where)
+            {
+                auto it = linkIndex.find(name);
+                if (it == linkIndex.end())
                 {
-                    throw Exception(where, "<parent link=\"" + joint.parent_link_name +
-                                               "\"> names no link; expected an existing link");
+                    throw Exception(where,
+                                    "<" + element + " link=\"" + name + "\"> names no link; expected an existing link");
                 }
-                auto child = linkIndex.find(joint.child_link_name);
-                if (child == linkIndex.end())
-                {
-                    throw Exception(where, "<child link=\"" + joint.child_link_name +
-                                               "\"> names no link; expected an existing link");
-                }
-                out.parent = parent->second;
-                out.child = child->second;
+                return it->second;
+            }
+
+            /** \brief Origin and, for a moving joint, axis of \p joint into \p out (validated). */
+            void convertPlacement(const urdf::Joint &joint, const std::string &where, JointDescription &out)
+            {
                 out.rotation = toEigen(joint.parent_to_joint_origin_transform.rotation);
                 out.translation = toEigen(joint.parent_to_joint_origin_transform.position);
                 if (!out.translation.allFinite() || !out.rotation.allFinite())
@@ -154,32 +215,56 @@ namespace ompl_kef
                     }
                     out.axis = axis.normalized();
                 }
+            }
+
+            /** \brief Limits of a revolute or prismatic \p joint into \p out (validated). */
+            void convertLimits(const urdf::Joint &joint, const std::string &where, JointDescription &out)
+            {
+                if (!joint.limits)
+                {
+                    throw Exception(where,
+                                    "has no <limit>; expected lower and upper limits for a revolute or "
+                                    "prismatic joint");
+                }
+                out.lower = joint.limits->lower;
+                out.upper = joint.limits->upper;
+                if (!std::isfinite(out.lower) || !std::isfinite(out.upper) || out.lower > out.upper)
+                {
+                    throw Exception(where, "<limit lower=\"" + formatNumber(out.lower) + "\" upper=\"" +
+                                               formatNumber(out.upper) +
+                                               "\">; expected finite limits with lower <= upper");
+                }
+            }
+
+            /** \brief The mimic relation of \p joint into \p out (validated). */
+            void convertMimic(const urdf::JointMimic &mimic, const std::string &where, JointDescription &out)
+            {
+                out.mimicJoint = mimic.joint_name;
+                out.mimicMultiplier = mimic.multiplier;
+                out.mimicOffset = mimic.offset;
+                if (!std::isfinite(out.mimicMultiplier) || !std::isfinite(out.mimicOffset))
+                {
+                    throw Exception(where, "<mimic> multiplier or offset is not finite; expected finite numbers");
+                }
+            }
+
+            JointDescription convertJoint(const urdf::Joint &joint, const std::map<std::string, int> &linkIndex,
+                                          const std::string &source)
+            {
+                JointDescription out;
+                out.name = joint.name;
+                const std::string where = source + ": <joint name=\"" + joint.name + "\">";
+                out.type = convertJointType(joint, where);
+                out.parent = linkIndexOf(joint.parent_link_name, linkIndex, "parent", where);
+                out.child = linkIndexOf(joint.child_link_name, linkIndex, "child", where);
+                convertPlacement(joint, where, out);
                 if (out.type == JointType::REVOLUTE || out.type == JointType::PRISMATIC)
                 {
-                    if (!joint.limits)
-                    {
-                        throw Exception(where,
-                                        "has no <limit>; expected lower and upper limits for a revolute or "
-                                        "prismatic joint");
-                    }
-                    out.lower = joint.limits->lower;
-                    out.upper = joint.limits->upper;
-                    if (!std::isfinite(out.lower) || !std::isfinite(out.upper) || out.lower > out.upper)
-                    {
-                        throw Exception(where, "<limit lower=\"" + formatNumber(out.lower) + "\" upper=\"" +
-                                                   formatNumber(out.upper) +
-                                                   "\">; expected finite limits with lower <= upper");
-                    }
+                    convertLimits(joint, where, out);
                 }
                 if (joint.mimic)
                 {
-                    out.mimicJoint = joint.mimic->joint_name;
-                    out.mimicMultiplier = joint.mimic->multiplier;
-                    out.mimicOffset = joint.mimic->offset;
-                    if (!std::isfinite(out.mimicMultiplier) || !std::isfinite(out.mimicOffset))
-                    {
-                        throw Exception(where, "<mimic> multiplier or offset is not finite; expected finite numbers");
-                    }
+                    convertMimic(*joint.mimic, where, out);
                 }
                 return out;
             }

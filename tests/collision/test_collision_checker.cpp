@@ -11,6 +11,7 @@
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/robots/KinematicTree.h>
 #include <ompl_kef/robots/PlanarArm.h>
+#include <ompl_kef/robots/RobotLibrary.h>
 #include <ompl_kef/robots/UrdfParser.h>
 
 #include <cmath>
@@ -108,9 +109,9 @@ TEST(CollisionChecker, DataOfAnotherCheckerIsRefused)
 
 TEST(CollisionChecker, SelfCollisionOfNonAdjacentLinksOnly)
 {
-    const auto arm = std::make_shared<PlanarArm>(
-        "planar3", std::vector<PlanarLink>(3, PlanarLink{1.0, 1.0, 1.0, 0.0}), Eigen::VectorXd::Constant(3, -M_PI),
-        Eigen::VectorXd::Constant(3, M_PI));
+    const auto arm =
+        std::make_shared<PlanarArm>("planar3", std::vector<PlanarLink>(3, PlanarLink{1.0, 1.0, 1.0, 0.0}),
+                                    Eigen::VectorXd::Constant(3, -M_PI), Eigen::VectorXd::Constant(3, M_PI));
     const CollisionChecker checker(arm, planarArmGeometry(*arm), Scene{});
     auto data = checker.createData();
     EXPECT_FALSE(checker.isColliding(*data, Eigen::Vector3d(0.0, 0.0, 0.0)));
@@ -169,8 +170,7 @@ TEST(CollisionChecker, JointReachOfPrismaticAndMimicJoints)
 TEST(CollisionValidity, OmplAdaptersFindAThinObstacleBetweenValidEnds)
 {
     const auto si = planar2Space();
-    const auto checker =
-        planar2Checker("obstacles:\n  - {type: box, size: [0.02, 0.02, 1], position: [3.9, 0, 0]}\n");
+    const auto checker = planar2Checker("obstacles:\n  - {type: box, size: [0.02, 0.02, 1], position: [3.9, 0, 0]}\n");
     auto validity = std::make_shared<CollisionValidityChecker>(si, checker);
     si->setStateValidityChecker(validity);
     auto motion = std::make_shared<CollisionMotionValidator>(si, validity, 0.01);
@@ -189,7 +189,8 @@ TEST(CollisionValidity, OmplAdaptersFindAThinObstacleBetweenValidEnds)
     EXPECT_FALSE(si->checkMotion(a.get(), b.get(), last));
     // The tip (4.05 m out) meets the box (half width 0.01 + 0.05 capsule radius) near q1 = -0.06/3.9.
     EXPECT_NEAR(last.second, 0.5 - 0.06 / 3.9, 0.02);
-    EXPECT_TRUE(validity->isValid(Eigen::Map<const Eigen::Vector2d>(last.first->as<ompl::base::RealVectorStateSpace::StateType>()->values)));
+    EXPECT_TRUE(validity->isValid(
+        Eigen::Map<const Eigen::Vector2d>(last.first->as<ompl::base::RealVectorStateSpace::StateType>()->values)));
     si->freeState(last.first);
     // Both answers are counted, as OMPL's DiscreteMotionValidator counts them (the benchmark's valid fraction).
     EXPECT_TRUE(si->checkMotion(a.get(), a.get()));
@@ -246,11 +247,12 @@ TEST(AllowedCollisionMatrix, SrdfRoundTripAndMoveItMeanings)
     // MoveIt's elements: disable_default_collisions first, then disable / enable in order; other elements and
     // unknown reasons are accepted (a reason MoveIt does not define reads as USER).
     AllowedCollisionMatrix m(*arm);
-    m.parseSrdf("<robot name='planar3'><group name='arm'/>"
-                "<enable_collisions link1='link3' link2='link1'/>"
-                "<disable_default_collisions link='link1'/>"
-                "<disable_collisions link1='link3' link2='link2' reason='Default'/></robot>",
-                "r.srdf");
+    m.parseSrdf(
+        "<robot name='planar3'><group name='arm'/>"
+        "<enable_collisions link1='link3' link2='link1'/>"
+        "<disable_default_collisions link='link1'/>"
+        "<disable_collisions link1='link3' link2='link2' reason='Default'/></robot>",
+        "r.srdf");
     EXPECT_TRUE(m.isChecked(0, 2));  // enabled after link1's default disable
     EXPECT_EQ(m.reason(0, 1), AllowedCollisionMatrix::Reason::ADJACENT);
     EXPECT_EQ(m.reason(1, 2), AllowedCollisionMatrix::Reason::ADJACENT);  // adjacent stays adjacent
@@ -339,8 +341,7 @@ TEST(CollisionChecker, PaddingGrowsTheLinksAgainstObstaclesAndBetweenLinks)
     const auto arm3 = planar3();
     const double fold = M_PI - std::asin(0.1);
     const Eigen::Vector3d folded(0.0, fold, -fold);
-    for (const auto &[selfPadding, collides] :
-         {std::pair<double, bool>{0.0, false}, {0.03, false}, {0.05, true}})
+    for (const auto &[selfPadding, collides] : {std::pair<double, bool>{0.0, false}, {0.03, false}, {0.05, true}})
     {
         CollisionOptions options;
         options.selfPadding = selfPadding;
@@ -365,9 +366,10 @@ TEST(CollisionChecker, PaddingGrowsTheLinksAgainstObstaclesAndBetweenLinks)
 TEST(CollisionChecker, AllowedContactsSkipNamedPairsOnly)
 {
     const auto arm = PlanarArm::paper2Link();
-    const std::string obstacles = "obstacles:\n"
-                                  "  - {name: fixture, type: sphere, radius: 0.2, position: [1.0, 0, 0]}\n"
-                                  "  - {name: post, type: sphere, radius: 0.2, position: [3.0, 0, 0]}\n";
+    const std::string obstacles =
+        "obstacles:\n"
+        "  - {name: fixture, type: sphere, radius: 0.2, position: [1.0, 0, 0]}\n"
+        "  - {name: post, type: sphere, radius: 0.2, position: [3.0, 0, 0]}\n";
     auto check = [&](const std::string &extra)
     {
         const CollisionChecker checker(arm, planarArmGeometry(*arm), parseScene(obstacles + extra, "c.yaml", ""));
@@ -377,10 +379,12 @@ TEST(CollisionChecker, AllowedContactsSkipNamedPairsOnly)
         return hit ? checker.describe(report) : std::string("free");
     };
     EXPECT_EQ(check(""), "link 'link1' touches obstacle 0 'fixture' (sphere) of c.yaml");
-    EXPECT_EQ(check("allowed_contacts: [[link1, fixture]]"), "link 'link2' touches obstacle 1 'post' (sphere) of c.yaml");
+    EXPECT_EQ(check("allowed_contacts: [[link1, fixture]]"),
+              "link 'link2' touches obstacle 1 'post' (sphere) of c.yaml");
     EXPECT_EQ(check("allowed_contacts: [[link1, fixture], [link2, post]]"), "free");
-    const std::string touch = "obstacles:\n"
-                              "  - {name: fixture, type: sphere, radius: 0.2, position: [1.0, 0, 0], touch_links: [link1]}\n";
+    const std::string touch =
+        "obstacles:\n"
+        "  - {name: fixture, type: sphere, radius: 0.2, position: [1.0, 0, 0], touch_links: [link1]}\n";
     const CollisionChecker touching(arm, planarArmGeometry(*arm), parseScene(touch, "t.yaml", ""));
     auto data = touching.createData();
     EXPECT_FALSE(touching.isColliding(*data, Eigen::Vector2d(0, 0)));
@@ -397,8 +401,9 @@ TEST(CollisionChecker, AllowedContactsSkipNamedPairsOnly)
         }
         return std::string();
     };
-    EXPECT_NE(error(obstacles + "allowed_contacts: [[link7, fixture]]").find("e.yaml:4: allowed_contacts[0]: link 'link7'"),
-              std::string::npos)
+    EXPECT_NE(
+        error(obstacles + "allowed_contacts: [[link7, fixture]]").find("e.yaml:4: allowed_contacts[0]: link 'link7'"),
+        std::string::npos)
         << error(obstacles + "allowed_contacts: [[link7, fixture]]");
     EXPECT_NE(error(obstacles + "allowed_contacts: [[link1, table]]").find("obstacle 'table'"), std::string::npos);
     EXPECT_NE(error("obstacles: [{type: sphere, radius: 0.2, touch_links: [hand]}]").find("obstacles[0].touch_links"),
@@ -429,8 +434,9 @@ TEST(AllowedCollisionSampling, DisablesNeverAndAlwaysPairsAndKeepsTheRest)
     EXPECT_EQ(last, 2000u);
     EXPECT_EQ(calls, 100u);
     // Thin links that can bend by 0.5 rad at most never meet; links as wide as they are long always do.
-    const auto stiff = std::make_shared<PlanarArm>("stiff3", std::vector<PlanarLink>(3, PlanarLink{1.0, 1.0, 1.0, 0.0}),
-                                                   Eigen::VectorXd::Constant(3, -0.5), Eigen::VectorXd::Constant(3, 0.5));
+    const auto stiff =
+        std::make_shared<PlanarArm>("stiff3", std::vector<PlanarLink>(3, PlanarLink{1.0, 1.0, 1.0, 0.0}),
+                                    Eigen::VectorXd::Constant(3, -0.5), Eigen::VectorXd::Constant(3, 0.5));
     const CollisionChecker never(stiff, planarArmGeometry(*stiff, 0.01), Scene{});
     EXPECT_EQ(sampleAllowedCollisions(never, {500, 1, nullptr}).matrix.reason(0, 2),
               AllowedCollisionMatrix::Reason::NEVER);
@@ -450,20 +456,21 @@ TEST(CollisionChecker, ConvexAndNonConvexMeshesAgreeWithPrimitives)
                                        "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
                                        "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
     // An L-shaped (non-convex) prism: the BVH path.
-    std::ofstream(dir + "ell.obj") << "v 0 0 -0.5\nv 0.6 0 -0.5\nv 0.6 0.2 -0.5\nv 0.2 0.2 -0.5\nv 0.2 0.6 -0.5\nv 0 0.6 -0.5\n"
-                                      "v 0 0 0.5\nv 0.6 0 0.5\nv 0.6 0.2 0.5\nv 0.2 0.2 0.5\nv 0.2 0.6 0.5\nv 0 0.6 0.5\n"
-                                      "f 1 4 2\nf 2 4 3\nf 1 6 4\nf 4 6 5\nf 7 8 10\nf 8 9 10\nf 7 10 12\nf 10 11 12\n"
-                                      "f 1 2 8\nf 1 8 7\nf 2 3 9\nf 2 9 8\nf 3 4 10\nf 3 10 9\nf 4 5 11\nf 4 11 10\n"
-                                      "f 5 6 12\nf 5 12 11\nf 6 1 7\nf 6 7 12\n";
+    std::ofstream(dir + "ell.obj")
+        << "v 0 0 -0.5\nv 0.6 0 -0.5\nv 0.6 0.2 -0.5\nv 0.2 0.2 -0.5\nv 0.2 0.6 -0.5\nv 0 0.6 -0.5\n"
+           "v 0 0 0.5\nv 0.6 0 0.5\nv 0.6 0.2 0.5\nv 0.2 0.2 0.5\nv 0.2 0.6 0.5\nv 0 0.6 0.5\n"
+           "f 1 4 2\nf 2 4 3\nf 1 6 4\nf 4 6 5\nf 7 8 10\nf 8 9 10\nf 7 10 12\nf 10 11 12\n"
+           "f 1 2 8\nf 1 8 7\nf 2 3 9\nf 2 9 8\nf 3 4 10\nf 3 10 9\nf 4 5 11\nf 4 11 10\n"
+           "f 5 6 12\nf 5 12 11\nf 6 1 7\nf 6 7 12\n";
     const auto arm = PlanarArm::paper2Link();
-    auto checkerFor = [&](const std::string &yaml) {
-        return std::make_shared<CollisionChecker>(arm, planarArmGeometry(*arm), parseScene(yaml, "s.yaml", dir));
-    };
+    auto checkerFor = [&](const std::string &yaml)
+    { return std::make_shared<CollisionChecker>(arm, planarArmGeometry(*arm), parseScene(yaml, "s.yaml", dir)); };
     const auto meshCube = checkerFor("obstacles:\n  - {type: mesh, file: cube.obj, position: [2.5, 1.0, 0]}\n");
     const auto boxCube = checkerFor("obstacles:\n  - {type: box, size: [0.6, 0.6, 1.0], position: [2.5, 1.0, 0]}\n");
     const auto meshEll = checkerFor("obstacles:\n  - {type: mesh, file: ell.obj, position: [-2.5, 1.0, 0]}\n");
-    const auto boxEll = checkerFor("obstacles:\n  - {type: box, size: [0.6, 0.2, 1], position: [-2.2, 1.1, 0]}\n"
-                                   "  - {type: box, size: [0.2, 0.6, 1], position: [-2.4, 1.3, 0]}\n");
+    const auto boxEll = checkerFor(
+        "obstacles:\n  - {type: box, size: [0.6, 0.2, 1], position: [-2.2, 1.1, 0]}\n"
+        "  - {type: box, size: [0.2, 0.6, 1], position: [-2.4, 1.3, 0]}\n");
     auto d1 = meshCube->createData(), d2 = boxCube->createData(), d3 = meshEll->createData(), d4 = boxEll->createData();
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(-M_PI, M_PI);
@@ -516,6 +523,58 @@ TEST(CollisionValidity, GeometryLoaderRefusesWhatUrdfdomCannotRead)
     catch (const ompl_kef::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find(file + ": URDF rejected by urdfdom: length [abc] is not a valid float"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(CollisionValidity, GeometryFromADescriptionIsTheGeometryOfItsFile)
+{
+    const std::string file = ompl_kef::robots::robotDescriptionFile("franka");
+    const auto robot = ompl_kef::robots::loadRobot("franka");
+    const ompl_kef::robots::RobotDescription description = ompl_kef::robots::parseUrdfFile(file);
+    const RobotGeometry fromFile = loadUrdfGeometry(file, *robot);
+    const RobotGeometry fromDescription = loadUrdfGeometry(description, *robot);
+    ASSERT_EQ(fromDescription.shapes.size(), fromFile.shapes.size());
+    ASSERT_FALSE(fromFile.shapes.empty());
+    for (std::size_t i = 0; i < fromFile.shapes.size(); ++i)
+    {
+        const Shape &a = fromFile.shapes[i].shape;
+        const Shape &b = fromDescription.shapes[i].shape;
+        EXPECT_EQ(fromDescription.shapes[i].link, fromFile.shapes[i].link);
+        EXPECT_EQ(b.type, a.type);
+        EXPECT_EQ(b.size, a.size);
+        EXPECT_EQ(b.meshFile, a.meshFile);
+        EXPECT_EQ(b.origin.matrix(), a.origin.matrix());
+        EXPECT_EQ(b.mesh ? b.mesh->vertices : std::vector<Eigen::Vector3d>{},
+                  a.mesh ? a.mesh->vertices : std::vector<Eigen::Vector3d>{});
+    }
+    // Without the hand: the links removed from the description bring no shapes.
+    const auto noHand = ompl_kef::robots::loadRobot("franka_nohand");
+    const RobotGeometry cut = loadUrdfGeometry(ompl_kef::robots::removeSubtree(description, "panda_hand"), *noHand);
+    EXPECT_EQ(cut.shapes.size(), loadUrdfGeometry(file, *noHand).shapes.size());
+    EXPECT_LT(cut.shapes.size(), fromFile.shapes.size());
+}
+
+TEST(CollisionValidity, GeometryFromADescriptionRefusesNonPositiveSizes)
+{
+    ompl_kef::robots::RobotDescription description;
+    description.source = "made.urdf";
+    description.links.resize(1);
+    description.links[0].name = "link1";
+    ompl_kef::robots::CollisionDescription sphere;
+    sphere.type = ompl_kef::robots::CollisionDescription::Type::SPHERE;
+    sphere.radius = -0.5;
+    description.links[0].collisions.push_back(sphere);
+    const auto robot = PlanarArm::paper2Link();
+    try
+    {
+        loadUrdfGeometry(description, *robot);
+        FAIL() << "a negative sphere radius was accepted";
+    }
+    catch (const ompl_kef::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("made.urdf: link 'link1' <collision> 1: sphere radius = -0.5"),
                   std::string::npos)
             << e.what();
     }

@@ -83,6 +83,104 @@ TEST(UrdfParser, RemoveSubtreeDropsLinksAndJointsBelow)
     EXPECT_THROW(removeSubtree(d, "nope"), ompl_kef::Exception);
 }
 
+namespace
+{
+    /** A two-link arm whose links carry one collision element of each kind. */
+    const char *const COLLISION_URDF = R"(<?xml version="1.0"?>
+<robot name="collisions">
+  <link name="base">
+    <collision name="plate">
+      <origin xyz="0.1 0.2 0.3" rpy="0 0 1.5707963267948966"/>
+      <geometry><box size="1 2 0.5"/></geometry>
+    </collision>
+  </link>
+  <link name="arm">
+    <collision><geometry><sphere radius="0.25"/></geometry></collision>
+    <collision>
+      <origin xyz="0 0 0.5"/>
+      <geometry><cylinder radius="0.05" length="1"/></geometry>
+    </collision>
+    <collision><geometry><mesh filename="package://arm/meshes/arm.stl" scale="2 1 0.5"/></geometry></collision>
+    <collision><geometry><mesh filename="arm.stl"/></geometry></collision>
+  </link>
+  <joint name="j" type="continuous">
+    <parent link="base"/>
+    <child link="arm"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+</robot>)";
+
+    const LinkDescription &linkNamed(const RobotDescription &d, const std::string &name)
+    {
+        for (const LinkDescription &l : d.links)
+        {
+            if (l.name == name)
+            {
+                return l;
+            }
+        }
+        throw std::runtime_error("no link " + name);
+    }
+}  // namespace
+
+TEST(UrdfParser, RecordsEveryCollisionElementInOrder)
+{
+    using Type = CollisionDescription::Type;
+    const RobotDescription d = parseUrdfString(COLLISION_URDF, "collisions.urdf");
+    const LinkDescription &base = linkNamed(d, "base");
+    ASSERT_EQ(base.collisions.size(), 1u);
+    const CollisionDescription &box = base.collisions[0];
+    EXPECT_EQ(box.type, Type::BOX);
+    EXPECT_EQ(box.name, "plate");
+    EXPECT_EQ(box.size, Eigen::Vector3d(1.0, 2.0, 0.5));
+    EXPECT_EQ(box.translation, Eigen::Vector3d(0.1, 0.2, 0.3));
+    EXPECT_TRUE((box.rotation * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
+    EXPECT_TRUE((box.rotation * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+
+    const LinkDescription &arm = linkNamed(d, "arm");
+    ASSERT_EQ(arm.collisions.size(), 4u);
+    EXPECT_EQ(arm.collisions[0].type, Type::SPHERE);
+    EXPECT_EQ(arm.collisions[0].radius, 0.25);
+    EXPECT_TRUE(arm.collisions[0].name.empty());
+    EXPECT_TRUE(arm.collisions[0].rotation.isIdentity(0.0));
+    EXPECT_TRUE(arm.collisions[0].translation.isZero(0.0));
+    EXPECT_EQ(arm.collisions[1].type, Type::CYLINDER);
+    EXPECT_EQ(arm.collisions[1].radius, 0.05);
+    EXPECT_EQ(arm.collisions[1].length, 1.0);
+    EXPECT_EQ(arm.collisions[1].translation, Eigen::Vector3d(0.0, 0.0, 0.5));
+    EXPECT_EQ(arm.collisions[2].type, Type::MESH);
+    EXPECT_EQ(arm.collisions[2].meshFilename, "package://arm/meshes/arm.stl");
+    EXPECT_EQ(arm.collisions[2].meshScale, Eigen::Vector3d(2.0, 1.0, 0.5));
+    EXPECT_EQ(arm.collisions[3].type, Type::MESH);
+    EXPECT_EQ(arm.collisions[3].meshFilename, "arm.stl");
+    EXPECT_EQ(arm.collisions[3].meshScale, Eigen::Vector3d::Ones());
+}
+
+TEST(UrdfParser, RemoveSubtreeKeepsTheCollisionsOfTheLinksLeft)
+{
+    const RobotDescription d = parseUrdfString(COLLISION_URDF, "collisions.urdf");
+    const RobotDescription cut = removeSubtree(d, "arm");
+    ASSERT_EQ(cut.links.size(), 1u);
+    EXPECT_EQ(cut.links[0].name, "base");
+    ASSERT_EQ(cut.links[0].collisions.size(), 1u);
+    EXPECT_EQ(cut.links[0].collisions[0].name, "plate");
+}
+
+TEST(UrdfParser, ShippedFrankaRecordsItsCollisionMeshes)
+{
+    const RobotDescription d = parseUrdfFile(robotDescriptionFile("franka"));
+    std::size_t meshes = 0;
+    for (const LinkDescription &l : d.links)
+    {
+        for (const CollisionDescription &c : l.collisions)
+        {
+            meshes += c.type == CollisionDescription::Type::MESH ? 1 : 0;
+            EXPECT_FALSE(c.type == CollisionDescription::Type::MESH && c.meshFilename.empty()) << l.name;
+        }
+    }
+    EXPECT_GT(meshes, 0u);
+}
+
 TEST(UrdfParser, UnreadableFile)
 {
     expectBadUrdf(kef_test::urdfTestFile("does_not_exist.urdf"), {"cannot open"});

@@ -16,6 +16,7 @@ namespace ompl_kef
     {
         class RobotModel;
         class PlanarArm;
+        struct RobotDescription;
     }  // namespace robots
 
     namespace collision
@@ -66,14 +67,22 @@ namespace ompl_kef
             joint to the next (the arm lies in the x-y plane, base at the origin). */
         RobotGeometry planarArmGeometry(const robots::PlanarArm &arm, double radius = 0.05);
 
-        /** \brief Reads the `<collision>` elements of every link of a URDF file: `<box>`, `<sphere>`,
-            `<cylinder>` and `<mesh filename scale>` (STL, OBJ, DAE, ... through assimp). Mesh paths:
+        /** \brief The collision geometry that \p description records (LinkDescription::collisions): `<box>`,
+            `<sphere>`, `<cylinder>` and `<mesh filename scale>` (STL, OBJ, DAE, ... through assimp). Mesh paths:
             `package://NAME/rest` is looked up as DIR/NAME/rest for each DIR of \p packagePath (then as
-            URDF_FOLDER/rest and URDF_FOLDER/../rest, the layouts of a checked-out package), `file://` and
-            absolute paths are used as they are, relative paths are resolved against the URDF's folder. Each mesh
-            file is loaded once. Links of the URDF that \p model does not have are skipped.
-            \throws ompl_kef::Exception naming the URDF, the link and the file: an unreadable URDF, a missing or
+            FOLDER/rest and FOLDER/../rest, the layouts of a checked-out package, where FOLDER is the folder of
+            RobotDescription::source), `file://` and absolute paths are used as they are, relative paths are
+            resolved against FOLDER. Each mesh file is loaded once. Links of \p description that \p model does not
+            have are skipped.
+            \throws ompl_kef::Exception naming RobotDescription::source, the link and the file: a missing or
             unreadable mesh, a non-positive dimension. */
+        RobotGeometry loadUrdfGeometry(const robots::RobotDescription &description, const robots::RobotModel &model,
+                                       const std::vector<std::string> &packagePath = {});
+
+        /** \brief The collision geometry of the URDF file \p urdfFile: robots::parseUrdfFile(), then the
+            overload above on its description.
+            \throws ompl_kef::Exception naming the URDF, the link and the file: an unreadable URDF, one that
+            robots::parseUrdfFile() refuses, a missing or unreadable mesh, a non-positive dimension. */
         RobotGeometry loadUrdfGeometry(const std::string &urdfFile, const robots::RobotModel &model,
                                        const std::vector<std::string> &packagePath = {});
     }  // namespace collision

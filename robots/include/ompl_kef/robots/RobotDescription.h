@@ -20,8 +20,43 @@ namespace ompl_kef
             PRISMATIC    ///< translation along the axis, within limits
         };
 
-        /** \brief One link: its name and inertial (all in the link frame). A link without an inertial has
-            zero mass and zero inertia. */
+        /** \brief One collision element of a link (a URDF `<collision>`): a box, sphere, cylinder or mesh placed in
+            the link frame. The dimensions are those of the description, not checked here; whoever builds shapes
+            from them refuses the ones it cannot use (e.g. non-positive sizes). */
+        struct CollisionDescription
+        {
+            /** \brief Kind of geometry (the URDF geometry elements). */
+            enum class Type
+            {
+                BOX,       ///< `<box size>`: size
+                SPHERE,    ///< `<sphere radius>`: radius
+                CYLINDER,  ///< `<cylinder radius length>`: radius and length, axis along local z
+                MESH       ///< `<mesh filename scale>`: meshFilename and meshScale
+            };
+
+            /** \brief Geometry kind. */
+            Type type{Type::BOX};
+            /** \brief The element's name (empty when it has none). */
+            std::string name;
+            /** \brief Box edge lengths (m). */
+            Eigen::Vector3d size{Eigen::Vector3d::Zero()};
+            /** \brief Radius of a sphere or cylinder (m). */
+            double radius{0.0};
+            /** \brief Length of a cylinder along local z (m). */
+            double length{0.0};
+            /** \brief Mesh file as written in the description (`package://`, `file://`, absolute, or relative to
+                the folder of RobotDescription::source). */
+            std::string meshFilename;
+            /** \brief Scale applied to the mesh's vertices, per axis. */
+            Eigen::Vector3d meshScale{Eigen::Vector3d::Ones()};
+            /** \brief Rotation of the geometry frame in the link frame. */
+            Eigen::Matrix3d rotation{Eigen::Matrix3d::Identity()};
+            /** \brief Origin of the geometry frame in the link frame (m). */
+            Eigen::Vector3d translation{Eigen::Vector3d::Zero()};
+        };
+
+        /** \brief One link: its name, inertial and collision elements (all in the link frame). A link without an
+            inertial has zero mass and zero inertia. */
         struct LinkDescription
         {
             /** \brief Link name, unique in the robot. */
@@ -33,6 +68,8 @@ namespace ompl_kef
             /** \brief Inertia tensor about the centre of mass, in link-frame axes (kg m^2), symmetric positive
                 semi-definite (the URDF inertial origin's rotation is already applied). */
             Eigen::Matrix3d inertia{Eigen::Matrix3d::Zero()};
+            /** \brief Collision elements, in the order of the description. */
+            std::vector<CollisionDescription> collisions;
         };
 
         /** \brief One joint: parent and child links, the fixed placement of the joint frame in the parent link
