@@ -222,21 +222,24 @@ namespace ompl_kef
             }
         }
 
-        NeuralModel loadNeuralModel(const std::string &path, const std::string &expectedRobot,
-                                    robots::RobotModelConstPtr metricRobot)
+        namespace
         {
-            robots::refuseDirectory(path, "model file '" + path + "'", "a kef neural model file");
-            std::ifstream in(path, std::ios::binary);
-            if (!in)
+            /** The whole content of the model file at \p path. */
+            std::string readModelText(const std::string &path)
             {
-                throw Exception("model file '" + path + "'", "cannot be opened");
+                robots::refuseDirectory(path, "model file '" + path + "'", "a kef neural model file");
+                std::ifstream in(path, std::ios::binary);
+                if (!in)
+                {
+                    throw Exception("model file '" + path + "'", "cannot be opened");
+                }
+                std::ostringstream all;
+                all << in.rdbuf();
+                return all.str();
             }
-            std::ostringstream all;
-            all << in.rdbuf();
-            const std::string text = all.str();
-            Reader reader(path, text);
-            const std::string where = "model file '" + path + "'";
-            unsigned long version = 0;
+
+            /** The format version of the first line, checked to be one this build reads. */
+            unsigned long readVersion(Reader &reader, const std::string &text, const std::string &where)
             {
                 if (text.rfind(MODEL_FILE_MAGIC, 0) != 0)
                 {
@@ -244,7 +247,7 @@ namespace ompl_kef
                                                std::string(MODEL_FILE_MAGIC) + " <version>')");
                 }
                 const auto head = reader.expect(MODEL_FILE_MAGIC);
-                version = head.size() == 2 ? reader.toCount(head[1], "version") : 0;
+                const unsigned long version = head.size() == 2 ? reader.toCount(head[1], "version") : 0;
                 if (version == 0)
                 {
                     throw Exception(where, "malformed version line");
@@ -255,33 +258,50 @@ namespace ompl_kef
                                                " is newer than this build reads (" +
                                                std::to_string(NEURAL_MODEL_FORMAT_VERSION) + "); update ompl_kef");
                 }
+                return version;
             }
-            // The checksum covers every byte before its line; check it first so that a corrupt file is
-            // reported as such, not as whatever field the corruption happened to hit.
-            const std::size_t at = text.rfind("\nchecksum ");
-            if (at == std::string::npos)
+
+            /** The offset of the newline before the checksum line, checked to be the last line and to match the
+                bytes before it (checked first, so that a corrupt file is reported as such, not as whatever field
+                the corruption happened to hit). */
+            std::size_t verifyChecksum(const std::string &text, const std::string &where)
             {
-                throw Exception(where, "no checksum line (the file is truncated)");
+                const std::size_t at = text.rfind("\nchecksum ");
+                if (at == std::string::npos)
+                {
+                    throw Exception(where, "no checksum line (the file is truncated)");
+                }
+                const std::size_t checksumEnd = text.find('\n', at + 1);
+                if (checksumEnd != std::string::npos && checksumEnd + 1 != text.size())
+                {
+                    throw Exception(where, "content after the checksum line; expected the checksum line last");
+                }
+                const std::string stored = text.substr(at + 10, checksumEnd - (at + 10));
+                const std::string computed = hex64(fnv1a64(text.substr(0, at + 1)));
+                if (stored != computed)
+                {
+                    throw Exception(where, "checksum mismatch (stored " + stored + ", computed " + computed +
+                                               "): the file is corrupt or was edited");
+                }
+                return at;
             }
-            const std::size_t checksumEnd = text.find('\n', at + 1);
-            if (checksumEnd != std::string::npos && checksumEnd + 1 != text.size())
+
+            /** What the lines before the parameters say. */
+            struct ModelHeader
             {
-                throw Exception(where, "content after the checksum line; expected the checksum line last");
-            }
-            const std::string stored = text.substr(at + 10, checksumEnd - (at + 10));
-            const std::string computed = hex64(fnv1a64(text.substr(0, at + 1)));
-            if (stored != computed)
-            {
-                throw Exception(where, "checksum mismatch (stored " + stored + ", computed " + computed +
-                                           "): the file is corrupt or was edited");
-            }
-            // Every error below names the file: those of the parser carry its line; those of the architecture,
-            // field and parameter checks (which know nothing of files) get the file's name put in front.
-            auto parse = [&]() -> NeuralModel
-            {
-                Reader body(path, text.substr(0, at + 1));
-                body.expect(MODEL_FILE_MAGIC);
+                std::string robot;
                 NetworkArchitecture arch;
+                Eigen::VectorXd lower, upper;
+                double outputScale{0.0};
+                Eigen::MatrixXd normMetric;
+                bool midpoint{false};
+            };
+
+            /** The robot line (checked against \p expectedRobot unless empty) and the architecture's lines. */
+            void readArchitecture(Reader &body, const std::string &expectedRobot, const std::string &where,
+                                  ModelHeader &header)
+            {
+                NetworkArchitecture &arch = header.arch;
                 const auto robot = body.expect("robot");
                 if (robot.size() != 2)
                 {
@@ -308,29 +328,31 @@ namespace ompl_kef
                 {
                     arch.hidden.push_back(body.toCount(hidden[i], "hidden width", MAX_NETWORK_WIDTH));
                 }
-                auto readVector = [&](const std::string &key)
+                header.robot = robot[1];
+            }
+
+            /** The line \p key with one finite number per joint. */
+            Eigen::VectorXd readJointVector(Reader &body, const std::string &key, unsigned int joints)
+            {
+                const auto words = body.expect(key);
+                if (words.size() != joints + 1)
                 {
-                    const auto words = body.expect(key);
-                    if (words.size() != arch.joints + 1)
-                    {
-                        body.fail("'" + key + "' has " + std::to_string(words.size() - 1) + " values; expected " +
-                                  std::to_string(arch.joints));
-                    }
-                    Eigen::VectorXd v(arch.joints);
-                    for (unsigned int i = 0; i < arch.joints; ++i)
-                    {
-                        v[i] = body.toNumber(words[i + 1], key);
-                    }
-                    return v;
-                };
-                Eigen::VectorXd lower = readVector("lower"), upper = readVector("upper");
-                const auto scale = body.expect("output_scale");
-                if (scale.size() != 2)
-                {
-                    body.fail("expected 'output_scale <number>'");
+                    body.fail("'" + key + "' has " + std::to_string(words.size() - 1) + " values; expected " +
+                              std::to_string(joints));
                 }
-                const double outputScale = body.toNumber(scale[1], "output_scale");
-                Eigen::MatrixXd normMetric;
+                Eigen::VectorXd v(joints);
+                for (unsigned int i = 0; i < joints; ++i)
+                {
+                    v[i] = body.toNumber(words[i + 1], key);
+                }
+                return v;
+            }
+
+            /** The optional norm_metric line (version 2 on) into header.normMetric. */
+            void readNormMetric(Reader &body, unsigned long version, ModelHeader &header)
+            {
+                const NetworkArchitecture &arch = header.arch;
+                Eigen::MatrixXd &normMetric = header.normMetric;
                 if (body.peek("norm_metric"))
                 {
                     if (version < 2)
@@ -352,7 +374,11 @@ namespace ompl_kef
                             body.toNumber(words[k + 1], "norm_metric");
                     }
                 }
-                bool midpoint = false;
+            }
+
+            /** The optional pair_distance line (version 3 on) into header.midpoint. */
+            void readPairDistance(Reader &body, unsigned long version, ModelHeader &header)
+            {
                 if (body.peek("pair_distance"))
                 {
                     if (version < 3)
@@ -361,21 +387,48 @@ namespace ompl_kef
                                   " file; expected version 3 or later");
                     }
                     const auto words = body.expect("pair_distance");
-                    if (words.size() != 2 || words[1] != "midpoint-metric" || normMetric.size() != 0)
+                    if (words.size() != 2 || words[1] != "midpoint-metric" || header.normMetric.size() != 0)
                     {
                         body.fail("expected 'pair_distance midpoint-metric' (and no norm_metric line)");
                     }
-                    midpoint = true;
+                    header.midpoint = true;
                 }
-                NeuralModel model;
+            }
+
+            /** The lines of the header, from the robot to the pair distance. */
+            ModelHeader readHeader(Reader &body, unsigned long version, const std::string &expectedRobot,
+                                   const std::string &where)
+            {
+                ModelHeader header;
+                readArchitecture(body, expectedRobot, where, header);
+                header.lower = readJointVector(body, "lower", header.arch.joints);
+                header.upper = readJointVector(body, "upper", header.arch.joints);
+                const auto scale = body.expect("output_scale");
+                if (scale.size() != 2)
+                {
+                    body.fail("expected 'output_scale <number>'");
+                }
+                header.outputScale = body.toNumber(scale[1], "output_scale");
+                readNormMetric(body, version, header);
+                readPairDistance(body, version, header);
+                return header;
+            }
+
+            /** The meta lines into \p meta. */
+            void readMeta(Reader &body, std::map<std::string, std::string> &meta)
+            {
                 while (body.peek("meta"))
                 {
                     const std::string line = body.rawLine();
                     const std::size_t keyEnd = line.find(' ', 5);
-                    model.meta[line.substr(5, keyEnd == std::string::npos ? std::string::npos : keyEnd - 5)] =
+                    meta[line.substr(5, keyEnd == std::string::npos ? std::string::npos : keyEnd - 5)] =
                         keyEnd == std::string::npos ? "" : line.substr(keyEnd + 1);
                 }
-                EikonalNetwork network(arch);
+            }
+
+            /** The parameter count and values, set on \p network; they must be the last lines of the body. */
+            void readParameters(Reader &body, EikonalNetwork &network)
+            {
                 const auto count = body.expect("parameters");
                 const unsigned long expected = network.parameters().size();
                 if (count.size() != 2 || body.toCount(count[1], "parameters") != expected)
@@ -394,38 +447,74 @@ namespace ompl_kef
                               " parameters; expected the checksum line");
                 }
                 network.setParameters(theta);
-                if (!midpoint)
-                {
-                    model.field = std::make_shared<NeuralEnergyField>(robot[1], lower, upper, std::move(network),
-                                                                      outputScale, std::move(normMetric));
-                    return model;
-                }
-                // The midpoint pair distance needs the robot's mass matrix: the one passed, else a robot shipped with
-                // ompl_kef of that name (never a path: a model file does not make the loader read other files).
+            }
+
+            /** The midpoint pair distance needs the robot's mass matrix: \p metricRobot when given (it must be
+                the model's robot), else a robot shipped with ompl_kef of that name (never a path: a model file
+                does not make the loader read other files). */
+            robots::RobotModelConstPtr metricRobotFor(const std::string &robot, robots::RobotModelConstPtr metricRobot,
+                                                      const std::string &where)
+            {
                 if (metricRobot == nullptr)
                 {
                     const std::vector<std::string> builtin = robots::builtinRobotNames();
-                    if (std::find(builtin.begin(), builtin.end(), robot[1]) == builtin.end())
+                    if (std::find(builtin.begin(), builtin.end(), robot) == builtin.end())
                     {
                         throw Exception(where,
-                                        "uses the mass matrix of robot '" + robot[1] +
+                                        "uses the mass matrix of robot '" + robot +
                                             "' (pair_distance midpoint-metric), which is not a robot shipped with "
                                             "ompl_kef; expected that robot to be passed in");
                     }
-                    metricRobot = robots::loadRobot(robot[1]);
+                    return robots::loadRobot(robot);
                 }
-                else if (metricRobot->name() != robot[1])
+                if (metricRobot->name() != robot)
                 {
-                    throw Exception(where, "is a model of robot '" + robot[1] +
-                                               "'; the robot passed for its metric is '" + metricRobot->name() + "'");
+                    throw Exception(where, "is a model of robot '" + robot + "'; the robot passed for its metric is '" +
+                                               metricRobot->name() + "'");
                 }
-                model.field = std::make_shared<NeuralEnergyField>(robot[1], lower, upper, std::move(network),
-                                                                  outputScale, std::move(metricRobot));
+                return metricRobot;
+            }
+
+            /** The model of the checksummed \p body text. */
+            NeuralModel parseModel(const std::string &path, const std::string &body, unsigned long version,
+                                   const std::string &expectedRobot, robots::RobotModelConstPtr metricRobot,
+                                   const std::string &where)
+            {
+                Reader reader(path, body);
+                reader.expect(MODEL_FILE_MAGIC);
+                ModelHeader header = readHeader(reader, version, expectedRobot, where);
+                NeuralModel model;
+                readMeta(reader, model.meta);
+                EikonalNetwork network(header.arch);
+                readParameters(reader, network);
+                if (!header.midpoint)
+                {
+                    model.field = std::make_shared<NeuralEnergyField>(header.robot, header.lower, header.upper,
+                                                                      std::move(network), header.outputScale,
+                                                                      std::move(header.normMetric));
+                    return model;
+                }
+                metricRobot = metricRobotFor(header.robot, std::move(metricRobot), where);
+                model.field =
+                    std::make_shared<NeuralEnergyField>(header.robot, header.lower, header.upper, std::move(network),
+                                                        header.outputScale, std::move(metricRobot));
                 return model;
-            };
+            }
+        }  // namespace
+
+        NeuralModel loadNeuralModel(const std::string &path, const std::string &expectedRobot,
+                                    robots::RobotModelConstPtr metricRobot)
+        {
+            const std::string text = readModelText(path);
+            Reader reader(path, text);
+            const std::string where = "model file '" + path + "'";
+            const unsigned long version = readVersion(reader, text, where);
+            const std::size_t at = verifyChecksum(text, where);
+            // Every error below names the file: those of the parser carry its line; those of the architecture,
+            // field and parameter checks (which know nothing of files) get the file's name put in front.
             try
             {
-                return parse();
+                return parseModel(path, text.substr(0, at + 1), version, expectedRobot, std::move(metricRobot), where);
             }
             catch (const Exception &e)
             {
