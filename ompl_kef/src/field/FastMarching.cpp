@@ -117,104 +117,118 @@ namespace ompl_kef
                 return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
             }
 
-            /** \brief Seeds: fixed values on the 4^d block of nodes around each seed's cell; then the heap loop:
-                accept the least trial node x and update every node y whose stencil has x as a neighbour. */
+            /** \brief Decodes block index \p b of the (2R + 2)^Dim nodes around the seed's cell \p cell (the seed
+                at fraction \p frac of it) into the node's multi-index \p m, wrapped on periodic axes; false when
+                the node lies more than seedRadius cells from the seed on an axis or outside a bounded axis. */
             template <int Dim>
-            std::size_t march(const Grid &grid, const Stencil &stencil, const robots::RobotModel &model,
-                              const std::vector<GridField::Seed> &seeds, const FastMarchingOptions &options,
-                              std::vector<double> &u, std::vector<std::uint8_t> &state)
+            bool seedBlockNode(const Grid &grid, const int *cell, const double *frac, int R, double seedRadius, int b,
+                               int *m)
+            {
+                bool inside = true;
+                int code = b;
+                for (int k = 0; k < Dim && inside; ++k)
+                {
+                    const int n = static_cast<int>(grid.count(static_cast<unsigned int>(k)));
+                    int c = cell[k] + (code % (2 * R + 2)) - R;
+                    code /= 2 * R + 2;
+                    const double cells = std::abs(static_cast<double>(c - cell[k]) - frac[k]);  // distance in cells
+                    if (cells > seedRadius)
+                    {
+                        inside = false;
+                    }
+                    if (c < 0 || c >= n)
+                    {
+                        if (!grid.periodic(static_cast<unsigned int>(k)))
+                        {
+                            inside = false;
+                        }
+                        c = (c % n + n) % n;
+                    }
+                    m[k] = c;
+                }
+                return inside;
+            }
+
+            template <int Dim>
+            [[noreturn]] void throwSeedInObstacle(const GridField::Seed &seed)
+            {
+                std::ostringstream msg;
+                msg << "seed (";
+                for (int k = 0; k < Dim; ++k)
+                {
+                    msg << (k ? ", " : "") << seed.q[static_cast<std::size_t>(k)];
+                }
+                msg << ") lies in an obstacle: every node around it is forbidden; expected a free seed";
+                throw Exception("fast marching", msg.str());
+            }
+
+            /** \brief Fixes the free nodes within seedRadius cells of \p seed to the seed's value plus their
+                metric distance to it (the metric at the midpoint), where that lowers them, and puts them in the
+                heap. \throws Exception when every such node is forbidden. */
+            template <int Dim>
+            void initialiseSeed(const Grid &grid, const robots::RobotModel &model, robots::RobotData &data,
+                                const GridField::Seed &seed, const FastMarchingOptions &options, std::vector<double> &u,
+                                std::vector<std::uint8_t> &state, IndexedHeap &heap)
+            {
+                Eigen::VectorXd mid(Dim);
+                int cell[Grid::MAX_DIMENSION];
+                double frac[Grid::MAX_DIMENSION];
+                grid.locate(seed.q.data(), cell, frac);
+                std::size_t initialised = 0;
+                // The nodes within seedRadius cells of the seed on every axis.
+                const int R = static_cast<int>(std::ceil(options.seedRadius));
+                int total = 1;
+                for (int k = 0; k < Dim; ++k)
+                {
+                    total *= 2 * R + 2;
+                }
+                for (int b = 0; b < total; ++b)
+                {
+                    int m[Dim];
+                    if (!seedBlockNode<Dim>(grid, cell, frac, R, options.seedRadius, b, m))
+                    {
+                        continue;
+                    }
+                    const std::size_t node = grid.index(m);
+                    if (state[node] == detail::FORBIDDEN)
+                    {
+                        continue;
+                    }
+                    Eigen::Matrix<double, Dim, 1> d;
+                    for (int k = 0; k < Dim; ++k)
+                    {
+                        d[k] = grid.wrapDifference(
+                            static_cast<unsigned int>(k),
+                            grid.coordinate(static_cast<unsigned int>(k), m[k]) - seed.q[static_cast<std::size_t>(k)]);
+                        mid[k] = seed.q[static_cast<std::size_t>(k)] + 0.5 * d[k];
+                    }
+                    const Eigen::MatrixXd &M = robots::computeMassMatrix(model, data, mid);
+                    const double value =
+                        seed.value + std::sqrt(std::max(0.0, d.dot(M.template topLeftCorner<Dim, Dim>() * d)));
+                    ++initialised;
+                    if (value < u[node])
+                    {
+                        u[node] = value;
+                        state[node] = detail::FIXED;
+                        heap.decreased(static_cast<std::uint32_t>(node), value);
+                    }
+                }
+                if (initialised == 0)
+                {
+                    throwSeedInObstacle<Dim>(seed);
+                }
+            }
+
+            /** \brief The heap loop: accepts the least trial node x and updates every far or trial node y whose
+                stencil has x as a neighbour, until the heap is empty. Returns the number of nodes accepted. */
+            template <int Dim>
+            std::size_t propagate(const Grid &grid, const Stencil &stencil, const detail::LocalScheme<Dim> &scheme,
+                                  IndexedHeap &heap, std::vector<double> &u, std::vector<std::uint8_t> &state)
             {
                 using detail::ACCEPTED;
                 using detail::FAR;
-                using detail::FIXED;
-                using detail::FORBIDDEN;
                 using detail::TRIAL;
                 constexpr int K = Dim * (Dim + 1) / 2;
-                const detail::LocalScheme<Dim> scheme(grid, stencil, u.data(), state.data(), seeds, options);
-                IndexedHeap heap(grid.size());
-
-                auto data = model.createData();
-                Eigen::VectorXd mid(Dim);
-                for (const GridField::Seed &seed : seeds)
-                {
-                    int cell[Grid::MAX_DIMENSION];
-                    double frac[Grid::MAX_DIMENSION];
-                    grid.locate(seed.q.data(), cell, frac);
-                    std::size_t initialised = 0;
-                    // The nodes within seedRadius cells of the seed on every axis.
-                    const int R = static_cast<int>(std::ceil(options.seedRadius));
-                    int total = 1;
-                    for (int k = 0; k < Dim; ++k)
-                    {
-                        total *= 2 * R + 2;
-                    }
-                    for (int b = 0; b < total; ++b)
-                    {
-                        int m[Dim];
-                        bool inside = true;
-                        int code = b;
-                        for (int k = 0; k < Dim && inside; ++k)
-                        {
-                            const int n = static_cast<int>(grid.count(static_cast<unsigned int>(k)));
-                            int c = cell[k] + (code % (2 * R + 2)) - R;
-                            code /= 2 * R + 2;
-                            const double cells =
-                                std::abs(static_cast<double>(c - cell[k]) - frac[k]);  // distance in cells
-                            if (cells > options.seedRadius)
-                            {
-                                inside = false;
-                            }
-                            if (c < 0 || c >= n)
-                            {
-                                if (!grid.periodic(static_cast<unsigned int>(k)))
-                                {
-                                    inside = false;
-                                }
-                                c = (c % n + n) % n;
-                            }
-                            m[k] = c;
-                        }
-                        if (!inside)
-                        {
-                            continue;
-                        }
-                        const std::size_t node = grid.index(m);
-                        if (state[node] == FORBIDDEN)
-                        {
-                            continue;
-                        }
-                        Eigen::Matrix<double, Dim, 1> d;
-                        for (int k = 0; k < Dim; ++k)
-                        {
-                            d[k] = grid.wrapDifference(static_cast<unsigned int>(k),
-                                                       grid.coordinate(static_cast<unsigned int>(k), m[k]) -
-                                                           seed.q[static_cast<std::size_t>(k)]);
-                            mid[k] = seed.q[static_cast<std::size_t>(k)] + 0.5 * d[k];
-                        }
-                        const Eigen::MatrixXd &M = robots::computeMassMatrix(model, *data, mid);
-                        const double value =
-                            seed.value + std::sqrt(std::max(0.0, d.dot(M.template topLeftCorner<Dim, Dim>() * d)));
-                        ++initialised;
-                        if (value < u[node])
-                        {
-                            u[node] = value;
-                            state[node] = FIXED;
-                            heap.decreased(static_cast<std::uint32_t>(node), value);
-                        }
-                    }
-                    if (initialised == 0)
-                    {
-                        std::ostringstream msg;
-                        msg << "seed (";
-                        for (int k = 0; k < Dim; ++k)
-                        {
-                            msg << (k ? ", " : "") << seed.q[static_cast<std::size_t>(k)];
-                        }
-                        msg << ") lies in an obstacle: every node around it is forbidden; expected a free seed";
-                        throw Exception("fast marching", msg.str());
-                    }
-                }
-
                 const auto &table = stencil.offsets();
                 const std::size_t offsets = table.size();
                 std::vector<std::ptrdiff_t> linear(offsets);
@@ -283,6 +297,23 @@ namespace ompl_kef
                     }
                 }
                 return accepted;
+            }
+
+            /** \brief Seeds: fixed values on the 4^d block of nodes around each seed's cell; then the heap loop:
+                accept the least trial node x and update every node y whose stencil has x as a neighbour. */
+            template <int Dim>
+            std::size_t march(const Grid &grid, const Stencil &stencil, const robots::RobotModel &model,
+                              const std::vector<GridField::Seed> &seeds, const FastMarchingOptions &options,
+                              std::vector<double> &u, std::vector<std::uint8_t> &state)
+            {
+                const detail::LocalScheme<Dim> scheme(grid, stencil, u.data(), state.data(), seeds, options);
+                IndexedHeap heap(grid.size());
+                auto data = model.createData();
+                for (const GridField::Seed &seed : seeds)
+                {
+                    initialiseSeed<Dim>(grid, model, *data, seed, options, u, state, heap);
+                }
+                return propagate<Dim>(grid, stencil, scheme, heap, u, state);
             }
         }  // namespace
 
