@@ -59,6 +59,153 @@ namespace ompl_kef
                 std::unique_ptr<robots::RobotData> data_;
                 Eigen::VectorXd gradient_;
             };
+
+            /** \brief Which seed a point of the flow has reached. The flow is not wrapped: across a continuous
+                joint's seam it runs on past the box, and a seed is reached at its copy a multiple of 2 pi away,
+                which ends the path (so that the path stays continuous). */
+            class SeedTarget
+            {
+            public:
+                SeedTarget(const robots::RobotModel &model, robots::RobotData &data,
+                           const std::vector<Eigen::VectorXd> &seeds, double stopRadius)
+                    : model_(model), seeds_(seeds), stopRadius_(stopRadius), reachedCopy_(model.dimension())
+                {
+                    for (const Eigen::VectorXd &s : seeds_)
+                    {
+                        seedMetric_.push_back(robots::computeMassMatrix(model_, data, s));
+                    }
+                }
+
+                /** \brief The first seed within stopRadius of \p q in the seed's metric (reachedCopy() is then
+                    that seed's copy nearest \p q), or -1. */
+                int near(const Eigen::VectorXd &q)
+                {
+                    const auto n = static_cast<Eigen::Index>(model_.dimension());
+                    for (std::size_t s = 0; s < seeds_.size(); ++s)
+                    {
+                        Eigen::VectorXd d = q - seeds_[s];
+                        Eigen::VectorXd copy = seeds_[s];  // exactly the seed unless a seam lies between
+                        for (Eigen::Index k = 0; k < n; ++k)
+                        {
+                            if (model_.isContinuous(static_cast<unsigned int>(k)))
+                            {
+                                // The whole turns between q and the seed (none: the seed itself, exactly).
+                                const double wrapped = robots::wrapToPi(d[k]);
+                                const double turns = std::round((d[k] - wrapped) / robots::TWO_PI);
+                                if (turns != 0.0)
+                                {
+                                    copy[k] += robots::TWO_PI * turns;
+                                    d[k] = wrapped;
+                                }
+                            }
+                        }
+                        if (std::sqrt(d.dot(seedMetric_[s] * d)) <= stopRadius_)
+                        {
+                            reachedCopy_ = copy;
+                            return static_cast<int>(s);
+                        }
+                    }
+                    return -1;
+                }
+
+                const Eigen::VectorXd &reachedCopy() const { return reachedCopy_; }
+
+            private:
+                const robots::RobotModel &model_;
+                const std::vector<Eigen::VectorXd> &seeds_;
+                const double stopRadius_;
+                std::vector<Eigen::MatrixXd> seedMetric_;
+                Eigen::VectorXd reachedCopy_;
+            };
+
+            // Dormand-Prince 5(4) tableau.
+            constexpr double a21 = 1.0 / 5;
+            constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+            constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+            constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
+            constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                             a65 = -5103.0 / 18656;
+            constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
+            constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                             e6 = 22.0 / 525, e7 = -1.0 / 40;
+
+            /** \brief The stages of one Dormand-Prince 5(4) step. */
+            struct DormandPrinceStages
+            {
+                Eigen::VectorXd k1, k2, k3, k4, k5, k6, k7, y, q5, err;
+
+                explicit DormandPrinceStages(Eigen::Index n)
+                    : k1(n), k2(n), k3(n), k4(n), k5(n), k6(n), k7(n), y(n), q5(n), err(n)
+                {
+                }
+
+                /** \brief A trial step of size \p h from \p q with k1 = flow(q): q5, k7 = flow(q5) and the
+                    error ratio max_i |err_i| / (absoluteTolerance + relativeTolerance |q_i|); infinite when the
+                    flow failed at a stage. */
+                double trial(Flow &flow, const Eigen::VectorXd &q, double h, const GeodesicOptions &options)
+                {
+                    const Eigen::Index n = q.size();
+                    bool ok = true;
+                    y = q + h * a21 * k1;
+                    ok = ok && flow(y, k2);
+                    y = q + h * (a31 * k1 + a32 * k2);
+                    ok = ok && flow(y, k3);
+                    y = q + h * (a41 * k1 + a42 * k2 + a43 * k3);
+                    ok = ok && flow(y, k4);
+                    y = q + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4);
+                    ok = ok && flow(y, k5);
+                    y = q + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5);
+                    ok = ok && flow(y, k6);
+                    double ratio = std::numeric_limits<double>::infinity();
+                    if (ok)
+                    {
+                        q5 = q + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
+                        ok = flow(q5, k7);
+                        if (ok)
+                        {
+                            err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
+                            ratio = 0.0;
+                            for (Eigen::Index i = 0; i < n; ++i)
+                            {
+                                ratio =
+                                    std::max(ratio, std::abs(err[i]) / (options.absoluteTolerance +
+                                                                        options.relativeTolerance * std::abs(q[i])));
+                            }
+                        }
+                    }
+                    return ratio;
+                }
+            };
+
+            /** \throws Exception unless \p goal has \p n entries, the options are valid and there is a seed. */
+            void checkBacktrack(const Eigen::Ref<const Eigen::VectorXd> &goal, Eigen::Index n,
+                                const GeodesicOptions &options, bool haveSeeds)
+            {
+                if (goal.size() != n)
+                {
+                    throw Exception("geodesic", "goal has " + std::to_string(goal.size()) + " entries; expected " +
+                                                    std::to_string(n));
+                }
+                if (!(options.stopRadius > 0.0) || !(options.relativeTolerance > 0.0) ||
+                    !(options.absoluteTolerance > 0.0) || options.maxStep < 0.0 || !haveSeeds)
+                {
+                    throw Exception("geodesic", "expected stopRadius, tolerances > 0, maxStep >= 0 and a seed");
+                }
+            }
+
+            /** \brief U(goal). \throws Exception when it is infinite. */
+            double finiteGoalValue(const KineticEnergyField &field, const Eigen::Ref<const Eigen::VectorXd> &goal)
+            {
+                const double value = field.value(goal);
+                if (!std::isfinite(value))
+                {
+                    std::ostringstream msg;
+                    msg << "U(" << goal.transpose() << ") is infinite (outside the field's box, in an obstacle or "
+                        << "unreachable); expected a reachable goal";
+                    throw Exception("geodesic", msg.str());
+                }
+                return value;
+            }
         }  // namespace
 
         Geodesic::Geodesic(const KineticEnergyField &field, const robots::RobotModel &model,
@@ -98,81 +245,19 @@ namespace ompl_kef
                                            const GeodesicOptions &options) const
         {
             const auto n = static_cast<Eigen::Index>(field_.dimension());
-            if (goal.size() != n)
-            {
-                throw Exception("geodesic",
-                                "goal has " + std::to_string(goal.size()) + " entries; expected " + std::to_string(n));
-            }
-            if (!(options.stopRadius > 0.0) || !(options.relativeTolerance > 0.0) ||
-                !(options.absoluteTolerance > 0.0) || options.maxStep < 0.0 || seeds_.empty())
-            {
-                throw Exception("geodesic", "expected stopRadius, tolerances > 0, maxStep >= 0 and a seed");
-            }
+            checkBacktrack(goal, n, options, !seeds_.empty());
             GeodesicResult result;
-            result.goalValue = field_.value(goal);
-            if (!std::isfinite(result.goalValue))
-            {
-                std::ostringstream msg;
-                msg << "U(" << goal.transpose() << ") is infinite (outside the field's box, in an obstacle or "
-                    << "unreachable); expected a reachable goal";
-                throw Exception("geodesic", msg.str());
-            }
+            result.goalValue = finiteGoalValue(field_, goal);
             Flow flow(field_, model_);
-            std::vector<Eigen::MatrixXd> seedMetric;
-            for (const Eigen::VectorXd &s : seeds_)
-            {
-                seedMetric.push_back(robots::computeMassMatrix(model_, flow.data(), s));
-            }
-            // The flow is not wrapped: across a continuous joint's seam it runs on past the box, and a seed is
-            // reached at its copy a multiple of 2 pi away, which ends the path (so that the path stays continuous).
-            Eigen::VectorXd reachedCopy(n);
-            auto nearSeed = [&](const Eigen::VectorXd &q) -> int
-            {
-                for (std::size_t s = 0; s < seeds_.size(); ++s)
-                {
-                    Eigen::VectorXd d = q - seeds_[s];
-                    Eigen::VectorXd copy = seeds_[s];  // exactly the seed unless a seam lies between
-                    for (Eigen::Index k = 0; k < n; ++k)
-                    {
-                        if (model_.isContinuous(static_cast<unsigned int>(k)))
-                        {
-                            // The whole turns between q and the seed (none: the seed itself, exactly).
-                            const double wrapped = robots::wrapToPi(d[k]);
-                            const double turns = std::round((d[k] - wrapped) / robots::TWO_PI);
-                            if (turns != 0.0)
-                            {
-                                copy[k] += robots::TWO_PI * turns;
-                                d[k] = wrapped;
-                            }
-                        }
-                    }
-                    if (std::sqrt(d.dot(seedMetric[s] * d)) <= options.stopRadius)
-                    {
-                        reachedCopy = copy;
-                        return static_cast<int>(s);
-                    }
-                }
-                return -1;
-            };
-
-            // Dormand-Prince 5(4) tableau.
-            static const double a21 = 1.0 / 5;
-            static const double a31 = 3.0 / 40, a32 = 9.0 / 40;
-            static const double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
-            static const double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
-            static const double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
-                                a65 = -5103.0 / 18656;
-            static const double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784,
-                                b6 = 11.0 / 84;
-            static const double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
-                                e6 = 22.0 / 525, e7 = -1.0 / 40;
+            SeedTarget target(model_, flow.data(), seeds_, options.stopRadius);
 
             const double hmax = options.maxStep > 0.0 ? options.maxStep : result.goalValue / 400.0;
             const double hmin = 1e-12 * std::max(1.0, result.goalValue);
             double h = std::min(hmax, 0.01 * std::max(result.goalValue, 1e-3));
-            Eigen::VectorXd q = goal, k1(n), k2(n), k3(n), k4(n), k5(n), k6(n), k7(n), y(n), q5(n), err(n);
+            Eigen::VectorXd q = goal;
+            DormandPrinceStages stages(n);
             result.path.push_back(q);
-            int reached = nearSeed(q);
+            int reached = target.near(q);
             bool haveK1 = false;
             double travelled = 0.0;
             while (reached < 0 && result.acceptedSteps + result.rejectedSteps < options.maxSteps &&
@@ -180,47 +265,21 @@ namespace ompl_kef
             {
                 if (!haveK1)
                 {
-                    if (!flow(q, k1))
+                    if (!flow(q, stages.k1))
                     {
                         break;
                     }
                     haveK1 = true;
                 }
-                bool ok = true;
-                y = q + h * a21 * k1;
-                ok = ok && flow(y, k2);
-                y = q + h * (a31 * k1 + a32 * k2);
-                ok = ok && flow(y, k3);
-                y = q + h * (a41 * k1 + a42 * k2 + a43 * k3);
-                ok = ok && flow(y, k4);
-                y = q + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4);
-                ok = ok && flow(y, k5);
-                y = q + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5);
-                ok = ok && flow(y, k6);
-                double ratio = std::numeric_limits<double>::infinity();
-                if (ok)
-                {
-                    q5 = q + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
-                    ok = flow(q5, k7);
-                    if (ok)
-                    {
-                        err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
-                        ratio = 0.0;
-                        for (Eigen::Index i = 0; i < n; ++i)
-                        {
-                            ratio = std::max(ratio, std::abs(err[i]) / (options.absoluteTolerance +
-                                                                        options.relativeTolerance * std::abs(q[i])));
-                        }
-                    }
-                }
-                if (ok && ratio <= 1.0)
+                const double ratio = stages.trial(flow, q, h, options);
+                if (ratio <= 1.0)
                 {
                     ++result.acceptedSteps;
                     travelled += h;
-                    q = q5;
-                    k1 = k7;  // first same as last
+                    q = stages.q5;
+                    stages.k1 = stages.k7;  // first same as last
                     result.path.push_back(q);
-                    reached = nearSeed(q);
+                    reached = target.near(q);
                     const double grow = ratio > 0.0 ? 0.9 * std::pow(ratio, -0.2) : 5.0;
                     h = std::min(hmax, h * std::min(5.0, std::max(0.2, grow)));
                 }
@@ -238,9 +297,9 @@ namespace ompl_kef
             if (reached >= 0)
             {
                 result.reachedSeed = true;
-                if ((result.path.back() - reachedCopy).norm() > 0.0)
+                if ((result.path.back() - target.reachedCopy()).norm() > 0.0)
                 {
-                    result.path.push_back(reachedCopy);
+                    result.path.push_back(target.reachedCopy());
                 }
             }
             return result;
