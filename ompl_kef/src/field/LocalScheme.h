@@ -217,6 +217,141 @@ namespace ompl_kef
                     }
                 }
 
+                /** \brief The factorisation at one node: the nearest seed, the node's point x, U0(x) and grad U0(x);
+                    factor is false where the factorisation does not apply. */
+                struct NodeFactor
+                {
+                    bool factor{false};
+                    const GridField::Seed *seed{nullptr};
+                    double x[Dim] = {};
+                    double F0{0.0};
+                    Vec G0 = Vec::Zero();
+                };
+
+                /** \brief The upwind neighbour of one offset: its value, side and node index. */
+                struct Upwind
+                {
+                    double best;
+                    int sign;
+                    std::size_t index;
+                };
+
+                NodeFactor factorAt(const int *m) const
+                {
+                    NodeFactor f;
+                    if (factorised_)
+                    {
+                        nodePoint(m, f.x);
+                        double dist;
+                        f.seed = &seeds_[seeds_.size() == 1 ? 0 : static_cast<std::size_t>(nearestSeed(f.x, dist))];
+                        f.F0 = seedDistance(*f.seed, f.x, &f.G0);
+                        f.factor = options_.factorisation == Factorisation::FULL ||
+                                   f.F0 - f.seed->value <= options_.factorisationRadius;
+                    }
+                    return f;
+                }
+
+                /** \brief The upwind side of offset \p id at an interior node: the accepted neighbour of least
+                    value, ties to +e; false when neither is accepted. */
+                bool upwindInterior(std::size_t node, std::uint8_t id, Upwind &w) const
+                {
+                    constexpr double INF = std::numeric_limits<double>::infinity();
+                    const std::ptrdiff_t lo = lin_[id];
+                    const std::size_t ip = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(node) + lo);
+                    const std::size_t im = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(node) - lo);
+                    const double up = state_[ip] == ACCEPTED ? u_[ip] : INF;
+                    const double um = state_[im] == ACCEPTED ? u_[im] : INF;
+                    if (up <= um)
+                    {
+                        if (!(up < INF))
+                        {
+                            return false;
+                        }
+                        w = {up, 1, ip};
+                    }
+                    else
+                    {
+                        w = {um, -1, im};
+                    }
+                    return true;
+                }
+
+                /** \brief upwindInterior() near the box's edge: neighbours wrapped on periodic axes, ghost values
+                    (ghost()) outside bounded ones. */
+                bool upwindNearEdge(const int *m, std::uint8_t id, Upwind &w) const
+                {
+                    w = {std::numeric_limits<double>::infinity(), 0, 0};
+                    const Stencil::Offset &o = table_[id];
+                    for (int sign = 1; sign >= -1; sign -= 2)
+                    {
+                        std::size_t i1;
+                        double v1;
+                        int tmp[Dim];
+                        if (shift(m, o, sign, tmp, i1))
+                        {
+                            if (state_[i1] != ACCEPTED)
+                            {
+                                continue;
+                            }
+                            v1 = u_[i1];
+                        }
+                        else if (!ghost(m, o, sign, i1, v1))
+                        {
+                            continue;
+                        }
+                        if (v1 < w.best)
+                        {
+                            w = {v1, sign, i1};
+                        }
+                    }
+                    return w.sign != 0;
+                }
+
+                /** \brief The term of offset \p id from its upwind neighbour \p w: the factorisation's correction
+                    (on that side only), then the second-order value where the next neighbour is accepted and not
+                    larger; \p c receives 1 or 3/2 and the result is the term's value. */
+                double termValue(std::size_t node, const int *m, bool fast, std::uint8_t id, const NodeFactor &f,
+                                 Upwind &w, double &c) const
+                {
+                    const Stencil::Offset &o = table_[id];
+                    double bestF1 = 0.0, he = 0.0;
+                    if (f.factor)
+                    {
+                        // Neighbour coordinates from x directly: seedDistance() wraps periodic differences.
+                        double x1[Dim];
+                        for (int k = 0; k < Dim; ++k)
+                        {
+                            he += f.G0[k] * h_[k] * o[k];
+                            x1[k] = f.x[k] + w.sign * h_[k] * o[k];
+                        }
+                        bestF1 = seedDistance(*f.seed, x1, nullptr);
+                        w.best += f.F0 - bestF1 + w.sign * he;
+                    }
+                    c = 1.0;
+                    double v = w.best;
+                    if (second_)
+                    {
+                        std::size_t i2;
+                        if (neighbour(node, m, fast, id, 2 * w.sign, i2) && state_[i2] == ACCEPTED &&
+                            u_[i2] <= u_[w.index])
+                        {
+                            v = (4.0 * u_[w.index] - u_[i2]) / 3.0;
+                            if (f.factor)
+                            {
+                                double x2[Dim];
+                                for (int k = 0; k < Dim; ++k)
+                                {
+                                    x2[k] = f.x[k] + 2 * w.sign * h_[k] * o[k];
+                                }
+                                const double F2 = seedDistance(*f.seed, x2, nullptr);
+                                v += (3.0 * f.F0 - 4.0 * bestF1 + F2) / 3.0 + (2.0 / 3.0) * w.sign * he;
+                            }
+                            c = 1.5;
+                        }
+                    }
+                    return v;
+                }
+
                 /** \brief The candidate terms at node \p node (per-axis indices \p m): for each stencil offset
                     the upwind accepted neighbour, with the second-order and factorisation corrections.
                     Returns the number of terms written to \p terms. \p knownInterior: see update(). */
@@ -224,21 +359,7 @@ namespace ompl_kef
                 {
                     const float *rho = rho_ + node * K;
                     const std::uint8_t *ids = ids_ + node * K;
-                    // Factorisation at this node: seed, U0(x), grad U0(x).
-                    bool factor = false;
-                    const GridField::Seed *seed = nullptr;
-                    double x[Dim] = {}, F0 = 0.0;
-                    Vec G0 = Vec::Zero();
-                    if (factorised_)
-                    {
-                        nodePoint(m, x);
-                        double dist;
-                        seed = &seeds_[seeds_.size() == 1 ? 0 : static_cast<std::size_t>(nearestSeed(x, dist))];
-                        F0 = seedDistance(*seed, x, &G0);
-                        factor = options_.factorisation == Factorisation::FULL ||
-                                 F0 - seed->value <= options_.factorisationRadius;
-                    }
-                    constexpr double INF = std::numeric_limits<double>::infinity();
+                    const NodeFactor f = factorAt(m);
                     int count = 0;
                     const bool fast = knownInterior || interior(m, fastCells_);
                     for (int t = 0; t < K; ++t)
@@ -249,107 +370,18 @@ namespace ompl_kef
                             continue;
                         }
                         const std::uint8_t id = ids[t];
-                        double best = INF;
-                        int bestSign = 0;
-                        std::size_t bestIndex = 0;
-                        // The upwind side: the accepted neighbour of least value (the factorisation's
-                        // correction is then applied to that side only); ties go to +e.
-                        if (fast)
+                        Upwind w;
+                        if (!(fast ? upwindInterior(node, id, w) : upwindNearEdge(m, id, w)))
                         {
-                            const std::ptrdiff_t lo = lin_[id];
-                            const std::size_t ip = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(node) + lo);
-                            const std::size_t im = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(node) - lo);
-                            const double up = state_[ip] == ACCEPTED ? u_[ip] : INF;
-                            const double um = state_[im] == ACCEPTED ? u_[im] : INF;
-                            if (up <= um)
-                            {
-                                if (!(up < INF))
-                                {
-                                    continue;
-                                }
-                                best = up;
-                                bestSign = 1;
-                                bestIndex = ip;
-                            }
-                            else
-                            {
-                                best = um;
-                                bestSign = -1;
-                                bestIndex = im;
-                            }
+                            continue;
                         }
-                        else
-                        {
-                            const Stencil::Offset &o = table_[id];
-                            for (int sign = 1; sign >= -1; sign -= 2)
-                            {
-                                std::size_t i1;
-                                double v1;
-                                int tmp[Dim];
-                                if (shift(m, o, sign, tmp, i1))
-                                {
-                                    if (state_[i1] != ACCEPTED)
-                                    {
-                                        continue;
-                                    }
-                                    v1 = u_[i1];
-                                }
-                                else if (!ghost(m, o, sign, i1, v1))
-                                {
-                                    continue;
-                                }
-                                if (v1 < best)
-                                {
-                                    best = v1;
-                                    bestSign = sign;
-                                    bestIndex = i1;
-                                }
-                            }
-                            if (bestSign == 0)
-                            {
-                                continue;
-                            }
-                        }
-                        const Stencil::Offset &o = table_[id];
-                        double bestF1 = 0.0, he = 0.0;
-                        if (factor)
-                        {
-                            // Neighbour coordinates from x directly: seedDistance() wraps periodic differences.
-                            double x1[Dim];
-                            for (int k = 0; k < Dim; ++k)
-                            {
-                                he += G0[k] * h_[k] * o[k];
-                                x1[k] = x[k] + bestSign * h_[k] * o[k];
-                            }
-                            bestF1 = seedDistance(*seed, x1, nullptr);
-                            best += F0 - bestF1 + bestSign * he;
-                        }
-                        double c = 1.0, v = best;
-                        if (second_)
-                        {
-                            std::size_t i2;
-                            if (neighbour(node, m, fast, id, 2 * bestSign, i2) && state_[i2] == ACCEPTED &&
-                                u_[i2] <= u_[bestIndex])
-                            {
-                                v = (4.0 * u_[bestIndex] - u_[i2]) / 3.0;
-                                if (factor)
-                                {
-                                    double x2[Dim];
-                                    for (int k = 0; k < Dim; ++k)
-                                    {
-                                        x2[k] = x[k] + 2 * bestSign * h_[k] * o[k];
-                                    }
-                                    const double F2 = seedDistance(*seed, x2, nullptr);
-                                    v += (3.0 * F0 - 4.0 * bestF1 + F2) / 3.0 + (2.0 / 3.0) * bestSign * he;
-                                }
-                                c = 1.5;
-                            }
-                        }
+                        double c;
+                        const double v = termValue(node, m, fast, id, f, w, c);
                         Term<Dim> &term = terms[count++];
                         term.w = static_cast<double>(r) * c * c;
                         term.rhoC = static_cast<double>(r) * c;
                         term.v = v;
-                        term.sign = bestSign;
+                        term.sign = w.sign;
                         term.offset = id;
                     }
                     return count;
