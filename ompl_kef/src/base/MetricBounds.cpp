@@ -132,6 +132,150 @@ namespace ompl_kef
                 }
                 return best;
             }
+
+            /** The coarse search's points: perAxis^n grid points, or (above 7 joints at the default 4,096, where 3
+                a joint would already exceed coarsePoints and 3^n grows without bound: 3.5e9 eigen-solves at 20
+                joints) coarsePoints of them drawn at random, so that the work stays bounded whatever the robot. */
+            struct CoarseGrid
+            {
+                unsigned int perAxis;
+                unsigned long total;
+                bool fullGrid;
+                Eigen::VectorXd spacing;
+            };
+
+            CoarseGrid coarseGrid(const robots::RobotModel &model, const MetricBoundsOptions &options)
+            {
+                const unsigned int n = model.dimension();
+                CoarseGrid g;
+                g.perAxis = std::max(3u, static_cast<unsigned int>(
+                                             std::floor(std::pow(static_cast<double>(options.coarsePoints), 1.0 / n))));
+                const unsigned long budget = std::max(1u, options.coarsePoints);
+                g.total = 1;
+                g.fullGrid = true;
+                for (unsigned int i = 0; i < n && g.fullGrid; ++i)
+                {
+                    g.fullGrid = g.total <= budget / g.perAxis;
+                    g.total = g.fullGrid ? g.total * g.perAxis : budget;
+                }
+                g.spacing.resize(n);
+                for (unsigned int i = 0; i < n; ++i)
+                {
+                    const double width = model.upperBounds()[i] - model.lowerBounds()[i];
+                    g.spacing[i] = model.isContinuous(i) ? width / g.perAxis : width / (g.perAxis - 1);
+                }
+                return g;
+            }
+
+            /** The least and largest eigenvalues found and where. */
+            struct Found
+            {
+                double lo, hi;
+                Eigen::VectorXd loQ, hiQ;
+            };
+
+            /** \throws Exception unless M at \p e's point is positive definite (\p where: "a grid point", ...). */
+            void checkPositiveDefinite(const robots::RobotModel &model, const Extremes &e, const std::string &where)
+            {
+                if (!(e.lo > 0.0) || !std::isfinite(e.hi))
+                {
+                    throw Exception("robot '" + model.name() + "'",
+                                    "mass matrix is not positive definite at " + where + " (smallest eigenvalue " +
+                                        std::to_string(e.lo) + "); expected a positive definite metric");
+                }
+            }
+
+            /** The extremes over the coarse grid's points. */
+            Found coarseSearch(const robots::RobotModel &model, robots::RobotData &data,
+                               Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> &solver, const CoarseGrid &grid)
+            {
+                const unsigned int n = model.dimension();
+                std::mt19937_64 gridRng(0x67726964ULL);
+                Eigen::VectorXd q(n);
+                Found f{std::numeric_limits<double>::infinity(), 0.0, Eigen::VectorXd(n), Eigen::VectorXd(n)};
+                for (unsigned long k = 0; k < grid.total; ++k)
+                {
+                    unsigned long rest = k;
+                    for (unsigned int i = 0; i < n; ++i)
+                    {
+                        const unsigned long digit = grid.fullGrid ? rest % grid.perAxis : gridRng() % grid.perAxis;
+                        q[i] = model.lowerBounds()[i] + static_cast<double>(digit) * grid.spacing[i];
+                        rest /= grid.perAxis;
+                    }
+                    const Extremes e = eigenExtremes(model, data, solver, q);
+                    checkPositiveDefinite(model, e, "a grid point");
+                    if (e.lo < f.lo)
+                    {
+                        f.lo = e.lo;
+                        f.loQ = q;
+                    }
+                    if (e.hi > f.hi)
+                    {
+                        f.hi = e.hi;
+                        f.hiQ = q;
+                    }
+                }
+                return f;
+            }
+
+            constexpr std::size_t STARTS = 8;
+            using Starts = std::vector<std::pair<double, Eigen::VectorXd>>;
+
+            /** Adds (\p v, \p at) to the best STARTS of \p best, kept sorted (least first when \p minimum). */
+            void keepStart(Starts &best, double v, const Eigen::VectorXd &at, bool minimum)
+            {
+                best.emplace_back(v, at);
+                std::sort(best.begin(), best.end(),
+                          [minimum](const auto &a, const auto &b)
+                          { return minimum ? a.first < b.first : a.first > b.first; });
+                if (best.size() > STARTS)
+                {
+                    best.pop_back();
+                }
+            }
+
+            /** Multi-start, for more than 5 joints, where the coarse grid has 3 points a joint and its best point
+                can lie far from the extreme: the best of the grid and of 4,096 fixed random configurations, 8
+                starts for each extreme, each refined by a compass search. */
+            void multiStartSearch(const robots::RobotModel &model, robots::RobotData &data,
+                                  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> &solver,
+                                  const Eigen::VectorXd &spacing, unsigned int refineLevels, Found &f)
+            {
+                const unsigned int n = model.dimension();
+                Eigen::VectorXd q(n);
+                std::mt19937_64 rng(0x6d6574726963ULL);
+                Starts lows{{f.lo, f.loQ}}, highs{{f.hi, f.hiQ}};
+                for (int s = 0; s < 4096; ++s)
+                {
+                    for (unsigned int i = 0; i < n; ++i)
+                    {
+                        q[i] =
+                            std::uniform_real_distribution<double>(model.lowerBounds()[i], model.upperBounds()[i])(rng);
+                    }
+                    const Extremes e = eigenExtremes(model, data, solver, q);
+                    checkPositiveDefinite(model, e, "a sampled configuration");
+                    if (e.lo < lows.back().first || lows.size() < STARTS)
+                    {
+                        keepStart(lows, e.lo, q, true);
+                    }
+                    if (e.hi > highs.back().first || highs.size() < STARTS)
+                    {
+                        keepStart(highs, e.hi, q, false);
+                    }
+                }
+                const auto lower = [](double a, double b) { return a < b; };
+                const auto higher = [](double a, double b) { return a > b; };
+                for (const auto &start : lows)
+                {
+                    f.lo = std::min(f.lo, compassSearch(model, data, solver, start.second, spacing, start.first,
+                                                        refineLevels, true, lower));
+                }
+                for (const auto &start : highs)
+                {
+                    f.hi = std::max(f.hi, compassSearch(model, data, solver, start.second, spacing, start.first,
+                                                        refineLevels, false, higher));
+                }
+            }
         }  // namespace
 
         MetricBounds computeMetricBounds(const robots::RobotModel &model, const MetricBoundsOptions &options)
@@ -141,126 +285,26 @@ namespace ompl_kef
                 throw Exception("metric bounds", "margin " + std::to_string(options.margin) + "; expected [0, 1)");
             }
             const unsigned int n = model.dimension();
-            unsigned int perAxis = std::max(
-                3u,
-                static_cast<unsigned int>(std::floor(std::pow(static_cast<double>(options.coarsePoints), 1.0 / n))));
-            // perAxis^n points, or (above 7 joints at the default 4,096, where 3 a joint would already exceed
-            // coarsePoints and 3^n grows without bound: 3.5e9 eigen-solves at 20 joints) coarsePoints of them
-            // drawn at random, so that the work stays bounded whatever the robot.
-            const unsigned long budget = std::max(1u, options.coarsePoints);
-            unsigned long total = 1;
-            bool fullGrid = true;
-            for (unsigned int i = 0; i < n && fullGrid; ++i)
-            {
-                fullGrid = total <= budget / perAxis;
-                total = fullGrid ? total * perAxis : budget;
-            }
-            std::mt19937_64 gridRng(0x67726964ULL);
+            const CoarseGrid grid = coarseGrid(model, options);
             auto data = model.createData();
             Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(n);
-            Eigen::VectorXd q(n), spacing(n);
-            for (unsigned int i = 0; i < n; ++i)
-            {
-                const double width = model.upperBounds()[i] - model.lowerBounds()[i];
-                spacing[i] = model.isContinuous(i) ? width / perAxis : width / (perAxis - 1);
-            }
-            double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
-            Eigen::VectorXd loQ(n), hiQ(n);
-            for (unsigned long k = 0; k < total; ++k)
-            {
-                unsigned long rest = k;
-                for (unsigned int i = 0; i < n; ++i)
-                {
-                    const unsigned long digit = fullGrid ? rest % perAxis : gridRng() % perAxis;
-                    q[i] = model.lowerBounds()[i] + static_cast<double>(digit) * spacing[i];
-                    rest /= perAxis;
-                }
-                const Extremes e = eigenExtremes(model, *data, solver, q);
-                if (!(e.lo > 0.0) || !std::isfinite(e.hi))
-                {
-                    throw Exception("robot '" + model.name() + "'",
-                                    "mass matrix is not positive definite at a grid point (smallest eigenvalue " +
-                                        std::to_string(e.lo) + "); expected a positive definite metric");
-                }
-                if (e.lo < lo)
-                {
-                    lo = e.lo;
-                    loQ = q;
-                }
-                if (e.hi > hi)
-                {
-                    hi = e.hi;
-                    hiQ = q;
-                }
-            }
-            const auto lower = [](double a, double b) { return a < b; };
-            const auto higher = [](double a, double b) { return a > b; };
+            Found f = coarseSearch(model, *data, solver, grid);
             if (n <= 5)
             {
-                lo = refine(model, *data, solver, loQ, spacing, lo, options.refineLevels, true, lower);
-                hi = refine(model, *data, solver, hiQ, spacing, hi, options.refineLevels, false, higher);
+                const auto lower = [](double a, double b) { return a < b; };
+                const auto higher = [](double a, double b) { return a > b; };
+                f.lo = refine(model, *data, solver, f.loQ, grid.spacing, f.lo, options.refineLevels, true, lower);
+                f.hi = refine(model, *data, solver, f.hiQ, grid.spacing, f.hi, options.refineLevels, false, higher);
             }
             else
             {
-                // Above 5 joints the coarse grid has 3 points a joint and its best point can lie far from the
-                // extreme (Franka: the single search from it found lambda_min 0.00475, 8% above 20,000 random
-                // samples' 0.00440). Multi-start instead: the best of the grid and of 4,096 fixed random
-                // configurations, 8 starts for each extreme, each refined by a compass search.
-                std::mt19937_64 rng(0x6d6574726963ULL);
-                std::vector<std::pair<double, Eigen::VectorXd>> lows{{lo, loQ}}, highs{{hi, hiQ}};
-                constexpr std::size_t STARTS = 8;
-                auto keep = [&](std::vector<std::pair<double, Eigen::VectorXd>> &best, double v,
-                                const Eigen::VectorXd &at, bool minimum)
-                {
-                    best.emplace_back(v, at);
-                    std::sort(best.begin(), best.end(),
-                              [minimum](const auto &a, const auto &b)
-                              { return minimum ? a.first < b.first : a.first > b.first; });
-                    if (best.size() > STARTS)
-                    {
-                        best.pop_back();
-                    }
-                };
-                for (int s = 0; s < 4096; ++s)
-                {
-                    for (unsigned int i = 0; i < n; ++i)
-                    {
-                        q[i] =
-                            std::uniform_real_distribution<double>(model.lowerBounds()[i], model.upperBounds()[i])(rng);
-                    }
-                    const Extremes e = eigenExtremes(model, *data, solver, q);
-                    if (!(e.lo > 0.0) || !std::isfinite(e.hi))
-                    {
-                        throw Exception("robot '" + model.name() + "'",
-                                        "mass matrix is not positive definite at a sampled configuration (smallest "
-                                        "eigenvalue " +
-                                            std::to_string(e.lo) + "); expected a positive definite metric");
-                    }
-                    if (e.lo < lows.back().first || lows.size() < STARTS)
-                    {
-                        keep(lows, e.lo, q, true);
-                    }
-                    if (e.hi > highs.back().first || highs.size() < STARTS)
-                    {
-                        keep(highs, e.hi, q, false);
-                    }
-                }
-                for (const auto &start : lows)
-                {
-                    lo = std::min(lo, compassSearch(model, *data, solver, start.second, spacing, start.first,
-                                                    options.refineLevels, true, lower));
-                }
-                for (const auto &start : highs)
-                {
-                    hi = std::max(hi, compassSearch(model, *data, solver, start.second, spacing, start.first,
-                                                    options.refineLevels, false, higher));
-                }
+                multiStartSearch(model, *data, solver, grid.spacing, options.refineLevels, f);
             }
             MetricBounds b;
-            b.lambdaMinFound = lo;
-            b.lambdaMaxFound = hi;
-            b.lambdaMin = (1.0 - options.margin) * lo;
-            b.lambdaMax = (1.0 + options.margin) * hi;
+            b.lambdaMinFound = f.lo;
+            b.lambdaMaxFound = f.hi;
+            b.lambdaMin = (1.0 - options.margin) * f.lo;
+            b.lambdaMax = (1.0 + options.margin) * f.hi;
             return b;
         }
     }  // namespace base
