@@ -181,6 +181,93 @@ namespace ompl_kef
 
         namespace
         {
+            /** Advances the per-axis indices \p m to the next node (axis 0 fastest). */
+            template <int Dim>
+            void advanceIndex(const Grid &grid, std::array<int, Grid::MAX_DIMENSION> &m)
+            {
+                for (int k = 0; k < Dim; ++k)
+                {
+                    if (++m[k] < static_cast<int>(grid.count(static_cast<unsigned int>(k))))
+                    {
+                        break;
+                    }
+                    m[k] = 0;
+                }
+            }
+
+            /** Selling's decomposition of the node's scaled dual metric H^-1 M(q)^-1 H^-1 into \p dec (warm
+                started from the previous node's when \p warmStart). \throws Exception when it fails. */
+            template <int Dim>
+            void decomposeAt(const robots::RobotModel &model, robots::RobotData &data, const Eigen::VectorXd &q,
+                             const Eigen::Matrix<double, Dim, 1> &hinv, SellingDecomposition<Dim> &dec, bool warmStart)
+            {
+                Eigen::Matrix<double, Dim, Dim> M, Dp;
+                M = robots::computeMassMatrix(model, data, q);
+                Dp = M.inverse();
+                Dp = (hinv.asDiagonal() * Dp * hinv.asDiagonal()).eval();
+                Dp = (0.5 * (Dp + Dp.transpose())).eval();
+                if (!sellingDecomposition(Dp, dec, 200, warmStart))
+                {
+                    std::ostringstream msg;
+                    msg << "M(q) at q = (" << q.transpose() << ") is not symmetric positive definite "
+                        << "(or Selling's reduction did not converge); expected an SPD mass matrix";
+                    throw Exception("fast-marching stencil", msg.str());
+                }
+            }
+
+            /** \p e with its first non-zero entry positive, as a stencil offset. \throws Exception when an entry
+                exceeds 127 cells. */
+            template <class Vector>
+            Stencil::Offset canonicalOffset(const Vector &e, int dim)
+            {
+                Stencil::Offset o{};
+                int sign = 0;
+                for (int k = 0; k < dim; ++k)
+                {
+                    const int c = e[k];
+                    if (sign == 0 && c != 0)
+                    {
+                        sign = c > 0 ? 1 : -1;
+                    }
+                }
+                for (int k = 0; k < dim; ++k)
+                {
+                    const int c = sign * e[k];
+                    if (c > 127 || c < -127)
+                    {
+                        throw Exception("fast-marching stencil",
+                                        "a Selling offset exceeds 127 cells (the metric is too anisotropic "
+                                        "for this grid); expected a coarser grid or a milder metric");
+                    }
+                    o[k] = static_cast<std::int8_t>(c);
+                }
+                return o;
+            }
+
+            /** The id of \p o in \p offsets, appended when new. \throws Exception past 254 distinct offsets. */
+            std::uint8_t offsetId(std::vector<Stencil::Offset> &offsets, const Stencil::Offset &o)
+            {
+                std::size_t found = offsets.size();
+                for (std::size_t s = 0; s < offsets.size(); ++s)
+                {
+                    if (offsets[s] == o)
+                    {
+                        found = s;
+                        break;
+                    }
+                }
+                if (found == offsets.size())
+                {
+                    if (offsets.size() >= Stencil::NO_OFFSET)
+                    {
+                        throw Exception("fast-marching stencil",
+                                        "more than 254 distinct Selling offsets; expected a milder metric");
+                    }
+                    offsets.push_back(o);
+                }
+                return static_cast<std::uint8_t>(found);
+            }
+
             template <int Dim>
             void buildStencils(const Grid &grid, const robots::RobotModel &model,
                                const std::vector<std::uint8_t> &forbidden, std::vector<float> &weights,
@@ -190,7 +277,6 @@ namespace ompl_kef
                 constexpr int K = SellingDecomposition<Dim>::SIZE;
                 auto data = model.createData();
                 Eigen::VectorXd q(Dim);
-                Eigen::Matrix<double, Dim, Dim> M, Dp;
                 Eigen::Matrix<double, Dim, 1> hinv;
                 for (int k = 0; k < Dim; ++k)
                 {
@@ -200,20 +286,13 @@ namespace ompl_kef
                 std::array<Stencil::Offset, K> previous{};
                 std::array<std::uint8_t, K> previousIds{};
                 bool havePrevious = false;
-                // m: the per-axis indices of node, advanced with the node (axis 0 fastest) instead of divided out.
+                // m: the per-axis indices of node, advanced with the node instead of divided out.
                 std::array<int, Grid::MAX_DIMENSION> m{};
                 for (std::size_t node = 0; node < grid.size(); ++node)
                 {
                     if (node > 0)
                     {
-                        for (int k = 0; k < Dim; ++k)
-                        {
-                            if (++m[k] < static_cast<int>(grid.count(static_cast<unsigned int>(k))))
-                            {
-                                break;
-                            }
-                            m[k] = 0;
-                        }
+                        advanceIndex<Dim>(grid, m);
                     }
                     float *w = &weights[node * K];
                     std::uint8_t *id = &ids[node * K];
@@ -230,66 +309,18 @@ namespace ompl_kef
                     {
                         q[k] = grid.coordinate(static_cast<unsigned int>(k), m[k]);
                     }
-                    M = robots::computeMassMatrix(model, *data, q);
-                    Dp = M.inverse();
-                    Dp = (hinv.asDiagonal() * Dp * hinv.asDiagonal()).eval();
-                    Dp = (0.5 * (Dp + Dp.transpose())).eval();
-                    if (!sellingDecomposition(Dp, dec, 200, havePrevious))
-                    {
-                        std::ostringstream msg;
-                        msg << "M(q) at q = (" << q.transpose() << ") is not symmetric positive definite "
-                            << "(or Selling's reduction did not converge); expected an SPD mass matrix";
-                        throw Exception("fast-marching stencil", msg.str());
-                    }
+                    decomposeAt<Dim>(model, *data, q, hinv, dec, havePrevious);
                     maxIterations = std::max(maxIterations, dec.iterations);
                     for (int t = 0; t < K; ++t)
                     {
-                        Stencil::Offset o{};
-                        int sign = 0;
-                        for (int k = 0; k < Dim; ++k)
-                        {
-                            const int c = dec.offsets[t][k];
-                            if (sign == 0 && c != 0)
-                            {
-                                sign = c > 0 ? 1 : -1;
-                            }
-                        }
-                        for (int k = 0; k < Dim; ++k)
-                        {
-                            const int c = sign * dec.offsets[t][k];
-                            if (c > 127 || c < -127)
-                            {
-                                throw Exception("fast-marching stencil",
-                                                "a Selling offset exceeds 127 cells (the metric is too anisotropic "
-                                                "for this grid); expected a coarser grid or a milder metric");
-                            }
-                            o[k] = static_cast<std::int8_t>(c);
-                        }
+                        const Stencil::Offset o = canonicalOffset(dec.offsets[t], Dim);
                         w[t] = static_cast<float>(dec.weights[t]);
                         if (havePrevious && o == previous[t])
                         {
                             id[t] = previousIds[t];
                             continue;
                         }
-                        std::size_t found = offsets.size();
-                        for (std::size_t s = 0; s < offsets.size(); ++s)
-                        {
-                            if (offsets[s] == o)
-                            {
-                                found = s;
-                                break;
-                            }
-                        }
-                        if (found == offsets.size())
-                        {
-                            if (offsets.size() >= Stencil::NO_OFFSET)
-                            {
-                                throw Exception("fast-marching stencil",
-                                                "more than 254 distinct Selling offsets; expected a milder metric");
-                            }
-                            offsets.push_back(o);
-                        }
-                        id[t] = static_cast<std::uint8_t>(found);
+                        id[t] = offsetId(offsets, o);
                         previous[t] = o;
                         previousIds[t] = id[t];
                     }
