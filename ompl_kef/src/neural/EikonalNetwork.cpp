@@ -270,6 +270,53 @@ namespace ompl_kef
                         return;
                 }
             }
+
+            /** In place over the w x columns block \p H of pre-activations: H = phi(H), and D = phi'(H) (same
+                shape) when \p wantDerivative (always for activations without a kernel). */
+            void activateColumns(Activation a, double *H, double *D, bool wantDerivative, int w, std::size_t columns)
+            {
+                const int C = static_cast<int>(columns);
+                if (a == Activation::TANH)
+                {
+                    kernels::tanhInPlace(H, wantDerivative ? D : nullptr, w, w, C);
+                }
+                else if (a == Activation::SILU)
+                {
+                    kernels::siluInPlace(H, wantDerivative ? D : nullptr, w, w, C);
+                }
+                else
+                {
+                    for (std::size_t k = 0; k < static_cast<std::size_t>(w) * columns; ++k)
+                    {
+                        double f, d1, d2;
+                        activate(a, H[k], f, d1, d2);
+                        H[k] = f;
+                        D[k] = d1;
+                    }
+                }
+            }
+
+            /** gradX = W_1^T bar for the C columns (\p WT: W_1 row-major, that is W_1^T column-major, w x wPrev).
+                The input rows: all, or with \p pairHalves (C even) a run of whole packs that covers each column's
+                half (rows [0, m) and [wPrev - m, wPrev), m the half rounded up to 8 rows; the kernels give an entry
+                the same bits whatever rows are computed with it). */
+            void inputGradientColumns(const double *WT, const double *bar, double *gradX, int w, int wPrev, int C,
+                                      bool pairHalves)
+            {
+                const int m = std::min(wPrev, (wPrev / 2 + 7) / 8 * 8);
+                if (pairHalves && C % 2 == 0 && m < wPrev)
+                {
+                    const int half = C / 2;
+                    kernels::multiply(WT, wPrev, bar, w, gradX, wPrev, m, w, half, nullptr);
+                    kernels::multiply(WT + (wPrev - m), wPrev, bar + static_cast<std::size_t>(half) * w, w,
+                                      gradX + static_cast<std::size_t>(half) * wPrev + (wPrev - m), wPrev, m, w, half,
+                                      nullptr);
+                }
+                else
+                {
+                    kernels::multiply(WT, wPrev, bar, w, gradX, wPrev, wPrev, w, C, nullptr);
+                }
+            }
         }  // namespace
 
         const char *queryKernels()
@@ -641,24 +688,7 @@ namespace ompl_kef
                 // Z = W_l H_{l-1} + b_l, with W_l column-major so that each k reads one contiguous column.
                 kernels::multiply(columnWeights_.data() + weightOffset_[l], w, in, widths_[l - 1], H, w, w,
                                   static_cast<int>(widths_[l - 1]), C, theta_.data() + biasOffset_[l]);
-                if (arch_.activation == Activation::TANH)
-                {
-                    kernels::tanhInPlace(H, gradX != nullptr ? D : nullptr, w, w, C);
-                }
-                else if (arch_.activation == Activation::SILU)
-                {
-                    kernels::siluInPlace(H, gradX != nullptr ? D : nullptr, w, w, C);
-                }
-                else
-                {
-                    for (std::size_t k = 0; k < static_cast<std::size_t>(w) * columns; ++k)
-                    {
-                        double f, d1, d2;
-                        activate(arch_.activation, H[k], f, d1, d2);
-                        H[k] = f;
-                        D[k] = d1;
-                    }
-                }
+                activateColumns(arch_.activation, H, D, gradX != nullptr, w, columns);
                 in = H;
                 layer = D + static_cast<std::size_t>(w) * columns;
             }
@@ -689,22 +719,7 @@ namespace ompl_kef
                 const double *WT = theta_.data() + weightOffset_[l];
                 if (l == 1)
                 {
-                    // The input rows: all, or for the pair layout a run of whole packs that covers each column's
-                    // half (rows [0, m) and [wPrev - m, wPrev), m the half rounded up to 8 rows; the kernels give
-                    // an entry the same bits whatever rows are computed with it).
-                    const int m = std::min(wPrev, (wPrev / 2 + 7) / 8 * 8);
-                    if (rows == InputGradientRows::PAIR_HALVES && C % 2 == 0 && m < wPrev)
-                    {
-                        const int half = C / 2;
-                        kernels::multiply(WT, wPrev, bar, w, gradX, wPrev, m, w, half, nullptr);
-                        kernels::multiply(WT + (wPrev - m), wPrev, bar + static_cast<std::size_t>(half) * w, w,
-                                          gradX + static_cast<std::size_t>(half) * wPrev + (wPrev - m), wPrev, m, w,
-                                          half, nullptr);
-                    }
-                    else
-                    {
-                        kernels::multiply(WT, wPrev, bar, w, gradX, wPrev, wPrev, w, C, nullptr);
-                    }
+                    inputGradientColumns(WT, bar, gradX, w, wPrev, C, rows == InputGradientRows::PAIR_HALVES);
                     break;
                 }
                 kernels::multiply(WT, wPrev, bar, w, barNext, wPrev, wPrev, w, C, nullptr);
