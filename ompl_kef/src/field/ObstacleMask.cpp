@@ -19,6 +19,110 @@ namespace ompl_kef
     {
         namespace
         {
+            /** \brief The shared state of fillMask(): the mask, the workers' count of nodes done, their stop
+                flag and failures, and the condition the calling thread waits on. */
+            class MaskWorkers
+            {
+            public:
+                MaskWorkers(const Grid &grid, unsigned int threads)
+                    : grid_(grid), workers_(std::max(1u, threads)), mask_(grid.size(), 0), failures_(workers_)
+                {
+                }
+
+                unsigned int workers() const { return workers_; }
+
+                /** \brief Worker \p w: the predicate made by \p makeWorker on nodes w, w + workers, ... until done
+                    or stopped; an exception stops every worker and is kept. */
+                template <typename MakeWorker>
+                void run(unsigned int w, const MakeWorker &makeWorker)
+                {
+                    try
+                    {
+                        auto isValid = makeWorker();
+                        int multi[Grid::MAX_DIMENSION];
+                        Eigen::VectorXd q(grid_.dimension());
+                        for (std::size_t i = w; i < grid_.size() && !stop_.load(std::memory_order_relaxed);
+                             i += workers_)
+                        {
+                            grid_.multiIndex(i, multi);
+                            for (unsigned int k = 0; k < grid_.dimension(); ++k)
+                            {
+                                q[k] = grid_.coordinate(k, multi[k]);
+                            }
+                            mask_[i] = isValid(q) ? 0 : 1;
+                            done_.fetch_add(1, std::memory_order_relaxed);
+                        }
+                    }
+                    catch (...)
+                    {
+                        failures_[w] = std::current_exception();
+                        stop_ = true;
+                    }
+                    {
+                        const std::lock_guard<std::mutex> lock(endMutex_);
+                        ++endedWorkers_;
+                    }
+                    ended_.notify_all();
+                }
+
+                /** \brief On the calling thread while the workers run: reports progress, waking when a worker
+                    ends (or every 250 ms), so that a finished mask is returned at once, not after a whole period.
+                    An exception of \p progress stops the workers and is returned. */
+                std::exception_ptr watch(const ObstacleMask::Progress &progress)
+                {
+                    try
+                    {
+                        while (progress && !stop_.load() && done_.load() < grid_.size())
+                        {
+                            progress(done_.load(), grid_.size());
+                            std::unique_lock<std::mutex> lock(endMutex_);
+                            ended_.wait_for(lock, std::chrono::milliseconds(250),
+                                            [&] { return endedWorkers_ == workers_ || stop_.load(); });
+                        }
+                    }
+                    catch (...)
+                    {
+                        stop_ = true;
+                        return std::current_exception();
+                    }
+                    return nullptr;
+                }
+
+                /** \brief After the workers are joined: rethrows \p progressFailure, else the first worker's
+                    failure, else reports the end and returns the mask. */
+                std::vector<std::uint8_t> finish(const std::exception_ptr &progressFailure,
+                                                 const ObstacleMask::Progress &progress)
+                {
+                    if (progressFailure)
+                    {
+                        std::rethrow_exception(progressFailure);
+                    }
+                    for (const std::exception_ptr &failure : failures_)
+                    {
+                        if (failure)
+                        {
+                            std::rethrow_exception(failure);
+                        }
+                    }
+                    if (progress)
+                    {
+                        progress(grid_.size(), grid_.size());
+                    }
+                    return std::move(mask_);
+                }
+
+            private:
+                const Grid &grid_;
+                const unsigned int workers_;
+                std::vector<std::uint8_t> mask_;
+                std::atomic<std::size_t> done_{0};
+                std::atomic<bool> stop_{false};
+                std::vector<std::exception_ptr> failures_;
+                std::mutex endMutex_;
+                std::condition_variable ended_;
+                unsigned int endedWorkers_{0};
+            };
+
             /** \brief Runs one predicate per worker thread (made by \p makeWorker on that thread) over strided
                 nodes; the calling thread reports progress. An exception of a predicate, of a worker's set-up or of
                 \p progress stops every worker, and the first one propagates once all have been joined. */
@@ -26,86 +130,18 @@ namespace ompl_kef
             std::vector<std::uint8_t> fillMask(const Grid &grid, unsigned int threads,
                                                const ObstacleMask::Progress &progress, const MakeWorker &makeWorker)
             {
-                std::vector<std::uint8_t> mask(grid.size(), 0);
-                const unsigned int workers = std::max(1u, threads);
-                std::atomic<std::size_t> done{0};
-                std::atomic<bool> stop{false};
-                std::vector<std::exception_ptr> failures(workers);
-                // The calling thread wakes when a worker ends (or every 250 ms to report progress), so that a
-                // finished mask is returned at once, not after a whole period.
-                std::mutex endMutex;
-                std::condition_variable ended;
-                unsigned int endedWorkers = 0;
-                auto work = [&](unsigned int w)
-                {
-                    try
-                    {
-                        auto isValid = makeWorker();
-                        int multi[Grid::MAX_DIMENSION];
-                        Eigen::VectorXd q(grid.dimension());
-                        for (std::size_t i = w; i < grid.size() && !stop.load(std::memory_order_relaxed); i += workers)
-                        {
-                            grid.multiIndex(i, multi);
-                            for (unsigned int k = 0; k < grid.dimension(); ++k)
-                            {
-                                q[k] = grid.coordinate(k, multi[k]);
-                            }
-                            mask[i] = isValid(q) ? 0 : 1;
-                            done.fetch_add(1, std::memory_order_relaxed);
-                        }
-                    }
-                    catch (...)
-                    {
-                        failures[w] = std::current_exception();
-                        stop = true;
-                    }
-                    {
-                        const std::lock_guard<std::mutex> lock(endMutex);
-                        ++endedWorkers;
-                    }
-                    ended.notify_all();
-                };
+                MaskWorkers workers(grid, threads);
                 std::vector<std::thread> pool;
-                for (unsigned int w = 0; w < workers; ++w)
+                for (unsigned int w = 0; w < workers.workers(); ++w)
                 {
-                    pool.emplace_back(work, w);
+                    pool.emplace_back([&workers, &makeWorker, w] { workers.run(w, makeWorker); });
                 }
-                std::exception_ptr progressFailure;
-                try
-                {
-                    while (progress && !stop.load() && done.load() < grid.size())
-                    {
-                        progress(done.load(), grid.size());
-                        std::unique_lock<std::mutex> lock(endMutex);
-                        ended.wait_for(lock, std::chrono::milliseconds(250),
-                                       [&] { return endedWorkers == workers || stop.load(); });
-                    }
-                }
-                catch (...)
-                {
-                    progressFailure = std::current_exception();
-                    stop = true;
-                }
+                const std::exception_ptr progressFailure = workers.watch(progress);
                 for (std::thread &t : pool)
                 {
                     t.join();
                 }
-                if (progressFailure)
-                {
-                    std::rethrow_exception(progressFailure);
-                }
-                for (const std::exception_ptr &failure : failures)
-                {
-                    if (failure)
-                    {
-                        std::rethrow_exception(failure);
-                    }
-                }
-                if (progress)
-                {
-                    progress(grid.size(), grid.size());
-                }
-                return mask;
+                return workers.finish(progressFailure, progress);
             }
         }  // namespace
 
