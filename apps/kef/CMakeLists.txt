@@ -14,6 +14,7 @@ add_library(kef_cli STATIC
     src/PlanCommand.cpp
     src/PlanRefinement.cpp
     src/RefineCommand.cpp
+    src/Report.cpp
     src/RobotOptions.cpp
     src/SceneOptions.cpp
     src/TrainCommand.cpp

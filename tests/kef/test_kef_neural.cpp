@@ -299,8 +299,8 @@ TEST(KefNeuralEval, CountsAndTheSeedAreIntegersEachNamedInItsOwnError)
         {"--fm-sources", "0.5", "--fm-sources: expected an integer in 0..10000"},
         {"--fm-targets", "1.5", "--fm-targets: expected an integer in 1..1000000"},
         {"--fm-grid", "101.5", "--fm-grid: expected an integer in 11..4001"},
-        {"--margin", "-0.1", "--margin: expected a number >= 0 (rad), got '-0.1'"},
-        {"--geodesic-margin", "-1", "--geodesic-margin: expected a number >= 0 (rad)"},
+        {"--margin", "-0.1", "--margin -0.1: expected a number >= 0 (rad)"},
+        {"--geodesic-margin", "-1", "--geodesic-margin -1: expected a number >= 0 (rad)"},
     };
     for (const auto &[option, value, needle] : bad)
     {

@@ -8,10 +8,11 @@
 #include <iostream>
 #include <limits>
 #include <ostream>
+#include <sstream>
 
 #include "Command.h"
-#include "Json.h"
 #include "OutputFile.h"
+#include "Report.h"
 #include "RobotOptions.h"
 #include "SceneOptions.h"
 
@@ -28,15 +29,47 @@ namespace kef
                                               : "checked";
         }
 
+        /** The table of sampled pairs and the summary, or the JSON object of the figures. */
+        void printAcmReport(const ompl_kef::collision::AllowedCollisionSamples &found, const std::string &robotName,
+                            const std::vector<std::string> &names, std::uint64_t rarest, const ParsedArgs &args,
+                            std::ostream &out)
+        {
+            namespace kc = ompl_kef::collision;
+            Report report;
+            report.json("robot", robotName)
+                .json("samples", static_cast<unsigned long>(found.samples))
+                .json("sampled_pairs", static_cast<unsigned long>(found.counts.size()))
+                .json("disabled_pairs", static_cast<unsigned long>(found.matrix.disabledPairCount()))
+                .json("rarest_checked_pair_collisions",
+                      rarest > 0 ? static_cast<double>(rarest) : std::numeric_limits<double>::quiet_NaN())
+                .json("out", args.value("out"));
+            for (const kc::LinkPairCount &c : found.counts)
+            {
+                std::ostringstream row;
+                row << std::left << std::setw(40)
+                    << names[static_cast<std::size_t>(c.linkA)] + " - " + names[static_cast<std::size_t>(c.linkB)]
+                    << std::right << std::setw(10) << c.collisions << " / " << found.samples << "  "
+                    << verdict(found.matrix.reason(c.linkA, c.linkB));
+                report.line(row.str());
+            }
+            report.line(std::to_string(found.counts.size()) + " pairs sampled over " + std::to_string(found.samples) +
+                        " configurations; " + std::to_string(found.matrix.disabledPairCount()) +
+                        " pairs disabled in all; " +
+                        (rarest > 0 ? "the rarest pair still checked collided in " + std::to_string(rarest)
+                                    : std::string("no pair is left checked")));
+            report.line("wrote " + args.value("out"));
+            report.print(out, args.has("json"));
+        }
+
         int runAcm(const ParsedArgs &args, std::ostream &out)
         {
             namespace kc = ompl_kef::collision;
             // Every option is checked before the robot is loaded.
             kc::AllowedCollisionSampling sampling;
-            sampling.samples = integerOption(args, "samples", 100, 100000000);
-            sampling.seed = integerOption(args, "seed", 0, 4294967295ull);
+            sampling.samples = args.integer("samples");
+            sampling.seed = args.integer("seed");
             kc::CollisionOptions margins;
-            margins.selfPadding = paddingOption(args, "self-padding");
+            margins.selfPadding = args.real("self-padding");
             const auto robot = loadRobotFromArgs(args);
             const std::string spec = args.value("robot");
             auto start = std::make_shared<kc::AllowedCollisionMatrix>(*robot);
@@ -72,37 +105,7 @@ namespace kef
                     rarest = c.collisions;
                 }
             }
-            if (args.has("json"))
-            {
-                JsonObject json;
-                json.add("robot", robot->name())
-                    .add("samples", static_cast<unsigned long>(found.samples))
-                    .add("sampled_pairs", static_cast<unsigned long>(found.counts.size()))
-                    .add("disabled_pairs", static_cast<unsigned long>(found.matrix.disabledPairCount()))
-                    .add("rarest_checked_pair_collisions",
-                         rarest > 0 ? static_cast<double>(rarest) : std::numeric_limits<double>::quiet_NaN())
-                    .add("out", args.value("out"));
-                out << json.str() << "\n";
-                return EXIT_OK;
-            }
-            for (const kc::LinkPairCount &c : found.counts)
-            {
-                out << std::left << std::setw(40)
-                    << names[static_cast<std::size_t>(c.linkA)] + " - " + names[static_cast<std::size_t>(c.linkB)]
-                    << std::right << std::setw(10) << c.collisions << " / " << found.samples << "  "
-                    << verdict(found.matrix.reason(c.linkA, c.linkB)) << "\n";
-            }
-            out << found.counts.size() << " pairs sampled over " << found.samples << " configurations; "
-                << found.matrix.disabledPairCount() << " pairs disabled in all; ";
-            if (rarest > 0)
-            {
-                out << "the rarest pair still checked collided in " << rarest << "\n";
-            }
-            else
-            {
-                out << "no pair is left checked\n";
-            }
-            out << "wrote " << args.value("out") << "\n";
+            printAcmReport(found, robot->name(), names, rarest, args, out);
             return EXIT_OK;
         }
     }  // namespace
@@ -116,16 +119,17 @@ namespace kef
             "link pairs never or always in collision over uniformly random configurations are disabled, adjacent "
             "links are never checked. Progress on stderr.";
         c.options = robotOptionSpecs();
-        c.options.insert(c.options.end(),
-                         {
-                             {"srdf-in", "FILE",
-                              "start from this SRDF: the pairs it disables stay disabled, the others are sampled"},
-                             {"self-padding", "METRES", "sample the links grown by this margin", false, "0"},
-                             {"samples", "N", "random configurations, 100..100000000", false, "100000"},
-                             {"seed", "N", "random seed", false, "1"},
-                             {"out", "FILE", "the SRDF to write", true},
-                             {"json", "", "print one JSON object instead of the table"},
-                         });
+        c.options.insert(
+            c.options.end(),
+            {
+                {"srdf-in", "FILE",
+                 "start from this SRDF: the pairs it disables stay disabled, the others are sampled"},
+                {"self-padding", "METRES", "sample the links grown by this margin", false, "0", paddingMetres()},
+                {"samples", "N", "random configurations, 100..100000000", false, "100000", integerIn(100, 100000000)},
+                {"seed", "N", "random seed", false, "1", integerIn(0, 4294967295ull)},
+                {"out", "FILE", "the SRDF to write", true},
+                {"json", "", "print one JSON object instead of the table"},
+            });
         c.run = runAcm;
         return c;
     }

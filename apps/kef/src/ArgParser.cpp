@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace kef
 {
-    ParsedArgs::ParsedArgs(const std::vector<std::string> &args, const std::vector<OptionSpec> &specs)
-      : specs_(specs)
+    ParsedArgs::ParsedArgs(const std::vector<std::string> &args, const std::vector<OptionSpec> &specs) : specs_(specs)
     {
         for (std::size_t i = 0; i < args.size(); ++i)
         {
@@ -117,31 +117,136 @@ namespace kef
         return value;
     }
 
-    std::uint64_t integerOption(const ParsedArgs &args, const std::string &name, std::uint64_t lo, std::uint64_t hi)
+    namespace
     {
-        const double v = args.number(name);
-        if (!(v >= static_cast<double>(lo) && v <= static_cast<double>(hi) && std::floor(v) == v))
+        /** \throws UsageError unless \p v (the text \p text of option \p name) lies in the range of \p numeric. */
+        void checkNumeric(const std::string &name, const std::string &text, double v, const NumericSpec &numeric)
         {
-            throw UsageError("--" + name + ": expected an integer in " + std::to_string(lo) + ".." +
-                             std::to_string(hi) + ", got '" + args.value(name) + "'");
+            using Kind = NumericSpec::Kind;
+            switch (numeric.kind)
+            {
+                case Kind::INTEGER:
+                    if (!(v >= static_cast<double>(numeric.lo) && v <= static_cast<double>(numeric.hi) &&
+                          std::floor(v) == v))
+                    {
+                        throw UsageError("--" + name + ": expected an integer in " + std::to_string(numeric.lo) + ".." +
+                                         std::to_string(numeric.hi) + ", got '" + text + "'");
+                    }
+                    return;
+                case Kind::REAL:
+                    if (!((numeric.minOpen ? v > numeric.min : v >= numeric.min) &&
+                          (numeric.maxOpen ? v < numeric.max : v <= numeric.max)))
+                    {
+                        throw UsageError("--" + name + " " + text + ": expected " + numeric.expected);
+                    }
+                    return;
+                case Kind::TIME:
+                    if (!((numeric.allowZero ? v >= 0.0 : v > 0.0) && v <= MAX_TIME_SECONDS))
+                    {
+                        throw UsageError("--" + name + " " + text + ": expected " +
+                                         (numeric.allowZero ? "a number of seconds in [0, "
+                                                            : "a positive number of seconds, at most ") +
+                                         std::to_string(static_cast<long>(MAX_TIME_SECONDS)) +
+                                         (numeric.allowZero ? "]" : ""));
+                    }
+                    return;
+                case Kind::RESOLUTION:
+                    if (!(v >= MIN_RESOLUTION && v < 1.0))
+                    {
+                        throw UsageError("--" + name + " " + text +
+                                         ": expected a fraction of the joint-space extent in [1e-05, 1)" +
+                                         (v < MIN_RESOLUTION ? " (finer checks would run past any --time)" : ""));
+                    }
+                    return;
+                case Kind::NONE:
+                    return;
+            }
         }
+    }  // namespace
+
+    NumericSpec integerIn(std::uint64_t lo, std::uint64_t hi)
+    {
+        NumericSpec n;
+        n.kind = NumericSpec::Kind::INTEGER;
+        n.lo = lo;
+        n.hi = hi;
+        return n;
+    }
+
+    NumericSpec realIn(double min, double max, bool minOpen, bool maxOpen, std::string expected)
+    {
+        NumericSpec n;
+        n.kind = NumericSpec::Kind::REAL;
+        n.min = min;
+        n.max = max;
+        n.minOpen = minOpen;
+        n.maxOpen = maxOpen;
+        n.expected = std::move(expected);
+        return n;
+    }
+
+    NumericSpec timeSeconds(bool allowZero)
+    {
+        NumericSpec n;
+        n.kind = NumericSpec::Kind::TIME;
+        n.allowZero = allowZero;
+        return n;
+    }
+
+    NumericSpec resolutionFraction()
+    {
+        NumericSpec n;
+        n.kind = NumericSpec::Kind::RESOLUTION;
+        return n;
+    }
+
+    std::uint64_t ParsedArgs::integer(const std::string &name) const
+    {
+        const NumericSpec &numeric = spec(name).numeric;
+        if (numeric.kind != NumericSpec::Kind::INTEGER)
+        {
+            throw std::logic_error("option --" + name + " is not declared an integer");
+        }
+        return integer(name, numeric);
+    }
+
+    std::uint64_t ParsedArgs::integer(const std::string &name, const NumericSpec &range) const
+    {
+        if (range.kind != NumericSpec::Kind::INTEGER)
+        {
+            throw std::logic_error("option --" + name + " is not read as an integer");
+        }
+        const double v = number(name);
+        checkNumeric(name, value(name), v, range);
         return static_cast<std::uint64_t>(v);
     }
 
-    unsigned int countOption(const ParsedArgs &args, const std::string &name, unsigned int lo, unsigned int hi)
+    unsigned int ParsedArgs::count(const std::string &name) const
     {
-        return static_cast<unsigned int>(integerOption(args, name, lo, hi));
+        if (spec(name).numeric.hi > std::numeric_limits<unsigned int>::max())
+        {
+            throw std::logic_error("option --" + name + " is not declared a count below 2^32");
+        }
+        return static_cast<unsigned int>(integer(name));
+    }
+
+    double ParsedArgs::real(const std::string &name) const
+    {
+        const NumericSpec &numeric = spec(name).numeric;
+        if (numeric.kind != NumericSpec::Kind::REAL && numeric.kind != NumericSpec::Kind::TIME &&
+            numeric.kind != NumericSpec::Kind::RESOLUTION)
+        {
+            throw std::logic_error("option --" + name + " is not declared a real number");
+        }
+        const double v = number(name);
+        checkNumeric(name, value(name), v, numeric);
+        return v;
     }
 
     double timeOption(const ParsedArgs &args, const std::string &name, bool allowZero)
     {
         const double v = args.number(name);
-        if (!((allowZero ? v >= 0.0 : v > 0.0) && v <= MAX_TIME_SECONDS))
-        {
-            throw UsageError("--" + name + " " + args.value(name) + ": expected " +
-                             (allowZero ? "a number of seconds in [0, " : "a positive number of seconds, at most ") +
-                             std::to_string(static_cast<long>(MAX_TIME_SECONDS)) + (allowZero ? "]" : ""));
-        }
+        checkNumeric(name, args.value(name), v, timeSeconds(allowZero));
         return v;
     }
 
@@ -155,18 +260,6 @@ namespace kef
                 throw UsageError(std::string("--") + name + ": " + where);
             }
         }
-    }
-
-    double resolutionOption(const ParsedArgs &args, const std::string &name)
-    {
-        const double v = args.number(name);
-        if (!(v >= MIN_RESOLUTION && v < 1.0))
-        {
-            throw UsageError("--" + name + " " + args.value(name) +
-                             ": expected a fraction of the joint-space extent in [1e-05, 1)" +
-                             (v < MIN_RESOLUTION ? " (finer checks would run past any --time)" : ""));
-        }
-        return v;
     }
 
     std::string shellQuoted(const std::string &value)
@@ -231,8 +324,7 @@ namespace kef
         return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
     }
 
-    std::string formatHelp(const std::string &command, const std::string &summary,
-                           const std::vector<OptionSpec> &specs)
+    std::string formatHelp(const std::string &command, const std::string &summary, const std::vector<OptionSpec> &specs)
     {
         std::ostringstream out;
         out << "usage: kef " << command;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -21,6 +22,50 @@ namespace kef
         using std::runtime_error::runtime_error;
     };
 
+    /** \brief What a numeric option accepts: its kind and range. ParsedArgs::integer() and ParsedArgs::real()
+        read an option declared with one and check its value against it, each error naming the option and the
+        range: "--seed: expected an integer in 0..4294967295, got '1.5'", "--margin -1: expected a number >= 0
+        (rad)", "--time 0: expected a positive number of seconds, at most 1000000". */
+    struct NumericSpec
+    {
+        /** \brief The kinds of numeric option. */
+        enum class Kind
+        {
+            NONE,        ///< not numeric (or checked by its command)
+            INTEGER,     ///< an integer in lo..hi
+            REAL,        ///< a number in the interval from min to max, each end open or closed
+            TIME,        ///< a time budget in seconds, (0, MAX_TIME_SECONDS] or [0, MAX_TIME_SECONDS]
+            RESOLUTION,  ///< a validity checking resolution in [MIN_RESOLUTION, 1)
+        };
+        /** \brief The kind; NONE for an option that is not numeric. */
+        Kind kind{Kind::NONE};
+        /** \brief INTEGER: the range lo..hi (hi at most 2^53 - 1, so that every value is read exactly). */
+        std::uint64_t lo{0}, hi{0};
+        /** \brief REAL: the interval's ends and whether each is open. */
+        double min{0.0}, max{0.0};
+        bool minOpen{false}, maxOpen{false};
+        /** \brief TIME: whether 0 seconds is accepted. */
+        bool allowZero{false};
+        /** \brief REAL: what the error message says is expected ("a scale in (0, 1]"). */
+        std::string expected{};
+    };
+
+    /** \brief The upper end of a real option without one. */
+    constexpr double NO_LIMIT = std::numeric_limits<double>::infinity();
+
+    /** \brief An integer option in \p lo..\p hi. */
+    NumericSpec integerIn(std::uint64_t lo, std::uint64_t hi);
+
+    /** \brief A real option in [\p min, \p max] (an end open with \p minOpen, \p maxOpen); the error says
+        "--name text: expected <expected>". */
+    NumericSpec realIn(double min, double max, bool minOpen, bool maxOpen, std::string expected);
+
+    /** \brief A time budget option in seconds (MAX_TIME_SECONDS at most; 0 accepted with \p allowZero). */
+    NumericSpec timeSeconds(bool allowZero = false);
+
+    /** \brief A state validity checking resolution option (a fraction of the joint-space extent). */
+    NumericSpec resolutionFraction();
+
     /** \brief One option of a subcommand. */
     struct OptionSpec
     {
@@ -34,6 +79,8 @@ namespace kef
         bool required{false};
         /** \brief Default value shown in the help and returned by value() when the option is absent. */
         std::string defaultValue{};
+        /** \brief The kind and range of a numeric option, checked by ParsedArgs::integer() and ParsedArgs::real(). */
+        NumericSpec numeric{};
     };
 
     /** \brief Parsed options of one subcommand. Accepts `--name value` and `--name=value`; the token after an
@@ -55,6 +102,23 @@ namespace kef
         /** \brief The option's value as a double. \throws UsageError naming the option. */
         double number(const std::string &name) const;
 
+        /** \brief The value of an option declared with integerIn(), checked against its range.
+            \throws UsageError "--name: expected an integer in lo..hi, got 'text'" (or "--name: 'text' is not a
+            finite number"); std::logic_error when the option is not declared an integer. */
+        std::uint64_t integer(const std::string &name) const;
+
+        /** \brief integer() checked against \p range instead of the declared one: for an option that two uses of a
+            command read with different ranges (`kef bench`'s --seed, which the planner suites take from 1). */
+        std::uint64_t integer(const std::string &name, const NumericSpec &range) const;
+
+        /** \brief integer() of an option whose range lies below 2^32. */
+        unsigned int count(const std::string &name) const;
+
+        /** \brief The value of an option declared with realIn(), timeSeconds() or resolutionFraction(), checked
+            against it. \throws UsageError naming the option and the range; std::logic_error when the option is
+            not declared so. */
+        double real(const std::string &name) const;
+
         /** \brief The option's value as a comma-separated vector of finite doubles.
             \throws UsageError naming the option and the bad entry. */
         Eigen::VectorXd vector(const std::string &name) const;
@@ -73,20 +137,14 @@ namespace kef
     /** \brief Parses a finite double; \throws UsageError "what: 'text' is not a finite number". */
     double parseNumber(const std::string &text, const std::string &what);
 
-    /** \brief The option \p name as an integer in lo..hi (hi at most 2^53 - 1, so that every value is read
-        exactly). \throws UsageError "--name: expected an integer in lo..hi, got 'text'". */
-    std::uint64_t integerOption(const ParsedArgs &args, const std::string &name, std::uint64_t lo, std::uint64_t hi);
-
-    /** \brief integerOption() of a count below 2^32. */
-    unsigned int countOption(const ParsedArgs &args, const std::string &name, unsigned int lo, unsigned int hi);
-
     /** \brief The largest time budget a `kef` option takes, in seconds (about 11.6 days). OMPL 1.5's
         ompl::time::seconds() turns a duration into a 64-bit count of nanoseconds, which overflows above about
         9.2e9 s; this cap keeps every --time well inside it. */
     constexpr double MAX_TIME_SECONDS = 1e6;
 
-    /** \brief The option \p name as a time budget: seconds in (0, MAX_TIME_SECONDS], or [0, MAX_TIME_SECONDS]
-        with \p allowZero. \throws UsageError "--name text: expected a positive number of seconds, at most 1000000". */
+    /** \brief The option \p name as a time budget (the check of timeSeconds(), for an option not declared with it):
+        seconds in (0, MAX_TIME_SECONDS], or [0, MAX_TIME_SECONDS] with \p allowZero. \throws UsageError "--name text:
+       expected a positive number of seconds, at most 1000000". */
     double timeOption(const ParsedArgs &args, const std::string &name, bool allowZero = false);
 
     /** \brief Refuses an option that would do nothing: \throws UsageError "--name: <where>" for the first of
@@ -98,10 +156,6 @@ namespace kef
         on the Franka) would make one motion check run for seconds, past any --time, and an interpolated --out path
         grow to gigabytes. */
     constexpr double MIN_RESOLUTION = 1e-5;
-
-    /** \brief The option \p name as a state validity checking resolution: a fraction of the joint-space extent in
-        [MIN_RESOLUTION, 1). \throws UsageError "--resolution 1e-8: expected a fraction in [1e-05, 1) ...". */
-    double resolutionOption(const ParsedArgs &args, const std::string &name = "resolution");
 
     /** \brief \p value as one word of a POSIX shell command: unchanged when it has only letters, digits and
         _+-.,/:@%, else in single quotes (also '=': a first word with one is an assignment) (a quote inside written

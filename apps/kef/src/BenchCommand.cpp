@@ -4,6 +4,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include <ompl_kef/Exception.h>
 #include <ompl_kef/geometric/BenchmarkSuites.h>
+#include <ompl_kef/util/Random.h>
 
 #include <algorithm>
 #include <chrono>
@@ -19,12 +20,10 @@
 #include <sstream>
 
 #include "Command.h"
-#include "Json.h"
 #include "NeuralModels.h"
+#include "Report.h"
 #include "RobotOptions.h"
 #include "SceneOptions.h"
-
-#include <ompl_kef/util/Random.h>
 
 namespace kef
 {
@@ -35,18 +34,8 @@ namespace kef
         {
             const auto robot = loadRobotFromArgs(args);
             const auto checker = loadCollisionFromArgs(args, robot);
-            const double samplesValue = args.number("samples");
-            if (!(samplesValue >= 1 && samplesValue <= 1e8) || samplesValue != std::floor(samplesValue))
-            {
-                throw UsageError("--samples " + args.value("samples") + ": expected an integer in [1, 100000000]");
-            }
-            const auto samples = static_cast<std::size_t>(samplesValue);
-            const double seedValue = args.number("seed");
-            if (!(seedValue >= 0 && seedValue <= 4294967295.0) || seedValue != std::floor(seedValue))
-            {
-                throw UsageError("--seed " + args.value("seed") + ": expected an integer in [0, 4294967295]");
-            }
-            std::mt19937_64 rng(static_cast<std::uint64_t>(seedValue));
+            const auto samples = static_cast<std::size_t>(args.integer("samples"));
+            std::mt19937_64 rng(args.integer("seed"));
             std::vector<Eigen::VectorXd> qs(samples);
             for (Eigen::VectorXd &q : qs)
             {
@@ -62,27 +51,17 @@ namespace kef
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             const double rate = static_cast<double>(samples) / seconds;
             const double fraction = static_cast<double>(colliding) / static_cast<double>(samples);
-            if (args.has("json"))
-            {
-                JsonObject json;
-                json.add("suite", "collision")
-                    .add("robot", robot->name())
-                    .add("scene", args.has("scene") ? args.value("scene") : std::string())
-                    .add("samples", static_cast<unsigned long>(samples))
-                    .add("seconds", seconds)
-                    .add("checks_per_s", rate)
-                    .add("us_per_check", 1e6 * seconds / static_cast<double>(samples))
-                    .add("colliding_fraction", fraction);
-                out << json.str() << "\n";
-            }
-            else
-            {
-                out << std::left << std::setw(22) << "robot" << robot->name() << "\n"
-                    << std::setw(22) << "samples" << samples << "\n"
-                    << std::setw(22) << "checks per second" << std::setprecision(6) << rate << "\n"
-                    << std::setw(22) << "us per check" << 1e6 * seconds / static_cast<double>(samples) << "\n"
-                    << std::setw(22) << "colliding fraction" << fraction << "\n";
-            }
+            const double usPerCheck = 1e6 * seconds / static_cast<double>(samples);
+            Report report(22);
+            report.json("suite", "collision")
+                .add("robot", robot->name(), "robot", robot->name())
+                .json("scene", args.has("scene") ? args.value("scene") : std::string())
+                .add("samples", static_cast<unsigned long>(samples), "samples", std::to_string(samples))
+                .json("seconds", seconds)
+                .add("checks_per_s", rate, "checks per second", numberText(rate, 6))
+                .add("us_per_check", usPerCheck, "us per check", numberText(usPerCheck, 6))
+                .add("colliding_fraction", fraction, "colliding fraction", numberText(fraction, 6));
+            report.print(out, args.has("json"));
             return EXIT_OK;
         }
 
@@ -167,8 +146,9 @@ namespace kef
         std::vector<OptionSpec> plannerSuiteOptionSpecs()
         {
             return {
-                {"runs", "N", "planner suites: runs per query and configuration", false, "1"},
-                {"time", "SECONDS", "planner suites: planning time per run (at most 1000000)", false, "1"},
+                {"runs", "N", "planner suites: runs per query and configuration", false, "1", integerIn(1, 100000)},
+                {"time", "SECONDS", "planner suites: planning time per run (at most 1000000)", false, "1",
+                 timeSeconds()},
                 {"out", "DIR", "planner suites: folder of SUITE.log and SUITE.db", false, "results"},
                 {"planners", "LIST", "planner suites: planners", false,
                  "RRTstar,InformedRRTstar,BITstar,ABITstar,AITstar,KEF"},
@@ -177,14 +157,16 @@ namespace kef
                  "planner suites: heuristics of the energy objective, admissible and field (fast "
                  "marching in 2-D, a neural model in 7-D)",
                  false, "admissible,field"},
-                {"queries", "N", "planner suites: use the first N queries only (0: all)", false, "0"},
-                {"field-grid", "N", "planner suites: fast-marching nodes per joint (2-D)", false, "201"},
+                {"queries", "N", "planner suites: use the first N queries only (0: all)", false, "0",
+                 integerIn(0, 100000)},
+                {"field-grid", "N", "planner suites: fast-marching nodes per joint (2-D)", false, "201",
+                 integerIn(3, 2001)},
                 {"reference-grid", "N", "planner suites: nodes per joint of the 2-D reference geodesic (0: none)",
-                 false, "801"},
+                 false, "801", integerIn(0, 4001)},
                 {"refine", "SECONDS",
                  "planner suites: refine every valid solution with MetricPathRefiner for SECONDS after its "
                  "run (0: no refinement)",
-                 false, "0"},
+                 false, "0", timeSeconds(true)},
                 {"model", "FILE|NAME",
                  "planner suites: neural model of the 7-D field heuristic, a file or a shipped model's "
                  "name (default: models/ROBOT.kefnn when shipped)"},
@@ -216,21 +198,20 @@ namespace kef
             }
         }
 
-        /** `kef bench SUITE`: an OMPL benchmark suite, its log and SQLite database. */
-        int benchSuite(const std::string &name, const ParsedArgs &args, std::ostream &out)
+        /** The options of a planner suite, each checked before the suite runs. */
+        ompl_kef::geometric::BenchmarkSuiteOptions readSuiteOptions(const ParsedArgs &args)
         {
-            namespace kg = ompl_kef::geometric;
-            kg::BenchmarkSuiteOptions options;
-            options.runs = countOption(args, "runs", 1, 100000);
-            options.time = timeOption(args, "time");
+            ompl_kef::geometric::BenchmarkSuiteOptions options;
+            options.runs = args.count("runs");
+            options.time = args.real("time");
             options.planners = splitCommaList(args.value("planners"), "--planners", "comma-separated names", true);
             options.objectives =
                 splitCommaList(args.value("objectives"), "--objectives", "comma-separated names", true);
             options.heuristics =
                 splitCommaList(args.value("heuristics"), "--heuristics", "comma-separated names", true);
-            options.maxQueries = countOption(args, "queries", 0, 100000);
-            options.fieldGrid = countOption(args, "field-grid", 3, 2001);
-            const unsigned int referenceGrid = countOption(args, "reference-grid", 0, 4001);
+            options.maxQueries = args.count("queries");
+            options.fieldGrid = args.count("field-grid");
+            const unsigned int referenceGrid = args.count("reference-grid");
             if (referenceGrid > 0 && referenceGrid < 3)
             {
                 throw UsageError("--reference-grid " + args.value("reference-grid") + ": expected 0 or at least 3");
@@ -240,8 +221,177 @@ namespace kef
             {
                 options.neuralModel = neuralModelPath(args.value("model"));  // a file or a shipped model's name
             }
-            options.refine = timeOption(args, "refine", true);
-            const unsigned int seed = countOption(args, "seed", 1, 4294967295u);
+            options.refine = args.real("refine");
+            return options;
+        }
+
+        /** --seed of a planner suite: ompl::RNG takes no seed 0. */
+        unsigned int suiteSeed(const ParsedArgs &args)
+        {
+            return static_cast<unsigned int>(args.integer("seed", integerIn(1, 4294967295u)));
+        }
+
+        /** The folder of --out, created. \throws ompl_kef::Exception when it cannot be. */
+        std::filesystem::path suiteOutputFolder(const ParsedArgs &args)
+        {
+            const std::filesystem::path dir(args.value("out"));
+            std::error_code ec;
+            std::filesystem::create_directories(dir, ec);
+            if (ec || !std::filesystem::is_directory(dir))
+            {
+                throw ompl_kef::Exception("--out '" + dir.string() + "'", "cannot be created as a directory");
+            }
+            return dir;
+        }
+
+        /** Turns \p logFile into the SQLite database \p dbFile with \p script (ompl_benchmark_statistics).
+            \throws ompl_kef::Exception when it fails. */
+        void writeBenchmarkDatabase(const std::string &script, const std::string &logFile, const std::string &dbFile)
+        {
+            std::error_code ec;
+            std::filesystem::remove(dbFile, ec);
+            const std::string command =
+                shellQuoted(script) + " " + shellQuoted(logFile) + " -d " + shellQuoted(dbFile) + " 1>&2";
+            if (std::system(command.c_str()) != 0 || !std::filesystem::exists(dbFile))
+            {
+                throw ompl_kef::Exception(script, "failed to turn " + logFile + " into " + dbFile);
+            }
+        }
+
+        /** The medians of one planner configuration's runs. */
+        struct ConfigurationFigures
+        {
+            std::string name;
+            unsigned long runs{0}, valid{0};
+            double metric{0.0}, joint{0.0}, first{0.0}, gap{0.0}, overStraight{0.0}, refined{0.0}, refinedGap{0.0};
+        };
+
+        ConfigurationFigures configurationFigures(const ompl::tools::Benchmark::PlannerExperiment &planner,
+                                                  double refine)
+        {
+            std::vector<double> metric, joint, first, gap, overStraight, refined, refinedGap;
+            unsigned long valid = 0;
+            for (const auto &run : planner.runs)
+            {
+                // Figures of exact solutions only: an approximate one (a path towards the goal) is no
+                // solution of the query, and a run without one counts as infinitely long (and late).
+                const bool exact = runValue(run, "exact solution BOOLEAN") == 1.0;
+                const double inf = std::numeric_limits<double>::infinity();
+                const double m = exact ? runValue(run, "metric length REAL") : inf;
+                metric.push_back(m);
+                joint.push_back(exact ? runValue(run, "joint length REAL") : inf);
+                refined.push_back(exact ? runValue(run, "refined metric length REAL")
+                                        : (refine > 0.0 ? inf : std::nan("")));
+                first.push_back(exact ? runValue(run, "first solution time REAL") : inf);
+                gap.push_back(100.0 * (m / runValue(run, "reference metric length REAL") - 1.0));
+                refinedGap.push_back(100.0 * (refined.back() / runValue(run, "reference metric length REAL") - 1.0));
+                overStraight.push_back(m / runValue(run, "straight metric length REAL"));
+                valid += exact && runValue(run, "valid BOOLEAN") == 1.0 ? 1 : 0;
+            }
+            return {planner.name.substr(planner.name.find('_') + 1),
+                    static_cast<unsigned long>(planner.runs.size()),
+                    valid,
+                    median(metric),
+                    median(joint),
+                    median(first),
+                    median(gap),
+                    median(overStraight),
+                    median(refined),
+                    median(refinedGap)};
+        }
+
+        JsonObject configurationJson(const ConfigurationFigures &c)
+        {
+            JsonObject o;
+            o.add("name", c.name)
+                .add("runs", c.runs)
+                .add("valid", c.valid)
+                .add("median_metric_length", c.metric)
+                .add("median_joint_length", c.joint)
+                .add("median_first_solution_time_s", c.first)
+                .add("median_reference_gap_percent", c.gap)
+                .add("median_over_straight", c.overStraight)
+                .add("median_refined_metric_length", c.refined)
+                .add("median_refined_reference_gap_percent", c.refinedGap);
+            return o;
+        }
+
+        /** The column headers of the suite's table. */
+        std::string configurationHeader()
+        {
+            std::ostringstream out;
+            out << std::left << std::setw(34) << "configuration" << std::right << std::setw(6) << "runs" << std::setw(7)
+                << "valid" << std::setw(13) << "metric_len" << std::setw(13) << "joint_len" << std::setw(12)
+                << "first_s" << std::setw(10) << "gap_%" << std::setw(11) << "/straight" << std::setw(12) << "refined"
+                << std::setw(10) << "rgap_%"
+                << "   (medians; gap_%: to the reference geodesic, rgap_%: refined path to it)";
+            return out.str();
+        }
+
+        /** One configuration's row of the suite's table. */
+        std::string configurationRow(const ConfigurationFigures &c)
+        {
+            std::ostringstream out;
+            out << std::left << std::setw(34) << c.name << std::right << std::setw(6) << c.runs << std::setw(7)
+                << c.valid << std::setprecision(6) << std::setw(13) << c.metric << std::setw(13) << c.joint
+                << std::setw(12) << std::setprecision(4) << c.first << std::setw(10) << std::setprecision(3) << c.gap
+                << std::setw(11) << std::setprecision(4) << c.overStraight << std::setw(12) << std::setprecision(6)
+                << c.refined << std::setw(10) << std::setprecision(3) << c.refinedGap;
+            return out.str();
+        }
+
+        /** Where a suite's results went and how long it ran. */
+        struct SuiteFiles
+        {
+            std::string logFile, dbFile;
+            double elapsed{0.0};
+        };
+
+        /** The result of a planner suite: the figures of every configuration, as JSON or a table. */
+        Report suiteReport(const ompl_kef::geometric::BenchmarkSuite &suite,
+                           const ompl_kef::geometric::BenchmarkSuiteOptions &options,
+                           const ompl_kef::geometric::BenchmarkSuiteResult &result, const SuiteFiles &files)
+        {
+            const unsigned long queries = static_cast<unsigned long>(result.experiment.runCount / options.runs);
+            Report report;
+            report.line(suite.name + ": " + suite.description + "; " +
+                        std::to_string(result.experiment.runCount / options.runs) + " of " +
+                        std::to_string(suite.queries.size()) + " queries");
+            std::vector<JsonObject> skipped;
+            for (const std::string &s : result.skipped)
+            {
+                skipped.push_back(JsonObject().add("reason", s));
+                report.line("skipped: " + s);
+            }
+            report.line(configurationHeader());
+            std::vector<JsonObject> configs;
+            for (const auto &planner : result.experiment.planners)
+            {
+                const ConfigurationFigures c = configurationFigures(planner, options.refine);
+                configs.push_back(configurationJson(c));
+                report.line(configurationRow(c));
+            }
+            report.json("suite", suite.name)
+                .json("robot", suite.robotName)
+                .json("queries", queries)
+                .json("runs", options.runs)
+                .json("time_s", options.time)
+                .json("log", files.logFile)
+                .json("db", files.dbFile)
+                .json("elapsed_s", files.elapsed)
+                .json("skipped", skipped)
+                .json("configurations", configs)
+                .line("log " + files.logFile + ", database " + files.dbFile + " (" + numberText(files.elapsed, 4) +
+                      " s)");
+            return report;
+        }
+
+        /** `kef bench SUITE`: an OMPL benchmark suite, its log and SQLite database. */
+        int benchSuite(const std::string &name, const ParsedArgs &args, std::ostream &out)
+        {
+            namespace kg = ompl_kef::geometric;
+            kg::BenchmarkSuiteOptions options = readSuiteOptions(args);
+            const unsigned int seed = suiteSeed(args);
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
             ompl::RNG::setSeed(seed);
             const kg::BenchmarkSuite suite = kg::benchmarkSuite(name);
@@ -251,115 +401,18 @@ namespace kef
             }
             // Looked up now: a missing script is reported before the (possibly long) run, not after it.
             const std::string script = statisticsScript();
-            const std::filesystem::path dir(args.value("out"));
-            std::error_code ec;
-            std::filesystem::create_directories(dir, ec);
-            if (ec || !std::filesystem::is_directory(dir))
-            {
-                throw ompl_kef::Exception("--out '" + dir.string() + "'", "cannot be created as a directory");
-            }
-            const std::string logFile = (dir / (name + ".log")).string();
-            const std::string dbFile = (dir / (name + ".db")).string();
+            const std::filesystem::path dir = suiteOutputFolder(args);
+            SuiteFiles files;
+            files.logFile = (dir / (name + ".log")).string();
+            files.dbFile = (dir / (name + ".db")).string();
 
             const auto t0 = std::chrono::steady_clock::now();
             options.progress = [](const std::string &line) { std::cerr << line << std::endl; };
             const kg::BenchmarkSuiteResult result = kg::runBenchmarkSuite(suite, options);
-            kg::writeBenchmarkLog(result, logFile);
-
-            std::filesystem::remove(dbFile, ec);
-            const std::string command =
-                shellQuoted(script) + " " + shellQuoted(logFile) + " -d " + shellQuoted(dbFile) + " 1>&2";
-            if (std::system(command.c_str()) != 0 || !std::filesystem::exists(dbFile))
-            {
-                throw ompl_kef::Exception(script, "failed to turn " + logFile + " into " + dbFile);
-            }
-            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-            std::vector<JsonObject> configs;
-            if (!args.has("json"))
-            {
-                out << suite.name << ": " << suite.description << "; " << result.experiment.runCount / options.runs
-                    << " of " << suite.queries.size() << " queries\n";
-                for (const std::string &s : result.skipped)
-                {
-                    out << "skipped: " << s << "\n";
-                }
-                out << std::left << std::setw(34) << "configuration" << std::right << std::setw(6) << "runs"
-                    << std::setw(7) << "valid" << std::setw(13) << "metric_len" << std::setw(13) << "joint_len"
-                    << std::setw(12) << "first_s" << std::setw(10) << "gap_%" << std::setw(11) << "/straight"
-                    << std::setw(12) << "refined" << std::setw(10) << "rgap_%"
-                    << "   (medians; gap_%: to the reference geodesic, rgap_%: refined path to it)\n";
-            }
-            for (const auto &planner : result.experiment.planners)
-            {
-                std::vector<double> metric, joint, first, gap, overStraight, refined, refinedGap;
-                unsigned long valid = 0;
-                for (const auto &run : planner.runs)
-                {
-                    // Figures of exact solutions only: an approximate one (a path towards the goal) is no
-                    // solution of the query, and a run without one counts as infinitely long (and late).
-                    const bool exact = runValue(run, "exact solution BOOLEAN") == 1.0;
-                    const double inf = std::numeric_limits<double>::infinity();
-                    const double m = exact ? runValue(run, "metric length REAL") : inf;
-                    metric.push_back(m);
-                    joint.push_back(exact ? runValue(run, "joint length REAL") : inf);
-                    refined.push_back(exact ? runValue(run, "refined metric length REAL")
-                                            : (options.refine > 0.0 ? inf : std::nan("")));
-                    first.push_back(exact ? runValue(run, "first solution time REAL") : inf);
-                    gap.push_back(100.0 * (m / runValue(run, "reference metric length REAL") - 1.0));
-                    refinedGap.push_back(100.0 *
-                                         (refined.back() / runValue(run, "reference metric length REAL") - 1.0));
-                    overStraight.push_back(m / runValue(run, "straight metric length REAL"));
-                    valid += exact && runValue(run, "valid BOOLEAN") == 1.0 ? 1 : 0;
-                }
-                const std::string configName = planner.name.substr(planner.name.find('_') + 1);
-                JsonObject c;
-                c.add("name", configName)
-                    .add("runs", static_cast<unsigned long>(planner.runs.size()))
-                    .add("valid", valid)
-                    .add("median_metric_length", median(metric))
-                    .add("median_joint_length", median(joint))
-                    .add("median_first_solution_time_s", median(first))
-                    .add("median_reference_gap_percent", median(gap))
-                    .add("median_over_straight", median(overStraight))
-                    .add("median_refined_metric_length", median(refined))
-                    .add("median_refined_reference_gap_percent", median(refinedGap));
-                configs.push_back(c);
-                if (!args.has("json"))
-                {
-                    out << std::left << std::setw(34) << configName << std::right << std::setw(6) << planner.runs.size()
-                        << std::setw(7) << valid << std::setprecision(6) << std::setw(13) << median(metric)
-                        << std::setw(13) << median(joint) << std::setw(12) << std::setprecision(4) << median(first)
-                        << std::setw(10) << std::setprecision(3) << median(gap) << std::setw(11) << std::setprecision(4)
-                        << median(overStraight) << std::setw(12) << std::setprecision(6) << median(refined)
-                        << std::setw(10) << std::setprecision(3) << median(refinedGap) << "\n";
-                }
-            }
-            if (args.has("json"))
-            {
-                std::vector<JsonObject> skipped;
-                for (const std::string &s : result.skipped)
-                {
-                    skipped.push_back(JsonObject().add("reason", s));
-                }
-                JsonObject json;
-                json.add("suite", suite.name)
-                    .add("robot", suite.robotName)
-                    .add("queries", static_cast<unsigned long>(result.experiment.runCount / options.runs))
-                    .add("runs", options.runs)
-                    .add("time_s", options.time)
-                    .add("log", logFile)
-                    .add("db", dbFile)
-                    .add("elapsed_s", elapsed)
-                    .add("skipped", skipped)
-                    .add("configurations", configs);
-                out << json.str() << "\n";
-            }
-            else
-            {
-                out << "log " << logFile << ", database " << dbFile << " (" << std::setprecision(4) << elapsed
-                    << " s)\n";
-            }
+            kg::writeBenchmarkLog(result, files.logFile);
+            writeBenchmarkDatabase(script, files.logFile, files.dbFile);
+            files.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            suiteReport(suite, options, result, files).print(out, args.has("json"));
             return EXIT_OK;
         }
     }  // namespace
@@ -398,8 +451,10 @@ namespace kef
         {
             c.options.push_back(s);
         }
-        c.options.push_back({"samples", "N", "collision: random configurations", false, "10000"});
-        c.options.push_back({"seed", "N", "random seed", false, "1"});
+        c.options.push_back(
+            {"samples", "N", "collision: random configurations", false, "10000", integerIn(1, 100000000)});
+        // Planner suites take no seed 0 (suiteSeed()).
+        c.options.push_back({"seed", "N", "random seed", false, "1", integerIn(0, 4294967295u)});
         for (const OptionSpec &spec : plannerSuiteOptionSpecs())
         {
             c.options.push_back(spec);

@@ -4,11 +4,10 @@
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/RobotLibrary.h>
 
-#include <iomanip>
 #include <ostream>
 
 #include "Command.h"
-#include "Json.h"
+#include "Report.h"
 #include "RobotOptions.h"
 
 namespace kef
@@ -35,23 +34,14 @@ namespace kef
             auto data = robot->createData();
             const double metric = ompl_kef::robots::pathMetricLength(*robot, *data, path.points);
             const double euclidean = ompl_kef::robots::pathEuclideanLength(path.points);
-            if (args.has("json"))
-            {
-                JsonObject json;
-                json.add("robot", robot->name())
-                    .add("points", static_cast<unsigned long>(path.points.size()))
-                    .add("metric_length", metric)
-                    .add("euclidean_length", euclidean);
-                out << json.str() << "\n";
-            }
-            else
-            {
-                out << std::left << std::setw(18) << "robot" << robot->name() << "\n"
-                    << std::setw(18) << "path" << path.source << "\n"
-                    << std::setw(18) << "points" << path.points.size() << "\n"
-                    << std::setw(18) << "metric length" << std::setprecision(10) << metric << "\n"
-                    << std::setw(18) << "euclidean length" << euclidean << "\n";
-            }
+            Report report(18);
+            report.add("robot", robot->name(), "robot", robot->name())
+                .row("path", path.source)
+                .add("points", static_cast<unsigned long>(path.points.size()), "points",
+                     std::to_string(path.points.size()))
+                .add("metric_length", metric, "metric length", numberText(metric, 10))
+                .add("euclidean_length", euclidean, "euclidean length", numberText(euclidean, 10));
+            report.print(out, args.has("json"));
             return EXIT_OK;
         };
         return c;

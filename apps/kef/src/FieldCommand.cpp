@@ -15,12 +15,11 @@
 #include <chrono>
 #include <fstream>
 #include <functional>
-#include <iomanip>
 #include <ostream>
 
 #include "Command.h"
-#include "Json.h"
 #include "OutputFile.h"
+#include "Report.h"
 #include "RobotOptions.h"
 #include "SceneOptions.h"
 
@@ -83,6 +82,252 @@ namespace kef
             }
             return q;
         }
+
+        /** \throws UsageError for a --path-out that cannot be written: checked before the solve and before --out
+            is written. */
+        void checkPathOut(const ParsedArgs &args)
+        {
+            if (args.has("path-out") && !args.has("geodesic"))
+            {
+                throw UsageError("--path-out needs --geodesic");
+            }
+            if (args.has("path-out") && args.has("out") && args.value("path-out") == args.value("out"))
+            {
+                // The path was written over the field.
+                throw UsageError("--path-out '" + args.value("path-out") + "': the file of --out; expected another");
+            }
+        }
+
+        /** The scheme of --order and --factor. */
+        ompl_kef::field::FastMarchingOptions readSchemeOptions(const ParsedArgs &args)
+        {
+            ompl_kef::field::FastMarchingOptions options;
+            const std::string order = args.value("order");
+            if (order != "1" && order != "2")
+            {
+                throw UsageError("--order: '" + order + "'; expected 1 or 2");
+            }
+            options.order = order == "1" ? 1u : 2u;
+            try
+            {
+                options.factorisation = ompl_kef::field::parseFactorisation(args.value("factor"));
+            }
+            catch (const ompl_kef::Exception &e)
+            {
+                throw UsageError(std::string("--factor: ") + e.what());
+            }
+            return options;
+        }
+
+        /** The configurations of --query, each inside the joint box (none without the option). */
+        ompl_kef::io::PathFile readQueries(const ParsedArgs &args, const ompl_kef::robots::RobotModel &robot)
+        {
+            ompl_kef::io::PathFile queries;
+            if (!args.has("query"))
+            {
+                return queries;
+            }
+            queries = ompl_kef::io::readPathCsv(args.value("query"), robot.dimension());
+            for (std::size_t i = 0; i < queries.points.size(); ++i)
+            {
+                if (!robot.isWithinBounds(queries.points[i]))
+                {
+                    throw UsageError("--query: '" + queries.source + "' line " + std::to_string(queries.lines[i]) +
+                                     ": (" + vectorText(queries.points[i]) + ") is outside the joint box of robot '" +
+                                     robot.name() + "'; expected configurations the field covers");
+                }
+            }
+            return queries;
+        }
+
+        /** With --scene, the nodes where the robot collides become forbidden in \p fm (the same collision model as
+            kef plan's validity checker: robot geometry, allowed collisions, scene). \return their number. */
+        std::size_t applySceneMask(const ParsedArgs &args, const ompl_kef::robots::RobotModelConstPtr &robot,
+                                   const ompl_kef::field::Grid &grid, const Eigen::VectorXd &source,
+                                   const std::optional<Eigen::VectorXd> &goal, ompl_kef::field::FastMarching &fm)
+        {
+            if (!args.has("scene"))
+            {
+                refuseCollisionOptions(args, "the field avoids collisions only with --scene");
+                return 0;
+            }
+            const auto collision = loadCollisionFromArgs(args, robot);
+            requireValid(*collision, source, "--source");
+            if (goal)
+            {
+                requireValid(*collision, *goal, "--geodesic");
+            }
+            std::vector<std::uint8_t> mask =
+                ompl_kef::field::ObstacleMask::compute(grid, validityPredicate(collision), 2);
+            std::size_t forbiddenNodes = 0;
+            for (auto m : mask)
+            {
+                forbiddenNodes += m;
+            }
+            fm.setObstacleMask(std::move(mask));
+            return forbiddenNodes;
+        }
+
+        /** The geodesic of --geodesic, backtracked to the source, with its and the straight line's metric
+            length. */
+        struct FieldGeodesic
+        {
+            ompl_kef::field::GeodesicResult result;
+            double metricLength{0.0}, straightLength{0.0};
+        };
+
+        FieldGeodesic backtrackGeodesic(const ompl_kef::field::GridField &f, const ompl_kef::robots::RobotModel &robot,
+                                        const Eigen::VectorXd &goal, const Eigen::VectorXd &source)
+        {
+            auto data = robot.createData();
+            FieldGeodesic g;
+            ompl_kef::field::GeodesicOptions gopts;
+            gopts.stopRadius = ompl_kef::field::Geodesic::gridStopRadius(f);
+            g.result = ompl_kef::field::Geodesic(f, robot).backtrack(goal, gopts);
+            if (!g.result.reachedSeed)
+            {
+                throw ompl_kef::Exception("--geodesic (" + vectorText(goal) + ")",
+                                          "backtracking stalled before reaching the source (" +
+                                              std::to_string(g.result.acceptedSteps) +
+                                              " steps); expected a goal the "
+                                              "field's flow connects to it");
+            }
+            g.metricLength = ompl_kef::robots::pathMetricLength(robot, *data, g.result.path);
+            g.straightLength = ompl_kef::robots::segmentMetricLength(robot, *data, goal, source);
+            return g;
+        }
+
+        /** Writes --out (the field) and --path-out (the geodesic) when given. */
+        void writeFieldFiles(const ParsedArgs &args, const ompl_kef::field::GridField &f,
+                             const ompl_kef::robots::RobotModel &robot,
+                             const ompl_kef::field::FastMarchingOptions &options, const Eigen::VectorXd &source,
+                             const std::optional<Eigen::VectorXd> &goal, const FieldGeodesic &geodesic)
+        {
+            const std::string header = "robot " + robot.name() + "\norder " + std::to_string(options.order) +
+                                       "\nfactorisation " + ompl_kef::field::toString(options.factorisation) +
+                                       (args.has("scene") ? "\nscene " + args.value("scene") : std::string());
+            if (args.has("out"))
+            {
+                ompl_kef::field::writeFieldCsv(args.value("out"), f, robot, header);
+            }
+            if (args.has("path-out"))
+            {
+                writeOutputFile("path-out", args.value("path-out"),
+                                [&](std::ostream &file)
+                                {
+                                    ompl_kef::io::writePathCsv(file, geodesic.result.path,
+                                                               "kef field geodesic, robot " + robot.name() + ", goal " +
+                                                                   vectorText(*goal) + " -> source " +
+                                                                   vectorText(source));
+                                });
+            }
+        }
+
+        /** The solve's figures, the queries' values and the geodesic, as JSON or as a table. */
+        Report fieldReport(const ParsedArgs &args, const ompl_kef::robots::RobotModel &robot,
+                           const Eigen::VectorXd &source, const std::vector<unsigned int> &counts,
+                           const ompl_kef::field::FastMarchingOptions &options, const ompl_kef::field::GridField &f,
+                           double solveSeconds, std::size_t forbiddenNodes, const ompl_kef::io::PathFile &queries,
+                           const std::optional<Eigen::VectorXd> &goal, const FieldGeodesic &geodesic)
+        {
+            const auto num = [](double v) { return numberText(v, 10); };
+            const auto &stats = f.statistics();
+            const std::size_t nodes = f.grid().size();
+            const std::string factorisation = ompl_kef::field::toString(options.factorisation);
+            Report report(24);
+            report.add("robot", robot.name(), "robot", robot.name())
+                .add("source", source, "source", vectorText(source))
+                .add("grid", std::vector<double>(counts.begin(), counts.end()), "grid",
+                     args.value("grid") + " (" + std::to_string(nodes) + " nodes)")
+                .json("nodes", static_cast<unsigned long>(nodes))
+                .json("order", options.order)
+                .json("factorisation", factorisation)
+                .row("scheme", "order " + std::to_string(options.order) + ", factorisation " + factorisation)
+                .add("solve_time_s", solveSeconds, "solve time (s)",
+                     num(solveSeconds) + " (stencils " + num(stats.stencilSeconds) + ", marching " +
+                         num(stats.marchSeconds) + ")")
+                .json("stencil_time_s", stats.stencilSeconds)
+                .json("march_time_s", stats.marchSeconds)
+                .json("nodes_per_s", static_cast<double>(nodes) / solveSeconds)
+                .json("bytes_per_node", static_cast<unsigned long>(stats.bytesPerNode))
+                .add("forbidden_nodes", static_cast<unsigned long>(forbiddenNodes), "forbidden nodes",
+                     std::to_string(forbiddenNodes))
+                .json("accepted_nodes", static_cast<unsigned long>(stats.acceptedNodes));
+            std::vector<JsonObject> queryJson;
+            for (const Eigen::VectorXd &q : queries.points)
+            {
+                JsonObject item;
+                item.add("q", q).add("U", f.value(q));
+                queryJson.push_back(item);
+                report.row("U(" + vectorText(q) + ")", num(f.value(q)));
+            }
+            report.json("queries", queryJson);
+            if (goal)
+            {
+                const ompl_kef::field::GeodesicResult &g = geodesic.result;
+                JsonObject json;
+                json.add("goal", *goal)
+                    .add("U", g.goalValue)
+                    .add("metric_length", geodesic.metricLength)
+                    .add("straight_metric_length", geodesic.straightLength)
+                    .add("points", static_cast<unsigned long>(g.path.size()));
+                report.json("geodesic", json)
+                    .row("geodesic goal", vectorText(*goal))
+                    .row("U(goal)", num(g.goalValue))
+                    .row("geodesic metric length",
+                         num(geodesic.metricLength) + " (" + std::to_string(g.path.size()) + " points)")
+                    .row("straight metric length", num(geodesic.straightLength));
+            }
+            return report;
+        }
+
+        /** `kef field`: every option checked, then the field solved, queried and backtracked. */
+        int runField(const ParsedArgs &args, std::ostream &out)
+        {
+            using namespace ompl_kef;
+            checkPathOut(args);
+            const auto robot = loadRobotFromArgs(args);
+            const unsigned int dim = robot->dimension();
+            if (dim != 2 && dim != 3)
+            {
+                throw UsageError("robot '" + robot->name() + "' has " + std::to_string(dim) +
+                                 " planned joints; kef field solves 2 or 3 (choose them with --joints or --lock)");
+            }
+            const Eigen::VectorXd source = jointVector(args, "source", *robot);
+            const std::vector<unsigned int> counts = parseGrid(args.value("grid"), dim);
+            const field::FastMarchingOptions options = readSchemeOptions(args);
+            std::vector<bool> periodic(dim);
+            for (unsigned int k = 0; k < dim; ++k)
+            {
+                periodic[k] = robot->isContinuous(k);
+            }
+            const io::PathFile queries = readQueries(args, *robot);
+
+            const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), counts, periodic);
+            field::FastMarching fm(*robot, grid, options);  // refuses a grid that does not fit in memory
+
+            std::optional<Eigen::VectorXd> goal;
+            if (args.has("geodesic"))
+            {
+                goal = jointVector(args, "geodesic", *robot);
+            }
+            const std::size_t forbiddenNodes = applySceneMask(args, robot, grid, source, goal, fm);
+            fm.addSeed(source);
+            const auto start = std::chrono::steady_clock::now();
+            const field::GridFieldPtr f = fm.solve();
+            const double solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+            FieldGeodesic geodesic;
+            if (goal)
+            {
+                geodesic = backtrackGeodesic(*f, *robot, *goal, source);
+            }
+            writeFieldFiles(args, *f, *robot, options, source, goal, geodesic);
+            fieldReport(args, *robot, source, counts, options, *f, solveSeconds, forbiddenNodes, queries, goal,
+                        geodesic)
+                .print(out, args.has("json"));
+            return EXIT_OK;
+        }
     }  // namespace
 
     Command makeFieldCommand()
@@ -118,197 +363,7 @@ namespace kef
             s.help += "; with --scene";
             at = c.options.insert(at + 1, s);
         }
-        c.run = [](const ParsedArgs &args, std::ostream &out)
-        {
-            using namespace ompl_kef;
-            if (args.has("path-out") && !args.has("geodesic"))
-            {
-                throw UsageError("--path-out needs --geodesic");  // before the solve and before --out is written
-            }
-            if (args.has("path-out") && args.has("out") && args.value("path-out") == args.value("out"))
-            {
-                // The path was written over the field.
-                throw UsageError("--path-out '" + args.value("path-out") + "': the file of --out; expected another");
-            }
-            const auto robot = loadRobotFromArgs(args);
-            const unsigned int dim = robot->dimension();
-            if (dim != 2 && dim != 3)
-            {
-                throw UsageError("robot '" + robot->name() + "' has " + std::to_string(dim) +
-                                 " planned joints; kef field solves 2 or 3 (choose them with --joints or --lock)");
-            }
-            const Eigen::VectorXd source = jointVector(args, "source", *robot);
-            const std::vector<unsigned int> counts = parseGrid(args.value("grid"), dim);
-            field::FastMarchingOptions options;
-            const std::string order = args.value("order");
-            if (order != "1" && order != "2")
-            {
-                throw UsageError("--order: '" + order + "'; expected 1 or 2");
-            }
-            options.order = order == "1" ? 1u : 2u;
-            try
-            {
-                options.factorisation = field::parseFactorisation(args.value("factor"));
-            }
-            catch (const Exception &e)
-            {
-                throw UsageError(std::string("--factor: ") + e.what());
-            }
-            std::vector<bool> periodic(dim);
-            for (unsigned int k = 0; k < dim; ++k)
-            {
-                periodic[k] = robot->isContinuous(k);
-            }
-            io::PathFile queries;
-            if (args.has("query"))
-            {
-                queries = io::readPathCsv(args.value("query"), dim);
-                for (std::size_t i = 0; i < queries.points.size(); ++i)
-                {
-                    if (!robot->isWithinBounds(queries.points[i]))
-                    {
-                        throw UsageError("--query: '" + queries.source + "' line " + std::to_string(queries.lines[i]) +
-                                         ": (" + vectorText(queries.points[i]) +
-                                         ") is outside the joint box of robot '" + robot->name() +
-                                         "'; expected configurations the field covers");
-                    }
-                }
-            }
-
-            const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), counts, periodic);
-            field::FastMarching fm(*robot, grid, options);  // refuses a grid that does not fit in memory
-
-            std::optional<Eigen::VectorXd> goal;
-            if (args.has("geodesic"))
-            {
-                goal = jointVector(args, "geodesic", *robot);
-            }
-            std::size_t forbiddenNodes = 0;
-            if (!args.has("scene"))
-            {
-                refuseCollisionOptions(args, "the field avoids collisions only with --scene");
-            }
-            else
-            {
-                // The same collision model as kef plan's validity checker: robot geometry, allowed collisions, scene.
-                const auto collision = loadCollisionFromArgs(args, robot);
-                requireValid(*collision, source, "--source");
-                if (goal)
-                {
-                    requireValid(*collision, *goal, "--geodesic");
-                }
-                std::vector<std::uint8_t> mask = field::ObstacleMask::compute(grid, validityPredicate(collision), 2);
-                for (auto m : mask)
-                {
-                    forbiddenNodes += m;
-                }
-                fm.setObstacleMask(std::move(mask));
-            }
-            fm.addSeed(source);
-            const auto start = std::chrono::steady_clock::now();
-            const field::GridFieldPtr f = fm.solve();
-            const double solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-            std::vector<JsonObject> queryJson;
-            for (const Eigen::VectorXd &q : queries.points)
-            {
-                JsonObject item;
-                item.add("q", q).add("U", f->value(q));
-                queryJson.push_back(item);
-            }
-
-            auto data = robot->createData();
-            field::GeodesicResult geodesic;
-            double metricLength = 0.0, straightLength = 0.0;
-            if (goal)
-            {
-                field::GeodesicOptions gopts;
-                gopts.stopRadius = field::Geodesic::gridStopRadius(*f);
-                geodesic = field::Geodesic(*f, *robot).backtrack(*goal, gopts);
-                if (!geodesic.reachedSeed)
-                {
-                    throw Exception("--geodesic (" + vectorText(*goal) + ")",
-                                    "backtracking stalled before reaching the source (" +
-                                        std::to_string(geodesic.acceptedSteps) +
-                                        " steps); expected a goal the "
-                                        "field's flow connects to it");
-                }
-                metricLength = robots::pathMetricLength(*robot, *data, geodesic.path);
-                straightLength = robots::segmentMetricLength(*robot, *data, *goal, source);
-            }
-            const std::string header = "robot " + robot->name() + "\norder " + std::to_string(options.order) +
-                                       "\nfactorisation " + field::toString(options.factorisation) +
-                                       (args.has("scene") ? "\nscene " + args.value("scene") : std::string());
-            if (args.has("out"))
-            {
-                field::writeFieldCsv(args.value("out"), *f, *robot, header);
-            }
-            if (args.has("path-out"))
-            {
-                writeOutputFile("path-out", args.value("path-out"),
-                                [&](std::ostream &file)
-                                {
-                                    io::writePathCsv(file, geodesic.path,
-                                                     "kef field geodesic, robot " + robot->name() + ", goal " +
-                                                         vectorText(*goal) + " -> source " + vectorText(source));
-                                });
-            }
-
-            const auto &stats = f->statistics();
-            std::vector<double> gridCounts(counts.begin(), counts.end());
-            if (args.has("json"))
-            {
-                JsonObject json;
-                json.add("robot", robot->name())
-                    .add("source", source)
-                    .add("grid", gridCounts)
-                    .add("nodes", static_cast<unsigned long>(grid.size()))
-                    .add("order", options.order)
-                    .add("factorisation", field::toString(options.factorisation))
-                    .add("solve_time_s", solveSeconds)
-                    .add("stencil_time_s", stats.stencilSeconds)
-                    .add("march_time_s", stats.marchSeconds)
-                    .add("nodes_per_s", static_cast<double>(grid.size()) / solveSeconds)
-                    .add("bytes_per_node", static_cast<unsigned long>(stats.bytesPerNode))
-                    .add("forbidden_nodes", static_cast<unsigned long>(forbiddenNodes))
-                    .add("accepted_nodes", static_cast<unsigned long>(stats.acceptedNodes))
-                    .add("queries", queryJson);
-                if (goal)
-                {
-                    JsonObject g;
-                    g.add("goal", *goal)
-                        .add("U", geodesic.goalValue)
-                        .add("metric_length", metricLength)
-                        .add("straight_metric_length", straightLength)
-                        .add("points", static_cast<unsigned long>(geodesic.path.size()));
-                    json.add("geodesic", g);
-                }
-                out << json.str() << "\n";
-                return EXIT_OK;
-            }
-            out << std::left << std::setprecision(10);
-            out << std::setw(24) << "robot" << robot->name() << "\n"
-                << std::setw(24) << "source" << vectorText(source) << "\n"
-                << std::setw(24) << "grid" << args.value("grid") << " (" << grid.size() << " nodes)\n"
-                << std::setw(24) << "scheme"
-                << "order " << options.order << ", factorisation " << field::toString(options.factorisation) << "\n"
-                << std::setw(24) << "solve time (s)" << solveSeconds << " (stencils " << stats.stencilSeconds
-                << ", marching " << stats.marchSeconds << ")\n"
-                << std::setw(24) << "forbidden nodes" << forbiddenNodes << "\n";
-            for (const Eigen::VectorXd &q : queries.points)
-            {
-                out << std::setw(24) << ("U(" + vectorText(q) + ")") << f->value(q) << "\n";
-            }
-            if (goal)
-            {
-                out << std::setw(24) << "geodesic goal" << vectorText(*goal) << "\n"
-                    << std::setw(24) << "U(goal)" << geodesic.goalValue << "\n"
-                    << std::setw(24) << "geodesic metric length" << metricLength << " (" << geodesic.path.size()
-                    << " points)\n"
-                    << std::setw(24) << "straight metric length" << straightLength << "\n";
-            }
-            return EXIT_OK;
-        };
+        c.run = runField;
         return c;
     }
 }  // namespace kef

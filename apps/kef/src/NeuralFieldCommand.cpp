@@ -5,13 +5,12 @@
 #include <ompl_kef/robots/MetricLength.h>
 
 #include <fstream>
-#include <iomanip>
 #include <ostream>
 
 #include "Command.h"
-#include "Json.h"
 #include "NeuralModels.h"
 #include "OutputFile.h"
+#include "Report.h"
 
 namespace kef
 {
@@ -21,8 +20,10 @@ namespace kef
             {"model", "FILE|NAME", "neural model file, or the name of a shipped model (planar2, franka)", true},
             {"start", "q", "start configuration, comma-separated", true},
             {"goal", "q", "goal configuration, comma-separated", true},
-            {"max-step", "H", "largest gradient-flow step, in metric length", false, "0.02"},
-            {"tolerance", "TOL", "stop the flow this close to the goal", false, "0.001"},
+            {"max-step", "H", "largest gradient-flow step, in metric length", false, "0.02",
+             realIn(0.0, NO_LIMIT, true, false, "a positive number")},
+            {"tolerance", "TOL", "stop the flow this close to the goal", false, "0.001",
+             realIn(0.0, NO_LIMIT, true, false, "a positive number")},
             flowDirectionOption(),
             {"path-out", "FILE", "write the geodesic as CSV (one configuration per line)"},
             {"json", "",
@@ -50,13 +51,9 @@ namespace kef
             }
         }
         ompl_kef::field::GradientFlowOptions options;
-        options.maxStep = args.number("max-step");
-        options.tolerance = args.number("tolerance");
+        options.maxStep = args.real("max-step");
+        options.tolerance = args.real("tolerance");
         options.fromBothEnds = twoWayFlow(args);
-        if (!(options.maxStep > 0.0) || !(options.tolerance > 0.0))
-        {
-            throw UsageError("--max-step and --tolerance: expected positive numbers");
-        }
         auto data = robot.createData();
         const double U = field.value(start, goal);
         const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, start, goal, options);
@@ -72,32 +69,25 @@ namespace kef
                                     "gradient-flow geodesic of " + loaded.path + " (" + robot.name() + ")");
                             });
         }
-        if (args.has("json"))
-        {
-            JsonObject geodesic;
-            geodesic.add("start", start)
-                .add("goal", goal)
-                .add("U", U)
-                .add("metric_length", metric)
-                .add("straight_metric_length", straight)
-                .add("points", static_cast<unsigned long>(flow.path.size()))
-                .add("reached", flow.reached)
-                .add("flow", args.value("flow"))
-                .add("from_goal", flow.fromGoal);
-            JsonObject json;
-            json.add("model", loaded.path).add("geodesic", geodesic);
-            out << json.str() << "\n";
-        }
-        else
-        {
-            out << std::left << std::setprecision(10) << std::setw(24) << "model" << loaded.path << "\n"
-                << std::setw(24) << "U(start, goal)" << U << "\n"
-                << std::setw(24) << "geodesic metric length" << metric << (flow.reached ? "" : " (goal not reached)")
-                << "\n"
-                << std::setw(24) << "straight metric length" << straight << "\n"
-                << std::setw(24) << "points" << flow.path.size() << "\n"
-                << std::setw(24) << "flow" << (flow.fromGoal ? "from the goal (shorter)" : "from the start") << "\n";
-        }
+        JsonObject geodesic;
+        geodesic.add("start", start)
+            .add("goal", goal)
+            .add("U", U)
+            .add("metric_length", metric)
+            .add("straight_metric_length", straight)
+            .add("points", static_cast<unsigned long>(flow.path.size()))
+            .add("reached", flow.reached)
+            .add("flow", args.value("flow"))
+            .add("from_goal", flow.fromGoal);
+        Report report(24);
+        report.add("model", loaded.path, "model", loaded.path)
+            .json("geodesic", geodesic)
+            .row("U(start, goal)", numberText(U, 10))
+            .row("geodesic metric length", numberText(metric, 10) + (flow.reached ? "" : " (goal not reached)"))
+            .row("straight metric length", numberText(straight, 10))
+            .row("points", std::to_string(flow.path.size()))
+            .row("flow", flow.fromGoal ? "from the goal (shorter)" : "from the start");
+        report.print(out, args.has("json"));
         return EXIT_OK;
     }
 

@@ -17,15 +17,14 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <ostream>
 
 #include "Command.h"
-#include "Json.h"
 #include "NeuralModels.h"
 #include "OutputFile.h"
 #include "PlanRefinement.h"
+#include "Report.h"
 #include "RobotOptions.h"
 #include "SceneOptions.h"
 
@@ -36,14 +35,315 @@ namespace kef
         namespace ob = ompl::base;
         using Clock = std::chrono::steady_clock;
 
-        double positiveNumber(const ParsedArgs &args, const std::string &name)
+        /** The options of `kef plan`, every one checked before the robot is loaded. */
+        struct PlanOptions
         {
-            const double v = args.number(name);
-            if (!(v > 0.0))
+            std::string plannerName, objectiveName, heuristicName;
+            bool neuralHeuristic{false};
+            ompl_kef::base::HeuristicMode mode{ompl_kef::base::HeuristicMode::NONE};
+            double seconds{0.0}, resolution{0.0}, fieldScale{0.0};
+            unsigned int seed{0}, fieldGrid{0};
+            std::string fieldSeeds;
+        };
+
+        PlanOptions readPlanOptions(const ParsedArgs &args)
+        {
+            PlanOptions o;
+            o.plannerName = args.value("planner");
+            o.objectiveName = args.value("objective");
+            o.heuristicName = args.value("heuristic");
+            // kef plan's own list: the library's parser knows none, admissible and field, not neural.
+            if (o.heuristicName != "none" && o.heuristicName != "admissible" && o.heuristicName != "field" &&
+                o.heuristicName != "neural")
             {
-                throw UsageError("--" + name + " " + args.value(name) + ": expected a positive number");
+                throw UsageError("--heuristic '" + o.heuristicName +
+                                 "': unknown; expected none, admissible, field or neural");
             }
-            return v;
+            o.neuralHeuristic = o.heuristicName == "neural";
+            o.mode = o.neuralHeuristic ? ompl_kef::base::HeuristicMode::FIELD
+                                       : ompl_kef::base::parseHeuristicMode(o.heuristicName);
+            if (o.neuralHeuristic && !args.has("model"))
+            {
+                throw UsageError("--heuristic neural needs --model FILE|NAME");
+            }
+            // Options that would do nothing are refused, as --model without a neural heuristic or KEF is.
+            refuseOptionsThatDoNotApply(args, {"refine-time"}, args.has("refine"),
+                                        "applies with --refine; expected --refine too");
+            refuseOptionsThatDoNotApply(args, {"field-grid", "field-seeds"}, o.heuristicName == "field",
+                                        "applies with --heuristic field only");
+            refuseOptionsThatDoNotApply(args, {"field-scale"}, o.heuristicName == "field" || o.neuralHeuristic,
+                                        "applies with --heuristic field or neural only");
+            refuseOptionsThatDoNotApply(args, {"model"}, o.neuralHeuristic || o.plannerName == "KEF",
+                                        "used by --heuristic neural or --planner KEF only");
+            o.seconds = args.real("time");
+            planRefineTime(args);
+            o.resolution = args.real("resolution");
+            o.fieldScale = args.real("field-scale");
+            o.seed = args.count("seed");
+            o.fieldGrid = args.count("field-grid");
+            o.fieldSeeds = args.value("field-seeds");
+            if (o.fieldSeeds != "goal" && o.fieldSeeds != "goal,start")
+            {
+                throw UsageError("--field-seeds " + o.fieldSeeds + ": expected goal or goal,start");
+            }
+            return o;
+        }
+
+        /** The planning problem of the options: planner, objective, start and goal, and the collision model as
+            the validity checker. */
+        void setUpProblem(const ParsedArgs &args, const PlanOptions &o,
+                          const ompl_kef::robots::RobotModelConstPtr &robot, const Eigen::VectorXd &start,
+                          const Eigen::VectorXd &goal, ompl_kef::geometric::KefSetup &ks)
+        {
+            ks.setPlannerName(o.plannerName);
+            ks.setObjectiveName(o.objectiveName);
+            ks.setStartAndGoal(start, goal);
+            const auto si = ks.getSpaceInformation();
+            // One collision model (robot geometry, allowed collisions, scene) for the planner and the field mask.
+            const auto collision = loadCollisionFromArgs(args, robot);
+            requireValid(*collision, start, "--start");
+            requireValid(*collision, goal, "--goal");
+            ks.setStateValidityChecker(std::make_shared<ompl_kef::collision::CollisionValidityChecker>(si, collision));
+            si->setStateValidityCheckingResolution(o.resolution);
+            ks.checkStartAndGoalValid();
+        }
+
+        /** The --model field, which must be of the plan's robot; adds its load time to \p fieldTime. */
+        ompl_kef::field::PairwiseEnergyFieldConstPtr loadPlanModel(const ParsedArgs &args,
+                                                                   const ompl_kef::robots::RobotModelConstPtr &robot,
+                                                                   double &fieldTime)
+        {
+            const auto t0 = Clock::now();
+            // With the plan's robot: a model of a URDF robot reads its metric from it.
+            const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("model"), robot);
+            if (loaded.model.field->robotName() != robot->name() ||
+                loaded.model.field->dimension() != robot->dimension())
+            {
+                throw UsageError("--model " + args.value("model") + ": a model of robot '" +
+                                 loaded.model.field->robotName() + "' (" +
+                                 std::to_string(loaded.model.field->dimension()) + " joints); expected robot '" +
+                                 robot->name() + "'");
+            }
+            fieldTime = std::chrono::duration<double>(Clock::now() - t0).count();
+            return loaded.model.field;
+        }
+
+        /** The heuristic of --heuristic: the neural field, a fast-marching field built now (its build time in
+            \p fieldTime), or the library's own. */
+        void setHeuristic(const PlanOptions &o, const ompl_kef::robots::RobotModelConstPtr &robot,
+                          const Eigen::VectorXd &start, const Eigen::VectorXd &goal,
+                          const ompl_kef::field::PairwiseEnergyFieldConstPtr &neuralField,
+                          ompl_kef::geometric::KefSetup &ks, double &fieldTime)
+        {
+            if (o.neuralHeuristic)
+            {
+                if (o.objectiveName != "energy")
+                {
+                    throw UsageError("--heuristic neural needs --objective energy (the field measures metric length)");
+                }
+                ks.setHeuristic(o.mode, std::make_shared<ompl_kef::base::FieldHeuristic>(neuralField, o.fieldScale));
+                return;
+            }
+            if (o.mode != ompl_kef::base::HeuristicMode::FIELD)
+            {
+                ks.setHeuristic(o.mode);
+                return;
+            }
+            if (o.objectiveName != "energy")
+            {
+                throw UsageError("--heuristic field needs --objective energy (the field measures metric length)");
+            }
+            const auto t0 = Clock::now();
+            ompl_kef::geometric::FastMarchingHeuristicOptions fo;
+            fo.nodesPerJoint = o.fieldGrid;
+            fo.scale = o.fieldScale;
+            fo.seedStart = o.fieldSeeds == "goal,start";
+            // The same obstacle mask as the planner: its own validity checker at every node.
+            fo.obstacleMask = true;
+            const auto si = ks.getSpaceInformation();
+            si->setup();
+            ks.setHeuristic(o.mode, ompl_kef::geometric::buildFastMarchingHeuristic(si, *robot, start, goal, fo));
+            fieldTime = std::chrono::duration<double>(Clock::now() - t0).count();
+        }
+
+        /** The cost-over-time trace of a solve: (seconds, metric length) of the planner's intermediate solutions. */
+        struct PlanTrace
+        {
+            std::vector<std::vector<double>> points;
+            std::unique_ptr<ompl_kef::robots::RobotData> data;
+            Clock::time_point solveStart;
+        };
+
+        /** Solves for \p seconds, recording the planner's intermediate solutions in \p trace (which must outlive
+            \p ks's problem definition's use of it). \return the status and the solve time. */
+        std::pair<ob::PlannerStatus, double> solveWithTrace(ompl_kef::geometric::KefSetup &ks,
+                                                            const ompl_kef::robots::RobotModelConstPtr &robot,
+                                                            const Eigen::VectorXd &start, const Eigen::VectorXd &goal,
+                                                            double seconds, PlanTrace &trace)
+        {
+            trace.data = robot->createData();
+            // Planners differ in what an intermediate solution holds: RRT* leaves out both end points, others
+            // report goal first. Orient the path start -> goal and add missing end points before scoring it.
+            auto toJointPath = [&start, &goal](const std::vector<const ob::State *> &states)
+            { return ompl_kef::geometric::intermediateJointPath(states, start, goal); };
+            ks.getProblemDefinition()->setIntermediateSolutionCallback(
+                [&trace, robot, toJointPath](const ob::Planner *, const std::vector<const ob::State *> &states,
+                                             const ob::Cost &)
+                {
+                    const double t = std::chrono::duration<double>(Clock::now() - trace.solveStart).count();
+                    trace.points.push_back(
+                        {t, ompl_kef::robots::pathMetricLength(*robot, *trace.data, toJointPath(states))});
+                });
+            trace.solveStart = Clock::now();
+            const ob::PlannerStatus status = ks.solve(seconds);
+            const double elapsed = std::chrono::duration<double>(Clock::now() - trace.solveStart).count();
+            return {status, elapsed};
+        }
+
+        /** The solution path, interpolated at the motion validator's resolution, after --refine. */
+        struct PlannedPath
+        {
+            ompl_kef::robots::JointPath path;
+            bool valid{false};
+            PlanRefinement refinement;
+        };
+
+        PlannedPath plannedPath(const ParsedArgs &args, ompl_kef::geometric::KefSetup &ks,
+                                const ompl_kef::robots::RobotModelConstPtr &robot)
+        {
+            PlannedPath planned;
+            const auto si = ks.getSpaceInformation();
+            ompl::geometric::PathGeometric p = ks.getSolutionPath();
+            planned.refinement = refinePlannedPath(args, si, robot, p);
+            p.interpolate();  // the states the discrete motion validator checks
+            planned.path = ompl_kef::base::jointPath(p, robot->dimension());
+            planned.valid = true;
+            for (std::size_t i = 0; i < p.getStateCount(); ++i)
+            {
+                planned.valid = planned.valid && si->isValid(p.getState(i));
+            }
+            planned.valid = planned.valid && p.check();
+            return planned;
+        }
+
+        /** What `kef plan` prints: the solve's figures as JSON or as a table. */
+        struct PlanFigures
+        {
+            bool solved{false}, exact{false};
+            double metric{0.0}, euclidean{0.0}, elapsed{0.0}, firstTime{0.0}, firstLength{0.0}, fieldTime{0.0};
+        };
+
+        Report planReport(const PlanOptions &o, const PlanFigures &f, const PlannedPath &planned,
+                          const std::vector<std::vector<double>> &trace)
+        {
+            const auto num = [](double v) { return numberText(v, 10); };
+            const std::string heuristic = o.neuralHeuristic ? std::string("neural") : ompl_kef::base::toString(o.mode);
+            Report report(24);
+            report.json("solved", f.solved)
+                .json("exact", f.exact)
+                .add("planner", o.plannerName, "planner", o.plannerName)
+                .add("objective", o.objectiveName, "objective", o.objectiveName)
+                .add("heuristic", heuristic, "heuristic", heuristic)
+                .row("solved", f.solved ? (f.exact ? "exact" : "approximate") : "no")
+                .add("metric_length", f.metric, "metric length", num(f.metric))
+                .add("euclidean_length", f.euclidean, "euclidean length", num(f.euclidean))
+                .add("time_s", f.elapsed, "time (s)", num(f.elapsed))
+                .add("first_solution_time_s", f.firstTime, "first solution (s)", num(f.firstTime))
+                .add("first_solution_metric_length", f.firstLength, "first metric length", num(f.firstLength))
+                .add("valid", planned.valid, "valid", planned.valid ? "yes" : "no")
+                .add("states", static_cast<unsigned long>(planned.path.size()), "states",
+                     std::to_string(planned.path.size()))
+                .json("field_time_s", f.fieldTime)
+                .json("trace", trace);
+            addRefinementJson(planned.refinement, report.object());
+            if (planned.refinement.requested)
+            {
+                report.row("refined", planned.refinement.applied ? "yes" : "no: " + planned.refinement.error)
+                    .row("planner metric length", num(planned.refinement.report.initialMetricLength));
+            }
+            if (o.mode == ompl_kef::base::HeuristicMode::FIELD)
+            {
+                report.row("field time (s)", num(f.fieldTime));
+            }
+            return report;
+        }
+
+        /** `kef plan`: every option checked, then the field built (--heuristic field) and the problem solved. */
+        int runPlan(const ParsedArgs &args, std::ostream &out)
+        {
+            // Every option is checked here, before the (possibly long) field build and solve.
+            const PlanOptions o = readPlanOptions(args);
+            if (o.seed != 0)
+            {
+                ompl::RNG::setSeed(o.seed);
+            }
+            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+
+            const auto robot = loadRobotFromArgs(args);
+            const Eigen::VectorXd start = args.vector("start");
+            const Eigen::VectorXd goal = args.vector("goal");
+            ompl_kef::geometric::KefSetup ks(robot);
+            setUpProblem(args, o, robot, start, goal, ks);
+
+            PlanFigures f;
+            ompl_kef::field::PairwiseEnergyFieldConstPtr neuralField;
+            if (args.has("model"))
+            {
+                neuralField = loadPlanModel(args, robot, f.fieldTime);
+            }
+            setHeuristic(o, robot, start, goal, neuralField, ks, f.fieldTime);
+            ks.setup();
+            if (neuralField && o.plannerName == "KEF")
+            {
+                if (auto *kefPlanner = dynamic_cast<ompl_kef::geometric::KEF *>(ks.getPlanner().get()))
+                {
+                    kefPlanner->setPairwiseField(neuralField);
+                }
+            }
+
+            PlanTrace trace;
+            const auto [status, elapsed] = solveWithTrace(ks, robot, start, goal, o.seconds, trace);
+            f.elapsed = elapsed;
+            f.solved = status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+            f.exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+
+            PlannedPath planned;
+            if (f.solved)
+            {
+                planned = plannedPath(args, ks, robot);
+            }
+            f.metric = f.solved ? ks.metricLength(planned.path) : std::numeric_limits<double>::infinity();
+            f.euclidean = f.solved ? ompl_kef::robots::pathEuclideanLength(planned.path)
+                                   : std::numeric_limits<double>::infinity();
+            // The trace is the planner's: before --refine.
+            const double plannerMetric =
+                planned.refinement.applied ? planned.refinement.report.initialMetricLength : f.metric;
+            std::vector<std::vector<double>> &points = trace.points;
+            if (f.solved && (points.empty() || std::abs(points.back()[1] - plannerMetric) > 1e-9 * plannerMetric))
+            {
+                points.push_back({f.elapsed, plannerMetric});
+            }
+            f.firstTime = points.empty() ? std::nan("") : points.front()[0];
+            f.firstLength = points.empty() ? std::nan("") : points.front()[1];
+
+            if (args.has("out") && f.solved)
+            {
+                writeOutputFile("out", args.value("out"),
+                                [&](std::ostream &file)
+                                {
+                                    ompl_kef::io::writePathCsv(file, planned.path,
+                                                               "kef plan: " + robot->name() + " " + o.plannerName +
+                                                                   " " + o.objectiveName + " " +
+                                                                   ompl_kef::base::toString(o.mode));
+                                });
+            }
+            else if (args.has("out"))
+            {
+                // Said, so that a file left from an earlier run is not taken for this one's path.
+                std::cerr << "kef plan: no solution; --out '" << args.value("out") << "' was not written\n";
+            }
+            planReport(o, f, planned, points).print(out, args.has("json"));
+            return EXIT_OK;
         }
     }  // namespace
 
@@ -69,15 +369,17 @@ namespace kef
             {"model", "FILE|NAME",
              "neural model (a file, or planar2 / franka) for --heuristic neural, and the field the KEF planner "
              "follows by gradient flow"},
-            {"field-scale", "S", "scale (0, 1] of the field heuristic", false, "0.99"},
-            {"field-grid", "N", "fast-marching nodes per joint for --heuristic field", false, "201"},
+            {"field-scale", "S", "scale (0, 1] of the field heuristic", false, "0.99",
+             realIn(0.0, 1.0, true, false, "a scale in (0, 1]")},
+            {"field-grid", "N", "fast-marching nodes per joint for --heuristic field", false, "201",
+             integerIn(3, 100000)},
             {"field-seeds", "LIST", "fields for --heuristic field: goal (cost-to-go) or goal,start (also cost-to-come)",
              false, "goal,start"},
             {"resolution", "F",
              "state validity checking resolution: motions are checked every F of the joint-space extent", false,
-             "0.002"},
-            {"time", "SECONDS", "planning time (at most 1000000)", false, "1"},
-            {"seed", "N", "random seed (0: nondeterministic)", false, "1"},
+             "0.002", resolutionFraction()},
+            {"time", "SECONDS", "planning time (at most 1000000)", false, "1", timeSeconds()},
+            {"seed", "N", "random seed (0: nondeterministic)", false, "1", integerIn(0, 4294967295u)},
             {"out", "FILE", "write the path as CSV, interpolated at the motion validator's resolution"},
             {"json", "",
              "print one JSON object (solved, exact, planner, objective, heuristic, metric_length, ..., trace)"},
@@ -87,242 +389,7 @@ namespace kef
         c.options.insert(c.options.end(), collisionSetup.begin(), collisionSetup.end());
         const std::vector<OptionSpec> refine = planRefineOptionSpecs();
         c.options.insert(c.options.end(), refine.begin(), refine.end());
-        c.run = [](const ParsedArgs &args, std::ostream &out)
-        {
-            const std::string plannerName = args.value("planner");
-            const std::string objectiveName = args.value("objective");
-            const std::string heuristicName = args.value("heuristic");
-            // kef plan's own list: the library's parser knows none, admissible and field, not neural.
-            if (heuristicName != "none" && heuristicName != "admissible" && heuristicName != "field" &&
-                heuristicName != "neural")
-            {
-                throw UsageError("--heuristic '" + heuristicName +
-                                 "': unknown; expected none, admissible, field or neural");
-            }
-            const bool neuralHeuristic = heuristicName == "neural";
-            const ompl_kef::base::HeuristicMode mode = neuralHeuristic
-                                                           ? ompl_kef::base::HeuristicMode::FIELD
-                                                           : ompl_kef::base::parseHeuristicMode(heuristicName);
-            if (neuralHeuristic && !args.has("model"))
-            {
-                throw UsageError("--heuristic neural needs --model FILE|NAME");
-            }
-            // Every option is checked here, before the (possibly long) field build and solve. Options that would
-            // do nothing are refused, as --model without a neural heuristic or KEF is (they were ignored).
-            refuseOptionsThatDoNotApply(args, {"refine-time"}, args.has("refine"),
-                                        "applies with --refine; expected --refine too");
-            refuseOptionsThatDoNotApply(args, {"field-grid", "field-seeds"}, heuristicName == "field",
-                                        "applies with --heuristic field only");
-            refuseOptionsThatDoNotApply(args, {"field-scale"}, heuristicName == "field" || neuralHeuristic,
-                                        "applies with --heuristic field or neural only");
-            refuseOptionsThatDoNotApply(args, {"model"}, neuralHeuristic || plannerName == "KEF",
-                                        "used by --heuristic neural or --planner KEF only");
-            const double seconds = timeOption(args, "time");
-            planRefineTime(args);
-            const double resolution = resolutionOption(args);
-            const double fieldScale = positiveNumber(args, "field-scale");
-            if (fieldScale > 1.0)
-            {
-                throw UsageError("--field-scale " + args.value("field-scale") + ": expected a scale in (0, 1]");
-            }
-            const unsigned int seed = countOption(args, "seed", 0, 4294967295u);
-            const unsigned int fieldGrid = countOption(args, "field-grid", 3, 100000);
-            const std::string fieldSeeds = args.value("field-seeds");
-            if (fieldSeeds != "goal" && fieldSeeds != "goal,start")
-            {
-                throw UsageError("--field-seeds " + fieldSeeds + ": expected goal or goal,start");
-            }
-            if (seed != 0)
-            {
-                ompl::RNG::setSeed(seed);
-            }
-            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-
-            const auto robot = loadRobotFromArgs(args);
-            const Eigen::VectorXd start = args.vector("start");
-            const Eigen::VectorXd goal = args.vector("goal");
-            ompl_kef::geometric::KefSetup ks(robot);
-            ks.setPlannerName(plannerName);
-            ks.setObjectiveName(objectiveName);
-            ks.setStartAndGoal(start, goal);
-            const auto si = ks.getSpaceInformation();
-            // One collision model (robot geometry, allowed collisions, scene) for the planner and the field mask.
-            const auto collision = loadCollisionFromArgs(args, robot);
-            requireValid(*collision, start, "--start");
-            requireValid(*collision, goal, "--goal");
-            ks.setStateValidityChecker(std::make_shared<ompl_kef::collision::CollisionValidityChecker>(si, collision));
-            si->setStateValidityCheckingResolution(resolution);
-            ks.checkStartAndGoalValid();
-
-            double fieldTime = 0.0;
-            ompl_kef::field::PairwiseEnergyFieldConstPtr neuralField;
-            if (args.has("model"))
-            {
-                const auto t0 = Clock::now();
-                // With the plan's robot: a model of a URDF robot reads its metric from it.
-                const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("model"), robot);
-                if (loaded.model.field->robotName() != robot->name() ||
-                    loaded.model.field->dimension() != robot->dimension())
-                {
-                    throw UsageError("--model " + args.value("model") + ": a model of robot '" +
-                                     loaded.model.field->robotName() + "' (" +
-                                     std::to_string(loaded.model.field->dimension()) + " joints); expected robot '" +
-                                     robot->name() + "'");
-                }
-                neuralField = loaded.model.field;
-                fieldTime = std::chrono::duration<double>(Clock::now() - t0).count();
-            }
-            if (neuralHeuristic)
-            {
-                if (objectiveName != "energy")
-                {
-                    throw UsageError("--heuristic neural needs --objective energy (the field measures metric length)");
-                }
-                ks.setHeuristic(mode, std::make_shared<ompl_kef::base::FieldHeuristic>(neuralField, fieldScale));
-            }
-            else if (mode == ompl_kef::base::HeuristicMode::FIELD)
-            {
-                if (objectiveName != "energy")
-                {
-                    throw UsageError("--heuristic field needs --objective energy (the field measures metric length)");
-                }
-                const auto t0 = Clock::now();
-                ompl_kef::geometric::FastMarchingHeuristicOptions fo;
-                fo.nodesPerJoint = fieldGrid;
-                fo.scale = fieldScale;
-                fo.seedStart = fieldSeeds == "goal,start";
-                // The same obstacle mask as the planner: its own validity checker at every node.
-                fo.obstacleMask = true;
-                si->setup();
-                ks.setHeuristic(mode, ompl_kef::geometric::buildFastMarchingHeuristic(si, *robot, start, goal, fo));
-                fieldTime = std::chrono::duration<double>(Clock::now() - t0).count();
-            }
-            else
-            {
-                ks.setHeuristic(mode);
-            }
-            ks.setup();
-            if (neuralField && plannerName == "KEF")
-            {
-                if (auto *kefPlanner = dynamic_cast<ompl_kef::geometric::KEF *>(ks.getPlanner().get()))
-                {
-                    kefPlanner->setPairwiseField(neuralField);
-                }
-            }
-
-            // Cost-over-time trace from the planners' intermediate solutions, scored as metric length.
-            std::vector<std::vector<double>> trace;
-            auto traceData = robot->createData();
-            Clock::time_point solveStart;
-            const unsigned int n = robot->dimension();
-            // Planners differ in what an intermediate solution holds: RRT* leaves out both end points, others
-            // report goal first. Orient the path start -> goal and add missing end points before scoring it.
-            auto toJointPath = [&start, &goal](const std::vector<const ob::State *> &states)
-            { return ompl_kef::geometric::intermediateJointPath(states, start, goal); };
-            ks.getProblemDefinition()->setIntermediateSolutionCallback(
-                [&](const ob::Planner *, const std::vector<const ob::State *> &states, const ob::Cost &)
-                {
-                    const double t = std::chrono::duration<double>(Clock::now() - solveStart).count();
-                    trace.push_back({t, ompl_kef::robots::pathMetricLength(*robot, *traceData, toJointPath(states))});
-                });
-            solveStart = Clock::now();
-            const ob::PlannerStatus status = ks.solve(seconds);
-            const double elapsed = std::chrono::duration<double>(Clock::now() - solveStart).count();
-            const bool solved =
-                status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
-            const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
-
-            ompl_kef::robots::JointPath path;
-            bool valid = false;
-            PlanRefinement refinement;
-            if (solved)
-            {
-                ompl::geometric::PathGeometric p = ks.getSolutionPath();
-                refinement = refinePlannedPath(args, si, robot, p);
-                p.interpolate();  // the states the discrete motion validator checks
-                path = ompl_kef::base::jointPath(p, n);
-                valid = true;
-                for (std::size_t i = 0; i < p.getStateCount(); ++i)
-                {
-                    valid = valid && si->isValid(p.getState(i));
-                }
-                valid = valid && p.check();
-            }
-            const double metric = solved ? ks.metricLength(path) : std::numeric_limits<double>::infinity();
-            const double euclidean =
-                solved ? ompl_kef::robots::pathEuclideanLength(path) : std::numeric_limits<double>::infinity();
-            // The trace is the planner's: before --refine.
-            const double plannerMetric = refinement.applied ? refinement.report.initialMetricLength : metric;
-            if (solved && (trace.empty() || std::abs(trace.back()[1] - plannerMetric) > 1e-9 * plannerMetric))
-            {
-                trace.push_back({elapsed, plannerMetric});
-            }
-            const double firstTime = trace.empty() ? std::nan("") : trace.front()[0];
-            const double firstLength = trace.empty() ? std::nan("") : trace.front()[1];
-
-            if (args.has("out") && solved)
-            {
-                writeOutputFile("out", args.value("out"),
-                                [&](std::ostream &file)
-                                {
-                                    ompl_kef::io::writePathCsv(file, path,
-                                                               "kef plan: " + robot->name() + " " + plannerName + " " +
-                                                                   objectiveName + " " +
-                                                                   ompl_kef::base::toString(mode));
-                                });
-            }
-            else if (args.has("out"))
-            {
-                // Said, so that a file left from an earlier run is not taken for this one's path.
-                std::cerr << "kef plan: no solution; --out '" << args.value("out") << "' was not written\n";
-            }
-            if (args.has("json"))
-            {
-                JsonObject json;
-                json.add("solved", solved)
-                    .add("exact", exact)
-                    .add("planner", plannerName)
-                    .add("objective", objectiveName)
-                    .add("heuristic", neuralHeuristic ? std::string("neural") : ompl_kef::base::toString(mode))
-                    .add("metric_length", metric)
-                    .add("euclidean_length", euclidean)
-                    .add("time_s", elapsed)
-                    .add("first_solution_time_s", firstTime)
-                    .add("first_solution_metric_length", firstLength)
-                    .add("valid", valid)
-                    .add("states", static_cast<unsigned long>(path.size()))
-                    .add("field_time_s", fieldTime)
-                    .add("trace", trace);
-                addRefinementJson(refinement, json);
-                out << json.str() << "\n";
-            }
-            else
-            {
-                out << std::left << std::setprecision(10);
-                const auto row = [&out](const std::string &k) -> std::ostream & { return out << std::setw(24) << k; };
-                row("planner") << plannerName << "\n";
-                row("objective") << objectiveName << "\n";
-                row("heuristic") << (neuralHeuristic ? std::string("neural") : ompl_kef::base::toString(mode)) << "\n";
-                row("solved") << (solved ? (exact ? "exact" : "approximate") : "no") << "\n";
-                row("metric length") << metric << "\n";
-                row("euclidean length") << euclidean << "\n";
-                row("time (s)") << elapsed << "\n";
-                row("first solution (s)") << firstTime << "\n";
-                row("first metric length") << firstLength << "\n";
-                row("valid") << (valid ? "yes" : "no") << "\n";
-                row("states") << path.size() << "\n";
-                if (refinement.requested)
-                {
-                    row("refined") << (refinement.applied ? "yes" : "no: " + refinement.error) << "\n";
-                    row("planner metric length") << refinement.report.initialMetricLength << "\n";
-                }
-                if (mode == ompl_kef::base::HeuristicMode::FIELD)
-                {
-                    row("field time (s)") << fieldTime << "\n";
-                }
-            }
-            return EXIT_OK;
-        };
+        c.run = runPlan;
         return c;
     }
 }  // namespace kef

@@ -12,13 +12,13 @@ namespace kef
     {
         return {
             {"refine", "", "refine the planner's path (kef refine: metric shortcuts, then the discrete geodesic)"},
-            {"refine-time", "SECONDS", "time budget of --refine (at most 1000000)", false, "1"},
+            {"refine-time", "SECONDS", "time budget of --refine (at most 1000000)", false, "1", timeSeconds()},
         };
     }
 
     double planRefineTime(const ParsedArgs &args)
     {
-        return timeOption(args, "refine-time");
+        return args.real("refine-time");
     }
 
     PlanRefinement refinePlannedPath(const ParsedArgs &args, const ompl::base::SpaceInformationPtr &si,

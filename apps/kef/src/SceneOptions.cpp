@@ -16,8 +16,9 @@ namespace kef
 {
     OptionSpec sceneOptionSpec()
     {
-        return {"scene", "FILE", "YAML scene: workspace obstacles and cspace_obstacles (default: none; "
-                                 "self-collision is always checked)"};
+        return {"scene", "FILE",
+                "YAML scene: workspace obstacles and cspace_obstacles (default: none; "
+                "self-collision is always checked)"};
     }
 
     std::vector<OptionSpec> collisionOptionSpecs()
@@ -26,19 +27,16 @@ namespace kef
             {"srdf", "FILE",
              "SRDF whose <disable_collisions> give the allowed-collision matrix (MoveIt's format; its links must be "
              "the robot's; default: the robot's shipped one, else adjacent links only)"},
-            {"padding", "METRES", "safety margin of every link against the scene's obstacles", false, "0"},
-            {"self-padding", "METRES", "safety margin between two links checked for self-collision", false, "0"},
+            {"padding", "METRES", "safety margin of every link against the scene's obstacles", false, "0",
+             paddingMetres()},
+            {"self-padding", "METRES", "safety margin between two links checked for self-collision", false, "0",
+             paddingMetres()},
         };
     }
 
-    double paddingOption(const ParsedArgs &args, const std::string &name)
+    NumericSpec paddingMetres()
     {
-        const double v = args.number(name);
-        if (!std::isfinite(v) || v < 0.0 || v > 1.0)
-        {
-            throw UsageError("--" + name + " " + args.value(name) + ": expected a distance in metres in [0, 1]");
-        }
-        return v;
+        return realIn(0.0, 1.0, false, false, "a distance in metres in [0, 1]");
     }
 
     ompl_kef::collision::CollisionSetup collisionSetupFromArgs(const ParsedArgs &args)
@@ -52,8 +50,8 @@ namespace kef
                 throw UsageError("--srdf: expected the path of an SRDF file");
             }
         }
-        setup.margins.padding = paddingOption(args, "padding");
-        setup.margins.selfPadding = paddingOption(args, "self-padding");
+        setup.margins.padding = args.real("padding");
+        setup.margins.selfPadding = args.real("self-padding");
         return setup;
     }
 
@@ -79,8 +77,9 @@ namespace kef
         }
         else if (args.has("padding"))
         {
-            throw UsageError("--padding: pads the links against the obstacles of --scene; expected --scene (or "
-                             "--self-padding for a margin between links)");
+            throw UsageError(
+                "--padding: pads the links against the obstacles of --scene; expected --scene (or "
+                "--self-padding for a margin between links)");
         }
         const ompl_kef::collision::CollisionSetup setup = collisionSetupFromArgs(args);
         const std::string spec = args.value("robot");
@@ -99,9 +98,8 @@ namespace kef
     {
         auto data = std::make_shared<ompl_kef::util::PerThread<ompl_kef::collision::CollisionData>>(
             [c = checker.get()] { return c->createData(); });
-        return [checker, data](const Eigen::VectorXd &q) {
-            return checker->robot()->isWithinBounds(q) && !checker->isColliding(data->local(), q);
-        };
+        return [checker, data](const Eigen::VectorXd &q)
+        { return checker->robot()->isWithinBounds(q) && !checker->isColliding(data->local(), q); };
     }
 
     void requireValid(const ompl_kef::collision::CollisionChecker &checker, const Eigen::VectorXd &q,

@@ -3,13 +3,13 @@
 #ifndef OMPL_KEF_KEF_SCENE_OPTIONS_H
 #define OMPL_KEF_KEF_SCENE_OPTIONS_H
 
-#include "ArgParser.h"
-
 #include <ompl_kef/collision/CollisionLibrary.h>
 
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "ArgParser.h"
 
 namespace kef
 {
@@ -19,9 +19,8 @@ namespace kef
     /** \brief The collision set-up options beside --scene: --srdf FILE, --padding M, --self-padding M. */
     std::vector<OptionSpec> collisionOptionSpecs();
 
-    /** \brief The padding option \p name ("padding", "self-padding") in metres.
-        \throws UsageError unless it is a finite number in [0, 1]. */
-    double paddingOption(const ParsedArgs &args, const std::string &name);
+    /** \brief The range of a padding option (--padding, --self-padding): a distance in metres in [0, 1]. */
+    NumericSpec paddingMetres();
 
     /** \brief The collision set-up of the options of collisionOptionSpecs() in \p args.
         \throws UsageError for a padding that is not a finite number >= 0. */
