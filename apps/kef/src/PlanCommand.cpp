@@ -233,6 +233,47 @@ namespace kef
             double metric{0.0}, euclidean{0.0}, elapsed{0.0}, firstTime{0.0}, firstLength{0.0}, fieldTime{0.0};
         };
 
+        /** The lengths of the solution path and the first solution's figures; closes \p trace with the planner's
+            final path (before --refine) when its last intermediate solution was not that path. */
+        void completeFigures(const ompl_kef::geometric::KefSetup &ks, const PlannedPath &planned,
+                             std::vector<std::vector<double>> &trace, PlanFigures &f)
+        {
+            f.metric = f.solved ? ks.metricLength(planned.path) : std::numeric_limits<double>::infinity();
+            f.euclidean = f.solved ? ompl_kef::robots::pathEuclideanLength(planned.path)
+                                   : std::numeric_limits<double>::infinity();
+            // The trace is the planner's: before --refine.
+            const double plannerMetric =
+                planned.refinement.applied ? planned.refinement.report.initialMetricLength : f.metric;
+            if (f.solved && (trace.empty() || std::abs(trace.back()[1] - plannerMetric) > 1e-9 * plannerMetric))
+            {
+                trace.push_back({f.elapsed, plannerMetric});
+            }
+            f.firstTime = trace.empty() ? std::nan("") : trace.front()[0];
+            f.firstLength = trace.empty() ? std::nan("") : trace.front()[1];
+        }
+
+        /** Writes --out: the solution path as CSV, or says on stderr that there is none. */
+        void writePlannedPath(const ParsedArgs &args, const PlanOptions &o, const std::string &robotName, bool solved,
+                              const ompl_kef::robots::JointPath &path)
+        {
+            if (args.has("out") && solved)
+            {
+                writeOutputFile("out", args.value("out"),
+                                [&](std::ostream &file)
+                                {
+                                    ompl_kef::io::writePathCsv(file, path,
+                                                               "kef plan: " + robotName + " " + o.plannerName + " " +
+                                                                   o.objectiveName + " " +
+                                                                   ompl_kef::base::toString(o.mode));
+                                });
+            }
+            else if (args.has("out"))
+            {
+                // Said, so that a file left from an earlier run is not taken for this one's path.
+                std::cerr << "kef plan: no solution; --out '" << args.value("out") << "' was not written\n";
+            }
+        }
+
         Report planReport(const PlanOptions &o, const PlanFigures &f, const PlannedPath &planned,
                           const std::vector<std::vector<double>> &trace)
         {
@@ -312,37 +353,9 @@ namespace kef
             {
                 planned = plannedPath(args, ks, robot);
             }
-            f.metric = f.solved ? ks.metricLength(planned.path) : std::numeric_limits<double>::infinity();
-            f.euclidean = f.solved ? ompl_kef::robots::pathEuclideanLength(planned.path)
-                                   : std::numeric_limits<double>::infinity();
-            // The trace is the planner's: before --refine.
-            const double plannerMetric =
-                planned.refinement.applied ? planned.refinement.report.initialMetricLength : f.metric;
-            std::vector<std::vector<double>> &points = trace.points;
-            if (f.solved && (points.empty() || std::abs(points.back()[1] - plannerMetric) > 1e-9 * plannerMetric))
-            {
-                points.push_back({f.elapsed, plannerMetric});
-            }
-            f.firstTime = points.empty() ? std::nan("") : points.front()[0];
-            f.firstLength = points.empty() ? std::nan("") : points.front()[1];
-
-            if (args.has("out") && f.solved)
-            {
-                writeOutputFile("out", args.value("out"),
-                                [&](std::ostream &file)
-                                {
-                                    ompl_kef::io::writePathCsv(file, planned.path,
-                                                               "kef plan: " + robot->name() + " " + o.plannerName +
-                                                                   " " + o.objectiveName + " " +
-                                                                   ompl_kef::base::toString(o.mode));
-                                });
-            }
-            else if (args.has("out"))
-            {
-                // Said, so that a file left from an earlier run is not taken for this one's path.
-                std::cerr << "kef plan: no solution; --out '" << args.value("out") << "' was not written\n";
-            }
-            planReport(o, f, planned, points).print(out, args.has("json"));
+            completeFigures(ks, planned, trace.points, f);
+            writePlannedPath(args, o, robot->name(), f.solved, planned.path);
+            planReport(o, f, planned, trace.points).print(out, args.has("json"));
             return EXIT_OK;
         }
     }  // namespace
