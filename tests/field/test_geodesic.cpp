@@ -147,3 +147,48 @@ TEST(Geodesic, CrossesTheSeamOfAContinuousJoint)
     EXPECT_NEAR(robots::pathMetricLength(metric, *data, r.path), metric.distance(copy, goal), 2e-3);
     EXPECT_LT(metric.distance(copy, goal), 0.5);
 }
+
+TEST(Geodesic, FreeFunctionsGiveTheClassesResults)
+{
+    // fastMarch() and backtrackGeodesic() run the same solver and integration as FastMarching and Geodesic:
+    // the same bits, with a mask too.
+    const auto robot = robots::loadRobot("planar2");
+    const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {81, 81});
+    std::vector<std::uint8_t> mask(grid.size(), 0);
+    int multi[field::Grid::MAX_DIMENSION];
+    for (std::size_t i = 0; i < grid.size(); ++i)
+    {
+        grid.multiIndex(i, multi);
+        mask[i] = std::abs(grid.coordinate(0, multi[0]) - 1.0) < 0.2 && grid.coordinate(1, multi[1]) > -1.5 ? 1 : 0;
+    }
+    const Eigen::Vector2d seed(-0.5, -0.8), goal(2.5, 2.0);
+    field::FastMarching fm(*robot, grid);
+    fm.setObstacleMask(mask);
+    fm.addSeed(seed);
+    const field::GridFieldPtr byClass = fm.solve();
+    const field::GridFieldPtr byFunction = field::fastMarch(*robot, grid, {seed}, {}, mask);
+    for (const Eigen::Vector2d &q : {goal, Eigen::Vector2d(1.5, -2.0), Eigen::Vector2d(0.3, 0.4)})
+    {
+        EXPECT_EQ(byClass->value(q), byFunction->value(q)) << q.transpose();
+    }
+    const field::GeodesicResult old = backtrack(*byClass, *robot, goal);
+    ASSERT_TRUE(old.reachedSeed);
+    field::GeodesicOptions gridRadius;
+    gridRadius.stopRadius = 0.0;  // the grid's stop radius
+    const field::GeodesicPath fromGrid = field::backtrackGeodesic(*byFunction, *robot, goal, gridRadius);
+    field::GeodesicOptions options;
+    options.stopRadius = field::Geodesic::gridStopRadius(*byClass);
+    const field::GeodesicPath fromSeeds =
+        field::backtrackGeodesic(*byClass, *robot, {Eigen::VectorXd(seed)}, goal, options);
+    for (const field::GeodesicPath &p : {fromGrid, fromSeeds, field::toGeodesicPath(old)})
+    {
+        EXPECT_TRUE(p.reached);
+        EXPECT_EQ(p.path, old.path);
+        EXPECT_EQ(p.startValue, old.goalValue);
+        EXPECT_EQ(p.acceptedSteps, old.acceptedSteps);
+        EXPECT_EQ(p.rejectedSteps, old.rejectedSteps);
+        EXPECT_FALSE(p.reversed);
+    }
+    EXPECT_THROW(field::backtrackGeodesic(*byClass, *robot, {Eigen::VectorXd::Zero(3)}, goal, options), Exception);
+    EXPECT_THROW(field::fastMarch(*robot, grid, {seed}, {}, std::vector<std::uint8_t>(3, 0)), Exception);
+}

@@ -245,3 +245,22 @@ TEST(GradientFlowGeodesic, FromBothEndsReachesTheGoalWhenOnlyTheFlowFromTheGoalA
     ASSERT_EQ(none.path.size(), 1u);
     EXPECT_EQ(none.path.front(), Eigen::VectorXd(start));
 }
+
+TEST(GradientFlowGeodesic, ToGeodesicPathKeepsTheFlow)
+{
+    const auto robot = robots::loadRobot("planar2");
+    auto data = robot->createData();
+    const QuadraticField field = skewedPlanarField();
+    const Eigen::Vector2d start(-1.5, 0.5), goal(1.0, -1.0);
+    const TwoWayGradientFlow flows = twoWayGradientFlow(field, *robot, *data, start, goal);
+    for (const GradientFlowResult &r : {flows.fromStart, flows.fromGoal})
+    {
+        const field::GeodesicPath p = field::toGeodesicPath(r);
+        EXPECT_EQ(p.path, r.path);
+        EXPECT_EQ(p.reached, r.reached);
+        EXPECT_EQ(p.acceptedSteps, r.steps);
+        EXPECT_EQ(p.rejectedSteps, 0u);
+        EXPECT_EQ(p.reversed, r.fromGoal);
+        EXPECT_TRUE(std::isnan(p.startValue));
+    }
+}

@@ -479,5 +479,21 @@ namespace ompl_kef
             return std::make_shared<GridField>(grid_, std::move(stencil), std::move(u), std::move(state),
                                                std::move(seeds), options_, stats);
         }
+
+        GridFieldPtr fastMarch(const robots::RobotModel &model, const Grid &grid,
+                               const std::vector<Eigen::VectorXd> &seeds, const FastMarchingOptions &options,
+                               std::vector<std::uint8_t> mask)
+        {
+            FastMarching solver(model, grid, options);
+            if (!mask.empty())
+            {
+                solver.setObstacleMask(std::move(mask));
+            }
+            for (const Eigen::VectorXd &seed : seeds)
+            {
+                solver.addSeed(seed);
+            }
+            return solver.solve();
+        }
     }  // namespace field
 }  // namespace ompl_kef

@@ -206,23 +206,35 @@ namespace ompl_kef
                 }
                 return value;
             }
+            /** \throws Exception unless \p field, \p model and every seed have one dimension. */
+            void checkGeodesicSetUp(const KineticEnergyField &field, const robots::RobotModel &model,
+                                    const std::vector<Eigen::VectorXd> &seeds)
+            {
+                if (field.dimension() != model.dimension())
+                {
+                    throw Exception("geodesic", "field and robot dimensions differ");
+                }
+                for (const Eigen::VectorXd &s : seeds)
+                {
+                    if (s.size() != static_cast<Eigen::Index>(field.dimension()))
+                    {
+                        throw Exception("geodesic", "a seed has the wrong dimension");
+                    }
+                }
+            }
+
+            /** \brief Backtracking from \p goal to the nearest of \p seeds (set-up checked by the caller). */
+            GeodesicPath integrateBacktrack(const KineticEnergyField &field, const robots::RobotModel &model,
+                                            const std::vector<Eigen::VectorXd> &seeds,
+                                            const Eigen::Ref<const Eigen::VectorXd> &goal,
+                                            const GeodesicOptions &options);
         }  // namespace
 
         Geodesic::Geodesic(const KineticEnergyField &field, const robots::RobotModel &model,
                            std::vector<Eigen::VectorXd> seeds)
             : field_(field), model_(model), seeds_(std::move(seeds))
         {
-            if (field.dimension() != model.dimension())
-            {
-                throw Exception("geodesic", "field and robot dimensions differ");
-            }
-            for (const Eigen::VectorXd &s : seeds_)
-            {
-                if (s.size() != static_cast<Eigen::Index>(field.dimension()))
-                {
-                    throw Exception("geodesic", "a seed has the wrong dimension");
-                }
-            }
+            checkGeodesicSetUp(field, model, seeds_);
         }
 
         Geodesic::Geodesic(const GridField &field, const robots::RobotModel &model)
@@ -241,67 +253,116 @@ namespace ompl_kef
             return 3.0 * r;
         }
 
+        namespace
+        {
+            GeodesicPath integrateBacktrack(const KineticEnergyField &field, const robots::RobotModel &model,
+                                            const std::vector<Eigen::VectorXd> &seeds,
+                                            const Eigen::Ref<const Eigen::VectorXd> &goal,
+                                            const GeodesicOptions &options)
+            {
+                const auto n = static_cast<Eigen::Index>(field.dimension());
+                checkBacktrack(goal, n, options, !seeds.empty());
+                GeodesicPath result;
+                result.startValue = finiteGoalValue(field, goal);
+                Flow flow(field, model);
+                SeedTarget target(model, flow.data(), seeds, options.stopRadius);
+
+                const double hmax = options.maxStep > 0.0 ? options.maxStep : result.startValue / 400.0;
+                const double hmin = 1e-12 * std::max(1.0, result.startValue);
+                double h = std::min(hmax, 0.01 * std::max(result.startValue, 1e-3));
+                Eigen::VectorXd q = goal;
+                DormandPrinceStages stages(n);
+                result.path.push_back(q);
+                int reached = target.near(q);
+                bool haveK1 = false;
+                double travelled = 0.0;
+                while (reached < 0 && result.acceptedSteps + result.rejectedSteps < options.maxSteps &&
+                       travelled < 3.0 * result.startValue + 10.0 * hmax)
+                {
+                    if (!haveK1)
+                    {
+                        if (!flow(q, stages.k1))
+                        {
+                            break;
+                        }
+                        haveK1 = true;
+                    }
+                    const double ratio = stages.trial(flow, q, h, options);
+                    if (ratio <= 1.0)
+                    {
+                        ++result.acceptedSteps;
+                        travelled += h;
+                        q = stages.q5;
+                        stages.k1 = stages.k7;  // first same as last
+                        result.path.push_back(q);
+                        reached = target.near(q);
+                        const double grow = ratio > 0.0 ? 0.9 * std::pow(ratio, -0.2) : 5.0;
+                        h = std::min(hmax, h * std::min(5.0, std::max(0.2, grow)));
+                    }
+                    else
+                    {
+                        ++result.rejectedSteps;
+                        const double shrink = std::isfinite(ratio) ? 0.9 * std::pow(ratio, -0.25) : 0.25;
+                        h *= std::max(0.1, std::min(0.5, shrink));
+                        if (h < hmin)
+                        {
+                            break;
+                        }
+                    }
+                }
+                if (reached >= 0)
+                {
+                    result.reached = true;
+                    if ((result.path.back() - target.reachedCopy()).norm() > 0.0)
+                    {
+                        result.path.push_back(target.reachedCopy());
+                    }
+                }
+                return result;
+            }
+        }  // namespace
+
+        GeodesicPath backtrackGeodesic(const KineticEnergyField &field, const robots::RobotModel &model,
+                                       const std::vector<Eigen::VectorXd> &seeds,
+                                       const Eigen::Ref<const Eigen::VectorXd> &goal, const GeodesicOptions &options)
+        {
+            checkGeodesicSetUp(field, model, seeds);
+            return integrateBacktrack(field, model, seeds, goal, options);
+        }
+
+        GeodesicPath backtrackGeodesic(const GridField &field, const robots::RobotModel &model,
+                                       const Eigen::Ref<const Eigen::VectorXd> &goal, GeodesicOptions options)
+        {
+            const std::vector<Eigen::VectorXd> seeds = seedPoints(field);
+            checkGeodesicSetUp(field, model, seeds);
+            if (!(options.stopRadius > 0.0) && !seeds.empty())
+            {
+                options.stopRadius = Geodesic::gridStopRadius(field);
+            }
+            return integrateBacktrack(field, model, seeds, goal, options);
+        }
+
+        GeodesicPath toGeodesicPath(GeodesicResult result)
+        {
+            GeodesicPath p;
+            p.path = std::move(result.path);
+            p.reached = result.reachedSeed;
+            p.acceptedSteps = result.acceptedSteps;
+            p.rejectedSteps = result.rejectedSteps;
+            p.startValue = result.goalValue;
+            return p;
+        }
+
         GeodesicResult Geodesic::backtrack(const Eigen::Ref<const Eigen::VectorXd> &goal,
                                            const GeodesicOptions &options) const
         {
-            const auto n = static_cast<Eigen::Index>(field_.dimension());
-            checkBacktrack(goal, n, options, !seeds_.empty());
+            GeodesicPath p = integrateBacktrack(field_, model_, seeds_, goal, options);
             GeodesicResult result;
-            result.goalValue = finiteGoalValue(field_, goal);
-            Flow flow(field_, model_);
-            SeedTarget target(model_, flow.data(), seeds_, options.stopRadius);
-
-            const double hmax = options.maxStep > 0.0 ? options.maxStep : result.goalValue / 400.0;
-            const double hmin = 1e-12 * std::max(1.0, result.goalValue);
-            double h = std::min(hmax, 0.01 * std::max(result.goalValue, 1e-3));
-            Eigen::VectorXd q = goal;
-            DormandPrinceStages stages(n);
-            result.path.push_back(q);
-            int reached = target.near(q);
-            bool haveK1 = false;
-            double travelled = 0.0;
-            while (reached < 0 && result.acceptedSteps + result.rejectedSteps < options.maxSteps &&
-                   travelled < 3.0 * result.goalValue + 10.0 * hmax)
-            {
-                if (!haveK1)
-                {
-                    if (!flow(q, stages.k1))
-                    {
-                        break;
-                    }
-                    haveK1 = true;
-                }
-                const double ratio = stages.trial(flow, q, h, options);
-                if (ratio <= 1.0)
-                {
-                    ++result.acceptedSteps;
-                    travelled += h;
-                    q = stages.q5;
-                    stages.k1 = stages.k7;  // first same as last
-                    result.path.push_back(q);
-                    reached = target.near(q);
-                    const double grow = ratio > 0.0 ? 0.9 * std::pow(ratio, -0.2) : 5.0;
-                    h = std::min(hmax, h * std::min(5.0, std::max(0.2, grow)));
-                }
-                else
-                {
-                    ++result.rejectedSteps;
-                    const double shrink = std::isfinite(ratio) ? 0.9 * std::pow(ratio, -0.25) : 0.25;
-                    h *= std::max(0.1, std::min(0.5, shrink));
-                    if (h < hmin)
-                    {
-                        break;
-                    }
-                }
-            }
-            if (reached >= 0)
-            {
-                result.reachedSeed = true;
-                if ((result.path.back() - target.reachedCopy()).norm() > 0.0)
-                {
-                    result.path.push_back(target.reachedCopy());
-                }
-            }
+            result.path = std::move(p.path);
+            result.reachedSeed = p.reached;
+            result.goalValue = p.startValue;
+            result.acceptedSteps = p.acceptedSteps;
+            result.rejectedSteps = p.rejectedSteps;
             return result;
         }
     }  // namespace field

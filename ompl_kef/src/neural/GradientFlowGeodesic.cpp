@@ -270,5 +270,15 @@ namespace ompl_kef
             }
             return std::move(flows.fromGoal);
         }
+
+        GeodesicPath toGeodesicPath(GradientFlowResult result)
+        {
+            GeodesicPath p;
+            p.path = std::move(result.path);
+            p.reached = result.reached;
+            p.acceptedSteps = result.steps;
+            p.reversed = result.fromGoal;
+            return p;
+        }
     }  // namespace field
 }  // namespace ompl_kef

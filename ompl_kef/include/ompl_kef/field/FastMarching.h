@@ -71,6 +71,15 @@ namespace ompl_kef
             std::vector<Eigen::VectorXd> seedPoints_;
             std::vector<double> seedValues_;
         };
+
+        /** \brief The field of \p model's metric over \p grid from \p seeds (U = 0 at each), with the nodes
+            where \p mask (one entry per node, or empty for none) is non-zero forbidden: FastMarching's set-up and
+            solve() in one call, with no object that holds a reference to \p model (the field returned does not
+            refer to it). \throws ompl_kef::Exception as FastMarching's constructor, setObstacleMask(), addSeed()
+            and solve(). */
+        GridFieldPtr fastMarch(const robots::RobotModel &model, const Grid &grid,
+                               const std::vector<Eigen::VectorXd> &seeds, const FastMarchingOptions &options = {},
+                               std::vector<std::uint8_t> mask = {});
     }  // namespace field
 }  // namespace ompl_kef
 

@@ -3,6 +3,7 @@
 #ifndef OMPL_KEF_FIELD_GEODESIC_H
 #define OMPL_KEF_FIELD_GEODESIC_H
 
+#include <ompl_kef/field/GeodesicPath.h>
 #include <ompl_kef/field/KineticEnergyField.h>
 #include <ompl_kef/robots/MetricLength.h>
 
@@ -54,6 +55,24 @@ namespace ompl_kef
             unsigned int acceptedSteps{0}, rejectedSteps{0};
         };
 
+        /** \brief Geodesic backtracking (Sec. III-A of the KEF paper) from \p goal on \p field (of \p model's
+            metric) to the nearest of \p seeds: the integration that Geodesic describes, without an object that
+            holds references. path runs from the goal to the seed, startValue is U(goal).
+            \throws ompl_kef::Exception when the dimensions of \p field, \p model, a seed or \p goal differ,
+            U(goal) is infinite (outside the box, in an obstacle, unreachable), or the options are invalid. */
+        GeodesicPath backtrackGeodesic(const KineticEnergyField &field, const robots::RobotModel &model,
+                                       const std::vector<Eigen::VectorXd> &seeds,
+                                       const Eigen::Ref<const Eigen::VectorXd> &goal,
+                                       const GeodesicOptions &options = {});
+
+        /** \brief backtrackGeodesic() on a solved grid field, to its seeds; options.stopRadius <= 0 stands for
+            Geodesic::gridStopRadius(field). */
+        GeodesicPath backtrackGeodesic(const GridField &field, const robots::RobotModel &model,
+                                       const Eigen::Ref<const Eigen::VectorXd> &goal, GeodesicOptions options = {});
+
+        /** \brief The result of a backtracking as the common GeodesicPath (goalValue becomes startValue). */
+        GeodesicPath toGeodesicPath(GeodesicResult result);
+
         /** \brief Geodesic backtracking (Sec. III-A of the KEF paper): integrates the gradient flow
             dq/dt = -V(q), V = M(q)^-1 grad U(q), from the goal. V has unit metric norm (Eq. (4)), so t is the
             metric arc length and U falls at rate 1; the curve ends at a seed. An embedded Runge-Kutta pair
@@ -61,7 +80,10 @@ namespace ompl_kef
             not zig-zag and its metric length approaches U(goal).
 
             The field's gradient is read through KineticEnergyField (any field: fast marching or neural); the
-            metric M(q) through the robot model. Not a hot path: allocates. */
+            metric M(q) through the robot model. Not a hot path: allocates.
+
+            A set-up object holding references to the field and the model; backtrackGeodesic() is the same
+            integration as a free function, and new code should call it. */
         class Geodesic
         {
         public:

@@ -3,6 +3,7 @@
 #ifndef OMPL_KEF_FIELD_NEURAL_GRADIENT_FLOW_GEODESIC_H
 #define OMPL_KEF_FIELD_NEURAL_GRADIENT_FLOW_GEODESIC_H
 
+#include <ompl_kef/field/GeodesicPath.h>
 #include <ompl_kef/field/KineticEnergyField.h>
 #include <ompl_kef/robots/MetricLength.h>
 
@@ -76,6 +77,11 @@ namespace ompl_kef
                                               robots::RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &start,
                                               const Eigen::Ref<const Eigen::VectorXd> &goal,
                                               const GradientFlowOptions &options = {});
+
+        /** \brief A gradient flow as the common GeodesicPath of both flow integrators (Geodesic's backtracking
+            gives the same type, backtrackGeodesic()): steps become acceptedSteps, fromGoal becomes reversed;
+            startValue is not computed (NaN). */
+        GeodesicPath toGeodesicPath(GradientFlowResult result);
     }  // namespace field
 }  // namespace ompl_kef
 
