@@ -88,16 +88,12 @@ namespace ompl_kef
                 return data.kineticEnergyGradient;
             }
 
-            double energyOf(const RobotModel &model, RobotData &data, const Eigen::MatrixXd &X, Eigen::MatrixXd *G,
-                            EnergyWork &w)
+            /** Sizes the scratch and the gradient for the N + 1 columns of \p X and fills the segment differences
+                w.dq; zeroes w.md and, with a gradient, \p G and the blocks w.bar. */
+            void prepareEnergy(const Eigen::MatrixXd &X, Eigen::MatrixXd *G, EnergyWork &w)
             {
-                if (!X.allFinite())
-                {
-                    return std::numeric_limits<double>::infinity();
-                }
                 const Eigen::Index n = X.rows();
                 const Eigen::Index N = X.cols() - 1;
-                const double scale = static_cast<double>(N);
                 w.dq.resize(n, N);
                 w.md.setZero(n, N);
                 for (Eigen::Index i = 0; i < N; ++i)
@@ -113,8 +109,14 @@ namespace ompl_kef
                         b.setZero(n, n);
                     }
                 }
-                double energy = 0.0;
-                // Nodes: M(q_j) enters the segments on both sides with Simpson weight 1/6.
+            }
+
+            /** Adds the node terms to \p energy (and to \p G and w.bar): M(q_j) enters the segments on both
+                sides with Simpson weight 1/6. */
+            void addNodeTerms(const RobotModel &model, RobotData &data, const Eigen::MatrixXd &X, Eigen::MatrixXd *G,
+                              EnergyWork &w, double scale, double &energy)
+            {
+                const Eigen::Index N = X.cols() - 1;
                 for (Eigen::Index j = 0; j <= N; ++j)
                 {
                     w.q = X.col(j);
@@ -147,7 +149,14 @@ namespace ompl_kef
                         }
                     }
                 }
-                // Midpoints: weight 4/6; d m_i / d q_i = d m_i / d q_{i+1} = 1/2.
+            }
+
+            /** Adds the midpoint terms to \p energy (and to \p G and w.bar): weight 4/6; d m_i / d q_i =
+                d m_i / d q_{i+1} = 1/2. */
+            void addMidpointTerms(const RobotModel &model, RobotData &data, const Eigen::MatrixXd &X,
+                                  Eigen::MatrixXd *G, EnergyWork &w, double scale, double &energy)
+            {
+                const Eigen::Index N = X.cols() - 1;
                 for (Eigen::Index i = 0; i < N; ++i)
                 {
                     w.q = 0.5 * (X.col(i) + X.col(i + 1));
@@ -165,6 +174,21 @@ namespace ompl_kef
                         G->col(i + 1) += (scale * SIMPSON_MID) * half;
                     }
                 }
+            }
+
+            double energyOf(const RobotModel &model, RobotData &data, const Eigen::MatrixXd &X, Eigen::MatrixXd *G,
+                            EnergyWork &w)
+            {
+                if (!X.allFinite())
+                {
+                    return std::numeric_limits<double>::infinity();
+                }
+                const Eigen::Index N = X.cols() - 1;
+                const double scale = static_cast<double>(N);
+                prepareEnergy(X, G, w);
+                double energy = 0.0;
+                addNodeTerms(model, data, X, G, w, scale, energy);
+                addMidpointTerms(model, data, X, G, w, scale, energy);
                 if (G != nullptr)
                 {
                     // Through dq_i = q_{i+1} - q_i: d/dq_{i+1} (N dq^T Mbar dq) = 2 N Mbar dq.
@@ -284,140 +308,23 @@ namespace ompl_kef
                     {
                         length += (X.col(i + 1) - X.col(i)).norm();
                     }
-                    Eigen::MatrixXd G, GT, D, T, Gp;
-                    double f = evaluate(X, G, work_);
-                    std::deque<Eigen::MatrixXd> S, Y;
-                    std::deque<double> rho;
-                    std::deque<double> history{f};
+                    Iterate state;
+                    state.f = evaluate(X, state.G, work_);
+                    state.history.assign(1, state.f);
                     held_.assign(static_cast<std::size_t>(N + 1), 0);
-                    bool anyHeld = false;
-                    unsigned int sinceRelease = 0;
-                    double releasedAt = std::numeric_limits<double>::infinity();
-                    auto restart = [&]()
-                    {
-                        S.clear();
-                        Y.clear();
-                        rho.clear();
-                        history.assign(1, f);
-                    };
-                    auto release = [&]()
-                    {
-                        std::fill(held_.begin(), held_.end(), 0);
-                        anyHeld = false;
-                        sinceRelease = 0;
-                        releasedAt = f;
-                        restart();
-                    };
                     for (unsigned int it = 0; it < options_.maxIterations; ++it)
                     {
                         if (outOfTime())
                         {
                             return false;
                         }
-                        if (anyHeld && ++sinceRelease >= RELEASE_PERIOD)
+                        if (state.anyHeld && ++state.sinceRelease >= RELEASE_PERIOD)
                         {
-                            release();
+                            release(state);
                         }
-                        // Projected gradient: a joint at its bound whose descent leads out of the box is held,
-                        // and so are the points a constraint holds.
-                        Gp = G;
-                        holdActive(X, G, Gp);
-                        const double gmax = Gp.cwiseAbs().maxCoeff();
-                        if (gmax * length <= options_.gradientTolerance * f || gmax == 0.0)
+                        if (iterate(X, length, state, iterations) == Outcome::CONVERGED)
                         {
-                            if (!anyHeld)
-                            {
-                                return true;
-                            }
-                            release();
-                            continue;
-                        }
-                        preconditioner_.factor(work_.bar, held_);
-                        lbfgsDirection(S, Y, rho, Gp, preconditioner_, D);
-                        holdActive(X, G, D);
-                        if (D.cwiseProduct(Gp).sum() >= 0.0)
-                        {
-                            if (S.empty() && !anyHeld)
-                            {
-                                return true;  // not a descent direction even with the preconditioner alone
-                            }
-                            release();
-                            continue;
-                        }
-                        double t = 1.0;
-                        bool accepted = false;
-                        double fT = f;
-                        for (unsigned int b = 0; b < MAX_BACKTRACKS && !accepted; ++b, t *= 0.5)
-                        {
-                            T = X + t * D;
-                            project(X, T);
-                            const double slope = G.cwiseProduct(T - X).sum();
-                            if ((T - X).cwiseAbs().maxCoeff() == 0.0)
-                            {
-                                continue;  // every moved point was held back: a shorter step may pass
-                            }
-                            fT = evaluate(T, GT, trial_);
-                            accepted = std::isfinite(fT) && fT <= f + ARMIJO * std::min(slope, 0.0) && fT < f;
-                        }
-                        ++iterations;
-                        if (!accepted)
-                        {
-                            if (S.empty() && !anyHeld)
-                            {
-                                return true;  // no descent possible within the constraints: a stationary point
-                            }
-                            release();
-                            continue;
-                        }
-                        const bool blocked = std::find(blocked_.begin(), blocked_.end(), 1) != blocked_.end();
-                        if (blocked)
-                        {
-                            // A constraint bent the step: hold the points it held back, and the curvature pairs
-                            // and decrease history restart (they described another problem).
-                            for (std::size_t k = 0; k < blocked_.size(); ++k)
-                            {
-                                held_[k] = held_[k] || blocked_[k];
-                            }
-                            anyHeld = true;
-                        }
-                        Eigen::MatrixXd s = T - X;
-                        Eigen::MatrixXd y = GT - G;
-                        X.swap(T);
-                        G.swap(GT);
-                        std::swap(work_, trial_);
-                        f = fT;
-                        if (blocked)
-                        {
-                            restart();
-                            continue;
-                        }
-                        const double sy = s.cwiseProduct(y).sum();
-                        if (sy > 1e-12 * s.norm() * y.norm())
-                        {
-                            S.push_back(std::move(s));
-                            Y.push_back(std::move(y));
-                            rho.push_back(1.0 / sy);
-                            if (S.size() > std::max(1u, options_.memory))
-                            {
-                                S.pop_front();
-                                Y.pop_front();
-                                rho.pop_front();
-                            }
-                        }
-                        history.push_back(f);
-                        if (history.size() > ENERGY_WINDOW)
-                        {
-                            history.pop_front();
-                            if (history.front() - f <= options_.energyTolerance * f)
-                            {
-                                // Converged with the held points fixed: release them, unless the last release
-                                // gained nothing.
-                                if (!anyHeld || releasedAt - f <= options_.energyTolerance * f)
-                                {
-                                    return true;
-                                }
-                                release();
-                            }
+                            return true;
                         }
                     }
                     return false;
@@ -432,6 +339,175 @@ namespace ompl_kef
                 }
 
             private:
+                /** The state of one run(): the iterate's energy and gradient, the L-BFGS pairs, the recent
+                    energies and the held points' bookkeeping. */
+                struct Iterate
+                {
+                    double f{0.0};
+                    Eigen::MatrixXd G, GT, D, T, Gp;
+                    std::deque<Eigen::MatrixXd> S, Y;
+                    std::deque<double> rho;
+                    std::deque<double> history;
+                    bool anyHeld{false};
+                    unsigned int sinceRelease{0};
+                    double releasedAt{std::numeric_limits<double>::infinity()};
+                };
+
+                /** What an iteration ended with: go on, or a convergence test was met. */
+                enum class Outcome
+                {
+                    CONTINUE,
+                    CONVERGED
+                };
+
+                /** Forgets the curvature pairs and the decrease history (they described another problem). */
+                static void restart(Iterate &state)
+                {
+                    state.S.clear();
+                    state.Y.clear();
+                    state.rho.clear();
+                    state.history.assign(1, state.f);
+                }
+
+                /** Releases every held point and restarts. */
+                void release(Iterate &state)
+                {
+                    std::fill(held_.begin(), held_.end(), 0);
+                    state.anyHeld = false;
+                    state.sinceRelease = 0;
+                    state.releasedAt = state.f;
+                    restart(state);
+                }
+
+                /** CONVERGED when \p stop, else releases the held points and goes on. */
+                Outcome stopOrRelease(bool stop, Iterate &state)
+                {
+                    if (stop)
+                    {
+                        return Outcome::CONVERGED;
+                    }
+                    release(state);
+                    return Outcome::CONTINUE;
+                }
+
+                /** One L-BFGS iteration from X: projected gradient test, preconditioned direction, line search,
+                    step. \p iterations counts the line searches. */
+                Outcome iterate(Eigen::MatrixXd &X, double length, Iterate &state, unsigned int &iterations)
+                {
+                    // Projected gradient: a joint at its bound whose descent leads out of the box is held, and so
+                    // are the points a constraint holds.
+                    state.Gp = state.G;
+                    holdActive(X, state.G, state.Gp);
+                    const double gmax = state.Gp.cwiseAbs().maxCoeff();
+                    if (gmax * length <= options_.gradientTolerance * state.f || gmax == 0.0)
+                    {
+                        return stopOrRelease(!state.anyHeld, state);
+                    }
+                    preconditioner_.factor(work_.bar, held_);
+                    lbfgsDirection(state.S, state.Y, state.rho, state.Gp, preconditioner_, state.D);
+                    holdActive(X, state.G, state.D);
+                    if (state.D.cwiseProduct(state.Gp).sum() >= 0.0)
+                    {
+                        // Not a descent direction even with the preconditioner alone.
+                        return stopOrRelease(state.S.empty() && !state.anyHeld, state);
+                    }
+                    double fT = state.f;
+                    const bool accepted = lineSearch(X, state, fT);
+                    ++iterations;
+                    if (!accepted)
+                    {
+                        // No descent possible within the constraints: a stationary point.
+                        return stopOrRelease(state.S.empty() && !state.anyHeld, state);
+                    }
+                    return step(X, state, fT);
+                }
+
+                /** Backtracking (Armijo) search along state.D from X; the last trial is state.T, its energy \p fT
+                    and its gradient state.GT. Returns whether it was accepted. */
+                bool lineSearch(const Eigen::MatrixXd &X, Iterate &state, double &fT)
+                {
+                    double t = 1.0;
+                    bool accepted = false;
+                    for (unsigned int b = 0; b < MAX_BACKTRACKS && !accepted; ++b, t *= 0.5)
+                    {
+                        state.T = X + t * state.D;
+                        project(X, state.T);
+                        const double slope = state.G.cwiseProduct(state.T - X).sum();
+                        if ((state.T - X).cwiseAbs().maxCoeff() == 0.0)
+                        {
+                            continue;  // every moved point was held back: a shorter step may pass
+                        }
+                        fT = evaluate(state.T, state.GT, trial_);
+                        accepted = std::isfinite(fT) && fT <= state.f + ARMIJO * std::min(slope, 0.0) && fT < state.f;
+                    }
+                    return accepted;
+                }
+
+                /** Moves X to the accepted trial state.T of energy \p fT, stores the curvature pair and tests
+                    the energy decrease over the last ENERGY_WINDOW steps. */
+                Outcome step(Eigen::MatrixXd &X, Iterate &state, double fT)
+                {
+                    const bool blocked = std::find(blocked_.begin(), blocked_.end(), 1) != blocked_.end();
+                    if (blocked)
+                    {
+                        // A constraint bent the step: hold the points it held back, and the curvature pairs and
+                        // decrease history restart (they described another problem).
+                        for (std::size_t k = 0; k < blocked_.size(); ++k)
+                        {
+                            held_[k] = held_[k] || blocked_[k];
+                        }
+                        state.anyHeld = true;
+                    }
+                    Eigen::MatrixXd s = state.T - X;
+                    Eigen::MatrixXd y = state.GT - state.G;
+                    X.swap(state.T);
+                    state.G.swap(state.GT);
+                    std::swap(work_, trial_);
+                    state.f = fT;
+                    if (blocked)
+                    {
+                        restart(state);
+                        return Outcome::CONTINUE;
+                    }
+                    const double sy = s.cwiseProduct(y).sum();
+                    if (sy > 1e-12 * s.norm() * y.norm())
+                    {
+                        state.S.push_back(std::move(s));
+                        state.Y.push_back(std::move(y));
+                        state.rho.push_back(1.0 / sy);
+                        if (state.S.size() > std::max(1u, options_.memory))
+                        {
+                            state.S.pop_front();
+                            state.Y.pop_front();
+                            state.rho.pop_front();
+                        }
+                    }
+                    return energyTest(state);
+                }
+
+                /** Records state.f; CONVERGED when the energy fell by at most energyTolerance over the window and
+                    no point is held (or the last release gained nothing); with held points, releases them. */
+                Outcome energyTest(Iterate &state)
+                {
+                    const double f = state.f;
+                    state.history.push_back(f);
+                    if (state.history.size() > ENERGY_WINDOW)
+                    {
+                        state.history.pop_front();
+                        if (state.history.front() - f <= options_.energyTolerance * f)
+                        {
+                            // Converged with the held points fixed: release them, unless the last release gained
+                            // nothing.
+                            if (!state.anyHeld || state.releasedAt - f <= options_.energyTolerance * f)
+                            {
+                                return Outcome::CONVERGED;
+                            }
+                            release(state);
+                        }
+                    }
+                    return Outcome::CONTINUE;
+                }
+
                 /** Zeroes the entries of \p Z where X is at a bound of a bounded joint and -G points out. */
                 void holdActive(const Eigen::MatrixXd &X, const Eigen::MatrixXd &G, Eigen::MatrixXd &Z) const
                 {
@@ -483,19 +559,7 @@ namespace ompl_kef
                     T.col(N) = X.col(N);
                     if (options_.respectBounds)
                     {
-                        for (Eigen::Index k = 0; k < T.rows(); ++k)
-                        {
-                            if (model_.isContinuous(static_cast<unsigned int>(k)))
-                            {
-                                continue;
-                            }
-                            const double lo = model_.lowerBounds()[k];
-                            const double hi = model_.upperBounds()[k];
-                            for (Eigen::Index j = 1; j < N; ++j)
-                            {
-                                T(k, j) = std::min(hi, std::max(lo, T(k, j)));
-                            }
-                        }
+                        clampToBounds(T);
                     }
                     if (!constraints_.stateValid && !constraints_.motionValid)
                     {
@@ -509,68 +573,103 @@ namespace ompl_kef
                         dirty[static_cast<std::size_t>(j)] = (T.col(j) - X.col(j)).cwiseAbs().maxCoeff() > 0.0;
                     }
                     std::vector<char> bad(points, 0);
-                    while (true)
+                    while (markRejected(X, T, dirty, bad))
                     {
-                        bool anyBad = false;
-                        std::fill(bad.begin(), bad.end(), 0);
-                        for (std::size_t j = 1; j + 1 < points; ++j)
+                        pullBack(X, T, bad, halvings, dirty);
+                    }
+                }
+
+                /** Clamps the interior columns of \p T into the bounds of the bounded joints. */
+                void clampToBounds(Eigen::MatrixXd &T) const
+                {
+                    const Eigen::Index N = T.cols() - 1;
+                    for (Eigen::Index k = 0; k < T.rows(); ++k)
+                    {
+                        if (model_.isContinuous(static_cast<unsigned int>(k)))
                         {
-                            if (dirty[j] && constraints_.stateValid &&
-                                !constraints_.stateValid(Eigen::VectorXd(T.col(static_cast<Eigen::Index>(j)))))
-                            {
-                                bad[j] = 1;
-                                anyBad = true;
-                            }
+                            continue;
                         }
-                        if (constraints_.motionValid)
+                        const double lo = model_.lowerBounds()[k];
+                        const double hi = model_.upperBounds()[k];
+                        for (Eigen::Index j = 1; j < N; ++j)
                         {
-                            for (std::size_t i = 0; i + 1 < points; ++i)
+                            T(k, j) = std::min(hi, std::max(lo, T(k, j)));
+                        }
+                    }
+                }
+
+                /** Sets \p bad for the interior points of \p T that the constraints reject: a changed (\p dirty)
+                    invalid point, or a moved end of an invalid segment beside a changed point. Returns whether any
+                    was rejected. */
+                bool markRejected(const Eigen::MatrixXd &X, const Eigen::MatrixXd &T, const std::vector<char> &dirty,
+                                  std::vector<char> &bad) const
+                {
+                    const std::size_t points = dirty.size();
+                    bool anyBad = false;
+                    std::fill(bad.begin(), bad.end(), 0);
+                    for (std::size_t j = 1; j + 1 < points; ++j)
+                    {
+                        if (dirty[j] && constraints_.stateValid &&
+                            !constraints_.stateValid(Eigen::VectorXd(T.col(static_cast<Eigen::Index>(j)))))
+                        {
+                            bad[j] = 1;
+                            anyBad = true;
+                        }
+                    }
+                    if (!constraints_.motionValid)
+                    {
+                        return anyBad;
+                    }
+                    for (std::size_t i = 0; i + 1 < points; ++i)
+                    {
+                        if ((!dirty[i] && !dirty[i + 1]) || bad[i] || bad[i + 1])
+                        {
+                            continue;
+                        }
+                        const auto a = static_cast<Eigen::Index>(i);
+                        if (!constraints_.motionValid(Eigen::VectorXd(T.col(a)), Eigen::VectorXd(T.col(a + 1))))
+                        {
+                            // Blame the moved end points (one of them moved).
+                            for (std::size_t j : {i, i + 1})
                             {
-                                if ((!dirty[i] && !dirty[i + 1]) || bad[i] || bad[i + 1])
+                                if (j > 0 && j + 1 < points &&
+                                    (T.col(static_cast<Eigen::Index>(j)) - X.col(static_cast<Eigen::Index>(j)))
+                                            .cwiseAbs()
+                                            .maxCoeff() > 0.0)
                                 {
-                                    continue;
-                                }
-                                const auto a = static_cast<Eigen::Index>(i);
-                                if (!constraints_.motionValid(Eigen::VectorXd(T.col(a)), Eigen::VectorXd(T.col(a + 1))))
-                                {
-                                    // Blame the moved end points (one of them moved).
-                                    for (std::size_t j : {i, i + 1})
-                                    {
-                                        if (j > 0 && j + 1 < points &&
-                                            (T.col(static_cast<Eigen::Index>(j)) - X.col(static_cast<Eigen::Index>(j)))
-                                                    .cwiseAbs()
-                                                    .maxCoeff() > 0.0)
-                                        {
-                                            bad[j] = 1;
-                                            anyBad = true;
-                                        }
-                                    }
+                                    bad[j] = 1;
+                                    anyBad = true;
                                 }
                             }
                         }
-                        if (!anyBad)
+                    }
+                    return anyBad;
+                }
+
+                /** Moves each \p bad point of \p T half way back to X (after MAX_POINT_HALVINGS halvings: to X),
+                    marks it blocked and, alone, \p dirty. */
+                void pullBack(const Eigen::MatrixXd &X, Eigen::MatrixXd &T, const std::vector<char> &bad,
+                              std::vector<unsigned int> &halvings, std::vector<char> &dirty)
+                {
+                    const std::size_t points = dirty.size();
+                    std::fill(dirty.begin(), dirty.end(), 0);
+                    for (std::size_t j = 1; j + 1 < points; ++j)
+                    {
+                        if (!bad[j])
                         {
-                            return;
+                            continue;
                         }
-                        std::fill(dirty.begin(), dirty.end(), 0);
-                        for (std::size_t j = 1; j + 1 < points; ++j)
+                        blocked_[j] = 1;
+                        const auto c = static_cast<Eigen::Index>(j);
+                        if (++halvings[j] > MAX_POINT_HALVINGS)
                         {
-                            if (!bad[j])
-                            {
-                                continue;
-                            }
-                            blocked_[j] = 1;
-                            const auto c = static_cast<Eigen::Index>(j);
-                            if (++halvings[j] > MAX_POINT_HALVINGS)
-                            {
-                                T.col(c) = X.col(c);
-                            }
-                            else
-                            {
-                                T.col(c) = X.col(c) + 0.5 * (T.col(c) - X.col(c));
-                            }
-                            dirty[j] = 1;
+                            T.col(c) = X.col(c);
                         }
+                        else
+                        {
+                            T.col(c) = X.col(c) + 0.5 * (T.col(c) - X.col(c));
+                        }
+                        dirty[j] = 1;
                     }
                 }
 
