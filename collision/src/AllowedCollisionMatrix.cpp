@@ -4,7 +4,6 @@
 #include <ompl_kef/collision/AllowedCollisionMatrix.h>
 #include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/RobotModel.h>
-
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -19,7 +18,7 @@ namespace ompl_kef
     namespace collision
     {
         AllowedCollisionMatrix::AllowedCollisionMatrix(const robots::RobotModel &model)
-          : names_(model.linkNames()), reasons_(names_.size() * names_.size(), Reason::CHECKED)
+            : names_(model.linkNames()), reasons_(names_.size() * names_.size(), Reason::CHECKED)
         {
             for (std::size_t i = 0; i < names_.size(); ++i)
             {
@@ -134,8 +133,7 @@ namespace ompl_kef
                     if (r != Reason::CHECKED)
                     {
                         out << "  <disable_collisions link1=\"" << xmlAttribute(names_[a]) << "\" link2=\""
-                            << xmlAttribute(names_[b])
-                            << "\" reason=\"" << reasonName(r) << "\"/>\n";
+                            << xmlAttribute(names_[b]) << "\" reason=\"" << reasonName(r) << "\"/>\n";
                     }
                 }
             }
@@ -174,6 +172,101 @@ namespace ompl_kef
                 }
                 return v;
             }
+
+            /** \brief The <robot> root element of the SRDF \p text parsed into \p doc. \throws
+                ompl_kef::Exception for malformed XML, another root element or a second root. */
+            const tinyxml2::XMLElement &srdfRoot(tinyxml2::XMLDocument &doc, const std::string &text,
+                                                 const std::string &source)
+            {
+                if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
+                {
+                    throw Exception(doc.ErrorLineNum() > 0 ? source + ":" + std::to_string(doc.ErrorLineNum()) : source,
+                                    std::string("malformed XML (") + doc.ErrorName() + "); expected an SRDF document");
+                }
+                const tinyxml2::XMLElement *root = doc.RootElement();
+                if (root == nullptr || std::strcmp(root->Name(), "robot") != 0)
+                {
+                    throw Exception(root ? at(source, *root) : source, std::string("root element <") +
+                                                                           (root ? root->Name() : "") +
+                                                                           ">; expected <robot> (an SRDF document)");
+                }
+                if (const tinyxml2::XMLElement *second = root->NextSiblingElement())
+                {
+                    throw Exception(at(source, *second), std::string("a second root element <") + second->Name() +
+                                                             ">; expected one <robot>");
+                }
+                return *root;
+            }
+
+            /** \brief The reason of a <disable_collisions reason> (case-insensitive; USER for one MoveIt does not
+                define). */
+            AllowedCollisionMatrix::Reason disableReason(const char *text)
+            {
+                using Reason = AllowedCollisionMatrix::Reason;
+                const std::string r = lowercase(text ? text : "");
+                return r == "adjacent" ? Reason::ADJACENT
+                       : r == "never"  ? Reason::NEVER
+                       : r == "always" ? Reason::ALWAYS
+                                       : Reason::USER;
+            }
+
+            /** \brief <disable_default_collisions link>: every checked pair of that link becomes USER.
+                \p linkOf(element, attribute) is the link an attribute names (-1: skipped). */
+            template <typename LinkOf>
+            void applyDefaultDisables(AllowedCollisionMatrix &m, const tinyxml2::XMLElement &root, LinkOf &linkOf)
+            {
+                using Reason = AllowedCollisionMatrix::Reason;
+                for (const auto *e = root.FirstChildElement("disable_default_collisions"); e;
+                     e = e->NextSiblingElement("disable_default_collisions"))
+                {
+                    const int a = linkOf(*e, "link");
+                    for (std::size_t b = 0; a >= 0 && b < m.linkNames().size(); ++b)
+                    {
+                        if (static_cast<int>(b) != a && m.reason(a, static_cast<int>(b)) == Reason::CHECKED)
+                        {
+                            m.set(a, static_cast<int>(b), Reason::USER);
+                        }
+                    }
+                }
+            }
+
+            /** \brief The <enable_collisions> pairs, then the <disable_collisions> ones (an adjacent pair stays
+                adjacent). \p linkOf as for applyDefaultDisables(). */
+            template <typename LinkOf>
+            void applyPairs(AllowedCollisionMatrix &m, const tinyxml2::XMLElement &root, const std::string &source,
+                            LinkOf &linkOf)
+            {
+                using Reason = AllowedCollisionMatrix::Reason;
+                for (const char *element : {"enable_collisions", "disable_collisions"})
+                {
+                    const bool disable = std::strcmp(element, "disable_collisions") == 0;
+                    for (const auto *e = root.FirstChildElement(element); e; e = e->NextSiblingElement(element))
+                    {
+                        const int a = linkOf(*e, "link1"), b = linkOf(*e, "link2");
+                        if (a < 0 || b < 0)
+                        {
+                            continue;
+                        }
+                        if (a == b)
+                        {
+                            throw Exception(at(source, *e), std::string("<") + element +
+                                                                ">: link1 and link2 are both '" +
+                                                                m.linkNames()[static_cast<std::size_t>(a)] +
+                                                                "'; expected two different links");
+                        }
+                        if (!disable)
+                        {
+                            m.set(a, b, Reason::CHECKED);
+                            continue;
+                        }
+                        const Reason r = disableReason(e->Attribute("reason"));
+                        if (m.reason(a, b) != Reason::ADJACENT)
+                        {
+                            m.set(a, b, r);
+                        }
+                    }
+                }
+            }
         }  // namespace
 
         void AllowedCollisionMatrix::parseSrdf(const std::string &text, const std::string &source,
@@ -195,18 +288,7 @@ namespace ompl_kef
                                                bool skipUnknownLinks)
         {
             tinyxml2::XMLDocument doc;
-            if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
-            {
-                throw Exception(doc.ErrorLineNum() > 0 ? source + ":" + std::to_string(doc.ErrorLineNum()) : source,
-                                std::string("malformed XML (") + doc.ErrorName() + "); expected an SRDF document");
-            }
-            const tinyxml2::XMLElement *root = doc.RootElement();
-            if (root == nullptr || std::strcmp(root->Name(), "robot") != 0)
-            {
-                throw Exception(root ? at(source, *root) : source,
-                                std::string("root element <") + (root ? root->Name() : "") +
-                                    ">; expected <robot> (an SRDF document)");
-            }
+            const tinyxml2::XMLElement &root = srdfRoot(doc, text, source);
             // A link by name: -1 for a name this robot lacks when those are skipped.
             auto link = [&](const tinyxml2::XMLElement &e, const char *name)
             {
@@ -221,57 +303,10 @@ namespace ompl_kef
                 }
                 return i;
             };
-            if (const tinyxml2::XMLElement *second = root->NextSiblingElement())
-            {
-                throw Exception(at(source, *second), std::string("a second root element <") + second->Name() +
-                                                         ">; expected one <robot>");
-            }
             // MoveIt's order: links without default collisions, then the enabled pairs, then the disabled ones
             // (a pair both enabled and disabled is disabled, wherever its entries stand).
-            for (const auto *e = root->FirstChildElement("disable_default_collisions"); e;
-                 e = e->NextSiblingElement("disable_default_collisions"))
-            {
-                const int a = link(*e, "link");
-                for (std::size_t b = 0; a >= 0 && b < names_.size(); ++b)
-                {
-                    if (static_cast<int>(b) != a && reason(a, static_cast<int>(b)) == Reason::CHECKED)
-                    {
-                        set(a, static_cast<int>(b), Reason::USER);
-                    }
-                }
-            }
-            for (const char *element : {"enable_collisions", "disable_collisions"})
-            {
-                const bool disable = std::strcmp(element, "disable_collisions") == 0;
-                for (const auto *e = root->FirstChildElement(element); e; e = e->NextSiblingElement(element))
-                {
-                    const int a = link(*e, "link1"), b = link(*e, "link2");
-                    if (a < 0 || b < 0)
-                    {
-                        continue;
-                    }
-                    if (a == b)
-                    {
-                        throw Exception(at(source, *e), std::string("<") + element + ">: link1 and link2 are both '" +
-                                                            names_[static_cast<std::size_t>(a)] +
-                                                            "'; expected two different links");
-                    }
-                    if (!disable)
-                    {
-                        set(a, b, Reason::CHECKED);
-                        continue;
-                    }
-                    const char *text = e->Attribute("reason");
-                    const std::string r = lowercase(text ? text : "");
-                    if (reason(a, b) != Reason::ADJACENT)
-                    {
-                        set(a, b, r == "adjacent" ? Reason::ADJACENT
-                                : r == "never"    ? Reason::NEVER
-                                : r == "always"   ? Reason::ALWAYS
-                                                  : Reason::USER);
-                    }
-                }
-            }
+            applyDefaultDisables(*this, root, link);
+            applyPairs(*this, root, source, link);
         }
     }  // namespace collision
 }  // namespace ompl_kef

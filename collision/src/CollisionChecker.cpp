@@ -52,6 +52,18 @@ namespace ompl_kef
                 return contactAllowed[static_cast<std::size_t>(link) * obstacleTypes.size() +
                                       static_cast<std::size_t>(obstacle)] != 0;
             }
+
+            /** \brief The FCL pieces of every shape of \p geometry into linkShapes; throws for a shape on a
+                link the robot does not have. */
+            void addLinkShapes(const RobotGeometry &geometry, GeometryBuilder &builder);
+
+            /** \brief The FCL pieces of the scene's obstacles into obstacles, with their world boxes and the
+                per-obstacle type and name; throws naming the obstacle a shape cannot be made for. */
+            void addObstacles(const Scene &scene, GeometryBuilder &builder);
+
+            /** \brief Keeps \p matrix (a default matrix when null) and lists the pairs of link shapes it
+                checks; throws when its size is not the robot's link count. */
+            void setAllowedCollisions(std::shared_ptr<const AllowedCollisionMatrix> matrix);
         };
 
         struct CollisionData::Impl
@@ -127,6 +139,75 @@ namespace ompl_kef
             }
         }  // namespace
 
+        void CollisionChecker::Impl::addLinkShapes(const RobotGeometry &geometry, GeometryBuilder &builder)
+        {
+            const robots::RobotModel &model = *robot;
+            const int links = static_cast<int>(model.linkNames().size());
+            for (const RobotGeometry::LinkShape &s : geometry.shapes)
+            {
+                if (s.link < 0 || s.link >= links)
+                {
+                    throw Exception("robot '" + model.name() + "'", "collision shape on link index " +
+                                                                        std::to_string(s.link) +
+                                                                        "; expected an index of linkNames()");
+                }
+                for (const PlacedGeometry &p : builder.place(s.shape, s.link))
+                {
+                    linkShapes.push_back(p);
+                }
+            }
+        }
+
+        void CollisionChecker::Impl::addObstacles(const Scene &scene, GeometryBuilder &builder)
+        {
+            for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
+            {
+                Shape shape;
+                try
+                {
+                    shape = shapeOf(scene.obstacles[i]);
+                }
+                catch (const Exception &e)
+                {
+                    throw Exception(scene.source + ": obstacles[" + std::to_string(i) + "]", e.what());
+                }
+                for (const PlacedGeometry &p : builder.place(shape, -1))
+                {
+                    obstacles.push_back(p);
+                    Eigen::Vector3d lo, hi;
+                    worldBox(shape.origin, p.localCentre, p.localHalf, lo, hi);
+                    obstacleLo.push_back(lo);
+                    obstacleHi.push_back(hi);
+                    obstacleIndex.push_back(static_cast<int>(i));
+                }
+                obstacleTypes.push_back(typeName(scene.obstacles[i].type));
+                obstacleNames.push_back(scene.obstacles[i].name);
+            }
+        }
+
+        void CollisionChecker::Impl::setAllowedCollisions(std::shared_ptr<const AllowedCollisionMatrix> matrix)
+        {
+            const robots::RobotModel &model = *robot;
+            const int links = static_cast<int>(model.linkNames().size());
+            acm = matrix ? std::move(matrix) : std::make_shared<AllowedCollisionMatrix>(model);
+            if (acm->size() != model.linkNames().size())
+            {
+                throw Exception("robot '" + model.name() + "'", "allowed-collision matrix has " +
+                                                                    std::to_string(acm->size()) + " links; expected " +
+                                                                    std::to_string(links));
+            }
+            for (std::size_t a = 0; a < linkShapes.size(); ++a)
+            {
+                for (std::size_t b = a + 1; b < linkShapes.size(); ++b)
+                {
+                    if (acm->isChecked(linkShapes[a].link, linkShapes[b].link))
+                    {
+                        selfPairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
+                    }
+                }
+            }
+        }
+
         CollisionChecker::CollisionChecker(robots::RobotModelConstPtr robot, RobotGeometry geometry, const Scene &scene,
                                            std::shared_ptr<const AllowedCollisionMatrix> acm,
                                            const CollisionOptions &options)
@@ -142,7 +223,6 @@ namespace ompl_kef
             m.options = options;
             m.robot = std::move(robot);
             const robots::RobotModel &model = *m.robot;
-            const int links = static_cast<int>(model.linkNames().size());
             if (!scene.cspaceObstacles.empty() && scene.cspaceObstacles.dimension() != model.dimension())
             {
                 throw Exception(scene.source.empty() ? "scene" : scene.source,
@@ -151,63 +231,12 @@ namespace ompl_kef
                                     " for robot '" + model.name() + "'");
             }
             GeometryBuilder builder;
-            for (const RobotGeometry::LinkShape &s : geometry.shapes)
-            {
-                if (s.link < 0 || s.link >= links)
-                {
-                    throw Exception("robot '" + model.name() + "'", "collision shape on link index " +
-                                                                        std::to_string(s.link) +
-                                                                        "; expected an index of linkNames()");
-                }
-                for (const PlacedGeometry &p : builder.place(s.shape, s.link))
-                {
-                    m.linkShapes.push_back(p);
-                }
-            }
-            for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
-            {
-                Shape shape;
-                try
-                {
-                    shape = shapeOf(scene.obstacles[i]);
-                }
-                catch (const Exception &e)
-                {
-                    throw Exception(scene.source + ": obstacles[" + std::to_string(i) + "]", e.what());
-                }
-                for (const PlacedGeometry &p : builder.place(shape, -1))
-                {
-                    m.obstacles.push_back(p);
-                    Eigen::Vector3d lo, hi;
-                    worldBox(shape.origin, p.localCentre, p.localHalf, lo, hi);
-                    m.obstacleLo.push_back(lo);
-                    m.obstacleHi.push_back(hi);
-                    m.obstacleIndex.push_back(static_cast<int>(i));
-                }
-                m.obstacleTypes.push_back(typeName(scene.obstacles[i].type));
-                m.obstacleNames.push_back(scene.obstacles[i].name);
-            }
+            m.addLinkShapes(geometry, builder);
+            m.addObstacles(scene, builder);
             m.contactAllowed = allowedContactTable(scene, model);
             m.sceneSource = scene.source;
             m.cspace = scene.cspaceObstacles;
-            m.acm = acm ? std::move(acm) : std::make_shared<AllowedCollisionMatrix>(model);
-            if (m.acm->size() != model.linkNames().size())
-            {
-                throw Exception("robot '" + model.name() + "'", "allowed-collision matrix has " +
-                                                                    std::to_string(m.acm->size()) +
-                                                                    " links; expected " + std::to_string(links));
-            }
-            for (std::size_t a = 0; a < m.linkShapes.size(); ++a)
-            {
-                for (std::size_t b = a + 1; b < m.linkShapes.size(); ++b)
-                {
-                    if (m.acm->isChecked(m.linkShapes[a].link, m.linkShapes[b].link))
-                    {
-                        m.selfPairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
-                    }
-                }
-            }
-
+            m.setAllowedCollisions(std::move(acm));
             // A padded link reaches its padding further from a joint's axis.
             m.reach = checker_detail::jointReach(model, m.linkShapes, std::max(options.padding, options.selfPadding));
         }

@@ -31,28 +31,33 @@ namespace ompl_kef
                     bool convex{false};
                 };
 
-                std::vector<MeshPiece> splitMesh(const TriangleMesh &mesh)
+                /** \brief Union-find over the vertices, iterative (no recursion however long a chain) with union
+                    by size and path halving. */
+                class VertexSets
                 {
-                    // Union-find over the vertices, iterative (no recursion however long a chain) with union by size
-                    // and path halving. Which vertex ends up a root does not matter: pieces are numbered below in the
-                    // order of their first triangle.
-                    std::vector<int> parent(mesh.vertices.size());
-                    std::vector<int> size(mesh.vertices.size(), 1);
-                    for (std::size_t i = 0; i < parent.size(); ++i)
+                public:
+                    explicit VertexSets(std::size_t count) : parent_(count), size_(count, 1)
                     {
-                        parent[i] = static_cast<int>(i);
+                        for (std::size_t i = 0; i < parent_.size(); ++i)
+                        {
+                            parent_[i] = static_cast<int>(i);
+                        }
                     }
-                    auto root = [&parent](int v)
+
+                    /** \brief The representative of \p v's set. */
+                    int root(int v)
                     {
-                        while (parent[static_cast<std::size_t>(v)] != v)
+                        while (parent_[static_cast<std::size_t>(v)] != v)
                         {
                             const auto u = static_cast<std::size_t>(v);
-                            parent[u] = parent[static_cast<std::size_t>(parent[u])];
-                            v = parent[u];
+                            parent_[u] = parent_[static_cast<std::size_t>(parent_[u])];
+                            v = parent_[u];
                         }
                         return v;
-                    };
-                    auto unite = [&](int a, int b)
+                    }
+
+                    /** \brief Joins the sets of \p a and \p b. */
+                    void unite(int a, int b)
                     {
                         a = root(a);
                         b = root(b);
@@ -60,24 +65,30 @@ namespace ompl_kef
                         {
                             return;
                         }
-                        if (size[static_cast<std::size_t>(a)] < size[static_cast<std::size_t>(b)])
+                        if (size_[static_cast<std::size_t>(a)] < size_[static_cast<std::size_t>(b)])
                         {
                             std::swap(a, b);
                         }
-                        parent[static_cast<std::size_t>(b)] = a;
-                        size[static_cast<std::size_t>(a)] += size[static_cast<std::size_t>(b)];
-                    };
-                    for (const Eigen::Vector3i &t : mesh.triangles)
-                    {
-                        unite(t[0], t[1]);
-                        unite(t[0], t[2]);
+                        parent_[static_cast<std::size_t>(b)] = a;
+                        size_[static_cast<std::size_t>(a)] += size_[static_cast<std::size_t>(b)];
                     }
+
+                private:
+                    std::vector<int> parent_;
+                    std::vector<int> size_;
+                };
+
+                /** \brief The triangles of \p mesh grouped by the set of their vertices, with local vertex lists;
+                    pieces are numbered in the order of their first triangle (which vertex is a set's root does not
+                    matter). */
+                std::vector<MeshPiece> collectPieces(const TriangleMesh &mesh, VertexSets &sets)
+                {
                     std::map<int, std::size_t> pieceOf;
                     std::vector<MeshPiece> pieces;
                     std::vector<std::map<int, int>> local;
                     for (const Eigen::Vector3i &t : mesh.triangles)
                     {
-                        const int r = root(t[0]);
+                        const int r = sets.root(t[0]);
                         auto it = pieceOf.find(r);
                         if (it == pieceOf.end())
                         {
@@ -100,48 +111,67 @@ namespace ompl_kef
                         }
                         piece.triangles.push_back(lt);
                     }
-                    for (MeshPiece &piece : pieces)
+                    return pieces;
+                }
+
+                /** \brief Sets piece.convex, orienting its triangles outward (from the centroid) until one shows
+                    it is not convex. */
+                void classifyConvex(MeshPiece &piece)
+                {
+                    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+                    for (const auto &v : piece.vertices)
                     {
-                        Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+                        centroid += v;
+                    }
+                    centroid /= static_cast<double>(piece.vertices.size());
+                    double extent = 0.0;
+                    for (const auto &v : piece.vertices)
+                    {
+                        extent = std::max(extent, (v - centroid).norm());
+                    }
+                    piece.convex = piece.triangles.size() >= 4 && extent > 0.0;
+                    for (Eigen::Vector3i &t : piece.triangles)
+                    {
+                        const Eigen::Vector3d &a = piece.vertices[t[0]], &b = piece.vertices[t[1]],
+                                              &c = piece.vertices[t[2]];
+                        Eigen::Vector3d n = (b - a).cross(c - a);
+                        if (n.norm() < 1e-14)
+                        {
+                            continue;  // a degenerate triangle bounds nothing
+                        }
+                        n.normalize();
+                        if (n.dot(a - centroid) < 0.0)
+                        {
+                            std::swap(t[1], t[2]);  // orient outward
+                            n = -n;
+                        }
                         for (const auto &v : piece.vertices)
                         {
-                            centroid += v;
-                        }
-                        centroid /= static_cast<double>(piece.vertices.size());
-                        double extent = 0.0;
-                        for (const auto &v : piece.vertices)
-                        {
-                            extent = std::max(extent, (v - centroid).norm());
-                        }
-                        piece.convex = piece.triangles.size() >= 4 && extent > 0.0;
-                        for (Eigen::Vector3i &t : piece.triangles)
-                        {
-                            const Eigen::Vector3d &a = piece.vertices[t[0]], &b = piece.vertices[t[1]],
-                                                  &c = piece.vertices[t[2]];
-                            Eigen::Vector3d n = (b - a).cross(c - a);
-                            if (n.norm() < 1e-14)
+                            if (n.dot(v - a) > 1e-6 * extent)  // float vertices of planar quads
                             {
-                                continue;  // a degenerate triangle bounds nothing
-                            }
-                            n.normalize();
-                            if (n.dot(a - centroid) < 0.0)
-                            {
-                                std::swap(t[1], t[2]);  // orient outward
-                                n = -n;
-                            }
-                            for (const auto &v : piece.vertices)
-                            {
-                                if (n.dot(v - a) > 1e-6 * extent)  // float vertices of planar quads
-                                {
-                                    piece.convex = false;
-                                    break;
-                                }
-                            }
-                            if (!piece.convex)
-                            {
+                                piece.convex = false;
                                 break;
                             }
                         }
+                        if (!piece.convex)
+                        {
+                            break;
+                        }
+                    }
+                }
+
+                std::vector<MeshPiece> splitMesh(const TriangleMesh &mesh)
+                {
+                    VertexSets sets(mesh.vertices.size());
+                    for (const Eigen::Vector3i &t : mesh.triangles)
+                    {
+                        sets.unite(t[0], t[1]);
+                        sets.unite(t[0], t[2]);
+                    }
+                    std::vector<MeshPiece> pieces = collectPieces(mesh, sets);
+                    for (MeshPiece &piece : pieces)
+                    {
+                        classifyConvex(piece);
                     }
                     return pieces;
                 }
