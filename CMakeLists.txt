@@ -25,18 +25,23 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # ---- Dependencies: Debian packages only, found by their own CMake configs -----------------------------
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ompl_kefDependencies)
+include(ompl_kefLibrary)
 
 set(OMPL_KEF_WARNINGS -Wall -Wextra -Wpedantic)
 
-# ---- Libraries, one per folder; data flows robots -> core -> collision/planners ----------------------
+# ---- Libraries, one per folder, each using only those above it (tests/layout checks it) --------------
+#   util -> robots -> field -> neural -> base -> collision -> planners -> catalogue -> (compat) -> apps/kef
+add_subdirectory(util)
 add_subdirectory(robots)
-add_subdirectory(ompl_kef)
+add_subdirectory(ompl_kef)        # field, neural, base
 add_subdirectory(collision)
 add_subdirectory(planners)
+add_subdirectory(catalogue)
+add_subdirectory(compat)
 
 add_library(ompl_kef INTERFACE)
 add_library(ompl_kef::ompl_kef ALIAS ompl_kef)
-target_link_libraries(ompl_kef INTERFACE ompl_kef_robots ompl_kef_core ompl_kef_collision ompl_kef_planners)
+target_link_libraries(ompl_kef INTERFACE ompl_kef_catalogue ompl_kef_compat)
 
 # ---- The kef command ----------------------------------------------------------------------------------
 add_subdirectory(apps/kef)
@@ -68,5 +73,3 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ompl_kefConfig.cmake ${CMAKE_CURRENT_B
               cmake/ompl_kefDependencies.cmake
         DESTINATION ${OMPL_KEF_CMAKE_DIR})
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_kef/models FILES_MATCHING PATTERN "*.kefnn"
-        PATTERN "*.md")

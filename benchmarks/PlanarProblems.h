@@ -6,10 +6,10 @@
 // The planar2 problems of issue 4, shared by the planner benchmarks (the KinematicChain.h pattern).
 
 #include <ompl/util/RandomNumbers.h>
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/geometric/FastMarchingHeuristic.h>
-#include <ompl_kef/geometric/KefSetup.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/catalogue/KefSetup.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/planners/FastMarchingHeuristic.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cmath>
 #include <ctime>
@@ -47,9 +47,9 @@ namespace kef_bench
     }
 
     /** planar2's space information, set up, with the two discs as its validity checker when \p discs. */
-    inline std::shared_ptr<ompl_kef::geometric::KefSetup> planar2SpaceSetup(bool discs)
+    inline std::shared_ptr<ompl_kef::catalogue::KefSetup> planar2SpaceSetup(bool discs)
     {
-        auto ks = std::make_shared<ompl_kef::geometric::KefSetup>(ompl_kef::robots::loadRobot("planar2"));
+        auto ks = std::make_shared<ompl_kef::catalogue::KefSetup>(ompl_kef::catalogue::loadRobot("planar2"));
         ks->setStateValidityChecker(
             [discs](const ompl::base::State *s)
             { return !discs || outsideDiscs(s->as<ompl::base::RealVectorStateSpace::StateType>()->values); });
@@ -65,8 +65,8 @@ namespace kef_bench
                                                           double guideRadiusCells = -1.0)
     {
         const auto ksPtr = planar2SpaceSetup(discs);
-        const ompl_kef::geometric::KefSetup &ks = *ksPtr;
-        ompl_kef::geometric::FastMarchingHeuristicOptions o;
+        const ompl_kef::catalogue::KefSetup &ks = *ksPtr;
+        ompl_kef::planners::FastMarchingHeuristicOptions o;
         o.nodesPerJoint = nodes;
         if (guideFraction >= 0.0)
         {
@@ -79,7 +79,7 @@ namespace kef_bench
         o.scale = scale;
         o.seedStart = seedStart;
         o.obstacleMask = discs;
-        return ompl_kef::geometric::buildFastMarchingHeuristic(
+        return ompl_kef::planners::buildFastMarchingHeuristic(
             ks.getSpaceInformation(), *ks.robot(), Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0), o);
     }
 
@@ -87,8 +87,8 @@ namespace kef_bench
     inline double planar2Reference(bool discs, unsigned int nodes)
     {
         const auto ksPtr = planar2SpaceSetup(discs);
-        const ompl_kef::geometric::KefSetup &ks = *ksPtr;
-        ompl_kef::geometric::FastMarchingHeuristicOptions o;
+        const ompl_kef::catalogue::KefSetup &ks = *ksPtr;
+        ompl_kef::planners::FastMarchingHeuristicOptions o;
         o.nodesPerJoint = nodes;
         o.scale = 1.0;  // the field itself, not the planning heuristic
         o.seedStart = false;
@@ -109,7 +109,7 @@ namespace kef_bench
         RunResult r;
         const auto mode = ompl_kef::base::parseHeuristicMode(heuristic);
         ompl::RNG::setSeed(seed);
-        ompl_kef::geometric::KefSetup ks(ompl_kef::robots::loadRobot("planar2"));
+        ompl_kef::catalogue::KefSetup ks(ompl_kef::catalogue::loadRobot("planar2"));
         if (discs)
         {
             ks.setStateValidityChecker(
@@ -129,7 +129,7 @@ namespace kef_bench
         {
             ks.setup();
         }
-        catch (const ompl_kef::Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             r.refused = e.what();
             return r;

@@ -6,16 +6,14 @@
 //  - the 401 x 401 obstacle mask of planar2 with a 3-obstacle scene on 2 threads.
 
 #include <benchmark/benchmark.h>
-
-#include <ompl_kef/collision/CollisionLibrary.h>
-#include <ompl_kef/collision/CollisionValidityChecker.h>
-#include <ompl_kef/collision/SceneFile.h>
-#include <ompl_kef/field/ObstacleMask.h>
-#include <ompl_kef/robots/RobotLibrary.h>
-#include <ompl_kef/util/Random.h>
-
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl_kef/base/ObstacleMask.h>
+#include <ompl_kef/catalogue/CollisionLibrary.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/collision/CollisionValidityChecker.h>
+#include <ompl_kef/collision/SceneFile.h>
+#include <ompl_kef/util/Random.h>
 
 #include <random>
 
@@ -25,9 +23,9 @@ namespace
 
     void BM_FrankaValidity10Boxes(benchmark::State &state)
     {
-        const auto robot = ompl_kef::robots::loadRobot("franka");
+        const auto robot = ompl_kef::catalogue::loadRobot("franka");
         const auto scene = ompl_kef::collision::loadScene(SCENES + "/franka_10_boxes.yaml");
-        const auto checker = ompl_kef::collision::makeCollisionChecker("franka", robot, scene);
+        const auto checker = ompl_kef::catalogue::makeCollisionChecker("franka", robot, scene);
         auto data = checker->createData();
         std::mt19937_64 rng(42);
         std::vector<Eigen::VectorXd> samples(10000, Eigen::VectorXd(robot->dimension()));
@@ -45,25 +43,28 @@ namespace
         state.counters["checks_per_s"] = benchmark::Counter(static_cast<double>(checks), benchmark::Counter::kIsRate);
         state.counters["colliding_fraction"] = static_cast<double>(colliding) / static_cast<double>(checks);
     }
-    BENCHMARK(BM_FrankaValidity10Boxes)->Unit(benchmark::kMicrosecond)->Iterations(10000)->Repetitions(5)
+    BENCHMARK(BM_FrankaValidity10Boxes)
+        ->Unit(benchmark::kMicrosecond)
+        ->Iterations(10000)
+        ->Repetitions(5)
         ->ReportAggregatesOnly(true);
 
     void BM_Planar2Mask401(benchmark::State &state)
     {
-        const auto robot = ompl_kef::robots::loadRobot("planar2");
+        const auto robot = ompl_kef::catalogue::loadRobot("planar2");
         const auto scene = ompl_kef::collision::loadScene(SCENES + "/planar2_3_obstacles.yaml");
         auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
         space->setBounds(-M_PI, M_PI);
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
         auto validity = std::make_shared<ompl_kef::collision::CollisionValidityChecker>(
-            si, ompl_kef::collision::makeCollisionChecker("planar2", robot, scene));
+            si, ompl_kef::catalogue::makeCollisionChecker("planar2", robot, scene));
         si->setStateValidityChecker(validity);
         si->setup();
         const ompl_kef::field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {401, 401});
         std::size_t blocked = 0;
         for (auto _ : state)
         {
-            const auto mask = ompl_kef::field::ObstacleMask::compute(grid, space, *validity, 2);
+            const auto mask = ompl_kef::base::ObstacleMask::compute(grid, space, *validity, 2);
             blocked = static_cast<std::size_t>(std::count(mask.begin(), mask.end(), 1));
         }
         state.counters["blocked_fraction"] = static_cast<double>(blocked) / static_cast<double>(grid.size());

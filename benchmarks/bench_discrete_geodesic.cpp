@@ -5,8 +5,8 @@
 // (std::mt19937_64, start then goal, joint by joint). Counters: metric lengths, ratios, time per pair.
 
 #include <benchmark/benchmark.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/DiscreteGeodesic.h>
-#include <ompl_kef/robots/RobotLibrary.h>
 
 #include <algorithm>
 #include <random>
@@ -17,7 +17,7 @@ namespace
 
     void BM_Planar2StraightLineGeodesic(benchmark::State &state)
     {
-        const auto robot = ompl_kef::robots::loadRobot("planar2");
+        const auto robot = ompl_kef::catalogue::loadRobot("planar2");
         const JointPath line = {Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0)};
         ompl_kef::robots::DiscreteGeodesicResult r;
         for (auto _ : state)
@@ -56,7 +56,7 @@ namespace
 
     void BM_FrankaTwentyPairsGeodesic(benchmark::State &state)
     {
-        const auto robot = ompl_kef::robots::loadRobot("franka_nohand");
+        const auto robot = ompl_kef::catalogue::loadRobot("franka_nohand");
         const std::vector<JointPath> pairs = frankaPairs(*robot, 20);
         std::vector<double> ratios;
         for (auto _ : state)

@@ -6,8 +6,8 @@
 // Run: build/bin/bench_fast_marching   (counters: nodes_per_s, U values, relative errors, bytes_per_node)
 
 #include <benchmark/benchmark.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/field/FastMarching.h>
-#include <ompl_kef/robots/RobotLibrary.h>
 #include <ompl_kef/robots/RobotModel.h>
 
 #include <cmath>
@@ -75,7 +75,7 @@ namespace
     /** Args: nodes per axis, order, factorisation (0 none, 1 near, 2 full). */
     void BM_Planar2(benchmark::State &state)
     {
-        const auto robot = ompl_kef::robots::loadRobot("planar2");
+        const auto robot = ompl_kef::catalogue::loadRobot("planar2");
         const auto n = static_cast<unsigned int>(state.range(0));
         const ompl_kef::field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {n, n});
         ompl_kef::field::GridFieldPtr field;

@@ -3,9 +3,8 @@
 // Metric length of a 1,000-segment path on planar2 (target: under 1 ms), and of M(q) alone.
 
 #include <benchmark/benchmark.h>
-
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/MetricLength.h>
-#include <ompl_kef/robots/RobotLibrary.h>
 
 #include <cmath>
 
@@ -25,7 +24,7 @@ namespace
 
     void BM_PathMetricLength1000Segments(benchmark::State &state)
     {
-        const auto robot = ompl_kef::robots::loadRobot("planar2");
+        const auto robot = ompl_kef::catalogue::loadRobot("planar2");
         auto data = robot->createData();
         const auto path = curvedPath(1000);
         double length = 0.0;
@@ -41,7 +40,7 @@ namespace
 
     void BM_Planar2MassMatrix(benchmark::State &state)
     {
-        const auto robot = ompl_kef::robots::loadRobot("planar2");
+        const auto robot = ompl_kef::catalogue::loadRobot("planar2");
         auto data = robot->createData();
         Eigen::Vector2d q(0.3, -0.7);
         for (auto _ : state)
@@ -54,7 +53,7 @@ namespace
 
     void BM_Planar2MassMatrixDerivatives(benchmark::State &state)
     {
-        const auto robot = ompl_kef::robots::loadRobot("planar2");
+        const auto robot = ompl_kef::catalogue::loadRobot("planar2");
         auto data = robot->createData();
         Eigen::Vector2d q(0.3, -0.7);
         for (auto _ : state)

@@ -10,31 +10,32 @@
 // the implementation, as for the queries.
 
 #include <benchmark/benchmark.h>
-#include <ompl_kef/field/neural/NeuralEnergyField.h>
-#include <ompl_kef/field/neural/NeuralModelFile.h>
-#include <ompl_kef/field/neural/NeuralRandom.h>
+#include <ompl_kef/catalogue/NeuralModels.h>
+#include <ompl_kef/neural/NeuralEnergyField.h>
+#include <ompl_kef/neural/NeuralModelFile.h>
+#include <ompl_kef/util/Random.h>
 
 #include <cmath>
 #include <vector>
 
-#include "neural/DenseKernels.h"
+#include "DenseKernels.h"
 
 namespace
 {
-    ompl_kef::field::NeuralEnergyField makeField(unsigned int joints, std::vector<unsigned int> hidden)
+    ompl_kef::neural::NeuralEnergyField makeField(unsigned int joints, std::vector<unsigned int> hidden)
     {
-        ompl_kef::field::NetworkArchitecture arch;
+        ompl_kef::neural::NetworkArchitecture arch;
         arch.joints = joints;
         arch.hidden = std::move(hidden);
-        ompl_kef::field::EikonalNetwork net(arch);
+        ompl_kef::neural::EikonalNetwork net(arch);
         net.initialise(1);
-        return ompl_kef::field::NeuralEnergyField("bench", Eigen::VectorXd::Constant(joints, -M_PI),
-                                                  Eigen::VectorXd::Constant(joints, M_PI), net, 1.0);
+        return ompl_kef::neural::NeuralEnergyField("bench", Eigen::VectorXd::Constant(joints, -M_PI),
+                                                   Eigen::VectorXd::Constant(joints, M_PI), net, 1.0);
     }
 
     Eigen::MatrixXd randomConfigurations(unsigned int joints, int count, std::uint64_t seed)
     {
-        ompl_kef::field::SplitMix64 rng(seed);
+        ompl_kef::util::SplitMix64 rng(seed);
         Eigen::MatrixXd q(joints, count);
         for (int k = 0; k < count; ++k)
         {
@@ -145,7 +146,7 @@ namespace
     /** The shipped model state.range(0) indexes and 256 random pairs inside its joint box. */
     struct ShippedCase
     {
-        std::shared_ptr<ompl_kef::field::NeuralEnergyField> field;
+        std::shared_ptr<ompl_kef::neural::NeuralEnergyField> field;
         Eigen::MatrixXd q1, q2;
     };
 
@@ -154,9 +155,10 @@ namespace
         const std::string name = SHIPPED[state.range(0)];
         state.SetLabel(name);
         ShippedCase c;
-        c.field = ompl_kef::field::loadNeuralModel(std::string(OMPL_KEF_MODEL_DIR) + "/" + name + ".kefnn", name).field;
+        c.field =
+            ompl_kef::catalogue::loadNeuralModel(std::string(OMPL_KEF_MODEL_DIR) + "/" + name + ".kefnn", name).field;
         const Eigen::Index n = c.field->dimension();
-        ompl_kef::field::SplitMix64 rng(4);
+        ompl_kef::util::SplitMix64 rng(4);
         c.q1.resize(n, 256);
         c.q2.resize(n, 256);
         for (int k = 0; k < 256; ++k)
@@ -213,7 +215,7 @@ namespace
     BENCHMARK(BM_ShippedGradientBatch256)->DenseRange(0, 1);
     std::vector<double> kernelValues(std::size_t count, double scale, std::uint64_t seed)
     {
-        ompl_kef::field::SplitMix64 rng(seed);
+        ompl_kef::util::SplitMix64 rng(seed);
         std::vector<double> v(count);
         for (double &x : v)
         {
@@ -232,7 +234,7 @@ namespace
         std::vector<double> Y(static_cast<std::size_t>(m * C));
         for (auto _ : state)
         {
-            ompl_kef::field::kernels::multiply(A.data(), m, B.data(), K, Y.data(), m, m, K, C, bias.data());
+            ompl_kef::neural::kernels::multiply(A.data(), m, B.data(), K, Y.data(), m, m, K, C, bias.data());
             benchmark::DoNotOptimize(Y.data());
         }
         state.counters["GFLOP_per_s"] =
@@ -254,7 +256,7 @@ namespace
         std::vector<double> Z = kernelValues(64 * 128, 3.0, 4), D(Z.size());
         for (auto _ : state)
         {
-            ompl_kef::field::kernels::tanhInPlace(Z.data(), D.data(), 64, 64, 128);
+            ompl_kef::neural::kernels::tanhInPlace(Z.data(), D.data(), 64, 64, 128);
             benchmark::DoNotOptimize(D.data());
         }
         state.counters["values_per_s"] =
@@ -268,7 +270,7 @@ namespace
         double s[14], c[14];
         for (auto _ : state)
         {
-            ompl_kef::field::kernels::sinCos(x.data(), s, c, 14);
+            ompl_kef::neural::kernels::sinCos(x.data(), s, c, 14);
             benchmark::DoNotOptimize(s);
             benchmark::DoNotOptimize(c);
         }
@@ -295,7 +297,7 @@ namespace
 int main(int argc, char **argv)
 {
     // Which query kernels ran (AVX-512, AVX2 + FMA or portable; OMPL_KEF_KERNELS forces one).
-    benchmark::AddCustomContext("ompl_kef query kernels", ompl_kef::field::queryKernels());
+    benchmark::AddCustomContext("ompl_kef query kernels", ompl_kef::neural::queryKernels());
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv))
     {

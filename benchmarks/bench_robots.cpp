@@ -6,8 +6,8 @@
 // the joint limits so that no branch or cache pattern is tied to one q.
 
 #include <benchmark/benchmark.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/PlanarArm.h>
-#include <ompl_kef/robots/RobotLibrary.h>
 
 #include <ompl_kef/robots/KinematicTreeAlgorithms.hxx>
 #include <random>
@@ -36,7 +36,7 @@ namespace
 
     void BM_FrankaMassMatrix(benchmark::State &state)
     {
-        const auto robot = ompl_kef::robots::loadRobot("franka");
+        const auto robot = ompl_kef::catalogue::loadRobot("franka");
         auto data = robot->createData();
         const auto qs = samples(*robot);
         std::size_t i = 0;
@@ -63,7 +63,7 @@ namespace
 
     void BM_FrankaMassMatrixAndDerivatives(benchmark::State &state)
     {
-        runMassMatrixDerivatives(state, *ompl_kef::robots::loadRobot("franka"));
+        runMassMatrixDerivatives(state, *ompl_kef::catalogue::loadRobot("franka"));
     }
     BENCHMARK(BM_FrankaMassMatrixAndDerivatives);
 
@@ -75,7 +75,7 @@ namespace
         std::shared_ptr<const ompl_kef::robots::RobotModel> robot;
         if (links == 2)
         {
-            robot = ompl_kef::robots::loadRobot("planar2");
+            robot = ompl_kef::catalogue::loadRobot("planar2");
         }
         else
         {
@@ -92,7 +92,7 @@ namespace
         pair (v = the pair's difference), against M and all dM/dq_k above. */
     void BM_FrankaKineticEnergyDerivatives(benchmark::State &state)
     {
-        const auto robot = ompl_kef::robots::loadRobot("franka");
+        const auto robot = ompl_kef::catalogue::loadRobot("franka");
         auto data = robot->createData();
         const auto qs = samples(*robot);
         std::size_t i = 0;
@@ -113,7 +113,7 @@ namespace
     {
         using Derivatives = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 16, 1>;
         using AD = Eigen::AutoDiffScalar<Derivatives>;
-        const auto robot = ompl_kef::robots::loadRobot("franka");
+        const auto robot = ompl_kef::catalogue::loadRobot("franka");
         const auto &tree = static_cast<const KinematicTree &>(*robot);
         const auto qs = samples(*robot);
         ompl_kef::robots::KinematicTreeWorkspace<AD> w(tree);
@@ -136,7 +136,7 @@ namespace
 
     void BM_FrankaForwardKinematics(benchmark::State &state)
     {
-        const auto robot = ompl_kef::robots::loadRobot("franka");
+        const auto robot = ompl_kef::catalogue::loadRobot("franka");
         const auto &tree = static_cast<const KinematicTree &>(*robot);
         auto data = robot->createData();
         auto &treeData = static_cast<KinematicTreeData &>(*data);
@@ -154,7 +154,7 @@ namespace
 
     void BM_FrankaHandJacobian(benchmark::State &state)
     {
-        const auto robot = ompl_kef::robots::loadRobot("franka");
+        const auto robot = ompl_kef::catalogue::loadRobot("franka");
         const auto &tree = static_cast<const KinematicTree &>(*robot);
         auto data = robot->createData();
         auto &treeData = static_cast<KinematicTreeData &>(*data);

@@ -5,7 +5,7 @@
 //   build/bin/bench_suite SUITE [RUNS] [SECONDS] [LOG]      e.g. build/bin/bench_suite planar2_narrow 5 1
 
 #include <ompl/util/Console.h>
-#include <ompl_kef/geometric/BenchmarkSuites.h>
+#include <ompl_kef/catalogue/BenchmarkSuites.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -23,14 +23,14 @@ int main(int argc, char **argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     try
     {
-        const auto suite = ompl_kef::geometric::benchmarkSuite(argv[1]);
-        ompl_kef::geometric::BenchmarkSuiteOptions options;
+        const auto suite = ompl_kef::catalogue::benchmarkSuite(argv[1]);
+        ompl_kef::catalogue::BenchmarkSuiteOptions options;
         options.runs =
             argc > 2 ? static_cast<unsigned int>(kef_bench::numberArgument(argv[2], "RUNS", 1, 100000, true)) : 1;
         options.time = argc > 3 ? kef_bench::numberArgument(argv[3], "SECONDS", 1e-3, 1e6) : 1.0;
         options.progress = [](const std::string &line) { std::fprintf(stderr, "%s\n", line.c_str()); };
         const std::string log = argc > 4 ? argv[4] : suite.name + ".log";
-        ompl_kef::geometric::writeBenchmarkLog(ompl_kef::geometric::runBenchmarkSuite(suite, options), log);
+        ompl_kef::catalogue::writeBenchmarkLog(ompl_kef::catalogue::runBenchmarkSuite(suite, options), log);
         std::printf("wrote %s (ompl_benchmark_statistics %s -d %s.db)\n", log.c_str(), log.c_str(), suite.name.c_str());
     }
     catch (const std::exception &e)

@@ -27,21 +27,21 @@ function(ompl_kef_add_test name)
 endfunction()
 
 ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_length.cpp robots/test_per_thread.cpp
-                  LIBS ompl_kef::robots)
+                  LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_robots_urdf robots/test_urdf_parser.cpp robots/test_kinematic_tree.cpp robots/test_franka.cpp
-                  robots/test_allocation_free.cpp LIBS ompl_kef::robots)
-ompl_kef_add_test(test_discrete_geodesic robots/test_discrete_geodesic.cpp LIBS ompl_kef::core)
-ompl_kef_add_test(test_io io/test_path_csv.cpp LIBS ompl_kef::core)
+                  robots/test_allocation_free.cpp LIBS ompl_kef::catalogue)
+ompl_kef_add_test(test_discrete_geodesic robots/test_discrete_geodesic.cpp LIBS ompl_kef::catalogue)
+ompl_kef_add_test(test_io io/test_path_csv.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_collision collision/test_scene_file.cpp collision/test_triangle_mesh.cpp
                   collision/test_franka_meshes.cpp collision/test_collision_checker.cpp collision/test_obstacle_mask.cpp
-                  LIBS ompl_kef::collision ompl_kef::core)
+                  LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_neural neural/test_eikonal_network.cpp neural/test_riemannian_mala.cpp
                   neural/test_neural_model_file.cpp neural/test_gradient_flow.cpp neural/test_midpoint_metric.cpp
-                  LIBS ompl_kef::core)
+                  LIBS ompl_kef::catalogue)
 # The neural field's query kernels: with the best set the CPU has, then forced to AVX2 and to portable code
 # (OMPL_KEF_KERNELS); a set the CPU lacks skips.
-ompl_kef_add_test(test_query_kernels neural/test_query_kernels.cpp LIBS ompl_kef::core)
-target_include_directories(test_query_kernels PRIVATE ${PROJECT_SOURCE_DIR}/ompl_kef/src)
+ompl_kef_add_test(test_query_kernels neural/test_query_kernels.cpp LIBS ompl_kef::catalogue)
+target_include_directories(test_query_kernels PRIVATE ${PROJECT_SOURCE_DIR}/ompl_kef/neural/src)
 foreach(kernels avx2 portable)  # (these tests write no file)
     gtest_discover_tests(test_query_kernels TEST_PREFIX "${kernels}." TEST_LIST test_query_kernels_${kernels}
                          DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMPL_KEF_KERNELS=${kernels}")
@@ -56,7 +56,7 @@ add_dependencies(test_kef_cli kef)
 # several sources as one, would not notice): one translation unit per header, file by file, built by this test
 # rather than by `all`.
 set(header_check_sources)
-foreach(component robots ompl_kef collision planners)
+foreach(component util robots ompl_kef/field ompl_kef/neural ompl_kef/base collision planners catalogue compat)
     file(GLOB_RECURSE headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/${component}/include
          ${PROJECT_SOURCE_DIR}/${component}/include/*.h)
     foreach(header ${headers})
@@ -69,7 +69,7 @@ foreach(component robots ompl_kef collision planners)
 endforeach()
 add_library(ompl_kef_header_check OBJECT EXCLUDE_FROM_ALL ${header_check_sources})
 set_target_properties(ompl_kef_header_check PROPERTIES UNITY_BUILD OFF)
-target_link_libraries(ompl_kef_header_check PRIVATE ompl_kef::planners ompl_kef::collision)
+target_link_libraries(ompl_kef_header_check PRIVATE ompl_kef::ompl_kef)
 target_compile_options(ompl_kef_header_check PRIVATE ${OMPL_KEF_WARNINGS})
 cmake_host_system_information(RESULT header_check_jobs QUERY NUMBER_OF_LOGICAL_CORES)
 add_test(NAME public_headers_compile_alone
@@ -88,15 +88,15 @@ add_test(NAME cmake_export_consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(cmake_export_consumer PROPERTIES TIMEOUT 900 LABELS "install")
 ompl_kef_add_test(test_field field/test_fast_marching.cpp field/test_geodesic.cpp
-                  field/test_field_queries.cpp field/test_selling_warm_start.cpp LIBS ompl_kef::core)
+                  field/test_field_queries.cpp field/test_selling_warm_start.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_base base/test_state_space.cpp base/test_objective.cpp base/test_informed_sampler.cpp
                   base/test_guided_sampler.cpp
-                  LIBS ompl_kef::core)
+                  LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_planners planners/test_bitstar_regression.cpp planners/test_planners.cpp
                   planners/test_scene_planning.cpp planners/test_kef_planner.cpp planners/test_benchmark_suites.cpp
-                  LIBS ompl_kef::planners)
-ompl_kef_add_test(test_refiner planners/test_metric_path_refiner.cpp LIBS ompl_kef::planners)
+                  LIBS ompl_kef::catalogue)
+ompl_kef_add_test(test_refiner planners/test_metric_path_refiner.cpp LIBS ompl_kef::catalogue)
 # Two threads planning with one shared robot, scene and field; scripts/test-tsan runs it under ThreadSanitizer.
-ompl_kef_add_test(test_threads planners/test_thread_safety.cpp LIBS ompl_kef::planners ompl_kef::collision)
-ompl_kef_add_test(test_determinism planners/test_determinism.cpp LIBS ompl_kef::planners ompl_kef::collision)
-ompl_kef_add_test(test_limits limits/test_limits.cpp LIBS ompl_kef::planners ompl_kef::collision)
+ompl_kef_add_test(test_threads planners/test_thread_safety.cpp LIBS ompl_kef::catalogue)
+ompl_kef_add_test(test_determinism planners/test_determinism.cpp LIBS ompl_kef::catalogue)
+ompl_kef_add_test(test_limits limits/test_limits.cpp LIBS ompl_kef::catalogue)

@@ -19,9 +19,9 @@ add_library(kef_cli STATIC
     src/SceneOptions.cpp
     src/TrainCommand.cpp
 )
-# Shipped neural models are found by name (`--model planar2`) under robots::dataSearchPath(), as the robots.
+# Shipped neural models are found by name (`--model planar2`) under util::dataSearchPath(), as the robots.
 target_include_directories(kef_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(kef_cli PUBLIC ompl_kef)
+target_link_libraries(kef_cli PUBLIC ompl_kef::catalogue)
 target_compile_options(kef_cli PRIVATE ${OMPL_KEF_WARNINGS})
 # `kef --version` prints it.
 set_source_files_properties(src/Kef.cpp PROPERTIES COMPILE_DEFINITIONS "OMPL_KEF_VERSION=\"${PROJECT_VERSION}\"")

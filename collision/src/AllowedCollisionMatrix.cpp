@@ -1,9 +1,9 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/AllowedCollisionMatrix.h>
-#include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/RobotModel.h>
+#include <ompl_kef/util/DataFiles.h>
+#include <ompl_kef/util/Exception.h>
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -73,8 +73,8 @@ namespace ompl_kef
             writeSrdf(out, robotName);
             if (!out.flush())
             {
-                throw Exception(filename, std::string("cannot be written (") + std::strerror(errno) +
-                                              "); expected a writable SRDF file");
+                throw util::Exception(filename, std::string("cannot be written (") + std::strerror(errno) +
+                                                    "); expected a writable SRDF file");
             }
         }
 
@@ -143,7 +143,7 @@ namespace ompl_kef
         void AllowedCollisionMatrix::loadSrdf(const std::string &filename, bool skipUnknownLinks)
         {
             constexpr std::size_t MAX_SRDF_BYTES = 256u << 20;
-            parseSrdf(robots::readTextFile(filename, "SRDF file", MAX_SRDF_BYTES), filename, skipUnknownLinks);
+            parseSrdf(util::readTextFile(filename, "SRDF file", MAX_SRDF_BYTES), filename, skipUnknownLinks);
         }
 
         namespace
@@ -160,40 +160,41 @@ namespace ompl_kef
                 return source + ":" + std::to_string(e.GetLineNum());
             }
 
-            /** \brief The value of attribute \p name of \p e. \throws ompl_kef::Exception when it is missing or
+            /** \brief The value of attribute \p name of \p e. \throws ompl_kef::util::Exception when it is missing or
                 empty. */
             std::string attribute(const tinyxml2::XMLElement &e, const char *name, const std::string &source)
             {
                 const char *v = e.Attribute(name);
                 if (v == nullptr || *v == '\0')
                 {
-                    throw Exception(at(source, e), std::string("<") + e.Name() + ">: missing attribute '" + name +
-                                                       "'; expected a link name");
+                    throw util::Exception(at(source, e), std::string("<") + e.Name() + ">: missing attribute '" + name +
+                                                             "'; expected a link name");
                 }
                 return v;
             }
 
             /** \brief The <robot> root element of the SRDF \p text parsed into \p doc. \throws
-                ompl_kef::Exception for malformed XML, another root element or a second root. */
+                ompl_kef::util::Exception for malformed XML, another root element or a second root. */
             const tinyxml2::XMLElement &srdfRoot(tinyxml2::XMLDocument &doc, const std::string &text,
                                                  const std::string &source)
             {
                 if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
                 {
-                    throw Exception(doc.ErrorLineNum() > 0 ? source + ":" + std::to_string(doc.ErrorLineNum()) : source,
-                                    std::string("malformed XML (") + doc.ErrorName() + "); expected an SRDF document");
+                    throw util::Exception(
+                        doc.ErrorLineNum() > 0 ? source + ":" + std::to_string(doc.ErrorLineNum()) : source,
+                        std::string("malformed XML (") + doc.ErrorName() + "); expected an SRDF document");
                 }
                 const tinyxml2::XMLElement *root = doc.RootElement();
                 if (root == nullptr || std::strcmp(root->Name(), "robot") != 0)
                 {
-                    throw Exception(root ? at(source, *root) : source, std::string("root element <") +
-                                                                           (root ? root->Name() : "") +
-                                                                           ">; expected <robot> (an SRDF document)");
+                    throw util::Exception(root ? at(source, *root) : source,
+                                          std::string("root element <") + (root ? root->Name() : "") +
+                                              ">; expected <robot> (an SRDF document)");
                 }
                 if (const tinyxml2::XMLElement *second = root->NextSiblingElement())
                 {
-                    throw Exception(at(source, *second), std::string("a second root element <") + second->Name() +
-                                                             ">; expected one <robot>");
+                    throw util::Exception(at(source, *second), std::string("a second root element <") + second->Name() +
+                                                                   ">; expected one <robot>");
                 }
                 return *root;
             }
@@ -249,10 +250,10 @@ namespace ompl_kef
                         }
                         if (a == b)
                         {
-                            throw Exception(at(source, *e), std::string("<") + element +
-                                                                ">: link1 and link2 are both '" +
-                                                                m.linkNames()[static_cast<std::size_t>(a)] +
-                                                                "'; expected two different links");
+                            throw util::Exception(at(source, *e), std::string("<") + element +
+                                                                      ">: link1 and link2 are both '" +
+                                                                      m.linkNames()[static_cast<std::size_t>(a)] +
+                                                                      "'; expected two different links");
                         }
                         if (!disable)
                         {
@@ -296,10 +297,10 @@ namespace ompl_kef
                 const int i = linkIndex(value);
                 if (i < 0 && !skipUnknownLinks)
                 {
-                    throw Exception(at(source, e), std::string("<") + e.Name() + " " + name + "='" + value +
-                                                       "'>: the robot has no link '" + value +
-                                                       "'; expected one of its " + std::to_string(names_.size()) +
-                                                       " links");
+                    throw util::Exception(at(source, e), std::string("<") + e.Name() + " " + name + "='" + value +
+                                                             "'>: the robot has no link '" + value +
+                                                             "'; expected one of its " + std::to_string(names_.size()) +
+                                                             " links");
                 }
                 return i;
             };

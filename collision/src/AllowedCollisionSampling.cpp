@@ -1,7 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/AllowedCollisionSampling.h>
+#include <ompl_kef/util/Exception.h>
 #include <ompl_kef/util/Random.h>
 
 #include <algorithm>
@@ -16,7 +16,7 @@ namespace ompl_kef
         {
             if (options.samples == 0)
             {
-                throw Exception("allowed-collision sampling", "0 samples; expected at least 1");
+                throw util::Exception("allowed-collision sampling", "0 samples; expected at least 1");
             }
             const robots::RobotModel &robot = *checker.robot();
             const AllowedCollisionMatrix &given = checker.allowedCollisions();

@@ -1,7 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/CSpaceObstacles.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cmath>
 
@@ -13,13 +13,14 @@ namespace ompl_kef
         {
             if (n <= 0)
             {
-                throw Exception("C-space obstacle", std::string(what) + " has no entries; expected one per joint");
+                throw util::Exception("C-space obstacle",
+                                      std::string(what) + " has no entries; expected one per joint");
             }
             if (dimension_ != 0 && static_cast<unsigned int>(n) != dimension_)
             {
-                throw Exception("C-space obstacle", std::string(what) + " has " + std::to_string(n) +
-                                                        " entries; expected " + std::to_string(dimension_) +
-                                                        " like the other C-space obstacles");
+                throw util::Exception("C-space obstacle", std::string(what) + " has " + std::to_string(n) +
+                                                              " entries; expected " + std::to_string(dimension_) +
+                                                              " like the other C-space obstacles");
             }
             dimension_ = static_cast<unsigned int>(n);
         }
@@ -28,7 +29,7 @@ namespace ompl_kef
         {
             if (!center.allFinite() || !std::isfinite(radius) || radius <= 0.0)
             {
-                throw Exception("C-space ball", "expected a finite center and a finite radius > 0");
+                throw util::Exception("C-space ball", "expected a finite center and a finite radius > 0");
             }
             setDimension(center.size(), "ball center");
             balls_.push_back({center, radius});
@@ -38,12 +39,13 @@ namespace ompl_kef
         {
             if (lower.size() != upper.size())
             {
-                throw Exception("C-space box", "lower has " + std::to_string(lower.size()) + " entries and upper " +
-                                                   std::to_string(upper.size()) + "; expected the same number");
+                throw util::Exception("C-space box", "lower has " + std::to_string(lower.size()) +
+                                                         " entries and upper " + std::to_string(upper.size()) +
+                                                         "; expected the same number");
             }
             if (!lower.allFinite() || !upper.allFinite() || !(lower.array() < upper.array()).all())
             {
-                throw Exception("C-space box", "expected finite bounds with lower < upper in every joint");
+                throw util::Exception("C-space box", "expected finite bounds with lower < upper in every joint");
             }
             setDimension(lower.size(), "box lower");
             boxes_.push_back({lower, upper});

@@ -9,9 +9,9 @@
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/CollisionChecker.h>
 #include <ompl_kef/robots/KinematicTree.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
 #include <cmath>
@@ -87,13 +87,13 @@ namespace ompl_kef
             {
                 if (!std::isfinite(value) || value < 0.0)
                 {
-                    throw Exception(std::string("collision ") + name,
-                                    std::to_string(value) + " m; expected a finite distance >= 0");
+                    throw util::Exception(std::string("collision ") + name,
+                                          std::to_string(value) + " m; expected a finite distance >= 0");
                 }
             }
 
             /** \brief The (link, obstacle) table of the scene's allowed contacts, named by the robot's links and
-                the obstacles' names. \throws ompl_kef::Exception naming the entry for an unknown name. */
+                the obstacles' names. \throws ompl_kef::util::Exception naming the entry for an unknown name. */
             std::vector<char> allowedContactTable(const Scene &scene, const robots::RobotModel &model)
             {
                 const std::vector<std::string> &links = model.linkNames();
@@ -105,9 +105,9 @@ namespace ompl_kef
                     const auto it = std::find(links.begin(), links.end(), name);
                     if (it == links.end())
                     {
-                        throw Exception(where, "link '" + name + "': robot '" + model.name() +
-                                                   "' has no such link; expected one of its " +
-                                                   std::to_string(links.size()) + " links");
+                        throw util::Exception(where, "link '" + name + "': robot '" + model.name() +
+                                                         "' has no such link; expected one of its " +
+                                                         std::to_string(links.size()) + " links");
                     }
                     return static_cast<std::size_t>(it - links.begin());
                 };
@@ -129,9 +129,9 @@ namespace ompl_kef
                     }
                     if (o == count)
                     {
-                        throw Exception(where, "obstacle '" + c.obstacle +
-                                                   "': the scene has no obstacle of that name; expected the name "
-                                                   "of one of its obstacles");
+                        throw util::Exception(where, "obstacle '" + c.obstacle +
+                                                         "': the scene has no obstacle of that name; expected the name "
+                                                         "of one of its obstacles");
                     }
                     table[linkIndex(c.link, where) * count + o] = 1;
                 }
@@ -147,9 +147,9 @@ namespace ompl_kef
             {
                 if (s.link < 0 || s.link >= links)
                 {
-                    throw Exception("robot '" + model.name() + "'", "collision shape on link index " +
-                                                                        std::to_string(s.link) +
-                                                                        "; expected an index of linkNames()");
+                    throw util::Exception("robot '" + model.name() + "'", "collision shape on link index " +
+                                                                              std::to_string(s.link) +
+                                                                              "; expected an index of linkNames()");
                 }
                 for (const PlacedGeometry &p : builder.place(s.shape, s.link))
                 {
@@ -167,9 +167,9 @@ namespace ompl_kef
                 {
                     shape = shapeOf(scene.obstacles[i]);
                 }
-                catch (const Exception &e)
+                catch (const util::Exception &e)
                 {
-                    throw Exception(scene.source + ": obstacles[" + std::to_string(i) + "]", e.what());
+                    throw util::Exception(scene.source + ": obstacles[" + std::to_string(i) + "]", e.what());
                 }
                 for (const PlacedGeometry &p : builder.place(shape, -1))
                 {
@@ -192,9 +192,9 @@ namespace ompl_kef
             acm = matrix ? std::move(matrix) : std::make_shared<AllowedCollisionMatrix>(model);
             if (acm->size() != model.linkNames().size())
             {
-                throw Exception("robot '" + model.name() + "'", "allowed-collision matrix has " +
-                                                                    std::to_string(acm->size()) + " links; expected " +
-                                                                    std::to_string(links));
+                throw util::Exception("robot '" + model.name() + "'", "allowed-collision matrix has " +
+                                                                          std::to_string(acm->size()) +
+                                                                          " links; expected " + std::to_string(links));
             }
             for (std::size_t a = 0; a < linkShapes.size(); ++a)
             {
@@ -215,7 +215,7 @@ namespace ompl_kef
         {
             if (!robot)
             {
-                throw Exception("CollisionChecker", "null robot model");
+                throw util::Exception("CollisionChecker", "null robot model");
             }
             checkPadding(options.padding, "padding");
             checkPadding(options.selfPadding, "self-padding");
@@ -225,10 +225,10 @@ namespace ompl_kef
             const robots::RobotModel &model = *m.robot;
             if (!scene.cspaceObstacles.empty() && scene.cspaceObstacles.dimension() != model.dimension())
             {
-                throw Exception(scene.source.empty() ? "scene" : scene.source,
-                                "cspace_obstacles have " + std::to_string(scene.cspaceObstacles.dimension()) +
-                                    " joint coordinates; expected " + std::to_string(model.dimension()) +
-                                    " for robot '" + model.name() + "'");
+                throw util::Exception(scene.source.empty() ? "scene" : scene.source,
+                                      "cspace_obstacles have " + std::to_string(scene.cspaceObstacles.dimension()) +
+                                          " joint coordinates; expected " + std::to_string(model.dimension()) +
+                                          " for robot '" + model.name() + "'");
             }
             GeometryBuilder builder;
             m.addLinkShapes(geometry, builder);
@@ -263,9 +263,9 @@ namespace ompl_kef
             if (data.impl_->owner != impl_.get())
             {
                 // Its buffers are sized for the other checker's shapes: using them would write past their end.
-                throw Exception("collision data",
-                                "made by another CollisionChecker; expected one from this "
-                                "checker's createData() (one per thread)");
+                throw util::Exception("collision data",
+                                      "made by another CollisionChecker; expected one from this "
+                                      "checker's createData() (one per thread)");
             }
             return *data.impl_;
         }

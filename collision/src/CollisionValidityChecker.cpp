@@ -1,10 +1,9 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/collision/CollisionValidityChecker.h>
-
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl_kef/collision/CollisionValidityChecker.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cmath>
 
@@ -22,20 +21,20 @@ namespace ompl_kef
 
         CollisionValidityChecker::CollisionValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                                            std::shared_ptr<const CollisionChecker> checker)
-          : ompl::base::StateValidityChecker(si)
-          , checker_(std::move(checker))
-          , data_([c = checker_.get()] { return c->createData(); })
+            : ompl::base::StateValidityChecker(si),
+              checker_(std::move(checker)),
+              data_([c = checker_.get()] { return c->createData(); })
         {
             if (!checker_)
             {
-                throw Exception("CollisionValidityChecker", "null collision checker");
+                throw util::Exception("CollisionValidityChecker", "null collision checker");
             }
             if (si->getStateDimension() != checker_->robot()->dimension())
             {
-                throw Exception("CollisionValidityChecker",
-                                "state space has dimension " + std::to_string(si->getStateDimension()) +
-                                    "; expected " + std::to_string(checker_->robot()->dimension()) + " for robot '" +
-                                    checker_->robot()->name() + "'");
+                throw util::Exception("CollisionValidityChecker",
+                                      "state space has dimension " + std::to_string(si->getStateDimension()) +
+                                          "; expected " + std::to_string(checker_->robot()->dimension()) +
+                                          " for robot '" + checker_->robot()->name() + "'");
             }
             specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
         }
@@ -76,15 +75,15 @@ namespace ompl_kef
 
         CollisionMotionValidator::CollisionMotionValidator(const ompl::base::SpaceInformationPtr &si,
                                                            CollisionValidityCheckerPtr validity, double maxStep)
-          : ompl::base::MotionValidator(si), validity_(std::move(validity)), maxStep_(maxStep)
+            : ompl::base::MotionValidator(si), validity_(std::move(validity)), maxStep_(maxStep)
         {
             if (!validity_)
             {
-                throw Exception("CollisionMotionValidator", "null validity checker");
+                throw util::Exception("CollisionMotionValidator", "null validity checker");
             }
             if (!std::isfinite(maxStep_) || maxStep_ <= 0.0)
             {
-                throw Exception("CollisionMotionValidator", "maxStep must be a finite distance > 0 (metres)");
+                throw util::Exception("CollisionMotionValidator", "maxStep must be a finite distance > 0 (metres)");
             }
         }
 

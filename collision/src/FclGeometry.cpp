@@ -9,7 +9,7 @@
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
 
@@ -233,8 +233,8 @@ namespace ompl_kef
                 }
                 if (!shape.mesh)
                 {
-                    throw Exception(shape.meshFile.empty() ? "mesh shape" : shape.meshFile,
-                                    "mesh shape without triangles; expected a loaded mesh");
+                    throw util::Exception(shape.meshFile.empty() ? "mesh shape" : shape.meshFile,
+                                          "mesh shape without triangles; expected a loaded mesh");
                 }
                 auto it = meshes_.find(shape.mesh.get());
                 if (it != meshes_.end())

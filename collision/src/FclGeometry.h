@@ -51,7 +51,7 @@ namespace ompl_kef
             {
             public:
                 /** \brief The FCL pieces of \p shape on link \p link (-1 for an obstacle).
-                    \throws ompl_kef::Exception for a mesh shape without triangles. */
+                    \throws ompl_kef::util::Exception for a mesh shape without triangles. */
                 std::vector<PlacedGeometry> place(const Shape &shape, int link);
 
             private:
@@ -60,7 +60,8 @@ namespace ompl_kef
                 std::map<const TriangleMesh *, std::vector<Geometry>> meshes_;
             };
 
-            /** \brief The shape of a scene obstacle (a mesh is loaded). \throws ompl_kef::Exception from the mesh. */
+            /** \brief The shape of a scene obstacle (a mesh is loaded). \throws ompl_kef::util::Exception from the
+             * mesh. */
             Shape shapeOf(const WorkspaceObstacle &o);
 
             /** \brief "box", "sphere", "cylinder" or "mesh". */
@@ -86,7 +87,7 @@ namespace ompl_kef
             Eigen::VectorXd jointReach(const robots::RobotModel &model, const std::vector<PlacedGeometry> &shapes,
                                        double grown);
         }  // namespace checker_detail
-    }  // namespace collision
+    }      // namespace collision
 }  // namespace ompl_kef
 
 #endif

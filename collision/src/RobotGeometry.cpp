@@ -1,10 +1,10 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/RobotGeometry.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/robots/RobotDescription.h>
 #include <ompl_kef/robots/UrdfParser.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cmath>
 #include <fstream>
@@ -19,7 +19,7 @@ namespace ompl_kef
         {
             if (!std::isfinite(radius) || radius <= 0.0)
             {
-                throw Exception("planar arm geometry", "capsule radius must be a finite number > 0");
+                throw util::Exception("planar arm geometry", "capsule radius must be a finite number > 0");
             }
             RobotGeometry geometry;
             for (std::size_t i = 0; i < arm.links().size(); ++i)
@@ -93,7 +93,7 @@ namespace ompl_kef
                 {
                     tried += (tried.empty() ? "" : ", ") + c;
                 }
-                throw Exception(
+                throw util::Exception(
                     where, "mesh '" + reference + "' not found (tried: " + tried + "); expected a readable mesh file");
             }
 
@@ -107,7 +107,7 @@ namespace ompl_kef
                 {
                     std::ostringstream msg;
                     msg << field << " = " << value << "; expected a finite value > 0";
-                    throw Exception(where, msg.str());
+                    throw util::Exception(where, msg.str());
                 }
                 return value;
             }
@@ -130,9 +130,9 @@ namespace ompl_kef
                     {
                         it = meshes.emplace(key.str(), loadTriangleMesh(shape.meshFile, scale)).first;
                     }
-                    catch (const Exception &e)
+                    catch (const util::Exception &e)
                     {
-                        throw Exception(where, e.what());
+                        throw util::Exception(where, e.what());
                     }
                 }
                 shape.mesh = it->second;
@@ -198,7 +198,7 @@ namespace ompl_kef
         {
             if (!readable(urdfFile))
             {
-                throw Exception(urdfFile, "cannot read URDF file; expected a readable URDF");
+                throw util::Exception(urdfFile, "cannot read URDF file; expected a readable URDF");
             }
             return loadUrdfGeometry(robots::parseUrdfFile(urdfFile), model, packagePath);
         }

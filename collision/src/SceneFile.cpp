@@ -1,9 +1,9 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/SceneFile.h>
-#include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/RobotModel.h>
+#include <ompl_kef/util/DataFiles.h>
+#include <ompl_kef/util/Exception.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -43,8 +43,8 @@ namespace ompl_kef
                     const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
                     if (!seen.insert(key).second)
                     {
-                        throw Exception(lineOf(source, it->first),
-                                        prefix + key + ": duplicate key; expected each key once");
+                        throw util::Exception(lineOf(source, it->first),
+                                              prefix + key + ": duplicate key; expected each key once");
                     }
                 }
             }
@@ -67,8 +67,8 @@ namespace ompl_kef
                                         (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
                     if (marker && content)
                     {
-                        throw Exception(source + ":" + std::to_string(lineNo),
-                                        "a second YAML document; expected one scene mapping");
+                        throw util::Exception(source + ":" + std::to_string(lineNo),
+                                              "a second YAML document; expected one scene mapping");
                     }
                     const std::size_t first = line.find_first_not_of(" \t\r");
                     content =
@@ -93,7 +93,7 @@ namespace ompl_kef
 
                 [[noreturn]] void fail(const YAML::Node &at, const std::string &what, const std::string &message) const
                 {
-                    throw Exception(lineOf(source_, at), what + ": " + message);
+                    throw util::Exception(lineOf(source_, at), what + ": " + message);
                 }
 
                 /** \brief Rejects keys outside \p allowed, naming the first unknown one. */
@@ -314,7 +314,7 @@ namespace ompl_kef
                                "unknown C-space obstacle type '" + type + "'; expected ball or box");
                     }
                 }
-                catch (const Exception &ex)
+                catch (const util::Exception &ex)
                 {
                     // Re-throw errors of CSpaceObstacles (dimension, lower < upper) with the file and index.
                     const std::string what = ex.what();
@@ -337,7 +337,7 @@ namespace ompl_kef
                     if (!e.IsSequence() || e.size() != 2 || !e[0].IsScalar() || !e[1].IsScalar() ||
                         e[0].Scalar().empty() || e[1].Scalar().empty())
                     {
-                        throw Exception(
+                        throw util::Exception(
                             where, "allowed_contacts[" + std::to_string(i) + "]: expected [link_name, obstacle_name]");
                     }
                     out.push_back(AllowedContact{e[0].Scalar(), e[1].Scalar(),
@@ -354,9 +354,9 @@ namespace ompl_kef
                     const std::string &name = scene.obstacles[i].name;
                     if (!name.empty() && !names.insert(name).second)
                     {
-                        throw Exception(lineOf(scene.source, obstacles[i]),
-                                        "obstacles[" + std::to_string(i) + "].name: '" + name +
-                                            "' is given to another obstacle too; expected unique names");
+                        throw util::Exception(lineOf(scene.source, obstacles[i]),
+                                              "obstacles[" + std::to_string(i) + "].name: '" + name +
+                                                  "' is given to another obstacle too; expected unique names");
                     }
                 }
             }
@@ -367,7 +367,7 @@ namespace ompl_kef
                 if (list && !list.IsNull() && !list.IsSequence())
                 {
                     const YAML::Mark m = list.Mark();
-                    throw Exception(lineOf(source, m), key + ": expected a list");
+                    throw util::Exception(lineOf(source, m), key + ": expected a list");
                 }
                 return list;
             }
@@ -387,7 +387,7 @@ namespace ompl_kef
             catch (const YAML::Exception &e)
             {
                 const std::string where = lineOf(source, e.mark);
-                throw Exception(where, "invalid YAML (" + e.msg + "); expected a scene mapping");
+                throw util::Exception(where, "invalid YAML (" + e.msg + "); expected a scene mapping");
             }
             Scene scene;
             scene.source = source;
@@ -397,15 +397,15 @@ namespace ompl_kef
                 // not: yaml-cpp reads a text that starts with a ',' as an empty document and drops the rest.
                 if (hasContent)
                 {
-                    throw Exception(source,
-                                    "no scene could be read from its content (YAML reads it as null); "
-                                    "expected a mapping with keys 'obstacles' and/or 'cspace_obstacles'");
+                    throw util::Exception(source,
+                                          "no scene could be read from its content (YAML reads it as null); "
+                                          "expected a mapping with keys 'obstacles' and/or 'cspace_obstacles'");
                 }
                 return scene;
             }
             if (!root.IsMap())
             {
-                throw Exception(source, "expected a mapping with keys 'obstacles' and/or 'cspace_obstacles'");
+                throw util::Exception(source, "expected a mapping with keys 'obstacles' and/or 'cspace_obstacles'");
             }
             refuseDuplicateKeys(root, source, "");
             for (auto it = root.begin(); it != root.end(); ++it)
@@ -413,10 +413,10 @@ namespace ompl_kef
                 const std::string key = it->first.Scalar();
                 if (key != "obstacles" && key != "cspace_obstacles" && key != "allowed_contacts")
                 {
-                    throw Exception(lineOf(source, it->first),
-                                    key +
-                                        ": unknown key; expected 'obstacles', 'allowed_contacts' or "
-                                        "'cspace_obstacles'");
+                    throw util::Exception(lineOf(source, it->first),
+                                          key +
+                                              ": unknown key; expected 'obstacles', 'allowed_contacts' or "
+                                              "'cspace_obstacles'");
                 }
             }
             const YAML::Node obstacles = sequenceOrEmpty(root, "obstacles", source);
@@ -439,7 +439,7 @@ namespace ompl_kef
         Scene loadScene(const std::string &filename)
         {
             constexpr std::size_t MAX_SCENE_BYTES = 256u << 20;
-            const std::string text = robots::readTextFile(filename, "YAML scene file", MAX_SCENE_BYTES);
+            const std::string text = util::readTextFile(filename, "YAML scene file", MAX_SCENE_BYTES);
             const auto slash = filename.find_last_of('/');
             const std::string base = slash == std::string::npos ? "." : filename.substr(0, slash);
             return parseScene(text, filename, slash == 0 ? "/" : base);
@@ -450,10 +450,10 @@ namespace ompl_kef
             const CSpaceObstacles &c = scene.cspaceObstacles;
             if (!c.empty() && c.dimension() != robot.dimension())
             {
-                throw Exception(scene.source.empty() ? "scene" : scene.source,
-                                "cspace_obstacles have " + std::to_string(c.dimension()) +
-                                    " joint coordinates; expected " + std::to_string(robot.dimension()) +
-                                    " for robot '" + robot.name() + "'");
+                throw util::Exception(scene.source.empty() ? "scene" : scene.source,
+                                      "cspace_obstacles have " + std::to_string(c.dimension()) +
+                                          " joint coordinates; expected " + std::to_string(robot.dimension()) +
+                                          " for robot '" + robot.name() + "'");
             }
         }
     }  // namespace collision

@@ -1,21 +1,20 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/collision/TriangleMesh.h>
-
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <ompl_kef/collision/TriangleMesh.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <assimp/Importer.hpp>
 #include <cerrno>
-#include <limits>
-#include <map>
 #include <cstring>
 #include <fstream>
+#include <limits>
+#include <map>
 
 namespace ompl_kef
 {
@@ -23,8 +22,8 @@ namespace ompl_kef
     {
         namespace
         {
-            void collect(const aiScene *scene, const aiNode *node, const aiMatrix4x4 &parent, const Eigen::Vector3d &scale,
-                         TriangleMesh &out)
+            void collect(const aiScene *scene, const aiNode *node, const aiMatrix4x4 &parent,
+                         const Eigen::Vector3d &scale, TriangleMesh &out)
             {
                 const aiMatrix4x4 transform = parent * node->mTransformation;
                 for (unsigned int m = 0; m < node->mNumMeshes; ++m)
@@ -58,24 +57,23 @@ namespace ompl_kef
         {
             if (!std::ifstream(filename))
             {
-                throw Exception(filename, std::string("cannot read mesh file (") + std::strerror(errno) +
-                                              "); expected an STL, OBJ or DAE file");
+                throw util::Exception(filename, std::string("cannot read mesh file (") + std::strerror(errno) +
+                                                    "); expected an STL, OBJ or DAE file");
             }
             if (!scale.allFinite() || (scale.array() == 0.0).any())
             {
-                throw Exception(filename, "mesh scale must be finite and non-zero on every axis");
+                throw util::Exception(filename, "mesh scale must be finite and non-zero on every axis");
             }
             Assimp::Importer importer;
             // URDF meshes are in the link frame as written: keep a COLLADA file's axes (assimp would otherwise
             // turn a Z_UP file into Y-up); its <unit> scale still applies.
             importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-            const aiScene *scene =
-                importer.ReadFile(filename, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                aiProcess_SortByPType);
+            const aiScene *scene = importer.ReadFile(
+                filename, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
             if (scene == nullptr || scene->mRootNode == nullptr)
             {
-                throw Exception(filename, std::string("cannot load mesh (assimp: ") + importer.GetErrorString() +
-                                              "); expected an STL, OBJ or DAE file");
+                throw util::Exception(filename, std::string("cannot load mesh (assimp: ") + importer.GetErrorString() +
+                                                    "); expected an STL, OBJ or DAE file");
             }
             TriangleMesh raw;
             collect(scene, scene->mRootNode, aiMatrix4x4(), scale, raw);
@@ -84,7 +82,7 @@ namespace ompl_kef
             {
                 if (!v.allFinite())
                 {
-                    throw Exception(filename, "mesh has a non-finite vertex; expected finite coordinates");
+                    throw util::Exception(filename, "mesh has a non-finite vertex; expected finite coordinates");
                 }
             }
             // Weld vertices at the same position: assimp keeps STL's per-face normals apart, so its own joining
@@ -95,8 +93,8 @@ namespace ompl_kef
             for (std::size_t v = 0; v < raw.vertices.size(); ++v)
             {
                 const Eigen::Vector3d &p = raw.vertices[v];
-                const auto it = welded.emplace(std::array<double, 3>{p.x(), p.y(), p.z()},
-                                               static_cast<int>(mesh->vertices.size()));
+                const auto it =
+                    welded.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, static_cast<int>(mesh->vertices.size()));
                 if (it.second)
                 {
                     mesh->vertices.push_back(p);
@@ -114,7 +112,7 @@ namespace ompl_kef
             }
             if (mesh->triangles.empty())
             {
-                throw Exception(filename, "mesh has no triangles; expected a surface mesh");
+                throw util::Exception(filename, "mesh has no triangles; expected a surface mesh");
             }
             return mesh;
         }

@@ -1,10 +1,10 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/base/ObstacleMask.h>
 #include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/Geodesic.h>
-#include <ompl_kef/field/ObstacleMask.h>
-#include <ompl_kef/geometric/FastMarchingHeuristic.h>
+#include <ompl_kef/planners/FastMarchingHeuristic.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
 #include <array>
@@ -13,7 +13,7 @@
 
 namespace ompl_kef
 {
-    namespace geometric
+    namespace planners
     {
         namespace
         {
@@ -106,13 +106,13 @@ namespace ompl_kef
         }
 
         std::vector<std::uint8_t> validityMask(const ompl::base::SpaceInformationPtr &si, const field::Grid &grid,
-                                               const field::ObstacleMask::Progress &progress)
+                                               const base::ObstacleMask::Progress &progress)
         {
             if (!si->getStateValidityChecker())
             {
-                throw Exception("field obstacle mask", "needs the planner's state validity checker; none is set");
+                throw util::Exception("field obstacle mask", "needs the planner's state validity checker; none is set");
             }
-            return field::ObstacleMask::compute(grid, si->getStateSpace(), *si->getStateValidityChecker(), 2, progress);
+            return base::ObstacleMask::compute(grid, si->getStateSpace(), *si->getStateValidityChecker(), 2, progress);
         }
 
         base::FieldHeuristicPtr buildFastMarchingHeuristic(const ompl::base::SpaceInformationPtr &si,
@@ -180,5 +180,5 @@ namespace ompl_kef
             }
             return heuristic;
         }
-    }  // namespace geometric
+    }  // namespace planners
 }  // namespace ompl_kef

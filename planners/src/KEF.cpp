@@ -6,23 +6,23 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/base/RiemannianStateSpace.h>
 #include <ompl_kef/base/StateVector.h>
 #include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/Geodesic.h>
-#include <ompl_kef/field/neural/GradientFlowGeodesic.h>
-#include <ompl_kef/geometric/FastMarchingHeuristic.h>
-#include <ompl_kef/geometric/KEF.h>
-#include <ompl_kef/geometric/PlannerFactory.h>
+#include <ompl_kef/neural/GradientFlowGeodesic.h>
+#include <ompl_kef/planners/FastMarchingHeuristic.h>
+#include <ompl_kef/planners/FieldHeuristicPlanners.h>
+#include <ompl_kef/planners/KEF.h>
 #include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <memory>
 #include <vector>
 
 namespace ompl_kef
 {
-    namespace geometric
+    namespace planners
     {
         namespace ob = ompl::base;
 
@@ -51,7 +51,7 @@ namespace ompl_kef
         {
             if (!(seconds > 0.0 && seconds <= 1e6))
             {
-                throw Exception("KEF repair_time", std::to_string(seconds) + "; expected seconds in (0, 1e6]");
+                throw util::Exception("KEF repair_time", std::to_string(seconds) + "; expected seconds in (0, 1e6]");
             }
             repairTime_ = seconds;
         }
@@ -60,8 +60,8 @@ namespace ompl_kef
         {
             if (field && field->dimension() != si_->getStateDimension())
             {
-                throw Exception("KEF pairwise field", std::to_string(field->dimension()) + " joints; expected " +
-                                                          std::to_string(si_->getStateDimension()));
+                throw util::Exception("KEF pairwise field", std::to_string(field->dimension()) + " joints; expected " +
+                                                                std::to_string(si_->getStateDimension()));
             }
             pairwiseField_ = std::move(field);
         }
@@ -99,13 +99,20 @@ namespace ompl_kef
 
         void KEF::setFallback(const std::string &planner)
         {
-            if (planner == "KEF")
+            if (planner == getName())
             {
-                throw Exception("KEF fallback", "cannot be KEF itself; expected another planner name");
+                throw util::Exception("KEF fallback", "cannot be KEF itself; expected another planner name");
             }
             if (!planner.empty())
             {
-                allocatePlanner(planner, si_);  // throws the factory's message for an unknown name
+                if (!plannerByName_)
+                {
+                    throw util::Exception(
+                        "KEF fallback '" + planner + "'",
+                        "needs a planner factory; allocate KEF with catalogue::allocatePlanner(\"KEF\", "
+                        "si) or call setPlannerByName() first");
+                }
+                plannerByName_(planner, si_);  // throws the factory's message for an unknown name
             }
             fallback_ = planner;
         }
@@ -119,18 +126,18 @@ namespace ompl_kef
             if (pairwiseField_)
             {
                 // Gradient flow (Sec. III-B): no grid, any dimension; two-way, both flows are candidates.
-                field::GradientFlowResult forward;
-                field::GradientFlowResult backward;
+                neural::GradientFlowResult forward;
+                neural::GradientFlowResult backward;
                 if (twoWayFlow_)
                 {
-                    field::TwoWayGradientFlow flows =
-                        field::twoWayGradientFlow(*pairwiseField_, robot, *data, start, target);
+                    neural::TwoWayGradientFlow flows =
+                        neural::twoWayGradientFlow(*pairwiseField_, robot, *data, start, target);
                     forward = std::move(flows.fromStart);
                     backward = std::move(flows.fromGoal);
                 }
                 else
                 {
-                    forward = field::gradientFlowGeodesic(*pairwiseField_, robot, *data, start, target);
+                    forward = neural::gradientFlowGeodesic(*pairwiseField_, robot, *data, start, target);
                 }
                 candidates[0].path = std::move(forward.path);
                 candidates[0].reachedSeed = forward.reached;
@@ -188,7 +195,7 @@ namespace ompl_kef
                     options.stopRadius = field::Geodesic::gridStopRadius(*field_);
                     candidates[0] = backtracking.backtrack(start, options);
                 }
-                catch (const Exception &e)
+                catch (const util::Exception &e)
                 {
                     OMPL_WARN("%s: no geodesic (%s)", getName().c_str(), e.what());
                 }
@@ -363,7 +370,7 @@ namespace ompl_kef
             {
                 OMPL_INFORM("%s: the geodesic is blocked; handing the problem to %s", getName().c_str(),
                             fallback_.c_str());
-                ob::PlannerPtr planner = allocatePlanner(fallback_, si_);
+                ob::PlannerPtr planner = plannerByName_(fallback_, si_);
                 bool usable = true;
                 if (pdef_->hasOptimizationObjective() && hasFieldHeuristic(*pdef_->getOptimizationObjective()))
                 {
@@ -371,7 +378,7 @@ namespace ompl_kef
                     {
                         configureForFieldHeuristic(*planner);
                     }
-                    catch (const Exception &e)
+                    catch (const util::Exception &e)
                     {
                         OMPL_ERROR("%s: fallback not run: %s", getName().c_str(), e.what());
                         usable = false;
@@ -389,5 +396,5 @@ namespace ompl_kef
             pdef_->addSolutionPath(path, true, distance, getName());
             return ob::PlannerStatus::APPROXIMATE_SOLUTION;
         }
-    }  // namespace geometric
+    }  // namespace planners
 }  // namespace ompl_kef

@@ -1,9 +1,9 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/base/StateVector.h>
-#include <ompl_kef/geometric/MetricPathRefiner.h>
+#include <ompl_kef/planners/MetricPathRefiner.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <array>
 #include <chrono>
@@ -12,7 +12,7 @@
 
 namespace ompl_kef
 {
-    namespace geometric
+    namespace planners
     {
         namespace
         {
@@ -67,15 +67,16 @@ namespace ompl_kef
         {
             if (!si_ || !robot_)
             {
-                throw Exception("MetricPathRefiner", "needs a space information and a robot; got a null pointer");
+                throw util::Exception("MetricPathRefiner", "needs a space information and a robot; got a null pointer");
             }
             if (si_->getStateDimension() != robot_->dimension() ||
                 dynamic_cast<const ompl::base::RealVectorStateSpace *>(si_->getStateSpace().get()) == nullptr)
             {
-                throw Exception("MetricPathRefiner",
-                                "the state space has dimension " + std::to_string(si_->getStateDimension()) +
-                                    "; expected " + "a real-vector space of the " +
-                                    std::to_string(robot_->dimension()) + " joints of robot '" + robot_->name() + "'");
+                throw util::Exception("MetricPathRefiner", "the state space has dimension " +
+                                                               std::to_string(si_->getStateDimension()) +
+                                                               "; expected " + "a real-vector space of the " +
+                                                               std::to_string(robot_->dimension()) +
+                                                               " joints of robot '" + robot_->name() + "'");
             }
         }
 
@@ -231,7 +232,7 @@ namespace ompl_kef
             const std::string problem = checkPath(path);
             if (!problem.empty())
             {
-                throw Exception("refine: input path", problem);
+                throw util::Exception("refine: input path", problem);
             }
             MetricPathRefinerReport report;
             auto data = robot_->createData();
@@ -305,5 +306,5 @@ namespace ompl_kef
             path = out;
             return report;
         }
-    }  // namespace geometric
+    }  // namespace planners
 }  // namespace ompl_kef

@@ -1,7 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/DiscreteGeodesic.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -34,16 +34,16 @@ namespace ompl_kef
             {
                 if (path.size() < 2)
                 {
-                    throw Exception(what, "has " + std::to_string(path.size()) + " points; expected at least 2");
+                    throw util::Exception(what, "has " + std::to_string(path.size()) + " points; expected at least 2");
                 }
                 const auto n = static_cast<Eigen::Index>(model.dimension());
                 for (std::size_t i = 0; i < path.size(); ++i)
                 {
                     if (path[i].size() != n)
                     {
-                        throw Exception(what, "point " + std::to_string(i) + " has " + std::to_string(path[i].size()) +
-                                                  " entries; expected " + std::to_string(n) + " (robot '" +
-                                                  model.name() + "')");
+                        throw util::Exception(what, "point " + std::to_string(i) + " has " +
+                                                        std::to_string(path[i].size()) + " entries; expected " +
+                                                        std::to_string(n) + " (robot '" + model.name() + "')");
                     }
                 }
             }
@@ -722,8 +722,8 @@ namespace ompl_kef
         {
             if (!(maxSegmentLength > 0.0) || !std::isfinite(maxSegmentLength))
             {
-                throw Exception("subdividePath", "the longest segment is " + std::to_string(maxSegmentLength) +
-                                                     "; expected a finite positive length");
+                throw util::Exception("subdividePath", "the longest segment is " + std::to_string(maxSegmentLength) +
+                                                           "; expected a finite positive length");
             }
             JointPath out;
             if (path.empty())
@@ -755,20 +755,22 @@ namespace ompl_kef
             {
                 if (!initial[i].allFinite())
                 {
-                    throw Exception("discrete geodesic: initial path",
-                                    "point " + std::to_string(i) + " is not finite; expected finite joint values");
+                    throw util::Exception(
+                        "discrete geodesic: initial path",
+                        "point " + std::to_string(i) + " is not finite; expected finite joint values");
                 }
                 if (constraints.stateValid && !constraints.stateValid(initial[i]))
                 {
-                    throw Exception("discrete geodesic: initial path",
-                                    "point " + std::to_string(i) + " violates the constraints; expected a valid path");
+                    throw util::Exception(
+                        "discrete geodesic: initial path",
+                        "point " + std::to_string(i) + " violates the constraints; expected a valid path");
                 }
                 if (i > 0 && constraints.motionValid && !constraints.motionValid(initial[i - 1], initial[i]))
                 {
-                    throw Exception("discrete geodesic: initial path", "segment " + std::to_string(i - 1) + "-" +
-                                                                           std::to_string(i) +
-                                                                           " violates the constraints; expected a "
-                                                                           "valid path");
+                    throw util::Exception("discrete geodesic: initial path",
+                                          "segment " + std::to_string(i - 1) + "-" + std::to_string(i) +
+                                              " violates the constraints; expected a "
+                                              "valid path");
                 }
             }
             auto data = model.createData();

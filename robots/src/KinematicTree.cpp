@@ -1,8 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/KinematicTree.h>
 #include <ompl_kef/robots/KinematicTreeAlgorithms.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -86,16 +86,17 @@ namespace ompl_kef
                     if (j.parent < 0 || j.child < 0 || static_cast<std::size_t>(j.parent) >= nLinks ||
                         static_cast<std::size_t>(j.child) >= nLinks)
                     {
-                        throw Exception(src, "joint '" + j.name + "' has an invalid parent or child link index");
+                        throw util::Exception(src, "joint '" + j.name + "' has an invalid parent or child link index");
                     }
                     if (!t.jointByName.emplace(j.name, static_cast<int>(i)).second)
                     {
-                        throw Exception(src, "joint '" + j.name + "' appears twice; expected unique joint names");
+                        throw util::Exception(src, "joint '" + j.name + "' appears twice; expected unique joint names");
                     }
                     if (t.parentJoint[static_cast<std::size_t>(j.child)] >= 0 || j.child == d.root)
                     {
-                        throw Exception(src, "link '" + d.links[static_cast<std::size_t>(j.child)].name +
-                                                 "' is the child of more than one joint or the root; expected a tree");
+                        throw util::Exception(src,
+                                              "link '" + d.links[static_cast<std::size_t>(j.child)].name +
+                                                  "' is the child of more than one joint or the root; expected a tree");
                     }
                     t.parentJoint[static_cast<std::size_t>(j.child)] = static_cast<int>(i);
                     t.childJoints[static_cast<std::size_t>(j.parent)].push_back(static_cast<int>(i));
@@ -146,8 +147,9 @@ namespace ompl_kef
                 {
                     if (!reached[l])
                     {
-                        throw Exception(src, "link '" + d.links[l].name + "' is not connected to the root link '" +
-                                                 d.links[static_cast<std::size_t>(d.root)].name + "'; expected a tree");
+                        throw util::Exception(
+                            src, "link '" + d.links[l].name + "' is not connected to the root link '" +
+                                     d.links[static_cast<std::size_t>(d.root)].name + "'; expected a tree");
                     }
                 }
                 return order;
@@ -159,7 +161,7 @@ namespace ompl_kef
                 const std::size_t nLinks = d.links.size();
                 if (nLinks == 0 || d.root < 0 || static_cast<std::size_t>(d.root) >= nLinks)
                 {
-                    throw Exception(src, "has no links or an invalid root; expected a kinematic tree");
+                    throw util::Exception(src, "has no links or an invalid root; expected a kinematic tree");
                 }
                 Topology t;
                 indexJoints(d, src, t);
@@ -193,23 +195,23 @@ namespace ompl_kef
                     auto it = t.jointByName.find(name);
                     if (it == t.jointByName.end())
                     {
-                        throw Exception(
+                        throw util::Exception(
                             src, "planned joint '" + name + "' not found; expected one of: " + movableNames(d, t));
                     }
                     const JointDescription &jd = d.joints[static_cast<std::size_t>(it->second)];
                     if (!movable(jd))
                     {
-                        throw Exception(
+                        throw util::Exception(
                             src, "planned joint '" + name + "' is fixed; expected one of: " + movableNames(d, t));
                     }
                     if (!jd.mimicJoint.empty())
                     {
-                        throw Exception(src, "planned joint '" + name + "' mimics '" + jd.mimicJoint +
-                                                 "'; plan that joint instead");
+                        throw util::Exception(src, "planned joint '" + name + "' mimics '" + jd.mimicJoint +
+                                                       "'; plan that joint instead");
                     }
                     if (std::find(planned.begin(), planned.end(), it->second) != planned.end())
                     {
-                        throw Exception(src, "planned joint '" + name + "' is listed twice");
+                        throw util::Exception(src, "planned joint '" + name + "' is listed twice");
                     }
                     planned.push_back(it->second);
                 }
@@ -230,7 +232,7 @@ namespace ompl_kef
                 }
                 if (tip < 0)
                 {
-                    throw Exception(src, "tip link '" + tipLink + "' not found; expected an existing link");
+                    throw util::Exception(src, "tip link '" + tipLink + "' not found; expected an existing link");
                 }
                 std::vector<int> planned;
                 for (int l = tip; t.parentJoint[static_cast<std::size_t>(l)] >= 0;
@@ -245,8 +247,8 @@ namespace ompl_kef
                 std::reverse(planned.begin(), planned.end());
                 if (planned.empty())
                 {
-                    throw Exception(src, "the chain from the root to tip link '" + tipLink +
-                                             "' has no movable joint; expected at least one");
+                    throw util::Exception(src, "the chain from the root to tip link '" + tipLink +
+                                                   "' has no movable joint; expected at least one");
                 }
                 return planned;
             }
@@ -277,9 +279,9 @@ namespace ompl_kef
                 }
                 if (planned.empty())
                 {
-                    throw Exception(src,
-                                    "has no movable joint to plan; expected at least one revolute, continuous or "
-                                    "prismatic joint");
+                    throw util::Exception(src,
+                                          "has no movable joint to plan; expected at least one revolute, continuous or "
+                                          "prismatic joint");
                 }
                 return planned;
             }
@@ -304,8 +306,9 @@ namespace ompl_kef
                     upper[c] = cont ? pi : jd.upper;
                     if (!cont && !(jd.lower < jd.upper))
                     {
-                        throw Exception(src, "planned joint '" + jd.name + "' has limits [" + number(jd.lower) + ", " +
-                                                 number(jd.upper) + "]; expected <limit> with lower < upper");
+                        throw util::Exception(src, "planned joint '" + jd.name + "' has limits [" + number(jd.lower) +
+                                                       ", " + number(jd.upper) +
+                                                       "]; expected <limit> with lower < upper");
                     }
                 }
             }
@@ -320,22 +323,22 @@ namespace ompl_kef
                     auto it = t.jointByName.find(entry.first);
                     if (it == t.jointByName.end())
                     {
-                        throw Exception(src, "locked joint '" + entry.first + "' not found");
+                        throw util::Exception(src, "locked joint '" + entry.first + "' not found");
                     }
                     const JointDescription &jd = d.joints[static_cast<std::size_t>(it->second)];
                     if (!movable(jd) || !jd.mimicJoint.empty() ||
                         std::find(planned.begin(), planned.end(), it->second) != planned.end())
                     {
-                        throw Exception(
+                        throw util::Exception(
                             src, "joint '" + entry.first + "' cannot be locked: it is fixed, a mimic joint or planned");
                     }
                     const bool limited = jd.type == JointType::REVOLUTE || jd.type == JointType::PRISMATIC;
                     if (!std::isfinite(entry.second) ||
                         (limited && (entry.second < jd.lower || entry.second > jd.upper)))
                     {
-                        throw Exception(src, "locked value " + number(entry.second) + " of joint '" + entry.first +
-                                                 "' is outside its limits [" + number(jd.lower) + ", " +
-                                                 number(jd.upper) + "]");
+                        throw util::Exception(src, "locked value " + number(entry.second) + " of joint '" +
+                                                       entry.first + "' is outside its limits [" + number(jd.lower) +
+                                                       ", " + number(jd.upper) + "]");
                     }
                 }
             }
@@ -407,8 +410,8 @@ namespace ompl_kef
                         const JointDescription &jd = d.joints[static_cast<std::size_t>(j)];
                         if (state[static_cast<std::size_t>(j)] == 1)
                         {
-                            throw Exception(src,
-                                            "mimic joints form a cycle through '" + jd.name + "'; expected a chain");
+                            throw util::Exception(
+                                src, "mimic joints form a cycle through '" + jd.name + "'; expected a chain");
                         }
                         state[static_cast<std::size_t>(j)] = 1;
                         if (!isMimic(d, j, planned))
@@ -419,8 +422,8 @@ namespace ompl_kef
                         auto it = t.jointByName.find(jd.mimicJoint);
                         if (it == t.jointByName.end())
                         {
-                            throw Exception(src, "joint '" + jd.name + "' mimics '" + jd.mimicJoint +
-                                                     "', which does not exist; expected an existing joint");
+                            throw util::Exception(src, "joint '" + jd.name + "' mimics '" + jd.mimicJoint +
+                                                           "', which does not exist; expected an existing joint");
                         }
                         chain.push_back(j);
                         j = it->second;
@@ -627,16 +630,17 @@ namespace ompl_kef
                 }
                 else if (!options.armature.empty())
                 {
-                    throw Exception(src, "armature has " + std::to_string(options.armature.size()) +
-                                             " values; expected 1 or one per planned joint (" + std::to_string(n) +
-                                             ")");
+                    throw util::Exception(src, "armature has " + std::to_string(options.armature.size()) +
+                                                   " values; expected 1 or one per planned joint (" +
+                                                   std::to_string(n) + ")");
                 }
                 for (Eigen::Index c = 0; c < n; ++c)
                 {
                     if (!std::isfinite(armature[c]) || armature[c] < 0.0)
                     {
-                        throw Exception(src, "armature of joint '" + names[static_cast<std::size_t>(c)] + "' is " +
-                                                 number(armature[c]) + "; expected a finite value >= 0");
+                        throw util::Exception(src, "armature of joint '" + names[static_cast<std::size_t>(c)] +
+                                                       "' is " + number(armature[c]) +
+                                                       "; expected a finite value >= 0");
                     }
                 }
                 return armature;
@@ -695,7 +699,7 @@ namespace ompl_kef
                     return static_cast<int>(l);
                 }
             }
-            throw Exception("robot '" + this->name() + "'", "link '" + name + "' not found");
+            throw util::Exception("robot '" + this->name() + "'", "link '" + name + "' not found");
         }
 
         KinematicTreeData::KinematicTreeData(const KinematicTree &model)

@@ -1,6 +1,6 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -52,9 +52,9 @@ namespace ompl_kef
                 model.checkData(data);
                 if (qSize != static_cast<Eigen::Index>(model.dimension()))
                 {
-                    throw Exception("robot '" + model.name() + "'", "configuration has " + std::to_string(qSize) +
-                                                                        " entries; expected " +
-                                                                        std::to_string(model.dimension()));
+                    throw util::Exception("robot '" + model.name() + "'", "configuration has " + std::to_string(qSize) +
+                                                                              " entries; expected " +
+                                                                              std::to_string(model.dimension()));
                 }
             }
 
@@ -90,9 +90,9 @@ namespace ompl_kef
             checkArguments(model, data, J.cols());
             if (link < 0 || static_cast<std::size_t>(link) >= model.links().size())
             {
-                throw Exception("robot '" + model.name() + "'", "link index " + std::to_string(link) +
-                                                                    " out of range; expected 0 to " +
-                                                                    std::to_string(model.links().size() - 1));
+                throw util::Exception("robot '" + model.name() + "'", "link index " + std::to_string(link) +
+                                                                          " out of range; expected 0 to " +
+                                                                          std::to_string(model.links().size() - 1));
             }
             J.setZero();
             const Eigen::Vector3d &p = data.linkTranslation[static_cast<std::size_t>(link)];
@@ -211,9 +211,9 @@ namespace ompl_kef
             checkArguments(model, data, q.size());
             if (v.size() != q.size())
             {
-                throw Exception("robot '" + model.name() + "'", "joint velocity has " + std::to_string(v.size()) +
-                                                                    " entries; expected " +
-                                                                    std::to_string(model.dimension()));
+                throw util::Exception("robot '" + model.name() + "'", "joint velocity has " + std::to_string(v.size()) +
+                                                                          " entries; expected " +
+                                                                          std::to_string(model.dimension()));
             }
             detail::bodyKinematics<double>(model, q, data);
             const std::vector<TreeBody> &bodies = model.bodies();

@@ -1,8 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/JointAngles.h>
 #include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <array>
 #include <cmath>
@@ -17,11 +17,11 @@ namespace ompl_kef
             // Gauss-Kronrod 7-point rule on [-1, 1] (Kronrod extension of the 3-point Gauss rule): nodes
             // +-X[i] and 0; the Gauss nodes are 0 and +-X[1] = +-sqrt(3/5).
             constexpr std::array<double, 3> KRONROD_NODES = {0.960491268708020283423507092629080,
-                                                              0.774596669241483377035853079956480,
-                                                              0.434243749346802558002071502844628};
+                                                             0.774596669241483377035853079956480,
+                                                             0.434243749346802558002071502844628};
             constexpr std::array<double, 3> KRONROD_WEIGHTS = {0.104656226026467265193823857192073,
-                                                                0.268488089868333440728569280666710,
-                                                                0.401397414775962222905051818618432};
+                                                               0.268488089868333440728569280666710,
+                                                               0.401397414775962222905051818618432};
             constexpr double KRONROD_CENTRE_WEIGHT = 0.450916538658474142345110087045571;
             constexpr double GAUSS_WEIGHT = 5.0 / 9.0;
             constexpr double GAUSS_CENTRE_WEIGHT = 8.0 / 9.0;
@@ -83,9 +83,9 @@ namespace ompl_kef
             const auto n = static_cast<Eigen::Index>(model.dimension());
             if (a.size() != n || b.size() != n)
             {
-                throw Exception("robot '" + model.name() + "'",
-                                "segment end points have " + std::to_string(a.size()) + " and " +
-                                    std::to_string(b.size()) + " entries; expected " + std::to_string(n));
+                throw util::Exception("robot '" + model.name() + "'",
+                                      "segment end points have " + std::to_string(a.size()) + " and " +
+                                          std::to_string(b.size()) + " entries; expected " + std::to_string(n));
             }
             if (!a.allFinite() || !b.allFinite())
             {
@@ -125,8 +125,7 @@ namespace ompl_kef
                     {
                         return std::numeric_limits<double>::infinity();
                     }
-                    const double tolerance =
-                        std::max(options.absoluteTolerance, options.relativeTolerance * r.kronrod);
+                    const double tolerance = std::max(options.absoluteTolerance, options.relativeTolerance * r.kronrod);
                     const bool lastPieces = pieces + pending + (firstPieces - first) >= options.maxPieces;
                     if (r.error <= tolerance || depth >= maxDepth || lastPieces)
                     {

@@ -1,9 +1,9 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/robots/PlanarArm.hxx>
+#include <ompl_kef/util/Exception.h>
 
 #include <boost/math/constants/constants.hpp>
+#include <ompl_kef/robots/PlanarArm.hxx>
 #include <sstream>
 
 namespace ompl_kef
@@ -46,10 +46,11 @@ namespace ompl_kef
                 {
                     const PlanarLink &l = links[i];
                     const std::string where = "robot '" + name + "', link " + std::to_string(i + 1);
-                    auto fail = [&](const std::string &field, double value, const std::string &expected) {
+                    auto fail = [&](const std::string &field, double value, const std::string &expected)
+                    {
                         std::ostringstream msg;
                         msg << field << " = " << value << "; expected " << expected;
-                        throw Exception(where, msg.str());
+                        throw util::Exception(where, msg.str());
                     };
                     if (!std::isfinite(l.length) || l.length <= 0.0)
                     {
@@ -74,8 +75,8 @@ namespace ompl_kef
 
         PlanarArm::PlanarArm(std::string name, std::vector<PlanarLink> links, const Eigen::VectorXd &lower,
                              const Eigen::VectorXd &upper)
-          : RobotModel(name, defaultJointNames(links.size()), lower, upper, std::vector<bool>(links.size(), false))
-          , links_(checkedLinks(name, links))
+            : RobotModel(name, defaultJointNames(links.size()), lower, upper, std::vector<bool>(links.size(), false)),
+              links_(checkedLinks(name, links))
         {
             std::vector<std::string> names;
             std::vector<int> parents, jointLinks;

@@ -1,7 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/RobotModel.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cmath>
 #include <sstream>
@@ -24,23 +24,23 @@ namespace ompl_kef
 
         RobotModel::RobotModel(std::string name, std::vector<std::string> jointNames, Eigen::VectorXd lower,
                                Eigen::VectorXd upper, std::vector<bool> continuous)
-          : name_(std::move(name))
-          , jointNames_(std::move(jointNames))
-          , lower_(std::move(lower))
-          , upper_(std::move(upper))
-          , continuous_(std::move(continuous))
+            : name_(std::move(name)),
+              jointNames_(std::move(jointNames)),
+              lower_(std::move(lower)),
+              upper_(std::move(upper)),
+              continuous_(std::move(continuous))
         {
             const auto n = static_cast<std::size_t>(lower_.size());
             if (n == 0)
             {
-                throw Exception("robot '" + name_ + "'", "has no planned joints; expected at least one");
+                throw util::Exception("robot '" + name_ + "'", "has no planned joints; expected at least one");
             }
             if (static_cast<std::size_t>(upper_.size()) != n || jointNames_.size() != n || continuous_.size() != n)
             {
                 std::ostringstream msg;
                 msg << "inconsistent joint space: " << n << " lower bounds, " << upper_.size() << " upper bounds, "
                     << jointNames_.size() << " joint names, " << continuous_.size() << " continuity flags";
-                throw Exception("robot '" + name_ + "'", msg.str());
+                throw util::Exception("robot '" + name_ + "'", msg.str());
             }
             for (std::size_t i = 0; i < n; ++i)
             {
@@ -50,7 +50,7 @@ namespace ompl_kef
                     std::ostringstream msg;
                     msg << "joint '" << jointNames_[i] << "' has bounds [" << lower_[k] << ", " << upper_[k]
                         << "]; expected finite lower < upper";
-                    throw Exception("robot '" + name_ + "'", msg.str());
+                    throw util::Exception("robot '" + name_ + "'", msg.str());
                 }
             }
         }
@@ -59,46 +59,46 @@ namespace ompl_kef
         {
             if (jointLinks.size() != dimension())
             {
-                throw Exception("robot '" + name_ + "'", std::to_string(jointLinks.size()) +
-                                                             " joint links; expected one per planned joint (" +
-                                                             std::to_string(dimension()) + ")");
+                throw util::Exception("robot '" + name_ + "'", std::to_string(jointLinks.size()) +
+                                                                   " joint links; expected one per planned joint (" +
+                                                                   std::to_string(dimension()) + ")");
             }
             for (const int link : jointLinks)
             {
                 if (link < 0 || link >= static_cast<int>(names.size()))
                 {
-                    throw Exception("robot '" + name_ + "'", "joint link index " + std::to_string(link) +
-                                                                 " out of range; expected a link index");
+                    throw util::Exception("robot '" + name_ + "'", "joint link index " + std::to_string(link) +
+                                                                       " out of range; expected a link index");
                 }
             }
             if (names.size() != parents.size())
             {
-                throw Exception("robot '" + name_ + "'", std::to_string(names.size()) + " link names and " +
-                                                             std::to_string(parents.size()) +
-                                                             " link parents; expected one parent per link");
+                throw util::Exception("robot '" + name_ + "'", std::to_string(names.size()) + " link names and " +
+                                                                   std::to_string(parents.size()) +
+                                                                   " link parents; expected one parent per link");
             }
             for (std::size_t i = 0; i < names.size(); ++i)
             {
                 if (parents[i] < -1 || parents[i] >= static_cast<int>(names.size()))
                 {
-                    throw Exception("robot '" + name_ + "'", "link '" + names[i] + "' has parent index " +
-                                                                 std::to_string(parents[i]) +
-                                                                 "; expected -1 or the index of a link");
+                    throw util::Exception("robot '" + name_ + "'", "link '" + names[i] + "' has parent index " +
+                                                                       std::to_string(parents[i]) +
+                                                                       "; expected -1 or the index of a link");
                 }
                 std::size_t steps = 0;
                 for (int at = parents[i]; at >= 0; at = parents[static_cast<std::size_t>(at)])
                 {
                     if (++steps > names.size())
                     {
-                        throw Exception("robot '" + name_ + "'", "link '" + names[i] +
-                                                                     "' is its own ancestor; expected a tree");
+                        throw util::Exception("robot '" + name_ + "'",
+                                              "link '" + names[i] + "' is its own ancestor; expected a tree");
                     }
                 }
                 for (std::size_t j = 0; j < i; ++j)
                 {
                     if (names[j] == names[i])
                     {
-                        throw Exception("robot '" + name_ + "'", "link name '" + names[i] + "' appears twice");
+                        throw util::Exception("robot '" + name_ + "'", "link name '" + names[i] + "' appears twice");
                     }
                 }
             }
@@ -121,7 +121,7 @@ namespace ompl_kef
 
         void RobotModel::linkFrames(RobotData &, const Eigen::Ref<const Eigen::VectorXd> &) const
         {
-            throw Exception("robot '" + name_ + "'", "has no link frames; expected a model with links");
+            throw util::Exception("robot '" + name_ + "'", "has no link frames; expected a model with links");
         }
 
         bool RobotModel::isWithinBounds(const Eigen::Ref<const Eigen::VectorXd> &q) const
@@ -148,8 +148,8 @@ namespace ompl_kef
         {
             if (data.owner_ != this)
             {
-                throw Exception("robot '" + name_ + "'",
-                                "RobotData was made by another model; use this model's createData()");
+                throw util::Exception("robot '" + name_ + "'",
+                                      "RobotData was made by another model; use this model's createData()");
             }
         }
 
@@ -163,7 +163,7 @@ namespace ompl_kef
                 {
                     std::ostringstream msg;
                     msg << "configuration has " << q.size() << " entries; expected " << model.dimension();
-                    throw Exception("robot '" + model.name() + "'", msg.str());
+                    throw util::Exception("robot '" + model.name() + "'", msg.str());
                 }
             }
         }  // namespace
@@ -211,7 +211,7 @@ namespace ompl_kef
             {
                 std::ostringstream msg;
                 msg << "joint velocity has " << v.size() << " entries; expected " << model.dimension();
-                throw Exception("robot '" + model.name() + "'", msg.str());
+                throw util::Exception("robot '" + model.name() + "'", msg.str());
             }
             return model.kineticEnergyDerivatives(data, q, v);
         }

@@ -33,7 +33,7 @@ namespace ompl_kef
             };
 
             /** \brief urdfdom's model of the XML text \p xml. Every error that urdfdom logs while it parses is an
-                ompl_kef::Exception naming \p source, also when urdfdom goes on and returns a model: it logs a
+                ompl_kef::util::Exception naming \p source, also when urdfdom goes on and returns a model: it logs a
                 number it cannot read (<mass value="abc"/>, a cylinder length "abc") and continues without that
                 element or with 0, which would silently change the robot. One parse at a time (urdfdom reports
                 through console_bridge's process-wide handler). */

@@ -1,9 +1,9 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <console_bridge/console.h>
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/robots/DataFiles.h>
 #include <ompl_kef/robots/UrdfParser.h>
+#include <ompl_kef/util/DataFiles.h>
+#include <ompl_kef/util/Exception.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
@@ -95,7 +95,7 @@ namespace ompl_kef
                         return;
                     }
                 }
-                throw Exception(where, "has unsupported geometry; expected box, sphere, cylinder or mesh");
+                throw util::Exception(where, "has unsupported geometry; expected box, sphere, cylinder or mesh");
             }
 
             /** \brief The `<collision>` elements of \p link, in their order. */
@@ -109,7 +109,7 @@ namespace ompl_kef
                         source + ": link '" + link.name + "' <collision> " + std::to_string(c + 1);
                     if (!collision || !collision->geometry)
                     {
-                        throw Exception(where, "has no <geometry>; expected box, sphere, cylinder or mesh");
+                        throw util::Exception(where, "has no <geometry>; expected box, sphere, cylinder or mesh");
                     }
                     CollisionDescription element;
                     element.name = collision->name;
@@ -128,15 +128,15 @@ namespace ompl_kef
                 const std::string where = source + ": <link name=\"" + link.name + "\"> <inertial>";
                 if (!std::isfinite(in.mass) || in.mass < 0.0)
                 {
-                    throw Exception(where,
-                                    "<mass value=\"" + formatNumber(in.mass) + "\">; expected a finite mass >= 0");
+                    throw util::Exception(
+                        where, "<mass value=\"" + formatNumber(in.mass) + "\">; expected a finite mass >= 0");
                 }
                 Eigen::Matrix3d inertia;
                 inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
                 const Eigen::Vector3d com = toEigen(in.origin.position);
                 if (!inertia.allFinite() || !com.allFinite())
                 {
-                    throw Exception(where, "non-finite <origin> or <inertia>; expected finite numbers");
+                    throw util::Exception(where, "non-finite <origin> or <inertia>; expected finite numbers");
                 }
                 const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia, Eigen::EigenvaluesOnly);
                 const double scale = std::max(1.0, inertia.cwiseAbs().maxCoeff());
@@ -145,7 +145,7 @@ namespace ompl_kef
                     std::ostringstream msg;
                     msg << "<inertia> has eigenvalues " << eig.eigenvalues().transpose()
                         << "; expected a symmetric positive semi-definite inertia tensor";
-                    throw Exception(where, msg.str());
+                    throw util::Exception(where, msg.str());
                 }
                 const Eigen::Matrix3d rotation = toEigen(in.origin.rotation);
                 out.mass = in.mass;
@@ -178,9 +178,9 @@ namespace ompl_kef
                     case urdf::Joint::PRISMATIC:
                         return JointType::PRISMATIC;
                     default:
-                        throw Exception(where,
-                                        "unsupported joint type; expected fixed, revolute, continuous or "
-                                        "prismatic");
+                        throw util::Exception(where,
+                                              "unsupported joint type; expected fixed, revolute, continuous or "
+                                              "prismatic");
                 }
             }
 
@@ -191,8 +191,8 @@ namespace ompl_kef
                 auto it = linkIndex.find(name);
                 if (it == linkIndex.end())
                 {
-                    throw Exception(where,
-                                    "<" + element + " link=\"" + name + "\"> names no link; expected an existing link");
+                    throw util::Exception(
+                        where, "<" + element + " link=\"" + name + "\"> names no link; expected an existing link");
                 }
                 return it->second;
             }
@@ -204,14 +204,14 @@ namespace ompl_kef
                 out.translation = toEigen(joint.parent_to_joint_origin_transform.position);
                 if (!out.translation.allFinite() || !out.rotation.allFinite())
                 {
-                    throw Exception(where, "non-finite <origin>; expected finite xyz and rpy");
+                    throw util::Exception(where, "non-finite <origin>; expected finite xyz and rpy");
                 }
                 if (out.type != JointType::FIXED)
                 {
                     const Eigen::Vector3d axis = toEigen(joint.axis);
                     if (!axis.allFinite() || axis.norm() < 1e-12)
                     {
-                        throw Exception(where, "<axis> is zero or not finite; expected a non-zero direction");
+                        throw util::Exception(where, "<axis> is zero or not finite; expected a non-zero direction");
                     }
                     out.axis = axis.normalized();
                 }
@@ -222,17 +222,17 @@ namespace ompl_kef
             {
                 if (!joint.limits)
                 {
-                    throw Exception(where,
-                                    "has no <limit>; expected lower and upper limits for a revolute or "
-                                    "prismatic joint");
+                    throw util::Exception(where,
+                                          "has no <limit>; expected lower and upper limits for a revolute or "
+                                          "prismatic joint");
                 }
                 out.lower = joint.limits->lower;
                 out.upper = joint.limits->upper;
                 if (!std::isfinite(out.lower) || !std::isfinite(out.upper) || out.lower > out.upper)
                 {
-                    throw Exception(where, "<limit lower=\"" + formatNumber(out.lower) + "\" upper=\"" +
-                                               formatNumber(out.upper) +
-                                               "\">; expected finite limits with lower <= upper");
+                    throw util::Exception(where, "<limit lower=\"" + formatNumber(out.lower) + "\" upper=\"" +
+                                                     formatNumber(out.upper) +
+                                                     "\">; expected finite limits with lower <= upper");
                 }
             }
 
@@ -244,7 +244,7 @@ namespace ompl_kef
                 out.mimicOffset = mimic.offset;
                 if (!std::isfinite(out.mimicMultiplier) || !std::isfinite(out.mimicOffset))
                 {
-                    throw Exception(where, "<mimic> multiplier or offset is not finite; expected finite numbers");
+                    throw util::Exception(where, "<mimic> multiplier or offset is not finite; expected finite numbers");
                 }
             }
 
@@ -287,7 +287,7 @@ namespace ompl_kef
                 const auto root = model.getRoot();
                 if (!root)
                 {
-                    throw Exception(source, "has no root link; expected one link that is no joint's child");
+                    throw util::Exception(source, "has no root link; expected one link that is no joint's child");
                 }
                 out.root = linkIndex.at(root->name);
                 return out;
@@ -339,7 +339,7 @@ namespace ompl_kef
                     {
                         reason += "; " + collector.errors[i];
                     }
-                    throw Exception(source, "URDF rejected by urdfdom: " + reason);
+                    throw util::Exception(source, "URDF rejected by urdfdom: " + reason);
                 }
                 return parsed;
             }
@@ -353,17 +353,17 @@ namespace ompl_kef
 
         RobotDescription parseUrdfFile(const std::string &path)
         {
-            refuseDirectory(path, path, "a readable .urdf file");
+            util::refuseDirectory(path, path, "a readable .urdf file");
             std::ifstream in(path, std::ios::binary);
             if (!in)
             {
-                throw Exception(path, "cannot open the URDF file for reading; expected a readable .urdf file");
+                throw util::Exception(path, "cannot open the URDF file for reading; expected a readable .urdf file");
             }
             std::ostringstream text;
             text << in.rdbuf();
             if (in.bad())
             {
-                throw Exception(path, "read error; expected a readable .urdf file");
+                throw util::Exception(path, "read error; expected a readable .urdf file");
             }
             return parseUrdfString(text.str(), path);
         }
@@ -380,11 +380,12 @@ namespace ompl_kef
             }
             if (target < 0)
             {
-                throw Exception(description.source, "link '" + link + "' not found; expected an existing link");
+                throw util::Exception(description.source, "link '" + link + "' not found; expected an existing link");
             }
             if (target == description.root)
             {
-                throw Exception(description.source, "link '" + link + "' is the root; cannot remove the whole robot");
+                throw util::Exception(description.source,
+                                      "link '" + link + "' is the root; cannot remove the whole robot");
             }
             // Mark the subtree: repeat until no joint adds a removed child.
             std::vector<bool> removed(description.links.size(), false);

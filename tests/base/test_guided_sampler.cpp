@@ -7,9 +7,9 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/goals/GoalState.h>
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/base/KineticEnergyInformedSampler.h>
 #include <ompl_kef/base/KineticEnergyObjective.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
 #include <cmath>
@@ -54,12 +54,12 @@ TEST(FieldHeuristicGuide, PointsFollowTheArcLengthAndBadGuidesAreRefused)
         EXPECT_NEAR(out[1], e[2], 1e-15) << e[0];
     }
     const Eigen::Vector2d p(0.0, 0.0);
-    EXPECT_THROW(h.setGuide({p}, 0.1, 0.5), ompl_kef::Exception);
-    EXPECT_THROW(h.setGuide({p, Eigen::Vector3d(1.0, 1.0, 1.0)}, 0.1, 0.5), ompl_kef::Exception);
-    EXPECT_THROW(h.setGuide({p, Eigen::Vector2d(std::nan(""), 0.0)}, 0.1, 0.5), ompl_kef::Exception);
-    EXPECT_THROW(h.setGuide({p, Eigen::Vector2d(1.0, 0.0)}, -0.1, 0.5), ompl_kef::Exception);
-    EXPECT_THROW(h.setGuide({p, Eigen::Vector2d(1.0, 0.0)}, 0.1, 1.0), ompl_kef::Exception);
-    EXPECT_THROW(h.setGuide({p, Eigen::Vector2d(1.0, 0.0)}, 0.1, -0.5), ompl_kef::Exception);
+    EXPECT_THROW(h.setGuide({p}, 0.1, 0.5), ompl_kef::util::Exception);
+    EXPECT_THROW(h.setGuide({p, Eigen::Vector3d(1.0, 1.0, 1.0)}, 0.1, 0.5), ompl_kef::util::Exception);
+    EXPECT_THROW(h.setGuide({p, Eigen::Vector2d(std::nan(""), 0.0)}, 0.1, 0.5), ompl_kef::util::Exception);
+    EXPECT_THROW(h.setGuide({p, Eigen::Vector2d(1.0, 0.0)}, -0.1, 0.5), ompl_kef::util::Exception);
+    EXPECT_THROW(h.setGuide({p, Eigen::Vector2d(1.0, 0.0)}, 0.1, 1.0), ompl_kef::util::Exception);
+    EXPECT_THROW(h.setGuide({p, Eigen::Vector2d(1.0, 0.0)}, 0.1, -0.5), ompl_kef::util::Exception);
 }
 
 TEST(FieldHeuristicGuide, TheSamplerDrawsItsShareFromTheTubeAndKeepsTheCostShell)

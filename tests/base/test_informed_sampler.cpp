@@ -6,10 +6,10 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/base/KineticEnergyInformedSampler.h>
 #include <ompl_kef/base/KineticEnergyObjective.h>
 #include <ompl_kef/robots/PlanarArm.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <boost/math/constants/constants.hpp>
 
@@ -149,5 +149,5 @@ TEST(KineticEnergyInformedSampler, NeedsTheKineticEnergyObjective)
 {
     Problem p = makeProblem(ompl_kef::robots::PlanarArm::paper2Link(), {-0.5, -0.8}, {2.5, 2.0});
     p.pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(p.si));
-    EXPECT_THROW(KineticEnergyInformedSampler(p.pdef, 10), ompl_kef::Exception);
+    EXPECT_THROW(KineticEnergyInformedSampler(p.pdef, 10), ompl_kef::util::Exception);
 }

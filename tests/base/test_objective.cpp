@@ -6,13 +6,13 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/base/JointPathLengthObjective.h>
 #include <ompl_kef/base/KineticEnergyObjective.h>
 #include <ompl_kef/base/MetricBounds.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/PlanarArm.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <Eigen/Eigenvalues>
 #include <iostream>
@@ -51,14 +51,14 @@ TEST(MetricBounds, Planar2SmallestEigenvalueMatchesTheClosedForm)
     EXPECT_DOUBLE_EQ(b.lambdaMax, 1.02 * b.lambdaMaxFound);
     MetricBoundsOptions bad;
     bad.margin = 1.5;
-    EXPECT_THROW(computeMetricBounds(*ompl_kef::robots::PlanarArm::paper2Link(), bad), ompl_kef::Exception);
+    EXPECT_THROW(computeMetricBounds(*ompl_kef::robots::PlanarArm::paper2Link(), bad), ompl_kef::util::Exception);
 }
 
 TEST(MetricBounds, FrankaBoundsContainTheSampledEigenvalues)
 {
     // 7 joints take the coarser, cheaper refinement: its bounds must still contain every sampled eigenvalue, and
     // the search must find values at least as extreme as 20,000 random samples (not a vacuous margin).
-    const auto franka = ompl_kef::robots::loadRobot("franka");
+    const auto franka = ompl_kef::catalogue::loadRobot("franka");
     const MetricBounds b = computeMetricBounds(*franka);
     auto data = franka->createData();
     std::mt19937 rng(11);
@@ -110,7 +110,7 @@ TEST(KineticEnergyObjective, MotionCostIsTheMetricLengthAndTheHeuristicIsBelowIt
     obj.setHeuristicMode(HeuristicMode::NONE);
     EXPECT_EQ(obj.motionCostHeuristic(a.get(), b.get()).value(), 0.0);
     EXPECT_FALSE(obj.hasCostToGoHeuristic());
-    EXPECT_THROW(obj.setHeuristicMode(HeuristicMode::FIELD), ompl_kef::Exception);
+    EXPECT_THROW(obj.setHeuristicMode(HeuristicMode::FIELD), ompl_kef::util::Exception);
 }
 
 TEST(KineticEnergyObjective, CostToGoIsTheHeuristicToTheGoal)
@@ -202,11 +202,11 @@ TEST(KineticEnergyObjective, FieldHeuristicOnAConstantMetricIsTheExactCostToGo)
     EXPECT_NEAR(half.estimate(Eigen::Vector2d(0.0, 0.0), goalQ),
                 0.5 * robot->exactDistance(Eigen::Vector2d(0, 0), goalQ), 1e-12);
     EXPECT_EQ(half.estimate(Eigen::Vector2d(std::nan(""), 0.0), goalQ), 0.0);
-    EXPECT_THROW(FieldHeuristic(field, 1.5), ompl_kef::Exception);
-    EXPECT_THROW(FieldHeuristic(field, 0.0), ompl_kef::Exception);
-    EXPECT_THROW(FieldHeuristic{ompl_kef::field::KineticEnergyFieldConstPtr()}, ompl_kef::Exception);
+    EXPECT_THROW(FieldHeuristic(field, 1.5), ompl_kef::util::Exception);
+    EXPECT_THROW(FieldHeuristic(field, 0.0), ompl_kef::util::Exception);
+    EXPECT_THROW(FieldHeuristic{ompl_kef::field::KineticEnergyFieldConstPtr()}, ompl_kef::util::Exception);
     EXPECT_EQ(parseHeuristicMode("field"), HeuristicMode::FIELD);
-    EXPECT_THROW(parseHeuristicMode("fast"), ompl_kef::Exception);
+    EXPECT_THROW(parseHeuristicMode("fast"), ompl_kef::util::Exception);
 }
 
 TEST(KineticEnergyObjective, RejectsOtherStateSpacesAndWrongFieldDimensions)
@@ -214,7 +214,7 @@ TEST(KineticEnergyObjective, RejectsOtherStateSpacesAndWrongFieldDimensions)
     auto plain = std::make_shared<ob::RealVectorStateSpace>(2);
     plain->setBounds(-1, 1);
     auto si = std::make_shared<ob::SpaceInformation>(plain);
-    EXPECT_THROW(KineticEnergyObjective{si}, ompl_kef::Exception);
+    EXPECT_THROW(KineticEnergyObjective{si}, ompl_kef::util::Exception);
     auto robot = kef_test::constantRobot();
     auto field = std::make_shared<kef_test::ExactDistanceField>(robot, Eigen::Vector2d(0, 0));
     auto arm3 = std::make_shared<ompl_kef::robots::PlanarArm>(
@@ -222,5 +222,5 @@ TEST(KineticEnergyObjective, RejectsOtherStateSpacesAndWrongFieldDimensions)
         Eigen::VectorXd::Constant(3, -3.0), Eigen::VectorXd::Constant(3, 3.0));
     auto si3 = std::make_shared<ob::SpaceInformation>(std::make_shared<RiemannianStateSpace>(arm3));
     KineticEnergyObjective obj3(si3);
-    EXPECT_THROW(obj3.setFieldHeuristic(std::make_shared<FieldHeuristic>(field)), ompl_kef::Exception);
+    EXPECT_THROW(obj3.setFieldHeuristic(std::make_shared<FieldHeuristic>(field)), ompl_kef::util::Exception);
 }

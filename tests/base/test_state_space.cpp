@@ -6,10 +6,10 @@
 #include <ompl/datastructures/NearestNeighborsGNAT.h>
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/util/RandomNumbers.h>
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/base/RiemannianStateSpace.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/PlanarArm.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
 #include <cmath>
@@ -248,7 +248,7 @@ TEST(RiemannianStateSpace, NonFiniteStatesAreAnsweredNotThrown)
     b[1] = 0.0;
     EXPECT_FALSE(space->satisfiesBounds(a.get()));
     EXPECT_TRUE(std::isinf(space->distance(a.get(), b.get())));
-    EXPECT_THROW(RiemannianStateSpace(nullptr), ompl_kef::Exception);
+    EXPECT_THROW(RiemannianStateSpace(nullptr), ompl_kef::util::Exception);
 }
 
 TEST(RiemannianStateSpace, DistancesFromManyThreadsAgree)

@@ -4,15 +4,15 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/collision/AllowedCollisionSampling.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/RobotGeometry.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/robots/KinematicTree.h>
 #include <ompl_kef/robots/PlanarArm.h>
-#include <ompl_kef/robots/RobotLibrary.h>
 #include <ompl_kef/robots/UrdfParser.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cmath>
 #include <fstream>
@@ -76,7 +76,7 @@ TEST(CollisionChecker, CSpaceObstaclesAndInvalidInput)
     EXPECT_THROW(CollisionChecker(arm, planarArmGeometry(*arm),
                                   parseScene("cspace_obstacles:\n  - {type: ball, center: [0, 0, 0], radius: 1}\n",
                                              "three.yaml", "")),
-                 ompl_kef::Exception);
+                 ompl_kef::util::Exception);
 }
 
 TEST(CollisionChecker, DataOfAnotherCheckerIsRefused)
@@ -96,15 +96,15 @@ TEST(CollisionChecker, DataOfAnotherCheckerIsRefused)
         planar2->isColliding(*foreign, Eigen::Vector2d(M_PI / 2, 0.0));
         FAIL() << "expected a refusal";
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("another CollisionChecker"), std::string::npos) << e.what();
     }
-    EXPECT_THROW(planar2->clearance(*foreign, Eigen::Vector2d(M_PI / 2, 0.0)), ompl_kef::Exception);
-    EXPECT_THROW(planar2->linksCollide(*foreign, Eigen::Vector2d(M_PI / 2, 0.0), 0, 1), ompl_kef::Exception);
+    EXPECT_THROW(planar2->clearance(*foreign, Eigen::Vector2d(M_PI / 2, 0.0)), ompl_kef::util::Exception);
+    EXPECT_THROW(planar2->linksCollide(*foreign, Eigen::Vector2d(M_PI / 2, 0.0), 0, 1), ompl_kef::util::Exception);
     // A second checker of the same robot and geometry has its own data too.
     const auto twin = planar2Checker("");
-    EXPECT_THROW(twin->isColliding(*own, Eigen::Vector2d(M_PI / 2, 0.0)), ompl_kef::Exception);
+    EXPECT_THROW(twin->isColliding(*own, Eigen::Vector2d(M_PI / 2, 0.0)), ompl_kef::util::Exception);
 }
 
 TEST(CollisionChecker, SelfCollisionOfNonAdjacentLinksOnly)
@@ -215,7 +215,7 @@ namespace
                                            Eigen::VectorXd::Constant(3, -M_PI), Eigen::VectorXd::Constant(3, M_PI));
     }
 
-    /** The message of the ompl_kef::Exception that parseSrdf() throws on \p text, or "" when it throws none. */
+    /** The message of the ompl_kef::util::Exception that parseSrdf() throws on \p text, or "" when it throws none. */
     std::string srdfError(const std::string &text, bool skipUnknown = false)
     {
         AllowedCollisionMatrix acm(*planar3());
@@ -223,7 +223,7 @@ namespace
         {
             acm.parseSrdf(text, "r.srdf", skipUnknown);
         }
-        catch (const ompl_kef::Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             return e.what();
         }
@@ -282,7 +282,7 @@ TEST(AllowedCollisionMatrix, SrdfRoundTripAndMoveItMeanings)
     EXPECT_THROW(untouched.parseSrdf("<robot><disable_collisions link1='link1' link2='link3'/>"
                                      "<disable_collisions link1='link1' link2='link9'/></robot>",
                                      "r.srdf"),
-                 ompl_kef::Exception);
+                 ompl_kef::util::Exception);
     EXPECT_TRUE(untouched.isChecked(0, 2));
     // Links the robot lacks are skipped only when asked.
     EXPECT_EQ(srdfError("<robot><disable_collisions link1='link1' link2='hand' reason='Never'/></robot>", true), "");
@@ -311,7 +311,7 @@ TEST(AllowedCollisionMatrix, BadSrdfIsNamedWithFileLineAndItem)
         acm.loadSrdf(missing);
         FAIL();
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
     }
@@ -355,12 +355,12 @@ TEST(CollisionChecker, PaddingGrowsTheLinksAgainstObstaclesAndBetweenLinks)
     }
     CollisionOptions bad;
     bad.padding = -0.01;
-    EXPECT_THROW(CollisionChecker(arm, planarArmGeometry(*arm), scene, nullptr, bad), ompl_kef::Exception);
+    EXPECT_THROW(CollisionChecker(arm, planarArmGeometry(*arm), scene, nullptr, bad), ompl_kef::util::Exception);
     bad.padding = std::nan("");
-    EXPECT_THROW(CollisionChecker(arm, planarArmGeometry(*arm), scene, nullptr, bad), ompl_kef::Exception);
+    EXPECT_THROW(CollisionChecker(arm, planarArmGeometry(*arm), scene, nullptr, bad), ompl_kef::util::Exception);
     bad.padding = 0.0;
     bad.selfPadding = INFINITY;
-    EXPECT_THROW(CollisionChecker(arm, planarArmGeometry(*arm), scene, nullptr, bad), ompl_kef::Exception);
+    EXPECT_THROW(CollisionChecker(arm, planarArmGeometry(*arm), scene, nullptr, bad), ompl_kef::util::Exception);
 }
 
 TEST(CollisionChecker, AllowedContactsSkipNamedPairsOnly)
@@ -395,7 +395,7 @@ TEST(CollisionChecker, AllowedContactsSkipNamedPairsOnly)
         {
             CollisionChecker(arm, planarArmGeometry(*arm), parseScene(text, "e.yaml", ""));
         }
-        catch (const ompl_kef::Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             return std::string(e.what());
         }
@@ -443,7 +443,7 @@ TEST(AllowedCollisionSampling, DisablesNeverAndAlwaysPairsAndKeepsTheRest)
     const CollisionChecker always(arm, planarArmGeometry(*arm, 0.8), Scene{});
     EXPECT_EQ(sampleAllowedCollisions(always, {500, 1, nullptr}).matrix.reason(0, 2),
               AllowedCollisionMatrix::Reason::ALWAYS);
-    EXPECT_THROW(sampleAllowedCollisions(never, {0, 1, nullptr}), ompl_kef::Exception);
+    EXPECT_THROW(sampleAllowedCollisions(never, {0, 1, nullptr}), ompl_kef::util::Exception);
 }
 
 TEST(CollisionChecker, ConvexAndNonConvexMeshesAgreeWithPrimitives)
@@ -520,7 +520,7 @@ TEST(CollisionValidity, GeometryLoaderRefusesWhatUrdfdomCannotRead)
         loadUrdfGeometry(file, *robot);
         FAIL() << "a collision element urdfdom could not read was dropped";
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find(file + ": URDF rejected by urdfdom: length [abc] is not a valid float"),
                   std::string::npos)
@@ -530,8 +530,8 @@ TEST(CollisionValidity, GeometryLoaderRefusesWhatUrdfdomCannotRead)
 
 TEST(CollisionValidity, GeometryFromADescriptionIsTheGeometryOfItsFile)
 {
-    const std::string file = ompl_kef::robots::robotDescriptionFile("franka");
-    const auto robot = ompl_kef::robots::loadRobot("franka");
+    const std::string file = ompl_kef::catalogue::robotDescriptionFile("franka");
+    const auto robot = ompl_kef::catalogue::loadRobot("franka");
     const ompl_kef::robots::RobotDescription description = ompl_kef::robots::parseUrdfFile(file);
     const RobotGeometry fromFile = loadUrdfGeometry(file, *robot);
     const RobotGeometry fromDescription = loadUrdfGeometry(description, *robot);
@@ -550,7 +550,7 @@ TEST(CollisionValidity, GeometryFromADescriptionIsTheGeometryOfItsFile)
                   a.mesh ? a.mesh->vertices : std::vector<Eigen::Vector3d>{});
     }
     // Without the hand: the links removed from the description bring no shapes.
-    const auto noHand = ompl_kef::robots::loadRobot("franka_nohand");
+    const auto noHand = ompl_kef::catalogue::loadRobot("franka_nohand");
     const RobotGeometry cut = loadUrdfGeometry(ompl_kef::robots::removeSubtree(description, "panda_hand"), *noHand);
     EXPECT_EQ(cut.shapes.size(), loadUrdfGeometry(file, *noHand).shapes.size());
     EXPECT_LT(cut.shapes.size(), fromFile.shapes.size());
@@ -572,7 +572,7 @@ TEST(CollisionValidity, GeometryFromADescriptionRefusesNonPositiveSizes)
         loadUrdfGeometry(description, *robot);
         FAIL() << "a negative sphere radius was accepted";
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("made.urdf: link 'link1' <collision> 1: sphere radius = -0.5"),
                   std::string::npos)

@@ -2,15 +2,15 @@
 
 // The shipped Franka collision geometry (meshes/franka_panda, made by tools/franka_collision from Franka's
 // published collision meshes) against those published meshes: every point of every published triangle lies on the
-// shipped surface (link0's mounting face within 0.1 mm), and in configuration space the shipped checker misses no collision that an independent
-// triangle-triangle test finds on the published meshes, with the shipped allowed-collision matrix. Needs
+// shipped surface (link0's mounting face within 0.1 mm), and in configuration space the shipped checker misses no
+// collision that an independent triangle-triangle test finds on the published meshes, with the shipped
+// allowed-collision matrix. Needs
 // ../shared/reference/franka; skips cleanly without it.
 
 #include <gtest/gtest.h>
-
-#include <ompl_kef/collision/CollisionLibrary.h>
+#include <ompl_kef/catalogue/CollisionLibrary.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/collision/TriangleMesh.h>
-#include <ompl_kef/robots/RobotLibrary.h>
 #include <ompl_kef/robots/RobotModel.h>
 #include <ompl_kef/util/Random.h>
 
@@ -147,7 +147,8 @@ TEST(FrankaMeshes, EveryPointOfEveryPublishedTriangleLiesOnTheShippedSurface)
     }
     for (const std::string link : LINKS)
     {
-        const auto shipped = loadTriangleMesh(std::string(OMPL_KEF_SOURCE_DIR) + "/meshes/franka_panda/" + link + ".stl");
+        const auto shipped =
+            loadTriangleMesh(std::string(OMPL_KEF_SOURCE_DIR) + "/meshes/franka_panda/" + link + ".stl");
         const auto published = loadTriangleMesh(referenceDir() + "meshes/collision/" + link + ".stl");
         // 28 samples a triangle, its corners and edges included.
         const double worst = ompl_kef::collision::largestSurfaceDeviation(*published, *shipped, 6);
@@ -164,17 +165,17 @@ TEST(FrankaMeshes, TrianglesIntersectTestSeparatesAndMeets)
 {
     const Triangle t{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)};
     // Piercing, touching at a corner, coplanar overlapping, parallel apart, crossing edge to edge.
-    EXPECT_TRUE(trianglesIntersect(t, {Eigen::Vector3d(0.2, 0.2, -1), Eigen::Vector3d(0.2, 0.2, 1),
-                                       Eigen::Vector3d(0.3, 0.25, 1)}));
+    EXPECT_TRUE(trianglesIntersect(
+        t, {Eigen::Vector3d(0.2, 0.2, -1), Eigen::Vector3d(0.2, 0.2, 1), Eigen::Vector3d(0.3, 0.25, 1)}));
     EXPECT_TRUE(trianglesIntersect(t, {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(2, 0, 1), Eigen::Vector3d(2, 1, 0)}));
-    EXPECT_TRUE(trianglesIntersect(t, {Eigen::Vector3d(0.5, 0.5, 0), Eigen::Vector3d(-1, 0.2, 0),
-                                       Eigen::Vector3d(0.2, -1, 0)}));
-    EXPECT_FALSE(trianglesIntersect(t, {Eigen::Vector3d(0, 0, 0.01), Eigen::Vector3d(1, 0, 0.01),
-                                        Eigen::Vector3d(0, 1, 0.01)}));
-    EXPECT_FALSE(trianglesIntersect(t, {Eigen::Vector3d(0.6, 0.6, -1), Eigen::Vector3d(0.6, 0.6, 1),
-                                        Eigen::Vector3d(2, 2, 0)}));
-    EXPECT_TRUE(trianglesIntersect(t, {Eigen::Vector3d(0.4, 0.4, -1), Eigen::Vector3d(0.4, 0.4, 1),
-                                       Eigen::Vector3d(2, 2, 0)}));
+    EXPECT_TRUE(trianglesIntersect(
+        t, {Eigen::Vector3d(0.5, 0.5, 0), Eigen::Vector3d(-1, 0.2, 0), Eigen::Vector3d(0.2, -1, 0)}));
+    EXPECT_FALSE(
+        trianglesIntersect(t, {Eigen::Vector3d(0, 0, 0.01), Eigen::Vector3d(1, 0, 0.01), Eigen::Vector3d(0, 1, 0.01)}));
+    EXPECT_FALSE(
+        trianglesIntersect(t, {Eigen::Vector3d(0.6, 0.6, -1), Eigen::Vector3d(0.6, 0.6, 1), Eigen::Vector3d(2, 2, 0)}));
+    EXPECT_TRUE(
+        trianglesIntersect(t, {Eigen::Vector3d(0.4, 0.4, -1), Eigen::Vector3d(0.4, 0.4, 1), Eigen::Vector3d(2, 2, 0)}));
 }
 
 TEST(FrankaCollision, MissesNoCollisionOfThePublishedMeshes)
@@ -191,8 +192,8 @@ TEST(FrankaCollision, MissesNoCollisionOfThePublishedMeshes)
 #else
     constexpr int SAMPLES = 20000;
 #endif
-    const auto robot = ompl_kef::robots::loadRobot("franka");
-    const auto shipped = ompl_kef::collision::makeCollisionChecker("franka", robot, ompl_kef::collision::Scene{});
+    const auto robot = ompl_kef::catalogue::loadRobot("franka");
+    const auto shipped = ompl_kef::catalogue::makeCollisionChecker("franka", robot, ompl_kef::collision::Scene{});
     const auto &acm = shipped->allowedCollisions();
     const auto &names = robot->linkNames();
     std::vector<int> meshLink;
@@ -248,19 +249,20 @@ TEST(FrankaCollision, PublishedMeshUrdfWithTheShippedSrdfGivesTheShippedFraction
         GTEST_SKIP() << "no reference data at " << referenceDir();
     }
     const std::string urdf = referenceDir() + "panda.urdf";
-    ompl_kef::robots::RobotLoadOptions arm;
+    ompl_kef::catalogue::RobotLoadOptions arm;
     for (int j = 1; j <= 7; ++j)
     {
         arm.joints.push_back("panda_joint" + std::to_string(j));
     }
-    const auto user = ompl_kef::robots::loadRobot(urdf, arm);
-    const auto shippedRobot = ompl_kef::robots::loadRobot("franka");
+    const auto user = ompl_kef::catalogue::loadRobot(urdf, arm);
+    const auto shippedRobot = ompl_kef::catalogue::loadRobot("franka");
     ASSERT_EQ(user->dimension(), shippedRobot->dimension());
-    const auto adjacentOnly = ompl_kef::collision::makeCollisionChecker(urdf, user, ompl_kef::collision::Scene{});
-    ompl_kef::collision::CollisionSetup setup;
-    setup.srdf = ompl_kef::collision::shippedSrdfFile("franka");
-    const auto withSrdf = ompl_kef::collision::makeCollisionChecker(urdf, user, ompl_kef::collision::Scene{}, setup);
-    const auto shipped = ompl_kef::collision::makeCollisionChecker("franka", shippedRobot, ompl_kef::collision::Scene{});
+    const auto adjacentOnly = ompl_kef::catalogue::makeCollisionChecker(urdf, user, ompl_kef::collision::Scene{});
+    ompl_kef::catalogue::CollisionSetup setup;
+    setup.srdf = ompl_kef::catalogue::shippedSrdfFile("franka");
+    const auto withSrdf = ompl_kef::catalogue::makeCollisionChecker(urdf, user, ompl_kef::collision::Scene{}, setup);
+    const auto shipped =
+        ompl_kef::catalogue::makeCollisionChecker("franka", shippedRobot, ompl_kef::collision::Scene{});
     auto a = adjacentOnly->createData(), b = withSrdf->createData(), c = shipped->createData();
     std::mt19937_64 rng(5);
     int always = 0, disagree = 0, colliding = 0;
@@ -285,7 +287,7 @@ TEST(FrankaCollision, ReadyPoseStandsOnATable)
     // higher cuts into link0 and is reported.
     Eigen::VectorXd ready(7);
     ready << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
-    const auto robot = ompl_kef::robots::loadRobot("franka");
+    const auto robot = ompl_kef::catalogue::loadRobot("franka");
     for (const double top : {0.0, 0.005})
     {
         ompl_kef::collision::Scene scene;
@@ -294,7 +296,7 @@ TEST(FrankaCollision, ReadyPoseStandsOnATable)
         table.pose.translation() = Eigen::Vector3d(0.3, 0.0, top - 0.02);
         table.name = "table";
         scene.obstacles.push_back(table);
-        const auto checker = ompl_kef::collision::makeCollisionChecker("franka", robot, scene);
+        const auto checker = ompl_kef::catalogue::makeCollisionChecker("franka", robot, scene);
         auto data = checker->createData();
         ompl_kef::collision::CollisionReport report;
         const bool hit = checker->isColliding(*data, ready, &report);
@@ -316,7 +318,7 @@ TEST(FrankaCollision, PaddingAgreesWithObstaclesGrownByIt)
     constexpr int SAMPLES = 10000;
 #endif
     constexpr double PADDING = 0.02;
-    const auto robot = ompl_kef::robots::loadRobot("franka");
+    const auto robot = ompl_kef::catalogue::loadRobot("franka");
     std::mt19937_64 rng(21);
     auto u = [&rng](double lo, double hi) { return ompl_kef::util::uniform(rng, lo, hi); };
     ompl_kef::collision::Scene padded, grown;
@@ -330,10 +332,10 @@ TEST(FrankaCollision, PaddingAgreesWithObstaclesGrownByIt)
         sphere.radius += PADDING;
         grown.obstacles.push_back(sphere);
     }
-    ompl_kef::collision::CollisionSetup setup;
+    ompl_kef::catalogue::CollisionSetup setup;
     setup.margins.padding = PADDING;
-    const auto withPadding = ompl_kef::collision::makeCollisionChecker("franka", robot, padded, setup);
-    const auto withGrown = ompl_kef::collision::makeCollisionChecker("franka", robot, grown);
+    const auto withPadding = ompl_kef::catalogue::makeCollisionChecker("franka", robot, padded, setup);
+    const auto withGrown = ompl_kef::catalogue::makeCollisionChecker("franka", robot, grown);
     auto a = withPadding->createData(), b = withGrown->createData();
     int hits = 0, missed = 0, extra = 0;
     for (int s = 0; s < SAMPLES; ++s)

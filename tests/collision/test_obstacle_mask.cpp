@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl_kef/base/ObstacleMask.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/SceneFile.h>
-#include <ompl_kef/field/ObstacleMask.h>
 #include <ompl_kef/robots/PlanarArm.h>
 
 #include <atomic>
@@ -49,8 +49,8 @@ TEST(ObstacleMask, MatchesTheValidityCheckerAtEveryNode)
     Planar2Problem p;
     const field::Grid grid(Eigen::Vector2d(-M_PI, -M_PI), Eigen::Vector2d(M_PI, M_PI), {61, 61});
     std::size_t reported = 0;
-    const auto mask = field::ObstacleMask::compute(grid, p.space, *p.validity, 2,
-                                                   [&](std::size_t done, std::size_t) { reported = done; });
+    const auto mask = base::ObstacleMask::compute(grid, p.space, *p.validity, 2,
+                                                  [&](std::size_t done, std::size_t) { reported = done; });
     EXPECT_EQ(reported, grid.size());
     ASSERT_EQ(mask.size(), grid.size());
     std::size_t blocked = 0;
@@ -90,8 +90,8 @@ TEST(ObstacleMask, CacheReturnsTheSameMaskAndSurvivesCorruption)
         }
         return n;
     };
-    const auto direct = field::ObstacleMask::compute(grid, p.space, *p.validity, 2);
-    const auto first = field::ObstacleMask::computeCached(grid, p.space, *p.validity, "planar2 mask.yaml", dir);
+    const auto direct = base::ObstacleMask::compute(grid, p.space, *p.validity, 2);
+    const auto first = base::ObstacleMask::computeCached(grid, p.space, *p.validity, "planar2 mask.yaml", dir);
     EXPECT_EQ(first, direct);
     EXPECT_EQ(cacheFiles(), 1);  // the first call wrote its file
     // The same key and grid reuse the file: a checker that fails the test if it is ever called.
@@ -104,7 +104,7 @@ TEST(ObstacleMask, CacheReturnsTheSameMaskAndSurvivesCorruption)
             return true;
         }
     } refuse(p.si);
-    EXPECT_EQ(field::ObstacleMask::computeCached(grid, p.space, refuse, "planar2 mask.yaml", dir), direct);
+    EXPECT_EQ(base::ObstacleMask::computeCached(grid, p.space, refuse, "planar2 mask.yaml", dir), direct);
     // A truncated cache file is detected (size, checksum) and the mask recomputed.
     for (const auto &entry : std::filesystem::directory_iterator(dir))
     {
@@ -113,7 +113,7 @@ TEST(ObstacleMask, CacheReturnsTheSameMaskAndSurvivesCorruption)
             std::filesystem::resize_file(entry.path(), 40);
         }
     }
-    EXPECT_EQ(field::ObstacleMask::computeCached(grid, p.space, *p.validity, "planar2 mask.yaml", dir), direct);
+    EXPECT_EQ(base::ObstacleMask::computeCached(grid, p.space, *p.validity, "planar2 mask.yaml", dir), direct);
 }
 
 TEST(ObstacleMask, AnExceptionOfAPredicateOrOfTheProgressStopsTheWorkersAndPropagates)
@@ -132,7 +132,7 @@ TEST(ObstacleMask, AnExceptionOfAPredicateOrOfTheProgressStopsTheWorkersAndPropa
     };
     try
     {
-        field::ObstacleMask::compute(grid, throwing, 2);
+        base::ObstacleMask::compute(grid, throwing, 2);
         FAIL() << "expected the predicate's exception";
     }
     catch (const std::runtime_error &e)
@@ -150,7 +150,7 @@ TEST(ObstacleMask, AnExceptionOfAPredicateOrOfTheProgressStopsTheWorkersAndPropa
     struct Cancelled
     {
     };
-    EXPECT_THROW(field::ObstacleMask::compute(grid, slow, 2, [](std::size_t, std::size_t) { throw Cancelled(); }),
+    EXPECT_THROW(base::ObstacleMask::compute(grid, slow, 2, [](std::size_t, std::size_t) { throw Cancelled(); }),
                  Cancelled);
     EXPECT_LT(calls.load(), grid.size());
 }

@@ -1,10 +1,9 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/robots/PlanarArm.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <fstream>
 
@@ -24,7 +23,7 @@ namespace
             parse(text);
             FAIL() << "no error for:\n" << text;
         }
-        catch (const ompl_kef::Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             const std::string what = e.what();
             EXPECT_EQ(what.find('\n'), std::string::npos) << what;
@@ -87,9 +86,10 @@ TEST(SceneFile, ErrorsNameFileIndexAndKey)
                 {"obstacles[0].file", "cannot read mesh", "no_such_mesh.stl"});
     expectError("obstacles:\n  - {type: box, size: [1, .nan, 1]}\n", {"obstacles[0].size[1]", "finite"});
     expectError("obstacles:\n  - {type: box, size: [1, x, 1]}\n", {"obstacles[0].size[1]", "'x'"});
-    expectError("cspace_obstacles:\n  - {type: ball, center: [0, 0], radius: 1}\n  - {type: ball, center: [0, 0, 0], "
-                "radius: 1}\n",
-                {"cspace_obstacles[1]", "expected 2"});
+    expectError(
+        "cspace_obstacles:\n  - {type: ball, center: [0, 0], radius: 1}\n  - {type: ball, center: [0, 0, 0], "
+        "radius: 1}\n",
+        {"cspace_obstacles[1]", "expected 2"});
     expectError("cspace_obstacles:\n  - {type: box, lower: [0, 0], upper: [1, -1]}\n",
                 {"cspace_obstacles[0]", "lower < upper"});
     expectError("walls: []\n", {"walls", "unknown key"});
@@ -126,7 +126,7 @@ TEST(SceneFile, WhatYamlCppDropsSilentlyIsRefused)
         loadScene(testing::TempDir());
         FAIL() << "a directory was read as a scene";
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("is a directory; expected a readable YAML scene file"), std::string::npos)
             << e.what();
@@ -135,7 +135,7 @@ TEST(SceneFile, WhatYamlCppDropsSilentlyIsRefused)
 
 TEST(SceneFile, MissingFileAndRobotDimension)
 {
-    EXPECT_THROW(loadScene("/nonexistent/scene.yaml"), ompl_kef::Exception);
+    EXPECT_THROW(loadScene("/nonexistent/scene.yaml"), ompl_kef::util::Exception);
     const Scene s = parse("cspace_obstacles:\n  - {type: ball, center: [0, 0, 0], radius: 1}\n");
     const auto robot = ompl_kef::robots::PlanarArm::paper2Link();
     try
@@ -143,7 +143,7 @@ TEST(SceneFile, MissingFileAndRobotDimension)
         checkSceneForRobot(s, *robot);
         FAIL();
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("expected 2 for robot 'planar2'"), std::string::npos) << e.what();
     }

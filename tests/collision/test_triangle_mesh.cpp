@@ -1,9 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/TriangleMesh.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <fstream>
 
@@ -73,13 +72,14 @@ TEST(TriangleMesh, LoadsColladaWithUnitAndNodeTransform)
 
 TEST(TriangleMesh, BadFiles)
 {
-    auto expectError = [](const std::string &path, const std::string &needle) {
+    auto expectError = [](const std::string &path, const std::string &needle)
+    {
         try
         {
             loadTriangleMesh(path);
             FAIL() << path;
         }
-        catch (const ompl_kef::Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
             EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
@@ -89,7 +89,7 @@ TEST(TriangleMesh, BadFiles)
     expectError(writeFile("garbage.stl", "this is not a mesh at all"), "");
     expectError(writeFile("unknown.xyz123", "1 2 3\n"), "");
     EXPECT_THROW(loadTriangleMesh(writeFile("tet2.obj", TETRAHEDRON_OBJ), Eigen::Vector3d(1, 0, 1)),
-                 ompl_kef::Exception);
+                 ompl_kef::util::Exception);
 }
 
 TEST(TriangleMesh, NonFiniteVertexIsRefusedBeforeWelding)
@@ -103,7 +103,7 @@ TEST(TriangleMesh, NonFiniteVertexIsRefusedBeforeWelding)
         loadTriangleMesh(path);
         FAIL() << "no exception for " << path;
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("non-finite vertex"), std::string::npos) << e.what();
@@ -126,7 +126,7 @@ TEST(TriangleMesh, SurfaceDeviationMeasuresHowFarOneSurfaceStraysFromAnother)
     corner.vertices[2] = Eigen::Vector3d(0, 0.5, 0);
     EXPECT_NEAR(largestSurfaceDeviation(flat, flat, 8), 0.0, 1e-15);
     EXPECT_NEAR(largestSurfaceDeviation(flat, lifted, 8), 0.01, 1e-12);
-    EXPECT_NEAR(largestSurfaceDeviation(corner, flat, 8), 0.0, 1e-15);   // inside it
+    EXPECT_NEAR(largestSurfaceDeviation(corner, flat, 8), 0.0, 1e-15);  // inside it
     EXPECT_NEAR(largestSurfaceDeviation(flat, corner, 8), 0.5, 1e-12);  // (1, 0) is 0.5 from (0.5, 0)
     EXPECT_NEAR(pointTriangleDistance(Eigen::Vector3d(2, 0, 0), flat.vertices[0], flat.vertices[1], flat.vertices[2]),
                 1.0, 1e-15);

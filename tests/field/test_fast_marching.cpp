@@ -1,10 +1,10 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/Stencil.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -238,7 +238,7 @@ TEST(FastMarching, FactorisationNearTheSeedRemovesTheSourceError)
 
 TEST(FastMarching, Planar2ReferenceValues)
 {
-    const auto robot = robots::loadRobot("planar2");
+    const auto robot = catalogue::loadRobot("planar2");
     const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {201, 201});
     field::FastMarching fm(*robot, grid);  // second order, full factorisation
     fm.addSeed(Eigen::Vector2d(-0.5, -0.8));
@@ -250,7 +250,7 @@ TEST(FastMarching, Planar2ReferenceValues)
 
 TEST(FastMarching, GradientMatchesFiniteDifferencesAndEikonal)
 {
-    const auto robot = robots::loadRobot("planar2");
+    const auto robot = catalogue::loadRobot("planar2");
     const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {201, 201});
     field::FastMarching fm(*robot, grid);
     fm.addSeed(Eigen::Vector2d(-0.5, -0.8));
@@ -406,21 +406,21 @@ TEST(FastMarching, SeveralSeedsWithInitialValues)
 
 TEST(FastMarching, RefusesBadInput)
 {
-    const auto robot = robots::loadRobot("planar2");
+    const auto robot = catalogue::loadRobot("planar2");
     const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {21, 21});
     field::FastMarching fm(*robot, grid);
-    EXPECT_THROW(fm.addSeed(Eigen::Vector2d(4.0, 0.0)), Exception);
-    EXPECT_THROW(fm.addSeed(Eigen::Vector2d(std::nan(""), 0.0)), Exception);
-    EXPECT_THROW(fm.addSeed(Eigen::Vector3d(0.0, 0.0, 0.0)), Exception);
-    EXPECT_THROW(fm.solve(), Exception);  // no seed
-    EXPECT_THROW(fm.setObstacleMask(std::vector<std::uint8_t>(7, 0)), Exception);
+    EXPECT_THROW(fm.addSeed(Eigen::Vector2d(4.0, 0.0)), ompl_kef::util::Exception);
+    EXPECT_THROW(fm.addSeed(Eigen::Vector2d(std::nan(""), 0.0)), ompl_kef::util::Exception);
+    EXPECT_THROW(fm.addSeed(Eigen::Vector3d(0.0, 0.0, 0.0)), ompl_kef::util::Exception);
+    EXPECT_THROW(fm.solve(), ompl_kef::util::Exception);  // no seed
+    EXPECT_THROW(fm.setObstacleMask(std::vector<std::uint8_t>(7, 0)), ompl_kef::util::Exception);
     fm.setObstacleMask(std::vector<std::uint8_t>(grid.size(), 1));
     fm.addSeed(Eigen::Vector2d(0.0, 0.0));
-    EXPECT_THROW(fm.solve(), Exception);  // seed inside an obstacle
+    EXPECT_THROW(fm.solve(), ompl_kef::util::Exception);  // seed inside an obstacle
 
     field::FastMarchingOptions bad;
     bad.order = 3;
-    EXPECT_THROW(field::FastMarching(*robot, grid, bad), Exception);
+    EXPECT_THROW(field::FastMarching(*robot, grid, bad), ompl_kef::util::Exception);
 
     // A grid that cannot fit in memory is refused before anything is allocated.
     const field::Grid huge(robot->lowerBounds(), robot->upperBounds(), {60000, 60000});
@@ -429,16 +429,16 @@ TEST(FastMarching, RefusesBadInput)
         field::FastMarching tooBig(*robot, huge);
         FAIL() << "expected a memory refusal";
     }
-    catch (const Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("MiB"), std::string::npos) << e.what();
     }
     field::FastMarchingOptions small;
     small.memoryLimit = 1000;
-    EXPECT_THROW(field::FastMarching(*robot, grid, small), Exception);
+    EXPECT_THROW(field::FastMarching(*robot, grid, small), ompl_kef::util::Exception);
 
-    EXPECT_THROW(field::Grid(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), {1, 5}), Exception);
-    EXPECT_THROW(field::Grid(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1), {5, 5}), Exception);
-    EXPECT_THROW(field::Grid(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), {5}), Exception);
-    EXPECT_THROW(field::parseFactorisation("partial"), Exception);
+    EXPECT_THROW(field::Grid(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), {1, 5}), ompl_kef::util::Exception);
+    EXPECT_THROW(field::Grid(Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1), {5, 5}), ompl_kef::util::Exception);
+    EXPECT_THROW(field::Grid(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), {5}), ompl_kef::util::Exception);
+    EXPECT_THROW(field::parseFactorisation("partial"), ompl_kef::util::Exception);
 }

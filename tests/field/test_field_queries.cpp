@@ -3,8 +3,8 @@
 // The KineticEnergyField contract of the solved grid field: queries are allocation-free and thread-safe.
 
 #include <gtest/gtest.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/field/FastMarching.h>
-#include <ompl_kef/robots/RobotLibrary.h>
 
 #include <atomic>
 #include <cstdlib>
@@ -32,7 +32,7 @@ namespace
 {
     ompl_kef::field::GridFieldPtr planar2Field()
     {
-        const auto robot = ompl_kef::robots::loadRobot("planar2");
+        const auto robot = ompl_kef::catalogue::loadRobot("planar2");
         const ompl_kef::field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {101, 101});
         ompl_kef::field::FastMarching fm(*robot, grid);
         fm.addSeed(Eigen::Vector2d(-0.5, -0.8));

@@ -1,12 +1,12 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/base/ObstacleMask.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/Geodesic.h>
-#include <ompl_kef/field/ObstacleMask.h>
 #include <ompl_kef/robots/MetricLength.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cmath>
 
@@ -81,7 +81,7 @@ TEST(Geodesic, HalfPlaneGeodesicIsACircularArc)
 
 TEST(Geodesic, Planar2LengthMatchesTheField)
 {
-    const auto robot = robots::loadRobot("planar2");
+    const auto robot = catalogue::loadRobot("planar2");
     const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {201, 201});
     field::FastMarching fm(*robot, grid);
     fm.addSeed(Eigen::Vector2d(-0.5, -0.8));
@@ -107,7 +107,7 @@ TEST(Geodesic, GoesAroundAWall)
     auto inWall = [](const Eigen::Ref<const Eigen::VectorXd> &q)
     { return std::abs(q[0] - 0.5) <= 0.02 + 1e-12 && q[1] <= 0.6 + 1e-12; };
     field::FastMarching fm(metric, grid);
-    fm.setObstacleMask(field::ObstacleMask::compute(
+    fm.setObstacleMask(base::ObstacleMask::compute(
         grid, [&inWall](const Eigen::VectorXd &q) { return !inWall(q); }, 1));
     fm.addSeed(Eigen::Vector2d(0.25, 0.3));
     const auto f = fm.solve();
@@ -119,9 +119,9 @@ TEST(Geodesic, GoesAroundAWall)
     }
     auto data = metric.createData();
     EXPECT_NEAR(robots::pathMetricLength(metric, *data, r.path) / r.goalValue, 1.0, 1e-2);
-    EXPECT_THROW(backtrack(*f, metric, Eigen::Vector2d(0.5, 0.3)), Exception);  // inside the wall
-    EXPECT_THROW(backtrack(*f, metric, Eigen::Vector2d(1.5, 0.3)), Exception);  // outside the box
-    EXPECT_THROW(backtrack(*f, metric, Eigen::Vector3d(0.5, 0.3, 0.0)), Exception);
+    EXPECT_THROW(backtrack(*f, metric, Eigen::Vector2d(0.5, 0.3)), ompl_kef::util::Exception);  // inside the wall
+    EXPECT_THROW(backtrack(*f, metric, Eigen::Vector2d(1.5, 0.3)), ompl_kef::util::Exception);  // outside the box
+    EXPECT_THROW(backtrack(*f, metric, Eigen::Vector3d(0.5, 0.3, 0.0)), ompl_kef::util::Exception);
 }
 
 TEST(Geodesic, CrossesTheSeamOfAContinuousJoint)
@@ -152,7 +152,7 @@ TEST(Geodesic, FreeFunctionsGiveTheClassesResults)
 {
     // fastMarch() and backtrackGeodesic() run the same solver and integration as FastMarching and Geodesic:
     // the same bits, with a mask too.
-    const auto robot = robots::loadRobot("planar2");
+    const auto robot = catalogue::loadRobot("planar2");
     const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {81, 81});
     std::vector<std::uint8_t> mask(grid.size(), 0);
     int multi[field::Grid::MAX_DIMENSION];
@@ -189,6 +189,8 @@ TEST(Geodesic, FreeFunctionsGiveTheClassesResults)
         EXPECT_EQ(p.rejectedSteps, old.rejectedSteps);
         EXPECT_FALSE(p.reversed);
     }
-    EXPECT_THROW(field::backtrackGeodesic(*byClass, *robot, {Eigen::VectorXd::Zero(3)}, goal, options), Exception);
-    EXPECT_THROW(field::fastMarch(*robot, grid, {seed}, {}, std::vector<std::uint8_t>(3, 0)), Exception);
+    EXPECT_THROW(field::backtrackGeodesic(*byClass, *robot, {Eigen::VectorXd::Zero(3)}, goal, options),
+                 ompl_kef::util::Exception);
+    EXPECT_THROW(field::fastMarch(*robot, grid, {seed}, {}, std::vector<std::uint8_t>(3, 0)),
+                 ompl_kef::util::Exception);
 }

@@ -1,12 +1,13 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-// libFuzzer target: the neural model file reader (field::loadNeuralModel), then U and its gradient at the middle
+// libFuzzer target: the neural model file reader (catalogue::loadNeuralModel), then U and its gradient at the middle
 // of the model's box. Inputs are taken as they are (a mutated file fails its checksum and is refused early) and
 // also with a correct checksum line appended after the input's own text up to its last "checksum" line, so that
-// the fuzzer reaches the parser behind the checksum. Bad input must end in ompl_kef::Exception.
+// the fuzzer reaches the parser behind the checksum. Bad input must end in ompl_kef::util::Exception.
 
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/field/neural/NeuralModelFile.h>
+#include <ompl_kef/catalogue/NeuralModels.h>
+#include <ompl_kef/neural/NeuralModelFile.h>
+#include <ompl_kef/util/Exception.h>
 #include <unistd.h>
 
 #include <cinttypes>
@@ -26,7 +27,7 @@ namespace
         }
         try
         {
-            const auto model = ompl_kef::field::loadNeuralModel(file);
+            const auto model = ompl_kef::catalogue::loadNeuralModel(file);
             const auto &field = *model.field;
             const Eigen::VectorXd a = field.lowerBounds() + 0.25 * (field.upperBounds() - field.lowerBounds());
             const Eigen::VectorXd b = field.lowerBounds() + 0.75 * (field.upperBounds() - field.lowerBounds());
@@ -34,7 +35,7 @@ namespace
             field.value(a, b);
             field.gradient(a, b, g);
         }
-        catch (const ompl_kef::Exception &)
+        catch (const ompl_kef::util::Exception &)
         {
         }
     }
@@ -53,7 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         body.resize(at);
     }
     char line[64];
-    std::snprintf(line, sizeof line, "checksum %016" PRIx64 "\n", ompl_kef::field::fnv1a64(body));
+    std::snprintf(line, sizeof line, "checksum %016" PRIx64 "\n", ompl_kef::neural::fnv1a64(body));
     loadAndQuery(file, body + line);
     return 0;
 }

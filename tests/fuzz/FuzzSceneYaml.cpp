@@ -1,11 +1,11 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 // libFuzzer target: the scene YAML parser (collision::parseScene) and its check against planar2. Mesh paths
-// resolve against a folder that does not exist, so no mesh is read. Bad input must end in ompl_kef::Exception.
+// resolve against a folder that does not exist, so no mesh is read. Bad input must end in ompl_kef::util::Exception.
 
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/robots/PlanarArm.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cstdint>
 #include <string>
@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             std::string(reinterpret_cast<const char *>(data), size), "fuzz.yaml", "/nonexistent-ompl-kef-fuzz");
         ompl_kef::collision::checkSceneForRobot(scene, *robot);
     }
-    catch (const ompl_kef::Exception &)
+    catch (const ompl_kef::util::Exception &)
     {
     }
     return 0;

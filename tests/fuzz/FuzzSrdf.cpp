@@ -1,12 +1,12 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 // libFuzzer target: the SRDF reader (collision::AllowedCollisionMatrix::parseSrdf) against a 4-link planar arm,
-// strict and skipping unknown links. Bad input must end in ompl_kef::Exception and leave the matrix as it was; a
+// strict and skipping unknown links. Bad input must end in ompl_kef::util::Exception and leave the matrix as it was; a
 // matrix that was read must survive writeSrdf() and a second read unchanged on every pair of non-adjacent links.
 
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/collision/AllowedCollisionMatrix.h>
 #include <ompl_kef/robots/PlanarArm.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -53,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         {
             acm.parseSrdf(text, "fuzz.srdf", skip);
         }
-        catch (const ompl_kef::Exception &)
+        catch (const ompl_kef::util::Exception &)
         {
             if (!sameOffAdjacent(acm, fresh))
             {

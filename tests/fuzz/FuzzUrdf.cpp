@@ -1,11 +1,11 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 // libFuzzer target: URDF loading through ompl_kef's own code, as `kef --robot FILE.urdf` does it
-// (robots::loadRobot -> parseUrdfFile -> KinematicTree), then M(q), dM/dq and the link frames at the middle of the
-// joint box of what it accepts. Bad input must end in ompl_kef::Exception.
+// (catalogue::loadRobot -> parseUrdfFile -> KinematicTree), then M(q), dM/dq and the link frames at the middle of the
+// joint box of what it accepts. Bad input must end in ompl_kef::util::Exception.
 
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/util/Exception.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     }
     try
     {
-        const auto robot = ompl_kef::robots::loadRobot(file);
+        const auto robot = ompl_kef::catalogue::loadRobot(file);
         const auto robotData = robot->createData();
         Eigen::VectorXd q = 0.5 * (robot->lowerBounds() + robot->upperBounds());
         ompl_kef::robots::computeMassMatrix(*robot, *robotData, q);
@@ -31,7 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             ompl_kef::robots::computeLinkFrames(*robot, *robotData, q);
         }
     }
-    catch (const ompl_kef::Exception &)
+    catch (const ompl_kef::util::Exception &)
     {
     }
     return 0;

@@ -1,7 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/robots/PathCsv.h>
 
 #include <filesystem>
 #include <fstream>
@@ -79,7 +79,7 @@ TEST(KefField, WritesTheFieldAndThePath)
     }
     EXPECT_EQ(rows, 41u * 31u);
     EXPECT_GE(comments, 5u);
-    const auto p = ompl_kef::io::readPathCsv(path, 2);
+    const auto p = ompl_kef::robots::readPathCsv(path, 2);
     ASSERT_GE(p.points.size(), 10u);
     EXPECT_EQ(p.points.front(), Eigen::Vector2d(1.5, -2.0));
     EXPECT_EQ(p.points.back(), Eigen::Vector2d(-0.5, -0.8));

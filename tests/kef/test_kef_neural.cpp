@@ -1,8 +1,9 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/field/neural/NeuralModelFile.h>
-#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/catalogue/NeuralModels.h>
+#include <ompl_kef/neural/NeuralModelFile.h>
+#include <ompl_kef/robots/PathCsv.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -37,7 +38,7 @@ TEST(KefTrain, TrainsAndWritesALoadableModelWithItsCommand)
     const std::regex shape(
         R"(^\{"robot": "planar2", "out": "[^"]+", "steps": 20, "seed": 3, "batch": 16, "parameters": 113, "loss": [-0-9.e]+, "seconds": [-0-9.e]+, "pairs_per_second": [-0-9.e]+, "mala_fraction": 0.5, "mala_acceptance": [-0-9.e]+, "anchor_geodesics": 0, "anchor_loss": 0, "anchor_gradient_loss": 0\}\n$)");
     EXPECT_TRUE(std::regex_match(r.out, shape)) << r.out;
-    const auto model = ompl_kef::field::loadNeuralModel(out, "planar2");
+    const auto model = ompl_kef::catalogue::loadNeuralModel(out, "planar2");
     EXPECT_EQ(model.field->network().architecture().hidden, std::vector<unsigned int>{8});
     EXPECT_NE(model.meta.at("command").find("kef train --robot planar2 --steps 20 --seed 3 --batch 16"),
               std::string::npos);
@@ -47,7 +48,7 @@ TEST(KefTrain, TrainsAndWritesALoadableModelWithItsCommand)
     const KefRun u = kefRun(
         {"train", "--robot", urdf, "--steps", "2", "--batch", "8", "--hidden", "4", "--quiet", "--out", fromUrdf});
     ASSERT_EQ(u.status, 0) << u.err;
-    const auto urdfModel = ompl_kef::field::loadNeuralModel(fromUrdf);
+    const auto urdfModel = ompl_kef::catalogue::loadNeuralModel(fromUrdf);
     EXPECT_EQ(
         urdfModel.meta.at("command").rfind("kef train --robot " + kef::shellQuoted(urdf) + " --steps 2 --seed ", 0), 0u)
         << urdfModel.meta.at("command");
@@ -70,7 +71,7 @@ TEST(KefTrain, TrainsAndWritesALoadableModelWithItsCommand)
     ASSERT_TRUE(std::regex_search(anchored.out, m, anchorShape)) << anchored.out;
     EXPECT_GT(std::stod(m[1]), 0.0);
     EXPECT_GT(std::stod(m[2]), 0.0);
-    EXPECT_NE(ompl_kef::field::loadNeuralModel(temp("tiny_anchored.kefnn"), "planar2")
+    EXPECT_NE(ompl_kef::catalogue::loadNeuralModel(temp("tiny_anchored.kefnn"), "planar2")
                   .meta.at("command")
                   .find("--anchors 2 --anchor-weight 1 --anchor-gradient-weight 0.5 --anchor-batch 64"),
               std::string::npos);
@@ -134,8 +135,8 @@ TEST(KefTrain, InitStartsFromAModelOfTheSameRobotAndArchitecture)
     const KefRun r = kefRun({"train", "--robot", "planar2", "--hidden", "64,64,64", "--norm", "mean-metric", "--batch",
                              "8", "--steps", "1", "--lr", "1e-4", "--init", "planar2", "--quiet", "--out", out});
     ASSERT_EQ(r.status, 0) << r.err;
-    const auto shipped = ompl_kef::field::loadNeuralModel(SHIPPED_PLANAR2, "planar2");
-    const auto tuned = ompl_kef::field::loadNeuralModel(out, "planar2");
+    const auto shipped = ompl_kef::catalogue::loadNeuralModel(SHIPPED_PLANAR2, "planar2");
+    const auto tuned = ompl_kef::catalogue::loadNeuralModel(out, "planar2");
     const Eigen::VectorXd delta = tuned.field->network().parameters() - shipped.field->network().parameters();
     EXPECT_GT(delta.norm(), 0.0);
     EXPECT_LT(delta.cwiseAbs().maxCoeff(), 1.01e-4);
@@ -168,7 +169,7 @@ TEST(KefNeuralField, ShippedModelByNameGivesTheGeodesicJson)
     EXPECT_NEAR(straight, 16.8497, 1e-3);
     EXPECT_LT(metric, straight);
     EXPECT_GT(U, 0.0);
-    const auto file = ompl_kef::io::readPathCsv(path, 2);
+    const auto file = ompl_kef::robots::readPathCsv(path, 2);
     EXPECT_EQ(file.points.size(), std::stoul(m[4]));
     EXPECT_NEAR(file.points.front()[0], -0.5, 1e-15);
     EXPECT_NEAR(file.points.back()[1], 2.0, 1e-15);

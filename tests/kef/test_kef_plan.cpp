@@ -1,9 +1,9 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/MetricLength.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/robots/PathCsv.h>
 
 #include <fstream>
 #include <regex>
@@ -47,8 +47,8 @@ TEST(KefPlan, JsonHasTheIssueKeysAndAValidSavedPath)
     EXPECT_LT(metric, 16.8497);
     EXPECT_GE(std::stod(m[3]), metric - 1e-9);  // the first solution is never better than the last
     // The saved path: the same metric length, and dense (interpolated at the validity-checking resolution).
-    const auto robot = ompl_kef::robots::loadRobot("planar2");
-    const auto path = ompl_kef::io::readPathCsv(file, 2);
+    const auto robot = ompl_kef::catalogue::loadRobot("planar2");
+    const auto path = ompl_kef::robots::readPathCsv(file, 2);
     EXPECT_EQ(path.points.size(), std::stoul(m[4]));
     EXPECT_GT(path.points.size(), 20u);
     auto data = robot->createData();

@@ -1,7 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/robots/PathCsv.h>
 
 #include <algorithm>
 #include <fstream>
@@ -47,7 +47,7 @@ TEST(KefRefine, StraightLineToGeodesicJsonAndOut)
     const double refined = kef_test::jsonNumber(r.out, "metric_length");
     EXPECT_NEAR(refined / 12.8803, 1.0, 5e-3);
     // The written path scores the same through `kef energy`.
-    const ompl_kef::io::PathFile written = ompl_kef::io::readPathCsv(outFile, 2);
+    const ompl_kef::robots::PathFile written = ompl_kef::robots::readPathCsv(outFile, 2);
     EXPECT_EQ(static_cast<double>(written.points.size()), kef_test::jsonNumber(r.out, "points"));
     const KefRun e = kefRun({"energy", "--robot", "planar2", "--path", outFile, "--json"});
     ASSERT_EQ(e.status, 0) << e.err;

@@ -1,7 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 
 #include <cmath>
 #include <fstream>
@@ -31,7 +31,7 @@ TEST(KefRobotOptions, FrankaPathIsScoredAgainstTheClosedFormOfAWristTurn)
     const std::string file = writeRobotOptionsFile("wrist.csv", START + "\n" + END + "\n");
     for (const std::string robot : {"franka", "franka_nohand"})
     {
-        const auto model = ompl_kef::robots::loadRobot(robot);
+        const auto model = ompl_kef::catalogue::loadRobot(robot);
         auto data = model->createData();
         Eigen::VectorXd q(7);
         q << 0.1, -0.5, 0.3, -2.0, 0.4, 1.5, -0.6;

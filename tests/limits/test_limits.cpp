@@ -1,20 +1,20 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 // Limits: inputs far larger than the usual ones either work (with an oracle for the result) or are refused with an
-// ompl_kef::Exception naming the thing and the limit, before anything large is allocated. None may crash or hang.
+// ompl_kef::util::Exception naming the thing and the limit, before anything large is allocated. None may crash or hang.
 
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/base/MetricBounds.h>
-#include <ompl_kef/collision/CollisionLibrary.h>
+#include <ompl_kef/catalogue/CollisionLibrary.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/Grid.h>
-#include <ompl_kef/field/neural/EikonalTrainer.h>
-#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/neural/EikonalTrainer.h>
 #include <ompl_kef/robots/MetricLength.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/robots/PathCsv.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <Eigen/Eigenvalues>
 #include <charconv>
@@ -31,7 +31,7 @@ using namespace ompl_kef;
 
 namespace
 {
-    /** Whether \p f throws an ompl_kef::Exception whose message holds every one of \p words. */
+    /** Whether \p f throws an ompl_kef::util::Exception whose message holds every one of \p words. */
     template <typename F>
     ::testing::AssertionResult throwsNaming(F f, std::initializer_list<const char *> words)
     {
@@ -39,7 +39,7 @@ namespace
         {
             f();
         }
-        catch (const Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             const std::string what = e.what();
             for (const char *w : words)
@@ -57,7 +57,7 @@ namespace
 
 TEST(Limits, GridBeyondMemoryIsRefusedBeforeAllocation)
 {
-    const auto planar2 = robots::loadRobot("planar2");
+    const auto planar2 = catalogue::loadRobot("planar2");
     // 60,000 x 60,000 nodes (within the 2^32 node indices): 158 GB of solver arrays.
     const field::Grid huge(planar2->lowerBounds(), planar2->upperBounds(), {60000, 60000});
     EXPECT_TRUE(throwsNaming([&] { field::FastMarching(*planar2, huge).solve(); }, {"grid", "bytes"}));
@@ -76,14 +76,14 @@ TEST(Limits, GridBeyondMemoryIsRefusedBeforeAllocation)
 
 TEST(Limits, TrainingBatchBeyondMemoryIsRefusedBeforeAllocation)
 {
-    const auto planar2 = robots::loadRobot("planar2");
-    field::NetworkArchitecture arch;
+    const auto planar2 = catalogue::loadRobot("planar2");
+    neural::NetworkArchitecture arch;
     arch.hidden = {4};
-    field::TrainingOptions options;
+    neural::TrainingOptions options;
     options.steps = 1;
     options.batchSize = 4000000000u;  // 128 GB of pair coordinates alone
     options.malaChains = 2;
-    EXPECT_TRUE(throwsNaming([&] { field::trainEikonalField(planar2, arch, options); }, {"batch", "bytes"}));
+    EXPECT_TRUE(throwsNaming([&] { neural::trainEikonalField(planar2, arch, options); }, {"batch", "bytes"}));
 }
 
 TEST(Limits, PathOfTenMillionPoints)
@@ -106,11 +106,11 @@ TEST(Limits, PathOfTenMillionPoints)
     }
     text.resize(static_cast<std::size_t>(out - text.data()));
     std::istringstream in(std::move(text));
-    const io::PathFile path = io::parsePathCsv(in, "long.csv", 2);
+    const robots::PathFile path = robots::parsePathCsv(in, "long.csv", 2);
     ASSERT_EQ(path.points.size(), count);
     EXPECT_EQ(path.lines.back(), count + 1);
-    const auto robot = robots::loadRobot("planar2");
-    io::checkPathForRobot(path, *robot);
+    const auto robot = catalogue::loadRobot("planar2");
+    robots::checkPathForRobot(path, *robot);
     const auto data = robot->createData();
     const double whole = robots::segmentMetricLength(*robot, *data, a, b);
     const double summed = robots::pathMetricLength(*robot, *data, path.points);
@@ -134,9 +134,9 @@ TEST(Limits, SceneOfTenThousandObstacles)
     const collision::Scene big = collision::parseScene(many.str(), "many.yaml", "");
     const collision::Scene one = collision::parseScene(
         "obstacles:\n  - {type: sphere, radius: 0.3, position: [1.02, 3.68, 0]}\n", "one.yaml", "");
-    const auto robot = robots::loadRobot("planar2");
-    const auto bigChecker = collision::makeCollisionChecker("planar2", robot, big);
-    const auto oneChecker = collision::makeCollisionChecker("planar2", robot, one);
+    const auto robot = catalogue::loadRobot("planar2");
+    const auto bigChecker = catalogue::makeCollisionChecker("planar2", robot, big);
+    const auto oneChecker = catalogue::makeCollisionChecker("planar2", robot, one);
     auto bigData = bigChecker->createData();
     auto oneData = oneChecker->createData();
     int colliding = 0;
@@ -190,7 +190,7 @@ TEST(Limits, MetricBoundsOfFourteenJointsStayBoundedAndHold)
     // (14 joints, not 20: the same code path at a fifth of the time under the sanitizers, 101 s at 20.)
     constexpr int n = 14;
     const std::string file = chainUrdfFile(n, "1e-3", 2.0);
-    const auto robot = robots::loadRobot(file);
+    const auto robot = catalogue::loadRobot(file);
     ASSERT_EQ(robot->dimension(), static_cast<unsigned int>(n));
     const base::MetricBounds b = base::computeMetricBounds(*robot);
     ASSERT_GT(b.lambdaMin, 0.0);
@@ -228,9 +228,9 @@ TEST(Limits, UrdfChainOfTwentyThousandLinksLoadsWithoutRecursion)
     // straight chain along x), M is the sum of the unit masses' m r^2, r = 0.1 (i + 1), and of their izz.
     constexpr int n = 20000;
     const std::string file = chainUrdfFile(n, "1e-4", 1.0);
-    robots::RobotLoadOptions options;
+    catalogue::RobotLoadOptions options;
     options.joints = {"j0"};
-    const auto robot = robots::loadRobot(file, options);
+    const auto robot = catalogue::loadRobot(file, options);
     ASSERT_EQ(robot->dimension(), 1u);
     EXPECT_EQ(robot->linkNames().size(), static_cast<std::size_t>(n) + 1);
     const auto data = robot->createData();
@@ -243,7 +243,7 @@ TEST(Limits, UrdfOfOneHundredLinks)
     // A chain of 100 revolute joints (one unit point mass per link, 0.1 m apart): loads, M(q) is symmetric
     // positive definite, and dM/dq_k matches central differences of M.
     const std::string file = chainUrdfFile(100, "1e-4", 3.0);
-    const auto robot = robots::loadRobot(file);
+    const auto robot = catalogue::loadRobot(file);
     ASSERT_EQ(robot->dimension(), 100u);
     EXPECT_EQ(robot->linkNames().size(), 101u);
     const auto data = robot->createData();

@@ -4,7 +4,7 @@
 #define OMPL_KEF_TESTS_NEURAL_PARAMETER_GRADIENT_CHECK_H
 
 #include <gtest/gtest.h>
-#include <ompl_kef/field/neural/NeuralEnergyField.h>
+#include <ompl_kef/neural/NeuralEnergyField.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@ namespace kef_test
     /** \brief Expects \p grad to be the gradient of \p loss with respect to the network parameters of \p field
         (central differences, step 1e-6; agreement to 1e-7 of the largest entry, which must exceed 1e-3). The
         parameters are restored afterwards. */
-    inline void expectParameterGradient(ompl_kef::field::NeuralEnergyField &field, const Eigen::VectorXd &grad,
+    inline void expectParameterGradient(ompl_kef::neural::NeuralEnergyField &field, const Eigen::VectorXd &grad,
                                         const std::function<double()> &loss)
     {
         const Eigen::VectorXd theta = field.network().parameters();

@@ -3,8 +3,8 @@
 #ifndef OMPL_KEF_TESTS_NEURAL_RANDOM_NETWORK_H
 #define OMPL_KEF_TESTS_NEURAL_RANDOM_NETWORK_H
 
-#include <ompl_kef/field/neural/EikonalNetwork.h>
-#include <ompl_kef/field/neural/NeuralRandom.h>
+#include <ompl_kef/neural/EikonalNetwork.h>
+#include <ompl_kef/util/Random.h>
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -16,7 +16,7 @@ namespace kef_test
     /** \brief \p n entries uniform in [-scale, scale] from \p rng. Not inlined: GCC 12 inlines it into the
         callers' fixed-size column assignments and then warns, wrongly, of a 16-byte read from 8 bytes
         (-Wstringop-overread). */
-    __attribute__((noinline)) inline Eigen::VectorXd randomVector(ompl_kef::field::SplitMix64 &rng, Eigen::Index n,
+    __attribute__((noinline)) inline Eigen::VectorXd randomVector(ompl_kef::util::SplitMix64 &rng, Eigen::Index n,
                                                                   double scale = 1.0)
     {
         Eigen::VectorXd v(n);
@@ -29,20 +29,20 @@ namespace kef_test
 
     /** \brief A network of \p arch whose parameters are uniform in [-scale, scale] (seed \p seed): unlike the
         Glorot initialisation with zero biases, every term of the passes is exercised. */
-    inline ompl_kef::field::EikonalNetwork randomNetwork(const ompl_kef::field::NetworkArchitecture &arch,
-                                                         std::uint64_t seed, double scale)
+    inline ompl_kef::neural::EikonalNetwork randomNetwork(const ompl_kef::neural::NetworkArchitecture &arch,
+                                                          std::uint64_t seed, double scale)
     {
-        ompl_kef::field::EikonalNetwork net(arch);
-        ompl_kef::field::SplitMix64 rng(seed);
+        ompl_kef::neural::EikonalNetwork net(arch);
+        ompl_kef::util::SplitMix64 rng(seed);
         net.setParameters(randomVector(rng, static_cast<Eigen::Index>(arch.parameterCount()), scale));
         return net;
     }
 
     /** \brief randomNetwork() of the default architecture with \p joints joints and hidden widths \p hidden. */
-    inline ompl_kef::field::EikonalNetwork randomNetwork(unsigned int joints, std::vector<unsigned int> hidden,
-                                                         std::uint64_t seed, double scale)
+    inline ompl_kef::neural::EikonalNetwork randomNetwork(unsigned int joints, std::vector<unsigned int> hidden,
+                                                          std::uint64_t seed, double scale)
     {
-        ompl_kef::field::NetworkArchitecture arch;
+        ompl_kef::neural::NetworkArchitecture arch;
         arch.joints = joints;
         arch.hidden = std::move(hidden);
         return randomNetwork(arch, seed, scale);

@@ -1,15 +1,15 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/Grid.h>
-#include <ompl_kef/field/neural/EikonalNetwork.h>
-#include <ompl_kef/field/neural/EikonalTrainer.h>
-#include <ompl_kef/field/neural/NeuralEnergyField.h>
-#include <ompl_kef/field/neural/NeuralRandom.h>
+#include <ompl_kef/neural/EikonalNetwork.h>
+#include <ompl_kef/neural/EikonalTrainer.h>
+#include <ompl_kef/neural/NeuralEnergyField.h>
 #include <ompl_kef/robots/MetricLength.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/util/Exception.h>
+#include <ompl_kef/util/Random.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,12 +22,14 @@
 
 using namespace ompl_kef;
 using namespace ompl_kef::field;
+using namespace ompl_kef::neural;
 
 namespace
 {
-    NetworkArchitecture smallArchitecture(Activation a, InputFeatures f)
+    ompl_kef::neural::NetworkArchitecture smallArchitecture(ompl_kef::neural::Activation a,
+                                                            ompl_kef::neural::InputFeatures f)
     {
-        NetworkArchitecture arch;
+        ompl_kef::neural::NetworkArchitecture arch;
         arch.joints = 2;
         arch.hidden = {7, 5};
         arch.activation = a;
@@ -35,16 +37,17 @@ namespace
         return arch;
     }
 
-    NeuralEnergyField planarField(const EikonalNetwork &net)
+    ompl_kef::neural::NeuralEnergyField planarField(const ompl_kef::neural::EikonalNetwork &net)
     {
         const double pi = M_PI;
-        return NeuralEnergyField("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net, 2.5);
+        return ompl_kef::neural::NeuralEnergyField("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net,
+                                                   2.5);
     }
 
     /** The short planar2 training run of the training tests: 150 steps of 64 pairs, 16 MALA chains, seed 42. */
-    TrainingOptions shortTraining()
+    ompl_kef::neural::TrainingOptions shortTraining()
     {
-        TrainingOptions options;
+        ompl_kef::neural::TrainingOptions options;
         options.steps = 150;
         options.batchSize = 64;
         options.warmupSteps = 10;
@@ -54,9 +57,9 @@ namespace
         return options;
     }
 
-    NetworkArchitecture trainingArchitecture()
+    ompl_kef::neural::NetworkArchitecture trainingArchitecture()
     {
-        NetworkArchitecture arch;
+        ompl_kef::neural::NetworkArchitecture arch;
         arch.joints = 2;
         arch.hidden = {16, 16};
         return arch;
@@ -64,7 +67,7 @@ namespace
 
     /** Checks \p grad, the analytic parameter gradient of \p loss at the field's parameters, against central
         differences (step 1e-6) entry by entry; restores the parameters. */
-    void expectGradientMatchesFiniteDifferences(NeuralEnergyField &field, const Eigen::VectorXd &grad,
+    void expectGradientMatchesFiniteDifferences(ompl_kef::neural::NeuralEnergyField &field, const Eigen::VectorXd &grad,
                                                 const std::function<double()> &loss)
     {
         kef_test::expectParameterGradient(field, grad, loss);
@@ -73,15 +76,16 @@ namespace
 
 // Outside the anonymous namespace: TEST_P derives a class with linkage from it (-Wsubobject-linkage in unity
 // builds).
-class NetworkDerivatives : public ::testing::TestWithParam<Activation>
+class NetworkDerivatives : public ::testing::TestWithParam<ompl_kef::neural::Activation>
 {
 };
 
 TEST_P(NetworkDerivatives, InputGradientTangentAndSecondOrderParameterGradientMatchFiniteDifferences)
 {
-    const NetworkArchitecture arch = smallArchitecture(GetParam(), InputFeatures::JOINTS_SIN_COS);
-    EikonalNetwork net = kef_test::randomNetwork(arch, 11, 0.8);
-    SplitMix64 rng(5);
+    const ompl_kef::neural::NetworkArchitecture arch =
+        smallArchitecture(GetParam(), ompl_kef::neural::InputFeatures::JOINTS_SIN_COS);
+    ompl_kef::neural::EikonalNetwork net = kef_test::randomNetwork(arch, 11, 0.8);
+    ompl_kef::util::SplitMix64 rng(5);
     const Eigen::Index in = arch.inputSize();
     const Eigen::VectorXd x = kef_test::randomVector(rng, in), v = kef_test::randomVector(rng, in);
     std::vector<double> scratch(net.querySize()), tape(net.tapeSize()), work(net.scratchSize());
@@ -108,7 +112,7 @@ TEST_P(NetworkDerivatives, InputGradientTangentAndSecondOrderParameterGradientMa
     const Eigen::VectorXd theta = net.parameters();
     auto objective = [&](const Eigen::VectorXd &th)
     {
-        EikonalNetwork copy = net;
+        ompl_kef::neural::EikonalNetwork copy = net;
         copy.setParameters(th);
         std::vector<double> tp(copy.tapeSize());
         const double uu = copy.forwardTape(x.data(), tp.data());
@@ -128,15 +132,17 @@ TEST_P(NetworkDerivatives, InputGradientTangentAndSecondOrderParameterGradientMa
 }
 
 INSTANTIATE_TEST_SUITE_P(Activations, NetworkDerivatives,
-                         ::testing::Values(Activation::TANH, Activation::SOFTPLUS, Activation::SILU));
+                         ::testing::Values(ompl_kef::neural::Activation::TANH, ompl_kef::neural::Activation::SOFTPLUS,
+                                           ompl_kef::neural::Activation::SILU));
 
 TEST(NeuralEnergyField, SymmetricZeroOnDiagonalAndGradientsMatchFiniteDifferences)
 {
-    for (InputFeatures f : {InputFeatures::JOINTS, InputFeatures::JOINTS_SIN_COS})
+    for (ompl_kef::neural::InputFeatures f :
+         {ompl_kef::neural::InputFeatures::JOINTS, ompl_kef::neural::InputFeatures::JOINTS_SIN_COS})
     {
-        const NeuralEnergyField field =
-            planarField(kef_test::randomNetwork(smallArchitecture(Activation::TANH, f), 3, 0.8));
-        SplitMix64 rng(7);
+        const ompl_kef::neural::NeuralEnergyField field =
+            planarField(kef_test::randomNetwork(smallArchitecture(ompl_kef::neural::Activation::TANH, f), 3, 0.8));
+        ompl_kef::util::SplitMix64 rng(7);
         for (int trial = 0; trial < 20; ++trial)
         {
             const Eigen::VectorXd a = kef_test::randomVector(rng, 2, 3.0), b = kef_test::randomVector(rng, 2, 3.0);
@@ -169,14 +175,15 @@ TEST(NeuralEnergyField, SymmetricZeroOnDiagonalAndGradientsMatchFiniteDifference
 
 TEST(NeuralEnergyField, OutsideDomainIsInfiniteAndBatchesMatchSingleQueries)
 {
-    const NeuralEnergyField field = planarField(
-        kef_test::randomNetwork(smallArchitecture(Activation::SILU, InputFeatures::JOINTS_SIN_COS), 4, 0.8));
+    const ompl_kef::neural::NeuralEnergyField field = planarField(kef_test::randomNetwork(
+        smallArchitecture(ompl_kef::neural::Activation::SILU, ompl_kef::neural::InputFeatures::JOINTS_SIN_COS), 4,
+        0.8));
     Eigen::VectorXd g(2);
     EXPECT_TRUE(std::isinf(field.value(Eigen::Vector2d(4.0, 0.0), Eigen::Vector2d(0.0, 0.0))));
     EXPECT_TRUE(std::isinf(field.value(Eigen::Vector2d(NAN, 0.0), Eigen::Vector2d(0.0, 0.0))));
     EXPECT_TRUE(std::isinf(field.value(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 0.0))));
     EXPECT_FALSE(field.gradient(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.0, -4.0), g));
-    SplitMix64 rng(9);
+    ompl_kef::util::SplitMix64 rng(9);
     Eigen::MatrixXd q1(2, 17), q2(2, 17), g1(2, 17);
     for (int k = 0; k < 17; ++k)
     {
@@ -197,12 +204,14 @@ TEST(NeuralEnergyField, OutsideDomainIsInfiniteAndBatchesMatchSingleQueries)
 
 TEST(NeuralEnergyField, MatrixProductBatchesMatchSingleQueriesForEveryActivation)
 {
-    for (Activation act : {Activation::TANH, Activation::SOFTPLUS, Activation::SILU})
+    for (ompl_kef::neural::Activation act : {ompl_kef::neural::Activation::TANH, ompl_kef::neural::Activation::SOFTPLUS,
+                                             ompl_kef::neural::Activation::SILU})
     {
-        NetworkArchitecture arch = smallArchitecture(act, InputFeatures::JOINTS_SIN_COS);
+        ompl_kef::neural::NetworkArchitecture arch =
+            smallArchitecture(act, ompl_kef::neural::InputFeatures::JOINTS_SIN_COS);
         arch.hidden = {9, 6, 5};
-        const NeuralEnergyField field = planarField(kef_test::randomNetwork(arch, 17, 0.8));
-        SplitMix64 rng(23);
+        const ompl_kef::neural::NeuralEnergyField field = planarField(kef_test::randomNetwork(arch, 17, 0.8));
+        ompl_kef::util::SplitMix64 rng(23);
         const int m = 37;  // more than one chunk of the 8-pair workspace, and a partial last chunk
         Eigen::MatrixXd q1(2, m), q2(2, m), g1(2, m);
         for (int k = 0; k < m; ++k)
@@ -211,7 +220,7 @@ TEST(NeuralEnergyField, MatrixProductBatchesMatchSingleQueriesForEveryActivation
             q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
         }
         q1(0, 5) = 7.0;  // outside the domain
-        NeuralEnergyField::BatchWorkspace ws = field.createBatchWorkspace(8);
+        ompl_kef::neural::NeuralEnergyField::BatchWorkspace ws = field.createBatchWorkspace(8);
         Eigen::VectorXd values(m), values2(m);
         field.valueBatch(q1, q2, values, ws);
         field.gradientBatch(q1, q2, values2, g1, ws);
@@ -237,12 +246,12 @@ TEST(NeuralEnergyField, MatrixProductBatchesMatchSingleQueriesForEveryActivation
         field.gradientBatch(q1, q2, values2, tall);
         EXPECT_TRUE(values2.array().isInf().all());
         // A workspace whose members were resized by hand is refused, not written past.
-        NeuralEnergyField::BatchWorkspace bad = field.createBatchWorkspace(8);
+        ompl_kef::neural::NeuralEnergyField::BatchWorkspace bad = field.createBatchWorkspace(8);
         bad.u.resize(3);
-        EXPECT_THROW(field.valueBatch(q1, q2, values, bad), Exception);
+        EXPECT_THROW(field.valueBatch(q1, q2, values, bad), ompl_kef::util::Exception);
         bad = field.createBatchWorkspace(8);
         bad.gradX.resize(bad.gradX.rows(), 2);
-        EXPECT_THROW(field.gradientBatch(q1, q2, values2, g1, bad), Exception);
+        EXPECT_THROW(field.gradientBatch(q1, q2, values2, g1, bad), ompl_kef::util::Exception);
         field.valueBatch(q1, q2, values, bad);  // no gradient: gradX is not used
         EXPECT_NEAR(values[0], field.value(q1.col(0), q2.col(0)), 1e-12 * values[0]);
     }
@@ -250,10 +259,11 @@ TEST(NeuralEnergyField, MatrixProductBatchesMatchSingleQueriesForEveryActivation
 
 TEST(EikonalLoss, GradientMatchesFiniteDifferencesAndDoesNotDependOnThreads)
 {
-    const auto robot = robots::loadRobot("planar2");
-    NeuralEnergyField field = planarField(
-        kef_test::randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS_SIN_COS), 21, 0.8));
-    SplitMix64 rng(13);
+    const auto robot = catalogue::loadRobot("planar2");
+    ompl_kef::neural::NeuralEnergyField field = planarField(kef_test::randomNetwork(
+        smallArchitecture(ompl_kef::neural::Activation::TANH, ompl_kef::neural::InputFeatures::JOINTS_SIN_COS), 21,
+        0.8));
+    ompl_kef::util::SplitMix64 rng(13);
     Eigen::MatrixXd q1(2, 24), q2(2, 24);
     for (int k = 0; k < 24; ++k)
     {
@@ -261,30 +271,31 @@ TEST(EikonalLoss, GradientMatchesFiniteDifferencesAndDoesNotDependOnThreads)
         q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
     }
     Eigen::VectorXd grad, grad2;
-    const double loss = eikonalLoss(field, *robot, q1, q2, &grad, 1);
-    const double loss2 = eikonalLoss(field, *robot, q1, q2, &grad2, 2);
+    const double loss = ompl_kef::neural::eikonalLoss(field, *robot, q1, q2, &grad, 1);
+    const double loss2 = ompl_kef::neural::eikonalLoss(field, *robot, q1, q2, &grad2, 2);
     EXPECT_GT(loss, 0.0);
     EXPECT_EQ(loss, loss2);
     EXPECT_EQ((grad - grad2).norm(), 0.0);
-    EXPECT_EQ(loss, eikonalLoss(field, *robot, q1, q2, nullptr, 1));
-    expectGradientMatchesFiniteDifferences(field, grad, [&] { return eikonalLoss(field, *robot, q1, q2, nullptr, 1); });
+    EXPECT_EQ(loss, ompl_kef::neural::eikonalLoss(field, *robot, q1, q2, nullptr, 1));
+    expectGradientMatchesFiniteDifferences(
+        field, grad, [&] { return ompl_kef::neural::eikonalLoss(field, *robot, q1, q2, nullptr, 1); });
     // The residuals agree with the loss: L = sqrt(mean of the squares at both ends).
-    const Eigen::VectorXd s1 = eikonalResiduals(field, *robot, q1, q2);
-    const Eigen::VectorXd s2 = eikonalResiduals(field, *robot, q2, q1);
+    const Eigen::VectorXd s1 = ompl_kef::neural::eikonalResiduals(field, *robot, q1, q2);
+    const Eigen::VectorXd s2 = ompl_kef::neural::eikonalResiduals(field, *robot, q2, q1);
     EXPECT_NEAR(std::sqrt((s1.squaredNorm() + s2.squaredNorm()) / 48.0), loss, 1e-12);
 }
 
 TEST(EikonalTraining, DeterministicForASeedAndReducesTheLoss)
 {
-    const auto robot = robots::loadRobot("planar2");
-    const NetworkArchitecture arch = trainingArchitecture();
-    TrainingOptions options = shortTraining();
+    const auto robot = catalogue::loadRobot("planar2");
+    const ompl_kef::neural::NetworkArchitecture arch = trainingArchitecture();
+    ompl_kef::neural::TrainingOptions options = shortTraining();
     std::vector<double> losses;
     options.threads = 1;
-    const auto a =
-        trainEikonalField(robot, arch, options, [&](const TrainingProgress &p) { losses.push_back(p.loss); });
+    const auto a = ompl_kef::neural::trainEikonalField(
+        robot, arch, options, [&](const ompl_kef::neural::TrainingProgress &p) { losses.push_back(p.loss); });
     options.threads = 2;
-    const auto b = trainEikonalField(robot, arch, options);
+    const auto b = ompl_kef::neural::trainEikonalField(robot, arch, options);
     EXPECT_EQ((a->network().parameters() - b->network().parameters()).norm(), 0.0);
     ASSERT_EQ(losses.size(), 150u);
     double first = 0.0, last = 0.0;
@@ -295,28 +306,28 @@ TEST(EikonalTraining, DeterministicForASeedAndReducesTheLoss)
     }
     EXPECT_LT(last, 0.5 * first) << "first " << first << " last " << last;
     options.seed = 43;
-    const auto c = trainEikonalField(robot, arch, options);
+    const auto c = ompl_kef::neural::trainEikonalField(robot, arch, options);
     EXPECT_GT((a->network().parameters() - c->network().parameters()).norm(), 0.0);
 }
 
 TEST(EikonalTraining, StartsFromInitialParametersThatFitTheArchitecture)
 {
-    const auto robot = robots::loadRobot("planar2");
-    const NetworkArchitecture arch = trainingArchitecture();
-    TrainingOptions options = shortTraining();
+    const auto robot = catalogue::loadRobot("planar2");
+    const ompl_kef::neural::NetworkArchitecture arch = trainingArchitecture();
+    ompl_kef::neural::TrainingOptions options = shortTraining();
     options.threads = 1;
-    const auto trained = trainEikonalField(robot, arch, options);
+    const auto trained = ompl_kef::neural::trainEikonalField(robot, arch, options);
     const Eigen::VectorXd theta = trained->network().parameters();
     // No step: the field is the initial parameters, whatever the seed.
     options.initialParameters = theta;
     options.steps = 0;
     options.seed = 5;
-    EXPECT_EQ((trainEikonalField(robot, arch, options)->network().parameters() - theta).norm(), 0.0);
+    EXPECT_EQ((ompl_kef::neural::trainEikonalField(robot, arch, options)->network().parameters() - theta).norm(), 0.0);
     // A few steps move every parameter, each by at most about the learning rate per step (Adam's bound).
     options.steps = 3;
     options.warmupSteps = 1;
     options.learningRate = 1e-3;
-    const Eigen::VectorXd moved = trainEikonalField(robot, arch, options)->network().parameters();
+    const Eigen::VectorXd moved = ompl_kef::neural::trainEikonalField(robot, arch, options)->network().parameters();
     EXPECT_GT((moved - theta).norm(), 0.0);
     EXPECT_LT((moved - theta).cwiseAbs().maxCoeff(), 3 * 1.01e-3);
     // Wrong size or not finite: refused, naming them.
@@ -329,10 +340,10 @@ TEST(EikonalTraining, StartsFromInitialParametersThatFitTheArchitecture)
         options.initialParameters = bad;
         try
         {
-            trainEikonalField(robot, arch, options);
+            ompl_kef::neural::trainEikonalField(robot, arch, options);
             ADD_FAILURE() << "expected an exception";
         }
-        catch (const Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             EXPECT_NE(std::string(e.what()).find("initial parameters"), std::string::npos) << e.what();
             EXPECT_NE(std::string(e.what()).find(std::to_string(theta.size())), std::string::npos) << e.what();
@@ -344,12 +355,12 @@ TEST(EikonalTraining, RefusesInfiniteRatesAndWeights)
 {
     // An infinite weight made every step's gradient non-finite: Adam skipped them all and the untrained network
     // came back without an error.
-    const auto robot = robots::loadRobot("planar2");
-    const NetworkArchitecture arch = trainingArchitecture();
+    const auto robot = catalogue::loadRobot("planar2");
+    const ompl_kef::neural::NetworkArchitecture arch = trainingArchitecture();
     const double inf = std::numeric_limits<double>::infinity();
     for (int which = 0; which < 4; ++which)
     {
-        TrainingOptions options = shortTraining();
+        ompl_kef::neural::TrainingOptions options = shortTraining();
         options.steps = 1;
         options.anchorGeodesics = 4;
         (which == 0   ? options.learningRate
@@ -358,10 +369,10 @@ TEST(EikonalTraining, RefusesInfiniteRatesAndWeights)
                       : options.anchorGradientWeight) = inf;
         try
         {
-            trainEikonalField(robot, arch, options);
+            ompl_kef::neural::trainEikonalField(robot, arch, options);
             ADD_FAILURE() << "expected a refusal, option " << which;
         }
-        catch (const Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             EXPECT_NE(std::string(e.what()).find("finite"), std::string::npos) << e.what();
         }
@@ -370,16 +381,18 @@ TEST(EikonalTraining, RefusesInfiniteRatesAndWeights)
 
 TEST(NeuralEnergyField, MetricPairDistanceGradientsAndLossGradientMatchFiniteDifferences)
 {
-    const auto robot = robots::loadRobot("planar2");
-    const EikonalNetwork net =
-        kef_test::randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS_SIN_COS), 31, 0.8);
+    const auto robot = catalogue::loadRobot("planar2");
+    const ompl_kef::neural::EikonalNetwork net = kef_test::randomNetwork(
+        smallArchitecture(ompl_kef::neural::Activation::TANH, ompl_kef::neural::InputFeatures::JOINTS_SIN_COS), 31,
+        0.8);
     Eigen::Matrix2d A;
     A << 2.0, 0.6, 0.6, 0.5;
     const double pi = M_PI;
-    NeuralEnergyField field("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net, 1.7, A);
-    const NeuralEnergyField euclidean = planarField(net);
+    ompl_kef::neural::NeuralEnergyField field("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net, 1.7,
+                                              A);
+    const ompl_kef::neural::NeuralEnergyField euclidean = planarField(net);
     EXPECT_FALSE(field.euclideanNorm());
-    SplitMix64 rng(17);
+    ompl_kef::util::SplitMix64 rng(17);
     for (int trial = 0; trial < 20; ++trial)
     {
         const Eigen::VectorXd a = kef_test::randomVector(rng, 2, 3.0), b = kef_test::randomVector(rng, 2, 3.0);
@@ -411,30 +424,33 @@ TEST(NeuralEnergyField, MetricPairDistanceGradientsAndLossGradientMatchFiniteDif
         q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
     }
     Eigen::VectorXd grad;
-    eikonalLoss(field, *robot, q1, q2, &grad, 1);
-    kef_test::expectParameterGradient(field, grad, [&] { return eikonalLoss(field, *robot, q1, q2, nullptr, 1); });
+    ompl_kef::neural::eikonalLoss(field, *robot, q1, q2, &grad, 1);
+    kef_test::expectParameterGradient(field, grad,
+                                      [&] { return ompl_kef::neural::eikonalLoss(field, *robot, q1, q2, nullptr, 1); });
 }
 
 TEST(NeuralEnergyField, BadNormMetricIsRejected)
 {
-    const EikonalNetwork net =
-        kef_test::randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS), 3, 0.8);
+    const ompl_kef::neural::EikonalNetwork net = kef_test::randomNetwork(
+        smallArchitecture(ompl_kef::neural::Activation::TANH, ompl_kef::neural::InputFeatures::JOINTS), 3, 0.8);
     const Eigen::Vector2d lo(-1, -1), hi(1, 1);
     Eigen::Matrix2d indefinite, asymmetric;
     indefinite << 1.0, 2.0, 2.0, 1.0;
     asymmetric << 1.0, 0.1, 0.0, 1.0;
-    EXPECT_THROW(NeuralEnergyField("r", lo, hi, net, 1.0, Eigen::Matrix3d::Identity()), Exception);
-    EXPECT_THROW(NeuralEnergyField("r", lo, hi, net, 1.0, indefinite), Exception);
-    EXPECT_THROW(NeuralEnergyField("r", lo, hi, net, 1.0, asymmetric), Exception);
-    EXPECT_TRUE(NeuralEnergyField("r", lo, hi, net, 1.0, Eigen::Matrix2d::Identity()).euclideanNorm());
+    EXPECT_THROW(ompl_kef::neural::NeuralEnergyField("r", lo, hi, net, 1.0, Eigen::Matrix3d::Identity()),
+                 ompl_kef::util::Exception);
+    EXPECT_THROW(ompl_kef::neural::NeuralEnergyField("r", lo, hi, net, 1.0, indefinite), ompl_kef::util::Exception);
+    EXPECT_THROW(ompl_kef::neural::NeuralEnergyField("r", lo, hi, net, 1.0, asymmetric), ompl_kef::util::Exception);
+    EXPECT_TRUE(
+        ompl_kef::neural::NeuralEnergyField("r", lo, hi, net, 1.0, Eigen::Matrix2d::Identity()).euclideanNorm());
 }
 
 TEST(EikonalTrainer, MeanMassMatrixIsTheMeanOfTheMetric)
 {
     // Oracle: planar2's M(q) depends on q2 only through cos q2 (M11 = a + 2 b cos q2, M12 = c + b cos q2,
     // M22 = d), so the mean over uniform q2 in [-pi, pi] has entries close to M at cos q2 = 0.
-    const auto robot = robots::loadRobot("planar2");
-    const Eigen::MatrixXd mean = meanMassMatrix(*robot);
+    const auto robot = catalogue::loadRobot("planar2");
+    const Eigen::MatrixXd mean = ompl_kef::neural::meanMassMatrix(*robot);
     auto data = robot->createData();
     const Eigen::MatrixXd atZeroCos = robots::computeMassMatrix(*robot, *data, Eigen::Vector2d(0.3, M_PI / 2));
     EXPECT_NEAR((mean - mean.transpose()).norm(), 0.0, 1e-15);
@@ -445,15 +461,17 @@ TEST(EikonalTrainer, MeanMassMatrixIsTheMeanOfTheMetric)
 TEST(AnchorLoss, GradientMatchesFiniteDifferencesAndTheValueIsTheRelativeError)
 {
     // Both pair distances (Euclidean and a mean-metric A) and a skipped column (d = 0).
-    const EikonalNetwork net =
-        kef_test::randomNetwork(smallArchitecture(Activation::SILU, InputFeatures::JOINTS_SIN_COS), 41, 0.8);
+    const ompl_kef::neural::EikonalNetwork net = kef_test::randomNetwork(
+        smallArchitecture(ompl_kef::neural::Activation::SILU, ompl_kef::neural::InputFeatures::JOINTS_SIN_COS), 41,
+        0.8);
     Eigen::Matrix2d A;
     A << 2.0, 0.6, 0.6, 0.5;
     const double pi = M_PI;
-    NeuralEnergyField metric("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net, 1.3, A);
-    for (NeuralEnergyField field : {planarField(net), metric})
+    ompl_kef::neural::NeuralEnergyField metric("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net, 1.3,
+                                               A);
+    for (ompl_kef::neural::NeuralEnergyField field : {planarField(net), metric})
     {
-        SplitMix64 rng(19);
+        ompl_kef::util::SplitMix64 rng(19);
         Eigen::MatrixXd q1(2, 12), q2(2, 12);
         Eigen::VectorXd d(12);
         for (int k = 0; k < 12; ++k)
@@ -473,14 +491,15 @@ TEST(AnchorLoss, GradientMatchesFiniteDifferencesAndTheValueIsTheRelativeError)
             }
         }
         Eigen::VectorXd grad;
-        const double loss = anchorLoss(field, q1, q2, d, &grad);
+        const double loss = ompl_kef::neural::anchorLoss(field, q1, q2, d, &grad);
         EXPECT_NEAR(loss, std::sqrt(expected), 1e-12);
-        EXPECT_EQ(loss, anchorLoss(field, q1, q2, d, nullptr));
-        expectGradientMatchesFiniteDifferences(field, grad, [&] { return anchorLoss(field, q1, q2, d, nullptr); });
+        EXPECT_EQ(loss, ompl_kef::neural::anchorLoss(field, q1, q2, d, nullptr));
+        expectGradientMatchesFiniteDifferences(field, grad,
+                                               [&] { return ompl_kef::neural::anchorLoss(field, q1, q2, d, nullptr); });
     }
-    EXPECT_THROW(
-        anchorLoss(planarField(net), Eigen::MatrixXd(2, 3), Eigen::MatrixXd(2, 3), Eigen::VectorXd(2), nullptr),
-        Exception);
+    EXPECT_THROW(ompl_kef::neural::anchorLoss(planarField(net), Eigen::MatrixXd(2, 3), Eigen::MatrixXd(2, 3),
+                                              Eigen::VectorXd(2), nullptr),
+                 ompl_kef::util::Exception);
 }
 
 TEST(GeodesicAnchors, AreSubPathsOfDiscreteGeodesicsBetweenTheBoundsAndTheStraightLine)
@@ -488,9 +507,9 @@ TEST(GeodesicAnchors, AreSubPathsOfDiscreteGeodesicsBetweenTheBoundsAndTheStraig
     // planar2: every anchor distance lies between the admissible bound sqrt(lambda_min)|dq| (below any path) and
     // the straight segment's metric length (the geodesic is no longer); the end pair of the paper's query is
     // known: 12.8803 (the fast-marching reference), here from a random pair, so only the bounds are checked.
-    const auto robot = robots::loadRobot("planar2");
-    const DistanceAnchors a = geodesicAnchors(*robot, 6, 0.2, 5, 2);
-    const DistanceAnchors b = geodesicAnchors(*robot, 6, 0.2, 5, 1);
+    const auto robot = catalogue::loadRobot("planar2");
+    const ompl_kef::neural::DistanceAnchors a = ompl_kef::neural::geodesicAnchors(*robot, 6, 0.2, 5, 2);
+    const ompl_kef::neural::DistanceAnchors b = ompl_kef::neural::geodesicAnchors(*robot, 6, 0.2, 5, 1);
     ASSERT_EQ(a.distance.size(), 6 * 15);  // 64-segment paths: the end pair and 7 + 7 sub-paths each
     EXPECT_EQ((a.q1 - b.q1).norm(), 0.0);  // independent of the thread count
     EXPECT_EQ((a.distance - b.distance).norm(), 0.0);
@@ -533,39 +552,40 @@ TEST(GeodesicAnchors, AreSubPathsOfDiscreteGeodesicsBetweenTheBoundsAndTheStraig
                   << straight << "\n";
         EXPECT_NEAR(a.distance[k] / global, 1.0, 2e-3) << g;
     }
-    EXPECT_THROW(geodesicAnchors(*robot, 2, 4.0, 1), Exception);  // a margin wider than the joint range
+    EXPECT_THROW(ompl_kef::neural::geodesicAnchors(*robot, 2, 4.0, 1),
+                 ompl_kef::util::Exception);  // a margin wider than the joint range
 }
 
 TEST(EikonalTraining, AnchorsPullUTowardsTheirDistances)
 {
     // Same seed and steps with and without anchors: the anchored field is nearer its anchors' distances.
-    const auto robot = robots::loadRobot("planar2");
-    const NetworkArchitecture arch = trainingArchitecture();
-    TrainingOptions options = shortTraining();
+    const auto robot = catalogue::loadRobot("planar2");
+    const ompl_kef::neural::NetworkArchitecture arch = trainingArchitecture();
+    ompl_kef::neural::TrainingOptions options = shortTraining();
     options.threads = 2;
-    const auto plain = trainEikonalField(robot, arch, options);
+    const auto plain = ompl_kef::neural::trainEikonalField(robot, arch, options);
     options.anchorGeodesics = 8;
     options.anchorWeight = 2.0;
     std::vector<double> anchorLosses;
     std::vector<unsigned int> anchorsDone;  // reports of the anchor phase, before the first step
-    const auto anchored = trainEikonalField(robot, arch, options,
-                                            [&](const TrainingProgress &p)
-                                            {
-                                                if (p.step == 0)
-                                                {
-                                                    EXPECT_TRUE(anchorLosses.empty());
-                                                    EXPECT_EQ(p.anchorsTotal, 8u);
-                                                    anchorsDone.push_back(p.anchorsDone);
-                                                }
-                                                else
-                                                {
-                                                    anchorLosses.push_back(p.anchorLoss);
-                                                }
-                                            });
-    const DistanceAnchors check =
-        geodesicAnchors(*robot, 8, options.anchorMargin, options.seed ^ ANCHOR_SEED_SALT);  // the training anchors
-    const double before = anchorLoss(*plain, check.q1, check.q2, check.distance, nullptr);
-    const double after = anchorLoss(*anchored, check.q1, check.q2, check.distance, nullptr);
+    const auto anchored = ompl_kef::neural::trainEikonalField(robot, arch, options,
+                                                              [&](const ompl_kef::neural::TrainingProgress &p)
+                                                              {
+                                                                  if (p.step == 0)
+                                                                  {
+                                                                      EXPECT_TRUE(anchorLosses.empty());
+                                                                      EXPECT_EQ(p.anchorsTotal, 8u);
+                                                                      anchorsDone.push_back(p.anchorsDone);
+                                                                  }
+                                                                  else
+                                                                  {
+                                                                      anchorLosses.push_back(p.anchorLoss);
+                                                                  }
+                                                              });
+    const ompl_kef::neural::DistanceAnchors check = ompl_kef::neural::geodesicAnchors(
+        *robot, 8, options.anchorMargin, options.seed ^ ompl_kef::neural::ANCHOR_SEED_SALT);  // the training anchors
+    const double before = ompl_kef::neural::anchorLoss(*plain, check.q1, check.q2, check.distance, nullptr);
+    const double after = ompl_kef::neural::anchorLoss(*anchored, check.q1, check.q2, check.distance, nullptr);
     EXPECT_LT(after, 0.7 * before) << "plain " << before << " anchored " << after;
     ASSERT_EQ(anchorLosses.size(), 150u);
     EXPECT_GT(anchorLosses.front(), 0.0);
@@ -576,10 +596,11 @@ TEST(EikonalTraining, AnchorsPullUTowardsTheirDistances)
 
 TEST(AnchorGradientLoss, GradientMatchesFiniteDifferencesAndTargetsAreUnitGradients)
 {
-    const auto robot = robots::loadRobot("planar2");
-    NeuralEnergyField field = planarField(
-        kef_test::randomNetwork(smallArchitecture(Activation::TANH, InputFeatures::JOINTS_SIN_COS), 43, 0.8));
-    SplitMix64 rng(23);
+    const auto robot = catalogue::loadRobot("planar2");
+    ompl_kef::neural::NeuralEnergyField field = planarField(kef_test::randomNetwork(
+        smallArchitecture(ompl_kef::neural::Activation::TANH, ompl_kef::neural::InputFeatures::JOINTS_SIN_COS), 43,
+        0.8));
+    ompl_kef::util::SplitMix64 rng(23);
     Eigen::MatrixXd q1(2, 10), q2(2, 10), g(2, 10);
     for (int k = 0; k < 10; ++k)
     {
@@ -589,13 +610,13 @@ TEST(AnchorGradientLoss, GradientMatchesFiniteDifferencesAndTargetsAreUnitGradie
     }
     g(0, 3) = std::nan("");  // skipped
     Eigen::VectorXd grad;
-    const double loss = anchorGradientLoss(field, *robot, q1, q2, g, &grad);
+    const double loss = ompl_kef::neural::anchorGradientLoss(field, *robot, q1, q2, g, &grad);
     EXPECT_GT(loss, 0.0);
-    EXPECT_EQ(loss, anchorGradientLoss(field, *robot, q1, q2, g, nullptr));
-    expectGradientMatchesFiniteDifferences(field, grad,
-                                           [&] { return anchorGradientLoss(field, *robot, q1, q2, g, nullptr); });
+    EXPECT_EQ(loss, ompl_kef::neural::anchorGradientLoss(field, *robot, q1, q2, g, nullptr));
+    expectGradientMatchesFiniteDifferences(
+        field, grad, [&] { return ompl_kef::neural::anchorGradientLoss(field, *robot, q1, q2, g, nullptr); });
     // The geodesic anchors' targets have unit M^-1 norm and point away from q2 (U grows away from the goal).
-    const DistanceAnchors a = geodesicAnchors(*robot, 3, 0.2, 9, 1);
+    const ompl_kef::neural::DistanceAnchors a = ompl_kef::neural::geodesicAnchors(*robot, 3, 0.2, 9, 1);
     auto data = robot->createData();
     for (Eigen::Index k = 0; k < a.distance.size(); ++k)
     {

@@ -1,11 +1,12 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/field/neural/GradientFlowGeodesic.h>
-#include <ompl_kef/field/neural/NeuralModelFile.h>
+#include <ompl_kef/catalogue/NeuralModels.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/neural/GradientFlowGeodesic.h>
+#include <ompl_kef/neural/NeuralModelFile.h>
 #include <ompl_kef/robots/DiscreteGeodesic.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cmath>
 #include <vector>
@@ -14,6 +15,7 @@
 
 using namespace ompl_kef;
 using namespace ompl_kef::field;
+using namespace ompl_kef::neural;
 
 namespace
 {
@@ -84,12 +86,13 @@ namespace
 
 TEST(GradientFlowGeodesic, ReachesTheGoalOfADescentFieldWithinTolerance)
 {
-    const auto robot = robots::loadRobot("planar2");
+    const auto robot = catalogue::loadRobot("planar2");
     auto data = robot->createData();
     const QuadraticField field = skewedPlanarField();
     const Eigen::Vector2d start(-0.5, -0.8), goal(2.5, 2.0);
-    GradientFlowOptions options;
-    const GradientFlowResult r = gradientFlowGeodesic(field, *robot, *data, start, goal, options);
+    ompl_kef::neural::GradientFlowOptions options;
+    const ompl_kef::neural::GradientFlowResult r =
+        ompl_kef::neural::gradientFlowGeodesic(field, *robot, *data, start, goal, options);
     ASSERT_TRUE(r.reached);
     EXPECT_GT(r.steps, 10u);
     EXPECT_EQ(r.path.front(), Eigen::VectorXd(start));
@@ -108,13 +111,14 @@ TEST(GradientFlowGeodesic, SlidesAlongAJointLimitThatItsDescentWouldLeave)
     // clamps its steps stalls there, 5 rad from the goal; held at the limit, the flow slides along it and
     // reaches the goal.
     const std::string path = std::string(OMPL_KEF_SOURCE_DIR) + "/models/franka.kefnn";
-    const NeuralModel model = loadNeuralModel(path, "franka");
+    const ompl_kef::neural::NeuralModel model = ompl_kef::catalogue::loadNeuralModel(path, "franka");
     const auto &robot = *model.field->metricRobot();
     auto data = robot.createData();
     Eigen::VectorXd start(7), goal(7);
     start << -2.32, 1.363, -1.793, -0.275, -2.525, 2.205, -0.309;
     goal << 1.982, -0.676, -1.25, -0.909, -2.256, 3.514, -2.025;
-    const GradientFlowResult r = gradientFlowGeodesic(*model.field, robot, *data, start, goal);
+    const ompl_kef::neural::GradientFlowResult r =
+        ompl_kef::neural::gradientFlowGeodesic(*model.field, robot, *data, start, goal);
     ASSERT_TRUE(r.reached) << "stalled at " << r.path.back().transpose();
     EXPECT_EQ(r.path.back(), goal);
     std::size_t atLimit = 0;
@@ -142,7 +146,8 @@ TEST(GradientFlowGeodesic, LetsGoOfALimitThatTheProjectedDescentLeavesInward)
     auto data = robot.createData();
     const QuadraticField field(B);
     const Eigen::Vector3d start(-M_PI, -M_PI, 0.0), goal(-2.0, 2.0, 2.0);
-    const GradientFlowResult r = gradientFlowGeodesic(field, robot, *data, start, goal);
+    const ompl_kef::neural::GradientFlowResult r =
+        ompl_kef::neural::gradientFlowGeodesic(field, robot, *data, start, goal);
     ASSERT_GE(r.path.size(), 2u);
     EXPECT_EQ(r.path[1][0], -M_PI);  // held
     EXPECT_GT(r.path[1][1], -M_PI);  // let go: it moves inward
@@ -159,11 +164,12 @@ TEST(GradientFlowGeodesic, LetsGoOfALimitThatTheProjectedDescentLeavesInward)
 TEST(GradientFlowGeodesic, ShippedPlanar2ModelGivesAPathNearTheLocallyOptimalGeodesic)
 {
     const std::string path = std::string(OMPL_KEF_SOURCE_DIR) + "/models/planar2.kefnn";
-    const NeuralModel model = loadNeuralModel(path, "planar2");
-    const auto robot = robots::loadRobot("planar2");
+    const ompl_kef::neural::NeuralModel model = ompl_kef::catalogue::loadNeuralModel(path, "planar2");
+    const auto robot = catalogue::loadRobot("planar2");
     auto data = robot->createData();
     const Eigen::Vector2d start(-0.5, -0.8), goal(2.5, 2.0);
-    const GradientFlowResult r = gradientFlowGeodesic(*model.field, *robot, *data, start, goal);
+    const ompl_kef::neural::GradientFlowResult r =
+        ompl_kef::neural::gradientFlowGeodesic(*model.field, *robot, *data, start, goal);
     ASSERT_TRUE(r.reached);
     const double flow = robots::pathMetricLength(*robot, *data, r.path);
     const double straight = robots::pathMetricLength(*robot, *data, {start, goal});
@@ -181,18 +187,21 @@ TEST(GradientFlowGeodesic, FromBothEndsKeepsTheShorterFlowOrderedFromStartToGoal
     // A field of another metric than planar2's, so that the flow from the start and the flow from the goal are
     // different curves. Over a fixed set of pairs the two-way flow must be, exactly, the shorter of the two
     // one-way flows (the goal's reversed), and each of the two must win somewhere.
-    const auto robot = robots::loadRobot("planar2");
+    const auto robot = catalogue::loadRobot("planar2");
     auto data = robot->createData();
     const QuadraticField field = skewedPlanarField();
-    GradientFlowOptions oneWay, twoWay;
+    ompl_kef::neural::GradientFlowOptions oneWay, twoWay;
     twoWay.fromBothEnds = true;
     unsigned int fromStart = 0, fromGoal = 0;
     for (int k = 0; k < 12; ++k)
     {
         const Eigen::Vector2d start(-2.5 + 0.4 * k, 1.5 * std::sin(k)), goal(2.0 * std::cos(0.7 * k), -2.0 + 0.3 * k);
-        const GradientFlowResult forward = gradientFlowGeodesic(field, *robot, *data, start, goal, oneWay);
-        const GradientFlowResult backward = gradientFlowGeodesic(field, *robot, *data, goal, start, oneWay);
-        const GradientFlowResult both = gradientFlowGeodesic(field, *robot, *data, start, goal, twoWay);
+        const ompl_kef::neural::GradientFlowResult forward =
+            ompl_kef::neural::gradientFlowGeodesic(field, *robot, *data, start, goal, oneWay);
+        const ompl_kef::neural::GradientFlowResult backward =
+            ompl_kef::neural::gradientFlowGeodesic(field, *robot, *data, goal, start, oneWay);
+        const ompl_kef::neural::GradientFlowResult both =
+            ompl_kef::neural::gradientFlowGeodesic(field, *robot, *data, start, goal, twoWay);
         ASSERT_TRUE(forward.reached && backward.reached && both.reached) << k;
         EXPECT_FALSE(forward.fromGoal);
         EXPECT_EQ(both.path.front(), Eigen::VectorXd(start)) << k;
@@ -210,7 +219,8 @@ TEST(GradientFlowGeodesic, FromBothEndsKeepsTheShorterFlowOrderedFromStartToGoal
         EXPECT_EQ(both.path, expected) << k;
         (both.fromGoal ? fromGoal : fromStart) += 1;
         // The two candidates themselves, as the KEF planner takes them.
-        const TwoWayGradientFlow flows = twoWayGradientFlow(field, *robot, *data, start, goal, twoWay);
+        const ompl_kef::neural::TwoWayGradientFlow flows =
+            ompl_kef::neural::twoWayGradientFlow(field, *robot, *data, start, goal, twoWay);
         EXPECT_EQ(flows.fromStart.path, forward.path) << k;
         EXPECT_FALSE(flows.fromStart.fromGoal);
         EXPECT_TRUE(flows.fromGoal.fromGoal);
@@ -219,19 +229,22 @@ TEST(GradientFlowGeodesic, FromBothEndsKeepsTheShorterFlowOrderedFromStartToGoal
     }
     EXPECT_GT(fromStart, 0u);
     EXPECT_GT(fromGoal, 0u);
-    EXPECT_THROW(twoWayGradientFlow(field, *robot, *data, Eigen::Vector3d::Zero(), Eigen::Vector2d::Zero()), Exception);
+    EXPECT_THROW(
+        ompl_kef::neural::twoWayGradientFlow(field, *robot, *data, Eigen::Vector3d::Zero(), Eigen::Vector2d::Zero()),
+        ompl_kef::util::Exception);
 }
 
 TEST(GradientFlowGeodesic, FromBothEndsReachesTheGoalWhenOnlyTheFlowFromTheGoalArrives)
 {
-    const auto robot = robots::loadRobot("planar2");
+    const auto robot = catalogue::loadRobot("planar2");
     auto data = robot->createData();
     const Eigen::Vector2d start(-0.5, -0.8), goal(2.5, 2.0);
     const StallsTowardsField field(Eigen::Matrix2d::Identity() * 2.0, {goal});
-    EXPECT_FALSE(gradientFlowGeodesic(field, *robot, *data, start, goal).reached);
-    GradientFlowOptions twoWay;
+    EXPECT_FALSE(ompl_kef::neural::gradientFlowGeodesic(field, *robot, *data, start, goal).reached);
+    ompl_kef::neural::GradientFlowOptions twoWay;
     twoWay.fromBothEnds = true;
-    const GradientFlowResult r = gradientFlowGeodesic(field, *robot, *data, start, goal, twoWay);
+    const ompl_kef::neural::GradientFlowResult r =
+        ompl_kef::neural::gradientFlowGeodesic(field, *robot, *data, start, goal, twoWay);
     ASSERT_TRUE(r.reached);
     EXPECT_TRUE(r.fromGoal);
     EXPECT_GT(r.steps, 10u);
@@ -239,7 +252,8 @@ TEST(GradientFlowGeodesic, FromBothEndsReachesTheGoalWhenOnlyTheFlowFromTheGoalA
     EXPECT_EQ(r.path.back(), Eigen::VectorXd(goal));
     // Neither arrives: the flow from the start comes back (its one point), as without fromBothEnds.
     const StallsTowardsField neither(Eigen::Matrix2d::Identity() * 2.0, {start, goal});
-    const GradientFlowResult none = gradientFlowGeodesic(neither, *robot, *data, start, goal, twoWay);
+    const ompl_kef::neural::GradientFlowResult none =
+        ompl_kef::neural::gradientFlowGeodesic(neither, *robot, *data, start, goal, twoWay);
     EXPECT_FALSE(none.reached);
     EXPECT_FALSE(none.fromGoal);
     ASSERT_EQ(none.path.size(), 1u);
@@ -248,14 +262,15 @@ TEST(GradientFlowGeodesic, FromBothEndsReachesTheGoalWhenOnlyTheFlowFromTheGoalA
 
 TEST(GradientFlowGeodesic, ToGeodesicPathKeepsTheFlow)
 {
-    const auto robot = robots::loadRobot("planar2");
+    const auto robot = catalogue::loadRobot("planar2");
     auto data = robot->createData();
     const QuadraticField field = skewedPlanarField();
     const Eigen::Vector2d start(-1.5, 0.5), goal(1.0, -1.0);
-    const TwoWayGradientFlow flows = twoWayGradientFlow(field, *robot, *data, start, goal);
-    for (const GradientFlowResult &r : {flows.fromStart, flows.fromGoal})
+    const ompl_kef::neural::TwoWayGradientFlow flows =
+        ompl_kef::neural::twoWayGradientFlow(field, *robot, *data, start, goal);
+    for (const ompl_kef::neural::GradientFlowResult &r : {flows.fromStart, flows.fromGoal})
     {
-        const field::GeodesicPath p = field::toGeodesicPath(r);
+        const field::GeodesicPath p = ompl_kef::neural::toGeodesicPath(r);
         EXPECT_EQ(p.path, r.path);
         EXPECT_EQ(p.reached, r.reached);
         EXPECT_EQ(p.acceptedSteps, r.steps);

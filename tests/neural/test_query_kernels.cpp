@@ -5,10 +5,10 @@
 // CPU lacks is skipped.
 
 #include <gtest/gtest.h>
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/field/neural/EikonalNetwork.h>
-#include <ompl_kef/field/neural/NeuralEnergyField.h>
-#include <ompl_kef/field/neural/NeuralRandom.h>
+#include <ompl_kef/neural/EikonalNetwork.h>
+#include <ompl_kef/neural/NeuralEnergyField.h>
+#include <ompl_kef/util/Exception.h>
+#include <ompl_kef/util/Random.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -17,24 +17,25 @@
 #include <string>
 #include <vector>
 
+#include "DenseKernels.h"
 #include "RandomNetwork.h"
-#include "neural/DenseKernels.h"
 
 using namespace ompl_kef;
 using namespace ompl_kef::field;
+using namespace ompl_kef::neural;
 
 namespace
 {
     /** Whether OMPL_KEF_KERNELS asks for a set this CPU does not have: the kernels' own check, which then refuses
-        every query with ompl_kef::Exception. */
+        every query with ompl_kef::util::Exception. */
     bool requestedKernelsUnavailable()
     {
         try
         {
-            queryKernels();
+            ompl_kef::neural::queryKernels();
             return false;
         }
-        catch (const Exception &)
+        catch (const ompl_kef::util::Exception &)
         {
             return true;
         }
@@ -46,7 +47,7 @@ namespace
         GTEST_SKIP() << "this CPU lacks OMPL_KEF_KERNELS=" << std::getenv("OMPL_KEF_KERNELS"); \
     }
 
-    std::vector<double> randomValues(SplitMix64 &rng, std::size_t n, double scale)
+    std::vector<double> randomValues(ompl_kef::util::SplitMix64 &rng, std::size_t n, double scale)
     {
         std::vector<double> v(n);
         for (double &x : v)
@@ -62,7 +63,7 @@ TEST(QueryKernels, ReportTheRequestedInstructionSet)
 {
     SKIP_UNLESS_KERNELS_AVAILABLE();
     const char *requested = std::getenv("OMPL_KEF_KERNELS");
-    const std::string used = queryKernels();
+    const std::string used = ompl_kef::neural::queryKernels();
     if (requested != nullptr && *requested != '\0')
     {
         EXPECT_EQ(used, requested);
@@ -76,7 +77,7 @@ TEST(QueryKernels, ReportTheRequestedInstructionSet)
 TEST(QueryKernels, MultiplyMatchesTheNaiveProductForEveryShape)
 {
     SKIP_UNLESS_KERNELS_AVAILABLE();
-    SplitMix64 rng(5);
+    ompl_kef::util::SplitMix64 rng(5);
     // Row counts around the packs (2, 4, 8) and blocks (up to 4 packs), column counts around the blocks (4 and
     // 6 columns, the last one or two, four remainder columns at a time).
     for (int m : {1, 3, 8, 12, 16, 17, 24, 42, 64, 70})
@@ -222,7 +223,7 @@ namespace
 TEST(QueryKernels, SinCosIsWithinAnUlpAndTheSameBitsWhereverAValueStands)
 {
     SKIP_UNLESS_KERNELS_AVAILABLE();
-    SplitMix64 rng(9);
+    ompl_kef::util::SplitMix64 rng(9);
     // Joint angles and beyond: uniform in [-20, 20], near multiples of pi / 4 (quadrant edges), tiny and huge.
     std::vector<double> x = randomValues(rng, 20000, 20.0);
     for (int k = -40; k <= 40; ++k)
@@ -292,15 +293,16 @@ TEST(QueryKernels, PairHalvesGiveTheSameBitsInTheRowsTheyFill)
     SKIP_UNLESS_KERNELS_AVAILABLE();
     for (unsigned int joints : {7u, 2u, 12u})
     {
-        for (InputFeatures features : {InputFeatures::JOINTS_SIN_COS, InputFeatures::JOINTS})
+        for (ompl_kef::neural::InputFeatures features :
+             {ompl_kef::neural::InputFeatures::JOINTS_SIN_COS, ompl_kef::neural::InputFeatures::JOINTS})
         {
-            NetworkArchitecture arch;
+            ompl_kef::neural::NetworkArchitecture arch;
             arch.joints = joints;
             arch.hidden = {64, 64, 64};
             arch.features = features;
-            const EikonalNetwork net = kef_test::randomNetwork(arch, 5, 0.6);
+            const ompl_kef::neural::EikonalNetwork net = kef_test::randomNetwork(arch, 5, 0.6);
             const std::size_t in = arch.inputSize(), F = in / 2;
-            SplitMix64 rng(9);
+            ompl_kef::util::SplitMix64 rng(9);
             for (std::size_t C : {std::size_t(2), std::size_t(10), std::size_t(128)})
             {
                 const auto X = randomValues(rng, in * C, 1.5);
@@ -308,7 +310,7 @@ TEST(QueryKernels, PairHalvesGiveTheSameBitsInTheRowsTheyFill)
                     scratch(net.columnScratchSize(C));
                 net.evaluateColumns(X.data(), C, u.data(), g.data(), scratch.data());
                 net.evaluateColumns(X.data(), C, uHalf.data(), gHalf.data(), scratch.data(),
-                                    EikonalNetwork::InputGradientRows::PAIR_HALVES);
+                                    ompl_kef::neural::EikonalNetwork::InputGradientRows::PAIR_HALVES);
                 for (std::size_t c = 0; c < C; ++c)
                 {
                     EXPECT_EQ(uHalf[c], u[c]);
@@ -327,19 +329,20 @@ TEST(QueryKernels, PairHalvesGiveTheSameBitsInTheRowsTheyFill)
 TEST(QueryKernels, ColumnsMatchTheTrainingPassesAndDoNotDependOnTheBatch)
 {
     SKIP_UNLESS_KERNELS_AVAILABLE();
-    for (Activation act : {Activation::TANH, Activation::SOFTPLUS, Activation::SILU})
+    for (ompl_kef::neural::Activation act : {ompl_kef::neural::Activation::TANH, ompl_kef::neural::Activation::SOFTPLUS,
+                                             ompl_kef::neural::Activation::SILU})
     {
         for (const std::vector<unsigned int> &hidden :
              {std::vector<unsigned int>{13}, std::vector<unsigned int>{9, 6, 5}, std::vector<unsigned int>{64, 64, 64}})
         {
-            NetworkArchitecture arch;
+            ompl_kef::neural::NetworkArchitecture arch;
             arch.joints = 7;
             arch.hidden = hidden;
             arch.activation = act;
-            arch.features = InputFeatures::JOINTS_SIN_COS;
-            const EikonalNetwork net = kef_test::randomNetwork(arch, 11, 0.6);
+            arch.features = ompl_kef::neural::InputFeatures::JOINTS_SIN_COS;
+            const ompl_kef::neural::EikonalNetwork net = kef_test::randomNetwork(arch, 11, 0.6);
             const std::size_t in = arch.inputSize();
-            SplitMix64 rng(3);
+            ompl_kef::util::SplitMix64 rng(3);
             const std::size_t C = 11;
             const auto X = randomValues(rng, in * C, 1.5);
             std::vector<double> u(C), g(in * C), scratch(net.columnScratchSize(C));
@@ -373,12 +376,13 @@ TEST(QueryKernels, ColumnsMatchTheTrainingPassesAndDoNotDependOnTheBatch)
 TEST(QueryKernels, SingleAndBatchedFieldQueriesGiveTheSameBits)
 {
     SKIP_UNLESS_KERNELS_AVAILABLE();
-    NetworkArchitecture arch;
+    ompl_kef::neural::NetworkArchitecture arch;
     arch.joints = 7;
     arch.hidden = {64, 64, 64};
-    const NeuralEnergyField field("bench", Eigen::VectorXd::Constant(7, -3.0), Eigen::VectorXd::Constant(7, 3.0),
-                                  kef_test::randomNetwork(arch, 2, 0.6), 1.3);
-    SplitMix64 rng(9);
+    const ompl_kef::neural::NeuralEnergyField field("bench", Eigen::VectorXd::Constant(7, -3.0),
+                                                    Eigen::VectorXd::Constant(7, 3.0),
+                                                    kef_test::randomNetwork(arch, 2, 0.6), 1.3);
+    ompl_kef::util::SplitMix64 rng(9);
     const int m = 45;
     Eigen::MatrixXd q1(7, m), q2(7, m), g(7, m);
     for (int k = 0; k < m; ++k)

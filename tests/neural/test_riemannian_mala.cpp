@@ -1,9 +1,9 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/field/neural/RiemannianMala.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/neural/RiemannianMala.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <Eigen/LU>
 #include <cmath>
@@ -13,6 +13,7 @@
 
 using namespace ompl_kef;
 using namespace ompl_kef::field;
+using namespace ompl_kef::neural;
 
 namespace
 {
@@ -76,9 +77,9 @@ TEST(RiemannianMala, SamplesFollowSqrtDetMOnPlanar2AndAUniformSamplerFailsTheSam
     // samples correlated and the chi-square statistic meaningless. Under the sanitizers (OMPL_KEF_TEST_TIME_SCALE
     // > 1), whose run checks memory rather than statistics, 10000 chains: the uniform start points still fail
     // the test by a wide margin (chi-square 183 against 43.8; 334 with 20000).
-    const auto robot = robots::loadRobot("planar2");
-    RiemannianMala mala(robot, 0.7);
-    SplitMix64 rng(2024);
+    const auto robot = catalogue::loadRobot("planar2");
+    ompl_kef::neural::RiemannianMala mala(robot, 0.7);
+    ompl_kef::util::SplitMix64 rng(2024);
     std::vector<Eigen::VectorXd> samples, uniformSamples;
     unsigned long accepted = 0, proposed = 0;
     const Eigen::VectorXd &lo = robot->lowerBounds(), &hi = robot->upperBounds();
@@ -87,7 +88,7 @@ TEST(RiemannianMala, SamplesFollowSqrtDetMOnPlanar2AndAUniformSamplerFailsTheSam
     {
         Eigen::Vector2d q(lo[0] + rng.uniform() * (hi[0] - lo[0]), lo[1] + rng.uniform() * (hi[1] - lo[1]));
         uniformSamples.push_back(q);
-        RiemannianMala::Chain chain = mala.start(q);
+        ompl_kef::neural::RiemannianMala::Chain chain = mala.start(q);
         for (int s = 0; s < 150; ++s)
         {
             mala.step(chain, rng);
@@ -118,12 +119,12 @@ TEST(RiemannianMala, SamplesFollowSqrtDetMOnPlanar2AndAUniformSamplerFailsTheSam
 
 TEST(RiemannianMala, RejectsBadInput)
 {
-    const auto robot = robots::loadRobot("planar2");
-    EXPECT_THROW(RiemannianMala(robot, 0.0), Exception);
-    EXPECT_THROW(RiemannianMala(robot, NAN), Exception);
-    EXPECT_THROW(RiemannianMala(nullptr, 0.1), Exception);
-    RiemannianMala mala(robot, 0.1);
-    EXPECT_THROW(mala.start(Eigen::Vector2d(5.0, 0.0)), Exception);
+    const auto robot = catalogue::loadRobot("planar2");
+    EXPECT_THROW(ompl_kef::neural::RiemannianMala(robot, 0.0), ompl_kef::util::Exception);
+    EXPECT_THROW(ompl_kef::neural::RiemannianMala(robot, NAN), ompl_kef::util::Exception);
+    EXPECT_THROW(ompl_kef::neural::RiemannianMala(nullptr, 0.1), ompl_kef::util::Exception);
+    ompl_kef::neural::RiemannianMala mala(robot, 0.1);
+    EXPECT_THROW(mala.start(Eigen::Vector2d(5.0, 0.0)), ompl_kef::util::Exception);
     EXPECT_TRUE(std::isinf(mala.logDensity(Eigen::Vector2d(5.0, 0.0))));
     // log rho = 0.5 log det M = 0.5 log(16 (2 - cos^2 q2)) for the paper's arm.
     EXPECT_NEAR(mala.logDensity(Eigen::Vector2d(0.3, 0.7)), 0.5 * std::log(16.0 * (2.0 - std::pow(std::cos(0.7), 2))),
@@ -135,9 +136,9 @@ TEST(RiemannianMala, ChainsRunFreelyAlongAContinuousJointAndWrapIntoItsBox)
     // Joint 0 continuous on [-pi, pi), joint 1 bounded: the chain leaves the box along joint 0 (rho is periodic
     // there; nothing rejects it) and wrapped() maps it back, as the trainer's batches take it.
     const auto robot = kef_test::constantRobot(true);
-    RiemannianMala mala(robot, 1.0);
-    SplitMix64 rng(5);
-    RiemannianMala::Chain chain = mala.start(Eigen::Vector2d(3.0, 0.0));
+    ompl_kef::neural::RiemannianMala mala(robot, 1.0);
+    ompl_kef::util::SplitMix64 rng(5);
+    ompl_kef::neural::RiemannianMala::Chain chain = mala.start(Eigen::Vector2d(3.0, 0.0));
     bool left = false;
     for (int s = 0; s < 2000; ++s)
     {
@@ -153,7 +154,7 @@ TEST(RiemannianMala, ChainsRunFreelyAlongAContinuousJointAndWrapIntoItsBox)
     }
     EXPECT_TRUE(left);
     // Bounded joints only: wrapped() is the identity, bit for bit (the shipped models' batches are unchanged).
-    RiemannianMala bounded(robots::loadRobot("planar2"), 0.1);
+    ompl_kef::neural::RiemannianMala bounded(catalogue::loadRobot("planar2"), 0.1);
     const Eigen::Vector2d q(3.0999, -2.5);
     EXPECT_EQ(bounded.wrapped(q), Eigen::VectorXd(q));
 }

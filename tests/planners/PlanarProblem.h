@@ -6,8 +6,8 @@
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
-#include <ompl_kef/geometric/KefSetup.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/catalogue/KefSetup.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 
 #include <Eigen/Core>
 
@@ -28,10 +28,10 @@ namespace kef_test
     constexpr double STRAIGHT_LINE_LENGTH = 16.8497;
 
     /** A KefSetup for the paper's query, no obstacles. */
-    inline std::shared_ptr<ompl_kef::geometric::KefSetup> paperSetup(const std::string &planner,
+    inline std::shared_ptr<ompl_kef::catalogue::KefSetup> paperSetup(const std::string &planner,
                                                                      const std::string &objective = "energy")
     {
-        auto ks = std::make_shared<ompl_kef::geometric::KefSetup>(ompl_kef::robots::loadRobot("planar2"));
+        auto ks = std::make_shared<ompl_kef::catalogue::KefSetup>(ompl_kef::catalogue::loadRobot("planar2"));
         ks->setStateValidityChecker([](const ompl::base::State *) { return true; });
         ks->setStartAndGoal(paperStart(), paperGoal());
         ks->setObjectiveName(objective);
@@ -42,7 +42,7 @@ namespace kef_test
     /** Sets up \p ks and makes its objective satisfied by any cost below \p cost (OMPL's cost threshold): its
         anytime planners (BIT*, ABIT*, AIT*, RRT*, ...) then stop there instead of spending their whole time
         limit: a test of convergence that does not depend on how fast the machine is at that moment. */
-    inline void stopWhenCostBelow(ompl_kef::geometric::KefSetup &ks, double cost)
+    inline void stopWhenCostBelow(ompl_kef::catalogue::KefSetup &ks, double cost)
     {
         ks.setup();
         ks.getOptimizationObjective()->setCostThreshold(ompl::base::Cost(cost));

@@ -6,11 +6,11 @@
 #include <gtest/gtest.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/catalogue/BenchmarkSuites.h>
+#include <ompl_kef/catalogue/KefSetup.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
-#include <ompl_kef/geometric/BenchmarkSuites.h>
-#include <ompl_kef/geometric/FastMarchingHeuristic.h>
-#include <ompl_kef/geometric/KefSetup.h>
+#include <ompl_kef/planners/FastMarchingHeuristic.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <iostream>
 
@@ -18,14 +18,14 @@ using namespace ompl_kef;
 
 TEST(BenchmarkSuites, QueriesAreCollisionFreeAndInsideTheLimits)
 {
-    for (const std::string &name : geometric::benchmarkSuiteNames())
+    for (const std::string &name : catalogue::benchmarkSuiteNames())
     {
-        const geometric::BenchmarkSuite suite = geometric::benchmarkSuite(name);
+        const catalogue::BenchmarkSuite suite = catalogue::benchmarkSuite(name);
         EXPECT_EQ(suite.name, name);
         ASSERT_TRUE(suite.robot && suite.collision) << name;
         const bool franka = name.rfind("franka", 0) == 0;
         const bool tabletop = name == "franka_tabletop";  // fixed poses a user would use
-        EXPECT_EQ(suite.queries.size(), tabletop ? 6u : franka ? geometric::FRANKA_QUERY_COUNT : 1u) << name;
+        EXPECT_EQ(suite.queries.size(), tabletop ? 6u : franka ? catalogue::FRANKA_QUERY_COUNT : 1u) << name;
         EXPECT_EQ(suite.sceneFile.empty(), name == "planar2_free" || name == "franka_free") << name;
         // An independent check through the OMPL validity checker the planners use (on a plain vector space:
         // a RiemannianStateSpace would compute 7-D metric bounds for nothing).
@@ -47,9 +47,9 @@ TEST(BenchmarkSuites, QueriesAreCollisionFreeAndInsideTheLimits)
                 if (franka)
                 {
                     const Eigen::VectorXd lo =
-                        suite.robot->lowerBounds().array() + geometric::FRANKA_QUERY_MARGIN - 1e-12;
+                        suite.robot->lowerBounds().array() + catalogue::FRANKA_QUERY_MARGIN - 1e-12;
                     const Eigen::VectorXd hi =
-                        suite.robot->upperBounds().array() - geometric::FRANKA_QUERY_MARGIN + 1e-12;
+                        suite.robot->upperBounds().array() - catalogue::FRANKA_QUERY_MARGIN + 1e-12;
                     EXPECT_TRUE((c->array() >= lo.array()).all() && (c->array() <= hi.array()).all()) << name;
                 }
             }
@@ -60,9 +60,9 @@ TEST(BenchmarkSuites, QueriesAreCollisionFreeAndInsideTheLimits)
 
 TEST(BenchmarkSuites, FrankaQueriesAreReproducibleAndDifferPerScene)
 {
-    const auto a = geometric::benchmarkSuite("franka_table");
-    const auto b = geometric::benchmarkSuite("franka_table");
-    const auto free = geometric::benchmarkSuite("franka_free");
+    const auto a = catalogue::benchmarkSuite("franka_table");
+    const auto b = catalogue::benchmarkSuite("franka_table");
+    const auto free = catalogue::benchmarkSuite("franka_free");
     ASSERT_EQ(a.queries.size(), b.queries.size());
     for (std::size_t i = 0; i < a.queries.size(); ++i)
     {
@@ -84,16 +84,16 @@ TEST(BenchmarkSuites, ObstacleSuitesLengthenTheGeodesic)
     // length with the mask must grow, and stay finite (the goal is reachable).
     const auto geodesic = [](const std::string &name)
     {
-        const auto suite = geometric::benchmarkSuite(name);
-        geometric::KefSetup ks(suite.robot);
+        const auto suite = catalogue::benchmarkSuite(name);
+        catalogue::KefSetup ks(suite.robot);
         ks.setStateValidityChecker(
             std::make_shared<collision::CollisionValidityChecker>(ks.getSpaceInformation(), suite.collision));
         ks.getSpaceInformation()->setup();
-        geometric::FastMarchingHeuristicOptions o;
+        planners::FastMarchingHeuristicOptions o;
         o.scale = 1.0;
         o.seedStart = false;
         const auto &q = suite.queries.front();
-        return geometric::buildFastMarchingHeuristic(ks.getSpaceInformation(), *suite.robot, q.start, q.goal, o)
+        return planners::buildFastMarchingHeuristic(ks.getSpaceInformation(), *suite.robot, q.start, q.goal, o)
             ->estimate(q.start, q.goal);
     };
     const double free = geodesic("planar2_free");
@@ -108,28 +108,28 @@ TEST(BenchmarkSuites, ObstacleSuitesLengthenTheGeodesic)
 
 TEST(BenchmarkSuites, BadInput)
 {
-    EXPECT_THROW(geometric::benchmarkSuite("nope"), Exception);
-    const auto suite = geometric::benchmarkSuite("planar2_free");
+    EXPECT_THROW(catalogue::benchmarkSuite("nope"), ompl_kef::util::Exception);
+    const auto suite = catalogue::benchmarkSuite("planar2_free");
     std::vector<std::string> skipped;
-    geometric::BenchmarkSuiteOptions o;
+    catalogue::BenchmarkSuiteOptions o;
     o.planners = {"NoSuchPlanner"};
-    EXPECT_THROW(geometric::benchmarkConfigurations(suite, o, skipped), Exception);
+    EXPECT_THROW(catalogue::benchmarkConfigurations(suite, o, skipped), ompl_kef::util::Exception);
     o = {};
     o.heuristics = {"exact"};
-    EXPECT_THROW(geometric::benchmarkConfigurations(suite, o, skipped), Exception);
+    EXPECT_THROW(catalogue::benchmarkConfigurations(suite, o, skipped), ompl_kef::util::Exception);
     o = {};
     o.time = 0.0;
-    EXPECT_THROW(geometric::runBenchmarkSuite(suite, o), Exception);
+    EXPECT_THROW(catalogue::runBenchmarkSuite(suite, o), ompl_kef::util::Exception);
     o = {};
     o.runs = 0;
-    EXPECT_THROW(geometric::runBenchmarkSuite(suite, o), Exception);
+    EXPECT_THROW(catalogue::runBenchmarkSuite(suite, o), ompl_kef::util::Exception);
 }
 
 TEST(BenchmarkSuites, ConfigurationsAndSkips)
 {
     std::vector<std::string> skipped;
-    geometric::BenchmarkSuiteOptions o;
-    const auto planar = geometric::benchmarkConfigurations(geometric::benchmarkSuite("planar2_free"), o, skipped);
+    catalogue::BenchmarkSuiteOptions o;
+    const auto planar = catalogue::benchmarkConfigurations(catalogue::benchmarkSuite("planar2_free"), o, skipped);
     // Five OMPL planners x (energy/admissible, energy/field, length/admissible) + KEF on its field, less AIT* with
     // the field (refused: OMPL 1.5.2's AIT* aborts on a heuristic above an edge's cost).
     EXPECT_EQ(planar.size(), 15u);
@@ -141,7 +141,7 @@ TEST(BenchmarkSuites, ConfigurationsAndSkips)
     }
     skipped.clear();
     o.neuralModel = "/nonexistent/model.kefnn";
-    const auto franka = geometric::benchmarkConfigurations(geometric::benchmarkSuite("franka_free"), o, skipped);
+    const auto franka = catalogue::benchmarkConfigurations(catalogue::benchmarkSuite("franka_free"), o, skipped);
     // Without a neural model: no field heuristic and no KEF in 7-D, each said once.
     EXPECT_EQ(franka.size(), 10u);
     EXPECT_EQ(skipped.size(), 2u);
@@ -150,9 +150,9 @@ TEST(BenchmarkSuites, ConfigurationsAndSkips)
 namespace
 {
     /** One run of \p planner on the energy objective with the admissible heuristic, first query only. */
-    geometric::BenchmarkSuiteOptions oneRunOptions(const std::string &planner, double time)
+    catalogue::BenchmarkSuiteOptions oneRunOptions(const std::string &planner, double time)
     {
-        geometric::BenchmarkSuiteOptions o;
+        catalogue::BenchmarkSuiteOptions o;
         o.planners = {planner};
         o.objectives = {"energy"};
         o.heuristics = {"admissible"};
@@ -164,9 +164,9 @@ namespace
     /** The properties of the one run of \p options on \p suite (empty, and a test failure, when there is not
         exactly one). */
     ompl::tools::Benchmark::RunProperties oneRun(const std::string &suite,
-                                                 const geometric::BenchmarkSuiteOptions &options)
+                                                 const catalogue::BenchmarkSuiteOptions &options)
     {
-        const auto result = geometric::runBenchmarkSuite(geometric::benchmarkSuite(suite), options);
+        const auto result = catalogue::runBenchmarkSuite(catalogue::benchmarkSuite(suite), options);
         if (result.experiment.planners.size() != 1u || result.experiment.planners[0].runs.size() != 1u)
         {
             ADD_FAILURE() << suite << ": expected one planner with one run";
@@ -195,7 +195,7 @@ TEST(BenchmarkSuites, APlannerWithoutIntermediateSolutionsIsFirstSolvedWhenItRet
 {
     // KEF reports no intermediate solution: its first solution is its one solution, logged at the end of its
     // solve() ("time REAL"), not when the run's refinement is over.
-    geometric::BenchmarkSuiteOptions o = oneRunOptions("KEF", 5.0);
+    catalogue::BenchmarkSuiteOptions o = oneRunOptions("KEF", 5.0);
     o.referenceGrid = 0;
     o.refine = 0.2;
     const auto run = oneRun("planar2_free", o);

@@ -31,7 +31,7 @@ namespace
     public:
         StockStyleObjective(const ompl::base::SpaceInformationPtr &si, double sqrtLambdaMin)
             : ompl::base::OptimizationObjective(si),
-              robot_(ompl_kef::robots::loadRobot("planar2")),
+              robot_(ompl_kef::catalogue::loadRobot("planar2")),
               data_(robot_->createData()),
               sqrtLambdaMin_(sqrtLambdaMin)
         {
@@ -77,7 +77,7 @@ namespace
         g[1] = 2.0;
         ss.setStartAndGoalStates(s, g);
         const double sqrtLambda =
-            std::sqrt(ompl_kef::base::computeMetricBounds(*ompl_kef::robots::loadRobot("planar2")).lambdaMin);
+            std::sqrt(ompl_kef::base::computeMetricBounds(*ompl_kef::catalogue::loadRobot("planar2")).lambdaMin);
         auto obj = std::make_shared<StockStyleObjective>(ss.getSpaceInformation(), sqrtLambda);
         if (consistentCostToGo)
         {

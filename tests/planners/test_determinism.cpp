@@ -9,15 +9,15 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
-#include <ompl_kef/collision/CollisionLibrary.h>
+#include <ompl_kef/base/ObstacleMask.h>
+#include <ompl_kef/catalogue/CollisionLibrary.h>
+#include <ompl_kef/catalogue/KefSetup.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/GridField.h>
-#include <ompl_kef/field/ObstacleMask.h>
-#include <ompl_kef/field/neural/EikonalTrainer.h>
-#include <ompl_kef/geometric/KefSetup.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/neural/EikonalTrainer.h>
 
 #include <cstring>
 
@@ -51,7 +51,7 @@ namespace
 
     const robots::RobotModelConstPtr &planar2()
     {
-        static const auto robot = robots::loadRobot("planar2");
+        static const auto robot = catalogue::loadRobot("planar2");
         return robot;
     }
 
@@ -71,12 +71,12 @@ namespace
         {
             ompl::RNG::setSeed(seed);
         }
-        geometric::KefSetup ks(planar2());
+        catalogue::KefSetup ks(planar2());
         ks.setStartAndGoal(Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0));
         ks.setObjectiveName("energy");
         ks.setPlannerName(planner);
         ks.setStateValidityChecker(std::make_shared<collision::CollisionValidityChecker>(
-            ks.getSpaceInformation(), collision::makeCollisionChecker("planar2", planar2(), tipScene())));
+            ks.getSpaceInformation(), catalogue::makeCollisionChecker("planar2", planar2(), tipScene())));
         ks.setHeuristic(base::HeuristicMode::ADMISSIBLE);
         // Fewer iterations under the sanitizers (OMPL_KEF_TEST_TIME_SCALE > 1), where each is 10-20 times slower.
         const unsigned int iterations = kef_test::timeScale() > 1.0 ? 300 : 1500;
@@ -120,10 +120,10 @@ TEST(Determinism, SameFastMarchingFieldBitForBitWhateverTheMaskThreads)
     space->setBounds(bounds);
     space->setup();
     const collision::CollisionValidityChecker validity(std::make_shared<ompl::base::SpaceInformation>(space),
-                                                       collision::makeCollisionChecker("planar2", robot, tipScene()));
+                                                       catalogue::makeCollisionChecker("planar2", robot, tipScene()));
     auto solve = [&](unsigned int maskThreads, const Eigen::Vector2d &seed)
     {
-        const auto mask = field::ObstacleMask::compute(grid, space, validity, maskThreads);
+        const auto mask = base::ObstacleMask::compute(grid, space, validity, maskThreads);
         field::FastMarching fm(*robot, grid);
         fm.setObstacleMask(mask);
         fm.addSeed(seed);
@@ -140,19 +140,19 @@ TEST(Determinism, SameFastMarchingFieldBitForBitWhateverTheMaskThreads)
 
 TEST(Determinism, SameTrainedModelBitForBitWhateverTheThreadCount)
 {
-    field::NetworkArchitecture arch;
+    neural::NetworkArchitecture arch;
     arch.hidden = {8, 8};
-    field::TrainingOptions options;
+    neural::TrainingOptions options;
     options.steps = 5;
     options.batchSize = 32;
     options.malaChains = 8;
     options.seed = 3;
     auto train = [&](std::uint64_t seed, unsigned int threads)
     {
-        field::TrainingOptions o = options;
+        neural::TrainingOptions o = options;
         o.seed = seed;
         o.threads = threads;
-        return field::trainEikonalField(planar2(), arch, o)->network().parameters();
+        return neural::trainEikonalField(planar2(), arch, o)->network().parameters();
     };
     const Eigen::VectorXd one = train(3, 1), two = train(3, 2), again = train(3, 2), other = train(4, 2);
     ASSERT_EQ(one.size(), static_cast<Eigen::Index>(arch.parameterCount()));

@@ -5,18 +5,20 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/collision/CollisionLibrary.h>
+#include <ompl_kef/catalogue/CollisionLibrary.h>
+#include <ompl_kef/catalogue/KefSetup.h>
+#include <ompl_kef/catalogue/NeuralModels.h>
+#include <ompl_kef/catalogue/PlannerFactory.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/field/FastMarching.h>
-#include <ompl_kef/field/neural/GradientFlowGeodesic.h>
-#include <ompl_kef/field/neural/NeuralModelFile.h>
-#include <ompl_kef/geometric/FastMarchingHeuristic.h>
-#include <ompl_kef/geometric/KEF.h>
-#include <ompl_kef/geometric/KefSetup.h>
-#include <ompl_kef/io/PathCsv.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/neural/GradientFlowGeodesic.h>
+#include <ompl_kef/neural/NeuralModelFile.h>
+#include <ompl_kef/planners/FastMarchingHeuristic.h>
+#include <ompl_kef/planners/KEF.h>
+#include <ompl_kef/robots/PathCsv.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
 #include <limits>
@@ -30,20 +32,20 @@ namespace
 {
     struct Problem
     {
-        explicit Problem(const std::string &sceneYaml) : robot(robots::loadRobot("planar2")), ks(robot)
+        explicit Problem(const std::string &sceneYaml) : robot(catalogue::loadRobot("planar2")), ks(robot)
         {
             ks.setStartAndGoal(Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0));
             ks.setObjectiveName("energy");
             ks.setPlannerName("KEF");
             const auto checker =
-                collision::makeCollisionChecker("planar2", robot, collision::parseScene(sceneYaml, "kef.yaml", ""));
+                catalogue::makeCollisionChecker("planar2", robot, collision::parseScene(sceneYaml, "kef.yaml", ""));
             ks.setStateValidityChecker(
                 std::make_shared<collision::CollisionValidityChecker>(ks.getSpaceInformation(), checker));
             ks.getSpaceInformation()->setStateValidityCheckingResolution(0.002);
             ks.setHeuristic(base::HeuristicMode::ADMISSIBLE);
         }
         robots::RobotModelConstPtr robot;
-        geometric::KefSetup ks;
+        catalogue::KefSetup ks;
     };
 }  // namespace
 
@@ -90,13 +92,13 @@ TEST(KefPlanner, BlockedGeodesicIsApproximateOrHandedToTheFallback)
     // The planner is given a field that knows no obstacle, while the validity checker has a disc on the way.
     // The obstacle-free geodesic passes (-1.0, 1.2) and (-0.99, 1.85).
     const std::string disc = "cspace_obstacles:\n  - {type: ball, center: [-0.95, 1.6], radius: 0.35}\n";
-    const auto robot = robots::loadRobot("planar2");
-    field::FastMarching fm(*robot, geometric::jointGrid(*robot, 101));
+    const auto robot = catalogue::loadRobot("planar2");
+    field::FastMarching fm(*robot, planners::jointGrid(*robot, 101));
     fm.addSeed(Eigen::Vector2d(2.5, 2.0));
     const field::GridFieldPtr blind = fm.solve();
 
     Problem approximate(disc);
-    auto kef = std::make_shared<geometric::KEF>(approximate.ks.getSpaceInformation());
+    auto kef = std::make_shared<planners::KEF>(approximate.ks.getSpaceInformation());
     kef->setField(blind);
     kef->params().setParam("repair", "0");  // without the repair (below)
     approximate.ks.setPlanner(kef);
@@ -105,9 +107,12 @@ TEST(KefPlanner, BlockedGeodesicIsApproximateOrHandedToTheFallback)
     EXPECT_TRUE(approximate.ks.getSolutionPath().check());  // the valid prefix
 
     Problem fallback(disc);
-    auto kef2 = std::make_shared<geometric::KEF>(fallback.ks.getSpaceInformation());
+    auto kef2 = std::make_shared<planners::KEF>(fallback.ks.getSpaceInformation());
     kef2->setField(blind);
     kef2->setRepair(false);
+    // A KEF built directly knows no planner names until it is given a factory (allocatePlanner("KEF") sets it).
+    EXPECT_THROW(kef2->setFallback("RRTstar"), ompl_kef::util::Exception);
+    kef2->setPlannerByName(ompl_kef::catalogue::allocatePlanner);
     kef2->params().setParam("fallback", "RRTstar");
     EXPECT_EQ(kef2->getFallback(), "RRTstar");
     fallback.ks.setPlanner(kef2);
@@ -115,17 +120,17 @@ TEST(KefPlanner, BlockedGeodesicIsApproximateOrHandedToTheFallback)
     kef_test::stopWhenCostBelow(fallback.ks, std::numeric_limits<double>::infinity());
     EXPECT_EQ(fallback.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(fallback.ks.getSolutionPath().check());
-    EXPECT_THROW(kef2->setFallback("KEF"), ompl_kef::Exception);
-    EXPECT_THROW(kef2->setFallback("NoSuchPlanner"), ompl_kef::Exception);
+    EXPECT_THROW(kef2->setFallback("KEF"), ompl_kef::util::Exception);
+    EXPECT_THROW(kef2->setFallback("NoSuchPlanner"), ompl_kef::util::Exception);
 
     // With the repair (the default) the blocked stretch is bridged by RRT-Connect: an exact, valid solution from
     // the start to the goal that follows the blind geodesic outside the disc, longer than the free geodesic (a
     // detour around the disc, 14.6 to 24.2 over 20 runs: not a geodesic, MetricPathRefiner's business).
     Problem repaired(disc);
-    auto kef3 = std::make_shared<geometric::KEF>(repaired.ks.getSpaceInformation());
+    auto kef3 = std::make_shared<planners::KEF>(repaired.ks.getSpaceInformation());
     kef3->setField(blind);
     EXPECT_TRUE(kef3->getRepair());
-    EXPECT_THROW(kef3->setRepairTime(0.0), ompl_kef::Exception);
+    EXPECT_THROW(kef3->setRepairTime(0.0), ompl_kef::util::Exception);
     repaired.ks.setPlanner(kef3);
     repaired.ks.setup();
     ASSERT_EQ(repaired.ks.solve(kef_test::planTime(1.0)), ompl::base::PlannerStatus::EXACT_SOLUTION);
@@ -141,14 +146,14 @@ namespace
 {
     field::PairwiseEnergyFieldConstPtr shippedPlanar2Field()
     {
-        return field::loadNeuralModel(std::string(OMPL_KEF_SOURCE_DIR) + "/models/planar2.kefnn", "planar2").field;
+        return catalogue::loadNeuralModel(std::string(OMPL_KEF_SOURCE_DIR) + "/models/planar2.kefnn", "planar2").field;
     }
 }  // namespace
 
 TEST(KefPlanner, FollowsTheNeuralGradientFlowToTheGoal)
 {
     Problem p("");
-    auto kef = std::make_shared<geometric::KEF>(p.ks.getSpaceInformation());
+    auto kef = std::make_shared<planners::KEF>(p.ks.getSpaceInformation());
     EXPECT_EQ(kef->getFieldKind(), "fast-marching");
     kef->setPairwiseField(shippedPlanar2Field());
     EXPECT_EQ(kef->getFieldKind(), "pairwise");
@@ -171,7 +176,7 @@ TEST(KefPlanner, BlockedNeuralFlowIsApproximateOrHandedToTheFallback)
     // The neural field knows no obstacle; the disc lies on the obstacle-free geodesic.
     const std::string disc = "cspace_obstacles:\n  - {type: ball, center: [-0.95, 1.6], radius: 0.35}\n";
     Problem approximate(disc);
-    auto kef = std::make_shared<geometric::KEF>(approximate.ks.getSpaceInformation());
+    auto kef = std::make_shared<planners::KEF>(approximate.ks.getSpaceInformation());
     kef->setPairwiseField(shippedPlanar2Field());
     kef->setRepair(false);  // the flows as they are; the repair is tested with the fast-marching field
     approximate.ks.setPlanner(kef);
@@ -180,9 +185,10 @@ TEST(KefPlanner, BlockedNeuralFlowIsApproximateOrHandedToTheFallback)
     EXPECT_TRUE(approximate.ks.getSolutionPath().check());
 
     Problem fallback(disc);
-    auto kef2 = std::make_shared<geometric::KEF>(fallback.ks.getSpaceInformation());
+    auto kef2 = std::make_shared<planners::KEF>(fallback.ks.getSpaceInformation());
     kef2->setPairwiseField(shippedPlanar2Field());
     kef2->setRepair(false);
+    kef2->setPlannerByName(ompl_kef::catalogue::allocatePlanner);
     kef2->setFallback("RRTstar");
     fallback.ks.setPlanner(kef2);
     // Any path satisfies the objective: the fallback stops at its first valid path, which is what is checked.
@@ -212,12 +218,12 @@ TEST(KefPlanner, TwoWayFlowGoesFromTheGoalWhenTheFlowFromTheStartIsBlocked)
 {
     // A small ball on the flow from the start, where it is farthest from the flow from the goal (the field is
     // the shipped planar2 model: the two flows are near the geodesic but not the same curve).
-    const auto robot = robots::loadRobot("planar2");
+    const auto robot = catalogue::loadRobot("planar2");
     auto data = robot->createData();
     const auto neural = shippedPlanar2Field();
     const Eigen::Vector2d start(-0.5, -0.8), goal(2.5, 2.0);
-    const field::GradientFlowResult forward = field::gradientFlowGeodesic(*neural, *robot, *data, start, goal);
-    field::GradientFlowResult backward = field::gradientFlowGeodesic(*neural, *robot, *data, goal, start);
+    const neural::GradientFlowResult forward = neural::gradientFlowGeodesic(*neural, *robot, *data, start, goal);
+    neural::GradientFlowResult backward = neural::gradientFlowGeodesic(*neural, *robot, *data, goal, start);
     ASSERT_TRUE(forward.reached && backward.reached);
     std::size_t farthest = 0;
     double separation = 0.0;
@@ -236,12 +242,12 @@ TEST(KefPlanner, TwoWayFlowGoesFromTheGoalWhenTheFlowFromTheStartIsBlocked)
 
     for (const bool twoWay : {true, false})
     {
-        Problem p("cspace_obstacles:\n  - {type: ball, center: [" + io::formatDouble(center[0]) + ", " +
-                  io::formatDouble(center[1]) + "], radius: " + io::formatDouble(0.5 * separation) + "}\n");
+        Problem p("cspace_obstacles:\n  - {type: ball, center: [" + robots::formatDouble(center[0]) + ", " +
+                  robots::formatDouble(center[1]) + "], radius: " + robots::formatDouble(0.5 * separation) + "}\n");
         // Interpolated motion checks every 0.1 separation (joint space) at most.
         p.ks.getSpaceInformation()->setStateValidityCheckingResolution(
             0.1 * separation / p.ks.riemannianSpace()->RealVectorStateSpace::getMaximumExtent());
-        auto kef = std::make_shared<geometric::KEF>(p.ks.getSpaceInformation());
+        auto kef = std::make_shared<planners::KEF>(p.ks.getSpaceInformation());
         EXPECT_TRUE(kef->getTwoWayFlow());  // the default
         kef->params().setParam("two_way_flow", twoWay ? "1" : "0");
         EXPECT_EQ(kef->getTwoWayFlow(), twoWay);
@@ -267,19 +273,19 @@ TEST(KefPlanner, TwoWayFlowGoesFromTheGoalWhenTheFlowFromTheStartIsBlocked)
 TEST(KefPlanner, PairwiseFieldOfAnotherDimensionIsRejected)
 {
     Problem p("");
-    auto kef = std::make_shared<geometric::KEF>(p.ks.getSpaceInformation());
-    field::NetworkArchitecture arch;
+    auto kef = std::make_shared<planners::KEF>(p.ks.getSpaceInformation());
+    neural::NetworkArchitecture arch;
     arch.joints = 3;
     arch.hidden = {4};
-    const auto three =
-        std::make_shared<field::NeuralEnergyField>("three", Eigen::VectorXd::Constant(3, -1.0),
-                                                   Eigen::VectorXd::Constant(3, 1.0), field::EikonalNetwork(arch), 1.0);
+    const auto three = std::make_shared<neural::NeuralEnergyField>("three", Eigen::VectorXd::Constant(3, -1.0),
+                                                                   Eigen::VectorXd::Constant(3, 1.0),
+                                                                   neural::EikonalNetwork(arch), 1.0);
     try
     {
         kef->setPairwiseField(three);
         FAIL() << "expected an exception";
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("3 joints; expected 2"), std::string::npos) << e.what();
     }

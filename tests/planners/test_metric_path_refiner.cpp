@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/geometric/MetricPathRefiner.h>
+#include <ompl_kef/planners/MetricPathRefiner.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cmath>
 #include <iostream>
@@ -13,8 +13,8 @@
 #include "base/TestRobots.h"
 #include "planners/PlanarProblem.h"
 
-using ompl_kef::geometric::MetricPathRefiner;
-using ompl_kef::geometric::MetricPathRefinerReport;
+using ompl_kef::planners::MetricPathRefiner;
+using ompl_kef::planners::MetricPathRefinerReport;
 using ompl_kef::robots::JointPath;
 
 namespace
@@ -25,7 +25,7 @@ namespace
         return std::hypot(q[0] - 1.0, q[1] - 0.5) > 0.6 && std::hypot(q[0] + 1.5, q[1] - 1.5) > 0.5;
     }
 
-    std::shared_ptr<ompl_kef::geometric::KefSetup> discSetup(const std::string &planner)
+    std::shared_ptr<ompl_kef::catalogue::KefSetup> discSetup(const std::string &planner)
     {
         auto ks = kef_test::paperSetup(planner);
         ks->setStateValidityChecker(
@@ -155,7 +155,7 @@ TEST(MetricPathRefiner, InvalidInputIsReported)
         {
             refiner.refine(path);
         }
-        catch (const ompl_kef::Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             return std::string(e.what());
         }
@@ -174,23 +174,23 @@ TEST(MetricPathRefiner, InvalidInputIsReported)
     EXPECT_NE(joints.find("3 joints; expected 2"), std::string::npos) << joints;
     const std::string single = message({kef_test::paperStart()});
     EXPECT_NE(single.find("expected at least 2"), std::string::npos) << single;
-    EXPECT_THROW(MetricPathRefiner(nullptr, ks->robot()), ompl_kef::Exception);
-    EXPECT_THROW(MetricPathRefiner(ks->getSpaceInformation(), ompl_kef::robots::loadRobot("franka_nohand")),
-                 ompl_kef::Exception);
+    EXPECT_THROW(MetricPathRefiner(nullptr, ks->robot()), ompl_kef::util::Exception);
+    EXPECT_THROW(MetricPathRefiner(ks->getSpaceInformation(), ompl_kef::catalogue::loadRobot("franka_nohand")),
+                 ompl_kef::util::Exception);
     // Two joints but not a real-vector space (the refiner writes RealVectorStateSpace states).
     auto compound = std::make_shared<ompl::base::CompoundStateSpace>();
     compound->addSubspace(std::make_shared<ompl::base::SO2StateSpace>(), 1.0);
     compound->addSubspace(std::make_shared<ompl::base::SO2StateSpace>(), 1.0);
     ASSERT_EQ(compound->getDimension(), 2u);
     EXPECT_THROW(MetricPathRefiner(std::make_shared<ompl::base::SpaceInformation>(compound), ks->robot()),
-                 ompl_kef::Exception);
+                 ompl_kef::util::Exception);
 }
 
 TEST(MetricPathRefiner, ContinuousJointWrapsTheShortWay)
 {
     // Joint 0 is continuous on [-pi, pi): from 3.0 to -3.0 the short way crosses the wrap (0.283 rad).
     auto robot = kef_test::constantRobot(true);
-    ompl_kef::geometric::KefSetup ks(robot);
+    ompl_kef::catalogue::KefSetup ks(robot);
     ks.setStateValidityChecker([](const ompl::base::State *) { return true; });
     ks.setStartAndGoal(Eigen::Vector2d(3.0, 0.2), Eigen::Vector2d(-3.0, -0.2));
     ks.setup();

@@ -4,13 +4,13 @@
 #include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/prm/PRMstar.h>
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/base/JointPathLengthObjective.h>
 #include <ompl_kef/base/KineticEnergyObjective.h>
-#include <ompl_kef/geometric/BenchmarkProperties.h>
-#include <ompl_kef/geometric/FastMarchingHeuristic.h>
-#include <ompl_kef/geometric/PlannerFactory.h>
+#include <ompl_kef/catalogue/PlannerFactory.h>
+#include <ompl_kef/planners/BenchmarkProperties.h>
+#include <ompl_kef/planners/FastMarchingHeuristic.h>
 #include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cmath>
 #include <limits>
@@ -55,7 +55,7 @@ TEST(Planners, EnergyOptimalVersusLengthOptimal)
 TEST(Planners, EveryPlannerByNameBeatsTheStraightLine)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    for (const std::string &name : ompl_kef::geometric::plannerNames())
+    for (const std::string &name : ompl_kef::catalogue::plannerNames())
     {
         auto ks = kef_test::paperSetup(name);
         // The objective is satisfied 3% below the straight line: the anytime planners stop there instead of
@@ -108,18 +108,19 @@ TEST(Planners, PathsAroundTwoDiscsAreValid)
 TEST(Planners, FactoriesAndSetupRejectBadInput)
 {
     auto ks = kef_test::paperSetup("BITstar");
-    EXPECT_THROW(ks->setPlannerName("RRTsharp"), ompl_kef::Exception);
-    EXPECT_THROW(ks->setObjectiveName("time"), ompl_kef::Exception);
-    EXPECT_THROW(ks->setHeuristic(ompl_kef::base::HeuristicMode::FIELD), ompl_kef::Exception);
-    EXPECT_THROW(ks->setStartAndGoal(Eigen::Vector3d(0, 0, 0), kef_test::paperGoal()), ompl_kef::Exception);
-    EXPECT_THROW(ks->setStartAndGoal(Eigen::Vector2d(std::nan(""), 0), kef_test::paperGoal()), ompl_kef::Exception);
-    EXPECT_THROW(ks->setStartAndGoal(kef_test::paperStart(), Eigen::Vector2d(4.0, 0)), ompl_kef::Exception);
+    EXPECT_THROW(ks->setPlannerName("RRTsharp"), ompl_kef::util::Exception);
+    EXPECT_THROW(ks->setObjectiveName("time"), ompl_kef::util::Exception);
+    EXPECT_THROW(ks->setHeuristic(ompl_kef::base::HeuristicMode::FIELD), ompl_kef::util::Exception);
+    EXPECT_THROW(ks->setStartAndGoal(Eigen::Vector3d(0, 0, 0), kef_test::paperGoal()), ompl_kef::util::Exception);
+    EXPECT_THROW(ks->setStartAndGoal(Eigen::Vector2d(std::nan(""), 0), kef_test::paperGoal()),
+                 ompl_kef::util::Exception);
+    EXPECT_THROW(ks->setStartAndGoal(kef_test::paperStart(), Eigen::Vector2d(4.0, 0)), ompl_kef::util::Exception);
     try
     {
-        ompl_kef::geometric::allocatePlanner("RRTsharp", ks->getSpaceInformation());
+        ompl_kef::catalogue::allocatePlanner("RRTsharp", ks->getSpaceInformation());
         FAIL();
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("RRTsharp"), std::string::npos);
         EXPECT_NE(std::string(e.what()).find("BITstar"), std::string::npos);
@@ -127,7 +128,7 @@ TEST(Planners, FactoriesAndSetupRejectBadInput)
     ks->setStateValidityChecker([](const ompl::base::State *s)
                                 { return s->as<ompl::base::RealVectorStateSpace::StateType>()->values[0] > 0.0; });
     ks->setup();
-    EXPECT_THROW(ks->checkStartAndGoalValid(), ompl_kef::Exception);
+    EXPECT_THROW(ks->checkStartAndGoalValid(), ompl_kef::util::Exception);
 }
 
 TEST(Planners, AChangedObjectiveReachesThePlannerAtTheNextSolve)
@@ -212,15 +213,15 @@ TEST(Planners, FieldHeuristicRefusesAGridTooLargeBeforeFillingItsMask)
         });
     probe->setup();
     checks = 0;
-    ompl_kef::geometric::FastMarchingHeuristicOptions o;
+    ompl_kef::planners::FastMarchingHeuristicOptions o;
     o.nodesPerJoint = 100000;
     try
     {
-        ompl_kef::geometric::buildFastMarchingHeuristic(probe->getSpaceInformation(), *probe->robot(),
-                                                        kef_test::paperStart(), kef_test::paperGoal(), o);
+        ompl_kef::planners::buildFastMarchingHeuristic(probe->getSpaceInformation(), *probe->robot(),
+                                                       kef_test::paperStart(), kef_test::paperGoal(), o);
         FAIL() << "expected a refusal";
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("100000x100000"), std::string::npos) << e.what();
     }
@@ -234,10 +235,10 @@ TEST(Planners, BitstarWithTheFieldHeuristicKeepsItsPath)
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     auto probe = kef_test::paperSetup("BITstar");
     probe->setup();
-    ompl_kef::geometric::FastMarchingHeuristicOptions o;
+    ompl_kef::planners::FastMarchingHeuristicOptions o;
     o.obstacleMask = false;
-    const auto field = ompl_kef::geometric::buildFastMarchingHeuristic(
-        probe->getSpaceInformation(), *probe->robot(), kef_test::paperStart(), kef_test::paperGoal(), o);
+    const auto field = ompl_kef::planners::buildFastMarchingHeuristic(probe->getSpaceInformation(), *probe->robot(),
+                                                                      kef_test::paperStart(), kef_test::paperGoal(), o);
     // Each run plans until its path is within 2% of the geodesic or for a scaled 5 s: what is tested is that BIT*
     // keeps and improves its path, not how fast this machine is.
     const double target = 1.02 * kef_test::GEODESIC_LENGTH;
@@ -303,12 +304,12 @@ TEST(Planners, InformedTreesSurviveAnOverestimatingField)
     bit->setup();
     const auto *b = bit->getPlanner()->as<ompl::geometric::BITstar>();
     EXPECT_FALSE(b->getPruning());
-    EXPECT_EQ(b->getSamplesPerBatch(), ompl_kef::geometric::FIELD_HEURISTIC_SAMPLES_PER_BATCH);
+    EXPECT_EQ(b->getSamplesPerBatch(), ompl_kef::planners::FIELD_HEURISTIC_SAMPLES_PER_BATCH);
     auto admissible = kef_test::paperSetup("BITstar");
     admissible->setup();
     EXPECT_TRUE(admissible->getPlanner()->as<ompl::geometric::BITstar>()->getPruning());
-    EXPECT_TRUE(ompl_kef::geometric::hasFieldHeuristic(*bit->getOptimizationObjective()));
-    EXPECT_FALSE(ompl_kef::geometric::hasFieldHeuristic(*admissible->getOptimizationObjective()));
+    EXPECT_TRUE(ompl_kef::planners::hasFieldHeuristic(*bit->getOptimizationObjective()));
+    EXPECT_FALSE(ompl_kef::planners::hasFieldHeuristic(*admissible->getOptimizationObjective()));
     // AIT* asserts (aborts the process) on such a field, pruning or not: refused with a message naming it.
     auto ait = kef_test::paperSetup("AITstar");
     ait->setHeuristic(ompl_kef::base::HeuristicMode::FIELD, field);
@@ -317,7 +318,7 @@ TEST(Planners, InformedTreesSurviveAnOverestimatingField)
         ait->setup();
         FAIL() << "AIT* with a field heuristic was accepted";
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("AIT*"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("admissible"), std::string::npos) << e.what();
@@ -339,8 +340,8 @@ TEST(Planners, BenchmarkLogsTheMetricLength)
     auto ks = kef_test::paperSetup("RRTstar");
     ks->setup();
     ompl::tools::Benchmark b(*ks, "planar2");
-    b.addPlanner(ompl_kef::geometric::allocatePlanner("RRTstar", ks->getSpaceInformation()));
-    ompl_kef::geometric::addMetricLengthProperties(b, ks->robot());
+    b.addPlanner(ompl_kef::catalogue::allocatePlanner("RRTstar", ks->getSpaceInformation()));
+    ompl_kef::planners::addMetricLengthProperties(b, ks->robot());
     ompl::tools::Benchmark::Request req(kef_test::planTime(0.2), 1000.0, 1, 0.05, false, false, false);
     b.benchmark(req);
     const auto &run = b.getRecordedExperimentData().planners.at(0).runs.at(0);

@@ -7,16 +7,16 @@
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/RandomNumbers.h>
-#include <ompl_kef/collision/CollisionLibrary.h>
+#include <ompl_kef/base/ObstacleMask.h>
+#include <ompl_kef/catalogue/CollisionLibrary.h>
+#include <ompl_kef/catalogue/KefSetup.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/Geodesic.h>
 #include <ompl_kef/field/GridField.h>
-#include <ompl_kef/field/ObstacleMask.h>
-#include <ompl_kef/geometric/KefSetup.h>
 #include <ompl_kef/robots/MetricLength.h>
-#include <ompl_kef/robots/RobotLibrary.h>
 
 #include "TestTimeScale.h"
 
@@ -25,14 +25,14 @@ using namespace ompl_kef;
 TEST(ScenePlanning, PlannerAndFieldAvoidTheSameWorkspaceObstacle)
 {
     ompl::RNG::setSeed(3);  // before anything draws from OMPL's generators (later it is ignored, with a warning)
-    const auto robot = robots::loadRobot("planar2");
+    const auto robot = catalogue::loadRobot("planar2");
     // The arm's tip passes (1.02, 3.68) halfway along the straight line from (-0.5,-0.8) to (2.5,2.0).
     const auto scene = collision::parseScene("obstacles:\n  - {type: sphere, radius: 0.3, position: [1.02, 3.68, 0]}\n",
                                              "tip.yaml", "");
-    const auto checker = collision::makeCollisionChecker("planar2", robot, scene);
+    const auto checker = catalogue::makeCollisionChecker("planar2", robot, scene);
     const Eigen::Vector2d start(-0.5, -0.8), goal(2.5, 2.0);
 
-    geometric::KefSetup ks(robot);
+    catalogue::KefSetup ks(robot);
     ks.setPlannerName("RRTstar");
     ks.setObjectiveName("energy");
     ks.setStartAndGoal(start, goal);
@@ -54,7 +54,7 @@ TEST(ScenePlanning, PlannerAndFieldAvoidTheSameWorkspaceObstacle)
     // The field: seeded at the goal, obstacle mask from the planner's validity checker.
     const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {201, 201});
     field::FastMarching fm(*robot, grid);
-    fm.setObstacleMask(field::ObstacleMask::compute(grid, si->getStateSpace(), *validity, 2));
+    fm.setObstacleMask(base::ObstacleMask::compute(grid, si->getStateSpace(), *validity, 2));
     fm.addSeed(goal);
     const field::GridFieldPtr f = fm.solve();
     const field::Geodesic geodesic(*f, *robot);

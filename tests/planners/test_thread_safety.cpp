@@ -10,15 +10,15 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/tools/multiplan/ParallelPlan.h>
 #include <ompl/util/Console.h>
-#include <ompl_kef/collision/CollisionLibrary.h>
+#include <ompl_kef/catalogue/CollisionLibrary.h>
+#include <ompl_kef/catalogue/KefSetup.h>
+#include <ompl_kef/catalogue/PlannerFactory.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/SceneFile.h>
-#include <ompl_kef/geometric/BenchmarkProperties.h>
-#include <ompl_kef/geometric/FastMarchingHeuristic.h>
-#include <ompl_kef/geometric/KefSetup.h>
-#include <ompl_kef/geometric/PlannerFactory.h>
+#include <ompl_kef/planners/BenchmarkProperties.h>
+#include <ompl_kef/planners/FastMarchingHeuristic.h>
 #include <ompl_kef/robots/MetricLength.h>
-#include <ompl_kef/robots/RobotLibrary.h>
 
 #include <array>
 #include <thread>
@@ -32,11 +32,11 @@ namespace
     /** What the threads share: the robot, the collision checker of one scene, and one field heuristic. */
     struct Shared
     {
-        robots::RobotModelConstPtr robot = robots::loadRobot("planar2");
+        robots::RobotModelConstPtr robot = catalogue::loadRobot("planar2");
         // A sphere that the arm's tip would cross halfway along the straight joint-space line.
         collision::Scene scene = collision::parseScene(
             "obstacles:\n  - {type: sphere, radius: 0.3, position: [1.02, 3.68, 0]}\n", "tip.yaml", "");
-        std::shared_ptr<collision::CollisionChecker> checker = collision::makeCollisionChecker("planar2", robot, scene);
+        std::shared_ptr<collision::CollisionChecker> checker = catalogue::makeCollisionChecker("planar2", robot, scene);
         Eigen::VectorXd start = Eigen::Vector2d(-0.5, -0.8), goal = Eigen::Vector2d(2.5, 2.0);
         base::FieldHeuristicPtr field;
 
@@ -44,15 +44,15 @@ namespace
         {
             auto probe = setup("RRTstar");
             probe->setup();
-            geometric::FastMarchingHeuristicOptions o;
+            planners::FastMarchingHeuristicOptions o;
             o.nodesPerJoint = 101;
-            field = geometric::buildFastMarchingHeuristic(probe->getSpaceInformation(), *robot, start, goal, o);
+            field = planners::buildFastMarchingHeuristic(probe->getSpaceInformation(), *robot, start, goal, o);
         }
 
         /** A setup of this thread's own, on the shared robot and checker. */
-        std::shared_ptr<geometric::KefSetup> setup(const std::string &planner) const
+        std::shared_ptr<catalogue::KefSetup> setup(const std::string &planner) const
         {
-            auto ks = std::make_shared<geometric::KefSetup>(robot);
+            auto ks = std::make_shared<catalogue::KefSetup>(robot);
             ks->setStartAndGoal(start, goal);
             ks->setObjectiveName("energy");
             ks->setPlannerName(planner);
@@ -96,8 +96,8 @@ TEST(ThreadSafety, ParallelPlanOnOneSharedSetup)
     ks->setup();
     const auto si = ks->getSpaceInformation();
     ompl::tools::ParallelPlan pp(ks->getProblemDefinition());
-    pp.addPlanner(geometric::allocatePlanner("RRTstar", si));
-    pp.addPlanner(geometric::allocatePlanner("InformedRRTstar", si));
+    pp.addPlanner(catalogue::allocatePlanner("RRTstar", si));
+    pp.addPlanner(catalogue::allocatePlanner("InformedRRTstar", si));
     ASSERT_EQ(pp.solve(kef_test::planTime(0.5), false), ompl::base::PlannerStatus::EXACT_SOLUTION);
     const auto path =
         std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(ks->getProblemDefinition()->getSolutionPath());
@@ -112,7 +112,7 @@ TEST(ThreadSafety, TwoThreadsEachWithOwnSetupShareRobotSceneAndField)
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     const Shared shared;
     const std::array<std::string, 2> planners{"BITstar", "RRTstar"};
-    std::array<std::shared_ptr<geometric::KefSetup>, 2> setups;
+    std::array<std::shared_ptr<catalogue::KefSetup>, 2> setups;
     std::array<ompl::base::PlannerStatus, 2> status;
     std::array<std::thread, 2> threads;
     for (std::size_t t = 0; t < 2; ++t)
@@ -136,7 +136,7 @@ TEST(ThreadSafety, TwoBenchmarksAtOnceShareRobotSceneAndField)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     const Shared shared;
-    std::array<std::shared_ptr<geometric::KefSetup>, 2> setups;
+    std::array<std::shared_ptr<catalogue::KefSetup>, 2> setups;
     std::array<std::unique_ptr<ompl::tools::Benchmark>, 2> benchmarks;
     std::array<std::thread, 2> threads;
     for (std::size_t t = 0; t < 2; ++t)
@@ -144,8 +144,8 @@ TEST(ThreadSafety, TwoBenchmarksAtOnceShareRobotSceneAndField)
         setups[t] = shared.setup("RRTstar");
         setups[t]->setup();
         benchmarks[t] = std::make_unique<ompl::tools::Benchmark>(*setups[t], "thread" + std::to_string(t));
-        benchmarks[t]->addPlanner(geometric::allocatePlanner("InformedRRTstar", setups[t]->getSpaceInformation()));
-        geometric::addMetricLengthProperties(*benchmarks[t], shared.robot);
+        benchmarks[t]->addPlanner(catalogue::allocatePlanner("InformedRRTstar", setups[t]->getSpaceInformation()));
+        planners::addMetricLengthProperties(*benchmarks[t], shared.robot);
         threads[t] = std::thread(
             [&, t]
             {

@@ -5,9 +5,9 @@
 // and counted while a flag is set.
 
 #include <gtest/gtest.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/KinematicTreeAlgorithms.h>
 #include <ompl_kef/robots/MetricLength.h>
-#include <ompl_kef/robots/RobotLibrary.h>
 
 #include <atomic>
 #include <cstddef>
@@ -97,7 +97,7 @@ TEST(AllocationFree, CounterSeesAllocations)
                   }),
               2);
     // ... and so are allocations inside the shared library (a RobotData's Eigen buffers).
-    const auto robot = ompl_kef::robots::loadRobot("planar2");
+    const auto robot = ompl_kef::catalogue::loadRobot("planar2");
     EXPECT_GE(allocationsIn([&] { robot->createData(); }), 3);
 }
 
@@ -107,7 +107,7 @@ TEST(AllocationFree, FrankaMetricKernels)
     GTEST_SKIP() << "allocation counting is off under sanitizers";
 #endif
     using namespace ompl_kef::robots;
-    const auto robot = loadRobot("franka");
+    const auto robot = ompl_kef::catalogue::loadRobot("franka");
     const auto &tree = static_cast<const KinematicTree &>(*robot);
     auto data = robot->createData();
     auto &treeData = static_cast<KinematicTreeData &>(*data);

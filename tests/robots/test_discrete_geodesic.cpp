@@ -1,9 +1,9 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/DiscreteGeodesic.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cmath>
 #include <iostream>
@@ -47,7 +47,7 @@ namespace
 
 TEST(DiscreteGeodesic, EnergyGradientMatchesFiniteDifferencesPlanar2)
 {
-    auto robot = loadRobot("planar2");
+    auto robot = ompl_kef::catalogue::loadRobot("planar2");
     auto data = robot->createData();
     std::mt19937 rng(3);
     const JointPath path = wigglyPath(Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0), 7, 0.3, rng);
@@ -72,7 +72,7 @@ TEST(DiscreteGeodesic, EnergyGradientMatchesFiniteDifferencesPlanar2)
 
 TEST(DiscreteGeodesic, EnergyGradientMatchesFiniteDifferencesFranka)
 {
-    auto robot = loadRobot("franka_nohand");
+    auto robot = ompl_kef::catalogue::loadRobot("franka_nohand");
     auto data = robot->createData();
     std::mt19937 rng(5);
     const Eigen::VectorXd lo = robot->lowerBounds(), hi = robot->upperBounds();
@@ -108,7 +108,7 @@ TEST(DiscreteGeodesic, EnergyOfConstantMetricStraightLineIsSquaredLength)
 
 TEST(DiscreteGeodesic, Planar2StraightLineConvergesToFastMarchingGeodesic)
 {
-    auto robot = loadRobot("planar2");
+    auto robot = ompl_kef::catalogue::loadRobot("planar2");
     const Eigen::Vector2d a(-0.5, -0.8), b(2.5, 2.0);
     DiscreteGeodesicOptions options;
     options.segments = 32;
@@ -169,7 +169,7 @@ TEST(DiscreteGeodesic, ConstantMetricStraightLineStays)
 
 TEST(DiscreteGeodesic, NeverLongerThanInput)
 {
-    auto robot = loadRobot("planar2");
+    auto robot = ompl_kef::catalogue::loadRobot("planar2");
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> u(-3.0, 3.0);
     for (int trial = 0; trial < 10; ++trial)
@@ -226,18 +226,18 @@ TEST(DiscreteGeodesic, ConstraintsAreKept)
     // An input that violates the constraints is refused.
     EXPECT_THROW(
         minimizeDiscreteGeodesic(*robot, {Eigen::Vector2d(-1.0, 0.0), Eigen::Vector2d(2.0, 0.0)}, {}, constraints),
-        ompl_kef::Exception);
+        ompl_kef::util::Exception);
 }
 
 TEST(DiscreteGeodesic, BadInputThrows)
 {
-    auto robot = loadRobot("planar2");
-    EXPECT_THROW(minimizeDiscreteGeodesic(*robot, {Eigen::Vector2d(0.0, 0.0)}), ompl_kef::Exception);
+    auto robot = ompl_kef::catalogue::loadRobot("planar2");
+    EXPECT_THROW(minimizeDiscreteGeodesic(*robot, {Eigen::Vector2d(0.0, 0.0)}), ompl_kef::util::Exception);
     EXPECT_THROW(minimizeDiscreteGeodesic(*robot, {Eigen::Vector2d(0.0, 0.0), Eigen::Vector3d(1.0, 0.0, 0.0)}),
-                 ompl_kef::Exception);
+                 ompl_kef::util::Exception);
     EXPECT_THROW(minimizeDiscreteGeodesic(*robot, {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(NAN, 0.0)}),
-                 ompl_kef::Exception);
-    EXPECT_THROW(subdividePath({Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 0.0)}, 0.0), ompl_kef::Exception);
+                 ompl_kef::util::Exception);
+    EXPECT_THROW(subdividePath({Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 0.0)}, 0.0), ompl_kef::util::Exception);
     auto data = robot->createData();
     EXPECT_TRUE(std::isinf(discretePathEnergy(*robot, *data, {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(NAN, 0.0)})));
     // A degenerate query (start == goal) gives the zero-length path.
@@ -250,7 +250,7 @@ TEST(DiscreteGeodesic, RelaxesABentPathOntoTheKnownGeodesicAtTheElbowStretchedOu
 {
     // At q2 = pi the arm folds back: M11 = 12 + 8 cos q2 = 4 is its minimum over q2, dM/dq2 = 0 there, so the
     // line q2 = pi is a locally minimal geodesic of metric length sqrt(4) |dq1| = 2 |dq1|.
-    const auto robot = loadRobot("planar2");
+    const auto robot = ompl_kef::catalogue::loadRobot("planar2");
     const double pi = M_PI;
     const JointPath bent = {Eigen::Vector2d(-1.0, pi), Eigen::Vector2d(0.0, pi - 0.4), Eigen::Vector2d(1.0, pi)};
     DiscreteGeodesicOptions options;
@@ -267,7 +267,7 @@ TEST(DiscreteGeodesic, ReproducesTheIssueReferenceLengthsFromTheSeedPoint)
 {
     // The fast-marching issue's converged references from (-0.5, -0.8): U(2.5, 2.0) = 12.8803,
     // U(1.5, -2.0) = 5.6250.
-    const auto robot = loadRobot("planar2");
+    const auto robot = ompl_kef::catalogue::loadRobot("planar2");
     DiscreteGeodesicOptions options;
     options.segments = 64;
     options.subdivisions = 1;  // 128 segments

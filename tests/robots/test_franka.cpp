@@ -1,12 +1,12 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/robots/DataFiles.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/KinematicTree.h>
 #include <ompl_kef/robots/KinematicTreeAlgorithms.h>
-#include <ompl_kef/robots/RobotLibrary.h>
 #include <ompl_kef/robots/UrdfParser.h>
+#include <ompl_kef/util/DataFiles.h>
+#include <ompl_kef/util/Exception.h>
 #include <sys/stat.h>
 
 #include <Eigen/Eigenvalues>
@@ -74,7 +74,7 @@ namespace
 
 TEST(Franka, JointSpaceIsTheSevenArmJointsWithFrankaLimits)
 {
-    const auto franka = loadRobot("franka");
+    const auto franka = ompl_kef::catalogue::loadRobot("franka");
     ASSERT_EQ(franka->dimension(), 7u);
     EXPECT_EQ(franka->jointNames().front(), "panda_joint1");
     EXPECT_EQ(franka->jointNames().back(), "panda_joint7");
@@ -95,7 +95,7 @@ TEST(Franka, MassMatrixMatchesReferenceSamples)
 {
     const std::vector<ReferenceSample> samples = readReferenceSamples();
     ASSERT_EQ(samples.size(), 100u);
-    const auto franka = loadRobot("franka");
+    const auto franka = ompl_kef::catalogue::loadRobot("franka");
     auto data = franka->createData();
     double worst = 0.0;
     for (const ReferenceSample &r : samples)
@@ -111,10 +111,10 @@ TEST(Franka, MassMatrixMatchesReferenceSamples)
 
 TEST(Franka, ArmatureShiftsEveryEigenvalue)
 {
-    RobotLoadOptions options;
+    ompl_kef::catalogue::RobotLoadOptions options;
     options.armature = {0.1};
-    const auto bare = loadRobot("franka");
-    const auto shifted = loadRobot("franka", options);
+    const auto bare = ompl_kef::catalogue::loadRobot("franka");
+    const auto shifted = ompl_kef::catalogue::loadRobot("franka", options);
     auto d0 = bare->createData();
     auto d1 = shifted->createData();
     const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0.1, -0.5, 0.3, -2.0, 0.4, 1.5, -0.6).finished();
@@ -127,7 +127,7 @@ TEST(Franka, ArmatureShiftsEveryEigenvalue)
 
 TEST(Franka, EigenvalueRangeOver100000Samples)
 {
-    const auto franka = loadRobot("franka");
+    const auto franka = ompl_kef::catalogue::loadRobot("franka");
     auto data = franka->createData();
     std::mt19937 rng(2024);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 7, 7>> eig;
@@ -156,7 +156,7 @@ TEST(Franka, DerivativesMatchCentralDifferences)
 {
     for (const std::string name : {"franka", "franka_nohand"})
     {
-        const auto franka = loadRobot(name);
+        const auto franka = ompl_kef::catalogue::loadRobot(name);
         auto data = franka->createData();
         auto fd = franka->createData();
         std::mt19937 rng(17);
@@ -181,13 +181,13 @@ TEST(Franka, DerivativesMatchCentralDifferences)
 
 TEST(Franka, WithoutHandIsLighterAtTheWrist)
 {
-    const auto hand = loadRobot("franka");
-    const auto bare = loadRobot("franka_nohand");
+    const auto hand = ompl_kef::catalogue::loadRobot("franka");
+    const auto bare = ompl_kef::catalogue::loadRobot("franka_nohand");
     EXPECT_EQ(bare->name(), "franka_nohand");
     ASSERT_EQ(bare->dimension(), 7u);
     const auto &tree = dynamic_cast<const KinematicTree &>(*bare);
     EXPECT_NO_THROW(tree.linkIndex("panda_link8"));
-    EXPECT_THROW(tree.linkIndex("panda_hand"), ompl_kef::Exception);
+    EXPECT_THROW(tree.linkIndex("panda_hand"), ompl_kef::util::Exception);
     auto dh = hand->createData();
     auto db = bare->createData();
     const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0.2, 0.3, -0.1, -1.8, 0.5, 2.0, 0.7).finished();
@@ -211,7 +211,7 @@ TEST(Franka, AgreesWithTheReferenceUrdf)
     KinematicTreeOptions options;
     options.tipLink = "panda_link8";
     const KinematicTree ref(parseUrdfFile(reference), options);
-    const auto ours = loadRobot("franka");
+    const auto ours = ompl_kef::catalogue::loadRobot("franka");
     auto dr = ref.createData();
     auto d = ours->createData();
     ASSERT_EQ(ref.dimension(), 7u);
@@ -227,7 +227,7 @@ TEST(Franka, AgreesWithTheReferenceUrdf)
     }
     // The arm alone: the reference description without its hand subtree.
     const KinematicTree refBare(removeSubtree(parseUrdfFile(reference), "panda_hand"), options);
-    const auto bare = loadRobot("franka_nohand");
+    const auto bare = ompl_kef::catalogue::loadRobot("franka_nohand");
     auto drb = refBare.createData();
     auto db = bare->createData();
     for (int s = 0; s < 50; ++s)
@@ -243,17 +243,19 @@ TEST(Franka, DataDirectoryOverrideIsSearchedFirst)
 {
     const std::string dir = testing::TempDir() + "kef_data_override";
     ASSERT_EQ(std::system(("mkdir -p '" + dir + "/robots/franka_panda'").c_str()), 0);
-    std::ifstream src(findDataFile("robots/franka_panda/franka_panda.urdf"));
+    std::ifstream src(ompl_kef::util::findDataFile("robots/franka_panda/franka_panda.urdf"));
     std::ofstream(dir + "/robots/franka_panda/franka_panda.urdf") << src.rdbuf();
     ASSERT_EQ(setenv("OMPL_KEF_DATA_DIR", dir.c_str(), 1), 0);
-    EXPECT_EQ(findDataFile("robots/franka_panda/franka_panda.urdf"), dir + "/robots/franka_panda/franka_panda.urdf");
+    EXPECT_EQ(ompl_kef::util::findDataFile("robots/franka_panda/franka_panda.urdf"),
+              dir + "/robots/franka_panda/franka_panda.urdf");
     unsetenv("OMPL_KEF_DATA_DIR");
-    EXPECT_NE(findDataFile("robots/franka_panda/franka_panda.urdf"), dir + "/robots/franka_panda/franka_panda.urdf");
-    EXPECT_THROW(findDataFile("robots/none/none.urdf"), ompl_kef::Exception);
+    EXPECT_NE(ompl_kef::util::findDataFile("robots/franka_panda/franka_panda.urdf"),
+              dir + "/robots/franka_panda/franka_panda.urdf");
+    EXPECT_THROW(ompl_kef::util::findDataFile("robots/none/none.urdf"), ompl_kef::util::Exception);
     // Without the override: beside the library, the source tree, then the configured install folder (what a
     // static build, whose library code lies in an executable anywhere, still finds; last, so that an older
     // install never overrides a build tree's data).
-    const std::vector<std::string> path = ompl_kef::robots::dataSearchPath();
+    const std::vector<std::string> path = ompl_kef::util::dataSearchPath();
     ASSERT_EQ(path.size(), 3u);
     EXPECT_EQ(path[1], OMPL_KEF_SOURCE_DIR);
     EXPECT_EQ(path[2], OMPL_KEF_INSTALL_DATA_DIR);
@@ -263,9 +265,9 @@ TEST(Franka, LockedFingersAndTheirMimicMoveApart)
 {
     // panda_finger_joint1 locked at 0.03 m; finger 2 mimics it along -y: the finger frames are 0.06 m apart,
     // and the kinetic energy from link velocities still matches 1/2 qdot^T M qdot.
-    RobotLoadOptions options;
+    ompl_kef::catalogue::RobotLoadOptions options;
     options.locked = {{"panda_finger_joint1", 0.03}};
-    const auto open = loadRobot("franka", options);
+    const auto open = ompl_kef::catalogue::loadRobot("franka", options);
     const auto &tree = static_cast<const KinematicTree &>(*open);
     auto data = open->createData();
     auto &td = static_cast<KinematicTreeData &>(*data);
@@ -274,7 +276,7 @@ TEST(Franka, LockedFingersAndTheirMimicMoveApart)
     const auto left = static_cast<std::size_t>(tree.linkIndex("panda_leftfinger"));
     const auto right = static_cast<std::size_t>(tree.linkIndex("panda_rightfinger"));
     EXPECT_NEAR((td.linkTranslation[left] - td.linkTranslation[right]).norm(), 0.06, 1e-12);
-    const auto closed = loadRobot("franka");
+    const auto closed = ompl_kef::catalogue::loadRobot("franka");
     auto dc = closed->createData();
     const Eigen::MatrixXd Mo = computeMassMatrix(*open, *data, q);
     const Eigen::MatrixXd Mc = computeMassMatrix(*closed, *dc, q);

@@ -1,11 +1,11 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/KinematicTree.h>
 #include <ompl_kef/robots/PlanarArm.h>
-#include <ompl_kef/robots/RobotLibrary.h>
 #include <ompl_kef/robots/UrdfParser.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -175,7 +175,7 @@ TEST(KinematicTree, KineticEnergyRecursionMatchesTheMassMatrixAndItsDerivatives)
     // tree (two prismatic joints, a mimic joint, a locked joint, planned joints out of tree order, armature) and
     // on the Franka; its dT/dq against central differences of T too.
     const auto tree = testTree({0.05, 0.1, 0.0, 0.2, 0.3});
-    const auto franka = std::dynamic_pointer_cast<const KinematicTree>(loadRobot("franka"));
+    const auto franka = std::dynamic_pointer_cast<const KinematicTree>(ompl_kef::catalogue::loadRobot("franka"));
     ASSERT_NE(franka, nullptr);
     std::mt19937 rng(11);
     for (const std::shared_ptr<const KinematicTree> &model : {std::shared_ptr<const KinematicTree>(tree), franka})
@@ -228,7 +228,7 @@ TEST(KinematicTree, KineticEnergyRejectsAVelocityOfTheWrongSize)
         computeKineticEnergyDerivatives(*model, *data, q, Eigen::VectorXd::Zero(3));
         FAIL() << "expected an exception";
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("joint velocity has 3 entries; expected 5"), std::string::npos)
             << e.what();
@@ -241,13 +241,13 @@ TEST(KinematicTree, KineticEnergyRejectsAVelocityOfTheWrongSize)
             {
                 computeKineticEnergyRecursive(*model, treeData, q, Eigen::VectorXd::Zero(3));
             }
-            catch (const ompl_kef::Exception &e)
+            catch (const ompl_kef::util::Exception &e)
             {
                 EXPECT_NE(std::string(e.what()).find("joint velocity has 3 entries"), std::string::npos) << e.what();
                 throw;
             }
         },
-        ompl_kef::Exception);
+        ompl_kef::util::Exception);
 }
 
 TEST(KinematicTree, LinkJacobianMatchesFiniteDifferencesOfForwardKinematics)
@@ -311,7 +311,7 @@ TEST(KinematicTree, BadOptionsNameTheJoint)
             KinematicTree tree(d, o);
             ADD_FAILURE() << "no exception; expected one containing '" << needle << "'";
         }
-        catch (const ompl_kef::Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
         }

@@ -1,11 +1,11 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/KinematicTree.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/robots/UrdfParser.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cmath>
 #include <random>
@@ -72,7 +72,8 @@ TEST(MetricLength, AgreesWithFineMidpointRuleOnRandomPaths)
                 Eigen::VectorXd q(robot->dimension());
                 for (unsigned int i = 0; i < robot->dimension(); ++i)
                 {
-                    q[i] = std::uniform_real_distribution<double>(robot->lowerBounds()[i], robot->upperBounds()[i])(rng);
+                    q[i] =
+                        std::uniform_real_distribution<double>(robot->lowerBounds()[i], robot->upperBounds()[i])(rng);
                 }
                 path.push_back(q);
             }
@@ -115,7 +116,7 @@ TEST(MetricLength, DegenerateAndNonFiniteInput)
     EXPECT_EQ(pathMetricLength(*robot, *data, {a}), 0.0);
     EXPECT_TRUE(std::isinf(segmentMetricLength(*robot, *data, a, Eigen::Vector2d(std::nan(""), 0.0))));
     EXPECT_TRUE(std::isinf(segmentMetricLength(*robot, *data, a, Eigen::Vector2d(INFINITY, 0.0))));
-    EXPECT_THROW(segmentMetricLength(*robot, *data, a, Eigen::Vector3d(0.0, 0.0, 0.0)), ompl_kef::Exception);
+    EXPECT_THROW(segmentMetricLength(*robot, *data, a, Eigen::Vector3d(0.0, 0.0, 0.0)), ompl_kef::util::Exception);
 }
 
 TEST(MetricLength, BoundedWorkForImpossibleTolerance)

@@ -1,8 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <Eigen/Eigenvalues>
 #include <ompl_kef/robots/PlanarArm.hxx>
@@ -19,8 +19,8 @@ namespace
     /** A 4-link arm with distributed masses and link inertias, to exercise every term of the model. */
     std::shared_ptr<PlanarArm> makeFourLinkArm()
     {
-        std::vector<PlanarLink> links = {{1.0, 2.0, 0.4, 0.1}, {0.8, 1.5, 0.5, 0.05}, {0.6, 0.7, 0.6, 0.0},
-                                         {0.3, 0.4, 0.1, 0.02}};
+        std::vector<PlanarLink> links = {
+            {1.0, 2.0, 0.4, 0.1}, {0.8, 1.5, 0.5, 0.05}, {0.6, 0.7, 0.6, 0.0}, {0.3, 0.4, 0.1, 0.02}};
         const Eigen::VectorXd lower = Eigen::VectorXd::Constant(4, -3.0);
         const Eigen::VectorXd upper = Eigen::VectorXd::Constant(4, 3.0);
         return std::make_shared<PlanarArm>("general4", links, lower, upper);
@@ -29,7 +29,7 @@ namespace
 
 TEST(PlanarArm, Planar2MatchesPaperClosedForm)
 {
-    const auto robot = ompl_kef::robots::loadRobot("planar2");
+    const auto robot = ompl_kef::catalogue::loadRobot("planar2");
     ASSERT_EQ(robot->dimension(), 2u);
     EXPECT_NEAR(robot->lowerBounds()[0], -M_PI, 1e-15);
     EXPECT_NEAR(robot->upperBounds()[1], M_PI, 1e-15);
@@ -133,7 +133,8 @@ TEST(PlanarArm, KineticEnergyMatchesPointMassVelocities)
     const auto robot = makeFourLinkArm();
     auto data = robot->createData();
     std::mt19937 rng(5);
-    auto comPositions = [&](const Eigen::VectorXd &q) {
+    auto comPositions = [&](const Eigen::VectorXd &q)
+    {
         std::vector<Eigen::Vector2d> p;
         Eigen::Vector2d joint = Eigen::Vector2d::Zero();
         double theta = 0.0;
@@ -170,7 +171,7 @@ TEST(PlanarArm, KineticEnergyDerivativesMatchTheMassMatrixAndItsDerivatives)
     // differentiation above) and against central differences of T, on planar2 and a 4-link arm with offset
     // centres of mass and inertias.
     using namespace ompl_kef::robots;
-    const auto planar2 = loadRobot("planar2");
+    const auto planar2 = ompl_kef::catalogue::loadRobot("planar2");
     ASSERT_NE(dynamic_cast<const PlanarArm *>(planar2.get()), nullptr);
     const std::shared_ptr<const RobotModel> general = makeFourLinkArm();
     std::mt19937 rng(11);
@@ -210,13 +211,14 @@ TEST(PlanarArm, KineticEnergyDerivativesMatchTheMassMatrixAndItsDerivatives)
 TEST(PlanarArm, RejectsBadParameters)
 {
     const Eigen::VectorXd lo = Eigen::VectorXd::Constant(1, -1.0), hi = Eigen::VectorXd::Constant(1, 1.0);
-    auto expectError = [&](PlanarLink link, const std::string &needle) {
+    auto expectError = [&](PlanarLink link, const std::string &needle)
+    {
         try
         {
             PlanarArm arm("bad", {link}, lo, hi);
             FAIL() << "expected an exception mentioning " << needle;
         }
-        catch (const ompl_kef::Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
         }
@@ -225,9 +227,10 @@ TEST(PlanarArm, RejectsBadParameters)
     expectError({1.0, -1.0, 1.0, 0.0}, "mass");
     expectError({1.0, 1.0, 1.0, -0.1}, "inertia");
     expectError({1.0, 1.0, std::nan(""), 0.0}, "com");
-    EXPECT_THROW(PlanarArm("bad", {PlanarLink{}}, Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Constant(1, -1.0)),
-                 ompl_kef::Exception);
-    EXPECT_THROW(PlanarArm("bad", {PlanarLink{}, PlanarLink{}}, lo, hi), ompl_kef::Exception);
+    EXPECT_THROW(
+        PlanarArm("bad", {PlanarLink{}}, Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Constant(1, -1.0)),
+        ompl_kef::util::Exception);
+    EXPECT_THROW(PlanarArm("bad", {PlanarLink{}, PlanarLink{}}, lo, hi), ompl_kef::util::Exception);
 }
 
 TEST(PlanarArm, RejectsForeignDataAndWrongSizes)
@@ -235,19 +238,20 @@ TEST(PlanarArm, RejectsForeignDataAndWrongSizes)
     const auto a = PlanarArm::paper2Link();
     const auto b = PlanarArm::paper2Link();
     auto dataB = b->createData();
-    EXPECT_THROW(ompl_kef::robots::computeMassMatrix(*a, *dataB, Eigen::Vector2d(0.0, 0.0)), ompl_kef::Exception);
+    EXPECT_THROW(ompl_kef::robots::computeMassMatrix(*a, *dataB, Eigen::Vector2d(0.0, 0.0)), ompl_kef::util::Exception);
     auto dataA = a->createData();
-    EXPECT_THROW(ompl_kef::robots::computeMassMatrix(*a, *dataA, Eigen::Vector3d(0.0, 0.0, 0.0)), ompl_kef::Exception);
+    EXPECT_THROW(ompl_kef::robots::computeMassMatrix(*a, *dataA, Eigen::Vector3d(0.0, 0.0, 0.0)),
+                 ompl_kef::util::Exception);
 }
 
 TEST(RobotLibrary, UnknownRobotNamesAcceptedOnes)
 {
     try
     {
-        ompl_kef::robots::loadRobot("planar7");
+        ompl_kef::catalogue::loadRobot("planar7");
         FAIL();
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("planar7"), std::string::npos);
         EXPECT_NE(std::string(e.what()).find("planar2"), std::string::npos);

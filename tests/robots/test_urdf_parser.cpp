@@ -1,10 +1,10 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/KinematicTree.h>
-#include <ompl_kef/robots/RobotLibrary.h>
 #include <ompl_kef/robots/UrdfParser.h>
+#include <ompl_kef/util/Exception.h>
 
 #include "RobotTestSupport.h"
 
@@ -12,17 +12,17 @@ using namespace ompl_kef::robots;
 
 namespace
 {
-    /** Expects loading \p file (with \p options) to throw an ompl_kef::Exception whose message contains the
+    /** Expects loading \p file (with \p options) to throw an ompl_kef::util::Exception whose message contains the
         file name and every string of \p needles. */
     void expectBadUrdf(const std::string &file, const std::vector<std::string> &needles,
-                       const RobotLoadOptions &options = {})
+                       const ompl_kef::catalogue::RobotLoadOptions &options = {})
     {
         try
         {
-            loadRobot(file, options);
+            ompl_kef::catalogue::loadRobot(file, options);
             ADD_FAILURE() << file << ": no exception";
         }
-        catch (const ompl_kef::Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             const std::string msg = e.what();
             EXPECT_NE(msg.find(file), std::string::npos) << msg;
@@ -79,8 +79,8 @@ TEST(UrdfParser, RemoveSubtreeDropsLinksAndJointsBelow)
     const RobotDescription cut = removeSubtree(d, "c");
     EXPECT_EQ(cut.links.size(), 6u);   // c, d, e removed
     EXPECT_EQ(cut.joints.size(), 5u);  // j_c, j_d, j_e removed
-    EXPECT_THROW(removeSubtree(d, "base"), ompl_kef::Exception);
-    EXPECT_THROW(removeSubtree(d, "nope"), ompl_kef::Exception);
+    EXPECT_THROW(removeSubtree(d, "base"), ompl_kef::util::Exception);
+    EXPECT_THROW(removeSubtree(d, "nope"), ompl_kef::util::Exception);
 }
 
 namespace
@@ -168,7 +168,7 @@ TEST(UrdfParser, RemoveSubtreeKeepsTheCollisionsOfTheLinksLeft)
 
 TEST(UrdfParser, ShippedFrankaRecordsItsCollisionMeshes)
 {
-    const RobotDescription d = parseUrdfFile(robotDescriptionFile("franka"));
+    const RobotDescription d = parseUrdfFile(ompl_kef::catalogue::robotDescriptionFile("franka"));
     std::size_t meshes = 0;
     for (const LinkDescription &l : d.links)
     {
@@ -237,7 +237,7 @@ TEST(UrdfParser, NonPositiveDefiniteInertia)
 
 TEST(UrdfParser, PlannedJointThatDoesNotExist)
 {
-    RobotLoadOptions options;
+    ompl_kef::catalogue::RobotLoadOptions options;
     options.joints = {"joint1", "joint9"};
     expectBadUrdf(kef_test::urdfTestFile("planar2.urdf"), {"joint9", "not found", "joint1, joint2"}, options);
 }
@@ -251,7 +251,7 @@ TEST(UrdfParser, UnsupportedJointTypeAndSecondRoot)
         parseUrdfString(floating, "floating.urdf");
         ADD_FAILURE() << "no exception";
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("<joint name=\"free\">"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("unsupported joint type"), std::string::npos) << e.what();
@@ -262,7 +262,7 @@ TEST(UrdfParser, UnsupportedJointTypeAndSecondRoot)
         parseUrdfString(twoRoots, "two_roots.urdf");
         ADD_FAILURE() << "no exception";
     }
-    catch (const ompl_kef::Exception &e)
+    catch (const ompl_kef::util::Exception &e)
     {
         EXPECT_NE(std::string(e.what()).find("two_roots.urdf"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("root"), std::string::npos) << e.what();

@@ -1,7 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <ompl_kef/catalogue/CollisionLibrary.h>
 #include <ompl_kef/collision/AllowedCollisionSampling.h>
-#include <ompl_kef/collision/CollisionLibrary.h>
 #include <unistd.h>
 
 #include <iomanip>
@@ -77,7 +77,8 @@ namespace kef
             {
                 start->loadSrdf(args.value("srdf-in"));
             }
-            const kc::CollisionChecker checker(robot, kc::loadRobotGeometry(spec, *robot), kc::Scene{}, start, margins);
+            const kc::CollisionChecker checker(robot, ompl_kef::catalogue::loadRobotGeometry(spec, *robot), kc::Scene{},
+                                               start, margins);
             // One line rewritten in place on a terminal; a line each 10% into a log.
             const bool terminal = isatty(STDERR_FILENO) != 0;
             sampling.progress = [terminal](std::uint64_t done, std::uint64_t total)

@@ -2,8 +2,8 @@
 
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/geometric/BenchmarkSuites.h>
+#include <ompl_kef/catalogue/BenchmarkSuites.h>
+#include <ompl_kef/util/Exception.h>
 #include <ompl_kef/util/Random.h>
 
 #include <algorithm>
@@ -89,16 +89,17 @@ namespace kef
 
         /** The ompl_benchmark_statistics script (Debian's ompl-demos): $OMPL_BENCHMARK_STATISTICS, else
             /usr/bin/ompl_benchmark_statistics, else the one on PATH.
-            \throws ompl_kef::Exception when there is none (looked up before a suite runs, not after). */
+            \throws ompl_kef::util::Exception when there is none (looked up before a suite runs, not after). */
         std::string statisticsScript()
         {
             if (const char *env = std::getenv("OMPL_BENCHMARK_STATISTICS"))
             {
                 if (!std::filesystem::exists(env))
                 {
-                    throw ompl_kef::Exception("OMPL_BENCHMARK_STATISTICS '" + std::string(env) + "'",
-                                              "no such file; expected the path of ompl_benchmark_statistics (Debian "
-                                              "package ompl-demos), or the variable unset");
+                    throw ompl_kef::util::Exception(
+                        "OMPL_BENCHMARK_STATISTICS '" + std::string(env) + "'",
+                        "no such file; expected the path of ompl_benchmark_statistics (Debian "
+                        "package ompl-demos), or the variable unset");
                 }
                 return env;
             }
@@ -119,10 +120,10 @@ namespace kef
                     }
                 }
             }
-            throw ompl_kef::Exception("ompl_benchmark_statistics",
-                                      "not found in /usr/bin or on PATH; expected it installed (Debian package "
-                                      "ompl-demos) or OMPL_BENCHMARK_STATISTICS set to its path, to turn "
-                                      "SUITE.log into SUITE.db");
+            throw ompl_kef::util::Exception("ompl_benchmark_statistics",
+                                            "not found in /usr/bin or on PATH; expected it installed (Debian package "
+                                            "ompl-demos) or OMPL_BENCHMARK_STATISTICS set to its path, to turn "
+                                            "SUITE.log into SUITE.db");
         }
 
         /** The options of `kef bench collision` alone: the robot options, --scene and --samples. */
@@ -199,9 +200,9 @@ namespace kef
         }
 
         /** The options of a planner suite, each checked before the suite runs. */
-        ompl_kef::geometric::BenchmarkSuiteOptions readSuiteOptions(const ParsedArgs &args)
+        ompl_kef::catalogue::BenchmarkSuiteOptions readSuiteOptions(const ParsedArgs &args)
         {
-            ompl_kef::geometric::BenchmarkSuiteOptions options;
+            ompl_kef::catalogue::BenchmarkSuiteOptions options;
             options.runs = args.count("runs");
             options.time = args.real("time");
             options.planners = splitCommaList(args.value("planners"), "--planners", "comma-separated names", true);
@@ -231,7 +232,7 @@ namespace kef
             return static_cast<unsigned int>(args.integer("seed", integerIn(1, 4294967295u)));
         }
 
-        /** The folder of --out, created. \throws ompl_kef::Exception when it cannot be. */
+        /** The folder of --out, created. \throws ompl_kef::util::Exception when it cannot be. */
         std::filesystem::path suiteOutputFolder(const ParsedArgs &args)
         {
             const std::filesystem::path dir(args.value("out"));
@@ -239,13 +240,13 @@ namespace kef
             std::filesystem::create_directories(dir, ec);
             if (ec || !std::filesystem::is_directory(dir))
             {
-                throw ompl_kef::Exception("--out '" + dir.string() + "'", "cannot be created as a directory");
+                throw ompl_kef::util::Exception("--out '" + dir.string() + "'", "cannot be created as a directory");
             }
             return dir;
         }
 
         /** Turns \p logFile into the SQLite database \p dbFile with \p script (ompl_benchmark_statistics).
-            \throws ompl_kef::Exception when it fails. */
+            \throws ompl_kef::util::Exception when it fails. */
         void writeBenchmarkDatabase(const std::string &script, const std::string &logFile, const std::string &dbFile)
         {
             std::error_code ec;
@@ -254,7 +255,7 @@ namespace kef
                 shellQuoted(script) + " " + shellQuoted(logFile) + " -d " + shellQuoted(dbFile) + " 1>&2";
             if (std::system(command.c_str()) != 0 || !std::filesystem::exists(dbFile))
             {
-                throw ompl_kef::Exception(script, "failed to turn " + logFile + " into " + dbFile);
+                throw ompl_kef::util::Exception(script, "failed to turn " + logFile + " into " + dbFile);
             }
         }
 
@@ -348,9 +349,9 @@ namespace kef
         };
 
         /** The result of a planner suite: the figures of every configuration, as JSON or a table. */
-        Report suiteReport(const ompl_kef::geometric::BenchmarkSuite &suite,
-                           const ompl_kef::geometric::BenchmarkSuiteOptions &options,
-                           const ompl_kef::geometric::BenchmarkSuiteResult &result, const SuiteFiles &files)
+        Report suiteReport(const ompl_kef::catalogue::BenchmarkSuite &suite,
+                           const ompl_kef::catalogue::BenchmarkSuiteOptions &options,
+                           const ompl_kef::catalogue::BenchmarkSuiteResult &result, const SuiteFiles &files)
         {
             const unsigned long queries = static_cast<unsigned long>(result.experiment.runCount / options.runs);
             Report report;
@@ -389,15 +390,16 @@ namespace kef
         /** `kef bench SUITE`: an OMPL benchmark suite, its log and SQLite database. */
         int benchSuite(const std::string &name, const ParsedArgs &args, std::ostream &out)
         {
-            namespace kg = ompl_kef::geometric;
-            kg::BenchmarkSuiteOptions options = readSuiteOptions(args);
+            namespace kg = ompl_kef::catalogue;
+            ompl_kef::catalogue::BenchmarkSuiteOptions options = readSuiteOptions(args);
             const unsigned int seed = suiteSeed(args);
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
             ompl::RNG::setSeed(seed);
-            const kg::BenchmarkSuite suite = kg::benchmarkSuite(name);
+            const ompl_kef::catalogue::BenchmarkSuite suite = ompl_kef::catalogue::benchmarkSuite(name);
             {
                 std::vector<std::string> skipped;
-                kg::benchmarkConfigurations(suite, options, skipped);  // unknown planner, objective or heuristic
+                ompl_kef::catalogue::benchmarkConfigurations(suite, options,
+                                                             skipped);  // unknown planner, objective or heuristic
             }
             // Looked up now: a missing script is reported before the (possibly long) run, not after it.
             const std::string script = statisticsScript();
@@ -408,8 +410,9 @@ namespace kef
 
             const auto t0 = std::chrono::steady_clock::now();
             options.progress = [](const std::string &line) { std::cerr << line << std::endl; };
-            const kg::BenchmarkSuiteResult result = kg::runBenchmarkSuite(suite, options);
-            kg::writeBenchmarkLog(result, files.logFile);
+            const ompl_kef::catalogue::BenchmarkSuiteResult result =
+                ompl_kef::catalogue::runBenchmarkSuite(suite, options);
+            ompl_kef::catalogue::writeBenchmarkLog(result, files.logFile);
             writeBenchmarkDatabase(script, files.logFile, files.dbFile);
             files.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             suiteReport(suite, options, result, files).print(out, args.has("json"));
@@ -420,7 +423,7 @@ namespace kef
     std::vector<std::string> benchSuites()
     {
         std::vector<std::string> names{"collision"};
-        for (const std::string &s : ompl_kef::geometric::benchmarkSuiteNames())
+        for (const std::string &s : ompl_kef::catalogue::benchmarkSuiteNames())
         {
             names.push_back(s);
         }
@@ -487,7 +490,7 @@ namespace kef
                 }
                 return benchCollision(args, out);
             }
-            const auto suites = ompl_kef::geometric::benchmarkSuiteNames();
+            const auto suites = ompl_kef::catalogue::benchmarkSuiteNames();
             if (std::find(suites.begin(), suites.end(), suite) != suites.end())
             {
                 // A planner suite fixes its robot, scene and queries.

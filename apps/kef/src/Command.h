@@ -3,12 +3,12 @@
 #ifndef OMPL_KEF_KEF_COMMAND_H
 #define OMPL_KEF_KEF_COMMAND_H
 
-#include "ArgParser.h"
-
 #include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
+
+#include "ArgParser.h"
 
 namespace kef
 {
@@ -23,7 +23,7 @@ namespace kef
         std::string name;
         std::string summary;
         std::vector<OptionSpec> options;
-        /** \brief Runs the command; writes results to \p out. Throws UsageError or ompl_kef::Exception on bad
+        /** \brief Runs the command; writes results to \p out. Throws UsageError or ompl_kef::util::Exception on bad
             input (reported by runKef() as one line with exit status 2). Returns the exit status. */
         std::function<int(const ParsedArgs &args, std::ostream &out)> run;
     };

@@ -1,8 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/MetricLength.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/robots/PathCsv.h>
 
 #include <ostream>
 
@@ -29,8 +29,9 @@ namespace kef
         c.run = [](const ParsedArgs &args, std::ostream &out)
         {
             const auto robot = loadRobotFromArgs(args);
-            const ompl_kef::io::PathFile path = ompl_kef::io::readPathCsv(args.value("path"), robot->dimension());
-            ompl_kef::io::checkPathForRobot(path, *robot);
+            const ompl_kef::robots::PathFile path =
+                ompl_kef::robots::readPathCsv(args.value("path"), robot->dimension());
+            ompl_kef::robots::checkPathForRobot(path, *robot);
             auto data = robot->createData();
             const double metric = ompl_kef::robots::pathMetricLength(*robot, *data, path.points);
             const double euclidean = ompl_kef::robots::pathEuclideanLength(path.points);

@@ -1,14 +1,14 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/base/ObstacleMask.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/field/FieldCsv.h>
 #include <ompl_kef/field/Geodesic.h>
-#include <ompl_kef/field/ObstacleMask.h>
-#include <ompl_kef/io/PathCsv.h>
 #include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/robots/PathCsv.h>
 #include <ompl_kef/robots/PlanarArm.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
 #include <charconv>
@@ -60,7 +60,7 @@ namespace kef
             std::string s;
             for (Eigen::Index i = 0; i < q.size(); ++i)
             {
-                s += (i ? "," : "") + ompl_kef::io::formatDouble(q[i]);
+                s += (i ? "," : "") + ompl_kef::robots::formatDouble(q[i]);
             }
             return s;
         }
@@ -112,7 +112,7 @@ namespace kef
             {
                 options.factorisation = ompl_kef::field::parseFactorisation(args.value("factor"));
             }
-            catch (const ompl_kef::Exception &e)
+            catch (const ompl_kef::util::Exception &e)
             {
                 throw UsageError(std::string("--factor: ") + e.what());
             }
@@ -120,14 +120,14 @@ namespace kef
         }
 
         /** The configurations of --query, each inside the joint box (none without the option). */
-        ompl_kef::io::PathFile readQueries(const ParsedArgs &args, const ompl_kef::robots::RobotModel &robot)
+        ompl_kef::robots::PathFile readQueries(const ParsedArgs &args, const ompl_kef::robots::RobotModel &robot)
         {
-            ompl_kef::io::PathFile queries;
+            ompl_kef::robots::PathFile queries;
             if (!args.has("query"))
             {
                 return queries;
             }
-            queries = ompl_kef::io::readPathCsv(args.value("query"), robot.dimension());
+            queries = ompl_kef::robots::readPathCsv(args.value("query"), robot.dimension());
             for (std::size_t i = 0; i < queries.points.size(); ++i)
             {
                 if (!robot.isWithinBounds(queries.points[i]))
@@ -158,7 +158,7 @@ namespace kef
                 requireValid(*collision, *goal, "--geodesic");
             }
             std::vector<std::uint8_t> mask =
-                ompl_kef::field::ObstacleMask::compute(grid, validityPredicate(collision), 2);
+                ompl_kef::base::ObstacleMask::compute(grid, validityPredicate(collision), 2);
             std::size_t forbiddenNodes = 0;
             for (auto m : mask)
             {
@@ -186,11 +186,11 @@ namespace kef
             g.result = ompl_kef::field::Geodesic(f, robot).backtrack(goal, gopts);
             if (!g.result.reachedSeed)
             {
-                throw ompl_kef::Exception("--geodesic (" + vectorText(goal) + ")",
-                                          "backtracking stalled before reaching the source (" +
-                                              std::to_string(g.result.acceptedSteps) +
-                                              " steps); expected a goal the "
-                                              "field's flow connects to it");
+                throw ompl_kef::util::Exception("--geodesic (" + vectorText(goal) + ")",
+                                                "backtracking stalled before reaching the source (" +
+                                                    std::to_string(g.result.acceptedSteps) +
+                                                    " steps); expected a goal the "
+                                                    "field's flow connects to it");
             }
             g.metricLength = ompl_kef::robots::pathMetricLength(robot, *data, g.result.path);
             g.straightLength = ompl_kef::robots::segmentMetricLength(robot, *data, goal, source);
@@ -215,10 +215,10 @@ namespace kef
                 writeOutputFile("path-out", args.value("path-out"),
                                 [&](std::ostream &file)
                                 {
-                                    ompl_kef::io::writePathCsv(file, geodesic.result.path,
-                                                               "kef field geodesic, robot " + robot.name() + ", goal " +
-                                                                   vectorText(*goal) + " -> source " +
-                                                                   vectorText(source));
+                                    ompl_kef::robots::writePathCsv(file, geodesic.result.path,
+                                                                   "kef field geodesic, robot " + robot.name() +
+                                                                       ", goal " + vectorText(*goal) + " -> source " +
+                                                                       vectorText(source));
                                 });
             }
         }
@@ -227,7 +227,7 @@ namespace kef
         Report fieldReport(const ParsedArgs &args, const ompl_kef::robots::RobotModel &robot,
                            const Eigen::VectorXd &source, const std::vector<unsigned int> &counts,
                            const ompl_kef::field::FastMarchingOptions &options, const ompl_kef::field::GridField &f,
-                           double solveSeconds, std::size_t forbiddenNodes, const ompl_kef::io::PathFile &queries,
+                           double solveSeconds, std::size_t forbiddenNodes, const ompl_kef::robots::PathFile &queries,
                            const std::optional<Eigen::VectorXd> &goal, const FieldGeodesic &geodesic)
         {
             const auto num = [](double v) { return numberText(v, 10); };
@@ -301,7 +301,7 @@ namespace kef
             {
                 periodic[k] = robot->isContinuous(k);
             }
-            const io::PathFile queries = readQueries(args, *robot);
+            const robots::PathFile queries = readQueries(args, *robot);
 
             const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), counts, periodic);
             field::FastMarching fm(*robot, grid, options);  // refuses a grid that does not fit in memory

@@ -2,7 +2,7 @@
 
 #include "Json.h"
 
-#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/robots/PathCsv.h>
 
 #include <cmath>
 #include <cstdio>
@@ -11,7 +11,7 @@ namespace kef
 {
     std::string jsonNumber(double value)
     {
-        return std::isfinite(value) ? ompl_kef::io::formatDouble(value) : "null";
+        return std::isfinite(value) ? ompl_kef::robots::formatDouble(value) : "null";
     }
 
     std::string jsonString(const std::string &value)
@@ -74,13 +74,22 @@ namespace kef
         return *this;
     }
 
-    JsonObject &JsonObject::add(const std::string &key, double value) { return addRaw(key, jsonNumber(value)); }
-    JsonObject &JsonObject::add(const std::string &key, int value) { return addRaw(key, std::to_string(value)); }
+    JsonObject &JsonObject::add(const std::string &key, double value)
+    {
+        return addRaw(key, jsonNumber(value));
+    }
+    JsonObject &JsonObject::add(const std::string &key, int value)
+    {
+        return addRaw(key, std::to_string(value));
+    }
     JsonObject &JsonObject::add(const std::string &key, unsigned long value)
     {
         return addRaw(key, std::to_string(value));
     }
-    JsonObject &JsonObject::add(const std::string &key, bool value) { return addRaw(key, value ? "true" : "false"); }
+    JsonObject &JsonObject::add(const std::string &key, bool value)
+    {
+        return addRaw(key, value ? "true" : "false");
+    }
     JsonObject &JsonObject::add(const std::string &key, const std::string &value)
     {
         return addRaw(key, jsonString(value));
@@ -97,7 +106,10 @@ namespace kef
     {
         return addRaw(key, jsonArray(rows, [](const std::vector<double> &row) { return jsonArray(row, jsonNumber); }));
     }
-    JsonObject &JsonObject::add(const std::string &key, const JsonObject &object) { return addRaw(key, object.str()); }
+    JsonObject &JsonObject::add(const std::string &key, const JsonObject &object)
+    {
+        return addRaw(key, object.str());
+    }
     JsonObject &JsonObject::add(const std::string &key, const std::vector<JsonObject> &objects)
     {
         return addRaw(key, jsonArray(objects, [](const JsonObject &o) { return o.str(); }));

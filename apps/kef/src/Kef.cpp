@@ -2,7 +2,7 @@
 
 #include <fcl/config.h>
 #include <ompl/config.h>
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -14,9 +14,9 @@ namespace kef
 {
     std::vector<Command> allCommands()
     {
-        return {makeEnergyCommand(),      makeFieldCommand(),       makePlanCommand(),
-                makeTrainCommand(),       makeNeuralFieldCommand(), makeNeuralEvalCommand(),
-                makeRefineCommand(),      makeAcmCommand(),         makeBenchCommand()};
+        return {makeEnergyCommand(), makeFieldCommand(),       makePlanCommand(),
+                makeTrainCommand(),  makeNeuralFieldCommand(), makeNeuralEvalCommand(),
+                makeRefineCommand(), makeAcmCommand(),         makeBenchCommand()};
     }
 
     namespace
@@ -107,7 +107,7 @@ namespace kef
             err << prefix << e.what() << "\n";
             return EXIT_BAD_INPUT;
         }
-        catch (const ompl_kef::Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             err << prefix << e.what() << "\n";
             return EXIT_BAD_INPUT;

@@ -1,12 +1,12 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <ompl_kef/field/FastMarching.h>
-#include <ompl_kef/field/neural/EikonalTrainer.h>
-#include <ompl_kef/field/neural/GradientFlowGeodesic.h>
-#include <ompl_kef/field/neural/NeuralRandom.h>
-#include <ompl_kef/geometric/FastMarchingHeuristic.h>
+#include <ompl_kef/neural/EikonalTrainer.h>
+#include <ompl_kef/neural/GradientFlowGeodesic.h>
+#include <ompl_kef/planners/FastMarchingHeuristic.h>
 #include <ompl_kef/robots/DiscreteGeodesic.h>
 #include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/util/Random.h>
 #include <unistd.h>  // isatty
 
 #include <Eigen/Cholesky>
@@ -121,7 +121,7 @@ namespace kef
             unsigned int fmSources{0}, fmTargets{0}, fmGrid{0};
             std::uint64_t seed{0};
             double margin{0.0}, geodesicMargin{0.0};
-            ompl_kef::field::GradientFlowOptions flow;
+            ompl_kef::neural::GradientFlowOptions flow;
             Eigen::VectorXd residualSteps;
             bool quiet{false};
         };
@@ -215,7 +215,7 @@ namespace kef
 
         public:
             /** The random stream, shared by every phase in turn. */
-            ompl_kef::field::SplitMix64 rng;
+            ompl_kef::util::SplitMix64 rng;
         };
 
         /** The eikonal residual of the field: on random pairs, and by pair distance. */
@@ -253,7 +253,7 @@ namespace kef
             }
         }
 
-        ResidualFigures residualFigures(const ompl_kef::field::NeuralEnergyField &field,
+        ResidualFigures residualFigures(const ompl_kef::neural::NeuralEnergyField &field,
                                         const ompl_kef::robots::RobotModel &robot, const NeuralEvalOptions &o,
                                         ConfigurationDraw &draw)
         {
@@ -267,11 +267,11 @@ namespace kef
                 r1.col(k) = draw();
                 r2.col(k) = draw();
             }
-            const Eigen::VectorXd res = ompl_kef::field::eikonalResiduals(field, robot, r1, r2);
+            const Eigen::VectorXd res = ompl_kef::neural::eikonalResiduals(field, robot, r1, r2);
             f.residuals.assign(res.data(), res.data() + res.size());
             // The residual by pair distance: pairs a fixed joint-space distance apart (on a copy of the random
             // stream, so that the figures after it do not depend on this option).
-            const ompl_kef::field::SplitMix64 rngBeforeSteps = draw.rng;
+            const ompl_kef::util::SplitMix64 rngBeforeSteps = draw.rng;
             for (Eigen::Index s = 0; s < o.residualSteps.size(); ++s)
             {
                 for (Eigen::Index k = 0; k < R; ++k)
@@ -280,7 +280,7 @@ namespace kef
                     r1.col(k) = a;
                     r2.col(k) = b;
                 }
-                const Eigen::VectorXd stepRes = ompl_kef::field::eikonalResiduals(field, robot, r1, r2);
+                const Eigen::VectorXd stepRes = ompl_kef::neural::eikonalResiduals(field, robot, r1, r2);
                 std::vector<double> values(stepRes.data(), stepRes.data() + stepRes.size());
                 f.stepMedian.push_back(quantile(values, 0.5));
                 f.stepP95.push_back(quantile(values, 0.95));
@@ -294,7 +294,7 @@ namespace kef
             shorter one. */
         ompl_kef::robots::DiscreteGeodesicResult referenceGeodesic(
             const ompl_kef::robots::RobotModel &robot, const Eigen::VectorXd &a, const Eigen::VectorXd &b,
-            const ompl_kef::field::GradientFlowResult &flow, const ompl_kef::robots::DiscreteGeodesicOptions &options)
+            const ompl_kef::neural::GradientFlowResult &flow, const ompl_kef::robots::DiscreteGeodesicOptions &options)
         {
             ompl_kef::robots::DiscreteGeodesicResult best =
                 ompl_kef::robots::minimizeDiscreteGeodesic(robot, {a, b}, options);
@@ -336,7 +336,7 @@ namespace kef
             }
         }
 
-        FieldFigures fieldFigures(const ompl_kef::field::NeuralEnergyField &field,
+        FieldFigures fieldFigures(const ompl_kef::neural::NeuralEnergyField &field,
                                   const ompl_kef::robots::RobotModel &robot, ompl_kef::robots::RobotData &data,
                                   const NeuralEvalOptions &o, ConfigurationDraw &draw)
         {
@@ -351,7 +351,7 @@ namespace kef
                 const Eigen::VectorXd a = draw(), b = draw();
                 Eigen::VectorXd grad(n);
                 const double U = field.valueAndGradient(a, b, grad);
-                const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, data, a, b, o.flow);
+                const auto flow = ompl_kef::neural::gradientFlowGeodesic(field, robot, data, a, b, o.flow);
                 const double straight = ompl_kef::robots::pathMetricLength(robot, data, {a, b});
                 const ompl_kef::robots::DiscreteGeodesicResult geodesic = referenceGeodesic(robot, a, b, flow, dopt);
                 const double reference = geodesic.metricLength;
@@ -373,7 +373,7 @@ namespace kef
         }
 
         /** U against fast marching: one solve per source answers every target (2 or 3 joints). */
-        std::vector<double> fastMarchingErrors(const ompl_kef::field::NeuralEnergyField &field,
+        std::vector<double> fastMarchingErrors(const ompl_kef::neural::NeuralEnergyField &field,
                                                const ompl_kef::robots::RobotModel &robot, const NeuralEvalOptions &o,
                                                ConfigurationDraw &draw)
         {
@@ -382,7 +382,7 @@ namespace kef
             {
                 return fmRelError;
             }
-            const ompl_kef::field::Grid grid = ompl_kef::geometric::jointGrid(robot, o.fmGrid);
+            const ompl_kef::field::Grid grid = ompl_kef::planners::jointGrid(robot, o.fmGrid);
             ompl_kef::field::FastMarchingOptions fmOptions;  // second order, full factorisation
             PhaseProgress progress("fast-marching sources", o.fmSources, o.quiet);
             for (unsigned int k = 0; k < o.fmSources; ++k)
@@ -412,9 +412,9 @@ namespace kef
             unsigned int reached{0}, shorter{0};
         };
 
-        GeodesicFigures geodesicFigures(const ompl_kef::field::NeuralEnergyField &field,
+        GeodesicFigures geodesicFigures(const ompl_kef::neural::NeuralEnergyField &field,
                                         const ompl_kef::robots::RobotModel &robot, ompl_kef::robots::RobotData &data,
-                                        const NeuralEvalOptions &o, ompl_kef::field::SplitMix64 &rng)
+                                        const NeuralEvalOptions &o, ompl_kef::util::SplitMix64 &rng)
         {
             const unsigned int n = robot.dimension();
             GeodesicFigures g;
@@ -432,7 +432,7 @@ namespace kef
                     a[i] = lo + rng.uniform() * (hi - lo);
                     b[i] = lo + rng.uniform() * (hi - lo);
                 }
-                const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, data, a, b, o.flow);
+                const auto flow = ompl_kef::neural::gradientFlowGeodesic(field, robot, data, a, b, o.flow);
                 const double straight = ompl_kef::robots::pathMetricLength(robot, data, {a, b});
                 const double reference = referenceGeodesic(robot, a, b, flow, mopt).metricLength;
                 if (flow.reached)

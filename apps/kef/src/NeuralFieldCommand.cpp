@@ -1,8 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/field/neural/GradientFlowGeodesic.h>
-#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/neural/GradientFlowGeodesic.h>
 #include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/robots/PathCsv.h>
 
 #include <fstream>
 #include <ostream>
@@ -50,13 +50,13 @@ namespace kef
                 throw UsageError("--" + name + ": outside the joint bounds of robot '" + robot.name() + "'");
             }
         }
-        ompl_kef::field::GradientFlowOptions options;
+        ompl_kef::neural::GradientFlowOptions options;
         options.maxStep = args.real("max-step");
         options.tolerance = args.real("tolerance");
         options.fromBothEnds = twoWayFlow(args);
         auto data = robot.createData();
         const double U = field.value(start, goal);
-        const auto flow = ompl_kef::field::gradientFlowGeodesic(field, robot, *data, start, goal, options);
+        const auto flow = ompl_kef::neural::gradientFlowGeodesic(field, robot, *data, start, goal, options);
         const double metric = ompl_kef::robots::pathMetricLength(robot, *data, flow.path);
         const double straight = ompl_kef::robots::pathMetricLength(robot, *data, {start, goal});
         if (args.has("path-out"))
@@ -64,7 +64,7 @@ namespace kef
             writeOutputFile("path-out", args.value("path-out"),
                             [&](std::ostream &file)
                             {
-                                ompl_kef::io::writePathCsv(
+                                ompl_kef::robots::writePathCsv(
                                     file, flow.path,
                                     "gradient-flow geodesic of " + loaded.path + " (" + robot.name() + ")");
                             });

@@ -2,9 +2,10 @@
 
 #include "NeuralModels.h"
 
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/robots/DataFiles.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/catalogue/NeuralModels.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/util/DataFiles.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
 
@@ -12,44 +13,39 @@ namespace kef
 {
     std::string neuralModelPath(const std::string &spec)
     {
-        // The data folders of the robot descriptions and meshes, in their order, each with its models/.
-        std::vector<std::string> dirs;
-        for (const std::string &d : ompl_kef::robots::dataSearchPath())
-        {
-            dirs.push_back(d + "/models");
-        }
-        return ompl_kef::field::resolveNeuralModelPath(spec, dirs);
+        return ompl_kef::catalogue::findNeuralModel(spec);
     }
 
     LoadedNeuralModel loadNeuralModelForKef(const std::string &spec, const ompl_kef::robots::RobotModelConstPtr &robot)
     {
         LoadedNeuralModel out;
         out.path = neuralModelPath(spec);
-        out.model = robot ? ompl_kef::field::loadNeuralModel(out.path, robot->name(), robot)
-                          : ompl_kef::field::loadNeuralModel(out.path);
+        out.model = robot ? ompl_kef::catalogue::loadNeuralModel(out.path, robot->name(), robot)
+                          : ompl_kef::catalogue::loadNeuralModel(out.path);
         // A midpoint-metric model already holds its robot (it evaluates the robot's mass matrix).
         if (!robot && !out.model.field->midpointMetric())
         {
             // Without a robot given, the model's robot must be one ompl_kef ships (a model trained on a URDF
             // robot answered "robot 'c': unknown", naming neither the model nor what to do).
-            const std::vector<std::string> builtin = ompl_kef::robots::builtinRobotNames();
+            const std::vector<std::string> builtin = ompl_kef::catalogue::builtinRobotNames();
             const std::string &name = out.model.field->robotName();
             if (std::find(builtin.begin(), builtin.end(), name) == builtin.end())
             {
-                throw ompl_kef::Exception("model file '" + out.path + "'",
-                                          "was trained for robot '" + name +
-                                              "', which is not shipped with ompl_kef; expected a model of a shipped "
-                                              "robot here, or kef plan --robot FILE.urdf --model with that robot");
+                throw ompl_kef::util::Exception(
+                    "model file '" + out.path + "'",
+                    "was trained for robot '" + name +
+                        "', which is not shipped with ompl_kef; expected a model of a shipped "
+                        "robot here, or kef plan --robot FILE.urdf --model with that robot");
             }
         }
         out.robot = robot                               ? robot
                     : out.model.field->midpointMetric() ? out.model.field->metricRobot()
-                                                        : ompl_kef::robots::loadRobot(out.model.field->robotName());
+                                                        : ompl_kef::catalogue::loadRobot(out.model.field->robotName());
         if (out.robot->dimension() != out.model.field->dimension())
         {
-            throw ompl_kef::Exception("model file '" + out.path + "'",
-                                      "has " + std::to_string(out.model.field->dimension()) + " joints; robot '" +
-                                          out.robot->name() + "' has " + std::to_string(out.robot->dimension()));
+            throw ompl_kef::util::Exception("model file '" + out.path + "'",
+                                            "has " + std::to_string(out.model.field->dimension()) + " joints; robot '" +
+                                                out.robot->name() + "' has " + std::to_string(out.robot->dimension()));
         }
         return out;
     }

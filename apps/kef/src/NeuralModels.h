@@ -3,7 +3,8 @@
 #ifndef OMPL_KEF_KEF_NEURAL_MODELS_H
 #define OMPL_KEF_KEF_NEURAL_MODELS_H
 
-#include <ompl_kef/field/neural/NeuralModelFile.h>
+#include <ompl_kef/catalogue/NeuralModels.h>
+#include <ompl_kef/neural/NeuralModelFile.h>
 #include <ompl_kef/robots/RobotModel.h>
 
 #include <string>
@@ -13,22 +14,22 @@
 namespace kef
 {
     /** \brief A neural model loaded for `kef`: \p spec is a file, or the name of a shipped model (`planar2`
-        finds models/planar2.kefnn under the data folders of robots::dataSearchPath(): $OMPL_KEF_DATA_DIR, the
-        installed share/ompl_kef, the source tree), with the robot it belongs to. \throws ompl_kef::Exception
+        finds models/planar2.kefnn under the data folders of util::dataSearchPath(): $OMPL_KEF_DATA_DIR, the
+        installed share/ompl_kef, the source tree), with the robot it belongs to. \throws ompl_kef::util::Exception
         naming the model and the robot. */
     struct LoadedNeuralModel
     {
         std::string path;
-        ompl_kef::field::NeuralModel model;
+        ompl_kef::neural::NeuralModel model;
         ompl_kef::robots::RobotModelConstPtr robot;
     };
 
     /** \brief The file of \p spec: \p spec itself when it names a file, else models/SPEC.kefnn in the first data
-        folder holding it. \throws ompl_kef::Exception listing the places looked at. */
+        folder holding it. \throws ompl_kef::util::Exception listing the places looked at. */
     std::string neuralModelPath(const std::string &spec);
 
     /** \brief Loads a model by file or name, and its robot: \p robot when not null (the model must be of that
-        robot: ompl_kef::field::loadNeuralModel() with it), else loadRobot() of the name stored in the file. */
+        robot: ompl_kef::catalogue::loadNeuralModel() with it), else loadRobot() of the name stored in the file. */
     LoadedNeuralModel loadNeuralModelForKef(const std::string &spec,
                                             const ompl_kef::robots::RobotModelConstPtr &robot = nullptr);
 

@@ -2,7 +2,7 @@
 
 #include "OutputFile.h"
 
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cerrno>
 #include <cstring>
@@ -39,10 +39,11 @@ namespace kef
 
     void OutputFile::fail(int error) const
     {
-        throw ompl_kef::Exception("--" + option_ + " '" + path_ + "'",
-                                  std::string("cannot be written") +
-                                      (error != 0 ? std::string(" (") + std::strerror(error) + ")" : std::string()) +
-                                      "; expected a writable file path");
+        throw ompl_kef::util::Exception(
+            "--" + option_ + " '" + path_ + "'",
+            std::string("cannot be written") +
+                (error != 0 ? std::string(" (") + std::strerror(error) + ")" : std::string()) +
+                "; expected a writable file path");
     }
 
     void writeOutputFile(const std::string &option, const std::string &path,

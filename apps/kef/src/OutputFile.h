@@ -16,13 +16,13 @@ namespace kef
     class OutputFile
     {
     public:
-        /** \brief Opens \p path for option \p option. \throws ompl_kef::Exception when it cannot be opened. */
+        /** \brief Opens \p path for option \p option. \throws ompl_kef::util::Exception when it cannot be opened. */
         OutputFile(std::string option, std::string path);
 
         /** \brief The stream to write to. */
         std::ostream &stream() { return file_; }
 
-        /** \brief Flushes and closes. \throws ompl_kef::Exception when any write failed. */
+        /** \brief Flushes and closes. \throws ompl_kef::util::Exception when any write failed. */
         void close();
 
     private:

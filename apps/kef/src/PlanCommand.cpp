@@ -2,16 +2,16 @@
 
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/base/FieldHeuristic.h>
 #include <ompl_kef/base/StateVector.h>
+#include <ompl_kef/catalogue/BenchmarkSuites.h>
+#include <ompl_kef/catalogue/KefSetup.h>
+#include <ompl_kef/catalogue/PlannerFactory.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
-#include <ompl_kef/geometric/BenchmarkSuites.h>
-#include <ompl_kef/geometric/FastMarchingHeuristic.h>
-#include <ompl_kef/geometric/KEF.h>
-#include <ompl_kef/geometric/KefSetup.h>
-#include <ompl_kef/geometric/PlannerFactory.h>
-#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/planners/FastMarchingHeuristic.h>
+#include <ompl_kef/planners/KEF.h>
+#include <ompl_kef/robots/PathCsv.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
 #include <chrono>
@@ -93,7 +93,7 @@ namespace kef
             the validity checker. */
         void setUpProblem(const ParsedArgs &args, const PlanOptions &o,
                           const ompl_kef::robots::RobotModelConstPtr &robot, const Eigen::VectorXd &start,
-                          const Eigen::VectorXd &goal, ompl_kef::geometric::KefSetup &ks)
+                          const Eigen::VectorXd &goal, ompl_kef::catalogue::KefSetup &ks)
         {
             ks.setPlannerName(o.plannerName);
             ks.setObjectiveName(o.objectiveName);
@@ -133,7 +133,7 @@ namespace kef
         void setHeuristic(const PlanOptions &o, const ompl_kef::robots::RobotModelConstPtr &robot,
                           const Eigen::VectorXd &start, const Eigen::VectorXd &goal,
                           const ompl_kef::field::PairwiseEnergyFieldConstPtr &neuralField,
-                          ompl_kef::geometric::KefSetup &ks, double &fieldTime)
+                          ompl_kef::catalogue::KefSetup &ks, double &fieldTime)
         {
             if (o.neuralHeuristic)
             {
@@ -154,7 +154,7 @@ namespace kef
                 throw UsageError("--heuristic field needs --objective energy (the field measures metric length)");
             }
             const auto t0 = Clock::now();
-            ompl_kef::geometric::FastMarchingHeuristicOptions fo;
+            ompl_kef::planners::FastMarchingHeuristicOptions fo;
             fo.nodesPerJoint = o.fieldGrid;
             fo.scale = o.fieldScale;
             fo.seedStart = o.fieldSeeds == "goal,start";
@@ -162,7 +162,7 @@ namespace kef
             fo.obstacleMask = true;
             const auto si = ks.getSpaceInformation();
             si->setup();
-            ks.setHeuristic(o.mode, ompl_kef::geometric::buildFastMarchingHeuristic(si, *robot, start, goal, fo));
+            ks.setHeuristic(o.mode, ompl_kef::planners::buildFastMarchingHeuristic(si, *robot, start, goal, fo));
             fieldTime = std::chrono::duration<double>(Clock::now() - t0).count();
         }
 
@@ -176,7 +176,7 @@ namespace kef
 
         /** Solves for \p seconds, recording the planner's intermediate solutions in \p trace (which must outlive
             \p ks's problem definition's use of it). \return the status and the solve time. */
-        std::pair<ob::PlannerStatus, double> solveWithTrace(ompl_kef::geometric::KefSetup &ks,
+        std::pair<ob::PlannerStatus, double> solveWithTrace(ompl_kef::catalogue::KefSetup &ks,
                                                             const ompl_kef::robots::RobotModelConstPtr &robot,
                                                             const Eigen::VectorXd &start, const Eigen::VectorXd &goal,
                                                             double seconds, PlanTrace &trace)
@@ -185,7 +185,7 @@ namespace kef
             // Planners differ in what an intermediate solution holds: RRT* leaves out both end points, others
             // report goal first. Orient the path start -> goal and add missing end points before scoring it.
             auto toJointPath = [&start, &goal](const std::vector<const ob::State *> &states)
-            { return ompl_kef::geometric::intermediateJointPath(states, start, goal); };
+            { return ompl_kef::catalogue::intermediateJointPath(states, start, goal); };
             ks.getProblemDefinition()->setIntermediateSolutionCallback(
                 [&trace, robot, toJointPath](const ob::Planner *, const std::vector<const ob::State *> &states,
                                              const ob::Cost &)
@@ -208,7 +208,7 @@ namespace kef
             PlanRefinement refinement;
         };
 
-        PlannedPath plannedPath(const ParsedArgs &args, ompl_kef::geometric::KefSetup &ks,
+        PlannedPath plannedPath(const ParsedArgs &args, ompl_kef::catalogue::KefSetup &ks,
                                 const ompl_kef::robots::RobotModelConstPtr &robot)
         {
             PlannedPath planned;
@@ -235,7 +235,7 @@ namespace kef
 
         /** The lengths of the solution path and the first solution's figures; closes \p trace with the planner's
             final path (before --refine) when its last intermediate solution was not that path. */
-        void completeFigures(const ompl_kef::geometric::KefSetup &ks, const PlannedPath &planned,
+        void completeFigures(const ompl_kef::catalogue::KefSetup &ks, const PlannedPath &planned,
                              std::vector<std::vector<double>> &trace, PlanFigures &f)
         {
             f.metric = f.solved ? ks.metricLength(planned.path) : std::numeric_limits<double>::infinity();
@@ -261,10 +261,10 @@ namespace kef
                 writeOutputFile("out", args.value("out"),
                                 [&](std::ostream &file)
                                 {
-                                    ompl_kef::io::writePathCsv(file, path,
-                                                               "kef plan: " + robotName + " " + o.plannerName + " " +
-                                                                   o.objectiveName + " " +
-                                                                   ompl_kef::base::toString(o.mode));
+                                    ompl_kef::robots::writePathCsv(file, path,
+                                                                   "kef plan: " + robotName + " " + o.plannerName +
+                                                                       " " + o.objectiveName + " " +
+                                                                       ompl_kef::base::toString(o.mode));
                                 });
             }
             else if (args.has("out"))
@@ -323,7 +323,7 @@ namespace kef
             const auto robot = loadRobotFromArgs(args);
             const Eigen::VectorXd start = args.vector("start");
             const Eigen::VectorXd goal = args.vector("goal");
-            ompl_kef::geometric::KefSetup ks(robot);
+            ompl_kef::catalogue::KefSetup ks(robot);
             setUpProblem(args, o, robot, start, goal, ks);
 
             PlanFigures f;
@@ -336,7 +336,7 @@ namespace kef
             ks.setup();
             if (neuralField && o.plannerName == "KEF")
             {
-                if (auto *kefPlanner = dynamic_cast<ompl_kef::geometric::KEF *>(ks.getPlanner().get()))
+                if (auto *kefPlanner = dynamic_cast<ompl_kef::planners::KEF *>(ks.getPlanner().get()))
                 {
                     kefPlanner->setPairwiseField(neuralField);
                 }
@@ -372,7 +372,7 @@ namespace kef
             {"start", "Q", "start configuration, comma-separated", true},
             {"goal", "Q", "goal configuration, comma-separated", true},
             sceneOptionSpec(),
-            {"planner", "NAME", "one of: " + ompl_kef::geometric::joinedNames(ompl_kef::geometric::plannerNames()),
+            {"planner", "NAME", "one of: " + ompl_kef::catalogue::joinedNames(ompl_kef::catalogue::plannerNames()),
              false, "BITstar"},
             {"objective", "NAME", "energy (metric length) or length (joint-space length)", false, "energy"},
             {"heuristic", "MODE",

@@ -2,7 +2,7 @@
 
 #include "PlanRefinement.h"
 
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <cmath>
 
@@ -32,15 +32,15 @@ namespace kef
         {
             return r;
         }
-        ompl_kef::geometric::MetricPathRefinerOptions options;
+        ompl_kef::planners::MetricPathRefinerOptions options;
         options.timeLimit = seconds;
-        ompl_kef::geometric::MetricPathRefiner refiner(si, robot, options);
+        ompl_kef::planners::MetricPathRefiner refiner(si, robot, options);
         try
         {
             r.report = refiner.refine(path);
             r.applied = true;
         }
-        catch (const ompl_kef::Exception &e)
+        catch (const ompl_kef::util::Exception &e)
         {
             r.error = e.what();
         }

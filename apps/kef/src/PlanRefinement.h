@@ -3,7 +3,7 @@
 #ifndef OMPL_KEF_KEF_PLAN_REFINEMENT_H
 #define OMPL_KEF_KEF_PLAN_REFINEMENT_H
 
-#include <ompl_kef/geometric/MetricPathRefiner.h>
+#include <ompl_kef/planners/MetricPathRefiner.h>
 
 #include <string>
 #include <vector>
@@ -25,7 +25,7 @@ namespace kef
             invalid); then \p error says why. */
         bool applied{false};
         /** \brief The refiner's report. */
-        ompl_kef::geometric::MetricPathRefinerReport report{};
+        ompl_kef::planners::MetricPathRefinerReport report{};
         /** \brief Why the refiner did not run. */
         std::string error;
     };

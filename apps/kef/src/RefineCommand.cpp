@@ -2,12 +2,12 @@
 
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
-#include <ompl_kef/Exception.h>
+#include <ompl_kef/catalogue/KefSetup.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
-#include <ompl_kef/geometric/KefSetup.h>
-#include <ompl_kef/geometric/MetricPathRefiner.h>
-#include <ompl_kef/io/PathCsv.h>
+#include <ompl_kef/planners/MetricPathRefiner.h>
 #include <ompl_kef/robots/DiscreteGeodesic.h>
+#include <ompl_kef/robots/PathCsv.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
 #include <cmath>
@@ -103,11 +103,11 @@ namespace kef
             {
                 for (Eigen::Index k = 0; k < q->size(); ++k)
                 {
-                    row << "," << ompl_kef::io::formatDouble((*q)[k]);
+                    row << "," << ompl_kef::robots::formatDouble((*q)[k]);
                 }
             }
-            row << "," << ompl_kef::io::formatDouble(r.initialMetricLength) << ","
-                << ompl_kef::io::formatDouble(r.metricLength) << "\n";
+            row << "," << ompl_kef::robots::formatDouble(r.initialMetricLength) << ","
+                << ompl_kef::robots::formatDouble(r.metricLength) << "\n";
         }
 
         /** The discrete geodesic of the pair (\p a, \p b) from its straight line, added to \p f and said on
@@ -219,8 +219,8 @@ namespace kef
         /** The validity checker of `--path`: joint bounds only with --metric-only, else the collision model of
             the options, at which every point of \p file must be valid. */
         void setPathValidityChecker(const ParsedArgs &args, const ompl_kef::robots::RobotModelConstPtr &robot,
-                                    const ompl_kef::io::PathFile &file, bool metricOnly,
-                                    ompl_kef::geometric::KefSetup &ks)
+                                    const ompl_kef::robots::PathFile &file, bool metricOnly,
+                                    ompl_kef::catalogue::KefSetup &ks)
         {
             const auto si = ks.getSpaceInformation();
             if (metricOnly)
@@ -239,7 +239,7 @@ namespace kef
         }
 
         /** The result of `--path`: the refiner's report and the input's figures. */
-        Report pathRefineReport(const std::string &robotName, const ompl_kef::geometric::MetricPathRefinerReport &r,
+        Report pathRefineReport(const std::string &robotName, const ompl_kef::planners::MetricPathRefinerReport &r,
                                 std::size_t inputPoints, bool metricOnly)
         {
             const auto num = [](double v) { return numberText(v, 10); };
@@ -283,35 +283,37 @@ namespace kef
             }
             ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
             const auto robot = loadRobotFromArgs(args);
-            const ompl_kef::io::PathFile file = ompl_kef::io::readPathCsv(args.value("path"), robot->dimension());
-            ompl_kef::io::checkPathForRobot(file, *robot);
+            const ompl_kef::robots::PathFile file =
+                ompl_kef::robots::readPathCsv(args.value("path"), robot->dimension());
+            ompl_kef::robots::checkPathForRobot(file, *robot);
             const bool metricOnly = args.has("metric-only");
             if (metricOnly && args.has("scene"))
             {
                 throw UsageError("--metric-only takes no --scene (it checks joint bounds only)");
             }
-            ompl_kef::geometric::KefSetup ks(robot);
+            ompl_kef::catalogue::KefSetup ks(robot);
             const auto si = ks.getSpaceInformation();
             setPathValidityChecker(args, robot, file, metricOnly, ks);
             si->setStateValidityCheckingResolution(resolution);
             si->setup();
-            ompl_kef::geometric::MetricPathRefinerOptions options;
+            ompl_kef::planners::MetricPathRefinerOptions options;
             options.timeLimit = seconds;
             options.geodesic = geodesicOptions(args);
-            ompl_kef::geometric::MetricPathRefiner refiner(si, robot, options);
+            ompl_kef::planners::MetricPathRefiner refiner(si, robot, options);
             const std::string problem = refiner.checkPath(file.points);
             if (!problem.empty())
             {
-                throw ompl_kef::Exception(file.source, problem);
+                throw ompl_kef::util::Exception(file.source, problem);
             }
             ompl_kef::robots::JointPath path = file.points;
-            const ompl_kef::geometric::MetricPathRefinerReport r = refiner.refine(path);
+            const ompl_kef::planners::MetricPathRefinerReport r = refiner.refine(path);
             if (args.has("out"))
             {
-                writeOutputFile(
-                    "out", args.value("out"),
-                    [&](std::ostream &f)
-                    { ompl_kef::io::writePathCsv(f, path, "kef refine: " + robot->name() + " from " + file.source); });
+                writeOutputFile("out", args.value("out"),
+                                [&](std::ostream &f) {
+                                    ompl_kef::robots::writePathCsv(
+                                        f, path, "kef refine: " + robot->name() + " from " + file.source);
+                                });
             }
             pathRefineReport(robot->name(), r, file.points.size(), metricOnly).print(out, args.has("json"));
             return EXIT_OK;

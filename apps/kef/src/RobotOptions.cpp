@@ -2,8 +2,8 @@
 
 #include "RobotOptions.h"
 
-#include <ompl_kef/Exception.h>
 #include <ompl_kef/robots/RobotModel.h>
+#include <ompl_kef/util/Exception.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -27,9 +27,9 @@ namespace kef
         };
     }
 
-    ompl_kef::robots::RobotLoadOptions robotLoadOptions(const ParsedArgs &args)
+    ompl_kef::catalogue::RobotLoadOptions robotLoadOptions(const ParsedArgs &args)
     {
-        ompl_kef::robots::RobotLoadOptions options;
+        ompl_kef::catalogue::RobotLoadOptions options;
         if (args.has("joints"))
         {
             options.joints = splitCommaList(args.value("joints"), "--joints", "comma-separated names", true);
@@ -73,7 +73,7 @@ namespace kef
 
     ompl_kef::robots::RobotModelConstPtr loadRobotFromArgs(const ParsedArgs &args)
     {
-        auto robot = ompl_kef::robots::loadRobot(args.value("robot"), robotLoadOptions(args));
+        auto robot = ompl_kef::catalogue::loadRobot(args.value("robot"), robotLoadOptions(args));
         // Every command needs a metric: a robot whose planned joints move no mass (a URDF without <inertial>
         // elements) has a singular M, and kef energy printed a metric length of 0, kef refine ratios of NaN.
         // Checked at the joint box's centre (the planners' metric bounds check the whole box).
@@ -88,7 +88,7 @@ namespace kef
             std::ostringstream what;
             what << "its mass matrix at the centre of the joint box has eigenvalues " << lo << " to " << hi
                  << "; expected a positive definite metric (every planned joint moving some mass or inertia)";
-            throw ompl_kef::Exception("robot '" + robot->name() + "'", what.str());
+            throw ompl_kef::util::Exception("robot '" + robot->name() + "'", what.str());
         }
         return robot;
     }

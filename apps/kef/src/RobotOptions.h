@@ -3,7 +3,7 @@
 #ifndef OMPL_KEF_KEF_ROBOT_OPTIONS_H
 #define OMPL_KEF_KEF_ROBOT_OPTIONS_H
 
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 
 #include <vector>
 
@@ -18,10 +18,10 @@ namespace kef
 
     /** \brief The RobotLoadOptions given by the robot options in \p args.
         \throws UsageError naming the option on malformed text (empty joint names, a non-number). */
-    ompl_kef::robots::RobotLoadOptions robotLoadOptions(const ParsedArgs &args);
+    ompl_kef::catalogue::RobotLoadOptions robotLoadOptions(const ParsedArgs &args);
 
     /** \brief Loads the robot chosen by the robot options in \p args.
-        \throws UsageError on malformed options, ompl_kef::Exception on a bad robot or URDF. */
+        \throws UsageError on malformed options, ompl_kef::util::Exception on a bad robot or URDF. */
     ompl_kef::robots::RobotModelConstPtr loadRobotFromArgs(const ParsedArgs &args);
 }  // namespace kef
 

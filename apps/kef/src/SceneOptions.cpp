@@ -2,11 +2,11 @@
 
 #include "SceneOptions.h"
 
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/collision/CollisionLibrary.h>
+#include <ompl_kef/catalogue/CollisionLibrary.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/collision/SceneFile.h>
-#include <ompl_kef/io/PathCsv.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/robots/PathCsv.h>
+#include <ompl_kef/util/Exception.h>
 #include <ompl_kef/util/PerThread.h>
 
 #include <cmath>
@@ -39,9 +39,9 @@ namespace kef
         return realIn(0.0, 1.0, false, false, "a distance in metres in [0, 1]");
     }
 
-    ompl_kef::collision::CollisionSetup collisionSetupFromArgs(const ParsedArgs &args)
+    ompl_kef::catalogue::CollisionSetup collisionSetupFromArgs(const ParsedArgs &args)
     {
-        ompl_kef::collision::CollisionSetup setup;
+        ompl_kef::catalogue::CollisionSetup setup;
         if (args.has("srdf"))
         {
             setup.srdf = args.value("srdf");
@@ -81,16 +81,16 @@ namespace kef
                 "--padding: pads the links against the obstacles of --scene; expected --scene (or "
                 "--self-padding for a margin between links)");
         }
-        const ompl_kef::collision::CollisionSetup setup = collisionSetupFromArgs(args);
+        const ompl_kef::catalogue::CollisionSetup setup = collisionSetupFromArgs(args);
         const std::string spec = args.value("robot");
-        const bool urdfRobot = !ompl_kef::robots::robotDescriptionFile(spec).empty();
-        if (setup.srdf.empty() && urdfRobot && ompl_kef::collision::shippedSrdfFile(spec).empty())
+        const bool urdfRobot = !ompl_kef::catalogue::robotDescriptionFile(spec).empty();
+        if (setup.srdf.empty() && urdfRobot && ompl_kef::catalogue::shippedSrdfFile(spec).empty())
         {
             std::cerr << "kef: note: no SRDF given for robot '" << robot->name()
                       << "': only adjacent links are excluded from self-collision checking (make one with 'kef "
                          "acm')\n";
         }
-        return ompl_kef::collision::makeCollisionChecker(spec, robot, scene, setup);
+        return ompl_kef::catalogue::makeCollisionChecker(spec, robot, scene, setup);
     }
 
     std::function<bool(const Eigen::VectorXd &)> validityPredicate(
@@ -108,25 +108,25 @@ namespace kef
         std::string text;
         for (Eigen::Index k = 0; k < q.size(); ++k)
         {
-            text += (k ? "," : "") + ompl_kef::io::formatDouble(q[k]);
+            text += (k ? "," : "") + ompl_kef::robots::formatDouble(q[k]);
         }
         const std::string where = what + " (" + text + ")";
         const ompl_kef::robots::RobotModel &robot = *checker.robot();
         if (q.size() != static_cast<Eigen::Index>(robot.dimension()))
         {
-            throw ompl_kef::Exception(where, "has " + std::to_string(q.size()) + " joints; expected " +
-                                                 std::to_string(robot.dimension()) + " for robot '" + robot.name() +
-                                                 "'");
+            throw ompl_kef::util::Exception(where, "has " + std::to_string(q.size()) + " joints; expected " +
+                                                       std::to_string(robot.dimension()) + " for robot '" +
+                                                       robot.name() + "'");
         }
         if (!robot.isWithinBounds(q))
         {
-            throw ompl_kef::Exception(where, "is outside the joint bounds of robot '" + robot.name() + "'");
+            throw ompl_kef::util::Exception(where, "is outside the joint bounds of robot '" + robot.name() + "'");
         }
         auto data = checker.createData();
         ompl_kef::collision::CollisionReport report;
         if (checker.isColliding(*data, q, &report))
         {
-            throw ompl_kef::Exception(where, "is in collision: " + checker.describe(report));
+            throw ompl_kef::util::Exception(where, "is in collision: " + checker.describe(report));
         }
     }
 }  // namespace kef

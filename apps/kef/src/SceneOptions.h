@@ -3,7 +3,7 @@
 #ifndef OMPL_KEF_KEF_SCENE_OPTIONS_H
 #define OMPL_KEF_KEF_SCENE_OPTIONS_H
 
-#include <ompl_kef/collision/CollisionLibrary.h>
+#include <ompl_kef/catalogue/CollisionLibrary.h>
 
 #include <functional>
 #include <string>
@@ -24,7 +24,7 @@ namespace kef
 
     /** \brief The collision set-up of the options of collisionOptionSpecs() in \p args.
         \throws UsageError for a padding that is not a finite number >= 0. */
-    ompl_kef::collision::CollisionSetup collisionSetupFromArgs(const ParsedArgs &args);
+    ompl_kef::catalogue::CollisionSetup collisionSetupFromArgs(const ParsedArgs &args);
 
     /** \brief Throws UsageError when an option of collisionOptionSpecs() is given to a run that checks no
         collision (\p why says when it would). */
@@ -44,7 +44,7 @@ namespace kef
     std::function<bool(const Eigen::VectorXd &)> validityPredicate(
         std::shared_ptr<const ompl_kef::collision::CollisionChecker> checker);
 
-    /** \brief Throws ompl_kef::Exception "WHAT (q): in collision: link 'a' touches obstacle 2 (box) of s.yaml"
+    /** \brief Throws ompl_kef::util::Exception "WHAT (q): in collision: link 'a' touches obstacle 2 (box) of s.yaml"
         (or outside the joint bounds) when \p q is not valid. */
     void requireValid(const ompl_kef::collision::CollisionChecker &checker, const Eigen::VectorXd &q,
                       const std::string &what);

@@ -1,9 +1,9 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/Exception.h>
-#include <ompl_kef/field/neural/EikonalTrainer.h>
-#include <ompl_kef/field/neural/NeuralModelFile.h>
-#include <ompl_kef/robots/RobotLibrary.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/neural/EikonalTrainer.h>
+#include <ompl_kef/neural/NeuralModelFile.h>
+#include <ompl_kef/util/Exception.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -29,31 +29,31 @@ namespace kef
         }
 
         /** The network of --hidden, --activation and --features for a robot of \p joints joints. */
-        ompl_kef::field::NetworkArchitecture readArchitecture(const ParsedArgs &args, unsigned int joints)
+        ompl_kef::neural::NetworkArchitecture readArchitecture(const ParsedArgs &args, unsigned int joints)
         {
-            ompl_kef::field::NetworkArchitecture arch;
+            ompl_kef::neural::NetworkArchitecture arch;
             arch.joints = joints;
             arch.hidden.clear();
             const Eigen::VectorXd widths = args.vector("hidden");
             for (Eigen::Index i = 0; i < widths.size(); ++i)
             {
-                if (!(widths[i] >= 1.0 && widths[i] <= ompl_kef::field::MAX_NETWORK_WIDTH &&
+                if (!(widths[i] >= 1.0 && widths[i] <= ompl_kef::neural::MAX_NETWORK_WIDTH &&
                       std::floor(widths[i]) == widths[i]))
                 {
                     throw UsageError("--hidden: expected integer widths in 1.." +
-                                     std::to_string(ompl_kef::field::MAX_NETWORK_WIDTH));
+                                     std::to_string(ompl_kef::neural::MAX_NETWORK_WIDTH));
                 }
                 arch.hidden.push_back(static_cast<unsigned int>(widths[i]));
             }
-            arch.activation = ompl_kef::field::parseActivation(args.value("activation"));
-            arch.features = ompl_kef::field::parseInputFeatures(args.value("features"));
+            arch.activation = ompl_kef::neural::parseActivation(args.value("activation"));
+            arch.features = ompl_kef::neural::parseInputFeatures(args.value("features"));
             return arch;
         }
 
         /** The training options of the command line (all but --init). */
-        ompl_kef::field::TrainingOptions readTrainingOptions(const ParsedArgs &args)
+        ompl_kef::neural::TrainingOptions readTrainingOptions(const ParsedArgs &args)
         {
-            ompl_kef::field::TrainingOptions options;
+            ompl_kef::neural::TrainingOptions options;
             options.steps = args.count("steps");
             options.batchSize = args.count("batch");
             options.seed = args.integer("seed");
@@ -73,9 +73,9 @@ namespace kef
             }
             try
             {
-                options.pairDistance = ompl_kef::field::parsePairDistance(args.value("norm"));
+                options.pairDistance = ompl_kef::neural::parsePairDistance(args.value("norm"));
             }
-            catch (const ompl_kef::Exception &e)
+            catch (const ompl_kef::util::Exception &e)
             {
                 throw UsageError(std::string("--norm: ") + e.what());
             }
@@ -88,17 +88,17 @@ namespace kef
 
         /** The parameters of the --init model, which must match \p arch and the pair distance of \p options. */
         Eigen::VectorXd initialParameters(const ParsedArgs &args, const ompl_kef::robots::RobotModelConstPtr &robot,
-                                          const ompl_kef::field::NetworkArchitecture &arch,
-                                          const ompl_kef::field::TrainingOptions &options)
+                                          const ompl_kef::neural::NetworkArchitecture &arch,
+                                          const ompl_kef::neural::TrainingOptions &options)
         {
             const LoadedNeuralModel loaded = loadNeuralModelForKef(args.value("init"), robot);
             const std::string &path = loaded.path;
             const auto &init = loaded.model.field;
             const auto &a = init->network().architecture();
-            const ompl_kef::field::PairDistance d =
-                init->midpointMetric()  ? ompl_kef::field::PairDistance::MIDPOINT_MASS_MATRIX
-                : init->euclideanNorm() ? ompl_kef::field::PairDistance::EUCLIDEAN
-                                        : ompl_kef::field::PairDistance::MEAN_MASS_MATRIX;
+            const ompl_kef::neural::PairDistance d =
+                init->midpointMetric()  ? ompl_kef::neural::PairDistance::MIDPOINT_MASS_MATRIX
+                : init->euclideanNorm() ? ompl_kef::neural::PairDistance::EUCLIDEAN
+                                        : ompl_kef::neural::PairDistance::MEAN_MASS_MATRIX;
             if (a.hidden != arch.hidden || a.activation != arch.activation || a.features != arch.features ||
                 d != options.pairDistance)
             {
@@ -108,8 +108,8 @@ namespace kef
                     widths += (widths.empty() ? "" : ",") + std::to_string(w);
                 }
                 throw UsageError("--init: model '" + path + "' has --hidden " + widths + " --activation " +
-                                 ompl_kef::field::toString(a.activation) + " --features " +
-                                 ompl_kef::field::toString(a.features) + " --norm " + ompl_kef::field::toString(d) +
+                                 ompl_kef::neural::toString(a.activation) + " --features " +
+                                 ompl_kef::neural::toString(a.features) + " --norm " + ompl_kef::neural::toString(d) +
                                  "; expected the same options here");
             }
             return init->network().parameters();
@@ -136,7 +136,7 @@ namespace kef
             {
             }
 
-            void operator()(const ompl_kef::field::TrainingProgress &p)
+            void operator()(const ompl_kef::neural::TrainingProgress &p)
             {
                 last = p;
                 if (quiet_)
@@ -154,7 +154,7 @@ namespace kef
             }
 
             /** The last progress reported. */
-            ompl_kef::field::TrainingProgress last;
+            ompl_kef::neural::TrainingProgress last;
 
         private:
             static std::string bar(double fraction)
@@ -167,7 +167,7 @@ namespace kef
             }
 
             /** The anchor phase: a tenth at a time on plain output, every geodesic on a terminal. */
-            void anchorPhase(const ompl_kef::field::TrainingProgress &p)
+            void anchorPhase(const ompl_kef::neural::TrainingProgress &p)
             {
                 char line[256];
                 const unsigned int tenth = std::max(1u, p.anchorsTotal / 10);
@@ -188,7 +188,7 @@ namespace kef
                 anchorsReported_ = p.anchorsDone;
             }
 
-            void trainingStep(const ompl_kef::field::TrainingProgress &p)
+            void trainingStep(const ompl_kef::neural::TrainingProgress &p)
             {
                 char line[256];
                 if (tty_)
@@ -223,7 +223,7 @@ namespace kef
         };
 
         /** The `kef train` command line that trains the same model, recorded in the model file. */
-        std::string trainCommandLine(const ParsedArgs &args, const ompl_kef::field::TrainingOptions &options,
+        std::string trainCommandLine(const ParsedArgs &args, const ompl_kef::neural::TrainingOptions &options,
                                      const std::string &outFile)
         {
             std::ostringstream command;
@@ -249,8 +249,8 @@ namespace kef
 
         /** The metadata of the model file: how it was trained and its final figures. */
         std::map<std::string, std::string> modelMetadata(const std::string &command,
-                                                         const ompl_kef::field::TrainingOptions &options,
-                                                         const ompl_kef::field::TrainingProgress &last)
+                                                         const ompl_kef::neural::TrainingOptions &options,
+                                                         const ompl_kef::neural::TrainingProgress &last)
         {
             std::map<std::string, std::string> meta = {
                 {"command", command},
@@ -269,9 +269,9 @@ namespace kef
         /** `kef train`: every option checked, then the network trained and written. */
         int runTrain(const ParsedArgs &args, std::ostream &out)
         {
-            const auto robot = ompl_kef::robots::loadRobot(args.value("robot"));
-            const ompl_kef::field::NetworkArchitecture arch = readArchitecture(args, robot->dimension());
-            ompl_kef::field::TrainingOptions options = readTrainingOptions(args);
+            const auto robot = ompl_kef::catalogue::loadRobot(args.value("robot"));
+            const ompl_kef::neural::NetworkArchitecture arch = readArchitecture(args, robot->dimension());
+            ompl_kef::neural::TrainingOptions options = readTrainingOptions(args);
             arch.check();
             if (!args.value("init").empty())
             {
@@ -288,11 +288,11 @@ namespace kef
                           << " discrete geodesics as distance anchors before the first step\n"
                           << std::flush;
             }
-            const auto field = ompl_kef::field::trainEikonalField(
-                robot, arch, options, [&progress](const ompl_kef::field::TrainingProgress &p) { progress(p); });
-            const ompl_kef::field::TrainingProgress &last = progress.last;
-            ompl_kef::field::saveNeuralModel(*field, outFile,
-                                             modelMetadata(trainCommandLine(args, options, outFile), options, last));
+            const auto field = ompl_kef::neural::trainEikonalField(
+                robot, arch, options, [&progress](const ompl_kef::neural::TrainingProgress &p) { progress(p); });
+            const ompl_kef::neural::TrainingProgress &last = progress.last;
+            ompl_kef::neural::saveNeuralModel(*field, outFile,
+                                              modelMetadata(trainCommandLine(args, options, outFile), options, last));
             Report report;
             report.json("robot", robot->name())
                 .json("out", outFile)

@@ -49,13 +49,13 @@ namespace ompl_kef
             /** \brief Writes the matrix as an SRDF (MoveIt's format): one `<disable_collisions link1= link2=
                 reason=/>` per disabled pair, with the reasons "Adjacent", "Never", "Always" and "User", under
                 `<robot name=ROBOT>`.
-                \throws ompl_kef::Exception naming the file when it cannot be written. */
+                \throws ompl_kef::util::Exception naming the file when it cannot be written. */
             void saveSrdf(const std::string &filename, const std::string &robotName) const;
 
             /** \brief Writes the SRDF of saveSrdf() to \p out. */
             void writeSrdf(std::ostream &out, const std::string &robotName) const;
 
-            /** \brief Applies an SRDF file (see parseSrdf()). \throws ompl_kef::Exception as parseSrdf(), or when
+            /** \brief Applies an SRDF file (see parseSrdf()). \throws ompl_kef::util::Exception as parseSrdf(), or when
                 the file cannot be read, is not a regular file, or is larger than 256 MiB. */
             void loadSrdf(const std::string &filename, bool skipUnknownLinks = false);
 
@@ -68,7 +68,7 @@ namespace ompl_kef
                 Other SRDF elements (groups, end effectors, ...) are ignored. Adjacent pairs stay disabled unless an
                 `<enable_collisions>` names them. With \p skipUnknownLinks, entries naming links this robot lacks
                 are ignored (the matrix of the arm with its hand, read for the arm alone).
-                \throws ompl_kef::Exception "SOURCE:LINE", naming the element and attribute and what was expected:
+                \throws ompl_kef::util::Exception "SOURCE:LINE", naming the element and attribute and what was expected:
                 malformed XML, a root other than `<robot>` or a second root, a missing attribute, a link the robot
                 does not have, a pair of one link; the matrix is then left as it was. */
             void parseSrdf(const std::string &text, const std::string &source, bool skipUnknownLinks = false);

@@ -48,7 +48,7 @@ namespace ompl_kef
             box; pairs never in collision and pairs always in collision are disabled. Pairs the checker's matrix
             already disables (adjacent links, a given SRDF's entries) stay as they are. A pair that collides with
             probability p is missed (disabled as NEVER) with probability (1 - p)^samples.
-            \throws ompl_kef::Exception for options.samples 0. */
+            \throws ompl_kef::util::Exception for options.samples 0. */
         AllowedCollisionSamples sampleAllowedCollisions(const CollisionChecker &checker,
                                                         const AllowedCollisionSampling &options);
     }  // namespace collision

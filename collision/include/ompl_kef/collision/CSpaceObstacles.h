@@ -29,11 +29,11 @@ namespace ompl_kef
                 Eigen::VectorXd upper;
             };
 
-            /** \brief Adds a ball. \throws ompl_kef::Exception on a non-positive radius or a dimension that
+            /** \brief Adds a ball. \throws ompl_kef::util::Exception on a non-positive radius or a dimension that
                 differs from the obstacles already added. */
             void addBall(const Eigen::VectorXd &center, double radius);
 
-            /** \brief Adds a box. \throws ompl_kef::Exception unless lower < upper component-wise with one
+            /** \brief Adds a box. \throws ompl_kef::util::Exception unless lower < upper component-wise with one
                 dimension. */
             void addBox(const Eigen::VectorXd &lower, const Eigen::VectorXd &upper);
 

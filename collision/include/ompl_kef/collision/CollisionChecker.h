@@ -23,11 +23,11 @@ namespace ompl_kef
             /** \brief Kind of contact. */
             enum class Kind
             {
-                NONE,     ///< collision-free
-                CSPACE,   ///< inside a configuration-space obstacle of the scene
-                SCENE,    ///< a link touches a workspace obstacle
-                SELF,     ///< two links touch
-                INVALID   ///< the configuration is not finite or has the wrong size
+                NONE,    ///< collision-free
+                CSPACE,  ///< inside a configuration-space obstacle of the scene
+                SCENE,   ///< a link touches a workspace obstacle
+                SELF,    ///< two links touch
+                INVALID  ///< the configuration is not finite or has the wrong size
             };
             Kind kind{Kind::NONE};
             /** \brief The link (SCENE, SELF), index in RobotModel::linkNames(). */
@@ -78,7 +78,7 @@ namespace ompl_kef
             /** \brief Builds the checker. \p acm defaults to "adjacent links disabled". The scene's allowed
                 contacts (Scene::allowedContacts, WorkspaceObstacle::touchLinks) are pairs of a link and an obstacle
                 that are not checked.
-                \throws ompl_kef::Exception when the scene's C-space obstacles have another dimension than the
+                \throws ompl_kef::util::Exception when the scene's C-space obstacles have another dimension than the
                 robot, a mesh of the scene cannot be loaded, a shape names a link the robot does not have, an
                 allowed contact names a link or obstacle that does not exist, or a padding is negative or not
                 finite. */
@@ -92,7 +92,7 @@ namespace ompl_kef
 
             /** \brief Whether \p q collides (C-space obstacles, then scene, then self-collision); the first
                 contact found goes into \p report when given. Never throws for any q: a non-finite or wrong-size q
-                collides (Kind::INVALID); throws ompl_kef::Exception only for \p data made by another checker (a
+                collides (Kind::INVALID); throws ompl_kef::util::Exception only for \p data made by another checker (a
                 programming error). Joint limits are not this checker's business. */
             bool isColliding(CollisionData &data, const Eigen::Ref<const Eigen::VectorXd> &q,
                              CollisionReport *report = nullptr) const;
@@ -135,7 +135,7 @@ namespace ompl_kef
             const Eigen::VectorXd &jointReach() const;
 
         private:
-            /** \brief The state of \p data. \throws ompl_kef::Exception when another checker made it. */
+            /** \brief The state of \p data. \throws ompl_kef::util::Exception when another checker made it. */
             CollisionData::Impl &ownData(CollisionData &data) const;
 
             /** \brief Places every link shape at \p q in \p data: world poses and world boxes. */

@@ -3,11 +3,10 @@
 #ifndef OMPL_KEF_COLLISION_COLLISION_VALIDITY_CHECKER_H
 #define OMPL_KEF_COLLISION_COLLISION_VALIDITY_CHECKER_H
 
-#include <ompl_kef/collision/CollisionChecker.h>
-#include <ompl_kef/util/PerThread.h>
-
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/StateValidityChecker.h>
+#include <ompl_kef/collision/CollisionChecker.h>
+#include <ompl_kef/util/PerThread.h>
 
 namespace ompl_kef
 {
@@ -23,7 +22,7 @@ namespace ompl_kef
         class CollisionValidityChecker : public ompl::base::StateValidityChecker
         {
         public:
-            /** \throws ompl_kef::Exception when the state space's dimension differs from the robot's. */
+            /** \throws ompl_kef::util::Exception when the state space's dimension differs from the robot's. */
             CollisionValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                      std::shared_ptr<const CollisionChecker> checker);
 
@@ -61,15 +60,16 @@ namespace ompl_kef
         public:
             /** \param[in] maxStep the largest workspace distance any point of the robot moves between two
                 checks (m), > 0. */
-            CollisionMotionValidator(const ompl::base::SpaceInformationPtr &si,
-                                     CollisionValidityCheckerPtr validity, double maxStep = 0.01);
+            CollisionMotionValidator(const ompl::base::SpaceInformationPtr &si, CollisionValidityCheckerPtr validity,
+                                     double maxStep = 0.01);
 
             bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
             bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                              std::pair<ompl::base::State *, double> &lastValid) const override;
 
             /** \brief Number of intermediate steps for the segment a -> b (at least 1). */
-            unsigned int steps(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b) const;
+            unsigned int steps(const Eigen::Ref<const Eigen::VectorXd> &a,
+                               const Eigen::Ref<const Eigen::VectorXd> &b) const;
 
             /** \brief The resolution (m). */
             double maxStep() const { return maxStep_; }

@@ -74,14 +74,14 @@ namespace ompl_kef
             RobotDescription::source), `file://` and absolute paths are used as they are, relative paths are
             resolved against FOLDER. Each mesh file is loaded once. Links of \p description that \p model does not
             have are skipped.
-            \throws ompl_kef::Exception naming RobotDescription::source, the link and the file: a missing or
+            \throws ompl_kef::util::Exception naming RobotDescription::source, the link and the file: a missing or
             unreadable mesh, a non-positive dimension. */
         RobotGeometry loadUrdfGeometry(const robots::RobotDescription &description, const robots::RobotModel &model,
                                        const std::vector<std::string> &packagePath = {});
 
         /** \brief The collision geometry of the URDF file \p urdfFile: robots::parseUrdfFile(), then the
             overload above on its description.
-            \throws ompl_kef::Exception naming the URDF, the link and the file: an unreadable URDF, one that
+            \throws ompl_kef::util::Exception naming the URDF, the link and the file: an unreadable URDF, one that
             robots::parseUrdfFile() refuses, a missing or unreadable mesh, a non-positive dimension. */
         RobotGeometry loadUrdfGeometry(const std::string &urdfFile, const robots::RobotModel &model,
                                        const std::vector<std::string> &packagePath = {});

@@ -33,7 +33,7 @@ namespace ompl_kef
             against the scene file's folder; every list is optional. Any obstacle may also have a `name` (unique
             in the file) and `touch_links: [link, ...]`, links that may touch it (MoveIt's touch links). Link and
             obstacle names are checked against the robot by the CollisionChecker.
-            \throws ompl_kef::Exception naming the file, the obstacle ("obstacles[2]") and the key, with what was
+            \throws ompl_kef::util::Exception naming the file, the obstacle ("obstacles[2]") and the key, with what was
             expected: invalid YAML (with its line), unknown keys or types, wrong sizes, non-positive dimensions, a
             missing or unreadable mesh file. */
         Scene loadScene(const std::string &filename);
@@ -43,7 +43,7 @@ namespace ompl_kef
         Scene parseScene(const std::string &text, const std::string &source, const std::string &baseDirectory);
 
         /** \brief Checks that the scene's configuration-space obstacles have the robot's dimension.
-            \throws ompl_kef::Exception naming the scene file and the robot. */
+            \throws ompl_kef::util::Exception naming the scene file and the robot. */
         void checkSceneForRobot(const Scene &scene, const robots::RobotModel &robot);
     }  // namespace collision
 }  // namespace ompl_kef

@@ -24,7 +24,7 @@ namespace ompl_kef
 
         /** \brief Loads every mesh of a file with assimp (triangulated, node transforms and the file's unit
             applied) and scales it per axis.
-            \throws ompl_kef::Exception naming the file when it is missing, unreadable, in an unknown format, or
+            \throws ompl_kef::util::Exception naming the file when it is missing, unreadable, in an unknown format, or
             holds no triangles. */
         std::shared_ptr<const TriangleMesh> loadTriangleMesh(const std::string &filename,
                                                              const Eigen::Vector3d &scale = Eigen::Vector3d::Ones());

@@ -84,7 +84,7 @@ namespace ompl_kef
             \param[out] gradient when not null, resized to n x (N+1): column j is dE/dq_j, from M and dM/dq
             (computeMassMatrixDerivatives()); the end-point columns are filled too
             \return E, or +infinity when a point is not finite
-            \throws ompl_kef::Exception on a path of fewer than two points or points of the wrong size. */
+            \throws ompl_kef::util::Exception on a path of fewer than two points or points of the wrong size. */
         double discretePathEnergy(const RobotModel &model, RobotData &data, const JointPath &path,
                                   Eigen::MatrixXd *gradient = nullptr);
 
@@ -101,15 +101,16 @@ namespace ompl_kef
            step is halved, then the point stays for that iteration, and it is held fixed while the rest relaxes, then
            released so that it can slide along what blocked it), so the result stays feasible. Bounded joints stay in
            their bounds when respectBounds (a projected step; joints at a bound whose descent leads out are held). The
-           result is never longer in metric length than \p initial. \throws ompl_kef::Exception on an input of fewer
-           than two points, points of the wrong size or not finite, or (with constraints) an input that violates them.
+           result is never longer in metric length than \p initial. \throws ompl_kef::util::Exception on an input of
+           fewer than two points, points of the wrong size or not finite, or (with constraints) an input that violates
+           them.
          */
         DiscreteGeodesicResult minimizeDiscreteGeodesic(const RobotModel &model, const JointPath &initial,
                                                         const DiscreteGeodesicOptions &options = {},
                                                         const DiscreteGeodesicConstraints &constraints = {});
 
         /** \brief The polyline \p path with points inserted on its segments (vertices kept, same geometry) so that
-            no segment is longer than \p maxSegmentLength (Euclidean). \throws ompl_kef::Exception unless
+            no segment is longer than \p maxSegmentLength (Euclidean). \throws ompl_kef::util::Exception unless
             maxSegmentLength > 0. */
         JointPath subdividePath(const JointPath &path, double maxSegmentLength);
     }  // namespace robots

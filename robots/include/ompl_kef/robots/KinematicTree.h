@@ -130,7 +130,7 @@ namespace ompl_kef
         class KinematicTree : public RobotModel
         {
         public:
-            /** \brief Builds the tree. \throws ompl_kef::Exception naming the joint or link when a planned
+            /** \brief Builds the tree. \throws ompl_kef::util::Exception naming the joint or link when a planned
                 joint does not exist, is fixed or a mimic joint, is repeated, or has no limits where limits are
                 needed; when the tip link does not exist; when a locked value is out of the joint's limits or
                 names no lockable joint; when mimic relations form a cycle or name a missing joint; when the
@@ -144,7 +144,7 @@ namespace ompl_kef
             /** \brief Every link of the description, with the body it is attached to. */
             const std::vector<TreeLink> &links() const { return links_; }
 
-            /** \brief Index of the link named \p name. \throws ompl_kef::Exception when there is none. */
+            /** \brief Index of the link named \p name. \throws ompl_kef::util::Exception when there is none. */
             int linkIndex(const std::string &name) const;
 
             /** \brief True when body i is driven by coordinate i with multiplier 1 (no mimic joint, planned joints in

@@ -10,8 +10,8 @@ namespace ompl_kef
     namespace robots
     {
         /** \brief Forward kinematics of every body and link frame: fills data.bodyRotation/bodyTranslation,
-            data.motion and data.linkRotation/linkTranslation. Allocation-free. Throws ompl_kef::Exception only on a
-            programming error: \p data made by another model, or q without model.dimension() entries. */
+            data.motion and data.linkRotation/linkTranslation. Allocation-free. Throws ompl_kef::util::Exception only on
+           a programming error: \p data made by another model, or q without model.dimension() entries. */
         void computeForwardKinematics(const KinematicTree &model, KinematicTreeData &data,
                                       const Eigen::Ref<const Eigen::VectorXd> &q);
 
@@ -47,7 +47,7 @@ namespace ompl_kef
             back up; then (M v)_b = S_b . h_b and, since turning joint k moves its subtree rigidly about S_k while V_k
             stays, dT/dtheta_k = -h_k . (S_k x V_k) (x the spatial motion cross product). Mimic joints and the
             armature enter as in computeCompositeRigidBodyMassMatrix(). Also updates the body frames and motion
-            axes. \return T. Allocation-free; throws ompl_kef::Exception only on a programming error (data of
+            axes. \return T. Allocation-free; throws ompl_kef::util::Exception only on a programming error (data of
             another model, q or v without model.dimension() entries). */
         double computeKineticEnergyRecursive(const KinematicTree &model, KinematicTreeData &data,
                                              const Eigen::Ref<const Eigen::VectorXd> &q,

@@ -33,7 +33,7 @@ namespace ompl_kef
         {
         public:
             /** \brief An arm from its links and joint bounds (one per link; lower < upper). Throws
-                ompl_kef::Exception naming the link and the field on a non-positive length, a negative mass
+                ompl_kef::util::Exception naming the link and the field on a non-positive length, a negative mass
                 or inertia, a non-finite value, or bounds of the wrong size. */
             PlanarArm(std::string name, std::vector<PlanarLink> links, const Eigen::VectorXd &lower,
                       const Eigen::VectorXd &upper);

@@ -120,7 +120,7 @@ namespace ompl_kef
         };
 
         /** \brief A copy of \p description without the link \p link, everything below it, and the joints
-            into them (e.g. the Panda without its hand). \throws ompl_kef::Exception when \p link does not
+            into them (e.g. the Panda without its hand). \throws ompl_kef::util::Exception when \p link does not
             exist or is the root. */
         RobotDescription removeSubtree(const RobotDescription &description, const std::string &link);
     }  // namespace robots

@@ -92,7 +92,7 @@ namespace ompl_kef
             /** \brief A new workspace for this model, for one thread. */
             virtual std::unique_ptr<RobotData> createData() const = 0;
 
-            /** \brief Throws ompl_kef::Exception unless \p data was made by this model's createData(). */
+            /** \brief Throws ompl_kef::util::Exception unless \p data was made by this model's createData(). */
             void checkData(const RobotData &data) const;
 
             /** \brief Names of the rigid links whose world frames computeLinkFrames() gives, in that order
@@ -111,11 +111,11 @@ namespace ompl_kef
             int findLink(const std::string &name) const;
 
         protected:
-            /** \brief Sets the joint space. Throws ompl_kef::Exception on inconsistent sizes or bounds. */
+            /** \brief Sets the joint space. Throws ompl_kef::util::Exception on inconsistent sizes or bounds. */
             RobotModel(std::string name, std::vector<std::string> jointNames, Eigen::VectorXd lower,
                        Eigen::VectorXd upper, std::vector<bool> continuous);
 
-            /** \brief Declares the model's links (call from the derived constructor). \throws ompl_kef::Exception
+            /** \brief Declares the model's links (call from the derived constructor). \throws ompl_kef::util::Exception
                 on sizes that differ, a repeated name, a parent index out of range, a cycle, or a joint link out
                 of range. \p jointLinks: the child link of each planned joint. */
             void setLinks(std::vector<std::string> names, std::vector<int> parents, std::vector<int> jointLinks);
@@ -146,8 +146,8 @@ namespace ompl_kef
             friend double computeKineticEnergyDerivatives(const RobotModel &, RobotData &,
                                                           const Eigen::Ref<const Eigen::VectorXd> &,
                                                           const Eigen::Ref<const Eigen::VectorXd> &);
-            friend const std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> &
-            computeLinkFrames(const RobotModel &, RobotData &, const Eigen::Ref<const Eigen::VectorXd> &);
+            friend const std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> &computeLinkFrames(
+                const RobotModel &, RobotData &, const Eigen::Ref<const Eigen::VectorXd> &);
 
             std::string name_;
             std::vector<std::string> jointNames_;
@@ -167,7 +167,7 @@ namespace ompl_kef
             \param[in,out] data a workspace made by model.createData()
             \param[in] q joint configuration (model.dimension() entries)
             \return data.M
-            Allocation-free. Throws ompl_kef::Exception only on a programming error: a workspace of another
+            Allocation-free. Throws ompl_kef::util::Exception only on a programming error: a workspace of another
             model or a q of the wrong size. */
         const Eigen::MatrixXd &computeMassMatrix(const RobotModel &model, RobotData &data,
                                                  const Eigen::Ref<const Eigen::VectorXd> &q);
@@ -191,7 +191,7 @@ namespace ompl_kef
                                                const Eigen::Ref<const Eigen::VectorXd> &v);
 
         /** \brief World frames of the model's links (RobotModel::linkNames()) at q, into data.linkFrames.
-            Allocation-free; same preconditions as computeMassMatrix(). \throws ompl_kef::Exception for a model
+            Allocation-free; same preconditions as computeMassMatrix(). \throws ompl_kef::util::Exception for a model
             without links. */
         const std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> &computeLinkFrames(
             const RobotModel &model, RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q);

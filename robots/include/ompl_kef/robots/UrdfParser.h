@@ -13,7 +13,7 @@ namespace ompl_kef
     {
         /** \brief Reads a URDF file (parsed by urdfdom, whose types stay inside the library) into a
             RobotDescription, with each link's `<collision>` elements (LinkDescription::collisions).
-            \throws ompl_kef::Exception naming the file, the element and what was expected when the file cannot
+            \throws ompl_kef::util::Exception naming the file, the element and what was expected when the file cannot
             be read, is not valid URDF (e.g. a joint whose parent link is missing, a revolute or prismatic joint
             without limits), has a negative or non-finite mass, an inertia that is not symmetric positive
             semi-definite, a zero joint axis, or joint types other than fixed, revolute, continuous and

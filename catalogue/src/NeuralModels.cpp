@@ -1,0 +1,52 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/catalogue/NeuralModels.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/util/DataFiles.h>
+#include <ompl_kef/util/Exception.h>
+
+#include <algorithm>
+
+namespace ompl_kef
+{
+    namespace catalogue
+    {
+        std::string shippedNeuralModelFile(const std::string &robotName)
+        {
+            return "models/" + robotName + ".kefnn";
+        }
+
+        std::vector<std::string> neuralModelSearchPath()
+        {
+            std::vector<std::string> dirs;
+            for (const std::string &d : util::dataSearchPath())
+            {
+                dirs.push_back(d + "/models");
+            }
+            return dirs;
+        }
+
+        std::string findNeuralModel(const std::string &spec)
+        {
+            return neural::resolveNeuralModelPath(spec, neuralModelSearchPath());
+        }
+
+        neural::NeuralModel loadNeuralModel(const std::string &path, const std::string &expectedRobot,
+                                            robots::RobotModelConstPtr metricRobot)
+        {
+            const auto shippedRobot = [&path](const std::string &name)
+            {
+                const std::vector<std::string> shipped = builtinRobotNames();
+                if (std::find(shipped.begin(), shipped.end(), name) == shipped.end())
+                {
+                    throw util::Exception("model file '" + path + "'",
+                                          "uses the mass matrix of robot '" + name +
+                                              "' (pair_distance midpoint-metric), which is not a robot shipped with "
+                                              "ompl_kef; expected that robot to be passed in");
+                }
+                return loadRobot(name);
+            };
+            return neural::loadNeuralModel(path, expectedRobot, std::move(metricRobot), shippedRobot);
+        }
+    }  // namespace catalogue
+}  // namespace ompl_kef

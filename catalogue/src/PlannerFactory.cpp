@@ -1,0 +1,119 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl_kef/base/JointPathLengthObjective.h>
+#include <ompl_kef/catalogue/PlannerFactory.h>
+#include <ompl_kef/planners/KEF.h>
+#include <ompl_kef/util/Exception.h>
+
+namespace ompl_kef
+{
+    namespace catalogue
+    {
+        std::string joinedNames(const std::vector<std::string> &names)
+        {
+            std::string s;
+            for (const std::string &n : names)
+            {
+                s += (s.empty() ? "" : ", ") + n;
+            }
+            return s;
+        }
+
+        std::vector<std::string> plannerNames()
+        {
+            return {"RRTstar", "InformedRRTstar", "BITstar", "ABITstar", "AITstar",
+                    "PRMstar", "LazyPRMstar",     "FMTstar", "KEF"};
+        }
+
+        ompl::base::PlannerPtr allocatePlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si)
+        {
+            namespace og = ompl::geometric;
+            if (name == "RRTstar")
+            {
+                return std::make_shared<og::RRTstar>(si);
+            }
+            if (name == "InformedRRTstar")
+            {
+                return std::make_shared<og::InformedRRTstar>(si);
+            }
+            if (name == "BITstar")
+            {
+                return std::make_shared<og::BITstar>(si);
+            }
+            if (name == "ABITstar")
+            {
+                return std::make_shared<og::ABITstar>(si);
+            }
+            if (name == "AITstar")
+            {
+                return std::make_shared<og::AITstar>(si);
+            }
+            if (name == "PRMstar")
+            {
+                return std::make_shared<og::PRMstar>(si);
+            }
+            if (name == "LazyPRMstar")
+            {
+                return std::make_shared<og::LazyPRMstar>(si);
+            }
+            if (name == "FMTstar")
+            {
+                auto fmt = std::make_shared<og::FMT>(si);
+                fmt->setHeuristics(true);
+                return fmt;
+            }
+            if (name == "KEF")
+            {
+                auto kef = std::make_shared<planners::KEF>(si);
+                kef->setPlannerByName(allocatePlanner);  // for its fallback parameter
+                return kef;
+            }
+            throw util::Exception("planner '" + name + "'", "unknown; expected one of: " + joinedNames(plannerNames()));
+        }
+
+        bool acceptsFieldHeuristic(const std::string &name)
+        {
+            return name != "AITstar";
+        }
+
+        std::vector<std::string> objectiveNames()
+        {
+            return {"energy", "length"};
+        }
+
+        ompl::base::OptimizationObjectivePtr allocateObjective(const std::string &name,
+                                                               const ompl::base::SpaceInformationPtr &si,
+                                                               base::HeuristicMode mode,
+                                                               const base::FieldHeuristicPtr &field)
+        {
+            if (name == "energy")
+            {
+                if (mode == base::HeuristicMode::FIELD)
+                {
+                    if (!field)
+                    {
+                        throw util::Exception("objective 'energy'", "heuristic 'field' needs a field heuristic");
+                    }
+                    auto o = std::make_shared<base::KineticEnergyObjective>(si, base::HeuristicMode::ADMISSIBLE);
+                    o->setFieldHeuristic(field);
+                    return o;
+                }
+                return std::make_shared<base::KineticEnergyObjective>(si, mode);
+            }
+            if (name == "length")
+            {
+                return std::make_shared<base::JointPathLengthObjective>(si, mode != base::HeuristicMode::NONE);
+            }
+            throw util::Exception("objective '" + name + "'",
+                                  "unknown; expected one of: " + joinedNames(objectiveNames()));
+        }
+    }  // namespace catalogue
+}  // namespace ompl_kef

@@ -1,0 +1,22 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+/* Forwarding header, kept for one release (ompl_kef 0.2): include <ompl_kef/neural/GradientFlowGeodesic.h> instead. */
+
+#ifndef OMPL_KEF_COMPAT_FIELD_NEURAL_GRADIENTFLOWGEODESIC_H
+#define OMPL_KEF_COMPAT_FIELD_NEURAL_GRADIENTFLOWGEODESIC_H
+
+#include <ompl_kef/neural/GradientFlowGeodesic.h>
+
+namespace ompl_kef
+{
+    namespace field
+    {
+        using ompl_kef::neural::gradientFlowGeodesic;
+        using ompl_kef::neural::GradientFlowOptions;
+        using ompl_kef::neural::GradientFlowResult;
+        using ompl_kef::neural::TwoWayGradientFlow;
+        using ompl_kef::neural::twoWayGradientFlow;
+    }  // namespace field
+}  // namespace ompl_kef
+
+#endif

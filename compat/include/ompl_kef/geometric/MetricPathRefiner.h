@@ -1,0 +1,20 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+/* Forwarding header, kept for one release (ompl_kef 0.2): include <ompl_kef/planners/MetricPathRefiner.h> instead. */
+
+#ifndef OMPL_KEF_COMPAT_GEOMETRIC_METRICPATHREFINER_H
+#define OMPL_KEF_COMPAT_GEOMETRIC_METRICPATHREFINER_H
+
+#include <ompl_kef/planners/MetricPathRefiner.h>
+
+namespace ompl_kef
+{
+    namespace geometric
+    {
+        using ompl_kef::planners::MetricPathRefiner;
+        using ompl_kef::planners::MetricPathRefinerOptions;
+        using ompl_kef::planners::MetricPathRefinerReport;
+    }  // namespace geometric
+}  // namespace ompl_kef
+
+#endif

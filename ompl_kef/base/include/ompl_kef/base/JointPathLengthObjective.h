@@ -1,0 +1,45 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_BASE_JOINT_PATH_LENGTH_OBJECTIVE_H
+#define OMPL_KEF_BASE_JOINT_PATH_LENGTH_OBJECTIVE_H
+
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl_kef/base/RiemannianStateSpace.h>
+
+namespace ompl_kef
+{
+    namespace base
+    {
+        OMPL_CLASS_FORWARD(JointPathLengthObjective);
+
+        /** \brief The length-optimal baseline: the cost of a path is its Euclidean joint-space length, the sum of
+            |dq| (continuous joints the short way round). This is what OMPL's PathLengthOptimizationObjective
+            measures on a plain RealVectorStateSpace; on a RiemannianStateSpace that objective would measure
+            si->distance(), the metric length, so ompl_kef supplies this one for `--objective length`.
+            motionCostHeuristic() is |dq| (exact for a segment) and the cost-to-go is |q - goal| (the nearest goal of a
+            GoalStates; zero for other goals), consistent
+            with each other (see KineticEnergyInformedSampler.h for why that matters to BIT*). */
+        class JointPathLengthObjective : public ompl::base::OptimizationObjective
+        {
+        public:
+            /** \brief \throws ompl_kef::util::Exception when the state space is not a RiemannianStateSpace. */
+            explicit JointPathLengthObjective(const ompl::base::SpaceInformationPtr &si, bool useHeuristic = true);
+
+            /** \brief Identity. */
+            ompl::base::Cost stateCost(const ompl::base::State *s) const override;
+
+            /** \brief |s2 - s1| in joint space. */
+            ompl::base::Cost motionCost(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+
+            /** \brief |s2 - s1| when the heuristic is on, else 0. */
+            ompl::base::Cost motionCostHeuristic(const ompl::base::State *s1,
+                                                 const ompl::base::State *s2) const override;
+
+        private:
+            const RiemannianStateSpace *space_;
+            bool useHeuristic_;
+        };
+    }  // namespace base
+}  // namespace ompl_kef
+
+#endif

@@ -1,0 +1,87 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_BASE_KINETIC_ENERGY_INFORMED_SAMPLER_H
+#define OMPL_KEF_BASE_KINETIC_ENERGY_INFORMED_SAMPLER_H
+
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/samplers/InformedStateSampler.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <Eigen/Core>
+
+namespace ompl_kef
+{
+    namespace base
+    {
+        class KineticEnergyObjective;
+
+        /** \brief Informed sampling for the kinetic-energy objective.
+
+            A path of metric cost c through x has c >= sqrt(lambda_min) (|x - s| + |x - g|), so the states that can
+            improve a solution of cost c lie in the prolate hyperspheroid with foci s and g and transverse
+            diameter c / sqrt(lambda_min) (in joint coordinates). The sampler draws uniformly from it directly
+            (or from the joint box when the box is the smaller set), rejects states outside the joint bounds,
+            then rejects states whose heuristic solution cost g^(x) + h^(x) (heuristicSolnCost(), i.e. the
+            objective's motionCostHeuristic from the start plus its cost-to-go) is not below c: with a field
+            heuristic this cuts the hyperspheroid down to the field's far tighter informed set.
+            OMPL's default for a custom objective, RejectionInfSampler, samples the whole space.
+
+            Why BIT* stalls with OMPL's defaults (issue 4, item 5). BIT* (and ABIT*, derived from it) draws each
+            batch in the cost shell [minCost_, solutionCost): ImplicitGraph::addNewSamples() sets sampledCost_ =
+            minCost_, and updateSamples() calls sampleUniform(state, sampledCost_, requiredCost), where minCost_ is
+            BIT*'s estimate of the best possible solution, the cost-to-go of the start computed from
+            motionCostHeuristic(start, goal). The sampler measures a state by InformedSampler::heuristicSolnCost()
+            = motionCostHeuristic(start, x) + costToGo(x, goal), and OptimizationObjective::costToGo() is 0
+            unless setCostToGoHeuristic() was called. With motionCostHeuristic = sqrt(lambda_min)|dq| and no
+            cost-to-go, every state with sqrt(lambda_min)|x - s| < sqrt(lambda_min)|g - s| counts as cheaper than
+            the best possible solution and RejectionInfSampler::sampleUniform(min, max) rejects it: BIT* never
+            samples the Euclidean ball of radius |g - s| around the start, which holds the straight line and the
+            geodesic, so its paths must detour outside the ball (metric length ~15 on planar2 against
+            g = 12.88). With a zero motionCostHeuristic, minCost_ = 0 and nothing is rejected, hence the
+            convergence. The fix, without patching OMPL: the kinetic-energy objective always sets its cost-to-go
+            to motionCostHeuristic(x, goal), which makes heuristicSolnCost(x) >= minCost_ for every x (the
+            heuristic is consistent: it obeys the triangle inequality), and this sampler applies the [min, max)
+            shell with that same consistent estimate. tests/planners/test_bitstar_regression.cpp holds the case. */
+        class KineticEnergyInformedSampler : public ompl::base::InformedSampler
+        {
+        public:
+            /** \brief A sampler for \p probDefn, whose objective must be a KineticEnergyObjective; at most
+                \p maxNumberCalls draws per call.
+                \throws ompl_kef::util::Exception when the objective is not a KineticEnergyObjective. */
+            KineticEnergyInformedSampler(const ompl::base::ProblemDefinitionPtr &probDefn, unsigned int maxNumberCalls);
+
+            /** \brief A state with heuristic solution cost below \p maxCost; false when none was found in the
+                allowed number of draws. Allocation-free. */
+            bool sampleUniform(ompl::base::State *statePtr, const ompl::base::Cost &maxCost) override;
+
+            /** \brief A state with heuristic solution cost in [minCost, maxCost); false when none was found. */
+            bool sampleUniform(ompl::base::State *statePtr, const ompl::base::Cost &minCost,
+                               const ompl::base::Cost &maxCost) override;
+
+            /** \brief True when the direct hyperspheroid is used (one start, one goal state, no continuous joints, a
+                heuristic mode other than NONE); otherwise the sampler rejects over the whole box. */
+            bool hasInformedMeasure() const override { return direct_; }
+
+            /** \brief The joint-space measure of the hyperspheroid of cost \p currentCost, at most the box's. */
+            double getInformedMeasure(const ompl::base::Cost &currentCost) const override;
+
+        private:
+            /** \brief One draw from the hyperspheroid of transverse diameter \p diameter into statePtr. */
+            void drawInHyperspheroid(ompl::base::State *statePtr, double diameter);
+
+            const KineticEnergyObjective *objective_;
+            ompl::RNG rng_;
+            ompl::base::StateSamplerPtr baseSampler_;
+            bool direct_{false};
+            unsigned int n_;
+            Eigen::VectorXd centre_;
+            Eigen::VectorXd axis_;
+            Eigen::VectorXd y_;
+            double focalDistance_{0.0};
+            double boxMeasure_{0.0};
+            double unitBallMeasure_{0.0};
+        };
+    }  // namespace base
+}  // namespace ompl_kef
+
+#endif
