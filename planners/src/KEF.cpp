@@ -17,7 +17,9 @@
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/util/Exception.h>
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace ompl_kef
@@ -35,6 +37,197 @@ namespace ompl_kef
                 void operator()(ob::State *state) const { si->freeState(state); }
             };
             using OwnedState = std::unique_ptr<ob::State, StateFree>;
+
+            using PathPtr = std::shared_ptr<ompl::geometric::PathGeometric>;
+
+            /** A short RRT-Connect run from one valid state to another (at most \p seconds), simplified in the
+                state space's metric for at most as long again; null when it finds no path. */
+            PathPtr bridge(const ob::SpaceInformationPtr &si, const ob::State *from, const ob::State *to,
+                           const ob::PlannerTerminationCondition &ptc, double seconds)
+            {
+                auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+                pdef->setStartAndGoalStates(from, to);
+                ompl::geometric::RRTConnect connect(si);
+                connect.setProblemDefinition(pdef);
+                connect.setup();
+                const ob::PlannerStatus status = connect.solve(
+                    ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(seconds)));
+                if (status != ob::PlannerStatus::EXACT_SOLUTION)
+                {
+                    return nullptr;
+                }
+                auto found = std::static_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
+                // RRT-Connect's path wanders: a simplification that could not keep the path valid is dropped for
+                // RRT-Connect's own path.
+                const ompl::geometric::PathGeometric raw(*found);
+                if (!ompl::geometric::PathSimplifier(si).simplify(
+                        *found, ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(seconds))))
+                {
+                    *found = raw;
+                }
+                return found;
+            }
+
+            /** A walk along one candidate geodesic: the path so far (from the start) and the index of the
+                geodesic's next point. */
+            struct Walk
+            {
+                PathPtr path;
+                std::size_t next{1};
+            };
+
+            /** Walks candidate geodesics with the motion validator of a space information, towards a goal state;
+                blocked stretches may be bridged by RRT-Connect (bridge()). */
+            class GeodesicFollower
+            {
+            public:
+                /** \p si, \p goal and \p ptc must outlive the follower; a bridge takes at most \p repairTime
+                    seconds. */
+                GeodesicFollower(const ob::SpaceInformationPtr &si, const ob::GoalState &goal,
+                                 const ob::PlannerTerminationCondition &ptc, double repairTime)
+                    : si_(si), goal_(goal), ptc_(ptc), repairTime_(repairTime), n_(si->getStateDimension())
+                {
+                }
+
+                /** Continues \p walk while the segments of \p geodesic are valid, and returns whether it reached
+                    the goal. A blocked segment stops it there (the valid prefix), or, with \p bridgeBlocked, the
+                    blocked stretch is bridged from the last valid state before it to the first valid state of the
+                    flow after it (a flow that does not reach the goal is not bridged). A walk stopped without
+                    bridging can be continued with it. */
+                bool advance(const field::GeodesicPath &geodesic, Walk &walk, bool bridgeBlocked) const
+                {
+                    constexpr unsigned int MAX_BRIDGES = 8;
+                    ompl::geometric::PathGeometric &path = *walk.path;
+                    // Freed however the loop ends (a validity checker may throw).
+                    const OwnedState previousOwner(si_->cloneState(path.getState(path.getStateCount() - 1)),
+                                                   StateFree{si_.get()});
+                    const OwnedState nextOwner(si_->allocState(), StateFree{si_.get()});
+                    ob::State *previous = previousOwner.get(), *next = nextOwner.get();
+                    unsigned int bridges = 0;
+                    while (walk.next < geodesic.path.size())
+                    {
+                        base::stateVector(next, n_) = geodesic.path[walk.next];
+                        if (si_->checkMotion(previous, next))
+                        {
+                            path.append(next);
+                            si_->copyState(previous, next);
+                            ++walk.next;
+                            continue;
+                        }
+                        PathPtr detour;
+                        std::size_t j = walk.next;
+                        if (bridgeBlocked && geodesic.reached)
+                        {
+                            j = firstValidPoint(geodesic, j, next);
+                            if (j < geodesic.path.size() && ++bridges <= MAX_BRIDGES && !ptc_)
+                            {
+                                detour = bridge(si_, previous, next, ptc_, repairTime_);
+                            }
+                        }
+                        if (!detour)
+                        {
+                            return false;
+                        }
+                        for (std::size_t k = 1; k < detour->getStateCount(); ++k)
+                        {
+                            path.append(detour->getState(k));
+                        }
+                        si_->copyState(previous, next);
+                        walk.next = j + 1;
+                    }
+                    return geodesic.reached && goal_.isSatisfied(path.getState(path.getStateCount() - 1));
+                }
+
+            private:
+                /** The index of the first point of \p geodesic from index \p from on that is a valid state, left
+                    in \p state; the geodesic's size when there is none. */
+                std::size_t firstValidPoint(const field::GeodesicPath &geodesic, std::size_t from,
+                                            ob::State *state) const
+                {
+                    std::size_t j = from;
+                    while (j < geodesic.path.size())
+                    {
+                        base::stateVector(state, n_) = geodesic.path[j];
+                        if (si_->isValid(state))
+                        {
+                            break;
+                        }
+                        ++j;
+                    }
+                    return j;
+                }
+
+                const ob::SpaceInformationPtr &si_;
+                const ob::GoalState &goal_;
+                const ob::PlannerTerminationCondition &ptc_;
+                double repairTime_;
+                unsigned int n_;
+            };
+
+            /** The shortest complete path considered (in the robot's metric), else the first path considered. */
+            class PathSelection
+            {
+            public:
+                PathSelection(const robots::RobotModel &robot, unsigned int n)
+                    : robot_(robot), data_(robot.createData()), n_(n)
+                {
+                }
+
+                /** Keeps \p candidate when it is the first, or complete and shorter than every complete path kept
+                    so far (or the first complete one). */
+                void consider(PathPtr candidate, bool complete)
+                {
+                    const double length =
+                        complete ? robots::pathMetricLength(robot_, *data_, base::jointPath(*candidate, n_)) : 0.0;
+                    if (!path_ || (complete && (!exact_ || length < exactLength_)))
+                    {
+                        path_ = std::move(candidate);
+                        exact_ = complete;
+                        exactLength_ = length;
+                    }
+                }
+
+                const PathPtr &path() const { return path_; }
+                bool exact() const { return exact_; }
+
+            private:
+                const robots::RobotModel &robot_;
+                std::unique_ptr<robots::RobotData> data_;
+                unsigned int n_;
+                PathPtr path_;
+                bool exact_{false};
+                double exactLength_{0.0};
+            };
+
+            /** Walks every candidate from \p start into \p selection; when none is complete and \p repair is set,
+                continues each blocked walk, bridging its blocked stretches, and considers those that reach the
+                goal. \return whether a repaired walk was selected. */
+            bool followCandidates(const ob::SpaceInformationPtr &si, const ob::State *start,
+                                  const std::vector<field::GeodesicPath> &candidates, const GeodesicFollower &follower,
+                                  bool repair, PathSelection &selection)
+            {
+                std::vector<Walk> walks;
+                for (const field::GeodesicPath &candidate : candidates)
+                {
+                    Walk walk{std::make_shared<ompl::geometric::PathGeometric>(si, start)};
+                    const bool complete = follower.advance(candidate, walk, false);
+                    // A copy: the repair below continues a blocked walk from where it stopped.
+                    selection.consider(std::make_shared<ompl::geometric::PathGeometric>(*walk.path), complete);
+                    walks.push_back(std::move(walk));
+                }
+                if (selection.exact() || !repair)
+                {
+                    return false;
+                }
+                for (std::size_t c = 0; c < candidates.size(); ++c)
+                {
+                    if (follower.advance(candidates[c], walks[c], true))
+                    {
+                        selection.consider(walks[c].path, true);
+                    }
+                }
+                return selection.exact();
+            }
         }  // namespace
 
         KEF::KEF(const ob::SpaceInformationPtr &si) : ob::Planner(si, "KEF")
@@ -117,90 +310,121 @@ namespace ompl_kef
             fallback_ = planner;
         }
 
-        std::vector<field::GeodesicResult> KEF::geodesics(const robots::RobotModel &robot, const Eigen::VectorXd &start,
-                                                          const Eigen::VectorXd &target,
-                                                          const ob::PlannerTerminationCondition &ptc)
+        std::vector<field::GeodesicPath> KEF::flowGeodesics(const robots::RobotModel &robot,
+                                                            const Eigen::VectorXd &start,
+                                                            const Eigen::VectorXd &target) const
         {
+            // Gradient flow (Sec. III-B): no grid, any dimension; two-way, both flows are candidates.
             auto data = robot.createData();
-            std::vector<field::GeodesicResult> candidates(1);
-            if (pairwiseField_)
+            neural::GradientFlowResult forward;
+            neural::GradientFlowResult backward;
+            if (twoWayFlow_)
             {
-                // Gradient flow (Sec. III-B): no grid, any dimension; two-way, both flows are candidates.
-                neural::GradientFlowResult forward;
-                neural::GradientFlowResult backward;
-                if (twoWayFlow_)
-                {
-                    neural::TwoWayGradientFlow flows =
-                        neural::twoWayGradientFlow(*pairwiseField_, robot, *data, start, target);
-                    forward = std::move(flows.fromStart);
-                    backward = std::move(flows.fromGoal);
-                }
-                else
-                {
-                    forward = neural::gradientFlowGeodesic(*pairwiseField_, robot, *data, start, target);
-                }
-                candidates[0].path = std::move(forward.path);
-                candidates[0].reachedSeed = forward.reached;
-                if (!forward.reached)
-                {
-                    OMPL_WARN("%s: the gradient flow stalled after %u steps", getName().c_str(), forward.steps);
-                }
-                if (backward.reached)
-                {
-                    candidates.push_back({});
-                    candidates.back().path = std::move(backward.path);
-                    candidates.back().reachedSeed = true;
-                }
+                neural::TwoWayGradientFlow flows =
+                    neural::twoWayGradientFlow(*pairwiseField_, robot, *data, start, target);
+                forward = std::move(flows.fromStart);
+                backward = std::move(flows.fromGoal);
             }
             else
             {
+                forward = neural::gradientFlowGeodesic(*pairwiseField_, robot, *data, start, target);
+            }
+            if (!forward.reached)
+            {
+                OMPL_WARN("%s: the gradient flow stalled after %u steps", getName().c_str(), forward.steps);
+            }
+            std::vector<field::GeodesicPath> candidates;
+            candidates.push_back(neural::toGeodesicPath(std::move(forward)));
+            if (backward.reached)
+            {
+                candidates.push_back(neural::toGeodesicPath(std::move(backward)));
+            }
+            return candidates;
+        }
+
+        bool KEF::solveField(const robots::RobotModel &robot, const Eigen::VectorXd &target,
+                             const ob::PlannerTerminationCondition &ptc)
+        {
+            const field::Grid grid = jointGrid(robot, gridNodes_);
+            // The solver's checks (dimension 2 or 3, node count, memory) before the mask's validity checks.
+            const field::FastMarching solverChecks(robot, grid);
+            struct Terminated
+            {
+            };
+            std::vector<std::uint8_t> mask;
+            try
+            {
+                // One validity check per node (8 million on a 3-joint robot's default grid): the planner's time
+                // limit is checked as the mask fills.
+                mask = validityMask(si_, grid,
+                                    [&ptc](std::size_t done, std::size_t total)
+                                    {
+                                        // The last call (done == total) reports a finished mask: keep it.
+                                        if (done < total && ptc)
+                                        {
+                                            throw Terminated();
+                                        }
+                                    });
+            }
+            catch (const Terminated &)
+            {
+                OMPL_WARN("%s: the time limit ended the planning while the obstacle mask of its field was being filled",
+                          getName().c_str());
+                return false;
+            }
+            field_ = field::fastMarch(robot, grid, {target}, {}, std::move(mask));
+            fieldGoal_ = target;
+            return true;
+        }
+
+        std::vector<field::GeodesicPath> KEF::geodesics(const robots::RobotModel &robot, const Eigen::VectorXd &start,
+                                                        const Eigen::VectorXd &target,
+                                                        const ob::PlannerTerminationCondition &ptc)
+        {
+            if (pairwiseField_)
+            {
+                return flowGeodesics(robot, start, target);
+            }
+            std::vector<field::GeodesicPath> candidates(1);
+            try
+            {
+                if (!field_ || (!userField_ && (fieldGoal_ - target).norm() > 0.0))
+                {
+                    if (!solveField(robot, target, ptc))
+                    {
+                        return {};
+                    }
+                }
+                field::GeodesicOptions options;
+                options.stopRadius = field::Geodesic::gridStopRadius(*field_);
+                candidates[0] = field::backtrackGeodesic(*field_, robot, start, options);
+            }
+            catch (const util::Exception &e)
+            {
+                OMPL_WARN("%s: no geodesic (%s)", getName().c_str(), e.what());
+            }
+            return candidates;
+        }
+
+        std::optional<ob::PlannerStatus> KEF::solveWithFallback(const ob::PlannerTerminationCondition &ptc)
+        {
+            OMPL_INFORM("%s: the geodesic is blocked; handing the problem to %s", getName().c_str(), fallback_.c_str());
+            ob::PlannerPtr planner = plannerByName_(fallback_, si_);
+            if (pdef_->hasOptimizationObjective() && hasFieldHeuristic(*pdef_->getOptimizationObjective()))
+            {
                 try
                 {
-                    if (!field_ || (!userField_ && (fieldGoal_ - target).norm() > 0.0))
-                    {
-                        const field::Grid grid = jointGrid(robot, gridNodes_);
-                        field::FastMarching fm(robot, grid);
-                        struct Terminated
-                        {
-                        };
-                        try
-                        {
-                            // One validity check per node (8 million on a 3-joint robot's default grid): the
-                            // planner's time limit is checked as the mask fills.
-                            fm.setObstacleMask(validityMask(si_, grid,
-                                                            [&ptc](std::size_t done, std::size_t total)
-                                                            {
-                                                                // The last call (done == total) reports a finished
-                                                                // mask: keep it.
-                                                                if (done < total && ptc)
-                                                                {
-                                                                    throw Terminated();
-                                                                }
-                                                            }));
-                        }
-                        catch (const Terminated &)
-                        {
-                            OMPL_WARN(
-                                "%s: the time limit ended the planning while the obstacle mask of its field "
-                                "was being filled",
-                                getName().c_str());
-                            return {};
-                        }
-                        fm.addSeed(target);
-                        field_ = fm.solve();
-                        fieldGoal_ = target;
-                    }
-                    const field::Geodesic backtracking(*field_, robot);
-                    field::GeodesicOptions options;
-                    options.stopRadius = field::Geodesic::gridStopRadius(*field_);
-                    candidates[0] = backtracking.backtrack(start, options);
+                    configureForFieldHeuristic(*planner);
                 }
                 catch (const util::Exception &e)
                 {
-                    OMPL_WARN("%s: no geodesic (%s)", getName().c_str(), e.what());
+                    OMPL_ERROR("%s: fallback not run: %s", getName().c_str(), e.what());
+                    return std::nullopt;
                 }
             }
-            return candidates;
+            planner->setProblemDefinition(pdef_);
+            planner->setup();
+            return planner->solve(ptc);
         }
 
         ob::PlannerStatus KEF::solve(const ob::PlannerTerminationCondition &ptc)
@@ -226,169 +450,30 @@ namespace ompl_kef
             const Eigen::VectorXd target = base::stateVector(goal->getState(), n);
             const robots::RobotModel &robot = space->robot();
 
-            const std::vector<field::GeodesicResult> candidates = geodesics(robot, start, target, ptc);
+            const std::vector<field::GeodesicPath> candidates = geodesics(robot, start, target, ptc);
             if (candidates.empty())
             {
                 return ob::PlannerStatus::TIMEOUT;
             }
-
-            // A short RRT-Connect run from one valid state to another, simplified; null when it finds no path.
-            auto bridge = [&](const ob::State *from,
-                              const ob::State *to) -> std::shared_ptr<ompl::geometric::PathGeometric>
-            {
-                auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
-                pdef->setStartAndGoalStates(from, to);
-                ompl::geometric::RRTConnect connect(si_);
-                connect.setProblemDefinition(pdef);
-                connect.setup();
-                const ob::PlannerStatus status = connect.solve(
-                    ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(repairTime_)));
-                if (status != ob::PlannerStatus::EXACT_SOLUTION)
-                {
-                    return nullptr;
-                }
-                auto found = std::static_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
-                // RRT-Connect's path wanders: simplify it (in the state space's metric) for at most as long again;
-                // a simplification that could not keep the path valid is dropped for RRT-Connect's own path.
-                const ompl::geometric::PathGeometric raw(*found);
-                if (!ompl::geometric::PathSimplifier(si_).simplify(
-                        *found,
-                        ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(repairTime_))))
-                {
-                    *found = raw;
-                }
-                return found;
-            };
-            // A walk along one candidate geodesic: the path so far (from the start) and the index of the geodesic's
-            // next point.
-            struct Walk
-            {
-                std::shared_ptr<ompl::geometric::PathGeometric> path;
-                std::size_t next{1};
-            };
-            // Continues a walk while the geodesic's segments are valid, and returns whether it reached the goal. A
-            // blocked segment stops it there (the valid prefix), or, with bridgeBlocked, the blocked stretch is
-            // bridged from the last valid state before it to the first valid state of the flow after it (a flow that
-            // does not reach the goal is not bridged). A walk stopped without bridging can be continued with it.
-            auto advance = [&](const field::GeodesicResult &geodesic, Walk &walk, bool bridgeBlocked)
-            {
-                constexpr unsigned int MAX_BRIDGES = 8;
-                ompl::geometric::PathGeometric &path = *walk.path;
-                // Freed however the loop ends (a validity checker may throw).
-                const OwnedState previousOwner(si_->cloneState(path.getState(path.getStateCount() - 1)),
-                                               StateFree{si_.get()});
-                const OwnedState nextOwner(si_->allocState(), StateFree{si_.get()});
-                ob::State *previous = previousOwner.get(), *next = nextOwner.get();
-                unsigned int bridges = 0;
-                while (walk.next < geodesic.path.size())
-                {
-                    base::stateVector(next, n) = geodesic.path[walk.next];
-                    if (si_->checkMotion(previous, next))
-                    {
-                        path.append(next);
-                        si_->copyState(previous, next);
-                        ++walk.next;
-                        continue;
-                    }
-                    std::shared_ptr<ompl::geometric::PathGeometric> detour;
-                    std::size_t j = walk.next;
-                    if (bridgeBlocked && geodesic.reachedSeed)
-                    {
-                        while (j < geodesic.path.size())
-                        {
-                            base::stateVector(next, n) = geodesic.path[j];
-                            if (si_->isValid(next))
-                            {
-                                break;
-                            }
-                            ++j;
-                        }
-                        if (j < geodesic.path.size() && ++bridges <= MAX_BRIDGES && !ptc)
-                        {
-                            detour = bridge(previous, next);
-                        }
-                    }
-                    if (!detour)
-                    {
-                        return false;
-                    }
-                    for (std::size_t k = 1; k < detour->getStateCount(); ++k)
-                    {
-                        path.append(detour->getState(k));
-                    }
-                    si_->copyState(previous, next);
-                    walk.next = j + 1;
-                }
-                return geodesic.reachedSeed && goal->isSatisfied(path.getState(path.getStateCount() - 1));
-            };
             // The shortest complete candidate wins, else the first's valid prefix.
-            std::shared_ptr<ompl::geometric::PathGeometric> path;
-            bool exact = false;
-            double exactLength = 0.0;
-            auto data = robot.createData();
-            auto consider = [&](std::shared_ptr<ompl::geometric::PathGeometric> candidatePath, bool complete)
+            const GeodesicFollower follower(si_, *goal, ptc, repairTime_);
+            PathSelection selection(robot, n);
+            if (followCandidates(si_, startState, candidates, follower, repair_, selection))
             {
-                const double length =
-                    complete ? robots::pathMetricLength(robot, *data, base::jointPath(*candidatePath, n)) : 0.0;
-                if (!path || (complete && (!exact || length < exactLength)))
-                {
-                    path = std::move(candidatePath);
-                    exact = complete;
-                    exactLength = length;
-                }
-            };
-            std::vector<Walk> walks;
-            for (const field::GeodesicResult &candidate : candidates)
-            {
-                Walk walk{std::make_shared<ompl::geometric::PathGeometric>(si_, startState)};
-                const bool complete = advance(candidate, walk, false);
-                // A copy: the repair below continues a blocked walk from where it stopped.
-                consider(std::make_shared<ompl::geometric::PathGeometric>(*walk.path), complete);
-                walks.push_back(std::move(walk));
+                OMPL_INFORM("%s: the geodesic was blocked; its blocked stretches were bridged by RRT-Connect",
+                            getName().c_str());
             }
-            if (!exact && repair_)
-            {
-                for (std::size_t c = 0; c < candidates.size(); ++c)
-                {
-                    if (advance(candidates[c], walks[c], true))
-                    {
-                        consider(walks[c].path, true);
-                    }
-                }
-                if (exact)
-                {
-                    OMPL_INFORM("%s: the geodesic was blocked; its blocked stretches were bridged by RRT-Connect",
-                                getName().c_str());
-                }
-            }
-            if (exact)
+            const PathPtr &path = selection.path();
+            if (selection.exact())
             {
                 pdef_->addSolutionPath(path, false, 0.0, getName());
                 return ob::PlannerStatus::EXACT_SOLUTION;
             }
             if (!fallback_.empty() && !ptc)
             {
-                OMPL_INFORM("%s: the geodesic is blocked; handing the problem to %s", getName().c_str(),
-                            fallback_.c_str());
-                ob::PlannerPtr planner = plannerByName_(fallback_, si_);
-                bool usable = true;
-                if (pdef_->hasOptimizationObjective() && hasFieldHeuristic(*pdef_->getOptimizationObjective()))
+                if (const std::optional<ob::PlannerStatus> status = solveWithFallback(ptc))
                 {
-                    try
-                    {
-                        configureForFieldHeuristic(*planner);
-                    }
-                    catch (const util::Exception &e)
-                    {
-                        OMPL_ERROR("%s: fallback not run: %s", getName().c_str(), e.what());
-                        usable = false;
-                    }
-                }
-                if (usable)
-                {
-                    planner->setProblemDefinition(pdef_);
-                    planner->setup();
-                    return planner->solve(ptc);
+                    return *status;
                 }
             }
             double distance = 0.0;

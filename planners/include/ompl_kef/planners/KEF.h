@@ -5,10 +5,12 @@
 
 #include <ompl/base/Planner.h>
 #include <ompl_kef/field/Geodesic.h>
+#include <ompl_kef/field/GeodesicPath.h>
 #include <ompl_kef/field/GridField.h>
 #include <ompl_kef/field/KineticEnergyField.h>
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -98,9 +100,26 @@ namespace ompl_kef
                the field cannot be solved), or the gradient flow of the pairwise field from \p start and, with
                 two_way_flow, the flow from \p target when it reached \p start, reversed. None when \p ptc ends
                 the planning while the obstacle mask of a new field is being filled. */
-            std::vector<field::GeodesicResult> geodesics(const robots::RobotModel &robot, const Eigen::VectorXd &start,
-                                                         const Eigen::VectorXd &target,
-                                                         const ompl::base::PlannerTerminationCondition &ptc);
+            std::vector<field::GeodesicPath> geodesics(const robots::RobotModel &robot, const Eigen::VectorXd &start,
+                                                       const Eigen::VectorXd &target,
+                                                       const ompl::base::PlannerTerminationCondition &ptc);
+
+            /** \brief The gradient flow of the pairwise field from \p start to \p target and, with two_way_flow,
+                the flow from \p target when it reached \p start, reversed. */
+            std::vector<field::GeodesicPath> flowGeodesics(const robots::RobotModel &robot,
+                                                           const Eigen::VectorXd &start,
+                                                           const Eigen::VectorXd &target) const;
+
+            /** \brief Solves the fast-marching field seeded at \p target, with the obstacle mask of the planner's
+                validity checker. \return false when \p ptc ends the planning while the mask is being filled.
+                \throws ompl_kef::util::Exception from the solver. */
+            bool solveField(const robots::RobotModel &robot, const Eigen::VectorXd &target,
+                            const ompl::base::PlannerTerminationCondition &ptc);
+
+            /** \brief Hands the problem to the fallback planner and returns its status; none (nothing run) when the
+                fallback cannot be configured for the objective's field heuristic. */
+            std::optional<ompl::base::PlannerStatus> solveWithFallback(
+                const ompl::base::PlannerTerminationCondition &ptc);
 
             unsigned int gridNodes_{201};
             std::string fallback_;
