@@ -137,13 +137,7 @@ namespace ompl_kef
                 {
                     break;
                 }
-                field::FastMarching fm(robot, grid);
-                if (!mask.empty())
-                {
-                    fm.setObstacleMask(mask);
-                }
-                fm.addSeed(*seed);
-                field::GridFieldPtr solved = fm.solve();
+                field::GridFieldPtr solved = field::fastMarch(robot, grid, {*seed}, {}, mask);
                 if (seed == &goal && options.guideFraction > 0.0)
                 {
                     // The field's geodesic from the start: the guide of the informed sampler. A start the
@@ -152,8 +146,8 @@ namespace ompl_kef
                     {
                         field::GeodesicOptions go;
                         go.stopRadius = field::Geodesic::gridStopRadius(*solved);
-                        field::GeodesicResult r = field::Geodesic(*solved, robot).backtrack(start, go);
-                        if (r.reachedSeed && r.path.size() >= 2)
+                        field::GeodesicPath r = field::backtrackGeodesic(*solved, robot, start, go);
+                        if (r.reached && r.path.size() >= 2)
                         {
                             guide.assign(r.path.begin(), r.path.end());
                         }

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <ostream>
@@ -140,16 +141,24 @@ namespace kef
             return queries;
         }
 
-        /** With --scene, the nodes where the robot collides become forbidden in \p fm (the same collision model as
-            kef plan's validity checker: robot geometry, allowed collisions, scene). \return their number. */
-        std::size_t applySceneMask(const ParsedArgs &args, const ompl_kef::robots::RobotModelConstPtr &robot,
-                                   const ompl_kef::field::Grid &grid, const Eigen::VectorXd &source,
-                                   const std::optional<Eigen::VectorXd> &goal, ompl_kef::field::FastMarching &fm)
+        /** The obstacle mask of --scene and its number of forbidden nodes. */
+        struct SceneMask
         {
+            std::vector<std::uint8_t> mask;
+            std::size_t forbiddenNodes{0};
+        };
+
+        /** With --scene, the nodes where the robot collides are forbidden (the same collision model as kef plan's
+            validity checker: robot geometry, allowed collisions, scene); without it, no mask. */
+        SceneMask sceneMask(const ParsedArgs &args, const ompl_kef::robots::RobotModelConstPtr &robot,
+                            const ompl_kef::field::Grid &grid, const Eigen::VectorXd &source,
+                            const std::optional<Eigen::VectorXd> &goal)
+        {
+            SceneMask scene;
             if (!args.has("scene"))
             {
                 refuseCollisionOptions(args, "the field avoids collisions only with --scene");
-                return 0;
+                return scene;
             }
             const auto collision = loadCollisionFromArgs(args, robot);
             requireValid(*collision, source, "--source");
@@ -157,34 +166,31 @@ namespace kef
             {
                 requireValid(*collision, *goal, "--geodesic");
             }
-            std::vector<std::uint8_t> mask =
-                ompl_kef::base::ObstacleMask::compute(grid, validityPredicate(collision), 2);
-            std::size_t forbiddenNodes = 0;
-            for (auto m : mask)
+            scene.mask = ompl_kef::base::ObstacleMask::compute(grid, validityPredicate(collision), 2);
+            for (auto m : scene.mask)
             {
-                forbiddenNodes += m;
+                scene.forbiddenNodes += m;
             }
-            fm.setObstacleMask(std::move(mask));
-            return forbiddenNodes;
+            return scene;
         }
 
         /** The geodesic of --geodesic, backtracked to the source, with its and the straight line's metric
             length. */
         struct FieldGeodesic
         {
-            ompl_kef::field::GeodesicResult result;
+            ompl_kef::field::GeodesicPath result;
             double metricLength{0.0}, straightLength{0.0};
         };
 
-        FieldGeodesic backtrackGeodesic(const ompl_kef::field::GridField &f, const ompl_kef::robots::RobotModel &robot,
+        FieldGeodesic backtrackToSource(const ompl_kef::field::GridField &f, const ompl_kef::robots::RobotModel &robot,
                                         const Eigen::VectorXd &goal, const Eigen::VectorXd &source)
         {
             auto data = robot.createData();
             FieldGeodesic g;
             ompl_kef::field::GeodesicOptions gopts;
             gopts.stopRadius = ompl_kef::field::Geodesic::gridStopRadius(f);
-            g.result = ompl_kef::field::Geodesic(f, robot).backtrack(goal, gopts);
-            if (!g.result.reachedSeed)
+            g.result = ompl_kef::field::backtrackGeodesic(f, robot, goal, gopts);
+            if (!g.result.reached)
             {
                 throw ompl_kef::util::Exception("--geodesic (" + vectorText(goal) + ")",
                                                 "backtracking stalled before reaching the source (" +
@@ -264,16 +270,16 @@ namespace kef
             report.json("queries", queryJson);
             if (goal)
             {
-                const ompl_kef::field::GeodesicResult &g = geodesic.result;
+                const ompl_kef::field::GeodesicPath &g = geodesic.result;
                 JsonObject json;
                 json.add("goal", *goal)
-                    .add("U", g.goalValue)
+                    .add("U", g.startValue)
                     .add("metric_length", geodesic.metricLength)
                     .add("straight_metric_length", geodesic.straightLength)
                     .add("points", static_cast<unsigned long>(g.path.size()));
                 report.json("geodesic", json)
                     .row("geodesic goal", vectorText(*goal))
-                    .row("U(goal)", num(g.goalValue))
+                    .row("U(goal)", num(g.startValue))
                     .row("geodesic metric length",
                          num(geodesic.metricLength) + " (" + std::to_string(g.path.size()) + " points)")
                     .row("straight metric length", num(geodesic.straightLength));
@@ -304,23 +310,23 @@ namespace kef
             const robots::PathFile queries = readQueries(args, *robot);
 
             const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), counts, periodic);
-            field::FastMarching fm(*robot, grid, options);  // refuses a grid that does not fit in memory
+            field::FastMarching::checkMemory(grid, options.memoryLimit);  // a grid too big is refused before the mask
 
             std::optional<Eigen::VectorXd> goal;
             if (args.has("geodesic"))
             {
                 goal = jointVector(args, "geodesic", *robot);
             }
-            const std::size_t forbiddenNodes = applySceneMask(args, robot, grid, source, goal, fm);
-            fm.addSeed(source);
+            SceneMask scene = sceneMask(args, robot, grid, source, goal);
+            const std::size_t forbiddenNodes = scene.forbiddenNodes;
             const auto start = std::chrono::steady_clock::now();
-            const field::GridFieldPtr f = fm.solve();
+            const field::GridFieldPtr f = field::fastMarch(*robot, grid, {source}, options, std::move(scene.mask));
             const double solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
             FieldGeodesic geodesic;
             if (goal)
             {
-                geodesic = backtrackGeodesic(*f, *robot, *goal, source);
+                geodesic = backtrackToSource(*f, *robot, *goal, source);
             }
             writeFieldFiles(args, *f, *robot, options, source, goal, geodesic);
             fieldReport(args, *robot, source, counts, options, *f, solveSeconds, forbiddenNodes, queries, goal,
