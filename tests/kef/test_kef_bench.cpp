@@ -65,6 +65,86 @@ namespace
         }
         return out;
     }
+
+    /** The Planner Arena tables of \p db are there. */
+    void expectPlannerArenaTables(const std::string &db)
+    {
+        std::set<std::string> tables;
+        std::istringstream names(sqlite(db, "SELECT name FROM sqlite_master WHERE type='table'"));
+        for (std::string line; std::getline(names, line);)
+        {
+            tables.insert(line);
+        }
+        for (const char *t : {"experiments", "plannerConfigs", "runs", "progress"})
+        {
+            EXPECT_EQ(tables.count(t), 1u) << t << " missing; tables: " << sqlite(db, ".tables");
+        }
+    }
+
+    /** The KEF run of \p db: valid, and its metric length is the geodesic's (g = 12.8803 converged) within 0.2%. */
+    void expectKefRunOnTheGeodesic(const std::string &db)
+    {
+        const std::string kef =
+            sqlite(db,
+                   "SELECT r.metric_length, r.valid, r.query, r.reference_metric_length FROM runs r "
+                   "JOIN plannerConfigs p ON r.plannerid = p.id WHERE p.name LIKE '%KEF_energy_field'");
+        double metric = 0, reference = 0;
+        int valid = 0, query = -1;
+        ASSERT_EQ(std::sscanf(kef.c_str(), "%lf|%d|%d|%lf", &metric, &valid, &query, &reference), 4) << kef;
+        EXPECT_EQ(valid, 1);
+        EXPECT_EQ(query, 0);
+        EXPECT_NEAR(metric, 12.8803, 0.002 * 12.8803);
+        EXPECT_NEAR(reference, 12.8803, 0.001 * 12.8803);
+    }
+
+    /** Refinement (an optional step after each run) never lengthens a path of \p db, and shortens RRT*'s; both
+        runs were refined. */
+    void expectRefinementNeverLengthens(const std::string &db)
+    {
+        std::istringstream refinedRows(
+            sqlite(db,
+                   "SELECT p.name, r.metric_length, r.refined_metric_length FROM runs r JOIN "
+                   "plannerConfigs p ON r.plannerid = p.id"));
+        int refinedRuns = 0;
+        for (std::string line; std::getline(refinedRows, line);)
+        {
+            const auto a = line.find('|'), b = line.rfind('|');
+            const double before = std::stod(line.substr(a + 1, b - a - 1)), after = std::stod(line.substr(b + 1));
+            EXPECT_LE(after, before * (1 + 1e-9)) << line;
+            if (line.find("RRTstar") != std::string::npos)
+            {
+                EXPECT_LT(after, before) << line;
+            }
+            ++refinedRuns;
+        }
+        EXPECT_EQ(refinedRuns, 2);
+    }
+
+    /** RRT*'s progress rows in \p db carry the metric length of its best path, never below the geodesic and never
+        rising. */
+    void expectRrtStarProgressNeverRises(const std::string &db)
+    {
+        const std::string progress =
+            sqlite(db,
+                   "SELECT g.best_metric_length FROM progress g JOIN runs r ON g.runid = r.id JOIN plannerConfigs p "
+                   "ON r.plannerid = p.id WHERE p.name LIKE '%RRTstar%' AND g.best_metric_length IS NOT NULL "
+                   "ORDER BY g.time");
+        std::istringstream rows(progress);
+        std::vector<double> best;
+        for (std::string line; std::getline(rows, line);)
+        {
+            best.push_back(std::stod(line));
+        }
+        ASSERT_FALSE(best.empty()) << progress;
+        for (std::size_t i = 0; i < best.size(); ++i)
+        {
+            EXPECT_GT(best[i], 12.8803 * 0.999);
+            if (i > 0)
+            {
+                EXPECT_LE(best[i], best[i - 1] + 1e-9);
+            }
+        }
+    }
 }  // namespace
 
 TEST(KefBench, PlanarSuiteWritesAPlannerArenaDatabase)
@@ -97,70 +177,11 @@ TEST(KefBench, PlanarSuiteWritesAPlannerArenaDatabase)
     ASSERT_TRUE(std::filesystem::exists(dir + "/planar2_free.log"));
     ASSERT_TRUE(std::filesystem::exists(db));
 
-    // Planner Arena's tables.
-    std::set<std::string> tables;
-    std::istringstream names(sqlite(db, "SELECT name FROM sqlite_master WHERE type='table'"));
-    for (std::string line; std::getline(names, line);)
-    {
-        tables.insert(line);
-    }
-    for (const char *t : {"experiments", "plannerConfigs", "runs", "progress"})
-    {
-        EXPECT_EQ(tables.count(t), 1u) << t << " missing; tables: " << sqlite(db, ".tables");
-    }
+    expectPlannerArenaTables(db);
     EXPECT_EQ(sqlite(db, "SELECT name, runcount FROM experiments"), "planar2_free|1\n");
-
-    // The KEF run: valid, and its metric length is the geodesic's (g = 12.8803 converged) within 0.2%.
-    const std::string kef = sqlite(db,
-                                   "SELECT r.metric_length, r.valid, r.query, r.reference_metric_length FROM runs r "
-                                   "JOIN plannerConfigs p ON r.plannerid = p.id WHERE p.name LIKE '%KEF_energy_field'");
-    double metric = 0, reference = 0;
-    int valid = 0, query = -1;
-    ASSERT_EQ(std::sscanf(kef.c_str(), "%lf|%d|%d|%lf", &metric, &valid, &query, &reference), 4) << kef;
-    EXPECT_EQ(valid, 1);
-    EXPECT_EQ(query, 0);
-    EXPECT_NEAR(metric, 12.8803, 0.002 * 12.8803);
-    EXPECT_NEAR(reference, 12.8803, 0.001 * 12.8803);
-
-    // Refinement (an optional step after each run) never lengthens a path, and shortens RRT*'s.
-    std::istringstream refinedRows(sqlite(db,
-                                          "SELECT p.name, r.metric_length, r.refined_metric_length FROM runs r JOIN "
-                                          "plannerConfigs p ON r.plannerid = p.id"));
-    int refinedRuns = 0;
-    for (std::string line; std::getline(refinedRows, line);)
-    {
-        const auto a = line.find('|'), b = line.rfind('|');
-        const double before = std::stod(line.substr(a + 1, b - a - 1)), after = std::stod(line.substr(b + 1));
-        EXPECT_LE(after, before * (1 + 1e-9)) << line;
-        if (line.find("RRTstar") != std::string::npos)
-        {
-            EXPECT_LT(after, before) << line;
-        }
-        ++refinedRuns;
-    }
-    EXPECT_EQ(refinedRuns, 2);
-
-    // RRT*'s progress rows carry the metric length of its best path, never below the geodesic and never rising.
-    const std::string progress =
-        sqlite(db,
-               "SELECT g.best_metric_length FROM progress g JOIN runs r ON g.runid = r.id JOIN plannerConfigs p "
-               "ON r.plannerid = p.id WHERE p.name LIKE '%RRTstar%' AND g.best_metric_length IS NOT NULL "
-               "ORDER BY g.time");
-    std::istringstream rows(progress);
-    std::vector<double> best;
-    for (std::string line; std::getline(rows, line);)
-    {
-        best.push_back(std::stod(line));
-    }
-    ASSERT_FALSE(best.empty()) << progress;
-    for (std::size_t i = 0; i < best.size(); ++i)
-    {
-        EXPECT_GT(best[i], 12.8803 * 0.999);
-        if (i > 0)
-        {
-            EXPECT_LE(best[i], best[i - 1] + 1e-9);
-        }
-    }
+    ASSERT_NO_FATAL_FAILURE(expectKefRunOnTheGeodesic(db));
+    expectRefinementNeverLengthens(db);
+    expectRrtStarProgressNeverRises(db);
 }
 
 TEST(KefBench, SuiteBadInput)
