@@ -12,7 +12,10 @@
 #include <ompl_kef/planners/FastMarchingHeuristic.h>
 #include <ompl_kef/util/Exception.h>
 
+#include <algorithm>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 
 using namespace ompl_kef;
 
@@ -203,4 +206,52 @@ TEST(BenchmarkSuites, APlannerWithoutIntermediateSolutionsIsFirstSolvedWhenItRet
     ASSERT_TRUE(run.count("refine time REAL"));
     EXPECT_EQ(std::stod(run.at("first solution time REAL")), std::stod(run.at("time REAL")));
     EXPECT_EQ(run.at("first solution metric length REAL"), run.at("metric length REAL"));
+}
+
+TEST(BenchmarkSuites, MergedExperimentNamesEveryProgressPropertyOnceAndIsWritten)
+{
+    // A planner with progress properties (RRT*) and one without (KEF, whose rows come from its trace): every row of
+    // the merged experiment has every progress property of its planner, KEF's last row carries its solution's metric
+    // length, and the log writer accepts the experiment.
+    catalogue::BenchmarkSuiteOptions o;
+    o.planners = {"KEF", "RRTstar"};
+    o.objectives = {"energy"};
+    o.heuristics = {"field"};
+    o.maxQueries = 1;
+    o.time = 0.2;
+    o.referenceGrid = 0;
+    const auto result = catalogue::runBenchmarkSuite(catalogue::benchmarkSuite("planar2_free"), o);
+    ASSERT_EQ(result.experiment.planners.size(), 2u);
+    for (const auto &pe : result.experiment.planners)
+    {
+        ASSERT_EQ(pe.runs.size(), 1u) << pe.name;
+        ASSERT_EQ(pe.runsProgressData.size(), 1u) << pe.name;
+        ASSERT_FALSE(pe.runsProgressData[0].empty()) << pe.name;
+        EXPECT_NE(
+            std::find(pe.progressPropertyNames.begin(), pe.progressPropertyNames.end(), "best metric length REAL"),
+            pe.progressPropertyNames.end())
+            << pe.name;
+        for (const auto &row : pe.runsProgressData[0])
+        {
+            EXPECT_EQ(row.size(), pe.progressPropertyNames.size()) << pe.name;
+            for (const std::string &name : pe.progressPropertyNames)
+            {
+                EXPECT_EQ(row.count(name), 1u) << pe.name << ": " << name;
+            }
+        }
+        EXPECT_GT(std::stod(pe.runs[0].at("field time REAL")), 0.0) << pe.name;
+        EXPECT_EQ(pe.runs[0].at("query INTEGER"), "0") << pe.name;
+    }
+    const auto &kef = result.experiment.planners[0];
+    EXPECT_EQ(kef.name, "geometric_KEF_energy_field");
+    ASSERT_EQ(kef.runs[0].at("exact solution BOOLEAN"), "1");
+    EXPECT_EQ(kef.runsProgressData[0].back().at("best metric length REAL"), kef.runs[0].at("metric length REAL"));
+
+    const std::string log = testing::TempDir() + "benchmark_suites_merged.log";
+    catalogue::writeBenchmarkLog(result, log);
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("\n2 planners\n"), std::string::npos);
+    EXPECT_NE(text.find("geometric_KEF_energy_field"), std::string::npos);
+    EXPECT_THROW(catalogue::writeBenchmarkLog(result, "/nonexistent/folder/x.log"), ompl_kef::util::Exception);
 }

@@ -1,0 +1,113 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_CATALOGUE_SUITE_RUNNER_H
+#define OMPL_KEF_CATALOGUE_SUITE_RUNNER_H
+
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl_kef/robots/MetricLength.h>
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ompl_kef
+{
+    namespace catalogue
+    {
+        struct BenchmarkSuite;
+
+        /** \brief A planner configuration of a suite run: planner, objective and heuristic. */
+        struct BenchmarkConfiguration
+        {
+            /** \brief Planner name (allocatePlanner()). */
+            std::string planner;
+            /** \brief "energy" or "length". */
+            std::string objective;
+            /** \brief "admissible" or "field". */
+            std::string heuristic;
+            /** \brief The name logged: planner_objective_heuristic. */
+            std::string name() const { return planner + "_" + objective + "_" + heuristic; }
+        };
+
+        /** \brief Options of runBenchmarkSuite(). */
+        struct BenchmarkSuiteOptions
+        {
+            /** \brief Runs per query and configuration. */
+            unsigned int runs{1};
+            /** \brief Planning time per run (seconds). */
+            double time{1.0};
+            /** \brief Planners (default: RRTstar, InformedRRTstar, BITstar, ABITstar, AITstar, KEF). */
+            std::vector<std::string> planners{"RRTstar", "InformedRRTstar", "BITstar", "ABITstar", "AITstar", "KEF"};
+            /** \brief Objectives ("energy", "length"). */
+            std::vector<std::string> objectives{"energy", "length"};
+            /** \brief Heuristics of the energy objective ("admissible", "field"); the length objective always uses
+                its exact |dq| heuristic (logged "admissible"), KEF always its field. */
+            std::vector<std::string> heuristics{"admissible", "field"};
+            /** \brief Use only the first \p maxQueries queries (0: all). */
+            unsigned int maxQueries{0};
+            /** \brief Fast-marching nodes per joint of 2-D field heuristics and of the KEF planner's field. */
+            unsigned int fieldGrid{201};
+            /** \brief Nodes per joint of the 2-D reference geodesic (fast marching, obstacle mask, logged per run as
+                "reference metric length REAL"; 0: none). Above 3 joints any value > 0 logs instead the locally
+                optimal discrete geodesic from the straight line under the suite's validity checker (NaN when the
+                straight line is invalid). */
+            unsigned int referenceGrid{801};
+            /** \brief Neural model file of the field (the field heuristic and the KEF planner's gradient flow),
+                used whatever the dimension when given; empty: fast marching up to 3 joints, above that
+                models/<robot>.kefnn (util::findDataFile()). Without a model the 7-D field configurations are
+                skipped. */
+            std::string neuralModel;
+            /** \brief Seconds of MetricPathRefiner refinement of every valid solution after its run (0: none);
+                logged as "refined metric length REAL", "refined joint length REAL", "refine time REAL" beside the
+                planner's own figures, outside the run's time. */
+            double refine{0.0};
+            /** \brief State validity checking resolution: motions are checked every this fraction of the
+                joint-space (Euclidean) extent (RiemannianStateSpace::validSegmentCount()). */
+            double resolution{0.002};
+            /** \brief Called with one progress line (run i of n, elapsed) before every run, and with notes on
+                skipped configurations. */
+            std::function<void(const std::string &)> progress;
+        };
+
+        /** \brief The merged result of a suite run, as one OMPL experiment. */
+        struct BenchmarkSuiteResult
+        {
+            /** \brief Every configuration's runs over every query ("query INTEGER" tells them apart). */
+            ompl::tools::Benchmark::CompleteExperiment experiment;
+            /** \brief The configurations run. */
+            std::vector<BenchmarkConfiguration> configurations;
+            /** \brief Why configurations were skipped (one line each). */
+            std::vector<std::string> skipped;
+        };
+
+        /** \brief The configurations \p options asks for on \p suite (see BenchmarkSuites.h), and in \p skipped why
+            the others are left out (the field heuristic and KEF on a robot of more than 3 joints without a neural
+            model; AIT* with the field heuristic, see configureForFieldHeuristic()).
+            \throws ompl_kef::util::Exception on an unknown planner, objective or heuristic. */
+        std::vector<BenchmarkConfiguration> benchmarkConfigurations(const BenchmarkSuite &suite,
+                                                                    const BenchmarkSuiteOptions &options,
+                                                                    std::vector<std::string> &skipped);
+
+        /** \brief Runs \p suite with ompl::tools::Benchmark: for every query and objective/heuristic pair one
+            KefSetup (the suite's collision checker, field built once per query, field time excluded from the
+            runs), \p options.runs runs of each planner, merged into one experiment named after the suite. Every
+            run logs, besides OMPL's own properties: "metric length REAL", "joint length REAL" (Euclidean),
+            "first solution time REAL", "first solution metric length REAL", "valid BOOLEAN" (the solution path passes
+           the validity checks), "exact solution BOOLEAN", "query INTEGER", "straight metric length REAL", "straight
+           joint length REAL", "field time REAL", "reference metric length REAL" (2-D: fast marching with the same mask;
+           above 3 joints: the discrete geodesic from the straight line under the same checker); its progress rows
+           carry "best metric length REAL" (the metric length of the best path found by then) next to the planner's
+           "best cost REAL". \throws ompl_kef::util::Exception on unknown planners, objectives or heuristics, a
+           non-positive time, no runs, or no configuration left. */
+        BenchmarkSuiteResult runBenchmarkSuite(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options);
+
+        /** \brief The joint path of an intermediate solution reported to a ProblemDefinition callback: planners
+            differ (RRT* leaves out both end points, others report goal first), so it is oriented start -> goal
+            and the missing end points are added. */
+        robots::JointPath intermediateJointPath(const std::vector<const ompl::base::State *> &states,
+                                                const Eigen::VectorXd &start, const Eigen::VectorXd &goal);
+    }  // namespace catalogue
+}  // namespace ompl_kef
+
+#endif

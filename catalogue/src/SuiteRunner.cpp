@@ -1,0 +1,718 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl/util/RandomNumbers.h>
+#include <ompl_kef/base/StateVector.h>
+#include <ompl_kef/catalogue/BenchmarkSuites.h>
+#include <ompl_kef/catalogue/KefSetup.h>
+#include <ompl_kef/catalogue/NeuralModels.h>
+#include <ompl_kef/catalogue/PlannerFactory.h>
+#include <ompl_kef/catalogue/SuiteRunner.h>
+#include <ompl_kef/collision/CollisionValidityChecker.h>
+#include <ompl_kef/field/FastMarching.h>
+#include <ompl_kef/neural/NeuralModelFile.h>
+#include <ompl_kef/planners/BenchmarkProperties.h>
+#include <ompl_kef/planners/FastMarchingHeuristic.h>
+#include <ompl_kef/planners/KEF.h>
+#include <ompl_kef/planners/MetricPathRefiner.h>
+#include <ompl_kef/robots/PathCsv.h>
+#include <ompl_kef/util/DataFiles.h>
+#include <ompl_kef/util/Exception.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <utility>
+
+#include "BenchmarkLogMerge.h"
+
+namespace ompl_kef
+{
+    namespace catalogue
+    {
+        namespace
+        {
+            using suite_detail::Clock;
+            using suite_detail::RunTrace;
+
+            bool contains(const std::vector<std::string> &v, const std::string &x)
+            {
+                return std::find(v.begin(), v.end(), x) != v.end();
+            }
+
+            /** Whether \p suite's field is a neural model: one is given, or the robot has more than 3 joints. */
+            bool usesNeuralField(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options)
+            {
+                return !options.neuralModel.empty() || suite.robot->dimension() > 3;
+            }
+
+            /** The neural model file of \p suite's field heuristic, empty when there is none. */
+            std::string neuralModelPath(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options)
+            {
+                if (!options.neuralModel.empty())
+                {
+                    return std::filesystem::exists(options.neuralModel) ? options.neuralModel : std::string();
+                }
+                try
+                {
+                    return util::findDataFile(shippedNeuralModelFile(suite.robotName));
+                }
+                catch (const util::Exception &)
+                {
+                    return "";
+                }
+            }
+
+            /** The model file the note on a missing neural model names: the one given, else the shipped one. */
+            std::string missingModelName(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options)
+            {
+                return options.neuralModel.empty() ? shippedNeuralModelFile(suite.robotName) : options.neuralModel;
+            }
+
+            /** Throws ompl_kef::util::Exception on the first planner, objective or heuristic of \p options that
+                is unknown. */
+            void requireKnownNames(const BenchmarkSuiteOptions &options)
+            {
+                const std::vector<std::string> known = plannerNames();
+                for (const std::string &p : options.planners)
+                {
+                    if (!contains(known, p))
+                    {
+                        throw util::Exception("planner '" + p + "'",
+                                              "is unknown; expected one of: " + joinedNames(known));
+                    }
+                }
+                for (const std::string &o : options.objectives)
+                {
+                    if (!contains(objectiveNames(), o))
+                    {
+                        throw util::Exception("objective '" + o + "'", "is unknown; expected energy or length");
+                    }
+                }
+                for (const std::string &h : options.heuristics)
+                {
+                    if (h != "admissible" && h != "field")
+                    {
+                        throw util::Exception("heuristic '" + h + "'", "is unknown; expected admissible or field");
+                    }
+                }
+            }
+
+            /** KEF's one configuration (the energy objective, its field) in \p configs, or in \p skipped why it
+                has none; \p fieldAvailable: whether the suite has a field (fast marching or a neural model). */
+            void addKefConfiguration(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options,
+                                     bool fieldAvailable, std::vector<BenchmarkConfiguration> &configs,
+                                     std::vector<std::string> &skipped)
+            {
+                if (!contains(options.objectives, "energy"))
+                {
+                    skipped.push_back("KEF: runs on the energy objective only, which is not selected");
+                }
+                else if (!fieldAvailable)
+                {
+                    skipped.push_back("KEF on " + suite.robotName + ": no neural model (" +
+                                      missingModelName(suite, options) + " not found) and no fast marching in " +
+                                      std::to_string(suite.robot->dimension()) + "-D");
+                }
+                else
+                {
+                    configs.push_back({"KEF", "energy", "field"});
+                }
+            }
+
+            /** The configurations of the OMPL planner \p planner in \p configs (every objective; the length
+                objective with its admissible heuristic only), and in \p skipped why field heuristics are left out
+                (each note once). */
+            void addPlannerConfigurations(const std::string &planner, const BenchmarkSuite &suite,
+                                          const BenchmarkSuiteOptions &options, bool fieldAvailable,
+                                          std::vector<BenchmarkConfiguration> &configs,
+                                          std::vector<std::string> &skipped)
+            {
+                for (const std::string &o : options.objectives)
+                {
+                    if (o == "length")
+                    {
+                        configs.push_back({planner, o, "admissible"});
+                        continue;
+                    }
+                    for (const std::string &h : options.heuristics)
+                    {
+                        if (h == "field" && !fieldAvailable)
+                        {
+                            const std::string note = "heuristic field on " + suite.robotName + ": no neural model (" +
+                                                     missingModelName(suite, options) + " not found)";
+                            if (!contains(skipped, note))
+                            {
+                                skipped.push_back(note);
+                            }
+                            continue;
+                        }
+                        if (h == "field" && !acceptsFieldHeuristic(planner))
+                        {
+                            skipped.push_back(planner +
+                                              " with the field heuristic: not supported (AIT* needs an edge "
+                                              "heuristic that never exceeds the edge's cost; OMPL 1.5.2 aborts "
+                                              "otherwise)");
+                            continue;
+                        }
+                        configs.push_back({planner, o, h});
+                    }
+                }
+            }
+
+            /** Throws ompl_kef::util::Exception unless \p options has a positive time and at least one run. */
+            void requireRunnable(const BenchmarkSuiteOptions &options)
+            {
+                if (!(options.time > 0.0) || !std::isfinite(options.time))
+                {
+                    throw util::Exception("benchmark time", "must be a positive number of seconds");
+                }
+                if (options.runs == 0)
+                {
+                    throw util::Exception("benchmark runs", "must be at least 1");
+                }
+            }
+
+            /** The number of \p suite's queries \p options runs. */
+            std::size_t runQueryCount(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options)
+            {
+                std::size_t queryCount = suite.queries.size();
+                if (options.maxQueries > 0)
+                {
+                    queryCount = std::min<std::size_t>(queryCount, options.maxQueries);
+                }
+                return queryCount;
+            }
+
+            /** An (objective, heuristic) pair: the ProblemDefinition holds one objective, so each group gets its
+                own Benchmark (with the objective set up for it) per query. */
+            using Group = std::pair<std::string, std::string>;
+
+            /** The groups of \p configurations, in the order of their first configuration. */
+            std::vector<Group> objectiveGroups(const std::vector<BenchmarkConfiguration> &configurations)
+            {
+                std::vector<Group> groups;
+                for (const BenchmarkConfiguration &c : configurations)
+                {
+                    const Group g(c.objective, c.heuristic);
+                    if (std::find(groups.begin(), groups.end(), g) == groups.end())
+                    {
+                        groups.push_back(g);
+                    }
+                }
+                return groups;
+            }
+
+            /** The fields of one query: heuristic, the KEF planner's goal field, and their solve time. */
+            struct QueryFields
+            {
+                base::FieldHeuristicPtr heuristic;
+                field::GridFieldPtr kefField;
+                double seconds{0.0};
+                double reference{std::numeric_limits<double>::quiet_NaN()};
+                /** Whether the 7-D reference was attempted (it stays NaN when the straight line is invalid). */
+                bool referenceTried{false};
+            };
+
+            /** One query of a suite run: its index, start and goal, its straight line's metric length, and its
+                fields, built by the first group that needs them. */
+            struct QueryRun
+            {
+                std::size_t index;
+                const BenchmarkQuery &query;
+                double straight;
+                QueryFields fields;
+            };
+
+            /** What the events of one (query, group) Benchmark share: the query, whether the group uses the
+                field, the current run's trace and the traces of the runs so far. */
+            struct GroupRun
+            {
+                QueryRun &query;
+                bool fieldGroup;
+                std::unique_ptr<robots::RobotData> traceData;
+                RunTrace trace;
+                std::vector<RunTrace> traces;
+            };
+
+            /** Whether a run's solution is valid, and its metric length (infinite without a solution). */
+            struct SolutionCheck
+            {
+                bool valid{false};
+                double metric{std::numeric_limits<double>::infinity()};
+            };
+
+            /** Whether the solution of \p pdef (none: not valid) passes the validity checks, and the metric length
+                recordMetricLengthProperties() logged in \p run. */
+            SolutionCheck checkSolution(const ompl::base::ProblemDefinition &pdef,
+                                        const ompl::tools::Benchmark::RunProperties &run)
+            {
+                SolutionCheck check;
+                if (pdef.hasSolution())
+                {
+                    const auto path = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef.getSolutionPath());
+                    check.valid = path && path->check();
+                    const auto it = run.find("metric length REAL");
+                    check.metric = it == run.end() ? check.metric : std::atof(it->second.c_str());
+                }
+                return check;
+            }
+
+            /** One runBenchmarkSuite() call: the suite's experiment, set up once, then one Benchmark per query and
+                group, whose pre- and post-run events record progress, traces and the suite's run properties. */
+            class SuiteRun
+            {
+            public:
+                /** A run of \p suite's configurations in \p result (benchmarkConfigurations()), filling \p result's
+                    experiment. */
+                SuiteRun(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options,
+                         BenchmarkSuiteResult &result)
+                    : suite_(suite),
+                      options_(options),
+                      result_(result),
+                      robot_(suite.robot),
+                      queryCount_(runQueryCount(suite, options)),
+                      groups_(objectiveGroups(result.configurations)),
+                      useNeural_(usesNeuralField(suite, options))
+                {
+                }
+
+                /** Runs every query and group into the experiment. */
+                void run();
+
+            private:
+                void progress(const std::string &line) const;
+                void loadNeuralField();
+                void startExperiment();
+                void setUpSpace();
+                void runQuery(std::size_t qi);
+                void prepareFields(QueryRun &q, bool fieldGroup);
+                void buildGridFields(QueryRun &q);
+                double gridReference(const BenchmarkQuery &query) const;
+                void discreteGeodesicReference(QueryRun &q) const;
+                void runGroup(QueryRun &q, const Group &group);
+                ompl::base::PlannerPtr configuredPlanner(const BenchmarkConfiguration &c, bool fieldGroup,
+                                                         const QueryFields &fields) const;
+                void recordSolution(GroupRun &g, const std::vector<const ompl::base::State *> &states) const;
+                void beforeRun(GroupRun &g, const ompl::base::PlannerPtr &planner);
+                void afterRun(GroupRun &g, const ompl::base::PlannerPtr &planner,
+                              ompl::tools::Benchmark::RunProperties &run) const;
+                void refineSolution(const ompl::base::ProblemDefinition &pdef,
+                                    ompl::tools::Benchmark::RunProperties &run) const;
+                void recordQueryProperties(const GroupRun &g, bool valid,
+                                           ompl::tools::Benchmark::RunProperties &run) const;
+
+                const BenchmarkSuite &suite_;
+                const BenchmarkSuiteOptions &options_;
+                BenchmarkSuiteResult &result_;
+                const robots::RobotModelConstPtr robot_;
+                const std::size_t queryCount_;
+                const std::vector<Group> groups_;
+                /** Whether the field is a neural model (else fast marching). */
+                const bool useNeural_;
+                field::PairwiseEnergyFieldConstPtr neuralField_;
+                /** The experiment's planner of each configuration name. */
+                std::map<std::string, std::size_t> plannerIndex_;
+                std::size_t totalRuns_{0};
+                std::size_t runIndex_{0};
+                Clock::time_point suiteStart_;
+                std::unique_ptr<robots::RobotData> data_;
+                /** One setup (one state space: its metric bounds over the joint box take seconds in 7-D) for every
+                    query and group; each (query, group) gets its own Benchmark and fresh planners. */
+                std::unique_ptr<KefSetup> setup_;
+                ompl::base::SpaceInformationPtr si_;
+            };
+
+            void SuiteRun::run()
+            {
+                for (const std::string &note : result_.skipped)
+                {
+                    progress("skipped: " + note);
+                }
+                loadNeuralField();
+                startExperiment();
+                totalRuns_ = queryCount_ * result_.configurations.size() * options_.runs;
+                suiteStart_ = Clock::now();
+                data_ = robot_->createData();
+                setUpSpace();
+                for (std::size_t qi = 0; qi < queryCount_; ++qi)
+                {
+                    runQuery(qi);
+                }
+                result_.experiment.totalDuration = std::chrono::duration<double>(Clock::now() - suiteStart_).count();
+                suite_detail::completeProgressProperties(result_.experiment);
+            }
+
+            /** Passes \p line to options.progress, when there is one. */
+            void SuiteRun::progress(const std::string &line) const
+            {
+                if (options_.progress)
+                {
+                    options_.progress(line);
+                }
+            }
+
+            /** Loads the neural field when the field is neural and a group uses it. */
+            void SuiteRun::loadNeuralField()
+            {
+                if (useNeural_)
+                {
+                    for (const auto &g : groups_)
+                    {
+                        if (g.second == "field" && !neuralField_)
+                        {
+                            const std::string path = neuralModelPath(suite_, options_);
+                            neuralField_ = catalogue::loadNeuralModel(path, robot_->name(), robot_).field;
+                        }
+                    }
+                }
+            }
+
+            /** The experiment's name, limits, seed and parameters, and one planner entry per configuration. */
+            void SuiteRun::startExperiment()
+            {
+                auto &experiment = result_.experiment;
+                experiment.name = suite_.name;
+                experiment.maxTime = options_.time;
+                experiment.runCount = static_cast<unsigned int>(options_.runs * queryCount_);
+                experiment.startTime = ompl::time::now();
+                experiment.seed = ompl::RNG::getSeed();
+                experiment.parameters["queries INTEGER"] = std::to_string(queryCount_);
+                experiment.parameters["runs per query INTEGER"] = std::to_string(options_.runs);
+                experiment.parameters["field grid INTEGER"] = std::to_string(options_.fieldGrid);
+                experiment.parameters["refine time limit REAL"] = robots::formatDouble(options_.refine);
+                for (const BenchmarkConfiguration &c : result_.configurations)
+                {
+                    plannerIndex_[c.name()] = experiment.planners.size();
+                    experiment.planners.emplace_back();
+                    experiment.planners.back().name = "geometric_" + c.name();
+                }
+            }
+
+            /** The one KefSetup of the run, with the suite's collision checker at options.resolution. */
+            void SuiteRun::setUpSpace()
+            {
+                setup_ = std::make_unique<KefSetup>(robot_);
+                si_ = setup_->getSpaceInformation();
+                setup_->setStateValidityChecker(
+                    std::make_shared<collision::CollisionValidityChecker>(si_, suite_.collision));
+                si_->setStateValidityCheckingResolution(options_.resolution);
+                si_->setup();
+            }
+
+            /** Query \p qi: its start and goal set, then every group's Benchmark. */
+            void SuiteRun::runQuery(std::size_t qi)
+            {
+                const BenchmarkQuery &query = suite_.queries[qi];
+                QueryRun q{qi, query, robots::pathMetricLength(*robot_, *data_, {query.start, query.goal}), {}};
+                setup_->setStartAndGoal(query.start, query.goal);
+                setup_->checkStartAndGoalValid();
+                for (const Group &group : groups_)
+                {
+                    runGroup(q, group);
+                }
+            }
+
+            /** The fields a group needs that query \p q does not have yet: the field heuristic (a field group's)
+                and the reference. */
+            void SuiteRun::prepareFields(QueryRun &q, bool fieldGroup)
+            {
+                QueryFields &fields = q.fields;
+                if (!useNeural_ && fieldGroup && !fields.heuristic)
+                {
+                    buildGridFields(q);
+                }
+                if (useNeural_ && fieldGroup && !fields.heuristic)
+                {
+                    fields.heuristic = std::make_shared<base::FieldHeuristic>(neuralField_);
+                }
+                const unsigned int n = robot_->dimension();
+                if (n <= 3 && options_.referenceGrid > 0 && std::isnan(fields.reference))
+                {
+                    fields.reference = gridReference(q.query);
+                }
+                if (n > 3 && options_.referenceGrid > 0 && std::isnan(fields.reference) && !fields.referenceTried)
+                {
+                    discreteGeodesicReference(q);
+                }
+            }
+
+            /** The 2-D fields of the query, built once: heuristic (goal and start seeds), the KEF planner's goal
+                field, and the reference geodesic, all with the planner's obstacle mask. */
+            void SuiteRun::buildGridFields(QueryRun &q)
+            {
+                const auto t0 = Clock::now();
+                planners::FastMarchingHeuristicOptions fo;
+                fo.nodesPerJoint = options_.fieldGrid;
+                q.fields.heuristic =
+                    planners::buildFastMarchingHeuristic(si_, *robot_, q.query.start, q.query.goal, fo);
+                const field::Grid grid = planners::jointGrid(*robot_, options_.fieldGrid);
+                q.fields.kefField = field::fastMarch(*robot_, grid, std::vector<Eigen::VectorXd>{q.query.goal},
+                                                     field::FastMarchingOptions(), planners::validityMask(si_, grid));
+                q.fields.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+            }
+
+            /** The reference geodesic of a query up to 3 joints: fast marching on a fine grid, the same mask. */
+            double SuiteRun::gridReference(const BenchmarkQuery &query) const
+            {
+                planners::FastMarchingHeuristicOptions ro;
+                ro.nodesPerJoint = options_.referenceGrid;
+                ro.scale = 1.0;  // the field itself, not the planning heuristic
+                ro.seedStart = false;
+                return planners::buildFastMarchingHeuristic(si_, *robot_, query.start, query.goal, ro)
+                    ->estimate(query.start, query.goal);
+            }
+
+            /** The reference of a query above 3 joints: the locally optimal discrete geodesic from the straight
+                line under the suite's own validity checker and motion validator (MetricPathRefiner's relaxation,
+                5 s budget); none when the straight line is invalid. */
+            void SuiteRun::discreteGeodesicReference(QueryRun &q) const
+            {
+                q.fields.referenceTried = true;
+                robots::JointPath line{q.query.start, q.query.goal};
+                planners::MetricPathRefinerOptions ro;
+                ro.timeLimit = 5.0;
+                ro.shortcutAttempts = 0;
+                try
+                {
+                    planners::MetricPathRefiner refiner(si_, robot_, ro);
+                    q.fields.reference = refiner.refine(line).metricLength;
+                }
+                catch (const util::Exception &e)
+                {
+                    progress(std::string("query ") + std::to_string(q.index) + ": no discrete-geodesic reference (" +
+                             e.what() + ")");
+                }
+            }
+
+            /** The Benchmark of query \p q and \p group: its fields, its planners, their runs, and the merge of its
+                experiment into the suite's. */
+            void SuiteRun::runGroup(QueryRun &q, const Group &group)
+            {
+                setup_->setObjectiveName(group.first);
+                const bool fieldGroup = group.second == "field";
+                prepareFields(q, fieldGroup);
+                setup_->setHeuristic(base::parseHeuristicMode(group.second), fieldGroup ? q.fields.heuristic : nullptr);
+                setup_->setup();
+
+                ompl::tools::Benchmark benchmark(*setup_, suite_.name);
+                std::vector<std::size_t> slots;  // the experiment's planner of each of the benchmark's planners
+                for (const BenchmarkConfiguration &c : result_.configurations)
+                {
+                    if (c.objective != group.first || c.heuristic != group.second)
+                    {
+                        continue;
+                    }
+                    benchmark.addPlanner(configuredPlanner(c, fieldGroup, q.fields));
+                    slots.push_back(plannerIndex_.at(c.name()));
+                }
+
+                GroupRun g{q, fieldGroup, robot_->createData(), {}, {}};
+                setup_->getProblemDefinition()->setIntermediateSolutionCallback(
+                    [this, &g](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &states,
+                               const ompl::base::Cost &) { recordSolution(g, states); });
+                benchmark.setPreRunEvent([this, &g](const ompl::base::PlannerPtr &planner) { beforeRun(g, planner); });
+                benchmark.setPostRunEvent(
+                    [this, &g](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
+                    { afterRun(g, planner, run); });
+
+                ompl::tools::Benchmark::Request request(options_.time, 4096.0, options_.runs, 0.05, false, false,
+                                                        false);
+                benchmark.benchmark(request);
+                suite_detail::mergeGroupExperiment(result_.experiment, benchmark.getRecordedExperimentData(), slots,
+                                                   g.traces, options_.runs, options_.time);
+            }
+
+            /** A new planner of configuration \p c, named after it, set up for the field heuristic in a field
+                group; KEF gets the query's field (or the neural one). */
+            ompl::base::PlannerPtr SuiteRun::configuredPlanner(const BenchmarkConfiguration &c, bool fieldGroup,
+                                                               const QueryFields &fields) const
+            {
+                ompl::base::PlannerPtr planner = allocatePlanner(c.planner, si_);
+                planner->setName(c.name());
+                if (fieldGroup)
+                {
+                    planners::configureForFieldHeuristic(*planner);
+                }
+                if (c.planner == "KEF")
+                {
+                    auto kef = std::static_pointer_cast<planners::KEF>(planner);
+                    kef->setGridNodes(options_.fieldGrid);
+                    if (useNeural_)
+                    {
+                        kef->setPairwiseField(neuralField_);
+                    }
+                    else
+                    {
+                        kef->setField(fields.kefField);
+                    }
+                }
+                return planner;
+            }
+
+            /** The intermediate-solution callback: adds the solution's time and metric length to the trace. */
+            void SuiteRun::recordSolution(GroupRun &g, const std::vector<const ompl::base::State *> &states) const
+            {
+                const double t = std::chrono::duration<double>(Clock::now() - g.trace.start).count();
+                g.trace.points.emplace_back(
+                    t,
+                    robots::pathMetricLength(*robot_, *g.traceData,
+                                             intermediateJointPath(states, g.query.query.start, g.query.query.goal)));
+            }
+
+            /** The pre-run event: a progress line, and a new trace. */
+            void SuiteRun::beforeRun(GroupRun &g, const ompl::base::PlannerPtr &planner)
+            {
+                ++runIndex_;
+                const double elapsed = std::chrono::duration<double>(Clock::now() - suiteStart_).count();
+                std::ostringstream line;
+                line << suite_.name << ": run " << runIndex_ << " of " << totalRuns_ << " (" << planner->getName()
+                     << ", query " << g.query.index + 1 << " of " << queryCount_ << "), elapsed " << std::fixed
+                     << std::setprecision(1) << elapsed << " s";
+                progress(line.str());
+                g.trace.points.clear();
+                g.trace.start = Clock::now();
+            }
+
+            /** The post-run event: the run's solution figures, its trace closed, its refinement, and the
+                properties of the query. */
+            void SuiteRun::afterRun(GroupRun &g, const ompl::base::PlannerPtr &planner,
+                                    ompl::tools::Benchmark::RunProperties &run) const
+            {
+                planners::recordMetricLengthProperties(planner, run, *robot_);
+                const auto &pdef = planner->getProblemDefinition();
+                const SolutionCheck solution = checkSolution(*pdef, run);
+                // An approximate solution (RRT*'s path towards the goal) is logged, but is no first solution and is
+                // not refined: figures of the query's solutions use exact ones only.
+                const bool exact = pdef->hasExactSolution();
+                run["exact solution BOOLEAN"] = exact ? "1" : "0";
+                if (g.trace.points.empty() && exact && std::isfinite(solution.metric))
+                {
+                    // A planner that reports no intermediate solution (KEF): its one solution, found when its
+                    // solve() returned (the benchmark's "time REAL"), not after the refinement below.
+                    const auto time = run.find("time REAL");
+                    g.trace.points.emplace_back(
+                        time != run.end() ? std::atof(time->second.c_str())
+                                          : std::chrono::duration<double>(Clock::now() - g.trace.start).count(),
+                        solution.metric);
+                }
+                if (options_.refine > 0.0 && solution.valid && exact)
+                {
+                    refineSolution(*pdef, run);
+                }
+                recordQueryProperties(g, solution.valid, run);
+                g.traces.push_back(g.trace);
+            }
+
+            /** Refinement as an optional step after the run, on a copy of its solution. */
+            void SuiteRun::refineSolution(const ompl::base::ProblemDefinition &pdef,
+                                          ompl::tools::Benchmark::RunProperties &run) const
+            {
+                ompl::geometric::PathGeometric refined(
+                    *std::static_pointer_cast<ompl::geometric::PathGeometric>(pdef.getSolutionPath()));
+                planners::MetricPathRefinerOptions ro;
+                ro.timeLimit = options_.refine;
+                try
+                {
+                    planners::MetricPathRefiner refiner(si_, robot_, ro);
+                    const planners::MetricPathRefinerReport report = refiner.refine(refined);
+                    run["refined metric length REAL"] = robots::formatDouble(report.metricLength);
+                    run["refined joint length REAL"] = robots::formatDouble(report.euclideanLength);
+                    run["refine time REAL"] = robots::formatDouble(report.time);
+                }
+                catch (const util::Exception &e)
+                {
+                    progress(std::string("refinement skipped: ") + e.what());
+                }
+            }
+
+            /** The run's validity, and the figures of its query: straight line, field time, reference, and the
+                first solution of its trace. */
+            void SuiteRun::recordQueryProperties(const GroupRun &g, bool valid,
+                                                 ompl::tools::Benchmark::RunProperties &run) const
+            {
+                const BenchmarkQuery &query = g.query.query;
+                run["valid BOOLEAN"] = valid ? "1" : "0";
+                run["query INTEGER"] = std::to_string(g.query.index);
+                run["straight metric length REAL"] = robots::formatDouble(g.query.straight);
+                run["straight joint length REAL"] = robots::formatDouble((query.goal - query.start).norm());
+                run["field time REAL"] = robots::formatDouble(g.fieldGroup ? g.query.fields.seconds : 0.0);
+                if (options_.referenceGrid > 0)
+                {
+                    run["reference metric length REAL"] = robots::formatDouble(g.query.fields.reference);
+                }
+                run["first solution time REAL"] = robots::formatDouble(
+                    g.trace.points.empty() ? std::numeric_limits<double>::quiet_NaN() : g.trace.points.front().first);
+                run["first solution metric length REAL"] = robots::formatDouble(
+                    g.trace.points.empty() ? std::numeric_limits<double>::infinity() : g.trace.points.front().second);
+            }
+        }  // namespace
+
+        std::vector<BenchmarkConfiguration> benchmarkConfigurations(const BenchmarkSuite &suite,
+                                                                    const BenchmarkSuiteOptions &options,
+                                                                    std::vector<std::string> &skipped)
+        {
+            requireKnownNames(options);
+            // The field: a neural model when one is given or the robot has more than 3 joints, else fast marching.
+            const bool useNeural = usesNeuralField(suite, options);
+            const bool fieldAvailable = !useNeural || !neuralModelPath(suite, options).empty();
+            std::vector<BenchmarkConfiguration> configs;
+            for (const std::string &p : options.planners)
+            {
+                if (p == "KEF")
+                {
+                    addKefConfiguration(suite, options, fieldAvailable, configs, skipped);
+                }
+                else
+                {
+                    addPlannerConfigurations(p, suite, options, fieldAvailable, configs, skipped);
+                }
+            }
+            return configs;
+        }
+
+        robots::JointPath intermediateJointPath(const std::vector<const ompl::base::State *> &states,
+                                                const Eigen::VectorXd &start, const Eigen::VectorXd &goal)
+        {
+            const auto n = static_cast<unsigned int>(start.size());
+            robots::JointPath p;
+            for (const ompl::base::State *s : states)
+            {
+                p.push_back(base::stateVector(s, n));
+            }
+            if (!p.empty() && (p.front() - goal).norm() < (p.front() - start).norm())
+            {
+                std::reverse(p.begin(), p.end());
+            }
+            if (p.empty() || (p.front() - start).norm() > 1e-12)
+            {
+                p.insert(p.begin(), start);
+            }
+            if ((p.back() - goal).norm() > 1e-12)
+            {
+                p.push_back(goal);
+            }
+            return p;
+        }
+
+        BenchmarkSuiteResult runBenchmarkSuite(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options)
+        {
+            requireRunnable(options);
+            BenchmarkSuiteResult result;
+            result.configurations = benchmarkConfigurations(suite, options, result.skipped);
+            if (result.configurations.empty())
+            {
+                throw util::Exception("benchmark suite '" + suite.name + "'",
+                                      "has no configuration left to run (" + joinedNames(result.skipped) + ")");
+            }
+            SuiteRun(suite, options, result).run();
+            return result;
+        }
+    }  // namespace catalogue
+}  // namespace ompl_kef
