@@ -2,7 +2,7 @@
 
 #include <ompl_kef/catalogue/CollisionLibrary.h>
 #include <ompl_kef/catalogue/RobotLibrary.h>
-#include <ompl_kef/robots/PlanarArm.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/util/DataFiles.h>
 #include <ompl_kef/util/Exception.h>
 
@@ -12,9 +12,10 @@ namespace ompl_kef
     {
         collision::RobotGeometry loadRobotGeometry(const std::string &spec, const robots::RobotModel &model)
         {
-            if (const auto *arm = dynamic_cast<const robots::PlanarArm *>(&model))
+            const std::optional<ShippedRobot> robot = findShippedRobot(spec);
+            if (robot && robot->geometry)
             {
-                return collision::planarArmGeometry(*arm);
+                return robot->geometry(model);
             }
             const std::string urdf = catalogue::robotDescriptionFile(spec);
             if (urdf.empty())
@@ -26,11 +27,8 @@ namespace ompl_kef
 
         std::string shippedSrdfFile(const std::string &spec)
         {
-            if (spec == "franka" || spec == "franka_nohand")
-            {
-                return util::findDataFile("robots/franka_panda/franka_panda.srdf");
-            }
-            return "";
+            const std::optional<ShippedRobot> robot = findShippedRobot(spec);
+            return robot && !robot->srdf.empty() ? catalogueDataFile(robot->srdf) : "";
         }
 
         std::shared_ptr<const collision::AllowedCollisionMatrix> loadAllowedCollisions(const std::string &spec,

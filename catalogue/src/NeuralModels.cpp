@@ -2,6 +2,7 @@
 
 #include <ompl_kef/catalogue/NeuralModels.h>
 #include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/util/DataFiles.h>
 #include <ompl_kef/util/Exception.h>
 
@@ -13,7 +14,8 @@ namespace ompl_kef
     {
         std::string shippedNeuralModelFile(const std::string &robotName)
         {
-            return "models/" + robotName + ".kefnn";
+            const std::optional<ShippedRobot> robot = findShippedRobot(robotName);
+            return robot && !robot->neuralModel.empty() ? robot->neuralModel : "models/" + robotName + ".kefnn";
         }
 
         std::vector<std::string> neuralModelSearchPath()
@@ -28,6 +30,12 @@ namespace ompl_kef
 
         std::string findNeuralModel(const std::string &spec)
         {
+            // A robot of the catalogue names its model; a shipped model sits under its name in models/ too.
+            const std::optional<ShippedRobot> robot = findShippedRobot(spec);
+            if (robot && !robot->neuralModel.empty() && robot->neuralModel.front() == '/')
+            {
+                return robot->neuralModel;
+            }
             return neural::resolveNeuralModelPath(spec, neuralModelSearchPath());
         }
 

@@ -1,8 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/robots/KinematicTree.h>
-#include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/robots/UrdfParser.h>
 #include <ompl_kef/util/DataFiles.h>
 #include <ompl_kef/util/Exception.h>
@@ -13,8 +13,6 @@ namespace ompl_kef
     {
         namespace
         {
-            const char *const FRANKA_URDF = "robots/franka_panda/franka_panda.urdf";
-
             robots::KinematicTreeOptions treeOptions(const RobotLoadOptions &options)
             {
                 robots::KinematicTreeOptions out;
@@ -25,19 +23,36 @@ namespace ompl_kef
                 return out;
             }
 
-            robots::RobotModelConstPtr loadFranka(const std::string &name, bool hand, const RobotLoadOptions &options)
+            /** A catalogue file name: absolute, or looked up in the data folders. */
+            std::string catalogueFile(const std::string &file)
             {
-                robots::RobotDescription description = robots::parseUrdfFile(util::findDataFile(FRANKA_URDF));
-                if (!hand)
+                return !file.empty() && file.front() == '/' ? file : util::findDataFile(file);
+            }
+
+            robots::RobotModelConstPtr loadUrdfRobot(const ShippedRobot &robot, const RobotLoadOptions &options)
+            {
+                robots::RobotDescription description = robots::parseUrdfFile(catalogueFile(robot.urdf));
+                if (!robot.removedSubtree.empty())
                 {
-                    description = robots::removeSubtree(description, "panda_hand");
+                    description = robots::removeSubtree(description, robot.removedSubtree);
                 }
                 robots::KinematicTreeOptions tree = treeOptions(options);
                 if (tree.plannedJoints.empty() && tree.tipLink.empty())
                 {
-                    tree.tipLink = "panda_link8";  // the seven arm joints; the fingers stay locked at 0
+                    tree.tipLink = robot.defaultTip;
                 }
-                return std::make_shared<robots::KinematicTree>(description, tree, name);
+                return std::make_shared<robots::KinematicTree>(description, tree, robot.name);
+            }
+
+            robots::RobotModelConstPtr buildRobot(const ShippedRobot &robot, const RobotLoadOptions &options)
+            {
+                if (!options.joints.empty() || !options.tip.empty() || !options.armature.empty() ||
+                    !options.locked.empty())
+                {
+                    throw util::Exception("robot '" + robot.name + "'",
+                                          "takes no joints, tip, armature or locked-joint options");
+                }
+                return robot.build();
             }
 
             bool isUrdfPath(const std::string &spec)
@@ -46,57 +61,58 @@ namespace ompl_kef
                 return spec.find('/') != std::string::npos ||
                        (spec.size() >= ext.size() && spec.compare(spec.size() - ext.size(), ext.size(), ext) == 0);
             }
+
+            [[noreturn]] void throwUnknownRobot(const std::string &spec)
+            {
+                std::string accepted;
+                for (const std::string &name : builtinRobotNames())
+                {
+                    accepted += (accepted.empty() ? "" : ", ") + name;
+                }
+                throw util::Exception("robot '" + spec + "'",
+                                      "unknown; expected one of: " + accepted + ", or a path to a .urdf file");
+            }
         }  // namespace
 
         std::vector<std::string> builtinRobotNames()
         {
-            return {"planar2", "franka", "franka_nohand"};
+            std::vector<std::string> names;
+            for (const ShippedRobot &r : shippedRobots())
+            {
+                names.push_back(r.name);
+            }
+            return names;
         }
 
         robots::RobotModelConstPtr loadRobot(const std::string &spec, const RobotLoadOptions &options)
         {
-            if (spec == "planar2")
+            if (const std::optional<ShippedRobot> robot = findShippedRobot(spec))
             {
-                if (!options.joints.empty() || !options.tip.empty() || !options.armature.empty() ||
-                    !options.locked.empty())
-                {
-                    throw util::Exception("robot 'planar2'", "takes no joints, tip, armature or locked-joint options");
-                }
-                return robots::PlanarArm::paper2Link();
-            }
-            if (spec == "franka" || spec == "franka_nohand")
-            {
-                return loadFranka(spec, spec == "franka", options);
+                return robot->build ? buildRobot(*robot, options) : loadUrdfRobot(*robot, options);
             }
             if (isUrdfPath(spec))
             {
                 return std::make_shared<robots::KinematicTree>(robots::parseUrdfFile(spec), treeOptions(options));
             }
-            std::string accepted;
-            for (const std::string &name : builtinRobotNames())
-            {
-                accepted += (accepted.empty() ? "" : ", ") + name;
-            }
-            throw util::Exception("robot '" + spec + "'",
-                                  "unknown; expected one of: " + accepted + ", or a path to a .urdf file");
+            throwUnknownRobot(spec);
         }
 
         std::string robotDescriptionFile(const std::string &spec)
         {
-            if (spec == "planar2")
+            if (const std::optional<ShippedRobot> robot = findShippedRobot(spec))
             {
-                return "";
-            }
-            if (spec == "franka" || spec == "franka_nohand")
-            {
-                return util::findDataFile(FRANKA_URDF);
+                return robot->urdf.empty() ? "" : catalogueFile(robot->urdf);
             }
             if (isUrdfPath(spec))
             {
                 return spec;
             }
-            loadRobot(spec);  // throws the unknown-robot error
-            return "";
+            throwUnknownRobot(spec);
+        }
+
+        std::string catalogueDataFile(const std::string &file)
+        {
+            return catalogueFile(file);
         }
     }  // namespace catalogue
 }  // namespace ompl_kef

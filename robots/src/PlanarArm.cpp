@@ -2,7 +2,6 @@
 
 #include <ompl_kef/util/Exception.h>
 
-#include <boost/math/constants/constants.hpp>
 #include <ompl_kef/robots/PlanarArm.hxx>
 #include <sstream>
 
@@ -89,17 +88,6 @@ namespace ompl_kef
             setLinks(std::move(names), std::move(parents), std::move(jointLinks));
         }
 
-        std::shared_ptr<const PlanarArm> PlanarArm::paper2Link()
-        {
-            const double pi = boost::math::constants::pi<double>();
-            PlanarLink link;
-            link.length = 2.0;
-            link.mass = 1.0;
-            link.com = 2.0;
-            link.inertia = 0.0;
-            return std::make_shared<PlanarArm>("planar2", std::vector<PlanarLink>{link, link},
-                                               Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi));
-        }
 
         std::unique_ptr<RobotData> PlanarArm::createData() const
         {

@@ -7,6 +7,7 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl_kef/base/KineticEnergyInformedSampler.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/base/KineticEnergyObjective.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/util/Exception.h>
@@ -57,7 +58,7 @@ namespace
 
 TEST(KineticEnergyInformedSampler, SamplesLieInTheInformedSetAndInBounds)
 {
-    Problem p = makeProblem(ompl_kef::robots::PlanarArm::paper2Link(), {-0.5, -0.8}, {2.5, 2.0});
+    Problem p = makeProblem(ompl_kef::catalogue::paper2LinkArm(), {-0.5, -0.8}, {2.5, 2.0});
     auto sampler = p.obj->allocInformedStateSampler(p.pdef, 1000);
     ASSERT_TRUE(sampler->hasInformedMeasure());
     ob::ScopedState<> x(p.si);
@@ -84,7 +85,7 @@ TEST(KineticEnergyInformedSampler, DirectSamplingIsUniformInTheHyperspheroid)
 {
     // A cost just above the focal bound gives a small ellipse inside the box: its measure is pi a b, the sample
     // mean is its centre and a quarter of the samples fall in the ellipse shrunk by half about the centre.
-    Problem p = makeProblem(ompl_kef::robots::PlanarArm::paper2Link(), {-0.5, -0.8}, {0.5, 0.2});
+    Problem p = makeProblem(ompl_kef::catalogue::paper2LinkArm(), {-0.5, -0.8}, {0.5, 0.2});
     auto sampler = p.obj->allocInformedStateSampler(p.pdef, 1000);
     const double focal = (p.g - p.s).norm();
     const double diameter = 1.3 * focal;
@@ -147,7 +148,7 @@ TEST(KineticEnergyInformedSampler, HeuristicSolutionCostNeverUndercutsBitstarsMi
 
 TEST(KineticEnergyInformedSampler, NeedsTheKineticEnergyObjective)
 {
-    Problem p = makeProblem(ompl_kef::robots::PlanarArm::paper2Link(), {-0.5, -0.8}, {2.5, 2.0});
+    Problem p = makeProblem(ompl_kef::catalogue::paper2LinkArm(), {-0.5, -0.8}, {2.5, 2.0});
     p.pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(p.si));
     EXPECT_THROW(KineticEnergyInformedSampler(p.pdef, 10), ompl_kef::util::Exception);
 }

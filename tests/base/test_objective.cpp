@@ -7,6 +7,7 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl_kef/base/JointPathLengthObjective.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/base/KineticEnergyObjective.h>
 #include <ompl_kef/base/MetricBounds.h>
 #include <ompl_kef/catalogue/RobotLibrary.h>
@@ -28,7 +29,7 @@ namespace
 {
     ob::SpaceInformationPtr planarSi()
     {
-        auto space = std::make_shared<RiemannianStateSpace>(ompl_kef::robots::PlanarArm::paper2Link());
+        auto space = std::make_shared<RiemannianStateSpace>(ompl_kef::catalogue::paper2LinkArm());
         auto si = std::make_shared<ob::SpaceInformation>(space);
         si->setStateValidityChecker([](const ob::State *) { return true; });
         si->setup();
@@ -44,14 +45,14 @@ namespace
 TEST(MetricBounds, Planar2SmallestEigenvalueMatchesTheClosedForm)
 {
     // M(q2 = 0) = [[20, 8], [8, 4]] has the smallest eigenvalue over the box: 12 - sqrt(128).
-    const MetricBounds b = computeMetricBounds(*ompl_kef::robots::PlanarArm::paper2Link());
+    const MetricBounds b = computeMetricBounds(*ompl_kef::catalogue::paper2LinkArm());
     EXPECT_NEAR(b.lambdaMinFound, 12.0 - std::sqrt(128.0), 1e-9);
     EXPECT_NEAR(b.lambdaMaxFound, 12.0 + std::sqrt(128.0), 1e-9);
     EXPECT_DOUBLE_EQ(b.lambdaMin, 0.98 * b.lambdaMinFound);
     EXPECT_DOUBLE_EQ(b.lambdaMax, 1.02 * b.lambdaMaxFound);
     MetricBoundsOptions bad;
     bad.margin = 1.5;
-    EXPECT_THROW(computeMetricBounds(*ompl_kef::robots::PlanarArm::paper2Link(), bad), ompl_kef::util::Exception);
+    EXPECT_THROW(computeMetricBounds(*ompl_kef::catalogue::paper2LinkArm(), bad), ompl_kef::util::Exception);
 }
 
 TEST(MetricBounds, FrankaBoundsContainTheSampledEigenvalues)
@@ -91,7 +92,7 @@ TEST(KineticEnergyObjective, MotionCostIsTheMetricLengthAndTheHeuristicIsBelowIt
 {
     auto si = planarSi();
     KineticEnergyObjective obj(si);
-    const auto robot = ompl_kef::robots::PlanarArm::paper2Link();
+    const auto robot = ompl_kef::catalogue::paper2LinkArm();
     auto data = robot->createData();  // a workspace of this model (not of a temporary one)
     ob::ScopedState<> a(si), b(si);
     auto sampler = si->allocStateSampler();

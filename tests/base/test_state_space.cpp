@@ -7,6 +7,7 @@
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl_kef/base/RiemannianStateSpace.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/util/Exception.h>
@@ -25,7 +26,7 @@ namespace
 {
     std::shared_ptr<RiemannianStateSpace> planarSpace()
     {
-        auto s = std::make_shared<RiemannianStateSpace>(ompl_kef::robots::PlanarArm::paper2Link());
+        auto s = std::make_shared<RiemannianStateSpace>(ompl_kef::catalogue::paper2LinkArm());
         s->setup();
         return s;
     }

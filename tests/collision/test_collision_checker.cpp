@@ -5,6 +5,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/collision/AllowedCollisionSampling.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/RobotGeometry.h>
@@ -27,7 +28,7 @@ namespace
 {
     std::shared_ptr<CollisionChecker> planar2Checker(const std::string &sceneYaml)
     {
-        const auto arm = PlanarArm::paper2Link();
+        const auto arm = ompl_kef::catalogue::paper2LinkArm();
         return std::make_shared<CollisionChecker>(arm, planarArmGeometry(*arm), parseScene(sceneYaml, "test.yaml", ""));
     }
 
@@ -72,7 +73,7 @@ TEST(CollisionChecker, CSpaceObstaclesAndInvalidInput)
     EXPECT_TRUE(checker->isColliding(*data, Eigen::Vector2d(std::nan(""), 0.0), &report));
     EXPECT_EQ(report.kind, CollisionReport::Kind::INVALID);
     EXPECT_TRUE(checker->isColliding(*data, Eigen::Vector3d(0.0, 0.0, 0.0)));
-    const auto arm = PlanarArm::paper2Link();
+    const auto arm = ompl_kef::catalogue::paper2LinkArm();
     EXPECT_THROW(CollisionChecker(arm, planarArmGeometry(*arm),
                                   parseScene("cspace_obstacles:\n  - {type: ball, center: [0, 0, 0], radius: 1}\n",
                                              "three.yaml", "")),
@@ -321,7 +322,7 @@ TEST(CollisionChecker, PaddingGrowsTheLinksAgainstObstaclesAndBetweenLinks)
 {
     // planar2's capsules (radius 0.05) along x at q = 0 reach y = 0.05; a sphere of radius 0.1 centred at
     // y = 0.18 leaves a gap of 0.03 m.
-    const auto arm = PlanarArm::paper2Link();
+    const auto arm = ompl_kef::catalogue::paper2LinkArm();
     const Scene scene = parseScene("obstacles: [{type: sphere, radius: 0.1, position: [1.0, 0.18, 0]}]", "p.yaml", "");
     const Eigen::Vector2d q(0.0, 0.0);
     for (const auto &[padding, collides] : {std::pair<double, bool>{0.0, false}, {0.02, false}, {0.04, true}})
@@ -365,7 +366,7 @@ TEST(CollisionChecker, PaddingGrowsTheLinksAgainstObstaclesAndBetweenLinks)
 
 TEST(CollisionChecker, AllowedContactsSkipNamedPairsOnly)
 {
-    const auto arm = PlanarArm::paper2Link();
+    const auto arm = ompl_kef::catalogue::paper2LinkArm();
     const std::string obstacles =
         "obstacles:\n"
         "  - {name: fixture, type: sphere, radius: 0.2, position: [1.0, 0, 0]}\n"
@@ -462,7 +463,7 @@ TEST(CollisionChecker, ConvexAndNonConvexMeshesAgreeWithPrimitives)
            "f 1 4 2\nf 2 4 3\nf 1 6 4\nf 4 6 5\nf 7 8 10\nf 8 9 10\nf 7 10 12\nf 10 11 12\n"
            "f 1 2 8\nf 1 8 7\nf 2 3 9\nf 2 9 8\nf 3 4 10\nf 3 10 9\nf 4 5 11\nf 4 11 10\n"
            "f 5 6 12\nf 5 12 11\nf 6 1 7\nf 6 7 12\n";
-    const auto arm = PlanarArm::paper2Link();
+    const auto arm = ompl_kef::catalogue::paper2LinkArm();
     auto checkerFor = [&](const std::string &yaml)
     { return std::make_shared<CollisionChecker>(arm, planarArmGeometry(*arm), parseScene(yaml, "s.yaml", dir)); };
     const auto meshCube = checkerFor("obstacles:\n  - {type: mesh, file: cube.obj, position: [2.5, 1.0, 0]}\n");
@@ -514,7 +515,7 @@ TEST(CollisionValidity, GeometryLoaderRefusesWhatUrdfdomCannotRead)
     // The loader parsed the URDF again on its own and kept urdfdom's model without the collision element whose
     // length is "abc": the link collided with nothing. It reads through the robot library's parser now.
     const std::string file = std::string(OMPL_KEF_TEST_DATA_DIR) + "/urdf/bad_collision_length.urdf";
-    const auto robot = ompl_kef::robots::PlanarArm::paper2Link();
+    const auto robot = ompl_kef::catalogue::paper2LinkArm();
     try
     {
         loadUrdfGeometry(file, *robot);
@@ -566,7 +567,7 @@ TEST(CollisionValidity, GeometryFromADescriptionRefusesNonPositiveSizes)
     sphere.type = ompl_kef::robots::CollisionDescription::Type::SPHERE;
     sphere.radius = -0.5;
     description.links[0].collisions.push_back(sphere);
-    const auto robot = PlanarArm::paper2Link();
+    const auto robot = ompl_kef::catalogue::paper2LinkArm();
     try
     {
         loadUrdfGeometry(description, *robot);

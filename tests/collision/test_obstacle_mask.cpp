@@ -6,6 +6,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_kef/base/ObstacleMask.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/robots/PlanarArm.h>
@@ -27,7 +28,7 @@ namespace
             space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
             space->as<ompl::base::RealVectorStateSpace>()->setBounds(-M_PI, M_PI);
             si = std::make_shared<ompl::base::SpaceInformation>(space);
-            const auto arm = robots::PlanarArm::paper2Link();
+            const auto arm = ompl_kef::catalogue::paper2LinkArm();
             checker = std::make_shared<collision::CollisionChecker>(
                 arm, collision::planarArmGeometry(*arm),
                 collision::parseScene("obstacles:\n  - {type: sphere, radius: 0.5, position: [2.5, 2.0, 0]}\n"

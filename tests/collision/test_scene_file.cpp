@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <ompl_kef/collision/SceneFile.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/util/Exception.h>
 
@@ -137,7 +138,7 @@ TEST(SceneFile, MissingFileAndRobotDimension)
 {
     EXPECT_THROW(loadScene("/nonexistent/scene.yaml"), ompl_kef::util::Exception);
     const Scene s = parse("cspace_obstacles:\n  - {type: ball, center: [0, 0, 0], radius: 1}\n");
-    const auto robot = ompl_kef::robots::PlanarArm::paper2Link();
+    const auto robot = ompl_kef::catalogue::paper2LinkArm();
     try
     {
         checkSceneForRobot(s, *robot);

@@ -5,6 +5,7 @@
 // finding.
 
 #include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/robots/PathCsv.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/util/Exception.h>
@@ -17,7 +18,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-    static const auto robot = ompl_kef::robots::PlanarArm::paper2Link();
+    static const auto robot = ompl_kef::catalogue::paper2LinkArm();
     static const auto robotData = robot->createData();
     std::istringstream in(std::string(reinterpret_cast<const char *>(data), size));
     try

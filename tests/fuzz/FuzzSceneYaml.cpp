@@ -4,6 +4,7 @@
 // resolve against a folder that does not exist, so no mesh is read. Bad input must end in ompl_kef::util::Exception.
 
 #include <ompl_kef/collision/SceneFile.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/util/Exception.h>
 
@@ -12,7 +13,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-    static const auto robot = ompl_kef::robots::PlanarArm::paper2Link();
+    static const auto robot = ompl_kef::catalogue::paper2LinkArm();
     try
     {
         const ompl_kef::collision::Scene scene = ompl_kef::collision::parseScene(

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <ompl_kef/robots/PathCsv.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/util/Exception.h>
 
@@ -108,7 +109,7 @@ TEST(PathCsv, MissingFile)
 
 TEST(PathCsv, CheckAgainstRobot)
 {
-    const auto robot = ompl_kef::robots::PlanarArm::paper2Link();
+    const auto robot = ompl_kef::catalogue::paper2LinkArm();
     EXPECT_NO_THROW(ompl_kef::robots::checkPathForRobot(parse("0,0\n1,1\n"), *robot));
     try
     {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/robots/KinematicTree.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/robots/UrdfParser.h>
@@ -65,7 +66,7 @@ TEST(KinematicTree, Planar2FromUrdfMatchesPaperClosedForm)
     ASSERT_EQ(model.dimension(), 2u);
     EXPECT_EQ(model.jointNames(), (std::vector<std::string>{"joint1", "joint2"}));
     auto data = model.createData();
-    const auto paper = PlanarArm::paper2Link();
+    const auto paper = ompl_kef::catalogue::paper2LinkArm();
     auto paperData = paper->createData();
     std::mt19937 rng(7);
     for (int s = 0; s < 200; ++s)

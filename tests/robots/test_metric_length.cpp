@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <ompl_kef/robots/KinematicTree.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/robots/UrdfParser.h>
@@ -46,7 +47,7 @@ namespace
 
 TEST(MetricLength, Planar2StraightLineReference)
 {
-    const auto robot = PlanarArm::paper2Link();
+    const auto robot = ompl_kef::catalogue::paper2LinkArm();
     auto data = robot->createData();
     const JointPath line = {Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0)};
     const double length = pathMetricLength(*robot, *data, line);
@@ -60,7 +61,7 @@ TEST(MetricLength, Planar2StraightLineReference)
 TEST(MetricLength, AgreesWithFineMidpointRuleOnRandomPaths)
 {
     std::mt19937 rng(7);
-    for (const auto &robot : {std::shared_ptr<const RobotModel>(PlanarArm::paper2Link()),
+    for (const auto &robot : {std::shared_ptr<const RobotModel>(ompl_kef::catalogue::paper2LinkArm()),
                               std::shared_ptr<const RobotModel>(makeThreeLinkArm())})
     {
         auto data = robot->createData();
@@ -98,7 +99,7 @@ TEST(MetricLength, ConstantMetricIsExact)
 TEST(MetricLength, SegmentAlongQ1HasClosedForm)
 {
     // Moving joint 1 only, M11 = 12 + 8 cos q2 is constant along the segment.
-    const auto robot = PlanarArm::paper2Link();
+    const auto robot = ompl_kef::catalogue::paper2LinkArm();
     auto data = robot->createData();
     const double q2 = 0.9;
     const double expected = std::sqrt(12.0 + 8.0 * std::cos(q2)) * 2.5;
@@ -108,7 +109,7 @@ TEST(MetricLength, SegmentAlongQ1HasClosedForm)
 
 TEST(MetricLength, DegenerateAndNonFiniteInput)
 {
-    const auto robot = PlanarArm::paper2Link();
+    const auto robot = ompl_kef::catalogue::paper2LinkArm();
     auto data = robot->createData();
     const Eigen::Vector2d a(0.3, 0.4);
     EXPECT_EQ(segmentMetricLength(*robot, *data, a, a), 0.0);
@@ -122,7 +123,7 @@ TEST(MetricLength, DegenerateAndNonFiniteInput)
 TEST(MetricLength, BoundedWorkForImpossibleTolerance)
 {
     // A zero tolerance cannot be met; the piece budget ends the bisection and the value stays accurate.
-    const auto robot = PlanarArm::paper2Link();
+    const auto robot = ompl_kef::catalogue::paper2LinkArm();
     auto data = robot->createData();
     QuadratureOptions options;
     options.relativeTolerance = 0.0;
@@ -142,7 +143,7 @@ TEST(MetricLength, LooseToleranceStaysAccurateOnLongSegments)
 {
     // Regression: on a segment spanning several radians the 3- and 7-point rules agreed to 1e-4 while both were
     // 3.2e-4 off; segments are now cut into pieces of at most maxInitialStep (0.5 rad) first.
-    const auto robot = PlanarArm::paper2Link();
+    const auto robot = ompl_kef::catalogue::paper2LinkArm();
     auto data = robot->createData();
     QuadratureOptions loose;
     loose.relativeTolerance = 1e-4;

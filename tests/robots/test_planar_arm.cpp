@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/util/Exception.h>
 
 #include <Eigen/Eigenvalues>
@@ -49,7 +50,7 @@ TEST(PlanarArm, Planar2MatchesPaperClosedForm)
 
 TEST(PlanarArm, MassMatrixIsSymmetricPositiveDefinite)
 {
-    for (const auto &robot : {std::shared_ptr<const ompl_kef::robots::RobotModel>(PlanarArm::paper2Link()),
+    for (const auto &robot : {std::shared_ptr<const ompl_kef::robots::RobotModel>(ompl_kef::catalogue::paper2LinkArm()),
                               std::shared_ptr<const ompl_kef::robots::RobotModel>(makeFourLinkArm())})
     {
         auto data = robot->createData();
@@ -67,7 +68,7 @@ TEST(PlanarArm, MassMatrixIsSymmetricPositiveDefinite)
 
 TEST(PlanarArm, DerivativesMatchCentralDifferences)
 {
-    for (const auto &robot : {std::shared_ptr<const ompl_kef::robots::RobotModel>(PlanarArm::paper2Link()),
+    for (const auto &robot : {std::shared_ptr<const ompl_kef::robots::RobotModel>(ompl_kef::catalogue::paper2LinkArm()),
                               std::shared_ptr<const ompl_kef::robots::RobotModel>(makeFourLinkArm())})
     {
         auto data = robot->createData();
@@ -235,8 +236,8 @@ TEST(PlanarArm, RejectsBadParameters)
 
 TEST(PlanarArm, RejectsForeignDataAndWrongSizes)
 {
-    const auto a = PlanarArm::paper2Link();
-    const auto b = PlanarArm::paper2Link();
+    const auto a = ompl_kef::catalogue::paper2LinkArm();
+    const auto b = ompl_kef::catalogue::paper2LinkArm();
     auto dataB = b->createData();
     EXPECT_THROW(ompl_kef::robots::computeMassMatrix(*a, *dataB, Eigen::Vector2d(0.0, 0.0)), ompl_kef::util::Exception);
     auto dataA = a->createData();
@@ -260,7 +261,7 @@ TEST(RobotLibrary, UnknownRobotNamesAcceptedOnes)
 
 TEST(RobotModel, WithinBounds)
 {
-    const auto robot = PlanarArm::paper2Link();
+    const auto robot = ompl_kef::catalogue::paper2LinkArm();
     EXPECT_TRUE(robot->isWithinBounds(Eigen::Vector2d(0.0, 3.0)));
     EXPECT_FALSE(robot->isWithinBounds(Eigen::Vector2d(0.0, 3.2)));
     EXPECT_FALSE(robot->isWithinBounds(Eigen::Vector2d(std::nan(""), 0.0)));
@@ -269,7 +270,7 @@ TEST(RobotModel, WithinBounds)
 
 TEST(PlanarArm, LinkFramesFollowTheArm)
 {
-    const auto robot = PlanarArm::paper2Link();
+    const auto robot = ompl_kef::catalogue::paper2LinkArm();
     ASSERT_EQ(robot->linkNames(), (std::vector<std::string>{"link1", "link2"}));
     EXPECT_EQ(robot->linkParents(), (std::vector<int>{-1, 0}));
     EXPECT_EQ(robot->findLink("link2"), 1);

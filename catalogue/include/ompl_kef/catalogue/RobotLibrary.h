@@ -27,16 +27,21 @@ namespace ompl_kef
             std::map<std::string, double> locked;
         };
 
-        /** \brief The robots shipped with ompl_kef, by the names that `kef --robot` accepts:
+        /** \brief The robots of the catalogue (shippedRobots()), by the names that `kef --robot` accepts:
             "planar2" (the KEF paper's 2-link arm), "franka" (Franka Emika Panda arm, joints panda_joint1..7,
             with the Franka Hand attached and its fingers locked at 0 m) and "franka_nohand" (the arm alone,
-            ending at the flange panda_link8). */
+            ending at the flange panda_link8), then those added with addShippedRobot(). */
         std::vector<std::string> builtinRobotNames();
+
+        /** \brief \p file of a catalogue entry (ShippedRobot) as a path: itself when absolute, else found in the
+            data folders. \throws ompl_kef::util::Exception from util::findDataFile(). */
+        std::string catalogueDataFile(const std::string &file);
 
         /** \brief Loads a robot: a name of builtinRobotNames(), or the path of any .urdf file (a spec ending in
             ".urdf" or containing '/').
             For a URDF, the planned joints are \p options.joints, else the chain to \p options.tip, else every
-            movable non-mimic joint; for "franka"/"franka_nohand" the default is panda_joint1..7.
+            movable non-mimic joint; for a catalogue robot the default is the chain to its defaultTip
+            ("franka"/"franka_nohand": panda_joint1..7).
             \throws ompl_kef::util::Exception naming \p spec and the accepted names when it is unknown, or naming the
             file and element when a URDF is bad; options that do not apply (joints or armature for planar2)
             are rejected too. */

@@ -38,10 +38,6 @@ namespace ompl_kef
             PlanarArm(std::string name, std::vector<PlanarLink> links, const Eigen::VectorXd &lower,
                       const Eigen::VectorXd &upper);
 
-            /** \brief The KEF paper's 2-link arm ("planar2"): l1 = l2 = 2 m, point masses m1 = m2 = 1 kg at
-                the link ends, joints in [-pi, pi], so M(q) = [[12 + 8 cos q2, 4 + 4 cos q2], [4 + 4 cos q2, 4]]. */
-            static std::shared_ptr<const PlanarArm> paper2Link();
-
             /** \brief The links, base first. */
             const std::vector<PlanarLink> &links() const { return links_; }
 
