@@ -100,3 +100,12 @@ ompl_kef_add_test(test_refiner planners/test_metric_path_refiner.cpp LIBS ompl_k
 ompl_kef_add_test(test_threads planners/test_thread_safety.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_determinism planners/test_determinism.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_limits limits/test_limits.cpp LIBS ompl_kef::catalogue)
+
+# The layout rules (tests/layout/check_layout.py): folder = target = include prefix = namespace, includes and links
+# only downward, names of shipped things only in the catalogue; and a planted-violation run of the checker itself.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layout_rules COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py
+                                   ${PROJECT_SOURCE_DIR})
+add_test(NAME layout_rules_self_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py
+                                             --self-test)
+set_tests_properties(layout_rules layout_rules_self_test PROPERTIES LABELS "layout")

@@ -7,6 +7,7 @@
 #include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
+#include <fstream>
 
 namespace ompl_kef
 {
@@ -28,6 +29,32 @@ namespace ompl_kef
             return dirs;
         }
 
+        std::string resolveNeuralModelPath(const std::string &spec, const std::vector<std::string> &searchDirs)
+        {
+            if (std::ifstream(spec).good())
+            {
+                return spec;
+            }
+            std::string tried = "'" + spec + "'";
+            // A path (a '/' or the .kefnn extension) names one file; only a bare name is looked up in searchDirs.
+            const bool isPath = spec.find('/') != std::string::npos ||
+                                (spec.size() > 6 && spec.compare(spec.size() - 6, 6, ".kefnn") == 0);
+            if (isPath)
+            {
+                throw util::Exception("model '" + spec + "'", "not found: no readable file at that path");
+            }
+            for (const std::string &dir : searchDirs)
+            {
+                const std::string candidate = dir + "/" + spec + ".kefnn";
+                if (std::ifstream(candidate).good())
+                {
+                    return candidate;
+                }
+                tried += ", '" + candidate + "'";
+            }
+            throw util::Exception("model '" + spec + "'", "not found; looked for " + tried);
+        }
+
         std::string findNeuralModel(const std::string &spec)
         {
             // A robot of the catalogue names its model; a shipped model sits under its name in models/ too.
@@ -36,7 +63,7 @@ namespace ompl_kef
             {
                 return robot->neuralModel;
             }
-            return neural::resolveNeuralModelPath(spec, neuralModelSearchPath());
+            return resolveNeuralModelPath(spec, neuralModelSearchPath());
         }
 
         neural::NeuralModel loadNeuralModel(const std::string &path, const std::string &expectedRobot,

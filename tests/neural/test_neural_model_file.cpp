@@ -195,9 +195,9 @@ TEST(NeuralModelFile, ResolvesNamesInSearchDirectories)
 {
     const auto field = sampleField();
     ompl_kef::neural::saveNeuralModel(*field, testing::TempDir() + "named_model.kefnn");
-    EXPECT_EQ(ompl_kef::neural::resolveNeuralModelPath("named_model", {"/nonexistent", testing::TempDir()}),
+    EXPECT_EQ(ompl_kef::catalogue::resolveNeuralModelPath("named_model", {"/nonexistent", testing::TempDir()}),
               testing::TempDir() + "/named_model.kefnn");
-    EXPECT_THROW(ompl_kef::neural::resolveNeuralModelPath("no_such_model", {testing::TempDir()}),
+    EXPECT_THROW(ompl_kef::catalogue::resolveNeuralModelPath("no_such_model", {testing::TempDir()}),
                  ompl_kef::util::Exception);
 }
 

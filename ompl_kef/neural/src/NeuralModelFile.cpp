@@ -526,30 +526,5 @@ namespace ompl_kef
             }
         }
 
-        std::string resolveNeuralModelPath(const std::string &spec, const std::vector<std::string> &searchDirs)
-        {
-            if (std::ifstream(spec).good())
-            {
-                return spec;
-            }
-            std::string tried = "'" + spec + "'";
-            // A path (a '/' or the .kefnn extension) names one file; only a bare name is looked up in searchDirs.
-            const bool isPath = spec.find('/') != std::string::npos ||
-                                (spec.size() > 6 && spec.compare(spec.size() - 6, 6, ".kefnn") == 0);
-            if (isPath)
-            {
-                throw util::Exception("model '" + spec + "'", "not found: no readable file at that path");
-            }
-            for (const std::string &dir : searchDirs)
-            {
-                const std::string candidate = dir + "/" + spec + ".kefnn";
-                if (std::ifstream(candidate).good())
-                {
-                    return candidate;
-                }
-                tried += ", '" + candidate + "'";
-            }
-            throw util::Exception("model '" + spec + "'", "not found; looked for " + tried);
-        }
     }  // namespace neural
 }  // namespace ompl_kef

@@ -19,6 +19,11 @@ namespace ompl_kef
         /** \brief The `models/` folder of every data folder, in util::dataSearchPath() order. */
         std::vector<std::string> neuralModelSearchPath();
 
+        /** \brief Where a model named \p spec is: \p spec itself when it names an existing file, else
+            `<dir>/<spec>.kefnn` for the first of \p searchDirs holding it.
+            \throws ompl_kef::util::Exception listing the places looked at. */
+        std::string resolveNeuralModelPath(const std::string &spec, const std::vector<std::string> &searchDirs);
+
         /** \brief The model file \p spec names: \p spec itself when it is an existing file, else
             `<dir>/<spec>.kefnn` for the first folder of neuralModelSearchPath() holding it ("franka" is the
             shipped Franka model). \throws ompl_kef::util::Exception listing the places looked at. */

@@ -16,7 +16,7 @@ namespace ompl_kef
         using ompl_kef::neural::fnv1a64;
         using ompl_kef::neural::NEURAL_MODEL_FORMAT_VERSION;
         using ompl_kef::neural::NeuralModel;
-        using ompl_kef::neural::resolveNeuralModelPath;
+        using ompl_kef::catalogue::resolveNeuralModelPath;
         using ompl_kef::neural::saveNeuralModel;
     }  // namespace field
 }  // namespace ompl_kef

@@ -68,11 +68,6 @@ namespace ompl_kef
                                     robots::RobotModelConstPtr metricRobot = nullptr,
                                     const MetricRobotResolver &resolveMetricRobot = {});
 
-        /** \brief Where a model named \p spec is: \p spec itself when it names an existing file, else
-            `<dir>/<spec>.kefnn` for the first of \p searchDirs holding it.
-            \throws ompl_kef::util::Exception listing the places looked at. */
-        std::string resolveNeuralModelPath(const std::string &spec, const std::vector<std::string> &searchDirs);
-
         /** \brief FNV-1a 64-bit hash of \p bytes (the model file checksum). */
         std::uint64_t fnv1a64(const std::string &bytes);
     }  // namespace neural
