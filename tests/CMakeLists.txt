@@ -109,3 +109,7 @@ add_test(NAME layout_rules COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_D
 add_test(NAME layout_rules_self_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py
                                              --self-test)
 set_tests_properties(layout_rules layout_rules_self_test PROPERTIES LABELS "layout")
+# A robot added to the catalogue alone (tests/data/catalogue), used by name through the library and kef.
+ompl_kef_add_test(test_catalogue catalogue/test_new_robot.cpp LIBS kef_cli)
+target_include_directories(test_catalogue PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/kef)
+add_dependencies(test_catalogue kef)
