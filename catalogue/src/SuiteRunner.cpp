@@ -5,6 +5,7 @@
 #include <ompl_kef/catalogue/BenchmarkSuites.h>
 #include <ompl_kef/catalogue/KefSetup.h>
 #include <ompl_kef/catalogue/NeuralModels.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/catalogue/PlannerFactory.h>
 #include <ompl_kef/catalogue/SuiteRunner.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
@@ -61,7 +62,7 @@ namespace ompl_kef
                 }
                 try
                 {
-                    return util::findDataFile(shippedNeuralModelFile(suite.robotName));
+                    return catalogueDataFile(shippedNeuralModelFile(suite.robotName));
                 }
                 catch (const util::Exception &)
                 {
