@@ -17,4 +17,5 @@ run_step("configure consumer" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${WO
          -DCMAKE_CXX_COMPILER=${CONSUMER_CXX_COMPILER})
 run_step("build consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run_step("run consumer" ${WORK_DIR}/build/consumer)
+run_step("run consumer of the 0.1 include paths" ${WORK_DIR}/build/consumer_compat)
 run_step("run installed kef" ${prefix}/bin/kef --help)
