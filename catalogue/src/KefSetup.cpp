@@ -130,8 +130,8 @@ namespace ompl_kef
         void KefSetup::setup()
         {
             // An objective given by SimpleSetup::setOptimizationObjective() after the last setObjectiveName() or
-            // setHeuristic() is the user's: kept (it used to be replaced by the named one without a word), and a
-            // new one makes the planner set up again, as a new named objective does.
+            // An objective set with setOptimizationObjective() is the user's and is kept; a new one makes the
+            // planner set up again, as a new named objective does.
             const ompl::base::OptimizationObjectivePtr current = getOptimizationObjective();
             const bool usersObjective = current && current != allocatedObjective_ && current != objectiveAtNames_;
             if (usersObjective && current != objectiveAtSetup_)

@@ -375,9 +375,8 @@ namespace ompl_kef
 
         Scene parseScene(const std::string &text, const std::string &source, const std::string &baseDirectory)
         {
-            // A second document (after a --- or ... line) used to be dropped silently: refused. Found by the
-            // lines, not by YAML::LoadAll, which ran out of time and memory on malformed input (fuzz_scene_yaml:
-            // ", scale: [1, 1,]]]]..." took over a minute and gigabytes).
+            // A second document (after a --- or ... line) is refused. Found by the lines, not by YAML::LoadAll,
+            // which takes unbounded time and memory on malformed input (found by fuzz_scene_yaml).
             const bool hasContent = scanDocumentLines(text, source);
             YAML::Node root;
             try

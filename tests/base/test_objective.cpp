@@ -135,9 +135,9 @@ TEST(KineticEnergyObjective, CostToGoIsTheHeuristicToTheGoal)
 
 TEST(Objectives, NonFiniteStatesCostInfinityAndGoalStatesGiveTheNearestGoal)
 {
-    // Both objectives: a NaN state costs +infinity in motionCost and motionCostHeuristic (it used to give NaN,
+    // Both objectives: a NaN state costs +infinity in motionCost and motionCostHeuristic (never NaN,
     // which compares false with everything), and the cost-to-go to a set of goal states is the smallest
-    // heuristic to one of them (the joint-length objective answered 0 to anything but a single GoalState).
+    // heuristic to one of them (for both objectives, not only for a single GoalState).
     auto si = planarSi();
     const std::vector<ob::OptimizationObjectivePtr> objectives = {std::make_shared<KineticEnergyObjective>(si),
                                                                   std::make_shared<JointPathLengthObjective>(si)};

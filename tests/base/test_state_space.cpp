@@ -75,7 +75,7 @@ TEST(RiemannianStateSpace, MotionChecksAreSpacedInJointSpaceWhateverTheMetric)
     EXPECT_DOUBLE_EQ(space->getLongestValidSegmentLength(), 0.01 * extent);  // what OMPL prints and reads
     const double metricCount = space->distance(a.get(), b.get()) / (0.01 * space->getMaximumExtent());
     std::printf("elbow motion: %u segments (%.1f by the metric length)\n", expected, metricCount);
-    EXPECT_LT(metricCount, 0.5 * expected);  // the old count, which missed the wall
+    EXPECT_LT(metricCount, 0.5 * expected);  // a count by the metric length would miss the wall
     // A non-finite state: OMPL's factor alone (its end check refuses it), not an overflow of ceil(inf).
     b[1] = std::nan("");
     EXPECT_EQ(space->validSegmentCount(a.get(), b.get()), 1u);

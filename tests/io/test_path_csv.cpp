@@ -75,7 +75,7 @@ TEST(PathCsv, NonFiniteValues)
     expectParseError("inf,2\n", {"p.csv:1", "not finite"});
     expectParseError("1,-inf\n", {"p.csv:1", "not finite"});
     expectParseError("1,1e400\n", {"p.csv:1", "not finite"});
-    // An underflow is not an infinity (it was reported as "not finite").
+    // An underflow is reported as such, not as a value that is not finite.
     expectParseError("1,1e-400\n", {"p.csv:1", "field 2 '1e-400' is too small for a double (it would underflow to 0)"});
 }
 
@@ -141,7 +141,7 @@ TEST(PathCsv, WriteReadRoundTripIsExact)
 
 TEST(PathCsv, WrittenFilesReadBackOrAreRefusedBeforeWriting)
 {
-    // A header of several lines is a comment on each of them (only the first used to be).
+    // A header of several lines is a comment on each of them.
     const ompl_kef::robots::JointPath path = {Eigen::Vector2d(0.1, 0.2), Eigen::Vector2d(0.3, 0.4)};
     std::ostringstream out;
     ompl_kef::robots::writePathCsv(out, path, "planner: BITstar\nmetric length: 1.5");

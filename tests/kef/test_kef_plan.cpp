@@ -86,7 +86,7 @@ TEST(KefPlan, BadInputIsOneLineAndStatusTwo)
     expectBadPlan({"--resolution", "1"}, "--resolution 1: expected a fraction");
     expectBadPlan({"--heuristic", "field", "--field-scale", "1.5"}, "--field-scale 1.5: expected a scale in (0, 1]");
     expectBadPlan({"--scene", "/nonexistent/scene.yaml"}, "/nonexistent/scene.yaml");
-    // A write that fails is an error naming the file and the reason (it was status 0 with an empty file).
+    // A write that fails is an error naming the file and the reason, never status 0 with an empty file.
     expectBadPlan({"--time", "0.1", "--out", testing::TempDir()}, "cannot be written (Is a directory)");
     if (std::ifstream("/dev/full"))
     {

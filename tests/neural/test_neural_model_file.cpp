@@ -156,7 +156,7 @@ TEST(NeuralModelFile, HandEditedFilesWithAValidChecksumAreRefusedNamingTheFile)
         writeAll(path, stamped(b));
         return path;
     };
-    // A count past 2^32 used to be cut down to a valid one (4294967299 -> 3 joints).
+    // A count past 2^32 is out of range, never cut down to a valid one (4294967299 -> 3 joints).
     expectLoadError(edited("huge_joints.kefnn", "joints 3", "joints 4294967299"), "out of range");
     expectLoadError(edited("huge_width.kefnn", "hidden 6 4 5", "hidden 6 4294967300 5"), "out of range");
     // Errors of the architecture and field checks name the file too.

@@ -164,8 +164,8 @@ TEST(Planners, AChangedObjectiveReachesThePlannerAtTheNextSolve)
 
 TEST(Planners, KefSetupKeepsAUsersObjectiveAndPlannerAllocator)
 {
-    // SimpleSetup's own calls: setup() used to replace the user's objective by the named one and to allocate the
-    // named planner instead of calling the user's allocator.
+    // SimpleSetup's own calls: setup() keeps the user's objective rather than the named one, and calls the
+    // user's planner allocator rather than allocating the named planner.
     auto ks = kef_test::paperSetup("BITstar", "energy");
     const auto si = ks->getSpaceInformation();
     const auto users = std::make_shared<ompl_kef::base::JointPathLengthObjective>(si);
@@ -188,8 +188,8 @@ TEST(Planners, KefSetupKeepsAUsersObjectiveAndPlannerAllocator)
     EXPECT_NE(dynamic_cast<const ompl_kef::base::KineticEnergyObjective *>(ks->getOptimizationObjective().get()),
               nullptr);
     EXPECT_EQ(allocations, 2);
-    // The user's objective set again counts as theirs (it used to be taken for the named one), and a planner name
-    // takes over from the allocator (which kept being called).
+    // The user's objective set again counts as theirs (never taken for the named one), and a planner name
+    // takes over from the allocator (which is then no longer called).
     ks->setOptimizationObjective(users);
     ks->setPlannerName("RRTstar");
     ks->getProblemDefinition()->clearSolutionPaths();

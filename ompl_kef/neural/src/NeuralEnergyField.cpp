@@ -481,8 +481,7 @@ namespace ompl_kef
             const Eigen::Index m = std::min({q1.cols(), q2.cols(), values.size()});
             const Eigen::Index capacity = ws.x.cols() / 2;
             const bool wantGradient = grad1 != nullptr;
-            // A gradient matrix of the wrong shape answers +infinity, as the overload without a workspace does
-            // (it used to return the values and leave the gradients unwritten).
+            // A gradient matrix of the wrong shape answers +infinity, as the overload without a workspace does.
             if (q1.rows() != n || q2.rows() != n || capacity < 1 || ws.x.rows() != 2 * F ||
                 (grad1 != nullptr && (grad1->rows() != n || grad1->cols() < m)))
             {
