@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 #include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/DiscreteGeodesic.h>
+#include <ompl_kef/util/Random.h>
 
 #include <algorithm>
 #include <random>
@@ -34,21 +35,13 @@ namespace
     std::vector<JointPath> frankaPairs(const ompl_kef::robots::RobotModel &robot, unsigned int count)
     {
         std::mt19937_64 rng(1);
-        std::uniform_real_distribution<double> unit(0.0, 1.0);
         const Eigen::VectorXd lo = robot.lowerBounds().array() + 0.2;
         const Eigen::VectorXd hi = robot.upperBounds().array() - 0.2;
         std::vector<JointPath> pairs;
         for (unsigned int p = 0; p < count; ++p)
         {
-            Eigen::VectorXd a(robot.dimension()), b(robot.dimension());
-            for (unsigned int k = 0; k < robot.dimension(); ++k)
-            {
-                a[k] = lo[k] + unit(rng) * (hi[k] - lo[k]);
-            }
-            for (unsigned int k = 0; k < robot.dimension(); ++k)
-            {
-                b[k] = lo[k] + unit(rng) * (hi[k] - lo[k]);
-            }
+            const Eigen::VectorXd a = ompl_kef::util::uniformInBox(rng, lo, hi);
+            const Eigen::VectorXd b = ompl_kef::util::uniformInBox(rng, lo, hi);
             pairs.push_back({a, b});
         }
         return pairs;

@@ -17,6 +17,10 @@ namespace ompl_kef
             {
                 return robot->geometry(model);
             }
+            if (const robots::RobotDescription *description = model.description())
+            {
+                return collision::loadUrdfGeometry(*description, model);  // the URDF read once, by loadRobot()
+            }
             const std::string urdf = catalogue::robotDescriptionFile(spec);
             if (urdf.empty())
             {

@@ -667,6 +667,7 @@ namespace ompl_kef
                                      const std::string &name)
             : KinematicTree(build(description, options), name.empty() ? description.name : name)
         {
+            description_ = description;
         }
 
         KinematicTree::KinematicTree(Built built, const std::string &name)

@@ -4,8 +4,8 @@
 // Bad input must end in ompl_kef::util::Exception; anything else (another exception, a crash, a sanitizer report) is a
 // finding.
 
-#include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/catalogue/ShippedRobots.h>
+#include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/PathCsv.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/util/Exception.h>

@@ -3,8 +3,8 @@
 // libFuzzer target: the scene YAML parser (collision::parseScene) and its check against planar2. Mesh paths
 // resolve against a folder that does not exist, so no mesh is read. Bad input must end in ompl_kef::util::Exception.
 
-#include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/catalogue/ShippedRobots.h>
+#include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/util/Exception.h>
 

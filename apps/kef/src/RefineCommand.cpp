@@ -8,6 +8,7 @@
 #include <ompl_kef/robots/DiscreteGeodesic.h>
 #include <ompl_kef/robots/PathCsv.h>
 #include <ompl_kef/util/Exception.h>
+#include <ompl_kef/util/Random.h>
 
 #include <algorithm>
 #include <cmath>
@@ -187,21 +188,13 @@ namespace kef
             }
             const ompl_kef::robots::DiscreteGeodesicOptions options = geodesicOptions(args);
             std::mt19937_64 rng(o.seed);
-            std::uniform_real_distribution<double> unit(0.0, 1.0);
             // Written pair by pair, closed (and checked) after the last.
             std::unique_ptr<OutputFile> pairsFile = openPairsFile(args, o, robot->name());
             PairFigures figures;
             for (unsigned int p = 0; p < o.pairs; ++p)
             {
-                Eigen::VectorXd a(robot->dimension()), b(robot->dimension());
-                for (unsigned int k = 0; k < robot->dimension(); ++k)
-                {
-                    a[k] = lo[k] + unit(rng) * (hi[k] - lo[k]);
-                }
-                for (unsigned int k = 0; k < robot->dimension(); ++k)
-                {
-                    b[k] = lo[k] + unit(rng) * (hi[k] - lo[k]);
-                }
+                const Eigen::VectorXd a = ompl_kef::util::uniformInBox(rng, lo, hi);
+                const Eigen::VectorXd b = ompl_kef::util::uniformInBox(rng, lo, hi);
                 const auto r = scorePair(*robot, a, b, options, p, o.pairs, figures);
                 if (pairsFile)
                 {

@@ -2,6 +2,7 @@
 
 #include <ompl_kef/base/MetricBounds.h>
 #include <ompl_kef/util/Exception.h>
+#include <ompl_kef/util/Random.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -249,11 +250,7 @@ namespace ompl_kef
                 Starts lows{{f.lo, f.loQ}}, highs{{f.hi, f.hiQ}};
                 for (int s = 0; s < 4096; ++s)
                 {
-                    for (unsigned int i = 0; i < n; ++i)
-                    {
-                        q[i] =
-                            std::uniform_real_distribution<double>(model.lowerBounds()[i], model.upperBounds()[i])(rng);
-                    }
+                    q = util::uniformInBox(rng, model.lowerBounds(), model.upperBounds());
                     const Extremes e = eigenExtremes(model, data, solver, q);
                     checkPositiveDefinite(model, e, "a sampled configuration");
                     if (e.lo < lows.back().first || lows.size() < STARTS)

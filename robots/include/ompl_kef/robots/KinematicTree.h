@@ -156,6 +156,9 @@ namespace ompl_kef
 
             std::unique_ptr<RobotData> createData() const override;
 
+            /** \brief The description given to the constructor. */
+            const RobotDescription *description() const override { return &description_; }
+
         protected:
             void massMatrix(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
             void massMatrixDerivatives(RobotData &data, const Eigen::Ref<const Eigen::VectorXd> &q) const override;
@@ -174,6 +177,7 @@ namespace ompl_kef
             std::vector<TreeLink> links_;
             Eigen::VectorXd armature_;
             bool identityProjection_{false};
+            RobotDescription description_;
         };
     }  // namespace robots
 }  // namespace ompl_kef

@@ -14,6 +14,7 @@ namespace ompl_kef
     namespace robots
     {
         class RobotModel;
+        struct RobotDescription;
 
         /** \brief Workspace of one thread for the algorithms on a RobotModel (Pinocchio's Model/Data split).
             Built by RobotModel::createData(); never shared between threads. Models that need scratch space
@@ -91,6 +92,10 @@ namespace ompl_kef
 
             /** \brief A new workspace for this model, for one thread. */
             virtual std::unique_ptr<RobotData> createData() const = 0;
+
+            /** \brief The description the model was built from (links with their collision elements, joints, the
+                file it came from), or null for a model built in code. */
+            virtual const RobotDescription *description() const { return nullptr; }
 
             /** \brief Throws ompl_kef::util::Exception unless \p data was made by this model's createData(). */
             void checkData(const RobotData &data) const;
