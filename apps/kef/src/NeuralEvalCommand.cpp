@@ -310,11 +310,34 @@ namespace kef
             return best;
         }
 
+        /** The gradient flow's metric length against a reference geodesic and the straight line, on the pairs
+            where the flow reached the goal. */
+        struct FlowFigures
+        {
+            std::vector<double> overReference, overStraight;
+            unsigned int reached{0}, shorter{0};
+
+            /** Scores one pair's \p flow (counted only where it reached the goal) against the metric lengths
+                \p reference and \p straight. */
+            void add(const ompl_kef::robots::RobotModel &robot, ompl_kef::robots::RobotData &data,
+                     const ompl_kef::neural::GradientFlowResult &flow, double reference, double straight)
+            {
+                if (flow.reached)
+                {
+                    ++reached;
+                    const double flowLength = ompl_kef::robots::pathMetricLength(robot, data, flow.path);
+                    overReference.push_back(flowLength / reference);
+                    overStraight.push_back(flowLength / straight);
+                    shorter += flowLength < straight ? 1 : 0;
+                }
+            }
+        };
+
         /** U and the gradient flow against the discrete geodesic, on random pairs. */
         struct FieldFigures
         {
-            std::vector<double> relError, flowRatio, flowVsStraight, gradientError, gradientCosine;
-            unsigned int reached{0}, shorter{0};
+            std::vector<double> relError, gradientError, gradientCosine;
+            FlowFigures flow;
         };
 
         /** grad_{q1} U against the geodesic's direction at a, -M t / |t|_M (t its first segment): the direction the
@@ -359,14 +382,7 @@ namespace kef
                 {
                     addGradientAgreement(robot, data, a, grad, geodesic.path, f);
                 }
-                if (flow.reached)
-                {
-                    ++f.reached;
-                    const double flowLength = ompl_kef::robots::pathMetricLength(robot, data, flow.path);
-                    f.flowRatio.push_back(flowLength / reference);
-                    f.flowVsStraight.push_back(flowLength / straight);
-                    f.shorter += flowLength < straight ? 1 : 0;
-                }
+                f.flow.add(robot, data, flow, reference, straight);
                 f.relError.push_back(std::abs(U - reference) / reference);
             }
             return f;
@@ -408,8 +424,8 @@ namespace kef
         /** The gradient flow of the --geodesic-pairs against the straight line and the discrete geodesic. */
         struct GeodesicFigures
         {
-            std::vector<double> flowOverRef, flowOverStraight, refOverStraight;
-            unsigned int reached{0}, shorter{0};
+            FlowFigures flow;
+            std::vector<double> refOverStraight;
         };
 
         GeodesicFigures geodesicFigures(const ompl_kef::neural::NeuralEnergyField &field,
@@ -435,14 +451,7 @@ namespace kef
                 const auto flow = ompl_kef::neural::gradientFlowGeodesic(field, robot, data, a, b, o.flow);
                 const double straight = ompl_kef::robots::pathMetricLength(robot, data, {a, b});
                 const double reference = referenceGeodesic(robot, a, b, flow, mopt).metricLength;
-                if (flow.reached)
-                {
-                    ++g.reached;
-                    const double flowLength = ompl_kef::robots::pathMetricLength(robot, data, flow.path);
-                    g.flowOverRef.push_back(flowLength / reference);
-                    g.flowOverStraight.push_back(flowLength / straight);
-                    g.shorter += flowLength < straight ? 1 : 0;
-                }
+                g.flow.add(robot, data, flow, reference, straight);
                 g.refOverStraight.push_back(reference / straight);
                 geodesicProgress.done(k + 1);
             }
@@ -471,11 +480,11 @@ namespace kef
                 .json("u_gradient_cosine_p5", quantile(f.gradientCosine, 0.05))
                 .json("u_gradient_error_median", quantile(f.gradientError, 0.5))
                 .json("u_gradient_error_p95", quantile(f.gradientError, 0.95))
-                .json("flow_reached", f.reached)
-                .json("flow_over_reference_median", quantile(f.flowRatio, 0.5))
-                .json("flow_over_reference_p95", quantile(f.flowRatio, 0.95))
-                .json("flow_over_straight_median", quantile(f.flowVsStraight, 0.5))
-                .json("flow_shorter_than_straight", f.shorter)
+                .json("flow_reached", f.flow.reached)
+                .json("flow_over_reference_median", quantile(f.flow.overReference, 0.5))
+                .json("flow_over_reference_p95", quantile(f.flow.overReference, 0.95))
+                .json("flow_over_straight_median", quantile(f.flow.overStraight, 0.5))
+                .json("flow_shorter_than_straight", f.flow.shorter)
                 .line("U relative error vs discrete geodesic (" + std::to_string(o.pairs) + " pairs): mean " +
                       num(mean(f.relError)) + ", median " + num(quantile(f.relError, 0.5)) + ", p95 " +
                       num(quantile(f.relError, 0.95)))
@@ -483,10 +492,10 @@ namespace kef
                       num(quantile(f.gradientCosine, 0.5)) + ", p5 " + num(quantile(f.gradientCosine, 0.05)) +
                       "; error (M^-1 norm) median " + num(quantile(f.gradientError, 0.5)) + ", p95 " +
                       num(quantile(f.gradientError, 0.95)))
-                .line("gradient flow: reached " + std::to_string(f.reached) + "/" + std::to_string(o.pairs) +
-                      ", length / reference median " + num(quantile(f.flowRatio, 0.5)) + ", p95 " +
-                      num(quantile(f.flowRatio, 0.95)) + "; shorter than the straight line " +
-                      std::to_string(f.shorter) + "/" + std::to_string(f.reached));
+                .line("gradient flow: reached " + std::to_string(f.flow.reached) + "/" + std::to_string(o.pairs) +
+                      ", length / reference median " + num(quantile(f.flow.overReference, 0.5)) + ", p95 " +
+                      num(quantile(f.flow.overReference, 0.95)) + "; shorter than the straight line " +
+                      std::to_string(f.flow.shorter) + "/" + std::to_string(f.flow.reached));
             report.json("fm_pairs", static_cast<unsigned long>(fm.size()))
                 .json("u_fm_rel_error_mean", mean(fm))
                 .json("u_fm_rel_error_median", quantile(fm, 0.5))
@@ -504,25 +513,26 @@ namespace kef
             const auto num = [](double v) { return numberText(v, 6); };
             report.json("geodesic_pairs", o.geodesicPairs)
                 .json("geodesic_margin", o.geodesicMargin)
-                .json("geodesic_flow_reached", g.reached)
-                .json("geodesic_flow_shorter_than_straight", g.shorter)
-                .json("geodesic_flow_over_straight_median", quantile(g.flowOverStraight, 0.5))
-                .json("geodesic_flow_over_straight_p95", quantile(g.flowOverStraight, 0.95))
-                .json("geodesic_flow_over_straight_min", quantile(g.flowOverStraight, 0.0))
-                .json("geodesic_flow_over_straight_max", quantile(g.flowOverStraight, 1.0))
-                .json("geodesic_flow_over_reference_median", quantile(g.flowOverRef, 0.5))
-                .json("geodesic_flow_over_reference_p95", quantile(g.flowOverRef, 0.95))
-                .json("geodesic_flow_over_reference_max", quantile(g.flowOverRef, 1.0))
+                .json("geodesic_flow_reached", g.flow.reached)
+                .json("geodesic_flow_shorter_than_straight", g.flow.shorter)
+                .json("geodesic_flow_over_straight_median", quantile(g.flow.overStraight, 0.5))
+                .json("geodesic_flow_over_straight_p95", quantile(g.flow.overStraight, 0.95))
+                .json("geodesic_flow_over_straight_min", quantile(g.flow.overStraight, 0.0))
+                .json("geodesic_flow_over_straight_max", quantile(g.flow.overStraight, 1.0))
+                .json("geodesic_flow_over_reference_median", quantile(g.flow.overReference, 0.5))
+                .json("geodesic_flow_over_reference_p95", quantile(g.flow.overReference, 0.95))
+                .json("geodesic_flow_over_reference_max", quantile(g.flow.overReference, 1.0))
                 .json("geodesic_reference_over_straight_median", quantile(g.refOverStraight, 0.5))
                 .json("seconds", seconds);
             if (o.geodesicPairs > 0)
             {
                 report.line("geodesic pairs (" + std::to_string(o.geodesicPairs) + ", " + num(o.geodesicMargin) +
-                            " rad inside the limits): flow reached " + std::to_string(g.reached) +
-                            ", shorter than the straight line " + std::to_string(g.shorter) +
-                            "; flow / straight median " + num(quantile(g.flowOverStraight, 0.5)) +
+                            " rad inside the limits): flow reached " + std::to_string(g.flow.reached) +
+                            ", shorter than the straight line " + std::to_string(g.flow.shorter) +
+                            "; flow / straight median " + num(quantile(g.flow.overStraight, 0.5)) +
                             " (paper's Franka pair: 0.878); flow / discrete geodesic median " +
-                            num(quantile(g.flowOverRef, 0.5)) + ", p95 " + num(quantile(g.flowOverRef, 0.95)));
+                            num(quantile(g.flow.overReference, 0.5)) + ", p95 " +
+                            num(quantile(g.flow.overReference, 0.95)));
             }
         }
 
