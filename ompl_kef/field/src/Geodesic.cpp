@@ -9,6 +9,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace ompl_kef
 {
@@ -321,6 +322,19 @@ namespace ompl_kef
                 }
                 return result;
             }
+
+            /** \brief Calls \p visit(pathMember, resultMember) on each pair of members that stand for the same
+                thing in a GeodesicPath and a GeodesicResult (reached is reachedSeed, startValue is goalValue): the
+                one correspondence behind the conversions both ways. */
+            template <typename Visit>
+            void forEachCorrespondingMember(GeodesicPath &path, GeodesicResult &result, Visit visit)
+            {
+                visit(path.path, result.path);
+                visit(path.reached, result.reachedSeed);
+                visit(path.acceptedSteps, result.acceptedSteps);
+                visit(path.rejectedSteps, result.rejectedSteps);
+                visit(path.startValue, result.goalValue);
+            }
         }  // namespace
 
         GeodesicPath backtrackGeodesic(const KineticEnergyField &field, const robots::RobotModel &model,
@@ -346,11 +360,7 @@ namespace ompl_kef
         GeodesicPath toGeodesicPath(GeodesicResult result)
         {
             GeodesicPath p;
-            p.path = std::move(result.path);
-            p.reached = result.reachedSeed;
-            p.acceptedSteps = result.acceptedSteps;
-            p.rejectedSteps = result.rejectedSteps;
-            p.startValue = result.goalValue;
+            forEachCorrespondingMember(p, result, [](auto &to, auto &from) { to = std::move(from); });
             return p;
         }
 
@@ -359,11 +369,7 @@ namespace ompl_kef
         {
             GeodesicPath p = integrateBacktrack(field_, model_, seeds_, goal, options);
             GeodesicResult result;
-            result.path = std::move(p.path);
-            result.reachedSeed = p.reached;
-            result.goalValue = p.startValue;
-            result.acceptedSteps = p.acceptedSteps;
-            result.rejectedSteps = p.rejectedSteps;
+            forEachCorrespondingMember(p, result, [](auto &from, auto &to) { to = std::move(from); });
             return result;
         }
     }  // namespace field
