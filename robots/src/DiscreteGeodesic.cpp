@@ -111,6 +111,21 @@ namespace ompl_kef
                 }
             }
 
+            /** Adds segment \p i's Simpson term of weight \p weight at the mass matrix in data.M: M dq_i to w.md, the
+                energy dq_i^T M dq_i times \p scale to \p energy and, \p withGradient, M to the block w.bar[i]. */
+            void addSegmentTerm(const RobotData &data, Eigen::Index i, double weight, bool withGradient, EnergyWork &w,
+                                double scale, double &energy)
+            {
+                const Eigen::VectorXd d = w.dq.col(i);
+                w.v.noalias() = data.M * d;
+                w.md.col(i) += weight * w.v;
+                energy += scale * weight * d.dot(w.v);
+                if (withGradient)
+                {
+                    w.bar[static_cast<std::size_t>(i)] += weight * data.M;
+                }
+            }
+
             /** Adds the node terms to \p energy (and to \p G and w.bar): M(q_j) enters the segments on both
                 sides with Simpson weight 1/6. */
             void addNodeTerms(const RobotModel &model, RobotData &data, const Eigen::MatrixXd &X, Eigen::MatrixXd *G,
@@ -127,14 +142,7 @@ namespace ompl_kef
                         {
                             continue;
                         }
-                        const Eigen::VectorXd d = w.dq.col(i);
-                        w.v.noalias() = data.M * d;
-                        w.md.col(i) += SIMPSON_END * w.v;
-                        energy += scale * SIMPSON_END * d.dot(w.v);
-                        if (G != nullptr)
-                        {
-                            w.bar[static_cast<std::size_t>(i)] += SIMPSON_END * data.M;
-                        }
+                        addSegmentTerm(data, i, SIMPSON_END, G != nullptr, w, scale, energy);
                     }
                     if (G != nullptr)
                     {
@@ -161,15 +169,11 @@ namespace ompl_kef
                 {
                     w.q = 0.5 * (X.col(i) + X.col(i + 1));
                     computeMassMatrix(model, data, w.q);
-                    const Eigen::VectorXd d = w.dq.col(i);
-                    w.v.noalias() = data.M * d;
-                    w.md.col(i) += SIMPSON_MID * w.v;
-                    energy += scale * SIMPSON_MID * d.dot(w.v);
+                    addSegmentTerm(data, i, SIMPSON_MID, G != nullptr, w, scale, energy);
                     if (G != nullptr)
                     {
-                        w.bar[static_cast<std::size_t>(i)] += SIMPSON_MID * data.M;
                         // Both ends move the midpoint by half: 1/2 of d^T dM_k d to each.
-                        const Eigen::VectorXd &half = halfMetricDerivative(model, data, w.q, d);
+                        const Eigen::VectorXd &half = halfMetricDerivative(model, data, w.q, w.dq.col(i));
                         G->col(i) += (scale * SIMPSON_MID) * half;
                         G->col(i + 1) += (scale * SIMPSON_MID) * half;
                     }
