@@ -16,6 +16,8 @@
 #include <ompl_kef/util/Random.h>
 
 #include <cmath>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "DenseKernels.h"
@@ -62,99 +64,103 @@ namespace
                                          static_cast<unsigned int>(state.range(1)));
     }
 
-    void BM_NeuralValueSingle(benchmark::State &state)
+    /** A field and 256 pairs (q1.col(k), q2.col(k)) to query it on. */
+    struct PairsCase
+    {
+        std::shared_ptr<const ompl_kef::neural::NeuralEnergyField> field;
+        Eigen::MatrixXd q1, q2;
+    };
+
+    /** A network of the shape of state's arguments (joints, width, layers) with random weights, and 256 random
+        pairs in its joint box. */
+    PairsCase randomCase(const benchmark::State &state)
     {
         const unsigned int n = static_cast<unsigned int>(state.range(0));
-        const auto field = makeField(n, hidden(state));
-        const Eigen::MatrixXd q1 = randomConfigurations(n, 256, 1), q2 = randomConfigurations(n, 256, 2);
+        PairsCase c;
+        c.field = std::make_shared<const ompl_kef::neural::NeuralEnergyField>(makeField(n, hidden(state)));
+        c.q1 = randomConfigurations(n, 256, 1);
+        c.q2 = randomConfigurations(n, 256, 2);
+        return c;
+    }
+
+    /** Reports the rate of pairs of a loop that answers 256 pairs an iteration. */
+    void countPairs(benchmark::State &state)
+    {
+        state.counters["pairs_per_s"] = benchmark::Counter(256.0, benchmark::Counter::kIsIterationInvariantRate);
+    }
+
+    /** U of one pair an iteration, cycling through the case's pairs. */
+    void runValueSingle(benchmark::State &state, const PairsCase &c)
+    {
         int k = 0;
         for (auto _ : state)
         {
-            benchmark::DoNotOptimize(field.value(q1.col(k), q2.col(k)));
+            benchmark::DoNotOptimize(c.field->value(c.q1.col(k), c.q2.col(k)));
             k = (k + 1) & 255;
         }
     }
-    BENCHMARK(BM_NeuralValueSingle)->Apply(configure);
 
-    void BM_NeuralValueAndGradientSingle(benchmark::State &state)
+    /** U and grad_{q1} U of one pair an iteration, cycling through the case's pairs. */
+    void runValueAndGradientSingle(benchmark::State &state, const PairsCase &c)
     {
-        const unsigned int n = static_cast<unsigned int>(state.range(0));
-        const auto field = makeField(n, hidden(state));
-        const Eigen::MatrixXd q1 = randomConfigurations(n, 256, 1), q2 = randomConfigurations(n, 256, 2);
-        Eigen::VectorXd g(n);
+        Eigen::VectorXd g(c.field->dimension());
         int k = 0;
         for (auto _ : state)
         {
-            benchmark::DoNotOptimize(field.valueAndGradient(q1.col(k), q2.col(k), g));
+            benchmark::DoNotOptimize(c.field->valueAndGradient(c.q1.col(k), c.q2.col(k), g));
             benchmark::DoNotOptimize(g.data());
             k = (k + 1) & 255;
         }
     }
-    BENCHMARK(BM_NeuralValueAndGradientSingle)->Apply(configure);
 
-    void BM_NeuralGradientBatch256(benchmark::State &state)
+    /** U and grad_{q1} U of the case's 256 pairs an iteration, through a batch workspace of 64 columns. */
+    void runGradientBatchMatrixProducts(benchmark::State &state, const PairsCase &c)
     {
-        const unsigned int n = static_cast<unsigned int>(state.range(0));
-        const auto field = makeField(n, hidden(state));
-        const Eigen::MatrixXd q1 = randomConfigurations(n, 256, 1), q2 = randomConfigurations(n, 256, 2);
         Eigen::VectorXd values(256);
-        Eigen::MatrixXd g(n, 256);
+        Eigen::MatrixXd g(c.field->dimension(), 256);
+        auto ws = c.field->createBatchWorkspace(64);
         for (auto _ : state)
         {
-            field.gradientBatch(q1, q2, values, g);
+            c.field->gradientBatch(c.q1, c.q2, values, g, ws);
             benchmark::DoNotOptimize(g.data());
         }
-        state.counters["pairs_per_s"] = benchmark::Counter(256.0, benchmark::Counter::kIsIterationInvariantRate);
+        countPairs(state);
     }
-    BENCHMARK(BM_NeuralGradientBatch256)->Apply(configure);
 
-    void BM_NeuralGradientBatch256MatrixProducts(benchmark::State &state)
+    /** U and grad_{q1} U of the case's 256 pairs an iteration, with a workspace made per call. */
+    void runGradientBatch(benchmark::State &state, const PairsCase &c)
     {
-        const unsigned int n = static_cast<unsigned int>(state.range(0));
-        const auto field = makeField(n, hidden(state));
-        const Eigen::MatrixXd q1 = randomConfigurations(n, 256, 1), q2 = randomConfigurations(n, 256, 2);
         Eigen::VectorXd values(256);
-        Eigen::MatrixXd g(n, 256);
-        auto ws = field.createBatchWorkspace(64);
+        Eigen::MatrixXd g(c.field->dimension(), 256);
         for (auto _ : state)
         {
-            field.gradientBatch(q1, q2, values, g, ws);
+            c.field->gradientBatch(c.q1, c.q2, values, g);
             benchmark::DoNotOptimize(g.data());
         }
-        state.counters["pairs_per_s"] = benchmark::Counter(256.0, benchmark::Counter::kIsIterationInvariantRate);
+        countPairs(state);
     }
-    BENCHMARK(BM_NeuralGradientBatch256MatrixProducts)->Apply(configure);
 
-    void BM_NeuralValueBatch256MatrixProducts(benchmark::State &state)
+    /** U of the case's 256 pairs an iteration, through a batch workspace of 64 columns. */
+    void runValueBatchMatrixProducts(benchmark::State &state, const PairsCase &c)
     {
-        const unsigned int n = static_cast<unsigned int>(state.range(0));
-        const auto field = makeField(n, hidden(state));
-        const Eigen::MatrixXd q1 = randomConfigurations(n, 256, 1), q2 = randomConfigurations(n, 256, 2);
         Eigen::VectorXd values(256);
-        auto ws = field.createBatchWorkspace(64);
+        auto ws = c.field->createBatchWorkspace(64);
         for (auto _ : state)
         {
-            field.valueBatch(q1, q2, values, ws);
+            c.field->valueBatch(c.q1, c.q2, values, ws);
             benchmark::DoNotOptimize(values.data());
         }
-        state.counters["pairs_per_s"] = benchmark::Counter(256.0, benchmark::Counter::kIsIterationInvariantRate);
+        countPairs(state);
     }
-    BENCHMARK(BM_NeuralValueBatch256MatrixProducts)->Apply(configure);
 
     const char *const SHIPPED[] = {"planar2", "franka"};
 
     /** The shipped model state.range(0) indexes and 256 random pairs inside its joint box. */
-    struct ShippedCase
-    {
-        std::shared_ptr<ompl_kef::neural::NeuralEnergyField> field;
-        Eigen::MatrixXd q1, q2;
-    };
-
-    ShippedCase shippedCase(benchmark::State &state)
+    PairsCase shippedCase(benchmark::State &state)
     {
         const std::string name = SHIPPED[state.range(0)];
         state.SetLabel(name);
-        ShippedCase c;
+        PairsCase c;
         c.field =
             ompl_kef::catalogue::loadNeuralModel(std::string(OMPL_KEF_MODEL_DIR) + "/" + name + ".kefnn", name).field;
         const Eigen::Index n = c.field->dimension();
@@ -173,46 +179,38 @@ namespace
         return c;
     }
 
-    void BM_ShippedValueSingle(benchmark::State &state)
+    /** A loop of the ones above, by the name of its results. */
+    struct NamedRun
     {
-        const ShippedCase c = shippedCase(state);
-        int k = 0;
-        for (auto _ : state)
-        {
-            benchmark::DoNotOptimize(c.field->value(c.q1.col(k), c.q2.col(k)));
-            k = (k + 1) & 255;
-        }
-    }
-    BENCHMARK(BM_ShippedValueSingle)->DenseRange(0, 1);
+        const char *name;
+        void (*run)(benchmark::State &, const PairsCase &);
+    };
 
-    void BM_ShippedValueAndGradientSingle(benchmark::State &state)
+    /** Registers the loops on random networks of every configure() shape (BM_Neural*), then on each shipped model
+        (BM_Shipped*), in the order of the results. */
+    [[maybe_unused]] const bool PAIR_BENCHMARKS_REGISTERED = []
     {
-        const ShippedCase c = shippedCase(state);
-        Eigen::VectorXd g(c.field->dimension());
-        int k = 0;
-        for (auto _ : state)
+        for (const NamedRun &r : {NamedRun{"BM_NeuralValueSingle", runValueSingle},
+                                  NamedRun{"BM_NeuralValueAndGradientSingle", runValueAndGradientSingle},
+                                  NamedRun{"BM_NeuralGradientBatch256", runGradientBatch},
+                                  NamedRun{"BM_NeuralGradientBatch256MatrixProducts", runGradientBatchMatrixProducts},
+                                  NamedRun{"BM_NeuralValueBatch256MatrixProducts", runValueBatchMatrixProducts}})
         {
-            benchmark::DoNotOptimize(c.field->valueAndGradient(c.q1.col(k), c.q2.col(k), g));
-            benchmark::DoNotOptimize(g.data());
-            k = (k + 1) & 255;
+            benchmark::RegisterBenchmark(r.name,
+                                         [run = r.run](benchmark::State &state) { run(state, randomCase(state)); })
+                ->Apply(configure);
         }
-    }
-    BENCHMARK(BM_ShippedValueAndGradientSingle)->DenseRange(0, 1);
+        for (const NamedRun &r : {NamedRun{"BM_ShippedValueSingle", runValueSingle},
+                                  NamedRun{"BM_ShippedValueAndGradientSingle", runValueAndGradientSingle},
+                                  NamedRun{"BM_ShippedGradientBatch256", runGradientBatchMatrixProducts}})
+        {
+            benchmark::RegisterBenchmark(r.name,
+                                         [run = r.run](benchmark::State &state) { run(state, shippedCase(state)); })
+                ->DenseRange(0, 1);
+        }
+        return true;
+    }();
 
-    void BM_ShippedGradientBatch256(benchmark::State &state)
-    {
-        const ShippedCase c = shippedCase(state);
-        Eigen::VectorXd values(256);
-        Eigen::MatrixXd g(c.field->dimension(), 256);
-        auto ws = c.field->createBatchWorkspace(64);
-        for (auto _ : state)
-        {
-            c.field->gradientBatch(c.q1, c.q2, values, g, ws);
-            benchmark::DoNotOptimize(g.data());
-        }
-        state.counters["pairs_per_s"] = benchmark::Counter(256.0, benchmark::Counter::kIsIterationInvariantRate);
-    }
-    BENCHMARK(BM_ShippedGradientBatch256)->DenseRange(0, 1);
     std::vector<double> kernelValues(std::size_t count, double scale, std::uint64_t seed)
     {
         ompl_kef::util::SplitMix64 rng(seed);
