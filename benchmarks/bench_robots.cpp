@@ -9,6 +9,7 @@
 #include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/PlanarArm.h>
 
+#include <memory>
 #include <ompl_kef/robots/KinematicTreeAlgorithms.hxx>
 #include <random>
 #include <unsupported/Eigen/AutoDiff>
@@ -34,15 +35,24 @@ namespace
         return out;
     }
 
+    /** The Franka Panda (also as a kinematic tree), a workspace of its own and its samples(). */
+    struct Franka
+    {
+        const ompl_kef::robots::RobotModelConstPtr robot = ompl_kef::catalogue::loadRobot("franka");
+        const KinematicTree &tree = static_cast<const KinematicTree &>(*robot);
+        const std::unique_ptr<ompl_kef::robots::RobotData> data = robot->createData();
+        KinematicTreeData &treeData = static_cast<KinematicTreeData &>(*data);
+        const std::vector<Eigen::VectorXd> qs = samples(*robot);
+    };
+
     void BM_FrankaMassMatrix(benchmark::State &state)
     {
-        const auto robot = ompl_kef::catalogue::loadRobot("franka");
-        auto data = robot->createData();
-        const auto qs = samples(*robot);
+        const Franka franka;
         std::size_t i = 0;
         for (auto _ : state)
         {
-            benchmark::DoNotOptimize(ompl_kef::robots::computeMassMatrix(*robot, *data, qs[i++ & 63]).data());
+            benchmark::DoNotOptimize(
+                ompl_kef::robots::computeMassMatrix(*franka.robot, *franka.data, franka.qs[i++ & 63]).data());
             benchmark::ClobberMemory();
         }
     }
@@ -92,16 +102,15 @@ namespace
         pair (v = the pair's difference), against M and all dM/dq_k above. */
     void BM_FrankaKineticEnergyDerivatives(benchmark::State &state)
     {
-        const auto robot = ompl_kef::catalogue::loadRobot("franka");
-        auto data = robot->createData();
-        const auto qs = samples(*robot);
+        const Franka franka;
         std::size_t i = 0;
         for (auto _ : state)
         {
-            const Eigen::VectorXd &q = qs[i & 63];
-            const Eigen::VectorXd &v = qs[(i + 17) & 63];
+            const Eigen::VectorXd &q = franka.qs[i & 63];
+            const Eigen::VectorXd &v = franka.qs[(i + 17) & 63];
             ++i;
-            benchmark::DoNotOptimize(ompl_kef::robots::computeKineticEnergyDerivatives(*robot, *data, q, v));
+            benchmark::DoNotOptimize(
+                ompl_kef::robots::computeKineticEnergyDerivatives(*franka.robot, *franka.data, q, v));
             benchmark::ClobberMemory();
         }
     }
@@ -136,15 +145,13 @@ namespace
 
     void BM_FrankaForwardKinematics(benchmark::State &state)
     {
-        const auto robot = ompl_kef::catalogue::loadRobot("franka");
-        const auto &tree = static_cast<const KinematicTree &>(*robot);
-        auto data = robot->createData();
-        auto &treeData = static_cast<KinematicTreeData &>(*data);
-        const auto qs = samples(*robot);
+        const Franka franka;
+        const KinematicTree &tree = franka.tree;
+        KinematicTreeData &treeData = franka.treeData;
         std::size_t i = 0;
         for (auto _ : state)
         {
-            ompl_kef::robots::computeForwardKinematics(tree, treeData, qs[i++ & 63]);
+            ompl_kef::robots::computeForwardKinematics(tree, treeData, franka.qs[i++ & 63]);
             benchmark::DoNotOptimize(treeData.linkTranslation.back().data());
             benchmark::ClobberMemory();
         }
@@ -154,11 +161,10 @@ namespace
 
     void BM_FrankaHandJacobian(benchmark::State &state)
     {
-        const auto robot = ompl_kef::catalogue::loadRobot("franka");
-        const auto &tree = static_cast<const KinematicTree &>(*robot);
-        auto data = robot->createData();
-        auto &treeData = static_cast<KinematicTreeData &>(*data);
-        ompl_kef::robots::computeForwardKinematics(tree, treeData, samples(*robot)[0]);
+        const Franka franka;
+        const KinematicTree &tree = franka.tree;
+        KinematicTreeData &treeData = franka.treeData;
+        ompl_kef::robots::computeForwardKinematics(tree, treeData, franka.qs[0]);
         const int tcp = tree.linkIndex("panda_hand_tcp");
         Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, 7);
         for (auto _ : state)
