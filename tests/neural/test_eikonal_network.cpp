@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -42,6 +43,62 @@ namespace
         const double pi = M_PI;
         return ompl_kef::neural::NeuralEnergyField("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net,
                                                    2.5);
+    }
+
+    /** planarField() of a random smallArchitecture(TANH, JOINTS_SIN_COS) network, weights of scale 0.8 from
+        \p seed. */
+    ompl_kef::neural::NeuralEnergyField tanhPlanarField(std::uint64_t seed)
+    {
+        return planarField(kef_test::randomNetwork(
+            smallArchitecture(ompl_kef::neural::Activation::TANH, ompl_kef::neural::InputFeatures::JOINTS_SIN_COS),
+            seed, 0.8));
+    }
+
+    /** Makes \p q1 and \p q2 2 x \p count: random pairs in [-3, 3]^2 from \p rng, q1's column k drawn before q2's. */
+    void randomPairs(ompl_kef::util::SplitMix64 &rng, int count, Eigen::MatrixXd &q1, Eigen::MatrixXd &q2)
+    {
+        q1.resize(2, count);
+        q2.resize(2, count);
+        for (int k = 0; k < count; ++k)
+        {
+            q1.col(k) = kef_test::randomVector(rng, 2, 3.0);
+            q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
+        }
+    }
+
+    /** The symmetric positive definite matrix A of the mean-metric pair distance tests. */
+    Eigen::Matrix2d pairMetric()
+    {
+        Eigen::Matrix2d A;
+        A << 2.0, 0.6, 0.6, 0.5;
+        return A;
+    }
+
+    /** planarField()'s box with the pair distance |q1 - q2|_A, A = pairMetric(), and the scale \p scale. */
+    ompl_kef::neural::NeuralEnergyField metricPlanarField(const ompl_kef::neural::EikonalNetwork &net, double scale)
+    {
+        const double pi = M_PI;
+        return ompl_kef::neural::NeuralEnergyField("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net,
+                                                   scale, pairMetric());
+    }
+
+    /** Checks \p g1 and \p g2, the analytic gradients of U(a, b) in a and in b, against central differences of
+        step 1e-6 in each coordinate. */
+    void expectPairGradientsMatchFiniteDifferences(const ompl_kef::neural::NeuralEnergyField &field,
+                                                   const Eigen::VectorXd &a, const Eigen::VectorXd &b,
+                                                   const Eigen::VectorXd &g1, const Eigen::VectorXd &g2)
+    {
+        const double h = 1e-6;
+        for (Eigen::Index i = 0; i < a.size(); ++i)
+        {
+            Eigen::VectorXd ap = a, am = a, bp = b, bm = b;
+            ap[i] += h;
+            am[i] -= h;
+            bp[i] += h;
+            bm[i] -= h;
+            EXPECT_NEAR(g1[i], (field.value(ap, b) - field.value(am, b)) / (2 * h), 1e-7);
+            EXPECT_NEAR(g2[i], (field.value(a, bp) - field.value(a, bm)) / (2 * h), 1e-7);
+        }
     }
 
     /** The short planar2 training run of the training tests: 150 steps of 64 pairs, 16 MALA chains, seed 42. */
@@ -154,17 +211,7 @@ TEST(NeuralEnergyField, SymmetricZeroOnDiagonalAndGradientsMatchFiniteDifference
             EXPECT_NEAR(field.evaluate(a, b, g1, g2), U, 1e-14 * U);
             ASSERT_TRUE(field.gradient(a, b, g));
             EXPECT_NEAR((g - g1).norm(), 0.0, 1e-14);
-            const double h = 1e-6;
-            for (int i = 0; i < 2; ++i)
-            {
-                Eigen::VectorXd ap = a, am = a, bp = b, bm = b;
-                ap[i] += h;
-                am[i] -= h;
-                bp[i] += h;
-                bm[i] -= h;
-                EXPECT_NEAR(g1[i], (field.value(ap, b) - field.value(am, b)) / (2 * h), 1e-7);
-                EXPECT_NEAR(g2[i], (field.value(a, bp) - field.value(a, bm)) / (2 * h), 1e-7);
-            }
+            expectPairGradientsMatchFiniteDifferences(field, a, b, g1, g2);
             // Symmetry of the gradients: grad_{q1} U(a, b) = grad_{q2} U(b, a).
             Eigen::VectorXd s1(2), s2(2);
             field.evaluate(b, a, s1, s2);
@@ -184,12 +231,8 @@ TEST(NeuralEnergyField, OutsideDomainIsInfiniteAndBatchesMatchSingleQueries)
     EXPECT_TRUE(std::isinf(field.value(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 0.0))));
     EXPECT_FALSE(field.gradient(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.0, -4.0), g));
     ompl_kef::util::SplitMix64 rng(9);
-    Eigen::MatrixXd q1(2, 17), q2(2, 17), g1(2, 17);
-    for (int k = 0; k < 17; ++k)
-    {
-        q1.col(k) = kef_test::randomVector(rng, 2, 3.0);
-        q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
-    }
+    Eigen::MatrixXd q1, q2, g1(2, 17);
+    randomPairs(rng, 17, q1, q2);
     Eigen::VectorXd values(17), values2(17);
     field.valueBatch(q1, q2, values);
     field.gradientBatch(q1, q2, values2, g1);
@@ -213,12 +256,8 @@ TEST(NeuralEnergyField, MatrixProductBatchesMatchSingleQueriesForEveryActivation
         const ompl_kef::neural::NeuralEnergyField field = planarField(kef_test::randomNetwork(arch, 17, 0.8));
         ompl_kef::util::SplitMix64 rng(23);
         const int m = 37;  // more than one chunk of the 8-pair workspace, and a partial last chunk
-        Eigen::MatrixXd q1(2, m), q2(2, m), g1(2, m);
-        for (int k = 0; k < m; ++k)
-        {
-            q1.col(k) = kef_test::randomVector(rng, 2, 3.0);
-            q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
-        }
+        Eigen::MatrixXd q1, q2, g1(2, m);
+        randomPairs(rng, m, q1, q2);
         q1(0, 5) = 7.0;  // outside the domain
         ompl_kef::neural::NeuralEnergyField::BatchWorkspace ws = field.createBatchWorkspace(8);
         Eigen::VectorXd values(m), values2(m);
@@ -260,16 +299,10 @@ TEST(NeuralEnergyField, MatrixProductBatchesMatchSingleQueriesForEveryActivation
 TEST(EikonalLoss, GradientMatchesFiniteDifferencesAndDoesNotDependOnThreads)
 {
     const auto robot = catalogue::loadRobot("planar2");
-    ompl_kef::neural::NeuralEnergyField field = planarField(kef_test::randomNetwork(
-        smallArchitecture(ompl_kef::neural::Activation::TANH, ompl_kef::neural::InputFeatures::JOINTS_SIN_COS), 21,
-        0.8));
+    ompl_kef::neural::NeuralEnergyField field = tanhPlanarField(21);
     ompl_kef::util::SplitMix64 rng(13);
-    Eigen::MatrixXd q1(2, 24), q2(2, 24);
-    for (int k = 0; k < 24; ++k)
-    {
-        q1.col(k) = kef_test::randomVector(rng, 2, 3.0);
-        q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
-    }
+    Eigen::MatrixXd q1, q2;
+    randomPairs(rng, 24, q1, q2);
     Eigen::VectorXd grad, grad2;
     const double loss = ompl_kef::neural::eikonalLoss(field, *robot, q1, q2, &grad, 1);
     const double loss2 = ompl_kef::neural::eikonalLoss(field, *robot, q1, q2, &grad2, 2);
@@ -385,11 +418,8 @@ TEST(NeuralEnergyField, MetricPairDistanceGradientsAndLossGradientMatchFiniteDif
     const ompl_kef::neural::EikonalNetwork net = kef_test::randomNetwork(
         smallArchitecture(ompl_kef::neural::Activation::TANH, ompl_kef::neural::InputFeatures::JOINTS_SIN_COS), 31,
         0.8);
-    Eigen::Matrix2d A;
-    A << 2.0, 0.6, 0.6, 0.5;
-    const double pi = M_PI;
-    ompl_kef::neural::NeuralEnergyField field("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net, 1.7,
-                                              A);
+    const Eigen::Matrix2d A = pairMetric();
+    ompl_kef::neural::NeuralEnergyField field = metricPlanarField(net, 1.7);
     const ompl_kef::neural::NeuralEnergyField euclidean = planarField(net);
     EXPECT_FALSE(field.euclideanNorm());
     ompl_kef::util::SplitMix64 rng(17);
@@ -404,25 +434,11 @@ TEST(NeuralEnergyField, MetricPairDistanceGradientsAndLossGradientMatchFiniteDif
         EXPECT_NEAR(U / rA / 1.7, euclidean.value(a, b) / (a - b).norm() / 2.5, 1e-13);
         Eigen::VectorXd g1(2), g2(2);
         field.evaluate(a, b, g1, g2);
-        const double h = 1e-6;
-        for (int i = 0; i < 2; ++i)
-        {
-            Eigen::VectorXd ap = a, am = a, bp = b, bm = b;
-            ap[i] += h;
-            am[i] -= h;
-            bp[i] += h;
-            bm[i] -= h;
-            EXPECT_NEAR(g1[i], (field.value(ap, b) - field.value(am, b)) / (2 * h), 1e-7);
-            EXPECT_NEAR(g2[i], (field.value(a, bp) - field.value(a, bm)) / (2 * h), 1e-7);
-        }
+        expectPairGradientsMatchFiniteDifferences(field, a, b, g1, g2);
     }
     // The loss gradient with respect to the weights, through the metric distance.
-    Eigen::MatrixXd q1(2, 12), q2(2, 12);
-    for (int k = 0; k < 12; ++k)
-    {
-        q1.col(k) = kef_test::randomVector(rng, 2, 3.0);
-        q2.col(k) = kef_test::randomVector(rng, 2, 3.0);
-    }
+    Eigen::MatrixXd q1, q2;
+    randomPairs(rng, 12, q1, q2);
     Eigen::VectorXd grad;
     ompl_kef::neural::eikonalLoss(field, *robot, q1, q2, &grad, 1);
     kef_test::expectParameterGradient(field, grad,
@@ -464,11 +480,7 @@ TEST(AnchorLoss, GradientMatchesFiniteDifferencesAndTheValueIsTheRelativeError)
     const ompl_kef::neural::EikonalNetwork net = kef_test::randomNetwork(
         smallArchitecture(ompl_kef::neural::Activation::SILU, ompl_kef::neural::InputFeatures::JOINTS_SIN_COS), 41,
         0.8);
-    Eigen::Matrix2d A;
-    A << 2.0, 0.6, 0.6, 0.5;
-    const double pi = M_PI;
-    ompl_kef::neural::NeuralEnergyField metric("planar2", Eigen::Vector2d(-pi, -pi), Eigen::Vector2d(pi, pi), net, 1.3,
-                                               A);
+    const ompl_kef::neural::NeuralEnergyField metric = metricPlanarField(net, 1.3);
     for (ompl_kef::neural::NeuralEnergyField field : {planarField(net), metric})
     {
         ompl_kef::util::SplitMix64 rng(19);
@@ -597,9 +609,7 @@ TEST(EikonalTraining, AnchorsPullUTowardsTheirDistances)
 TEST(AnchorGradientLoss, GradientMatchesFiniteDifferencesAndTargetsAreUnitGradients)
 {
     const auto robot = catalogue::loadRobot("planar2");
-    ompl_kef::neural::NeuralEnergyField field = planarField(kef_test::randomNetwork(
-        smallArchitecture(ompl_kef::neural::Activation::TANH, ompl_kef::neural::InputFeatures::JOINTS_SIN_COS), 43,
-        0.8));
+    ompl_kef::neural::NeuralEnergyField field = tanhPlanarField(43);
     ompl_kef::util::SplitMix64 rng(23);
     Eigen::MatrixXd q1(2, 10), q2(2, 10), g(2, 10);
     for (int k = 0; k < 10; ++k)
