@@ -12,6 +12,7 @@
 #include <cmath>
 #include <random>
 
+#include "field/Planar2Field.h"
 #include "field/TestMetrics.h"
 
 using namespace ompl_kef;
@@ -239,10 +240,7 @@ TEST(FastMarching, FactorisationNearTheSeedRemovesTheSourceError)
 TEST(FastMarching, Planar2ReferenceValues)
 {
     const auto robot = catalogue::loadRobot("planar2");
-    const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {201, 201});
-    field::FastMarching fm(*robot, grid);  // second order, full factorisation
-    fm.addSeed(Eigen::Vector2d(-0.5, -0.8));
-    const auto f = fm.solve();
+    const auto f = ompl_kef_test::planar2Field(*robot);
     // Converged values from an established anisotropic fast-marching solver (issue 3).
     EXPECT_NEAR(f->value(Eigen::Vector2d(2.5, 2.0)) / 12.8803, 1.0, 5e-4);
     EXPECT_NEAR(f->value(Eigen::Vector2d(1.5, -2.0)) / 5.6250, 1.0, 5e-4);
@@ -251,10 +249,7 @@ TEST(FastMarching, Planar2ReferenceValues)
 TEST(FastMarching, GradientMatchesFiniteDifferencesAndEikonal)
 {
     const auto robot = catalogue::loadRobot("planar2");
-    const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {201, 201});
-    field::FastMarching fm(*robot, grid);
-    fm.addSeed(Eigen::Vector2d(-0.5, -0.8));
-    const auto f = fm.solve();
+    const auto f = ompl_kef_test::planar2Field(*robot);
     auto data = robot->createData();
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> uni(-2.8, 2.8);
@@ -262,7 +257,7 @@ TEST(FastMarching, GradientMatchesFiniteDifferencesAndEikonal)
     for (int i = 0; i < 200; ++i)
     {
         const Eigen::Vector2d q(uni(rng), uni(rng));
-        if ((q - Eigen::Vector2d(-0.5, -0.8)).norm() < 0.5)
+        if ((q - ompl_kef_test::planar2Seed()).norm() < 0.5)
         {
             continue;
         }

@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "field/Planar2Field.h"
 #include "field/TestMetrics.h"
 
 using namespace ompl_kef;
@@ -82,10 +83,7 @@ TEST(Geodesic, HalfPlaneGeodesicIsACircularArc)
 TEST(Geodesic, Planar2LengthMatchesTheField)
 {
     const auto robot = catalogue::loadRobot("planar2");
-    const field::Grid grid(robot->lowerBounds(), robot->upperBounds(), {201, 201});
-    field::FastMarching fm(*robot, grid);
-    fm.addSeed(Eigen::Vector2d(-0.5, -0.8));
-    const auto f = fm.solve();
+    const auto f = ompl_kef_test::planar2Field(*robot);
     auto data = robot->createData();
     for (const Eigen::Vector2d &goal : {Eigen::Vector2d(2.5, 2.0), Eigen::Vector2d(1.5, -2.0)})
     {
@@ -94,9 +92,9 @@ TEST(Geodesic, Planar2LengthMatchesTheField)
         const double length = robots::pathMetricLength(*robot, *data, r.path);
         EXPECT_NEAR(length / r.goalValue, 1.0, 1e-3) << goal.transpose();
         // Shorter than the straight joint-space line (16.8497 and 6.0403 in the issue).
-        EXPECT_LT(length, robots::segmentMetricLength(*robot, *data, Eigen::Vector2d(-0.5, -0.8), goal));
+        EXPECT_LT(length, robots::segmentMetricLength(*robot, *data, ompl_kef_test::planar2Seed(), goal));
     }
-    EXPECT_NEAR(robots::segmentMetricLength(*robot, *data, Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0)),
+    EXPECT_NEAR(robots::segmentMetricLength(*robot, *data, ompl_kef_test::planar2Seed(), Eigen::Vector2d(2.5, 2.0)),
                 16.8497, 1e-4);
 }
 
