@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 #include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/PlanarArm.h>
+#include <ompl_kef/util/Random.h>
 
 #include <memory>
 #include <ompl_kef/robots/KinematicTreeAlgorithms.hxx>
@@ -21,16 +22,11 @@ namespace
 
     std::vector<Eigen::VectorXd> samples(const ompl_kef::robots::RobotModel &model)
     {
-        std::mt19937 rng(1);
+        std::mt19937_64 rng(1);
         std::vector<Eigen::VectorXd> out;
         for (int s = 0; s < 64; ++s)
         {
-            Eigen::VectorXd q(model.dimension());
-            for (unsigned int i = 0; i < model.dimension(); ++i)
-            {
-                q[i] = std::uniform_real_distribution<double>(model.lowerBounds()[i], model.upperBounds()[i])(rng);
-            }
-            out.push_back(q);
+            out.push_back(ompl_kef::util::uniformInBox(rng, model.lowerBounds(), model.upperBounds()));
         }
         return out;
     }
