@@ -11,6 +11,7 @@ function(ompl_kef_add_library name)
     target_include_directories(ompl_kef_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(ompl_kef_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+    target_compile_features(ompl_kef_${name} PUBLIC cxx_std_17)  # the headers are C++17: so are their users
     target_compile_options(ompl_kef_${name} PRIVATE ${OMPL_KEF_WARNINGS})
     install(TARGETS ompl_kef_${name} EXPORT ompl_kefTargets
             LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

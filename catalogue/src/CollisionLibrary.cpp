@@ -3,6 +3,7 @@
 #include <ompl_kef/catalogue/CollisionLibrary.h>
 #include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/catalogue/ShippedRobots.h>
+#include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/util/DataFiles.h>
 #include <ompl_kef/util/Exception.h>
 
@@ -20,6 +21,10 @@ namespace ompl_kef
             if (const robots::RobotDescription *description = model.description())
             {
                 return collision::loadUrdfGeometry(*description, model);  // the URDF read once, by loadRobot()
+            }
+            if (const auto *arm = dynamic_cast<const robots::PlanarArm *>(&model))
+            {
+                return collision::planarArmGeometry(*arm);  // any planar arm made in code: capsules
             }
             const std::string urdf = catalogue::robotDescriptionFile(spec);
             if (urdf.empty())

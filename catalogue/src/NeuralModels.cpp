@@ -59,9 +59,16 @@ namespace ompl_kef
         {
             // A robot of the catalogue names its model; a shipped model sits under its name in models/ too.
             const std::optional<ShippedRobot> robot = findShippedRobot(spec);
-            if (robot && !robot->neuralModel.empty() && robot->neuralModel.front() == '/')
+            if (robot && !robot->neuralModel.empty())
             {
-                return robot->neuralModel;
+                try
+                {
+                    return catalogueDataFile(robot->neuralModel);
+                }
+                catch (const util::Exception &)
+                {
+                    // not installed: looked up by name below, whose message lists every place searched
+                }
             }
             return resolveNeuralModelPath(spec, neuralModelSearchPath());
         }

@@ -7,6 +7,8 @@
 #include <ompl_kef/util/DataFiles.h>
 #include <ompl_kef/util/Exception.h>
 
+#include <fstream>
+
 namespace ompl_kef
 {
     namespace catalogue
@@ -26,7 +28,15 @@ namespace ompl_kef
             /** A catalogue file name: absolute, or looked up in the data folders. */
             std::string catalogueFile(const std::string &file)
             {
-                return !file.empty() && file.front() == '/' ? file : util::findDataFile(file);
+                if (file.empty() || file.front() != '/')
+                {
+                    return util::findDataFile(file);
+                }
+                if (!std::ifstream(file).good())
+                {
+                    throw util::Exception("catalogue file '" + file + "'", "cannot be read; expected an existing file");
+                }
+                return file;
             }
 
             robots::RobotModelConstPtr loadUrdfRobot(const ShippedRobot &robot, const RobotLoadOptions &options)

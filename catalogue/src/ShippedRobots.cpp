@@ -22,7 +22,15 @@ namespace ompl_kef
                 planar2.neuralModel = "models/planar2.kefnn";
                 planar2.build = [] { return paper2LinkArm(); };
                 planar2.geometry = [](const robots::RobotModel &model)
-                { return collision::planarArmGeometry(dynamic_cast<const robots::PlanarArm &>(model)); };
+                {
+                    const auto *arm = dynamic_cast<const robots::PlanarArm *>(&model);
+                    if (arm == nullptr)
+                    {
+                        throw util::Exception("robot 'planar2'",
+                                              "expected its PlanarArm model, got robot '" + model.name() + "'");
+                    }
+                    return collision::planarArmGeometry(*arm);
+                };
 
                 ShippedRobot franka;
                 franka.name = "franka";

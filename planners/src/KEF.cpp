@@ -290,6 +290,15 @@ namespace ompl_kef
             }
         }
 
+        void KEF::setPlannerByName(PlannerByName allocate)
+        {
+            plannerByName_ = std::move(allocate);
+            if (!plannerByName_)
+            {
+                fallback_.clear();
+            }
+        }
+
         void KEF::setFallback(const std::string &planner)
         {
             if (planner == getName())

@@ -93,3 +93,29 @@ TEST(NewRobot, KefTrainsPlansAndScoresItByName)
     const kef_test::KefRun energy = kef_test::kefRun({"energy", "--robot", "arm3", "--path", path, "--json"});
     ASSERT_EQ(energy.status, 0) << energy.err;
 }
+
+TEST(NewRobot, GeometryOfArmsMadeInCodeAndOfAMismatchedModel)
+{
+    // A planar arm made in code, under a name of its own, gets the capsules of any PlanarArm.
+    ompl_kef::robots::PlanarLink link;
+    link.length = 1.0;
+    link.mass = 1.0;
+    link.com = 0.5;
+    const auto arm = std::make_shared<ompl_kef::robots::PlanarArm>(
+        "my_arm", std::vector<ompl_kef::robots::PlanarLink>{link, link, link}, Eigen::Vector3d::Constant(-3.0),
+        Eigen::Vector3d::Constant(3.0));
+    EXPECT_EQ(ompl_kef::catalogue::loadRobotGeometry("my_arm", *arm).shapes.size(), 3u);
+    // The planar2 entry's geometry refuses a model that is not its planar arm, naming both.
+    const auto urdfArm = ompl_kef::catalogue::loadRobot(std::string(OMPL_KEF_TEST_DATA_DIR) + "/urdf/planar2.urdf");
+    const auto entry = ompl_kef::catalogue::findShippedRobot("planar2");
+    ASSERT_TRUE(entry.has_value());
+    try
+    {
+        entry->geometry(*urdfArm);
+        ADD_FAILURE() << "expected an exception";
+    }
+    catch (const ompl_kef::util::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("robot 'planar2'"), std::string::npos) << e.what();
+    }
+}

@@ -62,13 +62,14 @@ def check_library(src, name, folder, allowed, errors):
     for path in sources(base):
         rel = os.path.relpath(path, src)
         text = strip_comments(open(path, encoding='utf-8').read())
-        namespaces = re.findall(r'\bnamespace\s+(\w+)\s*\{', text)
+        namespaces = []
+        for declared in re.findall(r'\bnamespace\s+([\w:]+)\s*\{', text):
+            namespaces += declared.split('::')
         if 'ompl_kef' not in namespaces or name not in namespaces:
             errors.append('%s: does not declare namespace ompl_kef::%s' % (rel, name))
-        for other in LIBRARIES:
-            if other != name and other not in allowed and other in namespaces:
-                if re.search(r'namespace\s+ompl_kef\s*\{\s*namespace\s+' + other + r'\b', text):
-                    errors.append('%s: declares namespace ompl_kef::%s, which is another library\'s' % (rel, other))
+        for other in sorted(set(namespaces) & set(LIBRARIES)):
+            if other != name and other not in allowed:
+                errors.append('%s: declares namespace ompl_kef::%s, a library %s may not use' % (rel, other, name))
         for kind, inc in INCLUDE.findall(text):
             if kind == '"':
                 if '/' in inc or not os.path.exists(os.path.join(os.path.dirname(path), inc)):
@@ -97,18 +98,41 @@ def check_library(src, name, folder, allowed, errors):
     check_cmake(src, name, folder, allowed, errors)
 
 
+NOT_LIBRARIES = {'add_library', 'add_test', 'add_benchmark', 'add_fuzzer', 'header_check'}
+# Targets above every library: a library that linked one would reach the catalogue through it.
+UMBRELLAS = {'ompl_kef', 'compat', 'core'}
+
+
 def check_cmake(src, name, folder, allowed, errors):
     path = os.path.join(src, folder, 'CMakeLists.txt')
     text = re.sub(r'#[^\n]*', '', open(path, encoding='utf-8').read())
     rel = os.path.relpath(path, src)
     if not re.search(r'ompl_kef_add_library\(\s*' + name + r'\b', text):
         errors.append('%s: does not define the library %s with ompl_kef_add_library()' % (rel, name))
-    for used in set(re.findall(r'ompl_kef(?:::|_)(\w+)', text)) - {'add_library', name}:
-        if used in LIBRARIES and used not in allowed:
+    for used in sorted(set(re.findall(r'ompl_kef(?:::|_)(\w+)', text)) - NOT_LIBRARIES - {name}):
+        if (used in LIBRARIES and used not in allowed) or used in UMBRELLAS:
             errors.append('%s: links ompl_kef::%s; %s may use only %s' % (rel, used, name, ', '.join(allowed)))
-    for call in re.findall(r'target_include_directories\(([^)]*)\)', text):
+    for call in re.findall(r'\b(?:target_)?include_directories\(([^)]*)\)', text):
         if 'PROJECT_SOURCE_DIR' in call or '../' in call or '/src' in call:
             errors.append('%s: adds another folder to the include path of %s' % (rel, name))
+
+
+def check_links_everywhere(src, errors):
+    """target_link_libraries(ompl_kef_LIB ...) written in any CMake file links only what LIB may use."""
+    for root, dirs, names in os.walk(src):
+        dirs[:] = [d for d in dirs if not d.startswith(('build', '.'))]
+        for n in names:
+            if n != 'CMakeLists.txt' and not n.endswith('.cmake'):
+                continue
+            path = os.path.join(root, n)
+            text = re.sub(r'#[^\n]*', '', open(path, encoding='utf-8').read())
+            for lib, args in re.findall(r'target_link_libraries\(\s*ompl_kef_(\w+)\b([^)]*)\)', text):
+                if lib not in LIBRARIES:
+                    continue
+                for used in sorted(set(re.findall(r'ompl_kef(?:::|_)(\w+)', args)) - NOT_LIBRARIES - {lib}):
+                    if (used in LIBRARIES and used not in LIBRARIES[lib][1]) or used in UMBRELLAS:
+                        errors.append('%s: links ompl_kef_%s to ompl_kef::%s, which %s may not use'
+                                      % (os.path.relpath(path, src), lib, used, lib))
 
 
 def check_users(src, errors):
@@ -139,6 +163,7 @@ def check_tree(src):
     for name, (folder, allowed) in LIBRARIES.items():
         check_library(src, name, folder, allowed, errors)
     check_users(src, errors)
+    check_links_everywhere(src, errors)
     return errors
 
 
@@ -159,10 +184,20 @@ def self_test():
         write('util/src/C.cpp', 'namespace ompl_kef { namespace robot { } }\n')
         write('collision/CMakeLists.txt', 'ompl_kef_add_library(collision)\n'
               'target_include_directories(ompl_kef_collision PRIVATE ${PROJECT_SOURCE_DIR}/robots/src)\n')
+        write('field/../ompl_kef/field/src/D.cpp', 'namespace ompl_kef::field { }\nnamespace ompl_kef::planners { }\n')
+        write('robots/CMakeLists.txt', 'ompl_kef_add_library(robots PUBLIC ompl_kef::ompl_kef)\n')
+        write('catalogue/CMakeLists.txt', 'ompl_kef_add_library(catalogue)\n'
+              'target_link_libraries(ompl_kef_util PUBLIC ompl_kef_catalogue)\n')
+        write('util/include/ompl_kef/util/E.h', '#include <ompl_kef/util/Missing.h>\n'
+              'namespace ompl_kef::util { }\n')
         errors = check_tree(src)
         expected = ['robots/src/B.cpp: #include <ompl_kef/planners/A.h>', 'robots/src/B.cpp: string "franka"',
                     'util/src/C.cpp: does not declare namespace ompl_kef::util',
-                    'collision/CMakeLists.txt: adds another folder']
+                    'collision/CMakeLists.txt: adds another folder',
+                    'ompl_kef/field/src/D.cpp: declares namespace ompl_kef::planners',
+                    'robots/CMakeLists.txt: links ompl_kef::ompl_kef',
+                    'catalogue/CMakeLists.txt: links ompl_kef_util to ompl_kef::catalogue',
+                    'util/include/ompl_kef/util/E.h: #include <ompl_kef/util/Missing.h>: no such public header']
         missing = [e for e in expected if not any(x.startswith(e) for x in errors)]
         for e in missing:
             print('self-test: not reported:', e)

@@ -21,8 +21,11 @@ namespace ompl_kef
             collision::CollisionOptions margins;
         };
 
-        /** \brief The collision geometry of a robot loaded by catalogue::loadRobot(\p spec): capsules of radius
-            0.05 m for planar2, the URDF's `<collision>` elements otherwise (the Franka's shipped meshes). */
+        /** \brief The collision geometry of \p model, a robot loaded by catalogue::loadRobot(\p spec): the geometry
+            function of its catalogue entry (planar2: capsules of radius 0.05 m), else the `<collision>` elements of
+            the description \p model was built from (RobotModel::description(); the URDF is not read again),
+            else capsules for any PlanarArm, else the `<collision>` elements of the URDF \p spec names.
+            \throws ompl_kef::util::Exception for a robot without geometry or a bad mesh. */
         collision::RobotGeometry loadRobotGeometry(const std::string &spec, const robots::RobotModel &model);
 
         /** \brief The SRDF shipped beside the description of robot \p spec (franka, franka_nohand:

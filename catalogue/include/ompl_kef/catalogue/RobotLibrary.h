@@ -34,7 +34,8 @@ namespace ompl_kef
         std::vector<std::string> builtinRobotNames();
 
         /** \brief \p file of a catalogue entry (ShippedRobot) as a path: itself when absolute, else found in the
-            data folders. \throws ompl_kef::util::Exception from util::findDataFile(). */
+            data folders. \throws ompl_kef::util::Exception from util::findDataFile(), or for an absolute
+            path that cannot be read. */
         std::string catalogueDataFile(const std::string &file);
 
         /** \brief Loads a robot: a name of builtinRobotNames(), or the path of any .urdf file (a spec ending in

@@ -1,11 +1,12 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-/* Forwarding header, kept for one release (ompl_kef 0.2): include <ompl_kef/base/ObstacleMask.h> instead. */
+/* Forwarding header, kept for one release after 0.1: include <ompl_kef/base/ObstacleMask.h> instead. */
 
 #ifndef OMPL_KEF_COMPAT_FIELD_OBSTACLEMASK_H
 #define OMPL_KEF_COMPAT_FIELD_OBSTACLEMASK_H
 
 #include <ompl_kef/base/ObstacleMask.h>
+#include <ompl_kef/field/Grid.h>  // as in 0.1
 
 namespace ompl_kef
 {

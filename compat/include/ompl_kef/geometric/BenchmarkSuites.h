@@ -1,11 +1,14 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-/* Forwarding header, kept for one release (ompl_kef 0.2): include <ompl_kef/catalogue/BenchmarkSuites.h> instead. */
+/* Forwarding header, kept for one release after 0.1: include <ompl_kef/catalogue/BenchmarkSuites.h> instead. */
 
 #ifndef OMPL_KEF_COMPAT_GEOMETRIC_BENCHMARKSUITES_H
 #define OMPL_KEF_COMPAT_GEOMETRIC_BENCHMARKSUITES_H
 
 #include <ompl_kef/catalogue/BenchmarkSuites.h>
+#include <ompl_kef/collision/CollisionChecker.h>  // as in 0.1
+#include <ompl_kef/robots/MetricLength.h>  // as in 0.1
+#include <ompl_kef/robots/RobotModel.h>  // as in 0.1
 
 namespace ompl_kef
 {

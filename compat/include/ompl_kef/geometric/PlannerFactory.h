@@ -1,12 +1,14 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-/* Forwarding header, kept for one release (ompl_kef 0.2): include <ompl_kef/catalogue/PlannerFactory.h> instead. */
+/* Forwarding header, kept for one release after 0.1: include <ompl_kef/catalogue/PlannerFactory.h> instead. */
 
 #ifndef OMPL_KEF_COMPAT_GEOMETRIC_PLANNERFACTORY_H
 #define OMPL_KEF_COMPAT_GEOMETRIC_PLANNERFACTORY_H
 
 #include <ompl_kef/catalogue/PlannerFactory.h>
 #include <ompl_kef/planners/FieldHeuristicPlanners.h>
+#include <ompl_kef/base/FieldHeuristic.h>  // as in 0.1
+#include <ompl_kef/base/KineticEnergyObjective.h>  // as in 0.1
 
 namespace ompl_kef
 {

@@ -77,8 +77,8 @@ namespace ompl_kef
                                                                        const ompl::base::SpaceInformationPtr &si)>;
 
             /** \brief How fallback names are turned into planners; set by catalogue::allocatePlanner("KEF").
-                Without it only an empty fallback (none) is accepted. */
-            void setPlannerByName(PlannerByName allocate) { plannerByName_ = std::move(allocate); }
+                Without it only an empty fallback (none) is accepted; an empty one clears the fallback. */
+            void setPlannerByName(PlannerByName allocate);
 
             /** \brief The planner that takes a problem whose geodesic is blocked (empty: none).
                 \throws ompl_kef::util::Exception for KEF itself, for a name the allocator refuses, or for a name

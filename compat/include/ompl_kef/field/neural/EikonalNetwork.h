@@ -1,6 +1,6 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-/* Forwarding header, kept for one release (ompl_kef 0.2): include <ompl_kef/neural/EikonalNetwork.h> instead. */
+/* Forwarding header, kept for one release after 0.1: include <ompl_kef/neural/EikonalNetwork.h> instead. */
 
 #ifndef OMPL_KEF_COMPAT_FIELD_NEURAL_EIKONALNETWORK_H
 #define OMPL_KEF_COMPAT_FIELD_NEURAL_EIKONALNETWORK_H
