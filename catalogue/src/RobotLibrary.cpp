@@ -13,6 +13,19 @@ namespace ompl_kef
 {
     namespace catalogue
     {
+        std::string catalogueDataFile(const std::string &file)
+        {
+            if (file.empty() || file.front() != '/')
+            {
+                return util::findDataFile(file);
+            }
+            if (!std::ifstream(file).good())
+            {
+                throw util::Exception("catalogue file '" + file + "'", "cannot be read; expected an existing file");
+            }
+            return file;
+        }
+
         namespace
         {
             robots::KinematicTreeOptions treeOptions(const RobotLoadOptions &options)
@@ -25,23 +38,9 @@ namespace ompl_kef
                 return out;
             }
 
-            /** A catalogue file name: absolute, or looked up in the data folders. */
-            std::string catalogueFile(const std::string &file)
-            {
-                if (file.empty() || file.front() != '/')
-                {
-                    return util::findDataFile(file);
-                }
-                if (!std::ifstream(file).good())
-                {
-                    throw util::Exception("catalogue file '" + file + "'", "cannot be read; expected an existing file");
-                }
-                return file;
-            }
-
             robots::RobotModelConstPtr loadUrdfRobot(const ShippedRobot &robot, const RobotLoadOptions &options)
             {
-                robots::RobotDescription description = robots::parseUrdfFile(catalogueFile(robot.urdf));
+                robots::RobotDescription description = robots::parseUrdfFile(catalogueDataFile(robot.urdf));
                 if (!robot.removedSubtree.empty())
                 {
                     description = robots::removeSubtree(description, robot.removedSubtree);
@@ -111,7 +110,7 @@ namespace ompl_kef
         {
             if (const std::optional<ShippedRobot> robot = findShippedRobot(spec))
             {
-                return robot->urdf.empty() ? "" : catalogueFile(robot->urdf);
+                return robot->urdf.empty() ? "" : catalogueDataFile(robot->urdf);
             }
             if (isUrdfPath(spec))
             {
@@ -120,9 +119,5 @@ namespace ompl_kef
             throwUnknownRobot(spec);
         }
 
-        std::string catalogueDataFile(const std::string &file)
-        {
-            return catalogueFile(file);
-        }
     }  // namespace catalogue
 }  // namespace ompl_kef

@@ -15,8 +15,7 @@ namespace ompl_kef
 
         /** \brief Readies \p planner for an objective whose heuristic is read from a field (HeuristicMode::FIELD,
             KineticEnergyObjective::setFieldHeuristic()). A field is near-exact, not a proven lower bound, and
-            OMPL 1.5.2's informed trees fail on an estimate above the true cost (docs/design.md, "Field
-            heuristics and OMPL's informed planners"):
+            OMPL 1.5.2's informed trees fail on an estimate above the true cost (docs/design.md, "OMPL plugin"):
             - BIT* and ABIT*: FIELD_HEURISTIC_SAMPLES_PER_BATCH samples per batch (a near-exact heuristic leaves a
               thin informed set; smaller batches refine it sooner) and graph pruning off (pruning can remove a
               vertex of the current solution). Pruning only bounds the graph's memory; the queues still follow
