@@ -13,6 +13,7 @@ ompl_kef_add_benchmark(bench_metric_length bench_metric_length.cpp LIBS ompl_kef
 ompl_kef_add_benchmark(bench_fast_marching bench_fast_marching.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_benchmark(bench_planar2_planners bench_planar2_planners.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_benchmark(bench_robots bench_robots.cpp LIBS ompl_kef::catalogue)
+ompl_kef_add_benchmark(bench_ik bench_ik.cpp LIBS ompl_kef::catalogue)
 
 ompl_kef_add_benchmark(bench_collision bench_collision.cpp LIBS ompl_kef::catalogue)
 target_compile_definitions(bench_collision PRIVATE OMPL_KEF_BENCHMARK_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")

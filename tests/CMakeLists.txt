@@ -27,7 +27,7 @@ function(ompl_kef_add_test name)
 endfunction()
 
 ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_length.cpp robots/test_per_thread.cpp
-                  robots/test_inverse_dynamics.cpp LIBS ompl_kef::catalogue)
+                  robots/test_inverse_dynamics.cpp robots/test_inverse_kinematics.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_robots_urdf robots/test_urdf_parser.cpp robots/test_kinematic_tree.cpp robots/test_franka.cpp
                   robots/test_allocation_free.cpp robots/test_joint_limits.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_discrete_geodesic robots/test_discrete_geodesic.cpp LIBS ompl_kef::catalogue)
