@@ -98,7 +98,7 @@ set_tests_properties(installed_examples PROPERTIES TIMEOUT 900 LABELS "install;e
 # The time parameterisations (TOPP-RA against brute force, constant energy), tests of ompl_kef::trajectory.
 ompl_kef_add_test(test_trajectory trajectory/test_smooth_path.cpp trajectory/test_linear_program_2d.cpp
                   trajectory/test_time_optimal.cpp trajectory/test_constant_energy.cpp
-                  trajectory/test_trajectory_sampling.cpp
+                  trajectory/test_trajectory_sampling.cpp trajectory/test_path_timer.cpp
                   LIBS ompl_kef::trajectory ompl_kef::catalogue)
 ompl_kef_add_test(test_field field/test_fast_marching.cpp field/test_geodesic.cpp
                   field/test_field_queries.cpp field/test_selling_warm_start.cpp LIBS ompl_kef::catalogue)

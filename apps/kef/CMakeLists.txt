@@ -13,11 +13,13 @@ add_library(kef_cli STATIC
     src/OutputFile.cpp
     src/PlanCommand.cpp
     src/PlanRefinement.cpp
+    src/PlanTrajectory.cpp
     src/RefineCommand.cpp
     src/Report.cpp
     src/RobotOptions.cpp
     src/SceneOptions.cpp
     src/TimeCommand.cpp
+    src/TrajectoryOutput.cpp
     src/TrainCommand.cpp
 )
 # Shipped neural models are found by name (`--model planar2`) under util::dataSearchPath(), as the robots.

@@ -185,3 +185,84 @@ TEST(KefPlan, NeuralHeuristicBadInput)
     expectBadPlan({"--heuristic", "neural", "--model", "planar2", "--objective", "length"},
                   "--heuristic neural needs --objective energy");
 }
+
+namespace
+{
+    /** Velocity and acceleration limits of planar2 (which has none of its own). */
+    std::string planarLimitsFile()
+    {
+        return kef_test::writeTempFile("kef_plan_planar2_limits.yaml",
+                                       "joint_limits:\n  joint1: {max_velocity: 2.0, max_acceleration: 8.0}\n"
+                                       "  joint2: {max_velocity: 2.0, max_acceleration: 8.0}\n");
+    }
+}  // namespace
+
+TEST(KefPlan, TrajectoryTimesThePlannedPath)
+{
+    const std::string file = testing::TempDir() + "kef_plan_trajectory.csv";
+    const KefRun r =
+        kefRun(planArgs({"--time", "0.2", "--refine", "--refine-time", "0.2", "--trajectory", "time-optimal",
+                         "--limits", planarLimitsFile(), "--trajectory-out", file, "--json"}));
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char *key : {"\"mode\": \"time-optimal\"", "\"duration_s\": ", "\"samples\": ", "\"work_J\": ",
+                            "\"limits_respected\": true", "\"smoothing\": \"spline\""})
+    {
+        EXPECT_NE(r.out.find(key), std::string::npos) << key << " not in " << r.out;
+    }
+    const double duration = kef_test::jsonNumber(r.out, "duration_s");
+    const double samples = kef_test::jsonNumber(r.out, "samples");
+    EXPECT_GT(duration, 3.0 / 2.0);  // (-0.5, -0.8) -> (2.5, 2.0) at 2 rad/s at most: at least 1.5 s
+    // The file: comment lines, the header, then one row of 1 + 4 * 2 numbers per sample, the last at the duration.
+    std::ifstream in(file);
+    std::string line;
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line))
+    {
+        if (line.empty() || line[0] == '#' || line[0] == 't')
+            continue;
+        std::vector<double> row;
+        std::stringstream cells(line);
+        for (std::string cell; std::getline(cells, cell, ',');)
+            row.push_back(std::stod(cell));
+        rows.push_back(row);
+    }
+    ASSERT_EQ(static_cast<double>(rows.size()), samples);
+    EXPECT_EQ(rows.front().size(), 9u);
+    EXPECT_NEAR(rows.back()[0], duration, 1e-9);
+    EXPECT_NEAR(rows.front()[1], -0.5, 1e-12);  // q at t = 0 is the start
+    EXPECT_NEAR(rows.back()[2], 2.0, 1e-12);    // and at the end the goal
+    EXPECT_NEAR(rows.front()[3], 0.0, 1e-9);    // time-optimal: rest to rest
+    EXPECT_NEAR(rows.back()[4], 0.0, 1e-9);
+}
+
+TEST(KefPlan, TrajectoryOptionsAreCheckedBeforePlanning)
+{
+    // The goal is outside the bounds, so an error about it means the option was accepted.
+    const auto outsideGoal = [](std::vector<std::string> extra)
+    {
+        std::vector<std::string> a = {"plan", "--robot", "planar2", "--start=-0.5,-0.8", "--goal", "4,1"};
+        a.insert(a.end(), extra.begin(), extra.end());
+        return a;
+    };
+    kef_test::expectUsageError(outsideGoal({"--trajectory", "constant-energy", "--limits", planarLimitsFile()}),
+                               "outside its bounds");
+    kef_test::expectUsageError(outsideGoal({"--trajectory", "fastest"}),
+                               "--trajectory 'fastest': unknown; expected time-optimal or constant-energy");
+    kef_test::expectUsageError(outsideGoal({"--duration", "2"}), "--duration: applies with --trajectory MODE");
+    kef_test::expectUsageError(outsideGoal({"--trajectory-out", "x.csv"}), "--trajectory-out: applies with");
+    kef_test::expectUsageError(outsideGoal({"--trajectory", "time-optimal", "--duration", "2"}),
+                               "--duration applies to --trajectory constant-energy only");
+    kef_test::expectUsageError(outsideGoal({"--trajectory", "time-optimal"}),
+                               "needs a finite velocity limit on every joint of 'planar2'; none for joint1, joint2");
+    kef_test::expectUsageError(outsideGoal({"--trajectory", "constant-energy"}),
+                               "has no velocity, acceleration or effort limit to bound the duration");
+    kef_test::expectUsageError(outsideGoal({"--trajectory", "time-optimal", "--gravity", "sideways"}),
+                               "--gravity 'sideways': expected on or off");
+}
+
+TEST(KefPlan, ATrajectoryDurationTooShortForTheLimitsIsRefused)
+{
+    kef_test::expectUsageError(planArgs({"--time", "0.1", "--trajectory", "constant-energy", "--duration", "0.01",
+                                         "--limits", planarLimitsFile()}),
+                               "too short for the joint limits");
+}

@@ -248,7 +248,7 @@ TEST(KefTime, BadOptionsAreRefused)
     };
     expectUsageError(with({"--limits", planarLimits(), "--rate", "0"}), "--rate 0: expected a positive rate in Hz");
     expectUsageError(with({"--limits", planarLimits(), "--rate", "-5"}), "--rate -5: expected a positive rate");
-    expectUsageError(with({"--mode", "fastest"}), "--mode 'fastest': expected constant-energy or time-optimal");
+    expectUsageError(with({"--mode", "fastest"}), "--mode 'fastest': unknown; expected time-optimal or constant-energy");
     expectUsageError(with({"--limits", planarLimits(), "--duration", "2"}),
                      "--duration applies to --mode constant-energy only");
     expectUsageError(with({"--gravity", "maybe"}), "--gravity 'maybe': expected on or off");

@@ -24,6 +24,7 @@
 #include "NeuralModels.h"
 #include "OutputFile.h"
 #include "PlanRefinement.h"
+#include "PlanTrajectory.h"
 #include "Report.h"
 #include "RobotOptions.h"
 #include "SceneOptions.h"
@@ -200,9 +201,10 @@ namespace kef
             return {status, elapsed};
         }
 
-        /** The solution path, interpolated at the motion validator's resolution, after --refine. */
+        /** The solution path after --refine: its states, and interpolated at the motion validator's resolution. */
         struct PlannedPath
         {
+            ompl_kef::robots::JointPath waypoints;
             ompl_kef::robots::JointPath path;
             bool valid{false};
             PlanRefinement refinement;
@@ -215,6 +217,7 @@ namespace kef
             const auto si = ks.getSpaceInformation();
             ompl::geometric::PathGeometric p = ks.getSolutionPath();
             planned.refinement = refinePlannedPath(args, si, robot, p);
+            planned.waypoints = ompl_kef::base::jointPath(p, robot->dimension());
             p.interpolate();  // the states the discrete motion validator checks
             planned.path = ompl_kef::base::jointPath(p, robot->dimension());
             planned.valid = true;
@@ -279,7 +282,7 @@ namespace kef
         {
             const auto num = [](double v) { return numberText(v, 10); };
             const std::string heuristic = o.neuralHeuristic ? std::string("neural") : ompl_kef::base::toString(o.mode);
-            Report report(24);
+            Report report(26);
             report.json("solved", f.solved)
                 .json("exact", f.exact)
                 .add("planner", o.plannerName, "planner", o.plannerName)
@@ -321,6 +324,7 @@ namespace kef
             ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
             const auto robot = loadRobotFromArgs(args);
+            const PlanTiming timing = planTimingFromArgs(args, robot);
             const Eigen::VectorXd start = args.vector("start");
             const Eigen::VectorXd goal = args.vector("goal");
             ompl_kef::catalogue::KefSetup ks(robot);
@@ -355,7 +359,16 @@ namespace kef
             }
             completeFigures(ks, planned, trace.points, f);
             writePlannedPath(args, o, robot->name(), f.solved, planned.path);
-            planReport(o, f, planned, trace.points).print(out, args.has("json"));
+            Report report = planReport(o, f, planned, trace.points);
+            if (timing.requested && f.solved)
+            {
+                timePlannedPath(args, timing, ks.getSpaceInformation(), planned.waypoints, report);
+            }
+            else if (timing.requested)
+            {
+                report.row("trajectory", "none: no solution to time");
+            }
+            report.print(out, args.has("json"));
             return EXIT_OK;
         }
     }  // namespace
@@ -402,6 +415,8 @@ namespace kef
         c.options.insert(c.options.end(), collisionSetup.begin(), collisionSetup.end());
         const std::vector<OptionSpec> refine = planRefineOptionSpecs();
         c.options.insert(c.options.end(), refine.begin(), refine.end());
+        const std::vector<OptionSpec> timing = planTrajectoryOptionSpecs();
+        c.options.insert(c.options.end(), timing.begin(), timing.end());
         c.run = runPlan;
         return c;
     }

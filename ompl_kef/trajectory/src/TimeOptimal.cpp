@@ -112,14 +112,24 @@ namespace ompl_kef
             return SpeedProfile(s, std::move(x));
         }
 
+        void checkVelocityLimitsForTimeOptimal(const robots::RobotModel &model, const robots::JointLimits &limits)
+        {
+            std::string missing;
+            for (unsigned int j = 0; j < model.dimension(); ++j)
+                if (!std::isfinite(limits.velocity[j]))
+                    missing += (missing.empty() ? "" : ", ") + model.jointNames()[j];
+            if (!missing.empty())
+                throw util::Exception(
+                    "timeOptimal: the time-optimal traversal needs a finite velocity limit on every "
+                    "joint of '" +
+                    model.name() + "'; none for " + missing + " (give limits with max_velocity)");
+        }
+
         SpeedProfile timeOptimal(const SmoothPath &path, const robots::RobotModel &model,
                                  const robots::JointLimits &limits, const TimingOptions &options)
         {
             checkJointLimits(model, limits);
-            for (unsigned int j = 0; j < model.dimension(); ++j)
-                if (!std::isfinite(limits.velocity[j]))
-                    throw util::Exception("timeOptimal: joint '" + model.jointNames()[j] +
-                                          "' has no velocity limit; the time-optimal traversal needs one per joint");
+            checkVelocityLimitsForTimeOptimal(model, limits);
             const PathConstraints constraints(path, model, limits, timingGrid(path, options), options.gravity);
             return timeOptimal(constraints);
         }

@@ -34,10 +34,15 @@ namespace ompl_kef
             moving joint), or no speed there meets the limits (say, a torque limit below the gravity torque). */
         SpeedProfile timeOptimal(const PathConstraints &constraints);
 
+        /** \brief Throws ompl_kef::util::Exception, naming every joint of \p model without a finite velocity limit in
+            \p limits, when there is one: without it the fastest traversal is not bounded. */
+        void checkVelocityLimitsForTimeOptimal(const robots::RobotModel &model, const robots::JointLimits &limits);
+
         /** \brief timeOptimal() of \p path under \p limits (velocity, acceleration and effort; +infinity: none) on
             \p options' grid, with torques under \p options.gravity.
             \throws ompl_kef::util::Exception as PathConstraints and timeOptimal(const PathConstraints &), and when a
-            joint has no finite velocity limit (naming it): without one the fastest traversal is not bounded. */
+            joint has no finite velocity limit (naming every such joint): without one the fastest traversal is not
+           bounded. */
         SpeedProfile timeOptimal(const SmoothPath &path, const robots::RobotModel &model,
                                  const robots::JointLimits &limits, const TimingOptions &options = {});
 

@@ -1,0 +1,46 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_KEF_TRAJECTORY_OUTPUT_H
+#define OMPL_KEF_KEF_TRAJECTORY_OUTPUT_H
+
+#include <ompl_kef/robots/JointLimits.h>
+#include <ompl_kef/trajectory/PathTimer.h>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "ArgParser.h"
+#include "Report.h"
+
+namespace kef
+{
+    /** \brief The timing options that `kef time` and `kef plan --trajectory` share: --duration, --limits,
+        --gravity and --rate (the mode option is each command's own). */
+    std::vector<OptionSpec> timingOptionSpecs();
+
+    /** \brief The timing request of \p args: mode named by the option \p modeOption, then --duration, --gravity and
+        --rate. \throws UsageError for an unknown mode or gravity, or --duration with a time-optimal mode. */
+    ompl_kef::trajectory::TimingRequest timingRequestFromArgs(const ParsedArgs &args, const std::string &modeOption);
+
+    /** \brief --limits FILE over the URDF's limits, else the robot's shipped limits (\p robotSpec names it), else
+        the URDF's alone. */
+    ompl_kef::robots::JointLimits timingLimitsFromArgs(const ParsedArgs &args,
+                                                       const ompl_kef::robots::RobotModel &robot,
+                                                       const std::string &robotSpec);
+
+    /** \brief The trajectory figures as report rows, JSON keys mode, duration_s, samples, action,
+        kinetic_energy_max, kinetic_energy_mean, work_J, work_no_gravity_J, peak_velocity_ratio,
+        peak_acceleration_ratio, peak_torque_ratio, limits_respected, in that order. */
+    void addTrajectoryFigures(Report &report, ompl_kef::trajectory::TimingMode mode,
+                              const ompl_kef::trajectory::TimedPath &timed);
+
+    /** \brief Writes --option FILE: the trajectory as CSV, `#` comment lines, then the header
+        t,q_J..,qd_J..,qdd_J..,tau_J.. and one row of 1 + 4n numbers per sample.
+        \throws UsageError naming the option when the file cannot be written. */
+    void writeTrajectoryFile(const std::string &option, const std::string &file,
+                             const ompl_kef::trajectory::TimedPath &timed, const ompl_kef::robots::RobotModel &robot,
+                             const ompl_kef::trajectory::TimingRequest &request);
+}  // namespace kef
+
+#endif

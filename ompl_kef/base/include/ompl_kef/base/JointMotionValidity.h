@@ -1,0 +1,32 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef OMPL_KEF_BASE_JOINT_MOTION_VALIDITY_H
+#define OMPL_KEF_BASE_JOINT_MOTION_VALIDITY_H
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl_kef/base/JointStateMap.h>
+
+#include <Eigen/Core>
+#include <functional>
+
+namespace ompl_kef
+{
+    namespace base
+    {
+        /** \brief Whether the motion between two joint configurations is valid; the signature of
+            trajectory::MotionValidity, so that a PathTimer checks its smoothed curve with it. */
+        using JointMotionValidity = std::function<bool(const Eigen::VectorXd &, const Eigen::VectorXd &)>;
+
+        /** \brief The motion validity of \p si over joint configurations: each configuration is written into a
+            state by \p map (over a copy of \p reference, which gives the rest of a state whose joints are not the
+            whole of it), brought into the space's bounds (enforceBounds(): a continuous joint unwrapped past
+            pi is wrapped back), and the pair is checked by si->checkMotion(). Thread-safe where \p si's validity
+            checker is (each call allocates its own two states).
+            \throws ompl_kef::util::Exception on a null \p si or \p map, a map that cannot write states, or no
+            \p reference where the map's joints are not the whole state. */
+        JointMotionValidity jointMotionValidity(const ompl::base::SpaceInformationPtr &si, JointStateMapPtr map,
+                                                const ompl::base::State *reference = nullptr);
+    }  // namespace base
+}  // namespace ompl_kef
+
+#endif
