@@ -5,6 +5,7 @@ add_library(kef_cli STATIC
     src/BenchCommand.cpp
     src/EnergyCommand.cpp
     src/FieldCommand.cpp
+    src/IkCommand.cpp
     src/Json.cpp
     src/Kef.cpp
     src/NeuralEvalCommand.cpp

@@ -20,6 +20,7 @@ namespace ompl_kef
                 planar2.name = "planar2";
                 planar2.summary = "the KEF paper's 2-link planar arm (2 m links, 1 kg point masses)";
                 planar2.neuralModel = "models/planar2.kefnn";
+                planar2.toolLink = "link2";
                 planar2.build = [] { return paper2LinkArm(); };
                 planar2.geometry = [](const robots::RobotModel &model)
                 {
@@ -37,6 +38,7 @@ namespace ompl_kef
                 franka.summary = "Franka Emika Panda, panda_joint1..7, with the Franka Hand (fingers locked at 0 m)";
                 franka.urdf = "robots/franka_panda/franka_panda.urdf";
                 franka.defaultTip = "panda_link8";
+                franka.toolLink = "panda_hand_tcp";
                 franka.srdf = "robots/franka_panda/franka_panda.srdf";
                 franka.limits = "robots/franka_panda/franka_panda_limits.yaml";
                 franka.neuralModel = "models/franka.kefnn";
@@ -45,6 +47,7 @@ namespace ompl_kef
                 frankaNoHand.name = "franka_nohand";
                 frankaNoHand.summary = "the Panda arm alone, ending at the flange panda_link8";
                 frankaNoHand.removedSubtree = "panda_hand";
+                frankaNoHand.toolLink = "panda_link8";
                 frankaNoHand.neuralModel = "models/franka_nohand.kefnn";
                 return {planar2, franka, frankaNoHand};
             }

@@ -56,6 +56,9 @@ namespace kef
     /** \brief `kef refine`: metric-aware path refinement and the discrete-geodesic ground truth. */
     Command makeRefineCommand();
 
+    /** \brief `kef ik`: inverse kinematics of a link to a pose (robots::solveInverseKinematics()). */
+    Command makeIkCommand();
+
     /** \brief `kef acm`: an allowed-collision matrix by sampling, written as an SRDF. */
     Command makeAcmCommand();
 

@@ -19,7 +19,7 @@ namespace kef
     {
         return {makeEnergyCommand(),      makeFieldCommand(),      makePlanCommand(),   makeTrainCommand(),
                 makeNeuralFieldCommand(), makeNeuralEvalCommand(), makeRefineCommand(), makeTimeCommand(),
-                makeAcmCommand(),         makeBenchCommand()};
+                makeIkCommand(),          makeAcmCommand(),        makeBenchCommand()};
     }
 
     namespace

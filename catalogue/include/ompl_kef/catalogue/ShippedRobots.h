@@ -34,6 +34,10 @@ namespace ompl_kef
             /** \brief The tip of the planned chain when the caller names no joints and no tip ("": every movable
                 joint that is not a mimic). */
             std::string defaultTip;
+            /** \brief The link whose pose a pose goal or `kef ik` means when the caller names none: the tool frame
+                ("": the last link of the model, robots::RobotModel::linkNames()). Kept apart from defaultTip, which
+                chooses the planned joints: a tool frame fixed below the last joint moves no joint in or out. */
+            std::string toolLink;
             /** \brief Its allowed-collision matrix in SRDF ("": adjacent links only). */
             std::string srdf;
             /** \brief Its joint-limits YAML file (robots::loadJointLimits(); "": the description's limits only). */
