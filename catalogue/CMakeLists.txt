@@ -1,6 +1,7 @@
 # ompl_kef::catalogue: everything shipped, by name: the robots with their geometry, allowed-collision matrices and
-# neural models, the planner and objective factories, the set-up by name, and the benchmark suites.
-ompl_kef_add_library(catalogue PUBLIC ompl_kef::planners ompl_kef::collision)
+# neural models, the planner and objective factories, the set-up by name, and the benchmark suites (whose runs are
+# timed into trajectories: ompl_kef::trajectory, privately).
+ompl_kef_add_library(catalogue PUBLIC ompl_kef::planners ompl_kef::collision PRIVATE ompl_kef::trajectory)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/benchmarks/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_kef/benchmarks/scenes
         FILES_MATCHING PATTERN "*.yaml")
 install(FILES ${PROJECT_SOURCE_DIR}/robots/franka_panda/franka_panda.urdf

@@ -136,3 +136,6 @@ set_tests_properties(readme_snippets readme_snippets_self_test PROPERTIES LABELS
 ompl_kef_add_test(test_catalogue catalogue/test_new_robot.cpp LIBS kef_cli)
 target_include_directories(test_catalogue PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/kef)
 add_dependencies(test_catalogue kef)
+# The benchmark suites' trajectory figures (work in joules, RMS torque) against ompl_kef::trajectory timing the path.
+ompl_kef_add_test(test_suite_trajectories catalogue/test_suite_trajectory_figures.cpp
+                  LIBS ompl_kef::trajectory ompl_kef::catalogue)

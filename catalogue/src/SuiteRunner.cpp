@@ -33,6 +33,7 @@
 #include <utility>
 
 #include "BenchmarkLogMerge.h"
+#include "SuiteTrajectoryFigures.h"
 
 namespace ompl_kef
 {
@@ -222,14 +223,16 @@ namespace ompl_kef
                 bool referenceTried{false};
             };
 
-            /** One query of a suite run: its index, start and goal, its straight line's metric length, and its
-                fields, built by the first group that needs them. */
+            /** One query of a suite run: its index, start and goal, its straight line's metric length, its
+                fields, built by the first group that needs them, and its common trajectory duration. */
             struct QueryRun
             {
                 std::size_t index;
                 const BenchmarkQuery &query;
                 double straight;
                 QueryFields fields;
+                /** The duration every run's path is timed at for its trajectory figures (NaN: none). */
+                double duration{std::numeric_limits<double>::quiet_NaN()};
             };
 
             /** What the events of one (query, group, run index) Benchmark share: the query, whether the group uses
@@ -315,9 +318,12 @@ namespace ompl_kef
                                     const ompl::base::Cost &cost) const;
                 void beforeRun(GroupRun &g, const ompl::base::PlannerPtr &planner);
                 void afterRun(GroupRun &g, const ompl::base::PlannerPtr &planner,
-                              ompl::tools::Benchmark::RunProperties &run) const;
-                void refineSolution(const ompl::base::ProblemDefinition &pdef,
-                                    ompl::tools::Benchmark::RunProperties &run) const;
+                              ompl::tools::Benchmark::RunProperties &run);
+                void setUpTrajectoryFigures();
+                void recordTrajectoryFigures(const GroupRun &g, const ompl::base::Path &path, const std::string &prefix,
+                                             ompl::tools::Benchmark::RunProperties &run);
+                void refineSolution(const GroupRun &g, const ompl::base::ProblemDefinition &pdef,
+                                    ompl::tools::Benchmark::RunProperties &run);
                 void recordQueryProperties(const GroupRun &g, bool valid,
                                            ompl::tools::Benchmark::RunProperties &run) const;
 
@@ -344,6 +350,10 @@ namespace ompl_kef
                     query and group; each (query, group) gets its own Benchmark and fresh planners. */
                 std::unique_ptr<KefSetup> setup_;
                 ompl::base::SpaceInformationPtr si_;
+                /** The trajectory figures of the runs (none when the robot's limits could not be loaded). */
+                std::unique_ptr<suite_detail::SuiteTrajectoryFigures> trajectories_;
+                /** The valid runs whose trajectory figures were asked for. */
+                std::size_t timedRuns_{0};
             };
 
             void SuiteRun::run()
@@ -362,9 +372,15 @@ namespace ompl_kef
                 suiteStart_ = Clock::now();
                 data_ = robot_->createData();
                 setUpSpace();
+                setUpTrajectoryFigures();
                 for (std::size_t qi = 0; qi < queryCount_; ++qi)
                 {
                     runQuery(qi);
+                }
+                if (trajectories_ && trajectories_->failures() > 0)
+                {
+                    progress("trajectory figures: " + std::to_string(trajectories_->failures()) + " of " +
+                             std::to_string(timedRuns_) + " paths could not be timed and log none");
                 }
                 result_.experiment.totalDuration = std::chrono::duration<double>(Clock::now() - suiteStart_).count();
                 suite_detail::completeProgressProperties(result_.experiment);
@@ -482,6 +498,15 @@ namespace ompl_kef
                 QueryRun q{qi, query, robots::pathMetricLength(*robot_, *data_, {query.start, query.goal}), {}};
                 setup_->setStartAndGoal(query.start, query.goal);
                 setup_->checkStartAndGoalValid();
+                if (trajectories_)
+                {
+                    std::string why;
+                    q.duration = trajectories_->commonDuration(query.start, query.goal, why);
+                    if (std::isnan(q.duration))
+                    {
+                        progress("query " + std::to_string(qi) + ": no trajectory figures (" + why + ")");
+                    }
+                }
                 for (const Group &group : groups_)
                 {
                     runGroup(q, group, runs);
@@ -676,7 +701,7 @@ namespace ompl_kef
             /** The post-run event: the run's solution figures, its trace closed, its refinement, and the
                 properties of the query. */
             void SuiteRun::afterRun(GroupRun &g, const ompl::base::PlannerPtr &planner,
-                                    ompl::tools::Benchmark::RunProperties &run) const
+                                    ompl::tools::Benchmark::RunProperties &run)
             {
                 planners::recordMetricLengthProperties(planner, run, *robot_);
                 const auto &pdef = planner->getProblemDefinition();
@@ -700,17 +725,21 @@ namespace ompl_kef
                     // KEF logs no best cost of its own: its solution's cost, as OMPL's anytime planners log theirs.
                     run["best cost REAL"] = robots::formatDouble(solution.cost);
                 }
+                if (solution.valid && exact)
+                {
+                    recordTrajectoryFigures(g, *pdef->getSolutionPath(), "", run);
+                }
                 if (options_.refine > 0.0 && solution.valid && exact)
                 {
-                    refineSolution(*pdef, run);
+                    refineSolution(g, *pdef, run);
                 }
                 recordQueryProperties(g, solution.valid, run);
                 g.traces.push_back(g.trace);
             }
 
             /** Refinement as an optional step after the run, on a copy of its solution. */
-            void SuiteRun::refineSolution(const ompl::base::ProblemDefinition &pdef,
-                                          ompl::tools::Benchmark::RunProperties &run) const
+            void SuiteRun::refineSolution(const GroupRun &g, const ompl::base::ProblemDefinition &pdef,
+                                          ompl::tools::Benchmark::RunProperties &run)
             {
                 ompl::geometric::PathGeometric refined(
                     *std::static_pointer_cast<ompl::geometric::PathGeometric>(pdef.getSolutionPath()));
@@ -723,10 +752,53 @@ namespace ompl_kef
                     run["refined metric length REAL"] = robots::formatDouble(report.metricLength);
                     run["refined joint length REAL"] = robots::formatDouble(report.euclideanLength);
                     run["refine time REAL"] = robots::formatDouble(report.time);
+                    recordTrajectoryFigures(g, refined, "refined ", run);
                 }
                 catch (const util::Exception &e)
                 {
                     progress(std::string("refinement skipped: ") + e.what());
+                }
+            }
+
+            /** The trajectory figures of the run (SuiteTrajectoryFigures), from the robot's shipped limits; none, with
+                a note, when they cannot be loaded. */
+            void SuiteRun::setUpTrajectoryFigures()
+            {
+                try
+                {
+                    robots::JointLimits limits = suite_.robotName.empty()
+                                                     ? robots::jointLimits(*robot_)
+                                                     : loadShippedJointLimits(*robot_, suite_.robotName);
+                    trajectories_ = std::make_unique<suite_detail::SuiteTrajectoryFigures>(robot_, std::move(limits));
+                }
+                catch (const util::Exception &e)
+                {
+                    progress(std::string("no trajectory figures: ") + e.what());
+                }
+            }
+
+            /** The trajectory figures of \p path, a valid run's solution (or its refinement: \p prefix "refined "),
+                timed over its query's common duration; a note when it cannot be timed. */
+            void SuiteRun::recordTrajectoryFigures(const GroupRun &g, const ompl::base::Path &path,
+                                                   const std::string &prefix,
+                                                   ompl::tools::Benchmark::RunProperties &run)
+            {
+                if (!trajectories_ || std::isnan(g.query.duration))
+                {
+                    return;
+                }
+                const auto *geometric = dynamic_cast<const ompl::geometric::PathGeometric *>(&path);
+                if (geometric == nullptr)
+                {
+                    return;
+                }
+                ++timedRuns_;
+                std::string why;
+                if (!trajectories_->record(base::jointPath(*geometric, robot_->dimension()), g.query.duration, prefix,
+                                           run, why))
+                {
+                    progress("query " + std::to_string(g.query.index) + ", run " + std::to_string(g.run) + ": no " +
+                             prefix + "trajectory figures (" + why + ")");
                 }
             }
 

@@ -24,7 +24,7 @@ LIBRARIES = {
     'base': ('ompl_kef/base', ['util', 'robots', 'field']),
     'collision': ('collision', ['util', 'robots']),
     'planners': ('planners', ['util', 'robots', 'field', 'neural', 'base', 'collision']),
-    'catalogue': ('catalogue', ['util', 'robots', 'field', 'neural', 'base', 'collision', 'planners']),
+    'catalogue': ('catalogue', ['util', 'robots', 'trajectory', 'field', 'neural', 'base', 'collision', 'planners']),
 }
 # Files outside the libraries that may include a library's private header: the tests and the benchmark of the
 # neural field's kernels, which are private by design.
