@@ -11,7 +11,10 @@ Arena's schema), with Debian's /usr/bin/python3 and python3-matplotlib:
 - a summary table on stdout: per suite and configuration, medians of metric length, joint length, first-solution
   time, and the median over queries of the energy-optimal / length-optimal metric length ratio: as planned, the
   refined energy-optimal path against the length-optimal one as planned (the energy pipeline against plain
-  length-optimal planning), and both refined (what the objective adds when both paths are refined).
+  length-optimal planning), and both refined (what the objective adds when both paths are refined); beside each
+  ratio, where the runs log trajectory figures (kef bench: every valid path timed at constant kinetic energy over
+  a duration common to the query, docs/benchmarks.md), the median mechanical work in joules (with gravity and
+  without) and RMS torque of the two configurations and the median over queries of their ratio.
 
 usage: plot_benchmarks.py --db results/SUITE.db [--db ...] [--out-dir results] [--planner BITstar]
 """
@@ -26,6 +29,14 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+
+# The trajectory figures of a run (kef bench) that the summary compares, with their units, and their columns: the
+# planner's path's and, with the prefix "refined_", the refined path's.
+TRAJECTORY_FIGURES = (("work_J", "work", "J"), ("work_no_gravity_J", "work without gravity", "J"),
+                      ("torque_rms", "RMS torque", "N m"), ("torque_rms_no_gravity", "RMS torque without gravity",
+                                                            "N m"))
+TRAJECTORY_KEYS = tuple(p + k for p in ("", "refined_") for k, _, _ in TRAJECTORY_FIGURES)
 
 
 def columns(cur, table):
@@ -52,7 +63,8 @@ def load(db):
     runcols = columns(cur, "runs")
     wanted = [c for c in ("id", "plannerid", "metric_length", "joint_length", "first_solution_time", "valid",
                           "query", "straight_metric_length", "straight_joint_length", "reference_metric_length",
-                          "time", "refined_metric_length", "refined_joint_length", "exact_solution") if c in runcols]
+                          "time", "refined_metric_length", "refined_joint_length", "exact_solution",
+                          "trajectory_duration") + TRAJECTORY_KEYS if c in runcols]
     cur.execute("SELECT id, name FROM plannerConfigs")
     planners = {pid: pname.replace("geometric_", "") for pid, pname in cur.fetchall()}
     configs = {}
@@ -62,7 +74,7 @@ def load(db):
         if "exact_solution" in run and run["exact_solution"] != 1:
             # An approximate solution (a path towards the goal) is no solution of the query.
             for key in ("metric_length", "joint_length", "refined_metric_length", "refined_joint_length",
-                        "first_solution_time"):
+                        "first_solution_time") + TRAJECTORY_KEYS:
                 run[key] = None
         configs.setdefault(planners[run["plannerid"]], {"runs": [], "progress": []})["runs"].append(run)
     progcols = columns(cur, "progress")
@@ -162,6 +174,10 @@ def summary(name, configs, planner):
               f"{median([finite(r.get('first_solution_time')) for r in runs]):9.4g} "
               f"{opt(runs, 'refined_metric_length')} {opt(runs, 'refined_joint_length')}")
     e, l = pick(configs, planner, "energy"), pick(configs, planner, "length")
+    if e and l and has(configs[e]["runs"], "trajectory_duration"):
+        durations = per_query(configs[e], "trajectory_duration")
+        print(f"trajectory figures: each path timed at constant kinetic energy over its query's common duration "
+              f"(median {np.median(list(durations.values())):.4g} s over {len(durations)} queries)")
     if e and l:
         pairs = [("", "metric_length", "metric_length")]
         if has(configs[e]["runs"], "refined_metric_length"):
@@ -169,13 +185,44 @@ def summary(name, configs, planner):
             if has(configs[l]["runs"], "refined_metric_length"):
                 pairs.append(("both refined: ", "refined_metric_length", "refined_metric_length"))
         for what, ekey, lkey in pairs:
-            em, lm = per_query(configs[e], ekey), per_query(configs[l], lkey)
-            ratios = [em[q] / lm[q] for q in em if q in lm and np.isfinite(em[q]) and np.isfinite(lm[q])]
+            ratios = query_ratios(configs[e], configs[l], ekey, lkey)
             if ratios:
                 against = f"refined {l}" if what.startswith("both") else l
                 print(f"{what}{e} / {against}: metric length ratio, median over {len(ratios)} queries "
                       f"{np.median(ratios):.4f} ({100 * (1 - np.median(ratios)):.1f}% lower)")
+            trajectory_summary(configs[e]["runs"], configs[l]["runs"], ekey.replace("metric_length", ""),
+                               lkey.replace("metric_length", ""))
     return e, l
+
+
+def query_ratios(ecfg, lcfg, ekey, lkey):
+    """The ratios of the per-query medians of \p ekey (energy configuration) and \p lkey (length configuration)."""
+    em, lm = per_query(ecfg, ekey), per_query(lcfg, lkey)
+    return [em[q] / lm[q] for q in em if q in lm and np.isfinite(em[q]) and np.isfinite(lm[q]) and lm[q] != 0]
+
+
+def same_without_gravity(runs, prefix, key):
+    """Whether \p key is a figure without gravity that equals its figure with gravity in every run (a robot moving
+    in a horizontal plane, such as planar2): then it is not printed twice."""
+    if "no_gravity" not in key:
+        return False
+    other = prefix + key.replace("_no_gravity", "")
+    return all(r.get(prefix + key) == r.get(other) for r in runs)
+
+
+def trajectory_summary(eruns, lruns, eprefix, lprefix):
+    """Below a metric length ratio: the trajectory figures of the same two paths (\p eprefix, \p lprefix: "" for the
+    planned path, "refined_" for the refined one), where the runs log them: each configuration's median and the
+    median over queries of the energy / length ratio."""
+    for key, label, unit in TRAJECTORY_FIGURES:
+        ekey, lkey = eprefix + key, lprefix + key
+        if not has(eruns, ekey) or not has(lruns, lkey) or same_without_gravity(eruns + lruns, eprefix, key):
+            continue
+        ratios = query_ratios({"runs": eruns}, {"runs": lruns}, ekey, lkey)
+        ratio = f"{np.median(ratios):.4f}" if ratios else "-"
+        print(f"    {label}: {median([finite(r.get(ekey)) for r in eruns]):.4g} {unit} against "
+              f"{median([finite(r.get(lkey)) for r in lruns]):.4g} {unit}, ratio median over {len(ratios)} queries "
+              f"{ratio}")
 
 
 def plot_energy_vs_length(entries, out):
