@@ -13,6 +13,8 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
+#include <vector>
 
 using namespace ompl_kef::robots;
 
@@ -234,6 +236,38 @@ TEST(InverseKinematics, TheSameSeedGivesTheSameSolution)
     const IkResult rb = solveInverseKinematics(*franka, *data, "panda_hand_tcp", target, IkOptions{}, b);
     EXPECT_EQ(ra.q, rb.q);
     EXPECT_EQ(ra.iterations, rb.iterations);
+}
+
+TEST(InverseKinematics, ThreadsWithAWorkspaceAndAGeneratorEachShareOneModel)
+{
+    const auto franka = ompl_kef::catalogue::loadRobot("franka");
+    std::vector<LinkPose, Eigen::aligned_allocator<LinkPose>> targets;
+    {
+        auto data = franka->createData();
+        std::mt19937_64 rng(43);
+        for (int t = 0; t < 8; ++t)
+        {
+            targets.push_back(computeLinkPose(*franka, *data, "panda_hand_tcp", randomConfiguration(*franka, rng)));
+        }
+    }
+    /* Solves every target with a workspace and a generator of its own, seeded with \p seed. */
+    const auto solveAll = [&](std::uint64_t seed, std::vector<Eigen::VectorXd> &out)
+    {
+        auto data = franka->createData();
+        std::mt19937_64 rng(seed);
+        for (const LinkPose &target : targets)
+        {
+            out.push_back(solveInverseKinematics(*franka, *data, "panda_hand_tcp", target, IkOptions{}, rng).q);
+        }
+    };
+    std::vector<Eigen::VectorXd> alone, first, second;
+    solveAll(47, alone);
+    std::thread a(solveAll, 47, std::ref(first));
+    std::thread b(solveAll, 47, std::ref(second));
+    a.join();
+    b.join();
+    EXPECT_EQ(first, alone);
+    EXPECT_EQ(second, alone);
 }
 
 TEST(InverseKinematics, AnUnreachableTargetIsReportedUnsolvedWithItsBestError)
