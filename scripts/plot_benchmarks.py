@@ -9,12 +9,13 @@ Arena's schema), with Debian's /usr/bin/python3 and python3-matplotlib:
   energy-optimal and the length-optimal paths as planned and, when the runs were refined, of both after the same
   refinement, each divided by the straight line's.
 - a summary table on stdout: per suite and configuration, medians of metric length, joint length, first-solution
-  time, and the median over queries of the energy-optimal / length-optimal metric length ratio: as planned, the
-  refined energy-optimal path against the length-optimal one as planned (the energy pipeline against plain
-  length-optimal planning), and both refined (what the objective adds when both paths are refined); beside each
-  ratio, where the runs log trajectory figures (kef bench: every valid path timed at constant kinetic energy over
-  a duration common to the query, docs/benchmarks.md), the median mechanical work in joules (with gravity and
-  without) and RMS torque of the two configurations and the median over queries of their ratio.
+  time, refined lengths and the work in joules of the planned and refined paths (where logged), and the median
+  over queries of the energy-optimal / length-optimal metric length ratio: as planned, the refined energy-optimal
+  path against the length-optimal one as planned (the energy pipeline against plain length-optimal planning), and
+  both refined (what the objective adds when both paths are refined); beside each ratio, where the runs log
+  trajectory figures (kef bench: every valid path timed at constant kinetic energy over a duration common to the
+  query, docs/benchmarks.md), the median mechanical work in joules (with gravity and without) and RMS torque of the
+  two configurations and the median over queries of their ratio.
 
 usage: plot_benchmarks.py --db results/SUITE.db [--db ...] [--out-dir results] [--planner BITstar]
 """
@@ -165,14 +166,15 @@ def per_query(cfg, key):
 def summary(name, configs, planner):
     print(f"\n{name}")
     print(f"{'configuration':34s} {'runs':>5s} {'valid':>6s} {'metric':>10s} {'joint':>10s} {'first_s':>9s} "
-          f"{'refined':>10s} {'ref_joint':>10s}")
+          f"{'refined':>10s} {'ref_joint':>10s} {'work_J':>10s} {'ref_work_J':>10s}")
     for cname in sorted(configs):
         runs = configs[cname]["runs"]
         print(f"{cname:34s} {len(runs):5d} {sum(1 for r in runs if r.get('valid') == 1):6d} "
               f"{median([finite(r.get('metric_length')) for r in runs]):10.5g} "
               f"{median([finite(r.get('joint_length')) for r in runs]):10.5g} "
               f"{median([finite(r.get('first_solution_time')) for r in runs]):9.4g} "
-              f"{opt(runs, 'refined_metric_length')} {opt(runs, 'refined_joint_length')}")
+              f"{opt(runs, 'refined_metric_length')} {opt(runs, 'refined_joint_length')} {opt(runs, 'work_J')} "
+              f"{opt(runs, 'refined_work_J')}")
     e, l = pick(configs, planner, "energy"), pick(configs, planner, "length")
     if e and l and has(configs[e]["runs"], "trajectory_duration"):
         durations = per_query(configs[e], "trajectory_duration")
