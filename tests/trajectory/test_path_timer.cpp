@@ -1,6 +1,10 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl_kef/base/JointMotionValidity.h>
+#include <ompl_kef/base/RiemannianStateSpace.h>
+#include <ompl_kef/base/StateVector.h>
 #include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/JointLimits.h>
 #include <ompl_kef/trajectory/ConstantEnergy.h>
@@ -152,4 +156,27 @@ TEST(PathTimer, NamesItsModes)
     EXPECT_EQ(trajectory::parseTimingMode("time-optimal"), trajectory::TimingMode::TIME_OPTIMAL);
     EXPECT_THROW(trajectory::parseTimingMode("fastest"), util::Exception);
     EXPECT_EQ(trajectory::toString(trajectory::Smoothing::DENSIFIED_SPLINE), "densified spline");
+}
+
+TEST(PathTimer, JointMotionValidityAsksTheSpaceInformation)
+{
+    const auto planar2 = catalogue::loadRobot("planar2");
+    auto si = std::make_shared<ompl::base::SpaceInformation>(std::make_shared<base::RiemannianStateSpace>(planar2));
+    // Valid where joint 1 stays below 1 rad.
+    si->setStateValidityChecker([](const ompl::base::State *s) { return base::stateVector(s, 2)[0] < 1.0; });
+    si->setup();
+    const base::JointMotionValidity valid = base::jointMotionValidity(si, *planar2);
+    EXPECT_TRUE(valid(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.9, 2.0)));
+    EXPECT_FALSE(valid(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.2, 0.0)));  // the end is invalid
+    EXPECT_FALSE(valid(Eigen::Vector2d(0.5, 0.0), Eigen::Vector2d(0.5, 0.0) + Eigen::Vector2d(0.6, 0.0)));
+
+    // A PathTimer with it keeps the curve where the validator says, or refuses it.
+    trajectory::PathTimer timer(planar2, ompl_kef_test::uniformLimits(2, 2.0, 10.0, INF));
+    timer.setMotionValidity(valid);
+    EXPECT_EQ(timer.time({Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.9, 1.0)}, {}).smoothing,
+              trajectory::Smoothing::SPLINE);
+    EXPECT_THROW(timer.time({Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.5, 1.0)}, {}), util::Exception);
+
+    EXPECT_THROW(base::jointMotionValidity(nullptr, *planar2), util::Exception);
+    EXPECT_THROW(base::jointMotionValidity(si, nullptr), util::Exception);
 }

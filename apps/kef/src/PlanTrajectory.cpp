@@ -3,7 +3,6 @@
 #include "PlanTrajectory.h"
 
 #include <ompl_kef/base/JointMotionValidity.h>
-#include <ompl_kef/base/JointStateMap.h>
 
 #include "TrajectoryOutput.h"
 
@@ -44,9 +43,8 @@ namespace kef
                          const ompl_kef::robots::JointPath &waypoints, Report &report)
     {
         tj::PathTimer timer = *timing.timer;
-        const auto map = ompl_kef::base::defaultJointStateMap(si->getStateSpace(), *timer.robot());
         // Samples of the curve 0.05 rad apart at most; the motion validator checks between them at its resolution.
-        timer.setMotionValidity(ompl_kef::base::jointMotionValidity(si, map));
+        timer.setMotionValidity(ompl_kef::base::jointMotionValidity(si, *timer.robot()));
         const tj::TimedPath timed = timer.time(waypoints, timing.request);
         report.line("");
         addTrajectoryFigures(report, timing.request.mode, timed);

@@ -35,5 +35,13 @@ namespace ompl_kef
                 return si->checkMotion(from.get(), to.get());
             };
         }
+
+        JointMotionValidity jointMotionValidity(const ompl::base::SpaceInformationPtr &si,
+                                                const robots::RobotModel &robot)
+        {
+            if (!si)
+                throw util::Exception("jointMotionValidity", "needs a SpaceInformation");
+            return jointMotionValidity(si, defaultJointStateMap(si->getStateSpace(), robot));
+        }
     }  // namespace base
 }  // namespace ompl_kef

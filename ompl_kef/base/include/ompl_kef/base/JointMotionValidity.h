@@ -26,6 +26,12 @@ namespace ompl_kef
             \p reference where the map's joints are not the whole state. */
         JointMotionValidity jointMotionValidity(const ompl::base::SpaceInformationPtr &si, JointStateMapPtr map,
                                                 const ompl::base::State *reference = nullptr);
+
+        /** \brief jointMotionValidity() through defaultJointStateMap(si->getStateSpace(), \p robot): for a
+            RiemannianStateSpace (KefSetup's) or a plain RealVectorStateSpace of the robot's joints.
+            \throws ompl_kef::util::Exception as defaultJointStateMap() and on a null \p si. */
+        JointMotionValidity jointMotionValidity(const ompl::base::SpaceInformationPtr &si,
+                                                const robots::RobotModel &robot);
     }  // namespace base
 }  // namespace ompl_kef
 
