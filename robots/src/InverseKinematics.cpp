@@ -223,7 +223,7 @@ namespace ompl_kef
                 }
             }
 
-            /** Levenberg-Marquardt from one start, one solve in \p result's best-so-far terms. */
+            /** The Levenberg-Marquardt iterations of one start; keeps the best configuration of all starts. */
             class Solver
             {
             public:

@@ -54,6 +54,10 @@ namespace kef
                 {
                     const auto shipped = ompl_kef::catalogue::findShippedRobot(args.value("robot"));
                     const bool hasTool = shipped && !shipped->toolLink.empty();
+                    if (!hasTool && robot.linkNames().empty())
+                    {
+                        throw UsageError("--link: robot '" + robot.name() + "' has no links to place");
+                    }
                     name = hasTool ? shipped->toolLink : robot.linkNames().back();
                 }
             }

@@ -56,8 +56,8 @@ namespace ompl_kef
             lambda = |e|^2 / 2 + options.damping (Sugihara's damping), then q is clamped into the joint bounds.
             With a free axis a the angular rows are taken perpendicular to the current R a and the angular error
             is the rotation turning R a onto R* a.
-            The first start is \p start; a start that stalls or uses maxIterations is followed by a restart from
-            util::uniformInBox(rng, lower, upper), up to options.maxRestarts.
+            The first start is \p start (clamped into the bounds as the steps are); a start that stalls or uses
+           maxIterations is followed by a restart from util::uniformInBox(rng, lower, upper), up to options.maxRestarts.
             Thread-safe for a const model with one \p data and one \p rng per thread; the iterations do not
             allocate (each start draws one vector).
             \throws ompl_kef::util::Exception naming the problem on a link out of range, \p data of another model,
