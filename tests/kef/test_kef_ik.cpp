@@ -127,6 +127,25 @@ TEST(KefIk, Planar2PlacesItsLastLink)
     EXPECT_NEAR(q[1], -1.1, 2e-3);
 }
 
+TEST(KefIk, AStartAtASolutionIsKeptAndASeedRepeatsItsResult)
+{
+    const auto franka = ompl_kef::catalogue::loadRobot("franka");
+    const std::string start = "0.3,-0.4,0.2,-2,0.1,1.7,0.6";
+    Eigen::VectorXd q(7);
+    q << 0.3, -0.4, 0.2, -2.0, 0.1, 1.7, 0.6;
+    const rb::LinkPose target = poseAt(*franka, "panda_hand_tcp", q);
+    const KefRun kept = kefRun({"ik", "--robot", "franka", "--pose", poseText(target), "--start", start, "--json"});
+    ASSERT_EQ(kept.status, 0) << kept.err;
+    EXPECT_EQ(jsonNumber(kept.out, "iterations"), 1.0);
+    EXPECT_EQ(jsonVector(kept.out, "configuration"), q);  // printed with every digit
+
+    const std::vector<std::string> seeded = {"ik",     "--robot", "franka", "--pose", poseText(target),
+                                             "--seed", "5",       "--json"};
+    const KefRun first = kefRun(seeded), second = kefRun(seeded);
+    ASSERT_EQ(first.status, 0) << first.err;
+    EXPECT_EQ(jsonVector(first.out, "configuration"), jsonVector(second.out, "configuration"));
+}
+
 TEST(KefIk, AnUnreachablePoseIsReportedWithItsBestErrorAndExitStatus2)
 {
     const KefRun r = kefRun({"ik", "--robot", "franka", "--pose", "3,0,0.5,1,0,0,0", "--json"});
