@@ -236,7 +236,8 @@ namespace ompl_kef
             };
 
             /** What the events of one (query, group, run index) Benchmark share: the query, whether the group uses
-                the field, the run index and its seed, the current run's trace and the traces of the runs so far. */
+                the field, the run index and its seed, the current run's trace and the traces of the runs so far, and
+                the name of the planner that runs now. */
             struct GroupRun
             {
                 QueryRun &query;
@@ -246,6 +247,7 @@ namespace ompl_kef
                 std::unique_ptr<robots::RobotData> traceData;
                 RunTrace trace;
                 std::vector<RunTrace> traces;
+                std::string planner{};
             };
 
             /** Whether a run's solution is valid, its metric length and its cost (infinite without a solution). */
@@ -696,6 +698,7 @@ namespace ompl_kef
                 progress(line.str());
                 g.trace.points.clear();
                 g.trace.start = Clock::now();
+                g.planner = planner->getName();
             }
 
             /** The post-run event: the run's solution figures, its trace closed, its refinement, and the
@@ -797,8 +800,8 @@ namespace ompl_kef
                 if (!trajectories_->record(base::jointPath(*geometric, robot_->dimension()), g.query.duration, prefix,
                                            run, why))
                 {
-                    progress("query " + std::to_string(g.query.index) + ", run " + std::to_string(g.run) + ": no " +
-                             prefix + "trajectory figures (" + why + ")");
+                    progress("query " + std::to_string(g.query.index) + ", run " + std::to_string(g.run) + " of " +
+                             g.planner + ": no " + prefix + "trajectory figures (" + why + ")");
                 }
             }
 
