@@ -1,6 +1,8 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/robots/RobotModel.h>
 
 #include <algorithm>
 #include <cmath>
@@ -248,7 +250,8 @@ TEST(KefTime, BadOptionsAreRefused)
     };
     expectUsageError(with({"--limits", planarLimits(), "--rate", "0"}), "--rate 0: expected a positive rate in Hz");
     expectUsageError(with({"--limits", planarLimits(), "--rate", "-5"}), "--rate -5: expected a positive rate");
-    expectUsageError(with({"--mode", "fastest"}), "--mode 'fastest': unknown; expected time-optimal or constant-energy");
+    expectUsageError(with({"--mode", "fastest"}),
+                     "--mode 'fastest': unknown; expected time-optimal or constant-energy");
     expectUsageError(with({"--limits", planarLimits(), "--duration", "2"}),
                      "--duration applies to --mode constant-energy only");
     expectUsageError(with({"--gravity", "maybe"}), "--gravity 'maybe': expected on or off");
@@ -309,4 +312,44 @@ TEST(KefTime, RobotWithoutInertiaIsRefused)
                                       "</robot>\n");
     const std::string path = tempFile("no_inertia.csv", "0\n0.5\n");
     expectUsageError({"time", "--robot", urdf, "--path", path}, "expected a positive definite metric");
+}
+
+TEST(KefTime, PosesOutHasTheKineticEnergyAndTheLinkOrigins)
+{
+    const std::string poses = testing::TempDir() + "kef_time_poses.csv";
+    const std::string json = timeJson({"--robot", "franka", "--path", frankaLine(), "--mode", "constant-energy",
+                                       "--duration", "2", "--poses-out", poses});
+    const double kinetic = jsonNumber(json, "kinetic_energy_max");
+    std::ifstream in(poses);
+    std::string line, parents, header;
+    std::vector<std::vector<std::string>> rows;
+    while (std::getline(in, line))
+    {
+        if (line.rfind("# parents:", 0) == 0)
+            parents = line;
+        else if (line.rfind("t,", 0) == 0)
+            header = line;
+        else if (!line.empty() && line[0] != '#')
+            rows.push_back(splitCommas(line));
+    }
+    const auto robot = ompl_kef::catalogue::loadRobot("franka");
+    const std::size_t links = robot->linkNames().size();
+    ASSERT_EQ(splitCommas(header).size(), 2 + 3 * links) << header;
+    EXPECT_NE(parents.find(" panda_link1=panda_link0"), std::string::npos) << parents;
+    EXPECT_NE(parents.find(" panda_link0=-"), std::string::npos) << parents;
+    ASSERT_EQ(static_cast<double>(rows.size()), jsonNumber(json, "samples"));
+    // Constant energy: every sample at the figures' kinetic energy; the tool at the end where the goal puts it.
+    for (const auto &row : rows)
+    {
+        ASSERT_EQ(row.size(), 2 + 3 * links);
+        EXPECT_NEAR(std::stod(row[1]), kinetic, 1e-3 * kinetic);
+    }
+    Eigen::VectorXd goal(7);
+    goal << 0.5, 0.3, -0.2, -1.0, 0.2, 1.8, 0.9;
+    const auto data = robot->createData();
+    const auto &frames = ompl_kef::robots::computeLinkFrames(*robot, *data, goal);
+    const int tcp = robot->findLink("panda_hand_tcp");
+    ASSERT_GE(tcp, 0);
+    for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(std::stod(rows.back()[2 + 3 * tcp + i]), frames[tcp].translation()[i], 1e-9);
 }

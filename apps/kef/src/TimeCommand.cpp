@@ -36,6 +36,11 @@ namespace kef
                 writeTrajectoryFile("out", args.value("out"), timed, *robot, request);
                 report.row("trajectory", args.value("out"));
             }
+            if (args.has("poses-out"))
+            {
+                writePosesFile("poses-out", args.value("poses-out"), timed.trajectory, *robot);
+                report.row("poses", args.value("poses-out"));
+            }
             report.print(out, args.has("json"));
             return EXIT_OK;
         }
@@ -63,6 +68,9 @@ namespace kef
             c.options.end(),
             {
                 {"out", "FILE", "write the trajectory as CSV: t, q_J.., qd_J.., qdd_J.., tau_J.. per sample"},
+                {"poses-out", "FILE",
+                 "write the kinetic energy and the world position of every link origin at each sample as CSV: t, "
+                 "kinetic_energy, LINK.x, LINK.y, LINK.z, ... (for drawing the arm)"},
                 {"json", "",
                  "print one JSON object {robot, mode, duration_s, samples, action, kinetic_energy_max, "
                  "kinetic_energy_mean, work_J, work_no_gravity_J, peak_velocity_ratio, peak_acceleration_ratio, "

@@ -4,6 +4,7 @@
 
 #include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/PathCsv.h>
+#include <ompl_kef/robots/RobotModel.h>
 #include <ompl_kef/util/Exception.h>
 
 #include "OutputFile.h"
@@ -59,6 +60,41 @@ namespace kef
                     for (Eigen::Index j = 0; j < m->rows(); ++j)
                     {
                         out << ',' << rb::formatDouble((*m)(j, k));
+                    }
+                }
+                out << '\n';
+            }
+        }
+
+        void writePosesCsv(std::ostream &out, const tj::Trajectory &trajectory, const rb::RobotModel &robot)
+        {
+            out << "# kef poses: robot " << robot.name() << ", " << trajectory.samples()
+                << " samples; kinetic energy 1/2 qd^T M(q) qd (J), world position of each link's frame origin (m)\n"
+                << "# parents:";
+            for (std::size_t i = 0; i < robot.linkNames().size(); ++i)
+            {
+                const int parent = robot.linkParents()[i];
+                out << ' ' << robot.linkNames()[i] << '='
+                    << (parent < 0 ? std::string("-") : robot.linkNames()[parent]);
+            }
+            out << "\nt,kinetic_energy";
+            for (const std::string &link : robot.linkNames())
+            {
+                out << ',' << link << ".x," << link << ".y," << link << ".z";
+            }
+            out << '\n';
+            const auto data = robot.createData();
+            for (Eigen::Index k = 0; k < trajectory.samples(); ++k)
+            {
+                const auto q = trajectory.position.col(k);
+                const auto qd = trajectory.velocity.col(k);
+                const double kinetic = 0.5 * qd.dot(rb::computeMassMatrix(robot, *data, q) * qd);
+                out << rb::formatDouble(trajectory.time[k]) << ',' << rb::formatDouble(kinetic);
+                for (const Eigen::Isometry3d &frame : rb::computeLinkFrames(robot, *data, q))
+                {
+                    for (int i = 0; i < 3; ++i)
+                    {
+                        out << ',' << rb::formatDouble(frame.translation()[i]);
                     }
                 }
                 out << '\n';
@@ -137,5 +173,18 @@ namespace kef
                              const rb::RobotModel &robot, const tj::TimingRequest &request)
     {
         writeOutputFile(option, file, [&](std::ostream &out) { writeTrajectoryCsv(out, timed, robot, request); });
+    }
+}  // namespace kef
+
+namespace kef
+{
+    void writePosesFile(const std::string &option, const std::string &file, const tj::Trajectory &trajectory,
+                        const rb::RobotModel &robot)
+    {
+        if (robot.linkNames().empty())
+        {
+            throw UsageError("--" + option + ": robot '" + robot.name() + "' has no links to place");
+        }
+        writeOutputFile(option, file, [&](std::ostream &out) { writePosesCsv(out, trajectory, robot); });
     }
 }  // namespace kef

@@ -41,6 +41,17 @@ namespace kef
     void writeTrajectoryFile(const std::string &option, const std::string &file,
                              const ompl_kef::trajectory::TimedPath &timed, const ompl_kef::robots::RobotModel &robot,
                              const ompl_kef::trajectory::TimingRequest &request);
+
+    /** \brief Writes --option FILE: the kinetic energy and the world position of every link origin
+        (RobotModel::linkNames(), their frames by computeLinkFrames()) at each sample of \p trajectory: `#` comment
+       lines, one of them
+        "# parents: LINK=PARENT ..." (PARENT "-" for a link fixed to the world), the header
+        t,kinetic_energy,LINK.x,LINK.y,LINK.z,... and one row per sample (s, J, m). For drawing the arm as it
+        moves.
+        \throws UsageError naming the option when the file cannot be written, ompl_kef::util::Exception for a robot
+        without links. */
+    void writePosesFile(const std::string &option, const std::string &file,
+                        const ompl_kef::trajectory::Trajectory &trajectory, const ompl_kef::robots::RobotModel &robot);
 }  // namespace kef
 
 #endif
