@@ -170,6 +170,15 @@ TEST(KefBench, PlanarSuiteWritesAPlannerArenaDatabase)
     ASSERT_NO_FATAL_FAILURE(expectKefRunOnTheGeodesic(db));
     expectRefinementNeverLengthens(db);
     expectRrtStarProgressNeverRises(db);
+    // The trajectory figures reach Planner Arena's database: every valid run's work in joules, planned and refined,
+    // finite and not negative, at the query's one duration.
+    EXPECT_NE(sqlite(db, "SELECT COUNT(*) FROM runs WHERE work_J > 0"), "0\n");
+    EXPECT_EQ(sqlite(db,
+                     "SELECT COUNT(*) FROM runs WHERE valid = 1 AND exact_solution = 1 AND (work_J IS NULL OR "
+                     "work_J < 0 OR (refined_metric_length IS NOT NULL AND (refined_work_J IS NULL OR "
+                     "refined_work_J < 0)))"),
+              "0\n");
+    EXPECT_EQ(sqlite(db, "SELECT COUNT(DISTINCT trajectory_duration) FROM runs"), "1\n");
 }
 
 TEST(KefBench, SuiteBadInput)
