@@ -26,3 +26,4 @@ ompl_kef_add_benchmark(bench_suite bench_suite.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_benchmark(bench_any_state_space bench_any_state_space.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_benchmark(bench_trajectory bench_trajectory.cpp LIBS ompl_kef::trajectory ompl_kef::catalogue)
 target_include_directories(bench_trajectory PRIVATE ${PROJECT_SOURCE_DIR}/tests/trajectory)  # its test paths
+ompl_kef_add_benchmark(bench_geodesic_torque bench_geodesic_torque.cpp LIBS ompl_kef::trajectory ompl_kef::catalogue)
