@@ -31,6 +31,8 @@ ompl_kef_add_test(test_robots robots/test_planar_arm.cpp robots/test_metric_leng
 ompl_kef_add_test(test_robots_urdf robots/test_urdf_parser.cpp robots/test_kinematic_tree.cpp robots/test_franka.cpp
                   robots/test_allocation_free.cpp robots/test_joint_limits.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_discrete_geodesic robots/test_discrete_geodesic.cpp LIBS ompl_kef::catalogue)
+# Geometric Jacobians of any model and the task-space metric (J M^-1 J^T)^-1.
+ompl_kef_add_test(test_task_space_metric robots/test_task_space_metric.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_io io/test_path_csv.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_collision collision/test_scene_file.cpp collision/test_triangle_mesh.cpp
                   collision/test_franka_meshes.cpp collision/test_collision_checker.cpp collision/test_obstacle_mask.cpp
@@ -104,12 +106,14 @@ ompl_kef_add_test(test_trajectory trajectory/test_smooth_path.cpp trajectory/tes
 ompl_kef_add_test(test_field field/test_fast_marching.cpp field/test_geodesic.cpp
                   field/test_field_queries.cpp field/test_selling_warm_start.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_base base/test_state_space.cpp base/test_objective.cpp base/test_informed_sampler.cpp
-                  base/test_guided_sampler.cpp base/test_any_state_space.cpp
+                  base/test_guided_sampler.cpp base/test_any_state_space.cpp base/test_pose_goal.cpp
                   LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_planners planners/test_bitstar_regression.cpp planners/test_planners.cpp
                   planners/test_scene_planning.cpp planners/test_kef_planner.cpp planners/test_benchmark_suites.cpp
                   LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_refiner planners/test_metric_path_refiner.cpp LIBS ompl_kef::catalogue)
+# Energy-aware inverse kinematics: the goal of least kinetic energy among the IK solutions of a pose.
+ompl_kef_add_test(test_energy_aware_goal planners/test_energy_aware_goal.cpp LIBS ompl_kef::catalogue)
 # addMetricLengthProperties() under a Benchmark request with simplification off and on.
 ompl_kef_add_test(test_benchmark_properties planners/test_benchmark_properties.cpp LIBS ompl_kef::catalogue)
 # Two threads planning with one shared robot, scene and field; scripts/test-tsan runs it under ThreadSanitizer.

@@ -112,19 +112,28 @@ namespace ompl_kef
             class TargetError
             {
             public:
-                TargetError(const LinkPose &target, FreeAxis axis)
+                TargetError(const LinkPose &target, FreeAxis axis, bool positionOnly)
                     : targetRotation_(target.orientation.toRotationMatrix()),
                       targetPosition_(target.position),
                       axis_(freeAxisVector(axis)),
-                      free_(axis != FreeAxis::NONE)
+                      free_(axis != FreeAxis::NONE),
+                      positionOnly_(positionOnly)
                 {
                 }
 
-                /** Fills e, positionError and orientationError from \p link; projects link.J with a free axis. */
+                /** Fills e, positionError and orientationError from \p link; projects link.J with a free axis and
+                    zeroes its angular rows when only the position counts. */
                 void evaluate(LinkKinematics &link)
                 {
                     e.head<3>() = targetPosition_ - link.p;
                     positionError = e.head<3>().norm();
+                    if (positionOnly_)
+                    {
+                        e.tail<3>().setZero();
+                        orientationError = 0.0;
+                        link.J.bottomRows<3>().setZero();
+                        return;
+                    }
                     if (!free_)
                     {
                         e.tail<3>() = rotationVector(targetRotation_ * link.R.transpose());
@@ -161,6 +170,7 @@ namespace ompl_kef
                 Eigen::Vector3d targetPosition_;
                 Eigen::Vector3d axis_;
                 bool free_;
+                bool positionOnly_;
             };
 
             /** Moves \p q into the model's bounds: bounded joints clamped, continuous ones wrapped into their turn. */
@@ -232,7 +242,7 @@ namespace ompl_kef
                     : model_(model),
                       options_(options),
                       link_(model, data, link),
-                      error_(target, options.freeAxis),
+                      error_(target, options.freeAxis, options.positionOnly),
                       q_(model.dimension()),
                       previous_(model.dimension()),
                       step_(model.dimension())

@@ -22,6 +22,10 @@ namespace ompl_kef
             double orientationTolerance{1e-3};
             /** \brief Rotation about this axis of the link frame is free (only its direction must match). */
             FreeAxis freeAxis{FreeAxis::NONE};
+            /** \brief Only the position counts: the orientation is free (the angular rows of the Jacobian and of
+                the error twist are zero, the orientation error is 0 and the orientation tolerance does not
+                apply); freeAxis is then ignored. */
+            bool positionOnly{false};
             /** \brief Levenberg-Marquardt iterations from one start before a restart, >= 1. */
             unsigned int maxIterations{60};
             /** \brief Restarts from uniform configurations after the first start. */
@@ -55,7 +59,7 @@ namespace ompl_kef
             differences of computeLinkFrames()); each step dq = J^T (J J^T + lambda I)^-1 e with
             lambda = |e|^2 / 2 + options.damping (Sugihara's damping), then q is clamped into the joint bounds.
             With a free axis a the angular rows are taken perpendicular to the current R a and the angular error
-            is the rotation turning R a onto R* a.
+            is the rotation turning R a onto R* a; with options.positionOnly the angular rows and error are zero.
             The first start is \p start (clamped into the bounds as the steps are); a start that stalls or uses
            maxIterations is followed by a restart from util::uniformInBox(rng, lower, upper), up to options.maxRestarts.
             Thread-safe for a const model with one \p data and one \p rng per thread; the iterations do not

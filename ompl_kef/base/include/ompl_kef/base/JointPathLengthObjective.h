@@ -17,7 +17,7 @@ namespace ompl_kef
             measures on a plain RealVectorStateSpace; on a RiemannianStateSpace that objective would measure
             si->distance(), the metric length, so ompl_kef supplies this one for `--objective length`.
             motionCostHeuristic() is |dq| (exact for a segment) and the cost-to-go is |q - goal| (the nearest goal of a
-            GoalStates; zero for other goals), consistent
+            GoalStates, a PoseGoal's samples included: costToNearestGoalState(); zero for other goals), consistent
             with each other (see KineticEnergyInformedSampler.h for why that matters to BIT*).
 
             On any state space, given the robot (and a JointStateMap where the space is not a RealVectorStateSpace of

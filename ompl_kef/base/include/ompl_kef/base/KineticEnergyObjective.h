@@ -36,7 +36,8 @@ namespace ompl_kef
         HeuristicMode parseHeuristicMode(const std::string &text);
 
         /** \brief The cost-to-go of \p state to \p goal that ompl_kef's objectives set: \p objective's
-            motionCostHeuristic(state, g) minimised over the goal's states (a GoalState's, a GoalStates' states);
+            motionCostHeuristic(state, g) minimised over the goal's states (a GoalState's, a GoalStates' states,
+            so also those that a GoalLazySamples such as PoseGoal holds at the call; identity while it holds none);
             identity for other goals (a region: nothing better is known). */
         ompl::base::Cost costToNearestGoalState(const ompl::base::OptimizationObjective &objective,
                                                 const ompl::base::State *state, const ompl::base::Goal *goal);

@@ -1,0 +1,247 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/util/Console.h>
+#include <ompl_kef/base/JointPathLengthObjective.h>
+#include <ompl_kef/base/KineticEnergyObjective.h>
+#include <ompl_kef/base/PoseGoal.h>
+#include <ompl_kef/base/StateVector.h>
+#include <ompl_kef/catalogue/KefSetup.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/util/Exception.h>
+#include <ompl_kef/util/Random.h>
+
+#include <chrono>
+#include <thread>
+
+#include "../TestTimeScale.h"
+
+namespace
+{
+    namespace ob = ompl::base;
+    namespace base = ompl_kef::base;
+    namespace rb = ompl_kef::robots;
+
+    const rb::RobotModelConstPtr &franka()
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // not the goal thread's debug lines
+        static const rb::RobotModelConstPtr robot = ompl_kef::catalogue::loadRobot("franka");
+        return robot;
+    }
+
+    /** A configuration drawn within the limits with \p seed. */
+    Eigen::VectorXd randomConfiguration(std::uint64_t seed)
+    {
+        std::mt19937_64 rng(seed);
+        return ompl_kef::util::uniformInBox(rng, franka()->lowerBounds(), franka()->upperBounds());
+    }
+
+    /** The tool pose of \p q as a target with the tolerances of a grasp (1 mm, 0.01 rad). */
+    base::PoseTarget toolTarget(const Eigen::VectorXd &q, bool positionOnly = false)
+    {
+        base::PoseTarget t;
+        t.link = rb::linkIndexOrThrow(*franka(), "panda_hand_tcp");
+        auto data = franka()->createData();
+        t.pose = rb::computeLinkPose(*franka(), *data, t.link, q);
+        t.ik.positionTolerance = 1e-3;
+        t.ik.orientationTolerance = 1e-2;
+        t.ik.positionOnly = positionOnly;
+        return t;
+    }
+
+    /** Waits until \p goal's sampling thread has stopped (it stops by itself after maxSamples or maxSolves). */
+    void waitForSampling(const base::PoseGoal &goal)
+    {
+        for (int k = 0; k < 60000 && goal.isSampling(); ++k)
+        {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        ASSERT_FALSE(goal.isSampling());
+    }
+
+    /** The pose error of the tool at \p q to \p t, recomputed. */
+    rb::PoseError errorAt(const base::PoseTarget &t, const Eigen::VectorXd &q)
+    {
+        auto data = franka()->createData();
+        return rb::computePoseError(rb::computeLinkPose(*franka(), *data, t.link, q), t.pose, t.ik.freeAxis);
+    }
+
+    Eigen::VectorXd joints(const ob::State *s)
+    {
+        return base::stateVector(s, franka()->dimension());
+    }
+}  // namespace
+
+TEST(PoseGoal, PositionOnlyInverseKinematicsIgnoresTheOrientation)
+{
+    // The hand at q0's position, but no orientation asked: any turn of the hand will do.
+    base::PoseTarget t = toolTarget(randomConfiguration(3), true);
+    t.pose.orientation = Eigen::Quaterniond(0.0, 1.0, 0.0, 0.0);  // ignored
+    auto data = franka()->createData();
+    std::mt19937_64 rng(4);
+    const rb::IkResult r = rb::solveInverseKinematics(*franka(), *data, t.link, t.pose, t.ik, rng);
+    ASSERT_TRUE(r.solved);
+    EXPECT_EQ(r.orientationError, 0.0);
+    EXPECT_LE(errorAt(t, r.q).position, 1e-3);
+    EXPECT_NEAR(base::poseTargetError(*franka(), *data, t, r.q).position, errorAt(t, r.q).position, 1e-15);
+    EXPECT_EQ(base::poseTargetError(*franka(), *data, t, r.q).orientation, 0.0);
+}
+
+TEST(PoseGoal, DistanceIsThePoseErrorAndSatisfiedMeansBothTolerances)
+{
+    const Eigen::VectorXd q0 = randomConfiguration(5);
+    const base::PoseTarget t = toolTarget(q0);
+    ompl_kef::catalogue::KefSetup ks(franka());
+    const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), franka(), t, base::PoseGoalOptions(),
+                                                       nullptr, false);
+    ob::ScopedState<> s(ks.getStateSpace());
+    for (const Eigen::VectorXd &q : {Eigen::VectorXd(q0), randomConfiguration(6)})
+    {
+        base::stateVector(s.get(), franka()->dimension()) = q;
+        const rb::PoseError e = errorAt(t, q);
+        double d = -1.0;
+        EXPECT_EQ(goal->isSatisfied(s.get(), &d), e.position <= 1e-3 && e.orientation <= 1e-2);
+        EXPECT_NEAR(d, e.position + e.orientation, 1e-12);
+        EXPECT_NEAR(goal->distanceGoal(s.get()), e.position + e.orientation, 1e-12);
+    }
+    base::stateVector(s.get(), franka()->dimension()) = q0;
+    EXPECT_TRUE(goal->isSatisfied(s.get()));
+    // 2 mm off along x: within the orientation tolerance, outside the position tolerance.
+    base::PoseTarget off = t;
+    off.pose.position.x() += 2e-3;
+    const auto offGoal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), franka(), off,
+                                                          base::PoseGoalOptions(), nullptr, false);
+    double d = 0.0;
+    EXPECT_FALSE(offGoal->isSatisfied(s.get(), &d));
+    EXPECT_NEAR(d, 2e-3, 1e-9);
+}
+
+TEST(PoseGoal, SamplesAreValidSolutionsUpToTheBound)
+{
+    const base::PoseTarget t = toolTarget(randomConfiguration(7));
+    ompl_kef::catalogue::KefSetup ks(franka());
+    // Half the joint space is "in collision": every sample must come from the other half.
+    ks.setStateValidityChecker([](const ob::State *s) { return joints(s)[0] <= 0.0; });
+    ks.getSpaceInformation()->setup();
+    base::PoseGoalOptions o;
+    o.maxSamples = 5;
+    const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), franka(), t, o);
+    waitForSampling(*goal);
+    ASSERT_EQ(goal->getStateCount(), 5u);
+    for (unsigned int i = 0; i < goal->getStateCount(); ++i)
+    {
+        const Eigen::VectorXd q = joints(goal->getState(i));
+        EXPECT_LE(q[0], 0.0);
+        EXPECT_LE(errorAt(t, q).position, 1e-3);
+        EXPECT_LE(errorAt(t, q).orientation, 1e-2);
+        EXPECT_TRUE(goal->isSatisfied(goal->getState(i)));
+    }
+}
+
+TEST(PoseGoal, AddedConfigurationsCountTowardsTheBound)
+{
+    const Eigen::VectorXd q0 = randomConfiguration(8);
+    ompl_kef::catalogue::KefSetup ks(franka());
+    ks.getSpaceInformation()->setup();
+    base::PoseGoalOptions o;
+    o.maxSamples = 3;
+    const auto goal =
+        std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), franka(), toolTarget(q0), o, nullptr, false);
+    goal->addConfiguration(q0);
+    EXPECT_EQ(goal->getStateCount(), 1u);
+    EXPECT_EQ(joints(goal->getState(0)), q0);
+    EXPECT_THROW(goal->addConfiguration(Eigen::VectorXd::Zero(3)), ompl_kef::util::Exception);
+    goal->startSampling();
+    waitForSampling(*goal);
+    EXPECT_EQ(goal->getStateCount(), 3u);
+}
+
+TEST(PoseGoal, UnreachablePoseStopsAfterMaxSolvesWithoutStates)
+{
+    base::PoseTarget t = toolTarget(randomConfiguration(9));
+    t.pose.position = Eigen::Vector3d(3.0, 0.0, 0.5);  // the Franka reaches about 0.9 m
+    t.ik.maxRestarts = 2;
+    ompl_kef::catalogue::KefSetup ks(franka());
+    ks.getSpaceInformation()->setup();
+    base::PoseGoalOptions o;
+    o.maxSolves = 4;
+    const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), franka(), t, o);
+    waitForSampling(*goal);
+    EXPECT_EQ(goal->getStateCount(), 0u);
+    EXPECT_EQ(goal->solves(), 4u);
+}
+
+TEST(PoseGoal, RefusesBadInput)
+{
+    ompl_kef::catalogue::KefSetup ks(franka());
+    const auto si = ks.getSpaceInformation();
+    const base::PoseTarget t = toolTarget(randomConfiguration(10));
+    base::PoseGoalOptions none;
+    none.maxSamples = 0;
+    EXPECT_THROW(base::PoseGoal(si, franka(), t, none, nullptr, false), ompl_kef::util::Exception);
+    EXPECT_THROW(base::PoseGoal(si, nullptr, t, base::PoseGoalOptions(), nullptr, false), ompl_kef::util::Exception);
+    base::PoseTarget badLink = t;
+    badLink.link = 1000;
+    EXPECT_THROW(base::PoseGoal(si, franka(), badLink, base::PoseGoalOptions(), nullptr, false),
+                 ompl_kef::util::Exception);
+    base::PoseTarget badTolerance = t;
+    badTolerance.ik.positionTolerance = -1.0;
+    EXPECT_THROW(base::PoseGoal(si, franka(), badTolerance, base::PoseGoalOptions(), nullptr, false),
+                 ompl_kef::util::Exception);
+}
+
+TEST(PoseGoal, CostToGoOfBothObjectivesIsToTheNearestSample)
+{
+    const Eigen::VectorXd q0 = randomConfiguration(11), q1 = randomConfiguration(12);
+    ompl_kef::catalogue::KefSetup ks(franka());
+    const auto si = ks.getSpaceInformation();
+    si->setup();
+    const auto goal =
+        std::make_shared<base::PoseGoal>(si, franka(), toolTarget(q0), base::PoseGoalOptions(), nullptr, false);
+    ob::ScopedState<> s(si);
+    base::stateVector(s.get(), franka()->dimension()) = randomConfiguration(13);
+    const ob::OptimizationObjectivePtr objectives[] = {std::make_shared<base::KineticEnergyObjective>(si),
+                                                       std::make_shared<base::JointPathLengthObjective>(si)};
+    for (const auto &objective : objectives)
+    {
+        EXPECT_EQ(objective->costToGo(s.get(), goal.get()).value(), 0.0);  // no sample yet: nothing known
+    }
+    goal->addConfiguration(q0);
+    goal->addConfiguration(q1);
+    for (const auto &objective : objectives)
+    {
+        const double a = objective->motionCostHeuristic(s.get(), goal->getState(0)).value();
+        const double b = objective->motionCostHeuristic(s.get(), goal->getState(1)).value();
+        EXPECT_GT(std::min(a, b), 0.0);
+        EXPECT_EQ(objective->costToGo(s.get(), goal.get()).value(), std::min(a, b)) << objective->getDescription();
+    }
+}
+
+class PoseGoalPlanning : public testing::TestWithParam<const char *>
+{
+};
+
+TEST_P(PoseGoalPlanning, ReachesAFrankaPoseInFreeSpace)
+{
+    const base::PoseTarget t = toolTarget(randomConfiguration(14));
+    const Eigen::VectorXd start = randomConfiguration(15);
+    ompl_kef::catalogue::KefSetup ks(franka());
+    ks.setPlannerName(GetParam());
+    ob::ScopedState<> s(ks.getStateSpace());
+    base::stateVector(s.get(), franka()->dimension()) = start;
+    ks.setStartState(s);
+    base::PoseGoalOptions o;
+    o.maxSamples = 4;
+    const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), franka(), t, o);
+    ks.setGoal(goal);
+    ASSERT_EQ(ks.solve(kef_test::planTime(1.0)), ob::PlannerStatus::EXACT_SOLUTION) << GetParam();
+    const auto &path = ks.getSolutionPath();
+    ASSERT_GE(path.getStateCount(), 2u);
+    EXPECT_LE((joints(path.getState(0)) - start).norm(), 1e-12);
+    const rb::PoseError e = errorAt(t, joints(path.getState(path.getStateCount() - 1)));
+    EXPECT_LE(e.position, 1e-3) << GetParam();
+    EXPECT_LE(e.orientation, 1e-2) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(PoseGoal, PoseGoalPlanning, testing::Values("BITstar", "RRTstar"));
