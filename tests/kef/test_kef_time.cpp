@@ -353,3 +353,30 @@ TEST(KefTime, PosesOutHasTheKineticEnergyAndTheLinkOrigins)
     for (int i = 0; i < 3; ++i)
         EXPECT_NEAR(std::stod(rows.back()[2 + 3 * tcp + i]), frames[tcp].translation()[i], 1e-9);
 }
+
+TEST(KefTime, AContinuousJointIsTimedTheShortWayAcrossItsSeam)
+{
+    // One continuous joint with a mass off its axis; a path from 3.0 rad to -3.0 rad, as kef plan --out writes a
+    // motion across the seam (wrapped into the joint's period): 0.28 rad the short way, 6 rad the long way.
+    const std::string urdf = tempFile("continuous.urdf",
+                                      "<robot name=\"turntable\">\n  <link name=\"base\"/>\n  <link name=\"arm\">"
+                                      "<inertial><origin xyz=\"0.5 0 0\"/><mass value=\"1\"/>"
+                                      "<inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+                                      "</inertial></link>\n"
+                                      "  <joint name=\"spin\" type=\"continuous\"><parent link=\"base\"/>"
+                                      "<child link=\"arm\"/><axis xyz=\"0 0 1\"/>"
+                                      "<limit velocity=\"1\" effort=\"100\"/></joint>\n</robot>\n");
+    const std::string path = tempFile("seam.csv", "3.0\n-3.0\n");
+    const std::string out = testing::TempDir() + "kef_time_seam.csv";
+    const std::string json = timeJson({"--robot", urdf, "--path", path, "--out", out});
+    // At most 1 rad/s: the short way takes at least 0.283 s and, rest to rest, well under 1 s; the long way 6 s.
+    EXPECT_GT(jsonNumber(json, "duration_s"), 2 * M_PI - 6.0);
+    EXPECT_LT(jsonNumber(json, "duration_s"), 1.0);
+    std::ifstream in(out);
+    std::string line, last;
+    while (std::getline(in, line))
+        if (!line.empty() && line[0] != '#' && line[0] != 't')
+            last = line;
+    // The trajectory stays continuous: it ends at -3.0 + 2 pi, the goal's angle one turn on.
+    EXPECT_NEAR(std::stod(splitCommas(last)[1]), 2 * M_PI - 3.0, 1e-9) << last;
+}
