@@ -1,0 +1,470 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl_kef/planners/EnergyAwareGoal.h>
+#include <ompl_kef/robots/InverseKinematics.h>
+#include <ompl_kef/robots/LinkJacobian.h>
+#include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/util/Exception.h>
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <random>
+#include <string>
+
+namespace ompl_kef
+{
+    namespace planners
+    {
+        namespace
+        {
+            constexpr double INF = std::numeric_limits<double>::infinity();
+            constexpr double PI = 3.14159265358979323846;
+            /** Sufficient decrease of a flow step: f must drop by ARMIJO times the step length times |d|. */
+            constexpr double ARMIJO = 1e-4;
+            /** A joint within this of a bound counts as at the bound (rad or m). */
+            constexpr double BOUND_EPS = 1e-9;
+            /** The corrections aim at this fraction of the tolerances, so that a flowed goal keeps a margin. */
+            constexpr double CORRECTION_FRACTION = 0.5;
+            /** Singular values of the task matrix below this fraction of the largest are taken as zero. */
+            constexpr double RANK_TOLERANCE = 1e-9;
+            /** 8-point Gauss-Legendre rule on [-1, 1]: nodes and weights of the positive half. */
+            constexpr double GL_NODES[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                            0.9602898564975363};
+            constexpr double GL_WEIGHTS[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                              0.1012285362903763};
+
+            /** The objective f(q): U(q, start) of a pairwise field, or the metric length of the straight segment
+                start -> q, with its gradient in q. */
+            class GoalObjective
+            {
+            public:
+                GoalObjective(const robots::RobotModel &robot, robots::RobotData &data, const Eigen::VectorXd &start,
+                              const field::PairwiseEnergyField *field)
+                    : robot_(robot), data_(data), start_(start), field_(field)
+                {
+                    quadrature_.relativeTolerance = 1e-8;
+                }
+
+                double value(const Eigen::VectorXd &q) const
+                {
+                    if (field_ != nullptr)
+                    {
+                        return field_->value(q, start_);
+                    }
+                    return robots::segmentMetricLength(robot_, data_, start_, q, quadrature_);
+                }
+
+                /** grad f(q) into \p g; false where f is not finite. */
+                bool gradient(const Eigen::VectorXd &q, Eigen::VectorXd &g) const
+                {
+                    g.resize(q.size());
+                    if (field_ != nullptr)
+                    {
+                        return field_->gradient(q, start_, g) && g.allFinite();
+                    }
+                    return straightLineGradient(q, g);
+                }
+
+            private:
+                /** d/dq of int_0^1 sqrt(2 T(start + t dq, dq)) dt, dq = q - start (continuous joints wrapped):
+                    the integrand's derivative is (M dq + t dT/dq) / sqrt(2 T). */
+                bool straightLineGradient(const Eigen::VectorXd &q, Eigen::VectorXd &g) const
+                {
+                    Eigen::VectorXd dq = q - start_;
+                    for (unsigned int k = 0; k < robot_.dimension(); ++k)
+                    {
+                        if (robot_.isContinuous(k))
+                        {
+                            dq[k] -= 2.0 * PI * std::floor((dq[k] + PI) / (2.0 * PI));
+                        }
+                    }
+                    g.setZero();
+                    for (int i = 0; i < 8; ++i)
+                    {
+                        const double x = i < 4 ? -GL_NODES[3 - i] : GL_NODES[i - 4];
+                        const double w = 0.5 * (i < 4 ? GL_WEIGHTS[3 - i] : GL_WEIGHTS[i - 4]);
+                        const double t = 0.5 * (x + 1.0);
+                        const double T = robots::computeKineticEnergyDerivatives(robot_, data_, start_ + t * dq, dq);
+                        if (!(T > 0.0))
+                        {
+                            continue;
+                        }
+                        g += (w / std::sqrt(2.0 * T)) * (data_.momentum + t * data_.kineticEnergyGradient);
+                    }
+                    return g.allFinite();
+                }
+
+                const robots::RobotModel &robot_;
+                robots::RobotData &data_;
+                const Eigen::VectorXd &start_;
+                const field::PairwiseEnergyField *field_;
+                robots::QuadratureOptions quadrature_;
+            };
+
+            /** The problem every candidate shares: robot, link, target, tolerances, validity. */
+            struct PoseProblem
+            {
+                const robots::RobotModel &robot;
+                robots::RobotData &data;
+                int link;
+                const robots::LinkPose &target;
+                robots::FreeAxis freeAxis;
+                const std::function<bool(const Eigen::VectorXd &)> &validity;
+                const EnergyAwareGoalOptions &options;
+
+                robots::PoseError error(const Eigen::VectorXd &q) const
+                {
+                    return robots::computePoseError(robots::computeLinkPose(robot, data, link, q), target, freeAxis);
+                }
+
+                bool onPose(const Eigen::VectorXd &q, double fraction) const
+                {
+                    const robots::PoseError e = error(q);
+                    return e.position <= fraction * options.positionTolerance &&
+                           e.orientation <= fraction * options.orientationTolerance;
+                }
+
+                bool allowed(const Eigen::VectorXd &q) const
+                {
+                    return robot.isWithinBounds(q) && (!validity || validity(q));
+                }
+
+                /** Levenberg-Marquardt from \p q back onto the pose (no restarts); false when it does not get
+                    within CORRECTION_FRACTION of the tolerances. */
+                bool correct(Eigen::VectorXd &q) const
+                {
+                    if (onPose(q, CORRECTION_FRACTION))
+                    {
+                        return true;
+                    }
+                    robots::IkOptions ik;
+                    ik.positionTolerance = CORRECTION_FRACTION * options.positionTolerance;
+                    ik.orientationTolerance = CORRECTION_FRACTION * options.orientationTolerance;
+                    ik.freeAxis = freeAxis;
+                    ik.maxIterations = options.correctionIterations;
+                    ik.maxRestarts = 0;
+                    std::mt19937_64 rng(0);  // never drawn from: no restarts
+                    const robots::IkResult r = robots::solveInverseKinematics(robot, data, link, target, q, ik, rng);
+                    q = r.q;
+                    return r.solved;
+                }
+            };
+
+            /** The projected gradient flow of the objective on the configurations that satisfy the pose. */
+            class NullSpaceFlow
+            {
+            public:
+                NullSpaceFlow(const PoseProblem &problem, const GoalObjective &objective)
+                    : problem_(problem), objective_(objective)
+                {
+                }
+
+                /** Flows \p q (on the pose, allowed, objective \p f) downhill; returns the accepted steps. */
+                unsigned int run(Eigen::VectorXd &q, double &f) const
+                {
+                    const EnergyAwareGoalOptions &o = problem_.options;
+                    double s = o.initialStep;
+                    unsigned int steps = 0;
+                    Eigen::VectorXd g, d;
+                    while (steps < o.maxFlowSteps && s >= o.minStep && objective_.gradient(q, g))
+                    {
+                        descent(q, g, d);
+                        const double dn = d.norm();
+                        if (!(dn > 1e-12 * (1.0 + g.norm())))
+                        {
+                            break;
+                        }
+                        Eigen::VectorXd trial;
+                        double ft = INF;
+                        if (!lineSearch(q, f, d / dn, dn, s, trial, ft))
+                        {
+                            break;
+                        }
+                        const double decrease = (f - ft) / std::max(std::abs(f), 1e-300);
+                        q = trial;
+                        f = ft;
+                        ++steps;
+                        s = std::min(2.0 * s, o.maxStep);
+                        if (decrease < o.relativeDecrease)
+                        {
+                            break;
+                        }
+                    }
+                    return steps;
+                }
+
+            private:
+                /** Halves the step \p s from \p q along the unit direction \p u until a corrected, allowed trial
+                    lowers f by ARMIJO s |d|; false when s drops below minStep first. */
+                bool lineSearch(const Eigen::VectorXd &q, double f, const Eigen::VectorXd &u, double dn, double &s,
+                                Eigen::VectorXd &trial, double &ft) const
+                {
+                    const robots::RobotModel &robot = problem_.robot;
+                    for (; s >= problem_.options.minStep; s *= 0.5)
+                    {
+                        trial = (q + s * u).cwiseMax(robot.lowerBounds()).cwiseMin(robot.upperBounds());
+                        if (!problem_.correct(trial) || !problem_.allowed(trial))
+                        {
+                            continue;
+                        }
+                        ft = objective_.value(trial);
+                        if (ft <= f - ARMIJO * s * dn)
+                        {
+                            return true;
+                        }
+                    }
+                    return false;
+                }
+
+                /** d = -(I - A^+ A) g, A the task rows and the rows of the joints held at a bound that -g would
+                    leave (added until the direction leaves no bound). */
+                void descent(const Eigen::VectorXd &q, const Eigen::VectorXd &g, Eigen::VectorXd &d) const
+                {
+                    const Eigen::MatrixXd task = taskMatrix(q);
+                    const robots::RobotModel &robot = problem_.robot;
+                    const auto n = static_cast<Eigen::Index>(robot.dimension());
+                    std::vector<Eigen::Index> held;
+                    for (;;)
+                    {
+                        Eigen::MatrixXd A = Eigen::MatrixXd::Zero(task.rows() + Eigen::Index(held.size()), n);
+                        A.topRows(task.rows()) = task;
+                        for (std::size_t h = 0; h < held.size(); ++h)
+                        {
+                            A(task.rows() + Eigen::Index(h), held[h]) = 1.0;
+                        }
+                        const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+                        const Eigen::VectorXd &sv = svd.singularValues();
+                        Eigen::Index rank = 0;
+                        while (rank < sv.size() && sv[rank] > RANK_TOLERANCE * sv[0])
+                        {
+                            ++rank;
+                        }
+                        const Eigen::MatrixXd N = svd.matrixV().rightCols(n - rank);
+                        d = -(N * (N.transpose() * g));
+                        const std::size_t before = held.size();
+                        for (Eigen::Index k = 0; k < n; ++k)
+                        {
+                            const bool atLower = q[k] <= robot.lowerBounds()[k] + BOUND_EPS && d[k] < 0.0;
+                            const bool atUpper = q[k] >= robot.upperBounds()[k] - BOUND_EPS && d[k] > 0.0;
+                            if (!robot.isContinuous(static_cast<unsigned int>(k)) && (atLower || atUpper) &&
+                                std::find(held.begin(), held.end(), k) == held.end())
+                            {
+                                held.push_back(k);
+                            }
+                        }
+                        if (held.size() == before)
+                        {
+                            return;
+                        }
+                    }
+                }
+
+                /** The 6 x n task Jacobian: position rows, angular rows perpendicular to R a with a free axis a. */
+                Eigen::MatrixXd taskMatrix(const Eigen::VectorXd &q) const
+                {
+                    robots::LinkJacobian J;
+                    robots::computeGeometricJacobian(problem_.robot, problem_.data, problem_.link, q, J);
+                    if (problem_.freeAxis != robots::FreeAxis::NONE)
+                    {
+                        const Eigen::Matrix3d R =
+                            problem_.data.linkFrames[static_cast<std::size_t>(problem_.link)].linear();
+                        const Eigen::Vector3d u = R * robots::freeAxisVector(problem_.freeAxis);
+                        J.bottomRows<3>() = (Eigen::Matrix3d::Identity() - u * u.transpose()) * J.bottomRows<3>();
+                    }
+                    return J;
+                }
+
+                const PoseProblem &problem_;
+                const GoalObjective &objective_;
+            };
+
+            const char *const WHAT = "energy-aware goal";
+
+            void checkVector(const robots::RobotModel &robot, const Eigen::VectorXd &q, const std::string &name)
+            {
+                if (q.size() != static_cast<Eigen::Index>(robot.dimension()) || !q.allFinite())
+                {
+                    throw util::Exception(WHAT, name + " has " + std::to_string(q.size()) + " entries; expected " +
+                                                    std::to_string(robot.dimension()) + " finite joint values of '" +
+                                                    robot.name() + "'");
+                }
+            }
+
+            void checkOptions(const EnergyAwareGoalOptions &o)
+            {
+                const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+                if (o.candidates < 1 || o.geodesicChecks < 1 || o.correctionIterations < 1)
+                {
+                    throw util::Exception(WHAT,
+                                          "options candidates, geodesicChecks and correctionIterations must "
+                                          "be at least 1");
+                }
+                if (!positive(o.positionTolerance) || !positive(o.orientationTolerance))
+                {
+                    throw util::Exception(WHAT, "tolerances (position " + std::to_string(o.positionTolerance) +
+                                                    " m, orientation " + std::to_string(o.orientationTolerance) +
+                                                    " rad) must be positive and finite");
+                }
+                if (!positive(o.minStep) || !(o.initialStep >= o.minStep) || !(o.maxStep >= o.initialStep) ||
+                    !std::isfinite(o.maxStep) || !(o.relativeDecrease >= 0.0))
+                {
+                    throw util::Exception(WHAT,
+                                          "flow steps must satisfy 0 < minStep <= initialStep <= maxStep "
+                                          "(finite) and relativeDecrease >= 0");
+                }
+            }
+
+            void checkInput(const robots::RobotModel &robot, int link, const robots::LinkPose &target,
+                            const Eigen::VectorXd &start, const std::vector<Eigen::VectorXd> &candidates,
+                            const field::PairwiseEnergyField *field, const EnergyAwareGoalOptions &options)
+            {
+                if (candidates.empty())
+                {
+                    throw util::Exception(WHAT, "no candidates; expected at least one IK solution of the target");
+                }
+                checkVector(robot, start, "the start");
+                if (!robot.isWithinBounds(start))
+                {
+                    throw util::Exception(WHAT, "the start is outside the joint bounds of '" + robot.name() + "'");
+                }
+                for (std::size_t i = 0; i < candidates.size(); ++i)
+                {
+                    checkVector(robot, candidates[i], "candidate " + std::to_string(i));
+                }
+                const std::size_t links = robot.linkNames().size();
+                if (link < 0 || static_cast<std::size_t>(link) >= links)
+                {
+                    throw util::Exception(WHAT, "link index " + std::to_string(link) + " out of range; expected 0 to " +
+                                                    std::to_string(long(links) - 1) + " (robot '" + robot.name() +
+                                                    "')");
+                }
+                robots::makeLinkPose(target.position, target.orientation, "energy-aware goal target");
+                if (field != nullptr && field->dimension() != robot.dimension())
+                {
+                    throw util::Exception(WHAT, "a field of " + std::to_string(field->dimension()) +
+                                                    " joints for robot '" + robot.name() + "' of " +
+                                                    std::to_string(robot.dimension()));
+                }
+                checkOptions(options);
+            }
+
+            /** The candidates flowed: their configurations and objectives (+infinity where unusable). */
+            struct FlowedCandidates
+            {
+                std::vector<Eigen::VectorXd> initial, flowed;
+                std::vector<double> initialValue, flowedValue;
+                unsigned int steps{0};
+            };
+
+            FlowedCandidates flowCandidates(const PoseProblem &problem, const GoalObjective &objective,
+                                            const std::vector<Eigen::VectorXd> &candidates)
+            {
+                const NullSpaceFlow flow(problem, objective);
+                FlowedCandidates c;
+                for (const Eigen::VectorXd &candidate : candidates)
+                {
+                    Eigen::VectorXd q = candidate;
+                    const bool usable = problem.robot.isWithinBounds(q) &&
+                                        (problem.onPose(q, 1.0) || problem.correct(q)) && problem.allowed(q);
+                    double f = usable ? objective.value(q) : INF;
+                    c.initial.push_back(q);
+                    c.initialValue.push_back(std::isfinite(f) ? f : INF);
+                    if (std::isfinite(f))
+                    {
+                        c.steps += flow.run(q, f);
+                    }
+                    c.flowed.push_back(q);
+                    c.flowedValue.push_back(std::isfinite(f) ? f : INF);
+                }
+                return c;
+            }
+
+            double geodesicLength(const robots::RobotModel &robot, const Eigen::VectorXd &start,
+                                  const Eigen::VectorXd &goal, const EnergyAwareGoalOptions &options)
+            {
+                return robots::minimizeDiscreteGeodesic(robot, {start, goal}, options.geodesic).metricLength;
+            }
+
+            /** Picks the goal among the flowed candidates (and the best unflowed one) by the discrete geodesic. */
+            EnergyAwareGoal selectByGeodesic(const robots::RobotModel &robot, const Eigen::VectorXd &start,
+                                             const FlowedCandidates &c, const EnergyAwareGoalOptions &options)
+            {
+                std::vector<std::size_t> order(c.flowed.size());
+                std::iota(order.begin(), order.end(), std::size_t(0));
+                std::stable_sort(order.begin(), order.end(),
+                                 [&c](std::size_t a, std::size_t b) { return c.flowedValue[a] < c.flowedValue[b]; });
+                EnergyAwareGoal r;
+                r.candidateGeodesicLengths.assign(c.flowed.size(), INF);
+                r.geodesicLength = INF;
+                for (std::size_t k = 0; k < std::min(options.geodesicChecks, order.size()); ++k)
+                {
+                    const std::size_t i = order[k];
+                    if (!std::isfinite(c.flowedValue[i]))
+                    {
+                        break;
+                    }
+                    r.candidateGeodesicLengths[i] = geodesicLength(robot, start, c.flowed[i], options);
+                    if (r.candidateGeodesicLengths[i] < r.geodesicLength)
+                    {
+                        r.geodesicLength = r.candidateGeodesicLengths[i];
+                        r.candidateIndex = i;
+                    }
+                }
+                r.goal = c.flowed[r.candidateIndex];
+                r.fieldValue = c.flowedValue[r.candidateIndex];
+                const auto best = static_cast<std::size_t>(
+                    std::min_element(c.initialValue.begin(), c.initialValue.end()) - c.initialValue.begin());
+                if (options.checkBestUnflowed && c.initial[best] != c.flowed[best])
+                {
+                    const double length = geodesicLength(robot, start, c.initial[best], options);
+                    if (length < r.geodesicLength)
+                    {
+                        r.geodesicLength = length;
+                        r.candidateIndex = best;
+                        r.goal = c.initial[best];
+                        r.fieldValue = c.initialValue[best];
+                        r.flowed = false;
+                    }
+                }
+                return r;
+            }
+        }  // namespace
+
+        EnergyAwareGoal chooseEnergyAwareGoal(const robots::RobotModel &robot, int link, const robots::LinkPose &target,
+                                              robots::FreeAxis freeAxis, const Eigen::VectorXd &start,
+                                              const std::vector<Eigen::VectorXd> &candidates,
+                                              const field::PairwiseEnergyField *field,
+                                              const std::function<bool(const Eigen::VectorXd &)> &validity,
+                                              const EnergyAwareGoalOptions &options)
+        {
+            const auto begin = std::chrono::steady_clock::now();
+            checkInput(robot, link, target, start, candidates, field, options);
+            const std::unique_ptr<robots::RobotData> data = robot.createData();
+            const robots::LinkPose checkedTarget =
+                robots::makeLinkPose(target.position, target.orientation, "energy-aware goal target");
+            const PoseProblem problem{robot, *data, link, checkedTarget, freeAxis, validity, options};
+            const GoalObjective objective(robot, *data, start, field);
+            const FlowedCandidates flowed = flowCandidates(problem, objective, candidates);
+            if (std::none_of(flowed.initialValue.begin(), flowed.initialValue.end(),
+                             [](double v) { return std::isfinite(v); }))
+            {
+                throw util::Exception(WHAT, "none of the " + std::to_string(candidates.size()) +
+                                                " candidates is usable: each must be inside the joint bounds, within "
+                                                "the pose tolerances (after a correction), valid, and have a finite " +
+                                                (field != nullptr ? "field value" : "metric length"));
+            }
+            EnergyAwareGoal r = selectByGeodesic(robot, start, flowed, options);
+            r.candidateInitialValues = flowed.initialValue;
+            r.candidateFlowedValues = flowed.flowedValue;
+            r.poseError = problem.error(r.goal);
+            r.flowSteps = flowed.steps;
+            r.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+            return r;
+        }
+    }  // namespace planners
+}  // namespace ompl_kef
