@@ -13,6 +13,7 @@ add_library(kef_cli STATIC
     src/NeuralModels.cpp
     src/OutputFile.cpp
     src/PlanCommand.cpp
+    src/PlanGoal.cpp
     src/PlanRefinement.cpp
     src/PlanTrajectory.cpp
     src/RefineCommand.cpp

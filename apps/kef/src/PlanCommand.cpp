@@ -23,6 +23,7 @@
 #include "Command.h"
 #include "NeuralModels.h"
 #include "OutputFile.h"
+#include "PlanGoal.h"
 #include "PlanRefinement.h"
 #include "PlanTrajectory.h"
 #include "Report.h"
@@ -90,19 +91,17 @@ namespace kef
             return o;
         }
 
-        /** The planning problem of the options: planner, objective, start and goal, and the collision model as
-            the validity checker. */
-        void setUpProblem(const ParsedArgs &args, const PlanOptions &o,
-                          const ompl_kef::robots::RobotModelConstPtr &robot, const Eigen::VectorXd &start,
-                          const Eigen::VectorXd &goal, ompl_kef::catalogue::KefSetup &ks)
+        /** The planning problem of the options: planner, objective, start and goal, and the collision model
+            (robot geometry, allowed collisions, scene: one model for the planner and the field mask) as the validity
+            checker. */
+        void setUpProblem(const PlanOptions &o,
+                          const std::shared_ptr<const ompl_kef::collision::CollisionChecker> &collision,
+                          const Eigen::VectorXd &start, const Eigen::VectorXd &goal, ompl_kef::catalogue::KefSetup &ks)
         {
             ks.setPlannerName(o.plannerName);
             ks.setObjectiveName(o.objectiveName);
             ks.setStartAndGoal(start, goal);
             const auto si = ks.getSpaceInformation();
-            // One collision model (robot geometry, allowed collisions, scene) for the planner and the field mask.
-            const auto collision = loadCollisionFromArgs(args, robot);
-            requireValid(*collision, start, "--start");
             requireValid(*collision, goal, "--goal");
             ks.setStateValidityChecker(std::make_shared<ompl_kef::collision::CollisionValidityChecker>(si, collision));
             si->setStateValidityCheckingResolution(o.resolution);
@@ -317,6 +316,7 @@ namespace kef
         {
             // Every option is checked here, before the (possibly long) field build and solve.
             const PlanOptions o = readPlanOptions(args);
+            const PlanGoalOptions goalOptions = readPlanGoalOptions(args);
             if (o.seed != 0)
             {
                 ompl::RNG::setSeed(o.seed);
@@ -326,9 +326,12 @@ namespace kef
             const auto robot = loadRobotFromArgs(args);
             const PlanTiming timing = planTimingFromArgs(args, robot);
             const Eigen::VectorXd start = args.vector("start");
-            const Eigen::VectorXd goal = args.vector("goal");
+            const auto collision = loadCollisionFromArgs(args, robot);
+            requireValid(*collision, start, "--start");
+            const PlanGoal planGoal = planGoalFromArgs(args, goalOptions, robot, validityPredicate(collision), start);
+            const Eigen::VectorXd &goal = planGoal.configuration;
             ompl_kef::catalogue::KefSetup ks(robot);
-            setUpProblem(args, o, robot, start, goal, ks);
+            setUpProblem(o, collision, start, goal, ks);
 
             PlanFigures f;
             ompl_kef::field::PairwiseEnergyFieldConstPtr neuralField;
@@ -360,6 +363,7 @@ namespace kef
             completeFigures(ks, planned, trace.points, f);
             writePlannedPath(args, o, robot->name(), f.solved, planned.path);
             Report report = planReport(o, f, planned, trace.points);
+            addPlanGoalReport(planGoal, report);
             if (timing.requested && f.solved)
             {
                 timePlannedPath(args, timing, ks.getSpaceInformation(), planned.waypoints, report);
@@ -383,7 +387,6 @@ namespace kef
         c.options = robotOptionSpecs();
         const std::vector<OptionSpec> own = {
             {"start", "Q", "start configuration, comma-separated", true},
-            {"goal", "Q", "goal configuration, comma-separated", true},
             sceneOptionSpec(),
             {"planner", "NAME", "one of: " + ompl_kef::catalogue::joinedNames(ompl_kef::catalogue::plannerNames()),
              false, "BITstar"},
@@ -408,9 +411,12 @@ namespace kef
             {"seed", "N", "random seed (0: nondeterministic)", false, "1", integerIn(0, 4294967295u)},
             {"out", "FILE", "write the path as CSV, interpolated at the motion validator's resolution"},
             {"json", "",
-             "print one JSON object (solved, exact, planner, objective, heuristic, metric_length, ..., trace)"},
+             "print one JSON object (solved, exact, planner, objective, heuristic, metric_length, ..., trace; with "
+             "--goal-pose also goal_configuration, goal_pose_error, goal_choice, goal_candidates)"},
         };
         c.options.insert(c.options.end(), own.begin(), own.end());
+        const std::vector<OptionSpec> goal = planGoalOptionSpecs();
+        c.options.insert(c.options.end(), goal.begin(), goal.end());
         const std::vector<OptionSpec> collisionSetup = collisionOptionSpecs();
         c.options.insert(c.options.end(), collisionSetup.begin(), collisionSetup.end());
         const std::vector<OptionSpec> refine = planRefineOptionSpecs();

@@ -1,0 +1,242 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include "PlanGoal.h"
+
+#include <ompl_kef/catalogue/ShippedRobots.h>
+#include <ompl_kef/robots/PathCsv.h>
+#include <ompl_kef/util/Exception.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace kef
+{
+    namespace
+    {
+        namespace rb = ompl_kef::robots;
+
+        /** Solves per candidate wanted before a pose counts as unreachable (each solve restarts up to
+            IkOptions::maxRestarts times). */
+        constexpr unsigned int SOLVES_PER_CANDIDATE = 4;
+        /** ... and at least this many in all. */
+        constexpr unsigned int MIN_SOLVES = 20;
+
+        /** --goal-pose as a pose: 3 numbers (position only) or 7 (position and w, x, y, z). */
+        void readPose(const ParsedArgs &args, PlanGoalOptions &o)
+        {
+            const Eigen::VectorXd v = args.vector("goal-pose");
+            if (v.size() != 3 && v.size() != 7)
+            {
+                throw UsageError("--goal-pose '" + args.value("goal-pose") +
+                                 "': expected 3 numbers x,y,z or 7 x,y,z,qw,qx,qy,qz, got " + std::to_string(v.size()));
+            }
+            o.ik.positionOnly = v.size() == 3;
+            const Eigen::Quaterniond q =
+                o.ik.positionOnly ? Eigen::Quaterniond::Identity() : Eigen::Quaterniond(v[3], v[4], v[5], v[6]);
+            try
+            {
+                o.pose = rb::makeLinkPose(v.head<3>(), q, "--goal-pose");
+            }
+            catch (const ompl_kef::util::Exception &e)
+            {
+                throw UsageError(e.what());
+            }
+        }
+
+        /** The link of --goal-link, else of --tip, else the catalogue robot's tool link, else the last link. */
+        int goalLink(const ParsedArgs &args, const rb::RobotModel &robot)
+        {
+            std::string option = "--goal-link", name = args.value("goal-link");
+            if (!args.has("goal-link"))
+            {
+                option = "--tip";
+                name = args.value("tip");
+                if (!args.has("tip"))
+                {
+                    const auto shipped = ompl_kef::catalogue::findShippedRobot(args.value("robot"));
+                    const bool hasTool = shipped && !shipped->toolLink.empty();
+                    if (!hasTool && robot.linkNames().empty())
+                    {
+                        throw UsageError("--goal-link: robot '" + robot.name() + "' has no links to place");
+                    }
+                    name = hasTool ? shipped->toolLink : robot.linkNames().back();
+                }
+            }
+            const int link = robot.findLink(name);
+            if (link < 0)
+            {
+                std::string names;
+                for (const std::string &l : robot.linkNames())
+                {
+                    names += (names.empty() ? "" : ", ") + l;
+                }
+                throw UsageError(option + " '" + name + "': robot '" + robot.name() +
+                                 "' has no such link; expected one of: " + names);
+            }
+            return link;
+        }
+
+        /** Joint-space distance, continuous joints the short way round. */
+        double jointDistance(const rb::RobotModel &robot, const Eigen::VectorXd &a, const Eigen::VectorXd &b)
+        {
+            double sum = 0.0;
+            for (Eigen::Index k = 0; k < a.size(); ++k)
+            {
+                const double d = robot.isContinuous(static_cast<unsigned int>(k))
+                                     ? std::remainder(b[k] - a[k], 2.0 * M_PI)
+                                     : b[k] - a[k];
+                sum += d * d;
+            }
+            return std::sqrt(sum);
+        }
+
+        /** "--goal-pose: ..." for a pose without a collision-free solution, with the closest the solver came. */
+        [[noreturn]] void throwUnreachable(const ompl_kef::base::PoseIkSampler &sampler)
+        {
+            const rb::IkResult &c = sampler.closest();
+            const std::string best = "best position error " + rb::formatDouble(c.positionError) + " m" +
+                                     (sampler.target().ik.positionOnly
+                                          ? std::string()
+                                          : ", orientation error " + rb::formatDouble(c.orientationError) + " rad");
+            if (sampler.invalidSolutions() > 0)
+            {
+                throw ompl_kef::util::Exception("--goal-pose",
+                                                "no collision-free inverse-kinematics solution in " +
+                                                    std::to_string(sampler.solves()) + " solves: the " +
+                                                    std::to_string(sampler.invalidSolutions()) +
+                                                    " solutions found are in collision or outside the bounds; " + best);
+            }
+            throw ompl_kef::util::Exception("--goal-pose", "not reached within the tolerances in " +
+                                                               std::to_string(sampler.solves()) + " solves of up to " +
+                                                               std::to_string(sampler.target().ik.maxRestarts) +
+                                                               " restarts each; " + best);
+        }
+    }  // namespace
+
+    std::vector<OptionSpec> planGoalOptionSpecs()
+    {
+        return {
+            {"goal", "Q", "goal configuration, comma-separated (or --goal-pose)"},
+            {"goal-pose", "X,Y,Z[,QW,QX,QY,QZ]",
+             "goal pose of --goal-link in the world frame: position (m), and unit quaternion (without it, any "
+             "orientation)"},
+            {"goal-link", "LINK",
+             "link that --goal-pose places (default: --tip, else the robot's tool frame: panda_hand_tcp for franka, "
+             "else its last link)"},
+            {"position-tolerance", "M", "largest position error of a --goal-pose solution (m)", false, "0.0001",
+             realIn(0.0, NO_LIMIT, true, false, "a tolerance > 0 (m)")},
+            {"orientation-tolerance", "RAD", "largest orientation error of a --goal-pose solution (rad)", false,
+             "0.001", realIn(0.0, NO_LIMIT, true, false, "a tolerance > 0 (rad)")},
+            {"free-axis", "x|y|z", "--goal-pose: rotation about this axis of the link frame is free", false, "none"},
+            {"goal-choice", "first|nearest",
+             "--goal-pose: plan to the first collision-free IK solution found, or to the one nearest to --start "
+             "in joint space among --goal-candidates",
+             false, "nearest"},
+            {"goal-candidates", "K", "distinct collision-free IK solutions --goal-choice nearest chooses among", false,
+             "8", integerIn(1, 1000)},
+        };
+    }
+
+    PlanGoalOptions readPlanGoalOptions(const ParsedArgs &args)
+    {
+        PlanGoalOptions o;
+        o.fromPose = args.has("goal-pose");
+        if (o.fromPose == args.has("goal"))
+        {
+            throw UsageError(o.fromPose ? "--goal and --goal-pose: expected one of them, not both"
+                                        : "--goal or --goal-pose: expected one of them");
+        }
+        refuseOptionsThatDoNotApply(
+            args,
+            {"goal-link", "position-tolerance", "orientation-tolerance", "free-axis", "goal-choice", "goal-candidates"},
+            o.fromPose, "applies with --goal-pose only");
+        if (!o.fromPose)
+        {
+            return o;
+        }
+        readPose(args, o);
+        refuseOptionsThatDoNotApply(args, {"orientation-tolerance", "free-axis"}, !o.ik.positionOnly,
+                                    "applies with an orientation (--goal-pose x,y,z,qw,qx,qy,qz) only");
+        o.ik.positionTolerance = args.real("position-tolerance");
+        o.ik.orientationTolerance = args.real("orientation-tolerance");
+        try
+        {
+            o.ik.freeAxis = rb::parseFreeAxis(args.value("free-axis"));
+        }
+        catch (const ompl_kef::util::Exception &)
+        {
+            throw UsageError("--free-axis '" + args.value("free-axis") + "': expected x, y or z");
+        }
+        o.choice = args.value("goal-choice");
+        if (o.choice != "first" && o.choice != "nearest")
+        {
+            throw UsageError("--goal-choice '" + o.choice + "': expected first or nearest");
+        }
+        refuseOptionsThatDoNotApply(args, {"goal-candidates"}, o.choice != "first",
+                                    "applies with --goal-choice nearest only");
+        o.candidates = o.choice == "first" ? 1u : args.count("goal-candidates");
+        return o;
+    }
+
+    PlanGoal planGoalFromArgs(const ParsedArgs &args, const PlanGoalOptions &options,
+                              const ompl_kef::robots::RobotModelConstPtr &robot,
+                              const std::function<bool(const Eigen::VectorXd &)> &validity,
+                              const Eigen::VectorXd &start)
+    {
+        PlanGoal goal;
+        if (!options.fromPose)
+        {
+            goal.configuration = args.vector("goal");
+            return goal;
+        }
+        goal.fromPose = true;
+        goal.choice = options.choice;
+        ompl_kef::base::PoseTarget target;
+        target.link = goalLink(args, *robot);
+        target.pose = options.pose;
+        target.ik = options.ik;
+        goal.link = robot->linkNames()[static_cast<std::size_t>(target.link)];
+        const unsigned int seed = args.count("seed");
+        ompl_kef::base::PoseIkSampler sampler(robot, target, validity, seed != 0 ? seed : std::random_device{}());
+        const std::vector<Eigen::VectorXd> found = sampler.distinctSamples(
+            options.candidates, std::max(MIN_SOLVES, SOLVES_PER_CANDIDATE * options.candidates));
+        if (found.empty())
+        {
+            throwUnreachable(sampler);
+        }
+        goal.candidates = found.size();
+        goal.configuration = found.front();
+        for (const Eigen::VectorXd &q : found)
+        {
+            if (jointDistance(*robot, start, q) < jointDistance(*robot, start, goal.configuration))
+            {
+                goal.configuration = q;
+            }
+        }
+        const auto data = robot->createData();
+        goal.error = ompl_kef::base::poseTargetError(*robot, *data, target, goal.configuration);
+        return goal;
+    }
+
+    void addPlanGoalReport(const PlanGoal &goal, Report &report)
+    {
+        if (!goal.fromPose)
+        {
+            return;
+        }
+        std::string q;
+        for (Eigen::Index k = 0; k < goal.configuration.size(); ++k)
+        {
+            q += (k == 0 ? "" : ",") + rb::formatDouble(goal.configuration[k]);
+        }
+        JsonObject error;
+        error.add("position", goal.error.position).add("orientation", goal.error.orientation);
+        report.add("goal_configuration", goal.configuration, "goal configuration", q)
+            .add("goal_pose_error", error, "goal pose error",
+                 rb::formatDouble(goal.error.position) + " m, " + rb::formatDouble(goal.error.orientation) + " rad")
+            .add("goal_choice", goal.choice, "goal choice", goal.choice + " (link " + goal.link + ")")
+            .add("goal_candidates", static_cast<unsigned long>(goal.candidates), "goal candidates",
+                 std::to_string(goal.candidates));
+    }
+}  // namespace kef

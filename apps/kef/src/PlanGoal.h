@@ -1,0 +1,75 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#ifndef KEF_PLAN_GOAL_H
+#define KEF_PLAN_GOAL_H
+
+#include <ompl_kef/base/PoseIkSampler.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ArgParser.h"
+#include "Report.h"
+
+namespace kef
+{
+    /** \brief The goal options of `kef plan`: --goal Q, or --goal-pose and the options that say how a
+        configuration is chosen among its inverse-kinematics solutions. */
+    std::vector<OptionSpec> planGoalOptionSpecs();
+
+    /** \brief The goal options as read before the robot is loaded. */
+    struct PlanGoalOptions
+    {
+        /** \brief Whether the goal is a pose (--goal-pose) rather than a configuration (--goal). */
+        bool fromPose{false};
+        /** \brief --goal-pose: position, and orientation unless only the position counts. */
+        ompl_kef::robots::LinkPose pose;
+        /** \brief Tolerances, free axis, position only (3 numbers). */
+        ompl_kef::robots::IkOptions ik;
+        /** \brief first or nearest. */
+        std::string choice;
+        /** \brief How many distinct solutions nearest chooses among. */
+        unsigned int candidates{0};
+    };
+
+    /** \brief Reads and checks the goal options: exactly one of --goal and --goal-pose, 3 or 7 numbers, a
+        quaternion near unit norm, a known --free-axis and --goal-choice, and no goal-pose option without
+        --goal-pose (nor an orientation option with a position-only pose).
+        \throws UsageError naming the option. */
+    PlanGoalOptions readPlanGoalOptions(const ParsedArgs &args);
+
+    /** \brief The goal configuration of a plan and, for a pose goal, how it was chosen. */
+    struct PlanGoal
+    {
+        /** \brief The configuration to plan to. */
+        Eigen::VectorXd configuration;
+        /** \brief Whether it was chosen for --goal-pose. */
+        bool fromPose{false};
+        /** \brief The goal link's name. */
+        std::string link;
+        /** \brief Its pose error at the configuration (orientation 0 when only the position counts). */
+        ompl_kef::robots::PoseError error;
+        /** \brief first or nearest. */
+        std::string choice;
+        /** \brief The number of collision-free IK solutions the choice was made among. */
+        std::size_t candidates{0};
+    };
+
+    /** \brief The goal of the options: --goal as given, or the configuration chosen among the collision-free
+        (\p validity) IK solutions of --goal-pose for the link of --goal-link (else --tip, else the robot's tool
+        link, else its last link), from the generator of --seed: the first one found, or the one nearest to
+        \p start in joint space among --goal-candidates distinct ones.
+        \throws UsageError for an unknown link, and ompl_kef::util::Exception "--goal-pose: ..." for a pose
+        without a collision-free solution (with the best errors found). */
+    PlanGoal planGoalFromArgs(const ParsedArgs &args, const PlanGoalOptions &options,
+                              const ompl_kef::robots::RobotModelConstPtr &robot,
+                              const std::function<bool(const Eigen::VectorXd &)> &validity,
+                              const Eigen::VectorXd &start);
+
+    /** \brief For a pose goal: the JSON keys goal_configuration, goal_pose_error {position, orientation},
+        goal_choice, goal_candidates, and the table's rows. Nothing for --goal. */
+    void addPlanGoalReport(const PlanGoal &goal, Report &report);
+}  // namespace kef
+
+#endif

@@ -1,0 +1,157 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <gtest/gtest.h>
+#include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/robots/InverseKinematics.h>
+#include <ompl_kef/robots/PathCsv.h>
+
+#include <regex>
+#include <sstream>
+
+#include "../TestTimeScale.h"
+#include "KefRunner.h"
+
+namespace
+{
+    namespace rb = ompl_kef::robots;
+    using kef_test::expectUsageError;
+    using kef_test::jsonNumber;
+    using kef_test::KefRun;
+    using kef_test::kefRun;
+
+    const std::string START = "0,-0.785,0,-2.356,0,1.571,0.785";
+    /** The hand 0.5 m above the floor, pointing down. */
+    const std::string POSE = "0.4,0.1,0.5,0,1,0,0";
+
+    std::vector<std::string> poseArgs(std::vector<std::string> extra)
+    {
+        std::vector<std::string> a = {
+            "plan", "--robot", "franka", "--start", START, "--time", kef_test::planTimeArgument(0.3)};
+        a.insert(a.end(), extra.begin(), extra.end());
+        return a;
+    }
+
+    /** The numbers of the JSON array "key": [...] in \p json. */
+    Eigen::VectorXd jsonVector(const std::string &json, const std::string &key)
+    {
+        std::smatch m;
+        if (!std::regex_search(json, m, std::regex("\"" + key + "\": \\[([^\\]]*)\\]")))
+        {
+            ADD_FAILURE() << "no array \"" << key << "\" in " << json;
+            return {};
+        }
+        std::vector<double> values;
+        std::stringstream items(m[1].str());
+        for (std::string item; std::getline(items, item, ',');)
+        {
+            values.push_back(std::stod(item));
+        }
+        return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+    }
+
+    /** The shipped table scene of the franka_table suite. */
+    const std::string TABLE = std::string(OMPL_KEF_SOURCE_DIR) + "/benchmarks/scenes/franka_table.yaml";
+
+    const rb::RobotModelConstPtr &franka()
+    {
+        static const rb::RobotModelConstPtr robot = ompl_kef::catalogue::loadRobot("franka");
+        return robot;
+    }
+
+    rb::LinkPose toolPoseAt(const Eigen::VectorXd &q)
+    {
+        auto data = franka()->createData();
+        return rb::computeLinkPose(*franka(), *data, "panda_hand_tcp", q);
+    }
+
+    Eigen::VectorXd startVector()
+    {
+        return (Eigen::VectorXd(7) << 0, -0.785, 0, -2.356, 0, 1.571, 0.785).finished();
+    }
+}  // namespace
+
+TEST(KefPlanGoalPose, PlansToTheNearestCollisionFreeSolutionOfThePose)
+{
+    const std::string file = testing::TempDir() + "kef_plan_goal_pose.csv";
+    const KefRun r = kefRun(poseArgs({"--goal-pose", POSE, "--scene", TABLE, "--out", file, "--json"}));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\"solved\": true"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"goal_choice\": \"nearest\""), std::string::npos) << r.out;
+    const double candidates = jsonNumber(r.out, "goal_candidates");
+    EXPECT_GE(candidates, 1.0);
+    EXPECT_LE(candidates, 8.0);
+    // The goal configuration reaches the pose within the default tolerances, and so the reported errors say.
+    const Eigen::VectorXd goal = jsonVector(r.out, "goal_configuration");
+    ASSERT_EQ(goal.size(), 7);
+    const rb::PoseError e = rb::computePoseError(
+        toolPoseAt(goal), rb::makeLinkPose(Eigen::Vector3d(0.4, 0.1, 0.5), Eigen::Quaterniond(0, 1, 0, 0)));
+    EXPECT_LE(e.position, 1e-4);
+    EXPECT_LE(e.orientation, 1e-3);
+    EXPECT_NEAR(jsonNumber(r.out, "position"), e.position, 1e-12);
+    EXPECT_NEAR(jsonNumber(r.out, "orientation"), e.orientation, 1e-12);
+    // The path runs from the start to that configuration.
+    const auto path = rb::readPathCsv(file, 7);
+    ASSERT_GE(path.points.size(), 2u);
+    EXPECT_LE((path.points.front() - startVector()).norm(), 1e-12);
+    EXPECT_LE((path.points.back() - goal).norm(), 1e-12);
+}
+
+TEST(KefPlanGoalPose, NearestIsNoFartherThanTheFirstSolutionOfTheSameSeed)
+{
+    // With one seed both choices see the same solutions in the same order; first takes the first of them.
+    const KefRun first = kefRun(poseArgs({"--goal-pose", POSE, "--goal-choice", "first", "--seed", "3", "--json"}));
+    const KefRun nearest = kefRun(poseArgs({"--goal-pose", POSE, "--goal-choice", "nearest", "--seed", "3", "--json"}));
+    ASSERT_EQ(first.status, 0) << first.err;
+    ASSERT_EQ(nearest.status, 0) << nearest.err;
+    EXPECT_EQ(jsonNumber(first.out, "goal_candidates"), 1.0);
+    EXPECT_NE(first.out.find("\"goal_choice\": \"first\""), std::string::npos) << first.out;
+    const Eigen::VectorXd s = startVector();
+    EXPECT_LE((jsonVector(nearest.out, "goal_configuration") - s).norm(),
+              (jsonVector(first.out, "goal_configuration") - s).norm());
+}
+
+TEST(KefPlanGoalPose, ThreeNumbersAskForThePositionOnly)
+{
+    const KefRun r = kefRun(poseArgs({"--goal-pose", "0.3,-0.2,0.6", "--position-tolerance", "0.001", "--json"}));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Eigen::VectorXd goal = jsonVector(r.out, "goal_configuration");
+    ASSERT_EQ(goal.size(), 7);
+    const double error = (toolPoseAt(goal).position - Eigen::Vector3d(0.3, -0.2, 0.6)).norm();
+    EXPECT_LE(error, 1e-3);
+    EXPECT_NEAR(jsonNumber(r.out, "position"), error, 1e-12);
+    EXPECT_EQ(jsonNumber(r.out, "orientation"), 0.0);
+}
+
+TEST(KefPlanGoalPose, TheTableNamesTheChoiceAndTheLink)
+{
+    const KefRun r = kefRun(poseArgs({"--goal-pose", POSE, "--goal-choice", "first"}));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("first (link panda_hand_tcp)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("goal pose error"), std::string::npos) << r.out;
+}
+
+TEST(KefPlanGoalPose, AnUnreachablePoseIsRefusedWithItsBestError)
+{
+    expectUsageError(poseArgs({"--goal-pose", "3,0,0.5,0,1,0,0"}), "--goal-pose: not reached within the tolerances");
+    expectUsageError(poseArgs({"--goal-pose", "3,0,0.5,0,1,0,0"}), "best position error");
+    // Reachable, but only through the table: every solution is in collision.
+    expectUsageError(poseArgs({"--goal-pose", "0.5,0,0.05", "--scene", TABLE}), "in collision");
+}
+
+TEST(KefPlanGoalPose, BadGoalOptionsAreRefusedNamingTheOption)
+{
+    expectUsageError(poseArgs({}), "--goal or --goal-pose: expected one of them");
+    expectUsageError(poseArgs({"--goal", START, "--goal-pose", POSE}), "expected one of them, not both");
+    expectUsageError(poseArgs({"--goal-pose", "0.4,0.1,0.5,1"}), "expected 3 numbers x,y,z or 7");
+    expectUsageError(poseArgs({"--goal-pose", "0.4,0.1,0.5,0,0,0,0"}), "--goal-pose");
+    expectUsageError(poseArgs({"--goal-pose", POSE, "--goal-link", "panda_nose"}), "--goal-link 'panda_nose'");
+    expectUsageError(poseArgs({"--goal-pose", POSE, "--position-tolerance", "0"}), "--position-tolerance");
+    expectUsageError(poseArgs({"--goal-pose", POSE, "--orientation-tolerance", "-1"}), "--orientation-tolerance");
+    expectUsageError(poseArgs({"--goal-pose", POSE, "--free-axis", "w"}), "--free-axis 'w'");
+    expectUsageError(poseArgs({"--goal-pose", POSE, "--goal-choice", "best"}), "--goal-choice 'best'");
+    expectUsageError(poseArgs({"--goal-pose", POSE, "--goal-choice", "first", "--goal-candidates", "3"}),
+                     "--goal-candidates");
+    expectUsageError(poseArgs({"--goal-pose", "0.4,0.1,0.5", "--free-axis", "z"}), "--free-axis");
+    expectUsageError(poseArgs({"--goal", START, "--goal-link", "panda_link8"}), "--goal-link");
+}
