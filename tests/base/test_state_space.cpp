@@ -7,6 +7,7 @@
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl_kef/base/RiemannianStateSpace.h>
+#include <ompl_kef/base/StateSpaceChecks.h>
 #include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/PlanarArm.h>
@@ -298,4 +299,66 @@ TEST(RiemannianStateSpace, DistancesFromManyThreadsAgree)
     {
         space->freeState(s);
     }
+}
+
+namespace
+{
+    /** A RealVectorStateSpace with one defect at a time, for checkStateSpace() to find. */
+    class DefectiveSpace : public ob::RealVectorStateSpace
+    {
+    public:
+        enum Defect
+        {
+            NONE,
+            ASYMMETRIC,
+            ENFORCE_MOVES,
+            INTERPOLATES_WRONG
+        };
+        explicit DefectiveSpace(Defect defect) : ob::RealVectorStateSpace(2), defect_(defect) { setBounds(-1.0, 1.0); }
+        double distance(const ob::State *a, const ob::State *b) const override
+        {
+            const double d = ob::RealVectorStateSpace::distance(a, b);
+            return defect_ == ASYMMETRIC && a->as<StateType>()->values[0] < b->as<StateType>()->values[0] ? 1.5 * d : d;
+        }
+        void enforceBounds(ob::State *s) const override
+        {
+            if (defect_ == ENFORCE_MOVES)
+                s->as<StateType>()->values[1] *= 0.5;
+        }
+        void interpolate(const ob::State *a, const ob::State *b, double t, ob::State *out) const override
+        {
+            ob::RealVectorStateSpace::interpolate(a, b, defect_ == INTERPOLATES_WRONG ? 0.5 : t, out);
+        }
+
+    private:
+        Defect defect_;
+    };
+}  // namespace
+
+TEST(StateSpaceChecks, FindEachDefectAndPassASoundSpace)
+{
+    const unsigned int all = ~0u;
+    ompl::RNG::setSeed(7);
+    EXPECT_NO_THROW(ompl_kef::base::checkStateSpace(DefectiveSpace(DefectiveSpace::NONE), 1e-12, 1e-9, all, 50));
+    const auto finds = [&](DefectiveSpace::Defect defect, const std::string &needle)
+    {
+        try
+        {
+            ompl_kef::base::checkStateSpace(DefectiveSpace(defect), 1e-12, 1e-9, all, 50);
+            ADD_FAILURE() << "defect " << defect << " not found";
+        }
+        catch (const ompl::Exception &e)
+        {
+            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+        }
+    };
+    finds(DefectiveSpace::ASYMMETRIC, "symmetric distance");
+    finds(DefectiveSpace::ENFORCE_MOVES, "enforceBounds");
+    finds(DefectiveSpace::INTERPOLATES_WRONG, "interpolation");
+    // A check left out of the flags is not made (the 1.5 times longer distance also breaks the distance bound).
+    const unsigned int lenient = all & ~ob::StateSpace::STATESPACE_DISTANCE_SYMMETRIC &
+                                 ~ob::StateSpace::STATESPACE_TRIANGLE_INEQUALITY &
+                                 ~ob::StateSpace::STATESPACE_DISTANCE_BOUND;
+    EXPECT_NO_THROW(
+        ompl_kef::base::checkStateSpace(DefectiveSpace(DefectiveSpace::ASYMMETRIC), 1e-12, 1e-9, lenient, 50));
 }

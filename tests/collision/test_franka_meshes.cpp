@@ -150,8 +150,14 @@ TEST(FrankaMeshes, EveryPointOfEveryPublishedTriangleLiesOnTheShippedSurface)
         const auto shipped =
             loadTriangleMesh(std::string(OMPL_KEF_SOURCE_DIR) + "/meshes/franka_panda/" + link + ".stl");
         const auto published = loadTriangleMesh(referenceDir() + "meshes/collision/" + link + ".stl");
-        // 28 samples a triangle, its corners and edges included.
-        const double worst = ompl_kef::collision::largestSurfaceDeviation(*published, *shipped, 6);
+        // 28 samples a triangle, its corners and edges included (6 in a sanitized build: the corners and the
+        // edges' midpoints, a fifth of the brute-force work).
+#ifdef OMPL_KEF_SANITIZED
+        constexpr int STEPS = 2;
+#else
+        constexpr int STEPS = 6;
+#endif
+        const double worst = ompl_kef::collision::largestSurfaceDeviation(*published, *shipped, STEPS);
         std::cout << "[ franka mesh ] " << link << ": " << published->triangles.size()
                   << " published triangles; largest distance of a sample from the shipped surface " << worst * 1000.0
                   << " mm\n";

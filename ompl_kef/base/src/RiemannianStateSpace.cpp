@@ -2,6 +2,7 @@
 
 #include <ompl_kef/base/JointSegment.h>
 #include <ompl_kef/base/RiemannianStateSpace.h>
+#include <ompl_kef/base/StateSpaceChecks.h>
 #include <ompl_kef/robots/JointAngles.h>
 #include <ompl_kef/util/Exception.h>
 
@@ -255,13 +256,14 @@ namespace ompl_kef
             return longestValidSegmentFraction_ * RealVectorStateSpace::getMaximumExtent();
         }
 
+        void RiemannianStateSpace::sanityChecks(double zero, double eps, unsigned int flags) const
+        {
+            checkStateSpace(*this, zero, eps, flags, SANITY_CHECK_PAIRS);
+        }
+
         void RiemannianStateSpace::sanityChecks() const
         {
-            const double zero = std::numeric_limits<double>::epsilon();
-            const double eps = 1e-6;
-            unsigned int flags = ~0u;
-            flags &= ~STATESPACE_TRIANGLE_INEQUALITY;
-            StateSpace::sanityChecks(zero, eps, flags);
+            sanityChecks(std::numeric_limits<double>::epsilon(), 1e-6, ~0u & ~STATESPACE_TRIANGLE_INEQUALITY);
         }
     }  // namespace base
 }  // namespace ompl_kef

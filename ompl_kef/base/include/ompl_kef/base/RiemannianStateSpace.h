@@ -113,7 +113,15 @@ namespace ompl_kef
             /** \brief Whether exact nearest neighbours are requested. */
             bool exactNearestNeighbors() const { return exactNearestNeighbors_; }
 
-            /** \brief OMPL's state-space checks without STATESPACE_TRIANGLE_INEQUALITY (see the class). */
+            /** \brief State pairs of sanityChecks(): OMPL's own draw 1,000, which costs 0.13 s on the Franka (each
+                distance a quadrature of M(q)) at every ompl::tools::Benchmark::benchmark() call. */
+            static constexpr unsigned int SANITY_CHECK_PAIRS = 100;
+
+            /** \brief OMPL's state-space checks of \p flags (checkStateSpace()) on SANITY_CHECK_PAIRS pairs. */
+            void sanityChecks(double zero, double eps, unsigned int flags) const override;
+
+            /** \brief The checks without STATESPACE_TRIANGLE_INEQUALITY (see the class), zero = machine epsilon,
+                eps = 1e-6. */
             void sanityChecks() const override;
 
             /** \brief The robot. */
