@@ -5,6 +5,8 @@
 #include <ompl_kef/robots/InverseKinematics.h>
 #include <ompl_kef/robots/PathCsv.h>
 
+#include <cmath>
+#include <limits>
 #include <regex>
 #include <sstream>
 
@@ -44,7 +46,9 @@ namespace
         std::stringstream items(m[1].str());
         for (std::string item; std::getline(items, item, ',');)
         {
-            values.push_back(std::stod(item));
+            // null: a number that is not finite (a geodesic that was not computed).
+            values.push_back(item.find("null") != std::string::npos ? std::numeric_limits<double>::infinity()
+                                                                    : std::stod(item));
         }
         return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
     }
@@ -111,6 +115,28 @@ TEST(KefPlanGoalPose, NearestIsNoFartherThanTheFirstSolutionOfTheSameSeed)
               (jsonVector(first.out, "goal_configuration") - s).norm());
 }
 
+TEST(KefPlanGoalPose, EnergyChoosesTheLeastGeodesicOfItsFlowedCandidates)
+{
+    const KefRun r = kefRun(poseArgs({"--goal-pose", POSE, "--goal-choice", "energy", "--json"}));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\"goal_choice\": \"energy\""), std::string::npos) << r.out;
+    const Eigen::VectorXd goal = jsonVector(r.out, "goal_configuration");
+    ASSERT_EQ(goal.size(), 7);
+    const rb::PoseError e = rb::computePoseError(
+        toolPoseAt(goal), rb::makeLinkPose(Eigen::Vector3d(0.4, 0.1, 0.5), Eigen::Quaterniond(0, 1, 0, 0)));
+    EXPECT_LE(e.position, 1e-4);
+    EXPECT_LE(e.orientation, 1e-3);
+    const double geodesic = jsonNumber(r.out, "goal_geodesic_length");
+    const Eigen::VectorXd lengths = jsonVector(r.out, "goal_candidate_geodesic_lengths");
+    EXPECT_EQ(static_cast<double>(lengths.size()), jsonNumber(r.out, "goal_candidates"));
+    ASSERT_TRUE(std::isfinite(geodesic));
+    EXPECT_GT(geodesic, 0.0);
+    for (Eigen::Index k = 0; k < lengths.size(); ++k)
+    {
+        EXPECT_LE(geodesic, lengths[k] * (1.0 + 1e-12)) << k;
+    }
+}
+
 TEST(KefPlanGoalPose, ThreeNumbersAskForThePositionOnly)
 {
     const KefRun r = kefRun(poseArgs({"--goal-pose", "0.3,-0.2,0.6", "--position-tolerance", "0.001", "--json"}));
@@ -153,5 +179,7 @@ TEST(KefPlanGoalPose, BadGoalOptionsAreRefusedNamingTheOption)
     expectUsageError(poseArgs({"--goal-pose", POSE, "--goal-choice", "first", "--goal-candidates", "3"}),
                      "--goal-candidates");
     expectUsageError(poseArgs({"--goal-pose", "0.4,0.1,0.5", "--free-axis", "z"}), "--free-axis");
+    expectUsageError(poseArgs({"--goal-pose", "0.4,0.1,0.5", "--goal-choice", "energy"}),
+                     "--goal-choice energy: needs an orientation");
     expectUsageError(poseArgs({"--goal", START, "--goal-link", "panda_link8"}), "--goal-link");
 }

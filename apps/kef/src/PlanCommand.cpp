@@ -75,8 +75,9 @@ namespace kef
                                         "applies with --heuristic field only");
             refuseOptionsThatDoNotApply(args, {"field-scale"}, o.heuristicName == "field" || o.neuralHeuristic,
                                         "applies with --heuristic field or neural only");
-            refuseOptionsThatDoNotApply(args, {"model"}, o.neuralHeuristic || o.plannerName == "KEF",
-                                        "used by --heuristic neural or --planner KEF only");
+            refuseOptionsThatDoNotApply(
+                args, {"model"}, o.neuralHeuristic || o.plannerName == "KEF" || args.value("goal-choice") == "energy",
+                "used by --heuristic neural or --planner KEF only (and by --goal-choice energy)");
             o.seconds = args.real("time");
             planRefineTime(args);
             o.resolution = args.real("resolution");
@@ -328,17 +329,17 @@ namespace kef
             const Eigen::VectorXd start = args.vector("start");
             const auto collision = loadCollisionFromArgs(args, robot);
             requireValid(*collision, start, "--start");
-            const PlanGoal planGoal = planGoalFromArgs(args, goalOptions, robot, validityPredicate(collision), start);
-            const Eigen::VectorXd &goal = planGoal.configuration;
-            ompl_kef::catalogue::KefSetup ks(robot);
-            setUpProblem(o, collision, start, goal, ks);
-
             PlanFigures f;
             ompl_kef::field::PairwiseEnergyFieldConstPtr neuralField;
             if (args.has("model"))
             {
                 neuralField = loadPlanModel(args, robot, f.fieldTime);
             }
+            const PlanGoal planGoal =
+                planGoalFromArgs(args, goalOptions, robot, validityPredicate(collision), start, neuralField.get());
+            const Eigen::VectorXd &goal = planGoal.configuration;
+            ompl_kef::catalogue::KefSetup ks(robot);
+            setUpProblem(o, collision, start, goal, ks);
             setHeuristic(o, robot, start, goal, neuralField, ks, f.fieldTime);
             ks.setup();
             if (neuralField && o.plannerName == "KEF")

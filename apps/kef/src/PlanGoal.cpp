@@ -3,9 +3,11 @@
 #include "PlanGoal.h"
 
 #include <ompl_kef/catalogue/ShippedRobots.h>
+#include <ompl_kef/planners/EnergyAwareGoal.h>
 #include <ompl_kef/robots/PathCsv.h>
 #include <ompl_kef/util/Exception.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -91,6 +93,39 @@ namespace kef
             return std::sqrt(sum);
         }
 
+        /** The configuration of \p found nearest to \p start (the first of equals). */
+        Eigen::VectorXd nearestTo(const rb::RobotModel &robot, const Eigen::VectorXd &start,
+                                  const std::vector<Eigen::VectorXd> &found)
+        {
+            Eigen::VectorXd best = found.front();
+            for (const Eigen::VectorXd &q : found)
+            {
+                if (jointDistance(robot, start, q) < jointDistance(robot, start, best))
+                {
+                    best = q;
+                }
+            }
+            return best;
+        }
+
+        /** The energy-aware goal among \p found (planners::chooseEnergyAwareGoal()), into \p goal. */
+        void chooseByEnergy(const rb::RobotModel &robot, const ompl_kef::base::PoseTarget &target,
+                            const Eigen::VectorXd &start, const std::vector<Eigen::VectorXd> &found,
+                            const ompl_kef::field::PairwiseEnergyField *field,
+                            const std::function<bool(const Eigen::VectorXd &)> &validity, PlanGoal &goal)
+        {
+            ompl_kef::planners::EnergyAwareGoalOptions options;
+            options.candidates = found.size();
+            options.positionTolerance = target.ik.positionTolerance;
+            options.orientationTolerance = target.ik.orientationTolerance;
+            const ompl_kef::planners::EnergyAwareGoal chosen = ompl_kef::planners::chooseEnergyAwareGoal(
+                robot, target.link, target.pose, target.ik.freeAxis, start, found, field, validity, options);
+            goal.configuration = chosen.goal;
+            goal.error = chosen.poseError;
+            goal.geodesicLength = chosen.geodesicLength;
+            goal.candidateGeodesicLengths = chosen.candidateGeodesicLengths;
+        }
+
         /** "--goal-pose: ..." for a pose without a collision-free solution, with the closest the solver came. */
         [[noreturn]] void throwUnreachable(const ompl_kef::base::PoseIkSampler &sampler)
         {
@@ -129,12 +164,13 @@ namespace kef
             {"orientation-tolerance", "RAD", "largest orientation error of a --goal-pose solution (rad)", false,
              "0.001", realIn(0.0, NO_LIMIT, true, false, "a tolerance > 0 (rad)")},
             {"free-axis", "x|y|z", "--goal-pose: rotation about this axis of the link frame is free", false, "none"},
-            {"goal-choice", "first|nearest",
-             "--goal-pose: plan to the first collision-free IK solution found, or to the one nearest to --start "
-             "in joint space among --goal-candidates",
+            {"goal-choice", "first|nearest|energy",
+             "--goal-pose: plan to the first collision-free IK solution found, to the one nearest to --start in "
+             "joint space among --goal-candidates, or to the least-energy one (energy-aware IK from them: the "
+             "--model field's U(q, start), else the metric length of the straight segment)",
              false, "nearest"},
-            {"goal-candidates", "K", "distinct collision-free IK solutions --goal-choice nearest chooses among", false,
-             "8", integerIn(1, 1000)},
+            {"goal-candidates", "K", "distinct collision-free IK solutions nearest and energy choose among", false, "8",
+             integerIn(1, 1000)},
         };
     }
 
@@ -169,12 +205,16 @@ namespace kef
             throw UsageError("--free-axis '" + args.value("free-axis") + "': expected x, y or z");
         }
         o.choice = args.value("goal-choice");
-        if (o.choice != "first" && o.choice != "nearest")
+        if (o.choice != "first" && o.choice != "nearest" && o.choice != "energy")
         {
-            throw UsageError("--goal-choice '" + o.choice + "': expected first or nearest");
+            throw UsageError("--goal-choice '" + o.choice + "': expected first, nearest or energy");
+        }
+        if (o.choice == "energy" && o.ik.positionOnly)
+        {
+            throw UsageError("--goal-choice energy: needs an orientation (--goal-pose x,y,z,qw,qx,qy,qz)");
         }
         refuseOptionsThatDoNotApply(args, {"goal-candidates"}, o.choice != "first",
-                                    "applies with --goal-choice nearest only");
+                                    "applies with --goal-choice nearest or energy only");
         o.candidates = o.choice == "first" ? 1u : args.count("goal-candidates");
         return o;
     }
@@ -182,7 +222,7 @@ namespace kef
     PlanGoal planGoalFromArgs(const ParsedArgs &args, const PlanGoalOptions &options,
                               const ompl_kef::robots::RobotModelConstPtr &robot,
                               const std::function<bool(const Eigen::VectorXd &)> &validity,
-                              const Eigen::VectorXd &start)
+                              const Eigen::VectorXd &start, const ompl_kef::field::PairwiseEnergyField *field)
     {
         PlanGoal goal;
         if (!options.fromPose)
@@ -197,6 +237,7 @@ namespace kef
         target.pose = options.pose;
         target.ik = options.ik;
         goal.link = robot->linkNames()[static_cast<std::size_t>(target.link)];
+        const auto begin = std::chrono::steady_clock::now();
         const unsigned int seed = args.count("seed");
         ompl_kef::base::PoseIkSampler sampler(robot, target, validity, seed != 0 ? seed : std::random_device{}());
         const std::vector<Eigen::VectorXd> found = sampler.distinctSamples(
@@ -206,16 +247,17 @@ namespace kef
             throwUnreachable(sampler);
         }
         goal.candidates = found.size();
-        goal.configuration = found.front();
-        for (const Eigen::VectorXd &q : found)
+        if (options.choice == "energy")
         {
-            if (jointDistance(*robot, start, q) < jointDistance(*robot, start, goal.configuration))
-            {
-                goal.configuration = q;
-            }
+            chooseByEnergy(*robot, target, start, found, field, validity, goal);
         }
-        const auto data = robot->createData();
-        goal.error = ompl_kef::base::poseTargetError(*robot, *data, target, goal.configuration);
+        else
+        {
+            goal.configuration = nearestTo(*robot, start, found);
+            const auto data = robot->createData();
+            goal.error = ompl_kef::base::poseTargetError(*robot, *data, target, goal.configuration);
+        }
+        goal.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         return goal;
     }
 
@@ -237,6 +279,14 @@ namespace kef
                  rb::formatDouble(goal.error.position) + " m, " + rb::formatDouble(goal.error.orientation) + " rad")
             .add("goal_choice", goal.choice, "goal choice", goal.choice + " (link " + goal.link + ")")
             .add("goal_candidates", static_cast<unsigned long>(goal.candidates), "goal candidates",
-                 std::to_string(goal.candidates));
+                 std::to_string(goal.candidates))
+            .add("goal_time_s", goal.time, "goal choice time (s)", rb::formatDouble(goal.time));
+        if (goal.choice == "energy")
+        {
+            report
+                .add("goal_geodesic_length", goal.geodesicLength, "goal geodesic length",
+                     rb::formatDouble(goal.geodesicLength))
+                .json("goal_candidate_geodesic_lengths", goal.candidateGeodesicLengths);
+        }
     }
 }  // namespace kef

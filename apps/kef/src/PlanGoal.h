@@ -4,6 +4,7 @@
 #define KEF_PLAN_GOAL_H
 
 #include <ompl_kef/base/PoseIkSampler.h>
+#include <ompl_kef/field/KineticEnergyField.h>
 
 #include <functional>
 #include <string>
@@ -27,15 +28,15 @@ namespace kef
         ompl_kef::robots::LinkPose pose;
         /** \brief Tolerances, free axis, position only (3 numbers). */
         ompl_kef::robots::IkOptions ik;
-        /** \brief first or nearest. */
+        /** \brief first, nearest or energy. */
         std::string choice;
-        /** \brief How many distinct solutions nearest chooses among. */
+        /** \brief How many distinct solutions nearest and energy choose among. */
         unsigned int candidates{0};
     };
 
     /** \brief Reads and checks the goal options: exactly one of --goal and --goal-pose, 3 or 7 numbers, a
         quaternion near unit norm, a known --free-axis and --goal-choice, and no goal-pose option without
-        --goal-pose (nor an orientation option with a position-only pose).
+        --goal-pose (nor an orientation option, nor energy, with a position-only pose).
         \throws UsageError naming the option. */
     PlanGoalOptions readPlanGoalOptions(const ParsedArgs &args);
 
@@ -50,25 +51,34 @@ namespace kef
         std::string link;
         /** \brief Its pose error at the configuration (orientation 0 when only the position counts). */
         ompl_kef::robots::PoseError error;
-        /** \brief first or nearest. */
+        /** \brief first, nearest or energy. */
         std::string choice;
         /** \brief The number of collision-free IK solutions the choice was made among. */
         std::size_t candidates{0};
+        /** \brief Seconds the choice took (IK solves, and the flow and geodesics of energy). */
+        double time{0.0};
+        /** \brief energy: the metric length of the discrete geodesic from the start to the goal, and to each
+            candidate's flowed configuration (+infinity where it was not computed). */
+        double geodesicLength{0.0};
+        std::vector<double> candidateGeodesicLengths;
     };
 
     /** \brief The goal of the options: --goal as given, or the configuration chosen among the collision-free
         (\p validity) IK solutions of --goal-pose for the link of --goal-link (else --tip, else the robot's tool
-        link, else its last link), from the generator of --seed: the first one found, or the one nearest to
-        \p start in joint space among --goal-candidates distinct ones.
+        link, else its last link), from the generator of --seed: the first one found, the one nearest to
+        \p start in joint space among --goal-candidates distinct ones, or (energy) the configuration that
+        planners::chooseEnergyAwareGoal() flows them to, under \p field (null: the metric length of the straight
+        segment).
         \throws UsageError for an unknown link, and ompl_kef::util::Exception "--goal-pose: ..." for a pose
         without a collision-free solution (with the best errors found). */
     PlanGoal planGoalFromArgs(const ParsedArgs &args, const PlanGoalOptions &options,
                               const ompl_kef::robots::RobotModelConstPtr &robot,
                               const std::function<bool(const Eigen::VectorXd &)> &validity,
-                              const Eigen::VectorXd &start);
+                              const Eigen::VectorXd &start, const ompl_kef::field::PairwiseEnergyField *field);
 
     /** \brief For a pose goal: the JSON keys goal_configuration, goal_pose_error {position, orientation},
-        goal_choice, goal_candidates, and the table's rows. Nothing for --goal. */
+        goal_choice, goal_candidates, goal_time_s (and for energy goal_geodesic_length and
+        goal_candidate_geodesic_lengths), and the table's rows. Nothing for --goal. */
     void addPlanGoalReport(const PlanGoal &goal, Report &report);
 }  // namespace kef
 
