@@ -115,6 +115,49 @@ namespace ompl_kef
             configured_ = false;
         }
 
+        void KefSetup::setNeuralGuide(bool on, const planners::NeuralGuideOptions &options)
+        {
+            neuralGuide_ = on;
+            guideOptions_ = options;
+            guideStale_ = true;  // set again (or cleared) at the next setup()
+        }
+
+        void KefSetup::updateNeuralGuide()
+        {
+            const base::FieldHeuristicPtr guided = guided_.lock();
+            const ompl::base::ProblemDefinitionPtr &pdef = getProblemDefinition();
+            const auto *goal = dynamic_cast<const ompl::base::GoalState *>(pdef->getGoal().get());
+            const bool applies = neuralGuide_ && mode_ == base::HeuristicMode::FIELD && field_ &&
+                                 field_->isPairwise() && planners::hasFieldHeuristic(*getOptimizationObjective()) &&
+                                 goal != nullptr && pdef->getStartStateCount() == 1u;
+            if (!applies)
+            {
+                if (guided && !neuralGuide_)
+                {
+                    guided->setGuide({guideStart_, guideGoal_}, 0.0, 0.0);  // fraction 0: no guide
+                    guided->setSeedStates({});
+                    guided_.reset();
+                }
+                return;
+            }
+            if ((field_->hasGuide() || !field_->seedStates().empty()) && guided != field_)
+            {
+                return;  // the user's own guide
+            }
+            const unsigned int n = robot_->dimension();
+            const Eigen::VectorXd start = base::stateVector(pdef->getStartState(0), n);
+            const Eigen::VectorXd target = base::stateVector(goal->getState(), n);
+            if (guided == field_ && !guideStale_ && start == guideStart_ && target == guideGoal_)
+            {
+                return;
+            }
+            guideResult_ = planners::setNeuralGuide(*field_, si_, *robot_, start, target, guideOptions_);
+            guided_ = field_;
+            guideStart_ = start;
+            guideGoal_ = target;
+            guideStale_ = false;
+        }
+
         void KefSetup::setPlannerName(const std::string &name)
         {
             const auto names = plannerNames();
@@ -193,6 +236,7 @@ namespace ompl_kef
             }
             base::checkObjectiveMatchesProblem(getProblemDefinition());
             objectiveAtSetup_ = getOptimizationObjective();
+            updateNeuralGuide();
             SimpleSetup::setup();
         }
 

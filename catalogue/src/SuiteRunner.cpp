@@ -16,6 +16,7 @@
 #include <ompl_kef/planners/FastMarchingHeuristic.h>
 #include <ompl_kef/planners/KEF.h>
 #include <ompl_kef/planners/MetricPathRefiner.h>
+#include <ompl_kef/planners/NeuralGuide.h>
 #include <ompl_kef/robots/PathCsv.h>
 #include <ompl_kef/util/DataFiles.h>
 #include <ompl_kef/util/Exception.h>
@@ -529,6 +530,14 @@ namespace ompl_kef
                 if (useNeural_ && fieldGroup && !fields.heuristic)
                 {
                     fields.heuristic = std::make_shared<base::FieldHeuristic>(neuralField_);
+                    if (setup_->usesNeuralGuide())
+                    {
+                        // KefSetup's default, here so that its time counts as the field's.
+                        const auto t0 = Clock::now();
+                        planners::setNeuralGuide(*fields.heuristic, si_, *robot_, q.query.start, q.query.goal,
+                                                 setup_->neuralGuideOptions());
+                        fields.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+                    }
                 }
                 const unsigned int n = robot_->dimension();
                 if (n <= 3 && options_.referenceGrid > 0 && std::isnan(fields.reference))

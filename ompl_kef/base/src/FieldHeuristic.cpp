@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 namespace ompl_kef
 {
@@ -128,6 +129,26 @@ namespace ompl_kef
         }
         void FieldHeuristic::setGuide(std::vector<Eigen::VectorXd> path, double radius, double fraction)
         {
+            setGuide(std::move(path), radius, fraction, GuideTube::JOINT);
+        }
+
+        void FieldHeuristic::setSeedStates(std::vector<Eigen::VectorXd> seeds)
+        {
+            for (std::size_t i = 0; i < seeds.size(); ++i)
+            {
+                if (static_cast<unsigned int>(seeds[i].size()) != dimension() || !seeds[i].allFinite())
+                {
+                    throw util::Exception("field heuristic seed states",
+                                          "state " + std::to_string(i) + " has " + std::to_string(seeds[i].size()) +
+                                              " entries or is not finite; expected " + std::to_string(dimension()) +
+                                              " finite joints");
+                }
+            }
+            seeds_ = std::move(seeds);
+        }
+
+        void FieldHeuristic::setGuide(std::vector<Eigen::VectorXd> path, double radius, double fraction, GuideTube tube)
+        {
             if (path.size() < 2)
             {
                 throw util::Exception("field heuristic guide",
@@ -161,6 +182,7 @@ namespace ompl_kef
             guide_ = std::move(path);
             guideRadius_ = radius;
             guideFraction_ = fraction;
+            guideTube_ = tube;
         }
 
         void FieldHeuristic::guidePoint(double t, double *out) const

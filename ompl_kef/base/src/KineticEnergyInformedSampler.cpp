@@ -3,10 +3,12 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/util/GeometricEquations.h>
+#include <ompl_kef/base/FieldHeuristic.h>
 #include <ompl_kef/base/JointPathLengthObjective.h>
 #include <ompl_kef/base/KineticEnergyInformedSampler.h>
 #include <ompl_kef/base/KineticEnergyObjective.h>
 #include <ompl_kef/base/ProblemChecks.h>
+#include <ompl_kef/robots/RobotModel.h>
 #include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
@@ -58,6 +60,8 @@ namespace ompl_kef
             y_ = Eigen::VectorXd::Zero(n_);
             q_ = Eigen::VectorXd::Zero(n_);
             baseSampler_ = space_->allocStateSampler();
+            data_ = joints_->robot()->createData();
+            llt_ = Eigen::LLT<Eigen::MatrixXd>(static_cast<Eigen::Index>(n_));
             boxMeasure_ = space_->getMeasure();
             unitBallMeasure_ = ompl::unitNBallMeasure(n_);
             const JointStateMap &map = *joints_->map();
@@ -76,6 +80,8 @@ namespace ompl_kef
                 setFoci(probDefn->getStartState(0), goal->getState());
             }
         }
+
+        KineticEnergyInformedSampler::~KineticEnergyInformedSampler() = default;
 
         void KineticEnergyInformedSampler::setFoci(const ompl::base::State *start, const ompl::base::State *goal)
         {
@@ -150,6 +156,23 @@ namespace ompl_kef
         {
             // A candidate from the guide's tube (FieldHeuristic::setGuide()).
             guide.guidePoint(rng_.uniform01(), q_.data());
+            if (guide.guideTube() == GuideTube::METRIC)
+            {
+                // q = g + r L^-T z with M(g) = L L^T: |q - g|_M = r |z|. A mass matrix that is not positive
+                // definite (a broken model) falls back to the joint-unit draw.
+                for (unsigned int i = 0; i < n_; ++i)
+                {
+                    y_[i] = rng_.gaussian01();
+                }
+                llt_.compute(robots::computeMassMatrix(*joints_->robot(), *data_, q_));
+                if (llt_.info() == Eigen::Success)
+                {
+                    llt_.matrixU().solveInPlace(y_);
+                }
+                q_ += guide.guideRadius() * y_;
+                writeJoints(statePtr);
+                return;
+            }
             for (unsigned int i = 0; i < n_; ++i)
             {
                 q_[i] += guide.guideRadius() * rng_.gaussian01();
@@ -157,8 +180,34 @@ namespace ompl_kef
             writeJoints(statePtr);
         }
 
+        bool KineticEnergyInformedSampler::takeSeed(ompl::base::State *statePtr, const ompl::base::Cost &maxCost)
+        {
+            if (energy_ == nullptr || !energy_->fieldHeuristic() || energy_->heuristicMode() != HeuristicMode::FIELD ||
+                !joints_->map()->canWriteStates())
+            {
+                return false;
+            }
+            const std::vector<Eigen::VectorXd> &seeds = energy_->fieldHeuristic()->seedStates();
+            const bool finite = opt_->isFinite(maxCost);
+            while (nextSeed_ < seeds.size())
+            {
+                q_ = seeds[nextSeed_++];  // same size: no allocation
+                writeJoints(statePtr);
+                if (space_->satisfiesBounds(statePtr) && probDefn_->getSpaceInformation()->isValid(statePtr) &&
+                    (!finite || opt_->isCostBetterThan(heuristicSolnCost(statePtr), maxCost)))
+                {
+                    return true;
+                }
+            }
+            return false;
+        }
+
         bool KineticEnergyInformedSampler::sampleUniform(ompl::base::State *statePtr, const ompl::base::Cost &maxCost)
         {
+            if (takeSeed(statePtr, maxCost))
+            {
+                return true;
+            }
             const bool finite = opt_->isFinite(maxCost);
             const double diameter = finite ? maxCost.value() / scale() : 0.0;
             const bool useBox = !direct_ || !finite || getInformedMeasure(maxCost) >= boxMeasure_;
@@ -203,6 +252,10 @@ namespace ompl_kef
         bool KineticEnergyInformedSampler::sampleUniform(ompl::base::State *statePtr, const ompl::base::Cost &minCost,
                                                          const ompl::base::Cost &maxCost)
         {
+            if (takeSeed(statePtr, maxCost))
+            {
+                return true;  // seeds are returned once each: the shell's lower end does not apply
+            }
             for (unsigned int iter = 0; iter < numIters_; ++iter)
             {
                 if (!sampleUniform(statePtr, maxCost))

@@ -8,8 +8,10 @@
 #include <ompl_kef/base/KineticEnergyObjective.h>
 #include <ompl_kef/base/RiemannianStateSpace.h>
 #include <ompl_kef/catalogue/PlannerFactory.h>
+#include <ompl_kef/planners/NeuralGuide.h>
 #include <ompl_kef/robots/MetricLength.h>
 
+#include <memory>
 #include <string>
 
 namespace ompl_kef
@@ -58,6 +60,22 @@ namespace ompl_kef
             /** \brief The heuristic mode (default ADMISSIBLE); FIELD needs \p field. */
             void setHeuristic(base::HeuristicMode mode, base::FieldHeuristicPtr field = nullptr);
 
+            /** \brief Whether setup() guides a pairwise (neural) field heuristic (default on): where the heuristic
+                mode is FIELD, the field is pairwise, the objective reads it and there is one start and one goal
+                state, setup() sets the field's guide and seed states with planners::setNeuralGuide() and
+                \p options, once per field, start and goal (a guide or seed states the user set on the field before are kept);
+                off, a guide setup() set is cleared at the next setup(). */
+            void setNeuralGuide(bool on, const planners::NeuralGuideOptions &options = {});
+
+            /** \brief Whether setup() guides a pairwise field heuristic (setNeuralGuide()). */
+            bool usesNeuralGuide() const { return neuralGuide_; }
+
+            /** \brief The options of the neural guide (setNeuralGuide()). */
+            const planners::NeuralGuideOptions &neuralGuideOptions() const { return guideOptions_; }
+
+            /** \brief What the last guide setup() set reported (NeuralGuideResult::set false when none). */
+            const planners::NeuralGuideResult &neuralGuideResult() const { return guideResult_; }
+
             /** \brief The planner by name (default BITstar). \throws ompl_kef::util::Exception on an unknown name. */
             void setPlannerName(const std::string &name);
 
@@ -101,6 +119,9 @@ namespace ompl_kef
             base::HeuristicMode heuristicMode() const { return mode_; }
 
         private:
+            /** \brief Sets, keeps or clears the neural guide (setNeuralGuide()) for the current problem. */
+            void updateNeuralGuide();
+
             robots::RobotModelConstPtr robot_;
             base::RiemannianStateSpacePtr space_;
             std::string objectiveName_{"energy"};
@@ -111,6 +132,12 @@ namespace ompl_kef
             ompl::base::OptimizationObjectivePtr allocatedObjective_;  // the objective setup() made from the names
             ompl::base::OptimizationObjectivePtr objectiveAtSetup_;    // the objective of the last setup()
             ompl::base::OptimizationObjectivePtr objectiveAtNames_;    // the objective at the last name change
+            bool neuralGuide_{true};
+            planners::NeuralGuideOptions guideOptions_;
+            planners::NeuralGuideResult guideResult_;
+            std::weak_ptr<base::FieldHeuristic> guided_;  // the field whose guide setup() set
+            Eigen::VectorXd guideStart_, guideGoal_;      // ... for this start and goal
+            bool guideStale_{false};                      // the options changed since
         };
     }  // namespace catalogue
 }  // namespace ompl_kef

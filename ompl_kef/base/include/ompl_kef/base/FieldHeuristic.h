@@ -15,6 +15,17 @@ namespace ompl_kef
     {
         OMPL_CLASS_FORWARD(FieldHeuristic);
 
+        /** \brief How the radius of a field heuristic's guide tube is measured (FieldHeuristic::setGuide()). */
+        enum class GuideTube
+        {
+            /** \brief In joint units: a draw is g(t) + r z, z standard normal (covariance r^2 I). */
+            JOINT,
+            /** \brief In the robot's metric at the guide point: a draw is g(t) + r L^-T z with M(g(t)) = L L^T,
+                so that |q - g(t)|_M = r |z| (covariance r^2 M(g(t))^-1): the tube is wide along the light joints
+                and narrow along the heavy ones, as the metric's own neighbourhoods are. */
+            METRIC
+        };
+
         /** \brief An estimate of the metric distance d(a, b) between any two configurations, read from a
             kinetic energy field; the kinetic-energy objective uses it as motionCostHeuristic() and cost-to-go.
 
@@ -85,6 +96,28 @@ namespace ompl_kef
                 negative radius or a fraction outside [0, 1). */
             void setGuide(std::vector<Eigen::VectorXd> path, double radius, double fraction);
 
+            /** \brief setGuide() with the tube's radius measured as \p tube says (GuideTube; the three-argument
+                form is GuideTube::JOINT). \throws as setGuide(). */
+            void setGuide(std::vector<Eigen::VectorXd> path, double radius, double fraction, GuideTube tube);
+
+            /** \brief How the guide's tube radius is measured. */
+            GuideTube guideTube() const { return guideTube_; }
+
+            /** \brief Sets the seed states of informed sampling: the kinetic-energy informed sampler returns them,
+                in this order, from its first calls (each sampler once each), skipping those outside the bounds,
+                rejected by the validity checker or whose heuristic solution cost is not below the call's maximum,
+                before it draws anything; normally a valid path from the start to the goal densified so that the
+                planner's graph can connect consecutive seeds, so that its first solution is at that path's cost.
+                An empty list clears them. Set before planning (not thread-safe against concurrent queries).
+                \throws ompl_kef::util::Exception on a state of another dimension or a non-finite state. */
+            void setSeedStates(std::vector<Eigen::VectorXd> seeds);
+
+            /** \brief The seed states of setSeedStates(). */
+            const std::vector<Eigen::VectorXd> &seedStates() const { return seeds_; }
+
+            /** \brief The pairwise field (null for landmark fields). */
+            const field::PairwiseEnergyFieldConstPtr &pairwiseField() const { return pairwise_; }
+
             /** \brief Whether a guide is set (setGuide()) with a positive fraction. */
             bool hasGuide() const { return guideFraction_ > 0.0 && guide_.size() >= 2; }
 
@@ -110,6 +143,8 @@ namespace ompl_kef
             std::vector<double> guideArc_;  // cumulative joint-space arc length, guideArc_[0] = 0
             double guideRadius_{0.0};
             double guideFraction_{0.0};
+            GuideTube guideTube_{GuideTube::JOINT};
+            std::vector<Eigen::VectorXd> seeds_;
         };
     }  // namespace base
 }  // namespace ompl_kef

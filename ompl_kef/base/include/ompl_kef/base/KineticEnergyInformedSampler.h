@@ -7,13 +7,23 @@
 #include <ompl/base/samplers/InformedStateSampler.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <cstddef>
+#include <memory>
 
 namespace ompl_kef
 {
     namespace base
     {
         class FieldHeuristic;
+    }  // namespace base
+    namespace robots
+    {
+        class RobotData;
+    }  // namespace robots
+    namespace base
+    {
         class JointPathLengthObjective;
         class JointSpaceView;
         class KineticEnergyObjective;
@@ -52,7 +62,14 @@ namespace ompl_kef
 
             Objectives served: KineticEnergyObjective (above) and JointPathLengthObjective, whose cost is |dq| itself:
             the same hyperspheroid with sqrt(lambda_min) = 1, exact for that objective (as OMPL's
-            PathLengthDirectInfSampler on a RealVectorStateSpace), and no field guide. */
+            PathLengthDirectInfSampler on a RealVectorStateSpace), and no field guide.
+
+            Field guide and seeds (energy objective with HeuristicMode::FIELD, a map that can write states): a share
+            FieldHeuristic::guideFraction() of the candidates is drawn from the guide's tube (in joint units, or in
+            the metric at the guide point: FieldHeuristic::GuideTube), under the same rejection as the others; and
+            the heuristic's seed states (FieldHeuristic::setSeedStates()) are returned first, once each, those
+            valid, inside the bounds and with a heuristic solution cost below the call's maximum (the lower end
+            of a cost shell does not apply to them). */
         class KineticEnergyInformedSampler : public ompl::base::InformedSampler
         {
         public:
@@ -61,6 +78,7 @@ namespace ompl_kef
                 call. \throws ompl_kef::util::Exception when the objective is of another kind, or from
                 checkObjectiveMatchesProblem(). */
             KineticEnergyInformedSampler(const ompl::base::ProblemDefinitionPtr &probDefn, unsigned int maxNumberCalls);
+            ~KineticEnergyInformedSampler() override;
 
             /** \brief A state with heuristic solution cost below \p maxCost; false when none was found in the
                 allowed number of draws. Allocation-free. */
@@ -89,6 +107,10 @@ namespace ompl_kef
             /** \brief One draw from \p guide's tube into statePtr. */
             void drawNearGuide(ompl::base::State *statePtr, const FieldHeuristic &guide);
 
+            /** \brief The next of the field heuristic's seed states that is valid, inside the bounds and of heuristic
+                solution cost below \p maxCost, into statePtr; false when none is left. */
+            bool takeSeed(ompl::base::State *statePtr, const ompl::base::Cost &maxCost);
+
             /** \brief Writes q_ into the joints of statePtr (the rest of the state drawn first when the joints are
                 not all of it). */
             void writeJoints(ompl::base::State *statePtr);
@@ -116,6 +138,9 @@ namespace ompl_kef
             double boxMeasure_{0.0};
             double otherMeasure_{1.0};  // the measure of the rest of the state per unit joint-box measure
             double unitBallMeasure_{0.0};
+            std::unique_ptr<robots::RobotData> data_;  // M(q) at guide points (GuideTube::METRIC)
+            Eigen::LLT<Eigen::MatrixXd> llt_;
+            std::size_t nextSeed_{0};
         };
     }  // namespace base
 }  // namespace ompl_kef
