@@ -27,3 +27,4 @@ ompl_kef_add_benchmark(bench_any_state_space bench_any_state_space.cpp LIBS ompl
 ompl_kef_add_benchmark(bench_trajectory bench_trajectory.cpp LIBS ompl_kef::trajectory ompl_kef::catalogue)
 target_include_directories(bench_trajectory PRIVATE ${PROJECT_SOURCE_DIR}/tests/trajectory)  # its test paths
 ompl_kef_add_benchmark(bench_geodesic_torque bench_geodesic_torque.cpp LIBS ompl_kef::trajectory ompl_kef::catalogue)
+ompl_kef_add_benchmark(bench_energy_goal bench_energy_goal.cpp LIBS ompl_kef::catalogue)

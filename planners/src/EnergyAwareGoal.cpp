@@ -4,6 +4,7 @@
 #include <ompl_kef/robots/InverseKinematics.h>
 #include <ompl_kef/robots/LinkJacobian.h>
 #include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/robots/TaskSpaceMetric.h>
 #include <ompl_kef/util/Exception.h>
 
 #include <Eigen/SVD>
@@ -30,6 +31,11 @@ namespace ompl_kef
             constexpr double BOUND_EPS = 1e-9;
             /** The corrections aim at this fraction of the tolerances, so that a flowed goal keeps a margin. */
             constexpr double CORRECTION_FRACTION = 0.5;
+            /** Most steps, and the longest error twist of one step (m + rad), of minimumEnergySeed(). */
+            constexpr int SEED_ITERATIONS = 100;
+            constexpr double SEED_STEP = 0.3;
+            /** Most trial steps of one line search of GeodesicEndRefiner (each relaxes a discrete geodesic). */
+            constexpr int REFINE_HALVINGS = 4;
             /** Singular values of the task matrix below this fraction of the largest are taken as zero. */
             constexpr double RANK_TOLERANCE = 1e-9;
             /** 8-point Gauss-Legendre rule on [-1, 1]: nodes and weights of the positive half. */
@@ -120,6 +126,30 @@ namespace ompl_kef
                 robots::PoseError error(const Eigen::VectorXd &q) const
                 {
                     return robots::computePoseError(robots::computeLinkPose(robot, data, link, q), target, freeAxis);
+                }
+
+                /** The 6-D error twist (target position - position, rotation vector turning the link's frame onto
+                    the target's; with a free axis a, the rotation turning R a onto R* a). */
+                Eigen::VectorXd errorTwist(const Eigen::VectorXd &q) const
+                {
+                    const robots::LinkPose pose = robots::computeLinkPose(robot, data, link, q);
+                    Eigen::VectorXd e(6);
+                    e.head<3>() = target.position - pose.position;
+                    const Eigen::Matrix3d R = pose.orientation.toRotationMatrix();
+                    const Eigen::Matrix3d Rt = target.orientation.toRotationMatrix();
+                    if (freeAxis == robots::FreeAxis::NONE)
+                    {
+                        const Eigen::AngleAxisd turn(Rt * R.transpose());
+                        e.tail<3>() = turn.angle() * turn.axis();
+                        return e;
+                    }
+                    const Eigen::Vector3d u = R * robots::freeAxisVector(freeAxis);
+                    const Eigen::Vector3d v = Rt * robots::freeAxisVector(freeAxis);
+                    const Eigen::Vector3d c = u.cross(v);
+                    const double sine = c.norm();
+                    e.tail<3>() = sine > 1e-12 ? Eigen::Vector3d(c * (std::atan2(sine, u.dot(v)) / sine))
+                                               : Eigen::Vector3d::Zero();
+                    return e;
                 }
 
                 bool onPose(const Eigen::VectorXd &q, double fraction) const
@@ -221,6 +251,7 @@ namespace ompl_kef
                     return false;
                 }
 
+            public:
                 /** d = -(I - A^+ A) g, A the task rows and the rows of the joints held at a bound that -g would
                     leave (added until the direction leaves no bound). */
                 void descent(const Eigen::VectorXd &q, const Eigen::VectorXd &g, Eigen::VectorXd &d) const
@@ -279,8 +310,92 @@ namespace ompl_kef
                     return J;
                 }
 
+            private:
                 const PoseProblem &problem_;
                 const GoalObjective &objective_;
+            };
+
+            /** Moves a goal along the pose's self-motion downhill in the discrete geodesic's length from the start:
+                the end point's energy gradient dE/dq_N (the envelope of the minimised interior) projected as in
+                NullSpaceFlow, corrected onto the pose, the path shifted with it and relaxed again. */
+            class GeodesicEndRefiner
+            {
+            public:
+                GeodesicEndRefiner(const PoseProblem &problem, const NullSpaceFlow &flow)
+                    : problem_(problem), flow_(flow)
+                {
+                    warm_ = problem.options.geodesic;
+                    warm_.segments = 0;
+                    warm_.subdivisions = 0;
+                }
+
+                /** The goal after at most geodesicRefinementSteps accepted steps from \p path (a discrete geodesic
+                    from the start to the goal). */
+                Eigen::VectorXd run(robots::JointPath path, double length) const
+                {
+                    const EnergyAwareGoalOptions &o = problem_.options;
+                    const robots::RobotModel &robot = problem_.robot;
+                    Eigen::MatrixXd G;
+                    Eigen::VectorXd d;
+                    double s = o.initialStep;
+                    for (unsigned int step = 0; step < o.geodesicRefinementSteps && s >= o.minStep; ++step)
+                    {
+                        robots::discretePathEnergy(robot, problem_.data, path, &G);
+                        const Eigen::VectorXd &goal = path.back();
+                        flow_.descent(goal, G.col(G.cols() - 1), d);
+                        const double dn = d.norm();
+                        if (!(dn > 0.0) || !std::isfinite(dn))
+                        {
+                            break;
+                        }
+                        if (!lineSearch(path, length, d / dn, s))
+                        {
+                            break;
+                        }
+                        s = std::min(2.0 * s, o.maxStep);
+                    }
+                    return path.back();
+                }
+
+            private:
+                /** Halves \p s until the shifted, relaxed path to a corrected, allowed goal is shorter; at most
+                    REFINE_HALVINGS trials. */
+                bool lineSearch(robots::JointPath &path, double &length, const Eigen::VectorXd &u, double &s) const
+                {
+                    const robots::RobotModel &robot = problem_.robot;
+                    for (int trial = 0; trial < REFINE_HALVINGS && s >= problem_.options.minStep; ++trial, s *= 0.5)
+                    {
+                        Eigen::VectorXd goal =
+                            (path.back() + s * u).cwiseMax(robot.lowerBounds()).cwiseMin(robot.upperBounds());
+                        if (!problem_.correct(goal) || !problem_.allowed(goal))
+                        {
+                            continue;
+                        }
+                        robots::JointPath shifted = path;
+                        const Eigen::VectorXd shift = goal - path.back();
+                        const double last = double(path.size() - 1);
+                        for (std::size_t i = 1; i < path.size(); ++i)
+                        {
+                            shifted[i] = (path[i] + (double(i) / last) * shift)
+                                             .cwiseMax(robot.lowerBounds())
+                                             .cwiseMin(robot.upperBounds());
+                        }
+                        shifted.back() = goal;
+                        const robots::DiscreteGeodesicResult r =
+                            robots::minimizeDiscreteGeodesic(robot, shifted, warm_);
+                        if (r.metricLength < length * (1.0 - 1e-9))
+                        {
+                            path = r.path;
+                            length = r.metricLength;
+                            return true;
+                        }
+                    }
+                    return false;
+                }
+
+                const PoseProblem &problem_;
+                const NullSpaceFlow &flow_;
+                robots::DiscreteGeodesicOptions warm_;
             };
 
             const char *const WHAT = "energy-aware goal";
@@ -361,6 +476,32 @@ namespace ompl_kef
                 unsigned int steps{0};
             };
 
+            /** The configuration reached from \p start by steps of least kinetic energy towards the pose
+                (q += a J# e, J# the M-weighted pseudo-inverse of robots::minimumEnergyJointVelocity(), e the error
+                twist, a keeping |a e| <= SEED_STEP), inside the bounds; empty where a singularity stops it first. The
+                candidates' usual correction puts it onto the pose. */
+            std::vector<Eigen::VectorXd> minimumEnergySeed(const PoseProblem &problem, const Eigen::VectorXd &start)
+            {
+                const robots::RobotModel &robot = problem.robot;
+                Eigen::VectorXd q = start;
+                try
+                {
+                    for (int it = 0; it < SEED_ITERATIONS && !problem.onPose(q, CORRECTION_FRACTION); ++it)
+                    {
+                        const Eigen::VectorXd e = problem.errorTwist(q);
+                        const double a = std::min(1.0, SEED_STEP / e.norm());
+                        q += a * robots::minimumEnergyJointVelocity(robot, problem.data, problem.link, q, e,
+                                                                    robots::TaskSpace::POSE);
+                        q = q.cwiseMax(robot.lowerBounds()).cwiseMin(robot.upperBounds());
+                    }
+                }
+                catch (const util::Exception &)
+                {
+                    return {};  // a singular Jacobian on the way
+                }
+                return {q};
+            }
+
             FlowedCandidates flowCandidates(const PoseProblem &problem, const GoalObjective &objective,
                                             const std::vector<Eigen::VectorXd> &candidates)
             {
@@ -392,7 +533,8 @@ namespace ompl_kef
 
             /** Picks the goal among the flowed candidates (and the best unflowed one) by the discrete geodesic. */
             EnergyAwareGoal selectByGeodesic(const robots::RobotModel &robot, const Eigen::VectorXd &start,
-                                             const FlowedCandidates &c, const EnergyAwareGoalOptions &options)
+                                             const FlowedCandidates &c, std::size_t given,
+                                             const EnergyAwareGoalOptions &options)
             {
                 std::vector<std::size_t> order(c.flowed.size());
                 std::iota(order.begin(), order.end(), std::size_t(0));
@@ -418,7 +560,8 @@ namespace ompl_kef
                 r.goal = c.flowed[r.candidateIndex];
                 r.fieldValue = c.flowedValue[r.candidateIndex];
                 const auto best = static_cast<std::size_t>(
-                    std::min_element(c.initialValue.begin(), c.initialValue.end()) - c.initialValue.begin());
+                    std::min_element(c.initialValue.begin(), c.initialValue.begin() + long(given)) -
+                    c.initialValue.begin());
                 if (options.checkBestUnflowed && c.initial[best] != c.flowed[best])
                 {
                     const double length = geodesicLength(robot, start, c.initial[best], options);
@@ -432,6 +575,34 @@ namespace ompl_kef
                     }
                 }
                 return r;
+            }
+
+            /** The chosen goal moved by GeodesicEndRefiner, kept when the discrete geodesic to it from the straight
+                line (as to every candidate) is shorter. */
+            void refineByGeodesic(const PoseProblem &problem, const GoalObjective &objective,
+                                  const Eigen::VectorXd &start, EnergyAwareGoal &r)
+            {
+                const EnergyAwareGoalOptions &o = problem.options;
+                if (o.geodesicRefinementSteps == 0)
+                {
+                    return;
+                }
+                const NullSpaceFlow flow(problem, objective);
+                const robots::DiscreteGeodesicResult path =
+                    robots::minimizeDiscreteGeodesic(problem.robot, {start, r.goal}, o.geodesic);
+                const Eigen::VectorXd goal = GeodesicEndRefiner(problem, flow).run(path.path, path.metricLength);
+                if (goal == r.goal)
+                {
+                    return;
+                }
+                const double length = geodesicLength(problem.robot, start, goal, o);
+                if (length < r.geodesicLength)
+                {
+                    r.goal = goal;
+                    r.geodesicLength = length;
+                    r.fieldValue = objective.value(goal);
+                    r.geodesicRefined = true;
+                }
             }
         }  // namespace
 
@@ -449,8 +620,12 @@ namespace ompl_kef
                 robots::makeLinkPose(target.position, target.orientation, "energy-aware goal target");
             const PoseProblem problem{robot, *data, link, checkedTarget, freeAxis, validity, options};
             const GoalObjective objective(robot, *data, start, field);
-            const FlowedCandidates flowed = flowCandidates(problem, objective, candidates);
-            if (std::none_of(flowed.initialValue.begin(), flowed.initialValue.end(),
+            std::vector<Eigen::VectorXd> all = candidates;
+            const std::vector<Eigen::VectorXd> seed =
+                options.seedFromStart ? minimumEnergySeed(problem, start) : std::vector<Eigen::VectorXd>{};
+            all.insert(all.end(), seed.begin(), seed.end());
+            const FlowedCandidates flowed = flowCandidates(problem, objective, all);
+            if (std::none_of(flowed.initialValue.begin(), flowed.initialValue.begin() + long(candidates.size()),
                              [](double v) { return std::isfinite(v); }))
             {
                 throw util::Exception(WHAT, "none of the " + std::to_string(candidates.size()) +
@@ -458,9 +633,18 @@ namespace ompl_kef
                                                 "the pose tolerances (after a correction), valid, and have a finite " +
                                                 (field != nullptr ? "field value" : "metric length"));
             }
-            EnergyAwareGoal r = selectByGeodesic(robot, start, flowed, options);
-            r.candidateInitialValues = flowed.initialValue;
-            r.candidateFlowedValues = flowed.flowedValue;
+            EnergyAwareGoal r = selectByGeodesic(robot, start, flowed, candidates.size(), options);
+            refineByGeodesic(problem, objective, start, r);
+            r.fromStartSeed = r.candidateIndex == candidates.size();
+            if (!seed.empty())
+            {
+                r.startSeed = flowed.initial.back();
+                r.startSeedGeodesicLength = r.candidateGeodesicLengths.back();
+                r.candidateGeodesicLengths.pop_back();
+            }
+            const auto given = static_cast<long>(candidates.size());
+            r.candidateInitialValues.assign(flowed.initialValue.begin(), flowed.initialValue.begin() + given);
+            r.candidateFlowedValues.assign(flowed.flowedValue.begin(), flowed.flowedValue.begin() + given);
             r.poseError = problem.error(r.goal);
             r.flowSteps = flowed.steps;
             r.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();

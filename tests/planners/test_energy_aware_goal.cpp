@@ -109,7 +109,8 @@ namespace
         EXPECT_LE(e.position, o.positionTolerance);
         EXPECT_LE(e.orientation, o.orientationTolerance);
         EXPECT_TRUE(p.robot->isWithinBounds(g.goal));
-        ASSERT_LT(g.candidateIndex, p.candidates.size());
+        ASSERT_LE(g.candidateIndex, p.candidates.size());
+        EXPECT_EQ(g.fromStartSeed, g.candidateIndex == p.candidates.size());
         ASSERT_EQ(g.candidateInitialValues.size(), p.candidates.size());
         ASSERT_EQ(g.candidateFlowedValues.size(), p.candidates.size());
         ASSERT_EQ(g.candidateGeodesicLengths.size(), p.candidates.size());
@@ -180,6 +181,7 @@ TEST(EnergyAwareGoal, ReachesTheConstrainedMinimumOfAEuclideanField)
     o.maxFlowSteps = 400;
     o.minStep = 1e-5;
     o.relativeDecrease = 0.0;
+    o.geodesicRefinementSteps = 0;  // that stage leaves the field's minimum for the geodesic's
     const pl::EnergyAwareGoal g =
         pl::chooseEnergyAwareGoal(*p.robot, p.link, p.target, rb::FreeAxis::NONE, p.start, p.candidates, &field, {}, o);
     expectAGoodGoal(p, g, o, rb::FreeAxis::NONE, &field);

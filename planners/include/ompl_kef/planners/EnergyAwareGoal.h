@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace ompl_kef
@@ -46,6 +47,13 @@ namespace ompl_kef
             /** \brief Also compute the geodesic to the unflowed candidate of least objective, so that the goal
                 chosen is never farther (by the discrete geodesic) than that IK solution. */
             bool checkBestUnflowed{true};
+            /** \brief Most accepted steps of the last stage: the goal chosen moved along the pose's self-motion
+                downhill in the length of its discrete geodesic from the start (0: no such stage). */
+            unsigned int geodesicRefinementSteps{10};
+            /** \brief Also flow one candidate of its own: the configuration reached from the start by steps of least
+                kinetic energy towards the pose (robots::minimumEnergyJointVelocity() of the error twist), corrected
+                onto it; it competes like the others (EnergyAwareGoal::fromStartSeed). */
+            bool seedFromStart{true};
             /** \brief Options of the discrete geodesics (robots::minimizeDiscreteGeodesic(), collisions ignored). */
             robots::DiscreteGeodesicOptions geodesic{};
         };
@@ -56,8 +64,17 @@ namespace ompl_kef
             /** \brief The goal configuration: within the tolerances of the target pose, inside the joint bounds,
                 accepted by the validity function. */
             Eigen::VectorXd goal;
-            /** \brief Index, in the candidates given, of the candidate the goal was flowed from (or is). */
+            /** \brief Index, in the candidates given, of the candidate the goal was flowed from (or is); the number
+                of candidates given when the goal comes from the start seed (fromStartSeed). */
             std::size_t candidateIndex{0};
+            /** \brief Whether the goal was flowed from the start seed (EnergyAwareGoalOptions::seedFromStart), not
+                from a candidate given. */
+            bool fromStartSeed{false};
+            /** \brief The start seed corrected onto the pose (before its flow); empty without one (option off, or
+                a singularity on its way). Unusable seeds are dropped like unusable candidates. */
+            Eigen::VectorXd startSeed;
+            /** \brief The geodesic length to the flowed start seed, +infinity where not computed. */
+            double startSeedGeodesicLength{std::numeric_limits<double>::infinity()};
             /** \brief The objective at the goal: U(goal, start) of the field, or with no field the metric length of
                 the straight segment start -> goal (robots::segmentMetricLength()). */
             double fieldValue{0.0};
@@ -74,6 +91,8 @@ namespace ompl_kef
             std::vector<double> candidateFlowedValues;
             /** \brief Whether the goal is a flowed configuration (false: the unflowed candidate won). */
             bool flowed{true};
+            /** \brief Whether the last stage (EnergyAwareGoalOptions::geodesicRefinementSteps) moved the goal. */
+            bool geodesicRefined{false};
             /** \brief Position error (m) and orientation error (rad) of the goal. */
             robots::PoseError poseError{};
             /** \brief Accepted flow steps over all candidates. */
@@ -92,12 +111,15 @@ namespace ompl_kef
             (robots::solveInverseKinematics() from the stepped configuration, no restarts), inside the bounds;
             a step is accepted when the corrected configuration is valid and lowers f (Armijo). With
             \p field null, f(q) is the metric length of the straight segment start -> q instead (its gradient by
-            Gauss-Legendre quadrature of the derivative of the length integrand). Then the discrete geodesic
-            (collisions ignored) from \p start to the best geodesicChecks flowed candidates (and the best unflowed
-            one, see EnergyAwareGoalOptions::checkBestUnflowed) decides. Deterministic; thread-safe for a const
-            robot and field (one RobotData is made per call).
-            \param[in] validity whether a configuration is allowed (collision-free); empty: all are
-            \throws ompl_kef::util::Exception naming the problem for: no candidates; a start or candidate of the
+            Gauss-Legendre quadrature of the derivative of the length integrand). With seedFromStart, one more
+            candidate is the configuration that steps of least kinetic energy from the start reach on the pose. Then
+            the discrete geodesic (collisions ignored) from \p start to the best geodesicChecks flowed candidates (and
+           the best unflowed one, see EnergyAwareGoalOptions::checkBestUnflowed) decides. Last, the goal chosen is moved
+           along the self-motion downhill in the length of its discrete geodesic (the end point's energy gradient
+           projected as above, the path relaxed again after each step), and the moved goal is kept when the discrete
+           geodesic to it from the straight line is shorter. Deterministic; thread-safe for a const robot and field (one
+           RobotData is made per call). \param[in] validity whether a configuration is allowed (collision-free); empty:
+           all are \throws ompl_kef::util::Exception naming the problem for: no candidates; a start or candidate of the
             wrong size or not finite; a start outside the bounds; a link index out of range; a target that
             robots::makeLinkPose() refuses; a field of another dimension; options out of range; no candidate usable
             (none on the pose after a correction, inside the bounds and valid). */
