@@ -117,7 +117,9 @@ TEST(KefPlanGoalPose, NearestIsNoFartherThanTheFirstSolutionOfTheSameSeed)
 
 TEST(KefPlanGoalPose, EnergyChoosesTheLeastGeodesicOfItsFlowedCandidates)
 {
-    const KefRun r = kefRun(poseArgs({"--goal-pose", POSE, "--goal-choice", "energy", "--json"}));
+    // Three candidates keep the flows and discrete geodesics short.
+    const KefRun r =
+        kefRun(poseArgs({"--goal-pose", POSE, "--goal-choice", "energy", "--goal-candidates", "3", "--json"}));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\"goal_choice\": \"energy\""), std::string::npos) << r.out;
     const Eigen::VectorXd goal = jsonVector(r.out, "goal_configuration");
