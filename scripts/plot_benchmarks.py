@@ -140,9 +140,12 @@ def has(runs, key):
 
 
 def opt(runs, key):
-    """The median of an optional column ('-' when no run has it), 10 characters wide."""
+    """The median of an optional column ('-' when no run has it), 10 characters wide. A run without a length has no
+    solution and counts as infinitely long; a run without a trajectory figure was not timed and is left out."""
     if not has(runs, key):
         return f"{'-':>10s}"
+    if key in TRAJECTORY_KEYS:
+        return f"{median([float(r[key]) for r in runs if r.get(key) is not None]):10.5g}"
     return f"{median([finite(r.get(key)) for r in runs]):10.5g}"
 
 
@@ -218,13 +221,14 @@ def trajectory_summary(eruns, lruns, eprefix, lprefix):
     median over queries of the energy / length ratio."""
     for key, label, unit in TRAJECTORY_FIGURES:
         ekey, lkey = eprefix + key, lprefix + key
-        if not has(eruns, ekey) or not has(lruns, lkey) or same_without_gravity(eruns + lruns, eprefix, key):
+        if not has(eruns, ekey) or not has(lruns, lkey) or (same_without_gravity(eruns, eprefix, key) and
+                                                            same_without_gravity(lruns, lprefix, key)):
             continue
         ratios = query_ratios({"runs": eruns}, {"runs": lruns}, ekey, lkey)
         ratio = f"{np.median(ratios):.4f}" if ratios else "-"
-        print(f"    {label}: {median([finite(r.get(ekey)) for r in eruns]):.4g} {unit} against "
-              f"{median([finite(r.get(lkey)) for r in lruns]):.4g} {unit}, ratio median over {len(ratios)} queries "
-              f"{ratio}")
+        timed = lambda runs, k: median([float(r[k]) for r in runs if r.get(k) is not None])  # noqa: E731
+        print(f"    {label}: {timed(eruns, ekey):.4g} {unit} against {timed(lruns, lkey):.4g} {unit}, ratio median "
+              f"over {len(ratios)} queries {ratio}")
 
 
 def plot_energy_vs_length(entries, out):

@@ -139,17 +139,20 @@ def main():
         mean = sum(0.5 * (a + b) * (t1 - t0) for a, b, t0, t1 in zip(m["kinetic"], m["kinetic"][1:], t, t[1:])) / t[-1]
         print(f"{m['label']:{width}s} {t[-1]:10.4f} {m['rms']:11.4g} {max(m['torque']):11.4g} {mean:12.5g}")
 
-    fig = plt.figure(figsize=(5 * len(motions), 8.5), constrained_layout=True)
-    grid = fig.add_gridspec(2, len(motions), height_ratios=[3, 2])
+    # The arms in the top row, one per motion; below them the torque and the kinetic energy side by side (two
+    # columns at least, so that one motion gets both plots).
+    columns = max(len(motions), 2)
+    fig = plt.figure(figsize=(5 * columns, 8.5), constrained_layout=True)
+    grid = fig.add_gridspec(2, 2 * columns, height_ratios=[3, 2])
     arms = []
     for k, motion in enumerate(motions):
-        ax = fig.add_subplot(grid[0, k], projection="3d")
+        width = 2 * columns // len(motions)
+        ax = fig.add_subplot(grid[0, k * width:(k + 1) * width], projection="3d")
         draw_arm(ax, motion, args.poses, args.tool)
         arms.append(ax)
     equal_limits(arms, motions)
-    half = max(len(motions) // 2, 1)
-    torque_ax = fig.add_subplot(grid[1, :half])
-    energy_ax = fig.add_subplot(grid[1, half:] if len(motions) > 1 else grid[1, :])
+    torque_ax = fig.add_subplot(grid[1, :columns])
+    energy_ax = fig.add_subplot(grid[1, columns:])
     for motion in motions:
         torque_ax.plot(motion["t"], motion["torque"], label=motion["label"])
         energy_ax.plot(motion["t"], motion["kinetic"], label=motion["label"])

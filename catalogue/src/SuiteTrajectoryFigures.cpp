@@ -3,11 +3,9 @@
 #include "SuiteTrajectoryFigures.h"
 
 #include <ompl_kef/robots/PathCsv.h>
-#include <ompl_kef/trajectory/ConstantEnergy.h>
+#include <ompl_kef/trajectory/PathTimer.h>
 #include <ompl_kef/trajectory/SmoothPath.h>
 #include <ompl_kef/trajectory/TimeOptimal.h>
-#include <ompl_kef/trajectory/Trajectory.h>
-#include <ompl_kef/trajectory/TrajectoryFigures.h>
 #include <ompl_kef/util/Exception.h>
 
 #include <cmath>
@@ -36,12 +34,11 @@ namespace ompl_kef
                 }
 
                 /** Whether every figure that record() logs is finite. */
-                bool finiteFigures(const trajectory::TrajectoryFigures &withGravity,
-                                   const trajectory::TrajectoryFigures &noGravity)
+                bool finiteFigures(const trajectory::TrajectoryFigures &f)
                 {
-                    return std::isfinite(withGravity.action) && std::isfinite(withGravity.work) &&
-                           std::isfinite(withGravity.workNoGravity) && std::isfinite(withGravity.torqueRms) &&
-                           std::isfinite(withGravity.peakTorqueRatio) && std::isfinite(noGravity.torqueRms);
+                    return std::isfinite(f.action) && std::isfinite(f.work) && std::isfinite(f.workNoGravity) &&
+                           std::isfinite(f.torqueRms) && std::isfinite(f.torqueRmsNoGravity) &&
+                           std::isfinite(f.peakTorqueRatio);
                 }
             }  // namespace
 
@@ -79,15 +76,14 @@ namespace ompl_kef
             {
                 try
                 {
-                    const trajectory::SmoothPath smooth(robots::unwrapContinuousJoints(*robot_, path));
-                    const trajectory::SpeedProfile profile = trajectory::constantEnergy(smooth, *robot_, duration);
-                    const double rate = TRAJECTORY_SAMPLES / duration;
-                    const trajectory::TrajectoryFigures figures = trajectory::computeTrajectoryFigures(
-                        trajectory::sampleTrajectory(smooth, profile, *robot_, rate), *robot_, limits_);
-                    const trajectory::TrajectoryFigures noGravity = trajectory::computeTrajectoryFigures(
-                        trajectory::sampleTrajectory(smooth, profile, *robot_, rate, Eigen::Vector3d::Zero()), *robot_,
-                        limits_);
-                    if (!finiteFigures(figures, noGravity))
+                    trajectory::TimingRequest request;
+                    request.mode = trajectory::TimingMode::CONSTANT_ENERGY;
+                    request.duration = duration;
+                    request.refuseShortDuration = false;  // every path at the query's duration, limits or not
+                    request.rateHz = TRAJECTORY_SAMPLES / duration;
+                    const trajectory::TrajectoryFigures figures =
+                        trajectory::PathTimer(robot_, limits_).time(path, request).figures;
+                    if (!finiteFigures(figures))
                     {
                         why = "a figure of the timed path is not finite";
                         ++failures_;
@@ -98,7 +94,7 @@ namespace ompl_kef
                     run[prefix + "work J REAL"] = robots::formatDouble(figures.work);
                     run[prefix + "work no gravity J REAL"] = robots::formatDouble(figures.workNoGravity);
                     run[prefix + "torque rms REAL"] = robots::formatDouble(figures.torqueRms);
-                    run[prefix + "torque rms no gravity REAL"] = robots::formatDouble(noGravity.torqueRms);
+                    run[prefix + "torque rms no gravity REAL"] = robots::formatDouble(figures.torqueRmsNoGravity);
                     if (hasEffortLimit_)
                     {
                         run[prefix + "peak torque ratio REAL"] = robots::formatDouble(figures.peakTorqueRatio);

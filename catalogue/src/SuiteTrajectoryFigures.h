@@ -33,10 +33,10 @@ namespace ompl_kef
                 every planner and run (commonDuration()): the time-optimal duration (TOPP-RA, rest to rest, standard
                 gravity) of the straight joint-space segment start -> goal under the robot's shipped limits, the
                 obstacles ignored; a joint without a finite velocity limit counts DEFAULT_JOINT_SPEED. Each run's
-                path (continuous joints unwrapped) is then splined (trajectory::SmoothPath through its states),
-                timed at constant kinetic energy over T (trajectory::constantEnergy) and sampled
-                (TRAJECTORY_SAMPLES), with gravity and without; record() logs the figures. Not thread-safe (it
-                counts the paths it could not time); one per suite run. */
+                path is then timed by trajectory::PathTimer (continuous joints unwrapped, a spline through its
+                states) at constant kinetic energy over T, whatever limits that breaks (refuseShortDuration false),
+                and sampled (TRAJECTORY_SAMPLES) under gravity; record() logs its figures, those without gravity
+                included. Not thread-safe (it counts the paths it could not time); one per suite run. */
             class SuiteTrajectoryFigures
             {
             public:

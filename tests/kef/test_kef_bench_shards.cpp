@@ -127,14 +127,15 @@ TEST(KefBenchShards, OneExperimentPerQueryWithKefsBestCost)
     }
     const std::string dir = testing::TempDir() + "kef_bench_per_query";
     std::filesystem::remove_all(dir);
-    const kef_test::KefRun r = quietKefRun({"bench", "franka_free", "--queries", "2", "--runs", "2", "--planners",
+    // One run per planner and query: the 7-D suite is slow under the sanitizers, and two queries are what it checks.
+    const kef_test::KefRun r = quietKefRun({"bench", "franka_free", "--queries", "2", "--runs", "1", "--planners",
                                             "KEF,RRTstar", "--objectives", "energy", "--heuristics", "field",
                                             "--reference-grid", "0", "--time", "0.1", "--out", dir});
     ASSERT_EQ(r.status, 0) << r.err;
     const std::string db = dir + "/franka_free.db";
     // Planner Arena's queries: its experiments, the planners of each, their runs and progress.
     EXPECT_EQ(sqlite(db, "SELECT id, name, runcount FROM experiments ORDER BY id"),
-              "1|franka_free/query_0|2\n2|franka_free/query_1|2\n");
+              "1|franka_free/query_0|1\n2|franka_free/query_1|1\n");
     for (const char *k : {"0", "1"})
     {
         const std::string e = std::string("(SELECT id FROM experiments WHERE name = 'franka_free/query_") + k + "')";
@@ -144,18 +145,18 @@ TEST(KefBenchShards, OneExperimentPerQueryWithKefsBestCost)
                              e + " ORDER BY p.name"),
                   "geometric_KEF_energy_field\ngeometric_RRTstar_energy_field\n");
         EXPECT_EQ(sqlite(db, "SELECT COUNT(*), MIN(query), MAX(query) FROM runs WHERE experimentid = " + e),
-                  std::string("4|") + k + "|" + k + "\n");
+                  std::string("2|") + k + "|" + k + "\n");
         // KEF logs its best cost like the anytime planners: in every run, and in its progress rows.
         EXPECT_EQ(sqlite(db,
                          "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id WHERE "
                          "r.experimentid = " +
                              e + " AND p.name LIKE '%KEF%' AND r.best_cost > 0 AND r.best_cost = r.metric_length"),
-                  "2\n");
+                  "1\n");
         EXPECT_EQ(sqlite(db,
                          "SELECT COUNT(DISTINCT g.runid) FROM progress g JOIN runs r ON g.runid = r.id JOIN "
                          "plannerConfigs p ON r.plannerid = p.id WHERE r.experimentid = " +
                              e + " AND p.name LIKE '%KEF%' AND g.best_cost > 0"),
-                  "2\n");
+                  "1\n");
     }
 }
 

@@ -156,6 +156,7 @@ TEST(PathTimer, NamesItsModes)
     EXPECT_EQ(trajectory::parseTimingMode("time-optimal"), trajectory::TimingMode::TIME_OPTIMAL);
     EXPECT_THROW(trajectory::parseTimingMode("fastest"), util::Exception);
     EXPECT_EQ(trajectory::toString(trajectory::Smoothing::DENSIFIED_SPLINE), "densified spline");
+    EXPECT_EQ(trajectory::toString(trajectory::Smoothing::WAYPOINTS), "waypoints");
 }
 
 TEST(PathTimer, JointMotionValidityAsksTheSpaceInformation)
@@ -179,4 +180,53 @@ TEST(PathTimer, JointMotionValidityAsksTheSpaceInformation)
 
     EXPECT_THROW(base::jointMotionValidity(nullptr, *planar2), util::Exception);
     EXPECT_THROW(base::jointMotionValidity(si, nullptr), util::Exception);
+}
+
+TEST(PathTimer, ACurveThatOvershootsAJointLimitIsNotTakenForValid)
+{
+    // Along joint 1's upper limit (pi) and back: every spline through the corners overshoots the limit, and the
+    // validity of an OMPL space refuses a state outside its bounds rather than clamp it; so the timer falls back on
+    // the waypoints' straight segments and stops at each.
+    const auto planar2 = catalogue::loadRobot("planar2");
+    auto si = std::make_shared<ompl::base::SpaceInformation>(std::make_shared<base::RiemannianStateSpace>(planar2));
+    si->setStateValidityChecker([](const ompl::base::State *) { return true; });
+    si->setup();
+    const robots::JointPath alongLimit = {Eigen::Vector2d(0.0, -2.0), Eigen::Vector2d(M_PI, -1.0),
+                                          Eigen::Vector2d(M_PI, 1.0), Eigen::Vector2d(0.0, 2.0)};
+    robots::JointLimits limits = ompl_kef_test::uniformLimits(2, 2.0, 10.0, INF);
+    limits.lower = planar2->lowerBounds();
+    limits.upper = planar2->upperBounds();
+    trajectory::PathTimer timer(planar2, limits);
+    const trajectory::TimedPath free = timer.time(alongLimit, {});
+    EXPECT_GT(free.trajectory.position.row(0).maxCoeff(), M_PI + 1e-3);  // the plain spline leaves the box
+    EXPECT_FALSE(free.figures.withinPositionBounds);
+    EXPECT_FALSE(free.figures.limitsRespected);
+    timer.setMotionValidity(base::jointMotionValidity(si, *planar2));
+    trajectory::TimingRequest request;
+    request.rateHz = 1000.0;
+    const trajectory::TimedPath checked = timer.time(alongLimit, request);
+    EXPECT_EQ(checked.smoothing, trajectory::Smoothing::WAYPOINTS);
+    EXPECT_LE(checked.trajectory.position.row(0).maxCoeff(), M_PI + 1e-12);
+    EXPECT_TRUE(checked.figures.withinPositionBounds);
+    EXPECT_TRUE(checked.figures.limitsRespected)
+        << checked.figures.peakVelocityRatio << " " << checked.figures.peakAccelerationRatio;
+    // It stops at each interior waypoint: the sample nearest to each passes it at (almost) no speed.
+    for (int w = 1; w <= 2; ++w)
+    {
+        double nearest = INF, speed = 0.0;
+        for (Eigen::Index k = 0; k < checked.trajectory.samples(); ++k)
+        {
+            const double d = (checked.trajectory.position.col(k) - alongLimit[w]).norm();
+            if (d < nearest)
+            {
+                nearest = d;
+                speed = checked.trajectory.velocity.col(k).norm();
+            }
+        }
+        EXPECT_LT(speed, 0.05) << "waypoint " << w;
+    }
+    // Constant speed cannot stop at a corner: refused.
+    request.mode = trajectory::TimingMode::CONSTANT_ENERGY;
+    request.duration = 10.0;
+    EXPECT_THROW(timer.time(alongLimit, request), util::Exception);
 }

@@ -35,7 +35,7 @@ namespace kef
         }
         timing.request = timingRequestFromArgs(args, "trajectory");
         timing.timer = std::make_unique<tj::PathTimer>(robot, timingLimitsFromArgs(args, *robot, args.value("robot")));
-        timing.timer->checkRequest(timing.request);
+        checkRequestForOptions(*timing.timer, timing.request, args, "trajectory");
         return timing;
     }
 
@@ -45,7 +45,7 @@ namespace kef
         tj::PathTimer timer = *timing.timer;
         // Samples of the curve 0.05 rad apart at most; the motion validator checks between them at its resolution.
         timer.setMotionValidity(ompl_kef::base::jointMotionValidity(si, *timer.robot()));
-        const tj::TimedPath timed = timer.time(waypoints, timing.request);
+        const tj::TimedPath timed = timePathForOptions(timer, waypoints, timing.request, args, "trajectory");
         report.line("");
         addTrajectoryFigures(report, timing.request.mode, timed);
         report.add("smoothing", tj::toString(timed.smoothing), "smoothing", tj::toString(timed.smoothing));

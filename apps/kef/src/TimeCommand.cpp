@@ -27,7 +27,7 @@ namespace kef
             // A path across a continuous joint's seam (as `kef plan --out` writes it, wrapped into the joint's period)
             // is timed as the motion it is: the short way round each step (PathTimer unwraps it).
             const tj::PathTimer timer(robot, timingLimitsFromArgs(args, *robot, args.value("robot")));
-            const tj::TimedPath timed = timer.time(path.points, request);
+            const tj::TimedPath timed = timePathForOptions(timer, path.points, request, args, "mode");
             Report report(26);
             report.add("robot", robot->name(), "robot", robot->name());
             addTrajectoryFigures(report, request.mode, timed);

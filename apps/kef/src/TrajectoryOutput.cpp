@@ -100,6 +100,19 @@ namespace kef
                 out << '\n';
             }
         }
+        /** "--MODE_OPTION M [--duration D] [--limits F] [--gravity G]": the timing options given. */
+        std::string timingOptionsGiven(const ParsedArgs &args, const std::string &modeOption)
+        {
+            std::string given = "--" + modeOption + " " + args.value(modeOption);
+            for (const char *option : {"duration", "limits", "gravity"})
+            {
+                if (args.has(option))
+                {
+                    given += std::string(" --") + option + " " + args.value(option);
+                }
+            }
+            return given;
+        }
     }  // namespace
 
     std::vector<OptionSpec> timingOptionSpecs()
@@ -136,6 +149,33 @@ namespace kef
         request.options.gravity = gravityFromArgs(args);
         request.rateHz = args.real("rate");
         return request;
+    }
+
+    tj::TimedPath timePathForOptions(const tj::PathTimer &timer, const rb::JointPath &waypoints,
+                                     const tj::TimingRequest &request, const ParsedArgs &args,
+                                     const std::string &modeOption)
+    {
+        try
+        {
+            return timer.time(waypoints, request);
+        }
+        catch (const ompl_kef::util::Exception &e)
+        {
+            throw UsageError(timingOptionsGiven(args, modeOption) + ": " + e.what());
+        }
+    }
+
+    void checkRequestForOptions(const tj::PathTimer &timer, const tj::TimingRequest &request, const ParsedArgs &args,
+                                const std::string &modeOption)
+    {
+        try
+        {
+            timer.checkRequest(request);
+        }
+        catch (const ompl_kef::util::Exception &e)
+        {
+            throw UsageError(timingOptionsGiven(args, modeOption) + ": " + e.what());
+        }
     }
 
     rb::JointLimits timingLimitsFromArgs(const ParsedArgs &args, const rb::RobotModel &robot,

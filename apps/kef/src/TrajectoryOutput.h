@@ -23,6 +23,21 @@ namespace kef
         --rate. \throws UsageError for an unknown mode or gravity, or --duration with a time-optimal mode. */
     ompl_kef::trajectory::TimingRequest timingRequestFromArgs(const ParsedArgs &args, const std::string &modeOption);
 
+    /** \brief \p timer.time(\p waypoints, \p request); an ompl_kef::util::Exception it throws (a duration too short
+        for the limits, limits no duration meets, a curve that leaves the valid corridor) is rethrown as a UsageError
+        that starts with the timing options of \p args that were given ("--mode constant-energy --duration 0.5: ..."),
+        the mode named by the option \p modeOption. */
+    ompl_kef::trajectory::TimedPath timePathForOptions(const ompl_kef::trajectory::PathTimer &timer,
+                                                       const ompl_kef::robots::JointPath &waypoints,
+                                                       const ompl_kef::trajectory::TimingRequest &request,
+                                                       const ParsedArgs &args, const std::string &modeOption);
+
+    /** \brief \p timer.checkRequest(\p request), its ompl_kef::util::Exception rethrown as timePathForOptions() does.
+     */
+    void checkRequestForOptions(const ompl_kef::trajectory::PathTimer &timer,
+                                const ompl_kef::trajectory::TimingRequest &request, const ParsedArgs &args,
+                                const std::string &modeOption);
+
     /** \brief --limits FILE over the URDF's limits, else the robot's shipped limits (\p robotSpec names it), else
         the URDF's alone. */
     ompl_kef::robots::JointLimits timingLimitsFromArgs(const ParsedArgs &args,
@@ -48,8 +63,7 @@ namespace kef
         "# parents: LINK=PARENT ..." (PARENT "-" for a link fixed to the world), the header
         t,kinetic_energy,LINK.x,LINK.y,LINK.z,... and one row per sample (s, J, m). For drawing the arm as it
         moves.
-        \throws UsageError naming the option when the file cannot be written, ompl_kef::util::Exception for a robot
-        without links. */
+        \throws UsageError naming the option when the file cannot be written or the robot has no links. */
     void writePosesFile(const std::string &option, const std::string &file,
                         const ompl_kef::trajectory::Trajectory &trajectory, const ompl_kef::robots::RobotModel &robot);
 }  // namespace kef

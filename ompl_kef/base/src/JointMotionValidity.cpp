@@ -30,6 +30,10 @@ namespace ompl_kef
                 ompl::base::ScopedState<> from(*base), to(*base);
                 map->fromJoints(a, from.get());
                 map->fromJoints(b, to.get());
+                // Outside a joint's bounds is invalid, not clamped into them; a continuous joint has none in a
+                // RiemannianStateSpace, and enforceBounds() then wraps it into its period.
+                if (!si->satisfiesBounds(from.get()) || !si->satisfiesBounds(to.get()))
+                    return false;
                 si->enforceBounds(from.get());
                 si->enforceBounds(to.get());
                 return si->checkMotion(from.get(), to.get());

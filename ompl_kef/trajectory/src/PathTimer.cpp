@@ -21,7 +21,8 @@ namespace ompl_kef
             const util::EnumName<TimingMode> MODE_NAMES[] = {{TimingMode::TIME_OPTIMAL, "time-optimal"},
                                                              {TimingMode::CONSTANT_ENERGY, "constant-energy"}};
             const util::EnumName<Smoothing> SMOOTHING_NAMES[] = {{Smoothing::SPLINE, "spline"},
-                                                                 {Smoothing::DENSIFIED_SPLINE, "densified spline"}};
+                                                                 {Smoothing::DENSIFIED_SPLINE, "densified spline"},
+                                                                 {Smoothing::WAYPOINTS, "waypoints"}};
 
             /** Grid points per spline piece of a densified curve (the automatic grid has 5): its corners turn within
                 a few pieces, and the limits between grid points hold to second order in the spacing. */
@@ -141,17 +142,44 @@ namespace ompl_kef
                 if (smoothPathIsValid(dense, valid_, maxStep_))
                     return dense;
             }
-            throw util::Exception("PathTimer: the path's smoothed curve",
-                                  "leaves the valid corridor, also through waypoints densified every " +
-                                      robots::formatDouble(maxStep_ / 8.0) +
-                                      "; are the waypoints' own segments valid?");
+            smoothing = Smoothing::WAYPOINTS;
+            SmoothPath segments(unwrapped, SmoothPath::Interpolation::STRAIGHT_SEGMENTS);
+            if (smoothPathIsValid(segments, valid_, maxStep_))
+                return segments;
+            throw util::Exception("PathTimer: the path",
+                                  "leaves the valid corridor along its own straight segments between the "
+                                  "waypoints, not only its smoothed curves; expected a valid path");
+        }
+
+        SpeedProfile PathTimer::restAtWaypoints(const SmoothPath &segments, const TimingRequest &request) const
+        {
+            if (request.mode != TimingMode::TIME_OPTIMAL)
+                throw util::Exception("constant-energy timing",
+                                      "the path's smoothed curves leave the valid corridor and only its straight "
+                                      "segments are valid, which constant speed cannot follow (it cannot stop at "
+                                      "a corner); time it time-optimally, stopping at every waypoint");
+            // Each segment rest to rest, one after the other: one profile over the whole chord-length parameter.
+            std::vector<double> grid{0.0}, speedSquared{0.0};
+            const auto &knots = segments.knots();
+            for (std::size_t k = 0; k + 1 < knots.size(); ++k)
+            {
+                const auto i = static_cast<Eigen::Index>(k);
+                const SmoothPath piece({segments.waypoints().col(i), segments.waypoints().col(i + 1)});
+                const SpeedProfile law = timeOptimal(piece, *robot_, limits_, request.options);
+                for (std::size_t j = 1; j < law.grid().size(); ++j)
+                {
+                    grid.push_back(knots[k] + law.grid()[j] * (knots[k + 1] - knots[k]) / piece.length());
+                    speedSquared.push_back(law.speedSquared()[j]);
+                }
+            }
+            return SpeedProfile(std::move(grid), std::move(speedSquared));
         }
 
         SpeedProfile PathTimer::profile(const SmoothPath &curve, const TimingRequest &request) const
         {
             if (request.mode == TimingMode::TIME_OPTIMAL)
                 return timeOptimal(curve, *robot_, limits_, request.options);
-            if (!anyFiniteLimit(limits_))
+            if (!anyFiniteLimit(limits_) || (request.duration > 0.0 && !request.refuseShortDuration))
                 return constantEnergy(curve, *robot_, request.duration, request.options);
             const double shortest = shortestConstantEnergyDuration(curve, *robot_, limits_, request.options);
             if (request.duration == 0.0)
@@ -183,7 +211,8 @@ namespace ompl_kef
             TimingRequest timing = request;
             if (smoothing == Smoothing::DENSIFIED_SPLINE && timing.options.gridPoints == 0)
                 timing.options.gridPoints = DENSE_GRID_POINTS_PER_PIECE * (curve.knots().size() - 1) + 1;
-            SpeedProfile law = profile(curve, timing);
+            SpeedProfile law =
+                smoothing == Smoothing::WAYPOINTS ? restAtWaypoints(curve, timing) : profile(curve, timing);
             Trajectory sampled = sampleTrajectory(curve, law, *robot_, request.rateHz, request.options.gravity);
             TrajectoryFigures figures = computeTrajectoryFigures(sampled, *robot_, limits_);
             return {std::move(curve), smoothing, std::move(law), std::move(sampled), figures};

@@ -91,7 +91,7 @@ namespace ompl_kef
             }
         }  // namespace
 
-        SmoothPath::SmoothPath(const robots::JointPath &waypoints)
+        SmoothPath::SmoothPath(const robots::JointPath &waypoints, Interpolation interpolation)
         {
             checkWaypoints(waypoints);
             std::vector<Eigen::VectorXd> kept{waypoints.front()};
@@ -110,7 +110,10 @@ namespace ompl_kef
             points_.resize(kept.front().size(), static_cast<Eigen::Index>(kept.size()));
             for (std::size_t k = 0; k < kept.size(); ++k)
                 points_.col(static_cast<Eigen::Index>(k)) = kept[k];
-            curvature_ = notAKnotCurvature(knots_, points_);
+            // Zero second derivatives at the knots make the spline's pieces the straight segments.
+            curvature_ = interpolation == Interpolation::NOT_A_KNOT_SPLINE
+                             ? notAKnotCurvature(knots_, points_)
+                             : Eigen::MatrixXd::Zero(points_.rows(), points_.cols());
         }
 
         std::size_t SmoothPath::segment(double s) const

@@ -114,6 +114,7 @@ namespace ompl_kef
 
         void checkVelocityLimitsForTimeOptimal(const robots::RobotModel &model, const robots::JointLimits &limits)
         {
+            checkJointLimits(model, limits);
             std::string missing;
             for (unsigned int j = 0; j < model.dimension(); ++j)
                 if (!std::isfinite(limits.velocity[j]))
@@ -128,7 +129,6 @@ namespace ompl_kef
         SpeedProfile timeOptimal(const SmoothPath &path, const robots::RobotModel &model,
                                  const robots::JointLimits &limits, const TimingOptions &options)
         {
-            checkJointLimits(model, limits);
             checkVelocityLimitsForTimeOptimal(model, limits);
             const PathConstraints constraints(path, model, limits, timingGrid(path, options), options.gravity);
             return timeOptimal(constraints);

@@ -35,10 +35,10 @@ namespace ompl_kef
                 return r;
             }
 
-            /** Per-sample integrands: kinetic energy, power with and without gravity, |tau|^2. */
+            /** Per-sample integrands: kinetic energy, power with and without gravity, |tau|^2 with and without. */
             struct Integrands
             {
-                double energy, power, powerNoGravity, torqueSquared;
+                double energy, power, powerNoGravity, torqueSquared, torqueSquaredNoGravity;
             };
 
             Integrands integrands(const Trajectory &t, const robots::RobotModel &model, robots::RobotData &data,
@@ -50,11 +50,15 @@ namespace ompl_kef
                 out.power = (tau.array() * qd.array()).abs().sum();
                 out.torqueSquared = tau.squaredNorm();
                 if (t.gravity.isZero(0.0))
+                {
                     out.powerNoGravity = out.power;
+                    out.torqueSquaredNoGravity = out.torqueSquared;
+                }
                 else
                 {
                     const Eigen::VectorXd g = robots::computeGravityTorque(model, data, q, t.gravity);
                     out.powerNoGravity = ((tau - g).array() * qd.array()).abs().sum();
+                    out.torqueSquaredNoGravity = (tau - g).squaredNorm();
                 }
                 return out;
             }
@@ -69,7 +73,7 @@ namespace ompl_kef
             f.duration = t.duration();
             const auto data = model.createData();
             Integrands previous{};
-            double torqueSquared = 0.0;
+            double torqueSquared = 0.0, torqueSquaredNoGravity = 0.0;
             for (Eigen::Index k = 0; k < t.samples(); ++k)
             {
                 const Integrands now = integrands(t, model, *data, k);
@@ -80,6 +84,7 @@ namespace ompl_kef
                     f.work += h * (previous.power + now.power);
                     f.workNoGravity += h * (previous.powerNoGravity + now.powerNoGravity);
                     torqueSquared += h * (previous.torqueSquared + now.torqueSquared);
+                    torqueSquaredNoGravity += h * (previous.torqueSquaredNoGravity + now.torqueSquaredNoGravity);
                 }
                 previous = now;
                 f.kineticEnergyMax = std::max(f.kineticEnergyMax, now.energy);
@@ -96,10 +101,11 @@ namespace ompl_kef
             {
                 f.kineticEnergyMean = f.action / f.duration;
                 f.torqueRms = std::sqrt(torqueSquared / f.duration);
+                f.torqueRmsNoGravity = std::sqrt(torqueSquaredNoGravity / f.duration);
             }
             const double bound = 1.0 + LIMIT_TOLERANCE;
-            f.limitsRespected =
-                f.peakVelocityRatio <= bound && f.peakAccelerationRatio <= bound && f.peakTorqueRatio <= bound;
+            f.limitsRespected = f.peakVelocityRatio <= bound && f.peakAccelerationRatio <= bound &&
+                                f.peakTorqueRatio <= bound && f.withinPositionBounds;
             return f;
         }
     }  // namespace trajectory

@@ -19,8 +19,11 @@ namespace ompl_kef
 
         /** \brief The motion validity of \p si over joint configurations: each configuration is written into a
             state by \p map (over a copy of \p reference, which gives the rest of a state whose joints are not the
-            whole of it), brought into the space's bounds (enforceBounds(): a continuous joint unwrapped past
-            pi is wrapped back), and the pair is checked by si->checkMotion(). Thread-safe where \p si's validity
+            whole of it); a state outside the space's bounds (si->satisfiesBounds()) makes the motion invalid,
+            otherwise both are mapped by enforceBounds() (in a RiemannianStateSpace a continuous joint has no
+            bounds, and one unwrapped past pi is wrapped back into its period) and checked by si->checkMotion().
+            A plain RealVectorStateSpace bounds a continuous joint too: a configuration unwrapped past its bounds
+            is invalid there, as the space cannot move across the seam. Thread-safe where \p si's validity
             checker is (each call allocates its own two states).
             \throws ompl_kef::util::Exception on a null \p si or \p map, a map that cannot write states, or no
             \p reference where the map's joints are not the whole state. */

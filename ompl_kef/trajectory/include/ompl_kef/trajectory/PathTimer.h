@@ -40,6 +40,10 @@ namespace ompl_kef
             TimingMode mode{TimingMode::TIME_OPTIMAL};
             /** \brief CONSTANT_ENERGY only: the duration in seconds; 0, the shortest at which every limit holds. */
             double duration{0.0};
+            /** \brief CONSTANT_ENERGY with a duration: refuse one shorter than the limits allow (true), or time the
+                path at it all the same and let the figures say which limits it breaks (false: to compare paths at one
+                duration, as the benchmark suites do). */
+            bool refuseShortDuration{true};
             /** \brief Sample rate of the trajectory (Hz). */
             double rateHz{100.0};
             /** \brief The timing grid and the gravity of the torques (TimingOptions::gravity). */
@@ -53,10 +57,14 @@ namespace ompl_kef
             SPLINE,
             /** \brief The spline left the valid corridor; the spline through the waypoints with points added along
                 each straight segment between them, which hugs the polyline (its corners cost acceleration). */
-            DENSIFIED_SPLINE
+            DENSIFIED_SPLINE,
+            /** \brief Both splines left it (a curve along a joint limit overshoots it at the corners); the straight
+                segments between the waypoints, the motion stopping at every waypoint (time-optimal timing only:
+                each segment timed rest to rest). */
+            WAYPOINTS
         };
 
-        /** \brief "spline" or "densified spline". */
+        /** \brief "spline", "densified spline" or "waypoints". */
         std::string toString(Smoothing smoothing);
 
         /** \brief A path timed by PathTimer: the curve, its time law, the sampled trajectory and its figures. */
@@ -95,10 +103,12 @@ namespace ompl_kef
 
             /** \brief \p waypoints timed by \p request. Where the spline through the waypoints fails the motion
                 validity callback, the waypoints are densified (points every maxStep / 2, then maxStep / 8 along each
-                straight segment between them) and the spline through those is checked instead: Smoothing says
-                which curve was timed.
+                straight segment between them) and the spline through those is checked instead; where that fails too,
+                the waypoints' own straight segments are checked and, for TIME_OPTIMAL, timed stopping at every
+                waypoint. Smoothing says which curve was timed.
                 \throws ompl_kef::util::Exception naming what: fewer than 2 distinct waypoints or a waypoint of the
-                wrong size (SmoothPath), a curve that fails the callback even densified, a request with a bad rate or
+                wrong size (SmoothPath), waypoints whose own segments fail the callback, CONSTANT_ENERGY where only
+                the segments are valid (constant speed cannot stop at a corner), a request with a bad rate or
                 duration, CONSTANT_ENERGY without a duration on a robot with no velocity, acceleration or effort
                 limit, a duration shorter than the shortest that meets the limits, TIME_OPTIMAL on a joint without a
                 velocity limit, limits no duration meets (a gravity torque beyond an effort limit), and as
@@ -120,6 +130,7 @@ namespace ompl_kef
         private:
             SmoothPath checkedCurve(const robots::JointPath &waypoints, Smoothing &smoothing) const;
             SpeedProfile profile(const SmoothPath &curve, const TimingRequest &request) const;
+            SpeedProfile restAtWaypoints(const SmoothPath &segments, const TimingRequest &request) const;
 
             robots::RobotModelConstPtr robot_;
             robots::JointLimits limits_;

@@ -24,10 +24,21 @@ namespace ompl_kef
         class SmoothPath
         {
         public:
-            /** \brief The spline through \p waypoints (each of one dimension n >= 1).
+            /** \brief How the curve passes through its waypoints. */
+            enum class Interpolation
+            {
+                /** \brief The not-a-knot cubic spline (C2), as described above. */
+                NOT_A_KNOT_SPLINE,
+                /** \brief Straight segments between the waypoints (q'' = 0 on each, q' jumps at a waypoint): the
+                    polyline itself, for a time law that stops at every interior waypoint. */
+                STRAIGHT_SEGMENTS
+            };
+
+            /** \brief The curve through \p waypoints (each of one dimension n >= 1).
                 \throws ompl_kef::util::Exception for fewer than 2 (distinct) waypoints, waypoints of different
                 sizes, or a non-finite entry (naming the waypoint and the joint). */
-            explicit SmoothPath(const robots::JointPath &waypoints);
+            explicit SmoothPath(const robots::JointPath &waypoints,
+                                Interpolation interpolation = Interpolation::NOT_A_KNOT_SPLINE);
 
             /** \brief Number of joints n. */
             unsigned int dimension() const { return static_cast<unsigned int>(points_.rows()); }

@@ -35,7 +35,8 @@ namespace ompl_kef
         SpeedProfile timeOptimal(const PathConstraints &constraints);
 
         /** \brief Throws ompl_kef::util::Exception, naming every joint of \p model without a finite velocity limit in
-            \p limits, when there is one: without it the fastest traversal is not bounded. */
+            \p limits, when there is one: without it the fastest traversal is not bounded; and as
+            checkJointLimits() (limits of other sizes than the model's joints, a negative limit). */
         void checkVelocityLimitsForTimeOptimal(const robots::RobotModel &model, const robots::JointLimits &limits);
 
         /** \brief timeOptimal() of \p path under \p limits (velocity, acceleration and effort; +infinity: none) on

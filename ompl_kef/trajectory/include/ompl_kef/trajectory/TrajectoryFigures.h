@@ -24,12 +24,14 @@ namespace ompl_kef
             /** \brief Mechanical work, the integral of sum_i |tau_i qd_i| dt (J), with the trajectory's torques
                 (its gravity) and with the gravity torque g(q) taken out. */
             double work{0.0}, workNoGravity{0.0};
-            /** \brief RMS torque sqrt(integral of |tau|^2 dt / duration) (N m), with the trajectory's torques. */
-            double torqueRms{0.0};
+            /** \brief RMS torque sqrt(integral of |tau|^2 dt / duration) (N m), with the trajectory's torques and
+                with the gravity torque g(q) taken out. */
+            double torqueRms{0.0}, torqueRmsNoGravity{0.0};
             /** \brief Peak over joints and samples of |qd_j| / v_j, |qdd_j| / a_j and |tau_j| / tau_max_j (0 where
                 every such limit is +infinity). */
             double peakVelocityRatio{0.0}, peakAccelerationRatio{0.0}, peakTorqueRatio{0.0};
-            /** \brief All three peak ratios at most 1 + 1e-3. */
+            /** \brief All three peak ratios at most 1 + 1e-3, and every position within the position bounds
+                (withinPositionBounds). */
             bool limitsRespected{true};
             /** \brief Every position within the position bounds of the limits (1e-9 slack). */
             bool withinPositionBounds{true};
