@@ -326,7 +326,10 @@ namespace ompl_kef
             const LinkPose goal = makeLinkPose(target.position, target.orientation, "inverse kinematics target");
             Solver solver(model, data, link, goal, options);
             IkResult result;
+            // Until a start gives a finite error: the bounded start, at an infinite error (a NaN error is never kept).
             result.q = start;
+            boundConfiguration(model, result.q);
+            result.positionError = result.orientationError = std::numeric_limits<double>::infinity();
             Eigen::VectorXd from = start;
             for (;;)
             {

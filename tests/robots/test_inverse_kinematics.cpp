@@ -288,6 +288,25 @@ TEST(InverseKinematics, AnUnreachableTargetIsReportedUnsolvedWithItsBestError)
                 r.positionError, 1e-12);
 }
 
+TEST(InverseKinematics, AStartOutsideTheBoundsGivesAResultInsideThem)
+{
+    const auto franka = ompl_kef::catalogue::loadRobot("franka");
+    auto data = franka->createData();
+    LinkPose target;
+    target.position = Eigen::Vector3d(3.0, 0.0, 0.5);  // unreachable: the result is the best configuration tried
+    IkOptions options;
+    options.maxRestarts = 0;
+    options.maxIterations = 1;
+    std::mt19937_64 rng(3);
+    const Eigen::VectorXd outside = Eigen::VectorXd::Constant(7, 10.0);
+    const IkResult r =
+        solveInverseKinematics(*franka, *data, franka->findLink("panda_hand_tcp"), target, outside, options, rng);
+    EXPECT_FALSE(r.solved);
+    EXPECT_TRUE(franka->isWithinBounds(r.q)) << r.q.transpose();
+    EXPECT_NEAR(computePoseError(computeLinkPose(*franka, *data, "panda_hand_tcp", r.q), target).position,
+                r.positionError, 1e-12);
+}
+
 TEST(InverseKinematics, BadInputsAreRefusedNamingWhatIsWrong)
 {
     const auto franka = ompl_kef::catalogue::loadRobot("franka");

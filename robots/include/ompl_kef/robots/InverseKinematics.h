@@ -43,9 +43,9 @@ namespace ompl_kef
             /** \brief The solution, or the configuration of least error found when not solved; within the joint
                 bounds (continuous joints in their one-turn range). */
             Eigen::VectorXd q;
-            /** \brief Position error of q (m). */
+            /** \brief Position error of q (m); +infinity when no start gave a finite error. */
             double positionError{0.0};
-            /** \brief Orientation error of q (rad; with the free axis of the options). */
+            /** \brief Orientation error of q (rad; with the free axis of the options); +infinity as positionError. */
             double orientationError{0.0};
             /** \brief Iterations over all starts. */
             unsigned int iterations{0};
