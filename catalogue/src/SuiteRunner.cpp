@@ -14,6 +14,7 @@
 #include <ompl_kef/neural/NeuralModelFile.h>
 #include <ompl_kef/planners/BenchmarkProperties.h>
 #include <ompl_kef/planners/FastMarchingHeuristic.h>
+#include <ompl_kef/planners/InLoopRefinement.h>
 #include <ompl_kef/planners/KEF.h>
 #include <ompl_kef/planners/MetricPathRefiner.h>
 #include <ompl_kef/planners/NeuralGuide.h>
@@ -249,6 +250,8 @@ namespace ompl_kef
                 RunTrace trace;
                 std::vector<RunTrace> traces;
                 std::string planner{};
+                /** The refinement inside the run (KefSetup::setInLoopRefinement()), null when off. */
+                std::unique_ptr<planners::InLoopRefinement> refinement{};
             };
 
             /** Whether a run's solution is valid, its metric length and its cost (infinite without a solution). */
@@ -639,6 +642,11 @@ namespace ompl_kef
                 }
 
                 GroupRun g{q, fieldGroup, run, seed, robot_->createData(), {}, {}};
+                if (fieldGroup && setup_->usesInLoopRefinement() && q.fields.heuristic)
+                {
+                    g.refinement = std::make_unique<planners::InLoopRefinement>(si_, robot_, q.fields.heuristic,
+                                                                                setup_->inLoopRefinementOptions());
+                }
                 setup_->getProblemDefinition()->setIntermediateSolutionCallback(
                     [this, &g](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &states,
                                const ompl::base::Cost &cost) { recordSolution(g, states, cost); });
@@ -688,11 +696,13 @@ namespace ompl_kef
                                           const ompl::base::Cost &cost) const
             {
                 const double t = std::chrono::duration<double>(Clock::now() - g.trace.start).count();
-                g.trace.points.push_back(
-                    {t,
-                     robots::pathMetricLength(*robot_, *g.traceData,
-                                              intermediateJointPath(states, g.query.query.start, g.query.query.goal)),
-                     cost.value()});
+                const robots::JointPath path = intermediateJointPath(states, g.query.query.start, g.query.query.goal);
+                const double metric = robots::pathMetricLength(*robot_, *g.traceData, path);
+                g.trace.points.push_back({t, metric, cost.value()});
+                if (g.refinement)
+                {
+                    g.refinement->onSolution(path, metric);
+                }
             }
 
             /** The pre-run event: a progress line, and a new trace. */
@@ -707,6 +717,10 @@ namespace ompl_kef
                 progress(line.str());
                 g.trace.points.clear();
                 g.trace.start = Clock::now();
+                if (g.refinement)
+                {
+                    g.refinement->start();
+                }
                 g.planner = planner->getName();
             }
 
@@ -744,6 +758,11 @@ namespace ompl_kef
                 if (options_.refine > 0.0 && solution.valid && exact)
                 {
                     refineSolution(g, *pdef, run);
+                }
+                if (g.refinement)
+                {
+                    run["inloop refine time REAL"] = robots::formatDouble(g.refinement->refineSeconds());
+                    run["inloop refinements INTEGER"] = std::to_string(g.refinement->refinements());
                 }
                 recordQueryProperties(g, solution.valid, run);
                 g.traces.push_back(g.trace);

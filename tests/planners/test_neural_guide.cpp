@@ -13,11 +13,14 @@
 #include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/collision/SceneFile.h>
+#include <ompl_kef/planners/InLoopRefinement.h>
 #include <ompl_kef/planners/NeuralGuide.h>
 #include <ompl_kef/util/Exception.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <thread>
 #include <vector>
 
 #include "TestTimeScale.h"
@@ -231,4 +234,46 @@ TEST(NeuralGuide, DensifiedPathKeepsSpacingAndLongSegments)
     Guided g("");
     EXPECT_THROW(planners::setNeuralGuide(*g.heuristic, g.ks.getSpaceInformation(), *g.robot, g.start, g.goal, bad),
                  util::Exception);
+}
+
+TEST(NeuralGuide, InLoopRefinementFeedsARefinedBestSolutionBackAsSeeds)
+{
+    Guided g("");
+    g.ks.setNeuralGuide(false);
+    g.ks.setup();
+    const std::vector<Eigen::VectorXd> initial{Eigen::Vector2d(0.1, 0.2)};
+    g.heuristic->setSeedStates(initial);
+    planners::InLoopRefinementOptions options;
+    options.timeShare = 0.5;
+    planners::InLoopRefinement refinement(g.ks.getSpaceInformation(), g.robot, g.heuristic, options);
+    const robots::JointPath line{g.start, g.goal};
+    const double length = g.ks.metricLength(line);
+    // Nothing to spend yet: the budget is half of the run's time so far.
+    refinement.onSolution(line, length);
+    EXPECT_EQ(refinement.refinements(), 0u);
+    refinement.start();
+    std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    refinement.onSolution(line, length);
+    ASSERT_EQ(refinement.refinements(), 1u);
+    EXPECT_LT(refinement.bestRefinedLength(), length);  // the straight line is no geodesic of planar2
+    const std::vector<Eigen::VectorXd> seeds = g.heuristic->seedStates();
+    ASSERT_GT(seeds.size(), initial.size());
+    EXPECT_EQ(seeds.front(), initial.front());
+    ompl::base::ScopedState<> state(g.ks.getSpaceInformation());
+    for (const Eigen::VectorXd &seed : seeds)
+    {
+        base::stateVector(state.get(), 2) = seed;
+        EXPECT_TRUE(g.ks.getSpaceInformation()->isValid(state.get()));
+    }
+    // Only a better solution is refined; a new run starts from the initial seeds.
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    refinement.onSolution(line, length * 1.5);
+    EXPECT_EQ(refinement.refinements(), 1u);
+    refinement.start();
+    EXPECT_EQ(g.heuristic->seedStates().size(), initial.size());
+    EXPECT_EQ(refinement.refinements(), 0u);
+    options.timeShare = 1.0;
+    EXPECT_THROW(planners::InLoopRefinement(g.ks.getSpaceInformation(), g.robot, g.heuristic, options),
+                 util::Exception);
+    EXPECT_THROW(planners::InLoopRefinement(g.ks.getSpaceInformation(), g.robot, nullptr), util::Exception);
 }

@@ -134,6 +134,18 @@ namespace ompl_kef
 
         void FieldHeuristic::setSeedStates(std::vector<Eigen::VectorXd> seeds)
         {
+            checkSeeds(seeds);
+            seeds_ = std::move(seeds);
+        }
+
+        void FieldHeuristic::addSeedStates(const std::vector<Eigen::VectorXd> &seeds)
+        {
+            checkSeeds(seeds);
+            seeds_.insert(seeds_.end(), seeds.begin(), seeds.end());
+        }
+
+        void FieldHeuristic::checkSeeds(const std::vector<Eigen::VectorXd> &seeds) const
+        {
             for (std::size_t i = 0; i < seeds.size(); ++i)
             {
                 if (static_cast<unsigned int>(seeds[i].size()) != dimension() || !seeds[i].allFinite())
@@ -144,7 +156,6 @@ namespace ompl_kef
                                               " finite joints");
                 }
             }
-            seeds_ = std::move(seeds);
         }
 
         void FieldHeuristic::setGuide(std::vector<Eigen::VectorXd> path, double radius, double fraction, GuideTube tube)

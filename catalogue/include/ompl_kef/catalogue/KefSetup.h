@@ -8,6 +8,7 @@
 #include <ompl_kef/base/KineticEnergyObjective.h>
 #include <ompl_kef/base/RiemannianStateSpace.h>
 #include <ompl_kef/catalogue/PlannerFactory.h>
+#include <ompl_kef/planners/InLoopRefinement.h>
 #include <ompl_kef/planners/NeuralGuide.h>
 #include <ompl_kef/robots/MetricLength.h>
 
@@ -63,8 +64,8 @@ namespace ompl_kef
             /** \brief Whether setup() guides a pairwise (neural) field heuristic (default on): where the heuristic
                 mode is FIELD, the field is pairwise, the objective reads it and there is one start and one goal
                 state, setup() sets the field's guide and seed states with planners::setNeuralGuide() and
-                \p options, once per field, start and goal (a guide or seed states the user set on the field before are kept);
-                off, a guide setup() set is cleared at the next setup(). */
+                \p options, once per field, start and goal (a guide or seed states the user set on the field before are
+               kept); off, a guide setup() set is cleared at the next setup(). */
             void setNeuralGuide(bool on, const planners::NeuralGuideOptions &options = {});
 
             /** \brief Whether setup() guides a pairwise field heuristic (setNeuralGuide()). */
@@ -72,6 +73,21 @@ namespace ompl_kef
 
             /** \brief The options of the neural guide (setNeuralGuide()). */
             const planners::NeuralGuideOptions &neuralGuideOptions() const { return guideOptions_; }
+
+            /** \brief Whether the benchmark suites' runs (catalogue::runBenchmarkSuite()) with a field heuristic refine
+                each new best solution inside the run (planners::InLoopRefinement with \p options; default off).
+                KefSetup's own solve() does not. */
+            void setInLoopRefinement(bool on, const planners::InLoopRefinementOptions &options = {})
+            {
+                inLoopRefinement_ = on;
+                inLoopOptions_ = options;
+            }
+
+            /** \brief Whether suite runs refine inside the run (setInLoopRefinement()). */
+            bool usesInLoopRefinement() const { return inLoopRefinement_; }
+
+            /** \brief The options of the in-loop refinement (setInLoopRefinement()). */
+            const planners::InLoopRefinementOptions &inLoopRefinementOptions() const { return inLoopOptions_; }
 
             /** \brief What the last guide setup() set reported (NeuralGuideResult::set false when none). */
             const planners::NeuralGuideResult &neuralGuideResult() const { return guideResult_; }
@@ -133,6 +149,8 @@ namespace ompl_kef
             ompl::base::OptimizationObjectivePtr objectiveAtSetup_;    // the objective of the last setup()
             ompl::base::OptimizationObjectivePtr objectiveAtNames_;    // the objective at the last name change
             bool neuralGuide_{true};
+            bool inLoopRefinement_{false};
+            planners::InLoopRefinementOptions inLoopOptions_;
             planners::NeuralGuideOptions guideOptions_;
             planners::NeuralGuideResult guideResult_;
             std::weak_ptr<base::FieldHeuristic> guided_;  // the field whose guide setup() set

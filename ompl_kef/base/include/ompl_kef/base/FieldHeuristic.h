@@ -112,6 +112,11 @@ namespace ompl_kef
                 \throws ompl_kef::util::Exception on a state of another dimension or a non-finite state. */
             void setSeedStates(std::vector<Eigen::VectorXd> seeds);
 
+            /** \brief Appends \p seeds to the seed states: a sampler that has returned the earlier ones returns these
+                next. May be called during planning from the planner's own thread (an intermediate-solution
+                callback), not from another. \throws as setSeedStates(). */
+            void addSeedStates(const std::vector<Eigen::VectorXd> &seeds);
+
             /** \brief The seed states of setSeedStates(). */
             const std::vector<Eigen::VectorXd> &seedStates() const { return seeds_; }
 
@@ -132,6 +137,9 @@ namespace ompl_kef
             void guidePoint(double t, double *out) const;
 
         private:
+            /** \brief \throws ompl_kef::util::Exception on a seed state of another dimension or not finite. */
+            void checkSeeds(const std::vector<Eigen::VectorXd> &seeds) const;
+
             /** \brief U_i(q) through a small per-thread memo of recent points. */
             double landmarkValue(std::size_t i, const Eigen::Ref<const Eigen::VectorXd> &q) const;
 
