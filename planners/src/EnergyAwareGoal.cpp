@@ -638,7 +638,10 @@ namespace ompl_kef
             r.fromStartSeed = r.candidateIndex == candidates.size();
             if (!seed.empty())
             {
-                r.startSeed = flowed.initial.back();
+                if (std::isfinite(flowed.initialValue.back()))
+                {
+                    r.startSeed = flowed.initial.back();
+                }
                 r.startSeedGeodesicLength = r.candidateGeodesicLengths.back();
                 r.candidateGeodesicLengths.pop_back();
             }

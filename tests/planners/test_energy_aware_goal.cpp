@@ -151,6 +151,47 @@ TEST(EnergyAwareGoal, NeuralFieldFlowLowersTheFieldOnThePose)
         << "the flow did not lower the best field value";
 }
 
+TEST(EnergyAwareGoal, TheGeodesicStageNeverLengthensAndTheStartSeedLiesOnThePose)
+{
+    const auto *field = shippedModel().field.get();
+    int seeds = 0;
+    for (unsigned int problem = 7; problem < 10; ++problem)
+    {
+        const Problem p = makeProblem(problem, 2);
+        pl::EnergyAwareGoalOptions o;
+        const pl::EnergyAwareGoal with = pl::chooseEnergyAwareGoal(*p.robot, p.link, p.target, rb::FreeAxis::NONE,
+                                                                   p.start, p.candidates, field, {}, o);
+        expectAGoodGoal(p, with, o, rb::FreeAxis::NONE, field);
+        o.geodesicRefinementSteps = 0;
+        const pl::EnergyAwareGoal without = pl::chooseEnergyAwareGoal(*p.robot, p.link, p.target, rb::FreeAxis::NONE,
+                                                                      p.start, p.candidates, field, {}, o);
+        EXPECT_FALSE(without.geodesicRefined);
+        EXPECT_LE(with.geodesicLength, without.geodesicLength);
+        EXPECT_EQ(with.geodesicRefined, with.geodesicLength < without.geodesicLength);
+        if (with.startSeed.size() > 0)  // the seed's steps can stall at a joint limit: then it is dropped
+        {
+            ++seeds;
+            const auto data = p.robot->createData();
+            const rb::PoseError e =
+                rb::computePoseError(rb::computeLinkPose(*p.robot, *data, p.link, with.startSeed), p.target);
+            EXPECT_LE(e.position, o.positionTolerance);
+            EXPECT_LE(e.orientation, o.orientationTolerance);
+            EXPECT_TRUE(p.robot->isWithinBounds(with.startSeed));
+        }
+        else
+        {
+            EXPECT_FALSE(with.fromStartSeed);
+        }
+        o.seedFromStart = false;
+        const pl::EnergyAwareGoal unseeded = pl::chooseEnergyAwareGoal(*p.robot, p.link, p.target, rb::FreeAxis::NONE,
+                                                                       p.start, p.candidates, field, {}, o);
+        EXPECT_EQ(unseeded.startSeed.size(), 0);
+        EXPECT_FALSE(unseeded.fromStartSeed);
+        EXPECT_LT(unseeded.candidateIndex, p.candidates.size());
+    }
+    EXPECT_GT(seeds, 0) << "no start seed reached the pose, so this checks nothing of it";
+}
+
 TEST(EnergyAwareGoal, WithoutAFieldFlowsTheStraightLineMetricLength)
 {
     const Problem p = makeProblem(2, 3);
