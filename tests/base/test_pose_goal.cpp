@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
+#include <ompl_kef/base/FunctionJointMap.h>
 #include <ompl_kef/base/JointPathLengthObjective.h>
 #include <ompl_kef/base/KineticEnergyObjective.h>
 #include <ompl_kef/base/PoseGoal.h>
@@ -70,6 +72,46 @@ namespace
     Eigen::VectorXd joints(const ob::State *s)
     {
         return base::stateVector(s, franka()->dimension());
+    }
+
+    /** A compound space: a mobile base in [-5, 5]^2, then the Franka's joints over their limits. */
+    ob::SpaceInformationPtr baseAndArmSi()
+    {
+        auto mobile = std::make_shared<ob::RealVectorStateSpace>(2);
+        mobile->setBounds(-5.0, 5.0);
+        auto arm = std::make_shared<ob::RealVectorStateSpace>(franka()->dimension());
+        ob::RealVectorBounds bounds(franka()->dimension());
+        for (unsigned int i = 0; i < franka()->dimension(); ++i)
+        {
+            bounds.setLow(i, franka()->lowerBounds()[i]);
+            bounds.setHigh(i, franka()->upperBounds()[i]);
+        }
+        arm->setBounds(bounds);
+        auto space = std::make_shared<ob::CompoundStateSpace>();
+        space->addSubspace(mobile, 1.0);
+        space->addSubspace(arm, 1.0);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker([](const ob::State *) { return true; });
+        si->setup();
+        return si;
+    }
+
+    Eigen::Map<Eigen::VectorXd> armPart(ob::State *s)
+    {
+        return {s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1)->values, 7};
+    }
+
+    /** The arm part of a compound state as the Franka's joints; writable or not. */
+    base::FunctionJointMapPtr armMap(bool writable)
+    {
+        base::FunctionJointMap::FromJoints from;
+        if (writable)
+        {
+            from = [](const Eigen::Ref<const Eigen::VectorXd> &q, ob::State *s) { armPart(s) = q; };
+        }
+        return std::make_shared<base::FunctionJointMap>(
+            7, [](const ob::State *s, Eigen::Ref<Eigen::VectorXd> q) { q = armPart(const_cast<ob::State *>(s)); },
+            from);
     }
 }  // namespace
 
@@ -189,6 +231,27 @@ TEST(PoseGoal, RefusesBadInput)
     badTolerance.ik.positionTolerance = -1.0;
     EXPECT_THROW(base::PoseGoal(si, franka(), badTolerance, base::PoseGoalOptions(), nullptr, false),
                  ompl_kef::util::Exception);
+}
+
+TEST(PoseGoal, SamplesTheArmOfACompoundSpaceThroughItsJointMap)
+{
+    const base::PoseTarget t = toolTarget(randomConfiguration(16));
+    const auto si = baseAndArmSi();
+    EXPECT_THROW(base::PoseGoal(si, franka(), t, base::PoseGoalOptions(), armMap(false), false),
+                 ompl_kef::util::Exception);
+    base::PoseGoalOptions o;
+    o.maxSamples = 3;
+    const auto goal = std::make_shared<base::PoseGoal>(si, franka(), t, o, armMap(true));
+    waitForSampling(*goal);
+    ASSERT_EQ(goal->getStateCount(), 3u);
+    for (unsigned int i = 0; i < goal->getStateCount(); ++i)
+    {
+        ob::State *s = const_cast<ob::State *>(goal->getState(i));
+        EXPECT_TRUE(si->satisfiesBounds(s));  // the base part drawn within its bounds, the arm's solved
+        EXPECT_LE(errorAt(t, armPart(s)).position, 1e-3);
+        EXPECT_LE(errorAt(t, armPart(s)).orientation, 1e-2);
+        EXPECT_TRUE(goal->isSatisfied(s));
+    }
 }
 
 TEST(PoseGoal, CostToGoOfBothObjectivesIsToTheNearestSample)
