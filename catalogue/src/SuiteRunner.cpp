@@ -644,8 +644,9 @@ namespace ompl_kef
                 GroupRun g{q, fieldGroup, run, seed, robot_->createData(), {}, {}};
                 if (fieldGroup && setup_->usesInLoopRefinement() && q.fields.heuristic)
                 {
-                    g.refinement = std::make_unique<planners::InLoopRefinement>(si_, robot_, q.fields.heuristic,
-                                                                                setup_->inLoopRefinementOptions());
+                    planners::InLoopRefinementOptions io = setup_->inLoopRefinementOptions();
+                    io.runTime = options_.time;  // a refinement ends with the run
+                    g.refinement = std::make_unique<planners::InLoopRefinement>(si_, robot_, q.fields.heuristic, io);
                 }
                 setup_->getProblemDefinition()->setIntermediateSolutionCallback(
                     [this, &g](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &states,

@@ -5,6 +5,7 @@
 #include <ompl_kef/planners/NeuralGuide.h>
 #include <ompl_kef/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -32,6 +33,11 @@ namespace ompl_kef
                 {
                     throw util::Exception("in-loop refinement minimum time",
                                           std::to_string(options.minimumTime) + "; expected seconds > 0");
+                }
+                if (!(options.runTime >= 0.0 && std::isfinite(options.runTime)))
+                {
+                    throw util::Exception("in-loop refinement run time",
+                                          std::to_string(options.runTime) + "; expected seconds >= 0");
                 }
                 if (!(options.seedSpacing > 0.0 && std::isfinite(options.seedSpacing)))
                 {
@@ -71,7 +77,11 @@ namespace ompl_kef
             }
             best_ = length;
             const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-            const double budget = options_.timeShare * elapsed - spent_;
+            double budget = options_.timeShare * elapsed - spent_;
+            if (options_.runTime > 0.0)
+            {
+                budget = std::min(budget, options_.runTime - elapsed);
+            }
             if (budget < options_.minimumTime)
             {
                 return;

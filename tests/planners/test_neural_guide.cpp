@@ -272,6 +272,13 @@ TEST(NeuralGuide, InLoopRefinementFeedsARefinedBestSolutionBackAsSeeds)
     refinement.start();
     EXPECT_EQ(g.heuristic->seedStates().size(), initial.size());
     EXPECT_EQ(refinement.refinements(), 0u);
+    // A run whose time is up gets no refinement, whatever its share.
+    planners::InLoopRefinementOptions ending = options;
+    ending.runTime = 0.01;
+    planners::InLoopRefinement late(g.ks.getSpaceInformation(), g.robot, g.heuristic, ending);
+    std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    late.onSolution(line, length);
+    EXPECT_EQ(late.refinements(), 0u);
     options.timeShare = 1.0;
     EXPECT_THROW(planners::InLoopRefinement(g.ks.getSpaceInformation(), g.robot, g.heuristic, options),
                  util::Exception);

@@ -24,6 +24,9 @@ namespace ompl_kef
             double minimumTime{0.005};
             /** \brief Joint-space spacing (rad) of the refined path's states fed back as seeds (> 0). */
             double seedSpacing{0.1};
+            /** \brief The run's time limit (seconds from start(); 0: none): a refinement ends by then, since the
+                planner cannot stop inside its intermediate-solution callback. */
+            double runTime{0.0};
         };
 
         /** \brief Refinement inside an anytime planner's run: each new best solution (from the problem's
