@@ -109,20 +109,21 @@ namespace ompl_kef
             Jacobian, the latter made perpendicular to the free axis R a when there is one) and the rows of the
             joints held at a bound the descent would leave, then corrected back onto the pose by Levenberg-Marquardt
             (robots::solveInverseKinematics() from the stepped configuration, no restarts), inside the bounds;
-            a step is accepted when the corrected configuration is valid and lowers f (Armijo). With
-            \p field null, f(q) is the metric length of the straight segment start -> q instead (its gradient by
+            a step is accepted when the corrected configuration is valid and lowers f (Armijo). With \p field
+            null, f(q) is the metric length of the straight segment start -> q instead (its gradient by
             Gauss-Legendre quadrature of the derivative of the length integrand). With seedFromStart, one more
-            candidate is the configuration that steps of least kinetic energy from the start reach on the pose. Then
-            the discrete geodesic (collisions ignored) from \p start to the best geodesicChecks flowed candidates (and
-           the best unflowed one, see EnergyAwareGoalOptions::checkBestUnflowed) decides. Last, the goal chosen is moved
-           along the self-motion downhill in the length of its discrete geodesic (the end point's energy gradient
-           projected as above, the path relaxed again after each step), and the moved goal is kept when the discrete
-           geodesic to it from the straight line is shorter. Deterministic; thread-safe for a const robot and field (one
-           RobotData is made per call). \param[in] validity whether a configuration is allowed (collision-free); empty:
-           all are \throws ompl_kef::util::Exception naming the problem for: no candidates; a start or candidate of the
+            candidate is the configuration that steps of least kinetic energy from the start reach on the pose.
+            Then the discrete geodesic (collisions ignored) from \p start to the best geodesicChecks flowed
+            candidates (and the best unflowed one, see EnergyAwareGoalOptions::checkBestUnflowed) decides. Last,
+            the goal chosen is moved along the self-motion downhill in the length of its discrete geodesic (the end
+            point's energy gradient projected as above, the path relaxed again after each step), and the moved goal
+            is kept when the discrete geodesic to it from the straight line is shorter. Deterministic; thread-safe
+            for a const robot and field (one RobotData is made per call).
+            \param[in] validity whether a configuration is allowed (collision-free); empty: all are
+            \throws ompl_kef::util::Exception naming the problem for: no candidates; a start or candidate of the
             wrong size or not finite; a start outside the bounds; a link index out of range; a target that
-            robots::makeLinkPose() refuses; a field of another dimension; options out of range; no candidate usable
-            (none on the pose after a correction, inside the bounds and valid). */
+            robots::makeLinkPose() refuses; a field of another dimension; options out of range; no candidate
+            usable (none on the pose after a correction, inside the bounds and valid). */
         EnergyAwareGoal chooseEnergyAwareGoal(const robots::RobotModel &robot, int link, const robots::LinkPose &target,
                                               robots::FreeAxis freeAxis, const Eigen::VectorXd &start,
                                               const std::vector<Eigen::VectorXd> &candidates,
