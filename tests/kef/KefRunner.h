@@ -7,9 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -69,6 +71,26 @@ namespace kef_test
             return std::nan("");
         }
         return std::stod(m[1]);
+    }
+
+    /** \brief The numbers of the first JSON array "key": [...] in \p json (null, a number that is not finite, read as
+        +infinity); empty, and a test failure, when there is none. */
+    inline Eigen::VectorXd jsonVector(const std::string &json, const std::string &key)
+    {
+        std::smatch m;
+        if (!std::regex_search(json, m, std::regex("\"" + key + "\": \\[([^\\]]*)\\]")))
+        {
+            ADD_FAILURE() << "no array \"" << key << "\" in " << json;
+            return {};
+        }
+        std::vector<double> values;
+        std::stringstream items(m[1].str());
+        for (std::string item; std::getline(items, item, ',');)
+        {
+            values.push_back(item.find("null") != std::string::npos ? std::numeric_limits<double>::infinity()
+                                                                    : std::stod(item));
+        }
+        return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
     }
 }  // namespace kef_test
 

@@ -32,23 +32,7 @@ namespace
         return s.str();
     }
 
-    /** The numbers of the JSON array "key": [...] in \p json. */
-    Eigen::VectorXd jsonVector(const std::string &json, const std::string &key)
-    {
-        std::smatch m;
-        if (!std::regex_search(json, m, std::regex("\"" + key + "\": \\[([^\\]]*)\\]")))
-        {
-            ADD_FAILURE() << "no array \"" << key << "\" in " << json;
-            return {};
-        }
-        std::vector<double> values;
-        std::stringstream items(m[1].str());
-        for (std::string item; std::getline(items, item, ',');)
-        {
-            values.push_back(std::stod(item));
-        }
-        return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
-    }
+    using kef_test::jsonVector;
 
     /** The pose of \p link at \p q. */
     rb::LinkPose poseAt(const rb::RobotModel &robot, const std::string &link, const Eigen::VectorXd &q)

@@ -33,25 +33,7 @@ namespace
         return a;
     }
 
-    /** The numbers of the JSON array "key": [...] in \p json. */
-    Eigen::VectorXd jsonVector(const std::string &json, const std::string &key)
-    {
-        std::smatch m;
-        if (!std::regex_search(json, m, std::regex("\"" + key + "\": \\[([^\\]]*)\\]")))
-        {
-            ADD_FAILURE() << "no array \"" << key << "\" in " << json;
-            return {};
-        }
-        std::vector<double> values;
-        std::stringstream items(m[1].str());
-        for (std::string item; std::getline(items, item, ',');)
-        {
-            // null: a number that is not finite (a geodesic that was not computed).
-            values.push_back(item.find("null") != std::string::npos ? std::numeric_limits<double>::infinity()
-                                                                    : std::stod(item));
-        }
-        return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
-    }
+    using kef_test::jsonVector;
 
     /** The shipped table scene of the franka_table suite. */
     const std::string TABLE = std::string(OMPL_KEF_SOURCE_DIR) + "/benchmarks/scenes/franka_table.yaml";
