@@ -154,6 +154,10 @@ TEST(KefIk, BadOptionsAreRefusedNamingTheOption)
     expectUsageError(with({"--pose", "0.4,0.1,0.5,2,0,0,0"}), "norm 2");
     expectUsageError(with({"--pose", "0.4,0.1,nan,1,0,0,0"}), "--pose");
     expectUsageError(with({"--pose", "0.4,0.1,0.5,1,0,0,0", "--link", "panda_nose"}), "--link 'panda_nose'");
+    expectUsageError(with({"--pose", "0.4,0.1,0.5,1,0,0,0", "--start", "9,0,0,-1.5,0,1.5,0.7"}),
+                     "--start: a joint is outside its bounds");
+    expectUsageError(with({"--pose", "0.4,0.1,0.5,1,0,0,0", "--free-axis", "w"}),
+                     "--free-axis 'w': expected none, x, y or z");
     expectUsageError(with({"--pose", "0.4,0.1,0.5,1,0,0,0", "--free-axis", "w"}), "--free-axis 'w'");
     expectUsageError(with({"--pose", "0.4,0.1,0.5,1,0,0,0", "--position-tolerance", "-1"}), "--position-tolerance");
     expectUsageError(with({"--pose", "0.4,0.1,0.5,1,0,0,0", "--orientation-tolerance", "0"}),

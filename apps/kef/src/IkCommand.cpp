@@ -1,6 +1,5 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
-#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/robots/InverseKinematics.h>
 #include <ompl_kef/robots/PathCsv.h>
 #include <ompl_kef/util/Exception.h>
@@ -41,40 +40,6 @@ namespace kef
             }
         }
 
-        /** The link of --link, else of --tip, else the catalogue robot's tool link, else the model's last link.
-            \throws UsageError naming the option when the model has no such link. */
-        int linkFromArgs(const ParsedArgs &args, const rb::RobotModel &robot)
-        {
-            std::string option = "--link", name = args.value("link");
-            if (!args.has("link"))
-            {
-                option = "--tip";
-                name = args.value("tip");
-                if (!args.has("tip"))
-                {
-                    const auto shipped = ompl_kef::catalogue::findShippedRobot(args.value("robot"));
-                    const bool hasTool = shipped && !shipped->toolLink.empty();
-                    if (!hasTool && robot.linkNames().empty())
-                    {
-                        throw UsageError("--link: robot '" + robot.name() + "' has no links to place");
-                    }
-                    name = hasTool ? shipped->toolLink : robot.linkNames().back();
-                }
-            }
-            const int link = robot.findLink(name);
-            if (link < 0)
-            {
-                std::string names;
-                for (const std::string &l : robot.linkNames())
-                {
-                    names += (names.empty() ? "" : ", ") + l;
-                }
-                throw UsageError(option + " '" + name + "': robot '" + robot.name() +
-                                 "' has no such link; expected one of: " + names);
-            }
-            return link;
-        }
-
         /** The solver options of --position-tolerance, --orientation-tolerance and --free-axis. */
         rb::IkOptions ikOptionsFromArgs(const ParsedArgs &args)
         {
@@ -87,12 +52,13 @@ namespace kef
             }
             catch (const ompl_kef::util::Exception &)
             {
-                throw UsageError("--free-axis '" + args.value("free-axis") + "': expected x, y or z");
+                throw UsageError("--free-axis '" + args.value("free-axis") + "': expected none, x, y or z");
             }
             return options;
         }
 
-        /** --start Q, checked against the robot. \throws UsageError naming --start. */
+        /** --start Q, checked against the robot (its size and its joint bounds, as kef plan checks --start).
+            \throws UsageError naming --start. */
         Eigen::VectorXd startFromArgs(const ParsedArgs &args, const rb::RobotModel &robot)
         {
             const Eigen::VectorXd q = args.vector("start");
@@ -100,6 +66,13 @@ namespace kef
             {
                 throw UsageError("--start: " + std::to_string(q.size()) + " values; expected " +
                                  std::to_string(robot.dimension()) + " (the joints of robot '" + robot.name() + "')");
+            }
+            if (!robot.isWithinBounds(q))
+            {
+                throw UsageError(
+                    "--start: a joint is outside its bounds; expected a configuration within the limits "
+                    "of robot '" +
+                    robot.name() + "'");
             }
             return q;
         }
@@ -142,7 +115,7 @@ namespace kef
             const rb::IkOptions options = ikOptionsFromArgs(args);
             const unsigned int seed = args.count("seed");
             const auto robot = loadRobotFromArgs(args);
-            const int link = linkFromArgs(args, *robot);
+            const int link = placedLinkFromArgs(args, *robot, "link");
             std::mt19937_64 rng(seed != 0 ? seed : std::random_device{}());
             const auto data = robot->createData();
             const Eigen::VectorXd start =
@@ -181,8 +154,8 @@ namespace kef
              "link to place (default: --tip, else the robot's tool frame: panda_hand_tcp for franka, else its last "
              "link)"},
             {"start", "Q", "first configuration the solver starts from (default: random within the limits)"},
-            {"free-axis", "x|y|z", "rotation about this axis of the link frame is free (only its direction counts)",
-             false, "none"},
+            {"free-axis", "none|x|y|z",
+             "rotation about this axis of the link frame is free (only its direction counts)", false, "none"},
             {"position-tolerance", "M", "largest position error of a solution (m)", false, "0.0001",
              realIn(0.0, NO_LIMIT, true, false, "a tolerance > 0 (m)")},
             {"orientation-tolerance", "RAD", "largest orientation error of a solution (rad)", false, "0.001",

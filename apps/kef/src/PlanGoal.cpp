@@ -2,7 +2,6 @@
 
 #include "PlanGoal.h"
 
-#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/planners/EnergyAwareGoal.h>
 #include <ompl_kef/robots/PathCsv.h>
 #include <ompl_kef/util/Exception.h>
@@ -11,6 +10,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+
+#include "RobotOptions.h"
 
 namespace kef
 {
@@ -44,39 +45,6 @@ namespace kef
             {
                 throw UsageError(e.what());
             }
-        }
-
-        /** The link of --goal-link, else of --tip, else the catalogue robot's tool link, else the last link. */
-        int goalLink(const ParsedArgs &args, const rb::RobotModel &robot)
-        {
-            std::string option = "--goal-link", name = args.value("goal-link");
-            if (!args.has("goal-link"))
-            {
-                option = "--tip";
-                name = args.value("tip");
-                if (!args.has("tip"))
-                {
-                    const auto shipped = ompl_kef::catalogue::findShippedRobot(args.value("robot"));
-                    const bool hasTool = shipped && !shipped->toolLink.empty();
-                    if (!hasTool && robot.linkNames().empty())
-                    {
-                        throw UsageError("--goal-link: robot '" + robot.name() + "' has no links to place");
-                    }
-                    name = hasTool ? shipped->toolLink : robot.linkNames().back();
-                }
-            }
-            const int link = robot.findLink(name);
-            if (link < 0)
-            {
-                std::string names;
-                for (const std::string &l : robot.linkNames())
-                {
-                    names += (names.empty() ? "" : ", ") + l;
-                }
-                throw UsageError(option + " '" + name + "': robot '" + robot.name() +
-                                 "' has no such link; expected one of: " + names);
-            }
-            return link;
         }
 
         /** Joint-space distance, continuous joints the short way round. */
@@ -233,7 +201,7 @@ namespace kef
         goal.fromPose = true;
         goal.choice = options.choice;
         ompl_kef::base::PoseTarget target;
-        target.link = goalLink(args, *robot);
+        target.link = placedLinkFromArgs(args, *robot, "goal-link");
         target.pose = options.pose;
         target.ik = options.ik;
         goal.link = robot->linkNames()[static_cast<std::size_t>(target.link)];

@@ -2,6 +2,8 @@
 
 #include "RobotOptions.h"
 
+#include <ompl_kef/catalogue/ShippedRobots.h>
+#include <ompl_kef/robots/LinkPose.h>
 #include <ompl_kef/robots/RobotModel.h>
 #include <ompl_kef/util/Exception.h>
 
@@ -91,5 +93,34 @@ namespace kef
             throw ompl_kef::util::Exception("robot '" + robot->name() + "'", what.str());
         }
         return robot;
+    }
+
+    int placedLinkFromArgs(const ParsedArgs &args, const ompl_kef::robots::RobotModel &robot,
+                           const std::string &linkOption)
+    {
+        std::string option = "--" + linkOption, name = args.value(linkOption);
+        if (!args.has(linkOption))
+        {
+            option = "--tip";
+            name = args.value("tip");
+            if (!args.has("tip"))
+            {
+                const auto shipped = ompl_kef::catalogue::findShippedRobot(args.value("robot"));
+                const bool hasTool = shipped && !shipped->toolLink.empty();
+                if (!hasTool && robot.linkNames().empty())
+                {
+                    throw UsageError(option + ": robot '" + robot.name() + "' has no links to place");
+                }
+                name = hasTool ? shipped->toolLink : robot.linkNames().back();
+            }
+        }
+        try
+        {
+            return ompl_kef::robots::linkIndexOrThrow(robot, name);
+        }
+        catch (const ompl_kef::util::Exception &e)
+        {
+            throw UsageError(option + " '" + name + "': " + e.what());
+        }
     }
 }  // namespace kef

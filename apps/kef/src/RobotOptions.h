@@ -23,6 +23,11 @@ namespace kef
     /** \brief Loads the robot chosen by the robot options in \p args.
         \throws UsageError on malformed options, ompl_kef::util::Exception on a bad robot or URDF. */
     ompl_kef::robots::RobotModelConstPtr loadRobotFromArgs(const ParsedArgs &args);
+    /** \brief The link to place (`kef ik`, `kef plan --goal-pose`): the one named by --\p linkOption, else by --tip,
+        else the catalogue robot's tool link (ShippedRobot::toolLink), else the model's last link.
+        \throws UsageError naming the option and listing the links when the model has no such link, or has no links. */
+    int placedLinkFromArgs(const ParsedArgs &args, const ompl_kef::robots::RobotModel &robot,
+                           const std::string &linkOption);
 }  // namespace kef
 
 #endif
