@@ -260,9 +260,15 @@ TEST(KefPlan, TrajectoryOptionsAreCheckedBeforePlanning)
                                "--gravity 'sideways': expected on or off");
 }
 
-TEST(KefPlan, ATrajectoryDurationTooShortForTheLimitsIsRefused)
+TEST(KefPlan, ATrajectoryDurationTooShortForTheLimitsIsRefusedAfterThePlanIsPrinted)
 {
-    kef_test::expectUsageError(planArgs({"--time", "0.1", "--trajectory", "constant-energy", "--duration", "0.01",
-                                         "--limits", planarLimitsFile()}),
-                               "too short for the joint limits");
+    // Known only once there is a path: the plan is printed (with trajectory_error), then the one-line error, exit 2.
+    const KefRun r = kefRun(planArgs({"--time", "0.1", "--trajectory", "constant-energy", "--duration", "0.01",
+                                      "--limits", planarLimitsFile(), "--json"}));
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.out.find("\"solved\": true"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"trajectory_error\": \"--trajectory constant-energy --duration 0.01"), std::string::npos)
+        << r.out;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("too short for the joint limits"), std::string::npos) << r.err;
 }

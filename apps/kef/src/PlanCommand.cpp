@@ -365,15 +365,20 @@ namespace kef
             writePlannedPath(args, o, robot->name(), f.solved, planned.path);
             Report report = planReport(o, f, planned, trace.points);
             addPlanGoalReport(planGoal, report);
-            if (timing.requested && f.solved)
+            const std::string timingError =
+                timing.requested && f.exact && planned.valid
+                    ? timePlannedPath(args, timing, ks.getSpaceInformation(), planned.waypoints, report)
+                    : std::string();
+            if (timing.requested && !(f.exact && planned.valid))
             {
-                timePlannedPath(args, timing, ks.getSpaceInformation(), planned.waypoints, report);
-            }
-            else if (timing.requested)
-            {
-                report.row("trajectory", "none: no solution to time");
+                report.row("trajectory", "none: no exact, valid solution to time");
             }
             report.print(out, args.has("json"));
+            if (!timingError.empty())
+            {
+                // The plan is printed (and --out written); the timing it was asked for is refused as bad input.
+                throw UsageError(timingError);
+            }
             return EXIT_OK;
         }
     }  // namespace

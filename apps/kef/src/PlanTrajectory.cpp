@@ -4,6 +4,9 @@
 
 #include <ompl_kef/base/JointMotionValidity.h>
 
+#include <optional>
+#include <string>
+
 #include "TrajectoryOutput.h"
 
 namespace kef
@@ -39,20 +42,31 @@ namespace kef
         return timing;
     }
 
-    void timePlannedPath(const ParsedArgs &args, const PlanTiming &timing, const ompl::base::SpaceInformationPtr &si,
-                         const ompl_kef::robots::JointPath &waypoints, Report &report)
+    std::string timePlannedPath(const ParsedArgs &args, const PlanTiming &timing,
+                                const ompl::base::SpaceInformationPtr &si, const ompl_kef::robots::JointPath &waypoints,
+                                Report &report)
     {
         tj::PathTimer timer = *timing.timer;
         // Samples of the curve 0.05 rad apart at most; the motion validator checks between them at its resolution.
         timer.setMotionValidity(ompl_kef::base::jointMotionValidity(si, *timer.robot()));
-        const tj::TimedPath timed = timePathForOptions(timer, waypoints, timing.request, args, "trajectory");
         report.line("");
-        addTrajectoryFigures(report, timing.request.mode, timed);
-        report.add("smoothing", tj::toString(timed.smoothing), "smoothing", tj::toString(timed.smoothing));
+        std::optional<tj::TimedPath> timed;
+        try
+        {
+            timed.emplace(timePathForOptions(timer, waypoints, timing.request, args, "trajectory"));
+        }
+        catch (const UsageError &e)
+        {
+            report.add("trajectory_error", std::string(e.what()), "trajectory", std::string("none: ") + e.what());
+            return e.what();
+        }
+        addTrajectoryFigures(report, timing.request.mode, *timed);
+        report.add("smoothing", tj::toString(timed->smoothing), "smoothing", tj::toString(timed->smoothing));
         if (args.has("trajectory-out"))
         {
-            writeTrajectoryFile("trajectory-out", args.value("trajectory-out"), timed, *timer.robot(), timing.request);
+            writeTrajectoryFile("trajectory-out", args.value("trajectory-out"), *timed, *timer.robot(), timing.request);
             report.row("trajectory", args.value("trajectory-out"));
         }
+        return "";
     }
 }  // namespace kef

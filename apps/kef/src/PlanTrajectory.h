@@ -34,9 +34,12 @@ namespace kef
 
     /** \brief Times the planned \p waypoints (the planner's, or the refined, path before interpolation), checking the
         smoothed curve with \p si's motion validator; writes --trajectory-out and adds the figures and "smoothing" to
-        \p report. \throws ompl_kef::util::Exception as PathTimer::time(), UsageError for an unwritable file. */
-    void timePlannedPath(const ParsedArgs &args, const PlanTiming &timing, const ompl::base::SpaceInformationPtr &si,
-                         const ompl_kef::robots::JointPath &waypoints, Report &report);
+        \p report. \return empty, or why the path could not be timed (a duration too short for the limits, limits no
+        duration meets, a path that leaves the valid corridor), then also in \p report as "trajectory_error".
+        \throws UsageError for an unwritable --trajectory-out. */
+    std::string timePlannedPath(const ParsedArgs &args, const PlanTiming &timing,
+                                const ompl::base::SpaceInformationPtr &si, const ompl_kef::robots::JointPath &waypoints,
+                                Report &report);
 }  // namespace kef
 
 #endif
