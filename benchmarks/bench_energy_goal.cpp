@@ -7,11 +7,13 @@
 // IK solutions of it from random starts (robots::solveInverseKinematics, default tolerances, same generator).
 // Goals: the first solution, the solution nearest the start in joint space, and planners::chooseEnergyAwareGoal()
 // over the K solutions (shipped neural field; BM_EnergyAwareGoalNoField: the straight-line fallback;
-// BM_EnergyAwareGoalNoStartSeed: without the candidate of its own seeded from the start). The refined
+// BM_EnergyAwareGoalNoStartSeed: without the candidate of its own seeded from the start;
+// BM_EnergyAwareGoalFreeToolAxis: rotation about the tool's z axis free, in the IK and the choice). The refined
 // path to each goal is the discrete geodesic from the start (robots::minimizeDiscreteGeodesic(), default options,
 // collisions ignored). Each benchmark iteration is one query. Counters: the medians and quartiles (q1, q3) of
 // length(energy) / length(first) and length(energy) / length(nearest), the median lengths, and the median time of
-// one choice (ms), and the fractions of goals from the start seed and moved by the geodesic refinement.
+// one choice (ms), and the fractions of goals from the start seed and moved by the geodesic refinement, and of
+// start seeds that reached the pose.
 // Run: build/bin/bench_energy_goal
 
 #include <benchmark/benchmark.h>
@@ -47,7 +49,7 @@ namespace
         std::vector<Eigen::VectorXd> solutions;  // in the order found
     };
 
-    std::vector<Query> makeQueries(const rb::RobotModel &robot, int tool)
+    std::vector<Query> makeQueries(const rb::RobotModel &robot, int tool, rb::FreeAxis axis)
     {
         const auto data = robot.createData();
         std::mt19937_64 rng(1);
@@ -61,7 +63,9 @@ namespace
             q.target = rb::computeLinkPose(robot, *data, tool, ompl_kef::util::uniformInBox(rng, lo, hi));
             for (int attempt = 0; attempt < 4 * int(SOLUTIONS) && q.solutions.size() < SOLUTIONS; ++attempt)
             {
-                const rb::IkResult r = rb::solveInverseKinematics(robot, *data, tool, q.target, rb::IkOptions{}, rng);
+                rb::IkOptions ik;
+                ik.freeAxis = axis;
+                const rb::IkResult r = rb::solveInverseKinematics(robot, *data, tool, q.target, ik, rng);
                 if (r.solved)
                 {
                     q.solutions.push_back(r.q);
@@ -105,7 +109,7 @@ namespace
         {
             state.counters[std::string(name) + "_median"] = quantile(figures.at(name), 0.5);
         }
-        for (const auto &name : {"from_start_seed", "geodesic_refined"})
+        for (const auto &name : {"from_start_seed", "start_seed_on_pose", "geodesic_refined"})
         {
             const std::vector<double> &v = figures.at(name);
             state.counters[std::string(name) + "_fraction"] =
@@ -115,11 +119,11 @@ namespace
     }
 
     void runEnergyGoal(benchmark::State &state, const ompl_kef::field::PairwiseEnergyField *field,
-                       bool seedFromStart = true)
+                       bool seedFromStart = true, rb::FreeAxis axis = rb::FreeAxis::NONE)
     {
         const auto robot = ompl_kef::catalogue::loadRobot("franka");
         const int tool = rb::linkIndexOrThrow(*robot, TOOL);
-        const std::vector<Query> queries = makeQueries(*robot, tool);
+        const std::vector<Query> queries = makeQueries(*robot, tool, axis);
         pl::EnergyAwareGoalOptions options;
         options.candidates = SOLUTIONS;
         options.seedFromStart = seedFromStart;
@@ -133,8 +137,8 @@ namespace
                 continue;
             }
             const auto begin = std::chrono::steady_clock::now();
-            const pl::EnergyAwareGoal g = pl::chooseEnergyAwareGoal(*robot, tool, q.target, rb::FreeAxis::NONE, q.start,
-                                                                    q.solutions, field, {}, options);
+            const pl::EnergyAwareGoal g =
+                pl::chooseEnergyAwareGoal(*robot, tool, q.target, axis, q.start, q.solutions, field, {}, options);
             f["choice_ms"].push_back(1e3 *
                                      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
             state.PauseTiming();
@@ -147,6 +151,7 @@ namespace
             f["energy_over_first"].push_back(energy / first);
             f["energy_over_nearest"].push_back(energy / near);
             f["from_start_seed"].push_back(g.fromStartSeed ? 1.0 : 0.0);
+            f["start_seed_on_pose"].push_back(g.startSeed.size() > 0 ? 1.0 : 0.0);
             f["geodesic_refined"].push_back(g.geodesicRefined ? 1.0 : 0.0);
             state.ResumeTiming();
         }
@@ -175,6 +180,16 @@ namespace
         runEnergyGoal(state, model.field.get(), false);
     }
     BENCHMARK(BM_EnergyAwareGoalNoStartSeed)->Iterations(QUERIES)->Unit(benchmark::kMillisecond);
+
+    /** The neural field, rotation about the tool's z axis free (a symmetric tool) for the IK solutions and the
+        choice: a two-dimensional self-motion. */
+    void BM_EnergyAwareGoalFreeToolAxis(benchmark::State &state)
+    {
+        const ompl_kef::neural::NeuralModel model =
+            ompl_kef::catalogue::loadNeuralModel(ompl_kef::catalogue::findNeuralModel("franka"), "franka");
+        runEnergyGoal(state, model.field.get(), true, rb::FreeAxis::Z);
+    }
+    BENCHMARK(BM_EnergyAwareGoalFreeToolAxis)->Iterations(QUERIES)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();
