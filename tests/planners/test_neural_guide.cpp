@@ -153,6 +153,20 @@ TEST(NeuralGuide, SeedStatesComeFirstInOrderAndOnlyValidOnes)
     EXPECT_THROW(g.heuristic->setSeedStates({Eigen::Vector2d(0.0, std::nan(""))}), util::Exception);
 }
 
+TEST(NeuralGuide, AnEmptyCostShellEndsTheCallUnderANeuralField)
+{
+    // BIT* asks for up to UINT_MAX draws a call; under a neural field the sampler makes at most
+    // PAIRWISE_FIELD_SHELL_LIMIT * PAIRWISE_FIELD_DRAW_LIMIT, so a shell no state is in ends the call (false).
+    Guided g("");
+    g.ks.setNeuralGuide(false);
+    g.ks.setup();
+    auto sampler = g.ks.getOptimizationObjective()->allocInformedStateSampler(g.ks.getProblemDefinition(),
+                                                                              std::numeric_limits<unsigned int>::max());
+    ompl::base::ScopedState<> state(g.ks.getSpaceInformation());
+    const ompl::base::Cost cost(20.0);  // above the straight line's 16.8: the hyperspheroid is not empty
+    EXPECT_FALSE(sampler->sampleUniform(state.get(), cost, cost));
+}
+
 TEST(NeuralGuide, KefSetupGuidesANeuralFieldHeuristicByDefault)
 {
     Guided g("");

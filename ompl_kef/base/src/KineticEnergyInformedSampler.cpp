@@ -108,6 +108,13 @@ namespace ompl_kef
             return energy_ != nullptr ? energy_->sqrtLambdaMin() : 1.0;
         }
 
+        unsigned int KineticEnergyInformedSampler::drawLimit(unsigned int pairwiseLimit) const
+        {
+            const bool pairwise = energy_ != nullptr && energy_->heuristicMode() == HeuristicMode::FIELD &&
+                                  energy_->fieldHeuristic() && energy_->fieldHeuristic()->isPairwise();
+            return pairwise ? std::min(numIters_, pairwiseLimit) : numIters_;
+        }
+
         const FieldHeuristic *KineticEnergyInformedSampler::guide() const
         {
             if (energy_ == nullptr || !energy_->fieldHeuristic() || !energy_->fieldHeuristic()->hasGuide() ||
@@ -216,7 +223,8 @@ namespace ompl_kef
                 return false;  // no state can lie on a path cheaper than maxCost
             }
             const FieldHeuristic *tube = guide();
-            for (unsigned int iter = 0; iter < numIters_; ++iter)
+            const unsigned int limit = drawLimit(PAIRWISE_FIELD_DRAW_LIMIT);
+            for (unsigned int iter = 0; iter < limit; ++iter)
             {
                 if (tube != nullptr && rng_.uniform01() < tube->guideFraction())
                 {
@@ -256,7 +264,8 @@ namespace ompl_kef
             {
                 return true;  // seeds are returned once each: the shell's lower end does not apply
             }
-            for (unsigned int iter = 0; iter < numIters_; ++iter)
+            const unsigned int limit = drawLimit(PAIRWISE_FIELD_SHELL_LIMIT);
+            for (unsigned int iter = 0; iter < limit; ++iter)
             {
                 if (!sampleUniform(statePtr, maxCost))
                 {

@@ -73,6 +73,17 @@ namespace ompl_kef
         class KineticEnergyInformedSampler : public ompl::base::InformedSampler
         {
         public:
+            /** \brief The most draws one call makes under a pairwise (neural) field heuristic, whatever
+                maxNumberCalls: each draw costs a network evaluation, and once the field's guide has led the planner
+                to a near-optimal cost the shell [minCost, maxCost) of BIT* is a thin set that rejection rarely hits
+                (franka_free, seeds without a tube: one call ran for minutes under BIT*'s maxNumberCalls of
+                UINT_MAX). BIT* ignores the result of a call, so a failed call costs it one useless sample. */
+            static constexpr unsigned int PAIRWISE_FIELD_DRAW_LIMIT = 1000;
+
+            /** \brief The most calls of the maximum-cost draw that the shell draw [minCost, maxCost) makes under a
+                pairwise field heuristic (so at most PAIRWISE_FIELD_SHELL_LIMIT * PAIRWISE_FIELD_DRAW_LIMIT draws). */
+            static constexpr unsigned int PAIRWISE_FIELD_SHELL_LIMIT = 10;
+
             /** \brief A sampler for \p probDefn, whose objective must be a KineticEnergyObjective or a
                 JointPathLengthObjective made on the problem's SpaceInformation; at most \p maxNumberCalls draws per
                 call. \throws ompl_kef::util::Exception when the objective is of another kind, or from
@@ -114,6 +125,9 @@ namespace ompl_kef
             /** \brief Writes q_ into the joints of statePtr (the rest of the state drawn first when the joints are
                 not all of it). */
             void writeJoints(ompl::base::State *statePtr);
+
+            /** \brief numIters_, at most \p pairwiseLimit under a pairwise field heuristic. */
+            unsigned int drawLimit(unsigned int pairwiseLimit) const;
 
             /** \brief The field heuristic's guide when the sampler follows one, else null. */
             const FieldHeuristic *guide() const;
