@@ -4,6 +4,7 @@
 #include <ompl_kef/robots/InverseKinematics.h>
 #include <ompl_kef/robots/LinkJacobian.h>
 #include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/robots/SegmentLengthGradient.h>
 #include <ompl_kef/robots/TaskSpaceMetric.h>
 #include <ompl_kef/util/Exception.h>
 
@@ -24,7 +25,6 @@ namespace ompl_kef
         namespace
         {
             constexpr double INF = std::numeric_limits<double>::infinity();
-            constexpr double PI = 3.14159265358979323846;
             /** Sufficient decrease of a flow step: f must drop by ARMIJO times the step length times |d|. */
             constexpr double ARMIJO = 1e-4;
             /** A joint within this of a bound counts as at the bound (rad or m). */
@@ -38,11 +38,6 @@ namespace ompl_kef
             constexpr int REFINE_HALVINGS = 4;
             /** Singular values of the task matrix below this fraction of the largest are taken as zero. */
             constexpr double RANK_TOLERANCE = 1e-9;
-            /** 8-point Gauss-Legendre rule on [-1, 1]: nodes and weights of the positive half. */
-            constexpr double GL_NODES[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
-                                            0.9602898564975363};
-            constexpr double GL_WEIGHTS[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
-                                              0.1012285362903763};
 
             /** The objective f(q): U(q, start) of a pairwise field, or the metric length of the straight segment
                 start -> q, with its gradient in q. */
@@ -73,38 +68,11 @@ namespace ompl_kef
                     {
                         return field_->gradient(q, start_, g) && g.allFinite();
                     }
-                    return straightLineGradient(q, g);
-                }
-
-            private:
-                /** d/dq of int_0^1 sqrt(2 T(start + t dq, dq)) dt, dq = q - start (continuous joints wrapped):
-                    the integrand's derivative is (M dq + t dT/dq) / sqrt(2 T). */
-                bool straightLineGradient(const Eigen::VectorXd &q, Eigen::VectorXd &g) const
-                {
-                    Eigen::VectorXd dq = q - start_;
-                    for (unsigned int k = 0; k < robot_.dimension(); ++k)
-                    {
-                        if (robot_.isContinuous(k))
-                        {
-                            dq[k] -= 2.0 * PI * std::floor((dq[k] + PI) / (2.0 * PI));
-                        }
-                    }
-                    g.setZero();
-                    for (int i = 0; i < 8; ++i)
-                    {
-                        const double x = i < 4 ? -GL_NODES[3 - i] : GL_NODES[i - 4];
-                        const double w = 0.5 * (i < 4 ? GL_WEIGHTS[3 - i] : GL_WEIGHTS[i - 4]);
-                        const double t = 0.5 * (x + 1.0);
-                        const double T = robots::computeKineticEnergyDerivatives(robot_, data_, start_ + t * dq, dq);
-                        if (!(T > 0.0))
-                        {
-                            continue;
-                        }
-                        g += (w / std::sqrt(2.0 * T)) * (data_.momentum + t * data_.kineticEnergyGradient);
-                    }
+                    robots::segmentMetricLengthGradient(robot_, data_, start_, q, g);
                     return g.allFinite();
                 }
 
+            private:
                 const robots::RobotModel &robot_;
                 robots::RobotData &data_;
                 const Eigen::VectorXd &start_;

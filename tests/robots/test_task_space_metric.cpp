@@ -3,12 +3,14 @@
 // The geometric Jacobian of any model (analytic on the Franka against differences of its link poses, differences on
 // planar2 against the rotation about its first axis) and the task-space metric Lambda = (J M^-1 J^T)^-1: its
 // identities, the least-energy property of the M-weighted pseudo-inverse, and the metric length of a straight
-// end-effector segment against the joint path that tracks it.
+// end-effector segment against the joint path that tracks it; the gradient of a straight segment's metric length
+// against differences.
 
 #include <gtest/gtest.h>
 #include <ompl_kef/catalogue/RobotLibrary.h>
 #include <ompl_kef/robots/LinkPose.h>
 #include <ompl_kef/robots/MetricLength.h>
+#include <ompl_kef/robots/SegmentLengthGradient.h>
 #include <ompl_kef/robots/TaskSpaceMetric.h>
 #include <ompl_kef/util/Exception.h>
 #include <ompl_kef/util/Random.h>
@@ -233,4 +235,51 @@ TEST(TaskSpaceMetric, RefusesASingularityAndABadVelocity)
     EXPECT_THROW(minimumEnergyJointVelocity(*franka, *fdata, tool, ready(), Eigen::Vector3d(std::nan(""), 0.0, 0.0),
                                             TaskSpace::POSITION),
                  ompl_kef::util::Exception);
+}
+
+TEST(SegmentLengthGradient, MatchesCentralDifferencesOfTheMetricLength)
+{
+    // The straight-line fallback of energy-aware IK descends this gradient; central differences of the adaptive
+    // segmentMetricLength() (relative accuracy 1e-12 here) with h = 1e-5 are accurate to about 1e-8.
+    for (const char *name : {"franka", "planar2"})
+    {
+        const auto robot = ompl_kef::catalogue::loadRobot(name);
+        auto data = robot->createData();
+        std::mt19937_64 rng(11);
+        QuadratureOptions accurate;
+        accurate.relativeTolerance = 1e-12;
+        for (int trial = 0; trial < 3; ++trial)
+        {
+            const Eigen::VectorXd a = ompl_kef::util::uniformInBox(rng, robot->lowerBounds(), robot->upperBounds());
+            const Eigen::VectorXd b = a + 0.6 * randomVector(rng, a.size());
+            Eigen::VectorXd g;
+            const double length = segmentMetricLengthGradient(*robot, *data, a, b, g);
+            EXPECT_NEAR(length, segmentMetricLength(*robot, *data, a, b, accurate), 1e-6 * length) << name;
+            const double h = 1e-5;
+            for (Eigen::Index k = 0; k < a.size(); ++k)
+            {
+                Eigen::VectorXd bp = b, bm = b;
+                bp[k] += h;
+                bm[k] -= h;
+                const double fd = (segmentMetricLength(*robot, *data, a, bp, accurate) -
+                                   segmentMetricLength(*robot, *data, a, bm, accurate)) /
+                                  (2.0 * h);
+                EXPECT_NEAR(g[k], fd, 1e-6 * (1.0 + g.norm())) << name << " joint " << k;
+            }
+        }
+    }
+}
+
+TEST(SegmentLengthGradient, IsZeroForAPointAndRefusesBadPoints)
+{
+    const auto franka = ompl_kef::catalogue::loadRobot("franka");
+    auto data = franka->createData();
+    Eigen::VectorXd g;
+    EXPECT_EQ(segmentMetricLengthGradient(*franka, *data, ready(), ready(), g), 0.0);
+    EXPECT_EQ(g, Eigen::VectorXd::Zero(7));
+    EXPECT_THROW(segmentMetricLengthGradient(*franka, *data, ready(), Eigen::VectorXd::Zero(3), g),
+                 ompl_kef::util::Exception);
+    Eigen::VectorXd nan = ready();
+    nan[0] = std::nan("");
+    EXPECT_THROW(segmentMetricLengthGradient(*franka, *data, nan, ready(), g), ompl_kef::util::Exception);
 }
