@@ -25,7 +25,7 @@ namespace
     namespace base = ompl_kef::base;
     namespace rb = ompl_kef::robots;
 
-    const rb::RobotModelConstPtr &franka()
+    const rb::RobotModelConstPtr &poseFranka()
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // not the goal thread's debug lines
         static const rb::RobotModelConstPtr robot = ompl_kef::catalogue::loadRobot("franka");
@@ -36,16 +36,16 @@ namespace
     Eigen::VectorXd randomConfiguration(std::uint64_t seed)
     {
         std::mt19937_64 rng(seed);
-        return ompl_kef::util::uniformInBox(rng, franka()->lowerBounds(), franka()->upperBounds());
+        return ompl_kef::util::uniformInBox(rng, poseFranka()->lowerBounds(), poseFranka()->upperBounds());
     }
 
     /** The tool pose of \p q as a target with the tolerances of a grasp (1 mm, 0.01 rad). */
     base::PoseTarget toolTarget(const Eigen::VectorXd &q, bool positionOnly = false)
     {
         base::PoseTarget t;
-        t.link = rb::linkIndexOrThrow(*franka(), "panda_hand_tcp");
-        auto data = franka()->createData();
-        t.pose = rb::computeLinkPose(*franka(), *data, t.link, q);
+        t.link = rb::linkIndexOrThrow(*poseFranka(), "panda_hand_tcp");
+        auto data = poseFranka()->createData();
+        t.pose = rb::computeLinkPose(*poseFranka(), *data, t.link, q);
         t.ik.positionTolerance = 1e-3;
         t.ik.orientationTolerance = 1e-2;
         t.ik.positionOnly = positionOnly;
@@ -65,13 +65,13 @@ namespace
     /** The pose error of the tool at \p q to \p t, recomputed. */
     rb::PoseError errorAt(const base::PoseTarget &t, const Eigen::VectorXd &q)
     {
-        auto data = franka()->createData();
-        return rb::computePoseError(rb::computeLinkPose(*franka(), *data, t.link, q), t.pose, t.ik.freeAxis);
+        auto data = poseFranka()->createData();
+        return rb::computePoseError(rb::computeLinkPose(*poseFranka(), *data, t.link, q), t.pose, t.ik.freeAxis);
     }
 
     Eigen::VectorXd joints(const ob::State *s)
     {
-        return base::stateVector(s, franka()->dimension());
+        return base::stateVector(s, poseFranka()->dimension());
     }
 
     /** A compound space: a mobile base in [-5, 5]^2, then the Franka's joints over their limits. */
@@ -79,12 +79,12 @@ namespace
     {
         auto mobile = std::make_shared<ob::RealVectorStateSpace>(2);
         mobile->setBounds(-5.0, 5.0);
-        auto arm = std::make_shared<ob::RealVectorStateSpace>(franka()->dimension());
-        ob::RealVectorBounds bounds(franka()->dimension());
-        for (unsigned int i = 0; i < franka()->dimension(); ++i)
+        auto arm = std::make_shared<ob::RealVectorStateSpace>(poseFranka()->dimension());
+        ob::RealVectorBounds bounds(poseFranka()->dimension());
+        for (unsigned int i = 0; i < poseFranka()->dimension(); ++i)
         {
-            bounds.setLow(i, franka()->lowerBounds()[i]);
-            bounds.setHigh(i, franka()->upperBounds()[i]);
+            bounds.setLow(i, poseFranka()->lowerBounds()[i]);
+            bounds.setHigh(i, poseFranka()->upperBounds()[i]);
         }
         arm->setBounds(bounds);
         auto space = std::make_shared<ob::CompoundStateSpace>();
@@ -102,7 +102,7 @@ namespace
     }
 
     /** The arm part of a compound state as the Franka's joints; writable or not. */
-    base::FunctionJointMapPtr armMap(bool writable)
+    base::FunctionJointMapPtr frankaArmMap(bool writable)
     {
         base::FunctionJointMap::FromJoints from;
         if (writable)
@@ -120,39 +120,39 @@ TEST(PoseGoal, PositionOnlyInverseKinematicsIgnoresTheOrientation)
     // The hand at q0's position, but no orientation asked: any turn of the hand will do.
     base::PoseTarget t = toolTarget(randomConfiguration(3), true);
     t.pose.orientation = Eigen::Quaterniond(0.0, 1.0, 0.0, 0.0);  // ignored
-    auto data = franka()->createData();
+    auto data = poseFranka()->createData();
     std::mt19937_64 rng(4);
-    const rb::IkResult r = rb::solveInverseKinematics(*franka(), *data, t.link, t.pose, t.ik, rng);
+    const rb::IkResult r = rb::solveInverseKinematics(*poseFranka(), *data, t.link, t.pose, t.ik, rng);
     ASSERT_TRUE(r.solved);
     EXPECT_EQ(r.orientationError, 0.0);
     EXPECT_LE(errorAt(t, r.q).position, 1e-3);
-    EXPECT_NEAR(base::poseTargetError(*franka(), *data, t, r.q).position, errorAt(t, r.q).position, 1e-15);
-    EXPECT_EQ(base::poseTargetError(*franka(), *data, t, r.q).orientation, 0.0);
+    EXPECT_NEAR(base::poseTargetError(*poseFranka(), *data, t, r.q).position, errorAt(t, r.q).position, 1e-15);
+    EXPECT_EQ(base::poseTargetError(*poseFranka(), *data, t, r.q).orientation, 0.0);
 }
 
 TEST(PoseGoal, DistanceIsThePoseErrorAndSatisfiedMeansBothTolerances)
 {
     const Eigen::VectorXd q0 = randomConfiguration(5);
     const base::PoseTarget t = toolTarget(q0);
-    ompl_kef::catalogue::KefSetup ks(franka());
-    const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), franka(), t, base::PoseGoalOptions(),
-                                                       nullptr, false);
+    ompl_kef::catalogue::KefSetup ks(poseFranka());
+    const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), poseFranka(), t,
+                                                       base::PoseGoalOptions(), nullptr, false);
     ob::ScopedState<> s(ks.getStateSpace());
     for (const Eigen::VectorXd &q : {Eigen::VectorXd(q0), randomConfiguration(6)})
     {
-        base::stateVector(s.get(), franka()->dimension()) = q;
+        base::stateVector(s.get(), poseFranka()->dimension()) = q;
         const rb::PoseError e = errorAt(t, q);
         double d = -1.0;
         EXPECT_EQ(goal->isSatisfied(s.get(), &d), e.position <= 1e-3 && e.orientation <= 1e-2);
         EXPECT_NEAR(d, e.position + e.orientation, 1e-12);
         EXPECT_NEAR(goal->distanceGoal(s.get()), e.position + e.orientation, 1e-12);
     }
-    base::stateVector(s.get(), franka()->dimension()) = q0;
+    base::stateVector(s.get(), poseFranka()->dimension()) = q0;
     EXPECT_TRUE(goal->isSatisfied(s.get()));
     // 2 mm off along x: within the orientation tolerance, outside the position tolerance.
     base::PoseTarget off = t;
     off.pose.position.x() += 2e-3;
-    const auto offGoal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), franka(), off,
+    const auto offGoal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), poseFranka(), off,
                                                           base::PoseGoalOptions(), nullptr, false);
     double d = 0.0;
     EXPECT_FALSE(offGoal->isSatisfied(s.get(), &d));
@@ -162,13 +162,13 @@ TEST(PoseGoal, DistanceIsThePoseErrorAndSatisfiedMeansBothTolerances)
 TEST(PoseGoal, SamplesAreValidSolutionsUpToTheBound)
 {
     const base::PoseTarget t = toolTarget(randomConfiguration(7));
-    ompl_kef::catalogue::KefSetup ks(franka());
+    ompl_kef::catalogue::KefSetup ks(poseFranka());
     // Half the joint space is "in collision": every sample must come from the other half.
     ks.setStateValidityChecker([](const ob::State *s) { return joints(s)[0] <= 0.0; });
     ks.getSpaceInformation()->setup();
     base::PoseGoalOptions o;
     o.maxSamples = 5;
-    const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), franka(), t, o);
+    const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), poseFranka(), t, o);
     waitForSampling(*goal);
     ASSERT_EQ(goal->getStateCount(), 5u);
     for (unsigned int i = 0; i < goal->getStateCount(); ++i)
@@ -184,12 +184,12 @@ TEST(PoseGoal, SamplesAreValidSolutionsUpToTheBound)
 TEST(PoseGoal, AddedConfigurationsCountTowardsTheBound)
 {
     const Eigen::VectorXd q0 = randomConfiguration(8);
-    ompl_kef::catalogue::KefSetup ks(franka());
+    ompl_kef::catalogue::KefSetup ks(poseFranka());
     ks.getSpaceInformation()->setup();
     base::PoseGoalOptions o;
     o.maxSamples = 3;
     const auto goal =
-        std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), franka(), toolTarget(q0), o, nullptr, false);
+        std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), poseFranka(), toolTarget(q0), o, nullptr, false);
     goal->addConfiguration(q0);
     EXPECT_EQ(goal->getStateCount(), 1u);
     EXPECT_EQ(joints(goal->getState(0)), q0);
@@ -204,11 +204,11 @@ TEST(PoseGoal, UnreachablePoseStopsAfterMaxSolvesWithoutStates)
     base::PoseTarget t = toolTarget(randomConfiguration(9));
     t.pose.position = Eigen::Vector3d(3.0, 0.0, 0.5);  // the Franka reaches about 0.9 m
     t.ik.maxRestarts = 2;
-    ompl_kef::catalogue::KefSetup ks(franka());
+    ompl_kef::catalogue::KefSetup ks(poseFranka());
     ks.getSpaceInformation()->setup();
     base::PoseGoalOptions o;
     o.maxSolves = 4;
-    const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), franka(), t, o);
+    const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), poseFranka(), t, o);
     waitForSampling(*goal);
     EXPECT_EQ(goal->getStateCount(), 0u);
     EXPECT_EQ(goal->solves(), 4u);
@@ -216,20 +216,20 @@ TEST(PoseGoal, UnreachablePoseStopsAfterMaxSolvesWithoutStates)
 
 TEST(PoseGoal, RefusesBadInput)
 {
-    ompl_kef::catalogue::KefSetup ks(franka());
+    ompl_kef::catalogue::KefSetup ks(poseFranka());
     const auto si = ks.getSpaceInformation();
     const base::PoseTarget t = toolTarget(randomConfiguration(10));
     base::PoseGoalOptions none;
     none.maxSamples = 0;
-    EXPECT_THROW(base::PoseGoal(si, franka(), t, none, nullptr, false), ompl_kef::util::Exception);
+    EXPECT_THROW(base::PoseGoal(si, poseFranka(), t, none, nullptr, false), ompl_kef::util::Exception);
     EXPECT_THROW(base::PoseGoal(si, nullptr, t, base::PoseGoalOptions(), nullptr, false), ompl_kef::util::Exception);
     base::PoseTarget badLink = t;
     badLink.link = 1000;
-    EXPECT_THROW(base::PoseGoal(si, franka(), badLink, base::PoseGoalOptions(), nullptr, false),
+    EXPECT_THROW(base::PoseGoal(si, poseFranka(), badLink, base::PoseGoalOptions(), nullptr, false),
                  ompl_kef::util::Exception);
     base::PoseTarget badTolerance = t;
     badTolerance.ik.positionTolerance = -1.0;
-    EXPECT_THROW(base::PoseGoal(si, franka(), badTolerance, base::PoseGoalOptions(), nullptr, false),
+    EXPECT_THROW(base::PoseGoal(si, poseFranka(), badTolerance, base::PoseGoalOptions(), nullptr, false),
                  ompl_kef::util::Exception);
 }
 
@@ -237,11 +237,11 @@ TEST(PoseGoal, SamplesTheArmOfACompoundSpaceThroughItsJointMap)
 {
     const base::PoseTarget t = toolTarget(randomConfiguration(16));
     const auto si = baseAndArmSi();
-    EXPECT_THROW(base::PoseGoal(si, franka(), t, base::PoseGoalOptions(), armMap(false), false),
+    EXPECT_THROW(base::PoseGoal(si, poseFranka(), t, base::PoseGoalOptions(), frankaArmMap(false), false),
                  ompl_kef::util::Exception);
     base::PoseGoalOptions o;
     o.maxSamples = 3;
-    const auto goal = std::make_shared<base::PoseGoal>(si, franka(), t, o, armMap(true));
+    const auto goal = std::make_shared<base::PoseGoal>(si, poseFranka(), t, o, frankaArmMap(true));
     waitForSampling(*goal);
     ASSERT_EQ(goal->getStateCount(), 3u);
     for (unsigned int i = 0; i < goal->getStateCount(); ++i)
@@ -257,13 +257,13 @@ TEST(PoseGoal, SamplesTheArmOfACompoundSpaceThroughItsJointMap)
 TEST(PoseGoal, CostToGoOfBothObjectivesIsToTheNearestSample)
 {
     const Eigen::VectorXd q0 = randomConfiguration(11), q1 = randomConfiguration(12);
-    ompl_kef::catalogue::KefSetup ks(franka());
+    ompl_kef::catalogue::KefSetup ks(poseFranka());
     const auto si = ks.getSpaceInformation();
     si->setup();
     const auto goal =
-        std::make_shared<base::PoseGoal>(si, franka(), toolTarget(q0), base::PoseGoalOptions(), nullptr, false);
+        std::make_shared<base::PoseGoal>(si, poseFranka(), toolTarget(q0), base::PoseGoalOptions(), nullptr, false);
     ob::ScopedState<> s(si);
-    base::stateVector(s.get(), franka()->dimension()) = randomConfiguration(13);
+    base::stateVector(s.get(), poseFranka()->dimension()) = randomConfiguration(13);
     const ob::OptimizationObjectivePtr objectives[] = {std::make_shared<base::KineticEnergyObjective>(si),
                                                        std::make_shared<base::JointPathLengthObjective>(si)};
     for (const auto &objective : objectives)
@@ -289,14 +289,14 @@ TEST_P(PoseGoalPlanning, ReachesAFrankaPoseInFreeSpace)
 {
     const base::PoseTarget t = toolTarget(randomConfiguration(14));
     const Eigen::VectorXd start = randomConfiguration(15);
-    ompl_kef::catalogue::KefSetup ks(franka());
+    ompl_kef::catalogue::KefSetup ks(poseFranka());
     ks.setPlannerName(GetParam());
     ob::ScopedState<> s(ks.getStateSpace());
-    base::stateVector(s.get(), franka()->dimension()) = start;
+    base::stateVector(s.get(), poseFranka()->dimension()) = start;
     ks.setStartState(s);
     base::PoseGoalOptions o;
     o.maxSamples = 4;
-    const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), franka(), t, o);
+    const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), poseFranka(), t, o);
     ks.setGoal(goal);
     ASSERT_EQ(ks.solve(kef_test::planTime(1.0)), ob::PlannerStatus::EXACT_SOLUTION) << GetParam();
     const auto &path = ks.getSolutionPath();
