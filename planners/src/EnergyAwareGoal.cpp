@@ -24,7 +24,7 @@ namespace ompl_kef
     {
         namespace
         {
-            constexpr double INF = std::numeric_limits<double>::infinity();
+            constexpr double INFINITE_VALUE = std::numeric_limits<double>::infinity();
             /** Sufficient decrease of a flow step: f must drop by ARMIJO times the step length times |d|. */
             constexpr double ARMIJO = 1e-4;
             /** A joint within this of a bound counts as at the bound (rad or m). */
@@ -178,7 +178,7 @@ namespace ompl_kef
                             break;
                         }
                         Eigen::VectorXd trial;
-                        double ft = INF;
+                        double ft = INFINITE_VALUE;
                         if (!lineSearch(q, f, d / dn, dn, s, trial, ft))
                         {
                             break;
@@ -366,74 +366,74 @@ namespace ompl_kef
                 robots::DiscreteGeodesicOptions warm_;
             };
 
-            const char *const WHAT = "energy-aware goal";
+            const char *const GOAL_WHAT = "energy-aware goal";
 
-            void checkVector(const robots::RobotModel &robot, const Eigen::VectorXd &q, const std::string &name)
+            void checkGoalVector(const robots::RobotModel &robot, const Eigen::VectorXd &q, const std::string &name)
             {
                 if (q.size() != static_cast<Eigen::Index>(robot.dimension()) || !q.allFinite())
                 {
-                    throw util::Exception(WHAT, name + " has " + std::to_string(q.size()) + " entries; expected " +
-                                                    std::to_string(robot.dimension()) + " finite joint values of '" +
-                                                    robot.name() + "'");
+                    throw util::Exception(GOAL_WHAT, name + " has " + std::to_string(q.size()) + " entries; expected " +
+                                                         std::to_string(robot.dimension()) +
+                                                         " finite joint values of '" + robot.name() + "'");
                 }
             }
 
-            void checkOptions(const EnergyAwareGoalOptions &o)
+            void checkGoalOptions(const EnergyAwareGoalOptions &o)
             {
                 const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
                 if (o.candidates < 1 || o.geodesicChecks < 1 || o.correctionIterations < 1)
                 {
-                    throw util::Exception(WHAT,
+                    throw util::Exception(GOAL_WHAT,
                                           "options candidates, geodesicChecks and correctionIterations must "
                                           "be at least 1");
                 }
                 if (!positive(o.positionTolerance) || !positive(o.orientationTolerance))
                 {
-                    throw util::Exception(WHAT, "tolerances (position " + std::to_string(o.positionTolerance) +
-                                                    " m, orientation " + std::to_string(o.orientationTolerance) +
-                                                    " rad) must be positive and finite");
+                    throw util::Exception(GOAL_WHAT, "tolerances (position " + std::to_string(o.positionTolerance) +
+                                                         " m, orientation " + std::to_string(o.orientationTolerance) +
+                                                         " rad) must be positive and finite");
                 }
                 if (!positive(o.minStep) || !(o.initialStep >= o.minStep) || !(o.maxStep >= o.initialStep) ||
                     !std::isfinite(o.maxStep) || !(o.relativeDecrease >= 0.0))
                 {
-                    throw util::Exception(WHAT,
+                    throw util::Exception(GOAL_WHAT,
                                           "flow steps must satisfy 0 < minStep <= initialStep <= maxStep "
                                           "(finite) and relativeDecrease >= 0");
                 }
             }
 
-            void checkInput(const robots::RobotModel &robot, int link, const robots::LinkPose &target,
-                            const Eigen::VectorXd &start, const std::vector<Eigen::VectorXd> &candidates,
-                            const field::PairwiseEnergyField *field, const EnergyAwareGoalOptions &options)
+            void checkGoalInput(const robots::RobotModel &robot, int link, const robots::LinkPose &target,
+                                const Eigen::VectorXd &start, const std::vector<Eigen::VectorXd> &candidates,
+                                const field::PairwiseEnergyField *field, const EnergyAwareGoalOptions &options)
             {
                 if (candidates.empty())
                 {
-                    throw util::Exception(WHAT, "no candidates; expected at least one IK solution of the target");
+                    throw util::Exception(GOAL_WHAT, "no candidates; expected at least one IK solution of the target");
                 }
-                checkVector(robot, start, "the start");
+                checkGoalVector(robot, start, "the start");
                 if (!robot.isWithinBounds(start))
                 {
-                    throw util::Exception(WHAT, "the start is outside the joint bounds of '" + robot.name() + "'");
+                    throw util::Exception(GOAL_WHAT, "the start is outside the joint bounds of '" + robot.name() + "'");
                 }
                 for (std::size_t i = 0; i < candidates.size(); ++i)
                 {
-                    checkVector(robot, candidates[i], "candidate " + std::to_string(i));
+                    checkGoalVector(robot, candidates[i], "candidate " + std::to_string(i));
                 }
                 const std::size_t links = robot.linkNames().size();
                 if (link < 0 || static_cast<std::size_t>(link) >= links)
                 {
-                    throw util::Exception(WHAT, "link index " + std::to_string(link) + " out of range; expected 0 to " +
-                                                    std::to_string(long(links) - 1) + " (robot '" + robot.name() +
-                                                    "')");
+                    throw util::Exception(GOAL_WHAT,
+                                          "link index " + std::to_string(link) + " out of range; expected 0 to " +
+                                              std::to_string(long(links) - 1) + " (robot '" + robot.name() + "')");
                 }
                 robots::makeLinkPose(target.position, target.orientation, "energy-aware goal target");
                 if (field != nullptr && field->dimension() != robot.dimension())
                 {
-                    throw util::Exception(WHAT, "a field of " + std::to_string(field->dimension()) +
-                                                    " joints for robot '" + robot.name() + "' of " +
-                                                    std::to_string(robot.dimension()));
+                    throw util::Exception(GOAL_WHAT, "a field of " + std::to_string(field->dimension()) +
+                                                         " joints for robot '" + robot.name() + "' of " +
+                                                         std::to_string(robot.dimension()));
                 }
-                checkOptions(options);
+                checkGoalOptions(options);
             }
 
             /** The candidates flowed: their configurations and objectives (+infinity where unusable). */
@@ -480,21 +480,21 @@ namespace ompl_kef
                     Eigen::VectorXd q = candidate;
                     const bool usable = problem.robot.isWithinBounds(q) &&
                                         (problem.onPose(q, 1.0) || problem.correct(q)) && problem.allowed(q);
-                    double f = usable ? objective.value(q) : INF;
+                    double f = usable ? objective.value(q) : INFINITE_VALUE;
                     c.initial.push_back(q);
-                    c.initialValue.push_back(std::isfinite(f) ? f : INF);
+                    c.initialValue.push_back(std::isfinite(f) ? f : INFINITE_VALUE);
                     if (std::isfinite(f))
                     {
                         c.steps += flow.run(q, f);
                     }
                     c.flowed.push_back(q);
-                    c.flowedValue.push_back(std::isfinite(f) ? f : INF);
+                    c.flowedValue.push_back(std::isfinite(f) ? f : INFINITE_VALUE);
                 }
                 return c;
             }
 
-            double geodesicLength(const robots::RobotModel &robot, const Eigen::VectorXd &start,
-                                  const Eigen::VectorXd &goal, const EnergyAwareGoalOptions &options)
+            double goalGeodesicLength(const robots::RobotModel &robot, const Eigen::VectorXd &start,
+                                      const Eigen::VectorXd &goal, const EnergyAwareGoalOptions &options)
             {
                 return robots::minimizeDiscreteGeodesic(robot, {start, goal}, options.geodesic).metricLength;
             }
@@ -509,8 +509,8 @@ namespace ompl_kef
                 std::stable_sort(order.begin(), order.end(),
                                  [&c](std::size_t a, std::size_t b) { return c.flowedValue[a] < c.flowedValue[b]; });
                 EnergyAwareGoal r;
-                r.candidateGeodesicLengths.assign(c.flowed.size(), INF);
-                r.geodesicLength = INF;
+                r.candidateGeodesicLengths.assign(c.flowed.size(), INFINITE_VALUE);
+                r.geodesicLength = INFINITE_VALUE;
                 for (std::size_t k = 0; k < std::min(options.geodesicChecks, order.size()); ++k)
                 {
                     const std::size_t i = order[k];
@@ -518,7 +518,7 @@ namespace ompl_kef
                     {
                         break;
                     }
-                    r.candidateGeodesicLengths[i] = geodesicLength(robot, start, c.flowed[i], options);
+                    r.candidateGeodesicLengths[i] = goalGeodesicLength(robot, start, c.flowed[i], options);
                     if (r.candidateGeodesicLengths[i] < r.geodesicLength)
                     {
                         r.geodesicLength = r.candidateGeodesicLengths[i];
@@ -532,7 +532,7 @@ namespace ompl_kef
                     c.initialValue.begin());
                 if (options.checkBestUnflowed && c.initial[best] != c.flowed[best])
                 {
-                    const double length = geodesicLength(robot, start, c.initial[best], options);
+                    const double length = goalGeodesicLength(robot, start, c.initial[best], options);
                     if (length < r.geodesicLength)
                     {
                         r.geodesicLength = length;
@@ -563,7 +563,7 @@ namespace ompl_kef
                 {
                     return;
                 }
-                const double length = geodesicLength(problem.robot, start, goal, o);
+                const double length = goalGeodesicLength(problem.robot, start, goal, o);
                 if (length < r.geodesicLength)
                 {
                     r.goal = goal;
@@ -582,7 +582,7 @@ namespace ompl_kef
                                               const EnergyAwareGoalOptions &options)
         {
             const auto begin = std::chrono::steady_clock::now();
-            checkInput(robot, link, target, start, candidates, field, options);
+            checkGoalInput(robot, link, target, start, candidates, field, options);
             const std::unique_ptr<robots::RobotData> data = robot.createData();
             const robots::LinkPose checkedTarget =
                 robots::makeLinkPose(target.position, target.orientation, "energy-aware goal target");
@@ -596,10 +596,11 @@ namespace ompl_kef
             if (std::none_of(flowed.initialValue.begin(), flowed.initialValue.begin() + long(candidates.size()),
                              [](double v) { return std::isfinite(v); }))
             {
-                throw util::Exception(WHAT, "none of the " + std::to_string(candidates.size()) +
-                                                " candidates is usable: each must be inside the joint bounds, within "
-                                                "the pose tolerances (after a correction), valid, and have a finite " +
-                                                (field != nullptr ? "field value" : "metric length"));
+                throw util::Exception(GOAL_WHAT,
+                                      "none of the " + std::to_string(candidates.size()) +
+                                          " candidates is usable: each must be inside the joint bounds, within "
+                                          "the pose tolerances (after a correction), valid, and have a finite " +
+                                          (field != nullptr ? "field value" : "metric length"));
             }
             EnergyAwareGoal r = selectByGeodesic(robot, start, flowed, candidates.size(), options);
             refineByGeodesic(problem, objective, start, r);

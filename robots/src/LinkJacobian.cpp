@@ -14,7 +14,7 @@ namespace ompl_kef
         namespace
         {
             /** The rotation vector (axis times angle in [0, pi]) of \p R. */
-            Eigen::Vector3d rotationVector(const Eigen::Matrix3d &R)
+            Eigen::Vector3d jacobianRotationVector(const Eigen::Matrix3d &R)
             {
                 Eigen::Quaterniond q(R);
                 if (q.w() < 0.0)
@@ -29,8 +29,8 @@ namespace ompl_kef
                 return q.vec() * (2.0 * std::atan2(s, q.w()) / s);
             }
 
-            void checkArguments(const RobotModel &model, const RobotData &data, int link,
-                                const Eigen::Ref<const Eigen::VectorXd> &q)
+            void checkJacobianArguments(const RobotModel &model, const RobotData &data, int link,
+                                        const Eigen::Ref<const Eigen::VectorXd> &q)
             {
                 model.checkData(data);
                 const std::size_t links = model.linkNames().size();
@@ -63,8 +63,8 @@ namespace ompl_kef
                     const Eigen::Isometry3d minus = computeLinkFrames(model, data, qh)[l];
                     qh[k] = q[k];
                     J.col(k).head<3>() = (plus.translation() - minus.translation()) / (2.0 * JACOBIAN_DIFFERENCE_STEP);
-                    J.col(k).tail<3>() =
-                        rotationVector(plus.linear() * minus.linear().transpose()) / (2.0 * JACOBIAN_DIFFERENCE_STEP);
+                    J.col(k).tail<3>() = jacobianRotationVector(plus.linear() * minus.linear().transpose()) /
+                                         (2.0 * JACOBIAN_DIFFERENCE_STEP);
                 }
                 computeLinkFrames(model, data, q);
             }
@@ -73,7 +73,7 @@ namespace ompl_kef
         void computeGeometricJacobian(const RobotModel &model, RobotData &data, int link,
                                       const Eigen::Ref<const Eigen::VectorXd> &q, LinkJacobian &J)
         {
-            checkArguments(model, data, link, q);
+            checkJacobianArguments(model, data, link, q);
             J.resize(6, model.dimension());
             const auto *tree = dynamic_cast<const KinematicTree *>(&model);
             auto *treeData = dynamic_cast<KinematicTreeData *>(&data);

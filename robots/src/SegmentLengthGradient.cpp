@@ -12,14 +12,14 @@ namespace ompl_kef
     {
         namespace
         {
-            constexpr double PI = 3.14159265358979323846;
+            constexpr double HALF_TURN = 3.14159265358979323846;
             /** 8-point Gauss-Legendre rule on [-1, 1]: the nodes and weights of its positive half. */
             constexpr double GL_NODES[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
                                             0.9602898564975363};
             constexpr double GL_WEIGHTS[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
                                               0.1012285362903763};
 
-            void checkPoint(const RobotModel &model, const Eigen::Ref<const Eigen::VectorXd> &q, const char *name)
+            void checkSegmentEnd(const RobotModel &model, const Eigen::Ref<const Eigen::VectorXd> &q, const char *name)
             {
                 if (q.size() != static_cast<Eigen::Index>(model.dimension()) || !q.allFinite())
                 {
@@ -36,14 +36,14 @@ namespace ompl_kef
                                            const Eigen::Ref<const Eigen::VectorXd> &b, Eigen::VectorXd &gradient)
         {
             model.checkData(data);
-            checkPoint(model, a, "a");
-            checkPoint(model, b, "b");
+            checkSegmentEnd(model, a, "a");
+            checkSegmentEnd(model, b, "b");
             Eigen::VectorXd dq = b - a;
             for (unsigned int k = 0; k < model.dimension(); ++k)
             {
                 if (model.isContinuous(k))
                 {
-                    dq[k] -= 2.0 * PI * std::floor((dq[k] + PI) / (2.0 * PI));
+                    dq[k] -= 2.0 * HALF_TURN * std::floor((dq[k] + HALF_TURN) / (2.0 * HALF_TURN));
                 }
             }
             gradient = Eigen::VectorXd::Zero(dq.size());

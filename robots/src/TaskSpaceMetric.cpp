@@ -13,7 +13,7 @@ namespace ompl_kef
         namespace
         {
             /** Reciprocal condition number of J M^-1 J^T below which the pose counts as singular. */
-            constexpr double SINGULAR_RCOND = 1e-12;
+            constexpr double TASK_SPACE_SINGULAR_RCOND = 1e-12;
 
             /** J (the rows of \p space), M^-1 J^T and the factorised J M^-1 J^T at q. */
             struct TaskSpaceFactors
@@ -38,7 +38,7 @@ namespace ompl_kef
                 }
                 f.MinvJt = M.solve(f.J.transpose());
                 f.A.compute(f.J * f.MinvJt);
-                if (f.A.info() != Eigen::Success || !f.A.isPositive() || !(f.A.rcond() > SINGULAR_RCOND))
+                if (f.A.info() != Eigen::Success || !f.A.isPositive() || !(f.A.rcond() > TASK_SPACE_SINGULAR_RCOND))
                 {
                     throw util::Exception("robot '" + model.name() + "'",
                                           "task-space metric of link '" +
