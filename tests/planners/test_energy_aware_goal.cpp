@@ -215,7 +215,8 @@ TEST(EnergyAwareGoal, AFreeToolAxisIsKeptFree)
 TEST(EnergyAwareGoal, ReachesTheConstrainedMinimumOfAEuclideanField)
 {
     // With U = |q - start| the flow ends where q - start is orthogonal to the self-motions of the pose (the
-    // projection of the gradient onto the task Jacobian's null space vanishes), unless a joint is at a bound.
+    // projection of the gradient onto the task Jacobian's null space vanishes); this problem's minimum is inside the
+    // bounds.
     const Problem p = makeProblem(4, 2);
     const EuclideanField field(7);
     pl::EnergyAwareGoalOptions o;
@@ -233,10 +234,8 @@ TEST(EnergyAwareGoal, ReachesTheConstrainedMinimumOfAEuclideanField)
     const Eigen::VectorXd gradient = (g.goal - p.start).normalized();
     const bool atBound =
         ((g.goal - p.robot->lowerBounds()).minCoeff() < 1e-6) || ((p.robot->upperBounds() - g.goal).minCoeff() < 1e-6);
-    if (!atBound)
-    {
-        EXPECT_LT((N * gradient).norm(), 1e-2) << "not stationary on the self-motion: " << (N * gradient).transpose();
-    }
+    ASSERT_FALSE(atBound) << "this problem's minimum is at a joint limit, so the test checks no stationarity";
+    EXPECT_LT((N * gradient).norm(), 1e-2) << "not stationary on the self-motion: " << (N * gradient).transpose();
     EXPECT_LT(g.fieldValue, minimum(g.candidateInitialValues));
 }
 
