@@ -25,7 +25,6 @@ namespace ompl_kef
     namespace planners
     {
         namespace ob = ompl::base;
-        using PathPtr = std::shared_ptr<ompl::geometric::PathGeometric>;
 
         KEF::KEF(const ob::SpaceInformationPtr &si) : ob::Planner(si, "KEF")
         {
@@ -261,7 +260,7 @@ namespace ompl_kef
                 OMPL_INFORM("%s: the geodesic was blocked; its blocked stretches were bridged by RRT-Connect",
                             getName().c_str());
             }
-            const PathPtr &path = followed.path;
+            const std::shared_ptr<ompl::geometric::PathGeometric> &path = followed.path;
             if (followed.exact)
             {
                 pdef_->addSolutionPath(path, false, 0.0, getName());
