@@ -1,6 +1,7 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <gtest/gtest.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
@@ -14,6 +15,7 @@
 #include <ompl_kef/util/Exception.h>
 #include <ompl_kef/util/Random.h>
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -298,7 +300,16 @@ TEST_P(PoseGoalPlanning, ReachesAFrankaPoseInFreeSpace)
     o.maxSamples = 4;
     const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), poseFranka(), t, o);
     ks.setGoal(goal);
-    ASSERT_EQ(ks.solve(kef_test::planTime(1.0)), ob::PlannerStatus::EXACT_SOLUTION) << GetParam();
+    // Until the first solution (the anytime planners would use all of the time): they report it through the
+    // intermediate-solution callback, and put it in the problem definition only when they stop.
+    ks.setup();
+    auto found = std::make_shared<std::atomic<bool>>(false);
+    ks.getProblemDefinition()->setIntermediateSolutionCallback(
+        [found](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost &) { *found = true; });
+    const ob::PlannerTerminationCondition untilSolved =
+        ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(kef_test::planTime(3.0)),
+                                          ob::PlannerTerminationCondition([found] { return found->load(); }));
+    ASSERT_EQ(ks.solve(untilSolved), ob::PlannerStatus::EXACT_SOLUTION) << GetParam();
     const auto &path = ks.getSolutionPath();
     ASSERT_GE(path.getStateCount(), 2u);
     EXPECT_LE((joints(path.getState(0)) - start).norm(), 1e-12);

@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 
+#include "../TestTimeScale.h"
 #include "KefRunner.h"
 
 namespace
@@ -156,8 +157,8 @@ TEST(KefPlan, OptionsAreCheckedBeforePlanning)
 
 TEST(KefPlan, NeuralHeuristicAndKefOnTheShippedModel)
 {
-    const KefRun bit =
-        kefRun(planArgs({"--heuristic", "neural", "--model", "planar2", "--time", "0.3", "--seed", "5", "--json"}));
+    const KefRun bit = kefRun(planArgs({"--heuristic", "neural", "--model", "planar2", "--time",
+                                        kef_test::planTimeArgument(0.3), "--seed", "5", "--json"}));
     ASSERT_EQ(bit.status, 0) << bit.err;
     std::smatch m;
     ASSERT_TRUE(

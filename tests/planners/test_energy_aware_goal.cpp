@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "../SanitizedBuild.h"
+
 namespace rb = ompl_kef::robots;
 namespace pl = ompl_kef::planners;
 
@@ -155,10 +157,18 @@ TEST(EnergyAwareGoal, TheGeodesicStageNeverLengthensAndTheStartSeedLiesOnThePose
 {
     const auto *field = shippedModel().field.get();
     int seeds = 0;
-    for (unsigned int problem = 7; problem < 10; ++problem)
+    // Its discrete geodesics run about 140 times slower under the sanitizers (7 minutes for the three problems):
+    // there, problem 8 only (the one whose start seed reaches the pose) and 3 refinement steps.
+#ifdef OMPL_KEF_SANITIZED
+    const unsigned int first = 8, last = 9, steps = 3;
+#else
+    const unsigned int first = 7, last = 10, steps = pl::EnergyAwareGoalOptions().geodesicRefinementSteps;
+#endif
+    for (unsigned int problem = first; problem < last; ++problem)
     {
         const Problem p = makeProblem(problem, 2);
         pl::EnergyAwareGoalOptions o;
+        o.geodesicRefinementSteps = steps;
         const pl::EnergyAwareGoal with = pl::chooseEnergyAwareGoal(*p.robot, p.link, p.target, rb::FreeAxis::NONE,
                                                                    p.start, p.candidates, field, {}, o);
         expectAGoodGoal(p, with, o, rb::FreeAxis::NONE, field);
