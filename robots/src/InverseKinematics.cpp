@@ -2,6 +2,7 @@
 
 #include <ompl_kef/robots/InverseKinematics.h>
 #include <ompl_kef/robots/KinematicTreeAlgorithms.h>
+#include <ompl_kef/robots/PoseError.h>
 #include <ompl_kef/util/Exception.h>
 #include <ompl_kef/util/Random.h>
 
@@ -24,22 +25,6 @@ namespace ompl_kef
             /** A start stalls when its best error has not dropped by STALL_FACTOR in STALL_ITERATIONS iterations. */
             constexpr unsigned int STALL_ITERATIONS = 8;
             constexpr double STALL_FACTOR = 0.99;
-
-            /** The rotation vector (axis times angle in [0, pi]) of \p R. */
-            Eigen::Vector3d rotationVector(const Eigen::Matrix3d &R)
-            {
-                Eigen::Quaterniond q(R);
-                if (q.w() < 0.0)
-                {
-                    q.coeffs() = -q.coeffs();
-                }
-                const double s = q.vec().norm();
-                if (s < 1e-15)
-                {
-                    return 2.0 * q.vec();
-                }
-                return q.vec() * (2.0 * std::atan2(s, q.w()) / s);
-            }
 
             /** The frame of one link and its geometric Jacobian (linear rows on top, world frame) at a configuration;
                 owns every buffer, so that evaluate() does not allocate. */

@@ -2,6 +2,7 @@
 
 #include <ompl_kef/robots/KinematicTreeAlgorithms.h>
 #include <ompl_kef/robots/LinkJacobian.h>
+#include <ompl_kef/robots/PoseError.h>
 #include <ompl_kef/util/Exception.h>
 
 #include <cmath>
@@ -13,22 +14,6 @@ namespace ompl_kef
     {
         namespace
         {
-            /** The rotation vector (axis times angle in [0, pi]) of \p R. */
-            Eigen::Vector3d jacobianRotationVector(const Eigen::Matrix3d &R)
-            {
-                Eigen::Quaterniond q(R);
-                if (q.w() < 0.0)
-                {
-                    q.coeffs() = -q.coeffs();
-                }
-                const double s = q.vec().norm();
-                if (s < 1e-15)
-                {
-                    return 2.0 * q.vec();
-                }
-                return q.vec() * (2.0 * std::atan2(s, q.w()) / s);
-            }
-
             void checkJacobianArguments(const RobotModel &model, const RobotData &data, int link,
                                         const Eigen::Ref<const Eigen::VectorXd> &q)
             {
@@ -63,8 +48,8 @@ namespace ompl_kef
                     const Eigen::Isometry3d minus = computeLinkFrames(model, data, qh)[l];
                     qh[k] = q[k];
                     J.col(k).head<3>() = (plus.translation() - minus.translation()) / (2.0 * JACOBIAN_DIFFERENCE_STEP);
-                    J.col(k).tail<3>() = jacobianRotationVector(plus.linear() * minus.linear().transpose()) /
-                                         (2.0 * JACOBIAN_DIFFERENCE_STEP);
+                    J.col(k).tail<3>() =
+                        rotationVector(plus.linear() * minus.linear().transpose()) / (2.0 * JACOBIAN_DIFFERENCE_STEP);
                 }
                 computeLinkFrames(model, data, q);
             }

@@ -80,5 +80,20 @@ namespace ompl_kef
             }
             return error;
         }
+
+        Eigen::Vector3d rotationVector(const Eigen::Matrix3d &R)
+        {
+            Eigen::Quaterniond q(R);
+            if (q.w() < 0.0)
+            {
+                q.coeffs() = -q.coeffs();
+            }
+            const double s = q.vec().norm();
+            if (s < 1e-15)
+            {
+                return 2.0 * q.vec();
+            }
+            return q.vec() * (2.0 * std::atan2(s, q.w()) / s);
+        }
     }  // namespace robots
 }  // namespace ompl_kef

@@ -44,6 +44,10 @@ namespace ompl_kef
         /** \brief The error of \p pose to \p target, with rotation about \p freeAxis (of the link frame) free.
             Both orientations must be unit quaternions (makeLinkPose(), computeLinkPose()). */
         PoseError computePoseError(const LinkPose &pose, const LinkPose &target, FreeAxis freeAxis = FreeAxis::NONE);
+
+        /** \brief The rotation vector (unit axis times the angle in [0, pi]) of the rotation matrix \p R: the
+            orientation error twist of inverse kinematics and of the central-difference Jacobians. */
+        Eigen::Vector3d rotationVector(const Eigen::Matrix3d &R);
     }  // namespace robots
 }  // namespace ompl_kef
 
