@@ -300,6 +300,11 @@ TEST_P(PoseGoalPlanning, ReachesAFrankaPoseInFreeSpace)
     o.maxSamples = 4;
     const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), poseFranka(), t, o);
     ks.setGoal(goal);
+    // BIT* takes the goal's samples in at the start of a batch: with none yet (the sampling thread is slow in a
+    // sanitized build) its first batch has no goal. Wait for the first sample, as a user would check hasStates().
+    for (int wait = 0; wait < 3000 && !goal->hasStates(); ++wait)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_TRUE(goal->hasStates()) << "no IK sample of the pose in 30 s";
     // Until the first solution (the anytime planners would use all of the time): they report it through the
     // intermediate-solution callback, and put it in the problem definition only when they stop.
     ks.setup();

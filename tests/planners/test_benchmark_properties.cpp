@@ -22,7 +22,7 @@ namespace
         ompl::tools::Benchmark b(*ks, "planar2");
         b.addPlanner(ompl_kef::catalogue::allocatePlanner("RRTstar", ks->getSpaceInformation()));
         ompl_kef::planners::addMetricLengthProperties(b, ks->robot());
-        ompl::tools::Benchmark::Request req(kef_test::planTime(0.1), 1000.0, 2, 0.05, false, false, simplify);
+        ompl::tools::Benchmark::Request req(kef_test::planTime(0.3), 1000.0, 2, 0.05, false, false, simplify);
         b.benchmark(req);
         return b.getRecordedExperimentData().planners.at(0).runs;
     }
