@@ -300,6 +300,7 @@ TEST_P(PoseGoalPlanning, ReachesAFrankaPoseInFreeSpace)
     o.maxSamples = 4;
     const auto goal = std::make_shared<base::PoseGoal>(ks.getSpaceInformation(), poseFranka(), t, o);
     ks.setGoal(goal);
+    ks.setup();  // the goal's sampling thread waits for a set-up SpaceInformation
     // BIT* takes the goal's samples in at the start of a batch: with none yet (the sampling thread is slow in a
     // sanitized build) its first batch has no goal. Wait for the first sample, as a user would check hasStates().
     for (int wait = 0; wait < 3000 && !goal->hasStates(); ++wait)
@@ -307,7 +308,6 @@ TEST_P(PoseGoalPlanning, ReachesAFrankaPoseInFreeSpace)
     ASSERT_TRUE(goal->hasStates()) << "no IK sample of the pose in 30 s";
     // Until the first solution (the anytime planners would use all of the time): they report it through the
     // intermediate-solution callback, and put it in the problem definition only when they stop.
-    ks.setup();
     auto found = std::make_shared<std::atomic<bool>>(false);
     ks.getProblemDefinition()->setIntermediateSolutionCallback(
         [found](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost &) { *found = true; });
