@@ -19,6 +19,7 @@
 #include <chrono>
 #include <thread>
 
+#include "../SanitizedBuild.h"
 #include "../TestTimeScale.h"
 
 namespace
@@ -323,4 +324,10 @@ TEST_P(PoseGoalPlanning, ReachesAFrankaPoseInFreeSpace)
     EXPECT_LE(e.orientation, 1e-2) << GetParam();
 }
 
+#ifdef OMPL_KEF_SANITIZED
+// Under the sanitizers BIT* needs more than this test's time in 7-D when the straight edge to the goal sample is
+// blocked (it timed out at 24 s in CI's parallel run, and passed in 15 s alone); RRT* covers the goal region there.
+INSTANTIATE_TEST_SUITE_P(PoseGoal, PoseGoalPlanning, testing::Values("RRTstar"));
+#else
 INSTANTIATE_TEST_SUITE_P(PoseGoal, PoseGoalPlanning, testing::Values("BITstar", "RRTstar"));
+#endif
