@@ -2,13 +2,10 @@
 
 #include "PlanGoal.h"
 
-#include <ompl_kef/planners/EnergyAwareGoal.h>
+#include <ompl_kef/planners/GoalChoice.h>
 #include <ompl_kef/robots/PathCsv.h>
 #include <ompl_kef/util/Exception.h>
 
-#include <chrono>
-#include <cmath>
-#include <limits>
 #include <random>
 
 #include "RobotOptions.h"
@@ -18,12 +15,6 @@ namespace kef
     namespace
     {
         namespace rb = ompl_kef::robots;
-
-        /** Solves per candidate wanted before a pose counts as unreachable (each solve restarts up to
-            IkOptions::maxRestarts times). */
-        constexpr unsigned int SOLVES_PER_CANDIDATE = 4;
-        /** ... and at least this many in all. */
-        constexpr unsigned int MIN_SOLVES = 20;
 
         /** --goal-pose as a pose: 3 numbers (position only) or 7 (position and w, x, y, z). */
         void readPose(const ParsedArgs &args, PlanGoalOptions &o)
@@ -45,75 +36,6 @@ namespace kef
             {
                 throw UsageError(e.what());
             }
-        }
-
-        /** Joint-space distance, continuous joints the short way round. */
-        double jointDistance(const rb::RobotModel &robot, const Eigen::VectorXd &a, const Eigen::VectorXd &b)
-        {
-            double sum = 0.0;
-            for (Eigen::Index k = 0; k < a.size(); ++k)
-            {
-                const double d = robot.isContinuous(static_cast<unsigned int>(k))
-                                     ? std::remainder(b[k] - a[k], 2.0 * M_PI)
-                                     : b[k] - a[k];
-                sum += d * d;
-            }
-            return std::sqrt(sum);
-        }
-
-        /** The configuration of \p found nearest to \p start (the first of equals). */
-        Eigen::VectorXd nearestTo(const rb::RobotModel &robot, const Eigen::VectorXd &start,
-                                  const std::vector<Eigen::VectorXd> &found)
-        {
-            Eigen::VectorXd best = found.front();
-            for (const Eigen::VectorXd &q : found)
-            {
-                if (jointDistance(robot, start, q) < jointDistance(robot, start, best))
-                {
-                    best = q;
-                }
-            }
-            return best;
-        }
-
-        /** The energy-aware goal among \p found (planners::chooseEnergyAwareGoal()), into \p goal. */
-        void chooseByEnergy(const rb::RobotModel &robot, const ompl_kef::base::PoseTarget &target,
-                            const Eigen::VectorXd &start, const std::vector<Eigen::VectorXd> &found,
-                            const ompl_kef::field::PairwiseEnergyField *field,
-                            const std::function<bool(const Eigen::VectorXd &)> &validity, PlanGoal &goal)
-        {
-            ompl_kef::planners::EnergyAwareGoalOptions options;
-            options.candidates = found.size();
-            options.positionTolerance = target.ik.positionTolerance;
-            options.orientationTolerance = target.ik.orientationTolerance;
-            const ompl_kef::planners::EnergyAwareGoal chosen = ompl_kef::planners::chooseEnergyAwareGoal(
-                robot, target.link, target.pose, target.ik.freeAxis, start, found, field, validity, options);
-            goal.configuration = chosen.goal;
-            goal.error = chosen.poseError;
-            goal.geodesicLength = chosen.geodesicLength;
-            goal.candidateGeodesicLengths = chosen.candidateGeodesicLengths;
-        }
-
-        /** "--goal-pose: ..." for a pose without a collision-free solution, with the closest the solver came. */
-        [[noreturn]] void throwUnreachable(const ompl_kef::base::PoseIkSampler &sampler)
-        {
-            const rb::IkResult &c = sampler.closest();
-            const std::string best = "best position error " + rb::formatDouble(c.positionError) + " m" +
-                                     (sampler.target().ik.positionOnly
-                                          ? std::string()
-                                          : ", orientation error " + rb::formatDouble(c.orientationError) + " rad");
-            if (sampler.invalidSolutions() > 0)
-            {
-                throw ompl_kef::util::Exception("--goal-pose",
-                                                "no collision-free inverse-kinematics solution in " +
-                                                    std::to_string(sampler.solves()) + " solves: the " +
-                                                    std::to_string(sampler.invalidSolutions()) +
-                                                    " solutions found are in collision or outside the bounds; " + best);
-            }
-            throw ompl_kef::util::Exception("--goal-pose", "not reached within the tolerances in " +
-                                                               std::to_string(sampler.solves()) + " solves of up to " +
-                                                               std::to_string(sampler.target().ik.maxRestarts) +
-                                                               " restarts each; " + best);
         }
     }  // namespace
 
@@ -205,27 +127,20 @@ namespace kef
         target.pose = options.pose;
         target.ik = options.ik;
         goal.link = robot->linkNames()[static_cast<std::size_t>(target.link)];
-        const auto begin = std::chrono::steady_clock::now();
         const unsigned int seed = args.count("seed");
-        ompl_kef::base::PoseIkSampler sampler(robot, target, validity, seed != 0 ? seed : std::random_device{}());
-        const std::vector<Eigen::VectorXd> found = sampler.distinctSamples(
-            options.candidates, std::max(MIN_SOLVES, SOLVES_PER_CANDIDATE * options.candidates));
-        if (found.empty())
-        {
-            throwUnreachable(sampler);
-        }
-        goal.candidates = found.size();
-        if (options.choice == "energy")
-        {
-            chooseByEnergy(*robot, target, start, found, field, validity, goal);
-        }
-        else
-        {
-            goal.configuration = nearestTo(*robot, start, found);
-            const auto data = robot->createData();
-            goal.error = ompl_kef::base::poseTargetError(*robot, *data, target, goal.configuration);
-        }
-        goal.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        ompl_kef::planners::PoseGoalChoiceOptions choice;
+        choice.mode = ompl_kef::planners::parseGoalChoice(options.choice);
+        choice.candidates = options.candidates;
+        choice.seed = seed != 0 ? seed : std::random_device{}();
+        choice.label = "--goal-pose";
+        const ompl_kef::planners::PoseGoalChoice chosen =
+            ompl_kef::planners::choosePoseGoal(robot, target, validity, start, field, choice);
+        goal.configuration = chosen.configuration;
+        goal.error = chosen.error;
+        goal.candidates = chosen.candidates;
+        goal.time = chosen.time;
+        goal.geodesicLength = chosen.geodesicLength;
+        goal.candidateGeodesicLengths = chosen.candidateGeodesicLengths;
         return goal;
     }
 
