@@ -138,6 +138,11 @@ add_test(NAME readme_snippets COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURC
 add_test(NAME readme_snippets_self_test COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_snippets.py
                                                 --self-test)
 set_tests_properties(readme_snippets readme_snippets_self_test PROPERTIES LABELS "docs")
+# scripts/best_known_references.py on a hand-made benchmark database (the suites' best-known references).
+add_test(NAME best_known_references COMMAND Python3::Interpreter
+                                            ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_best_known_references.py
+                                            ${PROJECT_SOURCE_DIR}/scripts/best_known_references.py
+                                            ${CMAKE_CURRENT_BINARY_DIR}/best_known_references)
 # A robot added to the catalogue alone (tests/data/catalogue), used by name through the library and kef.
 ompl_kef_add_test(test_catalogue catalogue/test_new_robot.cpp LIBS kef_cli)
 target_include_directories(test_catalogue PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/kef)
