@@ -112,6 +112,8 @@ ompl_kef_add_test(test_planners planners/test_bitstar_regression.cpp planners/te
                   planners/test_scene_planning.cpp planners/test_kef_planner.cpp planners/test_benchmark_suites.cpp
                   LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_refiner planners/test_metric_path_refiner.cpp LIBS ompl_kef::catalogue)
+# Several homotopy classes: distinct candidate paths refined within one budget, the best returned.
+ompl_kef_add_test(test_candidate_refinement planners/test_candidate_refinement.cpp LIBS ompl_kef::catalogue)
 # The neural field steers the informed sampler: metric guide tube, seed states, KefSetup's default guide.
 ompl_kef_add_test(test_neural_guide planners/test_neural_guide.cpp LIBS ompl_kef::catalogue)
 # Energy-aware inverse kinematics: the goal of least kinetic energy among the IK solutions of a pose.

@@ -1,0 +1,327 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl_kef/base/StateVector.h>
+#include <ompl_kef/planners/CandidateRefinement.h>
+#include <ompl_kef/util/Exception.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <utility>
+
+namespace ompl_kef
+{
+    namespace planners
+    {
+        namespace
+        {
+            using Clock = std::chrono::steady_clock;
+
+            void checkCandidateOptions(const CandidateRefinementOptions &o)
+            {
+                if (o.maxCandidates < 1)
+                {
+                    throw util::Exception("candidate refinement max candidates", "0; expected at least 1");
+                }
+                if (!(o.timeLimit > 0.0 && std::isfinite(o.timeLimit)))
+                {
+                    throw util::Exception("candidate refinement time limit",
+                                          std::to_string(o.timeLimit) + "; expected seconds > 0");
+                }
+                if (!(o.minimumTime > 0.0 && std::isfinite(o.minimumTime)))
+                {
+                    throw util::Exception("candidate refinement minimum time",
+                                          std::to_string(o.minimumTime) + "; expected seconds > 0");
+                }
+                if (o.resamplePoints < 2)
+                {
+                    throw util::Exception("candidate refinement resample points",
+                                          std::to_string(o.resamplePoints) + "; expected at least 2");
+                }
+                if (!(o.distinctDistance > 0.0 && std::isfinite(o.distinctDistance)))
+                {
+                    throw util::Exception("candidate refinement distinct distance",
+                                          std::to_string(o.distinctDistance) + "; expected a finite value > 0");
+                }
+            }
+
+            void checkCandidatePath(const robots::JointPath &path, unsigned int dimension)
+            {
+                if (path.size() < 2)
+                {
+                    throw util::Exception("candidate path",
+                                          "has " + std::to_string(path.size()) + " states; expected at least 2");
+                }
+                for (std::size_t k = 0; k < path.size(); ++k)
+                {
+                    if (path[k].size() != static_cast<Eigen::Index>(dimension) || !path[k].allFinite())
+                    {
+                        throw util::Exception("candidate path", "state " + std::to_string(k) + " has " +
+                                                                    std::to_string(path[k].size()) +
+                                                                    " entries or is not finite; expected " +
+                                                                    std::to_string(dimension) + " finite joints");
+                    }
+                }
+            }
+        }  // namespace
+
+        std::string toString(CandidateSource source)
+        {
+            switch (source)
+            {
+                case CandidateSource::INTERMEDIATE:
+                    return "intermediate";
+                case CandidateSource::FINAL:
+                    return "final";
+                case CandidateSource::STRAIGHT_LINE:
+                    return "straight line";
+                case CandidateSource::FIELD_FLOW:
+                    return "field flow";
+                case CandidateSource::OTHER:
+                    break;
+            }
+            return "other";
+        }
+
+        robots::JointPath resampleByArcLength(const robots::JointPath &path, unsigned int n)
+        {
+            if (path.empty() || n < 2)
+            {
+                throw util::Exception("resampleByArcLength", "needs a path of at least one point and n >= 2");
+            }
+            std::vector<double> along(path.size(), 0.0);
+            for (std::size_t k = 1; k < path.size(); ++k)
+            {
+                along[k] = along[k - 1] + (path[k] - path[k - 1]).norm();
+            }
+            robots::JointPath out;
+            out.reserve(n);
+            std::size_t segment = 1;
+            for (unsigned int i = 0; i < n; ++i)
+            {
+                const double s = along.back() * i / (n - 1);
+                while (segment + 1 < path.size() && along[segment] < s)
+                {
+                    ++segment;
+                }
+                if (path.size() == 1)
+                {
+                    out.push_back(path.front());
+                    continue;
+                }
+                const double span = along[segment] - along[segment - 1];
+                const double t = span > 0.0 ? std::clamp((s - along[segment - 1]) / span, 0.0, 1.0) : 1.0;
+                out.push_back(path[segment - 1] + t * (path[segment] - path[segment - 1]));
+            }
+            out.back() = path.back();
+            return out;
+        }
+
+        CandidateRefinement::CandidateRefinement(ompl::base::SpaceInformationPtr si, robots::RobotModelConstPtr robot,
+                                                 const CandidateRefinementOptions &options)
+            : si_(std::move(si)), robot_(std::move(robot)), options_(options)
+        {
+            if (!si_ || !robot_)
+            {
+                throw util::Exception("CandidateRefinement",
+                                      "needs a space information and a robot; got a null pointer");
+            }
+            if (si_->getStateDimension() != robot_->dimension() ||
+                dynamic_cast<const ompl::base::RealVectorStateSpace *>(si_->getStateSpace().get()) == nullptr)
+            {
+                throw util::Exception("CandidateRefinement", "the state space has dimension " +
+                                                                 std::to_string(si_->getStateDimension()) +
+                                                                 "; expected a real-vector space of the " +
+                                                                 std::to_string(robot_->dimension()) +
+                                                                 " joints of robot '" + robot_->name() + "'");
+            }
+            checkCandidateOptions(options_);
+            data_ = robot_->createData();
+        }
+
+        bool CandidateRefinement::distinctResampled(const robots::JointPath &a, const robots::JointPath &b) const
+        {
+            double largest = 0.0;
+            for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+            {
+                largest = std::max(largest, (a[i] - b[i]).norm());
+            }
+            return largest > options_.distinctDistance;
+        }
+
+        bool CandidateRefinement::distinct(const robots::JointPath &a, const robots::JointPath &b) const
+        {
+            checkCandidatePath(a, robot_->dimension());
+            checkCandidatePath(b, robot_->dimension());
+            return distinctResampled(
+                resampleByArcLength(robots::unwrapContinuousJoints(*robot_, a), options_.resamplePoints),
+                resampleByArcLength(robots::unwrapContinuousJoints(*robot_, b), options_.resamplePoints));
+        }
+
+        std::size_t CandidateRefinement::nearestDuplicate(const robots::JointPath &resampled) const
+        {
+            std::size_t nearest = CandidateRefinementReport::npos;
+            double nearestDistance = std::numeric_limits<double>::infinity();
+            for (std::size_t c = 0; c < kept_.size(); ++c)
+            {
+                double largest = 0.0;
+                for (std::size_t i = 0; i < resampled.size(); ++i)
+                {
+                    largest = std::max(largest, (resampled[i] - kept_[c].resampled[i]).norm());
+                }
+                if (largest <= options_.distinctDistance && largest < nearestDistance)
+                {
+                    nearest = c;
+                    nearestDistance = largest;
+                }
+            }
+            return nearest;
+        }
+
+        bool CandidateRefinement::addCandidate(const robots::JointPath &path, CandidateSource source,
+                                               double metricLength)
+        {
+            checkCandidatePath(path, robot_->dimension());
+            Candidate c;
+            c.path = path;
+            c.resampled = resampleByArcLength(robots::unwrapContinuousJoints(*robot_, path), options_.resamplePoints);
+            c.report.source = source;
+            c.report.offered = offered_++;
+            c.report.final = source == CandidateSource::FINAL;
+            c.report.initialMetricLength =
+                std::isnan(metricLength) ? robots::pathMetricLength(*robot_, *data_, path) : metricLength;
+            c.report.metricLength = c.report.initialMetricLength;
+
+            const std::size_t twin = nearestDuplicate(c.resampled);
+            if (twin != CandidateRefinementReport::npos)
+            {
+                ++merged_;
+                Candidate &kept = kept_[twin];
+                const bool final = kept.report.final || c.report.final;
+                const bool cheaper = c.report.initialMetricLength < kept.report.initialMetricLength;
+                if (cheaper)
+                {
+                    kept = std::move(c);
+                }
+                kept.report.final = final;
+                return cheaper;
+            }
+            if (kept_.size() < options_.maxCandidates)
+            {
+                kept_.push_back(std::move(c));
+                return true;
+            }
+            std::size_t worst = CandidateRefinementReport::npos;
+            for (std::size_t k = 0; k < kept_.size(); ++k)
+            {
+                if (!kept_[k].report.final &&
+                    (worst == CandidateRefinementReport::npos ||
+                     kept_[k].report.initialMetricLength > kept_[worst].report.initialMetricLength))
+                {
+                    worst = k;
+                }
+            }
+            if (worst == CandidateRefinementReport::npos ||
+                (!c.report.final && !(c.report.initialMetricLength < kept_[worst].report.initialMetricLength)))
+            {
+                return false;
+            }
+            kept_[worst] = std::move(c);
+            return true;
+        }
+
+        bool CandidateRefinement::addStraightLine(const Eigen::VectorXd &start, const Eigen::VectorXd &goal)
+        {
+            checkCandidatePath({start, goal}, robot_->dimension());
+            ompl::base::State *a = si_->allocState();
+            ompl::base::State *b = si_->allocState();
+            base::stateVector(a, robot_->dimension()) = start;
+            base::stateVector(b, robot_->dimension()) = goal;
+            const bool valid = si_->satisfiesBounds(a) && si_->satisfiesBounds(b) && si_->isValid(a) &&
+                               si_->isValid(b) && si_->checkMotion(a, b);
+            si_->freeState(a);
+            si_->freeState(b);
+            return valid && addCandidate({start, goal}, CandidateSource::STRAIGHT_LINE);
+        }
+
+        std::vector<std::size_t> CandidateRefinement::refinementOrder() const
+        {
+            std::vector<std::size_t> order(kept_.size());
+            std::iota(order.begin(), order.end(), 0);
+            std::stable_sort(order.begin(), order.end(),
+                             [this](std::size_t a, std::size_t b)
+                             {
+                                 const CandidateReport &x = kept_[a].report, &y = kept_[b].report;
+                                 if (x.final != y.final)
+                                 {
+                                     return x.final;
+                                 }
+                                 return x.initialMetricLength < y.initialMetricLength;
+                             });
+            return order;
+        }
+
+        CandidateRefinementReport CandidateRefinement::refine(robots::JointPath &best)
+        {
+            const auto start = Clock::now();
+            CandidateRefinementReport report;
+            report.offered = offered_;
+            report.merged = merged_;
+            const std::vector<std::size_t> order = refinementOrder();
+            const auto fit = static_cast<std::size_t>(std::floor(options_.timeLimit / options_.minimumTime));
+            const std::size_t planned = std::min(order.size(), std::max<std::size_t>(1, fit));
+            MetricPathRefiner refiner(si_, robot_, options_.refiner);
+            robots::JointPath bestPath;
+            for (std::size_t i = 0; i < order.size(); ++i)
+            {
+                Candidate &c = kept_[order[i]];
+                report.candidates.push_back(c.report);
+                CandidateReport &r = report.candidates.back();
+                const double left = options_.timeLimit - std::chrono::duration<double>(Clock::now() - start).count();
+                const double share = i < planned ? left / static_cast<double>(planned - i) : 0.0;
+                if (!(share > 0.0) || (i > 0 && share < options_.minimumTime))
+                {
+                    r.error = "not refined: the time budget was spent";
+                    continue;
+                }
+                refiner.options().timeLimit = share;
+                robots::JointPath path = c.path;
+                try
+                {
+                    const MetricPathRefinerReport rr = refiner.refine(path);
+                    ++report.refinements;
+                    r.refined = true;
+                    r.initialMetricLength = rr.initialMetricLength;
+                    r.metricLength = rr.metricLength;
+                }
+                catch (const util::Exception &e)
+                {
+                    r.error = e.what();
+                    continue;
+                }
+                if (report.best == CandidateRefinementReport::npos ||
+                    r.metricLength < report.candidates[report.best].metricLength)
+                {
+                    report.best = report.candidates.size() - 1;
+                    bestPath = std::move(path);
+                }
+            }
+            if (report.best != CandidateRefinementReport::npos)
+            {
+                best = std::move(bestPath);
+                report.bestNotFinal = !report.candidates[report.best].final;
+            }
+            report.time = std::chrono::duration<double>(Clock::now() - start).count();
+            return report;
+        }
+
+        void CandidateRefinement::clear()
+        {
+            kept_.clear();
+            offered_ = 0;
+            merged_ = 0;
+        }
+    }  // namespace planners
+}  // namespace ompl_kef
