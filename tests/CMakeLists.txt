@@ -51,7 +51,7 @@ endforeach()
 ompl_kef_add_test(test_kef_cli kef/test_arg_parser.cpp kef/test_json.cpp kef/test_kef_energy.cpp
                   kef/test_kef_robot_options.cpp kef/test_kef_field.cpp kef/test_kef_plan.cpp kef/test_kef_neural.cpp
                   kef/test_kef_bench.cpp kef/test_kef_refine.cpp kef/test_kef_acm.cpp kef/test_kef_time.cpp
-                  kef/test_kef_ik.cpp kef/test_kef_plan_goal_pose.cpp
+                  kef/test_kef_ik.cpp kef/test_kef_plan_goal_pose.cpp kef/test_kef_plan_candidates.cpp
                   LIBS kef_cli)
 add_dependencies(test_kef_cli kef)
 # kef bench: one experiment per query, two shards run in parallel by the kef program and merged, the log reader.

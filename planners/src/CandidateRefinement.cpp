@@ -206,6 +206,10 @@ namespace ompl_kef
                     kept = std::move(c);
                 }
                 kept.report.final = final;
+                if (final)
+                {
+                    kept.report.source = CandidateSource::FINAL;  // the final solution's class, whichever path
+                }
                 return cheaper;
             }
             if (kept_.size() < options_.maxCandidates)
@@ -295,6 +299,7 @@ namespace ompl_kef
                     r.refined = true;
                     r.initialMetricLength = rr.initialMetricLength;
                     r.metricLength = rr.metricLength;
+                    r.refinement = rr;
                 }
                 catch (const util::Exception &e)
                 {

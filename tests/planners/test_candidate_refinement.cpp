@@ -162,6 +162,7 @@ TEST(CandidateRefinement, NearDuplicatesMergeIntoTheCheaper)
     ASSERT_EQ(r.candidates.size(), 2u);
     // The merged entry holds the cheapest of its three near-duplicates, and it stands for the final solution.
     EXPECT_TRUE(r.candidates[0].final);
+    EXPECT_EQ(r.candidates[0].source, CandidateSource::FINAL);
     EXPECT_NEAR(r.candidates[0].initialMetricLength, std::min({lengthNudged, lengthBelow, ks->metricLength(split)}),
                 1e-9 * lengthBelow);
     EXPECT_FALSE(r.candidates[1].final);

@@ -69,7 +69,7 @@ namespace kef
                 throw UsageError("--heuristic neural needs --model FILE|NAME");
             }
             // Options that would do nothing are refused, as --model without a neural heuristic or KEF is.
-            refuseOptionsThatDoNotApply(args, {"refine-time"}, args.has("refine"),
+            refuseOptionsThatDoNotApply(args, {"refine-time", "refine-candidates"}, args.has("refine"),
                                         "applies with --refine; expected --refine too");
             refuseOptionsThatDoNotApply(args, {"field-grid", "field-seeds"}, o.heuristicName == "field",
                                         "applies with --heuristic field only");
@@ -80,6 +80,7 @@ namespace kef
                 "used by --heuristic neural or --planner KEF only (and by --goal-choice energy)");
             o.seconds = args.real("time");
             planRefineTime(args);
+            planRefineCandidates(args);
             o.resolution = args.real("resolution");
             o.fieldScale = args.real("field-scale");
             o.seed = args.count("seed");
@@ -167,12 +168,14 @@ namespace kef
             fieldTime = std::chrono::duration<double>(Clock::now() - t0).count();
         }
 
-        /** The cost-over-time trace of a solve: (seconds, metric length) of the planner's intermediate solutions. */
+        /** The cost-over-time trace of a solve: (seconds, metric length) of the planner's intermediate solutions,
+            each also offered to --refine-candidates' collector when there is one. */
         struct PlanTrace
         {
             std::vector<std::vector<double>> points;
             std::unique_ptr<ompl_kef::robots::RobotData> data;
             Clock::time_point solveStart;
+            ompl_kef::planners::CandidateRefinement *candidates{nullptr};
         };
 
         /** Solves for \p seconds, recording the planner's intermediate solutions in \p trace (which must outlive
@@ -192,8 +195,13 @@ namespace kef
                                              const ob::Cost &)
                 {
                     const double t = std::chrono::duration<double>(Clock::now() - trace.solveStart).count();
-                    trace.points.push_back(
-                        {t, ompl_kef::robots::pathMetricLength(*robot, *trace.data, toJointPath(states))});
+                    const ompl_kef::robots::JointPath path = toJointPath(states);
+                    const double metric = ompl_kef::robots::pathMetricLength(*robot, *trace.data, path);
+                    trace.points.push_back({t, metric});
+                    if (trace.candidates != nullptr)
+                    {
+                        trace.candidates->addCandidate(path, ompl_kef::planners::CandidateSource::INTERMEDIATE, metric);
+                    }
                 });
             trace.solveStart = Clock::now();
             const ob::PlannerStatus status = ks.solve(seconds);
@@ -211,12 +219,13 @@ namespace kef
         };
 
         PlannedPath plannedPath(const ParsedArgs &args, ompl_kef::catalogue::KefSetup &ks,
-                                const ompl_kef::robots::RobotModelConstPtr &robot)
+                                const ompl_kef::robots::RobotModelConstPtr &robot,
+                                ompl_kef::planners::CandidateRefinement *candidates, bool exact)
         {
             PlannedPath planned;
             const auto si = ks.getSpaceInformation();
             ompl::geometric::PathGeometric p = ks.getSolutionPath();
-            planned.refinement = refinePlannedPath(args, si, robot, p);
+            planned.refinement = refinePlannedPath(args, si, robot, p, candidates, exact);
             planned.waypoints = ompl_kef::base::jointPath(p, robot->dimension());
             p.interpolate();  // the states the discrete motion validator checks
             planned.path = ompl_kef::base::jointPath(p, robot->dimension());
@@ -304,6 +313,7 @@ namespace kef
             {
                 report.row("refined", planned.refinement.applied ? "yes" : "no: " + planned.refinement.error)
                     .row("planner metric length", num(planned.refinement.report.initialMetricLength));
+                addCandidateRows(planned.refinement, report);
             }
             if (o.mode == ompl_kef::base::HeuristicMode::FIELD)
             {
@@ -351,6 +361,8 @@ namespace kef
             }
 
             PlanTrace trace;
+            const auto candidates = planCandidates(args, ks.getSpaceInformation(), robot);
+            trace.candidates = candidates.get();
             const auto [status, elapsed] = solveWithTrace(ks, robot, start, goal, o.seconds, trace);
             f.elapsed = elapsed;
             f.solved = status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
@@ -359,7 +371,7 @@ namespace kef
             PlannedPath planned;
             if (f.solved)
             {
-                planned = plannedPath(args, ks, robot);
+                planned = plannedPath(args, ks, robot, candidates.get(), f.exact);
             }
             completeFigures(ks, planned, trace.points, f);
             writePlannedPath(args, o, robot->name(), f.solved, planned.path);

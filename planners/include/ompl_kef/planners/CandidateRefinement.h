@@ -60,7 +60,7 @@ namespace ompl_kef
         /** \brief One kept candidate and what refine() made of it. */
         struct CandidateReport
         {
-            /** \brief Where the kept path came from. */
+            /** \brief Where the kept path came from (FINAL for a near-duplicate merged with the final solution). */
             CandidateSource source{CandidateSource::OTHER};
             /** \brief Its 0-based position among the paths offered to addCandidate(). */
             std::size_t offered{0};
@@ -74,6 +74,8 @@ namespace ompl_kef
             bool refined{false};
             /** \brief Why it was not refined: the refiner's error, or that the budget was spent. */
             std::string error;
+            /** \brief The refiner's report (when refined). */
+            MetricPathRefinerReport refinement{};
         };
 
         /** \brief What one CandidateRefinement::refine() call did. */
