@@ -9,6 +9,7 @@
 #include <ompl_kef/util/Exception.h>
 #include <ompl_kef/util/Random.h>
 
+#include <Eigen/Geometry>
 #include <random>
 
 namespace ompl_kef
@@ -44,6 +45,10 @@ namespace ompl_kef
                 {
                     for (const Eigen::VectorXd *q : {&s.queries[i].start, &s.queries[i].goal})
                     {
+                        if (q->size() == 0)
+                        {
+                            continue;  // a pose goal's query: no goal configuration
+                        }
                         collision::CollisionReport report;
                         if (s.collision->isColliding(*data, *q, &report))
                         {
@@ -100,12 +105,50 @@ namespace ompl_kef
                 const V shelf = (V() << 0, 0.238, 0, -2.016, 0, 3.552, 0.785).finished();
                 return {{ready, shelf}, {ready, table}, {ready, box}, {table, shelf}, {box, shelf}, {table, box}};
             }
+
+            /** A pose goal of the Franka's tool frame: position (m) and orientation (w, x, y, z), kef plan's
+                tolerances, no free axis. */
+            BenchmarkPoseGoal tcpPose(double x, double y, double z, double qw, double qx, double qy, double qz)
+            {
+                BenchmarkPoseGoal g;
+                g.link = "panda_hand_tcp";
+                g.pose = robots::makeLinkPose(Eigen::Vector3d(x, y, z), Eigen::Quaterniond(qw, qx, qy, qz),
+                                              "franka_pick pose goal");
+                return g;
+            }
+
+            /** The franka_pick queries: from the franka_tabletop configurations ready, table and box to hand
+                poses into the shelf's lower compartment (z 0.31-0.67; the hand pointing forward 16 degrees down,
+                as at franka_tabletop's shelf configuration: centre (0.73, 0, 0.47), left and right of it at
+                y = +-0.15, lower on the left (0.70, 0.12, 0.40)) and over the table (hand down: in front
+                (0.45, 0, 0.12), on the left at franka_tabletop's table pose (0.45, 0.35, 0.15), far left
+                (0.30, 0.50, 0.12), between the robot and the box (0.35, -0.20, 0.10)). */
+            std::vector<BenchmarkQuery> pickQueries()
+            {
+                const std::vector<BenchmarkQuery> configurations = tabletopQueries();
+                const Eigen::VectorXd &ready = configurations[0].start;
+                const Eigen::VectorXd &table = configurations[1].goal;
+                const Eigen::VectorXd &box = configurations[2].goal;
+                const double fw = 0.0, fx = 0.7967, fy = 0.0, fz = 0.6044;  // forward, 16 degrees down
+                const BenchmarkPoseGoal shelf = tcpPose(0.73, 0.0, 0.47, fw, fx, fy, fz);
+                const BenchmarkPoseGoal shelfLeft = tcpPose(0.72, 0.15, 0.47, fw, fx, fy, fz);
+                const BenchmarkPoseGoal shelfRight = tcpPose(0.72, -0.15, 0.47, fw, fx, fy, fz);
+                const BenchmarkPoseGoal shelfLow = tcpPose(0.70, 0.12, 0.40, fw, fx, fy, fz);
+                const BenchmarkPoseGoal front = tcpPose(0.45, 0.0, 0.12, 0.0, 1.0, 0.0, 0.0);
+                const BenchmarkPoseGoal left = tcpPose(0.45, 0.35, 0.15, 0.0, 0.9458, 0.3247, 0.0);
+                const BenchmarkPoseGoal farLeft = tcpPose(0.30, 0.50, 0.12, 0.0, 1.0, 0.0, 0.0);
+                const BenchmarkPoseGoal nearBox = tcpPose(0.35, -0.20, 0.10, 0.0, 1.0, 0.0, 0.0);
+                const Eigen::VectorXd none;
+                return {{ready, none, shelf},  {ready, none, shelfLeft},  {ready, none, front},   {ready, none, left},
+                        {table, none, shelf},  {table, none, shelfRight}, {table, none, nearBox}, {box, none, shelf},
+                        {box, none, shelfLow}, {box, none, farLeft}};
+            }
         }  // namespace
 
         std::vector<std::string> benchmarkSuiteNames()
         {
-            return {"planar2_free", "planar2_obstacles", "planar2_narrow", "franka_free",
-                    "franka_table", "franka_shelf",      "franka_tabletop"};
+            return {"planar2_free", "planar2_obstacles", "planar2_narrow",  "franka_free",
+                    "franka_table", "franka_shelf",      "franka_tabletop", "franka_pick"};
         }
 
         BenchmarkSuite benchmarkSuite(const std::string &name)
@@ -144,6 +187,13 @@ namespace ompl_kef
                                      "Franka Panda standing on a table, with a shelf and a box: ready, over the "
                                      "table, over the box, into the shelf");
                 s.queries = tabletopQueries();
+            }
+            else if (name == "franka_pick")
+            {
+                s = loadSuiteProblem(name, "franka", "franka_tabletop.yaml",
+                                     "Franka Panda on the franka_tabletop scene, to hand poses over the table and "
+                                     "into the shelf (pose goals of panda_hand_tcp)");
+                s.queries = pickQueries();
             }
             else
             {

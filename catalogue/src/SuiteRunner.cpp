@@ -36,6 +36,7 @@
 
 #include "BenchmarkLogMerge.h"
 #include "SuiteFieldModel.h"
+#include "SuiteGoalChoices.h"
 #include "SuiteTrajectoryFigures.h"
 
 namespace ompl_kef
@@ -113,6 +114,10 @@ namespace ompl_kef
                 QueryFields fields;
                 /** The duration every run's path is timed at for its trajectory figures (NaN: none). */
                 double duration{std::numeric_limits<double>::quiet_NaN()};
+                /** The pose goal's chosen goal (the query's goal), null for a query with a goal configuration. */
+                const suite_detail::SuiteGoal *goal{nullptr};
+                /** The goal choice of the configurations that plan to it (empty: a goal configuration). */
+                std::string goalChoice() const { return goal ? goal->choice : std::string(); }
             };
 
             /** What the events of one (query, group, run index) Benchmark share: the query, whether the group uses
@@ -175,6 +180,7 @@ namespace ompl_kef
                       robot_(suite.robot),
                       queryCount_(runQueryCount(suite, options)),
                       groups_(objectiveGroups(result.configurations)),
+                      goalChoices_(suite_detail::configurationGoalChoices(result.configurations)),
                       useNeural_(usesNeuralField(suite, options))
                 {
                 }
@@ -188,6 +194,8 @@ namespace ompl_kef
                 void startExperiment();
                 void setUpSpace();
                 void runQuery(std::size_t qi);
+                void runQueryGoal(std::size_t qi, const BenchmarkQuery &query, const suite_detail::SuiteGoal *goal,
+                                  const std::vector<unsigned int> &runs);
                 std::vector<unsigned int> shardRuns(std::size_t qi) const;
                 void startQueryExperiment(std::size_t qi, std::size_t runs);
                 void prepareFields(QueryRun &q, bool fieldGroup);
@@ -217,6 +225,8 @@ namespace ompl_kef
                 const robots::RobotModelConstPtr robot_;
                 const std::size_t queryCount_;
                 const std::vector<Group> groups_;
+                /** The goal choices of the configurations (empty on a suite with goal configurations). */
+                const std::vector<std::string> goalChoices_;
                 /** Whether the field is a neural model (else fast marching). */
                 const bool useNeural_;
                 field::PairwiseEnergyFieldConstPtr neuralField_;
@@ -318,19 +328,22 @@ namespace ompl_kef
                 }
             }
 
-            /** Loads the neural field when the field is neural and a group uses it. */
+            /** Loads the neural field when the field is neural and a group uses it, or the energy goal choice
+                (which, without a model, takes the straight segment's metric length). */
             void SuiteRun::loadNeuralField()
             {
-                if (useNeural_)
+                if (!useNeural_)
                 {
-                    for (const auto &g : groups_)
-                    {
-                        if (g.second == "field" && !neuralField_)
-                        {
-                            const std::string path = neuralModelPath(suite_, options_);
-                            neuralField_ = catalogue::loadNeuralModel(path, robot_->name(), robot_).field;
-                        }
-                    }
+                    return;
+                }
+                const bool fieldGroup =
+                    std::any_of(groups_.begin(), groups_.end(), [](const Group &g) { return g.second == "field"; });
+                const bool energyGoal =
+                    std::find(goalChoices_.begin(), goalChoices_.end(), "energy") != goalChoices_.end();
+                const std::string path = fieldGroup || energyGoal ? neuralModelPath(suite_, options_) : std::string();
+                if (fieldGroup || !path.empty())
+                {
+                    neuralField_ = catalogue::loadNeuralModel(path, robot_->name(), robot_).field;
                 }
             }
 
@@ -379,7 +392,32 @@ namespace ompl_kef
                 const auto t0 = Clock::now();
                 startQueryExperiment(qi, runs.size());
                 const BenchmarkQuery &query = suite_.queries[qi];
+                if (!query.poseGoal)
+                {
+                    runQueryGoal(qi, query, nullptr, runs);
+                }
+                for (const std::string &choice : query.poseGoal ? goalChoices_ : std::vector<std::string>())
+                {
+                    // The same seed for every choice: first is the first solution of nearest's candidates.
+                    const suite_detail::SuiteGoal goal =
+                        suite_detail::chooseSuiteGoal(suite_, qi, query, choice, si_, options_.goalCandidates,
+                                                      runSeed(~suiteSeed_, qi, 0), neuralField_.get());
+                    progress("query " + std::to_string(qi) + ": goal choice " + choice + " among " +
+                             std::to_string(goal.chosen.candidates) + " IK solutions, " +
+                             robots::formatDouble(goal.chosen.time) + " s");
+                    runQueryGoal(qi, BenchmarkQuery{query.start, goal.chosen.configuration}, &goal, runs);
+                }
+                result_.queryExperiments.back().totalDuration =
+                    std::chrono::duration<double>(Clock::now() - t0).count();
+            }
+
+            /** The runs of query \p qi to the goal configuration of \p query (for a pose goal, \p goal's): its start
+                and goal set, then every group's Benchmarks of the configurations of its goal choice. */
+            void SuiteRun::runQueryGoal(std::size_t qi, const BenchmarkQuery &query,
+                                        const suite_detail::SuiteGoal *goal, const std::vector<unsigned int> &runs)
+            {
                 QueryRun q{qi, query, robots::pathMetricLength(*robot_, *data_, {query.start, query.goal}), {}};
+                q.goal = goal;
                 setup_->setStartAndGoal(query.start, query.goal);
                 setup_->checkStartAndGoalValid();
                 if (trajectories_)
@@ -395,8 +433,6 @@ namespace ompl_kef
                 {
                     runGroup(q, group, runs);
                 }
-                result_.queryExperiments.back().totalDuration =
-                    std::chrono::duration<double>(Clock::now() - t0).count();
             }
 
             /** The fields a group needs that query \p q does not have yet: the field heuristic (a field group's)
@@ -511,7 +547,7 @@ namespace ompl_kef
                 std::vector<std::size_t> slots;  // the experiment's planner of each of the benchmark's planners
                 for (const BenchmarkConfiguration &c : result_.configurations)
                 {
-                    if (c.objective != group.first || c.heuristic != group.second)
+                    if (c.objective != group.first || c.heuristic != group.second || c.goalChoice != q.goalChoice())
                     {
                         continue;
                     }
@@ -644,6 +680,11 @@ namespace ompl_kef
                     run["inloop refinements INTEGER"] = std::to_string(g.refinement->refinements());
                 }
                 recordQueryProperties(g, solution.valid, run);
+                if (g.query.goal)
+                {
+                    suite_detail::recordPoseGoalProperties(*g.query.goal, *robot_, *g.traceData, *pdef,
+                                                           solution.valid && exact, run);
+                }
                 g.traces.push_back(g.trace);
             }
 
@@ -794,7 +835,7 @@ namespace ompl_kef
             requireRunnable(options);
             requireValidShard(options.shardIndex, options.shardCount);
             BenchmarkSuiteResult result;
-            result.configurations = benchmarkConfigurations(suite, options, result.skipped);
+            result.configurations = suiteRunConfigurations(suite, options, result.skipped);
             if (result.configurations.empty())
             {
                 throw util::Exception("benchmark suite '" + suite.name + "'",

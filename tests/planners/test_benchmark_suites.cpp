@@ -10,12 +10,17 @@
 #include <ompl_kef/catalogue/KefSetup.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/planners/FastMarchingHeuristic.h>
+#include <ompl_kef/planners/GoalChoice.h>
+#include <ompl_kef/robots/LinkPose.h>
 #include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <set>
+
+#include "TestTimeScale.h"
 
 using namespace ompl_kef;
 
@@ -28,7 +33,12 @@ TEST(BenchmarkSuites, QueriesAreCollisionFreeAndInsideTheLimits)
         ASSERT_TRUE(suite.robot && suite.collision) << name;
         const bool franka = name.rfind("franka", 0) == 0;
         const bool tabletop = name == "franka_tabletop";  // fixed poses a user would use
-        EXPECT_EQ(suite.queries.size(), tabletop ? 6u : franka ? catalogue::FRANKA_QUERY_COUNT : 1u) << name;
+        const bool pick = name == "franka_pick";          // pose goals (PickQueriesHaveReachablePoseGoals)
+        EXPECT_EQ(suite.queries.size(), tabletop ? 6u
+                                        : pick   ? 10u
+                                        : franka ? catalogue::FRANKA_QUERY_COUNT
+                                                 : 1u)
+            << name;
         EXPECT_EQ(suite.sceneFile.empty(), name == "planar2_free" || name == "franka_free") << name;
         // An independent check through the OMPL validity checker the planners use (on a plain vector space:
         // a RiemannianStateSpace would compute 7-D metric bounds for nothing).
@@ -44,8 +54,14 @@ TEST(BenchmarkSuites, QueriesAreCollisionFreeAndInsideTheLimits)
                                                           suite.collision);
         for (const auto &q : suite.queries)
         {
+            EXPECT_EQ(q.poseGoal.has_value(), pick) << name;
+            EXPECT_EQ(q.goal.size(), pick ? 0 : q.start.size()) << name;
             for (const Eigen::VectorXd *c : {&q.start, &q.goal})
             {
+                if (c->size() == 0)
+                {
+                    continue;  // a pose goal
+                }
                 EXPECT_TRUE(checker.isValid(*c)) << name << ": " << c->transpose();
                 if (franka)
                 {
@@ -56,7 +72,10 @@ TEST(BenchmarkSuites, QueriesAreCollisionFreeAndInsideTheLimits)
                     EXPECT_TRUE((c->array() >= lo.array()).all() && (c->array() <= hi.array()).all()) << name;
                 }
             }
-            EXPECT_GT((q.goal - q.start).norm(), 0.1) << name;
+            if (!pick)
+            {
+                EXPECT_GT((q.goal - q.start).norm(), 0.1) << name;
+            }
         }
     }
 }
@@ -254,4 +273,129 @@ TEST(BenchmarkSuites, MergedExperimentNamesEveryProgressPropertyOnceAndIsWritten
     EXPECT_NE(text.find("\n2 planners\n"), std::string::npos);
     EXPECT_NE(text.find("geometric_KEF_energy_field"), std::string::npos);
     EXPECT_THROW(catalogue::writeBenchmarkLog(result, "/nonexistent/folder/x.log"), ompl_kef::util::Exception);
+}
+
+TEST(BenchmarkSuites, PickQueriesHaveReachablePoseGoals)
+{
+    // Every franka_pick query starts collision-free and its hand pose has a collision-free IK solution in the scene,
+    // over the table (hand down, above its top) or inside the shelf's lower compartment.
+    const catalogue::BenchmarkSuite suite = catalogue::benchmarkSuite("franka_pick");
+    EXPECT_TRUE(catalogue::hasPoseGoals(suite));
+    EXPECT_FALSE(catalogue::hasPoseGoals(catalogue::benchmarkSuite("franka_tabletop")));
+    auto collisionData = suite.collision->createData();
+    const auto validity = [&](const Eigen::VectorXd &q)
+    {
+        return (q.array() >= suite.robot->lowerBounds().array()).all() &&
+               (q.array() <= suite.robot->upperBounds().array()).all() &&
+               !suite.collision->isColliding(*collisionData, q);
+    };
+    auto data = suite.robot->createData();
+    for (std::size_t i = 0; i < suite.queries.size(); ++i)
+    {
+        const catalogue::BenchmarkQuery &q = suite.queries[i];
+        ASSERT_TRUE(q.poseGoal.has_value()) << i;
+        EXPECT_TRUE(validity(q.start)) << i;
+        base::PoseTarget target;
+        target.link = robots::linkIndexOrThrow(*suite.robot, q.poseGoal->link);
+        target.pose = q.poseGoal->pose;
+        target.ik.positionTolerance = q.poseGoal->positionTolerance;
+        target.ik.orientationTolerance = q.poseGoal->orientationTolerance;
+        base::PoseIkSampler sampler(suite.robot, target, validity, 1 + i);
+        Eigen::VectorXd goal;
+        ASSERT_TRUE(sampler.sample(goal, 20)) << "query " << i << ": pose unreachable";
+        EXPECT_TRUE(base::withinPoseTolerances(base::poseTargetError(*suite.robot, *data, target, goal), target)) << i;
+        const Eigen::Vector3d p = q.poseGoal->pose.position;
+        const bool inShelf =
+            p.x() > 0.61 && p.x() < 0.92 && p.y() > -0.3 && p.y() < 0.3 && p.z() > 0.31 && p.z() < 0.67;
+        const bool overTable = p.z() > 0.05 && p.z() < 0.31 && !inShelf;
+        EXPECT_TRUE(inShelf || overTable) << i << ": " << p.transpose();
+        // The start is not already at the pose.
+        EXPECT_GT(base::poseTargetError(*suite.robot, *data, target, q.start).position, 0.05) << i;
+    }
+}
+
+TEST(BenchmarkSuites, PickConfigurationsAreEveryPlannerPerGoalChoice)
+{
+    catalogue::BenchmarkSuiteOptions o;
+    o.planners = {"RRTstar", "KEF"};
+    o.objectives = {"energy"};
+    o.heuristics = {"field"};
+    std::vector<std::string> skipped;
+    const auto pick = catalogue::suiteRunConfigurations(catalogue::benchmarkSuite("franka_pick"), o, skipped);
+    std::vector<std::string> names;
+    for (const auto &c : pick)
+    {
+        names.push_back(c.name());
+    }
+    const std::vector<std::string> expected{"RRTstar_energy_field_first",   "KEF_energy_field_first",
+                                            "RRTstar_energy_field_nearest", "KEF_energy_field_nearest",
+                                            "RRTstar_energy_field_energy",  "KEF_energy_field_energy"};
+    EXPECT_EQ(names, expected);
+    // A suite with goal configurations keeps its names, whatever the goal choices.
+    o.goalChoices = {"first"};
+    const auto table = catalogue::suiteRunConfigurations(catalogue::benchmarkSuite("franka_tabletop"), o, skipped);
+    ASSERT_EQ(table.size(), 2u);
+    EXPECT_EQ(table[0].name(), "RRTstar_energy_field");
+    EXPECT_EQ(table[1].name(), "KEF_energy_field");
+}
+
+TEST(BenchmarkSuites, AnUnknownGoalChoiceIsNamedWithTheKnownOnes)
+{
+    const catalogue::BenchmarkSuite suite = catalogue::benchmarkSuite("franka_pick");
+    catalogue::BenchmarkSuiteOptions o;
+    o.planners = {"RRTstar"};
+    o.objectives = {"length"};
+    o.goalChoices = {"first", "closest"};
+    std::vector<std::string> skipped;
+    try
+    {
+        catalogue::runBenchmarkSuite(suite, o);
+        ADD_FAILURE() << "an unknown goal choice was accepted";
+    }
+    catch (const ompl_kef::util::Exception &e)
+    {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("goal choice 'closest'"), std::string::npos) << what;
+        EXPECT_NE(what.find("first, nearest, energy"), std::string::npos) << what;
+    }
+    o.goalChoices = {"nearest", "nearest"};
+    EXPECT_THROW(catalogue::suiteRunConfigurations(suite, o, skipped), ompl_kef::util::Exception);
+    o.goalChoices = {};
+    EXPECT_THROW(catalogue::suiteRunConfigurations(suite, o, skipped), ompl_kef::util::Exception);
+}
+
+TEST(BenchmarkSuites, APickRunPlansToAChosenGoalWithinThePoseTolerances)
+{
+    // One query (into the shelf), BIT* on the length objective, goals first and nearest: each run logs its goal choice and a final
+    // pose within kef plan's tolerances (1e-4 m, 1e-3 rad), and nearest (among candidates that start with first's
+    // solution, the same seed) is never farther from the start in joint space.
+    catalogue::BenchmarkSuiteOptions o;
+    o.planners = {"BITstar"};
+    o.objectives = {"length"};
+    o.goalChoices = {"first", "nearest"};
+    o.maxQueries = 1;
+    o.time = kef_test::planTime(0.5);
+    o.referenceGrid = 0;
+    o.seed = 7;
+    const auto result = catalogue::runBenchmarkSuite(catalogue::benchmarkSuite("franka_pick"), o);
+    ASSERT_EQ(result.experiment.planners.size(), 2u);
+    EXPECT_EQ(result.experiment.planners[0].name, "geometric_BITstar_length_admissible_first");
+    EXPECT_EQ(result.experiment.planners[1].name, "geometric_BITstar_length_admissible_nearest");
+    std::vector<double> straight;
+    for (std::size_t k = 0; k < 2; ++k)
+    {
+        const auto &pe = result.experiment.planners[k];
+        ASSERT_EQ(pe.runs.size(), 1u) << pe.name;
+        const auto &run = pe.runs[0];
+        EXPECT_EQ(run.at("goal choice INTEGER"), std::to_string(k)) << pe.name;
+        EXPECT_EQ(run.at("goal candidates INTEGER"), k == 0 ? "1" : "8") << pe.name;
+        EXPECT_GT(std::stod(run.at("goal choice time REAL")), 0.0) << pe.name;
+        ASSERT_EQ(run.at("exact solution BOOLEAN"), "1") << pe.name;
+        EXPECT_EQ(run.at("valid BOOLEAN"), "1") << pe.name;
+        EXPECT_EQ(run.at("pose reached BOOLEAN"), "1") << pe.name;
+        EXPECT_LE(std::stod(run.at("goal pose position error REAL")), 1e-4) << pe.name;
+        EXPECT_LE(std::stod(run.at("goal pose orientation error REAL")), 1e-3) << pe.name;
+        straight.push_back(std::stod(run.at("straight joint length REAL")));
+    }
+    EXPECT_LE(straight[1], straight[0] * (1.0 + 1e-12));
 }

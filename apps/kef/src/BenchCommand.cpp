@@ -172,6 +172,15 @@ namespace kef
                 {"model", "FILE|NAME",
                  "planner suites: neural model of the 7-D field heuristic, a file or a shipped model's "
                  "name (default: models/ROBOT.kefnn when shipped)"},
+                {"goal-choices", "LIST",
+                 "planner suites with pose goals (franka_pick): how each planner's goal configuration is chosen among "
+                 "the pose's collision-free IK solutions, first, nearest (in joint space to the start) and energy "
+                 "(energy-aware IK under the neural model), each a configuration",
+                 false, "first,nearest,energy"},
+                {"goal-candidates", "K",
+                 "planner suites with pose goals: distinct IK solutions the goal choices nearest and energy choose "
+                 "among",
+                 false, "8", integerIn(1, 1000)},
                 {"shard", "I/N",
                  "planner suites: run shard I of N (1 <= I <= N) of the (query, run) pairs, pair number "
                  "query * runs + run modulo N = I - 1, with the seeds of an unsharded run; logs "
@@ -245,6 +254,9 @@ namespace kef
                 options.neuralModel = neuralModelPath(args.value("model"));  // a file or a shipped model's name
             }
             options.refine = args.real("refine");
+            options.goalChoices =
+                splitCommaList(args.value("goal-choices"), "--goal-choices", "comma-separated names", true);
+            options.goalCandidates = args.count("goal-candidates");
             if (args.has("shard"))
             {
                 readShard(args.value("shard"), options);
@@ -394,6 +406,31 @@ namespace kef
             return out.str();
         }
 
+        /** The runs of one configuration on a suite with pose goals that reached the pose (a valid exact path
+            whose final pose is within the tolerances), and the median work (J) of their paths, refined ones
+            where \p refine > 0 (a run without one counts as infinite). */
+        JsonObject poseGoalFigures(const ompl::tools::Benchmark::PlannerExperiment &planner, double refine,
+                                   std::string &line)
+        {
+            unsigned long reached = 0;
+            std::vector<double> work;
+            for (const auto &run : planner.runs)
+            {
+                reached += runValue(run, "pose reached BOOLEAN") == 1.0 ? 1 : 0;
+                const double w = runValue(run, refine > 0.0 ? "refined work J REAL" : "work J REAL");
+                work.push_back(std::isnan(w) ? std::numeric_limits<double>::infinity() : w);
+            }
+            const double medianWork = median(work);
+            std::ostringstream out;
+            out << planner.name.substr(planner.name.find('_') + 1) << ": pose reached " << reached << " of "
+                << planner.runs.size() << ", median " << (refine > 0.0 ? "refined " : "") << "work "
+                << std::setprecision(4) << medianWork << " J";
+            line = out.str();
+            JsonObject o;
+            o.add("pose_reached", reached).add("median_work_J", medianWork);
+            return o;
+        }
+
         /** Where a suite's results went and how long it ran. */
         struct SuiteFiles
         {
@@ -421,11 +458,21 @@ namespace kef
             }
             report.line(configurationHeader());
             std::vector<JsonObject> configs;
+            std::vector<std::string> poseLines;
             for (const auto &planner : result.experiment.planners)
             {
                 const ConfigurationFigures c = configurationFigures(planner, options.refine);
                 configs.push_back(configurationJson(c));
                 report.line(configurationRow(c));
+                if (ompl_kef::catalogue::hasPoseGoals(suite))
+                {
+                    poseLines.emplace_back();
+                    configs.back().add("pose_goal", poseGoalFigures(planner, options.refine, poseLines.back()));
+                }
+            }
+            for (const std::string &line : poseLines)
+            {
+                report.line(line);
             }
             report.json("suite", suite.name)
                 .json("robot", suite.robotName)
@@ -469,10 +516,14 @@ namespace kef
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
             ompl::RNG::setSeed(seed);
             const ompl_kef::catalogue::BenchmarkSuite suite = ompl_kef::catalogue::benchmarkSuite(name);
+            if (!ompl_kef::catalogue::hasPoseGoals(suite))
+            {
+                rejectOptions(args, {"goal-choices", "goal-candidates"}, name, "the suites with pose goals");
+            }
             {
                 std::vector<std::string> skipped;
-                ompl_kef::catalogue::benchmarkConfigurations(suite, options,
-                                                             skipped);  // unknown planner, objective or heuristic
+                // An unknown planner, objective, heuristic or goal choice.
+                ompl_kef::catalogue::suiteRunConfigurations(suite, options, skipped);
             }
             // Looked up now: a missing script is reported before the (possibly long) run, not after it.
             const std::string script = statisticsScript();
@@ -663,8 +714,9 @@ namespace kef
             "Run a benchmark suite: 'kef bench SUITE [options]'. collision: validity checks per second of --robot in "
             "--scene over uniformly random configurations, one thread. planar2_free, planar2_obstacles, "
             "planar2_narrow, "
-            "franka_free, franka_table, franka_shelf, franka_tabletop: OMPL planner benchmarks "
-            "(ompl::tools::Benchmark) over the suite's fixed queries, one experiment SUITE/query_K per query, written "
+            "franka_free, franka_table, franka_shelf, franka_tabletop, franka_pick: OMPL planner benchmarks "
+            "(ompl::tools::Benchmark) over the suite's fixed queries (franka_pick: to hand poses, each planner once "
+            "per --goal-choices), one experiment SUITE/query_K per query, written "
             "to DIR/SUITE/query_K.log and, by ompl_benchmark_statistics, DIR/SUITE.db (Planner Arena's SQLite "
             "schema); progress on stderr. --shard I/N runs a slice of the runs; 'kef bench merge --logs LIST --out "
             "DIR' merges the shards' logs into the logs and database of one unsharded run. 'kef bench --list' lists "

@@ -19,7 +19,8 @@ namespace ompl_kef
     {
         struct BenchmarkSuite;
 
-        /** \brief A planner configuration of a suite run: planner, objective and heuristic. */
+        /** \brief A planner configuration of a suite run: planner, objective, heuristic and, on a suite with pose
+            goals, the goal choice. */
         struct BenchmarkConfiguration
         {
             /** \brief Planner name (allocatePlanner()). */
@@ -28,8 +29,14 @@ namespace ompl_kef
             std::string objective;
             /** \brief "admissible" or "field". */
             std::string heuristic;
-            /** \brief The name logged: planner_objective_heuristic. */
-            std::string name() const { return planner + "_" + objective + "_" + heuristic; }
+            /** \brief How the goal configuration of a pose goal is chosen (planners::goalChoiceNames()); empty on
+                a suite with goal configurations. */
+            std::string goalChoice{};
+            /** \brief The name logged: planner_objective_heuristic, and _goalChoice on a suite with pose goals. */
+            std::string name() const
+            {
+                return planner + "_" + objective + "_" + heuristic + (goalChoice.empty() ? "" : "_" + goalChoice);
+            }
         };
 
         /** \brief Options of runBenchmarkSuite(). */
@@ -46,6 +53,12 @@ namespace ompl_kef
             /** \brief Heuristics of the energy objective ("admissible", "field"); the length objective always uses
                 its exact |dq| heuristic (logged "admissible"), KEF always its field. */
             std::vector<std::string> heuristics{"admissible", "field"};
+            /** \brief On a suite with pose goals: the goal choices (planners::goalChoiceNames(): "first",
+                "nearest", "energy"), each a configuration of every planner configuration; ignored on other suites.
+                */
+            std::vector<std::string> goalChoices{"first", "nearest", "energy"};
+            /** \brief Distinct collision-free IK solutions the goal choices nearest and energy choose among. */
+            unsigned int goalCandidates{8};
             /** \brief Use only the first \p maxQueries queries (0: all). */
             unsigned int maxQueries{0};
             /** \brief Fast-marching nodes per joint of 2-D field heuristics and of the KEF planner's field. */
@@ -116,6 +129,17 @@ namespace ompl_kef
                                                                     const BenchmarkSuiteOptions &options,
                                                                     std::vector<std::string> &skipped);
 
+        /** \brief Whether \p suite has a query with a pose goal (BenchmarkQuery::poseGoal). */
+        bool hasPoseGoals(const BenchmarkSuite &suite);
+
+        /** \brief The configurations runBenchmarkSuite() runs: benchmarkConfigurations(), and on a suite with
+            pose goals each of them once per goal choice of options.goalChoices (goal choice by goal choice).
+            \throws ompl_kef::util::Exception on an unknown planner, objective, heuristic or goal choice (naming
+            it and the known ones), or no goal choice on a suite with pose goals. */
+        std::vector<BenchmarkConfiguration> suiteRunConfigurations(const BenchmarkSuite &suite,
+                                                                   const BenchmarkSuiteOptions &options,
+                                                                   std::vector<std::string> &skipped);
+
         /** \brief Runs \p suite with ompl::tools::Benchmark: for every query of the shard (see
             BenchmarkSuiteOptions::shardIndex) one KefSetup (the suite's collision checker, field built once per
             query, field time excluded from the runs), then for every objective/heuristic pair and run index one
@@ -130,9 +154,18 @@ namespace ompl_kef
            joint length REAL", "field time REAL", "reference metric length REAL" (2-D: fast marching with the same mask;
            above 3 joints: the discrete geodesic from the straight line under the same checker); its progress rows
            carry "best metric length REAL" (the metric length of the best path found by then) next to the planner's
-           "best cost REAL" (for a planner without progress properties, the cost of its solutions by then). \throws
-           ompl_kef::util::Exception on unknown planners, objectives or heuristics, a non-positive time, no runs, or no
-           configuration left. */
+           "best cost REAL" (for a planner without progress properties, the cost of its solutions by then). A query
+           with a pose goal gets, per goal choice of its configurations (suiteRunConfigurations()), a goal
+           configuration chosen once by planners::choosePoseGoal() (the suite's validity checker,
+           options.goalCandidates, a seed of the suite seed and the query, the same for every goal choice; the energy
+           choice under the neural field where there is one, else the straight segment's metric length), outside the
+           runs' time, and every planner of that goal choice plans to it as to a goal configuration (straight line,
+           reference, fields and trajectory duration are those of the chosen goal); its runs log also "goal choice
+           INTEGER" (the index in planners::goalChoiceNames()), "goal choice time REAL", "goal candidates INTEGER",
+           "goal pose position error REAL", "goal pose orientation error REAL" (of the solution path's final state; NaN
+           without one) and "pose reached BOOLEAN" (a valid exact solution whose final state is within the pose goal's
+           tolerances). \throws ompl_kef::util::Exception on unknown planners, objectives or heuristics, a non-positive
+           time, no runs, or no configuration left. */
         BenchmarkSuiteResult runBenchmarkSuite(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options);
 
         /** \brief The joint path of an intermediate solution reported to a ProblemDefinition callback: planners
