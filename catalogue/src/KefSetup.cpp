@@ -51,6 +51,17 @@ namespace ompl_kef
                     }
                 }
             }
+
+            /** Throws when \p mode is FIELD and \p objective a stock objective (isStockObjective()). */
+            void refuseFieldOnStockObjective(const std::string &objective, base::HeuristicMode mode)
+            {
+                if (mode == base::HeuristicMode::FIELD && isStockObjective(objective))
+                {
+                    throw util::Exception("KefSetup", "objective '" + objective +
+                                                          "' keeps stock OMPL's own heuristics, so heuristic 'field' "
+                                                          "does not apply; expected none or admissible (ignored)");
+                }
+            }
         }  // namespace
 
         KefSetup::KefSetup(robots::RobotModelConstPtr robot, const robots::QuadratureOptions &quadrature)
@@ -109,6 +120,7 @@ namespace ompl_kef
             {
                 throw util::Exception("KefSetup", "heuristic 'field' needs a field heuristic");
             }
+            refuseFieldOnStockObjective(objectiveName_, mode);
             mode_ = mode;
             field_ = std::move(field);
             objectiveAtNames_ = getOptimizationObjective();
@@ -127,7 +139,7 @@ namespace ompl_kef
             const base::FieldHeuristicPtr guided = guided_.lock();
             const ompl::base::ProblemDefinitionPtr &pdef = getProblemDefinition();
             const auto *goal = dynamic_cast<const ompl::base::GoalState *>(pdef->getGoal().get());
-            const bool applies = neuralGuide_ && mode_ == base::HeuristicMode::FIELD && field_ &&
+            const bool applies = neuralGuide_ && heuristicMode() == base::HeuristicMode::FIELD && field_ &&
                                  field_->isPairwise() && planners::hasFieldHeuristic(*getOptimizationObjective()) &&
                                  goal != nullptr && pdef->getStartStateCount() == 1u;
             if (!applies)

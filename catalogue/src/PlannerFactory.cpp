@@ -9,6 +9,8 @@
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl_kef/base/JointPathLengthObjective.h>
+#include <ompl_kef/base/StockKineticEnergyObjective.h>
+#include <ompl_kef/base/StockPathLengthObjective.h>
 #include <ompl_kef/catalogue/PlannerFactory.h>
 #include <ompl_kef/planners/KEF.h>
 #include <ompl_kef/util/Exception.h>
@@ -88,7 +90,12 @@ namespace ompl_kef
 
         std::vector<std::string> objectiveNames()
         {
-            return {"energy", "length"};
+            return {"energy", "length", "stock-energy", "stock-length"};
+        }
+
+        bool isStockObjective(const std::string &name)
+        {
+            return name == "stock-energy" || name == "stock-length";
         }
 
         namespace
@@ -101,6 +108,33 @@ namespace ompl_kef
                     throw util::Exception("objective '" + name + "'",
                                           "unknown; expected one of: " + joinedNames(objectiveNames()));
                 }
+            }
+
+            /** The stock objective \p name (isStockObjective()): OMPL's heuristics, so \p mode FIELD and a map are
+                refused, NONE and ADMISSIBLE ignored. */
+            ompl::base::OptimizationObjectivePtr allocateStockObjective(const std::string &name,
+                                                                        const ompl::base::SpaceInformationPtr &si,
+                                                                        const robots::RobotModelConstPtr &robot,
+                                                                        const base::JointStateMapPtr &map,
+                                                                        base::HeuristicMode mode)
+            {
+                if (mode == base::HeuristicMode::FIELD)
+                {
+                    throw util::Exception("objective '" + name + "'",
+                                          "keeps stock OMPL's own heuristics, so heuristic 'field' does not apply; "
+                                          "expected heuristic none");
+                }
+                if (map)
+                {
+                    throw util::Exception("objective '" + name + "'",
+                                          "reads a RealVectorStateSpace of the joints, so a joint state map does "
+                                          "not apply; expected none");
+                }
+                if (name == "stock-length")
+                {
+                    return std::make_shared<base::StockPathLengthObjective>(si);
+                }
+                return std::make_shared<base::StockKineticEnergyObjective>(si, robot);
             }
         }  // namespace
 
@@ -119,6 +153,10 @@ namespace ompl_kef
             const base::JointStateMapPtr &map, base::HeuristicMode mode, const base::FieldHeuristicPtr &field)
         {
             requireObjectiveName(name);
+            if (isStockObjective(name))
+            {
+                return allocateStockObjective(name, si, robot, map, mode);
+            }
             if (name == "length")
             {
                 return std::make_shared<base::JointPathLengthObjective>(si, robot, map,

@@ -76,7 +76,8 @@ namespace ompl_kef
                 {
                     if (!contains(objectiveNames(), o))
                     {
-                        throw util::Exception("objective '" + o + "'", "is unknown; expected energy or length");
+                        throw util::Exception("objective '" + o + "'",
+                                              "is unknown; expected one of: " + joinedNames(objectiveNames()));
                     }
                 }
                 for (const std::string &h : options.heuristics)
@@ -111,8 +112,8 @@ namespace ompl_kef
             }
 
             /** The configurations of the OMPL planner \p planner in \p configs (every objective; the length
-                objective with its admissible heuristic only), and in \p skipped why field heuristics are left out
-                (each note once). */
+                objective with its admissible heuristic only, a stock-OMPL objective with heuristic "none" only: it
+                keeps OMPL's own heuristics), and in \p skipped why field heuristics are left out (each note once). */
             void addPlannerConfigurations(const std::string &planner, const BenchmarkSuite &suite,
                                           const BenchmarkSuiteOptions &options, bool fieldAvailable,
                                           std::vector<BenchmarkConfiguration> &configs,
@@ -120,9 +121,9 @@ namespace ompl_kef
             {
                 for (const std::string &o : options.objectives)
                 {
-                    if (o == "length")
+                    if (o == "length" || isStockObjective(o))
                     {
-                        configs.push_back({planner, o, "admissible"});
+                        configs.push_back({planner, o, o == "length" ? "admissible" : "none"});
                         continue;
                     }
                     for (const std::string &h : options.heuristics)

@@ -6,16 +6,26 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/samplers/informed/PathLengthDirectInfSampler.h>
+#include <ompl/base/samplers/informed/RejectionInfSampler.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl_kef/base/JointPathLengthObjective.h>
-#include <ompl_kef/catalogue/ShippedRobots.h>
 #include <ompl_kef/base/KineticEnergyObjective.h>
 #include <ompl_kef/base/MetricBounds.h>
+#include <ompl_kef/base/StockKineticEnergyObjective.h>
+#include <ompl_kef/base/StockPathLengthObjective.h>
+#include <ompl_kef/catalogue/BenchmarkSuites.h>
+#include <ompl_kef/catalogue/KefSetup.h>
 #include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/catalogue/ShippedRobots.h>
+#include <ompl_kef/catalogue/SuiteRunner.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/PlanarArm.h>
 #include <ompl_kef/util/Exception.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <iostream>
 #include <limits>
 #include <random>
@@ -224,4 +234,313 @@ TEST(KineticEnergyObjective, RejectsOtherStateSpacesAndWrongFieldDimensions)
     auto si3 = std::make_shared<ob::SpaceInformation>(std::make_shared<RiemannianStateSpace>(arm3));
     KineticEnergyObjective obj3(si3);
     EXPECT_THROW(obj3.setFieldHeuristic(std::make_shared<FieldHeuristic>(field)), ompl_kef::util::Exception);
+}
+
+namespace
+{
+    /** A plain RealVectorStateSpace with the joint box of \p space: what a user of stock OMPL plans on. */
+    ob::SpaceInformationPtr stockPlainSiLike(const RiemannianStateSpace &space)
+    {
+        auto plain = std::make_shared<ob::RealVectorStateSpace>(space.getDimension());
+        plain->setBounds(space.getBounds());
+        auto si = std::make_shared<ob::SpaceInformation>(plain);
+        si->setStateValidityChecker([](const ob::State *) { return true; });
+        si->setup();
+        return si;
+    }
+
+    /** A problem on \p si from \p start to \p goal with objective \p objective. */
+    ob::ProblemDefinitionPtr stockProblem(const ob::SpaceInformationPtr &si, const ob::ScopedState<> &start,
+                                          const ob::ScopedState<> &goal, const ob::OptimizationObjectivePtr &objective)
+    {
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        pdef->setStartAndGoalStates(start, goal);
+        pdef->setOptimizationObjective(objective);
+        return pdef;
+    }
+}  // namespace
+
+TEST(StockPathLengthObjective, IsOmplsPathLengthObjectiveOnAPlainRealVectorSpace)
+{
+    // The oracle is OMPL's own PathLengthOptimizationObjective on a plain RealVectorStateSpace of the same box:
+    // on the RiemannianStateSpace every figure must be the same bits, although the space's distance() is the
+    // metric length (so OMPL's objective set on it directly would not be the stock baseline).
+    auto si = planarSi();
+    const auto &space = *si->getStateSpace()->as<RiemannianStateSpace>();
+    auto plainSi = stockPlainSiLike(space);
+    auto stock = std::make_shared<StockPathLengthObjective>(si);
+    auto omplOwn = std::make_shared<ob::PathLengthOptimizationObjective>(plainSi);
+    auto onMetricSpace = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    ob::ScopedState<> a(si), b(si), g1(si), g2(si);
+    ob::ScopedState<> pg1(plainSi), pg2(plainSi);
+    g1[0] = pg1[0] = 2.5;
+    g1[1] = pg1[1] = 2.0;
+    g2[0] = pg2[0] = -0.7;
+    g2[1] = pg2[1] = 0.4;
+    auto goal = std::make_shared<ob::GoalState>(si);
+    goal->setState(g1);
+    goal->setThreshold(0.05);
+    auto plainGoal = std::make_shared<ob::GoalState>(plainSi);
+    plainGoal->setState(pg1);
+    plainGoal->setThreshold(0.05);
+    auto goals = std::make_shared<ob::GoalStates>(si);
+    goals->addState(g1);
+    goals->addState(g2);
+    auto plainGoals = std::make_shared<ob::GoalStates>(plainSi);
+    plainGoals->addState(pg1);
+    plainGoals->addState(pg2);
+    auto sampler = si->allocStateSampler();
+    int metricDiffers = 0;
+    for (int i = 0; i < 200; ++i)
+    {
+        sampler->sampleUniform(a.get());
+        sampler->sampleUniform(b.get());
+        // The states of both spaces are RealVectorStateSpace::StateType: OMPL's objective reads them as its own.
+        EXPECT_EQ(stock->motionCost(a.get(), b.get()).value(), omplOwn->motionCost(a.get(), b.get()).value());
+        EXPECT_EQ(stock->motionCostHeuristic(a.get(), b.get()).value(),
+                  omplOwn->motionCostHeuristic(a.get(), b.get()).value());
+        EXPECT_EQ(stock->costToGo(a.get(), goal.get()).value(), omplOwn->costToGo(a.get(), plainGoal.get()).value());
+        EXPECT_EQ(stock->costToGo(a.get(), goals.get()).value(), omplOwn->costToGo(a.get(), plainGoals.get()).value());
+        EXPECT_EQ(stock->stateCost(a.get()).value(), 0.0);
+        metricDiffers += std::abs(onMetricSpace->motionCost(a.get(), b.get()).value() -
+                                  stock->motionCost(a.get(), b.get()).value()) > 1e-3;
+    }
+    EXPECT_GT(metricDiffers, 150);  // on the metric space OMPL's objective measures something else
+    EXPECT_EQ(stock->getDescription(), omplOwn->getDescription());
+    ob::ScopedState<> nan(si);
+    nan[0] = std::numeric_limits<double>::quiet_NaN();
+    nan[1] = 0.0;
+    EXPECT_TRUE(std::isinf(stock->motionCost(nan.get(), a.get()).value()));
+
+    // OMPL's direct informed sampler, which "length" (JointPathLengthObjective) does not have: that one uses
+    // OMPL's default rejection sampler, so it is not the stock baseline.
+    auto pdef = stockProblem(si, a, g1, stock);
+    EXPECT_NE(std::dynamic_pointer_cast<ob::PathLengthDirectInfSampler>(stock->allocInformedStateSampler(pdef, 100)),
+              nullptr);
+    auto length = std::make_shared<JointPathLengthObjective>(si);
+    EXPECT_EQ(std::dynamic_pointer_cast<ob::PathLengthDirectInfSampler>(
+                  length->allocInformedStateSampler(stockProblem(si, a, g1, length), 100)),
+              nullptr);
+
+    // A space that is not a RealVectorStateSpace, and one whose joints wrap, are refused.
+    auto so2 = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::SO2StateSpace>());
+    EXPECT_THROW(StockPathLengthObjective{so2}, ompl_kef::util::Exception);
+    auto wrapping = std::make_shared<ob::SpaceInformation>(
+        std::make_shared<RiemannianStateSpace>(kef_test::constantRobot(/*continuousFirstJoint=*/true)));
+    EXPECT_THROW(StockPathLengthObjective{wrapping}, ompl_kef::util::Exception);
+}
+
+TEST(StockKineticEnergyObjective, MidpointRuleAgreesWithTheMetricLengthToItsAccuracy)
+{
+    // The Franka (the suites' robot): random segments inside the limits, from short hops to moves across the box.
+    // The midpoint rule is second order: against the accurate quadrature its error must be small and fall about
+    // fourfold when the points double (an error in dq, M or the weights would break either).
+    const auto franka = ompl_kef::catalogue::loadRobot("franka");
+    auto si = std::make_shared<ob::SpaceInformation>(std::make_shared<RiemannianStateSpace>(franka));
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    si->setup();
+    StockKineticEnergyObjective stock(si);
+    StockKineticEnergyObjective fine(si, 2 * StockKineticEnergyObjective::DEFAULT_POINTS);
+    EXPECT_EQ(stock.points(), StockKineticEnergyObjective::DEFAULT_POINTS);
+    auto data = franka->createData();
+    ob::ScopedState<> a(si), b(si);
+    std::mt19937 rng(23);
+    double worst = 0.0, errors = 0.0, fineErrors = 0.0;
+    for (int i = 0; i < 300; ++i)
+    {
+        const double scale = (i % 3 == 0) ? 1.0 : (i % 3 == 1 ? 0.3 : 0.05);  // long, medium, short segments
+        for (unsigned int j = 0; j < 7; ++j)
+        {
+            std::uniform_real_distribution<double> joint(franka->lowerBounds()[j], franka->upperBounds()[j]);
+            a[j] = joint(rng);
+            b[j] = a[j] + scale * (joint(rng) - a[j]);
+        }
+        const double exact = ompl_kef::robots::segmentMetricLength(*franka, *data, vec(a.get(), 7), vec(b.get(), 7));
+        const double relative = std::abs(stock.motionCost(a.get(), b.get()).value() - exact) / exact;
+        worst = std::max(worst, relative);
+        errors += relative;
+        fineErrors += std::abs(fine.motionCost(a.get(), b.get()).value() - exact) / exact;
+        EXPECT_NEAR(stock.motionCost(a.get(), b.get()).value(), stock.motionCost(b.get(), a.get()).value(),
+                    1e-12 * exact);  // the midpoints of a segment are those of its reverse
+    }
+    std::cout << "stock midpoint rule, " << stock.points() << " points: mean relative error " << errors / 300
+              << ", worst " << worst << "; " << fine.points() << " points: mean " << fineErrors / 300 << "\n";
+    EXPECT_LT(worst, 0.02);
+    EXPECT_LT(errors / 300, 2e-3);
+    EXPECT_GT(errors / fineErrors, 3.0);
+    EXPECT_LT(errors / fineErrors, 5.0);
+
+    // OMPL's defaults: no heuristic, no cost-to-go, the rejection sampler; non-finite states cost +infinity.
+    EXPECT_FALSE(stock.hasCostToGoHeuristic());
+    EXPECT_EQ(stock.motionCostHeuristic(a.get(), b.get()).value(), 0.0);
+    EXPECT_EQ(stock.stateCost(a.get()).value(), 0.0);
+    auto obj = std::make_shared<StockKineticEnergyObjective>(si);
+    EXPECT_NE(std::dynamic_pointer_cast<ob::RejectionInfSampler>(
+                  obj->allocInformedStateSampler(stockProblem(si, a, b, obj), 100)),
+              nullptr);
+    ob::ScopedState<> nan(si);
+    nan = a;
+    nan[3] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_TRUE(std::isinf(stock.motionCost(a.get(), nan.get()).value()));
+    EXPECT_TRUE(std::isinf(stock.motionCost(nan.get(), a.get()).value()));
+}
+
+TEST(StockKineticEnergyObjective, OnAPlainSpaceAndBadInputs)
+{
+    // On a plain RealVectorStateSpace (a stock user's), with a constant metric: the exact length, any points.
+    auto robot = kef_test::constantRobot();
+    auto plain = std::make_shared<ob::RealVectorStateSpace>(2);
+    plain->setBounds(-M_PI, M_PI);
+    auto si = std::make_shared<ob::SpaceInformation>(plain);
+    StockKineticEnergyObjective one(si, robot, 1);
+    ob::ScopedState<> a(si), b(si);
+    a[0] = -1.0;
+    a[1] = 0.5;
+    b[0] = 2.0;
+    b[1] = -1.5;
+    EXPECT_NEAR(one.motionCost(a.get(), b.get()).value(), robot->exactDistance(vec(a.get(), 2), vec(b.get(), 2)),
+                1e-12);
+    EXPECT_THROW(StockKineticEnergyObjective(si, robot, 0), ompl_kef::util::Exception);
+    EXPECT_THROW(StockKineticEnergyObjective(si, nullptr), ompl_kef::util::Exception);
+    EXPECT_THROW(StockKineticEnergyObjective{si}, ompl_kef::util::Exception);  // no robot: needs a Riemannian space
+    auto plain3 = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::RealVectorStateSpace>(3));
+    EXPECT_THROW(StockKineticEnergyObjective(plain3, robot), ompl_kef::util::Exception);
+    auto wrapping = std::make_shared<ob::SpaceInformation>(
+        std::make_shared<RiemannianStateSpace>(kef_test::constantRobot(/*continuousFirstJoint=*/true)));
+    EXPECT_THROW(StockKineticEnergyObjective{wrapping}, ompl_kef::util::Exception);
+}
+
+namespace
+{
+    /** planar2 from (-2, 0) to (2, 0) around a joint-space disc of radius 0.8 at the origin, which blocks the
+        straight line, with the objective \p objective and planner \p planner; solved for \p seconds. */
+    std::unique_ptr<ompl_kef::catalogue::KefSetup> stockSolvedAroundDisc(const std::string &objective,
+                                                                         const std::string &planner, double seconds)
+    {
+        auto ks = std::make_unique<ompl_kef::catalogue::KefSetup>(ompl_kef::catalogue::loadRobot("planar2"));
+        ks->setStateValidityChecker([](const ob::State *s) { return vec(s, 2).allFinite() && vec(s, 2).norm() > 0.8; });
+        ks->setStartAndGoal(Eigen::Vector2d(-2.0, 0.0), Eigen::Vector2d(2.0, 0.0));
+        ks->setObjectiveName(objective);
+        ks->setHeuristic(HeuristicMode::NONE);
+        ks->setPlannerName(planner);
+        ks->solve(seconds);
+        return ks;
+    }
+}  // namespace
+
+TEST(StockObjectives, InformedPlannersSolveWithThemThroughKefSetup)
+{
+    // BIT* and InformedRRT* ask the objective for its informed sampler (OMPL's PathLengthDirectInfSampler for
+    // stock-length, which throws on a space it does not support; the rejection sampler for stock-energy) and
+    // must find a valid detour whose cost is the objective's: the midpoint-rule metric length for stock-energy
+    // (the accurate metric length to the rule's accuracy), the Euclidean joint length for stock-length.
+    for (const std::string planner : {"BITstar", "InformedRRTstar"})
+    {
+        for (const std::string objective : {"stock-energy", "stock-length"})
+        {
+            SCOPED_TRACE(planner + " " + objective);
+            const auto ks = stockSolvedAroundDisc(objective, planner, 0.5);
+            ASSERT_TRUE(ks->haveExactSolutionPath());
+            EXPECT_EQ(ks->heuristicMode(), HeuristicMode::NONE);
+            auto &path = ks->getSolutionPath();
+            EXPECT_TRUE(path.check());
+            const auto joints = ks->solutionJointPath();
+            const double cost = path.cost(ks->getOptimizationObjective()).value();
+            EXPECT_NEAR(ks->getProblemDefinition()->getSolutionPath()->cost(ks->getOptimizationObjective()).value(),
+                        cost, 1e-9 * cost);
+            EXPECT_GT(ompl_kef::robots::pathEuclideanLength(joints), 4.0);  // around the disc, not through it
+            if (objective == "stock-length")
+            {
+                EXPECT_NE(std::dynamic_pointer_cast<StockPathLengthObjective>(ks->getOptimizationObjective()), nullptr);
+                EXPECT_NEAR(cost, ompl_kef::robots::pathEuclideanLength(joints), 1e-9 * cost);
+            }
+            else
+            {
+                EXPECT_NE(std::dynamic_pointer_cast<StockKineticEnergyObjective>(ks->getOptimizationObjective()),
+                          nullptr);
+                EXPECT_NEAR(cost, ks->solutionMetricLength(), 0.02 * cost);
+            }
+        }
+    }
+}
+
+TEST(StockObjectives, CatalogueNamesAndTheHeuristicsThatDoNotApply)
+{
+    namespace cat = ompl_kef::catalogue;
+    const auto names = cat::objectiveNames();
+    for (const std::string name : {"stock-energy", "stock-length"})
+    {
+        EXPECT_NE(std::find(names.begin(), names.end(), name), names.end());
+        EXPECT_TRUE(cat::isStockObjective(name));
+        // Configuration names are planner_objective_heuristic, split on '_' by the plotting script.
+        EXPECT_EQ(name.find('_'), std::string::npos);
+    }
+    EXPECT_FALSE(cat::isStockObjective("energy"));
+    EXPECT_FALSE(cat::isStockObjective("length"));
+    auto si = planarSi();
+    EXPECT_NE(std::dynamic_pointer_cast<StockKineticEnergyObjective>(
+                  cat::allocateObjective("stock-energy", si, HeuristicMode::ADMISSIBLE)),
+              nullptr);
+    EXPECT_NE(std::dynamic_pointer_cast<StockPathLengthObjective>(
+                  cat::allocateObjective("stock-length", si, HeuristicMode::NONE)),
+              nullptr);
+    auto robot = kef_test::constantRobot();
+    auto field = std::make_shared<FieldHeuristic>(
+        std::make_shared<kef_test::ExactDistanceField>(robot, Eigen::Vector2d(0.0, 0.0)));
+    EXPECT_THROW(cat::allocateObjective("stock-energy", si, HeuristicMode::FIELD, field), ompl_kef::util::Exception);
+    const auto planar2 = cat::loadRobot("planar2");
+    EXPECT_THROW(
+        cat::allocateObjective("stock-length", si, planar2, defaultJointStateMap(si->getStateSpace(), *planar2)),
+        ompl_kef::util::Exception);
+
+    // KefSetup: the field refused on a stock objective, and at setup() when the objective changed after it.
+    cat::KefSetup ks(cat::loadRobot("planar2"));
+    ks.setObjectiveName("stock-energy");
+    EXPECT_THROW(ks.setHeuristic(HeuristicMode::FIELD, field), ompl_kef::util::Exception);
+    ks.setObjectiveName("energy");
+    ks.setHeuristic(HeuristicMode::FIELD, field);
+    EXPECT_EQ(ks.heuristicMode(), HeuristicMode::FIELD);
+    ks.setObjectiveName("stock-length");
+    EXPECT_EQ(ks.heuristicMode(), HeuristicMode::NONE);
+    ks.setStartAndGoal(Eigen::Vector2d(-2.0, 0.0), Eigen::Vector2d(2.0, 0.0));
+    EXPECT_THROW(ks.setup(), ompl_kef::util::Exception);
+    ks.setHeuristic(HeuristicMode::NONE);
+    EXPECT_NO_THROW(ks.setup());
+}
+
+TEST(StockObjectives, SuitesGiveEachStockObjectiveOneConfigurationWithoutHeuristic)
+{
+    namespace cat = ompl_kef::catalogue;
+    cat::BenchmarkSuiteOptions o;
+    o.planners = {"BITstar", "AITstar"};
+    o.objectives = {"energy", "stock-energy", "length", "stock-length"};
+    o.heuristics = {"admissible", "field"};
+    std::vector<std::string> skipped;
+    const auto configs = cat::benchmarkConfigurations(cat::benchmarkSuite("planar2_free"), o, skipped);
+    // BIT*: energy x 2 heuristics, length, stock-energy, stock-length; AIT*: the same less energy with the field.
+    EXPECT_EQ(configs.size(), 9u);
+    for (const std::string planner : {"BITstar", "AITstar"})
+    {
+        for (const std::string objective : {"stock-energy", "stock-length"})
+        {
+            const auto n = std::count_if(configs.begin(), configs.end(),
+                                         [&](const cat::BenchmarkConfiguration &c)
+                                         { return c.planner == planner && c.objective == objective; });
+            EXPECT_EQ(n, 1) << planner << " " << objective;
+        }
+    }
+    for (const auto &c : configs)
+    {
+        EXPECT_EQ(c.heuristic == "none", cat::isStockObjective(c.objective)) << c.name();
+    }
+    o.objectives = {"stock-time"};
+    try
+    {
+        cat::benchmarkConfigurations(cat::benchmarkSuite("planar2_free"), o, skipped);
+        ADD_FAILURE() << "an unknown objective was accepted";
+    }
+    catch (const ompl_kef::util::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("stock-length"), std::string::npos) << e.what();
+    }
 }

@@ -22,9 +22,12 @@ namespace ompl_kef
         OMPL_CLASS_FORWARD(KefSetup);
 
         /** \brief og::SimpleSetup for minimal-kinetic-energy planning: it owns a RiemannianStateSpace of the
-            robot and wires objective ("energy" or "length"), heuristic (none, admissible, field) and planner
-            (by name, see plannerNames()) at setup(). Obstacles come through SimpleSetup's
-            setStateValidityChecker(), so any checker works (FCL scenes, a user's own).
+            robot and wires objective (by name, see objectiveNames()), heuristic (none, admissible, field) and
+            planner (by name, see plannerNames()) at setup(). The stock-OMPL objectives ("stock-energy",
+            "stock-length", isStockObjective()) keep OMPL's own heuristics and informed samplers: the heuristic mode
+            does not apply to them (heuristicMode() is NONE, FIELD is refused), and neither the neural guide nor the
+            suites' in-loop refinement (which follow the field heuristic) is put on them. Obstacles come through
+           SimpleSetup's setStateValidityChecker(), so any checker works (FCL scenes, a user's own).
 
             \code
             KefSetup ks(catalogue::loadRobot("planar2"));
@@ -55,10 +58,14 @@ namespace ompl_kef
              */
             void checkStartAndGoalValid() const;
 
-            /** \brief "energy" (default) or "length". \throws ompl_kef::util::Exception on another name. */
+            /** \brief One of objectiveNames() (default "energy"). A stock objective (isStockObjective()) with the
+                heuristic mode FIELD is refused by setup(), so set the heuristic after the objective.
+                \throws ompl_kef::util::Exception on another name. */
             void setObjectiveName(const std::string &name);
 
-            /** \brief The heuristic mode (default ADMISSIBLE); FIELD needs \p field. */
+            /** \brief The heuristic mode (default ADMISSIBLE); FIELD needs \p field. NONE and ADMISSIBLE are kept but
+                do not apply while the objective is a stock one (isStockObjective()).
+                \throws ompl_kef::util::Exception for FIELD without \p field, or while the objective is a stock one. */
             void setHeuristic(base::HeuristicMode mode, base::FieldHeuristicPtr field = nullptr);
 
             /** \brief Whether setup() guides a pairwise (neural) field heuristic (default on): where the heuristic
@@ -131,8 +138,12 @@ namespace ompl_kef
             /** \brief The planner name. */
             const std::string &plannerName() const { return plannerName_; }
 
-            /** \brief The heuristic mode. */
-            base::HeuristicMode heuristicMode() const { return mode_; }
+            /** \brief The heuristic mode in effect: NONE for a stock objective (isStockObjective(): OMPL's own
+                heuristics), else the one set. */
+            base::HeuristicMode heuristicMode() const
+            {
+                return isStockObjective(objectiveName_) ? base::HeuristicMode::NONE : mode_;
+            }
 
         private:
             /** \brief Sets, keeps or clears the neural guide (setNeuralGuide()) for the current problem. */
