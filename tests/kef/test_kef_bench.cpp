@@ -41,7 +41,7 @@ TEST(KefBench, ListAndBadInput)
     EXPECT_EQ(list.status, 0);
     EXPECT_EQ(list.out,
               "collision\nplanar2_free\nplanar2_obstacles\nplanar2_narrow\nfranka_free\nfranka_table\nfranka_shelf\n"
-              "franka_tabletop\n");
+              "franka_tabletop\nfranka_pick\n");
     const KefRun unknown = kefRun({"bench", "nope"});
     EXPECT_EQ(unknown.status, 2);
     EXPECT_NE(unknown.err.find("unknown suite 'nope'"), std::string::npos) << unknown.err;
@@ -303,4 +303,55 @@ TEST(KefBench, SuiteWithANeuralField)
     ASSERT_TRUE(std::regex_search(r.out, m, bit)) << r.out;
     EXPECT_GT(std::stod(m[1]), 12.8803 * 0.999);
     EXPECT_LT(std::stod(m[1]), 12.8803 * 1.1);
+}
+
+TEST(KefBench, PoseGoalOptionsAreCheckedAndRefusedWithoutPoseGoals)
+{
+    const std::string dir = testing::TempDir() + "kef_bench_goal_choices";
+    std::filesystem::remove_all(dir);
+    kef_test::expectUsageError({"bench", "franka_pick", "--goal-choices", "first,closest", "--out", dir},
+                               "goal choice 'closest': is unknown; expected one of: first, nearest, energy");
+    kef_test::expectUsageError({"bench", "franka_pick", "--goal-choices", "energy,energy", "--out", dir},
+                               "--goal-choices: 'energy' is given twice");
+    kef_test::expectUsageError({"bench", "franka_pick", "--goal-candidates", "0", "--out", dir}, "--goal-candidates");
+    for (const std::string option : {"--goal-choices", "--goal-candidates"})
+    {
+        kef_test::expectUsageError(
+            {"bench", "franka_tabletop", option, option == "--goal-choices" ? "first" : "3", "--out", dir},
+            option +
+                ": does not apply to suite 'franka_tabletop'; it is an option of the "
+                "suites with pose goals");
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / std::filesystem::path("franka_pick.db")));
+}
+
+TEST(KefBench, PickSuiteLogsThePoseGoalIntoTheDatabase)
+{
+    if (std::system("sqlite3 -version > /dev/null 2>&1") != 0 ||
+        !std::filesystem::exists("/usr/bin/ompl_benchmark_statistics"))
+    {
+        GTEST_SKIP() << "needs the sqlite3 CLI and ompl_benchmark_statistics (Debian: sqlite3, ompl-demos)";
+    }
+    const std::string dir = testing::TempDir() + "kef_bench_pick";
+    std::filesystem::remove_all(dir);
+    std::ostringstream progressLines;
+    std::streambuf *cerrBuffer = std::cerr.rdbuf(progressLines.rdbuf());
+    const KefRun r = kefRun({"bench", "franka_pick", "--planners", "BITstar", "--objectives", "length",
+                             "--goal-choices", "nearest", "--queries", "1", "--time", kef_test::planTimeArgument(0.3),
+                             "--reference-grid", "0", "--out", dir, "--json"});
+    std::cerr.rdbuf(cerrBuffer);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(progressLines.str().find("query 0: goal choice nearest among 8 IK solutions"), std::string::npos)
+        << progressLines.str();
+    const std::regex reached(
+        R"re("name": "BITstar_length_admissible_nearest", "runs": 1, "valid": 1, .*"pose_goal": \{"pose_reached": 1, )re"
+        R"re("median_work_J": [0-9.e+-]+\})re");
+    EXPECT_TRUE(std::regex_search(r.out, reached)) << r.out;
+    const std::string db = dir + "/franka_pick.db";
+    ASSERT_TRUE(std::filesystem::exists(db));
+    // Planner Arena's runs table has the goal's columns: nearest is goal choice 1, within kef plan's tolerances.
+    EXPECT_EQ(sqlite(db,
+                     "SELECT goal_choice, goal_candidates, pose_reached, goal_pose_position_error <= 1e-4, "
+                     "goal_pose_orientation_error <= 1e-3, goal_choice_time > 0 FROM runs"),
+              "1|8|1|1|1|1\n");
 }
