@@ -16,6 +16,10 @@ Arena's schema), with Debian's /usr/bin/python3 and python3-matplotlib:
   trajectory figures (kef bench: every valid path timed at constant kinetic energy over a duration common to the
   query, docs/benchmarks.md), the median mechanical work in joules (with gravity and without) and RMS torque of the
   two configurations and the median over queries of their ratio.
+- on a suite with pose goals (franka_pick, whose configuration names end in the goal choice: _first, _nearest,
+  _energy), a table per configuration of its goal choice, the runs that reached the pose (a valid path whose final
+  pose is within the tolerances), the median goal-choice time, final position error, metric length and work in
+  joules (refined where refined); the energy vs length comparison then pairs configurations of the same goal choice.
 
 usage: plot_benchmarks.py --db results/SUITE.db [--db ...] [--out-dir results] [--planner BITstar]
 """
@@ -38,6 +42,18 @@ TRAJECTORY_FIGURES = (("work_J", "work", "J"), ("work_no_gravity_J", "work witho
                       ("torque_rms", "RMS torque", "N m"), ("torque_rms_no_gravity", "RMS torque without gravity",
                                                             "N m"))
 TRAJECTORY_KEYS = tuple(p + k for p in ("", "refined_") for k, _, _ in TRAJECTORY_FIGURES)
+
+# The goal choices of kef bench's pose-goal suites, in the order of their "goal choice" column, and the columns of
+# their runs.
+GOAL_CHOICES = ("first", "nearest", "energy")
+POSE_GOAL_KEYS = ("goal_choice", "goal_choice_time", "goal_candidates", "goal_pose_position_error",
+                  "goal_pose_orientation_error", "pose_reached")
+
+
+def goal_choice_of(cname):
+    """The goal choice that ends configuration name \p cname (planner_objective_heuristic_choice), else None."""
+    parts = cname.split("_")
+    return parts[3] if len(parts) == 4 and parts[3] in GOAL_CHOICES else None
 
 
 def columns(cur, table):
@@ -65,7 +81,7 @@ def load(db):
     wanted = [c for c in ("id", "plannerid", "metric_length", "joint_length", "first_solution_time", "valid",
                           "query", "straight_metric_length", "straight_joint_length", "reference_metric_length",
                           "time", "refined_metric_length", "refined_joint_length", "exact_solution",
-                          "trajectory_duration") + TRAJECTORY_KEYS if c in runcols]
+                          "trajectory_duration") + TRAJECTORY_KEYS + POSE_GOAL_KEYS if c in runcols]
     cur.execute("SELECT id, name FROM plannerConfigs")
     planners = {pid: pname.replace("geometric_", "") for pid, pname in cur.fetchall()}
     configs = {}
@@ -149,14 +165,47 @@ def opt(runs, key):
     return f"{median([finite(r.get(key)) for r in runs]):10.5g}"
 
 
-def pick(configs, planner, objective):
-    """The configuration of \p planner for \p objective: energy with the field heuristic when there is one."""
+def pick(configs, planner, objective, choice=None):
+    """The configuration of \p planner for \p objective (and goal choice \p choice on a pose-goal suite): energy with
+    the field heuristic when there is one."""
     order = ["field", "admissible"] if objective == "energy" else ["admissible"]
     for h in order:
-        cname = f"{planner}_{objective}_{h}"
+        cname = f"{planner}_{objective}_{h}" + (f"_{choice}" if choice else "")
         if cname in configs:
             return cname
     return None
+
+
+def pick_pair(configs, planner):
+    """The energy and length configurations of \p planner compared; on a pose-goal suite, of the same goal choice
+    (energy, else nearest, else first)."""
+    choices = [c for c in reversed(GOAL_CHOICES) if any(goal_choice_of(n) == c for n in configs)] or [None]
+    for choice in choices:
+        e, l = pick(configs, planner, "energy", choice), pick(configs, planner, "length", choice)
+        if e and l:
+            return e, l
+    return pick(configs, planner, "energy", choices[0]), pick(configs, planner, "length", choices[0])
+
+
+def pose_goal_summary(configs, width):
+    """On a pose-goal suite: per configuration, its goal choice, the runs that reached the pose, and medians of the
+    goal-choice time, final position error, metric length and work (refined where the runs were refined)."""
+    names = [c for c in sorted(configs) if has(configs[c]["runs"], "pose_reached")]
+    if not names:
+        return
+    print(f"\npose goals: {'configuration':{width - 12}s} {'goal':>8s} {'reached':>9s} {'choice_s':>9s} "
+          f"{'pos_err_m':>10s} {'metric':>10s} {'work_J':>10s}")
+    for cname in names:
+        runs = configs[cname]["runs"]
+        refined = has(runs, "refined_metric_length")
+        metric = "refined_metric_length" if refined else "metric_length"
+        work = "refined_work_J" if refined else "work_J"
+        reached = sum(1 for r in runs if r.get("pose_reached") == 1)
+        print(f"{cname:{width}s} {goal_choice_of(cname) or '-':>8s} {f'{reached}/{len(runs)}':>9s} "
+              f"{median([finite(r.get('goal_choice_time')) for r in runs]):9.3g} "
+              f"{median([finite(r.get('goal_pose_position_error')) for r in runs]):10.3g} "
+              f"{median([finite(r.get(metric)) for r in runs]):10.5g} "
+              f"{median([finite(r.get(work)) for r in runs]):10.5g}")
 
 
 def per_query(cfg, key):
@@ -168,17 +217,19 @@ def per_query(cfg, key):
 
 def summary(name, configs, planner):
     print(f"\n{name}")
-    print(f"{'configuration':34s} {'runs':>5s} {'valid':>6s} {'metric':>10s} {'joint':>10s} {'first_s':>9s} "
+    width = max([34] + [len(c) for c in configs])
+    print(f"{'configuration':{width}s} {'runs':>5s} {'valid':>6s} {'metric':>10s} {'joint':>10s} {'first_s':>9s} "
           f"{'refined':>10s} {'ref_joint':>10s} {'work_J':>10s} {'ref_work_J':>10s}")
     for cname in sorted(configs):
         runs = configs[cname]["runs"]
-        print(f"{cname:34s} {len(runs):5d} {sum(1 for r in runs if r.get('valid') == 1):6d} "
+        print(f"{cname:{width}s} {len(runs):5d} {sum(1 for r in runs if r.get('valid') == 1):6d} "
               f"{median([finite(r.get('metric_length')) for r in runs]):10.5g} "
               f"{median([finite(r.get('joint_length')) for r in runs]):10.5g} "
               f"{median([finite(r.get('first_solution_time')) for r in runs]):9.4g} "
               f"{opt(runs, 'refined_metric_length')} {opt(runs, 'refined_joint_length')} {opt(runs, 'work_J')} "
               f"{opt(runs, 'refined_work_J')}")
-    e, l = pick(configs, planner, "energy"), pick(configs, planner, "length")
+    pose_goal_summary(configs, width)
+    e, l = pick_pair(configs, planner)
     if e and l and has(configs[e]["runs"], "trajectory_duration"):
         durations = per_query(configs[e], "trajectory_duration")
         print(f"trajectory figures: each path timed at constant kinetic energy over its query's common duration "
