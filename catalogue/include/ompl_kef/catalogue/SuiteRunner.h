@@ -53,9 +53,8 @@ namespace ompl_kef
             /** \brief Heuristics of the energy objective ("admissible", "field"); the length objective always uses
                 its exact |dq| heuristic (logged "admissible"), KEF always its field. */
             std::vector<std::string> heuristics{"admissible", "field"};
-            /** \brief On a suite with pose goals: the goal choices (planners::goalChoiceNames(): "first",
-                "nearest", "energy"), each a configuration of every planner configuration; ignored on other suites.
-                */
+            /** \brief On a suite with pose goals: the goal choices (planners::goalChoiceNames()), each one a
+                configuration of every planner configuration; other suites only check the names. */
             std::vector<std::string> goalChoices{"first", "nearest", "energy"};
             /** \brief Distinct collision-free IK solutions the goal choices nearest and energy choose among. */
             unsigned int goalCandidates{8};
@@ -164,8 +163,8 @@ namespace ompl_kef
            INTEGER" (the index in planners::goalChoiceNames()), "goal choice time REAL", "goal candidates INTEGER",
            "goal pose position error REAL", "goal pose orientation error REAL" (of the solution path's final state; NaN
            without one) and "pose reached BOOLEAN" (a valid exact solution whose final state is within the pose goal's
-           tolerances). \throws ompl_kef::util::Exception on unknown planners, objectives or heuristics, a non-positive
-           time, no runs, or no configuration left. */
+           tolerances). \throws ompl_kef::util::Exception on unknown planners, objectives, heuristics or goal choices, a
+           non-positive time, no runs, or no configuration left. */
         BenchmarkSuiteResult runBenchmarkSuite(const BenchmarkSuite &suite, const BenchmarkSuiteOptions &options);
 
         /** \brief The joint path of an intermediate solution reported to a ProblemDefinition callback: planners
