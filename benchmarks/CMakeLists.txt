@@ -23,6 +23,8 @@ target_compile_definitions(bench_neural_field PRIVATE OMPL_KEF_MODEL_DIR="${PROJ
 target_include_directories(bench_neural_field PRIVATE ${PROJECT_SOURCE_DIR}/ompl_kef/neural/src)
 ompl_kef_add_benchmark(bench_discrete_geodesic bench_discrete_geodesic.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_benchmark(bench_suite bench_suite.cpp LIBS ompl_kef::catalogue)
+# Refinement of K distinct candidate paths against the final path's alone (several homotopy classes).
+ompl_kef_add_benchmark(bench_candidate_refinement bench_candidate_refinement.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_benchmark(bench_any_state_space bench_any_state_space.cpp LIBS ompl_kef::catalogue)
 ompl_kef_add_benchmark(bench_trajectory bench_trajectory.cpp LIBS ompl_kef::trajectory ompl_kef::catalogue)
 target_include_directories(bench_trajectory PRIVATE ${PROJECT_SOURCE_DIR}/tests/trajectory)  # its test paths

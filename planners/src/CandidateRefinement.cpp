@@ -40,6 +40,11 @@ namespace ompl_kef
                     throw util::Exception("candidate refinement resample points",
                                           std::to_string(o.resamplePoints) + "; expected at least 2");
                 }
+                if (!(o.screenShare > 0.0 && o.screenShare <= 1.0))
+                {
+                    throw util::Exception("candidate refinement screen share",
+                                          std::to_string(o.screenShare) + "; expected (0, 1]");
+                }
                 if (!(o.distinctDistance > 0.0 && std::isfinite(o.distinctDistance)))
                 {
                     throw util::Exception("candidate refinement distinct distance",
@@ -267,45 +272,85 @@ namespace ompl_kef
             return order;
         }
 
+        bool CandidateRefinement::refineOne(MetricPathRefiner &refiner, const Candidate &c, double share,
+                                            CandidateReport &r, robots::JointPath &path) const
+        {
+            refiner.options().timeLimit = share;
+            path = c.path;
+            try
+            {
+                const MetricPathRefinerReport rr = refiner.refine(path);
+                r.refined = true;
+                r.initialMetricLength = rr.initialMetricLength;
+                r.metricLength = rr.metricLength;
+                r.refinement = rr;
+                return true;
+            }
+            catch (const util::Exception &e)
+            {
+                r.error = e.what();
+                return false;
+            }
+        }
+
+        void CandidateRefinement::polish(double seconds, CandidateReport &r, robots::JointPath &path) const
+        {
+            MetricPathRefinerOptions o = options_.refiner;
+            o.timeLimit = seconds;
+            o.geodesic.segments = 0;  // the refined path's own points: no further subdivision
+            o.geodesic.subdivisions = 0;
+            MetricPathRefiner refiner(si_, robot_, o);
+            robots::JointPath polished = path;
+            try
+            {
+                const MetricPathRefinerReport rr = refiner.refine(polished);
+                r.polished = true;
+                r.refinement.time += rr.time;
+                r.refinement.iterations += rr.iterations;
+                r.refinement.shortcuts += rr.shortcuts;
+                r.refinement.converged = rr.converged;
+                if (rr.metricLength < r.metricLength)
+                {
+                    r.metricLength = r.refinement.metricLength = rr.metricLength;
+                    r.refinement.euclideanLength = rr.euclideanLength;
+                    r.refinement.points = rr.points;
+                    path = std::move(polished);
+                }
+            }
+            catch (const util::Exception &e)
+            {
+                r.error = e.what();  // the path stays the screened one
+            }
+        }
+
         CandidateRefinementReport CandidateRefinement::refine(robots::JointPath &best)
         {
             const auto start = Clock::now();
+            const auto elapsed = [&start] { return std::chrono::duration<double>(Clock::now() - start).count(); };
             CandidateRefinementReport report;
             report.offered = offered_;
             report.merged = merged_;
             const std::vector<std::size_t> order = refinementOrder();
-            const auto fit = static_cast<std::size_t>(std::floor(options_.timeLimit / options_.minimumTime));
+            const double screen = order.size() > 1 ? options_.timeLimit * options_.screenShare : options_.timeLimit;
+            const auto fit = static_cast<std::size_t>(std::floor(screen / options_.minimumTime));
             const std::size_t planned = std::min(order.size(), std::max<std::size_t>(1, fit));
             MetricPathRefiner refiner(si_, robot_, options_.refiner);
-            robots::JointPath bestPath;
+            robots::JointPath bestPath, path;
             for (std::size_t i = 0; i < order.size(); ++i)
             {
-                Candidate &c = kept_[order[i]];
-                report.candidates.push_back(c.report);
+                report.candidates.push_back(kept_[order[i]].report);
                 CandidateReport &r = report.candidates.back();
-                const double left = options_.timeLimit - std::chrono::duration<double>(Clock::now() - start).count();
-                const double share = i < planned ? left / static_cast<double>(planned - i) : 0.0;
+                const double share = i < planned ? (screen - elapsed()) / static_cast<double>(planned - i) : 0.0;
                 if (!(share > 0.0) || (i > 0 && share < options_.minimumTime))
                 {
                     r.error = "not refined: the time budget was spent";
                     continue;
                 }
-                refiner.options().timeLimit = share;
-                robots::JointPath path = c.path;
-                try
+                if (!refineOne(refiner, kept_[order[i]], share, r, path))
                 {
-                    const MetricPathRefinerReport rr = refiner.refine(path);
-                    ++report.refinements;
-                    r.refined = true;
-                    r.initialMetricLength = rr.initialMetricLength;
-                    r.metricLength = rr.metricLength;
-                    r.refinement = rr;
-                }
-                catch (const util::Exception &e)
-                {
-                    r.error = e.what();
                     continue;
                 }
+                ++report.refinements;
                 if (report.best == CandidateRefinementReport::npos ||
                     r.metricLength < report.candidates[report.best].metricLength)
                 {
@@ -315,10 +360,15 @@ namespace ompl_kef
             }
             if (report.best != CandidateRefinementReport::npos)
             {
+                const double left = options_.timeLimit - elapsed();
+                if (order.size() > 1 && left >= options_.minimumTime)
+                {
+                    polish(left, report.candidates[report.best], bestPath);
+                }
                 best = std::move(bestPath);
                 report.bestNotFinal = !report.candidates[report.best].final;
             }
-            report.time = std::chrono::duration<double>(Clock::now() - start).count();
+            report.time = elapsed();
             return report;
         }
 

@@ -216,8 +216,25 @@ TEST(CandidateRefinement, TheBudgetBoundsTheRefinements)
     CandidateRefinement ample(ks->getSpaceInformation(), ks->robot(), o);
     fill(ample);
     JointPath best;
-    EXPECT_EQ(ample.refine(best).refinements, 3u);
-    // Room for two shares of minimumTime: at most two refinements, at least the final solution's.
+    const CandidateRefinementReport all = ample.refine(best);
+    EXPECT_EQ(all.refinements, 3u);
+    ASSERT_NE(all.best, CandidateRefinementReport::npos);
+    EXPECT_TRUE(all.candidates[all.best].polished);  // the second pass goes on with the best
+    for (std::size_t i = 0; i < all.candidates.size(); ++i)
+    {
+        EXPECT_EQ(all.candidates[i].polished, i == all.best) << i;
+    }
+    // A first pass of 0.015 s has room for one share of minimumTime: the final solution alone is refined.
+    o.timeLimit = 0.03;
+    CandidateRefinement screened(ks->getSpaceInformation(), ks->robot(), o);
+    fill(screened);
+    const CandidateRefinementReport one = screened.refine(best);
+    EXPECT_EQ(one.refinements, 1u);
+    ASSERT_EQ(one.candidates.size(), 3u);
+    EXPECT_TRUE(one.candidates[0].refined);
+    EXPECT_FALSE(one.candidates[1].refined);
+    // All of 0.02 s in the first pass: room for two shares, at most two refinements, at least the final's.
+    o.screenShare = 1.0;
     o.timeLimit = 0.02;
     CandidateRefinement tight(ks->getSpaceInformation(), ks->robot(), o);
     fill(tight);

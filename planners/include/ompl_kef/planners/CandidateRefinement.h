@@ -45,8 +45,11 @@ namespace ompl_kef
             unsigned int maxCandidates{4};
             /** \brief Wall-clock budget in seconds of refine(), shared by the candidates (> 0). */
             double timeLimit{1.0};
+            /** \brief With two or more candidates, the share of timeLimit of the first pass, which refines each in
+                turn ((0, 1]); what is left then goes on refining the best one (1: no second pass). */
+            double screenShare{0.5};
             /** \brief No candidate is refined with a share below this (seconds, > 0): at most
-                max(1, floor(timeLimit / minimumTime)) candidates are refined. */
+                max(1, floor(screenShare * timeLimit / minimumTime)) candidates are refined (timeLimit for one). */
             double minimumTime{0.01};
             /** \brief N: points of the arc-length resampling of the distinctness test (>= 2). */
             unsigned int resamplePoints{32};
@@ -74,7 +77,10 @@ namespace ompl_kef
             bool refined{false};
             /** \brief Why it was not refined: the refiner's error, or that the budget was spent. */
             std::string error;
-            /** \brief The refiner's report (when refined). */
+            /** \brief Whether the second pass refined it further (the best of the first pass only). */
+            bool polished{false};
+            /** \brief The refiner's report (when refined; its times, iterations and shortcuts summed over both
+                passes). */
             MetricPathRefinerReport refinement{};
         };
 
@@ -133,9 +139,12 @@ namespace ompl_kef
                 \return whether it is kept. \throws as addCandidate(). */
             bool addStraightLine(const Eigen::VectorXd &start, const Eigen::VectorXd &goal);
 
-            /** \brief Refines every kept candidate (MetricPathRefiner), each with an equal share of what is left of
-                options.timeLimit, stopping when the budget is spent, and sets \p best to the shortest refined path
-                (unchanged when none was refined). */
+            /** \brief Refines the kept candidates within options.timeLimit and sets \p best to the shortest refined
+                path (unchanged when none was refined). First pass: each candidate in turn (the final solution first,
+                then by initial metric length) is refined by MetricPathRefiner with an equal share of what is left of
+                options.screenShare of the budget; the pass stops when the budget is spent. Second pass (two or more
+                candidates): the best refined path is refined again, on its own points, with the rest of the budget.
+                A candidate the refiner rejects (invalid, not finite) is reported with the refiner's error. */
             CandidateRefinementReport refine(robots::JointPath &best);
 
             /** \brief Whether \p a and \p b are distinct by the test above (continuous joints unwrapped). */
@@ -159,6 +168,9 @@ namespace ompl_kef
             };
 
             std::size_t nearestDuplicate(const robots::JointPath &resampled) const;
+            bool refineOne(MetricPathRefiner &refiner, const Candidate &c, double share, CandidateReport &r,
+                           robots::JointPath &path) const;
+            void polish(double seconds, CandidateReport &r, robots::JointPath &path) const;
             std::vector<std::size_t> refinementOrder() const;
             bool distinctResampled(const robots::JointPath &a, const robots::JointPath &b) const;
 

@@ -1,0 +1,174 @@
+/* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
+
+// Refinement of one path against refinement of K candidate paths (planners::CandidateRefinement) on a suite's
+// queries: one BIT* run per query (energy objective, admissible heuristic, as `kef plan` by default), its final
+// solution refined alone (K = 1) and with its new best solutions and the straight line (K), each in the same
+// budget; lengths over the suite's reference (the discrete geodesic relaxed from the straight line, 5 s; none when
+// the straight line is invalid). Run by hand:
+//   build/bin/bench_candidate_refinement [SUITE] [SECONDS] [REFINE_SECONDS] [K]   e.g. ... franka_table 1 1 4
+
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl_kef/catalogue/BenchmarkSuites.h>
+#include <ompl_kef/catalogue/KefSetup.h>
+#include <ompl_kef/catalogue/SuiteRunner.h>
+#include <ompl_kef/collision/CollisionValidityChecker.h>
+#include <ompl_kef/planners/CandidateRefinement.h>
+#include <ompl_kef/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "BenchArguments.h"
+
+namespace
+{
+    namespace op = ompl_kef::planners;
+
+    struct QueryFigures
+    {
+        double reference{std::nan("")}, planner{std::nan("")}, one{std::nan("")}, many{std::nan("")};
+        std::size_t kept{0};
+        bool bestNotFinal{false};
+    };
+
+    double quantile(std::vector<double> v, double p)
+    {
+        if (v.empty())
+        {
+            return std::nan("");
+        }
+        std::sort(v.begin(), v.end());
+        const double x = p * static_cast<double>(v.size() - 1);
+        const auto i = static_cast<std::size_t>(std::floor(x));
+        const std::size_t j = std::min(i + 1, v.size() - 1);
+        return v[i] + (x - static_cast<double>(i)) * (v[j] - v[i]);
+    }
+
+    double suiteReference(ompl_kef::catalogue::KefSetup &ks, const ompl_kef::catalogue::BenchmarkQuery &q)
+    {
+        op::MetricPathRefinerOptions ro;
+        ro.timeLimit = 5.0;
+        ro.shortcutAttempts = 0;
+        ompl_kef::robots::JointPath line{q.start, q.goal};
+        try
+        {
+            return op::MetricPathRefiner(ks.getSpaceInformation(), ks.robot(), ro).refine(line).metricLength;
+        }
+        catch (const ompl_kef::util::Exception &)
+        {
+            return std::nan("");  // the straight line is invalid
+        }
+    }
+
+    QueryFigures runQuery(ompl_kef::catalogue::KefSetup &ks, const ompl_kef::catalogue::BenchmarkQuery &q,
+                          double seconds, double refineSeconds, unsigned int k)
+    {
+        QueryFigures f;
+        ks.setStartAndGoal(q.start, q.goal);
+        ks.setPlannerName("BITstar");
+        ks.setup();
+        f.reference = suiteReference(ks, q);
+        op::CandidateRefinementOptions o;
+        o.timeLimit = refineSeconds;
+        o.maxCandidates = 1;
+        op::CandidateRefinement one(ks.getSpaceInformation(), ks.robot(), o);
+        o.maxCandidates = k;
+        op::CandidateRefinement many(ks.getSpaceInformation(), ks.robot(), o);
+        ks.getProblemDefinition()->setIntermediateSolutionCallback(
+            [&](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &states,
+                const ompl::base::Cost &)
+            {
+                many.addCandidate(ompl_kef::catalogue::intermediateJointPath(states, q.start, q.goal),
+                                  op::CandidateSource::INTERMEDIATE);
+            });
+        if (ks.solve(seconds) != ompl::base::PlannerStatus::EXACT_SOLUTION)
+        {
+            return f;
+        }
+        const ompl_kef::robots::JointPath final = ks.solutionJointPath();
+        f.planner = ks.metricLength(final);
+        one.addCandidate(final, op::CandidateSource::FINAL);
+        many.addCandidate(final, op::CandidateSource::FINAL);
+        many.addStraightLine(q.start, q.goal);
+        ompl_kef::robots::JointPath best;
+        const op::CandidateRefinementReport r1 = one.refine(best);
+        const op::CandidateRefinementReport rk = many.refine(best);
+        f.one = r1.best == r1.npos ? f.planner : r1.candidates[r1.best].metricLength;
+        f.many = rk.best == rk.npos ? f.planner : rk.candidates[rk.best].metricLength;
+        f.kept = rk.candidates.size();
+        f.bestNotFinal = rk.bestNotFinal;
+        return f;
+    }
+
+    void printSummary(const std::vector<QueryFigures> &all, unsigned int k)
+    {
+        std::vector<double> one, many, ratio;
+        unsigned int notFinal = 0, solved = 0;
+        for (const QueryFigures &f : all)
+        {
+            if (std::isnan(f.one))
+            {
+                continue;
+            }
+            ++solved;
+            notFinal += f.bestNotFinal ? 1 : 0;
+            ratio.push_back(f.many / f.one);
+            if (std::isfinite(f.reference))
+            {
+                one.push_back(f.one / f.reference);
+                many.push_back(f.many / f.reference);
+            }
+        }
+        std::printf("over the reference (%zu queries with one): K=1 median %.4f p90 %.4f; K=%u median %.4f p90 %.4f\n",
+                    one.size(), quantile(one, 0.5), quantile(one, 0.9), k, quantile(many, 0.5), quantile(many, 0.9));
+        std::printf("K=%u / K=1 (%u solved queries): median %.4f min %.4f max %.4f; best not the final: %u of %u\n", k,
+                    solved, quantile(ratio, 0.5), quantile(ratio, 0.0), quantile(ratio, 1.0), notFinal, solved);
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc > 5)
+    {
+        std::fprintf(stderr, "usage: %s [SUITE] [SECONDS] [REFINE_SECONDS] [K]\n", argv[0]);
+        return 2;
+    }
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    try
+    {
+        const auto suite = ompl_kef::catalogue::benchmarkSuite(argc > 1 ? argv[1] : "franka_table");
+        const double seconds = argc > 2 ? kef_bench::numberArgument(argv[2], "SECONDS", 1e-3, 1e6) : 1.0;
+        const double refine = argc > 3 ? kef_bench::numberArgument(argv[3], "REFINE_SECONDS", 1e-3, 1e6) : 1.0;
+        const auto k = static_cast<unsigned int>(argc > 4 ? kef_bench::numberArgument(argv[4], "K", 1, 1000, true) : 4);
+        ompl::RNG::setSeed(1);
+        ompl_kef::catalogue::KefSetup ks(suite.robot);
+        ks.setStateValidityChecker(
+            std::make_shared<ompl_kef::collision::CollisionValidityChecker>(ks.getSpaceInformation(), suite.collision));
+        ks.getSpaceInformation()->setStateValidityCheckingResolution(0.002);
+        std::vector<QueryFigures> all;
+        std::printf("query reference planner K=1 K=%u kept best_not_final\n", k);
+        for (std::size_t i = 0; i < suite.queries.size(); ++i)
+        {
+            if (suite.queries[i].goal.size() == 0)
+            {
+                continue;  // a pose goal
+            }
+            all.push_back(runQuery(ks, suite.queries[i], seconds, refine, k));
+            const QueryFigures &f = all.back();
+            std::printf("%zu %.5f %.5f %.5f %.5f %zu %d\n", i, f.reference, f.planner, f.one, f.many, f.kept,
+                        f.bestNotFinal ? 1 : 0);
+            std::fflush(stdout);
+        }
+        printSummary(all, k);
+    }
+    catch (const std::exception &e)
+    {
+        std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+        return 2;
+    }
+    return 0;
+}
