@@ -152,3 +152,5 @@ add_dependencies(test_catalogue kef)
 # The benchmark suites' trajectory figures (work in joules, RMS torque) against ompl_kef::trajectory timing the path.
 ompl_kef_add_test(test_suite_trajectories catalogue/test_suite_trajectory_figures.cpp
                   LIBS ompl_kef::trajectory ompl_kef::catalogue)
+# The goal choice of pose goals (kef plan --goal-pose, the pose-goal suites) on the shipped Franka.
+ompl_kef_add_test(test_pose_goal_choice catalogue/test_pose_goal_choice.cpp LIBS ompl_kef::catalogue)
