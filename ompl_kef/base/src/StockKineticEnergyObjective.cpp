@@ -15,41 +15,42 @@ namespace ompl_kef
     {
         namespace
         {
-            const char *const OWNER = "StockKineticEnergyObjective";
+            const char *const STOCK_ENERGY_OWNER = "StockKineticEnergyObjective";
 
             /** \p robot, checked against \p si's space and \p points (see the constructor). */
-            robots::RobotModelConstPtr checkedRobot(const ompl::base::SpaceInformationPtr &si,
-                                                    robots::RobotModelConstPtr robot, unsigned int points)
+            robots::RobotModelConstPtr checkedStockRobot(const ompl::base::SpaceInformationPtr &si,
+                                                         robots::RobotModelConstPtr robot, unsigned int points)
             {
                 if (!si)
                 {
-                    throw util::Exception(OWNER, "null space information; expected one");
+                    throw util::Exception(STOCK_ENERGY_OWNER, "null space information; expected one");
                 }
                 if (!robot)
                 {
-                    throw util::Exception(OWNER, "null robot model; expected a robot");
+                    throw util::Exception(STOCK_ENERGY_OWNER, "null robot model; expected a robot");
                 }
                 const auto *space = dynamic_cast<const ompl::base::RealVectorStateSpace *>(si->getStateSpace().get());
                 if (space == nullptr || space->getDimension() != robot->dimension())
                 {
-                    throw util::Exception(OWNER, "state space '" + si->getStateSpace()->getName() +
-                                                     "' is not a RealVectorStateSpace of " +
-                                                     std::to_string(robot->dimension()) + " joints ('" + robot->name() +
-                                                     "'); expected one");
+                    throw util::Exception(STOCK_ENERGY_OWNER, "state space '" + si->getStateSpace()->getName() +
+                                                                  "' is not a RealVectorStateSpace of " +
+                                                                  std::to_string(robot->dimension()) + " joints ('" +
+                                                                  robot->name() + "'); expected one");
                 }
                 const bool wraps = dynamic_cast<const RiemannianStateSpace *>(space) != nullptr;
                 for (unsigned int i = 0; wraps && i < robot->dimension(); ++i)
                 {
                     if (robot->isContinuous(i))
                     {
-                        throw util::Exception(OWNER, "joint '" + robot->jointNames()[i] +
-                                                         "' is continuous; expected bounded joints only (a "
-                                                         "RealVectorStateSpace does not wrap them)");
+                        throw util::Exception(STOCK_ENERGY_OWNER,
+                                              "joint '" + robot->jointNames()[i] +
+                                                  "' is continuous; expected bounded joints only (a "
+                                                  "RealVectorStateSpace does not wrap them)");
                     }
                 }
                 if (points == 0)
                 {
-                    throw util::Exception(OWNER, "0 quadrature points; expected at least 1");
+                    throw util::Exception(STOCK_ENERGY_OWNER, "0 quadrature points; expected at least 1");
                 }
                 return robot;
             }
@@ -57,14 +58,16 @@ namespace ompl_kef
 
         StockKineticEnergyObjective::StockKineticEnergyObjective(const ompl::base::SpaceInformationPtr &si,
                                                                  robots::RobotModelConstPtr robot, unsigned int points)
-            : ompl::base::OptimizationObjective(si), pool_(checkedRobot(si, std::move(robot), points)), points_(points)
+            : ompl::base::OptimizationObjective(si),
+              pool_(checkedStockRobot(si, std::move(robot), points)),
+              points_(points)
         {
             description_ = "Kinetic energy (midpoint rule, OMPL defaults)";
         }
 
         StockKineticEnergyObjective::StockKineticEnergyObjective(const ompl::base::SpaceInformationPtr &si,
                                                                  unsigned int points)
-            : StockKineticEnergyObjective(si, riemannianSpaceRobot(si, OWNER), points)
+            : StockKineticEnergyObjective(si, riemannianSpaceRobot(si, STOCK_ENERGY_OWNER), points)
         {
         }
 
