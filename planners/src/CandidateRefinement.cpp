@@ -1,8 +1,12 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl_kef/base/StateVector.h>
 #include <ompl_kef/planners/CandidateRefinement.h>
+#include <ompl_kef/planners/GeodesicRepair.h>
 #include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
@@ -253,6 +257,34 @@ namespace ompl_kef
             si_->freeState(a);
             si_->freeState(b);
             return valid && addCandidate({start, goal}, CandidateSource::STRAIGHT_LINE);
+        }
+
+        bool CandidateRefinement::addFieldFlow(const field::PairwiseEnergyField &field, const Eigen::VectorXd &start,
+                                               const Eigen::VectorXd &goal, double repairTime)
+        {
+            namespace ob = ompl::base;
+            checkCandidatePath({start, goal}, robot_->dimension());
+            std::vector<field::GeodesicPath> flows;
+            try
+            {
+                flows = pairwiseFlowCandidates(field, *robot_, start, goal, true);
+            }
+            catch (const util::Exception &)
+            {
+                return false;  // no flow (a field of another dimension): no candidate
+            }
+            ob::ScopedState<> a(si_), b(si_);
+            base::stateVector(a.get(), robot_->dimension()) = start;
+            base::stateVector(b.get(), robot_->dimension()) = goal;
+            ob::GoalState goalRegion(si_);
+            goalRegion.setState(b);
+            const FollowedGeodesic followed = followGeodesics(si_, *robot_, a.get(), goalRegion, flows,
+                                                              ob::plannerNonTerminatingCondition(), true, repairTime);
+            if (!followed.exact || !followed.path || followed.path->getStateCount() < 2)
+            {
+                return false;
+            }
+            return addCandidate(base::jointPath(*followed.path, robot_->dimension()), CandidateSource::FIELD_FLOW);
         }
 
         std::vector<std::size_t> CandidateRefinement::refinementOrder() const

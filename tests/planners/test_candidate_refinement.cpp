@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl_kef/catalogue/NeuralModels.h>
 #include <ompl_kef/planners/CandidateRefinement.h>
 #include <ompl_kef/planners/MetricPathRefiner.h>
 #include <ompl_kef/util/Exception.h>
@@ -256,6 +257,24 @@ TEST(CandidateRefinement, StraightLineOnlyWhenValid)
     EXPECT_EQ(candidates.size(), 0u);
     EXPECT_TRUE(candidates.addStraightLine(kef_test::paperStart(), Eigen::Vector2d(-0.5, 2.0)));
     EXPECT_EQ(candidates.size(), 1u);
+}
+
+TEST(CandidateRefinement, FieldFlowIsACandidate)
+{
+    const auto ks = candidateDiscSetup();
+    const auto field =
+        ompl_kef::catalogue::loadNeuralModel(std::string(OMPL_KEF_SOURCE_DIR) + "/models/planar2.kefnn", "planar2")
+            .field;
+    CandidateRefinement candidates(ks->getSpaceInformation(), ks->robot());
+    ASSERT_TRUE(candidates.addFieldFlow(*field, kef_test::paperStart(), kef_test::paperGoal()));
+    ASSERT_EQ(candidates.size(), 1u);
+    JointPath best;
+    const CandidateRefinementReport r = candidates.refine(best);
+    ASSERT_EQ(r.candidates.size(), 1u);
+    EXPECT_EQ(r.candidates[0].source, CandidateSource::FIELD_FLOW);
+    EXPECT_TRUE(r.candidates[0].refined) << r.candidates[0].error;  // so it was valid: the refiner checks first
+    EXPECT_TRUE(best.front().isApprox(kef_test::paperStart()));
+    EXPECT_TRUE(best.back().isApprox(kef_test::paperGoal()));
 }
 
 TEST(CandidateRefinement, BadInputIsNamed)

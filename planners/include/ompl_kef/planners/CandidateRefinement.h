@@ -4,6 +4,7 @@
 #define OMPL_KEF_PLANNERS_CANDIDATE_REFINEMENT_H
 
 #include <ompl/base/SpaceInformation.h>
+#include <ompl_kef/field/KineticEnergyField.h>
 #include <ompl_kef/planners/MetricPathRefiner.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/robots/RobotModel.h>
@@ -138,6 +139,13 @@ namespace ompl_kef
             /** \brief Offers the straight segment from \p start to \p goal when the motion validator accepts it.
                 \return whether it is kept. \throws as addCandidate(). */
             bool addStraightLine(const Eigen::VectorXd &start, const Eigen::VectorXd &goal);
+
+            /** \brief Offers the path the KEF planner would follow with \p field from \p start to \p goal (the shorter
+                valid two-way gradient flow, else its blocked stretches bridged by RRT-Connect, at most \p repairTime
+                seconds a bridge: pairwiseFlowCandidates() and followGeodesics() with the space information's
+                checkers) when it reaches the goal. \return whether it is kept. \throws as addCandidate(). */
+            bool addFieldFlow(const field::PairwiseEnergyField &field, const Eigen::VectorXd &start,
+                              const Eigen::VectorXd &goal, double repairTime = 0.1);
 
             /** \brief Refines the kept candidates within options.timeLimit and sets \p best to the shortest refined
                 path (unchanged when none was refined). First pass: each candidate in turn (the final solution first,
