@@ -220,12 +220,13 @@ namespace kef
 
         PlannedPath plannedPath(const ParsedArgs &args, ompl_kef::catalogue::KefSetup &ks,
                                 const ompl_kef::robots::RobotModelConstPtr &robot,
-                                ompl_kef::planners::CandidateRefinement *candidates, bool exact)
+                                ompl_kef::planners::CandidateRefinement *candidates, bool exact,
+                                const ompl_kef::field::PairwiseEnergyField *field)
         {
             PlannedPath planned;
             const auto si = ks.getSpaceInformation();
             ompl::geometric::PathGeometric p = ks.getSolutionPath();
-            planned.refinement = refinePlannedPath(args, si, robot, p, candidates, exact);
+            planned.refinement = refinePlannedPath(args, si, robot, p, candidates, exact, field);
             planned.waypoints = ompl_kef::base::jointPath(p, robot->dimension());
             p.interpolate();  // the states the discrete motion validator checks
             planned.path = ompl_kef::base::jointPath(p, robot->dimension());
@@ -371,7 +372,7 @@ namespace kef
             PlannedPath planned;
             if (f.solved)
             {
-                planned = plannedPath(args, ks, robot, candidates.get(), f.exact);
+                planned = plannedPath(args, ks, robot, candidates.get(), f.exact, neuralField.get());
             }
             completeFigures(ks, planned, trace.points, f);
             writePlannedPath(args, o, robot->name(), f.solved, planned.path);

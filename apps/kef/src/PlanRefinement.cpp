@@ -5,6 +5,7 @@
 #include <ompl_kef/base/StateVector.h>
 #include <ompl_kef/util/Exception.h>
 
+#include <chrono>
 #include <cmath>
 
 namespace kef
@@ -16,7 +17,8 @@ namespace kef
             {"refine-time", "SECONDS", "time budget of --refine (at most 1000000)", false, "1", timeSeconds()},
             {"refine-candidates", "K",
              "--refine refines up to K distinct paths (the planner's new best solutions, its final one, the straight "
-             "line when valid) in the one budget and keeps the best: other homotopy classes than the final path's",
+             "line when valid, with --model the field's repaired flow) in the one budget and keeps the best: other "
+             "homotopy classes than the final path's",
              false, "1", integerIn(1, 1000)},
         };
     }
@@ -52,12 +54,18 @@ namespace kef
             written back to \p path; the planner's path as the report's initial lengths. */
         void refineCandidates(const ompl::base::SpaceInformationPtr &si,
                               const ompl_kef::robots::RobotModelConstPtr &robot, ompl::geometric::PathGeometric &path,
-                              ompl_kef::planners::CandidateRefinement &candidates, PlanRefinement &r)
+                              ompl_kef::planners::CandidateRefinement &candidates,
+                              const ompl_kef::field::PairwiseEnergyField *field, PlanRefinement &r)
         {
             namespace op = ompl_kef::planners;
+            const auto t0 = std::chrono::steady_clock::now();
             const ompl_kef::robots::JointPath planned = ompl_kef::base::jointPath(path, robot->dimension());
             candidates.addCandidate(planned, op::CandidateSource::FINAL);
             candidates.addStraightLine(planned.front(), planned.back());
+            if (field != nullptr)
+            {
+                candidates.addFieldFlow(*field, planned.front(), planned.back());
+            }
             ompl_kef::robots::JointPath best;
             r.usedCandidates = true;
             r.candidates = candidates.refine(best);
@@ -72,7 +80,7 @@ namespace kef
             auto data = robot->createData();
             r.report.initialMetricLength = ompl_kef::robots::pathMetricLength(*robot, *data, planned);
             r.report.initialEuclideanLength = ompl_kef::robots::pathEuclideanLength(planned);
-            r.report.time = r.candidates.time;
+            r.report.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             ompl::geometric::PathGeometric out(si);
             ompl::base::State *state = si->allocState();
             for (const Eigen::VectorXd &q : best)
@@ -88,7 +96,8 @@ namespace kef
     PlanRefinement refinePlannedPath(const ParsedArgs &args, const ompl::base::SpaceInformationPtr &si,
                                      const ompl_kef::robots::RobotModelConstPtr &robot,
                                      ompl::geometric::PathGeometric &path,
-                                     ompl_kef::planners::CandidateRefinement *candidates, bool exact)
+                                     ompl_kef::planners::CandidateRefinement *candidates, bool exact,
+                                     const ompl_kef::field::PairwiseEnergyField *field)
     {
         PlanRefinement r;
         const double seconds = planRefineTime(args);
@@ -99,7 +108,7 @@ namespace kef
         }
         if (candidates != nullptr && exact)
         {
-            refineCandidates(si, robot, path, *candidates, r);
+            refineCandidates(si, robot, path, *candidates, field, r);
             return r;
         }
         ompl_kef::planners::MetricPathRefinerOptions options;

@@ -56,12 +56,15 @@ namespace kef
 
     /** \brief With --refine in \p args, refines \p path in place within --refine-time seconds: with \p candidates
         (planCandidates(); used only when \p exact) the final path, the straight line from its first to its last
-        state when valid and the collected intermediate solutions are refined and the best is returned; otherwise
-        the final path alone (MetricPathRefiner). \throws UsageError on a bad --refine-time. */
+        state when valid, the repaired flow of \p field when there is one
+        (planners::CandidateRefinement::addFieldFlow()) and the collected intermediate solutions are refined and the
+        best is returned (the report's time includes the flow's); otherwise the final path alone
+        (MetricPathRefiner). \throws UsageError on a bad --refine-time. */
     PlanRefinement refinePlannedPath(const ParsedArgs &args, const ompl::base::SpaceInformationPtr &si,
                                      const ompl_kef::robots::RobotModelConstPtr &robot,
                                      ompl::geometric::PathGeometric &path,
-                                     ompl_kef::planners::CandidateRefinement *candidates = nullptr, bool exact = false);
+                                     ompl_kef::planners::CandidateRefinement *candidates = nullptr, bool exact = false,
+                                     const ompl_kef::field::PairwiseEnergyField *field = nullptr);
 
     /** \brief Adds "refined", "planner_metric_length", "planner_euclidean_length", "refine_time_s",
         "refine_shortcuts", "refine_iterations" (and "refine_error") to \p json when --refine was given; with
