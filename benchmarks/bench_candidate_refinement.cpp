@@ -20,6 +20,7 @@
 #include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -34,6 +35,8 @@ namespace
     struct QueryFigures
     {
         double reference{std::nan("")}, planner{std::nan("")}, one{std::nan("")}, many{std::nan("")};
+        /** Seconds of the field's flow and its repair (0 without a field). */
+        double flowSeconds{0.0};
         std::size_t kept{0};
         bool bestNotFinal{false};
     };
@@ -100,7 +103,9 @@ namespace
         many.addStraightLine(q.start, q.goal);
         if (field != nullptr)
         {
+            const auto t0 = std::chrono::steady_clock::now();
             many.addFieldFlow(*field, q.start, q.goal);
+            f.flowSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
         ompl_kef::robots::JointPath best;
         const op::CandidateRefinementReport r1 = one.refine(best);
@@ -109,6 +114,20 @@ namespace
         f.many = rk.best == rk.npos ? f.planner : rk.candidates[rk.best].metricLength;
         f.kept = rk.candidates.size();
         f.bestNotFinal = rk.bestNotFinal;
+        if (verbose)
+        {
+            const auto text = [](const Eigen::VectorXd &v)
+            {
+                std::string s;
+                for (Eigen::Index i = 0; i < v.size(); ++i)
+                {
+                    s += (i > 0 ? "," : "") + std::to_string(v[i]);
+                }
+                return s;
+            };
+            std::fprintf(stderr, "  start %s goal %s, flow %.3f s\n", text(q.start).c_str(), text(q.goal).c_str(),
+                         f.flowSeconds);
+        }
         for (std::size_t i = 0; verbose && i < rk.candidates.size(); ++i)
         {
             const op::CandidateReport &c = rk.candidates[i];
@@ -122,7 +141,7 @@ namespace
 
     void printSummary(const std::vector<QueryFigures> &all, unsigned int k)
     {
-        std::vector<double> one, many, ratio, oneBest, manyBest;
+        std::vector<double> one, many, ratio, oneBest, manyBest, flow;
         unsigned int notFinal = 0, solved = 0;
         for (const QueryFigures &f : all)
         {
@@ -131,6 +150,7 @@ namespace
                 continue;
             }
             ++solved;
+            flow.push_back(f.flowSeconds);
             notFinal += f.bestNotFinal ? 1 : 0;
             ratio.push_back(f.many / f.one);
             // The best known length of the query: the shortest of the reference and the two refinements.
@@ -151,6 +171,7 @@ namespace
             "max %.4f\n",
             oneBest.size(), quantile(oneBest, 0.5), quantile(oneBest, 0.9), quantile(oneBest, 1.0), k,
             quantile(manyBest, 0.5), quantile(manyBest, 0.9), quantile(manyBest, 1.0));
+        std::printf("field flow and repair: median %.3f s, max %.3f s\n", quantile(flow, 0.5), quantile(flow, 1.0));
         std::printf("K=%u / K=1 (%u solved queries): median %.4f min %.4f max %.4f; best not the final: %u of %u\n", k,
                     solved, quantile(ratio, 0.5), quantile(ratio, 0.0), quantile(ratio, 1.0), notFinal, solved);
     }
