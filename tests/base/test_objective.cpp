@@ -544,3 +544,42 @@ TEST(StockObjectives, SuitesGiveEachStockObjectiveOneConfigurationWithoutHeurist
         EXPECT_NE(std::string(e.what()).find("stock-length"), std::string::npos) << e.what();
     }
 }
+
+TEST(JointPathLengthObjective, InformedSamplerReturnsWhenTheStraightLineIsTheSolution)
+{
+    // The length heuristic is exact, so with the straight line as the solution no state can improve it. AIT* asks
+    // for unlimited draws per call and checks its termination condition only between calls: the sampler must give
+    // up after MAX_INFORMED_DRAWS, and still find states where the informed set has volume.
+    auto si = planarSi();
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(si), goal(si), sample(si);
+    start[0] = -0.5;
+    start[1] = -0.8;
+    goal[0] = 2.5;
+    goal[1] = 2.0;
+    pdef->setStartAndGoalStates(start, goal);
+    auto objective = std::make_shared<JointPathLengthObjective>(si);
+    pdef->setOptimizationObjective(objective);
+    auto sampler = objective->allocInformedStateSampler(pdef, std::numeric_limits<unsigned int>::max());
+    const ob::Cost straight = objective->motionCost(start.get(), goal.get());
+    EXPECT_FALSE(sampler->sampleUniform(sample.get(), straight));
+    const ob::Cost looser(1.2 * straight.value());
+    ASSERT_TRUE(sampler->sampleUniform(sample.get(), looser));
+    EXPECT_LT(objective->motionCost(start.get(), sample.get()).value() +
+                  objective->motionCost(sample.get(), goal.get()).value(),
+              looser.value());
+}
+
+TEST(JointPathLengthObjective, AitStarOnTheLengthObjectiveStopsAtItsTimeLimit)
+{
+    // planar2 in free space: AIT* finds the straight line, which leaves it an informed set of measure zero.
+    ompl_kef::catalogue::KefSetup ks(ompl_kef::catalogue::loadRobot("planar2"));
+    ks.setStateValidityChecker([](const ob::State *s) { return vec(s, 2).allFinite(); });
+    ks.setStartAndGoal(Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0));
+    ks.setObjectiveName("length");
+    ks.setPlannerName("AITstar");
+    ASSERT_TRUE(ks.solve(0.3));
+    EXPECT_TRUE(ks.haveExactSolutionPath());
+    EXPECT_NEAR(ompl_kef::robots::pathEuclideanLength(ks.solutionJointPath()),
+                (Eigen::Vector2d(2.5, 2.0) - Eigen::Vector2d(-0.5, -0.8)).norm(), 1e-6);
+}

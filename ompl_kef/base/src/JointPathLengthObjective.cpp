@@ -1,8 +1,11 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <ompl/base/samplers/informed/RejectionInfSampler.h>
 #include <ompl_kef/base/JointPathLengthObjective.h>
 #include <ompl_kef/base/KineticEnergyObjective.h>
 #include <ompl_kef/util/Exception.h>
+
+#include <algorithm>
 
 namespace ompl_kef
 {
@@ -45,6 +48,13 @@ namespace ompl_kef
                                                                        const ompl::base::State *s2) const
         {
             return useHeuristic_ ? motionCost(s1, s2) : identityCost();
+        }
+
+        ompl::base::InformedSamplerPtr JointPathLengthObjective::allocInformedStateSampler(
+            const ompl::base::ProblemDefinitionPtr &probDefn, unsigned int maxNumberCalls) const
+        {
+            return std::make_shared<ompl::base::RejectionInfSampler>(probDefn,
+                                                                     std::min(maxNumberCalls, MAX_INFORMED_DRAWS));
         }
     }  // namespace base
 }  // namespace ompl_kef

@@ -22,7 +22,8 @@ namespace ompl_kef
 
             On any state space, given the robot (and a JointStateMap where the space is not a RealVectorStateSpace of
             its joints), it measures the joints the map reads. allocInformedStateSampler() is OMPL's default
-            (rejection over the space); a KineticEnergyInformedSampler made by hand serves this objective too. */
+            (rejection over the space) with at most MAX_INFORMED_DRAWS draws per call; a KineticEnergyInformedSampler
+            made by hand serves this objective too. */
         class JointPathLengthObjective : public ompl::base::OptimizationObjective
         {
         public:
@@ -46,6 +47,16 @@ namespace ompl_kef
             /** \brief |s2 - s1| when the heuristic is on, else 0. */
             ompl::base::Cost motionCostHeuristic(const ompl::base::State *s1,
                                                  const ompl::base::State *s2) const override;
+
+            /** \brief At most this many draws per call of the informed sampler: the heuristic is exact, so once the
+                straight line is the solution the informed set has measure zero, and a planner that asks for
+                unlimited draws and checks its termination condition only between calls (AIT* asks for UINT_MAX) would
+                otherwise never return. */
+            static constexpr unsigned int MAX_INFORMED_DRAWS = 100000;
+
+            /** \brief OMPL's RejectionInfSampler with min(\p maxNumberCalls, MAX_INFORMED_DRAWS) draws per call. */
+            ompl::base::InformedSamplerPtr allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr &probDefn,
+                                                                     unsigned int maxNumberCalls) const override;
 
             /** \brief Whether the heuristic is on. */
             bool usesHeuristic() const { return useHeuristic_; }
