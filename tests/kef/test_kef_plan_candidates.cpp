@@ -102,3 +102,28 @@ TEST(KefPlanCandidates, ReportsTheCandidatesAndKeepsTheBest)
     const bool bestIsFinal = r.out.find("\"refine_best_is_final\": true") != std::string::npos;
     EXPECT_EQ(bestIsFinal, r.out.find("\"refine_best_source\": \"final\"") != std::string::npos) << r.out;
 }
+
+TEST(KefPlanCandidates, ModelOffersItsRepairedFlow)
+{
+    const std::string scene = testing::TempDir() + "kef_plan_candidates_flow_disc.yaml";
+    std::ofstream(scene) << "cspace_obstacles:\n"
+                            "  - {type: ball, center: [1.0, 0.5], radius: 0.6}\n";
+    // FMT* reports no intermediate solution, and the disc blocks the straight line: the final path is offered, and
+    // with --model the field's repaired flow beside it.
+    const std::vector<std::string> common = {"--scene", scene,      "--planner",           "FMTstar", "--time",
+                                             "0.3",     "--refine", "--refine-candidates", "3",       "--json"};
+    std::vector<std::string> withModel = common;
+    withModel.insert(withModel.end(), {"--model", "planar2"});
+    const kef_test::KefRun plain = kef_test::kefRun(candidatePlanArgs(common));
+    const kef_test::KefRun flow = kef_test::kefRun(candidatePlanArgs(withModel));
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    ASSERT_EQ(flow.status, 0) << flow.err;
+    EXPECT_EQ(kef_test::jsonNumber(plain.out, "refine_candidates_offered"), 1.0);
+    EXPECT_EQ(kef_test::jsonNumber(flow.out, "refine_candidates_offered"), 2.0);
+    EXPECT_NE(flow.out.find("\"valid\": true"), std::string::npos) << flow.out;
+    EXPECT_LE(kef_test::jsonNumber(flow.out, "metric_length"),
+              kef_test::jsonNumber(flow.out, "planner_metric_length") * (1.0 + 1e-9));
+    // Without candidates the model would do nothing here.
+    kef_test::expectUsageError(candidatePlanArgs({"--model", "planar2", "--refine", "--refine-candidates", "1"}),
+                               "--model: used by --heuristic neural or --planner KEF only");
+}

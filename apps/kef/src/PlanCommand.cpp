@@ -75,9 +75,13 @@ namespace kef
                                         "applies with --heuristic field only");
             refuseOptionsThatDoNotApply(args, {"field-scale"}, o.heuristicName == "field" || o.neuralHeuristic,
                                         "applies with --heuristic field or neural only");
+            // --refine-candidates K > 1 offers the model's repaired flow as a candidate.
+            const bool flowCandidate = args.has("refine") && planRefineCandidates(args) > 1;
             refuseOptionsThatDoNotApply(
-                args, {"model"}, o.neuralHeuristic || o.plannerName == "KEF" || args.value("goal-choice") == "energy",
-                "used by --heuristic neural or --planner KEF only (and by --goal-choice energy)");
+                args, {"model"},
+                o.neuralHeuristic || o.plannerName == "KEF" || args.value("goal-choice") == "energy" || flowCandidate,
+                "used by --heuristic neural or --planner KEF only (and by --goal-choice energy "
+                "and --refine --refine-candidates K > 1)");
             o.seconds = args.real("time");
             planRefineTime(args);
             planRefineCandidates(args);
