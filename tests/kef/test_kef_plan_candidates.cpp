@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../TestTimeScale.h"
 #include "KefRunner.h"
 
 namespace
@@ -51,9 +52,10 @@ TEST(KefPlanCandidates, OptionIsCheckedBeforePlanning)
 
 TEST(KefPlanCandidates, OneIsTheSingleRefinement)
 {
-    // FMT* plans once on its fixed sample set and the refinement converges well within 5 s: both runs are the same.
-    const std::vector<std::string> common = {"--planner", "FMTstar",       "--seed", "7",
-                                             "--refine",  "--refine-time", "5",      "--json"};
+    // FMT* plans once on its fixed sample set (it returns when done: --time only bounds it) and the refinement
+    // converges well within 5 s: both runs are the same.
+    const std::vector<std::string> common = {"--planner", "FMTstar",  "--time",        "20", "--seed",
+                                             "7",         "--refine", "--refine-time", "5",  "--json"};
     std::vector<std::string> withOne = common;
     withOne.insert(withOne.end(), {"--refine-candidates", "1"});
     const kef_test::KefRun plain = kef_test::kefRun(candidatePlanArgs(common));
@@ -74,8 +76,9 @@ TEST(KefPlanCandidates, ReportsTheCandidatesAndKeepsTheBest)
     const std::string scene = testing::TempDir() + "kef_plan_candidates_disc.yaml";
     std::ofstream(scene) << "cspace_obstacles:\n"
                             "  - {type: ball, center: [1.0, 0.5], radius: 0.6}\n";
-    const kef_test::KefRun r = kef_test::kefRun(candidatePlanArgs(
-        {"--scene", scene, "--planner", "BITstar", "--time", "0.3", "--refine", "--refine-candidates", "4", "--json"}));
+    const kef_test::KefRun r = kef_test::kefRun(
+        candidatePlanArgs({"--scene", scene, "--planner", "BITstar", "--time", kef_test::planTimeArgument(0.3),
+                           "--refine", "--refine-candidates", "4", "--json"}));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"refined\": true"), std::string::npos) << r.out;
@@ -111,7 +114,7 @@ TEST(KefPlanCandidates, ModelOffersItsRepairedFlow)
     // FMT* reports no intermediate solution, and the disc blocks the straight line: the final path is offered, and
     // with --model the field's repaired flow beside it.
     const std::vector<std::string> common = {"--scene", scene,      "--planner",           "FMTstar", "--time",
-                                             "0.3",     "--refine", "--refine-candidates", "3",       "--json"};
+                                             "20",      "--refine", "--refine-candidates", "3",       "--json"};
     std::vector<std::string> withModel = common;
     withModel.insert(withModel.end(), {"--model", "planar2"});
     const kef_test::KefRun plain = kef_test::kefRun(candidatePlanArgs(common));

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "TestTimeScale.h"
 #include "planners/PlanarProblem.h"
 
 using ompl_kef::planners::CandidateRefinement;
@@ -72,7 +73,7 @@ namespace
     double refinedAlone(const std::shared_ptr<ompl_kef::catalogue::KefSetup> &ks, JointPath path)
     {
         ompl_kef::planners::MetricPathRefinerOptions o;
-        o.timeLimit = 2.0;
+        o.timeLimit = kef_test::planTime(2.0);
         ompl_kef::planners::MetricPathRefiner refiner(ks->getSpaceInformation(), ks->robot(), o);
         return refiner.refine(path).metricLength;
     }
@@ -95,7 +96,7 @@ TEST(CandidateRefinement, ReturnsTheBetterHomotopyClass)
     const JointPath worse = aboveBetter ? belowDisc() : aboveDisc(), better = aboveBetter ? aboveDisc() : belowDisc();
 
     CandidateRefinementOptions o;
-    o.timeLimit = 4.0;
+    o.timeLimit = kef_test::planTime(4.0);
     CandidateRefinement candidates(ks->getSpaceInformation(), ks->robot(), o);
     EXPECT_TRUE(candidates.addCandidate(better, CandidateSource::INTERMEDIATE));
     EXPECT_TRUE(candidates.addCandidate(worse, CandidateSource::FINAL));  // the planner ended in the worse class
