@@ -13,6 +13,7 @@
 #include <ompl_kef/field/FastMarching.h>
 #include <ompl_kef/neural/NeuralModelFile.h>
 #include <ompl_kef/planners/BenchmarkProperties.h>
+#include <ompl_kef/planners/CandidateRefinement.h>
 #include <ompl_kef/planners/FastMarchingHeuristic.h>
 #include <ompl_kef/planners/InLoopRefinement.h>
 #include <ompl_kef/planners/KEF.h>
@@ -135,6 +136,9 @@ namespace ompl_kef
                 std::string planner{};
                 /** The refinement inside the run (KefSetup::setInLoopRefinement()), null when off. */
                 std::unique_ptr<planners::InLoopRefinement> refinement{};
+                /** The run's candidate paths for the refinement after it (options.refineCandidates > 1 with
+                    options.refine > 0), null otherwise. */
+                std::unique_ptr<planners::CandidateRefinement> candidates{};
             };
 
             /** Whether a run's solution is valid, its metric length and its cost (infinite without a solution). */
@@ -216,6 +220,8 @@ namespace ompl_kef
                                              ompl::tools::Benchmark::RunProperties &run);
                 void refineSolution(const GroupRun &g, const ompl::base::ProblemDefinition &pdef,
                                     ompl::tools::Benchmark::RunProperties &run);
+                void refineCandidates(const GroupRun &g, const ompl::base::ProblemDefinition &pdef,
+                                      ompl::tools::Benchmark::RunProperties &run);
                 void recordQueryProperties(const GroupRun &g, bool valid,
                                            ompl::tools::Benchmark::RunProperties &run) const;
 
@@ -562,6 +568,13 @@ namespace ompl_kef
                     io.runTime = options_.time;  // a refinement ends with the run
                     g.refinement = std::make_unique<planners::InLoopRefinement>(si_, robot_, q.fields.heuristic, io);
                 }
+                if (options_.refine > 0.0 && options_.refineCandidates > 1)
+                {
+                    planners::CandidateRefinementOptions co;
+                    co.maxCandidates = options_.refineCandidates;
+                    co.timeLimit = options_.refine;
+                    g.candidates = std::make_unique<planners::CandidateRefinement>(si_, robot_, co);
+                }
                 setup_->getProblemDefinition()->setIntermediateSolutionCallback(
                     [this, &g](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &states,
                                const ompl::base::Cost &cost) { recordSolution(g, states, cost); });
@@ -618,6 +631,10 @@ namespace ompl_kef
                 {
                     g.refinement->onSolution(path, metric);
                 }
+                if (g.candidates)
+                {
+                    g.candidates->addCandidate(path, planners::CandidateSource::INTERMEDIATE, metric);
+                }
             }
 
             /** The pre-run event: a progress line, and a new trace. */
@@ -635,6 +652,10 @@ namespace ompl_kef
                 if (g.refinement)
                 {
                     g.refinement->start();
+                }
+                if (g.candidates)
+                {
+                    g.candidates->clear();
                 }
                 g.planner = planner->getName();
             }
@@ -672,7 +693,14 @@ namespace ompl_kef
                 }
                 if (options_.refine > 0.0 && solution.valid && exact)
                 {
-                    refineSolution(g, *pdef, run);
+                    if (g.candidates)
+                    {
+                        refineCandidates(g, *pdef, run);
+                    }
+                    else
+                    {
+                        refineSolution(g, *pdef, run);
+                    }
                 }
                 if (g.refinement)
                 {
@@ -703,6 +731,55 @@ namespace ompl_kef
                     run["refined metric length REAL"] = robots::formatDouble(report.metricLength);
                     run["refined joint length REAL"] = robots::formatDouble(report.euclideanLength);
                     run["refine time REAL"] = robots::formatDouble(report.time);
+                    recordTrajectoryFigures(g, refined, "refined ", run);
+                }
+                catch (const util::Exception &e)
+                {
+                    progress(std::string("refinement skipped: ") + e.what());
+                }
+            }
+
+            /** Refinement after the run of its candidates (BenchmarkSuiteOptions::refineCandidates > 1): its new best
+                solutions, its solution, the straight line and, with a neural field, the field's repaired flow; the
+                best refined one logged as refineSolution() logs the solution's (its time with the flow's), with
+                "refine candidates INTEGER" (kept) and "refine best not final BOOLEAN". */
+            void SuiteRun::refineCandidates(const GroupRun &g, const ompl::base::ProblemDefinition &pdef,
+                                            ompl::tools::Benchmark::RunProperties &run)
+            {
+                const auto t0 = Clock::now();
+                const auto &solution =
+                    *std::static_pointer_cast<ompl::geometric::PathGeometric>(pdef.getSolutionPath());
+                try
+                {
+                    g.candidates->addCandidate(base::jointPath(solution, robot_->dimension()),
+                                               planners::CandidateSource::FINAL);
+                    g.candidates->addStraightLine(g.query.query.start, g.query.query.goal);
+                    if (neuralField_)
+                    {
+                        g.candidates->addFieldFlow(*neuralField_, g.query.query.start, g.query.query.goal);
+                    }
+                    robots::JointPath best;
+                    const planners::CandidateRefinementReport report = g.candidates->refine(best);
+                    run["refine candidates INTEGER"] = std::to_string(report.candidates.size());
+                    run["refine best not final BOOLEAN"] = report.bestNotFinal ? "1" : "0";
+                    run["refine time REAL"] =
+                        robots::formatDouble(std::chrono::duration<double>(Clock::now() - t0).count());
+                    if (report.best == planners::CandidateRefinementReport::npos)
+                    {
+                        progress("refinement skipped: " + report.candidates.front().error);
+                        return;
+                    }
+                    const planners::MetricPathRefinerReport &r = report.candidates[report.best].refinement;
+                    run["refined metric length REAL"] = robots::formatDouble(r.metricLength);
+                    run["refined joint length REAL"] = robots::formatDouble(r.euclideanLength);
+                    ompl::geometric::PathGeometric refined(si_);
+                    ompl::base::State *state = si_->allocState();
+                    for (const Eigen::VectorXd &q : best)
+                    {
+                        base::stateVector(state, robot_->dimension()) = q;
+                        refined.append(state);
+                    }
+                    si_->freeState(state);
                     recordTrajectoryFigures(g, refined, "refined ", run);
                 }
                 catch (const util::Exception &e)

@@ -325,6 +325,17 @@ TEST(KefBench, PoseGoalOptionsAreCheckedAndRefusedWithoutPoseGoals)
     EXPECT_FALSE(std::filesystem::exists(dir / std::filesystem::path("franka_pick.db")));
 }
 
+TEST(KefBench, RefineCandidatesNeedTheRefinementAndAtLeastOne)
+{
+    const std::string dir = testing::TempDir() + "kef_bench_refine_candidates";
+    std::filesystem::remove_all(dir);
+    kef_test::expectUsageError({"bench", "franka_table", "--refine-candidates", "3", "--out", dir},
+                               "--refine-candidates: applies with --refine");
+    kef_test::expectUsageError({"bench", "franka_table", "--refine", "1", "--refine-candidates", "0", "--out", dir},
+                               "--refine-candidates");
+    EXPECT_FALSE(std::filesystem::exists(dir / std::filesystem::path("franka_table.db")));
+}
+
 TEST(KefBench, PickSuiteLogsThePoseGoalIntoTheDatabase)
 {
     if (std::system("sqlite3 -version > /dev/null 2>&1") != 0 ||

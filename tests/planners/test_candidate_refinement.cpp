@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl_kef/catalogue/BenchmarkSuites.h>
 #include <ompl_kef/catalogue/NeuralModels.h>
+#include <ompl_kef/catalogue/SuiteRunner.h>
 #include <ompl_kef/planners/CandidateRefinement.h>
 #include <ompl_kef/planners/MetricPathRefiner.h>
 #include <ompl_kef/util/Exception.h>
@@ -317,4 +319,45 @@ TEST(CandidateRefinement, BadInputIsNamed)
     EXPECT_EQ(best.size(), 1u);
     ASSERT_EQ(r.candidates.size(), 1u);
     EXPECT_NE(r.candidates[0].error.find("invalid"), std::string::npos) << r.candidates[0].error;
+}
+
+TEST(CandidateRefinement, SuiteRunsLogTheCandidates)
+{
+    ompl_kef::catalogue::BenchmarkSuiteOptions o;
+    o.planners = {"BITstar"};
+    o.objectives = {"energy"};
+    o.heuristics = {"admissible"};
+    o.runs = 2;
+    o.time = 0.2;
+    o.refine = 0.2;
+    o.referenceGrid = 0;
+    o.seed = 3;
+    const auto suite = ompl_kef::catalogue::benchmarkSuite("planar2_obstacles");
+    const auto value = [](const ompl::tools::Benchmark::RunProperties &run, const std::string &key)
+    {
+        const auto it = run.find(key);
+        return it == run.end() ? std::string() : it->second;
+    };
+    const auto single = ompl_kef::catalogue::runBenchmarkSuite(suite, o);
+    ASSERT_EQ(single.experiment.planners.size(), 1u);
+    for (const auto &run : single.experiment.planners[0].runs)
+    {
+        EXPECT_EQ(run.count("refine candidates INTEGER"), 0u);  // K = 1: the log as before
+        EXPECT_FALSE(value(run, "refined metric length REAL").empty());
+    }
+    o.refineCandidates = 3;
+    const auto several = ompl_kef::catalogue::runBenchmarkSuite(suite, o);
+    ASSERT_EQ(several.experiment.planners.size(), 1u);
+    ASSERT_EQ(several.experiment.planners[0].runs.size(), 2u);
+    for (const auto &run : several.experiment.planners[0].runs)
+    {
+        ASSERT_EQ(value(run, "exact solution BOOLEAN"), "1");
+        const int kept = std::stoi(value(run, "refine candidates INTEGER"));
+        EXPECT_GE(kept, 1);
+        EXPECT_LE(kept, 3);
+        const std::string notFinal = value(run, "refine best not final BOOLEAN");
+        EXPECT_TRUE(notFinal == "0" || notFinal == "1") << notFinal;
+        EXPECT_LE(std::stod(value(run, "refined metric length REAL")),
+                  std::stod(value(run, "metric length REAL")) * (1.0 + 1e-9));
+    }
 }

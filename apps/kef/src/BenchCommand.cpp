@@ -154,7 +154,11 @@ namespace kef
                 {"out", "DIR", "planner suites: folder of SUITE.log and SUITE.db", false, "results"},
                 {"planners", "LIST", "planner suites: planners", false,
                  "RRTstar,InformedRRTstar,BITstar,ABITstar,AITstar,KEF"},
-                {"objectives", "LIST", "planner suites: energy, length", false, "energy,length"},
+                {"objectives", "LIST",
+                 "planner suites: energy, length, and the stock OMPL baselines stock-energy (a plain kinetic-energy "
+                 "objective with OMPL's defaults) and stock-length (OMPL's PathLengthOptimizationObjective), each run "
+                 "with heuristic none",
+                 false, "energy,length"},
                 {"heuristics", "LIST",
                  "planner suites: heuristics of the energy objective, admissible and field (fast "
                  "marching in 2-D, a neural model in 7-D)",
@@ -169,6 +173,10 @@ namespace kef
                  "planner suites: refine every valid solution with MetricPathRefiner for SECONDS after its "
                  "run (0: no refinement)",
                  false, "0", timeSeconds(true)},
+                {"refine-candidates", "K",
+                 "planner suites: with --refine, refine up to K distinct candidate paths of each run (its new best "
+                 "solutions, its solution, the straight line) in the --refine budget and keep the best",
+                 false, "1", integerIn(1, 1000)},
                 {"model", "FILE|NAME",
                  "planner suites: neural model of the 7-D field heuristic, a file or a shipped model's "
                  "name (default: models/ROBOT.kefnn when shipped)"},
@@ -254,6 +262,9 @@ namespace kef
                 options.neuralModel = neuralModelPath(args.value("model"));  // a file or a shipped model's name
             }
             options.refine = args.real("refine");
+            options.refineCandidates = args.count("refine-candidates");
+            refuseOptionsThatDoNotApply(args, {"refine-candidates"}, options.refine > 0.0,
+                                        "applies with --refine SECONDS > 0; expected --refine too");
             options.goalChoices =
                 splitCommaList(args.value("goal-choices"), "--goal-choices", "comma-separated names", true);
             options.goalCandidates = args.count("goal-candidates");

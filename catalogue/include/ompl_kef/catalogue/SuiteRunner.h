@@ -76,6 +76,12 @@ namespace ompl_kef
                 logged as "refined metric length REAL", "refined joint length REAL", "refine time REAL" beside the
                 planner's own figures, outside the run's time. */
             double refine{0.0};
+            /** \brief K: with refine > 0, the refinement after each run refines up to K distinct candidate paths (the
+                run's new best solutions, its solution, the straight line when valid, the neural field's repaired flow
+                when the suite loads one; planners::CandidateRefinement)
+                in the refine budget and logs the best, with "refine candidates INTEGER" and "refine best not final
+                BOOLEAN"; 1: the solution alone, as before. */
+            unsigned int refineCandidates{1};
             /** \brief State validity checking resolution: motions are checked every this fraction of the
                 joint-space (Euclidean) extent (RiemannianStateSpace::validSegmentCount()). */
             double resolution{0.002};
