@@ -273,3 +273,16 @@ TEST(KefPlan, ATrajectoryDurationTooShortForTheLimitsIsRefusedAfterThePlanIsPrin
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find("too short for the joint limits"), std::string::npos) << r.err;
 }
+
+TEST(KefPlan, StockObjectivesPlanWithOmplsDefaultHeuristics)
+{
+    // The stock baselines take no heuristic of ours: the plan reports none, and one asked for is refused.
+    const KefRun r = kefRun(planArgs({"--objective", "stock-energy", "--time", "0.2", "--json"}));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find(R"("objective": "stock-energy", "heuristic": "none", )"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(R"("solved": true)"), std::string::npos) << r.out;
+    expectBadPlan({"--objective", "stock-length", "--heuristic", "admissible"},
+                  "--heuristic admissible: does not apply to --objective stock-length");
+    expectBadPlan({"--objective", "stock-energy", "--heuristic", "field"},
+                  "--heuristic field: does not apply to --objective stock-energy");
+}

@@ -61,6 +61,16 @@ namespace kef
                 throw UsageError("--heuristic '" + o.heuristicName +
                                  "': unknown; expected none, admissible, field or neural");
             }
+            if (ompl_kef::catalogue::isStockObjective(o.objectiveName))
+            {
+                // OMPL's own heuristics only: nothing of ours to choose.
+                if (args.has("heuristic") && o.heuristicName != "none")
+                {
+                    throw UsageError("--heuristic " + o.heuristicName + ": does not apply to --objective " +
+                                     o.objectiveName + " (OMPL's default heuristics); expected none");
+                }
+                o.heuristicName = "none";
+            }
             o.neuralHeuristic = o.heuristicName == "neural";
             o.mode = o.neuralHeuristic ? ompl_kef::base::HeuristicMode::FIELD
                                        : ompl_kef::base::parseHeuristicMode(o.heuristicName);
@@ -413,7 +423,11 @@ namespace kef
             sceneOptionSpec(),
             {"planner", "NAME", "one of: " + ompl_kef::catalogue::joinedNames(ompl_kef::catalogue::plannerNames()),
              false, "BITstar"},
-            {"objective", "NAME", "energy (metric length) or length (joint-space length)", false, "energy"},
+            {"objective", "NAME",
+             "energy (metric length), length (joint-space length), or the stock OMPL baselines stock-energy (a plain "
+             "kinetic-energy objective) and stock-length (OMPL's PathLengthOptimizationObjective), which take "
+             "OMPL's default heuristics (--heuristic none)",
+             false, "energy"},
             {"heuristic", "MODE",
              "none, admissible (sqrt(lambda_min)|dq|), field (fast-marching field at the goal) or neural (the "
              "--model field U(q, goal))",
