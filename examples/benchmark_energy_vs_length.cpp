@@ -7,7 +7,6 @@
 // benchmark_energy_vs_length.log -d benchmark_energy_vs_length.db` turns it into Planner Arena's database
 // (benchmark_database.py does, as this example's second test).
 //   benchmark_energy_vs_length [RUNS [SECONDS]]   (defaults: 3 runs of 0.5 s per planner)
-#include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl_kef/catalogue/BenchmarkSuites.h>
 #include <ompl_kef/catalogue/KefSetup.h>
@@ -38,7 +37,8 @@ namespace
         ompl::tools::Benchmark benchmark(ks, name);
         for (const auto &[plannerName, objective] : objectives)
         {
-            auto planner = std::make_shared<ompl::geometric::BITstar>(si);
+            // OMPL's BIT*, less two progress properties that race with the benchmark's thread in OMPL 1.5.2.
+            auto planner = ompl_kef::catalogue::allocatePlanner("BITstar", si);
             planner->setName(plannerName);  // logged as geometric_BITstar_energy, geometric_BITstar_length
             benchmark.addPlanner(planner);
         }

@@ -12,6 +12,7 @@
 #include <ompl_kef/base/StockKineticEnergyObjective.h>
 #include <ompl_kef/base/StockPathLengthObjective.h>
 #include <ompl_kef/catalogue/PlannerFactory.h>
+#include <ompl_kef/planners/InformedTrees.h>
 #include <ompl_kef/planners/KEF.h>
 #include <ompl_kef/util/Exception.h>
 
@@ -48,13 +49,10 @@ namespace ompl_kef
             {
                 return std::make_shared<og::InformedRRTstar>(si);
             }
-            if (name == "BITstar")
+            if (name == "BITstar" || name == "ABITstar")
             {
-                return std::make_shared<og::BITstar>(si);
-            }
-            if (name == "ABITstar")
-            {
-                return std::make_shared<og::ABITstar>(si);
+                // Without the progress properties that race with solve() under ompl::tools::Benchmark.
+                return planners::allocateBitStar(si, name == "ABITstar");
             }
             if (name == "AITstar")
             {

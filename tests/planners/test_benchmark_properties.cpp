@@ -4,9 +4,11 @@
 // off and on (OMPL 1.5.2 simplifies the planner's path in place before the post-run event).
 
 #include <gtest/gtest.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl_kef/catalogue/PlannerFactory.h>
 #include <ompl_kef/planners/BenchmarkProperties.h>
+#include <ompl_kef/planners/InformedTrees.h>
 
 #include "PlanarProblem.h"
 #include "TestTimeScale.h"
@@ -63,5 +65,31 @@ TEST(BenchmarkProperties, UnderSimplificationTheSimplifiedPathIsLoggedUnderItsOw
         EXPECT_GT(metric, 0.999 * kef_test::GEODESIC_LENGTH);
         EXPECT_GE(std::stod(run.at("simplified joint length REAL")),
                   (kef_test::paperGoal() - kef_test::paperStart()).norm() * (1 - 1e-9));
+    }
+}
+
+TEST(BenchmarkProperties, BitStarsOfTheFactoryLeaveOutTheProgressPropertiesThatRaceWithSolve)
+{
+    // ompl::tools::Benchmark reads progress properties from its own thread during solve(); OMPL 1.5.2's BIT* has
+    // two that read its graph unlocked. The factory's BIT* and ABIT* drop exactly those, and keep the rest.
+    auto ks = kef_test::paperSetup("BITstar");
+    const auto si = ks->getSpaceInformation();
+    const ompl::geometric::BITstar stock(si);
+    for (const std::string &name : ompl_kef::planners::unsafeBitStarProgressProperties())
+    {
+        EXPECT_EQ(stock.getPlannerProgressProperties().count(name), 1u) << name << ": OMPL's BIT* has it";
+    }
+    for (const std::string planner : {"BITstar", "ABITstar"})
+    {
+        SCOPED_TRACE(planner);
+        const auto p = ompl_kef::catalogue::allocatePlanner(planner, si);
+        ASSERT_NE(dynamic_cast<ompl::geometric::BITstar *>(p.get()), nullptr);
+        const auto &props = p->getPlannerProgressProperties();
+        for (const std::string &name : ompl_kef::planners::unsafeBitStarProgressProperties())
+        {
+            EXPECT_EQ(props.count(name), 0u) << name;
+        }
+        EXPECT_EQ(props.count("best cost DOUBLE"), 1u);
+        EXPECT_EQ(props.size() + 2u, stock.getPlannerProgressProperties().size());
     }
 }
