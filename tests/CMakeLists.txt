@@ -39,7 +39,7 @@ ompl_kef_add_test(test_collision collision/test_scene_file.cpp collision/test_tr
                   LIBS ompl_kef::catalogue)
 ompl_kef_add_test(test_neural neural/test_eikonal_network.cpp neural/test_riemannian_mala.cpp
                   neural/test_neural_model_file.cpp neural/test_gradient_flow.cpp neural/test_midpoint_metric.cpp
-                  LIBS ompl_kef::catalogue)
+                  neural/test_eikonal_speed.cpp LIBS ompl_kef::catalogue)
 # The neural field's query kernels: with the best set the CPU has, then forced to AVX2 and to portable code
 # (OMPL_KEF_KERNELS); a set the CPU lacks skips.
 ompl_kef_add_test(test_query_kernels neural/test_query_kernels.cpp LIBS ompl_kef::catalogue)

@@ -3,6 +3,7 @@
 #ifndef OMPL_KEF_SRC_NEURAL_EIKONAL_CHUNKS_H
 #define OMPL_KEF_SRC_NEURAL_EIKONAL_CHUNKS_H
 
+#include <ompl_kef/neural/EikonalTrainer.h>
 #include <ompl_kef/neural/NeuralEnergyField.h>
 #include <ompl_kef/robots/RobotModel.h>
 
@@ -26,11 +27,12 @@ namespace ompl_kef
             class EikonalChunks
             {
             public:
-                /** Holds references to all four arguments. \throws ompl_kef::util::Exception when the batch's shapes do
+                /** Holds references to all four arguments and a copy of \p speed (TrainingOptions::speed; empty: none).
+                   \throws ompl_kef::util::Exception when the batch's shapes do
                    not match the field and the robot. */
                 EikonalChunks(const NeuralEnergyField &field, const robots::RobotModel &robot,
                               const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
-                              bool wantGradient);
+                              bool wantGradient, const SpeedModel &speed = {});
 
                 /** Sums the squared residuals (and their gradient) of chunk \p k < LOSS_CHUNKS. */
                 void run(unsigned int k);
@@ -43,6 +45,7 @@ namespace ompl_kef
                 const robots::RobotModel &robot_;
                 const Eigen::Ref<const Eigen::MatrixXd> q1_, q2_;
                 const bool wantGradient_;
+                const SpeedModel speed_;
                 std::vector<Eigen::VectorXd> chunkGrad_;
                 std::vector<double> chunkSum_;
                 std::vector<long> chunkCount_;

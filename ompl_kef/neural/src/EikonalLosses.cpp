@@ -123,10 +123,11 @@ namespace ompl_kef
                 net.backwardFromTape(coef * alpha2, coef * t.k2, w.tape2.data(), gradient, w.work.data());
             }
 
-            /** Residual ||grad_a U(a, b)||_{M^-1(a)} - 1 at one end; when \p gradient is not null, adds
-                residual * d(residual)/dtheta into it. Returns NaN when skipped (a == b or M not SPD). */
+            /** Residual ||grad_a U(a, b)||_{M^-1(a)} - 1 at one end, or s(a) ||grad_a U(a, b)||_{M^-1(a)} - 1 with a
+                non-empty \p speed; when \p gradient is not null, adds residual * d(residual)/dtheta into it. Returns
+                NaN when skipped (a == b, M not SPD, or s(a) outside (0, 1]). */
             double endResidual(const NeuralEnergyField &field, const robots::RobotModel &robot, robots::RobotData &data,
-                               const double *a, const double *b, EndWork &w, double *gradient)
+                               const double *a, const double *b, EndWork &w, double *gradient, const SpeedModel &speed)
             {
                 EndTerms t{};
                 if (!endGradient(field, a, b, w, t))
@@ -141,6 +142,20 @@ namespace ompl_kef
                 }
                 const Eigen::VectorXd MinvG = llt.solve(w.G);
                 const double norm = std::sqrt(std::max(w.G.dot(MinvG), 1e-300));
+                if (speed)
+                {
+                    const double s = speed(w.a);
+                    if (!(s > 0.0 && s <= 1.0))
+                    {
+                        return std::nan("");
+                    }
+                    const double residual = s * norm - 1.0;
+                    if (gradient != nullptr)
+                    {
+                        backpropEndGradient(field, a, w, t, MinvG / norm, residual * s, gradient);
+                    }
+                    return residual;
+                }
                 const double residual = norm - 1.0;
                 if (gradient != nullptr)
                 {
@@ -155,12 +170,14 @@ namespace ompl_kef
         {
             EikonalChunks::EikonalChunks(const NeuralEnergyField &field, const robots::RobotModel &robot,
                                          const Eigen::Ref<const Eigen::MatrixXd> &q1,
-                                         const Eigen::Ref<const Eigen::MatrixXd> &q2, bool wantGradient)
+                                         const Eigen::Ref<const Eigen::MatrixXd> &q2, bool wantGradient,
+                                         const SpeedModel &speed)
                 : field_(field),
                   robot_(robot),
                   q1_(q1),
                   q2_(q2),
                   wantGradient_(wantGradient),
+                  speed_(speed),
                   chunkGrad_(LOSS_CHUNKS),
                   chunkSum_(LOSS_CHUNKS, 0.0),
                   chunkCount_(LOSS_CHUNKS, 0)
@@ -194,7 +211,7 @@ namespace ompl_kef
                     const Eigen::VectorXd a = atFirst ? q1_.col(col) : q2_.col(col);
                     const Eigen::VectorXd b = atFirst ? q2_.col(col) : q1_.col(col);
                     const double res = endResidual(field_, robot_, *data, a.data(), b.data(), w,
-                                                   wantGradient_ ? chunkGrad_[k].data() : nullptr);
+                                                   wantGradient_ ? chunkGrad_[k].data() : nullptr, speed_);
                     if (std::isfinite(res))
                     {
                         chunkSum_[k] += res * res;
@@ -237,9 +254,9 @@ namespace ompl_kef
 
         double eikonalLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
                            const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
-                           Eigen::VectorXd *gradient, unsigned int threads)
+                           Eigen::VectorXd *gradient, unsigned int threads, const SpeedModel &speed)
         {
-            training::EikonalChunks chunks(field, robot, q1, q2, gradient != nullptr);
+            training::EikonalChunks chunks(field, robot, q1, q2, gradient != nullptr, speed);
             threads = training::resolveThreads(threads);
             training::parallelItems(static_cast<int>(training::LOSS_CHUNKS), threads,
                                     [&chunks](int k) { chunks.run(static_cast<unsigned int>(k)); });
@@ -248,7 +265,7 @@ namespace ompl_kef
 
         Eigen::VectorXd eikonalResiduals(const NeuralEnergyField &field, const robots::RobotModel &robot,
                                          const Eigen::Ref<const Eigen::MatrixXd> &q1,
-                                         const Eigen::Ref<const Eigen::MatrixXd> &q2)
+                                         const Eigen::Ref<const Eigen::MatrixXd> &q2, const SpeedModel &speed)
         {
             EndWork w(field);
             w.a.resize(field.dimension());
@@ -257,7 +274,7 @@ namespace ompl_kef
             for (Eigen::Index k = 0; k < q1.cols(); ++k)
             {
                 const Eigen::VectorXd a = q1.col(k), b = q2.col(k);
-                out[k] = std::abs(endResidual(field, robot, *data, a.data(), b.data(), w, nullptr));
+                out[k] = std::abs(endResidual(field, robot, *data, a.data(), b.data(), w, nullptr, speed));
             }
             return out;
         }
@@ -323,7 +340,7 @@ namespace ompl_kef
 
         double anchorLoss(const NeuralEnergyField &field, const Eigen::Ref<const Eigen::MatrixXd> &q1,
                           const Eigen::Ref<const Eigen::MatrixXd> &q2,
-                          const Eigen::Ref<const Eigen::VectorXd> &distance, Eigen::VectorXd *gradient)
+                          const Eigen::Ref<const Eigen::VectorXd> &distance, Eigen::VectorXd *gradient, bool lowerBound)
         {
             const Eigen::Index n = field.dimension();
             if (q1.rows() != n || q2.rows() != n || q1.cols() != q2.cols() || distance.size() != q1.cols())
@@ -358,7 +375,8 @@ namespace ompl_kef
                 std::copy(w.x1.begin(), w.x1.begin() + F, w.x2.begin() + F);
                 const double u1 = net.forwardTape(w.x1.data(), w.tape1.data());
                 const double u2 = net.forwardTape(w.x2.data(), w.tape2.data());
-                const double err = 0.5 * r * c * (softplus(u1) + softplus(u2)) / d - 1.0;
+                const double rawErr = 0.5 * r * c * (softplus(u1) + softplus(u2)) / d - 1.0;
+                const double err = lowerBound ? std::min(rawErr, 0.0) : rawErr;
                 if (!std::isfinite(err))
                 {
                     continue;

@@ -107,13 +107,13 @@ namespace ompl_kef
                     (options.anchorGeodesics > 0 &&
                      (!(options.anchorWeight >= 0.0 && finite(options.anchorWeight)) ||
                       !(options.anchorGradientWeight >= 0.0 && finite(options.anchorGradientWeight)) ||
-                      options.anchorBatch == 0)))
+                      options.anchorBatch == 0 || (options.speed && options.anchorGradientWeight != 0.0))))
                 {
                     throw util::Exception(
                         "training options",
                         "expected batch size >= 1, MALA fraction in [0, 1], finite positive "
                         "learning rates, at least one MALA chain, and with anchors finite non-negative "
-                        "anchor weights and an anchor batch >= 1");
+                        "anchor weights and an anchor batch >= 1 (with a speed model, no anchor gradient weight)");
                 }
             }
 
@@ -376,7 +376,7 @@ namespace ompl_kef
                     const bool valueTerm = anchors_.distance.size() > 0;
                     const bool gradientTerm = valueTerm && options_.anchorGradientWeight > 0.0;
                     BatchLoss out;
-                    training::EikonalChunks chunks(*field_, *robot_, q1_, q2_, true);
+                    training::EikonalChunks chunks(*field_, *robot_, q1_, q2_, true, options_.speed);
                     training::parallelItems(static_cast<int>(training::LOSS_CHUNKS) + 2, threads_,
                                             [&](int item)
                                             {
@@ -393,9 +393,9 @@ namespace ompl_kef
                                                 {
                                                     if (valueTerm)
                                                     {
-                                                        out.anchorValue =
-                                                            anchorLoss(*field_, anchorBatch_.a1, anchorBatch_.a2,
-                                                                       anchorBatch_.ad, &anchorGrad_);
+                                                        out.anchorValue = anchorLoss(
+                                                            *field_, anchorBatch_.a1, anchorBatch_.a2, anchorBatch_.ad,
+                                                            &anchorGrad_, static_cast<bool>(options_.speed));
                                                     }
                                                 }
                                                 else

@@ -27,6 +27,12 @@ namespace ompl_kef
         /** \brief Parses toString(PairDistance). \throws ompl_kef::util::Exception naming \p text. */
         PairDistance parsePairDistance(const std::string &text);
 
+        /** \brief A speed model s(q) in (0, 1] (NTFields' speed for time fields, here on the kinetic-energy metric):
+            the eikonal equation becomes ||grad U||_{M^-1(q)} = 1 / s(q), so that a motion costs more where s is
+            small (near obstacles, for a speed made from the clearance). It is called concurrently from the
+            training threads and must be thread-safe; a value outside (0, 1] (or not finite) skips that residual. */
+        using SpeedModel = std::function<double(const Eigen::Ref<const Eigen::VectorXd> &)>;
+
         /** \brief Settings of the eikonal training (Sec. III-B and III-C of the KEF paper). */
         struct TrainingOptions
         {
@@ -77,6 +83,12 @@ namespace ompl_kef
                 for a robot that differs from its own in its inertials or limits); empty: a seeded random
                 initialisation. Its size must be the architecture's parameter count. */
             Eigen::VectorXd initialParameters;
+            /** \brief The speed model (empty: s = 1, the plain eikonal equation, and exactly the training without
+                one). With one, each residual is s(a) ||grad_a U||_{M^-1(a)} - 1 = s(a) (||grad_a U|| - 1 / s(a)),
+                bounded where s is small, and the anchors, discrete geodesics of the plain metric, become lower
+                bounds (as s <= 1, the distance under the speed is at least theirs): anchorLoss() with lowerBound.
+                Their directions say nothing of the speed's geodesics, so anchorGradientWeight must be 0. */
+            SpeedModel speed;
         };
 
         /** \brief trainEikonalField() draws its anchors from geodesicAnchors(robot, anchorGeodesics, anchorMargin,
@@ -115,11 +127,13 @@ namespace ompl_kef
                                   const Eigen::Ref<const Eigen::MatrixXd> &q2,
                                   const Eigen::Ref<const Eigen::MatrixXd> &target, Eigen::VectorXd *gradient);
 
-        /** \brief The anchor loss: A = sqrt(mean over the columns of (U(q1, q2) / d - 1)^2); columns with d <= 0
-            are skipped. \param[in] gradient when not null, receives dA/dtheta. */
+        /** \brief The anchor loss: A = sqrt(mean over the columns of e^2), e = U(q1, q2) / d - 1, or min(e, 0) when
+            \p lowerBound (d is then a lower bound of U's target: only U below it is penalised); columns with
+            d <= 0 are skipped. \param[in] gradient when not null, receives dA/dtheta. */
         double anchorLoss(const NeuralEnergyField &field, const Eigen::Ref<const Eigen::MatrixXd> &q1,
                           const Eigen::Ref<const Eigen::MatrixXd> &q2,
-                          const Eigen::Ref<const Eigen::VectorXd> &distance, Eigen::VectorXd *gradient);
+                          const Eigen::Ref<const Eigen::VectorXd> &distance, Eigen::VectorXd *gradient,
+                          bool lowerBound = false);
 
         /** \brief Progress of a training run, reported every step, and before the first step while the distance
             anchors are computed (then step is 0). */
@@ -152,15 +166,18 @@ namespace ompl_kef
             \param[in] gradient when not null, receives dL/dtheta (the second-order back-propagation of
                 EikonalNetwork::backwardFromTape()).
             \param[in] threads worker threads; the result is bit-identical for every thread count.
+            \param[in] speed when not empty, each residual is s(a) ||grad_a U||_{M^-1(a)} - 1 at its end a
+                (TrainingOptions::speed); empty: exactly the residuals above.
             \return L. */
         double eikonalLoss(const NeuralEnergyField &field, const robots::RobotModel &robot,
                            const Eigen::Ref<const Eigen::MatrixXd> &q1, const Eigen::Ref<const Eigen::MatrixXd> &q2,
-                           Eigen::VectorXd *gradient, unsigned int threads = 1);
+                           Eigen::VectorXd *gradient, unsigned int threads = 1, const SpeedModel &speed = {});
 
-        /** \brief The residuals |(||grad_{q1} U(q1, q2)||_{M^-1(q1)}) - 1| of each column (no training). */
+        /** \brief The residuals |(||grad_{q1} U(q1, q2)||_{M^-1(q1)}) - 1| of each column (no training); with a
+            \p speed, |s(q1) ||grad_{q1} U||_{M^-1(q1)} - 1| (NaN where s is outside (0, 1]). */
         Eigen::VectorXd eikonalResiduals(const NeuralEnergyField &field, const robots::RobotModel &robot,
                                          const Eigen::Ref<const Eigen::MatrixXd> &q1,
-                                         const Eigen::Ref<const Eigen::MatrixXd> &q2);
+                                         const Eigen::Ref<const Eigen::MatrixXd> &q2, const SpeedModel &speed = {});
 
         /** \brief A typical metric speed of \p robot, the output scale c of U: the mean over a fixed set of
             configurations of sqrt(trace(M(q)) / n). */
