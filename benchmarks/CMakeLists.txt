@@ -30,3 +30,7 @@ ompl_kef_add_benchmark(bench_trajectory bench_trajectory.cpp LIBS ompl_kef::traj
 target_include_directories(bench_trajectory PRIVATE ${PROJECT_SOURCE_DIR}/tests/trajectory)  # its test paths
 ompl_kef_add_benchmark(bench_geodesic_torque bench_geodesic_torque.cpp LIBS ompl_kef::trajectory ompl_kef::catalogue)
 ompl_kef_add_benchmark(bench_energy_goal bench_energy_goal.cpp LIBS ompl_kef::catalogue)
+# The neural field's own two-way gradient flow among a suite's obstacles against the best known reference.
+ompl_kef_add_executable(bench_obstacle_field bench_obstacle_field.cpp LIBS ompl_kef::catalogue yaml-cpp)
+target_compile_definitions(bench_obstacle_field
+                           PRIVATE OMPL_KEF_BENCHMARK_REFERENCES="${CMAKE_CURRENT_SOURCE_DIR}/references")

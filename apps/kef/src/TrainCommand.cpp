@@ -1,11 +1,14 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
 #include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/collision/CollisionChecker.h>
 #include <ompl_kef/neural/EikonalTrainer.h>
 #include <ompl_kef/neural/NeuralModelFile.h>
 #include <ompl_kef/util/Exception.h>
+#include <ompl_kef/util/PerThread.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -15,6 +18,7 @@
 #include "Command.h"
 #include "NeuralModels.h"
 #include "Report.h"
+#include "SceneOptions.h"
 
 namespace kef
 {
@@ -113,6 +117,63 @@ namespace kef
                                  "; expected the same options here");
             }
             return init->network().parameters();
+        }
+
+        /** The speed model of --scene: s(q) = clamp(clearance(q) / --clearance-max, --speed-min, 1) with the
+            scene's collision checker (CollisionChecker::clearance(): a colliding q has clearance 0, so speed-min;
+            nothing to measure, +infinity, so 1), one CollisionData per training thread. Empty without --scene.
+            \throws UsageError naming the option: --clearance-max, --speed-min or a collision option without
+            --scene, an anchor gradient weight with it, a scene that cannot be loaded, or nothing to measure a
+            clearance between (a robot without collision geometry). */
+        ompl_kef::neural::SpeedModel sceneSpeedModel(const ParsedArgs &args,
+                                                     const ompl_kef::robots::RobotModelConstPtr &robot,
+                                                     const ompl_kef::neural::TrainingOptions &options)
+        {
+            if (!args.has("scene"))
+            {
+                for (const char *name : {"clearance-max", "speed-min"})
+                {
+                    if (args.has(name))
+                    {
+                        throw UsageError(std::string("--") + name +
+                                         ": shapes the speed model of --scene; expected "
+                                         "--scene");
+                    }
+                }
+                refuseCollisionOptions(args, "expected --scene for a speed model");
+                return {};
+            }
+            if (options.anchorGeodesics > 0 && options.anchorGradientWeight != 0.0)
+            {
+                throw UsageError(
+                    "--anchor-gradient-weight: the anchors' directions are the plain metric's, not the speed "
+                    "model's of --scene; expected 0 with --scene");
+            }
+            std::shared_ptr<const ompl_kef::collision::CollisionChecker> checker;
+            try
+            {
+                checker = loadCollisionFromArgs(args, robot);
+            }
+            catch (const ompl_kef::util::Exception &e)
+            {
+                throw UsageError(std::string("--scene: ") + e.what());
+            }
+            const double clearanceMax = args.real("clearance-max"), speedMin = args.real("speed-min");
+            // Any link shape gives a finite clearance against a workspace obstacle or another checked link.
+            const Eigen::VectorXd middle = 0.5 * (robot->lowerBounds() + robot->upperBounds());
+            if (!std::isfinite(checker->clearance(*checker->createData(), middle)))
+            {
+                throw UsageError("--scene: robot '" + robot->name() +
+                                 "' has no collision geometry to measure a clearance with (or nothing to measure it "
+                                 "against); expected a robot with <collision> shapes");
+            }
+            auto data = std::make_shared<ompl_kef::util::PerThread<ompl_kef::collision::CollisionData>>(
+                [c = checker.get()] { return c->createData(); });
+            return [checker, data, clearanceMax, speedMin](const Eigen::Ref<const Eigen::VectorXd> &q)
+            {
+                const double clearance = checker->clearance(data->local(), q);
+                return std::clamp(clearance / clearanceMax, speedMin, 1.0);
+            };
         }
 
         /** \throws UsageError when \p outFile cannot be written: found before training, not after. */
@@ -243,6 +304,18 @@ namespace kef
             {
                 command << " --init " << shellQuoted(args.value("init"));
             }
+            if (args.has("scene"))
+            {
+                command << " --scene " << shellQuoted(args.value("scene")) << " --clearance-max "
+                        << args.value("clearance-max") << " --speed-min " << args.value("speed-min");
+                for (const char *name : {"srdf", "padding", "self-padding"})
+                {
+                    if (args.has(name))
+                    {
+                        command << " --" << name << " " << shellQuoted(args.value(name));
+                    }
+                }
+            }
             command << " --out " << shellQuoted(outFile);
             return command.str();
         }
@@ -277,6 +350,7 @@ namespace kef
             {
                 options.initialParameters = initialParameters(args, robot, arch, options);
             }
+            options.speed = sceneSpeedModel(args, robot, options);
             const std::string outFile = args.value("out");
             requireWritable(outFile);
 
@@ -321,7 +395,9 @@ namespace kef
         c.name = "train";
         c.summary =
             "Train a neural kinetic energy field U(q1, q2) (Eq. (6) of the KEF paper) on the eikonal loss of "
-            "Eq. (7) with Adam, mixing uniform and Riemannian-MALA pairs (Sec. III-C); writes a model file.";
+            "Eq. (7) with Adam, mixing uniform and Riemannian-MALA pairs (Sec. III-C); writes a model file. With "
+            "--scene, a speed model from the scene's clearance slows the metric near obstacles (fine-tune a shipped "
+            "field with --init).";
         c.options = {
             {"robot", "NAME", "robot model: planar2, franka, franka_nohand or FILE.urdf", true},
             {"steps", "N", "Adam steps", true, "", integerIn(1, 100000000)},
@@ -357,11 +433,23 @@ namespace kef
              "start from this model's parameters (same robot, --hidden, --activation, --features and --norm) "
              "instead of a random initialisation",
              false, ""},
+            sceneOptionSpec(),
+            {"clearance-max", "M",
+             "with --scene: clearance (m) at and above which the speed model is 1; below it the speed is "
+             "clearance / M (NTFields' speed for time fields, on the kinetic-energy metric: "
+             "||grad U||_{M^-1} = 1 / s)",
+             false, "0.1", realIn(0.0, NO_LIMIT, true, false, "a positive distance in metres")},
+            {"speed-min", "S", "with --scene: the speed model's floor, and the speed of a colliding configuration",
+             false, "0.05", realIn(0.0, 1.0, true, false, "a number in (0, 1]")},
             {"quiet", "", "no progress output"},
             {"json", "",
              "print one JSON object {robot, out, steps, seed, batch, parameters, loss, seconds, pairs_per_second, "
              "mala_fraction, mala_acceptance, anchor_geodesics, anchor_loss, anchor_gradient_loss}"},
         };
+        for (const OptionSpec &spec : collisionOptionSpecs())
+        {
+            c.options.push_back(spec);
+        }
         c.run = runTrain;
         return c;
     }
