@@ -59,7 +59,7 @@ namespace ompl_kef
                 {
                     throw util::Exception("KefSetup", "objective '" + objective +
                                                           "' keeps stock OMPL's own heuristics, so heuristic 'field' "
-                                                          "does not apply; expected none or admissible (ignored)");
+                                                          "does not apply; expected heuristic none");
                 }
             }
         }  // namespace

@@ -130,6 +130,13 @@ namespace ompl_kef
                 }
                 if (name == "stock-length")
                 {
+                    if (robot && si->getStateDimension() != robot->dimension())
+                    {
+                        throw util::Exception("objective 'stock-length'",
+                                              "the state space has " + std::to_string(si->getStateDimension()) +
+                                                  " dimensions; expected the robot's " +
+                                                  std::to_string(robot->dimension()) + " joints");
+                    }
                     return std::make_shared<base::StockPathLengthObjective>(si);
                 }
                 return std::make_shared<base::StockKineticEnergyObjective>(si, robot);

@@ -110,6 +110,10 @@ namespace ompl_kef
                                                                    const BenchmarkSuiteOptions &options,
                                                                    std::vector<std::string> &skipped)
         {
+            if (options.refineCandidates == 0)
+            {
+                throw util::Exception("refine candidates", "0; expected at least 1 (1: the solution alone)");
+            }
             std::vector<BenchmarkConfiguration> configurations = benchmarkConfigurations(suite, options, skipped);
             for (auto it = options.goalChoices.begin(); it != options.goalChoices.end(); ++it)
             {
@@ -122,6 +126,16 @@ namespace ompl_kef
             if (!hasPoseGoals(suite))
             {
                 return configurations;
+            }
+            if (!std::all_of(suite.queries.begin(), suite.queries.end(),
+                             [](const BenchmarkQuery &q) { return q.poseGoal.has_value(); }))
+            {
+                throw util::Exception("benchmark suite '" + suite.name + "'",
+                                      "mixes pose goals and goal configurations; expected one kind for all queries");
+            }
+            if (options.goalCandidates == 0)
+            {
+                throw util::Exception("goal candidates", "0; expected at least 1");
             }
             if (options.goalChoices.empty())
             {

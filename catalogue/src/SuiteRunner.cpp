@@ -367,6 +367,11 @@ namespace ompl_kef
                 experiment.parameters["runs per query INTEGER"] = std::to_string(options_.runs);
                 experiment.parameters["field grid INTEGER"] = std::to_string(options_.fieldGrid);
                 experiment.parameters["refine time limit REAL"] = robots::formatDouble(options_.refine);
+                experiment.parameters["refine candidates INTEGER"] = std::to_string(options_.refineCandidates);
+                if (!goalChoices_.empty())
+                {
+                    experiment.parameters["goal candidates INTEGER"] = std::to_string(options_.goalCandidates);
+                }
                 for (const BenchmarkConfiguration &c : result_.configurations)
                 {
                     plannerIndex_[c.name()] = experiment.planners.size();
@@ -633,7 +638,14 @@ namespace ompl_kef
                 }
                 if (g.candidates)
                 {
-                    g.candidates->addCandidate(path, planners::CandidateSource::INTERMEDIATE, metric);
+                    try
+                    {
+                        g.candidates->addCandidate(path, planners::CandidateSource::INTERMEDIATE, metric);
+                    }
+                    catch (const util::Exception &)
+                    {
+                        // Not a usable candidate (a non-finite state): skipped, the run goes on.
+                    }
                 }
             }
 
@@ -740,7 +752,8 @@ namespace ompl_kef
             }
 
             /** Refinement after the run of its candidates (BenchmarkSuiteOptions::refineCandidates > 1): its new best
-                solutions, its solution, the straight line and, with a neural field, the field's repaired flow; the
+                solutions, its solution, the straight line and, in a field group on a neural field, the field's
+                repaired flow; the
                 best refined one logged as refineSolution() logs the solution's (its time with the flow's), with
                 "refine candidates INTEGER" (kept) and "refine best not final BOOLEAN". */
             void SuiteRun::refineCandidates(const GroupRun &g, const ompl::base::ProblemDefinition &pdef,
@@ -754,8 +767,10 @@ namespace ompl_kef
                     g.candidates->addCandidate(base::jointPath(solution, robot_->dimension()),
                                                planners::CandidateSource::FINAL);
                     g.candidates->addStraightLine(g.query.query.start, g.query.query.goal);
-                    if (neuralField_)
+                    if (neuralField_ && g.fieldGroup)
                     {
+                        // Field configurations only: the same configuration gets the same candidates whatever
+                        // else the run holds (the model is loaded only when some configuration uses it).
                         g.candidates->addFieldFlow(*neuralField_, g.query.query.start, g.query.query.goal);
                     }
                     robots::JointPath best;

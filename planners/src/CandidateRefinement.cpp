@@ -214,11 +214,7 @@ namespace ompl_kef
                 {
                     kept = std::move(c);
                 }
-                kept.report.final = final;
-                if (final)
-                {
-                    kept.report.source = CandidateSource::FINAL;  // the final solution's class, whichever path
-                }
+                kept.report.final = final;  // the final solution's class, whichever path of it is kept
                 return cheaper;
             }
             if (kept_.size() < options_.maxCandidates)

@@ -112,6 +112,10 @@ namespace ompl_kef
                                       const base::PoseIkSampler::Validity &validity, const Eigen::VectorXd &start,
                                       const field::PairwiseEnergyField *field, const PoseGoalChoiceOptions &options)
         {
+            if (options.candidates == 0)
+            {
+                throw util::Exception(options.label + " goal candidates", "0; expected at least 1");
+            }
             const auto begin = std::chrono::steady_clock::now();
             const std::size_t count = options.mode == GoalChoiceMode::FIRST ? 1 : options.candidates;
             base::PoseIkSampler sampler(robot, target, validity, options.seed);

@@ -101,9 +101,12 @@ TEST(KefPlanCandidates, ReportsTheCandidatesAndKeepsTheBest)
     ASSERT_GE(best, 0.0);
     ASSERT_LT(best, kept);
     EXPECT_NEAR(lengths[static_cast<std::size_t>(best)].second, shortest, 1e-12 * shortest);
-    // The final solution is refined first; the best is the final one exactly when its source is.
+    // A best path whose source is the final solution is in the final solution's class.
     const bool bestIsFinal = r.out.find("\"refine_best_is_final\": true") != std::string::npos;
-    EXPECT_EQ(bestIsFinal, r.out.find("\"refine_best_source\": \"final\"") != std::string::npos) << r.out;
+    if (r.out.find("\"refine_best_source\": \"final\"") != std::string::npos)
+    {
+        EXPECT_TRUE(bestIsFinal) << r.out;
+    }
 }
 
 TEST(KefPlanCandidates, ModelOffersItsRepairedFlow)

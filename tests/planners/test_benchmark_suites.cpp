@@ -366,9 +366,9 @@ TEST(BenchmarkSuites, AnUnknownGoalChoiceIsNamedWithTheKnownOnes)
 
 TEST(BenchmarkSuites, APickRunPlansToAChosenGoalWithinThePoseTolerances)
 {
-    // One query (into the shelf), BIT* on the length objective, goals first and nearest: each run logs its goal choice and a final
-    // pose within kef plan's tolerances (1e-4 m, 1e-3 rad), and nearest (among candidates that start with first's
-    // solution, the same seed) is never farther from the start in joint space.
+    // One query (into the shelf), BIT* on the length objective, goals first and nearest: each run logs its goal choice
+    // and a final pose within kef plan's tolerances (1e-4 m, 1e-3 rad), and nearest (among candidates that start with
+    // first's solution, the same seed) is never farther from the start in joint space.
     catalogue::BenchmarkSuiteOptions o;
     o.planners = {"BITstar"};
     o.objectives = {"length"};
@@ -398,4 +398,40 @@ TEST(BenchmarkSuites, APickRunPlansToAChosenGoalWithinThePoseTolerances)
         straight.push_back(std::stod(run.at("straight joint length REAL")));
     }
     EXPECT_LE(straight[1], straight[0] * (1.0 + 1e-12));
+}
+
+TEST(BenchmarkSuites, CandidateCountsAndMixedGoalsAreRefusedByName)
+{
+    // The library's own checks (kef bench checks its options before): a count of 0 and a suite that mixes pose
+    // goals with goal configurations are refused with a message naming them.
+    const auto expectMessage =
+        [](const catalogue::BenchmarkSuite &suite, const catalogue::BenchmarkSuiteOptions &o, const std::string &needle)
+    {
+        std::vector<std::string> skipped;
+        try
+        {
+            catalogue::suiteRunConfigurations(suite, o, skipped);
+            ADD_FAILURE() << "expected an exception naming " << needle;
+        }
+        catch (const ompl_kef::util::Exception &e)
+        {
+            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+        }
+    };
+    catalogue::BenchmarkSuiteOptions o;
+    o.planners = {"BITstar"};
+    o.objectives = {"energy"};
+    o.heuristics = {"admissible"};
+    o.refineCandidates = 0;
+    expectMessage(catalogue::benchmarkSuite("planar2_free"), o, "refine candidates");
+    o.refineCandidates = 1;
+    catalogue::BenchmarkSuite pick = catalogue::benchmarkSuite("franka_pick");
+    o.goalCandidates = 0;
+    expectMessage(pick, o, "goal candidates");
+    o.goalCandidates = 8;
+    catalogue::BenchmarkQuery plain;
+    plain.start = pick.queries.front().start;
+    plain.goal = pick.queries.front().start;
+    pick.queries.push_back(plain);
+    expectMessage(pick, o, "mixes pose goals and goal configurations");
 }

@@ -164,9 +164,16 @@ TEST(CandidateRefinement, NearDuplicatesMergeIntoTheCheaper)
     EXPECT_EQ(r.offered, 4u);
     EXPECT_EQ(r.merged, 2u);
     ASSERT_EQ(r.candidates.size(), 2u);
-    // The merged entry holds the cheapest of its three near-duplicates, and it stands for the final solution.
+    // The merged entry holds the cheapest of its three near-duplicates, with that one's source, and it stands for
+    // the final solution (a near-duplicate replaces the kept path only when strictly cheaper).
     EXPECT_TRUE(r.candidates[0].final);
-    EXPECT_EQ(r.candidates[0].source, CandidateSource::FINAL);
+    const double lengthSplit = ks->metricLength(split);
+    CandidateSource cheapest = lengthNudged < lengthBelow ? CandidateSource::FINAL : CandidateSource::INTERMEDIATE;
+    if (lengthSplit < std::min(lengthNudged, lengthBelow))
+    {
+        cheapest = CandidateSource::OTHER;
+    }
+    EXPECT_EQ(r.candidates[0].source, cheapest);
     EXPECT_NEAR(r.candidates[0].initialMetricLength, std::min({lengthNudged, lengthBelow, ks->metricLength(split)}),
                 1e-9 * lengthBelow);
     EXPECT_FALSE(r.candidates[1].final);
@@ -328,8 +335,8 @@ TEST(CandidateRefinement, SuiteRunsLogTheCandidates)
     o.objectives = {"energy"};
     o.heuristics = {"admissible"};
     o.runs = 2;
-    o.time = 0.2;
-    o.refine = 0.2;
+    o.time = kef_test::planTime(0.2);
+    o.refine = kef_test::planTime(0.2);
     o.referenceGrid = 0;
     o.seed = 3;
     const auto suite = ompl_kef::catalogue::benchmarkSuite("planar2_obstacles");

@@ -175,7 +175,8 @@ namespace kef
                  false, "0", timeSeconds(true)},
                 {"refine-candidates", "K",
                  "planner suites: with --refine, refine up to K distinct candidate paths of each run (its new best "
-                 "solutions, its solution, the straight line) in the --refine budget and keep the best",
+                 "solutions, its solution, the straight line and, in field configurations on a neural field, the "
+                 "field's repaired flow) in the --refine budget and keep the best",
                  false, "1", integerIn(1, 1000)},
                 {"model", "FILE|NAME",
                  "planner suites: neural model of the 7-D field heuristic, a file or a shipped model's "

@@ -214,7 +214,15 @@ namespace kef
                     trace.points.push_back({t, metric});
                     if (trace.candidates != nullptr)
                     {
-                        trace.candidates->addCandidate(path, ompl_kef::planners::CandidateSource::INTERMEDIATE, metric);
+                        try
+                        {
+                            trace.candidates->addCandidate(path, ompl_kef::planners::CandidateSource::INTERMEDIATE,
+                                                           metric);
+                        }
+                        catch (const ompl_kef::util::Exception &)
+                        {
+                            // Not a usable candidate (fewer than two states, a non-finite one): skipped.
+                        }
                     }
                 });
             trace.solveStart = Clock::now();

@@ -108,7 +108,14 @@ namespace kef
         }
         if (candidates != nullptr && exact)
         {
-            refineCandidates(si, robot, path, *candidates, field, r);
+            try
+            {
+                refineCandidates(si, robot, path, *candidates, field, r);
+            }
+            catch (const ompl_kef::util::Exception &e)
+            {
+                r.error = e.what();  // as the single refiner's errors: the plan stands, unrefined
+            }
             return r;
         }
         ompl_kef::planners::MetricPathRefinerOptions options;

@@ -64,7 +64,8 @@ namespace ompl_kef
         /** \brief One kept candidate and what refine() made of it. */
         struct CandidateReport
         {
-            /** \brief Where the kept path came from (FINAL for a near-duplicate merged with the final solution). */
+            /** \brief Where the kept path came from (of near-duplicates, the cheapest one's source; final says whether
+                the final solution is among them). */
             CandidateSource source{CandidateSource::OTHER};
             /** \brief Its 0-based position among the paths offered to addCandidate(). */
             std::size_t offered{0};

@@ -16,8 +16,8 @@ namespace ompl_kef
         /** \brief The progress properties of OMPL 1.5.2's BIT* and ABIT* that read the planner's graph without a
             lock: "current free states INTEGER" and "current graph vertices INTEGER". ompl::tools::Benchmark reads
             progress properties from its own thread while solve() runs, and these two dereference the graph that
-            solve() builds and clears, which can crash the process (a suite run segfaulted in
-            BITstar::ImplicitGraph::numSamples()). Later OMPL releases removed them (ompl/ompl#779, #784). */
+            solve() builds and clears, which can crash the process. Later OMPL releases removed them (ompl/ompl#779,
+            #784). */
         std::vector<std::string> unsafeBitStarProgressProperties();
 
         /** \brief OMPL's BIT* (ABIT* when \p advanced) on \p si without unsafeBitStarProgressProperties(); the

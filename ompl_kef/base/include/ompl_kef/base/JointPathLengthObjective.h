@@ -54,7 +54,9 @@ namespace ompl_kef
                 otherwise never return. */
             static constexpr unsigned int MAX_INFORMED_DRAWS = 100000;
 
-            /** \brief OMPL's RejectionInfSampler with min(\p maxNumberCalls, MAX_INFORMED_DRAWS) draws per call. */
+            /** \brief OMPL's RejectionInfSampler with min(\p maxNumberCalls, MAX_INFORMED_DRAWS) draws per call. A
+                call that gives up returns false with its last draw in the state, which may lie outside the informed
+                set (planners that ignore the return value then get one uninformed sample). */
             ompl::base::InformedSamplerPtr allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr &probDefn,
                                                                      unsigned int maxNumberCalls) const override;
 
