@@ -47,6 +47,9 @@ def read_runs(path):
     if not needed <= have:
         fail(f"database '{path}'", "has no column(s) " + ", ".join(sorted(needed - have)) +
              "; expected a kef bench database")
+    if "goal_choice" in have:
+        fail(f"database '{path}'", "is a pose-goal suite's (each goal choice plans to its own goal configuration); "
+             "expected a suite with goal configurations")
     refined = "refined_metric_length" if "refined_metric_length" in have else "NULL"
     names = dict(db.execute("select id, name from plannerConfigs"))
     rows = db.execute(f"select plannerid, query, valid, exact_solution, metric_length, {refined}, "
@@ -95,10 +98,13 @@ def make(args):
     with open(args.out, "w") as f:
         json.dump({"suite": args.suite, "command": args.command, "queries": queries}, f, indent=1)
         f.write("\n")
-    lower = [e for e in queries if e["best_known_metric_length"] <
-             e["discrete_geodesic_metric_length"] * (1 - 1e-9) or math.isnan(e["discrete_geodesic_metric_length"])]
-    print(f"{args.out}: {len(queries)} queries; the best known is below the discrete geodesic (or the straight "
-          f"line is invalid) on {len(lower)}")
+    def below(e, fraction):
+        discrete = e["discrete_geodesic_metric_length"]
+        return math.isnan(discrete) or e["best_known_metric_length"] < (1.0 - fraction) * discrete
+
+    print(f"{args.out}: {len(queries)} queries; the best known is more than 0.1% / 1% below the discrete geodesic on "
+          f"{sum(below(e, 1e-3) for e in queries)} / {sum(below(e, 1e-2) for e in queries)} (its straight line "
+          f"invalid: {sum(math.isnan(e['discrete_geodesic_metric_length']) for e in queries)})")
 
 
 def percentile(values, p):
