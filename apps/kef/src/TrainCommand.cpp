@@ -1,7 +1,10 @@
 /* ompl_kef: minimal-kinetic-energy motion planning for OMPL. BSD-3-Clause, see LICENSE. */
 
+#include <ompl_kef/catalogue/CollisionLibrary.h>
 #include <ompl_kef/catalogue/RobotLibrary.h>
+#include <ompl_kef/collision/AllowedCollisionMatrix.h>
 #include <ompl_kef/collision/CollisionChecker.h>
+#include <ompl_kef/collision/SceneFile.h>
 #include <ompl_kef/neural/EikonalTrainer.h>
 #include <ompl_kef/neural/NeuralModelFile.h>
 #include <ompl_kef/util/Exception.h>
@@ -18,7 +21,6 @@
 #include "Command.h"
 #include "NeuralModels.h"
 #include "Report.h"
-#include "SceneOptions.h"
 
 namespace kef
 {
@@ -119,12 +121,48 @@ namespace kef
             return init->network().parameters();
         }
 
-        /** The speed model of --scene: s(q) = clamp(clearance(q) / --clearance-max, --speed-min, 1) with the
-            scene's collision checker (CollisionChecker::clearance(): a colliding q has clearance 0, so speed-min;
-            nothing to measure, +infinity, so 1), one CollisionData per training thread. Empty without --scene.
-            \throws UsageError naming the option: --clearance-max, --speed-min or a collision option without
-            --scene, an anchor gradient weight with it, a scene that cannot be loaded, or nothing to measure a
-            clearance between (a robot without collision geometry). */
+        /** The collision checker of the speed model: the robot's collision geometry against the workspace obstacles
+            of --scene, every pair of links disabled. The Franka's checked self pairs are never more than about 2.2
+            cm apart (measured on 1,000 uniform configurations: the clearance with them is at most 0.022 m at 90%),
+            so with them the speed would be about clearance / 0.1 = 0.22 nearly everywhere, a uniform slow-down.
+            \throws UsageError naming --scene for a scene that cannot be loaded or a robot without geometry. */
+        std::shared_ptr<const ompl_kef::collision::CollisionChecker> obstacleChecker(
+            const ParsedArgs &args, const ompl_kef::robots::RobotModelConstPtr &robot)
+        {
+            try
+            {
+                const ompl_kef::collision::Scene scene = ompl_kef::collision::loadScene(args.value("scene"));
+                ompl_kef::collision::checkSceneForRobot(scene, *robot);
+                ompl_kef::collision::RobotGeometry geometry =
+                    ompl_kef::catalogue::loadRobotGeometry(args.value("robot"), *robot);
+                if (geometry.shapes.empty())
+                {
+                    throw UsageError("--scene: robot '" + robot->name() +
+                                     "' has no collision geometry; expected a robot with <collision> shapes");
+                }
+                auto acm = std::make_shared<ompl_kef::collision::AllowedCollisionMatrix>(*robot);
+                const auto links = static_cast<int>(acm->size());
+                for (int a = 0; a < links; ++a)
+                {
+                    for (int b = a + 1; b < links; ++b)
+                    {
+                        acm->set(a, b, ompl_kef::collision::AllowedCollisionMatrix::Reason::USER);
+                    }
+                }
+                return std::make_shared<ompl_kef::collision::CollisionChecker>(robot, std::move(geometry), scene, acm);
+            }
+            catch (const ompl_kef::util::Exception &e)
+            {
+                throw UsageError(std::string("--scene: ") + e.what());
+            }
+        }
+
+        /** The speed model of --scene: s(q) = clamp(clearance(q) / --clearance-max, --speed-min, 1), the clearance
+            of obstacleChecker() (CollisionChecker::clearance(): a configuration touching an obstacle has clearance
+            0, so speed-min), one CollisionData per training thread. Empty without --scene.
+            \throws UsageError naming the option: --clearance-max or --speed-min without --scene, an anchor gradient
+            weight with it, a scene that cannot be loaded or has no workspace obstacle, a robot without collision
+            geometry. */
         ompl_kef::neural::SpeedModel sceneSpeedModel(const ParsedArgs &args,
                                                      const ompl_kef::robots::RobotModelConstPtr &robot,
                                                      const ompl_kef::neural::TrainingOptions &options)
@@ -140,7 +178,6 @@ namespace kef
                                          "--scene");
                     }
                 }
-                refuseCollisionOptions(args, "expected --scene for a speed model");
                 return {};
             }
             if (options.anchorGeodesics > 0 && options.anchorGradientWeight != 0.0)
@@ -149,23 +186,13 @@ namespace kef
                     "--anchor-gradient-weight: the anchors' directions are the plain metric's, not the speed "
                     "model's of --scene; expected 0 with --scene");
             }
-            std::shared_ptr<const ompl_kef::collision::CollisionChecker> checker;
-            try
-            {
-                checker = loadCollisionFromArgs(args, robot);
-            }
-            catch (const ompl_kef::util::Exception &e)
-            {
-                throw UsageError(std::string("--scene: ") + e.what());
-            }
+            const std::shared_ptr<const ompl_kef::collision::CollisionChecker> checker = obstacleChecker(args, robot);
             const double clearanceMax = args.real("clearance-max"), speedMin = args.real("speed-min");
-            // Any link shape gives a finite clearance against a workspace obstacle or another checked link.
             const Eigen::VectorXd middle = 0.5 * (robot->lowerBounds() + robot->upperBounds());
             if (!std::isfinite(checker->clearance(*checker->createData(), middle)))
             {
-                throw UsageError("--scene: robot '" + robot->name() +
-                                 "' has no collision geometry to measure a clearance with (or nothing to measure it "
-                                 "against); expected a robot with <collision> shapes");
+                throw UsageError("--scene: '" + args.value("scene") +
+                                 "' has no workspace obstacle to measure a clearance from; expected at least one");
             }
             auto data = std::make_shared<ompl_kef::util::PerThread<ompl_kef::collision::CollisionData>>(
                 [c = checker.get()] { return c->createData(); });
@@ -308,13 +335,6 @@ namespace kef
             {
                 command << " --scene " << shellQuoted(args.value("scene")) << " --clearance-max "
                         << args.value("clearance-max") << " --speed-min " << args.value("speed-min");
-                for (const char *name : {"srdf", "padding", "self-padding"})
-                {
-                    if (args.has(name))
-                    {
-                        command << " --" << name << " " << shellQuoted(args.value(name));
-                    }
-                }
             }
             command << " --out " << shellQuoted(outFile);
             return command.str();
@@ -433,23 +453,21 @@ namespace kef
              "start from this model's parameters (same robot, --hidden, --activation, --features and --norm) "
              "instead of a random initialisation",
              false, ""},
-            sceneOptionSpec(),
+            {"scene", "FILE",
+             "YAML scene (as kef plan --scene): a speed model from the clearance to its workspace obstacles slows "
+             "the metric near them (fine-tune a field for the scene with --init)"},
             {"clearance-max", "M",
-             "with --scene: clearance (m) at and above which the speed model is 1; below it the speed is "
-             "clearance / M (NTFields' speed for time fields, on the kinetic-energy metric: "
+             "with --scene: clearance (m) from the scene's obstacles at and above which the speed model is 1; "
+             "below it the speed is clearance / M (NTFields' speed for time fields, on the kinetic-energy metric: "
              "||grad U||_{M^-1} = 1 / s)",
              false, "0.1", realIn(0.0, NO_LIMIT, true, false, "a positive distance in metres")},
-            {"speed-min", "S", "with --scene: the speed model's floor, and the speed of a colliding configuration",
+            {"speed-min", "S", "with --scene: the speed model's floor, and its speed where a link touches an obstacle",
              false, "0.05", realIn(0.0, 1.0, true, false, "a number in (0, 1]")},
             {"quiet", "", "no progress output"},
             {"json", "",
              "print one JSON object {robot, out, steps, seed, batch, parameters, loss, seconds, pairs_per_second, "
              "mala_fraction, mala_acceptance, anchor_geodesics, anchor_loss, anchor_gradient_loss}"},
         };
-        for (const OptionSpec &spec : collisionOptionSpecs())
-        {
-            c.options.push_back(spec);
-        }
         c.run = runTrain;
         return c;
     }
