@@ -77,6 +77,8 @@ namespace
         /** Metric length over the best known of the shorter valid flow that reached its end (NaN: none). */
         double ratio{std::nan("")};
         bool anyReached{false};
+        /** Whether the straight line from start to goal is valid (the flow's task is easy where it is). */
+        bool straightValid{false};
         double seconds{0.0};
     };
 
@@ -88,6 +90,7 @@ namespace
         auto data = robot.createData();
         auto cdata = suite.collision->createData();
         FlowFigures f;
+        f.straightValid = pathIsValid(*suite.collision, *cdata, ompl_kef::robots::JointPath{q.start, q.goal});
         const auto t0 = std::chrono::steady_clock::now();
         const ompl_kef::neural::TwoWayGradientFlow flows =
             ompl_kef::neural::twoWayGradientFlow(field, robot, *data, q.start, q.goal);
@@ -111,10 +114,12 @@ namespace
     void printModelSummary(const std::string &model, const std::vector<FlowFigures> &all)
     {
         std::vector<double> ratios;
-        unsigned int valid = 0, within = 0, reached = 0;
+        unsigned int valid = 0, within = 0, reached = 0, straight = 0, bent = 0;
         for (const FlowFigures &f : all)
         {
             reached += f.anyReached ? 1 : 0;
+            straight += f.straightValid ? 1 : 0;
+            bent += (!f.straightValid && std::isfinite(f.ratio)) ? 1 : 0;
             if (std::isfinite(f.ratio))
             {
                 ++valid;
@@ -126,8 +131,9 @@ namespace
         const double median = ratios.empty() ? std::nan("") : ratios[ratios.size() / 2];
         std::printf(
             "%s: %zu queries; a flow reached %u; valid flow %u; valid and within 5%% of the best known %u; "
-            "median over the best known of the valid ones %.4f\n",
-            model.c_str(), all.size(), reached, valid, within, median);
+            "median over the best known of the valid ones %.4f; straight line valid %u; valid flow where the straight "
+            "line is not %u\n",
+            model.c_str(), all.size(), reached, valid, within, median, straight, bent);
     }
 }  // namespace
 
@@ -147,7 +153,7 @@ int main(int argc, char **argv)
             models.push_back(suite.robotName);
         }
         const std::map<std::size_t, double> known = bestKnownLengths(suiteName);
-        std::printf("model query reached valid length_over_best_known flow_seconds\n");
+        std::printf("model query reached valid length_over_best_known flow_seconds straight_valid\n");
         for (const std::string &model : models)
         {
             const auto field = ompl_kef::catalogue::loadNeuralModel(ompl_kef::catalogue::findNeuralModel(model),
@@ -163,8 +169,8 @@ int main(int argc, char **argv)
                 }
                 all.push_back(measureQuery(*field, suite, suite.queries[i], it->second));
                 const FlowFigures &f = all.back();
-                std::printf("%s %zu %d %d %.4f %.3f\n", model.c_str(), i, f.anyReached ? 1 : 0,
-                            std::isfinite(f.ratio) ? 1 : 0, f.ratio, f.seconds);
+                std::printf("%s %zu %d %d %.4f %.3f %d\n", model.c_str(), i, f.anyReached ? 1 : 0,
+                            std::isfinite(f.ratio) ? 1 : 0, f.ratio, f.seconds, f.straightValid ? 1 : 0);
                 std::fflush(stdout);
             }
             printModelSummary(model, all);
