@@ -439,3 +439,34 @@ TEST(KefNeuralField, UnknownQueryKernelsAreAOneLineError)
                               .c_str()),
               0);
 }
+
+TEST(KefTrain, SceneSpeedModelOptionsAreCheckedAndRecorded)
+{
+    // kef train --scene: a speed model from the clearance to the scene's obstacles; its options are refused
+    // without it, a speed floor outside (0, 1] and the anchors' plain-metric directions are refused with it, and
+    // the model records the scene in the command that reproduces it.
+    const std::string scene = std::string(OMPL_KEF_SOURCE_DIR) + "/benchmarks/scenes/planar2_obstacles.yaml";
+    const std::vector<std::string> tiny = {"train", "--robot", "planar2", "--steps",
+                                           "3",     "--batch", "8",       "--hidden",
+                                           "4",     "--quiet", "--out",   temp("tiny_scene.kefnn")};
+    const auto with = [&](std::vector<std::string> extra)
+    {
+        std::vector<std::string> a = tiny;
+        a.insert(a.end(), extra.begin(), extra.end());
+        return a;
+    };
+    kef_test::expectUsageError(with({"--clearance-max", "0.2"}), "--clearance-max: shapes the speed model of --scene");
+    kef_test::expectUsageError(with({"--speed-min", "0.5"}), "--speed-min: shapes the speed model of --scene");
+    kef_test::expectUsageError(with({"--scene", scene, "--speed-min", "0"}), "--speed-min");
+    kef_test::expectUsageError(with({"--scene", scene, "--speed-min", "1.5"}), "--speed-min");
+    kef_test::expectUsageError(with({"--scene", scene, "--clearance-max", "-1"}), "--clearance-max");
+    kef_test::expectUsageError(with({"--scene", scene, "--anchors", "2", "--anchor-gradient-weight", "1"}),
+                               "--anchor-gradient-weight");
+    kef_test::expectUsageError(with({"--scene", temp("no_such_scene.yaml")}), "--scene");
+    const KefRun r = kefRun(with({"--scene", scene, "--clearance-max", "0.3", "--speed-min", "0.1"}));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string command =
+        ompl_kef::catalogue::loadNeuralModel(temp("tiny_scene.kefnn"), "planar2").meta.at("command");
+    EXPECT_NE(command.find("--scene"), std::string::npos) << command;
+    EXPECT_NE(command.find("planar2_obstacles.yaml --clearance-max 0.3 --speed-min 0.1"), std::string::npos) << command;
+}
