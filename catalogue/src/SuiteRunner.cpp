@@ -764,15 +764,11 @@ namespace ompl_kef
                     *std::static_pointer_cast<ompl::geometric::PathGeometric>(pdef.getSolutionPath());
                 try
                 {
-                    g.candidates->addCandidate(base::jointPath(solution, robot_->dimension()),
-                                               planners::CandidateSource::FINAL);
-                    g.candidates->addStraightLine(g.query.query.start, g.query.query.goal);
-                    if (neuralField_ && g.fieldGroup)
-                    {
-                        // Field configurations only: the same configuration gets the same candidates whatever
-                        // else the run holds (the model is loaded only when some configuration uses it).
-                        g.candidates->addFieldFlow(*neuralField_, g.query.query.start, g.query.query.goal);
-                    }
+                    // The flow in field configurations only: the same configuration gets the same candidates
+                    // whatever else the run holds (the model is loaded only when some configuration uses it).
+                    g.candidates->addFinalAndAlternatives(base::jointPath(solution, robot_->dimension()),
+                                                          g.query.query.start, g.query.query.goal,
+                                                          g.fieldGroup ? neuralField_.get() : nullptr);
                     robots::JointPath best;
                     const planners::CandidateRefinementReport report = g.candidates->refine(best);
                     run["refine candidates INTEGER"] = std::to_string(report.candidates.size());
@@ -787,15 +783,7 @@ namespace ompl_kef
                     const planners::MetricPathRefinerReport &r = report.candidates[report.best].refinement;
                     run["refined metric length REAL"] = robots::formatDouble(r.metricLength);
                     run["refined joint length REAL"] = robots::formatDouble(r.euclideanLength);
-                    ompl::geometric::PathGeometric refined(si_);
-                    ompl::base::State *state = si_->allocState();
-                    for (const Eigen::VectorXd &q : best)
-                    {
-                        base::stateVector(state, robot_->dimension()) = q;
-                        refined.append(state);
-                    }
-                    si_->freeState(state);
-                    recordTrajectoryFigures(g, refined, "refined ", run);
+                    recordTrajectoryFigures(g, base::geometricPath(si_, best, robot_->dimension()), "refined ", run);
                 }
                 catch (const util::Exception &e)
                 {

@@ -74,6 +74,16 @@ namespace ompl_kef
                     }
                 }
             }
+            /** The largest joint-space distance between matching points of two resampled paths. */
+            double largestMatchingDistance(const robots::JointPath &a, const robots::JointPath &b)
+            {
+                double largest = 0.0;
+                for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+                {
+                    largest = std::max(largest, (a[i] - b[i]).norm());
+                }
+                return largest;
+            }
         }  // namespace
 
         std::string toString(CandidateSource source)
@@ -152,12 +162,7 @@ namespace ompl_kef
 
         bool CandidateRefinement::distinctResampled(const robots::JointPath &a, const robots::JointPath &b) const
         {
-            double largest = 0.0;
-            for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
-            {
-                largest = std::max(largest, (a[i] - b[i]).norm());
-            }
-            return largest > options_.distinctDistance;
+            return largestMatchingDistance(a, b) > options_.distinctDistance;
         }
 
         bool CandidateRefinement::distinct(const robots::JointPath &a, const robots::JointPath &b) const
@@ -175,11 +180,7 @@ namespace ompl_kef
             double nearestDistance = std::numeric_limits<double>::infinity();
             for (std::size_t c = 0; c < kept_.size(); ++c)
             {
-                double largest = 0.0;
-                for (std::size_t i = 0; i < resampled.size(); ++i)
-                {
-                    largest = std::max(largest, (resampled[i] - kept_[c].resampled[i]).norm());
-                }
+                const double largest = largestMatchingDistance(resampled, kept_[c].resampled);
                 if (largest <= options_.distinctDistance && largest < nearestDistance)
                 {
                     nearest = c;
@@ -244,14 +245,11 @@ namespace ompl_kef
         bool CandidateRefinement::addStraightLine(const Eigen::VectorXd &start, const Eigen::VectorXd &goal)
         {
             checkCandidatePath({start, goal}, robot_->dimension());
-            ompl::base::State *a = si_->allocState();
-            ompl::base::State *b = si_->allocState();
-            base::stateVector(a, robot_->dimension()) = start;
-            base::stateVector(b, robot_->dimension()) = goal;
-            const bool valid = si_->satisfiesBounds(a) && si_->satisfiesBounds(b) && si_->isValid(a) &&
-                               si_->isValid(b) && si_->checkMotion(a, b);
-            si_->freeState(a);
-            si_->freeState(b);
+            ompl::base::ScopedState<> a(si_), b(si_);
+            base::stateVector(a.get(), robot_->dimension()) = start;
+            base::stateVector(b.get(), robot_->dimension()) = goal;
+            const bool valid = si_->satisfiesBounds(a.get()) && si_->satisfiesBounds(b.get()) &&
+                               si_->isValid(a.get()) && si_->isValid(b.get()) && si_->checkMotion(a.get(), b.get());
             return valid && addCandidate({start, goal}, CandidateSource::STRAIGHT_LINE);
         }
 
@@ -281,6 +279,18 @@ namespace ompl_kef
                 return false;
             }
             return addCandidate(base::jointPath(*followed.path, robot_->dimension()), CandidateSource::FIELD_FLOW);
+        }
+
+        void CandidateRefinement::addFinalAndAlternatives(const robots::JointPath &path, const Eigen::VectorXd &start,
+                                                          const Eigen::VectorXd &goal,
+                                                          const field::PairwiseEnergyField *field)
+        {
+            addCandidate(path, CandidateSource::FINAL);
+            addStraightLine(start, goal);
+            if (field != nullptr)
+            {
+                addFieldFlow(*field, start, goal);
+            }
         }
 
         std::vector<std::size_t> CandidateRefinement::refinementOrder() const

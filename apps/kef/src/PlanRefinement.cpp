@@ -60,12 +60,7 @@ namespace kef
             namespace op = ompl_kef::planners;
             const auto t0 = std::chrono::steady_clock::now();
             const ompl_kef::robots::JointPath planned = ompl_kef::base::jointPath(path, robot->dimension());
-            candidates.addCandidate(planned, op::CandidateSource::FINAL);
-            candidates.addStraightLine(planned.front(), planned.back());
-            if (field != nullptr)
-            {
-                candidates.addFieldFlow(*field, planned.front(), planned.back());
-            }
+            candidates.addFinalAndAlternatives(planned, planned.front(), planned.back(), field);
             ompl_kef::robots::JointPath best;
             r.usedCandidates = true;
             r.candidates = candidates.refine(best);
@@ -81,15 +76,7 @@ namespace kef
             r.report.initialMetricLength = ompl_kef::robots::pathMetricLength(*robot, *data, planned);
             r.report.initialEuclideanLength = ompl_kef::robots::pathEuclideanLength(planned);
             r.report.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            ompl::geometric::PathGeometric out(si);
-            ompl::base::State *state = si->allocState();
-            for (const Eigen::VectorXd &q : best)
-            {
-                ompl_kef::base::stateVector(state, robot->dimension()) = q;
-                out.append(state);
-            }
-            si->freeState(state);
-            path = out;
+            path = ompl_kef::base::geometricPath(si, best, robot->dimension());
         }
     }  // namespace
 

@@ -148,6 +148,12 @@ namespace ompl_kef
             bool addFieldFlow(const field::PairwiseEnergyField &field, const Eigen::VectorXd &start,
                               const Eigen::VectorXd &goal, double repairTime = 0.1);
 
+            /** \brief Offers what a run ends with: the planner's final solution \p path (CandidateSource::FINAL), the
+                straight segment from \p start to \p goal (addStraightLine()) and, with a \p field, its repaired flow
+                (addFieldFlow()). \throws as addCandidate(). */
+            void addFinalAndAlternatives(const robots::JointPath &path, const Eigen::VectorXd &start,
+                                         const Eigen::VectorXd &goal, const field::PairwiseEnergyField *field);
+
             /** \brief Refines the kept candidates within options.timeLimit and sets \p best to the shortest refined
                 path (unchanged when none was refined). First pass: each candidate in turn (the final solution first,
                 then by initial metric length) is refined by MetricPathRefiner with an equal share of what is left of

@@ -38,6 +38,22 @@ namespace ompl_kef
             }
             return joints;
         }
+
+        /** \brief \p joints (\p n joints each) as a path of states of \p si, whose space is such a space; the inverse
+            of jointPath(). */
+        inline ompl::geometric::PathGeometric geometricPath(const ompl::base::SpaceInformationPtr &si,
+                                                            const robots::JointPath &joints, unsigned int n)
+        {
+            ompl::geometric::PathGeometric path(si);
+            ompl::base::State *state = si->allocState();
+            for (const Eigen::VectorXd &q : joints)
+            {
+                stateVector(state, n) = q;
+                path.append(state);
+            }
+            si->freeState(state);
+            return path;
+        }
     }  // namespace base
 }  // namespace ompl_kef
 
