@@ -27,9 +27,11 @@
 #include <vector>
 
 #include "BenchArguments.h"
+#include "BenchStatistics.h"
 
 namespace
 {
+    using kef_bench::quantile;
     namespace op = ompl_kef::planners;
 
     struct QueryFigures
@@ -40,19 +42,6 @@ namespace
         std::size_t kept{0};
         bool bestNotFinal{false};
     };
-
-    double quantile(std::vector<double> v, double p)
-    {
-        if (v.empty())
-        {
-            return std::nan("");
-        }
-        std::sort(v.begin(), v.end());
-        const double x = p * static_cast<double>(v.size() - 1);
-        const auto i = static_cast<std::size_t>(std::floor(x));
-        const std::size_t j = std::min(i + 1, v.size() - 1);
-        return v[i] + (x - static_cast<double>(i)) * (v[j] - v[i]);
-    }
 
     double suiteReference(ompl_kef::catalogue::KefSetup &ks, const ompl_kef::catalogue::BenchmarkQuery &q)
     {

@@ -32,8 +32,11 @@
 #include <string>
 #include <vector>
 
+#include "BenchStatistics.h"
+
 namespace
 {
+    using kef_bench::quantile;
     namespace rb = ompl_kef::robots;
     namespace pl = ompl_kef::planners;
 
@@ -86,14 +89,6 @@ namespace
     double refinedLength(const rb::RobotModel &robot, const Eigen::VectorXd &start, const Eigen::VectorXd &goal)
     {
         return rb::minimizeDiscreteGeodesic(robot, {start, goal}).metricLength;
-    }
-
-    double quantile(std::vector<double> v, double p)
-    {
-        std::sort(v.begin(), v.end());
-        const double x = p * double(v.size() - 1);
-        const auto i = static_cast<std::size_t>(x);
-        return i + 1 < v.size() ? v[i] + (x - double(i)) * (v[i + 1] - v[i]) : v[i];
     }
 
     void report(benchmark::State &state, const std::map<std::string, std::vector<double>> &figures)

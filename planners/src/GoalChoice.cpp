@@ -2,6 +2,7 @@
 
 #include <ompl_kef/planners/EnergyAwareGoal.h>
 #include <ompl_kef/planners/GoalChoice.h>
+#include <ompl_kef/robots/JointAngles.h>
 #include <ompl_kef/robots/PathCsv.h>
 #include <ompl_kef/util/Exception.h>
 
@@ -22,9 +23,8 @@ namespace ompl_kef
                 double sum = 0.0;
                 for (Eigen::Index k = 0; k < a.size(); ++k)
                 {
-                    const double d = robot.isContinuous(static_cast<unsigned int>(k))
-                                         ? std::remainder(b[k] - a[k], 2.0 * M_PI)
-                                         : b[k] - a[k];
+                    const double d =
+                        robot.isContinuous(static_cast<unsigned int>(k)) ? robots::wrapToPi(b[k] - a[k]) : b[k] - a[k];
                     sum += d * d;
                 }
                 return std::sqrt(sum);
