@@ -325,8 +325,8 @@ TEST_P(PoseGoalPlanning, ReachesAFrankaPoseInFreeSpace)
 }
 
 #ifdef OMPL_KEF_SANITIZED
-// Under the sanitizers BIT* needs more than this test's time in 7-D when the straight edge to the goal sample is
-// blocked (it timed out at 24 s in CI's parallel run, and passed in 15 s alone); RRT* covers the goal region there.
+// Under the sanitizers BIT* can need more than this test's time in 7-D when the straight edge to the goal sample is
+// blocked; RRT* covers the goal region there.
 INSTANTIATE_TEST_SUITE_P(PoseGoal, PoseGoalPlanning, testing::Values("RRTstar"));
 #else
 INSTANTIATE_TEST_SUITE_P(PoseGoal, PoseGoalPlanning, testing::Values("BITstar", "RRTstar"));

@@ -122,9 +122,8 @@ namespace kef
         }
 
         /** The collision checker of the speed model: the robot's collision geometry against the workspace obstacles
-            of --scene, every pair of links disabled. The Franka's checked self pairs are never more than about 2.2
-            cm apart (measured on 1,000 uniform configurations: the clearance with them is at most 0.022 m at 90%),
-            so with them the speed would be about clearance / 0.1 = 0.22 nearly everywhere, a uniform slow-down.
+            of --scene, every pair of links disabled (link pairs that always nearly touch would slow the metric
+            everywhere; docs/neural-solver.md, "An obstacle-aware field").
             \throws UsageError naming --scene for a scene that cannot be loaded or a robot without geometry. */
         std::shared_ptr<const ompl_kef::collision::CollisionChecker> obstacleChecker(
             const ParsedArgs &args, const ompl_kef::robots::RobotModelConstPtr &robot)

@@ -27,9 +27,9 @@ namespace ompl_kef
             /** \brief Also give the guide, when it is a valid path, as the informed sampler's first samples
                 (base::FieldHeuristic::setSeedStates()). */
             bool seeds{true};
-            /** \brief Joint-space spacing (rad) of the seed states along the path, > 0: about 20 seeds on franka_free,
-                taken in by BIT*'s first batch (0.3 rad: median gap 1.1%, p90 3.2% at 1 s; 0.1 rad, about 80 seeds
-                over four batches: 1.7% / 34.5%). */
+            /** \brief Joint-space spacing (rad) of the seed states along the path, > 0 (0.3 rad gives about 20 seeds on
+                franka_free, which BIT*'s first batch takes in; the spacings measured: docs/benchmarks.md, "7-D: the
+                field steers the planner"). */
             double seedSpacing{0.3};
             /** \brief Follow the flows from both ends (the KEF planner's `two_way_flow`). */
             bool twoWay{true};
