@@ -374,7 +374,7 @@ TEST(BenchmarkSuites, APickRunPlansToAChosenGoalWithinThePoseTolerances)
     o.objectives = {"length"};
     o.goalChoices = {"first", "nearest"};
     o.maxQueries = 1;
-    o.time = kef_test::planTime(0.5);
+    o.time = kef_test::planTime(1.5);  // BIT* needs the margin into the shelf under the sanitizers' slowdown
     o.referenceGrid = 0;
     o.seed = 7;
     const auto result = catalogue::runBenchmarkSuite(catalogue::benchmarkSuite("franka_pick"), o);
