@@ -272,22 +272,9 @@ namespace ompl_kef
 
         MetricPathRefinerReport MetricPathRefiner::refine(ompl::geometric::PathGeometric &path)
         {
-            robots::JointPath q;
-            for (std::size_t k = 0; k < path.getStateCount(); ++k)
-            {
-                const double *v = path.getState(k)->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-                q.emplace_back(Eigen::Map<const Eigen::VectorXd>(v, si_->getStateDimension()));
-            }
+            robots::JointPath q = base::jointPath(path, si_->getStateDimension());
             MetricPathRefinerReport report = refine(q);
-            ompl::geometric::PathGeometric out(si_);
-            ompl::base::State *state = si_->allocState();
-            for (const auto &x : q)
-            {
-                toState(x, state);
-                out.append(state);
-            }
-            si_->freeState(state);
-            path = out;
+            path = base::geometricPath(si_, q, si_->getStateDimension());
             return report;
         }
     }  // namespace planners
