@@ -34,15 +34,16 @@ namespace ompl_kef
             Eigen::VectorXd nearestGoalCandidate(const robots::RobotModel &robot, const Eigen::VectorXd &start,
                                                  const std::vector<Eigen::VectorXd> &found)
             {
-                Eigen::VectorXd best = found.front();
-                for (const Eigen::VectorXd &q : found)
+                std::size_t best = 0;
+                for (std::size_t i = 1; i < found.size(); ++i)
                 {
-                    if (goalChoiceJointDistance(robot, start, q) < goalChoiceJointDistance(robot, start, best))
+                    if (goalChoiceJointDistance(robot, start, found[i]) <
+                        goalChoiceJointDistance(robot, start, found[best]))
                     {
-                        best = q;
+                        best = i;
                     }
                 }
-                return best;
+                return found[best];
             }
 
             /** The energy-aware goal among \p found (chooseEnergyAwareGoal()), into \p goal. */
@@ -120,7 +121,8 @@ namespace ompl_kef
             const std::size_t count = options.mode == GoalChoiceMode::FIRST ? 1 : options.candidates;
             base::PoseIkSampler sampler(robot, target, validity, options.seed);
             const std::vector<Eigen::VectorXd> found = sampler.distinctSamples(
-                count, std::max(options.minSolves, options.solvesPerCandidate * static_cast<unsigned int>(count)));
+                count, std::max(options.minSolves, options.solvesPerCandidate * static_cast<unsigned int>(count)),
+                options.minSolves);
             if (found.empty())
             {
                 throwUnreachablePose(sampler, options.label);

@@ -12,10 +12,22 @@ namespace ompl_kef
     {
         namespace
         {
-            /** \p q with w >= 0 (q and -q are the same rotation). */
+            /** \p q or -q (the same rotation), whichever has w > 0, or for w = 0 the first nonzero of x, y, z
+                positive; no component -0. */
             Eigen::Quaterniond canonical(const Eigen::Quaterniond &q)
             {
-                return q.w() < 0.0 ? Eigen::Quaterniond(-q.w(), -q.x(), -q.y(), -q.z()) : q;
+                double sign = 1.0;
+                for (const double c : {q.w(), q.x(), q.y(), q.z()})
+                {
+                    if (c != 0.0)
+                    {
+                        sign = c < 0.0 ? -1.0 : 1.0;
+                        break;
+                    }
+                }
+                // + 0.0 turns -0 into +0.
+                return Eigen::Quaterniond(sign * q.w() + 0.0, sign * q.x() + 0.0, sign * q.y() + 0.0,
+                                          sign * q.z() + 0.0);
             }
         }  // namespace
 
@@ -28,6 +40,13 @@ namespace ompl_kef
                 msg << "position (" << position.x() << ", " << position.y() << ", " << position.z()
                     << ") and quaternion (w, x, y, z) (" << orientation.w() << ", " << orientation.x() << ", "
                     << orientation.y() << ", " << orientation.z() << ") must be finite";
+                throw util::Exception(what, msg.str());
+            }
+            if (!(position.lpNorm<Eigen::Infinity>() <= MAX_POSITION_COORDINATE))
+            {
+                std::ostringstream msg;
+                msg << "position (" << position.x() << ", " << position.y() << ", " << position.z()
+                    << ") m; expected coordinates within " << MAX_POSITION_COORDINATE << " m of the origin";
                 throw util::Exception(what, msg.str());
             }
             const double norm = orientation.norm();

@@ -111,6 +111,7 @@ TEST(PoseGoalChoice, AnUnreachablePoseNamesTheLabelAndTheBestError)
     options.label = "test pose";
     options.minSolves = 2;
     options.solvesPerCandidate = 1;
+    options.candidates = 1000;  // gathered within 1000 solves, but refused after the first 2 give none
     try
     {
         planners::choosePoseGoal(robot, target, {}, goalChoiceReady(), nullptr, options);
@@ -120,8 +121,9 @@ TEST(PoseGoalChoice, AnUnreachablePoseNamesTheLabelAndTheBestError)
     {
         const std::string what = e.what();
         EXPECT_NE(what.find("test pose"), std::string::npos) << what;
-        EXPECT_NE(what.find("not reached within the tolerances"), std::string::npos) << what;
+        EXPECT_NE(what.find("not reached within the tolerances in 2 solves"), std::string::npos) << what;
         EXPECT_NE(what.find("best position error"), std::string::npos) << what;
+        EXPECT_EQ(what.find("best position error 0 m"), std::string::npos) << what;
     }
     // A validity that refuses every solution says so.
     target = goalChoiceTarget(*robot);

@@ -118,6 +118,15 @@ TEST(LinkPose, MakeLinkPoseNormalisesNearlyUnitQuaternionsAndRefusesOthers)
     expectThrowNaming([] { makeLinkPose(Eigen::Vector3d::Zero(), Eigen::Quaterniond(1, 1, 0, 0)); }, "unit quaternion");
     expectThrowNaming([] { makeLinkPose(Eigen::Vector3d(NAN, 0, 0), Eigen::Quaterniond::Identity(), "target"); },
                       "target");
+    // Beyond any reach, where the squared errors would overflow: refused, not solved to an infinite error.
+    expectThrowNaming([] { makeLinkPose(Eigen::Vector3d(0, 1e308, 0), Eigen::Quaterniond::Identity()); },
+                      "within 1e+06 m");
+    EXPECT_NO_THROW(makeLinkPose(Eigen::Vector3d(0, -MAX_POSITION_COORDINATE, 0), Eigen::Quaterniond::Identity()));
+    // w = 0: the first nonzero component positive, and no -0.
+    const LinkPose half = makeLinkPose(Eigen::Vector3d::Zero(), Eigen::Quaterniond(-0.0, -1.0, 0.0, -0.0));
+    EXPECT_EQ(half.orientation.coeffs(), Eigen::Vector4d(1.0, 0.0, 0.0, 0.0));  // coeffs: x, y, z, w
+    EXPECT_FALSE(std::signbit(half.orientation.w()));
+    EXPECT_FALSE(std::signbit(half.orientation.z()));
 }
 
 TEST(PoseError, IsZeroAtThePoseAndMeasuresAKnownOffset)

@@ -3,6 +3,7 @@
 #include <ompl_kef/base/PoseIkSampler.h>
 #include <ompl_kef/util/Exception.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace ompl_kef
@@ -55,7 +56,8 @@ namespace ompl_kef
             const double orientation = target_.ik.positionOnly ? 0.0 : r.orientationError;
             const double score =
                 std::max(r.positionError / target_.ik.positionTolerance, orientation / target_.ik.orientationTolerance);
-            if (score < closestScore_)
+            // The first result is kept whatever its score (an error may be infinite), later ones when closer.
+            if (closest_.q.size() == 0 || score < closestScore_)
             {
                 closestScore_ = score;
                 closest_ = r;
@@ -85,11 +87,17 @@ namespace ompl_kef
             return false;
         }
 
-        std::vector<Eigen::VectorXd> PoseIkSampler::distinctSamples(std::size_t count, unsigned int solves)
+        std::vector<Eigen::VectorXd> PoseIkSampler::distinctSamples(std::size_t count, unsigned int solves,
+                                                                    unsigned int firstWithin)
         {
             std::vector<Eigen::VectorXd> found;
             Eigen::VectorXd q;
             const unsigned int last = solves_ + solves;
+            if (count == 0 || !sample(q, std::min(solves, firstWithin)))
+            {
+                return found;
+            }
+            found.push_back(q);
             while (found.size() < count && solves_ < last && sample(q, last - solves_))
             {
                 bool distinct = true;

@@ -46,9 +46,11 @@ namespace ompl_kef
             GoalChoiceMode mode{GoalChoiceMode::NEAREST};
             /** \brief Distinct collision-free IK solutions NEAREST and ENERGY choose among (>= 1; FIRST takes 1). */
             std::size_t candidates{8};
-            /** \brief IK solves per candidate wanted before the pose counts as unreachable ... */
+            /** \brief IK solves per candidate wanted: the candidates are gathered within
+                max(minSolves, solvesPerCandidate x candidates) solves ... */
             unsigned int solvesPerCandidate{4};
-            /** \brief ... and at least this many in all. */
+            /** \brief ... and the pose counts as unreachable when its first minSolves solves give no collision-free
+                solution. */
             unsigned int minSolves{20};
             /** \brief Seed of the IK sampler's generator (the same seed repeats the choice). */
             std::uint64_t seed{1};
@@ -76,7 +78,8 @@ namespace ompl_kef
 
         /** \brief The goal configuration of pose goal \p target for a motion from \p start: up to
             options.candidates distinct collision-free (\p validity) IK solutions from base::PoseIkSampler (seeded
-            with options.seed, within max(minSolves, solvesPerCandidate x candidates) solves), then the first of
+            with options.seed, within max(minSolves, solvesPerCandidate x candidates) solves, none when the first
+            minSolves give none), then the first of
             them (FIRST, which gathers one), the one nearest to \p start in joint space (NEAREST), or the
             configuration chooseEnergyAwareGoal() flows them to under \p field (ENERGY; null: the metric length of
             the straight segment), with the target's tolerances and free axis.

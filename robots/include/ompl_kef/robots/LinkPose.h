@@ -13,12 +13,12 @@ namespace ompl_kef
     namespace robots
     {
         /** \brief The pose of a link frame in the world frame: its origin and its orientation as a unit
-            quaternion in the canonical hemisphere (w >= 0), so that one rotation has one representation. */
+            quaternion in the canonical hemisphere (makeLinkPose()), so that one rotation has one representation. */
         struct LinkPose
         {
             /** \brief Origin of the frame in world coordinates (m). */
             Eigen::Vector3d position{Eigen::Vector3d::Zero()};
-            /** \brief Rotation from the frame to the world, unit, w >= 0. */
+            /** \brief Rotation from the frame to the world, unit, canonical (w >= 0). */
             Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};
 
             EIGEN_MAKE_ALIGNED_OPERATOR_NEW
@@ -28,10 +28,16 @@ namespace ompl_kef
             four decimals (0.7071) are accepted, anything further off (a zero quaternion, a typo) is refused. */
         constexpr double QUATERNION_NORM_TOLERANCE = 1e-3;
 
+        /** \brief The largest magnitude of a target position's coordinate makeLinkPose() accepts (m): far beyond
+            any robot's reach, and small enough that pose errors and their squares stay finite. */
+        constexpr double MAX_POSITION_COORDINATE = 1e6;
+
         /** \brief A checked pose: \p position and \p orientation (Eigen order: w, x, y, z), the quaternion
-            normalised and put into the canonical hemisphere w >= 0.
-            \throws ompl_kef::util::Exception naming \p what when a coordinate is not finite, or when the
-            quaternion's norm differs from 1 by more than QUATERNION_NORM_TOLERANCE. */
+            normalised and put into the canonical hemisphere (w > 0, or for w = 0 the first nonzero of x, y, z
+            positive).
+            \throws ompl_kef::util::Exception naming \p what when a coordinate is not finite or a position
+            coordinate exceeds MAX_POSITION_COORDINATE in magnitude, or when the quaternion's norm differs from 1
+            by more than QUATERNION_NORM_TOLERANCE. */
         LinkPose makeLinkPose(const Eigen::Vector3d &position, const Eigen::Quaterniond &orientation,
                               const std::string &what = "pose");
 

@@ -59,8 +59,10 @@ namespace ompl_kef
             bool sample(Eigen::VectorXd &q, unsigned int solves);
 
             /** \brief Up to \p count valid solutions, pairwise at least DISTINCT_SOLUTION apart (largest joint
-                difference), within \p solves solves in all; in the order found. */
-            std::vector<Eigen::VectorXd> distinctSamples(std::size_t count, unsigned int solves);
+                difference), within \p solves solves in all, none when the first \p firstWithin solves give no
+                valid solution (an unreachable pose costs firstWithin solves, not \p solves); in the order found. */
+            std::vector<Eigen::VectorXd> distinctSamples(std::size_t count, unsigned int solves,
+                                                         unsigned int firstWithin);
 
             /** \brief The solve result of least error so far, solved or not (its q is the configuration): what an
                 unreachable target came closest to. Unset (q empty) before the first solve. */
