@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <map>
 #include <numeric>
+#include <string>
+#include <vector>
 
 namespace ompl_kef
 {
@@ -199,6 +201,69 @@ namespace ompl_kef
                              [](const Experiment &a, const Experiment &b)
                              { return queryNumber(a.name) < queryNumber(b.name); });
             return result;
+        }
+
+        namespace
+        {
+            /** The integer property \p name of \p e's parameters, or -1 when it is absent or not a count. */
+            long countParameter(const Experiment &e, const std::string &name)
+            {
+                const auto it = e.parameters.find(name);
+                char *end = nullptr;
+                const long value = it == e.parameters.end() ? -1 : std::strtol(it->second.c_str(), &end, 10);
+                return it == e.parameters.end() || end == it->second.c_str() || *end != '\0' ? -1 : value;
+            }
+
+            /** The first run index of 0 .. \p runs - 1 that \p p lacks, or -1. */
+            long firstMissingRun(const Planner &p, long runs)
+            {
+                std::vector<bool> have(static_cast<std::size_t>(runs), false);
+                for (const auto &run : p.runs)
+                {
+                    const long index = runIndex(run, p.name);
+                    if (index < runs)
+                    {
+                        have[static_cast<std::size_t>(index)] = true;
+                    }
+                }
+                const auto it = std::find(have.begin(), have.end(), false);
+                return it == have.end() ? -1 : static_cast<long>(it - have.begin());
+            }
+        }  // namespace
+
+        std::string missingShardRuns(const std::vector<Experiment> &merged)
+        {
+            if (merged.empty())
+            {
+                return "no experiment";
+            }
+            const std::string suite = experimentSuite(merged.front().name);
+            const long queries = countParameter(merged.front(), "queries INTEGER");
+            for (long q = 0; q < queries; ++q)
+            {
+                const bool found = std::any_of(merged.begin(), merged.end(),
+                                               [q](const Experiment &e)
+                                               { return queryNumber(e.name) == static_cast<unsigned long>(q); });
+                if (!found)
+                {
+                    return suite + "/query_" + std::to_string(q) + " of the " + std::to_string(queries) +
+                           " queries has no experiment";
+                }
+            }
+            const long runs = countParameter(merged.front(), "runs per query INTEGER");
+            for (const Experiment &e : merged)
+            {
+                for (const Planner &p : e.planners)
+                {
+                    const long missing = runs > 0 ? firstMissingRun(p, runs) : -1;
+                    if (missing >= 0)
+                    {
+                        return e.name + " has " + std::to_string(p.runs.size()) + " of the " + std::to_string(runs) +
+                               " runs per query of " + p.name + " (run " + std::to_string(missing) + " missing)";
+                    }
+                }
+            }
+            return "";
         }
     }  // namespace catalogue
 }  // namespace ompl_kef

@@ -186,7 +186,8 @@ TEST(KefBench, SuiteBadInput)
     const std::string dir = testing::TempDir() + "kef_bench_bad";
     const KefRun planner = kefRun({"bench", "planar2_free", "--planners", "Nope", "--out", dir});
     EXPECT_EQ(planner.status, 2);
-    EXPECT_NE(planner.err.find("planner 'Nope'"), std::string::npos) << planner.err;
+    EXPECT_NE(planner.err.find("--planners 'Nope': unknown; expected one of: RRTstar,"), std::string::npos)
+        << planner.err;
     EXPECT_EQ(planner.err.find('\n'), planner.err.size() - 1) << planner.err;  // one line
     EXPECT_EQ(kefRun({"bench", "planar2_free", "--time", "0", "--out", dir}).status, 2);
     EXPECT_EQ(kefRun({"bench", "planar2_free", "--runs", "0", "--out", dir}).status, 2);
@@ -201,6 +202,20 @@ TEST(KefBench, SuiteBadInput)
                                "--objectives: 'length' is given twice");
     kef_test::expectUsageError({"bench", "planar2_free", "--heuristics", "admissible,admissible", "--out", dir},
                                "--heuristics: 'admissible' is given twice");
+    kef_test::expectUsageError({"bench", "planar2_free", "--objectives", "energy,bogus", "--out", dir},
+                               "--objectives 'bogus': unknown; expected one of: energy, length,");
+    kef_test::expectUsageError({"bench", "planar2_free", "--heuristics", "none", "--out", dir},
+                               "--heuristics 'none': expected admissible or field");
+    // Options no selected configuration would use are refused, as kef plan refuses them.
+    kef_test::expectUsageError(
+        {"bench", "planar2_free", "--objectives", "length,stock-length", "--heuristics", "field", "--out", dir},
+        "--heuristics: applies to --objectives energy only");
+    kef_test::expectUsageError(
+        {"bench", "planar2_free", "--heuristics", "admissible", "--field-grid", "51", "--out", dir},
+        "--field-grid: applies with --objectives energy and --heuristics field only");
+    kef_test::expectUsageError(
+        {"bench", "franka_pick", "--goal-choices", "first", "--goal-candidates", "4", "--out", dir},
+        "--goal-candidates: applies with --goal-choices nearest or energy only");
 }
 
 TEST(KefBench, OptionsOfAnotherSuiteAreRefused)
@@ -310,7 +325,7 @@ TEST(KefBench, PoseGoalOptionsAreCheckedAndRefusedWithoutPoseGoals)
     const std::string dir = testing::TempDir() + "kef_bench_goal_choices";
     std::filesystem::remove_all(dir);
     kef_test::expectUsageError({"bench", "franka_pick", "--goal-choices", "first,closest", "--out", dir},
-                               "goal choice 'closest': is unknown; expected one of: first, nearest, energy");
+                               "--goal-choices 'closest': unknown; expected one of: first, nearest, energy");
     kef_test::expectUsageError({"bench", "franka_pick", "--goal-choices", "energy,energy", "--out", dir},
                                "--goal-choices: 'energy' is given twice");
     kef_test::expectUsageError({"bench", "franka_pick", "--goal-candidates", "0", "--out", dir}, "--goal-candidates");

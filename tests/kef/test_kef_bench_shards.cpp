@@ -104,6 +104,9 @@ TEST(KefBenchShards, TwoShardsInParallelMergedEqualOneUnshardedRun)
         quietKefRun({"bench", "merge", "--logs", root + "a," + root + "b", "--out", root + "merged", "--json"});
     ASSERT_EQ(merge.status, 0) << merge.err;
     EXPECT_NE(merge.out.find("\"logs_read\": 2, \"experiments\": 1, \"runs\": 6"), std::string::npos) << merge.out;
+    // One shard alone is not the whole run.
+    kef_test::expectUsageError({"bench", "merge", "--logs", root + "a", "--out", root + "partial"},
+                               "--logs: planar2_free/query_0 has 2 of the 3 runs per query of ");
     const kef_test::KefRun whole = quietKefRun(deterministicSuite(root + "whole"));
     ASSERT_EQ(whole.status, 0) << whole.err;
 

@@ -74,8 +74,9 @@ TEST(KefPlan, FieldHeuristicAroundCSpaceDiscs)
 
 TEST(KefPlan, BadInputIsOneLineAndStatusTwo)
 {
-    expectBadPlan({"--planner", "RRTsharp"}, "RRTsharp");
-    expectBadPlan({"--objective", "time"}, "time");
+    // Named with the option, before the robot is loaded.
+    expectBadPlan({"--planner", "RRTsharp"}, "--planner 'RRTsharp': unknown; expected one of: RRTstar,");
+    expectBadPlan({"--objective", "time"}, "--objective 'time': unknown; expected one of: energy, length,");
     expectBadPlan({"--heuristic", "fast"}, "fast");
     expectBadPlan({"--time", "-1"}, "--time");
     expectBadPlan({"--time", "nan"}, "time");
@@ -185,6 +186,10 @@ TEST(KefPlan, NeuralHeuristicBadInput)
     expectBadPlan({"--model", "planar2"}, "--model: used by --heuristic neural or --planner KEF only");
     expectBadPlan({"--heuristic", "neural", "--model", "planar2", "--objective", "length"},
                   "--heuristic neural needs --objective energy");
+    // Fast marching is a grid field of at most 4 joints: the 7-joint Franka is told so by the option's name.
+    kef_test::expectUsageError({"plan", "--robot", "franka", "--start", "0,-0.785,0,-2.356,0,1.571,0.785", "--goal",
+                                "0.5,-0.785,0,-2.356,0,1.571,0.785", "--heuristic", "field"},
+                               "--heuristic field: fast marching covers 1 to 4 joints; robot 'franka' plans 7");
 }
 
 namespace

@@ -250,6 +250,8 @@ TEST(KefTime, BadOptionsAreRefused)
     };
     expectUsageError(with({"--limits", planarLimits(), "--rate", "0"}), "--rate 0: expected a positive rate in Hz");
     expectUsageError(with({"--limits", planarLimits(), "--rate", "-5"}), "--rate -5: expected a positive rate");
+    expectUsageError(with({"--limits", planarLimits(), "--rate", "1e9"}),
+                     "--rate 1e9: expected a positive rate in Hz, at most 100000");
     expectUsageError(with({"--mode", "fastest"}),
                      "--mode 'fastest': unknown; expected time-optimal or constant-energy");
     expectUsageError(with({"--limits", planarLimits(), "--duration", "2"}),

@@ -279,6 +279,20 @@ namespace kef
         return quoted + "'";
     }
 
+    void requireKnownName(const std::string &name, const std::vector<std::string> &known, const std::string &what)
+    {
+        if (std::find(known.begin(), known.end(), name) != known.end())
+        {
+            return;
+        }
+        std::string names;
+        for (const std::string &k : known)
+        {
+            names += (names.empty() ? "" : ", ") + k;
+        }
+        throw UsageError(what + " '" + name + "': unknown; expected one of: " + names);
+    }
+
     std::vector<std::string> splitCommaList(const std::string &text, const std::string &what,
                                             const std::string &expected, bool distinct)
     {

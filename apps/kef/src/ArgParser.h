@@ -168,6 +168,10 @@ namespace kef
     std::vector<std::string> splitCommaList(const std::string &text, const std::string &what,
                                             const std::string &expected, bool distinct = false);
 
+    /** \brief Refuses a name that is not one of \p known: \throws UsageError "what 'name': unknown; expected one
+        of: a, b, c". */
+    void requireKnownName(const std::string &name, const std::vector<std::string> &known, const std::string &what);
+
     /** \brief Parses comma-separated finite doubles; \throws UsageError naming \p what and the entry. */
     Eigen::VectorXd parseVector(const std::string &text, const std::string &what);
 

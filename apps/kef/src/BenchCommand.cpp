@@ -3,6 +3,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl_kef/catalogue/BenchmarkSuites.h>
+#include <ompl_kef/catalogue/PlannerFactory.h>
+#include <ompl_kef/planners/GoalChoice.h>
 #include <ompl_kef/util/Exception.h>
 #include <ompl_kef/util/Random.h>
 
@@ -239,6 +241,44 @@ namespace kef
             }
         }
 
+        /** Refuses, naming the option, a planner, objective, heuristic or goal choice of \p options that is unknown,
+            and the options of \p args that none of the selected configurations would use. */
+        void checkSuiteSelection(const ParsedArgs &args, const ompl_kef::catalogue::BenchmarkSuiteOptions &options)
+        {
+            namespace kg = ompl_kef::catalogue;
+            for (const std::string &p : options.planners)
+            {
+                requireKnownName(p, kg::plannerNames(), "--planners");
+            }
+            for (const std::string &o : options.objectives)
+            {
+                requireKnownName(o, kg::objectiveNames(), "--objectives");
+            }
+            for (const std::string &h : options.heuristics)
+            {
+                if (h == "none")
+                {
+                    throw UsageError(
+                        "--heuristics 'none': expected admissible or field (the heuristics of the energy "
+                        "objective; the stock objectives always run with OMPL's own, none)");
+                }
+                requireKnownName(h, {"admissible", "field"}, "--heuristics");
+            }
+            for (const std::string &g : options.goalChoices)
+            {
+                requireKnownName(g, ompl_kef::planners::goalChoiceNames(), "--goal-choices");
+            }
+            const bool energy = std::count(options.objectives.begin(), options.objectives.end(), "energy") > 0;
+            refuseOptionsThatDoNotApply(args, {"heuristics"}, energy,
+                                        "applies to --objectives energy only (the others have no heuristic to choose)");
+            const bool field = energy && std::count(options.heuristics.begin(), options.heuristics.end(), "field") > 0;
+            refuseOptionsThatDoNotApply(args, {"field-grid"}, field,
+                                        "applies with --objectives energy and --heuristics field only");
+            refuseOptionsThatDoNotApply(args, {"goal-candidates"},
+                                        options.goalChoices != std::vector<std::string>{"first"},
+                                        "applies with --goal-choices nearest or energy only");
+        }
+
         /** The options of a planner suite, each checked before the suite runs. */
         ompl_kef::catalogue::BenchmarkSuiteOptions readSuiteOptions(const ParsedArgs &args)
         {
@@ -273,6 +313,7 @@ namespace kef
             {
                 readShard(args.value("shard"), options);
             }
+            checkSuiteSelection(args, options);
             return options;
         }
 
@@ -617,6 +658,11 @@ namespace kef
                 experiments.push_back(ompl_kef::catalogue::readExperimentLog(file));
             }
             const auto merged = ompl_kef::catalogue::mergeShardExperiments(experiments, inputs);
+            const std::string missing = ompl_kef::catalogue::missingShardRuns(merged);
+            if (!missing.empty())
+            {
+                throw UsageError("--logs: " + missing + "; expected the logs of every shard of one suite run");
+            }
             const std::string suite = ompl_kef::catalogue::experimentSuite(merged.front().name);
             const std::filesystem::path dir = suiteOutputFolder(args);
             const std::string db = (dir / (suite + ".db")).string();
@@ -764,7 +810,8 @@ namespace kef
              "log, db, elapsed_s, skipped: [{reason}], configurations: [{name, runs, valid (exact and valid), "
              "median_metric_length, median_joint_length, median_first_solution_time_s, "
              "median_reference_gap_percent, median_over_straight, median_refined_metric_length, "
-             "median_refined_reference_gap_percent}]}; merge: {suite, logs_read, experiments, runs, log, db}"});
+             "median_refined_reference_gap_percent, and in suites with pose goals pose_goal: {pose_reached, "
+             "median_work_J}}]}; merge: {suite, logs_read, experiments, runs, log, db}"});
         c.run = runBench;
         return c;
     }

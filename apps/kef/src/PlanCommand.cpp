@@ -8,6 +8,7 @@
 #include <ompl_kef/catalogue/KefSetup.h>
 #include <ompl_kef/catalogue/PlannerFactory.h>
 #include <ompl_kef/collision/CollisionValidityChecker.h>
+#include <ompl_kef/field/Grid.h>
 #include <ompl_kef/planners/FastMarchingHeuristic.h>
 #include <ompl_kef/planners/KEF.h>
 #include <ompl_kef/robots/PathCsv.h>
@@ -54,6 +55,8 @@ namespace kef
             o.plannerName = args.value("planner");
             o.objectiveName = args.value("objective");
             o.heuristicName = args.value("heuristic");
+            requireKnownName(o.plannerName, ompl_kef::catalogue::plannerNames(), "--planner");
+            requireKnownName(o.objectiveName, ompl_kef::catalogue::objectiveNames(), "--objective");
             // kef plan's own list: the library's parser knows none, admissible and field, not neural.
             if (o.heuristicName != "none" && o.heuristicName != "admissible" && o.heuristicName != "field" &&
                 o.heuristicName != "neural")
@@ -358,6 +361,13 @@ namespace kef
             ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
             const auto robot = loadRobotFromArgs(args);
+            if (o.heuristicName == "field" && robot->dimension() > ompl_kef::field::Grid::MAX_DIMENSION)
+            {
+                throw UsageError("--heuristic field: fast marching covers 1 to " +
+                                 std::to_string(ompl_kef::field::Grid::MAX_DIMENSION) + " joints; robot '" +
+                                 robot->name() + "' plans " + std::to_string(robot->dimension()) +
+                                 " (--heuristic neural --model M is the field in any dimension)");
+            }
             const PlanTiming timing = planTimingFromArgs(args, robot);
             const Eigen::VectorXd start = args.vector("start");
             const auto collision = loadCollisionFromArgs(args, robot);
@@ -457,7 +467,9 @@ namespace kef
             {"out", "FILE", "write the path as CSV, interpolated at the motion validator's resolution"},
             {"json", "",
              "print one JSON object (solved, exact, planner, objective, heuristic, metric_length, ..., trace; with "
-             "--goal-pose also goal_configuration, goal_pose_error, goal_choice, goal_candidates)"},
+             "--goal-pose also goal_configuration, goal_pose_error, goal_choice, goal_candidates, goal_time_s, and "
+             "for --goal-choice energy goal_geodesic_length, goal_candidate_geodesic_lengths; with --trajectory the "
+             "kef time keys, or trajectory_error when the path cannot be timed)"},
         };
         c.options.insert(c.options.end(), own.begin(), own.end());
         const std::vector<OptionSpec> goal = planGoalOptionSpecs();

@@ -53,7 +53,8 @@ namespace kef
              realIn(0.0, NO_LIMIT, true, false, "a tolerance > 0 (m)")},
             {"orientation-tolerance", "RAD", "largest orientation error of a --goal-pose solution (rad)", false,
              "0.001", realIn(0.0, NO_LIMIT, true, false, "a tolerance > 0 (rad)")},
-            {"free-axis", "x|y|z", "--goal-pose: rotation about this axis of the link frame is free", false, "none"},
+            {"free-axis", "none|x|y|z", "--goal-pose: rotation about this axis of the link frame is free", false,
+             "none"},
             {"goal-choice", "first|nearest|energy",
              "--goal-pose: plan to the first collision-free IK solution found, to the one nearest to --start in "
              "joint space among --goal-candidates, or to the least-energy one (energy-aware IK from them: the "
@@ -92,7 +93,7 @@ namespace kef
         }
         catch (const ompl_kef::util::Exception &)
         {
-            throw UsageError("--free-axis '" + args.value("free-axis") + "': expected x, y or z");
+            throw UsageError("--free-axis '" + args.value("free-axis") + "': expected none, x, y or z");
         }
         o.choice = args.value("goal-choice");
         if (o.choice != "first" && o.choice != "nearest" && o.choice != "energy")

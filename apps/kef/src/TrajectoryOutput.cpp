@@ -125,7 +125,7 @@ namespace kef
              "limits, else the URDF's"},
             {"gravity", "on|off", "gravity in the torques and the limits", false, "on"},
             {"rate", "HZ", "sample rate of the trajectory and its figures", false, "100",
-             realIn(0.0, NO_LIMIT, true, false, "a positive rate in Hz")},
+             realIn(0.0, 1e5, true, false, "a positive rate in Hz, at most 100000")},
         };
     }
 

@@ -45,6 +45,12 @@ namespace ompl_kef
             const std::vector<ompl::tools::Benchmark::CompleteExperiment> &experiments,
             const std::vector<std::string> &sources);
 
+        /** \brief What \p merged (mergeShardExperiments()' result) lacks of a whole suite run, empty when nothing:
+            the experiments of queries 0 to "queries INTEGER" - 1 and, in each, every planner's runs 0 to
+            "runs per query INTEGER" - 1 (the experiment properties `kef bench` logs; a property that is absent is
+            not checked), e.g. "franka_free/query_0 has 1 of the 2 runs per query of geometric_KEF (run 1 missing)". */
+        std::string missingShardRuns(const std::vector<ompl::tools::Benchmark::CompleteExperiment> &merged);
+
         /** \brief The suite of an experiment named "SUITE/query_K": SUITE, or the whole name without a '/'. */
         std::string experimentSuite(const std::string &experimentName);
     }  // namespace catalogue
