@@ -7,6 +7,7 @@
 #include <ompl_kef/base/StateVector.h>
 #include <ompl_kef/planners/CandidateRefinement.h>
 #include <ompl_kef/planners/GeodesicRepair.h>
+#include <ompl_kef/util/Checks.h>
 #include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
@@ -29,16 +30,8 @@ namespace ompl_kef
                 {
                     throw util::Exception("candidate refinement max candidates", "0; expected at least 1");
                 }
-                if (!(o.timeLimit > 0.0 && std::isfinite(o.timeLimit)))
-                {
-                    throw util::Exception("candidate refinement time limit",
-                                          std::to_string(o.timeLimit) + "; expected seconds > 0");
-                }
-                if (!(o.minimumTime > 0.0 && std::isfinite(o.minimumTime)))
-                {
-                    throw util::Exception("candidate refinement minimum time",
-                                          std::to_string(o.minimumTime) + "; expected seconds > 0");
-                }
+                util::requirePositiveFinite(o.timeLimit, "candidate refinement time limit", "seconds > 0");
+                util::requirePositiveFinite(o.minimumTime, "candidate refinement minimum time", "seconds > 0");
                 if (o.resamplePoints < 2)
                 {
                     throw util::Exception("candidate refinement resample points",
@@ -49,11 +42,8 @@ namespace ompl_kef
                     throw util::Exception("candidate refinement screen share",
                                           std::to_string(o.screenShare) + "; expected (0, 1]");
                 }
-                if (!(o.distinctDistance > 0.0 && std::isfinite(o.distinctDistance)))
-                {
-                    throw util::Exception("candidate refinement distinct distance",
-                                          std::to_string(o.distinctDistance) + "; expected a finite value > 0");
-                }
+                util::requirePositiveFinite(o.distinctDistance, "candidate refinement distinct distance",
+                                            "a finite value > 0");
             }
 
             void checkCandidatePath(const robots::JointPath &path, unsigned int dimension)

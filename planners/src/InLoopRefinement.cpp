@@ -3,6 +3,7 @@
 #include <ompl/util/Console.h>
 #include <ompl_kef/planners/InLoopRefinement.h>
 #include <ompl_kef/planners/NeuralGuide.h>
+#include <ompl_kef/util/Checks.h>
 #include <ompl_kef/util/Exception.h>
 
 #include <algorithm>
@@ -29,21 +30,10 @@ namespace ompl_kef
                     throw util::Exception("in-loop refinement time share",
                                           std::to_string(options.timeShare) + "; expected (0, 1)");
                 }
-                if (!(options.minimumTime > 0.0 && std::isfinite(options.minimumTime)))
-                {
-                    throw util::Exception("in-loop refinement minimum time",
-                                          std::to_string(options.minimumTime) + "; expected seconds > 0");
-                }
-                if (!(options.runTime >= 0.0 && std::isfinite(options.runTime)))
-                {
-                    throw util::Exception("in-loop refinement run time",
-                                          std::to_string(options.runTime) + "; expected seconds >= 0");
-                }
-                if (!(options.seedSpacing > 0.0 && std::isfinite(options.seedSpacing)))
-                {
-                    throw util::Exception("in-loop refinement seed spacing",
-                                          std::to_string(options.seedSpacing) + "; expected a finite value > 0");
-                }
+                util::requirePositiveFinite(options.minimumTime, "in-loop refinement minimum time", "seconds > 0");
+                util::requirePositiveFinite(options.runTime, "in-loop refinement run time", "seconds >= 0", true);
+                util::requirePositiveFinite(options.seedSpacing, "in-loop refinement seed spacing",
+                                            "a finite value > 0");
                 return heuristic;
             }
         }  // namespace

@@ -5,6 +5,7 @@
 #include <ompl_kef/base/StateVector.h>
 #include <ompl_kef/planners/GeodesicRepair.h>
 #include <ompl_kef/planners/NeuralGuide.h>
+#include <ompl_kef/util/Checks.h>
 #include <ompl_kef/util/Exception.h>
 
 #include <cmath>
@@ -27,16 +28,8 @@ namespace ompl_kef
                     throw util::Exception("neural guide fraction",
                                           std::to_string(options.fraction) + "; expected [0, 1)");
                 }
-                if (!(options.radius >= 0.0 && std::isfinite(options.radius)))
-                {
-                    throw util::Exception("neural guide radius",
-                                          std::to_string(options.radius) + "; expected a finite value >= 0");
-                }
-                if (!(options.seedSpacing > 0.0 && std::isfinite(options.seedSpacing)))
-                {
-                    throw util::Exception("neural guide seed spacing",
-                                          std::to_string(options.seedSpacing) + "; expected a finite value > 0");
-                }
+                util::requirePositiveFinite(options.radius, "neural guide radius", "a finite value >= 0", true);
+                util::requirePositiveFinite(options.seedSpacing, "neural guide seed spacing", "a finite value > 0");
                 if (!(options.repairTime > 0.0 && options.repairTime <= 1e6))
                 {
                     throw util::Exception("neural guide repair time",
@@ -47,11 +40,7 @@ namespace ompl_kef
 
         robots::JointPath densifiedPath(const robots::JointPath &path, double spacing)
         {
-            if (!(spacing > 0.0 && std::isfinite(spacing)))
-            {
-                throw util::Exception("densified path spacing",
-                                      std::to_string(spacing) + "; expected a finite value > 0");
-            }
+            util::requirePositiveFinite(spacing, "densified path spacing", "a finite value > 0");
             robots::JointPath out;
             const std::size_t n = path.size();
             std::size_t lastKept = 0;  // the index of the last vertex kept (0: the start, never output)
