@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <map>
 #include <numeric>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -32,13 +33,25 @@ namespace ompl_kef
                 return std::strtoul(name.c_str() + at + 7, nullptr, 10);
             }
 
+            /** The property \p name of \p properties as a count (a whole number >= 0), or -1 when it is absent or
+                not one. */
+            long countProperty(const std::map<std::string, std::string> &properties, const std::string &name)
+            {
+                const auto it = properties.find(name);
+                if (it == properties.end())
+                {
+                    return -1;
+                }
+                char *end = nullptr;
+                const long value = std::strtol(it->second.c_str(), &end, 10);
+                return end == it->second.c_str() || *end != '\0' || value < 0 ? -1 : value;
+            }
+
             /** "run INTEGER" of \p run. \throws util::Exception naming \p where without one. */
             long runIndex(const ompl::tools::Benchmark::RunProperties &run, const std::string &where)
             {
-                const auto it = run.find("run INTEGER");
-                char *end = nullptr;
-                const long index = it == run.end() ? -1 : std::strtol(it->second.c_str(), &end, 10);
-                if (it == run.end() || end == it->second.c_str() || *end != '\0' || index < 0)
+                const long index = countProperty(run, "run INTEGER");
+                if (index < 0)
                 {
                     throw util::Exception(where,
                                           "has a run without a 'run INTEGER' index; expected the log of a "
@@ -205,29 +218,20 @@ namespace ompl_kef
 
         namespace
         {
-            /** The integer property \p name of \p e's parameters, or -1 when it is absent or not a count. */
-            long countParameter(const Experiment &e, const std::string &name)
-            {
-                const auto it = e.parameters.find(name);
-                char *end = nullptr;
-                const long value = it == e.parameters.end() ? -1 : std::strtol(it->second.c_str(), &end, 10);
-                return it == e.parameters.end() || end == it->second.c_str() || *end != '\0' ? -1 : value;
-            }
-
             /** The first run index of 0 .. \p runs - 1 that \p p lacks, or -1. */
             long firstMissingRun(const Planner &p, long runs)
             {
-                std::vector<bool> have(static_cast<std::size_t>(runs), false);
+                std::set<long> have;
                 for (const auto &run : p.runs)
                 {
-                    const long index = runIndex(run, p.name);
-                    if (index < runs)
-                    {
-                        have[static_cast<std::size_t>(index)] = true;
-                    }
+                    have.insert(runIndex(run, p.name));
                 }
-                const auto it = std::find(have.begin(), have.end(), false);
-                return it == have.end() ? -1 : static_cast<long>(it - have.begin());
+                long k = 0;
+                while (k < runs && have.count(k) > 0)
+                {
+                    ++k;
+                }
+                return k < runs ? k : -1;
             }
         }  // namespace
 
@@ -238,19 +242,23 @@ namespace ompl_kef
                 return "no experiment";
             }
             const std::string suite = experimentSuite(merged.front().name);
-            const long queries = countParameter(merged.front(), "queries INTEGER");
-            for (long q = 0; q < queries; ++q)
+            const long queries = countProperty(merged.front().parameters, "queries INTEGER");
+            std::set<unsigned long> present;
+            for (const Experiment &e : merged)
             {
-                const bool found = std::any_of(merged.begin(), merged.end(),
-                                               [q](const Experiment &e)
-                                               { return queryNumber(e.name) == static_cast<unsigned long>(q); });
-                if (!found)
-                {
-                    return suite + "/query_" + std::to_string(q) + " of the " + std::to_string(queries) +
-                           " queries has no experiment";
-                }
+                present.insert(queryNumber(e.name));
             }
-            const long runs = countParameter(merged.front(), "runs per query INTEGER");
+            unsigned long q = 0;
+            while (static_cast<long>(q) < queries && present.count(q) > 0)
+            {
+                ++q;
+            }
+            if (static_cast<long>(q) < queries)
+            {
+                return suite + "/query_" + std::to_string(q) + " of the " + std::to_string(queries) +
+                       " queries has no experiment";
+            }
+            const long runs = countProperty(merged.front().parameters, "runs per query INTEGER");
             for (const Experiment &e : merged)
             {
                 for (const Planner &p : e.planners)

@@ -11,6 +11,8 @@
 
 #include <cmath>
 #include <limits>
+#include <regex>
+#include <string>
 
 using namespace ompl_kef;
 
@@ -123,7 +125,11 @@ TEST(PoseGoalChoice, AnUnreachablePoseNamesTheLabelAndTheBestError)
         EXPECT_NE(what.find("test pose"), std::string::npos) << what;
         EXPECT_NE(what.find("not reached within the tolerances in 2 solves"), std::string::npos) << what;
         EXPECT_NE(what.find("best position error"), std::string::npos) << what;
-        EXPECT_EQ(what.find("best position error 0 m"), std::string::npos) << what;
+        // The closest solve's error: the target is 3 m out, the arm reaches about 1.2 m from its base.
+        std::smatch m;
+        ASSERT_TRUE(std::regex_search(what, m, std::regex("best position error ([0-9.e+-]+) m"))) << what;
+        EXPECT_GT(std::stod(m[1]), 1.5) << what;
+        EXPECT_LT(std::stod(m[1]), 3.1) << what;
     }
     // A validity that refuses every solution says so.
     target = goalChoiceTarget(*robot);

@@ -211,8 +211,9 @@ TEST(KefBench, SuiteBadInput)
         {"bench", "planar2_free", "--objectives", "length,stock-length", "--heuristics", "field", "--out", dir},
         "--heuristics: applies to --objectives energy only");
     kef_test::expectUsageError(
-        {"bench", "planar2_free", "--heuristics", "admissible", "--field-grid", "51", "--out", dir},
-        "--field-grid: applies with --objectives energy and --heuristics field only");
+        {"bench", "planar2_free", "--planners", "BITstar", "--heuristics", "admissible", "--field-grid", "51", "--out",
+         dir},
+        "--field-grid: applies with --objectives energy and --heuristics field or --planners KEF only");
     kef_test::expectUsageError(
         {"bench", "franka_pick", "--goal-choices", "first", "--goal-candidates", "4", "--out", dir},
         "--goal-candidates: applies with --goal-choices nearest or energy only");

@@ -333,6 +333,28 @@ TEST(BenchmarkLogMerge, ShardsOfOneRunOnly)
                                "are of different suites ('s' and 't')");
 }
 
+TEST(BenchmarkLogMerge, MissingShardRunsNamesTheFirstGap)
+{
+    namespace kc = ompl_kef::catalogue;
+    EXPECT_EQ(kc::missingShardRuns({}), "no experiment");
+    // Without the suite run's properties nothing is checked.
+    EXPECT_EQ(kc::missingShardRuns({smallExperiment("s", {1})}), "");
+    auto whole = smallExperiment("s", {0, 1, 2});
+    whole.parameters["queries INTEGER"] = "1";
+    whole.parameters["runs per query INTEGER"] = "3";
+    EXPECT_EQ(kc::missingShardRuns({whole}), "");
+    auto gap = smallExperiment("s", {2, 0});
+    gap.parameters = whole.parameters;
+    EXPECT_EQ(kc::missingShardRuns({gap}), "s/query_0 has 2 of the 3 runs per query of geometric_A (run 1 missing)");
+    auto twoQueries = whole;
+    twoQueries.parameters["queries INTEGER"] = "2";
+    EXPECT_EQ(kc::missingShardRuns({twoQueries}), "s/query_1 of the 2 queries has no experiment");
+    // A count no run could reach is a gap, not an allocation.
+    auto huge = whole;
+    huge.parameters["runs per query INTEGER"] = "9223372036854775807";
+    EXPECT_NE(kc::missingShardRuns({huge}).find("(run 3 missing)"), std::string::npos);
+}
+
 TEST(KefBenchShards, APlannerThatLogsItsBestCostAsDoubleFirstGivesOneBestCostColumn)
 {
     // OMPL's BIT* logs "best cost DOUBLE" itself; a second "best cost REAL" beside it made ompl_benchmark_statistics

@@ -167,8 +167,9 @@ namespace kef
                  false, "admissible,field"},
                 {"queries", "N", "planner suites: use the first N queries only (0: all)", false, "0",
                  integerIn(0, 100000)},
-                {"field-grid", "N", "planner suites: fast-marching nodes per joint (2-D)", false, "201",
-                 integerIn(3, 2001)},
+                {"field-grid", "N",
+                 "planner suites: fast-marching nodes per joint of the 2-D field (--heuristics field, KEF)", false,
+                 "201", integerIn(3, 2001)},
                 {"reference-grid", "N", "planner suites: nodes per joint of the 2-D reference geodesic (0: none)",
                  false, "801", integerIn(0, 4001)},
                 {"refine", "SECONDS",
@@ -271,15 +272,20 @@ namespace kef
             const bool energy = std::count(options.objectives.begin(), options.objectives.end(), "energy") > 0;
             refuseOptionsThatDoNotApply(args, {"heuristics"}, energy,
                                         "applies to --objectives energy only (the others have no heuristic to choose)");
-            const bool field = energy && std::count(options.heuristics.begin(), options.heuristics.end(), "field") > 0;
+            // KEF's configuration is the energy objective with the field, whatever --heuristics.
+            const bool field =
+                energy && (std::count(options.heuristics.begin(), options.heuristics.end(), "field") > 0 ||
+                           std::count(options.planners.begin(), options.planners.end(), "KEF") > 0);
             refuseOptionsThatDoNotApply(args, {"field-grid"}, field,
-                                        "applies with --objectives energy and --heuristics field only");
+                                        "applies with --objectives energy and --heuristics field or --planners KEF "
+                                        "only");
             refuseOptionsThatDoNotApply(args, {"goal-candidates"},
                                         options.goalChoices != std::vector<std::string>{"first"},
                                         "applies with --goal-choices nearest or energy only");
         }
 
-        /** The options of a planner suite, each checked before the suite runs. */
+        /** The options of a planner suite, each read and checked on its own (checkSuiteSelection() checks them
+            together). */
         ompl_kef::catalogue::BenchmarkSuiteOptions readSuiteOptions(const ParsedArgs &args)
         {
             ompl_kef::catalogue::BenchmarkSuiteOptions options;
@@ -313,7 +319,6 @@ namespace kef
             {
                 readShard(args.value("shard"), options);
             }
-            checkSuiteSelection(args, options);
             return options;
         }
 
@@ -573,9 +578,10 @@ namespace kef
             {
                 rejectOptions(args, {"goal-choices", "goal-candidates"}, name, "the suites with pose goals");
             }
+            checkSuiteSelection(args, options);
             {
                 std::vector<std::string> skipped;
-                // An unknown planner, objective, heuristic or goal choice.
+                // What the suite's configurations refuse beyond the names (checkSuiteSelection()).
                 ompl_kef::catalogue::suiteRunConfigurations(suite, options, skipped);
             }
             // Looked up now: a missing script is reported before the (possibly long) run, not after it.

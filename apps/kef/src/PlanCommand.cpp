@@ -147,6 +147,18 @@ namespace kef
             return loaded.model.field;
         }
 
+        /** Refuses --heuristic field for a robot of more planned joints than a fast-marching grid has axes. */
+        void requireFastMarchingDimension(const PlanOptions &o, const ompl_kef::robots::RobotModel &robot)
+        {
+            if (o.heuristicName == "field" && robot.dimension() > ompl_kef::field::Grid::MAX_DIMENSION)
+            {
+                throw UsageError("--heuristic field: fast marching covers 1 to " +
+                                 std::to_string(ompl_kef::field::Grid::MAX_DIMENSION) + " joints; robot '" +
+                                 robot.name() + "' plans " + std::to_string(robot.dimension()) +
+                                 " (--heuristic neural --model M is the field in any dimension)");
+            }
+        }
+
         /** The heuristic of --heuristic: the neural field, a fast-marching field built now (its build time in
             \p fieldTime), or the library's own. */
         void setHeuristic(const PlanOptions &o, const ompl_kef::robots::RobotModelConstPtr &robot,
@@ -361,13 +373,7 @@ namespace kef
             ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
             const auto robot = loadRobotFromArgs(args);
-            if (o.heuristicName == "field" && robot->dimension() > ompl_kef::field::Grid::MAX_DIMENSION)
-            {
-                throw UsageError("--heuristic field: fast marching covers 1 to " +
-                                 std::to_string(ompl_kef::field::Grid::MAX_DIMENSION) + " joints; robot '" +
-                                 robot->name() + "' plans " + std::to_string(robot->dimension()) +
-                                 " (--heuristic neural --model M is the field in any dimension)");
-            }
+            requireFastMarchingDimension(o, *robot);
             const PlanTiming timing = planTimingFromArgs(args, robot);
             const Eigen::VectorXd start = args.vector("start");
             const auto collision = loadCollisionFromArgs(args, robot);
