@@ -30,6 +30,7 @@
 #include <limits>
 #include <random>
 
+#include "../TestTimeScale.h"
 #include "TestRobots.h"
 
 using namespace ompl_kef::base;
@@ -439,7 +440,7 @@ TEST(StockObjectives, InformedPlannersSolveWithThemThroughKefSetup)
         for (const std::string objective : {"stock-energy", "stock-length"})
         {
             SCOPED_TRACE(planner + " " + objective);
-            const auto ks = stockSolvedAroundDisc(objective, planner, 0.5);
+            const auto ks = stockSolvedAroundDisc(objective, planner, kef_test::planTime(0.5));
             ASSERT_TRUE(ks->haveExactSolutionPath());
             EXPECT_EQ(ks->heuristicMode(), HeuristicMode::NONE);
             auto &path = ks->getSolutionPath();
@@ -578,7 +579,7 @@ TEST(JointPathLengthObjective, AitStarOnTheLengthObjectiveStopsAtItsTimeLimit)
     ks.setStartAndGoal(Eigen::Vector2d(-0.5, -0.8), Eigen::Vector2d(2.5, 2.0));
     ks.setObjectiveName("length");
     ks.setPlannerName("AITstar");
-    ASSERT_TRUE(ks.solve(0.3));
+    ASSERT_TRUE(ks.solve(kef_test::planTime(0.3)));
     EXPECT_TRUE(ks.haveExactSolutionPath());
     EXPECT_NEAR(ompl_kef::robots::pathEuclideanLength(ks.solutionJointPath()),
                 (Eigen::Vector2d(2.5, 2.0) - Eigen::Vector2d(-0.5, -0.8)).norm(), 1e-6);
