@@ -83,6 +83,44 @@ TEST(KefPlanGoalPose, PlansToTheNearestCollisionFreeSolutionOfThePose)
     EXPECT_LE((path.points.back() - goal).norm(), 1e-12);
 }
 
+TEST(KefPlanGoalPose, RegionPlansToThePoseItselfAndReportsTheReachedConfiguration)
+{
+    // The planner's goal is the pose's region of IK samples (base::PoseGoal); the goal configuration reported is
+    // where the path ends, within the tolerances, and the candidates are the samples drawn.
+    const std::string file = testing::TempDir() + "kef_plan_goal_region.csv";
+    const KefRun r = kefRun(poseArgs({"--goal-pose", POSE, "--goal-choice", "region", "--goal-candidates", "4",
+                                      "--scene", TABLE, "--seed", "2", "--out", file, "--json"}));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\"exact\": true"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"goal_choice\": \"region\""), std::string::npos) << r.out;
+    const double samples = jsonNumber(r.out, "goal_candidates");
+    EXPECT_GE(samples, 1.0);
+    EXPECT_LE(samples, 4.0);
+    const Eigen::VectorXd goal = jsonVector(r.out, "goal_configuration");
+    ASSERT_EQ(goal.size(), 7);
+    const rb::PoseError e = rb::computePoseError(
+        toolPoseAt(goal), rb::makeLinkPose(Eigen::Vector3d(0.4, 0.1, 0.5), Eigen::Quaterniond(0, 1, 0, 0)));
+    EXPECT_LE(e.position, 1e-4);
+    EXPECT_LE(e.orientation, 1e-3);
+    EXPECT_NEAR(jsonNumber(r.out, "position"), e.position, 1e-12);
+    const auto path = rb::readPathCsv(file, 7);
+    ASSERT_GE(path.points.size(), 2u);
+    EXPECT_LE((path.points.front() - startVector()).norm(), 1e-12);
+    EXPECT_LE((path.points.back() - goal).norm(), 1e-12);
+    // What plans to one goal configuration is refused with it.
+    expectUsageError(poseArgs({"--goal-pose", POSE, "--goal-choice", "region", "--planner", "KEF"}),
+                     "--goal-choice region: --planner KEF follows a field to one goal configuration");
+    expectUsageError(
+        poseArgs({"--goal-pose", POSE, "--goal-choice", "region", "--heuristic", "neural", "--model", "franka"}),
+        "--goal-choice region: --heuristic neural is a field of the distance to one goal configuration");
+    expectUsageError(poseArgs({"--goal-pose", POSE, "--goal-choice", "region", "--refine", "--refine-candidates", "2"}),
+                     "--refine-candidates: its candidates include the straight line to one goal configuration");
+    // A pose out of reach has no sample to plan to: refused once --time has passed.
+    expectUsageError(poseArgs({"--goal-pose", "3,0,0.4,0,1,0,0", "--goal-choice", "region"}),
+                     "--goal-pose: no collision-free inverse-kinematics solution");
+}
+
 TEST(KefPlanGoalPose, NearestIsNoFartherThanTheFirstSolutionOfTheSameSeed)
 {
     // With one seed both choices see the same solutions in the same order; first takes the first of them.

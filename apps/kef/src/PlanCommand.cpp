@@ -112,19 +112,34 @@ namespace kef
 
         /** The planning problem of the options: planner, objective, start and goal, and the collision model
             (robot geometry, allowed collisions, scene: one model for the planner and the field mask) as the validity
-            checker. */
-        void setUpProblem(const PlanOptions &o,
-                          const std::shared_ptr<const ompl_kef::collision::CollisionChecker> &collision,
-                          const Eigen::VectorXd &start, const Eigen::VectorXd &goal, ompl_kef::catalogue::KefSetup &ks)
+            checker. For a region goal (--goal-choice region) the goal is the pose's region of up to \p samples IK
+            solutions, returned; null otherwise. */
+        ompl_kef::base::PoseGoalPtr setUpProblem(
+            const PlanOptions &o, const std::shared_ptr<const ompl_kef::collision::CollisionChecker> &collision,
+            const ompl_kef::robots::RobotModelConstPtr &robot, const Eigen::VectorXd &start, const PlanGoal &goal,
+            unsigned int samples, ompl_kef::catalogue::KefSetup &ks)
         {
             ks.setPlannerName(o.plannerName);
             ks.setObjectiveName(o.objectiveName);
-            ks.setStartAndGoal(start, goal);
             const auto si = ks.getSpaceInformation();
-            requireValid(*collision, goal, "--goal");
+            if (!goal.region)
+            {
+                ks.setStartAndGoal(start, goal.configuration);
+                requireValid(*collision, goal.configuration, "--goal");
+            }
             ks.setStateValidityChecker(std::make_shared<ompl_kef::collision::CollisionValidityChecker>(si, collision));
             si->setStateValidityCheckingResolution(o.resolution);
-            ks.checkStartAndGoalValid();
+            if (!goal.region)
+            {
+                ks.checkStartAndGoalValid();
+                return nullptr;
+            }
+            ob::ScopedState<> s(ks.getStateSpace());
+            ompl_kef::base::stateVector(s.get(), robot->dimension()) = start;
+            ks.setStartState(s);
+            ompl_kef::base::PoseGoalPtr region = makeRegionGoal(si, robot, goal, samples, o.seed);
+            ks.setGoal(region);
+            return region;
         }
 
         /** The --model field, which must be of the plan's robot; adds its load time to \p fieldTime. */
@@ -207,6 +222,28 @@ namespace kef
             ompl_kef::planners::CandidateRefinement *candidates{nullptr};
         };
 
+        /** An intermediate solution to a goal region as a joint path from \p start: reversed when it ends nearer to
+            \p start than it begins, and \p start put first when it is missing. */
+        ompl_kef::robots::JointPath regionIntermediatePath(const std::vector<const ob::State *> &states,
+                                                           const Eigen::VectorXd &start)
+        {
+            const auto n = static_cast<unsigned int>(start.size());
+            ompl_kef::robots::JointPath p;
+            for (const ob::State *state : states)
+            {
+                p.push_back(ompl_kef::base::stateVector(state, n));
+            }
+            if (!p.empty() && (p.back() - start).norm() < (p.front() - start).norm())
+            {
+                std::reverse(p.begin(), p.end());
+            }
+            if (p.empty() || (p.front() - start).norm() > 1e-12)
+            {
+                p.insert(p.begin(), start);
+            }
+            return p;
+        }
+
         /** Solves for \p seconds, recording the planner's intermediate solutions in \p trace (which must outlive
             \p ks's problem definition's use of it). \return the status and the solve time. */
         std::pair<ob::PlannerStatus, double> solveWithTrace(ompl_kef::catalogue::KefSetup &ks,
@@ -216,9 +253,13 @@ namespace kef
         {
             trace.data = robot->createData();
             // Planners differ in what an intermediate solution holds: RRT* leaves out both end points, others
-            // report goal first. Orient the path start -> goal and add missing end points before scoring it.
+            // report goal first. Orient the path start -> goal and add missing end points before scoring it (a
+            // region goal, given empty: orient it from the start, whose end is where it reached the region).
             auto toJointPath = [&start, &goal](const std::vector<const ob::State *> &states)
-            { return ompl_kef::catalogue::intermediateJointPath(states, start, goal); };
+            {
+                return goal.size() == 0 ? regionIntermediatePath(states, start)
+                                        : ompl_kef::catalogue::intermediateJointPath(states, start, goal);
+            };
             ks.getProblemDefinition()->setIntermediateSolutionCallback(
                 [&trace, robot, toJointPath](const ob::Planner *, const std::vector<const ob::State *> &states,
                                              const ob::Cost &)
@@ -360,6 +401,47 @@ namespace kef
             return report;
         }
 
+        /** The problem of a plan as set up in a KefSetup: its goal, the --model field, and for --goal-choice region
+            the goal region and the seconds waited for its first sample. */
+        struct PlanProblem
+        {
+            PlanGoal goal;
+            ompl_kef::field::PairwiseEnergyFieldConstPtr neuralField;
+            ompl_kef::base::PoseGoalPtr region;
+            double regionWait{0.0};
+        };
+
+        /** Loads --model, chooses the goal, and sets up \p ks (problem, heuristic, KEF's field) for solving; a region
+            goal holds a first sample on return. The field times go to \p f. */
+        PlanProblem setUpPlanProblem(const ParsedArgs &args, const PlanOptions &o, const PlanGoalOptions &goalOptions,
+                                     const ompl_kef::robots::RobotModelConstPtr &robot,
+                                     const std::shared_ptr<const ompl_kef::collision::CollisionChecker> &collision,
+                                     const Eigen::VectorXd &start, ompl_kef::catalogue::KefSetup &ks, PlanFigures &f)
+        {
+            PlanProblem p;
+            if (args.has("model"))
+            {
+                p.neuralField = loadPlanModel(args, robot, f.fieldTime);
+            }
+            p.goal =
+                planGoalFromArgs(args, goalOptions, robot, validityPredicate(collision), start, p.neuralField.get());
+            p.region = setUpProblem(o, collision, robot, start, p.goal, goalOptions.candidates, ks);
+            setHeuristic(o, robot, start, p.goal.configuration, p.neuralField, ks, f.fieldTime);
+            ks.setup();
+            if (p.neuralField && o.plannerName == "KEF")
+            {
+                if (auto *kefPlanner = dynamic_cast<ompl_kef::planners::KEF *>(ks.getPlanner().get()))
+                {
+                    kefPlanner->setPairwiseField(p.neuralField);
+                }
+            }
+            if (p.region)
+            {
+                p.regionWait = waitForRegionSample(*p.region, o.seconds);
+            }
+            return p;
+        }
+
         /** `kef plan`: every option checked, then the field built (--heuristic field) and the problem solved. */
         int runPlan(const ParsedArgs &args, std::ostream &out)
         {
@@ -379,30 +461,14 @@ namespace kef
             const auto collision = loadCollisionFromArgs(args, robot);
             requireValid(*collision, start, "--start");
             PlanFigures f;
-            ompl_kef::field::PairwiseEnergyFieldConstPtr neuralField;
-            if (args.has("model"))
-            {
-                neuralField = loadPlanModel(args, robot, f.fieldTime);
-            }
-            const PlanGoal planGoal =
-                planGoalFromArgs(args, goalOptions, robot, validityPredicate(collision), start, neuralField.get());
-            const Eigen::VectorXd &goal = planGoal.configuration;
             ompl_kef::catalogue::KefSetup ks(robot);
-            setUpProblem(o, collision, start, goal, ks);
-            setHeuristic(o, robot, start, goal, neuralField, ks, f.fieldTime);
-            ks.setup();
-            if (neuralField && o.plannerName == "KEF")
-            {
-                if (auto *kefPlanner = dynamic_cast<ompl_kef::planners::KEF *>(ks.getPlanner().get()))
-                {
-                    kefPlanner->setPairwiseField(neuralField);
-                }
-            }
+            PlanProblem problem = setUpPlanProblem(args, o, goalOptions, robot, collision, start, ks, f);
 
             PlanTrace trace;
             const auto candidates = planCandidates(args, ks.getSpaceInformation(), robot);
             trace.candidates = candidates.get();
-            const auto [status, elapsed] = solveWithTrace(ks, robot, start, goal, o.seconds, trace);
+            const auto [status, elapsed] =
+                solveWithTrace(ks, robot, start, problem.goal.configuration, o.seconds, trace);
             f.elapsed = elapsed;
             f.solved = status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
             f.exact = status == ob::PlannerStatus::EXACT_SOLUTION;
@@ -410,12 +476,16 @@ namespace kef
             PlannedPath planned;
             if (f.solved)
             {
-                planned = plannedPath(args, ks, robot, candidates.get(), f.exact, neuralField.get());
+                planned = plannedPath(args, ks, robot, candidates.get(), f.exact, problem.neuralField.get());
+            }
+            if (problem.region && f.solved)
+            {
+                completeRegionGoal(*problem.region, planned.waypoints.back(), problem.regionWait, problem.goal);
             }
             completeFigures(ks, planned, trace.points, f);
             writePlannedPath(args, o, robot->name(), f.solved, planned.path);
             Report report = planReport(o, f, planned, trace.points);
-            addPlanGoalReport(planGoal, report);
+            addPlanGoalReport(problem.goal, report);
             const std::string timingError =
                 timing.requested && f.exact && planned.valid
                     ? timePlannedPath(args, timing, ks.getSpaceInformation(), planned.waypoints, report)

@@ -6,7 +6,9 @@
 #include <ompl_kef/robots/PathCsv.h>
 #include <ompl_kef/util/Exception.h>
 
+#include <chrono>
 #include <random>
+#include <thread>
 
 #include "RobotOptions.h"
 
@@ -37,6 +39,27 @@ namespace kef
                 throw UsageError(e.what());
             }
         }
+
+        /** --goal-choice region: refuses what plans to one goal configuration (KEF's field, the fields of
+            --heuristic field and neural, the straight line of --refine-candidates). */
+        void refuseWhatNeedsOneGoalConfiguration(const ParsedArgs &args)
+        {
+            const std::string expected = "; expected --goal-choice first, nearest or energy with it";
+            if (args.value("planner") == "KEF")
+            {
+                throw UsageError("--goal-choice region: --planner KEF follows a field to one goal configuration" +
+                                 expected);
+            }
+            const std::string heuristic = args.value("heuristic");
+            if (heuristic == "field" || heuristic == "neural")
+            {
+                throw UsageError("--goal-choice region: --heuristic " + heuristic +
+                                 " is a field of the distance to one goal configuration" + expected);
+            }
+            refuseOptionsThatDoNotApply(args, {"refine-candidates"}, false,
+                                        "its candidates include the straight line to one goal configuration; not "
+                                        "with --goal-choice region");
+        }
     }  // namespace
 
     std::vector<OptionSpec> planGoalOptionSpecs()
@@ -55,13 +78,16 @@ namespace kef
              "0.001", realIn(0.0, NO_LIMIT, true, false, "a tolerance > 0 (rad)")},
             {"free-axis", "none|x|y|z", "--goal-pose: rotation about this axis of the link frame is free", false,
              "none"},
-            {"goal-choice", "first|nearest|energy",
+            {"goal-choice", "first|nearest|energy|region",
              "--goal-pose: plan to the first collision-free IK solution found, to the one nearest to --start in "
-             "joint space among --goal-candidates, or to the least-energy one (energy-aware IK from them: the "
-             "--model field's U(q, start), else the metric length of the straight segment)",
+             "joint space among --goal-candidates, to the least-energy one (energy-aware IK from them: the "
+             "--model field's U(q, start), else the metric length of the straight segment), or to the pose itself "
+             "(region: the planner's goal is up to --goal-candidates collision-free IK solutions drawn while it "
+             "plans, and it chooses among them)",
              false, "nearest"},
-            {"goal-candidates", "K", "distinct collision-free IK solutions nearest and energy choose among", false, "8",
-             integerIn(1, 1000)},
+            {"goal-candidates", "K",
+             "distinct collision-free IK solutions nearest and energy choose among, or region's goal samples", false,
+             "8", integerIn(1, 1000)},
         };
     }
 
@@ -96,17 +122,21 @@ namespace kef
             throw UsageError("--free-axis '" + args.value("free-axis") + "': expected none, x, y or z");
         }
         o.choice = args.value("goal-choice");
-        if (o.choice != "first" && o.choice != "nearest" && o.choice != "energy")
+        if (o.choice != "first" && o.choice != "nearest" && o.choice != "energy" && o.choice != "region")
         {
-            throw UsageError("--goal-choice '" + o.choice + "': expected first, nearest or energy");
+            throw UsageError("--goal-choice '" + o.choice + "': expected first, nearest, energy or region");
         }
         if (o.choice == "energy" && o.ik.positionOnly)
         {
             throw UsageError("--goal-choice energy: needs an orientation (--goal-pose x,y,z,qw,qx,qy,qz)");
         }
         refuseOptionsThatDoNotApply(args, {"goal-candidates"}, o.choice != "first",
-                                    "applies with --goal-choice nearest or energy only");
+                                    "applies with --goal-choice nearest, energy or region only");
         o.candidates = o.choice == "first" ? 1u : args.count("goal-candidates");
+        if (o.choice == "region")
+        {
+            refuseWhatNeedsOneGoalConfiguration(args);
+        }
         return o;
     }
 
@@ -128,6 +158,12 @@ namespace kef
         target.pose = options.pose;
         target.ik = options.ik;
         goal.link = robot->linkNames()[static_cast<std::size_t>(target.link)];
+        if (options.choice == "region")
+        {
+            goal.region = true;
+            goal.target = target;
+            return goal;
+        }
         const unsigned int seed = args.count("seed");
         ompl_kef::planners::PoseGoalChoiceOptions choice;
         choice.mode = ompl_kef::planners::parseGoalChoice(options.choice);
@@ -143,6 +179,47 @@ namespace kef
         goal.geodesicLength = chosen.geodesicLength;
         goal.candidateGeodesicLengths = chosen.candidateGeodesicLengths;
         return goal;
+    }
+
+    ompl_kef::base::PoseGoalPtr makeRegionGoal(const ompl::base::SpaceInformationPtr &si,
+                                               const ompl_kef::robots::RobotModelConstPtr &robot, const PlanGoal &goal,
+                                               unsigned int samples, unsigned int seed)
+    {
+        ompl_kef::base::PoseGoalOptions options;
+        options.maxSamples = samples;
+        options.seed = seed != 0 ? seed : std::random_device{}();
+        return std::make_shared<ompl_kef::base::PoseGoal>(si, robot, goal.target, options);
+    }
+
+    double waitForRegionSample(const ompl_kef::base::PoseGoal &region, double seconds)
+    {
+        const auto begin = std::chrono::steady_clock::now();
+        const auto waited = [&begin]
+        { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
+        while (!region.hasStates() && region.isSampling() && waited() < seconds)
+        {
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        if (!region.hasStates())
+        {
+            throw ompl_kef::util::Exception(
+                "--goal-pose", std::string("no collision-free inverse-kinematics solution ") +
+                                   (region.isSampling() ? "within --time " + rb::formatDouble(seconds) + " s"
+                                                        : "in " + std::to_string(region.solves()) + " solves") +
+                                   "; expected a reachable pose");
+        }
+        return waited();
+    }
+
+    void completeRegionGoal(const ompl_kef::base::PoseGoal &region, const Eigen::VectorXd &reached, double time,
+                            PlanGoal &goal)
+    {
+        goal.configuration = reached;
+        const ompl_kef::base::PoseTarget &t = region.target();
+        const auto data = region.robot()->createData();
+        goal.error = ompl_kef::base::poseTargetError(*region.robot(), *data, t, reached);
+        goal.candidates = region.getStateCount();
+        goal.time = time;
     }
 
     void addPlanGoalReport(const PlanGoal &goal, Report &report)

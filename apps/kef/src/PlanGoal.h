@@ -3,6 +3,8 @@
 #ifndef KEF_PLAN_GOAL_H
 #define KEF_PLAN_GOAL_H
 
+#include <ompl/base/SpaceInformation.h>
+#include <ompl_kef/base/PoseGoal.h>
 #include <ompl_kef/base/PoseIkSampler.h>
 #include <ompl_kef/field/KineticEnergyField.h>
 
@@ -28,9 +30,9 @@ namespace kef
         ompl_kef::robots::LinkPose pose;
         /** \brief Tolerances, free axis, position only (3 numbers). */
         ompl_kef::robots::IkOptions ik;
-        /** \brief first, nearest or energy. */
+        /** \brief first, nearest, energy or region. */
         std::string choice;
-        /** \brief How many distinct solutions nearest and energy choose among. */
+        /** \brief How many distinct solutions nearest and energy choose among, or region's goal samples. */
         unsigned int candidates{0};
     };
 
@@ -51,9 +53,14 @@ namespace kef
         std::string link;
         /** \brief Its pose error at the configuration (orientation 0 when only the position counts). */
         ompl_kef::robots::PoseError error;
-        /** \brief first, nearest or energy. */
+        /** \brief first, nearest, energy or region. */
         std::string choice;
-        /** \brief The number of collision-free IK solutions the choice was made among. */
+        /** \brief region: the planner's goal is the pose itself (target), and configuration, error, candidates
+            and time are those of the solution's final state, once completeRegionGoal() has run. */
+        bool region{false};
+        ompl_kef::base::PoseTarget target;
+        /** \brief The number of collision-free IK solutions the choice was made among (region: the goal samples
+            drawn). */
         std::size_t candidates{0};
         /** \brief Seconds the choice took (IK solves, and the flow and geodesics of energy). */
         double time{0.0};
@@ -68,13 +75,29 @@ namespace kef
         link, else its last link), from the generator of --seed: the first one found, the one nearest to
         \p start in joint space among --goal-candidates distinct ones, or (energy) the configuration that
         planners::chooseEnergyAwareGoal() flows them to, under \p field (null: the metric length of the straight
-        segment).
+        segment); for region no configuration (the target only: makeRegionGoal()).
         \throws UsageError for an unknown link, and ompl_kef::util::Exception "--goal-pose: ..." for a pose
         without a collision-free solution (with the best errors found). */
     PlanGoal planGoalFromArgs(const ParsedArgs &args, const PlanGoalOptions &options,
                               const ompl_kef::robots::RobotModelConstPtr &robot,
                               const std::function<bool(const Eigen::VectorXd &)> &validity,
                               const Eigen::VectorXd &start, const ompl_kef::field::PairwiseEnergyField *field);
+
+    /** \brief region: the goal region of \p goal's target on \p si (whose validity checker is set), up to
+        \p samples collision-free IK solutions drawn by its own thread from the generator of \p seed (0: a random
+        seed), from when \p si is set up. */
+    ompl_kef::base::PoseGoalPtr makeRegionGoal(const ompl::base::SpaceInformationPtr &si,
+                                               const ompl_kef::robots::RobotModelConstPtr &robot, const PlanGoal &goal,
+                                               unsigned int samples, unsigned int seed);
+
+    /** \brief Waits until \p region holds a sample, at most \p seconds. \return the seconds waited.
+        \throws ompl_kef::util::Exception "--goal-pose: ..." when none came (sampling ended or the time passed). */
+    double waitForRegionSample(const ompl_kef::base::PoseGoal &region, double seconds);
+
+    /** \brief region: \p goal's configuration, pose error and candidates from the solution's final state
+        \p reached and the samples \p region drew; \p time is the wait for its first sample. */
+    void completeRegionGoal(const ompl_kef::base::PoseGoal &region, const Eigen::VectorXd &reached, double time,
+                            PlanGoal &goal);
 
     /** \brief For a pose goal: the JSON keys goal_configuration, goal_pose_error {position, orientation},
         goal_choice, goal_candidates, goal_time_s (and for energy goal_geodesic_length and
