@@ -88,8 +88,11 @@ TEST(KefPlanGoalPose, RegionPlansToThePoseItselfAndReportsTheReachedConfiguratio
     // The planner's goal is the pose's region of IK samples (base::PoseGoal); the goal configuration reported is
     // where the path ends, within the tolerances, and the candidates are the samples drawn.
     const std::string file = testing::TempDir() + "kef_plan_goal_region.csv";
-    const KefRun r = kefRun(poseArgs({"--goal-pose", POSE, "--goal-choice", "region", "--goal-candidates", "4",
-                                      "--scene", TABLE, "--seed", "2", "--out", file, "--json"}));
+    // Free space, so that the straight edge to a first sample is valid: BIT* takes the samples in at the start of a
+    // batch, and instrumented 7-D batches are slow.
+    const KefRun r =
+        kefRun({"plan", "--robot", "franka", "--start", START, "--time", kef_test::planTimeArgument(1.0), "--goal-pose",
+                POSE, "--goal-choice", "region", "--goal-candidates", "4", "--seed", "2", "--out", file, "--json"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\"exact\": true"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;

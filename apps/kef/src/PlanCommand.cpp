@@ -478,9 +478,10 @@ namespace kef
             {
                 planned = plannedPath(args, ks, robot, candidates.get(), f.exact, problem.neuralField.get());
             }
-            if (problem.region && f.solved)
+            if (problem.region)
             {
-                completeRegionGoal(*problem.region, planned.waypoints.back(), problem.regionWait, problem.goal);
+                completeRegionGoal(*problem.region, f.solved ? planned.waypoints.back() : Eigen::VectorXd(),
+                                   problem.regionWait, problem.goal);
             }
             completeFigures(ks, planned, trace.points, f);
             writePlannedPath(args, o, robot->name(), f.solved, planned.path);

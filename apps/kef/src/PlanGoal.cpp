@@ -7,6 +7,7 @@
 #include <ompl_kef/util/Exception.h>
 
 #include <chrono>
+#include <cmath>
 #include <random>
 #include <thread>
 
@@ -214,12 +215,16 @@ namespace kef
     void completeRegionGoal(const ompl_kef::base::PoseGoal &region, const Eigen::VectorXd &reached, double time,
                             PlanGoal &goal)
     {
-        goal.configuration = reached;
-        const ompl_kef::base::PoseTarget &t = region.target();
-        const auto data = region.robot()->createData();
-        goal.error = ompl_kef::base::poseTargetError(*region.robot(), *data, t, reached);
         goal.candidates = region.getStateCount();
         goal.time = time;
+        goal.configuration = reached;
+        if (reached.size() == 0)
+        {
+            goal.error = {std::nan(""), std::nan("")};  // printed as null: no path, no final state
+            return;
+        }
+        const auto data = region.robot()->createData();
+        goal.error = ompl_kef::base::poseTargetError(*region.robot(), *data, region.target(), reached);
     }
 
     void addPlanGoalReport(const PlanGoal &goal, Report &report)

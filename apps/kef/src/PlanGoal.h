@@ -95,7 +95,8 @@ namespace kef
     double waitForRegionSample(const ompl_kef::base::PoseGoal &region, double seconds);
 
     /** \brief region: \p goal's configuration, pose error and candidates from the solution's final state
-        \p reached and the samples \p region drew; \p time is the wait for its first sample. */
+        \p reached (empty without a solution: an empty configuration and NaN errors) and the samples \p region
+        drew; \p time is the wait for its first sample. */
     void completeRegionGoal(const ompl_kef::base::PoseGoal &region, const Eigen::VectorXd &reached, double time,
                             PlanGoal &goal);
 
