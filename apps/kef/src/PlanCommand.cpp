@@ -402,7 +402,7 @@ namespace kef
         }
 
         /** The problem of a plan as set up in a KefSetup: its goal, the --model field, and for --goal-choice region
-            the goal region and the seconds waited for its first sample. */
+            the goal region and the seconds waited for its samples. */
         struct PlanProblem
         {
             PlanGoal goal;
@@ -412,7 +412,7 @@ namespace kef
         };
 
         /** Loads --model, chooses the goal, and sets up \p ks (problem, heuristic, KEF's field) for solving; a region
-            goal holds a first sample on return. The field times go to \p f. */
+            goal holds its samples on return (waitForRegionSamples()). The field times go to \p f. */
         PlanProblem setUpPlanProblem(const ParsedArgs &args, const PlanOptions &o, const PlanGoalOptions &goalOptions,
                                      const ompl_kef::robots::RobotModelConstPtr &robot,
                                      const std::shared_ptr<const ompl_kef::collision::CollisionChecker> &collision,
@@ -437,7 +437,7 @@ namespace kef
             }
             if (p.region)
             {
-                p.regionWait = waitForRegionSample(*p.region, o.seconds);
+                p.regionWait = waitForRegionSamples(*p.region, goalOptions.candidates, o.seconds);
             }
             return p;
         }

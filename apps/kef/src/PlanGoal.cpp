@@ -83,8 +83,8 @@ namespace kef
              "--goal-pose: plan to the first collision-free IK solution found, to the one nearest to --start in "
              "joint space among --goal-candidates, to the least-energy one (energy-aware IK from them: the "
              "--model field's U(q, start), else the metric length of the straight segment), or to the pose itself "
-             "(region: the planner's goal is up to --goal-candidates collision-free IK solutions drawn while it "
-             "plans, and it chooses among them)",
+             "(region: the planner's goal is the pose's region of up to --goal-candidates collision-free IK "
+             "solutions, and it chooses among them)",
              false, "nearest"},
             {"goal-candidates", "K",
              "distinct collision-free IK solutions nearest and energy choose among, or region's goal samples", false,
@@ -192,12 +192,12 @@ namespace kef
         return std::make_shared<ompl_kef::base::PoseGoal>(si, robot, goal.target, options);
     }
 
-    double waitForRegionSample(const ompl_kef::base::PoseGoal &region, double seconds)
+    double waitForRegionSamples(const ompl_kef::base::PoseGoal &region, unsigned int samples, double seconds)
     {
         const auto begin = std::chrono::steady_clock::now();
         const auto waited = [&begin]
         { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
-        while (!region.hasStates() && region.isSampling() && waited() < seconds)
+        while (region.getStateCount() < samples && region.isSampling() && waited() < seconds)
         {
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }

@@ -90,13 +90,14 @@ namespace kef
                                                const ompl_kef::robots::RobotModelConstPtr &robot, const PlanGoal &goal,
                                                unsigned int samples, unsigned int seed);
 
-    /** \brief Waits until \p region holds a sample, at most \p seconds. \return the seconds waited.
-        \throws ompl_kef::util::Exception "--goal-pose: ..." when none came (sampling ended or the time passed). */
-    double waitForRegionSample(const ompl_kef::base::PoseGoal &region, double seconds);
+    /** \brief Waits until \p region holds \p samples samples or its sampling ends, at most \p seconds, so that a
+        seeded plan starts from the same goal samples whatever the machine's speed. \return the seconds waited.
+        \throws ompl_kef::util::Exception "--goal-pose: ..." when no sample came. */
+    double waitForRegionSamples(const ompl_kef::base::PoseGoal &region, unsigned int samples, double seconds);
 
     /** \brief region: \p goal's configuration, pose error and candidates from the solution's final state
         \p reached (empty without a solution: an empty configuration and NaN errors) and the samples \p region
-        drew; \p time is the wait for its first sample. */
+        drew; \p time is the wait for its samples. */
     void completeRegionGoal(const ompl_kef::base::PoseGoal &region, const Eigen::VectorXd &reached, double time,
                             PlanGoal &goal);
 
