@@ -210,11 +210,15 @@ TEST(KefPlan, TrajectoryTimesThePlannedPath)
         kefRun(planArgs({"--time", "0.2", "--refine", "--refine-time", "0.2", "--trajectory", "time-optimal",
                          "--limits", planarLimitsFile(), "--trajectory-out", file, "--json"}));
     ASSERT_EQ(r.status, 0) << r.err;
-    for (const char *key : {"\"mode\": \"time-optimal\"", "\"duration_s\": ", "\"samples\": ", "\"work_J\": ",
-                            "\"limits_respected\": true", "\"smoothing\": \"spline\""})
+    for (const char *key : {"\"mode\": \"time-optimal\"",
+                            "\"duration_s\": ", "\"samples\": ", "\"work_J\": ", "\"limits_respected\": true"})
     {
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " not in " << r.out;
     }
+    // The planner's path is random: a spline through it, densified where it left the checked corridor.
+    EXPECT_TRUE(r.out.find("\"smoothing\": \"spline\"") != std::string::npos ||
+                r.out.find("\"smoothing\": \"densified spline\"") != std::string::npos)
+        << r.out;
     const double duration = kef_test::jsonNumber(r.out, "duration_s");
     const double samples = kef_test::jsonNumber(r.out, "samples");
     EXPECT_GT(duration, 3.0 / 2.0);  // (-0.5, -0.8) -> (2.5, 2.0) at 2 rad/s at most: at least 1.5 s
