@@ -54,33 +54,51 @@ namespace
     {
         return (Eigen::VectorXd(7) << 0, -0.785, 0, -2.356, 0, 1.571, 0.785).finished();
     }
+
+    /** The pose error of \p goal to POSE, expected within the default tolerances (1e-4 m, 1e-3 rad); NaN errors
+        for a goal that is not a Franka configuration. */
+    rb::PoseError expectGoalAtThePose(const Eigen::VectorXd &goal)
+    {
+        EXPECT_EQ(goal.size(), 7);
+        if (goal.size() != 7)
+        {
+            return {std::nan(""), std::nan("")};
+        }
+        const rb::PoseError e = rb::computePoseError(
+            toolPoseAt(goal), rb::makeLinkPose(Eigen::Vector3d(0.4, 0.1, 0.5), Eigen::Quaterniond(0, 1, 0, 0)));
+        EXPECT_LE(e.position, 1e-4);
+        EXPECT_LE(e.orientation, 1e-3);
+        return e;
+    }
+
+    /** A solved, valid plan of \p r to POSE with goal choice \p choice among 1 to \p maxCandidates candidates:
+        its goal configuration reaches the pose within the default tolerances, the reported errors are its own, and
+        the path in \p file runs from START to it. */
+    void expectPlanToThePose(const KefRun &r, const std::string &file, const std::string &choice, double maxCandidates)
+    {
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_NE(r.out.find("\"solved\": true"), std::string::npos) << r.out;
+        EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
+        EXPECT_NE(r.out.find("\"goal_choice\": \"" + choice + "\""), std::string::npos) << r.out;
+        const double candidates = jsonNumber(r.out, "goal_candidates");
+        EXPECT_GE(candidates, 1.0);
+        EXPECT_LE(candidates, maxCandidates);
+        const Eigen::VectorXd goal = jsonVector(r.out, "goal_configuration");
+        const rb::PoseError e = expectGoalAtThePose(goal);
+        EXPECT_NEAR(jsonNumber(r.out, "position"), e.position, 1e-12);
+        EXPECT_NEAR(jsonNumber(r.out, "orientation"), e.orientation, 1e-12);
+        const auto path = rb::readPathCsv(file, 7);
+        ASSERT_GE(path.points.size(), 2u);
+        EXPECT_LE((path.points.front() - startVector()).norm(), 1e-12);
+        EXPECT_LE((path.points.back() - goal).norm(), 1e-12);
+    }
 }  // namespace
 
 TEST(KefPlanGoalPose, PlansToTheNearestCollisionFreeSolutionOfThePose)
 {
     const std::string file = testing::TempDir() + "kef_plan_goal_pose.csv";
     const KefRun r = kefRun(poseArgs({"--goal-pose", POSE, "--scene", TABLE, "--out", file, "--json"}));
-    ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.out.find("\"solved\": true"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("\"goal_choice\": \"nearest\""), std::string::npos) << r.out;
-    const double candidates = jsonNumber(r.out, "goal_candidates");
-    EXPECT_GE(candidates, 1.0);
-    EXPECT_LE(candidates, 8.0);
-    // The goal configuration reaches the pose within the default tolerances, and so the reported errors say.
-    const Eigen::VectorXd goal = jsonVector(r.out, "goal_configuration");
-    ASSERT_EQ(goal.size(), 7);
-    const rb::PoseError e = rb::computePoseError(
-        toolPoseAt(goal), rb::makeLinkPose(Eigen::Vector3d(0.4, 0.1, 0.5), Eigen::Quaterniond(0, 1, 0, 0)));
-    EXPECT_LE(e.position, 1e-4);
-    EXPECT_LE(e.orientation, 1e-3);
-    EXPECT_NEAR(jsonNumber(r.out, "position"), e.position, 1e-12);
-    EXPECT_NEAR(jsonNumber(r.out, "orientation"), e.orientation, 1e-12);
-    // The path runs from the start to that configuration.
-    const auto path = rb::readPathCsv(file, 7);
-    ASSERT_GE(path.points.size(), 2u);
-    EXPECT_LE((path.points.front() - startVector()).norm(), 1e-12);
-    EXPECT_LE((path.points.back() - goal).norm(), 1e-12);
+    expectPlanToThePose(r, file, "nearest", 8.0);
 }
 
 TEST(KefPlanGoalPose, RegionPlansToThePoseItselfAndReportsTheReachedConfiguration)
@@ -93,24 +111,8 @@ TEST(KefPlanGoalPose, RegionPlansToThePoseItselfAndReportsTheReachedConfiguratio
     const KefRun r =
         kefRun({"plan", "--robot", "franka", "--start", START, "--time", kef_test::planTimeArgument(1.0), "--goal-pose",
                 POSE, "--goal-choice", "region", "--goal-candidates", "4", "--seed", "2", "--out", file, "--json"});
-    ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\"exact\": true"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("\"goal_choice\": \"region\""), std::string::npos) << r.out;
-    const double samples = jsonNumber(r.out, "goal_candidates");
-    EXPECT_GE(samples, 1.0);
-    EXPECT_LE(samples, 4.0);
-    const Eigen::VectorXd goal = jsonVector(r.out, "goal_configuration");
-    ASSERT_EQ(goal.size(), 7);
-    const rb::PoseError e = rb::computePoseError(
-        toolPoseAt(goal), rb::makeLinkPose(Eigen::Vector3d(0.4, 0.1, 0.5), Eigen::Quaterniond(0, 1, 0, 0)));
-    EXPECT_LE(e.position, 1e-4);
-    EXPECT_LE(e.orientation, 1e-3);
-    EXPECT_NEAR(jsonNumber(r.out, "position"), e.position, 1e-12);
-    const auto path = rb::readPathCsv(file, 7);
-    ASSERT_GE(path.points.size(), 2u);
-    EXPECT_LE((path.points.front() - startVector()).norm(), 1e-12);
-    EXPECT_LE((path.points.back() - goal).norm(), 1e-12);
+    expectPlanToThePose(r, file, "region", 4.0);
     // What plans to one goal configuration is refused with it.
     expectUsageError(poseArgs({"--goal-pose", POSE, "--goal-choice", "region", "--planner", "KEF"}),
                      "--goal-choice region: --planner KEF follows a field to one goal configuration");
@@ -146,11 +148,7 @@ TEST(KefPlanGoalPose, EnergyChoosesTheLeastGeodesicOfItsFlowedCandidates)
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\"goal_choice\": \"energy\""), std::string::npos) << r.out;
     const Eigen::VectorXd goal = jsonVector(r.out, "goal_configuration");
-    ASSERT_EQ(goal.size(), 7);
-    const rb::PoseError e = rb::computePoseError(
-        toolPoseAt(goal), rb::makeLinkPose(Eigen::Vector3d(0.4, 0.1, 0.5), Eigen::Quaterniond(0, 1, 0, 0)));
-    EXPECT_LE(e.position, 1e-4);
-    EXPECT_LE(e.orientation, 1e-3);
+    expectGoalAtThePose(goal);
     const double geodesic = jsonNumber(r.out, "goal_geodesic_length");
     const Eigen::VectorXd lengths = jsonVector(r.out, "goal_candidate_geodesic_lengths");
     EXPECT_EQ(static_cast<double>(lengths.size()), jsonNumber(r.out, "goal_candidates"));
