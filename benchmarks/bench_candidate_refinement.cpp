@@ -18,6 +18,7 @@
 #include <ompl_kef/collision/CollisionValidityChecker.h>
 #include <ompl_kef/planners/CandidateRefinement.h>
 #include <ompl_kef/util/Exception.h>
+#include <ompl_kef/util/Statistics.h>
 
 #include <algorithm>
 #include <chrono>
@@ -27,11 +28,10 @@
 #include <vector>
 
 #include "BenchArguments.h"
-#include "BenchStatistics.h"
 
 namespace
 {
-    using kef_bench::quantile;
+    using ompl_kef::util::quantile;
     namespace op = ompl_kef::planners;
 
     struct QueryFigures

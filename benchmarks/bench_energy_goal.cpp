@@ -23,6 +23,7 @@
 #include <ompl_kef/robots/DiscreteGeodesic.h>
 #include <ompl_kef/robots/InverseKinematics.h>
 #include <ompl_kef/util/Random.h>
+#include <ompl_kef/util/Statistics.h>
 
 #include <algorithm>
 #include <chrono>
@@ -32,11 +33,9 @@
 #include <string>
 #include <vector>
 
-#include "BenchStatistics.h"
-
 namespace
 {
-    using kef_bench::quantile;
+    using ompl_kef::util::quantile;
     namespace rb = ompl_kef::robots;
     namespace pl = ompl_kef::planners;
 

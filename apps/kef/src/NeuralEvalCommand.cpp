@@ -7,6 +7,7 @@
 #include <ompl_kef/robots/DiscreteGeodesic.h>
 #include <ompl_kef/robots/MetricLength.h>
 #include <ompl_kef/util/Random.h>
+#include <ompl_kef/util/Statistics.h>
 #include <unistd.h>  // isatty
 
 #include <Eigen/Cholesky>
@@ -21,10 +22,11 @@
 #include "Command.h"
 #include "NeuralModels.h"
 #include "Report.h"
-#include "Statistics.h"
 
 namespace kef
 {
+    using ompl_kef::util::quantile;
+
     namespace
     {
         /** The polyline \p path resampled to \p segments pieces of equal Euclidean length (ends kept). */

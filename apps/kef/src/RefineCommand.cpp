@@ -9,6 +9,7 @@
 #include <ompl_kef/robots/PathCsv.h>
 #include <ompl_kef/util/Exception.h>
 #include <ompl_kef/util/Random.h>
+#include <ompl_kef/util/Statistics.h>
 
 #include <algorithm>
 #include <cmath>
@@ -24,10 +25,11 @@
 #include "Report.h"
 #include "RobotOptions.h"
 #include "SceneOptions.h"
-#include "Statistics.h"
 
 namespace kef
 {
+    using ompl_kef::util::quantile;
+
     namespace
     {
         JsonObject distribution(const std::vector<double> &v)
