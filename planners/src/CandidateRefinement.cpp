@@ -64,6 +64,7 @@ namespace ompl_kef
                     }
                 }
             }
+
             /** The largest joint-space distance between matching points of two resampled paths. */
             double largestMatchingDistance(const robots::JointPath &a, const robots::JointPath &b)
             {

@@ -2,6 +2,8 @@
 
 #include "ArgParser.h"
 
+#include <ompl_kef/catalogue/PlannerFactory.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -285,12 +287,8 @@ namespace kef
         {
             return;
         }
-        std::string names;
-        for (const std::string &k : known)
-        {
-            names += (names.empty() ? "" : ", ") + k;
-        }
-        throw UsageError(what + " '" + name + "': unknown; expected one of: " + names);
+        throw UsageError(what + " '" + name +
+                         "': unknown; expected one of: " + ompl_kef::catalogue::joinedNames(known));
     }
 
     std::vector<std::string> splitCommaList(const std::string &text, const std::string &what,
